@@ -7,36 +7,36 @@ use std::path::{Path, PathBuf};
 use occupant_runtime::crash::{run_crash, to_g, CrashResult, CrashSettings, Pulse, Restraint};
 use occupant_runtime::System;
 
-use crate::figures::{self, Curve, Panel};
+use crate::figures::{self, Curve, Panel, XScale};
 
 /// The bundled default pulse (relative to the workspace).
 pub const DEFAULT_PULSE: &str = "model-spec/pulses/frontal_15ms.csv";
 
-#[derive(clap::Args)]
+#[derive(clap::Args, Clone)]
 pub struct Args {
     /// Crash pulse: a CSV file (`t [s],a [m/s^2]`, vehicle deceleration), or an analytic
     /// pulse `half-sine:DV:T`, `haversine:DV:T` or `trapezoid:DV:T:RISE:FALL` (delta-v in m/s,
     /// times in s).
     #[arg(long, default_value = DEFAULT_PULSE)]
-    pulse: PathBuf,
+    pub pulse: PathBuf,
     /// Output directory for CSV, SVG and the summary.
     #[arg(long, default_value = "out")]
-    out: PathBuf,
+    pub out: PathBuf,
     /// Generated model to crash.
     #[arg(long, default_value = "design")]
-    model: String,
+    pub model: String,
     /// Which cases to run.
     #[arg(long, value_enum, default_value_t = Case::Both)]
-    case: Case,
+    pub case: Case,
     /// Chest travel available before the interior, m (sets the reference a_ref).
     #[arg(long, default_value_t = 0.30)]
-    travel: f64,
+    pub travel: f64,
     /// Load limiter of the locked retractor, N (default: none).
     #[arg(long)]
-    load_limit: Option<f64>,
+    pub load_limit: Option<f64>,
     /// A parameter override, NAME=VALUE (repeatable).
     #[arg(long = "param", value_name = "NAME=VALUE")]
-    params: Vec<String>,
+    pub params: Vec<String>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -47,6 +47,20 @@ pub enum Case {
 }
 
 pub fn run(args: &Args) -> Result<(), String> {
+    let crash = execute(args)?;
+    print!("{}", crash.summary);
+    write_text(&args.out.join("summary.md"), &crash.summary)
+}
+
+/// What [`execute`] ran: the system, the cases by name and the summary's Markdown.
+pub struct Crash {
+    pub system: System<'static>,
+    pub cases: Vec<(&'static str, CrashResult)>,
+    pub summary: String,
+}
+
+/// Runs the cases `args` asks for and writes their CSV and figures into `args.out`.
+pub fn execute(args: &Args) -> Result<Crash, String> {
     let model = occupant_generated::model(&args.model)
         .ok_or_else(|| format!("unknown model '{}'", args.model))?;
     let mut system = System::new(model);
@@ -87,18 +101,25 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     write_figures(&args.out, &pulse, &cases)?;
     let summary = summary(&args.pulse, &pulse, &cases)?;
-    print!("{summary}");
-    let path = args.out.join("summary.md");
-    let temp = path.with_extension("md.tmp");
-    std::fs::write(&temp, &summary)
-        .and_then(|_| std::fs::rename(&temp, &path))
+    Ok(Crash {
+        system,
+        cases,
+        summary,
+    })
+}
+
+/// Writes `text` to `path` through a temporary file, so a failure leaves no half-written file.
+pub fn write_text(path: &Path, text: &str) -> Result<(), String> {
+    let temp = path.with_extension("tmp");
+    std::fs::write(&temp, text)
+        .and_then(|_| std::fs::rename(&temp, path))
         .map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!("wrote {}", path.display());
     Ok(())
 }
 
 /// The pulse named on the command line: an analytic shape or a CSV file.
-fn pulse(arg: &Path) -> Result<Pulse, String> {
+pub fn pulse(arg: &Path) -> Result<Pulse, String> {
     let text = arg.to_string_lossy();
     let Some((shape, numbers)) = text
         .split_once(':')
@@ -150,6 +171,7 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
         &path,
         "Vehicle deceleration (Fig. 2)",
         "t [ms]",
+        XScale::Linear,
         &[Panel {
             y_label: "a_veh [m/s^2]",
             curves: vec![Curve {
@@ -222,6 +244,7 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
         &path,
         "Belt force, chest acceleration and belt displacement (Fig. 4)",
         "t [ms]",
+        XScale::Linear,
         &panels,
     )?;
     eprintln!("wrote {}", path.display());

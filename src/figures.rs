@@ -2,6 +2,8 @@
 
 use std::path::Path;
 
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// One curve: a legend label, x and y values, and whether it is drawn dashed.
@@ -25,9 +27,23 @@ const COLORS: [RGBColor; 4] = [
     RGBColor(120, 120, 120),
 ];
 
+/// How the shared x axis is scaled.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum XScale {
+    Linear,
+    /// Logarithmic (x > 0), for frequency responses.
+    Log,
+}
+
 /// Writes panels stacked vertically with a shared x axis to `path` (written to a temporary
 /// file first, so a failure leaves no half-written figure).
-pub fn write(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Result<(), String> {
+pub fn write(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    scale: XScale,
+    panels: &[Panel],
+) -> Result<(), String> {
     let temp = path.with_extension("svg.tmp");
     let height = 260 * panels.len() as u32 + 40;
     {
@@ -37,7 +53,7 @@ pub fn write(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Resul
             .titled(title, ("sans-serif", 20))
             .map_err(|e| e.to_string())?;
         for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
-            draw_panel(area, x_label, panel)?;
+            draw_panel(area, x_label, scale, panel)?;
         }
         root.present().map_err(|e| e.to_string())?;
     }
@@ -47,6 +63,7 @@ pub fn write(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Resul
 fn draw_panel(
     area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
     x_label: &str,
+    scale: XScale,
     panel: &Panel,
 ) -> Result<(), String> {
     let points = || panel.curves.iter().flat_map(|c| c.x.iter().zip(c.y.iter()));
@@ -56,22 +73,43 @@ fn draw_panel(
         f64::INFINITY,
         f64::NEG_INFINITY,
     );
-    for (x, y) in points() {
+    for (x, y) in points().filter(|(x, y)| x.is_finite() && y.is_finite()) {
         x0 = x0.min(*x);
         x1 = x1.max(*x);
         y0 = y0.min(*y);
         y1 = y1.max(*y);
     }
-    if !(x0.is_finite() && x1 > x0) {
-        return Err(format!("panel '{}' has no data", panel.y_label));
+    if !(x0.is_finite() && x1 > x0) || (scale == XScale::Log && x0 <= 0.0) {
+        return Err(format!("panel '{}' has no data to plot", panel.y_label));
     }
     let pad = 0.05 * (y1 - y0).max(1e-9);
-    let mut chart = ChartBuilder::on(area)
+    let y_range = (y0 - pad)..(y1 + pad);
+    let mut builder = ChartBuilder::on(area);
+    builder
         .margin(10)
         .x_label_area_size(35)
-        .y_label_area_size(60)
-        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-        .map_err(|e| e.to_string())?;
+        .y_label_area_size(60);
+    match scale {
+        XScale::Linear => {
+            let chart = builder.build_cartesian_2d(x0..x1, y_range);
+            draw_curves(chart.map_err(|e| e.to_string())?, x_label, panel)
+        }
+        XScale::Log => {
+            let chart = builder.build_cartesian_2d((x0..x1).log_scale(), y_range);
+            draw_curves(chart.map_err(|e| e.to_string())?, x_label, panel)
+        }
+    }
+}
+
+/// Draws the mesh, the curves and the legend of `panel` on a built chart.
+fn draw_curves<'a, X>(
+    mut chart: ChartContext<'a, SVGBackend<'a>, Cartesian2d<X, RangedCoordf64>>,
+    x_label: &str,
+    panel: &Panel,
+) -> Result<(), String>
+where
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
     chart
         .configure_mesh()
         .x_desc(x_label)
@@ -85,6 +123,7 @@ fn draw_panel(
             .iter()
             .copied()
             .zip(curve.y.iter().copied())
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
             .collect();
         let series = if curve.dashed {
             chart.draw_series(DashedLineSeries::new(data, 6, 4, color.stroke_width(2)))

@@ -10,6 +10,8 @@ use clap::{Parser, Subcommand, ValueEnum};
 mod crash_cmd;
 mod eval;
 mod figures;
+mod linear_export;
+mod pipeline_cmd;
 mod simulate_cmd;
 
 #[derive(Parser)]
@@ -19,7 +21,7 @@ mod simulate_cmd;
     about = "Control-oriented occupant and restraint models"
 )]
 struct Cli {
-    /// With no command: `crash` on the default model and pulse.
+    /// With no command: `pipeline` on the default model and pulse.
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -39,6 +41,9 @@ enum Command {
     },
     /// Simulate a generated model and write the trajectory as CSV.
     Simulate(simulate_cmd::Args),
+    /// The whole paper (the default): crash, linearization scan, Bode, observability, Kalman
+    /// design, LTI estimator and EKF, with CSV, SVG figures and a summary.
+    Pipeline(pipeline_cmd::Args),
     /// The frontal crash, controlled and uncontrolled: CSV, SVG figures and a summary.
     Crash(crash_cmd::Args),
     /// Print M, k, Q_nc, qdd and the outputs at a state as JSON.
@@ -61,12 +66,12 @@ pub enum Integrator {
 }
 
 fn main() -> ExitCode {
-    let mut cli = Cli::parse();
-    if cli.command.is_none() {
-        // No command: `crash` with its defaults.
-        cli = Cli::parse_from(["occupant", "crash"]);
-    }
-    let result = match cli.command.expect("a command") {
+    let cli = Cli::parse();
+    let command = cli
+        .command
+        .unwrap_or_else(|| Command::Pipeline(pipeline_cmd::Args::default()));
+    let result = match command {
+        Command::Pipeline(args) => pipeline_cmd::run(&args),
         Command::Crash(args) => crash_cmd::run(&args),
         Command::Generate { specs, out, check } => generate(specs, &out, check),
         Command::Simulate(args) => simulate_cmd::run(&args),

@@ -1,8 +1,8 @@
 //! Forward dynamics qdd = M(q)^-1 (k + Q_nc) and its linearization about a state.
 
 use nalgebra::DMatrix;
+use occupant_realtime::cholesky;
 
-use crate::cholesky;
 use crate::error::{ensure_len, Error, Result};
 use crate::naming::named_coordinates;
 use crate::system::{System, Workspace};

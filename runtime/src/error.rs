@@ -123,9 +123,10 @@ impl fmt::Display for SignalProblem {
 /// Everything that can go wrong in this crate.
 #[derive(Debug)]
 pub enum Error {
-    /// [`System::with_param`](crate::System::with_param) was given a name the model lacks.
-    UnknownParameter {
+    /// A name the model lacks: `what` is "parameter" or "output".
+    UnknownName {
         model: &'static str,
+        what: &'static str,
         name: String,
         known: Vec<&'static str>,
     },
@@ -175,6 +176,8 @@ pub enum Error {
         max_steps: usize,
         state: NamedValues,
     },
+    /// A linear-systems computation failed (discretization, Riccati, Gramian, ...).
+    Linear(crate::linear::LinearError),
     /// Reading or writing a file failed.
     Io {
         action: &'static str,
@@ -206,9 +209,14 @@ pub enum Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::UnknownParameter { model, name, known } => write!(
+            Self::UnknownName {
+                model,
+                what,
+                name,
+                known,
+            } => write!(
                 f,
-                "model `{model}` has no parameter `{name}`; its parameters are: {}",
+                "model `{model}` has no {what} `{name}`; its {what}s are: {}",
                 known.join(", ")
             ),
             Self::NonFinite { what, value } => write!(f, "{what} must be finite, got {value}"),
@@ -254,6 +262,7 @@ impl fmt::Display for Error {
                 f,
                 "gave up after the maximum of {max_steps} steps at t = {t} s: {state}"
             ),
+            Self::Linear(error) => write!(f, "{error}"),
             Self::Io {
                 action,
                 path,
@@ -292,8 +301,15 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Self::Io { source, .. } => Some(source),
+            Self::Linear(error) => Some(error),
             _ => None,
         }
+    }
+}
+
+impl From<crate::linear::LinearError> for Error {
+    fn from(error: crate::linear::LinearError) -> Self {
+        Self::Linear(error)
     }
 }
 

@@ -6,13 +6,14 @@
 //! the two. Every failure is an [`Error`] value that names the time and the state, with the
 //! coordinate names from [`ModelInfo`](occupant_generated::ModelInfo). SI units throughout.
 
-mod cholesky;
 pub mod crash;
 mod csv_io;
 mod dynamics;
 mod error;
+pub mod estimation;
 mod inputs;
 mod integrate;
+pub mod linear;
 mod multibody_ode;
 mod naming;
 mod ode;

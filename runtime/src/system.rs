@@ -25,8 +25,9 @@ impl<'a> System<'a> {
     pub fn with_param(mut self, name: &str, value: f64) -> Result<Self> {
         let info = self.info();
         let Some(index) = info.parameters.iter().position(|p| p.name == name) else {
-            return Err(Error::UnknownParameter {
+            return Err(Error::UnknownName {
                 model: info.name,
+                what: "parameter",
                 name: name.to_owned(),
                 known: info.parameters.iter().map(|p| p.name).collect(),
             });

@@ -3,7 +3,7 @@
 
 /// A pivot that was not positive and finite.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct PivotFailure {
+pub struct PivotFailure {
     /// Row (and column) of the pivot.
     pub index: usize,
     /// The pivot before its square root: a_jj - sum_k l_jk^2.
@@ -12,7 +12,7 @@ pub(crate) struct PivotFailure {
 
 /// Overwrites the lower triangle of the symmetric n x n matrix `a` with L such that A = L L^T.
 /// Reads only the lower triangle and leaves the strict upper triangle as it was.
-pub(crate) fn factor(a: &mut [f64], n: usize) -> Result<(), PivotFailure> {
+pub fn factor(a: &mut [f64], n: usize) -> Result<(), PivotFailure> {
     for j in 0..n {
         let row_j = j * n;
         let pivot = a[row_j + j] - dot(&a[row_j..row_j + j], &a[row_j..row_j + j]);
@@ -22,7 +22,7 @@ pub(crate) fn factor(a: &mut [f64], n: usize) -> Result<(), PivotFailure> {
                 value: pivot,
             });
         }
-        let l_jj = pivot.sqrt();
+        let l_jj = libm::sqrt(pivot);
         a[row_j + j] = l_jj;
         for i in j + 1..n {
             let row_i = i * n;
@@ -35,7 +35,7 @@ pub(crate) fn factor(a: &mut [f64], n: usize) -> Result<(), PivotFailure> {
 
 /// Solves A X = B in place for the n x `ncols` row-major `b`, given the factor L from
 /// [`factor`]. A vector right-hand side is the case `ncols == 1`.
-pub(crate) fn solve(l: &[f64], n: usize, b: &mut [f64], ncols: usize) {
+pub fn solve(l: &[f64], n: usize, b: &mut [f64], ncols: usize) {
     if ncols == 0 {
         return;
     }
@@ -78,8 +78,10 @@ fn scale(x: &mut [f64], alpha: f64) {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
     use nalgebra::DMatrix;
+    use std::{vec, vec::Vec};
 
     /// A symmetric positive definite n x n matrix, B B^T + n I with B dense.
     fn spd(n: usize) -> DMatrix<f64> {

@@ -1,0 +1,125 @@
+//! One sampling step of the LTI state estimator G_estim, Δx̂_{k+1} = Φ Δx̂_k + Γ v_k with
+//! v = [Δw; Δu; y - y*; 1] held over the step: the exact sampling of the paper's continuous
+//! estimator, stable for any Kalman gain (the last column carries the drift, zero in the paper's
+//! form). The estimated outputs come from the nonlinear output equation at x̂ = x* + Δx̂:
+//! z = g(q̂, q̂d, qdd(q̂, q̂d, u, w), u, w).
+
+use occupant_generated::Model;
+
+use crate::cholesky;
+
+/// Why a step failed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EstimatorError {
+    /// M(q̂) at the estimate is not positive definite: pivot `index` was `value`.
+    SingularMassMatrix { index: usize, value: f64 },
+    /// Slice `what` has `actual` values instead of `expected`.
+    Dimension {
+        what: &'static str,
+        expected: usize,
+        actual: usize,
+    },
+}
+
+/// The discrete estimator's data, borrowed so that it can live in static or stack memory.
+/// Dimensions: nq coordinates, nx = 2 nq states, ni model inputs, nm measured outputs,
+/// nd = nw + nu inputs of the LTI model, nv = nd + nm + 1 columns of Γ.
+#[derive(Clone, Copy)]
+pub struct LtiEstimator<'a> {
+    /// The generated model whose output equation gives z.
+    pub model: &'a dyn Model,
+    /// Its parameter values.
+    pub params: &'a [f64],
+    /// Φ, nx x nx.
+    pub phi: &'a [f64],
+    /// Γ, nx x nv: columns for w, u (model input indices `inputs`), y, and the drift.
+    pub gamma: &'a [f64],
+    /// The operating point x* = [q*; qd*], nx.
+    pub x_star: &'a [f64],
+    /// The model inputs at the point, ni.
+    pub inputs_star: &'a [f64],
+    /// Model input indices of the columns w, then u, of Γ.
+    pub inputs: &'a [usize],
+    /// Model output indices of the measured outputs y, nm.
+    pub measured: &'a [usize],
+    /// The measured outputs at the point, y*, nm.
+    pub y_star: &'a [f64],
+}
+
+impl LtiEstimator<'_> {
+    /// Length of the scratch slice [`step`](Self::step) needs: M, f, qdd, x̂, the next Δx̂, and
+    /// v = [Δw; Δu; y - y*; 1].
+    pub fn scratch_len(&self) -> usize {
+        let nq = self.x_star.len() / 2;
+        nq * nq + 6 * nq + self.inputs.len() + self.measured.len() + 1
+    }
+
+    /// Writes into `outputs` (all model outputs) the estimate at the current `dx` = Δx̂_k for the
+    /// model inputs `inputs` (belt force, pulse, in the model's order) and advances `dx` to
+    /// Δx̂_{k+1} with the measurement `y` (nm). Does not allocate.
+    pub fn step(
+        &self,
+        dx: &mut [f64],
+        scratch: &mut [f64],
+        inputs: &[f64],
+        y: &[f64],
+        outputs: &mut [f64],
+    ) -> Result<(), EstimatorError> {
+        let nx = self.x_star.len();
+        let nq = nx / 2;
+        let info = self.model.info();
+        for (what, expected, actual) in [
+            ("estimate dx", nx, dx.len()),
+            ("scratch", self.scratch_len(), scratch.len()),
+            ("inputs", info.nu(), inputs.len()),
+            ("measurement y", self.measured.len(), y.len()),
+            ("outputs", info.ny(), outputs.len()),
+        ] {
+            if expected != actual {
+                return Err(EstimatorError::Dimension {
+                    what,
+                    expected,
+                    actual,
+                });
+            }
+        }
+        let (mass, rest) = scratch.split_at_mut(nq * nq);
+        let (force, rest) = rest.split_at_mut(nq);
+        let (qdd, rest) = rest.split_at_mut(nq);
+        let (x_hat, rest) = rest.split_at_mut(nx);
+        let (next, v) = rest.split_at_mut(nx);
+        for ((x, &s), &d) in x_hat.iter_mut().zip(self.x_star).zip(dx.iter()) {
+            *x = s + d;
+        }
+        let (q, qd) = x_hat.split_at(nq);
+        self.model.dynamics(self.params, q, qd, inputs, mass, force);
+        cholesky::factor(mass, nq).map_err(|f| EstimatorError::SingularMassMatrix {
+            index: f.index,
+            value: f.value,
+        })?;
+        qdd.copy_from_slice(force);
+        cholesky::solve(mass, nq, qdd, 1);
+        self.model.outputs(self.params, q, qd, qdd, inputs, outputs);
+
+        // v = [Δw; Δu; y - y*; 1].
+        let nd = self.inputs.len();
+        for (vj, &i) in v.iter_mut().zip(self.inputs) {
+            *vj = inputs[i] - self.inputs_star[i];
+        }
+        for (m, vj) in v[nd..nd + self.measured.len()].iter_mut().enumerate() {
+            *vj = y[m] - self.y_star[m];
+        }
+        v[nd + self.measured.len()] = 1.0;
+        let nv = v.len();
+        for (i, out) in next.iter_mut().enumerate() {
+            *out = dot(&self.phi[i * nx..(i + 1) * nx], dx)
+                + dot(&self.gamma[i * nv..(i + 1) * nv], v);
+        }
+        dx.copy_from_slice(next);
+        Ok(())
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}

@@ -1,0 +1,152 @@
+//! The paper's choice of operating point: linearize about x* = [q(tau_k); 0] with w* = u* = 0 at
+//! several times tau_k of a crash, simulate each LTI model on that crash's inputs and keep the
+//! one whose outputs follow the nonlinear model best.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::crash::CrashResult;
+use crate::error::{Error, Result};
+use crate::system::{System, Workspace};
+
+use super::model::{linearize, LinearChannels, LinearModel};
+use super::time_response::{simulate_linear, Drift};
+
+/// The paper's operating times tau_k = 10 k ms, k = 0..14 (s).
+pub fn paper_operating_times() -> Vec<f64> {
+    (0..15).map(|k| 0.01 * k as f64).collect()
+}
+
+/// How far a linear simulation's outputs [z; y] are from the nonlinear run's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputErrors {
+    /// RMS error per output over the run (output units; infinite if the simulation diverged).
+    pub rms: Vec<f64>,
+    /// `rms` divided by the output's peak magnitude in the nonlinear run.
+    pub relative: Vec<f64>,
+}
+
+impl OutputErrors {
+    /// The mean relative error over the outputs: the ranking of operating points.
+    pub fn score(&self) -> f64 {
+        self.relative.iter().sum::<f64>() / self.relative.len() as f64
+    }
+}
+
+/// One operating point of the scan.
+#[derive(Debug, Clone)]
+pub struct ScanPoint {
+    /// The LTI model about [q(tau_k); 0], w* = u* = 0.
+    pub model: LinearModel,
+    /// Errors of the paper's form (3), drift dropped.
+    pub paper: OutputErrors,
+    /// Errors with the drift f(x*, 0, 0) kept.
+    pub with_drift: OutputErrors,
+}
+
+/// Every operating point of a scan and the best of them by the paper's form.
+#[derive(Debug, Clone)]
+pub struct LinearizationScan {
+    pub points: Vec<ScanPoint>,
+    /// Index into `points` of the lowest [`OutputErrors::score`] of the paper's form.
+    pub best: usize,
+}
+
+impl LinearizationScan {
+    /// The selected operating point.
+    pub fn best(&self) -> &ScanPoint {
+        &self.points[self.best]
+    }
+}
+
+/// The sample of `run` at time `t` (s), which must lie on its grid.
+pub fn sample_at(run: &CrashResult, t: f64) -> Result<usize> {
+    let times = run.times();
+    let step = times.get(1).map_or(f64::INFINITY, |t1| t1 - times[0]);
+    let k = ((t - times[0]) / step).round();
+    if k >= 0.0 && (k as usize) < times.len() && (times[k as usize] - t).abs() <= 0.01 * step {
+        Ok(k as usize)
+    } else {
+        Err(Error::InvalidSetting {
+            name: "operating time".to_owned(),
+            value: t,
+            requirement: "a sample time of the crash run",
+        })
+    }
+}
+
+/// The run's inputs [w; u] per sample (deviations from w* = u* = 0) and outputs [z; y].
+pub fn run_channels(run: &CrashResult, channels: &LinearChannels) -> (DMatrix<f64>, DMatrix<f64>) {
+    let inputs: Vec<usize> = channels.w.iter().chain(&channels.u).copied().collect();
+    let outputs: Vec<usize> = channels.z.iter().chain(&channels.y).copied().collect();
+    let n = run.len();
+    (
+        DMatrix::from_fn(n, inputs.len(), |k, j| run.inputs(k)[inputs[j]]),
+        DMatrix::from_fn(n, outputs.len(), |k, j| run.outputs(k)[outputs[j]]),
+    )
+}
+
+/// Linearizes `system` about [q(tau); 0] with zero inputs for each tau in `taus` (s, sample
+/// times of `run`), simulates each model from the run's initial state on the run's inputs and
+/// compares its outputs with the run's.
+pub fn scan_operating_points(
+    system: &System,
+    run: &CrashResult,
+    channels: &LinearChannels,
+    taus: &[f64],
+) -> Result<LinearizationScan> {
+    let mut ws = Workspace::new(system.info());
+    let (inputs, truth) = run_channels(run, channels);
+    let step = run.times()[1] - run.times()[0];
+    let x0 = DVector::from_iterator(
+        2 * run.q(0).len(),
+        run.q(0).iter().chain(run.qd(0)).copied(),
+    );
+    let zero_velocity = vec![0.0; system.info().nq()];
+    let zero_inputs = vec![0.0; system.info().nu()];
+    let mut points = Vec::with_capacity(taus.len());
+    for &tau in taus {
+        let k = sample_at(run, tau)?;
+        let model = linearize(
+            system,
+            &mut ws,
+            channels,
+            tau,
+            run.q(k),
+            &zero_velocity,
+            &zero_inputs,
+        )?;
+        let errors = |drift| -> Result<OutputErrors> {
+            let outputs = simulate_linear(&model, drift, &x0, &inputs, step)?;
+            Ok(compare(&outputs, &truth))
+        };
+        points.push(ScanPoint {
+            paper: errors(Drift::Dropped)?,
+            with_drift: errors(Drift::Kept)?,
+            model,
+        });
+    }
+    let best = (0..points.len())
+        .min_by(|&i, &j| points[i].paper.score().total_cmp(&points[j].paper.score()))
+        .ok_or(Error::InvalidSetting {
+            name: "number of operating times".to_owned(),
+            value: 0.0,
+            requirement: "at least one",
+        })?;
+    Ok(LinearizationScan { points, best })
+}
+
+/// RMS and peak-relative errors of `outputs` against `truth`, column by column.
+fn compare(outputs: &DMatrix<f64>, truth: &DMatrix<f64>) -> OutputErrors {
+    let (mut rms, mut relative) = (Vec::new(), Vec::new());
+    for j in 0..truth.ncols() {
+        let error = (outputs.column(j) - truth.column(j)).norm() / (truth.nrows() as f64).sqrt();
+        let error = if error.is_finite() {
+            error
+        } else {
+            f64::INFINITY
+        };
+        rms.push(error);
+        relative.push(error / truth.column(j).amax());
+    }
+    OutputErrors { rms, relative }
+}

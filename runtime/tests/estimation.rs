@@ -1,0 +1,354 @@
+//! The LTI model (3), its discretization, observability, and the estimators, against
+//! independent oracles: central finite differences of the nonlinear model, closed-form
+//! exponentials and Gramians, the PBH test on systems built to fail it, convergence on the
+//! linear model itself, and the paper's accuracy claims on the nonlinear design model.
+//!
+//! The controlled default crash is run once and shared; slow in debug builds (a few seconds).
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use nalgebra::{DMatrix, DVector};
+use occupant_generated::design::Design;
+use occupant_runtime::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
+use occupant_runtime::estimation::{run_ekf, run_lti_estimator, EstimationSettings, SplitMix64};
+use occupant_runtime::linear::{
+    design_estimator, linearize, observability_energy, pbh_detectability, sample_at,
+    scan_operating_points, simulate_linear, zero_order_hold, Drift, LinearChannels, LinearModel,
+    NoiseWeights,
+};
+use occupant_runtime::{forward_dynamics, System, Workspace};
+
+fn system() -> System<'static> {
+    System::new(&Design)
+}
+
+fn channels() -> LinearChannels {
+    LinearChannels::by_name(system().info(), &["a_chest_x", "a_chest"], &["x_belt"]).unwrap()
+}
+
+fn controlled_crash() -> &'static CrashResult {
+    static RUN: OnceLock<CrashResult> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let pulse = Pulse::read_csv(
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model-spec/pulses/frontal_15ms.csv"),
+        )
+        .unwrap();
+        run_crash(
+            &system(),
+            &pulse,
+            &Restraint::paper_controller(),
+            &CrashSettings::default(),
+        )
+        .unwrap()
+    })
+}
+
+/// The paper's LTI model about [q(tau); 0] of the controlled crash.
+fn paper_model(tau: f64) -> LinearModel {
+    let run = controlled_crash();
+    let k = sample_at(run, tau).unwrap();
+    let system = system();
+    let nq = system.info().nq();
+    let mut ws = Workspace::new(system.info());
+    linearize(
+        &system,
+        &mut ws,
+        &channels(),
+        tau,
+        run.q(k),
+        &vec![0.0; nq],
+        &[0.0, 0.0],
+    )
+    .unwrap()
+}
+
+/// [qd; qdd] and all outputs at x = [q; qd] under model inputs `inputs`.
+fn nonlinear(system: &System, x: &[f64], inputs: &[f64]) -> (DVector<f64>, DVector<f64>) {
+    let info = system.info();
+    let nq = info.nq();
+    let (q, qd) = x.split_at(nq);
+    let mut ws = Workspace::new(info);
+    let mut qdd = vec![0.0; nq];
+    forward_dynamics(system, &mut ws, 0.0, q, qd, inputs, &mut qdd).unwrap();
+    let mut y = vec![0.0; info.ny()];
+    system
+        .model()
+        .outputs(system.params(), q, qd, &qdd, inputs, &mut y);
+    (
+        DVector::from_iterator(2 * nq, qd.iter().chain(&qdd).copied()),
+        DVector::from_vec(y),
+    )
+}
+
+/// ||actual - expected|| relative to ||expected|| + 1: the 1 (in the matrix's units) covers D,
+/// which is zero analytically (the belt force drives the actuator mass and the pulse every body
+/// alike, neither moves the chest or the belt directly) where finite differences leave ~1e-8.
+fn relative_error(actual: &DMatrix<f64>, expected: &DMatrix<f64>) -> f64 {
+    (actual - expected).norm() / (expected.norm() + 1.0)
+}
+
+#[test]
+fn linear_model_matches_central_finite_differences() {
+    let system = system();
+    let info = system.info();
+    let nq = info.nq();
+    let c = channels();
+    let mut rng = SplitMix64::new(7);
+    let (q0, _) = system.initial_state();
+    // Perturbed seated states with velocities and inputs, away from the contact switches.
+    for trial in 0..4 {
+        let q: Vec<f64> = q0
+            .iter()
+            .map(|v| v + 0.01 * (rng.uniform() - 0.5))
+            .collect();
+        let qd: Vec<f64> = (0..nq).map(|_| 0.5 * (rng.uniform() - 0.5)).collect();
+        let inputs = [1500.0 * rng.uniform(), -200.0 * rng.uniform()];
+        let mut ws = Workspace::new(info);
+        let model = linearize(&system, &mut ws, &c, 0.0, &q, &qd, &inputs).unwrap();
+        let x: Vec<f64> = q.iter().chain(&qd).copied().collect();
+        let (f0, _) = nonlinear(&system, &x, &inputs);
+        assert!(
+            (&model.drift - &f0).norm() <= 1e-12 * f0.norm(),
+            "drift, trial {trial}"
+        );
+
+        let n = 2 * nq;
+        let zy: Vec<usize> = c.z.iter().chain(&c.y).copied().collect();
+        let (mut a_fd, mut c_fd) = (DMatrix::zeros(n, n), DMatrix::zeros(zy.len(), n));
+        for j in 0..n {
+            let h = 1e-6 * x[j].abs().max(1e-2);
+            let (mut plus, mut minus) = (x.clone(), x.clone());
+            plus[j] += h;
+            minus[j] -= h;
+            let ((fp, yp), (fm, ym)) = (
+                nonlinear(&system, &plus, &inputs),
+                nonlinear(&system, &minus, &inputs),
+            );
+            a_fd.set_column(j, &((fp - fm) / (2.0 * h)));
+            for (r, &i) in zy.iter().enumerate() {
+                c_fd[(r, j)] = (yp[i] - ym[i]) / (2.0 * h);
+            }
+        }
+        let (mut b_fd, mut d_fd) = (DMatrix::zeros(n, 2), DMatrix::zeros(zy.len(), 2));
+        for (col, &i) in c.w.iter().chain(&c.u).enumerate() {
+            let h = 1e-6 * inputs[i].abs().max(1.0);
+            let (mut plus, mut minus) = (inputs, inputs);
+            plus[i] += h;
+            minus[i] -= h;
+            let ((fp, yp), (fm, ym)) = (
+                nonlinear(&system, &x, &plus),
+                nonlinear(&system, &x, &minus),
+            );
+            b_fd.set_column(col, &((fp - fm) / (2.0 * h)));
+            for (r, &o) in zy.iter().enumerate() {
+                d_fd[(r, col)] = (yp[o] - ym[o]) / (2.0 * h);
+            }
+        }
+        for (name, actual, expected) in [
+            ("A", model.a.clone(), a_fd),
+            ("[B1 B2]", model.b(), b_fd),
+            ("[C1; C2]", model.c(), c_fd),
+            ("[D11 D12; D21 D22]", model.d(), d_fd),
+        ] {
+            let error = relative_error(&actual, &expected);
+            assert!(
+                error <= 1e-6,
+                "{name}, trial {trial}: relative error {error:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn zero_order_hold_matches_the_scalar_closed_form() {
+    let (a, b, h) = (-3.0, 2.0, 0.01);
+    let sampled = zero_order_hold(
+        &DMatrix::from_element(1, 1, a),
+        &DMatrix::from_element(1, 1, b),
+        h,
+    )
+    .unwrap();
+    let phi = (a * h).exp();
+    assert!((sampled.phi[(0, 0)] - phi).abs() <= 1e-15);
+    assert!((sampled.gamma[(0, 0)] - (phi - 1.0) / a * b).abs() <= 1e-15);
+    assert!(zero_order_hold(&DMatrix::zeros(1, 1), &DMatrix::zeros(1, 1), 0.0).is_err());
+}
+
+#[test]
+fn finite_horizon_gramian_matches_the_closed_form() {
+    // x' = a x, y = c x: W(T) = c^2 (e^(2 a T) - 1) / (2 a), scaled by s^2; a > 0 on purpose.
+    let (a, c, s, horizon) = (0.7, 2.0, 3.0, 0.5);
+    let energy = observability_energy(
+        &DMatrix::from_element(1, 1, a),
+        &DMatrix::from_element(1, 1, c),
+        &DVector::from_element(1, s),
+        horizon,
+        20,
+        0.01,
+    )
+    .unwrap();
+    let exact = s * s * c * c * ((2.0 * a * horizon).exp() - 1.0) / (2.0 * a);
+    // The doubling sums 2^20 left-endpoint steps: relative error about a h.
+    let error = (energy.gramian[(0, 0)] - exact).abs() / exact;
+    assert!(error <= 1e-6, "relative error {error:e}");
+    assert_eq!(energy.dominant, 1);
+}
+
+#[test]
+fn pbh_test_finds_an_unobservable_unstable_mode() {
+    // Two decoupled modes, +1 (unstable) and -2; y sees only the stable one.
+    let a = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, -2.0]);
+    let blind = DMatrix::from_row_slice(1, 2, &[0.0, 1.0]);
+    let seeing = DMatrix::from_row_slice(1, 2, &[1.0, 0.0]);
+    assert!(!pbh_detectability(&a, &blind, 1e-9).unwrap().detectable);
+    let seen = pbh_detectability(&a, &seeing, 1e-9).unwrap();
+    assert!(seen.detectable);
+    // The stable mode need not be seen: only Re >= 0 is tested.
+    assert_eq!(seen.modes.len(), 1);
+}
+
+/// The final estimation error, after `duration` s, of the sampled estimator (step `step`)
+/// on the LTI model itself as the plant, simulated exactly with inputs changing every 1e-4 s.
+fn linear_plant_error(model: &LinearModel, step: f64, duration: f64) -> (f64, f64) {
+    // Returns the error and the plant state's norm at the end.
+    let design = design_estimator(model, NoiseWeights::default(), Drift::Dropped, step).unwrap();
+    let plant = zero_order_hold(&model.a, &model.b(), step).unwrap();
+    let mut rng = SplitMix64::new(3);
+    let mut dx = DVector::from_fn(model.nx(), |_, _| 0.01 * (rng.uniform() - 0.5));
+    let mut dx_hat = DVector::zeros(model.nx());
+    let substeps = (1e-4 / step).round() as usize;
+    for k in 0..(duration / step).round() as usize {
+        let t = (k / substeps) as f64 * 1e-4;
+        let v = DVector::from_vec(vec![
+            -200.0 * (30.0 * t).sin(),
+            500.0 * (1.0 + (50.0 * t).cos()),
+        ]);
+        let y = &model.c2 * &dx + &model.d().rows(model.c1.nrows(), 1) * &v;
+        let mut input = DVector::zeros(v.len() + 2);
+        input.rows_mut(0, 2).copy_from(&v);
+        input[2] = y[0];
+        dx_hat = &design.sampled.phi * &dx_hat + &design.sampled.gamma * &input;
+        dx = &plant.phi * &dx + &plant.gamma * &v;
+    }
+    ((dx_hat - &dx).norm(), dx.norm())
+}
+
+#[test]
+fn sampled_estimator_converges_on_the_linear_model() {
+    // The plant is the LTI model itself. The estimate converges to its state up to the error
+    // of holding y over a sample, which is of first order in the step: halving the step halves
+    // it. 8 s are about 15 time constants of the slowest mode of A - K C2 (-1.9 1/s).
+    let model = paper_model(0.0);
+    let (coarse, state) = linear_plant_error(&model, 1e-4, 8.0);
+    let (fine, _) = linear_plant_error(&model, 5e-5, 8.0);
+    println!("estimation error {coarse:e} (h = 0.1 ms), {fine:e} (0.05 ms), state {state:e}");
+    assert!(
+        coarse <= 1e-2 * state,
+        "error {coarse:e} for a state of {state:e}"
+    );
+    let ratio = fine / coarse;
+    assert!(
+        (0.4..=0.6).contains(&ratio),
+        "halving the step scales the error by {ratio}"
+    );
+}
+
+#[test]
+fn realtime_step_is_the_sampled_design_with_the_nonlinear_outputs() {
+    let system = system();
+    let info = system.info();
+    let model = paper_model(0.0);
+    let design = design_estimator(&model, NoiseWeights::default(), Drift::Kept, 1e-4).unwrap();
+    let estimator = design.realtime(&system);
+    let mut rng = SplitMix64::new(11);
+    let mut dx: Vec<f64> = (0..model.nx())
+        .map(|_| 1e-3 * (rng.uniform() - 0.5))
+        .collect();
+    let mut scratch = vec![0.0; estimator.scratch_len()];
+    let mut outputs = vec![0.0; info.ny()];
+    for k in 0..5 {
+        let (w, u) = (-100.0 * k as f64, 300.0 + 50.0 * k as f64);
+        let inputs = model.model_inputs(&[w], &[u]);
+        let y = model.y_star[0] + 1e-3 * k as f64;
+        let before = DVector::from_column_slice(&dx);
+        estimator
+            .step(&mut dx, &mut scratch, &inputs, &[y], &mut outputs)
+            .unwrap();
+        let v = DVector::from_vec(vec![w, u, y - model.y_star[0], 1.0]);
+        let expected = &design.sampled.phi * &before + &design.sampled.gamma * v;
+        assert!((DVector::from_column_slice(&dx) - &expected).norm() <= 1e-12 * expected.norm());
+        let x_hat: Vec<f64> = (&model.x_star + &before).iter().copied().collect();
+        let (_, y_nonlinear) = nonlinear(&system, &x_hat, &inputs);
+        for (a, b) in outputs.iter().zip(y_nonlinear.iter()) {
+            assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0), "{a} vs {b}");
+        }
+    }
+    // Wrong slice lengths are errors, not panics.
+    assert!(estimator
+        .step(
+            &mut dx[..3],
+            &mut scratch,
+            &[0.0, 0.0],
+            &[0.0],
+            &mut outputs
+        )
+        .is_err());
+}
+
+#[test]
+fn lti_estimator_meets_the_paper_on_the_nonlinear_model() {
+    let system = system();
+    let run = controlled_crash();
+    let scan = scan_operating_points(&system, run, &channels(), &[0.0, 0.04]).unwrap();
+    let model = &scan.best().model;
+    let design = design_estimator(model, NoiseWeights::default(), Drift::Dropped, 1e-4).unwrap();
+    let estimate =
+        run_lti_estimator(&system, &design, run, &EstimationSettings::default()).unwrap();
+    let converged = estimate.convergence_time("x_belt", 0.01).unwrap().unwrap();
+    assert!(
+        converged <= 0.010,
+        "belt error within 1 % after {converged} s"
+    );
+    let chest =
+        estimate.rms_error("a_chest", 0.02, 0.14).unwrap() / estimate.peak("a_chest").unwrap();
+    println!(
+        "LTI estimator: chest RMS error 20-140 ms = {:.1} % of peak",
+        100.0 * chest
+    );
+    assert!(chest <= 0.15, "chest RMS error {chest}");
+
+    // The EKF, on the same run and from the same initial estimate, does better.
+    let ekf = run_ekf(&system, &design, run, &EstimationSettings::default()).unwrap();
+    let ekf_chest = ekf.rms_error("a_chest", 0.02, 0.14).unwrap() / ekf.peak("a_chest").unwrap();
+    println!(
+        "EKF: chest RMS error 20-140 ms = {:.1} % of peak",
+        100.0 * ekf_chest
+    );
+    assert!(ekf_chest < chest, "EKF {ekf_chest} vs LTI {chest}");
+}
+
+#[test]
+fn linear_simulation_reproduces_the_operating_point() {
+    // Started at x* with zero inputs and the drift kept, the outputs start at z*, y* and move
+    // with the drift: the first sample is exactly the point's outputs.
+    let model = paper_model(0.04);
+    let inputs = DMatrix::zeros(3, 2);
+    let outputs = simulate_linear(&model, Drift::Kept, &model.x_star, &inputs, 1e-4).unwrap();
+    let expected: Vec<f64> = model
+        .z_star
+        .iter()
+        .chain(model.y_star.iter())
+        .copied()
+        .collect();
+    for (j, v) in expected.iter().enumerate() {
+        assert!((outputs[(0, j)] - v).abs() <= 1e-12 * v.abs().max(1.0));
+    }
+    // Without the drift, x* is an equilibrium of the linear model: the outputs stay.
+    let still = simulate_linear(&model, Drift::Dropped, &model.x_star, &inputs, 1e-4).unwrap();
+    for j in 0..expected.len() {
+        assert!((still[(2, j)] - expected[j]).abs() <= 1e-12 * expected[j].abs().max(1.0));
+    }
+    // A time off the crash's sample grid is an error, not a silent rounding.
+    assert!(sample_at(controlled_crash(), 0.04 + 3e-5).is_err());
+}

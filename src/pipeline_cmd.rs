@@ -1,0 +1,473 @@
+//! `occupant pipeline`, the default command: the whole paper on one model and pulse. The crash
+//! with and without control (Figs. 2 and 4), the linearization scan over tau_k, the Bode
+//! diagrams of the selected LTI model (Fig. 7) and of the open loop (Fig. 8), observability,
+//! the Kalman design, the LTI estimator and the EKF on the nonlinear model (Fig. 10), and the
+//! estimators on other pulses. CSV, SVG and a summary (Markdown and on screen) into `--out`.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use nalgebra::DVector;
+use occupant_runtime::crash::{run_crash, to_g, CrashResult, CrashSettings, Restraint, PAPER_GAIN};
+use occupant_runtime::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
+use occupant_runtime::linear::{
+    bode, design_estimator, frequency_response, integral_closed_loop, integral_loop_gain,
+    log_frequencies, loop_margins, max_real_part, observability_energy, paper_operating_times,
+    pbh_detectability, scan_operating_points, Drift, EstimatorDesign, LinearChannels, LinearModel,
+    LinearizationScan, LoopMargins, NoiseWeights,
+};
+use occupant_runtime::System;
+
+use crate::crash_cmd::{self, write_text, Case};
+use crate::figures::{self, Curve, Panel, XScale};
+use crate::linear_export::write_linear_model;
+
+/// The performance output z and the measured output y of the paper.
+const Z_OUTPUT: &str = "a_chest_x";
+const Y_OUTPUT: &str = "x_belt";
+/// The resultant chest acceleration, estimated from the nonlinear output equation.
+const CHEST_RESULTANT: &str = "a_chest";
+/// Frequency grid of the Bode diagrams (Hz).
+const FREQUENCIES: (f64, f64, usize) = (0.1, 1e4, 1000);
+/// Relative threshold of a dominant observability singular value.
+const DOMINANT_THRESHOLD: f64 = 0.01;
+/// Window (s) of the chest-acceleration RMS error: after the estimator has converged.
+const ERROR_WINDOW: (f64, f64) = (0.020, 0.140);
+/// The other pulses the estimators are run on (CLI syntax of `--pulse`).
+const OTHER_PULSES: [&str; 3] = [
+    "half-sine:15:0.1",
+    "haversine:12:0.12",
+    "trapezoid:18:0.12:0.02:0.02",
+];
+
+#[derive(clap::Args, Clone)]
+pub struct Args {
+    #[command(flatten)]
+    crash: crash_cmd::Args,
+    /// Kalman design: process noise intensity on each position state ((m or rad)^2/s).
+    #[arg(long, default_value_t = NoiseWeights::default().position)]
+    position_noise: f64,
+    /// Kalman design: process noise intensity on each velocity state ((m/s or rad/s)^2/s).
+    #[arg(long, default_value_t = NoiseWeights::default().velocity)]
+    velocity_noise: f64,
+    /// Kalman design: standard deviation of the belt-displacement noise per sample (m).
+    #[arg(long, default_value_t = NoiseWeights::default().measurement)]
+    measurement_noise: f64,
+    /// Standard deviation of noise actually added to the measured belt displacement (m).
+    #[arg(long, default_value_t = 0.0)]
+    sensor_noise: f64,
+    /// Relative error of the estimators' initial state, (1 +/- e)(x(t0) - x*).
+    #[arg(long, default_value_t = 0.2)]
+    initial_error: f64,
+    /// Seed of the initial-error signs and the sensor noise.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+impl Default for Args {
+    fn default() -> Self {
+        use clap::Parser;
+        #[derive(Parser)]
+        struct Wrapper {
+            #[command(flatten)]
+            args: Args,
+        }
+        Wrapper::parse_from(["pipeline"]).args
+    }
+}
+
+pub fn run(args: &Args) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    let out = &args.crash.out;
+    let crash_args = crash_cmd::Args {
+        case: Case::Both,
+        ..args.crash.clone()
+    };
+    let crash = crash_cmd::execute(&crash_args)?;
+    let system = &crash.system;
+    let controlled = &crash
+        .cases
+        .iter()
+        .find(|(name, _)| *name == "controlled")
+        .ok_or("the pipeline needs the controlled crash")?
+        .1;
+    let mut summary = crash.summary.clone();
+    let e = |e: occupant_runtime::Error| e.to_string();
+
+    let channels = LinearChannels::by_name(system.info(), &[Z_OUTPUT], &[Y_OUTPUT]).map_err(e)?;
+    let scan = scan_operating_points(system, controlled, &channels, &paper_operating_times())
+        .map_err(e)?;
+    write_scan(out, &scan)?;
+    let model = &scan.best().model;
+    write_linear_model(out, "linear_model", model)?;
+    summary += &scan_summary(&scan);
+
+    let margins = frequency_figures(out, model)?;
+    summary += &loop_summary(model, &margins);
+    summary += &observability_summary(out, model, controlled)?;
+
+    let weights = NoiseWeights {
+        position: args.position_noise,
+        velocity: args.velocity_noise,
+        measurement: args.measurement_noise,
+    };
+    let step = controlled.times()[1] - controlled.times()[0];
+    let design =
+        design_estimator(model, weights, Drift::Dropped, step).map_err(|e| e.to_string())?;
+    let settings = EstimationSettings {
+        initial_error: args.initial_error,
+        seed: args.seed,
+        measurement_noise: args.sensor_noise,
+    };
+    let lti = run_lti_estimator(system, &design, controlled, &settings).map_err(e)?;
+    let ekf = run_ekf(system, &design, controlled, &settings).map_err(e)?;
+    estimator_figure(out, &lti, &ekf)?;
+    summary += &estimator_summary(&design, &lti, &ekf)?;
+    summary += &other_pulses(system, &crash_args, &design, &settings)?;
+    writeln!(
+        summary,
+        "\nWhole pipeline: {:.2} s.",
+        start.elapsed().as_secs_f64()
+    )
+    .expect("a String");
+    print!("{summary}");
+    write_text(&out.join("summary.md"), &summary)
+}
+
+fn scan_summary(scan: &LinearizationScan) -> String {
+    let mut s =
+        String::from("\n# Linearization (paper's (3), x* = [q(tau_k); 0], w* = u* = 0)\n\n");
+    s += "RMS error of the LTI model's outputs against the nonlinear controlled crash, relative to the peak of each output.\n\n";
+    s += "| tau_k [ms] | z: paper's form | y: paper's form | z: drift kept | y: drift kept | max Re eig(A) [1/s] | abs(f(x*, 0, 0)) |\n|---|---|---|---|---|---|---|\n";
+    for (k, p) in scan.points.iter().enumerate() {
+        let mark = if k == scan.best { " **(best)**" } else { "" };
+        writeln!(
+            s,
+            "| {:.0}{mark} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3e} |",
+            p.model.time * 1e3,
+            p.paper.relative[0],
+            p.paper.relative[1],
+            p.with_drift.relative[0],
+            p.with_drift.relative[1],
+            max_real_part(&p.model.a),
+            p.model.drift.norm(),
+        )
+        .expect("a String");
+    }
+    writeln!(
+        s,
+        "\nSelected: tau = {:.0} ms (lowest mean relative error of z = {Z_OUTPUT} and y = {Y_OUTPUT} in the paper's form). Exported to linear_model.json and linear_model.csv.",
+        scan.best().model.time * 1e3
+    )
+    .expect("a String");
+    s
+}
+
+fn write_scan(out: &Path, scan: &LinearizationScan) -> Result<(), String> {
+    let mut csv = String::from("tau [s],rms z paper [m/s^2],rms y paper [m],rms z drift [m/s^2],rms y drift [m],max re eig A [1/s]\n");
+    for p in &scan.points {
+        writeln!(
+            csv,
+            "{},{:e},{:e},{:e},{:e},{:e}",
+            p.model.time,
+            p.paper.rms[0],
+            p.paper.rms[1],
+            p.with_drift.rms[0],
+            p.with_drift.rms[1],
+            max_real_part(&p.model.a)
+        )
+        .expect("a String");
+    }
+    write_text(&out.join("linearization_scan.csv"), &csv)
+}
+
+/// Figs. 7 and 8 with their CSV; returns the open loop's margins.
+fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, String> {
+    let f = log_frequencies(FREQUENCIES.0, FREQUENCIES.1, FREQUENCIES.2);
+    let response = frequency_response(&model.a, &model.b(), &model.c(), &model.d(), &f)
+        .map_err(|e| e.to_string())?;
+    let names = [("G11", 0, 0), ("G12", 0, 1), ("G21", 1, 0), ("G22", 1, 1)];
+    let channels: Vec<(Vec<f64>, Vec<f64>)> = names
+        .iter()
+        .map(|&(_, o, i)| bode(&response.channel(o, i)))
+        .collect();
+    let mut csv = String::from("f [Hz]");
+    for (name, _, _) in names {
+        write!(csv, ",|{name}| [dB],arg {name} [deg]").expect("a String");
+    }
+    csv.push('\n');
+    for k in 0..f.len() {
+        write!(csv, "{:e}", f[k]).expect("a String");
+        for (magnitude, phase) in &channels {
+            write!(csv, ",{:e},{:e}", magnitude[k], phase[k]).expect("a String");
+        }
+        csv.push('\n');
+    }
+    write_text(&out.join("bode.csv"), &csv)?;
+    let labels = [
+        "|G11| w -> z [dB]",
+        "|G12| u -> z [dB]",
+        "|G21| w -> y [dB]",
+        "|G22| u -> y [dB]",
+    ];
+    let panels: Vec<Panel> = channels
+        .iter()
+        .zip(labels)
+        .map(|((magnitude, _), label)| Panel {
+            y_label: label,
+            curves: vec![Curve {
+                label,
+                x: &f,
+                y: magnitude,
+                dashed: false,
+            }],
+        })
+        .collect();
+    let path = out.join("fig7_bode.svg");
+    let title = format!(
+        "Bode gains of the LTI model at tau = {:.0} ms (Fig. 7)",
+        model.time * 1e3
+    );
+    figures::write(&path, &title, "f [Hz]", XScale::Log, &panels)?;
+    eprintln!("wrote {}", path.display());
+
+    let gain = |f: f64| integral_loop_gain(model, PAPER_GAIN, f);
+    let open: Vec<_> = f
+        .iter()
+        .map(|&f| gain(f))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let margins = loop_margins(|f| gain(f).unwrap_or(f64::NAN.into()), &f);
+    let (magnitude, phase) = bode(&open);
+    let path = out.join("fig8_open_loop.svg");
+    figures::write(
+        &path,
+        "Open loop L = -C(s) G12(s), C(s) = 5e5/s (Fig. 8)",
+        "f [Hz]",
+        XScale::Log,
+        &[
+            Panel {
+                y_label: "|L| [dB]",
+                curves: vec![Curve {
+                    label: "|L|",
+                    x: &f,
+                    y: &magnitude,
+                    dashed: false,
+                }],
+            },
+            Panel {
+                y_label: "arg L [deg]",
+                curves: vec![Curve {
+                    label: "arg L",
+                    x: &f,
+                    y: &phase,
+                    dashed: false,
+                }],
+            },
+        ],
+    )?;
+    eprintln!("wrote {}", path.display());
+    Ok(margins)
+}
+
+fn loop_summary(model: &LinearModel, margins: &LoopMargins) -> String {
+    let show =
+        |v: Option<f64>, unit: &str| v.map_or("none".to_owned(), |v| format!("{v:.1} {unit}"));
+    let closed = max_real_part(&integral_closed_loop(model, PAPER_GAIN));
+    format!(
+        "\n# Open loop C(s) G12(s)\n\nCrossover {} (the paper: 837 Hz), phase margin {}, gain margin {} at {}. Closed loop on the LTI model: largest real part of its eigenvalues {closed:.3e} 1/s, {}.\n",
+        show(margins.crossover_hz, "Hz"),
+        show(margins.phase_margin_deg, "deg"),
+        show(margins.gain_margin_db, "dB"),
+        show(margins.phase_crossover_hz, "Hz"),
+        if closed < 0.0 { "stable" } else { "not stable" },
+    )
+}
+
+fn observability_summary(
+    out: &Path,
+    model: &LinearModel,
+    run: &CrashResult,
+) -> Result<String, String> {
+    let detect = pbh_detectability(&model.a, &model.c2, 1e-9).map_err(|e| e.to_string())?;
+    // Each state scaled by its largest deviation from x* during the crash.
+    let n = model.nx();
+    let mut scaling = DVector::from_element(n, 0.0);
+    for k in 0..run.len() {
+        let x = run.q(k).iter().chain(run.qd(k));
+        for (i, v) in x.enumerate() {
+            scaling[i] = f64::max(scaling[i], (v - model.x_star[i]).abs());
+        }
+    }
+    let horizon = run.times()[run.len() - 1] - run.times()[0];
+    let energy = observability_energy(
+        &model.a,
+        &model.c2,
+        &scaling,
+        horizon,
+        12,
+        DOMINANT_THRESHOLD,
+    )
+    .map_err(|e| e.to_string())?;
+    let mut csv = String::from("rank,singular value,state,state scaling,state energy\n");
+    for (i, name) in model.state_names().iter().enumerate() {
+        writeln!(
+            csv,
+            "{},{:e},{name},{:e},{:e}",
+            i + 1,
+            energy.singular_values[i],
+            scaling[i],
+            energy.state_energy[i]
+        )
+        .expect("a String");
+    }
+    write_text(&out.join("observability.csv"), &csv)?;
+    let weakest = detect
+        .modes
+        .iter()
+        .map(|m| m.margin)
+        .fold(f64::INFINITY, f64::min);
+    let values: Vec<String> = energy
+        .singular_values
+        .iter()
+        .map(|v| format!("{v:.2e}"))
+        .collect();
+    Ok(format!(
+        "\n# Observability of (A, C2), y = {Y_OUTPUT}\n\nPBH test on the {} modes with Re >= 0: {} (smallest relative margin {weakest:.2e}). The plain observability matrix has condition number {:.1e}. Finite-horizon ({:.0} ms) Gramian of the states scaled by their largest deviation in the crash: {} of {n} singular values reach {:.0} % of the largest (the paper: 5 of 22):\n\n{}\n",
+        detect.modes.len(),
+        if detect.detectable { "detectable" } else { "NOT detectable" },
+        energy.observability_matrix_condition,
+        horizon * 1e3,
+        energy.dominant,
+        DOMINANT_THRESHOLD * 100.0,
+        values.join(", "),
+    ))
+}
+
+/// Fig. 10: chest acceleration and belt displacement, true and estimated.
+fn estimator_figure(out: &Path, lti: &Estimate, ekf: &Estimate) -> Result<(), String> {
+    let e = |e: occupant_runtime::Error| e.to_string();
+    let t: Vec<f64> = lti.times.iter().map(|t| t * 1e3).collect();
+    let in_g = |v: Vec<f64>| v.into_iter().map(to_g).collect::<Vec<_>>();
+    let in_mm = |v: Vec<f64>| v.into_iter().map(|x| x * 1e3).collect::<Vec<_>>();
+    let (z_lti, z_true) = lti.output(CHEST_RESULTANT).map_err(e)?;
+    let (z_ekf, _) = ekf.output(CHEST_RESULTANT).map_err(e)?;
+    let (y_lti, y_true) = lti.output(Y_OUTPUT).map_err(e)?;
+    let (y_ekf, _) = ekf.output(Y_OUTPUT).map_err(e)?;
+    let mut csv = String::from("t [s],a_chest [m/s^2],a_chest LTI [m/s^2],a_chest EKF [m/s^2],x_belt [m],x_belt LTI [m],x_belt EKF [m]\n");
+    for k in 0..t.len() {
+        writeln!(
+            csv,
+            "{},{:e},{:e},{:e},{:e},{:e},{:e}",
+            lti.times[k], z_true[k], z_lti[k], z_ekf[k], y_true[k], y_lti[k], y_ekf[k]
+        )
+        .expect("a String");
+    }
+    write_text(&out.join("estimator.csv"), &csv)?;
+    let (z_true, z_lti, z_ekf) = (in_g(z_true), in_g(z_lti), in_g(z_ekf));
+    let (y_true, y_lti, y_ekf) = (in_mm(y_true), in_mm(y_lti), in_mm(y_ekf));
+    let path = out.join("fig10_estimator.svg");
+    figures::write(
+        &path,
+        "Estimated chest acceleration and belt displacement (Fig. 10)",
+        "t [ms]",
+        XScale::Linear,
+        &[
+            Panel {
+                y_label: "a_chest [g]",
+                curves: truth_and_estimates(&t, [&z_true, &z_lti, &z_ekf]),
+            },
+            Panel {
+                y_label: "x_belt [mm]",
+                curves: truth_and_estimates(&t, [&y_true, &y_lti, &y_ekf]),
+            },
+        ],
+    )?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+/// The curves of one Fig. 10 panel: the design model's values solid, the estimates dashed.
+fn truth_and_estimates<'a>(t: &'a [f64], values: [&'a [f64]; 3]) -> Vec<Curve<'a>> {
+    let labels = ["design model", "LTI estimator", "EKF"];
+    values
+        .into_iter()
+        .zip(labels)
+        .map(|(y, label)| Curve {
+            label,
+            x: t,
+            y,
+            dashed: label != labels[0],
+        })
+        .collect()
+}
+
+/// Scores of one estimate: chest RMS error over the window relative to the chest peak, and the
+/// time the belt-displacement error takes to stay within 1 % of its peak.
+fn scores(estimate: &Estimate) -> Result<(f64, Option<f64>), String> {
+    let e = |e: occupant_runtime::Error| e.to_string();
+    let rms = estimate
+        .rms_error(CHEST_RESULTANT, ERROR_WINDOW.0, ERROR_WINDOW.1)
+        .map_err(e)?;
+    Ok((
+        rms / estimate.peak(CHEST_RESULTANT).map_err(e)?,
+        estimate.convergence_time(Y_OUTPUT, 0.01).map_err(e)?,
+    ))
+}
+
+fn estimator_summary(
+    design: &EstimatorDesign,
+    lti: &Estimate,
+    ekf: &Estimate,
+) -> Result<String, String> {
+    let mut s = format!(
+        "\n# Kalman estimator\n\nFilter Riccati equation: relative residual {:.1e}, {} sign iterations and {} Newton-Kleinman refinements; A - Kf C2 stable (largest real part {:.3} 1/s). Weights: position {:e}, velocity {:e}, measurement sigma {:e} m; sampled at {:.0} Hz.\n\n",
+        design.filter.residual,
+        design.filter.iterations,
+        design.filter.refinements,
+        design.filter.max_real_part,
+        design.weights.position,
+        design.weights.velocity,
+        design.weights.measurement,
+        1.0 / design.sampled.step,
+    );
+    s += "| estimator | chest RMS error 20-140 ms [% of peak] | belt error within 1 % of peak after [ms] |\n|---|---|---|\n";
+    for (name, estimate) in [("LTI (paper)", lti), ("EKF", ekf)] {
+        let (chest, belt) = scores(estimate)?;
+        writeln!(
+            s,
+            "| {name} | {:.1} | {} |",
+            100.0 * chest,
+            belt.map_or("never".to_owned(), |t| format!("{:.1}", t * 1e3))
+        )
+        .expect("a String");
+    }
+    Ok(s)
+}
+
+/// The same estimator design on crashes under other pulses.
+fn other_pulses(
+    system: &System,
+    crash_args: &crash_cmd::Args,
+    design: &EstimatorDesign,
+    settings: &EstimationSettings,
+) -> Result<String, String> {
+    let mut s = String::from("\n# Estimators on other pulses (design unchanged)\n\n| pulse | LTI chest RMS [% of peak] | EKF chest RMS [% of peak] |\n|---|---|---|\n");
+    let mut crash_settings = CrashSettings::default();
+    crash_settings.reference.available_travel = crash_args.travel;
+    for spec in OTHER_PULSES {
+        let pulse = crash_cmd::pulse(&PathBuf::from(spec))?;
+        let run = run_crash(
+            system,
+            &pulse,
+            &Restraint::paper_controller(),
+            &crash_settings,
+        )
+        .map_err(|e| format!("controlled crash under {spec}: {e}"))?;
+        let e = |e: occupant_runtime::Error| format!("{spec}: {e}");
+        let lti = scores(&run_lti_estimator(system, design, &run, settings).map_err(e)?)?.0;
+        let ekf = scores(&run_ekf(system, design, &run, settings).map_err(e)?)?.0;
+        writeln!(s, "| {spec} | {:.1} | {:.1} |", 100.0 * lti, 100.0 * ekf).expect("a String");
+    }
+    Ok(s)
+}
