@@ -1,10 +1,20 @@
 //! The speed targets of the issues: whole codegen of a model (formatting included), forward
-//! dynamics (M, k, Q_nc and the Cholesky solve) and the full 2nq x 2nq state Jacobian.
+//! dynamics (M, k, Q_nc and the Cholesky solve), the full 2nq x 2nq state Jacobian, the 140 ms
+//! closed-loop crash, and the estimation tools on the design model's LTI model (Riccati solve,
+//! 1000-point frequency response of the four channels, one LTI estimator step with the
+//! nonlinear output equation, one EKF step).
 //! Codegen runs Symbolica: criterion runs benchmarks one after another on this thread.
 
 use std::path::PathBuf;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::{DMatrix, DVector};
+use occupant_runtime::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
+use occupant_runtime::estimation::{initial_estimate, EstimationSettings, ExtendedKalmanFilter};
+use occupant_runtime::linear::{
+    design_estimator, frequency_response, kalman_gain, linearize, log_frequencies, Drift,
+    LinearChannels, LinearModel, NoiseWeights,
+};
 use occupant_runtime::{forward_dynamics, state_jacobian, state_jacobian_into, System, Workspace};
 
 fn spec(name: &str) -> PathBuf {
@@ -62,5 +72,113 @@ fn dynamics(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, codegen, dynamics);
+fn design_system() -> System<'static> {
+    System::new(occupant_generated::model("design").expect("the design model"))
+}
+
+fn controlled_crash(system: &System) -> CrashResult {
+    let pulse = Pulse::read_csv(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("model-spec/pulses/frontal_15ms.csv"),
+    )
+    .expect("the default pulse");
+    run_crash(
+        system,
+        &pulse,
+        &Restraint::paper_controller(),
+        &CrashSettings::default(),
+    )
+    .expect("the crash runs")
+}
+
+/// The 140 ms controlled crash on the default pulse at the documented accuracy (settling
+/// included, as `crash` runs it).
+fn crash(c: &mut Criterion) {
+    let system = design_system();
+    let mut group = c.benchmark_group("crash");
+    group.sample_size(10);
+    group.bench_function("controlled/design", |b| {
+        b.iter(|| controlled_crash(&system))
+    });
+    group.finish();
+}
+
+/// The paper's LTI model at tau = 0 of the controlled crash, with its run.
+fn paper_model(system: &System) -> (LinearModel, CrashResult) {
+    let run = controlled_crash(system);
+    let channels = LinearChannels::by_name(system.info(), &["a_chest_x"], &["x_belt"]).unwrap();
+    let mut ws = Workspace::new(system.info());
+    let nq = system.info().nq();
+    let zeros = (vec![0.0; nq], vec![0.0; system.info().nu()]);
+    let model = linearize(
+        system,
+        &mut ws,
+        &channels,
+        0.0,
+        run.q(0),
+        &zeros.0,
+        &zeros.1,
+    )
+    .unwrap();
+    (model, run)
+}
+
+fn estimation(c: &mut Criterion) {
+    let system = design_system();
+    let (model, run) = paper_model(&system);
+    let weights = NoiseWeights::default();
+    let nx = model.nx();
+    let w = DMatrix::from_fn(nx, nx, |i, j| match (i == j, i < nx / 2) {
+        (true, true) => weights.position,
+        (true, false) => weights.velocity,
+        _ => 0.0,
+    });
+    let v = DMatrix::from_element(1, 1, weights.measurement.powi(2) * 1e-4);
+    c.bench_function("riccati/kalman_gain/design", |b| {
+        b.iter(|| kalman_gain(&model.a, &model.c2, &w, &v).expect("solves"))
+    });
+    let f = log_frequencies(0.1, 1e4, 1000);
+    let (bb, cc, dd) = (model.b(), model.c(), model.d());
+    c.bench_function("frequency_response/1000x4/design", |b| {
+        b.iter(|| frequency_response(&model.a, &bb, &cc, &dd, &f).expect("responds"))
+    });
+
+    let design = design_estimator(&model, weights, Drift::Dropped, 1e-4).expect("designs");
+    let estimator = design.realtime(&system);
+    let mut dx = vec![0.0; nx];
+    let mut scratch = vec![0.0; estimator.scratch_len()];
+    let mut outputs = vec![0.0; system.info().ny()];
+    let k = run.len() / 2;
+    let (inputs, y) = (
+        run.inputs(k).to_vec(),
+        [run.outputs(k)[model.channels.y[0]]],
+    );
+    c.bench_function("estimator_step/lti/design", |b| {
+        b.iter(|| {
+            dx.iter_mut().for_each(|x| *x = 0.0);
+            estimator
+                .step(&mut dx, &mut scratch, &inputs, &y, &mut outputs)
+                .expect("steps")
+        })
+    });
+
+    let settings = EstimationSettings::default();
+    let x0: DVector<f64> = initial_estimate(&run, &model.x_star, &settings);
+    let p0 = DMatrix::identity(nx, nx) * 1e-6;
+    let mut filter =
+        ExtendedKalmanFilter::new(&system, &model.channels.y, 1e-4, weights, x0.clone(), p0);
+    let true_state: Vec<f64> = run.q(k).iter().chain(run.qd(k)).copied().collect();
+    c.bench_function("estimator_step/ekf/design", |b| {
+        b.iter(|| {
+            filter.reset(
+                DVector::from_column_slice(&true_state),
+                DMatrix::identity(nx, nx) * 1e-6,
+            );
+            filter
+                .step(run.times()[k], &inputs, &y, &mut outputs)
+                .expect("steps")
+        })
+    });
+}
+
+criterion_group!(benches, codegen, dynamics, crash, estimation);
 criterion_main!(benches);

@@ -11,8 +11,8 @@ use nalgebra::DVector;
 use occupant_runtime::crash::{run_crash, to_g, CrashResult, CrashSettings, Restraint, PAPER_GAIN};
 use occupant_runtime::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
 use occupant_runtime::linear::{
-    bode, design_estimator, frequency_response, integral_closed_loop, integral_loop_gain,
-    log_frequencies, loop_margins, max_real_part, observability_energy, paper_operating_times,
+    bode, design_estimator, eigenvalues, frequency_response, integral_closed_loop,
+    integral_loop_gain, log_frequencies, loop_margins, observability_energy, paper_operating_times,
     pbh_detectability, scan_operating_points, Drift, EstimatorDesign, LinearChannels, LinearModel,
     LinearizationScan, LoopMargins, NoiseWeights,
 };
@@ -100,10 +100,10 @@ pub fn run(args: &Args) -> Result<(), String> {
     write_scan(out, &scan)?;
     let model = &scan.best().model;
     write_linear_model(out, "linear_model", model)?;
-    summary += &scan_summary(&scan);
+    summary += &scan_summary(&scan)?;
 
     let margins = frequency_figures(out, model)?;
-    summary += &loop_summary(model, &margins);
+    summary += &loop_summary(model, &margins)?;
     summary += &observability_summary(out, model, controlled)?;
 
     let weights = NoiseWeights {
@@ -134,22 +134,26 @@ pub fn run(args: &Args) -> Result<(), String> {
     write_text(&out.join("summary.md"), &summary)
 }
 
-fn scan_summary(scan: &LinearizationScan) -> String {
+fn scan_summary(scan: &LinearizationScan) -> Result<String, String> {
     let mut s =
         String::from("\n# Linearization (paper's (3), x* = [q(tau_k); 0], w* = u* = 0)\n\n");
     s += "RMS error of the LTI model's outputs against the nonlinear controlled crash, relative to the peak of each output.\n\n";
-    s += "| tau_k [ms] | z: paper's form | y: paper's form | z: drift kept | y: drift kept | max Re eig(A) [1/s] | abs(f(x*, 0, 0)) |\n|---|---|---|---|---|---|---|\n";
+    s += "| tau_k [ms] | z: paper's form | y: paper's form | z: drift kept | y: drift kept | max Re eig(A) [1/s] | (A, C2) detectable | abs(f(x*, 0, 0)) |\n|---|---|---|---|---|---|---|---|\n";
     for (k, p) in scan.points.iter().enumerate() {
         let mark = if k == scan.best { " **(best)**" } else { "" };
+        let detectable = pbh_detectability(&p.model.a, &p.model.c2, 1e-9)
+            .map_err(|e| e.to_string())?
+            .detectable;
         writeln!(
             s,
-            "| {:.0}{mark} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3e} |",
+            "| {:.0}{mark} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} | {:.3e} |",
             p.model.time * 1e3,
             p.paper.relative[0],
             p.paper.relative[1],
             p.with_drift.relative[0],
             p.with_drift.relative[1],
-            max_real_part(&p.model.a),
+            p.max_real_part,
+            if detectable { "yes" } else { "no" },
             p.model.drift.norm(),
         )
         .expect("a String");
@@ -160,7 +164,7 @@ fn scan_summary(scan: &LinearizationScan) -> String {
         scan.best().model.time * 1e3
     )
     .expect("a String");
-    s
+    Ok(s)
 }
 
 fn write_scan(out: &Path, scan: &LinearizationScan) -> Result<(), String> {
@@ -174,7 +178,7 @@ fn write_scan(out: &Path, scan: &LinearizationScan) -> Result<(), String> {
             p.paper.rms[1],
             p.with_drift.rms[0],
             p.with_drift.rms[1],
-            max_real_part(&p.model.a)
+            p.max_real_part
         )
         .expect("a String");
     }
@@ -270,18 +274,32 @@ fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, Str
     Ok(margins)
 }
 
-fn loop_summary(model: &LinearModel, margins: &LoopMargins) -> String {
+fn loop_summary(model: &LinearModel, margins: &LoopMargins) -> Result<String, String> {
     let show =
         |v: Option<f64>, unit: &str| v.map_or("none".to_owned(), |v| format!("{v:.1} {unit}"));
-    let closed = max_real_part(&integral_closed_loop(model, PAPER_GAIN));
-    format!(
-        "\n# Open loop C(s) G12(s)\n\nCrossover {} (the paper: 837 Hz), phase margin {}, gain margin {} at {}. Closed loop on the LTI model: largest real part of its eigenvalues {closed:.3e} 1/s, {}.\n",
+    let closed = integral_closed_loop(model, PAPER_GAIN);
+    let values = eigenvalues("closed loop", &closed).map_err(|e| e.to_string())?;
+    // G12(0) = 0 (a static belt force gives no static chest acceleration) cancels the
+    // integrator's pole: that eigenvalue stays at the origin, to rounding.
+    let origin = 1e-9 * values.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let at_origin = values.iter().filter(|l| l.norm() <= origin).count();
+    let rest = values
+        .iter()
+        .filter(|l| l.norm() > origin)
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    Ok(format!(
+        "\n# Open loop C(s) G12(s)\n\nCrossover {} (the paper: 837 Hz), phase margin {}, gain margin {} at {}. Closed loop on the LTI model: {}; largest real part of the other eigenvalues {rest:.3} 1/s, so it is {}.\n",
         show(margins.crossover_hz, "Hz"),
         show(margins.phase_margin_deg, "deg"),
         show(margins.gain_margin_db, "dB"),
         show(margins.phase_crossover_hz, "Hz"),
-        if closed < 0.0 { "stable" } else { "not stable" },
-    )
+        match at_origin {
+            0 => "no eigenvalue at the origin".to_owned(),
+            n => format!("{n} eigenvalue(s) at the origin (the integrator's pole, cancelled by the zero of G12 at s = 0: a static belt force gives no static chest acceleration)"),
+        },
+        if rest < 0.0 { "stable apart from the cancelled integrator" } else { "NOT stable" },
+    ))
 }
 
 fn observability_summary(
@@ -332,10 +350,16 @@ fn observability_summary(
         .iter()
         .map(|v| format!("{v:.2e}"))
         .collect();
+    let pbh =
+        match detect.modes.len() {
+            0 => "A is stable, so (A, C2) is detectable".to_owned(),
+            n => format!(
+            "PBH test on the {n} modes with Re >= 0: {} (smallest relative margin {weakest:.2e})",
+            if detect.detectable { "detectable" } else { "NOT detectable" }
+        ),
+        };
     Ok(format!(
-        "\n# Observability of (A, C2), y = {Y_OUTPUT}\n\nPBH test on the {} modes with Re >= 0: {} (smallest relative margin {weakest:.2e}). The plain observability matrix has condition number {:.1e}. Finite-horizon ({:.0} ms) Gramian of the states scaled by their largest deviation in the crash: {} of {n} singular values reach {:.0} % of the largest (the paper: 5 of 22):\n\n{}\n",
-        detect.modes.len(),
-        if detect.detectable { "detectable" } else { "NOT detectable" },
+        "\n# Observability of (A, C2), y = {Y_OUTPUT}\n\n{pbh}. The plain observability matrix has condition number {:.1e}. Finite-horizon ({:.0} ms) Gramian of the states scaled by their largest deviation in the crash: {} of {n} singular values reach {:.0} % of the largest (the paper: 5 of 22):\n\n{}\n",
         energy.observability_matrix_condition,
         horizon * 1e3,
         energy.dominant,

@@ -79,6 +79,12 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
         &self.x
     }
 
+    /// Restarts from the estimate `x` with covariance `p`.
+    pub fn reset(&mut self, x: DVector<f64>, p: DMatrix<f64>) {
+        self.x = x;
+        self.p = p;
+    }
+
     /// One sample at time `t` (s): corrects the estimate with the measurement `y` (the
     /// measured outputs) taken under model inputs `inputs`, writes every model output at the
     /// corrected estimate into `outputs`, then predicts the estimate at t + step.

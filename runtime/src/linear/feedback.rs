@@ -30,11 +30,3 @@ pub fn integral_closed_loop(model: &LinearModel, gain: f64) -> DMatrix<f64> {
     m[(n, n)] = model.d12[(0, 0)] * gain;
     m
 }
-
-/// The largest real part (1/s) of the eigenvalues of `m`: negative for a stable system.
-pub fn max_real_part(m: &DMatrix<f64>) -> f64 {
-    m.complex_eigenvalues()
-        .iter()
-        .map(|l| l.re)
-        .fold(f64::NEG_INFINITY, f64::max)
-}

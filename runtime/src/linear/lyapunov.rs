@@ -1,17 +1,15 @@
 //! The continuous Lyapunov equation A X + X A^T + Q = 0 by the Bartels-Stewart method on the
-//! real Schur form of A (1x1 and 2x2 diagonal blocks), and the Schur-form helpers it shares with
+//! real Schur form of A (1x1 and 2x2 diagonal blocks), and the symmetry helpers it shares with
 //! the Riccati solvers.
 
-use nalgebra::{DMatrix, DMatrixView, Schur};
+use nalgebra::{DMatrix, DMatrixView};
 
 use super::error::{ensure_finite, ensure_shape, LinearError, LinearResult};
+use super::spectrum::{diagonal_blocks, real_schur, spectral_abscissa_of_schur_form};
 
 /// Largest asymmetry max|M - M^T| accepted in a symmetric input, relative to max|M|: a few
 /// hundred rounding errors, so that products such as C^T C pass and genuine asymmetry fails.
 const SYMMETRY_TOLERANCE: f64 = 1e-10;
-
-/// QR sweeps allowed per state in the real Schur decomposition (LAPACK allows 30).
-const SCHUR_SWEEPS_PER_STATE: usize = 30;
 
 /// The solution X (symmetric) of A X + X A^T + Q = 0 for a stable A (every eigenvalue with a
 /// negative real part) and a symmetric Q: for Q >= 0, the Gramian X = ∫ e^{A t} Q e^{A^T t} dt.
@@ -24,7 +22,7 @@ pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> LinearResult<DMatri
     ensure_finite("Q", q)?;
     ensure_symmetric("Q", q)?;
     let (u, t) = real_schur("A", a)?;
-    let max_real_part = max_real_part(&t);
+    let max_real_part = spectral_abscissa_of_schur_form(&t);
     if max_real_part >= 0.0 {
         return Err(LinearError::NotStabilizing {
             what: "A",
@@ -62,58 +60,6 @@ pub(super) fn ensure_symmetric(what: &'static str, m: &DMatrix<f64>) -> LinearRe
 /// arithmetic.
 pub(super) fn symmetric_part(m: &DMatrix<f64>) -> DMatrix<f64> {
     (m + m.transpose()) * 0.5
-}
-
-/// The largest real part (1/s) of the eigenvalues of the square matrix `m`, labelled `what`.
-pub(super) fn spectral_abscissa(what: &'static str, m: &DMatrix<f64>) -> LinearResult<f64> {
-    Ok(max_real_part(&real_schur(what, m)?.1))
-}
-
-/// The real Schur form A = U T U^T (U orthogonal, T quasi-upper-triangular); fails with
-/// [`LinearError::NoConvergence`] (residual NaN: none is defined) if the QR iteration stalls.
-fn real_schur(what: &'static str, a: &DMatrix<f64>) -> LinearResult<(DMatrix<f64>, DMatrix<f64>)> {
-    let iterations = SCHUR_SWEEPS_PER_STATE * a.nrows().max(1);
-    Schur::try_new(a.clone(), f64::EPSILON, iterations)
-        .map(Schur::unpack)
-        .ok_or(LinearError::NoConvergence {
-            what,
-            iterations,
-            residual: f64::NAN,
-        })
-}
-
-/// The diagonal blocks of a quasi-upper-triangular `t` as (first index, size 1 or 2): a 2x2
-/// block wherever the subdiagonal entry is nonzero.
-fn diagonal_blocks(t: &DMatrix<f64>) -> Vec<(usize, usize)> {
-    let n = t.nrows();
-    let mut blocks = Vec::with_capacity(n);
-    let mut i = 0;
-    while i < n {
-        let size = if i + 1 < n && t[(i + 1, i)] != 0.0 {
-            2
-        } else {
-            1
-        };
-        blocks.push((i, size));
-        i += size;
-    }
-    blocks
-}
-
-/// The largest real part of the eigenvalues of a quasi-upper-triangular `t`, block by block
-/// (a 2x2 block may still hold two real eigenvalues).
-fn max_real_part(t: &DMatrix<f64>) -> f64 {
-    diagonal_blocks(t)
-        .into_iter()
-        .map(|(i, size)| {
-            if size == 1 {
-                return t[(i, i)];
-            }
-            let (a, b, c, d) = (t[(i, i)], t[(i, i + 1)], t[(i + 1, i)], t[(i + 1, i + 1)]);
-            let half_difference = 0.5 * (a - d);
-            0.5 * (a + d) + (half_difference * half_difference + b * c).max(0.0).sqrt()
-        })
-        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// X = U Y U^T where T Y + Y T^T + U^T Q U = 0, for A = U T U^T and a symmetric `q`.

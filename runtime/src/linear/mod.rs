@@ -13,12 +13,13 @@ mod model;
 mod observability;
 mod riccati;
 mod scan;
+mod spectrum;
 mod time_response;
 
 pub use discretize::{zero_order_hold, Discretized};
 pub use error::{LinearError, LinearResult};
 pub use estimator::{design_estimator, EstimatorDesign, NoiseWeights};
-pub use feedback::{integral_closed_loop, integral_loop_gain, max_real_part};
+pub use feedback::{integral_closed_loop, integral_loop_gain};
 pub use frequency::*;
 pub use lyapunov::*;
 pub use margins::*;
@@ -31,4 +32,5 @@ pub use scan::{
     paper_operating_times, run_channels, sample_at, scan_operating_points, LinearizationScan,
     OutputErrors, ScanPoint,
 };
+pub use spectrum::{eigenvalues, spectral_abscissa};
 pub use time_response::{simulate_linear, Drift};

@@ -7,6 +7,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use super::discretize::zero_order_hold;
 use super::error::{ensure_finite, ensure_len, ensure_shape, LinearError, LinearResult};
+use super::spectrum::eigenvalues;
 
 /// One mode that the PBH test examined.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,7 +41,7 @@ pub fn pbh_detectability(
     ensure_shape("C", c, c.nrows(), n)?;
     ensure_finite("A", a)?;
     ensure_finite("C", c)?;
-    let eigenvalues = a.complex_eigenvalues();
+    let eigenvalues = eigenvalues("A", a)?;
     let spectral_radius = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
     let scale = a.norm().max(c.norm());
     let mut modes: Vec<ModeTest> = eigenvalues

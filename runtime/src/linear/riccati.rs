@@ -15,9 +15,8 @@ use std::cmp::Ordering;
 use nalgebra::DMatrix;
 
 use super::error::{ensure_finite, ensure_shape, LinearError, LinearResult};
-use super::lyapunov::{
-    ensure_symmetric, solve_lyapunov_unchecked, spectral_abscissa, symmetric_part,
-};
+use super::lyapunov::{ensure_symmetric, solve_lyapunov_unchecked, symmetric_part};
+use super::spectrum::spectral_abscissa;
 
 /// Largest relative residual accepted after refinement.
 const RESIDUAL_TOLERANCE: f64 = 1e-9;

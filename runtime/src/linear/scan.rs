@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::system::{System, Workspace};
 
 use super::model::{linearize, LinearChannels, LinearModel};
+use super::spectrum::spectral_abscissa;
 use super::time_response::{simulate_linear, Drift};
 
 /// The paper's operating times tau_k = 10 k ms, k = 0..14 (s).
@@ -41,6 +42,9 @@ pub struct ScanPoint {
     pub paper: OutputErrors,
     /// Errors with the drift f(x*, 0, 0) kept.
     pub with_drift: OutputErrors,
+    /// The largest real part of the eigenvalues of A (1/s): positive where the point is
+    /// unstable to first order.
+    pub max_real_part: f64,
 }
 
 /// Every operating point of a scan and the best of them by the paper's form.
@@ -122,6 +126,7 @@ pub fn scan_operating_points(
         points.push(ScanPoint {
             paper: errors(Drift::Dropped)?,
             with_drift: errors(Drift::Kept)?,
+            max_real_part: spectral_abscissa("A", &model.a)?,
             model,
         });
     }
