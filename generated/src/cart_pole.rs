@@ -333,7 +333,7 @@ pub fn output_jacobians(
         dy_dq[5] = qd[1] * dy_dqd[4];
         dy_dqd[4] = qd[0] * qd[0];
         dy_dq[5] = dy_dq[5] + dy_dqd[4];
-        dy_dqd[4] = powf(dy_dq[5], (-0.5));
+        dy_dqd[4] = 1.0 / sqrt(dy_dq[5]);
         dy_dq[5] = qd[0] * qd[1] * dy_dqd[3] * dy_dqd[4];
         dy_dqd[5] = qd[1] * 2.0;
         dy_dqd[3] = dy_dqd[3] * dy_dqd[5];

@@ -169,7 +169,7 @@ pub fn nonconservative_forces(
         t8 = sqrt(t7);
         z1 = z1 + z4 + t8;
         z4 = (-0.1) * t0;
-        t8 = powf(t7, (-0.5));
+        t8 = 1.0 / sqrt(t7);
         t7 = 0.0108 * z5 * z2 * t8;
         z2 = z4 + t7;
         z5 = sqrt(0.004366812227074236);
@@ -298,7 +298,7 @@ pub fn dynamics(
         t8 = sqrt(t7);
         z1 = z1 + z4 + t8;
         z4 = (-0.1) * t0;
-        t8 = powf(t7, (-0.5));
+        t8 = 1.0 / sqrt(t7);
         t7 = 0.0108 * z5 * z2 * t8;
         z2 = z4 + t7;
         z5 = sqrt(0.004366812227074236);
@@ -456,7 +456,7 @@ pub fn force_jacobians(
         t10 = sqrt(z15);
         z1 = z1 + z5 + t10;
         z5 = (-0.1) * t0;
-        t10 = powf(z15, (-0.5));
+        t10 = 1.0 / sqrt(z15);
         t11 = 0.0108 * t10;
         z4 = z2 * z4 * t11;
         z2 = z5 + z4;
@@ -483,7 +483,7 @@ pub fn force_jacobians(
         t17 = (-2.9) * t16;
         z11 = t15 + t17;
         t13 = (-0.1) * t3;
-        t0 = powf(z15, (-1.5));
+        t0 = 1.0 / (z15 * sqrt(z15));
         t16 = (-0.00011664) * t7 * t0;
         t15 = t11 + t16;
         t17 = t9 * t15;
@@ -694,7 +694,7 @@ pub fn outputs(
         t8 = sqrt(t7);
         z1 = z1 + z4 + t8;
         z4 = (-0.1) * t0;
-        t8 = powf(t7, (-0.5));
+        t8 = 1.0 / sqrt(t7);
         t7 = 0.0108 * z5 * z2 * t8;
         z2 = z4 + t7;
         z5 = sqrt(0.004366812227074236);
@@ -832,7 +832,7 @@ pub fn output_jacobians(
         t10 = sqrt(z15);
         z1 = z1 + z5 + t10;
         z5 = (-0.1) * t0;
-        t10 = powf(z15, (-0.5));
+        t10 = 1.0 / sqrt(z15);
         t11 = 0.0108 * t10;
         z4 = z2 * z4 * t11;
         z2 = z5 + z4;
@@ -859,7 +859,7 @@ pub fn output_jacobians(
         t17 = (-2.9) * t16;
         z11 = t15 + t17;
         t13 = (-0.1) * t3;
-        t0 = powf(z15, (-1.5));
+        t0 = 1.0 / (z15 * sqrt(z15));
         t16 = (-0.00011664) * t7 * t0;
         t15 = t11 + t16;
         t17 = t9 * t15;

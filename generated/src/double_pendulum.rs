@@ -636,7 +636,7 @@ pub fn output_jacobians(
         t11 = t12 * t12;
         dy_dq[3] = t34 * t11;
         dy_dqd[2] = t33 + t39 + dy_dq[3];
-        dy_dqdd[1] = powf(dy_dqd[2], (-0.5));
+        dy_dqdd[1] = 1.0 / sqrt(dy_dqd[2]);
         t11 = 0.5 * dy_dqdd[1];
         dy_dq[3] = t18 * t11;
         t33 = qd[0] * dy_dqd[0];

@@ -208,7 +208,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         t7 = q[0] * q[0];
         t9 = q[1] * q[1];
         t0 = 1.0 + t0 + k[2] + t4 + k[0] + t5 + t8 + t7 + t9;
-        k[2] = powf(t0, (-0.5));
+        k[2] = 1.0 / sqrt(t0);
         t4 = 0.5 * k[2];
         t5 = (-1.0) + t4;
         k[0] = p[4] * q[0] * t5;
@@ -410,7 +410,7 @@ pub fn dynamics(
         t23 = q[0] * q[0];
         t25 = q[1] * q[1];
         t6 = 1.0 + t6 + t19 + t20 + t22 + t21 + f[3] + t23 + t25;
-        t19 = powf(t6, (-0.5));
+        t19 = 1.0 / sqrt(t6);
         t20 = 0.5 * t19;
         t21 = (-1.0) + t20;
         t22 = p[4] * q[0];
@@ -586,7 +586,7 @@ pub fn force_jacobians(
         df_dqd[14] = t9 + t14;
         t9 = df_dq[0] + t16;
         t14 = t13 + df_dqd[14] + t9;
-        df_dq[0] = powf(t14, (-1.5));
+        df_dq[0] = 1.0 / (t14 * sqrt(t14));
         t13 = q[0] * df_dq[0];
         t14 = (-0.25) * df_dq[8];
         df_dq[0] = t13 * t14;
@@ -604,7 +604,7 @@ pub fn force_jacobians(
         t20 = t3 * df_dqd[10];
         df_dq[7] = 1.0 + df_dq[5];
         df_dqd[10] = df_dq[4] + df_dq[11] + t20 + df_dq[7];
-        df_dq[5] = powf(df_dqd[10], (-1.5));
+        df_dq[5] = 1.0 / (df_dqd[10] * sqrt(df_dqd[10]));
         df_dq[4] = t3 * df_dq[5];
         df_dq[11] = (-0.0125) * df_dq[8];
         t20 = df_dq[4] * df_dq[11];
@@ -615,7 +615,7 @@ pub fn force_jacobians(
         df_dq[14] = q[0] * q[0];
         df_dqd[14] = df_dqd[14] + df_dq[14];
         df_dq[14] = t16 + df_dqd[10] + df_dq[5] + df_dqd[14];
-        df_dq[5] = powf(df_dq[14], (-1.5));
+        df_dq[5] = 1.0 / (df_dq[14] * sqrt(df_dq[14]));
         t16 = df_dqd[3] * df_dq[5];
         df_dqd[10] = 0.025 * df_dq[8];
         df_dq[14] = t16 * df_dqd[10];
@@ -631,7 +631,7 @@ pub fn force_jacobians(
         df_dq[15] = df_dq[15] + t27;
         df_dqd[7] = 0.1 * df_dq[15];
         df_dqd[14] = df_dqd[14] + t22 + df_dq[10] + t25 + df_dqd[7];
-        df_dq[10] = powf(df_dqd[14], (-0.5));
+        df_dq[10] = 1.0 / sqrt(df_dqd[14]);
         t25 = 0.5 * df_dq[10];
         df_dqd[7] = (-1.0) + t25;
         t25 = df_dq[0] + t20 + df_dq[14] + df_dqd[7];
@@ -675,7 +675,7 @@ pub fn force_jacobians(
         df_dqd[11] = (-0.1) * df_dqd[11];
         df_dq[15] = (-0.2) * df_dq[15];
         t10 = t10 + t22 + df_dqd[11] + df_dq[15];
-        df_dqd[11] = powf(df_dqd[14], (-1.5));
+        df_dqd[11] = 1.0 / (df_dqd[14] * sqrt(df_dqd[14]));
         df_dq[15] = t10 * df_dqd[11];
         df_dqd[14] = (-0.0125) * df_dq[15];
         t10 = (-0.05) * df_dq[10];
@@ -697,7 +697,7 @@ pub fn force_jacobians(
         t37 = q[1] + t20;
         t42 = q[1] * t37;
         t20 = t9 + df_dq[7] + t42;
-        t37 = powf(t20, (-1.5));
+        t37 = 1.0 / (t20 * sqrt(t20));
         t9 = q[1] * t37;
         df_dq[7] = t14 * t9;
         t42 = (-0.025) * df_dq[4];
@@ -1026,7 +1026,7 @@ pub fn output_jacobians(
         t8 = t1 * t8;
         z1 = q[0] * q[0];
         t0 = 1.0 + t0 + z3 + t8 + z1;
-        z3 = powf(t0, (-0.5));
+        z3 = 1.0 / sqrt(t0);
         t8 = 0.5 * z3;
         z1 = z2 * t8;
         t0 = q[1] * 2.0;

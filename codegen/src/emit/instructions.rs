@@ -175,8 +175,20 @@ fn block(
             }
             Instruction::Powf(o, b, e, _) => {
                 ops.functions += 1;
+                let exponent = match e {
+                    Slot::Const(i) => Some(constants[*i]),
+                    _ => None,
+                };
                 let (o, b, e) = (slot(o), slot(b), slot(e));
-                quote!(#o = powf(#b, #e);)
+                // Half-integer powers (distances and their derivatives) by sqrt: several times
+                // faster than pow, within an ulp or two of it.
+                match exponent {
+                    Some(x) if x == 0.5 => quote!(#o = sqrt(#b);),
+                    Some(x) if x == -0.5 => quote!(#o = 1.0 / sqrt(#b);),
+                    Some(x) if x == 1.5 => quote!(#o = #b * sqrt(#b);),
+                    Some(x) if x == -1.5 => quote!(#o = 1.0 / (#b * sqrt(#b));),
+                    _ => quote!(#o = powf(#b, #e);),
+                }
             }
             Instruction::Fun(o, call, _) => {
                 ops.functions += 1;
