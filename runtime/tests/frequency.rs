@@ -230,6 +230,25 @@ fn methods_agree_on_the_design_model_belt_payout() {
 }
 
 #[test]
+fn a_zero_leading_pivot_is_pivoted_away() {
+    // A = [[0, 1], [1, 0]]: at 0 Hz, j omega I - A has a zero (0, 0) entry; G = 1 / (s^2 - 1).
+    let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 1.0, 0.0]);
+    let b = DMatrix::from_row_slice(2, 1, &[1.0, 0.0]);
+    let c = DMatrix::from_row_slice(1, 2, &[0.0, 1.0]);
+    let d = DMatrix::zeros(1, 1);
+    let frequencies = [0.0, 1e-3, 0.5, 10.0];
+    for response in [
+        frequency_response(&a, &b, &c, &d, &frequencies).unwrap(),
+        frequency_response_dense(&a, &b, &c, &d, &frequencies).unwrap(),
+    ] {
+        for (&f, g) in frequencies.iter().zip(response.channel(0, 0)) {
+            let s = s_at(f);
+            assert_relative(&format!("{f} Hz"), g, (s * s - 1.0).inv(), 1e-14);
+        }
+    }
+}
+
+#[test]
 fn a_system_without_states_is_its_feedthrough() {
     let empty = DMatrix::zeros(0, 0);
     let (b, c) = (DMatrix::zeros(0, 2), DMatrix::zeros(3, 0));
