@@ -164,15 +164,12 @@ fn estimation(c: &mut Criterion) {
     let settings = EstimationSettings::default();
     let x0: DVector<f64> = initial_estimate(&run, &model.x_star, &settings);
     let p0 = DMatrix::identity(nx, nx) * 1e-6;
-    let mut filter =
-        ExtendedKalmanFilter::new(&system, &model.channels.y, 1e-4, weights, x0.clone(), p0);
-    let true_state: Vec<f64> = run.q(k).iter().chain(run.qd(k)).copied().collect();
+    let mut filter = ExtendedKalmanFilter::new(&system, &model.channels.y, 1e-4, weights, x0, p0);
+    let true_state = DVector::from_iterator(nx, run.q(k).iter().chain(run.qd(k)).copied());
+    let p_start = DMatrix::identity(nx, nx) * 1e-6;
     c.bench_function("estimator_step/ekf/design", |b| {
         b.iter(|| {
-            filter.reset(
-                DVector::from_column_slice(&true_state),
-                DMatrix::identity(nx, nx) * 1e-6,
-            );
+            filter.reset(&true_state, &p_start);
             filter
                 .step(run.times()[k], &inputs, &y, &mut outputs)
                 .expect("steps")

@@ -10,8 +10,16 @@ use serde_json::{json, Value};
 
 use crate::crash_cmd::write_text;
 
-/// The model's matrices with the names of their rows and columns, in export order.
-fn matrices(m: &LinearModel) -> Vec<(&'static str, &DMatrix<f64>, Vec<String>, Vec<String>)> {
+/// One exported matrix: its name, values and the names of its rows and columns.
+struct Named<'m> {
+    name: &'static str,
+    values: &'m DMatrix<f64>,
+    rows: Vec<String>,
+    columns: Vec<String>,
+}
+
+/// The model's matrices, in export order.
+fn matrices(m: &LinearModel) -> Vec<Named<'_>> {
     let names = |list: &[usize], of: fn(&LinearModel, usize) -> &'static str| {
         list.iter()
             .map(|&i| of(m, i).to_owned())
@@ -22,16 +30,22 @@ fn matrices(m: &LinearModel) -> Vec<(&'static str, &DMatrix<f64>, Vec<String>, V
     let (x, c) = (m.state_names(), &m.channels);
     let (w, u) = (names(&c.w, input), names(&c.u, input));
     let (z, y) = (names(&c.z, output), names(&c.y, output));
+    let named = |name, values, rows: &Vec<String>, columns: &Vec<String>| Named {
+        name,
+        values,
+        rows: rows.clone(),
+        columns: columns.clone(),
+    };
     vec![
-        ("A", &m.a, x.clone(), x.clone()),
-        ("B1", &m.b1, x.clone(), w.clone()),
-        ("B2", &m.b2, x.clone(), u.clone()),
-        ("C1", &m.c1, z.clone(), x.clone()),
-        ("C2", &m.c2, y.clone(), x.clone()),
-        ("D11", &m.d11, z.clone(), w.clone()),
-        ("D12", &m.d12, z.clone(), u.clone()),
-        ("D21", &m.d21, y.clone(), w),
-        ("D22", &m.d22, y, u),
+        named("A", &m.a, &x, &x),
+        named("B1", &m.b1, &x, &w),
+        named("B2", &m.b2, &x, &u),
+        named("C1", &m.c1, &z, &x),
+        named("C2", &m.c2, &y, &x),
+        named("D11", &m.d11, &z, &w),
+        named("D12", &m.d12, &z, &u),
+        named("D21", &m.d21, &y, &w),
+        named("D22", &m.d22, &y, &u),
     ]
 }
 
@@ -54,11 +68,12 @@ pub fn write_linear_model(dir: &Path, stem: &str, model: &LinearModel) -> Result
     object.insert("z_star".into(), json!(model.z_star.as_slice()));
     object.insert("y_star".into(), json!(model.y_star.as_slice()));
     let mut csv = String::from("matrix,row,column,value\n");
-    for (name, m, row_names, column_names) in matrices(model) {
-        object.insert(name.into(), rows(m));
-        for (i, row) in row_names.iter().enumerate() {
-            for (j, column) in column_names.iter().enumerate() {
-                writeln!(csv, "{name},{row},{column},{:e}", m[(i, j)]).expect("a String");
+    for m in matrices(model) {
+        object.insert(m.name.into(), rows(m.values));
+        for (i, row) in m.rows.iter().enumerate() {
+            for (j, column) in m.columns.iter().enumerate() {
+                writeln!(csv, "{},{row},{column},{:e}", m.name, m.values[(i, j)])
+                    .expect("a String");
             }
         }
     }

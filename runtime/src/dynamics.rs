@@ -100,8 +100,9 @@ pub fn state_jacobian_into(
     cholesky::solve(&ws.mass, nq, &mut ws.rhs, width);
 
     let (a, b) = (&mut out.a, &mut out.b);
-    a.fill(0.0);
-    b.fill(0.0);
+    // Contiguous fills: nalgebra's generic `fill` walks strides element by element.
+    a.as_mut_slice().fill(0.0);
+    b.as_mut_slice().fill(0.0);
     for i in 0..nq {
         a[(i, nq + i)] = 1.0;
         let row = &ws.rhs[i * width..(i + 1) * width];

@@ -25,7 +25,9 @@ mod trajectory;
 pub use dynamics::{forward_dynamics, state_jacobian, state_jacobian_into, StateJacobian};
 pub use error::{Error, NamedValues, Result, SignalProblem};
 pub use inputs::{ConstantInputs, InputSource, TabulatedInputs};
-pub use integrate::{integrate, AbsoluteTolerance, DormandPrince, Method, Rk4, Stats};
+pub use integrate::{
+    integrate, AbsoluteTolerance, DormandPrince, Method, Rk4, Rosenbrock, Stats, StepControl,
+};
 pub use multibody_ode::MultibodyOde;
 pub use ode::OdeSystem;
 pub use signal::{Signal, SignalColumn};

@@ -21,7 +21,9 @@ use occupant_runtime::crash::{
     run_crash, to_g, ClosedLoop, ClosedLoopError, CrashResult, CrashSettings, Pulse,
     ReferenceDeceleration, ReferenceSettings, Restraint, DEFAULT_AVAILABLE_TRAVEL, TRACKING_START,
 };
-use occupant_runtime::{integrate, AbsoluteTolerance, Method, OdeSystem, System};
+use occupant_runtime::{
+    integrate, AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rosenbrock, System,
+};
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
@@ -63,6 +65,40 @@ fn default_runs() -> &'static DefaultRuns {
             wall_time: [t_u, t_c],
         }
     })
+}
+
+/// The former default integrator, the reference of the accuracy tests: Dormand-Prince 5(4) at
+/// rtol 1e-7, atol 1e-9 (step-halving study in the README: the chest resultant within 2e-4 g
+/// of rtol 3.1e-9).
+fn dormand_prince_reference() -> Method {
+    Method::DormandPrince(DormandPrince {
+        rtol: 1e-7,
+        atol: AbsoluteTolerance::Uniform(1e-9),
+        min_step: 1e-14,
+        max_steps: 10_000_000,
+        ..DormandPrince::default()
+    })
+}
+
+/// The default crashes integrated with [`dormand_prince_reference`] (settling too), run once.
+fn reference_runs() -> &'static [CrashResult; 2] {
+    static RUNS: OnceLock<[CrashResult; 2]> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        let (system, pulse) = (System::new(&Design), default_pulse());
+        let settings = CrashSettings {
+            integrator: dormand_prince_reference(),
+            settle_integrator: dormand_prince_reference(),
+            ..CrashSettings::default()
+        };
+        [Restraint::locked(), Restraint::paper_controller()]
+            .map(|restraint| run_crash(&system, &pulse, &restraint, &settings).unwrap())
+    })
+}
+
+fn rms_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let sum: f64 = a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum();
+    (sum / a.len() as f64).sqrt()
 }
 
 fn max(values: &[f64]) -> f64 {
@@ -309,25 +345,31 @@ fn the_controller_needs_a_reference() {
 // Whole crashes: energy, forces, plausibility, tracking
 // ---------------------------------------------------------------------------------------------
 
+/// With the Dormand-Prince reference (the default Rosenbrock-W integrator at rtol 1e-5 closes
+/// the balance only to about 1e-5: the check is on the integrator's accuracy, and the energy
+/// accounts are as accurate as the motion).
 #[test]
 fn energy_balance_holds_over_whole_crashes() {
+    let [uncontrolled, controlled] = reference_runs();
     let runs = default_runs();
-    for (name, run) in [
-        ("uncontrolled", &runs.uncontrolled),
-        ("controlled", &runs.controlled),
+    for (name, run, default) in [
+        ("uncontrolled", uncontrolled, &runs.uncontrolled),
+        ("controlled", controlled, &runs.controlled),
     ] {
         let k = run.len() - 1;
         let (t, v) = (run.kinetic_energy(), run.potential_energy());
         println!(
             "{name}: T+V change {:.3} J, W_u {:.3} J, W_w {:.3} J, D {:.3} J; largest residual \
-             relative to the energy scale {:.2e}",
+             relative to the energy scale {:.2e} (default integrator {:.2e})",
             t[k] + v[k] - t[0] - v[0],
             run.work_belt()[k],
             run.work_pulse()[k],
             run.dissipated()[k],
-            run.energy_balance_error()
+            run.energy_balance_error(),
+            default.energy_balance_error()
         );
         assert!(run.energy_balance_error() <= 1e-6);
+        assert!(default.energy_balance_error() <= 1e-4);
         // The pulse does the work; the belt, contacts and dampers take it.
         assert!(run.work_pulse()[k] > 0.0 && run.dissipated()[k] > 0.0);
     }
@@ -479,49 +521,86 @@ fn settling_ends_in_static_equilibrium_on_the_seat() {
 // Integration accuracy and cost
 // ---------------------------------------------------------------------------------------------
 
-/// The step-halving study behind the default tolerances: dividing rtol and atol by 32 halves a
-/// 5th-order method's steps. The chest resultant must move by less than 0.01 g between the
-/// default and the next finer level, in both crashes.
+/// The step-halving study behind the default tolerances: dividing rtol and atol by 8 about
+/// halves the steps of ROS34PW2 (error estimate O(h^3)). At each level the chest resultant
+/// (unfiltered, every 0.1 ms) against the Dormand-Prince reference, and its CFC 180 peak and
+/// cumulative a3ms. The default must be within 0.1 g (largest difference) and 0.005 g (RMS) of
+/// the reference, the finer level closer still, and peak and a3ms within 0.01 g.
 #[test]
 fn tolerance_study() {
     let (system, pulse) = (System::new(&Design), default_pulse());
     let default = CrashSettings::default();
-    let AbsoluteTolerance::Uniform(atol) = default.integrator.atol else {
+    let Method::Rosenbrock(rosenbrock) = &default.integrator else {
+        panic!("the default integrator is Rosenbrock-W");
+    };
+    let AbsoluteTolerance::Uniform(atol) = rosenbrock.control.atol else {
         panic!("the default absolute tolerance is uniform");
     };
-    for restraint in [Restraint::locked(), Restraint::paper_controller()] {
-        let levels: Vec<(f64, Vec<f64>)> = [32.0, 1.0, 1.0 / 32.0]
+    for (restraint, reference) in [Restraint::locked(), Restraint::paper_controller()]
+        .into_iter()
+        .zip(reference_runs())
+    {
+        let a_reference = reference.output("a_chest").unwrap();
+        let criteria = |run: &CrashResult| {
+            [
+                run.chest_peak().unwrap(),
+                run.chest_a3ms_cumulative().unwrap(),
+            ]
+            .map(to_g)
+        };
+        let expected = criteria(reference);
+        println!(
+            "{restraint:?}: Dormand-Prince rtol 1e-7: {} steps, peak {:.4} g, a3ms {:.4} g",
+            reference.stats().accepted_steps,
+            expected[0],
+            expected[1]
+        );
+        let levels: Vec<[f64; 4]> = [8.0, 1.0, 1.0 / 8.0]
             .iter()
             .map(|&factor| {
-                let mut settings = default.clone();
-                settings.integrator.rtol *= factor;
-                settings.integrator.atol = AbsoluteTolerance::Uniform(atol * factor);
+                let mut control = rosenbrock.control.clone();
+                control.rtol *= factor;
+                control.atol = AbsoluteTolerance::Uniform(atol * factor);
+                let settings = CrashSettings {
+                    integrator: Method::Rosenbrock(Rosenbrock {
+                        control,
+                        ..rosenbrock.clone()
+                    }),
+                    ..default.clone()
+                };
                 let run = run_crash(&system, &pulse, &restraint, &settings).unwrap();
+                let a = run.output("a_chest").unwrap();
+                let [peak, a3ms] = criteria(&run);
+                let (largest, rms) = (
+                    to_g(max_abs_difference(&a, &a_reference)),
+                    to_g(rms_difference(&a, &a_reference)),
+                );
                 println!(
-                    "{restraint:?}, rtol {:.3e}: {} steps, {} rejected, peak {:.5} g, energy \
-                     error {:.1e}",
-                    settings.integrator.rtol,
+                    "  Rosenbrock rtol {:.2e}: {} steps ({} rejected, {} Jacobians), peak {peak:.4} \
+                     g, a3ms {a3ms:.4} g, a_chest vs reference: max {largest:.2e} g, RMS \
+                     {rms:.2e} g; energy error {:.1e}",
+                    rosenbrock.control.rtol * factor,
                     run.stats().accepted_steps,
                     run.stats().rejected_steps,
-                    to_g(run.chest_peak().unwrap()),
+                    run.stats().jacobian_evaluations,
                     run.energy_balance_error()
                 );
-                (settings.integrator.rtol, run.output("a_chest").unwrap())
+                [largest, rms, (peak - expected[0]).abs(), (a3ms - expected[1]).abs()]
             })
             .collect();
-        let coarse = max_abs_difference(&levels[0].1, &levels[1].1);
-        let fine = max_abs_difference(&levels[1].1, &levels[2].1);
-        println!(
-            "  max |Δ a_chest|: rtol {:.1e} vs {:.1e}: {coarse:.3e} m/s^2 ({:.2e} g); default \
-             {:.1e} vs {:.1e}: {fine:.3e} m/s^2 ({:.2e} g)",
-            levels[0].0,
-            levels[1].0,
-            to_g(coarse),
-            levels[1].0,
-            levels[2].0,
-            to_g(fine)
+        let (default_level, fine) = (levels[1], levels[2]);
+        assert!(
+            default_level[0] < 0.1 && default_level[1] < 0.005,
+            "{default_level:?}"
         );
-        assert!(to_g(fine) < 0.01);
+        assert!(
+            default_level[2] < 0.01 && default_level[3] < 0.01,
+            "{default_level:?}"
+        );
+        assert!(
+            fine[0] < default_level[0] && fine[1] < default_level[1],
+            "{fine:?}"
+        );
     }
 }
 
@@ -549,7 +628,7 @@ fn wall_time_of_one_crash() {
                 restraint.integrator_state_for(settled.belt_force),
             )
             .unwrap();
-        let method = Method::DormandPrince(CrashSettings::default().integrator);
+        let method = CrashSettings::default().integrator;
         let start = Instant::now();
         let stats = integrate(&mut ode, &method, run.times(), &mut x, |_, _| Ok(())).unwrap();
         let crash = start.elapsed();

@@ -218,13 +218,14 @@ fn linear_plant_error(model: &LinearModel, step: f64, duration: f64) -> (f64, f6
     let mut dx = DVector::from_fn(model.nx(), |_, _| 0.01 * (rng.uniform() - 0.5));
     let mut dx_hat = DVector::zeros(model.nx());
     let substeps = (1e-4 / step).round() as usize;
+    let d2 = model.d().rows(model.c1.nrows(), 1).into_owned();
     for k in 0..(duration / step).round() as usize {
         let t = (k / substeps) as f64 * 1e-4;
         let v = DVector::from_vec(vec![
             -200.0 * (30.0 * t).sin(),
             500.0 * (1.0 + (50.0 * t).cos()),
         ]);
-        let y = &model.c2 * &dx + &model.d().rows(model.c1.nrows(), 1) * &v;
+        let y = &model.c2 * &dx + &d2 * &v;
         let mut input = DVector::zeros(v.len() + 2);
         input.rows_mut(0, 2).copy_from(&v);
         input[2] = y[0];

@@ -183,10 +183,10 @@ fn block(
                 // Half-integer powers (distances and their derivatives) by sqrt: several times
                 // faster than pow, within an ulp or two of it.
                 match exponent {
-                    Some(x) if x == 0.5 => quote!(#o = sqrt(#b);),
-                    Some(x) if x == -0.5 => quote!(#o = 1.0 / sqrt(#b);),
-                    Some(x) if x == 1.5 => quote!(#o = #b * sqrt(#b);),
-                    Some(x) if x == -1.5 => quote!(#o = 1.0 / (#b * sqrt(#b));),
+                    Some(0.5) => quote!(#o = sqrt(#b);),
+                    Some(-0.5) => quote!(#o = 1.0 / sqrt(#b);),
+                    Some(1.5) => quote!(#o = #b * sqrt(#b);),
+                    Some(-1.5) => quote!(#o = 1.0 / (#b * sqrt(#b));),
                     _ => quote!(#o = powf(#b, #e);),
                 }
             }

@@ -10,8 +10,9 @@ pub struct PivotFailure {
     pub value: f64,
 }
 
-/// Overwrites the lower triangle of the symmetric n x n matrix `a` with L such that A = L L^T.
-/// Reads only the lower triangle and leaves the strict upper triangle as it was.
+/// Overwrites the lower triangle of the symmetric n x n matrix `a` with L such that A = L L^T,
+/// and the strict upper triangle with L^T (so that solves read columns of L as contiguous
+/// rows). Reads only the lower triangle of `a`.
 pub fn factor(a: &mut [f64], n: usize) -> Result<(), PivotFailure> {
     for j in 0..n {
         let row_j = j * n;
@@ -24,10 +25,13 @@ pub fn factor(a: &mut [f64], n: usize) -> Result<(), PivotFailure> {
         }
         let l_jj = libm::sqrt(pivot);
         a[row_j + j] = l_jj;
+        let inverse = 1.0 / l_jj;
         for i in j + 1..n {
             let row_i = i * n;
             let s = dot(&a[row_i..row_i + j], &a[row_j..row_j + j]);
-            a[row_i + j] = (a[row_i + j] - s) / l_jj;
+            let l_ij = (a[row_i + j] - s) * inverse;
+            a[row_i + j] = l_ij;
+            a[row_j + i] = l_ij;
         }
     }
     Ok(())
@@ -36,8 +40,10 @@ pub fn factor(a: &mut [f64], n: usize) -> Result<(), PivotFailure> {
 /// Solves A X = B in place for the n x `ncols` row-major `b`, given the factor L from
 /// [`factor`]. A vector right-hand side is the case `ncols == 1`.
 pub fn solve(l: &[f64], n: usize, b: &mut [f64], ncols: usize) {
-    if ncols == 0 {
-        return;
+    match ncols {
+        0 => return,
+        1 => return solve_vector(l, n, b),
+        _ => {}
     }
     // L Y = B, top to bottom.
     for i in 0..n {
@@ -56,6 +62,21 @@ pub fn solve(l: &[f64], n: usize, b: &mut [f64], ncols: usize) {
             axpy(-l[(i + 1 + k) * n + i], row_k, row_i);
         }
         scale(row_i, 1.0 / l[i * n + i]);
+    }
+}
+
+/// [`solve`] for one right-hand side, as axpys over contiguous rows: columns of L (rows of
+/// the stored L^T) forward, rows of L backward.
+fn solve_vector(l: &[f64], n: usize, b: &mut [f64]) {
+    for i in 0..n {
+        b[i] /= l[i * n + i];
+        let x_i = b[i];
+        axpy(-x_i, &l[i * n + i + 1..(i + 1) * n], &mut b[i + 1..]);
+    }
+    for i in (0..n).rev() {
+        b[i] /= l[i * n + i];
+        let x_i = b[i];
+        axpy(-x_i, &l[i * n..i * n + i], &mut b[..i]);
     }
 }
 

@@ -30,9 +30,10 @@ pub struct LtiEstimator<'a> {
     pub model: &'a dyn Model,
     /// Its parameter values.
     pub params: &'a [f64],
-    /// Φ, nx x nx.
+    /// Φ, nx x nx, column-major (so that the step runs over contiguous columns).
     pub phi: &'a [f64],
-    /// Γ, nx x nv: columns for w, u (model input indices `inputs`), y, and the drift.
+    /// Γ, nx x nv, column-major: columns for w, u (model input indices `inputs`), y, and the
+    /// drift.
     pub gamma: &'a [f64],
     /// The operating point x* = [q*; qd*], nx.
     pub x_star: &'a [f64],
@@ -110,16 +111,13 @@ impl LtiEstimator<'_> {
             *vj = y[m] - self.y_star[m];
         }
         v[nd + self.measured.len()] = 1.0;
-        let nv = v.len();
-        for (i, out) in next.iter_mut().enumerate() {
-            *out = dot(&self.phi[i * nx..(i + 1) * nx], dx)
-                + dot(&self.gamma[i * nv..(i + 1) * nv], v);
+        // next = Φ Δx̂ + Γ v, column by column.
+        next.fill(0.0);
+        let columns = self.phi.chunks_exact(nx).zip(dx.iter());
+        for (column, &x) in columns.chain(self.gamma.chunks_exact(nx).zip(v.iter())) {
+            next.iter_mut().zip(column).for_each(|(n, c)| *n += c * x);
         }
         dx.copy_from_slice(next);
         Ok(())
     }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

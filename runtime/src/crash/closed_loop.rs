@@ -31,13 +31,25 @@
 //!
 //! A settling loop may add a numerical drag -α M qd ([`ClosedLoop::with_drag`]); its power is
 //! part of D.
+//!
+//! # Jacobian
+//!
+//! [`OdeSystem::jacobian`] gives the linearly implicit integrators dF/dx, exact except for the
+//! energy rows. The q rows are [0 I 0]; the qd rows are the model's state Jacobian
+//! ([`state_jacobian_into`]: dqdd/dq, dqdd/dqd at fixed inputs) plus dqdd/du du/dx through the
+//! belt-force law (u = gain xi, or k (s - s_lock) + c s' for the locked retractor; zero where
+//! it is clamped) and -α I for the drag. The xi row of the controller is de/dx with
+//! e = a_ref + a_chest_x, chain-ruled through qdd as in [`crate::linear::linearize`]: dy/dq +
+//! dy/dqdd dqdd/dq, and likewise for qd and through u (zero while the anti-windup holds xi).
+//! The energy rows are left zero: the accounts do not feed back into the motion, and the
+//! W-method's order does not need them. Evaluating it does not allocate.
 
 use std::fmt;
 use std::ops::Range;
 
 use occupant_generated::{InputKind, ModelInfo};
 
-use crate::dynamics::forward_dynamics;
+use crate::dynamics::{forward_dynamics, state_jacobian_into, StateJacobian};
 use crate::error::{ensure_len, Error, NamedValues, Result};
 use crate::naming::state_label;
 use crate::ode::OdeSystem;
@@ -257,6 +269,18 @@ pub struct ClosedLoop<'s, 'a> {
     q_pulse: Vec<f64>,
     qdd: Vec<f64>,
     y: Vec<f64>,
+    jacobian: JacobianBuffers,
+}
+
+/// Scratch for [`OdeSystem::jacobian`]: the model's state Jacobian and output Jacobians
+/// (row-major, ny x nq and ny x nu).
+struct JacobianBuffers {
+    state: StateJacobian,
+    dy_dq: Vec<f64>,
+    dy_dqd: Vec<f64>,
+    dy_dqdd: Vec<f64>,
+    dy_du: Vec<f64>,
+    y: Vec<f64>,
 }
 
 impl<'s, 'a> ClosedLoop<'s, 'a> {
@@ -311,6 +335,17 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
             q_pulse: vec![0.0; nq],
             qdd: vec![0.0; nq],
             y: vec![0.0; info.ny()],
+            jacobian: JacobianBuffers {
+                state: StateJacobian {
+                    a: nalgebra::DMatrix::zeros(2 * nq, 2 * nq),
+                    b: nalgebra::DMatrix::zeros(2 * nq, nu),
+                },
+                dy_dq: vec![0.0; info.ny() * nq],
+                dy_dqd: vec![0.0; info.ny() * nq],
+                dy_dqdd: vec![0.0; info.ny() * nq],
+                dy_du: vec![0.0; info.ny() * nu],
+                y: vec![0.0; info.ny()],
+            },
         })
     }
 
@@ -479,6 +514,89 @@ impl OdeSystem for ClosedLoop<'_, '_> {
         Ok(())
     }
 
+    /// See the module documentation.
+    fn jacobian(&mut self, t: f64, x: &[f64], jacobian: &mut [f64]) -> Result<bool> {
+        let layout = self.layout;
+        let (n, nq) = (layout.dimension(), layout.nq);
+        ensure_len("closed-loop state x", n, x.len())?;
+        ensure_len("closed-loop Jacobian", n * n, jacobian.len())?;
+        let (model, p) = (self.system.model(), self.system.params());
+        let c = self.channels;
+        let (q, qd) = (&x[layout.q()], &x[layout.qd()]);
+        let xi = x[layout.xi()];
+        let (payout, rate) = (q[c.payout] - self.lock_position, qd[c.payout]);
+        self.inputs.fill(0.0);
+        self.inputs[c.belt_force] = self.restraint.belt_force(xi, payout, rate);
+        self.inputs[c.pulse] = self.pulse.map_or(0.0, |pulse| pulse.w(t));
+        let buffers = &mut self.jacobian;
+        state_jacobian_into(
+            self.system,
+            &mut self.workspace,
+            t,
+            q,
+            qd,
+            &self.inputs,
+            &mut buffers.state,
+        )?;
+        // du/dx: nonzero in the columns of xi, the payout and its rate.
+        let [du_dxi, du_ds, du_dsd] = belt_force_gradient(self.restraint, xi, payout, rate);
+        let du_dx = [
+            (layout.xi(), du_dxi),
+            (c.payout, du_ds),
+            (nq + c.payout, du_dsd),
+        ];
+        let (a, b) = (&buffers.state.a, &buffers.state.b);
+        jacobian.fill(0.0);
+        for i in 0..2 * nq {
+            let row = &mut jacobian[i * n..(i + 1) * n];
+            for (j, r) in row[..2 * nq].iter_mut().enumerate() {
+                *r = a[(i, j)];
+            }
+            for &(j, du) in &du_dx {
+                row[j] += b[(i, c.belt_force)] * du;
+            }
+        }
+        for i in nq..2 * nq {
+            jacobian[i * n + i] -= self.drag;
+        }
+        if self.restraint.is_controlled() {
+            // The chest output and its Jacobians at qdd of the state Jacobian's point.
+            let qdd = &self.workspace.qdd;
+            model.outputs(p, q, qd, qdd, &self.inputs, &mut buffers.y);
+            let a_ref = self.reference.map_or(0.0, |r| r.value(t));
+            let error = a_ref + buffers.y[c.chest_forward_acceleration];
+            if self.restraint.integrator_rate(xi, error) != 0.0 || error == 0.0 {
+                model.output_jacobians(
+                    p,
+                    q,
+                    qd,
+                    qdd,
+                    &self.inputs,
+                    &mut buffers.dy_dq,
+                    &mut buffers.dy_dqd,
+                    &mut buffers.dy_dqdd,
+                    &mut buffers.dy_du,
+                );
+                let k = c.chest_forward_acceleration;
+                let dy_dqdd = &buffers.dy_dqdd[k * nq..(k + 1) * nq];
+                let through_qdd = |m: &nalgebra::DMatrix<f64>, j: usize| -> f64 {
+                    (0..nq).map(|l| dy_dqdd[l] * m[(nq + l, j)]).sum()
+                };
+                let row = &mut jacobian[layout.xi() * n..(layout.xi() + 1) * n];
+                for j in 0..nq {
+                    row[j] = buffers.dy_dq[k * nq + j] + through_qdd(a, j);
+                    row[nq + j] = buffers.dy_dqd[k * nq + j] + through_qdd(a, nq + j);
+                }
+                let dy_du = buffers.dy_du[k * self.inputs.len() + c.belt_force]
+                    + through_qdd(b, c.belt_force);
+                for &(j, du) in &du_dx {
+                    row[j] += dy_du * du;
+                }
+            }
+        }
+        Ok(true)
+    }
+
     /// `q0 (x_pelvis)`, `qd0 (d_x_pelvis)`, then `xi`, `W_u`, `W_w`, `D`.
     fn component_name(&self, i: usize) -> String {
         let n = 2 * self.layout.nq;
@@ -486,6 +604,35 @@ impl OdeSystem for ClosedLoop<'_, '_> {
             state_label(self.system.info(), i)
         } else {
             EXTRA_NAMES.get(i - n).unwrap_or(&"?").to_string()
+        }
+    }
+}
+
+/// du/d(xi, s, s') of the belt-force law `restraint` at the controller state `xi` (m/s), the
+/// payout since the lock `payout` (m) and its rate (m/s): (gain, 0, 0) for the controller and
+/// (0, k, c) for the locked retractor, zero where the law is clamped (one-sided at the clamps,
+/// as the generated Jacobians are at their switches).
+fn belt_force_gradient(restraint: Restraint, xi: f64, payout: f64, rate: f64) -> [f64; 3] {
+    match restraint {
+        Restraint::Controlled { gain, max_force } => {
+            let demand = gain * xi;
+            if demand > 0.0 && demand < max_force {
+                [gain, 0.0, 0.0]
+            } else {
+                [0.0; 3]
+            }
+        }
+        Restraint::Locked {
+            stiffness,
+            damping,
+            load_limit,
+        } => {
+            let force = stiffness * payout + damping * rate;
+            if force > 0.0 && load_limit.is_none_or(|limit| force < limit) {
+                [0.0, stiffness, damping]
+            } else {
+                [0.0; 3]
+            }
         }
     }
 }

@@ -31,17 +31,21 @@
 //!
 //! # Integration
 //!
-//! Adaptive Dormand-Prince 5(4) ([`default_integrator`]): rtol 1e-7 and atol 1e-9 on every
-//! component (m, rad, m/s, rad/s, J), steps down to 1e-14 s, landing on every output time
-//! (0.1 ms). The tolerances come from a step-halving study of the chest acceleration (the test
-//! `tolerance_study` in `runtime/tests/closed_loop.rs`): dividing both tolerances by 32 halves a
-//! 5th-order method's steps, and from the default to the next finer level the chest resultant
-//! changes by at most 7.4e-3 m/s^2 (7.5e-4 g) in the default uncontrolled crash and 6.1e-3
-//! m/s^2 (6.2e-4 g) in the controlled one, against 8.7e-2 and 8.7e-1 m/s^2 from the next
-//! coarser level; the energy balance then closes to 3e-11 and 4e-9. The anti-windup switch of
-//! the controller (xi' jumps from e to 0 when u reaches 0) needs steps far below 1e-12 s at
-//! tight tolerances, hence the small minimum step.
-//!
+//! The closed loop is stiff (the 0.1 kg belt-actuator body between the belt damper and the
+//! locked retractor or the integral controller), so both phases use the linearly implicit
+//! Rosenbrock-W method ROS34PW2 with the loop's analytic Jacobian
+//! ([`ClosedLoop`]'s [`OdeSystem::jacobian`](crate::OdeSystem::jacobian)), one Jacobian for up
+//! to 4 steps, interpolating the output times (0.1 ms) instead of landing on them. The crash
+//! ([`default_integrator`]) runs at rtol 1e-5 and atol 1e-7 on every component (m, rad, m/s,
+//! rad/s, J), steps down to 1e-14 s; the settling phase at rtol 1e-3 and atol 1e-5, since
+//! Newton's method ends it. The tolerances come from a tolerance study of the chest
+//! acceleration against Dormand-Prince 5(4) at rtol 1e-7 (the former default; the test
+//! `tolerance_study` in `runtime/tests/closed_loop.rs`, figures in the README): at the default
+//! the chest resultant is within 4e-3 g (largest difference) / 3e-4 g (RMS) of it in the
+//! uncontrolled crash and 7e-2 g / 2.4e-3 g in the controlled one, peak and a3ms within 1e-3 g.
+//! The energy balance then closes to 5e-7 and 9e-6 (Dormand-Prince at rtol 1e-7, still
+//! available as [`Method::DormandPrince`], to 5e-12 and 3e-9).
+
 //! # Criteria and checks
 //!
 //! Chest resultant after CFC 180 with its peak and a3ms (cumulative and single window), the
@@ -56,7 +60,7 @@ use occupant_generated::{CoordinateKind, ModelInfo};
 
 use crate::csv_io;
 use crate::error::{Error, NamedValues};
-use crate::integrate::{integrate, AbsoluteTolerance, DormandPrince, Method, Stats};
+use crate::integrate::{integrate, AbsoluteTolerance, Method, Rosenbrock, Stats, StepControl};
 use crate::naming::state_label;
 use crate::system::System;
 
@@ -103,16 +107,32 @@ pub const DIVERGENCE_ROTATION: f64 = TAU;
 /// Largest speed (m/s or rad/s) of any coordinate.
 pub const DIVERGENCE_SPEED: f64 = 1e3;
 
-/// The default integrator of both phases: Dormand-Prince 5(4), rtol 1e-8, atol 1e-10 (see the
-/// module documentation), at most 10 million steps.
-pub fn default_integrator() -> DormandPrince {
-    DormandPrince {
-        rtol: 1e-7,
-        atol: AbsoluteTolerance::Uniform(1e-9),
-        min_step: 1e-14,
-        max_steps: 10_000_000,
-        ..DormandPrince::default()
-    }
+/// The default integrator of the crash: Rosenbrock-W ROS34PW2 with the closed loop's analytic
+/// Jacobian, rtol 1e-5, atol 1e-7, one Jacobian for up to 4 steps, steps down to 1e-14 s, at
+/// most 10 million steps (see the module documentation).
+pub fn default_integrator() -> Method {
+    rosenbrock(1e-5, 1e-7)
+}
+
+/// The default integrator of the settling phase: [`default_integrator`] at rtol 1e-3 and atol
+/// 1e-5. The path to equilibrium does not matter (Newton's method ends the phase), only that
+/// the occupant comes close to rest.
+fn default_settle_integrator() -> Method {
+    rosenbrock(1e-3, 1e-5)
+}
+
+/// ROS34PW2 at `rtol` and uniform `atol` with the limits of [`default_integrator`].
+fn rosenbrock(rtol: f64, atol: f64) -> Method {
+    Method::Rosenbrock(Rosenbrock {
+        control: StepControl {
+            rtol,
+            atol: AbsoluteTolerance::Uniform(atol),
+            min_step: 1e-14,
+            max_steps: 10_000_000,
+            ..StepControl::default()
+        },
+        jacobian_reuse: 4,
+    })
 }
 
 /// How a crash is run.
@@ -131,15 +151,18 @@ pub struct CrashSettings {
     pub margin: f64,
     /// Time between recorded samples (s, finite, > 0).
     pub output_interval: f64,
-    /// The integrator of both phases.
-    pub integrator: DormandPrince,
+    /// The integrator of the crash.
+    pub integrator: Method,
+    /// The integrator of the settling phase.
+    pub settle_integrator: Method,
     /// How the reference deceleration a_ref is built (available travel, grid).
     pub reference: ReferenceSettings,
 }
 
 impl Default for CrashSettings {
     /// 0.3 s settling with [`Restraint::locked`], no margin, 0.1 ms samples,
-    /// [`default_integrator`], [`ReferenceSettings::default`] (0.30 m of travel).
+    /// [`default_integrator`] for the crash and ROS34PW2 at rtol 1e-3 for settling (see the
+    /// module documentation), [`ReferenceSettings::default`] (0.30 m of travel).
     fn default() -> Self {
         Self {
             settle_duration: DEFAULT_SETTLE_DURATION,
@@ -149,6 +172,7 @@ impl Default for CrashSettings {
             margin: 0.0,
             output_interval: DEFAULT_OUTPUT_INTERVAL,
             integrator: default_integrator(),
+            settle_integrator: default_settle_integrator(),
             reference: ReferenceSettings::default(),
         }
     }
@@ -266,7 +290,6 @@ pub fn run_crash(
         output(SEAT_FORCE_OUTPUTS[1])?,
     ];
     let reference = ReferenceDeceleration::optimal(pulse, &settings.reference)?;
-    let method = Method::DormandPrince(settings.integrator.clone());
 
     // Settling.
     let mut settle = ClosedLoop::settling(system, settings.settling_retractor)?
@@ -279,9 +302,13 @@ pub fn run_crash(
         let times = sample_times(0.0, settings.settle_duration, 1e-3);
         let start = x.clone();
         let mut divergence = None;
-        let outcome = integrate(&mut settle, &method, &times, &mut x, |t, x| {
-            halt_on_divergence(&mut divergence, info, layout, t, &start, x)
-        });
+        let outcome = integrate(
+            &mut settle,
+            &settings.settle_integrator,
+            &times,
+            &mut x,
+            |t, x| halt_on_divergence(&mut divergence, info, layout, t, &start, x),
+        );
         settle_stats = outcome.map_err(|e| divergence.unwrap_or(ClosedLoopError::Simulation(e)))?;
     }
     let dynamic_max_speed = max_abs(&x[layout.qd()]);
@@ -352,7 +379,7 @@ pub fn run_crash(
     let start = x.clone();
     let (model, p) = (system.model(), system.params());
     let mut divergence = None;
-    let outcome = integrate(&mut ode, &method, &times, &mut x, |t, x| {
+    let outcome = integrate(&mut ode, &settings.integrator, &times, &mut x, |t, x| {
         halt_on_divergence(&mut divergence, info, layout, t, &start, x)?;
         let signals: LoopSignals = probe.evaluate(t, x, true)?;
         result.time.push(t);

@@ -1,12 +1,20 @@
-//! Time integration of an [`OdeSystem`] through a list of output times, with fixed-step RK4 or
-//! adaptive Dormand-Prince 5(4). Buffers are allocated once per call: steps do not allocate.
+//! Time integration of an [`OdeSystem`] through a list of output times, with fixed-step RK4,
+//! adaptive Dormand-Prince 5(4) or, for stiff systems, the adaptive linearly implicit
+//! Rosenbrock-W method ROS34PW2. Buffers are allocated once per call: steps do not allocate.
 
+mod adaptive;
+mod dense_lu;
 mod dormand_prince;
+mod jacobian;
 mod rk4;
+mod rosenbrock;
 mod tableau;
+mod w_tableau;
 
-pub use dormand_prince::{AbsoluteTolerance, DormandPrince};
+pub use adaptive::{AbsoluteTolerance, StepControl};
+pub use dormand_prince::DormandPrince;
 pub use rk4::Rk4;
+pub use rosenbrock::Rosenbrock;
 
 use crate::error::{ensure_len, Error, NamedValues, Result};
 use crate::ode::OdeSystem;
@@ -18,6 +26,9 @@ pub enum Method {
     Rk4(Rk4),
     /// Adaptive Dormand-Prince 5(4) with error control.
     DormandPrince(DormandPrince),
+    /// Adaptive Rosenbrock-W ROS34PW2 (linearly implicit, for stiff systems) with error
+    /// control and dense output: steps are interpolated at the output times.
+    Rosenbrock(Rosenbrock),
 }
 
 /// Work done by one [`integrate`] call.
@@ -27,8 +38,12 @@ pub struct Stats {
     pub accepted_steps: usize,
     /// Steps tried and thrown away by the error control.
     pub rejected_steps: usize,
-    /// Evaluations of the right-hand side.
+    /// Evaluations of the right-hand side (finite-difference Jacobians included).
     pub rhs_evaluations: usize,
+    /// Jacobians evaluated (Rosenbrock), by the system or by finite differences.
+    pub jacobian_evaluations: usize,
+    /// LU factorizations of the iteration matrix (Rosenbrock).
+    pub factorizations: usize,
 }
 
 /// Integrates `ode` from `x` at `times[0]` through the strictly increasing output `times` (s),
@@ -56,13 +71,18 @@ pub fn integrate<S: OdeSystem + ?Sized>(
             let stepper = dormand_prince::Stepper::start(settings, ode, t0, x, &mut stats)?;
             run(stepper, ode, times, x, &mut observe, &mut stats)?;
         }
+        Method::Rosenbrock(settings) => {
+            let t_final = times[times.len() - 1];
+            let stepper = rosenbrock::Stepper::start(settings, ode, t0, t_final, x, &mut stats)?;
+            run(stepper, ode, times, x, &mut observe, &mut stats)?;
+        }
     }
     Ok(stats)
 }
 
 /// A method's state between output times.
 trait Advance {
-    /// Steps from `t` to exactly `t_end`, updating `t` and `x`.
+    /// Steps (or interpolates) from `t` to exactly `t_end`, updating `t` and `x`.
     fn advance<S: OdeSystem + ?Sized>(
         &mut self,
         ode: &mut S,

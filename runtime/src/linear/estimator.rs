@@ -48,7 +48,7 @@ pub struct EstimatorDesign {
     pub filter: KalmanFilterDesign,
     /// Δx̂_{k+1} = Φ Δx̂_k + Γ [Δw; Δu; y - y*; 1] with Φ = e^((A - K C2) h).
     pub sampled: Discretized,
-    /// Φ and Γ row-major, for [`LtiEstimator`].
+    /// Φ and Γ column-major, for [`LtiEstimator`].
     phi: Vec<f64>,
     gamma: Vec<f64>,
     x_star: Vec<f64>,
@@ -56,9 +56,9 @@ pub struct EstimatorDesign {
     y_star: Vec<f64>,
 }
 
-/// Designs the paper's G_estim, Δx̂' = (A - K C2) Δx̂ + (B1 - K D21) Δw + (B2 - K D22) Δu
-/// + K (y - y*) (+ the drift when `drift` is [`Drift::Kept`]), with the Kalman gain K for
-/// `weights`, and samples it exactly at `step` s with its inputs held over each step. Holding y
+/// Designs the paper's G_estim,
+/// Δx̂' = (A - K C2) Δx̂ + (B1 - K D21) Δw + (B2 - K D22) Δu + K (y - y*)
+/// (+ the drift when `drift` is [`Drift::Kept`]), with the Kalman gain K for `weights`, and samples it exactly at `step` s with its inputs held over each step. Holding y
 /// costs an error of order h on a sampled plant, but the sampled estimator is stable for any
 /// gain, which the high-gain designs that estimate the chest best need.
 pub fn design_estimator(
@@ -99,10 +99,9 @@ pub fn design_estimator(
         &concat_columns(k, &drift_column),
     );
     let sampled = zero_order_hold(&(&model.a - k * &model.c2), &b, step)?;
-    let row_major = |m: &DMatrix<f64>| m.transpose().as_slice().to_vec();
     Ok(EstimatorDesign {
-        phi: row_major(&sampled.phi),
-        gamma: row_major(&sampled.gamma),
+        phi: sampled.phi.as_slice().to_vec(),
+        gamma: sampled.gamma.as_slice().to_vec(),
         x_star: model.x_star.as_slice().to_vec(),
         inputs: model
             .channels

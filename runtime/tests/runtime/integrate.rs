@@ -3,7 +3,7 @@
 
 use occupant_runtime::{
     integrate, simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Error, Method,
-    MultibodyOde, OdeSystem, Result, Rk4, SimulationSettings, System,
+    MultibodyOde, OdeSystem, Result, Rk4, Rosenbrock, SimulationSettings, StepControl, System,
 };
 
 use crate::models::double_pendulum::DoublePendulum;
@@ -388,4 +388,135 @@ fn settings_out_of_range_are_errors() {
     })
     .unwrap_err();
     assert!(matches!(error, Error::Dimension { .. }), "{error:?}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rosenbrock-W
+// ---------------------------------------------------------------------------------------------
+
+/// Stiff and non-autonomous with a closed form: x1' = -λ (x1 - cos t) - sin t, x2' = x1 - x2
+/// from (1, 0), so x1 = cos t and x2 = (cos t + sin t - e^-t) / 2, with λ = 1e5 1/s. The
+/// analytic Jacobian leaves out dF/dt, which a W-method does not need.
+struct StiffLinear {
+    analytic_jacobian: bool,
+}
+
+const LAMBDA: f64 = 1e5;
+
+impl OdeSystem for StiffLinear {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<()> {
+        dxdt[0] = -LAMBDA * (x[0] - t.cos()) - t.sin();
+        dxdt[1] = x[0] - x[1];
+        Ok(())
+    }
+    fn jacobian(&mut self, _t: f64, _x: &[f64], jacobian: &mut [f64]) -> Result<bool> {
+        jacobian.copy_from_slice(&[-LAMBDA, 0.0, 1.0, -1.0]);
+        Ok(self.analytic_jacobian)
+    }
+}
+
+fn rosenbrock(rtol: f64, atol: f64) -> Method {
+    Method::Rosenbrock(Rosenbrock {
+        control: StepControl {
+            rtol,
+            atol: AbsoluteTolerance::Uniform(atol),
+            ..StepControl::default()
+        },
+        jacobian_reuse: 1,
+    })
+}
+
+/// The largest error against the closed form over 40 output times on [0, 4] s (interpolated
+/// by the dense output), and the work done.
+fn stiff_linear_error(method: &Method, analytic_jacobian: bool) -> (f64, occupant_runtime::Stats) {
+    let mut ode = StiffLinear { analytic_jacobian };
+    let times: Vec<f64> = (0..=40).map(|k| 0.1 * k as f64).collect();
+    let mut x = [1.0, 0.0];
+    let mut worst: f64 = 0.0;
+    let stats = integrate(&mut ode, method, &times, &mut x, |t, x| {
+        let exact = [t.cos(), 0.5 * (t.cos() + t.sin() - (-t).exp())];
+        worst = worst
+            .max((x[0] - exact[0]).abs())
+            .max((x[1] - exact[1]).abs());
+        Ok(())
+    })
+    .unwrap();
+    (worst, stats)
+}
+
+/// With an error estimate of order 2 controlling a 3rd-order method, the global error scales
+/// like the tolerance: dividing it by 8 divides the error by about 8, and the steps grow by
+/// about 2, far below the λ h < 3.3 bound of an explicit method (about 120 000 steps). Finite
+/// differences give the same result at n more right-hand sides per Jacobian.
+#[test]
+fn rosenbrock_error_is_proportional_to_the_tolerance_on_a_stiff_linear_system() {
+    let levels: Vec<(f64, occupant_runtime::Stats)> = [1e-4, 1.25e-5, 1.5625e-6]
+        .iter()
+        .map(|&tol| stiff_linear_error(&rosenbrock(tol, tol), true))
+        .collect();
+    for (error, stats) in &levels {
+        println!("error {error:.3e}, {stats:?}");
+        assert!(stats.accepted_steps < 1000);
+    }
+    for pair in levels.windows(2) {
+        let ratio = pair[0].0 / pair[1].0;
+        assert!((4.0..16.0).contains(&ratio), "error ratio {ratio}");
+    }
+    let (fd_error, fd_stats) = stiff_linear_error(&rosenbrock(1.25e-5, 1.25e-5), false);
+    println!("finite differences: error {fd_error:.3e}, {fd_stats:?}");
+    assert!((fd_error / levels[1].0 - 1.0).abs() < 0.1);
+    assert!(fd_stats.rhs_evaluations > levels[1].1.rhs_evaluations);
+}
+
+/// Van der Pol with μ = 1000 over 1 s (x1' = x2, x2' = μ (1 - x1^2) x2 - x1, from (2, 0)): its
+/// slow branch is stiff (eigenvalue about -2 μ). Rosenbrock-W at rtol 1e-6 with its Jacobian against Dormand-Prince at
+/// rtol 1e-12, at 100 output times.
+#[test]
+fn rosenbrock_matches_a_tight_dormand_prince_on_stiff_van_der_pol() {
+    struct VanDerPol;
+    const MU: f64 = 1000.0;
+    impl OdeSystem for VanDerPol {
+        fn dimension(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<()> {
+            dxdt[0] = x[1];
+            dxdt[1] = MU * (1.0 - x[0] * x[0]) * x[1] - x[0];
+            Ok(())
+        }
+        fn jacobian(&mut self, _t: f64, x: &[f64], jacobian: &mut [f64]) -> Result<bool> {
+            let row = [-2.0 * MU * x[0] * x[1] - 1.0, MU * (1.0 - x[0] * x[0])];
+            jacobian.copy_from_slice(&[0.0, 1.0, row[0], row[1]]);
+            Ok(true)
+        }
+    }
+    let times: Vec<f64> = (0..=100).map(|k| 0.01 * k as f64).collect();
+    let solve = |method: &Method| {
+        let mut x = [2.0, 0.0];
+        let mut samples = Vec::new();
+        let stats = integrate(&mut VanDerPol, method, &times, &mut x, |_, x| {
+            samples.push([x[0], x[1]]);
+            Ok(())
+        })
+        .unwrap();
+        (samples, stats)
+    };
+    let (reference, dp_stats) = solve(&Method::DormandPrince(DormandPrince {
+        rtol: 1e-12,
+        atol: AbsoluteTolerance::Uniform(1e-14),
+        max_steps: 10_000_000,
+        ..DormandPrince::default()
+    }));
+    let (samples, stats) = solve(&rosenbrock(1e-6, 1e-9));
+    let worst = samples
+        .iter()
+        .zip(&reference)
+        .map(|(a, b)| ((a[0] - b[0]).abs()).max((a[1] - b[1]).abs() / 100.0))
+        .fold(0.0, f64::max);
+    println!("Dormand-Prince {dp_stats:?}; Rosenbrock {stats:?}, worst difference {worst:.2e}");
+    assert!(worst < 1e-4, "worst difference {worst}");
+    assert!(stats.accepted_steps < dp_stats.accepted_steps);
 }

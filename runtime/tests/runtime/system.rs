@@ -24,7 +24,16 @@ fn an_unknown_parameter_is_an_error_listing_the_known_ones() {
         .with_param("stiffness", 1.0)
         .err()
         .unwrap();
-    assert!(matches!(error, Error::UnknownName { what: "parameter", .. }), "{error:?}");
+    assert!(
+        matches!(
+            error,
+            Error::UnknownName {
+                what: "parameter",
+                ..
+            }
+        ),
+        "{error:?}"
+    );
     assert_eq!(
         error.to_string(),
         "model `oscillator` has no parameter `stiffness`; its parameters are: m, c, k"
