@@ -36,11 +36,8 @@ fn assert_relative(what: &str, actual: Complex<f64>, expected: Complex<f64>, tol
 fn assert_responses_agree(fast: &FrequencyResponse, reference: &FrequencyResponse, tolerance: f64) {
     assert_eq!(fast.frequencies, reference.frequencies);
     let mut worst: f64 = 0.0;
-    for (f, (g, g_ref)) in fast
-        .frequencies
-        .iter()
-        .zip(fast.values.iter().zip(&reference.values))
-    {
+    for (k, f) in fast.frequencies.iter().enumerate() {
+        let (g, g_ref) = (fast.at(k), reference.at(k));
         assert_eq!(g.shape(), g_ref.shape());
         let error = (g - g_ref).norm() / g_ref.norm();
         assert!(
@@ -200,7 +197,7 @@ fn methods_agree_on_random_stiff_mimo_systems() {
         let (a, b, c, d) = random_stiff_system(&mut rng, 22, 3, 2);
         let fast = frequency_response(&a, &b, &c, &d, &frequencies).unwrap();
         let reference = frequency_response_dense(&a, &b, &c, &d, &frequencies).unwrap();
-        assert_eq!(fast.values[0].shape(), (2, 3));
+        assert_eq!(fast.at(0).shape(), (2, 3));
         assert_responses_agree(&fast, &reference, 1e-9);
     }
 }
@@ -257,7 +254,7 @@ fn a_system_without_states_is_its_feedthrough() {
         frequency_response(&empty, &b, &c, &d, &[0.0, 1.0]).unwrap(),
         frequency_response_dense(&empty, &b, &c, &d, &[0.0, 1.0]).unwrap(),
     ] {
-        for g in &response.values {
+        for g in (0..2).map(|k| response.at(k)) {
             assert_eq!(g.map(|v| v.re), d);
             assert!(g.iter().all(|v| v.im == 0.0));
         }
@@ -298,7 +295,7 @@ fn a_frequency_at_an_eigenvalue_is_singular() {
     assert!(singular(frequency_response_dense(&a, &b, &c, &zero, &f_n)));
     // Close to it, the (large) response is still computed.
     let near = [3.0 * (1.0 + 1e-9) / TAU];
-    let g = frequency_response(&a, &b, &c, &zero, &near).unwrap().values[0][(0, 0)];
+    let g = frequency_response(&a, &b, &c, &zero, &near).unwrap().at(0)[(0, 0)];
     assert_relative(
         "near resonance",
         g,

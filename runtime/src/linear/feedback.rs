@@ -13,8 +13,7 @@ use super::model::LinearModel;
 
 /// L(j 2 pi f) = -(gain / (j 2 pi f)) G12(j 2 pi f) at `f` Hz, for the first z and first u.
 pub fn integral_loop_gain(model: &LinearModel, gain: f64, f: f64) -> LinearResult<Complex<f64>> {
-    let g12 =
-        frequency_response(&model.a, &model.b2, &model.c1, &model.d12, &[f])?.values[0][(0, 0)];
+    let g12 = frequency_response(&model.a, &model.b2, &model.c1, &model.d12, &[f])?.at(0)[(0, 0)];
     Ok(-g12 * gain / Complex::new(0.0, TAU * f))
 }
 

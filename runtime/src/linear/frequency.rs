@@ -6,7 +6,7 @@
 
 use std::f64::consts::TAU;
 
-use nalgebra::{Complex, DMatrix};
+use nalgebra::{Complex, DMatrix, DMatrixView};
 
 use super::error::{ensure_finite, ensure_shape, LinearError, LinearResult};
 
@@ -14,27 +14,37 @@ use super::error::{ensure_finite, ensure_shape, LinearError, LinearResult};
 const SHIFTED_MATRIX: &str = "j 2 pi f I - A at a requested frequency";
 
 /// Frequency response G(j 2 pi f) = C (j 2 pi f I - A)^-1 B + D at each frequency (Hz):
-/// `values[k]` is the p x m matrix at `frequencies[k]`.
+/// [`at(k)`](Self::at) is the p x m matrix at `frequencies[k]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyResponse {
     /// The frequencies (Hz), as requested.
     pub frequencies: Vec<f64>,
-    /// G at each frequency, outputs x inputs.
-    pub values: Vec<DMatrix<Complex<f64>>>,
+    /// p and m.
+    shape: (usize, usize),
+    /// G at each frequency, column-major p x m blocks one after another (one allocation).
+    values: Vec<Complex<f64>>,
 }
 
 impl FrequencyResponse {
+    /// G at `frequencies[k]`, outputs x inputs. Panics if `k` is out of range.
+    pub fn at(&self, k: usize) -> DMatrixView<'_, Complex<f64>> {
+        let (p, m) = self.shape;
+        DMatrixView::from_slice(&self.values[k * p * m..(k + 1) * p * m], p, m)
+    }
+
     /// The SISO channel from `input` to `output` along the frequencies, e.g. for [`bode`].
     /// Panics if either index is out of range.
     pub fn channel(&self, output: usize, input: usize) -> Vec<Complex<f64>> {
-        self.values.iter().map(|g| g[(output, input)]).collect()
+        (0..self.frequencies.len())
+            .map(|k| self.at(k)[(output, input)])
+            .collect()
     }
 }
 
 /// Frequency response by one orthogonal Hessenberg reduction A = Q H Q^T, then per frequency an
 /// O(n^2) LU factorization P L U = j omega I - H by Gaussian elimination with adjacent-row
-/// pivoting, and G = D + (C Q U^-1) (L^-1 P^T Q^T B). Allocates only the output matrices inside
-/// the frequency loop. Fails on bad shapes, non-finite data, or a frequency at an eigenvalue of A
+/// pivoting, and G = D + (C Q U^-1) (L^-1 P^T Q^T B). Allocates nothing inside the frequency
+/// loop. Fails on bad shapes, non-finite data, or a frequency at an eigenvalue of A
 /// ([`LinearError::Singular`]).
 pub fn frequency_response(
     a: &DMatrix<f64>,
@@ -52,16 +62,15 @@ pub fn frequency_response(
         a_norm: a.norm(),
     };
     let mut scratch = Scratch::new(a.nrows(), b.ncols(), c.nrows());
-    let values = frequencies_hz
-        .iter()
-        .map(|&f| {
-            factor_shifted(&form, TAU * f, &mut scratch)?;
-            solve_left(&form, &mut scratch);
-            Ok(output(&scratch, d))
-        })
-        .collect::<LinearResult<_>>()?;
+    let mut values = Vec::with_capacity(frequencies_hz.len() * d.len());
+    for &f in frequencies_hz {
+        factor_shifted(&form, TAU * f, &mut scratch)?;
+        solve_left(&form, &mut scratch);
+        push_output(&scratch, d, &mut values);
+    }
     Ok(FrequencyResponse {
         frequencies: frequencies_hz.to_vec(),
+        shape: d.shape(),
         values,
     })
 }
@@ -79,19 +88,18 @@ pub fn frequency_response_dense(
     validate(a, b, c, d, frequencies_hz)?;
     let (b, c, d) = (complexify(b), complexify(c), complexify(d));
     let a_norm = a.norm();
-    let values = frequencies_hz
-        .iter()
-        .map(|&f| {
-            let omega = TAU * f;
-            let shifted = DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| {
-                Complex::new(-a[(i, j)], if i == j { omega } else { 0.0 })
-            });
-            let x = solve_dense(shifted, &b, a_norm, omega)?;
-            Ok(output_map(&c, &x, &d))
-        })
-        .collect::<LinearResult<_>>()?;
+    let mut values = Vec::with_capacity(frequencies_hz.len() * d.len());
+    for &f in frequencies_hz {
+        let omega = TAU * f;
+        let shifted = DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| {
+            Complex::new(-a[(i, j)], if i == j { omega } else { 0.0 })
+        });
+        let x = solve_dense(shifted, &b, a_norm, omega)?;
+        values.extend_from_slice(output_map(&c, &x, &d).as_slice());
+    }
     Ok(FrequencyResponse {
         frequencies: frequencies_hz.to_vec(),
+        shape: d.shape(),
         values,
     })
 }
@@ -355,18 +363,20 @@ fn solve_left(form: &HessenbergForm, s: &mut Scratch) {
     }
 }
 
-/// G = D + Y Z, p x m, from the solved `s` (allocates only the result).
-fn output(s: &Scratch, d: &DMatrix<f64>) -> DMatrix<Complex<f64>> {
+/// Appends G = D + Y Z (p x m, column-major) from the solved `s` to `values`.
+fn push_output(s: &Scratch, d: &DMatrix<f64>, values: &mut Vec<Complex<f64>>) {
     let n = s.n;
-    DMatrix::from_fn(d.nrows(), d.ncols(), |r, c| {
-        let (y_re, y_im) = (&s.y_re[r * n..(r + 1) * n], &s.y_im[r * n..(r + 1) * n]);
+    for c in 0..d.ncols() {
         let (z_re, z_im) = (&s.z_re[c * n..(c + 1) * n], &s.z_im[c * n..(c + 1) * n]);
-        let mut g = Complex::new(d[(r, c)], 0.0);
-        for i in 0..n {
-            g += Complex::new(y_re[i], y_im[i]) * Complex::new(z_re[i], z_im[i]);
+        for r in 0..d.nrows() {
+            let (y_re, y_im) = (&s.y_re[r * n..(r + 1) * n], &s.y_im[r * n..(r + 1) * n]);
+            let mut g = Complex::new(d[(r, c)], 0.0);
+            for i in 0..n {
+                g += Complex::new(y_re[i], y_im[i]) * Complex::new(z_re[i], z_im[i]);
+            }
+            values.push(g);
         }
-        g
-    })
+    }
 }
 
 /// [`LinearError::Singular`] if `pivot` is negligible (see [`is_negligible_pivot`]).
