@@ -68,14 +68,15 @@ pub fn solve(l: &[f64], n: usize, b: &mut [f64], ncols: usize) {
 /// [`solve`] for one right-hand side, as axpys over contiguous rows: columns of L (rows of
 /// the stored L^T) forward, rows of L backward.
 fn solve_vector(l: &[f64], n: usize, b: &mut [f64]) {
+    // Reciprocals of the pivots depend on L only, so they stay off the chain through b.
     for i in 0..n {
-        b[i] /= l[i * n + i];
-        let x_i = b[i];
+        let x_i = b[i] * (1.0 / l[i * n + i]);
+        b[i] = x_i;
         axpy(-x_i, &l[i * n + i + 1..(i + 1) * n], &mut b[i + 1..]);
     }
     for i in (0..n).rev() {
-        b[i] /= l[i * n + i];
-        let x_i = b[i];
+        let x_i = b[i] * (1.0 / l[i * n + i]);
+        b[i] = x_i;
         axpy(-x_i, &l[i * n..i * n + i], &mut b[..i]);
     }
 }
