@@ -77,7 +77,7 @@ pub fn write_linear_model(dir: &Path, stem: &str, model: &LinearModel) -> Result
             }
         }
     }
-    let text = serde_json::to_string_pretty(&Value::Object(object)).map_err(|e| e.to_string())?;
+    let text = serde_json::to_string(&Value::Object(object)).map_err(|e| e.to_string())?;
     write_text(&dir.join(format!("{stem}.json")), &text)?;
     write_text(&dir.join(format!("{stem}.csv")), &csv)
 }

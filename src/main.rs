@@ -1,5 +1,5 @@
-//! `occupant`: generate model code from specs, simulate generated models, and evaluate their
-//! equations at a given state.
+//! `occupant`: generate model code from specs, simulate generated models, evaluate their
+//! equations at a given state, crash, linearize and estimate (the pipeline, by default).
 
 use std::path::{Path, PathBuf};
 
@@ -11,6 +11,7 @@ mod crash_cmd;
 mod eval;
 mod figures;
 mod linear_export;
+mod linearize_cmd;
 mod pipeline_cmd;
 mod simulate_cmd;
 
@@ -46,6 +47,8 @@ enum Command {
     Pipeline(pipeline_cmd::Args),
     /// The frontal crash, controlled and uncontrolled: CSV, SVG figures and a summary.
     Crash(crash_cmd::Args),
+    /// The LTI model about one instant of the controlled crash, as JSON and CSV.
+    Linearize(linearize_cmd::Args),
     /// Print M, k, Q_nc, qdd and the outputs at a state as JSON.
     Eval {
         /// The spec of the model (its generated code must be up to date).
@@ -73,6 +76,7 @@ fn main() -> ExitCode {
     let result = match command {
         Command::Pipeline(args) => pipeline_cmd::run(&args),
         Command::Crash(args) => crash_cmd::run(&args),
+        Command::Linearize(args) => linearize_cmd::run(&args),
         Command::Generate { specs, out, check } => generate(specs, &out, check),
         Command::Simulate(args) => simulate_cmd::run(&args),
         Command::Eval { spec, state } => eval::run(&spec, &state),

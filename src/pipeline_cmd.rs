@@ -78,6 +78,23 @@ impl Default for Args {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
+    let weights = NoiseWeights {
+        position: args.position_noise,
+        velocity: args.velocity_noise,
+        measurement: args.measurement_noise,
+    };
+    weights.validate().map_err(|e| e.to_string())?;
+    for (name, value) in [
+        ("sensor noise", args.sensor_noise),
+        ("initial error", args.initial_error),
+    ] {
+        if !(value >= 0.0 && value.is_finite()) {
+            return Err(format!(
+                "--{}: must be finite and >= 0, is {value}",
+                name.replace(' ', "-")
+            ));
+        }
+    }
     let out = &args.crash.out;
     let crash_args = crash_cmd::Args {
         case: Case::Both,
@@ -106,11 +123,6 @@ pub fn run(args: &Args) -> Result<(), String> {
     summary += &loop_summary(model, &margins)?;
     summary += &observability_summary(out, model, controlled)?;
 
-    let weights = NoiseWeights {
-        position: args.position_noise,
-        velocity: args.velocity_noise,
-        measurement: args.measurement_noise,
-    };
     let step = controlled.times()[1] - controlled.times()[0];
     let design =
         design_estimator(model, weights, Drift::Dropped, step).map_err(|e| e.to_string())?;

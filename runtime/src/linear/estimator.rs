@@ -39,6 +39,25 @@ impl Default for NoiseWeights {
     }
 }
 
+impl NoiseWeights {
+    /// Fails unless every weight is positive and finite.
+    pub fn validate(&self) -> LinearResult<()> {
+        for (what, value) in [
+            ("position noise intensity", self.position),
+            ("velocity noise intensity", self.velocity),
+            ("measurement noise", self.measurement),
+        ] {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(LinearError::Unsolvable {
+                    what: "Kalman design",
+                    reason: format!("the {what} must be positive and finite, is {value}"),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// A designed estimator: the LTI model, its Kalman gain and the sampled estimator dynamics.
 #[derive(Debug, Clone)]
 pub struct EstimatorDesign {
@@ -67,20 +86,9 @@ pub fn design_estimator(
     drift: Drift,
     step: f64,
 ) -> LinearResult<EstimatorDesign> {
+    weights.validate()?;
     let nx = model.nx();
     let nq = nx / 2;
-    for (what, value) in [
-        ("position noise intensity", weights.position),
-        ("velocity noise intensity", weights.velocity),
-        ("measurement noise", weights.measurement),
-    ] {
-        if !(value > 0.0 && value.is_finite()) {
-            return Err(LinearError::Unsolvable {
-                what: "Kalman design",
-                reason: format!("the {what} must be positive and finite, is {value}"),
-            });
-        }
-    }
     let w = DMatrix::from_fn(nx, nx, |i, j| match (i == j, i < nq) {
         (true, true) => weights.position,
         (true, false) => weights.velocity,

@@ -1,0 +1,64 @@
+//! `occupant linearize`: the LTI model (3) about one instant of the controlled crash, written as
+//! JSON and CSV: the paper's point x* = [q(t); 0] with w* = u* = 0, or (`--full-state`) the
+//! crash's whole state and inputs at t.
+
+use occupant_runtime::linear::{linearize, sample_at, LinearChannels};
+use occupant_runtime::Workspace;
+
+use crate::crash_cmd::{self, Case};
+use crate::linear_export::write_linear_model;
+
+#[derive(clap::Args, Clone)]
+pub struct Args {
+    #[command(flatten)]
+    crash: crash_cmd::Args,
+    /// Instant of the controlled crash (s, on its 0.1 ms sample grid).
+    #[arg(long, default_value_t = 0.04)]
+    time: f64,
+    /// Linearize about the crash's state and inputs at that instant instead of [q(t); 0].
+    #[arg(long)]
+    full_state: bool,
+}
+
+pub fn run(args: &Args) -> Result<(), String> {
+    let crash_args = crash_cmd::Args {
+        case: Case::Controlled,
+        ..args.crash.clone()
+    };
+    let crash = crash_cmd::execute(&crash_args)?;
+    let (system, run) = (&crash.system, &crash.cases[0].1);
+    let e = |e: occupant_runtime::Error| e.to_string();
+    let channels =
+        LinearChannels::by_name(system.info(), &["a_chest_x"], &["x_belt"]).map_err(e)?;
+    let k = sample_at(run, args.time).map_err(e)?;
+    let nq = system.info().nq();
+    let (qd, inputs) = if args.full_state {
+        (run.qd(k).to_vec(), run.inputs(k).to_vec())
+    } else {
+        (vec![0.0; nq], vec![0.0; system.info().nu()])
+    };
+    let mut ws = Workspace::new(system.info());
+    let model = linearize(
+        system,
+        &mut ws,
+        &channels,
+        args.time,
+        run.q(k),
+        &qd,
+        &inputs,
+    )
+    .map_err(e)?;
+    let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
+    write_linear_model(&args.crash.out, &stem, &model)?;
+    println!(
+        "linearized about t = {} s ({}): |f(x*, w*, u*)| = {:.3e}",
+        args.time,
+        if args.full_state {
+            "the crash's state and inputs"
+        } else {
+            "[q(t); 0], w* = u* = 0"
+        },
+        model.drift.norm()
+    );
+    Ok(())
+}

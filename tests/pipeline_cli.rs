@@ -1,0 +1,130 @@
+//! The main job and `linearize` through the `occupant` binary: the files they promise, the
+//! summary's sections and numbers that must parse, and bad input rejected with a message, a
+//! non-zero exit and no summary written. No Symbolica here (the binary only runs it for
+//! `generate`).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn occupant(args: &[&str], out: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_occupant"))
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs")
+}
+
+/// The number after `label` in `text`, e.g. the percentage in a table row.
+fn number_after(text: &str, label: &str) -> f64 {
+    let rest = &text[text
+        .find(label)
+        .unwrap_or_else(|| panic!("no '{label}' in:\n{text}"))..];
+    let rest = &rest[label.len()..];
+    let number: String = rest
+        .trim_start_matches(|c: char| !(c.is_ascii_digit() || c == '-'))
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == '-' || *c == 'e')
+        .collect();
+    number
+        .parse()
+        .unwrap_or_else(|_| panic!("'{number}' after '{label}'"))
+}
+
+#[test]
+fn pipeline_writes_every_artifact_and_a_consistent_summary() {
+    let out = scratch("pipeline");
+    let run = occupant(&["pipeline"], &out);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    for file in [
+        "uncontrolled.csv",
+        "controlled.csv",
+        "fig2_pulse.svg",
+        "fig4_crash.svg",
+        "linearization_scan.csv",
+        "linear_model.json",
+        "linear_model.csv",
+        "bode.csv",
+        "fig7_bode.svg",
+        "fig8_open_loop.svg",
+        "observability.csv",
+        "estimator.csv",
+        "fig10_estimator.svg",
+        "summary.md",
+    ] {
+        let path = out.join(file);
+        assert!(
+            std::fs::metadata(&path)
+                .map(|m| m.len() > 0)
+                .unwrap_or(false),
+            "{} missing or empty",
+            path.display()
+        );
+    }
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&run.stdout),
+        summary,
+        "screen and file differ"
+    );
+    // The scan has the paper's 15 operating points.
+    let scan = std::fs::read_to_string(out.join("linearization_scan.csv")).unwrap();
+    assert_eq!(scan.lines().count(), 16);
+    // The estimator rows: chest RMS error within the 15 %, EKF no worse.
+    let lti = number_after(&summary, "| LTI (paper) |");
+    let ekf = number_after(&summary, "| EKF |");
+    assert!(lti <= 15.0 && ekf <= lti, "LTI {lti} %, EKF {ekf} %");
+    let residual = number_after(&summary, "relative residual");
+    assert!(residual <= 1e-9, "Riccati residual {residual}");
+    // The linear model's JSON holds A (22 x 22) and the names.
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("linear_model.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["A"].as_array().unwrap().len(), 22);
+    assert_eq!(json["states"].as_array().unwrap().len(), 22);
+    assert_eq!(
+        json["outputs_z_y"],
+        serde_json::json!(["a_chest_x", "x_belt"])
+    );
+}
+
+#[test]
+fn bad_estimator_settings_fail_cleanly() {
+    let out = scratch("pipeline_bad");
+    let run = occupant(&["pipeline", "--measurement-noise=-1"], &out);
+    assert!(!run.status.success());
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.contains("measurement noise"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    // Rejected before anything ran or was written.
+    assert!(!out.exists(), "{} was created", out.display());
+}
+
+#[test]
+fn linearize_about_the_crash_state() {
+    let out = scratch("linearize");
+    let run = occupant(&["linearize", "--time", "0.05", "--full-state"], &out);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("linear_model_50.0ms.csv")).unwrap();
+    // 22 x 22 + 22 x 2 + 22 x 2 + 2 x 2 entries and the header.
+    assert_eq!(csv.lines().count(), 1 + 22 * 22 + 2 * 22 + 2 * 22 + 4);
+    // Off the sample grid: an error naming the setting.
+    let off = occupant(&["linearize", "--time", "0.05003"], &out);
+    assert!(!off.status.success());
+    assert!(String::from_utf8_lossy(&off.stderr).contains("operating time"));
+}
