@@ -79,14 +79,29 @@ pub fn state_jacobian_into(
     u: &[f64],
     out: &mut StateJacobian,
 ) -> Result<()> {
+    let mut qdd = std::mem::take(&mut ws.qdd);
+    let solved = forward_dynamics(system, ws, t, q, qd, u, &mut qdd)
+        .map(|()| state_jacobian_after_dynamics(system, ws, q, qd, u, &qdd, out));
+    ws.qdd = qdd;
+    solved
+}
+
+/// [`state_jacobian_into`] right after [`forward_dynamics`] at the same (`q`, `qd`, `u`) with
+/// the same `ws`, which then holds the Cholesky factor of M(q), and its result `qdd`: the
+/// forward dynamics are not repeated. Does not allocate.
+pub fn state_jacobian_after_dynamics(
+    system: &System,
+    ws: &mut Workspace,
+    q: &[f64],
+    qd: &[f64],
+    u: &[f64],
+    qdd: &[f64],
+    out: &mut StateJacobian,
+) {
     let (model, p) = (system.model(), system.params());
     let (nq, nu) = (ws.nq, ws.nu);
-    let mut qdd = std::mem::take(&mut ws.qdd);
-    let solved = forward_dynamics(system, ws, t, q, qd, u, &mut qdd);
-    ws.qdd = qdd;
-    solved?;
     model.force_jacobians(p, q, qd, u, &mut ws.df_dq, &mut ws.df_dqd, &mut ws.df_du);
-    model.mass_matrix_derivative(p, q, &ws.qdd, &mut ws.dma_dq);
+    model.mass_matrix_derivative(p, q, qdd, &mut ws.dma_dq);
     // One solve M X = [df/dq - d(M qdd)/dq, df/dqd, df/du] over all 2 nq + nu columns.
     let width = 2 * nq + nu;
     for i in 0..nq {
@@ -113,5 +128,4 @@ pub fn state_jacobian_into(
             b[(nq + i, j)] = row[2 * nq + j];
         }
     }
-    Ok(())
 }

@@ -22,11 +22,15 @@ mod simulate;
 mod system;
 mod trajectory;
 
-pub use dynamics::{forward_dynamics, state_jacobian, state_jacobian_into, StateJacobian};
+pub use dynamics::{
+    forward_dynamics, state_jacobian, state_jacobian_after_dynamics, state_jacobian_into,
+    StateJacobian,
+};
 pub use error::{Error, NamedValues, Result, SignalProblem};
 pub use inputs::{ConstantInputs, InputSource, TabulatedInputs};
 pub use integrate::{
     integrate, AbsoluteTolerance, DormandPrince, Method, Rk4, Rosenbrock, Stats, StepControl,
+    Structure,
 };
 pub use multibody_ode::MultibodyOde;
 pub use ode::OdeSystem;

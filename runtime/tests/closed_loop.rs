@@ -345,9 +345,10 @@ fn the_controller_needs_a_reference() {
 // Whole crashes: energy, forces, plausibility, tracking
 // ---------------------------------------------------------------------------------------------
 
-/// With the Dormand-Prince reference (the default Rosenbrock-W integrator at rtol 1e-5 closes
-/// the balance only to about 1e-5: the check is on the integrator's accuracy, and the energy
-/// accounts are as accurate as the motion).
+/// With the Dormand-Prince reference (the default Rosenbrock-W integrator at rtol 1e-5, with the
+/// accounts as quadratures by Simpson's rule on its steps, closes the balance only to about
+/// 2e-6: the check is on the integrator's accuracy, and the energy accounts are about as
+/// accurate as the motion).
 #[test]
 fn energy_balance_holds_over_whole_crashes() {
     let [uncontrolled, controlled] = reference_runs();
@@ -499,9 +500,11 @@ fn settling_ends_in_static_equilibrium_on_the_seat() {
             .unwrap()]
     });
     println!(
-        "settling: {} s dynamic (max speed {:.3} at its end), Newton equilibrium {}, residual \
-         acceleration {:.2e}, seat forces {seat:?} N (weight {weight:.0} N), belt force {:.2} N",
+        "settling: {} s dynamic ({:?}; max speed {:.3} at its end), Newton equilibrium {}, \
+         residual acceleration {:.2e}, seat forces {seat:?} N (weight {weight:.0} N), belt force \
+         {:.2} N",
         settling.duration,
+        settling.stats,
         settling.dynamic_max_speed,
         settling.equilibrium,
         settling.residual_acceleration,

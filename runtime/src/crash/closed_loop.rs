@@ -9,7 +9,8 @@
 //! - q, qd: the model's coordinates and velocities (m or rad, m/s or rad/s);
 //! - xi (m/s): the controller's integral of the tracking error, u = gain xi (constant for a
 //!   locked retractor);
-//! - three energy accounts (J), integrated with the motion so that they are as accurate as it.
+//! - three energy accounts (J), quadratures integrated with the motion so that they are about
+//!   as accurate as it.
 //!   The generated Q_nc(q, qd, u) is affine in the inputs, so it splits exactly into
 //!   Q_nc = Q_0 + Q_u + Q_w with Q_0 = Q_nc(q, qd, u = 0, w = 0) (dampers, contacts, belt
 //!   tensions and friction), Q_u = Q_nc(u, 0) - Q_0 (the belt actuator) and
@@ -26,17 +27,21 @@
 //! the state (u = clamp(gain xi) or the locked-retractor law of q and qd), so it is known before
 //! the accelerations and there is no algebraic loop. Then qdd by
 //! [`forward_dynamics`](crate::forward_dynamics), then (for the controller, or when asked) the
-//! outputs, which need qdd: z = -a_chest_x, e = a_ref - z, xi' from the anti-windup law. Then the
-//! three Q_nc evaluations for the energy accounts. Nothing allocates.
+//! outputs, which need qdd: z = -a_chest_x, e = a_ref - z, xi' from the anti-windup law
+//! ([`ClosedLoop::evaluate`]). The energy accounts' rates, the three Q_nc evaluations, are a
+//! separate step ([`ClosedLoop::powers`]): the accounts are quadratures
+//! ([`Structure`]), which the Rosenbrock-W integrator evaluates only at the ends and the
+//! midpoint of each step instead of at every stage. Nothing allocates.
 //!
-//! A settling loop may add a numerical drag -α M qd ([`ClosedLoop::with_drag`]); its power is
-//! part of D.
+//! A settling loop may add a numerical drag -α M qd ([`ClosedLoop::with_drag`]); its power
+//! α qd^T M qd = 2 α T is part of D.
 //!
 //! # Jacobian
 //!
 //! [`OdeSystem::jacobian`] gives the linearly implicit integrators dF/dx, exact except for the
 //! energy rows. The q rows are [0 I 0]; the qd rows are the model's state Jacobian
-//! ([`state_jacobian_into`]: dqdd/dq, dqdd/dqd at fixed inputs) plus dqdd/du du/dx through the
+//! ([`state_jacobian_after_dynamics`], reusing the forward dynamics of the latest evaluation
+//! when it was at the same point: dqdd/dq, dqdd/dqd at fixed inputs) plus dqdd/du du/dx through the
 //! belt-force law (u = gain xi, or k (s - s_lock) + c s' for the locked retractor; zero where
 //! it is clamped) and -α I for the drag. The xi row of the controller is de/dx with
 //! e = a_ref + a_chest_x, chain-ruled through qdd as in [`crate::linear::linearize`]: dy/dq +
@@ -49,10 +54,10 @@ use std::ops::Range;
 
 use occupant_generated::{InputKind, ModelInfo};
 
-use crate::dynamics::{forward_dynamics, state_jacobian_into, StateJacobian};
+use crate::dynamics::{forward_dynamics, state_jacobian_after_dynamics, StateJacobian};
 use crate::error::{ensure_len, Error, NamedValues, Result};
 use crate::naming::state_label;
-use crate::ode::OdeSystem;
+use crate::ode::{OdeSystem, Structure};
 use crate::system::{System, Workspace};
 
 use super::error::CrashError;
@@ -69,6 +74,9 @@ pub const CHEST_FORWARD_ACCELERATION_OUTPUT: &str = "a_chest_x";
 
 /// States after [q; qd]: xi, W_u, W_w, D.
 pub const EXTRA_STATES: usize = 4;
+
+/// The energy accounts W_u, W_w, D: the last extra states, quadratures.
+pub const ENERGY_ACCOUNTS: usize = 3;
 
 /// Names of the extra states in messages, in state order.
 const EXTRA_NAMES: [&str; EXTRA_STATES] = ["xi", "W_u", "W_w", "D"];
@@ -226,7 +234,7 @@ impl StateLayout {
     }
 }
 
-/// The scalar signals of one evaluation of the loop.
+/// The scalar signals of one evaluation of the loop's motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LoopSignals {
     /// Pulse w (m/s^2).
@@ -240,12 +248,18 @@ pub struct LoopSignals {
     pub z: f64,
     /// xi' (m/s^2): the tracking error after anti-windup; 0 for a locked retractor.
     pub xi_rate: f64,
-    /// Q_u · qd (W): power of the belt actuator.
-    pub power_belt: f64,
-    /// Q_w · qd (W): power of the pulse.
-    pub power_pulse: f64,
-    /// -Q_0 · qd (W): power into dampers, contacts and the belt.
-    pub power_dissipated: f64,
+}
+
+/// The rates of the energy accounts at one state (W).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Powers {
+    /// Q_u · qd: power of the belt actuator, the rate of W_u.
+    pub belt: f64,
+    /// Q_w · qd: power of the pulse, the rate of W_w.
+    pub pulse: f64,
+    /// -Q_0 · qd (plus the settling drag's α qd^T M qd): power into dampers, contacts and the
+    /// belt, the rate of D.
+    pub dissipated: f64,
 }
 
 /// An occupant model in the closed loop of pulse, restraint and (for the controller)
@@ -269,18 +283,24 @@ pub struct ClosedLoop<'s, 'a> {
     q_pulse: Vec<f64>,
     qdd: Vec<f64>,
     y: Vec<f64>,
+    /// The time (s) and [q; qd; xi] of the latest [`evaluate`](ClosedLoop::evaluate), whose
+    /// forward dynamics (qdd, the Cholesky factor of M in the workspace) and outputs the
+    /// Jacobian at the same point reuses: the integrator asks for it where it has just
+    /// evaluated F.
+    evaluated_at: f64,
+    evaluated_x: Vec<f64>,
     jacobian: JacobianBuffers,
 }
 
-/// Scratch for [`OdeSystem::jacobian`]: the model's state Jacobian and output Jacobians
-/// (row-major, ny x nq and ny x nu).
+/// Scratch for [`OdeSystem::jacobian`]: the model's state Jacobian, output Jacobians
+/// (row-major, ny x nq and ny x nu) and qdd without the settling drag.
 struct JacobianBuffers {
     state: StateJacobian,
     dy_dq: Vec<f64>,
     dy_dqd: Vec<f64>,
     dy_dqdd: Vec<f64>,
     dy_du: Vec<f64>,
-    y: Vec<f64>,
+    qdd: Vec<f64>,
 }
 
 impl<'s, 'a> ClosedLoop<'s, 'a> {
@@ -335,6 +355,8 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
             q_pulse: vec![0.0; nq],
             qdd: vec![0.0; nq],
             y: vec![0.0; info.ny()],
+            evaluated_at: f64::NAN,
+            evaluated_x: vec![0.0; 2 * nq + 1],
             jacobian: JacobianBuffers {
                 state: StateJacobian {
                     a: nalgebra::DMatrix::zeros(2 * nq, 2 * nq),
@@ -344,7 +366,7 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
                 dy_dqd: vec![0.0; info.ny() * nq],
                 dy_dqdd: vec![0.0; info.ny() * nq],
                 dy_du: vec![0.0; info.ny() * nu],
-                y: vec![0.0; info.ny()],
+                qdd: vec![0.0; nq],
             },
         })
     }
@@ -401,9 +423,22 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
         Ok(x)
     }
 
-    /// Evaluates the loop at time `t` (s) and state `x`; afterwards [`qdd`](Self::qdd) and
-    /// [`inputs`](Self::inputs) hold this evaluation's values, and [`outputs`](Self::outputs)
-    /// too when `with_outputs` is set or the restraint is the controller. Does not allocate.
+    /// The belt force u (N) and the pulse w (m/s^2) at time `t` (s) and state `x`.
+    fn belt_force_and_pulse(&self, t: f64, x: &[f64]) -> (f64, f64) {
+        let layout = self.layout;
+        let payout = self.channels.payout;
+        let u = self.restraint.belt_force(
+            x[layout.xi()],
+            x[payout] - self.lock_position,
+            x[layout.nq + payout],
+        );
+        (u, self.pulse.map_or(0.0, |pulse| pulse.w(t)))
+    }
+
+    /// Evaluates the loop's motion at time `t` (s) and state `x`; afterwards
+    /// [`qdd`](Self::qdd) and [`inputs`](Self::inputs) hold this evaluation's values, and
+    /// [`outputs`](Self::outputs) too when `with_outputs` is set or the restraint is the
+    /// controller. The energy accounts' rates are [`powers`](Self::powers). Does not allocate.
     pub fn evaluate(&mut self, t: f64, x: &[f64], with_outputs: bool) -> Result<LoopSignals> {
         let layout = self.layout;
         ensure_len("closed-loop state x", layout.dimension(), x.len())?;
@@ -411,11 +446,8 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
         let c = self.channels;
         let (q, qd) = (&x[layout.q()], &x[layout.qd()]);
         let xi = x[layout.xi()];
-        let w = self.pulse.map_or(0.0, |pulse| pulse.w(t));
+        let (u, w) = self.belt_force_and_pulse(t, x);
         let a_ref = self.reference.map_or(0.0, |r| r.value(t));
-        let u = self
-            .restraint
-            .belt_force(xi, q[c.payout] - self.lock_position, qd[c.payout]);
         self.inputs.fill(0.0);
         self.inputs[c.belt_force] = u;
         self.inputs[c.pulse] = w;
@@ -435,7 +467,32 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
         } else {
             (f64::NAN, 0.0)
         };
+        if self.drag > 0.0 {
+            for (a, v) in self.qdd.iter_mut().zip(qd) {
+                *a -= self.drag * v;
+            }
+        }
+        self.evaluated_at = t;
+        self.evaluated_x.copy_from_slice(&x[..=layout.xi()]);
+        Ok(LoopSignals {
+            w,
+            u,
+            a_ref,
+            z,
+            xi_rate,
+        })
+    }
 
+    /// The rates of the energy accounts at time `t` (s) and state `x`: Q_nc at no input, at
+    /// the belt force alone and at the pulse alone (see the module documentation), and the
+    /// settling drag's power from the kinetic energy. Does not allocate.
+    pub fn powers(&mut self, t: f64, x: &[f64]) -> Result<Powers> {
+        let layout = self.layout;
+        ensure_len("closed-loop state x", layout.dimension(), x.len())?;
+        let (model, p) = (self.system.model(), self.system.params());
+        let c = self.channels;
+        let (q, qd) = (&x[layout.q()], &x[layout.qd()]);
+        let (u, w) = self.belt_force_and_pulse(t, x);
         self.probe.fill(0.0);
         model.nonconservative_forces(p, q, qd, &self.probe, &mut self.q_passive);
         self.probe[c.belt_force] = u;
@@ -444,35 +501,20 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
         self.probe[c.pulse] = w;
         model.nonconservative_forces(p, q, qd, &self.probe, &mut self.q_pulse);
         let (mut passive, mut belt, mut pulse) = (0.0, 0.0, 0.0);
-        if self.drag > 0.0 {
-            // The workspace holds the Cholesky factor L of M (lower triangle), so
-            // qd^T M qd = |L^T qd|^2.
-            let (n, l) = (layout.nq, &self.workspace.mass);
-            let mut metric = 0.0;
-            for i in 0..n {
-                let lt_qd: f64 = (i..n).map(|j| l[j * n + i] * qd[j]).sum();
-                metric += lt_qd * lt_qd;
-            }
-            for (a, v) in self.qdd.iter_mut().zip(qd) {
-                *a -= self.drag * v;
-            }
-            passive -= self.drag * metric;
-        }
         let forces = self.q_passive.iter().zip(&self.q_belt).zip(&self.q_pulse);
         for (((&q0, &qu), &qw), &v) in forces.zip(qd) {
             passive += q0 * v;
             belt += (qu - q0) * v;
             pulse += (qw - q0) * v;
         }
-        Ok(LoopSignals {
-            w,
-            u,
-            a_ref,
-            z,
-            xi_rate,
-            power_belt: belt,
-            power_pulse: pulse,
-            power_dissipated: -passive,
+        if self.drag > 0.0 {
+            // qd^T M qd = 2 T.
+            passive -= self.drag * 2.0 * model.energy(p, q, qd)[0];
+        }
+        Ok(Powers {
+            belt,
+            pulse,
+            dissipated: -passive,
         })
     }
 
@@ -498,6 +540,20 @@ impl OdeSystem for ClosedLoop<'_, '_> {
     }
 
     fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<()> {
+        self.rhs_without_quadratures(t, x, dxdt)?;
+        let rates = &mut dxdt[self.layout.work_belt()..];
+        self.quadrature_rates(t, x, rates)
+    }
+
+    /// q' = qd, and the energy accounts are quadratures.
+    fn structure(&self) -> Structure {
+        Structure {
+            second_order: self.layout.nq,
+            quadratures: ENERGY_ACCOUNTS,
+        }
+    }
+
+    fn rhs_without_quadratures(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<()> {
         let layout = self.layout;
         ensure_len(
             "closed-loop derivative dx/dt",
@@ -508,9 +564,14 @@ impl OdeSystem for ClosedLoop<'_, '_> {
         dxdt[layout.q()].copy_from_slice(&x[layout.qd()]);
         dxdt[layout.qd()].copy_from_slice(&self.qdd);
         dxdt[layout.xi()] = signals.xi_rate;
-        dxdt[layout.work_belt()] = signals.power_belt;
-        dxdt[layout.work_pulse()] = signals.power_pulse;
-        dxdt[layout.dissipated()] = signals.power_dissipated;
+        Ok(())
+    }
+
+    /// [W_u', W_w', D'] = [`powers`](ClosedLoop::powers).
+    fn quadrature_rates(&mut self, t: f64, x: &[f64], rates: &mut [f64]) -> Result<()> {
+        ensure_len("energy account rates", ENERGY_ACCOUNTS, rates.len())?;
+        let powers = self.powers(t, x)?;
+        rates.copy_from_slice(&[powers.belt, powers.pulse, powers.dissipated]);
         Ok(())
     }
 
@@ -525,19 +586,23 @@ impl OdeSystem for ClosedLoop<'_, '_> {
         let (q, qd) = (&x[layout.q()], &x[layout.qd()]);
         let xi = x[layout.xi()];
         let (payout, rate) = (q[c.payout] - self.lock_position, qd[c.payout]);
-        self.inputs.fill(0.0);
-        self.inputs[c.belt_force] = self.restraint.belt_force(xi, payout, rate);
-        self.inputs[c.pulse] = self.pulse.map_or(0.0, |pulse| pulse.w(t));
+        if !(self.evaluated_at == t && self.evaluated_x[..] == x[..=layout.xi()]) {
+            self.evaluate(t, x, false)?;
+        }
         let buffers = &mut self.jacobian;
-        state_jacobian_into(
+        // The model's qdd: without the drag.
+        for ((a, &ad), &v) in buffers.qdd.iter_mut().zip(&self.qdd).zip(qd) {
+            *a = ad + self.drag * v;
+        }
+        state_jacobian_after_dynamics(
             self.system,
             &mut self.workspace,
-            t,
             q,
             qd,
             &self.inputs,
+            &buffers.qdd,
             &mut buffers.state,
-        )?;
+        );
         // du/dx: nonzero in the columns of xi, the payout and its rate.
         let [du_dxi, du_ds, du_dsd] = belt_force_gradient(self.restraint, xi, payout, rate);
         let du_dx = [
@@ -560,11 +625,10 @@ impl OdeSystem for ClosedLoop<'_, '_> {
             jacobian[i * n + i] -= self.drag;
         }
         if self.restraint.is_controlled() {
-            // The chest output and its Jacobians at qdd of the state Jacobian's point.
-            let qdd = &self.workspace.qdd;
-            model.outputs(p, q, qd, qdd, &self.inputs, &mut buffers.y);
+            // The chest output (from the evaluation at this point) and its Jacobians.
+            let qdd = &buffers.qdd;
             let a_ref = self.reference.map_or(0.0, |r| r.value(t));
-            let error = a_ref + buffers.y[c.chest_forward_acceleration];
+            let error = a_ref + self.y[c.chest_forward_acceleration];
             if self.restraint.integrator_rate(xi, error) != 0.0 || error == 0.0 {
                 model.output_jacobians(
                     p,

@@ -25,8 +25,8 @@ pub use cfc::{
     MIN_FILTER_SAMPLES,
 };
 pub use closed_loop::{
-    Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
-    BELT_PAYOUT_COORDINATE, CHEST_FORWARD_ACCELERATION_OUTPUT, EXTRA_STATES,
+    Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, Powers, StateLayout,
+    BELT_PAYOUT_COORDINATE, CHEST_FORWARD_ACCELERATION_OUTPUT, ENERGY_ACCOUNTS, EXTRA_STATES,
 };
 pub use error::{CrashError, PulseFileProblem, Result, SeriesProblem};
 pub use injury::{

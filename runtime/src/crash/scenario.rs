@@ -36,16 +36,17 @@
 //! Rosenbrock-W method ROS34PW2 with the loop's analytic Jacobian
 //! ([`ClosedLoop`]'s [`OdeSystem::jacobian`](crate::OdeSystem::jacobian)), one Jacobian for up
 //! to 4 steps, interpolating the output times (0.1 ms) instead of landing on them. The crash
-//! ([`default_integrator`]) runs at rtol 1e-5 and atol 1e-7 on every component (m, rad, m/s,
-//! rad/s, J), steps down to 1e-14 s; the settling phase at rtol 1e-3 and atol 1e-5, since
+//! ([`default_integrator`]) runs at rtol 1e-5 and atol 1e-7 on every component but the energy
+//! accounts (m, rad, m/s, rad/s), steps down to 1e-14 s; the settling phase at rtol 1e-3 and atol 1e-5, since
 //! Newton's method ends it. The tolerances come from a tolerance study of the chest
 //! acceleration against Dormand-Prince 5(4) at rtol 1e-7 (the former default; the test
 //! `tolerance_study` in `runtime/tests/closed_loop.rs`, figures in the README): at the default
-//! the chest resultant is within 4e-3 g (largest difference) / 3e-4 g (RMS) of it in the
-//! uncontrolled crash and 7e-2 g / 2.4e-3 g in the controlled one, peak and a3ms within 1e-3 g.
-//! The energy balance then closes to 5e-7 and 9e-6 (Dormand-Prince at rtol 1e-7, still
-//! available as [`Method::DormandPrince`], to 5e-12 and 3e-9).
-
+//! the chest resultant is within 3.5e-3 g (largest difference) / 2.6e-4 g (RMS) of it in the
+//! uncontrolled crash and 4.1e-2 g / 1.6e-3 g in the controlled one, peak and a3ms within
+//! 1e-3 g. The energy accounts are quadratures of the loop (Simpson's rule on each step, see
+//! [`ClosedLoop`]); the energy balance then closes to 1.2e-6 and 2.4e-6 (Dormand-Prince at
+//! rtol 1e-7, still available as [`Method::DormandPrince`], to 5e-12 and 3e-9).
+//!
 //! # Criteria and checks
 //!
 //! Chest resultant after CFC 180 with its peak and a3ms (cumulative and single window), the

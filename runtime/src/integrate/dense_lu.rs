@@ -1,13 +1,15 @@
-//! In-place LU factorization with partial pivoting of the iteration matrix s I - J of the
-//! linearly implicit methods: dense, row-major, allocated once.
+//! In-place LU factorization with partial pivoting of a small dense matrix: row-major,
+//! allocated once.
 
-/// The factors L U = P (s I - J) of an n x n matrix, row-major: U on and above the diagonal, the
+/// The factors L U = P A of an n x n matrix A, row-major: U on and above the diagonal, the
 /// multipliers of L (unit diagonal) below it.
 pub(super) struct DenseLu {
     n: usize,
     lu: Vec<f64>,
     /// Row swapped with row k at elimination step k.
     pivots: Vec<usize>,
+    /// 1 / U_kk: the solves multiply instead of dividing on their chain of dependent updates.
+    inverse_pivots: Vec<f64>,
 }
 
 impl DenseLu {
@@ -16,19 +18,20 @@ impl DenseLu {
             n,
             lu: vec![0.0; n * n],
             pivots: vec![0; n],
+            inverse_pivots: vec![0.0; n],
         }
     }
 
-    /// Factors `shift` I - `jacobian` (row-major n x n). Returns false when a pivot is zero or
-    /// not finite: the matrix is singular to working precision (the factors are then unusable).
-    pub fn factor_shifted(&mut self, shift: f64, jacobian: &[f64]) -> bool {
+    /// The matrix A to fill (row-major n x n) before [`factor`](Self::factor).
+    pub fn matrix_mut(&mut self) -> &mut [f64] {
+        &mut self.lu
+    }
+
+    /// Factors the matrix filled in through [`matrix_mut`](Self::matrix_mut) in place. Returns
+    /// false when a pivot is zero or not finite: A is singular to working precision (the
+    /// factors are then unusable).
+    pub fn factor(&mut self) -> bool {
         let n = self.n;
-        for (l, &j) in self.lu.iter_mut().zip(jacobian) {
-            *l = -j;
-        }
-        for i in 0..n {
-            self.lu[i * n + i] += shift;
-        }
         for k in 0..n {
             let pivot_row = (k..n)
                 .max_by(|&a, &b| {
@@ -47,10 +50,12 @@ impl DenseLu {
             if pivot == 0.0 || !pivot.is_finite() {
                 return false;
             }
+            let inverse = 1.0 / pivot;
+            self.inverse_pivots[k] = inverse;
             let (upper, lower) = self.lu.split_at_mut((k + 1) * n);
             let row_k = &upper[k * n + k + 1..(k + 1) * n];
             for row in lower.chunks_exact_mut(n) {
-                let factor = row[k] / pivot;
+                let factor = row[k] * inverse;
                 row[k] = factor;
                 if factor != 0.0 {
                     for (r, &u) in row[k + 1..].iter_mut().zip(row_k) {
@@ -62,26 +67,33 @@ impl DenseLu {
         true
     }
 
-    /// Solves (s I - J) y = b in place of `b` with the factors of the last successful
-    /// [`factor_shifted`](Self::factor_shifted).
+    /// Solves A y = b in place of `b` (length n) with the factors of the last successful
+    /// [`factor`](Self::factor). Column by column (axpy), not by dot products: the updates of
+    /// one column are independent, where a dot product is a chain of dependent additions.
     pub fn solve(&self, b: &mut [f64]) {
         let n = self.n;
         for k in 0..n {
             b.swap(k, self.pivots[k]);
         }
-        for i in 0..n {
-            let row = &self.lu[i * n..i * n + i];
-            let sum: f64 = row.iter().zip(&b[..i]).map(|(l, y)| l * y).sum();
-            b[i] -= sum;
+        for k in 0..n {
+            let y = b[k];
+            if y != 0.0 {
+                for (bi, row) in b[k + 1..]
+                    .iter_mut()
+                    .zip(self.lu[(k + 1) * n..].chunks_exact(n))
+                {
+                    *bi -= row[k] * y;
+                }
+            }
         }
-        for i in (0..n).rev() {
-            let row = &self.lu[i * n..(i + 1) * n];
-            let sum: f64 = row[i + 1..]
-                .iter()
-                .zip(&b[i + 1..])
-                .map(|(u, y)| u * y)
-                .sum();
-            b[i] = (b[i] - sum) / row[i];
+        for k in (0..n).rev() {
+            b[k] *= self.inverse_pivots[k];
+            let y = b[k];
+            if y != 0.0 {
+                for (bi, row) in b[..k].iter_mut().zip(self.lu.chunks_exact(n)) {
+                    *bi -= row[k] * y;
+                }
+            }
         }
     }
 }

@@ -5,12 +5,14 @@
 mod adaptive;
 mod dense_lu;
 mod dormand_prince;
+mod iteration_matrix;
 mod jacobian;
 mod rk4;
 mod rosenbrock;
 mod tableau;
 mod w_tableau;
 
+pub use crate::ode::Structure;
 pub use adaptive::{AbsoluteTolerance, StepControl};
 pub use dormand_prince::DormandPrince;
 pub use rk4::Rk4;
@@ -38,8 +40,12 @@ pub struct Stats {
     pub accepted_steps: usize,
     /// Steps tried and thrown away by the error control.
     pub rejected_steps: usize,
-    /// Evaluations of the right-hand side (finite-difference Jacobians included).
+    /// Evaluations of the right-hand side, whole or without the quadratures
+    /// (finite-difference Jacobians included).
     pub rhs_evaluations: usize,
+    /// Evaluations of the quadratures' rates alone (Rosenbrock on a system with quadratures,
+    /// at the steps' midpoints).
+    pub quadrature_evaluations: usize,
     /// Jacobians evaluated (Rosenbrock), by the system or by finite differences.
     pub jacobian_evaluations: usize,
     /// LU factorizations of the iteration matrix (Rosenbrock).
@@ -155,14 +161,62 @@ fn evaluate<S: OdeSystem + ?Sized>(
     check_state(ode, t, x)?;
     stats.rhs_evaluations += 1;
     ode.rhs(t, x, dxdt)?;
-    if dxdt.iter().all(|v| v.is_finite()) {
+    check_rates(ode, t, x, dxdt, 0)
+}
+
+/// The first `len` components of `dxdt = F(t, x)` for a finite `x`, failing on a non-finite
+/// result among them: [`OdeSystem::rhs_without_quadratures`] when `len` leaves quadratures
+/// out, else [`OdeSystem::rhs`].
+fn evaluate_without_quadratures<S: OdeSystem + ?Sized>(
+    ode: &mut S,
+    t: f64,
+    x: &[f64],
+    dxdt: &mut [f64],
+    len: usize,
+    stats: &mut Stats,
+) -> Result<()> {
+    check_state(ode, t, x)?;
+    stats.rhs_evaluations += 1;
+    if len < x.len() {
+        ode.rhs_without_quadratures(t, x, dxdt)?;
+    } else {
+        ode.rhs(t, x, dxdt)?;
+    }
+    check_rates(ode, t, x, &dxdt[..len], 0)
+}
+
+/// The quadratures' rates ([`OdeSystem::quadrature_rates`], the last `rates.len()` components
+/// of F) for a finite `x`, failing on a non-finite result.
+fn evaluate_quadratures<S: OdeSystem + ?Sized>(
+    ode: &mut S,
+    t: f64,
+    x: &[f64],
+    rates: &mut [f64],
+    stats: &mut Stats,
+) -> Result<()> {
+    check_state(ode, t, x)?;
+    stats.quadrature_evaluations += 1;
+    ode.quadrature_rates(t, x, rates)?;
+    check_rates(ode, t, x, rates, x.len() - rates.len())
+}
+
+/// Fails with [`Error::NonFiniteDerivative`] unless every rate is finite; `rates` are the
+/// components from `first` on.
+fn check_rates<S: OdeSystem + ?Sized>(
+    ode: &S,
+    t: f64,
+    x: &[f64],
+    rates: &[f64],
+    first: usize,
+) -> Result<()> {
+    if rates.iter().all(|v| v.is_finite()) {
         return Ok(());
     }
-    let bad = dxdt
+    let bad = rates
         .iter()
         .enumerate()
         .filter(|(_, v)| !v.is_finite())
-        .map(|(i, &v)| (format!("d/dt {}", ode.component_name(i)), v))
+        .map(|(i, &v)| (format!("d/dt {}", ode.component_name(first + i)), v))
         .collect();
     Err(Error::NonFiniteDerivative {
         t,

@@ -1,14 +1,21 @@
 //! Adaptive linearly implicit Rosenbrock-W integration (ROS34PW2, [`super::w_tableau`]) for
 //! stiff systems, with the system's Jacobian (or forward differences) kept over several steps,
 //! and cubic Hermite dense output: steps do not land on the output times but are interpolated
-//! there, and land only on the last one.
+//! there, and land only on the last one. The system's [`Structure`] shapes the work: the linear
+//! solves eliminate the positions of a second-order system ([`IterationMatrix`]), and
+//! quadratures are not integrated through the stages but by Simpson's rule on each accepted
+//! step, from their rates at both ends (the ends' full evaluations of F) and at the dense
+//! output's midpoint: order 4, above the method's 3, for one evaluation of the rates alone per
+//! step instead of four with every stage. They do not enter the error control.
 
 use super::adaptive::{check_budget, StepControl, StepSize, Tolerance};
-use super::dense_lu::DenseLu;
+use super::iteration_matrix::IterationMatrix;
 use super::w_tableau::{Transformed, ROS34PW2, STAGES};
-use super::{evaluate, jacobian, Advance, Stats};
+use super::{
+    evaluate, evaluate_quadratures, evaluate_without_quadratures, jacobian, Advance, Stats,
+};
 use crate::error::{Error, Result};
-use crate::ode::OdeSystem;
+use crate::ode::{OdeSystem, Structure};
 
 /// Settings of the adaptive Rosenbrock-W method ROS34PW2.
 #[derive(Debug, Clone, PartialEq)]
@@ -56,13 +63,16 @@ pub(super) struct Stepper {
     jacobian: Vec<f64>,
     jacobian_age: Option<usize>,
     /// The factors of I / (h γ) - W and the h they were made for (NaN when stale).
-    lu: DenseLu,
+    lu: IterationMatrix,
     lu_step: f64,
-    /// Stage increments u_i, a stage state and its F, the new state.
+    /// Stage increments u_i, a stage state and its F, the new state (all of length n; the
+    /// stages use the first `lu.len()` components, the others are quadratures).
     u: [Vec<f64>; STAGES],
     stage_x: Vec<f64>,
     stage_f: Vec<f64>,
     x_new: Vec<f64>,
+    /// The quadratures' rates at the midpoint of the step.
+    midpoint_rates: Vec<f64>,
 }
 
 impl Stepper {
@@ -84,6 +94,15 @@ impl Stepper {
                 requirement: "must be at least 1",
             });
         }
+        let structure = ode.structure();
+        if 2 * structure.second_order + structure.quadratures > n {
+            return Err(Error::InvalidSetting {
+                name: "structure (2 second_order + quadratures)".to_owned(),
+                value: (2 * structure.second_order + structure.quadratures) as f64,
+                requirement: "must not exceed the system's dimension",
+            });
+        }
+        let Structure { quadratures, .. } = structure;
         let method = ROS34PW2.transformed();
         let mut f = vec![0.0; n];
         evaluate(ode, t0, x0, &mut f, stats)?;
@@ -107,12 +126,13 @@ impl Stepper {
             f,
             jacobian: vec![0.0; n * n],
             jacobian_age: None,
-            lu: DenseLu::new(n),
+            lu: IterationMatrix::new(n, structure),
             lu_step: f64::NAN,
             u: std::array::from_fn(|_| vec![0.0; n]),
             stage_x,
             stage_f,
             x_new: vec![0.0; n],
+            midpoint_rates: vec![0.0; quadratures],
         })
     }
 
@@ -143,12 +163,15 @@ impl Stepper {
         let m = &self.method;
         if self.lu_step != h {
             stats.factorizations += 1;
-            if !self.lu.factor_shifted(1.0 / (h * m.gamma), &self.jacobian) {
+            if !self.lu.factor(1.0 / (h * m.gamma), &self.jacobian) {
                 self.lu_step = f64::NAN;
                 return Ok(f64::NAN);
             }
             self.lu_step = h;
         }
+        // The stages on the components before the quadratures; the quadratures keep their
+        // values in the stage states and in x_new (their rates do not depend on them).
+        let len = self.lu.len();
         for i in 0..STAGES {
             let (done, rest) = self.u.split_at_mut(i);
             let u_i = &mut rest[0];
@@ -158,18 +181,18 @@ impl Stepper {
                 self.stage_x.copy_from_slice(&self.x);
                 for (a, u_j) in m.a[i].iter().zip(done.iter()) {
                     if *a != 0.0 {
-                        for (s, d) in self.stage_x.iter_mut().zip(u_j) {
+                        for (s, d) in self.stage_x[..len].iter_mut().zip(u_j) {
                             *s += a * d;
                         }
                     }
                 }
                 let t = self.t + m.nodes[i] * h;
-                evaluate(ode, t, &self.stage_x, u_i, stats)?;
+                evaluate_without_quadratures(ode, t, &self.stage_x, u_i, len, stats)?;
             }
             for (c, u_j) in m.c[i].iter().zip(done.iter()) {
                 let c = c / h;
                 if c != 0.0 {
-                    for (r, d) in u_i.iter_mut().zip(u_j) {
+                    for (r, d) in u_i[..len].iter_mut().zip(u_j) {
                         *r += c * d;
                     }
                 }
@@ -178,7 +201,7 @@ impl Stepper {
         }
         self.x_new.copy_from_slice(&self.x);
         for (mi, u_i) in m.m.iter().zip(&self.u) {
-            for (x, d) in self.x_new.iter_mut().zip(u_i) {
+            for (x, d) in self.x_new[..len].iter_mut().zip(u_i) {
                 *x += mi * d;
             }
         }
@@ -190,7 +213,7 @@ impl Stepper {
         let error = &mut self.stage_x;
         error.fill(0.0);
         for (e, u_i) in m.e.iter().zip(&self.u) {
-            for (r, d) in error.iter_mut().zip(u_i) {
+            for (r, d) in error[..len].iter_mut().zip(u_i) {
                 *r += e * d;
             }
         }
@@ -199,7 +222,37 @@ impl Stepper {
         let error = &self.stage_x;
         Ok(self
             .tolerance
-            .error_norm(&self.x, &self.x_new, |k| scale * error[k]))
+            .error_norm(&self.x[..len], &self.x_new[..len], |k| scale * error[k]))
+    }
+
+    /// Simpson's rule for the quadratures over the accepted step from the current state to
+    /// `x_new` at `t_new` (s), with F at both ends in `f` and `stage_f` and the rates at the
+    /// midpoint of the cubic Hermite interpolant; writes them into `x_new`.
+    fn integrate_quadratures<S: OdeSystem + ?Sized>(
+        &mut self,
+        ode: &mut S,
+        t_new: f64,
+        stats: &mut Stats,
+    ) -> Result<()> {
+        let len = self.lu.len();
+        if len == self.x.len() {
+            return Ok(());
+        }
+        let h = t_new - self.t;
+        let (x0, f0, x1, f1) = (&self.x, &self.f, &self.x_new, &self.stage_f);
+        // The Hermite interpolant at θ = 1/2; the quadratures' entries do not matter.
+        let midpoint = &mut self.stage_x;
+        midpoint.copy_from_slice(x0);
+        for (i, m) in midpoint[..len].iter_mut().enumerate() {
+            *m = 0.5 * (x0[i] + x1[i]) + 0.125 * h * (f0[i] - f1[i]);
+        }
+        let t_mid = self.t + 0.5 * h;
+        evaluate_quadratures(ode, t_mid, midpoint, &mut self.midpoint_rates, stats)?;
+        for (k, &mid) in self.midpoint_rates.iter().enumerate() {
+            let i = len + k;
+            self.x_new[i] = x0[i] + h / 6.0 * (f0[i] + 4.0 * mid + f1[i]);
+        }
+        Ok(())
     }
 
     /// Steps until the current time reaches `t_end` (<= `t_final`).
@@ -224,6 +277,7 @@ impl Stepper {
                 let t_new = if lands { self.t_final } else { self.t + h };
                 // F at the new state: the dense output's and the next step's first stage.
                 evaluate(ode, t_new, &self.x_new, &mut self.stage_f, stats)?;
+                self.integrate_quadratures(ode, t_new, stats)?;
                 self.last.t0 = self.t;
                 self.last.h = t_new - self.t;
                 std::mem::swap(&mut self.last.x0, &mut self.x);

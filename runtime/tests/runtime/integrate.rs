@@ -3,7 +3,8 @@
 
 use occupant_runtime::{
     integrate, simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Error, Method,
-    MultibodyOde, OdeSystem, Result, Rk4, Rosenbrock, SimulationSettings, StepControl, System,
+    MultibodyOde, OdeSystem, Result, Rk4, Rosenbrock, SimulationSettings, StepControl, Structure,
+    System,
 };
 
 use crate::models::double_pendulum::DoublePendulum;
@@ -519,4 +520,88 @@ fn rosenbrock_matches_a_tight_dormand_prince_on_stiff_van_der_pol() {
     println!("Dormand-Prince {dp_stats:?}; Rosenbrock {stats:?}, worst difference {worst:.2e}");
     assert!(worst < 1e-4, "worst difference {worst}");
     assert!(stats.accepted_steps < dp_stats.accepted_steps);
+}
+
+/// A damped oscillator x'' = -x - 0.1 x' with the quadrature E' = x^2 (E = ∫ x^2), declared
+/// as [`Structure`] or not. The eliminated positions change only round-off; Simpson's rule
+/// for the quadrature leaves E about as accurate as x (against a tight Dormand-Prince), with
+/// one evaluation of its rate alone per step and none in the stages.
+#[test]
+fn rosenbrock_with_structure_eliminates_positions_and_integrates_quadratures() {
+    struct Damped {
+        structured: bool,
+    }
+    impl OdeSystem for Damped {
+        fn dimension(&self) -> usize {
+            3
+        }
+        fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<()> {
+            self.rhs_without_quadratures(t, x, dxdt)?;
+            dxdt[2] = x[0] * x[0];
+            Ok(())
+        }
+        fn rhs_without_quadratures(&mut self, _t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<()> {
+            dxdt[0] = x[1];
+            dxdt[1] = -x[0] - 0.1 * x[1];
+            Ok(())
+        }
+        fn quadrature_rates(&mut self, _t: f64, x: &[f64], rates: &mut [f64]) -> Result<()> {
+            rates[0] = x[0] * x[0];
+            Ok(())
+        }
+        fn jacobian(&mut self, _t: f64, x: &[f64], jacobian: &mut [f64]) -> Result<bool> {
+            jacobian.copy_from_slice(&[0.0, 1.0, 0.0, -1.0, -0.1, 0.0, 2.0 * x[0], 0.0, 0.0]);
+            Ok(true)
+        }
+        fn structure(&self) -> Structure {
+            if self.structured {
+                Structure {
+                    second_order: 1,
+                    quadratures: 1,
+                }
+            } else {
+                Structure::default()
+            }
+        }
+    }
+    let times: Vec<f64> = (0..=50).map(|k| 0.2 * k as f64).collect();
+    let solve = |method: &Method, structured: bool| {
+        let mut x = [1.0, 0.0, 0.0];
+        let stats = integrate(
+            &mut Damped { structured },
+            method,
+            &times,
+            &mut x,
+            |_, _| Ok(()),
+        )
+        .unwrap();
+        (x, stats)
+    };
+    let (reference, _) = solve(
+        &Method::DormandPrince(DormandPrince {
+            rtol: 1e-12,
+            atol: AbsoluteTolerance::Uniform(1e-14),
+            ..DormandPrince::default()
+        }),
+        false,
+    );
+    let method = rosenbrock(1e-6, 1e-9);
+    let (plain, plain_stats) = solve(&method, false);
+    let (structured, stats) = solve(&method, true);
+    let error = |x: [f64; 3], i: usize| (x[i] - reference[i]).abs();
+    println!(
+        "plain {plain_stats:?}: errors {:.1e} {:.1e}; structured {stats:?}: errors {:.1e} {:.1e}",
+        error(plain, 0),
+        error(plain, 2),
+        error(structured, 0),
+        error(structured, 2)
+    );
+    assert!(error(plain, 0) < 1e-4 && error(structured, 0) < 1e-4);
+    assert!(
+        error(structured, 2) < 1e-4,
+        "quadrature error {}",
+        error(structured, 2)
+    );
+    assert_eq!(stats.quadrature_evaluations, stats.accepted_steps);
+    assert_eq!(plain_stats.quadrature_evaluations, 0);
 }
