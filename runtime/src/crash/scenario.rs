@@ -36,15 +36,16 @@
 //! Rosenbrock-W method ROS34PW2 with the loop's analytic Jacobian
 //! ([`ClosedLoop`]'s [`OdeSystem::jacobian`](crate::OdeSystem::jacobian)), one Jacobian for up
 //! to 4 steps, interpolating the output times (0.1 ms) instead of landing on them. The crash
-//! ([`default_integrator`]) runs at rtol 1e-5 and atol 1e-7 on every component but the energy
-//! accounts (m, rad, m/s, rad/s), steps down to 1e-14 s; the settling phase at rtol 1e-3 and atol 1e-5, since
-//! Newton's method ends it. The tolerances come from a tolerance study of the chest
-//! acceleration against Dormand-Prince 5(4) at rtol 1e-7 (the former default; the test
-//! `tolerance_study` in `runtime/tests/closed_loop.rs`, figures in the README): at the default
-//! the chest resultant is within 3.5e-3 g (largest difference) / 2.6e-4 g (RMS) of it in the
-//! uncontrolled crash and 4.1e-2 g / 1.6e-3 g in the controlled one, peak and a3ms within
-//! 1e-3 g. The energy accounts are quadratures of the loop (Simpson's rule on each step, see
-//! [`ClosedLoop`]); the energy balance then closes to 1.2e-6 and 2.4e-6 (Dormand-Prince at
+//! ([`default_integrator`]) runs at rtol 4e-5 and atol 1e-7 on every component but the energy
+//! accounts (m, rad, m/s, rad/s), steps down to 1e-14 s; the settling phase at rtol 1e-3 and
+//! atol 1e-5, since Newton's method ends it. The tolerances come from a tolerance study of the
+//! chest acceleration against Dormand-Prince 5(4) at rtol 1e-7 (the test `tolerance_study` in
+//! `runtime/tests/closed_loop.rs`, figures in the README): at the default the injury criteria
+//! (CFC 180 peak and a3ms) are within 1e-3 g of it, the unfiltered chest resultant within
+//! 0.04 g (largest difference) / 1e-3 g (RMS) in the uncontrolled crash and 0.4 g / 0.012 g in
+//! the controlled one, the largest differences at the belt's slip reversals and the contact
+//! switches. The energy accounts are quadratures of the loop (Simpson's rule on each step, see
+//! [`ClosedLoop`]); the energy balance then closes to about 2e-6 and 7e-6 (Dormand-Prince at
 //! rtol 1e-7, still available as [`Method::DormandPrince`], to 5e-12 and 3e-9).
 //!
 //! # Criteria and checks
@@ -109,10 +110,10 @@ pub const DIVERGENCE_ROTATION: f64 = TAU;
 pub const DIVERGENCE_SPEED: f64 = 1e3;
 
 /// The default integrator of the crash: Rosenbrock-W ROS34PW2 with the closed loop's analytic
-/// Jacobian, rtol 1e-5, atol 1e-7, one Jacobian for up to 4 steps, steps down to 1e-14 s, at
+/// Jacobian, rtol 4e-5, atol 1e-7, one Jacobian for up to 4 steps, steps down to 1e-14 s, at
 /// most 10 million steps (see the module documentation).
 pub fn default_integrator() -> Method {
-    rosenbrock(1e-5, 1e-7)
+    rosenbrock(4e-5, 1e-7)
 }
 
 /// The default integrator of the settling phase: [`default_integrator`] at rtol 1e-3 and atol
