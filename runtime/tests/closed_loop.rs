@@ -20,9 +20,7 @@ use occupant_runtime::crash::{
     run_crash, to_g, ClosedLoop, ClosedLoopError, CrashResult, CrashSettings, Pulse,
     ReferenceDeceleration, ReferenceSettings, Restraint, DEFAULT_AVAILABLE_TRAVEL, TRACKING_START,
 };
-use occupant_runtime::{
-    integrate, AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rosenbrock, System,
-};
+use occupant_runtime::{AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rosenbrock, System};
 
 // ---------------------------------------------------------------------------------------------
 // Helpers

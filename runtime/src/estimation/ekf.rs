@@ -12,7 +12,7 @@
 //! contiguous rows.
 
 use nalgebra::{DMatrix, DVector};
-use occupant_realtime::lu;
+use occupant_realtime::{cholesky, lu};
 
 use crate::dynamics::{state_jacobian_into, StateJacobian};
 use crate::error::{Error, Result};
@@ -52,9 +52,13 @@ struct Buffers {
     /// (F P)^T and F P, then F (F P)^T (2nq x 2nq).
     fp_t: Vec<f64>,
     fp: Vec<f64>,
-    /// H^T (2nq x m), P H^T (2nq x m) and the correction δ (2nq).
+    /// H^T (2nq x m), P H^T (2nq x m), S = H P H^T + R (m x m, then its Cholesky factor), the
+    /// gain K (2nq x m), the innovation (m) and the correction δ (2nq).
     ht: DMatrix<f64>,
     pht: DMatrix<f64>,
+    s: DMatrix<f64>,
+    gain: DMatrix<f64>,
+    innovation: DVector<f64>,
     delta: DVector<f64>,
 }
 
@@ -109,6 +113,9 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
                 fp: vec![0.0; nx * nx],
                 ht: DMatrix::zeros(nx, m),
                 pht: DMatrix::zeros(nx, m),
+                s: DMatrix::zeros(m, m),
+                gain: DMatrix::zeros(nx, m),
+                innovation: DVector::zeros(m),
                 delta: DVector::zeros(nx),
             },
         }
@@ -162,25 +169,36 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
         let accel = self.jacobian.a.rows(nq, nq);
         let b = &mut self.buffers;
         for (r, &i) in self.measured.iter().enumerate() {
-            for j in 0..2 * nq {
-                let direct = if j < nq {
-                    dq[i * nq + j]
-                } else {
-                    dqd[i * nq + j - nq]
-                };
-                let through_qdd: f64 = (0..nq).map(|l| dqdd[i * nq + l] * accel[(l, j)]).sum();
-                b.ht[(j, r)] = direct + through_qdd;
+            let (direct_q, direct_qd) = (&dq[i * nq..(i + 1) * nq], &dqd[i * nq..(i + 1) * nq]);
+            let mut column = b.ht.column_mut(r);
+            for j in 0..nq {
+                column[j] = direct_q[j];
+                column[nq + j] = direct_qd[j];
+            }
+            // Through the accelerations, unless the output (a position, say) does not read them.
+            let through = &dqdd[i * nq..(i + 1) * nq];
+            if through.iter().any(|&d| d != 0.0) {
+                column.gemv_tr(1.0, &accel, &DVector::from_column_slice(through), 1.0);
             }
         }
         b.pht.gemm(1.0, &self.p, &b.ht, 0.0);
-        let s = b.ht.tr_mul(&b.pht) + &self.measurement;
-        let innovation = DVector::from_fn(self.measured.len(), |r, _| {
-            y[r] - predicted[self.measured[r]]
-        });
-        let s = s.cholesky().ok_or(Error::Linear(LinearError::Singular {
-            what: "EKF innovation covariance",
-        }))?;
-        let gain = s.solve(&b.pht.transpose()).transpose();
+        b.s.gemm_tr(1.0, &b.ht, &b.pht, 0.0);
+        b.s += &self.measurement;
+        for (r, e) in b.innovation.iter_mut().enumerate() {
+            *e = y[r] - predicted[self.measured[r]];
+        }
+        // K^T = S^-1 (P H^T)^T: the column-major storage of P H^T (nx x m) read row-major is
+        // (P H^T)^T, and the solve leaves K^T row-major, i.e. K column-major (S symmetric).
+        let m = self.measured.len();
+        cholesky::factor(b.s.as_mut_slice(), m).map_err(|_| {
+            Error::Linear(LinearError::Singular {
+                what: "EKF innovation covariance",
+            })
+        })?;
+        b.gain.copy_from(&b.pht);
+        cholesky::solve(b.s.as_slice(), m, b.gain.as_mut_slice(), 2 * nq);
+        let gain = &b.gain;
+        let innovation = &b.innovation;
         b.delta.gemv(1.0, &gain, &innovation, 0.0);
         self.x += &b.delta;
         self.rate.gemv(1.0, &self.jacobian.a, &b.delta, 1.0);
