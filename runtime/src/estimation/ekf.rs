@@ -199,7 +199,7 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
         cholesky::solve(b.s.as_slice(), m, b.gain.as_mut_slice(), 2 * nq);
         let gain = &b.gain;
         let innovation = &b.innovation;
-        b.delta.gemv(1.0, &gain, &innovation, 0.0);
+        b.delta.gemv(1.0, gain, innovation, 0.0);
         self.x += &b.delta;
         self.rate.gemv(1.0, &self.jacobian.a, &b.delta, 1.0);
         for (k, pht) in gain.column_iter().zip(b.pht.column_iter()) {
