@@ -12,7 +12,9 @@ use crate::figures::{self, Curve, Panel, XScale};
 /// The bundled default pulse (relative to the workspace).
 pub const DEFAULT_PULSE: &str = "model-spec/pulses/frontal_15ms.csv";
 
+/// Also flattened into `pipeline` and `linearize`, so it forms no argument group of its own.
 #[derive(clap::Args, Clone)]
+#[group(skip)]
 pub struct Args {
     /// Crash pulse: a CSV file (`t [s],a [m/s^2]`, vehicle deceleration), or an analytic
     /// pulse `half-sine:DV:T`, `haversine:DV:T` or `trapezoid:DV:T:RISE:FALL` (delta-v in m/s,

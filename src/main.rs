@@ -100,3 +100,14 @@ fn generate(specs: Vec<PathBuf>, out: &Path, check: bool) -> Result<(), String> 
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    /// clap's own consistency checks of every command (they run only in debug builds otherwise,
+    /// on first use).
+    #[test]
+    fn command_line_is_consistent() {
+        use clap::CommandFactory;
+        super::Cli::command().debug_assert();
+    }
+}
