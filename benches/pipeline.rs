@@ -127,12 +127,8 @@ fn estimation(c: &mut Criterion) {
     let (model, run) = paper_model(&system);
     let weights = NoiseWeights::default();
     let nx = model.nx();
-    let w = DMatrix::from_fn(nx, nx, |i, j| match (i == j, i < nx / 2) {
-        (true, true) => weights.position,
-        (true, false) => weights.velocity,
-        _ => 0.0,
-    });
-    let v = DMatrix::from_element(1, 1, weights.measurement.powi(2) * 1e-4);
+    let w = DMatrix::from_diagonal(&weights.process_intensity(nx));
+    let v = weights.measurement_intensity(1, 1e-4);
     c.bench_function("riccati/kalman_gain/design", |b| {
         b.iter(|| kalman_gain(&model.a, &model.c2, &w, &v).expect("solves"))
     });

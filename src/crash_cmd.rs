@@ -71,8 +71,7 @@ pub fn execute(args: &Args) -> Result<Crash, String> {
         system = system.with_param(&name, value).map_err(|e| e.to_string())?;
     }
     let pulse = pulse(&args.pulse)?;
-    let mut settings = CrashSettings::default();
-    settings.reference.available_travel = args.travel;
+    let settings = settings(args);
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
 
     let uncontrolled_law = args
@@ -118,6 +117,13 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), String> {
         .map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!("wrote {}", path.display());
     Ok(())
+}
+
+/// The crash settings of `args`: the defaults with the chest travel asked for.
+pub fn settings(args: &Args) -> CrashSettings {
+    let mut settings = CrashSettings::default();
+    settings.reference.available_travel = args.travel;
+    settings
 }
 
 /// The pulse named on the command line: an analytic shape or a CSV file.

@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use nalgebra::DVector;
-use occupant_runtime::crash::{run_crash, to_g, CrashResult, CrashSettings, Restraint, PAPER_GAIN};
+use occupant_runtime::crash::{run_crash, to_g, CrashResult, Restraint, PAPER_GAIN};
 use occupant_runtime::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
 use occupant_runtime::linear::{
     bode, design_estimator, eigenvalues, frequency_response, integral_closed_loop,
@@ -489,8 +489,7 @@ fn other_pulses(
     settings: &EstimationSettings,
 ) -> Result<String, String> {
     let mut s = String::from("\n# Estimators on other pulses (design unchanged)\n\n| pulse | LTI chest RMS [% of peak] | EKF chest RMS [% of peak] |\n|---|---|---|\n");
-    let mut crash_settings = CrashSettings::default();
-    crash_settings.reference.available_travel = crash_args.travel;
+    let crash_settings = crash_cmd::settings(crash_args);
     for spec in OTHER_PULSES {
         let pulse = crash_cmd::pulse(&PathBuf::from(spec))?;
         let run = run_crash(

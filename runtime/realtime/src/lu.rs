@@ -23,12 +23,15 @@ pub fn factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<(), Singu
         }
         pivots[k] = p;
         swap_rows(a, n, k, p);
+        let inverse = 1.0 / pivot;
         let (top, bottom) = a.split_at_mut((k + 1) * n);
         let row_k = &top[k * n..];
         for row_i in bottom.chunks_exact_mut(n) {
-            let l = row_i[k] / pivot;
+            let l = row_i[k] * inverse;
             row_i[k] = l;
-            axpy(-l, &row_k[k + 1..], &mut row_i[k + 1..]);
+            if l != 0.0 {
+                axpy(-l, &row_k[k + 1..], &mut row_i[k + 1..]);
+            }
         }
     }
     Ok(())
@@ -39,6 +42,9 @@ pub fn factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<(), Singu
 pub fn solve(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64], ncols: usize) {
     for (k, &p) in pivots.iter().enumerate() {
         swap_rows(b, ncols, k, p);
+    }
+    if ncols == 1 {
+        return solve_vector(lu, n, b);
     }
     // L Y = P B, top to bottom.
     for i in 0..n {
@@ -57,6 +63,29 @@ pub fn solve(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64], ncols: usize
         }
         let d = 1.0 / lu[i * n + i];
         row_i.iter_mut().for_each(|x| *x *= d);
+    }
+}
+
+/// [`solve`] for one (already permuted) right-hand side, column by column: the updates of one
+/// column are independent, where a dot product would be a chain of dependent additions, and
+/// the pivot reciprocals stay off the chain through `b`.
+fn solve_vector(lu: &[f64], n: usize, b: &mut [f64]) {
+    for k in 0..n {
+        let y = b[k];
+        if y != 0.0 {
+            for (bi, row) in b[k + 1..].iter_mut().zip(lu[(k + 1) * n..].chunks_exact(n)) {
+                *bi -= row[k] * y;
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let y = b[k] * (1.0 / lu[k * n + k]);
+        b[k] = y;
+        if y != 0.0 {
+            for (bi, row) in b[..k].iter_mut().zip(lu.chunks_exact(n)) {
+                *bi -= row[k] * y;
+            }
+        }
     }
 }
 
@@ -96,6 +125,14 @@ mod tests {
         solve(&a, n, &pivots, &mut b, 2);
         for (got, want) in b.iter().zip(x) {
             assert!((got - want).abs() <= 1e-14, "{got} vs {want}");
+        }
+        // One right-hand side takes the column-oriented path.
+        let mut first: std::vec::Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|k| original[i * n + k] * x[k * 2]).sum())
+            .collect();
+        solve(&a, n, &pivots, &mut first, 1);
+        for (i, got) in first.iter().enumerate() {
+            assert!((got - x[i * 2]).abs() <= 1e-14, "{got} vs {}", x[i * 2]);
         }
         let mut singular = [1.0, 2.0, 2.0, 4.0];
         assert!(factor(&mut singular, 2, &mut pivots).is_err());

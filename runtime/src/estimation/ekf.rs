@@ -77,13 +77,7 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
         let info = system.info();
         let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());
         let (nx, m) = (2 * nq, measured.len());
-        let process = DVector::from_fn(nx, |i, _| {
-            step * if i < nq {
-                weights.position
-            } else {
-                weights.velocity
-            }
-        });
+        let process = weights.process_intensity(nx) * step;
         Self {
             system,
             measured: measured.to_vec(),

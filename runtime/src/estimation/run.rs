@@ -217,14 +217,8 @@ pub fn run_ekf(
     let nx = model.nx();
     let x_true = DVector::from_iterator(nx, run.q(0).iter().chain(run.qd(0)).copied());
     let spread = (&x_true - &model.x_star) * settings.initial_error;
-    let floor = |i: usize| if i < nx / 2 { design.weights.position } else { design.weights.velocity } * step;
-    let p0 = DMatrix::from_fn(nx, nx, |i, j| {
-        if i == j {
-            spread[i].powi(2) + floor(i)
-        } else {
-            0.0
-        }
-    });
+    let floor = design.weights.process_intensity(nx) * step;
+    let p0 = DMatrix::from_diagonal(&spread.zip_map(&floor, |s, f| s * s + f));
     let mut filter =
         ExtendedKalmanFilter::new(system, &model.channels.y, step, design.weights, x0, p0);
     let mut noise = SplitMix64::new(settings.seed ^ 0x5EED);

@@ -2,7 +2,7 @@
 //! filter Riccati equation, discretized exactly for a fixed-rate loop, and stepped by the
 //! allocation-free [`LtiEstimator`] of `occupant-realtime`.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use occupant_realtime::LtiEstimator;
 
 use crate::system::System;
@@ -56,6 +56,24 @@ impl NoiseWeights {
         }
         Ok(())
     }
+
+    /// The process noise intensity of each of the `nx` states [q; qd]: `position` on the
+    /// first half, `velocity` on the second.
+    pub fn process_intensity(&self, nx: usize) -> DVector<f64> {
+        DVector::from_fn(nx, |i, _| {
+            if i < nx / 2 {
+                self.position
+            } else {
+                self.velocity
+            }
+        })
+    }
+
+    /// The intensity sigma^2 h I (ny x ny) of white measurement noise of standard deviation
+    /// sigma per sample taken every `step` s.
+    pub fn measurement_intensity(&self, ny: usize, step: f64) -> DMatrix<f64> {
+        DMatrix::identity(ny, ny) * (self.measurement.powi(2) * step)
+    }
 }
 
 /// A designed estimator: the LTI model, its Kalman gain and the sampled estimator dynamics.
@@ -88,14 +106,8 @@ pub fn design_estimator(
 ) -> LinearResult<EstimatorDesign> {
     weights.validate()?;
     let nx = model.nx();
-    let nq = nx / 2;
-    let w = DMatrix::from_fn(nx, nx, |i, j| match (i == j, i < nq) {
-        (true, true) => weights.position,
-        (true, false) => weights.velocity,
-        _ => 0.0,
-    });
-    let ny = model.c2.nrows();
-    let v = DMatrix::identity(ny, ny) * (weights.measurement.powi(2) * step);
+    let w = DMatrix::from_diagonal(&weights.process_intensity(nx));
+    let v = weights.measurement_intensity(model.c2.nrows(), step);
     let filter = kalman_gain(&model.a, &model.c2, &w, &v)?;
     let k = &filter.gain;
     let drift_column = match drift {
