@@ -11,7 +11,7 @@ use nalgebra::DVector;
 use occupant_runtime::crash::{run_crash, to_g, CrashResult, Restraint, PAPER_GAIN};
 use occupant_runtime::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
 use occupant_runtime::linear::{
-    bode, design_estimator, eigenvalues, frequency_response, integral_closed_loop,
+    bode, design_estimator, eigenvalues, frequency_response, integral_closed_loop, integral_loop,
     integral_loop_gain, log_frequencies, loop_margins, observability_energy, paper_operating_times,
     pbh_detectability, scan_operating_points, Drift, EstimatorDesign, LinearChannels, LinearModel,
     LinearizationScan, LoopMargins, NoiseWeights,
@@ -247,13 +247,16 @@ fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, Str
     figures::write(&path, &title, "f [Hz]", XScale::Log, &panels)?;
     eprintln!("wrote {}", path.display());
 
-    let gain = |f: f64| integral_loop_gain(model, PAPER_GAIN, f);
-    let open: Vec<_> = f
+    // The open loop on the grid from the G12 channel already computed; the margins' refinement
+    // evaluates it between grid points.
+    let g12 = response.channel(0, 1);
+    let open: Vec<_> = g12
         .iter()
-        .map(|&f| gain(f))
-        .collect::<Result<_, _>>()
-        .map_err(|e| e.to_string())?;
-    let margins = loop_margins(|f| gain(f).unwrap_or(f64::NAN.into()), &f);
+        .zip(&f)
+        .map(|(&g, &f)| integral_loop(g, PAPER_GAIN, f))
+        .collect();
+    let gain = |f: f64| integral_loop_gain(model, PAPER_GAIN, f).unwrap_or(f64::NAN.into());
+    let margins = loop_margins(gain, &f);
     let (magnitude, phase) = bode(&open);
     let path = out.join("fig8_open_loop.svg");
     figures::write(

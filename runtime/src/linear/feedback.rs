@@ -14,7 +14,12 @@ use super::model::LinearModel;
 /// L(j 2 pi f) = -(gain / (j 2 pi f)) G12(j 2 pi f) at `f` Hz, for the first z and first u.
 pub fn integral_loop_gain(model: &LinearModel, gain: f64, f: f64) -> LinearResult<Complex<f64>> {
     let g12 = frequency_response(&model.a, &model.b2, &model.c1, &model.d12, &[f])?.at(0)[(0, 0)];
-    Ok(-g12 * gain / Complex::new(0.0, TAU * f))
+    Ok(integral_loop(g12, gain, f))
+}
+
+/// L = -(gain / (j 2 pi f)) G12 from G12 at `f` Hz, e.g. a channel of a computed response.
+pub fn integral_loop(g12: Complex<f64>, gain: f64, f: f64) -> Complex<f64> {
+    -g12 * gain / Complex::new(0.0, TAU * f)
 }
 
 /// The closed loop's state matrix for [Δx; xi] (xi the controller's integral, u = gain xi):

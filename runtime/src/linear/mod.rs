@@ -19,7 +19,7 @@ mod time_response;
 pub use discretize::{zero_order_hold, Discretized};
 pub use error::{LinearError, LinearResult};
 pub use estimator::{design_estimator, EstimatorDesign, NoiseWeights};
-pub use feedback::{integral_closed_loop, integral_loop_gain};
+pub use feedback::{integral_closed_loop, integral_loop, integral_loop_gain};
 pub use frequency::*;
 pub use lyapunov::*;
 pub use margins::*;
