@@ -2,7 +2,10 @@
 // Do not edit by hand: edit the spec and run `cargo run -- generate`.
 
 use crate::math::*;
-use crate::{Coordinate, CoordinateKind, Input, InputKind, ModelInfo, Output, Parameter};
+use crate::{
+    Coordinate, CoordinateKind, Element, ElementKind, Input, InputKind, ModelInfo,
+    Output, Parameter,
+};
 /// Number of generalized coordinates.
 pub const NQ: usize = 2;
 /// Number of run-time parameters.
@@ -99,6 +102,18 @@ pub static INFO: ModelInfo = ModelInfo {
         Output {
             name: "tip_speed",
             unit: "m/s",
+        },
+    ],
+    elements: &[
+        Element {
+            name: "x_cart",
+            kind: ElementKind::JointSpring,
+            parameters: &[3, 4],
+        },
+        Element {
+            name: "phi",
+            kind: ElementKind::JointSpring,
+            parameters: &[5],
         },
     ],
 };

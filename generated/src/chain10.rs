@@ -2,7 +2,10 @@
 // Do not edit by hand: edit the spec and run `cargo run -- generate`.
 
 use crate::math::*;
-use crate::{Coordinate, CoordinateKind, Input, InputKind, ModelInfo, Output, Parameter};
+use crate::{
+    Coordinate, CoordinateKind, Element, ElementKind, Input, InputKind, ModelInfo,
+    Output, Parameter,
+};
 /// Number of generalized coordinates.
 pub const NQ: usize = 10;
 /// Number of run-time parameters.
@@ -242,6 +245,7 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     inputs: &[],
     outputs: &[Output { name: "tip_z", unit: "m" }],
+    elements: &[],
 };
 /// Parameter values from the spec, in the order of [`INFO`].
 pub const DEFAULT_PARAMETERS: [f64; NP] = [

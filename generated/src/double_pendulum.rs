@@ -2,7 +2,10 @@
 // Do not edit by hand: edit the spec and run `cargo run -- generate`.
 
 use crate::math::*;
-use crate::{Coordinate, CoordinateKind, Input, InputKind, ModelInfo, Output, Parameter};
+use crate::{
+    Coordinate, CoordinateKind, Element, ElementKind, Input, InputKind, ModelInfo,
+    Output, Parameter,
+};
 /// Number of generalized coordinates.
 pub const NQ: usize = 2;
 /// Number of run-time parameters.
@@ -80,6 +83,7 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "rad",
         },
     ],
+    elements: &[],
 };
 /// Parameter values from the spec, in the order of [`INFO`].
 pub const DEFAULT_PARAMETERS: [f64; NP] = [1.0, 0.8, 1.0, 0.7];

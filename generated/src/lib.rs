@@ -160,6 +160,8 @@ pub mod design;
 #[rustfmt::skip]
 pub mod double_pendulum;
 #[rustfmt::skip]
+pub mod reference;
+#[rustfmt::skip]
 pub mod spring_pendulum;
 
 /// Every generated model, in module-name order.
@@ -171,6 +173,7 @@ pub static MODELS: &[&(dyn Model + Sync)] = &[
     &contact_block::ContactBlock,
     &design::Design,
     &double_pendulum::DoublePendulum,
+    &reference::Reference,
     &spring_pendulum::SpringPendulum,
 ];
 
@@ -235,6 +238,32 @@ pub struct Output {
     pub unit: &'static str,
 }
 
+/// What kind of force element an [`Element`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ElementKind {
+    /// The spring and damper on a joint's coordinate.
+    JointSpring,
+    /// A point-to-point spring-damper.
+    Spring,
+    /// A Kelvin contact with the interior.
+    Contact,
+    /// A belt's elasticity (and damping).
+    Belt,
+    /// The capstan friction of one of a belt's pulleys.
+    Pulley,
+}
+
+/// A force element and the run-time parameters of its force law (stiffness, damping, table
+/// forces, friction; not its geometry): with all of them zero the element exerts no force, which
+/// is how a sensitivity analysis switches it off. Elements may share parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Element {
+    pub name: &'static str,
+    pub kind: ElementKind,
+    /// Indices into [`ModelInfo::parameters`].
+    pub parameters: &'static [usize],
+}
+
 /// Dimensions and names of a model, in the order of every array the model reads or writes.
 #[derive(Debug, Clone, Copy)]
 pub struct ModelInfo {
@@ -247,6 +276,9 @@ pub struct ModelInfo {
     pub parameters: &'static [Parameter],
     pub inputs: &'static [Input],
     pub outputs: &'static [Output],
+    /// The force elements, in spec order: joint springs, springs, contacts, belts (each belt's
+    /// elasticity, then its pulleys).
+    pub elements: &'static [Element],
 }
 
 impl ModelInfo {

@@ -2,7 +2,10 @@
 // Do not edit by hand: edit the spec and run `cargo run -- generate`.
 
 use crate::math::*;
-use crate::{Coordinate, CoordinateKind, Input, InputKind, ModelInfo, Output, Parameter};
+use crate::{
+    Coordinate, CoordinateKind, Element, ElementKind, Input, InputKind, ModelInfo,
+    Output, Parameter,
+};
 /// Number of generalized coordinates.
 pub const NQ: usize = 4;
 /// Number of run-time parameters.
@@ -97,6 +100,18 @@ pub static INFO: ModelInfo = ModelInfo {
         Output {
             name: "tie_force",
             unit: "N",
+        },
+    ],
+    elements: &[
+        Element {
+            name: "swing",
+            kind: ElementKind::JointSpring,
+            parameters: &[5],
+        },
+        Element {
+            name: "tie",
+            kind: ElementKind::Spring,
+            parameters: &[4],
         },
     ],
 };

@@ -187,7 +187,7 @@ pub fn module(spec: &Spec, eq: &mut Equations, header: &str) -> Result<(String, 
     let defaults = spec.parameters.iter().map(|p| number(p.default));
     let tokens = quote! {
         use crate::math::*;
-        use crate::{Coordinate, CoordinateKind, Input, InputKind, ModelInfo, Output, Parameter};
+        use crate::{Coordinate, CoordinateKind, Element, ElementKind, Input, InputKind, ModelInfo, Output, Parameter};
 
         /// Number of generalized coordinates.
         pub const NQ: usize = #nq;
@@ -316,6 +316,11 @@ fn info(spec: &Spec) -> TokenStream {
         let (name, unit) = (&o.name, &o.unit);
         quote!(Output { name: #name, unit: #unit })
     });
+    let elements = spec.elements().into_iter().map(|e| {
+        let (name, kind) = (&e.name, ident(e.kind));
+        let parameters = e.parameters.iter().map(|&i| Literal::usize_unsuffixed(i));
+        quote!(Element { name: #name, kind: ElementKind::#kind, parameters: &[#(#parameters),*] })
+    });
     let (name, hash, generator) = (&spec.name, &spec.hash, crate::GENERATOR);
     quote! {
         /// Dimensions, names and defaults, in the order of every array.
@@ -327,6 +332,7 @@ fn info(spec: &Spec) -> TokenStream {
             parameters: &[#(#parameters),*],
             inputs: &[#(#inputs),*],
             outputs: &[#(#outputs),*],
+            elements: &[#(#elements),*],
         };
     }
 }

@@ -165,8 +165,27 @@ pub struct Contact {
     pub shape: Shape,
     /// Segment end points in ground; the free side is to the left of from -> to.
     pub surface: [PointRef; 2],
-    pub stiffness: Expr,
+    pub elastic: ContactElastic,
     pub damping: Expr,
+    /// Hysteresis: while the penetration decreases the elastic force is scaled by `ratio`
+    /// (0 < ratio <= 1), switched smoothly over the penetration rate `velocity` (m/s).
+    pub unloading: Option<Unloading>,
+}
+
+/// The elastic part of a contact's force as a function of the penetration d (m).
+#[derive(Debug, Clone)]
+pub enum ContactElastic {
+    /// k d, N/m.
+    Linear(Expr),
+    /// Piecewise linear through (0, 0) and the points (d_i m, F_i N), d_i strictly increasing,
+    /// extended beyond the last point with the last slope.
+    Table(Vec<(Expr, Expr)>),
+}
+
+#[derive(Debug, Clone)]
+pub struct Unloading {
+    pub ratio: Expr,
+    pub velocity: Expr,
 }
 
 #[derive(Debug, Clone)]
@@ -183,6 +202,9 @@ pub struct PathPoint {
     pub point: PointRef,
     /// Capstan friction coefficient of a fixed pulley; `None` for a frictionless guide or an end.
     pub friction: Option<Expr>,
+    /// The coordinate (m) of the webbing that has slipped through this pulley downstream, in a
+    /// belt with elastic spans.
+    pub slip: Option<usize>,
 }
 
 #[derive(Debug, Clone)]
@@ -190,14 +212,31 @@ pub struct Belt {
     pub name: String,
     /// From the driven end to the anchor.
     pub path: Vec<PathPoint>,
-    /// Stiffness (N/m) and damping (N s/m) of the elastic span: from the driven end to the
-    /// first pulley. Later spans are inextensible.
-    pub stiffness: Expr,
-    pub damping: Expr,
-    /// Belt length at zero tension, m.
-    pub rest_length: Expr,
+    pub compliance: BeltCompliance,
     /// Slip speed at which the friction direction has reached 71 % of its full value, m/s.
     pub slip_velocity: Expr,
+}
+
+/// Where a belt stretches.
+#[derive(Debug, Clone)]
+pub enum BeltCompliance {
+    /// Only span 0 (driven end to the first pulley) stretches, with stiffness (N/m) and damping
+    /// (N s/m) on the whole belt's length; later spans are inextensible.
+    Lumped {
+        stiffness: Expr,
+        damping: Expr,
+        /// Belt length at zero tension, m.
+        rest_length: Expr,
+    },
+    /// Every span stretches: webbing stiffness per unit strain (N) and damping per unit strain
+    /// rate (N s), each span with its own unstretched length, the webbing slipping through the
+    /// pulleys along their `slip` coordinates.
+    Spans {
+        strain_stiffness: Expr,
+        strain_damping: Expr,
+        /// Unstretched span lengths at zero slip, m.
+        rest_lengths: Vec<Expr>,
+    },
 }
 
 impl Belt {
@@ -265,4 +304,73 @@ pub struct Output {
     pub name: String,
     pub unit: String,
     pub kind: OutputKind,
+}
+
+/// A force element and the run-time parameters of its force law, for the generated metadata.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ElementParameters {
+    pub name: String,
+    /// The generated `ElementKind` variant.
+    pub kind: &'static str,
+    /// Sorted, without duplicates.
+    pub parameters: Vec<usize>,
+}
+
+impl Spec {
+    /// The force elements in spec order (joint springs, springs, contacts, belts with their
+    /// pulleys) with the parameters of their force laws: zeroing them removes the force.
+    pub fn elements(&self) -> Vec<ElementParameters> {
+        let mut out = Vec::new();
+        let mut push = |name: String, kind, exprs: Vec<&Expr>| {
+            let mut parameters = Vec::new();
+            for e in exprs {
+                e.parameters(&mut parameters);
+            }
+            parameters.sort_unstable();
+            parameters.dedup();
+            out.push(ElementParameters {
+                name,
+                kind,
+                parameters,
+            });
+        };
+        for j in &self.joints {
+            let mut exprs: Vec<&Expr> = j.spring.iter().map(|(k, _)| k).collect();
+            exprs.extend(&j.damping);
+            if !exprs.is_empty() {
+                push(j.name.clone(), "JointSpring", exprs);
+            }
+        }
+        for s in &self.springs {
+            push(s.name.clone(), "Spring", vec![&s.stiffness, &s.damping]);
+        }
+        for c in &self.contacts {
+            let mut exprs = vec![&c.damping];
+            match &c.elastic {
+                ContactElastic::Linear(k) => exprs.push(k),
+                ContactElastic::Table(points) => exprs.extend(points.iter().map(|(_, f)| f)),
+            }
+            push(c.name.clone(), "Contact", exprs);
+        }
+        for b in &self.belts {
+            let exprs = match &b.compliance {
+                BeltCompliance::Lumped {
+                    stiffness, damping, ..
+                } => vec![stiffness, damping],
+                BeltCompliance::Spans {
+                    strain_stiffness,
+                    strain_damping,
+                    ..
+                } => vec![strain_stiffness, strain_damping],
+            };
+            push(b.name.clone(), "Belt", exprs);
+            for p in &b.path {
+                if let Some(friction) = &p.friction {
+                    let point = p.point.label.rsplit('.').next().unwrap_or(&p.point.label);
+                    push(format!("{}.{point}", b.name), "Pulley", vec![friction]);
+                }
+            }
+        }
+        out
+    }
 }

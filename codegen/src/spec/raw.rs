@@ -279,8 +279,11 @@ pub struct RawContact {
     pub semi_axes: Option<Pair>,
     pub angle: Option<Value>,
     pub surface: Spanned<Vec<Name>>,
-    pub stiffness: Value,
+    pub stiffness: Option<Value>,
+    pub characteristic: Option<Spanned<Vec<Pair>>>,
     pub damping: Value,
+    pub unloading: Option<Value>,
+    pub unloading_velocity: Option<Value>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -297,6 +300,7 @@ pub struct RawLoad {
 pub struct RawPathPoint {
     pub point: Name,
     pub friction: Option<Value>,
+    pub slip: Option<Name>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -304,8 +308,10 @@ pub struct RawPathPoint {
 pub struct RawBelt {
     pub name: Name,
     pub path: Spanned<Vec<Spanned<RawPathPoint>>>,
-    pub stiffness: Value,
+    pub stiffness: Option<Value>,
     pub damping: Option<Value>,
+    pub strain_stiffness: Option<Value>,
+    pub strain_damping: Option<Value>,
     pub rest_length: Option<Value>,
     pub slip_velocity: Option<Value>,
 }

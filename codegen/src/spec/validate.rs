@@ -12,6 +12,10 @@ use super::model::*;
 use super::posture;
 use super::raw::{self, Scalar};
 
+/// Default penetration rate (m/s) over which a contact's hysteresis switches between loading and
+/// unloading.
+const DEFAULT_UNLOADING_VELOCITY: f64 = 0.05;
+
 type Result<T> = std::result::Result<T, SpecError>;
 
 /// Resolves and checks a parsed spec.
@@ -496,7 +500,7 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
             Some(r) => v.non_negative(r, &format!("{field}.rest_length"), "rest length")?,
             None => {
                 let l = posture::distance(&spec, &from, &to);
-                measured_length(&mut spec, &mut names, &v, &s.name, "spring", &field, l)?
+                measured_length(&mut spec, &mut names, &v, &s.name, "", "spring", &field, l)?
             }
         };
         spec.springs.push(Spring {
@@ -611,16 +615,61 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
                 "the surface segment has zero length",
             ));
         }
-        let stiffness = v.non_negative(&c.stiffness, &format!("{field}.stiffness"), "stiffness")?;
+        let elastic = match (&c.stiffness, &c.characteristic) {
+            (Some(k), None) => ContactElastic::Linear(v.non_negative(
+                k,
+                &format!("{field}.stiffness"),
+                "stiffness",
+            )?),
+            (None, Some(table)) => {
+                ContactElastic::Table(v.characteristic(table, &format!("{field}.characteristic"))?)
+            }
+            _ => return Err(v.err(
+                rc.referenced,
+                field.clone(),
+                "give either `stiffness` (linear) or `characteristic` (a force-penetration table)",
+            )),
+        };
         let damping = v.non_negative(&c.damping, &format!("{field}.damping"), "damping")?;
+        let unloading = match (&c.unloading, &c.unloading_velocity) {
+            (Some(r), velocity) => {
+                let f = format!("{field}.unloading");
+                let ratio = v.positive(r, &f, "unloading ratio")?;
+                if v.number(r, r.referenced, &f)? > 1.0 {
+                    return Err(v.err(
+                        r.referenced,
+                        f,
+                        "the unloading ratio is at most 1 (1: no hysteresis)",
+                    ));
+                }
+                let velocity = match velocity {
+                    Some(e) => v.positive(
+                        e,
+                        &format!("{field}.unloading_velocity"),
+                        "unloading velocity",
+                    )?,
+                    None => Expr::Number(DEFAULT_UNLOADING_VELOCITY),
+                };
+                Some(Unloading { ratio, velocity })
+            }
+            (None, Some(e)) => {
+                return Err(v.err(
+                    e.referenced,
+                    format!("{field}.unloading_velocity"),
+                    "`unloading_velocity` needs `unloading`",
+                ))
+            }
+            (None, None) => None,
+        };
         spec.contacts.push(Contact {
             name: c.name.value.clone(),
             body,
             center,
             shape,
             surface: [a, b],
-            stiffness,
+            elastic,
             damping,
+            unloading,
         });
     }
 
@@ -670,6 +719,7 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
                 "a belt path needs at least two points",
             ));
         }
+        let elastic_spans = b.strain_stiffness.is_some();
         let mut path = Vec::new();
         for (k, pp) in b.path.value.iter().enumerate() {
             let f = format!("{field}.path[{k}]");
@@ -694,7 +744,47 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
                 }
                 None => None,
             };
-            path.push(PathPoint { point, friction });
+            let slip = match (&pp.value.slip, friction.is_some(), elastic_spans) {
+                (Some(name), true, true) => {
+                    let f = format!("{f}.slip");
+                    let i = coordinate_index(&v, &spec, name, &f)?;
+                    if spec.coordinates[i].kind != CoordinateKind::Translation {
+                        return Err(v.err(
+                            name.referenced,
+                            f,
+                            "the slip of webbing is a translation: use a prismatic joint's coordinate",
+                        ));
+                    }
+                    if path.iter().any(|p: &PathPoint| p.slip == Some(i)) {
+                        return Err(v.err(
+                            name.referenced,
+                            f,
+                            "each pulley needs its own slip coordinate",
+                        ));
+                    }
+                    Some(i)
+                }
+                (None, true, true) => {
+                    return Err(v.err(
+                        pp.referenced,
+                        format!("{f}.slip"),
+                        "with `strain_stiffness` every span stretches, so every friction pulley needs a `slip` coordinate",
+                    ))
+                }
+                (Some(name), _, _) => {
+                    return Err(v.err(
+                        name.referenced,
+                        format!("{f}.slip"),
+                        "`slip` belongs to the friction pulleys of a belt with `strain_stiffness`",
+                    ))
+                }
+                (None, _, _) => None,
+            };
+            path.push(PathPoint {
+                point,
+                friction,
+                slip,
+            });
         }
         if path[0].point.body.is_none() {
             return Err(v.err(
@@ -703,31 +793,99 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
                 "the driven end of a belt is a point on a moving body",
             ));
         }
-        let stiffness = v.positive(&b.stiffness, &format!("{field}.stiffness"), "stiffness")?;
-        let damping = match &b.damping {
-            Some(c) => v.non_negative(c, &format!("{field}.damping"), "damping")?,
-            None => Expr::Number(0.0),
-        };
         let slip_velocity = match &b.slip_velocity {
             Some(s) => v.positive(s, &format!("{field}.slip_velocity"), "slip velocity")?,
             None => Expr::Number(1e-3),
         };
-        let rest_length = match &b.rest_length {
-            Some(r) => v.positive(r, &format!("{field}.rest_length"), "rest length")?,
-            None => {
-                let l: f64 = path
-                    .windows(2)
-                    .map(|w| posture::distance(&spec, &w[0].point, &w[1].point))
-                    .sum();
-                measured_length(&mut spec, &mut names, &v, &b.name, "belt", &field, l)?
+        let compliance = match (&b.stiffness, &b.strain_stiffness) {
+            (Some(k), None) => {
+                if let Some(c) = &b.strain_damping {
+                    return Err(v.err(
+                        c.referenced,
+                        format!("{field}.strain_damping"),
+                        "`strain_damping` goes with `strain_stiffness`; use `damping`",
+                    ));
+                }
+                let stiffness = v.positive(k, &format!("{field}.stiffness"), "stiffness")?;
+                let damping = match &b.damping {
+                    Some(c) => v.non_negative(c, &format!("{field}.damping"), "damping")?,
+                    None => Expr::Number(0.0),
+                };
+                let rest_length = match &b.rest_length {
+                    Some(r) => v.positive(r, &format!("{field}.rest_length"), "rest length")?,
+                    None => {
+                        let l: f64 = path
+                            .windows(2)
+                            .map(|w| posture::distance(&spec, &w[0].point, &w[1].point))
+                            .sum();
+                        measured_length(&mut spec, &mut names, &v, &b.name, "", "belt", &field, l)?
+                    }
+                };
+                BeltCompliance::Lumped {
+                    stiffness,
+                    damping,
+                    rest_length,
+                }
+            }
+            (None, Some(k)) => {
+                for (given, name) in [
+                    (&b.damping, "damping"),
+                    (&b.rest_length, "rest_length"),
+                ] {
+                    if let Some(x) = given {
+                        return Err(v.err(
+                            x.referenced,
+                            format!("{field}.{name}"),
+                            format!("a belt with `strain_stiffness` takes no `{name}`: each span's is its own, measured in the initial state"),
+                        ));
+                    }
+                }
+                let strain_stiffness =
+                    v.positive(k, &format!("{field}.strain_stiffness"), "strain stiffness")?;
+                let strain_damping = match &b.strain_damping {
+                    Some(c) => {
+                        v.non_negative(c, &format!("{field}.strain_damping"), "strain damping")?
+                    }
+                    None => Expr::Number(0.0),
+                };
+                let mut bounds = vec![0];
+                bounds.extend((0..n).filter(|&i| path[i].friction.is_some()));
+                bounds.push(n - 1);
+                let mut rest_lengths = Vec::new();
+                for (j, w) in bounds.windows(2).enumerate() {
+                    let l: f64 = (w[0]..w[1])
+                        .map(|i| posture::distance(&spec, &path[i].point, &path[i + 1].point))
+                        .sum();
+                    if l <= 0.0 {
+                        return Err(v.err(
+                            b.path.referenced,
+                            format!("{field}.path"),
+                            format!("span {j} has zero length in the initial state"),
+                        ));
+                    }
+                    let suffix = format!("_span{j}");
+                    rest_lengths.push(measured_length(
+                        &mut spec, &mut names, &v, &b.name, &suffix, "belt span", &field, l,
+                    )?);
+                }
+                BeltCompliance::Spans {
+                    strain_stiffness,
+                    strain_damping,
+                    rest_lengths,
+                }
+            }
+            _ => {
+                return Err(v.err(
+                    rb.referenced,
+                    field.clone(),
+                    "give either `stiffness` (span 0 elastic) or `strain_stiffness` (every span elastic)",
+                ))
             }
         };
         spec.belts.push(Belt {
             name: b.name.value.clone(),
             path,
-            stiffness,
-            damping,
-            rest_length,
+            compliance,
             slip_velocity,
         });
     }
@@ -796,17 +954,7 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
             }
             raw::OutputKindRaw::Coordinate => {
                 let c = need(o.coordinate.as_ref(), "coordinate")?;
-                let index = spec
-                    .coordinates
-                    .iter()
-                    .position(|x| x.name == c.value)
-                    .ok_or_else(|| {
-                        v.err(
-                            c.referenced,
-                            format!("{field}.coordinate"),
-                            format!("unknown coordinate '{}'", c.value),
-                        )
-                    })?;
+                let index = coordinate_index(&v, &spec, &c, &format!("{field}.coordinate"))?;
                 let unit = if spec.coordinates[index].kind == CoordinateKind::Rotation {
                     "rad"
                 } else {
@@ -870,18 +1018,34 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
     Ok(spec)
 }
 
-/// The generated parameter `<element>_rest_length`, defaulting to the element's `length` (m)
-/// measured in the initial state.
+/// The index of the coordinate `name`.
+fn coordinate_index(v: &Validator, spec: &Spec, name: &raw::Name, field: &str) -> Result<usize> {
+    spec.coordinates
+        .iter()
+        .position(|x| x.name == name.value)
+        .ok_or_else(|| {
+            v.err(
+                name.referenced,
+                field,
+                format!("unknown coordinate '{}'", name.value),
+            )
+        })
+}
+
+/// The generated parameter `<element><part>_rest_length`, defaulting to the element's (or its
+/// part's) `length` (m) measured in the initial state.
+#[allow(clippy::too_many_arguments)]
 fn measured_length(
     spec: &mut Spec,
     names: &mut Names,
     v: &Validator,
     element: &raw::Name,
+    part: &str,
     kind: &str,
     field: &str,
     length: f64,
 ) -> Result<Expr> {
-    let name = format!("{}_rest_length", element.value);
+    let name = format!("{}{part}_rest_length", element.value);
     names.claim(v, &name, element.referenced, &format!("{field}.name"))?;
     spec.parameters.push(Parameter {
         name,
@@ -1151,6 +1315,49 @@ impl Validator<'_> {
             ));
         }
         Ok(e)
+    }
+
+    /// A force-penetration table: pairs `[d (m), F (N)]` with d > 0 strictly increasing and
+    /// F >= 0 at the default parameters.
+    fn characteristic(
+        &self,
+        table: &Spanned<Vec<raw::Pair>>,
+        field: &str,
+    ) -> Result<Vec<(Expr, Expr)>> {
+        if table.value.is_empty() {
+            return Err(self.err(
+                table.referenced,
+                field,
+                "a characteristic needs at least one point [penetration, force]",
+            ));
+        }
+        let mut points = Vec::new();
+        let mut previous = 0.0;
+        for (k, pair) in table.value.iter().enumerate() {
+            let f = format!("{field}[{k}]");
+            let [d, force] = self.pair(pair, &f)?;
+            let p: Vec<f64> = self.parameters.iter().map(|p| p.default).collect();
+            let (dv, fv) = (d.eval(&p), force.eval(&p));
+            if dv <= previous {
+                return Err(self.err(
+                    pair.referenced,
+                    format!("{f}[0]"),
+                    format!(
+                        "penetrations must be positive and strictly increasing: {dv} m after {previous} m"
+                    ),
+                ));
+            }
+            if fv < 0.0 {
+                return Err(self.err(
+                    pair.referenced,
+                    format!("{f}[1]"),
+                    format!("a contact force must not be negative, got {fv} N"),
+                ));
+            }
+            previous = dv;
+            points.push((d, force));
+        }
+        Ok(points)
     }
 
     fn pair(&self, pair: &raw::Pair, field: &str) -> Result<Vec2> {

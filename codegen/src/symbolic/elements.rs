@@ -11,7 +11,8 @@ use symbolica::prelude::*;
 use super::graph::Graph;
 use super::kinematics::{dot2, norm2, rotate, sub2, vec2, Kinematics, V2};
 use super::symbols::{symbols, to_atom};
-use crate::spec::{Belt, Contact, Shape, Spec, Spring};
+use crate::spec::expr::Expr;
+use crate::spec::{Belt, BeltCompliance, Contact, ContactElastic, Shape, Spec, Spring};
 
 /// Adds the generalized force `-f * dl/dq` of a force `f` acting to shorten the length `l`.
 pub fn along_gradient(graph: &mut Graph, l: &Atom, f: &Atom, q: &mut [Atom]) {
@@ -52,8 +53,9 @@ pub fn spring(k: &Kinematics, graph: &mut Graph, s: &Spring, nq: usize) -> Sprin
 }
 
 /// Penetration and normal force of a Kelvin contact between a body-fixed circle or ellipse and
-/// a ground segment. The force `max0(k d + c d') * step(d) * step(xi) * step(L - xi)` never pulls,
-/// and acts only while the centre projects onto the segment (0 < xi < L).
+/// a ground segment. The force `max0(f(d) h(d') + c d') * step(d) * step(xi) * step(L - xi)` never
+/// pulls, and acts only while the centre projects onto the segment (0 < xi < L); f is linear or
+/// tabulated, h the unloading factor (1 without hysteresis).
 pub struct ContactForce {
     pub penetration: Atom,
     pub force: Atom,
@@ -91,7 +93,19 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, nq: usize) -> Con
     };
     let penetration = graph.define((&reach - &distance).expand());
     let rate = graph.time_derivative(&penetration, nq);
-    let law = s.max0(to_atom(&c.stiffness) * &penetration + to_atom(&c.damping) * rate);
+    let rate = graph.define(rate);
+    let mut elastic = match &c.elastic {
+        ContactElastic::Linear(k) => to_atom(k) * &penetration,
+        ContactElastic::Table(points) => characteristic(&penetration, points),
+    };
+    if let Some(unloading) = &c.unloading {
+        let (r, eps) = (to_atom(&unloading.ratio), to_atom(&unloading.velocity));
+        let direction = smooth_sign(&rate, &eps);
+        let half = Atom::num((1, 2));
+        elastic = graph.define(elastic)
+            * (&half * (Atom::num(1) + &r) + &half * (Atom::num(1) - &r) * direction);
+    }
+    let law = s.max0(elastic + to_atom(&c.damping) * &rate);
     let gate = s.step(penetration.clone()) * s.step(along.clone()) * s.step(&length - &along);
     ContactForce {
         force: graph.define(law * gate),
@@ -99,18 +113,48 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, nq: usize) -> Con
     }
 }
 
-/// A belt: span lengths and tensions (span 0 elastic, the others set by capstan friction at
-/// each pulley).
+/// The piecewise-linear force through (0, 0) and `points` (d_i, F_i) at penetration `d`, as a
+/// sum of ramps: `s_1 max0(d) + sum_i (s_i - s_i-1) max0(d - d_i-1)` with `s_i` the slope of
+/// segment i; beyond the last point the last slope continues.
+fn characteristic(d: &Atom, points: &[(Expr, Expr)]) -> Atom {
+    let s = symbols();
+    let mut force = Atom::num(0);
+    let (mut d0, mut f0, mut slope0) = (Atom::num(0), Atom::num(0), Atom::num(0));
+    for (di, fi) in points {
+        let (di, fi) = (to_atom(di), to_atom(fi));
+        let slope = (&fi - &f0) / (&di - &d0);
+        force += (&slope - &slope0) * s.max0(d - &d0);
+        (d0, f0, slope0) = (di, fi, slope);
+    }
+    force
+}
+
+/// `v / sqrt(v^2 + eps^2)`: a smooth sign, |s| < 1, s(eps) = 0.71.
+fn smooth_sign(v: &Atom, eps: &Atom) -> Atom {
+    v / &function!(Symbol::SQRT, v * v + eps * eps)
+}
+
+/// A belt: span tensions, what each pulls on, and the friction at its pulleys.
 pub struct BeltForce {
-    pub span_lengths: Vec<Atom>,
+    /// Per span, a length whose gradient the span's tension pulls along (`Q_nc -= T dl/dq`):
+    /// the span's length for a lumped belt, its stretch (slip included) for elastic spans.
+    pub pulls: Vec<(Atom, Atom)>,
+    /// Span tensions T_0 .. T_m (N).
     pub tensions: Vec<Atom>,
-    /// Power dissipated by friction, sum_j (T_j+1 - T_j) v_j: each term is non-negative because
-    /// the tension rises in the direction of slip.
+    /// Friction forces (N) against the slip coordinates of elastic spans: `Q_nc[i] -= F`.
+    pub slip_friction: Vec<(usize, Atom)>,
+    /// Power dissipated by friction (W): each pulley's term is non-negative because the
+    /// friction force opposes the slip.
     pub friction_power: Atom,
 }
 
 /// `initial_cross` gives the sign of the belt's turn at each pulley in the initial state: the
 /// wrap angle is measured on that side and clamped at zero if the belt straightens beyond.
+///
+/// A lumped belt stretches in span 0 only and the tension rises by the capstan factor
+/// `exp(beta phi s(v))` at each pulley, v the rate of the length downstream. With elastic spans
+/// each span j has the stretch `l_j - (L_j + s_j-1 - s_j)`, s_j the webbing slipped through
+/// pulley j, and the friction `T_j (exp(beta phi s(s_j')) - 1)` opposes the slip.
 pub fn belt(
     k: &Kinematics,
     graph: &mut Graph,
@@ -138,35 +182,96 @@ pub fn belt(
         .windows(2)
         .map(|w| sum(&segments[w[0]..w[1]]))
         .collect();
-    let stretch = graph.define(sum(&segments) - to_atom(&belt.rest_length));
-    let rate = graph.time_derivative(&stretch, nq);
-    let elastic = s.max0(to_atom(&belt.stiffness) * &stretch + to_atom(&belt.damping) * rate)
-        * s.step(stretch);
+    // beta_j phi_j: friction coefficient times wrap angle of each pulley.
+    let grips: Vec<Atom> = pulleys
+        .iter()
+        .enumerate()
+        .map(|(j, &i)| {
+            let din = sub2(&points[i], &points[i - 1]);
+            let dout = sub2(&points[i + 1], &points[i]);
+            let sign = if initial_cross[j] < 0.0 { -1 } else { 1 };
+            let cross = Atom::num(sign) * (&din[0] * &dout[1] - &din[1] * &dout[0]);
+            let wrap = graph.define(s.max0(s.atan2(cross.expand(), dot2(&din, &dout).expand())));
+            let beta = belt.path[i].friction.as_ref().map_or(Atom::num(0), to_atom);
+            beta * wrap
+        })
+        .collect();
     let eps = to_atom(&belt.slip_velocity);
-    let mut tensions = vec![graph.define(elastic)];
+    let tension = |graph: &mut Graph, stretch: &Atom, k: Atom, c: Atom| {
+        let rate = graph.time_derivative(stretch, nq);
+        graph.define(s.max0(k * stretch + c * rate) * s.step(stretch.clone()))
+    };
     let mut friction_power = Atom::num(0);
-    for (j, &i) in pulleys.iter().enumerate() {
-        let din = sub2(&points[i], &points[i - 1]);
-        let dout = sub2(&points[i + 1], &points[i]);
-        let sign = if initial_cross[j] < 0.0 { -1 } else { 1 };
-        let cross = Atom::num(sign) * (&din[0] * &dout[1] - &din[1] * &dout[0]);
-        let wrap = graph.define(s.max0(s.atan2(cross.expand(), dot2(&din, &dout).expand())));
-        let slip = graph.time_derivative(&sum(&span_lengths[j + 1..]), nq);
-        let slip = graph.define(slip);
-        let direction = &slip / &function!(Symbol::SQRT, &slip * &slip + &eps * &eps);
-        let beta = belt.path[i]
-            .friction
-            .as_ref()
-            .map(to_atom)
-            .unwrap_or_else(|| Atom::num(0));
-        let next = graph.define(&tensions[j] * &function!(Symbol::EXP, beta * wrap * direction));
-        friction_power += (&next - &tensions[j]) * &slip;
-        tensions.push(next);
-    }
-    BeltForce {
-        span_lengths,
-        tensions,
-        friction_power,
+    match &belt.compliance {
+        BeltCompliance::Lumped {
+            stiffness,
+            damping,
+            rest_length,
+        } => {
+            let stretch = graph.define(sum(&segments) - to_atom(rest_length));
+            let mut tensions = vec![tension(
+                graph,
+                &stretch,
+                to_atom(stiffness),
+                to_atom(damping),
+            )];
+            for (j, grip) in grips.iter().enumerate() {
+                let slip = graph.time_derivative(&sum(&span_lengths[j + 1..]), nq);
+                let slip = graph.define(slip);
+                let factor = function!(Symbol::EXP, grip * smooth_sign(&slip, &eps));
+                let next = graph.define(&tensions[j] * &factor);
+                friction_power += (&next - &tensions[j]) * &slip;
+                tensions.push(next);
+            }
+            BeltForce {
+                pulls: span_lengths.into_iter().zip(tensions.clone()).collect(),
+                tensions,
+                slip_friction: Vec::new(),
+                friction_power,
+            }
+        }
+        BeltCompliance::Spans {
+            strain_stiffness,
+            strain_damping,
+            rest_lengths,
+        } => {
+            let slips: Vec<usize> = pulleys
+                .iter()
+                .map(|&i| belt.path[i].slip.expect("validated: every pulley slips"))
+                .collect();
+            let mut pulls = Vec::new();
+            for (j, (length, rest)) in span_lengths.iter().zip(rest_lengths).enumerate() {
+                let mut unstretched = to_atom(rest);
+                if j > 0 {
+                    unstretched += Atom::var(s.q[slips[j - 1]]);
+                }
+                if j < slips.len() {
+                    unstretched -= Atom::var(s.q[slips[j]]);
+                }
+                let stretch = graph.define(length - &unstretched);
+                let (k, c) = (
+                    to_atom(strain_stiffness) / to_atom(rest),
+                    to_atom(strain_damping) / to_atom(rest),
+                );
+                let t = tension(graph, &stretch, k, c);
+                pulls.push((stretch, t));
+            }
+            let tensions: Vec<Atom> = pulls.iter().map(|(_, t)| t.clone()).collect();
+            let mut slip_friction = Vec::new();
+            for (j, grip) in grips.iter().enumerate() {
+                let v = Atom::var(s.v[slips[j]]);
+                let factor = function!(Symbol::EXP, grip * smooth_sign(&v, &eps));
+                let friction = graph.define(&tensions[j] * &(factor - Atom::num(1)));
+                friction_power += &friction * &v;
+                slip_friction.push((slips[j], friction));
+            }
+            BeltForce {
+                pulls,
+                tensions,
+                slip_friction,
+                friction_power,
+            }
+        }
     }
 }
 

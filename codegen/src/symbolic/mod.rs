@@ -90,8 +90,11 @@ pub fn derive(spec: &Spec) -> Equations {
             })
             .collect();
         let f = elements::belt(&k, &mut graph, belt, &crosses, nq);
-        for (length, tension) in f.span_lengths.iter().zip(&f.tensions) {
+        for (length, tension) in &f.pulls {
             elements::along_gradient(&mut graph, length, tension, &mut qnc);
+        }
+        for (i, friction) in &f.slip_friction {
+            qnc[*i] = &qnc[*i] - friction;
         }
         element_forces.push((Element::Belt(i), f.tensions));
         friction_powers.push(f.friction_power);

@@ -34,6 +34,7 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     outputs: &[],
+    elements: &[],
 };
 
 /// The matrices, as nalgebra matrices for oracles.

@@ -30,6 +30,7 @@ pub static INFO: ModelInfo = ModelInfo {
         name: "tip_height",
         unit: "m",
     }],
+    elements: &[],
 };
 
 struct Terms {

@@ -15,6 +15,7 @@ pub static INFO: ModelInfo = ModelInfo {
     parameters: &[],
     inputs: &[],
     outputs: &[],
+    elements: &[],
 };
 
 impl Model for NanForce {

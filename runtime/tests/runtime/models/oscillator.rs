@@ -31,6 +31,7 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "m/s^2",
         },
     ],
+    elements: &[],
 };
 
 /// Position (m) and velocity (m/s) at time `t` (s) of the underdamped oscillator with mass `m`,

@@ -14,6 +14,7 @@ pub static INFO: ModelInfo = ModelInfo {
     parameters: &[],
     inputs: &[],
     outputs: &[],
+    elements: &[],
 };
 
 impl Model for VanishingMass {
