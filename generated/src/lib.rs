@@ -162,6 +162,8 @@ pub mod double_pendulum;
 #[rustfmt::skip]
 pub mod reference;
 #[rustfmt::skip]
+pub mod sensitivity_probe;
+#[rustfmt::skip]
 pub mod spring_pendulum;
 
 /// Every generated model, in module-name order.
@@ -174,6 +176,7 @@ pub static MODELS: &[&(dyn Model + Sync)] = &[
     &design::Design,
     &double_pendulum::DoublePendulum,
     &reference::Reference,
+    &sensitivity_probe::SensitivityProbe,
     &spring_pendulum::SpringPendulum,
 ];
 

@@ -112,3 +112,22 @@ pub(crate) fn split_name_unit(field: &str) -> Option<(&str, &str)> {
     let name = name.trim();
     (!name.is_empty() && !unit.contains(']')).then_some((name, unit.trim()))
 }
+
+/// The first row (index into `times`) whose step from the row before exceeds `factor` median
+/// steps, with the median step: a gap where rows are probably missing. `times` strictly
+/// increasing, at least two.
+pub(crate) fn first_gap(times: &[f64], factor: f64) -> Option<(usize, f64)> {
+    let steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    let mut sorted = steps.clone();
+    sorted.sort_by(f64::total_cmp);
+    let n = sorted.len();
+    let median = if n % 2 == 1 {
+        sorted[n / 2]
+    } else {
+        0.5 * (sorted[n / 2 - 1] + sorted[n / 2])
+    };
+    steps
+        .iter()
+        .position(|&step| step > factor * median)
+        .map(|i| (i + 1, median))
+}

@@ -11,6 +11,7 @@ mod csv_io;
 mod dynamics;
 mod error;
 pub mod estimation;
+pub mod identification;
 mod inputs;
 mod integrate;
 pub mod linear;

@@ -3,19 +3,19 @@
 
 use occupant_generated::{Model, ModelInfo};
 
-use crate::error::{Error, Result};
+use crate::error::{ensure_len, Error, Result};
 
 /// A generated model with one set of parameter values, in the order and units of
 /// [`ModelInfo::parameters`].
 #[derive(Clone)]
 pub struct System<'a> {
-    model: &'a dyn Model,
+    model: &'a (dyn Model + Sync),
     params: Vec<f64>,
 }
 
 impl<'a> System<'a> {
     /// The model with every parameter at its spec default.
-    pub fn new(model: &'a dyn Model) -> Self {
+    pub fn new(model: &'a (dyn Model + Sync)) -> Self {
         let params = model.info().parameters.iter().map(|p| p.default).collect();
         Self { model, params }
     }
@@ -42,8 +42,26 @@ impl<'a> System<'a> {
         Ok(self)
     }
 
+    /// The same system with all parameter values `params` (in the order and units of
+    /// [`ModelInfo::parameters`]). Fails on a wrong count or a non-finite value.
+    pub fn with_params(mut self, params: &[f64]) -> Result<Self> {
+        let info = self.info();
+        ensure_len("parameters", info.np(), params.len())?;
+        if let Some(i) = params.iter().position(|p| !p.is_finite()) {
+            return Err(Error::NonFinite {
+                what: format!(
+                    "parameter `{}` of model `{}`",
+                    info.parameters[i].name, info.name
+                ),
+                value: params[i],
+            });
+        }
+        self.params.copy_from_slice(params);
+        Ok(self)
+    }
+
     /// The generated equations.
-    pub fn model(&self) -> &'a dyn Model {
+    pub fn model(&self) -> &'a (dyn Model + Sync) {
         self.model
     }
 

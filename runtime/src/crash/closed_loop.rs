@@ -72,6 +72,9 @@ pub const BELT_PAYOUT_COORDINATE: &str = "belt_payout";
 /// chest decelerates), read by the controller.
 pub const CHEST_FORWARD_ACCELERATION_OUTPUT: &str = "a_chest_x";
 
+/// The output holding the belt paid out of the retractor (m), the estimators' measurement.
+pub const BELT_DISPLACEMENT_OUTPUT: &str = "x_belt";
+
 /// States after [q; qd]: xi, W_u, W_w, D.
 pub const EXTRA_STATES: usize = 4;
 
@@ -192,7 +195,7 @@ impl Channels {
 }
 
 /// The index of the output called `name`.
-pub(crate) fn output_index(info: &ModelInfo, name: &str) -> Option<usize> {
+pub fn output_index(info: &ModelInfo, name: &str) -> Option<usize> {
     info.outputs.iter().position(|o| o.name == name)
 }
 

@@ -25,8 +25,9 @@ pub use cfc::{
     MIN_FILTER_SAMPLES,
 };
 pub use closed_loop::{
-    Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, Powers, StateLayout,
-    BELT_PAYOUT_COORDINATE, CHEST_FORWARD_ACCELERATION_OUTPUT, ENERGY_ACCOUNTS, EXTRA_STATES,
+    output_index, Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, Powers,
+    StateLayout, BELT_DISPLACEMENT_OUTPUT, BELT_PAYOUT_COORDINATE,
+    CHEST_FORWARD_ACCELERATION_OUTPUT, ENERGY_ACCOUNTS, EXTRA_STATES,
 };
 pub use error::{CrashError, PulseFileProblem, Result, SeriesProblem};
 pub use injury::{
@@ -42,11 +43,13 @@ pub use restraint::{
     Restraint, DEFAULT_MAX_FORCE, LOCKED_DAMPING, LOCKED_STIFFNESS, PAPER_GAIN, TYPICAL_LOAD_LIMIT,
 };
 pub use scenario::{
-    default_integrator, run_crash, CrashResult, CrashSettings, MinForce, SeatCheck, Settling,
-    CHEST_POSITION_OUTPUT, CHEST_RESULTANT_OUTPUT, DEFAULT_OUTPUT_INTERVAL, DEFAULT_SETTLE_DRAG,
-    DEFAULT_SETTLE_DURATION, DIVERGENCE_ROTATION, DIVERGENCE_SPEED, DIVERGENCE_TRANSLATION,
-    EQUILIBRIUM_TOLERANCE, PELVIS_HEIGHT_OUTPUT, SEAT_FORCE_OUTPUTS, TRACKING_START,
+    default_integrator, run_crash, settle, CrashResult, CrashSettings, MinForce, SeatCheck,
+    Settling, CHEST_POSITION_OUTPUT, CHEST_RESULTANT_OUTPUT, DEFAULT_OUTPUT_INTERVAL,
+    DEFAULT_SETTLE_DRAG, DEFAULT_SETTLE_DURATION, DIVERGENCE_ROTATION, DIVERGENCE_SPEED,
+    DIVERGENCE_TRANSLATION, EQUILIBRIUM_TOLERANCE, PELVIS_HEIGHT_OUTPUT, SEAT_FORCE_OUTPUTS,
+    TRACKING_START,
 };
+pub(crate) use series::interpolate;
 pub use series::UNIFORM_STEP_TOLERANCE;
 
 /// Standard gravity g (m/s^2), the unit `g` of pulse files and of [`to_g`].

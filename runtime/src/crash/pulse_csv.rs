@@ -19,7 +19,7 @@
 
 use std::path::Path;
 
-use crate::csv_io::{content_lines, split_name_unit};
+use crate::csv_io::{content_lines, first_gap, split_name_unit};
 
 use super::error::{CrashError, PulseFileProblem, Result};
 use super::STANDARD_GRAVITY;
@@ -75,7 +75,7 @@ pub(crate) fn parse(text: &str, path: &Path) -> Result<Table> {
             },
         ));
     }
-    if let Some((row, median_step)) = first_gap(&table.times) {
+    if let Some((row, median_step)) = first_gap(&table.times, GAP_FACTOR) {
         return Err(fail(
             row_lines[row],
             PulseFileProblem::Gap {
@@ -150,22 +150,4 @@ fn parse_row(row: &str) -> Result<(f64, f64), PulseFileProblem> {
         number("time", fields[0])?,
         number("deceleration", fields[1])?,
     ))
-}
-
-/// The first row (index into `times`) whose step from the row before exceeds [`GAP_FACTOR`]
-/// median steps, with the median step (s). `times` strictly increasing, at least two.
-fn first_gap(times: &[f64]) -> Option<(usize, f64)> {
-    let steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let mut sorted = steps.clone();
-    sorted.sort_by(f64::total_cmp);
-    let n = sorted.len();
-    let median = if n % 2 == 1 {
-        sorted[n / 2]
-    } else {
-        0.5 * (sorted[n / 2 - 1] + sorted[n / 2])
-    };
-    steps
-        .iter()
-        .position(|&step| step > GAP_FACTOR * median)
-        .map(|i| (i + 1, median))
 }

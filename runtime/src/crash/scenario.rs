@@ -68,7 +68,7 @@ use crate::system::System;
 
 use super::cfc::{cfc_filter, ChannelFrequencyClass};
 use super::closed_loop::{
-    output_index, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
+    output_index, Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
 };
 use super::error::{require, Result as CrashResultOf};
 use super::injury::{a3ms_cumulative, a3ms_single_window, forward_excursion, peak};
@@ -293,7 +293,77 @@ pub fn run_crash(
     ];
     let reference = ReferenceDeceleration::optimal(pulse, &settings.reference)?;
 
-    // Settling.
+    let settling = settle(system, settings)?;
+    let layout = StateLayout { nq: info.nq() };
+
+    // The crash.
+    let payout = Channels::resolve(info)?.payout;
+    let lock = match *restraint {
+        Restraint::Locked { stiffness, .. } if stiffness > 0.0 => {
+            settling.q[payout] - settling.belt_force / stiffness
+        }
+        _ => settling.q[payout],
+    };
+    let mut ode =
+        ClosedLoop::crash(system, pulse, *restraint, Some(&reference))?.with_lock_position(lock);
+    let mut probe =
+        ClosedLoop::crash(system, pulse, *restraint, Some(&reference))?.with_lock_position(lock);
+    let mut x = ode.initial_state(
+        &settling.q,
+        &settling.qd,
+        restraint.integrator_state_for(settling.belt_force),
+    )?;
+    let t0 = pulse.start().min(0.0);
+    let times = sample_times(t0, pulse.end() + settings.margin, settings.output_interval);
+    let mut result = CrashResult {
+        info,
+        layout,
+        restraint: *restraint,
+        reference: reference.clone(),
+        settling,
+        stats: Stats::default(),
+        time: Vec::with_capacity(times.len()),
+        state: Vec::with_capacity(times.len() * layout.dimension()),
+        acceleration: Vec::with_capacity(times.len() * info.nq()),
+        outputs: Vec::with_capacity(times.len() * info.ny()),
+        inputs: Vec::with_capacity(times.len() * info.nu()),
+        signals: Vec::with_capacity(times.len()),
+        energy: Vec::with_capacity(times.len()),
+        chest_resultant,
+        chest_position,
+        pelvis_height,
+        seat_forces,
+    };
+    let start = x.clone();
+    let (model, p) = (system.model(), system.params());
+    let mut divergence = None;
+    let outcome = integrate(&mut ode, &settings.integrator, &times, &mut x, |t, x| {
+        halt_on_divergence(&mut divergence, info, layout, t, &start, x)?;
+        let signals: LoopSignals = probe.evaluate(t, x, true)?;
+        result.time.push(t);
+        result.state.extend_from_slice(x);
+        result.acceleration.extend_from_slice(probe.qdd());
+        result.outputs.extend_from_slice(probe.outputs());
+        result.inputs.extend_from_slice(probe.inputs());
+        result
+            .signals
+            .push([signals.u, signals.w, signals.a_ref, signals.z]);
+        result
+            .energy
+            .push(model.energy(p, &x[layout.q()], &x[layout.qd()]));
+        Ok(())
+    });
+    result.stats = outcome.map_err(|e| divergence.unwrap_or(ClosedLoopError::Simulation(e)))?;
+    Ok(result)
+}
+
+/// The settling phase of [`run_crash`] on its own: from the spec's initial state with w = 0 and
+/// `settings.settling_retractor`, for `settings.settle_duration` with the numerical drag, then
+/// Newton's method on the static equilibrium (see the module documentation). The crash and the
+/// open-loop replays of a reference run start from its state.
+pub fn settle(system: &System, settings: &CrashSettings) -> ClosedLoopResult<Settling> {
+    validate(settings)?;
+    let info = system.info();
     let mut settle = ClosedLoop::settling(system, settings.settling_retractor)?
         .with_drag(settings.settle_drag)?;
     let layout = settle.layout();
@@ -340,65 +410,7 @@ pub fn run_crash(
         stats: settle_stats,
     };
 
-    // The crash.
-    let payout = settle.channels().payout;
-    let lock = match *restraint {
-        Restraint::Locked { stiffness, .. } if stiffness > 0.0 => {
-            settling.q[payout] - held.u / stiffness
-        }
-        _ => settling.q[payout],
-    };
-    let mut ode =
-        ClosedLoop::crash(system, pulse, *restraint, Some(&reference))?.with_lock_position(lock);
-    let mut probe =
-        ClosedLoop::crash(system, pulse, *restraint, Some(&reference))?.with_lock_position(lock);
-    let mut x = ode.initial_state(
-        &settling.q,
-        &settling.qd,
-        restraint.integrator_state_for(held.u),
-    )?;
-    let t0 = pulse.start().min(0.0);
-    let times = sample_times(t0, pulse.end() + settings.margin, settings.output_interval);
-    let mut result = CrashResult {
-        info,
-        layout,
-        restraint: *restraint,
-        reference: reference.clone(),
-        settling,
-        stats: Stats::default(),
-        time: Vec::with_capacity(times.len()),
-        state: Vec::with_capacity(times.len() * layout.dimension()),
-        acceleration: Vec::with_capacity(times.len() * info.nq()),
-        outputs: Vec::with_capacity(times.len() * info.ny()),
-        inputs: Vec::with_capacity(times.len() * info.nu()),
-        signals: Vec::with_capacity(times.len()),
-        energy: Vec::with_capacity(times.len()),
-        chest_resultant,
-        chest_position,
-        pelvis_height,
-        seat_forces,
-    };
-    let start = x.clone();
-    let (model, p) = (system.model(), system.params());
-    let mut divergence = None;
-    let outcome = integrate(&mut ode, &settings.integrator, &times, &mut x, |t, x| {
-        halt_on_divergence(&mut divergence, info, layout, t, &start, x)?;
-        let signals: LoopSignals = probe.evaluate(t, x, true)?;
-        result.time.push(t);
-        result.state.extend_from_slice(x);
-        result.acceleration.extend_from_slice(probe.qdd());
-        result.outputs.extend_from_slice(probe.outputs());
-        result.inputs.extend_from_slice(probe.inputs());
-        result
-            .signals
-            .push([signals.u, signals.w, signals.a_ref, signals.z]);
-        result
-            .energy
-            .push(model.energy(p, &x[layout.q()], &x[layout.qd()]));
-        Ok(())
-    });
-    result.stats = outcome.map_err(|e| divergence.unwrap_or(ClosedLoopError::Simulation(e)))?;
-    Ok(result)
+    Ok(settling)
 }
 
 fn validate(settings: &CrashSettings) -> CrashResultOf<()> {

@@ -1,0 +1,32 @@
+//! Multi-fidelity modelling (van der Laan et al., ACC 2007, sections I-D and III): reference
+//! responses from a higher-fidelity model or a file, the open-loop replay of a model on a
+//! reference run's inputs, the sensitivity analysis that decides which elements a design model
+//! keeps, and the identification of its uncertain parameters by Levenberg-Marquardt.
+
+mod error;
+mod experiment;
+mod fit;
+mod levenberg_marquardt;
+mod parallel;
+mod replay;
+mod responses;
+mod responses_csv;
+mod sensitivity;
+
+pub use error::{IdentificationError, Result};
+pub use experiment::{filter, relative_rms, run, Channel, Experiment, ResponsePair};
+pub use fit::{fit, uncertain_parameters, Fit, FitSettings, FittedParameter};
+pub use levenberg_marquardt::{
+    levenberg_marquardt, Bounds, Iteration, LmError, LmSettings, LmSolution, Residuals, Scaling,
+    Termination,
+};
+pub use parallel::parallel_map;
+pub use replay::{
+    compare, compared_responses, crash_responses, replay_experiment, replay_integrator,
+    settled_replay, Comparison, CHEST_FILTER,
+};
+pub use responses::{Responses, ResponsesProblem};
+pub use responses_csv::ResponsesFileProblem;
+pub use sensitivity::{
+    kind_name, sensitivity, Sensitivity, SensitivityRow, SensitivitySettings, Variation,
+};
