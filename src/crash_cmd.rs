@@ -36,6 +36,10 @@ pub struct Args {
     /// Load limiter of the locked retractor, N (default: none).
     #[arg(long)]
     pub load_limit: Option<f64>,
+    /// A parameter file (`NAME = VALUE` lines, e.g. what `fit` writes), applied before the
+    /// `--param` overrides.
+    #[arg(long)]
+    pub params_file: Option<PathBuf>,
     /// A parameter override, NAME=VALUE (repeatable).
     #[arg(long = "param", value_name = "NAME=VALUE")]
     pub params: Vec<String>,
@@ -63,13 +67,8 @@ pub struct Crash {
 
 /// Runs the cases `args` asks for and writes their CSV and figures into `args.out`.
 pub fn execute(args: &Args) -> Result<Crash, String> {
-    let model = occupant_generated::model(&args.model)
-        .ok_or_else(|| format!("unknown model '{}'", args.model))?;
-    let mut system = System::new(model);
-    for p in &args.params {
-        let (name, value) = crate::simulate_cmd::assignment(p)?;
-        system = system.with_param(&name, value).map_err(|e| e.to_string())?;
-    }
+    let system =
+        crate::parameter_file::system(&args.model, args.params_file.as_deref(), &args.params)?;
     let pulse = pulse(&args.pulse)?;
     let settings = settings(args);
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;

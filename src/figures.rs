@@ -144,3 +144,88 @@ where
         .draw()
         .map_err(|e| e.to_string())
 }
+
+/// Horizontal bars: one row per label with one bar per series (values in %), and a dashed
+/// vertical line at `threshold` (%). Written through a temporary file like [`write`].
+pub fn write_bars(
+    path: &Path,
+    title: &str,
+    labels: &[String],
+    series: &[(&str, Vec<f64>)],
+    threshold: f64,
+) -> Result<(), String> {
+    if labels.is_empty() {
+        return Err(format!("{}: no bars to draw", path.display()));
+    }
+    let temp = path.with_extension("svg.tmp");
+    let rows = labels.len();
+    let height = 22 * rows as u32 + 120;
+    let top = series
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .filter(|v| v.is_finite())
+        .fold(threshold, f64::max)
+        * 1.05;
+    {
+        let root = SVGBackend::new(&temp, (900, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let root = root
+            .titled(title, ("sans-serif", 20))
+            .map_err(|e| e.to_string())?;
+        let mut chart = ChartBuilder::on(&root)
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(260)
+            .build_cartesian_2d(0.0..top, 0.0..rows as f64)
+            .map_err(|e| e.to_string())?;
+        let label_of = |y: &f64| {
+            let k = y.floor() as usize;
+            labels
+                .get(rows.saturating_sub(k + 1))
+                .cloned()
+                .unwrap_or_default()
+        };
+        chart
+            .configure_mesh()
+            .x_desc("relative RMS change [% of the nominal peak]")
+            .y_labels(rows)
+            .y_label_formatter(&label_of)
+            .disable_y_mesh()
+            .draw()
+            .map_err(|e| e.to_string())?;
+        let width = 0.8 / series.len() as f64;
+        for (s, (name, values)) in series.iter().enumerate() {
+            let color = COLORS[s % COLORS.len()];
+            let bars = values.iter().enumerate().map(|(k, &v)| {
+                let y0 = (rows - 1 - k) as f64 + 0.1 + s as f64 * width;
+                let v = if v.is_finite() { v } else { top };
+                Rectangle::new([(0.0, y0), (v, y0 + width)], color.filled())
+            });
+            chart
+                .draw_series(bars)
+                .map_err(|e| e.to_string())?
+                .label(*name)
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 15, y + 5)], color.filled())
+                });
+        }
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(threshold, 0.0), (threshold, rows as f64)],
+                6,
+                4,
+                BLACK.stroke_width(1),
+            ))
+            .map_err(|e| e.to_string())?
+            .label("threshold")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    std::fs::rename(&temp, path).map_err(|e| format!("{}: {e}", path.display()))
+}

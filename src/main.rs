@@ -10,9 +10,14 @@ use clap::{Parser, Subcommand, ValueEnum};
 mod crash_cmd;
 mod eval;
 mod figures;
+mod fit_cmd;
 mod linear_export;
 mod linearize_cmd;
+mod parameter_file;
 mod pipeline_cmd;
+mod reference_args;
+mod robustness_cmd;
+mod sensitivity_cmd;
 mod simulate_cmd;
 
 #[derive(Parser)]
@@ -49,6 +54,13 @@ enum Command {
     Crash(crash_cmd::Args),
     /// The LTI model about one instant of the controlled crash, as JSON and CSV.
     Linearize(linearize_cmd::Args),
+    /// Sensitivity analysis: every parameter perturbed and every element switched off, open
+    /// loop on a reference run's belt force and pulse.
+    Sensitivity(sensitivity_cmd::Args),
+    /// Fit the design model's uncertain parameters to reference responses.
+    Fit(fit_cmd::Args),
+    /// The fitted design model against the reference on other pulses and occupant sizes.
+    Robustness(robustness_cmd::Args),
     /// Print M, k, Q_nc, qdd and the outputs at a state as JSON.
     Eval {
         /// The spec of the model (its generated code must be up to date).
@@ -77,6 +89,9 @@ fn main() -> ExitCode {
         Command::Pipeline(args) => pipeline_cmd::run(&args),
         Command::Crash(args) => crash_cmd::run(&args),
         Command::Linearize(args) => linearize_cmd::run(&args),
+        Command::Sensitivity(args) => sensitivity_cmd::run(&args),
+        Command::Fit(args) => fit_cmd::run(&args),
+        Command::Robustness(args) => robustness_cmd::run(&args),
         Command::Generate { specs, out, check } => generate(specs, &out, check),
         Command::Simulate(args) => simulate_cmd::run(&args),
         Command::Eval { spec, state } => eval::run(&spec, &state),

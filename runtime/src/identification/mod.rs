@@ -11,6 +11,7 @@ mod parallel;
 mod replay;
 mod responses;
 mod responses_csv;
+mod robustness;
 mod sensitivity;
 
 pub use error::{IdentificationError, Result};
@@ -27,6 +28,9 @@ pub use replay::{
 };
 pub use responses::{Responses, ResponsesProblem};
 pub use responses_csv::ResponsesFileProblem;
+pub use robustness::{
+    robustness, scale_occupant, OccupantScaling, RobustnessRow, Scenario, PERCENTILES,
+};
 pub use sensitivity::{
     kind_name, sensitivity, Sensitivity, SensitivityRow, SensitivitySettings, Variation,
 };

@@ -1,0 +1,118 @@
+//! Robustness of a fitted design model, which the paper left untested: the design model against
+//! the reference model on other crash pulses and other occupant sizes, each scenario the
+//! reference's controlled crash replayed open loop on the design model.
+
+use crate::crash::{run_crash, CrashSettings, Pulse, Restraint};
+use crate::integrate::Method;
+use crate::system::System;
+
+use super::error::{IdentificationError, Result};
+use super::parallel::parallel_map;
+use super::replay::{compare, crash_responses, Comparison};
+
+/// An occupant size as factors on the 50th percentile male's segment masses and lengths.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OccupantScaling {
+    pub name: &'static str,
+    /// Factor on every segment mass.
+    pub mass: f64,
+    /// Factor on lengths; the centroidal inertias scale by mass * length^2. The geometry of the
+    /// specs (joint locations, contact and belt points) is not parameterized and stays that of
+    /// the 50th percentile.
+    pub length: f64,
+}
+
+/// The Hybrid III family: 5th percentile female 49.0 kg (the NHTSA segment table in lb, summed),
+/// 50th male 78.2 kg, 95th male 101.3 kg (approx.); statures 1.51, 1.75, 1.88 m (approx.).
+pub const PERCENTILES: [OccupantScaling; 3] = [
+    OccupantScaling {
+        name: "5th female",
+        mass: 49.0 / 78.2,
+        length: 1.51 / 1.75,
+    },
+    OccupantScaling {
+        name: "50th male",
+        mass: 1.0,
+        length: 1.0,
+    },
+    OccupantScaling {
+        name: "95th male",
+        mass: 101.3 / 78.2,
+        length: 1.88 / 1.75,
+    },
+];
+
+/// Mass parameters of the restraint, not the occupant: left unscaled.
+const RESTRAINT_MASSES: [&str; 2] = ["m_actuator", "m_webbing"];
+
+/// `system` with its occupant scaled: parameters in `kg` (other than the restraint's) times
+/// `scaling.mass`, in `kg m^2` times `mass * length^2`.
+pub fn scale_occupant<'a>(system: &System<'a>, scaling: &OccupantScaling) -> Result<System<'a>> {
+    let info = system.info();
+    let mut params = system.params().to_vec();
+    for (p, value) in info.parameters.iter().zip(&mut params) {
+        match p.unit {
+            "kg" if !RESTRAINT_MASSES.contains(&p.name) => *value *= scaling.mass,
+            "kg m^2" => *value *= scaling.mass * scaling.length * scaling.length,
+            _ => {}
+        }
+    }
+    system
+        .clone()
+        .with_params(&params)
+        .map_err(IdentificationError::Simulation)
+}
+
+/// One crash scenario: a pulse and an occupant size.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// How the pulse was named (a file or an analytic shape).
+    pub pulse_label: String,
+    pub pulse: Pulse,
+    pub occupant: OccupantScaling,
+}
+
+/// The design models against the reference in one scenario.
+#[derive(Debug, Clone)]
+pub struct RobustnessRow {
+    pub scenario: Scenario,
+    /// Each design model's open-loop comparison (in the order given), or why it failed.
+    pub comparisons: Vec<std::result::Result<Comparison, String>>,
+}
+
+/// Runs every scenario in parallel (`threads`, 0: one per core): the scaled reference model's
+/// controlled crash, then each scaled design model replaying it. A failed design replay is
+/// reported in its row; a failed reference crash fails the whole analysis.
+pub fn robustness(
+    reference: &System,
+    designs: &[System],
+    scenarios: &[Scenario],
+    settings: &CrashSettings,
+    integrator: &Method,
+    threads: usize,
+) -> Result<Vec<RobustnessRow>> {
+    parallel_map(scenarios, threads, |scenario| {
+        let reference = scale_occupant(reference, &scenario.occupant)?;
+        let crash = run_crash(
+            &reference,
+            &scenario.pulse,
+            &Restraint::paper_controller(),
+            settings,
+        )?;
+        let data = crash_responses(&crash, &scenario.pulse_label)?;
+        let comparisons = designs
+            .iter()
+            .map(|design| {
+                scale_occupant(design, &scenario.occupant)
+                    .and_then(|d| compare(&d, &data, settings, integrator.clone()))
+                    .map_err(|e| e.to_string())
+            })
+            .collect();
+        Ok(RobustnessRow {
+            scenario: scenario.clone(),
+            comparisons,
+        })
+    })
+    .into_iter()
+    .collect()
+}

@@ -1,0 +1,145 @@
+//! `occupant robustness`: the fitted design model against the reference model on other pulses
+//! and occupant sizes (the paper left this untested), all scenarios in parallel, as an RMS table.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use occupant_runtime::crash::CrashSettings;
+use occupant_runtime::identification::{replay_integrator, robustness, Scenario, PERCENTILES};
+
+use crate::crash_cmd::{self, write_text, DEFAULT_PULSE};
+use crate::fit_cmd::PARAMETER_FILE;
+
+/// The pulses besides the default one (`crash --pulse` syntax): delta-v 10-18 m/s, three shapes.
+const PULSES: [&str; 6] = [
+    "half-sine:10:0.08",
+    "half-sine:15:0.1",
+    "haversine:12:0.12",
+    "haversine:18:0.11",
+    "trapezoid:14:0.1:0.015:0.03",
+    "trapezoid:18:0.12:0.02:0.02",
+];
+
+#[derive(clap::Args, Clone)]
+pub struct Args {
+    /// The fitted design model's parameters (what `fit` wrote).
+    #[arg(long, default_value = "out/fit_parameters.txt")]
+    params_file: PathBuf,
+    /// The design model.
+    #[arg(long, default_value = "design")]
+    model: String,
+    /// The reference model.
+    #[arg(long, default_value = "reference")]
+    reference_model: String,
+    /// Output directory.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Threads (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+}
+
+pub fn run(args: &Args) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    if !args.params_file.exists() {
+        return Err(format!(
+            "{}: no fitted parameters; run `occupant fit` first (it writes {PARAMETER_FILE}) or \
+             pass --params-file",
+            args.params_file.display()
+        ));
+    }
+    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
+    let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;
+    let nominal = crate::parameter_file::system(&args.model, None, &[])?;
+    let mut scenarios = Vec::new();
+    for label in std::iter::once(DEFAULT_PULSE).chain(PULSES) {
+        let pulse = crash_cmd::pulse(label.as_ref())?;
+        for occupant in PERCENTILES {
+            scenarios.push(Scenario {
+                pulse_label: label.to_owned(),
+                pulse: pulse.clone(),
+                occupant,
+            });
+        }
+    }
+    let rows = robustness(
+        &reference,
+        &[fitted, nominal],
+        &scenarios,
+        &CrashSettings::default(),
+        &replay_integrator(),
+        args.threads,
+    )
+    .map_err(|e| e.to_string())?;
+
+    let mut csv = String::from(
+        "pulse,occupant,chest fitted [%],belt fitted [%],chest spec [%],belt spec [%]\n",
+    );
+    let mut table = String::new();
+    for row in &rows {
+        let cell = |k: usize, which: usize| match &row.comparisons[k] {
+            Ok(c) => format!("{:.1}", 100.0 * [c.chest_error, c.belt_error][which]),
+            Err(_) => "failed".to_owned(),
+        };
+        let s = &row.scenario;
+        writeln!(
+            csv,
+            "{},{},{},{},{},{}",
+            s.pulse_label,
+            s.occupant.name,
+            cell(0, 0),
+            cell(0, 1),
+            cell(1, 0),
+            cell(1, 1)
+        )
+        .map_err(|e| e.to_string())?;
+        writeln!(
+            table,
+            "| `{}` | {} | {} | {} | {} | {} |",
+            s.pulse_label,
+            s.occupant.name,
+            cell(0, 0),
+            cell(0, 1),
+            cell(1, 0),
+            cell(1, 1)
+        )
+        .map_err(|e| e.to_string())?;
+    }
+    let failures: Vec<String> = rows
+        .iter()
+        .flat_map(|r| {
+            r.comparisons.iter().filter_map(move |c| {
+                c.as_ref().err().map(|e| {
+                    format!(
+                        "- `{}`, {}: {e}\n",
+                        r.scenario.pulse_label, r.scenario.occupant.name
+                    )
+                })
+            })
+        })
+        .collect();
+    write_text(&args.out.join("robustness.csv"), &csv)?;
+    let summary = format!(
+        "# Robustness of the fitted `{}` model\n\nEach scenario: the `{}` model's controlled \
+         crash, replayed open loop on the design model with the fitted parameters \
+         (`{}`) and with the spec's. Occupant sizes scale the segment masses and inertias of \
+         both models (the geometry stays the 50th percentile's). {} scenarios in parallel, \
+         {:.1} s. RMS error in % of the reference's peak (chest deceleration after CFC 180, \
+         belt displacement).\n\n\
+         | pulse | occupant | chest, fitted | belt, fitted | chest, spec | belt, spec |\n\
+         |---|---|---|---|---|---|\n{table}{}",
+        args.model,
+        args.reference_model,
+        args.params_file.display(),
+        rows.len(),
+        start.elapsed().as_secs_f64(),
+        if failures.is_empty() {
+            String::new()
+        } else {
+            format!("\nFailed replays:\n\n{}", failures.concat())
+        }
+    );
+    print!("{summary}");
+    write_text(&args.out.join("robustness.md"), &summary)
+}
