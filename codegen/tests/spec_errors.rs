@@ -552,3 +552,121 @@ fn yaml_syntax_error_bad_indentation() {
     let loc = at(&t, " - {name: l2", "-");
     rejects(&t, loc, "(document)", &["did not find expected key"]);
 }
+
+// --- Tabulated contacts, elastic belt spans ---------------------------------------------------
+
+#[test]
+fn contact_takes_stiffness_or_characteristic() {
+    let t = variant(&[(
+        "    stiffness: 1.0e4\n    damping: 10.0\nloads",
+        "    stiffness: 1.0e4\n    characteristic: [[0.01, 100.0]]\n    damping: 10.0\nloads",
+    )]);
+    let loc = at(&t, "  - name: foot", "name");
+    rejects(&t, loc, "contacts[0]", &["either `stiffness`", "`characteristic`"]);
+}
+
+#[test]
+fn characteristic_penetrations_increase() {
+    let t = variant(&[(
+        "    stiffness: 1.0e4\n    damping: 10.0\nloads",
+        "    characteristic: [[0.02, 100.0], [0.01, 200.0]]\n    damping: 10.0\nloads",
+    )]);
+    let loc = at(&t, "[0.01, 200.0]", "[0.01");
+    rejects(
+        &t,
+        loc,
+        "contacts[0].characteristic[1][0]",
+        &["strictly increasing", "0.01 m after 0.02 m"],
+    );
+}
+
+#[test]
+fn characteristic_forces_are_not_negative() {
+    let t = variant(&[(
+        "    stiffness: 1.0e4\n    damping: 10.0\nloads",
+        "    characteristic: [[0.01, -5.0]]\n    damping: 10.0\nloads",
+    )]);
+    let loc = at(&t, "[0.01, -5.0]", "[0.01");
+    rejects(
+        &t,
+        loc,
+        "contacts[0].characteristic[0][1]",
+        &["must not be negative", "-5"],
+    );
+}
+
+#[test]
+fn unloading_ratio_is_at_most_one() {
+    let t = variant(&[("    damping: 10.0\nloads", "    damping: 10.0\n    unloading: 1.5\nloads")]);
+    let loc = at(&t, "unloading: 1.5", "1.5");
+    rejects(&t, loc, "contacts[0].unloading", &["at most 1"]);
+    let t = variant(&[(
+        "    damping: 10.0\nloads",
+        "    damping: 10.0\n    unloading_velocity: 0.1\nloads",
+    )]);
+    let loc = at(&t, "unloading_velocity: 0.1", "0.1");
+    rejects(&t, loc, "contacts[0].unloading_velocity", &["needs `unloading`"]);
+}
+
+/// The base belt made elastic in every span, slipping through the pulley along `x_cart`.
+const ELASTIC_BELT: (&str, &str) = (
+    "      - {point: ground.pulley, friction: 0.2}\n      - {point: block.origin}\n    stiffness: 1.0e4\n",
+    "      - {point: ground.pulley, friction: 0.2, slip: x_cart}\n      - {point: block.origin}\n    strain_stiffness: 1.0e5\n",
+);
+
+#[test]
+fn elastic_spans_get_a_rest_length_each_and_elements_their_parameters() {
+    let s = parse(&variant(&[ELASTIC_BELT])).expect("an elastic belt with a slip coordinate");
+    let generated: Vec<&str> = s.parameters[2..].iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(
+        generated,
+        ["tie_rest_length", "belt_span0_rest_length", "belt_span1_rest_length"]
+    );
+    let elements: Vec<(String, &str)> =
+        s.elements().into_iter().map(|e| (e.name, e.kind)).collect();
+    assert_eq!(
+        elements,
+        [
+            ("tie".to_owned(), "Spring"),
+            ("foot".to_owned(), "Contact"),
+            ("belt".to_owned(), "Belt"),
+            ("belt.pulley".to_owned(), "Pulley"),
+        ]
+    );
+}
+
+#[test]
+fn elastic_spans_need_a_slip_coordinate_at_every_pulley() {
+    let t = variant(&[ELASTIC_BELT]).replace(", slip: x_cart}", "}");
+    let loc = at(&t, "{point: ground.pulley, friction: 0.2}", "{point");
+    rejects(&t, loc, "belts[0].path[1].slip", &["needs a `slip` coordinate"]);
+}
+
+#[test]
+fn slip_belongs_to_elastic_spans_and_translations() {
+    let t = variant(&[(
+        "{point: ground.pulley, friction: 0.2}",
+        "{point: ground.pulley, friction: 0.2, slip: x_cart}",
+    )]);
+    let loc = at(&t, "slip: x_cart", "x_cart");
+    rejects(&t, loc, "belts[0].path[1].slip", &["`strain_stiffness`"]);
+    let t = variant(&[ELASTIC_BELT]).replace("slip: x_cart", "slip: phi");
+    let loc = at(&t, "slip: phi", "phi");
+    rejects(&t, loc, "belts[0].path[1].slip", &["is a translation"]);
+}
+
+#[test]
+fn elastic_spans_take_no_lumped_fields() {
+    let t = variant(&[ELASTIC_BELT]).replace(
+        "    strain_stiffness: 1.0e5\n",
+        "    strain_stiffness: 1.0e5\n    rest_length: 2.0\n",
+    );
+    let loc = at(&t, "rest_length: 2.0", "2.0");
+    rejects(&t, loc, "belts[0].rest_length", &["takes no `rest_length`"]);
+    let t = variant(&[ELASTIC_BELT]).replace(
+        "    strain_stiffness: 1.0e5\n",
+        "    strain_stiffness: 1.0e5\n    stiffness: 1.0e4\n",
+    );
+    let loc = at(&t, "  - name: belt", "name");
+    rejects(&t, loc, "belts[0]", &["either `stiffness`"]);
+}

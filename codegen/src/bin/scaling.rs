@@ -1,0 +1,248 @@
+//! `cargo run --release -p occupant-codegen --bin scaling -- [--links 2,5,10,20,30] [--out DIR]
+//! [--no-eval]`: how generation scales. For planar chains of n uniform rods and for the bundled
+//! occupant models it reports the generation time, the operation counts and the lines of the
+//! emitted module, then compiles the emitted code in a scratch crate (release) and times one
+//! evaluation of `dynamics` (M and f) and of `force_jacobians`. Prints a Markdown table.
+//!
+//! Runs Symbolica on this thread: never alongside another generator process.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+use std::time::Instant;
+
+/// The occupant models measured besides the chains.
+const OCCUPANT_SPECS: [&str; 2] = ["model-spec/design.yaml", "model-spec/reference.yaml"];
+
+/// What one model's generation produced.
+struct Row {
+    name: String,
+    nq: usize,
+    seconds: f64,
+    dynamics_ops: usize,
+    total_ops: usize,
+    lines: usize,
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<(), String> {
+    let mut links = vec![2, 5, 10, 20, 30];
+    let mut out = PathBuf::from("target/scaling");
+    let mut evaluate = true;
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--links" => {
+                let list = args.next().ok_or("--links needs a list, e.g. 2,5,10")?;
+                links = list
+                    .split(',')
+                    .map(|n| n.trim().parse().map_err(|_| format!("--links: '{n}' is not a count")))
+                    .collect::<Result<_, _>>()?;
+            }
+            "--out" => out = args.next().ok_or("--out needs a directory")?.into(),
+            "--no-eval" => evaluate = false,
+            other => return Err(format!("unknown argument '{other}'")),
+        }
+    }
+    let specs_dir = out.join("specs");
+    let crate_dir = out.join("generated");
+    std::fs::create_dir_all(&specs_dir).map_err(|e| format!("{}: {e}", specs_dir.display()))?;
+    let mut specs: Vec<PathBuf> = Vec::new();
+    for &n in &links {
+        let path = specs_dir.join(format!("chain{n}.yaml"));
+        std::fs::write(&path, chain_spec(n)).map_err(|e| format!("{}: {e}", path.display()))?;
+        specs.push(path);
+    }
+    specs.extend(OCCUPANT_SPECS.iter().map(PathBuf::from));
+
+    let mut rows = Vec::new();
+    let mut names = Vec::new();
+    for spec in &specs {
+        let start = Instant::now();
+        let generated =
+            occupant_codegen::generate(std::slice::from_ref(spec), &names).map_err(|e| e.to_string())?;
+        let seconds = start.elapsed().as_secs_f64();
+        let (name, stats) = generated.stats.first().ok_or("nothing generated")?;
+        let module = generated
+            .files
+            .iter()
+            .find(|f| f.path.ends_with(format!("{name}.rs")))
+            .ok_or("no module emitted")?;
+        let nq = occupant_codegen::spec::load(spec).map_err(|e| e.to_string())?.coordinates.len();
+        occupant_codegen::write(&crate_dir, &generated, occupant_codegen::WriteMode::Write)
+            .map_err(|e| e.to_string())?;
+        let row = Row {
+            name: name.clone(),
+            nq,
+            seconds,
+            dynamics_ops: stats.dynamics_ops,
+            total_ops: stats.total_ops,
+            lines: module.contents.lines().count(),
+        };
+        eprintln!(
+            "{}: {} coordinates, generated in {:.2} s, {} lines",
+            row.name, row.nq, row.seconds, row.lines
+        );
+        names.push(name.clone());
+        rows.push(row);
+    }
+    let timings = if evaluate {
+        evaluation_times(&out, &crate_dir)?
+    } else {
+        Vec::new()
+    };
+    let mut table = String::from(
+        "| model | coordinates | codegen [s] | operations, dynamics | operations, all | generated lines | dynamics [us] | force Jacobians [us] |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for row in &rows {
+        let time = |k: usize| {
+            timings
+                .iter()
+                .find(|(n, _)| n == &row.name)
+                .map_or("-".to_owned(), |(_, t)| format!("{:.2}", t[k]))
+        };
+        writeln!(
+            table,
+            "| {} | {} | {:.2} | {} | {} | {} | {} | {} |",
+            row.name,
+            row.nq,
+            row.seconds,
+            row.dynamics_ops,
+            row.total_ops,
+            row.lines,
+            time(0),
+            time(1)
+        )
+        .map_err(|e| e.to_string())?;
+    }
+    print!("{table}");
+    Ok(())
+}
+
+/// A chain of `n` uniform rods hinged end to end under gravity, masses and lengths varying
+/// along it, every joint at 0.1 rad.
+fn chain_spec(n: usize) -> String {
+    let mut s = format!("name: chain{n}\ndescription: {n} uniform rods in series.\ngravity: [0.0, -9.81]\nparameters:\n");
+    for i in 1..=n {
+        let (m, l) = (1.0 + 0.1 * i as f64, 0.5 + 0.05 * i as f64);
+        let _ = writeln!(s, "  - {{name: m{i}, value: {m:.2}, unit: kg}}");
+        let _ = writeln!(s, "  - {{name: l{i}, value: {l:.2}, unit: m}}");
+    }
+    s += "bodies:\n";
+    for i in 1..=n {
+        let _ = writeln!(
+            s,
+            "  - {{name: rod{i}, mass: m{i}, inertia: m{i}*l{i}^2/12, com: [l{i}/2, 0], points: [{{name: tip, at: [l{i}, 0]}}]}}"
+        );
+    }
+    s += "joints:\n";
+    for i in 1..=n {
+        let parent = if i == 1 {
+            "ground".to_owned()
+        } else {
+            format!("rod{}, parent_point: tip", i - 1)
+        };
+        let _ = writeln!(
+            s,
+            "  - {{name: theta{i}, type: revolute, parent: {parent}, child: rod{i}, initial_position: 0.1}}"
+        );
+    }
+    s
+}
+
+/// Builds a scratch crate that links the generated modules in `crate_dir` and times each
+/// model's `dynamics` and `force_jacobians` (us per call), per model name.
+fn evaluation_times(out: &Path, crate_dir: &Path) -> Result<Vec<(String, [f64; 2])>, String> {
+    let write = |path: PathBuf, text: &str| {
+        std::fs::create_dir_all(path.parent().expect("a file in a directory"))
+            .and_then(|()| std::fs::write(&path, text))
+            .map_err(|e| format!("{}: {e}", path.display()))
+    };
+    write(
+        crate_dir.join("Cargo.toml"),
+        "[package]\nname = \"scaling-generated\"\nversion = \"0.0.0\"\nedition = \"2021\"\n\n[lib]\npath = \"src/lib.rs\"\n\n[dependencies]\nlibm = \"0.2\"\n\n[features]\ndefault = [\"std\"]\nstd = []\n\n[workspace]\n",
+    )?;
+    let eval = out.join("eval");
+    let generated = std::fs::canonicalize(crate_dir).map_err(|e| e.to_string())?;
+    write(
+        eval.join("Cargo.toml"),
+        &format!(
+            "[package]\nname = \"scaling-eval\"\nversion = \"0.0.0\"\nedition = \"2021\"\n\n[dependencies]\nscaling-generated = {{ path = {:?} }}\n\n[profile.release]\ncodegen-units = 1\n\n[workspace]\n",
+            generated.display().to_string()
+        ),
+    )?;
+    write(eval.join("src/main.rs"), EVAL_MAIN)?;
+    eprintln!("compiling the generated code (release)...");
+    let start = Instant::now();
+    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
+        .args(["build", "--release", "--quiet", "--manifest-path"])
+        .arg(eval.join("Cargo.toml"))
+        .arg("--target-dir")
+        .arg(out.join("target"))
+        .status()
+        .map_err(|e| format!("cargo: {e}"))?;
+    if !status.success() {
+        return Err("the generated code did not compile".to_owned());
+    }
+    eprintln!("compiled in {:.0} s", start.elapsed().as_secs_f64());
+    let output = Command::new(out.join("target/release/scaling-eval"))
+        .output()
+        .map_err(|e| format!("scaling-eval: {e}"))?;
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|line| {
+            let f: Vec<&str> = line.split_whitespace().collect();
+            match f.as_slice() {
+                [name, a, b] => Ok((
+                    name.to_string(),
+                    [a.parse().map_err(|_| line.to_owned())?, b.parse().map_err(|_| line.to_owned())?],
+                )),
+                _ => Err(format!("scaling-eval printed '{line}'")),
+            }
+        })
+        .collect()
+}
+
+/// The timing program: for every model, the median of 15 batches of calls at a fixed state.
+const EVAL_MAIN: &str = r#"use std::hint::black_box;
+use std::time::Instant;
+
+fn median_us(mut f: impl FnMut()) -> f64 {
+    let start = Instant::now();
+    let mut calls = 0u64;
+    while start.elapsed().as_secs_f64() < 0.05 { f(); calls += 1; }
+    let batch = calls.max(1);
+    let mut samples: Vec<f64> = (0..15).map(|_| {
+        let t = Instant::now();
+        for _ in 0..batch { f(); }
+        t.elapsed().as_secs_f64() * 1e6 / batch as f64
+    }).collect();
+    samples.sort_by(|a, b| a.total_cmp(b));
+    samples[7]
+}
+
+fn main() {
+    for model in scaling_generated::MODELS {
+        let info = model.info();
+        let (nq, nu) = (info.nq(), info.nu());
+        let p: Vec<f64> = info.parameters.iter().map(|p| p.default).collect();
+        let q: Vec<f64> = (0..nq).map(|i| info.coordinates[i].initial_position + 0.01 * i as f64).collect();
+        let qd: Vec<f64> = (0..nq).map(|i| 0.1 - 0.02 * i as f64).collect();
+        let u = vec![0.0; nu];
+        let (mut m, mut f) = (vec![0.0; nq * nq], vec![0.0; nq]);
+        let (mut a, mut b, mut c) = (vec![0.0; nq * nq], vec![0.0; nq * nq], vec![0.0; nq * nu]);
+        let dynamics = median_us(|| model.dynamics(black_box(&p), black_box(&q), black_box(&qd), &u, &mut m, &mut f));
+        let jacobians = median_us(|| model.force_jacobians(black_box(&p), black_box(&q), black_box(&qd), &u, &mut a, &mut b, &mut c));
+        println!("{} {dynamics} {jacobians}", info.name);
+    }
+}
+"#;
