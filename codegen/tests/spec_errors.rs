@@ -562,7 +562,12 @@ fn contact_takes_stiffness_or_characteristic() {
         "    stiffness: 1.0e4\n    characteristic: [[0.01, 100.0]]\n    damping: 10.0\nloads",
     )]);
     let loc = at(&t, "  - name: foot", "name");
-    rejects(&t, loc, "contacts[0]", &["either `stiffness`", "`characteristic`"]);
+    rejects(
+        &t,
+        loc,
+        "contacts[0]",
+        &["either `stiffness`", "`characteristic`"],
+    );
 }
 
 #[test]
@@ -597,7 +602,10 @@ fn characteristic_forces_are_not_negative() {
 
 #[test]
 fn unloading_ratio_is_at_most_one() {
-    let t = variant(&[("    damping: 10.0\nloads", "    damping: 10.0\n    unloading: 1.5\nloads")]);
+    let t = variant(&[(
+        "    damping: 10.0\nloads",
+        "    damping: 10.0\n    unloading: 1.5\nloads",
+    )]);
     let loc = at(&t, "unloading: 1.5", "1.5");
     rejects(&t, loc, "contacts[0].unloading", &["at most 1"]);
     let t = variant(&[(
@@ -605,7 +613,12 @@ fn unloading_ratio_is_at_most_one() {
         "    damping: 10.0\n    unloading_velocity: 0.1\nloads",
     )]);
     let loc = at(&t, "unloading_velocity: 0.1", "0.1");
-    rejects(&t, loc, "contacts[0].unloading_velocity", &["needs `unloading`"]);
+    rejects(
+        &t,
+        loc,
+        "contacts[0].unloading_velocity",
+        &["needs `unloading`"],
+    );
 }
 
 /// The base belt made elastic in every span, slipping through the pulley along `x_cart`.
@@ -620,7 +633,11 @@ fn elastic_spans_get_a_rest_length_each_and_elements_their_parameters() {
     let generated: Vec<&str> = s.parameters[2..].iter().map(|p| p.name.as_str()).collect();
     assert_eq!(
         generated,
-        ["tie_rest_length", "belt_span0_rest_length", "belt_span1_rest_length"]
+        [
+            "tie_rest_length",
+            "belt_span0_rest_length",
+            "belt_span1_rest_length"
+        ]
     );
     let elements: Vec<(String, &str)> =
         s.elements().into_iter().map(|e| (e.name, e.kind)).collect();
@@ -639,7 +656,12 @@ fn elastic_spans_get_a_rest_length_each_and_elements_their_parameters() {
 fn elastic_spans_need_a_slip_coordinate_at_every_pulley() {
     let t = variant(&[ELASTIC_BELT]).replace(", slip: x_cart}", "}");
     let loc = at(&t, "{point: ground.pulley, friction: 0.2}", "{point");
-    rejects(&t, loc, "belts[0].path[1].slip", &["needs a `slip` coordinate"]);
+    rejects(
+        &t,
+        loc,
+        "belts[0].path[1].slip",
+        &["needs a `slip` coordinate"],
+    );
 }
 
 #[test]

@@ -45,7 +45,11 @@ fn run() -> Result<(), String> {
                 let list = args.next().ok_or("--links needs a list, e.g. 2,5,10")?;
                 links = list
                     .split(',')
-                    .map(|n| n.trim().parse().map_err(|_| format!("--links: '{n}' is not a count")))
+                    .map(|n| {
+                        n.trim()
+                            .parse()
+                            .map_err(|_| format!("--links: '{n}' is not a count"))
+                    })
                     .collect::<Result<_, _>>()?;
             }
             "--out" => out = args.next().ok_or("--out needs a directory")?.into(),
@@ -68,8 +72,8 @@ fn run() -> Result<(), String> {
     let mut names = Vec::new();
     for spec in &specs {
         let start = Instant::now();
-        let generated =
-            occupant_codegen::generate(std::slice::from_ref(spec), &names).map_err(|e| e.to_string())?;
+        let generated = occupant_codegen::generate(std::slice::from_ref(spec), &names)
+            .map_err(|e| e.to_string())?;
         let seconds = start.elapsed().as_secs_f64();
         let (name, stats) = generated.stats.first().ok_or("nothing generated")?;
         let module = generated
@@ -77,7 +81,10 @@ fn run() -> Result<(), String> {
             .iter()
             .find(|f| f.path.ends_with(format!("{name}.rs")))
             .ok_or("no module emitted")?;
-        let nq = occupant_codegen::spec::load(spec).map_err(|e| e.to_string())?.coordinates.len();
+        let nq = occupant_codegen::spec::load(spec)
+            .map_err(|e| e.to_string())?
+            .coordinates
+            .len();
         occupant_codegen::write(&crate_dir, &generated, occupant_codegen::WriteMode::Write)
             .map_err(|e| e.to_string())?;
         let row = Row {
@@ -204,7 +211,10 @@ fn evaluation_times(out: &Path, crate_dir: &Path) -> Result<Vec<(String, [f64; 2
             match f.as_slice() {
                 [name, a, b] => Ok((
                     name.to_string(),
-                    [a.parse().map_err(|_| line.to_owned())?, b.parse().map_err(|_| line.to_owned())?],
+                    [
+                        a.parse().map_err(|_| line.to_owned())?,
+                        b.parse().map_err(|_| line.to_owned())?,
+                    ],
                 )),
                 _ => Err(format!("scaling-eval printed '{line}'")),
             }

@@ -92,13 +92,14 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, nq: usize) -> Con
         }
     };
     let penetration = graph.define((&reach - &distance).expand());
-    let rate = graph.time_derivative(&penetration, nq);
-    let rate = graph.define(rate);
+    let mut rate = graph.time_derivative(&penetration, nq);
     let mut elastic = match &c.elastic {
         ContactElastic::Linear(k) => to_atom(k) * &penetration,
         ContactElastic::Table(points) => characteristic(&penetration, points),
     };
     if let Some(unloading) = &c.unloading {
+        // The rate appears twice, in the unloading factor and the damper.
+        rate = graph.define(rate);
         let (r, eps) = (to_atom(&unloading.ratio), to_atom(&unloading.velocity));
         let direction = smooth_sign(&rate, &eps);
         let half = Atom::num((1, 2));
@@ -182,20 +183,17 @@ pub fn belt(
         .windows(2)
         .map(|w| sum(&segments[w[0]..w[1]]))
         .collect();
-    // beta_j phi_j: friction coefficient times wrap angle of each pulley.
-    let grips: Vec<Atom> = pulleys
-        .iter()
-        .enumerate()
-        .map(|(j, &i)| {
-            let din = sub2(&points[i], &points[i - 1]);
-            let dout = sub2(&points[i + 1], &points[i]);
-            let sign = if initial_cross[j] < 0.0 { -1 } else { 1 };
-            let cross = Atom::num(sign) * (&din[0] * &dout[1] - &din[1] * &dout[0]);
-            let wrap = graph.define(s.max0(s.atan2(cross.expand(), dot2(&din, &dout).expand())));
-            let beta = belt.path[i].friction.as_ref().map_or(Atom::num(0), to_atom);
-            beta * wrap
-        })
-        .collect();
+    // beta_j phi_j: friction coefficient times wrap angle of pulley j.
+    let grip = |graph: &mut Graph, j: usize| {
+        let i = pulleys[j];
+        let din = sub2(&points[i], &points[i - 1]);
+        let dout = sub2(&points[i + 1], &points[i]);
+        let sign = if initial_cross[j] < 0.0 { -1 } else { 1 };
+        let cross = Atom::num(sign) * (&din[0] * &dout[1] - &din[1] * &dout[0]);
+        let wrap = graph.define(s.max0(s.atan2(cross.expand(), dot2(&din, &dout).expand())));
+        let beta = belt.path[i].friction.as_ref().map_or(Atom::num(0), to_atom);
+        beta * wrap
+    };
     let eps = to_atom(&belt.slip_velocity);
     let tension = |graph: &mut Graph, stretch: &Atom, k: Atom, c: Atom| {
         let rate = graph.time_derivative(stretch, nq);
@@ -215,7 +213,8 @@ pub fn belt(
                 to_atom(stiffness),
                 to_atom(damping),
             )];
-            for (j, grip) in grips.iter().enumerate() {
+            for j in 0..pulleys.len() {
+                let grip = grip(graph, j);
                 let slip = graph.time_derivative(&sum(&span_lengths[j + 1..]), nq);
                 let slip = graph.define(slip);
                 let factor = function!(Symbol::EXP, grip * smooth_sign(&slip, &eps));
@@ -258,12 +257,13 @@ pub fn belt(
             }
             let tensions: Vec<Atom> = pulls.iter().map(|(_, t)| t.clone()).collect();
             let mut slip_friction = Vec::new();
-            for (j, grip) in grips.iter().enumerate() {
-                let v = Atom::var(s.v[slips[j]]);
+            for (j, &slip) in slips.iter().enumerate() {
+                let grip = grip(graph, j);
+                let v = Atom::var(s.v[slip]);
                 let factor = function!(Symbol::EXP, grip * smooth_sign(&v, &eps));
                 let friction = graph.define(&tensions[j] * &(factor - Atom::num(1)));
                 friction_power += &friction * &v;
-                slip_friction.push((slips[j], friction));
+                slip_friction.push((slip, friction));
             }
             BeltForce {
                 pulls,
