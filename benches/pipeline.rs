@@ -2,7 +2,8 @@
 //! dynamics (M, k, Q_nc and the Cholesky solve), the full 2nq x 2nq state Jacobian, the 140 ms
 //! closed-loop crash, and the estimation tools on the design model's LTI model (Riccati solve,
 //! 1000-point frequency response of the four channels, one LTI estimator step with the
-//! nonlinear output equation, one EKF step).
+//! nonlinear output equation, one EKF step), and the fit of ten parameters of the design model
+//! to the reference model's crash.
 //! Codegen runs Symbolica: criterion runs benchmarks one after another on this thread.
 
 use std::path::PathBuf;
@@ -11,6 +12,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector};
 use occupant_runtime::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
 use occupant_runtime::estimation::{initial_estimate, EstimationSettings, ExtendedKalmanFilter};
+use occupant_runtime::identification::{crash_responses, fit, uncertain_parameters, FitSettings};
 use occupant_runtime::linear::{
     design_estimator, frequency_response, kalman_gain, linearize, log_frequencies, Drift,
     LinearChannels, LinearModel, NoiseWeights,
@@ -173,5 +175,32 @@ fn estimation(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, codegen, dynamics, crash, estimation);
+/// The fit of the design model's ten uncertain parameters to the reference model's controlled
+/// crash, as `occupant fit` runs it (all cores for the parameter sensitivities). Set
+/// `OCCUPANT_BENCH_SKIP_FIT=1` to leave it out: it takes minutes.
+fn identification(c: &mut Criterion) {
+    if std::env::var_os("OCCUPANT_BENCH_SKIP_FIT").is_some() {
+        return;
+    }
+    let reference = System::new(occupant_generated::model("reference").expect("generated"));
+    let data = crash_responses(&controlled_crash(&reference), "reference").expect("responses");
+    let system = design_system();
+    let parameters = uncertain_parameters(&system);
+    assert_eq!(parameters.len(), 10);
+    let mut group = c.benchmark_group("fit");
+    group.sample_size(10);
+    group.bench_function("design_to_reference/10_parameters", |b| {
+        b.iter(|| fit(&system, &data, &parameters, &FitSettings::default(), |_| {}).expect("fits"))
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    codegen,
+    dynamics,
+    crash,
+    estimation,
+    identification
+);
 criterion_main!(benches);

@@ -1,0 +1,193 @@
+//! `fit`, `sensitivity`, `robustness` and parameter files through the `occupant` binary: the
+//! files they promise, a fitted parameter file that `crash` accepts, and bad input (a malformed
+//! reference CSV or parameter file, a missing fit) rejected with the file and line, a non-zero
+//! exit and nothing written. No Symbolica here.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn occupant(args: &[&str], out: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_occupant"))
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(run: &Output) -> String {
+    String::from_utf8_lossy(&run.stderr).into_owned()
+}
+
+/// The names of the files in `dir`.
+fn files(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// A two-parameter fit of the design model to the reference's crash writes its report, figure,
+/// data and a parameter file whose values `crash --params-file` then uses.
+#[test]
+fn fit_writes_a_parameter_file_that_crash_reads() {
+    let out = scratch("fit");
+    let run = occupant(
+        &[
+            "fit",
+            "--parameters",
+            "k_belt,beta_dring",
+            "--max-iterations",
+            "3",
+        ],
+        &out,
+    );
+    assert!(run.status.success(), "{}", stderr(&run));
+    for file in [
+        "fit.md",
+        "fit.csv",
+        "fig6_fit.svg",
+        "fit_parameters.txt",
+        "reference_responses.csv",
+    ] {
+        assert!(out.join(file).is_file(), "no {file}: {:?}", files(&out));
+    }
+    let report = std::fs::read_to_string(out.join("fit.md")).unwrap();
+    assert!(
+        report.contains("| k_belt |") && report.contains("| beta_dring |"),
+        "{report}"
+    );
+    let parameters = std::fs::read_to_string(out.join("fit_parameters.txt")).unwrap();
+    let assignments: Vec<&str> = parameters.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(assignments.len(), 2, "{parameters}");
+    assert!(assignments[0].starts_with("k_belt = "), "{parameters}");
+
+    let crash_out = out.join("crash");
+    let params = out.join("fit_parameters.txt");
+    let run = occupant(
+        &[
+            "crash",
+            "--case",
+            "controlled",
+            "--params-file",
+            params.to_str().unwrap(),
+        ],
+        &crash_out,
+    );
+    assert!(run.status.success(), "{}", stderr(&run));
+    // The fitted responses are a valid reference: `fit` reads its own export back.
+    let run = occupant(
+        &[
+            "fit",
+            "--reference-data",
+            out.join("reference_responses.csv").to_str().unwrap(),
+            "--parameters",
+            "beta_dring",
+            "--max-iterations",
+            "1",
+        ],
+        &out.join("refit"),
+    );
+    assert!(run.status.success(), "{}", stderr(&run));
+}
+
+#[test]
+fn a_malformed_reference_file_is_named_with_its_line() {
+    let out = scratch("bad_reference");
+    let data = out.join("sled.csv");
+    std::fs::write(
+        &data,
+        "t [ms],a_chest [g],x_belt [mm],F_belt [kN],a_vehicle [g]\n0,0,0,0,0\n0.1,1,0.5,0.2,1\n0.2,two,1,0.4,2\n",
+    )
+    .unwrap();
+    let run_out = out.join("run");
+    let run = occupant(
+        &["fit", "--reference-data", data.to_str().unwrap()],
+        &run_out,
+    );
+    assert!(!run.status.success());
+    let message = stderr(&run);
+    assert!(
+        message.contains("sled.csv:4:") && message.contains("two"),
+        "{message}"
+    );
+    assert!(!message.contains("panicked"), "{message}");
+    assert!(
+        !run_out.exists() || files(&run_out).is_empty(),
+        "{:?}",
+        files(&run_out)
+    );
+}
+
+#[test]
+fn a_malformed_parameter_file_is_named_with_its_line() {
+    let out = scratch("bad_parameters");
+    let params = out.join("p.txt");
+    std::fs::write(&params, "# fitted\nk_belt = 1.6e5\nbeta_dring = lots\n").unwrap();
+    let run_out = out.join("run");
+    let run = occupant(
+        &["crash", "--params-file", params.to_str().unwrap()],
+        &run_out,
+    );
+    assert!(!run.status.success());
+    let message = stderr(&run);
+    assert!(
+        message.contains("p.txt:3:") && message.contains("lots"),
+        "{message}"
+    );
+    std::fs::write(&params, "k_nothing = 1\n").unwrap();
+    let run = occupant(
+        &["crash", "--params-file", params.to_str().unwrap()],
+        &run_out,
+    );
+    assert!(!run.status.success());
+    assert!(stderr(&run).contains("k_nothing"), "{}", stderr(&run));
+    assert!(!run_out.exists(), "{:?}", files(&run_out));
+}
+
+#[test]
+fn robustness_needs_a_fit() {
+    let out = scratch("robustness");
+    let missing = out.join("none.txt");
+    let run = occupant(
+        &["robustness", "--params-file", missing.to_str().unwrap()],
+        &out,
+    );
+    assert!(!run.status.success());
+    assert!(
+        stderr(&run).contains("run `occupant fit` first"),
+        "{}",
+        stderr(&run)
+    );
+    assert!(files(&out).is_empty(), "{:?}", files(&out));
+}
+
+/// The sensitivity analysis of the design model on the reference's inputs: a row per parameter
+/// and per element in the CSV, the flagged ones in the report, and the figure.
+#[test]
+fn sensitivity_writes_its_table_and_figure() {
+    let out = scratch("sensitivity");
+    let run = occupant(&["sensitivity", "--model", "design"], &out);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let csv = std::fs::read_to_string(out.join("sensitivity.csv")).unwrap();
+    let info = occupant_generated::design::INFO;
+    let rows = csv.lines().count() - 1;
+    let nonzero = info.parameters.iter().filter(|p| p.default != 0.0).count();
+    assert_eq!(rows, nonzero + info.elements.len(), "{csv}");
+    let report = std::fs::read_to_string(out.join("sensitivity.md")).unwrap();
+    assert!(
+        report.contains("| belt.dring (pulley friction off) |"),
+        "{report}"
+    );
+    assert!(out.join("fig_sensitivity.svg").is_file());
+}
