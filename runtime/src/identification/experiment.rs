@@ -101,7 +101,7 @@ pub fn filter(class: ChannelFrequencyClass, times: &[f64], values: &[f64]) -> Re
 /// RMS of `model - reference` relative to the largest |reference| (0 when the reference is
 /// identically zero and the model matches it).
 pub fn relative_rms(model: &[f64], reference: &[f64]) -> f64 {
-    let peak = reference.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
+    let peak = peak_abs(reference);
     let n = reference.len().max(1) as f64;
     let rms = (model
         .iter()
@@ -115,4 +115,9 @@ pub fn relative_rms(model: &[f64], reference: &[f64]) -> f64 {
     } else {
         rms
     }
+}
+
+/// The largest |v_i| (0 for an empty slice): the scale of the relative errors.
+pub(crate) fn peak_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0_f64, |m, x| m.max(x.abs()))
 }

@@ -17,7 +17,7 @@ use crate::integrate::Method;
 use crate::system::System;
 
 use super::error::{IdentificationError, Result};
-use super::experiment::{run, ResponsePair};
+use super::experiment::{peak_abs, run, ResponsePair};
 use super::levenberg_marquardt::{
     levenberg_marquardt, Bounds, Iteration, LmSettings, Residuals, Scaling, Termination,
 };
@@ -157,7 +157,7 @@ pub fn fit(
         settings,
         norms: [0, 1].map(|k| {
             let r = &references[k];
-            let peak = r.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            let peak = peak_abs(r);
             settings.weights[k].sqrt() / (peak.max(f64::MIN_POSITIVE) * (r.len() as f64).sqrt())
         }),
         evaluations: 0,

@@ -9,9 +9,10 @@ mod common;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use common::{
-    belt_path, central_jacobian, defaults, jacobian_error, max_abs, param, random_point, sampling,
-    smooth_around, switch_outputs, JacobianError, Rng, Sampling,
+    belt_path, central_jacobian, defaults, jacobian_error, max_abs, param, random_point, reference,
+    sampling, smooth_around, switch_outputs, switch_signature, JacobianError, Rng, Sampling,
 };
+use occupant_generated::reference::Reference;
 use occupant_generated::{contact_block::ContactBlock, Model, ModelInfo, MODELS};
 
 /// Accepted (smooth) states per model.
@@ -184,6 +185,8 @@ fn out_of_reach(model_name: &str) -> &'static [(&'static str, &'static str)] {
             ("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0"),
             ("F_heel", "the floor is 10 cm below the heels at q0"),
         ],
+        // reference_forward_excursion reaches it.
+        "reference" => &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")],
         _ => &[],
     }
 }
@@ -289,6 +292,8 @@ jacobian_tests!(
     contact_block,
     design,
     double_pendulum,
+    reference,
+    sensitivity_probe,
     spring_pendulum,
 );
 
@@ -319,6 +324,47 @@ fn design_forward_excursion() {
         &[
             ("F_back", "the thorax has left the seat back"),
             ("F_heel", "the floor is 10 cm below the heels at q0"),
+            ("F_toe", "the toes are pressed into the toeboard"),
+        ],
+    );
+}
+
+/// reference in the forward excursion of a frontal crash, which brings the knees to the bolster
+/// (6 cm ahead of the kneecaps at q0, so out of reach of reference's sampling): the pelvis 4 to
+/// 8 cm forward, which lengthens the shoulder span by about 0.9 m and the lap span by about
+/// 1.5 m per m of travel, with the webbing paid out of the retractor and slipped through the D-ring and
+/// the buckle by amounts that leave each elastic span sometimes taut and sometimes slack: the
+/// stretches are e_0 = slip_dring - belt_payout, e_1 = 0.9 x - slip_dring + slip_buckle and
+/// e_2 = 1.5 x - slip_buckle to first order. The bolster is then sometimes active, and the
+/// seat and the floor as at q0.
+#[test]
+fn reference_forward_excursion() {
+    let (index, model) = model_named("reference");
+    let info = model.info();
+    let coordinate = |name: &str| {
+        info.coordinates
+            .iter()
+            .position(|c| c.name == name)
+            .unwrap_or_else(|| panic!("reference has no coordinate {name}"))
+    };
+    let mut s = sampling(info);
+    for (name, lo, hi) in [
+        ("x_pelvis", 0.04, 0.08),
+        ("belt_payout", 0.09, 0.2),
+        ("slip_dring", 0.09, 0.2),
+        ("slip_buckle", 0.05, 0.13),
+    ] {
+        let i = coordinate(name);
+        (s.q_lo[i], s.q_hi[i]) = (lo, hi);
+    }
+    check_with(
+        "reference",
+        "reference (forward excursion)",
+        &s,
+        2000 + index as u64,
+        &[
+            ("F_back", "the thorax has left the seat back"),
+            ("F_back_lower", "the thorax has left the seat back"),
             ("F_toe", "the toes are pressed into the toeboard"),
         ],
     );
@@ -529,4 +575,151 @@ fn switch_guard_rejects_a_belt_folding_over_a_pulley() {
     assert!((s_plus - s_minus).abs() > 0.3 * r_minus, "F_shoulder jumps");
     // Clear of the fold the state is smooth.
     assert!(smooth_around(model, &p, &state(-0.1), &qd));
+}
+
+/// The generalized force f = k + Q_nc of `model` at (q, qd) with u = 0.
+fn generalized_force(model: &dyn Model, p: &[f64], q: &[f64], qd: &[f64]) -> Vec<f64> {
+    let info = model.info();
+    let (mut k, mut qnc) = (vec![0.0; info.nq()], vec![0.0; info.nq()]);
+    model.bias_forces(p, q, qd, &mut k);
+    model.nonconservative_forces(p, q, qd, &vec![0.0; info.nu()], &mut qnc);
+    k.iter().zip(&qnc).map(|(a, b)| a + b).collect()
+}
+
+/// The switch guard also watches the breakpoints of tabulated characteristics, where the force
+/// keeps its sign but its slope jumps: in reference with the buttock pressed exactly 1 cm into
+/// the cushion (the seat table's first point, where the slope rises from 6e4 to 9e4 N/m), at
+/// rest, F_seat is positive on both sides, yet central differences over z_pelvis straddle the
+/// kink.
+#[test]
+fn switch_guard_rejects_a_contact_at_a_characteristic_breakpoint() {
+    let model = &Reference;
+    let info = model.info();
+    let p = defaults(model);
+    let (nq, ny) = (info.nq(), info.ny());
+    let seat = &reference::contacts()[0];
+    assert_eq!(seat.output, "F_seat");
+    let (z, hip, payout) = (
+        reference::coord("z_pelvis"),
+        reference::coord("hip"),
+        reference::coord("belt_payout"),
+    );
+    let zero = vec![0.0; nq];
+    // The hip turned by 0.01 rad keeps the thighs (whose penetration is also -z_pelvis at q0)
+    // off the breakpoint, and 1 mm of payout the belt off its switch (at q0 it is exactly
+    // taut, and lowering the pelvis slackens the other spans); Newton's method on z_pelvis
+    // puts the buttock on the breakpoint.
+    let mut q = zero.clone();
+    q[hip] = 0.01;
+    q[payout] = 1e-3;
+    let mut unit = zero.clone();
+    unit[z] = 1.0;
+    for _ in 0..20 {
+        let d = seat.penetration(&reference::lift(&q, &unit));
+        q[z] -= (d.v - seat.table[0].0) / d.d;
+    }
+    let d = seat.penetration(&reference::lift(&q, &zero)).v;
+    assert!((d - seat.table[0].0).abs() < 1e-15, "d = {d}");
+    let qd = zero.clone();
+    assert!(
+        !smooth_around(model, &p, &q, &qd),
+        "state on a breakpoint accepted"
+    );
+    // The forces alone do not show it: every switch output keeps its sign at z -+ h.
+    let h = 1e-6;
+    let at = |dz: f64| {
+        let mut qz = q.clone();
+        qz[z] += dz;
+        qz
+    };
+    let signs = |q: &[f64]| {
+        let mut y = vec![0.0; ny];
+        model.outputs(&p, q, &qd, &zero, &[0.0; 2], &mut y);
+        switch_outputs("reference")
+            .iter()
+            .map(|name| y[output_index(info, name)] > 0.0)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(signs(&at(-h)), signs(&at(h)));
+    let f_seat = switch_outputs("reference")
+        .iter()
+        .position(|&name| name == "F_seat")
+        .unwrap();
+    assert!(signs(&q)[f_seat], "F_seat is active");
+    // The characteristic's piece does.
+    assert_ne!(
+        switch_signature(model, &p, &at(-h), &qd),
+        switch_signature(model, &p, &at(h), &qd)
+    );
+    let fd = (generalized_force(model, &p, &at(h), &qd)[z]
+        - generalized_force(model, &p, &at(-h), &qd)[z])
+        / (2.0 * h);
+    let (mut dq, mut dqd, mut du) = (vec![0.0; nq * nq], vec![0.0; nq * nq], vec![0.0; nq * 2]);
+    model.force_jacobians(&p, &q, &qd, &[0.0; 2], &mut dq, &mut dqd, &mut du);
+    let analytic = dq[z * nq + z];
+    // The difference straddles the slopes' jump, k_2 - k_1 scaled by the unloading factor at
+    // rest, (1 + r)/2, and meets either one-sided slope half of it away.
+    let (d1, f1) = seat.table[0];
+    let (d2, f2) = seat.table[1];
+    let jump = ((f2 - f1) / (d2 - d1) - f1 / d1) * (1.0 + param(info, seat.unloading)) / 2.0;
+    println!(
+        "at the seat's first breakpoint: df_z/dz analytic {analytic:e}, central difference \
+         {fd:e}, half the slope's jump {:e}",
+        jump / 2.0
+    );
+    assert!(((fd - analytic).abs() - jump / 2.0).abs() < 1e-3 * jump);
+    // A millimetre off the breakpoint it is smooth.
+    assert!(smooth_around(model, &p, &at(1e-3), &qd));
+}
+
+/// The switch guard rejects an elastic span going taut: in reference with the pelvis pressed
+/// 4 mm into the seat (the shoulder and lap spans slack, every contact off its switches), span
+/// 0 at zero stretch (payout and slips 0: e_0 = l_0 - L_0 = 0 up to rounding) and stretching at
+/// 0.01 m/s (the actuator drawn in), so that F_retractor jumps from 0 to CA/L_0 e_0' = 4.5 N
+/// across a difference step in belt_payout.
+#[test]
+fn switch_guard_rejects_an_elastic_span_going_taut() {
+    let model = &Reference;
+    let info = model.info();
+    let p = defaults(model);
+    let nq = info.nq();
+    let (z, payout, slip) = (
+        reference::coord("z_pelvis"),
+        reference::coord("belt_payout"),
+        reference::coord("slip_dring"),
+    );
+    let mut q = vec![0.0; nq];
+    q[z] = -0.004;
+    let mut qd = vec![0.0; nq];
+    qd[payout] = -0.01;
+    assert!(
+        !smooth_around(model, &p, &q, &qd),
+        "state going taut accepted"
+    );
+    let h = 1e-6;
+    let at = |dx: f64| {
+        let mut qx = q.clone();
+        qx[payout] += dx;
+        qx
+    };
+    let tension = |q: &[f64]| {
+        let mut y = vec![0.0; info.ny()];
+        model.outputs(&p, q, &qd, &vec![0.0; nq], &[0.0; 2], &mut y);
+        y[output_index(info, "F_retractor")]
+    };
+    let (t_minus, t_plus) = (tension(&at(-h)), tension(&at(h)));
+    println!("span 0 going taut: F_retractor {t_minus:.3} / {t_plus:.3} N at payout -+ 1e-6 m");
+    assert!(t_minus > 4.0 && t_plus == 0.0);
+    let fd = (generalized_force(model, &p, &at(h), &qd)[payout]
+        - generalized_force(model, &p, &at(-h), &qd)[payout])
+        / (2.0 * h);
+    let (mut dq, mut dqd, mut du) = (vec![0.0; nq * nq], vec![0.0; nq * nq], vec![0.0; nq * 2]);
+    model.force_jacobians(&p, &q, &qd, &[0.0; 2], &mut dq, &mut dqd, &mut du);
+    let analytic = dq[payout * nq + payout];
+    println!("span 0 going taut: df/dpayout analytic {analytic:e}, central difference {fd:e}");
+    assert!((fd - analytic).abs() > 0.1 * (fd.abs() + analytic.abs()));
+    // Stretched by a millimetre (webbing slipped toward the chest) it is smooth.
+    let mut taut = q.clone();
+    taut[slip] = 1e-3;
+    assert!(smooth_around(model, &p, &taut, &qd));
 }

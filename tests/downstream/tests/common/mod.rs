@@ -1,7 +1,10 @@
 //! Helpers shared by the oracle tests: a seeded xorshift generator, random states near each
 //! model's initial state, central finite differences, error measures, the closed form of a chain
-//! of uniform rods, and the detection of switches of the non-smooth elements (contacts, belts).
+//! of uniform rods, the detection of switches of the non-smooth elements (contacts, belts), and
+//! (in [`reference`]) an independent geometric model of the reference model.
 #![allow(dead_code)]
+
+pub mod reference;
 
 use occupant_generated::{CoordinateKind, Model, ModelInfo};
 
@@ -63,11 +66,13 @@ pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Where random states are drawn: q = q0 + U(q_lo, q_hi), qd = qd0 + U(-qd_r, qd_r), u in
-/// [u_lo, u_hi], qdd in [-qdd_r, qdd_r], per coordinate.
+/// [u_lo, u_hi], qdd in [-qdd_r, qdd_r], per coordinate; where qd_min > 0, qd - qd0 is instead
+/// uniform in qd_min <= |qd - qd0| < qd_r, either sign.
 pub struct Sampling {
     pub q_lo: Vec<f64>,
     pub q_hi: Vec<f64>,
     pub qd_r: Vec<f64>,
+    pub qd_min: Vec<f64>,
     pub u_lo: f64,
     pub u_hi: f64,
     pub qdd_r: f64,
@@ -75,14 +80,15 @@ pub struct Sampling {
 
 /// The sampling ranges of a model: small perturbations of the spec's initial state with plausible
 /// velocities, widened for contact_block and belt_pulley along the coordinates that bring the
-/// block to the floor and the wall, and the belt taut, and narrowed for design to the settled
-/// seated posture, so that those elements are sometimes active.
+/// block to the floor and the wall, and the belt taut, and narrowed for design and reference to
+/// the settled seated posture, so that those elements are sometimes active.
 pub fn sampling(info: &ModelInfo) -> Sampling {
     let nq = info.nq();
     let mut s = Sampling {
         q_lo: Vec::with_capacity(nq),
         q_hi: Vec::with_capacity(nq),
         qd_r: Vec::with_capacity(nq),
+        qd_min: vec![0.0; nq],
         u_lo: -20.0,
         u_hi: 20.0,
         qdd_r: 10.0,
@@ -147,6 +153,63 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
+        "reference" => {
+            // q0 = 0 is design's seated posture (reference.yaml): the buttock and the thighs
+            // just touch the cushion and the heels the floor, the lower thorax presses 6.6 mm
+            // into the seat back and the upper thorax is 4.1 mm off it, the toe presses 1.5 mm
+            // into the toeboard, and every belt span's rest length is its initial length, so
+            // that at zero slip the belt is exactly taut. Ranges as design's therefore put six
+            // of the seven contacts and each elastic span on either side of their switches
+            // (and the contacts in the first two or three pieces of their characteristics):
+            // z_pelvis < 0 presses the buttock, the thighs and the heels (the legs hang from
+            // the hip) in, x_pelvis and the spine's angles move the thorax to and from the seat
+            // back, and the stretches are e_0 = slip_dring - belt_payout, e_1 = (the chest's
+            // forward motion) - slip_dring + slip_buckle and e_2 = (the pelvis's) -
+            // slip_buckle. The knee bolster, 6 cm ahead of the kneecaps, stays out of reach
+            // (the Jacobian test's forward excursion reaches it).
+            let ranges = [
+                (-0.01, 0.01, 0.05),   // x_pelvis (m, m/s)
+                (-0.01, 0.005, 0.05),  // z_pelvis
+                (-0.03, 0.03, 0.2),    // pitch_pelvis (rad, rad/s)
+                (-0.03, 0.03, 0.2),    // lumbar
+                (-0.03, 0.03, 0.2),    // thoracic_lower
+                (-0.03, 0.03, 0.2),    // thoracic_upper
+                (-0.005, 0.005, 0.05), // chest_deflection (m, m/s)
+                (-0.05, 0.05, 0.5),    // neck_lower
+                (-0.05, 0.05, 0.5),    // neck_upper
+                (-0.05, 0.05, 0.5),    // shoulder
+                (-0.05, 0.05, 0.5),    // elbow
+                (-0.05, 0.05, 0.5),    // wrist
+                (-0.02, 0.02, 0.2),    // hip
+                (-0.03, 0.03, 0.2),    // knee
+                (-0.03, 0.03, 0.2),    // ankle
+                (-0.01, 0.01, 0.05),   // belt_payout (m, m/s)
+                (-0.01, 0.01, 0.05),   // slip_dring
+                (-0.01, 0.01, 0.05),   // slip_buckle
+            ];
+            assert_eq!(ranges.len(), nq, "reference has {nq} coordinates");
+            for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
+                (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
+            }
+            // Slip rates v from 0.1 to 5 slip_velocity (eps = 0.01 m/s), either sign, cover the
+            // friction's steep middle (sticking) and its saturated sides (sliding), but not v
+            // near 0: there the friction power F_j v ~ T_j beta_j phi_j v^2 / eps has a
+            // gradient ~ v, while the central difference's error, h^2/6 times its third
+            // derivative, does not shrink with v; relative to the gradient it is about
+            // h^2 beta_j phi_j / (4 eps v), over 1e-6 for v < 2e-5 m/s at h = 1e-6 (seen at
+            // v = 3e-6 m/s with uniform rates) and 1.6e-8 at v = 1e-3 m/s.
+            for name in ["slip_dring", "slip_buckle"] {
+                let i = info
+                    .coordinates
+                    .iter()
+                    .position(|c| c.name == name)
+                    .unwrap();
+                s.qd_min[i] = 1e-3;
+            }
+            // u: belt force at the retractor (N), pulling; w: crash pulse (m/s^2), frontal.
+            s.u_lo = 0.0;
+            s.u_hi = 200.0;
+        }
         _ => {}
     }
     s
@@ -171,7 +234,17 @@ pub fn random_point(info: &ModelInfo, s: &Sampling, rng: &mut Rng) -> Point {
         qd: c
             .iter()
             .enumerate()
-            .map(|(i, c)| c.initial_velocity + rng.uniform(-s.qd_r[i], s.qd_r[i]))
+            .map(|(i, c)| {
+                let (r, min) = (s.qd_r[i], s.qd_min[i]);
+                let v = rng.uniform(-r, r);
+                // One draw either way, so that qd_min changes no other coordinate's draws.
+                let v = if min > 0.0 {
+                    v.signum() * (min + v.abs() * (1.0 - min / r))
+                } else {
+                    v
+                };
+                c.initial_velocity + v
+            })
             .collect(),
         qdd: rng.vector(info.nq(), s.qdd_r),
         u: (0..info.nu())
@@ -379,7 +452,23 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
             "F_heel",
             "F_toe",
         ],
-        "double_pendulum" | "chain3" | "chain10" | "cart_pole" | "spring_pendulum" => &[],
+        "reference" => &[
+            // The belt's spans, each elastic: retractor to D-ring, D-ring to buckle, buckle to
+            // anchor.
+            "F_retractor",
+            "F_shoulder",
+            "F_lap",
+            // The contacts.
+            "F_seat",
+            "F_seat_thighs",
+            "F_back",
+            "F_back_lower",
+            "F_knee",
+            "F_heel",
+            "F_toe",
+        ],
+        "double_pendulum" | "chain3" | "chain10" | "cart_pole" | "spring_pendulum"
+        | "sensitivity_probe" => &[],
         other => panic!("model {other} is not classified in switch_outputs"),
     }
 }
@@ -496,17 +585,54 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
                 pulleys: vec![1, 4],
             })
         }
+        // reference.yaml: the path of design's, the sternum on its own prismatic joint
+        // ([`reference::belt_points`]); the slip coordinates move webbing, not path points.
+        "reference" => {
+            let x = reference::lift(q, &vec![0.0; q.len()]);
+            Some(BeltPath {
+                points: reference::belt_points(&x)
+                    .iter()
+                    .map(|p| [p[0].v, p[1].v])
+                    .collect(),
+                pulleys: vec![1, 4],
+            })
+        }
         "contact_block" | "double_pendulum" | "chain3" | "chain10" | "cart_pole"
-        | "spring_pendulum" => None,
+        | "spring_pendulum" | "sensitivity_probe" => None,
         other => panic!("model {other} is not classified in belt_path"),
+    }
+}
+
+/// For each contact with a tabulated characteristic, how many of its table's penetrations d_i
+/// its penetration d exceeds, i.e. which of the ramps max0(d - d_i) of f(d) are on: the piece
+/// of the piecewise-linear characteristic that d is on (model-spec/README.md, contacts), whose
+/// breakpoints are kinks of the force that its sign does not show. Computed from the spec's
+/// geometry; empty for models whose contacts are linear (`stiffness`) or that have none.
+pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
+    match model_name {
+        "reference" => {
+            let x = reference::lift(q, &vec![0.0; q.len()]);
+            reference::contacts()
+                .iter()
+                .map(|c| {
+                    let d = c.penetration(&x).v;
+                    c.table.iter().filter(|&&(di, _)| d > di).count() as i8
+                })
+                .collect()
+        }
+        "contact_block" | "design" | "belt_pulley" | "double_pendulum" | "chain3" | "chain10"
+        | "cart_pole" | "spring_pendulum" | "sensitivity_probe" => Vec::new(),
+        other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
 
 /// A vector of signs that is constant on each smooth piece of the model's equations: for every
 /// non-smooth element force, whether it is zero or positive (a Kelvin contact is zero while
-/// separated, outside its surface segment or pulling; a belt span while slack), and for a belt
-/// the side of the turn at each friction pulley ([`BeltPath::turns`]), computed from the spec's
-/// geometry.
+/// separated, outside its surface segment or pulling; a belt span while slack, which for an
+/// elastic span is where its stretch e_j or its law's argument is not positive), for a belt
+/// the side of the turn at each friction pulley ([`BeltPath::turns`]), and for a tabulated
+/// contact the piece of its characteristic ([`characteristic_segments`]), computed from the
+/// spec's geometry.
 pub fn switch_signature(model: &dyn Model, p: &[f64], q: &[f64], qd: &[f64]) -> Vec<i8> {
     let info = model.info();
     let names = switch_outputs(info.name);
@@ -531,6 +657,7 @@ pub fn switch_signature(model: &dyn Model, p: &[f64], q: &[f64], qd: &[f64]) -> 
     if let Some(path) = belt_path(info.name, q) {
         sig.extend(path.turns().iter().map(|&t| if t < 0.0 { -1 } else { 1 }));
     }
+    sig.extend(characteristic_segments(info.name, q));
     sig
 }
 
