@@ -34,6 +34,11 @@ pub struct Ops {
 /// Horner-scheme search iterations per group: more is slower to generate, rarely faster to run.
 const HORNER_ITERATIONS: usize = 10;
 
+/// Groups larger than this (characters of their expressions' text) try one Horner scheme: the
+/// search costs minutes there (a 20-link chain's bias forces: 98 s for ten schemes, 11 s for
+/// one) and the bundled models stay below it (the largest, chain10's force Jacobians: 2.0 M).
+const HORNER_SEARCH_LIMIT: usize = 2_500_000;
+
 /// Statements computing `exprs` into `targets` from the arrays `args`: first the intermediates
 /// of `graph` they need, level by level (each level one evaluator over the inputs and the lower
 /// levels), then the expressions themselves.
@@ -109,14 +114,19 @@ fn block(
         return Ok((TokenStream::new(), Ops::default()));
     }
     let param_atoms: Vec<Atom> = params.iter().map(|s| Atom::var(*s)).collect();
+    let size: usize = exprs.iter().map(|e| e.to_string().len()).sum();
     let label = format!(
-        "evaluator of {} expressions over {} inputs",
+        "evaluator of {} expressions ({size} characters) over {} inputs",
         exprs.len(),
         params.len()
     );
     let evaluator = crate::timing::stage(&label, || {
         Atom::evaluator_multiple(exprs, &param_atoms)
-            .horner_iterations(HORNER_ITERATIONS)
+            .horner_iterations(if size > HORNER_SEARCH_LIMIT {
+                1
+            } else {
+                HORNER_ITERATIONS
+            })
             .cores(1)
             .build()
             .map_err(|e| Error::Symbolic(format!("building an evaluator: {e:?}")))
