@@ -1,4 +1,5 @@
-//! The speed targets of the issues: whole codegen of a model (formatting included), forward
+//! The speed targets of the issues: whole codegen of a model (formatting included; the design
+//! and the reference model), forward
 //! dynamics (M, k, Q_nc and the Cholesky solve), the full 2nq x 2nq state Jacobian, the 140 ms
 //! closed-loop crash, and the estimation tools on the design model's LTI model (Riccati solve,
 //! 1000-point frequency response of the four channels, one LTI estimator step with the
@@ -32,7 +33,7 @@ fn codegen(c: &mut Criterion) {
     }
     let mut group = c.benchmark_group("codegen");
     group.sample_size(10);
-    for name in ["design", "chain10"] {
+    for name in ["design", "reference", "chain10"] {
         let path = spec(name);
         group.bench_function(name, |b| {
             b.iter(|| {
