@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use occupant_runtime::identification::{fit, uncertain_parameters, FitSettings};
+use occupant_runtime::identification::{fit, uncertain_parameters, FitSettings, LmSettings};
 
 use crate::crash_cmd::write_text;
 use crate::figures::{self, Curve, Panel, XScale};
@@ -62,10 +62,16 @@ pub fn run(args: &Args) -> Result<(), String> {
             })
             .collect::<Result<_, _>>()?
     };
-    let mut settings = FitSettings::default();
-    settings.weights = [args.weights[0], args.weights[1]];
-    settings.lm.max_iterations = args.max_iterations;
-    settings.threads = args.threads;
+    let defaults = FitSettings::default();
+    let settings = FitSettings {
+        weights: [args.weights[0], args.weights[1]],
+        lm: LmSettings {
+            max_iterations: args.max_iterations,
+            ..defaults.lm
+        },
+        threads: args.threads,
+        ..defaults
+    };
     eprintln!(
         "fitting {} parameters of `{}` to {label}",
         chosen.len(),
@@ -107,11 +113,10 @@ pub fn run(args: &Args) -> Result<(), String> {
     let mut csv = String::from(
         "t [s],chest reference [m/s^2],chest before [m/s^2],chest after [m/s^2],belt reference [m],belt before [m],belt after [m]\n",
     );
-    for k in 0..responses.time.len() {
+    for (k, t) in responses.time.iter().enumerate() {
         writeln!(
             csv,
-            "{},{},{},{},{},{},{}",
-            responses.time[k],
+            "{t},{},{},{},{},{},{}",
             reference[0][k],
             result.before.chest[k],
             result.after.chest[k],
