@@ -78,33 +78,20 @@ pub fn run(args: &Args) -> Result<(), String> {
     );
     let mut table = String::new();
     for row in &rows {
-        let cell = |k: usize, which: usize| match &row.comparisons[k] {
-            Ok(c) => format!("{:.1}", 100.0 * [c.chest_error, c.belt_error][which]),
-            Err(_) => "failed".to_owned(),
-        };
         let s = &row.scenario;
-        writeln!(
-            csv,
-            "{},{},{},{},{},{}",
-            s.pulse_label,
-            s.occupant.name,
-            cell(0, 0),
-            cell(0, 1),
-            cell(1, 0),
-            cell(1, 1)
-        )
-        .map_err(|e| e.to_string())?;
-        writeln!(
-            table,
-            "| `{}` | {} | {} | {} | {} | {} |",
-            s.pulse_label,
-            s.occupant.name,
-            cell(0, 0),
-            cell(0, 1),
-            cell(1, 0),
-            cell(1, 1)
-        )
-        .map_err(|e| e.to_string())?;
+        let errors = (0..2).flat_map(|k| {
+            (0..2).map(move |which| match &row.comparisons[k] {
+                Ok(c) => format!("{:.1}", 100.0 * [c.chest_error, c.belt_error][which]),
+                Err(_) => "failed".to_owned(),
+            })
+        });
+        let cells: Vec<String> = [s.pulse_label.clone(), s.occupant.name.to_owned()]
+            .into_iter()
+            .chain(errors)
+            .collect();
+        writeln!(csv, "{}", cells.join(",")).map_err(|e| e.to_string())?;
+        writeln!(table, "| `{}` | {} |", cells[0], cells[1..].join(" | "))
+            .map_err(|e| e.to_string())?;
     }
     let failures: Vec<String> = rows
         .iter()
