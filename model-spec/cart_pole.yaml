@@ -1,6 +1,8 @@
 # Cart-pole: a cart on a horizontal slider with a pendulum hinged to it, pushed by a force input.
-# Exercises a prismatic joint with spring and damper, a revolute joint and a force input.
+# Exercises a prismatic joint with spring and damper, a revolute joint and a force input, in the
+# recursive formulation (positions and velocities as intermediates).
 name: cart_pole
+formulation: recursive
 description: A cart on a spring-damped horizontal slider carrying a hinged uniform pole.
 gravity: [0.0, -9.81]
 parameters:

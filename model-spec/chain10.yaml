@@ -1,6 +1,8 @@
 # Planar chain of 10 uniform rods hinged end to end, hanging from ground under gravity.
-# A validation and scaling model: its equations have a closed form in absolute angles.
+# A validation and scaling model: its equations have a closed form in absolute angles. Generated
+# in the recursive formulation, which the closed-form test checks (chain3 checks the expanded one).
 name: chain10
+formulation: recursive
 description: 10 uniform rods in series, each hinged to the tip of the previous one.
 gravity: [0.0, -9.81]
 parameters:

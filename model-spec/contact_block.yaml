@@ -1,6 +1,8 @@
 # Kelvin contacts: a free-floating block with an elliptical foot and a round nose, dropped onto
-# a floor and sliding into a tilted wall. Exercises the planar joint and both contact shapes.
+# a floor and sliding into a tilted wall. Exercises the planar joint and both contact shapes, in
+# the recursive formulation (positions and velocities as intermediates).
 name: contact_block
+formulation: recursive
 description: A floating block with an elliptical foot and a circular nose meeting a floor and a wall.
 gravity: [0.0, -9.81]
 parameters:

@@ -156,6 +156,10 @@ fn base_spec_is_valid() {
     // Rest lengths not given are measured in the initial state and become parameters.
     let generated: Vec<&str> = s.parameters[2..].iter().map(|p| p.name.as_str()).collect();
     assert_eq!(generated, ["tie_rest_length", "belt_rest_length"]);
+    assert_eq!(s.formulation, spec::Formulation::Expanded);
+    let recursive = variant(&[("name: base\n", "name: base\nformulation: recursive\n")]);
+    let s = parse(&recursive).expect("the recursive formulation is valid");
+    assert_eq!(s.formulation, spec::Formulation::Recursive);
 }
 
 #[test]
@@ -509,6 +513,14 @@ fn wrong_type() {
             "invalid type: sequence",
             "expected a number or an expression",
         ],
+    );
+    let t = variant(&[("name: base\n", "name: base\nformulation: nested\n")]);
+    let loc = at(&t, "formulation: nested", "nested");
+    rejects(
+        &t,
+        loc,
+        "formulation",
+        &["unknown variant `nested`", "expanded", "recursive"],
     );
     let t = variant(&[("    type: revolute\n", "    type: hinge\n")]);
     let loc = at(&t, "type: hinge", "hinge");

@@ -1,7 +1,8 @@
-//! `cargo run --release -p occupant-codegen --bin scaling -- [--links 2,5,10,20,30] [--out DIR]
-//! [--no-eval]`: how generation scales. For planar chains of n uniform rods and for the bundled
-//! occupant models it reports the generation time, the operation counts and the lines of the
-//! emitted module, then compiles the emitted code in a scratch crate (release) and times one
+//! `cargo run --release -p occupant-codegen --bin scaling -- [--links 2,5,10,20,30]
+//! [--formulation expanded|recursive|both] [--out DIR] [--no-eval]`: how generation scales. For
+//! planar chains of n uniform rods (in the chosen formulations, recursive by default) and for the
+//! bundled occupant models it reports the generation time, the operation counts and the lines of
+//! the emitted module, then compiles the emitted code in a scratch crate (release) and times one
 //! evaluation of `dynamics` (M and f) and of `force_jacobians`. Prints a Markdown table.
 //!
 //! Runs Symbolica on this thread: never alongside another generator process.
@@ -36,6 +37,7 @@ fn main() -> ExitCode {
 
 fn run() -> Result<(), String> {
     let mut links = vec![2, 5, 10, 20, 30];
+    let mut formulations = vec!["recursive"];
     let mut out = PathBuf::from("target/scaling");
     let mut evaluate = true;
     let mut args = std::env::args().skip(1);
@@ -52,6 +54,14 @@ fn run() -> Result<(), String> {
                     })
                     .collect::<Result<_, _>>()?;
             }
+            "--formulation" => {
+                formulations = match args.next().as_deref() {
+                    Some("expanded") => vec!["expanded"],
+                    Some("recursive") => vec!["recursive"],
+                    Some("both") => vec!["expanded", "recursive"],
+                    _ => return Err("--formulation needs expanded, recursive or both".into()),
+                }
+            }
             "--out" => out = args.next().ok_or("--out needs a directory")?.into(),
             "--no-eval" => evaluate = false,
             other => return Err(format!("unknown argument '{other}'")),
@@ -62,9 +72,12 @@ fn run() -> Result<(), String> {
     std::fs::create_dir_all(&specs_dir).map_err(|e| format!("{}: {e}", specs_dir.display()))?;
     let mut specs: Vec<PathBuf> = Vec::new();
     for &n in &links {
-        let path = specs_dir.join(format!("chain{n}.yaml"));
-        std::fs::write(&path, chain_spec(n)).map_err(|e| format!("{}: {e}", path.display()))?;
-        specs.push(path);
+        for formulation in &formulations {
+            let path = specs_dir.join(format!("chain{n}_{formulation}.yaml"));
+            std::fs::write(&path, chain_spec(n, formulation))
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            specs.push(path);
+        }
     }
     specs.extend(OCCUPANT_SPECS.iter().map(PathBuf::from));
 
@@ -136,9 +149,9 @@ fn run() -> Result<(), String> {
 }
 
 /// A chain of `n` uniform rods hinged end to end under gravity, masses and lengths varying
-/// along it, every joint at 0.1 rad.
-fn chain_spec(n: usize) -> String {
-    let mut s = format!("name: chain{n}\ndescription: {n} uniform rods in series.\ngravity: [0.0, -9.81]\nparameters:\n");
+/// along it, every joint at 0.1 rad, in the given formulation.
+fn chain_spec(n: usize, formulation: &str) -> String {
+    let mut s = format!("name: chain{n}_{formulation}\nformulation: {formulation}\ndescription: {n} uniform rods in series.\ngravity: [0.0, -9.81]\nparameters:\n");
     for i in 1..=n {
         let (m, l) = (1.0 + 0.1 * i as f64, 0.5 + 0.05 * i as f64);
         let _ = writeln!(s, "  - {{name: m{i}, value: {m:.2}, unit: kg}}");

@@ -78,14 +78,7 @@ pub fn module(spec: &Spec, eq: &mut Equations, header: &str) -> Result<(String, 
         eq.graph.jacobian(&forces, u),
     ]
     .concat();
-    let ma: Vec<Atom> = (0..nq)
-        .map(|i| {
-            (0..nq).fold(Atom::num(0), |acc, k| {
-                acc + &eq.mass[i][k] * Atom::var(a[k])
-            })
-        })
-        .collect();
-    let dma_exprs = eq.graph.jacobian(&ma, q);
+    let dma_exprs = eq.graph.jacobian(&eq.inertial.clone(), q);
     let out_jac: Vec<Atom> = [
         eq.graph.jacobian(&outputs, q),
         eq.graph.jacobian(&outputs, v),

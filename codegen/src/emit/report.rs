@@ -92,6 +92,27 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
             expression: names.print(e),
         })
         .collect();
+    // The intermediates the printed expressions refer to, in definition order.
+    let printed: Vec<Atom> = eq
+        .mass
+        .iter()
+        .flatten()
+        .chain(&eq.bias)
+        .chain(&eq.nonconservative)
+        .chain(&eq.outputs)
+        .chain([&eq.kinetic, &eq.potential])
+        .cloned()
+        .collect();
+    let definitions = eq.graph.definitions();
+    let intermediates: Vec<Entry> = eq
+        .graph
+        .closure(&printed)
+        .into_iter()
+        .map(|k| Entry {
+            label: format!("z{k}"),
+            expression: names.print(&definitions[k].1),
+        })
+        .collect();
     let mut context = tera::Context::new();
     context.insert("name", &spec.name);
     context.insert("description", &spec.description);
@@ -117,6 +138,7 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
     context.insert("bias", &vector(&eq.bias, "k"));
     context.insert("nonconservative", &vector(&eq.nonconservative, "Q_nc"));
     context.insert("outputs", &outputs);
+    context.insert("intermediates", &intermediates);
     tera::Tera::one_off(TEMPLATE, &context, false)
         .map_err(|e| Error::Symbolic(format!("report template: {e}")))
 }

@@ -12,6 +12,8 @@ pub struct Spec {
     /// Model name: a lower-case identifier, also the generated module's name.
     pub name: String,
     pub description: String,
+    /// How the kinematics enter the equations.
+    pub formulation: Formulation,
     /// SHA-256 of the spec file, hex.
     pub hash: String,
     /// Gravity in ground axes, m/s^2.
@@ -73,6 +75,17 @@ pub struct Body {
     pub com: Vec2,
     /// Named body-fixed points in the body frame, m.
     pub points: Vec<(String, Vec2)>,
+}
+
+/// How body positions enter T, V and the element laws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Formulation {
+    /// Closed-form trees in the coordinates, T from angle differences: the textbook equations,
+    /// compact for a few bodies, growing as about n^4 for a chain of n.
+    Expanded,
+    /// Each frame's cos and sin and each body's origin an intermediate defined from its parent's,
+    /// velocities and their derivatives by the chain rule: about n^3 for a chain of n.
+    Recursive,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

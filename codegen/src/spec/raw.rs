@@ -130,6 +130,8 @@ pub struct RawSpec {
     pub name: Name,
     #[serde(default)]
     pub description: String,
+    #[serde(default)]
+    pub formulation: FormulationRaw,
     pub gravity: Option<Pair>,
     #[serde(default)]
     pub parameters: Vec<Spanned<RawParameter>>,
@@ -214,6 +216,14 @@ pub struct RawBody {
     pub points: Vec<Spanned<RawPoint>>,
     #[serde(default)]
     pub description: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FormulationRaw {
+    #[default]
+    Expanded,
+    Recursive,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]

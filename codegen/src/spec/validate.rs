@@ -460,6 +460,10 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
     let mut spec = Spec {
         name: raw.name.value.clone(),
         description: raw.description.clone(),
+        formulation: match raw.formulation {
+            raw::FormulationRaw::Expanded => Formulation::Expanded,
+            raw::FormulationRaw::Recursive => Formulation::Recursive,
+        },
         hash,
         gravity,
         parameters: Vec::new(),

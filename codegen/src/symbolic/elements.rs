@@ -35,7 +35,7 @@ pub struct SpringForce {
 }
 
 pub fn spring(k: &Kinematics, graph: &mut Graph, s: &Spring, nq: usize) -> SpringForce {
-    let d = sub2(&k.world(&k.point(&s.to)), &k.world(&k.point(&s.from)));
+    let d = sub2(&k.position_of(&s.to), &k.position_of(&s.from));
     let length = norm2(&d);
     let stretch = &length - &to_atom(&s.rest_length);
     let stiffness = to_atom(&s.stiffness);
@@ -69,7 +69,7 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, nq: usize) -> Con
     let length = norm2(&ab);
     let t = [&ab[0] / &length, &ab[1] / &length];
     let n: V2 = [-&t[1], t[0].clone()];
-    let center = k.world(&k.body_point(Some(c.body), &vec2(&c.center)));
+    let center = k.position(Some(c.body), &vec2(&c.center));
     let rel = sub2(&center, &a);
     let distance = dot2(&n, &rel);
     let along = graph.define(dot2(&t, &rel).expand());
@@ -164,11 +164,7 @@ pub fn belt(
     nq: usize,
 ) -> BeltForce {
     let s = symbols();
-    let points: Vec<V2> = belt
-        .path
-        .iter()
-        .map(|p| k.world(&k.point(&p.point)))
-        .collect();
+    let points: Vec<V2> = belt.path.iter().map(|p| k.position_of(&p.point)).collect();
     let segments: Vec<Atom> = points
         .windows(2)
         .map(|w| graph.define(norm2(&sub2(&w[1], &w[0]))))
@@ -276,12 +272,13 @@ pub fn belt(
 }
 
 /// Generalized force of a force (ground axes) applied at a point.
-pub fn point_force(position: &V2, force: &V2, q: &mut [Atom]) {
+pub fn point_force(graph: &mut Graph, position: &V2, force: &V2, q: &mut [Atom]) {
     let s = symbols();
     for (i, qi) in q.iter_mut().enumerate() {
         for c in 0..2 {
-            if position[c].contains_symbol(s.q[i]) {
-                *qi = &*qi + &(&force[c] * &position[c].derivative(s.q[i]));
+            let d = graph.derivative(&position[c], s.q[i]);
+            if !d.is_zero() {
+                *qi = &*qi + &(&force[c] * &d);
             }
         }
     }
@@ -294,7 +291,7 @@ pub fn mass_potentials(k: &Kinematics, spec: &Spec) -> (Atom, Atom) {
     let mut v = Atom::num(0);
     let mut phi = Atom::num(0);
     for (b, body) in spec.bodies.iter().enumerate() {
-        let r = k.world(&k.body_point(Some(b), &vec2(&body.com)));
+        let r = k.position(Some(b), &vec2(&body.com));
         let m = to_atom(&body.mass);
         v = &v - &(&m * &dot2(&gravity, &r));
         if let Some(d) = &direction {

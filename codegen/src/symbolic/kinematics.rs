@@ -4,11 +4,16 @@
 //! Keeping the frame of each term lets [`Kinematics::dot`] form dot products from angle
 //! *differences* (cos(q2) rather than cos(q1) cos(q1 + q2) + ...), which gives the textbook
 //! mass matrix directly. Angles are measured counterclockwise from the ground x axis towards z.
+//!
+//! In the recursive formulation positions are instead built from graph intermediates: the cos
+//! and sin of every frame and the origin of every body from its parent's, so that a point of the
+//! n-th body of a chain costs O(1) rather than n terms.
 
 use symbolica::prelude::*;
 
+use super::graph::Graph;
 use super::symbols::{symbols, to_atom};
-use crate::spec::{AxisFrame, JointKind, PointRef, Spec, Vec2};
+use crate::spec::{AxisFrame, Formulation, JointKind, PointRef, Spec, Vec2};
 
 /// A planar vector of expressions `[x, z]`.
 pub type V2 = [Atom; 2];
@@ -37,14 +42,6 @@ impl FrameSum {
         }
         out
     }
-
-    pub fn minus(&self, other: &FrameSum) -> FrameSum {
-        let mut out = self.clone();
-        for (f, v) in &other.terms {
-            out.add_term(*f, [-&v[0], -&v[1]]);
-        }
-        out
-    }
 }
 
 /// Frames of all bodies as functions of the coordinates.
@@ -55,7 +52,17 @@ pub struct Kinematics {
     pub body_frame: Vec<usize>,
     /// Origin of each body.
     pub body_origin: Vec<FrameSum>,
+    /// The recursive formulation's intermediates; `None` for the expanded one.
+    recursive: Option<Recursive>,
     nq: usize,
+}
+
+/// Positions as graph intermediates.
+struct Recursive {
+    /// (cos, sin) of each frame's angle.
+    rotations: Vec<(Atom, Atom)>,
+    /// Origin of each body in ground axes.
+    origins: Vec<V2>,
 }
 
 pub fn vec2(v: &Vec2) -> V2 {
@@ -63,22 +70,25 @@ pub fn vec2(v: &Vec2) -> V2 {
 }
 
 impl Kinematics {
-    pub fn new(spec: &Spec) -> Kinematics {
+    /// The frames of `spec`; the recursive formulation defines its intermediates in `graph`.
+    pub fn new(spec: &Spec, graph: &mut Graph) -> Kinematics {
         let s = symbols();
         let nb = spec.bodies.len();
         let mut k = Kinematics {
             angles: vec![Atom::num(0)],
             body_frame: vec![0; nb],
             body_origin: vec![FrameSum::default(); nb],
+            recursive: (spec.formulation == Formulation::Recursive).then(|| Recursive {
+                rotations: vec![(Atom::num(1), Atom::num(0))],
+                origins: vec![[Atom::num(0), Atom::num(0)]; nb],
+            }),
             nq: spec.coordinates.len(),
         };
         for joint in &spec.joints {
-            let (parent_frame, parent_origin) = match joint.parent {
-                None => (0, FrameSum::default()),
-                Some(b) => (k.body_frame[b], k.body_origin[b].clone()),
-            };
-            let mut hinge = parent_origin;
-            hinge.add_term(parent_frame, vec2(&joint.parent_at));
+            let parent_frame = joint.parent.map_or(0, |b| k.body_frame[b]);
+            // O_C - O_P: R_P parent_point (+ s A or [x, z]) - R_C child_point.
+            let mut offset = FrameSum::default();
+            offset.add_term(parent_frame, vec2(&joint.parent_at));
             let child_frame = match &joint.kind {
                 JointKind::Revolute => {
                     let q = Atom::var(s.q[joint.coordinates[0]]);
@@ -93,27 +103,43 @@ impl Kinematics {
                     } else {
                         0
                     };
-                    hinge.add_term(axis_frame, [&a[0] * &q, &a[1] * &q]);
+                    offset.add_term(axis_frame, [&a[0] * &q, &a[1] * &q]);
                     parent_frame
                 }
                 JointKind::Planar => {
                     let c = &joint.coordinates;
-                    hinge.add_term(0, [Atom::var(s.q[c[0]]), Atom::var(s.q[c[1]])]);
+                    offset.add_term(0, [Atom::var(s.q[c[0]]), Atom::var(s.q[c[1]])]);
                     k.angles.push(Atom::var(s.q[c[2]]));
                     k.angles.len() - 1
                 }
             };
             let child_at = vec2(&joint.child_at);
-            hinge.add_term(child_frame, [-&child_at[0], -&child_at[1]]);
+            offset.add_term(child_frame, [-&child_at[0], -&child_at[1]]);
+            let parent_origin = joint
+                .parent
+                .map_or_else(FrameSum::default, |b| k.body_origin[b].clone());
             k.body_frame[joint.child] = child_frame;
-            k.body_origin[joint.child] = hinge;
+            k.body_origin[joint.child] = parent_origin.plus(&offset);
+            if let Some(r) = &mut k.recursive {
+                r.place(graph, &k.angles, joint.parent, joint.child, &offset);
+            }
         }
         k
     }
 
-    /// A point fixed in a body (or ground) as a frame sum.
-    pub fn point(&self, p: &PointRef) -> FrameSum {
-        self.body_point(p.body, &vec2(&p.local))
+    /// Ground coordinates of the point at `local` in the frame of `body` (`None`: ground).
+    pub fn position(&self, body: Option<usize>, local: &V2) -> V2 {
+        let p = match (&self.recursive, body) {
+            (None, _) => return self.world(&self.body_point(body, local)),
+            (Some(_), None) => local.clone(),
+            (Some(r), Some(b)) => add2(&r.origins[b], &r.rotate(self.body_frame[b], local)),
+        };
+        p.map(|x| x.expand())
+    }
+
+    /// Ground coordinates of a named point.
+    pub fn position_of(&self, p: &PointRef) -> V2 {
+        self.position(p.body, &vec2(&p.local))
     }
 
     /// The point at `local` in the frame of `body` (`None`: ground).
@@ -136,7 +162,7 @@ impl Kinematics {
     }
 
     /// Ground components of a frame sum.
-    pub fn world(&self, r: &FrameSum) -> V2 {
+    fn world(&self, r: &FrameSum) -> V2 {
         let mut out = [Atom::num(0), Atom::num(0)];
         for (f, v) in &r.terms {
             let w = rotate(&self.angles[*f], v);
@@ -219,6 +245,35 @@ pub fn cos_sin(theta: &Atom) -> (Atom, Atom) {
     }
 }
 
+impl Recursive {
+    /// Defines the cos and sin of frames not yet seen, then the child's origin from its
+    /// parent's and the joint's `offset` (O_C - O_P).
+    fn place(
+        &mut self,
+        graph: &mut Graph,
+        angles: &[Atom],
+        parent: Option<usize>,
+        child: usize,
+        offset: &FrameSum,
+    ) {
+        for angle in &angles[self.rotations.len()..] {
+            let (c, s) = cos_sin(angle);
+            self.rotations.push((graph.define(c), graph.define(s)));
+        }
+        let mut origin = parent.map_or([Atom::num(0), Atom::num(0)], |b| self.origins[b].clone());
+        for (frame, v) in &offset.terms {
+            origin = add2(&origin, &self.rotate(*frame, v));
+        }
+        self.origins[child] = origin.map(|x| graph.define(x.expand()));
+    }
+
+    /// R(theta_frame) v from the frame's cos and sin intermediates.
+    fn rotate(&self, frame: usize, v: &V2) -> V2 {
+        let (c, s) = &self.rotations[frame];
+        [c * &v[0] - s * &v[1], s * &v[0] + c * &v[1]]
+    }
+}
+
 /// R(theta) v.
 pub fn rotate(theta: &Atom, v: &V2) -> V2 {
     if theta.is_zero() {
@@ -230,6 +285,10 @@ pub fn rotate(theta: &Atom, v: &V2) -> V2 {
 
 pub fn dot2(a: &V2, b: &V2) -> Atom {
     &a[0] * &b[0] + &a[1] * &b[1]
+}
+
+pub fn add2(a: &V2, b: &V2) -> V2 {
+    [&a[0] + &b[0], &a[1] + &b[1]]
 }
 
 pub fn sub2(a: &V2, b: &V2) -> V2 {

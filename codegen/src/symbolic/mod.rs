@@ -8,7 +8,7 @@ pub mod symbols;
 
 use symbolica::prelude::*;
 
-use crate::spec::{self, Component, Derivative, Element, Frame, OutputKind, Spec};
+use crate::spec::{self, Component, Derivative, Element, Formulation, Frame, OutputKind, Spec};
 use kinematics::{vec2, Kinematics};
 use symbols::{symbols, to_atom};
 
@@ -18,6 +18,9 @@ pub struct Equations {
     pub potential: Atom,
     /// M(q), full nq x nq (symmetric).
     pub mass: Vec<Vec<Atom>>,
+    /// M(q) a, as the momenta's derivative along the accelerations: O(n) per entry in the
+    /// recursive formulation where the sum over M's row would be O(n^2).
+    pub inertial: Vec<Atom>,
     /// k(q, qd): Coriolis, centrifugal and conservative forces.
     pub bias: Vec<Atom>,
     /// Q_nc(q, qd, u).
@@ -32,20 +35,9 @@ pub struct Equations {
 pub fn derive(spec: &Spec) -> Equations {
     let s = symbols();
     let nq = spec.coordinates.len();
-    let k = crate::timing::stage("kinematics", || Kinematics::new(spec));
-
-    // Kinetic energy: translation of each centre of mass and rotation about it.
-    let mut kinetic = Atom::num(0);
-    for (b, body) in spec.bodies.iter().enumerate() {
-        let v = crate::timing::stage(&format!("velocity of {}", body.name), || {
-            k.velocity(&k.body_point(Some(b), &vec2(&body.com)))
-        });
-        let omega = k.time_derivative(k.body_angle(b));
-        let translational = to_atom(&body.mass) * crate::timing::stage("dot", || k.dot(&v, &v));
-        let rotational = to_atom(&body.inertia) * &omega * &omega;
-        kinetic = &kinetic + &(Atom::num((1, 2)) * (translational + rotational));
-    }
-    let kinetic = crate::timing::stage("expand T", || kinetic.expand());
+    let mut graph = graph::Graph::default();
+    let k = crate::timing::stage("kinematics", || Kinematics::new(spec, &mut graph));
+    let kinetic = crate::timing::stage("kinetic energy", || kinetic_energy(spec, &k, &mut graph));
 
     // Potential energy: gravity, joint springs, point-to-point springs.
     let (gravity, field_potential) = elements::mass_potentials(&k, spec);
@@ -62,7 +54,6 @@ pub fn derive(spec: &Spec) -> Equations {
             qnc[i] = &qnc[i] - &(to_atom(c) * Atom::var(s.v[i]));
         }
     }
-    let mut graph = graph::Graph::default();
     let mut element_forces = Vec::new();
     let mut friction_powers = Vec::new();
     for spring in &spec.springs {
@@ -100,16 +91,17 @@ pub fn derive(spec: &Spec) -> Equations {
         friction_powers.push(f.friction_power);
     }
     for load in &spec.loads {
-        let r = k.world(&k.point(&load.point));
+        let r = k.position_of(&load.point);
         let d = vec2(&load.direction);
         let u = Atom::var(s.u[load.input]);
-        elements::point_force(&r, &[&d[0] * &u, &d[1] * &u], &mut qnc);
+        elements::point_force(&mut graph, &r, &[&d[0] * &u, &d[1] * &u], &mut qnc);
     }
     let field_input = spec.field.as_ref().map(|f| Atom::var(s.u[f.input]));
     if let Some(w) = &field_input {
         for (i, qi) in qnc.iter_mut().enumerate() {
-            if field_potential.contains_symbol(s.q[i]) {
-                *qi = &*qi + &(w * &field_potential.derivative(s.q[i]));
+            let d = graph.derivative(&field_potential, s.q[i]);
+            if !d.is_zero() {
+                *qi = &*qi + &(w * &d);
             }
         }
     }
@@ -117,14 +109,14 @@ pub fn derive(spec: &Spec) -> Equations {
     // Lagrange: M_ij = d2T/dv_i dv_j; k_i = dT/dq_i - sum_j d2T/dv_i dq_j v_j - dV/dq_i.
     let momenta: Vec<Atom> = crate::timing::stage("momenta", || {
         (0..nq)
-            .map(|i| kinetic.derivative(s.v[i]).expand())
+            .map(|i| graph.derivative(&kinetic, s.v[i]).expand())
             .collect()
     });
     let mass: Vec<Vec<Atom>> = crate::timing::stage("mass", || {
         (0..nq)
             .map(|i| {
                 (0..nq)
-                    .map(|j| momenta[i].derivative(s.v[j]).expand())
+                    .map(|j| graph.derivative(&momenta[i], s.v[j]).expand())
                     .collect()
             })
             .collect()
@@ -132,16 +124,17 @@ pub fn derive(spec: &Spec) -> Equations {
     let bias: Vec<Atom> = crate::timing::stage("bias", || {
         (0..nq)
             .map(|i| {
-                let mut e = kinetic.derivative(s.q[i]) - potential.derivative(s.q[i]);
-                for j in 0..nq {
-                    if momenta[i].contains_symbol(s.q[j]) {
-                        e -= momenta[i].derivative(s.q[j]) * Atom::var(s.v[j]);
-                    }
-                }
+                let e = graph.derivative(&kinetic, s.q[i])
+                    - graph.derivative(&potential, s.q[i])
+                    - graph.along_velocities(&momenta[i]);
                 e.expand()
             })
             .collect()
     });
+    let inertial = momenta
+        .iter()
+        .map(|p| graph.along_accelerations(p))
+        .collect();
     let nonconservative = qnc;
 
     let outputs = spec
@@ -151,6 +144,7 @@ pub fn derive(spec: &Spec) -> Equations {
             output(
                 spec,
                 &k,
+                &mut graph,
                 &element_forces,
                 &friction_powers,
                 field_input.as_ref(),
@@ -163,15 +157,44 @@ pub fn derive(spec: &Spec) -> Equations {
         kinetic,
         potential,
         mass,
+        inertial,
         bias,
         nonconservative,
         outputs,
     }
 }
 
+/// T: the translation of each centre of mass and the rotation about it. Expanded: from frame sums
+/// and angle differences. Recursive: from the centres' velocities, each an intermediate.
+fn kinetic_energy(spec: &Spec, k: &Kinematics, graph: &mut graph::Graph) -> Atom {
+    let mut kinetic = Atom::num(0);
+    for (b, body) in spec.bodies.iter().enumerate() {
+        let com = vec2(&body.com);
+        let speed_squared = match spec.formulation {
+            Formulation::Expanded => {
+                let v = k.velocity(&k.body_point(Some(b), &com));
+                k.dot(&v, &v)
+            }
+            Formulation::Recursive => {
+                let v = k.position(Some(b), &com).map(|x| {
+                    let rate = graph.along_velocities(&x);
+                    graph.define(rate)
+                });
+                kinematics::dot2(&v, &v)
+            }
+        };
+        let omega = k.time_derivative(k.body_angle(b));
+        let translational = to_atom(&body.mass) * speed_squared;
+        let rotational = to_atom(&body.inertia) * &omega * &omega;
+        kinetic = &kinetic + &(Atom::num((1, 2)) * (translational + rotational));
+    }
+    kinetic.expand()
+}
+
 fn output(
     spec: &Spec,
     k: &Kinematics,
+    graph: &mut graph::Graph,
     element_forces: &[(Element, Vec<Atom>)],
     friction_powers: &[Atom],
     field_input: Option<&Atom>,
@@ -193,14 +216,15 @@ fn output(
             frame,
             inertial,
         } => {
-            let mut r = k.world(&k.point(point));
+            let mut r = k.position_of(point);
             let steps = match derivative {
                 Derivative::Position => 0,
                 Derivative::Velocity => 1,
                 Derivative::Acceleration => 2,
             };
+            let nq = spec.coordinates.len();
             for _ in 0..steps {
-                r = [k.time_derivative(&r[0]), k.time_derivative(&r[1])];
+                r = r.map(|x| graph.time_derivative(&x, nq).expand());
             }
             if let (true, Some(w), Some(field)) = (*inertial, field_input, &spec.field) {
                 // The field m w d is the inertial force of a frame accelerating by -w d.
