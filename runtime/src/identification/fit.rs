@@ -10,8 +10,6 @@
 //! differences, one replay per parameter, run in parallel. The parameters are scaled by their
 //! defaults, so LM sees values of order 1.
 
-use nalgebra::DMatrix;
-
 use crate::crash::CrashSettings;
 use crate::integrate::Method;
 use crate::system::System;
@@ -254,37 +252,20 @@ impl Residuals for Problem<'_, '_> {
         self.evaluate(p, r).map_err(Box::new)
     }
 
-    /// Forward differences as the default's (steps inward at the bounds), the columns in
-    /// parallel.
-    fn jacobian(
+    /// The finite-difference columns' replays, in parallel.
+    fn residuals_at(
         &mut self,
-        p: &[f64],
-        r: &[f64],
-        bounds: &Bounds,
-        fd_step: f64,
-        j: &mut DMatrix<f64>,
+        points: &[Vec<f64>],
+        out: &mut [Vec<f64>],
     ) -> std::result::Result<(), Self::Error> {
-        let steps: Vec<(usize, f64)> = (0..p.len())
-            .map(|i| {
-                let h = fd_step * p[i].abs().max(1.0);
-                let h = if p[i] + h > bounds.upper[i] { -h } else { h };
-                (i, h)
-            })
-            .collect();
         let this = &*self;
-        let columns = parallel_map(&steps, self.settings.threads, |&(i, h)| {
-            let mut x = p.to_vec();
-            x[i] += h;
-            let mut ri = vec![0.0; r.len()];
-            this.evaluate(&x, &mut ri).map(|()| (ri, h))
+        let values = parallel_map(points, self.settings.threads, |x| {
+            let mut r = vec![0.0; this.residual_count()];
+            this.evaluate(x, &mut r).map(|()| r)
         });
-        self.evaluations += steps.len();
-        *j = DMatrix::zeros(r.len(), p.len());
-        for (i, column) in columns.into_iter().enumerate() {
-            let (ri, h) = column.map_err(Box::new)?;
-            for (row, (a, b)) in ri.iter().zip(r).enumerate() {
-                j[(row, i)] = (a - b) / h;
-            }
+        self.evaluations += points.len();
+        for (o, v) in out.iter_mut().zip(values) {
+            *o = v.map_err(Box::new)?;
         }
         Ok(())
     }

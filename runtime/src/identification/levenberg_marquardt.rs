@@ -32,14 +32,29 @@ pub trait Residuals {
         1.0
     }
 
+    /// Writes the residuals at each of `points` into the matching entry of `out` (each of
+    /// length [`residual_count`](Self::residual_count)). The default evaluates them one after
+    /// another; a problem whose evaluations are independent may run them in parallel.
+    fn residuals_at(
+        &mut self,
+        points: &[Vec<f64>],
+        out: &mut [Vec<f64>],
+    ) -> Result<(), Self::Error> {
+        for (p, r) in points.iter().zip(out) {
+            self.residuals(p, r)?;
+        }
+        Ok(())
+    }
+
     /// Writes `dr/dp` (`r.len() x p.len()`, resized if it has another shape) at `p` into `j`,
     /// where `r` are the residuals at `p`.
     ///
-    /// The default takes forward differences, one residual evaluation per parameter, with the
-    /// step `h_i = fd_step * max(|p_i|, typical_magnitude(i))` taken backwards when `p_i + h_i`
+    /// The default takes forward differences, one residual evaluation per parameter (all
+    /// through one [`residuals_at`](Self::residuals_at)), with the step
+    /// `h_i = fd_step * max(|p_i|, typical_magnitude(i))` taken backwards when `p_i + h_i`
     /// would leave the bounds (towards the farther bound when the box is narrower than the
     /// step), so it never evaluates outside the box; a parameter with equal bounds gets a zero
-    /// column. It allocates one copy of `p` per call.
+    /// column.
     fn jacobian(
         &mut self,
         p: &[f64],
@@ -52,24 +67,27 @@ pub trait Residuals {
         if j.shape() != (m, p.len()) {
             *j = DMatrix::zeros(m, p.len());
         }
-        let mut x = p.to_vec();
+        // (parameter, step actually taken, exact in floating point) of each non-zero column.
+        let mut steps = Vec::new();
+        let mut points = Vec::new();
         for (i, &pi) in p.iter().enumerate() {
             let lower = bounds.lower.get(i).copied().unwrap_or(f64::NEG_INFINITY);
             let upper = bounds.upper.get(i).copied().unwrap_or(f64::INFINITY);
             let h = fd_step * pi.abs().max(self.typical_magnitude(i));
             let xi = difference_point(pi, h, lower, upper);
-            // The step actually taken, exact in floating point.
-            let step = xi - pi;
-            let column = &mut j.as_mut_slice()[i * m..(i + 1) * m];
-            if step == 0.0 {
-                column.fill(0.0);
-                continue;
+            j.column_mut(i).fill(0.0);
+            if xi != pi {
+                let mut x = p.to_vec();
+                x[i] = xi;
+                points.push(x);
+                steps.push((i, xi - pi));
             }
-            x[i] = xi;
-            self.residuals(&x, column)?;
-            x[i] = pi;
-            for (c, &ri) in column.iter_mut().zip(r) {
-                *c = (*c - ri) / step;
+        }
+        let mut values = vec![vec![0.0; m]; points.len()];
+        self.residuals_at(&points, &mut values)?;
+        for ((i, step), value) in steps.into_iter().zip(values) {
+            for ((c, v), &ri) in j.column_mut(i).iter_mut().zip(value).zip(r) {
+                *c = (v - ri) / step;
             }
         }
         Ok(())
