@@ -2,7 +2,8 @@
 //! [--formulation expanded|recursive|both] [--out DIR] [--no-eval]`: how generation scales. For
 //! planar chains of n uniform rods (in the chosen formulations, recursive by default) and for the
 //! bundled occupant models it reports the generation time, the operation counts and the lines of
-//! the emitted module, then compiles the emitted code in a scratch crate (release) and times one
+//! the emitted module, then compiles each model's code in its own scratch crate (release; one
+//! crate per model keeps rustc's memory to the largest model's) and times the compilation and one
 //! evaluation of `dynamics` (M and f) and of `force_jacobians`. Prints a Markdown table.
 //!
 //! Runs Symbolica on this thread: never alongside another generator process.
@@ -68,7 +69,6 @@ fn run() -> Result<(), String> {
         }
     }
     let specs_dir = out.join("specs");
-    let crate_dir = out.join("generated");
     std::fs::create_dir_all(&specs_dir).map_err(|e| format!("{}: {e}", specs_dir.display()))?;
     let mut specs: Vec<PathBuf> = Vec::new();
     for &n in &links {
@@ -82,10 +82,9 @@ fn run() -> Result<(), String> {
     specs.extend(OCCUPANT_SPECS.iter().map(PathBuf::from));
 
     let mut rows = Vec::new();
-    let mut names = Vec::new();
     for spec in &specs {
         let start = Instant::now();
-        let generated = occupant_codegen::generate(std::slice::from_ref(spec), &names)
+        let generated = occupant_codegen::generate(std::slice::from_ref(spec), &[])
             .map_err(|e| e.to_string())?;
         let seconds = start.elapsed().as_secs_f64();
         let (name, stats) = generated.stats.first().ok_or("nothing generated")?;
@@ -98,8 +97,12 @@ fn run() -> Result<(), String> {
             .map_err(|e| e.to_string())?
             .coordinates
             .len();
-        occupant_codegen::write(&crate_dir, &generated, occupant_codegen::WriteMode::Write)
-            .map_err(|e| e.to_string())?;
+        occupant_codegen::write(
+            &out.join("generated").join(name),
+            &generated,
+            occupant_codegen::WriteMode::Write,
+        )
+        .map_err(|e| e.to_string())?;
         let row = Row {
             name: name.clone(),
             nq,
@@ -112,35 +115,27 @@ fn run() -> Result<(), String> {
             "{}: {} coordinates, generated in {:.2} s, {} lines",
             row.name, row.nq, row.seconds, row.lines
         );
-        names.push(name.clone());
         rows.push(row);
     }
-    let timings = if evaluate {
-        evaluation_times(&out, &crate_dir)?
-    } else {
-        Vec::new()
-    };
     let mut table = String::from(
-        "| model | coordinates | codegen [s] | operations, dynamics | operations, all | generated lines | dynamics [us] | force Jacobians [us] |\n|---|---|---|---|---|---|---|---|\n",
+        "| model | coordinates | codegen [s] | operations, dynamics | operations, all | generated lines | rustc [s] | dynamics [us] | force Jacobians [us] |\n|---|---|---|---|---|---|---|---|---|\n",
     );
     for row in &rows {
-        let time = |k: usize| {
-            timings
-                .iter()
-                .find(|(n, _)| n == &row.name)
-                .map_or("-".to_owned(), |(_, t)| format!("{:.2}", t[k]))
+        // Compiled one at a time after all generation: Symbolica is done by then.
+        let timing = if evaluate {
+            evaluation_times(&out, &row.name)?
+        } else {
+            None
+        };
+        let cell = |t: Option<f64>| t.map_or("-".to_owned(), |t| format!("{t:.2}"));
+        let [compile, dynamics, jacobians] = match timing {
+            Some(t) => [cell(Some(t.compile)), cell(t.dynamics), cell(t.jacobians)],
+            None => [cell(None), cell(None), cell(None)],
         };
         writeln!(
             table,
-            "| {} | {} | {:.2} | {} | {} | {} | {} | {} |",
-            row.name,
-            row.nq,
-            row.seconds,
-            row.dynamics_ops,
-            row.total_ops,
-            row.lines,
-            time(0),
-            time(1)
+            "| {} | {} | {:.2} | {} | {} | {} | {compile} | {dynamics} | {jacobians} |",
+            row.name, row.nq, row.seconds, row.dynamics_ops, row.total_ops, row.lines,
         )
         .map_err(|e| e.to_string())?;
     }
@@ -179,63 +174,79 @@ fn chain_spec(n: usize, formulation: &str) -> String {
     s
 }
 
-/// Builds a scratch crate that links the generated modules in `crate_dir` and times each
-/// model's `dynamics` and `force_jacobians` (us per call), per model name.
-fn evaluation_times(out: &Path, crate_dir: &Path) -> Result<Vec<(String, [f64; 2])>, String> {
+/// Compile time (s) of one model's scratch crate and the time per call (us) of `dynamics`
+/// and `force_jacobians`; those are `None` when rustc did not finish.
+struct Timing {
+    compile: f64,
+    dynamics: Option<f64>,
+    jacobians: Option<f64>,
+}
+
+/// Builds a scratch crate that links the generated crate of model `name` (written under
+/// `out/generated/name`) and times its `dynamics` and `force_jacobians`. A failed compilation
+/// (rustc killed for memory, say) is reported and leaves the times empty.
+fn evaluation_times(out: &Path, name: &str) -> Result<Option<Timing>, String> {
     let write = |path: PathBuf, text: &str| {
         std::fs::create_dir_all(path.parent().expect("a file in a directory"))
             .and_then(|()| std::fs::write(&path, text))
             .map_err(|e| format!("{}: {e}", path.display()))
     };
+    let crate_dir = out.join("generated").join(name);
     write(
         crate_dir.join("Cargo.toml"),
-        "[package]\nname = \"scaling-generated\"\nversion = \"0.0.0\"\nedition = \"2021\"\n\n[lib]\npath = \"src/lib.rs\"\n\n[dependencies]\nlibm = \"0.2\"\n\n[features]\ndefault = [\"std\"]\nstd = []\n\n[workspace]\n",
+        &format!("[package]\nname = \"scaling-{name}\"\nversion = \"0.0.0\"\nedition = \"2021\"\n\n[lib]\nname = \"scaling_generated\"\npath = \"src/lib.rs\"\n\n[dependencies]\nlibm = \"0.2\"\n\n[features]\ndefault = [\"std\"]\nstd = []\n\n[workspace]\n"),
     )?;
-    let eval = out.join("eval");
-    let generated = std::fs::canonicalize(crate_dir).map_err(|e| e.to_string())?;
+    let eval = out.join("eval").join(name);
+    let generated = std::fs::canonicalize(&crate_dir).map_err(|e| e.to_string())?;
     write(
         eval.join("Cargo.toml"),
         &format!(
-            "[package]\nname = \"scaling-eval\"\nversion = \"0.0.0\"\nedition = \"2021\"\n\n[dependencies]\nscaling-generated = {{ path = {:?} }}\n\n[profile.release]\ncodegen-units = 1\n\n[workspace]\n",
+            "[package]\nname = \"scaling-eval-{name}\"\nversion = \"0.0.0\"\nedition = \"2021\"\n\n[[bin]]\nname = \"scaling-eval\"\npath = \"src/main.rs\"\n\n[dependencies]\nscaling-generated = {{ path = {:?}, package = \"scaling-{name}\" }}\n\n[profile.release]\ncodegen-units = 1\n\n[workspace]\n",
             generated.display().to_string()
         ),
     )?;
     write(eval.join("src/main.rs"), EVAL_MAIN)?;
-    eprintln!("compiling the generated code (release)...");
+    eprintln!("{name}: compiling the generated code (release)...");
+    let target = out.join("target").join(name);
     let start = Instant::now();
     let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
         .args(["build", "--release", "--quiet", "--manifest-path"])
         .arg(eval.join("Cargo.toml"))
         .arg("--target-dir")
-        .arg(out.join("target"))
+        .arg(&target)
         .status()
         .map_err(|e| format!("cargo: {e}"))?;
+    let compile = start.elapsed().as_secs_f64();
     if !status.success() {
-        return Err("the generated code did not compile".to_owned());
+        eprintln!("{name}: the generated code did not compile ({status}) after {compile:.0} s");
+        return Ok(Some(Timing {
+            compile,
+            dynamics: None,
+            jacobians: None,
+        }));
     }
-    eprintln!("compiled in {:.0} s", start.elapsed().as_secs_f64());
-    let output = Command::new(out.join("target/release/scaling-eval"))
+    eprintln!("{name}: compiled in {compile:.0} s");
+    let output = Command::new(target.join("release/scaling-eval"))
         .output()
         .map_err(|e| format!("scaling-eval: {e}"))?;
-    String::from_utf8_lossy(&output.stdout)
-        .lines()
-        .map(|line| {
-            let f: Vec<&str> = line.split_whitespace().collect();
-            match f.as_slice() {
-                [name, a, b] => Ok((
-                    name.to_string(),
-                    [
-                        a.parse().map_err(|_| line.to_owned())?,
-                        b.parse().map_err(|_| line.to_owned())?,
-                    ],
-                )),
-                _ => Err(format!("scaling-eval printed '{line}'")),
-            }
-        })
-        .collect()
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let line = stdout.lines().next().unwrap_or_default();
+    let f: Vec<&str> = line.split_whitespace().collect();
+    let parse = |x: &str| {
+        x.parse::<f64>()
+            .map_err(|_| format!("scaling-eval printed '{line}'"))
+    };
+    match f.as_slice() {
+        [_, a, b] => Ok(Some(Timing {
+            compile,
+            dynamics: Some(parse(a)?),
+            jacobians: Some(parse(b)?),
+        })),
+        _ => Err(format!("scaling-eval printed '{line}'")),
+    }
 }
 
-/// The timing program: for every model, the median of 15 batches of calls at a fixed state.
+/// The timing program: for the crate's model, the median of 15 batches of calls at a fixed state.
 const EVAL_MAIN: &str = r#"use std::hint::black_box;
 use std::time::Instant;
 

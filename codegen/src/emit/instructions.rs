@@ -39,6 +39,19 @@ const HORNER_ITERATIONS: usize = 10;
 /// one) and the bundled models stay below it (the largest, chain10's force Jacobians: 2.0 M).
 const HORNER_SEARCH_LIMIT: usize = 2_500_000;
 
+/// Above this many intermediates a function keeps them in one array (`z[i]`) and its
+/// temporaries in another (`t[i]`) instead of a local each, and runs its statements in parts
+/// of [`PART_STATEMENTS`], each a function of its own: rustc's borrow checker grows with locals
+/// times statements and LLVM with the length of straight-line code, and a 30-link chain's
+/// force Jacobians (13 000 intermediates, 15 000 temporaries, 174 000 statements in one
+/// function) did not compile in 24 GB; in parts it compiles in 4 minutes and 3.5 GB. Of the
+/// bundled models only chain10's force Jacobians (1 535 intermediates) are above it, so the
+/// oracle tests check this form too.
+const LOCALS_LIMIT: usize = 1024;
+
+/// Statements per part of a function above [`LOCALS_LIMIT`].
+const PART_STATEMENTS: usize = 2000;
+
 /// Statements computing `exprs` into `targets` from the arrays `args`: first the intermediates
 /// of `graph` they need, level by level (each level one evaluator over the inputs and the lower
 /// levels), then the expressions themselves.
@@ -65,19 +78,31 @@ pub fn emit(
     let needed = graph.closure(exprs);
     let levels = graph.levels(&needed);
     let top = levels.values().copied().max().map_or(0, |l| l + 1);
-    let locals = needed.iter().map(|k| ident(&format!("z{k}")));
-    let mut body = quote!(#(let mut #locals: f64;)*);
+    let in_arrays = needed.len() > LOCALS_LIMIT;
+    let local = |slot: usize, k: usize| -> TokenStream {
+        if in_arrays {
+            let slot = Literal::usize_unsuffixed(slot);
+            quote!(z[#slot])
+        } else {
+            let z = ident(&format!("z{k}"));
+            quote!(#z)
+        }
+    };
+    let slots: std::collections::HashMap<usize, usize> = needed
+        .iter()
+        .enumerate()
+        .map(|(slot, &k)| (k, slot))
+        .collect();
+    let mut statements = Vec::new();
     let mut ops = Ops::default();
+    let mut temporaries = 0;
     let definitions = graph.definitions();
     for level in 0..=top {
         let (block_exprs, block_targets): (Vec<Atom>, Vec<TokenStream>) = if level < top {
             needed
                 .iter()
                 .filter(|k| levels[k] == level)
-                .map(|&k| {
-                    let z = ident(&format!("z{k}"));
-                    (definitions[k].1.clone(), quote!(#z))
-                })
+                .map(|&k| (definitions[k].1.clone(), local(slots[&k], k)))
                 .unzip()
         } else {
             let outputs = targets.iter().map(|t| {
@@ -86,32 +111,70 @@ pub fn emit(
             });
             (exprs.to_vec(), outputs.collect())
         };
-        let (statements, block_ops) = block(&block_exprs, &symbols, &sources, &block_targets)?;
+        let (block_statements, block_ops, block_temporaries) =
+            block(&block_exprs, &symbols, &sources, &block_targets, in_arrays)?;
         ops.additions += block_ops.additions;
         ops.multiplications += block_ops.multiplications;
         ops.functions += block_ops.functions;
-        body.extend(statements);
+        if in_arrays {
+            statements.extend(block_statements);
+        } else if !block_statements.is_empty() {
+            let temps = (0..block_temporaries).map(|i| ident(&format!("t{i}")));
+            statements.push(quote!({ #(let mut #temps: f64;)* #(#block_statements)* }));
+        }
+        temporaries = temporaries.max(block_temporaries);
         if level < top {
             for &k in needed.iter().filter(|k| levels[k] == level) {
                 symbols.push(definitions[k].0);
-                let z = ident(&format!("z{k}"));
-                sources.push(quote!(#z));
+                sources.push(local(slots[&k], k));
             }
         }
+    }
+    if !in_arrays {
+        let locals = needed.iter().map(|k| ident(&format!("z{k}")));
+        return Ok((quote!(#(let mut #locals: f64;)* #(#statements)*), ops));
+    }
+    // The parts take every input and output array as a slice, and the intermediates and
+    // temporaries by reference.
+    let mut outputs: Vec<&str> = Vec::new();
+    for t in targets {
+        if !outputs.contains(&t.array) {
+            outputs.push(t.array);
+        }
+    }
+    let inputs: Vec<Ident> = args.iter().map(|a| ident(a.name)).collect();
+    let outputs: Vec<Ident> = outputs.into_iter().map(ident).collect();
+    let (nz, nt) = (
+        Literal::usize_unsuffixed(needed.len()),
+        Literal::usize_unsuffixed(temporaries.max(1)),
+    );
+    let mut body = quote!(let mut z = [0.0f64; #nz]; let mut t = [0.0f64; #nt];);
+    for (i, part) in statements.chunks(PART_STATEMENTS).enumerate() {
+        let name = ident(&format!("part{i}"));
+        body.extend(quote! {
+            #[inline(never)]
+            #[allow(unused_variables, clippy::too_many_arguments)]
+            fn #name(#(#inputs: &[f64],)* z: &mut [f64], t: &mut [f64], #(#outputs: &mut [f64]),*) {
+                #(#part)*
+            }
+            #name(#(&#inputs[..],)* &mut z, &mut t, #(&mut #outputs[..]),*);
+        });
     }
     Ok((body, ops))
 }
 
-/// One evaluator: `exprs` over the symbols `params` (read from `sources`) into `targets`, as a
-/// block with its own temporaries.
+/// One evaluator: `exprs` over the symbols `params` (read from `sources`) into `targets`, as
+/// statements over temporaries `t0, t1, ...` (or `t[0], t[1], ...` with `in_array`), and how
+/// many temporaries they use.
 fn block(
     exprs: &[Atom],
     params: &[Symbol],
     sources: &[TokenStream],
     targets: &[TokenStream],
-) -> Result<(TokenStream, Ops), Error> {
+    in_array: bool,
+) -> Result<(Vec<TokenStream>, Ops, usize), Error> {
     if exprs.is_empty() {
-        return Ok((TokenStream::new(), Ops::default()));
+        return Ok((Vec::new(), Ops::default(), 0));
     }
     let param_atoms: Vec<Atom> = params.iter().map(|s| Atom::var(*s)).collect();
     let size: usize = exprs.iter().map(|e| e.to_string().len()).sum();
@@ -143,6 +206,10 @@ fn block(
         match s {
             Slot::Param(i) => sources[*i].clone(),
             Slot::Const(i) => number(constants[*i]),
+            Slot::Temp(i) if in_array => {
+                let i = Literal::usize_unsuffixed(*i);
+                quote!(t[#i])
+            }
             Slot::Temp(i) => {
                 let t = ident(&format!("t{i}"));
                 quote!(#t)
@@ -152,7 +219,7 @@ fn block(
     };
     let s = symbols();
     let mut ops = Ops::default();
-    let mut body = TokenStream::new();
+    let mut body = Vec::new();
     for instruction in &exported.instructions {
         let statement = match instruction {
             Instruction::Add(o, args, _) => {
@@ -241,10 +308,9 @@ fn block(
                 )))
             }
         };
-        body.extend(statement);
+        body.push(statement);
     }
-    let temps = (0..exported.temporary_count).map(|i| ident(&format!("t{i}")));
-    Ok((quote!({ #(let mut #temps: f64;)* #body }), ops))
+    Ok((body, ops, exported.temporary_count))
 }
 
 pub fn ident(name: &str) -> Ident {
