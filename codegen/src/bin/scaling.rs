@@ -128,10 +128,12 @@ fn run() -> Result<(), String> {
             None
         };
         let cell = |t: Option<f64>| t.map_or("-".to_owned(), |t| format!("{t:.2}"));
-        let [compile, dynamics, jacobians] = match timing {
-            Some(t) => [cell(Some(t.compile)), cell(t.dynamics), cell(t.jacobians)],
-            None => [cell(None), cell(None), cell(None)],
-        };
+        let [compile, dynamics, jacobians] = [
+            timing.as_ref().map(|t| t.compile),
+            timing.as_ref().and_then(|t| t.dynamics),
+            timing.as_ref().and_then(|t| t.jacobians),
+        ]
+        .map(cell);
         writeln!(
             table,
             "| {} | {} | {:.2} | {} | {} | {} | {compile} | {dynamics} | {jacobians} |",
