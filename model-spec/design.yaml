@@ -12,6 +12,7 @@
 # ("facts"); "approx." marks engineering values no source confirms, chosen as starting points
 # and flagged uncertain for identification (issue: multi-fidelity fitting).
 name: design
+formulation: recursive
 description: Seated 50th percentile occupant, three-point belt with force actuator, frontal crash (van der Laan et al. 2007).
 gravity: [0.0, -9.81]
 

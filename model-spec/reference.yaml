@@ -14,6 +14,7 @@
 # design model has them. Sources: ../shared/reference/occupant-and-crash-facts.md ("facts");
 # "approx." marks engineering values no source confirms.
 name: reference
+formulation: recursive
 description: Seated 50th percentile occupant with segmented spine, arms and legs, deflecting sternum, slipping elastic three-point belt and hysteretic contacts (reference model).
 gravity: [0.0, -9.81]
 

@@ -81,8 +81,9 @@ fn regeneration_is_byte_identical() -> Result<(), String> {
 fn output_does_not_depend_on_other_specs() -> Result<(), String> {
     let spec = workspace().join("model-spec/belt_pulley.yaml");
     let alone = generate(std::slice::from_ref(&spec), &[]).map_err(|e| e.to_string())?;
-    let committed = std::fs::read_to_string(workspace().join("generated/src/belt_pulley.rs"))
-        .map_err(|e| e.to_string())?;
+    let committed =
+        std::fs::read_to_string(workspace().join("generated/src/models/belt_pulley.rs"))
+            .map_err(|e| e.to_string())?;
     let file = alone
         .files
         .iter()
@@ -98,7 +99,7 @@ fn output_does_not_depend_on_other_specs() -> Result<(), String> {
 fn check_mode_reports_stale_files() -> Result<(), String> {
     let out = scratch("stale");
     copy_dir(&workspace().join("generated"), &out);
-    let victim = out.join("src/double_pendulum.rs");
+    let victim = out.join("src/models/double_pendulum.rs");
     let mut text = std::fs::read_to_string(&victim).unwrap();
     text.push_str("// edited by hand\n");
     std::fs::write(&victim, &text).unwrap();
@@ -169,11 +170,158 @@ fn cli_rejects_malformed_specs_without_touching_output() -> Result<(), String> {
     Ok(())
 }
 
+/// Lines added plus lines removed between two texts (what `git diff --numstat` counts).
+fn changed_lines(before: &str, after: &str) -> usize {
+    similar::TextDiff::from_lines(before, after)
+        .iter_all_changes()
+        .filter(|c| c.tag() != similar::ChangeTag::Equal)
+        .count()
+}
+
+/// The changed lines of `after` (added ones) with the item they fall in: the `pub fn` or
+/// `pub static`/`pub const` that encloses them.
+fn changed_items(before: &str, after: &str) -> Vec<String> {
+    let mut item = String::from("(top)");
+    let mut items = Vec::new();
+    let diff = similar::TextDiff::from_lines(before, after);
+    for change in diff.iter_all_changes() {
+        if change.tag() == similar::ChangeTag::Delete {
+            continue;
+        }
+        let line = change.value();
+        for prefix in [
+            "pub fn ",
+            "pub static ",
+            "pub const ",
+            "pub struct ",
+            "impl ",
+        ] {
+            if let Some(rest) = line.strip_prefix(prefix) {
+                item = rest
+                    .split(|c: char| !c.is_alphanumeric() && c != '_')
+                    .next()
+                    .unwrap_or("")
+                    .to_string();
+            }
+        }
+        if change.tag() == similar::ChangeTag::Insert && !items.contains(&item) {
+            items.push(item.clone());
+        }
+    }
+    items
+}
+
+/// A spec edit changes the generated Rust about as much as it changes the report, and only in
+/// the functions whose entries it changes. Each edit is applied to a copy of a bundled spec,
+/// regenerated, and diffed against the unedited generation.
+///
+/// Bounds, from what the current generator gives (in the note of each case): the code repeats
+/// an element's intermediates in every function that needs them (`nonconservative_forces`,
+/// `dynamics`, `force_jacobians`, `outputs`, `output_jacobians`) where the report lists them
+/// once, so a change to an element's geometry costs up to about five times the report's lines;
+/// an added output appears in two functions (`outputs` and its Jacobians, with more entries
+/// than the report prints).
+fn spec_edits_give_diffs_of_their_own_size() -> Result<(), String> {
+    let dir = scratch("edits");
+    let base = std::fs::read_to_string(workspace().join("model-spec/design.yaml")).unwrap();
+    let generate_text = |text: &str| -> Result<(String, String), String> {
+        let spec = dir.join("design.yaml");
+        std::fs::write(&spec, text).unwrap();
+        let generated = generate(std::slice::from_ref(&spec), &[]).map_err(|e| e.to_string())?;
+        let file = |suffix: &str| {
+            generated
+                .files
+                .iter()
+                .find(|f| f.path.to_string_lossy().ends_with(suffix))
+                .map(|f| f.contents.clone())
+                .ok_or(format!("no {suffix}"))
+        };
+        Ok((file("models/design.rs")?, file("reports/design.md")?))
+    };
+    let (rs0, md0) = generate_text(&base)?;
+    let replace = |from: &str, to: &str| -> String {
+        assert!(base.contains(from), "design.yaml has {from:?}");
+        base.replacen(from, to, 1)
+    };
+    // (edit, edited spec, largest ratio of code to report lines, the only items that may change)
+    let cases: Vec<(&str, String, f64, Option<&[&str]>)> = vec![
+        (
+            "add an output",
+            replace(
+                "  - {name: P_friction,",
+                "  - {name: knee_x, kind: position, point: thighs.knee, component: x}\n  - {name: P_friction,",
+            ),
+            5.0,
+            Some(&["SPEC_HASH", "NY", "INFO", "outputs", "output_jacobians"]),
+        ),
+        (
+            "move a ground point",
+            replace("{name: anchor, at: [-0.10, -0.10]}", "{name: anchor, at: [-0.11, -0.10]}"),
+            5.0,
+            None,
+        ),
+        (
+            "change a contact radius",
+            replace("center: back, radius: 0.10", "center: back, radius: 0.11"),
+            5.0,
+            None,
+        ),
+        (
+            "add a body point nothing uses",
+            replace(
+                "      - {name: kneecap, at: [0.46, 0.07]}",
+                "      - {name: kneecap, at: [0.46, 0.07]}\n      - {name: spare, at: [0.3, 0.0]}",
+            ),
+            1.0,
+            Some(&["SPEC_HASH"]),
+        ),
+        (
+            "rename a parameter",
+            base.replace("k_neck", "k_neck_base"),
+            5.0,
+            None,
+        ),
+        (
+            "comment-only edit",
+            replace("# D-ring, behind", "# the D-ring, behind"),
+            1.0,
+            Some(&["SPEC_HASH"]),
+        ),
+    ];
+    let mut failures = Vec::new();
+    for (edit, text, ratio, only) in cases {
+        let (rs, md) = generate_text(&text)?;
+        let (code, report) = (changed_lines(&rs0, &rs), changed_lines(&md0, &md));
+        let items = changed_items(&rs0, &rs);
+        eprintln!("  {edit}: {code} lines of Rust, {report} of the report, in {items:?}");
+        if report == 0 || code as f64 > ratio * report as f64 {
+            failures.push(format!(
+                "{edit}: {code} changed lines of Rust against {report} of the report (at most {ratio}x)"
+            ));
+        }
+        if let Some(only) = only {
+            if let Some(extra) = items.iter().find(|i| !only.contains(&i.as_str())) {
+                failures.push(format!("{edit}: changed {extra}, expected only {only:?}"));
+            }
+        }
+    }
+    // A comment changes one line of each: the hash.
+    let (rs, md) = generate_text(&replace("# D-ring, behind", "# the D-ring, behind"))?;
+    if changed_lines(&rs0, &rs) != 2 || changed_lines(&md0, &md) != 2 {
+        failures.push("a comment-only edit changed more than the hash line".into());
+    }
+    if failures.is_empty() {
+        Ok(())
+    } else {
+        Err(failures.join("\n  "))
+    }
+}
+
 /// A test: Ok, or what went wrong.
 type Test = fn() -> Result<(), String>;
 
 fn main() {
-    let tests: [(&str, Test); 4] = [
+    let tests: [(&str, Test); 5] = [
         (
             "regeneration_is_byte_identical",
             regeneration_is_byte_identical,
@@ -189,6 +337,10 @@ fn main() {
         (
             "cli_rejects_malformed_specs_without_touching_output",
             cli_rejects_malformed_specs_without_touching_output,
+        ),
+        (
+            "spec_edits_give_diffs_of_their_own_size",
+            spec_edits_give_diffs_of_their_own_size,
         ),
     ];
     let filter: Vec<String> = std::env::args()

@@ -1,5 +1,7 @@
-//! Emission: symbolic equations -> formatted Rust modules and Markdown reports.
+//! Emission: derived equations -> formatted Rust modules and Markdown reports. Nothing here
+//! differentiates: the emitter prints what `symbolic` derived.
 
-pub mod instructions;
+pub mod expression;
+pub mod function;
 pub mod module;
 pub mod report;

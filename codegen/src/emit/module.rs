@@ -1,11 +1,15 @@
-//! One generated Rust module per model: metadata constants, one function per quantity over
-//! fixed-size arrays, and the `Model` trait implementation over slices.
+//! One generated Rust module per model: metadata constants, the model's arguments as structs of
+//! named fields, one function per quantity over fixed-size arrays, and the `Model`
+//! implementation over slices.
+
+use std::collections::{BTreeSet, HashMap};
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use symbolica::prelude::*;
 
-use super::instructions::{emit, ident, number, Arg, Ops, Target};
+use super::expression::{ident, number};
+use super::function::{emit, Arg, Entry, Function, Output, Symbols};
 use crate::spec::{CoordinateKind, InputKind, Spec};
 use crate::symbolic::{symbols::symbols, Equations};
 use crate::Error;
@@ -15,159 +19,214 @@ use crate::Error;
 pub struct Stats {
     /// Operations of `dynamics` (M and k + Q_nc), the forward-dynamics hot path.
     pub dynamics_ops: usize,
-    /// Operations of all groups together.
+    /// Operations of all functions together.
     pub total_ops: usize,
 }
 
 /// The module's Rust source, formatted.
-pub fn module(spec: &Spec, eq: &mut Equations, header: &str) -> Result<(String, Stats), Error> {
+pub fn module(spec: &Spec, eq: &Equations, header: &str) -> Result<(String, Stats), Error> {
     let s = symbols();
-    let (nq, np, nu, ny) = (
+    let (nq, nu, ny) = (
         spec.coordinates.len(),
-        spec.parameters.len(),
         spec.inputs.len(),
         spec.outputs.len(),
     );
-    let (q, v, a, p, u) = (&s.q[..nq], &s.v[..nq], &s.a[..nq], &s.p[..np], &s.u[..nu]);
-    let arg = |name, symbols| Arg { name, symbols };
-    let mut stats = Stats::default();
-    let mut count = |ops: Ops| -> usize {
-        let n = ops.additions + ops.multiplications + ops.functions;
-        stats.total_ops += n;
-        n
+    let coordinate = |i: usize| spec.coordinates[i].name.as_str();
+    let input = |i: usize| spec.inputs[i].name.as_str();
+    let output = |i: usize| spec.outputs[i].name.as_str();
+
+    // Base symbols as fields of the argument structs, and every symbol's printed name.
+    let mut base: HashMap<Symbol, (Arg, String)> = HashMap::new();
+    let mut sort_names: HashMap<Symbol, String> = HashMap::new();
+    for (i, c) in spec.coordinates.iter().enumerate() {
+        base.insert(s.q[i], (Arg::Positions, c.name.clone()));
+        base.insert(s.v[i], (Arg::Velocities, c.name.clone()));
+        base.insert(s.a[i], (Arg::Accelerations, c.name.clone()));
+        sort_names.insert(s.q[i], c.name.clone());
+        sort_names.insert(s.v[i], format!("{}_dot", c.name));
+        sort_names.insert(s.a[i], format!("{}_ddot", c.name));
+    }
+    for (i, p) in spec.parameters.iter().enumerate() {
+        base.insert(s.p[i], (Arg::Parameters, p.name.clone()));
+        sort_names.insert(s.p[i], p.name.clone());
+    }
+    for (i, u) in spec.inputs.iter().enumerate() {
+        base.insert(s.u[i], (Arg::Inputs, u.name.clone()));
+        sort_names.insert(s.u[i], u.name.clone());
+    }
+    for d in eq.graph.definitions() {
+        sort_names.insert(d.symbol, d.name.clone());
+    }
+    let symbols_in_code = Symbols {
+        base: &base,
+        sort_names: &sort_names,
     };
+
+    // Labels of the entries, written as comments above them.
+    let mut labels: HashMap<(&str, usize), String> = HashMap::new();
+    let upper: Vec<(usize, usize)> = (0..nq).flat_map(|i| (i..nq).map(move |j| (i, j))).collect();
+    for i in 0..nq {
+        for j in 0..nq {
+            let (ci, cj) = (coordinate(i), coordinate(j));
+            labels.insert(("m", i * nq + j), format!("M[{ci}, {cj}]"));
+            labels.insert(("df_dq", i * nq + j), format!("d f[{ci}] / d {cj}"));
+            labels.insert(("df_dqd", i * nq + j), format!("d f[{ci}] / d {cj}_dot"));
+            labels.insert(("dma_dq", i * nq + j), format!("d (M qdd)[{ci}] / d {cj}"));
+        }
+        for j in 0..nu {
+            labels.insert(
+                ("df_du", i * nu + j),
+                format!("d f[{}] / d {}", coordinate(i), input(j)),
+            );
+        }
+        labels.insert(("k", i), format!("k[{}]", coordinate(i)));
+        labels.insert(("qnc", i), format!("Q_nc[{}]", coordinate(i)));
+        labels.insert(("f", i), format!("f[{}]", coordinate(i)));
+    }
+    for i in 0..ny {
+        labels.insert(("y", i), output(i).to_string());
+        for j in 0..nq {
+            let (o, c) = (output(i), coordinate(j));
+            labels.insert(("dy_dq", i * nq + j), format!("d {o} / d {c}"));
+            labels.insert(("dy_dqd", i * nq + j), format!("d {o} / d {c}_dot"));
+            labels.insert(("dy_dqdd", i * nq + j), format!("d {o} / d {c}_ddot"));
+        }
+        for j in 0..nu {
+            labels.insert(
+                ("dy_du", i * nu + j),
+                format!("d {} / d {}", output(i), input(j)),
+            );
+        }
+    }
 
     // M is symmetric: its upper triangle is evaluated, then mirrored.
-    let upper: Vec<(usize, usize)> = (0..nq).flat_map(|i| (i..nq).map(move |j| (i, j))).collect();
-    let mass_exprs: Vec<Atom> = upper.iter().map(|&(i, j)| eq.mass[i][j].clone()).collect();
-    let mass_targets: Vec<Target> = upper
-        .iter()
-        .map(|&(i, j)| Target {
-            array: "m",
-            index: i * nq + j,
-        })
-        .collect();
-    let mirror: Vec<TokenStream> = upper
-        .iter()
-        .filter(|(i, j)| i != j)
-        .map(|&(i, j)| {
-            let (lower, up) = (
-                Literal::usize_unsuffixed(j * nq + i),
-                Literal::usize_unsuffixed(i * nq + j),
-            );
-            quote!(m[#lower] = m[#up];)
-        })
-        .collect();
-    let mirror = quote!(#(#mirror)*);
-    let range = |array: &'static str, n: usize| -> Vec<Target> {
-        (0..n).map(|index| Target { array, index }).collect()
+    let mass = || Output {
+        array: "m",
+        len: quote!(NQ * NQ),
+        entries: upper
+            .iter()
+            .map(|&(i, j)| Entry {
+                index: i * nq + j,
+                value: eq.mass[i][j].clone(),
+            })
+            .collect(),
+        mirror: upper
+            .iter()
+            .filter(|(i, j)| i != j)
+            .map(|&(i, j)| (j * nq + i, i * nq + j))
+            .collect(),
     };
-    let concat = |groups: &[Vec<Target>]| -> Vec<Target> { groups.concat() };
-
-    // Jacobians first: differentiating adds intermediates to the graph.
-    let outputs = eq.outputs.clone();
-    let forces: Vec<Atom> = eq
-        .bias
-        .iter()
-        .zip(&eq.nonconservative)
-        .map(|(k, qnc)| k + qnc)
-        .collect();
-    let jac: Vec<Atom> = [
-        eq.graph.jacobian(&forces, q),
-        eq.graph.jacobian(&forces, v),
-        eq.graph.jacobian(&forces, u),
-    ]
-    .concat();
-    let dma_exprs = eq.graph.jacobian(&eq.inertial.clone(), q);
-    let out_jac: Vec<Atom> = [
-        eq.graph.jacobian(&outputs, q),
-        eq.graph.jacobian(&outputs, v),
-        eq.graph.jacobian(&outputs, a),
-        eq.graph.jacobian(&outputs, u),
-    ]
-    .concat();
-    let graph = &eq.graph;
-    let (mass_body, _) = emit(
-        &mass_exprs,
-        &[arg("p", p), arg("q", q)],
-        &mass_targets,
-        graph,
-    )?;
-    let (bias_body, ops) = emit(
-        &eq.bias,
-        &[arg("p", p), arg("q", q), arg("qd", v)],
-        &range("k", nq),
-        graph,
-    )?;
-    count(ops);
-    let (qnc_body, ops) = emit(
-        &eq.nonconservative,
-        &[arg("p", p), arg("q", q), arg("qd", v), arg("u", u)],
-        &range("qnc", nq),
-        graph,
-    )?;
-    count(ops);
-
-    let dyn_exprs: Vec<Atom> = mass_exprs.iter().chain(&forces).cloned().collect();
-    let (dyn_body, ops) = emit(
-        &dyn_exprs,
-        &[arg("p", p), arg("q", q), arg("qd", v), arg("u", u)],
-        &concat(&[mass_targets.clone(), range("f", nq)]),
-        graph,
-    )?;
-    stats.dynamics_ops = count(ops);
-
-    let (jac_body, ops) = emit(
-        &jac,
-        &[arg("p", p), arg("q", q), arg("qd", v), arg("u", u)],
-        &concat(&[
-            range("df_dq", nq * nq),
-            range("df_dqd", nq * nq),
-            range("df_du", nq * nu),
-        ]),
-        graph,
-    )?;
-    count(ops);
-
-    let (dma_body, ops) = emit(
-        &dma_exprs,
-        &[arg("p", p), arg("q", q), arg("qdd", a)],
-        &range("dma_dq", nq * nq),
-        graph,
-    )?;
-    count(ops);
-
-    let out_args = [
-        arg("p", p),
-        arg("q", q),
-        arg("qd", v),
-        arg("qdd", a),
-        arg("u", u),
+    let vector = |array: &'static str, len: TokenStream, values: &[Atom]| Output {
+        array,
+        len,
+        entries: values
+            .iter()
+            .enumerate()
+            .map(|(index, v)| Entry {
+                index,
+                value: v.clone(),
+            })
+            .collect(),
+        mirror: Vec::new(),
+    };
+    use Arg::{
+        Accelerations as Qdd, Inputs as U, Parameters as P, Positions as Q, Velocities as Qd,
+    };
+    let functions = [
+        Function {
+            name: "mass_matrix",
+            doc: " M(q), row-major.",
+            args: &[P, Q],
+            outputs: vec![mass()],
+            returns: None,
+        },
+        Function {
+            name: "bias_forces",
+            doc: " k(q, qd): Coriolis, centrifugal and conservative forces.",
+            args: &[P, Q, Qd],
+            outputs: vec![vector("k", quote!(NQ), &eq.bias)],
+            returns: None,
+        },
+        Function {
+            name: "nonconservative_forces",
+            doc: " Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.",
+            args: &[P, Q, Qd, U],
+            outputs: vec![vector("qnc", quote!(NQ), &eq.nonconservative)],
+            returns: None,
+        },
+        Function {
+            name: "dynamics",
+            doc: " M(q) and f = k + Q_nc together, sharing intermediates.",
+            args: &[P, Q, Qd, U],
+            outputs: vec![mass(), vector("f", quote!(NQ), &eq.forces)],
+            returns: None,
+        },
+        Function {
+            name: "force_jacobians",
+            doc: " df/dq, df/dqd and df/du of f = k + Q_nc, row-major.",
+            args: &[P, Q, Qd, U],
+            outputs: vec![
+                vector("df_dq", quote!(NQ * NQ), &eq.force_jacobians[0]),
+                vector("df_dqd", quote!(NQ * NQ), &eq.force_jacobians[1]),
+                vector("df_du", quote!(NQ * NU), &eq.force_jacobians[2]),
+            ],
+            returns: None,
+        },
+        Function {
+            name: "mass_matrix_derivative",
+            doc: " d(M(q) qdd)/dq, row-major.",
+            args: &[P, Q, Qdd],
+            outputs: vec![vector("dma_dq", quote!(NQ * NQ), &eq.inertial_jacobian)],
+            returns: None,
+        },
+        Function {
+            name: "outputs",
+            doc: " Outputs y(q, qd, qdd, u).",
+            args: &[P, Q, Qd, Qdd, U],
+            outputs: vec![vector("y", quote!(NY), &eq.outputs)],
+            returns: None,
+        },
+        Function {
+            name: "output_jacobians",
+            doc: " dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.",
+            args: &[P, Q, Qd, Qdd, U],
+            outputs: vec![
+                vector("dy_dq", quote!(NY * NQ), &eq.output_jacobians[0]),
+                vector("dy_dqd", quote!(NY * NQ), &eq.output_jacobians[1]),
+                vector("dy_dqdd", quote!(NY * NQ), &eq.output_jacobians[2]),
+                vector("dy_du", quote!(NY * NU), &eq.output_jacobians[3]),
+            ],
+            returns: None,
+        },
+        Function {
+            name: "energy",
+            doc: " Kinetic and potential energy [T, V], J.",
+            args: &[P, Q, Qd],
+            outputs: Vec::new(),
+            returns: Some(vec![eq.kinetic.clone(), eq.potential.clone()]),
+        },
     ];
-    let (out_body, ops) = emit(&eq.outputs, &out_args, &range("y", ny), graph)?;
-    count(ops);
-    let (out_jac_body, ops) = emit(
-        &out_jac,
-        &out_args,
-        &concat(&[
-            range("dy_dq", ny * nq),
-            range("dy_dqd", ny * nq),
-            range("dy_dqdd", ny * nq),
-            range("dy_du", ny * nu),
-        ]),
-        graph,
-    )?;
-    count(ops);
-    let (energy_body, ops) = emit(
-        &[eq.kinetic.clone(), eq.potential.clone()],
-        &[arg("p", p), arg("q", q), arg("qd", v)],
-        &range("e", 2),
-        graph,
-    )?;
-    count(ops);
+    let mut stats = Stats::default();
+    let mut helpers = BTreeSet::new();
+    let mut bodies = Vec::new();
+    for f in &functions {
+        let (tokens, ops, used) =
+            crate::timing::stage(f.name, || emit(f, &symbols_in_code, &eq.graph))?;
+        stats.total_ops += ops.total();
+        if f.name == "dynamics" {
+            stats.dynamics_ops = ops.total();
+        }
+        helpers.extend(used);
+        if let Err(e) = syn::parse2::<syn::ItemFn>(tokens.clone()) {
+            std::fs::write("/tmp/bad_fn.rs", tokens.to_string()).ok();
+            return Err(Error::Symbolic(format!("{} does not parse: {e}", f.name)));
+        }
+        bodies.push(tokens);
+    }
 
     let info = info(spec);
-    let [nq, np, nu, ny] = [nq, np, nu, ny].map(Literal::usize_unsuffixed);
+    let structs = argument_structs(spec);
+    let [nq, np, nu, ny] = [nq, spec.parameters.len(), nu, ny].map(Literal::usize_unsuffixed);
     let type_name = format_ident!("{}", camel(&spec.name));
     let doc = format!(
         " {}",
@@ -178,9 +237,14 @@ pub fn module(spec: &Spec, eq: &mut Equations, header: &str) -> Result<(String, 
         }
     );
     let defaults = spec.parameters.iter().map(|p| number(p.default));
+    let helpers = helpers.iter().map(|h| ident(h));
+    let math = if helpers.len() > 0 {
+        quote!(use crate::math::{#(#helpers),*};)
+    } else {
+        TokenStream::new()
+    };
     let tokens = quote! {
-        use crate::math::*;
-        use crate::{Coordinate, CoordinateKind, Element, ElementKind, Input, InputKind, ModelInfo, Output, Parameter};
+        #math
 
         /// Number of generalized coordinates.
         pub const NQ: usize = #nq;
@@ -200,79 +264,147 @@ pub fn module(spec: &Spec, eq: &mut Equations, header: &str) -> Result<(String, 
         #[derive(Debug, Clone, Copy, Default)]
         pub struct #type_name;
 
-        /// M(q), row-major.
-        pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
-            #mass_body
-            #mirror
-        }
+        #structs
 
-        /// k(q, qd): Coriolis, centrifugal and conservative forces.
-        pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; NQ]) {
-            #bias_body
-        }
-
-        /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
-        pub fn nonconservative_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], u: &[f64; NU], qnc: &mut [f64; NQ]) {
-            #qnc_body
-        }
-
-        /// M(q) and f = k + Q_nc together, sharing subexpressions.
-        pub fn dynamics(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], u: &[f64; NU], m: &mut [f64; NQ * NQ], f: &mut [f64; NQ]) {
-            #dyn_body
-            #mirror
-        }
-
-        /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
-        pub fn force_jacobians(
-            p: &[f64; NP],
-            q: &[f64; NQ],
-            qd: &[f64; NQ],
-            u: &[f64; NU],
-            df_dq: &mut [f64; NQ * NQ],
-            df_dqd: &mut [f64; NQ * NQ],
-            df_du: &mut [f64; NQ * NU],
-        ) {
-            #jac_body
-        }
-
-        /// d(M(q) qdd)/dq, row-major.
-        pub fn mass_matrix_derivative(p: &[f64; NP], q: &[f64; NQ], qdd: &[f64; NQ], dma_dq: &mut [f64; NQ * NQ]) {
-            #dma_body
-        }
-
-        /// Outputs y(q, qd, qdd, u).
-        pub fn outputs(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], qdd: &[f64; NQ], u: &[f64; NU], y: &mut [f64; NY]) {
-            #out_body
-        }
-
-        /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
-        #[allow(clippy::too_many_arguments)]
-        pub fn output_jacobians(
-            p: &[f64; NP],
-            q: &[f64; NQ],
-            qd: &[f64; NQ],
-            qdd: &[f64; NQ],
-            u: &[f64; NU],
-            dy_dq: &mut [f64; NY * NQ],
-            dy_dqd: &mut [f64; NY * NQ],
-            dy_dqdd: &mut [f64; NY * NQ],
-            dy_du: &mut [f64; NY * NU],
-        ) {
-            #out_jac_body
-        }
-
-        /// Kinetic and potential energy [T, V], J.
-        pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
-            let mut e = [0.0; 2];
-            #energy_body
-            e
-        }
+        #(#bodies)*
 
         impl_model!(#type_name);
     };
-    let file = syn::parse2::<syn::File>(tokens)
-        .map_err(|e| Error::Symbolic(format!("emitted code does not parse: {e}")))?;
-    Ok((format!("{header}{}", prettyplease::unparse(&file)), stats))
+    let file = syn::parse2::<syn::File>(tokens.clone()).map_err(|e| {
+        Error::Symbolic(format!(
+            "emitted code does not parse: {e} in {}",
+            tokens.to_string().chars().take(3000).collect::<String>()
+        ))
+    })?;
+    let text = prettyplease::unparse(&file);
+    Ok((format!("{header}{}", annotate(&text, &labels)), stats))
+}
+
+/// The formatted code with a comment naming each entry above the line that writes it
+/// (`// M[x_pelvis, pitch_pelvis]` above `m[2] = ...`), and blank lines between items.
+fn annotate(text: &str, labels: &HashMap<(&str, usize), String>) -> String {
+    let mut out = String::with_capacity(text.len() * 11 / 10);
+    let mut previous_closed_item = false;
+    for line in text.lines() {
+        let trimmed = line.trim_start();
+        let indent = &line[..line.len() - trimmed.len()];
+        if previous_closed_item && !line.is_empty() && indent.is_empty() {
+            out.push('\n');
+        }
+        previous_closed_item = indent.is_empty() && (line.ends_with('}') || line.ends_with(';'));
+        if let Some((array, rest)) = trimmed.split_once('[') {
+            if let Some((index, after)) = rest.split_once(']') {
+                if after.starts_with(" = ") {
+                    if let Some(label) = index
+                        .parse::<usize>()
+                        .ok()
+                        .and_then(|i| labels.get(&(array, i)))
+                    {
+                        out.push_str(indent);
+                        out.push_str("// ");
+                        out.push_str(label);
+                        out.push('\n');
+                    }
+                }
+            }
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    out
+}
+
+/// `Parameters`, `Coordinates` and `Inputs`: the argument arrays as named fields.
+fn argument_structs(spec: &Spec) -> TokenStream {
+    let fields = |names: Vec<(&str, String)>| -> (Vec<TokenStream>, Vec<TokenStream>) {
+        names
+            .iter()
+            .enumerate()
+            .map(|(i, (name, doc))| {
+                let (name, i) = (ident(name), Literal::usize_unsuffixed(i));
+                let doc = format!(" {doc}");
+                (quote!(#[doc = #doc] pub #name: f64), quote!(#name: a[#i]))
+            })
+            .unzip()
+    };
+    let unit = |u: &str| {
+        if u.is_empty() {
+            "1".to_string()
+        } else {
+            u.to_string()
+        }
+    };
+    let (p_fields, p_init) = fields(
+        spec.parameters
+            .iter()
+            .map(|p| {
+                let doc = if p.description.is_empty() {
+                    unit(&p.unit)
+                } else {
+                    format!("{}: {}", unit(&p.unit), p.description)
+                };
+                (p.name.as_str(), doc)
+            })
+            .collect(),
+    );
+    let (q_fields, q_init) = fields(
+        spec.coordinates
+            .iter()
+            .map(|c| {
+                let unit = if c.kind == CoordinateKind::Rotation {
+                    "rad"
+                } else {
+                    "m"
+                };
+                (
+                    c.name.as_str(),
+                    format!("{unit} (and per s, per s^2 for qd, qdd)"),
+                )
+            })
+            .collect(),
+    );
+    let (u_fields, u_init) = fields(
+        spec.inputs
+            .iter()
+            .map(|i| (i.name.as_str(), unit(&i.unit)))
+            .collect(),
+    );
+    quote! {
+        /// The run-time parameters by name, from an array in the order of [`INFO`].
+        #[derive(Debug, Clone, Copy)]
+        pub struct Parameters { #(#p_fields),* }
+
+        impl Parameters {
+            #[inline(always)]
+            pub fn new(a: &[f64; NP]) -> Self {
+                Parameters { #(#p_init),* }
+            }
+        }
+
+        /// Coordinates (or their velocities or accelerations) by name, from an array in the
+        /// order of [`INFO`].
+        #[derive(Debug, Clone, Copy)]
+        pub struct Coordinates { #(#q_fields),* }
+
+        impl Coordinates {
+            #[inline(always)]
+            pub fn new(a: &[f64; NQ]) -> Self {
+                Coordinates { #(#q_init),* }
+            }
+        }
+
+        /// The inputs by name, from an array in the order of [`INFO`].
+        #[derive(Debug, Clone, Copy)]
+        pub struct Inputs { #(#u_fields),* }
+
+        impl Inputs {
+            #[inline(always)]
+            pub fn new(a: &[f64; NU]) -> Self {
+                let _ = a;
+                Inputs { #(#u_init),* }
+            }
+        }
+    }
 }
 
 /// The `INFO` constant: names, kinds, units and defaults in array order.
@@ -281,7 +413,7 @@ fn info(spec: &Spec) -> TokenStream {
         let name = &c.name;
         let kind = ident(if c.kind == CoordinateKind::Rotation { "Rotation" } else { "Translation" });
         let (q0, v0) = (number(c.initial_position), number(c.initial_velocity));
-        quote!(Coordinate { name: #name, kind: CoordinateKind::#kind, initial_position: #q0, initial_velocity: #v0 })
+        quote!(crate::Coordinate { name: #name, kind: crate::CoordinateKind::#kind, initial_position: #q0, initial_velocity: #v0 })
     });
     let bound = |x: f64| {
         if x.is_finite() {
@@ -294,7 +426,7 @@ fn info(spec: &Spec) -> TokenStream {
     };
     let parameters = spec.parameters.iter().map(|p| {
         let (name, unit, default, min, max, uncertain) = (&p.name, &p.unit, number(p.default), bound(p.min), bound(p.max), p.uncertain);
-        quote!(Parameter { name: #name, unit: #unit, default: #default, min: #min, max: #max, uncertain: #uncertain })
+        quote!(crate::Parameter { name: #name, unit: #unit, default: #default, min: #min, max: #max, uncertain: #uncertain })
     });
     let inputs = spec.inputs.iter().map(|i| {
         let (name, unit) = (&i.name, &i.unit);
@@ -303,23 +435,23 @@ fn info(spec: &Spec) -> TokenStream {
         } else {
             "Field"
         });
-        quote!(Input { name: #name, unit: #unit, kind: InputKind::#kind })
+        quote!(crate::Input { name: #name, unit: #unit, kind: crate::InputKind::#kind })
     });
     let outputs = spec.outputs.iter().map(|o| {
         let (name, unit) = (&o.name, &o.unit);
-        quote!(Output { name: #name, unit: #unit })
+        quote!(crate::Output { name: #name, unit: #unit })
     });
     let elements = spec.elements().into_iter().map(|e| {
         let (name, kind) = (&e.name, ident(e.kind));
         let parameters = e.parameters.iter().map(|&i| Literal::usize_unsuffixed(i));
-        quote!(Element { name: #name, kind: ElementKind::#kind, parameters: &[#(#parameters),*] })
+        quote!(crate::Element { name: #name, kind: crate::ElementKind::#kind, parameters: &[#(#parameters),*] })
     });
-    let (name, hash, generator) = (&spec.name, &spec.hash, crate::GENERATOR);
+    let (name, generator) = (&spec.name, crate::GENERATOR);
     quote! {
         /// Dimensions, names and defaults, in the order of every array.
-        pub static INFO: ModelInfo = ModelInfo {
+        pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: #name,
-            spec_hash: #hash,
+            spec_hash: SPEC_HASH,
             generator: #generator,
             coordinates: &[#(#coordinates),*],
             parameters: &[#(#parameters),*],

@@ -1,17 +1,21 @@
-//! The Markdown equation report of a model: coordinates, parameters, T, V, the entries of M and
-//! the force terms in readable form, so that a reviewer sees in a diff what a spec change did.
+//! The Markdown equation report of a model: coordinates, parameters, T and V term by term, the
+//! entries of M, k, Q_nc and the outputs, and the intermediates they refer to, printed in the
+//! factored form and with the names of the generated code (without its `p.` and `q.`), so that
+//! a reviewer reads in the report's diff what a spec change did to the code.
 
+use std::collections::{HashMap, HashSet};
+
+use proc_macro2::TokenStream;
+use quote::quote;
 use serde::Serialize;
 use symbolica::prelude::*;
 
+use super::expression::{ident, Printer, Scope};
 use crate::spec::{CoordinateKind, Spec};
-use crate::symbolic::Equations;
+use crate::symbolic::{symbols::symbols, Equations};
 use crate::{Error, GENERATOR};
 
 const TEMPLATE: &str = include_str!("../../templates/report.md.tera");
-
-/// Longest expression printed in full; longer ones are summarized by their size.
-const MAX_PRINTED: usize = 6000;
 
 #[derive(Serialize)]
 struct Row {
@@ -26,27 +30,62 @@ struct Entry {
 }
 
 pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Error> {
-    let names = Names::new(spec);
+    let s = symbols();
+    let mut names: HashMap<Symbol, String> = HashMap::new();
+    for (i, c) in spec.coordinates.iter().enumerate() {
+        names.insert(s.q[i], c.name.clone());
+        names.insert(s.v[i], format!("{}_dot", c.name));
+        names.insert(s.a[i], format!("{}_ddot", c.name));
+    }
+    for (i, p) in spec.parameters.iter().enumerate() {
+        names.insert(s.p[i], p.name.clone());
+    }
+    for (i, u) in spec.inputs.iter().enumerate() {
+        names.insert(s.u[i], u.name.clone());
+    }
+    for d in eq.graph.definitions() {
+        names.insert(d.symbol, d.name.clone());
+    }
+    let tokens: HashMap<Symbol, TokenStream> = names
+        .iter()
+        .map(|(s, n)| {
+            let n = ident(n);
+            (*s, quote!(#n))
+        })
+        .collect();
+    let intermediates: HashSet<Symbol> = eq.graph.definitions().iter().map(|d| d.symbol).collect();
+    let mut printer = Printer::new(
+        Scope {
+            symbols: &tokens,
+            intermediates: &intermediates,
+            hoisted_ref: None,
+        },
+        names.clone(),
+    );
+    let mut print =
+        |e: &Atom| -> Result<String, Error> { Ok(format_expression(printer.print(e)?)) };
+
     let coordinates: Vec<Row> = spec
         .coordinates
         .iter()
-        .map(|c| Row {
-            name: c.name.clone(),
-            value: format!(
-                "{}, initial {} {u}, {} {u}/s",
-                if c.kind == CoordinateKind::Rotation {
-                    "rotation"
-                } else {
-                    "translation"
-                },
-                c.initial_position,
-                c.initial_velocity,
-                u = if c.kind == CoordinateKind::Rotation {
-                    "rad"
-                } else {
-                    "m"
-                }
-            ),
+        .map(|c| {
+            let unit = if c.kind == CoordinateKind::Rotation {
+                "rad"
+            } else {
+                "m"
+            };
+            let kind = if c.kind == CoordinateKind::Rotation {
+                "rotation"
+            } else {
+                "translation"
+            };
+            Row {
+                name: c.name.clone(),
+                value: format!(
+                    "{kind}, initial {} {unit}, {} {unit}/s",
+                    c.initial_position, c.initial_velocity
+                ),
+            }
         })
         .collect();
     let parameters: Vec<Row> = spec
@@ -67,52 +106,125 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
         .collect();
     let nq = spec.coordinates.len();
     let coordinate = |i: usize| spec.coordinates[i].name.clone();
-    let mass: Vec<Entry> = (0..nq)
-        .flat_map(|i| (i..nq).map(move |j| (i, j)))
-        .map(|(i, j)| Entry {
-            label: format!("M[{}, {}]", coordinate(i), coordinate(j)),
-            expression: names.print(&eq.mass[i][j]),
-        })
-        .collect();
-    let vector = |v: &[Atom], prefix: &str| -> Vec<Entry> {
+
+    let mut kinetic = Vec::new();
+    let mut potential = Vec::new();
+    for b in &eq.energy_terms.bodies {
+        for (axis, v) in ["x", "z"].iter().zip(&b.velocity) {
+            kinetic.push(Entry {
+                label: format!("{}: centre velocity v{axis}", b.name),
+                expression: print(v)?,
+            });
+        }
+        kinetic.push(Entry {
+            label: format!("{}: angular velocity omega", b.name),
+            expression: print(&b.omega)?,
+        });
+        potential.push(Entry {
+            label: format!("{}: gravity, -m g . r", b.name),
+            expression: print(&b.gravity)?,
+        });
+    }
+    for (label, energy) in &eq.energy_terms.springs {
+        potential.push(Entry {
+            label: label.clone(),
+            expression: print(energy)?,
+        });
+    }
+    let mut mass = Vec::new();
+    for i in 0..nq {
+        for j in i..nq {
+            mass.push(Entry {
+                label: format!("M[{}, {}]", coordinate(i), coordinate(j)),
+                expression: print(&eq.mass[i][j])?,
+            });
+        }
+    }
+    let mut vector = |v: &[Atom], prefix: &str| -> Result<Vec<Entry>, Error> {
         v.iter()
             .enumerate()
-            .map(|(i, e)| Entry {
-                label: format!("{prefix}[{}]", coordinate(i)),
-                expression: names.print(e),
+            .map(|(i, e)| {
+                Ok(Entry {
+                    label: format!("{prefix}[{}]", coordinate(i)),
+                    expression: print(e)?,
+                })
             })
             .collect()
     };
-    let outputs: Vec<Entry> = spec
-        .outputs
-        .iter()
-        .zip(&eq.outputs)
-        .map(|(o, e)| Entry {
+    let bias = vector(&eq.bias, "k")?;
+    let nonconservative = vector(&eq.nonconservative, "Q_nc")?;
+    let mut outputs = Vec::new();
+    for (o, e) in spec.outputs.iter().zip(&eq.outputs) {
+        outputs.push(Entry {
             label: format!("{} [{}]", o.name, o.unit),
-            expression: names.print(e),
-        })
-        .collect();
+            expression: print(e)?,
+        });
+    }
+    // The non-zero entries of the Jacobians, row-major.
+    let input = |i: usize| spec.inputs[i].name.clone();
+    let output = |i: usize| spec.outputs[i].name.clone();
+    let mut jacobian = |entries: &[Atom],
+                        columns: usize,
+                        label: &dyn Fn(usize, usize) -> String|
+     -> Result<Vec<Entry>, Error> {
+        let mut out = Vec::new();
+        for (n, e) in entries.iter().enumerate().filter(|(_, e)| !e.is_zero()) {
+            out.push(Entry {
+                label: label(n / columns.max(1), n % columns.max(1)),
+                expression: print(e)?,
+            });
+        }
+        Ok(out)
+    };
+    let nu = spec.inputs.len();
+    let mut force_jacobians = jacobian(&eq.force_jacobians[0], nq, &|i, j| {
+        format!("d f[{}] / d {}", coordinate(i), coordinate(j))
+    })?;
+    force_jacobians.extend(jacobian(&eq.force_jacobians[1], nq, &|i, j| {
+        format!("d f[{}] / d {}_dot", coordinate(i), coordinate(j))
+    })?);
+    force_jacobians.extend(jacobian(&eq.force_jacobians[2], nu, &|i, j| {
+        format!("d f[{}] / d {}", coordinate(i), input(j))
+    })?);
+    let inertial_jacobian = jacobian(&eq.inertial_jacobian, nq, &|i, j| {
+        format!("d (M qdd)[{}] / d {}", coordinate(i), coordinate(j))
+    })?;
+    let mut output_jacobians = Vec::new();
+    for (k, suffix) in ["", "_dot", "_ddot"].iter().enumerate() {
+        output_jacobians.extend(jacobian(&eq.output_jacobians[k], nq, &|i, j| {
+            format!("d {} / d {}{suffix}", output(i), coordinate(j))
+        })?);
+    }
+    output_jacobians.extend(jacobian(&eq.output_jacobians[3], nu, &|i, j| {
+        format!("d {} / d {}", output(i), input(j))
+    })?);
     // The intermediates the printed expressions refer to, in definition order.
-    let printed: Vec<Atom> = eq
+    let printed: Vec<&Atom> = eq
         .mass
         .iter()
         .flatten()
         .chain(&eq.bias)
         .chain(&eq.nonconservative)
         .chain(&eq.outputs)
-        .chain([&eq.kinetic, &eq.potential])
-        .cloned()
+        .chain(eq.force_jacobians.iter().flatten())
+        .chain(&eq.inertial_jacobian)
+        .chain(eq.output_jacobians.iter().flatten())
+        .chain(
+            eq.energy_terms
+                .bodies
+                .iter()
+                .flat_map(|b| b.velocity.iter()),
+        )
+        .chain(eq.energy_terms.springs.iter().map(|(_, e)| e))
         .collect();
     let definitions = eq.graph.definitions();
-    let intermediates: Vec<Entry> = eq
-        .graph
-        .closure(&printed)
-        .into_iter()
-        .map(|k| Entry {
-            label: format!("z{k}"),
-            expression: names.print(&definitions[k].1),
-        })
-        .collect();
+    let mut defined = Vec::new();
+    for k in eq.graph.closure(printed) {
+        defined.push(Entry {
+            label: definitions[k].name.clone(),
+            expression: print(&definitions[k].value)?,
+        });
+    }
     let mut context = tera::Context::new();
     context.insert("name", &spec.name);
     context.insert("description", &spec.description);
@@ -132,78 +244,38 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
             })
             .collect::<Vec<_>>(),
     );
-    context.insert("kinetic", &names.print(&eq.kinetic));
-    context.insert("potential", &names.print(&eq.potential));
+    context.insert("kinetic", &kinetic);
+    context.insert("potential", &potential);
     context.insert("mass", &mass);
-    context.insert("bias", &vector(&eq.bias, "k"));
-    context.insert("nonconservative", &vector(&eq.nonconservative, "Q_nc"));
+    context.insert("bias", &bias);
+    context.insert("nonconservative", &nonconservative);
     context.insert("outputs", &outputs);
-    context.insert("intermediates", &intermediates);
+    context.insert("force_jacobians", &force_jacobians);
+    context.insert("inertial_jacobian", &inertial_jacobian);
+    context.insert("output_jacobians", &output_jacobians);
+    context.insert("intermediates", &defined);
     tera::Tera::one_off(TEMPLATE, &context, false)
         .map_err(|e| Error::Symbolic(format!("report template: {e}")))
 }
 
-/// Maps the generator's symbols (q3, v3, a3, p7, u1) back to the spec's names.
-struct Names {
-    q: Vec<String>,
-    p: Vec<String>,
-    u: Vec<String>,
-}
-
-impl Names {
-    fn new(spec: &Spec) -> Self {
-        Names {
-            q: spec.coordinates.iter().map(|c| c.name.clone()).collect(),
-            p: spec.parameters.iter().map(|p| p.name.clone()).collect(),
-            u: spec.inputs.iter().map(|i| i.name.clone()).collect(),
-        }
-    }
-
-    fn print(&self, e: &Atom) -> String {
-        let text = e
-            .printer(PrintOptions {
-                hide_all_namespaces: true,
-                ..PrintOptions::default()
-            })
-            .to_string();
-        if text.len() > MAX_PRINTED {
-            return format!(
-                "({} characters, not printed: see the generated code)",
-                text.len()
-            );
-        }
-        let mut out = String::with_capacity(text.len());
-        let mut word = String::new();
-        for c in text.chars().chain(std::iter::once('\0')) {
-            if c.is_ascii_alphanumeric() || c == '_' {
-                word.push(c);
-                continue;
-            }
-            if !word.is_empty() {
-                out.push_str(&self.rename(&word));
-                word.clear();
-            }
-            if c != '\0' {
-                out.push(c);
-            }
-        }
-        out
-    }
-
-    fn rename(&self, word: &str) -> String {
-        let (prefix, index) = word.split_at(1);
-        let Ok(i) = index.parse::<usize>() else {
-            return word.to_string();
-        };
-        let pick = |list: &[String]| list.get(i).cloned();
-        match prefix {
-            "q" => pick(&self.q),
-            "v" => pick(&self.q).map(|n| format!("{n}'")),
-            "a" => pick(&self.q).map(|n| format!("{n}''")),
-            "p" => pick(&self.p),
-            "u" => pick(&self.u),
-            _ => None,
-        }
-        .unwrap_or_else(|| word.to_string())
-    }
+/// An expression laid out as the generated code lays it out (prettyplease), so that a change
+/// spans about as many lines in the report as in the code.
+fn format_expression(e: TokenStream) -> String {
+    let file = quote!(fn f() { let x = #e; });
+    let Ok(parsed) = syn::parse2::<syn::File>(file) else {
+        return e.to_string();
+    };
+    let text = prettyplease::unparse(&parsed);
+    let body: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .take_while(|l| *l != "}")
+        .map(|l| l.strip_prefix("    ").unwrap_or(l))
+        .collect();
+    let joined = body.join("\n  ");
+    joined
+        .strip_prefix("let x = ")
+        .unwrap_or(&joined)
+        .trim_end_matches(';')
+        .to_string()
 }

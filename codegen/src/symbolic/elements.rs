@@ -34,16 +34,20 @@ pub struct SpringForce {
     pub damper: Atom,
 }
 
-pub fn spring(k: &Kinematics, graph: &mut Graph, s: &Spring, nq: usize) -> SpringForce {
+pub fn spring(k: &Kinematics, graph: &mut Graph, s: &Spring) -> SpringForce {
     let d = sub2(&k.position_of(&s.to), &k.position_of(&s.from));
     let length = norm2(&d);
     let stretch = &length - &to_atom(&s.rest_length);
     let stiffness = to_atom(&s.stiffness);
     let energy = Atom::num((1, 2)) * &stiffness * &stretch * &stretch;
-    let length = graph.define(length);
-    let rate = graph.time_derivative(&length, nq);
-    let damper = graph.define(to_atom(&s.damping) * rate);
-    let tension = graph.define(stiffness * (&length - &to_atom(&s.rest_length)) + &damper);
+    let name = &s.name;
+    let length = graph.define(&format!("{name}_length"), length);
+    let rate = graph.along_velocities(&length);
+    let damper = graph.define(&format!("{name}_damper_force"), to_atom(&s.damping) * rate);
+    let tension = graph.define(
+        &format!("{name}_tension"),
+        stiffness * (&length - &to_atom(&s.rest_length)) + &damper,
+    );
     SpringForce {
         length,
         tension,
@@ -61,7 +65,7 @@ pub struct ContactForce {
     pub force: Atom,
 }
 
-pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, nq: usize) -> ContactForce {
+pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact) -> ContactForce {
     let s = symbols();
     let a = vec2(&c.surface[0].local);
     let b = vec2(&c.surface[1].local);
@@ -72,7 +76,8 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, nq: usize) -> Con
     let center = k.position(Some(c.body), &vec2(&c.center));
     let rel = sub2(&center, &a);
     let distance = dot2(&n, &rel);
-    let along = graph.define(dot2(&t, &rel).expand());
+    let name = &c.name;
+    let along = graph.define(&format!("{name}_along"), dot2(&t, &rel).expand());
     let reach = match &c.shape {
         Shape::Circle { radius } => to_atom(radius),
         Shape::Ellipse {
@@ -91,25 +96,28 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, nq: usize) -> Con
             )
         }
     };
-    let penetration = graph.define((&reach - &distance).expand());
-    let mut rate = graph.time_derivative(&penetration, nq);
+    let penetration = graph.define(
+        &format!("{name}_penetration"),
+        (&reach - &distance).expand(),
+    );
+    let mut rate = graph.along_velocities(&penetration);
     let mut elastic = match &c.elastic {
         ContactElastic::Linear(k) => to_atom(k) * &penetration,
         ContactElastic::Table(points) => characteristic(&penetration, points),
     };
     if let Some(unloading) = &c.unloading {
         // The rate appears twice, in the unloading factor and the damper.
-        rate = graph.define(rate);
+        rate = graph.define(&format!("{name}_penetration_rate"), rate);
         let (r, eps) = (to_atom(&unloading.ratio), to_atom(&unloading.velocity));
         let direction = smooth_sign(&rate, &eps);
         let half = Atom::num((1, 2));
-        elastic = graph.define(elastic)
+        elastic = graph.define(&format!("{name}_elastic_force"), elastic)
             * (&half * (Atom::num(1) + &r) + &half * (Atom::num(1) - &r) * direction);
     }
     let law = s.max0(elastic + to_atom(&c.damping) * &rate);
     let gate = s.step(penetration.clone()) * s.step(along.clone()) * s.step(&length - &along);
     ContactForce {
-        force: graph.define(law * gate),
+        force: graph.define(&format!("{name}_force"), law * gate),
         penetration,
     }
 }
@@ -156,18 +164,27 @@ pub struct BeltForce {
 /// `exp(beta phi s(v))` at each pulley, v the rate of the length downstream. With elastic spans
 /// each span j has the stretch `l_j - (L_j + s_j-1 - s_j)`, s_j the webbing slipped through
 /// pulley j, and the friction `T_j (exp(beta phi s(s_j')) - 1)` opposes the slip.
-pub fn belt(
-    k: &Kinematics,
-    graph: &mut Graph,
-    belt: &Belt,
-    initial_cross: &[f64],
-    nq: usize,
-) -> BeltForce {
+pub fn belt(k: &Kinematics, graph: &mut Graph, belt: &Belt, initial_cross: &[f64]) -> BeltForce {
     let s = symbols();
     let points: Vec<V2> = belt.path.iter().map(|p| k.position_of(&p.point)).collect();
-    let segments: Vec<Atom> = points
+    let name = &belt.name;
+    // Each segment's vector and length, named: the lengths' derivatives and the wrap angles
+    // refer to them instead of repeating the points' positions.
+    let vectors: Vec<V2> = points
         .windows(2)
-        .map(|w| graph.define(norm2(&sub2(&w[1], &w[0]))))
+        .enumerate()
+        .map(|(i, w)| {
+            let [dx, dz] = sub2(&w[1], &w[0]).map(|c| c.expand());
+            [
+                graph.define(&format!("{name}_segment{i}_dx"), dx),
+                graph.define(&format!("{name}_segment{i}_dz"), dz),
+            ]
+        })
+        .collect();
+    let segments: Vec<Atom> = vectors
+        .iter()
+        .enumerate()
+        .map(|(i, d)| graph.define(&format!("{name}_segment{i}_length"), norm2(d)))
         .collect();
     let pulleys = belt.pulleys();
     // Span j runs from pulley j-1 (or the driven end) to pulley j (or the anchor).
@@ -182,18 +199,28 @@ pub fn belt(
     // beta_j phi_j: friction coefficient times wrap angle of pulley j.
     let grip = |graph: &mut Graph, j: usize| {
         let i = pulleys[j];
-        let din = sub2(&points[i], &points[i - 1]);
-        let dout = sub2(&points[i + 1], &points[i]);
+        let pulley = pulley_name(belt, i);
+        let (din, dout) = (&vectors[i - 1], &vectors[i]);
         let sign = if initial_cross[j] < 0.0 { -1 } else { 1 };
-        let cross = Atom::num(sign) * (&din[0] * &dout[1] - &din[1] * &dout[0]);
-        let wrap = graph.define(s.max0(s.atan2(cross.expand(), dot2(&din, &dout).expand())));
+        let cross = graph.define(
+            &format!("{name}_{pulley}_cross"),
+            Atom::num(sign) * (&din[0] * &dout[1] - &din[1] * &dout[0]),
+        );
+        let dot = graph.define(&format!("{name}_{pulley}_dot"), dot2(din, dout));
+        let wrap = graph.define(
+            &format!("{name}_{pulley}_wrap"),
+            s.max0(s.atan2(cross, dot)),
+        );
         let beta = belt.path[i].friction.as_ref().map_or(Atom::num(0), to_atom);
         beta * wrap
     };
     let eps = to_atom(&belt.slip_velocity);
-    let tension = |graph: &mut Graph, stretch: &Atom, k: Atom, c: Atom| {
-        let rate = graph.time_derivative(stretch, nq);
-        graph.define(s.max0(k * stretch + c * rate) * s.step(stretch.clone()))
+    let tension = |graph: &mut Graph, span: usize, stretch: &Atom, k: Atom, c: Atom| {
+        let rate = graph.along_velocities(stretch);
+        graph.define(
+            &format!("{name}_span{span}_tension"),
+            s.max0(k * stretch + c * rate) * s.step(stretch.clone()),
+        )
     };
     let mut friction_power = Atom::num(0);
     match &belt.compliance {
@@ -202,19 +229,27 @@ pub fn belt(
             damping,
             rest_length,
         } => {
-            let stretch = graph.define(sum(&segments) - to_atom(rest_length));
+            let stretch = graph.define(
+                &format!("{name}_stretch"),
+                sum(&segments) - to_atom(rest_length),
+            );
             let mut tensions = vec![tension(
                 graph,
+                0,
                 &stretch,
                 to_atom(stiffness),
                 to_atom(damping),
             )];
             for j in 0..pulleys.len() {
                 let grip = grip(graph, j);
-                let slip = graph.time_derivative(&sum(&span_lengths[j + 1..]), nq);
-                let slip = graph.define(slip);
+                let pulley = pulley_name(belt, pulleys[j]);
+                let slip = graph.along_velocities(&sum(&span_lengths[j + 1..]));
+                let slip = graph.define(&format!("{name}_{pulley}_slip_rate"), slip);
                 let factor = function!(Symbol::EXP, grip * smooth_sign(&slip, &eps));
-                let next = graph.define(&tensions[j] * &factor);
+                let next = graph.define(
+                    &format!("{name}_span{}_tension", j + 1),
+                    &tensions[j] * &factor,
+                );
                 friction_power += (&next - &tensions[j]) * &slip;
                 tensions.push(next);
             }
@@ -243,12 +278,13 @@ pub fn belt(
                 if j < slips.len() {
                     unstretched -= Atom::var(s.q[slips[j]]);
                 }
-                let stretch = graph.define(length - &unstretched);
+                let stretch =
+                    graph.define(&format!("{name}_span{j}_stretch"), length - &unstretched);
                 let (k, c) = (
                     to_atom(strain_stiffness) / to_atom(rest),
                     to_atom(strain_damping) / to_atom(rest),
                 );
-                let t = tension(graph, &stretch, k, c);
+                let t = tension(graph, j, &stretch, k, c);
                 pulls.push((stretch, t));
             }
             let tensions: Vec<Atom> = pulls.iter().map(|(_, t)| t.clone()).collect();
@@ -257,7 +293,10 @@ pub fn belt(
                 let grip = grip(graph, j);
                 let v = Atom::var(s.v[slip]);
                 let factor = function!(Symbol::EXP, grip * smooth_sign(&v, &eps));
-                let friction = graph.define(&tensions[j] * &(factor - Atom::num(1)));
+                let friction = graph.define(
+                    &format!("{name}_{}_friction", pulley_name(belt, pulleys[j])),
+                    &tensions[j] * &(factor - Atom::num(1)),
+                );
                 friction_power += &friction * &v;
                 slip_friction.push((slip, friction));
             }
@@ -269,6 +308,12 @@ pub fn belt(
             }
         }
     }
+}
+
+/// The name of the point of path entry `i` (`dring` of `ground.dring`).
+fn pulley_name(belt: &Belt, i: usize) -> &str {
+    let label = &belt.path[i].point.label;
+    label.rsplit('.').next().unwrap_or(label)
 }
 
 /// Generalized force of a force (ground axes) applied at a point.

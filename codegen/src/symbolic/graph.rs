@@ -1,13 +1,21 @@
-//! Named intermediates `z_k := expression` and differentiation through them (forward-mode
+//! Named intermediates `name := expression` and differentiation through them (forward-mode
 //! chain rule), so that element laws, their Jacobians and outputs stay a compact graph instead
 //! of trees in which every use repeats a whole subexpression.
 //!
 //! `d e / d x = partial e / partial x + sum_k (partial e / partial z_k) (d z_k / d x)`, where each
 //! non-trivial `d z_k / d x` becomes an intermediate itself, memoized. The same rule along the
-//! velocities, `sum_i (d e / d q_i) v_i`, gives rates in one pass however deep the graph is.
+//! velocities, `sum_i (d e / d q_i) qd_i`, gives rates in one pass however deep the graph is.
 //! Equal definitions (and negated ones) share one intermediate.
+//!
+//! Every intermediate has a name that says what it measures, given by the element that defines
+//! it (`seat_pelvis_penetration`, `belt_span0_tension`) or derived from the intermediate it is
+//! the derivative of: `x__d_y` is dx/dy (y a coordinate, `y_dot` its velocity, a parameter or an
+//! input; or another intermediate, the others held fixed), `x_rate` is `sum_i (dx/dq_i) qd_i` (for x of positions alone, its time derivative)
+//! and `x_accel` is `sum_i (dx/dqd_i) qdd_i`. The generated code and the report use these names,
+//! so they depend on the spec's element and coordinate names, never on the order in which
+//! intermediates were created: a spec edit renames only what it changes.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use symbolica::atom::AtomView;
 use symbolica::prelude::*;
@@ -25,46 +33,116 @@ enum Direction {
     Accelerations,
 }
 
+/// One intermediate: its symbol in expressions, its name in code and reports, its definition.
+pub struct Definition {
+    pub symbol: Symbol,
+    pub name: String,
+    pub value: Atom,
+}
+
 /// The intermediates of one model, in definition order (each refers only to earlier ones).
-#[derive(Default)]
 pub struct Graph {
-    definitions: Vec<(Symbol, Atom)>,
+    definitions: Vec<Definition>,
     index: HashMap<Symbol, usize>,
     /// Canonical text of each definition -> its intermediate.
     defined: HashMap<String, usize>,
     derivatives: HashMap<(usize, Direction), Atom>,
+    /// d z_k / d z_j with the other intermediates fixed, itself an intermediate when it is not
+    /// a number or a symbol: shared by the derivatives of z_k along every direction.
+    partials: HashMap<(usize, usize), Atom>,
+    /// Names of the base symbols (coordinates, velocities, parameters, inputs) in derived names.
+    base_names: HashMap<Symbol, String>,
+    /// Per intermediate: whether it depends on a velocity (directly or through others).
+    moves: Vec<bool>,
+    /// `z_rate` -> `z`, for the rates of intermediates of positions alone.
+    rate_of: HashMap<usize, usize>,
+    /// Every name given so far, and the names no intermediate may take.
+    taken: HashSet<String>,
 }
 
+/// Names the generated functions use for their own arguments and helpers: never an
+/// intermediate's.
+const RESERVED: &[&str] = &[
+    "p", "q", "qd", "qdd", "u", "m", "k", "qnc", "f", "y", "e", "z", "df_dq", "df_dqd", "df_du",
+    "dma_dq", "dy_dq", "dy_dqd", "dy_dqdd", "dy_du", "sin", "cos", "sqrt", "exp", "ln", "abs",
+    "max0", "step", "atan2", "powi", "powf",
+];
+
 impl Graph {
-    /// `z_k := definition`, returned as the atom `z_k`; numbers and multiples of one symbol are
-    /// returned as they are, and a definition made before (or its negation) as that `z` (or `-z`).
-    pub fn define(&mut self, definition: Atom) -> Atom {
+    /// An empty graph; `base_names` names the base symbols in derived names.
+    pub fn new(base_names: HashMap<Symbol, String>) -> Graph {
+        Graph {
+            definitions: Vec::new(),
+            index: HashMap::new(),
+            defined: HashMap::new(),
+            derivatives: HashMap::new(),
+            partials: HashMap::new(),
+            base_names,
+            moves: Vec::new(),
+            rate_of: HashMap::new(),
+            taken: RESERVED.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
+    /// `name := definition`, returned as the intermediate's symbol; numbers and multiples of one
+    /// symbol are returned as they are, and a definition made before (or its negation) as that
+    /// intermediate (or its negation), whatever name was asked for.
+    pub fn define(&mut self, name: &str, definition: Atom) -> Atom {
         if is_scaled_symbol(&definition) {
             return definition;
         }
-        if let Some(z) = self.existing(&definition) {
+        let text = definition.to_canonical_string();
+        if let Some(z) = self.existing_text(&text, &definition) {
             return z;
         }
         let k = self.definitions.len();
         let z = symbols().z(k);
-        self.defined.insert(definition.to_canonical_string(), k);
-        self.definitions.push((z, definition));
+        let name = self.unique(name);
+        let velocities = &symbols().v;
+        let moves = definition
+            .get_all_symbols(false)
+            .iter()
+            .any(|s| velocities.contains(s) || self.position(*s).is_some_and(|j| self.moves[j]));
+        self.moves.push(moves);
+        self.defined.insert(text, k);
+        self.definitions.push(Definition {
+            symbol: z,
+            name,
+            value: definition,
+        });
         self.index.insert(z, k);
         Atom::var(z)
     }
 
-    /// The intermediate `z` (or `-z`) whose definition is `e` (or `-e`), if there is one.
-    fn existing(&self, e: &Atom) -> Option<Atom> {
-        let z = |k: &usize| Atom::var(self.definitions[*k].0);
-        if let Some(k) = self.defined.get(&e.to_canonical_string()) {
+    /// `name`, or `name_2`, `name_3`, ... if it is taken.
+    fn unique(&mut self, name: &str) -> String {
+        let mut candidate = name.to_string();
+        let mut n = 2;
+        while self.taken.contains(&candidate) {
+            candidate = format!("{name}_{n}");
+            n += 1;
+        }
+        self.taken.insert(candidate.clone());
+        candidate
+    }
+
+    /// The intermediate (or its negation) defined as `e`, whose canonical text is `text`.
+    fn existing_text(&self, text: &str, e: &Atom) -> Option<Atom> {
+        let z = |k: &usize| Atom::var(self.definitions[*k].symbol);
+        if let Some(k) = self.defined.get(text) {
             return Some(z(k));
         }
         let negated = (-e).to_canonical_string();
         self.defined.get(&negated).map(|k| -z(k))
     }
 
+    /// The intermediate `z` (or `-z`) whose definition is `e` (or `-e`), if there is one.
+    fn existing(&self, e: &Atom) -> Option<Atom> {
+        self.existing_text(&e.to_canonical_string(), e)
+    }
+
     /// The intermediates in definition order.
-    pub fn definitions(&self) -> &[(Symbol, Atom)] {
+    pub fn definitions(&self) -> &[Definition] {
         &self.definitions
     }
 
@@ -110,7 +188,7 @@ impl Graph {
         for k in self.direct(e) {
             let dz = self.intermediate_derivative(k, direction);
             if !dz.is_zero() {
-                let z = self.definitions[k].0;
+                let z = self.definitions[k].symbol;
                 out += e.derivative(z) * dz;
             }
         }
@@ -133,11 +211,74 @@ impl Graph {
         if let Some(d) = self.derivatives.get(&(k, direction)) {
             return d.clone();
         }
-        let definition = self.definitions[k].1.clone();
-        let d = self.along(&definition, direction);
-        let d = self.define(d);
+        // d(x_rate)/d(qd_i) = dx/dq_i for x of positions alone: the velocity Jacobians of the
+        // mass matrix are the position Jacobians of the bias forces.
+        if let (Direction::Symbol(x), Some(&source)) = (direction, self.rate_of.get(&k)) {
+            let s = symbols();
+            if let Some(i) = s.v.iter().position(|v| *v == x) {
+                let z = Atom::var(self.definitions[source].symbol);
+                let d = self.derivative(&z, s.q[i]);
+                self.derivatives.insert((k, direction), d.clone());
+                return d;
+            }
+        }
+        let definition = self.definitions[k].value.clone();
+        let mut d = match direction {
+            Direction::Symbol(x) if definition.contains_symbol(x) => definition.derivative(x),
+            Direction::Symbol(_) => Atom::num(0),
+            Direction::Velocities => self.partial_rate(&definition, &symbols().q, &symbols().v),
+            Direction::Accelerations => self.partial_rate(&definition, &symbols().v, &symbols().a),
+        };
+        for j in self.direct(&definition) {
+            let dz = self.intermediate_derivative(j, direction);
+            if !dz.is_zero() {
+                d += self.partial(k, j) * dz;
+            }
+        }
+        let base = &self.definitions[k].name;
+        let name = match direction {
+            Direction::Symbol(x) => format!("{base}__d_{}", self.base_name(x)),
+            Direction::Velocities => format!("{base}_rate"),
+            Direction::Accelerations => format!("{base}_accel"),
+        };
+        let d = self.define(&name, d);
+        if let (Direction::Velocities, false, Some(j)) = (
+            direction,
+            self.moves[k],
+            d.get_all_symbols(false)
+                .into_iter()
+                .next()
+                .and_then(|s| self.position(s)),
+        ) {
+            if Atom::var(self.definitions[j].symbol) == d {
+                self.rate_of.insert(j, k);
+            }
+        }
         self.derivatives.insert((k, direction), d.clone());
         d
+    }
+
+    /// d z_k / d z_j with the other intermediates held fixed, named `z_k__d_z_j`.
+    fn partial(&mut self, k: usize, j: usize) -> Atom {
+        if let Some(p) = self.partials.get(&(k, j)) {
+            return p.clone();
+        }
+        let z = self.definitions[j].symbol;
+        let p = self.definitions[k].value.derivative(z);
+        let name = format!(
+            "{}__d_{}",
+            self.definitions[k].name, self.definitions[j].name
+        );
+        let p = self.define(&name, p);
+        self.partials.insert((k, j), p.clone());
+        p
+    }
+
+    fn base_name(&self, x: Symbol) -> String {
+        self.base_names
+            .get(&x)
+            .cloned()
+            .unwrap_or_else(|| x.get_name().to_string())
     }
 
     /// d e / dt for `e` in q and v (and intermediates): sum_i (de/dq_i) v_i + (de/dv_i) a_i.
@@ -169,31 +310,16 @@ impl Graph {
     }
 
     /// All intermediates `exprs` need (transitively), in definition order.
-    pub fn closure(&self, exprs: &[Atom]) -> Vec<usize> {
+    pub fn closure<'a>(&self, exprs: impl IntoIterator<Item = &'a Atom>) -> Vec<usize> {
         let mut needed = vec![false; self.definitions.len()];
-        let mut stack: Vec<usize> = exprs.iter().flat_map(|e| self.direct(e)).collect();
+        let mut stack: Vec<usize> = exprs.into_iter().flat_map(|e| self.direct(e)).collect();
         while let Some(k) = stack.pop() {
             if !needed[k] {
                 needed[k] = true;
-                stack.extend(self.direct(&self.definitions[k].1));
+                stack.extend(self.direct(&self.definitions[k].value));
             }
         }
         (0..needed.len()).filter(|&k| needed[k]).collect()
-    }
-
-    /// Dependency depth of each intermediate in `ks` (0: defined from base symbols only).
-    pub fn levels(&self, ks: &[usize]) -> HashMap<usize, usize> {
-        let mut level = HashMap::new();
-        for &k in ks {
-            let l = self
-                .direct(&self.definitions[k].1)
-                .iter()
-                .map(|j| level.get(j).map_or(0, |l| l + 1))
-                .max()
-                .unwrap_or(0);
-            level.insert(k, l);
-        }
-        level
     }
 }
 

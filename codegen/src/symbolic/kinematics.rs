@@ -121,7 +121,8 @@ impl Kinematics {
             k.body_frame[joint.child] = child_frame;
             k.body_origin[joint.child] = parent_origin.plus(&offset);
             if let Some(r) = &mut k.recursive {
-                r.place(graph, &k.angles, joint.parent, joint.child, &offset);
+                let name = &spec.bodies[joint.child].name;
+                r.place(graph, name, &k.angles, joint.parent, joint.child, &offset);
             }
         }
         k
@@ -162,7 +163,7 @@ impl Kinematics {
     }
 
     /// Ground components of a frame sum.
-    fn world(&self, r: &FrameSum) -> V2 {
+    pub fn world(&self, r: &FrameSum) -> V2 {
         let mut out = [Atom::num(0), Atom::num(0)];
         for (f, v) in &r.terms {
             let w = rotate(&self.angles[*f], v);
@@ -246,11 +247,13 @@ pub fn cos_sin(theta: &Atom) -> (Atom, Atom) {
 }
 
 impl Recursive {
-    /// Defines the cos and sin of frames not yet seen, then the child's origin from its
-    /// parent's and the joint's `offset` (O_C - O_P).
+    /// Defines the cos and sin of frames not yet seen (named after `name`, the child body whose
+    /// joint introduces them), then the child's origin from its parent's and the joint's
+    /// `offset` (O_C - O_P).
     fn place(
         &mut self,
         graph: &mut Graph,
+        name: &str,
         angles: &[Atom],
         parent: Option<usize>,
         child: usize,
@@ -258,13 +261,19 @@ impl Recursive {
     ) {
         for angle in &angles[self.rotations.len()..] {
             let (c, s) = cos_sin(angle);
-            self.rotations.push((graph.define(c), graph.define(s)));
+            let c = graph.define(&format!("{name}_cos"), c);
+            let s = graph.define(&format!("{name}_sin"), s);
+            self.rotations.push((c, s));
         }
         let mut origin = parent.map_or([Atom::num(0), Atom::num(0)], |b| self.origins[b].clone());
         for (frame, v) in &offset.terms {
             origin = add2(&origin, &self.rotate(*frame, v));
         }
-        self.origins[child] = origin.map(|x| graph.define(x.expand()));
+        let [x, z] = origin;
+        self.origins[child] = [
+            graph.define(&format!("{name}_x"), x.expand()),
+            graph.define(&format!("{name}_z"), z.expand()),
+        ];
     }
 
     /// R(theta_frame) v from the frame's cos and sin intermediates.

@@ -6,16 +6,21 @@ pub mod graph;
 pub mod kinematics;
 pub mod symbols;
 
+use std::collections::HashMap;
+
 use symbolica::prelude::*;
 
 use crate::spec::{self, Component, Derivative, Element, Formulation, Frame, OutputKind, Spec};
 use kinematics::{vec2, Kinematics};
 use symbols::{symbols, to_atom};
 
-/// The equations of one model, as expressions in q, v (= qd), a (= qdd), p and u.
+/// The equations of one model, as expressions in q, v (= qd), a (= qdd), p and u, with every
+/// derivative the generated code evaluates: the emitter only prints.
 pub struct Equations {
     pub kinetic: Atom,
     pub potential: Atom,
+    /// T and V term by term (per body, per spring), for the report.
+    pub energy_terms: EnergyTerms,
     /// M(q), full nq x nq (symmetric).
     pub mass: Vec<Vec<Atom>>,
     /// M(q) a, as the momenta's derivative along the accelerations: O(n) per entry in the
@@ -25,30 +30,67 @@ pub struct Equations {
     pub bias: Vec<Atom>,
     /// Q_nc(q, qd, u).
     pub nonconservative: Vec<Atom>,
+    /// f = k + Q_nc.
+    pub forces: Vec<Atom>,
+    /// df/dq, df/dqd, df/du, row-major.
+    pub force_jacobians: [Vec<Atom>; 3],
+    /// d(M a)/dq, row-major.
+    pub inertial_jacobian: Vec<Atom>,
     /// y(q, qd, qdd, u).
     pub outputs: Vec<Atom>,
-    /// The intermediates that Q_nc and the outputs refer to.
+    /// dy/dq, dy/dqd, dy/dqdd, dy/du, row-major.
+    pub output_jacobians: [Vec<Atom>; 4],
+    /// The intermediates the expressions refer to.
     pub graph: graph::Graph,
 }
 
-/// Derives the equations of motion and outputs of a validated spec.
+/// T and V as the sums the report prints.
+pub struct EnergyTerms {
+    pub bodies: Vec<BodyEnergy>,
+    /// (label, energy) of each joint spring and point-to-point spring.
+    pub springs: Vec<(String, Atom)>,
+}
+
+/// One body's share of T and of the gravitational V.
+pub struct BodyEnergy {
+    pub name: String,
+    /// Velocity of the centre of mass in ground axes, m/s.
+    pub velocity: [Atom; 2],
+    /// Angular velocity, rad/s.
+    pub omega: Atom,
+    /// -m g . r_com, J.
+    pub gravity: Atom,
+}
+
+/// Derives the equations of motion, their Jacobians and the outputs of a validated spec. The
+/// equations of motion and their Jacobians are derived first and the outputs last, so that an
+/// added output only adds intermediates: it cannot change those of the dynamics.
 pub fn derive(spec: &Spec) -> Equations {
     let s = symbols();
     let nq = spec.coordinates.len();
-    let mut graph = graph::Graph::default();
+    let (q, v, a, u) = (
+        &s.q[..nq],
+        &s.v[..nq],
+        &s.a[..nq],
+        &s.u[..spec.inputs.len()],
+    );
+    let mut graph = graph::Graph::new(base_names(spec));
     let k = crate::timing::stage("kinematics", || Kinematics::new(spec, &mut graph));
-    let kinetic = crate::timing::stage("kinetic energy", || kinetic_energy(spec, &k, &mut graph));
+    let (kinetic, bodies) =
+        crate::timing::stage("kinetic energy", || kinetic_energy(spec, &k, &mut graph));
 
     // Potential energy: gravity, joint springs, point-to-point springs.
     let (gravity, field_potential) = elements::mass_potentials(&k, spec);
     let mut potential = gravity;
+    let mut springs = Vec::new();
     let mut qnc = vec![Atom::num(0); nq];
     for joint in &spec.joints {
         let i = joint.coordinates[0];
         if let Some((stiffness, rest)) = &joint.spring {
             let stretch = Atom::var(s.q[i]) - to_atom(rest);
-            potential =
-                &potential + &(Atom::num((1, 2)) * to_atom(stiffness) * &stretch * &stretch);
+            let energy = Atom::num((1, 2)) * to_atom(stiffness) * &stretch * &stretch;
+            potential = &potential + &energy;
+            springs.push((format!("joint spring {}", joint.name), energy));
         }
         if let Some(c) = &joint.damping {
             qnc[i] = &qnc[i] - &(to_atom(c) * Atom::var(s.v[i]));
@@ -57,8 +99,9 @@ pub fn derive(spec: &Spec) -> Equations {
     let mut element_forces = Vec::new();
     let mut friction_powers = Vec::new();
     for spring in &spec.springs {
-        let f = elements::spring(&k, &mut graph, spring, nq);
+        let f = elements::spring(&k, &mut graph, spring);
         potential = &potential + &f.energy;
+        springs.push((format!("spring {}", spring.name), f.energy.clone()));
         elements::along_gradient(&mut graph, &f.length, &f.damper, &mut qnc);
         element_forces.push((Element::Spring(element_forces.len()), vec![f.tension]));
     }
@@ -66,7 +109,7 @@ pub fn derive(spec: &Spec) -> Equations {
 
     // Non-conservative forces: contacts, belts, loads, the acceleration field.
     for (i, contact) in spec.contacts.iter().enumerate() {
-        let f = elements::contact(&k, &mut graph, contact, nq);
+        let f = elements::contact(&k, &mut graph, contact);
         elements::along_gradient(&mut graph, &f.penetration, &f.force, &mut qnc);
         element_forces.push((Element::Contact(i), vec![f.force]));
     }
@@ -80,7 +123,7 @@ pub fn derive(spec: &Spec) -> Equations {
                 (p[0] - a[0]) * (b[1] - p[1]) - (p[1] - a[1]) * (b[0] - p[0])
             })
             .collect();
-        let f = elements::belt(&k, &mut graph, belt, &crosses, nq);
+        let f = elements::belt(&k, &mut graph, belt, &crosses);
         for (length, tension) in &f.pulls {
             elements::along_gradient(&mut graph, length, tension, &mut qnc);
         }
@@ -121,23 +164,37 @@ pub fn derive(spec: &Spec) -> Equations {
             })
             .collect()
     });
-    let bias: Vec<Atom> = crate::timing::stage("bias", || {
-        (0..nq)
+    let bias: Vec<Atom> = crate::timing::stage("bias", || match spec.formulation {
+        Formulation::Expanded => (0..nq)
             .map(|i| {
                 let e = graph.derivative(&kinetic, s.q[i])
                     - graph.derivative(&potential, s.q[i])
                     - graph.along_velocities(&momenta[i]);
                 e.expand()
             })
-            .collect()
+            .collect(),
+        Formulation::Recursive => kane_bias(spec, &k, &mut graph, &potential),
     });
-    let inertial = momenta
+    let inertial: Vec<Atom> = momenta
         .iter()
         .map(|p| graph.along_accelerations(p))
         .collect();
     let nonconservative = qnc;
+    let forces: Vec<Atom> = bias
+        .iter()
+        .zip(&nonconservative)
+        .map(|(k, qnc)| k + qnc)
+        .collect();
+    let force_jacobians = crate::timing::stage("force Jacobians", || {
+        [
+            graph.jacobian(&forces, q),
+            graph.jacobian(&forces, v),
+            graph.jacobian(&forces, u),
+        ]
+    });
+    let inertial_jacobian = graph.jacobian(&inertial, q);
 
-    let outputs = spec
+    let outputs: Vec<Atom> = spec
         .outputs
         .iter()
         .map(|o| {
@@ -152,43 +209,124 @@ pub fn derive(spec: &Spec) -> Equations {
             )
         })
         .collect();
+    let output_jacobians = crate::timing::stage("output Jacobians", || {
+        [
+            graph.jacobian(&outputs, q),
+            graph.jacobian(&outputs, v),
+            graph.jacobian(&outputs, a),
+            graph.jacobian(&outputs, u),
+        ]
+    });
     Equations {
         graph,
         kinetic,
         potential,
+        energy_terms: EnergyTerms { bodies, springs },
         mass,
         inertial,
         bias,
         nonconservative,
+        forces,
+        force_jacobians,
+        inertial_jacobian,
         outputs,
+        output_jacobians,
     }
 }
 
+/// The centre of mass of a body as the intermediates `{name}_com_x`, `{name}_com_z`.
+fn centre(graph: &mut graph::Graph, name: &str, position: &[Atom; 2]) -> [Atom; 2] {
+    [("x", &position[0]), ("z", &position[1])]
+        .map(|(axis, x)| graph.define(&format!("{name}_com_{axis}"), x.expand()))
+}
+
+/// k of the recursive formulation: Lagrange's `dT/dq_i - d/dt(dT/dqd_i) - dV/dq_i` with the
+/// identity `d v/d q_i = d/dt(d v/d qd_i)` applied body by body, which cancels the pairs the
+/// general form carries: `k_i = -sum_b m_b (d r_b/d q_i) . c_b - dV/dq_i`, with `r_b` a body's
+/// centre and `c_b` its acceleration at zero qdd (`{body}_com_x_rate_rate`, ...). A planar
+/// body's angular velocity is a sum of coordinate rates with constant coefficients, so its
+/// rotation adds nothing to k.
+fn kane_bias(spec: &Spec, k: &Kinematics, graph: &mut graph::Graph, potential: &Atom) -> Vec<Atom> {
+    let s = symbols();
+    let nq = spec.coordinates.len();
+    let mut bias: Vec<Atom> = (0..nq)
+        .map(|i| -graph.derivative(potential, s.q[i]))
+        .collect();
+    for (b, body) in spec.bodies.iter().enumerate() {
+        let r = centre(graph, &body.name, &k.position(Some(b), &vec2(&body.com)));
+        let c = r.clone().map(|x| {
+            let v = graph.along_velocities(&x);
+            graph.along_velocities(&v)
+        });
+        let m = to_atom(&body.mass);
+        for (i, k_i) in bias.iter_mut().enumerate() {
+            let jx = graph.derivative(&r[0], s.q[i]);
+            let jz = graph.derivative(&r[1], s.q[i]);
+            if !jx.is_zero() || !jz.is_zero() {
+                *k_i = &*k_i - &(&m * (jx * &c[0] + jz * &c[1]));
+            }
+        }
+    }
+    bias.into_iter().map(|e| e.expand()).collect()
+}
+
+/// The spec's names of the base symbols, for the names of derivative intermediates:
+/// coordinates, their velocities (`x_dot`) and accelerations (`x_ddot`), parameters, inputs.
+fn base_names(spec: &Spec) -> HashMap<Symbol, String> {
+    let s = symbols();
+    let mut names = HashMap::new();
+    for (i, c) in spec.coordinates.iter().enumerate() {
+        names.insert(s.q[i], c.name.clone());
+        names.insert(s.v[i], format!("{}_dot", c.name));
+        names.insert(s.a[i], format!("{}_ddot", c.name));
+    }
+    for (i, p) in spec.parameters.iter().enumerate() {
+        names.insert(s.p[i], p.name.clone());
+    }
+    for (i, input) in spec.inputs.iter().enumerate() {
+        names.insert(s.u[i], input.name.clone());
+    }
+    names
+}
+
 /// T: the translation of each centre of mass and the rotation about it. Expanded: from frame sums
-/// and angle differences. Recursive: from the centres' velocities, each an intermediate.
-fn kinetic_energy(spec: &Spec, k: &Kinematics, graph: &mut graph::Graph) -> Atom {
+/// and angle differences. Recursive: from the centres' velocities, each an intermediate. Also
+/// each body's centre velocity, angular velocity and gravitational energy, for the report.
+fn kinetic_energy(
+    spec: &Spec,
+    k: &Kinematics,
+    graph: &mut graph::Graph,
+) -> (Atom, Vec<BodyEnergy>) {
+    let gravity = vec2(&spec.gravity);
     let mut kinetic = Atom::num(0);
+    let mut bodies = Vec::new();
     for (b, body) in spec.bodies.iter().enumerate() {
         let com = vec2(&body.com);
-        let speed_squared = match spec.formulation {
+        let position = k.position(Some(b), &com);
+        let (speed_squared, velocity) = match spec.formulation {
             Formulation::Expanded => {
                 let v = k.velocity(&k.body_point(Some(b), &com));
-                k.dot(&v, &v)
+                (k.dot(&v, &v), k.world(&v))
             }
             Formulation::Recursive => {
-                let v = k.position(Some(b), &com).map(|x| {
-                    let rate = graph.along_velocities(&x);
-                    graph.define(rate)
-                });
-                kinematics::dot2(&v, &v)
+                // The centre `{body}_com_x`, `_z` and its velocity `{body}_com_x_rate`, ...
+                let v = centre(graph, &body.name, &position).map(|x| graph.along_velocities(&x));
+                (kinematics::dot2(&v, &v), v)
             }
         };
         let omega = k.time_derivative(k.body_angle(b));
-        let translational = to_atom(&body.mass) * speed_squared;
+        let mass = to_atom(&body.mass);
+        let translational = &mass * speed_squared;
         let rotational = to_atom(&body.inertia) * &omega * &omega;
         kinetic = &kinetic + &(Atom::num((1, 2)) * (translational + rotational));
+        bodies.push(BodyEnergy {
+            name: body.name.clone(),
+            velocity,
+            omega,
+            gravity: (-(&mass * &kinematics::dot2(&gravity, &position))).expand(),
+        });
     }
-    kinetic.expand()
+    (kinetic.expand(), bodies)
 }
 
 fn output(
@@ -238,7 +376,10 @@ fn output(
                 Component::X => r[0].expand(),
                 Component::Z => r[1].expand(),
                 Component::Resultant => {
-                    function!(Symbol::SQRT, (&r[0] * &r[0] + &r[1] * &r[1]).expand())
+                    // Named components: the resultant's Jacobian refers to them.
+                    let [x, z] = [("x", &r[0]), ("z", &r[1])]
+                        .map(|(axis, c)| graph.define(&format!("{}_{axis}", o.name), c.expand()));
+                    function!(Symbol::SQRT, (&x * &x + &z * &z).expand())
                 }
             }
         }
