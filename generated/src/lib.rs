@@ -284,6 +284,7 @@ pub trait Model {
     /// M(q) and f = k + Q_nc in one pass sharing subexpressions.
     fn dynamics(&self, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], m: &mut [f64], f: &mut [f64]);
     /// Jacobians of f = k + Q_nc: df/dq and df/dqd (nq x nq), df/du (nq x nu).
+    #[allow(clippy::too_many_arguments)]
     fn force_jacobians(
         &self,
         p: &[f64],

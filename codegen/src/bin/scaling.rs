@@ -13,6 +13,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 use std::time::Instant;
 
+/// The root of the generated crate (hand-written: the `Model` trait, `ModelInfo`, the math
+/// helpers), for the scratch crates.
+const GENERATED_ROOT: &str = include_str!("../../../generated/src/lib.rs");
+
 /// The occupant models measured besides the chains.
 const OCCUPANT_SPECS: [&str; 2] = ["model-spec/design.yaml", "model-spec/reference.yaml"];
 
@@ -97,12 +101,12 @@ fn run() -> Result<(), String> {
             .map_err(|e| e.to_string())?
             .coordinates
             .len();
-        occupant_codegen::write(
-            &out.join("generated").join(name),
-            &generated,
-            occupant_codegen::WriteMode::Write,
-        )
-        .map_err(|e| e.to_string())?;
+        let crate_dir = out.join("generated").join(name);
+        occupant_codegen::write(&crate_dir, &generated, occupant_codegen::WriteMode::Write)
+            .map_err(|e| e.to_string())?;
+        // The generated crate's hand-written root, as in the workspace.
+        std::fs::write(crate_dir.join("src/lib.rs"), GENERATED_ROOT)
+            .map_err(|e| format!("{}: {e}", crate_dir.display()))?;
         let row = Row {
             name: name.clone(),
             nq,

@@ -84,11 +84,11 @@ impl Graph {
         }
     }
 
-    /// `name := definition`, returned as the intermediate's symbol; numbers and multiples of one
-    /// symbol are returned as they are, and a definition made before (or its negation) as that
+    /// `name := definition`, returned as the intermediate's symbol; numbers (`sqrt(2)` too) and
+    /// multiples of one symbol are returned as they are, and a definition made before (or its negation) as that
     /// intermediate (or its negation), whatever name was asked for.
     pub fn define(&mut self, name: &str, definition: Atom) -> Atom {
-        if is_scaled_symbol(&definition) {
+        if is_scaled_symbol(&definition) || definition.get_all_symbols(false).is_empty() {
             return definition;
         }
         let text = definition.to_canonical_string();

@@ -247,23 +247,19 @@ pub fn nonconservative_forces(
     let nose_wall_penetration = 0.19163739413197603 * block_cos - 0.7429823205461077
         - 0.07599413905233532 * block_sin + 0.9912279006826347 * q.x
         - 0.13216372009101796 * q.z;
-    let nose_wall_penetration__d_block_cos = 0.19163739413197603;
     let block_sin_rate = qd.pitch * block_cos;
-    let nose_wall_penetration__d_block_sin = -0.07599413905233532;
-    let nose_wall_penetration_rate = block_cos_rate * nose_wall_penetration__d_block_cos
-        + block_sin_rate * nose_wall_penetration__d_block_sin + 0.9912279006826347 * qd.x
+    let nose_wall_penetration_rate = 0.19163739413197603 * block_cos_rate
+        - 0.07599413905233532 * block_sin_rate + 0.9912279006826347 * qd.x
         - 0.13216372009101796 * qd.z;
     let nose_wall_force = step(nose_wall_along) * step(nose_wall_penetration)
         * step(1.5132745950421558 - nose_wall_along)
         * max0(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration);
-    let nose_wall_penetration__d_x = 0.9912279006826347;
-    let nose_wall_penetration__d_z = -0.13216372009101796;
-    let nose_wall_penetration__d_pitch = block_cos * nose_wall_penetration__d_block_sin
-        - block_sin * nose_wall_penetration__d_block_cos;
+    let nose_wall_penetration__d_pitch = -0.07599413905233532 * block_cos
+        - 0.19163739413197603 * block_sin;
     // Q_nc[x]
-    qnc[0] = -nose_wall_force * nose_wall_penetration__d_x;
+    qnc[0] = -0.9912279006826347 * nose_wall_force;
     // Q_nc[z]
-    qnc[1] = foot_floor_force - nose_wall_force * nose_wall_penetration__d_z;
+    qnc[1] = foot_floor_force + 0.13216372009101796 * nose_wall_force;
     // Q_nc[pitch]
     qnc[2] = -foot_floor_force * foot_floor_penetration__d_pitch
         - nose_wall_force * nose_wall_penetration__d_pitch;
@@ -314,19 +310,15 @@ pub fn dynamics(
     let nose_wall_penetration = 0.19163739413197603 * block_cos - 0.7429823205461077
         - 0.07599413905233532 * block_sin + 0.9912279006826347 * q.x
         - 0.13216372009101796 * q.z;
-    let nose_wall_penetration__d_block_cos = 0.19163739413197603;
     let block_sin_rate = qd.pitch * block_cos;
-    let nose_wall_penetration__d_block_sin = -0.07599413905233532;
-    let nose_wall_penetration_rate = block_cos_rate * nose_wall_penetration__d_block_cos
-        + block_sin_rate * nose_wall_penetration__d_block_sin + 0.9912279006826347 * qd.x
+    let nose_wall_penetration_rate = 0.19163739413197603 * block_cos_rate
+        - 0.07599413905233532 * block_sin_rate + 0.9912279006826347 * qd.x
         - 0.13216372009101796 * qd.z;
     let nose_wall_force = step(nose_wall_along) * step(nose_wall_penetration)
         * step(1.5132745950421558 - nose_wall_along)
         * max0(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration);
-    let nose_wall_penetration__d_x = 0.9912279006826347;
-    let nose_wall_penetration__d_z = -0.13216372009101796;
-    let nose_wall_penetration__d_pitch = block_cos * nose_wall_penetration__d_block_sin
-        - block_sin * nose_wall_penetration__d_block_cos;
+    let nose_wall_penetration__d_pitch = -0.07599413905233532 * block_cos
+        - 0.19163739413197603 * block_sin;
     // M[x, x]
     m[0] = p.m;
     // M[z, z]
@@ -334,9 +326,9 @@ pub fn dynamics(
     // M[pitch, pitch]
     m[8] = 0.04;
     // f[x]
-    f[0] = -nose_wall_force * nose_wall_penetration__d_x;
+    f[0] = -0.9912279006826347 * nose_wall_force;
     // f[z]
-    f[1] = foot_floor_force - 9.81 * p.m - nose_wall_force * nose_wall_penetration__d_z;
+    f[1] = foot_floor_force - 9.81 * p.m + 0.13216372009101796 * nose_wall_force;
     // f[pitch]
     f[2] = -foot_floor_force * foot_floor_penetration__d_pitch
         - nose_wall_force * nose_wall_penetration__d_pitch;
@@ -387,30 +379,25 @@ pub fn force_jacobians(
     let nose_wall_penetration = 0.19163739413197603 * block_cos - 0.7429823205461077
         - 0.07599413905233532 * block_sin + 0.9912279006826347 * q.x
         - 0.13216372009101796 * q.z;
-    let nose_wall_penetration__d_block_cos = 0.19163739413197603;
     let block_sin_rate = qd.pitch * block_cos;
-    let nose_wall_penetration__d_block_sin = -0.07599413905233532;
-    let nose_wall_penetration_rate = block_cos_rate * nose_wall_penetration__d_block_cos
-        + block_sin_rate * nose_wall_penetration__d_block_sin + 0.9912279006826347 * qd.x
+    let nose_wall_penetration_rate = 0.19163739413197603 * block_cos_rate
+        - 0.07599413905233532 * block_sin_rate + 0.9912279006826347 * qd.x
         - 0.13216372009101796 * qd.z;
     let nose_wall_force = step(nose_wall_along) * step(nose_wall_penetration)
         * step(1.5132745950421558 - nose_wall_along)
         * max0(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration);
-    let nose_wall_penetration__d_x = 0.9912279006826347;
-    let nose_wall_penetration__d_z = -0.13216372009101796;
-    let nose_wall_penetration__d_pitch = block_cos * nose_wall_penetration__d_block_sin
-        - block_sin * nose_wall_penetration__d_block_cos;
+    let nose_wall_penetration__d_pitch = -0.07599413905233532 * block_cos
+        - 0.19163739413197603 * block_sin;
     let nose_wall_force__d_nose_wall_penetration = p.k_wall * step(nose_wall_along)
         * step(nose_wall_penetration)
         * step(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration)
         * step(1.5132745950421558 - nose_wall_along);
-    let nose_wall_force__d_x = nose_wall_penetration__d_x
+    let nose_wall_force__d_x = 0.9912279006826347
         * nose_wall_force__d_nose_wall_penetration;
-    let nose_wall_force__d_z = nose_wall_penetration__d_z
+    let nose_wall_force__d_z = -0.13216372009101796
         * nose_wall_force__d_nose_wall_penetration;
-    let nose_wall_penetration_rate__d_pitch = block_cos_rate
-        * nose_wall_penetration__d_block_sin
-        - nose_wall_penetration__d_block_cos * block_sin_rate;
+    let nose_wall_penetration_rate__d_pitch = -0.07599413905233532 * block_cos_rate
+        - 0.19163739413197603 * block_sin_rate;
     let nose_wall_force__d_nose_wall_penetration_rate = p.c_wall * step(nose_wall_along)
         * step(nose_wall_penetration)
         * step(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration)
@@ -472,31 +459,30 @@ pub fn force_jacobians(
                 0.0036 * cos(0.2 + q.pitch) * cos(0.2 + q.pitch)
                     + 0.0144 * sin(0.2 + q.pitch) * sin(0.2 + q.pitch),
             );
-    let nose_wall_penetration__d_pitch__d_pitch = -block_cos
-        * nose_wall_penetration__d_block_cos
-        - block_sin * nose_wall_penetration__d_block_sin;
-    let nose_wall_force__d_x_dot = nose_wall_penetration__d_x
+    let nose_wall_penetration__d_pitch__d_pitch = 0.07599413905233532 * block_sin
+        - 0.19163739413197603 * block_cos;
+    let nose_wall_force__d_x_dot = 0.9912279006826347
         * nose_wall_force__d_nose_wall_penetration_rate;
-    let nose_wall_force__d_z_dot = nose_wall_penetration__d_z
+    let nose_wall_force__d_z_dot = -0.13216372009101796
         * nose_wall_force__d_nose_wall_penetration_rate;
     let nose_wall_force__d_pitch_dot = nose_wall_penetration__d_pitch
         * nose_wall_force__d_nose_wall_penetration_rate;
     let foot_floor_force__d_pitch_dot = foot_floor_penetration__d_pitch
         * foot_floor_force__d_foot_floor_penetration_rate;
     // d f[x] / d x
-    df_dq[0] = -nose_wall_penetration__d_x * nose_wall_force__d_x;
+    df_dq[0] = -0.9912279006826347 * nose_wall_force__d_x;
     // d f[x] / d z
-    df_dq[1] = -nose_wall_penetration__d_x * nose_wall_force__d_z;
+    df_dq[1] = -0.9912279006826347 * nose_wall_force__d_z;
     // d f[x] / d pitch
-    df_dq[2] = -nose_wall_penetration__d_x * nose_wall_force__d_pitch;
+    df_dq[2] = -0.9912279006826347 * nose_wall_force__d_pitch;
     // d f[z] / d x
-    df_dq[3] = -nose_wall_penetration__d_z * nose_wall_force__d_x;
+    df_dq[3] = 0.13216372009101796 * nose_wall_force__d_x;
     // d f[z] / d z
-    df_dq[4] = -foot_floor_force__d_foot_floor_penetration
-        - nose_wall_penetration__d_z * nose_wall_force__d_z;
+    df_dq[4] = 0.13216372009101796 * nose_wall_force__d_z
+        - foot_floor_force__d_foot_floor_penetration;
     // d f[z] / d pitch
     df_dq[5] = foot_floor_force__d_pitch
-        - nose_wall_penetration__d_z * nose_wall_force__d_pitch;
+        + 0.13216372009101796 * nose_wall_force__d_pitch;
     // d f[pitch] / d x
     df_dq[6] = -nose_wall_penetration__d_pitch * nose_wall_force__d_x;
     // d f[pitch] / d z
@@ -509,19 +495,19 @@ pub fn force_jacobians(
         - nose_wall_force * nose_wall_penetration__d_pitch__d_pitch
         - nose_wall_penetration__d_pitch * nose_wall_force__d_pitch;
     // d f[x] / d x_dot
-    df_dqd[0] = -nose_wall_penetration__d_x * nose_wall_force__d_x_dot;
+    df_dqd[0] = -0.9912279006826347 * nose_wall_force__d_x_dot;
     // d f[x] / d z_dot
-    df_dqd[1] = -nose_wall_penetration__d_x * nose_wall_force__d_z_dot;
+    df_dqd[1] = -0.9912279006826347 * nose_wall_force__d_z_dot;
     // d f[x] / d pitch_dot
-    df_dqd[2] = -nose_wall_penetration__d_x * nose_wall_force__d_pitch_dot;
+    df_dqd[2] = -0.9912279006826347 * nose_wall_force__d_pitch_dot;
     // d f[z] / d x_dot
-    df_dqd[3] = -nose_wall_penetration__d_z * nose_wall_force__d_x_dot;
+    df_dqd[3] = 0.13216372009101796 * nose_wall_force__d_x_dot;
     // d f[z] / d z_dot
-    df_dqd[4] = -foot_floor_force__d_foot_floor_penetration_rate
-        - nose_wall_penetration__d_z * nose_wall_force__d_z_dot;
+    df_dqd[4] = 0.13216372009101796 * nose_wall_force__d_z_dot
+        - foot_floor_force__d_foot_floor_penetration_rate;
     // d f[z] / d pitch_dot
     df_dqd[5] = foot_floor_force__d_pitch_dot
-        - nose_wall_penetration__d_z * nose_wall_force__d_pitch_dot;
+        + 0.13216372009101796 * nose_wall_force__d_pitch_dot;
     // d f[pitch] / d x_dot
     df_dqd[6] = -nose_wall_penetration__d_pitch * nose_wall_force__d_x_dot;
     // d f[pitch] / d z_dot
@@ -582,11 +568,9 @@ pub fn outputs(
     let nose_wall_penetration = 0.19163739413197603 * block_cos - 0.7429823205461077
         - 0.07599413905233532 * block_sin + 0.9912279006826347 * q.x
         - 0.13216372009101796 * q.z;
-    let nose_wall_penetration__d_block_cos = 0.19163739413197603;
     let block_sin_rate = qd.pitch * block_cos;
-    let nose_wall_penetration__d_block_sin = -0.07599413905233532;
-    let nose_wall_penetration_rate = block_cos_rate * nose_wall_penetration__d_block_cos
-        + block_sin_rate * nose_wall_penetration__d_block_sin + 0.9912279006826347 * qd.x
+    let nose_wall_penetration_rate = 0.19163739413197603 * block_cos_rate
+        - 0.07599413905233532 * block_sin_rate + 0.9912279006826347 * qd.x
         - 0.13216372009101796 * qd.z;
     let nose_wall_force = step(nose_wall_along) * step(nose_wall_penetration)
         * step(1.5132745950421558 - nose_wall_along)
@@ -645,27 +629,22 @@ pub fn output_jacobians(
     let nose_wall_penetration = 0.19163739413197603 * block_cos - 0.7429823205461077
         - 0.07599413905233532 * block_sin + 0.9912279006826347 * q.x
         - 0.13216372009101796 * q.z;
-    let nose_wall_penetration__d_block_cos = 0.19163739413197603;
     let block_sin_rate = qd.pitch * block_cos;
-    let nose_wall_penetration__d_block_sin = -0.07599413905233532;
-    let nose_wall_penetration_rate = block_cos_rate * nose_wall_penetration__d_block_cos
-        + block_sin_rate * nose_wall_penetration__d_block_sin + 0.9912279006826347 * qd.x
+    let nose_wall_penetration_rate = 0.19163739413197603 * block_cos_rate
+        - 0.07599413905233532 * block_sin_rate + 0.9912279006826347 * qd.x
         - 0.13216372009101796 * qd.z;
-    let nose_wall_penetration__d_x = 0.9912279006826347;
-    let nose_wall_penetration__d_z = -0.13216372009101796;
-    let nose_wall_penetration__d_pitch = block_cos * nose_wall_penetration__d_block_sin
-        - block_sin * nose_wall_penetration__d_block_cos;
+    let nose_wall_penetration__d_pitch = -0.07599413905233532 * block_cos
+        - 0.19163739413197603 * block_sin;
     let nose_wall_force__d_nose_wall_penetration = p.k_wall * step(nose_wall_along)
         * step(nose_wall_penetration)
         * step(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration)
         * step(1.5132745950421558 - nose_wall_along);
-    let nose_wall_force__d_x = nose_wall_penetration__d_x
+    let nose_wall_force__d_x = 0.9912279006826347
         * nose_wall_force__d_nose_wall_penetration;
-    let nose_wall_force__d_z = nose_wall_penetration__d_z
+    let nose_wall_force__d_z = -0.13216372009101796
         * nose_wall_force__d_nose_wall_penetration;
-    let nose_wall_penetration_rate__d_pitch = block_cos_rate
-        * nose_wall_penetration__d_block_sin
-        - nose_wall_penetration__d_block_cos * block_sin_rate;
+    let nose_wall_penetration_rate__d_pitch = -0.07599413905233532 * block_cos_rate
+        - 0.19163739413197603 * block_sin_rate;
     let nose_wall_force__d_nose_wall_penetration_rate = p.c_wall * step(nose_wall_along)
         * step(nose_wall_penetration)
         * step(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration)
@@ -708,9 +687,9 @@ pub fn output_jacobians(
         * foot_floor_force__d_foot_floor_penetration
         + foot_floor_penetration_rate__d_pitch
             * foot_floor_force__d_foot_floor_penetration_rate;
-    let nose_wall_force__d_x_dot = nose_wall_penetration__d_x
+    let nose_wall_force__d_x_dot = 0.9912279006826347
         * nose_wall_force__d_nose_wall_penetration_rate;
-    let nose_wall_force__d_z_dot = nose_wall_penetration__d_z
+    let nose_wall_force__d_z_dot = -0.13216372009101796
         * nose_wall_force__d_nose_wall_penetration_rate;
     let nose_wall_force__d_pitch_dot = nose_wall_penetration__d_pitch
         * nose_wall_force__d_nose_wall_penetration_rate;

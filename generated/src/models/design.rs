@@ -1752,15 +1752,9 @@ pub fn nonconservative_forces(
     let seat_back_penetration = 0.0340845589318088 * thorax_cos - 0.06832374557526688
         + 0.14013651502168895 * thorax_sin - 0.9395743517859316 * thorax_x
         - 0.3423449100922144 * thorax_z;
-    let seat_back_penetration__d_thorax_cos = 0.0340845589318088;
-    let seat_back_penetration__d_thorax_sin = 0.14013651502168895;
-    let seat_back_penetration__d_thorax_x = -0.9395743517859316;
-    let seat_back_penetration__d_thorax_z = -0.3423449100922144;
-    let seat_back_penetration_rate = thorax_cos_rate
-        * seat_back_penetration__d_thorax_cos
-        + thorax_sin_rate * seat_back_penetration__d_thorax_sin
-        + thorax_x_rate * seat_back_penetration__d_thorax_x
-        + thorax_z_rate * seat_back_penetration__d_thorax_z;
+    let seat_back_penetration_rate = 0.0340845589318088 * thorax_cos_rate
+        + 0.14013651502168895 * thorax_sin_rate - 0.9395743517859316 * thorax_x_rate
+        - 0.3423449100922144 * thorax_z_rate;
     let seat_back_force = step(seat_back_along) * step(seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along)
         * max0(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration);
@@ -1770,43 +1764,33 @@ pub fn nonconservative_forces(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_pitch_pelvis = seat_back_penetration__d_thorax_x
-        * thorax_x__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_z * thorax_z__d_pitch_pelvis
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
     let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
     let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_lumbar = seat_back_penetration__d_thorax_x
-        * thorax_x__d_lumbar + seat_back_penetration__d_thorax_z * thorax_z__d_lumbar
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
-    let seat_back_penetration__d_thoracic = thorax_cos
-        * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
+        - 0.3423449100922144 * thorax_z__d_lumbar;
+    let seat_back_penetration__d_thoracic = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin;
     let knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * thighs_cos
         + 0.45525732849733336 * thighs_sin + 0.05704979053851295 * q.x_pelvis
         + 0.9983713344239766 * q.z_pelvis;
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_force = step(knee_bolster_along) * step(knee_bolster_penetration)
         * step(0.3505709628591621 - knee_bolster_along)
         * max0(
             p.c_bolster * knee_bolster_penetration_rate
                 + p.k_bolster * knee_bolster_penetration,
         );
-    let knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-    let knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-    let knee_bolster_penetration__d_pitch_pelvis = thighs_cos
-        * knee_bolster_penetration__d_thighs_sin
-        - thighs_sin * knee_bolster_penetration__d_thighs_cos;
+    let knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * thighs_cos
+        - 0.45525732849733336 * thighs_sin;
     let floor_heel_along = 0.12 * shanks_cos - 0.2 + 0.4 * shanks_sin + shanks_x;
     let floor_heel_penetration = 0.4 * shanks_cos - 0.34 - 0.12 * shanks_sin - shanks_z;
     let floor_heel_penetration_rate = 0.4 * shanks_cos_rate - 0.12 * shanks_sin_rate
@@ -1826,25 +1810,19 @@ pub fn nonconservative_forces(
     let toeboard_penetration = 0.44398445369399053 * shanks_cos - 0.770925998849313
         + 0.1891502177583964 * shanks_sin + 0.8395701571521511 * shanks_x
         - 0.5432512781572744 * shanks_z;
-    let toeboard_penetration__d_shanks_cos = 0.44398445369399053;
-    let toeboard_penetration__d_shanks_sin = 0.1891502177583964;
-    let toeboard_penetration__d_shanks_x = 0.8395701571521511;
-    let toeboard_penetration__d_shanks_z = -0.5432512781572744;
-    let toeboard_penetration_rate = shanks_cos_rate * toeboard_penetration__d_shanks_cos
-        + shanks_sin_rate * toeboard_penetration__d_shanks_sin
-        + shanks_x_rate * toeboard_penetration__d_shanks_x
-        + shanks_z_rate * toeboard_penetration__d_shanks_z;
+    let toeboard_penetration_rate = 0.44398445369399053 * shanks_cos_rate
+        + 0.1891502177583964 * shanks_sin_rate + 0.8395701571521511 * shanks_x_rate
+        - 0.5432512781572744 * shanks_z_rate;
     let toeboard_force = step(toeboard_along) * step(toeboard_penetration)
         * step(0.4049691346263317 - toeboard_along)
         * max0(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration);
     let shanks_x__d_pitch_pelvis = -0.06 * thighs_cos - 0.43 * thighs_sin;
-    let toeboard_penetration__d_pitch_pelvis = shanks_cos
-        * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos
-        + shanks_z__d_pitch_pelvis * toeboard_penetration__d_shanks_z
-        + toeboard_penetration__d_shanks_x * shanks_x__d_pitch_pelvis;
-    let toeboard_penetration__d_knee = shanks_cos * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos;
+    let toeboard_penetration__d_pitch_pelvis = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin
+        + 0.8395701571521511 * shanks_x__d_pitch_pelvis
+        - 0.5432512781572744 * shanks_z__d_pitch_pelvis;
+    let toeboard_penetration__d_knee = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin;
     let belt_segment0_dz = 0.72 - actuator_z;
     let belt_segment1_dx = 0.32 - 0.25 * thorax_sin + thorax_x;
     let belt_segment1_dz = 0.25 * thorax_cos - 0.72 + thorax_z;
@@ -2035,18 +2013,17 @@ pub fn nonconservative_forces(
     let arms_x__d_thoracic = 0.06 * thorax_sin - 0.24 * thorax_cos;
     let head_x__d_neck_base = -0.11 * neck_cos - 0.02 * neck_sin;
     // Q_nc[x_pelvis]
-    qnc[0] = u.w
-        * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-            + p.m_thighs + p.m_thorax)
+    qnc[0] = 0.9395743517859316 * seat_back_force
         - belt_span1_tension
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_force * knee_bolster_penetration__d_x_pelvis
-        - seat_back_penetration__d_thorax_x * seat_back_force
-        - toeboard_penetration__d_shanks_x * toeboard_force;
+        - 0.9983713344239766 * knee_bolster_force - 0.8395701571521511 * toeboard_force
+        + u.w
+            * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
+                + p.m_thighs + p.m_thorax);
     // Q_nc[z_pelvis]
     qnc[1] = floor_heel_force
         - belt_span1_tension
@@ -2055,9 +2032,8 @@ pub fn nonconservative_forces(
         - belt_span2_tension
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
-        - knee_bolster_force * knee_bolster_penetration__d_z_pelvis
-        - seat_back_penetration__d_thorax_z * seat_back_force + seat_pelvis_force
-        + seat_thighs_force - toeboard_penetration__d_shanks_z * toeboard_force;
+        + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
+        + seat_pelvis_force + seat_thighs_force + 0.5432512781572744 * toeboard_force;
     // Q_nc[pitch_pelvis]
     qnc[2] = u.w
         * (p.m_abdomen
@@ -2233,15 +2209,9 @@ pub fn dynamics(
     let seat_back_penetration = 0.0340845589318088 * thorax_cos - 0.06832374557526688
         + 0.14013651502168895 * thorax_sin - 0.9395743517859316 * thorax_x
         - 0.3423449100922144 * thorax_z;
-    let seat_back_penetration__d_thorax_cos = 0.0340845589318088;
-    let seat_back_penetration__d_thorax_sin = 0.14013651502168895;
-    let seat_back_penetration__d_thorax_x = -0.9395743517859316;
-    let seat_back_penetration__d_thorax_z = -0.3423449100922144;
-    let seat_back_penetration_rate = thorax_cos_rate
-        * seat_back_penetration__d_thorax_cos
-        + thorax_sin_rate * seat_back_penetration__d_thorax_sin
-        + thorax_x_rate * seat_back_penetration__d_thorax_x
-        + thorax_z_rate * seat_back_penetration__d_thorax_z;
+    let seat_back_penetration_rate = 0.0340845589318088 * thorax_cos_rate
+        + 0.14013651502168895 * thorax_sin_rate - 0.9395743517859316 * thorax_x_rate
+        - 0.3423449100922144 * thorax_z_rate;
     let seat_back_force = step(seat_back_along) * step(seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along)
         * max0(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration);
@@ -2251,43 +2221,33 @@ pub fn dynamics(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_pitch_pelvis = seat_back_penetration__d_thorax_x
-        * thorax_x__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_z * thorax_z__d_pitch_pelvis
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
     let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
     let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_lumbar = seat_back_penetration__d_thorax_x
-        * thorax_x__d_lumbar + seat_back_penetration__d_thorax_z * thorax_z__d_lumbar
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
-    let seat_back_penetration__d_thoracic = thorax_cos
-        * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
+        - 0.3423449100922144 * thorax_z__d_lumbar;
+    let seat_back_penetration__d_thoracic = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin;
     let knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * thighs_cos
         + 0.45525732849733336 * thighs_sin + 0.05704979053851295 * q.x_pelvis
         + 0.9983713344239766 * q.z_pelvis;
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_force = step(knee_bolster_along) * step(knee_bolster_penetration)
         * step(0.3505709628591621 - knee_bolster_along)
         * max0(
             p.c_bolster * knee_bolster_penetration_rate
                 + p.k_bolster * knee_bolster_penetration,
         );
-    let knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-    let knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-    let knee_bolster_penetration__d_pitch_pelvis = thighs_cos
-        * knee_bolster_penetration__d_thighs_sin
-        - thighs_sin * knee_bolster_penetration__d_thighs_cos;
+    let knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * thighs_cos
+        - 0.45525732849733336 * thighs_sin;
     let floor_heel_along = 0.12 * shanks_cos - 0.2 + 0.4 * shanks_sin + shanks_x;
     let floor_heel_penetration = 0.4 * shanks_cos - 0.34 - 0.12 * shanks_sin - shanks_z;
     let floor_heel_penetration_rate = 0.4 * shanks_cos_rate - 0.12 * shanks_sin_rate
@@ -2307,25 +2267,19 @@ pub fn dynamics(
     let toeboard_penetration = 0.44398445369399053 * shanks_cos - 0.770925998849313
         + 0.1891502177583964 * shanks_sin + 0.8395701571521511 * shanks_x
         - 0.5432512781572744 * shanks_z;
-    let toeboard_penetration__d_shanks_cos = 0.44398445369399053;
-    let toeboard_penetration__d_shanks_sin = 0.1891502177583964;
-    let toeboard_penetration__d_shanks_x = 0.8395701571521511;
-    let toeboard_penetration__d_shanks_z = -0.5432512781572744;
-    let toeboard_penetration_rate = shanks_cos_rate * toeboard_penetration__d_shanks_cos
-        + shanks_sin_rate * toeboard_penetration__d_shanks_sin
-        + shanks_x_rate * toeboard_penetration__d_shanks_x
-        + shanks_z_rate * toeboard_penetration__d_shanks_z;
+    let toeboard_penetration_rate = 0.44398445369399053 * shanks_cos_rate
+        + 0.1891502177583964 * shanks_sin_rate + 0.8395701571521511 * shanks_x_rate
+        - 0.5432512781572744 * shanks_z_rate;
     let toeboard_force = step(toeboard_along) * step(toeboard_penetration)
         * step(0.4049691346263317 - toeboard_along)
         * max0(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration);
     let shanks_x__d_pitch_pelvis = -0.06 * thighs_cos - 0.43 * thighs_sin;
-    let toeboard_penetration__d_pitch_pelvis = shanks_cos
-        * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos
-        + shanks_z__d_pitch_pelvis * toeboard_penetration__d_shanks_z
-        + toeboard_penetration__d_shanks_x * shanks_x__d_pitch_pelvis;
-    let toeboard_penetration__d_knee = shanks_cos * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos;
+    let toeboard_penetration__d_pitch_pelvis = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin
+        + 0.8395701571521511 * shanks_x__d_pitch_pelvis
+        - 0.5432512781572744 * shanks_z__d_pitch_pelvis;
+    let toeboard_penetration__d_knee = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin;
     let belt_segment0_dz = 0.72 - actuator_z;
     let belt_segment1_dx = 0.32 - 0.25 * thorax_sin + thorax_x;
     let belt_segment1_dz = 0.25 * thorax_cos - 0.72 + thorax_z;
@@ -2999,22 +2953,21 @@ pub fn dynamics(
     // M[knee, hip]
     m[107] = m[97];
     // f[x_pelvis]
-    f[0] = u.w
-        * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-            + p.m_thighs + p.m_thorax)
+    f[0] = 0.9395743517859316 * seat_back_force
         - belt_span1_tension
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_force * knee_bolster_penetration__d_x_pelvis
-        - p.m_abdomen * abdomen_com_x_rate_rate - p.m_arms * arms_com_x_rate_rate
-        - p.m_head * head_com_x_rate_rate - p.m_neck * neck_com_x_rate_rate
-        - p.m_pelvis * pelvis_com_x_rate_rate - p.m_shanks * shanks_com_x_rate_rate
-        - p.m_thighs * thighs_com_x_rate_rate - p.m_thorax * thorax_com_x_rate_rate
-        - seat_back_penetration__d_thorax_x * seat_back_force
-        - toeboard_penetration__d_shanks_x * toeboard_force;
+        - 0.9983713344239766 * knee_bolster_force - p.m_abdomen * abdomen_com_x_rate_rate
+        - p.m_arms * arms_com_x_rate_rate - p.m_head * head_com_x_rate_rate
+        - p.m_neck * neck_com_x_rate_rate - p.m_pelvis * pelvis_com_x_rate_rate
+        - p.m_shanks * shanks_com_x_rate_rate - p.m_thighs * thighs_com_x_rate_rate
+        - p.m_thorax * thorax_com_x_rate_rate - 0.8395701571521511 * toeboard_force
+        + u.w
+            * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
+                + p.m_thighs + p.m_thorax);
     // f[z_pelvis]
     f[1] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
         + p.m_arms * (-9.81 - arms_com_z_rate_rate)
@@ -3030,9 +2983,8 @@ pub fn dynamics(
         - belt_span2_tension
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
-        - knee_bolster_force * knee_bolster_penetration__d_z_pelvis
-        - seat_back_penetration__d_thorax_z * seat_back_force + seat_pelvis_force
-        + seat_thighs_force - toeboard_penetration__d_shanks_z * toeboard_force;
+        + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
+        + seat_pelvis_force + seat_thighs_force + 0.5432512781572744 * toeboard_force;
     // f[pitch_pelvis]
     f[2] = p.m_abdomen
         * (0.1962 * abdomen_cos - abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate
@@ -3313,15 +3265,9 @@ pub fn force_jacobians(
     let seat_back_penetration = 0.0340845589318088 * thorax_cos - 0.06832374557526688
         + 0.14013651502168895 * thorax_sin - 0.9395743517859316 * thorax_x
         - 0.3423449100922144 * thorax_z;
-    let seat_back_penetration__d_thorax_cos = 0.0340845589318088;
-    let seat_back_penetration__d_thorax_sin = 0.14013651502168895;
-    let seat_back_penetration__d_thorax_x = -0.9395743517859316;
-    let seat_back_penetration__d_thorax_z = -0.3423449100922144;
-    let seat_back_penetration_rate = thorax_cos_rate
-        * seat_back_penetration__d_thorax_cos
-        + thorax_sin_rate * seat_back_penetration__d_thorax_sin
-        + thorax_x_rate * seat_back_penetration__d_thorax_x
-        + thorax_z_rate * seat_back_penetration__d_thorax_z;
+    let seat_back_penetration_rate = 0.0340845589318088 * thorax_cos_rate
+        + 0.14013651502168895 * thorax_sin_rate - 0.9395743517859316 * thorax_x_rate
+        - 0.3423449100922144 * thorax_z_rate;
     let seat_back_force = step(seat_back_along) * step(seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along)
         * max0(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration);
@@ -3331,43 +3277,33 @@ pub fn force_jacobians(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_pitch_pelvis = seat_back_penetration__d_thorax_x
-        * thorax_x__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_z * thorax_z__d_pitch_pelvis
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
     let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
     let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_lumbar = seat_back_penetration__d_thorax_x
-        * thorax_x__d_lumbar + seat_back_penetration__d_thorax_z * thorax_z__d_lumbar
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
-    let seat_back_penetration__d_thoracic = thorax_cos
-        * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
+        - 0.3423449100922144 * thorax_z__d_lumbar;
+    let seat_back_penetration__d_thoracic = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin;
     let knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * thighs_cos
         + 0.45525732849733336 * thighs_sin + 0.05704979053851295 * q.x_pelvis
         + 0.9983713344239766 * q.z_pelvis;
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_force = step(knee_bolster_along) * step(knee_bolster_penetration)
         * step(0.3505709628591621 - knee_bolster_along)
         * max0(
             p.c_bolster * knee_bolster_penetration_rate
                 + p.k_bolster * knee_bolster_penetration,
         );
-    let knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-    let knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-    let knee_bolster_penetration__d_pitch_pelvis = thighs_cos
-        * knee_bolster_penetration__d_thighs_sin
-        - thighs_sin * knee_bolster_penetration__d_thighs_cos;
+    let knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * thighs_cos
+        - 0.45525732849733336 * thighs_sin;
     let floor_heel_along = 0.12 * shanks_cos - 0.2 + 0.4 * shanks_sin + shanks_x;
     let floor_heel_penetration = 0.4 * shanks_cos - 0.34 - 0.12 * shanks_sin - shanks_z;
     let floor_heel_penetration_rate = 0.4 * shanks_cos_rate - 0.12 * shanks_sin_rate
@@ -3387,25 +3323,19 @@ pub fn force_jacobians(
     let toeboard_penetration = 0.44398445369399053 * shanks_cos - 0.770925998849313
         + 0.1891502177583964 * shanks_sin + 0.8395701571521511 * shanks_x
         - 0.5432512781572744 * shanks_z;
-    let toeboard_penetration__d_shanks_cos = 0.44398445369399053;
-    let toeboard_penetration__d_shanks_sin = 0.1891502177583964;
-    let toeboard_penetration__d_shanks_x = 0.8395701571521511;
-    let toeboard_penetration__d_shanks_z = -0.5432512781572744;
-    let toeboard_penetration_rate = shanks_cos_rate * toeboard_penetration__d_shanks_cos
-        + shanks_sin_rate * toeboard_penetration__d_shanks_sin
-        + shanks_x_rate * toeboard_penetration__d_shanks_x
-        + shanks_z_rate * toeboard_penetration__d_shanks_z;
+    let toeboard_penetration_rate = 0.44398445369399053 * shanks_cos_rate
+        + 0.1891502177583964 * shanks_sin_rate + 0.8395701571521511 * shanks_x_rate
+        - 0.5432512781572744 * shanks_z_rate;
     let toeboard_force = step(toeboard_along) * step(toeboard_penetration)
         * step(0.4049691346263317 - toeboard_along)
         * max0(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration);
     let shanks_x__d_pitch_pelvis = -0.06 * thighs_cos - 0.43 * thighs_sin;
-    let toeboard_penetration__d_pitch_pelvis = shanks_cos
-        * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos
-        + shanks_z__d_pitch_pelvis * toeboard_penetration__d_shanks_z
-        + toeboard_penetration__d_shanks_x * shanks_x__d_pitch_pelvis;
-    let toeboard_penetration__d_knee = shanks_cos * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos;
+    let toeboard_penetration__d_pitch_pelvis = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin
+        + 0.8395701571521511 * shanks_x__d_pitch_pelvis
+        - 0.5432512781572744 * shanks_z__d_pitch_pelvis;
+    let toeboard_penetration__d_knee = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin;
     let belt_segment0_dz = 0.72 - actuator_z;
     let belt_segment1_dx = 0.32 - 0.25 * thorax_sin + thorax_x;
     let belt_segment1_dz = 0.25 * thorax_cos - 0.72 + thorax_z;
@@ -3760,7 +3690,7 @@ pub fn force_jacobians(
         * step(seat_back_penetration)
         * step(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along);
-    let seat_back_force__d_x_pelvis = seat_back_penetration__d_thorax_x
+    let seat_back_force__d_x_pelvis = -0.9395743517859316
         * seat_back_force__d_seat_back_penetration;
     let knee_bolster_force__d_knee_bolster_penetration = p.k_bolster
         * step(knee_bolster_along) * step(knee_bolster_penetration)
@@ -3768,13 +3698,13 @@ pub fn force_jacobians(
             p.c_bolster * knee_bolster_penetration_rate
                 + p.k_bolster * knee_bolster_penetration,
         ) * step(0.3505709628591621 - knee_bolster_along);
-    let knee_bolster_force__d_x_pelvis = knee_bolster_penetration__d_x_pelvis
+    let knee_bolster_force__d_x_pelvis = 0.9983713344239766
         * knee_bolster_force__d_knee_bolster_penetration;
     let toeboard_force__d_toeboard_penetration = p.k_floor * step(toeboard_along)
         * step(toeboard_penetration)
         * step(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration)
         * step(0.4049691346263317 - toeboard_along);
-    let toeboard_force__d_x_pelvis = toeboard_penetration__d_shanks_x
+    let toeboard_force__d_x_pelvis = 0.8395701571521511
         * toeboard_force__d_toeboard_penetration;
     let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
         / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
@@ -3926,11 +3856,11 @@ pub fn force_jacobians(
         * belt_span2_tension__d_belt_buckle_slip_rate
         + belt_buckle_wrap__d_x_pelvis * belt_span2_tension__d_belt_buckle_wrap
         + belt_span1_tension__d_x_pelvis * belt_span2_tension__d_belt_span1_tension;
-    let seat_back_force__d_z_pelvis = seat_back_penetration__d_thorax_z
+    let seat_back_force__d_z_pelvis = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration;
-    let knee_bolster_force__d_z_pelvis = knee_bolster_penetration__d_z_pelvis
+    let knee_bolster_force__d_z_pelvis = -0.05704979053851295
         * knee_bolster_force__d_knee_bolster_penetration;
-    let toeboard_force__d_z_pelvis = toeboard_penetration__d_shanks_z
+    let toeboard_force__d_z_pelvis = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration;
     let belt_stretch__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
         - belt_segment3_length__d_belt_segment3_dz
@@ -4027,11 +3957,11 @@ pub fn force_jacobians(
         - 0.12 * pelvis_sin_rate;
     let thorax_z_rate__d_pitch_pelvis = 0.15 * abdomen_cos_rate__d_pitch_pelvis
         - 0.05 * abdomen_sin_rate__d_pitch_pelvis + abdomen_z_rate__d_pitch_pelvis;
-    let seat_back_penetration_rate__d_pitch_pelvis = seat_back_penetration__d_thorax_cos
+    let seat_back_penetration_rate__d_pitch_pelvis = 0.0340845589318088
         * thorax_cos_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_sin * thorax_sin_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_x * thorax_x_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_z * thorax_z_rate__d_pitch_pelvis;
+        + 0.14013651502168895 * thorax_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_x_rate__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_z_rate__d_pitch_pelvis;
     let seat_back_force__d_seat_back_penetration_rate = p.c_back * step(seat_back_along)
         * step(seat_back_penetration)
         * step(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration)
@@ -4042,9 +3972,9 @@ pub fn force_jacobians(
             * seat_back_force__d_seat_back_penetration_rate;
     let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
     let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
-    let knee_bolster_penetration_rate__d_pitch_pelvis = knee_bolster_penetration__d_thighs_cos
+    let knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
         * thighs_cos_rate__d_pitch_pelvis
-        + knee_bolster_penetration__d_thighs_sin * thighs_sin_rate__d_pitch_pelvis;
+        - 0.09612889705739433 * thighs_sin_rate__d_pitch_pelvis;
     let knee_bolster_force__d_knee_bolster_penetration_rate = p.c_bolster
         * step(knee_bolster_along) * step(knee_bolster_penetration)
         * step(
@@ -4061,11 +3991,11 @@ pub fn force_jacobians(
         - 0.06 * thighs_sin_rate__d_pitch_pelvis;
     let shanks_z_rate__d_pitch_pelvis = 0.06 * thighs_cos_rate__d_pitch_pelvis
         + 0.43 * thighs_sin_rate__d_pitch_pelvis;
-    let toeboard_penetration_rate__d_pitch_pelvis = toeboard_penetration__d_shanks_cos
+    let toeboard_penetration_rate__d_pitch_pelvis = 0.44398445369399053
         * shanks_cos_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_sin * shanks_sin_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_x * shanks_x_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_z * shanks_z_rate__d_pitch_pelvis;
+        + 0.1891502177583964 * shanks_sin_rate__d_pitch_pelvis
+        + 0.8395701571521511 * shanks_x_rate__d_pitch_pelvis
+        - 0.5432512781572744 * shanks_z_rate__d_pitch_pelvis;
     let toeboard_force__d_toeboard_penetration_rate = p.c_floor * step(toeboard_along)
         * step(toeboard_penetration)
         * step(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration)
@@ -4314,11 +4244,11 @@ pub fn force_jacobians(
         - 0.15 * abdomen_sin_rate__d_pitch_pelvis;
     let thorax_z_rate__d_lumbar = 0.15 * abdomen_cos_rate__d_pitch_pelvis
         - 0.05 * abdomen_sin_rate__d_pitch_pelvis;
-    let seat_back_penetration_rate__d_lumbar = seat_back_penetration__d_thorax_cos
+    let seat_back_penetration_rate__d_lumbar = 0.0340845589318088
         * thorax_cos_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_sin * thorax_sin_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_x * thorax_x_rate__d_lumbar
-        + seat_back_penetration__d_thorax_z * thorax_z_rate__d_lumbar;
+        + 0.14013651502168895 * thorax_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_x_rate__d_lumbar
+        - 0.3423449100922144 * thorax_z_rate__d_lumbar;
     let seat_back_force__d_lumbar = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_lumbar
         + seat_back_penetration__d_lumbar * seat_back_force__d_seat_back_penetration;
@@ -4403,9 +4333,9 @@ pub fn force_jacobians(
         - 0.24 * thorax_sin_rate_rate__d_pitch_pelvis;
     let arms_com_x_rate_rate__d_lumbar = 0.12 * arms_cos_rate_rate__d_pitch_pelvis
         + 0.18 * arms_sin_rate_rate__d_pitch_pelvis + arms_x_rate_rate__d_lumbar;
-    let seat_back_penetration_rate__d_thoracic = seat_back_penetration__d_thorax_cos
+    let seat_back_penetration_rate__d_thoracic = 0.0340845589318088
         * thorax_cos_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_sin * thorax_sin_rate__d_pitch_pelvis;
+        + 0.14013651502168895 * thorax_sin_rate__d_pitch_pelvis;
     let seat_back_force__d_thoracic = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_thoracic
         + seat_back_penetration__d_thoracic * seat_back_force__d_seat_back_penetration;
@@ -4492,9 +4422,9 @@ pub fn force_jacobians(
         - 0.06 * head_sin_rate_rate__d_pitch_pelvis;
     let arms_com_x_rate_rate__d_shoulder = 0.12 * arms_cos_rate_rate__d_pitch_pelvis
         + 0.18 * arms_sin_rate_rate__d_pitch_pelvis;
-    let toeboard_penetration_rate__d_knee = toeboard_penetration__d_shanks_cos
+    let toeboard_penetration_rate__d_knee = 0.44398445369399053
         * shanks_cos_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_sin * shanks_sin_rate__d_pitch_pelvis;
+        + 0.1891502177583964 * shanks_sin_rate__d_pitch_pelvis;
     let toeboard_force__d_knee = toeboard_force__d_toeboard_penetration_rate
         * toeboard_penetration_rate__d_knee
         + toeboard_penetration__d_knee * toeboard_force__d_toeboard_penetration;
@@ -4675,22 +4605,19 @@ pub fn force_jacobians(
         + 0.12 * pelvis_sin;
     let thorax_x__d_pitch_pelvis__d_pitch_pelvis = 0.05 * abdomen_cos
         + 0.15 * abdomen_sin + abdomen_x__d_pitch_pelvis__d_pitch_pelvis;
-    let seat_back_penetration__d_pitch_pelvis__d_pitch_pelvis = seat_back_penetration__d_thorax_x
-        * thorax_x__d_pitch_pelvis__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_z * thorax_x__d_pitch_pelvis
-        - thorax_cos * seat_back_penetration__d_thorax_cos
-        - thorax_sin * seat_back_penetration__d_thorax_sin;
-    let knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis = -thighs_cos
-        * knee_bolster_penetration__d_thighs_cos
-        - thighs_sin * knee_bolster_penetration__d_thighs_sin;
+    let seat_back_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.0340845589318088
+        * thorax_cos - 0.14013651502168895 * thorax_sin
+        - 0.3423449100922144 * thorax_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_x__d_pitch_pelvis__d_pitch_pelvis;
+    let knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis = 0.09612889705739433
+        * thighs_sin - 0.45525732849733336 * thighs_cos;
     let floor_heel_penetration__d_pitch_pelvis__d_pitch_pelvis = 0.12 * shanks_sin
         - 0.4 * shanks_cos - shanks_x__d_pitch_pelvis;
     let shanks_x__d_pitch_pelvis__d_pitch_pelvis = 0.06 * thighs_sin - 0.43 * thighs_cos;
-    let toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis = toeboard_penetration__d_shanks_x
-        * shanks_x__d_pitch_pelvis__d_pitch_pelvis
-        - shanks_cos * toeboard_penetration__d_shanks_cos
-        - shanks_sin * toeboard_penetration__d_shanks_sin
-        + toeboard_penetration__d_shanks_z * shanks_x__d_pitch_pelvis;
+    let toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis = 0.8395701571521511
+        * shanks_x__d_pitch_pelvis__d_pitch_pelvis - 0.44398445369399053 * shanks_cos
+        - 0.1891502177583964 * shanks_sin
+        - 0.5432512781572744 * shanks_x__d_pitch_pelvis;
     let belt_segment1_dx__d_pitch_pelvis__d_pitch_pelvis = 0.25 * thorax_sin
         + thorax_x__d_pitch_pelvis__d_pitch_pelvis;
     let belt_segment1_length__d_pitch_pelvis__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
@@ -4752,11 +4679,10 @@ pub fn force_jacobians(
     let shanks_com_x__d_pitch_pelvis__d_pitch_pelvis = shanks_x__d_pitch_pelvis__d_pitch_pelvis
         - 0.07 * shanks_cos - 0.22 * shanks_sin;
     let thorax_x__d_pitch_pelvis__d_lumbar = 0.05 * abdomen_cos + 0.15 * abdomen_sin;
-    let seat_back_penetration__d_pitch_pelvis__d_lumbar = seat_back_penetration__d_thorax_x
-        * thorax_x__d_pitch_pelvis__d_lumbar
-        + seat_back_penetration__d_thorax_z * thorax_x__d_lumbar
-        - thorax_cos * seat_back_penetration__d_thorax_cos
-        - thorax_sin * seat_back_penetration__d_thorax_sin;
+    let seat_back_penetration__d_pitch_pelvis__d_lumbar = -0.0340845589318088
+        * thorax_cos - 0.14013651502168895 * thorax_sin
+        - 0.3423449100922144 * thorax_x__d_lumbar
+        - 0.9395743517859316 * thorax_x__d_pitch_pelvis__d_lumbar;
     let belt_segment1_dx__d_pitch_pelvis__d_lumbar = 0.25 * thorax_sin
         + thorax_x__d_pitch_pelvis__d_lumbar;
     let belt_segment1_length__d_pitch_pelvis__d_lumbar = belt_segment1_dx__d_pitch_pelvis
@@ -4791,9 +4717,8 @@ pub fn force_jacobians(
         + head_x__d_pitch_pelvis__d_lumbar;
     let arms_com_x__d_pitch_pelvis__d_lumbar = arms_x__d_pitch_pelvis__d_lumbar
         - 0.12 * arms_cos - 0.18 * arms_sin;
-    let seat_back_penetration__d_pitch_pelvis__d_thoracic = -thorax_cos
-        * seat_back_penetration__d_thorax_cos
-        - thorax_sin * seat_back_penetration__d_thorax_sin;
+    let seat_back_penetration__d_pitch_pelvis__d_thoracic = -0.0340845589318088
+        * thorax_cos - 0.14013651502168895 * thorax_sin;
     let belt_segment1_length__d_pitch_pelvis__d_thoracic = belt_segment1_dx__d_pitch_pelvis
         * belt_segment1_length__d_belt_segment1_dx__d_thoracic
         + belt_segment1_dz__d_pitch_pelvis
@@ -4828,9 +4753,8 @@ pub fn force_jacobians(
     let arms_com_x__d_pitch_pelvis__d_shoulder = -0.12 * arms_cos - 0.18 * arms_sin;
     let floor_heel_penetration__d_pitch_pelvis__d_knee = 0.12 * shanks_sin
         - 0.4 * shanks_cos;
-    let toeboard_penetration__d_pitch_pelvis__d_knee = -shanks_cos
-        * toeboard_penetration__d_shanks_cos
-        - shanks_sin * toeboard_penetration__d_shanks_sin;
+    let toeboard_penetration__d_pitch_pelvis__d_knee = -0.44398445369399053 * shanks_cos
+        - 0.1891502177583964 * shanks_sin;
     let shanks_com_x__d_pitch_pelvis__d_knee = -0.07 * shanks_cos - 0.22 * shanks_sin;
     let belt_segment3_length__d_lumbar__d_x_pelvis = -belt_segment3_dx__d_lumbar
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
@@ -4926,11 +4850,11 @@ pub fn force_jacobians(
             * belt_segment3_length__d_belt_segment3_dz__d_thoracic
         + belt_segment3_length__d_belt_segment3_dx
             * belt_segment3_dx__d_pitch_pelvis__d_thoracic;
-    let seat_back_force__d_x_pelvis_dot = seat_back_penetration__d_thorax_x
+    let seat_back_force__d_x_pelvis_dot = -0.9395743517859316
         * seat_back_force__d_seat_back_penetration_rate;
-    let knee_bolster_force__d_x_pelvis_dot = knee_bolster_penetration__d_x_pelvis
+    let knee_bolster_force__d_x_pelvis_dot = 0.9983713344239766
         * knee_bolster_force__d_knee_bolster_penetration_rate;
-    let toeboard_force__d_x_pelvis_dot = toeboard_penetration__d_shanks_x
+    let toeboard_force__d_x_pelvis_dot = 0.8395701571521511
         * toeboard_force__d_toeboard_penetration_rate;
     let belt_span0_tension__d_x_pelvis_dot = belt_stretch__d_x_pelvis
         * belt_span0_tension__d_belt_stretch_rate;
@@ -4942,11 +4866,11 @@ pub fn force_jacobians(
     let belt_span2_tension__d_x_pelvis_dot = belt_span2_tension__d_belt_buckle_slip_rate
         * belt_buckle_slip_rate__d_x_pelvis_dot
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_x_pelvis_dot;
-    let seat_back_force__d_z_pelvis_dot = seat_back_penetration__d_thorax_z
+    let seat_back_force__d_z_pelvis_dot = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration_rate;
-    let knee_bolster_force__d_z_pelvis_dot = knee_bolster_penetration__d_z_pelvis
+    let knee_bolster_force__d_z_pelvis_dot = -0.05704979053851295
         * knee_bolster_force__d_knee_bolster_penetration_rate;
-    let toeboard_force__d_z_pelvis_dot = toeboard_penetration__d_shanks_z
+    let toeboard_force__d_z_pelvis_dot = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration_rate;
     let belt_span0_tension__d_z_pelvis_dot = belt_span0_tension__d_belt_stretch_rate
         * belt_stretch__d_z_pelvis;
@@ -5288,15 +5212,15 @@ pub fn force_jacobians(
         + belt_span2_tension
             * (-belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx)
+        + 0.9395743517859316 * seat_back_force__d_x_pelvis
         - belt_span1_tension__d_x_pelvis
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_x_pelvis
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_penetration__d_x_pelvis * knee_bolster_force__d_x_pelvis
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_x_pelvis
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_x_pelvis;
+        - 0.9983713344239766 * knee_bolster_force__d_x_pelvis
+        - 0.8395701571521511 * toeboard_force__d_x_pelvis;
     // d f[x_pelvis] / d z_pelvis
     df_dq[1] = belt_span1_tension
         * (-belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
@@ -5304,15 +5228,15 @@ pub fn force_jacobians(
         + belt_span2_tension
             * (-belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx)
+        + 0.9395743517859316 * seat_back_force__d_z_pelvis
         - belt_span1_tension__d_z_pelvis
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_z_pelvis
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_penetration__d_x_pelvis * knee_bolster_force__d_z_pelvis
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_z_pelvis
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_z_pelvis;
+        - 0.9983713344239766 * knee_bolster_force__d_z_pelvis
+        - 0.8395701571521511 * toeboard_force__d_z_pelvis;
     // d f[x_pelvis] / d pitch_pelvis
     df_dq[2] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis
@@ -5320,13 +5244,14 @@ pub fn force_jacobians(
         + belt_span2_tension
             * (belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis
                 - belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis)
+        + 0.9395743517859316 * seat_back_force__d_pitch_pelvis
         - belt_span1_tension__d_pitch_pelvis
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_pitch_pelvis
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_penetration__d_x_pelvis * knee_bolster_force__d_pitch_pelvis
+        - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis
         - p.m_abdomen * abdomen_com_x_rate_rate__d_pitch_pelvis
         - p.m_arms * arms_com_x_rate_rate__d_pitch_pelvis
         - p.m_head * head_com_x_rate_rate__d_pitch_pelvis
@@ -5335,12 +5260,12 @@ pub fn force_jacobians(
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis
         - p.m_thorax * thorax_com_x_rate_rate__d_pitch_pelvis
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_pitch_pelvis
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_pitch_pelvis;
+        - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
     // d f[x_pelvis] / d lumbar
     df_dq[3] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_lumbar
             - belt_segment1_length__d_belt_segment1_dx__d_lumbar)
+        + 0.9395743517859316 * seat_back_force__d_lumbar
         - belt_span1_tension__d_lumbar
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -5351,12 +5276,12 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_x_rate_rate__d_lumbar
         - p.m_head * head_com_x_rate_rate__d_lumbar
         - p.m_neck * neck_com_x_rate_rate__d_lumbar
-        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_lumbar;
+        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar;
     // d f[x_pelvis] / d thoracic
     df_dq[4] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_thoracic
             - belt_segment1_length__d_belt_segment1_dx__d_thoracic)
+        + 0.9395743517859316 * seat_back_force__d_thoracic
         - belt_span1_tension__d_thoracic
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -5366,8 +5291,7 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_x_rate_rate__d_thoracic
         - p.m_head * head_com_x_rate_rate__d_thoracic
         - p.m_neck * neck_com_x_rate_rate__d_thoracic
-        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_thoracic;
+        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic;
     // d f[x_pelvis] / d neck_base
     df_dq[5] = -p.m_head * head_com_x_rate_rate__d_neck_base
         - p.m_neck * neck_com_x_rate_rate__d_neck_base;
@@ -5376,13 +5300,13 @@ pub fn force_jacobians(
     // d f[x_pelvis] / d shoulder
     df_dq[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder;
     // d f[x_pelvis] / d hip
-    df_dq[8] = -knee_bolster_penetration__d_x_pelvis * knee_bolster_force__d_pitch_pelvis
+    df_dq[8] = -0.9983713344239766 * knee_bolster_force__d_pitch_pelvis
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_pitch_pelvis;
+        - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
     // d f[x_pelvis] / d knee
     df_dq[9] = -p.m_shanks * shanks_com_x_rate_rate__d_knee
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_knee;
+        - 0.8395701571521511 * toeboard_force__d_knee;
     // d f[x_pelvis] / d belt_payout
     df_dq[10] = -belt_span1_tension__d_belt_payout
         * (belt_segment1_length__d_belt_segment1_dx
@@ -5397,15 +5321,15 @@ pub fn force_jacobians(
         + belt_span2_tension
             * (-belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx)
+        + 0.05704979053851295 * knee_bolster_force__d_x_pelvis
         - belt_span1_tension__d_x_pelvis
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
         - belt_span2_tension__d_x_pelvis
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_x_pelvis
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_x_pelvis
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_x_pelvis;
+        + 0.3423449100922144 * seat_back_force__d_x_pelvis
+        + 0.5432512781572744 * toeboard_force__d_x_pelvis;
     // d f[z_pelvis] / d z_pelvis
     df_dq[12] = belt_span1_tension
         * (-belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz
@@ -5413,6 +5337,7 @@ pub fn force_jacobians(
         + belt_span2_tension
             * (-belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz)
+        + 0.05704979053851295 * knee_bolster_force__d_z_pelvis
         - belt_span1_tension__d_z_pelvis
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -5420,11 +5345,10 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
         - floor_heel_force__d_floor_heel_penetration
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_z_pelvis
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_z_pelvis
+        + 0.3423449100922144 * seat_back_force__d_z_pelvis
         - seat_pelvis_force__d_seat_pelvis_penetration
         - seat_thighs_force__d_seat_thighs_penetration
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_z_pelvis;
+        + 0.5432512781572744 * toeboard_force__d_z_pelvis;
     // d f[z_pelvis] / d pitch_pelvis
     df_dq[13] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis
@@ -5439,7 +5363,7 @@ pub fn force_jacobians(
         - belt_span2_tension__d_pitch_pelvis
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_pitch_pelvis
+        + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis
         - p.m_abdomen * abdomen_com_z_rate_rate__d_pitch_pelvis
         - p.m_arms * arms_com_z_rate_rate__d_pitch_pelvis
         - p.m_head * head_com_z_rate_rate__d_pitch_pelvis
@@ -5448,13 +5372,14 @@ pub fn force_jacobians(
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis
         - p.m_thorax * thorax_com_z_rate_rate__d_pitch_pelvis
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_pitch_pelvis
+        + 0.3423449100922144 * seat_back_force__d_pitch_pelvis
         + seat_pelvis_force__d_pitch_pelvis + seat_thighs_force__d_pitch_pelvis
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_pitch_pelvis;
+        + 0.5432512781572744 * toeboard_force__d_pitch_pelvis;
     // d f[z_pelvis] / d lumbar
     df_dq[14] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_lumbar
             - belt_segment1_length__d_belt_segment1_dz__d_lumbar)
+        + 0.3423449100922144 * seat_back_force__d_lumbar
         - belt_span1_tension__d_lumbar
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -5465,12 +5390,12 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_z_rate_rate__d_lumbar
         - p.m_head * head_com_z_rate_rate__d_lumbar
         - p.m_neck * neck_com_z_rate_rate__d_lumbar
-        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_lumbar;
+        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar;
     // d f[z_pelvis] / d thoracic
     df_dq[15] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_thoracic
             - belt_segment1_length__d_belt_segment1_dz__d_thoracic)
+        + 0.3423449100922144 * seat_back_force__d_thoracic
         - belt_span1_tension__d_thoracic
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -5480,8 +5405,7 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_z_rate_rate__d_thoracic
         - p.m_head * head_com_z_rate_rate__d_thoracic
         - p.m_neck * neck_com_z_rate_rate__d_thoracic
-        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_thoracic;
+        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic;
     // d f[z_pelvis] / d neck_base
     df_dq[16] = -p.m_head * head_com_z_rate_rate__d_neck_base
         - p.m_neck * neck_com_z_rate_rate__d_neck_base;
@@ -5491,14 +5415,14 @@ pub fn force_jacobians(
     df_dq[18] = -p.m_arms * arms_com_z_rate_rate__d_shoulder;
     // d f[z_pelvis] / d hip
     df_dq[19] = floor_heel_force__d_pitch_pelvis
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_pitch_pelvis
+        + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis
         + seat_thighs_force__d_pitch_pelvis
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_pitch_pelvis;
+        + 0.5432512781572744 * toeboard_force__d_pitch_pelvis;
     // d f[z_pelvis] / d knee
     df_dq[20] = floor_heel_force__d_knee - p.m_shanks * shanks_com_z_rate_rate__d_knee
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_knee;
+        + 0.5432512781572744 * toeboard_force__d_knee;
     // d f[z_pelvis] / d belt_payout
     df_dq[21] = -belt_span1_tension__d_belt_payout
         * (belt_segment1_length__d_belt_segment1_dz
@@ -6496,33 +6420,34 @@ pub fn force_jacobians(
         - belt_span0_tension
             * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
     // d f[x_pelvis] / d x_pelvis_dot
-    df_dqd[0] = -belt_span1_tension__d_x_pelvis_dot
-        * (belt_segment1_length__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dx)
+    df_dqd[0] = 0.9395743517859316 * seat_back_force__d_x_pelvis_dot
+        - belt_span1_tension__d_x_pelvis_dot
+            * (belt_segment1_length__d_belt_segment1_dx
+                - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_x_pelvis_dot
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_penetration__d_x_pelvis * knee_bolster_force__d_x_pelvis_dot
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_x_pelvis_dot
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_x_pelvis_dot;
+        - 0.9983713344239766 * knee_bolster_force__d_x_pelvis_dot
+        - 0.8395701571521511 * toeboard_force__d_x_pelvis_dot;
     // d f[x_pelvis] / d z_pelvis_dot
-    df_dqd[1] = -belt_span1_tension__d_z_pelvis_dot
-        * (belt_segment1_length__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dx)
+    df_dqd[1] = 0.9395743517859316 * seat_back_force__d_z_pelvis_dot
+        - belt_span1_tension__d_z_pelvis_dot
+            * (belt_segment1_length__d_belt_segment1_dx
+                - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_z_pelvis_dot
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_penetration__d_x_pelvis * knee_bolster_force__d_z_pelvis_dot
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_z_pelvis_dot
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_z_pelvis_dot;
+        - 0.9983713344239766 * knee_bolster_force__d_z_pelvis_dot
+        - 0.8395701571521511 * toeboard_force__d_z_pelvis_dot;
     // d f[x_pelvis] / d pitch_pelvis_dot
-    df_dqd[2] = -belt_span1_tension__d_pitch_pelvis_dot
-        * (belt_segment1_length__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dx)
+    df_dqd[2] = 0.9395743517859316 * seat_back_force__d_pitch_pelvis_dot
+        - belt_span1_tension__d_pitch_pelvis_dot
+            * (belt_segment1_length__d_belt_segment1_dx
+                - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_pitch_pelvis_dot
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - knee_bolster_penetration__d_x_pelvis * knee_bolster_force__d_pitch_pelvis_dot
+        - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_abdomen * abdomen_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_arms * arms_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_head * head_com_x_rate_rate__d_pitch_pelvis_dot
@@ -6531,12 +6456,12 @@ pub fn force_jacobians(
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thorax * thorax_com_x_rate_rate__d_pitch_pelvis_dot
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_pitch_pelvis_dot
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_pitch_pelvis_dot;
+        - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
     // d f[x_pelvis] / d lumbar_dot
-    df_dqd[3] = -belt_span1_tension__d_lumbar_dot
-        * (belt_segment1_length__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dx)
+    df_dqd[3] = 0.9395743517859316 * seat_back_force__d_lumbar_dot
+        - belt_span1_tension__d_lumbar_dot
+            * (belt_segment1_length__d_belt_segment1_dx
+                - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_lumbar_dot
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
@@ -6544,20 +6469,19 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_x_rate_rate__d_lumbar_dot
         - p.m_head * head_com_x_rate_rate__d_lumbar_dot
         - p.m_neck * neck_com_x_rate_rate__d_lumbar_dot
-        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar_dot
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_lumbar_dot;
+        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar_dot;
     // d f[x_pelvis] / d thoracic_dot
-    df_dqd[4] = -belt_span1_tension__d_thoracic_dot
-        * (belt_segment1_length__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dx)
+    df_dqd[4] = 0.9395743517859316 * seat_back_force__d_thoracic_dot
+        - belt_span1_tension__d_thoracic_dot
+            * (belt_segment1_length__d_belt_segment1_dx
+                - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_thoracic_dot
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
         - p.m_arms * arms_com_x_rate_rate__d_thoracic_dot
         - p.m_head * head_com_x_rate_rate__d_thoracic_dot
         - p.m_neck * neck_com_x_rate_rate__d_thoracic_dot
-        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic_dot
-        - seat_back_penetration__d_thorax_x * seat_back_force__d_thoracic_dot;
+        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic_dot;
     // d f[x_pelvis] / d neck_base_dot
     df_dqd[5] = -p.m_head * head_com_x_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_x_rate_rate__d_neck_base_dot;
@@ -6566,14 +6490,13 @@ pub fn force_jacobians(
     // d f[x_pelvis] / d shoulder_dot
     df_dqd[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder_dot;
     // d f[x_pelvis] / d hip_dot
-    df_dqd[8] = -knee_bolster_penetration__d_x_pelvis
-        * knee_bolster_force__d_pitch_pelvis_dot
+    df_dqd[8] = -0.9983713344239766 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis_dot
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_pitch_pelvis_dot;
+        - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
     // d f[x_pelvis] / d knee_dot
     df_dqd[9] = -p.m_shanks * shanks_com_x_rate_rate__d_knee_dot
-        - toeboard_penetration__d_shanks_x * toeboard_force__d_knee_dot;
+        - 0.8395701571521511 * toeboard_force__d_knee_dot;
     // d f[x_pelvis] / d belt_payout_dot
     df_dqd[10] = -belt_span1_tension__d_belt_payout_dot
         * (belt_segment1_length__d_belt_segment1_dx
@@ -6582,28 +6505,28 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx);
     // d f[z_pelvis] / d x_pelvis_dot
-    df_dqd[11] = -belt_span1_tension__d_x_pelvis_dot
-        * (belt_segment1_length__d_belt_segment1_dz
-            - belt_segment3_length__d_belt_segment3_dz)
+    df_dqd[11] = 0.05704979053851295 * knee_bolster_force__d_x_pelvis_dot
+        - belt_span1_tension__d_x_pelvis_dot
+            * (belt_segment1_length__d_belt_segment1_dz
+                - belt_segment3_length__d_belt_segment3_dz)
         - belt_span2_tension__d_x_pelvis_dot
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_x_pelvis_dot
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_x_pelvis_dot
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_x_pelvis_dot;
+        + 0.3423449100922144 * seat_back_force__d_x_pelvis_dot
+        + 0.5432512781572744 * toeboard_force__d_x_pelvis_dot;
     // d f[z_pelvis] / d z_pelvis_dot
-    df_dqd[12] = -belt_span1_tension__d_z_pelvis_dot
-        * (belt_segment1_length__d_belt_segment1_dz
-            - belt_segment3_length__d_belt_segment3_dz)
+    df_dqd[12] = 0.05704979053851295 * knee_bolster_force__d_z_pelvis_dot
+        - belt_span1_tension__d_z_pelvis_dot
+            * (belt_segment1_length__d_belt_segment1_dz
+                - belt_segment3_length__d_belt_segment3_dz)
         - belt_span2_tension__d_z_pelvis_dot
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
         - floor_heel_force__d_floor_heel_penetration_rate
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_z_pelvis_dot
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_z_pelvis_dot
+        + 0.3423449100922144 * seat_back_force__d_z_pelvis_dot
         - seat_pelvis_force__d_seat_pelvis_penetration_rate
         - seat_thighs_force__d_seat_thighs_penetration_rate
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_z_pelvis_dot;
+        + 0.5432512781572744 * toeboard_force__d_z_pelvis_dot;
     // d f[z_pelvis] / d pitch_pelvis_dot
     df_dqd[13] = floor_heel_force__d_pitch_pelvis_dot
         - belt_span1_tension__d_pitch_pelvis_dot
@@ -6612,7 +6535,7 @@ pub fn force_jacobians(
         - belt_span2_tension__d_pitch_pelvis_dot
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_pitch_pelvis_dot
+        + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_abdomen * abdomen_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_arms * arms_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_head * head_com_z_rate_rate__d_pitch_pelvis_dot
@@ -6621,13 +6544,14 @@ pub fn force_jacobians(
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_thorax * thorax_com_z_rate_rate__d_pitch_pelvis_dot
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_pitch_pelvis_dot
+        + 0.3423449100922144 * seat_back_force__d_pitch_pelvis_dot
         + seat_pelvis_force__d_pitch_pelvis_dot + seat_thighs_force__d_pitch_pelvis_dot
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_pitch_pelvis_dot;
+        + 0.5432512781572744 * toeboard_force__d_pitch_pelvis_dot;
     // d f[z_pelvis] / d lumbar_dot
-    df_dqd[14] = -belt_span1_tension__d_lumbar_dot
-        * (belt_segment1_length__d_belt_segment1_dz
-            - belt_segment3_length__d_belt_segment3_dz)
+    df_dqd[14] = 0.3423449100922144 * seat_back_force__d_lumbar_dot
+        - belt_span1_tension__d_lumbar_dot
+            * (belt_segment1_length__d_belt_segment1_dz
+                - belt_segment3_length__d_belt_segment3_dz)
         - belt_span2_tension__d_lumbar_dot
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
@@ -6635,20 +6559,19 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_z_rate_rate__d_lumbar_dot
         - p.m_head * head_com_z_rate_rate__d_lumbar_dot
         - p.m_neck * neck_com_z_rate_rate__d_lumbar_dot
-        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar_dot
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_lumbar_dot;
+        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar_dot;
     // d f[z_pelvis] / d thoracic_dot
-    df_dqd[15] = -belt_span1_tension__d_thoracic_dot
-        * (belt_segment1_length__d_belt_segment1_dz
-            - belt_segment3_length__d_belt_segment3_dz)
+    df_dqd[15] = 0.3423449100922144 * seat_back_force__d_thoracic_dot
+        - belt_span1_tension__d_thoracic_dot
+            * (belt_segment1_length__d_belt_segment1_dz
+                - belt_segment3_length__d_belt_segment3_dz)
         - belt_span2_tension__d_thoracic_dot
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
         - p.m_arms * arms_com_z_rate_rate__d_thoracic_dot
         - p.m_head * head_com_z_rate_rate__d_thoracic_dot
         - p.m_neck * neck_com_z_rate_rate__d_thoracic_dot
-        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic_dot
-        - seat_back_penetration__d_thorax_z * seat_back_force__d_thoracic_dot;
+        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic_dot;
     // d f[z_pelvis] / d neck_base_dot
     df_dqd[16] = -p.m_head * head_com_z_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_z_rate_rate__d_neck_base_dot;
@@ -6658,15 +6581,15 @@ pub fn force_jacobians(
     df_dqd[18] = -p.m_arms * arms_com_z_rate_rate__d_shoulder_dot;
     // d f[z_pelvis] / d hip_dot
     df_dqd[19] = floor_heel_force__d_pitch_pelvis_dot
-        - knee_bolster_penetration__d_z_pelvis * knee_bolster_force__d_pitch_pelvis_dot
+        + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis_dot
         + seat_thighs_force__d_pitch_pelvis_dot
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_pitch_pelvis_dot;
+        + 0.5432512781572744 * toeboard_force__d_pitch_pelvis_dot;
     // d f[z_pelvis] / d knee_dot
     df_dqd[20] = floor_heel_force__d_knee_dot
         - p.m_shanks * shanks_com_z_rate_rate__d_knee_dot
-        - toeboard_penetration__d_shanks_z * toeboard_force__d_knee_dot;
+        + 0.5432512781572744 * toeboard_force__d_knee_dot;
     // d f[z_pelvis] / d belt_payout_dot
     df_dqd[21] = -belt_span1_tension__d_belt_payout_dot
         * (belt_segment1_length__d_belt_segment1_dz
@@ -8293,15 +8216,9 @@ pub fn outputs(
     let seat_back_penetration = 0.0340845589318088 * thorax_cos - 0.06832374557526688
         + 0.14013651502168895 * thorax_sin - 0.9395743517859316 * thorax_x
         - 0.3423449100922144 * thorax_z;
-    let seat_back_penetration__d_thorax_cos = 0.0340845589318088;
-    let seat_back_penetration__d_thorax_sin = 0.14013651502168895;
-    let seat_back_penetration__d_thorax_x = -0.9395743517859316;
-    let seat_back_penetration__d_thorax_z = -0.3423449100922144;
-    let seat_back_penetration_rate = thorax_cos_rate
-        * seat_back_penetration__d_thorax_cos
-        + thorax_sin_rate * seat_back_penetration__d_thorax_sin
-        + thorax_x_rate * seat_back_penetration__d_thorax_x
-        + thorax_z_rate * seat_back_penetration__d_thorax_z;
+    let seat_back_penetration_rate = 0.0340845589318088 * thorax_cos_rate
+        + 0.14013651502168895 * thorax_sin_rate - 0.9395743517859316 * thorax_x_rate
+        - 0.3423449100922144 * thorax_z_rate;
     let seat_back_force = step(seat_back_along) * step(seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along)
         * max0(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration);
@@ -8319,12 +8236,9 @@ pub fn outputs(
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_force = step(knee_bolster_along) * step(knee_bolster_penetration)
         * step(0.3505709628591621 - knee_bolster_along)
         * max0(
@@ -8346,14 +8260,9 @@ pub fn outputs(
     let toeboard_penetration = 0.44398445369399053 * shanks_cos - 0.770925998849313
         + 0.1891502177583964 * shanks_sin + 0.8395701571521511 * shanks_x
         - 0.5432512781572744 * shanks_z;
-    let toeboard_penetration__d_shanks_cos = 0.44398445369399053;
-    let toeboard_penetration__d_shanks_sin = 0.1891502177583964;
-    let toeboard_penetration__d_shanks_x = 0.8395701571521511;
-    let toeboard_penetration__d_shanks_z = -0.5432512781572744;
-    let toeboard_penetration_rate = shanks_cos_rate * toeboard_penetration__d_shanks_cos
-        + shanks_sin_rate * toeboard_penetration__d_shanks_sin
-        + shanks_x_rate * toeboard_penetration__d_shanks_x
-        + shanks_z_rate * toeboard_penetration__d_shanks_z;
+    let toeboard_penetration_rate = 0.44398445369399053 * shanks_cos_rate
+        + 0.1891502177583964 * shanks_sin_rate + 0.8395701571521511 * shanks_x_rate
+        - 0.5432512781572744 * shanks_z_rate;
     let toeboard_force = step(toeboard_along) * step(toeboard_penetration)
         * step(0.4049691346263317 - toeboard_along)
         * max0(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration);
@@ -8645,52 +8554,36 @@ pub fn output_jacobians(
     let seat_back_penetration = 0.0340845589318088 * thorax_cos - 0.06832374557526688
         + 0.14013651502168895 * thorax_sin - 0.9395743517859316 * thorax_x
         - 0.3423449100922144 * thorax_z;
-    let seat_back_penetration__d_thorax_cos = 0.0340845589318088;
-    let seat_back_penetration__d_thorax_sin = 0.14013651502168895;
-    let seat_back_penetration__d_thorax_x = -0.9395743517859316;
-    let seat_back_penetration__d_thorax_z = -0.3423449100922144;
-    let seat_back_penetration_rate = thorax_cos_rate
-        * seat_back_penetration__d_thorax_cos
-        + thorax_sin_rate * seat_back_penetration__d_thorax_sin
-        + thorax_x_rate * seat_back_penetration__d_thorax_x
-        + thorax_z_rate * seat_back_penetration__d_thorax_z;
+    let seat_back_penetration_rate = 0.0340845589318088 * thorax_cos_rate
+        + 0.14013651502168895 * thorax_sin_rate - 0.9395743517859316 * thorax_x_rate
+        - 0.3423449100922144 * thorax_z_rate;
     let abdomen_x__d_pitch_pelvis = 0.08 * pelvis_sin - 0.12 * pelvis_cos;
     let thorax_x__d_pitch_pelvis = 0.05 * abdomen_sin - 0.15 * abdomen_cos
         + abdomen_x__d_pitch_pelvis;
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_pitch_pelvis = seat_back_penetration__d_thorax_x
-        * thorax_x__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_z * thorax_z__d_pitch_pelvis
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
     let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
     let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    let seat_back_penetration__d_lumbar = seat_back_penetration__d_thorax_x
-        * thorax_x__d_lumbar + seat_back_penetration__d_thorax_z * thorax_z__d_lumbar
-        + thorax_cos * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
-    let seat_back_penetration__d_thoracic = thorax_cos
-        * seat_back_penetration__d_thorax_sin
-        - thorax_sin * seat_back_penetration__d_thorax_cos;
+    let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
+        - 0.3423449100922144 * thorax_z__d_lumbar;
+    let seat_back_penetration__d_thoracic = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin;
     let knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * thighs_cos
         + 0.45525732849733336 * thighs_sin + 0.05704979053851295 * q.x_pelvis
         + 0.9983713344239766 * q.z_pelvis;
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
-    let knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-    let knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-    let knee_bolster_penetration__d_pitch_pelvis = thighs_cos
-        * knee_bolster_penetration__d_thighs_sin
-        - thighs_sin * knee_bolster_penetration__d_thighs_cos;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * thighs_cos
+        - 0.45525732849733336 * thighs_sin;
     let floor_heel_along = 0.12 * shanks_cos - 0.2 + 0.4 * shanks_sin + shanks_x;
     let floor_heel_penetration = 0.4 * shanks_cos - 0.34 - 0.12 * shanks_sin - shanks_z;
     let floor_heel_penetration_rate = 0.4 * shanks_cos_rate - 0.12 * shanks_sin_rate
@@ -8705,22 +8598,16 @@ pub fn output_jacobians(
     let toeboard_penetration = 0.44398445369399053 * shanks_cos - 0.770925998849313
         + 0.1891502177583964 * shanks_sin + 0.8395701571521511 * shanks_x
         - 0.5432512781572744 * shanks_z;
-    let toeboard_penetration__d_shanks_cos = 0.44398445369399053;
-    let toeboard_penetration__d_shanks_sin = 0.1891502177583964;
-    let toeboard_penetration__d_shanks_x = 0.8395701571521511;
-    let toeboard_penetration__d_shanks_z = -0.5432512781572744;
-    let toeboard_penetration_rate = shanks_cos_rate * toeboard_penetration__d_shanks_cos
-        + shanks_sin_rate * toeboard_penetration__d_shanks_sin
-        + shanks_x_rate * toeboard_penetration__d_shanks_x
-        + shanks_z_rate * toeboard_penetration__d_shanks_z;
+    let toeboard_penetration_rate = 0.44398445369399053 * shanks_cos_rate
+        + 0.1891502177583964 * shanks_sin_rate + 0.8395701571521511 * shanks_x_rate
+        - 0.5432512781572744 * shanks_z_rate;
     let shanks_x__d_pitch_pelvis = -0.06 * thighs_cos - 0.43 * thighs_sin;
-    let toeboard_penetration__d_pitch_pelvis = shanks_cos
-        * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos
-        + shanks_z__d_pitch_pelvis * toeboard_penetration__d_shanks_z
-        + toeboard_penetration__d_shanks_x * shanks_x__d_pitch_pelvis;
-    let toeboard_penetration__d_knee = shanks_cos * toeboard_penetration__d_shanks_sin
-        - shanks_sin * toeboard_penetration__d_shanks_cos;
+    let toeboard_penetration__d_pitch_pelvis = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin
+        + 0.8395701571521511 * shanks_x__d_pitch_pelvis
+        - 0.5432512781572744 * shanks_z__d_pitch_pelvis;
+    let toeboard_penetration__d_knee = 0.1891502177583964 * shanks_cos
+        - 0.44398445369399053 * shanks_sin;
     let belt_segment0_dz = 0.72 - actuator_z;
     let belt_segment1_dx = 0.32 - 0.25 * thorax_sin + thorax_x;
     let belt_segment1_dz = 0.25 * thorax_cos - 0.72 + thorax_z;
@@ -8919,7 +8806,7 @@ pub fn output_jacobians(
         * step(seat_back_penetration)
         * step(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along);
-    let seat_back_force__d_x_pelvis = seat_back_penetration__d_thorax_x
+    let seat_back_force__d_x_pelvis = -0.9395743517859316
         * seat_back_force__d_seat_back_penetration;
     let knee_bolster_force__d_knee_bolster_penetration = p.k_bolster
         * step(knee_bolster_along) * step(knee_bolster_penetration)
@@ -8927,13 +8814,13 @@ pub fn output_jacobians(
             p.c_bolster * knee_bolster_penetration_rate
                 + p.k_bolster * knee_bolster_penetration,
         ) * step(0.3505709628591621 - knee_bolster_along);
-    let knee_bolster_force__d_x_pelvis = knee_bolster_penetration__d_x_pelvis
+    let knee_bolster_force__d_x_pelvis = 0.9983713344239766
         * knee_bolster_force__d_knee_bolster_penetration;
     let toeboard_force__d_toeboard_penetration = p.k_floor * step(toeboard_along)
         * step(toeboard_penetration)
         * step(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration)
         * step(0.4049691346263317 - toeboard_along);
-    let toeboard_force__d_x_pelvis = toeboard_penetration__d_shanks_x
+    let toeboard_force__d_x_pelvis = 0.8395701571521511
         * toeboard_force__d_toeboard_penetration;
     let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
         / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
@@ -9085,11 +8972,11 @@ pub fn output_jacobians(
         * belt_span2_tension__d_belt_buckle_slip_rate
         + belt_buckle_wrap__d_x_pelvis * belt_span2_tension__d_belt_buckle_wrap
         + belt_span1_tension__d_x_pelvis * belt_span2_tension__d_belt_span1_tension;
-    let seat_back_force__d_z_pelvis = seat_back_penetration__d_thorax_z
+    let seat_back_force__d_z_pelvis = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration;
-    let knee_bolster_force__d_z_pelvis = knee_bolster_penetration__d_z_pelvis
+    let knee_bolster_force__d_z_pelvis = -0.05704979053851295
         * knee_bolster_force__d_knee_bolster_penetration;
-    let toeboard_force__d_z_pelvis = toeboard_penetration__d_shanks_z
+    let toeboard_force__d_z_pelvis = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration;
     let belt_stretch__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
         - belt_segment3_length__d_belt_segment3_dz
@@ -9186,11 +9073,11 @@ pub fn output_jacobians(
         - 0.12 * pelvis_sin_rate;
     let thorax_z_rate__d_pitch_pelvis = 0.15 * abdomen_cos_rate__d_pitch_pelvis
         - 0.05 * abdomen_sin_rate__d_pitch_pelvis + abdomen_z_rate__d_pitch_pelvis;
-    let seat_back_penetration_rate__d_pitch_pelvis = seat_back_penetration__d_thorax_cos
+    let seat_back_penetration_rate__d_pitch_pelvis = 0.0340845589318088
         * thorax_cos_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_sin * thorax_sin_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_x * thorax_x_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_z * thorax_z_rate__d_pitch_pelvis;
+        + 0.14013651502168895 * thorax_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_x_rate__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_z_rate__d_pitch_pelvis;
     let seat_back_force__d_seat_back_penetration_rate = p.c_back * step(seat_back_along)
         * step(seat_back_penetration)
         * step(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration)
@@ -9201,9 +9088,9 @@ pub fn output_jacobians(
             * seat_back_force__d_seat_back_penetration_rate;
     let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
     let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
-    let knee_bolster_penetration_rate__d_pitch_pelvis = knee_bolster_penetration__d_thighs_cos
+    let knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
         * thighs_cos_rate__d_pitch_pelvis
-        + knee_bolster_penetration__d_thighs_sin * thighs_sin_rate__d_pitch_pelvis;
+        - 0.09612889705739433 * thighs_sin_rate__d_pitch_pelvis;
     let knee_bolster_force__d_knee_bolster_penetration_rate = p.c_bolster
         * step(knee_bolster_along) * step(knee_bolster_penetration)
         * step(
@@ -9220,11 +9107,11 @@ pub fn output_jacobians(
         - 0.06 * thighs_sin_rate__d_pitch_pelvis;
     let shanks_z_rate__d_pitch_pelvis = 0.06 * thighs_cos_rate__d_pitch_pelvis
         + 0.43 * thighs_sin_rate__d_pitch_pelvis;
-    let toeboard_penetration_rate__d_pitch_pelvis = toeboard_penetration__d_shanks_cos
+    let toeboard_penetration_rate__d_pitch_pelvis = 0.44398445369399053
         * shanks_cos_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_sin * shanks_sin_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_x * shanks_x_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_z * shanks_z_rate__d_pitch_pelvis;
+        + 0.1891502177583964 * shanks_sin_rate__d_pitch_pelvis
+        + 0.8395701571521511 * shanks_x_rate__d_pitch_pelvis
+        - 0.5432512781572744 * shanks_z_rate__d_pitch_pelvis;
     let toeboard_force__d_toeboard_penetration_rate = p.c_floor * step(toeboard_along)
         * step(toeboard_penetration)
         * step(p.c_floor * toeboard_penetration_rate + p.k_floor * toeboard_penetration)
@@ -9402,11 +9289,11 @@ pub fn output_jacobians(
         - 0.15 * abdomen_sin_rate__d_pitch_pelvis;
     let thorax_z_rate__d_lumbar = 0.15 * abdomen_cos_rate__d_pitch_pelvis
         - 0.05 * abdomen_sin_rate__d_pitch_pelvis;
-    let seat_back_penetration_rate__d_lumbar = seat_back_penetration__d_thorax_cos
+    let seat_back_penetration_rate__d_lumbar = 0.0340845589318088
         * thorax_cos_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_sin * thorax_sin_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_x * thorax_x_rate__d_lumbar
-        + seat_back_penetration__d_thorax_z * thorax_z_rate__d_lumbar;
+        + 0.14013651502168895 * thorax_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_x_rate__d_lumbar
+        - 0.3423449100922144 * thorax_z_rate__d_lumbar;
     let seat_back_force__d_lumbar = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_lumbar
         + seat_back_penetration__d_lumbar * seat_back_force__d_seat_back_penetration;
@@ -9471,9 +9358,9 @@ pub fn output_jacobians(
     let belt_span2_tension__d_lumbar = belt_span2_tension__d_belt_buckle_wrap
         * belt_buckle_wrap__d_lumbar
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_lumbar;
-    let seat_back_penetration_rate__d_thoracic = seat_back_penetration__d_thorax_cos
+    let seat_back_penetration_rate__d_thoracic = 0.0340845589318088
         * thorax_cos_rate__d_pitch_pelvis
-        + seat_back_penetration__d_thorax_sin * thorax_sin_rate__d_pitch_pelvis;
+        + 0.14013651502168895 * thorax_sin_rate__d_pitch_pelvis;
     let seat_back_force__d_thoracic = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_thoracic
         + seat_back_penetration__d_thoracic * seat_back_force__d_seat_back_penetration;
@@ -9536,9 +9423,9 @@ pub fn output_jacobians(
     let belt_span2_tension__d_thoracic = belt_span2_tension__d_belt_buckle_wrap
         * belt_buckle_wrap__d_thoracic
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_thoracic;
-    let toeboard_penetration_rate__d_knee = toeboard_penetration__d_shanks_cos
+    let toeboard_penetration_rate__d_knee = 0.44398445369399053
         * shanks_cos_rate__d_pitch_pelvis
-        + toeboard_penetration__d_shanks_sin * shanks_sin_rate__d_pitch_pelvis;
+        + 0.1891502177583964 * shanks_sin_rate__d_pitch_pelvis;
     let toeboard_force__d_knee = toeboard_force__d_toeboard_penetration_rate
         * toeboard_penetration_rate__d_knee
         + toeboard_penetration__d_knee * toeboard_force__d_toeboard_penetration;
@@ -9622,11 +9509,11 @@ pub fn output_jacobians(
     let thorax_x__d_pitch_pelvis__d_pitch_pelvis = 0.05 * abdomen_cos
         + 0.15 * abdomen_sin + abdomen_x__d_pitch_pelvis__d_pitch_pelvis;
     let thorax_x__d_pitch_pelvis__d_lumbar = 0.05 * abdomen_cos + 0.15 * abdomen_sin;
-    let seat_back_force__d_x_pelvis_dot = seat_back_penetration__d_thorax_x
+    let seat_back_force__d_x_pelvis_dot = -0.9395743517859316
         * seat_back_force__d_seat_back_penetration_rate;
-    let knee_bolster_force__d_x_pelvis_dot = knee_bolster_penetration__d_x_pelvis
+    let knee_bolster_force__d_x_pelvis_dot = 0.9983713344239766
         * knee_bolster_force__d_knee_bolster_penetration_rate;
-    let toeboard_force__d_x_pelvis_dot = toeboard_penetration__d_shanks_x
+    let toeboard_force__d_x_pelvis_dot = 0.8395701571521511
         * toeboard_force__d_toeboard_penetration_rate;
     let belt_span0_tension__d_x_pelvis_dot = belt_stretch__d_x_pelvis
         * belt_span0_tension__d_belt_stretch_rate;
@@ -9638,11 +9525,11 @@ pub fn output_jacobians(
     let belt_span2_tension__d_x_pelvis_dot = belt_span2_tension__d_belt_buckle_slip_rate
         * belt_buckle_slip_rate__d_x_pelvis_dot
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_x_pelvis_dot;
-    let seat_back_force__d_z_pelvis_dot = seat_back_penetration__d_thorax_z
+    let seat_back_force__d_z_pelvis_dot = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration_rate;
-    let knee_bolster_force__d_z_pelvis_dot = knee_bolster_penetration__d_z_pelvis
+    let knee_bolster_force__d_z_pelvis_dot = -0.05704979053851295
         * knee_bolster_force__d_knee_bolster_penetration_rate;
-    let toeboard_force__d_z_pelvis_dot = toeboard_penetration__d_shanks_z
+    let toeboard_force__d_z_pelvis_dot = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration_rate;
     let belt_span0_tension__d_z_pelvis_dot = belt_span0_tension__d_belt_stretch_rate
         * belt_stretch__d_z_pelvis;

@@ -3480,15 +3480,10 @@ pub fn nonconservative_forces(
     let back_lower_penetration = 0.04522951001948235 * thorax_lower_cos
         - 0.06832374557526688 + 0.08033860481361091 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x - 0.3423449100922144 * thorax_lower_z;
-    let back_lower_penetration__d_thorax_lower_cos = 0.04522951001948235;
-    let back_lower_penetration__d_thorax_lower_sin = 0.08033860481361091;
-    let back_lower_penetration__d_thorax_lower_x = -0.9395743517859316;
-    let back_lower_penetration__d_thorax_lower_z = -0.3423449100922144;
-    let back_lower_penetration_rate = thorax_lower_cos_rate
-        * back_lower_penetration__d_thorax_lower_cos
-        + thorax_lower_sin_rate * back_lower_penetration__d_thorax_lower_sin
-        + thorax_lower_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_lower_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_lower_penetration_rate = 0.04522951001948235 * thorax_lower_cos_rate
+        + 0.08033860481361091 * thorax_lower_sin_rate
+        - 0.9395743517859316 * thorax_lower_x_rate
+        - 0.3423449100922144 * thorax_lower_z_rate;
     let back_lower_elastic_force = p.f_back_lower
         * (40000.0 * max0(back_lower_penetration)
             + 67500.0 * max0(back_lower_penetration - 0.04)
@@ -3510,34 +3505,28 @@ pub fn nonconservative_forces(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_lower_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
-    let back_lower_penetration__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_x
-        * thorax_lower_x__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z__d_pitch_pelvis
-        + thorax_lower_cos * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
+    let back_lower_penetration__d_pitch_pelvis = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin
+        - 0.9395743517859316 * thorax_lower_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_lower_z__d_pitch_pelvis;
     let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
     let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    let back_lower_penetration__d_lumbar = back_lower_penetration__d_thorax_lower_x
-        * thorax_lower_x__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z__d_lumbar
-        + thorax_lower_cos * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
-    let back_lower_penetration__d_thoracic_lower = thorax_lower_cos
-        * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
+    let back_lower_penetration__d_lumbar = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin
+        - 0.9395743517859316 * thorax_lower_x__d_lumbar
+        - 0.3423449100922144 * thorax_lower_z__d_lumbar;
+    let back_lower_penetration__d_thoracic_lower = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin;
     let back_upper_along = 0.776548206279245 - 0.035908732540329356 * thorax_upper_cos
         + 0.04013181938745229 * thorax_upper_sin + 0.3423449100922144 * thorax_upper_x
         - 0.9395743517859316 * thorax_upper_z;
     let back_upper_penetration = 0.04013181938745229 * thorax_upper_cos
         - 0.06832374557526688 + 0.035908732540329356 * thorax_upper_sin
         - 0.9395743517859316 * thorax_upper_x - 0.3423449100922144 * thorax_upper_z;
-    let back_upper_penetration__d_thorax_upper_cos = 0.04013181938745229;
-    let back_upper_penetration__d_thorax_upper_sin = 0.035908732540329356;
-    let back_upper_penetration_rate = thorax_upper_cos_rate
-        * back_upper_penetration__d_thorax_upper_cos
-        + thorax_upper_sin_rate * back_upper_penetration__d_thorax_upper_sin
-        + thorax_upper_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_upper_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_upper_penetration_rate = 0.04013181938745229 * thorax_upper_cos_rate
+        + 0.035908732540329356 * thorax_upper_sin_rate
+        - 0.9395743517859316 * thorax_upper_x_rate
+        - 0.3423449100922144 * thorax_upper_z_rate;
     let back_upper_elastic_force = p.f_back_upper
         * (40000.0 * max0(back_upper_penetration)
             + 67500.0 * max0(back_upper_penetration - 0.04)
@@ -3557,44 +3546,37 @@ pub fn nonconservative_forces(
         - 0.14 * thorax_lower_cos + thorax_lower_x__d_pitch_pelvis;
     let thorax_upper_z__d_pitch_pelvis = thorax_lower_z__d_pitch_pelvis
         - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_pitch_pelvis
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
     let thorax_upper_x__d_lumbar = 0.045 * thorax_lower_sin - 0.14 * thorax_lower_cos
         + thorax_lower_x__d_lumbar;
     let thorax_upper_z__d_lumbar = thorax_lower_z__d_lumbar - 0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_lumbar = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_lumbar
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_lumbar
+        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
     let thorax_upper_x__d_thoracic_lower = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos;
     let thorax_upper_z__d_thoracic_lower = -0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_thoracic_lower = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_thoracic_lower
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_thoracic_lower
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
-    let back_upper_penetration__d_thoracic_upper = thorax_upper_cos
-        * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_thoracic_lower = 0.035908732540329356
+        * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_thoracic_lower
+        - 0.3423449100922144 * thorax_upper_z__d_thoracic_lower;
+    let back_upper_penetration__d_thoracic_upper = 0.035908732540329356
+        * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin;
     let knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * thighs_cos
         + 0.45525732849733336 * thighs_sin + 0.05704979053851295 * q.x_pelvis
         + 0.9983713344239766 * q.z_pelvis;
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_elastic_force = p.f_knee_bolster
         * (150000.0 * max0(knee_bolster_penetration)
             + 75000.0 * max0(knee_bolster_penetration - 0.01)
@@ -3611,11 +3593,8 @@ pub fn nonconservative_forces(
                                     * knee_bolster_penetration_rate,
                         ) + 0.5 * (1.0 + p.r_trim)),
         );
-    let knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-    let knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-    let knee_bolster_penetration__d_pitch_pelvis = thighs_cos
-        * knee_bolster_penetration__d_thighs_sin
-        - thighs_sin * knee_bolster_penetration__d_thighs_cos;
+    let knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * thighs_cos
+        - 0.45525732849733336 * thighs_sin;
     let floor_heel_along = 0.02 * feet_cos - 0.2 + 0.04 * feet_sin + feet_x;
     let floor_heel_penetration = 0.04 * feet_cos - 0.34 - 0.02 * feet_sin - feet_z;
     let floor_heel_penetration_rate = 0.04 * feet_cos_rate - 0.02 * feet_sin_rate
@@ -3650,14 +3629,9 @@ pub fn nonconservative_forces(
     let toeboard_penetration = 0.16445697784215668 * feet_cos - 0.770925998849313
         - 0.05876991100065058 * feet_sin + 0.8395701571521511 * feet_x
         - 0.5432512781572744 * feet_z;
-    let toeboard_penetration__d_feet_cos = 0.16445697784215668;
-    let toeboard_penetration__d_feet_sin = -0.05876991100065058;
-    let toeboard_penetration__d_feet_x = 0.8395701571521511;
-    let toeboard_penetration__d_feet_z = -0.5432512781572744;
-    let toeboard_penetration_rate = feet_cos_rate * toeboard_penetration__d_feet_cos
-        + feet_sin_rate * toeboard_penetration__d_feet_sin
-        + feet_x_rate * toeboard_penetration__d_feet_x
-        + feet_z_rate * toeboard_penetration__d_feet_z;
+    let toeboard_penetration_rate = 0.16445697784215668 * feet_cos_rate
+        - 0.05876991100065058 * feet_sin_rate + 0.8395701571521511 * feet_x_rate
+        - 0.5432512781572744 * feet_z_rate;
     let toeboard_elastic_force = p.f_toe
         * (200000.0 * max0(toeboard_penetration)
             + (400000.0 / 3.0) * max0(toeboard_penetration - 0.02)
@@ -3676,17 +3650,15 @@ pub fn nonconservative_forces(
     let shanks_x__d_pitch_pelvis = -0.06 * thighs_cos - 0.43 * thighs_sin;
     let feet_x__d_pitch_pelvis = 0.36 * shanks_cos - 0.1 * shanks_sin
         + shanks_x__d_pitch_pelvis;
-    let toeboard_penetration__d_pitch_pelvis = feet_cos
-        * toeboard_penetration__d_feet_sin - feet_sin * toeboard_penetration__d_feet_cos
-        + feet_z__d_pitch_pelvis * toeboard_penetration__d_feet_z
-        + toeboard_penetration__d_feet_x * feet_x__d_pitch_pelvis;
+    let toeboard_penetration__d_pitch_pelvis = 0.8395701571521511
+        * feet_x__d_pitch_pelvis - 0.05876991100065058 * feet_cos
+        - 0.16445697784215668 * feet_sin - 0.5432512781572744 * feet_z__d_pitch_pelvis;
     let feet_x__d_knee = 0.36 * shanks_cos - 0.1 * shanks_sin;
-    let toeboard_penetration__d_knee = feet_cos * toeboard_penetration__d_feet_sin
-        - feet_sin * toeboard_penetration__d_feet_cos
-        + feet_z__d_knee * toeboard_penetration__d_feet_z
-        + toeboard_penetration__d_feet_x * feet_x__d_knee;
-    let toeboard_penetration__d_ankle = feet_cos * toeboard_penetration__d_feet_sin
-        - feet_sin * toeboard_penetration__d_feet_cos;
+    let toeboard_penetration__d_knee = 0.8395701571521511 * feet_x__d_knee
+        - 0.05876991100065058 * feet_cos - 0.16445697784215668 * feet_sin
+        - 0.5432512781572744 * feet_z__d_knee;
+    let toeboard_penetration__d_ankle = -0.05876991100065058 * feet_cos
+        - 0.16445697784215668 * feet_sin;
     let belt_segment0_dz = 0.72 - actuator_z;
     let belt_segment1_dx = 0.32 + 0.045 * thorax_upper_cos - 0.11 * thorax_upper_sin
         + thorax_upper_x;
@@ -4009,23 +3981,22 @@ pub fn nonconservative_forces(
         + forearms_x__d_shoulder;
     let hands_x__d_elbow = 0.04 * forearms_cos - 0.25 * forearms_sin;
     // Q_nc[x_pelvis]
-    qnc[0] = back_lower_penetration__d_thorax_lower_x
-        * (-back_lower_force - back_upper_force)
+    qnc[0] = 0.9395743517859316 * back_lower_force
+        + 0.9395743517859316 * back_upper_force
+        - belt_span1_tension * belt_span1_stretch__d_x_pelvis
+        - belt_span2_tension * belt_span2_stretch__d_x_pelvis
+        - 0.9983713344239766 * knee_bolster_force - 0.8395701571521511 * toeboard_force
         + u.w
             * (p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
                 + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
-                + p.m_thorax_upper + p.m_upper_arms)
-        - belt_span1_tension * belt_span1_stretch__d_x_pelvis
-        - belt_span2_tension * belt_span2_stretch__d_x_pelvis
-        - knee_bolster_force * knee_bolster_penetration__d_x_pelvis
-        - toeboard_penetration__d_feet_x * toeboard_force;
+                + p.m_thorax_upper + p.m_upper_arms);
     // Q_nc[z_pelvis]
-    qnc[1] = back_lower_penetration__d_thorax_lower_z
-        * (-back_lower_force - back_upper_force) + floor_heel_force
+    qnc[1] = 0.3423449100922144 * back_lower_force
+        + 0.3423449100922144 * back_upper_force
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis
-        - belt_span2_tension * belt_span2_stretch__d_z_pelvis
-        - knee_bolster_force * knee_bolster_penetration__d_z_pelvis + seat_pelvis_force
-        + seat_thighs_force - toeboard_penetration__d_feet_z * toeboard_force;
+        - belt_span2_tension * belt_span2_stretch__d_z_pelvis + floor_heel_force
+        + 0.05704979053851295 * knee_bolster_force + seat_pelvis_force
+        + seat_thighs_force + 0.5432512781572744 * toeboard_force;
     // Q_nc[pitch_pelvis]
     qnc[2] = u.w
         * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
@@ -4376,15 +4347,10 @@ pub fn dynamics(
     let back_lower_penetration = 0.04522951001948235 * thorax_lower_cos
         - 0.06832374557526688 + 0.08033860481361091 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x - 0.3423449100922144 * thorax_lower_z;
-    let back_lower_penetration__d_thorax_lower_cos = 0.04522951001948235;
-    let back_lower_penetration__d_thorax_lower_sin = 0.08033860481361091;
-    let back_lower_penetration__d_thorax_lower_x = -0.9395743517859316;
-    let back_lower_penetration__d_thorax_lower_z = -0.3423449100922144;
-    let back_lower_penetration_rate = thorax_lower_cos_rate
-        * back_lower_penetration__d_thorax_lower_cos
-        + thorax_lower_sin_rate * back_lower_penetration__d_thorax_lower_sin
-        + thorax_lower_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_lower_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_lower_penetration_rate = 0.04522951001948235 * thorax_lower_cos_rate
+        + 0.08033860481361091 * thorax_lower_sin_rate
+        - 0.9395743517859316 * thorax_lower_x_rate
+        - 0.3423449100922144 * thorax_lower_z_rate;
     let back_lower_elastic_force = p.f_back_lower
         * (40000.0 * max0(back_lower_penetration)
             + 67500.0 * max0(back_lower_penetration - 0.04)
@@ -4406,34 +4372,28 @@ pub fn dynamics(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_lower_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
-    let back_lower_penetration__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_x
-        * thorax_lower_x__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z__d_pitch_pelvis
-        + thorax_lower_cos * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
+    let back_lower_penetration__d_pitch_pelvis = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin
+        - 0.9395743517859316 * thorax_lower_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_lower_z__d_pitch_pelvis;
     let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
     let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    let back_lower_penetration__d_lumbar = back_lower_penetration__d_thorax_lower_x
-        * thorax_lower_x__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z__d_lumbar
-        + thorax_lower_cos * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
-    let back_lower_penetration__d_thoracic_lower = thorax_lower_cos
-        * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
+    let back_lower_penetration__d_lumbar = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin
+        - 0.9395743517859316 * thorax_lower_x__d_lumbar
+        - 0.3423449100922144 * thorax_lower_z__d_lumbar;
+    let back_lower_penetration__d_thoracic_lower = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin;
     let back_upper_along = 0.776548206279245 - 0.035908732540329356 * thorax_upper_cos
         + 0.04013181938745229 * thorax_upper_sin + 0.3423449100922144 * thorax_upper_x
         - 0.9395743517859316 * thorax_upper_z;
     let back_upper_penetration = 0.04013181938745229 * thorax_upper_cos
         - 0.06832374557526688 + 0.035908732540329356 * thorax_upper_sin
         - 0.9395743517859316 * thorax_upper_x - 0.3423449100922144 * thorax_upper_z;
-    let back_upper_penetration__d_thorax_upper_cos = 0.04013181938745229;
-    let back_upper_penetration__d_thorax_upper_sin = 0.035908732540329356;
-    let back_upper_penetration_rate = thorax_upper_cos_rate
-        * back_upper_penetration__d_thorax_upper_cos
-        + thorax_upper_sin_rate * back_upper_penetration__d_thorax_upper_sin
-        + thorax_upper_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_upper_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_upper_penetration_rate = 0.04013181938745229 * thorax_upper_cos_rate
+        + 0.035908732540329356 * thorax_upper_sin_rate
+        - 0.9395743517859316 * thorax_upper_x_rate
+        - 0.3423449100922144 * thorax_upper_z_rate;
     let back_upper_elastic_force = p.f_back_upper
         * (40000.0 * max0(back_upper_penetration)
             + 67500.0 * max0(back_upper_penetration - 0.04)
@@ -4453,44 +4413,37 @@ pub fn dynamics(
         - 0.14 * thorax_lower_cos + thorax_lower_x__d_pitch_pelvis;
     let thorax_upper_z__d_pitch_pelvis = thorax_lower_z__d_pitch_pelvis
         - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_pitch_pelvis
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
     let thorax_upper_x__d_lumbar = 0.045 * thorax_lower_sin - 0.14 * thorax_lower_cos
         + thorax_lower_x__d_lumbar;
     let thorax_upper_z__d_lumbar = thorax_lower_z__d_lumbar - 0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_lumbar = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_lumbar
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_lumbar
+        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
     let thorax_upper_x__d_thoracic_lower = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos;
     let thorax_upper_z__d_thoracic_lower = -0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_thoracic_lower = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_thoracic_lower
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_thoracic_lower
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
-    let back_upper_penetration__d_thoracic_upper = thorax_upper_cos
-        * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_thoracic_lower = 0.035908732540329356
+        * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_thoracic_lower
+        - 0.3423449100922144 * thorax_upper_z__d_thoracic_lower;
+    let back_upper_penetration__d_thoracic_upper = 0.035908732540329356
+        * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin;
     let knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * thighs_cos
         + 0.45525732849733336 * thighs_sin + 0.05704979053851295 * q.x_pelvis
         + 0.9983713344239766 * q.z_pelvis;
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_elastic_force = p.f_knee_bolster
         * (150000.0 * max0(knee_bolster_penetration)
             + 75000.0 * max0(knee_bolster_penetration - 0.01)
@@ -4507,11 +4460,8 @@ pub fn dynamics(
                                     * knee_bolster_penetration_rate,
                         ) + 0.5 * (1.0 + p.r_trim)),
         );
-    let knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-    let knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-    let knee_bolster_penetration__d_pitch_pelvis = thighs_cos
-        * knee_bolster_penetration__d_thighs_sin
-        - thighs_sin * knee_bolster_penetration__d_thighs_cos;
+    let knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * thighs_cos
+        - 0.45525732849733336 * thighs_sin;
     let floor_heel_along = 0.02 * feet_cos - 0.2 + 0.04 * feet_sin + feet_x;
     let floor_heel_penetration = 0.04 * feet_cos - 0.34 - 0.02 * feet_sin - feet_z;
     let floor_heel_penetration_rate = 0.04 * feet_cos_rate - 0.02 * feet_sin_rate
@@ -4546,14 +4496,9 @@ pub fn dynamics(
     let toeboard_penetration = 0.16445697784215668 * feet_cos - 0.770925998849313
         - 0.05876991100065058 * feet_sin + 0.8395701571521511 * feet_x
         - 0.5432512781572744 * feet_z;
-    let toeboard_penetration__d_feet_cos = 0.16445697784215668;
-    let toeboard_penetration__d_feet_sin = -0.05876991100065058;
-    let toeboard_penetration__d_feet_x = 0.8395701571521511;
-    let toeboard_penetration__d_feet_z = -0.5432512781572744;
-    let toeboard_penetration_rate = feet_cos_rate * toeboard_penetration__d_feet_cos
-        + feet_sin_rate * toeboard_penetration__d_feet_sin
-        + feet_x_rate * toeboard_penetration__d_feet_x
-        + feet_z_rate * toeboard_penetration__d_feet_z;
+    let toeboard_penetration_rate = 0.16445697784215668 * feet_cos_rate
+        - 0.05876991100065058 * feet_sin_rate + 0.8395701571521511 * feet_x_rate
+        - 0.5432512781572744 * feet_z_rate;
     let toeboard_elastic_force = p.f_toe
         * (200000.0 * max0(toeboard_penetration)
             + (400000.0 / 3.0) * max0(toeboard_penetration - 0.02)
@@ -4572,17 +4517,15 @@ pub fn dynamics(
     let shanks_x__d_pitch_pelvis = -0.06 * thighs_cos - 0.43 * thighs_sin;
     let feet_x__d_pitch_pelvis = 0.36 * shanks_cos - 0.1 * shanks_sin
         + shanks_x__d_pitch_pelvis;
-    let toeboard_penetration__d_pitch_pelvis = feet_cos
-        * toeboard_penetration__d_feet_sin - feet_sin * toeboard_penetration__d_feet_cos
-        + feet_z__d_pitch_pelvis * toeboard_penetration__d_feet_z
-        + toeboard_penetration__d_feet_x * feet_x__d_pitch_pelvis;
+    let toeboard_penetration__d_pitch_pelvis = 0.8395701571521511
+        * feet_x__d_pitch_pelvis - 0.05876991100065058 * feet_cos
+        - 0.16445697784215668 * feet_sin - 0.5432512781572744 * feet_z__d_pitch_pelvis;
     let feet_x__d_knee = 0.36 * shanks_cos - 0.1 * shanks_sin;
-    let toeboard_penetration__d_knee = feet_cos * toeboard_penetration__d_feet_sin
-        - feet_sin * toeboard_penetration__d_feet_cos
-        + feet_z__d_knee * toeboard_penetration__d_feet_z
-        + toeboard_penetration__d_feet_x * feet_x__d_knee;
-    let toeboard_penetration__d_ankle = feet_cos * toeboard_penetration__d_feet_sin
-        - feet_sin * toeboard_penetration__d_feet_cos;
+    let toeboard_penetration__d_knee = 0.8395701571521511 * feet_x__d_knee
+        - 0.05876991100065058 * feet_cos - 0.16445697784215668 * feet_sin
+        - 0.5432512781572744 * feet_z__d_knee;
+    let toeboard_penetration__d_ankle = -0.05876991100065058 * feet_cos
+        - 0.16445697784215668 * feet_sin;
     let belt_segment0_dz = 0.72 - actuator_z;
     let belt_segment1_dx = 0.32 + 0.045 * thorax_upper_cos - 0.11 * thorax_upper_sin
         + thorax_upper_x;
@@ -6073,28 +6016,25 @@ pub fn dynamics(
     // M[ankle, knee]
     m[265] = m[248];
     // f[x_pelvis]
-    f[0] = back_lower_penetration__d_thorax_lower_x
-        * (-back_lower_force - back_upper_force)
-        + u.w
-            * (p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
-                + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
-                + p.m_thorax_upper + p.m_upper_arms)
+    f[0] = 0.9395743517859316 * back_lower_force + 0.9395743517859316 * back_upper_force
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis
         - belt_span2_tension * belt_span2_stretch__d_x_pelvis
-        - knee_bolster_force * knee_bolster_penetration__d_x_pelvis
-        - p.m_feet * feet_com_x_rate_rate - p.m_forearms * forearms_com_x_rate_rate
-        - p.m_hands * hands_com_x_rate_rate - p.m_head * head_com_x_rate_rate
-        - p.m_lumbar * abdomen_com_x_rate_rate - p.m_neck * neck_com_x_rate_rate
-        - p.m_pelvis * pelvis_com_x_rate_rate - p.m_shanks * shanks_com_x_rate_rate
-        - p.m_sternum * sternum_x_rate_rate - p.m_thighs * thighs_com_x_rate_rate
+        - 0.9983713344239766 * knee_bolster_force - p.m_feet * feet_com_x_rate_rate
+        - p.m_forearms * forearms_com_x_rate_rate - p.m_hands * hands_com_x_rate_rate
+        - p.m_head * head_com_x_rate_rate - p.m_lumbar * abdomen_com_x_rate_rate
+        - p.m_neck * neck_com_x_rate_rate - p.m_pelvis * pelvis_com_x_rate_rate
+        - p.m_shanks * shanks_com_x_rate_rate - p.m_sternum * sternum_x_rate_rate
+        - p.m_thighs * thighs_com_x_rate_rate
         - p.m_thorax_lower * thorax_lower_com_x_rate_rate
         - p.m_thorax_upper * thorax_upper_com_x_rate_rate
         - p.m_upper_arms * upper_arms_com_x_rate_rate
-        - toeboard_penetration__d_feet_x * toeboard_force;
+        - 0.8395701571521511 * toeboard_force
+        + u.w
+            * (p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
+                + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
+                + p.m_thorax_upper + p.m_upper_arms);
     // f[z_pelvis]
-    f[1] = back_lower_penetration__d_thorax_lower_z
-        * (-back_lower_force - back_upper_force)
-        + p.m_feet * (-9.81 - feet_com_z_rate_rate)
+    f[1] = p.m_feet * (-9.81 - feet_com_z_rate_rate)
         + p.m_forearms * (-9.81 - forearms_com_z_rate_rate)
         + p.m_hands * (-9.81 - hands_com_z_rate_rate)
         + p.m_head * (-9.81 - head_com_z_rate_rate)
@@ -6106,11 +6046,12 @@ pub fn dynamics(
         + p.m_thighs * (-9.81 - thighs_com_z_rate_rate)
         + p.m_thorax_lower * (-9.81 - thorax_lower_com_z_rate_rate)
         + p.m_thorax_upper * (-9.81 - thorax_upper_com_z_rate_rate)
-        + p.m_upper_arms * (-9.81 - upper_arms_com_z_rate_rate) + floor_heel_force
+        + p.m_upper_arms * (-9.81 - upper_arms_com_z_rate_rate)
+        + 0.3423449100922144 * back_lower_force + 0.3423449100922144 * back_upper_force
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis
-        - belt_span2_tension * belt_span2_stretch__d_z_pelvis
-        - knee_bolster_force * knee_bolster_penetration__d_z_pelvis + seat_pelvis_force
-        + seat_thighs_force - toeboard_penetration__d_feet_z * toeboard_force;
+        - belt_span2_tension * belt_span2_stretch__d_z_pelvis + floor_heel_force
+        + 0.05704979053851295 * knee_bolster_force + seat_pelvis_force
+        + seat_thighs_force + 0.5432512781572744 * toeboard_force;
     // f[pitch_pelvis]
     f[2] = p.m_feet
         * (-feet_com_x__d_pitch_pelvis * feet_com_x_rate_rate
@@ -6600,10 +6541,6 @@ pub fn force_jacobians(
         seat_thighs_penetration__d_pitch_pelvis: f64,
         back_lower_along: f64,
         back_lower_penetration: f64,
-        back_lower_penetration__d_thorax_lower_cos: f64,
-        back_lower_penetration__d_thorax_lower_sin: f64,
-        back_lower_penetration__d_thorax_lower_x: f64,
-        back_lower_penetration__d_thorax_lower_z: f64,
         back_lower_penetration_rate: f64,
         back_lower_elastic_force: f64,
         back_lower_force: f64,
@@ -6618,8 +6555,6 @@ pub fn force_jacobians(
         back_lower_penetration__d_thoracic_lower: f64,
         back_upper_along: f64,
         back_upper_penetration: f64,
-        back_upper_penetration__d_thorax_upper_cos: f64,
-        back_upper_penetration__d_thorax_upper_sin: f64,
         back_upper_penetration_rate: f64,
         back_upper_elastic_force: f64,
         back_upper_force: f64,
@@ -6635,13 +6570,9 @@ pub fn force_jacobians(
         back_upper_penetration__d_thoracic_upper: f64,
         knee_bolster_along: f64,
         knee_bolster_penetration: f64,
-        knee_bolster_penetration__d_thighs_cos: f64,
-        knee_bolster_penetration__d_thighs_sin: f64,
         knee_bolster_penetration_rate: f64,
         knee_bolster_elastic_force: f64,
         knee_bolster_force: f64,
-        knee_bolster_penetration__d_x_pelvis: f64,
-        knee_bolster_penetration__d_z_pelvis: f64,
         knee_bolster_penetration__d_pitch_pelvis: f64,
         floor_heel_along: f64,
         floor_heel_penetration: f64,
@@ -6656,10 +6587,6 @@ pub fn force_jacobians(
         floor_heel_penetration__d_ankle: f64,
         toeboard_along: f64,
         toeboard_penetration: f64,
-        toeboard_penetration__d_feet_cos: f64,
-        toeboard_penetration__d_feet_sin: f64,
-        toeboard_penetration__d_feet_x: f64,
-        toeboard_penetration__d_feet_z: f64,
         toeboard_penetration_rate: f64,
         toeboard_elastic_force: f64,
         toeboard_force: f64,
@@ -8199,15 +8126,10 @@ pub fn force_jacobians(
             - 0.06832374557526688 + 0.08033860481361091 * z.thorax_lower_sin
             - 0.9395743517859316 * z.thorax_lower_x
             - 0.3423449100922144 * z.thorax_lower_z;
-        z.back_lower_penetration__d_thorax_lower_cos = 0.04522951001948235;
-        z.back_lower_penetration__d_thorax_lower_sin = 0.08033860481361091;
-        z.back_lower_penetration__d_thorax_lower_x = -0.9395743517859316;
-        z.back_lower_penetration__d_thorax_lower_z = -0.3423449100922144;
-        z.back_lower_penetration_rate = z.thorax_lower_cos_rate
-            * z.back_lower_penetration__d_thorax_lower_cos
-            + z.thorax_lower_sin_rate * z.back_lower_penetration__d_thorax_lower_sin
-            + z.thorax_lower_x_rate * z.back_lower_penetration__d_thorax_lower_x
-            + z.thorax_lower_z_rate * z.back_lower_penetration__d_thorax_lower_z;
+        z.back_lower_penetration_rate = 0.04522951001948235 * z.thorax_lower_cos_rate
+            + 0.08033860481361091 * z.thorax_lower_sin_rate
+            - 0.9395743517859316 * z.thorax_lower_x_rate
+            - 0.3423449100922144 * z.thorax_lower_z_rate;
         z.back_lower_elastic_force = p.f_back_lower
             * (40000.0 * max0(z.back_lower_penetration)
                 + 67500.0 * max0(z.back_lower_penetration - 0.04)
@@ -8230,22 +8152,18 @@ pub fn force_jacobians(
         z.abdomen_z__d_pitch_pelvis = -0.08 * z.pelvis_cos - 0.12 * z.pelvis_sin;
         z.thorax_lower_z__d_pitch_pelvis = z.abdomen_z__d_pitch_pelvis
             - 0.05 * z.abdomen_cos - 0.15 * z.abdomen_sin;
-        z.back_lower_penetration__d_pitch_pelvis = z
-            .back_lower_penetration__d_thorax_lower_x * z.thorax_lower_x__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_lower_z__d_pitch_pelvis
-            + z.thorax_lower_cos * z.back_lower_penetration__d_thorax_lower_sin
-            - z.thorax_lower_sin * z.back_lower_penetration__d_thorax_lower_cos;
+        z.back_lower_penetration__d_pitch_pelvis = 0.08033860481361091
+            * z.thorax_lower_cos - 0.04522951001948235 * z.thorax_lower_sin
+            - 0.9395743517859316 * z.thorax_lower_x__d_pitch_pelvis
+            - 0.3423449100922144 * z.thorax_lower_z__d_pitch_pelvis;
         z.thorax_lower_x__d_lumbar = 0.05 * z.abdomen_sin - 0.15 * z.abdomen_cos;
         z.thorax_lower_z__d_lumbar = -0.05 * z.abdomen_cos - 0.15 * z.abdomen_sin;
-        z.back_lower_penetration__d_lumbar = z.back_lower_penetration__d_thorax_lower_x
-            * z.thorax_lower_x__d_lumbar
-            + z.back_lower_penetration__d_thorax_lower_z * z.thorax_lower_z__d_lumbar
-            + z.thorax_lower_cos * z.back_lower_penetration__d_thorax_lower_sin
-            - z.thorax_lower_sin * z.back_lower_penetration__d_thorax_lower_cos;
-        z.back_lower_penetration__d_thoracic_lower = z.thorax_lower_cos
-            * z.back_lower_penetration__d_thorax_lower_sin
-            - z.thorax_lower_sin * z.back_lower_penetration__d_thorax_lower_cos;
+        z.back_lower_penetration__d_lumbar = 0.08033860481361091 * z.thorax_lower_cos
+            - 0.04522951001948235 * z.thorax_lower_sin
+            - 0.9395743517859316 * z.thorax_lower_x__d_lumbar
+            - 0.3423449100922144 * z.thorax_lower_z__d_lumbar;
+        z.back_lower_penetration__d_thoracic_lower = 0.08033860481361091
+            * z.thorax_lower_cos - 0.04522951001948235 * z.thorax_lower_sin;
         z.back_upper_along = 0.776548206279245
             - 0.035908732540329356 * z.thorax_upper_cos
             + 0.04013181938745229 * z.thorax_upper_sin
@@ -8255,13 +8173,10 @@ pub fn force_jacobians(
             - 0.06832374557526688 + 0.035908732540329356 * z.thorax_upper_sin
             - 0.9395743517859316 * z.thorax_upper_x
             - 0.3423449100922144 * z.thorax_upper_z;
-        z.back_upper_penetration__d_thorax_upper_cos = 0.04013181938745229;
-        z.back_upper_penetration__d_thorax_upper_sin = 0.035908732540329356;
-        z.back_upper_penetration_rate = z.thorax_upper_cos_rate
-            * z.back_upper_penetration__d_thorax_upper_cos
-            + z.thorax_upper_sin_rate * z.back_upper_penetration__d_thorax_upper_sin
-            + z.thorax_upper_x_rate * z.back_lower_penetration__d_thorax_lower_x
-            + z.thorax_upper_z_rate * z.back_lower_penetration__d_thorax_lower_z;
+        z.back_upper_penetration_rate = 0.04013181938745229 * z.thorax_upper_cos_rate
+            + 0.035908732540329356 * z.thorax_upper_sin_rate
+            - 0.9395743517859316 * z.thorax_upper_x_rate
+            - 0.3423449100922144 * z.thorax_upper_z_rate;
         z.back_upper_elastic_force = p.f_back_upper
             * (40000.0 * max0(z.back_upper_penetration)
                 + 67500.0 * max0(z.back_upper_penetration - 0.04)
@@ -8282,47 +8197,37 @@ pub fn force_jacobians(
             - 0.14 * z.thorax_lower_cos + z.thorax_lower_x__d_pitch_pelvis;
         z.thorax_upper_z__d_pitch_pelvis = z.thorax_lower_z__d_pitch_pelvis
             - 0.045 * z.thorax_lower_cos - 0.14 * z.thorax_lower_sin;
-        z.back_upper_penetration__d_pitch_pelvis = z
-            .back_lower_penetration__d_thorax_lower_x * z.thorax_upper_x__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_upper_z__d_pitch_pelvis
-            + z.thorax_upper_cos * z.back_upper_penetration__d_thorax_upper_sin
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_cos;
+        z.back_upper_penetration__d_pitch_pelvis = 0.035908732540329356
+            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis
+            - 0.3423449100922144 * z.thorax_upper_z__d_pitch_pelvis;
         z.thorax_upper_x__d_lumbar = 0.045 * z.thorax_lower_sin
             - 0.14 * z.thorax_lower_cos + z.thorax_lower_x__d_lumbar;
         z.thorax_upper_z__d_lumbar = z.thorax_lower_z__d_lumbar
             - 0.045 * z.thorax_lower_cos - 0.14 * z.thorax_lower_sin;
-        z.back_upper_penetration__d_lumbar = z.back_lower_penetration__d_thorax_lower_x
-            * z.thorax_upper_x__d_lumbar
-            + z.back_lower_penetration__d_thorax_lower_z * z.thorax_upper_z__d_lumbar
-            + z.thorax_upper_cos * z.back_upper_penetration__d_thorax_upper_sin
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_cos;
+        z.back_upper_penetration__d_lumbar = 0.035908732540329356 * z.thorax_upper_cos
+            - 0.04013181938745229 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_lumbar
+            - 0.3423449100922144 * z.thorax_upper_z__d_lumbar;
         z.thorax_upper_x__d_thoracic_lower = 0.045 * z.thorax_lower_sin
             - 0.14 * z.thorax_lower_cos;
         z.thorax_upper_z__d_thoracic_lower = -0.045 * z.thorax_lower_cos
             - 0.14 * z.thorax_lower_sin;
-        z.back_upper_penetration__d_thoracic_lower = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_upper_x__d_thoracic_lower
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_upper_z__d_thoracic_lower
-            + z.thorax_upper_cos * z.back_upper_penetration__d_thorax_upper_sin
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_cos;
-        z.back_upper_penetration__d_thoracic_upper = z.thorax_upper_cos
-            * z.back_upper_penetration__d_thorax_upper_sin
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_cos;
+        z.back_upper_penetration__d_thoracic_lower = 0.035908732540329356
+            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_thoracic_lower
+            - 0.3423449100922144 * z.thorax_upper_z__d_thoracic_lower;
+        z.back_upper_penetration__d_thoracic_upper = 0.035908732540329356
+            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin;
         z.knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * z.thighs_cos
             + 0.45525732849733336 * z.thighs_sin + 0.05704979053851295 * q.x_pelvis
             + 0.9983713344239766 * q.z_pelvis;
         z.knee_bolster_penetration = 0.45525732849733336 * z.thighs_cos
             - 0.5147929263312782 - 0.09612889705739433 * z.thighs_sin
             + 0.9983713344239766 * q.x_pelvis - 0.05704979053851295 * q.z_pelvis;
-        z.knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-        z.knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-        z.knee_bolster_penetration_rate = z.thighs_cos_rate
-            * z.knee_bolster_penetration__d_thighs_cos
-            + z.thighs_sin_rate * z.knee_bolster_penetration__d_thighs_sin
-            + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+        z.knee_bolster_penetration_rate = 0.45525732849733336 * z.thighs_cos_rate
+            - 0.09612889705739433 * z.thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+            - 0.05704979053851295 * qd.z_pelvis;
         z.knee_bolster_elastic_force = p.f_knee_bolster
             * (150000.0 * max0(z.knee_bolster_penetration)
                 + 75000.0 * max0(z.knee_bolster_penetration - 0.01)
@@ -8340,11 +8245,8 @@ pub fn force_jacobians(
                                         * z.knee_bolster_penetration_rate,
                             ) + 0.5 * (1.0 + p.r_trim)),
             );
-        z.knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-        z.knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-        z.knee_bolster_penetration__d_pitch_pelvis = z.thighs_cos
-            * z.knee_bolster_penetration__d_thighs_sin
-            - z.thighs_sin * z.knee_bolster_penetration__d_thighs_cos;
+        z.knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * z.thighs_cos
+            - 0.45525732849733336 * z.thighs_sin;
         z.floor_heel_along = 0.02 * z.feet_cos - 0.2 + 0.04 * z.feet_sin + z.feet_x;
         z.floor_heel_penetration = 0.04 * z.feet_cos - 0.34 - 0.02 * z.feet_sin
             - z.feet_z;
@@ -8381,15 +8283,9 @@ pub fn force_jacobians(
         z.toeboard_penetration = 0.16445697784215668 * z.feet_cos - 0.770925998849313
             - 0.05876991100065058 * z.feet_sin + 0.8395701571521511 * z.feet_x
             - 0.5432512781572744 * z.feet_z;
-        z.toeboard_penetration__d_feet_cos = 0.16445697784215668;
-        z.toeboard_penetration__d_feet_sin = -0.05876991100065058;
-        z.toeboard_penetration__d_feet_x = 0.8395701571521511;
-        z.toeboard_penetration__d_feet_z = -0.5432512781572744;
-        z.toeboard_penetration_rate = z.feet_cos_rate
-            * z.toeboard_penetration__d_feet_cos
-            + z.feet_sin_rate * z.toeboard_penetration__d_feet_sin
-            + z.feet_x_rate * z.toeboard_penetration__d_feet_x
-            + z.feet_z_rate * z.toeboard_penetration__d_feet_z;
+        z.toeboard_penetration_rate = 0.16445697784215668 * z.feet_cos_rate
+            - 0.05876991100065058 * z.feet_sin_rate + 0.8395701571521511 * z.feet_x_rate
+            - 0.5432512781572744 * z.feet_z_rate;
         z.toeboard_elastic_force = p.f_toe
             * (200000.0 * max0(z.toeboard_penetration)
                 + (400000.0 / 3.0) * max0(z.toeboard_penetration - 0.02)
@@ -8408,18 +8304,16 @@ pub fn force_jacobians(
         z.shanks_x__d_pitch_pelvis = -0.06 * z.thighs_cos - 0.43 * z.thighs_sin;
         z.feet_x__d_pitch_pelvis = 0.36 * z.shanks_cos - 0.1 * z.shanks_sin
             + z.shanks_x__d_pitch_pelvis;
-        z.toeboard_penetration__d_pitch_pelvis = z.feet_cos
-            * z.toeboard_penetration__d_feet_sin
-            - z.feet_sin * z.toeboard_penetration__d_feet_cos
-            + z.feet_z__d_pitch_pelvis * z.toeboard_penetration__d_feet_z
-            + z.toeboard_penetration__d_feet_x * z.feet_x__d_pitch_pelvis;
+        z.toeboard_penetration__d_pitch_pelvis = 0.8395701571521511
+            * z.feet_x__d_pitch_pelvis - 0.05876991100065058 * z.feet_cos
+            - 0.16445697784215668 * z.feet_sin
+            - 0.5432512781572744 * z.feet_z__d_pitch_pelvis;
         z.feet_x__d_knee = 0.36 * z.shanks_cos - 0.1 * z.shanks_sin;
-        z.toeboard_penetration__d_knee = z.feet_cos * z.toeboard_penetration__d_feet_sin
-            - z.feet_sin * z.toeboard_penetration__d_feet_cos
-            + z.feet_z__d_knee * z.toeboard_penetration__d_feet_z
-            + z.toeboard_penetration__d_feet_x * z.feet_x__d_knee;
-        z.toeboard_penetration__d_ankle = z.feet_cos * z.toeboard_penetration__d_feet_sin
-            - z.feet_sin * z.toeboard_penetration__d_feet_cos;
+        z.toeboard_penetration__d_knee = 0.8395701571521511 * z.feet_x__d_knee
+            - 0.05876991100065058 * z.feet_cos - 0.16445697784215668 * z.feet_sin
+            - 0.5432512781572744 * z.feet_z__d_knee;
+        z.toeboard_penetration__d_ankle = -0.05876991100065058 * z.feet_cos
+            - 0.16445697784215668 * z.feet_sin;
         z.belt_segment0_dz = 0.72 - z.actuator_z;
         z.belt_segment1_dx = 0.32 + 0.045 * z.thorax_upper_cos
             - 0.11 * z.thorax_upper_sin + z.thorax_upper_x;
@@ -9132,8 +9026,7 @@ pub fn force_jacobians(
             * (40000.0 * step(z.back_lower_penetration)
                 + 67500.0 * step(z.back_lower_penetration - 0.04)
                 + 30000.0 * step(z.back_lower_penetration - 0.01));
-        z.back_lower_elastic_force__d_x_pelvis = z
-            .back_lower_penetration__d_thorax_lower_x
+        z.back_lower_elastic_force__d_x_pelvis = -0.9395743517859316
             * z.back_lower_elastic_force__d_back_lower_penetration;
         z.back_lower_force__d_back_lower_elastic_force = (0.5
             * z.back_lower_penetration_rate * (1.0 - p.r_foam)
@@ -9158,8 +9051,7 @@ pub fn force_jacobians(
             * (40000.0 * step(z.back_upper_penetration)
                 + 67500.0 * step(z.back_upper_penetration - 0.04)
                 + 30000.0 * step(z.back_upper_penetration - 0.01));
-        z.back_upper_elastic_force__d_x_pelvis = z
-            .back_lower_penetration__d_thorax_lower_x
+        z.back_upper_elastic_force__d_x_pelvis = -0.9395743517859316
             * z.back_upper_elastic_force__d_back_upper_penetration;
         z.back_upper_force__d_back_upper_elastic_force = (0.5
             * z.back_upper_penetration_rate * (1.0 - p.r_foam)
@@ -9184,7 +9076,7 @@ pub fn force_jacobians(
             * (150000.0 * step(z.knee_bolster_penetration)
                 + 75000.0 * step(z.knee_bolster_penetration - 0.01)
                 + 175000.0 * step(z.knee_bolster_penetration - 0.03));
-        z.knee_bolster_elastic_force__d_x_pelvis = z.knee_bolster_penetration__d_x_pelvis
+        z.knee_bolster_elastic_force__d_x_pelvis = 0.9983713344239766
             * z.knee_bolster_elastic_force__d_knee_bolster_penetration;
         z.knee_bolster_force__d_knee_bolster_elastic_force = (0.5
             * z.knee_bolster_penetration_rate * (1.0 - p.r_trim)
@@ -9210,7 +9102,7 @@ pub fn force_jacobians(
             * (200000.0 * step(z.toeboard_penetration)
                 + (400000.0 / 3.0) * step(z.toeboard_penetration - 0.02)
                 + (200000.0 / 3.0) * step(z.toeboard_penetration - 0.005));
-        z.toeboard_elastic_force__d_x_pelvis = z.toeboard_penetration__d_feet_x
+        z.toeboard_elastic_force__d_x_pelvis = 0.8395701571521511
             * z.toeboard_elastic_force__d_toeboard_penetration;
         z.toeboard_force__d_toeboard_elastic_force = (0.5 * z.toeboard_penetration_rate
             * (1.0 - p.r_trim)
@@ -9366,22 +9258,20 @@ pub fn force_jacobians(
         z.belt_span2_stretch__d_x_pelvis__d_x_pelvis = z
             .belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
             + z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
-        z.back_lower_elastic_force__d_z_pelvis = z
-            .back_lower_penetration__d_thorax_lower_z
+        z.back_lower_elastic_force__d_z_pelvis = -0.3423449100922144
             * z.back_lower_elastic_force__d_back_lower_penetration;
         z.back_lower_force__d_z_pelvis = z.back_lower_force__d_back_lower_elastic_force
             * z.back_lower_elastic_force__d_z_pelvis;
-        z.back_upper_elastic_force__d_z_pelvis = z
-            .back_lower_penetration__d_thorax_lower_z
+        z.back_upper_elastic_force__d_z_pelvis = -0.3423449100922144
             * z.back_upper_elastic_force__d_back_upper_penetration;
         z.back_upper_force__d_z_pelvis = z.back_upper_force__d_back_upper_elastic_force
             * z.back_upper_elastic_force__d_z_pelvis;
-        z.knee_bolster_elastic_force__d_z_pelvis = z.knee_bolster_penetration__d_z_pelvis
+        z.knee_bolster_elastic_force__d_z_pelvis = -0.05704979053851295
             * z.knee_bolster_elastic_force__d_knee_bolster_penetration;
         z.knee_bolster_force__d_z_pelvis = z
             .knee_bolster_force__d_knee_bolster_elastic_force
             * z.knee_bolster_elastic_force__d_z_pelvis;
-        z.toeboard_elastic_force__d_z_pelvis = z.toeboard_penetration__d_feet_z
+        z.toeboard_elastic_force__d_z_pelvis = -0.5432512781572744
             * z.toeboard_elastic_force__d_toeboard_penetration;
         z.toeboard_force__d_z_pelvis = z.toeboard_force__d_toeboard_elastic_force
             * z.toeboard_elastic_force__d_z_pelvis;
@@ -9485,15 +9375,11 @@ pub fn force_jacobians(
         z.thorax_lower_z_rate__d_pitch_pelvis = 0.15 * z.abdomen_cos_rate__d_pitch_pelvis
             - 0.05 * z.abdomen_sin_rate__d_pitch_pelvis
             + z.abdomen_z_rate__d_pitch_pelvis;
-        z.back_lower_penetration_rate__d_pitch_pelvis = z
-            .back_lower_penetration__d_thorax_lower_cos
+        z.back_lower_penetration_rate__d_pitch_pelvis = 0.04522951001948235
             * z.thorax_lower_cos_rate__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_sin
-                * z.thorax_lower_sin_rate__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_x
-                * z.thorax_lower_x_rate__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_lower_z_rate__d_pitch_pelvis;
+            + 0.08033860481361091 * z.thorax_lower_sin_rate__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_lower_x_rate__d_pitch_pelvis
+            - 0.3423449100922144 * z.thorax_lower_z_rate__d_pitch_pelvis;
         z.back_lower_force__d_back_lower_penetration_rate = (z.back_lower_elastic_force
             * (1.0 - p.r_foam)
             * (0.5
@@ -9540,15 +9426,11 @@ pub fn force_jacobians(
             * z.thorax_lower_cos_rate__d_pitch_pelvis
             - 0.045 * z.thorax_lower_sin_rate__d_pitch_pelvis
             + z.thorax_lower_z_rate__d_pitch_pelvis;
-        z.back_upper_penetration_rate__d_pitch_pelvis = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_upper_x_rate__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_upper_z_rate__d_pitch_pelvis
-            + z.back_upper_penetration__d_thorax_upper_cos
-                * z.thorax_upper_cos_rate__d_pitch_pelvis
-            + z.back_upper_penetration__d_thorax_upper_sin
-                * z.thorax_upper_sin_rate__d_pitch_pelvis;
+        z.back_upper_penetration_rate__d_pitch_pelvis = 0.04013181938745229
+            * z.thorax_upper_cos_rate__d_pitch_pelvis
+            + 0.035908732540329356 * z.thorax_upper_sin_rate__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_upper_x_rate__d_pitch_pelvis
+            - 0.3423449100922144 * z.thorax_upper_z_rate__d_pitch_pelvis;
         z.back_upper_force__d_back_upper_penetration_rate = (z.back_upper_elastic_force
             * (1.0 - p.r_foam)
             * (0.5
@@ -9588,10 +9470,9 @@ pub fn force_jacobians(
             * z.thighs_cos_rate__d_thighs_sin;
         z.thighs_sin_rate__d_pitch_pelvis = -z.thighs_sin
             * z.thighs_sin_rate__d_thighs_cos;
-        z.knee_bolster_penetration_rate__d_pitch_pelvis = z
-            .knee_bolster_penetration__d_thighs_cos * z.thighs_cos_rate__d_pitch_pelvis
-            + z.knee_bolster_penetration__d_thighs_sin
-                * z.thighs_sin_rate__d_pitch_pelvis;
+        z.knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
+            * z.thighs_cos_rate__d_pitch_pelvis
+            - 0.09612889705739433 * z.thighs_sin_rate__d_pitch_pelvis;
         z.knee_bolster_force__d_knee_bolster_penetration_rate = (p.c_knee_bolster
             + z.knee_bolster_elastic_force * (1.0 - p.r_trim)
                 * (0.5
@@ -9644,11 +9525,11 @@ pub fn force_jacobians(
             + 0.43 * z.thighs_sin_rate__d_pitch_pelvis;
         z.feet_z_rate__d_pitch_pelvis = 0.1 * z.shanks_sin_rate__d_pitch_pelvis
             - 0.36 * z.shanks_cos_rate__d_pitch_pelvis + z.shanks_z_rate__d_pitch_pelvis;
-        z.toeboard_penetration_rate__d_pitch_pelvis = z.toeboard_penetration__d_feet_cos
+        z.toeboard_penetration_rate__d_pitch_pelvis = 0.16445697784215668
             * z.feet_cos_rate__d_pitch_pelvis
-            + z.toeboard_penetration__d_feet_sin * z.feet_sin_rate__d_pitch_pelvis
-            + z.toeboard_penetration__d_feet_x * z.feet_x_rate__d_pitch_pelvis
-            + z.toeboard_penetration__d_feet_z * z.feet_z_rate__d_pitch_pelvis;
+            - 0.05876991100065058 * z.feet_sin_rate__d_pitch_pelvis
+            + 0.8395701571521511 * z.feet_x_rate__d_pitch_pelvis
+            - 0.5432512781572744 * z.feet_z_rate__d_pitch_pelvis;
         z.toeboard_force__d_toeboard_penetration_rate = (p.c_toe
             + z.toeboard_elastic_force * (1.0 - p.r_trim)
                 * (0.5
@@ -10003,15 +9884,11 @@ pub fn force_jacobians(
             - 0.15 * z.abdomen_sin_rate__d_pitch_pelvis;
         z.thorax_lower_z_rate__d_lumbar = 0.15 * z.abdomen_cos_rate__d_pitch_pelvis
             - 0.05 * z.abdomen_sin_rate__d_pitch_pelvis;
-        z.back_lower_penetration_rate__d_lumbar = z
-            .back_lower_penetration__d_thorax_lower_cos
+        z.back_lower_penetration_rate__d_lumbar = 0.04522951001948235
             * z.thorax_lower_cos_rate__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_sin
-                * z.thorax_lower_sin_rate__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_x
-                * z.thorax_lower_x_rate__d_lumbar
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_lower_z_rate__d_lumbar;
+            + 0.08033860481361091 * z.thorax_lower_sin_rate__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_lower_x_rate__d_lumbar
+            - 0.3423449100922144 * z.thorax_lower_z_rate__d_lumbar;
         z.back_lower_elastic_force__d_lumbar = z.back_lower_penetration__d_lumbar
             * z.back_lower_elastic_force__d_back_lower_penetration;
         z.back_lower_force__d_lumbar = z.back_lower_force__d_back_lower_elastic_force
@@ -10024,14 +9901,11 @@ pub fn force_jacobians(
         z.thorax_upper_z_rate__d_lumbar = 0.14 * z.thorax_lower_cos_rate__d_pitch_pelvis
             - 0.045 * z.thorax_lower_sin_rate__d_pitch_pelvis
             + z.thorax_lower_z_rate__d_lumbar;
-        z.back_upper_penetration_rate__d_lumbar = z
-            .back_lower_penetration__d_thorax_lower_x * z.thorax_upper_x_rate__d_lumbar
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_upper_z_rate__d_lumbar
-            + z.back_upper_penetration__d_thorax_upper_cos
-                * z.thorax_upper_cos_rate__d_pitch_pelvis
-            + z.back_upper_penetration__d_thorax_upper_sin
-                * z.thorax_upper_sin_rate__d_pitch_pelvis;
+        z.back_upper_penetration_rate__d_lumbar = 0.04013181938745229
+            * z.thorax_upper_cos_rate__d_pitch_pelvis
+            + 0.035908732540329356 * z.thorax_upper_sin_rate__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_upper_x_rate__d_lumbar
+            - 0.3423449100922144 * z.thorax_upper_z_rate__d_lumbar;
         z.back_upper_elastic_force__d_lumbar = z.back_upper_penetration__d_lumbar
             * z.back_upper_elastic_force__d_back_upper_penetration;
         z.back_upper_force__d_lumbar = z.back_upper_force__d_back_upper_elastic_force
@@ -10175,11 +10049,9 @@ pub fn force_jacobians(
             + z.forearms_x_rate_rate__d_lumbar;
         z.hands_com_x_rate_rate__d_lumbar = 0.05 * z.hands_cos_rate_rate__d_pitch_pelvis
             + z.hands_x_rate_rate__d_lumbar;
-        z.back_lower_penetration_rate__d_thoracic_lower = z
-            .back_lower_penetration__d_thorax_lower_cos
+        z.back_lower_penetration_rate__d_thoracic_lower = 0.04522951001948235
             * z.thorax_lower_cos_rate__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_sin
-                * z.thorax_lower_sin_rate__d_pitch_pelvis;
+            + 0.08033860481361091 * z.thorax_lower_sin_rate__d_pitch_pelvis;
         z.back_lower_elastic_force__d_thoracic_lower = z
             .back_lower_penetration__d_thoracic_lower
             * z.back_lower_elastic_force__d_back_lower_penetration;
@@ -10194,15 +10066,11 @@ pub fn force_jacobians(
         z.thorax_upper_z_rate__d_thoracic_lower = 0.14
             * z.thorax_lower_cos_rate__d_pitch_pelvis
             - 0.045 * z.thorax_lower_sin_rate__d_pitch_pelvis;
-        z.back_upper_penetration_rate__d_thoracic_lower = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_upper_x_rate__d_thoracic_lower
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_upper_z_rate__d_thoracic_lower
-            + z.back_upper_penetration__d_thorax_upper_cos
-                * z.thorax_upper_cos_rate__d_pitch_pelvis
-            + z.back_upper_penetration__d_thorax_upper_sin
-                * z.thorax_upper_sin_rate__d_pitch_pelvis;
+        z.back_upper_penetration_rate__d_thoracic_lower = 0.04013181938745229
+            * z.thorax_upper_cos_rate__d_pitch_pelvis
+            + 0.035908732540329356 * z.thorax_upper_sin_rate__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_upper_x_rate__d_thoracic_lower
+            - 0.3423449100922144 * z.thorax_upper_z_rate__d_thoracic_lower;
         z.back_upper_elastic_force__d_thoracic_lower = z
             .back_upper_penetration__d_thoracic_lower
             * z.back_upper_elastic_force__d_back_upper_penetration;
@@ -10357,11 +10225,9 @@ pub fn force_jacobians(
         z.hands_com_x_rate_rate__d_thoracic_lower = 0.05
             * z.hands_cos_rate_rate__d_pitch_pelvis
             + z.hands_x_rate_rate__d_thoracic_lower;
-        z.back_upper_penetration_rate__d_thoracic_upper = z
-            .back_upper_penetration__d_thorax_upper_cos
+        z.back_upper_penetration_rate__d_thoracic_upper = 0.04013181938745229
             * z.thorax_upper_cos_rate__d_pitch_pelvis
-            + z.back_upper_penetration__d_thorax_upper_sin
-                * z.thorax_upper_sin_rate__d_pitch_pelvis;
+            + 0.035908732540329356 * z.thorax_upper_sin_rate__d_pitch_pelvis;
         z.back_upper_elastic_force__d_thoracic_upper = z
             .back_upper_penetration__d_thoracic_upper
             * z.back_upper_elastic_force__d_back_upper_penetration;
@@ -10578,11 +10444,11 @@ pub fn force_jacobians(
             + 0.36 * z.shanks_sin_rate__d_pitch_pelvis;
         z.feet_z_rate__d_knee = 0.1 * z.shanks_sin_rate__d_pitch_pelvis
             - 0.36 * z.shanks_cos_rate__d_pitch_pelvis;
-        z.toeboard_penetration_rate__d_knee = z.toeboard_penetration__d_feet_cos
+        z.toeboard_penetration_rate__d_knee = 0.16445697784215668
             * z.feet_cos_rate__d_pitch_pelvis
-            + z.toeboard_penetration__d_feet_sin * z.feet_sin_rate__d_pitch_pelvis
-            + z.toeboard_penetration__d_feet_x * z.feet_x_rate__d_knee
-            + z.toeboard_penetration__d_feet_z * z.feet_z_rate__d_knee;
+            - 0.05876991100065058 * z.feet_sin_rate__d_pitch_pelvis
+            + 0.8395701571521511 * z.feet_x_rate__d_knee
+            - 0.5432512781572744 * z.feet_z_rate__d_knee;
         z.toeboard_elastic_force__d_knee = z.toeboard_penetration__d_knee
             * z.toeboard_elastic_force__d_toeboard_penetration;
         z.toeboard_force__d_knee = z.toeboard_force__d_toeboard_elastic_force
@@ -10595,9 +10461,9 @@ pub fn force_jacobians(
             + 0.36 * z.shanks_sin_rate_rate__d_pitch_pelvis;
         z.feet_com_x_rate_rate__d_knee = 0.05 * z.feet_cos_rate_rate__d_pitch_pelvis
             + 0.03 * z.feet_sin_rate_rate__d_pitch_pelvis + z.feet_x_rate_rate__d_knee;
-        z.toeboard_penetration_rate__d_ankle = z.toeboard_penetration__d_feet_cos
+        z.toeboard_penetration_rate__d_ankle = 0.16445697784215668
             * z.feet_cos_rate__d_pitch_pelvis
-            + z.toeboard_penetration__d_feet_sin * z.feet_sin_rate__d_pitch_pelvis;
+            - 0.05876991100065058 * z.feet_sin_rate__d_pitch_pelvis;
         z.toeboard_elastic_force__d_ankle = z.toeboard_penetration__d_ankle
             * z.toeboard_elastic_force__d_toeboard_penetration;
         z.toeboard_force__d_ankle = z.toeboard_force__d_toeboard_elastic_force
@@ -11149,26 +11015,19 @@ pub fn force_jacobians(
             + 0.12 * z.pelvis_sin;
         z.thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis = 0.05 * z.abdomen_cos
             + 0.15 * z.abdomen_sin + z.abdomen_x__d_pitch_pelvis__d_pitch_pelvis;
-        z.back_lower_penetration__d_pitch_pelvis__d_pitch_pelvis = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_lower_x__d_pitch_pelvis
-            - z.thorax_lower_cos * z.back_lower_penetration__d_thorax_lower_cos
-            - z.thorax_lower_sin * z.back_lower_penetration__d_thorax_lower_sin;
+        z.back_lower_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.04522951001948235
+            * z.thorax_lower_cos - 0.08033860481361091 * z.thorax_lower_sin
+            - 0.3423449100922144 * z.thorax_lower_x__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis;
         z.thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis = 0.045 * z.thorax_lower_cos
             + 0.14 * z.thorax_lower_sin
             + z.thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis;
-        z.back_upper_penetration__d_pitch_pelvis__d_pitch_pelvis = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_upper_x__d_pitch_pelvis
-            - z.thorax_upper_cos * z.back_upper_penetration__d_thorax_upper_cos
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_sin;
-        z.knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis = -z.thighs_cos
-            * z.knee_bolster_penetration__d_thighs_cos
-            - z.thighs_sin * z.knee_bolster_penetration__d_thighs_sin;
+        z.back_upper_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.04013181938745229
+            * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin
+            - 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis;
+        z.knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis = 0.09612889705739433
+            * z.thighs_sin - 0.45525732849733336 * z.thighs_cos;
         z.floor_heel_penetration__d_pitch_pelvis__d_pitch_pelvis = 0.02 * z.feet_sin
             - 0.04 * z.feet_cos - z.feet_x__d_pitch_pelvis;
         z.shanks_x__d_pitch_pelvis__d_pitch_pelvis = 0.06 * z.thighs_sin
@@ -11176,11 +11035,10 @@ pub fn force_jacobians(
         z.feet_x__d_pitch_pelvis__d_pitch_pelvis = z
             .shanks_x__d_pitch_pelvis__d_pitch_pelvis - 0.1 * z.shanks_cos
             - 0.36 * z.shanks_sin;
-        z.toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis = z
-            .toeboard_penetration__d_feet_x * z.feet_x__d_pitch_pelvis__d_pitch_pelvis
-            - z.feet_cos * z.toeboard_penetration__d_feet_cos
-            - z.feet_sin * z.toeboard_penetration__d_feet_sin
-            + z.toeboard_penetration__d_feet_z * z.feet_x__d_pitch_pelvis;
+        z.toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis = 0.05876991100065058
+            * z.feet_sin - 0.16445697784215668 * z.feet_cos
+            - 0.5432512781572744 * z.feet_x__d_pitch_pelvis
+            + 0.8395701571521511 * z.feet_x__d_pitch_pelvis__d_pitch_pelvis;
         z.sternum_x__d_pitch_pelvis__d_pitch_pelvis = z
             .thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
             - z.thorax_upper_cos * z.sternum_x__d_thorax_upper_cos
@@ -11285,20 +11143,16 @@ pub fn force_jacobians(
             - 0.03 * z.feet_sin;
         z.thorax_lower_x__d_pitch_pelvis__d_lumbar = 0.05 * z.abdomen_cos
             + 0.15 * z.abdomen_sin;
-        z.back_lower_penetration__d_pitch_pelvis__d_lumbar = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_lower_x__d_pitch_pelvis__d_lumbar
-            + z.back_lower_penetration__d_thorax_lower_z * z.thorax_lower_x__d_lumbar
-            - z.thorax_lower_cos * z.back_lower_penetration__d_thorax_lower_cos
-            - z.thorax_lower_sin * z.back_lower_penetration__d_thorax_lower_sin;
+        z.back_lower_penetration__d_pitch_pelvis__d_lumbar = -0.04522951001948235
+            * z.thorax_lower_cos - 0.08033860481361091 * z.thorax_lower_sin
+            - 0.3423449100922144 * z.thorax_lower_x__d_lumbar
+            - 0.9395743517859316 * z.thorax_lower_x__d_pitch_pelvis__d_lumbar;
         z.thorax_upper_x__d_pitch_pelvis__d_lumbar = 0.045 * z.thorax_lower_cos
             + 0.14 * z.thorax_lower_sin + z.thorax_lower_x__d_pitch_pelvis__d_lumbar;
-        z.back_upper_penetration__d_pitch_pelvis__d_lumbar = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_upper_x__d_pitch_pelvis__d_lumbar
-            + z.back_lower_penetration__d_thorax_lower_z * z.thorax_upper_x__d_lumbar
-            - z.thorax_upper_cos * z.back_upper_penetration__d_thorax_upper_cos
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_sin;
+        z.back_upper_penetration__d_pitch_pelvis__d_lumbar = -0.04013181938745229
+            * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin
+            - 0.3423449100922144 * z.thorax_upper_x__d_lumbar
+            - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis__d_lumbar;
         z.sternum_x__d_pitch_pelvis__d_lumbar = z
             .thorax_upper_x__d_pitch_pelvis__d_lumbar
             - z.thorax_upper_cos * z.sternum_x__d_thorax_upper_cos
@@ -11316,20 +11170,6 @@ pub fn force_jacobians(
         z.belt_segment2_dx__d_pitch_pelvis__d_lumbar = z
             .sternum_x__d_pitch_pelvis__d_lumbar + 0.045 * z.thorax_upper_cos
             - 0.11 * z.thorax_upper_sin - z.thorax_upper_x__d_pitch_pelvis__d_lumbar;
-    }
-    part0(&p, &q, &qd, &u, &mut z, df_dq, df_dqd, df_du);
-    #[inline(never)]
-    #[allow(unused_variables, clippy::too_many_arguments)]
-    fn part1(
-        p: &Parameters,
-        q: &Coordinates,
-        qd: &Coordinates,
-        u: &Inputs,
-        z: &mut Intermediates,
-        df_dq: &mut [f64; NQ * NQ],
-        df_dqd: &mut [f64; NQ * NQ],
-        df_du: &mut [f64; NQ * NU],
-    ) {
         z.belt_segment2_length__d_pitch_pelvis__d_lumbar = z
             .belt_segment2_dx__d_pitch_pelvis
             * z.belt_segment2_length__d_belt_segment2_dx__d_lumbar
@@ -11373,23 +11213,33 @@ pub fn force_jacobians(
         z.upper_arms_com_x__d_pitch_pelvis__d_lumbar = z
             .upper_arms_x__d_pitch_pelvis__d_lumbar - 0.05 * z.upper_arms_cos
             - 0.13 * z.upper_arms_sin;
+    }
+    part0(&p, &q, &qd, &u, &mut z, df_dq, df_dqd, df_du);
+    #[inline(never)]
+    #[allow(unused_variables, clippy::too_many_arguments)]
+    fn part1(
+        p: &Parameters,
+        q: &Coordinates,
+        qd: &Coordinates,
+        u: &Inputs,
+        z: &mut Intermediates,
+        df_dq: &mut [f64; NQ * NQ],
+        df_dqd: &mut [f64; NQ * NQ],
+        df_du: &mut [f64; NQ * NU],
+    ) {
         z.forearms_com_x__d_pitch_pelvis__d_lumbar = z
             .forearms_x__d_pitch_pelvis__d_lumbar - 0.12 * z.forearms_cos
             - 0.02 * z.forearms_sin;
         z.hands_com_x__d_pitch_pelvis__d_lumbar = z.hands_x__d_pitch_pelvis__d_lumbar
             - 0.05 * z.hands_cos;
-        z.back_lower_penetration__d_pitch_pelvis__d_thoracic_lower = -z.thorax_lower_cos
-            * z.back_lower_penetration__d_thorax_lower_cos
-            - z.thorax_lower_sin * z.back_lower_penetration__d_thorax_lower_sin;
+        z.back_lower_penetration__d_pitch_pelvis__d_thoracic_lower = -0.04522951001948235
+            * z.thorax_lower_cos - 0.08033860481361091 * z.thorax_lower_sin;
         z.thorax_upper_x__d_pitch_pelvis__d_thoracic_lower = 0.045 * z.thorax_lower_cos
             + 0.14 * z.thorax_lower_sin;
-        z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower = z
-            .back_lower_penetration__d_thorax_lower_x
-            * z.thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
-            + z.back_lower_penetration__d_thorax_lower_z
-                * z.thorax_upper_x__d_thoracic_lower
-            - z.thorax_upper_cos * z.back_upper_penetration__d_thorax_upper_cos
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_sin;
+        z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower = -0.04013181938745229
+            * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
+            - 0.3423449100922144 * z.thorax_upper_x__d_thoracic_lower;
         z.sternum_x__d_pitch_pelvis__d_thoracic_lower = z
             .thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
             - z.thorax_upper_cos * z.sternum_x__d_thorax_upper_cos
@@ -11462,9 +11312,8 @@ pub fn force_jacobians(
             - 0.02 * z.forearms_sin;
         z.hands_com_x__d_pitch_pelvis__d_thoracic_lower = z
             .hands_x__d_pitch_pelvis__d_thoracic_lower - 0.05 * z.hands_cos;
-        z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper = -z.thorax_upper_cos
-            * z.back_upper_penetration__d_thorax_upper_cos
-            - z.thorax_upper_sin * z.back_upper_penetration__d_thorax_upper_sin;
+        z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper = -0.04013181938745229
+            * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin;
         z.sternum_x__d_pitch_pelvis__d_thoracic_upper = -z.thorax_upper_cos
             * z.sternum_x__d_thorax_upper_cos - 0.06 * z.thorax_upper_sin;
         z.belt_segment1_dx__d_pitch_pelvis__d_thoracic_upper = 0.11 * z.thorax_upper_sin
@@ -11572,20 +11421,17 @@ pub fn force_jacobians(
         z.floor_heel_penetration__d_pitch_pelvis__d_knee = 0.02 * z.feet_sin
             - 0.04 * z.feet_cos - z.feet_x__d_knee;
         z.feet_x__d_pitch_pelvis__d_knee = -0.1 * z.shanks_cos - 0.36 * z.shanks_sin;
-        z.toeboard_penetration__d_pitch_pelvis__d_knee = z.toeboard_penetration__d_feet_x
-            * z.feet_x__d_pitch_pelvis__d_knee
-            - z.feet_cos * z.toeboard_penetration__d_feet_cos
-            - z.feet_sin * z.toeboard_penetration__d_feet_sin
-            + z.toeboard_penetration__d_feet_z * z.feet_x__d_knee;
+        z.toeboard_penetration__d_pitch_pelvis__d_knee = 0.05876991100065058 * z.feet_sin
+            - 0.16445697784215668 * z.feet_cos - 0.5432512781572744 * z.feet_x__d_knee
+            + 0.8395701571521511 * z.feet_x__d_pitch_pelvis__d_knee;
         z.shanks_com_x__d_pitch_pelvis__d_knee = -0.06 * z.shanks_cos
             - 0.2 * z.shanks_sin;
         z.feet_com_x__d_pitch_pelvis__d_knee = z.feet_x__d_pitch_pelvis__d_knee
             - 0.05 * z.feet_cos - 0.03 * z.feet_sin;
         z.floor_heel_penetration__d_pitch_pelvis__d_ankle = 0.02 * z.feet_sin
             - 0.04 * z.feet_cos;
-        z.toeboard_penetration__d_pitch_pelvis__d_ankle = -z.feet_cos
-            * z.toeboard_penetration__d_feet_cos
-            - z.feet_sin * z.toeboard_penetration__d_feet_sin;
+        z.toeboard_penetration__d_pitch_pelvis__d_ankle = 0.05876991100065058
+            * z.feet_sin - 0.16445697784215668 * z.feet_cos;
         z.feet_com_x__d_pitch_pelvis__d_ankle = -0.05 * z.feet_cos - 0.03 * z.feet_sin;
         z.belt_segment3_length__d_lumbar__d_x_pelvis = z.sternum_x__d_lumbar
             * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
@@ -12300,25 +12146,25 @@ pub fn force_jacobians(
         z.belt_buckle_friction__d_slip_dring = -z
             .belt_span1_tension__d_belt_span1_stretch
             * z.belt_buckle_friction__d_belt_span1_tension;
-        z.back_lower_force__d_x_pelvis_dot = z.back_lower_penetration__d_thorax_lower_x
+        z.back_lower_force__d_x_pelvis_dot = -0.9395743517859316
             * z.back_lower_force__d_back_lower_penetration_rate;
-        z.back_upper_force__d_x_pelvis_dot = z.back_lower_penetration__d_thorax_lower_x
+        z.back_upper_force__d_x_pelvis_dot = -0.9395743517859316
             * z.back_upper_force__d_back_upper_penetration_rate;
-        z.knee_bolster_force__d_x_pelvis_dot = z.knee_bolster_penetration__d_x_pelvis
+        z.knee_bolster_force__d_x_pelvis_dot = 0.9983713344239766
             * z.knee_bolster_force__d_knee_bolster_penetration_rate;
-        z.toeboard_force__d_x_pelvis_dot = z.toeboard_penetration__d_feet_x
+        z.toeboard_force__d_x_pelvis_dot = 0.8395701571521511
             * z.toeboard_force__d_toeboard_penetration_rate;
         z.belt_span1_tension__d_x_pelvis_dot = z.belt_span1_stretch__d_x_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
         z.belt_span2_tension__d_x_pelvis_dot = z.belt_span2_stretch__d_x_pelvis
             * z.belt_span2_tension__d_belt_span2_stretch_rate;
-        z.back_lower_force__d_z_pelvis_dot = z.back_lower_penetration__d_thorax_lower_z
+        z.back_lower_force__d_z_pelvis_dot = -0.3423449100922144
             * z.back_lower_force__d_back_lower_penetration_rate;
-        z.back_upper_force__d_z_pelvis_dot = z.back_lower_penetration__d_thorax_lower_z
+        z.back_upper_force__d_z_pelvis_dot = -0.3423449100922144
             * z.back_upper_force__d_back_upper_penetration_rate;
-        z.knee_bolster_force__d_z_pelvis_dot = z.knee_bolster_penetration__d_z_pelvis
+        z.knee_bolster_force__d_z_pelvis_dot = -0.05704979053851295
             * z.knee_bolster_force__d_knee_bolster_penetration_rate;
-        z.toeboard_force__d_z_pelvis_dot = z.toeboard_penetration__d_feet_z
+        z.toeboard_force__d_z_pelvis_dot = -0.5432512781572744
             * z.toeboard_force__d_toeboard_penetration_rate;
         z.belt_span1_tension__d_z_pelvis_dot = z.belt_span1_stretch__d_z_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
@@ -13078,32 +12924,31 @@ pub fn force_jacobians(
                         / ((0.0001 + qd.slip_buckle * qd.slip_buckle)
                             * sqrt(0.0001 + qd.slip_buckle * qd.slip_buckle)));
         // d f[x_pelvis] / d x_pelvis
-        df_dq[0] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_x_pelvis - z.back_upper_force__d_x_pelvis)
+        df_dq[0] = 0.9395743517859316 * z.back_lower_force__d_x_pelvis
+            + 0.9395743517859316 * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_x_pelvis
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_x_pelvis
             - z.belt_span2_tension * z.belt_span2_stretch__d_x_pelvis__d_x_pelvis
-            - z.knee_bolster_penetration__d_x_pelvis * z.knee_bolster_force__d_x_pelvis
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_x_pelvis;
+            - 0.9983713344239766 * z.knee_bolster_force__d_x_pelvis
+            - 0.8395701571521511 * z.toeboard_force__d_x_pelvis;
         // d f[x_pelvis] / d z_pelvis
-        df_dq[1] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_z_pelvis - z.back_upper_force__d_z_pelvis)
+        df_dq[1] = 0.9395743517859316 * z.back_lower_force__d_z_pelvis
+            + 0.9395743517859316 * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_z_pelvis
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_z_pelvis
             - z.belt_span2_tension * z.belt_span2_stretch__d_x_pelvis__d_z_pelvis
-            - z.knee_bolster_penetration__d_x_pelvis * z.knee_bolster_force__d_z_pelvis
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_z_pelvis;
+            - 0.9983713344239766 * z.knee_bolster_force__d_z_pelvis
+            - 0.8395701571521511 * z.toeboard_force__d_z_pelvis;
         // d f[x_pelvis] / d pitch_pelvis
-        df_dq[2] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_pitch_pelvis - z.back_upper_force__d_pitch_pelvis)
+        df_dq[2] = 0.9395743517859316 * z.back_lower_force__d_pitch_pelvis
+            + 0.9395743517859316 * z.back_upper_force__d_pitch_pelvis
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_pitch_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_pitch_pelvis
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_pitch_pelvis
             - z.belt_span2_tension * z.belt_span2_stretch__d_x_pelvis__d_pitch_pelvis
-            - z.knee_bolster_penetration__d_x_pelvis
-                * z.knee_bolster_force__d_pitch_pelvis
+            - 0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis
             - p.m_forearms * z.forearms_com_x_rate_rate__d_pitch_pelvis
             - p.m_hands * z.hands_com_x_rate_rate__d_pitch_pelvis
@@ -13117,10 +12962,10 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_pitch_pelvis
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_pitch_pelvis
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_pitch_pelvis
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_pitch_pelvis;
+            - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis;
         // d f[x_pelvis] / d lumbar
-        df_dq[3] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_lumbar - z.back_upper_force__d_lumbar)
+        df_dq[3] = 0.9395743517859316 * z.back_lower_force__d_lumbar
+            + 0.9395743517859316 * z.back_upper_force__d_lumbar
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_lumbar
             - p.m_forearms * z.forearms_com_x_rate_rate__d_lumbar
@@ -13133,9 +12978,8 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_lumbar
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_lumbar;
         // d f[x_pelvis] / d thoracic_lower
-        df_dq[4] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_thoracic_lower
-                - z.back_upper_force__d_thoracic_lower)
+        df_dq[4] = 0.9395743517859316 * z.back_lower_force__d_thoracic_lower
+            + 0.9395743517859316 * z.back_upper_force__d_thoracic_lower
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_thoracic_lower
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_lower
@@ -13147,8 +12991,7 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_thoracic_lower
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_lower;
         // d f[x_pelvis] / d thoracic_upper
-        df_dq[5] = -z.back_lower_penetration__d_thorax_lower_x
-            * z.back_upper_force__d_thoracic_upper
+        df_dq[5] = 0.9395743517859316 * z.back_upper_force__d_thoracic_upper
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_thoracic_upper
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_upper
@@ -13178,19 +13021,18 @@ pub fn force_jacobians(
         // d f[x_pelvis] / d wrist
         df_dq[11] = -0.05 * p.m_hands * z.hands_cos_rate_rate__d_pitch_pelvis;
         // d f[x_pelvis] / d hip
-        df_dq[12] = -z.knee_bolster_penetration__d_x_pelvis
-            * z.knee_bolster_force__d_pitch_pelvis
+        df_dq[12] = -0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis
             - p.m_shanks * z.shanks_com_x_rate_rate__d_pitch_pelvis
             - p.m_thighs * z.thighs_com_x_rate_rate__d_pitch_pelvis
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_pitch_pelvis;
+            - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis;
         // d f[x_pelvis] / d knee
         df_dq[13] = -p.m_feet * z.feet_com_x_rate_rate__d_knee
             - p.m_shanks * z.shanks_com_x_rate_rate__d_knee
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_knee;
+            - 0.8395701571521511 * z.toeboard_force__d_knee;
         // d f[x_pelvis] / d ankle
         df_dq[14] = -p.m_feet * z.feet_com_x_rate_rate__d_ankle
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_ankle;
+            - 0.8395701571521511 * z.toeboard_force__d_ankle;
         // d f[x_pelvis] / d slip_dring
         df_dq[16] = z.belt_span1_stretch__d_x_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch;
@@ -13200,35 +13042,34 @@ pub fn force_jacobians(
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch;
         // d f[z_pelvis] / d x_pelvis
-        df_dq[18] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_x_pelvis - z.back_upper_force__d_x_pelvis)
+        df_dq[18] = 0.3423449100922144 * z.back_lower_force__d_x_pelvis
+            + 0.3423449100922144 * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_z_pelvis
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_x_pelvis
             - z.belt_span2_tension * z.belt_span2_stretch__d_x_pelvis__d_z_pelvis
-            - z.knee_bolster_penetration__d_z_pelvis * z.knee_bolster_force__d_x_pelvis
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_x_pelvis;
+            + 0.05704979053851295 * z.knee_bolster_force__d_x_pelvis
+            + 0.5432512781572744 * z.toeboard_force__d_x_pelvis;
         // d f[z_pelvis] / d z_pelvis
-        df_dq[19] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_z_pelvis - z.back_upper_force__d_z_pelvis)
-            + z.floor_heel_force__d_z_pelvis
+        df_dq[19] = 0.3423449100922144 * z.back_lower_force__d_z_pelvis
+            + 0.3423449100922144 * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_z_pelvis
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_z_pelvis
             - z.belt_span2_tension * z.belt_span2_stretch__d_z_pelvis__d_z_pelvis
-            - z.knee_bolster_penetration__d_z_pelvis * z.knee_bolster_force__d_z_pelvis
+            + z.floor_heel_force__d_z_pelvis
+            + 0.05704979053851295 * z.knee_bolster_force__d_z_pelvis
             + z.seat_pelvis_force__d_z_pelvis + z.seat_thighs_force__d_z_pelvis
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_z_pelvis;
+            + 0.5432512781572744 * z.toeboard_force__d_z_pelvis;
         // d f[z_pelvis] / d pitch_pelvis
-        df_dq[20] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_pitch_pelvis - z.back_upper_force__d_pitch_pelvis)
-            + z.floor_heel_force__d_pitch_pelvis
+        df_dq[20] = 0.3423449100922144 * z.back_lower_force__d_pitch_pelvis
+            + 0.3423449100922144 * z.back_upper_force__d_pitch_pelvis
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_pitch_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_pitch_pelvis
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_pitch_pelvis
             - z.belt_span2_tension * z.belt_span2_stretch__d_z_pelvis__d_pitch_pelvis
-            - z.knee_bolster_penetration__d_z_pelvis
-                * z.knee_bolster_force__d_pitch_pelvis
+            + z.floor_heel_force__d_pitch_pelvis
+            + 0.05704979053851295 * z.knee_bolster_force__d_pitch_pelvis
             - p.m_feet * z.feet_com_z_rate_rate__d_pitch_pelvis
             - p.m_forearms * z.forearms_com_z_rate_rate__d_pitch_pelvis
             - p.m_hands * z.hands_com_z_rate_rate__d_pitch_pelvis
@@ -13243,10 +13084,10 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_pitch_pelvis
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_pitch_pelvis
             + z.seat_pelvis_force__d_pitch_pelvis + z.seat_thighs_force__d_pitch_pelvis
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_pitch_pelvis;
+            + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis;
         // d f[z_pelvis] / d lumbar
-        df_dq[21] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_lumbar - z.back_upper_force__d_lumbar)
+        df_dq[21] = 0.3423449100922144 * z.back_lower_force__d_lumbar
+            + 0.3423449100922144 * z.back_upper_force__d_lumbar
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_lumbar
             - p.m_forearms * z.forearms_com_z_rate_rate__d_lumbar
@@ -13259,9 +13100,8 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_lumbar
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_lumbar;
         // d f[z_pelvis] / d thoracic_lower
-        df_dq[22] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_thoracic_lower
-                - z.back_upper_force__d_thoracic_lower)
+        df_dq[22] = 0.3423449100922144 * z.back_lower_force__d_thoracic_lower
+            + 0.3423449100922144 * z.back_upper_force__d_thoracic_lower
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_thoracic_lower
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_lower
@@ -13273,8 +13113,7 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_thoracic_lower
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_lower;
         // d f[z_pelvis] / d thoracic_upper
-        df_dq[23] = -z.back_lower_penetration__d_thorax_lower_z
-            * z.back_upper_force__d_thoracic_upper
+        df_dq[23] = 0.3423449100922144 * z.back_upper_force__d_thoracic_upper
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_thoracic_upper
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_upper
@@ -13305,22 +13144,21 @@ pub fn force_jacobians(
         df_dq[29] = -0.05 * p.m_hands * z.hands_sin_rate_rate__d_pitch_pelvis;
         // d f[z_pelvis] / d hip
         df_dq[30] = z.floor_heel_force__d_pitch_pelvis
-            - z.knee_bolster_penetration__d_z_pelvis
-                * z.knee_bolster_force__d_pitch_pelvis
+            + 0.05704979053851295 * z.knee_bolster_force__d_pitch_pelvis
             - p.m_feet * z.feet_com_z_rate_rate__d_pitch_pelvis
             - p.m_shanks * z.shanks_com_z_rate_rate__d_pitch_pelvis
             - p.m_thighs * z.thighs_com_z_rate_rate__d_pitch_pelvis
             + z.seat_thighs_force__d_pitch_pelvis
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_pitch_pelvis;
+            + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis;
         // d f[z_pelvis] / d knee
         df_dq[31] = z.floor_heel_force__d_knee
             - p.m_feet * z.feet_com_z_rate_rate__d_knee
             - p.m_shanks * z.shanks_com_z_rate_rate__d_knee
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_knee;
+            + 0.5432512781572744 * z.toeboard_force__d_knee;
         // d f[z_pelvis] / d ankle
         df_dq[32] = z.floor_heel_force__d_ankle
             - p.m_feet * z.feet_com_z_rate_rate__d_ankle
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_ankle;
+            + 0.5432512781572744 * z.toeboard_force__d_ankle;
         // d f[z_pelvis] / d slip_dring
         df_dq[34] = z.belt_span1_stretch__d_z_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch;
@@ -16287,29 +16125,25 @@ pub fn force_jacobians(
             - z.belt_span1_tension__d_belt_span1_stretch
             - z.belt_span2_tension__d_belt_span2_stretch;
         // d f[x_pelvis] / d x_pelvis_dot
-        df_dqd[0] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_x_pelvis_dot - z.back_upper_force__d_x_pelvis_dot)
+        df_dqd[0] = 0.9395743517859316 * z.back_lower_force__d_x_pelvis_dot
+            + 0.9395743517859316 * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_x_pelvis_dot
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_x_pelvis_dot
-            - z.knee_bolster_penetration__d_x_pelvis
-                * z.knee_bolster_force__d_x_pelvis_dot
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_x_pelvis_dot;
+            - 0.9983713344239766 * z.knee_bolster_force__d_x_pelvis_dot
+            - 0.8395701571521511 * z.toeboard_force__d_x_pelvis_dot;
         // d f[x_pelvis] / d z_pelvis_dot
-        df_dqd[1] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_z_pelvis_dot - z.back_upper_force__d_z_pelvis_dot)
+        df_dqd[1] = 0.9395743517859316 * z.back_lower_force__d_z_pelvis_dot
+            + 0.9395743517859316 * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_z_pelvis_dot
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_z_pelvis_dot
-            - z.knee_bolster_penetration__d_x_pelvis
-                * z.knee_bolster_force__d_z_pelvis_dot
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_z_pelvis_dot;
+            - 0.9983713344239766 * z.knee_bolster_force__d_z_pelvis_dot
+            - 0.8395701571521511 * z.toeboard_force__d_z_pelvis_dot;
         // d f[x_pelvis] / d pitch_pelvis_dot
-        df_dqd[2] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_pitch_pelvis_dot
-                - z.back_upper_force__d_pitch_pelvis_dot)
+        df_dqd[2] = 0.9395743517859316 * z.back_lower_force__d_pitch_pelvis_dot
+            + 0.9395743517859316 * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_pitch_pelvis_dot
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_pitch_pelvis_dot
-            - z.knee_bolster_penetration__d_x_pelvis
-                * z.knee_bolster_force__d_pitch_pelvis_dot
+            - 0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis_dot
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_forearms * z.forearms_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_hands * z.hands_com_x_rate_rate__d_pitch_pelvis_dot
@@ -16323,10 +16157,10 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_pitch_pelvis_dot
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_pitch_pelvis_dot;
+            - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis_dot;
         // d f[x_pelvis] / d lumbar_dot
-        df_dqd[3] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_lumbar_dot - z.back_upper_force__d_lumbar_dot)
+        df_dqd[3] = 0.9395743517859316 * z.back_lower_force__d_lumbar_dot
+            + 0.9395743517859316 * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_lumbar_dot
             - p.m_forearms * z.forearms_com_x_rate_rate__d_lumbar_dot
             - p.m_hands * z.hands_com_x_rate_rate__d_lumbar_dot
@@ -16338,9 +16172,8 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_lumbar_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_lumbar_dot;
         // d f[x_pelvis] / d thoracic_lower_dot
-        df_dqd[4] = z.back_lower_penetration__d_thorax_lower_x
-            * (-z.back_lower_force__d_thoracic_lower_dot
-                - z.back_upper_force__d_thoracic_lower_dot)
+        df_dqd[4] = 0.9395743517859316 * z.back_lower_force__d_thoracic_lower_dot
+            + 0.9395743517859316 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_thoracic_lower_dot
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
@@ -16352,8 +16185,7 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_thoracic_lower_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot;
         // d f[x_pelvis] / d thoracic_upper_dot
-        df_dqd[5] = -z.back_lower_penetration__d_thorax_lower_x
-            * z.back_upper_force__d_thoracic_upper_dot
+        df_dqd[5] = 0.9395743517859316 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_thoracic_upper_dot
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
@@ -16382,19 +16214,18 @@ pub fn force_jacobians(
         // d f[x_pelvis] / d wrist_dot
         df_dqd[11] = -0.05 * p.m_hands * z.hands_cos_rate_rate__d_pitch_pelvis_dot;
         // d f[x_pelvis] / d hip_dot
-        df_dqd[12] = -z.knee_bolster_penetration__d_x_pelvis
-            * z.knee_bolster_force__d_pitch_pelvis_dot
+        df_dqd[12] = -0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis_dot
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_shanks * z.shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_thighs * z.thighs_com_x_rate_rate__d_pitch_pelvis_dot
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_pitch_pelvis_dot;
+            - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis_dot;
         // d f[x_pelvis] / d knee_dot
         df_dqd[13] = -p.m_feet * z.feet_com_x_rate_rate__d_knee_dot
             - p.m_shanks * z.shanks_com_x_rate_rate__d_knee_dot
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_knee_dot;
+            - 0.8395701571521511 * z.toeboard_force__d_knee_dot;
         // d f[x_pelvis] / d ankle_dot
         df_dqd[14] = -p.m_feet * z.feet_com_x_rate_rate__d_ankle_dot
-            - z.toeboard_penetration__d_feet_x * z.toeboard_force__d_ankle_dot;
+            - 0.8395701571521511 * z.toeboard_force__d_ankle_dot;
         // d f[x_pelvis] / d slip_dring_dot
         df_dqd[16] = z.belt_span1_stretch__d_x_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
@@ -16404,33 +16235,29 @@ pub fn force_jacobians(
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch_rate;
         // d f[z_pelvis] / d x_pelvis_dot
-        df_dqd[18] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_x_pelvis_dot - z.back_upper_force__d_x_pelvis_dot)
+        df_dqd[18] = 0.3423449100922144 * z.back_lower_force__d_x_pelvis_dot
+            + 0.3423449100922144 * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_x_pelvis_dot
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_x_pelvis_dot
-            - z.knee_bolster_penetration__d_z_pelvis
-                * z.knee_bolster_force__d_x_pelvis_dot
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_x_pelvis_dot;
+            + 0.05704979053851295 * z.knee_bolster_force__d_x_pelvis_dot
+            + 0.5432512781572744 * z.toeboard_force__d_x_pelvis_dot;
         // d f[z_pelvis] / d z_pelvis_dot
-        df_dqd[19] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_z_pelvis_dot - z.back_upper_force__d_z_pelvis_dot)
+        df_dqd[19] = 0.3423449100922144 * z.back_lower_force__d_z_pelvis_dot
+            + 0.3423449100922144 * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_z_pelvis_dot
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_z_pelvis_dot
             - z.floor_heel_force__d_floor_heel_penetration_rate
-            - z.knee_bolster_penetration__d_z_pelvis
-                * z.knee_bolster_force__d_z_pelvis_dot
+            + 0.05704979053851295 * z.knee_bolster_force__d_z_pelvis_dot
             - z.seat_pelvis_force__d_seat_pelvis_penetration_rate
             - z.seat_thighs_force__d_seat_thighs_penetration_rate
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_z_pelvis_dot;
+            + 0.5432512781572744 * z.toeboard_force__d_z_pelvis_dot;
         // d f[z_pelvis] / d pitch_pelvis_dot
-        df_dqd[20] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_pitch_pelvis_dot
-                - z.back_upper_force__d_pitch_pelvis_dot)
-            + z.floor_heel_force__d_pitch_pelvis_dot
+        df_dqd[20] = 0.3423449100922144 * z.back_lower_force__d_pitch_pelvis_dot
+            + 0.3423449100922144 * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_pitch_pelvis_dot
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_pitch_pelvis_dot
-            - z.knee_bolster_penetration__d_z_pelvis
-                * z.knee_bolster_force__d_pitch_pelvis_dot
+            + z.floor_heel_force__d_pitch_pelvis_dot
+            + 0.05704979053851295 * z.knee_bolster_force__d_pitch_pelvis_dot
             - p.m_feet * z.feet_com_z_rate_rate__d_pitch_pelvis_dot
             - p.m_forearms * z.forearms_com_z_rate_rate__d_pitch_pelvis_dot
             - p.m_hands * z.hands_com_z_rate_rate__d_pitch_pelvis_dot
@@ -16446,10 +16273,10 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_pitch_pelvis_dot
             + z.seat_pelvis_force__d_pitch_pelvis_dot
             + z.seat_thighs_force__d_pitch_pelvis_dot
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_pitch_pelvis_dot;
+            + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis_dot;
         // d f[z_pelvis] / d lumbar_dot
-        df_dqd[21] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_lumbar_dot - z.back_upper_force__d_lumbar_dot)
+        df_dqd[21] = 0.3423449100922144 * z.back_lower_force__d_lumbar_dot
+            + 0.3423449100922144 * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_lumbar_dot
             - p.m_forearms * z.forearms_com_z_rate_rate__d_lumbar_dot
             - p.m_hands * z.hands_com_z_rate_rate__d_lumbar_dot
@@ -16461,9 +16288,8 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_lumbar_dot
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_lumbar_dot;
         // d f[z_pelvis] / d thoracic_lower_dot
-        df_dqd[22] = z.back_lower_penetration__d_thorax_lower_z
-            * (-z.back_lower_force__d_thoracic_lower_dot
-                - z.back_upper_force__d_thoracic_lower_dot)
+        df_dqd[22] = 0.3423449100922144 * z.back_lower_force__d_thoracic_lower_dot
+            + 0.3423449100922144 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_thoracic_lower_dot
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_lower_dot
@@ -16475,8 +16301,7 @@ pub fn force_jacobians(
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_thoracic_lower_dot
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot;
         // d f[z_pelvis] / d thoracic_upper_dot
-        df_dqd[23] = -z.back_lower_penetration__d_thorax_lower_z
-            * z.back_upper_force__d_thoracic_upper_dot
+        df_dqd[23] = 0.3423449100922144 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_thoracic_upper_dot
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_upper_dot
@@ -16506,22 +16331,21 @@ pub fn force_jacobians(
         df_dqd[29] = -0.05 * p.m_hands * z.hands_sin_rate_rate__d_pitch_pelvis_dot;
         // d f[z_pelvis] / d hip_dot
         df_dqd[30] = z.floor_heel_force__d_pitch_pelvis_dot
-            - z.knee_bolster_penetration__d_z_pelvis
-                * z.knee_bolster_force__d_pitch_pelvis_dot
+            + 0.05704979053851295 * z.knee_bolster_force__d_pitch_pelvis_dot
             - p.m_feet * z.feet_com_z_rate_rate__d_pitch_pelvis_dot
             - p.m_shanks * z.shanks_com_z_rate_rate__d_pitch_pelvis_dot
             - p.m_thighs * z.thighs_com_z_rate_rate__d_pitch_pelvis_dot
             + z.seat_thighs_force__d_pitch_pelvis_dot
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_pitch_pelvis_dot;
+            + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis_dot;
         // d f[z_pelvis] / d knee_dot
         df_dqd[31] = z.floor_heel_force__d_knee_dot
             - p.m_feet * z.feet_com_z_rate_rate__d_knee_dot
             - p.m_shanks * z.shanks_com_z_rate_rate__d_knee_dot
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_knee_dot;
+            + 0.5432512781572744 * z.toeboard_force__d_knee_dot;
         // d f[z_pelvis] / d ankle_dot
         df_dqd[32] = z.floor_heel_force__d_ankle_dot
             - p.m_feet * z.feet_com_z_rate_rate__d_ankle_dot
-            - z.toeboard_penetration__d_feet_z * z.toeboard_force__d_ankle_dot;
+            + 0.5432512781572744 * z.toeboard_force__d_ankle_dot;
         // d f[z_pelvis] / d slip_dring_dot
         df_dqd[34] = z.belt_span1_stretch__d_z_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
@@ -21233,15 +21057,10 @@ pub fn outputs(
     let back_lower_penetration = 0.04522951001948235 * thorax_lower_cos
         - 0.06832374557526688 + 0.08033860481361091 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x - 0.3423449100922144 * thorax_lower_z;
-    let back_lower_penetration__d_thorax_lower_cos = 0.04522951001948235;
-    let back_lower_penetration__d_thorax_lower_sin = 0.08033860481361091;
-    let back_lower_penetration__d_thorax_lower_x = -0.9395743517859316;
-    let back_lower_penetration__d_thorax_lower_z = -0.3423449100922144;
-    let back_lower_penetration_rate = thorax_lower_cos_rate
-        * back_lower_penetration__d_thorax_lower_cos
-        + thorax_lower_sin_rate * back_lower_penetration__d_thorax_lower_sin
-        + thorax_lower_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_lower_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_lower_penetration_rate = 0.04522951001948235 * thorax_lower_cos_rate
+        + 0.08033860481361091 * thorax_lower_sin_rate
+        - 0.9395743517859316 * thorax_lower_x_rate
+        - 0.3423449100922144 * thorax_lower_z_rate;
     let back_lower_elastic_force = p.f_back_lower
         * (40000.0 * max0(back_lower_penetration)
             + 67500.0 * max0(back_lower_penetration - 0.04)
@@ -21271,13 +21090,10 @@ pub fn outputs(
     let back_upper_penetration = 0.04013181938745229 * thorax_upper_cos
         - 0.06832374557526688 + 0.035908732540329356 * thorax_upper_sin
         - 0.9395743517859316 * thorax_upper_x - 0.3423449100922144 * thorax_upper_z;
-    let back_upper_penetration__d_thorax_upper_cos = 0.04013181938745229;
-    let back_upper_penetration__d_thorax_upper_sin = 0.035908732540329356;
-    let back_upper_penetration_rate = thorax_upper_cos_rate
-        * back_upper_penetration__d_thorax_upper_cos
-        + thorax_upper_sin_rate * back_upper_penetration__d_thorax_upper_sin
-        + thorax_upper_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_upper_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_upper_penetration_rate = 0.04013181938745229 * thorax_upper_cos_rate
+        + 0.035908732540329356 * thorax_upper_sin_rate
+        - 0.9395743517859316 * thorax_upper_x_rate
+        - 0.3423449100922144 * thorax_upper_z_rate;
     let back_upper_elastic_force = p.f_back_upper
         * (40000.0 * max0(back_upper_penetration)
             + 67500.0 * max0(back_upper_penetration - 0.04)
@@ -21311,12 +21127,9 @@ pub fn outputs(
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_elastic_force = p.f_knee_bolster
         * (150000.0 * max0(knee_bolster_penetration)
             + 75000.0 * max0(knee_bolster_penetration - 0.01)
@@ -21358,14 +21171,9 @@ pub fn outputs(
     let toeboard_penetration = 0.16445697784215668 * feet_cos - 0.770925998849313
         - 0.05876991100065058 * feet_sin + 0.8395701571521511 * feet_x
         - 0.5432512781572744 * feet_z;
-    let toeboard_penetration__d_feet_cos = 0.16445697784215668;
-    let toeboard_penetration__d_feet_sin = -0.05876991100065058;
-    let toeboard_penetration__d_feet_x = 0.8395701571521511;
-    let toeboard_penetration__d_feet_z = -0.5432512781572744;
-    let toeboard_penetration_rate = feet_cos_rate * toeboard_penetration__d_feet_cos
-        + feet_sin_rate * toeboard_penetration__d_feet_sin
-        + feet_x_rate * toeboard_penetration__d_feet_x
-        + feet_z_rate * toeboard_penetration__d_feet_z;
+    let toeboard_penetration_rate = 0.16445697784215668 * feet_cos_rate
+        - 0.05876991100065058 * feet_sin_rate + 0.8395701571521511 * feet_x_rate
+        - 0.5432512781572744 * feet_z_rate;
     let toeboard_elastic_force = p.f_toe
         * (200000.0 * max0(toeboard_penetration)
             + (400000.0 / 3.0) * max0(toeboard_penetration - 0.02)
@@ -21807,15 +21615,10 @@ pub fn output_jacobians(
     let back_lower_penetration = 0.04522951001948235 * thorax_lower_cos
         - 0.06832374557526688 + 0.08033860481361091 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x - 0.3423449100922144 * thorax_lower_z;
-    let back_lower_penetration__d_thorax_lower_cos = 0.04522951001948235;
-    let back_lower_penetration__d_thorax_lower_sin = 0.08033860481361091;
-    let back_lower_penetration__d_thorax_lower_x = -0.9395743517859316;
-    let back_lower_penetration__d_thorax_lower_z = -0.3423449100922144;
-    let back_lower_penetration_rate = thorax_lower_cos_rate
-        * back_lower_penetration__d_thorax_lower_cos
-        + thorax_lower_sin_rate * back_lower_penetration__d_thorax_lower_sin
-        + thorax_lower_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_lower_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_lower_penetration_rate = 0.04522951001948235 * thorax_lower_cos_rate
+        + 0.08033860481361091 * thorax_lower_sin_rate
+        - 0.9395743517859316 * thorax_lower_x_rate
+        - 0.3423449100922144 * thorax_lower_z_rate;
     let back_lower_elastic_force = p.f_back_lower
         * (40000.0 * max0(back_lower_penetration)
             + 67500.0 * max0(back_lower_penetration - 0.04)
@@ -21826,34 +21629,28 @@ pub fn output_jacobians(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_lower_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
-    let back_lower_penetration__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_x
-        * thorax_lower_x__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z__d_pitch_pelvis
-        + thorax_lower_cos * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
+    let back_lower_penetration__d_pitch_pelvis = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin
+        - 0.9395743517859316 * thorax_lower_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_lower_z__d_pitch_pelvis;
     let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
     let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    let back_lower_penetration__d_lumbar = back_lower_penetration__d_thorax_lower_x
-        * thorax_lower_x__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z__d_lumbar
-        + thorax_lower_cos * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
-    let back_lower_penetration__d_thoracic_lower = thorax_lower_cos
-        * back_lower_penetration__d_thorax_lower_sin
-        - thorax_lower_sin * back_lower_penetration__d_thorax_lower_cos;
+    let back_lower_penetration__d_lumbar = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin
+        - 0.9395743517859316 * thorax_lower_x__d_lumbar
+        - 0.3423449100922144 * thorax_lower_z__d_lumbar;
+    let back_lower_penetration__d_thoracic_lower = 0.08033860481361091 * thorax_lower_cos
+        - 0.04522951001948235 * thorax_lower_sin;
     let back_upper_along = 0.776548206279245 - 0.035908732540329356 * thorax_upper_cos
         + 0.04013181938745229 * thorax_upper_sin + 0.3423449100922144 * thorax_upper_x
         - 0.9395743517859316 * thorax_upper_z;
     let back_upper_penetration = 0.04013181938745229 * thorax_upper_cos
         - 0.06832374557526688 + 0.035908732540329356 * thorax_upper_sin
         - 0.9395743517859316 * thorax_upper_x - 0.3423449100922144 * thorax_upper_z;
-    let back_upper_penetration__d_thorax_upper_cos = 0.04013181938745229;
-    let back_upper_penetration__d_thorax_upper_sin = 0.035908732540329356;
-    let back_upper_penetration_rate = thorax_upper_cos_rate
-        * back_upper_penetration__d_thorax_upper_cos
-        + thorax_upper_sin_rate * back_upper_penetration__d_thorax_upper_sin
-        + thorax_upper_x_rate * back_lower_penetration__d_thorax_lower_x
-        + thorax_upper_z_rate * back_lower_penetration__d_thorax_lower_z;
+    let back_upper_penetration_rate = 0.04013181938745229 * thorax_upper_cos_rate
+        + 0.035908732540329356 * thorax_upper_sin_rate
+        - 0.9395743517859316 * thorax_upper_x_rate
+        - 0.3423449100922144 * thorax_upper_z_rate;
     let back_upper_elastic_force = p.f_back_upper
         * (40000.0 * max0(back_upper_penetration)
             + 67500.0 * max0(back_upper_penetration - 0.04)
@@ -21862,53 +21659,43 @@ pub fn output_jacobians(
         - 0.14 * thorax_lower_cos + thorax_lower_x__d_pitch_pelvis;
     let thorax_upper_z__d_pitch_pelvis = thorax_lower_z__d_pitch_pelvis
         - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_pitch_pelvis
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
     let thorax_upper_x__d_lumbar = 0.045 * thorax_lower_sin - 0.14 * thorax_lower_cos
         + thorax_lower_x__d_lumbar;
     let thorax_upper_z__d_lumbar = thorax_lower_z__d_lumbar - 0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_lumbar = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_lumbar
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_lumbar
+        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
     let thorax_upper_x__d_thoracic_lower = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos;
     let thorax_upper_z__d_thoracic_lower = -0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_thoracic_lower = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x__d_thoracic_lower
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z__d_thoracic_lower
-        + thorax_upper_cos * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
-    let back_upper_penetration__d_thoracic_upper = thorax_upper_cos
-        * back_upper_penetration__d_thorax_upper_sin
-        - thorax_upper_sin * back_upper_penetration__d_thorax_upper_cos;
+    let back_upper_penetration__d_thoracic_lower = 0.035908732540329356
+        * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_thoracic_lower
+        - 0.3423449100922144 * thorax_upper_z__d_thoracic_lower;
+    let back_upper_penetration__d_thoracic_upper = 0.035908732540329356
+        * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin;
     let knee_bolster_along = 0.06788925074083041 + 0.09612889705739433 * thighs_cos
         + 0.45525732849733336 * thighs_sin + 0.05704979053851295 * q.x_pelvis
         + 0.9983713344239766 * q.z_pelvis;
     let knee_bolster_penetration = 0.45525732849733336 * thighs_cos - 0.5147929263312782
         - 0.09612889705739433 * thighs_sin + 0.9983713344239766 * q.x_pelvis
         - 0.05704979053851295 * q.z_pelvis;
-    let knee_bolster_penetration__d_thighs_cos = 0.45525732849733336;
-    let knee_bolster_penetration__d_thighs_sin = -0.09612889705739433;
-    let knee_bolster_penetration_rate = thighs_cos_rate
-        * knee_bolster_penetration__d_thighs_cos
-        + thighs_sin_rate * knee_bolster_penetration__d_thighs_sin
-        + 0.9983713344239766 * qd.x_pelvis - 0.05704979053851295 * qd.z_pelvis;
+    let knee_bolster_penetration_rate = 0.45525732849733336 * thighs_cos_rate
+        - 0.09612889705739433 * thighs_sin_rate + 0.9983713344239766 * qd.x_pelvis
+        - 0.05704979053851295 * qd.z_pelvis;
     let knee_bolster_elastic_force = p.f_knee_bolster
         * (150000.0 * max0(knee_bolster_penetration)
             + 75000.0 * max0(knee_bolster_penetration - 0.01)
             + 175000.0 * max0(knee_bolster_penetration - 0.03));
-    let knee_bolster_penetration__d_x_pelvis = 0.9983713344239766;
-    let knee_bolster_penetration__d_z_pelvis = -0.05704979053851295;
-    let knee_bolster_penetration__d_pitch_pelvis = thighs_cos
-        * knee_bolster_penetration__d_thighs_sin
-        - thighs_sin * knee_bolster_penetration__d_thighs_cos;
+    let knee_bolster_penetration__d_pitch_pelvis = -0.09612889705739433 * thighs_cos
+        - 0.45525732849733336 * thighs_sin;
     let floor_heel_along = 0.02 * feet_cos - 0.2 + 0.04 * feet_sin + feet_x;
     let floor_heel_penetration = 0.04 * feet_cos - 0.34 - 0.02 * feet_sin - feet_z;
     let floor_heel_penetration_rate = 0.04 * feet_cos_rate - 0.02 * feet_sin_rate
@@ -21932,14 +21719,9 @@ pub fn output_jacobians(
     let toeboard_penetration = 0.16445697784215668 * feet_cos - 0.770925998849313
         - 0.05876991100065058 * feet_sin + 0.8395701571521511 * feet_x
         - 0.5432512781572744 * feet_z;
-    let toeboard_penetration__d_feet_cos = 0.16445697784215668;
-    let toeboard_penetration__d_feet_sin = -0.05876991100065058;
-    let toeboard_penetration__d_feet_x = 0.8395701571521511;
-    let toeboard_penetration__d_feet_z = -0.5432512781572744;
-    let toeboard_penetration_rate = feet_cos_rate * toeboard_penetration__d_feet_cos
-        + feet_sin_rate * toeboard_penetration__d_feet_sin
-        + feet_x_rate * toeboard_penetration__d_feet_x
-        + feet_z_rate * toeboard_penetration__d_feet_z;
+    let toeboard_penetration_rate = 0.16445697784215668 * feet_cos_rate
+        - 0.05876991100065058 * feet_sin_rate + 0.8395701571521511 * feet_x_rate
+        - 0.5432512781572744 * feet_z_rate;
     let toeboard_elastic_force = p.f_toe
         * (200000.0 * max0(toeboard_penetration)
             + (400000.0 / 3.0) * max0(toeboard_penetration - 0.02)
@@ -21947,17 +21729,15 @@ pub fn output_jacobians(
     let shanks_x__d_pitch_pelvis = -0.06 * thighs_cos - 0.43 * thighs_sin;
     let feet_x__d_pitch_pelvis = 0.36 * shanks_cos - 0.1 * shanks_sin
         + shanks_x__d_pitch_pelvis;
-    let toeboard_penetration__d_pitch_pelvis = feet_cos
-        * toeboard_penetration__d_feet_sin - feet_sin * toeboard_penetration__d_feet_cos
-        + feet_z__d_pitch_pelvis * toeboard_penetration__d_feet_z
-        + toeboard_penetration__d_feet_x * feet_x__d_pitch_pelvis;
+    let toeboard_penetration__d_pitch_pelvis = 0.8395701571521511
+        * feet_x__d_pitch_pelvis - 0.05876991100065058 * feet_cos
+        - 0.16445697784215668 * feet_sin - 0.5432512781572744 * feet_z__d_pitch_pelvis;
     let feet_x__d_knee = 0.36 * shanks_cos - 0.1 * shanks_sin;
-    let toeboard_penetration__d_knee = feet_cos * toeboard_penetration__d_feet_sin
-        - feet_sin * toeboard_penetration__d_feet_cos
-        + feet_z__d_knee * toeboard_penetration__d_feet_z
-        + toeboard_penetration__d_feet_x * feet_x__d_knee;
-    let toeboard_penetration__d_ankle = feet_cos * toeboard_penetration__d_feet_sin
-        - feet_sin * toeboard_penetration__d_feet_cos;
+    let toeboard_penetration__d_knee = 0.8395701571521511 * feet_x__d_knee
+        - 0.05876991100065058 * feet_cos - 0.16445697784215668 * feet_sin
+        - 0.5432512781572744 * feet_z__d_knee;
+    let toeboard_penetration__d_ankle = -0.05876991100065058 * feet_cos
+        - 0.16445697784215668 * feet_sin;
     let belt_segment0_dz = 0.72 - actuator_z;
     let belt_segment1_dx = 0.32 + 0.045 * thorax_upper_cos - 0.11 * thorax_upper_sin
         + thorax_upper_x;
@@ -22251,7 +22031,7 @@ pub fn output_jacobians(
         * (40000.0 * step(back_lower_penetration)
             + 67500.0 * step(back_lower_penetration - 0.04)
             + 30000.0 * step(back_lower_penetration - 0.01));
-    let back_lower_elastic_force__d_x_pelvis = back_lower_penetration__d_thorax_lower_x
+    let back_lower_elastic_force__d_x_pelvis = -0.9395743517859316
         * back_lower_elastic_force__d_back_lower_penetration;
     let back_lower_force__d_back_lower_elastic_force = (0.5 * back_lower_penetration_rate
         * (1.0 - p.r_foam)
@@ -22273,7 +22053,7 @@ pub fn output_jacobians(
         * (40000.0 * step(back_upper_penetration)
             + 67500.0 * step(back_upper_penetration - 0.04)
             + 30000.0 * step(back_upper_penetration - 0.01));
-    let back_upper_elastic_force__d_x_pelvis = back_lower_penetration__d_thorax_lower_x
+    let back_upper_elastic_force__d_x_pelvis = -0.9395743517859316
         * back_upper_elastic_force__d_back_upper_penetration;
     let back_upper_force__d_back_upper_elastic_force = (0.5 * back_upper_penetration_rate
         * (1.0 - p.r_foam)
@@ -22295,7 +22075,7 @@ pub fn output_jacobians(
         * (150000.0 * step(knee_bolster_penetration)
             + 75000.0 * step(knee_bolster_penetration - 0.01)
             + 175000.0 * step(knee_bolster_penetration - 0.03));
-    let knee_bolster_elastic_force__d_x_pelvis = knee_bolster_penetration__d_x_pelvis
+    let knee_bolster_elastic_force__d_x_pelvis = 0.9983713344239766
         * knee_bolster_elastic_force__d_knee_bolster_penetration;
     let knee_bolster_force__d_knee_bolster_elastic_force = (0.5
         * knee_bolster_penetration_rate * (1.0 - p.r_trim)
@@ -22318,7 +22098,7 @@ pub fn output_jacobians(
         * (200000.0 * step(toeboard_penetration)
             + (400000.0 / 3.0) * step(toeboard_penetration - 0.02)
             + (200000.0 / 3.0) * step(toeboard_penetration - 0.005));
-    let toeboard_elastic_force__d_x_pelvis = toeboard_penetration__d_feet_x
+    let toeboard_elastic_force__d_x_pelvis = 0.8395701571521511
         * toeboard_elastic_force__d_toeboard_penetration;
     let toeboard_force__d_toeboard_elastic_force = (0.5 * toeboard_penetration_rate
         * (1.0 - p.r_trim)
@@ -22447,19 +22227,19 @@ pub fn output_jacobians(
         * belt_span2_tension__d_belt_span2_stretch
         + belt_span2_stretch_rate__d_x_pelvis
             * belt_span2_tension__d_belt_span2_stretch_rate;
-    let back_lower_elastic_force__d_z_pelvis = back_lower_penetration__d_thorax_lower_z
+    let back_lower_elastic_force__d_z_pelvis = -0.3423449100922144
         * back_lower_elastic_force__d_back_lower_penetration;
     let back_lower_force__d_z_pelvis = back_lower_force__d_back_lower_elastic_force
         * back_lower_elastic_force__d_z_pelvis;
-    let back_upper_elastic_force__d_z_pelvis = back_lower_penetration__d_thorax_lower_z
+    let back_upper_elastic_force__d_z_pelvis = -0.3423449100922144
         * back_upper_elastic_force__d_back_upper_penetration;
     let back_upper_force__d_z_pelvis = back_upper_force__d_back_upper_elastic_force
         * back_upper_elastic_force__d_z_pelvis;
-    let knee_bolster_elastic_force__d_z_pelvis = knee_bolster_penetration__d_z_pelvis
+    let knee_bolster_elastic_force__d_z_pelvis = -0.05704979053851295
         * knee_bolster_elastic_force__d_knee_bolster_penetration;
     let knee_bolster_force__d_z_pelvis = knee_bolster_force__d_knee_bolster_elastic_force
         * knee_bolster_elastic_force__d_z_pelvis;
-    let toeboard_elastic_force__d_z_pelvis = toeboard_penetration__d_feet_z
+    let toeboard_elastic_force__d_z_pelvis = -0.5432512781572744
         * toeboard_elastic_force__d_toeboard_penetration;
     let toeboard_force__d_z_pelvis = toeboard_force__d_toeboard_elastic_force
         * toeboard_elastic_force__d_z_pelvis;
@@ -22541,12 +22321,11 @@ pub fn output_jacobians(
         - 0.12 * pelvis_sin_rate;
     let thorax_lower_z_rate__d_pitch_pelvis = 0.15 * abdomen_cos_rate__d_pitch_pelvis
         - 0.05 * abdomen_sin_rate__d_pitch_pelvis + abdomen_z_rate__d_pitch_pelvis;
-    let back_lower_penetration_rate__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_cos
+    let back_lower_penetration_rate__d_pitch_pelvis = 0.04522951001948235
         * thorax_lower_cos_rate__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_sin
-            * thorax_lower_sin_rate__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_x * thorax_lower_x_rate__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z_rate__d_pitch_pelvis;
+        + 0.08033860481361091 * thorax_lower_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_lower_x_rate__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_lower_z_rate__d_pitch_pelvis;
     let back_lower_force__d_back_lower_penetration_rate = (back_lower_elastic_force
         * (1.0 - p.r_foam)
         * (0.5 / sqrt(0.0025 + back_lower_penetration_rate * back_lower_penetration_rate)
@@ -22583,13 +22362,11 @@ pub fn output_jacobians(
         * thorax_lower_cos_rate__d_pitch_pelvis
         - 0.045 * thorax_lower_sin_rate__d_pitch_pelvis
         + thorax_lower_z_rate__d_pitch_pelvis;
-    let back_upper_penetration_rate__d_pitch_pelvis = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x_rate__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z_rate__d_pitch_pelvis
-        + back_upper_penetration__d_thorax_upper_cos
-            * thorax_upper_cos_rate__d_pitch_pelvis
-        + back_upper_penetration__d_thorax_upper_sin
-            * thorax_upper_sin_rate__d_pitch_pelvis;
+    let back_upper_penetration_rate__d_pitch_pelvis = 0.04013181938745229
+        * thorax_upper_cos_rate__d_pitch_pelvis
+        + 0.035908732540329356 * thorax_upper_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_upper_x_rate__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_upper_z_rate__d_pitch_pelvis;
     let back_upper_force__d_back_upper_penetration_rate = (back_upper_elastic_force
         * (1.0 - p.r_foam)
         * (0.5 / sqrt(0.0025 + back_upper_penetration_rate * back_upper_penetration_rate)
@@ -22617,9 +22394,9 @@ pub fn output_jacobians(
             * back_upper_force__d_back_upper_penetration_rate;
     let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
     let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
-    let knee_bolster_penetration_rate__d_pitch_pelvis = knee_bolster_penetration__d_thighs_cos
+    let knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
         * thighs_cos_rate__d_pitch_pelvis
-        + knee_bolster_penetration__d_thighs_sin * thighs_sin_rate__d_pitch_pelvis;
+        - 0.09612889705739433 * thighs_sin_rate__d_pitch_pelvis;
     let knee_bolster_force__d_knee_bolster_penetration_rate = (p.c_knee_bolster
         + knee_bolster_elastic_force * (1.0 - p.r_trim)
             * (0.5
@@ -22664,11 +22441,11 @@ pub fn output_jacobians(
         + 0.43 * thighs_sin_rate__d_pitch_pelvis;
     let feet_z_rate__d_pitch_pelvis = 0.1 * shanks_sin_rate__d_pitch_pelvis
         - 0.36 * shanks_cos_rate__d_pitch_pelvis + shanks_z_rate__d_pitch_pelvis;
-    let toeboard_penetration_rate__d_pitch_pelvis = toeboard_penetration__d_feet_cos
+    let toeboard_penetration_rate__d_pitch_pelvis = 0.16445697784215668
         * feet_cos_rate__d_pitch_pelvis
-        + toeboard_penetration__d_feet_sin * feet_sin_rate__d_pitch_pelvis
-        + toeboard_penetration__d_feet_x * feet_x_rate__d_pitch_pelvis
-        + toeboard_penetration__d_feet_z * feet_z_rate__d_pitch_pelvis;
+        - 0.05876991100065058 * feet_sin_rate__d_pitch_pelvis
+        + 0.8395701571521511 * feet_x_rate__d_pitch_pelvis
+        - 0.5432512781572744 * feet_z_rate__d_pitch_pelvis;
     let toeboard_force__d_toeboard_penetration_rate = (p.c_toe
         + toeboard_elastic_force * (1.0 - p.r_trim)
             * (0.5 / sqrt(0.0025 + toeboard_penetration_rate * toeboard_penetration_rate)
@@ -22844,12 +22621,11 @@ pub fn output_jacobians(
         - 0.15 * abdomen_sin_rate__d_pitch_pelvis;
     let thorax_lower_z_rate__d_lumbar = 0.15 * abdomen_cos_rate__d_pitch_pelvis
         - 0.05 * abdomen_sin_rate__d_pitch_pelvis;
-    let back_lower_penetration_rate__d_lumbar = back_lower_penetration__d_thorax_lower_cos
+    let back_lower_penetration_rate__d_lumbar = 0.04522951001948235
         * thorax_lower_cos_rate__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_sin
-            * thorax_lower_sin_rate__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_x * thorax_lower_x_rate__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_lower_z_rate__d_lumbar;
+        + 0.08033860481361091 * thorax_lower_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_lower_x_rate__d_lumbar
+        - 0.3423449100922144 * thorax_lower_z_rate__d_lumbar;
     let back_lower_elastic_force__d_lumbar = back_lower_penetration__d_lumbar
         * back_lower_elastic_force__d_back_lower_penetration;
     let back_lower_force__d_lumbar = back_lower_force__d_back_lower_elastic_force
@@ -22861,13 +22637,11 @@ pub fn output_jacobians(
         - 0.14 * thorax_lower_sin_rate__d_pitch_pelvis;
     let thorax_upper_z_rate__d_lumbar = 0.14 * thorax_lower_cos_rate__d_pitch_pelvis
         - 0.045 * thorax_lower_sin_rate__d_pitch_pelvis + thorax_lower_z_rate__d_lumbar;
-    let back_upper_penetration_rate__d_lumbar = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x_rate__d_lumbar
-        + back_lower_penetration__d_thorax_lower_z * thorax_upper_z_rate__d_lumbar
-        + back_upper_penetration__d_thorax_upper_cos
-            * thorax_upper_cos_rate__d_pitch_pelvis
-        + back_upper_penetration__d_thorax_upper_sin
-            * thorax_upper_sin_rate__d_pitch_pelvis;
+    let back_upper_penetration_rate__d_lumbar = 0.04013181938745229
+        * thorax_upper_cos_rate__d_pitch_pelvis
+        + 0.035908732540329356 * thorax_upper_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_upper_x_rate__d_lumbar
+        - 0.3423449100922144 * thorax_upper_z_rate__d_lumbar;
     let back_upper_elastic_force__d_lumbar = back_upper_penetration__d_lumbar
         * back_upper_elastic_force__d_back_upper_penetration;
     let back_upper_force__d_lumbar = back_upper_force__d_back_upper_elastic_force
@@ -22935,10 +22709,9 @@ pub fn output_jacobians(
         * belt_span1_tension__d_belt_span1_stretch
         + belt_span1_tension__d_belt_span1_stretch_rate
             * belt_span1_stretch_rate__d_lumbar;
-    let back_lower_penetration_rate__d_thoracic_lower = back_lower_penetration__d_thorax_lower_cos
+    let back_lower_penetration_rate__d_thoracic_lower = 0.04522951001948235
         * thorax_lower_cos_rate__d_pitch_pelvis
-        + back_lower_penetration__d_thorax_lower_sin
-            * thorax_lower_sin_rate__d_pitch_pelvis;
+        + 0.08033860481361091 * thorax_lower_sin_rate__d_pitch_pelvis;
     let back_lower_elastic_force__d_thoracic_lower = back_lower_penetration__d_thoracic_lower
         * back_lower_elastic_force__d_back_lower_penetration;
     let back_lower_force__d_thoracic_lower = back_lower_force__d_back_lower_elastic_force
@@ -22951,14 +22724,11 @@ pub fn output_jacobians(
     let thorax_upper_z_rate__d_thoracic_lower = 0.14
         * thorax_lower_cos_rate__d_pitch_pelvis
         - 0.045 * thorax_lower_sin_rate__d_pitch_pelvis;
-    let back_upper_penetration_rate__d_thoracic_lower = back_lower_penetration__d_thorax_lower_x
-        * thorax_upper_x_rate__d_thoracic_lower
-        + back_lower_penetration__d_thorax_lower_z
-            * thorax_upper_z_rate__d_thoracic_lower
-        + back_upper_penetration__d_thorax_upper_cos
-            * thorax_upper_cos_rate__d_pitch_pelvis
-        + back_upper_penetration__d_thorax_upper_sin
-            * thorax_upper_sin_rate__d_pitch_pelvis;
+    let back_upper_penetration_rate__d_thoracic_lower = 0.04013181938745229
+        * thorax_upper_cos_rate__d_pitch_pelvis
+        + 0.035908732540329356 * thorax_upper_sin_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_upper_x_rate__d_thoracic_lower
+        - 0.3423449100922144 * thorax_upper_z_rate__d_thoracic_lower;
     let back_upper_elastic_force__d_thoracic_lower = back_upper_penetration__d_thoracic_lower
         * back_upper_elastic_force__d_back_upper_penetration;
     let back_upper_force__d_thoracic_lower = back_upper_force__d_back_upper_elastic_force
@@ -23041,10 +22811,9 @@ pub fn output_jacobians(
         * belt_span1_tension__d_belt_span1_stretch
         + belt_span1_tension__d_belt_span1_stretch_rate
             * belt_span1_stretch_rate__d_thoracic_lower;
-    let back_upper_penetration_rate__d_thoracic_upper = back_upper_penetration__d_thorax_upper_cos
+    let back_upper_penetration_rate__d_thoracic_upper = 0.04013181938745229
         * thorax_upper_cos_rate__d_pitch_pelvis
-        + back_upper_penetration__d_thorax_upper_sin
-            * thorax_upper_sin_rate__d_pitch_pelvis;
+        + 0.035908732540329356 * thorax_upper_sin_rate__d_pitch_pelvis;
     let back_upper_elastic_force__d_thoracic_upper = back_upper_penetration__d_thoracic_upper
         * back_upper_elastic_force__d_back_upper_penetration;
     let back_upper_force__d_thoracic_upper = back_upper_force__d_back_upper_elastic_force
@@ -23158,20 +22927,20 @@ pub fn output_jacobians(
         + 0.36 * shanks_sin_rate__d_pitch_pelvis;
     let feet_z_rate__d_knee = 0.1 * shanks_sin_rate__d_pitch_pelvis
         - 0.36 * shanks_cos_rate__d_pitch_pelvis;
-    let toeboard_penetration_rate__d_knee = toeboard_penetration__d_feet_cos
+    let toeboard_penetration_rate__d_knee = 0.16445697784215668
         * feet_cos_rate__d_pitch_pelvis
-        + toeboard_penetration__d_feet_sin * feet_sin_rate__d_pitch_pelvis
-        + toeboard_penetration__d_feet_x * feet_x_rate__d_knee
-        + toeboard_penetration__d_feet_z * feet_z_rate__d_knee;
+        - 0.05876991100065058 * feet_sin_rate__d_pitch_pelvis
+        + 0.8395701571521511 * feet_x_rate__d_knee
+        - 0.5432512781572744 * feet_z_rate__d_knee;
     let toeboard_elastic_force__d_knee = toeboard_penetration__d_knee
         * toeboard_elastic_force__d_toeboard_penetration;
     let toeboard_force__d_knee = toeboard_force__d_toeboard_elastic_force
         * toeboard_elastic_force__d_knee
         + toeboard_force__d_toeboard_penetration_rate
             * toeboard_penetration_rate__d_knee;
-    let toeboard_penetration_rate__d_ankle = toeboard_penetration__d_feet_cos
+    let toeboard_penetration_rate__d_ankle = 0.16445697784215668
         * feet_cos_rate__d_pitch_pelvis
-        + toeboard_penetration__d_feet_sin * feet_sin_rate__d_pitch_pelvis;
+        - 0.05876991100065058 * feet_sin_rate__d_pitch_pelvis;
     let toeboard_elastic_force__d_ankle = toeboard_penetration__d_ankle
         * toeboard_elastic_force__d_toeboard_penetration;
     let toeboard_force__d_ankle = toeboard_force__d_toeboard_elastic_force
@@ -23549,25 +23318,25 @@ pub fn output_jacobians(
             * belt_buckle_friction__d_belt_span1_tension;
     let belt_buckle_friction__d_slip_dring = -belt_span1_tension__d_belt_span1_stretch
         * belt_buckle_friction__d_belt_span1_tension;
-    let back_lower_force__d_x_pelvis_dot = back_lower_penetration__d_thorax_lower_x
+    let back_lower_force__d_x_pelvis_dot = -0.9395743517859316
         * back_lower_force__d_back_lower_penetration_rate;
-    let back_upper_force__d_x_pelvis_dot = back_lower_penetration__d_thorax_lower_x
+    let back_upper_force__d_x_pelvis_dot = -0.9395743517859316
         * back_upper_force__d_back_upper_penetration_rate;
-    let knee_bolster_force__d_x_pelvis_dot = knee_bolster_penetration__d_x_pelvis
+    let knee_bolster_force__d_x_pelvis_dot = 0.9983713344239766
         * knee_bolster_force__d_knee_bolster_penetration_rate;
-    let toeboard_force__d_x_pelvis_dot = toeboard_penetration__d_feet_x
+    let toeboard_force__d_x_pelvis_dot = 0.8395701571521511
         * toeboard_force__d_toeboard_penetration_rate;
     let belt_span1_tension__d_x_pelvis_dot = belt_span1_stretch__d_x_pelvis
         * belt_span1_tension__d_belt_span1_stretch_rate;
     let belt_span2_tension__d_x_pelvis_dot = belt_span2_stretch__d_x_pelvis
         * belt_span2_tension__d_belt_span2_stretch_rate;
-    let back_lower_force__d_z_pelvis_dot = back_lower_penetration__d_thorax_lower_z
+    let back_lower_force__d_z_pelvis_dot = -0.3423449100922144
         * back_lower_force__d_back_lower_penetration_rate;
-    let back_upper_force__d_z_pelvis_dot = back_lower_penetration__d_thorax_lower_z
+    let back_upper_force__d_z_pelvis_dot = -0.3423449100922144
         * back_upper_force__d_back_upper_penetration_rate;
-    let knee_bolster_force__d_z_pelvis_dot = knee_bolster_penetration__d_z_pelvis
+    let knee_bolster_force__d_z_pelvis_dot = -0.05704979053851295
         * knee_bolster_force__d_knee_bolster_penetration_rate;
-    let toeboard_force__d_z_pelvis_dot = toeboard_penetration__d_feet_z
+    let toeboard_force__d_z_pelvis_dot = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration_rate;
     let belt_span1_tension__d_z_pelvis_dot = belt_span1_stretch__d_z_pelvis
         * belt_span1_tension__d_belt_span1_stretch_rate;
