@@ -1,32 +1,41 @@
-//! The code-emitting build step: when a spec in model-spec/ changes, regenerate generated/.
+//! The code-emitting build step, the build script of `occupant-generated`: with its `regenerate`
+//! feature (which the `occupant` CLI turns on), a changed spec in model-spec/ regenerates the
+//! crate's models and reports before they are compiled, so one `cargo build` (or `cargo run`)
+//! compiles the new dynamics. Without the feature it does nothing: downstream crates that link
+//! the committed generated code build without Symbolica.
 //!
 //! It writes into the source tree, not OUT_DIR, because the generated code is committed for
-//! review and linked by downstream crates that must not need Symbolica. Files are rewritten only
-//! when their bytes change. Cargo may already have compiled the old generated crate in this
-//! build, so after a real change the build stops and asks to be run again rather than link stale
-//! dynamics.
-
-use std::path::Path;
+//! review and linked by crates that must not need Symbolica. Files are rewritten only when their
+//! bytes change, so an unchanged spec leaves the crate's fingerprint alone.
 
 fn main() {
-    println!("cargo:rerun-if-changed=model-spec");
-    println!("cargo:rerun-if-changed=generated/src");
-    println!("cargo:rerun-if-changed=generated/reports");
-    match occupant_codegen::run(&[], Path::new("generated"), false) {
-        Ok(changed) if changed.is_empty() => {}
-        Ok(changed) => {
-            let list: Vec<String> = changed.iter().map(|p| p.display().to_string()).collect();
-            fail(&format!(
-                "regenerated {} from model-spec/; run the build again to compile the new code",
-                list.join(", ")
-            ));
-        }
-        Err(e) => fail(&e.to_string()),
-    }
+    #[cfg(feature = "regenerate")]
+    regenerate();
 }
 
-fn fail(message: &str) -> ! {
-    eprintln!("error: {message}");
-    println!("cargo:warning={message}");
-    std::process::exit(1);
+#[cfg(feature = "regenerate")]
+fn regenerate() {
+    use std::path::PathBuf;
+
+    let crate_dir = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("set by cargo"));
+    let specs = crate_dir.join("../model-spec");
+    println!("cargo:rerun-if-changed={}", specs.display());
+    println!("cargo:rerun-if-changed={}", crate_dir.join("src/models").display());
+    println!("cargo:rerun-if-changed={}", crate_dir.join("reports").display());
+    let result = occupant_codegen::spec_files(&specs).and_then(|files| {
+        let generated = occupant_codegen::generate(&files, &[])?;
+        occupant_codegen::write(&crate_dir, &generated, occupant_codegen::WriteMode::Write)
+    });
+    match result {
+        Ok(changed) => {
+            for path in changed {
+                println!("cargo:warning=regenerated {}", path.display());
+            }
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            println!("cargo:warning={e}");
+            std::process::exit(1);
+        }
+    }
 }

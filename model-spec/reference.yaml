@@ -300,3 +300,16 @@ outputs:
   - {name: F_heel, kind: force, element: floor_heel}
   - {name: F_toe, kind: force, element: toeboard}
   - {name: P_friction, kind: friction_power, element: belt}
+
+# What the analyses read of this model (model-spec/README.md, `roles`).
+roles:
+  belt_force: u
+  crash_pulse: w
+  belt_payout: belt_payout
+  belt_displacement: x_belt
+  chest_acceleration: a_chest_x
+  chest_resultant: a_chest
+  chest_position: chest_x
+  pelvis_height: pelvis_z
+  seat_forces: [F_seat, F_seat_thighs]
+  occupant: [pelvis, abdomen, thorax_lower, thorax_upper, sternum, neck, head, upper_arms, forearms, hands, thighs, shanks, feet]

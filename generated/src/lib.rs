@@ -249,6 +249,50 @@ pub struct ModelInfo {
     /// The force elements, in spec order: joint springs, springs, contacts, belts (each belt's
     /// elasticity, then its pulleys).
     pub elements: &'static [Element],
+    /// The spec's file name (`design.yaml`), for messages that point into it.
+    pub spec_file: &'static str,
+    /// What the analyses read of the model.
+    pub roles: Roles,
+}
+
+/// The channels and bodies that the analyses (crash, estimation, identification, robustness)
+/// read, as the spec's `roles:` section declares them (model-spec/README.md): indices into the
+/// arrays of [`ModelInfo`], `None` where the spec declares none. The generated equations never
+/// read them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Roles {
+    /// Into [`ModelInfo::inputs`] (kind force): the force the belt-force controller sets, N.
+    pub belt_force: Option<usize>,
+    /// Into [`ModelInfo::inputs`] (kind field): the vehicle's deceleration, m/s^2.
+    pub crash_pulse: Option<usize>,
+    /// Into [`ModelInfo::coordinates`] (a translation): webbing paid out of the retractor, m.
+    pub belt_payout: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the belt displacement the retractor's sensor measures, m.
+    pub belt_displacement: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the chest's forward acceleration (inertial), m/s^2.
+    pub chest_acceleration: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the chest's resultant acceleration (inertial), m/s^2.
+    pub chest_resultant: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the chest's forward position in the vehicle, m.
+    pub chest_position: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the pelvis's height in the vehicle, m.
+    pub pelvis_height: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the seat-cushion contact forces, N.
+    pub seat_forces: Option<&'static [usize]>,
+    /// The occupant's bodies, by what scales with the occupant's size.
+    pub occupant: Option<Occupant>,
+    /// Line of the spec's `roles:` section (1-based).
+    pub line: Option<u32>,
+}
+
+/// The occupant's bodies and the parameters of their masses and inertias.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Occupant {
+    pub bodies: &'static [&'static str],
+    /// Into [`ModelInfo::parameters`]: the parameters the bodies' masses are written in (kg).
+    pub masses: &'static [usize],
+    /// Into [`ModelInfo::parameters`]: those of their inertias that are not masses (kg m^2).
+    pub inertias: &'static [usize],
 }
 
 impl ModelInfo {

@@ -24,7 +24,12 @@ pub struct Stats {
 }
 
 /// The module's Rust source, formatted.
-pub fn module(spec: &Spec, eq: &Equations, header: &str) -> Result<(String, Stats), Error> {
+pub fn module(
+    spec: &Spec,
+    eq: &Equations,
+    header: &str,
+    file_name: &str,
+) -> Result<(String, Stats), Error> {
     let s = symbols();
     let (nq, nu, ny) = (
         spec.coordinates.len(),
@@ -224,7 +229,7 @@ pub fn module(spec: &Spec, eq: &Equations, header: &str) -> Result<(String, Stat
         bodies.push(tokens);
     }
 
-    let info = info(spec);
+    let info = info(spec, file_name);
     let structs = argument_structs(spec);
     let [nq, np, nu, ny] = [nq, spec.parameters.len(), nu, ny].map(Literal::usize_unsuffixed);
     let type_name = format_ident!("{}", camel(&spec.name));
@@ -408,7 +413,7 @@ fn argument_structs(spec: &Spec) -> TokenStream {
 }
 
 /// The `INFO` constant: names, kinds, units and defaults in array order.
-fn info(spec: &Spec) -> TokenStream {
+fn info(spec: &Spec, file: &str) -> TokenStream {
     let coordinates = spec.coordinates.iter().map(|c| {
         let name = &c.name;
         let kind = ident(if c.kind == CoordinateKind::Rotation { "Rotation" } else { "Translation" });
@@ -446,6 +451,7 @@ fn info(spec: &Spec) -> TokenStream {
         let parameters = e.parameters.iter().map(|&i| Literal::usize_unsuffixed(i));
         quote!(crate::Element { name: #name, kind: crate::ElementKind::#kind, parameters: &[#(#parameters),*] })
     });
+    let roles = roles(spec);
     let (name, generator) = (&spec.name, crate::GENERATOR);
     quote! {
         /// Dimensions, names and defaults, in the order of every array.
@@ -458,8 +464,75 @@ fn info(spec: &Spec) -> TokenStream {
             inputs: &[#(#inputs),*],
             outputs: &[#(#outputs),*],
             elements: &[#(#elements),*],
+            spec_file: #file,
+            roles: #roles,
         };
     }
+}
+
+/// The `roles` field of `INFO`.
+fn roles(spec: &Spec) -> TokenStream {
+    let r = &spec.roles;
+    let index = |i: &Option<usize>| match i {
+        Some(i) => {
+            let i = Literal::usize_unsuffixed(*i);
+            quote!(Some(#i))
+        }
+        None => quote!(None),
+    };
+    let list = |v: &[usize]| {
+        let v = v.iter().map(|&i| Literal::usize_unsuffixed(i));
+        quote!(&[#(#v),*])
+    };
+    let [belt_force, crash_pulse, belt_payout, belt_displacement, chest_acceleration, chest_resultant, chest_position, pelvis_height] =
+        [&r.belt_force, &r.crash_pulse, &r.belt_payout, &r.belt_displacement, &r.chest_acceleration, &r.chest_resultant, &r.chest_position, &r.pelvis_height].map(index);
+    let seat_forces = match &r.seat_forces {
+        Some(v) => {
+            let v = list(v);
+            quote!(Some(#v))
+        }
+        None => quote!(None),
+    };
+    let occupant = match &r.occupant {
+        Some(bodies) => {
+            let (mut masses, mut inertias) = (Vec::new(), Vec::new());
+            for &b in bodies {
+                spec.bodies[b].mass.parameters(&mut masses);
+            }
+            masses.sort_unstable();
+            masses.dedup();
+            for &b in bodies {
+                spec.bodies[b].inertia.parameters(&mut inertias);
+            }
+            inertias.sort_unstable();
+            inertias.dedup();
+            inertias.retain(|i| !masses.contains(i));
+            let names = bodies.iter().map(|&b| &spec.bodies[b].name);
+            let (masses, inertias) = (list(&masses), list(&inertias));
+            quote!(Some(crate::Occupant { bodies: &[#(#names),*], masses: #masses, inertias: #inertias }))
+        }
+        None => quote!(None),
+    };
+    let line = match r.line {
+        Some(l) => {
+            let l = Literal::u32_unsuffixed(l as u32);
+            quote!(Some(#l))
+        }
+        None => quote!(None),
+    };
+    quote!(crate::Roles {
+        belt_force: #belt_force,
+        crash_pulse: #crash_pulse,
+        belt_payout: #belt_payout,
+        belt_displacement: #belt_displacement,
+        chest_acceleration: #chest_acceleration,
+        chest_resultant: #chest_resultant,
+        chest_position: #chest_position,
+        pelvis_height: #pelvis_height,
+        seat_forces: #seat_forces,
+        occupant: #occupant,
+        line: #line,
+    })
 }
 
 /// `double_pendulum` -> `DoublePendulum`.

@@ -32,6 +32,41 @@ pub struct Spec {
     pub loads: Vec<Load>,
     pub belts: Vec<Belt>,
     pub outputs: Vec<Output>,
+    /// What the analyses read of the model.
+    pub roles: Roles,
+}
+
+/// The channels and bodies the analyses (crash, estimation, identification, robustness) read,
+/// as declared in the spec's `roles:` section; `None` (or an empty list) where the spec declares
+/// none, so that an analysis that needs one can say so.
+#[derive(Debug, Clone, Default)]
+pub struct Roles {
+    /// Index into [`Spec::inputs`] (kind force): the force the belt-force controller sets (N).
+    pub belt_force: Option<usize>,
+    /// Index into [`Spec::inputs`] (kind field): the vehicle's deceleration (m/s^2).
+    pub crash_pulse: Option<usize>,
+    /// Index into [`Spec::coordinates`] (a translation): webbing paid out of the retractor (m),
+    /// which the locked retractor holds.
+    pub belt_payout: Option<usize>,
+    /// Indices into [`Spec::outputs`]: the belt displacement the retractor's sensor measures
+    /// (m), the estimators' measurement.
+    pub belt_displacement: Option<usize>,
+    /// The chest's forward acceleration (m/s^2, inertial): what the controller tracks and the
+    /// estimators estimate.
+    pub chest_acceleration: Option<usize>,
+    /// The chest's resultant acceleration (m/s^2, inertial): the injury criteria's signal.
+    pub chest_resultant: Option<usize>,
+    /// The chest's forward position in the vehicle (m): the excursion.
+    pub chest_position: Option<usize>,
+    /// The pelvis's height in the vehicle (m): the plausibility check of the seated posture.
+    pub pelvis_height: Option<usize>,
+    /// The seat-cushion contact forces (N), summed by the plausibility check.
+    pub seat_forces: Option<Vec<usize>>,
+    /// Indices into [`Spec::bodies`]: the occupant's bodies, whose masses and inertias an
+    /// analysis scales with the occupant's size.
+    pub occupant: Option<Vec<usize>>,
+    /// Line of the `roles:` key in the spec (1-based), for messages that point there.
+    pub line: Option<u64>,
 }
 
 #[derive(Debug, Clone)]

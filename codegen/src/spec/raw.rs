@@ -151,6 +151,23 @@ pub struct RawSpec {
     pub belts: Vec<Spanned<RawBelt>>,
     #[serde(default)]
     pub outputs: Vec<Spanned<RawOutput>>,
+    pub roles: Option<Spanned<RawRoles>>,
+}
+
+/// What the analyses read of the model, each role naming an input, coordinate, output or body.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRoles {
+    pub belt_force: Option<Name>,
+    pub crash_pulse: Option<Name>,
+    pub belt_payout: Option<Name>,
+    pub belt_displacement: Option<Name>,
+    pub chest_acceleration: Option<Name>,
+    pub chest_resultant: Option<Name>,
+    pub chest_position: Option<Name>,
+    pub pelvis_height: Option<Name>,
+    pub seat_forces: Option<Spanned<Vec<Name>>>,
+    pub occupant: Option<Spanned<Vec<Name>>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -120,6 +120,20 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             parameters: &[5],
         },
     ],
+    spec_file: "cart_pole.yaml",
+    roles: crate::Roles {
+        belt_force: None,
+        crash_pulse: None,
+        belt_payout: None,
+        belt_displacement: None,
+        chest_acceleration: None,
+        chest_resultant: None,
+        chest_position: None,
+        pelvis_height: None,
+        seat_forces: None,
+        occupant: None,
+        line: None,
+    },
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

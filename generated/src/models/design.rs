@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "74c6bd4925c51d8d7599a3d05773d42d67fa79e478ee93d97cdbfff1baaab008";
+pub const SPEC_HASH: &str = "c2907128fd092942bd100be6ed63e471d77e6fedd8df1cdc9506da2e00aea9a4";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -601,6 +601,33 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             parameters: &[42],
         },
     ],
+    spec_file: "design.yaml",
+    roles: crate::Roles {
+        belt_force: Some(0),
+        crash_pulse: Some(1),
+        belt_payout: Some(10),
+        belt_displacement: Some(2),
+        chest_acceleration: Some(1),
+        chest_resultant: Some(0),
+        chest_position: Some(6),
+        pelvis_height: Some(7),
+        seat_forces: Some(&[9, 10]),
+        occupant: Some(crate::Occupant {
+            bodies: &[
+                "pelvis",
+                "abdomen",
+                "thorax",
+                "neck",
+                "head",
+                "arms",
+                "thighs",
+                "shanks",
+            ],
+            masses: &[0, 1, 2, 3, 4, 5, 6, 7],
+            inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
+        }),
+        line: Some(262),
+    },
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "c5489efbc1328d1214dd56aaf8393d53e6f130e487b5aba38ca8df13e10f801b";
+pub const SPEC_HASH: &str = "770545767c3ab0a3b7e0c3b1af5329a12443a2f6366eb46d395c91cc12bf1f5a";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -929,6 +929,38 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             parameters: &[71],
         },
     ],
+    spec_file: "reference.yaml",
+    roles: crate::Roles {
+        belt_force: Some(0),
+        crash_pulse: Some(1),
+        belt_payout: Some(15),
+        belt_displacement: Some(2),
+        chest_acceleration: Some(1),
+        chest_resultant: Some(0),
+        chest_position: Some(6),
+        pelvis_height: Some(7),
+        seat_forces: Some(&[10, 11]),
+        occupant: Some(crate::Occupant {
+            bodies: &[
+                "pelvis",
+                "abdomen",
+                "thorax_lower",
+                "thorax_upper",
+                "sternum",
+                "neck",
+                "head",
+                "upper_arms",
+                "forearms",
+                "hands",
+                "thighs",
+                "shanks",
+                "feet",
+            ],
+            masses: &[0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12],
+            inertias: &[15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27],
+        }),
+        line: Some(306),
+    },
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

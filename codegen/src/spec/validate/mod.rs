@@ -12,11 +12,13 @@ use super::model::*;
 use super::posture;
 use super::raw::{self, Scalar};
 
+mod roles;
+
 /// Default penetration rate (m/s) over which a contact's hysteresis switches between loading and
 /// unloading.
 const DEFAULT_UNLOADING_VELOCITY: f64 = 0.05;
 
-type Result<T> = std::result::Result<T, SpecError>;
+pub(super) type Result<T> = std::result::Result<T, SpecError>;
 
 /// Resolves and checks a parsed spec.
 pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
@@ -477,6 +479,7 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
         loads: Vec::new(),
         belts: Vec::new(),
         outputs: Vec::new(),
+        roles: Roles::default(),
     };
     spec.parameters = v.parameters.clone();
 
@@ -1019,6 +1022,9 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
             kind,
         });
     }
+    if let Some(r) = &raw.roles {
+        spec.roles = roles::roles(&v, r, &spec)?;
+    }
     Ok(spec)
 }
 
@@ -1129,7 +1135,7 @@ impl Names {
     }
 }
 
-struct Validator<'a> {
+pub(super) struct Validator<'a> {
     file: &'a Path,
     /// Independent parameters: run-time inputs.
     parameters: Vec<Parameter>,
@@ -1139,7 +1145,12 @@ struct Validator<'a> {
 }
 
 impl Validator<'_> {
-    fn err(&self, at: Loc, field: impl Into<String>, message: impl Into<String>) -> SpecError {
+    pub(super) fn err(
+        &self,
+        at: Loc,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> SpecError {
         SpecError::new(self.file, at, field, message)
     }
 
