@@ -720,12 +720,24 @@ fn roles_resolve_to_indices() {
     let s = parse(&t).expect("valid roles");
     let r = &s.roles;
     assert_eq!(
-        (r.belt_force, r.belt_payout, r.belt_displacement, r.chest_position),
+        (
+            r.belt_force,
+            r.belt_payout,
+            r.belt_displacement,
+            r.chest_position
+        ),
         (Some(0), Some(0), Some(0), Some(1))
     );
     assert_eq!(r.occupant, Some(vec![1, 2]));
-    assert_eq!((r.crash_pulse, r.chest_acceleration, &r.seat_forces), (None, None, &None));
-    let line = t.lines().position(|l| l.starts_with("  belt_force")).unwrap() as u64 + 1;
+    assert_eq!(
+        (r.crash_pulse, r.chest_acceleration, &r.seat_forces),
+        (None, None, &None)
+    );
+    let line = t
+        .lines()
+        .position(|l| l.starts_with("  belt_force"))
+        .unwrap() as u64
+        + 1;
     assert_eq!(r.line, Some(line));
     // Without the section no role is declared.
     assert!(parse(BASE).unwrap().roles.belt_force.is_none());
@@ -734,13 +746,33 @@ fn roles_resolve_to_indices() {
 #[test]
 fn roles_name_existing_items_of_the_right_kind() {
     let t = with_roles("  belt_force: pull\n");
-    rejects(&t, at(&t, "belt_force: pull", "pull"), "roles.belt_force", &["unknown input 'pull'"]);
+    rejects(
+        &t,
+        at(&t, "belt_force: pull", "pull"),
+        "roles.belt_force",
+        &["unknown input 'pull'"],
+    );
     let t = with_roles("  crash_pulse: push\n");
-    rejects(&t, at(&t, "crash_pulse: push", "push"), "roles.crash_pulse", &["not of kind field"]);
+    rejects(
+        &t,
+        at(&t, "crash_pulse: push", "push"),
+        "roles.crash_pulse",
+        &["not of kind field"],
+    );
     let t = with_roles("  belt_payout: phi\n");
-    rejects(&t, at(&t, "belt_payout: phi", "phi"), "roles.belt_payout", &["is a rotation"]);
+    rejects(
+        &t,
+        at(&t, "belt_payout: phi", "phi"),
+        "roles.belt_payout",
+        &["is a rotation"],
+    );
     let t = with_roles("  belt_payout: x_carts\n");
-    rejects(&t, at(&t, "belt_payout: x_carts", "x_carts"), "roles.belt_payout", &["unknown coordinate"]);
+    rejects(
+        &t,
+        at(&t, "belt_payout: x_carts", "x_carts"),
+        "roles.belt_payout",
+        &["unknown coordinate"],
+    );
     let t = with_roles("  chest_acceleration: cart_x\n");
     rejects(
         &t,
@@ -749,21 +781,46 @@ fn roles_name_existing_items_of_the_right_kind() {
         &["'cart_x' is in m", "chest acceleration is in m/s^2"],
     );
     let t = with_roles("  seat_forces: [tip_z]\n");
-    rejects(&t, at(&t, "[tip_z]", "tip_z"), "roles.seat_forces[0]", &["is in m", "in N"]);
+    rejects(
+        &t,
+        at(&t, "[tip_z]", "tip_z"),
+        "roles.seat_forces[0]",
+        &["is in m", "in N"],
+    );
 }
 
 #[test]
 fn role_lists_are_not_empty_and_name_each_item_once() {
     let t = with_roles("  occupant: [pole, cart, pole]\n");
-    rejects(&t, at(&t, "cart, pole]", "pole"), "roles.occupant[2]", &["listed twice"]);
+    rejects(
+        &t,
+        at(&t, "cart, pole]", "pole"),
+        "roles.occupant[2]",
+        &["listed twice"],
+    );
     let t = with_roles("  occupant: [pole, wheel]\n");
-    rejects(&t, at(&t, "wheel", "wheel"), "roles.occupant[1]", &["unknown body 'wheel'"]);
+    rejects(
+        &t,
+        at(&t, "wheel", "wheel"),
+        "roles.occupant[1]",
+        &["unknown body 'wheel'"],
+    );
     let t = with_roles("  occupant: []\n");
-    rejects(&t, at(&t, "occupant: []", "[]"), "roles.occupant", &["empty"]);
+    rejects(
+        &t,
+        at(&t, "occupant: []", "[]"),
+        "roles.occupant",
+        &["empty"],
+    );
 }
 
 #[test]
 fn unknown_role_is_an_error() {
     let t = with_roles("  belt_forse: push\n");
-    rejects(&t, at(&t, "belt_forse", "belt_forse"), "roles.belt_forse", &["unknown field"]);
+    rejects(
+        &t,
+        at(&t, "belt_forse", "belt_forse"),
+        "roles.belt_forse",
+        &["unknown field"],
+    );
 }

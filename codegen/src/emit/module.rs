@@ -485,7 +485,17 @@ fn roles(spec: &Spec) -> TokenStream {
         quote!(&[#(#v),*])
     };
     let [belt_force, crash_pulse, belt_payout, belt_displacement, chest_acceleration, chest_resultant, chest_position, pelvis_height] =
-        [&r.belt_force, &r.crash_pulse, &r.belt_payout, &r.belt_displacement, &r.chest_acceleration, &r.chest_resultant, &r.chest_position, &r.pelvis_height].map(index);
+        [
+            &r.belt_force,
+            &r.crash_pulse,
+            &r.belt_payout,
+            &r.belt_displacement,
+            &r.chest_acceleration,
+            &r.chest_resultant,
+            &r.chest_position,
+            &r.pelvis_height,
+        ]
+        .map(index);
     let seat_forces = match &r.seat_forces {
         Some(v) => {
             let v = list(v);

@@ -3,148 +3,122 @@
 
 use serde_saphyr::Spanned;
 
-use super::super::model::{CoordinateKind, InputKind, Roles, Spec};
+use super::super::model::{CoordinateKind, InputKind, Roles};
 use super::super::raw;
-use super::{Result, Validator};
+use super::{Resolved, Result};
 
-/// Resolves the roles of `spec` (fully validated otherwise).
-pub(super) fn roles(v: &Validator, r: &Spanned<raw::RawRoles>, spec: &Spec) -> Result<Roles> {
-    let raw = &r.value;
-    let input = |name: &Option<raw::Name>, role: &str, kind: InputKind| -> Result<Option<usize>> {
-        let Some(name) = name else { return Ok(None) };
+impl Resolved<'_> {
+    /// Resolves the roles (the rest of the spec is resolved).
+    pub(super) fn roles(&self, r: &Spanned<raw::RawRoles>) -> Result<Roles> {
+        let raw = &r.value;
+        let input = |name: &Option<raw::Name>, role: &str, kind| {
+            name.as_ref()
+                .map(|n| self.input_index(n, &format!("roles.{role}"), kind))
+                .transpose()
+        };
+        let single = |name: &Option<raw::Name>, role: &str, unit: &str| {
+            name.as_ref()
+                .map(|n| self.role_output(n, role, unit))
+                .transpose()
+        };
+        Ok(Roles {
+            belt_force: input(&raw.belt_force, "belt_force", InputKind::Force)?,
+            crash_pulse: input(&raw.crash_pulse, "crash_pulse", InputKind::Field)?,
+            belt_payout: raw
+                .belt_payout
+                .as_ref()
+                .map(|n| self.belt_payout(n))
+                .transpose()?,
+            belt_displacement: single(&raw.belt_displacement, "belt_displacement", "m")?,
+            chest_acceleration: single(&raw.chest_acceleration, "chest_acceleration", "m/s^2")?,
+            chest_resultant: single(&raw.chest_resultant, "chest_resultant", "m/s^2")?,
+            chest_position: single(&raw.chest_position, "chest_position", "m")?,
+            pelvis_height: single(&raw.pelvis_height, "pelvis_height", "m")?,
+            seat_forces: self.role_list(&raw.seat_forces, "seat_forces", &|n, role| {
+                self.role_output(n, role, "N")
+            })?,
+            occupant: self.role_list(&raw.occupant, "occupant", &|n, role| {
+                self.occupant_body(n, role)
+            })?,
+            line: Some(r.referenced.line()),
+        })
+    }
+
+    /// The output `name` of role `role`, which must be in `unit`.
+    fn role_output(&self, name: &raw::Name, role: &str, unit: &str) -> Result<usize> {
         let field = format!("roles.{role}");
-        let i = spec
-            .inputs
-            .iter()
-            .position(|i| i.name == name.value)
-            .ok_or_else(|| {
-                v.err(
-                    name.referenced,
-                    &field,
-                    format!("unknown input '{}'", name.value),
-                )
-            })?;
-        if spec.inputs[i].kind != kind {
-            let want = match kind {
-                InputKind::Force => "force",
-                InputKind::Field => "field",
-            };
-            return Err(v.err(
-                name.referenced,
-                &field,
-                format!("input '{}' is not of kind {want}", name.value),
-            ));
-        }
-        Ok(Some(i))
-    };
-    let output = |name: &raw::Name, role: &str, unit: &str| -> Result<usize> {
-        let field = format!("roles.{role}");
-        let i = spec
-            .outputs
+        let outputs = &self.spec.outputs;
+        let i = outputs
             .iter()
             .position(|o| o.name == name.value)
             .ok_or_else(|| {
-                v.err(
-                    name.referenced,
-                    &field,
-                    format!("unknown output '{}'", name.value),
-                )
+                let message = format!("unknown output '{}'", name.value);
+                self.v.err(name.referenced, &field, message)
             })?;
-        if spec.outputs[i].unit != unit {
-            return Err(v.err(
-                name.referenced,
-                &field,
-                format!(
-                    "output '{}' is in {}; the {} is in {unit}",
-                    name.value,
-                    spec.outputs[i].unit,
-                    role.replace('_', " ")
-                ),
-            ));
+        if outputs[i].unit != unit {
+            // `seat_forces[0]` is one of the seat forces.
+            let what = role.split('[').next().unwrap_or(role).replace('_', " ");
+            let message = format!(
+                "output '{}' is in {}; the {what} is in {unit}",
+                name.value, outputs[i].unit
+            );
+            return Err(self.v.err(name.referenced, &field, message));
         }
         Ok(i)
-    };
-    let single = |name: &Option<raw::Name>, role: &str, unit: &str| -> Result<Option<usize>> {
-        name.as_ref().map(|n| output(n, role, unit)).transpose()
-    };
-    let belt_payout = match &raw.belt_payout {
-        None => None,
-        Some(name) => {
-            let field = "roles.belt_payout";
-            let i = spec
-                .coordinates
-                .iter()
-                .position(|c| c.name == name.value)
-                .ok_or_else(|| {
-                    v.err(
-                        name.referenced,
-                        field,
-                        format!("unknown coordinate '{}'", name.value),
-                    )
-                })?;
-            if spec.coordinates[i].kind != CoordinateKind::Translation {
-                return Err(v.err(
-                    name.referenced,
-                    field,
-                    format!(
-                        "coordinate '{}' is a rotation; the belt payout is a translation (m)",
-                        name.value
-                    ),
-                ));
-            }
-            Some(i)
+    }
+
+    /// The belt payout: a translation coordinate.
+    fn belt_payout(&self, name: &raw::Name) -> Result<usize> {
+        let field = "roles.belt_payout";
+        let i = self.coordinate_index(name, field)?;
+        if self.spec.coordinates[i].kind != CoordinateKind::Translation {
+            let message = format!(
+                "coordinate '{}' is a rotation; the belt payout is a translation (m)",
+                name.value
+            );
+            return Err(self.v.err(name.referenced, field, message));
         }
-    };
-    let list = |names: &Option<Spanned<Vec<raw::Name>>>,
-                role: &str,
-                resolve: &dyn Fn(&raw::Name, &str) -> Result<usize>|
-     -> Result<Option<Vec<usize>>> {
+        Ok(i)
+    }
+
+    /// A body of the occupant (not ground).
+    fn occupant_body(&self, name: &raw::Name, role: &str) -> Result<usize> {
+        let field = format!("roles.{role}");
+        self.body_index(name, &field)?.ok_or_else(|| {
+            self.v.err(
+                name.referenced,
+                &field,
+                "ground is not a body of the occupant",
+            )
+        })
+    }
+
+    /// A list role: at least one item, each once, each resolved by `resolve`.
+    fn role_list(
+        &self,
+        names: &Option<Spanned<Vec<raw::Name>>>,
+        role: &str,
+        resolve: &dyn Fn(&raw::Name, &str) -> Result<usize>,
+    ) -> Result<Option<Vec<usize>>> {
         let Some(names) = names else { return Ok(None) };
         if names.value.is_empty() {
-            return Err(v.err(
-                names.referenced,
-                format!("roles.{role}"),
-                "the list is empty: name at least one, or leave the role out",
-            ));
+            let message = "the list is empty: name at least one, or leave the role out";
+            return Err(self
+                .v
+                .err(names.referenced, format!("roles.{role}"), message));
         }
         let mut out = Vec::new();
         for (k, name) in names.value.iter().enumerate() {
-            let i = resolve(name, &format!("{role}[{k}]"))?;
+            let item = format!("{role}[{k}]");
+            let i = resolve(name, &item)?;
             if out.contains(&i) {
-                return Err(v.err(
-                    name.referenced,
-                    format!("roles.{role}[{k}]"),
-                    format!("'{}' is listed twice", name.value),
-                ));
+                let message = format!("'{}' is listed twice", name.value);
+                return Err(self
+                    .v
+                    .err(name.referenced, format!("roles.{item}"), message));
             }
             out.push(i);
         }
         Ok(Some(out))
-    };
-    let seat_force = |name: &raw::Name, role: &str| output(name, role, "N");
-    let body = |name: &raw::Name, role: &str| -> Result<usize> {
-        spec.bodies
-            .iter()
-            .position(|b| b.name == name.value)
-            .ok_or_else(|| {
-                v.err(
-                    name.referenced,
-                    format!("roles.{role}"),
-                    format!("unknown body '{}'", name.value),
-                )
-            })
-    };
-    Ok(Roles {
-        belt_force: input(&raw.belt_force, "belt_force", InputKind::Force)?,
-        crash_pulse: input(&raw.crash_pulse, "crash_pulse", InputKind::Field)?,
-        belt_payout,
-        belt_displacement: single(&raw.belt_displacement, "belt_displacement", "m")?,
-        chest_acceleration: single(&raw.chest_acceleration, "chest_acceleration", "m/s^2")?,
-        chest_resultant: single(&raw.chest_resultant, "chest_resultant", "m/s^2")?,
-        chest_position: single(&raw.chest_position, "chest_position", "m")?,
-        pelvis_height: single(&raw.pelvis_height, "pelvis_height", "m")?,
-        seat_forces: list(&raw.seat_forces, "seat_forces", &seat_force)?,
-        occupant: list(&raw.occupant, "occupant", &body)?,
-        line: Some(r.referenced.line()),
-    })
+    }
 }

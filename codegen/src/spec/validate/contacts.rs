@@ -1,0 +1,186 @@
+//! The `contacts:` section: a circle or ellipse on a moving body against a ground segment, with a
+//! linear or tabulated elastic law, damping and optional unloading hysteresis.
+
+use serde_saphyr::Spanned;
+
+use super::super::expr::Expr;
+use super::super::model::{Contact, ContactElastic, PointRef, Shape, Unloading};
+use super::super::posture;
+use super::super::raw;
+use super::{Resolved, Result, Validator};
+
+/// Default penetration rate (m/s) over which a contact's hysteresis switches between loading and
+/// unloading.
+const DEFAULT_UNLOADING_VELOCITY: f64 = 0.05;
+
+/// The contacts, in spec order.
+pub(super) fn contacts(s: &mut Resolved, raw: &[Spanned<raw::RawContact>]) -> Result<()> {
+    for (i, rc) in raw.iter().enumerate() {
+        let contact = contact(s, rc, &format!("contacts[{i}]"))?;
+        s.spec.contacts.push(contact);
+    }
+    Ok(())
+}
+
+/// A contact: a moving body, its shape and centre, a ground surface and the force law.
+fn contact(s: &mut Resolved, rc: &Spanned<raw::RawContact>, field: &str) -> Result<Contact> {
+    let c = &rc.value;
+    s.declare(&c.name, field)?;
+    let Some(body) = s.body_index(&c.body, &format!("{field}.body"))? else {
+        return Err(s.v.err(
+            c.body.referenced,
+            format!("{field}.body"),
+            "a contact is between a moving body and the ground",
+        ));
+    };
+    let center = s.location(&c.center, Some(body), &format!("{field}.center"))?;
+    let shape = shape(&s.v, rc, field)?;
+    let surface = surface(s, &c.surface, field)?;
+    let elastic = elastic(&s.v, rc, field)?;
+    let damping =
+        s.v.non_negative(&c.damping, &format!("{field}.damping"), "damping")?;
+    let unloading = unloading(&s.v, c, field)?;
+    Ok(Contact {
+        name: c.name.value.clone(),
+        body,
+        center,
+        shape,
+        surface,
+        elastic,
+        damping,
+        unloading,
+    })
+}
+
+/// A circle (a positive radius, no angle) or an ellipse (two positive semi-axes, an angle).
+fn shape(v: &Validator, rc: &Spanned<raw::RawContact>, field: &str) -> Result<Shape> {
+    let c = &rc.value;
+    match (&c.radius, &c.semi_axes) {
+        (Some(r), None) => {
+            if let Some(a) = &c.angle {
+                return Err(v.err(
+                    a.referenced,
+                    format!("{field}.angle"),
+                    "a circle takes no angle",
+                ));
+            }
+            Ok(Shape::Circle {
+                radius: v.positive(r, &format!("{field}.radius"), "radius")?,
+            })
+        }
+        (None, Some(axes)) => {
+            if axes.value.len() != 2 {
+                return Err(v.err(
+                    axes.referenced,
+                    format!("{field}.semi_axes"),
+                    "expected [a, b]",
+                ));
+            }
+            let a = v.positive(
+                &axes.value[0],
+                &format!("{field}.semi_axes[0]"),
+                "semi-axis",
+            )?;
+            let b = v.positive(
+                &axes.value[1],
+                &format!("{field}.semi_axes[1]"),
+                "semi-axis",
+            )?;
+            let angle = match &c.angle {
+                Some(x) => v.expr(x, &format!("{field}.angle"))?,
+                None => Expr::Number(0.0),
+            };
+            Ok(Shape::Ellipse { a, b, angle })
+        }
+        _ => Err(v.err(
+            rc.referenced,
+            field,
+            "give either `radius` (circle) or `semi_axes` (ellipse)",
+        )),
+    }
+}
+
+/// The surface segment: two distinct ground points.
+fn surface(s: &Resolved, surface: &Spanned<Vec<raw::Name>>, field: &str) -> Result<[PointRef; 2]> {
+    if surface.value.len() != 2 {
+        return Err(s.v.err(
+            surface.referenced,
+            format!("{field}.surface"),
+            "a surface is two ground points [from, to]",
+        ));
+    }
+    let mut ends = Vec::new();
+    for (k, name) in surface.value.iter().enumerate() {
+        let p = s.point_ref(name, &format!("{field}.surface[{k}]"))?;
+        if p.body.is_some() {
+            return Err(s.v.err(
+                name.referenced,
+                format!("{field}.surface[{k}]"),
+                "surface points must be ground points",
+            ));
+        }
+        ends.push(p);
+    }
+    let [a, b]: [PointRef; 2] = ends.try_into().expect("two surface points");
+    if posture::distance(&s.spec, &a, &b) <= 0.0 {
+        return Err(s.v.err(
+            surface.referenced,
+            format!("{field}.surface"),
+            "the surface segment has zero length",
+        ));
+    }
+    Ok([a, b])
+}
+
+/// The elastic law: a non-negative stiffness or a force-penetration table.
+fn elastic(v: &Validator, rc: &Spanned<raw::RawContact>, field: &str) -> Result<ContactElastic> {
+    let c = &rc.value;
+    match (&c.stiffness, &c.characteristic) {
+        (Some(k), None) => Ok(ContactElastic::Linear(v.non_negative(
+            k,
+            &format!("{field}.stiffness"),
+            "stiffness",
+        )?)),
+        (None, Some(table)) => Ok(ContactElastic::Table(
+            v.characteristic(table, &format!("{field}.characteristic"))?,
+        )),
+        _ => Err(v.err(
+            rc.referenced,
+            field,
+            "give either `stiffness` (linear) or `characteristic` (a force-penetration table)",
+        )),
+    }
+}
+
+/// The hysteresis: an unloading ratio in (0, 1] and a positive switching velocity, which only
+/// goes with a ratio.
+fn unloading(v: &Validator, c: &raw::RawContact, field: &str) -> Result<Option<Unloading>> {
+    match (&c.unloading, &c.unloading_velocity) {
+        (Some(r), velocity) => {
+            let f = format!("{field}.unloading");
+            let ratio = v.positive(r, &f, "unloading ratio")?;
+            if v.number(r, r.referenced, &f)? > 1.0 {
+                return Err(v.err(
+                    r.referenced,
+                    f,
+                    "the unloading ratio is at most 1 (1: no hysteresis)",
+                ));
+            }
+            let velocity = match velocity {
+                Some(e) => v.positive(
+                    e,
+                    &format!("{field}.unloading_velocity"),
+                    "unloading velocity",
+                )?,
+                None => Expr::Number(DEFAULT_UNLOADING_VELOCITY),
+            };
+            Ok(Some(Unloading { ratio, velocity }))
+        }
+        (None, Some(e)) => Err(v.err(
+            e.referenced,
+            format!("{field}.unloading_velocity"),
+            "`unloading_velocity` needs `unloading`",
+        )),
+        (None, None) => Ok(None),
+    }
+}

@@ -1,0 +1,420 @@
+//! The `joints:` section: one parent joint per body, the bodies a tree hanging from ground (the
+//! joints put in tree order); each joint's kind, locations, coordinates, spring and damper.
+
+use serde_saphyr::Spanned;
+
+use super::super::expr::Expr;
+use super::super::model::{AxisFrame, Coordinate, CoordinateKind, Joint, JointKind, Vec2};
+use super::super::raw;
+use super::{Resolved, Result, Validator};
+
+/// The joints, in tree order, and their coordinates, in spec order.
+pub(super) fn joints(
+    s: &mut Resolved,
+    raw: &[Spanned<raw::RawJoint>],
+    bodies: &[Spanned<raw::RawBody>],
+) -> Result<()> {
+    let mut joints = Vec::new();
+    for (j, rj) in raw.iter().enumerate() {
+        let joint = joint(s, rj, &format!("joints[{j}]"), &joints)?;
+        joints.push(joint);
+    }
+    every_body_has_a_parent(s, &joints, bodies)?;
+    s.spec.joints = tree_order(&s.v, raw, joints)?;
+    Ok(())
+}
+
+/// A joint: its bodies, locations, kind, coordinates, spring and damper.
+fn joint(
+    s: &mut Resolved,
+    rj: &Spanned<raw::RawJoint>,
+    field: &str,
+    earlier: &[Joint],
+) -> Result<Joint> {
+    let jt = &rj.value;
+    s.declare(&jt.name, field)?;
+    let (parent, child) = ends(s, jt, field, earlier)?;
+    let parent_at = joint_location(
+        s,
+        &jt.parent_point,
+        parent,
+        &format!("{field}.parent_point"),
+    )?;
+    let child_at = joint_location(
+        s,
+        &jt.child_point,
+        Some(child),
+        &format!("{field}.child_point"),
+    )?;
+    let kind = kind(&s.v, rj, parent, field)?;
+    let coordinates = coordinates(s, jt, &kind, field)?;
+    let spring = spring(&s.v, &jt.spring, coordinates.len(), field)?;
+    let damping = damper(&s.v, &jt.damping, coordinates.len(), field)?;
+    Ok(Joint {
+        name: jt.name.value.clone(),
+        kind,
+        parent,
+        child,
+        parent_at,
+        child_at,
+        coordinates,
+        spring,
+        damping,
+    })
+}
+
+/// The parent body (`None`: ground) and the child body: a moving body other than the parent,
+/// with no earlier parent joint.
+fn ends(
+    s: &Resolved,
+    jt: &raw::RawJoint,
+    field: &str,
+    earlier: &[Joint],
+) -> Result<(Option<usize>, usize)> {
+    let parent = s.body_index(&jt.parent, &format!("{field}.parent"))?;
+    let child_field = format!("{field}.child");
+    let Some(child) = s.body_index(&jt.child, &child_field)? else {
+        return Err(s
+            .v
+            .err(jt.child.referenced, child_field, "ground cannot be a child"));
+    };
+    if parent == Some(child) {
+        return Err(s.v.err(
+            jt.child.referenced,
+            child_field,
+            "a body cannot be its own parent",
+        ));
+    }
+    if let Some(previous) = earlier.iter().find(|j| j.child == child) {
+        return Err(s.v.err(
+            jt.child.referenced,
+            child_field,
+            format!(
+                "body '{}' already has a parent joint ('{}'): bodies form a tree",
+                s.spec.bodies[child].name, previous.name
+            ),
+        ));
+    }
+    Ok((parent, child))
+}
+
+/// Where the joint is in the frame of `body`: the origin unless given.
+fn joint_location(
+    s: &Resolved,
+    given: &Option<Spanned<raw::Location>>,
+    body: Option<usize>,
+    field: &str,
+) -> Result<Vec2> {
+    given
+        .as_ref()
+        .map_or(Ok([Expr::Number(0.0), Expr::Number(0.0)]), |loc| {
+            s.location(loc, body, field)
+        })
+}
+
+/// The joint's kind: a prismatic joint has a non-zero axis (and only it has one), a planar joint
+/// hangs from ground.
+fn kind(
+    v: &Validator,
+    rj: &Spanned<raw::RawJoint>,
+    parent: Option<usize>,
+    field: &str,
+) -> Result<JointKind> {
+    let jt = &rj.value;
+    let kind = match jt.kind.value {
+        raw::JointTypeRaw::Revolute => JointKind::Revolute,
+        raw::JointTypeRaw::Prismatic => {
+            let Some(axis) = &jt.axis else {
+                return Err(v.err(
+                    rj.referenced,
+                    format!("{field}.axis"),
+                    "a prismatic joint needs an axis",
+                ));
+            };
+            let axis = v.unit_direction(axis, &format!("{field}.axis"))?;
+            let frame = match jt.axis_frame.as_ref().map(|f| f.value) {
+                Some(raw::AxisFrameRaw::Ground) => AxisFrame::Ground,
+                _ => AxisFrame::Parent,
+            };
+            JointKind::Prismatic { axis, frame }
+        }
+        raw::JointTypeRaw::Planar => {
+            if parent.is_some() {
+                return Err(v.err(
+                    jt.parent.referenced,
+                    format!("{field}.parent"),
+                    "a planar (floating) joint must hang from ground",
+                ));
+            }
+            JointKind::Planar
+        }
+    };
+    if jt.kind.value != raw::JointTypeRaw::Prismatic {
+        if let Some(axis) = &jt.axis {
+            return Err(v.err(
+                axis.referenced,
+                format!("{field}.axis"),
+                "only a prismatic joint has an axis",
+            ));
+        }
+    }
+    Ok(kind)
+}
+
+/// The joint's coordinates, added to the spec's: their names (each claimed unless it is the
+/// joint's own) and initial values. Returns their indices.
+fn coordinates(
+    s: &mut Resolved,
+    jt: &raw::RawJoint,
+    kind: &JointKind,
+    field: &str,
+) -> Result<Vec<usize>> {
+    let (default_names, kinds): (Vec<String>, Vec<CoordinateKind>) =
+        default_coordinates(kind, &jt.name.value)
+            .into_iter()
+            .unzip();
+    let n = kinds.len();
+    let names = coordinate_names(&s.v, &jt.coordinates, default_names, field)?;
+    let q0 = initial_values(
+        &s.v,
+        &jt.initial_position,
+        n,
+        &format!("{field}.initial_position"),
+    )?;
+    let qd0 = initial_values(
+        &s.v,
+        &jt.initial_velocity,
+        n,
+        &format!("{field}.initial_velocity"),
+    )?;
+    let mut indices = Vec::new();
+    for k in 0..n {
+        if names[k] != jt.name.value {
+            let at = jt
+                .coordinates
+                .as_ref()
+                .map_or(jt.name.referenced, |c| c.value[k].referenced);
+            s.names
+                .claim(&s.v, &names[k], at, &format!("{field}.coordinates[{k}]"))?;
+        }
+        indices.push(s.spec.coordinates.len());
+        s.spec.coordinates.push(Coordinate {
+            name: names[k].clone(),
+            kind: kinds[k],
+            initial_position: q0[k],
+            initial_velocity: qd0[k],
+        });
+    }
+    Ok(indices)
+}
+
+/// The names and kinds of the coordinates of a joint of `kind` named `joint`, by default.
+fn default_coordinates(kind: &JointKind, joint: &str) -> Vec<(String, CoordinateKind)> {
+    match kind {
+        JointKind::Revolute => vec![(joint.to_string(), CoordinateKind::Rotation)],
+        JointKind::Prismatic { .. } => vec![(joint.to_string(), CoordinateKind::Translation)],
+        JointKind::Planar => vec![
+            (format!("{joint}_x"), CoordinateKind::Translation),
+            (format!("{joint}_z"), CoordinateKind::Translation),
+            (format!("{joint}_pitch"), CoordinateKind::Rotation),
+        ],
+    }
+}
+
+/// The coordinates' names: as given (one per coordinate, each a name), else the defaults.
+fn coordinate_names(
+    v: &Validator,
+    given: &Option<Spanned<Vec<raw::Name>>>,
+    defaults: Vec<String>,
+    field: &str,
+) -> Result<Vec<String>> {
+    let Some(list) = given else {
+        return Ok(defaults);
+    };
+    let n = defaults.len();
+    if list.value.len() != n {
+        return Err(v.err(
+            list.referenced,
+            format!("{field}.coordinates"),
+            format!(
+                "this joint has {n} coordinate(s), {} named",
+                list.value.len()
+            ),
+        ));
+    }
+    for (k, c) in list.value.iter().enumerate() {
+        v.check_identifier(c, &format!("{field}.coordinates[{k}]"))?;
+    }
+    Ok(list.value.iter().map(|c| c.value.clone()).collect())
+}
+
+/// Initial values of `n` coordinates: one number each (a single number for one), zero unless
+/// given.
+fn initial_values(
+    v: &Validator,
+    given: &Option<Spanned<raw::OneOrMany>>,
+    n: usize,
+    field: &str,
+) -> Result<Vec<f64>> {
+    let Some(given) = given else {
+        return Ok(vec![0.0; n]);
+    };
+    let items: Vec<&raw::Value> = match &given.value {
+        raw::OneOrMany::One(x) => vec![x],
+        raw::OneOrMany::Many(xs) => xs.iter().collect(),
+    };
+    if items.len() != n {
+        return Err(v.err(
+            given.referenced,
+            field,
+            format!("expected {n} value(s), got {}", items.len()),
+        ));
+    }
+    items
+        .iter()
+        .map(|x| v.number(x, given.referenced, field))
+        .collect()
+}
+
+/// The joint's spring: on a single coordinate, with a non-negative stiffness and a rest value
+/// (zero unless given).
+fn spring(
+    v: &Validator,
+    given: &Option<Spanned<raw::RawSpringLaw>>,
+    coordinates: usize,
+    field: &str,
+) -> Result<Option<(Expr, Expr)>> {
+    let Some(law) = given else { return Ok(None) };
+    if coordinates != 1 {
+        return Err(v.err(
+            law.referenced,
+            format!("{field}.spring"),
+            "a planar joint takes no spring",
+        ));
+    }
+    let stiffness = v.non_negative(
+        &law.value.stiffness,
+        &format!("{field}.spring.stiffness"),
+        "stiffness",
+    )?;
+    let rest = match &law.value.rest {
+        Some(r) => v.expr(r, &format!("{field}.spring.rest"))?,
+        None => Expr::Number(0.0),
+    };
+    Ok(Some((stiffness, rest)))
+}
+
+/// The joint's damper: on a single coordinate, with a non-negative damping.
+fn damper(
+    v: &Validator,
+    given: &Option<raw::Value>,
+    coordinates: usize,
+    field: &str,
+) -> Result<Option<Expr>> {
+    let Some(d) = given else { return Ok(None) };
+    if coordinates != 1 {
+        return Err(v.err(
+            d.referenced,
+            format!("{field}.damping"),
+            "a planar joint takes no damper",
+        ));
+    }
+    Ok(Some(v.non_negative(
+        d,
+        &format!("{field}.damping"),
+        "damping",
+    )?))
+}
+
+/// Every body has a parent joint: one without would be a second root beside ground.
+fn every_body_has_a_parent(
+    s: &Resolved,
+    joints: &[Joint],
+    bodies: &[Spanned<raw::RawBody>],
+) -> Result<()> {
+    for (b, body) in s.spec.bodies.iter().enumerate() {
+        if !joints.iter().any(|j| j.child == b) {
+            return Err(s.v.err(
+                bodies[b].value.name.referenced,
+                format!("bodies[{b}]"),
+                format!(
+                    "body '{}' has no parent joint: it would be a second root beside ground",
+                    body.name
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Orders joints so that each parent body is placed before its children; reports cycles.
+fn tree_order(
+    v: &Validator,
+    raw: &[Spanned<raw::RawJoint>],
+    joints: Vec<Joint>,
+) -> Result<Vec<Joint>> {
+    let n = joints.len();
+    let mut placed = vec![false; n];
+    let mut body_placed = vec![false; joints.iter().map(|j| j.child + 1).max().unwrap_or(0)];
+    let mut order = Vec::with_capacity(n);
+    while order.len() < n {
+        let before = order.len();
+        for j in 0..n {
+            if !placed[j]
+                && joints[j]
+                    .parent
+                    .is_none_or(|p| body_placed.get(p).copied().unwrap_or(false))
+            {
+                placed[j] = true;
+                body_placed[joints[j].child] = true;
+                order.push(j);
+            }
+        }
+        if order.len() == before {
+            // An unplaced joint is on a cycle or hangs below one: walk up its parents to the
+            // cycle and report the cycle's first joint in spec order.
+            let joint_of = |b: usize| joints.iter().position(|jt| jt.child == b);
+            let mut j = (0..n).find(|&j| !placed[j]).unwrap_or(0);
+            let mut walked = Vec::new();
+            while !walked.contains(&j) {
+                walked.push(j);
+                match joints[j].parent.and_then(joint_of) {
+                    Some(up) => j = up,
+                    None => break,
+                }
+            }
+            let start = walked.iter().position(|&k| k == j).unwrap_or(0);
+            let j = walked[start..].iter().copied().min().unwrap_or(j);
+            return Err(v.err(
+                raw[j].value.parent.referenced,
+                format!("joints[{j}].parent"),
+                format!(
+                    "joint '{}' is part of a cycle: bodies must form a tree hanging from ground",
+                    joints[j].name
+                ),
+            ));
+        }
+    }
+    let mut slots: Vec<Option<Joint>> = joints.into_iter().map(Some).collect();
+    Ok(order
+        .into_iter()
+        .map(|j| slots[j].take().expect("each joint once"))
+        .collect())
+}
+
+impl Resolved<'_> {
+    /// The coordinate `name`.
+    pub(super) fn coordinate_index(&self, name: &raw::Name, field: &str) -> Result<usize> {
+        self.spec
+            .coordinates
+            .iter()
+            .position(|x| x.name == name.value)
+            .ok_or_else(|| {
+                self.v.err(
+                    name.referenced,
+                    field,
+                    format!("unknown coordinate '{}'", name.value),
+                )
+            })
+    }
+}

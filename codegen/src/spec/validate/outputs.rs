@@ -1,0 +1,176 @@
+//! The `outputs:` section: a point's position, velocity or acceleration, a coordinate, an
+//! element's force or a belt's friction power, each with its unit.
+
+use serde_saphyr::Spanned;
+
+use super::super::model::{
+    Component, CoordinateKind, Derivative, Element, Frame, Output, OutputKind,
+};
+use super::super::raw;
+use super::{Resolved, Result, Validator};
+
+/// The outputs, in spec order.
+pub(super) fn outputs(s: &mut Resolved, raw: &[Spanned<raw::RawOutput>]) -> Result<()> {
+    for (i, ro) in raw.iter().enumerate() {
+        let output = output(s, ro, &format!("outputs[{i}]"))?;
+        s.spec.outputs.push(output);
+    }
+    Ok(())
+}
+
+/// An output: what it measures, by kind, and its unit.
+fn output(s: &mut Resolved, ro: &Spanned<raw::RawOutput>, field: &str) -> Result<Output> {
+    let o = &ro.value;
+    s.declare(&o.name, field)?;
+    let (kind, unit) = match o.kind.value {
+        raw::OutputKindRaw::Acceleration
+        | raw::OutputKindRaw::Velocity
+        | raw::OutputKindRaw::Position => point_output(s, ro, field)?,
+        raw::OutputKindRaw::Coordinate => coordinate_output(s, ro, field)?,
+        raw::OutputKindRaw::FrictionPower => friction_power_output(s, ro, field)?,
+        raw::OutputKindRaw::Force => force_output(s, ro, field)?,
+    };
+    Ok(Output {
+        name: o.name.value.clone(),
+        unit: unit.to_string(),
+        kind,
+    })
+}
+
+/// The field `sub`, which this kind of output needs.
+fn required<'r>(
+    v: &Validator,
+    given: &'r Option<raw::Name>,
+    ro: &Spanned<raw::RawOutput>,
+    field: &str,
+    sub: &str,
+) -> Result<&'r raw::Name> {
+    given.as_ref().ok_or_else(|| {
+        v.err(
+            ro.referenced,
+            format!("{field}.{sub}"),
+            format!("missing field `{sub}` for this kind of output"),
+        )
+    })
+}
+
+/// A point's position (m), velocity (m/s) or acceleration (m/s^2): a component in ground or body
+/// axes, inertial only if an acceleration.
+fn point_output(
+    s: &Resolved,
+    ro: &Spanned<raw::RawOutput>,
+    field: &str,
+) -> Result<(OutputKind, &'static str)> {
+    let o = &ro.value;
+    let name = required(&s.v, &o.point, ro, field, "point")?;
+    let point = s.point_ref(name, &format!("{field}.point"))?;
+    let component = match o.component.as_ref().map(|c| c.value) {
+        Some(raw::ComponentRaw::X) | None => Component::X,
+        Some(raw::ComponentRaw::Z) => Component::Z,
+        Some(raw::ComponentRaw::Resultant) => Component::Resultant,
+    };
+    let frame = match o.frame.as_ref().map(|f| f.value) {
+        Some(raw::FrameRaw::Body) => Frame::Body,
+        _ => Frame::Ground,
+    };
+    let (derivative, unit) = match o.kind.value {
+        raw::OutputKindRaw::Acceleration => (Derivative::Acceleration, "m/s^2"),
+        raw::OutputKindRaw::Velocity => (Derivative::Velocity, "m/s"),
+        _ => (Derivative::Position, "m"),
+    };
+    let inertial = o
+        .inertial
+        .as_ref()
+        .map_or(derivative == Derivative::Acceleration, |b| b.value);
+    if inertial && derivative != Derivative::Acceleration {
+        let at = o.inertial.as_ref().map_or(ro.referenced, |b| b.referenced);
+        return Err(s.v.err(
+            at,
+            format!("{field}.inertial"),
+            "only accelerations can be inertial",
+        ));
+    }
+    let kind = OutputKind::Point {
+        point,
+        derivative,
+        component,
+        frame,
+        inertial,
+    };
+    Ok((kind, unit))
+}
+
+/// A coordinate, in rad or m.
+fn coordinate_output(
+    s: &Resolved,
+    ro: &Spanned<raw::RawOutput>,
+    field: &str,
+) -> Result<(OutputKind, &'static str)> {
+    let name = required(&s.v, &ro.value.coordinate, ro, field, "coordinate")?;
+    let index = s.coordinate_index(name, &format!("{field}.coordinate"))?;
+    let unit = match s.spec.coordinates[index].kind {
+        CoordinateKind::Rotation => "rad",
+        CoordinateKind::Translation => "m",
+    };
+    Ok((OutputKind::Coordinate(index), unit))
+}
+
+/// The friction power of a belt, in W.
+fn friction_power_output(
+    s: &Resolved,
+    ro: &Spanned<raw::RawOutput>,
+    field: &str,
+) -> Result<(OutputKind, &'static str)> {
+    let e = required(&s.v, &ro.value.element, ro, field, "element")?;
+    let belt = s
+        .spec
+        .belts
+        .iter()
+        .position(|b| b.name == e.value)
+        .ok_or_else(|| {
+            s.v.err(
+                e.referenced,
+                format!("{field}.element"),
+                format!("unknown belt '{}'", e.value),
+            )
+        })?;
+    Ok((OutputKind::FrictionPower { belt }, "W"))
+}
+
+/// The force of a spring, contact or belt (of one of its spans), in N.
+fn force_output(
+    s: &Resolved,
+    ro: &Spanned<raw::RawOutput>,
+    field: &str,
+) -> Result<(OutputKind, &'static str)> {
+    let o = &ro.value;
+    let e = required(&s.v, &o.element, ro, field, "element")?;
+    let spec = &s.spec;
+    let element = if let Some(k) = spec.springs.iter().position(|x| x.name == e.value) {
+        Element::Spring(k)
+    } else if let Some(k) = spec.contacts.iter().position(|x| x.name == e.value) {
+        Element::Contact(k)
+    } else if let Some(k) = spec.belts.iter().position(|x| x.name == e.value) {
+        Element::Belt(k)
+    } else {
+        return Err(s.v.err(
+            e.referenced,
+            format!("{field}.element"),
+            format!("unknown spring, contact or belt '{}'", e.value),
+        ));
+    };
+    let span = o.span.as_ref().map_or(0, |x| x.value);
+    let spans = match element {
+        Element::Belt(k) => spec.belts[k].pulleys().len() + 1,
+        _ => 1,
+    };
+    if span >= spans {
+        let at = o.span.as_ref().map_or(ro.referenced, |x| x.referenced);
+        return Err(s.v.err(
+            at,
+            format!("{field}.span"),
+            format!("element '{}' has {spans} span(s)", e.value),
+        ));
+    }
+    Ok((OutputKind::Force { element, span }, "N"))
+}
