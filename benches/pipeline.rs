@@ -11,9 +11,10 @@ use std::path::PathBuf;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector};
-use occupant_runtime::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
-use occupant_runtime::estimation::{initial_estimate, EstimationSettings, ExtendedKalmanFilter};
-use occupant_runtime::identification::{crash_responses, fit, uncertain_parameters, FitSettings};
+use occupant_analysis::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
+use occupant_analysis::estimation::{initial_estimate, EstimationSettings};
+use occupant_analysis::identification::{crash_responses, fit, uncertain_parameters, FitSettings};
+use occupant_runtime::estimation::ExtendedKalmanFilter;
 use occupant_runtime::linear::{
     design_estimator, frequency_response, kalman_gain, linearize, log_frequencies, Drift,
     LinearChannels, LinearModel, NoiseWeights,

@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use occupant_runtime::crash::{run_crash, to_g, CrashResult, CrashSettings, Pulse, Restraint};
+use occupant_analysis::crash::{run_crash, to_g, CrashResult, CrashSettings, Pulse, Restraint};
 use occupant_runtime::System;
 
 use crate::figures::{self, Curve, Panel, XScale};

@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use occupant_runtime::identification::{fit, uncertain_parameters, FitSettings, LmSettings};
+use occupant_analysis::identification::{fit, uncertain_parameters, FitSettings, LmSettings};
 
 use crate::crash_cmd::write_text;
 use crate::figures::{self, Curve, Panel, XScale};
@@ -108,7 +108,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         &values,
     )?;
 
-    let reference = occupant_runtime::identification::compared_responses(&responses)
+    let reference = occupant_analysis::identification::compared_responses(&responses)
         .map_err(|e| e.to_string())?;
     let mut csv = String::from(
         "t [s],chest reference [m/s^2],chest before [m/s^2],chest after [m/s^2],belt reference [m],belt before [m],belt after [m]\n",

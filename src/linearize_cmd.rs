@@ -2,7 +2,8 @@
 //! JSON and CSV: the paper's point x* = [q(t); 0] with w* = u* = 0, or (`--full-state`) the
 //! crash's whole state and inputs at t.
 
-use occupant_runtime::linear::{linearize, sample_at, LinearChannels};
+use occupant_analysis::scan::sample_at;
+use occupant_runtime::linear::{linearize, LinearChannels};
 use occupant_runtime::Workspace;
 
 use crate::crash_cmd::{self, Case};

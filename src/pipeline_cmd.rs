@@ -8,13 +8,13 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use nalgebra::DVector;
-use occupant_runtime::crash::{run_crash, to_g, CrashResult, Restraint, PAPER_GAIN};
-use occupant_runtime::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
+use occupant_analysis::crash::{run_crash, to_g, CrashResult, Restraint, PAPER_GAIN};
+use occupant_analysis::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
+use occupant_analysis::scan::{paper_operating_times, scan_operating_points, LinearizationScan};
 use occupant_runtime::linear::{
     bode, design_estimator, eigenvalues, frequency_response, integral_closed_loop, integral_loop,
-    integral_loop_gain, log_frequencies, loop_margins, observability_energy, paper_operating_times,
-    pbh_detectability, scan_operating_points, Drift, EstimatorDesign, LinearChannels, LinearModel,
-    LinearizationScan, LoopMargins, NoiseWeights,
+    integral_loop_gain, log_frequencies, loop_margins, observability_energy, pbh_detectability,
+    Drift, EstimatorDesign, LinearChannels, LinearModel, LoopMargins, NoiseWeights,
 };
 use occupant_runtime::System;
 

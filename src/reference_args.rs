@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
-use occupant_runtime::crash::{run_crash, Restraint};
-use occupant_runtime::identification::{crash_responses, Responses};
+use occupant_analysis::crash::{run_crash, Restraint};
+use occupant_analysis::identification::{crash_responses, Responses};
 
 use crate::crash_cmd::{self, DEFAULT_PULSE};
 

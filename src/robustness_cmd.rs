@@ -4,8 +4,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use occupant_runtime::crash::CrashSettings;
-use occupant_runtime::identification::{replay_integrator, robustness, Scenario, PERCENTILES};
+use occupant_analysis::crash::CrashSettings;
+use occupant_analysis::identification::{replay_integrator, robustness, Scenario, PERCENTILES};
 
 use crate::crash_cmd::{self, write_text, DEFAULT_PULSE};
 use crate::fit_cmd::PARAMETER_FILE;

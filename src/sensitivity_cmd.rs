@@ -5,8 +5,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use occupant_runtime::crash::CrashSettings;
-use occupant_runtime::identification::{
+use occupant_analysis::crash::CrashSettings;
+use occupant_analysis::identification::{
     replay_integrator, sensitivity, settled_replay, SensitivitySettings, Variation,
 };
 

@@ -13,7 +13,7 @@ use crate::naming::coordinate_column;
 
 /// The leading columns of a model run: `t [s]`, the coordinates, their velocities `d_<name>` and
 /// accelerations `dd_<name>`, the outputs and the inputs.
-pub(crate) fn model_columns(info: &ModelInfo) -> Vec<String> {
+pub fn model_columns(info: &ModelInfo) -> Vec<String> {
     let mut header = vec!["t [s]".to_owned()];
     for order in 0..3 {
         header.extend((0..info.nq()).map(|i| coordinate_column(info, i, order)));
@@ -34,7 +34,7 @@ pub(crate) fn model_columns(info: &ModelInfo) -> Vec<String> {
 /// Writes `header` (comma-separated) and `rows` of numbers that round-trip exactly to `path`. The
 /// file is written beside `path` under a temporary name and renamed into place, so `path` never
 /// holds a partial file and no temporary is left behind on failure.
-pub(crate) fn write_csv<R>(path: &Path, header: &[String], rows: R) -> Result<()>
+pub fn write_csv<R>(path: &Path, header: &[String], rows: R) -> Result<()>
 where
     R: IntoIterator,
     R::Item: IntoIterator<Item = f64>,
@@ -98,7 +98,7 @@ fn write_number(out: &mut impl Write, value: f64) -> io::Result<()> {
 
 /// The non-blank lines of `text` with their 1-based line numbers (blank lines still count), after
 /// a leading byte-order mark; `\r\n` line ends are accepted.
-pub(crate) fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+pub fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     text.lines()
         .enumerate()
@@ -107,7 +107,7 @@ pub(crate) fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
 }
 
 /// `name [unit]` as (name, unit), both trimmed; the name must not be empty.
-pub(crate) fn split_name_unit(field: &str) -> Option<(&str, &str)> {
+pub fn split_name_unit(field: &str) -> Option<(&str, &str)> {
     let (name, unit) = field.strip_suffix(']')?.rsplit_once('[')?;
     let name = name.trim();
     (!name.is_empty() && !unit.contains(']')).then_some((name, unit.trim()))
@@ -116,7 +116,7 @@ pub(crate) fn split_name_unit(field: &str) -> Option<(&str, &str)> {
 /// The first row (index into `times`) whose step from the row before exceeds `factor` median
 /// steps, with the median step: a gap where rows are probably missing. `times` strictly
 /// increasing, at least two.
-pub(crate) fn first_gap(times: &[f64], factor: f64) -> Option<(usize, f64)> {
+pub fn first_gap(times: &[f64], factor: f64) -> Option<(usize, f64)> {
     let steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
     let mut sorted = steps.clone();
     sorted.sort_by(f64::total_cmp);

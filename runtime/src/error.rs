@@ -15,7 +15,7 @@ pub struct NamedValues(pub Vec<(String, f64)>);
 
 impl NamedValues {
     /// Pairs `label(i)` with `values[i]`.
-    pub(crate) fn new(values: &[f64], label: impl Fn(usize) -> String) -> Self {
+    pub fn new(values: &[f64], label: impl Fn(usize) -> String) -> Self {
         Self(
             values
                 .iter()
@@ -314,7 +314,7 @@ impl From<crate::linear::LinearError> for Error {
 }
 
 /// `Ok` when a slice called `what` has the `expected` length.
-pub(crate) fn ensure_len(what: &'static str, expected: usize, actual: usize) -> Result<()> {
+pub fn ensure_len(what: &'static str, expected: usize, actual: usize) -> Result<()> {
     if expected == actual {
         Ok(())
     } else {

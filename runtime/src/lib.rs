@@ -1,4 +1,5 @@
-//! Simulation and linearization over generated multibody models.
+//! Simulation, linearization and estimation over generated multibody models; the analyses built
+//! on them are in `occupant-analysis`.
 //!
 //! A [`System`] (a [`Model`](occupant_generated::Model) with its parameter values) is immutable;
 //! the scratch buffers the algorithms need live apart from it in a [`Workspace`], so the hot paths
@@ -6,17 +7,15 @@
 //! the two. Every failure is an [`Error`] value that names the time and the state, with the
 //! coordinate names from [`ModelInfo`](occupant_generated::ModelInfo). SI units throughout.
 
-pub mod crash;
-mod csv_io;
+pub mod csv_io;
 mod dynamics;
 mod error;
 pub mod estimation;
-pub mod identification;
 mod inputs;
 mod integrate;
 pub mod linear;
 mod multibody_ode;
-mod naming;
+pub mod naming;
 mod ode;
 mod signal;
 mod simulate;
@@ -27,7 +26,7 @@ pub use dynamics::{
     forward_dynamics, state_jacobian, state_jacobian_after_dynamics, state_jacobian_into,
     StateJacobian,
 };
-pub use error::{Error, NamedValues, Result, SignalProblem};
+pub use error::{ensure_len, Error, NamedValues, Result, SignalProblem};
 pub use inputs::{ConstantInputs, InputSource, TabulatedInputs};
 pub use integrate::{
     integrate, AbsoluteTolerance, DormandPrince, Method, Rk4, Rosenbrock, Stats, StepControl,

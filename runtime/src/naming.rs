@@ -10,7 +10,7 @@ pub(crate) fn coordinate_label(info: &ModelInfo, i: usize) -> String {
 }
 
 /// Component `i` of the state x = [q; qd] in messages: `q0 (theta1)` or `qd0 (d_theta1)`.
-pub(crate) fn state_label(info: &ModelInfo, i: usize) -> String {
+pub fn state_label(info: &ModelInfo, i: usize) -> String {
     let nq = info.nq();
     if i < nq {
         coordinate_label(info, i)

@@ -1,12 +1,10 @@
-//! State estimation on the nonlinear model: the paper's LTI estimator and an extended Kalman
-//! filter, run over a recorded closed-loop crash and scored on the chest acceleration.
+//! State estimation on the nonlinear model: an extended Kalman filter (the paper's LTI
+//! estimator is designed in [`linear`](crate::linear)), and the seeded random numbers that
+//! perturb estimators' initial estimates and measurements. Running the estimators over a
+//! recorded run is in `occupant-analysis`.
 
 mod ekf;
 mod rng;
-mod run;
 
 pub use ekf::ExtendedKalmanFilter;
 pub use rng::SplitMix64;
-pub use run::{
-    initial_estimate, run_ekf, run_lti_estimator, Estimate, EstimationSettings, EstimatorKind,
-};

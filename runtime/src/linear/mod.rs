@@ -12,7 +12,6 @@ mod margins;
 mod model;
 mod observability;
 mod riccati;
-mod scan;
 mod spectrum;
 mod time_response;
 
@@ -28,9 +27,5 @@ pub use observability::{
     observability_energy, pbh_detectability, Detectability, ModeTest, ObservabilityEnergy,
 };
 pub use riccati::*;
-pub use scan::{
-    paper_operating_times, run_channels, sample_at, scan_operating_points, LinearizationScan,
-    OutputErrors, ScanPoint,
-};
 pub use spectrum::{eigenvalues, spectral_abscissa};
 pub use time_response::{simulate_linear, Drift};

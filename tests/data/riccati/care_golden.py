@@ -1,7 +1,8 @@
 """Golden steady-state Kalman filter covariance for design_22.json, by SciPy.
 
 Reads A, C, W, V from design_22.json (written by
-`cargo test -p occupant-runtime --release --test riccati -- --ignored dump_design_problem`),
+`cargo test -p occupant-analysis --release --test riccati_problem -- --ignored
+dump_design_problem`),
 solves A P + P A^T - P C^T V^-1 C P + W = 0 as the dual CARE
 scipy.linalg.solve_continuous_are(A.T, C.T, W, V), and writes to design_22_golden.json: that P,
 P refined by one Newton step (F dP + dP F^T + Res(P) = 0 with F = A - P C^T V^-1 C, by

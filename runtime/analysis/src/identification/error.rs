@@ -37,7 +37,7 @@ pub enum IdentificationError {
         source: std::io::Error,
     },
     /// An open-loop run failed: dynamics or integration, with the time and the state.
-    Simulation(crate::Error),
+    Simulation(occupant_runtime::Error),
     /// Settling a model, or a reference crash, failed.
     ClosedLoop(ClosedLoopError),
     /// A setting or a parameter choice is out of range.

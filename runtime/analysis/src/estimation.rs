@@ -5,14 +5,11 @@
 //! inside the loop.
 
 use nalgebra::{DMatrix, DVector};
+use occupant_runtime::estimation::{ExtendedKalmanFilter, SplitMix64};
+use occupant_runtime::linear::{EstimatorDesign, LinearError};
+use occupant_runtime::{Error, Result, System};
 
 use crate::crash::CrashResult;
-use crate::error::{Error, Result};
-use crate::linear::{EstimatorDesign, LinearError};
-use crate::system::System;
-
-use super::ekf::ExtendedKalmanFilter;
-use super::rng::SplitMix64;
 
 /// How an estimator run starts and what it measures.
 #[derive(Debug, Clone, Copy, PartialEq)]

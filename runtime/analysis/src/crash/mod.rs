@@ -6,8 +6,9 @@
 //! The closed loop of van der Laan et al. (ACC 2007, Fig. 3) on top of them: the optimal
 //! reference chest deceleration a_ref ([`ReferenceDeceleration`]), the belt-force laws at the
 //! retractor ([`Restraint`]: the integral controller or a locked retractor), the occupant model
-//! in that loop as an [`OdeSystem`](crate::OdeSystem) ([`ClosedLoop`]), and a whole crash run
-//! ([`run_crash`] returning a [`CrashResult`]); their failures are [`ClosedLoopError`] values.
+//! in that loop as an [`OdeSystem`](occupant_runtime::OdeSystem) ([`ClosedLoop`]), and a whole
+//! crash run ([`run_crash`] returning a [`CrashResult`]); their failures are [`ClosedLoopError`]
+//! values.
 
 mod cfc;
 mod closed_loop;

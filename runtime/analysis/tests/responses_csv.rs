@@ -5,8 +5,8 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use occupant_runtime::crash::STANDARD_GRAVITY;
-use occupant_runtime::identification::{
+use occupant_analysis::crash::STANDARD_GRAVITY;
+use occupant_analysis::identification::{
     IdentificationError, Responses, ResponsesFileProblem, ResponsesProblem,
 };
 

@@ -19,7 +19,7 @@
 
 use std::path::Path;
 
-use crate::csv_io::{content_lines, first_gap, split_name_unit};
+use occupant_runtime::csv_io::{content_lines, first_gap, split_name_unit};
 
 use super::error::{CrashError, PulseFileProblem, Result};
 use super::STANDARD_GRAVITY;

@@ -25,13 +25,12 @@
 //!
 //! The pulse w = w(t) and the reference a_ref(t) are read first. The belt force is a function of
 //! the state (u = clamp(gain xi) or the locked-retractor law of q and qd), so it is known before
-//! the accelerations and there is no algebraic loop. Then qdd by
-//! [`forward_dynamics`](crate::forward_dynamics), then (for the controller, or when asked) the
-//! outputs, which need qdd: z = -a_chest_x, e = a_ref - z, xi' from the anti-windup law
-//! ([`ClosedLoop::evaluate`]). The energy accounts' rates, the three Q_nc evaluations, are a
-//! separate step ([`ClosedLoop::powers`]): the accounts are quadratures
-//! ([`Structure`]), which the Rosenbrock-W integrator evaluates only at the ends and the
-//! midpoint of each step instead of at every stage. Nothing allocates.
+//! the accelerations and there is no algebraic loop. Then qdd by [`forward_dynamics`], then (for
+//! the controller, or when asked) the outputs, which need qdd: z = -a_chest_x, e = a_ref - z,
+//! xi' from the anti-windup law ([`ClosedLoop::evaluate`]). The energy accounts' rates, the
+//! three Q_nc evaluations, are a separate step ([`ClosedLoop::powers`]): the accounts are
+//! quadratures ([`Structure`]), which the Rosenbrock-W integrator evaluates only at the ends and
+//! the midpoint of each step instead of at every stage. Nothing allocates.
 //!
 //! A settling loop may add a numerical drag -α M qd ([`ClosedLoop::with_drag`]); its power
 //! α qd^T M qd = 2 α T is part of D.
@@ -44,8 +43,9 @@
 //! when it was at the same point: dqdd/dq, dqdd/dqd at fixed inputs) plus dqdd/du du/dx through the
 //! belt-force law (u = gain xi, or k (s - s_lock) + c s' for the locked retractor; zero where
 //! it is clamped) and -α I for the drag. The xi row of the controller is de/dx with
-//! e = a_ref + a_chest_x, chain-ruled through qdd as in [`crate::linear::linearize`]: dy/dq +
-//! dy/dqdd dqdd/dq, and likewise for qd and through u (zero while the anti-windup holds xi).
+//! e = a_ref + a_chest_x, chain-ruled through qdd as in
+//! [`linearize`](occupant_runtime::linear::linearize): dy/dq + dy/dqdd dqdd/dq, and likewise for
+//! qd and through u (zero while the anti-windup holds xi).
 //! The energy rows are left zero: the accounts do not feed back into the motion, and the
 //! W-method's order does not need them. Evaluating it does not allocate.
 
@@ -53,12 +53,11 @@ use std::fmt;
 use std::ops::Range;
 
 use occupant_generated::{InputKind, ModelInfo};
-
-use crate::dynamics::{forward_dynamics, state_jacobian_after_dynamics, StateJacobian};
-use crate::error::{ensure_len, Error, NamedValues, Result};
-use crate::naming::state_label;
-use crate::ode::{OdeSystem, Structure};
-use crate::system::{System, Workspace};
+use occupant_runtime::naming::state_label;
+use occupant_runtime::{
+    ensure_len, forward_dynamics, state_jacobian_after_dynamics, Error, NamedValues, OdeSystem,
+    Result, StateJacobian, Structure, System, Workspace,
+};
 
 use super::error::CrashError;
 use super::pulse::Pulse;

@@ -34,13 +34,13 @@
 //! The closed loop is stiff (the 0.1 kg belt-actuator body between the belt damper and the
 //! locked retractor or the integral controller), so both phases use the linearly implicit
 //! Rosenbrock-W method ROS34PW2 with the loop's analytic Jacobian
-//! ([`ClosedLoop`]'s [`OdeSystem::jacobian`](crate::OdeSystem::jacobian)), one Jacobian for up
-//! to 4 steps, interpolating the output times (0.1 ms) instead of landing on them. The crash
-//! ([`default_integrator`]) runs at rtol 4e-5 and atol 1e-7 on every component but the energy
-//! accounts (m, rad, m/s, rad/s), steps down to 1e-14 s; the settling phase at rtol 1e-3 and
-//! atol 1e-5, since Newton's method ends it. The tolerances come from a tolerance study of the
-//! chest acceleration against Dormand-Prince 5(4) at rtol 1e-7 (the test `tolerance_study` in
-//! `runtime/tests/closed_loop.rs`, figures in the README): at the default the injury criteria
+//! ([`ClosedLoop`]'s [`OdeSystem::jacobian`](occupant_runtime::OdeSystem::jacobian)), one
+//! Jacobian for up to 4 steps, interpolating the output times (0.1 ms) instead of landing on
+//! them. The crash ([`default_integrator`]) runs at rtol 4e-5 and atol 1e-7 on every component
+//! but the energy accounts (m, rad, m/s, rad/s), steps down to 1e-14 s; the settling phase at
+//! rtol 1e-3 and atol 1e-5, since Newton's method ends it. The tolerances come from a tolerance
+//! study of the chest acceleration against Dormand-Prince 5(4) at rtol 1e-7 (the test
+//! `tolerance_study` in `runtime/analysis/tests/closed_loop.rs`, figures in the README): at the default the injury criteria
 //! (CFC 180 peak and a3ms) are within 1e-3 g of it, the unfiltered chest resultant within
 //! 0.04 g (largest difference) / 1e-3 g (RMS) in the uncontrolled crash and 0.4 g / 0.012 g in
 //! the controlled one, the largest differences at the belt's slip reversals and the contact
@@ -59,12 +59,12 @@ use std::f64::consts::TAU;
 use std::path::Path;
 
 use occupant_generated::{CoordinateKind, ModelInfo};
-
-use crate::csv_io;
-use crate::error::{Error, NamedValues};
-use crate::integrate::{integrate, AbsoluteTolerance, Method, Rosenbrock, Stats, StepControl};
-use crate::naming::state_label;
-use crate::system::System;
+use occupant_runtime::csv_io;
+use occupant_runtime::naming::state_label;
+use occupant_runtime::{
+    integrate, AbsoluteTolerance, Error, Method, NamedValues, Rosenbrock, Stats, StepControl,
+    System,
+};
 
 use super::cfc::{cfc_filter, ChannelFrequencyClass};
 use super::closed_loop::{
@@ -475,7 +475,7 @@ fn static_equilibrium(settle: &ClosedLoop, system: &System, q_start: &[f64]) -> 
     };
     let lock = settle.lock_position();
     let zero = vec![0.0; nq];
-    let mut ws = crate::system::Workspace::new(info);
+    let mut ws = occupant_runtime::Workspace::new(info);
     let (mut df_dq, mut df_dqd, mut df_du) =
         (vec![0.0; nq * nq], vec![0.0; nq * nq], vec![0.0; nq * nu]);
     let mut inputs = vec![0.0; nu];
@@ -484,7 +484,7 @@ fn static_equilibrium(settle: &ClosedLoop, system: &System, q_start: &[f64]) -> 
     let mut residual = |q: &[f64], inputs: &mut [f64], qdd: &mut [f64]| -> Option<f64> {
         inputs.fill(0.0);
         inputs[channels.belt_force] = law.belt_force(0.0, q[channels.payout] - lock, 0.0);
-        crate::dynamics::forward_dynamics(system, &mut ws, 0.0, q, &zero, inputs, qdd).ok()?;
+        occupant_runtime::forward_dynamics(system, &mut ws, 0.0, q, &zero, inputs, qdd).ok()?;
         Some(max_abs(qdd))
     };
     let mut q = q_start.to_vec();
@@ -551,7 +551,7 @@ fn halt_on_divergence(
     t: f64,
     start: &[f64],
     x: &[f64],
-) -> crate::Result<()> {
+) -> occupant_runtime::Result<()> {
     let mut reason = None;
     for (i, coordinate) in info.coordinates.iter().enumerate() {
         let (limit, unit) = match coordinate.kind {
@@ -881,7 +881,7 @@ impl CrashResult {
     /// `W_w [J]`, `D [J]`, `kinetic_energy [J]`, `potential_energy [J]` and
     /// `energy_residual [J]`. Numbers round-trip exactly. The file is written beside `path`
     /// under a temporary name and renamed into place, so `path` never holds a partial file.
-    pub fn write_csv(&self, path: impl AsRef<Path>) -> crate::Result<()> {
+    pub fn write_csv(&self, path: impl AsRef<Path>) -> occupant_runtime::Result<()> {
         let l = self.layout;
         let mut header = csv_io::model_columns(self.info);
         header.extend(

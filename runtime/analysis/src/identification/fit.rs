@@ -10,9 +10,9 @@
 //! differences, one replay per parameter, run in parallel. The parameters are scaled by their
 //! defaults, so LM sees values of order 1.
 
+use occupant_runtime::{Method, System};
+
 use crate::crash::CrashSettings;
-use crate::integrate::Method;
-use crate::system::System;
 
 use super::error::{IdentificationError, Result};
 use super::experiment::{peak_abs, run, ResponsePair};

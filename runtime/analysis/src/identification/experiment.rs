@@ -2,11 +2,9 @@
 //! response channels at the input samples. The sensitivity analysis and the identification
 //! compare models on it; [`replay`](super::replay) builds one from a reference run.
 
+use occupant_runtime::{forward_dynamics, integrate, Method, MultibodyOde, System, Workspace};
+
 use crate::crash::{cfc_filter, ChannelFrequencyClass};
-use crate::dynamics::forward_dynamics;
-use crate::integrate::{integrate, Method};
-use crate::multibody_ode::MultibodyOde;
-use crate::system::{System, Workspace};
 
 use super::error::{IdentificationError, Result};
 

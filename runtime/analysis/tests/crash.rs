@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 use std::fs;
 use std::path::PathBuf;
 
-use occupant_runtime::crash::{
+use occupant_analysis::crash::{
     a3ms_cumulative, a3ms_single_window, cfc_filter, cumulative_level, forward_excursion, from_g,
     peak, single_window_level, to_g, CfcFilter, ChannelFrequencyClass, CrashError, Pulse,
     PulseFileProblem, SeriesProblem, A3MS_WINDOW, STANDARD_GRAVITY,
@@ -29,7 +29,7 @@ fn scratch_file(test: &str, name: &str, text: &str) -> PathBuf {
 }
 
 fn default_pulse_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model-spec/pulses/frontal_15ms.csv")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../model-spec/pulses/frontal_15ms.csv")
 }
 
 /// Times `t0 + k dt` for k in 0..n.

@@ -6,7 +6,7 @@
 //! allocation-free right-hand side.
 //!
 //! The two default crashes (locked retractor, paper controller) are run once and shared. Slow in
-//! debug builds: run with `cargo test -p occupant-runtime --release --test closed_loop`, and add
+//! debug builds: run with `cargo test -p occupant-analysis --release --test closed_loop`, and add
 //! `-- --nocapture` to see the numbers each test prints.
 
 use std::alloc::{GlobalAlloc, Layout, System as SystemAllocator};
@@ -15,11 +15,11 @@ use std::fs;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use occupant_generated::design::Design;
-use occupant_runtime::crash::{
+use occupant_analysis::crash::{
     run_crash, to_g, ClosedLoop, ClosedLoopError, CrashResult, CrashSettings, Pulse,
     ReferenceDeceleration, ReferenceSettings, Restraint, DEFAULT_AVAILABLE_TRAVEL, TRACKING_START,
 };
+use occupant_generated::design::Design;
 use occupant_runtime::{AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rosenbrock, System};
 
 // ---------------------------------------------------------------------------------------------
@@ -28,7 +28,7 @@ use occupant_runtime::{AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rose
 
 fn default_pulse() -> Pulse {
     Pulse::read_csv(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model-spec/pulses/frontal_15ms.csv"),
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../model-spec/pulses/frontal_15ms.csv"),
     )
     .unwrap()
 }

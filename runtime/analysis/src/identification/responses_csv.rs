@@ -46,9 +46,10 @@ use std::fs;
 use std::io;
 use std::path::Path;
 
+use occupant_runtime::csv_io::{self, content_lines, first_gap, split_name_unit};
+use occupant_runtime::Error;
+
 use crate::crash::{GAP_FACTOR, STANDARD_GRAVITY};
-use crate::csv_io::{self, content_lines, first_gap, split_name_unit};
-use crate::error::Error;
 
 use super::error::{IdentificationError, Result};
 use super::responses::{Responses, ResponsesProblem};
@@ -261,7 +262,7 @@ struct Layout {
 
 impl Responses {
     /// Reads reference responses from a CSV file, converted to SI; `source` is the path. The
-    /// format (documented in `runtime/src/identification/responses_csv.rs`): a header of
+    /// format (documented in `runtime/analysis/src/identification/responses_csv.rs`): a header of
     /// `name [unit]` fields with the columns `t` (s or ms), `a_chest` and `a_vehicle` (m/s^2 or
     /// g), `x_belt` (m or mm) and `F_belt` (N or kN) in any order, other columns ignored; then at
     /// least two rows of finite numbers, times strictly increasing, no step above

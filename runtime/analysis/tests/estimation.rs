@@ -1,7 +1,8 @@
-//! The LTI model (3), its discretization, observability, and the estimators, against
-//! independent oracles: central finite differences of the nonlinear model, closed-form
-//! exponentials and Gramians, the PBH test on systems built to fail it, convergence on the
-//! linear model itself, and the paper's accuracy claims on the nonlinear design model.
+//! The estimators about an operating point of the controlled crash, against independent
+//! oracles: convergence on the linear model itself, the real-time step against the sampled
+//! design with the nonlinear outputs, the paper's accuracy claims on the nonlinear design model,
+//! and the linear simulation from the operating point. The LTI model's own oracles (finite
+//! differences, closed forms, the PBH test) are in `occupant-runtime`'s `tests/linear.rs`.
 //!
 //! The controlled default crash is run once and shared; slow in debug builds (a few seconds).
 
@@ -9,13 +10,14 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use nalgebra::{DMatrix, DVector};
+use occupant_analysis::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
+use occupant_analysis::estimation::{run_ekf, run_lti_estimator, EstimationSettings};
+use occupant_analysis::scan::{sample_at, scan_operating_points};
 use occupant_generated::design::Design;
-use occupant_runtime::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
-use occupant_runtime::estimation::{run_ekf, run_lti_estimator, EstimationSettings, SplitMix64};
+use occupant_runtime::estimation::SplitMix64;
 use occupant_runtime::linear::{
-    design_estimator, linearize, observability_energy, pbh_detectability, sample_at,
-    scan_operating_points, simulate_linear, zero_order_hold, Drift, LinearChannels, LinearModel,
-    NoiseWeights,
+    design_estimator, linearize, simulate_linear, zero_order_hold, Drift, LinearChannels,
+    LinearModel, NoiseWeights,
 };
 use occupant_runtime::{forward_dynamics, System, Workspace};
 
@@ -31,7 +33,8 @@ fn controlled_crash() -> &'static CrashResult {
     static RUN: OnceLock<CrashResult> = OnceLock::new();
     RUN.get_or_init(|| {
         let pulse = Pulse::read_csv(
-            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model-spec/pulses/frontal_15ms.csv"),
+            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("../../model-spec/pulses/frontal_15ms.csv"),
         )
         .unwrap();
         run_crash(
@@ -79,133 +82,6 @@ fn nonlinear(system: &System, x: &[f64], inputs: &[f64]) -> (DVector<f64>, DVect
         DVector::from_iterator(2 * nq, qd.iter().chain(&qdd).copied()),
         DVector::from_vec(y),
     )
-}
-
-/// ||actual - expected|| relative to ||expected|| + 1: the 1 (in the matrix's units) covers D,
-/// which is zero analytically (the belt force drives the actuator mass and the pulse every body
-/// alike, neither moves the chest or the belt directly) where finite differences leave ~1e-8.
-fn relative_error(actual: &DMatrix<f64>, expected: &DMatrix<f64>) -> f64 {
-    (actual - expected).norm() / (expected.norm() + 1.0)
-}
-
-#[test]
-fn linear_model_matches_central_finite_differences() {
-    let system = system();
-    let info = system.info();
-    let nq = info.nq();
-    let c = channels();
-    let mut rng = SplitMix64::new(7);
-    let (q0, _) = system.initial_state();
-    // Perturbed seated states with velocities and inputs, away from the contact switches.
-    for trial in 0..4 {
-        let q: Vec<f64> = q0
-            .iter()
-            .map(|v| v + 0.01 * (rng.uniform() - 0.5))
-            .collect();
-        let qd: Vec<f64> = (0..nq).map(|_| 0.5 * (rng.uniform() - 0.5)).collect();
-        let inputs = [1500.0 * rng.uniform(), -200.0 * rng.uniform()];
-        let mut ws = Workspace::new(info);
-        let model = linearize(&system, &mut ws, &c, 0.0, &q, &qd, &inputs).unwrap();
-        let x: Vec<f64> = q.iter().chain(&qd).copied().collect();
-        let (f0, _) = nonlinear(&system, &x, &inputs);
-        assert!(
-            (&model.drift - &f0).norm() <= 1e-12 * f0.norm(),
-            "drift, trial {trial}"
-        );
-
-        let n = 2 * nq;
-        let zy: Vec<usize> = c.z.iter().chain(&c.y).copied().collect();
-        let (mut a_fd, mut c_fd) = (DMatrix::zeros(n, n), DMatrix::zeros(zy.len(), n));
-        for j in 0..n {
-            let h = 1e-6 * x[j].abs().max(1e-2);
-            let (mut plus, mut minus) = (x.clone(), x.clone());
-            plus[j] += h;
-            minus[j] -= h;
-            let ((fp, yp), (fm, ym)) = (
-                nonlinear(&system, &plus, &inputs),
-                nonlinear(&system, &minus, &inputs),
-            );
-            a_fd.set_column(j, &((fp - fm) / (2.0 * h)));
-            for (r, &i) in zy.iter().enumerate() {
-                c_fd[(r, j)] = (yp[i] - ym[i]) / (2.0 * h);
-            }
-        }
-        let (mut b_fd, mut d_fd) = (DMatrix::zeros(n, 2), DMatrix::zeros(zy.len(), 2));
-        for (col, &i) in c.w.iter().chain(&c.u).enumerate() {
-            let h = 1e-6 * inputs[i].abs().max(1.0);
-            let (mut plus, mut minus) = (inputs, inputs);
-            plus[i] += h;
-            minus[i] -= h;
-            let ((fp, yp), (fm, ym)) = (
-                nonlinear(&system, &x, &plus),
-                nonlinear(&system, &x, &minus),
-            );
-            b_fd.set_column(col, &((fp - fm) / (2.0 * h)));
-            for (r, &o) in zy.iter().enumerate() {
-                d_fd[(r, col)] = (yp[o] - ym[o]) / (2.0 * h);
-            }
-        }
-        for (name, actual, expected) in [
-            ("A", model.a.clone(), a_fd),
-            ("[B1 B2]", model.b(), b_fd),
-            ("[C1; C2]", model.c(), c_fd),
-            ("[D11 D12; D21 D22]", model.d(), d_fd),
-        ] {
-            let error = relative_error(&actual, &expected);
-            assert!(
-                error <= 1e-6,
-                "{name}, trial {trial}: relative error {error:e}"
-            );
-        }
-    }
-}
-
-#[test]
-fn zero_order_hold_matches_the_scalar_closed_form() {
-    let (a, b, h) = (-3.0, 2.0, 0.01);
-    let sampled = zero_order_hold(
-        &DMatrix::from_element(1, 1, a),
-        &DMatrix::from_element(1, 1, b),
-        h,
-    )
-    .unwrap();
-    let phi = (a * h).exp();
-    assert!((sampled.phi[(0, 0)] - phi).abs() <= 1e-15);
-    assert!((sampled.gamma[(0, 0)] - (phi - 1.0) / a * b).abs() <= 1e-15);
-    assert!(zero_order_hold(&DMatrix::zeros(1, 1), &DMatrix::zeros(1, 1), 0.0).is_err());
-}
-
-#[test]
-fn finite_horizon_gramian_matches_the_closed_form() {
-    // x' = a x, y = c x: W(T) = c^2 (e^(2 a T) - 1) / (2 a), scaled by s^2; a > 0 on purpose.
-    let (a, c, s, horizon) = (0.7, 2.0, 3.0, 0.5);
-    let energy = observability_energy(
-        &DMatrix::from_element(1, 1, a),
-        &DMatrix::from_element(1, 1, c),
-        &DVector::from_element(1, s),
-        horizon,
-        20,
-        0.01,
-    )
-    .unwrap();
-    let exact = s * s * c * c * ((2.0 * a * horizon).exp() - 1.0) / (2.0 * a);
-    // The doubling sums 2^20 left-endpoint steps: relative error about a h.
-    let error = (energy.gramian[(0, 0)] - exact).abs() / exact;
-    assert!(error <= 1e-6, "relative error {error:e}");
-    assert_eq!(energy.dominant, 1);
-}
-
-#[test]
-fn pbh_test_finds_an_unobservable_unstable_mode() {
-    // Two decoupled modes, +1 (unstable) and -2; y sees only the stable one.
-    let a = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, -2.0]);
-    let blind = DMatrix::from_row_slice(1, 2, &[0.0, 1.0]);
-    let seeing = DMatrix::from_row_slice(1, 2, &[1.0, 0.0]);
-    assert!(!pbh_detectability(&a, &blind, 1e-9).unwrap().detectable);
-    let seen = pbh_detectability(&a, &seeing, 1e-9).unwrap();
-    assert!(seen.detectable);
-    // The stable mode need not be seen: only Re >= 0 is tested.
-    assert_eq!(seen.modes.len(), 1);
 }
 
 /// The final estimation error, after `duration` s, of the sampled estimator (step `step`)

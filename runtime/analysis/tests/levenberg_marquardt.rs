@@ -4,7 +4,7 @@
 //! the error cases.
 
 use nalgebra::{DMatrix, DVector};
-use occupant_runtime::identification::{
+use occupant_analysis::identification::{
     levenberg_marquardt, Bounds, Iteration, LmError, LmSettings, LmSolution, Residuals, Termination,
 };
 

@@ -3,14 +3,12 @@
 //! one whose outputs follow the nonlinear model best.
 
 use nalgebra::{DMatrix, DVector};
+use occupant_runtime::linear::{
+    linearize, simulate_linear, spectral_abscissa, Drift, LinearChannels, LinearModel,
+};
+use occupant_runtime::{Error, Result, System, Workspace};
 
 use crate::crash::CrashResult;
-use crate::error::{Error, Result};
-use crate::system::{System, Workspace};
-
-use super::model::{linearize, LinearChannels, LinearModel};
-use super::spectrum::spectral_abscissa;
-use super::time_response::{simulate_linear, Drift};
 
 /// The paper's operating times tau_k = 10 k ms, k = 0..14 (s).
 pub fn paper_operating_times() -> Vec<f64> {

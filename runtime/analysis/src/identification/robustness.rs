@@ -2,9 +2,9 @@
 //! the reference model on other crash pulses and other occupant sizes, each scenario the
 //! reference's controlled crash replayed open loop on the design model.
 
+use occupant_runtime::{Method, System};
+
 use crate::crash::{run_crash, CrashSettings, Pulse, Restraint};
-use crate::integrate::Method;
-use crate::system::System;
 
 use super::error::{IdentificationError, Result};
 use super::parallel::parallel_map;

@@ -2,12 +2,12 @@
 //! force F_belt and pulse a_veh, from its own settled state, against the reference's chest
 //! deceleration and belt displacement.
 
+use occupant_runtime::{AbsoluteTolerance, Method, Rosenbrock, StepControl, System};
+
 use crate::crash::{
     output_index, settle, ChannelFrequencyClass, Channels, CrashResult, CrashSettings, Settling,
     BELT_DISPLACEMENT_OUTPUT,
 };
-use crate::integrate::{AbsoluteTolerance, Method, Rosenbrock, StepControl};
-use crate::system::System;
 
 use super::error::{IdentificationError, Result};
 use super::experiment::{filter, relative_rms, run, Channel, Experiment, ResponsePair};

@@ -4,8 +4,7 @@
 //! kept in the design model).
 
 use occupant_generated::ElementKind;
-
-use crate::system::System;
+use occupant_runtime::System;
 
 use super::error::{IdentificationError, Result};
 use super::experiment::{relative_rms, run, Experiment, ResponsePair};

@@ -1,0 +1,14 @@
+//! Analyses built on `occupant-runtime`: frontal-crash scenarios and the closed loop of van der
+//! Laan et al. (ACC 2007) with its pulses, filters and injury criteria ([`crash`]), the choice
+//! of the linearization's operating point over a crash ([`scan`]), the estimators run over a
+//! recorded crash ([`estimation`]), and the multi-fidelity modelling: reference responses,
+//! replays, sensitivity analysis, identification and robustness ([`identification`]).
+//!
+//! The runtime provides the models' simulation, linearization and estimators; this crate adds
+//! the models' roles in the paper (the belt force, the pulse, the chest). Each module keeps its
+//! own error type. SI units throughout.
+
+pub mod crash;
+pub mod estimation;
+pub mod identification;
+pub mod scan;
