@@ -6,9 +6,14 @@
 //!
 //! The runtime provides the models' simulation, linearization and estimators; this crate adds
 //! the models' roles in the paper (the belt force, the pulse, the chest). Each module keeps its
-//! own error type. SI units throughout.
+//! own error type; [`AnalysisError`] wraps them and the runtime's
+//! [`Error`](occupant_runtime::Error) for callers that handle them together. SI units
+//! throughout.
 
 pub mod crash;
+mod error;
 pub mod estimation;
 pub mod identification;
 pub mod scan;
+
+pub use error::{AnalysisError, Result};
