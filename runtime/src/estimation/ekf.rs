@@ -3,7 +3,7 @@
 //! nonlinear output equation there gives z (from the measurements before this one, as the LTI
 //! estimator's), the measurement y_k corrects the estimate by δ, and a linearly implicit
 //! (Rosenbrock-Euler) step from x̂⁺ = x̂⁻ + δ with f(x̂⁺) ≈ f(x̂⁻) + J δ predicts the next
-//! state, stable on the stiff belt and contact modes.
+//! state, stable on stiff spring and contact modes.
 //!
 //! The transition F = (I - h J)^-1 of J = [[0, I], [Jq, Jv]] has the block form
 //! F X = [X_top + h R; R] with R = S^-1 (h Jq X_top + X_bottom) and S = I - h Jv - h^2 Jq, so

@@ -6,8 +6,8 @@
 //! the rows of q read s y_q - y_v = b_q, so y_q = (b_q + y_v) / s. Substituted into the other
 //! rows, with W = [[0, I, 0], [W_zq, W_zz]] for z = [v; r]:
 //! (s I - W_zz - W_zq E / s) y_z = b_z + W_zq b_q / s, where E takes z to its v part. The
-//! reduced matrix has n - k - p rows instead of n - k (12 instead of 26 for the crash model):
-//! about a tenth of the factorization work and a quarter of each solve's.
+//! reduced matrix has n - k - p rows instead of n - k, about half as many for a system that is
+//! mostly second order: about a tenth of the factorization work and a quarter of each solve's.
 //! W_zq / s is kept from the factorization, so that solves do not need W.
 
 use super::dense_lu::DenseLu;

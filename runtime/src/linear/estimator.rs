@@ -27,9 +27,10 @@ pub struct NoiseWeights {
 }
 
 impl Default for NoiseWeights {
-    /// Tuned on the default crash (see the README): position noise dominating the velocity
-    /// noise makes the filter follow the belt measurement (0.1 mm noise) closely; the chest
-    /// estimate is insensitive to the values over several decades in that regime.
+    /// Tuned on the README's estimation example: position noise dominating the velocity noise
+    /// makes the filter follow the displacement measurement (0.1 mm noise) closely; the
+    /// estimates of the unmeasured outputs are insensitive to the values over several decades
+    /// in that regime.
     fn default() -> Self {
         Self {
             position: 1.0,
@@ -97,7 +98,7 @@ pub struct EstimatorDesign {
 /// Δx̂' = (A - K C2) Δx̂ + (B1 - K D21) Δw + (B2 - K D22) Δu + K (y - y*)
 /// (+ the drift when `drift` is [`Drift::Kept`]), with the Kalman gain K for `weights`, and samples it exactly at `step` s with its inputs held over each step. Holding y
 /// costs an error of order h on a sampled plant, but the sampled estimator is stable for any
-/// gain, which the high-gain designs that estimate the chest best need.
+/// gain, which the high-gain designs that estimate the unmeasured outputs best need.
 pub fn design_estimator(
     model: &LinearModel,
     weights: NoiseWeights,

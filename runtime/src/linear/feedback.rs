@@ -1,6 +1,6 @@
 //! The paper's loop on the LTI model (Fig. 8): the integral controller C(s) = gain / s acting on
-//! the tracking error of the chest deceleration -z (z = C1 Δx + D12 u, the forward chest
-//! acceleration), u = C(s) (a_ref + z). With negative feedback, the loop gain is
+//! the tracking error r + z of a demanded value r of -z (z = C1 Δx + D12 u, the first
+//! performance output), u = C(s) (r + z). With negative feedback, the loop gain is
 //! L(s) = -C(s) G12(s).
 
 use std::f64::consts::TAU;

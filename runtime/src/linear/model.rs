@@ -13,13 +13,13 @@ use crate::system::{System, Workspace};
 /// Which model inputs and outputs the LTI model keeps, as indices into the model's arrays.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LinearChannels {
-    /// Disturbance inputs w (the acceleration-field inputs, e.g. the crash pulse).
+    /// Disturbance inputs w (the acceleration-field inputs, e.g. a base acceleration).
     pub w: Vec<usize>,
-    /// Control inputs u (the force inputs, e.g. the belt force).
+    /// Control inputs u (the force inputs, e.g. an actuator force).
     pub u: Vec<usize>,
-    /// Performance outputs z (e.g. the chest acceleration).
+    /// Performance outputs z (e.g. an acceleration to keep small).
     pub z: Vec<usize>,
-    /// Measured outputs y (e.g. the belt displacement at the retractor).
+    /// Measured outputs y (e.g. a displacement at a sensor).
     pub y: Vec<usize>,
 }
 
