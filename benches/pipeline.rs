@@ -109,7 +109,7 @@ fn crash(c: &mut Criterion) {
 /// The paper's LTI model at tau = 0 of the controlled crash, with its run.
 fn paper_model(system: &System) -> (LinearModel, CrashResult) {
     let run = controlled_crash(system);
-    let channels = LinearChannels::by_name(system.info(), &["a_chest_x"], &["x_belt"]).unwrap();
+    let channels = occupant_analysis::roles::linear_channels(system.info(), "the bench").unwrap();
     let mut ws = Workspace::new(system.info());
     let nq = system.info().nq();
     let zeros = (vec![0.0; nq], vec![0.0; system.info().nu()]);

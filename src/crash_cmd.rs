@@ -190,9 +190,15 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
         }],
     )?;
     eprintln!("wrote {}", path.display());
-    if cases.is_empty() {
+    let Some((_, first)) = cases.first() else {
         return Ok(());
-    }
+    };
+    let belt = occupant_analysis::roles::index(
+        first.info(),
+        occupant_analysis::roles::Role::BeltDisplacement,
+        "the crash's Fig. 4",
+    )
+    .map_err(|e| e.to_string())?;
     let series: Vec<Series> = cases
         .iter()
         .map(|(name, r)| {
@@ -202,12 +208,7 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
                 t: ms(r.times()),
                 belt: r.belt_force(),
                 chest: chest.iter().map(|a| to_g(*a)).collect(),
-                x_belt: r
-                    .output("x_belt")
-                    .unwrap_or_default()
-                    .iter()
-                    .map(|x| x * 1e3)
-                    .collect(),
+                x_belt: r.output(belt).iter().map(|x| x * 1e3).collect(),
                 a_ref: r.reference_values().iter().map(|a| to_g(*a)).collect(),
             })
         })

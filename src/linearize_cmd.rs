@@ -3,7 +3,7 @@
 //! crash's whole state and inputs at t.
 
 use occupant_analysis::scan::sample_at;
-use occupant_runtime::linear::{linearize, LinearChannels};
+use occupant_runtime::linear::linearize;
 use occupant_runtime::Workspace;
 
 use crate::crash_cmd::{self, Case};
@@ -29,8 +29,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     let crash = crash_cmd::execute(&crash_args)?;
     let (system, run) = (&crash.system, &crash.cases[0].1);
     let e = |e: occupant_runtime::Error| e.to_string();
-    let channels =
-        LinearChannels::by_name(system.info(), &["a_chest_x"], &["x_belt"]).map_err(e)?;
+    let channels = occupant_analysis::roles::linear_channels(system.info(), "the linearization")
+        .map_err(|e| e.to_string())?;
     let k = sample_at(run, args.time).map_err(e)?;
     let nq = system.info().nq();
     let (qd, inputs) = if args.full_state {

@@ -99,9 +99,35 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            eprintln!("error: {}", with_roles_line(message));
             ExitCode::FAILURE
         }
+    }
+}
+
+/// A missing role's message with the line where the role goes in the spec: that of its
+/// `roles:` section, or the spec's last line when it has none. The generated metadata names the
+/// spec's file but carries no line numbers (an edit elsewhere in the spec would change them), so
+/// the line is read here from `model-spec/`, where the CLI's models come from.
+fn with_roles_line(message: String) -> String {
+    let Some(start) = message.find("declares no roles.") else {
+        return message;
+    };
+    let Some(file) = message[start..]
+        .split(|c: char| c.is_whitespace() || c == ',' || c == '(' || c == ')')
+        .find(|w| w.ends_with(".yaml"))
+    else {
+        return message;
+    };
+    let Ok(text) = std::fs::read_to_string(Path::new("model-spec").join(file)) else {
+        return message;
+    };
+    match text.lines().position(|l| l.starts_with("roles:")) {
+        Some(n) => format!("{message} (model-spec/{file}, `roles:` on line {})", n + 1),
+        None => format!(
+            "{message} (model-spec/{file} ends on line {})",
+            text.lines().count()
+        ),
     }
 }
 

@@ -10,11 +10,12 @@ use std::path::{Path, PathBuf};
 use nalgebra::DVector;
 use occupant_analysis::crash::{run_crash, to_g, CrashResult, Restraint, PAPER_GAIN};
 use occupant_analysis::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
+use occupant_analysis::roles::{self, Role};
 use occupant_analysis::scan::{paper_operating_times, scan_operating_points, LinearizationScan};
 use occupant_runtime::linear::{
     bode, design_estimator, eigenvalues, frequency_response, integral_closed_loop, integral_loop,
     integral_loop_gain, log_frequencies, loop_margins, observability_energy, pbh_detectability,
-    Drift, EstimatorDesign, LinearChannels, LinearModel, LoopMargins, NoiseWeights,
+    Drift, EstimatorDesign, LinearModel, LoopMargins, NoiseWeights,
 };
 use occupant_runtime::System;
 
@@ -22,11 +23,8 @@ use crate::crash_cmd::{self, write_text, Case};
 use crate::figures::{self, Curve, Panel, XScale};
 use crate::linear_export::write_linear_model;
 
-/// The performance output z and the measured output y of the paper.
-const Z_OUTPUT: &str = "a_chest_x";
-const Y_OUTPUT: &str = "x_belt";
-/// The resultant chest acceleration, estimated from the nonlinear output equation.
-const CHEST_RESULTANT: &str = "a_chest";
+/// What needs the model's roles here, in messages.
+const ANALYSIS: &str = "the pipeline";
 /// Frequency grid of the Bode diagrams (Hz).
 const FREQUENCIES: (f64, f64, usize) = (0.1, 1e4, 1000);
 /// Relative threshold of a dominant observability singular value.
@@ -111,17 +109,19 @@ pub fn run(args: &Args) -> Result<(), String> {
     let mut summary = crash.summary.clone();
     let e = |e: occupant_runtime::Error| e.to_string();
 
-    let channels = LinearChannels::by_name(system.info(), &[Z_OUTPUT], &[Y_OUTPUT]).map_err(e)?;
+    let info = system.info();
+    let channels = roles::linear_channels(info, ANALYSIS).map_err(|e| e.to_string())?;
+    let scored = Scored::of(system)?;
     let scan = scan_operating_points(system, controlled, &channels, &paper_operating_times())
         .map_err(e)?;
     write_scan(out, &scan)?;
     let model = &scan.best().model;
     write_linear_model(out, "linear_model", model)?;
-    summary += &scan_summary(&scan)?;
+    summary += &scan_summary(&scan, info.outputs[channels.z[0]].name, scored.belt_name)?;
 
     let margins = frequency_figures(out, model)?;
     summary += &loop_summary(model, &margins)?;
-    summary += &observability_summary(out, model, controlled)?;
+    summary += &observability_summary(out, model, controlled, scored.belt_name)?;
 
     let step = controlled.times()[1] - controlled.times()[0];
     let design =
@@ -133,9 +133,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     };
     let lti = run_lti_estimator(system, &design, controlled, &settings).map_err(e)?;
     let ekf = run_ekf(system, &design, controlled, &settings).map_err(e)?;
-    estimator_figure(out, &lti, &ekf)?;
-    summary += &estimator_summary(&design, &lti, &ekf)?;
-    summary += &other_pulses(system, &crash_args, &design, &settings)?;
+    estimator_figure(out, &lti, &ekf, &scored)?;
+    summary += &estimator_summary(&design, &lti, &ekf, &scored)?;
+    summary += &other_pulses(system, &crash_args, &design, &settings, &scored)?;
     writeln!(
         summary,
         "\nWhole pipeline: {:.2} s.",
@@ -146,7 +146,28 @@ pub fn run(args: &Args) -> Result<(), String> {
     write_text(&out.join("summary.md"), &summary)
 }
 
-fn scan_summary(scan: &LinearizationScan) -> Result<String, String> {
+/// The outputs the estimators are scored on, from the model's roles: the chest's resultant
+/// acceleration (estimated through the nonlinear output equation) and the belt displacement.
+struct Scored {
+    chest: usize,
+    belt: usize,
+    belt_name: &'static str,
+}
+
+impl Scored {
+    fn of(system: &System) -> Result<Self, String> {
+        let info = system.info();
+        let index = |role| roles::index(info, role, ANALYSIS).map_err(|e| e.to_string());
+        let belt = index(Role::BeltDisplacement)?;
+        Ok(Scored {
+            chest: index(Role::ChestResultant)?,
+            belt,
+            belt_name: info.outputs[belt].name,
+        })
+    }
+}
+
+fn scan_summary(scan: &LinearizationScan, z: &str, y: &str) -> Result<String, String> {
     let mut s =
         String::from("\n# Linearization (paper's (3), x* = [q(tau_k); 0], w* = u* = 0)\n\n");
     s += "RMS error of the LTI model's outputs against the nonlinear controlled crash, relative to the peak of each output.\n\n";
@@ -172,7 +193,7 @@ fn scan_summary(scan: &LinearizationScan) -> Result<String, String> {
     }
     writeln!(
         s,
-        "\nSelected: tau = {:.0} ms (lowest mean relative error of z = {Z_OUTPUT} and y = {Y_OUTPUT} in the paper's form). Exported to linear_model.json and linear_model.csv.",
+        "\nSelected: tau = {:.0} ms (lowest mean relative error of z = {z} and y = {y} in the paper's form). Exported to linear_model.json and linear_model.csv.",
         scan.best().model.time * 1e3
     )
     .expect("a String");
@@ -321,6 +342,7 @@ fn observability_summary(
     out: &Path,
     model: &LinearModel,
     run: &CrashResult,
+    y: &str,
 ) -> Result<String, String> {
     let detect = pbh_detectability(&model.a, &model.c2, 1e-9).map_err(|e| e.to_string())?;
     // Each state scaled by its largest deviation from x* during the crash.
@@ -374,7 +396,7 @@ fn observability_summary(
         ),
         };
     Ok(format!(
-        "\n# Observability of (A, C2), y = {Y_OUTPUT}\n\n{pbh}. The plain observability matrix has condition number {:.1e}. Finite-horizon ({:.0} ms) Gramian of the states scaled by their largest deviation in the crash: {} of {n} singular values reach {:.0} % of the largest (the paper: 5 of 22):\n\n{}\n",
+        "\n# Observability of (A, C2), y = {y}\n\n{pbh}. The plain observability matrix has condition number {:.1e}. Finite-horizon ({:.0} ms) Gramian of the states scaled by their largest deviation in the crash: {} of {n} singular values reach {:.0} % of the largest (the paper: 5 of 22):\n\n{}\n",
         energy.observability_matrix_condition,
         horizon * 1e3,
         energy.dominant,
@@ -384,15 +406,20 @@ fn observability_summary(
 }
 
 /// Fig. 10: chest acceleration and belt displacement, true and estimated.
-fn estimator_figure(out: &Path, lti: &Estimate, ekf: &Estimate) -> Result<(), String> {
+fn estimator_figure(
+    out: &Path,
+    lti: &Estimate,
+    ekf: &Estimate,
+    scored: &Scored,
+) -> Result<(), String> {
     let e = |e: occupant_runtime::Error| e.to_string();
     let t: Vec<f64> = lti.times.iter().map(|t| t * 1e3).collect();
     let in_g = |v: Vec<f64>| v.into_iter().map(to_g).collect::<Vec<_>>();
     let in_mm = |v: Vec<f64>| v.into_iter().map(|x| x * 1e3).collect::<Vec<_>>();
-    let (z_lti, z_true) = lti.output(CHEST_RESULTANT).map_err(e)?;
-    let (z_ekf, _) = ekf.output(CHEST_RESULTANT).map_err(e)?;
-    let (y_lti, y_true) = lti.output(Y_OUTPUT).map_err(e)?;
-    let (y_ekf, _) = ekf.output(Y_OUTPUT).map_err(e)?;
+    let (z_lti, z_true) = lti.output(scored.chest).map_err(e)?;
+    let (z_ekf, _) = ekf.output(scored.chest).map_err(e)?;
+    let (y_lti, y_true) = lti.output(scored.belt).map_err(e)?;
+    let (y_ekf, _) = ekf.output(scored.belt).map_err(e)?;
     let mut csv = String::from("t [s],a_chest [m/s^2],a_chest LTI [m/s^2],a_chest EKF [m/s^2],x_belt [m],x_belt LTI [m],x_belt EKF [m]\n");
     for k in 0..t.len() {
         writeln!(
@@ -443,14 +470,14 @@ fn truth_and_estimates<'a>(t: &'a [f64], values: [&'a [f64]; 3]) -> Vec<Curve<'a
 
 /// Scores of one estimate: chest RMS error over the window relative to the chest peak, and the
 /// time the belt-displacement error takes to stay within 1 % of its peak.
-fn scores(estimate: &Estimate) -> Result<(f64, Option<f64>), String> {
+fn scores(estimate: &Estimate, scored: &Scored) -> Result<(f64, Option<f64>), String> {
     let e = |e: occupant_runtime::Error| e.to_string();
     let rms = estimate
-        .rms_error(CHEST_RESULTANT, ERROR_WINDOW.0, ERROR_WINDOW.1)
+        .rms_error(scored.chest, ERROR_WINDOW.0, ERROR_WINDOW.1)
         .map_err(e)?;
     Ok((
-        rms / estimate.peak(CHEST_RESULTANT).map_err(e)?,
-        estimate.convergence_time(Y_OUTPUT, 0.01).map_err(e)?,
+        rms / estimate.peak(scored.chest).map_err(e)?,
+        estimate.convergence_time(scored.belt, 0.01).map_err(e)?,
     ))
 }
 
@@ -458,6 +485,7 @@ fn estimator_summary(
     design: &EstimatorDesign,
     lti: &Estimate,
     ekf: &Estimate,
+    scored: &Scored,
 ) -> Result<String, String> {
     let mut s = format!(
         "\n# Kalman estimator\n\nFilter Riccati equation: relative residual {:.1e}, {} sign iterations and {} Newton-Kleinman refinements; A - Kf C2 stable (largest real part {:.3} 1/s). Weights: position {:e}, velocity {:e}, measurement sigma {:e} m; sampled at {:.0} Hz.\n\n",
@@ -472,7 +500,7 @@ fn estimator_summary(
     );
     s += "| estimator | chest RMS error 20-140 ms [% of peak] | belt error within 1 % of peak after [ms] |\n|---|---|---|\n";
     for (name, estimate) in [("LTI (paper)", lti), ("EKF", ekf)] {
-        let (chest, belt) = scores(estimate)?;
+        let (chest, belt) = scores(estimate, scored)?;
         writeln!(
             s,
             "| {name} | {:.1} | {} |",
@@ -490,6 +518,7 @@ fn other_pulses(
     crash_args: &crash_cmd::Args,
     design: &EstimatorDesign,
     settings: &EstimationSettings,
+    scored: &Scored,
 ) -> Result<String, String> {
     let mut s = String::from("\n# Estimators on other pulses (design unchanged)\n\n| pulse | LTI chest RMS [% of peak] | EKF chest RMS [% of peak] |\n|---|---|---|\n");
     let crash_settings = crash_cmd::settings(crash_args);
@@ -503,8 +532,12 @@ fn other_pulses(
         )
         .map_err(|e| format!("controlled crash under {spec}: {e}"))?;
         let e = |e: occupant_runtime::Error| format!("{spec}: {e}");
-        let lti = scores(&run_lti_estimator(system, design, &run, settings).map_err(e)?)?.0;
-        let ekf = scores(&run_ekf(system, design, &run, settings).map_err(e)?)?.0;
+        let lti = scores(
+            &run_lti_estimator(system, design, &run, settings).map_err(e)?,
+            scored,
+        )?
+        .0;
+        let ekf = scores(&run_ekf(system, design, &run, settings).map_err(e)?, scored)?.0;
         writeln!(s, "| {spec} | {:.1} | {:.1} |", 100.0 * lti, 100.0 * ekf).expect("a String");
     }
     Ok(s)

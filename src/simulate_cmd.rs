@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use occupant_runtime::{
-    simulate, ConstantInputs, DormandPrince, Method, Rk4, Signal, SimulationSettings, System,
+    simulate, ConstantInputs, DormandPrince, Method, Rk4, Signal, SimulationSettings,
     TabulatedInputs,
 };
 
@@ -60,23 +60,8 @@ pub fn assignment(text: &str) -> Result<(String, f64), String> {
 }
 
 pub fn run(args: &Args) -> Result<(), String> {
-    let model = occupant_generated::model(&args.model).ok_or_else(|| {
-        let known: Vec<&str> = occupant_generated::MODELS
-            .iter()
-            .map(|m| m.info().name)
-            .collect();
-        format!(
-            "unknown model '{}' (generated models: {})",
-            args.model,
-            known.join(", ")
-        )
-    })?;
-    let mut system = System::new(model);
-    for p in &args.params {
-        let (name, value) = assignment(p)?;
-        system = system.with_param(&name, value).map_err(|e| e.to_string())?;
-    }
-    let info = model.info();
+    let system = crate::parameter_file::system(&args.model, None, &args.params)?;
+    let info = system.info();
     let method = match args.method {
         Integrator::Rk4 => Method::Rk4(Rk4 { step: args.step }),
         Integrator::Dopri => Method::DormandPrince(DormandPrince {

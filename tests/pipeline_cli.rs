@@ -128,3 +128,32 @@ fn linearize_about_the_crash_state() {
     assert!(!off.status.success());
     assert!(String::from_utf8_lossy(&off.stderr).contains("operating time"));
 }
+
+/// Every analysis command takes the model by name: an unknown one is refused with the list of
+/// generated models, and a model whose spec declares no roles with the role it lacks.
+#[test]
+fn analyses_take_the_model_by_name() {
+    let out = scratch("model-by-name");
+    for command in ["crash", "pipeline", "linearize", "sensitivity", "fit"] {
+        let run = occupant(&[command, "--model", "no_such_model"], &out);
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success(), "{command} accepted an unknown model");
+        assert!(
+            stderr.contains("unknown model 'no_such_model'") && stderr.contains("design, "),
+            "{command}: {stderr}"
+        );
+    }
+    let run = occupant(&["crash", "--model", "double_pendulum"], &out);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success());
+    assert!(
+        stderr.contains("model 'double_pendulum' declares no roles.")
+            && stderr.contains("add a top-level `roles:` section")
+            && stderr.contains("model-spec/double_pendulum.yaml ends on line"),
+        "{stderr}"
+    );
+    assert!(
+        !out.join("summary.md").exists(),
+        "a refused crash wrote its summary"
+    );
+}

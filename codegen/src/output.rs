@@ -14,6 +14,9 @@ pub struct GeneratedFile {
 /// Everything one generation produced.
 pub struct Generated {
     pub files: Vec<GeneratedFile>,
+    /// The files are the whole output crate's models (nothing else was listed): [`write`]
+    /// removes generated files of models that are not among them (a spec that was deleted).
+    pub complete: bool,
     /// Per model: (name, operations of `dynamics`, operations of all groups).
     pub stats: Vec<(String, module::Stats)>,
 }
@@ -66,7 +69,11 @@ pub fn generate(specs: &[PathBuf], also_listed: &[String]) -> Result<Generated, 
         path: PathBuf::from("src/models/mod.rs"),
         contents: models_list(&names),
     });
-    Ok(Generated { files, stats })
+    Ok(Generated {
+        files,
+        stats,
+        complete: also_listed.is_empty(),
+    })
 }
 
 /// `src/models/mod.rs`: one module per model and [`MODELS`](crate), one line each.
@@ -105,13 +112,26 @@ pub fn existing_models(out_dir: &Path) -> Vec<String> {
 }
 
 /// Writes the files under `out_dir` where their bytes differ (atomically: temp file, then
-/// rename), or with [`WriteMode::Check`] reports them as stale. Returns the paths that differed.
+/// rename), and removes the generated files of models no longer generated when `generated` is
+/// complete; or with [`WriteMode::Check`] reports them as stale. Returns the paths that
+/// differed.
 pub fn write(
     out_dir: &Path,
     generated: &Generated,
     mode: WriteMode,
 ) -> Result<Vec<PathBuf>, Error> {
     let mut changed = Vec::new();
+    if generated.complete {
+        for path in orphans(out_dir, generated) {
+            if mode == WriteMode::Write {
+                std::fs::remove_file(&path).map_err(|source| Error::Io {
+                    path: path.clone(),
+                    source,
+                })?;
+            }
+            changed.push(path);
+        }
+    }
     for file in &generated.files {
         let path = out_dir.join(&file.path);
         if std::fs::read(&path).ok().as_deref() == Some(file.contents.as_bytes()) {
@@ -135,6 +155,31 @@ pub fn write(
         return Err(Error::Stale(changed));
     }
     Ok(changed)
+}
+
+/// Generated model modules and reports under `out_dir` (files that start with the generated
+/// header) that `generated` does not contain.
+fn orphans(out_dir: &Path, generated: &Generated) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for (dir, header) in [
+        ("src/models", "// @generated"),
+        ("reports", "<!-- @generated"),
+    ] {
+        let Ok(entries) = std::fs::read_dir(out_dir.join(dir)) else {
+            continue;
+        };
+        for path in entries.filter_map(|e| e.ok()).map(|e| e.path()) {
+            let relative = Path::new(dir).join(path.file_name().unwrap_or_default());
+            let listed = generated.files.iter().any(|f| f.path == relative);
+            let is_generated =
+                std::fs::read_to_string(&path).is_ok_and(|text| text.starts_with(header));
+            if !listed && is_generated {
+                out.push(path);
+            }
+        }
+    }
+    out.sort();
+    out
 }
 
 /// The `generate` command: `specs` (default: every `*.yaml` in model-spec/) into the crate at

@@ -733,12 +733,6 @@ fn roles_resolve_to_indices() {
         (r.crash_pulse, r.chest_acceleration, &r.seat_forces),
         (None, None, &None)
     );
-    let line = t
-        .lines()
-        .position(|l| l.starts_with("  belt_force"))
-        .unwrap() as u64
-        + 1;
-    assert_eq!(r.line, Some(line));
     // Without the section no role is declared.
     assert!(parse(BASE).unwrap().roles.belt_force.is_none());
 }

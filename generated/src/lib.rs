@@ -281,8 +281,22 @@ pub struct Roles {
     pub seat_forces: Option<&'static [usize]>,
     /// The occupant's bodies, by what scales with the occupant's size.
     pub occupant: Option<Occupant>,
-    /// Line of the spec's `roles:` section (1-based).
-    pub line: Option<u32>,
+}
+
+impl Roles {
+    /// No role declared: a model that no analysis reads (hand-written test models).
+    pub const NONE: Roles = Roles {
+        belt_force: None,
+        crash_pulse: None,
+        belt_payout: None,
+        belt_displacement: None,
+        chest_acceleration: None,
+        chest_resultant: None,
+        chest_position: None,
+        pelvis_height: None,
+        seat_forces: None,
+        occupant: None,
+    };
 }
 
 /// The occupant's bodies and the parameters of their masses and inertias.

@@ -523,13 +523,6 @@ fn roles(spec: &Spec) -> TokenStream {
         }
         None => quote!(None),
     };
-    let line = match r.line {
-        Some(l) => {
-            let l = Literal::u32_unsuffixed(l as u32);
-            quote!(Some(#l))
-        }
-        None => quote!(None),
-    };
     quote!(crate::Roles {
         belt_force: #belt_force,
         crash_pulse: #crash_pulse,
@@ -541,7 +534,6 @@ fn roles(spec: &Spec) -> TokenStream {
         pelvis_height: #pelvis_height,
         seat_forces: #seat_forces,
         occupant: #occupant,
-        line: #line,
     })
 }
 

@@ -65,8 +65,6 @@ pub struct Roles {
     /// Indices into [`Spec::bodies`]: the occupant's bodies, whose masses and inertias an
     /// analysis scales with the occupant's size.
     pub occupant: Option<Vec<usize>>,
-    /// Line of the `roles:` key in the spec (1-based), for messages that point there.
-    pub line: Option<u64>,
 }
 
 #[derive(Debug, Clone)]

@@ -113,7 +113,6 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
-        line: None,
     },
 };
 

@@ -626,7 +626,6 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             masses: &[0, 1, 2, 3, 4, 5, 6, 7],
             inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
         }),
-        line: Some(262),
     },
 };
 

@@ -7,6 +7,7 @@ pub mod chain3;
 pub mod contact_block;
 pub mod design;
 pub mod double_pendulum;
+pub mod ontwerp;
 pub mod reference;
 pub mod sensitivity_probe;
 pub mod spring_pendulum;
@@ -20,6 +21,7 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &contact_block::ContactBlock,
     &design::Design,
     &double_pendulum::DoublePendulum,
+    &ontwerp::Ontwerp,
     &reference::Reference,
     &sensitivity_probe::SensitivityProbe,
     &spring_pendulum::SpringPendulum,

@@ -959,7 +959,6 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             masses: &[0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12],
             inertias: &[15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27],
         }),
-        line: Some(306),
     },
 };
 

@@ -56,30 +56,31 @@ pub struct Estimate {
 }
 
 impl Estimate {
-    fn column(&self, name: &str) -> Result<usize> {
-        self.output_names
-            .iter()
-            .position(|&n| n == name)
-            .ok_or_else(|| Error::UnknownName {
+    fn column(&self, j: usize) -> Result<usize> {
+        if j < self.output_names.len() {
+            Ok(j)
+        } else {
+            Err(Error::UnknownName {
                 model: "estimate",
                 what: "output",
-                name: name.to_owned(),
+                name: format!("#{j}"),
                 known: self.output_names.clone(),
             })
+        }
     }
 
-    /// Estimated and true values of output `name`.
-    pub fn output(&self, name: &str) -> Result<(Vec<f64>, Vec<f64>)> {
-        let j = self.column(name)?;
+    /// Estimated and true values of output `j` (of the model's outputs).
+    pub fn output(&self, j: usize) -> Result<(Vec<f64>, Vec<f64>)> {
+        let j = self.column(j)?;
         Ok((
             self.estimated.column(j).iter().copied().collect(),
             self.truth.column(j).iter().copied().collect(),
         ))
     }
 
-    /// RMS of the estimation error of output `name` over samples with from <= t <= to (s).
-    pub fn rms_error(&self, name: &str, from: f64, to: f64) -> Result<f64> {
-        let j = self.column(name)?;
+    /// RMS of the estimation error of output `j` over samples with from <= t <= to (s).
+    pub fn rms_error(&self, j: usize, from: f64, to: f64) -> Result<f64> {
+        let j = self.column(j)?;
         let (sum, count) = (0..self.times.len())
             .filter(|&k| self.times[k] >= from && self.times[k] <= to)
             .fold((0.0, 0usize), |(s, c), k| {
@@ -89,16 +90,16 @@ impl Estimate {
         Ok((sum / count.max(1) as f64).sqrt())
     }
 
-    /// The peak |true value| of output `name`.
-    pub fn peak(&self, name: &str) -> Result<f64> {
-        Ok(self.truth.column(self.column(name)?).amax())
+    /// The peak |true value| of output `j`.
+    pub fn peak(&self, j: usize) -> Result<f64> {
+        Ok(self.truth.column(self.column(j)?).amax())
     }
 
-    /// The first time (s) after which the error of output `name` stays within `fraction` of its
+    /// The first time (s) after which the error of output `j` stays within `fraction` of its
     /// peak true magnitude; None if it never settles.
-    pub fn convergence_time(&self, name: &str, fraction: f64) -> Result<Option<f64>> {
-        let j = self.column(name)?;
-        let bound = fraction * self.peak(name)?;
+    pub fn convergence_time(&self, j: usize, fraction: f64) -> Result<Option<f64>> {
+        let j = self.column(j)?;
+        let bound = fraction * self.peak(j)?;
         let last_outside = (0..self.times.len())
             .rev()
             .find(|&k| (self.estimated[(k, j)] - self.truth[(k, j)]).abs() > bound);

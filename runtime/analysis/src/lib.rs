@@ -14,6 +14,7 @@ pub mod crash;
 mod error;
 pub mod estimation;
 pub mod identification;
+pub mod roles;
 pub mod scan;
 
 pub use error::{AnalysisError, Result};

@@ -543,7 +543,8 @@ fn tolerance_study() {
         .into_iter()
         .zip(reference_runs())
     {
-        let a_reference = reference.output("a_chest").unwrap();
+        let chest = system.info().roles.chest_resultant.unwrap();
+        let a_reference = reference.output(chest);
         let filtered_reference = reference.chest_resultant_cfc180().unwrap();
         let criteria = |run: &CrashResult| {
             [
@@ -573,7 +574,7 @@ fn tolerance_study() {
                     ..default.clone()
                 };
                 let run = run_crash(&system, &pulse, &restraint, &settings).unwrap();
-                let a = run.output("a_chest").unwrap();
+                let a = run.output(chest);
                 let [peak, a3ms] = criteria(&run);
                 let (largest, rms) = (
                     to_g(max_abs_difference(&a, &a_reference)),

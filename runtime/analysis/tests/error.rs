@@ -33,11 +33,9 @@ fn each_error_converts_with_its_message() {
     assert!(matches!(wrapped, AnalysisError::Runtime(_)));
     assert_eq!(wrapped.to_string(), message);
 
-    let closed_loop = Channels::resolve(&occupant_generated::double_pendulum::INFO).unwrap_err();
-    assert!(matches!(
-        closed_loop,
-        ClosedLoopError::MissingChannel { .. }
-    ));
+    let closed_loop =
+        Channels::resolve(&occupant_generated::double_pendulum::INFO, "a test").unwrap_err();
+    assert!(matches!(closed_loop, ClosedLoopError::MissingRole(_)));
     let message = closed_loop.to_string();
     let wrapped = AnalysisError::from(closed_loop);
     assert!(matches!(wrapped, AnalysisError::ClosedLoop(_)));

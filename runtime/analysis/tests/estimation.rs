@@ -25,8 +25,23 @@ fn system() -> System<'static> {
     System::new(&Design)
 }
 
+/// The paper's channels, with the chest's resultant as a second z.
 fn channels() -> LinearChannels {
-    LinearChannels::by_name(system().info(), &["a_chest_x", "a_chest"], &["x_belt"]).unwrap()
+    let mut channels =
+        occupant_analysis::roles::linear_channels(system().info(), "a test").unwrap();
+    channels
+        .z
+        .push(system().info().roles.chest_resultant.unwrap());
+    channels
+}
+
+/// The outputs the estimators are scored on: the chest's resultant, the belt displacement.
+fn scored() -> (usize, usize) {
+    let roles = system().info().roles;
+    (
+        roles.chest_resultant.unwrap(),
+        roles.belt_displacement.unwrap(),
+    )
 }
 
 fn controlled_crash() -> &'static CrashResult {
@@ -182,27 +197,31 @@ fn lti_estimator_meets_the_paper_on_the_nonlinear_model() {
     let design = design_estimator(model, NoiseWeights::default(), Drift::Dropped, 1e-4).unwrap();
     let estimate =
         run_lti_estimator(&system, &design, run, &EstimationSettings::default()).unwrap();
-    let converged = estimate.convergence_time("x_belt", 0.01).unwrap().unwrap();
+    let (chest, belt) = scored();
+    let converged = estimate.convergence_time(belt, 0.01).unwrap().unwrap();
     assert!(
         converged <= 0.010,
         "belt error within 1 % after {converged} s"
     );
-    let chest =
-        estimate.rms_error("a_chest", 0.02, 0.14).unwrap() / estimate.peak("a_chest").unwrap();
+    let chest_error =
+        estimate.rms_error(chest, 0.02, 0.14).unwrap() / estimate.peak(chest).unwrap();
     println!(
         "LTI estimator: chest RMS error 20-140 ms = {:.1} % of peak",
-        100.0 * chest
+        100.0 * chest_error
     );
-    assert!(chest <= 0.15, "chest RMS error {chest}");
+    assert!(chest_error <= 0.15, "chest RMS error {chest_error}");
 
     // The EKF, on the same run and from the same initial estimate, does better.
     let ekf = run_ekf(&system, &design, run, &EstimationSettings::default()).unwrap();
-    let ekf_chest = ekf.rms_error("a_chest", 0.02, 0.14).unwrap() / ekf.peak("a_chest").unwrap();
+    let ekf_chest = ekf.rms_error(chest, 0.02, 0.14).unwrap() / ekf.peak(chest).unwrap();
     println!(
         "EKF: chest RMS error 20-140 ms = {:.1} % of peak",
         100.0 * ekf_chest
     );
-    assert!(ekf_chest < chest, "EKF {ekf_chest} vs LTI {chest}");
+    assert!(
+        ekf_chest < chest_error,
+        "EKF {ekf_chest} vs LTI {chest_error}"
+    );
 }
 
 #[test]

@@ -8,9 +8,7 @@
 use std::path::PathBuf;
 
 use nalgebra::DMatrix;
-use occupant_analysis::crash::{
-    run_crash, CrashSettings, Pulse, Restraint, BELT_PAYOUT_COORDINATE,
-};
+use occupant_analysis::crash::{run_crash, CrashSettings, Pulse, Restraint};
 use occupant_runtime::{state_jacobian, System, Workspace};
 
 fn data_dir() -> PathBuf {
@@ -52,11 +50,7 @@ fn dump_design_problem() {
         .unwrap()
         .a;
     let nq = info.nq();
-    let belt = info
-        .coordinates
-        .iter()
-        .position(|c| c.name == BELT_PAYOUT_COORDINATE)
-        .unwrap();
+    let belt = info.roles.belt_payout.unwrap();
     let mut c = DMatrix::zeros(1, 2 * nq);
     c[(0, belt)] = 1.0;
     let w = DMatrix::from_fn(2 * nq, 2 * nq, |i, j| match (i == j, i < nq) {

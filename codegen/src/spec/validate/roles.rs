@@ -40,7 +40,6 @@ impl Resolved<'_> {
             occupant: self.role_list(&raw.occupant, "occupant", &|n, role| {
                 self.occupant_body(n, role)
             })?,
-            line: Some(r.referenced.line()),
         })
     }
 

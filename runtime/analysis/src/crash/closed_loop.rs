@@ -52,7 +52,7 @@
 use std::fmt;
 use std::ops::Range;
 
-use occupant_generated::{InputKind, ModelInfo};
+use occupant_generated::ModelInfo;
 use occupant_runtime::naming::state_label;
 use occupant_runtime::{
     ensure_len, forward_dynamics, state_jacobian_after_dynamics, Error, NamedValues, OdeSystem,
@@ -63,16 +63,7 @@ use super::error::CrashError;
 use super::pulse::Pulse;
 use super::reference::ReferenceDeceleration;
 use super::restraint::Restraint;
-
-/// The coordinate holding the belt paid out of the retractor (m), read by the locked law.
-pub const BELT_PAYOUT_COORDINATE: &str = "belt_payout";
-
-/// The output holding the chest's forward acceleration, inertial (m/s^2; negative while the
-/// chest decelerates), read by the controller.
-pub const CHEST_FORWARD_ACCELERATION_OUTPUT: &str = "a_chest_x";
-
-/// The output holding the belt paid out of the retractor (m), the estimators' measurement.
-pub const BELT_DISPLACEMENT_OUTPUT: &str = "x_belt";
+use crate::roles::{self, MissingRole, Role};
 
 /// States after [q; qd]: xi, W_u, W_w, D.
 pub const EXTRA_STATES: usize = 4;
@@ -86,13 +77,8 @@ const EXTRA_NAMES: [&str; EXTRA_STATES] = ["xi", "W_u", "W_w", "D"];
 /// Everything that can go wrong in a closed-loop crash run.
 #[derive(Debug)]
 pub enum ClosedLoopError {
-    /// The model lacks a channel the closed loop needs: `what` (an input kind, a coordinate or
-    /// an output) called `name`.
-    MissingChannel {
-        model: &'static str,
-        what: &'static str,
-        name: &'static str,
-    },
+    /// The model's spec declares no role the crash needs.
+    MissingRole(MissingRole),
     /// A controlled restraint was given no reference deceleration to track.
     MissingReference,
     /// The simulation failed: dynamics or integration, with the time and the state.
@@ -113,12 +99,7 @@ pub type ClosedLoopResult<T> = std::result::Result<T, ClosedLoopError>;
 impl fmt::Display for ClosedLoopError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::MissingChannel { model, what, name } => {
-                write!(
-                    f,
-                    "model `{model}` has no {what} `{name}` for the closed loop"
-                )
-            }
+            Self::MissingRole(missing) => write!(f, "{missing}"),
             Self::MissingReference => {
                 f.write_str("a controlled restraint needs a reference deceleration a_ref to track")
             }
@@ -139,6 +120,7 @@ impl std::error::Error for ClosedLoopError {
         match self {
             Self::Simulation(error) => Some(error),
             Self::Crash(error) => Some(error),
+            Self::MissingRole(missing) => Some(missing),
             _ => None,
         }
     }
@@ -150,52 +132,46 @@ impl From<Error> for ClosedLoopError {
     }
 }
 
+impl From<MissingRole> for ClosedLoopError {
+    fn from(missing: MissingRole) -> Self {
+        Self::MissingRole(missing)
+    }
+}
+
 impl From<CrashError> for ClosedLoopError {
     fn from(error: CrashError) -> Self {
         Self::Crash(error)
     }
 }
 
-/// The indices of the model's inputs, coordinate and output that the closed loop uses.
+/// The indices of the model's inputs, coordinate and output that the closed loop uses, from the
+/// roles its spec declares.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Channels {
-    /// The input of kind force: the belt force u (N).
+    /// The input of role `belt_force`: the belt force u (N).
     pub belt_force: usize,
-    /// The input of kind field: the pulse w (m/s^2).
+    /// The input of role `crash_pulse`: the pulse w (m/s^2).
     pub pulse: usize,
-    /// The coordinate [`BELT_PAYOUT_COORDINATE`].
+    /// The coordinate of role `belt_payout`: webbing paid out of the retractor (m), read by the
+    /// locked retractor.
     pub payout: usize,
-    /// The output [`CHEST_FORWARD_ACCELERATION_OUTPUT`].
+    /// The output of role `chest_acceleration`: the chest's forward acceleration, inertial
+    /// (m/s^2; negative while the chest decelerates), read by the controller.
     pub chest_forward_acceleration: usize,
 }
 
 impl Channels {
-    /// Looks the channels up in `info`: the first force input, the first field input, and the
-    /// coordinate and output by name.
-    pub fn resolve(info: &'static ModelInfo) -> ClosedLoopResult<Self> {
-        let missing = |what, name| ClosedLoopError::MissingChannel {
-            model: info.name,
-            what,
-            name,
-        };
-        let input = |kind| info.inputs.iter().position(|i| i.kind == kind);
+    /// The channels of `info`'s roles; `analysis` names what needs them in the message for a
+    /// role the spec does not declare.
+    pub fn resolve(info: &'static ModelInfo, analysis: &'static str) -> ClosedLoopResult<Self> {
+        let index = |role| roles::index(info, role, analysis);
         Ok(Self {
-            belt_force: input(InputKind::Force).ok_or(missing("input of kind", "force"))?,
-            pulse: input(InputKind::Field).ok_or(missing("input of kind", "field"))?,
-            payout: info
-                .coordinates
-                .iter()
-                .position(|c| c.name == BELT_PAYOUT_COORDINATE)
-                .ok_or(missing("coordinate", BELT_PAYOUT_COORDINATE))?,
-            chest_forward_acceleration: output_index(info, CHEST_FORWARD_ACCELERATION_OUTPUT)
-                .ok_or(missing("output", CHEST_FORWARD_ACCELERATION_OUTPUT))?,
+            belt_force: index(Role::BeltForce)?,
+            pulse: index(Role::CrashPulse)?,
+            payout: index(Role::BeltPayout)?,
+            chest_forward_acceleration: index(Role::ChestAcceleration)?,
         })
     }
-}
-
-/// The index of the output called `name`.
-pub fn output_index(info: &ModelInfo, name: &str) -> Option<usize> {
-    info.outputs.iter().position(|o| o.name == name)
 }
 
 /// Where each part of the closed-loop state x = [q; qd; xi; W_u; W_w; D] sits.
@@ -338,7 +314,7 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
     ) -> ClosedLoopResult<Self> {
         restraint.validate()?;
         let info = system.info();
-        let channels = Channels::resolve(info)?;
+        let channels = Channels::resolve(info, "the crash")?;
         let (nq, nu) = (info.nq(), info.nu());
         Ok(Self {
             system,

@@ -26,9 +26,8 @@ pub use cfc::{
     MIN_FILTER_SAMPLES,
 };
 pub use closed_loop::{
-    output_index, Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, Powers,
-    StateLayout, BELT_DISPLACEMENT_OUTPUT, BELT_PAYOUT_COORDINATE,
-    CHEST_FORWARD_ACCELERATION_OUTPUT, ENERGY_ACCOUNTS, EXTRA_STATES,
+    Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, Powers, StateLayout,
+    ENERGY_ACCOUNTS, EXTRA_STATES,
 };
 pub use error::{CrashError, PulseFileProblem, Result, SeriesProblem};
 pub use injury::{
@@ -45,9 +44,8 @@ pub use restraint::{
 };
 pub use scenario::{
     default_integrator, run_crash, settle, CrashResult, CrashSettings, MinForce, SeatCheck,
-    Settling, CHEST_POSITION_OUTPUT, CHEST_RESULTANT_OUTPUT, DEFAULT_OUTPUT_INTERVAL,
-    DEFAULT_SETTLE_DRAG, DEFAULT_SETTLE_DURATION, DIVERGENCE_ROTATION, DIVERGENCE_SPEED,
-    DIVERGENCE_TRANSLATION, EQUILIBRIUM_TOLERANCE, PELVIS_HEIGHT_OUTPUT, SEAT_FORCE_OUTPUTS,
+    Settling, DEFAULT_OUTPUT_INTERVAL, DEFAULT_SETTLE_DRAG, DEFAULT_SETTLE_DURATION,
+    DIVERGENCE_ROTATION, DIVERGENCE_SPEED, DIVERGENCE_TRANSLATION, EQUILIBRIUM_TOLERANCE,
     TRACKING_START,
 };
 pub(crate) use series::interpolate;

@@ -68,13 +68,14 @@ use occupant_runtime::{
 
 use super::cfc::{cfc_filter, ChannelFrequencyClass};
 use super::closed_loop::{
-    output_index, Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
+    Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
 };
 use super::error::{require, Result as CrashResultOf};
 use super::injury::{a3ms_cumulative, a3ms_single_window, forward_excursion, peak};
 use super::pulse::Pulse;
 use super::reference::{ReferenceDeceleration, ReferenceSettings};
 use super::restraint::Restraint;
+use crate::roles::{self, Role};
 
 /// Default length of the settling phase (s).
 pub const DEFAULT_SETTLE_DURATION: f64 = 0.3;
@@ -91,15 +92,6 @@ pub const DEFAULT_OUTPUT_INTERVAL: f64 = 1e-4;
 /// Time after which the controller's tracking error counts (s): the belt first has to take up
 /// the load.
 pub const TRACKING_START: f64 = 0.02;
-
-/// The output of the chest's resultant acceleration (m/s^2, inertial).
-pub const CHEST_RESULTANT_OUTPUT: &str = "a_chest";
-/// The output of the chest's forward position in the vehicle frame (m).
-pub const CHEST_POSITION_OUTPUT: &str = "chest_x";
-/// The output of the pelvis's height in the vehicle frame (m).
-pub const PELVIS_HEIGHT_OUTPUT: &str = "pelvis_z";
-/// The outputs of the seat-cushion contact forces under the pelvis and the thighs (N).
-pub const SEAT_FORCE_OUTPUTS: [&str; 2] = ["F_seat", "F_seat_thighs"];
 
 /// Largest excursion (m) of a translation coordinate from its value at the start of a phase
 /// before the run counts as diverged: the interior is about 1 m long.
@@ -211,7 +203,8 @@ pub struct Settling {
 /// Whether the pelvis stayed on the seat during the crash.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeatCheck {
-    /// The smallest total seat-cushion force F_seat + F_seat_thighs over the crash (N).
+    /// The smallest total seat-cushion force (the sum of the outputs of role `seat_forces`)
+    /// over the crash (N).
     pub min_seat_force: f64,
     /// When it occurred (s).
     pub time_of_min: f64,
@@ -256,7 +249,7 @@ pub struct CrashResult {
     chest_resultant: usize,
     chest_position: usize,
     pelvis_height: usize,
-    seat_forces: [usize; 2],
+    seat_forces: &'static [usize],
 }
 
 /// Runs a crash of `system` under `pulse` with the belt law `restraint`: settling, then the
@@ -275,29 +268,21 @@ pub fn run_crash(
     validate(settings)?;
     restraint.validate()?;
     let info = system.info();
-    let output = |name: &'static str| {
-        output_index(info, name).ok_or(ClosedLoopError::MissingChannel {
-            model: info.name,
-            what: "output",
-            name,
-        })
-    };
+    const ANALYSIS: &str = "the crash";
+    let role = |role| roles::index(info, role, ANALYSIS);
     let (chest_resultant, chest_position, pelvis_height) = (
-        output(CHEST_RESULTANT_OUTPUT)?,
-        output(CHEST_POSITION_OUTPUT)?,
-        output(PELVIS_HEIGHT_OUTPUT)?,
+        role(Role::ChestResultant)?,
+        role(Role::ChestPosition)?,
+        role(Role::PelvisHeight)?,
     );
-    let seat_forces = [
-        output(SEAT_FORCE_OUTPUTS[0])?,
-        output(SEAT_FORCE_OUTPUTS[1])?,
-    ];
+    let seat_forces = roles::seat_forces(info, ANALYSIS)?;
     let reference = ReferenceDeceleration::optimal(pulse, &settings.reference)?;
 
     let settling = settle(system, settings)?;
     let layout = StateLayout { nq: info.nq() };
 
     // The crash.
-    let payout = Channels::resolve(info)?.payout;
+    let payout = Channels::resolve(info, ANALYSIS)?.payout;
     let lock = match *restraint {
         Restraint::Locked { stiffness, .. } if stiffness > 0.0 => {
             settling.q[payout] - settling.belt_force / stiffness
@@ -674,12 +659,8 @@ impl CrashResult {
         &self.inputs[k * nu..(k + 1) * nu]
     }
 
-    /// Output `name` at every sample, if the model has it.
-    pub fn output(&self, name: &str) -> Option<Vec<f64>> {
-        output_index(self.info, name).map(|i| self.output_column(i))
-    }
-
-    fn output_column(&self, i: usize) -> Vec<f64> {
+    /// Output `i` (of [`ModelInfo::outputs`]) at every sample.
+    pub fn output(&self, i: usize) -> Vec<f64> {
         let ny = self.info.ny();
         self.outputs.iter().skip(i).step_by(ny).copied().collect()
     }
@@ -787,7 +768,7 @@ impl CrashResult {
         cfc_filter(
             ChannelFrequencyClass::Cfc180,
             &self.time,
-            &self.output_column(self.chest_resultant),
+            &self.output(self.chest_resultant),
         )
     }
 
@@ -814,12 +795,11 @@ impl CrashResult {
     /// The chest's forward excursion relative to the vehicle (m): the largest chest_x minus its
     /// value at t = 0.
     pub fn chest_excursion(&self) -> CrashResultOf<f64> {
-        forward_excursion(&self.output_column(self.chest_position))
+        forward_excursion(&self.output(self.chest_position))
     }
 
     /// Whether the pelvis stayed on the seat; see [`SeatCheck`].
     pub fn seat_check(&self) -> SeatCheck {
-        let [a, b] = self.seat_forces;
         let mut check = SeatCheck {
             min_seat_force: f64::INFINITY,
             time_of_min: f64::NAN,
@@ -829,7 +809,7 @@ impl CrashResult {
         let z0 = self.outputs.get(self.pelvis_height).copied().unwrap_or(0.0);
         for k in 0..self.len() {
             let y = self.outputs(k);
-            let force = y[a] + y[b];
+            let force: f64 = self.seat_forces.iter().map(|&i| y[i]).sum();
             if force < check.min_seat_force {
                 check.min_seat_force = force;
                 check.time_of_min = self.time[k];

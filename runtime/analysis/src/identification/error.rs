@@ -1,6 +1,7 @@
 //! The identification module's error type: every failure names the file and line, the sample,
 //! the parameter or the run that went wrong.
 
+use crate::roles::MissingRole;
 use std::fmt;
 use std::path::PathBuf;
 
@@ -44,6 +45,14 @@ pub enum IdentificationError {
     InvalidSetting { name: String, requirement: String },
     /// The least-squares fit failed.
     Fit(LmError<Box<IdentificationError>>),
+    /// The model's spec declares no role the analysis needs.
+    MissingRole(MissingRole),
+}
+
+impl From<MissingRole> for IdentificationError {
+    fn from(e: MissingRole) -> Self {
+        Self::MissingRole(e)
+    }
 }
 
 impl From<ClosedLoopError> for IdentificationError {
@@ -70,6 +79,7 @@ impl fmt::Display for IdentificationError {
             Self::ClosedLoop(e) => write!(f, "{e}"),
             Self::InvalidSetting { name, requirement } => write!(f, "{name}: {requirement}"),
             Self::Fit(e) => write!(f, "fit: {e}"),
+            Self::MissingRole(e) => write!(f, "{e}"),
         }
     }
 }
@@ -78,6 +88,7 @@ impl std::error::Error for IdentificationError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Self::Io { source, .. } => Some(source),
+            Self::MissingRole(e) => Some(e),
             _ => None,
         }
     }

@@ -4,12 +4,10 @@
 
 use occupant_runtime::{AbsoluteTolerance, Method, Rosenbrock, StepControl, System};
 
-use crate::crash::{
-    output_index, settle, ChannelFrequencyClass, Channels, CrashResult, CrashSettings, Settling,
-    BELT_DISPLACEMENT_OUTPUT,
-};
+use crate::crash::{settle, ChannelFrequencyClass, Channels, CrashResult, CrashSettings, Settling};
+use crate::roles::{self, Role};
 
-use super::error::{IdentificationError, Result};
+use super::error::Result;
 use super::experiment::{filter, relative_rms, run, Channel, Experiment, ResponsePair};
 use super::responses::Responses;
 
@@ -42,16 +40,16 @@ pub fn replay_integrator() -> Method {
     })
 }
 
-/// The responses of a closed-loop crash: chest deceleration -a_chest_x, belt paid out since
-/// the first sample, belt force and pulse.
+/// The responses of a closed-loop crash: the chest deceleration (minus the output of role
+/// `chest_acceleration`), the belt paid out since the first sample (role `belt_displacement`),
+/// the belt force and the pulse.
 pub fn crash_responses(crash: &CrashResult, source: &str) -> Result<Responses> {
-    let missing = |name: &str| IdentificationError::InvalidSetting {
-        name: format!("model `{}`", crash.info().name),
-        requirement: format!("needs the output `{name}`"),
-    };
-    let payout = crash
-        .output(BELT_DISPLACEMENT_OUTPUT)
-        .ok_or_else(|| missing(BELT_DISPLACEMENT_OUTPUT))?;
+    let belt = roles::index(
+        crash.info(),
+        Role::BeltDisplacement,
+        "the reference responses",
+    )?;
+    let payout = crash.output(belt);
     let responses = Responses {
         source: source.to_owned(),
         time: crash.times().to_vec(),
@@ -74,13 +72,9 @@ pub fn replay_experiment(
 ) -> Result<Experiment> {
     responses.check()?;
     let info = system.info();
-    let channels = Channels::resolve(info)?;
-    let belt = output_index(info, BELT_DISPLACEMENT_OUTPUT).ok_or_else(|| {
-        IdentificationError::InvalidSetting {
-            name: format!("model `{}`", info.name),
-            requirement: format!("needs the output `{BELT_DISPLACEMENT_OUTPUT}`"),
-        }
-    })?;
+    const ANALYSIS: &str = "the replays";
+    let channels = Channels::resolve(info, ANALYSIS)?;
+    let belt = roles::index(info, Role::BeltDisplacement, ANALYSIS)?;
     let mut inputs = vec![vec![0.0; responses.time.len()]; info.nu()];
     inputs[channels.belt_force].clone_from(&responses.belt_force);
     inputs[channels.pulse].clone_from(&responses.vehicle);

@@ -5,6 +5,7 @@
 use occupant_runtime::{Method, System};
 
 use crate::crash::{run_crash, CrashSettings, Pulse, Restraint};
+use crate::roles;
 
 use super::error::{IdentificationError, Result};
 use super::parallel::parallel_map;
@@ -42,20 +43,18 @@ pub const PERCENTILES: [OccupantScaling; 3] = [
     },
 ];
 
-/// Mass parameters of the restraint, not the occupant: left unscaled.
-const RESTRAINT_MASSES: [&str; 2] = ["m_actuator", "m_webbing"];
-
-/// `system` with its occupant scaled: parameters in `kg` (other than the restraint's) times
-/// `scaling.mass`, in `kg m^2` times `mass * length^2`.
+/// `system` with its occupant (the bodies of role `occupant`) scaled: the parameters of their
+/// masses times `scaling.mass`, those only in their inertias times `mass * length^2`. The
+/// restraint's bodies (the actuator, the webbing) keep theirs.
 pub fn scale_occupant<'a>(system: &System<'a>, scaling: &OccupantScaling) -> Result<System<'a>> {
     let info = system.info();
+    let occupant = roles::occupant(info, "the occupant scaling")?;
     let mut params = system.params().to_vec();
-    for (p, value) in info.parameters.iter().zip(&mut params) {
-        match p.unit {
-            "kg" if !RESTRAINT_MASSES.contains(&p.name) => *value *= scaling.mass,
-            "kg m^2" => *value *= scaling.mass * scaling.length * scaling.length,
-            _ => {}
-        }
+    for &i in occupant.masses {
+        params[i] *= scaling.mass;
+    }
+    for &i in occupant.inertias {
+        params[i] *= scaling.mass * scaling.length * scaling.length;
     }
     system
         .clone()

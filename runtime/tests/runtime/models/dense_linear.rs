@@ -35,6 +35,8 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     outputs: &[],
     elements: &[],
+    spec_file: "(hand-written)",
+    roles: occupant_generated::Roles::NONE,
 };
 
 /// The matrices, as nalgebra matrices for oracles.

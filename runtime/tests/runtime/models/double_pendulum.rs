@@ -31,6 +31,8 @@ pub static INFO: ModelInfo = ModelInfo {
         unit: "m",
     }],
     elements: &[],
+    spec_file: "(hand-written)",
+    roles: occupant_generated::Roles::NONE,
 };
 
 struct Terms {

@@ -15,6 +15,8 @@ pub static INFO: ModelInfo = ModelInfo {
     inputs: &[],
     outputs: &[],
     elements: &[],
+    spec_file: "(hand-written)",
+    roles: occupant_generated::Roles::NONE,
 };
 
 impl Model for VanishingMass {

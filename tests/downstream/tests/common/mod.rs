@@ -123,7 +123,8 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             s.u_lo = 0.0;
             s.u_hi = 100.0;
         }
-        "design" => {
+        // ontwerp.yaml is design.yaml with other names.
+        "design" | "ontwerp" => {
             // q0 = 0 is the settled seated posture (design.yaml): the buttock and the thighs just
             // touch the cushion, the thorax is 4.5 mm off the seat back, the toe presses 2.5 mm
             // into the toeboard, and the belt's rest length is the initial path length, so that
@@ -452,6 +453,17 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
             "F_heel",
             "F_toe",
         ],
+        "ontwerp" => &[
+            "F_oproller",
+            "F_schouder",
+            "F_schoot",
+            "F_knie",
+            "F_zitting",
+            "F_zitting_dijen",
+            "F_leuning",
+            "F_hiel",
+            "F_teen",
+        ],
         "reference" => &[
             // The belt's spans, each elastic: retractor to D-ring, D-ring to buckle, buckle to
             // anchor.
@@ -568,7 +580,7 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
         // (0, 1)), ground.dring, thorax.clavicle, thorax.sternum, ground.buckle, pelvis.lap,
         // ground.anchor; the pelvis is free (x_pelvis, z_pelvis, pitch_pelvis), the abdomen
         // hinged at pelvis.lumbar, the thorax at abdomen.top.
-        "design" => {
+        "design" | "ontwerp" => {
             let pelvis = Frame::new([q[0], q[1]], q[2]);
             let abdomen = pelvis.hinge([-0.08, 0.12], q[3]);
             let thorax = abdomen.hinge([-0.05, 0.15], q[4]);
@@ -620,8 +632,8 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
                 })
                 .collect()
         }
-        "contact_block" | "design" | "belt_pulley" | "double_pendulum" | "chain3" | "chain10"
-        | "cart_pole" | "spring_pendulum" | "sensitivity_probe" => Vec::new(),
+        "contact_block" | "design" | "ontwerp" | "belt_pulley" | "double_pendulum" | "chain3"
+        | "chain10" | "cart_pole" | "spring_pendulum" | "sensitivity_probe" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
