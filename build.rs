@@ -19,15 +19,10 @@ fn regenerate() {
 
     let crate_dir = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("set by cargo"));
     let specs = crate_dir.join("../model-spec");
+    // Only the specs: watching the generated files too would rerun the step, and recompile
+    // the crate, on the build after every regeneration. A hand edit of a generated file is
+    // caught by `generate --check` (CI), not overwritten here.
     println!("cargo:rerun-if-changed={}", specs.display());
-    println!(
-        "cargo:rerun-if-changed={}",
-        crate_dir.join("src/models").display()
-    );
-    println!(
-        "cargo:rerun-if-changed={}",
-        crate_dir.join("reports").display()
-    );
     let result = occupant_codegen::spec_files(&specs).and_then(|files| {
         let generated = occupant_codegen::generate(&files, &[])?;
         occupant_codegen::write(&crate_dir, &generated, occupant_codegen::WriteMode::Write)
