@@ -12,7 +12,8 @@ use symbolica::prelude::*;
 
 use super::expression::{ident, Printer, Scope};
 use crate::spec::{CoordinateKind, Spec};
-use crate::symbolic::{symbols::symbols, Equations};
+use crate::symbolic::symbols::{symbols, to_atom};
+use crate::symbolic::Equations;
 use crate::{Error, GENERATOR};
 
 const TEMPLATE: &str = include_str!("../../templates/report.md.tera");
@@ -109,16 +110,29 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
 
     let mut kinetic = Vec::new();
     let mut potential = Vec::new();
-    for b in &eq.energy_terms.bodies {
-        for (axis, v) in ["x", "z"].iter().zip(&b.velocity) {
-            kinetic.push(Entry {
-                label: format!("{}: centre velocity v{axis}", b.name),
-                expression: print(v)?,
-            });
-        }
+    for (b, body) in eq.energy_terms.bodies.iter().zip(&spec.bodies) {
+        // A factor in parentheses unless it is one name or number.
+        let factor = |text: String| {
+            if text
+                .chars()
+                .all(|c| c.is_alphanumeric() || c == '_' || c == '.')
+            {
+                text
+            } else {
+                format!("({text})")
+            }
+        };
+        let m = factor(print(&to_atom(&body.mass))?);
+        let i = factor(print(&to_atom(&body.inertia))?);
+        let [vx, vz] = [&b.velocity[0], &b.velocity[1]].map(|v| print(v));
         kinetic.push(Entry {
-            label: format!("{}: angular velocity omega", b.name),
-            expression: print(&b.omega)?,
+            label: format!("{}: 1/2 {m} (vx^2 + vz^2) + 1/2 {i} omega^2, with", b.name),
+            expression: format!(
+                "vx = {}\n  vz = {}\n  omega = {}",
+                vx?,
+                vz?,
+                print(&b.omega)?
+            ),
         });
         potential.push(Entry {
             label: format!("{}: gravity, -m g . r", b.name),
