@@ -40,28 +40,20 @@ pub fn module(
     let input = |i: usize| spec.inputs[i].name.as_str();
     let output = |i: usize| spec.outputs[i].name.as_str();
 
-    // Base symbols as fields of the argument structs, and every symbol's printed name.
+    // Base symbols as fields of the argument structs; every symbol's printed name.
     let mut base: HashMap<Symbol, (Arg, String)> = HashMap::new();
-    let mut sort_names: HashMap<Symbol, String> = HashMap::new();
     for (i, c) in spec.coordinates.iter().enumerate() {
         base.insert(s.q[i], (Arg::Positions, c.name.clone()));
         base.insert(s.v[i], (Arg::Velocities, c.name.clone()));
         base.insert(s.a[i], (Arg::Accelerations, c.name.clone()));
-        sort_names.insert(s.q[i], c.name.clone());
-        sort_names.insert(s.v[i], format!("{}_dot", c.name));
-        sort_names.insert(s.a[i], format!("{}_ddot", c.name));
     }
     for (i, p) in spec.parameters.iter().enumerate() {
         base.insert(s.p[i], (Arg::Parameters, p.name.clone()));
-        sort_names.insert(s.p[i], p.name.clone());
     }
     for (i, u) in spec.inputs.iter().enumerate() {
         base.insert(s.u[i], (Arg::Inputs, u.name.clone()));
-        sort_names.insert(s.u[i], u.name.clone());
     }
-    for d in eq.graph.definitions() {
-        sort_names.insert(d.symbol, d.name.clone());
-    }
+    let sort_names = eq.graph.names();
     let symbols_in_code = Symbols {
         base: &base,
         sort_names: &sort_names,
@@ -356,11 +348,7 @@ fn argument_structs(spec: &Spec) -> TokenStream {
         spec.coordinates
             .iter()
             .map(|c| {
-                let unit = if c.kind == CoordinateKind::Rotation {
-                    "rad"
-                } else {
-                    "m"
-                };
+                let unit = c.unit();
                 (
                     c.name.as_str(),
                     format!("{unit} (and per s, per s^2 for qd, qdd)"),

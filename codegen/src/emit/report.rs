@@ -12,7 +12,7 @@ use symbolica::prelude::*;
 
 use super::expression::{ident, Printer, Scope};
 use crate::spec::{CoordinateKind, Spec};
-use crate::symbolic::symbols::{symbols, to_atom};
+use crate::symbolic::symbols::to_atom;
 use crate::symbolic::Equations;
 use crate::{Error, GENERATOR};
 
@@ -31,22 +31,7 @@ struct Entry {
 }
 
 pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Error> {
-    let s = symbols();
-    let mut names: HashMap<Symbol, String> = HashMap::new();
-    for (i, c) in spec.coordinates.iter().enumerate() {
-        names.insert(s.q[i], c.name.clone());
-        names.insert(s.v[i], format!("{}_dot", c.name));
-        names.insert(s.a[i], format!("{}_ddot", c.name));
-    }
-    for (i, p) in spec.parameters.iter().enumerate() {
-        names.insert(s.p[i], p.name.clone());
-    }
-    for (i, u) in spec.inputs.iter().enumerate() {
-        names.insert(s.u[i], u.name.clone());
-    }
-    for d in eq.graph.definitions() {
-        names.insert(d.symbol, d.name.clone());
-    }
+    let names = eq.graph.names();
     let tokens: HashMap<Symbol, TokenStream> = names
         .iter()
         .map(|(s, n)| {
@@ -70,11 +55,7 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
         .coordinates
         .iter()
         .map(|c| {
-            let unit = if c.kind == CoordinateKind::Rotation {
-                "rad"
-            } else {
-                "m"
-            };
+            let unit = c.unit();
             let kind = if c.kind == CoordinateKind::Rotation {
                 "rotation"
             } else {

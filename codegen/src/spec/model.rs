@@ -170,6 +170,16 @@ pub struct Coordinate {
     pub initial_velocity: f64,
 }
 
+impl Coordinate {
+    /// `m` for a translation, `rad` for a rotation.
+    pub fn unit(&self) -> &'static str {
+        match self.kind {
+            CoordinateKind::Translation => "m",
+            CoordinateKind::Rotation => "rad",
+        }
+    }
+}
+
 /// A point fixed in a body (or in ground), in that frame.
 #[derive(Debug, Clone)]
 pub struct PointRef {

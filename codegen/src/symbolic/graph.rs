@@ -141,6 +141,13 @@ impl Graph {
         self.existing_text(&e.to_canonical_string(), e)
     }
 
+    /// The printed name of every symbol: the base symbols' and the intermediates'.
+    pub fn names(&self) -> HashMap<Symbol, String> {
+        let mut names = self.base_names.clone();
+        names.extend(self.definitions.iter().map(|d| (d.symbol, d.name.clone())));
+        names
+    }
+
     /// The intermediates in definition order.
     pub fn definitions(&self) -> &[Definition] {
         &self.definitions

@@ -3,9 +3,7 @@
 
 use serde_saphyr::Spanned;
 
-use super::super::model::{
-    Component, CoordinateKind, Derivative, Element, Frame, Output, OutputKind,
-};
+use super::super::model::{Component, Derivative, Element, Frame, Output, OutputKind};
 use super::super::raw;
 use super::{Resolved, Result, Validator};
 
@@ -108,11 +106,10 @@ fn coordinate_output(
 ) -> Result<(OutputKind, &'static str)> {
     let name = required(&s.v, &ro.value.coordinate, ro, field, "coordinate")?;
     let index = s.coordinate_index(name, &format!("{field}.coordinate"))?;
-    let unit = match s.spec.coordinates[index].kind {
-        CoordinateKind::Rotation => "rad",
-        CoordinateKind::Translation => "m",
-    };
-    Ok((OutputKind::Coordinate(index), unit))
+    Ok((
+        OutputKind::Coordinate(index),
+        s.spec.coordinates[index].unit(),
+    ))
 }
 
 /// The friction power of a belt, in W.
