@@ -17,7 +17,7 @@ use occupant_analysis::identification::{crash_responses, fit, uncertain_paramete
 use occupant_runtime::estimation::ExtendedKalmanFilter;
 use occupant_runtime::linear::{
     design_estimator, frequency_response, kalman_gain, linearize, log_frequencies, Drift,
-    LinearChannels, LinearModel, NoiseWeights,
+    LinearModel, NoiseWeights,
 };
 use occupant_runtime::{forward_dynamics, state_jacobian, state_jacobian_into, System, Workspace};
 

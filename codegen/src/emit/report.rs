@@ -105,7 +105,7 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
         };
         let m = factor(print(&to_atom(&body.mass))?);
         let i = factor(print(&to_atom(&body.inertia))?);
-        let [vx, vz] = [&b.velocity[0], &b.velocity[1]].map(|v| print(v));
+        let [vx, vz] = [&b.velocity[0], &b.velocity[1]].map(&mut print);
         kinetic.push(Entry {
             label: format!("{}: 1/2 {m} (vx^2 + vz^2) + 1/2 {i} omega^2, with", b.name),
             expression: format!(
