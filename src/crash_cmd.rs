@@ -4,7 +4,12 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use occupant_analysis::crash::{run_crash, to_g, CrashResult, CrashSettings, Pulse, Restraint};
+use occupant_analysis::crash::{
+    run_crash, to_g, ActuatorLimits, CrashResult, CrashSettings, Pulse,
+};
+use occupant_analysis::estimate_in_loop::{paper_design, run_case, Estimators, LoopCase, Reading};
+use occupant_analysis::estimation::EstimationSettings;
+use occupant_runtime::linear::NoiseWeights;
 use occupant_runtime::System;
 
 use crate::figures::{self, Curve, Panel, XScale};
@@ -36,6 +41,15 @@ pub struct Args {
     /// Load limiter of the locked retractor, N (default: none).
     #[arg(long)]
     pub load_limit: Option<f64>,
+    /// What the controller reads: the true chest acceleration (continuously, the paper's loop),
+    /// or the estimate of the paper's LTI estimator or of the EKF from the measured belt
+    /// displacement (sampled at 10 kHz, the force held between samples).
+    #[arg(long, value_enum, default_value_t = FeedbackArg::Truth)]
+    pub feedback: FeedbackArg,
+    /// The belt actuator of the controller: `none` (the paper's: no limits) or `car` (6 kN,
+    /// 1 kN/ms, 0.15 m of reel-in).
+    #[arg(long, value_enum, default_value_t = ActuatorArg::None)]
+    pub actuator: ActuatorArg,
     /// A parameter file (`NAME = VALUE` lines, e.g. what `fit` writes), applied before the
     /// `--param` overrides.
     #[arg(long)]
@@ -46,6 +60,44 @@ pub struct Args {
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FeedbackArg {
+    Truth,
+    Lti,
+    Ekf,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ActuatorArg {
+    None,
+    Car,
+}
+
+impl Args {
+    /// The controlled case: what the controller reads and its actuator.
+    pub fn controlled_case(&self) -> LoopCase {
+        LoopCase::Controlled {
+            reading: match self.feedback {
+                FeedbackArg::Truth => Reading::Truth,
+                FeedbackArg::Lti => Reading::Lti,
+                FeedbackArg::Ekf => Reading::Ekf,
+            },
+            limits: match self.actuator {
+                ActuatorArg::None => ActuatorLimits::NONE,
+                ActuatorArg::Car => ActuatorLimits::PRODUCTION,
+            },
+        }
+    }
+}
+
+/// How an estimate in the loop is designed and started: the Kalman weights and the
+/// estimation settings (initial error, seed, sensor noise).
+#[derive(Clone, Copy, Default)]
+pub struct EstimateOptions {
+    pub weights: NoiseWeights,
+    pub settings: EstimationSettings,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Case {
     Controlled,
     Uncontrolled,
@@ -53,7 +105,7 @@ pub enum Case {
 }
 
 pub fn run(args: &Args) -> Result<(), String> {
-    let crash = execute(args)?;
+    let crash = execute(args, &EstimateOptions::default())?;
     print!("{}", crash.summary);
     write_text(&args.out.join("summary.md"), &crash.summary)
 }
@@ -65,30 +117,43 @@ pub struct Crash {
     pub summary: String,
 }
 
-/// Runs the cases `args` asks for and writes their CSV and figures into `args.out`.
-pub fn execute(args: &Args) -> Result<Crash, String> {
+/// Runs the cases `args` asks for and writes their CSV and figures into `args.out`; an
+/// estimate in the loop is designed and started as `estimate` says.
+pub fn execute(args: &Args, estimate: &EstimateOptions) -> Result<Crash, String> {
     let system =
         crate::parameter_file::system(&args.model, args.params_file.as_deref(), &args.params)?;
     let pulse = pulse(&args.pulse)?;
     let settings = settings(args);
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let design = if args.feedback == FeedbackArg::Truth {
+        None
+    } else {
+        let step = settings.output_interval;
+        Some(paper_design(&system, &settings, estimate.weights, step).map_err(|e| e.to_string())?)
+    };
 
-    let uncontrolled_law = args
-        .load_limit
-        .map_or_else(Restraint::locked, Restraint::load_limited);
+    let uncontrolled = LoopCase::Locked {
+        load_limit: args.load_limit,
+    };
     let mut cases: Vec<(&str, CrashResult)> = Vec::new();
-    for (name, law, wanted) in [
-        ("uncontrolled", uncontrolled_law, Case::Uncontrolled),
-        (
-            "controlled",
-            Restraint::paper_controller(),
-            Case::Controlled,
-        ),
+    for (name, case, wanted) in [
+        ("uncontrolled", uncontrolled, Case::Uncontrolled),
+        ("controlled", args.controlled_case(), Case::Controlled),
     ] {
         if args.case == wanted || args.case == Case::Both {
             let start = std::time::Instant::now();
-            let result = run_crash(&system, &pulse, &law, &settings)
-                .map_err(|e| format!("{name} crash: {e}"))?;
+            let result = match &design {
+                Some(design) => {
+                    let estimators = Estimators {
+                        system: &system,
+                        design,
+                        settings: &estimate.settings,
+                    };
+                    run_case(&system, estimators, &pulse, case, &settings)
+                }
+                None => run_crash(&system, &pulse, &case.restraint(), &settings),
+            }
+            .map_err(|e| format!("{name} crash ({}): {e}", case.label()))?;
             eprintln!(
                 "{name} crash simulated in {:.1} ms",
                 start.elapsed().as_secs_f64() * 1e3
@@ -100,7 +165,7 @@ pub fn execute(args: &Args) -> Result<Crash, String> {
         }
     }
     write_figures(&args.out, &pulse, &cases)?;
-    let summary = summary(&args.pulse, &pulse, &cases)?;
+    let summary = summary(args, &pulse, &cases)?;
     Ok(Crash {
         system,
         cases,
@@ -259,7 +324,8 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
     Ok(())
 }
 
-fn summary(path: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<String, String> {
+fn summary(args: &Args, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<String, String> {
+    let path = &args.pulse;
     let mut s = String::new();
     let e = |e: std::fmt::Error| e.to_string();
     writeln!(s, "# Frontal crash\n").map_err(e)?;
@@ -298,5 +364,34 @@ fn summary(path: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<
         )
         .map_err(e)?;
     }
+    if cases.iter().any(|(name, _)| *name == "controlled") {
+        writeln!(s, "\nControlled: {}.", args.controlled_case().label()).map_err(e)?;
+    }
+    for (name, r) in cases {
+        s += &actuator_line(name, r);
+    }
     Ok(s)
+}
+
+/// How close the run came to its actuator's limits (the command u_c of a controller, the belt
+/// force of a locked retractor), as a sentence.
+pub fn actuator_line(name: &str, run: &CrashResult) -> String {
+    let usage = run.actuator_usage();
+    let [force, rate, stroke] = usage.fractions();
+    let of = |fraction: f64| {
+        if fraction > 0.0 {
+            format!(" ({:.0} % of the limit)", 100.0 * fraction)
+        } else {
+            String::new()
+        }
+    };
+    format!(
+        "{name}: peak force {:.0} N{}, peak force rate {:.2} kN/ms{}, largest reel-in {:.3} m{}.\n",
+        usage.peak_force,
+        of(force),
+        usage.peak_force_rate / 1e6,
+        of(rate),
+        usage.peak_stroke,
+        of(stroke),
+    )
 }

@@ -26,7 +26,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         case: Case::Controlled,
         ..args.crash.clone()
     };
-    let crash = crash_cmd::execute(&crash_args)?;
+    let crash = crash_cmd::execute(&crash_args, &crash_cmd::EstimateOptions::default())?;
     let (system, run) = (&crash.system, &crash.cases[0].1);
     let e = |e: occupant_runtime::Error| e.to_string();
     let channels = occupant_analysis::roles::linear_channels(system.info(), "the linearization")

@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 
 mod crash_cmd;
+mod estimate_loop_report;
 mod eval;
 mod figures;
 mod fit_cmd;

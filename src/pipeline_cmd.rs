@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 use nalgebra::DVector;
 use occupant_analysis::crash::{run_crash, to_g, CrashResult, Restraint, PAPER_GAIN};
+use occupant_analysis::estimate_in_loop::Estimators;
 use occupant_analysis::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
 use occupant_analysis::roles::{self, Role};
 use occupant_analysis::scan::{paper_operating_times, scan_operating_points, LinearizationScan};
@@ -98,7 +99,13 @@ pub fn run(args: &Args) -> Result<(), String> {
         case: Case::Both,
         ..args.crash.clone()
     };
-    let crash = crash_cmd::execute(&crash_args)?;
+    let settings = EstimationSettings {
+        initial_error: args.initial_error,
+        seed: args.seed,
+        measurement_noise: args.sensor_noise,
+    };
+    let options = crash_cmd::EstimateOptions { weights, settings };
+    let crash = crash_cmd::execute(&crash_args, &options)?;
     let system = &crash.system;
     let controlled = &crash
         .cases
@@ -126,16 +133,17 @@ pub fn run(args: &Args) -> Result<(), String> {
     let step = controlled.times()[1] - controlled.times()[0];
     let design =
         design_estimator(model, weights, Drift::Dropped, step).map_err(|e| e.to_string())?;
-    let settings = EstimationSettings {
-        initial_error: args.initial_error,
-        seed: args.seed,
-        measurement_noise: args.sensor_noise,
-    };
     let lti = run_lti_estimator(system, &design, controlled, &settings).map_err(e)?;
     let ekf = run_ekf(system, &design, controlled, &settings).map_err(e)?;
     estimator_figure(out, &lti, &ekf, &scored)?;
     summary += &estimator_summary(&design, &lti, &ekf, &scored)?;
     summary += &other_pulses(system, &crash_args, &design, &settings, &scored)?;
+    let estimators = Estimators {
+        system,
+        design: &design,
+        settings: &settings,
+    };
+    summary += &crate::estimate_loop_report::report(out, system, estimators, &crash_args)?;
     writeln!(
         summary,
         "\nWhole pipeline: {:.2} s.",

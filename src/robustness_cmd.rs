@@ -20,6 +20,23 @@ const PULSES: [&str; 6] = [
     "trapezoid:18:0.12:0.02:0.02",
 ];
 
+/// The robustness scenarios: the default pulse and [`PULSES`], each with the three occupant
+/// sizes of [`PERCENTILES`].
+pub fn scenarios() -> Result<Vec<Scenario>, String> {
+    let mut scenarios = Vec::new();
+    for label in std::iter::once(DEFAULT_PULSE).chain(PULSES) {
+        let pulse = crash_cmd::pulse(label.as_ref())?;
+        for occupant in PERCENTILES {
+            scenarios.push(Scenario {
+                pulse_label: label.to_owned(),
+                pulse: pulse.clone(),
+                occupant,
+            });
+        }
+    }
+    Ok(scenarios)
+}
+
 #[derive(clap::Args, Clone)]
 pub struct Args {
     /// The fitted design model's parameters (what `fit` wrote).
@@ -52,17 +69,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
     let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;
     let nominal = crate::parameter_file::system(&args.model, None, &[])?;
-    let mut scenarios = Vec::new();
-    for label in std::iter::once(DEFAULT_PULSE).chain(PULSES) {
-        let pulse = crash_cmd::pulse(label.as_ref())?;
-        for occupant in PERCENTILES {
-            scenarios.push(Scenario {
-                pulse_label: label.to_owned(),
-                pulse: pulse.clone(),
-                occupant,
-            });
-        }
-    }
+    let scenarios = scenarios()?;
     let rows = robustness(
         &reference,
         &[fitted, nominal],

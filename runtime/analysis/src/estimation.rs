@@ -1,10 +1,12 @@
-//! Running the estimators on a recorded closed-loop crash (the paper's Fig. 9): the estimator
-//! sees the belt displacement y (optionally noisy), the belt force u and the pulse w at every
-//! sample and estimates every output, the chest acceleration among them. The estimate does not
-//! feed back into the loop, so running it over the recorded samples is the same as running it
-//! inside the loop.
+//! The estimators as [`Observer`]s, and running them on a recorded closed-loop crash (the
+//! paper's Fig. 9): the estimator sees the belt displacement y (optionally noisy), the belt
+//! force u and the pulse w at every sample and estimates every output, the chest acceleration
+//! among them. On a recorded run the estimate does not feed back; the sampled loop of
+//! [`crash::sampled`](crate::crash::sampled) steps the same observers inside the loop, where
+//! the controller reads their estimate.
 
 use nalgebra::{DMatrix, DVector};
+use occupant_realtime::LtiEstimator;
 use occupant_runtime::estimation::{ExtendedKalmanFilter, SplitMix64};
 use occupant_runtime::linear::{EstimatorDesign, LinearError};
 use occupant_runtime::{Error, Result, System};
@@ -41,6 +43,89 @@ pub enum EstimatorKind {
     Lti,
     /// The extended Kalman filter.
     Ekf,
+}
+
+/// A state estimator stepped once per sample, as a real-time loop runs it: at each sample
+/// first [`estimate`](Observer::estimate) (the outputs at the estimate from the measurements
+/// before this one, which the controller may read), then [`update`](Observer::update) with
+/// this sample's measurement and the inputs held until the next. Neither allocates.
+pub trait Observer {
+    /// Writes every model output at the current estimate under the model inputs `inputs`
+    /// (those in effect at the sample) at time `t` (s) into `outputs`.
+    fn estimate(&mut self, t: f64, inputs: &[f64], outputs: &mut [f64]) -> Result<()>;
+    /// Takes the measured outputs `y` of the sample at `t` (s) and advances the estimate to
+    /// the next sample with the model inputs `inputs` held over the step.
+    fn update(&mut self, t: f64, inputs: &[f64], y: &[f64]) -> Result<()>;
+}
+
+/// The paper's LTI estimator as an [`Observer`]: its real-time step and its state Δx̂.
+pub struct LtiObserver<'d> {
+    estimator: LtiEstimator<'d>,
+    dx: Vec<f64>,
+    scratch: Vec<f64>,
+}
+
+impl<'d> LtiObserver<'d> {
+    /// The estimator of `design` for its model `system`, from the estimate `x0` = [q̂; q̂d].
+    pub fn new(system: &'d System, design: &'d EstimatorDesign, x0: &DVector<f64>) -> Self {
+        let estimator = design.realtime(system);
+        Self {
+            dx: (x0 - &design.model.x_star).as_slice().to_vec(),
+            scratch: vec![0.0; estimator.scratch_len()],
+            estimator,
+        }
+    }
+}
+
+/// An LTI estimator's failure as the runtime's error, with the time.
+fn lti_error(t: f64, error: occupant_realtime::EstimatorError) -> Error {
+    Error::Linear(LinearError::Unsolvable {
+        what: "LTI estimator step",
+        reason: format!("{error:?} at t = {t} s"),
+    })
+}
+
+impl Observer for LtiObserver<'_> {
+    fn estimate(&mut self, t: f64, inputs: &[f64], outputs: &mut [f64]) -> Result<()> {
+        self.estimator
+            .estimate(&self.dx, &mut self.scratch, inputs, outputs)
+            .map_err(|e| lti_error(t, e))
+    }
+
+    fn update(&mut self, t: f64, inputs: &[f64], y: &[f64]) -> Result<()> {
+        self.estimator
+            .advance(&mut self.dx, &mut self.scratch, inputs, y)
+            .map_err(|e| lti_error(t, e))
+    }
+}
+
+impl Observer for ExtendedKalmanFilter<'_, '_> {
+    fn estimate(&mut self, t: f64, inputs: &[f64], outputs: &mut [f64]) -> Result<()> {
+        ExtendedKalmanFilter::estimate(self, t, inputs, outputs)
+    }
+
+    fn update(&mut self, t: f64, inputs: &[f64], y: &[f64]) -> Result<()> {
+        ExtendedKalmanFilter::update(self, t, inputs, y)
+    }
+}
+
+/// The extended Kalman filter for `system` with the weights, measured outputs and sampling
+/// step of `design`, from the estimate `x0`; its initial covariance is
+/// diag((e (x_true - x*))^2) plus the one-step process noise, with e the settings' initial
+/// error and `x_true` the true initial state.
+pub fn ekf_observer<'s, 'a>(
+    system: &'s System<'a>,
+    design: &EstimatorDesign,
+    x0: DVector<f64>,
+    x_true: &DVector<f64>,
+    settings: &EstimationSettings,
+) -> ExtendedKalmanFilter<'s, 'a> {
+    let model = &design.model;
+    let step = design.sampled.step;
+    let spread = (x_true - &model.x_star) * settings.initial_error;
+    let floor = design.weights.process_intensity(model.nx()) * step;
+    let p0 = DMatrix::from_diagonal(&spread.zip_map(&floor, |s, f| s * s + f));
+    ExtendedKalmanFilter::new(system, &model.channels.y, step, design.weights, x0, p0)
 }
 
 /// Every model output, estimated and true, at every sample of a run.
@@ -111,38 +196,51 @@ impl Estimate {
     }
 }
 
-/// x* + (1 ± e)(x(t0) - x*) with a random sign per state.
+/// The true state [q; qd] of the run at its first sample.
+pub fn initial_state(run: &CrashResult) -> DVector<f64> {
+    let (q, qd) = (run.q(0), run.qd(0));
+    DVector::from_iterator(q.len() + qd.len(), q.iter().chain(qd).copied())
+}
+
+/// x* + (1 ± e)(x(t0) - x*) with a random sign per state, for the true initial state `x0`.
 pub fn initial_estimate(
-    run: &CrashResult,
+    x0: &DVector<f64>,
     x_star: &DVector<f64>,
     settings: &EstimationSettings,
 ) -> DVector<f64> {
     let mut rng = SplitMix64::new(settings.seed);
-    let x0 = DVector::from_iterator(x_star.len(), run.q(0).iter().chain(run.qd(0)).copied());
     DVector::from_fn(x_star.len(), |i, _| {
         x_star[i] + (1.0 + rng.sign() * settings.initial_error) * (x0[i] - x_star[i])
     })
 }
 
-/// The measured outputs of sample `k`, with noise from `rng` when asked.
-fn measure(
-    run: &CrashResult,
-    measured: &[usize],
-    k: usize,
-    noise: f64,
-    rng: &mut SplitMix64,
-) -> Vec<f64> {
-    measured
-        .iter()
-        .map(|&i| {
-            run.outputs(k)[i]
-                + if noise > 0.0 {
-                    noise * rng.normal()
+/// The seeded noise of the measured outputs: white, with standard deviation `sigma` (output
+/// units; 0 for none), from the settings' seed.
+pub struct SensorNoise {
+    sigma: f64,
+    rng: SplitMix64,
+}
+
+impl SensorNoise {
+    /// The noise of `settings` (its `measurement_noise` and seed).
+    pub fn new(settings: &EstimationSettings) -> Self {
+        Self {
+            sigma: settings.measurement_noise,
+            rng: SplitMix64::new(settings.seed ^ 0x5EED),
+        }
+    }
+
+    /// Writes the outputs `measured` of `outputs` with noise into `y`.
+    pub fn measure(&mut self, outputs: &[f64], measured: &[usize], y: &mut [f64]) {
+        for (yi, &i) in y.iter_mut().zip(measured) {
+            *yi = outputs[i]
+                + if self.sigma > 0.0 {
+                    self.sigma * self.rng.normal()
                 } else {
                     0.0
-                }
-        })
-        .collect()
+                };
+        }
+    }
 }
 
 /// Checks that the run is sampled at the design's step.
@@ -167,74 +265,63 @@ pub fn run_lti_estimator(
     run: &CrashResult,
     settings: &EstimationSettings,
 ) -> Result<Estimate> {
-    ensure_step(run, design.sampled.step)?;
-    let estimator = design.realtime(system);
-    let model = &design.model;
-    let mut dx: Vec<f64> = (initial_estimate(run, &model.x_star, settings) - &model.x_star)
-        .as_slice()
-        .to_vec();
-    let mut scratch = vec![0.0; estimator.scratch_len()];
-    let mut noise = SplitMix64::new(settings.seed ^ 0x5EED);
-    let ny = system.info().ny();
-    let mut estimated = DMatrix::zeros(run.len(), ny);
-    let mut outputs = vec![0.0; ny];
-    for k in 0..run.len() {
-        let y = measure(
-            run,
-            &model.channels.y,
-            k,
-            settings.measurement_noise,
-            &mut noise,
-        );
-        estimator
-            .step(&mut dx, &mut scratch, run.inputs(k), &y, &mut outputs)
-            .map_err(|e| {
-                Error::Linear(LinearError::Unsolvable {
-                    what: "LTI estimator step",
-                    reason: format!("{e:?} at t = {} s", run.times()[k]),
-                })
-            })?;
-        estimated.row_mut(k).copy_from_slice(&outputs);
-    }
-    Ok(finish(EstimatorKind::Lti, system, run, estimated))
+    let x0 = initial_estimate(&initial_state(run), &design.model.x_star, settings);
+    let mut observer = LtiObserver::new(system, design, &x0);
+    run_observer(
+        EstimatorKind::Lti,
+        system,
+        design,
+        &mut observer,
+        run,
+        settings,
+    )
 }
 
 /// Runs the extended Kalman filter over `run` from the same initial estimate and with the same
-/// weights and measured outputs as `design`; its initial covariance is diag((e (x(t0) - x*))^2)
-/// plus the one-step process noise.
+/// weights and measured outputs as `design` (see [`ekf_observer`]).
 pub fn run_ekf(
     system: &System,
     design: &EstimatorDesign,
     run: &CrashResult,
     settings: &EstimationSettings,
 ) -> Result<Estimate> {
-    let step = design.sampled.step;
-    ensure_step(run, step)?;
-    let model = &design.model;
-    let x0 = initial_estimate(run, &model.x_star, settings);
-    let nx = model.nx();
-    let x_true = DVector::from_iterator(nx, run.q(0).iter().chain(run.qd(0)).copied());
-    let spread = (&x_true - &model.x_star) * settings.initial_error;
-    let floor = design.weights.process_intensity(nx) * step;
-    let p0 = DMatrix::from_diagonal(&spread.zip_map(&floor, |s, f| s * s + f));
-    let mut filter =
-        ExtendedKalmanFilter::new(system, &model.channels.y, step, design.weights, x0, p0);
-    let mut noise = SplitMix64::new(settings.seed ^ 0x5EED);
+    let x_true = initial_state(run);
+    let x0 = initial_estimate(&x_true, &design.model.x_star, settings);
+    let mut observer = ekf_observer(system, design, x0, &x_true, settings);
+    run_observer(
+        EstimatorKind::Ekf,
+        system,
+        design,
+        &mut observer,
+        run,
+        settings,
+    )
+}
+
+/// Steps `observer` over the samples of `run` (at the design's step) with the recorded inputs
+/// and the measured outputs of `design`, with the settings' noise.
+fn run_observer(
+    kind: EstimatorKind,
+    system: &System,
+    design: &EstimatorDesign,
+    observer: &mut dyn Observer,
+    run: &CrashResult,
+    settings: &EstimationSettings,
+) -> Result<Estimate> {
+    ensure_step(run, design.sampled.step)?;
+    let measured = &design.model.channels.y;
+    let mut noise = SensorNoise::new(settings);
     let ny = system.info().ny();
     let mut estimated = DMatrix::zeros(run.len(), ny);
-    let mut outputs = vec![0.0; ny];
+    let (mut outputs, mut y) = (vec![0.0; ny], vec![0.0; measured.len()]);
     for k in 0..run.len() {
-        let y = measure(
-            run,
-            &model.channels.y,
-            k,
-            settings.measurement_noise,
-            &mut noise,
-        );
-        filter.step(run.times()[k], run.inputs(k), &y, &mut outputs)?;
+        let t = run.times()[k];
+        noise.measure(run.outputs(k), measured, &mut y);
+        observer.estimate(t, run.inputs(k), &mut outputs)?;
+        observer.update(t, run.inputs(k), &y)?;
         estimated.row_mut(k).copy_from_slice(&outputs);
     }
-    Ok(finish(EstimatorKind::Ekf, system, run, estimated))
+    Ok(finish(kind, system, run, estimated))
 }
 
 fn finish(

@@ -1,7 +1,8 @@
 //! Analyses built on `occupant-runtime`: frontal-crash scenarios and the closed loop of van der
 //! Laan et al. (ACC 2007) with its pulses, filters and injury criteria ([`crash`]), the choice
 //! of the linearization's operating point over a crash ([`scan`]), the estimators run over a
-//! recorded crash ([`estimation`]), and the multi-fidelity modelling: reference responses,
+//! recorded crash ([`estimation`]) and in the loop ([`estimate_in_loop`]), and the
+//! multi-fidelity modelling: reference responses,
 //! replays, sensitivity analysis, identification and robustness ([`identification`]).
 //!
 //! The runtime provides the models' simulation, linearization and estimators; this crate adds
@@ -12,6 +13,7 @@
 
 pub mod crash;
 mod error;
+pub mod estimate_in_loop;
 pub mod estimation;
 pub mod identification;
 pub mod roles;

@@ -16,8 +16,9 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use occupant_analysis::crash::{
-    run_crash, to_g, ClosedLoop, ClosedLoopError, CrashResult, CrashSettings, Pulse,
-    ReferenceDeceleration, ReferenceSettings, Restraint, DEFAULT_AVAILABLE_TRAVEL, TRACKING_START,
+    run_crash, to_g, ActuatorLimits, ClosedLoop, ClosedLoopError, CrashResult, CrashSettings,
+    Pulse, ReferenceDeceleration, ReferenceSettings, Restraint, DEFAULT_AVAILABLE_TRAVEL,
+    STOP_DAMPING, STOP_STIFFNESS, TRACKING_START,
 };
 use occupant_generated::design::Design;
 use occupant_runtime::{AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rosenbrock, System};
@@ -282,38 +283,79 @@ fn reference_rejects_bad_settings() {
 
 #[test]
 fn restraint_laws_clamp_and_stop_integrating_in_saturation() {
+    let force_limited = |force| ActuatorLimits {
+        force,
+        ..ActuatorLimits::NONE
+    };
     let controller = Restraint::Controlled {
         gain: 5e5,
-        max_force: 4000.0,
+        limits: force_limited(4000.0),
     };
     assert_eq!(controller.belt_force(0.002, 9.0, 9.0), 1000.0);
     assert_eq!(controller.belt_force(-0.002, 0.0, 0.0), 0.0);
     assert_eq!(controller.belt_force(0.02, 0.0, 0.0), 4000.0);
     // Conditional anti-windup: frozen only while saturated and pushed further.
-    assert_eq!(controller.integrator_rate(0.002, 7.0), 7.0);
-    assert_eq!(controller.integrator_rate(0.02, 7.0), 0.0);
-    assert_eq!(controller.integrator_rate(0.02, -7.0), -7.0);
-    assert_eq!(controller.integrator_rate(-0.001, -7.0), 0.0);
-    assert_eq!(controller.integrator_rate(-0.001, 7.0), 7.0);
+    assert_eq!(controller.integrator_rate(0.002, 7.0, 0.0), 7.0);
+    assert_eq!(controller.integrator_rate(0.02, 7.0, 0.0), 0.0);
+    assert_eq!(controller.integrator_rate(0.02, -7.0, 0.0), -7.0);
+    assert_eq!(controller.integrator_rate(-0.001, -7.0, 0.0), 0.0);
+    assert_eq!(controller.integrator_rate(-0.001, 7.0, 0.0), 7.0);
     assert_eq!(controller.integrator_state_for(1000.0), 0.002);
+
+    // The force-rate limit clamps xi' to rate / gain: here 1e6 N/s over 5e5 N s/m = 2 m/s^2.
+    let rate_limited = Restraint::Controlled {
+        gain: 5e5,
+        limits: ActuatorLimits {
+            force_rate: 1e6,
+            ..ActuatorLimits::NONE
+        },
+    };
+    assert_eq!(rate_limited.integrator_rate(0.002, 7.0, 0.0), 2.0);
+    assert_eq!(rate_limited.integrator_rate(0.002, -7.0, 0.0), -2.0);
+    assert_eq!(rate_limited.integrator_rate(0.002, 1.5, 0.0), 1.5);
+
+    // The stroke's end stop: 0.1 m of reel-in, then a locked spool's reaction, and the
+    // integrator frozen while the stop holds and the error asks for more force.
+    let stroke_limited = Restraint::Controlled {
+        gain: 5e5,
+        limits: ActuatorLimits {
+            stroke: 0.1,
+            ..ActuatorLimits::NONE
+        },
+    };
+    assert_eq!(stroke_limited.belt_force(0.004, -0.099, -1.0), 2000.0);
+    let reaction = STOP_STIFFNESS * 0.001 + STOP_DAMPING * 1.0;
+    let at_stop = stroke_limited.belt_force(0.004, -0.101, -1.0);
+    assert!((at_stop - (2000.0 - reaction)).abs() < 1e-9, "{at_stop}");
+    assert_eq!(stroke_limited.belt_force(0.004, -0.2, 0.0), 0.0);
+    assert_eq!(stroke_limited.integrator_rate(0.004, 7.0, -0.101), 0.0);
+    assert_eq!(stroke_limited.integrator_rate(0.004, -7.0, -0.101), -7.0);
 
     let locked = Restraint::locked();
     assert_eq!(locked.belt_force(5.0, 0.001, 0.0), 1000.0);
     assert_eq!(locked.belt_force(0.0, 0.001, 2.0), 2000.0);
     assert_eq!(locked.belt_force(0.0, -0.001, 0.0), 0.0);
-    assert_eq!(locked.integrator_rate(0.0, 50.0), 0.0);
+    assert_eq!(locked.integrator_rate(0.0, 50.0, 0.0), 0.0);
     let limited = Restraint::load_limited(4000.0);
     assert_eq!(limited.belt_force(0.0, 0.01, 0.0), 4000.0);
 
     for bad in [
         Restraint::Controlled {
             gain: 0.0,
-            max_force: 1.0,
+            limits: force_limited(1.0),
         },
         Restraint::Controlled {
             gain: 1.0,
-            max_force: 0.0,
+            limits: force_limited(0.0),
         },
+        Restraint::controller(ActuatorLimits {
+            force_rate: -1.0,
+            ..ActuatorLimits::NONE
+        }),
+        Restraint::controller(ActuatorLimits {
+            stroke: f64::NAN,
+            ..ActuatorLimits::NONE
+        }),
         Restraint::Locked {
             stiffness: -1.0,
             damping: 0.0,

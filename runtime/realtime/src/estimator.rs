@@ -57,7 +57,11 @@ impl LtiEstimator<'_> {
 
     /// Writes into `outputs` (all model outputs) the estimate at the current `dx` = Δx̂_k for the
     /// model inputs `inputs` (belt force, pulse, in the model's order) and advances `dx` to
-    /// Δx̂_{k+1} with the measurement `y` (nm). Does not allocate.
+    /// Δx̂_{k+1} with the measurement `y` (nm), the inputs held over the step: [`estimate`]
+    /// then [`advance`] with the same inputs. Does not allocate.
+    ///
+    /// [`estimate`]: Self::estimate
+    /// [`advance`]: Self::advance
     pub fn step(
         &self,
         dx: &mut [f64],
@@ -66,30 +70,30 @@ impl LtiEstimator<'_> {
         y: &[f64],
         outputs: &mut [f64],
     ) -> Result<(), EstimatorError> {
+        self.estimate(dx, scratch, inputs, outputs)?;
+        self.advance(dx, scratch, inputs, y)
+    }
+
+    /// Writes into `outputs` (all model outputs) the estimate at the current `dx` = Δx̂_k (from
+    /// the measurements before this sample) under the model inputs `inputs`: the nonlinear
+    /// output equation at x* + Δx̂_k. Does not allocate.
+    pub fn estimate(
+        &self,
+        dx: &[f64],
+        scratch: &mut [f64],
+        inputs: &[f64],
+        outputs: &mut [f64],
+    ) -> Result<(), EstimatorError> {
         let nx = self.x_star.len();
         let nq = nx / 2;
         let info = self.model.info();
-        for (what, expected, actual) in [
-            ("estimate dx", nx, dx.len()),
-            ("scratch", self.scratch_len(), scratch.len()),
-            ("inputs", info.nu(), inputs.len()),
-            ("measurement y", self.measured.len(), y.len()),
-            ("outputs", info.ny(), outputs.len()),
-        ] {
-            if expected != actual {
-                return Err(EstimatorError::Dimension {
-                    what,
-                    expected,
-                    actual,
-                });
-            }
-        }
+        self.check(dx, scratch, inputs)?;
+        check_len("outputs", info.ny(), outputs.len())?;
         let (mass, rest) = scratch.split_at_mut(nq * nq);
         let (force, rest) = rest.split_at_mut(nq);
         let (qdd, rest) = rest.split_at_mut(nq);
-        let (x_hat, rest) = rest.split_at_mut(nx);
-        let (next, v) = rest.split_at_mut(nx);
-        for ((x, &s), &d) in x_hat.iter_mut().zip(self.x_star).zip(dx.iter()) {
+        let x_hat = &mut rest[..nx];
+        for ((x, &s), &d) in x_hat.iter_mut().zip(self.x_star).zip(dx) {
             *x = s + d;
         }
         let (q, qd) = x_hat.split_at(nq);
@@ -101,7 +105,24 @@ impl LtiEstimator<'_> {
         qdd.copy_from_slice(force);
         cholesky::solve(mass, nq, qdd, 1);
         self.model.outputs(self.params, q, qd, qdd, inputs, outputs);
+        Ok(())
+    }
 
+    /// Advances `dx` from Δx̂_k to Δx̂_{k+1} = Φ Δx̂_k + Γ v_k with the measurement `y` (nm)
+    /// taken at this sample and the model inputs `inputs` held over the step. Does not
+    /// allocate.
+    pub fn advance(
+        &self,
+        dx: &mut [f64],
+        scratch: &mut [f64],
+        inputs: &[f64],
+        y: &[f64],
+    ) -> Result<(), EstimatorError> {
+        let nx = self.x_star.len();
+        let nq = nx / 2;
+        self.check(dx, scratch, inputs)?;
+        check_len("measurement y", self.measured.len(), y.len())?;
+        let (next, v) = scratch[nq * nq + 2 * nq + nx..].split_at_mut(nx);
         // v = [Δw; Δu; y - y*; 1].
         let nd = self.inputs.len();
         for (vj, &i) in v.iter_mut().zip(self.inputs) {
@@ -119,5 +140,24 @@ impl LtiEstimator<'_> {
         }
         dx.copy_from_slice(next);
         Ok(())
+    }
+
+    /// Checks the lengths of the estimate, the scratch and the inputs.
+    fn check(&self, dx: &[f64], scratch: &[f64], inputs: &[f64]) -> Result<(), EstimatorError> {
+        check_len("estimate dx", self.x_star.len(), dx.len())?;
+        check_len("scratch", self.scratch_len(), scratch.len())?;
+        check_len("inputs", self.model.info().nu(), inputs.len())
+    }
+}
+
+fn check_len(what: &'static str, expected: usize, actual: usize) -> Result<(), EstimatorError> {
+    if expected == actual {
+        Ok(())
+    } else {
+        Err(EstimatorError::Dimension {
+            what,
+            expected,
+            actual,
+        })
     }
 }

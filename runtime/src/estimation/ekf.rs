@@ -14,7 +14,9 @@
 use nalgebra::{DMatrix, DVector};
 use occupant_realtime::{cholesky, lu};
 
-use crate::dynamics::{state_jacobian_into, StateJacobian};
+use crate::dynamics::{
+    forward_dynamics, state_jacobian_after_dynamics, state_jacobian_into, StateJacobian,
+};
 use crate::error::{Error, Result};
 use crate::linear::{LinearError, NoiseWeights};
 use crate::system::{System, Workspace};
@@ -36,6 +38,11 @@ pub struct ExtendedKalmanFilter<'s, 'a> {
     dy: [Vec<f64>; 4],
     /// f = [qd; qdd] at the prediction, then linearly corrected to the corrected estimate.
     rate: DVector<f64>,
+    /// The measured outputs at the prediction from [`estimate`](Self::estimate), and the
+    /// inputs they were evaluated under; `fresh` until the following update.
+    predicted: Vec<f64>,
+    estimated_under: Vec<f64>,
+    fresh: bool,
     buffers: Buffers,
 }
 
@@ -98,6 +105,9 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
                 vec![0.0; ny * nu],
             ],
             rate: DVector::zeros(nx),
+            predicted: vec![0.0; m],
+            estimated_under: vec![0.0; nu],
+            fresh: false,
             buffers: Buffers {
                 jq: vec![0.0; nq * nq],
                 schur: vec![0.0; nq * nq],
@@ -128,32 +138,84 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
 
     /// One sample at time `t` (s): writes every model output at the predicted estimate into
     /// `outputs`, corrects the estimate with the measurement `y` (the measured outputs) taken
-    /// under model inputs `inputs`, then predicts the estimate at t + step.
+    /// under model inputs `inputs`, then predicts the estimate at t + step with the inputs held:
+    /// [`estimate`](Self::estimate) then [`update`](Self::update) with the same inputs.
     pub fn step(&mut self, t: f64, inputs: &[f64], y: &[f64], outputs: &mut [f64]) -> Result<()> {
+        self.estimate(t, inputs, outputs)?;
+        self.update(t, inputs, y)
+    }
+
+    /// Writes every model output at the predicted estimate x̂⁻ (from the measurements before
+    /// this sample) under the model inputs `inputs` at time `t` (s) into `outputs`. A real-time
+    /// loop calls it before it computes its control, then [`update`](Self::update).
+    pub fn estimate(&mut self, t: f64, inputs: &[f64], outputs: &mut [f64]) -> Result<()> {
         let nq = self.system.info().nq();
         let (q, qd) = self.x.as_slice().split_at(nq);
-        state_jacobian_into(
-            self.system,
-            &mut self.ws,
-            t,
-            q,
-            qd,
-            inputs,
-            &mut self.jacobian,
-        )?;
+        let mut qdd = std::mem::take(&mut self.ws.qdd);
+        let solved = forward_dynamics(self.system, &mut self.ws, t, q, qd, inputs, &mut qdd);
+        self.ws.qdd = qdd;
+        solved?;
         let (model, params) = (self.system.model(), self.system.params());
         model.outputs(params, q, qd, &self.ws.qdd, inputs, outputs);
+        for (p, &i) in self.predicted.iter_mut().zip(&self.measured) {
+            *p = outputs[i];
+        }
+        self.estimated_under.copy_from_slice(inputs);
+        self.fresh = true;
+        Ok(())
+    }
+
+    /// After [`estimate`](Self::estimate) at the same sample: corrects the estimate with the
+    /// measurement `y` taken at time `t` (s) and predicts it at t + step under the model
+    /// inputs `inputs` held over the step (those the loop applies after this sample). The
+    /// linearization (the state Jacobian, and H through the accelerations) is taken under
+    /// these inputs; the forward dynamics of the estimate are reused when they equal the
+    /// estimate's.
+    pub fn update(&mut self, t: f64, inputs: &[f64], y: &[f64]) -> Result<()> {
+        if !self.fresh {
+            return Err(Error::Linear(LinearError::Unsolvable {
+                what: "EKF update",
+                reason: format!("at t = {t} s without an estimate at this sample"),
+            }));
+        }
+        self.fresh = false;
+        crate::error::ensure_len("EKF measurement y", self.measured.len(), y.len())?;
+        let nq = self.system.info().nq();
+        let (q, qd) = self.x.as_slice().split_at(nq);
+        if self.estimated_under[..] == inputs[..] {
+            let qdd = std::mem::take(&mut self.ws.qdd);
+            state_jacobian_after_dynamics(
+                self.system,
+                &mut self.ws,
+                q,
+                qd,
+                inputs,
+                &qdd,
+                &mut self.jacobian,
+            );
+            self.ws.qdd = qdd;
+        } else {
+            state_jacobian_into(
+                self.system,
+                &mut self.ws,
+                t,
+                q,
+                qd,
+                inputs,
+                &mut self.jacobian,
+            )?;
+        }
         // f(x̂⁻) = [qd; qdd], kept for the prediction.
         self.rate.rows_mut(0, nq).copy_from_slice(qd);
         self.rate.rows_mut(nq, nq).copy_from_slice(&self.ws.qdd);
-        self.correct(inputs, y, outputs)?;
+        self.correct(inputs, y)?;
         self.predict()
     }
 
     /// The measurement update with H = dy/dx + dy/dqdd dqdd/dx at the prediction and the
-    /// predicted outputs `predicted`: K = P H^T (H P H^T + R)^-1, δ = K (y - ŷ), x += δ,
-    /// f += J δ, P -= K (P H^T)^T.
-    fn correct(&mut self, inputs: &[f64], y: &[f64], predicted: &[f64]) -> Result<()> {
+    /// predicted measured outputs ŷ of [`estimate`](Self::estimate): K = P H^T (H P H^T + R)^-1,
+    /// δ = K (y - ŷ), x += δ, f += J δ, P -= K (P H^T)^T.
+    fn correct(&mut self, inputs: &[f64], y: &[f64]) -> Result<()> {
         let (model, params) = (self.system.model(), self.system.params());
         let nq = self.system.info().nq();
         let (q, qd) = self.x.as_slice().split_at(nq);
@@ -178,8 +240,8 @@ impl<'s, 'a> ExtendedKalmanFilter<'s, 'a> {
         b.pht.gemm(1.0, &self.p, &b.ht, 0.0);
         b.s.gemm_tr(1.0, &b.ht, &b.pht, 0.0);
         b.s += &self.measurement;
-        for (r, e) in b.innovation.iter_mut().enumerate() {
-            *e = y[r] - predicted[self.measured[r]];
+        for ((e, &y), &predicted) in b.innovation.iter_mut().zip(y).zip(&self.predicted) {
+            *e = y - predicted;
         }
         // K^T = S^-1 (P H^T)^T: the column-major storage of P H^T (nx x m) read row-major is
         // (P H^T)^T, and the solve leaves K^T row-major, i.e. K column-major (S symmetric).

@@ -52,6 +52,18 @@ pub struct Stats {
     pub factorizations: usize,
 }
 
+impl std::ops::AddAssign for Stats {
+    /// The work of two runs together (of a run restarted at a sample, say).
+    fn add_assign(&mut self, other: Self) {
+        self.accepted_steps += other.accepted_steps;
+        self.rejected_steps += other.rejected_steps;
+        self.rhs_evaluations += other.rhs_evaluations;
+        self.quadrature_evaluations += other.quadrature_evaluations;
+        self.jacobian_evaluations += other.jacobian_evaluations;
+        self.factorizations += other.factorizations;
+    }
+}
+
 /// Integrates `ode` from `x` at `times[0]` through the strictly increasing output `times` (s),
 /// landing on each exactly and calling `observe(t, x)` there (at `times[0]` too). On return `x`
 /// holds the state at the last time. Fails, naming the time and state, on a non-finite state or

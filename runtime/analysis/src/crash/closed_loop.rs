@@ -59,6 +59,7 @@ use occupant_runtime::{
     Result, StateJacobian, Structure, System, Workspace,
 };
 
+use super::actuator::{STOP_DAMPING, STOP_STIFFNESS};
 use super::error::CrashError;
 use super::pulse::Pulse;
 use super::reference::ReferenceDeceleration;
@@ -85,6 +86,9 @@ pub enum ClosedLoopError {
     Simulation(Error),
     /// A crash computation failed: a setting, the reference, a filter or a criterion.
     Crash(CrashError),
+    /// A sampled controller's observer failed, or gave a non-finite estimate, at time `t`
+    /// (s): the estimate destabilized the loop.
+    Estimator { t: f64, error: Error },
     /// The state left the plausible range at time `t` (s): the simulation diverged.
     Diverged {
         t: f64,
@@ -105,6 +109,9 @@ impl fmt::Display for ClosedLoopError {
             }
             Self::Simulation(error) => write!(f, "closed-loop simulation failed: {error}"),
             Self::Crash(error) => write!(f, "{error}"),
+            Self::Estimator { t, error } => {
+                write!(f, "the estimator in the loop failed at t = {t} s: {error}")
+            }
             Self::Diverged { t, reason, state } => {
                 write!(
                     f,
@@ -118,7 +125,7 @@ impl fmt::Display for ClosedLoopError {
 impl std::error::Error for ClosedLoopError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
-            Self::Simulation(error) => Some(error),
+            Self::Simulation(error) | Self::Estimator { error, .. } => Some(error),
             Self::Crash(error) => Some(error),
             Self::MissingRole(missing) => Some(missing),
             _ => None,
@@ -251,6 +258,8 @@ pub struct ClosedLoop<'s, 'a> {
     lock_position: f64,
     /// α (1/s) of the settling drag qdd -= α qd; 0 in a crash.
     drag: f64,
+    /// Whether a sampled controller outside the loop sets xi at its samples (xi' = 0 here).
+    sampled: bool,
     channels: Channels,
     layout: StateLayout,
     workspace: Workspace,
@@ -323,6 +332,7 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
             restraint,
             lock_position: info.coordinates[channels.payout].initial_position,
             drag: 0.0,
+            sampled: false,
             channels,
             layout: StateLayout { nq },
             workspace: Workspace::new(info),
@@ -370,6 +380,14 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
         Ok(self)
     }
 
+    /// The same loop with the controller's integrator held (xi' = 0): a sampled controller
+    /// ([`sampled`](super::sampled)) sets xi, and so the belt force command, at its samples
+    /// and the loop holds it in between (a zero-order hold).
+    pub fn with_sampled_controller(mut self) -> Self {
+        self.sampled = true;
+        self
+    }
+
     /// The payout (m) at which a locked retractor holds the belt.
     pub fn lock_position(&self) -> f64 {
         self.lock_position
@@ -413,6 +431,15 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
         (u, self.pulse.map_or(0.0, |pulse| pulse.w(t)))
     }
 
+    /// Writes the model inputs (the belt force and the pulse, in the model's order; zero for any
+    /// other input) at time `t` (s) and state `x` into `inputs`.
+    pub fn inputs_at(&self, t: f64, x: &[f64], inputs: &mut [f64]) {
+        let (u, w) = self.belt_force_and_pulse(t, x);
+        inputs.fill(0.0);
+        inputs[self.channels.belt_force] = u;
+        inputs[self.channels.pulse] = w;
+    }
+
     /// Evaluates the loop's motion at time `t` (s) and state `x`; afterwards
     /// [`qdd`](Self::qdd) and [`inputs`](Self::inputs) hold this evaluation's values, and
     /// [`outputs`](Self::outputs) too when `with_outputs` is set or the restraint is the
@@ -424,11 +451,11 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
         let c = self.channels;
         let (q, qd) = (&x[layout.q()], &x[layout.qd()]);
         let xi = x[layout.xi()];
-        let (u, w) = self.belt_force_and_pulse(t, x);
         let a_ref = self.reference.map_or(0.0, |r| r.value(t));
-        self.inputs.fill(0.0);
-        self.inputs[c.belt_force] = u;
-        self.inputs[c.pulse] = w;
+        let mut inputs = std::mem::take(&mut self.inputs);
+        self.inputs_at(t, x, &mut inputs);
+        self.inputs = inputs;
+        let (u, w) = (self.inputs[c.belt_force], self.inputs[c.pulse]);
         forward_dynamics(
             self.system,
             &mut self.workspace,
@@ -438,10 +465,17 @@ impl<'s, 'a> ClosedLoop<'s, 'a> {
             &self.inputs,
             &mut self.qdd,
         )?;
-        let (z, xi_rate) = if with_outputs || self.restraint.is_controlled() {
+        let continuous = self.restraint.is_controlled() && !self.sampled;
+        let (z, xi_rate) = if with_outputs || continuous {
             model.outputs(p, q, qd, &self.qdd, &self.inputs, &mut self.y);
             let z = -self.y[c.chest_forward_acceleration];
-            (z, self.restraint.integrator_rate(xi, a_ref - z))
+            let payout = q[c.payout] - self.lock_position;
+            let rate = if continuous {
+                self.restraint.integrator_rate(xi, a_ref - z, payout)
+            } else {
+                0.0
+            };
+            (z, rate)
         } else {
             (f64::NAN, 0.0)
         };
@@ -602,12 +636,14 @@ impl OdeSystem for ClosedLoop<'_, '_> {
         for i in nq..2 * nq {
             jacobian[i * n + i] -= self.drag;
         }
-        if self.restraint.is_controlled() {
+        if self.restraint.is_controlled() && !self.sampled {
             // The chest output (from the evaluation at this point) and its Jacobians.
             let qdd = &buffers.qdd;
             let a_ref = self.reference.map_or(0.0, |r| r.value(t));
             let error = a_ref + self.y[c.chest_forward_acceleration];
-            if self.restraint.integrator_rate(xi, error) != 0.0 || error == 0.0 {
+            let xi_rate = self.restraint.integrator_rate(xi, error, payout);
+            // xi' = e (not clamped by the rate limit or the anti-windup) depends on the state.
+            if xi_rate == error {
                 model.output_jacobians(
                     p,
                     q,
@@ -651,17 +687,26 @@ impl OdeSystem for ClosedLoop<'_, '_> {
 }
 
 /// du/d(xi, s, s') of the belt-force law `restraint` at the controller state `xi` (m/s), the
-/// payout since the lock `payout` (m) and its rate (m/s): (gain, 0, 0) for the controller and
-/// (0, k, c) for the locked retractor, zero where the law is clamped (one-sided at the clamps,
+/// payout since the lock `payout` (m) and its rate (m/s): (gain, 0, 0) for the controller
+/// within its force limit, plus (0, k, c) of the end stop while it holds the webbing, and
+/// (0, k, c) for the locked retractor; zero where the law is clamped (one-sided at the clamps,
 /// as the generated Jacobians are at their switches).
 fn belt_force_gradient(restraint: Restraint, xi: f64, payout: f64, rate: f64) -> [f64; 3] {
     match restraint {
-        Restraint::Controlled { gain, max_force } => {
+        Restraint::Controlled { gain, limits } => {
+            if restraint.belt_force(xi, payout, rate) <= 0.0 {
+                return [0.0; 3];
+            }
             let demand = gain * xi;
-            if demand > 0.0 && demand < max_force {
-                [gain, 0.0, 0.0]
+            let du_dxi = if demand > 0.0 && demand < limits.force {
+                gain
             } else {
-                [0.0; 3]
+                0.0
+            };
+            if limits.stop_reaction(payout, rate) > 0.0 {
+                [du_dxi, STOP_STIFFNESS, STOP_DAMPING]
+            } else {
+                [du_dxi, 0.0, 0.0]
             }
         }
         Restraint::Locked {

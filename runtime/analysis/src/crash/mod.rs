@@ -10,6 +10,7 @@
 //! crash run ([`run_crash`] returning a [`CrashResult`]); their failures are [`ClosedLoopError`]
 //! values.
 
+mod actuator;
 mod cfc;
 mod closed_loop;
 mod error;
@@ -18,9 +19,11 @@ mod pulse;
 mod pulse_csv;
 mod reference;
 mod restraint;
+pub mod sampled;
 mod scenario;
 mod series;
 
+pub use actuator::{ActuatorLimits, ActuatorUsage, STOP_DAMPING, STOP_STIFFNESS};
 pub use cfc::{
     cfc_filter, CfcFilter, ChannelFrequencyClass, SectionCoefficients, DESIGN_FACTOR,
     MIN_FILTER_SAMPLES,
@@ -39,9 +42,8 @@ pub use pulse_csv::GAP_FACTOR;
 pub use reference::{
     ReferenceDeceleration, ReferenceSettings, DEFAULT_AVAILABLE_TRAVEL, DEFAULT_GRID_STEP,
 };
-pub use restraint::{
-    Restraint, DEFAULT_MAX_FORCE, LOCKED_DAMPING, LOCKED_STIFFNESS, PAPER_GAIN, TYPICAL_LOAD_LIMIT,
-};
+pub use restraint::{Restraint, LOCKED_DAMPING, LOCKED_STIFFNESS, PAPER_GAIN, TYPICAL_LOAD_LIMIT};
+pub use sampled::{run_sampled_crash, Feedback, SampledController, DEFAULT_SAMPLE_RATE};
 pub use scenario::{
     default_integrator, run_crash, settle, CrashResult, CrashSettings, MinForce, SeatCheck,
     Settling, DEFAULT_OUTPUT_INTERVAL, DEFAULT_SETTLE_DRAG, DEFAULT_SETTLE_DURATION,

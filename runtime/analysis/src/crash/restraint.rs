@@ -3,27 +3,29 @@
 //!
 //! - [`Restraint::Controlled`]: the integral controller C(s) = gain / s of van der Laan et al.
 //!   (ACC 2007, Sec. II-B, gain 5e5) on the tracking error e = a_ref(t) - z, where
-//!   z = -a_chest_x is the chest's forward deceleration (inertial; positive in a frontal crash).
-//!   Its state is the integral xi (m/s) of e: u = clamp(gain xi, 0, max_force), xi' = e. While u
-//!   is saturated and e pushes it further into saturation, xi' = 0 (conditional integration,
-//!   the usual anti-windup), so the controller leaves saturation as soon as e changes sign.
-//!   u is a function of the state xi, not of z, so there is no algebraic loop: u is known
-//!   before the accelerations that z needs are computed.
+//!   z = -a_chest_x is the chest's forward deceleration (inertial; positive in a frontal crash),
+//!   within the limits of its actuator ([`ActuatorLimits`]). Its state is the integral xi (m/s)
+//!   of e: the command u_c = clamp(gain xi, 0, force limit), xi' = e clamped to
+//!   ± force-rate limit / gain, so that |du_c/dt| stays within the rate limit. While u_c is
+//!   saturated, or the spool's end stop holds the webbing, and e pushes further, xi' = 0
+//!   (conditional integration, the usual anti-windup), so the controller leaves saturation as
+//!   soon as e changes sign. The belt force is u = max(u_c - stop reaction, 0) (see
+//!   [`ActuatorLimits::stop_reaction`]). u is a function of the state (xi, the payout), not of
+//!   z, so there is no algebraic loop: u is known before the accelerations that z needs are
+//!   computed. A sampled controller integrates the same law by forward Euler between samples
+//!   ([`sampled`](super::sampled)).
 //! - [`Restraint::Locked`]: an uncontrolled retractor that locks when the crash begins (the
 //!   vehicle-sensitive lock of a real retractor): u = clamp(k (s - s_lock) + c s', 0, limit)
 //!   with s the belt paid out of the retractor (the model's `belt_payout`), s_lock its value at
 //!   the lock, k and c the stiffness and damping of the locked spool and webbing pack, and an
 //!   optional load limiter capping u.
 
+use super::actuator::ActuatorLimits;
 use super::error::{require, Result};
 
 /// The paper's controller gain (N per m/s, i.e. N s / m: the force per unit of integrated
 /// acceleration error): C(s) = 5e5 / s.
 pub const PAPER_GAIN: f64 = 5e5;
-
-/// Default force limit (N) of the controlled actuator: none, as in the paper, which states only
-/// C(s) = 5e5 / s. Set a finite `max_force` to model an actuator's rating.
-pub const DEFAULT_MAX_FORCE: f64 = f64::INFINITY;
 
 /// Default stiffness (N/m) of a locked retractor: spool, film spool and webbing pack.
 /// approx.: stiff compared with the webbing span (1.5e5 N/m in the design model).
@@ -38,13 +40,13 @@ pub const TYPICAL_LOAD_LIMIT: f64 = 4_000.0;
 /// The belt-force law at the retractor.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Restraint {
-    /// Integral control of the chest deceleration: u = clamp(gain xi, 0, max_force), xi' = e
-    /// with conditional anti-windup.
+    /// Integral control of the chest deceleration within the actuator's limits: see the
+    /// module documentation.
     Controlled {
         /// Integrator gain (N s/m, finite, > 0); the paper's is [`PAPER_GAIN`].
         gain: f64,
-        /// Largest force the actuator gives (N, > 0; may be infinite).
-        max_force: f64,
+        /// The actuator's limits ([`ActuatorLimits::NONE`] in the paper).
+        limits: ActuatorLimits,
     },
     /// A locked retractor: u = clamp(k (s - s_lock) + c s', 0, load_limit).
     Locked {
@@ -58,11 +60,25 @@ pub enum Restraint {
 }
 
 impl Restraint {
-    /// The paper's controller: gain [`PAPER_GAIN`], force limit [`DEFAULT_MAX_FORCE`].
+    /// The paper's controller: gain [`PAPER_GAIN`], no actuator limits.
     pub fn paper_controller() -> Self {
+        Self::controller(ActuatorLimits::NONE)
+    }
+
+    /// The paper's gain on an actuator with `limits`.
+    pub fn controller(limits: ActuatorLimits) -> Self {
         Self::Controlled {
             gain: PAPER_GAIN,
-            max_force: DEFAULT_MAX_FORCE,
+            limits,
+        }
+    }
+
+    /// The actuator limits of the controller; none for a locked retractor (its load limiter is
+    /// part of its law).
+    pub fn limits(&self) -> ActuatorLimits {
+        match *self {
+            Self::Controlled { limits, .. } => limits,
+            Self::Locked { .. } => ActuatorLimits::NONE,
         }
     }
 
@@ -94,19 +110,14 @@ impl Restraint {
     /// Checks every setting against its range.
     pub fn validate(&self) -> Result<()> {
         match *self {
-            Self::Controlled { gain, max_force } => {
+            Self::Controlled { gain, limits } => {
                 require(
                     "controller gain",
                     gain,
                     gain.is_finite() && gain > 0.0,
                     "must be finite and > 0 N s/m",
                 )?;
-                require(
-                    "controller max_force",
-                    max_force,
-                    max_force > 0.0,
-                    "must be > 0 N (infinite for no limit)",
-                )
+                limits.validate()
             }
             Self::Locked {
                 stiffness,
@@ -138,12 +149,23 @@ impl Restraint {
         }
     }
 
+    /// The controller's command u_c (N) at state `xi` (m/s): clamp(gain xi, 0, force limit);
+    /// 0 for a locked retractor.
+    pub fn command(&self, xi: f64) -> f64 {
+        match *self {
+            Self::Controlled { gain, limits } => (gain * xi).clamp(0.0, limits.force),
+            Self::Locked { .. } => 0.0,
+        }
+    }
+
     /// The belt force u (N, >= 0) for the controller state `xi` (m/s; ignored by a locked
-    /// retractor), the belt paid out since the lock `payout` = s - s_lock (m) and its rate
-    /// `payout_rate` s' (m/s; both ignored by the controller).
+    /// retractor), the belt paid out since the lock or the start of the crash `payout`
+    /// s - s_lock (m) and its rate `payout_rate` s' (m/s).
     pub fn belt_force(&self, xi: f64, payout: f64, payout_rate: f64) -> f64 {
         match *self {
-            Self::Controlled { gain, max_force } => (gain * xi).clamp(0.0, max_force),
+            Self::Controlled { limits, .. } => {
+                (self.command(xi) - limits.stop_reaction(payout, payout_rate)).max(0.0)
+            }
             Self::Locked {
                 stiffness,
                 damping,
@@ -155,30 +177,34 @@ impl Restraint {
         }
     }
 
-    /// xi' (m/s^2) for the controller state `xi` (m/s) and tracking error `error` = a_ref - z
-    /// (m/s^2): `error`, except 0 while the force is saturated and the error would drive it
-    /// further (conditional anti-windup). Always 0 for a locked retractor.
-    pub fn integrator_rate(&self, xi: f64, error: f64) -> f64 {
+    /// xi' (m/s^2) for the controller state `xi` (m/s), the tracking error `error` = a_ref - z
+    /// (m/s^2) and the payout since the start `payout` (m): `error` clamped to the force-rate
+    /// limit over the gain, except 0 while the command is saturated or the end stop holds the
+    /// webbing and the error would drive it further (conditional anti-windup). Always 0 for a
+    /// locked retractor.
+    pub fn integrator_rate(&self, xi: f64, error: f64, payout: f64) -> f64 {
         match *self {
-            Self::Controlled { gain, max_force } => {
+            Self::Controlled { gain, limits } => {
                 let demand = gain * xi;
-                let saturated_high = demand >= max_force && error > 0.0;
-                let saturated_low = demand <= 0.0 && error < 0.0;
-                if saturated_high || saturated_low {
+                let pushing = error > 0.0 && (demand >= limits.force || limits.at_stop(payout));
+                let releasing = demand <= 0.0 && error < 0.0;
+                if pushing || releasing {
                     0.0
                 } else {
-                    error
+                    let rate = limits.force_rate / gain;
+                    error.clamp(-rate, rate)
                 }
             }
             Self::Locked { .. } => 0.0,
         }
     }
 
-    /// The controller state (m/s) that gives belt force `force` (N): `force / gain`, so a run
-    /// can hand over from a locked retractor without a jump in u; 0 for a locked retractor.
+    /// The controller state (m/s) that gives belt force `force` (N): `force / gain` (within
+    /// the force limit), so a run can hand over from a locked retractor without a jump in u; 0
+    /// for a locked retractor.
     pub fn integrator_state_for(&self, force: f64) -> f64 {
         match *self {
-            Self::Controlled { gain, .. } => force / gain,
+            Self::Controlled { gain, limits } => force.min(limits.force) / gain,
             Self::Locked { .. } => 0.0,
         }
     }

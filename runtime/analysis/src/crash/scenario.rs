@@ -66,6 +66,7 @@ use occupant_runtime::{
     System,
 };
 
+use super::actuator::ActuatorUsage;
 use super::cfc::{cfc_filter, ChannelFrequencyClass};
 use super::closed_loop::{
     Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
@@ -75,6 +76,7 @@ use super::injury::{a3ms_cumulative, a3ms_single_window, forward_excursion, peak
 use super::pulse::Pulse;
 use super::reference::{ReferenceDeceleration, ReferenceSettings};
 use super::restraint::Restraint;
+use super::sampled::SampledController;
 use crate::roles::{self, Role};
 
 /// Default length of the settling phase (s).
@@ -242,14 +244,19 @@ pub struct CrashResult {
     acceleration: Vec<f64>,
     outputs: Vec<f64>,
     inputs: Vec<f64>,
-    /// Per sample: belt force u (N), pulse w (m/s^2), a_ref (m/s^2), z (m/s^2).
-    signals: Vec<[f64; 4]>,
+    /// Per sample: belt force u (N), pulse w (m/s^2), a_ref (m/s^2), z (m/s^2), and the chest
+    /// deceleration the controller read (m/s^2; z but for a sampled controller on an estimate).
+    signals: Vec<[f64; 5]>,
     /// Per sample: [T, V] (J).
     energy: Vec<[f64; 2]>,
     chest_resultant: usize,
     chest_position: usize,
     pelvis_height: usize,
     seat_forces: &'static [usize],
+    /// The coordinate of role `belt_payout` and its value at the lock or the start of the crash
+    /// (m).
+    payout: usize,
+    lock_position: f64,
 }
 
 /// Runs a crash of `system` under `pulse` with the belt law `restraint`: settling, then the
@@ -267,6 +274,22 @@ pub fn run_crash(
 ) -> ClosedLoopResult<CrashResult> {
     validate(settings)?;
     restraint.validate()?;
+    let settling = settle(system, settings)?;
+    crash_from(system, pulse, restraint, settings, settling, None)
+}
+
+/// The crash phase of [`run_crash`] from `settling`, the controller continuous or, with
+/// `sampled`, sampled (see [`sampled`](super::sampled)).
+pub(super) fn crash_from(
+    system: &System,
+    pulse: &Pulse,
+    restraint: &Restraint,
+    settings: &CrashSettings,
+    settling: Settling,
+    sampled: Option<&mut SampledController>,
+) -> ClosedLoopResult<CrashResult> {
+    validate(settings)?;
+    restraint.validate()?;
     let info = system.info();
     const ANALYSIS: &str = "the crash";
     let role = |role| roles::index(info, role, ANALYSIS);
@@ -277,8 +300,6 @@ pub fn run_crash(
     );
     let seat_forces = roles::seat_forces(info, ANALYSIS)?;
     let reference = ReferenceDeceleration::optimal(pulse, &settings.reference)?;
-
-    let settling = settle(system, settings)?;
     let layout = StateLayout { nq: info.nq() };
 
     // The crash.
@@ -289,9 +310,9 @@ pub fn run_crash(
         }
         _ => settling.q[payout],
     };
-    let mut ode =
+    let ode =
         ClosedLoop::crash(system, pulse, *restraint, Some(&reference))?.with_lock_position(lock);
-    let mut probe =
+    let probe =
         ClosedLoop::crash(system, pulse, *restraint, Some(&reference))?.with_lock_position(lock);
     let mut x = ode.initial_state(
         &settling.q,
@@ -300,7 +321,7 @@ pub fn run_crash(
     )?;
     let t0 = pulse.start().min(0.0);
     let times = sample_times(t0, pulse.end() + settings.margin, settings.output_interval);
-    let mut result = CrashResult {
+    let result = CrashResult {
         info,
         layout,
         restraint: *restraint,
@@ -318,28 +339,90 @@ pub fn run_crash(
         chest_position,
         pelvis_height,
         seat_forces,
+        payout,
+        lock_position: lock,
     };
-    let start = x.clone();
-    let (model, p) = (system.model(), system.params());
-    let mut divergence = None;
-    let outcome = integrate(&mut ode, &settings.integrator, &times, &mut x, |t, x| {
-        halt_on_divergence(&mut divergence, info, layout, t, &start, x)?;
-        let signals: LoopSignals = probe.evaluate(t, x, true)?;
+    let mut recorder = Recorder {
+        system,
+        probe,
+        start: x.clone(),
+        divergence: None,
+        result,
+    };
+    match sampled {
+        None => {
+            let mut ode = ode;
+            let outcome = integrate(&mut ode, &settings.integrator, &times, &mut x, |t, x| {
+                recorder.record(t, x).map(|_| ())
+            });
+            recorder.result.stats = outcome.map_err(|e| recorder.failure(e))?;
+        }
+        Some(controller) => {
+            let ode = ode.with_sampled_controller();
+            super::sampled::run(
+                controller,
+                ode,
+                &mut recorder,
+                &settings.integrator,
+                &times,
+                x,
+            )?;
+        }
+    }
+    Ok(recorder.result)
+}
+
+/// Records the samples of a crash into its [`CrashResult`] and watches for divergence.
+pub(super) struct Recorder<'s, 'a> {
+    system: &'s System<'a>,
+    /// Evaluates the loop at the samples (outputs, inputs, accelerations).
+    pub(super) probe: ClosedLoop<'s, 'a>,
+    start: Vec<f64>,
+    divergence: Option<ClosedLoopError>,
+    pub(super) result: CrashResult,
+}
+
+impl Recorder<'_, '_> {
+    /// Records the sample at time `t` (s) and closed-loop state `x`, with the chest
+    /// deceleration the controller read equal to the true one until
+    /// [`set_reading`](Self::set_reading); fails when the run has diverged.
+    pub(super) fn record(&mut self, t: f64, x: &[f64]) -> occupant_runtime::Result<LoopSignals> {
+        self.check(t, x)?;
+        let result = &mut self.result;
+        let (model, p) = (self.system.model(), self.system.params());
+        let signals = self.probe.evaluate(t, x, true)?;
         result.time.push(t);
         result.state.extend_from_slice(x);
-        result.acceleration.extend_from_slice(probe.qdd());
-        result.outputs.extend_from_slice(probe.outputs());
-        result.inputs.extend_from_slice(probe.inputs());
+        result.acceleration.extend_from_slice(self.probe.qdd());
+        result.outputs.extend_from_slice(self.probe.outputs());
+        result.inputs.extend_from_slice(self.probe.inputs());
         result
             .signals
-            .push([signals.u, signals.w, signals.a_ref, signals.z]);
-        result
-            .energy
-            .push(model.energy(p, &x[layout.q()], &x[layout.qd()]));
-        Ok(())
-    });
-    result.stats = outcome.map_err(|e| divergence.unwrap_or(ClosedLoopError::Simulation(e)))?;
-    Ok(result)
+            .push([signals.u, signals.w, signals.a_ref, signals.z, signals.z]);
+        let l = result.layout;
+        result.energy.push(model.energy(p, &x[l.q()], &x[l.qd()]));
+        Ok(signals)
+    }
+
+    /// Sets the chest deceleration (m/s^2) the controller read at the latest recorded sample.
+    pub(super) fn set_reading(&mut self, z: f64) {
+        if let Some(signals) = self.result.signals.last_mut() {
+            signals[4] = z;
+        }
+    }
+
+    /// Fails, keeping the reason, when `x` at time `t` (s) has left the plausible range.
+    pub(super) fn check(&mut self, t: f64, x: &[f64]) -> occupant_runtime::Result<()> {
+        let (info, layout) = (self.result.info, self.result.layout);
+        halt_on_divergence(&mut self.divergence, info, layout, t, &self.start, x)
+    }
+
+    /// The error of a failed integration: the divergence if that stopped it.
+    pub(super) fn failure(&mut self, error: Error) -> ClosedLoopError {
+        self.divergence
+            .take()
+            .unwrap_or(ClosedLoopError::Simulation(error))
+    }
 }
 
 /// The settling phase of [`run_crash`] on its own: from the spec's initial state with w = 0 and
@@ -610,6 +693,11 @@ impl CrashResult {
         self.stats
     }
 
+    /// Adds the work of one stretch of the crash (a sampled loop's interval).
+    pub(super) fn add_stats(&mut self, stats: Stats) {
+        self.stats += stats;
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.time.len()
@@ -693,6 +781,48 @@ impl CrashResult {
     /// signal) at every sample.
     pub fn chest_deceleration(&self) -> Vec<f64> {
         self.signal(3)
+    }
+
+    /// The chest deceleration the controller read (m/s^2) at every sample: z for the continuous
+    /// controller and the locked retractor, the sampled true value or estimate for a sampled
+    /// controller.
+    pub fn controller_reading(&self) -> Vec<f64> {
+        self.signal(4)
+    }
+
+    /// The belt paid out since the lock or the start of the crash (m; negative when reeled
+    /// in) at every sample.
+    pub fn payout_since_start(&self) -> Vec<f64> {
+        self.state_column(self.payout)
+            .into_iter()
+            .map(|s| s - self.lock_position)
+            .collect()
+    }
+
+    /// The controller's command u_c (N) at every sample (see
+    /// [`Restraint::command`]); 0 for a locked retractor.
+    pub fn command(&self) -> Vec<f64> {
+        let restraint = self.restraint;
+        self.controller_state()
+            .into_iter()
+            .map(|xi| restraint.command(xi))
+            .collect()
+    }
+
+    /// How close the run came to its actuator's limits: the command's peak and rate, the
+    /// webbing reel-in since the start.
+    pub fn actuator_usage(&self) -> ActuatorUsage {
+        let force = if self.restraint.is_controlled() {
+            self.command()
+        } else {
+            self.belt_force()
+        };
+        ActuatorUsage::from_samples(
+            &self.time,
+            &force,
+            &self.payout_since_start(),
+            self.restraint.limits(),
+        )
     }
 
     /// The controller state xi (m/s) at every sample.
@@ -826,7 +956,7 @@ impl CrashResult {
         let (mut sum, mut n) = (0.0, 0usize);
         for (k, &t) in self.time.iter().enumerate() {
             if t >= from {
-                let [_, _, a_ref, z] = self.signals[k];
+                let [_, _, a_ref, z, _] = self.signals[k];
                 sum += (z - a_ref).powi(2);
                 n += 1;
             }
@@ -857,7 +987,8 @@ impl CrashResult {
 
     /// Writes a CSV file with a header of `name [unit]` fields: `t [s]`, the coordinates, their
     /// velocities `d_<name>` and accelerations `dd_<name>`, the outputs, the model inputs,
-    /// `a_ref [m/s^2]`, `z [m/s^2]` (chest forward deceleration), `xi [m/s]`, `W_u [J]`,
+    /// `a_ref [m/s^2]`, `z [m/s^2]` (chest forward deceleration), `z_read [m/s^2]` (what the
+    /// controller read: z, or a sampled controller's estimate of it), `xi [m/s]`, `W_u [J]`,
     /// `W_w [J]`, `D [J]`, `kinetic_energy [J]`, `potential_energy [J]` and
     /// `energy_residual [J]`. Numbers round-trip exactly. The file is written beside `path`
     /// under a temporary name and renamed into place, so `path` never holds a partial file.
@@ -868,6 +999,7 @@ impl CrashResult {
             [
                 "a_ref [m/s^2]",
                 "z [m/s^2]",
+                "z_read [m/s^2]",
                 "xi [m/s]",
                 "W_u [J]",
                 "W_w [J]",
@@ -881,7 +1013,7 @@ impl CrashResult {
         let residual = self.energy_residual();
         let rows = (0..self.len()).map(|k| {
             let x = self.state(k);
-            let [_, _, a_ref, z] = self.signals[k];
+            let [_, _, a_ref, z, z_read] = self.signals[k];
             std::iter::once(self.time[k])
                 .chain(self.q(k).iter().copied())
                 .chain(self.qd(k).iter().copied())
@@ -891,6 +1023,7 @@ impl CrashResult {
                 .chain([
                     a_ref,
                     z,
+                    z_read,
                     x[l.xi()],
                     x[l.work_belt()],
                     x[l.work_pulse()],

@@ -1,0 +1,271 @@
+//! The estimate in the loop, what the paper is for: the controlled crash with the controller
+//! reading the true chest acceleration (the ideal loop) or the estimate of the LTI estimator or
+//! the EKF from the measured belt displacement, with and without the actuator limits of a car,
+//! against the locked retractor with and without a load limiter; on one scenario or over the
+//! robustness scenarios (pulses x occupant sizes).
+//!
+//! The estimators are designed once, on the nominal model (as a car's would be: it does not
+//! know the occupant), and run on the scenario's plant; the estimate starts at
+//! x* + (1 ± e)(x(t0) - x*) of the plant's settled state (see
+//! [`initial_estimate`](crate::estimation::initial_estimate)).
+
+use nalgebra::DVector;
+use occupant_runtime::linear::{design_estimator, linearize, Drift, EstimatorDesign, NoiseWeights};
+use occupant_runtime::{System, Workspace};
+
+use crate::crash::{
+    run_crash, run_sampled_crash, settle, to_g, ActuatorLimits, ActuatorUsage, ClosedLoopError,
+    CrashResult, CrashSettings, Feedback, Pulse, Restraint, SampledController, TRACKING_START,
+    TYPICAL_LOAD_LIMIT,
+};
+use crate::estimation::{
+    ekf_observer, initial_estimate, EstimationSettings, LtiObserver, Observer, SensorNoise,
+};
+use crate::identification::{parallel_map, scale_occupant, Scenario};
+
+/// What the controller reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reading {
+    /// The true chest acceleration, continuously: the paper's loop.
+    Truth,
+    /// The paper's LTI estimator's estimate, sampled at its design rate.
+    Lti,
+    /// The extended Kalman filter's estimate, sampled at the design rate.
+    Ekf,
+}
+
+impl Reading {
+    /// Its name in tables and options.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Truth => "ideal (true a_chest)",
+            Self::Lti => "LTI estimate",
+            Self::Ekf => "EKF estimate",
+        }
+    }
+}
+
+/// One restraint of the comparison.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LoopCase {
+    /// The paper's controller reading `reading` on an actuator with `limits`.
+    Controlled {
+        reading: Reading,
+        limits: ActuatorLimits,
+    },
+    /// The locked retractor, with a load limiter at the given force (N) or without.
+    Locked { load_limit: Option<f64> },
+}
+
+impl LoopCase {
+    /// The cases of the comparison: the three readings without and with
+    /// [`ActuatorLimits::PRODUCTION`], the locked retractor, and with a
+    /// [`TYPICAL_LOAD_LIMIT`] load limiter.
+    pub fn comparison() -> Vec<Self> {
+        let mut cases = Vec::new();
+        for limits in [ActuatorLimits::NONE, ActuatorLimits::PRODUCTION] {
+            for reading in [Reading::Truth, Reading::Lti, Reading::Ekf] {
+                cases.push(Self::Controlled { reading, limits });
+            }
+        }
+        cases.push(Self::Locked { load_limit: None });
+        cases.push(Self::Locked {
+            load_limit: Some(TYPICAL_LOAD_LIMIT),
+        });
+        cases
+    }
+
+    /// What the controller reads (the truth for a locked retractor, which reads nothing).
+    pub fn reading(&self) -> Reading {
+        match *self {
+            Self::Controlled { reading, .. } => reading,
+            Self::Locked { .. } => Reading::Truth,
+        }
+    }
+
+    /// Its belt-force law.
+    pub fn restraint(&self) -> Restraint {
+        match *self {
+            Self::Controlled { limits, .. } => Restraint::controller(limits),
+            Self::Locked { load_limit } => {
+                load_limit.map_or_else(Restraint::locked, Restraint::load_limited)
+            }
+        }
+    }
+
+    /// Its name in tables.
+    pub fn label(&self) -> String {
+        match *self {
+            Self::Controlled { reading, limits } => {
+                let actuator = if limits == ActuatorLimits::NONE {
+                    "no limits"
+                } else {
+                    "car actuator"
+                };
+                format!("{}, {actuator}", reading.label())
+            }
+            Self::Locked { load_limit: None } => "locked retractor".to_owned(),
+            Self::Locked {
+                load_limit: Some(limit),
+            } => format!("load limiter {:.0} kN", limit / 1e3),
+        }
+    }
+}
+
+/// The estimator design the loops read and the system it was designed on (the nominal
+/// model), with how the estimate starts and what the sensor adds.
+#[derive(Clone, Copy)]
+pub struct Estimators<'d, 's, 'a> {
+    pub system: &'d System<'a>,
+    pub design: &'d EstimatorDesign,
+    pub settings: &'s EstimationSettings,
+}
+
+/// The paper's estimator for `system`: its LTI model about the settled state of `settings`
+/// with w = u = 0 (tau = 0, the operating point the pipeline's scan selects on the design
+/// model), the Kalman gain for `weights`, sampled at `step` s.
+pub fn paper_design(
+    system: &System,
+    settings: &CrashSettings,
+    weights: NoiseWeights,
+    step: f64,
+) -> crate::Result<EstimatorDesign> {
+    let info = system.info();
+    let settling = settle(system, settings)?;
+    let channels = crate::roles::linear_channels(info, "the estimator design")
+        .map_err(ClosedLoopError::MissingRole)?;
+    let (qd, inputs) = (vec![0.0; info.nq()], vec![0.0; info.nu()]);
+    let mut ws = Workspace::new(info);
+    let model = linearize(system, &mut ws, &channels, 0.0, &settling.q, &qd, &inputs)?;
+    Ok(design_estimator(&model, weights, Drift::Dropped, step)?)
+}
+
+/// Runs `case` on `plant` under `pulse`: the continuous crash for the ideal loop and the
+/// locked retractor, the sampled loop at the design's rate for an estimate.
+pub fn run_case(
+    plant: &System,
+    estimators: Estimators,
+    pulse: &Pulse,
+    case: LoopCase,
+    settings: &CrashSettings,
+) -> Result<CrashResult, ClosedLoopError> {
+    let (reading, restraint) = (case.reading(), case.restraint());
+    if reading == Reading::Truth {
+        return run_crash(plant, pulse, &restraint, settings);
+    }
+    let Estimators {
+        system,
+        design,
+        settings: estimation,
+    } = estimators;
+    let settling = settle(plant, settings)?;
+    let x_true = DVector::from_iterator(
+        2 * settling.q.len(),
+        settling.q.iter().chain(&settling.qd).copied(),
+    );
+    let x0 = initial_estimate(&x_true, &design.model.x_star, estimation);
+    let mut lti;
+    let mut ekf;
+    let observer: &mut dyn Observer = if reading == Reading::Lti {
+        lti = LtiObserver::new(system, design, &x0);
+        &mut lti
+    } else {
+        ekf = ekf_observer(system, design, x0, &x_true, estimation);
+        &mut ekf
+    };
+    let mut controller = SampledController {
+        rate: 1.0 / design.sampled.step,
+        feedback: Feedback::Estimate {
+            observer,
+            measured: &design.model.channels.y,
+            noise: SensorNoise::new(estimation),
+        },
+    };
+    run_sampled_crash(
+        plant,
+        pulse,
+        &restraint,
+        settings,
+        settling,
+        &mut controller,
+    )
+}
+
+/// The criteria of one run (accelerations in g after CFC 180, forces in N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopCriteria {
+    /// Peak of the CFC 180 chest resultant (g).
+    pub peak: f64,
+    /// Cumulative a3ms of the CFC 180 chest resultant (g).
+    pub a3ms: f64,
+    /// The chest's forward excursion relative to the vehicle (m).
+    pub excursion: f64,
+    /// Peak of the belt force u at the retractor (the actuator's input, not a span's tension)
+    /// after CFC 60 (N).
+    pub peak_belt_force: f64,
+    /// RMS of z - a_ref after [`TRACKING_START`], relative to the plateau.
+    pub tracking: f64,
+    /// How close the run came to its actuator's limits.
+    pub usage: ActuatorUsage,
+    /// The energy balance's largest residual relative to the run's energy scale.
+    pub energy_error: f64,
+}
+
+impl LoopCriteria {
+    /// The criteria of `run`.
+    pub fn of(run: &CrashResult) -> Result<Self, ClosedLoopError> {
+        Ok(Self {
+            peak: to_g(run.chest_peak()?),
+            a3ms: to_g(run.chest_a3ms_cumulative()?),
+            excursion: run.chest_excursion()?,
+            peak_belt_force: run.belt_force_cfc60()?.iter().copied().fold(0.0, f64::max),
+            tracking: run.tracking_error(TRACKING_START),
+            usage: run.actuator_usage(),
+            energy_error: run.energy_balance_error(),
+        })
+    }
+}
+
+/// One scenario of the comparison: each case's criteria, or why the run failed (a loop that
+/// the estimate destabilizes fails with the time).
+#[derive(Debug, Clone)]
+pub struct ScenarioOutcome {
+    pub scenario: Scenario,
+    pub cases: Vec<(LoopCase, Result<LoopCriteria, String>)>,
+}
+
+/// Runs every case on every scenario (the plant's occupant scaled to the scenario's size), in
+/// parallel on `threads` (0: one per core).
+pub fn compare_loops(
+    plant: &System,
+    estimators: Estimators,
+    scenarios: &[Scenario],
+    cases: &[LoopCase],
+    settings: &CrashSettings,
+    threads: usize,
+) -> Vec<ScenarioOutcome> {
+    let jobs: Vec<(usize, LoopCase)> = (0..scenarios.len())
+        .flat_map(|s| cases.iter().map(move |&c| (s, c)))
+        .collect();
+    let results = parallel_map(&jobs, threads, |&(s, case)| {
+        let scenario = &scenarios[s];
+        scale_occupant(plant, &scenario.occupant)
+            .map_err(|e| e.to_string())
+            .and_then(|plant| {
+                run_case(&plant, estimators, &scenario.pulse, case, settings)
+                    .and_then(|run| LoopCriteria::of(&run))
+                    .map_err(|e| e.to_string())
+            })
+    });
+    let mut results = results.into_iter();
+    scenarios
+        .iter()
+        .map(|scenario| ScenarioOutcome {
+            scenario: scenario.clone(),
+            cases: cases
+                .iter()
+                .map(|&case| (case, results.next().expect("one result per job")))
+                .collect(),
+        })
+        .collect()
+}

@@ -1,0 +1,317 @@
+//! The estimate in the loop on the design model and the default pulse: the sampled loop's
+//! plumbing against an oracle that estimates the true state, the LTI and EKF loops' stability,
+//! the actuator limits at every sample with the energy balance, and the sampled controller's
+//! convergence to the continuous one.
+//!
+//! Run with `cargo test -p occupant-analysis --release --test estimate_in_loop -- --nocapture`
+//! to see the numbers.
+
+use std::sync::OnceLock;
+
+use occupant_analysis::crash::{
+    run_crash, run_sampled_crash, settle, ActuatorLimits, ClosedLoopError, CrashResult,
+    CrashSettings, Feedback, Pulse, Restraint, SampledController, STOP_STIFFNESS,
+};
+use occupant_analysis::estimate_in_loop::{
+    paper_design, run_case, Estimators, LoopCase, LoopCriteria, Reading,
+};
+use occupant_analysis::estimation::{EstimationSettings, Observer, SensorNoise};
+use occupant_analysis::roles;
+use occupant_generated::design::Design;
+use occupant_runtime::linear::{EstimatorDesign, NoiseWeights};
+use occupant_runtime::{forward_dynamics, Result, System, Workspace};
+
+fn default_pulse() -> Pulse {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../model-spec/pulses/frontal_15ms.csv"
+    );
+    Pulse::read_csv(path).expect("the default pulse")
+}
+
+fn system() -> System<'static> {
+    System::new(&Design)
+}
+
+/// The paper's estimator: the LTI model about the settled state with w = u = 0, the default
+/// weights, sampled at 10 kHz.
+fn design() -> &'static EstimatorDesign {
+    static DESIGN: OnceLock<EstimatorDesign> = OnceLock::new();
+    DESIGN.get_or_init(|| {
+        paper_design(
+            &system(),
+            &CrashSettings::default(),
+            NoiseWeights::default(),
+            1e-4,
+        )
+        .expect("designs")
+    })
+}
+
+/// The sampled loop on the true chest acceleration at `rate` Hz.
+fn sampled_truth(system: &System, pulse: &Pulse, rate: f64) -> CrashResult {
+    let settings = CrashSettings::default();
+    let settling = settle(system, &settings).expect("settles");
+    let mut controller = SampledController {
+        rate,
+        feedback: Feedback::Truth,
+    };
+    run_sampled_crash(
+        system,
+        pulse,
+        &Restraint::paper_controller(),
+        &settings,
+        settling,
+        &mut controller,
+    )
+    .expect("the sampled loop runs")
+}
+
+/// An "estimator" that knows the true state: the recorded states of a run at its samples.
+struct Oracle<'s, 'a> {
+    system: &'s System<'a>,
+    run: &'s CrashResult,
+    ws: Workspace,
+    qdd: Vec<f64>,
+}
+
+impl Observer for Oracle<'_, '_> {
+    fn estimate(&mut self, t: f64, inputs: &[f64], outputs: &mut [f64]) -> Result<()> {
+        let k = self
+            .run
+            .times()
+            .iter()
+            .position(|&s| s == t)
+            .expect("a sample time of the run");
+        let (q, qd) = (self.run.q(k), self.run.qd(k));
+        forward_dynamics(self.system, &mut self.ws, t, q, qd, inputs, &mut self.qdd)?;
+        let (model, p) = (self.system.model(), self.system.params());
+        model.outputs(p, q, qd, &self.qdd, inputs, outputs);
+        Ok(())
+    }
+
+    fn update(&mut self, _: f64, _: &[f64], _: &[f64]) -> Result<()> {
+        Ok(())
+    }
+}
+
+#[test]
+fn an_estimator_that_knows_the_true_state_reproduces_the_ideal_sampled_loop_exactly() {
+    let (system, pulse) = (system(), default_pulse());
+    let ideal = sampled_truth(&system, &pulse, 1e4);
+    let settings = CrashSettings::default();
+    let mut oracle = Oracle {
+        system: &system,
+        run: &ideal,
+        ws: Workspace::new(system.info()),
+        qdd: vec![0.0; system.info().nq()],
+    };
+    let measured =
+        [roles::index(system.info(), roles::Role::BeltDisplacement, "the test").unwrap()];
+    let mut controller = SampledController {
+        rate: 1e4,
+        feedback: Feedback::Estimate {
+            observer: &mut oracle,
+            measured: &measured,
+            noise: SensorNoise::new(&EstimationSettings::default()),
+        },
+    };
+    let settling = settle(&system, &settings).unwrap();
+    let through_estimator = run_sampled_crash(
+        &system,
+        &pulse,
+        &Restraint::paper_controller(),
+        &settings,
+        settling,
+        &mut controller,
+    )
+    .expect("runs");
+    assert_eq!(through_estimator.len(), ideal.len());
+    for k in 0..ideal.len() {
+        assert_eq!(through_estimator.state(k), ideal.state(k), "sample {k}");
+    }
+    assert_eq!(
+        through_estimator.controller_reading(),
+        ideal.controller_reading()
+    );
+    assert_eq!(through_estimator.belt_force(), ideal.belt_force());
+    // And the sampled truth reads the true value.
+    assert_eq!(ideal.controller_reading(), ideal.chest_deceleration());
+}
+
+/// The EKF loop stays stable with and without the actuator limits. The paper's LTI estimator
+/// in the loop does not: without limits the loop runs away when the belt's load reverses (it
+/// reels in metres of webbing that the estimator, linearized about the seated occupant, does not
+/// follow), which is reported as a divergence with its time; with the car's actuator the limits
+/// bound it, and its estimate is off by several times the plateau (the summary says so).
+#[test]
+fn the_estimate_loops_are_stable_on_the_default_pulse_or_reported_diverged_with_the_time() {
+    let (system, pulse) = (system(), default_pulse());
+    let settings = CrashSettings::default();
+    let estimation = EstimationSettings::default();
+    let estimators = Estimators {
+        system: &system,
+        design: design(),
+        settings: &estimation,
+    };
+    let ideal = run_crash(&system, &pulse, &Restraint::paper_controller(), &settings).unwrap();
+    let ideal_criteria = LoopCriteria::of(&ideal).unwrap();
+    let stable = [
+        (Reading::Ekf, ActuatorLimits::NONE),
+        (Reading::Ekf, ActuatorLimits::PRODUCTION),
+    ];
+    for (reading, limits) in stable {
+        let case = LoopCase::Controlled { reading, limits };
+        let run = run_case(&system, estimators, &pulse, case, &settings)
+            .unwrap_or_else(|e| panic!("{reading:?}, {limits:?}: {e}"));
+        let criteria = LoopCriteria::of(&run).unwrap();
+        // The estimate's error over the crash, relative to the reference's plateau.
+        let (read, truth) = (run.controller_reading(), run.chest_deceleration());
+        let error = (read
+            .iter()
+            .zip(&truth)
+            .map(|(r, z)| (r - z).powi(2))
+            .sum::<f64>()
+            / read.len() as f64)
+            .sqrt()
+            / run.reference().plateau();
+        println!(
+            "{}: peak {:.2} g (ideal {:.2}), a3ms {:.2} g, excursion {:.3} m, tracking {:.1} %, estimate RMS error {:.1} % of the plateau",
+            case.label(),
+            criteria.peak,
+            ideal_criteria.peak,
+            criteria.a3ms,
+            criteria.excursion,
+            100.0 * criteria.tracking,
+            100.0 * error
+        );
+        assert!(criteria.peak.is_finite() && criteria.peak < 1.5 * ideal_criteria.peak);
+        // With the car actuator the chest uses more travel (6 kN at most): 0.34 m.
+        assert!(criteria.excursion < 0.45, "{criteria:?}");
+        assert!(criteria.tracking < 0.5, "{criteria:?}");
+        assert!(error < 0.5, "{error}");
+    }
+    let limited = LoopCase::Controlled {
+        reading: Reading::Lti,
+        limits: ActuatorLimits::PRODUCTION,
+    };
+    let run = run_case(&system, estimators, &pulse, limited, &settings).expect("bounded");
+    let (read, truth) = (run.controller_reading(), run.chest_deceleration());
+    let worst = read
+        .iter()
+        .zip(&truth)
+        .map(|(r, z)| (r - z).abs())
+        .fold(0.0, f64::max);
+    let criteria = LoopCriteria::of(&run).unwrap();
+    println!(
+        "{}: peak {:.2} g, excursion {:.3} m, largest estimate error {:.0} g",
+        limited.label(),
+        criteria.peak,
+        criteria.excursion,
+        worst / 9.80665
+    );
+    assert!(
+        worst > run.reference().plateau(),
+        "the LTI loop works after all"
+    );
+    let unlimited = LoopCase::Controlled {
+        reading: Reading::Lti,
+        limits: ActuatorLimits::NONE,
+    };
+    match run_case(&system, estimators, &pulse, unlimited, &settings) {
+        Err(ClosedLoopError::Diverged { t, reason, .. }) => {
+            println!(
+                "{}: diverged at {:.1} ms: {reason}",
+                unlimited.label(),
+                1e3 * t
+            );
+            assert!((0.05..0.14).contains(&t), "{t}");
+        }
+        Ok(run) => panic!("stable after all: {:?}", LoopCriteria::of(&run)),
+        Err(e) => panic!("{e}"),
+    }
+}
+
+#[test]
+fn actuator_limits_hold_at_every_sample_and_the_energy_balance_closes() {
+    let (system, pulse) = (system(), default_pulse());
+    let settings = CrashSettings::default();
+    let estimation = EstimationSettings::default();
+    let estimators = Estimators {
+        system: &system,
+        design: design(),
+        settings: &estimation,
+    };
+    let limits = ActuatorLimits::PRODUCTION;
+    for reading in [Reading::Truth, Reading::Lti, Reading::Ekf] {
+        let case = LoopCase::Controlled { reading, limits };
+        let run = run_case(&system, estimators, &pulse, case, &settings).expect("runs");
+        let (times, command, payout) = (run.times(), run.command(), run.payout_since_start());
+        let usage = run.actuator_usage();
+        println!(
+            "{reading:?}: force {:.0} N, rate {:.3e} N/s, stroke {:.4} m; fractions {:?}; energy {:.1e}",
+            usage.peak_force,
+            usage.peak_force_rate,
+            usage.peak_stroke,
+            usage.fractions(),
+            run.energy_balance_error()
+        );
+        for k in 0..run.len() {
+            assert!(command[k] <= limits.force, "{k}: {}", command[k]);
+            assert!(run.belt_force()[k] <= command[k] + 1e-9);
+            // The end stop gives by its compliance: the force limit over its stiffness
+            // statically (6 mm), more when the spool hits it at speed.
+            assert!(-payout[k] <= limits.stroke + 2.0 * limits.force / STOP_STIFFNESS);
+            // Exact for the sampled controller (forward Euler of the clamped rate); within the
+            // integration error (dense output across the clamp's switches) for the continuous.
+            let slack = if reading == Reading::Truth {
+                1e-3
+            } else {
+                1e-9
+            };
+            if k > 0 {
+                let rate = (command[k] - command[k - 1]).abs() / (times[k] - times[k - 1]);
+                assert!(rate <= limits.force_rate * (1.0 + slack), "{k}: {rate}");
+            }
+        }
+        assert!(run.energy_balance_error() < 1e-3);
+    }
+}
+
+#[test]
+fn the_sampled_controller_converges_to_the_continuous_one() {
+    let (system, pulse) = (system(), default_pulse());
+    let continuous = run_crash(
+        &system,
+        &pulse,
+        &Restraint::paper_controller(),
+        &CrashSettings::default(),
+    )
+    .unwrap();
+    let reference = continuous.belt_force();
+    let peak = reference.iter().copied().fold(0.0, f64::max);
+    let errors: Vec<f64> = [1e4, 4e4, 1.6e5]
+        .iter()
+        .map(|&rate| {
+            let run = sampled_truth(&system, &pulse, rate);
+            let force = run.belt_force();
+            let rms = (force
+                .iter()
+                .zip(&reference)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                / force.len() as f64)
+                .sqrt();
+            println!(
+                "{rate:.0} Hz: belt force RMS difference {:.1} N ({:.3} % of the peak)",
+                rms,
+                100.0 * rms / peak
+            );
+            rms / peak
+        })
+        .collect();
+    // First order in the period: a quarter of the period, about a quarter of the difference.
+    assert!(errors[1] < 0.5 * errors[0], "{errors:?}");
+    assert!(errors[2] < 0.5 * errors[1], "{errors:?}");
+    assert!(errors[2] < 0.01, "{errors:?}");
+}

@@ -1,0 +1,227 @@
+//! The pipeline's part on the estimate in the loop: every case of
+//! [`LoopCase::comparison`] on the default pulse and over the robustness scenarios (pulses x
+//! occupant sizes), as a table in the summary, `estimate_in_loop.csv` and
+//! `fig_estimate_in_loop.svg` (chest acceleration and belt force of the loops on the crash's
+//! pulse, with the car's actuator).
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use occupant_analysis::crash::{to_g, ActuatorLimits, CrashResult, CrashSettings};
+use occupant_analysis::estimate_in_loop::{
+    compare_loops, run_case, Estimators, LoopCase, LoopCriteria, Reading, ScenarioOutcome,
+};
+use occupant_analysis::identification::{Scenario, PERCENTILES};
+use occupant_runtime::System;
+
+use crate::crash_cmd::{self, write_text};
+use crate::figures::{self, Curve, Panel, XScale};
+
+/// The summary's section; writes the CSV and the figure into `out`.
+pub fn report(
+    out: &Path,
+    system: &System,
+    estimators: Estimators,
+    crash: &crash_cmd::Args,
+) -> Result<String, String> {
+    let settings = crash_cmd::settings(crash);
+    let pulse = crash_cmd::pulse(&crash.pulse)?;
+    let label = crash.pulse.display().to_string();
+    let mut scenarios = vec![Scenario {
+        pulse_label: label.clone(),
+        pulse: pulse.clone(),
+        occupant: PERCENTILES[1],
+    }];
+    scenarios.extend(
+        crate::robustness_cmd::scenarios()?
+            .into_iter()
+            .filter(|s| !(s.pulse_label == label && s.occupant == PERCENTILES[1])),
+    );
+    let cases = LoopCase::comparison();
+    let outcomes = compare_loops(system, estimators, &scenarios, &cases, &settings, 0);
+    write_csv(out, &outcomes)?;
+    figure(out, system, estimators, &pulse, &settings)?;
+
+    let mut s = String::from(
+        "\n# The estimate in the loop\n\nThe controller C(s) = 5e5/s reading the true chest acceleration (continuously: the paper's loop), or the estimate of the LTI estimator or the EKF from the measured belt displacement (sampled at 10 kHz, the force held between samples, the estimators designed once on the nominal model), without actuator limits and with a car's (6 kN, 1 kN/ms, 0.15 m reel-in); and the locked retractor with and without a 4 kN load limiter. Chest after CFC 180, belt force (the actuator's input u) after CFC 60; the use of each limit as % of it.\n\n",
+    );
+    let default = &outcomes[0];
+    writeln!(
+        s,
+        "On `{}` ({}):\n\n| case | peak a_chest [g] | a3ms [g] | chest excursion [m] | peak belt force [N] | tracking RMS after 20 ms [% of plateau] | force / rate / stroke used [%] |\n|---|---|---|---|---|---|---|",
+        default.scenario.pulse_label, default.scenario.occupant.name
+    )
+    .expect("a String");
+    for (case, outcome) in &default.cases {
+        match outcome {
+            Ok(c) => {
+                let used = if c.usage.limits == ActuatorLimits::NONE {
+                    "-".to_owned()
+                } else {
+                    let [force, rate, stroke] = c.usage.fractions().map(|f| 100.0 * f);
+                    format!("{force:.0} / {rate:.0} / {stroke:.0}")
+                };
+                writeln!(
+                    s,
+                    "| {} | {:.1} | {:.1} | {:.3} | {:.0} | {:.1} | {used} |",
+                    case.label(),
+                    c.peak,
+                    c.a3ms,
+                    c.excursion,
+                    c.peak_belt_force,
+                    100.0 * c.tracking
+                )
+                .expect("a String");
+            }
+            Err(e) => {
+                writeln!(s, "| {} | {} | | | | | |", case.label(), short(e)).expect("a String")
+            }
+        }
+    }
+    s += "\nWhat the estimate costs against the ideal loop on every scenario: peak a_chest / a3ms in g (ideal), and the estimate loops' differences from it.\n\n| pulse | occupant | actuator | ideal | LTI estimate | EKF estimate |\n|---|---|---|---|---|---|\n";
+    for outcome in &outcomes {
+        for limits in [ActuatorLimits::NONE, ActuatorLimits::PRODUCTION] {
+            let find = |reading| {
+                outcome
+                    .cases
+                    .iter()
+                    .find(|(c, _)| *c == LoopCase::Controlled { reading, limits })
+                    .map(|(_, r)| r)
+                    .expect("every case ran")
+            };
+            let ideal = find(Reading::Truth);
+            let cost = |r: &Result<LoopCriteria, String>| match (r, ideal) {
+                (Ok(c), Ok(i)) => format!("{:+.1} / {:+.1}", c.peak - i.peak, c.a3ms - i.a3ms),
+                (Err(e), _) => short(e),
+                (Ok(_), Err(_)) => "-".to_owned(),
+            };
+            writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} |",
+                outcome.scenario.pulse_label,
+                outcome.scenario.occupant.name,
+                if limits == ActuatorLimits::NONE {
+                    "none"
+                } else {
+                    "car"
+                },
+                match ideal {
+                    Ok(c) => format!("{:.1} / {:.1}", c.peak, c.a3ms),
+                    Err(e) => short(e),
+                },
+                cost(find(Reading::Lti)),
+                cost(find(Reading::Ekf)),
+            )
+            .expect("a String");
+        }
+    }
+    Ok(s)
+}
+
+/// A failed run in a table cell: a divergence with its time, or the start of the message.
+fn short(error: &str) -> String {
+    match error.find(" at t = ") {
+        Some(i) => {
+            let t: String = error[i + 8..]
+                .chars()
+                .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == 'e' || *c == '-')
+                .collect();
+            match t.parse::<f64>() {
+                Ok(t) => format!("diverged at {:.1} ms", 1e3 * t),
+                Err(_) => "failed".to_owned(),
+            }
+        }
+        None => "failed".to_owned(),
+    }
+}
+
+fn write_csv(out: &Path, outcomes: &[ScenarioOutcome]) -> Result<(), String> {
+    let mut csv = String::from("pulse,occupant,case,peak a_chest [g],a3ms [g],chest excursion [m],peak belt force [N],tracking [-],force used [-],force rate used [-],stroke used [-],energy balance [-],failure\n");
+    for outcome in outcomes {
+        for (case, result) in &outcome.cases {
+            let head = format!(
+                "{},{},{}",
+                outcome.scenario.pulse_label,
+                outcome.scenario.occupant.name,
+                case.label().replace(',', ";")
+            );
+            match result {
+                Ok(c) => {
+                    let [f, r, st] = c.usage.fractions();
+                    writeln!(
+                        csv,
+                        "{head},{},{},{},{},{},{f},{r},{st},{},",
+                        c.peak, c.a3ms, c.excursion, c.peak_belt_force, c.tracking, c.energy_error
+                    )
+                }
+                Err(e) => writeln!(csv, "{head},,,,,,,,,,{}", e.replace([',', '\n'], ";")),
+            }
+            .expect("a String");
+        }
+    }
+    write_text(&out.join("estimate_in_loop.csv"), &csv)
+}
+
+/// Chest acceleration (CFC 180) and belt force of the ideal, LTI and EKF loops with the car's
+/// actuator on the crash's pulse.
+fn figure(
+    out: &Path,
+    system: &System,
+    estimators: Estimators,
+    pulse: &occupant_analysis::crash::Pulse,
+    settings: &CrashSettings,
+) -> Result<(), String> {
+    struct Run {
+        label: String,
+        t: Vec<f64>,
+        chest: Vec<f64>,
+        belt: Vec<f64>,
+    }
+    let mut runs = Vec::new();
+    for reading in [Reading::Truth, Reading::Lti, Reading::Ekf] {
+        let case = LoopCase::Controlled {
+            reading,
+            limits: ActuatorLimits::PRODUCTION,
+        };
+        let Ok(run): Result<CrashResult, _> = run_case(system, estimators, pulse, case, settings)
+        else {
+            continue;
+        };
+        let chest = run.chest_resultant_cfc180().map_err(|e| e.to_string())?;
+        runs.push(Run {
+            label: case.label(),
+            t: run.times().iter().map(|t| t * 1e3).collect(),
+            chest: chest.iter().map(|a| to_g(*a)).collect(),
+            belt: run.belt_force(),
+        });
+    }
+    let curves = |pick: fn(&Run) -> &Vec<f64>| -> Vec<Curve> {
+        runs.iter()
+            .map(|r| Curve {
+                label: &r.label,
+                x: &r.t,
+                y: pick(r),
+                dashed: false,
+            })
+            .collect()
+    };
+    let path = out.join("fig_estimate_in_loop.svg");
+    figures::write(
+        &path,
+        "The estimate in the loop, car actuator",
+        "t [ms]",
+        XScale::Linear,
+        &[
+            Panel {
+                y_label: "a_chest, CFC 180 [g]",
+                curves: curves(|r| &r.chest),
+            },
+            Panel {
+                y_label: "F_belt [N]",
+                curves: curves(|r| &r.belt),
+            },
+        ],
+    )?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
