@@ -48,6 +48,16 @@ fn design() -> &'static EstimatorDesign {
     })
 }
 
+/// The paper's estimator and the default estimation settings (20 % initial error, no noise).
+fn estimators<'d>(system: &'d System<'static>) -> Estimators<'d, 'static, 'static> {
+    static ESTIMATION: OnceLock<EstimationSettings> = OnceLock::new();
+    Estimators {
+        system,
+        design: design(),
+        settings: ESTIMATION.get_or_init(EstimationSettings::default),
+    }
+}
+
 /// The sampled loop on the true chest acceleration at `rate` Hz.
 fn sampled_truth(system: &System, pulse: &Pulse, rate: f64) -> CrashResult {
     let settings = CrashSettings::default();
@@ -148,12 +158,7 @@ fn an_estimator_that_knows_the_true_state_reproduces_the_ideal_sampled_loop_exac
 fn the_estimate_loops_are_stable_on_the_default_pulse_or_reported_diverged_with_the_time() {
     let (system, pulse) = (system(), default_pulse());
     let settings = CrashSettings::default();
-    let estimation = EstimationSettings::default();
-    let estimators = Estimators {
-        system: &system,
-        design: design(),
-        settings: &estimation,
-    };
+    let estimators = estimators(&system);
     let ideal = run_crash(&system, &pulse, &Restraint::paper_controller(), &settings).unwrap();
     let ideal_criteria = LoopCriteria::of(&ideal).unwrap();
     let stable = [
@@ -236,12 +241,7 @@ fn the_estimate_loops_are_stable_on_the_default_pulse_or_reported_diverged_with_
 fn actuator_limits_hold_at_every_sample_and_the_energy_balance_closes() {
     let (system, pulse) = (system(), default_pulse());
     let settings = CrashSettings::default();
-    let estimation = EstimationSettings::default();
-    let estimators = Estimators {
-        system: &system,
-        design: design(),
-        settings: &estimation,
-    };
+    let estimators = estimators(&system);
     let limits = ActuatorLimits::PRODUCTION;
     for reading in [Reading::Truth, Reading::Lti, Reading::Ekf] {
         let case = LoopCase::Controlled { reading, limits };
