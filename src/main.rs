@@ -62,7 +62,7 @@ enum Command {
     Fit(fit_cmd::Args),
     /// The fitted design model against the reference on other pulses and occupant sizes.
     Robustness(robustness_cmd::Args),
-    /// Print M, k, Q_nc, qdd and the outputs at a state as JSON.
+    /// Print M, k, Q_nc, qdd, the outputs, the energies and the Jacobians at a state as JSON.
     Eval {
         /// The spec of the model (its generated code must be up to date).
         spec: PathBuf,
