@@ -243,6 +243,7 @@ belts:
 outputs:
   - {name: a_chest, kind: acceleration, point: thorax.accelerometer, component: resultant}
   - {name: a_chest_x, kind: acceleration, point: thorax.accelerometer, component: x}
+  - {name: a_chest_z, kind: acceleration, point: thorax.accelerometer, component: z}
   - {name: x_belt, kind: coordinate, coordinate: belt_payout}
   - {name: F_retractor, kind: force, element: belt, span: 0}
   - {name: F_shoulder, kind: force, element: belt, span: 1}
@@ -264,6 +265,7 @@ roles:
   belt_payout: belt_payout
   belt_displacement: x_belt
   chest_acceleration: a_chest_x
+  chest_vertical_acceleration: a_chest_z
   chest_resultant: a_chest
   chest_position: chest_x
   pelvis_height: pelvis_z

@@ -229,6 +229,7 @@ belts:
 outputs:
   - {name: a_borst, kind: acceleration, point: borst.versnellingsopnemer, component: resultant}
   - {name: a_borst_x, kind: acceleration, point: borst.versnellingsopnemer, component: x}
+  - {name: a_borst_z, kind: acceleration, point: borst.versnellingsopnemer, component: z}
   - {name: x_gordel, kind: coordinate, coordinate: uitgerold}
   - {name: F_oproller, kind: force, element: gordel, span: 0}
   - {name: F_schouder, kind: force, element: gordel, span: 1}
@@ -249,6 +250,7 @@ roles:
   belt_payout: uitgerold
   belt_displacement: x_gordel
   chest_acceleration: a_borst_x
+  chest_vertical_acceleration: a_borst_z
   chest_resultant: a_borst
   chest_position: borst_x
   pelvis_height: bekken_z

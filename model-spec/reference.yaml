@@ -285,6 +285,7 @@ belts:
 outputs:
   - {name: a_chest, kind: acceleration, point: thorax_upper.accelerometer, component: resultant}
   - {name: a_chest_x, kind: acceleration, point: thorax_upper.accelerometer, component: x}
+  - {name: a_chest_z, kind: acceleration, point: thorax_upper.accelerometer, component: z}
   - {name: x_belt, kind: coordinate, coordinate: belt_payout}
   - {name: F_retractor, kind: force, element: belt, span: 0}
   - {name: F_shoulder, kind: force, element: belt, span: 1}
@@ -308,6 +309,7 @@ roles:
   belt_payout: belt_payout
   belt_displacement: x_belt
   chest_acceleration: a_chest_x
+  chest_vertical_acceleration: a_chest_z
   chest_resultant: a_chest
   chest_position: chest_x
   pelvis_height: pelvis_z

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use occupant_analysis::crash::{
-    run_crash, to_g, ActuatorLimits, CrashResult, CrashSettings, Pulse,
+    run_crash, to_g, ActuatorLimits, CrashResult, CrashSettings, FilterConstant, Pulse,
 };
 use occupant_analysis::estimate_in_loop::{paper_design, run_case, Estimators, LoopCase, Reading};
 use occupant_analysis::estimation::EstimationSettings;
@@ -46,6 +46,9 @@ pub struct Args {
     /// displacement (sampled at 10 kHz, the force held between samples).
     #[arg(long, value_enum, default_value_t = FeedbackArg::Truth)]
     pub feedback: FeedbackArg,
+    /// The CFC filters' design constant: SAE J211's 2.0775 or ISO 6487's 25/12 (0.28 % apart).
+    #[arg(long, value_enum, default_value_t = FilterArg::J211)]
+    pub filter_constant: FilterArg,
     /// The belt actuator of the controller: `none` (the paper's: no limits) or `car` (6 kN,
     /// 1 kN/ms, 0.15 m of reel-in).
     #[arg(long, value_enum, default_value_t = ActuatorArg::None)]
@@ -64,6 +67,12 @@ pub enum FeedbackArg {
     Truth,
     Lti,
     Ekf,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FilterArg {
+    J211,
+    Iso6487,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -185,7 +194,13 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), String> {
 
 /// The crash settings of `args`: the defaults with the chest travel asked for.
 pub fn settings(args: &Args) -> CrashSettings {
-    let mut settings = CrashSettings::default();
+    let mut settings = CrashSettings {
+        filter_constant: match args.filter_constant {
+            FilterArg::J211 => FilterConstant::SaeJ211,
+            FilterArg::Iso6487 => FilterConstant::Iso6487,
+        },
+        ..CrashSettings::default()
+    };
     settings.reference.available_travel = args.travel;
     settings
 }
@@ -342,6 +357,7 @@ fn summary(args: &Args, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<
         let reference = r.reference();
         writeln!(s, "Reference a_ref: plateau {:.1} m/s^2 ({:.1} g), chest travel {:.3} m of {:.3} m available.\n", reference.plateau(), to_g(reference.plateau()), reference.max_excursion(), reference.available_travel()).map_err(e)?;
     }
+    writeln!(s, "Chest: the resultant of the forward and vertical accelerations, each filtered at CFC 180 (SAE J211); peak belt force: the actuator's input u at the retractor (not a span's tension) after CFC 60; filter constant {}. Pelvis on seat: the seat cushion (the outputs of role seat_forces together) carries a positive force at every sample; below the table, the smallest sum and when, and from when each contact carries nothing.\n", cases.first().map_or(FilterConstant::SaeJ211, |(_, r)| r.filter_constant()).label()).map_err(e)?;
     writeln!(s, "| case | peak a_chest [g] | a3ms cumulative [g] | a3ms single window [g] | chest excursion [m] | peak belt force [N] | pelvis on seat | tracking RMS after 20 ms [% of plateau] |").map_err(e)?;
     writeln!(s, "|---|---|---|---|---|---|---|---|").map_err(e)?;
     for (name, r) in cases {
@@ -363,6 +379,32 @@ fn summary(args: &Args, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<
             100.0 * r.tracking_error(0.020),
         )
         .map_err(e)?;
+    }
+    for (name, r) in cases {
+        let seat = r.seat_check();
+        write!(
+            s,
+            "\n{name}: smallest seat force {:.0} N at {:.1} ms",
+            seat.min_seat_force,
+            1e3 * seat.time_of_min
+        )
+        .map_err(e)?;
+        let info = r.info();
+        let forces = occupant_analysis::roles::seat_forces(info, "the crash summary")
+            .map_err(|e| e.to_string())?;
+        for &i in forces {
+            let values = r.output(i);
+            if let Some(k) = values.iter().position(|&f| f <= 0.0) {
+                write!(
+                    s,
+                    "; {} is zero from {:.1} ms",
+                    info.outputs[i].name,
+                    1e3 * r.times()[k]
+                )
+                .map_err(e)?;
+            }
+        }
+        s += ".\n";
     }
     if cases.iter().any(|(name, _)| *name == "controlled") {
         writeln!(s, "\nControlled: {}.", args.controlled_case().label()).map_err(e)?;

@@ -1,11 +1,15 @@
 //! The LTI model (3) as files: JSON with every matrix and the names of states, inputs and
-//! outputs, and CSV in long form (one matrix entry per row, with its row and column names).
+//! outputs, and CSV in long form (one matrix entry per row, with its row and column names);
+//! with a Kalman design also its gain K, error covariance P and the noise intensities W and V
+//! of the filter Riccati equation A P + P A^T - P C2^T V^-1 C2 P + W = 0 (V = sigma^2 h: the
+//! per-sample standard deviation sigma of the measurement at the sample time h, as a
+//! continuous intensity).
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use nalgebra::DMatrix;
-use occupant_runtime::linear::LinearModel;
+use occupant_runtime::linear::{EstimatorDesign, LinearModel};
 use serde_json::{json, Value};
 
 use crate::crash_cmd::write_text;
@@ -18,8 +22,8 @@ struct Named<'m> {
     columns: Vec<String>,
 }
 
-/// The model's matrices, in export order.
-fn matrices(m: &LinearModel) -> Vec<Named<'_>> {
+/// The model's matrices, in export order, then the design's.
+fn matrices<'m>(m: &'m LinearModel, design: Option<&'m Design>) -> Vec<Named<'m>> {
     let names = |list: &[usize], of: fn(&LinearModel, usize) -> &'static str| {
         list.iter()
             .map(|&i| of(m, i).to_owned())
@@ -36,7 +40,7 @@ fn matrices(m: &LinearModel) -> Vec<Named<'_>> {
         rows: rows.clone(),
         columns: columns.clone(),
     };
-    vec![
+    let mut list = vec![
         named("A", &m.a, &x, &x),
         named("B1", &m.b1, &x, &w),
         named("B2", &m.b2, &x, &u),
@@ -46,7 +50,39 @@ fn matrices(m: &LinearModel) -> Vec<Named<'_>> {
         named("D12", &m.d12, &z, &u),
         named("D21", &m.d21, &y, &w),
         named("D22", &m.d22, &y, &u),
-    ]
+    ];
+    if let Some(d) = design {
+        list.extend([
+            named("K", &d.gain, &x, &y),
+            named("P", &d.p, &x, &x),
+            named("W", &d.w, &x, &x),
+            named("V", &d.v, &y, &y),
+        ]);
+    }
+    list
+}
+
+/// The Kalman design's matrices.
+struct Design {
+    gain: DMatrix<f64>,
+    p: DMatrix<f64>,
+    w: DMatrix<f64>,
+    v: DMatrix<f64>,
+}
+
+impl Design {
+    fn of(design: &EstimatorDesign) -> Self {
+        let nx = design.model.nx();
+        let ny = design.model.c2.nrows();
+        Self {
+            gain: design.filter.gain.clone(),
+            p: design.filter.p.clone(),
+            w: DMatrix::from_diagonal(&design.weights.process_intensity(nx)),
+            v: design
+                .weights
+                .measurement_intensity(ny, design.sampled.step),
+        }
+    }
 }
 
 fn rows(m: &DMatrix<f64>) -> Value {
@@ -55,8 +91,15 @@ fn rows(m: &DMatrix<f64>) -> Value {
         .collect::<Vec<_>>())
 }
 
-/// Writes `stem.json` and `stem.csv` for `model` into `dir`.
-pub fn write_linear_model(dir: &Path, stem: &str, model: &LinearModel) -> Result<(), String> {
+/// Writes `stem.json` and `stem.csv` for `model` into `dir`, with the matrices of the Kalman
+/// `design` of the model when given (with its sample time `step_s` and `measurement_sigma`).
+pub fn write_linear_model(
+    dir: &Path,
+    stem: &str,
+    model: &LinearModel,
+    design: Option<&EstimatorDesign>,
+) -> Result<(), String> {
+    let matrices_of_design = design.map(Design::of);
     let mut object = serde_json::Map::new();
     object.insert("model".into(), json!(model.info.name));
     object.insert("time_s".into(), json!(model.time));
@@ -67,8 +110,12 @@ pub fn write_linear_model(dir: &Path, stem: &str, model: &LinearModel) -> Result
     object.insert("drift".into(), json!(model.drift.as_slice()));
     object.insert("z_star".into(), json!(model.z_star.as_slice()));
     object.insert("y_star".into(), json!(model.y_star.as_slice()));
+    if let Some(d) = design {
+        object.insert("step_s".into(), json!(d.sampled.step));
+        object.insert("measurement_sigma".into(), json!(d.weights.measurement));
+    }
     let mut csv = String::from("matrix,row,column,value\n");
-    for m in matrices(model) {
+    for m in matrices(model, matrices_of_design.as_ref()) {
         object.insert(m.name.into(), rows(m.values));
         for (i, row) in m.rows.iter().enumerate() {
             for (j, column) in m.columns.iter().enumerate() {

@@ -50,7 +50,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     )
     .map_err(e)?;
     let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
-    write_linear_model(&args.crash.out, &stem, &model)?;
+    write_linear_model(&args.crash.out, &stem, &model, None)?;
     println!(
         "linearized about t = {} s ({}): |f(x*, w*, u*)| = {:.3e}",
         args.time,

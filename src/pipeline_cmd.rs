@@ -30,6 +30,8 @@ const ANALYSIS: &str = "the pipeline";
 const FREQUENCIES: (f64, f64, usize) = (0.1, 1e4, 1000);
 /// Relative threshold of a dominant observability singular value.
 const DOMINANT_THRESHOLD: f64 = 0.01;
+/// The observability Gramian sums the system sampled at T / 2^this.
+const OBSERVABILITY_DOUBLINGS: u32 = 12;
 /// Window (s) of the chest-acceleration RMS error: after the estimator has converged.
 const ERROR_WINDOW: (f64, f64) = (0.020, 0.140);
 /// The other pulses the estimators are run on (CLI syntax of `--pulse`).
@@ -123,7 +125,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         .map_err(e)?;
     write_scan(out, &scan)?;
     let model = &scan.best().model;
-    write_linear_model(out, "linear_model", model)?;
     summary += &scan_summary(&scan, info.outputs[channels.z[0]].name, scored.belt_name)?;
 
     let margins = frequency_figures(out, model)?;
@@ -133,10 +134,11 @@ pub fn run(args: &Args) -> Result<(), String> {
     let step = controlled.times()[1] - controlled.times()[0];
     let design =
         design_estimator(model, weights, Drift::Dropped, step).map_err(|e| e.to_string())?;
+    write_linear_model(out, "linear_model", model, Some(&design))?;
     let lti = run_lti_estimator(system, &design, controlled, &settings).map_err(e)?;
     let ekf = run_ekf(system, &design, controlled, &settings).map_err(e)?;
     estimator_figure(out, &lti, &ekf, &scored)?;
-    summary += &estimator_summary(&design, &lti, &ekf, &scored)?;
+    summary += &estimator_summary(&design, &lti, &ekf, controlled, &scored)?;
     summary += &other_pulses(system, &crash_args, &design, &settings, &scored)?;
     let estimators = Estimators {
         system,
@@ -368,11 +370,13 @@ fn observability_summary(
         &model.c2,
         &scaling,
         horizon,
-        12,
+        OBSERVABILITY_DOUBLINGS,
         DOMINANT_THRESHOLD,
     )
     .map_err(|e| e.to_string())?;
-    let mut csv = String::from("rank,singular value,state,state scaling,state energy\n");
+    let mut csv = String::from(
+        "rank,sqrt of Gramian eigenvalue,state,state scaling,sqrt of Gramian diagonal\n",
+    );
     for (i, name) in model.state_names().iter().enumerate() {
         writeln!(
             csv,
@@ -404,9 +408,10 @@ fn observability_summary(
         ),
         };
     Ok(format!(
-        "\n# Observability of (A, C2), y = {y}\n\n{pbh}. The plain observability matrix has condition number {:.1e}. Finite-horizon ({:.0} ms) Gramian of the states scaled by their largest deviation in the crash: {} of {n} singular values reach {:.0} % of the largest (the paper: 5 of 22):\n\n{}\n",
+        "\n# Observability of (A, C2), y = {y}\n\n{pbh}. The plain observability matrix has condition number {:.1e}. Finite-horizon ({:.0} ms) observability Gramian of the states scaled by their largest deviation in the crash, summed over the system sampled at T/{} (by exact doubling): {} of the {n} square roots of its eigenvalues reach {:.0} % of the largest (the paper: 5 of 22 states dominate):\n\n{}\n",
         energy.observability_matrix_condition,
         horizon * 1e3,
+        1u32 << OBSERVABILITY_DOUBLINGS,
         energy.dominant,
         DOMINANT_THRESHOLD * 100.0,
         values.join(", "),
@@ -476,23 +481,32 @@ fn truth_and_estimates<'a>(t: &'a [f64], values: [&'a [f64]; 3]) -> Vec<Curve<'a
         .collect()
 }
 
-/// Scores of one estimate: chest RMS error over the window relative to the chest peak, and the
+/// Scores of one estimate of `run`: the chest RMS error over the window relative to the peak
+/// of the unfiltered chest resultant and to the CFC 180 peak of the crash's criteria, and the
 /// time the belt-displacement error takes to stay within 1 % of its peak.
-fn scores(estimate: &Estimate, scored: &Scored) -> Result<(f64, Option<f64>), String> {
+struct Scores {
+    chest: f64,
+    chest_cfc180: f64,
+    belt: Option<f64>,
+}
+
+fn scores(estimate: &Estimate, run: &CrashResult, scored: &Scored) -> Result<Scores, String> {
     let e = |e: occupant_runtime::Error| e.to_string();
     let rms = estimate
         .rms_error(scored.chest, ERROR_WINDOW.0, ERROR_WINDOW.1)
         .map_err(e)?;
-    Ok((
-        rms / estimate.peak(scored.chest).map_err(e)?,
-        estimate.convergence_time(scored.belt, 0.01).map_err(e)?,
-    ))
+    Ok(Scores {
+        chest: rms / estimate.peak(scored.chest).map_err(e)?,
+        chest_cfc180: rms / run.chest_peak().map_err(|e| e.to_string())?,
+        belt: estimate.convergence_time(scored.belt, 0.01).map_err(e)?,
+    })
 }
 
 fn estimator_summary(
     design: &EstimatorDesign,
     lti: &Estimate,
     ekf: &Estimate,
+    run: &CrashResult,
     scored: &Scored,
 ) -> Result<String, String> {
     let mut s = format!(
@@ -506,14 +520,20 @@ fn estimator_summary(
         design.weights.measurement,
         1.0 / design.sampled.step,
     );
-    s += "| estimator | chest RMS error 20-140 ms [% of peak] | belt error within 1 % of peak after [ms] |\n|---|---|---|\n";
+    let unfiltered = to_g(lti.peak(scored.chest).map_err(|e| e.to_string())?);
+    let filtered = to_g(run.chest_peak().map_err(|e| e.to_string())?);
+    writeln!(s, "Chest RMS error of the unfiltered resultant over 20-140 ms, relative to its unfiltered peak ({unfiltered:.1} g, set by the spikes at the belt's slip reversals) and to the CFC 180 peak of the criteria ({filtered:.1} g).\n").expect("a String");
+    s += "| estimator | chest RMS error [% of the unfiltered peak] | [% of the CFC 180 peak] | belt error within 1 % of peak after [ms] |\n|---|---|---|---|\n";
     for (name, estimate) in [("LTI (paper)", lti), ("EKF", ekf)] {
-        let (chest, belt) = scores(estimate, scored)?;
+        let score = scores(estimate, run, scored)?;
         writeln!(
             s,
-            "| {name} | {:.1} | {} |",
-            100.0 * chest,
-            belt.map_or("never".to_owned(), |t| format!("{:.1}", t * 1e3))
+            "| {name} | {:.1} | {:.1} | {} |",
+            100.0 * score.chest,
+            100.0 * score.chest_cfc180,
+            score
+                .belt
+                .map_or("never".to_owned(), |t| format!("{:.1}", t * 1e3))
         )
         .expect("a String");
     }
@@ -528,7 +548,7 @@ fn other_pulses(
     settings: &EstimationSettings,
     scored: &Scored,
 ) -> Result<String, String> {
-    let mut s = String::from("\n# Estimators on other pulses (design unchanged)\n\n| pulse | LTI chest RMS [% of peak] | EKF chest RMS [% of peak] |\n|---|---|---|\n");
+    let mut s = String::from("\n# Estimators on other pulses (design unchanged)\n\n| pulse | LTI chest RMS [% of the unfiltered peak] | [% of the CFC 180 peak] | EKF chest RMS [% of the unfiltered peak] | [% of the CFC 180 peak] |\n|---|---|---|---|---|\n");
     let crash_settings = crash_cmd::settings(crash_args);
     for spec in OTHER_PULSES {
         let pulse = crash_cmd::pulse(&PathBuf::from(spec))?;
@@ -542,11 +562,23 @@ fn other_pulses(
         let e = |e: occupant_runtime::Error| format!("{spec}: {e}");
         let lti = scores(
             &run_lti_estimator(system, design, &run, settings).map_err(e)?,
+            &run,
             scored,
-        )?
-        .0;
-        let ekf = scores(&run_ekf(system, design, &run, settings).map_err(e)?, scored)?.0;
-        writeln!(s, "| {spec} | {:.1} | {:.1} |", 100.0 * lti, 100.0 * ekf).expect("a String");
+        )?;
+        let ekf = scores(
+            &run_ekf(system, design, &run, settings).map_err(e)?,
+            &run,
+            scored,
+        )?;
+        writeln!(
+            s,
+            "| {spec} | {:.1} | {:.1} | {:.1} | {:.1} |",
+            100.0 * lti.chest,
+            100.0 * lti.chest_cfc180,
+            100.0 * ekf.chest,
+            100.0 * ekf.chest_cfc180
+        )
+        .expect("a String");
     }
     Ok(s)
 }

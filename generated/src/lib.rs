@@ -271,6 +271,8 @@ pub struct Roles {
     pub belt_displacement: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the chest's forward acceleration (inertial), m/s^2.
     pub chest_acceleration: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the chest's vertical acceleration (inertial), m/s^2.
+    pub chest_vertical_acceleration: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the chest's resultant acceleration (inertial), m/s^2.
     pub chest_resultant: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the chest's forward position in the vehicle, m.
@@ -291,6 +293,7 @@ impl Roles {
         belt_payout: None,
         belt_displacement: None,
         chest_acceleration: None,
+        chest_vertical_acceleration: None,
         chest_resultant: None,
         chest_position: None,
         pelvis_height: None,

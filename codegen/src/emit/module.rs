@@ -472,13 +472,14 @@ fn roles(spec: &Spec) -> TokenStream {
         let v = v.iter().map(|&i| Literal::usize_unsuffixed(i));
         quote!(&[#(#v),*])
     };
-    let [belt_force, crash_pulse, belt_payout, belt_displacement, chest_acceleration, chest_resultant, chest_position, pelvis_height] =
+    let [belt_force, crash_pulse, belt_payout, belt_displacement, chest_acceleration, chest_vertical_acceleration, chest_resultant, chest_position, pelvis_height] =
         [
             &r.belt_force,
             &r.crash_pulse,
             &r.belt_payout,
             &r.belt_displacement,
             &r.chest_acceleration,
+            &r.chest_vertical_acceleration,
             &r.chest_resultant,
             &r.chest_position,
             &r.pelvis_height,
@@ -517,6 +518,7 @@ fn roles(spec: &Spec) -> TokenStream {
         belt_payout: #belt_payout,
         belt_displacement: #belt_displacement,
         chest_acceleration: #chest_acceleration,
+        chest_vertical_acceleration: #chest_vertical_acceleration,
         chest_resultant: #chest_resultant,
         chest_position: #chest_position,
         pelvis_height: #pelvis_height,

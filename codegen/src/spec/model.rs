@@ -54,7 +54,11 @@ pub struct Roles {
     /// The chest's forward acceleration (m/s^2, inertial): what the controller tracks and the
     /// estimators estimate.
     pub chest_acceleration: Option<usize>,
-    /// The chest's resultant acceleration (m/s^2, inertial): the injury criteria's signal.
+    /// The chest's vertical acceleration (m/s^2, inertial): with the forward one, the axes the
+    /// injury criteria filter before forming the resultant (SAE J211).
+    pub chest_vertical_acceleration: Option<usize>,
+    /// The chest's resultant acceleration (m/s^2, inertial, unfiltered): what the estimators
+    /// are scored on.
     pub chest_resultant: Option<usize>,
     /// The chest's forward position in the vehicle (m): the excursion.
     pub chest_position: Option<usize>,

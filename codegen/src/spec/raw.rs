@@ -163,6 +163,7 @@ pub struct RawRoles {
     pub belt_payout: Option<Name>,
     pub belt_displacement: Option<Name>,
     pub chest_acceleration: Option<Name>,
+    pub chest_vertical_acceleration: Option<Name>,
     pub chest_resultant: Option<Name>,
     pub chest_position: Option<Name>,
     pub pelvis_height: Option<Name>,

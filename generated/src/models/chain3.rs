@@ -108,6 +108,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belt_payout: None,
         belt_displacement: None,
         chest_acceleration: None,
+        chest_vertical_acceleration: None,
         chest_resultant: None,
         chest_position: None,
         pelvis_height: None,

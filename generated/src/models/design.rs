@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "c2907128fd092942bd100be6ed63e471d77e6fedd8df1cdc9506da2e00aea9a4";
+pub const SPEC_HASH: &str = "2c46d79c2262ba8e16274ff94f2b5489f03438fbf3e5d2c8405648b95f287e4c";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -16,7 +16,7 @@ pub const NP: usize = 44;
 pub const NU: usize = 2;
 
 /// Number of outputs.
-pub const NY: usize = 15;
+pub const NY: usize = 16;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -439,7 +439,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "belt_rest_length",
             unit: "m",
-            default: 2.0437514962015784,
+            default: 2.043751496201582,
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             uncertain: false,
@@ -464,6 +464,10 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         },
         crate::Output {
             name: "a_chest_x",
+            unit: "m/s^2",
+        },
+        crate::Output {
+            name: "a_chest_z",
             unit: "m/s^2",
         },
         crate::Output {
@@ -606,12 +610,13 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belt_force: Some(0),
         crash_pulse: Some(1),
         belt_payout: Some(10),
-        belt_displacement: Some(2),
+        belt_displacement: Some(3),
         chest_acceleration: Some(1),
+        chest_vertical_acceleration: Some(2),
         chest_resultant: Some(0),
-        chest_position: Some(6),
-        pelvis_height: Some(7),
-        seat_forces: Some(&[9, 10]),
+        chest_position: Some(7),
+        pelvis_height: Some(8),
+        seat_forces: Some(&[10, 11]),
         occupant: Some(crate::Occupant {
             bodies: &[
                 "pelvis",
@@ -674,7 +679,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     500.0,
     0.2,
     0.15,
-    2.0437514962015784,
+    2.043751496201582,
 ];
 
 /// Seated 50th percentile occupant, three-point belt with force actuator, frontal crash (van der Laan et al. 2007).
@@ -8476,32 +8481,47 @@ pub fn outputs(
         + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
         - u.w + qdd.x_pelvis;
+    // a_chest_z
+    y[2] = thorax_cos
+        * (qd.lumbar * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+            + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+            + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
+            - 0.13 * qd.thoracic * qd.thoracic)
+        + thorax_sin
+            * (qd.lumbar
+                * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+                + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+                - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
+                - 0.02 * qd.thoracic * qd.thoracic)
+        + qd.lumbar * thorax_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
+        + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
+        + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
     // x_belt
-    y[2] = q.belt_payout;
+    y[3] = q.belt_payout;
     // F_retractor
-    y[3] = belt_span0_tension;
+    y[4] = belt_span0_tension;
     // F_shoulder
-    y[4] = belt_span1_tension;
+    y[5] = belt_span1_tension;
     // F_lap
-    y[5] = belt_span2_tension;
+    y[6] = belt_span2_tension;
     // chest_x
-    y[6] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
+    y[7] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
     // pelvis_z
-    y[7] = q.z_pelvis;
+    y[8] = q.z_pelvis;
     // F_knee
-    y[8] = knee_bolster_force;
+    y[9] = knee_bolster_force;
     // F_seat
-    y[9] = seat_pelvis_force;
+    y[10] = seat_pelvis_force;
     // F_seat_thighs
-    y[10] = seat_thighs_force;
+    y[11] = seat_thighs_force;
     // F_back
-    y[11] = seat_back_force;
+    y[12] = seat_back_force;
     // F_heel
-    y[12] = floor_heel_force;
+    y[13] = floor_heel_force;
     // F_toe
-    y[13] = toeboard_force;
+    y[14] = toeboard_force;
     // P_friction
-    y[14] = belt_buckle_slip_rate * (belt_span2_tension - belt_span1_tension)
+    y[15] = belt_buckle_slip_rate * (belt_span2_tension - belt_span1_tension)
         + belt_dring_slip_rate * (belt_span1_tension - belt_span0_tension);
 }
 
@@ -9791,114 +9811,161 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
                 - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
                 - 0.02 * qd.thoracic * qd.thoracic);
+    // d a_chest_z / d pitch_pelvis
+    dy_dq[24] = qdd.lumbar * thorax_x__d_lumbar
+        + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
+        + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
+        + thorax_cos
+            * (qd.lumbar
+                * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+                + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+                - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
+                - 0.02 * qd.thoracic * qd.thoracic)
+        - thorax_sin
+            * (qd.lumbar
+                * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+                + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+                + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
+                - 0.13 * qd.thoracic * qd.thoracic)
+        + thorax_x__d_pitch_pelvis__d_lumbar * qd.lumbar
+            * (qd.lumbar + 2.0 * qd.pitch_pelvis);
+    // d a_chest_z / d lumbar
+    dy_dq[25] = thorax_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+        + thorax_x__d_pitch_pelvis__d_lumbar
+            * (qd.pitch_pelvis * qd.pitch_pelvis
+                + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
+        + thorax_cos
+            * (qd.lumbar
+                * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+                + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+                - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
+                - 0.02 * qd.thoracic * qd.thoracic)
+        - thorax_sin
+            * (qd.lumbar
+                * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+                + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+                + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
+                - 0.13 * qd.thoracic * qd.thoracic);
+    // d a_chest_z / d thoracic
+    dy_dq[26] = thorax_cos
+        * (qd.lumbar * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+            + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
+            - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
+            - 0.02 * qd.thoracic * qd.thoracic)
+        - thorax_sin
+            * (qd.lumbar
+                * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+                + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+                + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
+                - 0.13 * qd.thoracic * qd.thoracic);
     // d x_belt / d belt_payout
-    dy_dq[32] = 1.0;
+    dy_dq[43] = 1.0;
     // d F_retractor / d x_pelvis
-    dy_dq[33] = belt_span0_tension__d_x_pelvis;
+    dy_dq[44] = belt_span0_tension__d_x_pelvis;
     // d F_retractor / d z_pelvis
-    dy_dq[34] = belt_span0_tension__d_z_pelvis;
+    dy_dq[45] = belt_span0_tension__d_z_pelvis;
     // d F_retractor / d pitch_pelvis
-    dy_dq[35] = belt_span0_tension__d_pitch_pelvis;
+    dy_dq[46] = belt_span0_tension__d_pitch_pelvis;
     // d F_retractor / d lumbar
-    dy_dq[36] = belt_span0_tension__d_lumbar;
+    dy_dq[47] = belt_span0_tension__d_lumbar;
     // d F_retractor / d thoracic
-    dy_dq[37] = belt_span0_tension__d_thoracic;
+    dy_dq[48] = belt_span0_tension__d_thoracic;
     // d F_retractor / d belt_payout
-    dy_dq[43] = belt_span0_tension__d_belt_payout;
+    dy_dq[54] = belt_span0_tension__d_belt_payout;
     // d F_shoulder / d x_pelvis
-    dy_dq[44] = belt_span1_tension__d_x_pelvis;
+    dy_dq[55] = belt_span1_tension__d_x_pelvis;
     // d F_shoulder / d z_pelvis
-    dy_dq[45] = belt_span1_tension__d_z_pelvis;
+    dy_dq[56] = belt_span1_tension__d_z_pelvis;
     // d F_shoulder / d pitch_pelvis
-    dy_dq[46] = belt_span1_tension__d_pitch_pelvis;
+    dy_dq[57] = belt_span1_tension__d_pitch_pelvis;
     // d F_shoulder / d lumbar
-    dy_dq[47] = belt_span1_tension__d_lumbar;
+    dy_dq[58] = belt_span1_tension__d_lumbar;
     // d F_shoulder / d thoracic
-    dy_dq[48] = belt_span1_tension__d_thoracic;
+    dy_dq[59] = belt_span1_tension__d_thoracic;
     // d F_shoulder / d belt_payout
-    dy_dq[54] = belt_span1_tension__d_belt_payout;
+    dy_dq[65] = belt_span1_tension__d_belt_payout;
     // d F_lap / d x_pelvis
-    dy_dq[55] = belt_span2_tension__d_x_pelvis;
+    dy_dq[66] = belt_span2_tension__d_x_pelvis;
     // d F_lap / d z_pelvis
-    dy_dq[56] = belt_span2_tension__d_z_pelvis;
+    dy_dq[67] = belt_span2_tension__d_z_pelvis;
     // d F_lap / d pitch_pelvis
-    dy_dq[57] = belt_span2_tension__d_pitch_pelvis;
+    dy_dq[68] = belt_span2_tension__d_pitch_pelvis;
     // d F_lap / d lumbar
-    dy_dq[58] = belt_span2_tension__d_lumbar;
+    dy_dq[69] = belt_span2_tension__d_lumbar;
     // d F_lap / d thoracic
-    dy_dq[59] = belt_span2_tension__d_thoracic;
+    dy_dq[70] = belt_span2_tension__d_thoracic;
     // d F_lap / d belt_payout
-    dy_dq[65] = belt_span2_tension__d_belt_payout;
+    dy_dq[76] = belt_span2_tension__d_belt_payout;
     // d chest_x / d x_pelvis
-    dy_dq[66] = 1.0;
+    dy_dq[77] = 1.0;
     // d chest_x / d pitch_pelvis
-    dy_dq[68] = thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dq[79] = thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin;
     // d chest_x / d lumbar
-    dy_dq[69] = thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dq[80] = thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin;
     // d chest_x / d thoracic
-    dy_dq[70] = -0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dq[81] = -0.13 * thorax_cos - 0.02 * thorax_sin;
     // d pelvis_z / d z_pelvis
-    dy_dq[78] = 1.0;
+    dy_dq[89] = 1.0;
     // d F_knee / d x_pelvis
-    dy_dq[88] = knee_bolster_force__d_x_pelvis;
+    dy_dq[99] = knee_bolster_force__d_x_pelvis;
     // d F_knee / d z_pelvis
-    dy_dq[89] = knee_bolster_force__d_z_pelvis;
+    dy_dq[100] = knee_bolster_force__d_z_pelvis;
     // d F_knee / d pitch_pelvis
-    dy_dq[90] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[101] = knee_bolster_force__d_pitch_pelvis;
     // d F_knee / d hip
-    dy_dq[96] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[107] = knee_bolster_force__d_pitch_pelvis;
     // d F_seat / d z_pelvis
-    dy_dq[100] = -seat_pelvis_force__d_seat_pelvis_penetration;
+    dy_dq[111] = -seat_pelvis_force__d_seat_pelvis_penetration;
     // d F_seat / d pitch_pelvis
-    dy_dq[101] = seat_pelvis_force__d_pitch_pelvis;
+    dy_dq[112] = seat_pelvis_force__d_pitch_pelvis;
     // d F_seat_thighs / d z_pelvis
-    dy_dq[111] = -seat_thighs_force__d_seat_thighs_penetration;
+    dy_dq[122] = -seat_thighs_force__d_seat_thighs_penetration;
     // d F_seat_thighs / d pitch_pelvis
-    dy_dq[112] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[123] = seat_thighs_force__d_pitch_pelvis;
     // d F_seat_thighs / d hip
-    dy_dq[118] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[129] = seat_thighs_force__d_pitch_pelvis;
     // d F_back / d x_pelvis
-    dy_dq[121] = seat_back_force__d_x_pelvis;
+    dy_dq[132] = seat_back_force__d_x_pelvis;
     // d F_back / d z_pelvis
-    dy_dq[122] = seat_back_force__d_z_pelvis;
+    dy_dq[133] = seat_back_force__d_z_pelvis;
     // d F_back / d pitch_pelvis
-    dy_dq[123] = seat_back_force__d_pitch_pelvis;
+    dy_dq[134] = seat_back_force__d_pitch_pelvis;
     // d F_back / d lumbar
-    dy_dq[124] = seat_back_force__d_lumbar;
+    dy_dq[135] = seat_back_force__d_lumbar;
     // d F_back / d thoracic
-    dy_dq[125] = seat_back_force__d_thoracic;
+    dy_dq[136] = seat_back_force__d_thoracic;
     // d F_heel / d z_pelvis
-    dy_dq[133] = -floor_heel_force__d_floor_heel_penetration;
+    dy_dq[144] = -floor_heel_force__d_floor_heel_penetration;
     // d F_heel / d pitch_pelvis
-    dy_dq[134] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[145] = floor_heel_force__d_pitch_pelvis;
     // d F_heel / d hip
-    dy_dq[140] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[151] = floor_heel_force__d_pitch_pelvis;
     // d F_heel / d knee
-    dy_dq[141] = floor_heel_force__d_knee;
+    dy_dq[152] = floor_heel_force__d_knee;
     // d F_toe / d x_pelvis
-    dy_dq[143] = toeboard_force__d_x_pelvis;
+    dy_dq[154] = toeboard_force__d_x_pelvis;
     // d F_toe / d z_pelvis
-    dy_dq[144] = toeboard_force__d_z_pelvis;
+    dy_dq[155] = toeboard_force__d_z_pelvis;
     // d F_toe / d pitch_pelvis
-    dy_dq[145] = toeboard_force__d_pitch_pelvis;
+    dy_dq[156] = toeboard_force__d_pitch_pelvis;
     // d F_toe / d hip
-    dy_dq[151] = toeboard_force__d_pitch_pelvis;
+    dy_dq[162] = toeboard_force__d_pitch_pelvis;
     // d F_toe / d knee
-    dy_dq[152] = toeboard_force__d_knee;
+    dy_dq[163] = toeboard_force__d_knee;
     // d P_friction / d x_pelvis
-    dy_dq[154] = belt_buckle_slip_rate * belt_span2_tension__d_x_pelvis
+    dy_dq[165] = belt_buckle_slip_rate * belt_span2_tension__d_x_pelvis
         + belt_buckle_slip_rate__d_x_pelvis * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_x_pelvis
         + belt_span1_tension__d_x_pelvis * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_x_pelvis * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d z_pelvis
-    dy_dq[155] = belt_buckle_slip_rate * belt_span2_tension__d_z_pelvis
+    dy_dq[166] = belt_buckle_slip_rate * belt_span2_tension__d_z_pelvis
         + belt_buckle_slip_rate__d_z_pelvis * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_z_pelvis
         + belt_span1_tension__d_z_pelvis * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_z_pelvis * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d pitch_pelvis
-    dy_dq[156] = belt_buckle_slip_rate * belt_span2_tension__d_pitch_pelvis
+    dy_dq[167] = belt_buckle_slip_rate * belt_span2_tension__d_pitch_pelvis
         + belt_buckle_slip_rate__d_pitch_pelvis
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_pitch_pelvis
@@ -9906,17 +9973,17 @@ pub fn output_jacobians(
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_pitch_pelvis * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d lumbar
-    dy_dq[157] = belt_buckle_slip_rate * belt_span2_tension__d_lumbar
+    dy_dq[168] = belt_buckle_slip_rate * belt_span2_tension__d_lumbar
         - belt_dring_slip_rate * belt_span0_tension__d_lumbar
         + belt_span1_tension__d_lumbar * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_lumbar * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d thoracic
-    dy_dq[158] = belt_buckle_slip_rate * belt_span2_tension__d_thoracic
+    dy_dq[169] = belt_buckle_slip_rate * belt_span2_tension__d_thoracic
         - belt_dring_slip_rate * belt_span0_tension__d_thoracic
         + belt_span1_tension__d_thoracic * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_thoracic * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d belt_payout
-    dy_dq[164] = belt_buckle_slip_rate * belt_span2_tension__d_belt_payout
+    dy_dq[175] = belt_buckle_slip_rate * belt_span2_tension__d_belt_payout
         - belt_dring_slip_rate * belt_span0_tension__d_belt_payout
         + belt_span1_tension__d_belt_payout
             * (belt_dring_slip_rate - belt_buckle_slip_rate);
@@ -9952,90 +10019,106 @@ pub fn output_jacobians(
     dy_dqd[15] = thorax_cos
         * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
         + thorax_sin * (0.26 * qd.lumbar + 0.26 * qd.pitch_pelvis + 0.26 * qd.thoracic);
+    // d a_chest_z / d pitch_pelvis_dot
+    dy_dqd[24] = qd.lumbar
+        * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
+        + qd.pitch_pelvis
+            * (2.0 * thorax_x__d_pitch_pelvis - 0.26 * thorax_cos - 0.04 * thorax_sin)
+        + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
+    // d a_chest_z / d lumbar_dot
+    dy_dqd[25] = qd.lumbar
+        * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
+        + qd.pitch_pelvis
+            * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
+        + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
+    // d a_chest_z / d thoracic_dot
+    dy_dqd[26] = thorax_cos
+        * (-0.26 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
+        + thorax_sin * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic);
     // d F_retractor / d x_pelvis_dot
-    dy_dqd[33] = belt_span0_tension__d_x_pelvis_dot;
+    dy_dqd[44] = belt_span0_tension__d_x_pelvis_dot;
     // d F_retractor / d z_pelvis_dot
-    dy_dqd[34] = belt_span0_tension__d_z_pelvis_dot;
+    dy_dqd[45] = belt_span0_tension__d_z_pelvis_dot;
     // d F_retractor / d pitch_pelvis_dot
-    dy_dqd[35] = belt_span0_tension__d_pitch_pelvis_dot;
+    dy_dqd[46] = belt_span0_tension__d_pitch_pelvis_dot;
     // d F_retractor / d lumbar_dot
-    dy_dqd[36] = belt_span0_tension__d_lumbar_dot;
+    dy_dqd[47] = belt_span0_tension__d_lumbar_dot;
     // d F_retractor / d thoracic_dot
-    dy_dqd[37] = belt_span0_tension__d_thoracic_dot;
+    dy_dqd[48] = belt_span0_tension__d_thoracic_dot;
     // d F_retractor / d belt_payout_dot
-    dy_dqd[43] = belt_span0_tension__d_belt_payout_dot;
+    dy_dqd[54] = belt_span0_tension__d_belt_payout_dot;
     // d F_shoulder / d x_pelvis_dot
-    dy_dqd[44] = belt_span1_tension__d_x_pelvis_dot;
+    dy_dqd[55] = belt_span1_tension__d_x_pelvis_dot;
     // d F_shoulder / d z_pelvis_dot
-    dy_dqd[45] = belt_span1_tension__d_z_pelvis_dot;
+    dy_dqd[56] = belt_span1_tension__d_z_pelvis_dot;
     // d F_shoulder / d pitch_pelvis_dot
-    dy_dqd[46] = belt_span1_tension__d_pitch_pelvis_dot;
+    dy_dqd[57] = belt_span1_tension__d_pitch_pelvis_dot;
     // d F_shoulder / d lumbar_dot
-    dy_dqd[47] = belt_span1_tension__d_lumbar_dot;
+    dy_dqd[58] = belt_span1_tension__d_lumbar_dot;
     // d F_shoulder / d thoracic_dot
-    dy_dqd[48] = belt_span1_tension__d_thoracic_dot;
+    dy_dqd[59] = belt_span1_tension__d_thoracic_dot;
     // d F_shoulder / d belt_payout_dot
-    dy_dqd[54] = belt_span1_tension__d_belt_payout_dot;
+    dy_dqd[65] = belt_span1_tension__d_belt_payout_dot;
     // d F_lap / d x_pelvis_dot
-    dy_dqd[55] = belt_span2_tension__d_x_pelvis_dot;
+    dy_dqd[66] = belt_span2_tension__d_x_pelvis_dot;
     // d F_lap / d z_pelvis_dot
-    dy_dqd[56] = belt_span2_tension__d_z_pelvis_dot;
+    dy_dqd[67] = belt_span2_tension__d_z_pelvis_dot;
     // d F_lap / d pitch_pelvis_dot
-    dy_dqd[57] = belt_span2_tension__d_pitch_pelvis_dot;
+    dy_dqd[68] = belt_span2_tension__d_pitch_pelvis_dot;
     // d F_lap / d lumbar_dot
-    dy_dqd[58] = belt_span2_tension__d_lumbar_dot;
+    dy_dqd[69] = belt_span2_tension__d_lumbar_dot;
     // d F_lap / d thoracic_dot
-    dy_dqd[59] = belt_span2_tension__d_thoracic_dot;
+    dy_dqd[70] = belt_span2_tension__d_thoracic_dot;
     // d F_lap / d belt_payout_dot
-    dy_dqd[65] = belt_span2_tension__d_belt_payout_dot;
+    dy_dqd[76] = belt_span2_tension__d_belt_payout_dot;
     // d F_knee / d x_pelvis_dot
-    dy_dqd[88] = knee_bolster_force__d_x_pelvis_dot;
+    dy_dqd[99] = knee_bolster_force__d_x_pelvis_dot;
     // d F_knee / d z_pelvis_dot
-    dy_dqd[89] = knee_bolster_force__d_z_pelvis_dot;
+    dy_dqd[100] = knee_bolster_force__d_z_pelvis_dot;
     // d F_knee / d pitch_pelvis_dot
-    dy_dqd[90] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[101] = knee_bolster_force__d_pitch_pelvis_dot;
     // d F_knee / d hip_dot
-    dy_dqd[96] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[107] = knee_bolster_force__d_pitch_pelvis_dot;
     // d F_seat / d z_pelvis_dot
-    dy_dqd[100] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    dy_dqd[111] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
     // d F_seat / d pitch_pelvis_dot
-    dy_dqd[101] = seat_pelvis_force__d_pitch_pelvis_dot;
+    dy_dqd[112] = seat_pelvis_force__d_pitch_pelvis_dot;
     // d F_seat_thighs / d z_pelvis_dot
-    dy_dqd[111] = -seat_thighs_force__d_seat_thighs_penetration_rate;
+    dy_dqd[122] = -seat_thighs_force__d_seat_thighs_penetration_rate;
     // d F_seat_thighs / d pitch_pelvis_dot
-    dy_dqd[112] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[123] = seat_thighs_force__d_pitch_pelvis_dot;
     // d F_seat_thighs / d hip_dot
-    dy_dqd[118] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[129] = seat_thighs_force__d_pitch_pelvis_dot;
     // d F_back / d x_pelvis_dot
-    dy_dqd[121] = seat_back_force__d_x_pelvis_dot;
+    dy_dqd[132] = seat_back_force__d_x_pelvis_dot;
     // d F_back / d z_pelvis_dot
-    dy_dqd[122] = seat_back_force__d_z_pelvis_dot;
+    dy_dqd[133] = seat_back_force__d_z_pelvis_dot;
     // d F_back / d pitch_pelvis_dot
-    dy_dqd[123] = seat_back_force__d_pitch_pelvis_dot;
+    dy_dqd[134] = seat_back_force__d_pitch_pelvis_dot;
     // d F_back / d lumbar_dot
-    dy_dqd[124] = seat_back_force__d_lumbar_dot;
+    dy_dqd[135] = seat_back_force__d_lumbar_dot;
     // d F_back / d thoracic_dot
-    dy_dqd[125] = seat_back_force__d_thoracic_dot;
+    dy_dqd[136] = seat_back_force__d_thoracic_dot;
     // d F_heel / d z_pelvis_dot
-    dy_dqd[133] = -floor_heel_force__d_floor_heel_penetration_rate;
+    dy_dqd[144] = -floor_heel_force__d_floor_heel_penetration_rate;
     // d F_heel / d pitch_pelvis_dot
-    dy_dqd[134] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[145] = floor_heel_force__d_pitch_pelvis_dot;
     // d F_heel / d hip_dot
-    dy_dqd[140] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[151] = floor_heel_force__d_pitch_pelvis_dot;
     // d F_heel / d knee_dot
-    dy_dqd[141] = floor_heel_force__d_knee_dot;
+    dy_dqd[152] = floor_heel_force__d_knee_dot;
     // d F_toe / d x_pelvis_dot
-    dy_dqd[143] = toeboard_force__d_x_pelvis_dot;
+    dy_dqd[154] = toeboard_force__d_x_pelvis_dot;
     // d F_toe / d z_pelvis_dot
-    dy_dqd[144] = toeboard_force__d_z_pelvis_dot;
+    dy_dqd[155] = toeboard_force__d_z_pelvis_dot;
     // d F_toe / d pitch_pelvis_dot
-    dy_dqd[145] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[156] = toeboard_force__d_pitch_pelvis_dot;
     // d F_toe / d hip_dot
-    dy_dqd[151] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[162] = toeboard_force__d_pitch_pelvis_dot;
     // d F_toe / d knee_dot
-    dy_dqd[152] = toeboard_force__d_knee_dot;
+    dy_dqd[163] = toeboard_force__d_knee_dot;
     // d P_friction / d x_pelvis_dot
-    dy_dqd[154] = belt_buckle_slip_rate * belt_span2_tension__d_x_pelvis_dot
+    dy_dqd[165] = belt_buckle_slip_rate * belt_span2_tension__d_x_pelvis_dot
         + belt_buckle_slip_rate__d_x_pelvis_dot
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_x_pelvis_dot
@@ -10043,7 +10126,7 @@ pub fn output_jacobians(
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_x_pelvis * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d z_pelvis_dot
-    dy_dqd[155] = belt_buckle_slip_rate * belt_span2_tension__d_z_pelvis_dot
+    dy_dqd[166] = belt_buckle_slip_rate * belt_span2_tension__d_z_pelvis_dot
         + belt_buckle_slip_rate__d_z_pelvis_dot
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_z_pelvis_dot
@@ -10051,7 +10134,7 @@ pub fn output_jacobians(
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_z_pelvis * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d pitch_pelvis_dot
-    dy_dqd[156] = belt_buckle_slip_rate * belt_span2_tension__d_pitch_pelvis_dot
+    dy_dqd[167] = belt_buckle_slip_rate * belt_span2_tension__d_pitch_pelvis_dot
         + belt_buckle_slip_rate__d_pitch_pelvis_dot
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_pitch_pelvis_dot
@@ -10059,19 +10142,19 @@ pub fn output_jacobians(
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_pitch_pelvis * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d lumbar_dot
-    dy_dqd[157] = belt_buckle_slip_rate * belt_span2_tension__d_lumbar_dot
+    dy_dqd[168] = belt_buckle_slip_rate * belt_span2_tension__d_lumbar_dot
         - belt_dring_slip_rate * belt_span0_tension__d_lumbar_dot
         + belt_span1_tension__d_lumbar_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_lumbar * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d thoracic_dot
-    dy_dqd[158] = belt_buckle_slip_rate * belt_span2_tension__d_thoracic_dot
+    dy_dqd[169] = belt_buckle_slip_rate * belt_span2_tension__d_thoracic_dot
         - belt_dring_slip_rate * belt_span0_tension__d_thoracic_dot
         + belt_span1_tension__d_thoracic_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_thoracic * (belt_span1_tension - belt_span0_tension);
     // d P_friction / d belt_payout_dot
-    dy_dqd[164] = belt_buckle_slip_rate * belt_span2_tension__d_belt_payout_dot
+    dy_dqd[175] = belt_buckle_slip_rate * belt_span2_tension__d_belt_payout_dot
         - belt_dring_slip_rate * belt_span0_tension__d_belt_payout_dot
         + belt_span1_tension__d_belt_payout_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate);
@@ -10099,6 +10182,14 @@ pub fn output_jacobians(
     dy_dqdd[14] = thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin;
     // d a_chest_x / d thoracic_ddot
     dy_dqdd[15] = -0.13 * thorax_cos - 0.02 * thorax_sin;
+    // d a_chest_z / d z_pelvis_ddot
+    dy_dqdd[23] = 1.0;
+    // d a_chest_z / d pitch_pelvis_ddot
+    dy_dqdd[24] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_z__d_pitch_pelvis;
+    // d a_chest_z / d lumbar_ddot
+    dy_dqdd[25] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_z__d_lumbar;
+    // d a_chest_z / d thoracic_ddot
+    dy_dqdd[26] = 0.02 * thorax_cos - 0.13 * thorax_sin;
     // d a_chest / d w
     dy_du[1] = -(a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z));
     // d a_chest_x / d w

@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "93ef9f3b0c35c18674b4c40c53f2185e578e7a796fce6bc1e17861567a46ae80";
+pub const SPEC_HASH: &str = "99de200f4885902fc30a04a388e5f01493576758b32178da5f1a2e353887868d";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -16,7 +16,7 @@ pub const NP: usize = 44;
 pub const NU: usize = 2;
 
 /// Number of outputs.
-pub const NY: usize = 15;
+pub const NY: usize = 16;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -439,7 +439,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "gordel_rest_length",
             unit: "m",
-            default: 2.0437514962015784,
+            default: 2.043751496201582,
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             uncertain: false,
@@ -464,6 +464,10 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         },
         crate::Output {
             name: "a_borst_x",
+            unit: "m/s^2",
+        },
+        crate::Output {
+            name: "a_borst_z",
             unit: "m/s^2",
         },
         crate::Output {
@@ -606,12 +610,13 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belt_force: Some(0),
         crash_pulse: Some(1),
         belt_payout: Some(10),
-        belt_displacement: Some(2),
+        belt_displacement: Some(3),
         chest_acceleration: Some(1),
+        chest_vertical_acceleration: Some(2),
         chest_resultant: Some(0),
-        chest_position: Some(6),
-        pelvis_height: Some(7),
-        seat_forces: Some(&[9, 10]),
+        chest_position: Some(7),
+        pelvis_height: Some(8),
+        seat_forces: Some(&[10, 11]),
         occupant: Some(crate::Occupant {
             bodies: &[
                 "bekken",
@@ -674,7 +679,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     500.0,
     0.2,
     0.15,
-    2.0437514962015784,
+    2.043751496201582,
 ];
 
 /// Het ontwerpmodel met Nederlandse namen.
@@ -8817,32 +8822,48 @@ pub fn outputs(
         + qd.kanteling_bekken * qd.kanteling_bekken
             * borst_x__d_kanteling_bekken__d_kanteling_bekken
         + qdd.lende * borst_x__d_lende - u.vertraging + qdd.x_bekken;
+    // a_borst_z
+    y[2] = borst_cos
+        * (qd.kanteling_bekken
+            * (-0.13 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
+            + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug) + 0.02 * qdd.kanteling_bekken
+            + 0.02 * qdd.lende + 0.02 * qdd.rug - 0.13 * qd.rug * qd.rug)
+        + borst_sin
+            * (qd.kanteling_bekken
+                * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
+                + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug)
+                - 0.13 * qdd.kanteling_bekken - 0.13 * qdd.lende - 0.13 * qdd.rug
+                - 0.02 * qd.rug * qd.rug)
+        + borst_x__d_lende * qd.lende * (2.0 * qd.kanteling_bekken + qd.lende)
+        + qdd.kanteling_bekken * borst_z__d_kanteling_bekken
+        + qd.kanteling_bekken * qd.kanteling_bekken * borst_x__d_kanteling_bekken
+        + qdd.lende * borst_z__d_lende + qdd.z_bekken;
     // x_gordel
-    y[2] = q.uitgerold;
+    y[3] = q.uitgerold;
     // F_oproller
-    y[3] = gordel_span0_tension;
+    y[4] = gordel_span0_tension;
     // F_schouder
-    y[4] = gordel_span1_tension;
+    y[5] = gordel_span1_tension;
     // F_schoot
-    y[5] = gordel_span2_tension;
+    y[6] = gordel_span2_tension;
     // borst_x
-    y[6] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
+    y[7] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
     // bekken_z
-    y[7] = q.z_bekken;
+    y[8] = q.z_bekken;
     // F_knie
-    y[8] = kniestuk_force;
+    y[9] = kniestuk_force;
     // F_zitting
-    y[9] = zitting_bekken_force;
+    y[10] = zitting_bekken_force;
     // F_zitting_dijen
-    y[10] = zitting_dijen_force;
+    y[11] = zitting_dijen_force;
     // F_leuning
-    y[11] = leuning_force;
+    y[12] = leuning_force;
     // F_hiel
-    y[12] = vloer_hiel_force;
+    y[13] = vloer_hiel_force;
     // F_teen
-    y[13] = voetplaat_force;
+    y[14] = voetplaat_force;
     // P_wrijving
-    y[14] = gordel_gesp_slip_rate * (gordel_span2_tension - gordel_span1_tension)
+    y[15] = gordel_gesp_slip_rate * (gordel_span2_tension - gordel_span1_tension)
         + gordel_ring_slip_rate * (gordel_span1_tension - gordel_span0_tension);
 }
 
@@ -10222,102 +10243,149 @@ pub fn output_jacobians(
                 + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug)
                 - 0.13 * qdd.kanteling_bekken - 0.13 * qdd.lende - 0.13 * qdd.rug
                 - 0.02 * qd.rug * qd.rug);
+    // d a_borst_z / d kanteling_bekken
+    dy_dq[24] = borst_cos
+        * (qd.kanteling_bekken
+            * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
+            + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug) - 0.13 * qdd.kanteling_bekken
+            - 0.13 * qdd.lende - 0.13 * qdd.rug - 0.02 * qd.rug * qd.rug)
+        - borst_sin
+            * (qd.kanteling_bekken
+                * (-0.13 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
+                + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug)
+                + 0.02 * qdd.kanteling_bekken + 0.02 * qdd.lende + 0.02 * qdd.rug
+                - 0.13 * qd.rug * qd.rug)
+        + borst_x__d_kanteling_bekken__d_lende * qd.lende
+            * (2.0 * qd.kanteling_bekken + qd.lende)
+        + qdd.kanteling_bekken * borst_x__d_kanteling_bekken
+        + qd.kanteling_bekken * qd.kanteling_bekken
+            * borst_x__d_kanteling_bekken__d_kanteling_bekken
+        + qdd.lende * borst_x__d_lende;
+    // d a_borst_z / d lende
+    dy_dq[25] = borst_x__d_kanteling_bekken__d_lende
+        * (qd.kanteling_bekken * qd.kanteling_bekken
+            + qd.lende * (2.0 * qd.kanteling_bekken + qd.lende))
+        + borst_x__d_lende * (qdd.kanteling_bekken + qdd.lende)
+        + borst_cos
+            * (qd.kanteling_bekken
+                * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
+                + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug)
+                - 0.13 * qdd.kanteling_bekken - 0.13 * qdd.lende - 0.13 * qdd.rug
+                - 0.02 * qd.rug * qd.rug)
+        - borst_sin
+            * (qd.kanteling_bekken
+                * (-0.13 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
+                + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug)
+                + 0.02 * qdd.kanteling_bekken + 0.02 * qdd.lende + 0.02 * qdd.rug
+                - 0.13 * qd.rug * qd.rug);
+    // d a_borst_z / d rug
+    dy_dq[26] = borst_cos
+        * (qd.kanteling_bekken
+            * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
+            + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug) - 0.13 * qdd.kanteling_bekken
+            - 0.13 * qdd.lende - 0.13 * qdd.rug - 0.02 * qd.rug * qd.rug)
+        - borst_sin
+            * (qd.kanteling_bekken
+                * (-0.13 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
+                + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug)
+                + 0.02 * qdd.kanteling_bekken + 0.02 * qdd.lende + 0.02 * qdd.rug
+                - 0.13 * qd.rug * qd.rug);
     // d x_gordel / d uitgerold
-    dy_dq[32] = 1.0;
+    dy_dq[43] = 1.0;
     // d F_oproller / d x_bekken
-    dy_dq[33] = gordel_span0_tension__d_x_bekken;
+    dy_dq[44] = gordel_span0_tension__d_x_bekken;
     // d F_oproller / d z_bekken
-    dy_dq[34] = gordel_span0_tension__d_z_bekken;
+    dy_dq[45] = gordel_span0_tension__d_z_bekken;
     // d F_oproller / d kanteling_bekken
-    dy_dq[35] = gordel_span0_tension__d_kanteling_bekken;
+    dy_dq[46] = gordel_span0_tension__d_kanteling_bekken;
     // d F_oproller / d lende
-    dy_dq[36] = gordel_span0_tension__d_lende;
+    dy_dq[47] = gordel_span0_tension__d_lende;
     // d F_oproller / d rug
-    dy_dq[37] = gordel_span0_tension__d_rug;
+    dy_dq[48] = gordel_span0_tension__d_rug;
     // d F_oproller / d uitgerold
-    dy_dq[43] = gordel_span0_tension__d_uitgerold;
+    dy_dq[54] = gordel_span0_tension__d_uitgerold;
     // d F_schouder / d x_bekken
-    dy_dq[44] = gordel_span1_tension__d_x_bekken;
+    dy_dq[55] = gordel_span1_tension__d_x_bekken;
     // d F_schouder / d z_bekken
-    dy_dq[45] = gordel_span1_tension__d_z_bekken;
+    dy_dq[56] = gordel_span1_tension__d_z_bekken;
     // d F_schouder / d kanteling_bekken
-    dy_dq[46] = gordel_span1_tension__d_kanteling_bekken;
+    dy_dq[57] = gordel_span1_tension__d_kanteling_bekken;
     // d F_schouder / d lende
-    dy_dq[47] = gordel_span1_tension__d_lende;
+    dy_dq[58] = gordel_span1_tension__d_lende;
     // d F_schouder / d rug
-    dy_dq[48] = gordel_span1_tension__d_rug;
+    dy_dq[59] = gordel_span1_tension__d_rug;
     // d F_schouder / d uitgerold
-    dy_dq[54] = gordel_span1_tension__d_uitgerold;
+    dy_dq[65] = gordel_span1_tension__d_uitgerold;
     // d F_schoot / d x_bekken
-    dy_dq[55] = gordel_span2_tension__d_x_bekken;
+    dy_dq[66] = gordel_span2_tension__d_x_bekken;
     // d F_schoot / d z_bekken
-    dy_dq[56] = gordel_span2_tension__d_z_bekken;
+    dy_dq[67] = gordel_span2_tension__d_z_bekken;
     // d F_schoot / d kanteling_bekken
-    dy_dq[57] = gordel_span2_tension__d_kanteling_bekken;
+    dy_dq[68] = gordel_span2_tension__d_kanteling_bekken;
     // d F_schoot / d lende
-    dy_dq[58] = gordel_span2_tension__d_lende;
+    dy_dq[69] = gordel_span2_tension__d_lende;
     // d F_schoot / d rug
-    dy_dq[59] = gordel_span2_tension__d_rug;
+    dy_dq[70] = gordel_span2_tension__d_rug;
     // d F_schoot / d uitgerold
-    dy_dq[65] = gordel_span2_tension__d_uitgerold;
+    dy_dq[76] = gordel_span2_tension__d_uitgerold;
     // d borst_x / d x_bekken
-    dy_dq[66] = 1.0;
+    dy_dq[77] = 1.0;
     // d borst_x / d kanteling_bekken
-    dy_dq[68] = borst_x__d_kanteling_bekken - 0.13 * borst_cos - 0.02 * borst_sin;
+    dy_dq[79] = borst_x__d_kanteling_bekken - 0.13 * borst_cos - 0.02 * borst_sin;
     // d borst_x / d lende
-    dy_dq[69] = borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin;
+    dy_dq[80] = borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin;
     // d borst_x / d rug
-    dy_dq[70] = -0.13 * borst_cos - 0.02 * borst_sin;
+    dy_dq[81] = -0.13 * borst_cos - 0.02 * borst_sin;
     // d bekken_z / d z_bekken
-    dy_dq[78] = 1.0;
+    dy_dq[89] = 1.0;
     // d F_knie / d x_bekken
-    dy_dq[88] = kniestuk_force__d_x_bekken;
+    dy_dq[99] = kniestuk_force__d_x_bekken;
     // d F_knie / d z_bekken
-    dy_dq[89] = kniestuk_force__d_z_bekken;
+    dy_dq[100] = kniestuk_force__d_z_bekken;
     // d F_knie / d kanteling_bekken
-    dy_dq[90] = kniestuk_force__d_kanteling_bekken;
+    dy_dq[101] = kniestuk_force__d_kanteling_bekken;
     // d F_knie / d heup
-    dy_dq[96] = kniestuk_force__d_kanteling_bekken;
+    dy_dq[107] = kniestuk_force__d_kanteling_bekken;
     // d F_zitting / d z_bekken
-    dy_dq[100] = -zitting_bekken_force__d_zitting_bekken_penetration;
+    dy_dq[111] = -zitting_bekken_force__d_zitting_bekken_penetration;
     // d F_zitting / d kanteling_bekken
-    dy_dq[101] = zitting_bekken_force__d_kanteling_bekken;
+    dy_dq[112] = zitting_bekken_force__d_kanteling_bekken;
     // d F_zitting_dijen / d z_bekken
-    dy_dq[111] = -zitting_dijen_force__d_zitting_dijen_penetration;
+    dy_dq[122] = -zitting_dijen_force__d_zitting_dijen_penetration;
     // d F_zitting_dijen / d kanteling_bekken
-    dy_dq[112] = zitting_dijen_force__d_kanteling_bekken;
+    dy_dq[123] = zitting_dijen_force__d_kanteling_bekken;
     // d F_zitting_dijen / d heup
-    dy_dq[118] = zitting_dijen_force__d_kanteling_bekken;
+    dy_dq[129] = zitting_dijen_force__d_kanteling_bekken;
     // d F_leuning / d x_bekken
-    dy_dq[121] = leuning_force__d_x_bekken;
+    dy_dq[132] = leuning_force__d_x_bekken;
     // d F_leuning / d z_bekken
-    dy_dq[122] = leuning_force__d_z_bekken;
+    dy_dq[133] = leuning_force__d_z_bekken;
     // d F_leuning / d kanteling_bekken
-    dy_dq[123] = leuning_force__d_kanteling_bekken;
+    dy_dq[134] = leuning_force__d_kanteling_bekken;
     // d F_leuning / d lende
-    dy_dq[124] = leuning_force__d_lende;
+    dy_dq[135] = leuning_force__d_lende;
     // d F_leuning / d rug
-    dy_dq[125] = leuning_force__d_rug;
+    dy_dq[136] = leuning_force__d_rug;
     // d F_hiel / d z_bekken
-    dy_dq[133] = -vloer_hiel_force__d_vloer_hiel_penetration;
+    dy_dq[144] = -vloer_hiel_force__d_vloer_hiel_penetration;
     // d F_hiel / d kanteling_bekken
-    dy_dq[134] = vloer_hiel_force__d_kanteling_bekken;
+    dy_dq[145] = vloer_hiel_force__d_kanteling_bekken;
     // d F_hiel / d heup
-    dy_dq[140] = vloer_hiel_force__d_kanteling_bekken;
+    dy_dq[151] = vloer_hiel_force__d_kanteling_bekken;
     // d F_hiel / d knie
-    dy_dq[141] = vloer_hiel_force__d_knie;
+    dy_dq[152] = vloer_hiel_force__d_knie;
     // d F_teen / d x_bekken
-    dy_dq[143] = voetplaat_force__d_x_bekken;
+    dy_dq[154] = voetplaat_force__d_x_bekken;
     // d F_teen / d z_bekken
-    dy_dq[144] = voetplaat_force__d_z_bekken;
+    dy_dq[155] = voetplaat_force__d_z_bekken;
     // d F_teen / d kanteling_bekken
-    dy_dq[145] = voetplaat_force__d_kanteling_bekken;
+    dy_dq[156] = voetplaat_force__d_kanteling_bekken;
     // d F_teen / d heup
-    dy_dq[151] = voetplaat_force__d_kanteling_bekken;
+    dy_dq[162] = voetplaat_force__d_kanteling_bekken;
     // d F_teen / d knie
-    dy_dq[152] = voetplaat_force__d_knie;
+    dy_dq[163] = voetplaat_force__d_knie;
     // d P_wrijving / d x_bekken
-    dy_dq[154] = gordel_gesp_slip_rate * gordel_span2_tension__d_x_bekken
+    dy_dq[165] = gordel_gesp_slip_rate * gordel_span2_tension__d_x_bekken
         + gordel_gesp_slip_rate__d_x_bekken
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_x_bekken
@@ -10326,7 +10394,7 @@ pub fn output_jacobians(
         + gordel_stretch_rate__d_x_bekken
             * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d z_bekken
-    dy_dq[155] = gordel_gesp_slip_rate * gordel_span2_tension__d_z_bekken
+    dy_dq[166] = gordel_gesp_slip_rate * gordel_span2_tension__d_z_bekken
         + gordel_gesp_slip_rate__d_z_bekken
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_z_bekken
@@ -10335,7 +10403,7 @@ pub fn output_jacobians(
         + gordel_stretch_rate__d_z_bekken
             * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d kanteling_bekken
-    dy_dq[156] = gordel_gesp_slip_rate * gordel_span2_tension__d_kanteling_bekken
+    dy_dq[167] = gordel_gesp_slip_rate * gordel_span2_tension__d_kanteling_bekken
         + gordel_gesp_slip_rate__d_kanteling_bekken
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_kanteling_bekken
@@ -10344,17 +10412,17 @@ pub fn output_jacobians(
         + gordel_stretch_rate__d_kanteling_bekken
             * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d lende
-    dy_dq[157] = gordel_gesp_slip_rate * gordel_span2_tension__d_lende
+    dy_dq[168] = gordel_gesp_slip_rate * gordel_span2_tension__d_lende
         - gordel_ring_slip_rate * gordel_span0_tension__d_lende
         + gordel_span1_tension__d_lende * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch_rate__d_lende * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d rug
-    dy_dq[158] = gordel_gesp_slip_rate * gordel_span2_tension__d_rug
+    dy_dq[169] = gordel_gesp_slip_rate * gordel_span2_tension__d_rug
         - gordel_ring_slip_rate * gordel_span0_tension__d_rug
         + gordel_span1_tension__d_rug * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch_rate__d_rug * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d uitgerold
-    dy_dq[164] = gordel_gesp_slip_rate * gordel_span2_tension__d_uitgerold
+    dy_dq[175] = gordel_gesp_slip_rate * gordel_span2_tension__d_uitgerold
         - gordel_ring_slip_rate * gordel_span0_tension__d_uitgerold
         + gordel_span1_tension__d_uitgerold
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate);
@@ -10384,90 +10452,105 @@ pub fn output_jacobians(
     dy_dqd[15] = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_sin * (0.26 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug);
+    // d a_borst_z / d kanteling_bekken_dot
+    dy_dqd[24] = borst_cos
+        * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
+        + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
+        + 2.0 * qd.kanteling_bekken * borst_x__d_kanteling_bekken
+        + 2.0 * qd.lende * borst_x__d_lende;
+    // d a_borst_z / d lende_dot
+    dy_dqd[25] = borst_cos
+        * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
+        + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
+        + borst_x__d_lende * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende);
+    // d a_borst_z / d rug_dot
+    dy_dqd[26] = borst_cos
+        * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
+        + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug);
     // d F_oproller / d x_bekken_dot
-    dy_dqd[33] = gordel_span0_tension__d_x_bekken_dot;
+    dy_dqd[44] = gordel_span0_tension__d_x_bekken_dot;
     // d F_oproller / d z_bekken_dot
-    dy_dqd[34] = gordel_span0_tension__d_z_bekken_dot;
+    dy_dqd[45] = gordel_span0_tension__d_z_bekken_dot;
     // d F_oproller / d kanteling_bekken_dot
-    dy_dqd[35] = gordel_span0_tension__d_kanteling_bekken_dot;
+    dy_dqd[46] = gordel_span0_tension__d_kanteling_bekken_dot;
     // d F_oproller / d lende_dot
-    dy_dqd[36] = gordel_span0_tension__d_lende_dot;
+    dy_dqd[47] = gordel_span0_tension__d_lende_dot;
     // d F_oproller / d rug_dot
-    dy_dqd[37] = gordel_span0_tension__d_rug_dot;
+    dy_dqd[48] = gordel_span0_tension__d_rug_dot;
     // d F_oproller / d uitgerold_dot
-    dy_dqd[43] = gordel_span0_tension__d_uitgerold_dot;
+    dy_dqd[54] = gordel_span0_tension__d_uitgerold_dot;
     // d F_schouder / d x_bekken_dot
-    dy_dqd[44] = gordel_span1_tension__d_x_bekken_dot;
+    dy_dqd[55] = gordel_span1_tension__d_x_bekken_dot;
     // d F_schouder / d z_bekken_dot
-    dy_dqd[45] = gordel_span1_tension__d_z_bekken_dot;
+    dy_dqd[56] = gordel_span1_tension__d_z_bekken_dot;
     // d F_schouder / d kanteling_bekken_dot
-    dy_dqd[46] = gordel_span1_tension__d_kanteling_bekken_dot;
+    dy_dqd[57] = gordel_span1_tension__d_kanteling_bekken_dot;
     // d F_schouder / d lende_dot
-    dy_dqd[47] = gordel_span1_tension__d_lende_dot;
+    dy_dqd[58] = gordel_span1_tension__d_lende_dot;
     // d F_schouder / d rug_dot
-    dy_dqd[48] = gordel_span1_tension__d_rug_dot;
+    dy_dqd[59] = gordel_span1_tension__d_rug_dot;
     // d F_schouder / d uitgerold_dot
-    dy_dqd[54] = gordel_span1_tension__d_uitgerold_dot;
+    dy_dqd[65] = gordel_span1_tension__d_uitgerold_dot;
     // d F_schoot / d x_bekken_dot
-    dy_dqd[55] = gordel_span2_tension__d_x_bekken_dot;
+    dy_dqd[66] = gordel_span2_tension__d_x_bekken_dot;
     // d F_schoot / d z_bekken_dot
-    dy_dqd[56] = gordel_span2_tension__d_z_bekken_dot;
+    dy_dqd[67] = gordel_span2_tension__d_z_bekken_dot;
     // d F_schoot / d kanteling_bekken_dot
-    dy_dqd[57] = gordel_span2_tension__d_kanteling_bekken_dot;
+    dy_dqd[68] = gordel_span2_tension__d_kanteling_bekken_dot;
     // d F_schoot / d lende_dot
-    dy_dqd[58] = gordel_span2_tension__d_lende_dot;
+    dy_dqd[69] = gordel_span2_tension__d_lende_dot;
     // d F_schoot / d rug_dot
-    dy_dqd[59] = gordel_span2_tension__d_rug_dot;
+    dy_dqd[70] = gordel_span2_tension__d_rug_dot;
     // d F_schoot / d uitgerold_dot
-    dy_dqd[65] = gordel_span2_tension__d_uitgerold_dot;
+    dy_dqd[76] = gordel_span2_tension__d_uitgerold_dot;
     // d F_knie / d x_bekken_dot
-    dy_dqd[88] = kniestuk_force__d_x_bekken_dot;
+    dy_dqd[99] = kniestuk_force__d_x_bekken_dot;
     // d F_knie / d z_bekken_dot
-    dy_dqd[89] = kniestuk_force__d_z_bekken_dot;
+    dy_dqd[100] = kniestuk_force__d_z_bekken_dot;
     // d F_knie / d kanteling_bekken_dot
-    dy_dqd[90] = kniestuk_force__d_kanteling_bekken_dot;
+    dy_dqd[101] = kniestuk_force__d_kanteling_bekken_dot;
     // d F_knie / d heup_dot
-    dy_dqd[96] = kniestuk_force__d_kanteling_bekken_dot;
+    dy_dqd[107] = kniestuk_force__d_kanteling_bekken_dot;
     // d F_zitting / d z_bekken_dot
-    dy_dqd[100] = -zitting_bekken_force__d_zitting_bekken_penetration_rate;
+    dy_dqd[111] = -zitting_bekken_force__d_zitting_bekken_penetration_rate;
     // d F_zitting / d kanteling_bekken_dot
-    dy_dqd[101] = zitting_bekken_force__d_kanteling_bekken_dot;
+    dy_dqd[112] = zitting_bekken_force__d_kanteling_bekken_dot;
     // d F_zitting_dijen / d z_bekken_dot
-    dy_dqd[111] = -zitting_dijen_force__d_zitting_dijen_penetration_rate;
+    dy_dqd[122] = -zitting_dijen_force__d_zitting_dijen_penetration_rate;
     // d F_zitting_dijen / d kanteling_bekken_dot
-    dy_dqd[112] = zitting_dijen_force__d_kanteling_bekken_dot;
+    dy_dqd[123] = zitting_dijen_force__d_kanteling_bekken_dot;
     // d F_zitting_dijen / d heup_dot
-    dy_dqd[118] = zitting_dijen_force__d_kanteling_bekken_dot;
+    dy_dqd[129] = zitting_dijen_force__d_kanteling_bekken_dot;
     // d F_leuning / d x_bekken_dot
-    dy_dqd[121] = leuning_force__d_x_bekken_dot;
+    dy_dqd[132] = leuning_force__d_x_bekken_dot;
     // d F_leuning / d z_bekken_dot
-    dy_dqd[122] = leuning_force__d_z_bekken_dot;
+    dy_dqd[133] = leuning_force__d_z_bekken_dot;
     // d F_leuning / d kanteling_bekken_dot
-    dy_dqd[123] = leuning_force__d_kanteling_bekken_dot;
+    dy_dqd[134] = leuning_force__d_kanteling_bekken_dot;
     // d F_leuning / d lende_dot
-    dy_dqd[124] = leuning_force__d_lende_dot;
+    dy_dqd[135] = leuning_force__d_lende_dot;
     // d F_leuning / d rug_dot
-    dy_dqd[125] = leuning_force__d_rug_dot;
+    dy_dqd[136] = leuning_force__d_rug_dot;
     // d F_hiel / d z_bekken_dot
-    dy_dqd[133] = -vloer_hiel_force__d_vloer_hiel_penetration_rate;
+    dy_dqd[144] = -vloer_hiel_force__d_vloer_hiel_penetration_rate;
     // d F_hiel / d kanteling_bekken_dot
-    dy_dqd[134] = vloer_hiel_force__d_kanteling_bekken_dot;
+    dy_dqd[145] = vloer_hiel_force__d_kanteling_bekken_dot;
     // d F_hiel / d heup_dot
-    dy_dqd[140] = vloer_hiel_force__d_kanteling_bekken_dot;
+    dy_dqd[151] = vloer_hiel_force__d_kanteling_bekken_dot;
     // d F_hiel / d knie_dot
-    dy_dqd[141] = vloer_hiel_force__d_knie_dot;
+    dy_dqd[152] = vloer_hiel_force__d_knie_dot;
     // d F_teen / d x_bekken_dot
-    dy_dqd[143] = voetplaat_force__d_x_bekken_dot;
+    dy_dqd[154] = voetplaat_force__d_x_bekken_dot;
     // d F_teen / d z_bekken_dot
-    dy_dqd[144] = voetplaat_force__d_z_bekken_dot;
+    dy_dqd[155] = voetplaat_force__d_z_bekken_dot;
     // d F_teen / d kanteling_bekken_dot
-    dy_dqd[145] = voetplaat_force__d_kanteling_bekken_dot;
+    dy_dqd[156] = voetplaat_force__d_kanteling_bekken_dot;
     // d F_teen / d heup_dot
-    dy_dqd[151] = voetplaat_force__d_kanteling_bekken_dot;
+    dy_dqd[162] = voetplaat_force__d_kanteling_bekken_dot;
     // d F_teen / d knie_dot
-    dy_dqd[152] = voetplaat_force__d_knie_dot;
+    dy_dqd[163] = voetplaat_force__d_knie_dot;
     // d P_wrijving / d x_bekken_dot
-    dy_dqd[154] = gordel_gesp_slip_rate * gordel_span2_tension__d_x_bekken_dot
+    dy_dqd[165] = gordel_gesp_slip_rate * gordel_span2_tension__d_x_bekken_dot
         + gordel_gesp_slip_rate__d_x_bekken_dot
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_x_bekken_dot
@@ -10475,7 +10558,7 @@ pub fn output_jacobians(
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_x_bekken * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d z_bekken_dot
-    dy_dqd[155] = gordel_gesp_slip_rate * gordel_span2_tension__d_z_bekken_dot
+    dy_dqd[166] = gordel_gesp_slip_rate * gordel_span2_tension__d_z_bekken_dot
         + gordel_gesp_slip_rate__d_z_bekken_dot
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_z_bekken_dot
@@ -10483,7 +10566,7 @@ pub fn output_jacobians(
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_z_bekken * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d kanteling_bekken_dot
-    dy_dqd[156] = gordel_gesp_slip_rate * gordel_span2_tension__d_kanteling_bekken_dot
+    dy_dqd[167] = gordel_gesp_slip_rate * gordel_span2_tension__d_kanteling_bekken_dot
         + gordel_gesp_slip_rate__d_kanteling_bekken_dot
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_kanteling_bekken_dot
@@ -10492,19 +10575,19 @@ pub fn output_jacobians(
         + gordel_stretch__d_kanteling_bekken
             * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d lende_dot
-    dy_dqd[157] = gordel_gesp_slip_rate * gordel_span2_tension__d_lende_dot
+    dy_dqd[168] = gordel_gesp_slip_rate * gordel_span2_tension__d_lende_dot
         - gordel_ring_slip_rate * gordel_span0_tension__d_lende_dot
         + gordel_span1_tension__d_lende_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_lende * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d rug_dot
-    dy_dqd[158] = gordel_gesp_slip_rate * gordel_span2_tension__d_rug_dot
+    dy_dqd[169] = gordel_gesp_slip_rate * gordel_span2_tension__d_rug_dot
         - gordel_ring_slip_rate * gordel_span0_tension__d_rug_dot
         + gordel_span1_tension__d_rug_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_rug * (gordel_span1_tension - gordel_span0_tension);
     // d P_wrijving / d uitgerold_dot
-    dy_dqd[164] = gordel_gesp_slip_rate * gordel_span2_tension__d_uitgerold_dot
+    dy_dqd[175] = gordel_gesp_slip_rate * gordel_span2_tension__d_uitgerold_dot
         - gordel_ring_slip_rate * gordel_span0_tension__d_uitgerold_dot
         + gordel_span1_tension__d_uitgerold_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate);
@@ -10530,6 +10613,14 @@ pub fn output_jacobians(
     dy_dqdd[14] = borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin;
     // d a_borst_x / d rug_ddot
     dy_dqdd[15] = -0.13 * borst_cos - 0.02 * borst_sin;
+    // d a_borst_z / d z_bekken_ddot
+    dy_dqdd[23] = 1.0;
+    // d a_borst_z / d kanteling_bekken_ddot
+    dy_dqdd[24] = 0.02 * borst_cos - 0.13 * borst_sin + borst_z__d_kanteling_bekken;
+    // d a_borst_z / d lende_ddot
+    dy_dqdd[25] = 0.02 * borst_cos - 0.13 * borst_sin + borst_z__d_lende;
+    // d a_borst_z / d rug_ddot
+    dy_dqdd[26] = 0.02 * borst_cos - 0.13 * borst_sin;
     // d a_borst / d vertraging
     dy_du[1] = -(a_borst_x / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z));
     // d a_borst_x / d vertraging

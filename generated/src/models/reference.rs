@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "770545767c3ab0a3b7e0c3b1af5329a12443a2f6366eb46d395c91cc12bf1f5a";
+pub const SPEC_HASH: &str = "db47a5df1979a85b73cc5af89116df8dc84c5a2c59c2ed05553fcf113338e918";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -16,7 +16,7 @@ pub const NP: usize = 75;
 pub const NU: usize = 2;
 
 /// Number of outputs.
-pub const NY: usize = 17;
+pub const NY: usize = 18;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -713,7 +713,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "belt_span0_rest_length",
             unit: "m",
-            default: 0.6699999999999999,
+            default: 0.6700000000000012,
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             uncertain: false,
@@ -721,7 +721,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "belt_span1_rest_length",
             unit: "m",
-            default: 0.9555962428158765,
+            default: 0.9555962428158782,
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             uncertain: false,
@@ -729,7 +729,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "belt_span2_rest_length",
             unit: "m",
-            default: 0.41815525338570203,
+            default: 0.41815525338570275,
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             uncertain: false,
@@ -754,6 +754,10 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         },
         crate::Output {
             name: "a_chest_x",
+            unit: "m/s^2",
+        },
+        crate::Output {
+            name: "a_chest_z",
             unit: "m/s^2",
         },
         crate::Output {
@@ -934,12 +938,13 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belt_force: Some(0),
         crash_pulse: Some(1),
         belt_payout: Some(15),
-        belt_displacement: Some(2),
+        belt_displacement: Some(3),
         chest_acceleration: Some(1),
+        chest_vertical_acceleration: Some(2),
         chest_resultant: Some(0),
-        chest_position: Some(6),
-        pelvis_height: Some(7),
-        seat_forces: Some(&[10, 11]),
+        chest_position: Some(7),
+        pelvis_height: Some(8),
+        seat_forces: Some(&[11, 12]),
         occupant: Some(crate::Occupant {
             bodies: &[
                 "pelvis",
@@ -1036,9 +1041,9 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     300.0,
     0.2,
     0.15,
-    0.6699999999999999,
-    0.9555962428158765,
-    0.41815525338570203,
+    0.6700000000000012,
+    0.9555962428158782,
+    0.41815525338570275,
 ];
 
 /// Seated 50th percentile occupant with segmented spine, arms and legs, deflecting sternum, slipping elastic three-point belt and hysteretic contacts (reference model).
@@ -21490,36 +21495,70 @@ pub fn outputs(
         + qdd.thoracic_lower * thorax_upper_x__d_thoracic_lower
         + qd.thoracic_lower * qd.thoracic_lower
             * thorax_upper_x__d_pitch_pelvis__d_thoracic_lower - u.w + qdd.x_pelvis;
+    // a_chest_z
+    y[2] = thorax_upper_cos
+        * (qd.lumbar
+            * (0.01 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                + 0.02 * qd.thoracic_upper)
+            + qd.pitch_pelvis
+                * (0.01 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                    + 0.02 * qd.thoracic_upper)
+            + qd.thoracic_lower * (0.01 * qd.thoracic_lower + 0.02 * qd.thoracic_upper)
+            + 0.065 * qdd.lumbar + 0.065 * qdd.pitch_pelvis + 0.065 * qdd.thoracic_lower
+            + 0.065 * qdd.thoracic_upper + 0.01 * qd.thoracic_upper * qd.thoracic_upper)
+        + thorax_upper_sin
+            * (qd.lumbar
+                * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                    - 0.13 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (-0.065 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                        - 0.13 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (-0.065 * qd.thoracic_lower - 0.13 * qd.thoracic_upper)
+                + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
+                + 0.01 * qdd.thoracic_upper
+                - 0.065 * qd.thoracic_upper * qd.thoracic_upper)
+        + qd.lumbar
+            * (thorax_upper_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
+                + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower)
+        + qd.pitch_pelvis
+            * (qd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis
+                + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower)
+        + qdd.lumbar * thorax_upper_z__d_lumbar
+        + qdd.pitch_pelvis * thorax_upper_z__d_pitch_pelvis
+        + qdd.thoracic_lower * thorax_upper_z__d_thoracic_lower
+        + qd.thoracic_lower * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower
+        + qdd.z_pelvis;
     // x_belt
-    y[2] = q.belt_payout;
+    y[3] = q.belt_payout;
     // F_retractor
-    y[3] = belt_span0_tension;
+    y[4] = belt_span0_tension;
     // F_shoulder
-    y[4] = belt_span1_tension;
+    y[5] = belt_span1_tension;
     // F_lap
-    y[5] = belt_span2_tension;
+    y[6] = belt_span2_tension;
     // chest_x
-    y[6] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin + thorax_upper_x;
+    y[7] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin + thorax_upper_x;
     // pelvis_z
-    y[7] = q.z_pelvis;
+    y[8] = q.z_pelvis;
     // D_chest
-    y[8] = q.chest_deflection;
+    y[9] = q.chest_deflection;
     // F_knee
-    y[9] = knee_bolster_force;
+    y[10] = knee_bolster_force;
     // F_seat
-    y[10] = seat_pelvis_force;
+    y[11] = seat_pelvis_force;
     // F_seat_thighs
-    y[11] = seat_thighs_force;
+    y[12] = seat_thighs_force;
     // F_back
-    y[12] = back_upper_force;
+    y[13] = back_upper_force;
     // F_back_lower
-    y[13] = back_lower_force;
+    y[14] = back_lower_force;
     // F_heel
-    y[14] = floor_heel_force;
+    y[15] = floor_heel_force;
     // F_toe
-    y[15] = toeboard_force;
+    y[16] = toeboard_force;
     // P_friction
-    y[16] = qd.slip_buckle * belt_buckle_friction + qd.slip_dring * belt_dring_friction;
+    y[17] = qd.slip_buckle * belt_buckle_friction + qd.slip_dring * belt_dring_friction;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -23852,144 +23891,265 @@ pub fn output_jacobians(
                 + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
                 + 0.01 * qdd.thoracic_upper
                 - 0.065 * qd.thoracic_upper * qd.thoracic_upper);
+    // d a_chest_z / d pitch_pelvis
+    dy_dq[38] = qdd.lumbar * thorax_upper_x__d_lumbar
+        + qdd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis
+        + qd.pitch_pelvis * qd.pitch_pelvis
+            * thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
+        + qdd.thoracic_lower * thorax_upper_x__d_thoracic_lower
+        + thorax_upper_cos
+            * (qd.lumbar
+                * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                    - 0.13 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (-0.065 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                        - 0.13 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (-0.065 * qd.thoracic_lower - 0.13 * qd.thoracic_upper)
+                + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
+                + 0.01 * qdd.thoracic_upper
+                - 0.065 * qd.thoracic_upper * qd.thoracic_upper)
+        - thorax_upper_sin
+            * (qd.lumbar
+                * (0.01 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                    + 0.02 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (0.01 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                        + 0.02 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (0.01 * qd.thoracic_lower + 0.02 * qd.thoracic_upper)
+                + 0.065 * qdd.lumbar + 0.065 * qdd.pitch_pelvis
+                + 0.065 * qdd.thoracic_lower + 0.065 * qdd.thoracic_upper
+                + 0.01 * qd.thoracic_upper * qd.thoracic_upper)
+        + thorax_upper_x__d_pitch_pelvis__d_lumbar * qd.lumbar
+            * (qd.lumbar + 2.0 * qd.pitch_pelvis)
+        + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower * qd.thoracic_lower
+            * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic_lower);
+    // d a_chest_z / d lumbar
+    dy_dq[39] = thorax_upper_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+        + thorax_upper_x__d_pitch_pelvis__d_lumbar
+            * (qd.pitch_pelvis * qd.pitch_pelvis
+                + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
+        + qdd.thoracic_lower * thorax_upper_x__d_thoracic_lower
+        + thorax_upper_cos
+            * (qd.lumbar
+                * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                    - 0.13 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (-0.065 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                        - 0.13 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (-0.065 * qd.thoracic_lower - 0.13 * qd.thoracic_upper)
+                + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
+                + 0.01 * qdd.thoracic_upper
+                - 0.065 * qd.thoracic_upper * qd.thoracic_upper)
+        - thorax_upper_sin
+            * (qd.lumbar
+                * (0.01 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                    + 0.02 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (0.01 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                        + 0.02 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (0.01 * qd.thoracic_lower + 0.02 * qd.thoracic_upper)
+                + 0.065 * qdd.lumbar + 0.065 * qdd.pitch_pelvis
+                + 0.065 * qdd.thoracic_lower + 0.065 * qdd.thoracic_upper
+                + 0.01 * qd.thoracic_upper * qd.thoracic_upper)
+        + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower * qd.thoracic_lower
+            * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic_lower);
+    // d a_chest_z / d thoracic_lower
+    dy_dq[40] = thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
+        * (qd.pitch_pelvis * qd.pitch_pelvis
+            + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
+            + qd.thoracic_lower
+                * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic_lower))
+        + thorax_upper_x__d_thoracic_lower
+            * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic_lower)
+        + thorax_upper_cos
+            * (qd.lumbar
+                * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                    - 0.13 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (-0.065 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                        - 0.13 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (-0.065 * qd.thoracic_lower - 0.13 * qd.thoracic_upper)
+                + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
+                + 0.01 * qdd.thoracic_upper
+                - 0.065 * qd.thoracic_upper * qd.thoracic_upper)
+        - thorax_upper_sin
+            * (qd.lumbar
+                * (0.01 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                    + 0.02 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (0.01 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                        + 0.02 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (0.01 * qd.thoracic_lower + 0.02 * qd.thoracic_upper)
+                + 0.065 * qdd.lumbar + 0.065 * qdd.pitch_pelvis
+                + 0.065 * qdd.thoracic_lower + 0.065 * qdd.thoracic_upper
+                + 0.01 * qd.thoracic_upper * qd.thoracic_upper);
+    // d a_chest_z / d thoracic_upper
+    dy_dq[41] = thorax_upper_cos
+        * (qd.lumbar
+            * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                - 0.13 * qd.thoracic_upper)
+            + qd.pitch_pelvis
+                * (-0.065 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                    - 0.13 * qd.thoracic_upper)
+            + qd.thoracic_lower * (-0.065 * qd.thoracic_lower - 0.13 * qd.thoracic_upper)
+            + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
+            + 0.01 * qdd.thoracic_upper - 0.065 * qd.thoracic_upper * qd.thoracic_upper)
+        - thorax_upper_sin
+            * (qd.lumbar
+                * (0.01 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                    + 0.02 * qd.thoracic_upper)
+                + qd.pitch_pelvis
+                    * (0.01 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+                        + 0.02 * qd.thoracic_upper)
+                + qd.thoracic_lower
+                    * (0.01 * qd.thoracic_lower + 0.02 * qd.thoracic_upper)
+                + 0.065 * qdd.lumbar + 0.065 * qdd.pitch_pelvis
+                + 0.065 * qdd.thoracic_lower + 0.065 * qdd.thoracic_upper
+                + 0.01 * qd.thoracic_upper * qd.thoracic_upper);
     // d x_belt / d belt_payout
-    dy_dq[51] = 1.0;
+    dy_dq[69] = 1.0;
     // d F_retractor / d belt_payout
-    dy_dq[69] = belt_span0_tension__d_belt_payout;
+    dy_dq[87] = belt_span0_tension__d_belt_payout;
     // d F_retractor / d slip_dring
-    dy_dq[70] = belt_span0_tension__d_belt_span0_stretch;
+    dy_dq[88] = belt_span0_tension__d_belt_span0_stretch;
     // d F_shoulder / d x_pelvis
-    dy_dq[72] = belt_span1_tension__d_x_pelvis;
+    dy_dq[90] = belt_span1_tension__d_x_pelvis;
     // d F_shoulder / d z_pelvis
-    dy_dq[73] = belt_span1_tension__d_z_pelvis;
+    dy_dq[91] = belt_span1_tension__d_z_pelvis;
     // d F_shoulder / d pitch_pelvis
-    dy_dq[74] = belt_span1_tension__d_pitch_pelvis;
+    dy_dq[92] = belt_span1_tension__d_pitch_pelvis;
     // d F_shoulder / d lumbar
-    dy_dq[75] = belt_span1_tension__d_lumbar;
+    dy_dq[93] = belt_span1_tension__d_lumbar;
     // d F_shoulder / d thoracic_lower
-    dy_dq[76] = belt_span1_tension__d_thoracic_lower;
+    dy_dq[94] = belt_span1_tension__d_thoracic_lower;
     // d F_shoulder / d thoracic_upper
-    dy_dq[77] = belt_span1_tension__d_thoracic_upper;
+    dy_dq[95] = belt_span1_tension__d_thoracic_upper;
     // d F_shoulder / d chest_deflection
-    dy_dq[78] = belt_span1_tension__d_chest_deflection;
+    dy_dq[96] = belt_span1_tension__d_chest_deflection;
     // d F_shoulder / d slip_dring
-    dy_dq[88] = -belt_span1_tension__d_belt_span1_stretch;
+    dy_dq[106] = -belt_span1_tension__d_belt_span1_stretch;
     // d F_shoulder / d slip_buckle
-    dy_dq[89] = belt_span1_tension__d_belt_span1_stretch;
+    dy_dq[107] = belt_span1_tension__d_belt_span1_stretch;
     // d F_lap / d x_pelvis
-    dy_dq[90] = belt_span2_tension__d_x_pelvis;
+    dy_dq[108] = belt_span2_tension__d_x_pelvis;
     // d F_lap / d z_pelvis
-    dy_dq[91] = belt_span2_tension__d_z_pelvis;
+    dy_dq[109] = belt_span2_tension__d_z_pelvis;
     // d F_lap / d pitch_pelvis
-    dy_dq[92] = belt_span2_tension__d_pitch_pelvis;
+    dy_dq[110] = belt_span2_tension__d_pitch_pelvis;
     // d F_lap / d slip_buckle
-    dy_dq[107] = -belt_span2_tension__d_belt_span2_stretch;
+    dy_dq[125] = -belt_span2_tension__d_belt_span2_stretch;
     // d chest_x / d x_pelvis
-    dy_dq[108] = 1.0;
+    dy_dq[126] = 1.0;
     // d chest_x / d pitch_pelvis
-    dy_dq[110] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
+    dy_dq[128] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
         + thorax_upper_x__d_pitch_pelvis;
     // d chest_x / d lumbar
-    dy_dq[111] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
+    dy_dq[129] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
         + thorax_upper_x__d_lumbar;
     // d chest_x / d thoracic_lower
-    dy_dq[112] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
+    dy_dq[130] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
         + thorax_upper_x__d_thoracic_lower;
     // d chest_x / d thoracic_upper
-    dy_dq[113] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin;
+    dy_dq[131] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin;
     // d pelvis_z / d z_pelvis
-    dy_dq[127] = 1.0;
+    dy_dq[145] = 1.0;
     // d D_chest / d chest_deflection
-    dy_dq[150] = 1.0;
+    dy_dq[168] = 1.0;
     // d F_knee / d x_pelvis
-    dy_dq[162] = knee_bolster_force__d_x_pelvis;
+    dy_dq[180] = knee_bolster_force__d_x_pelvis;
     // d F_knee / d z_pelvis
-    dy_dq[163] = knee_bolster_force__d_z_pelvis;
+    dy_dq[181] = knee_bolster_force__d_z_pelvis;
     // d F_knee / d pitch_pelvis
-    dy_dq[164] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[182] = knee_bolster_force__d_pitch_pelvis;
     // d F_knee / d hip
-    dy_dq[174] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[192] = knee_bolster_force__d_pitch_pelvis;
     // d F_seat / d z_pelvis
-    dy_dq[181] = seat_pelvis_force__d_z_pelvis;
+    dy_dq[199] = seat_pelvis_force__d_z_pelvis;
     // d F_seat / d pitch_pelvis
-    dy_dq[182] = seat_pelvis_force__d_pitch_pelvis;
+    dy_dq[200] = seat_pelvis_force__d_pitch_pelvis;
     // d F_seat_thighs / d z_pelvis
-    dy_dq[199] = seat_thighs_force__d_z_pelvis;
+    dy_dq[217] = seat_thighs_force__d_z_pelvis;
     // d F_seat_thighs / d pitch_pelvis
-    dy_dq[200] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[218] = seat_thighs_force__d_pitch_pelvis;
     // d F_seat_thighs / d hip
-    dy_dq[210] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[228] = seat_thighs_force__d_pitch_pelvis;
     // d F_back / d x_pelvis
-    dy_dq[216] = back_upper_force__d_x_pelvis;
+    dy_dq[234] = back_upper_force__d_x_pelvis;
     // d F_back / d z_pelvis
-    dy_dq[217] = back_upper_force__d_z_pelvis;
+    dy_dq[235] = back_upper_force__d_z_pelvis;
     // d F_back / d pitch_pelvis
-    dy_dq[218] = back_upper_force__d_pitch_pelvis;
+    dy_dq[236] = back_upper_force__d_pitch_pelvis;
     // d F_back / d lumbar
-    dy_dq[219] = back_upper_force__d_lumbar;
+    dy_dq[237] = back_upper_force__d_lumbar;
     // d F_back / d thoracic_lower
-    dy_dq[220] = back_upper_force__d_thoracic_lower;
+    dy_dq[238] = back_upper_force__d_thoracic_lower;
     // d F_back / d thoracic_upper
-    dy_dq[221] = back_upper_force__d_thoracic_upper;
+    dy_dq[239] = back_upper_force__d_thoracic_upper;
     // d F_back_lower / d x_pelvis
-    dy_dq[234] = back_lower_force__d_x_pelvis;
+    dy_dq[252] = back_lower_force__d_x_pelvis;
     // d F_back_lower / d z_pelvis
-    dy_dq[235] = back_lower_force__d_z_pelvis;
+    dy_dq[253] = back_lower_force__d_z_pelvis;
     // d F_back_lower / d pitch_pelvis
-    dy_dq[236] = back_lower_force__d_pitch_pelvis;
+    dy_dq[254] = back_lower_force__d_pitch_pelvis;
     // d F_back_lower / d lumbar
-    dy_dq[237] = back_lower_force__d_lumbar;
+    dy_dq[255] = back_lower_force__d_lumbar;
     // d F_back_lower / d thoracic_lower
-    dy_dq[238] = back_lower_force__d_thoracic_lower;
+    dy_dq[256] = back_lower_force__d_thoracic_lower;
     // d F_heel / d z_pelvis
-    dy_dq[253] = floor_heel_force__d_z_pelvis;
+    dy_dq[271] = floor_heel_force__d_z_pelvis;
     // d F_heel / d pitch_pelvis
-    dy_dq[254] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[272] = floor_heel_force__d_pitch_pelvis;
     // d F_heel / d hip
-    dy_dq[264] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[282] = floor_heel_force__d_pitch_pelvis;
     // d F_heel / d knee
-    dy_dq[265] = floor_heel_force__d_knee;
+    dy_dq[283] = floor_heel_force__d_knee;
     // d F_heel / d ankle
-    dy_dq[266] = floor_heel_force__d_ankle;
+    dy_dq[284] = floor_heel_force__d_ankle;
     // d F_toe / d x_pelvis
-    dy_dq[270] = toeboard_force__d_x_pelvis;
+    dy_dq[288] = toeboard_force__d_x_pelvis;
     // d F_toe / d z_pelvis
-    dy_dq[271] = toeboard_force__d_z_pelvis;
+    dy_dq[289] = toeboard_force__d_z_pelvis;
     // d F_toe / d pitch_pelvis
-    dy_dq[272] = toeboard_force__d_pitch_pelvis;
+    dy_dq[290] = toeboard_force__d_pitch_pelvis;
     // d F_toe / d hip
-    dy_dq[282] = toeboard_force__d_pitch_pelvis;
+    dy_dq[300] = toeboard_force__d_pitch_pelvis;
     // d F_toe / d knee
-    dy_dq[283] = toeboard_force__d_knee;
+    dy_dq[301] = toeboard_force__d_knee;
     // d F_toe / d ankle
-    dy_dq[284] = toeboard_force__d_ankle;
+    dy_dq[302] = toeboard_force__d_ankle;
     // d P_friction / d x_pelvis
-    dy_dq[288] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis
+    dy_dq[306] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis
         + qd.slip_dring * belt_dring_friction__d_x_pelvis;
     // d P_friction / d z_pelvis
-    dy_dq[289] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis
+    dy_dq[307] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis
         + qd.slip_dring * belt_dring_friction__d_z_pelvis;
     // d P_friction / d pitch_pelvis
-    dy_dq[290] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis
+    dy_dq[308] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis
         + qd.slip_dring * belt_dring_friction__d_pitch_pelvis;
     // d P_friction / d lumbar
-    dy_dq[291] = qd.slip_buckle * belt_buckle_friction__d_lumbar
+    dy_dq[309] = qd.slip_buckle * belt_buckle_friction__d_lumbar
         + qd.slip_dring * belt_dring_friction__d_lumbar;
     // d P_friction / d thoracic_lower
-    dy_dq[292] = qd.slip_buckle * belt_buckle_friction__d_thoracic_lower
+    dy_dq[310] = qd.slip_buckle * belt_buckle_friction__d_thoracic_lower
         + qd.slip_dring * belt_dring_friction__d_thoracic_lower;
     // d P_friction / d thoracic_upper
-    dy_dq[293] = qd.slip_buckle * belt_buckle_friction__d_thoracic_upper
+    dy_dq[311] = qd.slip_buckle * belt_buckle_friction__d_thoracic_upper
         + qd.slip_dring * belt_dring_friction__d_thoracic_upper;
     // d P_friction / d chest_deflection
-    dy_dq[294] = qd.slip_buckle * belt_buckle_friction__d_chest_deflection;
+    dy_dq[312] = qd.slip_buckle * belt_buckle_friction__d_chest_deflection;
     // d P_friction / d belt_payout
-    dy_dq[303] = qd.slip_dring * belt_dring_friction__d_belt_payout;
+    dy_dq[321] = qd.slip_dring * belt_dring_friction__d_belt_payout;
     // d P_friction / d slip_dring
-    dy_dq[304] = qd.slip_buckle * belt_buckle_friction__d_slip_dring
+    dy_dq[322] = qd.slip_buckle * belt_buckle_friction__d_slip_dring
         + qd.slip_dring * belt_dring_friction__d_slip_dring;
     // d P_friction / d slip_buckle
-    dy_dq[305] = -qd.slip_buckle * belt_buckle_friction__d_slip_dring;
+    dy_dq[323] = -qd.slip_buckle * belt_buckle_friction__d_slip_dring;
     // d a_chest / d pitch_pelvis_dot
     dy_dqd[2] = (a_chest_x * a_chest_x__d_pitch_pelvis_dot
         + a_chest_z * a_chest_z__d_pitch_pelvis_dot)
@@ -24042,120 +24202,154 @@ pub fn output_jacobians(
         + thorax_upper_sin
             * (-0.02 * qd.lumbar - 0.02 * qd.pitch_pelvis - 0.02 * qd.thoracic_lower
                 - 0.02 * qd.thoracic_upper);
+    // d a_chest_z / d pitch_pelvis_dot
+    dy_dqd[38] = thorax_upper_cos
+        * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+            + 0.02 * qd.thoracic_upper)
+        + thorax_upper_sin
+            * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                - 0.13 * qd.thoracic_upper) + 2.0 * qd.lumbar * thorax_upper_x__d_lumbar
+        + 2.0 * qd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis
+        + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower;
+    // d a_chest_z / d lumbar_dot
+    dy_dqd[39] = thorax_upper_cos
+        * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+            + 0.02 * qd.thoracic_upper)
+        + thorax_upper_sin
+            * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                - 0.13 * qd.thoracic_upper)
+        + thorax_upper_x__d_lumbar * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
+        + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower;
+    // d a_chest_z / d thoracic_lower_dot
+    dy_dqd[40] = thorax_upper_cos
+        * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+            + 0.02 * qd.thoracic_upper)
+        + thorax_upper_sin
+            * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                - 0.13 * qd.thoracic_upper)
+        + thorax_upper_x__d_thoracic_lower
+            * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower);
+    // d a_chest_z / d thoracic_upper_dot
+    dy_dqd[41] = thorax_upper_cos
+        * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
+            + 0.02 * qd.thoracic_upper)
+        + thorax_upper_sin
+            * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
+                - 0.13 * qd.thoracic_upper);
     // d F_retractor / d belt_payout_dot
-    dy_dqd[69] = belt_span0_tension__d_belt_payout_dot;
+    dy_dqd[87] = belt_span0_tension__d_belt_payout_dot;
     // d F_retractor / d slip_dring_dot
-    dy_dqd[70] = belt_span0_tension__d_belt_span0_stretch_rate;
+    dy_dqd[88] = belt_span0_tension__d_belt_span0_stretch_rate;
     // d F_shoulder / d x_pelvis_dot
-    dy_dqd[72] = belt_span1_tension__d_x_pelvis_dot;
+    dy_dqd[90] = belt_span1_tension__d_x_pelvis_dot;
     // d F_shoulder / d z_pelvis_dot
-    dy_dqd[73] = belt_span1_tension__d_z_pelvis_dot;
+    dy_dqd[91] = belt_span1_tension__d_z_pelvis_dot;
     // d F_shoulder / d pitch_pelvis_dot
-    dy_dqd[74] = belt_span1_tension__d_pitch_pelvis_dot;
+    dy_dqd[92] = belt_span1_tension__d_pitch_pelvis_dot;
     // d F_shoulder / d lumbar_dot
-    dy_dqd[75] = belt_span1_tension__d_lumbar_dot;
+    dy_dqd[93] = belt_span1_tension__d_lumbar_dot;
     // d F_shoulder / d thoracic_lower_dot
-    dy_dqd[76] = belt_span1_tension__d_thoracic_lower_dot;
+    dy_dqd[94] = belt_span1_tension__d_thoracic_lower_dot;
     // d F_shoulder / d thoracic_upper_dot
-    dy_dqd[77] = belt_span1_tension__d_thoracic_upper_dot;
+    dy_dqd[95] = belt_span1_tension__d_thoracic_upper_dot;
     // d F_shoulder / d chest_deflection_dot
-    dy_dqd[78] = belt_span1_tension__d_chest_deflection_dot;
+    dy_dqd[96] = belt_span1_tension__d_chest_deflection_dot;
     // d F_shoulder / d slip_dring_dot
-    dy_dqd[88] = -belt_span1_tension__d_belt_span1_stretch_rate;
+    dy_dqd[106] = -belt_span1_tension__d_belt_span1_stretch_rate;
     // d F_shoulder / d slip_buckle_dot
-    dy_dqd[89] = belt_span1_tension__d_belt_span1_stretch_rate;
+    dy_dqd[107] = belt_span1_tension__d_belt_span1_stretch_rate;
     // d F_lap / d x_pelvis_dot
-    dy_dqd[90] = belt_span2_tension__d_x_pelvis_dot;
+    dy_dqd[108] = belt_span2_tension__d_x_pelvis_dot;
     // d F_lap / d z_pelvis_dot
-    dy_dqd[91] = belt_span2_tension__d_z_pelvis_dot;
+    dy_dqd[109] = belt_span2_tension__d_z_pelvis_dot;
     // d F_lap / d pitch_pelvis_dot
-    dy_dqd[92] = belt_span2_tension__d_pitch_pelvis_dot;
+    dy_dqd[110] = belt_span2_tension__d_pitch_pelvis_dot;
     // d F_lap / d slip_buckle_dot
-    dy_dqd[107] = -belt_span2_tension__d_belt_span2_stretch_rate;
+    dy_dqd[125] = -belt_span2_tension__d_belt_span2_stretch_rate;
     // d F_knee / d x_pelvis_dot
-    dy_dqd[162] = knee_bolster_force__d_x_pelvis_dot;
+    dy_dqd[180] = knee_bolster_force__d_x_pelvis_dot;
     // d F_knee / d z_pelvis_dot
-    dy_dqd[163] = knee_bolster_force__d_z_pelvis_dot;
+    dy_dqd[181] = knee_bolster_force__d_z_pelvis_dot;
     // d F_knee / d pitch_pelvis_dot
-    dy_dqd[164] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[182] = knee_bolster_force__d_pitch_pelvis_dot;
     // d F_knee / d hip_dot
-    dy_dqd[174] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[192] = knee_bolster_force__d_pitch_pelvis_dot;
     // d F_seat / d z_pelvis_dot
-    dy_dqd[181] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    dy_dqd[199] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
     // d F_seat / d pitch_pelvis_dot
-    dy_dqd[182] = seat_pelvis_force__d_pitch_pelvis_dot;
+    dy_dqd[200] = seat_pelvis_force__d_pitch_pelvis_dot;
     // d F_seat_thighs / d z_pelvis_dot
-    dy_dqd[199] = -seat_thighs_force__d_seat_thighs_penetration_rate;
+    dy_dqd[217] = -seat_thighs_force__d_seat_thighs_penetration_rate;
     // d F_seat_thighs / d pitch_pelvis_dot
-    dy_dqd[200] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[218] = seat_thighs_force__d_pitch_pelvis_dot;
     // d F_seat_thighs / d hip_dot
-    dy_dqd[210] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[228] = seat_thighs_force__d_pitch_pelvis_dot;
     // d F_back / d x_pelvis_dot
-    dy_dqd[216] = back_upper_force__d_x_pelvis_dot;
+    dy_dqd[234] = back_upper_force__d_x_pelvis_dot;
     // d F_back / d z_pelvis_dot
-    dy_dqd[217] = back_upper_force__d_z_pelvis_dot;
+    dy_dqd[235] = back_upper_force__d_z_pelvis_dot;
     // d F_back / d pitch_pelvis_dot
-    dy_dqd[218] = back_upper_force__d_pitch_pelvis_dot;
+    dy_dqd[236] = back_upper_force__d_pitch_pelvis_dot;
     // d F_back / d lumbar_dot
-    dy_dqd[219] = back_upper_force__d_lumbar_dot;
+    dy_dqd[237] = back_upper_force__d_lumbar_dot;
     // d F_back / d thoracic_lower_dot
-    dy_dqd[220] = back_upper_force__d_thoracic_lower_dot;
+    dy_dqd[238] = back_upper_force__d_thoracic_lower_dot;
     // d F_back / d thoracic_upper_dot
-    dy_dqd[221] = back_upper_force__d_thoracic_upper_dot;
+    dy_dqd[239] = back_upper_force__d_thoracic_upper_dot;
     // d F_back_lower / d x_pelvis_dot
-    dy_dqd[234] = back_lower_force__d_x_pelvis_dot;
+    dy_dqd[252] = back_lower_force__d_x_pelvis_dot;
     // d F_back_lower / d z_pelvis_dot
-    dy_dqd[235] = back_lower_force__d_z_pelvis_dot;
+    dy_dqd[253] = back_lower_force__d_z_pelvis_dot;
     // d F_back_lower / d pitch_pelvis_dot
-    dy_dqd[236] = back_lower_force__d_pitch_pelvis_dot;
+    dy_dqd[254] = back_lower_force__d_pitch_pelvis_dot;
     // d F_back_lower / d lumbar_dot
-    dy_dqd[237] = back_lower_force__d_lumbar_dot;
+    dy_dqd[255] = back_lower_force__d_lumbar_dot;
     // d F_back_lower / d thoracic_lower_dot
-    dy_dqd[238] = back_lower_force__d_thoracic_lower_dot;
+    dy_dqd[256] = back_lower_force__d_thoracic_lower_dot;
     // d F_heel / d z_pelvis_dot
-    dy_dqd[253] = -floor_heel_force__d_floor_heel_penetration_rate;
+    dy_dqd[271] = -floor_heel_force__d_floor_heel_penetration_rate;
     // d F_heel / d pitch_pelvis_dot
-    dy_dqd[254] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[272] = floor_heel_force__d_pitch_pelvis_dot;
     // d F_heel / d hip_dot
-    dy_dqd[264] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[282] = floor_heel_force__d_pitch_pelvis_dot;
     // d F_heel / d knee_dot
-    dy_dqd[265] = floor_heel_force__d_knee_dot;
+    dy_dqd[283] = floor_heel_force__d_knee_dot;
     // d F_heel / d ankle_dot
-    dy_dqd[266] = floor_heel_force__d_ankle_dot;
+    dy_dqd[284] = floor_heel_force__d_ankle_dot;
     // d F_toe / d x_pelvis_dot
-    dy_dqd[270] = toeboard_force__d_x_pelvis_dot;
+    dy_dqd[288] = toeboard_force__d_x_pelvis_dot;
     // d F_toe / d z_pelvis_dot
-    dy_dqd[271] = toeboard_force__d_z_pelvis_dot;
+    dy_dqd[289] = toeboard_force__d_z_pelvis_dot;
     // d F_toe / d pitch_pelvis_dot
-    dy_dqd[272] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[290] = toeboard_force__d_pitch_pelvis_dot;
     // d F_toe / d hip_dot
-    dy_dqd[282] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[300] = toeboard_force__d_pitch_pelvis_dot;
     // d F_toe / d knee_dot
-    dy_dqd[283] = toeboard_force__d_knee_dot;
+    dy_dqd[301] = toeboard_force__d_knee_dot;
     // d F_toe / d ankle_dot
-    dy_dqd[284] = toeboard_force__d_ankle_dot;
+    dy_dqd[302] = toeboard_force__d_ankle_dot;
     // d P_friction / d x_pelvis_dot
-    dy_dqd[288] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis_dot;
+    dy_dqd[306] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis_dot;
     // d P_friction / d z_pelvis_dot
-    dy_dqd[289] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis_dot;
+    dy_dqd[307] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis_dot;
     // d P_friction / d pitch_pelvis_dot
-    dy_dqd[290] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis_dot;
+    dy_dqd[308] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis_dot;
     // d P_friction / d lumbar_dot
-    dy_dqd[291] = qd.slip_buckle * belt_buckle_friction__d_lumbar_dot;
+    dy_dqd[309] = qd.slip_buckle * belt_buckle_friction__d_lumbar_dot;
     // d P_friction / d thoracic_lower_dot
-    dy_dqd[292] = qd.slip_buckle * belt_buckle_friction__d_thoracic_lower_dot;
+    dy_dqd[310] = qd.slip_buckle * belt_buckle_friction__d_thoracic_lower_dot;
     // d P_friction / d thoracic_upper_dot
-    dy_dqd[293] = qd.slip_buckle * belt_buckle_friction__d_thoracic_upper_dot;
+    dy_dqd[311] = qd.slip_buckle * belt_buckle_friction__d_thoracic_upper_dot;
     // d P_friction / d chest_deflection_dot
-    dy_dqd[294] = qd.slip_buckle * belt_buckle_friction__d_chest_deflection_dot;
+    dy_dqd[312] = qd.slip_buckle * belt_buckle_friction__d_chest_deflection_dot;
     // d P_friction / d belt_payout_dot
-    dy_dqd[303] = qd.slip_dring * belt_dring_friction__d_belt_payout_dot;
+    dy_dqd[321] = qd.slip_dring * belt_dring_friction__d_belt_payout_dot;
     // d P_friction / d slip_dring_dot
-    dy_dqd[304] = belt_dring_friction
+    dy_dqd[322] = belt_dring_friction
         + qd.slip_buckle * belt_buckle_friction__d_slip_dring_dot
         + qd.slip_dring * belt_dring_friction__d_slip_dring_dot;
     // d P_friction / d slip_buckle_dot
-    dy_dqd[305] = belt_buckle_friction
+    dy_dqd[323] = belt_buckle_friction
         + qd.slip_buckle * belt_buckle_friction__d_slip_buckle_dot;
     // d a_chest / d x_pelvis_ddot
     dy_dqdd[0] = a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
@@ -24190,6 +24384,19 @@ pub fn output_jacobians(
         + thorax_upper_x__d_thoracic_lower;
     // d a_chest_x / d thoracic_upper_ddot
     dy_dqdd[23] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin;
+    // d a_chest_z / d z_pelvis_ddot
+    dy_dqdd[37] = 1.0;
+    // d a_chest_z / d pitch_pelvis_ddot
+    dy_dqdd[38] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
+        + thorax_upper_z__d_pitch_pelvis;
+    // d a_chest_z / d lumbar_ddot
+    dy_dqdd[39] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
+        + thorax_upper_z__d_lumbar;
+    // d a_chest_z / d thoracic_lower_ddot
+    dy_dqdd[40] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
+        + thorax_upper_z__d_thoracic_lower;
+    // d a_chest_z / d thoracic_upper_ddot
+    dy_dqdd[41] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin;
     // d a_chest / d w
     dy_du[1] = -(a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z));
     // d a_chest_x / d w

@@ -81,7 +81,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "tie_rest_length",
             unit: "m",
-            default: 1.0,
+            default: 1.0000000000000018,
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             uncertain: false,
@@ -123,6 +123,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belt_payout: None,
         belt_displacement: None,
         chest_acceleration: None,
+        chest_vertical_acceleration: None,
         chest_resultant: None,
         chest_position: None,
         pelvis_height: None,
@@ -132,7 +133,14 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].
-pub const DEFAULT_PARAMETERS: [f64; NP] = [1.0, 1.0, 100.0, 2.0, 0.001, 1.0];
+pub const DEFAULT_PARAMETERS: [f64; NP] = [
+    1.0,
+    1.0,
+    100.0,
+    2.0,
+    0.001,
+    1.0000000000000018,
+];
 
 /// Driven cart on a stiff spring with a second cart on a negligible tie.
 #[derive(Debug, Clone, Copy, Default)]

@@ -15,6 +15,7 @@ pub enum Role {
     BeltPayout,
     BeltDisplacement,
     ChestAcceleration,
+    ChestVerticalAcceleration,
     ChestResultant,
     ChestPosition,
     PelvisHeight,
@@ -24,12 +25,13 @@ pub enum Role {
 
 impl Role {
     /// Every role, in the order of the spec README's table.
-    pub const ALL: [Role; 10] = [
+    pub const ALL: [Role; 11] = [
         Role::BeltForce,
         Role::CrashPulse,
         Role::BeltPayout,
         Role::BeltDisplacement,
         Role::ChestAcceleration,
+        Role::ChestVerticalAcceleration,
         Role::ChestResultant,
         Role::ChestPosition,
         Role::PelvisHeight,
@@ -45,6 +47,7 @@ impl Role {
             Role::BeltPayout => "belt_payout",
             Role::BeltDisplacement => "belt_displacement",
             Role::ChestAcceleration => "chest_acceleration",
+            Role::ChestVerticalAcceleration => "chest_vertical_acceleration",
             Role::ChestResultant => "chest_resultant",
             Role::ChestPosition => "chest_position",
             Role::PelvisHeight => "pelvis_height",
@@ -61,6 +64,7 @@ impl Role {
             Role::BeltPayout => "the coordinate of the webbing paid out of the retractor",
             Role::BeltDisplacement => "the output of the belt displacement the retractor measures",
             Role::ChestAcceleration => "the output of the chest's forward acceleration",
+            Role::ChestVerticalAcceleration => "the output of the chest's vertical acceleration",
             Role::ChestResultant => "the output of the chest's resultant acceleration",
             Role::ChestPosition => "the output of the chest's forward position",
             Role::PelvisHeight => "the output of the pelvis's height",
@@ -132,6 +136,7 @@ pub fn index(info: &ModelInfo, role: Role, analysis: &'static str) -> Result<usi
         Role::BeltPayout => r.belt_payout,
         Role::BeltDisplacement => r.belt_displacement,
         Role::ChestAcceleration => r.chest_acceleration,
+        Role::ChestVerticalAcceleration => r.chest_vertical_acceleration,
         Role::ChestResultant => r.chest_resultant,
         Role::ChestPosition => r.chest_position,
         Role::PelvisHeight => r.pelvis_height,

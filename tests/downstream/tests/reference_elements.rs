@@ -1011,3 +1011,22 @@ fn pulley_friction_opposes_the_slip() {
     }
     println!("reference belt: friction opposes the slip at {states} (state, beta, pulley) cases");
 }
+
+// ---------------------------------------------------------------------------------------------
+// The initial state
+
+/// The belt spans' rest lengths are measured so that the initial state is exactly slack: every
+/// span carries exactly zero tension there, so its Jacobians are the slack branch's.
+#[test]
+fn the_initial_state_is_exactly_slack() {
+    let p = defaults();
+    let y = generated_outputs(&p, &q0(), &vec![0.0; INFO.nq()]);
+    for name in ["F_retractor", "F_shoulder", "F_lap"] {
+        assert_eq!(y[oidx(name)], 0.0, "{name}");
+    }
+    // And a stretch of 1e-12 of a rest length makes the first span taut.
+    let mut p = p;
+    p[pidx("belt_span0_rest_length")] *= 1.0 - 1e-12;
+    let y = generated_outputs(&p, &q0(), &vec![0.0; INFO.nq()]);
+    assert!(y[oidx("F_retractor")] > 0.0);
+}

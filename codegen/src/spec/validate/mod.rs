@@ -113,7 +113,11 @@ impl<'a> Resolved<'a> {
     }
 
     /// The generated parameter `<element><part>_rest_length`, defaulting to the element's (or its
-    /// part's) `length` (m) measured in the initial state.
+    /// part's) `length` (m) measured in the initial state, lengthened by
+    /// [`SLACK_ULPS`] units in the last place: the generated code evaluates the length in
+    /// another order and may find it an ulp or two longer, which would leave the initial state
+    /// on the taut side of the element's law (a tension of 1e-11 N and the taut branch's
+    /// Jacobians there). So the initial state is exactly slack.
     fn measured_length(
         &mut self,
         element: &raw::Name,
@@ -128,7 +132,7 @@ impl<'a> Resolved<'a> {
         self.spec.parameters.push(Parameter {
             name,
             unit: "m".to_string(),
-            default: length,
+            default: length * (1.0 + SLACK_ULPS * f64::EPSILON),
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             uncertain: false,
@@ -137,6 +141,10 @@ impl<'a> Resolved<'a> {
         Ok(Expr::Parameter(self.spec.parameters.len() - 1))
     }
 }
+
+/// How many units in the last place a measured rest length exceeds the measured length (see
+/// [`Resolved::measured_length`]).
+const SLACK_ULPS: f64 = 8.0;
 
 /// Tracks names so that every body, joint, coordinate, parameter, input, element and output is unique.
 struct Names {

@@ -31,6 +31,11 @@ impl Resolved<'_> {
                 .transpose()?,
             belt_displacement: single(&raw.belt_displacement, "belt_displacement", "m")?,
             chest_acceleration: single(&raw.chest_acceleration, "chest_acceleration", "m/s^2")?,
+            chest_vertical_acceleration: single(
+                &raw.chest_vertical_acceleration,
+                "chest_vertical_acceleration",
+                "m/s^2",
+            )?,
             chest_resultant: single(&raw.chest_resultant, "chest_resultant", "m/s^2")?,
             chest_position: single(&raw.chest_position, "chest_position", "m")?,
             pelvis_height: single(&raw.pelvis_height, "pelvis_height", "m")?,

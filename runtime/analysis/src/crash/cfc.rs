@@ -5,7 +5,7 @@
 //! time T (s):
 //!
 //! ```text
-//! wd = 2 pi CFC 2.0775            (rad/s; ISO 6487 writes 25/12 for 2.0775)
+//! wd = 2 pi CFC c                 (rad/s; c = 2.0775 in SAE J211, 25/12 in ISO 6487)
 //! wa = tan(wd T / 2)
 //! a0 = wa^2 / (1 + sqrt2 wa + wa^2),  a1 = 2 a0,  a2 = a0
 //! b1 = -2 (wa^2 - 1) / (1 + sqrt2 wa + wa^2)
@@ -14,9 +14,10 @@
 //! ```
 //!
 //! The section is the bilinear transform of a 2-pole Butterworth with its corner prewarped to
-//! 2.0775 CFC Hz, so the two passes together have the gain
-//! 1 / (1 + (tan(pi f T) / tan(pi 2.0775 CFC T))^4) at f Hz (-3 dB near 1.667 CFC) and no phase
-//! shift. Each pass starts in the steady state of its first input sample (the past inputs and
+//! c CFC Hz, so the two passes together have the gain
+//! 1 / (1 + (tan(pi f T) / tan(pi c CFC T))^4) at f Hz (-3 dB near 1.667 CFC) and no phase
+//! shift. The two standards' constants differ by 0.28 % ([`FilterConstant`]); SAE J211's is
+//! the default. Each pass starts in the steady state of its first input sample (the past inputs and
 //! outputs equal to it; the section's DC gain is 1), so a signal that begins and ends flat, as a
 //! crash pulse at rest does, has no start-up transient. Padding (e.g. ISO 6487's mirroring) is
 //! left to the caller.
@@ -26,9 +27,33 @@ use std::f64::consts::{PI, SQRT_2};
 use super::error::{require, CrashError, Result};
 use super::series::{check_series, check_values, uniform_step};
 
-/// The factor between the CFC and the design (prewarping) frequency of the 2-pole section (SAE
-/// J211; ISO 6487 uses 25/12).
-pub const DESIGN_FACTOR: f64 = 2.0775;
+/// The factor between the CFC and the design (prewarping) frequency of the 2-pole section.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub enum FilterConstant {
+    /// SAE J211-1: 2.0775.
+    #[default]
+    SaeJ211,
+    /// ISO 6487: 25/12 (2.08333...).
+    Iso6487,
+}
+
+impl FilterConstant {
+    /// The factor c: the design frequency is c x CFC.
+    pub fn factor(self) -> f64 {
+        match self {
+            Self::SaeJ211 => 2.0775,
+            Self::Iso6487 => 25.0 / 12.0,
+        }
+    }
+
+    /// Its name in messages and summaries.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::SaeJ211 => "SAE J211 (2.0775)",
+            Self::Iso6487 => "ISO 6487 (25/12)",
+        }
+    }
+}
 
 /// The fewest samples a filter accepts: the 2-pole recursion reaches two samples back.
 pub const MIN_FILTER_SAMPLES: usize = 3;
@@ -73,15 +98,15 @@ impl ChannelFrequencyClass {
         }
     }
 
-    /// The design frequency 2.0775 x CFC (Hz) to which the 2-pole section is prewarped.
-    pub fn design_frequency(self) -> f64 {
-        DESIGN_FACTOR * f64::from(self.number())
+    /// The design frequency c x CFC (Hz) to which the 2-pole section is prewarped.
+    pub fn design_frequency(self, constant: FilterConstant) -> f64 {
+        constant.factor() * f64::from(self.number())
     }
 
     /// The lowest sample rate (Hz, exclusive) the filter can be built for: twice the design
     /// frequency, where wa = tan(wd T / 2) would be infinite.
-    pub fn min_sample_rate(self) -> f64 {
-        2.0 * self.design_frequency()
+    pub fn min_sample_rate(self, constant: FilterConstant) -> f64 {
+        2.0 * self.design_frequency(constant)
     }
 }
 
@@ -104,9 +129,20 @@ pub struct CfcFilter {
 }
 
 impl CfcFilter {
-    /// The filter of `class` for samples `dt` seconds apart (finite, > 0); fails when the
-    /// sample rate 1/dt does not exceed [`ChannelFrequencyClass::min_sample_rate`].
+    /// The filter of `class` for samples `dt` seconds apart with SAE J211's constant; see
+    /// [`with_constant`](Self::with_constant).
     pub fn new(class: ChannelFrequencyClass, dt: f64) -> Result<Self> {
+        Self::with_constant(class, dt, FilterConstant::SaeJ211)
+    }
+
+    /// The filter of `class` for samples `dt` seconds apart (finite, > 0) with the design
+    /// constant `constant`; fails when the sample rate 1/dt does not exceed
+    /// [`ChannelFrequencyClass::min_sample_rate`].
+    pub fn with_constant(
+        class: ChannelFrequencyClass,
+        dt: f64,
+        constant: FilterConstant,
+    ) -> Result<Self> {
         require(
             "sample time",
             dt,
@@ -114,14 +150,15 @@ impl CfcFilter {
             "must be finite and > 0 s",
         )?;
         let sample_rate = 1.0 / dt;
-        if sample_rate <= class.min_sample_rate() {
+        let minimum = class.min_sample_rate(constant);
+        if sample_rate <= minimum {
             return Err(CrashError::SampleRateTooLow {
                 cfc: class.number(),
                 sample_rate,
-                minimum: class.min_sample_rate(),
+                minimum,
             });
         }
-        let wd = 2.0 * PI * class.design_frequency();
+        let wd = 2.0 * PI * class.design_frequency(constant);
         let wa = (wd * dt / 2.0).tan();
         let den = 1.0 + SQRT_2 * wa + wa * wa;
         let a0 = wa * wa / den;
@@ -177,12 +214,23 @@ impl CfcFilter {
     }
 }
 
-/// Filters `values` sampled at `times` (s) with the CFC `class`: checks that the times are
-/// finite, strictly increasing and uniform (every step within
+/// Filters `values` sampled at `times` (s) with the CFC `class` and SAE J211's constant; see
+/// [`cfc_filter_with`].
+pub fn cfc_filter(class: ChannelFrequencyClass, times: &[f64], values: &[f64]) -> Result<Vec<f64>> {
+    cfc_filter_with(class, FilterConstant::SaeJ211, times, values)
+}
+
+/// Filters `values` sampled at `times` (s) with the CFC `class` and `constant`: checks that
+/// the times are finite, strictly increasing and uniform (every step within
 /// [`UNIFORM_STEP_TOLERANCE`](super::UNIFORM_STEP_TOLERANCE) of the median step; the mean step
 /// becomes the sample time), then applies [`CfcFilter`].
-pub fn cfc_filter(class: ChannelFrequencyClass, times: &[f64], values: &[f64]) -> Result<Vec<f64>> {
+pub fn cfc_filter_with(
+    class: ChannelFrequencyClass,
+    constant: FilterConstant,
+    times: &[f64],
+    values: &[f64],
+) -> Result<Vec<f64>> {
     check_series("CFC filter input", times, values, MIN_FILTER_SAMPLES)?;
     let dt = uniform_step("CFC filter input", times)?;
-    CfcFilter::new(class, dt)?.apply(values)
+    CfcFilter::with_constant(class, dt, constant)?.apply(values)
 }

@@ -25,8 +25,8 @@ mod series;
 
 pub use actuator::{ActuatorLimits, ActuatorUsage, STOP_DAMPING, STOP_STIFFNESS};
 pub use cfc::{
-    cfc_filter, CfcFilter, ChannelFrequencyClass, SectionCoefficients, DESIGN_FACTOR,
-    MIN_FILTER_SAMPLES,
+    cfc_filter, cfc_filter_with, CfcFilter, ChannelFrequencyClass, FilterConstant,
+    SectionCoefficients, MIN_FILTER_SAMPLES,
 };
 pub use closed_loop::{
     Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, Powers, StateLayout,

@@ -67,7 +67,7 @@ use occupant_runtime::{
 };
 
 use super::actuator::ActuatorUsage;
-use super::cfc::{cfc_filter, ChannelFrequencyClass};
+use super::cfc::{cfc_filter_with, ChannelFrequencyClass, FilterConstant};
 use super::closed_loop::{
     Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
 };
@@ -153,6 +153,8 @@ pub struct CrashSettings {
     pub settle_integrator: Method,
     /// How the reference deceleration a_ref is built (available travel, grid).
     pub reference: ReferenceSettings,
+    /// The CFC filters' design constant for the criteria and the exported filtered signals.
+    pub filter_constant: FilterConstant,
 }
 
 impl Default for CrashSettings {
@@ -170,6 +172,7 @@ impl Default for CrashSettings {
             integrator: default_integrator(),
             settle_integrator: default_settle_integrator(),
             reference: ReferenceSettings::default(),
+            filter_constant: FilterConstant::default(),
         }
     }
 }
@@ -249,10 +252,15 @@ pub struct CrashResult {
     signals: Vec<[f64; 5]>,
     /// Per sample: [T, V] (J).
     energy: Vec<[f64; 2]>,
-    chest_resultant: usize,
+    /// The outputs of roles `chest_acceleration` and `chest_vertical_acceleration`: the axes
+    /// the criteria filter.
+    chest_axes: [usize; 2],
     chest_position: usize,
     pelvis_height: usize,
     seat_forces: &'static [usize],
+    filter_constant: FilterConstant,
+    /// The input of role `belt_force`.
+    belt_input: usize,
     /// The coordinate of role `belt_payout` and its value at the lock or the start of the crash
     /// (m).
     payout: usize,
@@ -274,8 +282,33 @@ pub fn run_crash(
 ) -> ClosedLoopResult<CrashResult> {
     validate(settings)?;
     restraint.validate()?;
+    CrashRoles::resolve(system.info())?;
     let settling = settle(system, settings)?;
     crash_from(system, pulse, restraint, settings, settling, None)
+}
+
+/// The outputs the crash's criteria and checks read, from the model's roles.
+struct CrashRoles {
+    chest_axes: [usize; 2],
+    chest_position: usize,
+    pelvis_height: usize,
+    seat_forces: &'static [usize],
+}
+
+impl CrashRoles {
+    fn resolve(info: &'static ModelInfo) -> ClosedLoopResult<Self> {
+        const ANALYSIS: &str = "the crash";
+        let role = |role| roles::index(info, role, ANALYSIS);
+        Ok(Self {
+            chest_axes: [
+                role(Role::ChestAcceleration)?,
+                role(Role::ChestVerticalAcceleration)?,
+            ],
+            chest_position: role(Role::ChestPosition)?,
+            pelvis_height: role(Role::PelvisHeight)?,
+            seat_forces: roles::seat_forces(info, ANALYSIS)?,
+        })
+    }
 }
 
 /// The crash phase of [`run_crash`] from `settling`, the controller continuous or, with
@@ -291,19 +324,18 @@ pub(super) fn crash_from(
     validate(settings)?;
     restraint.validate()?;
     let info = system.info();
-    const ANALYSIS: &str = "the crash";
-    let role = |role| roles::index(info, role, ANALYSIS);
-    let (chest_resultant, chest_position, pelvis_height) = (
-        role(Role::ChestResultant)?,
-        role(Role::ChestPosition)?,
-        role(Role::PelvisHeight)?,
-    );
-    let seat_forces = roles::seat_forces(info, ANALYSIS)?;
+    let CrashRoles {
+        chest_axes,
+        chest_position,
+        pelvis_height,
+        seat_forces,
+    } = CrashRoles::resolve(info)?;
     let reference = ReferenceDeceleration::optimal(pulse, &settings.reference)?;
     let layout = StateLayout { nq: info.nq() };
 
     // The crash.
-    let payout = Channels::resolve(info, ANALYSIS)?.payout;
+    let channels = Channels::resolve(info, "the crash")?;
+    let payout = channels.payout;
     let lock = match *restraint {
         Restraint::Locked { stiffness, .. } if stiffness > 0.0 => {
             settling.q[payout] - settling.belt_force / stiffness
@@ -335,10 +367,12 @@ pub(super) fn crash_from(
         inputs: Vec::with_capacity(times.len() * info.nu()),
         signals: Vec::with_capacity(times.len()),
         energy: Vec::with_capacity(times.len()),
-        chest_resultant,
+        chest_axes,
         chest_position,
         pelvis_height,
         seat_forces,
+        filter_constant: settings.filter_constant,
+        belt_input: channels.belt_force,
         payout,
         lock_position: lock,
     };
@@ -893,13 +927,31 @@ impl CrashResult {
         }
     }
 
-    /// The chest resultant acceleration (m/s^2) after the CFC 180 filter.
+    /// The filter constant of the run's criteria.
+    pub fn filter_constant(&self) -> FilterConstant {
+        self.filter_constant
+    }
+
+    /// The chest's forward and vertical accelerations (m/s^2, inertial), each after the CFC 180
+    /// filter.
+    pub fn chest_axes_cfc180(&self) -> CrashResultOf<[Vec<f64>; 2]> {
+        let filter = |i: usize| {
+            cfc_filter_with(
+                ChannelFrequencyClass::Cfc180,
+                self.filter_constant,
+                &self.time,
+                &self.output(i),
+            )
+        };
+        Ok([filter(self.chest_axes[0])?, filter(self.chest_axes[1])?])
+    }
+
+    /// The chest's resultant acceleration (m/s^2) as SAE J211 forms it: each axis filtered at
+    /// CFC 180 ([`chest_axes_cfc180`](Self::chest_axes_cfc180)), then sqrt(x^2 + z^2) (the
+    /// models are planar).
     pub fn chest_resultant_cfc180(&self) -> CrashResultOf<Vec<f64>> {
-        cfc_filter(
-            ChannelFrequencyClass::Cfc180,
-            &self.time,
-            &self.output(self.chest_resultant),
-        )
+        let [x, z] = self.chest_axes_cfc180()?;
+        Ok(x.iter().zip(&z).map(|(x, z)| x.hypot(*z)).collect())
     }
 
     /// The peak of the CFC 180 chest resultant (m/s^2).
@@ -919,7 +971,12 @@ impl CrashResult {
 
     /// The belt force u at the retractor (N) after the CFC 60 filter.
     pub fn belt_force_cfc60(&self) -> CrashResultOf<Vec<f64>> {
-        cfc_filter(ChannelFrequencyClass::Cfc60, &self.time, &self.belt_force())
+        cfc_filter_with(
+            ChannelFrequencyClass::Cfc60,
+            self.filter_constant,
+            &self.time,
+            &self.belt_force(),
+        )
     }
 
     /// The chest's forward excursion relative to the vehicle (m): the largest chest_x minus its
@@ -989,11 +1046,19 @@ impl CrashResult {
     /// velocities `d_<name>` and accelerations `dd_<name>`, the outputs, the model inputs,
     /// `a_ref [m/s^2]`, `z [m/s^2]` (chest forward deceleration), `z_read [m/s^2]` (what the
     /// controller read: z, or a sampled controller's estimate of it), `xi [m/s]`, `W_u [J]`,
-    /// `W_w [J]`, `D [J]`, `kinetic_energy [J]`, `potential_energy [J]` and
-    /// `energy_residual [J]`. Numbers round-trip exactly. The file is written beside `path`
-    /// under a temporary name and renamed into place, so `path` never holds a partial file.
-    pub fn write_csv(&self, path: impl AsRef<Path>) -> occupant_runtime::Result<()> {
+    /// `W_w [J]`, `D [J]`, `kinetic_energy [J]`, `potential_energy [J]`,
+    /// `energy_residual [J]`, and the filtered signals of the criteria: the chest's two axes
+    /// `<output>_cfc180 [m/s^2]` and their resultant `chest_resultant_cfc180 [m/s^2]`, and the
+    /// belt force `<input>_cfc60 [N]`. Numbers round-trip exactly. The file is written beside
+    /// `path` under a temporary name and renamed into place, so `path` never holds a partial
+    /// file.
+    pub fn write_csv(&self, path: impl AsRef<Path>) -> ClosedLoopResult<()> {
         let l = self.layout;
+        let [x, z] = self.chest_axes_cfc180()?;
+        let resultant = self.chest_resultant_cfc180()?;
+        let belt = self.belt_force_cfc60()?;
+        let outputs = &self.info.outputs;
+        let belt_input = self.info.inputs[self.belt_input].name;
         let mut header = csv_io::model_columns(self.info);
         header.extend(
             [
@@ -1010,10 +1075,16 @@ impl CrashResult {
             ]
             .map(str::to_owned),
         );
+        header.extend([
+            format!("{}_cfc180 [m/s^2]", outputs[self.chest_axes[0]].name),
+            format!("{}_cfc180 [m/s^2]", outputs[self.chest_axes[1]].name),
+            "chest_resultant_cfc180 [m/s^2]".to_owned(),
+            format!("{belt_input}_cfc60 [N]"),
+        ]);
         let residual = self.energy_residual();
         let rows = (0..self.len()).map(|k| {
-            let x = self.state(k);
-            let [_, _, a_ref, z, z_read] = self.signals[k];
+            let state = self.state(k);
+            let [_, _, a_ref, chest, z_read] = self.signals[k];
             std::iter::once(self.time[k])
                 .chain(self.q(k).iter().copied())
                 .chain(self.qd(k).iter().copied())
@@ -1022,16 +1093,16 @@ impl CrashResult {
                 .chain(self.inputs(k).iter().copied())
                 .chain([
                     a_ref,
-                    z,
+                    chest,
                     z_read,
-                    x[l.xi()],
-                    x[l.work_belt()],
-                    x[l.work_pulse()],
-                    x[l.dissipated()],
+                    state[l.xi()],
+                    state[l.work_belt()],
+                    state[l.work_pulse()],
+                    state[l.dissipated()],
                 ])
                 .chain(self.energy[k])
-                .chain([residual[k]])
+                .chain([residual[k], x[k], z[k], resultant[k], belt[k]])
         });
-        csv_io::write_csv(path.as_ref(), &header, rows)
+        Ok(csv_io::write_csv(path.as_ref(), &header, rows)?)
     }
 }
