@@ -1,5 +1,6 @@
 //! `occupant`: generate model code from specs, simulate generated models, evaluate their
-//! equations at a given state, crash, linearize and estimate (the pipeline, by default).
+//! equations at a given state, crash, linearize and estimate (the pipeline, by default), and
+//! export a model as an FMU.
 
 use std::path::{Path, PathBuf};
 
@@ -11,6 +12,7 @@ mod crash_cmd;
 mod eval;
 mod figures;
 mod fit_cmd;
+mod fmu_cmd;
 mod linear_export;
 mod linearize_cmd;
 mod parameter_file;
@@ -61,6 +63,8 @@ enum Command {
     Fit(fit_cmd::Args),
     /// The fitted design model against the reference on other pulses and occupant sizes.
     Robustness(robustness_cmd::Args),
+    /// The model as an FMI 3.0 Model Exchange FMU (modelDescription.xml and the library).
+    Fmu(fmu_cmd::Args),
     /// Print M, k, Q_nc, qdd and the outputs at a state as JSON.
     Eval {
         /// The spec of the model (its generated code must be up to date).
@@ -94,6 +98,7 @@ fn main() -> ExitCode {
         Command::Robustness(args) => robustness_cmd::run(&args),
         Command::Generate { specs, out, check } => generate(specs, &out, check),
         Command::Simulate(args) => simulate_cmd::run(&args),
+        Command::Fmu(args) => fmu_cmd::run(&args),
         Command::Eval { spec, state } => eval::run(&spec, &state),
     };
     match result {

@@ -1,0 +1,512 @@
+//! One FMU instance: a generated model with its parameter values, the continuous state
+//! x = [q; qd] (m or rad, m/s or rad/s), the inputs and the time (s), and what was evaluated
+//! at them (the accelerations, the outputs, the Jacobians), kept until one of them changes.
+
+use nalgebra::DMatrix;
+use occupant_generated::Model;
+use occupant_runtime::{forward_dynamics, state_jacobian_into, StateJacobian, System, Workspace};
+
+use crate::error::{Error, Result};
+use crate::layout::{Layout, Variable};
+
+/// The states of the FMI 3.0 Model Exchange state machine this FMU follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    Instantiated,
+    Initialization,
+    Event,
+    ContinuousTime,
+    Terminated,
+}
+
+impl Mode {
+    /// The mode's name in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Instantiated => "the instantiated state",
+            Self::Initialization => "Initialization Mode",
+            Self::Event => "Event Mode",
+            Self::ContinuousTime => "Continuous-Time Mode",
+            Self::Terminated => "the terminated state",
+        }
+    }
+}
+
+/// The Jacobian of [der(x); y] with respect to [x; u] at the instance's point.
+struct Linearization {
+    /// d[qd; qdd]/dx and d[qd; qdd]/du.
+    state: StateJacobian,
+    /// dy/dx, ny x 2nq, with the accelerations chain-ruled through.
+    output_x: DMatrix<f64>,
+    /// dy/du, ny x nu.
+    output_u: DMatrix<f64>,
+}
+
+/// An instance of one generated model.
+pub struct Instance {
+    layout: Layout,
+    system: System<'static>,
+    ws: Workspace,
+    mode: Mode,
+    /// Time, s.
+    time: f64,
+    /// x = [q; qd].
+    x: Vec<f64>,
+    /// Inputs, in the order and units of the model's inputs.
+    u: Vec<f64>,
+    /// qdd at the current point, when `evaluated`.
+    qdd: Vec<f64>,
+    /// The outputs at the current point, when `evaluated`.
+    y: Vec<f64>,
+    evaluated: bool,
+    /// The Jacobians at the current point, when `linearized`.
+    linearization: Linearization,
+    linearized: bool,
+}
+
+impl Instance {
+    /// A fresh instance of `model`: parameters at their defaults, the spec's initial state,
+    /// inputs zero, time zero.
+    pub fn new(model: &'static (dyn Model + Sync)) -> Self {
+        let info = model.info();
+        let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());
+        let system = System::new(model);
+        let (q0, qd0) = system.initial_state();
+        Self {
+            layout: Layout::new(info),
+            ws: Workspace::new(info),
+            system,
+            mode: Mode::Instantiated,
+            time: 0.0,
+            x: q0.into_iter().chain(qd0).collect(),
+            u: vec![0.0; nu],
+            qdd: vec![0.0; nq],
+            y: vec![0.0; ny],
+            evaluated: false,
+            linearization: Linearization {
+                state: StateJacobian {
+                    a: DMatrix::zeros(2 * nq, 2 * nq),
+                    b: DMatrix::zeros(2 * nq, nu),
+                },
+                output_x: DMatrix::zeros(ny, 2 * nq),
+                output_u: DMatrix::zeros(ny, nu),
+            },
+            linearized: false,
+        }
+    }
+
+    /// The variables' value references.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// Moves to `to` if the current mode is one of `from`; `function` names the call in errors.
+    pub fn transition(&mut self, function: &'static str, from: &[Mode], to: Mode) -> Result<()> {
+        if !from.contains(&self.mode) {
+            return Err(Error::WrongMode {
+                function,
+                mode: self.mode.name(),
+            });
+        }
+        self.mode = to;
+        Ok(())
+    }
+
+    /// Back to the instantiated state with the defaults of [`Instance::new`].
+    pub fn reset(&mut self) {
+        *self = Self::new(self.system.model());
+    }
+
+    /// Fails with [`Error::WrongMode`] unless the current mode is one of `allowed`.
+    pub fn require(&self, function: &'static str, allowed: &[Mode]) -> Result<()> {
+        if allowed.contains(&self.mode) {
+            Ok(())
+        } else {
+            Err(Error::WrongMode {
+                function,
+                mode: self.mode.name(),
+            })
+        }
+    }
+
+    fn changed(&mut self) {
+        self.evaluated = false;
+        self.linearized = false;
+    }
+
+    /// Sets the time, s.
+    pub fn set_time(&mut self, time: f64) {
+        self.time = time;
+        self.changed();
+    }
+
+    /// The continuous state x = [q; qd].
+    pub fn states(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Sets the continuous state x = [q; qd].
+    pub fn set_states(&mut self, x: &[f64]) -> Result<()> {
+        check_len("continuous states", self.x.len(), x.len())?;
+        self.x.copy_from_slice(x);
+        self.changed();
+        Ok(())
+    }
+
+    /// Sets the variable `vr` to `value`: a state, an input, or (outside Continuous-Time Mode)
+    /// a parameter.
+    pub fn set(&mut self, vr: u32, value: f64) -> Result<()> {
+        let variable = self.variable(vr)?;
+        let not_settable = |instance: &Self| Error::NotSettable {
+            name: instance.layout.name(variable),
+            mode: instance.mode.name(),
+        };
+        if self.mode == Mode::Terminated {
+            return Err(not_settable(self));
+        }
+        match variable {
+            Variable::State(i) => self.x[i] = value,
+            Variable::Input(k) => self.u[k] = value,
+            Variable::Parameter(k) if self.mode != Mode::ContinuousTime => {
+                let name = self.layout.info().parameters[k].name;
+                self.system = self.system.clone().with_param(name, value)?;
+            }
+            _ => return Err(not_settable(self)),
+        }
+        self.changed();
+        Ok(())
+    }
+
+    /// The value of the variable `vr`, evaluating the model if it is a derivative or an output.
+    pub fn get(&mut self, vr: u32) -> Result<f64> {
+        let nq = self.layout.info().nq();
+        Ok(match self.variable(vr)? {
+            Variable::Time => self.time,
+            Variable::State(i) => self.x[i],
+            Variable::Derivative(i) if i < nq => self.x[nq + i],
+            Variable::Derivative(i) => {
+                self.evaluate()?;
+                self.qdd[i - nq]
+            }
+            Variable::Input(k) => self.u[k],
+            Variable::Output(k) => {
+                self.evaluate()?;
+                self.y[k]
+            }
+            Variable::Parameter(k) => self.system.params()[k],
+        })
+    }
+
+    /// Writes dx/dt = [qd; qdd] into `dx`.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> Result<()> {
+        let nq = self.layout.info().nq();
+        check_len("continuous state derivatives", 2 * nq, dx.len())?;
+        self.evaluate()?;
+        dx[..nq].copy_from_slice(&self.x[nq..]);
+        dx[nq..].copy_from_slice(&self.qdd);
+        Ok(())
+    }
+
+    /// The directional derivative: `sensitivity[i]` = sum over j of
+    /// d unknowns[i] / d knowns[j] * seed[j], from the analytic Jacobians.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<()> {
+        check_len("seed", knowns.len(), seed.len())?;
+        check_len("sensitivity", unknowns.len(), sensitivity.len())?;
+        let (rows, columns) = self.jacobian_indices(unknowns, knowns)?;
+        self.linearize()?;
+        for (s, &row) in sensitivity.iter_mut().zip(&rows) {
+            *s = columns
+                .iter()
+                .zip(seed)
+                .map(|(&column, &v)| self.partial(row, column) * v)
+                .sum();
+        }
+        Ok(())
+    }
+
+    /// The adjoint derivative: `sensitivity[j]` = sum over i of
+    /// seed[i] * d unknowns[i] / d knowns[j].
+    pub fn adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<()> {
+        check_len("seed", unknowns.len(), seed.len())?;
+        check_len("sensitivity", knowns.len(), sensitivity.len())?;
+        let (rows, columns) = self.jacobian_indices(unknowns, knowns)?;
+        self.linearize()?;
+        for (s, &column) in sensitivity.iter_mut().zip(&columns) {
+            *s = rows
+                .iter()
+                .zip(seed)
+                .map(|(&row, &v)| v * self.partial(row, column))
+                .sum();
+        }
+        Ok(())
+    }
+
+    fn variable(&self, vr: u32) -> Result<Variable> {
+        self.layout
+            .variable(vr)
+            .ok_or(Error::UnknownValueReference {
+                model: self.layout.info().name,
+                vr,
+            })
+    }
+
+    /// The unknowns and knowns as rows and columns of the Jacobian of [der(x); y; x] with
+    /// respect to [x; u].
+    fn jacobian_indices(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+    ) -> Result<(Vec<Row>, Vec<Column>)> {
+        let refuse = |variable: Variable, role| Error::NotDifferentiable {
+            name: self.layout.name(variable),
+            role,
+        };
+        let rows = unknowns
+            .iter()
+            .map(|&vr| match self.variable(vr)? {
+                Variable::Derivative(i) => Ok(Row::Derivative(i)),
+                Variable::Output(k) => Ok(Row::Output(k)),
+                Variable::State(i) => Ok(Row::State(i)),
+                other => Err(refuse(other, "unknown")),
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let columns = knowns
+            .iter()
+            .map(|&vr| match self.variable(vr)? {
+                Variable::State(j) => Ok(Column::State(j)),
+                Variable::Input(k) => Ok(Column::Input(k)),
+                other => Err(refuse(other, "known")),
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok((rows, columns))
+    }
+
+    /// One entry of the Jacobian at the current point; `linearize` must have run.
+    fn partial(&self, row: Row, column: Column) -> f64 {
+        let l = &self.linearization;
+        match (row, column) {
+            (Row::Derivative(i), Column::State(j)) => l.state.a[(i, j)],
+            (Row::Derivative(i), Column::Input(k)) => l.state.b[(i, k)],
+            (Row::Output(i), Column::State(j)) => l.output_x[(i, j)],
+            (Row::Output(i), Column::Input(k)) => l.output_u[(i, k)],
+            (Row::State(i), Column::State(j)) => f64::from(u8::from(i == j)),
+            (Row::State(_), Column::Input(_)) => 0.0,
+        }
+    }
+
+    /// qdd and the outputs at the current point.
+    fn evaluate(&mut self) -> Result<()> {
+        if self.evaluated {
+            return Ok(());
+        }
+        let nq = self.layout.info().nq();
+        let (q, qd) = self.x.split_at(nq);
+        forward_dynamics(
+            &self.system,
+            &mut self.ws,
+            self.time,
+            q,
+            qd,
+            &self.u,
+            &mut self.qdd,
+        )?;
+        self.system
+            .model()
+            .outputs(self.system.params(), q, qd, &self.qdd, &self.u, &mut self.y);
+        self.evaluated = true;
+        Ok(())
+    }
+
+    /// The Jacobians at the current point: the runtime's state Jacobian, and the outputs'
+    /// Jacobians with the accelerations chain-ruled through it, dy/dx = [dy/dq dy/dqd] +
+    /// dy/dqdd dqdd/dx and dy/du = dy/du + dy/dqdd dqdd/du.
+    fn linearize(&mut self) -> Result<()> {
+        if self.linearized {
+            return Ok(());
+        }
+        self.evaluate()?;
+        let info = self.layout.info();
+        let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());
+        let (q, qd) = self.x.split_at(nq);
+        let l = &mut self.linearization;
+        state_jacobian_into(
+            &self.system,
+            &mut self.ws,
+            self.time,
+            q,
+            qd,
+            &self.u,
+            &mut l.state,
+        )?;
+        let (mut dq, mut dqd) = (vec![0.0; ny * nq], vec![0.0; ny * nq]);
+        let (mut dqdd, mut du) = (vec![0.0; ny * nq], vec![0.0; ny * nu]);
+        self.system.model().output_jacobians(
+            self.system.params(),
+            q,
+            qd,
+            &self.qdd,
+            &self.u,
+            &mut dq,
+            &mut dqd,
+            &mut dqdd,
+            &mut du,
+        );
+        let dy_dqdd = DMatrix::from_row_slice(ny, nq, &dqdd);
+        let direct_x = DMatrix::from_fn(ny, 2 * nq, |i, j| {
+            if j < nq {
+                dq[i * nq + j]
+            } else {
+                dqd[i * nq + j - nq]
+            }
+        });
+        l.output_x = direct_x + &dy_dqdd * l.state.a.rows(nq, nq);
+        l.output_u = DMatrix::from_row_slice(ny, nu, &du) + &dy_dqdd * l.state.b.rows(nq, nq);
+        self.linearized = true;
+        Ok(())
+    }
+}
+
+/// An unknown of a directional derivative: a row of the Jacobian.
+#[derive(Debug, Clone, Copy)]
+enum Row {
+    Derivative(usize),
+    Output(usize),
+    State(usize),
+}
+
+/// A known of a directional derivative: a column of the Jacobian.
+#[derive(Debug, Clone, Copy)]
+enum Column {
+    State(usize),
+    Input(usize),
+}
+
+fn check_len(what: &'static str, expected: usize, actual: usize) -> Result<()> {
+    if expected == actual {
+        Ok(())
+    } else {
+        Err(Error::Array {
+            what,
+            expected,
+            actual,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cart_pole() -> Instance {
+        Instance::new(occupant_generated::model("cart_pole").unwrap())
+    }
+
+    #[test]
+    fn directional_derivatives_of_the_derivatives_are_the_state_jacobian() {
+        let mut instance = cart_pole();
+        let layout = *instance.layout();
+        let nx = layout.nx();
+        let x: Vec<f64> = (0..nx).map(|i| 0.1 + 0.2 * i as f64).collect();
+        instance.set_states(&x).unwrap();
+        instance
+            .set(layout.value_reference(Variable::Input(0)), 3.0)
+            .unwrap();
+        let unknowns: Vec<u32> = (0..nx)
+            .map(|i| layout.value_reference(Variable::Derivative(i)))
+            .collect();
+        let knowns: Vec<u32> = (0..nx)
+            .map(|j| layout.value_reference(Variable::State(j)))
+            .collect();
+        // Oracle: central differences of the derivatives along the seed.
+        let seed: Vec<f64> = (0..nx).map(|j| 1.0 - 0.3 * j as f64).collect();
+        let mut sensitivity = vec![0.0; nx];
+        instance
+            .directional_derivative(&unknowns, &knowns, &seed, &mut sensitivity)
+            .unwrap();
+        let h = 1e-6;
+        let along = |instance: &mut Instance, s: f64| {
+            let moved: Vec<f64> = x.iter().zip(&seed).map(|(x, d)| x + s * d).collect();
+            instance.set_states(&moved).unwrap();
+            let mut dx = vec![0.0; nx];
+            instance.derivatives(&mut dx).unwrap();
+            dx
+        };
+        let (plus, minus) = (along(&mut instance, h), along(&mut instance, -h));
+        for i in 0..nx {
+            let difference = (plus[i] - minus[i]) / (2.0 * h);
+            assert!(
+                (sensitivity[i] - difference).abs() < 1e-6 * (1.0 + difference.abs()),
+                "row {i}: {} against {difference}",
+                sensitivity[i]
+            );
+        }
+    }
+
+    #[test]
+    fn adjoint_is_the_transpose_of_the_directional_derivative() {
+        let mut instance = cart_pole();
+        let layout = *instance.layout();
+        let info = layout.info();
+        let unknowns: Vec<u32> = (0..layout.nx())
+            .map(|i| layout.value_reference(Variable::Derivative(i)))
+            .chain((0..info.ny()).map(|k| layout.value_reference(Variable::Output(k))))
+            .collect();
+        let knowns: Vec<u32> = (0..layout.nx())
+            .map(|j| layout.value_reference(Variable::State(j)))
+            .chain((0..info.nu()).map(|k| layout.value_reference(Variable::Input(k))))
+            .collect();
+        // e_i^T J e_j both ways, for every pair.
+        for (i, _) in unknowns.iter().enumerate() {
+            for (j, _) in knowns.iter().enumerate() {
+                let mut seed = vec![0.0; knowns.len()];
+                seed[j] = 1.0;
+                let mut column = vec![0.0; unknowns.len()];
+                instance
+                    .directional_derivative(&unknowns, &knowns, &seed, &mut column)
+                    .unwrap();
+                let mut seed = vec![0.0; unknowns.len()];
+                seed[i] = 1.0;
+                let mut row = vec![0.0; knowns.len()];
+                instance
+                    .adjoint_derivative(&unknowns, &knowns, &seed, &mut row)
+                    .unwrap();
+                assert_eq!(column[i], row[j]);
+            }
+        }
+    }
+
+    #[test]
+    fn outputs_and_derivatives_cannot_be_set_and_parameters_not_in_continuous_time() {
+        let mut instance = cart_pole();
+        let layout = *instance.layout();
+        let derivative = layout.value_reference(Variable::Derivative(0));
+        assert!(matches!(
+            instance.set(derivative, 1.0),
+            Err(Error::NotSettable { .. })
+        ));
+        let parameter = layout.value_reference(Variable::Parameter(0));
+        instance.set(parameter, 2.5).unwrap();
+        assert_eq!(instance.get(parameter).unwrap(), 2.5);
+        instance.mode = Mode::ContinuousTime;
+        assert!(matches!(
+            instance.set(parameter, 3.0),
+            Err(Error::NotSettable { .. })
+        ));
+        assert!(matches!(
+            instance.get(1_000_000),
+            Err(Error::UnknownValueReference { .. })
+        ));
+    }
+}

@@ -1,0 +1,22 @@
+//! The generated models as FMI 3.0 Model Exchange FMUs.
+//!
+//! The shared library of this crate (the `cdylib`) exports the FMI 3.0 C API ([`api`]) for every
+//! generated model at once; the model description's instantiation token picks the model (and
+//! checks that the library's equations come from the same spec). An instance holds the model's
+//! parameters (tunable), inputs, time and continuous state x = [q; qd]; its derivatives are
+//! [qd; qdd] with qdd = M(q)^-1 (k + Q_nc) from the runtime's forward dynamics, and its
+//! directional and adjoint derivatives come from the generated analytic Jacobians through the
+//! runtime's state Jacobian. The `rlib` writes the FMU: [`model_description`] and
+//! [`write_fmu`], which zips it with the library. SI units throughout.
+
+pub mod api;
+mod description;
+mod error;
+mod instance;
+pub mod layout;
+mod package;
+mod units;
+
+pub use description::{instantiation_token, model_description};
+pub use error::{Error, Result};
+pub use package::{locate_library, platform_tuple, write_fmu, LIBRARY_FILE};

@@ -1,0 +1,137 @@
+//! The FMU archive: `modelDescription.xml` and the library as
+//! `binaries/<platform>/<modelIdentifier><suffix>`, written to a temporary file beside the
+//! output and renamed over it, so that a failed run leaves the output as it was.
+
+use std::fs::{self, File};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use occupant_generated::Model;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipWriter};
+
+use crate::description::model_description;
+use crate::error::{Error, Result};
+
+/// The file name of this crate's shared library on this platform (`liboccupant_fmu.so`).
+#[cfg(target_os = "windows")]
+pub const LIBRARY_FILE: &str = "occupant_fmu.dll";
+/// The file name of this crate's shared library on this platform (`liboccupant_fmu.so`).
+#[cfg(target_os = "macos")]
+pub const LIBRARY_FILE: &str = "liboccupant_fmu.dylib";
+/// The file name of this crate's shared library on this platform (`liboccupant_fmu.so`).
+#[cfg(not(any(target_os = "windows", target_os = "macos")))]
+pub const LIBRARY_FILE: &str = "liboccupant_fmu.so";
+
+/// The FMI 3.0 platform tuple of this platform (`x86_64-linux`), the folder of `binaries/`.
+pub fn platform_tuple() -> String {
+    let os = match std::env::consts::OS {
+        "macos" => "darwin",
+        other => other,
+    };
+    format!("{}-{os}", std::env::consts::ARCH)
+}
+
+/// The newest of `dir/LIBRARY_FILE` and `dir/deps/LIBRARY_FILE`, `dir` being the folder of a
+/// cargo profile (`target/release`): where `cargo build -p occupant-fmu` puts the library, and
+/// where a build of a crate that depends on it does.
+pub fn locate_library(dir: &Path) -> Result<PathBuf> {
+    let candidates = [dir.join(LIBRARY_FILE), dir.join("deps").join(LIBRARY_FILE)];
+    candidates
+        .iter()
+        .filter_map(|path| {
+            let modified = fs::metadata(path)
+                .ok()
+                .filter(|m| m.is_file())?
+                .modified()
+                .ok()?;
+            Some((modified, path))
+        })
+        .max()
+        .map(|(_, path)| path.clone())
+        .ok_or_else(|| Error::LibraryMissing {
+            looked_in: candidates.to_vec(),
+        })
+}
+
+/// Writes the FMU of `model` with the shared library `library` to `out` (`--out`), replacing a
+/// regular file there and refusing anything else.
+pub fn write_fmu(model: &'static (dyn Model + Sync), library: &Path, out: &Path) -> Result<()> {
+    let info = model.info();
+    let description = model_description(info)?;
+    if fs::metadata(out).is_ok_and(|m| !m.is_file()) {
+        return Err(Error::OutputNotAFile {
+            path: out.to_path_buf(),
+        });
+    }
+    let binary = fs::read(library).map_err(|source| Error::Io {
+        action: "read the FMU library",
+        path: library.to_path_buf(),
+        source,
+    })?;
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        fs::create_dir_all(dir).map_err(|source| Error::Io {
+            action: "create the folder of --out",
+            path: dir.to_path_buf(),
+            source,
+        })?;
+    }
+    let file_name = out.file_name().ok_or_else(|| Error::OutputNotAFile {
+        path: out.to_path_buf(),
+    })?;
+    let temporary = out.with_file_name(format!(
+        ".{}.{}.partial",
+        file_name.to_string_lossy(),
+        std::process::id()
+    ));
+    let suffix = std::env::consts::DLL_SUFFIX;
+    let entries = [
+        (
+            "modelDescription.xml".to_owned(),
+            description.as_bytes(),
+            0o644,
+        ),
+        (
+            format!("binaries/{}/{}{suffix}", platform_tuple(), info.name),
+            binary.as_slice(),
+            0o755,
+        ),
+    ];
+    let written = write_archive(&temporary, &entries).and_then(|()| {
+        fs::rename(&temporary, out).map_err(|source| Error::Io {
+            action: "move the FMU into place at --out",
+            path: out.to_path_buf(),
+            source,
+        })
+    });
+    if written.is_err() {
+        let _ = fs::remove_file(&temporary);
+    }
+    written
+}
+
+/// A zip archive at `path` of the entries (name, contents, Unix permissions), deflated, with
+/// the zip format's fixed earliest timestamp so that equal inputs give equal archives.
+fn write_archive(path: &Path, entries: &[(String, &[u8], u32)]) -> Result<()> {
+    let archive_error = |source| Error::Archive {
+        path: path.to_path_buf(),
+        source,
+    };
+    let io_error = |source| Error::Io {
+        action: "write the FMU next to --out",
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = File::create(path).map_err(io_error)?;
+    let mut zip = ZipWriter::new(file);
+    for (name, contents, permissions) in entries {
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .unix_permissions(*permissions);
+        zip.start_file(name.as_str(), options)
+            .map_err(archive_error)?;
+        zip.write_all(contents).map_err(io_error)?;
+    }
+    let file = zip.finish().map_err(archive_error)?;
+    file.sync_all().map_err(io_error)
+}
