@@ -1,0 +1,403 @@
+//! `occupant fmu` through the binary: the FMU of the design model loaded, validated and run by
+//! FMPy (`tests/fmu/check_fmu.py`) against the runtime's own simulation of the same model and
+//! its analytic Jacobians; and bad input refused with a message naming the option, a non-zero
+//! exit and the output left as it was.
+//!
+//! Needs python3 with fmpy (`.ci/run` installs it): without them the test fails, so that it
+//! cannot pass by not running.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use occupant_fmu::layout::{Layout, Variable};
+use occupant_generated::ModelInfo;
+use occupant_runtime::linear::{linearize, LinearChannels};
+use occupant_runtime::{
+    simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Method, SimulationSettings, System,
+    Trajectory, Workspace,
+};
+use serde_json::{json, Value};
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn occupant(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_occupant"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs")
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Relative (and absolute) tolerance of the runtime's Dormand-Prince for the reference runs.
+const REFERENCE_RTOL: f64 = 1e-10;
+
+/// Relative tolerance of FMPy's CVode (its absolute tolerance is this times the states'
+/// nominal values, 1). CVode steps through the contacts' switches without event indicators;
+/// at 1e-9 and below its error test fails at the first one.
+const FMPY_RTOL: f64 = 1e-8;
+
+fn dormand_prince(duration: f64) -> SimulationSettings {
+    SimulationSettings {
+        duration,
+        output_interval: 1e-3,
+        method: Method::DormandPrince(DormandPrince {
+            rtol: REFERENCE_RTOL,
+            atol: AbsoluteTolerance::Uniform(REFERENCE_RTOL),
+            ..DormandPrince::default()
+        }),
+    }
+}
+
+/// Samples of a run: times (s), and per sample x = [q; qd], the inputs and the outputs.
+#[derive(Default)]
+struct Samples {
+    time: Vec<f64>,
+    x: Vec<Vec<f64>>,
+    u: Vec<Vec<f64>>,
+    y: Vec<Vec<f64>>,
+}
+
+impl Samples {
+    fn push(&mut self, t: f64, trajectory: &Trajectory, k: usize) {
+        self.time.push(t);
+        self.x.push(
+            trajectory
+                .q(k)
+                .iter()
+                .chain(trajectory.qd(k))
+                .copied()
+                .collect(),
+        );
+        self.u.push(trajectory.inputs(k).to_vec());
+        self.y.push(trajectory.outputs(k).to_vec());
+    }
+
+    /// Every state and output under its FMU variable name, as check_fmu.py reads a reference.
+    fn to_json(&self, info: &'static ModelInfo) -> Value {
+        let layout = Layout::new(info);
+        let mut variables = serde_json::Map::new();
+        for i in 0..layout.nx() {
+            let values: Vec<f64> = self.x.iter().map(|x| x[i]).collect();
+            variables.insert(layout.name(Variable::State(i)), json!(values));
+        }
+        for j in 0..info.ny() {
+            let values: Vec<f64> = self.y.iter().map(|y| y[j]).collect();
+            variables.insert(layout.name(Variable::Output(j)), json!(values));
+        }
+        json!({ "time": self.time, "variables": variables })
+    }
+}
+
+/// The runtime's simulation of `system` from its initial state over `duration` s with no
+/// inputs, sampled every 1 ms.
+fn settling(system: &System, duration: f64) -> Samples {
+    let info = system.info();
+    let zero = ConstantInputs::new(info, vec![0.0; info.nu()]).unwrap();
+    let (q0, qd0) = system.initial_state();
+    let trajectory = simulate(system, &zero, &q0, &qd0, &dormand_prince(duration)).unwrap();
+    let mut samples = Samples::default();
+    for (k, &t) in trajectory.times().iter().enumerate() {
+        samples.push(t, &trajectory, k);
+    }
+    samples
+}
+
+/// The runtime's simulation of `system` driven by the table's inputs held from one 1 ms
+/// sample to the next, as FMPy 0.3 applies inputs to a Model Exchange FMU (at each output
+/// point; its CVode right-hand side does not interpolate them): one run of 1 ms per sample,
+/// each from the state the one before ended in.
+fn held_inputs(system: &System, times: &[f64], columns: &[Vec<f64>]) -> Samples {
+    let info = system.info();
+    let (mut q, mut qd) = system.initial_state();
+    let mut samples = Samples::default();
+    for (k, &t) in times.iter().enumerate() {
+        let u: Vec<f64> = columns.iter().map(|c| c[k]).collect();
+        let held = ConstantInputs::new(info, u).unwrap();
+        let run = simulate(system, &held, &q, &qd, &dormand_prince(1e-3)).unwrap();
+        samples.push(t, &run, 0);
+        let end = run.len() - 1;
+        (q, qd) = (run.q(end).to_vec(), run.qd(end).to_vec());
+    }
+    samples
+}
+
+/// A half-sine pulse of 3 m/s over 80 ms and a belt force of 100 N plus 30 kg times the pulse,
+/// as a table every 1 ms over 150 ms (`t [s]` and one column per input, named as the model's).
+fn pulse_table(info: &ModelInfo) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let times: Vec<f64> = (0..=150).map(|k| k as f64 * 1e-3).collect();
+    let (pulse, belt) = (info.roles.crash_pulse, info.roles.belt_force);
+    let columns = (0..info.nu())
+        .map(|input| {
+            times
+                .iter()
+                .map(|&t| {
+                    let w = if t < 0.08 {
+                        3.0 * std::f64::consts::PI / (2.0 * 0.08)
+                            * (std::f64::consts::PI * t / 0.08).sin()
+                    } else {
+                        0.0
+                    };
+                    if Some(input) == pulse {
+                        w
+                    } else if Some(input) == belt {
+                        100.0 + 30.0 * w
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    (times, columns)
+}
+
+/// The point of the derivative check: the state and inputs of sample `k`,
+/// a seed over all states and inputs and one over the state derivatives and outputs, and what
+/// the runtime's Jacobians make of them: the state Jacobian [A B] and, from `linearize`, the
+/// outputs' [C D] with the accelerations chain-ruled through.
+fn derivative_point(system: &System, samples: &Samples, k: usize) -> Value {
+    let info = system.info();
+    let layout = Layout::new(info);
+    let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());
+    let (q, qd) = samples.x[k].split_at(nq);
+    let u = samples.u[k].as_slice();
+    let channels = LinearChannels {
+        w: (0..nu).collect(),
+        u: Vec::new(),
+        z: (0..ny).collect(),
+        y: Vec::new(),
+    };
+    let mut ws = Workspace::new(info);
+    let t = samples.time[k];
+    let linear = linearize(system, &mut ws, &channels, t, q, qd, u).expect("it linearizes");
+    // J = [[A, B]; [C, D]] over knowns [x; u] and unknowns [der(x); y].
+    let (nx, rows, columns) = (2 * nq, 2 * nq + ny, 2 * nq + nu);
+    let jacobian = nalgebra::DMatrix::from_fn(rows, columns, |i, j| match (i < nx, j < nx) {
+        (true, true) => linear.a[(i, j)],
+        (true, false) => linear.b1[(i, j - nx)],
+        (false, true) => linear.c1[(i - nx, j)],
+        (false, false) => linear.d11[(i - nx, j - nx)],
+    });
+    let knowns: Vec<String> = (0..nx)
+        .map(|i| layout.name(Variable::State(i)))
+        .chain((0..nu).map(|k| layout.name(Variable::Input(k))))
+        .collect();
+    let unknowns: Vec<String> = (0..nx)
+        .map(|i| layout.name(Variable::Derivative(i)))
+        .chain((0..ny).map(|k| layout.name(Variable::Output(k))))
+        .collect();
+    let values: Vec<f64> = q.iter().chain(qd).chain(u).copied().collect();
+    // Seeds of mixed signs and sizes in the knowns' units: 1 mm or mrad, 1 cm/s, 100 N.
+    let seed = nalgebra::DVector::from_fn(columns, |j, _| {
+        let sign = if j % 3 == 1 { -1.0 } else { 1.0 };
+        let size = if j < nq {
+            1e-3
+        } else if j < nx {
+            1e-2
+        } else {
+            1e2
+        };
+        sign * size * (1.0 + 0.1 * j as f64)
+    });
+    let adjoint_seed = nalgebra::DVector::from_fn(rows, |i, _| 1.0 - 0.05 * i as f64);
+    json!({
+        "time": t,
+        "knowns": knowns,
+        "unknowns": unknowns,
+        "values": values,
+        "seed": seed.as_slice(),
+        "adjoint_seed": adjoint_seed.as_slice(),
+        "expected_directional": (&jacobian * &seed).as_slice(),
+        "expected_adjoint": (jacobian.transpose() * &adjoint_seed).as_slice(),
+        "difference_step": 1e-4,
+    })
+}
+
+/// Runs the checker; fails with what to install when python3 or fmpy is missing.
+fn check_in_fmpy(fmu: &Path, cases: &Path) -> Value {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fmu/check_fmu.py");
+    let run = Command::new("python3")
+        .arg(&script)
+        .arg(fmu)
+        .arg(cases)
+        .output()
+        .unwrap_or_else(|e| {
+            panic!("python3 is needed to load the FMU in FMPy ({e}): install python3 and `pip install fmpy` (.ci/run does)")
+        });
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        !stderr.contains("No module named 'fmpy'"),
+        "fmpy is needed to load the FMU: `python3 -m pip install fmpy` (.ci/run does)\n{stderr}"
+    );
+    assert!(run.status.success(), "check_fmu.py failed:\n{stderr}");
+    serde_json::from_slice(&run.stdout).unwrap_or_else(|e| {
+        panic!(
+            "check_fmu.py printed no report ({e}):\n{}\n{stderr}",
+            String::from_utf8_lossy(&run.stdout)
+        )
+    })
+}
+
+#[test]
+fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
+    let dir = scratch("fmu_fmpy");
+    let fmu = dir.join("design.fmu");
+    let made = occupant(&["fmu", "--model", "design", "--out", path(&fmu)]);
+    assert!(
+        made.status.success(),
+        "{}",
+        String::from_utf8_lossy(&made.stderr)
+    );
+
+    let model = occupant_generated::model("design").unwrap();
+    let system = System::new(model);
+    let info = system.info();
+    let settled = settling(&system, 0.3);
+    let (times, columns) = pulse_table(info);
+    let pulsed = held_inputs(&system, &times, &columns);
+    let mut table = serde_json::Map::new();
+    table.insert("time".to_owned(), json!(times));
+    for (input, column) in info.inputs.iter().zip(&columns) {
+        table.insert(input.name.to_owned(), json!(column));
+    }
+    let cases = json!({
+        "relative_tolerance": FMPY_RTOL,
+        "cases": [
+            {
+                "name": "settling",
+                "stop_time": 0.3,
+                "output_interval": 1e-3,
+                "inputs": null,
+                "reference": settled.to_json(info),
+            },
+            {
+                "name": "pulse",
+                "stop_time": times[times.len() - 1],
+                "output_interval": 1e-3,
+                "inputs": table,
+                "reference": pulsed.to_json(info),
+            },
+        ],
+        // 60 ms into the pulse: belt loaded, occupant moving.
+        "point": derivative_point(&system, &pulsed, 60),
+    });
+    let cases_json = dir.join("cases.json");
+    std::fs::write(&cases_json, cases.to_string()).unwrap();
+
+    let report = check_in_fmpy(&fmu, &cases_json);
+    assert_eq!(
+        report["validation_problems"],
+        json!([]),
+        "FMPy's validation of the model description"
+    );
+    // Agreement to the integrators' tolerance: each variable's largest difference relative to
+    // its magnitude (at least 1e-3, in m, rad, m/s, rad/s, N or m/s^2, for variables that stay
+    // near 0). CVode at 1e-8 leaves about 1e-6 in the states; the belt's and the contacts'
+    // forces multiply a state's error by their stiffness, hence the bound of 1e-4.
+    // simulate_fmu applies a changing input up to one CVode step late: 2e-2.
+    for (case, run, bound) in [
+        ("settling", "simulate_fmu", 1e-4),
+        ("pulse", "held", 1e-4),
+        ("pulse", "simulate_fmu", 2e-2),
+    ] {
+        let measured = &report["cases"][case];
+        let mut worst = (0.0, String::new());
+        let mut relatives = Vec::new();
+        for (name, v) in measured[run].as_object().unwrap() {
+            let error = v["max_abs_error"].as_f64().unwrap();
+            let scale = v["max_abs_value"].as_f64().unwrap();
+            let relative = error / scale.max(1e-3);
+            relatives.push(relative);
+            if relative > worst.0 {
+                worst = (relative, name.clone());
+            }
+        }
+        relatives.sort_by(f64::total_cmp);
+        println!(
+            "{case} ({run}): {} samples; difference relative to the magnitude: median {:.1e}, largest {:.1e} ({})",
+            measured["samples"],
+            relatives[relatives.len() / 2],
+            worst.0,
+            worst.1
+        );
+        assert!(
+            worst.0 < bound,
+            "{case} ({run}): FMPy and the runtime differ by {:.2e} relative in {}",
+            worst.0,
+            worst.1
+        );
+    }
+    for (check, bound) in [
+        ("directional", 1e-12),
+        ("adjoint", 1e-12),
+        ("central_difference", 1e-5),
+    ] {
+        let measured = &report["derivatives"][check];
+        let relative = measured["max_abs_error"].as_f64().unwrap()
+            / measured["max_abs_value"].as_f64().unwrap();
+        println!("{check} derivative: difference {relative:.2e} of the largest entry");
+        assert!(
+            relative < bound,
+            "{check} derivative differs by {relative:.2e} relative: {measured}"
+        );
+    }
+}
+
+#[test]
+fn bad_input_is_refused_and_leaves_the_output_alone() {
+    let dir = scratch("fmu_bad_input");
+    let existing = dir.join("kept.fmu");
+    std::fs::write(&existing, "an earlier file").unwrap();
+
+    let unknown = occupant(&["fmu", "--model", "no_such_model", "--out", path(&existing)]);
+    let stderr = String::from_utf8_lossy(&unknown.stderr);
+    assert!(!unknown.status.success());
+    assert!(
+        stderr.contains("--model") && stderr.contains("design"),
+        "{stderr}"
+    );
+
+    let missing = dir.join("missing.so");
+    let no_library = occupant(&[
+        "fmu",
+        "--model",
+        "design",
+        "--library",
+        path(&missing),
+        "--out",
+        path(&existing),
+    ]);
+    let stderr = String::from_utf8_lossy(&no_library.stderr);
+    assert!(!no_library.status.success());
+    assert!(stderr.contains("missing.so"), "{stderr}");
+    assert_eq!(
+        std::fs::read_to_string(&existing).unwrap(),
+        "an earlier file"
+    );
+
+    let folder = dir.join("a_folder.fmu");
+    std::fs::create_dir(&folder).unwrap();
+    let not_a_file = occupant(&["fmu", "--model", "design", "--out", path(&folder)]);
+    let stderr = String::from_utf8_lossy(&not_a_file.stderr);
+    assert!(!not_a_file.status.success());
+    assert!(
+        stderr.contains("--out") && stderr.contains("not a regular file"),
+        "{stderr}"
+    );
+    assert!(folder.is_dir());
+    for output in [&unknown, &no_library, &not_a_file] {
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+    let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+    assert_eq!(left.len(), 2, "no temporary files left behind: {left:?}");
+}
