@@ -12,6 +12,8 @@ pub enum Error {
     UnknownValueReference { model: &'static str, vr: u32 },
     /// A variable that cannot be set, or not in the instance's current mode.
     NotSettable { name: String, mode: &'static str },
+    /// A parameter set to NaN or an infinity.
+    NonFiniteParameter { name: String, value: f64 },
     /// A function called in a mode that does not allow it.
     WrongMode {
         function: &'static str,
@@ -60,6 +62,9 @@ impl fmt::Display for Error {
             }
             Self::NotSettable { name, mode } => {
                 write!(f, "variable `{name}` cannot be set in {mode}")
+            }
+            Self::NonFiniteParameter { name, value } => {
+                write!(f, "parameter `{name}` must be finite, got {value}")
             }
             Self::WrongMode { function, mode } => {
                 write!(f, "{function} cannot be called in {mode}")

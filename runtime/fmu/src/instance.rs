@@ -169,6 +169,12 @@ impl Instance {
             Variable::Input(k) => self.u[k] = value,
             Variable::Parameter(k) if self.mode != Mode::ContinuousTime => {
                 let name = self.layout.info().parameters[k].name;
+                if !value.is_finite() {
+                    return Err(Error::NonFiniteParameter {
+                        name: name.to_owned(),
+                        value,
+                    });
+                }
                 self.system = self.system.clone().with_param(name, value)?;
             }
             _ => return Err(not_settable(self)),
@@ -499,6 +505,10 @@ mod tests {
         let parameter = layout.value_reference(Variable::Parameter(0));
         instance.set(parameter, 2.5).unwrap();
         assert_eq!(instance.get(parameter).unwrap(), 2.5);
+        assert!(matches!(
+            instance.set(parameter, f64::NAN),
+            Err(Error::NonFiniteParameter { .. })
+        ));
         instance.mode = Mode::ContinuousTime;
         assert!(matches!(
             instance.set(parameter, 3.0),
