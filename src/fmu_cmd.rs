@@ -1,4 +1,4 @@
-//! `occupant fmu`: a generated model as an FMI 3.0 Model Exchange FMU.
+//! `occupant fmu`: a generated model as an FMI 3.0 FMU (Model Exchange and Co-Simulation).
 
 use std::path::PathBuf;
 
@@ -37,7 +37,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     occupant_fmu::write_fmu(model, &library, &out).map_err(|e| e.to_string())?;
     let info = model.info();
     eprintln!(
-        "wrote {} (FMI 3.0 Model Exchange: {} continuous states, {} inputs, {} outputs, {} tunable parameters; binary for {} from {})",
+        "wrote {} (FMI 3.0 Model Exchange and Co-Simulation: {} continuous states, {} inputs, {} outputs, {} tunable parameters; binary for {} from {})",
         out.display(),
         2 * info.nq(),
         info.nu(),

@@ -63,7 +63,8 @@ enum Command {
     Fit(fit_cmd::Args),
     /// The fitted design model against the reference on other pulses and occupant sizes.
     Robustness(robustness_cmd::Args),
-    /// The model as an FMI 3.0 Model Exchange FMU (modelDescription.xml and the library).
+    /// The model as an FMI 3.0 FMU, Model Exchange and Co-Simulation (modelDescription.xml and
+    /// the library).
     Fmu(fmu_cmd::Args),
     /// Print M, k, Q_nc, qdd and the outputs at a state as JSON.
     Eval {

@@ -1,5 +1,5 @@
 //! `occupant fmu` through the binary: the FMU of the design model loaded, validated and run by
-//! FMPy (`tests/fmu/check_fmu.py`) against the runtime's own simulation of the same model and
+//! FMPy (`tests/fmu/check_fmu.py`), as Model Exchange and as Co-Simulation, against the runtime's own simulation of the same model and
 //! its analytic Jacobians; and bad input refused with a message naming the option, a non-zero
 //! exit and the output left as it was.
 //!
@@ -39,6 +39,9 @@ fn path(p: &Path) -> &str {
 
 /// Relative (and absolute) tolerance of the runtime's Dormand-Prince for the reference runs.
 const REFERENCE_RTOL: f64 = 1e-10;
+
+/// Relative (and absolute) tolerance of the FMU's own Rosenbrock method in Co-Simulation.
+const COSIMULATION_RTOL: f64 = 1e-10;
 
 /// Relative tolerance of FMPy's CVode (its absolute tolerance is this times the states'
 /// nominal values, 1). CVode steps through the contacts' switches without event indicators;
@@ -271,6 +274,7 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
     }
     let cases = json!({
         "relative_tolerance": FMPY_RTOL,
+        "cosimulation_tolerance": COSIMULATION_RTOL,
         "cases": [
             {
                 "name": "settling",
@@ -303,11 +307,14 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
     // its magnitude (at least 1e-3, in m, rad, m/s, rad/s, N or m/s^2, for variables that stay
     // near 0). CVode at 1e-8 leaves about 1e-6 in the states; the belt's and the contacts'
     // forces multiply a state's error by their stiffness, hence the bound of 1e-4.
-    // simulate_fmu applies a changing input up to one CVode step late: 2e-2.
+    // simulate_fmu applies a changing input up to one CVode step late: 2e-2. Co-Simulation
+    // holds the inputs over each step as the reference does, at a tolerance of 1e-10: 1e-5.
     for (case, run, bound) in [
-        ("settling", "simulate_fmu", 1e-4),
+        ("settling", "model_exchange", 1e-4),
+        ("settling", "cosimulation", 1e-5),
+        ("pulse", "cosimulation", 1e-5),
         ("pulse", "held", 1e-4),
-        ("pulse", "simulate_fmu", 2e-2),
+        ("pulse", "model_exchange", 2e-2),
     ] {
         let measured = &report["cases"][case];
         let mut worst = (0.0, String::new());

@@ -93,9 +93,10 @@ def simulate_held(fmu, model_description, case, relative_tolerance):
     return result
 
 
-def simulate(fmu, model_description, case, relative_tolerance):
-    """One case in FMPy against its reference: by simulate_fmu (CVode through the FMU's Model
-    Exchange interface), and for a case with inputs also by simulate_held."""
+def simulate(fmu, model_description, case, relative_tolerance, cosimulation_tolerance):
+    """One case in FMPy against its reference: by simulate_fmu through the FMU's Model Exchange
+    interface (CVode) and its Co-Simulation interface, and for a case with inputs also by
+    simulate_held."""
     signals = None
     if case["inputs"] is not None:
         table = case["inputs"]
@@ -107,6 +108,7 @@ def simulate(fmu, model_description, case, relative_tolerance):
     start = time.perf_counter()
     result = simulate_fmu(
         fmu,
+        fmi_type="ModelExchange",
         stop_time=case["stop_time"],
         output_interval=case["output_interval"],
         relative_tolerance=relative_tolerance,
@@ -117,8 +119,23 @@ def simulate(fmu, model_description, case, relative_tolerance):
     report = {
         "seconds": time.perf_counter() - start,
         "samples": len(result),
-        "simulate_fmu": compare(result, case["reference"]),
+        "model_exchange": compare(result, case["reference"]),
     }
+    # Co-Simulation: the FMU's own Rosenbrock method over each 1 ms communication step, with
+    # the inputs held over the step, as FMPy sets them at each communication point.
+    start = time.perf_counter()
+    cosimulated = simulate_fmu(
+        fmu,
+        fmi_type="CoSimulation",
+        stop_time=case["stop_time"],
+        output_interval=case["output_interval"],
+        relative_tolerance=cosimulation_tolerance,
+        input=signals,
+        output=list(case["reference"]["variables"]),
+        validate=True,
+    )
+    report["cosimulation_seconds"] = time.perf_counter() - start
+    report["cosimulation"] = compare(cosimulated, case["reference"])
     if signals is not None:
         start = time.perf_counter()
         held = simulate_held(fmu, model_description, case, relative_tolerance)
@@ -177,7 +194,13 @@ def main():
     report = {
         "validation_problems": problems,
         "cases": {
-            case["name"]: simulate(fmu, model_description, case, cases["relative_tolerance"])
+            case["name"]: simulate(
+                fmu,
+                model_description,
+                case,
+                cases["relative_tolerance"],
+                cases["cosimulation_tolerance"],
+            )
             for case in cases["cases"]
         },
         "derivatives": derivatives(fmu, model_description, cases["point"]),

@@ -1,8 +1,9 @@
 //! The FMI 3.0 C API (`fmi3Functions.h`, without prefix, as a shared library exports it), by
-//! hand against the standard's function types. Model Exchange is provided in full; the
-//! functions of Co-Simulation, Scheduled Execution, clocks, FMU states and variables of types
-//! other than Float64 exist because an importer may bind every symbol, and fail with a logged
-//! message (or succeed on empty arrays).
+//! hand against the standard's function types. Model Exchange is provided in full, and
+//! Co-Simulation without Event Mode or intermediate updates; the functions of Scheduled
+//! Execution, clocks, FMU states and variables of types other than Float64 exist because an
+//! importer may bind every symbol, and fail with a logged message (or succeed on empty
+//! arrays).
 //!
 //! # Safety
 //!
@@ -16,7 +17,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::description::instantiation_token;
 use crate::error::{Error, Result};
-use crate::instance::{Instance, Mode};
+use crate::instance::{Instance, Interface, Mode};
 
 /// `fmi3Status`.
 #[repr(C)]
@@ -169,6 +170,49 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     environment: *mut c_void,
     log_message: LogMessage,
 ) -> *mut c_void {
+    instantiate(
+        instance_name,
+        token_text,
+        environment,
+        log_message,
+        Interface::ModelExchange,
+    )
+}
+
+/// Co-Simulation without Event Mode: `eventModeUsed` and `earlyReturnAllowed` are ignored
+/// (the model description declares neither), and no intermediate variables are provided.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instance_name: *const c_char,
+    token_text: *const c_char,
+    _resource_path: *const c_char,
+    _visible: bool,
+    _logging_on: bool,
+    _event_mode_used: bool,
+    _early_return_allowed: bool,
+    _required_intermediate_variables: *const u32,
+    _n_required_intermediate_variables: usize,
+    environment: *mut c_void,
+    log_message: LogMessage,
+    _intermediate_update: *mut c_void,
+) -> *mut c_void {
+    instantiate(
+        instance_name,
+        token_text,
+        environment,
+        log_message,
+        Interface::CoSimulation,
+    )
+}
+
+/// An instance of the model whose instantiation token is `token_text`, or null (logged).
+unsafe fn instantiate(
+    instance_name: *const c_char,
+    token_text: *const c_char,
+    environment: *mut c_void,
+    log_message: LogMessage,
+    interface: Interface,
+) -> *mut c_void {
     let text = |pointer: *const c_char| {
         (!pointer.is_null()).then(|| CStr::from_ptr(pointer).to_string_lossy().into_owned())
     };
@@ -179,7 +223,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             .iter()
             .copied()
             .find(|m| instantiation_token(m.info()) == token)
-            .map(Instance::new)
+            .map(|m| Instance::new(m, interface))
     });
     match found {
         Ok(Some(instance)) => Box::into_raw(Box::new(Handle {
@@ -212,29 +256,6 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
-    instance_name: *const c_char,
-    _instantiation_token: *const c_char,
-    _resource_path: *const c_char,
-    _visible: bool,
-    _logging_on: bool,
-    _event_mode_used: bool,
-    _early_return_allowed: bool,
-    _required_intermediate_variables: *const u32,
-    _n_required_intermediate_variables: usize,
-    environment: *mut c_void,
-    log_message: LogMessage,
-    _intermediate_update: *mut c_void,
-) -> *mut c_void {
-    refuse_instantiation(
-        instance_name,
-        environment,
-        log_message,
-        "fmi3InstantiateCoSimulation",
-    )
-}
-
-#[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     instance_name: *const c_char,
     _instantiation_token: *const c_char,
@@ -247,26 +268,15 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _lock_preemption: *mut c_void,
     _unlock_preemption: *mut c_void,
 ) -> *mut c_void {
-    refuse_instantiation(
-        instance_name,
-        environment,
-        log_message,
-        "fmi3InstantiateScheduledExecution",
-    )
-}
-
-unsafe fn refuse_instantiation(
-    instance_name: *const c_char,
-    environment: *mut c_void,
-    log_message: LogMessage,
-    function: &'static str,
-) -> *mut c_void {
     let name = if instance_name.is_null() {
         String::new()
     } else {
         CStr::from_ptr(instance_name).to_string_lossy().into_owned()
     };
-    let message = Error::Unsupported { function }.to_string();
+    let message = Error::Unsupported {
+        function: "fmi3InstantiateScheduledExecution",
+    }
+    .to_string();
     log(environment, log_message, Status::Error, &name, &message);
     std::ptr::null_mut()
 }
@@ -281,8 +291,8 @@ pub unsafe extern "C" fn fmi3FreeInstance(instance: *mut c_void) {
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterInitializationMode(
     instance: *mut c_void,
-    _tolerance_defined: bool,
-    _tolerance: f64,
+    tolerance_defined: bool,
+    tolerance: f64,
     start_time: f64,
     _stop_time_defined: bool,
     _stop_time: f64,
@@ -294,6 +304,9 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
             Mode::Initialization,
         )?;
         i.set_time(start_time);
+        if tolerance_defined && tolerance > 0.0 {
+            i.set_tolerance(tolerance);
+        }
         Ok(())
     })
 }
@@ -301,11 +314,12 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: *mut c_void) -> Status {
     with(instance, |i| {
-        i.transition(
-            "fmi3ExitInitializationMode",
-            &[Mode::Initialization],
-            Mode::Event,
-        )
+        // Model Exchange continues in Event Mode, Co-Simulation (without Event Mode) in Step Mode.
+        let next = match i.interface() {
+            Interface::ModelExchange => Mode::Event,
+            Interface::CoSimulation => Mode::Step,
+        };
+        i.transition("fmi3ExitInitializationMode", &[Mode::Initialization], next)
     })
 }
 
@@ -325,7 +339,7 @@ pub unsafe extern "C" fn fmi3Terminate(instance: *mut c_void) -> Status {
     with(instance, |i| {
         i.transition(
             "fmi3Terminate",
-            &[Mode::Event, Mode::ContinuousTime],
+            &[Mode::Event, Mode::ContinuousTime, Mode::Step],
             Mode::Terminated,
         )
     })
@@ -545,7 +559,6 @@ unsupported! {
         counters: *const u64,
         resolutions: *const u64
     );
-    fmi3EnterStepMode();
     fmi3GetOutputDerivatives(
         value_references: *const u32,
         n_value_references: usize,
@@ -553,16 +566,45 @@ unsupported! {
         values: *mut f64,
         n_values: usize
     );
-    fmi3DoStep(
-        current_communication_point: f64,
-        communication_step_size: f64,
-        no_set_fmu_state_prior_to_current_point: bool,
-        event_handling_needed: *mut bool,
-        terminate_simulation: *mut bool,
-        early_return: *mut bool,
-        last_successful_time: *mut f64
-    );
     fmi3ActivateModelPartition(clock_reference: u32, activation_time: f64);
+}
+
+/// Without Event Mode a Co-Simulation instance is in Step Mode from the end of its
+/// initialization on: entering it again is allowed and changes nothing.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: *mut c_void) -> Status {
+    with(instance, |i| {
+        i.transition("fmi3EnterStepMode", &[Mode::Step], Mode::Step)
+    })
+}
+
+/// One communication step of a Co-Simulation instance; never an early return or an event.
+/// A failed step leaves the instance at `current_communication_point` and returns
+/// `fmi3Discard` with that as the last successful time.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: *mut c_void,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: bool,
+    event_handling_needed: *mut bool,
+    terminate_simulation: *mut bool,
+    early_return: *mut bool,
+    last_successful_time: *mut f64,
+) -> Status {
+    put(event_handling_needed, false);
+    put(terminate_simulation, false);
+    put(early_return, false);
+    put(last_successful_time, current_communication_point);
+    with(instance, |i| {
+        i.require("fmi3DoStep", &[Mode::Step])?;
+        i.do_step(current_communication_point, communication_step_size)?;
+        put(
+            last_successful_time,
+            current_communication_point + communication_step_size,
+        );
+        Ok(())
+    })
 }
 
 #[no_mangle]

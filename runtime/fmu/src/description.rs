@@ -16,8 +16,8 @@ pub fn instantiation_token(info: &ModelInfo) -> String {
     format!("{{occupant:{}:{}}}", info.name, info.spec_hash)
 }
 
-/// The model description of `info`'s model, with `info.name` as the model identifier (the
-/// library's file name in `binaries/`). Fails when the name is not a C identifier or when two
+/// The model description of `info`'s model, for Model Exchange and Co-Simulation, with
+/// `info.name` as the model identifier of both (the library's file name in `binaries/`). Fails when the name is not a C identifier or when two
 /// variables would share a name.
 pub fn model_description(info: &'static ModelInfo) -> Result<String> {
     let layout = Layout::new(info);
@@ -45,6 +45,11 @@ pub fn model_description(info: &'static ModelInfo) -> Result<String> {
     let _ = writeln!(
         xml,
         r#"  <ModelExchange modelIdentifier="{}" needsCompletedIntegratorStep="false" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>"#,
+        escape(info.name)
+    );
+    let _ = writeln!(
+        xml,
+        r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" hasEventMode="false"/>"#,
         escape(info.name)
     );
     write_units(&mut xml, &layout);
@@ -258,6 +263,8 @@ mod tests {
             assert_eq!(count("<InitialUnknown "), 2 * info.nq() + info.ny());
             assert_eq!(count(r#"variability="tunable""#), info.np());
             assert_eq!(count(" derivative=\""), 2 * info.nq());
+            assert_eq!(count("<ModelExchange modelIdentifier="), 1);
+            assert_eq!(count("<CoSimulation modelIdentifier="), 1);
         }
     }
 

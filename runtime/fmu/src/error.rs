@@ -84,7 +84,7 @@ impl fmt::Display for Error {
                  inputs"
             ),
             Self::Unsupported { function } => {
-                write!(f, "{function} is not provided by this Model Exchange FMU")
+                write!(f, "{function} is not provided by this FMU")
             }
             Self::Evaluation(error) => write!(f, "{error}"),
             Self::ModelIdentifier { model } => write!(

@@ -1,21 +1,35 @@
 //! One FMU instance: a generated model with its parameter values, the continuous state
 //! x = [q; qd] (m or rad, m/s or rad/s), the inputs and the time (s), and what was evaluated
-//! at them (the accelerations, the outputs, the Jacobians), kept until one of them changes.
+//! at them (the accelerations, the outputs, the Jacobians), kept until one of them changes. A
+//! Co-Simulation instance integrates itself over each communication step with the runtime's
+//! Rosenbrock method.
 
 use nalgebra::DMatrix;
 use occupant_generated::Model;
-use occupant_runtime::{forward_dynamics, state_jacobian_into, StateJacobian, System, Workspace};
+use occupant_runtime::{
+    forward_dynamics, integrate, state_jacobian_into, AbsoluteTolerance, ConstantInputs, Method,
+    MultibodyOde, Rosenbrock, StateJacobian, StepControl, System, Workspace,
+};
 
 use crate::error::{Error, Result};
 use crate::layout::{Layout, Variable};
 
-/// The states of the FMI 3.0 Model Exchange state machine this FMU follows.
+/// The FMI interface an instance was instantiated for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// The states of the FMI 3.0 state machines this FMU follows (Event Mode and Continuous-Time
+/// Mode of Model Exchange, Step Mode of Co-Simulation).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
     Instantiated,
     Initialization,
     Event,
     ContinuousTime,
+    Step,
     Terminated,
 }
 
@@ -27,6 +41,7 @@ impl Mode {
             Self::Initialization => "Initialization Mode",
             Self::Event => "Event Mode",
             Self::ContinuousTime => "Continuous-Time Mode",
+            Self::Step => "Step Mode",
             Self::Terminated => "the terminated state",
         }
     }
@@ -44,6 +59,10 @@ struct Linearization {
 
 /// An instance of one generated model.
 pub struct Instance {
+    interface: Interface,
+    /// Relative tolerance of the Co-Simulation integrator (the importer's, if it gives one); the
+    /// absolute tolerance is the same number in the states' units.
+    tolerance: f64,
     layout: Layout,
     system: System<'static>,
     ws: Workspace,
@@ -65,14 +84,16 @@ pub struct Instance {
 }
 
 impl Instance {
-    /// A fresh instance of `model`: parameters at their defaults, the spec's initial state,
-    /// inputs zero, time zero.
-    pub fn new(model: &'static (dyn Model + Sync)) -> Self {
+    /// A fresh instance of `model` for `interface`: parameters at their defaults, the spec's
+    /// initial state, inputs zero, time zero.
+    pub fn new(model: &'static (dyn Model + Sync), interface: Interface) -> Self {
         let info = model.info();
         let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());
         let system = System::new(model);
         let (q0, qd0) = system.initial_state();
         Self {
+            interface,
+            tolerance: DEFAULT_TOLERANCE,
             layout: Layout::new(info),
             ws: Workspace::new(info),
             system,
@@ -114,7 +135,40 @@ impl Instance {
 
     /// Back to the instantiated state with the defaults of [`Instance::new`].
     pub fn reset(&mut self) {
-        *self = Self::new(self.system.model());
+        *self = Self::new(self.system.model(), self.interface);
+    }
+
+    /// The interface the instance was instantiated for.
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// Sets the Co-Simulation integrator's relative tolerance.
+    pub fn set_tolerance(&mut self, tolerance: f64) {
+        self.tolerance = tolerance;
+    }
+
+    /// Co-Simulation: integrates from the time `from` (s) over `step` s with the inputs held,
+    /// by the runtime's Rosenbrock method at the instance's tolerance. On failure the state and
+    /// the time stay as they were.
+    pub fn do_step(&mut self, from: f64, step: f64) -> Result<()> {
+        let inputs = ConstantInputs::new(self.layout.info(), self.u.clone())?;
+        let mut ode = MultibodyOde::new(&self.system, &inputs);
+        let method = Method::Rosenbrock(Rosenbrock {
+            control: StepControl {
+                rtol: self.tolerance,
+                atol: AbsoluteTolerance::Uniform(self.tolerance),
+                ..StepControl::default()
+            },
+            ..Rosenbrock::default()
+        });
+        let mut x = self.x.clone();
+        integrate(&mut ode, &method, &[from, from + step], &mut x, |_, _| {
+            Ok(())
+        })?;
+        self.x = x;
+        self.set_time(from + step);
+        Ok(())
     }
 
     /// Fails with [`Error::WrongMode`] unless the current mode is one of `allowed`.
@@ -384,6 +438,9 @@ impl Instance {
     }
 }
 
+/// The Co-Simulation integrator's relative tolerance when the importer gives none.
+const DEFAULT_TOLERANCE: f64 = 1e-6;
+
 /// An unknown of a directional derivative: a row of the Jacobian.
 #[derive(Debug, Clone, Copy)]
 enum Row {
@@ -416,7 +473,10 @@ mod tests {
     use super::*;
 
     fn cart_pole() -> Instance {
-        Instance::new(occupant_generated::model("cart_pole").unwrap())
+        Instance::new(
+            occupant_generated::model("cart_pole").unwrap(),
+            Interface::ModelExchange,
+        )
     }
 
     #[test]
