@@ -298,6 +298,15 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
     std::fs::write(&cases_json, cases.to_string()).unwrap();
 
     let report = check_in_fmpy(&fmu, &cases_json);
+    // Python's zipfile reads the archive back and checks every entry's CRC.
+    assert_eq!(report["archive_problem"], Value::Null, "zipfile.testzip");
+    assert_eq!(
+        report["archive_entries"],
+        json!([
+            "modelDescription.xml",
+            format!("binaries/{}/design.so", occupant_fmu::platform_tuple())
+        ])
+    );
     assert_eq!(
         report["validation_problems"],
         json!([]),

@@ -13,6 +13,7 @@ It exits non-zero only when FMPy cannot load or run the FMU.
 import json
 import sys
 import time
+import zipfile
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
@@ -189,9 +190,15 @@ def main():
     fmu, cases_path = sys.argv[1], sys.argv[2]
     with open(cases_path) as f:
         cases = json.load(f)
+    with zipfile.ZipFile(fmu) as archive:
+        # The name of the first entry whose CRC or header is wrong, or None.
+        archive_problem = archive.testzip()
+        entries = archive.namelist()
     problems = validate_fmu(fmu)
     model_description = read_model_description(fmu, validate=True)
     report = {
+        "archive_problem": archive_problem,
+        "archive_entries": entries,
         "validation_problems": problems,
         "cases": {
             case["name"]: simulate(

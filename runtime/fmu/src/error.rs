@@ -47,11 +47,8 @@ pub enum Error {
         path: PathBuf,
         source: io::Error,
     },
-    /// Writing the zip archive failed.
-    Archive {
-        path: PathBuf,
-        source: zip::result::ZipError,
-    },
+    /// The library is too large for a zip archive without zip64 (4 GiB).
+    ArchiveTooLarge { library: PathBuf },
 }
 
 impl fmt::Display for Error {
@@ -117,9 +114,11 @@ impl fmt::Display for Error {
                 path,
                 source,
             } => write!(f, "cannot {action} {}: {source}", path.display()),
-            Self::Archive { path, source } => {
-                write!(f, "cannot write the FMU archive {}: {source}", path.display())
-            }
+            Self::ArchiveTooLarge { library } => write!(
+                f,
+                "the FMU library {} is too large for a zip archive without zip64 (4 GiB)",
+                library.display()
+            ),
         }
     }
 }
@@ -128,7 +127,6 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Self::Io { source, .. } => Some(source),
-            Self::Archive { source, .. } => Some(source),
             Self::Evaluation(error) => Some(error),
             _ => None,
         }

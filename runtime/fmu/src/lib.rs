@@ -11,6 +11,7 @@
 //! [`write_fmu`], which zips it with the library. SI units throughout.
 
 pub mod api;
+mod archive;
 mod description;
 mod error;
 mod instance;

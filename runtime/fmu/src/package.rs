@@ -1,4 +1,4 @@
-//! The FMU archive: `modelDescription.xml` and the library as
+//! The FMU: `modelDescription.xml` and the library, zipped (stored) as
 //! `binaries/<platform>/<modelIdentifier><suffix>`, written to a temporary file beside the
 //! output and renamed over it, so that a failed run leaves the output as it was.
 
@@ -7,9 +7,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use occupant_generated::Model;
-use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, ZipWriter};
 
+use crate::archive::{zip, Entry};
 use crate::description::model_description;
 use crate::error::{Error, Result};
 
@@ -84,20 +83,28 @@ pub fn write_fmu(model: &'static (dyn Model + Sync), library: &Path, out: &Path)
         file_name.to_string_lossy(),
         std::process::id()
     ));
-    let suffix = std::env::consts::DLL_SUFFIX;
+    let binary_name = format!(
+        "binaries/{}/{}{}",
+        platform_tuple(),
+        info.name,
+        std::env::consts::DLL_SUFFIX
+    );
     let entries = [
-        (
-            "modelDescription.xml".to_owned(),
-            description.as_bytes(),
-            0o644,
-        ),
-        (
-            format!("binaries/{}/{}{suffix}", platform_tuple(), info.name),
-            binary.as_slice(),
-            0o755,
-        ),
+        Entry {
+            name: "modelDescription.xml",
+            contents: description.as_bytes(),
+            permissions: 0o644,
+        },
+        Entry {
+            name: &binary_name,
+            contents: &binary,
+            permissions: 0o755,
+        },
     ];
-    let written = write_archive(&temporary, &entries).and_then(|()| {
+    let archive = zip(&entries).ok_or_else(|| Error::ArchiveTooLarge {
+        library: library.to_path_buf(),
+    })?;
+    let written = write_file(&temporary, &archive).and_then(|()| {
         fs::rename(&temporary, out).map_err(|source| Error::Io {
             action: "move the FMU into place at --out",
             path: out.to_path_buf(),
@@ -110,28 +117,14 @@ pub fn write_fmu(model: &'static (dyn Model + Sync), library: &Path, out: &Path)
     written
 }
 
-/// A zip archive at `path` of the entries (name, contents, Unix permissions), deflated, with
-/// the zip format's fixed earliest timestamp so that equal inputs give equal archives.
-fn write_archive(path: &Path, entries: &[(String, &[u8], u32)]) -> Result<()> {
-    let archive_error = |source| Error::Archive {
-        path: path.to_path_buf(),
-        source,
-    };
+/// `bytes` into a new file at `path`, synced to the disk.
+fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
     let io_error = |source| Error::Io {
         action: "write the FMU next to --out",
         path: path.to_path_buf(),
         source,
     };
-    let file = File::create(path).map_err(io_error)?;
-    let mut zip = ZipWriter::new(file);
-    for (name, contents, permissions) in entries {
-        let options = SimpleFileOptions::default()
-            .compression_method(CompressionMethod::Deflated)
-            .unix_permissions(*permissions);
-        zip.start_file(name.as_str(), options)
-            .map_err(archive_error)?;
-        zip.write_all(contents).map_err(io_error)?;
-    }
-    let file = zip.finish().map_err(archive_error)?;
+    let mut file = File::create(path).map_err(io_error)?;
+    file.write_all(bytes).map_err(io_error)?;
     file.sync_all().map_err(io_error)
 }
