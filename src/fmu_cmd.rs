@@ -34,7 +34,13 @@ pub fn run(args: &Args) -> Result<(), String> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{}.fmu", args.model)));
-    occupant_fmu::write_fmu(model, &library, &out).map_err(|e| e.to_string())?;
+    occupant_fmu::write_fmu(model, &library, &out).map_err(|e| match e {
+        occupant_fmu::Error::Io {
+            action: occupant_fmu::READ_LIBRARY,
+            ..
+        } if args.library.is_some() => format!("--library: {e}"),
+        _ => e.to_string(),
+    })?;
     let info = model.info();
     eprintln!(
         "wrote {} (FMI 3.0 Model Exchange and Co-Simulation: {} continuous states, {} inputs, {} outputs, {} tunable parameters; binary for {} from {})",

@@ -394,7 +394,10 @@ fn bad_input_is_refused_and_leaves_the_output_alone() {
     ]);
     let stderr = String::from_utf8_lossy(&no_library.stderr);
     assert!(!no_library.status.success());
-    assert!(stderr.contains("missing.so"), "{stderr}");
+    assert!(
+        stderr.contains("--library") && stderr.contains("missing.so"),
+        "{stderr}"
+    );
     assert_eq!(
         std::fs::read_to_string(&existing).unwrap(),
         "an earlier file"

@@ -21,4 +21,4 @@ mod units;
 
 pub use description::{instantiation_token, model_description};
 pub use error::{Error, Result};
-pub use package::{locate_library, platform_tuple, write_fmu, LIBRARY_FILE};
+pub use package::{locate_library, platform_tuple, write_fmu, LIBRARY_FILE, READ_LIBRARY};

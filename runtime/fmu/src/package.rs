@@ -22,6 +22,9 @@ pub const LIBRARY_FILE: &str = "liboccupant_fmu.dylib";
 #[cfg(not(any(target_os = "windows", target_os = "macos")))]
 pub const LIBRARY_FILE: &str = "liboccupant_fmu.so";
 
+/// The action of the [`Error::Io`] of reading the library, for callers that name its option.
+pub const READ_LIBRARY: &str = "read the FMU library";
+
 /// The FMI 3.0 platform tuple of this platform (`x86_64-linux`), the folder of `binaries/`.
 pub fn platform_tuple() -> String {
     let os = match std::env::consts::OS {
@@ -64,7 +67,7 @@ pub fn write_fmu(model: &'static (dyn Model + Sync), library: &Path, out: &Path)
         });
     }
     let binary = fs::read(library).map_err(|source| Error::Io {
-        action: "read the FMU library",
+        action: READ_LIBRARY,
         path: library.to_path_buf(),
         source,
     })?;
