@@ -225,13 +225,15 @@ fn derivative_point(system: &System, samples: &Samples, k: usize) -> Value {
     })
 }
 
-/// Runs the checker; fails with what to install when python3 or fmpy is missing.
-fn check_in_fmpy(fmu: &Path, cases: &Path) -> Value {
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fmu/check_fmu.py");
+/// Runs `script` of tests/fmu/ on `args` and parses the JSON it prints; fails with what to
+/// install when python3 or fmpy is missing.
+fn run_in_fmpy(script: &str, args: &[&Path]) -> Value {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fmu")
+        .join(script);
     let run = Command::new("python3")
         .arg(&script)
-        .arg(fmu)
-        .arg(cases)
+        .args(args)
         .output()
         .unwrap_or_else(|e| {
             panic!("python3 is needed to load the FMU in FMPy ({e}): install python3 and `pip install fmpy` (.ci/run does)")
@@ -241,10 +243,15 @@ fn check_in_fmpy(fmu: &Path, cases: &Path) -> Value {
         !stderr.contains("No module named 'fmpy'"),
         "fmpy is needed to load the FMU: `python3 -m pip install fmpy` (.ci/run does)\n{stderr}"
     );
-    assert!(run.status.success(), "check_fmu.py failed:\n{stderr}");
+    assert!(
+        run.status.success(),
+        "{} failed:\n{stderr}",
+        script.display()
+    );
     serde_json::from_slice(&run.stdout).unwrap_or_else(|e| {
         panic!(
-            "check_fmu.py printed no report ({e}):\n{}\n{stderr}",
+            "{} printed no report ({e}):\n{}\n{stderr}",
+            script.display(),
             String::from_utf8_lossy(&run.stdout)
         )
     })
@@ -297,7 +304,7 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
     let cases_json = dir.join("cases.json");
     std::fs::write(&cases_json, cases.to_string()).unwrap();
 
-    let report = check_in_fmpy(&fmu, &cases_json);
+    let report = run_in_fmpy("check_fmu.py", &[&fmu, &cases_json]);
     // Python's zipfile reads the archive back and checks every entry's CRC.
     assert_eq!(report["archive_problem"], Value::Null, "zipfile.testzip");
     assert_eq!(
@@ -365,6 +372,51 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
             relative < bound,
             "{check} derivative differs by {relative:.2e} relative: {measured}"
         );
+    }
+}
+
+#[test]
+fn every_model_gives_an_fmu_that_fmpy_validates_and_evaluates_as_the_runtime_does() {
+    let dir = scratch("fmu_every_model");
+    let fmus: Vec<PathBuf> = occupant_generated::MODELS
+        .iter()
+        .map(|model| {
+            let name = model.info().name;
+            let fmu = dir.join(format!("{name}.fmu"));
+            let made = occupant(&["fmu", "--model", name, "--out", path(&fmu)]);
+            assert!(
+                made.status.success(),
+                "{}",
+                String::from_utf8_lossy(&made.stderr)
+            );
+            fmu
+        })
+        .collect();
+    let paths: Vec<&Path> = fmus.iter().map(PathBuf::as_path).collect();
+    let report = run_in_fmpy("validate_fmus.py", &paths);
+    for (model, fmu) in occupant_generated::MODELS.iter().zip(&fmus) {
+        let info = model.info();
+        let entry = &report[path(fmu)];
+        assert_eq!(entry["problems"], json!([]), "{}", info.name);
+        // The derivatives at the spec's initial state: [qd0; qdd0] from the forward dynamics.
+        let system = System::new(*model);
+        let (q0, qd0) = system.initial_state();
+        let mut qdd = vec![0.0; info.nq()];
+        let mut ws = Workspace::new(info);
+        let u = vec![0.0; info.nu()];
+        occupant_runtime::forward_dynamics(&system, &mut ws, 0.0, &q0, &qd0, &u, &mut qdd).unwrap();
+        let layout = Layout::new(info);
+        for (i, expected) in qd0.iter().chain(&qdd).enumerate() {
+            let name = layout.name(Variable::Derivative(i));
+            let got = entry["derivatives"][&name].as_f64().unwrap();
+            // The same computation; serde_json's parsing of the printed number may be one
+            // unit in the last place off.
+            assert!(
+                (got - expected).abs() <= 2.0 * f64::EPSILON * expected.abs(),
+                "{}: {name} = {got}, the runtime's {expected}",
+                info.name
+            );
+        }
     }
 }
 
