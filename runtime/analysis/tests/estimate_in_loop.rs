@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 
 use occupant_analysis::crash::{
     run_crash, run_sampled_crash, settle, ActuatorLimits, ClosedLoopError, CrashResult,
-    CrashSettings, Feedback, Pulse, Restraint, SampledController, STOP_STIFFNESS,
+    CrashSettings, Feedback, Pulse, Restraint, SampledController, PAPER_GAIN, STOP_STIFFNESS,
 };
 use occupant_analysis::estimate_in_loop::{
     paper_design, run_case, Estimators, LoopCase, LoopCriteria, Reading,
@@ -262,16 +262,19 @@ fn actuator_limits_hold_at_every_sample_and_the_energy_balance_closes() {
             // The end stop gives by its compliance: the force limit over its stiffness
             // statically (6 mm), more when the spool hits it at speed.
             assert!(-payout[k] <= limits.stroke + 2.0 * limits.force / STOP_STIFFNESS);
-            // Exact for the sampled controller (forward Euler of the clamped rate); within the
-            // integration error (dense output across the clamp's switches) for the continuous.
-            let slack = if reading == Reading::Truth {
-                1e-3
-            } else {
-                1e-9
-            };
+            // Exact for the sampled controller (forward Euler of the clamped rate). For the
+            // continuous one the rate between samples is the integrator's: xi carries its
+            // absolute tolerance (1e-7 m/s), which the gain turns into 5e-2 N and a difference
+            // over a sample into 2 x 5e-2 N / 1e-4 s = 1e3 N/s; twice that is allowed.
             if k > 0 {
-                let rate = (command[k] - command[k - 1]).abs() / (times[k] - times[k - 1]);
-                assert!(rate <= limits.force_rate * (1.0 + slack), "{k}: {rate}");
+                let dt = times[k] - times[k - 1];
+                let slack = if reading == Reading::Truth {
+                    4.0 * PAPER_GAIN * 1e-7 / dt
+                } else {
+                    1e-9 * limits.force_rate
+                };
+                let rate = (command[k] - command[k - 1]).abs() / dt;
+                assert!(rate <= limits.force_rate + slack, "{k}: {rate}");
             }
         }
         assert!(run.energy_balance_error() < 1e-3);
