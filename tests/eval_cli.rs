@@ -87,6 +87,8 @@ fn numbers_come_back_bit_for_bit() {
 }
 
 #[test]
+// The column indexes the perturbed variable in several matrices at once.
+#[allow(clippy::needless_range_loop)]
 fn the_printed_jacobians_match_central_differences_of_the_printed_values() {
     let dir = scratch("eval_jacobians");
     let file = dir.join("state.json");
