@@ -1,11 +1,11 @@
-//! Oracle: the downstream crate is a user of the generated equations only, so its normal and
-//! build dependency tree (as `cargo tree` resolves it from the lock file) must contain the
-//! generated models and the runtime, and nothing from Symbolica.
+//! Oracle: the downstream crate and the FMU's library are users of the generated equations
+//! only, so their normal and build dependency trees (as `cargo tree` resolves them from the lock
+//! file) must contain the generated models and the runtime, and nothing from Symbolica.
 
 use std::process::Command;
 
-#[test]
-fn dependency_tree_has_no_symbolica() {
+/// The packages `cargo tree -p package -e normal,build` lists, one per line.
+fn tree(package: &str) -> String {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     // --offline --frozen: resolve from Cargo.lock only, with no network and no lock-file
     // update, so that this works inside `cargo test` and in sandboxes.
@@ -13,7 +13,7 @@ fn dependency_tree_has_no_symbolica() {
         .args([
             "tree",
             "-p",
-            "occupant-downstream",
+            package,
             "-e",
             "normal,build",
             "--prefix",
@@ -24,34 +24,38 @@ fn dependency_tree_has_no_symbolica() {
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap_or_else(|e| panic!("could not run {cargo} tree: {e}"));
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         out.status.success(),
-        "{cargo} tree failed ({}):\nstdout:\n{stdout}\nstderr:\n{stderr}",
+        "{cargo} tree -p {package} failed ({}):\nstdout:\n{stdout}\nstderr:\n{stderr}",
         out.status
     );
-    let names: Vec<&str> = stdout
-        .lines()
-        .filter_map(|l| l.split_whitespace().next())
-        .collect();
-    println!("cargo tree lists {} lines", names.len());
-    for required in [
-        "occupant-downstream",
-        "occupant-generated",
-        "occupant-runtime",
-    ] {
+    stdout
+}
+
+#[test]
+fn dependency_trees_have_no_symbolica() {
+    for package in ["occupant-downstream", "occupant-fmu"] {
+        let listed = tree(package);
+        let names: Vec<&str> = listed
+            .lines()
+            .filter_map(|l| l.split_whitespace().next())
+            .collect();
+        println!("cargo tree -p {package} lists {} lines", names.len());
+        for required in [package, "occupant-generated", "occupant-runtime"] {
+            assert!(
+                names.contains(&required),
+                "cargo tree -p {package} does not list {required}:\n{listed}"
+            );
+        }
+        let offending: Vec<&str> = listed
+            .lines()
+            .filter(|l| l.to_ascii_lowercase().contains("symbolica"))
+            .collect();
         assert!(
-            names.contains(&required),
-            "cargo tree does not list {required}:\n{stdout}"
+            offending.is_empty(),
+            "the tree of {package} reaches Symbolica: {offending:?}"
         );
     }
-    let offending: Vec<&str> = stdout
-        .lines()
-        .filter(|l| l.to_ascii_lowercase().contains("symbolica"))
-        .collect();
-    assert!(
-        offending.is_empty(),
-        "the downstream dependency tree reaches Symbolica: {offending:?}"
-    );
 }
