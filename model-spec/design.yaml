@@ -56,6 +56,7 @@ parameters:
   - {name: c_seat, value: 1.5e3, unit: N s/m, min: 100.0, max: 5.0e3}
   - {name: k_back, value: 5.0e4, unit: N/m, min: 1.0e4, max: 3.0e5}
   - {name: c_back, value: 1.0e3, unit: N s/m, min: 100.0, max: 5.0e3}
+  - {name: mu_seat, value: 0.0, unit: "1", min: 0.0, max: 1.0}   # seat friction: 0.4 for fabric on clothing (approx.), off by default (README)
   - {name: k_floor, value: 2.0e5, unit: N/m, min: 5.0e4, max: 1.0e6}
   - {name: c_floor, value: 2.0e3, unit: N s/m, min: 100.0, max: 1.0e4}
   - {name: k_bolster, value: 3.0e5, unit: N/m, min: 5.0e4, max: 1.0e6, uncertain: true}
@@ -215,9 +216,9 @@ joints:
     coordinates: [belt_payout]
 
 contacts:
-  - {name: seat_pelvis, body: pelvis, center: buttock, radius: 0.09, surface: [ground.cushion_rear, ground.cushion_front], stiffness: k_seat, damping: c_seat}
-  - {name: seat_thighs, body: thighs, center: seat, radius: 0.07, surface: [ground.cushion_rear, ground.cushion_front], stiffness: k_seat, damping: c_seat}
-  - {name: seat_back, body: thorax, center: back, radius: 0.10, surface: [ground.back_top, ground.back_bottom], stiffness: k_back, damping: c_back}
+  - {name: seat_pelvis, body: pelvis, center: buttock, radius: 0.09, surface: [ground.cushion_rear, ground.cushion_front], stiffness: k_seat, damping: c_seat, friction: mu_seat}
+  - {name: seat_thighs, body: thighs, center: seat, radius: 0.07, surface: [ground.cushion_rear, ground.cushion_front], stiffness: k_seat, damping: c_seat, friction: mu_seat}
+  - {name: seat_back, body: thorax, center: back, radius: 0.10, surface: [ground.back_top, ground.back_bottom], stiffness: k_back, damping: c_back, friction: mu_seat}
   - {name: knee_bolster, body: thighs, center: kneecap, radius: 0.05, surface: [ground.bolster_low, ground.bolster_high], stiffness: k_bolster, damping: c_bolster}
   - {name: floor_heel, body: shanks, center: heel, radius: 0.04, surface: [ground.floor_rear, ground.floor_front], stiffness: k_floor, damping: c_floor}
   - {name: toeboard, body: shanks, center: toe, radius: 0.04, surface: [ground.toeboard_low, ground.toeboard_high], stiffness: k_floor, damping: c_floor}
@@ -257,6 +258,7 @@ outputs:
   - {name: F_heel, kind: force, element: floor_heel}
   - {name: F_toe, kind: force, element: toeboard}
   - {name: P_friction, kind: friction_power, element: belt}
+  - {name: P_seat_friction, kind: friction_power, element: seat_pelvis}
 
 # What the analyses read of this model (model-spec/README.md, `roles`).
 roles:

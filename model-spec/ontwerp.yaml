@@ -44,6 +44,7 @@ parameters:
   - {name: c_knie, value: 2.0, unit: N m s/rad, min: 0.05, max: 50.0}
   - {name: k_zitting, value: 7.5e4, unit: N/m, min: 2.0e4, max: 3.0e5, uncertain: true}
   - {name: c_zitting, value: 1.5e3, unit: N s/m, min: 100.0, max: 5.0e3}
+  - {name: mu_zitting, value: 0.0, unit: "1", min: 0.0, max: 1.0}
   - {name: k_leuning, value: 5.0e4, unit: N/m, min: 1.0e4, max: 3.0e5}
   - {name: c_leuning, value: 1.0e3, unit: N s/m, min: 100.0, max: 5.0e3}
   - {name: k_vloer, value: 2.0e5, unit: N/m, min: 5.0e4, max: 1.0e6}
@@ -202,9 +203,9 @@ joints:
     coordinates: [uitgerold]
 
 contacts:
-  - {name: zitting_bekken, body: bekken, center: bil, radius: 0.09, surface: [ground.kussen_achter, ground.kussen_voor], stiffness: k_zitting, damping: c_zitting}
-  - {name: zitting_dijen, body: dijen, center: zitvlak, radius: 0.07, surface: [ground.kussen_achter, ground.kussen_voor], stiffness: k_zitting, damping: c_zitting}
-  - {name: leuning, body: borst, center: rugpunt, radius: 0.10, surface: [ground.leuning_boven, ground.leuning_onder], stiffness: k_leuning, damping: c_leuning}
+  - {name: zitting_bekken, body: bekken, center: bil, radius: 0.09, surface: [ground.kussen_achter, ground.kussen_voor], stiffness: k_zitting, damping: c_zitting, friction: mu_zitting}
+  - {name: zitting_dijen, body: dijen, center: zitvlak, radius: 0.07, surface: [ground.kussen_achter, ground.kussen_voor], stiffness: k_zitting, damping: c_zitting, friction: mu_zitting}
+  - {name: leuning, body: borst, center: rugpunt, radius: 0.10, surface: [ground.leuning_boven, ground.leuning_onder], stiffness: k_leuning, damping: c_leuning, friction: mu_zitting}
   - {name: kniestuk, body: dijen, center: knieschijf, radius: 0.05, surface: [ground.kniestuk_laag, ground.kniestuk_hoog], stiffness: k_kniestuk, damping: c_kniestuk}
   - {name: vloer_hiel, body: onderbenen, center: hiel, radius: 0.04, surface: [ground.vloer_achter, ground.vloer_voor], stiffness: k_vloer, damping: c_vloer}
   - {name: voetplaat, body: onderbenen, center: teen, radius: 0.04, surface: [ground.voetplaat_laag, ground.voetplaat_hoog], stiffness: k_vloer, damping: c_vloer}
@@ -243,6 +244,7 @@ outputs:
   - {name: F_hiel, kind: force, element: vloer_hiel}
   - {name: F_teen, kind: force, element: voetplaat}
   - {name: P_wrijving, kind: friction_power, element: gordel}
+  - {name: P_zitting_wrijving, kind: friction_power, element: zitting_bekken}
 
 roles:
   belt_force: trekkracht

@@ -85,6 +85,7 @@ parameters:
   - {name: c_back_lower, value: 500.0, unit: N s/m}
   - {name: f_back_upper, value: 1.0, unit: "1"}
   - {name: c_back_upper, value: 500.0, unit: N s/m}
+  - {name: mu_seat, value: 0.0, unit: "1", min: 0.0, max: 1.0}   # seat friction: 0.4 for fabric on clothing (approx.), off by default (README)
   - {name: f_knee_bolster, value: 1.0, unit: "1"}
   - {name: c_knee_bolster, value: 1500.0, unit: N s/m}
   - {name: f_heel, value: 1.0, unit: "1"}
@@ -244,16 +245,16 @@ contacts:
   # Seat foam: about 6e4 N/m at first, stiffening to 2e5 N/m; a third returned on unloading.
   - {name: seat_pelvis, body: pelvis, center: buttock, radius: 0.09, surface: [ground.cushion_rear, ground.cushion_front],
      characteristic: [[0.01, "600*f_seat_pelvis"], [0.03, "2400*f_seat_pelvis"], [0.06, "6600*f_seat_pelvis"], [0.10, "15000*f_seat_pelvis"]],
-     damping: c_seat_pelvis, unloading: r_foam}
+     damping: c_seat_pelvis, unloading: r_foam, friction: mu_seat}
   - {name: seat_thighs, body: thighs, center: seat, radius: 0.07, surface: [ground.cushion_rear, ground.cushion_front],
      characteristic: [[0.01, "600*f_seat_thighs"], [0.03, "2400*f_seat_thighs"], [0.06, "6600*f_seat_thighs"], [0.10, "15000*f_seat_thighs"]],
-     damping: c_seat_thighs, unloading: r_foam}
+     damping: c_seat_thighs, unloading: r_foam, friction: mu_seat}
   - {name: back_lower, body: thorax_lower, center: back, radius: 0.10, surface: [ground.back_top, ground.back_bottom],
      characteristic: [[0.01, "400*f_back_lower"], [0.04, "2500*f_back_lower"], [0.08, "8000*f_back_lower"]],
-     damping: c_back_lower, unloading: r_foam}
+     damping: c_back_lower, unloading: r_foam, friction: mu_seat}
   - {name: back_upper, body: thorax_upper, center: back, radius: 0.10, surface: [ground.back_top, ground.back_bottom],
      characteristic: [[0.01, "400*f_back_upper"], [0.04, "2500*f_back_upper"], [0.08, "8000*f_back_upper"]],
-     damping: c_back_upper, unloading: r_foam}
+     damping: c_back_upper, unloading: r_foam, friction: mu_seat}
   # Knee bolster: trim and foam over a steel bracket, about 1.5e5 N/m rising to 4e5 N/m.
   - {name: knee_bolster, body: thighs, center: kneecap, radius: 0.05, surface: [ground.bolster_low, ground.bolster_high],
      characteristic: [[0.01, "1500*f_knee_bolster"], [0.03, "6000*f_knee_bolster"], [0.05, "14000*f_knee_bolster"]],
@@ -301,6 +302,7 @@ outputs:
   - {name: F_heel, kind: force, element: floor_heel}
   - {name: F_toe, kind: force, element: toeboard}
   - {name: P_friction, kind: friction_power, element: belt}
+  - {name: P_seat_friction, kind: friction_power, element: seat_pelvis}
 
 # What the analyses read of this model (model-spec/README.md, `roles`).
 roles:

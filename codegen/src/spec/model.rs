@@ -230,6 +230,17 @@ pub struct Contact {
     /// Hysteresis: while the penetration decreases the elastic force is scaled by `ratio`
     /// (0 < ratio <= 1), switched smoothly over the penetration rate `velocity` (m/s).
     pub unloading: Option<Unloading>,
+    /// Tangential friction: regularized Coulomb, `-mu N v_t / sqrt(v_t^2 + eps^2)` at the
+    /// contact point against its sliding velocity v_t along the surface.
+    pub friction: Option<ContactFriction>,
+}
+
+/// The friction law of a contact: coefficient `coefficient` (mu, >= 0) regularized over the
+/// sliding velocity `velocity` (eps, m/s, > 0).
+#[derive(Debug, Clone)]
+pub struct ContactFriction {
+    pub coefficient: Expr,
+    pub velocity: Expr,
 }
 
 /// The elastic part of a contact's force as a function of the penetration d (m).
@@ -353,9 +364,10 @@ pub enum OutputKind {
         element: Element,
         span: usize,
     },
-    /// Power dissipated by capstan friction in all pulleys of a belt, W (never negative).
+    /// Power dissipated by friction, W (never negative): by the capstan friction in all
+    /// pulleys of a belt, or at a contact with friction.
     FrictionPower {
-        belt: usize,
+        element: Element,
     },
 }
 
@@ -406,6 +418,7 @@ impl Spec {
         }
         for c in &self.contacts {
             let mut exprs = vec![&c.damping];
+            exprs.extend(c.friction.as_ref().map(|f| &f.coefficient));
             match &c.elastic {
                 ContactElastic::Linear(k) => exprs.push(k),
                 ContactElastic::Table(points) => exprs.extend(points.iter().map(|(_, f)| f)),

@@ -312,6 +312,8 @@ pub struct RawContact {
     pub damping: Value,
     pub unloading: Option<Value>,
     pub unloading_velocity: Option<Value>,
+    pub friction: Option<Value>,
+    pub friction_velocity: Option<Value>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -60,12 +60,20 @@ pub fn spring(k: &Kinematics, graph: &mut Graph, s: &Spring) -> SpringForce {
 /// a ground segment. The force `max0(f(d) h(d') + c d') * step(d) * step(xi) * step(L - xi)` never
 /// pulls, and acts only while the centre projects onto the segment (0 < xi < L); f is linear or
 /// tabulated, h the unloading factor (1 without hysteresis).
+///
+/// With friction, the contact point of the shape (its support point towards the surface, at
+/// the offset d from the centre) slides along the surface's tangent t at
+/// v_t = t . v_centre + omega t . rot90(d), and the friction force `-mu N v_t / sqrt(v_t^2 +
+/// eps^2)` along t acts there: its generalized force is added to `q`, its power `-F_t v_t`
+/// (never negative) is returned.
 pub struct ContactForce {
     pub penetration: Atom,
     pub force: Atom,
+    /// The power dissipated by the contact's friction (W), if it has friction.
+    pub friction_power: Option<Atom>,
 }
 
-pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact) -> ContactForce {
+pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, q: &mut [Atom]) -> ContactForce {
     let s = symbols();
     let a = vec2(&c.surface[0].local);
     let b = vec2(&c.surface[1].local);
@@ -78,8 +86,13 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact) -> ContactForce {
     let distance = dot2(&n, &rel);
     let name = &c.name;
     let along = graph.define(&format!("{name}_along"), dot2(&t, &rel).expand());
-    let reach = match &c.shape {
-        Shape::Circle { radius } => to_atom(radius),
+    // The reach of the shape along -n, and the offset of its support point from the centre.
+    let (reach, offset): (Atom, V2) = match &c.shape {
+        Shape::Circle { radius } => {
+            let r = to_atom(radius);
+            let offset = [-(&r * &n[0]), -(&r * &n[1])];
+            (r, offset)
+        }
         Shape::Ellipse {
             a: ra,
             b: rb,
@@ -89,11 +102,10 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact) -> ContactForce {
             let e1 = rotate(&theta, &[Atom::num(1), Atom::num(0)]);
             let e2 = rotate(&theta, &[Atom::num(0), Atom::num(1)]);
             let (n1, n2) = (dot2(&n, &e1), dot2(&n, &e2));
-            let (ra, rb) = (to_atom(ra), to_atom(rb));
-            function!(
-                Symbol::SQRT,
-                (&ra * &ra * &n1 * &n1 + &rb * &rb * &n2 * &n2).expand()
-            )
+            let (a2, b2) = (to_atom(ra) * to_atom(ra), to_atom(rb) * to_atom(rb));
+            let reach = function!(Symbol::SQRT, (&a2 * &n1 * &n1 + &b2 * &n2 * &n2).expand());
+            let offset = [0, 1].map(|i| -((&a2 * &n1 * &e1[i] + &b2 * &n2 * &e2[i]) / &reach));
+            (reach, offset)
         }
     };
     let penetration = graph.define(
@@ -116,9 +128,30 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact) -> ContactForce {
     }
     let law = s.max0(elastic + to_atom(&c.damping) * &rate);
     let gate = s.step(penetration.clone()) * s.step(along.clone()) * s.step(&length - &along);
+    let force = graph.define(&format!("{name}_force"), law * gate);
+    let friction_power = c.friction.as_ref().map(|friction| {
+        let angle = k.body_angle(c.body).clone();
+        // t . rot90(d): how far the contact point moves along t per radian of the body.
+        let lever = graph.define(
+            &format!("{name}_friction_lever"),
+            (&t[1] * &offset[0] - &t[0] * &offset[1]).expand(),
+        );
+        let slip = graph.along_velocities(&along) + graph.along_velocities(&angle) * &lever;
+        let slip = graph.define(&format!("{name}_slip_rate"), slip);
+        let (mu, eps) = (to_atom(&friction.coefficient), to_atom(&friction.velocity));
+        let tangential = graph.define(
+            &format!("{name}_friction"),
+            -(mu * &force * smooth_sign(&slip, &eps)),
+        );
+        // Q += F_t (d along/dq + lever d angle/dq): along_gradient adds -f dl/dq.
+        along_gradient(graph, &along, &-&tangential, q);
+        along_gradient(graph, &angle, &-(&tangential * &lever), q);
+        graph.define(&format!("{name}_friction_power"), -(&tangential * &slip))
+    });
     ContactForce {
-        force: graph.define(&format!("{name}_force"), law * gate),
+        force,
         penetration,
+        friction_power,
     }
 }
 

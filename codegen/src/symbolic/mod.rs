@@ -109,9 +109,12 @@ pub fn derive(spec: &Spec) -> Equations {
 
     // Non-conservative forces: contacts, belts, loads, the acceleration field.
     for (i, contact) in spec.contacts.iter().enumerate() {
-        let f = elements::contact(&k, &mut graph, contact);
+        let f = elements::contact(&k, &mut graph, contact, &mut qnc);
         elements::along_gradient(&mut graph, &f.penetration, &f.force, &mut qnc);
         element_forces.push((Element::Contact(i), vec![f.force]));
+        if let Some(power) = f.friction_power {
+            friction_powers.push((Element::Contact(i), power));
+        }
     }
     for (i, belt) in spec.belts.iter().enumerate() {
         let crosses: Vec<f64> = belt
@@ -131,7 +134,7 @@ pub fn derive(spec: &Spec) -> Equations {
             qnc[*i] = &qnc[*i] - friction;
         }
         element_forces.push((Element::Belt(i), f.tensions));
-        friction_powers.push(f.friction_power);
+        friction_powers.push((Element::Belt(i), f.friction_power));
     }
     for load in &spec.loads {
         let r = k.position_of(&load.point);
@@ -334,14 +337,18 @@ fn output(
     k: &Kinematics,
     graph: &mut graph::Graph,
     element_forces: &[(Element, Vec<Atom>)],
-    friction_powers: &[Atom],
+    friction_powers: &[(Element, Atom)],
     field_input: Option<&Atom>,
     o: &spec::Output,
 ) -> Atom {
     let s = symbols();
     match &o.kind {
         OutputKind::Coordinate(i) => Atom::var(s.q[*i]),
-        OutputKind::FrictionPower { belt } => friction_powers[*belt].clone(),
+        OutputKind::FrictionPower { element } => friction_powers
+            .iter()
+            .find(|(e, _)| e == element)
+            .map(|(_, p)| p.clone())
+            .expect("every friction's power is derived"),
         OutputKind::Force { element, span } => element_forces
             .iter()
             .find(|(e, _)| e == element)

@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "2c46d79c2262ba8e16274ff94f2b5489f03438fbf3e5d2c8405648b95f287e4c";
+pub const SPEC_HASH: &str = "c6b0f42d42f7e30fb17004196354390fd0d95d1bfed792f99891abb5713f05a1";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -10,13 +10,13 @@ use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 pub const NQ: usize = 11;
 
 /// Number of run-time parameters.
-pub const NP: usize = 44;
+pub const NP: usize = 45;
 
 /// Number of inputs.
 pub const NU: usize = 2;
 
 /// Number of outputs.
-pub const NY: usize = 16;
+pub const NY: usize = 17;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -373,6 +373,14 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             uncertain: false,
         },
         crate::Parameter {
+            name: "mu_seat",
+            unit: "1",
+            default: 0.0,
+            min: 0.0,
+            max: 1.0,
+            uncertain: false,
+        },
+        crate::Parameter {
             name: "k_floor",
             unit: "N/m",
             default: 200000.0,
@@ -522,6 +530,10 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "P_friction",
             unit: "W",
         },
+        crate::Output {
+            name: "P_seat_friction",
+            unit: "W",
+        },
     ],
     elements: &[
         crate::Element {
@@ -562,47 +574,47 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[31, 32, 35],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[31, 32, 35],
         },
         crate::Element {
             name: "seat_back",
             kind: crate::ElementKind::Contact,
-            parameters: &[33, 34],
+            parameters: &[33, 34, 35],
         },
         crate::Element {
             name: "knee_bolster",
             kind: crate::ElementKind::Contact,
-            parameters: &[37, 38],
+            parameters: &[38, 39],
         },
         crate::Element {
             name: "floor_heel",
             kind: crate::ElementKind::Contact,
-            parameters: &[35, 36],
+            parameters: &[36, 37],
         },
         crate::Element {
             name: "toeboard",
             kind: crate::ElementKind::Contact,
-            parameters: &[35, 36],
+            parameters: &[36, 37],
         },
         crate::Element {
             name: "belt",
             kind: crate::ElementKind::Belt,
-            parameters: &[39, 40],
+            parameters: &[40, 41],
         },
         crate::Element {
             name: "belt.dring",
             kind: crate::ElementKind::Pulley,
-            parameters: &[41],
+            parameters: &[42],
         },
         crate::Element {
             name: "belt.buckle",
             kind: crate::ElementKind::Pulley,
-            parameters: &[42],
+            parameters: &[43],
         },
     ],
     spec_file: "design.yaml",
@@ -671,6 +683,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     1500.0,
     50000.0,
     1000.0,
+    0.0,
     200000.0,
     2000.0,
     300000.0,
@@ -759,6 +772,8 @@ pub struct Parameters {
     pub k_back: f64,
     /// N s/m
     pub c_back: f64,
+    /// 1
+    pub mu_seat: f64,
     /// N/m
     pub k_floor: f64,
     /// N s/m
@@ -818,15 +833,16 @@ impl Parameters {
             c_seat: a[32],
             k_back: a[33],
             c_back: a[34],
-            k_floor: a[35],
-            c_floor: a[36],
-            k_bolster: a[37],
-            c_bolster: a[38],
-            k_belt: a[39],
-            c_belt: a[40],
-            beta_dring: a[41],
-            beta_buckle: a[42],
-            belt_rest_length: a[43],
+            mu_seat: a[35],
+            k_floor: a[36],
+            c_floor: a[37],
+            k_bolster: a[38],
+            c_bolster: a[39],
+            k_belt: a[40],
+            c_belt: a[41],
+            beta_dring: a[42],
+            beta_buckle: a[43],
+            belt_rest_length: a[44],
         }
     }
 }
@@ -1765,6 +1781,12 @@ pub fn nonconservative_forces(
         * max0(
             p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
         );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_along__d_pitch_pelvis = 0.01 * pelvis_cos + 0.04 * pelvis_sin;
     let seat_pelvis_penetration__d_pitch_pelvis = 0.04 * pelvis_cos - 0.01 * pelvis_sin;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
@@ -1776,6 +1798,13 @@ pub fn nonconservative_forces(
         * max0(
             p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
         );
+    let seat_thighs_along_rate = 0.2 * thighs_cos_rate + 0.03 * thighs_sin_rate
+        + qd.x_pelvis;
+    let seat_thighs_slip_rate = seat_thighs_along_rate
+        + 0.07 * (qd.hip + qd.pitch_pelvis);
+    let seat_thighs_friction = -(p.mu_seat * seat_thighs_force * seat_thighs_slip_rate
+        / sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate));
+    let seat_thighs_along__d_pitch_pelvis = 0.03 * thighs_cos - 0.2 * thighs_sin;
     let seat_thighs_penetration__d_pitch_pelvis = -0.2 * thighs_cos - 0.03 * thighs_sin;
     let seat_back_along = 0.776548206279245 - 0.14013651502168895 * thorax_cos
         + 0.0340845589318088 * thorax_sin + 0.3423449100922144 * thorax_x
@@ -1789,17 +1818,33 @@ pub fn nonconservative_forces(
     let seat_back_force = step(seat_back_along) * step(seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along)
         * max0(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration);
+    let seat_back_along_rate = 0.0340845589318088 * thorax_sin_rate
+        - 0.14013651502168895 * thorax_cos_rate + 0.3423449100922144 * thorax_x_rate
+        - 0.9395743517859316 * thorax_z_rate;
+    let seat_back_slip_rate = seat_back_along_rate
+        + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic);
+    let seat_back_friction = -(p.mu_seat * seat_back_force * seat_back_slip_rate
+        / sqrt(0.0001 + seat_back_slip_rate * seat_back_slip_rate));
     let abdomen_x__d_pitch_pelvis = 0.08 * pelvis_sin - 0.12 * pelvis_cos;
     let thorax_x__d_pitch_pelvis = 0.05 * abdomen_sin - 0.15 * abdomen_cos
         + abdomen_x__d_pitch_pelvis;
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
+    let seat_back_along__d_pitch_pelvis = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin
+        + 0.3423449100922144 * thorax_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_z__d_pitch_pelvis;
+    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
+    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    let seat_back_along__d_lumbar = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin + 0.3423449100922144 * thorax_x__d_lumbar
+        - 0.9395743517859316 * thorax_z__d_lumbar;
+    let seat_back_along__d_thoracic = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin;
     let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
         - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
-    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
-    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
         - 0.3423449100922144 * thorax_z__d_lumbar;
@@ -2051,7 +2096,9 @@ pub fn nonconservative_forces(
         - belt_span2_tension
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
-        - 0.9983713344239766 * knee_bolster_force - 0.8395701571521511 * toeboard_force
+        - 0.9983713344239766 * knee_bolster_force
+        + 0.3423449100922144 * seat_back_friction + seat_pelvis_friction
+        + seat_thighs_friction - 0.8395701571521511 * toeboard_force
         + u.w
             * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
                 + p.m_thighs + p.m_thorax);
@@ -2064,20 +2111,25 @@ pub fn nonconservative_forces(
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
         + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
-        + seat_pelvis_force + seat_thighs_force + 0.5432512781572744 * toeboard_force;
+        - 0.9395743517859316 * seat_back_friction + seat_pelvis_force + seat_thighs_force
+        + 0.5432512781572744 * toeboard_force;
     // Q_nc[pitch_pelvis]
-    qnc[2] = u.w
-        * (p.m_abdomen
-            * (0.02 * abdomen_sin - 0.08 * abdomen_cos + abdomen_x__d_pitch_pelvis)
-            + p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_pitch_pelvis)
-            + p.m_head * (head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin)
-            + p.m_neck * (neck_x__d_pitch_pelvis - 0.055 * neck_cos - 0.01 * neck_sin)
-            + p.m_shanks
-                * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
-            + p.m_thorax
-                * (thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin)
-            + p.m_pelvis * (0.03 * pelvis_sin - 0.05 * pelvis_cos)
-            + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin))
+    qnc[2] = seat_back_friction * (0.1 + seat_back_along__d_pitch_pelvis)
+        + seat_pelvis_friction * (0.09 + seat_pelvis_along__d_pitch_pelvis)
+        + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
+        + u.w
+            * (p.m_abdomen
+                * (0.02 * abdomen_sin - 0.08 * abdomen_cos + abdomen_x__d_pitch_pelvis)
+                + p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_pitch_pelvis)
+                + p.m_head * (head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin)
+                + p.m_neck
+                    * (neck_x__d_pitch_pelvis - 0.055 * neck_cos - 0.01 * neck_sin)
+                + p.m_shanks
+                    * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
+                + p.m_thorax
+                    * (thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin)
+                + p.m_pelvis * (0.03 * pelvis_sin - 0.05 * pelvis_cos)
+                + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin))
         - belt_span1_tension
             * (belt_segment1_length__d_pitch_pelvis
                 + belt_segment2_length__d_pitch_pelvis
@@ -2092,22 +2144,25 @@ pub fn nonconservative_forces(
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
     // Q_nc[lumbar]
-    qnc[3] = u.w
-        * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
-            + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
-            + p.m_neck * (neck_x__d_lumbar - 0.055 * neck_cos - 0.01 * neck_sin)
-            + p.m_thorax * (thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin)
-            + p.m_abdomen * (0.02 * abdomen_sin - 0.08 * abdomen_cos))
+    qnc[3] = seat_back_friction * (0.1 + seat_back_along__d_lumbar)
+        + u.w
+            * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
+                + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
+                + p.m_neck * (neck_x__d_lumbar - 0.055 * neck_cos - 0.01 * neck_sin)
+                + p.m_thorax
+                    * (thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin)
+                + p.m_abdomen * (0.02 * abdomen_sin - 0.08 * abdomen_cos))
         - belt_span1_tension
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar) - qd.lumbar * p.c_lumbar
         - seat_back_force * seat_back_penetration__d_lumbar;
     // Q_nc[thoracic]
-    qnc[4] = u.w
-        * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
-            + p.m_head * (head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin)
-            + p.m_neck * (neck_x__d_thoracic - 0.055 * neck_cos - 0.01 * neck_sin)
-            + p.m_thorax * (-0.13 * thorax_cos - 0.02 * thorax_sin))
+    qnc[4] = seat_back_friction * (0.1 + seat_back_along__d_thoracic)
+        + u.w
+            * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
+                + p.m_head * (head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin)
+                + p.m_neck * (neck_x__d_thoracic - 0.055 * neck_cos - 0.01 * neck_sin)
+                + p.m_thorax * (-0.13 * thorax_cos - 0.02 * thorax_sin))
         - belt_span1_tension
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
@@ -2125,10 +2180,11 @@ pub fn nonconservative_forces(
     qnc[7] = u.w * p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin)
         - qd.shoulder * p.c_shoulder;
     // Q_nc[hip]
-    qnc[8] = u.w
-        * (p.m_shanks
-            * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
-            + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin))
+    qnc[8] = seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
+        + u.w
+            * (p.m_shanks
+                * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
+                + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin))
         - floor_heel_force * floor_heel_penetration__d_pitch_pelvis - qd.hip * p.c_hip
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
@@ -2222,6 +2278,12 @@ pub fn dynamics(
         * max0(
             p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
         );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_along__d_pitch_pelvis = 0.01 * pelvis_cos + 0.04 * pelvis_sin;
     let seat_pelvis_penetration__d_pitch_pelvis = 0.04 * pelvis_cos - 0.01 * pelvis_sin;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
@@ -2233,6 +2295,13 @@ pub fn dynamics(
         * max0(
             p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
         );
+    let seat_thighs_along_rate = 0.2 * thighs_cos_rate + 0.03 * thighs_sin_rate
+        + qd.x_pelvis;
+    let seat_thighs_slip_rate = seat_thighs_along_rate
+        + 0.07 * (qd.hip + qd.pitch_pelvis);
+    let seat_thighs_friction = -(p.mu_seat * seat_thighs_force * seat_thighs_slip_rate
+        / sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate));
+    let seat_thighs_along__d_pitch_pelvis = 0.03 * thighs_cos - 0.2 * thighs_sin;
     let seat_thighs_penetration__d_pitch_pelvis = -0.2 * thighs_cos - 0.03 * thighs_sin;
     let seat_back_along = 0.776548206279245 - 0.14013651502168895 * thorax_cos
         + 0.0340845589318088 * thorax_sin + 0.3423449100922144 * thorax_x
@@ -2246,17 +2315,33 @@ pub fn dynamics(
     let seat_back_force = step(seat_back_along) * step(seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along)
         * max0(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration);
+    let seat_back_along_rate = 0.0340845589318088 * thorax_sin_rate
+        - 0.14013651502168895 * thorax_cos_rate + 0.3423449100922144 * thorax_x_rate
+        - 0.9395743517859316 * thorax_z_rate;
+    let seat_back_slip_rate = seat_back_along_rate
+        + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic);
+    let seat_back_friction = -(p.mu_seat * seat_back_force * seat_back_slip_rate
+        / sqrt(0.0001 + seat_back_slip_rate * seat_back_slip_rate));
     let abdomen_x__d_pitch_pelvis = 0.08 * pelvis_sin - 0.12 * pelvis_cos;
     let thorax_x__d_pitch_pelvis = 0.05 * abdomen_sin - 0.15 * abdomen_cos
         + abdomen_x__d_pitch_pelvis;
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
+    let seat_back_along__d_pitch_pelvis = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin
+        + 0.3423449100922144 * thorax_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_z__d_pitch_pelvis;
+    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
+    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    let seat_back_along__d_lumbar = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin + 0.3423449100922144 * thorax_x__d_lumbar
+        - 0.9395743517859316 * thorax_z__d_lumbar;
+    let seat_back_along__d_thoracic = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin;
     let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
         - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
-    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
-    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
         - 0.3423449100922144 * thorax_z__d_lumbar;
@@ -2995,7 +3080,9 @@ pub fn dynamics(
         - p.m_arms * arms_com_x_rate_rate - p.m_head * head_com_x_rate_rate
         - p.m_neck * neck_com_x_rate_rate - p.m_pelvis * pelvis_com_x_rate_rate
         - p.m_shanks * shanks_com_x_rate_rate - p.m_thighs * thighs_com_x_rate_rate
-        - p.m_thorax * thorax_com_x_rate_rate - 0.8395701571521511 * toeboard_force
+        - p.m_thorax * thorax_com_x_rate_rate + 0.3423449100922144 * seat_back_friction
+        + seat_pelvis_friction + seat_thighs_friction
+        - 0.8395701571521511 * toeboard_force
         + u.w
             * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
                 + p.m_thighs + p.m_thorax);
@@ -3015,7 +3102,8 @@ pub fn dynamics(
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
         + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
-        + seat_pelvis_force + seat_thighs_force + 0.5432512781572744 * toeboard_force;
+        - 0.9395743517859316 * seat_back_friction + seat_pelvis_force + seat_thighs_force
+        + 0.5432512781572744 * toeboard_force;
     // f[pitch_pelvis]
     f[2] = p.m_abdomen
         * (0.1962 * abdomen_cos - abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate
@@ -3053,6 +3141,9 @@ pub fn dynamics(
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos)
+        + seat_back_friction * (0.1 + seat_back_along__d_pitch_pelvis)
+        + seat_pelvis_friction * (0.09 + seat_pelvis_along__d_pitch_pelvis)
+        + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
             * (p.m_abdomen
                 * (0.02 * abdomen_sin - 0.08 * abdomen_cos + abdomen_x__d_pitch_pelvis)
@@ -3100,6 +3191,7 @@ pub fn dynamics(
             * (0.1962 * abdomen_cos - abdomen_com_x__d_lumbar * abdomen_com_x_rate_rate
                 - abdomen_com_z__d_lumbar * abdomen_com_z_rate_rate
                 + 0.7848 * abdomen_sin)
+        + seat_back_friction * (0.1 + seat_back_along__d_lumbar)
         + u.w
             * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
                 + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
@@ -3128,6 +3220,7 @@ pub fn dynamics(
             * (1.2753 * thorax_sin - thorax_com_x__d_thoracic * thorax_com_x_rate_rate
                 - thorax_com_z__d_thoracic * thorax_com_z_rate_rate
                 - 0.1962 * thorax_cos)
+        + seat_back_friction * (0.1 + seat_back_along__d_thoracic)
         + u.w
             * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
                 + p.m_head * (head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin)
@@ -3172,6 +3265,7 @@ pub fn dynamics(
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos)
+        + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
             * (p.m_shanks
                 * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
@@ -3278,6 +3372,12 @@ pub fn force_jacobians(
         * max0(
             p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
         );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_along__d_pitch_pelvis = 0.01 * pelvis_cos + 0.04 * pelvis_sin;
     let seat_pelvis_penetration__d_pitch_pelvis = 0.04 * pelvis_cos - 0.01 * pelvis_sin;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
@@ -3289,6 +3389,13 @@ pub fn force_jacobians(
         * max0(
             p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
         );
+    let seat_thighs_along_rate = 0.2 * thighs_cos_rate + 0.03 * thighs_sin_rate
+        + qd.x_pelvis;
+    let seat_thighs_slip_rate = seat_thighs_along_rate
+        + 0.07 * (qd.hip + qd.pitch_pelvis);
+    let seat_thighs_friction = -(p.mu_seat * seat_thighs_force * seat_thighs_slip_rate
+        / sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate));
+    let seat_thighs_along__d_pitch_pelvis = 0.03 * thighs_cos - 0.2 * thighs_sin;
     let seat_thighs_penetration__d_pitch_pelvis = -0.2 * thighs_cos - 0.03 * thighs_sin;
     let seat_back_along = 0.776548206279245 - 0.14013651502168895 * thorax_cos
         + 0.0340845589318088 * thorax_sin + 0.3423449100922144 * thorax_x
@@ -3302,17 +3409,33 @@ pub fn force_jacobians(
     let seat_back_force = step(seat_back_along) * step(seat_back_penetration)
         * step(0.8003624179082874 - seat_back_along)
         * max0(p.c_back * seat_back_penetration_rate + p.k_back * seat_back_penetration);
+    let seat_back_along_rate = 0.0340845589318088 * thorax_sin_rate
+        - 0.14013651502168895 * thorax_cos_rate + 0.3423449100922144 * thorax_x_rate
+        - 0.9395743517859316 * thorax_z_rate;
+    let seat_back_slip_rate = seat_back_along_rate
+        + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic);
+    let seat_back_friction = -(p.mu_seat * seat_back_force * seat_back_slip_rate
+        / sqrt(0.0001 + seat_back_slip_rate * seat_back_slip_rate));
     let abdomen_x__d_pitch_pelvis = 0.08 * pelvis_sin - 0.12 * pelvis_cos;
     let thorax_x__d_pitch_pelvis = 0.05 * abdomen_sin - 0.15 * abdomen_cos
         + abdomen_x__d_pitch_pelvis;
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
+    let seat_back_along__d_pitch_pelvis = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin
+        + 0.3423449100922144 * thorax_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_z__d_pitch_pelvis;
+    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
+    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    let seat_back_along__d_lumbar = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin + 0.3423449100922144 * thorax_x__d_lumbar
+        - 0.9395743517859316 * thorax_z__d_lumbar;
+    let seat_back_along__d_thoracic = 0.0340845589318088 * thorax_cos
+        + 0.14013651502168895 * thorax_sin;
     let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
         - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
-    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
-    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
         - 0.3423449100922144 * thorax_z__d_lumbar;
@@ -3723,6 +3846,10 @@ pub fn force_jacobians(
         * step(0.8003624179082874 - seat_back_along);
     let seat_back_force__d_x_pelvis = -0.9395743517859316
         * seat_back_force__d_seat_back_penetration;
+    let seat_back_friction__d_seat_back_force = -(p.mu_seat * seat_back_slip_rate
+        / sqrt(0.0001 + seat_back_slip_rate * seat_back_slip_rate));
+    let seat_back_friction__d_x_pelvis = seat_back_force__d_x_pelvis
+        * seat_back_friction__d_seat_back_force;
     let knee_bolster_force__d_knee_bolster_penetration = p.k_bolster
         * step(knee_bolster_along) * step(knee_bolster_penetration)
         * step(
@@ -3887,8 +4014,28 @@ pub fn force_jacobians(
         * belt_span2_tension__d_belt_buckle_slip_rate
         + belt_buckle_wrap__d_x_pelvis * belt_span2_tension__d_belt_buckle_wrap
         + belt_span1_tension__d_x_pelvis * belt_span2_tension__d_belt_span1_tension;
+    let seat_pelvis_force__d_seat_pelvis_penetration = p.k_seat * step(seat_pelvis_along)
+        * step(seat_pelvis_penetration) * step(0.75 - seat_pelvis_along)
+        * step(
+            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
+        );
+    let seat_pelvis_friction__d_seat_pelvis_force = -(p.mu_seat * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction__d_z_pelvis = -seat_pelvis_force__d_seat_pelvis_penetration
+        * seat_pelvis_friction__d_seat_pelvis_force;
+    let seat_thighs_force__d_seat_thighs_penetration = p.k_seat * step(seat_thighs_along)
+        * step(seat_thighs_penetration) * step(0.75 - seat_thighs_along)
+        * step(
+            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
+        );
+    let seat_thighs_friction__d_seat_thighs_force = -(p.mu_seat * seat_thighs_slip_rate
+        / sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate));
+    let seat_thighs_friction__d_z_pelvis = -seat_thighs_force__d_seat_thighs_penetration
+        * seat_thighs_friction__d_seat_thighs_force;
     let seat_back_force__d_z_pelvis = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration;
+    let seat_back_friction__d_z_pelvis = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_z_pelvis;
     let knee_bolster_force__d_z_pelvis = -0.05704979053851295
         * knee_bolster_force__d_knee_bolster_penetration;
     let toeboard_force__d_z_pelvis = -0.5432512781572744
@@ -3975,6 +4122,52 @@ pub fn force_jacobians(
         * belt_buckle_slip_rate__d_z_pelvis
         + belt_span2_tension__d_belt_buckle_wrap * belt_buckle_wrap__d_z_pelvis
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_z_pelvis;
+    let seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * pelvis_cos_rate
+        - 0.01 * pelvis_sin_rate;
+    let seat_pelvis_force__d_seat_pelvis_penetration_rate = p.c_seat
+        * step(seat_pelvis_along) * step(seat_pelvis_penetration)
+        * step(0.75 - seat_pelvis_along)
+        * step(
+            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
+        );
+    let seat_pelvis_force__d_pitch_pelvis = seat_pelvis_penetration__d_pitch_pelvis
+        * seat_pelvis_force__d_seat_pelvis_penetration
+        + seat_pelvis_penetration_rate__d_pitch_pelvis
+            * seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    let seat_pelvis_along_rate__d_pitch_pelvis = 0.01 * pelvis_cos_rate
+        + 0.04 * pelvis_sin_rate;
+    let seat_pelvis_friction__d_seat_pelvis_slip_rate = p.mu_seat * seat_pelvis_force
+        * (seat_pelvis_slip_rate * seat_pelvis_slip_rate
+            / ((0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate)
+                * sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate))
+            - 1.0 / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction__d_pitch_pelvis = seat_pelvis_along_rate__d_pitch_pelvis
+        * seat_pelvis_friction__d_seat_pelvis_slip_rate
+        + seat_pelvis_friction__d_seat_pelvis_force * seat_pelvis_force__d_pitch_pelvis;
+    let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
+    let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
+    let seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
+        * thighs_cos_rate__d_pitch_pelvis - 0.2 * thighs_sin_rate__d_pitch_pelvis;
+    let seat_thighs_force__d_seat_thighs_penetration_rate = p.c_seat
+        * step(seat_thighs_along) * step(seat_thighs_penetration)
+        * step(0.75 - seat_thighs_along)
+        * step(
+            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
+        );
+    let seat_thighs_force__d_pitch_pelvis = seat_thighs_penetration__d_pitch_pelvis
+        * seat_thighs_force__d_seat_thighs_penetration
+        + seat_thighs_penetration_rate__d_pitch_pelvis
+            * seat_thighs_force__d_seat_thighs_penetration_rate;
+    let seat_thighs_along_rate__d_pitch_pelvis = 0.2 * thighs_cos_rate__d_pitch_pelvis
+        + 0.03 * thighs_sin_rate__d_pitch_pelvis;
+    let seat_thighs_friction__d_seat_thighs_slip_rate = p.mu_seat * seat_thighs_force
+        * (seat_thighs_slip_rate * seat_thighs_slip_rate
+            / ((0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate)
+                * sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate))
+            - 1.0 / sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate));
+    let seat_thighs_friction__d_pitch_pelvis = seat_thighs_along_rate__d_pitch_pelvis
+        * seat_thighs_friction__d_seat_thighs_slip_rate
+        + seat_thighs_friction__d_seat_thighs_force * seat_thighs_force__d_pitch_pelvis;
     let thorax_cos_rate__d_pitch_pelvis = thorax_cos * thorax_cos_rate__d_thorax_sin;
     let thorax_sin_rate__d_pitch_pelvis = -thorax_sin * thorax_sin_rate__d_thorax_cos;
     let abdomen_cos_rate__d_pitch_pelvis = abdomen_cos * abdomen_cos_rate__d_abdomen_sin;
@@ -4001,8 +4194,19 @@ pub fn force_jacobians(
         * seat_back_force__d_seat_back_penetration
         + seat_back_penetration_rate__d_pitch_pelvis
             * seat_back_force__d_seat_back_penetration_rate;
-    let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
-    let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
+    let seat_back_along_rate__d_pitch_pelvis = 0.0340845589318088
+        * thorax_sin_rate__d_pitch_pelvis
+        - 0.14013651502168895 * thorax_cos_rate__d_pitch_pelvis
+        + 0.3423449100922144 * thorax_x_rate__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_z_rate__d_pitch_pelvis;
+    let seat_back_friction__d_seat_back_slip_rate = p.mu_seat * seat_back_force
+        * (seat_back_slip_rate * seat_back_slip_rate
+            / ((0.0001 + seat_back_slip_rate * seat_back_slip_rate)
+                * sqrt(0.0001 + seat_back_slip_rate * seat_back_slip_rate))
+            - 1.0 / sqrt(0.0001 + seat_back_slip_rate * seat_back_slip_rate));
+    let seat_back_friction__d_pitch_pelvis = seat_back_along_rate__d_pitch_pelvis
+        * seat_back_friction__d_seat_back_slip_rate
+        + seat_back_friction__d_seat_back_force * seat_back_force__d_pitch_pelvis;
     let knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
         * thighs_cos_rate__d_pitch_pelvis
         - 0.09612889705739433 * thighs_sin_rate__d_pitch_pelvis;
@@ -4283,6 +4487,14 @@ pub fn force_jacobians(
     let seat_back_force__d_lumbar = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_lumbar
         + seat_back_penetration__d_lumbar * seat_back_force__d_seat_back_penetration;
+    let seat_back_along_rate__d_lumbar = 0.0340845589318088
+        * thorax_sin_rate__d_pitch_pelvis
+        - 0.14013651502168895 * thorax_cos_rate__d_pitch_pelvis
+        + 0.3423449100922144 * thorax_x_rate__d_lumbar
+        - 0.9395743517859316 * thorax_z_rate__d_lumbar;
+    let seat_back_friction__d_lumbar = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_lumbar
+        + seat_back_friction__d_seat_back_slip_rate * seat_back_along_rate__d_lumbar;
     let belt_segment1_length__d_belt_segment1_dx__d_lumbar = belt_segment1_dx__d_lumbar
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
         + belt_segment1_dz__d_lumbar
@@ -4370,6 +4582,12 @@ pub fn force_jacobians(
     let seat_back_force__d_thoracic = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_thoracic
         + seat_back_penetration__d_thoracic * seat_back_force__d_seat_back_penetration;
+    let seat_back_along_rate__d_thoracic = 0.0340845589318088
+        * thorax_sin_rate__d_pitch_pelvis
+        - 0.14013651502168895 * thorax_cos_rate__d_pitch_pelvis;
+    let seat_back_friction__d_thoracic = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_thoracic
+        + seat_back_friction__d_seat_back_slip_rate * seat_back_along_rate__d_thoracic;
     let belt_segment1_length__d_belt_segment1_dx__d_thoracic = -0.25 * thorax_cos
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
         - 0.25 * thorax_sin
@@ -4479,45 +4697,11 @@ pub fn force_jacobians(
         + belt_span1_tension__d_belt_span0_tension * belt_span0_tension__d_belt_payout;
     let belt_span2_tension__d_belt_payout = belt_span2_tension__d_belt_span1_tension
         * belt_span1_tension__d_belt_payout;
-    let seat_pelvis_force__d_seat_pelvis_penetration = p.k_seat * step(seat_pelvis_along)
-        * step(seat_pelvis_penetration) * step(0.75 - seat_pelvis_along)
-        * step(
-            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
-        );
-    let seat_thighs_force__d_seat_thighs_penetration = p.k_seat * step(seat_thighs_along)
-        * step(seat_thighs_penetration) * step(0.75 - seat_thighs_along)
-        * step(
-            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
-        );
     let floor_heel_force__d_floor_heel_penetration = p.k_floor * step(floor_heel_along)
         * step(floor_heel_penetration) * step(0.7 - floor_heel_along)
         * step(
             p.c_floor * floor_heel_penetration_rate + p.k_floor * floor_heel_penetration,
         );
-    let seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * pelvis_cos_rate
-        - 0.01 * pelvis_sin_rate;
-    let seat_pelvis_force__d_seat_pelvis_penetration_rate = p.c_seat
-        * step(seat_pelvis_along) * step(seat_pelvis_penetration)
-        * step(0.75 - seat_pelvis_along)
-        * step(
-            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
-        );
-    let seat_pelvis_force__d_pitch_pelvis = seat_pelvis_penetration__d_pitch_pelvis
-        * seat_pelvis_force__d_seat_pelvis_penetration
-        + seat_pelvis_penetration_rate__d_pitch_pelvis
-            * seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    let seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
-        * thighs_cos_rate__d_pitch_pelvis - 0.2 * thighs_sin_rate__d_pitch_pelvis;
-    let seat_thighs_force__d_seat_thighs_penetration_rate = p.c_seat
-        * step(seat_thighs_along) * step(seat_thighs_penetration)
-        * step(0.75 - seat_thighs_along)
-        * step(
-            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
-        );
-    let seat_thighs_force__d_pitch_pelvis = seat_thighs_penetration__d_pitch_pelvis
-        * seat_thighs_force__d_seat_thighs_penetration
-        + seat_thighs_penetration_rate__d_pitch_pelvis
-            * seat_thighs_force__d_seat_thighs_penetration_rate;
     let floor_heel_penetration_rate__d_pitch_pelvis = 0.4
         * shanks_cos_rate__d_pitch_pelvis - 0.12 * shanks_sin_rate__d_pitch_pelvis
         - shanks_z_rate__d_pitch_pelvis;
@@ -4636,6 +4820,10 @@ pub fn force_jacobians(
         + 0.12 * pelvis_sin;
     let thorax_x__d_pitch_pelvis__d_pitch_pelvis = 0.05 * abdomen_cos
         + 0.15 * abdomen_sin + abdomen_x__d_pitch_pelvis__d_pitch_pelvis;
+    let seat_back_along__d_pitch_pelvis__d_pitch_pelvis = 0.14013651502168895
+        * thorax_cos - 0.0340845589318088 * thorax_sin
+        - 0.9395743517859316 * thorax_x__d_pitch_pelvis
+        + 0.3423449100922144 * thorax_x__d_pitch_pelvis__d_pitch_pelvis;
     let seat_back_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.0340845589318088
         * thorax_cos - 0.14013651502168895 * thorax_sin
         - 0.3423449100922144 * thorax_x__d_pitch_pelvis
@@ -4710,6 +4898,9 @@ pub fn force_jacobians(
     let shanks_com_x__d_pitch_pelvis__d_pitch_pelvis = shanks_x__d_pitch_pelvis__d_pitch_pelvis
         - 0.07 * shanks_cos - 0.22 * shanks_sin;
     let thorax_x__d_pitch_pelvis__d_lumbar = 0.05 * abdomen_cos + 0.15 * abdomen_sin;
+    let seat_back_along__d_pitch_pelvis__d_lumbar = 0.14013651502168895 * thorax_cos
+        - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
+        + 0.3423449100922144 * thorax_x__d_pitch_pelvis__d_lumbar;
     let seat_back_penetration__d_pitch_pelvis__d_lumbar = -0.0340845589318088
         * thorax_cos - 0.14013651502168895 * thorax_sin
         - 0.3423449100922144 * thorax_x__d_lumbar
@@ -4883,6 +5074,9 @@ pub fn force_jacobians(
             * belt_segment3_dx__d_pitch_pelvis__d_thoracic;
     let seat_back_force__d_x_pelvis_dot = -0.9395743517859316
         * seat_back_force__d_seat_back_penetration_rate;
+    let seat_back_friction__d_x_pelvis_dot = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_x_pelvis_dot
+        + 0.3423449100922144 * seat_back_friction__d_seat_back_slip_rate;
     let knee_bolster_force__d_x_pelvis_dot = 0.9983713344239766
         * knee_bolster_force__d_knee_bolster_penetration_rate;
     let toeboard_force__d_x_pelvis_dot = 0.8395701571521511
@@ -4897,8 +5091,15 @@ pub fn force_jacobians(
     let belt_span2_tension__d_x_pelvis_dot = belt_span2_tension__d_belt_buckle_slip_rate
         * belt_buckle_slip_rate__d_x_pelvis_dot
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_x_pelvis_dot;
+    let seat_pelvis_friction__d_z_pelvis_dot = -seat_pelvis_friction__d_seat_pelvis_force
+        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    let seat_thighs_friction__d_z_pelvis_dot = -seat_thighs_friction__d_seat_thighs_force
+        * seat_thighs_force__d_seat_thighs_penetration_rate;
     let seat_back_force__d_z_pelvis_dot = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration_rate;
+    let seat_back_friction__d_z_pelvis_dot = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_z_pelvis_dot
+        - 0.9395743517859316 * seat_back_friction__d_seat_back_slip_rate;
     let knee_bolster_force__d_z_pelvis_dot = -0.05704979053851295
         * knee_bolster_force__d_knee_bolster_penetration_rate;
     let toeboard_force__d_z_pelvis_dot = -0.5432512781572744
@@ -4913,8 +5114,29 @@ pub fn force_jacobians(
     let belt_span2_tension__d_z_pelvis_dot = belt_span2_tension__d_belt_buckle_slip_rate
         * belt_buckle_slip_rate__d_z_pelvis_dot
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_z_pelvis_dot;
+    let seat_pelvis_force__d_pitch_pelvis_dot = seat_pelvis_penetration__d_pitch_pelvis
+        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    let seat_pelvis_slip_rate__d_pitch_pelvis_dot = 0.09
+        + seat_pelvis_along__d_pitch_pelvis;
+    let seat_pelvis_friction__d_pitch_pelvis_dot = seat_pelvis_friction__d_seat_pelvis_force
+        * seat_pelvis_force__d_pitch_pelvis_dot
+        + seat_pelvis_friction__d_seat_pelvis_slip_rate
+            * seat_pelvis_slip_rate__d_pitch_pelvis_dot;
+    let seat_thighs_force__d_pitch_pelvis_dot = seat_thighs_penetration__d_pitch_pelvis
+        * seat_thighs_force__d_seat_thighs_penetration_rate;
+    let seat_thighs_slip_rate__d_pitch_pelvis_dot = 0.07
+        + seat_thighs_along__d_pitch_pelvis;
+    let seat_thighs_friction__d_pitch_pelvis_dot = seat_thighs_friction__d_seat_thighs_force
+        * seat_thighs_force__d_pitch_pelvis_dot
+        + seat_thighs_friction__d_seat_thighs_slip_rate
+            * seat_thighs_slip_rate__d_pitch_pelvis_dot;
     let seat_back_force__d_pitch_pelvis_dot = seat_back_penetration__d_pitch_pelvis
         * seat_back_force__d_seat_back_penetration_rate;
+    let seat_back_slip_rate__d_pitch_pelvis_dot = 0.1 + seat_back_along__d_pitch_pelvis;
+    let seat_back_friction__d_pitch_pelvis_dot = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_pitch_pelvis_dot
+        + seat_back_friction__d_seat_back_slip_rate
+            * seat_back_slip_rate__d_pitch_pelvis_dot;
     let knee_bolster_force__d_pitch_pelvis_dot = knee_bolster_penetration__d_pitch_pelvis
         * knee_bolster_force__d_knee_bolster_penetration_rate;
     let toeboard_force__d_pitch_pelvis_dot = toeboard_penetration__d_pitch_pelvis
@@ -5013,6 +5235,10 @@ pub fn force_jacobians(
         + shanks_x_rate_rate__d_pitch_pelvis_dot;
     let seat_back_force__d_lumbar_dot = seat_back_penetration__d_lumbar
         * seat_back_force__d_seat_back_penetration_rate;
+    let seat_back_slip_rate__d_lumbar_dot = 0.1 + seat_back_along__d_lumbar;
+    let seat_back_friction__d_lumbar_dot = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_lumbar_dot
+        + seat_back_friction__d_seat_back_slip_rate * seat_back_slip_rate__d_lumbar_dot;
     let belt_span0_tension__d_lumbar_dot = belt_span0_tension__d_belt_stretch_rate
         * belt_stretch__d_lumbar;
     let belt_span1_tension__d_lumbar_dot = belt_span1_tension__d_belt_dring_slip_rate
@@ -5050,6 +5276,11 @@ pub fn force_jacobians(
         + 0.18 * arms_sin_rate_rate__d_pitch_pelvis_dot + arms_x_rate_rate__d_lumbar_dot;
     let seat_back_force__d_thoracic_dot = seat_back_penetration__d_thoracic
         * seat_back_force__d_seat_back_penetration_rate;
+    let seat_back_slip_rate__d_thoracic_dot = 0.1 + seat_back_along__d_thoracic;
+    let seat_back_friction__d_thoracic_dot = seat_back_friction__d_seat_back_force
+        * seat_back_force__d_thoracic_dot
+        + seat_back_friction__d_seat_back_slip_rate
+            * seat_back_slip_rate__d_thoracic_dot;
     let belt_span0_tension__d_thoracic_dot = belt_span0_tension__d_belt_stretch_rate
         * belt_stretch__d_thoracic;
     let belt_span1_tension__d_thoracic_dot = belt_span1_tension__d_belt_dring_slip_rate
@@ -5107,10 +5338,6 @@ pub fn force_jacobians(
         * belt_span0_tension__d_belt_payout_dot;
     let belt_span2_tension__d_belt_payout_dot = belt_span2_tension__d_belt_span1_tension
         * belt_span1_tension__d_belt_payout_dot;
-    let seat_pelvis_force__d_pitch_pelvis_dot = seat_pelvis_penetration__d_pitch_pelvis
-        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    let seat_thighs_force__d_pitch_pelvis_dot = seat_thighs_penetration__d_pitch_pelvis
-        * seat_thighs_force__d_seat_thighs_penetration_rate;
     let floor_heel_force__d_pitch_pelvis_dot = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate;
     let pelvis_com_z_rate_rate__d_pitch_pelvis_dot = 0.05
@@ -5251,6 +5478,7 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
         - 0.9983713344239766 * knee_bolster_force__d_x_pelvis
+        + 0.3423449100922144 * seat_back_friction__d_x_pelvis
         - 0.8395701571521511 * toeboard_force__d_x_pelvis;
     // d f[x_pelvis] / d z_pelvis
     df_dq[1] = belt_span1_tension
@@ -5267,6 +5495,8 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
         - 0.9983713344239766 * knee_bolster_force__d_z_pelvis
+        + 0.3423449100922144 * seat_back_friction__d_z_pelvis
+        + seat_pelvis_friction__d_z_pelvis + seat_thighs_friction__d_z_pelvis
         - 0.8395701571521511 * toeboard_force__d_z_pelvis;
     // d f[x_pelvis] / d pitch_pelvis
     df_dq[2] = belt_span1_tension
@@ -5291,6 +5521,8 @@ pub fn force_jacobians(
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis
         - p.m_thorax * thorax_com_x_rate_rate__d_pitch_pelvis
+        + 0.3423449100922144 * seat_back_friction__d_pitch_pelvis
+        + seat_pelvis_friction__d_pitch_pelvis + seat_thighs_friction__d_pitch_pelvis
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
     // d f[x_pelvis] / d lumbar
     df_dq[3] = belt_span1_tension
@@ -5307,7 +5539,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_x_rate_rate__d_lumbar
         - p.m_head * head_com_x_rate_rate__d_lumbar
         - p.m_neck * neck_com_x_rate_rate__d_lumbar
-        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar;
+        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar
+        + 0.3423449100922144 * seat_back_friction__d_lumbar;
     // d f[x_pelvis] / d thoracic
     df_dq[4] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_thoracic
@@ -5322,7 +5555,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_x_rate_rate__d_thoracic
         - p.m_head * head_com_x_rate_rate__d_thoracic
         - p.m_neck * neck_com_x_rate_rate__d_thoracic
-        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic;
+        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic
+        + 0.3423449100922144 * seat_back_friction__d_thoracic;
     // d f[x_pelvis] / d neck_base
     df_dq[5] = -p.m_head * head_com_x_rate_rate__d_neck_base
         - p.m_neck * neck_com_x_rate_rate__d_neck_base;
@@ -5331,7 +5565,8 @@ pub fn force_jacobians(
     // d f[x_pelvis] / d shoulder
     df_dq[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder;
     // d f[x_pelvis] / d hip
-    df_dq[8] = -0.9983713344239766 * knee_bolster_force__d_pitch_pelvis
+    df_dq[8] = seat_thighs_friction__d_pitch_pelvis
+        - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
@@ -5360,6 +5595,7 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
         + 0.3423449100922144 * seat_back_force__d_x_pelvis
+        - 0.9395743517859316 * seat_back_friction__d_x_pelvis
         + 0.5432512781572744 * toeboard_force__d_x_pelvis;
     // d f[z_pelvis] / d z_pelvis
     df_dq[12] = belt_span1_tension
@@ -5377,6 +5613,7 @@ pub fn force_jacobians(
                 - belt_segment5_length__d_belt_segment5_dz)
         - floor_heel_force__d_floor_heel_penetration
         + 0.3423449100922144 * seat_back_force__d_z_pelvis
+        - 0.9395743517859316 * seat_back_friction__d_z_pelvis
         - seat_pelvis_force__d_seat_pelvis_penetration
         - seat_thighs_force__d_seat_thighs_penetration
         + 0.5432512781572744 * toeboard_force__d_z_pelvis;
@@ -5404,6 +5641,7 @@ pub fn force_jacobians(
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis
         - p.m_thorax * thorax_com_z_rate_rate__d_pitch_pelvis
         + 0.3423449100922144 * seat_back_force__d_pitch_pelvis
+        - 0.9395743517859316 * seat_back_friction__d_pitch_pelvis
         + seat_pelvis_force__d_pitch_pelvis + seat_thighs_force__d_pitch_pelvis
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis;
     // d f[z_pelvis] / d lumbar
@@ -5421,7 +5659,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_z_rate_rate__d_lumbar
         - p.m_head * head_com_z_rate_rate__d_lumbar
         - p.m_neck * neck_com_z_rate_rate__d_lumbar
-        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar;
+        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar
+        - 0.9395743517859316 * seat_back_friction__d_lumbar;
     // d f[z_pelvis] / d thoracic
     df_dq[15] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_thoracic
@@ -5436,7 +5675,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_z_rate_rate__d_thoracic
         - p.m_head * head_com_z_rate_rate__d_thoracic
         - p.m_neck * neck_com_z_rate_rate__d_thoracic
-        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic;
+        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic
+        - 0.9395743517859316 * seat_back_friction__d_thoracic;
     // d f[z_pelvis] / d neck_base
     df_dq[16] = -p.m_head * head_com_z_rate_rate__d_neck_base
         - p.m_neck * neck_com_z_rate_rate__d_neck_base;
@@ -5468,6 +5708,7 @@ pub fn force_jacobians(
         + belt_span2_tension
             * (-belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
                 - belt_segment5_length__d_pitch_pelvis__d_x_pelvis)
+        + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_tension__d_x_pelvis
             * (belt_segment1_length__d_pitch_pelvis
                 + belt_segment2_length__d_pitch_pelvis
@@ -5495,9 +5736,12 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis)
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis
+        + seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_pitch_pelvis)
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_z_pelvis
+        + seat_pelvis_friction__d_z_pelvis * (0.09 + seat_pelvis_along__d_pitch_pelvis)
         + seat_pelvis_penetration__d_pitch_pelvis
             * seat_pelvis_force__d_seat_pelvis_penetration
+        + seat_thighs_friction__d_z_pelvis * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis;
@@ -5562,6 +5806,10 @@ pub fn force_jacobians(
         + belt_span2_tension
             * (-belt_segment4_length__d_pitch_pelvis__d_pitch_pelvis
                 - belt_segment5_length__d_pitch_pelvis__d_pitch_pelvis)
+        + seat_pelvis_penetration__d_pitch_pelvis
+            * (seat_pelvis_friction - seat_pelvis_force__d_pitch_pelvis)
+        + seat_thighs_penetration__d_pitch_pelvis
+            * (seat_thighs_friction - seat_thighs_force__d_pitch_pelvis)
         + abdomen_cos * p.m_abdomen * (0.7848 + 0.02 * u.w)
         - abdomen_sin * p.m_abdomen * (0.1962 - 0.08 * u.w)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
@@ -5584,11 +5832,15 @@ pub fn force_jacobians(
         + pelvis_cos * p.m_pelvis * (0.4905 + 0.03 * u.w)
         - pelvis_sin * p.m_pelvis * (0.2943 - 0.05 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_pitch_pelvis
+        + seat_back_friction * seat_back_along__d_pitch_pelvis__d_pitch_pelvis
+        + seat_back_friction__d_pitch_pelvis * (0.1 + seat_back_along__d_pitch_pelvis)
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_pitch_pelvis
         - seat_pelvis_force * seat_pelvis_penetration__d_pitch_pelvis__d_pitch_pelvis
-        - seat_pelvis_penetration__d_pitch_pelvis * seat_pelvis_force__d_pitch_pelvis
+        + seat_pelvis_friction__d_pitch_pelvis
+            * (0.09 + seat_pelvis_along__d_pitch_pelvis)
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-        - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis
+        + seat_thighs_friction__d_pitch_pelvis
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + shanks_cos * p.m_shanks * (-2.1582 - 0.07 * u.w)
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         + thighs_cos * p.m_thighs * (0.1962 - 0.2 * u.w)
@@ -5651,6 +5903,8 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_lumbar
+        + seat_back_friction * seat_back_along__d_pitch_pelvis__d_lumbar
+        + seat_back_friction__d_lumbar * (0.1 + seat_back_along__d_pitch_pelvis)
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_lumbar
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
@@ -5699,6 +5953,8 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_thoracic
+        + seat_back_friction * seat_back_penetration__d_thoracic
+        + seat_back_friction__d_thoracic * (0.1 + seat_back_along__d_pitch_pelvis)
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_thoracic
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
@@ -5748,13 +6004,16 @@ pub fn force_jacobians(
                 * (-thighs_com_x_rate_rate__d_pitch_pelvis - thighs_com_z_rate_rate)
                 - thighs_com_x_rate_rate * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate__d_pitch_pelvis)
-        + shanks_cos * p.m_shanks * (-2.1582 - 0.07 * u.w)
+        + seat_thighs_penetration__d_pitch_pelvis
+            * (seat_thighs_friction - seat_thighs_force__d_pitch_pelvis)
+        + seat_thighs_friction__d_pitch_pelvis
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - floor_heel_force * floor_heel_penetration__d_pitch_pelvis__d_pitch_pelvis
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_pitch_pelvis
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-        - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis
+        + shanks_cos * p.m_shanks * (-2.1582 - 0.07 * u.w)
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         + thighs_cos * p.m_thighs * (0.1962 - 0.2 * u.w)
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
@@ -5783,6 +6042,7 @@ pub fn force_jacobians(
     df_dq[33] = belt_span1_tension
         * (-belt_segment1_length__d_belt_segment1_dx__d_lumbar
             - belt_segment3_length__d_lumbar__d_x_pelvis)
+        + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_x_pelvis
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
@@ -5791,6 +6051,7 @@ pub fn force_jacobians(
     df_dq[34] = belt_span1_tension
         * (-belt_segment1_length__d_belt_segment1_dz__d_lumbar
             - belt_segment3_length__d_lumbar__d_z_pelvis)
+        + seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_z_pelvis
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
@@ -5845,6 +6106,8 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_lumbar
+        + seat_back_friction * seat_back_along__d_pitch_pelvis__d_lumbar
+        + seat_back_friction__d_pitch_pelvis * (0.1 + seat_back_along__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_pitch_pelvis
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
@@ -5898,6 +6161,8 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_lumbar
+        + seat_back_friction * seat_back_along__d_pitch_pelvis__d_lumbar
+        + seat_back_friction__d_lumbar * (0.1 + seat_back_along__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_lumbar
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
@@ -5942,6 +6207,8 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_thoracic
+        + seat_back_friction * seat_back_penetration__d_thoracic
+        + seat_back_friction__d_thoracic * (0.1 + seat_back_along__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_thoracic
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
@@ -5986,6 +6253,7 @@ pub fn force_jacobians(
     df_dq[44] = belt_span1_tension
         * (-belt_segment1_length__d_belt_segment1_dx__d_thoracic
             - belt_segment3_length__d_thoracic__d_x_pelvis)
+        + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_x_pelvis
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
@@ -5994,6 +6262,7 @@ pub fn force_jacobians(
     df_dq[45] = belt_span1_tension
         * (-belt_segment1_length__d_belt_segment1_dz__d_thoracic
             - belt_segment3_length__d_thoracic__d_z_pelvis)
+        + seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_z_pelvis
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
@@ -6029,6 +6298,8 @@ pub fn force_jacobians(
             * (-belt_segment1_length__d_thoracic__d_pitch_pelvis
                 - belt_segment2_length__d_pitch_pelvis__d_pitch_pelvis
                 - belt_segment3_length__d_thoracic__d_pitch_pelvis)
+        + seat_back_penetration__d_thoracic
+            * (seat_back_friction - seat_back_force__d_pitch_pelvis)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772)
         - belt_span1_tension__d_pitch_pelvis
@@ -6039,7 +6310,7 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_thoracic
-        - seat_back_penetration__d_thoracic * seat_back_force__d_pitch_pelvis
+        + seat_back_friction__d_pitch_pelvis * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
     // d f[thoracic] / d lumbar
@@ -6073,6 +6344,8 @@ pub fn force_jacobians(
             * (-belt_segment1_length__d_thoracic__d_lumbar
                 - belt_segment2_length__d_pitch_pelvis__d_pitch_pelvis
                 - belt_segment3_length__d_thoracic__d_lumbar)
+        + seat_back_penetration__d_thoracic
+            * (seat_back_friction - seat_back_force__d_lumbar)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772)
         - belt_span1_tension__d_lumbar
@@ -6083,7 +6356,7 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_thoracic
-        - seat_back_penetration__d_thoracic * seat_back_force__d_lumbar
+        + seat_back_friction__d_lumbar * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
     // d f[thoracic] / d thoracic
@@ -6117,6 +6390,8 @@ pub fn force_jacobians(
             * (-belt_segment1_length__d_thoracic__d_thoracic
                 - belt_segment2_length__d_pitch_pelvis__d_pitch_pelvis
                 - belt_segment3_length__d_thoracic__d_thoracic)
+        + seat_back_penetration__d_thoracic
+            * (seat_back_friction - seat_back_force__d_thoracic)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772)
         - belt_span1_tension__d_thoracic
@@ -6127,7 +6402,7 @@ pub fn force_jacobians(
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w)
         - seat_back_force * seat_back_penetration__d_pitch_pelvis__d_thoracic
-        - seat_back_penetration__d_thoracic * seat_back_force__d_thoracic
+        + seat_back_friction__d_thoracic * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
     // d f[thoracic] / d neck_base
@@ -6323,6 +6598,7 @@ pub fn force_jacobians(
     df_dq[89] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis
+        + seat_thighs_friction__d_z_pelvis * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis;
@@ -6339,13 +6615,16 @@ pub fn force_jacobians(
                 * (-thighs_com_x_rate_rate__d_pitch_pelvis - thighs_com_z_rate_rate)
                 - thighs_com_x_rate_rate * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate__d_pitch_pelvis)
-        + shanks_cos * p.m_shanks * (-2.1582 - 0.07 * u.w)
+        + seat_thighs_penetration__d_pitch_pelvis
+            * (seat_thighs_friction - seat_thighs_force__d_pitch_pelvis)
+        + seat_thighs_friction__d_pitch_pelvis
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - floor_heel_force * floor_heel_penetration__d_pitch_pelvis__d_pitch_pelvis
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_pitch_pelvis
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-        - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis
+        + shanks_cos * p.m_shanks * (-2.1582 - 0.07 * u.w)
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         + thighs_cos * p.m_thighs * (0.1962 - 0.2 * u.w)
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
@@ -6364,14 +6643,17 @@ pub fn force_jacobians(
                 * (-thighs_com_x_rate_rate__d_pitch_pelvis - thighs_com_z_rate_rate)
                 - thighs_com_x_rate_rate * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate__d_pitch_pelvis)
-        + shanks_cos * p.m_shanks * (-2.1582 - 0.07 * u.w)
+        + seat_thighs_penetration__d_pitch_pelvis
+            * (seat_thighs_friction - seat_thighs_force__d_pitch_pelvis)
+        + seat_thighs_friction__d_pitch_pelvis
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - floor_heel_force * floor_heel_penetration__d_pitch_pelvis__d_pitch_pelvis
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_pitch_pelvis
         - p.k_hip
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-        - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis
+        + shanks_cos * p.m_shanks * (-2.1582 - 0.07 * u.w)
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         + thighs_cos * p.m_thighs * (0.1962 - 0.2 * u.w)
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
@@ -6459,6 +6741,9 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
         - 0.9983713344239766 * knee_bolster_force__d_x_pelvis_dot
+        + 0.3423449100922144 * seat_back_friction__d_x_pelvis_dot
+        + seat_pelvis_friction__d_seat_pelvis_slip_rate
+        + seat_thighs_friction__d_seat_thighs_slip_rate
         - 0.8395701571521511 * toeboard_force__d_x_pelvis_dot;
     // d f[x_pelvis] / d z_pelvis_dot
     df_dqd[1] = 0.9395743517859316 * seat_back_force__d_z_pelvis_dot
@@ -6469,6 +6754,8 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx)
         - 0.9983713344239766 * knee_bolster_force__d_z_pelvis_dot
+        + 0.3423449100922144 * seat_back_friction__d_z_pelvis_dot
+        + seat_pelvis_friction__d_z_pelvis_dot + seat_thighs_friction__d_z_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_z_pelvis_dot;
     // d f[x_pelvis] / d pitch_pelvis_dot
     df_dqd[2] = 0.9395743517859316 * seat_back_force__d_pitch_pelvis_dot
@@ -6487,6 +6774,9 @@ pub fn force_jacobians(
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thorax * thorax_com_x_rate_rate__d_pitch_pelvis_dot
+        + 0.3423449100922144 * seat_back_friction__d_pitch_pelvis_dot
+        + seat_pelvis_friction__d_pitch_pelvis_dot
+        + seat_thighs_friction__d_pitch_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
     // d f[x_pelvis] / d lumbar_dot
     df_dqd[3] = 0.9395743517859316 * seat_back_force__d_lumbar_dot
@@ -6500,7 +6790,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_x_rate_rate__d_lumbar_dot
         - p.m_head * head_com_x_rate_rate__d_lumbar_dot
         - p.m_neck * neck_com_x_rate_rate__d_lumbar_dot
-        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar_dot;
+        - p.m_thorax * thorax_com_x_rate_rate__d_lumbar_dot
+        + 0.3423449100922144 * seat_back_friction__d_lumbar_dot;
     // d f[x_pelvis] / d thoracic_dot
     df_dqd[4] = 0.9395743517859316 * seat_back_force__d_thoracic_dot
         - belt_span1_tension__d_thoracic_dot
@@ -6512,7 +6803,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_x_rate_rate__d_thoracic_dot
         - p.m_head * head_com_x_rate_rate__d_thoracic_dot
         - p.m_neck * neck_com_x_rate_rate__d_thoracic_dot
-        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic_dot;
+        - p.m_thorax * thorax_com_x_rate_rate__d_thoracic_dot
+        + 0.3423449100922144 * seat_back_friction__d_thoracic_dot;
     // d f[x_pelvis] / d neck_base_dot
     df_dqd[5] = -p.m_head * head_com_x_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_x_rate_rate__d_neck_base_dot;
@@ -6521,7 +6813,8 @@ pub fn force_jacobians(
     // d f[x_pelvis] / d shoulder_dot
     df_dqd[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder_dot;
     // d f[x_pelvis] / d hip_dot
-    df_dqd[8] = -0.9983713344239766 * knee_bolster_force__d_pitch_pelvis_dot
+    df_dqd[8] = seat_thighs_friction__d_pitch_pelvis_dot
+        - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
@@ -6544,6 +6837,7 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz)
         + 0.3423449100922144 * seat_back_force__d_x_pelvis_dot
+        - 0.9395743517859316 * seat_back_friction__d_x_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_x_pelvis_dot;
     // d f[z_pelvis] / d z_pelvis_dot
     df_dqd[12] = 0.05704979053851295 * knee_bolster_force__d_z_pelvis_dot
@@ -6555,6 +6849,7 @@ pub fn force_jacobians(
                 - belt_segment5_length__d_belt_segment5_dz)
         - floor_heel_force__d_floor_heel_penetration_rate
         + 0.3423449100922144 * seat_back_force__d_z_pelvis_dot
+        - 0.9395743517859316 * seat_back_friction__d_z_pelvis_dot
         - seat_pelvis_force__d_seat_pelvis_penetration_rate
         - seat_thighs_force__d_seat_thighs_penetration_rate
         + 0.5432512781572744 * toeboard_force__d_z_pelvis_dot;
@@ -6576,6 +6871,7 @@ pub fn force_jacobians(
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_thorax * thorax_com_z_rate_rate__d_pitch_pelvis_dot
         + 0.3423449100922144 * seat_back_force__d_pitch_pelvis_dot
+        - 0.9395743517859316 * seat_back_friction__d_pitch_pelvis_dot
         + seat_pelvis_force__d_pitch_pelvis_dot + seat_thighs_force__d_pitch_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis_dot;
     // d f[z_pelvis] / d lumbar_dot
@@ -6590,7 +6886,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_z_rate_rate__d_lumbar_dot
         - p.m_head * head_com_z_rate_rate__d_lumbar_dot
         - p.m_neck * neck_com_z_rate_rate__d_lumbar_dot
-        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar_dot;
+        - p.m_thorax * thorax_com_z_rate_rate__d_lumbar_dot
+        - 0.9395743517859316 * seat_back_friction__d_lumbar_dot;
     // d f[z_pelvis] / d thoracic_dot
     df_dqd[15] = 0.3423449100922144 * seat_back_force__d_thoracic_dot
         - belt_span1_tension__d_thoracic_dot
@@ -6602,7 +6899,8 @@ pub fn force_jacobians(
         - p.m_arms * arms_com_z_rate_rate__d_thoracic_dot
         - p.m_head * head_com_z_rate_rate__d_thoracic_dot
         - p.m_neck * neck_com_z_rate_rate__d_thoracic_dot
-        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic_dot;
+        - p.m_thorax * thorax_com_z_rate_rate__d_thoracic_dot
+        - 0.9395743517859316 * seat_back_friction__d_thoracic_dot;
     // d f[z_pelvis] / d neck_base_dot
     df_dqd[16] = -p.m_head * head_com_z_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_z_rate_rate__d_neck_base_dot;
@@ -6629,14 +6927,21 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz);
     // d f[pitch_pelvis] / d x_pelvis_dot
-    df_dqd[22] = -belt_span1_tension__d_x_pelvis_dot
-        * (belt_segment1_length__d_pitch_pelvis + belt_segment2_length__d_pitch_pelvis
-            + belt_segment3_length__d_pitch_pelvis)
+    df_dqd[22] = seat_back_friction__d_x_pelvis_dot
+        * (0.1 + seat_back_along__d_pitch_pelvis)
+        - belt_span1_tension__d_x_pelvis_dot
+            * (belt_segment1_length__d_pitch_pelvis
+                + belt_segment2_length__d_pitch_pelvis
+                + belt_segment3_length__d_pitch_pelvis)
         - belt_span2_tension__d_x_pelvis_dot
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis)
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_x_pelvis_dot
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_x_pelvis_dot
+        + seat_pelvis_friction__d_seat_pelvis_slip_rate
+            * (0.09 + seat_pelvis_along__d_pitch_pelvis)
+        + seat_thighs_friction__d_seat_thighs_slip_rate
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis_dot;
     // d f[pitch_pelvis] / d z_pelvis_dot
     df_dqd[23] = floor_heel_penetration__d_pitch_pelvis
@@ -6649,9 +6954,14 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis)
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis_dot
+        + seat_back_friction__d_z_pelvis_dot * (0.1 + seat_back_along__d_pitch_pelvis)
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_z_pelvis_dot
+        + seat_pelvis_friction__d_z_pelvis_dot
+            * (0.09 + seat_pelvis_along__d_pitch_pelvis)
         + seat_pelvis_penetration__d_pitch_pelvis
             * seat_pelvis_force__d_seat_pelvis_penetration_rate
+        + seat_thighs_friction__d_z_pelvis_dot
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration_rate
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis_dot;
@@ -6685,6 +6995,8 @@ pub fn force_jacobians(
             * (-thorax_com_x__d_pitch_pelvis * thorax_com_x_rate_rate__d_pitch_pelvis_dot
                 - thorax_com_z__d_pitch_pelvis
                     * thorax_com_z_rate_rate__d_pitch_pelvis_dot)
+        + seat_back_friction__d_pitch_pelvis_dot
+            * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_tension__d_pitch_pelvis_dot
             * (belt_segment1_length__d_pitch_pelvis
                 + belt_segment2_length__d_pitch_pelvis
@@ -6696,7 +7008,11 @@ pub fn force_jacobians(
         - knee_bolster_penetration__d_pitch_pelvis
             * knee_bolster_force__d_pitch_pelvis_dot
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_pitch_pelvis_dot
+        + seat_pelvis_friction__d_pitch_pelvis_dot
+            * (0.09 + seat_pelvis_along__d_pitch_pelvis)
         - seat_pelvis_penetration__d_pitch_pelvis * seat_pelvis_force__d_pitch_pelvis_dot
+        + seat_thighs_friction__d_pitch_pelvis_dot
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
     // d f[pitch_pelvis] / d lumbar_dot
@@ -6715,6 +7031,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_pitch_pelvis * thorax_com_x_rate_rate__d_lumbar_dot
                 - thorax_com_z__d_pitch_pelvis * thorax_com_z_rate_rate__d_lumbar_dot)
+        + seat_back_friction__d_lumbar_dot * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_tension__d_lumbar_dot
             * (belt_segment1_length__d_pitch_pelvis
                 + belt_segment2_length__d_pitch_pelvis
@@ -6736,6 +7053,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_pitch_pelvis * thorax_com_x_rate_rate__d_thoracic_dot
                 - thorax_com_z__d_pitch_pelvis * thorax_com_z_rate_rate__d_thoracic_dot)
+        + seat_back_friction__d_thoracic_dot * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_tension__d_thoracic_dot
             * (belt_segment1_length__d_pitch_pelvis
                 + belt_segment2_length__d_pitch_pelvis
@@ -6767,6 +7085,8 @@ pub fn force_jacobians(
             * (-thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate__d_pitch_pelvis_dot
                 - thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_rate__d_pitch_pelvis_dot)
+        + seat_thighs_friction__d_pitch_pelvis_dot
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_pitch_pelvis_dot
         - knee_bolster_penetration__d_pitch_pelvis
             * knee_bolster_force__d_pitch_pelvis_dot
@@ -6786,14 +7106,16 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis);
     // d f[lumbar] / d x_pelvis_dot
-    df_dqd[33] = -belt_span1_tension__d_x_pelvis_dot
-        * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
-            + belt_segment3_length__d_lumbar)
+    df_dqd[33] = seat_back_friction__d_x_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
+        - belt_span1_tension__d_x_pelvis_dot
+            * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
+                + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_x_pelvis_dot;
     // d f[lumbar] / d z_pelvis_dot
-    df_dqd[34] = -belt_span1_tension__d_z_pelvis_dot
-        * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
-            + belt_segment3_length__d_lumbar)
+    df_dqd[34] = seat_back_friction__d_z_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
+        - belt_span1_tension__d_z_pelvis_dot
+            * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
+                + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_z_pelvis_dot;
     // d f[lumbar] / d pitch_pelvis_dot
     df_dqd[35] = p.m_abdomen
@@ -6811,6 +7133,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_lumbar * thorax_com_x_rate_rate__d_pitch_pelvis_dot
                 - thorax_com_z__d_lumbar * thorax_com_z_rate_rate__d_pitch_pelvis_dot)
+        + seat_back_friction__d_pitch_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_pitch_pelvis_dot
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
@@ -6831,6 +7154,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_lumbar * thorax_com_x_rate_rate__d_lumbar_dot
                 - thorax_com_z__d_lumbar * thorax_com_z_rate_rate__d_lumbar_dot)
+        + seat_back_friction__d_lumbar_dot * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_lumbar_dot
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar) - p.c_lumbar
@@ -6848,6 +7172,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_lumbar * thorax_com_x_rate_rate__d_thoracic_dot
                 - thorax_com_z__d_lumbar * thorax_com_z_rate_rate__d_thoracic_dot)
+        + seat_back_friction__d_thoracic_dot * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_thoracic_dot
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
@@ -6872,14 +7197,16 @@ pub fn force_jacobians(
         * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
             + belt_segment3_length__d_lumbar);
     // d f[thoracic] / d x_pelvis_dot
-    df_dqd[44] = -belt_span1_tension__d_x_pelvis_dot
-        * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
-            + belt_segment3_length__d_thoracic)
+    df_dqd[44] = seat_back_friction__d_x_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
+        - belt_span1_tension__d_x_pelvis_dot
+            * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
+                + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_x_pelvis_dot;
     // d f[thoracic] / d z_pelvis_dot
-    df_dqd[45] = -belt_span1_tension__d_z_pelvis_dot
-        * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
-            + belt_segment3_length__d_thoracic)
+    df_dqd[45] = seat_back_friction__d_z_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
+        - belt_span1_tension__d_z_pelvis_dot
+            * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
+                + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_z_pelvis_dot;
     // d f[thoracic] / d pitch_pelvis_dot
     df_dqd[46] = p.m_arms
@@ -6894,6 +7221,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_thoracic * thorax_com_x_rate_rate__d_pitch_pelvis_dot
                 - thorax_com_z__d_thoracic * thorax_com_z_rate_rate__d_pitch_pelvis_dot)
+        + seat_back_friction__d_pitch_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_pitch_pelvis_dot
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
@@ -6911,6 +7239,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_thoracic * thorax_com_x_rate_rate__d_lumbar_dot
                 - thorax_com_z__d_thoracic * thorax_com_z_rate_rate__d_lumbar_dot)
+        + seat_back_friction__d_lumbar_dot * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_lumbar_dot
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
@@ -6928,6 +7257,7 @@ pub fn force_jacobians(
         + p.m_thorax
             * (-thorax_com_x__d_thoracic * thorax_com_x_rate_rate__d_thoracic_dot
                 - thorax_com_z__d_thoracic * thorax_com_z_rate_rate__d_thoracic_dot)
+        + seat_back_friction__d_thoracic_dot * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_thoracic_dot
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic) - p.c_thoracic
@@ -7022,13 +7352,16 @@ pub fn force_jacobians(
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_shoulder_dot)
         - p.c_shoulder;
     // d f[hip] / d x_pelvis_dot
-    df_dqd[88] = -knee_bolster_penetration__d_pitch_pelvis
-        * knee_bolster_force__d_x_pelvis_dot
+    df_dqd[88] = seat_thighs_friction__d_seat_thighs_slip_rate
+        * (0.07 + seat_thighs_along__d_pitch_pelvis)
+        - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_x_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis_dot;
     // d f[hip] / d z_pelvis_dot
     df_dqd[89] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis_dot
+        + seat_thighs_friction__d_z_pelvis_dot
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration_rate
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis_dot;
@@ -7040,6 +7373,8 @@ pub fn force_jacobians(
             * (-thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate__d_pitch_pelvis_dot
                 - thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_rate__d_pitch_pelvis_dot)
+        + seat_thighs_friction__d_pitch_pelvis_dot
+            * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_pitch_pelvis_dot
         - knee_bolster_penetration__d_pitch_pelvis
             * knee_bolster_force__d_pitch_pelvis_dot
@@ -7052,7 +7387,9 @@ pub fn force_jacobians(
         + p.m_thighs
             * (-thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate__d_pitch_pelvis_dot
                 - thighs_com_z__d_pitch_pelvis
-                    * thighs_com_z_rate_rate__d_pitch_pelvis_dot) - p.c_hip
+                    * thighs_com_z_rate_rate__d_pitch_pelvis_dot)
+        + seat_thighs_friction__d_pitch_pelvis_dot
+            * (0.07 + seat_thighs_along__d_pitch_pelvis) - p.c_hip
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_pitch_pelvis_dot
         - knee_bolster_penetration__d_pitch_pelvis
             * knee_bolster_force__d_pitch_pelvis_dot
@@ -8231,6 +8568,12 @@ pub fn outputs(
         * max0(
             p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
         );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction_power = -seat_pelvis_slip_rate * seat_pelvis_friction;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
         - q.z_pelvis;
@@ -8523,6 +8866,8 @@ pub fn outputs(
     // P_friction
     y[15] = belt_buckle_slip_rate * (belt_span2_tension - belt_span1_tension)
         + belt_dring_slip_rate * (belt_span1_tension - belt_span0_tension);
+    // P_seat_friction
+    y[16] = seat_pelvis_friction_power;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -8587,6 +8932,17 @@ pub fn output_jacobians(
         - q.z_pelvis;
     let seat_pelvis_penetration_rate = 0.01 * pelvis_cos_rate + 0.04 * pelvis_sin_rate
         - qd.z_pelvis;
+    let seat_pelvis_force = step(seat_pelvis_along) * step(seat_pelvis_penetration)
+        * step(0.75 - seat_pelvis_along)
+        * max0(
+            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
+        );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_along__d_pitch_pelvis = 0.01 * pelvis_cos + 0.04 * pelvis_sin;
     let seat_pelvis_penetration__d_pitch_pelvis = 0.04 * pelvis_cos - 0.01 * pelvis_sin;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
@@ -8609,11 +8965,11 @@ pub fn output_jacobians(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
+    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
+    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let seat_back_penetration__d_pitch_pelvis = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_pitch_pelvis
         - 0.3423449100922144 * thorax_z__d_pitch_pelvis;
-    let thorax_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
-    let thorax_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let seat_back_penetration__d_lumbar = 0.14013651502168895 * thorax_cos
         - 0.0340845589318088 * thorax_sin - 0.9395743517859316 * thorax_x__d_lumbar
         - 0.3423449100922144 * thorax_z__d_lumbar;
@@ -9018,6 +9374,20 @@ pub fn output_jacobians(
         * belt_span2_tension__d_belt_buckle_slip_rate
         + belt_buckle_wrap__d_x_pelvis * belt_span2_tension__d_belt_buckle_wrap
         + belt_span1_tension__d_x_pelvis * belt_span2_tension__d_belt_span1_tension;
+    let seat_pelvis_force__d_seat_pelvis_penetration = p.k_seat * step(seat_pelvis_along)
+        * step(seat_pelvis_penetration) * step(0.75 - seat_pelvis_along)
+        * step(
+            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
+        );
+    let seat_pelvis_friction__d_seat_pelvis_force = -(p.mu_seat * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction__d_z_pelvis = -seat_pelvis_force__d_seat_pelvis_penetration
+        * seat_pelvis_friction__d_seat_pelvis_force;
+    let seat_thighs_force__d_seat_thighs_penetration = p.k_seat * step(seat_thighs_along)
+        * step(seat_thighs_penetration) * step(0.75 - seat_thighs_along)
+        * step(
+            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
+        );
     let seat_back_force__d_z_pelvis = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration;
     let knee_bolster_force__d_z_pelvis = -0.05704979053851295
@@ -9106,6 +9476,42 @@ pub fn output_jacobians(
         * belt_buckle_slip_rate__d_z_pelvis
         + belt_span2_tension__d_belt_buckle_wrap * belt_buckle_wrap__d_z_pelvis
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_z_pelvis;
+    let seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * pelvis_cos_rate
+        - 0.01 * pelvis_sin_rate;
+    let seat_pelvis_force__d_seat_pelvis_penetration_rate = p.c_seat
+        * step(seat_pelvis_along) * step(seat_pelvis_penetration)
+        * step(0.75 - seat_pelvis_along)
+        * step(
+            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
+        );
+    let seat_pelvis_force__d_pitch_pelvis = seat_pelvis_penetration__d_pitch_pelvis
+        * seat_pelvis_force__d_seat_pelvis_penetration
+        + seat_pelvis_penetration_rate__d_pitch_pelvis
+            * seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    let seat_pelvis_along_rate__d_pitch_pelvis = 0.01 * pelvis_cos_rate
+        + 0.04 * pelvis_sin_rate;
+    let seat_pelvis_friction__d_seat_pelvis_slip_rate = p.mu_seat * seat_pelvis_force
+        * (seat_pelvis_slip_rate * seat_pelvis_slip_rate
+            / ((0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate)
+                * sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate))
+            - 1.0 / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction__d_pitch_pelvis = seat_pelvis_along_rate__d_pitch_pelvis
+        * seat_pelvis_friction__d_seat_pelvis_slip_rate
+        + seat_pelvis_friction__d_seat_pelvis_force * seat_pelvis_force__d_pitch_pelvis;
+    let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
+    let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
+    let seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
+        * thighs_cos_rate__d_pitch_pelvis - 0.2 * thighs_sin_rate__d_pitch_pelvis;
+    let seat_thighs_force__d_seat_thighs_penetration_rate = p.c_seat
+        * step(seat_thighs_along) * step(seat_thighs_penetration)
+        * step(0.75 - seat_thighs_along)
+        * step(
+            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
+        );
+    let seat_thighs_force__d_pitch_pelvis = seat_thighs_penetration__d_pitch_pelvis
+        * seat_thighs_force__d_seat_thighs_penetration
+        + seat_thighs_penetration_rate__d_pitch_pelvis
+            * seat_thighs_force__d_seat_thighs_penetration_rate;
     let thorax_cos_rate__d_pitch_pelvis = thorax_cos * thorax_cos_rate__d_thorax_sin;
     let thorax_sin_rate__d_pitch_pelvis = -thorax_sin * thorax_sin_rate__d_thorax_cos;
     let abdomen_cos_rate__d_pitch_pelvis = abdomen_cos * abdomen_cos_rate__d_abdomen_sin;
@@ -9132,8 +9538,6 @@ pub fn output_jacobians(
         * seat_back_force__d_seat_back_penetration
         + seat_back_penetration_rate__d_pitch_pelvis
             * seat_back_force__d_seat_back_penetration_rate;
-    let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
-    let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
     let knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
         * thighs_cos_rate__d_pitch_pelvis
         - 0.09612889705739433 * thighs_sin_rate__d_pitch_pelvis;
@@ -9493,45 +9897,11 @@ pub fn output_jacobians(
         + belt_span1_tension__d_belt_span0_tension * belt_span0_tension__d_belt_payout;
     let belt_span2_tension__d_belt_payout = belt_span2_tension__d_belt_span1_tension
         * belt_span1_tension__d_belt_payout;
-    let seat_pelvis_force__d_seat_pelvis_penetration = p.k_seat * step(seat_pelvis_along)
-        * step(seat_pelvis_penetration) * step(0.75 - seat_pelvis_along)
-        * step(
-            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
-        );
-    let seat_thighs_force__d_seat_thighs_penetration = p.k_seat * step(seat_thighs_along)
-        * step(seat_thighs_penetration) * step(0.75 - seat_thighs_along)
-        * step(
-            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
-        );
     let floor_heel_force__d_floor_heel_penetration = p.k_floor * step(floor_heel_along)
         * step(floor_heel_penetration) * step(0.7 - floor_heel_along)
         * step(
             p.c_floor * floor_heel_penetration_rate + p.k_floor * floor_heel_penetration,
         );
-    let seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * pelvis_cos_rate
-        - 0.01 * pelvis_sin_rate;
-    let seat_pelvis_force__d_seat_pelvis_penetration_rate = p.c_seat
-        * step(seat_pelvis_along) * step(seat_pelvis_penetration)
-        * step(0.75 - seat_pelvis_along)
-        * step(
-            p.c_seat * seat_pelvis_penetration_rate + p.k_seat * seat_pelvis_penetration,
-        );
-    let seat_pelvis_force__d_pitch_pelvis = seat_pelvis_penetration__d_pitch_pelvis
-        * seat_pelvis_force__d_seat_pelvis_penetration
-        + seat_pelvis_penetration_rate__d_pitch_pelvis
-            * seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    let seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
-        * thighs_cos_rate__d_pitch_pelvis - 0.2 * thighs_sin_rate__d_pitch_pelvis;
-    let seat_thighs_force__d_seat_thighs_penetration_rate = p.c_seat
-        * step(seat_thighs_along) * step(seat_thighs_penetration)
-        * step(0.75 - seat_thighs_along)
-        * step(
-            p.c_seat * seat_thighs_penetration_rate + p.k_seat * seat_thighs_penetration,
-        );
-    let seat_thighs_force__d_pitch_pelvis = seat_thighs_penetration__d_pitch_pelvis
-        * seat_thighs_force__d_seat_thighs_penetration
-        + seat_thighs_penetration_rate__d_pitch_pelvis
-            * seat_thighs_force__d_seat_thighs_penetration_rate;
     let floor_heel_penetration_rate__d_pitch_pelvis = 0.4
         * shanks_cos_rate__d_pitch_pelvis - 0.12 * shanks_sin_rate__d_pitch_pelvis
         - shanks_z_rate__d_pitch_pelvis;
@@ -9571,6 +9941,8 @@ pub fn output_jacobians(
     let belt_span2_tension__d_x_pelvis_dot = belt_span2_tension__d_belt_buckle_slip_rate
         * belt_buckle_slip_rate__d_x_pelvis_dot
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_x_pelvis_dot;
+    let seat_pelvis_friction__d_z_pelvis_dot = -seat_pelvis_friction__d_seat_pelvis_force
+        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
     let seat_back_force__d_z_pelvis_dot = -0.3423449100922144
         * seat_back_force__d_seat_back_penetration_rate;
     let knee_bolster_force__d_z_pelvis_dot = -0.05704979053851295
@@ -9587,6 +9959,16 @@ pub fn output_jacobians(
     let belt_span2_tension__d_z_pelvis_dot = belt_span2_tension__d_belt_buckle_slip_rate
         * belt_buckle_slip_rate__d_z_pelvis_dot
         + belt_span2_tension__d_belt_span1_tension * belt_span1_tension__d_z_pelvis_dot;
+    let seat_pelvis_force__d_pitch_pelvis_dot = seat_pelvis_penetration__d_pitch_pelvis
+        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    let seat_pelvis_slip_rate__d_pitch_pelvis_dot = 0.09
+        + seat_pelvis_along__d_pitch_pelvis;
+    let seat_pelvis_friction__d_pitch_pelvis_dot = seat_pelvis_friction__d_seat_pelvis_force
+        * seat_pelvis_force__d_pitch_pelvis_dot
+        + seat_pelvis_friction__d_seat_pelvis_slip_rate
+            * seat_pelvis_slip_rate__d_pitch_pelvis_dot;
+    let seat_thighs_force__d_pitch_pelvis_dot = seat_thighs_penetration__d_pitch_pelvis
+        * seat_thighs_force__d_seat_thighs_penetration_rate;
     let seat_back_force__d_pitch_pelvis_dot = seat_back_penetration__d_pitch_pelvis
         * seat_back_force__d_seat_back_penetration_rate;
     let knee_bolster_force__d_pitch_pelvis_dot = knee_bolster_penetration__d_pitch_pelvis
@@ -9631,10 +10013,6 @@ pub fn output_jacobians(
         * belt_span0_tension__d_belt_payout_dot;
     let belt_span2_tension__d_belt_payout_dot = belt_span2_tension__d_belt_span1_tension
         * belt_span1_tension__d_belt_payout_dot;
-    let seat_pelvis_force__d_pitch_pelvis_dot = seat_pelvis_penetration__d_pitch_pelvis
-        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    let seat_thighs_force__d_pitch_pelvis_dot = seat_thighs_penetration__d_pitch_pelvis
-        * seat_thighs_force__d_seat_thighs_penetration_rate;
     let floor_heel_force__d_pitch_pelvis_dot = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate;
     let floor_heel_force__d_knee_dot = floor_heel_penetration__d_knee
@@ -9723,6 +10101,11 @@ pub fn output_jacobians(
         - thorax_sin * a_chest_x__d_thorax_cos;
     let a_chest_z__d_thoracic = thorax_cos * a_chest_x__d_thorax_cos
         - thorax_sin * a_chest_z__d_thorax_cos;
+    let seat_pelvis_friction_power__d_z_pelvis = -seat_pelvis_slip_rate
+        * seat_pelvis_friction__d_z_pelvis;
+    let seat_pelvis_friction_power__d_pitch_pelvis = -seat_pelvis_friction
+        * seat_pelvis_along_rate__d_pitch_pelvis
+        - seat_pelvis_slip_rate * seat_pelvis_friction__d_pitch_pelvis;
     let a_chest_x__d_pitch_pelvis_dot = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
             + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
@@ -9753,6 +10136,13 @@ pub fn output_jacobians(
     let a_chest_z__d_thoracic_dot = thorax_cos
         * (-0.26 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
         + thorax_sin * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic);
+    let seat_pelvis_friction_power__d_x_pelvis_dot = -seat_pelvis_friction
+        - seat_pelvis_slip_rate * seat_pelvis_friction__d_seat_pelvis_slip_rate;
+    let seat_pelvis_friction_power__d_z_pelvis_dot = -seat_pelvis_slip_rate
+        * seat_pelvis_friction__d_z_pelvis_dot;
+    let seat_pelvis_friction_power__d_pitch_pelvis_dot = -seat_pelvis_friction
+        * seat_pelvis_slip_rate__d_pitch_pelvis_dot
+        - seat_pelvis_slip_rate * seat_pelvis_friction__d_pitch_pelvis_dot;
     // d a_chest / d pitch_pelvis
     dy_dq[2] = (a_chest_x * a_chest_x__d_pitch_pelvis
         + a_chest_z * a_chest_z__d_pitch_pelvis)
@@ -9987,6 +10377,10 @@ pub fn output_jacobians(
         - belt_dring_slip_rate * belt_span0_tension__d_belt_payout
         + belt_span1_tension__d_belt_payout
             * (belt_dring_slip_rate - belt_buckle_slip_rate);
+    // d P_seat_friction / d z_pelvis
+    dy_dq[177] = seat_pelvis_friction_power__d_z_pelvis;
+    // d P_seat_friction / d pitch_pelvis
+    dy_dq[178] = seat_pelvis_friction_power__d_pitch_pelvis;
     // d a_chest / d pitch_pelvis_dot
     dy_dqd[2] = (a_chest_x * a_chest_x__d_pitch_pelvis_dot
         + a_chest_z * a_chest_z__d_pitch_pelvis_dot)
@@ -10158,6 +10552,12 @@ pub fn output_jacobians(
         - belt_dring_slip_rate * belt_span0_tension__d_belt_payout_dot
         + belt_span1_tension__d_belt_payout_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate);
+    // d P_seat_friction / d x_pelvis_dot
+    dy_dqd[176] = seat_pelvis_friction_power__d_x_pelvis_dot;
+    // d P_seat_friction / d z_pelvis_dot
+    dy_dqd[177] = seat_pelvis_friction_power__d_z_pelvis_dot;
+    // d P_seat_friction / d pitch_pelvis_dot
+    dy_dqd[178] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
     // d a_chest / d x_pelvis_ddot
     dy_dqdd[0] = a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
     // d a_chest / d z_pelvis_ddot

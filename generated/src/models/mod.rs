@@ -9,6 +9,7 @@ pub mod design;
 pub mod double_pendulum;
 pub mod ontwerp;
 pub mod reference;
+pub mod rolling_disc;
 pub mod sensitivity_probe;
 pub mod spring_pendulum;
 
@@ -23,6 +24,7 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &double_pendulum::DoublePendulum,
     &ontwerp::Ontwerp,
     &reference::Reference,
+    &rolling_disc::RollingDisc,
     &sensitivity_probe::SensitivityProbe,
     &spring_pendulum::SpringPendulum,
 ];

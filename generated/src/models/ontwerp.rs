@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "99de200f4885902fc30a04a388e5f01493576758b32178da5f1a2e353887868d";
+pub const SPEC_HASH: &str = "3dc7562a1d9c50f0d40210c8391802a54fa21ae6482633addec702ebcd3e9f04";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -10,13 +10,13 @@ use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 pub const NQ: usize = 11;
 
 /// Number of run-time parameters.
-pub const NP: usize = 44;
+pub const NP: usize = 45;
 
 /// Number of inputs.
 pub const NU: usize = 2;
 
 /// Number of outputs.
-pub const NY: usize = 16;
+pub const NY: usize = 17;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -357,6 +357,14 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             uncertain: false,
         },
         crate::Parameter {
+            name: "mu_zitting",
+            unit: "1",
+            default: 0.0,
+            min: 0.0,
+            max: 1.0,
+            uncertain: false,
+        },
+        crate::Parameter {
             name: "k_leuning",
             unit: "N/m",
             default: 50000.0,
@@ -522,6 +530,10 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "P_wrijving",
             unit: "W",
         },
+        crate::Output {
+            name: "P_zitting_wrijving",
+            unit: "W",
+        },
     ],
     elements: &[
         crate::Element {
@@ -562,47 +574,47 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "zitting_bekken",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[31, 32, 33],
         },
         crate::Element {
             name: "zitting_dijen",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[31, 32, 33],
         },
         crate::Element {
             name: "leuning",
             kind: crate::ElementKind::Contact,
-            parameters: &[33, 34],
+            parameters: &[33, 34, 35],
         },
         crate::Element {
             name: "kniestuk",
             kind: crate::ElementKind::Contact,
-            parameters: &[37, 38],
+            parameters: &[38, 39],
         },
         crate::Element {
             name: "vloer_hiel",
             kind: crate::ElementKind::Contact,
-            parameters: &[35, 36],
+            parameters: &[36, 37],
         },
         crate::Element {
             name: "voetplaat",
             kind: crate::ElementKind::Contact,
-            parameters: &[35, 36],
+            parameters: &[36, 37],
         },
         crate::Element {
             name: "gordel",
             kind: crate::ElementKind::Belt,
-            parameters: &[39, 40],
+            parameters: &[40, 41],
         },
         crate::Element {
             name: "gordel.ring",
             kind: crate::ElementKind::Pulley,
-            parameters: &[41],
+            parameters: &[42],
         },
         crate::Element {
             name: "gordel.gesp",
             kind: crate::ElementKind::Pulley,
-            parameters: &[42],
+            parameters: &[43],
         },
     ],
     spec_file: "ontwerp.yaml",
@@ -669,6 +681,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     2.0,
     75000.0,
     1500.0,
+    0.0,
     50000.0,
     1000.0,
     200000.0,
@@ -755,6 +768,8 @@ pub struct Parameters {
     pub k_zitting: f64,
     /// N s/m
     pub c_zitting: f64,
+    /// 1
+    pub mu_zitting: f64,
     /// N/m
     pub k_leuning: f64,
     /// N s/m
@@ -816,17 +831,18 @@ impl Parameters {
             c_knie: a[30],
             k_zitting: a[31],
             c_zitting: a[32],
-            k_leuning: a[33],
-            c_leuning: a[34],
-            k_vloer: a[35],
-            c_vloer: a[36],
-            k_kniestuk: a[37],
-            c_kniestuk: a[38],
-            k_gordel: a[39],
-            c_gordel: a[40],
-            beta_ring: a[41],
-            beta_gesp: a[42],
-            gordel_rest_length: a[43],
+            mu_zitting: a[33],
+            k_leuning: a[34],
+            c_leuning: a[35],
+            k_vloer: a[36],
+            c_vloer: a[37],
+            k_kniestuk: a[38],
+            c_kniestuk: a[39],
+            k_gordel: a[40],
+            c_gordel: a[41],
+            beta_ring: a[42],
+            beta_gesp: a[43],
+            gordel_rest_length: a[44],
         }
     }
 }
@@ -1757,6 +1773,14 @@ pub fn nonconservative_forces(
             p.c_zitting * zitting_bekken_penetration_rate
                 + p.k_zitting * zitting_bekken_penetration,
         );
+    let zitting_bekken_along_rate = 0.01 * bekken_sin_rate - 0.04 * bekken_cos_rate
+        + qd.x_bekken;
+    let zitting_bekken_slip_rate = 0.09 * qd.kanteling_bekken
+        + zitting_bekken_along_rate;
+    let zitting_bekken_friction = -(p.mu_zitting * zitting_bekken_force
+        * zitting_bekken_slip_rate
+        / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_along__d_kanteling_bekken = 0.01 * bekken_cos + 0.04 * bekken_sin;
     let zitting_bekken_penetration__d_kanteling_bekken = 0.04 * bekken_cos
         - 0.01 * bekken_sin;
     let zitting_dijen_along = 0.4 + 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
@@ -1770,6 +1794,14 @@ pub fn nonconservative_forces(
             p.c_zitting * zitting_dijen_penetration_rate
                 + p.k_zitting * zitting_dijen_penetration,
         );
+    let zitting_dijen_along_rate = 0.2 * dijen_cos_rate + 0.03 * dijen_sin_rate
+        + qd.x_bekken;
+    let zitting_dijen_slip_rate = zitting_dijen_along_rate
+        + 0.07 * (qd.heup + qd.kanteling_bekken);
+    let zitting_dijen_friction = -(p.mu_zitting * zitting_dijen_force
+        * zitting_dijen_slip_rate
+        / sqrt(0.0001 + zitting_dijen_slip_rate * zitting_dijen_slip_rate));
+    let zitting_dijen_along__d_kanteling_bekken = 0.03 * dijen_cos - 0.2 * dijen_sin;
     let zitting_dijen_penetration__d_kanteling_bekken = -0.2 * dijen_cos
         - 0.03 * dijen_sin;
     let leuning_along = 0.776548206279245 - 0.14013651502168895 * borst_cos
@@ -1786,18 +1818,34 @@ pub fn nonconservative_forces(
         * max0(
             p.c_leuning * leuning_penetration_rate + p.k_leuning * leuning_penetration,
         );
+    let leuning_along_rate = 0.0340845589318088 * borst_sin_rate
+        - 0.14013651502168895 * borst_cos_rate + 0.3423449100922144 * borst_x_rate
+        - 0.9395743517859316 * borst_z_rate;
+    let leuning_slip_rate = leuning_along_rate
+        + 0.1 * (qd.kanteling_bekken + qd.lende + qd.rug);
+    let leuning_friction = -(p.mu_zitting * leuning_force * leuning_slip_rate
+        / sqrt(0.0001 + leuning_slip_rate * leuning_slip_rate));
     let buik_x__d_kanteling_bekken = 0.08 * bekken_sin - 0.12 * bekken_cos;
     let borst_x__d_kanteling_bekken = 0.05 * buik_sin - 0.15 * buik_cos
         + buik_x__d_kanteling_bekken;
     let buik_z__d_kanteling_bekken = -0.08 * bekken_cos - 0.12 * bekken_sin;
     let borst_z__d_kanteling_bekken = buik_z__d_kanteling_bekken - 0.05 * buik_cos
         - 0.15 * buik_sin;
+    let leuning_along__d_kanteling_bekken = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin
+        + 0.3423449100922144 * borst_x__d_kanteling_bekken
+        - 0.9395743517859316 * borst_z__d_kanteling_bekken;
+    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
+    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
+    let leuning_along__d_lende = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin + 0.3423449100922144 * borst_x__d_lende
+        - 0.9395743517859316 * borst_z__d_lende;
+    let leuning_along__d_rug = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin;
     let leuning_penetration__d_kanteling_bekken = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin
         - 0.9395743517859316 * borst_x__d_kanteling_bekken
         - 0.3423449100922144 * borst_z__d_kanteling_bekken;
-    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
-    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
     let leuning_penetration__d_lende = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin - 0.9395743517859316 * borst_x__d_lende
         - 0.3423449100922144 * borst_z__d_lende;
@@ -2072,10 +2120,11 @@ pub fn nonconservative_forces(
         - gordel_span2_tension
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
-        - 0.9983713344239766 * kniestuk_force
+        - 0.9983713344239766 * kniestuk_force + 0.3423449100922144 * leuning_friction
         + u.vertraging
             * (p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
-                + p.m_nek + p.m_onderbenen) - 0.8395701571521511 * voetplaat_force;
+                + p.m_nek + p.m_onderbenen) - 0.8395701571521511 * voetplaat_force
+        + zitting_bekken_friction + zitting_dijen_friction;
     // Q_nc[z_bekken]
     qnc[1] = 0.05704979053851295 * kniestuk_force
         - gordel_span1_tension
@@ -2084,24 +2133,29 @@ pub fn nonconservative_forces(
         - gordel_span2_tension
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
-        + 0.3423449100922144 * leuning_force + vloer_hiel_force
-        + 0.5432512781572744 * voetplaat_force + zitting_bekken_force
+        + 0.3423449100922144 * leuning_force - 0.9395743517859316 * leuning_friction
+        + vloer_hiel_force + 0.5432512781572744 * voetplaat_force + zitting_bekken_force
         + zitting_dijen_force;
     // Q_nc[kanteling_bekken]
-    qnc[2] = u.vertraging
-        * (p.m_armen
-            * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_kanteling_bekken)
-            + p.m_borst
-                * (borst_x__d_kanteling_bekken - 0.13 * borst_cos - 0.02 * borst_sin)
-            + p.m_buik * (0.02 * buik_sin - 0.08 * buik_cos + buik_x__d_kanteling_bekken)
-            + p.m_hoofd
-                * (hoofd_x__d_kanteling_bekken - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
-            + p.m_nek * (nek_x__d_kanteling_bekken - 0.055 * nek_cos - 0.01 * nek_sin)
-            + p.m_onderbenen
-                * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin
-                    + onderbenen_x__d_kanteling_bekken)
-            + p.m_bekken * (0.03 * bekken_sin - 0.05 * bekken_cos)
-            + p.m_dijen * (-0.02 * dijen_cos - 0.2 * dijen_sin))
+    qnc[2] = leuning_friction * (0.1 + leuning_along__d_kanteling_bekken)
+        + zitting_bekken_friction * (0.09 + zitting_bekken_along__d_kanteling_bekken)
+        + zitting_dijen_friction * (0.07 + zitting_dijen_along__d_kanteling_bekken)
+        + u.vertraging
+            * (p.m_armen
+                * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_kanteling_bekken)
+                + p.m_borst
+                    * (borst_x__d_kanteling_bekken - 0.13 * borst_cos - 0.02 * borst_sin)
+                + p.m_buik
+                    * (0.02 * buik_sin - 0.08 * buik_cos + buik_x__d_kanteling_bekken)
+                + p.m_hoofd
+                    * (hoofd_x__d_kanteling_bekken - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
+                + p.m_nek
+                    * (nek_x__d_kanteling_bekken - 0.055 * nek_cos - 0.01 * nek_sin)
+                + p.m_onderbenen
+                    * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin
+                        + onderbenen_x__d_kanteling_bekken)
+                + p.m_bekken * (0.03 * bekken_sin - 0.05 * bekken_cos)
+                + p.m_dijen * (-0.02 * dijen_cos - 0.2 * dijen_sin))
         - gordel_span1_tension
             * (gordel_segment1_length__d_kanteling_bekken
                 + gordel_segment2_length__d_kanteling_bekken
@@ -2116,23 +2170,25 @@ pub fn nonconservative_forces(
         - zitting_bekken_force * zitting_bekken_penetration__d_kanteling_bekken
         - zitting_dijen_force * zitting_dijen_penetration__d_kanteling_bekken;
     // Q_nc[lende]
-    qnc[3] = u.vertraging
-        * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_lende)
-            + p.m_borst * (borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin)
-            + p.m_hoofd * (hoofd_x__d_lende - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
-            + p.m_nek * (nek_x__d_lende - 0.055 * nek_cos - 0.01 * nek_sin)
-            + p.m_buik * (0.02 * buik_sin - 0.08 * buik_cos))
+    qnc[3] = leuning_friction * (0.1 + leuning_along__d_lende)
+        + u.vertraging
+            * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_lende)
+                + p.m_borst * (borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin)
+                + p.m_hoofd * (hoofd_x__d_lende - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
+                + p.m_nek * (nek_x__d_lende - 0.055 * nek_cos - 0.01 * nek_sin)
+                + p.m_buik * (0.02 * buik_sin - 0.08 * buik_cos))
         - gordel_span1_tension
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende) - qd.lende * p.c_lende
         - leuning_force * leuning_penetration__d_lende;
     // Q_nc[rug]
-    qnc[4] = u.vertraging
-        * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_rug)
-            + p.m_hoofd * (hoofd_x__d_rug - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
-            + p.m_nek * (nek_x__d_rug - 0.055 * nek_cos - 0.01 * nek_sin)
-            + p.m_borst * (-0.13 * borst_cos - 0.02 * borst_sin))
+    qnc[4] = leuning_friction * (0.1 + leuning_along__d_rug)
+        + u.vertraging
+            * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_rug)
+                + p.m_hoofd * (hoofd_x__d_rug - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
+                + p.m_nek * (nek_x__d_rug - 0.055 * nek_cos - 0.01 * nek_sin)
+                + p.m_borst * (-0.13 * borst_cos - 0.02 * borst_sin))
         - gordel_span1_tension
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
@@ -2148,11 +2204,12 @@ pub fn nonconservative_forces(
     qnc[7] = u.vertraging * p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin)
         - qd.schouder * p.c_schouder;
     // Q_nc[heup]
-    qnc[8] = u.vertraging
-        * (p.m_onderbenen
-            * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin
-                + onderbenen_x__d_kanteling_bekken)
-            + p.m_dijen * (-0.02 * dijen_cos - 0.2 * dijen_sin)) - qd.heup * p.c_heup
+    qnc[8] = zitting_dijen_friction * (0.07 + zitting_dijen_along__d_kanteling_bekken)
+        + u.vertraging
+            * (p.m_onderbenen
+                * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin
+                    + onderbenen_x__d_kanteling_bekken)
+                + p.m_dijen * (-0.02 * dijen_cos - 0.2 * dijen_sin)) - qd.heup * p.c_heup
         - kniestuk_force * kniestuk_penetration__d_kanteling_bekken
         - vloer_hiel_force * vloer_hiel_penetration__d_kanteling_bekken
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken
@@ -2243,6 +2300,14 @@ pub fn dynamics(
             p.c_zitting * zitting_bekken_penetration_rate
                 + p.k_zitting * zitting_bekken_penetration,
         );
+    let zitting_bekken_along_rate = 0.01 * bekken_sin_rate - 0.04 * bekken_cos_rate
+        + qd.x_bekken;
+    let zitting_bekken_slip_rate = 0.09 * qd.kanteling_bekken
+        + zitting_bekken_along_rate;
+    let zitting_bekken_friction = -(p.mu_zitting * zitting_bekken_force
+        * zitting_bekken_slip_rate
+        / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_along__d_kanteling_bekken = 0.01 * bekken_cos + 0.04 * bekken_sin;
     let zitting_bekken_penetration__d_kanteling_bekken = 0.04 * bekken_cos
         - 0.01 * bekken_sin;
     let zitting_dijen_along = 0.4 + 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
@@ -2256,6 +2321,14 @@ pub fn dynamics(
             p.c_zitting * zitting_dijen_penetration_rate
                 + p.k_zitting * zitting_dijen_penetration,
         );
+    let zitting_dijen_along_rate = 0.2 * dijen_cos_rate + 0.03 * dijen_sin_rate
+        + qd.x_bekken;
+    let zitting_dijen_slip_rate = zitting_dijen_along_rate
+        + 0.07 * (qd.heup + qd.kanteling_bekken);
+    let zitting_dijen_friction = -(p.mu_zitting * zitting_dijen_force
+        * zitting_dijen_slip_rate
+        / sqrt(0.0001 + zitting_dijen_slip_rate * zitting_dijen_slip_rate));
+    let zitting_dijen_along__d_kanteling_bekken = 0.03 * dijen_cos - 0.2 * dijen_sin;
     let zitting_dijen_penetration__d_kanteling_bekken = -0.2 * dijen_cos
         - 0.03 * dijen_sin;
     let leuning_along = 0.776548206279245 - 0.14013651502168895 * borst_cos
@@ -2272,18 +2345,34 @@ pub fn dynamics(
         * max0(
             p.c_leuning * leuning_penetration_rate + p.k_leuning * leuning_penetration,
         );
+    let leuning_along_rate = 0.0340845589318088 * borst_sin_rate
+        - 0.14013651502168895 * borst_cos_rate + 0.3423449100922144 * borst_x_rate
+        - 0.9395743517859316 * borst_z_rate;
+    let leuning_slip_rate = leuning_along_rate
+        + 0.1 * (qd.kanteling_bekken + qd.lende + qd.rug);
+    let leuning_friction = -(p.mu_zitting * leuning_force * leuning_slip_rate
+        / sqrt(0.0001 + leuning_slip_rate * leuning_slip_rate));
     let buik_x__d_kanteling_bekken = 0.08 * bekken_sin - 0.12 * bekken_cos;
     let borst_x__d_kanteling_bekken = 0.05 * buik_sin - 0.15 * buik_cos
         + buik_x__d_kanteling_bekken;
     let buik_z__d_kanteling_bekken = -0.08 * bekken_cos - 0.12 * bekken_sin;
     let borst_z__d_kanteling_bekken = buik_z__d_kanteling_bekken - 0.05 * buik_cos
         - 0.15 * buik_sin;
+    let leuning_along__d_kanteling_bekken = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin
+        + 0.3423449100922144 * borst_x__d_kanteling_bekken
+        - 0.9395743517859316 * borst_z__d_kanteling_bekken;
+    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
+    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
+    let leuning_along__d_lende = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin + 0.3423449100922144 * borst_x__d_lende
+        - 0.9395743517859316 * borst_z__d_lende;
+    let leuning_along__d_rug = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin;
     let leuning_penetration__d_kanteling_bekken = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin
         - 0.9395743517859316 * borst_x__d_kanteling_bekken
         - 0.3423449100922144 * borst_z__d_kanteling_bekken;
-    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
-    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
     let leuning_penetration__d_lende = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin - 0.9395743517859316 * borst_x__d_lende
         - 0.3423449100922144 * borst_z__d_lende;
@@ -3041,14 +3130,15 @@ pub fn dynamics(
         - gordel_span2_tension
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
-        - 0.9983713344239766 * kniestuk_force - p.m_armen * armen_com_x_rate_rate
-        - p.m_bekken * bekken_com_x_rate_rate - p.m_borst * borst_com_x_rate_rate
-        - p.m_buik * buik_com_x_rate_rate - p.m_dijen * dijen_com_x_rate_rate
-        - p.m_hoofd * hoofd_com_x_rate_rate - p.m_nek * nek_com_x_rate_rate
-        - p.m_onderbenen * onderbenen_com_x_rate_rate
+        - 0.9983713344239766 * kniestuk_force + 0.3423449100922144 * leuning_friction
+        - p.m_armen * armen_com_x_rate_rate - p.m_bekken * bekken_com_x_rate_rate
+        - p.m_borst * borst_com_x_rate_rate - p.m_buik * buik_com_x_rate_rate
+        - p.m_dijen * dijen_com_x_rate_rate - p.m_hoofd * hoofd_com_x_rate_rate
+        - p.m_nek * nek_com_x_rate_rate - p.m_onderbenen * onderbenen_com_x_rate_rate
         + u.vertraging
             * (p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
-                + p.m_nek + p.m_onderbenen) - 0.8395701571521511 * voetplaat_force;
+                + p.m_nek + p.m_onderbenen) - 0.8395701571521511 * voetplaat_force
+        + zitting_bekken_friction + zitting_dijen_friction;
     // f[z_bekken]
     f[1] = p.m_armen * (-9.81 - armen_com_z_rate_rate)
         + p.m_bekken * (-9.81 - bekken_com_z_rate_rate)
@@ -3065,8 +3155,8 @@ pub fn dynamics(
         - gordel_span2_tension
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
-        + 0.3423449100922144 * leuning_force + vloer_hiel_force
-        + 0.5432512781572744 * voetplaat_force + zitting_bekken_force
+        + 0.3423449100922144 * leuning_force - 0.9395743517859316 * leuning_friction
+        + vloer_hiel_force + 0.5432512781572744 * voetplaat_force + zitting_bekken_force
         + zitting_dijen_force;
     // f[kanteling_bekken]
     f[2] = p.m_armen
@@ -3107,6 +3197,9 @@ pub fn dynamics(
                 - dijen_com_x__d_kanteling_bekken * dijen_com_x_rate_rate
                 - dijen_com_z__d_kanteling_bekken * dijen_com_z_rate_rate
                 - 1.962 * dijen_cos)
+        + leuning_friction * (0.1 + leuning_along__d_kanteling_bekken)
+        + zitting_bekken_friction * (0.09 + zitting_bekken_along__d_kanteling_bekken)
+        + zitting_dijen_friction * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + u.vertraging
             * (p.m_armen
                 * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_kanteling_bekken)
@@ -3156,6 +3249,7 @@ pub fn dynamics(
         + p.m_buik
             * (0.1962 * buik_cos - buik_com_x__d_lende * buik_com_x_rate_rate
                 - buik_com_z__d_lende * buik_com_z_rate_rate + 0.7848 * buik_sin)
+        + leuning_friction * (0.1 + leuning_along__d_lende)
         + u.vertraging
             * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_lende)
                 + p.m_borst * (borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin)
@@ -3183,6 +3277,7 @@ pub fn dynamics(
         + p.m_borst
             * (1.2753 * borst_sin - borst_com_x__d_rug * borst_com_x_rate_rate
                 - borst_com_z__d_rug * borst_com_z_rate_rate - 0.1962 * borst_cos)
+        + leuning_friction * (0.1 + leuning_along__d_rug)
         + u.vertraging
             * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_rug)
                 + p.m_hoofd * (hoofd_x__d_rug - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
@@ -3229,6 +3324,7 @@ pub fn dynamics(
                 - dijen_com_x__d_kanteling_bekken * dijen_com_x_rate_rate
                 - dijen_com_z__d_kanteling_bekken * dijen_com_z_rate_rate
                 - 1.962 * dijen_cos)
+        + zitting_dijen_friction * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + u.vertraging
             * (p.m_onderbenen
                 * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin
@@ -3331,6 +3427,14 @@ pub fn force_jacobians(
             p.c_zitting * zitting_bekken_penetration_rate
                 + p.k_zitting * zitting_bekken_penetration,
         );
+    let zitting_bekken_along_rate = 0.01 * bekken_sin_rate - 0.04 * bekken_cos_rate
+        + qd.x_bekken;
+    let zitting_bekken_slip_rate = 0.09 * qd.kanteling_bekken
+        + zitting_bekken_along_rate;
+    let zitting_bekken_friction = -(p.mu_zitting * zitting_bekken_force
+        * zitting_bekken_slip_rate
+        / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_along__d_kanteling_bekken = 0.01 * bekken_cos + 0.04 * bekken_sin;
     let zitting_bekken_penetration__d_kanteling_bekken = 0.04 * bekken_cos
         - 0.01 * bekken_sin;
     let zitting_dijen_along = 0.4 + 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
@@ -3344,6 +3448,14 @@ pub fn force_jacobians(
             p.c_zitting * zitting_dijen_penetration_rate
                 + p.k_zitting * zitting_dijen_penetration,
         );
+    let zitting_dijen_along_rate = 0.2 * dijen_cos_rate + 0.03 * dijen_sin_rate
+        + qd.x_bekken;
+    let zitting_dijen_slip_rate = zitting_dijen_along_rate
+        + 0.07 * (qd.heup + qd.kanteling_bekken);
+    let zitting_dijen_friction = -(p.mu_zitting * zitting_dijen_force
+        * zitting_dijen_slip_rate
+        / sqrt(0.0001 + zitting_dijen_slip_rate * zitting_dijen_slip_rate));
+    let zitting_dijen_along__d_kanteling_bekken = 0.03 * dijen_cos - 0.2 * dijen_sin;
     let zitting_dijen_penetration__d_kanteling_bekken = -0.2 * dijen_cos
         - 0.03 * dijen_sin;
     let leuning_along = 0.776548206279245 - 0.14013651502168895 * borst_cos
@@ -3360,18 +3472,34 @@ pub fn force_jacobians(
         * max0(
             p.c_leuning * leuning_penetration_rate + p.k_leuning * leuning_penetration,
         );
+    let leuning_along_rate = 0.0340845589318088 * borst_sin_rate
+        - 0.14013651502168895 * borst_cos_rate + 0.3423449100922144 * borst_x_rate
+        - 0.9395743517859316 * borst_z_rate;
+    let leuning_slip_rate = leuning_along_rate
+        + 0.1 * (qd.kanteling_bekken + qd.lende + qd.rug);
+    let leuning_friction = -(p.mu_zitting * leuning_force * leuning_slip_rate
+        / sqrt(0.0001 + leuning_slip_rate * leuning_slip_rate));
     let buik_x__d_kanteling_bekken = 0.08 * bekken_sin - 0.12 * bekken_cos;
     let borst_x__d_kanteling_bekken = 0.05 * buik_sin - 0.15 * buik_cos
         + buik_x__d_kanteling_bekken;
     let buik_z__d_kanteling_bekken = -0.08 * bekken_cos - 0.12 * bekken_sin;
     let borst_z__d_kanteling_bekken = buik_z__d_kanteling_bekken - 0.05 * buik_cos
         - 0.15 * buik_sin;
+    let leuning_along__d_kanteling_bekken = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin
+        + 0.3423449100922144 * borst_x__d_kanteling_bekken
+        - 0.9395743517859316 * borst_z__d_kanteling_bekken;
+    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
+    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
+    let leuning_along__d_lende = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin + 0.3423449100922144 * borst_x__d_lende
+        - 0.9395743517859316 * borst_z__d_lende;
+    let leuning_along__d_rug = 0.0340845589318088 * borst_cos
+        + 0.14013651502168895 * borst_sin;
     let leuning_penetration__d_kanteling_bekken = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin
         - 0.9395743517859316 * borst_x__d_kanteling_bekken
         - 0.3423449100922144 * borst_z__d_kanteling_bekken;
-    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
-    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
     let leuning_penetration__d_lende = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin - 0.9395743517859316 * borst_x__d_lende
         - 0.3423449100922144 * borst_z__d_lende;
@@ -3802,6 +3930,10 @@ pub fn force_jacobians(
         ) * step(0.8003624179082874 - leuning_along);
     let leuning_force__d_x_bekken = -0.9395743517859316
         * leuning_force__d_leuning_penetration;
+    let leuning_friction__d_leuning_force = -(p.mu_zitting * leuning_slip_rate
+        / sqrt(0.0001 + leuning_slip_rate * leuning_slip_rate));
+    let leuning_friction__d_x_bekken = leuning_force__d_x_bekken
+        * leuning_friction__d_leuning_force;
     let kniestuk_force__d_kniestuk_penetration = p.k_kniestuk * step(kniestuk_along)
         * step(kniestuk_penetration)
         * step(
@@ -3990,8 +4122,34 @@ pub fn force_jacobians(
         + gordel_gesp_wrap__d_x_bekken * gordel_span2_tension__d_gordel_gesp_wrap
         + gordel_span1_tension__d_x_bekken
             * gordel_span2_tension__d_gordel_span1_tension;
+    let zitting_bekken_force__d_zitting_bekken_penetration = p.k_zitting
+        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
+        * step(0.75 - zitting_bekken_along)
+        * step(
+            p.c_zitting * zitting_bekken_penetration_rate
+                + p.k_zitting * zitting_bekken_penetration,
+        );
+    let zitting_bekken_friction__d_zitting_bekken_force = -(p.mu_zitting
+        * zitting_bekken_slip_rate
+        / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_friction__d_z_bekken = -zitting_bekken_force__d_zitting_bekken_penetration
+        * zitting_bekken_friction__d_zitting_bekken_force;
+    let zitting_dijen_force__d_zitting_dijen_penetration = p.k_zitting
+        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
+        * step(0.75 - zitting_dijen_along)
+        * step(
+            p.c_zitting * zitting_dijen_penetration_rate
+                + p.k_zitting * zitting_dijen_penetration,
+        );
+    let zitting_dijen_friction__d_zitting_dijen_force = -(p.mu_zitting
+        * zitting_dijen_slip_rate
+        / sqrt(0.0001 + zitting_dijen_slip_rate * zitting_dijen_slip_rate));
+    let zitting_dijen_friction__d_z_bekken = -zitting_dijen_force__d_zitting_dijen_penetration
+        * zitting_dijen_friction__d_zitting_dijen_force;
     let leuning_force__d_z_bekken = -0.3423449100922144
         * leuning_force__d_leuning_penetration;
+    let leuning_friction__d_z_bekken = leuning_friction__d_leuning_force
+        * leuning_force__d_z_bekken;
     let kniestuk_force__d_z_bekken = -0.05704979053851295
         * kniestuk_force__d_kniestuk_penetration;
     let voetplaat_force__d_z_bekken = -0.5432512781572744
@@ -4093,6 +4251,58 @@ pub fn force_jacobians(
         + gordel_span2_tension__d_gordel_gesp_wrap * gordel_gesp_wrap__d_z_bekken
         + gordel_span2_tension__d_gordel_span1_tension
             * gordel_span1_tension__d_z_bekken;
+    let zitting_bekken_penetration_rate__d_kanteling_bekken = 0.04 * bekken_cos_rate
+        - 0.01 * bekken_sin_rate;
+    let zitting_bekken_force__d_zitting_bekken_penetration_rate = p.c_zitting
+        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
+        * step(0.75 - zitting_bekken_along)
+        * step(
+            p.c_zitting * zitting_bekken_penetration_rate
+                + p.k_zitting * zitting_bekken_penetration,
+        );
+    let zitting_bekken_force__d_kanteling_bekken = zitting_bekken_penetration__d_kanteling_bekken
+        * zitting_bekken_force__d_zitting_bekken_penetration
+        + zitting_bekken_penetration_rate__d_kanteling_bekken
+            * zitting_bekken_force__d_zitting_bekken_penetration_rate;
+    let zitting_bekken_along_rate__d_kanteling_bekken = 0.01 * bekken_cos_rate
+        + 0.04 * bekken_sin_rate;
+    let zitting_bekken_friction__d_zitting_bekken_slip_rate = p.mu_zitting
+        * zitting_bekken_force
+        * (zitting_bekken_slip_rate * zitting_bekken_slip_rate
+            / ((0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate)
+                * sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate))
+            - 1.0 / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_friction__d_kanteling_bekken = zitting_bekken_along_rate__d_kanteling_bekken
+        * zitting_bekken_friction__d_zitting_bekken_slip_rate
+        + zitting_bekken_friction__d_zitting_bekken_force
+            * zitting_bekken_force__d_kanteling_bekken;
+    let dijen_cos_rate__d_kanteling_bekken = dijen_cos * dijen_cos_rate__d_dijen_sin;
+    let dijen_sin_rate__d_kanteling_bekken = -dijen_sin * dijen_sin_rate__d_dijen_cos;
+    let zitting_dijen_penetration_rate__d_kanteling_bekken = 0.03
+        * dijen_cos_rate__d_kanteling_bekken - 0.2 * dijen_sin_rate__d_kanteling_bekken;
+    let zitting_dijen_force__d_zitting_dijen_penetration_rate = p.c_zitting
+        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
+        * step(0.75 - zitting_dijen_along)
+        * step(
+            p.c_zitting * zitting_dijen_penetration_rate
+                + p.k_zitting * zitting_dijen_penetration,
+        );
+    let zitting_dijen_force__d_kanteling_bekken = zitting_dijen_penetration__d_kanteling_bekken
+        * zitting_dijen_force__d_zitting_dijen_penetration
+        + zitting_dijen_penetration_rate__d_kanteling_bekken
+            * zitting_dijen_force__d_zitting_dijen_penetration_rate;
+    let zitting_dijen_along_rate__d_kanteling_bekken = 0.2
+        * dijen_cos_rate__d_kanteling_bekken + 0.03 * dijen_sin_rate__d_kanteling_bekken;
+    let zitting_dijen_friction__d_zitting_dijen_slip_rate = p.mu_zitting
+        * zitting_dijen_force
+        * (zitting_dijen_slip_rate * zitting_dijen_slip_rate
+            / ((0.0001 + zitting_dijen_slip_rate * zitting_dijen_slip_rate)
+                * sqrt(0.0001 + zitting_dijen_slip_rate * zitting_dijen_slip_rate))
+            - 1.0 / sqrt(0.0001 + zitting_dijen_slip_rate * zitting_dijen_slip_rate));
+    let zitting_dijen_friction__d_kanteling_bekken = zitting_dijen_along_rate__d_kanteling_bekken
+        * zitting_dijen_friction__d_zitting_dijen_slip_rate
+        + zitting_dijen_friction__d_zitting_dijen_force
+            * zitting_dijen_force__d_kanteling_bekken;
     let borst_cos_rate__d_kanteling_bekken = borst_cos * borst_cos_rate__d_borst_sin;
     let borst_sin_rate__d_kanteling_bekken = -borst_sin * borst_sin_rate__d_borst_cos;
     let buik_cos_rate__d_kanteling_bekken = buik_cos * buik_cos_rate__d_buik_sin;
@@ -4120,8 +4330,19 @@ pub fn force_jacobians(
         * leuning_force__d_leuning_penetration
         + leuning_penetration_rate__d_kanteling_bekken
             * leuning_force__d_leuning_penetration_rate;
-    let dijen_cos_rate__d_kanteling_bekken = dijen_cos * dijen_cos_rate__d_dijen_sin;
-    let dijen_sin_rate__d_kanteling_bekken = -dijen_sin * dijen_sin_rate__d_dijen_cos;
+    let leuning_along_rate__d_kanteling_bekken = 0.0340845589318088
+        * borst_sin_rate__d_kanteling_bekken
+        - 0.14013651502168895 * borst_cos_rate__d_kanteling_bekken
+        + 0.3423449100922144 * borst_x_rate__d_kanteling_bekken
+        - 0.9395743517859316 * borst_z_rate__d_kanteling_bekken;
+    let leuning_friction__d_leuning_slip_rate = leuning_force * p.mu_zitting
+        * (leuning_slip_rate * leuning_slip_rate
+            / ((0.0001 + leuning_slip_rate * leuning_slip_rate)
+                * sqrt(0.0001 + leuning_slip_rate * leuning_slip_rate))
+            - 1.0 / sqrt(0.0001 + leuning_slip_rate * leuning_slip_rate));
+    let leuning_friction__d_kanteling_bekken = leuning_along_rate__d_kanteling_bekken
+        * leuning_friction__d_leuning_slip_rate
+        + leuning_friction__d_leuning_force * leuning_force__d_kanteling_bekken;
     let kniestuk_penetration_rate__d_kanteling_bekken = 0.45525732849733336
         * dijen_cos_rate__d_kanteling_bekken
         - 0.09612889705739433 * dijen_sin_rate__d_kanteling_bekken;
@@ -4429,6 +4650,14 @@ pub fn force_jacobians(
     let leuning_force__d_lende = leuning_force__d_leuning_penetration_rate
         * leuning_penetration_rate__d_lende
         + leuning_penetration__d_lende * leuning_force__d_leuning_penetration;
+    let leuning_along_rate__d_lende = 0.0340845589318088
+        * borst_sin_rate__d_kanteling_bekken
+        - 0.14013651502168895 * borst_cos_rate__d_kanteling_bekken
+        + 0.3423449100922144 * borst_x_rate__d_lende
+        - 0.9395743517859316 * borst_z_rate__d_lende;
+    let leuning_friction__d_lende = leuning_friction__d_leuning_force
+        * leuning_force__d_lende
+        + leuning_friction__d_leuning_slip_rate * leuning_along_rate__d_lende;
     let gordel_segment1_length__d_gordel_segment1_dx__d_lende = gordel_segment1_dx__d_lende
         * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
         + gordel_segment1_dz__d_lende
@@ -4518,6 +4747,12 @@ pub fn force_jacobians(
     let leuning_force__d_rug = leuning_force__d_leuning_penetration_rate
         * leuning_penetration_rate__d_rug
         + leuning_penetration__d_rug * leuning_force__d_leuning_penetration;
+    let leuning_along_rate__d_rug = 0.0340845589318088
+        * borst_sin_rate__d_kanteling_bekken
+        - 0.14013651502168895 * borst_cos_rate__d_kanteling_bekken;
+    let leuning_friction__d_rug = leuning_friction__d_leuning_force
+        * leuning_force__d_rug
+        + leuning_friction__d_leuning_slip_rate * leuning_along_rate__d_rug;
     let gordel_segment1_length__d_gordel_segment1_dx__d_rug = -0.25 * borst_cos
         * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
         - 0.25 * borst_sin
@@ -4632,51 +4867,11 @@ pub fn force_jacobians(
             * gordel_span0_tension__d_uitgerold;
     let gordel_span2_tension__d_uitgerold = gordel_span2_tension__d_gordel_span1_tension
         * gordel_span1_tension__d_uitgerold;
-    let zitting_bekken_force__d_zitting_bekken_penetration = p.k_zitting
-        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
-        * step(0.75 - zitting_bekken_along)
-        * step(
-            p.c_zitting * zitting_bekken_penetration_rate
-                + p.k_zitting * zitting_bekken_penetration,
-        );
-    let zitting_dijen_force__d_zitting_dijen_penetration = p.k_zitting
-        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
-        * step(0.75 - zitting_dijen_along)
-        * step(
-            p.c_zitting * zitting_dijen_penetration_rate
-                + p.k_zitting * zitting_dijen_penetration,
-        );
     let vloer_hiel_force__d_vloer_hiel_penetration = p.k_vloer * step(vloer_hiel_along)
         * step(vloer_hiel_penetration) * step(0.7 - vloer_hiel_along)
         * step(
             p.c_vloer * vloer_hiel_penetration_rate + p.k_vloer * vloer_hiel_penetration,
         );
-    let zitting_bekken_penetration_rate__d_kanteling_bekken = 0.04 * bekken_cos_rate
-        - 0.01 * bekken_sin_rate;
-    let zitting_bekken_force__d_zitting_bekken_penetration_rate = p.c_zitting
-        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
-        * step(0.75 - zitting_bekken_along)
-        * step(
-            p.c_zitting * zitting_bekken_penetration_rate
-                + p.k_zitting * zitting_bekken_penetration,
-        );
-    let zitting_bekken_force__d_kanteling_bekken = zitting_bekken_penetration__d_kanteling_bekken
-        * zitting_bekken_force__d_zitting_bekken_penetration
-        + zitting_bekken_penetration_rate__d_kanteling_bekken
-            * zitting_bekken_force__d_zitting_bekken_penetration_rate;
-    let zitting_dijen_penetration_rate__d_kanteling_bekken = 0.03
-        * dijen_cos_rate__d_kanteling_bekken - 0.2 * dijen_sin_rate__d_kanteling_bekken;
-    let zitting_dijen_force__d_zitting_dijen_penetration_rate = p.c_zitting
-        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
-        * step(0.75 - zitting_dijen_along)
-        * step(
-            p.c_zitting * zitting_dijen_penetration_rate
-                + p.k_zitting * zitting_dijen_penetration,
-        );
-    let zitting_dijen_force__d_kanteling_bekken = zitting_dijen_penetration__d_kanteling_bekken
-        * zitting_dijen_force__d_zitting_dijen_penetration
-        + zitting_dijen_penetration_rate__d_kanteling_bekken
-            * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     let vloer_hiel_penetration_rate__d_kanteling_bekken = 0.4
         * onderbenen_cos_rate__d_kanteling_bekken
         - 0.12 * onderbenen_sin_rate__d_kanteling_bekken
@@ -4812,6 +5007,10 @@ pub fn force_jacobians(
         + 0.12 * bekken_sin;
     let borst_x__d_kanteling_bekken__d_kanteling_bekken = 0.05 * buik_cos
         + 0.15 * buik_sin + buik_x__d_kanteling_bekken__d_kanteling_bekken;
+    let leuning_along__d_kanteling_bekken__d_kanteling_bekken = 0.14013651502168895
+        * borst_cos - 0.0340845589318088 * borst_sin
+        - 0.9395743517859316 * borst_x__d_kanteling_bekken
+        + 0.3423449100922144 * borst_x__d_kanteling_bekken__d_kanteling_bekken;
     let leuning_penetration__d_kanteling_bekken__d_kanteling_bekken = -0.0340845589318088
         * borst_cos - 0.14013651502168895 * borst_sin
         - 0.3423449100922144 * borst_x__d_kanteling_bekken
@@ -4890,6 +5089,10 @@ pub fn force_jacobians(
     let onderbenen_com_x__d_kanteling_bekken__d_kanteling_bekken = onderbenen_x__d_kanteling_bekken__d_kanteling_bekken
         - 0.07 * onderbenen_cos - 0.22 * onderbenen_sin;
     let borst_x__d_kanteling_bekken__d_lende = 0.05 * buik_cos + 0.15 * buik_sin;
+    let leuning_along__d_kanteling_bekken__d_lende = 0.14013651502168895 * borst_cos
+        - 0.0340845589318088 * borst_sin
+        + 0.3423449100922144 * borst_x__d_kanteling_bekken__d_lende
+        - 0.9395743517859316 * borst_x__d_lende;
     let leuning_penetration__d_kanteling_bekken__d_lende = -0.0340845589318088
         * borst_cos - 0.14013651502168895 * borst_sin
         - 0.9395743517859316 * borst_x__d_kanteling_bekken__d_lende
@@ -5068,6 +5271,9 @@ pub fn force_jacobians(
             * gordel_segment3_dx__d_kanteling_bekken__d_rug;
     let leuning_force__d_x_bekken_dot = -0.9395743517859316
         * leuning_force__d_leuning_penetration_rate;
+    let leuning_friction__d_x_bekken_dot = leuning_friction__d_leuning_force
+        * leuning_force__d_x_bekken_dot
+        + 0.3423449100922144 * leuning_friction__d_leuning_slip_rate;
     let kniestuk_force__d_x_bekken_dot = 0.9983713344239766
         * kniestuk_force__d_kniestuk_penetration_rate;
     let voetplaat_force__d_x_bekken_dot = 0.8395701571521511
@@ -5083,8 +5289,15 @@ pub fn force_jacobians(
         * gordel_gesp_slip_rate__d_x_bekken_dot
         + gordel_span2_tension__d_gordel_span1_tension
             * gordel_span1_tension__d_x_bekken_dot;
+    let zitting_bekken_friction__d_z_bekken_dot = -zitting_bekken_friction__d_zitting_bekken_force
+        * zitting_bekken_force__d_zitting_bekken_penetration_rate;
+    let zitting_dijen_friction__d_z_bekken_dot = -zitting_dijen_friction__d_zitting_dijen_force
+        * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     let leuning_force__d_z_bekken_dot = -0.3423449100922144
         * leuning_force__d_leuning_penetration_rate;
+    let leuning_friction__d_z_bekken_dot = leuning_friction__d_leuning_force
+        * leuning_force__d_z_bekken_dot
+        - 0.9395743517859316 * leuning_friction__d_leuning_slip_rate;
     let kniestuk_force__d_z_bekken_dot = -0.05704979053851295
         * kniestuk_force__d_kniestuk_penetration_rate;
     let voetplaat_force__d_z_bekken_dot = -0.5432512781572744
@@ -5101,8 +5314,30 @@ pub fn force_jacobians(
         * gordel_gesp_slip_rate__d_z_bekken_dot
         + gordel_span2_tension__d_gordel_span1_tension
             * gordel_span1_tension__d_z_bekken_dot;
+    let zitting_bekken_force__d_kanteling_bekken_dot = zitting_bekken_penetration__d_kanteling_bekken
+        * zitting_bekken_force__d_zitting_bekken_penetration_rate;
+    let zitting_bekken_slip_rate__d_kanteling_bekken_dot = 0.09
+        + zitting_bekken_along__d_kanteling_bekken;
+    let zitting_bekken_friction__d_kanteling_bekken_dot = zitting_bekken_friction__d_zitting_bekken_force
+        * zitting_bekken_force__d_kanteling_bekken_dot
+        + zitting_bekken_friction__d_zitting_bekken_slip_rate
+            * zitting_bekken_slip_rate__d_kanteling_bekken_dot;
+    let zitting_dijen_force__d_kanteling_bekken_dot = zitting_dijen_penetration__d_kanteling_bekken
+        * zitting_dijen_force__d_zitting_dijen_penetration_rate;
+    let zitting_dijen_slip_rate__d_kanteling_bekken_dot = 0.07
+        + zitting_dijen_along__d_kanteling_bekken;
+    let zitting_dijen_friction__d_kanteling_bekken_dot = zitting_dijen_friction__d_zitting_dijen_force
+        * zitting_dijen_force__d_kanteling_bekken_dot
+        + zitting_dijen_friction__d_zitting_dijen_slip_rate
+            * zitting_dijen_slip_rate__d_kanteling_bekken_dot;
     let leuning_force__d_kanteling_bekken_dot = leuning_penetration__d_kanteling_bekken
         * leuning_force__d_leuning_penetration_rate;
+    let leuning_slip_rate__d_kanteling_bekken_dot = 0.1
+        + leuning_along__d_kanteling_bekken;
+    let leuning_friction__d_kanteling_bekken_dot = leuning_friction__d_leuning_force
+        * leuning_force__d_kanteling_bekken_dot
+        + leuning_friction__d_leuning_slip_rate
+            * leuning_slip_rate__d_kanteling_bekken_dot;
     let kniestuk_force__d_kanteling_bekken_dot = kniestuk_penetration__d_kanteling_bekken
         * kniestuk_force__d_kniestuk_penetration_rate;
     let voetplaat_force__d_kanteling_bekken_dot = voetplaat_penetration__d_kanteling_bekken
@@ -5201,6 +5436,10 @@ pub fn force_jacobians(
         + onderbenen_x_rate_rate__d_kanteling_bekken_dot;
     let leuning_force__d_lende_dot = leuning_penetration__d_lende
         * leuning_force__d_leuning_penetration_rate;
+    let leuning_slip_rate__d_lende_dot = 0.1 + leuning_along__d_lende;
+    let leuning_friction__d_lende_dot = leuning_friction__d_leuning_force
+        * leuning_force__d_lende_dot
+        + leuning_friction__d_leuning_slip_rate * leuning_slip_rate__d_lende_dot;
     let gordel_span0_tension__d_lende_dot = gordel_span0_tension__d_gordel_stretch_rate
         * gordel_stretch__d_lende;
     let gordel_span1_tension__d_lende_dot = gordel_span1_tension__d_gordel_ring_slip_rate
@@ -5242,6 +5481,10 @@ pub fn force_jacobians(
         + armen_x_rate_rate__d_lende_dot;
     let leuning_force__d_rug_dot = leuning_penetration__d_rug
         * leuning_force__d_leuning_penetration_rate;
+    let leuning_slip_rate__d_rug_dot = 0.1 + leuning_along__d_rug;
+    let leuning_friction__d_rug_dot = leuning_friction__d_leuning_force
+        * leuning_force__d_rug_dot
+        + leuning_friction__d_leuning_slip_rate * leuning_slip_rate__d_rug_dot;
     let gordel_span0_tension__d_rug_dot = gordel_span0_tension__d_gordel_stretch_rate
         * gordel_stretch__d_rug;
     let gordel_span1_tension__d_rug_dot = gordel_span1_tension__d_gordel_ring_slip_rate
@@ -5296,10 +5539,6 @@ pub fn force_jacobians(
         * gordel_span0_tension__d_uitgerold_dot;
     let gordel_span2_tension__d_uitgerold_dot = gordel_span2_tension__d_gordel_span1_tension
         * gordel_span1_tension__d_uitgerold_dot;
-    let zitting_bekken_force__d_kanteling_bekken_dot = zitting_bekken_penetration__d_kanteling_bekken
-        * zitting_bekken_force__d_zitting_bekken_penetration_rate;
-    let zitting_dijen_force__d_kanteling_bekken_dot = zitting_dijen_penetration__d_kanteling_bekken
-        * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     let vloer_hiel_force__d_kanteling_bekken_dot = vloer_hiel_penetration__d_kanteling_bekken
         * vloer_hiel_force__d_vloer_hiel_penetration_rate;
     let bekken_com_z_rate_rate__d_kanteling_bekken_dot = 0.05
@@ -5442,6 +5681,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
         - 0.9983713344239766 * kniestuk_force__d_x_bekken
+        + 0.3423449100922144 * leuning_friction__d_x_bekken
         - 0.8395701571521511 * voetplaat_force__d_x_bekken;
     // d f[x_bekken] / d z_bekken
     df_dq[1] = gordel_span1_tension
@@ -5458,7 +5698,9 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
         - 0.9983713344239766 * kniestuk_force__d_z_bekken
-        - 0.8395701571521511 * voetplaat_force__d_z_bekken;
+        + 0.3423449100922144 * leuning_friction__d_z_bekken
+        - 0.8395701571521511 * voetplaat_force__d_z_bekken
+        + zitting_bekken_friction__d_z_bekken + zitting_dijen_friction__d_z_bekken;
     // d f[x_bekken] / d kanteling_bekken
     df_dq[2] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dx__d_kanteling_bekken
@@ -5474,6 +5716,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
         - 0.9983713344239766 * kniestuk_force__d_kanteling_bekken
+        + 0.3423449100922144 * leuning_friction__d_kanteling_bekken
         - p.m_armen * armen_com_x_rate_rate__d_kanteling_bekken
         - p.m_bekken * bekken_com_x_rate_rate__d_kanteling_bekken
         - p.m_borst * borst_com_x_rate_rate__d_kanteling_bekken
@@ -5482,7 +5725,9 @@ pub fn force_jacobians(
         - p.m_hoofd * hoofd_com_x_rate_rate__d_kanteling_bekken
         - p.m_nek * nek_com_x_rate_rate__d_kanteling_bekken
         - p.m_onderbenen * onderbenen_com_x_rate_rate__d_kanteling_bekken
-        - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken;
+        - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken
+        + zitting_bekken_friction__d_kanteling_bekken
+        + zitting_dijen_friction__d_kanteling_bekken;
     // d f[x_bekken] / d lende
     df_dq[3] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dx__d_lende
@@ -5494,6 +5739,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_lende
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
+        + 0.3423449100922144 * leuning_friction__d_lende
         - p.m_armen * armen_com_x_rate_rate__d_lende
         - p.m_borst * borst_com_x_rate_rate__d_lende
         - p.m_buik * buik_com_x_rate_rate__d_lende
@@ -5510,6 +5756,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_rug
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
+        + 0.3423449100922144 * leuning_friction__d_rug
         - p.m_armen * armen_com_x_rate_rate__d_rug
         - p.m_borst * borst_com_x_rate_rate__d_rug
         - p.m_hoofd * hoofd_com_x_rate_rate__d_rug
@@ -5522,7 +5769,8 @@ pub fn force_jacobians(
     // d f[x_bekken] / d schouder
     df_dq[7] = -p.m_armen * armen_com_x_rate_rate__d_schouder;
     // d f[x_bekken] / d heup
-    df_dq[8] = -0.9983713344239766 * kniestuk_force__d_kanteling_bekken
+    df_dq[8] = zitting_dijen_friction__d_kanteling_bekken
+        - 0.9983713344239766 * kniestuk_force__d_kanteling_bekken
         - p.m_dijen * dijen_com_x_rate_rate__d_kanteling_bekken
         - p.m_onderbenen * onderbenen_com_x_rate_rate__d_kanteling_bekken
         - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken;
@@ -5551,6 +5799,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
         + 0.3423449100922144 * leuning_force__d_x_bekken
+        - 0.9395743517859316 * leuning_friction__d_x_bekken
         + 0.5432512781572744 * voetplaat_force__d_x_bekken;
     // d f[z_bekken] / d z_bekken
     df_dq[12] = gordel_span1_tension
@@ -5567,6 +5816,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
         + 0.3423449100922144 * leuning_force__d_z_bekken
+        - 0.9395743517859316 * leuning_friction__d_z_bekken
         - vloer_hiel_force__d_vloer_hiel_penetration
         + 0.5432512781572744 * voetplaat_force__d_z_bekken
         - zitting_bekken_force__d_zitting_bekken_penetration
@@ -5586,6 +5836,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
         + 0.3423449100922144 * leuning_force__d_kanteling_bekken
+        - 0.9395743517859316 * leuning_friction__d_kanteling_bekken
         - p.m_armen * armen_com_z_rate_rate__d_kanteling_bekken
         - p.m_bekken * bekken_com_x_rate_rate
         - p.m_borst * borst_com_z_rate_rate__d_kanteling_bekken
@@ -5609,6 +5860,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_lende
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
+        - 0.9395743517859316 * leuning_friction__d_lende
         - p.m_armen * armen_com_z_rate_rate__d_lende
         - p.m_borst * borst_com_z_rate_rate__d_lende
         - p.m_buik * buik_com_z_rate_rate__d_lende
@@ -5625,6 +5877,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_rug
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
+        - 0.9395743517859316 * leuning_friction__d_rug
         - p.m_armen * armen_com_z_rate_rate__d_rug
         - p.m_borst * borst_com_z_rate_rate__d_rug
         - p.m_hoofd * hoofd_com_z_rate_rate__d_rug
@@ -5661,6 +5914,7 @@ pub fn force_jacobians(
         + gordel_span2_tension
             * (-gordel_segment4_length__d_gordel_segment4_dx__d_kanteling_bekken
                 - gordel_segment5_length__d_kanteling_bekken__d_x_bekken)
+        + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_x_bekken
             * (gordel_segment1_length__d_kanteling_bekken
                 + gordel_segment2_length__d_kanteling_bekken
@@ -5678,8 +5932,7 @@ pub fn force_jacobians(
         + gordel_span2_tension
             * (-gordel_segment4_length__d_gordel_segment4_dz__d_kanteling_bekken
                 - gordel_segment5_length__d_kanteling_bekken__d_z_bekken)
-        + vloer_hiel_penetration__d_kanteling_bekken
-            * vloer_hiel_force__d_vloer_hiel_penetration
+        + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_z_bekken
             * (gordel_segment1_length__d_kanteling_bekken
                 + gordel_segment2_length__d_kanteling_bekken
@@ -5689,9 +5942,15 @@ pub fn force_jacobians(
                 + gordel_segment5_length__d_kanteling_bekken)
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_z_bekken
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_z_bekken
+        + vloer_hiel_penetration__d_kanteling_bekken
+            * vloer_hiel_force__d_vloer_hiel_penetration
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_z_bekken
+        + zitting_bekken_friction__d_z_bekken
+            * (0.09 + zitting_bekken_along__d_kanteling_bekken)
         + zitting_bekken_penetration__d_kanteling_bekken
             * zitting_bekken_force__d_zitting_bekken_penetration
+        + zitting_dijen_friction__d_z_bekken
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration;
     // d f[kanteling_bekken] / d kanteling_bekken
@@ -5766,6 +6025,10 @@ pub fn force_jacobians(
         + gordel_span2_tension
             * (-gordel_segment4_length__d_kanteling_bekken__d_kanteling_bekken
                 - gordel_segment5_length__d_kanteling_bekken__d_kanteling_bekken)
+        + zitting_bekken_penetration__d_kanteling_bekken
+            * (zitting_bekken_friction - zitting_bekken_force__d_kanteling_bekken)
+        + zitting_dijen_penetration__d_kanteling_bekken
+            * (zitting_dijen_friction - zitting_dijen_force__d_kanteling_bekken)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772)
         + bekken_cos * p.m_bekken * (0.4905 + 0.03 * u.vertraging)
@@ -5788,6 +6051,9 @@ pub fn force_jacobians(
         - kniestuk_force * kniestuk_penetration__d_kanteling_bekken__d_kanteling_bekken
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_kanteling_bekken
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_kanteling_bekken
+        + leuning_friction * leuning_along__d_kanteling_bekken__d_kanteling_bekken
+        + leuning_friction__d_kanteling_bekken
+            * (0.1 + leuning_along__d_kanteling_bekken)
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_kanteling_bekken
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging)
@@ -5801,12 +6067,12 @@ pub fn force_jacobians(
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_kanteling_bekken
         - zitting_bekken_force
             * zitting_bekken_penetration__d_kanteling_bekken__d_kanteling_bekken
-        - zitting_bekken_penetration__d_kanteling_bekken
-            * zitting_bekken_force__d_kanteling_bekken
+        + zitting_bekken_friction__d_kanteling_bekken
+            * (0.09 + zitting_bekken_along__d_kanteling_bekken)
         - zitting_dijen_force
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
-        - zitting_dijen_penetration__d_kanteling_bekken
-            * zitting_dijen_force__d_kanteling_bekken;
+        + zitting_dijen_friction__d_kanteling_bekken
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken);
     // d f[kanteling_bekken] / d lende
     df_dq[25] = p.m_armen
         * (u.vertraging * armen_x__d_kanteling_bekken__d_lende
@@ -5861,6 +6127,8 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_lende
+        + leuning_friction * leuning_along__d_kanteling_bekken__d_lende
+        + leuning_friction__d_lende * (0.1 + leuning_along__d_kanteling_bekken)
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_lende
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
@@ -5909,6 +6177,8 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_rug
+        + leuning_friction * leuning_penetration__d_rug
+        + leuning_friction__d_rug * (0.1 + leuning_along__d_kanteling_bekken)
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_rug
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
@@ -5963,6 +6233,8 @@ pub fn force_jacobians(
                     * dijen_com_x__d_kanteling_bekken__d_kanteling_bekken
                 - dijen_com_z__d_kanteling_bekken
                     * dijen_com_z_rate_rate__d_kanteling_bekken)
+        + zitting_dijen_penetration__d_kanteling_bekken
+            * (zitting_dijen_friction - zitting_dijen_force__d_kanteling_bekken)
         + dijen_cos * p.m_dijen * (0.1962 - 0.2 * u.vertraging)
         - dijen_sin * p.m_dijen * (-1.962 - 0.02 * u.vertraging)
         - kniestuk_force * kniestuk_penetration__d_kanteling_bekken__d_kanteling_bekken
@@ -5977,8 +6249,8 @@ pub fn force_jacobians(
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_kanteling_bekken
         - zitting_dijen_force
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
-        - zitting_dijen_penetration__d_kanteling_bekken
-            * zitting_dijen_force__d_kanteling_bekken;
+        + zitting_dijen_friction__d_kanteling_bekken
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken);
     // d f[kanteling_bekken] / d knie
     df_dq[31] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate__d_knie
@@ -6003,6 +6275,7 @@ pub fn force_jacobians(
     df_dq[33] = gordel_span1_tension
         * (-gordel_segment1_length__d_gordel_segment1_dx__d_lende
             - gordel_segment3_length__d_lende__d_x_bekken)
+        + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_x_bekken
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
@@ -6012,6 +6285,7 @@ pub fn force_jacobians(
     df_dq[34] = gordel_span1_tension
         * (-gordel_segment1_length__d_gordel_segment1_dz__d_lende
             - gordel_segment3_length__d_lende__d_z_bekken)
+        + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_z_bekken
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
@@ -6068,6 +6342,8 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_lende
+        + leuning_friction * leuning_along__d_kanteling_bekken__d_lende
+        + leuning_friction__d_kanteling_bekken * (0.1 + leuning_along__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_kanteling_bekken
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
@@ -6121,6 +6397,8 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging) - p.k_lende
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_lende
+        + leuning_friction * leuning_along__d_kanteling_bekken__d_lende
+        + leuning_friction__d_lende * (0.1 + leuning_along__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_lende
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
@@ -6165,6 +6443,8 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_rug
+        + leuning_friction * leuning_penetration__d_rug
+        + leuning_friction__d_rug * (0.1 + leuning_along__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_rug
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
@@ -6209,6 +6489,7 @@ pub fn force_jacobians(
     df_dq[44] = gordel_span1_tension
         * (-gordel_segment1_length__d_gordel_segment1_dx__d_rug
             - gordel_segment3_length__d_rug__d_x_bekken)
+        + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_x_bekken
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
@@ -6217,6 +6498,7 @@ pub fn force_jacobians(
     df_dq[45] = gordel_span1_tension
         * (-gordel_segment1_length__d_gordel_segment1_dz__d_rug
             - gordel_segment3_length__d_rug__d_z_bekken)
+        + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_z_bekken
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
@@ -6252,6 +6534,8 @@ pub fn force_jacobians(
             * (-gordel_segment1_length__d_rug__d_kanteling_bekken
                 - gordel_segment2_length__d_kanteling_bekken__d_kanteling_bekken
                 - gordel_segment3_length__d_rug__d_kanteling_bekken)
+        + leuning_penetration__d_rug
+            * (leuning_friction - leuning_force__d_kanteling_bekken)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772)
         + borst_cos * p.m_borst * (1.2753 - 0.02 * u.vertraging)
@@ -6262,7 +6546,7 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_rug
-        - leuning_penetration__d_rug * leuning_force__d_kanteling_bekken
+        + leuning_friction__d_kanteling_bekken * (0.1 + leuning_along__d_rug)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
     // d f[rug] / d lende
@@ -6293,6 +6577,7 @@ pub fn force_jacobians(
             * (-gordel_segment1_length__d_rug__d_lende
                 - gordel_segment2_length__d_kanteling_bekken__d_kanteling_bekken
                 - gordel_segment3_length__d_rug__d_lende)
+        + leuning_penetration__d_rug * (leuning_friction - leuning_force__d_lende)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772)
         + borst_cos * p.m_borst * (1.2753 - 0.02 * u.vertraging)
@@ -6303,7 +6588,7 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_rug
-        - leuning_penetration__d_rug * leuning_force__d_lende
+        + leuning_friction__d_lende * (0.1 + leuning_along__d_rug)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
     // d f[rug] / d rug
@@ -6333,6 +6618,7 @@ pub fn force_jacobians(
             * (-gordel_segment1_length__d_rug__d_rug
                 - gordel_segment2_length__d_kanteling_bekken__d_kanteling_bekken
                 - gordel_segment3_length__d_rug__d_rug)
+        + leuning_penetration__d_rug * (leuning_friction - leuning_force__d_rug)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772)
         + borst_cos * p.m_borst * (1.2753 - 0.02 * u.vertraging)
@@ -6343,7 +6629,7 @@ pub fn force_jacobians(
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging) - p.k_rug
         - leuning_force * leuning_penetration__d_kanteling_bekken__d_rug
-        - leuning_penetration__d_rug * leuning_force__d_rug
+        + leuning_friction__d_rug * (0.1 + leuning_along__d_rug)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
     // d f[rug] / d nekbasis
@@ -6537,6 +6823,8 @@ pub fn force_jacobians(
         * vloer_hiel_force__d_vloer_hiel_penetration
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_z_bekken
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_z_bekken
+        + zitting_dijen_friction__d_z_bekken
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration;
     // d f[heup] / d kanteling_bekken
@@ -6557,6 +6845,8 @@ pub fn force_jacobians(
                     * dijen_com_x__d_kanteling_bekken__d_kanteling_bekken
                 - dijen_com_z__d_kanteling_bekken
                     * dijen_com_z_rate_rate__d_kanteling_bekken)
+        + zitting_dijen_penetration__d_kanteling_bekken
+            * (zitting_dijen_friction - zitting_dijen_force__d_kanteling_bekken)
         + dijen_cos * p.m_dijen * (0.1962 - 0.2 * u.vertraging)
         - dijen_sin * p.m_dijen * (-1.962 - 0.02 * u.vertraging)
         - kniestuk_force * kniestuk_penetration__d_kanteling_bekken__d_kanteling_bekken
@@ -6571,8 +6861,8 @@ pub fn force_jacobians(
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_kanteling_bekken
         - zitting_dijen_force
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
-        - zitting_dijen_penetration__d_kanteling_bekken
-            * zitting_dijen_force__d_kanteling_bekken;
+        + zitting_dijen_friction__d_kanteling_bekken
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken);
     // d f[heup] / d heup
     df_dq[96] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken
@@ -6591,6 +6881,8 @@ pub fn force_jacobians(
                     * dijen_com_x__d_kanteling_bekken__d_kanteling_bekken
                 - dijen_com_z__d_kanteling_bekken
                     * dijen_com_z_rate_rate__d_kanteling_bekken)
+        + zitting_dijen_penetration__d_kanteling_bekken
+            * (zitting_dijen_friction - zitting_dijen_force__d_kanteling_bekken)
         + dijen_cos * p.m_dijen * (0.1962 - 0.2 * u.vertraging)
         - dijen_sin * p.m_dijen * (-1.962 - 0.02 * u.vertraging) - p.k_heup
         - kniestuk_force * kniestuk_penetration__d_kanteling_bekken__d_kanteling_bekken
@@ -6605,8 +6897,8 @@ pub fn force_jacobians(
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_kanteling_bekken
         - zitting_dijen_force
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
-        - zitting_dijen_penetration__d_kanteling_bekken
-            * zitting_dijen_force__d_kanteling_bekken;
+        + zitting_dijen_friction__d_kanteling_bekken
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken);
     // d f[heup] / d knie
     df_dq[97] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate__d_knie
@@ -6692,7 +6984,10 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
         - 0.9983713344239766 * kniestuk_force__d_x_bekken_dot
-        - 0.8395701571521511 * voetplaat_force__d_x_bekken_dot;
+        + 0.3423449100922144 * leuning_friction__d_x_bekken_dot
+        - 0.8395701571521511 * voetplaat_force__d_x_bekken_dot
+        + zitting_bekken_friction__d_zitting_bekken_slip_rate
+        + zitting_dijen_friction__d_zitting_dijen_slip_rate;
     // d f[x_bekken] / d z_bekken_dot
     df_dqd[1] = 0.9395743517859316 * leuning_force__d_z_bekken_dot
         - gordel_span1_tension__d_z_bekken_dot
@@ -6702,7 +6997,10 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
         - 0.9983713344239766 * kniestuk_force__d_z_bekken_dot
-        - 0.8395701571521511 * voetplaat_force__d_z_bekken_dot;
+        + 0.3423449100922144 * leuning_friction__d_z_bekken_dot
+        - 0.8395701571521511 * voetplaat_force__d_z_bekken_dot
+        + zitting_bekken_friction__d_z_bekken_dot
+        + zitting_dijen_friction__d_z_bekken_dot;
     // d f[x_bekken] / d kanteling_bekken_dot
     df_dqd[2] = 0.9395743517859316 * leuning_force__d_kanteling_bekken_dot
         - gordel_span1_tension__d_kanteling_bekken_dot
@@ -6712,6 +7010,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
         - 0.9983713344239766 * kniestuk_force__d_kanteling_bekken_dot
+        + 0.3423449100922144 * leuning_friction__d_kanteling_bekken_dot
         - p.m_armen * armen_com_x_rate_rate__d_kanteling_bekken_dot
         - p.m_bekken * bekken_com_x_rate_rate__d_kanteling_bekken_dot
         - p.m_borst * borst_com_x_rate_rate__d_kanteling_bekken_dot
@@ -6720,7 +7019,9 @@ pub fn force_jacobians(
         - p.m_hoofd * hoofd_com_x_rate_rate__d_kanteling_bekken_dot
         - p.m_nek * nek_com_x_rate_rate__d_kanteling_bekken_dot
         - p.m_onderbenen * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
-        - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken_dot;
+        - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken_dot
+        + zitting_bekken_friction__d_kanteling_bekken_dot
+        + zitting_dijen_friction__d_kanteling_bekken_dot;
     // d f[x_bekken] / d lende_dot
     df_dqd[3] = 0.9395743517859316 * leuning_force__d_lende_dot
         - gordel_span1_tension__d_lende_dot
@@ -6729,6 +7030,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_lende_dot
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
+        + 0.3423449100922144 * leuning_friction__d_lende_dot
         - p.m_armen * armen_com_x_rate_rate__d_lende_dot
         - p.m_borst * borst_com_x_rate_rate__d_lende_dot
         - p.m_buik * buik_com_x_rate_rate__d_lende_dot
@@ -6742,6 +7044,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_rug_dot
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx)
+        + 0.3423449100922144 * leuning_friction__d_rug_dot
         - p.m_armen * armen_com_x_rate_rate__d_rug_dot
         - p.m_borst * borst_com_x_rate_rate__d_rug_dot
         - p.m_hoofd * hoofd_com_x_rate_rate__d_rug_dot
@@ -6754,7 +7057,8 @@ pub fn force_jacobians(
     // d f[x_bekken] / d schouder_dot
     df_dqd[7] = -p.m_armen * armen_com_x_rate_rate__d_schouder_dot;
     // d f[x_bekken] / d heup_dot
-    df_dqd[8] = -0.9983713344239766 * kniestuk_force__d_kanteling_bekken_dot
+    df_dqd[8] = zitting_dijen_friction__d_kanteling_bekken_dot
+        - 0.9983713344239766 * kniestuk_force__d_kanteling_bekken_dot
         - p.m_dijen * dijen_com_x_rate_rate__d_kanteling_bekken_dot
         - p.m_onderbenen * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
         - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken_dot;
@@ -6777,6 +7081,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
         + 0.3423449100922144 * leuning_force__d_x_bekken_dot
+        - 0.9395743517859316 * leuning_friction__d_x_bekken_dot
         + 0.5432512781572744 * voetplaat_force__d_x_bekken_dot;
     // d f[z_bekken] / d z_bekken_dot
     df_dqd[12] = 0.05704979053851295 * kniestuk_force__d_z_bekken_dot
@@ -6787,6 +7092,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
         + 0.3423449100922144 * leuning_force__d_z_bekken_dot
+        - 0.9395743517859316 * leuning_friction__d_z_bekken_dot
         - vloer_hiel_force__d_vloer_hiel_penetration_rate
         + 0.5432512781572744 * voetplaat_force__d_z_bekken_dot
         - zitting_bekken_force__d_zitting_bekken_penetration_rate
@@ -6800,6 +7106,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
         + 0.3423449100922144 * leuning_force__d_kanteling_bekken_dot
+        - 0.9395743517859316 * leuning_friction__d_kanteling_bekken_dot
         - p.m_armen * armen_com_z_rate_rate__d_kanteling_bekken_dot
         - p.m_bekken * bekken_com_z_rate_rate__d_kanteling_bekken_dot
         - p.m_borst * borst_com_z_rate_rate__d_kanteling_bekken_dot
@@ -6820,6 +7127,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_lende_dot
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
+        - 0.9395743517859316 * leuning_friction__d_lende_dot
         - p.m_armen * armen_com_z_rate_rate__d_lende_dot
         - p.m_borst * borst_com_z_rate_rate__d_lende_dot
         - p.m_buik * buik_com_z_rate_rate__d_lende_dot
@@ -6833,6 +7141,7 @@ pub fn force_jacobians(
         - gordel_span2_tension__d_rug_dot
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz)
+        - 0.9395743517859316 * leuning_friction__d_rug_dot
         - p.m_armen * armen_com_z_rate_rate__d_rug_dot
         - p.m_borst * borst_com_z_rate_rate__d_rug_dot
         - p.m_hoofd * hoofd_com_z_rate_rate__d_rug_dot
@@ -6863,19 +7172,25 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz);
     // d f[kanteling_bekken] / d x_bekken_dot
-    df_dqd[22] = -gordel_span1_tension__d_x_bekken_dot
-        * (gordel_segment1_length__d_kanteling_bekken
-            + gordel_segment2_length__d_kanteling_bekken
-            + gordel_segment3_length__d_kanteling_bekken)
+    df_dqd[22] = leuning_friction__d_x_bekken_dot
+        * (0.1 + leuning_along__d_kanteling_bekken)
+        - gordel_span1_tension__d_x_bekken_dot
+            * (gordel_segment1_length__d_kanteling_bekken
+                + gordel_segment2_length__d_kanteling_bekken
+                + gordel_segment3_length__d_kanteling_bekken)
         - gordel_span2_tension__d_x_bekken_dot
             * (gordel_segment4_length__d_kanteling_bekken
                 + gordel_segment5_length__d_kanteling_bekken)
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_x_bekken_dot
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_x_bekken_dot
-        - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_x_bekken_dot;
+        - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_x_bekken_dot
+        + zitting_bekken_friction__d_zitting_bekken_slip_rate
+            * (0.09 + zitting_bekken_along__d_kanteling_bekken)
+        + zitting_dijen_friction__d_zitting_dijen_slip_rate
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken);
     // d f[kanteling_bekken] / d z_bekken_dot
-    df_dqd[23] = vloer_hiel_penetration__d_kanteling_bekken
-        * vloer_hiel_force__d_vloer_hiel_penetration_rate
+    df_dqd[23] = leuning_friction__d_z_bekken_dot
+        * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_z_bekken_dot
             * (gordel_segment1_length__d_kanteling_bekken
                 + gordel_segment2_length__d_kanteling_bekken
@@ -6885,9 +7200,15 @@ pub fn force_jacobians(
                 + gordel_segment5_length__d_kanteling_bekken)
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_z_bekken_dot
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_z_bekken_dot
+        + vloer_hiel_penetration__d_kanteling_bekken
+            * vloer_hiel_force__d_vloer_hiel_penetration_rate
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_z_bekken_dot
+        + zitting_bekken_friction__d_z_bekken_dot
+            * (0.09 + zitting_bekken_along__d_kanteling_bekken)
         + zitting_bekken_penetration__d_kanteling_bekken
             * zitting_bekken_force__d_zitting_bekken_penetration_rate
+        + zitting_dijen_friction__d_z_bekken_dot
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     // d f[kanteling_bekken] / d kanteling_bekken_dot
@@ -6931,6 +7252,8 @@ pub fn force_jacobians(
                 * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
                 - onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot)
+        + leuning_friction__d_kanteling_bekken_dot
+            * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_kanteling_bekken_dot
             * (gordel_segment1_length__d_kanteling_bekken
                 + gordel_segment2_length__d_kanteling_bekken
@@ -6945,8 +7268,12 @@ pub fn force_jacobians(
             * vloer_hiel_force__d_kanteling_bekken_dot
         - voetplaat_penetration__d_kanteling_bekken
             * voetplaat_force__d_kanteling_bekken_dot
+        + zitting_bekken_friction__d_kanteling_bekken_dot
+            * (0.09 + zitting_bekken_along__d_kanteling_bekken)
         - zitting_bekken_penetration__d_kanteling_bekken
             * zitting_bekken_force__d_kanteling_bekken_dot
+        + zitting_dijen_friction__d_kanteling_bekken_dot
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         - zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_kanteling_bekken_dot;
     // d f[kanteling_bekken] / d lende_dot
@@ -6965,6 +7292,7 @@ pub fn force_jacobians(
         + p.m_nek
             * (-nek_com_x__d_kanteling_bekken * nek_com_x_rate_rate__d_lende_dot
                 - nek_com_z__d_kanteling_bekken * nek_com_z_rate_rate__d_lende_dot)
+        + leuning_friction__d_lende_dot * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_lende_dot
             * (gordel_segment1_length__d_kanteling_bekken
                 + gordel_segment2_length__d_kanteling_bekken
@@ -6986,6 +7314,7 @@ pub fn force_jacobians(
         + p.m_nek
             * (-nek_com_x__d_kanteling_bekken * nek_com_x_rate_rate__d_rug_dot
                 - nek_com_z__d_kanteling_bekken * nek_com_z_rate_rate__d_rug_dot)
+        + leuning_friction__d_rug_dot * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_rug_dot
             * (gordel_segment1_length__d_kanteling_bekken
                 + gordel_segment2_length__d_kanteling_bekken
@@ -7020,6 +7349,8 @@ pub fn force_jacobians(
                 * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
                 - onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot)
+        + zitting_dijen_friction__d_kanteling_bekken_dot
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         - kniestuk_penetration__d_kanteling_bekken
             * kniestuk_force__d_kanteling_bekken_dot
         - vloer_hiel_penetration__d_kanteling_bekken
@@ -7044,14 +7375,18 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_kanteling_bekken
                 + gordel_segment5_length__d_kanteling_bekken);
     // d f[lende] / d x_bekken_dot
-    df_dqd[33] = -gordel_span1_tension__d_x_bekken_dot
-        * (gordel_segment1_length__d_lende + gordel_segment2_length__d_kanteling_bekken
-            + gordel_segment3_length__d_lende)
+    df_dqd[33] = leuning_friction__d_x_bekken_dot * (0.1 + leuning_along__d_lende)
+        - gordel_span1_tension__d_x_bekken_dot
+            * (gordel_segment1_length__d_lende
+                + gordel_segment2_length__d_kanteling_bekken
+                + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_x_bekken_dot;
     // d f[lende] / d z_bekken_dot
-    df_dqd[34] = -gordel_span1_tension__d_z_bekken_dot
-        * (gordel_segment1_length__d_lende + gordel_segment2_length__d_kanteling_bekken
-            + gordel_segment3_length__d_lende)
+    df_dqd[34] = leuning_friction__d_z_bekken_dot * (0.1 + leuning_along__d_lende)
+        - gordel_span1_tension__d_z_bekken_dot
+            * (gordel_segment1_length__d_lende
+                + gordel_segment2_length__d_kanteling_bekken
+                + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_z_bekken_dot;
     // d f[lende] / d kanteling_bekken_dot
     df_dqd[35] = p.m_armen
@@ -7069,6 +7404,7 @@ pub fn force_jacobians(
         + p.m_nek
             * (-nek_com_x__d_lende * nek_com_x_rate_rate__d_kanteling_bekken_dot
                 - nek_com_z__d_lende * nek_com_z_rate_rate__d_kanteling_bekken_dot)
+        + leuning_friction__d_kanteling_bekken_dot * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_kanteling_bekken_dot
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
@@ -7089,7 +7425,8 @@ pub fn force_jacobians(
                 - hoofd_com_z__d_lende * hoofd_com_z_rate_rate__d_lende_dot)
         + p.m_nek
             * (-nek_com_x__d_lende * nek_com_x_rate_rate__d_lende_dot
-                - nek_com_z__d_lende * nek_com_z_rate_rate__d_lende_dot) - p.c_lende
+                - nek_com_z__d_lende * nek_com_z_rate_rate__d_lende_dot)
+        + leuning_friction__d_lende_dot * (0.1 + leuning_along__d_lende) - p.c_lende
         - gordel_span1_tension__d_lende_dot
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
@@ -7108,6 +7445,7 @@ pub fn force_jacobians(
         + p.m_nek
             * (-nek_com_x__d_lende * nek_com_x_rate_rate__d_rug_dot
                 - nek_com_z__d_lende * nek_com_z_rate_rate__d_rug_dot)
+        + leuning_friction__d_rug_dot * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_rug_dot
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
@@ -7133,14 +7471,16 @@ pub fn force_jacobians(
         * (gordel_segment1_length__d_lende + gordel_segment2_length__d_kanteling_bekken
             + gordel_segment3_length__d_lende);
     // d f[rug] / d x_bekken_dot
-    df_dqd[44] = -gordel_span1_tension__d_x_bekken_dot
-        * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
-            + gordel_segment3_length__d_rug)
+    df_dqd[44] = leuning_friction__d_x_bekken_dot * (0.1 + leuning_along__d_rug)
+        - gordel_span1_tension__d_x_bekken_dot
+            * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
+                + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_x_bekken_dot;
     // d f[rug] / d z_bekken_dot
-    df_dqd[45] = -gordel_span1_tension__d_z_bekken_dot
-        * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
-            + gordel_segment3_length__d_rug)
+    df_dqd[45] = leuning_friction__d_z_bekken_dot * (0.1 + leuning_along__d_rug)
+        - gordel_span1_tension__d_z_bekken_dot
+            * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
+                + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_z_bekken_dot;
     // d f[rug] / d kanteling_bekken_dot
     df_dqd[46] = p.m_armen
@@ -7155,6 +7495,7 @@ pub fn force_jacobians(
         + p.m_nek
             * (-nek_com_x__d_rug * nek_com_x_rate_rate__d_kanteling_bekken_dot
                 - nek_com_z__d_rug * nek_com_z_rate_rate__d_kanteling_bekken_dot)
+        + leuning_friction__d_kanteling_bekken_dot * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_kanteling_bekken_dot
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
@@ -7172,6 +7513,7 @@ pub fn force_jacobians(
         + p.m_nek
             * (-nek_com_x__d_rug * nek_com_x_rate_rate__d_lende_dot
                 - nek_com_z__d_rug * nek_com_z_rate_rate__d_lende_dot)
+        + leuning_friction__d_lende_dot * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_lende_dot
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
@@ -7188,7 +7530,8 @@ pub fn force_jacobians(
                 - hoofd_com_z__d_rug * hoofd_com_z_rate_rate__d_rug_dot)
         + p.m_nek
             * (-nek_com_x__d_rug * nek_com_x_rate_rate__d_rug_dot
-                - nek_com_z__d_rug * nek_com_z_rate_rate__d_rug_dot) - p.c_rug
+                - nek_com_z__d_rug * nek_com_z_rate_rate__d_rug_dot)
+        + leuning_friction__d_rug_dot * (0.1 + leuning_along__d_rug) - p.c_rug
         - gordel_span1_tension__d_rug_dot
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
@@ -7282,14 +7625,17 @@ pub fn force_jacobians(
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_schouder_dot)
         - p.c_schouder;
     // d f[heup] / d x_bekken_dot
-    df_dqd[88] = -kniestuk_penetration__d_kanteling_bekken
-        * kniestuk_force__d_x_bekken_dot
+    df_dqd[88] = zitting_dijen_friction__d_zitting_dijen_slip_rate
+        * (0.07 + zitting_dijen_along__d_kanteling_bekken)
+        - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_x_bekken_dot
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_x_bekken_dot;
     // d f[heup] / d z_bekken_dot
     df_dqd[89] = vloer_hiel_penetration__d_kanteling_bekken
         * vloer_hiel_force__d_vloer_hiel_penetration_rate
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_z_bekken_dot
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_z_bekken_dot
+        + zitting_dijen_friction__d_z_bekken_dot
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     // d f[heup] / d kanteling_bekken_dot
@@ -7303,6 +7649,8 @@ pub fn force_jacobians(
                 * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
                 - onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot)
+        + zitting_dijen_friction__d_kanteling_bekken_dot
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         - kniestuk_penetration__d_kanteling_bekken
             * kniestuk_force__d_kanteling_bekken_dot
         - vloer_hiel_penetration__d_kanteling_bekken
@@ -7321,7 +7669,9 @@ pub fn force_jacobians(
             * (-onderbenen_com_x__d_kanteling_bekken
                 * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
                 - onderbenen_com_z__d_kanteling_bekken
-                    * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot) - p.c_heup
+                    * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot)
+        + zitting_dijen_friction__d_kanteling_bekken_dot
+            * (0.07 + zitting_dijen_along__d_kanteling_bekken) - p.c_heup
         - kniestuk_penetration__d_kanteling_bekken
             * kniestuk_force__d_kanteling_bekken_dot
         - vloer_hiel_penetration__d_kanteling_bekken
@@ -8552,6 +8902,15 @@ pub fn outputs(
             p.c_zitting * zitting_bekken_penetration_rate
                 + p.k_zitting * zitting_bekken_penetration,
         );
+    let zitting_bekken_along_rate = 0.01 * bekken_sin_rate - 0.04 * bekken_cos_rate
+        + qd.x_bekken;
+    let zitting_bekken_slip_rate = 0.09 * qd.kanteling_bekken
+        + zitting_bekken_along_rate;
+    let zitting_bekken_friction = -(p.mu_zitting * zitting_bekken_force
+        * zitting_bekken_slip_rate
+        / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_friction_power = -zitting_bekken_slip_rate
+        * zitting_bekken_friction;
     let zitting_dijen_along = 0.4 + 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
     let zitting_dijen_penetration = 0.03 * dijen_cos - 0.03 - 0.2 * dijen_sin
         - q.z_bekken;
@@ -8865,6 +9224,8 @@ pub fn outputs(
     // P_wrijving
     y[15] = gordel_gesp_slip_rate * (gordel_span2_tension - gordel_span1_tension)
         + gordel_ring_slip_rate * (gordel_span1_tension - gordel_span0_tension);
+    // P_zitting_wrijving
+    y[16] = zitting_bekken_friction_power;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -8928,6 +9289,20 @@ pub fn output_jacobians(
         - q.z_bekken;
     let zitting_bekken_penetration_rate = 0.01 * bekken_cos_rate + 0.04 * bekken_sin_rate
         - qd.z_bekken;
+    let zitting_bekken_force = step(zitting_bekken_along)
+        * step(zitting_bekken_penetration) * step(0.75 - zitting_bekken_along)
+        * max0(
+            p.c_zitting * zitting_bekken_penetration_rate
+                + p.k_zitting * zitting_bekken_penetration,
+        );
+    let zitting_bekken_along_rate = 0.01 * bekken_sin_rate - 0.04 * bekken_cos_rate
+        + qd.x_bekken;
+    let zitting_bekken_slip_rate = 0.09 * qd.kanteling_bekken
+        + zitting_bekken_along_rate;
+    let zitting_bekken_friction = -(p.mu_zitting * zitting_bekken_force
+        * zitting_bekken_slip_rate
+        / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_along__d_kanteling_bekken = 0.01 * bekken_cos + 0.04 * bekken_sin;
     let zitting_bekken_penetration__d_kanteling_bekken = 0.04 * bekken_cos
         - 0.01 * bekken_sin;
     let zitting_dijen_along = 0.4 + 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
@@ -8952,12 +9327,12 @@ pub fn output_jacobians(
     let buik_z__d_kanteling_bekken = -0.08 * bekken_cos - 0.12 * bekken_sin;
     let borst_z__d_kanteling_bekken = buik_z__d_kanteling_bekken - 0.05 * buik_cos
         - 0.15 * buik_sin;
+    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
+    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
     let leuning_penetration__d_kanteling_bekken = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin
         - 0.9395743517859316 * borst_x__d_kanteling_bekken
         - 0.3423449100922144 * borst_z__d_kanteling_bekken;
-    let borst_x__d_lende = 0.05 * buik_sin - 0.15 * buik_cos;
-    let borst_z__d_lende = -0.05 * buik_cos - 0.15 * buik_sin;
     let leuning_penetration__d_lende = 0.14013651502168895 * borst_cos
         - 0.0340845589318088 * borst_sin - 0.9395743517859316 * borst_x__d_lende
         - 0.3423449100922144 * borst_z__d_lende;
@@ -9406,6 +9781,25 @@ pub fn output_jacobians(
         + gordel_gesp_wrap__d_x_bekken * gordel_span2_tension__d_gordel_gesp_wrap
         + gordel_span1_tension__d_x_bekken
             * gordel_span2_tension__d_gordel_span1_tension;
+    let zitting_bekken_force__d_zitting_bekken_penetration = p.k_zitting
+        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
+        * step(0.75 - zitting_bekken_along)
+        * step(
+            p.c_zitting * zitting_bekken_penetration_rate
+                + p.k_zitting * zitting_bekken_penetration,
+        );
+    let zitting_bekken_friction__d_zitting_bekken_force = -(p.mu_zitting
+        * zitting_bekken_slip_rate
+        / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_friction__d_z_bekken = -zitting_bekken_force__d_zitting_bekken_penetration
+        * zitting_bekken_friction__d_zitting_bekken_force;
+    let zitting_dijen_force__d_zitting_dijen_penetration = p.k_zitting
+        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
+        * step(0.75 - zitting_dijen_along)
+        * step(
+            p.c_zitting * zitting_dijen_penetration_rate
+                + p.k_zitting * zitting_dijen_penetration,
+        );
     let leuning_force__d_z_bekken = -0.3423449100922144
         * leuning_force__d_leuning_penetration;
     let kniestuk_force__d_z_bekken = -0.05704979053851295
@@ -9509,6 +9903,46 @@ pub fn output_jacobians(
         + gordel_span2_tension__d_gordel_gesp_wrap * gordel_gesp_wrap__d_z_bekken
         + gordel_span2_tension__d_gordel_span1_tension
             * gordel_span1_tension__d_z_bekken;
+    let zitting_bekken_penetration_rate__d_kanteling_bekken = 0.04 * bekken_cos_rate
+        - 0.01 * bekken_sin_rate;
+    let zitting_bekken_force__d_zitting_bekken_penetration_rate = p.c_zitting
+        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
+        * step(0.75 - zitting_bekken_along)
+        * step(
+            p.c_zitting * zitting_bekken_penetration_rate
+                + p.k_zitting * zitting_bekken_penetration,
+        );
+    let zitting_bekken_force__d_kanteling_bekken = zitting_bekken_penetration__d_kanteling_bekken
+        * zitting_bekken_force__d_zitting_bekken_penetration
+        + zitting_bekken_penetration_rate__d_kanteling_bekken
+            * zitting_bekken_force__d_zitting_bekken_penetration_rate;
+    let zitting_bekken_along_rate__d_kanteling_bekken = 0.01 * bekken_cos_rate
+        + 0.04 * bekken_sin_rate;
+    let zitting_bekken_friction__d_zitting_bekken_slip_rate = p.mu_zitting
+        * zitting_bekken_force
+        * (zitting_bekken_slip_rate * zitting_bekken_slip_rate
+            / ((0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate)
+                * sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate))
+            - 1.0 / sqrt(0.0001 + zitting_bekken_slip_rate * zitting_bekken_slip_rate));
+    let zitting_bekken_friction__d_kanteling_bekken = zitting_bekken_along_rate__d_kanteling_bekken
+        * zitting_bekken_friction__d_zitting_bekken_slip_rate
+        + zitting_bekken_friction__d_zitting_bekken_force
+            * zitting_bekken_force__d_kanteling_bekken;
+    let dijen_cos_rate__d_kanteling_bekken = dijen_cos * dijen_cos_rate__d_dijen_sin;
+    let dijen_sin_rate__d_kanteling_bekken = -dijen_sin * dijen_sin_rate__d_dijen_cos;
+    let zitting_dijen_penetration_rate__d_kanteling_bekken = 0.03
+        * dijen_cos_rate__d_kanteling_bekken - 0.2 * dijen_sin_rate__d_kanteling_bekken;
+    let zitting_dijen_force__d_zitting_dijen_penetration_rate = p.c_zitting
+        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
+        * step(0.75 - zitting_dijen_along)
+        * step(
+            p.c_zitting * zitting_dijen_penetration_rate
+                + p.k_zitting * zitting_dijen_penetration,
+        );
+    let zitting_dijen_force__d_kanteling_bekken = zitting_dijen_penetration__d_kanteling_bekken
+        * zitting_dijen_force__d_zitting_dijen_penetration
+        + zitting_dijen_penetration_rate__d_kanteling_bekken
+            * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     let borst_cos_rate__d_kanteling_bekken = borst_cos * borst_cos_rate__d_borst_sin;
     let borst_sin_rate__d_kanteling_bekken = -borst_sin * borst_sin_rate__d_borst_cos;
     let buik_cos_rate__d_kanteling_bekken = buik_cos * buik_cos_rate__d_buik_sin;
@@ -9536,8 +9970,6 @@ pub fn output_jacobians(
         * leuning_force__d_leuning_penetration
         + leuning_penetration_rate__d_kanteling_bekken
             * leuning_force__d_leuning_penetration_rate;
-    let dijen_cos_rate__d_kanteling_bekken = dijen_cos * dijen_cos_rate__d_dijen_sin;
-    let dijen_sin_rate__d_kanteling_bekken = -dijen_sin * dijen_sin_rate__d_dijen_cos;
     let kniestuk_penetration_rate__d_kanteling_bekken = 0.45525732849733336
         * dijen_cos_rate__d_kanteling_bekken
         - 0.09612889705739433 * dijen_sin_rate__d_kanteling_bekken;
@@ -9919,51 +10351,11 @@ pub fn output_jacobians(
             * gordel_span0_tension__d_uitgerold;
     let gordel_span2_tension__d_uitgerold = gordel_span2_tension__d_gordel_span1_tension
         * gordel_span1_tension__d_uitgerold;
-    let zitting_bekken_force__d_zitting_bekken_penetration = p.k_zitting
-        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
-        * step(0.75 - zitting_bekken_along)
-        * step(
-            p.c_zitting * zitting_bekken_penetration_rate
-                + p.k_zitting * zitting_bekken_penetration,
-        );
-    let zitting_dijen_force__d_zitting_dijen_penetration = p.k_zitting
-        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
-        * step(0.75 - zitting_dijen_along)
-        * step(
-            p.c_zitting * zitting_dijen_penetration_rate
-                + p.k_zitting * zitting_dijen_penetration,
-        );
     let vloer_hiel_force__d_vloer_hiel_penetration = p.k_vloer * step(vloer_hiel_along)
         * step(vloer_hiel_penetration) * step(0.7 - vloer_hiel_along)
         * step(
             p.c_vloer * vloer_hiel_penetration_rate + p.k_vloer * vloer_hiel_penetration,
         );
-    let zitting_bekken_penetration_rate__d_kanteling_bekken = 0.04 * bekken_cos_rate
-        - 0.01 * bekken_sin_rate;
-    let zitting_bekken_force__d_zitting_bekken_penetration_rate = p.c_zitting
-        * step(zitting_bekken_along) * step(zitting_bekken_penetration)
-        * step(0.75 - zitting_bekken_along)
-        * step(
-            p.c_zitting * zitting_bekken_penetration_rate
-                + p.k_zitting * zitting_bekken_penetration,
-        );
-    let zitting_bekken_force__d_kanteling_bekken = zitting_bekken_penetration__d_kanteling_bekken
-        * zitting_bekken_force__d_zitting_bekken_penetration
-        + zitting_bekken_penetration_rate__d_kanteling_bekken
-            * zitting_bekken_force__d_zitting_bekken_penetration_rate;
-    let zitting_dijen_penetration_rate__d_kanteling_bekken = 0.03
-        * dijen_cos_rate__d_kanteling_bekken - 0.2 * dijen_sin_rate__d_kanteling_bekken;
-    let zitting_dijen_force__d_zitting_dijen_penetration_rate = p.c_zitting
-        * step(zitting_dijen_along) * step(zitting_dijen_penetration)
-        * step(0.75 - zitting_dijen_along)
-        * step(
-            p.c_zitting * zitting_dijen_penetration_rate
-                + p.k_zitting * zitting_dijen_penetration,
-        );
-    let zitting_dijen_force__d_kanteling_bekken = zitting_dijen_penetration__d_kanteling_bekken
-        * zitting_dijen_force__d_zitting_dijen_penetration
-        + zitting_dijen_penetration_rate__d_kanteling_bekken
-            * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     let vloer_hiel_penetration_rate__d_kanteling_bekken = 0.4
         * onderbenen_cos_rate__d_kanteling_bekken
         - 0.12 * onderbenen_sin_rate__d_kanteling_bekken
@@ -10006,6 +10398,8 @@ pub fn output_jacobians(
         * gordel_gesp_slip_rate__d_x_bekken_dot
         + gordel_span2_tension__d_gordel_span1_tension
             * gordel_span1_tension__d_x_bekken_dot;
+    let zitting_bekken_friction__d_z_bekken_dot = -zitting_bekken_friction__d_zitting_bekken_force
+        * zitting_bekken_force__d_zitting_bekken_penetration_rate;
     let leuning_force__d_z_bekken_dot = -0.3423449100922144
         * leuning_force__d_leuning_penetration_rate;
     let kniestuk_force__d_z_bekken_dot = -0.05704979053851295
@@ -10024,6 +10418,16 @@ pub fn output_jacobians(
         * gordel_gesp_slip_rate__d_z_bekken_dot
         + gordel_span2_tension__d_gordel_span1_tension
             * gordel_span1_tension__d_z_bekken_dot;
+    let zitting_bekken_force__d_kanteling_bekken_dot = zitting_bekken_penetration__d_kanteling_bekken
+        * zitting_bekken_force__d_zitting_bekken_penetration_rate;
+    let zitting_bekken_slip_rate__d_kanteling_bekken_dot = 0.09
+        + zitting_bekken_along__d_kanteling_bekken;
+    let zitting_bekken_friction__d_kanteling_bekken_dot = zitting_bekken_friction__d_zitting_bekken_force
+        * zitting_bekken_force__d_kanteling_bekken_dot
+        + zitting_bekken_friction__d_zitting_bekken_slip_rate
+            * zitting_bekken_slip_rate__d_kanteling_bekken_dot;
+    let zitting_dijen_force__d_kanteling_bekken_dot = zitting_dijen_penetration__d_kanteling_bekken
+        * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     let leuning_force__d_kanteling_bekken_dot = leuning_penetration__d_kanteling_bekken
         * leuning_force__d_leuning_penetration_rate;
     let kniestuk_force__d_kanteling_bekken_dot = kniestuk_penetration__d_kanteling_bekken
@@ -10069,10 +10473,6 @@ pub fn output_jacobians(
         * gordel_span0_tension__d_uitgerold_dot;
     let gordel_span2_tension__d_uitgerold_dot = gordel_span2_tension__d_gordel_span1_tension
         * gordel_span1_tension__d_uitgerold_dot;
-    let zitting_bekken_force__d_kanteling_bekken_dot = zitting_bekken_penetration__d_kanteling_bekken
-        * zitting_bekken_force__d_zitting_bekken_penetration_rate;
-    let zitting_dijen_force__d_kanteling_bekken_dot = zitting_dijen_penetration__d_kanteling_bekken
-        * zitting_dijen_force__d_zitting_dijen_penetration_rate;
     let vloer_hiel_force__d_kanteling_bekken_dot = vloer_hiel_penetration__d_kanteling_bekken
         * vloer_hiel_force__d_vloer_hiel_penetration_rate;
     let vloer_hiel_force__d_knie_dot = vloer_hiel_penetration__d_knie
@@ -10162,6 +10562,11 @@ pub fn output_jacobians(
         - borst_sin * a_borst_x__d_borst_cos;
     let a_borst_z__d_rug = borst_cos * a_borst_x__d_borst_cos
         - borst_sin * a_borst_z__d_borst_cos;
+    let zitting_bekken_friction_power__d_z_bekken = -zitting_bekken_slip_rate
+        * zitting_bekken_friction__d_z_bekken;
+    let zitting_bekken_friction_power__d_kanteling_bekken = -zitting_bekken_friction
+        * zitting_bekken_along_rate__d_kanteling_bekken
+        - zitting_bekken_slip_rate * zitting_bekken_friction__d_kanteling_bekken;
     let a_borst_x__d_kanteling_bekken_dot = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_sin * (0.26 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug)
@@ -10187,6 +10592,13 @@ pub fn output_jacobians(
     let a_borst_z__d_rug_dot = borst_cos
         * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
         + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug);
+    let zitting_bekken_friction_power__d_x_bekken_dot = -zitting_bekken_friction
+        - zitting_bekken_slip_rate * zitting_bekken_friction__d_zitting_bekken_slip_rate;
+    let zitting_bekken_friction_power__d_z_bekken_dot = -zitting_bekken_slip_rate
+        * zitting_bekken_friction__d_z_bekken_dot;
+    let zitting_bekken_friction_power__d_kanteling_bekken_dot = -zitting_bekken_friction
+        * zitting_bekken_slip_rate__d_kanteling_bekken_dot
+        - zitting_bekken_slip_rate * zitting_bekken_friction__d_kanteling_bekken_dot;
     // d a_borst / d kanteling_bekken
     dy_dq[2] = (a_borst_x * a_borst_x__d_kanteling_bekken
         + a_borst_z * a_borst_z__d_kanteling_bekken)
@@ -10426,6 +10838,10 @@ pub fn output_jacobians(
         - gordel_ring_slip_rate * gordel_span0_tension__d_uitgerold
         + gordel_span1_tension__d_uitgerold
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate);
+    // d P_zitting_wrijving / d z_bekken
+    dy_dq[177] = zitting_bekken_friction_power__d_z_bekken;
+    // d P_zitting_wrijving / d kanteling_bekken
+    dy_dq[178] = zitting_bekken_friction_power__d_kanteling_bekken;
     // d a_borst / d kanteling_bekken_dot
     dy_dqd[2] = (a_borst_x * a_borst_x__d_kanteling_bekken_dot
         + a_borst_z * a_borst_z__d_kanteling_bekken_dot)
@@ -10591,6 +11007,12 @@ pub fn output_jacobians(
         - gordel_ring_slip_rate * gordel_span0_tension__d_uitgerold_dot
         + gordel_span1_tension__d_uitgerold_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate);
+    // d P_zitting_wrijving / d x_bekken_dot
+    dy_dqd[176] = zitting_bekken_friction_power__d_x_bekken_dot;
+    // d P_zitting_wrijving / d z_bekken_dot
+    dy_dqd[177] = zitting_bekken_friction_power__d_z_bekken_dot;
+    // d P_zitting_wrijving / d kanteling_bekken_dot
+    dy_dqd[178] = zitting_bekken_friction_power__d_kanteling_bekken_dot;
     // d a_borst / d x_bekken_ddot
     dy_dqdd[0] = a_borst_x / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
     // d a_borst / d z_bekken_ddot

@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "db47a5df1979a85b73cc5af89116df8dc84c5a2c59c2ed05553fcf113338e918";
+pub const SPEC_HASH: &str = "edeef6e38d2ced15dea5e122030a9455e38acbd4cfc19864ad1584f0bbd4a313";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -10,13 +10,13 @@ use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 pub const NQ: usize = 18;
 
 /// Number of run-time parameters.
-pub const NP: usize = 75;
+pub const NP: usize = 76;
 
 /// Number of inputs.
 pub const NU: usize = 2;
 
 /// Number of outputs.
-pub const NY: usize = 18;
+pub const NY: usize = 19;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -615,6 +615,14 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             uncertain: false,
         },
         crate::Parameter {
+            name: "mu_seat",
+            unit: "1",
+            default: 0.0,
+            min: 0.0,
+            max: 1.0,
+            uncertain: false,
+        },
+        crate::Parameter {
             name: "f_knee_bolster",
             unit: "1",
             default: 1.0,
@@ -820,6 +828,10 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "P_friction",
             unit: "W",
         },
+        crate::Output {
+            name: "P_seat_friction",
+            unit: "W",
+        },
     ],
     elements: &[
         crate::Element {
@@ -885,52 +897,52 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[52, 53],
+            parameters: &[52, 53, 60],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[54, 55],
+            parameters: &[54, 55, 60],
         },
         crate::Element {
             name: "back_lower",
             kind: crate::ElementKind::Contact,
-            parameters: &[56, 57],
+            parameters: &[56, 57, 60],
         },
         crate::Element {
             name: "back_upper",
             kind: crate::ElementKind::Contact,
-            parameters: &[58, 59],
+            parameters: &[58, 59, 60],
         },
         crate::Element {
             name: "knee_bolster",
             kind: crate::ElementKind::Contact,
-            parameters: &[60, 61],
+            parameters: &[61, 62],
         },
         crate::Element {
             name: "floor_heel",
             kind: crate::ElementKind::Contact,
-            parameters: &[62, 63],
+            parameters: &[63, 64],
         },
         crate::Element {
             name: "toeboard",
             kind: crate::ElementKind::Contact,
-            parameters: &[64, 65],
+            parameters: &[65, 66],
         },
         crate::Element {
             name: "belt",
             kind: crate::ElementKind::Belt,
-            parameters: &[68, 69],
+            parameters: &[69, 70],
         },
         crate::Element {
             name: "belt.dring",
             kind: crate::ElementKind::Pulley,
-            parameters: &[70],
+            parameters: &[71],
         },
         crate::Element {
             name: "belt.buckle",
             kind: crate::ElementKind::Pulley,
-            parameters: &[71],
+            parameters: &[72],
         },
     ],
     spec_file: "reference.yaml",
@@ -1029,6 +1041,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     500.0,
     1.0,
     500.0,
+    0.0,
     1.0,
     1500.0,
     1.0,
@@ -1174,6 +1187,8 @@ pub struct Parameters {
     /// N s/m
     pub c_back_upper: f64,
     /// 1
+    pub mu_seat: f64,
+    /// 1
     pub f_knee_bolster: f64,
     /// N s/m
     pub c_knee_bolster: f64,
@@ -1269,21 +1284,22 @@ impl Parameters {
             c_back_lower: a[57],
             f_back_upper: a[58],
             c_back_upper: a[59],
-            f_knee_bolster: a[60],
-            c_knee_bolster: a[61],
-            f_heel: a[62],
-            c_heel: a[63],
-            f_toe: a[64],
-            c_toe: a[65],
-            r_foam: a[66],
-            r_trim: a[67],
-            ea_webbing: a[68],
-            ca_webbing: a[69],
-            beta_dring: a[70],
-            beta_buckle: a[71],
-            belt_span0_rest_length: a[72],
-            belt_span1_rest_length: a[73],
-            belt_span2_rest_length: a[74],
+            mu_seat: a[60],
+            f_knee_bolster: a[61],
+            c_knee_bolster: a[62],
+            f_heel: a[63],
+            c_heel: a[64],
+            f_toe: a[65],
+            c_toe: a[66],
+            r_foam: a[67],
+            r_trim: a[68],
+            ea_webbing: a[69],
+            ca_webbing: a[70],
+            beta_dring: a[71],
+            beta_buckle: a[72],
+            belt_span0_rest_length: a[73],
+            belt_span1_rest_length: a[74],
+            belt_span2_rest_length: a[75],
         }
     }
 }
@@ -3486,6 +3502,12 @@ pub fn nonconservative_forces(
                                     * seat_pelvis_penetration_rate,
                         ) + 0.5 * (1.0 + p.r_foam)),
         );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_along__d_pitch_pelvis = 0.01 * pelvis_cos + 0.04 * pelvis_sin;
     let seat_pelvis_penetration__d_pitch_pelvis = 0.04 * pelvis_cos - 0.01 * pelvis_sin;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
@@ -3509,6 +3531,13 @@ pub fn nonconservative_forces(
                                     * seat_thighs_penetration_rate,
                         ) + 0.5 * (1.0 + p.r_foam)),
         );
+    let seat_thighs_along_rate = 0.2 * thighs_cos_rate + 0.03 * thighs_sin_rate
+        + qd.x_pelvis;
+    let seat_thighs_slip_rate = seat_thighs_along_rate
+        + 0.07 * (qd.hip + qd.pitch_pelvis);
+    let seat_thighs_friction = -(p.mu_seat * seat_thighs_force * seat_thighs_slip_rate
+        / sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate));
+    let seat_thighs_along__d_pitch_pelvis = 0.03 * thighs_cos - 0.2 * thighs_sin;
     let seat_thighs_penetration__d_pitch_pelvis = -0.2 * thighs_cos - 0.03 * thighs_sin;
     let back_lower_along = 0.776548206279245 - 0.08033860481361091 * thorax_lower_cos
         + 0.04522951001948235 * thorax_lower_sin + 0.3423449100922144 * thorax_lower_x
@@ -3535,18 +3564,36 @@ pub fn nonconservative_forces(
                     ) + 0.5 * (1.0 + p.r_foam))
                 + p.c_back_lower * back_lower_penetration_rate,
         );
+    let back_lower_along_rate = 0.04522951001948235 * thorax_lower_sin_rate
+        - 0.08033860481361091 * thorax_lower_cos_rate
+        + 0.3423449100922144 * thorax_lower_x_rate
+        - 0.9395743517859316 * thorax_lower_z_rate;
+    let back_lower_slip_rate = back_lower_along_rate
+        + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic_lower);
+    let back_lower_friction = -(p.mu_seat * back_lower_force * back_lower_slip_rate
+        / sqrt(0.0001 + back_lower_slip_rate * back_lower_slip_rate));
     let abdomen_x__d_pitch_pelvis = 0.08 * pelvis_sin - 0.12 * pelvis_cos;
     let thorax_lower_x__d_pitch_pelvis = 0.05 * abdomen_sin - 0.15 * abdomen_cos
         + abdomen_x__d_pitch_pelvis;
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_lower_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
+    let back_lower_along__d_pitch_pelvis = 0.04522951001948235 * thorax_lower_cos
+        + 0.08033860481361091 * thorax_lower_sin
+        + 0.3423449100922144 * thorax_lower_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_lower_z__d_pitch_pelvis;
+    let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
+    let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    let back_lower_along__d_lumbar = 0.04522951001948235 * thorax_lower_cos
+        + 0.08033860481361091 * thorax_lower_sin
+        + 0.3423449100922144 * thorax_lower_x__d_lumbar
+        - 0.9395743517859316 * thorax_lower_z__d_lumbar;
+    let back_lower_along__d_thoracic_lower = 0.04522951001948235 * thorax_lower_cos
+        + 0.08033860481361091 * thorax_lower_sin;
     let back_lower_penetration__d_pitch_pelvis = 0.08033860481361091 * thorax_lower_cos
         - 0.04522951001948235 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x__d_pitch_pelvis
         - 0.3423449100922144 * thorax_lower_z__d_pitch_pelvis;
-    let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
-    let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let back_lower_penetration__d_lumbar = 0.08033860481361091 * thorax_lower_cos
         - 0.04522951001948235 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x__d_lumbar
@@ -3578,26 +3625,48 @@ pub fn nonconservative_forces(
                     ) + 0.5 * (1.0 + p.r_foam))
                 + p.c_back_upper * back_upper_penetration_rate,
         );
+    let back_upper_along_rate = 0.04013181938745229 * thorax_upper_sin_rate
+        - 0.035908732540329356 * thorax_upper_cos_rate
+        + 0.3423449100922144 * thorax_upper_x_rate
+        - 0.9395743517859316 * thorax_upper_z_rate;
+    let back_upper_slip_rate = back_upper_along_rate
+        + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic_lower + qd.thoracic_upper);
+    let back_upper_friction = -(p.mu_seat * back_upper_force * back_upper_slip_rate
+        / sqrt(0.0001 + back_upper_slip_rate * back_upper_slip_rate));
     let thorax_upper_x__d_pitch_pelvis = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos + thorax_lower_x__d_pitch_pelvis;
     let thorax_upper_z__d_pitch_pelvis = thorax_lower_z__d_pitch_pelvis
         - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
-        - 0.04013181938745229 * thorax_upper_sin
-        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
-        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
+    let back_upper_along__d_pitch_pelvis = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin
+        + 0.3423449100922144 * thorax_upper_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_upper_z__d_pitch_pelvis;
     let thorax_upper_x__d_lumbar = 0.045 * thorax_lower_sin - 0.14 * thorax_lower_cos
         + thorax_lower_x__d_lumbar;
     let thorax_upper_z__d_lumbar = thorax_lower_z__d_lumbar - 0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
-        - 0.04013181938745229 * thorax_upper_sin
-        - 0.9395743517859316 * thorax_upper_x__d_lumbar
-        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
+    let back_upper_along__d_lumbar = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin
+        + 0.3423449100922144 * thorax_upper_x__d_lumbar
+        - 0.9395743517859316 * thorax_upper_z__d_lumbar;
     let thorax_upper_x__d_thoracic_lower = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos;
     let thorax_upper_z__d_thoracic_lower = -0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
+    let back_upper_along__d_thoracic_lower = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin
+        + 0.3423449100922144 * thorax_upper_x__d_thoracic_lower
+        - 0.9395743517859316 * thorax_upper_z__d_thoracic_lower;
+    let back_upper_along__d_thoracic_upper = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin;
+    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
+    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_lumbar
+        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
     let back_upper_penetration__d_thoracic_lower = 0.035908732540329356
         * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin
         - 0.9395743517859316 * thorax_upper_x__d_thoracic_lower
@@ -4018,46 +4087,57 @@ pub fn nonconservative_forces(
     let hands_x__d_elbow = 0.04 * forearms_cos - 0.25 * forearms_sin;
     // Q_nc[x_pelvis]
     qnc[0] = 0.9395743517859316 * back_lower_force
+        + 0.3423449100922144 * back_lower_friction
         + 0.9395743517859316 * back_upper_force
+        + 0.3423449100922144 * back_upper_friction
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis
         - belt_span2_tension * belt_span2_stretch__d_x_pelvis
-        - 0.9983713344239766 * knee_bolster_force - 0.8395701571521511 * toeboard_force
+        - 0.9983713344239766 * knee_bolster_force + seat_pelvis_friction
+        + seat_thighs_friction - 0.8395701571521511 * toeboard_force
         + u.w
             * (p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
                 + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
                 + p.m_thorax_upper + p.m_upper_arms);
     // Q_nc[z_pelvis]
     qnc[1] = 0.3423449100922144 * back_lower_force
+        - 0.9395743517859316 * back_lower_friction
         + 0.3423449100922144 * back_upper_force
+        - 0.9395743517859316 * back_upper_friction
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis
         - belt_span2_tension * belt_span2_stretch__d_z_pelvis + floor_heel_force
         + 0.05704979053851295 * knee_bolster_force + seat_pelvis_force
         + seat_thighs_force + 0.5432512781572744 * toeboard_force;
     // Q_nc[pitch_pelvis]
-    qnc[2] = u.w
-        * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
-            + p.m_forearms
-                * (0.02 * forearms_cos - 0.12 * forearms_sin
-                    + forearms_x__d_pitch_pelvis)
-            + p.m_head * (head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin)
-            + p.m_lumbar
-                * (0.02 * abdomen_sin - 0.08 * abdomen_cos + abdomen_x__d_pitch_pelvis)
-            + p.m_neck * (neck_x__d_pitch_pelvis - 0.055 * neck_cos - 0.01 * neck_sin)
-            + p.m_shanks
-                * (0.2 * shanks_cos - 0.06 * shanks_sin + shanks_x__d_pitch_pelvis)
-            + p.m_thorax_lower
-                * (thorax_lower_x__d_pitch_pelvis - 0.07 * thorax_lower_cos
-                    - 0.04 * thorax_lower_sin)
-            + p.m_thorax_upper
-                * (thorax_upper_x__d_pitch_pelvis - 0.03 * thorax_upper_cos
-                    - 0.06 * thorax_upper_sin)
-            + p.m_upper_arms
-                * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
-                    + upper_arms_x__d_pitch_pelvis)
-            + p.m_hands * (hands_x__d_pitch_pelvis - 0.05 * hands_sin)
-            + p.m_pelvis * (0.03 * pelvis_sin - 0.05 * pelvis_cos)
-            + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin)
-            + p.m_sternum * sternum_x__d_pitch_pelvis)
+    qnc[2] = back_lower_friction * (0.1 + back_lower_along__d_pitch_pelvis)
+        + back_upper_friction * (0.1 + back_upper_along__d_pitch_pelvis)
+        + seat_pelvis_friction * (0.09 + seat_pelvis_along__d_pitch_pelvis)
+        + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
+        + u.w
+            * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
+                + p.m_forearms
+                    * (0.02 * forearms_cos - 0.12 * forearms_sin
+                        + forearms_x__d_pitch_pelvis)
+                + p.m_head * (head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin)
+                + p.m_lumbar
+                    * (0.02 * abdomen_sin - 0.08 * abdomen_cos
+                        + abdomen_x__d_pitch_pelvis)
+                + p.m_neck
+                    * (neck_x__d_pitch_pelvis - 0.055 * neck_cos - 0.01 * neck_sin)
+                + p.m_shanks
+                    * (0.2 * shanks_cos - 0.06 * shanks_sin + shanks_x__d_pitch_pelvis)
+                + p.m_thorax_lower
+                    * (thorax_lower_x__d_pitch_pelvis - 0.07 * thorax_lower_cos
+                        - 0.04 * thorax_lower_sin)
+                + p.m_thorax_upper
+                    * (thorax_upper_x__d_pitch_pelvis - 0.03 * thorax_upper_cos
+                        - 0.06 * thorax_upper_sin)
+                + p.m_upper_arms
+                    * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
+                        + upper_arms_x__d_pitch_pelvis)
+                + p.m_hands * (hands_x__d_pitch_pelvis - 0.05 * hands_sin)
+                + p.m_pelvis * (0.03 * pelvis_sin - 0.05 * pelvis_cos)
+                + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin)
+                + p.m_sternum * sternum_x__d_pitch_pelvis)
         - back_lower_force * back_lower_penetration__d_pitch_pelvis
         - back_upper_force * back_upper_penetration__d_pitch_pelvis
         - belt_span1_tension * belt_span1_stretch__d_pitch_pelvis
@@ -4068,57 +4148,68 @@ pub fn nonconservative_forces(
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
     // Q_nc[lumbar]
-    qnc[3] = u.w
-        * (p.m_forearms
-            * (0.02 * forearms_cos - 0.12 * forearms_sin + forearms_x__d_lumbar)
-            + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
-            + p.m_neck * (neck_x__d_lumbar - 0.055 * neck_cos - 0.01 * neck_sin)
-            + p.m_thorax_lower
-                * (thorax_lower_x__d_lumbar - 0.07 * thorax_lower_cos
-                    - 0.04 * thorax_lower_sin)
-            + p.m_thorax_upper
-                * (thorax_upper_x__d_lumbar - 0.03 * thorax_upper_cos
-                    - 0.06 * thorax_upper_sin)
-            + p.m_upper_arms
-                * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
-                    + upper_arms_x__d_lumbar)
-            + p.m_hands * (hands_x__d_lumbar - 0.05 * hands_sin)
-            + p.m_lumbar * (0.02 * abdomen_sin - 0.08 * abdomen_cos)
-            + p.m_sternum * sternum_x__d_lumbar)
+    qnc[3] = back_lower_friction * (0.1 + back_lower_along__d_lumbar)
+        + back_upper_friction * (0.1 + back_upper_along__d_lumbar)
+        + u.w
+            * (p.m_forearms
+                * (0.02 * forearms_cos - 0.12 * forearms_sin + forearms_x__d_lumbar)
+                + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
+                + p.m_neck * (neck_x__d_lumbar - 0.055 * neck_cos - 0.01 * neck_sin)
+                + p.m_thorax_lower
+                    * (thorax_lower_x__d_lumbar - 0.07 * thorax_lower_cos
+                        - 0.04 * thorax_lower_sin)
+                + p.m_thorax_upper
+                    * (thorax_upper_x__d_lumbar - 0.03 * thorax_upper_cos
+                        - 0.06 * thorax_upper_sin)
+                + p.m_upper_arms
+                    * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
+                        + upper_arms_x__d_lumbar)
+                + p.m_hands * (hands_x__d_lumbar - 0.05 * hands_sin)
+                + p.m_lumbar * (0.02 * abdomen_sin - 0.08 * abdomen_cos)
+                + p.m_sternum * sternum_x__d_lumbar)
         - back_lower_force * back_lower_penetration__d_lumbar
         - back_upper_force * back_upper_penetration__d_lumbar
         - belt_span1_tension * belt_span1_stretch__d_lumbar - qd.lumbar * p.c_lumbar;
     // Q_nc[thoracic_lower]
-    qnc[4] = u.w
-        * (p.m_forearms
-            * (0.02 * forearms_cos - 0.12 * forearms_sin + forearms_x__d_thoracic_lower)
-            + p.m_head * (head_x__d_thoracic_lower - 0.06 * head_cos - 0.03 * head_sin)
-            + p.m_neck * (neck_x__d_thoracic_lower - 0.055 * neck_cos - 0.01 * neck_sin)
-            + p.m_thorax_upper
-                * (thorax_upper_x__d_thoracic_lower - 0.03 * thorax_upper_cos
-                    - 0.06 * thorax_upper_sin)
-            + p.m_upper_arms
-                * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
-                    + upper_arms_x__d_thoracic_lower)
-            + p.m_hands * (hands_x__d_thoracic_lower - 0.05 * hands_sin)
-            + p.m_thorax_lower * (-0.07 * thorax_lower_cos - 0.04 * thorax_lower_sin)
-            + p.m_sternum * sternum_x__d_thoracic_lower)
+    qnc[4] = back_lower_friction * (0.1 + back_lower_along__d_thoracic_lower)
+        + back_upper_friction * (0.1 + back_upper_along__d_thoracic_lower)
+        + u.w
+            * (p.m_forearms
+                * (0.02 * forearms_cos - 0.12 * forearms_sin
+                    + forearms_x__d_thoracic_lower)
+                + p.m_head
+                    * (head_x__d_thoracic_lower - 0.06 * head_cos - 0.03 * head_sin)
+                + p.m_neck
+                    * (neck_x__d_thoracic_lower - 0.055 * neck_cos - 0.01 * neck_sin)
+                + p.m_thorax_upper
+                    * (thorax_upper_x__d_thoracic_lower - 0.03 * thorax_upper_cos
+                        - 0.06 * thorax_upper_sin)
+                + p.m_upper_arms
+                    * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
+                        + upper_arms_x__d_thoracic_lower)
+                + p.m_hands * (hands_x__d_thoracic_lower - 0.05 * hands_sin)
+                + p.m_thorax_lower * (-0.07 * thorax_lower_cos - 0.04 * thorax_lower_sin)
+                + p.m_sternum * sternum_x__d_thoracic_lower)
         - back_lower_force * back_lower_penetration__d_thoracic_lower
         - back_upper_force * back_upper_penetration__d_thoracic_lower
         - belt_span1_tension * belt_span1_stretch__d_thoracic_lower
         - qd.thoracic_lower * p.c_thoracic_lower;
     // Q_nc[thoracic_upper]
-    qnc[5] = u.w
-        * (p.m_forearms
-            * (0.02 * forearms_cos - 0.12 * forearms_sin + forearms_x__d_thoracic_upper)
-            + p.m_head * (head_x__d_thoracic_upper - 0.06 * head_cos - 0.03 * head_sin)
-            + p.m_neck * (neck_x__d_thoracic_upper - 0.055 * neck_cos - 0.01 * neck_sin)
-            + p.m_upper_arms
-                * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
-                    + upper_arms_x__d_thoracic_upper)
-            + p.m_hands * (hands_x__d_thoracic_upper - 0.05 * hands_sin)
-            + p.m_thorax_upper * (-0.03 * thorax_upper_cos - 0.06 * thorax_upper_sin)
-            + p.m_sternum * sternum_x__d_thoracic_upper)
+    qnc[5] = back_upper_friction * (0.1 + back_upper_along__d_thoracic_upper)
+        + u.w
+            * (p.m_forearms
+                * (0.02 * forearms_cos - 0.12 * forearms_sin
+                    + forearms_x__d_thoracic_upper)
+                + p.m_head
+                    * (head_x__d_thoracic_upper - 0.06 * head_cos - 0.03 * head_sin)
+                + p.m_neck
+                    * (neck_x__d_thoracic_upper - 0.055 * neck_cos - 0.01 * neck_sin)
+                + p.m_upper_arms
+                    * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin
+                        + upper_arms_x__d_thoracic_upper)
+                + p.m_hands * (hands_x__d_thoracic_upper - 0.05 * hands_sin)
+                + p.m_thorax_upper * (-0.03 * thorax_upper_cos - 0.06 * thorax_upper_sin)
+                + p.m_sternum * sternum_x__d_thoracic_upper)
         - back_upper_force * back_upper_penetration__d_thoracic_upper
         - belt_span1_tension * belt_span1_stretch__d_thoracic_upper
         - qd.thoracic_upper * p.c_thoracic_upper;
@@ -4148,11 +4239,12 @@ pub fn nonconservative_forces(
     // Q_nc[wrist]
     qnc[11] = -0.05 * p.m_hands * u.w * hands_sin - qd.wrist * p.c_wrist;
     // Q_nc[hip]
-    qnc[12] = u.w
-        * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
-            + p.m_shanks
-                * (0.2 * shanks_cos - 0.06 * shanks_sin + shanks_x__d_pitch_pelvis)
-            + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin))
+    qnc[12] = seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
+        + u.w
+            * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
+                + p.m_shanks
+                    * (0.2 * shanks_cos - 0.06 * shanks_sin + shanks_x__d_pitch_pelvis)
+                + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin))
         - floor_heel_force * floor_heel_penetration__d_pitch_pelvis - qd.hip * p.c_hip
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
@@ -4353,6 +4445,12 @@ pub fn dynamics(
                                     * seat_pelvis_penetration_rate,
                         ) + 0.5 * (1.0 + p.r_foam)),
         );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_along__d_pitch_pelvis = 0.01 * pelvis_cos + 0.04 * pelvis_sin;
     let seat_pelvis_penetration__d_pitch_pelvis = 0.04 * pelvis_cos - 0.01 * pelvis_sin;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
@@ -4376,6 +4474,13 @@ pub fn dynamics(
                                     * seat_thighs_penetration_rate,
                         ) + 0.5 * (1.0 + p.r_foam)),
         );
+    let seat_thighs_along_rate = 0.2 * thighs_cos_rate + 0.03 * thighs_sin_rate
+        + qd.x_pelvis;
+    let seat_thighs_slip_rate = seat_thighs_along_rate
+        + 0.07 * (qd.hip + qd.pitch_pelvis);
+    let seat_thighs_friction = -(p.mu_seat * seat_thighs_force * seat_thighs_slip_rate
+        / sqrt(0.0001 + seat_thighs_slip_rate * seat_thighs_slip_rate));
+    let seat_thighs_along__d_pitch_pelvis = 0.03 * thighs_cos - 0.2 * thighs_sin;
     let seat_thighs_penetration__d_pitch_pelvis = -0.2 * thighs_cos - 0.03 * thighs_sin;
     let back_lower_along = 0.776548206279245 - 0.08033860481361091 * thorax_lower_cos
         + 0.04522951001948235 * thorax_lower_sin + 0.3423449100922144 * thorax_lower_x
@@ -4402,18 +4507,36 @@ pub fn dynamics(
                     ) + 0.5 * (1.0 + p.r_foam))
                 + p.c_back_lower * back_lower_penetration_rate,
         );
+    let back_lower_along_rate = 0.04522951001948235 * thorax_lower_sin_rate
+        - 0.08033860481361091 * thorax_lower_cos_rate
+        + 0.3423449100922144 * thorax_lower_x_rate
+        - 0.9395743517859316 * thorax_lower_z_rate;
+    let back_lower_slip_rate = back_lower_along_rate
+        + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic_lower);
+    let back_lower_friction = -(p.mu_seat * back_lower_force * back_lower_slip_rate
+        / sqrt(0.0001 + back_lower_slip_rate * back_lower_slip_rate));
     let abdomen_x__d_pitch_pelvis = 0.08 * pelvis_sin - 0.12 * pelvis_cos;
     let thorax_lower_x__d_pitch_pelvis = 0.05 * abdomen_sin - 0.15 * abdomen_cos
         + abdomen_x__d_pitch_pelvis;
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_lower_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
+    let back_lower_along__d_pitch_pelvis = 0.04522951001948235 * thorax_lower_cos
+        + 0.08033860481361091 * thorax_lower_sin
+        + 0.3423449100922144 * thorax_lower_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_lower_z__d_pitch_pelvis;
+    let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
+    let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    let back_lower_along__d_lumbar = 0.04522951001948235 * thorax_lower_cos
+        + 0.08033860481361091 * thorax_lower_sin
+        + 0.3423449100922144 * thorax_lower_x__d_lumbar
+        - 0.9395743517859316 * thorax_lower_z__d_lumbar;
+    let back_lower_along__d_thoracic_lower = 0.04522951001948235 * thorax_lower_cos
+        + 0.08033860481361091 * thorax_lower_sin;
     let back_lower_penetration__d_pitch_pelvis = 0.08033860481361091 * thorax_lower_cos
         - 0.04522951001948235 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x__d_pitch_pelvis
         - 0.3423449100922144 * thorax_lower_z__d_pitch_pelvis;
-    let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
-    let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let back_lower_penetration__d_lumbar = 0.08033860481361091 * thorax_lower_cos
         - 0.04522951001948235 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x__d_lumbar
@@ -4445,26 +4568,48 @@ pub fn dynamics(
                     ) + 0.5 * (1.0 + p.r_foam))
                 + p.c_back_upper * back_upper_penetration_rate,
         );
+    let back_upper_along_rate = 0.04013181938745229 * thorax_upper_sin_rate
+        - 0.035908732540329356 * thorax_upper_cos_rate
+        + 0.3423449100922144 * thorax_upper_x_rate
+        - 0.9395743517859316 * thorax_upper_z_rate;
+    let back_upper_slip_rate = back_upper_along_rate
+        + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic_lower + qd.thoracic_upper);
+    let back_upper_friction = -(p.mu_seat * back_upper_force * back_upper_slip_rate
+        / sqrt(0.0001 + back_upper_slip_rate * back_upper_slip_rate));
     let thorax_upper_x__d_pitch_pelvis = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos + thorax_lower_x__d_pitch_pelvis;
     let thorax_upper_z__d_pitch_pelvis = thorax_lower_z__d_pitch_pelvis
         - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
-        - 0.04013181938745229 * thorax_upper_sin
-        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
-        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
+    let back_upper_along__d_pitch_pelvis = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin
+        + 0.3423449100922144 * thorax_upper_x__d_pitch_pelvis
+        - 0.9395743517859316 * thorax_upper_z__d_pitch_pelvis;
     let thorax_upper_x__d_lumbar = 0.045 * thorax_lower_sin - 0.14 * thorax_lower_cos
         + thorax_lower_x__d_lumbar;
     let thorax_upper_z__d_lumbar = thorax_lower_z__d_lumbar - 0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
-        - 0.04013181938745229 * thorax_upper_sin
-        - 0.9395743517859316 * thorax_upper_x__d_lumbar
-        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
+    let back_upper_along__d_lumbar = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin
+        + 0.3423449100922144 * thorax_upper_x__d_lumbar
+        - 0.9395743517859316 * thorax_upper_z__d_lumbar;
     let thorax_upper_x__d_thoracic_lower = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos;
     let thorax_upper_z__d_thoracic_lower = -0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
+    let back_upper_along__d_thoracic_lower = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin
+        + 0.3423449100922144 * thorax_upper_x__d_thoracic_lower
+        - 0.9395743517859316 * thorax_upper_z__d_thoracic_lower;
+    let back_upper_along__d_thoracic_upper = 0.04013181938745229 * thorax_upper_cos
+        + 0.035908732540329356 * thorax_upper_sin;
+    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
+    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_lumbar
+        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
     let back_upper_penetration__d_thoracic_lower = 0.035908732540329356
         * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin
         - 0.9395743517859316 * thorax_upper_x__d_thoracic_lower
@@ -6052,7 +6197,10 @@ pub fn dynamics(
     // M[ankle, knee]
     m[265] = m[248];
     // f[x_pelvis]
-    f[0] = 0.9395743517859316 * back_lower_force + 0.9395743517859316 * back_upper_force
+    f[0] = 0.9395743517859316 * back_lower_force
+        + 0.3423449100922144 * back_lower_friction
+        + 0.9395743517859316 * back_upper_force
+        + 0.3423449100922144 * back_upper_friction
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis
         - belt_span2_tension * belt_span2_stretch__d_x_pelvis
         - 0.9983713344239766 * knee_bolster_force - p.m_feet * feet_com_x_rate_rate
@@ -6063,8 +6211,8 @@ pub fn dynamics(
         - p.m_thighs * thighs_com_x_rate_rate
         - p.m_thorax_lower * thorax_lower_com_x_rate_rate
         - p.m_thorax_upper * thorax_upper_com_x_rate_rate
-        - p.m_upper_arms * upper_arms_com_x_rate_rate
-        - 0.8395701571521511 * toeboard_force
+        - p.m_upper_arms * upper_arms_com_x_rate_rate + seat_pelvis_friction
+        + seat_thighs_friction - 0.8395701571521511 * toeboard_force
         + u.w
             * (p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
                 + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
@@ -6083,7 +6231,10 @@ pub fn dynamics(
         + p.m_thorax_lower * (-9.81 - thorax_lower_com_z_rate_rate)
         + p.m_thorax_upper * (-9.81 - thorax_upper_com_z_rate_rate)
         + p.m_upper_arms * (-9.81 - upper_arms_com_z_rate_rate)
-        + 0.3423449100922144 * back_lower_force + 0.3423449100922144 * back_upper_force
+        + 0.3423449100922144 * back_lower_force
+        - 0.9395743517859316 * back_lower_friction
+        + 0.3423449100922144 * back_upper_force
+        - 0.9395743517859316 * back_upper_friction
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis
         - belt_span2_tension * belt_span2_stretch__d_z_pelvis + floor_heel_force
         + 0.05704979053851295 * knee_bolster_force + seat_pelvis_force
@@ -6148,6 +6299,10 @@ pub fn dynamics(
         + p.m_sternum
             * (sternum_z__d_pitch_pelvis * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_pitch_pelvis * sternum_x_rate_rate)
+        + back_lower_friction * (0.1 + back_lower_along__d_pitch_pelvis)
+        + back_upper_friction * (0.1 + back_upper_along__d_pitch_pelvis)
+        + seat_pelvis_friction * (0.09 + seat_pelvis_along__d_pitch_pelvis)
+        + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
             * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
                 + p.m_forearms
@@ -6222,6 +6377,8 @@ pub fn dynamics(
         + p.m_sternum
             * (sternum_z__d_lumbar * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_lumbar * sternum_x_rate_rate)
+        + back_lower_friction * (0.1 + back_lower_along__d_lumbar)
+        + back_upper_friction * (0.1 + back_upper_along__d_lumbar)
         + u.w
             * (p.m_forearms
                 * (0.02 * forearms_cos - 0.12 * forearms_sin + forearms_x__d_lumbar)
@@ -6279,6 +6436,8 @@ pub fn dynamics(
         + p.m_sternum
             * (sternum_z__d_thoracic_lower * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_thoracic_lower * sternum_x_rate_rate)
+        + back_lower_friction * (0.1 + back_lower_along__d_thoracic_lower)
+        + back_upper_friction * (0.1 + back_upper_along__d_thoracic_lower)
         + u.w
             * (p.m_forearms
                 * (0.02 * forearms_cos - 0.12 * forearms_sin
@@ -6331,6 +6490,7 @@ pub fn dynamics(
         + p.m_sternum
             * (sternum_z__d_thoracic_upper * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_thoracic_upper * sternum_x_rate_rate)
+        + back_upper_friction * (0.1 + back_upper_along__d_thoracic_upper)
         + u.w
             * (p.m_forearms
                 * (0.02 * forearms_cos - 0.12 * forearms_sin
@@ -6425,6 +6585,7 @@ pub fn dynamics(
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos)
+        + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
             * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
                 + p.m_shanks
@@ -6568,25 +6729,39 @@ pub fn force_jacobians(
         seat_pelvis_penetration_rate: f64,
         seat_pelvis_elastic_force: f64,
         seat_pelvis_force: f64,
+        seat_pelvis_along_rate: f64,
+        seat_pelvis_slip_rate: f64,
+        seat_pelvis_friction: f64,
+        seat_pelvis_along__d_pitch_pelvis: f64,
         seat_pelvis_penetration__d_pitch_pelvis: f64,
         seat_thighs_along: f64,
         seat_thighs_penetration: f64,
         seat_thighs_penetration_rate: f64,
         seat_thighs_elastic_force: f64,
         seat_thighs_force: f64,
+        seat_thighs_along_rate: f64,
+        seat_thighs_slip_rate: f64,
+        seat_thighs_friction: f64,
+        seat_thighs_along__d_pitch_pelvis: f64,
         seat_thighs_penetration__d_pitch_pelvis: f64,
         back_lower_along: f64,
         back_lower_penetration: f64,
         back_lower_penetration_rate: f64,
         back_lower_elastic_force: f64,
         back_lower_force: f64,
+        back_lower_along_rate: f64,
+        back_lower_slip_rate: f64,
+        back_lower_friction: f64,
         abdomen_x__d_pitch_pelvis: f64,
         thorax_lower_x__d_pitch_pelvis: f64,
         abdomen_z__d_pitch_pelvis: f64,
         thorax_lower_z__d_pitch_pelvis: f64,
-        back_lower_penetration__d_pitch_pelvis: f64,
+        back_lower_along__d_pitch_pelvis: f64,
         thorax_lower_x__d_lumbar: f64,
         thorax_lower_z__d_lumbar: f64,
+        back_lower_along__d_lumbar: f64,
+        back_lower_along__d_thoracic_lower: f64,
+        back_lower_penetration__d_pitch_pelvis: f64,
         back_lower_penetration__d_lumbar: f64,
         back_lower_penetration__d_thoracic_lower: f64,
         back_upper_along: f64,
@@ -6594,14 +6769,21 @@ pub fn force_jacobians(
         back_upper_penetration_rate: f64,
         back_upper_elastic_force: f64,
         back_upper_force: f64,
+        back_upper_along_rate: f64,
+        back_upper_slip_rate: f64,
+        back_upper_friction: f64,
         thorax_upper_x__d_pitch_pelvis: f64,
         thorax_upper_z__d_pitch_pelvis: f64,
-        back_upper_penetration__d_pitch_pelvis: f64,
+        back_upper_along__d_pitch_pelvis: f64,
         thorax_upper_x__d_lumbar: f64,
         thorax_upper_z__d_lumbar: f64,
-        back_upper_penetration__d_lumbar: f64,
+        back_upper_along__d_lumbar: f64,
         thorax_upper_x__d_thoracic_lower: f64,
         thorax_upper_z__d_thoracic_lower: f64,
+        back_upper_along__d_thoracic_lower: f64,
+        back_upper_along__d_thoracic_upper: f64,
+        back_upper_penetration__d_pitch_pelvis: f64,
+        back_upper_penetration__d_lumbar: f64,
         back_upper_penetration__d_thoracic_lower: f64,
         back_upper_penetration__d_thoracic_upper: f64,
         knee_bolster_along: f64,
@@ -6975,10 +7157,14 @@ pub fn force_jacobians(
         back_lower_elastic_force__d_x_pelvis: f64,
         back_lower_force__d_back_lower_elastic_force: f64,
         back_lower_force__d_x_pelvis: f64,
+        back_lower_friction__d_back_lower_force: f64,
+        back_lower_friction__d_x_pelvis: f64,
         back_upper_elastic_force__d_back_upper_penetration: f64,
         back_upper_elastic_force__d_x_pelvis: f64,
         back_upper_force__d_back_upper_elastic_force: f64,
         back_upper_force__d_x_pelvis: f64,
+        back_upper_friction__d_back_upper_force: f64,
+        back_upper_friction__d_x_pelvis: f64,
         knee_bolster_elastic_force__d_knee_bolster_penetration: f64,
         knee_bolster_elastic_force__d_x_pelvis: f64,
         knee_bolster_force__d_knee_bolster_elastic_force: f64,
@@ -7009,10 +7195,22 @@ pub fn force_jacobians(
         belt_span2_tension__d_x_pelvis: f64,
         belt_span1_stretch__d_x_pelvis__d_x_pelvis: f64,
         belt_span2_stretch__d_x_pelvis__d_x_pelvis: f64,
+        seat_pelvis_elastic_force__d_seat_pelvis_penetration: f64,
+        seat_pelvis_force__d_seat_pelvis_elastic_force: f64,
+        seat_pelvis_force__d_z_pelvis: f64,
+        seat_pelvis_friction__d_seat_pelvis_force: f64,
+        seat_pelvis_friction__d_z_pelvis: f64,
+        seat_thighs_elastic_force__d_seat_thighs_penetration: f64,
+        seat_thighs_force__d_seat_thighs_elastic_force: f64,
+        seat_thighs_force__d_z_pelvis: f64,
+        seat_thighs_friction__d_seat_thighs_force: f64,
+        seat_thighs_friction__d_z_pelvis: f64,
         back_lower_elastic_force__d_z_pelvis: f64,
         back_lower_force__d_z_pelvis: f64,
+        back_lower_friction__d_z_pelvis: f64,
         back_upper_elastic_force__d_z_pelvis: f64,
         back_upper_force__d_z_pelvis: f64,
+        back_upper_friction__d_z_pelvis: f64,
         knee_bolster_elastic_force__d_z_pelvis: f64,
         knee_bolster_force__d_z_pelvis: f64,
         toeboard_elastic_force__d_z_pelvis: f64,
@@ -7031,6 +7229,22 @@ pub fn force_jacobians(
         belt_span2_tension__d_z_pelvis: f64,
         belt_span1_stretch__d_x_pelvis__d_z_pelvis: f64,
         belt_span2_stretch__d_x_pelvis__d_z_pelvis: f64,
+        seat_pelvis_penetration_rate__d_pitch_pelvis: f64,
+        seat_pelvis_force__d_seat_pelvis_penetration_rate: f64,
+        seat_pelvis_elastic_force__d_pitch_pelvis: f64,
+        seat_pelvis_force__d_pitch_pelvis: f64,
+        seat_pelvis_along_rate__d_pitch_pelvis: f64,
+        seat_pelvis_friction__d_seat_pelvis_slip_rate: f64,
+        seat_pelvis_friction__d_pitch_pelvis: f64,
+        thighs_cos_rate__d_pitch_pelvis: f64,
+        thighs_sin_rate__d_pitch_pelvis: f64,
+        seat_thighs_penetration_rate__d_pitch_pelvis: f64,
+        seat_thighs_force__d_seat_thighs_penetration_rate: f64,
+        seat_thighs_elastic_force__d_pitch_pelvis: f64,
+        seat_thighs_force__d_pitch_pelvis: f64,
+        seat_thighs_along_rate__d_pitch_pelvis: f64,
+        seat_thighs_friction__d_seat_thighs_slip_rate: f64,
+        seat_thighs_friction__d_pitch_pelvis: f64,
         thorax_lower_cos_rate__d_pitch_pelvis: f64,
         thorax_lower_sin_rate__d_pitch_pelvis: f64,
         abdomen_cos_rate__d_pitch_pelvis: f64,
@@ -7043,6 +7257,9 @@ pub fn force_jacobians(
         back_lower_force__d_back_lower_penetration_rate: f64,
         back_lower_elastic_force__d_pitch_pelvis: f64,
         back_lower_force__d_pitch_pelvis: f64,
+        back_lower_along_rate__d_pitch_pelvis: f64,
+        back_lower_friction__d_back_lower_slip_rate: f64,
+        back_lower_friction__d_pitch_pelvis: f64,
         thorax_upper_cos_rate__d_pitch_pelvis: f64,
         thorax_upper_sin_rate__d_pitch_pelvis: f64,
         thorax_upper_x_rate__d_pitch_pelvis: f64,
@@ -7051,8 +7268,9 @@ pub fn force_jacobians(
         back_upper_force__d_back_upper_penetration_rate: f64,
         back_upper_elastic_force__d_pitch_pelvis: f64,
         back_upper_force__d_pitch_pelvis: f64,
-        thighs_cos_rate__d_pitch_pelvis: f64,
-        thighs_sin_rate__d_pitch_pelvis: f64,
+        back_upper_along_rate__d_pitch_pelvis: f64,
+        back_upper_friction__d_back_upper_slip_rate: f64,
+        back_upper_friction__d_pitch_pelvis: f64,
         knee_bolster_penetration_rate__d_pitch_pelvis: f64,
         knee_bolster_force__d_knee_bolster_penetration_rate: f64,
         knee_bolster_elastic_force__d_pitch_pelvis: f64,
@@ -7161,11 +7379,15 @@ pub fn force_jacobians(
         back_lower_penetration_rate__d_lumbar: f64,
         back_lower_elastic_force__d_lumbar: f64,
         back_lower_force__d_lumbar: f64,
+        back_lower_along_rate__d_lumbar: f64,
+        back_lower_friction__d_lumbar: f64,
         thorax_upper_x_rate__d_lumbar: f64,
         thorax_upper_z_rate__d_lumbar: f64,
         back_upper_penetration_rate__d_lumbar: f64,
         back_upper_elastic_force__d_lumbar: f64,
         back_upper_force__d_lumbar: f64,
+        back_upper_along_rate__d_lumbar: f64,
+        back_upper_friction__d_lumbar: f64,
         belt_segment1_dx_rate__d_lumbar: f64,
         belt_segment1_length__d_belt_segment1_dx__d_lumbar: f64,
         belt_segment1_dz_rate__d_lumbar: f64,
@@ -7203,11 +7425,15 @@ pub fn force_jacobians(
         back_lower_penetration_rate__d_thoracic_lower: f64,
         back_lower_elastic_force__d_thoracic_lower: f64,
         back_lower_force__d_thoracic_lower: f64,
+        back_lower_along_rate__d_thoracic_lower: f64,
+        back_lower_friction__d_thoracic_lower: f64,
         thorax_upper_x_rate__d_thoracic_lower: f64,
         thorax_upper_z_rate__d_thoracic_lower: f64,
         back_upper_penetration_rate__d_thoracic_lower: f64,
         back_upper_elastic_force__d_thoracic_lower: f64,
         back_upper_force__d_thoracic_lower: f64,
+        back_upper_along_rate__d_thoracic_lower: f64,
+        back_upper_friction__d_thoracic_lower: f64,
         belt_segment1_dx_rate__d_thoracic_lower: f64,
         belt_segment1_length__d_belt_segment1_dx__d_thoracic_lower: f64,
         belt_segment1_dz_rate__d_thoracic_lower: f64,
@@ -7243,6 +7469,8 @@ pub fn force_jacobians(
         back_upper_penetration_rate__d_thoracic_upper: f64,
         back_upper_elastic_force__d_thoracic_upper: f64,
         back_upper_force__d_thoracic_upper: f64,
+        back_upper_along_rate__d_thoracic_upper: f64,
+        back_upper_friction__d_thoracic_upper: f64,
         belt_segment1_dx_rate__d_thoracic_upper: f64,
         belt_segment1_length__d_belt_segment1_dx__d_thoracic_upper: f64,
         belt_segment1_dz_rate__d_thoracic_upper: f64,
@@ -7305,25 +7533,11 @@ pub fn force_jacobians(
         toeboard_elastic_force__d_ankle: f64,
         toeboard_force__d_ankle: f64,
         feet_com_x_rate_rate__d_ankle: f64,
-        seat_pelvis_elastic_force__d_seat_pelvis_penetration: f64,
-        seat_pelvis_force__d_seat_pelvis_elastic_force: f64,
-        seat_pelvis_force__d_z_pelvis: f64,
-        seat_thighs_elastic_force__d_seat_thighs_penetration: f64,
-        seat_thighs_force__d_seat_thighs_elastic_force: f64,
-        seat_thighs_force__d_z_pelvis: f64,
         floor_heel_elastic_force__d_floor_heel_penetration: f64,
         floor_heel_force__d_floor_heel_elastic_force: f64,
         floor_heel_force__d_z_pelvis: f64,
         belt_span1_stretch__d_z_pelvis__d_z_pelvis: f64,
         belt_span2_stretch__d_z_pelvis__d_z_pelvis: f64,
-        seat_pelvis_penetration_rate__d_pitch_pelvis: f64,
-        seat_pelvis_force__d_seat_pelvis_penetration_rate: f64,
-        seat_pelvis_elastic_force__d_pitch_pelvis: f64,
-        seat_pelvis_force__d_pitch_pelvis: f64,
-        seat_thighs_penetration_rate__d_pitch_pelvis: f64,
-        seat_thighs_force__d_seat_thighs_penetration_rate: f64,
-        seat_thighs_elastic_force__d_pitch_pelvis: f64,
-        seat_thighs_force__d_pitch_pelvis: f64,
         floor_heel_penetration_rate__d_pitch_pelvis: f64,
         floor_heel_force__d_floor_heel_penetration_rate: f64,
         floor_heel_elastic_force__d_pitch_pelvis: f64,
@@ -7432,8 +7646,10 @@ pub fn force_jacobians(
         seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis: f64,
         abdomen_x__d_pitch_pelvis__d_pitch_pelvis: f64,
         thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis: f64,
+        back_lower_along__d_pitch_pelvis__d_pitch_pelvis: f64,
         back_lower_penetration__d_pitch_pelvis__d_pitch_pelvis: f64,
         thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis: f64,
+        back_upper_along__d_pitch_pelvis__d_pitch_pelvis: f64,
         back_upper_penetration__d_pitch_pelvis__d_pitch_pelvis: f64,
         knee_bolster_penetration__d_pitch_pelvis__d_pitch_pelvis: f64,
         floor_heel_penetration__d_pitch_pelvis__d_pitch_pelvis: f64,
@@ -7468,8 +7684,10 @@ pub fn force_jacobians(
         shanks_com_x__d_pitch_pelvis__d_pitch_pelvis: f64,
         feet_com_x__d_pitch_pelvis__d_pitch_pelvis: f64,
         thorax_lower_x__d_pitch_pelvis__d_lumbar: f64,
+        back_lower_along__d_pitch_pelvis__d_lumbar: f64,
         back_lower_penetration__d_pitch_pelvis__d_lumbar: f64,
         thorax_upper_x__d_pitch_pelvis__d_lumbar: f64,
+        back_upper_along__d_pitch_pelvis__d_lumbar: f64,
         back_upper_penetration__d_pitch_pelvis__d_lumbar: f64,
         sternum_x__d_pitch_pelvis__d_lumbar: f64,
         belt_segment1_dx__d_pitch_pelvis__d_lumbar: f64,
@@ -7493,6 +7711,7 @@ pub fn force_jacobians(
         hands_com_x__d_pitch_pelvis__d_lumbar: f64,
         back_lower_penetration__d_pitch_pelvis__d_thoracic_lower: f64,
         thorax_upper_x__d_pitch_pelvis__d_thoracic_lower: f64,
+        back_upper_along__d_pitch_pelvis__d_thoracic_lower: f64,
         back_upper_penetration__d_pitch_pelvis__d_thoracic_lower: f64,
         sternum_x__d_pitch_pelvis__d_thoracic_lower: f64,
         belt_segment1_dx__d_pitch_pelvis__d_thoracic_lower: f64,
@@ -7707,19 +7926,35 @@ pub fn force_jacobians(
         belt_buckle_friction__d_chest_deflection: f64,
         belt_buckle_friction__d_slip_dring: f64,
         back_lower_force__d_x_pelvis_dot: f64,
+        back_lower_friction__d_x_pelvis_dot: f64,
         back_upper_force__d_x_pelvis_dot: f64,
+        back_upper_friction__d_x_pelvis_dot: f64,
         knee_bolster_force__d_x_pelvis_dot: f64,
         toeboard_force__d_x_pelvis_dot: f64,
         belt_span1_tension__d_x_pelvis_dot: f64,
         belt_span2_tension__d_x_pelvis_dot: f64,
+        seat_pelvis_friction__d_z_pelvis_dot: f64,
+        seat_thighs_friction__d_z_pelvis_dot: f64,
         back_lower_force__d_z_pelvis_dot: f64,
+        back_lower_friction__d_z_pelvis_dot: f64,
         back_upper_force__d_z_pelvis_dot: f64,
+        back_upper_friction__d_z_pelvis_dot: f64,
         knee_bolster_force__d_z_pelvis_dot: f64,
         toeboard_force__d_z_pelvis_dot: f64,
         belt_span1_tension__d_z_pelvis_dot: f64,
         belt_span2_tension__d_z_pelvis_dot: f64,
+        seat_pelvis_force__d_pitch_pelvis_dot: f64,
+        seat_pelvis_slip_rate__d_pitch_pelvis_dot: f64,
+        seat_pelvis_friction__d_pitch_pelvis_dot: f64,
+        seat_thighs_force__d_pitch_pelvis_dot: f64,
+        seat_thighs_slip_rate__d_pitch_pelvis_dot: f64,
+        seat_thighs_friction__d_pitch_pelvis_dot: f64,
         back_lower_force__d_pitch_pelvis_dot: f64,
+        back_lower_slip_rate__d_pitch_pelvis_dot: f64,
+        back_lower_friction__d_pitch_pelvis_dot: f64,
         back_upper_force__d_pitch_pelvis_dot: f64,
+        back_upper_slip_rate__d_pitch_pelvis_dot: f64,
+        back_upper_friction__d_pitch_pelvis_dot: f64,
         knee_bolster_force__d_pitch_pelvis_dot: f64,
         toeboard_force__d_pitch_pelvis_dot: f64,
         belt_span1_tension__d_pitch_pelvis_dot: f64,
@@ -7771,7 +8006,11 @@ pub fn force_jacobians(
         feet_x_rate_rate__d_pitch_pelvis_dot: f64,
         feet_com_x_rate_rate__d_pitch_pelvis_dot: f64,
         back_lower_force__d_lumbar_dot: f64,
+        back_lower_slip_rate__d_lumbar_dot: f64,
+        back_lower_friction__d_lumbar_dot: f64,
         back_upper_force__d_lumbar_dot: f64,
+        back_upper_slip_rate__d_lumbar_dot: f64,
+        back_upper_friction__d_lumbar_dot: f64,
         belt_span1_tension__d_lumbar_dot: f64,
         abdomen_com_x_rate_rate__d_lumbar_dot: f64,
         thorax_lower_x_rate_rate__d_lumbar_dot: f64,
@@ -7790,7 +8029,11 @@ pub fn force_jacobians(
         hands_x_rate_rate__d_lumbar_dot: f64,
         hands_com_x_rate_rate__d_lumbar_dot: f64,
         back_lower_force__d_thoracic_lower_dot: f64,
+        back_lower_slip_rate__d_thoracic_lower_dot: f64,
+        back_lower_friction__d_thoracic_lower_dot: f64,
         back_upper_force__d_thoracic_lower_dot: f64,
+        back_upper_slip_rate__d_thoracic_lower_dot: f64,
+        back_upper_friction__d_thoracic_lower_dot: f64,
         belt_span1_tension__d_thoracic_lower_dot: f64,
         thorax_lower_com_x_rate_rate__d_thoracic_lower_dot: f64,
         thorax_upper_x_rate_rate__d_thoracic_lower_dot: f64,
@@ -7807,6 +8050,8 @@ pub fn force_jacobians(
         hands_x_rate_rate__d_thoracic_lower_dot: f64,
         hands_com_x_rate_rate__d_thoracic_lower_dot: f64,
         back_upper_force__d_thoracic_upper_dot: f64,
+        back_upper_slip_rate__d_thoracic_upper_dot: f64,
+        back_upper_friction__d_thoracic_upper_dot: f64,
         belt_span1_tension__d_thoracic_upper_dot: f64,
         thorax_upper_com_x_rate_rate__d_thoracic_upper_dot: f64,
         sternum_x_rate_rate__d_thoracic_upper_dot: f64,
@@ -7839,8 +8084,6 @@ pub fn force_jacobians(
         feet_com_x_rate_rate__d_knee_dot: f64,
         toeboard_force__d_ankle_dot: f64,
         feet_com_x_rate_rate__d_ankle_dot: f64,
-        seat_pelvis_force__d_pitch_pelvis_dot: f64,
-        seat_thighs_force__d_pitch_pelvis_dot: f64,
         floor_heel_force__d_pitch_pelvis_dot: f64,
         pelvis_com_z_rate_rate__d_pitch_pelvis_dot: f64,
         abdomen_z_rate_rate__d_pitch_pelvis_dot: f64,
@@ -8127,6 +8370,13 @@ pub fn force_jacobians(
                                         * z.seat_pelvis_penetration_rate,
                             ) + 0.5 * (1.0 + p.r_foam)),
             );
+        z.seat_pelvis_along_rate = 0.01 * z.pelvis_sin_rate - 0.04 * z.pelvis_cos_rate
+            + qd.x_pelvis;
+        z.seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + z.seat_pelvis_along_rate;
+        z.seat_pelvis_friction = -(p.mu_seat * z.seat_pelvis_force
+            * z.seat_pelvis_slip_rate
+            / sqrt(0.0001 + z.seat_pelvis_slip_rate * z.seat_pelvis_slip_rate));
+        z.seat_pelvis_along__d_pitch_pelvis = 0.01 * z.pelvis_cos + 0.04 * z.pelvis_sin;
         z.seat_pelvis_penetration__d_pitch_pelvis = 0.04 * z.pelvis_cos
             - 0.01 * z.pelvis_sin;
         z.seat_thighs_along = 0.4 + 0.2 * z.thighs_cos + 0.03 * z.thighs_sin
@@ -8152,6 +8402,14 @@ pub fn force_jacobians(
                                         * z.seat_thighs_penetration_rate,
                             ) + 0.5 * (1.0 + p.r_foam)),
             );
+        z.seat_thighs_along_rate = 0.2 * z.thighs_cos_rate + 0.03 * z.thighs_sin_rate
+            + qd.x_pelvis;
+        z.seat_thighs_slip_rate = z.seat_thighs_along_rate
+            + 0.07 * (qd.hip + qd.pitch_pelvis);
+        z.seat_thighs_friction = -(p.mu_seat * z.seat_thighs_force
+            * z.seat_thighs_slip_rate
+            / sqrt(0.0001 + z.seat_thighs_slip_rate * z.seat_thighs_slip_rate));
+        z.seat_thighs_along__d_pitch_pelvis = 0.03 * z.thighs_cos - 0.2 * z.thighs_sin;
         z.seat_thighs_penetration__d_pitch_pelvis = -0.2 * z.thighs_cos
             - 0.03 * z.thighs_sin;
         z.back_lower_along = 0.776548206279245 - 0.08033860481361091 * z.thorax_lower_cos
@@ -8182,18 +8440,36 @@ pub fn force_jacobians(
                         ) + 0.5 * (1.0 + p.r_foam))
                     + p.c_back_lower * z.back_lower_penetration_rate,
             );
+        z.back_lower_along_rate = 0.04522951001948235 * z.thorax_lower_sin_rate
+            - 0.08033860481361091 * z.thorax_lower_cos_rate
+            + 0.3423449100922144 * z.thorax_lower_x_rate
+            - 0.9395743517859316 * z.thorax_lower_z_rate;
+        z.back_lower_slip_rate = z.back_lower_along_rate
+            + 0.1 * (qd.lumbar + qd.pitch_pelvis + qd.thoracic_lower);
+        z.back_lower_friction = -(p.mu_seat * z.back_lower_force * z.back_lower_slip_rate
+            / sqrt(0.0001 + z.back_lower_slip_rate * z.back_lower_slip_rate));
         z.abdomen_x__d_pitch_pelvis = 0.08 * z.pelvis_sin - 0.12 * z.pelvis_cos;
         z.thorax_lower_x__d_pitch_pelvis = 0.05 * z.abdomen_sin - 0.15 * z.abdomen_cos
             + z.abdomen_x__d_pitch_pelvis;
         z.abdomen_z__d_pitch_pelvis = -0.08 * z.pelvis_cos - 0.12 * z.pelvis_sin;
         z.thorax_lower_z__d_pitch_pelvis = z.abdomen_z__d_pitch_pelvis
             - 0.05 * z.abdomen_cos - 0.15 * z.abdomen_sin;
+        z.back_lower_along__d_pitch_pelvis = 0.04522951001948235 * z.thorax_lower_cos
+            + 0.08033860481361091 * z.thorax_lower_sin
+            + 0.3423449100922144 * z.thorax_lower_x__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_lower_z__d_pitch_pelvis;
+        z.thorax_lower_x__d_lumbar = 0.05 * z.abdomen_sin - 0.15 * z.abdomen_cos;
+        z.thorax_lower_z__d_lumbar = -0.05 * z.abdomen_cos - 0.15 * z.abdomen_sin;
+        z.back_lower_along__d_lumbar = 0.04522951001948235 * z.thorax_lower_cos
+            + 0.08033860481361091 * z.thorax_lower_sin
+            + 0.3423449100922144 * z.thorax_lower_x__d_lumbar
+            - 0.9395743517859316 * z.thorax_lower_z__d_lumbar;
+        z.back_lower_along__d_thoracic_lower = 0.04522951001948235 * z.thorax_lower_cos
+            + 0.08033860481361091 * z.thorax_lower_sin;
         z.back_lower_penetration__d_pitch_pelvis = 0.08033860481361091
             * z.thorax_lower_cos - 0.04522951001948235 * z.thorax_lower_sin
             - 0.9395743517859316 * z.thorax_lower_x__d_pitch_pelvis
             - 0.3423449100922144 * z.thorax_lower_z__d_pitch_pelvis;
-        z.thorax_lower_x__d_lumbar = 0.05 * z.abdomen_sin - 0.15 * z.abdomen_cos;
-        z.thorax_lower_z__d_lumbar = -0.05 * z.abdomen_cos - 0.15 * z.abdomen_sin;
         z.back_lower_penetration__d_lumbar = 0.08033860481361091 * z.thorax_lower_cos
             - 0.04522951001948235 * z.thorax_lower_sin
             - 0.9395743517859316 * z.thorax_lower_x__d_lumbar
@@ -8229,26 +8505,49 @@ pub fn force_jacobians(
                         ) + 0.5 * (1.0 + p.r_foam))
                     + p.c_back_upper * z.back_upper_penetration_rate,
             );
+        z.back_upper_along_rate = 0.04013181938745229 * z.thorax_upper_sin_rate
+            - 0.035908732540329356 * z.thorax_upper_cos_rate
+            + 0.3423449100922144 * z.thorax_upper_x_rate
+            - 0.9395743517859316 * z.thorax_upper_z_rate;
+        z.back_upper_slip_rate = z.back_upper_along_rate
+            + 0.1
+                * (qd.lumbar + qd.pitch_pelvis + qd.thoracic_lower + qd.thoracic_upper);
+        z.back_upper_friction = -(p.mu_seat * z.back_upper_force * z.back_upper_slip_rate
+            / sqrt(0.0001 + z.back_upper_slip_rate * z.back_upper_slip_rate));
         z.thorax_upper_x__d_pitch_pelvis = 0.045 * z.thorax_lower_sin
             - 0.14 * z.thorax_lower_cos + z.thorax_lower_x__d_pitch_pelvis;
         z.thorax_upper_z__d_pitch_pelvis = z.thorax_lower_z__d_pitch_pelvis
             - 0.045 * z.thorax_lower_cos - 0.14 * z.thorax_lower_sin;
-        z.back_upper_penetration__d_pitch_pelvis = 0.035908732540329356
-            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
-            - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis
-            - 0.3423449100922144 * z.thorax_upper_z__d_pitch_pelvis;
+        z.back_upper_along__d_pitch_pelvis = 0.04013181938745229 * z.thorax_upper_cos
+            + 0.035908732540329356 * z.thorax_upper_sin
+            + 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_upper_z__d_pitch_pelvis;
         z.thorax_upper_x__d_lumbar = 0.045 * z.thorax_lower_sin
             - 0.14 * z.thorax_lower_cos + z.thorax_lower_x__d_lumbar;
         z.thorax_upper_z__d_lumbar = z.thorax_lower_z__d_lumbar
             - 0.045 * z.thorax_lower_cos - 0.14 * z.thorax_lower_sin;
-        z.back_upper_penetration__d_lumbar = 0.035908732540329356 * z.thorax_upper_cos
-            - 0.04013181938745229 * z.thorax_upper_sin
-            - 0.9395743517859316 * z.thorax_upper_x__d_lumbar
-            - 0.3423449100922144 * z.thorax_upper_z__d_lumbar;
+        z.back_upper_along__d_lumbar = 0.04013181938745229 * z.thorax_upper_cos
+            + 0.035908732540329356 * z.thorax_upper_sin
+            + 0.3423449100922144 * z.thorax_upper_x__d_lumbar
+            - 0.9395743517859316 * z.thorax_upper_z__d_lumbar;
         z.thorax_upper_x__d_thoracic_lower = 0.045 * z.thorax_lower_sin
             - 0.14 * z.thorax_lower_cos;
         z.thorax_upper_z__d_thoracic_lower = -0.045 * z.thorax_lower_cos
             - 0.14 * z.thorax_lower_sin;
+        z.back_upper_along__d_thoracic_lower = 0.04013181938745229 * z.thorax_upper_cos
+            + 0.035908732540329356 * z.thorax_upper_sin
+            + 0.3423449100922144 * z.thorax_upper_x__d_thoracic_lower
+            - 0.9395743517859316 * z.thorax_upper_z__d_thoracic_lower;
+        z.back_upper_along__d_thoracic_upper = 0.04013181938745229 * z.thorax_upper_cos
+            + 0.035908732540329356 * z.thorax_upper_sin;
+        z.back_upper_penetration__d_pitch_pelvis = 0.035908732540329356
+            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis
+            - 0.3423449100922144 * z.thorax_upper_z__d_pitch_pelvis;
+        z.back_upper_penetration__d_lumbar = 0.035908732540329356 * z.thorax_upper_cos
+            - 0.04013181938745229 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_lumbar
+            - 0.3423449100922144 * z.thorax_upper_z__d_lumbar;
         z.back_upper_penetration__d_thoracic_lower = 0.035908732540329356
             * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
             - 0.9395743517859316 * z.thorax_upper_x__d_thoracic_lower
@@ -9083,6 +9382,10 @@ pub fn force_jacobians(
             );
         z.back_lower_force__d_x_pelvis = z.back_lower_elastic_force__d_x_pelvis
             * z.back_lower_force__d_back_lower_elastic_force;
+        z.back_lower_friction__d_back_lower_force = -(p.mu_seat * z.back_lower_slip_rate
+            / sqrt(0.0001 + z.back_lower_slip_rate * z.back_lower_slip_rate));
+        z.back_lower_friction__d_x_pelvis = z.back_lower_force__d_x_pelvis
+            * z.back_lower_friction__d_back_lower_force;
         z.back_upper_elastic_force__d_back_upper_penetration = p.f_back_upper
             * (40000.0 * step(z.back_upper_penetration)
                 + 67500.0 * step(z.back_upper_penetration - 0.04)
@@ -9108,6 +9411,10 @@ pub fn force_jacobians(
             );
         z.back_upper_force__d_x_pelvis = z.back_upper_elastic_force__d_x_pelvis
             * z.back_upper_force__d_back_upper_elastic_force;
+        z.back_upper_friction__d_back_upper_force = -(p.mu_seat * z.back_upper_slip_rate
+            / sqrt(0.0001 + z.back_upper_slip_rate * z.back_upper_slip_rate));
+        z.back_upper_friction__d_x_pelvis = z.back_upper_force__d_x_pelvis
+            * z.back_upper_friction__d_back_upper_force;
         z.knee_bolster_elastic_force__d_knee_bolster_penetration = p.f_knee_bolster
             * (150000.0 * step(z.knee_bolster_penetration)
                 + 75000.0 * step(z.knee_bolster_penetration - 0.01)
@@ -9294,14 +9601,76 @@ pub fn force_jacobians(
         z.belt_span2_stretch__d_x_pelvis__d_x_pelvis = z
             .belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
             + z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
+        z.seat_pelvis_elastic_force__d_seat_pelvis_penetration = p.f_seat_pelvis
+            * (60000.0 * step(z.seat_pelvis_penetration)
+                + 30000.0 * step(z.seat_pelvis_penetration - 0.01)
+                + 70000.0 * step(z.seat_pelvis_penetration - 0.06)
+                + 50000.0 * step(z.seat_pelvis_penetration - 0.03));
+        z.seat_pelvis_force__d_seat_pelvis_elastic_force = (0.5
+            * z.seat_pelvis_penetration_rate * (1.0 - p.r_foam)
+            / sqrt(
+                0.0025 + z.seat_pelvis_penetration_rate * z.seat_pelvis_penetration_rate,
+            ) + 0.5 * (1.0 + p.r_foam)) * step(z.seat_pelvis_along)
+            * step(z.seat_pelvis_penetration) * step(0.75 - z.seat_pelvis_along)
+            * step(
+                p.c_seat_pelvis * z.seat_pelvis_penetration_rate
+                    + z.seat_pelvis_elastic_force
+                        * (0.5 * z.seat_pelvis_penetration_rate * (1.0 - p.r_foam)
+                            / sqrt(
+                                0.0025
+                                    + z.seat_pelvis_penetration_rate
+                                        * z.seat_pelvis_penetration_rate,
+                            ) + 0.5 * (1.0 + p.r_foam)),
+            );
+        z.seat_pelvis_force__d_z_pelvis = -z
+            .seat_pelvis_elastic_force__d_seat_pelvis_penetration
+            * z.seat_pelvis_force__d_seat_pelvis_elastic_force;
+        z.seat_pelvis_friction__d_seat_pelvis_force = -(p.mu_seat
+            * z.seat_pelvis_slip_rate
+            / sqrt(0.0001 + z.seat_pelvis_slip_rate * z.seat_pelvis_slip_rate));
+        z.seat_pelvis_friction__d_z_pelvis = z.seat_pelvis_force__d_z_pelvis
+            * z.seat_pelvis_friction__d_seat_pelvis_force;
+        z.seat_thighs_elastic_force__d_seat_thighs_penetration = p.f_seat_thighs
+            * (60000.0 * step(z.seat_thighs_penetration)
+                + 30000.0 * step(z.seat_thighs_penetration - 0.01)
+                + 70000.0 * step(z.seat_thighs_penetration - 0.06)
+                + 50000.0 * step(z.seat_thighs_penetration - 0.03));
+        z.seat_thighs_force__d_seat_thighs_elastic_force = (0.5
+            * z.seat_thighs_penetration_rate * (1.0 - p.r_foam)
+            / sqrt(
+                0.0025 + z.seat_thighs_penetration_rate * z.seat_thighs_penetration_rate,
+            ) + 0.5 * (1.0 + p.r_foam)) * step(z.seat_thighs_along)
+            * step(z.seat_thighs_penetration) * step(0.75 - z.seat_thighs_along)
+            * step(
+                p.c_seat_thighs * z.seat_thighs_penetration_rate
+                    + z.seat_thighs_elastic_force
+                        * (0.5 * z.seat_thighs_penetration_rate * (1.0 - p.r_foam)
+                            / sqrt(
+                                0.0025
+                                    + z.seat_thighs_penetration_rate
+                                        * z.seat_thighs_penetration_rate,
+                            ) + 0.5 * (1.0 + p.r_foam)),
+            );
+        z.seat_thighs_force__d_z_pelvis = -z
+            .seat_thighs_elastic_force__d_seat_thighs_penetration
+            * z.seat_thighs_force__d_seat_thighs_elastic_force;
+        z.seat_thighs_friction__d_seat_thighs_force = -(p.mu_seat
+            * z.seat_thighs_slip_rate
+            / sqrt(0.0001 + z.seat_thighs_slip_rate * z.seat_thighs_slip_rate));
+        z.seat_thighs_friction__d_z_pelvis = z.seat_thighs_force__d_z_pelvis
+            * z.seat_thighs_friction__d_seat_thighs_force;
         z.back_lower_elastic_force__d_z_pelvis = -0.3423449100922144
             * z.back_lower_elastic_force__d_back_lower_penetration;
         z.back_lower_force__d_z_pelvis = z.back_lower_force__d_back_lower_elastic_force
             * z.back_lower_elastic_force__d_z_pelvis;
+        z.back_lower_friction__d_z_pelvis = z.back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_z_pelvis;
         z.back_upper_elastic_force__d_z_pelvis = -0.3423449100922144
             * z.back_upper_elastic_force__d_back_upper_penetration;
         z.back_upper_force__d_z_pelvis = z.back_upper_force__d_back_upper_elastic_force
             * z.back_upper_elastic_force__d_z_pelvis;
+        z.back_upper_friction__d_z_pelvis = z.back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_z_pelvis;
         z.knee_bolster_elastic_force__d_z_pelvis = -0.05704979053851295
             * z.knee_bolster_elastic_force__d_knee_bolster_penetration;
         z.knee_bolster_force__d_z_pelvis = z
@@ -9393,6 +9762,114 @@ pub fn force_jacobians(
         z.belt_span2_stretch__d_x_pelvis__d_z_pelvis = z
             .belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
             + z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        z.seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * z.pelvis_cos_rate
+            - 0.01 * z.pelvis_sin_rate;
+        z.seat_pelvis_force__d_seat_pelvis_penetration_rate = (p.c_seat_pelvis
+            + z.seat_pelvis_elastic_force * (1.0 - p.r_foam)
+                * (0.5
+                    / sqrt(
+                        0.0025
+                            + z.seat_pelvis_penetration_rate
+                                * z.seat_pelvis_penetration_rate,
+                    )
+                    - 0.5 * z.seat_pelvis_penetration_rate
+                        * z.seat_pelvis_penetration_rate
+                        / ((0.0025
+                            + z.seat_pelvis_penetration_rate
+                                * z.seat_pelvis_penetration_rate)
+                            * sqrt(
+                                0.0025
+                                    + z.seat_pelvis_penetration_rate
+                                        * z.seat_pelvis_penetration_rate,
+                            )))) * step(z.seat_pelvis_along)
+            * step(z.seat_pelvis_penetration) * step(0.75 - z.seat_pelvis_along)
+            * step(
+                p.c_seat_pelvis * z.seat_pelvis_penetration_rate
+                    + z.seat_pelvis_elastic_force
+                        * (0.5 * z.seat_pelvis_penetration_rate * (1.0 - p.r_foam)
+                            / sqrt(
+                                0.0025
+                                    + z.seat_pelvis_penetration_rate
+                                        * z.seat_pelvis_penetration_rate,
+                            ) + 0.5 * (1.0 + p.r_foam)),
+            );
+        z.seat_pelvis_elastic_force__d_pitch_pelvis = z
+            .seat_pelvis_penetration__d_pitch_pelvis
+            * z.seat_pelvis_elastic_force__d_seat_pelvis_penetration;
+        z.seat_pelvis_force__d_pitch_pelvis = z
+            .seat_pelvis_force__d_seat_pelvis_elastic_force
+            * z.seat_pelvis_elastic_force__d_pitch_pelvis
+            + z.seat_pelvis_penetration_rate__d_pitch_pelvis
+                * z.seat_pelvis_force__d_seat_pelvis_penetration_rate;
+        z.seat_pelvis_along_rate__d_pitch_pelvis = 0.01 * z.pelvis_cos_rate
+            + 0.04 * z.pelvis_sin_rate;
+        z.seat_pelvis_friction__d_seat_pelvis_slip_rate = p.mu_seat * z.seat_pelvis_force
+            * (z.seat_pelvis_slip_rate * z.seat_pelvis_slip_rate
+                / ((0.0001 + z.seat_pelvis_slip_rate * z.seat_pelvis_slip_rate)
+                    * sqrt(0.0001 + z.seat_pelvis_slip_rate * z.seat_pelvis_slip_rate))
+                - 1.0
+                    / sqrt(0.0001 + z.seat_pelvis_slip_rate * z.seat_pelvis_slip_rate));
+        z.seat_pelvis_friction__d_pitch_pelvis = z.seat_pelvis_along_rate__d_pitch_pelvis
+            * z.seat_pelvis_friction__d_seat_pelvis_slip_rate
+            + z.seat_pelvis_friction__d_seat_pelvis_force
+                * z.seat_pelvis_force__d_pitch_pelvis;
+        z.thighs_cos_rate__d_pitch_pelvis = z.thighs_cos
+            * z.thighs_cos_rate__d_thighs_sin;
+        z.thighs_sin_rate__d_pitch_pelvis = -z.thighs_sin
+            * z.thighs_sin_rate__d_thighs_cos;
+        z.seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
+            * z.thighs_cos_rate__d_pitch_pelvis
+            - 0.2 * z.thighs_sin_rate__d_pitch_pelvis;
+        z.seat_thighs_force__d_seat_thighs_penetration_rate = (p.c_seat_thighs
+            + z.seat_thighs_elastic_force * (1.0 - p.r_foam)
+                * (0.5
+                    / sqrt(
+                        0.0025
+                            + z.seat_thighs_penetration_rate
+                                * z.seat_thighs_penetration_rate,
+                    )
+                    - 0.5 * z.seat_thighs_penetration_rate
+                        * z.seat_thighs_penetration_rate
+                        / ((0.0025
+                            + z.seat_thighs_penetration_rate
+                                * z.seat_thighs_penetration_rate)
+                            * sqrt(
+                                0.0025
+                                    + z.seat_thighs_penetration_rate
+                                        * z.seat_thighs_penetration_rate,
+                            )))) * step(z.seat_thighs_along)
+            * step(z.seat_thighs_penetration) * step(0.75 - z.seat_thighs_along)
+            * step(
+                p.c_seat_thighs * z.seat_thighs_penetration_rate
+                    + z.seat_thighs_elastic_force
+                        * (0.5 * z.seat_thighs_penetration_rate * (1.0 - p.r_foam)
+                            / sqrt(
+                                0.0025
+                                    + z.seat_thighs_penetration_rate
+                                        * z.seat_thighs_penetration_rate,
+                            ) + 0.5 * (1.0 + p.r_foam)),
+            );
+        z.seat_thighs_elastic_force__d_pitch_pelvis = z
+            .seat_thighs_penetration__d_pitch_pelvis
+            * z.seat_thighs_elastic_force__d_seat_thighs_penetration;
+        z.seat_thighs_force__d_pitch_pelvis = z
+            .seat_thighs_force__d_seat_thighs_elastic_force
+            * z.seat_thighs_elastic_force__d_pitch_pelvis
+            + z.seat_thighs_penetration_rate__d_pitch_pelvis
+                * z.seat_thighs_force__d_seat_thighs_penetration_rate;
+        z.seat_thighs_along_rate__d_pitch_pelvis = 0.2
+            * z.thighs_cos_rate__d_pitch_pelvis
+            + 0.03 * z.thighs_sin_rate__d_pitch_pelvis;
+        z.seat_thighs_friction__d_seat_thighs_slip_rate = p.mu_seat * z.seat_thighs_force
+            * (z.seat_thighs_slip_rate * z.seat_thighs_slip_rate
+                / ((0.0001 + z.seat_thighs_slip_rate * z.seat_thighs_slip_rate)
+                    * sqrt(0.0001 + z.seat_thighs_slip_rate * z.seat_thighs_slip_rate))
+                - 1.0
+                    / sqrt(0.0001 + z.seat_thighs_slip_rate * z.seat_thighs_slip_rate));
+        z.seat_thighs_friction__d_pitch_pelvis = z.seat_thighs_along_rate__d_pitch_pelvis
+            * z.seat_thighs_friction__d_seat_thighs_slip_rate
+            + z.seat_thighs_friction__d_seat_thighs_force
+                * z.seat_thighs_force__d_pitch_pelvis;
         z.thorax_lower_cos_rate__d_pitch_pelvis = z.thorax_lower_cos
             * z.thorax_lower_cos_rate__d_thorax_lower_sin;
         z.thorax_lower_sin_rate__d_pitch_pelvis = -z.thorax_lower_sin
@@ -9451,6 +9928,20 @@ pub fn force_jacobians(
             * z.back_lower_elastic_force__d_pitch_pelvis
             + z.back_lower_penetration_rate__d_pitch_pelvis
                 * z.back_lower_force__d_back_lower_penetration_rate;
+        z.back_lower_along_rate__d_pitch_pelvis = 0.04522951001948235
+            * z.thorax_lower_sin_rate__d_pitch_pelvis
+            - 0.08033860481361091 * z.thorax_lower_cos_rate__d_pitch_pelvis
+            + 0.3423449100922144 * z.thorax_lower_x_rate__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_lower_z_rate__d_pitch_pelvis;
+        z.back_lower_friction__d_back_lower_slip_rate = z.back_lower_force * p.mu_seat
+            * (z.back_lower_slip_rate * z.back_lower_slip_rate
+                / ((0.0001 + z.back_lower_slip_rate * z.back_lower_slip_rate)
+                    * sqrt(0.0001 + z.back_lower_slip_rate * z.back_lower_slip_rate))
+                - 1.0 / sqrt(0.0001 + z.back_lower_slip_rate * z.back_lower_slip_rate));
+        z.back_lower_friction__d_pitch_pelvis = z.back_lower_along_rate__d_pitch_pelvis
+            * z.back_lower_friction__d_back_lower_slip_rate
+            + z.back_lower_friction__d_back_lower_force
+                * z.back_lower_force__d_pitch_pelvis;
         z.thorax_upper_cos_rate__d_pitch_pelvis = z.thorax_upper_cos
             * z.thorax_upper_cos_rate__d_thorax_upper_sin;
         z.thorax_upper_sin_rate__d_pitch_pelvis = -z.thorax_upper_sin
@@ -9502,10 +9993,20 @@ pub fn force_jacobians(
             * z.back_upper_elastic_force__d_pitch_pelvis
             + z.back_upper_penetration_rate__d_pitch_pelvis
                 * z.back_upper_force__d_back_upper_penetration_rate;
-        z.thighs_cos_rate__d_pitch_pelvis = z.thighs_cos
-            * z.thighs_cos_rate__d_thighs_sin;
-        z.thighs_sin_rate__d_pitch_pelvis = -z.thighs_sin
-            * z.thighs_sin_rate__d_thighs_cos;
+        z.back_upper_along_rate__d_pitch_pelvis = 0.04013181938745229
+            * z.thorax_upper_sin_rate__d_pitch_pelvis
+            - 0.035908732540329356 * z.thorax_upper_cos_rate__d_pitch_pelvis
+            + 0.3423449100922144 * z.thorax_upper_x_rate__d_pitch_pelvis
+            - 0.9395743517859316 * z.thorax_upper_z_rate__d_pitch_pelvis;
+        z.back_upper_friction__d_back_upper_slip_rate = z.back_upper_force * p.mu_seat
+            * (z.back_upper_slip_rate * z.back_upper_slip_rate
+                / ((0.0001 + z.back_upper_slip_rate * z.back_upper_slip_rate)
+                    * sqrt(0.0001 + z.back_upper_slip_rate * z.back_upper_slip_rate))
+                - 1.0 / sqrt(0.0001 + z.back_upper_slip_rate * z.back_upper_slip_rate));
+        z.back_upper_friction__d_pitch_pelvis = z.back_upper_along_rate__d_pitch_pelvis
+            * z.back_upper_friction__d_back_upper_slip_rate
+            + z.back_upper_friction__d_back_upper_force
+                * z.back_upper_force__d_pitch_pelvis;
         z.knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
             * z.thighs_cos_rate__d_pitch_pelvis
             - 0.09612889705739433 * z.thighs_sin_rate__d_pitch_pelvis;
@@ -9931,6 +10432,15 @@ pub fn force_jacobians(
             * z.back_lower_elastic_force__d_lumbar
             + z.back_lower_force__d_back_lower_penetration_rate
                 * z.back_lower_penetration_rate__d_lumbar;
+        z.back_lower_along_rate__d_lumbar = 0.04522951001948235
+            * z.thorax_lower_sin_rate__d_pitch_pelvis
+            - 0.08033860481361091 * z.thorax_lower_cos_rate__d_pitch_pelvis
+            + 0.3423449100922144 * z.thorax_lower_x_rate__d_lumbar
+            - 0.9395743517859316 * z.thorax_lower_z_rate__d_lumbar;
+        z.back_lower_friction__d_lumbar = z.back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_lumbar
+            + z.back_lower_friction__d_back_lower_slip_rate
+                * z.back_lower_along_rate__d_lumbar;
         z.thorax_upper_x_rate__d_lumbar = z.thorax_lower_x_rate__d_lumbar
             - 0.045 * z.thorax_lower_cos_rate__d_pitch_pelvis
             - 0.14 * z.thorax_lower_sin_rate__d_pitch_pelvis;
@@ -9948,6 +10458,15 @@ pub fn force_jacobians(
             * z.back_upper_elastic_force__d_lumbar
             + z.back_upper_force__d_back_upper_penetration_rate
                 * z.back_upper_penetration_rate__d_lumbar;
+        z.back_upper_along_rate__d_lumbar = 0.04013181938745229
+            * z.thorax_upper_sin_rate__d_pitch_pelvis
+            - 0.035908732540329356 * z.thorax_upper_cos_rate__d_pitch_pelvis
+            + 0.3423449100922144 * z.thorax_upper_x_rate__d_lumbar
+            - 0.9395743517859316 * z.thorax_upper_z_rate__d_lumbar;
+        z.back_upper_friction__d_lumbar = z.back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_lumbar
+            + z.back_upper_friction__d_back_upper_slip_rate
+                * z.back_upper_along_rate__d_lumbar;
         z.belt_segment1_dx_rate__d_lumbar = 0.045
             * z.thorax_upper_cos_rate__d_pitch_pelvis
             - 0.11 * z.thorax_upper_sin_rate__d_pitch_pelvis
@@ -10096,6 +10615,14 @@ pub fn force_jacobians(
             * z.back_lower_elastic_force__d_thoracic_lower
             + z.back_lower_force__d_back_lower_penetration_rate
                 * z.back_lower_penetration_rate__d_thoracic_lower;
+        z.back_lower_along_rate__d_thoracic_lower = 0.04522951001948235
+            * z.thorax_lower_sin_rate__d_pitch_pelvis
+            - 0.08033860481361091 * z.thorax_lower_cos_rate__d_pitch_pelvis;
+        z.back_lower_friction__d_thoracic_lower = z
+            .back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_thoracic_lower
+            + z.back_lower_friction__d_back_lower_slip_rate
+                * z.back_lower_along_rate__d_thoracic_lower;
         z.thorax_upper_x_rate__d_thoracic_lower = -0.045
             * z.thorax_lower_cos_rate__d_pitch_pelvis
             - 0.14 * z.thorax_lower_sin_rate__d_pitch_pelvis;
@@ -10115,6 +10642,16 @@ pub fn force_jacobians(
             * z.back_upper_elastic_force__d_thoracic_lower
             + z.back_upper_force__d_back_upper_penetration_rate
                 * z.back_upper_penetration_rate__d_thoracic_lower;
+        z.back_upper_along_rate__d_thoracic_lower = 0.04013181938745229
+            * z.thorax_upper_sin_rate__d_pitch_pelvis
+            - 0.035908732540329356 * z.thorax_upper_cos_rate__d_pitch_pelvis
+            + 0.3423449100922144 * z.thorax_upper_x_rate__d_thoracic_lower
+            - 0.9395743517859316 * z.thorax_upper_z_rate__d_thoracic_lower;
+        z.back_upper_friction__d_thoracic_lower = z
+            .back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_thoracic_lower
+            + z.back_upper_friction__d_back_upper_slip_rate
+                * z.back_upper_along_rate__d_thoracic_lower;
         z.belt_segment1_dx_rate__d_thoracic_lower = 0.045
             * z.thorax_upper_cos_rate__d_pitch_pelvis
             - 0.11 * z.thorax_upper_sin_rate__d_pitch_pelvis
@@ -10272,6 +10809,14 @@ pub fn force_jacobians(
             * z.back_upper_elastic_force__d_thoracic_upper
             + z.back_upper_force__d_back_upper_penetration_rate
                 * z.back_upper_penetration_rate__d_thoracic_upper;
+        z.back_upper_along_rate__d_thoracic_upper = 0.04013181938745229
+            * z.thorax_upper_sin_rate__d_pitch_pelvis
+            - 0.035908732540329356 * z.thorax_upper_cos_rate__d_pitch_pelvis;
+        z.back_upper_friction__d_thoracic_upper = z
+            .back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_thoracic_upper
+            + z.back_upper_friction__d_back_upper_slip_rate
+                * z.back_upper_along_rate__d_thoracic_upper;
         z.belt_segment1_dx_rate__d_thoracic_upper = 0.045
             * z.thorax_upper_cos_rate__d_pitch_pelvis
             - 0.11 * z.thorax_upper_sin_rate__d_pitch_pelvis;
@@ -10508,54 +11053,6 @@ pub fn force_jacobians(
                 * z.toeboard_penetration_rate__d_ankle;
         z.feet_com_x_rate_rate__d_ankle = 0.05 * z.feet_cos_rate_rate__d_pitch_pelvis
             + 0.03 * z.feet_sin_rate_rate__d_pitch_pelvis;
-        z.seat_pelvis_elastic_force__d_seat_pelvis_penetration = p.f_seat_pelvis
-            * (60000.0 * step(z.seat_pelvis_penetration)
-                + 30000.0 * step(z.seat_pelvis_penetration - 0.01)
-                + 70000.0 * step(z.seat_pelvis_penetration - 0.06)
-                + 50000.0 * step(z.seat_pelvis_penetration - 0.03));
-        z.seat_pelvis_force__d_seat_pelvis_elastic_force = (0.5
-            * z.seat_pelvis_penetration_rate * (1.0 - p.r_foam)
-            / sqrt(
-                0.0025 + z.seat_pelvis_penetration_rate * z.seat_pelvis_penetration_rate,
-            ) + 0.5 * (1.0 + p.r_foam)) * step(z.seat_pelvis_along)
-            * step(z.seat_pelvis_penetration) * step(0.75 - z.seat_pelvis_along)
-            * step(
-                p.c_seat_pelvis * z.seat_pelvis_penetration_rate
-                    + z.seat_pelvis_elastic_force
-                        * (0.5 * z.seat_pelvis_penetration_rate * (1.0 - p.r_foam)
-                            / sqrt(
-                                0.0025
-                                    + z.seat_pelvis_penetration_rate
-                                        * z.seat_pelvis_penetration_rate,
-                            ) + 0.5 * (1.0 + p.r_foam)),
-            );
-        z.seat_pelvis_force__d_z_pelvis = -z
-            .seat_pelvis_elastic_force__d_seat_pelvis_penetration
-            * z.seat_pelvis_force__d_seat_pelvis_elastic_force;
-        z.seat_thighs_elastic_force__d_seat_thighs_penetration = p.f_seat_thighs
-            * (60000.0 * step(z.seat_thighs_penetration)
-                + 30000.0 * step(z.seat_thighs_penetration - 0.01)
-                + 70000.0 * step(z.seat_thighs_penetration - 0.06)
-                + 50000.0 * step(z.seat_thighs_penetration - 0.03));
-        z.seat_thighs_force__d_seat_thighs_elastic_force = (0.5
-            * z.seat_thighs_penetration_rate * (1.0 - p.r_foam)
-            / sqrt(
-                0.0025 + z.seat_thighs_penetration_rate * z.seat_thighs_penetration_rate,
-            ) + 0.5 * (1.0 + p.r_foam)) * step(z.seat_thighs_along)
-            * step(z.seat_thighs_penetration) * step(0.75 - z.seat_thighs_along)
-            * step(
-                p.c_seat_thighs * z.seat_thighs_penetration_rate
-                    + z.seat_thighs_elastic_force
-                        * (0.5 * z.seat_thighs_penetration_rate * (1.0 - p.r_foam)
-                            / sqrt(
-                                0.0025
-                                    + z.seat_thighs_penetration_rate
-                                        * z.seat_thighs_penetration_rate,
-                            ) + 0.5 * (1.0 + p.r_foam)),
-            );
-        z.seat_thighs_force__d_z_pelvis = -z
-            .seat_thighs_elastic_force__d_seat_thighs_penetration
-            * z.seat_thighs_force__d_seat_thighs_elastic_force;
         z.floor_heel_elastic_force__d_floor_heel_penetration = p.f_heel
             * (200000.0 * step(z.floor_heel_penetration)
                 + (400000.0 / 3.0) * step(z.floor_heel_penetration - 0.02)
@@ -10585,85 +11082,6 @@ pub fn force_jacobians(
         z.belt_span2_stretch__d_z_pelvis__d_z_pelvis = z
             .belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz
             + z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
-        z.seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * z.pelvis_cos_rate
-            - 0.01 * z.pelvis_sin_rate;
-        z.seat_pelvis_force__d_seat_pelvis_penetration_rate = (p.c_seat_pelvis
-            + z.seat_pelvis_elastic_force * (1.0 - p.r_foam)
-                * (0.5
-                    / sqrt(
-                        0.0025
-                            + z.seat_pelvis_penetration_rate
-                                * z.seat_pelvis_penetration_rate,
-                    )
-                    - 0.5 * z.seat_pelvis_penetration_rate
-                        * z.seat_pelvis_penetration_rate
-                        / ((0.0025
-                            + z.seat_pelvis_penetration_rate
-                                * z.seat_pelvis_penetration_rate)
-                            * sqrt(
-                                0.0025
-                                    + z.seat_pelvis_penetration_rate
-                                        * z.seat_pelvis_penetration_rate,
-                            )))) * step(z.seat_pelvis_along)
-            * step(z.seat_pelvis_penetration) * step(0.75 - z.seat_pelvis_along)
-            * step(
-                p.c_seat_pelvis * z.seat_pelvis_penetration_rate
-                    + z.seat_pelvis_elastic_force
-                        * (0.5 * z.seat_pelvis_penetration_rate * (1.0 - p.r_foam)
-                            / sqrt(
-                                0.0025
-                                    + z.seat_pelvis_penetration_rate
-                                        * z.seat_pelvis_penetration_rate,
-                            ) + 0.5 * (1.0 + p.r_foam)),
-            );
-        z.seat_pelvis_elastic_force__d_pitch_pelvis = z
-            .seat_pelvis_penetration__d_pitch_pelvis
-            * z.seat_pelvis_elastic_force__d_seat_pelvis_penetration;
-        z.seat_pelvis_force__d_pitch_pelvis = z
-            .seat_pelvis_force__d_seat_pelvis_elastic_force
-            * z.seat_pelvis_elastic_force__d_pitch_pelvis
-            + z.seat_pelvis_penetration_rate__d_pitch_pelvis
-                * z.seat_pelvis_force__d_seat_pelvis_penetration_rate;
-        z.seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
-            * z.thighs_cos_rate__d_pitch_pelvis
-            - 0.2 * z.thighs_sin_rate__d_pitch_pelvis;
-        z.seat_thighs_force__d_seat_thighs_penetration_rate = (p.c_seat_thighs
-            + z.seat_thighs_elastic_force * (1.0 - p.r_foam)
-                * (0.5
-                    / sqrt(
-                        0.0025
-                            + z.seat_thighs_penetration_rate
-                                * z.seat_thighs_penetration_rate,
-                    )
-                    - 0.5 * z.seat_thighs_penetration_rate
-                        * z.seat_thighs_penetration_rate
-                        / ((0.0025
-                            + z.seat_thighs_penetration_rate
-                                * z.seat_thighs_penetration_rate)
-                            * sqrt(
-                                0.0025
-                                    + z.seat_thighs_penetration_rate
-                                        * z.seat_thighs_penetration_rate,
-                            )))) * step(z.seat_thighs_along)
-            * step(z.seat_thighs_penetration) * step(0.75 - z.seat_thighs_along)
-            * step(
-                p.c_seat_thighs * z.seat_thighs_penetration_rate
-                    + z.seat_thighs_elastic_force
-                        * (0.5 * z.seat_thighs_penetration_rate * (1.0 - p.r_foam)
-                            / sqrt(
-                                0.0025
-                                    + z.seat_thighs_penetration_rate
-                                        * z.seat_thighs_penetration_rate,
-                            ) + 0.5 * (1.0 + p.r_foam)),
-            );
-        z.seat_thighs_elastic_force__d_pitch_pelvis = z
-            .seat_thighs_penetration__d_pitch_pelvis
-            * z.seat_thighs_elastic_force__d_seat_thighs_penetration;
-        z.seat_thighs_force__d_pitch_pelvis = z
-            .seat_thighs_force__d_seat_thighs_elastic_force
-            * z.seat_thighs_elastic_force__d_pitch_pelvis
-            + z.seat_thighs_penetration_rate__d_pitch_pelvis
-                * z.seat_thighs_force__d_seat_thighs_penetration_rate;
         z.floor_heel_penetration_rate__d_pitch_pelvis = 0.04
             * z.feet_cos_rate__d_pitch_pelvis - 0.02 * z.feet_sin_rate__d_pitch_pelvis
             - z.feet_z_rate__d_pitch_pelvis;
@@ -11051,6 +11469,10 @@ pub fn force_jacobians(
             + 0.12 * z.pelvis_sin;
         z.thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis = 0.05 * z.abdomen_cos
             + 0.15 * z.abdomen_sin + z.abdomen_x__d_pitch_pelvis__d_pitch_pelvis;
+        z.back_lower_along__d_pitch_pelvis__d_pitch_pelvis = 0.08033860481361091
+            * z.thorax_lower_cos - 0.04522951001948235 * z.thorax_lower_sin
+            - 0.9395743517859316 * z.thorax_lower_x__d_pitch_pelvis
+            + 0.3423449100922144 * z.thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis;
         z.back_lower_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.04522951001948235
             * z.thorax_lower_cos - 0.08033860481361091 * z.thorax_lower_sin
             - 0.3423449100922144 * z.thorax_lower_x__d_pitch_pelvis
@@ -11058,6 +11480,24 @@ pub fn force_jacobians(
         z.thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis = 0.045 * z.thorax_lower_cos
             + 0.14 * z.thorax_lower_sin
             + z.thorax_lower_x__d_pitch_pelvis__d_pitch_pelvis;
+        z.back_upper_along__d_pitch_pelvis__d_pitch_pelvis = 0.035908732540329356
+            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis
+            + 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis;
+    }
+    part0(&p, &q, &qd, &u, &mut z, df_dq, df_dqd, df_du);
+    #[inline(never)]
+    #[allow(unused_variables, clippy::too_many_arguments)]
+    fn part1(
+        p: &Parameters,
+        q: &Coordinates,
+        qd: &Coordinates,
+        u: &Inputs,
+        z: &mut Intermediates,
+        df_dq: &mut [f64; NQ * NQ],
+        df_dqd: &mut [f64; NQ * NQ],
+        df_du: &mut [f64; NQ * NU],
+    ) {
         z.back_upper_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.04013181938745229
             * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin
             - 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis
@@ -11179,12 +11619,20 @@ pub fn force_jacobians(
             - 0.03 * z.feet_sin;
         z.thorax_lower_x__d_pitch_pelvis__d_lumbar = 0.05 * z.abdomen_cos
             + 0.15 * z.abdomen_sin;
+        z.back_lower_along__d_pitch_pelvis__d_lumbar = 0.08033860481361091
+            * z.thorax_lower_cos - 0.04522951001948235 * z.thorax_lower_sin
+            - 0.9395743517859316 * z.thorax_lower_x__d_lumbar
+            + 0.3423449100922144 * z.thorax_lower_x__d_pitch_pelvis__d_lumbar;
         z.back_lower_penetration__d_pitch_pelvis__d_lumbar = -0.04522951001948235
             * z.thorax_lower_cos - 0.08033860481361091 * z.thorax_lower_sin
             - 0.3423449100922144 * z.thorax_lower_x__d_lumbar
             - 0.9395743517859316 * z.thorax_lower_x__d_pitch_pelvis__d_lumbar;
         z.thorax_upper_x__d_pitch_pelvis__d_lumbar = 0.045 * z.thorax_lower_cos
             + 0.14 * z.thorax_lower_sin + z.thorax_lower_x__d_pitch_pelvis__d_lumbar;
+        z.back_upper_along__d_pitch_pelvis__d_lumbar = 0.035908732540329356
+            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
+            - 0.9395743517859316 * z.thorax_upper_x__d_lumbar
+            + 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis__d_lumbar;
         z.back_upper_penetration__d_pitch_pelvis__d_lumbar = -0.04013181938745229
             * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin
             - 0.3423449100922144 * z.thorax_upper_x__d_lumbar
@@ -11249,20 +11697,6 @@ pub fn force_jacobians(
         z.upper_arms_com_x__d_pitch_pelvis__d_lumbar = z
             .upper_arms_x__d_pitch_pelvis__d_lumbar - 0.05 * z.upper_arms_cos
             - 0.13 * z.upper_arms_sin;
-    }
-    part0(&p, &q, &qd, &u, &mut z, df_dq, df_dqd, df_du);
-    #[inline(never)]
-    #[allow(unused_variables, clippy::too_many_arguments)]
-    fn part1(
-        p: &Parameters,
-        q: &Coordinates,
-        qd: &Coordinates,
-        u: &Inputs,
-        z: &mut Intermediates,
-        df_dq: &mut [f64; NQ * NQ],
-        df_dqd: &mut [f64; NQ * NQ],
-        df_du: &mut [f64; NQ * NU],
-    ) {
         z.forearms_com_x__d_pitch_pelvis__d_lumbar = z
             .forearms_x__d_pitch_pelvis__d_lumbar - 0.12 * z.forearms_cos
             - 0.02 * z.forearms_sin;
@@ -11272,6 +11706,10 @@ pub fn force_jacobians(
             * z.thorax_lower_cos - 0.08033860481361091 * z.thorax_lower_sin;
         z.thorax_upper_x__d_pitch_pelvis__d_thoracic_lower = 0.045 * z.thorax_lower_cos
             + 0.14 * z.thorax_lower_sin;
+        z.back_upper_along__d_pitch_pelvis__d_thoracic_lower = 0.035908732540329356
+            * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
+            + 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
+            - 0.9395743517859316 * z.thorax_upper_x__d_thoracic_lower;
         z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower = -0.04013181938745229
             * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin
             - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
@@ -12184,8 +12622,14 @@ pub fn force_jacobians(
             * z.belt_buckle_friction__d_belt_span1_tension;
         z.back_lower_force__d_x_pelvis_dot = -0.9395743517859316
             * z.back_lower_force__d_back_lower_penetration_rate;
+        z.back_lower_friction__d_x_pelvis_dot = z.back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_x_pelvis_dot
+            + 0.3423449100922144 * z.back_lower_friction__d_back_lower_slip_rate;
         z.back_upper_force__d_x_pelvis_dot = -0.9395743517859316
             * z.back_upper_force__d_back_upper_penetration_rate;
+        z.back_upper_friction__d_x_pelvis_dot = z.back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_x_pelvis_dot
+            + 0.3423449100922144 * z.back_upper_friction__d_back_upper_slip_rate;
         z.knee_bolster_force__d_x_pelvis_dot = 0.9983713344239766
             * z.knee_bolster_force__d_knee_bolster_penetration_rate;
         z.toeboard_force__d_x_pelvis_dot = 0.8395701571521511
@@ -12194,10 +12638,22 @@ pub fn force_jacobians(
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
         z.belt_span2_tension__d_x_pelvis_dot = z.belt_span2_stretch__d_x_pelvis
             * z.belt_span2_tension__d_belt_span2_stretch_rate;
+        z.seat_pelvis_friction__d_z_pelvis_dot = -z
+            .seat_pelvis_friction__d_seat_pelvis_force
+            * z.seat_pelvis_force__d_seat_pelvis_penetration_rate;
+        z.seat_thighs_friction__d_z_pelvis_dot = -z
+            .seat_thighs_friction__d_seat_thighs_force
+            * z.seat_thighs_force__d_seat_thighs_penetration_rate;
         z.back_lower_force__d_z_pelvis_dot = -0.3423449100922144
             * z.back_lower_force__d_back_lower_penetration_rate;
+        z.back_lower_friction__d_z_pelvis_dot = z.back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_z_pelvis_dot
+            - 0.9395743517859316 * z.back_lower_friction__d_back_lower_slip_rate;
         z.back_upper_force__d_z_pelvis_dot = -0.3423449100922144
             * z.back_upper_force__d_back_upper_penetration_rate;
+        z.back_upper_friction__d_z_pelvis_dot = z.back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_z_pelvis_dot
+            - 0.9395743517859316 * z.back_upper_friction__d_back_upper_slip_rate;
         z.knee_bolster_force__d_z_pelvis_dot = -0.05704979053851295
             * z.knee_bolster_force__d_knee_bolster_penetration_rate;
         z.toeboard_force__d_z_pelvis_dot = -0.5432512781572744
@@ -12206,10 +12662,44 @@ pub fn force_jacobians(
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
         z.belt_span2_tension__d_z_pelvis_dot = z.belt_span2_stretch__d_z_pelvis
             * z.belt_span2_tension__d_belt_span2_stretch_rate;
+        z.seat_pelvis_force__d_pitch_pelvis_dot = z
+            .seat_pelvis_penetration__d_pitch_pelvis
+            * z.seat_pelvis_force__d_seat_pelvis_penetration_rate;
+        z.seat_pelvis_slip_rate__d_pitch_pelvis_dot = 0.09
+            + z.seat_pelvis_along__d_pitch_pelvis;
+        z.seat_pelvis_friction__d_pitch_pelvis_dot = z
+            .seat_pelvis_friction__d_seat_pelvis_force
+            * z.seat_pelvis_force__d_pitch_pelvis_dot
+            + z.seat_pelvis_friction__d_seat_pelvis_slip_rate
+                * z.seat_pelvis_slip_rate__d_pitch_pelvis_dot;
+        z.seat_thighs_force__d_pitch_pelvis_dot = z
+            .seat_thighs_penetration__d_pitch_pelvis
+            * z.seat_thighs_force__d_seat_thighs_penetration_rate;
+        z.seat_thighs_slip_rate__d_pitch_pelvis_dot = 0.07
+            + z.seat_thighs_along__d_pitch_pelvis;
+        z.seat_thighs_friction__d_pitch_pelvis_dot = z
+            .seat_thighs_friction__d_seat_thighs_force
+            * z.seat_thighs_force__d_pitch_pelvis_dot
+            + z.seat_thighs_friction__d_seat_thighs_slip_rate
+                * z.seat_thighs_slip_rate__d_pitch_pelvis_dot;
         z.back_lower_force__d_pitch_pelvis_dot = z.back_lower_penetration__d_pitch_pelvis
             * z.back_lower_force__d_back_lower_penetration_rate;
+        z.back_lower_slip_rate__d_pitch_pelvis_dot = 0.1
+            + z.back_lower_along__d_pitch_pelvis;
+        z.back_lower_friction__d_pitch_pelvis_dot = z
+            .back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_pitch_pelvis_dot
+            + z.back_lower_friction__d_back_lower_slip_rate
+                * z.back_lower_slip_rate__d_pitch_pelvis_dot;
         z.back_upper_force__d_pitch_pelvis_dot = z.back_upper_penetration__d_pitch_pelvis
             * z.back_upper_force__d_back_upper_penetration_rate;
+        z.back_upper_slip_rate__d_pitch_pelvis_dot = 0.1
+            + z.back_upper_along__d_pitch_pelvis;
+        z.back_upper_friction__d_pitch_pelvis_dot = z
+            .back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_pitch_pelvis_dot
+            + z.back_upper_friction__d_back_upper_slip_rate
+                * z.back_upper_slip_rate__d_pitch_pelvis_dot;
         z.knee_bolster_force__d_pitch_pelvis_dot = z
             .knee_bolster_penetration__d_pitch_pelvis
             * z.knee_bolster_force__d_knee_bolster_penetration_rate;
@@ -12355,8 +12845,18 @@ pub fn force_jacobians(
             + z.feet_x_rate_rate__d_pitch_pelvis_dot;
         z.back_lower_force__d_lumbar_dot = z.back_lower_penetration__d_lumbar
             * z.back_lower_force__d_back_lower_penetration_rate;
+        z.back_lower_slip_rate__d_lumbar_dot = 0.1 + z.back_lower_along__d_lumbar;
+        z.back_lower_friction__d_lumbar_dot = z.back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_lumbar_dot
+            + z.back_lower_friction__d_back_lower_slip_rate
+                * z.back_lower_slip_rate__d_lumbar_dot;
         z.back_upper_force__d_lumbar_dot = z.back_upper_penetration__d_lumbar
             * z.back_upper_force__d_back_upper_penetration_rate;
+        z.back_upper_slip_rate__d_lumbar_dot = 0.1 + z.back_upper_along__d_lumbar;
+        z.back_upper_friction__d_lumbar_dot = z.back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_lumbar_dot
+            + z.back_upper_friction__d_back_upper_slip_rate
+                * z.back_upper_slip_rate__d_lumbar_dot;
         z.belt_span1_tension__d_lumbar_dot = z.belt_span1_stretch__d_lumbar
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
         z.abdomen_com_x_rate_rate__d_lumbar_dot = -0.02
@@ -12422,9 +12922,23 @@ pub fn force_jacobians(
         z.back_lower_force__d_thoracic_lower_dot = z
             .back_lower_penetration__d_thoracic_lower
             * z.back_lower_force__d_back_lower_penetration_rate;
+        z.back_lower_slip_rate__d_thoracic_lower_dot = 0.1
+            + z.back_lower_along__d_thoracic_lower;
+        z.back_lower_friction__d_thoracic_lower_dot = z
+            .back_lower_friction__d_back_lower_force
+            * z.back_lower_force__d_thoracic_lower_dot
+            + z.back_lower_friction__d_back_lower_slip_rate
+                * z.back_lower_slip_rate__d_thoracic_lower_dot;
         z.back_upper_force__d_thoracic_lower_dot = z
             .back_upper_penetration__d_thoracic_lower
             * z.back_upper_force__d_back_upper_penetration_rate;
+        z.back_upper_slip_rate__d_thoracic_lower_dot = 0.1
+            + z.back_upper_along__d_thoracic_lower;
+        z.back_upper_friction__d_thoracic_lower_dot = z
+            .back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_thoracic_lower_dot
+            + z.back_upper_friction__d_back_upper_slip_rate
+                * z.back_upper_slip_rate__d_thoracic_lower_dot;
         z.belt_span1_tension__d_thoracic_lower_dot = z
             .belt_span1_stretch__d_thoracic_lower
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
@@ -12485,6 +12999,13 @@ pub fn force_jacobians(
         z.back_upper_force__d_thoracic_upper_dot = z
             .back_upper_penetration__d_thoracic_upper
             * z.back_upper_force__d_back_upper_penetration_rate;
+        z.back_upper_slip_rate__d_thoracic_upper_dot = 0.1
+            + z.back_upper_along__d_thoracic_upper;
+        z.back_upper_friction__d_thoracic_upper_dot = z
+            .back_upper_friction__d_back_upper_force
+            * z.back_upper_force__d_thoracic_upper_dot
+            + z.back_upper_friction__d_back_upper_slip_rate
+                * z.back_upper_slip_rate__d_thoracic_upper_dot;
         z.belt_span1_tension__d_thoracic_upper_dot = z
             .belt_span1_stretch__d_thoracic_upper
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
@@ -12590,12 +13111,6 @@ pub fn force_jacobians(
         z.feet_com_x_rate_rate__d_ankle_dot = 0.05
             * z.feet_cos_rate_rate__d_pitch_pelvis_dot
             + 0.03 * z.feet_sin_rate_rate__d_pitch_pelvis_dot;
-        z.seat_pelvis_force__d_pitch_pelvis_dot = z
-            .seat_pelvis_penetration__d_pitch_pelvis
-            * z.seat_pelvis_force__d_seat_pelvis_penetration_rate;
-        z.seat_thighs_force__d_pitch_pelvis_dot = z
-            .seat_thighs_penetration__d_pitch_pelvis
-            * z.seat_thighs_force__d_seat_thighs_penetration_rate;
         z.floor_heel_force__d_pitch_pelvis_dot = z.floor_heel_penetration__d_pitch_pelvis
             * z.floor_heel_force__d_floor_heel_penetration_rate;
         z.pelvis_com_z_rate_rate__d_pitch_pelvis_dot = 0.05
@@ -12961,7 +13476,9 @@ pub fn force_jacobians(
                             * sqrt(0.0001 + qd.slip_buckle * qd.slip_buckle)));
         // d f[x_pelvis] / d x_pelvis
         df_dq[0] = 0.9395743517859316 * z.back_lower_force__d_x_pelvis
+            + 0.3423449100922144 * z.back_lower_friction__d_x_pelvis
             + 0.9395743517859316 * z.back_upper_force__d_x_pelvis
+            + 0.3423449100922144 * z.back_upper_friction__d_x_pelvis
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_x_pelvis
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_x_pelvis
@@ -12970,16 +13487,21 @@ pub fn force_jacobians(
             - 0.8395701571521511 * z.toeboard_force__d_x_pelvis;
         // d f[x_pelvis] / d z_pelvis
         df_dq[1] = 0.9395743517859316 * z.back_lower_force__d_z_pelvis
+            + 0.3423449100922144 * z.back_lower_friction__d_z_pelvis
             + 0.9395743517859316 * z.back_upper_force__d_z_pelvis
+            + 0.3423449100922144 * z.back_upper_friction__d_z_pelvis
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_z_pelvis
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_z_pelvis
             - z.belt_span2_tension * z.belt_span2_stretch__d_x_pelvis__d_z_pelvis
             - 0.9983713344239766 * z.knee_bolster_force__d_z_pelvis
+            + z.seat_pelvis_friction__d_z_pelvis + z.seat_thighs_friction__d_z_pelvis
             - 0.8395701571521511 * z.toeboard_force__d_z_pelvis;
         // d f[x_pelvis] / d pitch_pelvis
         df_dq[2] = 0.9395743517859316 * z.back_lower_force__d_pitch_pelvis
+            + 0.3423449100922144 * z.back_lower_friction__d_pitch_pelvis
             + 0.9395743517859316 * z.back_upper_force__d_pitch_pelvis
+            + 0.3423449100922144 * z.back_upper_friction__d_pitch_pelvis
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_pitch_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_pitch_pelvis
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_pitch_pelvis
@@ -12998,10 +13520,14 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_pitch_pelvis
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_pitch_pelvis
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_pitch_pelvis
+            + z.seat_pelvis_friction__d_pitch_pelvis
+            + z.seat_thighs_friction__d_pitch_pelvis
             - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis;
         // d f[x_pelvis] / d lumbar
         df_dq[3] = 0.9395743517859316 * z.back_lower_force__d_lumbar
+            + 0.3423449100922144 * z.back_lower_friction__d_lumbar
             + 0.9395743517859316 * z.back_upper_force__d_lumbar
+            + 0.3423449100922144 * z.back_upper_friction__d_lumbar
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_lumbar
             - p.m_forearms * z.forearms_com_x_rate_rate__d_lumbar
@@ -13015,7 +13541,9 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_lumbar;
         // d f[x_pelvis] / d thoracic_lower
         df_dq[4] = 0.9395743517859316 * z.back_lower_force__d_thoracic_lower
+            + 0.3423449100922144 * z.back_lower_friction__d_thoracic_lower
             + 0.9395743517859316 * z.back_upper_force__d_thoracic_lower
+            + 0.3423449100922144 * z.back_upper_friction__d_thoracic_lower
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_thoracic_lower
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_lower
@@ -13028,6 +13556,7 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_lower;
         // d f[x_pelvis] / d thoracic_upper
         df_dq[5] = 0.9395743517859316 * z.back_upper_force__d_thoracic_upper
+            + 0.3423449100922144 * z.back_upper_friction__d_thoracic_upper
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_thoracic_upper
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_upper
@@ -13057,7 +13586,8 @@ pub fn force_jacobians(
         // d f[x_pelvis] / d wrist
         df_dq[11] = -0.05 * p.m_hands * z.hands_cos_rate_rate__d_pitch_pelvis;
         // d f[x_pelvis] / d hip
-        df_dq[12] = -0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis
+        df_dq[12] = z.seat_thighs_friction__d_pitch_pelvis
+            - 0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis
             - p.m_shanks * z.shanks_com_x_rate_rate__d_pitch_pelvis
             - p.m_thighs * z.thighs_com_x_rate_rate__d_pitch_pelvis
@@ -13079,7 +13609,9 @@ pub fn force_jacobians(
                 * z.belt_span1_tension__d_belt_span1_stretch;
         // d f[z_pelvis] / d x_pelvis
         df_dq[18] = 0.3423449100922144 * z.back_lower_force__d_x_pelvis
+            - 0.9395743517859316 * z.back_lower_friction__d_x_pelvis
             + 0.3423449100922144 * z.back_upper_force__d_x_pelvis
+            - 0.9395743517859316 * z.back_upper_friction__d_x_pelvis
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_z_pelvis
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_x_pelvis
@@ -13088,7 +13620,9 @@ pub fn force_jacobians(
             + 0.5432512781572744 * z.toeboard_force__d_x_pelvis;
         // d f[z_pelvis] / d z_pelvis
         df_dq[19] = 0.3423449100922144 * z.back_lower_force__d_z_pelvis
+            - 0.9395743517859316 * z.back_lower_friction__d_z_pelvis
             + 0.3423449100922144 * z.back_upper_force__d_z_pelvis
+            - 0.9395743517859316 * z.back_upper_friction__d_z_pelvis
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_z_pelvis
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_z_pelvis
@@ -13099,7 +13633,9 @@ pub fn force_jacobians(
             + 0.5432512781572744 * z.toeboard_force__d_z_pelvis;
         // d f[z_pelvis] / d pitch_pelvis
         df_dq[20] = 0.3423449100922144 * z.back_lower_force__d_pitch_pelvis
+            - 0.9395743517859316 * z.back_lower_friction__d_pitch_pelvis
             + 0.3423449100922144 * z.back_upper_force__d_pitch_pelvis
+            - 0.9395743517859316 * z.back_upper_friction__d_pitch_pelvis
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_pitch_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_pitch_pelvis
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_pitch_pelvis
@@ -13123,7 +13659,9 @@ pub fn force_jacobians(
             + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis;
         // d f[z_pelvis] / d lumbar
         df_dq[21] = 0.3423449100922144 * z.back_lower_force__d_lumbar
+            - 0.9395743517859316 * z.back_lower_friction__d_lumbar
             + 0.3423449100922144 * z.back_upper_force__d_lumbar
+            - 0.9395743517859316 * z.back_upper_friction__d_lumbar
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_lumbar
             - p.m_forearms * z.forearms_com_z_rate_rate__d_lumbar
@@ -13137,7 +13675,9 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_lumbar;
         // d f[z_pelvis] / d thoracic_lower
         df_dq[22] = 0.3423449100922144 * z.back_lower_force__d_thoracic_lower
+            - 0.9395743517859316 * z.back_lower_friction__d_thoracic_lower
             + 0.3423449100922144 * z.back_upper_force__d_thoracic_lower
+            - 0.9395743517859316 * z.back_upper_friction__d_thoracic_lower
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_thoracic_lower
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_lower
@@ -13150,6 +13690,7 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_lower;
         // d f[z_pelvis] / d thoracic_upper
         df_dq[23] = 0.3423449100922144 * z.back_upper_force__d_thoracic_upper
+            - 0.9395743517859316 * z.back_upper_friction__d_thoracic_upper
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_thoracic_upper
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_upper
@@ -13204,8 +13745,11 @@ pub fn force_jacobians(
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch;
         // d f[pitch_pelvis] / d x_pelvis
-        df_dq[36] = -z.back_lower_penetration__d_pitch_pelvis
-            * z.back_lower_force__d_x_pelvis
+        df_dq[36] = z.back_lower_friction__d_x_pelvis
+            * (0.1 + z.back_lower_along__d_pitch_pelvis)
+            - z.back_lower_penetration__d_pitch_pelvis * z.back_lower_force__d_x_pelvis
+            + z.back_upper_friction__d_x_pelvis
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_pitch_pelvis__d_x_pelvis
@@ -13215,8 +13759,11 @@ pub fn force_jacobians(
                 * z.knee_bolster_force__d_x_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis;
         // d f[pitch_pelvis] / d z_pelvis
-        df_dq[37] = -z.back_lower_penetration__d_pitch_pelvis
-            * z.back_lower_force__d_z_pelvis
+        df_dq[37] = z.back_lower_friction__d_z_pelvis
+            * (0.1 + z.back_lower_along__d_pitch_pelvis)
+            - z.back_lower_penetration__d_pitch_pelvis * z.back_lower_force__d_z_pelvis
+            + z.back_upper_friction__d_z_pelvis
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_pitch_pelvis__d_z_pelvis
@@ -13225,7 +13772,11 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_z_pelvis
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_z_pelvis
+            + z.seat_pelvis_friction__d_z_pelvis
+                * (0.09 + z.seat_pelvis_along__d_pitch_pelvis)
             - z.seat_pelvis_penetration__d_pitch_pelvis * z.seat_pelvis_force__d_z_pelvis
+            + z.seat_thighs_friction__d_z_pelvis
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.seat_thighs_penetration__d_pitch_pelvis * z.seat_thighs_force__d_z_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_z_pelvis;
         // d f[pitch_pelvis] / d pitch_pelvis
@@ -13347,14 +13898,24 @@ pub fn force_jacobians(
                 * (-z.sternum_x__d_pitch_pelvis * z.sternum_x_rate_rate__d_pitch_pelvis
                     - z.sternum_z__d_pitch_pelvis
                         * z.sternum_z_rate_rate__d_pitch_pelvis)
+            + z.seat_pelvis_penetration__d_pitch_pelvis
+                * (z.seat_pelvis_friction - z.seat_pelvis_force__d_pitch_pelvis)
+            + z.seat_thighs_penetration__d_pitch_pelvis
+                * (z.seat_thighs_friction - z.seat_thighs_force__d_pitch_pelvis)
             + z.abdomen_cos * p.m_lumbar * (0.7848 + 0.02 * u.w)
             - z.abdomen_sin * p.m_lumbar * (0.1962 - 0.08 * u.w)
             - z.back_lower_force
                 * z.back_lower_penetration__d_pitch_pelvis__d_pitch_pelvis
+            + z.back_lower_friction * z.back_lower_along__d_pitch_pelvis__d_pitch_pelvis
+            + z.back_lower_friction__d_pitch_pelvis
+                * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis
                 * z.back_lower_force__d_pitch_pelvis
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_pitch_pelvis
+            + z.back_upper_friction * z.back_upper_along__d_pitch_pelvis__d_pitch_pelvis
+            + z.back_upper_friction__d_pitch_pelvis
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_pitch_pelvis
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_pitch_pelvis
@@ -13381,12 +13942,12 @@ pub fn force_jacobians(
             - z.pelvis_sin * p.m_pelvis * (0.2943 - 0.05 * u.w)
             - z.seat_pelvis_force
                 * z.seat_pelvis_penetration__d_pitch_pelvis__d_pitch_pelvis
-            - z.seat_pelvis_penetration__d_pitch_pelvis
-                * z.seat_pelvis_force__d_pitch_pelvis
+            + z.seat_pelvis_friction__d_pitch_pelvis
+                * (0.09 + z.seat_pelvis_along__d_pitch_pelvis)
             - z.seat_thighs_force
                 * z.seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-            - z.seat_thighs_penetration__d_pitch_pelvis
-                * z.seat_thighs_force__d_pitch_pelvis
+            + z.seat_thighs_friction__d_pitch_pelvis
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             + z.shanks_cos * p.m_shanks * (-1.962 - 0.06 * u.w)
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             + z.sternum_x__d_pitch_pelvis * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
@@ -13479,8 +14040,14 @@ pub fn force_jacobians(
             + z.abdomen_cos * p.m_lumbar * (0.7848 + 0.02 * u.w)
             - z.abdomen_sin * p.m_lumbar * (0.1962 - 0.08 * u.w)
             - z.back_lower_force * z.back_lower_penetration__d_pitch_pelvis__d_lumbar
+            + z.back_lower_friction * z.back_lower_along__d_pitch_pelvis__d_lumbar
+            + z.back_lower_friction__d_lumbar
+                * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis * z.back_lower_force__d_lumbar
             - z.back_upper_force * z.back_upper_penetration__d_pitch_pelvis__d_lumbar
+            + z.back_upper_friction * z.back_upper_along__d_pitch_pelvis__d_lumbar
+            + z.back_upper_friction__d_lumbar
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis * z.back_upper_force__d_lumbar
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_pitch_pelvis__d_lumbar
@@ -13575,19 +14142,26 @@ pub fn force_jacobians(
                 * (-z.sternum_x__d_pitch_pelvis * z.sternum_x_rate_rate__d_thoracic_lower
                     - z.sternum_z__d_pitch_pelvis
                         * z.sternum_z_rate_rate__d_thoracic_lower)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_lower_friction * z.back_lower_penetration__d_thoracic_lower
             - z.back_lower_force
                 * z.back_lower_penetration__d_pitch_pelvis__d_thoracic_lower
+            + z.back_lower_friction__d_thoracic_lower
+                * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis
                 * z.back_lower_force__d_thoracic_lower
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction
+                * z.back_upper_along__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction__d_thoracic_lower
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_thoracic_lower
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_pitch_pelvis__d_thoracic_lower
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -13668,15 +14242,18 @@ pub fn force_jacobians(
                 * (-z.sternum_x__d_pitch_pelvis * z.sternum_x_rate_rate__d_thoracic_upper
                     - z.sternum_z__d_pitch_pelvis
                         * z.sternum_z_rate_rate__d_thoracic_upper)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_upper_friction * z.back_upper_penetration__d_thoracic_upper
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper
+            + z.back_upper_friction__d_thoracic_upper
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_thoracic_upper
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_pitch_pelvis__d_thoracic_upper
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -13809,6 +14386,8 @@ pub fn force_jacobians(
                         * z.thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                     - z.thighs_com_z__d_pitch_pelvis
                         * z.thighs_com_z_rate_rate__d_pitch_pelvis)
+            + z.seat_thighs_penetration__d_pitch_pelvis
+                * (z.seat_thighs_friction - z.seat_thighs_force__d_pitch_pelvis)
             + z.feet_cos * p.m_feet * (-0.2943 - 0.05 * u.w)
             - z.feet_sin * p.m_feet * (0.03 * u.w - 0.4905)
             - z.floor_heel_force
@@ -13821,8 +14400,8 @@ pub fn force_jacobians(
                 * z.knee_bolster_force__d_pitch_pelvis
             - z.seat_thighs_force
                 * z.seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-            - z.seat_thighs_penetration__d_pitch_pelvis
-                * z.seat_thighs_force__d_pitch_pelvis
+            + z.seat_thighs_friction__d_pitch_pelvis
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             + z.shanks_cos * p.m_shanks * (-1.962 - 0.06 * u.w)
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             + z.thighs_cos * p.m_thighs * (0.1962 - 0.2 * u.w)
@@ -13871,12 +14450,18 @@ pub fn force_jacobians(
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch;
         // d f[lumbar] / d x_pelvis
-        df_dq[54] = -z.back_lower_penetration__d_lumbar * z.back_lower_force__d_x_pelvis
+        df_dq[54] = z.back_lower_friction__d_x_pelvis
+            * (0.1 + z.back_lower_along__d_lumbar)
+            - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_x_pelvis
+            + z.back_upper_friction__d_x_pelvis * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_x_pelvis;
         // d f[lumbar] / d z_pelvis
-        df_dq[55] = -z.back_lower_penetration__d_lumbar * z.back_lower_force__d_z_pelvis
+        df_dq[55] = z.back_lower_friction__d_z_pelvis
+            * (0.1 + z.back_lower_along__d_lumbar)
+            - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_z_pelvis
+            + z.back_upper_friction__d_z_pelvis * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_z_pelvis;
@@ -13957,8 +14542,14 @@ pub fn force_jacobians(
             + z.abdomen_cos * p.m_lumbar * (0.7848 + 0.02 * u.w)
             - z.abdomen_sin * p.m_lumbar * (0.1962 - 0.08 * u.w)
             - z.back_lower_force * z.back_lower_penetration__d_pitch_pelvis__d_lumbar
+            + z.back_lower_friction * z.back_lower_along__d_pitch_pelvis__d_lumbar
+            + z.back_lower_friction__d_pitch_pelvis
+                * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_pitch_pelvis
             - z.back_upper_force * z.back_upper_penetration__d_pitch_pelvis__d_lumbar
+            + z.back_upper_friction * z.back_upper_along__d_pitch_pelvis__d_lumbar
+            + z.back_upper_friction__d_pitch_pelvis
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_pitch_pelvis
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_pitch_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_pitch_pelvis
@@ -14051,8 +14642,12 @@ pub fn force_jacobians(
             + z.abdomen_cos * p.m_lumbar * (0.7848 + 0.02 * u.w)
             - z.abdomen_sin * p.m_lumbar * (0.1962 - 0.08 * u.w)
             - z.back_lower_force * z.back_lower_penetration__d_pitch_pelvis__d_lumbar
+            + z.back_lower_friction * z.back_lower_along__d_pitch_pelvis__d_lumbar
+            + z.back_lower_friction__d_lumbar * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_lumbar
             - z.back_upper_force * z.back_upper_penetration__d_pitch_pelvis__d_lumbar
+            + z.back_upper_friction * z.back_upper_along__d_pitch_pelvis__d_lumbar
+            + z.back_upper_friction__d_lumbar * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_lumbar
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_lumbar
@@ -14140,15 +14735,22 @@ pub fn force_jacobians(
             + p.m_sternum
                 * (-z.sternum_x__d_lumbar * z.sternum_x_rate_rate__d_thoracic_lower
                     - z.sternum_z__d_lumbar * z.sternum_z_rate_rate__d_thoracic_lower)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_lower_friction * z.back_lower_penetration__d_thoracic_lower
             - z.back_lower_force
                 * z.back_lower_penetration__d_pitch_pelvis__d_thoracic_lower
+            + z.back_lower_friction__d_thoracic_lower
+                * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_thoracic_lower
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction
+                * z.back_upper_along__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction__d_thoracic_lower
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_thoracic_lower
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_thoracic_lower
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -14222,12 +14824,15 @@ pub fn force_jacobians(
             + p.m_sternum
                 * (-z.sternum_x__d_lumbar * z.sternum_x_rate_rate__d_thoracic_upper
                     - z.sternum_z__d_lumbar * z.sternum_z_rate_rate__d_thoracic_upper)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_upper_friction * z.back_upper_penetration__d_thoracic_upper
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper
+            + z.back_upper_friction__d_thoracic_upper
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_thoracic_upper
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_thoracic_upper
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -14333,14 +14938,20 @@ pub fn force_jacobians(
         df_dq[71] = -z.belt_span1_stretch__d_lumbar
             * z.belt_span1_tension__d_belt_span1_stretch;
         // d f[thoracic_lower] / d x_pelvis
-        df_dq[72] = -z.back_lower_penetration__d_thoracic_lower
-            * z.back_lower_force__d_x_pelvis
+        df_dq[72] = z.back_lower_friction__d_x_pelvis
+            * (0.1 + z.back_lower_along__d_thoracic_lower)
+            - z.back_lower_penetration__d_thoracic_lower * z.back_lower_force__d_x_pelvis
+            + z.back_upper_friction__d_x_pelvis
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_thoracic_lower * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_lower__d_x_pelvis;
         // d f[thoracic_lower] / d z_pelvis
-        df_dq[73] = -z.back_lower_penetration__d_thoracic_lower
-            * z.back_lower_force__d_z_pelvis
+        df_dq[73] = z.back_lower_friction__d_z_pelvis
+            * (0.1 + z.back_lower_along__d_thoracic_lower)
+            - z.back_lower_penetration__d_thoracic_lower * z.back_lower_force__d_z_pelvis
+            + z.back_upper_friction__d_z_pelvis
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_thoracic_lower * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_lower__d_z_pelvis;
@@ -14412,23 +15023,29 @@ pub fn force_jacobians(
                         * z.thorax_lower_com_x__d_pitch_pelvis__d_thoracic_lower
                     - z.thorax_lower_com_z__d_thoracic_lower
                         * z.thorax_lower_com_z_rate_rate__d_pitch_pelvis)
+            + z.back_lower_penetration__d_thoracic_lower
+                * (z.back_lower_friction - z.back_lower_force__d_pitch_pelvis)
             + p.m_sternum
                 * (-z.sternum_x__d_thoracic_lower * z.sternum_x_rate_rate__d_pitch_pelvis
                     - z.sternum_z__d_thoracic_lower
                         * z.sternum_z_rate_rate__d_pitch_pelvis)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_lower_friction__d_pitch_pelvis
+                * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_force
                 * z.back_lower_penetration__d_pitch_pelvis__d_thoracic_lower
-            - z.back_lower_penetration__d_thoracic_lower
-                * z.back_lower_force__d_pitch_pelvis
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction
+                * z.back_upper_along__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction__d_pitch_pelvis
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_pitch_pelvis
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_pitch_pelvis
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_lower__d_pitch_pelvis
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -14509,18 +15126,25 @@ pub fn force_jacobians(
                         * z.thorax_lower_com_x__d_pitch_pelvis__d_thoracic_lower
                     - z.thorax_lower_com_z__d_thoracic_lower
                         * z.thorax_lower_com_z_rate_rate__d_lumbar)
+            + z.back_lower_penetration__d_thoracic_lower
+                * (z.back_lower_friction - z.back_lower_force__d_lumbar)
             + p.m_sternum
                 * (-z.sternum_x__d_thoracic_lower * z.sternum_x_rate_rate__d_lumbar
                     - z.sternum_z__d_thoracic_lower * z.sternum_z_rate_rate__d_lumbar)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_lower_friction__d_lumbar
+                * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_force
                 * z.back_lower_penetration__d_pitch_pelvis__d_thoracic_lower
-            - z.back_lower_penetration__d_thoracic_lower * z.back_lower_force__d_lumbar
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction
+                * z.back_upper_along__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction__d_lumbar
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower * z.back_upper_force__d_lumbar
             - z.belt_span1_stretch__d_thoracic_lower * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_lower__d_lumbar
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -14606,24 +15230,30 @@ pub fn force_jacobians(
                         * z.thorax_lower_com_x__d_pitch_pelvis__d_thoracic_lower
                     - z.thorax_lower_com_z__d_thoracic_lower
                         * z.thorax_lower_com_z_rate_rate__d_thoracic_lower)
+            + z.back_lower_penetration__d_thoracic_lower
+                * (z.back_lower_friction - z.back_lower_force__d_thoracic_lower)
             + p.m_sternum
                 * (-z.sternum_x__d_thoracic_lower
                     * z.sternum_x_rate_rate__d_thoracic_lower
                     - z.sternum_z__d_thoracic_lower
                         * z.sternum_z_rate_rate__d_thoracic_lower)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_lower_friction__d_thoracic_lower
+                * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_force
                 * z.back_lower_penetration__d_pitch_pelvis__d_thoracic_lower
-            - z.back_lower_penetration__d_thoracic_lower
-                * z.back_lower_force__d_thoracic_lower
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction
+                * z.back_upper_along__d_pitch_pelvis__d_thoracic_lower
+            + z.back_upper_friction__d_thoracic_lower
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_thoracic_lower
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_lower__d_thoracic_lower
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_thoracic_lower
@@ -14705,15 +15335,18 @@ pub fn force_jacobians(
                     * z.sternum_x_rate_rate__d_thoracic_upper
                     - z.sternum_z__d_thoracic_lower
                         * z.sternum_z_rate_rate__d_thoracic_upper)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_upper_friction * z.back_upper_penetration__d_thoracic_upper
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper
+            + z.back_upper_friction__d_thoracic_upper
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_thoracic_upper
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_lower__d_thoracic_upper
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -14828,13 +15461,15 @@ pub fn force_jacobians(
         df_dq[89] = -z.belt_span1_stretch__d_thoracic_lower
             * z.belt_span1_tension__d_belt_span1_stretch;
         // d f[thoracic_upper] / d x_pelvis
-        df_dq[90] = -z.back_upper_penetration__d_thoracic_upper
-            * z.back_upper_force__d_x_pelvis
+        df_dq[90] = z.back_upper_friction__d_x_pelvis
+            * (0.1 + z.back_upper_along__d_thoracic_upper)
+            - z.back_upper_penetration__d_thoracic_upper * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_thoracic_upper * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_upper__d_x_pelvis;
         // d f[thoracic_upper] / d z_pelvis
-        df_dq[91] = -z.back_upper_penetration__d_thoracic_upper
-            * z.back_upper_force__d_z_pelvis
+        df_dq[91] = z.back_upper_friction__d_z_pelvis
+            * (0.1 + z.back_upper_along__d_thoracic_upper)
+            - z.back_upper_penetration__d_thoracic_upper * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_thoracic_upper * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_upper__d_z_pelvis;
         // d f[thoracic_upper] / d pitch_pelvis
@@ -14895,19 +15530,21 @@ pub fn force_jacobians(
                         * z.thorax_upper_com_x__d_pitch_pelvis__d_thoracic_upper
                     - z.thorax_upper_com_z__d_thoracic_upper
                         * z.thorax_upper_com_z_rate_rate__d_pitch_pelvis)
+            + z.back_upper_penetration__d_thoracic_upper
+                * (z.back_upper_friction - z.back_upper_force__d_pitch_pelvis)
             + p.m_sternum
                 * (-z.sternum_x__d_thoracic_upper * z.sternum_x_rate_rate__d_pitch_pelvis
                     - z.sternum_z__d_thoracic_upper
                         * z.sternum_z_rate_rate__d_pitch_pelvis)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_upper_friction__d_pitch_pelvis
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper
-            - z.back_upper_penetration__d_thoracic_upper
-                * z.back_upper_force__d_pitch_pelvis
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_pitch_pelvis
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_upper__d_pitch_pelvis
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -14976,15 +15613,18 @@ pub fn force_jacobians(
                         * z.thorax_upper_com_x__d_pitch_pelvis__d_thoracic_upper
                     - z.thorax_upper_com_z__d_thoracic_upper
                         * z.thorax_upper_com_z_rate_rate__d_lumbar)
+            + z.back_upper_penetration__d_thoracic_upper
+                * (z.back_upper_friction - z.back_upper_force__d_lumbar)
             + p.m_sternum
                 * (-z.sternum_x__d_thoracic_upper * z.sternum_x_rate_rate__d_lumbar
                     - z.sternum_z__d_thoracic_upper * z.sternum_z_rate_rate__d_lumbar)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_upper_friction__d_lumbar
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper
-            - z.back_upper_penetration__d_thoracic_upper * z.back_upper_force__d_lumbar
             - z.belt_span1_stretch__d_thoracic_upper * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_upper__d_lumbar
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -15058,20 +15698,22 @@ pub fn force_jacobians(
                         * z.thorax_upper_com_x__d_pitch_pelvis__d_thoracic_upper
                     - z.thorax_upper_com_z__d_thoracic_upper
                         * z.thorax_upper_com_z_rate_rate__d_thoracic_lower)
+            + z.back_upper_penetration__d_thoracic_upper
+                * (z.back_upper_friction - z.back_upper_force__d_thoracic_lower)
             + p.m_sternum
                 * (-z.sternum_x__d_thoracic_upper
                     * z.sternum_x_rate_rate__d_thoracic_lower
                     - z.sternum_z__d_thoracic_upper
                         * z.sternum_z_rate_rate__d_thoracic_lower)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_upper_friction__d_thoracic_lower
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper
-            - z.back_upper_penetration__d_thoracic_upper
-                * z.back_upper_force__d_thoracic_lower
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_thoracic_lower
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_upper__d_thoracic_lower
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
@@ -15145,20 +15787,22 @@ pub fn force_jacobians(
                         * z.thorax_upper_com_x__d_pitch_pelvis__d_thoracic_upper
                     - z.thorax_upper_com_z__d_thoracic_upper
                         * z.thorax_upper_com_z_rate_rate__d_thoracic_upper)
+            + z.back_upper_penetration__d_thoracic_upper
+                * (z.back_upper_friction - z.back_upper_force__d_thoracic_upper)
             + p.m_sternum
                 * (-z.sternum_x__d_thoracic_upper
                     * z.sternum_x_rate_rate__d_thoracic_upper
                     - z.sternum_z__d_thoracic_upper
                         * z.sternum_z_rate_rate__d_thoracic_upper)
-            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
+            + z.back_upper_friction__d_thoracic_upper
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_force
                 * z.back_upper_penetration__d_pitch_pelvis__d_thoracic_upper
-            - z.back_upper_penetration__d_thoracic_upper
-                * z.back_upper_force__d_thoracic_upper
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_upper__d_thoracic_upper
+            + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_thoracic_upper
@@ -15830,8 +16474,9 @@ pub fn force_jacobians(
             * z.knee_bolster_force__d_x_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis;
         // d f[hip] / d z_pelvis
-        df_dq[217] = -z.floor_heel_penetration__d_pitch_pelvis
-            * z.floor_heel_force__d_z_pelvis
+        df_dq[217] = z.seat_thighs_friction__d_z_pelvis
+            * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
+            - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_z_pelvis
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_z_pelvis
             - z.seat_thighs_penetration__d_pitch_pelvis * z.seat_thighs_force__d_z_pelvis
@@ -15862,6 +16507,8 @@ pub fn force_jacobians(
                         * z.thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                     - z.thighs_com_z__d_pitch_pelvis
                         * z.thighs_com_z_rate_rate__d_pitch_pelvis)
+            + z.seat_thighs_penetration__d_pitch_pelvis
+                * (z.seat_thighs_friction - z.seat_thighs_force__d_pitch_pelvis)
             + z.feet_cos * p.m_feet * (-0.2943 - 0.05 * u.w)
             - z.feet_sin * p.m_feet * (0.03 * u.w - 0.4905)
             - z.floor_heel_force
@@ -15874,8 +16521,8 @@ pub fn force_jacobians(
                 * z.knee_bolster_force__d_pitch_pelvis
             - z.seat_thighs_force
                 * z.seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-            - z.seat_thighs_penetration__d_pitch_pelvis
-                * z.seat_thighs_force__d_pitch_pelvis
+            + z.seat_thighs_friction__d_pitch_pelvis
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             + z.shanks_cos * p.m_shanks * (-1.962 - 0.06 * u.w)
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             + z.thighs_cos * p.m_thighs * (0.1962 - 0.2 * u.w)
@@ -15908,6 +16555,8 @@ pub fn force_jacobians(
                         * z.thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                     - z.thighs_com_z__d_pitch_pelvis
                         * z.thighs_com_z_rate_rate__d_pitch_pelvis)
+            + z.seat_thighs_penetration__d_pitch_pelvis
+                * (z.seat_thighs_friction - z.seat_thighs_force__d_pitch_pelvis)
             + z.feet_cos * p.m_feet * (-0.2943 - 0.05 * u.w)
             - z.feet_sin * p.m_feet * (0.03 * u.w - 0.4905)
             - z.floor_heel_force
@@ -15920,8 +16569,8 @@ pub fn force_jacobians(
                 * z.knee_bolster_force__d_pitch_pelvis
             - z.seat_thighs_force
                 * z.seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis
-            - z.seat_thighs_penetration__d_pitch_pelvis
-                * z.seat_thighs_force__d_pitch_pelvis
+            + z.seat_thighs_friction__d_pitch_pelvis
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             + z.shanks_cos * p.m_shanks * (-1.962 - 0.06 * u.w)
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             + z.thighs_cos * p.m_thighs * (0.1962 - 0.2 * u.w)
@@ -16162,21 +16811,31 @@ pub fn force_jacobians(
             - z.belt_span2_tension__d_belt_span2_stretch;
         // d f[x_pelvis] / d x_pelvis_dot
         df_dqd[0] = 0.9395743517859316 * z.back_lower_force__d_x_pelvis_dot
+            + 0.3423449100922144 * z.back_lower_friction__d_x_pelvis_dot
             + 0.9395743517859316 * z.back_upper_force__d_x_pelvis_dot
+            + 0.3423449100922144 * z.back_upper_friction__d_x_pelvis_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_x_pelvis_dot
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_x_pelvis_dot
             - 0.9983713344239766 * z.knee_bolster_force__d_x_pelvis_dot
+            + z.seat_pelvis_friction__d_seat_pelvis_slip_rate
+            + z.seat_thighs_friction__d_seat_thighs_slip_rate
             - 0.8395701571521511 * z.toeboard_force__d_x_pelvis_dot;
         // d f[x_pelvis] / d z_pelvis_dot
         df_dqd[1] = 0.9395743517859316 * z.back_lower_force__d_z_pelvis_dot
+            + 0.3423449100922144 * z.back_lower_friction__d_z_pelvis_dot
             + 0.9395743517859316 * z.back_upper_force__d_z_pelvis_dot
+            + 0.3423449100922144 * z.back_upper_friction__d_z_pelvis_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_z_pelvis_dot
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_z_pelvis_dot
             - 0.9983713344239766 * z.knee_bolster_force__d_z_pelvis_dot
+            + z.seat_pelvis_friction__d_z_pelvis_dot
+            + z.seat_thighs_friction__d_z_pelvis_dot
             - 0.8395701571521511 * z.toeboard_force__d_z_pelvis_dot;
         // d f[x_pelvis] / d pitch_pelvis_dot
         df_dqd[2] = 0.9395743517859316 * z.back_lower_force__d_pitch_pelvis_dot
+            + 0.3423449100922144 * z.back_lower_friction__d_pitch_pelvis_dot
             + 0.9395743517859316 * z.back_upper_force__d_pitch_pelvis_dot
+            + 0.3423449100922144 * z.back_upper_friction__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_pitch_pelvis_dot
             - z.belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_pitch_pelvis_dot
             - 0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis_dot
@@ -16193,10 +16852,14 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_pitch_pelvis_dot
+            + z.seat_pelvis_friction__d_pitch_pelvis_dot
+            + z.seat_thighs_friction__d_pitch_pelvis_dot
             - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis_dot;
         // d f[x_pelvis] / d lumbar_dot
         df_dqd[3] = 0.9395743517859316 * z.back_lower_force__d_lumbar_dot
+            + 0.3423449100922144 * z.back_lower_friction__d_lumbar_dot
             + 0.9395743517859316 * z.back_upper_force__d_lumbar_dot
+            + 0.3423449100922144 * z.back_upper_friction__d_lumbar_dot
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_lumbar_dot
             - p.m_forearms * z.forearms_com_x_rate_rate__d_lumbar_dot
             - p.m_hands * z.hands_com_x_rate_rate__d_lumbar_dot
@@ -16209,7 +16872,9 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_lumbar_dot;
         // d f[x_pelvis] / d thoracic_lower_dot
         df_dqd[4] = 0.9395743517859316 * z.back_lower_force__d_thoracic_lower_dot
+            + 0.3423449100922144 * z.back_lower_friction__d_thoracic_lower_dot
             + 0.9395743517859316 * z.back_upper_force__d_thoracic_lower_dot
+            + 0.3423449100922144 * z.back_upper_friction__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_thoracic_lower_dot
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
@@ -16222,6 +16887,7 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot;
         // d f[x_pelvis] / d thoracic_upper_dot
         df_dqd[5] = 0.9395743517859316 * z.back_upper_force__d_thoracic_upper_dot
+            + 0.3423449100922144 * z.back_upper_friction__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_thoracic_upper_dot
             - p.m_forearms * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
@@ -16250,7 +16916,8 @@ pub fn force_jacobians(
         // d f[x_pelvis] / d wrist_dot
         df_dqd[11] = -0.05 * p.m_hands * z.hands_cos_rate_rate__d_pitch_pelvis_dot;
         // d f[x_pelvis] / d hip_dot
-        df_dqd[12] = -0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis_dot
+        df_dqd[12] = z.seat_thighs_friction__d_pitch_pelvis_dot
+            - 0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis_dot
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_shanks * z.shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_thighs * z.thighs_com_x_rate_rate__d_pitch_pelvis_dot
@@ -16272,14 +16939,18 @@ pub fn force_jacobians(
                 * z.belt_span1_tension__d_belt_span1_stretch_rate;
         // d f[z_pelvis] / d x_pelvis_dot
         df_dqd[18] = 0.3423449100922144 * z.back_lower_force__d_x_pelvis_dot
+            - 0.9395743517859316 * z.back_lower_friction__d_x_pelvis_dot
             + 0.3423449100922144 * z.back_upper_force__d_x_pelvis_dot
+            - 0.9395743517859316 * z.back_upper_friction__d_x_pelvis_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_x_pelvis_dot
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_x_pelvis_dot
             + 0.05704979053851295 * z.knee_bolster_force__d_x_pelvis_dot
             + 0.5432512781572744 * z.toeboard_force__d_x_pelvis_dot;
         // d f[z_pelvis] / d z_pelvis_dot
         df_dqd[19] = 0.3423449100922144 * z.back_lower_force__d_z_pelvis_dot
+            - 0.9395743517859316 * z.back_lower_friction__d_z_pelvis_dot
             + 0.3423449100922144 * z.back_upper_force__d_z_pelvis_dot
+            - 0.9395743517859316 * z.back_upper_friction__d_z_pelvis_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_z_pelvis_dot
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_z_pelvis_dot
             - z.floor_heel_force__d_floor_heel_penetration_rate
@@ -16289,7 +16960,9 @@ pub fn force_jacobians(
             + 0.5432512781572744 * z.toeboard_force__d_z_pelvis_dot;
         // d f[z_pelvis] / d pitch_pelvis_dot
         df_dqd[20] = 0.3423449100922144 * z.back_lower_force__d_pitch_pelvis_dot
+            - 0.9395743517859316 * z.back_lower_friction__d_pitch_pelvis_dot
             + 0.3423449100922144 * z.back_upper_force__d_pitch_pelvis_dot
+            - 0.9395743517859316 * z.back_upper_friction__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_pitch_pelvis_dot
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_pitch_pelvis_dot
             + z.floor_heel_force__d_pitch_pelvis_dot
@@ -16312,7 +16985,9 @@ pub fn force_jacobians(
             + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis_dot;
         // d f[z_pelvis] / d lumbar_dot
         df_dqd[21] = 0.3423449100922144 * z.back_lower_force__d_lumbar_dot
+            - 0.9395743517859316 * z.back_lower_friction__d_lumbar_dot
             + 0.3423449100922144 * z.back_upper_force__d_lumbar_dot
+            - 0.9395743517859316 * z.back_upper_friction__d_lumbar_dot
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_lumbar_dot
             - p.m_forearms * z.forearms_com_z_rate_rate__d_lumbar_dot
             - p.m_hands * z.hands_com_z_rate_rate__d_lumbar_dot
@@ -16325,7 +17000,9 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_lumbar_dot;
         // d f[z_pelvis] / d thoracic_lower_dot
         df_dqd[22] = 0.3423449100922144 * z.back_lower_force__d_thoracic_lower_dot
+            - 0.9395743517859316 * z.back_lower_friction__d_thoracic_lower_dot
             + 0.3423449100922144 * z.back_upper_force__d_thoracic_lower_dot
+            - 0.9395743517859316 * z.back_upper_friction__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_thoracic_lower_dot
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_lower_dot
@@ -16338,6 +17015,7 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot;
         // d f[z_pelvis] / d thoracic_upper_dot
         df_dqd[23] = 0.3423449100922144 * z.back_upper_force__d_thoracic_upper_dot
+            - 0.9395743517859316 * z.back_upper_friction__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_thoracic_upper_dot
             - p.m_forearms * z.forearms_com_z_rate_rate__d_thoracic_upper_dot
@@ -16391,28 +17069,44 @@ pub fn force_jacobians(
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch_rate;
         // d f[pitch_pelvis] / d x_pelvis_dot
-        df_dqd[36] = -z.back_lower_penetration__d_pitch_pelvis
-            * z.back_lower_force__d_x_pelvis_dot
+        df_dqd[36] = z.back_lower_friction__d_x_pelvis_dot
+            * (0.1 + z.back_lower_along__d_pitch_pelvis)
+            - z.back_lower_penetration__d_pitch_pelvis
+                * z.back_lower_force__d_x_pelvis_dot
+            + z.back_upper_friction__d_x_pelvis_dot
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_x_pelvis_dot
             - z.belt_span2_stretch__d_pitch_pelvis * z.belt_span2_tension__d_x_pelvis_dot
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_x_pelvis_dot
+            + z.seat_pelvis_friction__d_seat_pelvis_slip_rate
+                * (0.09 + z.seat_pelvis_along__d_pitch_pelvis)
+            + z.seat_thighs_friction__d_seat_thighs_slip_rate
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis_dot;
         // d f[pitch_pelvis] / d z_pelvis_dot
-        df_dqd[37] = z.floor_heel_penetration__d_pitch_pelvis
-            * z.floor_heel_force__d_floor_heel_penetration_rate
+        df_dqd[37] = z.back_lower_friction__d_z_pelvis_dot
+            * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis
                 * z.back_lower_force__d_z_pelvis_dot
+            + z.back_upper_friction__d_z_pelvis_dot
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_z_pelvis_dot
             - z.belt_span2_stretch__d_pitch_pelvis * z.belt_span2_tension__d_z_pelvis_dot
+            + z.floor_heel_penetration__d_pitch_pelvis
+                * z.floor_heel_force__d_floor_heel_penetration_rate
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_z_pelvis_dot
+            + z.seat_pelvis_friction__d_z_pelvis_dot
+                * (0.09 + z.seat_pelvis_along__d_pitch_pelvis)
             + z.seat_pelvis_penetration__d_pitch_pelvis
                 * z.seat_pelvis_force__d_seat_pelvis_penetration_rate
+            + z.seat_thighs_friction__d_z_pelvis_dot
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             + z.seat_thighs_penetration__d_pitch_pelvis
                 * z.seat_thighs_force__d_seat_thighs_penetration_rate
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_z_pelvis_dot;
@@ -16481,8 +17175,12 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.upper_arms_com_z__d_pitch_pelvis
                         * z.upper_arms_com_z_rate_rate__d_pitch_pelvis_dot)
+            + z.back_lower_friction__d_pitch_pelvis_dot
+                * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis
                 * z.back_lower_force__d_pitch_pelvis_dot
+            + z.back_upper_friction__d_pitch_pelvis_dot
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_pitch_pelvis
@@ -16493,8 +17191,12 @@ pub fn force_jacobians(
                 * z.floor_heel_force__d_pitch_pelvis_dot
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_pitch_pelvis_dot
+            + z.seat_pelvis_friction__d_pitch_pelvis_dot
+                * (0.09 + z.seat_pelvis_along__d_pitch_pelvis)
             - z.seat_pelvis_penetration__d_pitch_pelvis
                 * z.seat_pelvis_force__d_pitch_pelvis_dot
+            + z.seat_thighs_friction__d_pitch_pelvis_dot
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.seat_thighs_penetration__d_pitch_pelvis
                 * z.seat_thighs_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_pitch_pelvis
@@ -16540,7 +17242,11 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_lumbar_dot
                     - z.upper_arms_com_z__d_pitch_pelvis
                         * z.upper_arms_com_z_rate_rate__d_lumbar_dot)
+            + z.back_lower_friction__d_lumbar_dot
+                * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis * z.back_lower_force__d_lumbar_dot
+            + z.back_upper_friction__d_lumbar_dot
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_lumbar_dot;
         // d f[pitch_pelvis] / d thoracic_lower_dot
@@ -16584,8 +17290,12 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot
                     - z.upper_arms_com_z__d_pitch_pelvis
                         * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot)
+            + z.back_lower_friction__d_thoracic_lower_dot
+                * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis
                 * z.back_lower_force__d_thoracic_lower_dot
+            + z.back_upper_friction__d_thoracic_lower_dot
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_pitch_pelvis
@@ -16626,6 +17336,8 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_upper_dot
                     - z.upper_arms_com_z__d_pitch_pelvis
                         * z.upper_arms_com_z_rate_rate__d_thoracic_upper_dot)
+            + z.back_upper_friction__d_thoracic_upper_dot
+                * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_pitch_pelvis
@@ -16698,6 +17410,8 @@ pub fn force_jacobians(
                     * z.thighs_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.thighs_com_z__d_pitch_pelvis
                         * z.thighs_com_z_rate_rate__d_pitch_pelvis_dot)
+            + z.seat_thighs_friction__d_pitch_pelvis_dot
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.floor_heel_penetration__d_pitch_pelvis
                 * z.floor_heel_force__d_pitch_pelvis_dot
             - z.knee_bolster_penetration__d_pitch_pelvis
@@ -16731,13 +17445,19 @@ pub fn force_jacobians(
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch_rate;
         // d f[lumbar] / d x_pelvis_dot
-        df_dqd[54] = -z.back_lower_penetration__d_lumbar
-            * z.back_lower_force__d_x_pelvis_dot
+        df_dqd[54] = z.back_lower_friction__d_x_pelvis_dot
+            * (0.1 + z.back_lower_along__d_lumbar)
+            - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_x_pelvis_dot
+            + z.back_upper_friction__d_x_pelvis_dot
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_x_pelvis_dot;
         // d f[lumbar] / d z_pelvis_dot
-        df_dqd[55] = -z.back_lower_penetration__d_lumbar
-            * z.back_lower_force__d_z_pelvis_dot
+        df_dqd[55] = z.back_lower_friction__d_z_pelvis_dot
+            * (0.1 + z.back_lower_along__d_lumbar)
+            - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_z_pelvis_dot
+            + z.back_upper_friction__d_z_pelvis_dot
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_z_pelvis_dot;
         // d f[lumbar] / d pitch_pelvis_dot
@@ -16781,7 +17501,11 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.upper_arms_com_z__d_lumbar
                         * z.upper_arms_com_z_rate_rate__d_pitch_pelvis_dot)
+            + z.back_lower_friction__d_pitch_pelvis_dot
+                * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_pitch_pelvis_dot
+            + z.back_upper_friction__d_pitch_pelvis_dot
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_pitch_pelvis_dot;
         // d f[lumbar] / d lumbar_dot
@@ -16819,7 +17543,9 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_lumbar_dot
                     - z.upper_arms_com_z__d_lumbar
                         * z.upper_arms_com_z_rate_rate__d_lumbar_dot)
+            + z.back_lower_friction__d_lumbar_dot * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_lumbar_dot
+            + z.back_upper_friction__d_lumbar_dot * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_lumbar_dot
             - p.c_lumbar;
@@ -16861,8 +17587,12 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot
                     - z.upper_arms_com_z__d_lumbar
                         * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot)
+            + z.back_lower_friction__d_thoracic_lower_dot
+                * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar
                 * z.back_lower_force__d_thoracic_lower_dot
+            + z.back_upper_friction__d_thoracic_lower_dot
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_lumbar
@@ -16900,6 +17630,8 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_upper_dot
                     - z.upper_arms_com_z__d_lumbar
                         * z.upper_arms_com_z_rate_rate__d_thoracic_upper_dot)
+            + z.back_upper_friction__d_thoracic_upper_dot
+                * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_lumbar
@@ -16954,15 +17686,23 @@ pub fn force_jacobians(
         df_dqd[71] = -z.belt_span1_stretch__d_lumbar
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
         // d f[thoracic_lower] / d x_pelvis_dot
-        df_dqd[72] = -z.back_lower_penetration__d_thoracic_lower
-            * z.back_lower_force__d_x_pelvis_dot
+        df_dqd[72] = z.back_lower_friction__d_x_pelvis_dot
+            * (0.1 + z.back_lower_along__d_thoracic_lower)
+            - z.back_lower_penetration__d_thoracic_lower
+                * z.back_lower_force__d_x_pelvis_dot
+            + z.back_upper_friction__d_x_pelvis_dot
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_x_pelvis_dot;
         // d f[thoracic_lower] / d z_pelvis_dot
-        df_dqd[73] = -z.back_lower_penetration__d_thoracic_lower
-            * z.back_lower_force__d_z_pelvis_dot
+        df_dqd[73] = z.back_lower_friction__d_z_pelvis_dot
+            * (0.1 + z.back_lower_along__d_thoracic_lower)
+            - z.back_lower_penetration__d_thoracic_lower
+                * z.back_lower_force__d_z_pelvis_dot
+            + z.back_upper_friction__d_z_pelvis_dot
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_lower
@@ -17008,8 +17748,12 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.upper_arms_com_z__d_thoracic_lower
                         * z.upper_arms_com_z_rate_rate__d_pitch_pelvis_dot)
+            + z.back_lower_friction__d_pitch_pelvis_dot
+                * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_penetration__d_thoracic_lower
                 * z.back_lower_force__d_pitch_pelvis_dot
+            + z.back_upper_friction__d_pitch_pelvis_dot
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_lower
@@ -17052,8 +17796,12 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_lumbar_dot
                     - z.upper_arms_com_z__d_thoracic_lower
                         * z.upper_arms_com_z_rate_rate__d_lumbar_dot)
+            + z.back_lower_friction__d_lumbar_dot
+                * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_penetration__d_thoracic_lower
                 * z.back_lower_force__d_lumbar_dot
+            + z.back_upper_friction__d_lumbar_dot
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_thoracic_lower
@@ -17099,8 +17847,12 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot
                     - z.upper_arms_com_z__d_thoracic_lower
                         * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot)
+            + z.back_lower_friction__d_thoracic_lower_dot
+                * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_penetration__d_thoracic_lower
                 * z.back_lower_force__d_thoracic_lower_dot
+            + z.back_upper_friction__d_thoracic_lower_dot
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_thoracic_lower
@@ -17141,6 +17893,8 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_upper_dot
                     - z.upper_arms_com_z__d_thoracic_lower
                         * z.upper_arms_com_z_rate_rate__d_thoracic_upper_dot)
+            + z.back_upper_friction__d_thoracic_upper_dot
+                * (0.1 + z.back_upper_along__d_thoracic_lower)
             - z.back_upper_penetration__d_thoracic_lower
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_thoracic_lower
@@ -17206,13 +17960,17 @@ pub fn force_jacobians(
         df_dqd[89] = -z.belt_span1_stretch__d_thoracic_lower
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
         // d f[thoracic_upper] / d x_pelvis_dot
-        df_dqd[90] = -z.back_upper_penetration__d_thoracic_upper
-            * z.back_upper_force__d_x_pelvis_dot
+        df_dqd[90] = z.back_upper_friction__d_x_pelvis_dot
+            * (0.1 + z.back_upper_along__d_thoracic_upper)
+            - z.back_upper_penetration__d_thoracic_upper
+                * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_x_pelvis_dot;
         // d f[thoracic_upper] / d z_pelvis_dot
-        df_dqd[91] = -z.back_upper_penetration__d_thoracic_upper
-            * z.back_upper_force__d_z_pelvis_dot
+        df_dqd[91] = z.back_upper_friction__d_z_pelvis_dot
+            * (0.1 + z.back_upper_along__d_thoracic_upper)
+            - z.back_upper_penetration__d_thoracic_upper
+                * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_z_pelvis_dot;
         // d f[thoracic_upper] / d pitch_pelvis_dot
@@ -17251,6 +18009,8 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.upper_arms_com_z__d_thoracic_upper
                         * z.upper_arms_com_z_rate_rate__d_pitch_pelvis_dot)
+            + z.back_upper_friction__d_pitch_pelvis_dot
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper
                 * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_upper
@@ -17288,6 +18048,8 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_lumbar_dot
                     - z.upper_arms_com_z__d_thoracic_upper
                         * z.upper_arms_com_z_rate_rate__d_lumbar_dot)
+            + z.back_upper_friction__d_lumbar_dot
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper
                 * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_thoracic_upper
@@ -17328,6 +18090,8 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot
                     - z.upper_arms_com_z__d_thoracic_upper
                         * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot)
+            + z.back_upper_friction__d_thoracic_lower_dot
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_thoracic_upper
@@ -17368,6 +18132,8 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_upper_dot
                     - z.upper_arms_com_z__d_thoracic_upper
                         * z.upper_arms_com_z_rate_rate__d_thoracic_upper_dot)
+            + z.back_upper_friction__d_thoracic_upper_dot
+                * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_thoracic_upper
@@ -17728,14 +18494,18 @@ pub fn force_jacobians(
                 - 0.0025 * z.hands_cos * z.hands_sin_rate_rate__d_pitch_pelvis_dot)
             - p.c_wrist;
         // d f[hip] / d x_pelvis_dot
-        df_dqd[216] = -z.knee_bolster_penetration__d_pitch_pelvis
-            * z.knee_bolster_force__d_x_pelvis_dot
+        df_dqd[216] = z.seat_thighs_friction__d_seat_thighs_slip_rate
+            * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
+            - z.knee_bolster_penetration__d_pitch_pelvis
+                * z.knee_bolster_force__d_x_pelvis_dot
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis_dot;
         // d f[hip] / d z_pelvis_dot
         df_dqd[217] = z.floor_heel_penetration__d_pitch_pelvis
             * z.floor_heel_force__d_floor_heel_penetration_rate
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_z_pelvis_dot
+            + z.seat_thighs_friction__d_z_pelvis_dot
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             + z.seat_thighs_penetration__d_pitch_pelvis
                 * z.seat_thighs_force__d_seat_thighs_penetration_rate
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_z_pelvis_dot;
@@ -17754,6 +18524,8 @@ pub fn force_jacobians(
                     * z.thighs_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.thighs_com_z__d_pitch_pelvis
                         * z.thighs_com_z_rate_rate__d_pitch_pelvis_dot)
+            + z.seat_thighs_friction__d_pitch_pelvis_dot
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.floor_heel_penetration__d_pitch_pelvis
                 * z.floor_heel_force__d_pitch_pelvis_dot
             - z.knee_bolster_penetration__d_pitch_pelvis
@@ -17776,7 +18548,9 @@ pub fn force_jacobians(
                 * (-z.thighs_com_x__d_pitch_pelvis
                     * z.thighs_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.thighs_com_z__d_pitch_pelvis
-                        * z.thighs_com_z_rate_rate__d_pitch_pelvis_dot) - p.c_hip
+                        * z.thighs_com_z_rate_rate__d_pitch_pelvis_dot)
+            + z.seat_thighs_friction__d_pitch_pelvis_dot
+                * (0.07 + z.seat_thighs_along__d_pitch_pelvis) - p.c_hip
             - z.floor_heel_penetration__d_pitch_pelvis
                 * z.floor_heel_force__d_pitch_pelvis_dot
             - z.knee_bolster_penetration__d_pitch_pelvis
@@ -21065,6 +21839,12 @@ pub fn outputs(
                                     * seat_pelvis_penetration_rate,
                         ) + 0.5 * (1.0 + p.r_foam)),
         );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction_power = -seat_pelvis_slip_rate * seat_pelvis_friction;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
         - q.z_pelvis;
@@ -21559,6 +22339,8 @@ pub fn outputs(
     y[16] = toeboard_force;
     // P_friction
     y[17] = qd.slip_buckle * belt_buckle_friction + qd.slip_dring * belt_dring_friction;
+    // P_seat_friction
+    y[18] = seat_pelvis_friction_power;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -21667,6 +22449,24 @@ pub fn output_jacobians(
             + 30000.0 * max0(seat_pelvis_penetration - 0.01)
             + 70000.0 * max0(seat_pelvis_penetration - 0.06)
             + 50000.0 * max0(seat_pelvis_penetration - 0.03));
+    let seat_pelvis_force = step(seat_pelvis_along) * step(seat_pelvis_penetration)
+        * step(0.75 - seat_pelvis_along)
+        * max0(
+            p.c_seat_pelvis * seat_pelvis_penetration_rate
+                + seat_pelvis_elastic_force
+                    * (0.5 * seat_pelvis_penetration_rate * (1.0 - p.r_foam)
+                        / sqrt(
+                            0.0025
+                                + seat_pelvis_penetration_rate
+                                    * seat_pelvis_penetration_rate,
+                        ) + 0.5 * (1.0 + p.r_foam)),
+        );
+    let seat_pelvis_along_rate = 0.01 * pelvis_sin_rate - 0.04 * pelvis_cos_rate
+        + qd.x_pelvis;
+    let seat_pelvis_slip_rate = 0.09 * qd.pitch_pelvis + seat_pelvis_along_rate;
+    let seat_pelvis_friction = -(p.mu_seat * seat_pelvis_force * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_along__d_pitch_pelvis = 0.01 * pelvis_cos + 0.04 * pelvis_sin;
     let seat_pelvis_penetration__d_pitch_pelvis = 0.04 * pelvis_cos - 0.01 * pelvis_sin;
     let seat_thighs_along = 0.4 + 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
     let seat_thighs_penetration = 0.03 * thighs_cos - 0.03 - 0.2 * thighs_sin
@@ -21699,12 +22499,12 @@ pub fn output_jacobians(
     let abdomen_z__d_pitch_pelvis = -0.08 * pelvis_cos - 0.12 * pelvis_sin;
     let thorax_lower_z__d_pitch_pelvis = abdomen_z__d_pitch_pelvis - 0.05 * abdomen_cos
         - 0.15 * abdomen_sin;
+    let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
+    let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let back_lower_penetration__d_pitch_pelvis = 0.08033860481361091 * thorax_lower_cos
         - 0.04522951001948235 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x__d_pitch_pelvis
         - 0.3423449100922144 * thorax_lower_z__d_pitch_pelvis;
-    let thorax_lower_x__d_lumbar = 0.05 * abdomen_sin - 0.15 * abdomen_cos;
-    let thorax_lower_z__d_lumbar = -0.05 * abdomen_cos - 0.15 * abdomen_sin;
     let back_lower_penetration__d_lumbar = 0.08033860481361091 * thorax_lower_cos
         - 0.04522951001948235 * thorax_lower_sin
         - 0.9395743517859316 * thorax_lower_x__d_lumbar
@@ -21729,22 +22529,22 @@ pub fn output_jacobians(
         - 0.14 * thorax_lower_cos + thorax_lower_x__d_pitch_pelvis;
     let thorax_upper_z__d_pitch_pelvis = thorax_lower_z__d_pitch_pelvis
         - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
-        - 0.04013181938745229 * thorax_upper_sin
-        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
-        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
     let thorax_upper_x__d_lumbar = 0.045 * thorax_lower_sin - 0.14 * thorax_lower_cos
         + thorax_lower_x__d_lumbar;
     let thorax_upper_z__d_lumbar = thorax_lower_z__d_lumbar - 0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
-    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
-        - 0.04013181938745229 * thorax_upper_sin
-        - 0.9395743517859316 * thorax_upper_x__d_lumbar
-        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
     let thorax_upper_x__d_thoracic_lower = 0.045 * thorax_lower_sin
         - 0.14 * thorax_lower_cos;
     let thorax_upper_z__d_thoracic_lower = -0.045 * thorax_lower_cos
         - 0.14 * thorax_lower_sin;
+    let back_upper_penetration__d_pitch_pelvis = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_pitch_pelvis
+        - 0.3423449100922144 * thorax_upper_z__d_pitch_pelvis;
+    let back_upper_penetration__d_lumbar = 0.035908732540329356 * thorax_upper_cos
+        - 0.04013181938745229 * thorax_upper_sin
+        - 0.9395743517859316 * thorax_upper_x__d_lumbar
+        - 0.3423449100922144 * thorax_upper_z__d_lumbar;
     let back_upper_penetration__d_thoracic_lower = 0.035908732540329356
         * thorax_upper_cos - 0.04013181938745229 * thorax_upper_sin
         - 0.9395743517859316 * thorax_upper_x__d_thoracic_lower
@@ -22297,6 +23097,54 @@ pub fn output_jacobians(
         * belt_span2_tension__d_belt_span2_stretch
         + belt_span2_stretch_rate__d_x_pelvis
             * belt_span2_tension__d_belt_span2_stretch_rate;
+    let seat_pelvis_elastic_force__d_seat_pelvis_penetration = p.f_seat_pelvis
+        * (60000.0 * step(seat_pelvis_penetration)
+            + 30000.0 * step(seat_pelvis_penetration - 0.01)
+            + 70000.0 * step(seat_pelvis_penetration - 0.06)
+            + 50000.0 * step(seat_pelvis_penetration - 0.03));
+    let seat_pelvis_force__d_seat_pelvis_elastic_force = (0.5
+        * seat_pelvis_penetration_rate * (1.0 - p.r_foam)
+        / sqrt(0.0025 + seat_pelvis_penetration_rate * seat_pelvis_penetration_rate)
+        + 0.5 * (1.0 + p.r_foam)) * step(seat_pelvis_along)
+        * step(seat_pelvis_penetration) * step(0.75 - seat_pelvis_along)
+        * step(
+            p.c_seat_pelvis * seat_pelvis_penetration_rate
+                + seat_pelvis_elastic_force
+                    * (0.5 * seat_pelvis_penetration_rate * (1.0 - p.r_foam)
+                        / sqrt(
+                            0.0025
+                                + seat_pelvis_penetration_rate
+                                    * seat_pelvis_penetration_rate,
+                        ) + 0.5 * (1.0 + p.r_foam)),
+        );
+    let seat_pelvis_force__d_z_pelvis = -seat_pelvis_elastic_force__d_seat_pelvis_penetration
+        * seat_pelvis_force__d_seat_pelvis_elastic_force;
+    let seat_pelvis_friction__d_seat_pelvis_force = -(p.mu_seat * seat_pelvis_slip_rate
+        / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction__d_z_pelvis = seat_pelvis_force__d_z_pelvis
+        * seat_pelvis_friction__d_seat_pelvis_force;
+    let seat_thighs_elastic_force__d_seat_thighs_penetration = p.f_seat_thighs
+        * (60000.0 * step(seat_thighs_penetration)
+            + 30000.0 * step(seat_thighs_penetration - 0.01)
+            + 70000.0 * step(seat_thighs_penetration - 0.06)
+            + 50000.0 * step(seat_thighs_penetration - 0.03));
+    let seat_thighs_force__d_seat_thighs_elastic_force = (0.5
+        * seat_thighs_penetration_rate * (1.0 - p.r_foam)
+        / sqrt(0.0025 + seat_thighs_penetration_rate * seat_thighs_penetration_rate)
+        + 0.5 * (1.0 + p.r_foam)) * step(seat_thighs_along)
+        * step(seat_thighs_penetration) * step(0.75 - seat_thighs_along)
+        * step(
+            p.c_seat_thighs * seat_thighs_penetration_rate
+                + seat_thighs_elastic_force
+                    * (0.5 * seat_thighs_penetration_rate * (1.0 - p.r_foam)
+                        / sqrt(
+                            0.0025
+                                + seat_thighs_penetration_rate
+                                    * seat_thighs_penetration_rate,
+                        ) + 0.5 * (1.0 + p.r_foam)),
+        );
+    let seat_thighs_force__d_z_pelvis = -seat_thighs_elastic_force__d_seat_thighs_penetration
+        * seat_thighs_force__d_seat_thighs_elastic_force;
     let back_lower_elastic_force__d_z_pelvis = -0.3423449100922144
         * back_lower_elastic_force__d_back_lower_penetration;
     let back_lower_force__d_z_pelvis = back_lower_force__d_back_lower_elastic_force
@@ -22376,6 +23224,84 @@ pub fn output_jacobians(
         * belt_span2_tension__d_belt_span2_stretch
         + belt_span2_tension__d_belt_span2_stretch_rate
             * belt_span2_stretch_rate__d_z_pelvis;
+    let seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * pelvis_cos_rate
+        - 0.01 * pelvis_sin_rate;
+    let seat_pelvis_force__d_seat_pelvis_penetration_rate = (p.c_seat_pelvis
+        + seat_pelvis_elastic_force * (1.0 - p.r_foam)
+            * (0.5
+                / sqrt(
+                    0.0025 + seat_pelvis_penetration_rate * seat_pelvis_penetration_rate,
+                )
+                - 0.5 * seat_pelvis_penetration_rate * seat_pelvis_penetration_rate
+                    / ((0.0025
+                        + seat_pelvis_penetration_rate * seat_pelvis_penetration_rate)
+                        * sqrt(
+                            0.0025
+                                + seat_pelvis_penetration_rate
+                                    * seat_pelvis_penetration_rate,
+                        )))) * step(seat_pelvis_along) * step(seat_pelvis_penetration)
+        * step(0.75 - seat_pelvis_along)
+        * step(
+            p.c_seat_pelvis * seat_pelvis_penetration_rate
+                + seat_pelvis_elastic_force
+                    * (0.5 * seat_pelvis_penetration_rate * (1.0 - p.r_foam)
+                        / sqrt(
+                            0.0025
+                                + seat_pelvis_penetration_rate
+                                    * seat_pelvis_penetration_rate,
+                        ) + 0.5 * (1.0 + p.r_foam)),
+        );
+    let seat_pelvis_elastic_force__d_pitch_pelvis = seat_pelvis_penetration__d_pitch_pelvis
+        * seat_pelvis_elastic_force__d_seat_pelvis_penetration;
+    let seat_pelvis_force__d_pitch_pelvis = seat_pelvis_force__d_seat_pelvis_elastic_force
+        * seat_pelvis_elastic_force__d_pitch_pelvis
+        + seat_pelvis_penetration_rate__d_pitch_pelvis
+            * seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    let seat_pelvis_along_rate__d_pitch_pelvis = 0.01 * pelvis_cos_rate
+        + 0.04 * pelvis_sin_rate;
+    let seat_pelvis_friction__d_seat_pelvis_slip_rate = p.mu_seat * seat_pelvis_force
+        * (seat_pelvis_slip_rate * seat_pelvis_slip_rate
+            / ((0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate)
+                * sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate))
+            - 1.0 / sqrt(0.0001 + seat_pelvis_slip_rate * seat_pelvis_slip_rate));
+    let seat_pelvis_friction__d_pitch_pelvis = seat_pelvis_along_rate__d_pitch_pelvis
+        * seat_pelvis_friction__d_seat_pelvis_slip_rate
+        + seat_pelvis_friction__d_seat_pelvis_force * seat_pelvis_force__d_pitch_pelvis;
+    let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
+    let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
+    let seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
+        * thighs_cos_rate__d_pitch_pelvis - 0.2 * thighs_sin_rate__d_pitch_pelvis;
+    let seat_thighs_force__d_seat_thighs_penetration_rate = (p.c_seat_thighs
+        + seat_thighs_elastic_force * (1.0 - p.r_foam)
+            * (0.5
+                / sqrt(
+                    0.0025 + seat_thighs_penetration_rate * seat_thighs_penetration_rate,
+                )
+                - 0.5 * seat_thighs_penetration_rate * seat_thighs_penetration_rate
+                    / ((0.0025
+                        + seat_thighs_penetration_rate * seat_thighs_penetration_rate)
+                        * sqrt(
+                            0.0025
+                                + seat_thighs_penetration_rate
+                                    * seat_thighs_penetration_rate,
+                        )))) * step(seat_thighs_along) * step(seat_thighs_penetration)
+        * step(0.75 - seat_thighs_along)
+        * step(
+            p.c_seat_thighs * seat_thighs_penetration_rate
+                + seat_thighs_elastic_force
+                    * (0.5 * seat_thighs_penetration_rate * (1.0 - p.r_foam)
+                        / sqrt(
+                            0.0025
+                                + seat_thighs_penetration_rate
+                                    * seat_thighs_penetration_rate,
+                        ) + 0.5 * (1.0 + p.r_foam)),
+        );
+    let seat_thighs_elastic_force__d_pitch_pelvis = seat_thighs_penetration__d_pitch_pelvis
+        * seat_thighs_elastic_force__d_seat_thighs_penetration;
+    let seat_thighs_force__d_pitch_pelvis = seat_thighs_force__d_seat_thighs_elastic_force
+        * seat_thighs_elastic_force__d_pitch_pelvis
+        + seat_thighs_penetration_rate__d_pitch_pelvis
+            * seat_thighs_force__d_seat_thighs_penetration_rate;
     let thorax_lower_cos_rate__d_pitch_pelvis = thorax_lower_cos
         * thorax_lower_cos_rate__d_thorax_lower_sin;
     let thorax_lower_sin_rate__d_pitch_pelvis = -thorax_lower_sin
@@ -22462,8 +23388,6 @@ pub fn output_jacobians(
         * back_upper_elastic_force__d_pitch_pelvis
         + back_upper_penetration_rate__d_pitch_pelvis
             * back_upper_force__d_back_upper_penetration_rate;
-    let thighs_cos_rate__d_pitch_pelvis = thighs_cos * thighs_cos_rate__d_thighs_sin;
-    let thighs_sin_rate__d_pitch_pelvis = -thighs_sin * thighs_sin_rate__d_thighs_cos;
     let knee_bolster_penetration_rate__d_pitch_pelvis = 0.45525732849733336
         * thighs_cos_rate__d_pitch_pelvis
         - 0.09612889705739433 * thighs_sin_rate__d_pitch_pelvis;
@@ -23017,50 +23941,6 @@ pub fn output_jacobians(
         * toeboard_elastic_force__d_ankle
         + toeboard_force__d_toeboard_penetration_rate
             * toeboard_penetration_rate__d_ankle;
-    let seat_pelvis_elastic_force__d_seat_pelvis_penetration = p.f_seat_pelvis
-        * (60000.0 * step(seat_pelvis_penetration)
-            + 30000.0 * step(seat_pelvis_penetration - 0.01)
-            + 70000.0 * step(seat_pelvis_penetration - 0.06)
-            + 50000.0 * step(seat_pelvis_penetration - 0.03));
-    let seat_pelvis_force__d_seat_pelvis_elastic_force = (0.5
-        * seat_pelvis_penetration_rate * (1.0 - p.r_foam)
-        / sqrt(0.0025 + seat_pelvis_penetration_rate * seat_pelvis_penetration_rate)
-        + 0.5 * (1.0 + p.r_foam)) * step(seat_pelvis_along)
-        * step(seat_pelvis_penetration) * step(0.75 - seat_pelvis_along)
-        * step(
-            p.c_seat_pelvis * seat_pelvis_penetration_rate
-                + seat_pelvis_elastic_force
-                    * (0.5 * seat_pelvis_penetration_rate * (1.0 - p.r_foam)
-                        / sqrt(
-                            0.0025
-                                + seat_pelvis_penetration_rate
-                                    * seat_pelvis_penetration_rate,
-                        ) + 0.5 * (1.0 + p.r_foam)),
-        );
-    let seat_pelvis_force__d_z_pelvis = -seat_pelvis_elastic_force__d_seat_pelvis_penetration
-        * seat_pelvis_force__d_seat_pelvis_elastic_force;
-    let seat_thighs_elastic_force__d_seat_thighs_penetration = p.f_seat_thighs
-        * (60000.0 * step(seat_thighs_penetration)
-            + 30000.0 * step(seat_thighs_penetration - 0.01)
-            + 70000.0 * step(seat_thighs_penetration - 0.06)
-            + 50000.0 * step(seat_thighs_penetration - 0.03));
-    let seat_thighs_force__d_seat_thighs_elastic_force = (0.5
-        * seat_thighs_penetration_rate * (1.0 - p.r_foam)
-        / sqrt(0.0025 + seat_thighs_penetration_rate * seat_thighs_penetration_rate)
-        + 0.5 * (1.0 + p.r_foam)) * step(seat_thighs_along)
-        * step(seat_thighs_penetration) * step(0.75 - seat_thighs_along)
-        * step(
-            p.c_seat_thighs * seat_thighs_penetration_rate
-                + seat_thighs_elastic_force
-                    * (0.5 * seat_thighs_penetration_rate * (1.0 - p.r_foam)
-                        / sqrt(
-                            0.0025
-                                + seat_thighs_penetration_rate
-                                    * seat_thighs_penetration_rate,
-                        ) + 0.5 * (1.0 + p.r_foam)),
-        );
-    let seat_thighs_force__d_z_pelvis = -seat_thighs_elastic_force__d_seat_thighs_penetration
-        * seat_thighs_force__d_seat_thighs_elastic_force;
     let floor_heel_elastic_force__d_floor_heel_penetration = p.f_heel
         * (200000.0 * step(floor_heel_penetration)
             + (400000.0 / 3.0) * step(floor_heel_penetration - 0.02)
@@ -23081,72 +23961,6 @@ pub fn output_jacobians(
         );
     let floor_heel_force__d_z_pelvis = -floor_heel_elastic_force__d_floor_heel_penetration
         * floor_heel_force__d_floor_heel_elastic_force;
-    let seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * pelvis_cos_rate
-        - 0.01 * pelvis_sin_rate;
-    let seat_pelvis_force__d_seat_pelvis_penetration_rate = (p.c_seat_pelvis
-        + seat_pelvis_elastic_force * (1.0 - p.r_foam)
-            * (0.5
-                / sqrt(
-                    0.0025 + seat_pelvis_penetration_rate * seat_pelvis_penetration_rate,
-                )
-                - 0.5 * seat_pelvis_penetration_rate * seat_pelvis_penetration_rate
-                    / ((0.0025
-                        + seat_pelvis_penetration_rate * seat_pelvis_penetration_rate)
-                        * sqrt(
-                            0.0025
-                                + seat_pelvis_penetration_rate
-                                    * seat_pelvis_penetration_rate,
-                        )))) * step(seat_pelvis_along) * step(seat_pelvis_penetration)
-        * step(0.75 - seat_pelvis_along)
-        * step(
-            p.c_seat_pelvis * seat_pelvis_penetration_rate
-                + seat_pelvis_elastic_force
-                    * (0.5 * seat_pelvis_penetration_rate * (1.0 - p.r_foam)
-                        / sqrt(
-                            0.0025
-                                + seat_pelvis_penetration_rate
-                                    * seat_pelvis_penetration_rate,
-                        ) + 0.5 * (1.0 + p.r_foam)),
-        );
-    let seat_pelvis_elastic_force__d_pitch_pelvis = seat_pelvis_penetration__d_pitch_pelvis
-        * seat_pelvis_elastic_force__d_seat_pelvis_penetration;
-    let seat_pelvis_force__d_pitch_pelvis = seat_pelvis_force__d_seat_pelvis_elastic_force
-        * seat_pelvis_elastic_force__d_pitch_pelvis
-        + seat_pelvis_penetration_rate__d_pitch_pelvis
-            * seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    let seat_thighs_penetration_rate__d_pitch_pelvis = 0.03
-        * thighs_cos_rate__d_pitch_pelvis - 0.2 * thighs_sin_rate__d_pitch_pelvis;
-    let seat_thighs_force__d_seat_thighs_penetration_rate = (p.c_seat_thighs
-        + seat_thighs_elastic_force * (1.0 - p.r_foam)
-            * (0.5
-                / sqrt(
-                    0.0025 + seat_thighs_penetration_rate * seat_thighs_penetration_rate,
-                )
-                - 0.5 * seat_thighs_penetration_rate * seat_thighs_penetration_rate
-                    / ((0.0025
-                        + seat_thighs_penetration_rate * seat_thighs_penetration_rate)
-                        * sqrt(
-                            0.0025
-                                + seat_thighs_penetration_rate
-                                    * seat_thighs_penetration_rate,
-                        )))) * step(seat_thighs_along) * step(seat_thighs_penetration)
-        * step(0.75 - seat_thighs_along)
-        * step(
-            p.c_seat_thighs * seat_thighs_penetration_rate
-                + seat_thighs_elastic_force
-                    * (0.5 * seat_thighs_penetration_rate * (1.0 - p.r_foam)
-                        / sqrt(
-                            0.0025
-                                + seat_thighs_penetration_rate
-                                    * seat_thighs_penetration_rate,
-                        ) + 0.5 * (1.0 + p.r_foam)),
-        );
-    let seat_thighs_elastic_force__d_pitch_pelvis = seat_thighs_penetration__d_pitch_pelvis
-        * seat_thighs_elastic_force__d_seat_thighs_penetration;
-    let seat_thighs_force__d_pitch_pelvis = seat_thighs_force__d_seat_thighs_elastic_force
-        * seat_thighs_elastic_force__d_pitch_pelvis
-        + seat_thighs_penetration_rate__d_pitch_pelvis
-            * seat_thighs_force__d_seat_thighs_penetration_rate;
     let floor_heel_penetration_rate__d_pitch_pelvis = 0.04
         * feet_cos_rate__d_pitch_pelvis - 0.02 * feet_sin_rate__d_pitch_pelvis
         - feet_z_rate__d_pitch_pelvis;
@@ -23400,6 +24214,8 @@ pub fn output_jacobians(
         * belt_span1_tension__d_belt_span1_stretch_rate;
     let belt_span2_tension__d_x_pelvis_dot = belt_span2_stretch__d_x_pelvis
         * belt_span2_tension__d_belt_span2_stretch_rate;
+    let seat_pelvis_friction__d_z_pelvis_dot = -seat_pelvis_friction__d_seat_pelvis_force
+        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
     let back_lower_force__d_z_pelvis_dot = -0.3423449100922144
         * back_lower_force__d_back_lower_penetration_rate;
     let back_upper_force__d_z_pelvis_dot = -0.3423449100922144
@@ -23412,6 +24228,16 @@ pub fn output_jacobians(
         * belt_span1_tension__d_belt_span1_stretch_rate;
     let belt_span2_tension__d_z_pelvis_dot = belt_span2_stretch__d_z_pelvis
         * belt_span2_tension__d_belt_span2_stretch_rate;
+    let seat_pelvis_force__d_pitch_pelvis_dot = seat_pelvis_penetration__d_pitch_pelvis
+        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    let seat_pelvis_slip_rate__d_pitch_pelvis_dot = 0.09
+        + seat_pelvis_along__d_pitch_pelvis;
+    let seat_pelvis_friction__d_pitch_pelvis_dot = seat_pelvis_friction__d_seat_pelvis_force
+        * seat_pelvis_force__d_pitch_pelvis_dot
+        + seat_pelvis_friction__d_seat_pelvis_slip_rate
+            * seat_pelvis_slip_rate__d_pitch_pelvis_dot;
+    let seat_thighs_force__d_pitch_pelvis_dot = seat_thighs_penetration__d_pitch_pelvis
+        * seat_thighs_force__d_seat_thighs_penetration_rate;
     let back_lower_force__d_pitch_pelvis_dot = back_lower_penetration__d_pitch_pelvis
         * back_lower_force__d_back_lower_penetration_rate;
     let back_upper_force__d_pitch_pelvis_dot = back_upper_penetration__d_pitch_pelvis
@@ -23446,10 +24272,6 @@ pub fn output_jacobians(
         * toeboard_force__d_toeboard_penetration_rate;
     let toeboard_force__d_ankle_dot = toeboard_penetration__d_ankle
         * toeboard_force__d_toeboard_penetration_rate;
-    let seat_pelvis_force__d_pitch_pelvis_dot = seat_pelvis_penetration__d_pitch_pelvis
-        * seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    let seat_thighs_force__d_pitch_pelvis_dot = seat_thighs_penetration__d_pitch_pelvis
-        * seat_thighs_force__d_seat_thighs_penetration_rate;
     let floor_heel_force__d_pitch_pelvis_dot = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate;
     let floor_heel_force__d_knee_dot = floor_heel_penetration__d_knee
@@ -23674,6 +24496,11 @@ pub fn output_jacobians(
         - thorax_upper_sin * a_chest_x__d_thorax_upper_cos;
     let a_chest_z__d_thoracic_upper = thorax_upper_cos * a_chest_x__d_thorax_upper_cos
         - thorax_upper_sin * a_chest_z__d_thorax_upper_cos;
+    let seat_pelvis_friction_power__d_z_pelvis = -seat_pelvis_slip_rate
+        * seat_pelvis_friction__d_z_pelvis;
+    let seat_pelvis_friction_power__d_pitch_pelvis = -seat_pelvis_friction
+        * seat_pelvis_along_rate__d_pitch_pelvis
+        - seat_pelvis_slip_rate * seat_pelvis_friction__d_pitch_pelvis;
     let a_chest_x__d_pitch_pelvis_dot = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
@@ -23736,6 +24563,13 @@ pub fn output_jacobians(
         + thorax_upper_sin
             * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
                 - 0.13 * qd.thoracic_upper);
+    let seat_pelvis_friction_power__d_x_pelvis_dot = -seat_pelvis_friction
+        - seat_pelvis_slip_rate * seat_pelvis_friction__d_seat_pelvis_slip_rate;
+    let seat_pelvis_friction_power__d_z_pelvis_dot = -seat_pelvis_slip_rate
+        * seat_pelvis_friction__d_z_pelvis_dot;
+    let seat_pelvis_friction_power__d_pitch_pelvis_dot = -seat_pelvis_friction
+        * seat_pelvis_slip_rate__d_pitch_pelvis_dot
+        - seat_pelvis_slip_rate * seat_pelvis_friction__d_pitch_pelvis_dot;
     let a_chest_x__d_pitch_pelvis_ddot = 0.01 * thorax_upper_cos
         - 0.065 * thorax_upper_sin + thorax_upper_x__d_pitch_pelvis;
     let a_chest_z__d_pitch_pelvis_ddot = 0.065 * thorax_upper_cos
@@ -24150,6 +24984,10 @@ pub fn output_jacobians(
         + qd.slip_dring * belt_dring_friction__d_slip_dring;
     // d P_friction / d slip_buckle
     dy_dq[323] = -qd.slip_buckle * belt_buckle_friction__d_slip_dring;
+    // d P_seat_friction / d z_pelvis
+    dy_dq[325] = seat_pelvis_friction_power__d_z_pelvis;
+    // d P_seat_friction / d pitch_pelvis
+    dy_dq[326] = seat_pelvis_friction_power__d_pitch_pelvis;
     // d a_chest / d pitch_pelvis_dot
     dy_dqd[2] = (a_chest_x * a_chest_x__d_pitch_pelvis_dot
         + a_chest_z * a_chest_z__d_pitch_pelvis_dot)
@@ -24351,6 +25189,12 @@ pub fn output_jacobians(
     // d P_friction / d slip_buckle_dot
     dy_dqd[323] = belt_buckle_friction
         + qd.slip_buckle * belt_buckle_friction__d_slip_buckle_dot;
+    // d P_seat_friction / d x_pelvis_dot
+    dy_dqd[324] = seat_pelvis_friction_power__d_x_pelvis_dot;
+    // d P_seat_friction / d z_pelvis_dot
+    dy_dqd[325] = seat_pelvis_friction_power__d_z_pelvis_dot;
+    // d P_seat_friction / d pitch_pelvis_dot
+    dy_dqd[326] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
     // d a_chest / d x_pelvis_ddot
     dy_dqdd[0] = a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
     // d a_chest / d z_pelvis_ddot

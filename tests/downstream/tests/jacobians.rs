@@ -298,6 +298,7 @@ jacobian_tests!(
     double_pendulum,
     ontwerp,
     reference,
+    rolling_disc,
     sensitivity_probe,
     spring_pendulum,
 );

@@ -4,7 +4,7 @@
 use serde_saphyr::Spanned;
 
 use super::super::expr::Expr;
-use super::super::model::{Contact, ContactElastic, PointRef, Shape, Unloading};
+use super::super::model::{Contact, ContactElastic, ContactFriction, PointRef, Shape, Unloading};
 use super::super::posture;
 use super::super::raw;
 use super::{Resolved, Result, Validator};
@@ -12,6 +12,9 @@ use super::{Resolved, Result, Validator};
 /// Default penetration rate (m/s) over which a contact's hysteresis switches between loading and
 /// unloading.
 const DEFAULT_UNLOADING_VELOCITY: f64 = 0.05;
+
+/// Default sliding velocity (m/s) over which a contact's friction force reaches 71 % of mu N.
+const DEFAULT_FRICTION_VELOCITY: f64 = 0.01;
 
 /// The contacts, in spec order.
 pub(super) fn contacts(s: &mut Resolved, raw: &[Spanned<raw::RawContact>]) -> Result<()> {
@@ -40,6 +43,7 @@ fn contact(s: &mut Resolved, rc: &Spanned<raw::RawContact>, field: &str) -> Resu
     let damping =
         s.v.non_negative(&c.damping, &format!("{field}.damping"), "damping")?;
     let unloading = unloading(&s.v, c, field)?;
+    let friction = friction(&s.v, c, field)?;
     Ok(Contact {
         name: c.name.value.clone(),
         body,
@@ -49,7 +53,36 @@ fn contact(s: &mut Resolved, rc: &Spanned<raw::RawContact>, field: &str) -> Resu
         elastic,
         damping,
         unloading,
+        friction,
     })
+}
+
+/// The optional friction law: a coefficient >= 0 and its regularization velocity > 0.
+fn friction(v: &Validator, c: &raw::RawContact, field: &str) -> Result<Option<ContactFriction>> {
+    match (&c.friction, &c.friction_velocity) {
+        (Some(mu), velocity) => {
+            let coefficient =
+                v.non_negative(mu, &format!("{field}.friction"), "friction coefficient")?;
+            let velocity = match velocity {
+                Some(e) => v.positive(
+                    e,
+                    &format!("{field}.friction_velocity"),
+                    "friction velocity",
+                )?,
+                None => Expr::Number(DEFAULT_FRICTION_VELOCITY),
+            };
+            Ok(Some(ContactFriction {
+                coefficient,
+                velocity,
+            }))
+        }
+        (None, Some(e)) => Err(v.err(
+            e.referenced,
+            format!("{field}.friction_velocity"),
+            "`friction_velocity` needs `friction`",
+        )),
+        (None, None) => Ok(None),
+    }
 }
 
 /// A circle (a positive radius, no angle) or an ellipse (two positive semi-axes, an angle).

@@ -119,19 +119,26 @@ fn friction_power_output(
     field: &str,
 ) -> Result<(OutputKind, &'static str)> {
     let e = required(&s.v, &ro.value.element, ro, field, "element")?;
-    let belt = s
-        .spec
-        .belts
-        .iter()
-        .position(|b| b.name == e.value)
-        .ok_or_else(|| {
-            s.v.err(
+    let spec = &s.spec;
+    let element = if let Some(k) = spec.belts.iter().position(|b| b.name == e.value) {
+        Element::Belt(k)
+    } else if let Some(k) = spec.contacts.iter().position(|c| c.name == e.value) {
+        if spec.contacts[k].friction.is_none() {
+            return Err(s.v.err(
                 e.referenced,
                 format!("{field}.element"),
-                format!("unknown belt '{}'", e.value),
-            )
-        })?;
-    Ok((OutputKind::FrictionPower { belt }, "W"))
+                format!("contact '{}' has no friction", e.value),
+            ));
+        }
+        Element::Contact(k)
+    } else {
+        return Err(s.v.err(
+            e.referenced,
+            format!("{field}.element"),
+            format!("unknown belt or contact '{}'", e.value),
+        ));
+    };
+    Ok((OutputKind::FrictionPower { element }, "W"))
 }
 
 /// The force of a spring, contact or belt (of one of its spans), in N.

@@ -439,6 +439,7 @@ pub fn chain_closed_form(
 pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
     match model_name {
         "contact_block" => &["floor_force", "wall_force"],
+        "rolling_disc" => &["normal_force"],
         "belt_pulley" => &["tension_elastic", "tension_load"],
         "design" => &[
             // The belt's spans: retractor to D-ring, D-ring to buckle, buckle to anchor.
@@ -609,8 +610,8 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
                 pulleys: vec![1, 4],
             })
         }
-        "contact_block" | "double_pendulum" | "chain3" | "chain10" | "cart_pole"
-        | "spring_pendulum" | "sensitivity_probe" => None,
+        "contact_block" | "rolling_disc" | "double_pendulum" | "chain3" | "chain10"
+        | "cart_pole" | "spring_pendulum" | "sensitivity_probe" => None,
         other => panic!("model {other} is not classified in belt_path"),
     }
 }
@@ -632,8 +633,9 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
                 })
                 .collect()
         }
-        "contact_block" | "design" | "ontwerp" | "belt_pulley" | "double_pendulum" | "chain3"
-        | "chain10" | "cart_pole" | "spring_pendulum" | "sensitivity_probe" => Vec::new(),
+        "contact_block" | "rolling_disc" | "design" | "ontwerp" | "belt_pulley"
+        | "double_pendulum" | "chain3" | "chain10" | "cart_pole" | "spring_pendulum"
+        | "sensitivity_probe" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
