@@ -244,6 +244,33 @@ fn output_named_like_a_joint() {
     rejects(&t, loc, "outputs[0].name", &["duplicate name 'phi'"]);
 }
 
+/// Names become identifiers of the generated code (the model's module and struct, the fields
+/// of `Parameters` and `Coordinates`, the intermediates): a Rust keyword is refused wherever it
+/// would go, the model's name among them (`mod` would also overwrite `models/mod.rs`).
+#[test]
+fn rust_keywords_are_not_names() {
+    for keyword in ["fn", "crate", "mod", "type", "async", "self", "yield"] {
+        let t = variant(&[("name: base\n", &format!("name: {keyword}\n"))]);
+        let loc = at(&t, &format!("name: {keyword}\n"), keyword);
+        rejects(&t, loc, "name", &["Rust keyword"]);
+        let t = variant(&[("{name: l1,", &format!("{{name: {keyword},"))]);
+        let loc = at(&t, &format!("{{name: {keyword},"), keyword);
+        rejects(&t, loc, "parameters[1].name", &["Rust keyword", keyword]);
+    }
+}
+
+/// Two belt path points at the same place give a segment without a direction (its force would
+/// be 0/0 at the initial state): refused for a lumped belt as for elastic spans.
+#[test]
+fn coincident_belt_points_are_refused() {
+    let t = variant(&[(
+        "      - {point: block.origin}\n",
+        "      - {point: ground.pulley}\n      - {point: block.origin}\n",
+    )]);
+    let loc = at(&t, "      - {point: ground.pulley}\n", "{");
+    rejects(&t, loc, "belts[0].path[2]", &["coincide", "zero length"]);
+}
+
 // --- The joint tree -------------------------------------------------------------------------
 
 #[test]

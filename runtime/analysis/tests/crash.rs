@@ -9,7 +9,8 @@ use std::path::PathBuf;
 use occupant_analysis::crash::{
     a3ms_cumulative, a3ms_single_window, cfc_filter, cumulative_level, forward_excursion, from_g,
     peak, single_window_level, to_g, CfcFilter, ChannelFrequencyClass, CrashError, Pulse,
-    PulseFileProblem, SeriesProblem, A3MS_WINDOW, STANDARD_GRAVITY,
+    PulseFileProblem, SeriesProblem, A3MS_WINDOW, MAX_PULSE_DURATION, MAX_PULSE_SAMPLES,
+    MIN_PULSE_DURATION, STANDARD_GRAVITY,
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -615,6 +616,25 @@ fn bad_pulse_parameters_are_errors() {
     assert!(Pulse::from_table(vec![0.0], vec![1.0]).is_err());
     assert!(Pulse::from_table(vec![0.0, 0.0], vec![1.0, 2.0]).is_err());
     assert!(Pulse::from_table(vec![0.0, 1.0], vec![1.0]).is_err());
+    // Durations a crash can run: from MIN_PULSE_DURATION to MAX_PULSE_DURATION (a pulse of
+    // 1e6 s would record 1e10 samples; one of 1e-300 s would never end its first step).
+    named(Pulse::half_sine_with_delta_v(15.0, 1e6), "duration");
+    named(Pulse::half_sine_with_delta_v(15.0, 1e-300), "duration");
+    named(
+        Pulse::haversine(100.0, MAX_PULSE_DURATION * 1.01),
+        "duration",
+    );
+    assert!(Pulse::half_sine(100.0, MIN_PULSE_DURATION).is_ok());
+    assert!(Pulse::half_sine(100.0, MAX_PULSE_DURATION).is_ok());
+    named(
+        Pulse::from_table(vec![0.0, 1e6], vec![100.0, 0.0]),
+        "pulse table duration",
+    );
+    let too_many: Vec<f64> = (0..=MAX_PULSE_SAMPLES).map(|k| k as f64 * 1e-6).collect();
+    named(
+        Pulse::from_table(too_many.clone(), vec![0.0; too_many.len()]),
+        "pulse table samples",
+    );
 }
 
 #[test]

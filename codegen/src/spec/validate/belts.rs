@@ -175,6 +175,7 @@ fn lumped(
         s.v.positive(stiffness, &format!("{field}.stiffness"), "stiffness")?;
     let damping =
         s.v.non_negative_or_zero(&b.damping, &format!("{field}.damping"), "damping")?;
+    span_lengths(s, b, path, field)?;
     let rest_length = match &b.rest_length {
         Some(r) => {
             s.v.positive(r, &format!("{field}.rest_length"), "rest length")?
@@ -189,6 +190,46 @@ fn lumped(
         damping,
         rest_length,
     })
+}
+
+/// The length in the initial state of each span, from end or pulley to the next; two path
+/// points that coincide are an error (the segment's direction, and so the belt's force, would
+/// be 0/0), and with them a span of zero length.
+fn span_lengths(
+    s: &Resolved,
+    b: &raw::RawBelt,
+    path: &[PathPoint],
+    field: &str,
+) -> Result<Vec<f64>> {
+    let n = path.len();
+    for i in 1..n {
+        if posture::distance(&s.spec, &path[i - 1].point, &path[i].point) <= 0.0 {
+            return Err(s.v.err(
+                b.path.value[i].referenced,
+                format!("{field}.path[{i}]"),
+                format!(
+                    "path points {} and {i} coincide in the initial state: a segment of zero length has no direction",
+                    i - 1
+                ),
+            ));
+        }
+    }
+    let mut bounds = vec![0];
+    bounds.extend((0..n).filter(|&i| path[i].friction.is_some()));
+    bounds.push(n - 1);
+    let mut lengths = Vec::new();
+    for (j, w) in bounds.windows(2).enumerate() {
+        let length = length(&s.spec, &path[w[0]..=w[1]]);
+        if length <= 0.0 {
+            return Err(s.v.err(
+                b.path.referenced,
+                format!("{field}.path"),
+                format!("span {j} has zero length in the initial state"),
+            ));
+        }
+        lengths.push(length);
+    }
+    Ok(lengths)
 }
 
 /// Every span elastic: a positive `strain_stiffness`, a non-negative strain damping, and each
@@ -219,20 +260,8 @@ fn spans(
         &format!("{field}.strain_damping"),
         "strain damping",
     )?;
-    let n = path.len();
-    let mut bounds = vec![0];
-    bounds.extend((0..n).filter(|&i| path[i].friction.is_some()));
-    bounds.push(n - 1);
     let mut rest_lengths = Vec::new();
-    for (j, w) in bounds.windows(2).enumerate() {
-        let length = length(&s.spec, &path[w[0]..=w[1]]);
-        if length <= 0.0 {
-            return Err(s.v.err(
-                b.path.referenced,
-                format!("{field}.path"),
-                format!("span {j} has zero length in the initial state"),
-            ));
-        }
+    for (j, length) in span_lengths(s, b, path, field)?.into_iter().enumerate() {
         let part = format!("_span{j}");
         rest_lengths.push(s.measured_length(&b.name, &part, "belt span", field, length)?);
     }

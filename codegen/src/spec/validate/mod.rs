@@ -142,6 +142,16 @@ impl<'a> Resolved<'a> {
     }
 }
 
+/// Rust's keywords, strict and reserved (2021 edition and later): names become identifiers
+/// of the generated code.
+const RUST_KEYWORDS: [&str; 52] = [
+    "abstract", "as", "async", "await", "become", "box", "break", "const", "continue", "crate",
+    "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if", "impl",
+    "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv", "pub", "ref",
+    "return", "self", "static", "struct", "super", "trait", "true", "try", "type", "typeof",
+    "union", "unsafe", "unsized", "use", "virtual", "where", "while", "yield",
+];
+
 /// How many units in the last place a measured rest length exceeds the measured length (see
 /// [`Resolved::measured_length`]).
 const SLACK_ULPS: f64 = 8.0;
@@ -200,6 +210,15 @@ impl Validator<'_> {
         }
         if s == "pi" {
             return Err(self.err(name.referenced, field, "'pi' is reserved"));
+        }
+        if RUST_KEYWORDS.contains(&s.as_str()) {
+            return Err(self.err(
+                name.referenced,
+                field,
+                format!(
+                    "'{s}' is a Rust keyword, and names become identifiers of the generated code"
+                ),
+            ));
         }
         Ok(())
     }

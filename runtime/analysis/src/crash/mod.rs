@@ -37,7 +37,7 @@ pub use injury::{
     a3ms_cumulative, a3ms_single_window, cumulative_level, forward_excursion, from_g, peak,
     single_window_level, to_g, A3MS_WINDOW,
 };
-pub use pulse::Pulse;
+pub use pulse::{Pulse, MAX_PULSE_DURATION, MAX_PULSE_SAMPLES, MIN_PULSE_DURATION};
 pub use pulse_csv::GAP_FACTOR;
 pub use reference::{
     ReferenceDeceleration, ReferenceSettings, DEFAULT_AVAILABLE_TRAVEL, DEFAULT_GRID_STEP,

@@ -62,6 +62,7 @@ impl Pulse {
             source,
         })?;
         let table = pulse_csv::parse(&text, path)?;
+        check_table(&table.times)?;
         Ok(Self {
             shape: Shape::Table {
                 path: Some(path.to_path_buf()),
@@ -75,6 +76,7 @@ impl Pulse {
     /// (m/s^2), all finite.
     pub fn from_table(times: Vec<f64>, values: Vec<f64>) -> Result<Self> {
         check_series("pulse table", &times, &values, 2)?;
+        check_table(&times)?;
         Ok(Self {
             shape: Shape::Table {
                 path: None,
@@ -85,7 +87,7 @@ impl Pulse {
     }
 
     /// Half-sine w = A sin(pi t / T) on [0, T]: `peak` A (m/s^2, finite, >= 0), `duration` T
-    /// (s, finite, > 0). Its Δv is 2 A T / pi.
+    /// (s, from [`MIN_PULSE_DURATION`] to [`MAX_PULSE_DURATION`]). Its Δv is 2 A T / pi.
     pub fn half_sine(peak: f64, duration: f64) -> Result<Self> {
         check_level("peak", peak)?;
         check_duration("duration", duration)?;
@@ -102,7 +104,7 @@ impl Pulse {
     }
 
     /// Haversine w = A sin^2(pi t / T) on [0, T]: `peak` A (m/s^2, finite, >= 0), `duration` T
-    /// (s, finite, > 0). Its Δv is A T / 2.
+    /// (s, from [`MIN_PULSE_DURATION`] to [`MAX_PULSE_DURATION`]). Its Δv is A T / 2.
     pub fn haversine(peak: f64, duration: f64) -> Result<Self> {
         check_level("peak", peak)?;
         check_duration("duration", duration)?;
@@ -346,13 +348,36 @@ fn check_level(name: &'static str, value: f64) -> Result<()> {
     )
 }
 
+/// The shortest pulse (s) a crash accepts: 1 ms, ten output samples.
+pub const MIN_PULSE_DURATION: f64 = 1e-3;
+/// The longest pulse (s) a crash accepts: 2 s, 20,000 output samples; frontal crash pulses
+/// last 60-200 ms.
+pub const MAX_PULSE_DURATION: f64 = 2.0;
+/// The most samples a tabulated pulse may have.
+pub const MAX_PULSE_SAMPLES: usize = 1_000_000;
+
 fn check_duration(name: &'static str, value: f64) -> Result<()> {
     require(
         name,
         value,
-        value.is_finite() && value > 0.0,
-        "must be finite and > 0 s",
+        (MIN_PULSE_DURATION..=MAX_PULSE_DURATION).contains(&value),
+        "must be from 1 ms to 2 s (MIN_PULSE_DURATION, MAX_PULSE_DURATION)",
     )
+}
+
+/// A table's samples: at most [`MAX_PULSE_SAMPLES`], spanning a duration that
+/// [`check_duration`] accepts.
+fn check_table(times: &[f64]) -> Result<()> {
+    require(
+        "pulse table samples",
+        times.len() as f64,
+        times.len() <= MAX_PULSE_SAMPLES,
+        "must be at most 1,000,000 (MAX_PULSE_SAMPLES)",
+    )?;
+    match (times.first(), times.last()) {
+        (Some(first), Some(last)) => check_duration("pulse table duration", last - first),
+        _ => Ok(()),
+    }
 }
 
 fn check_ramp(name: &'static str, value: f64) -> Result<()> {
