@@ -126,6 +126,8 @@ pub fn run(spec_path: &Path, state_path: &Path) -> Result<(), String> {
     let mut system = System::new(model);
     for (name, value) in parameter_names.iter().zip(&p) {
         system = system.with_param(name, *value).map_err(|e| e.to_string())?;
+        crate::parameter_file::physically_valid(info, name, *value)
+            .map_err(|e| format!("{}: field `parameters`: {e}", state_path.display()))?;
     }
 
     let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());

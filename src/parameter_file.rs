@@ -8,14 +8,20 @@ use occupant_runtime::System;
 use crate::crash_cmd::write_text;
 use crate::simulate_cmd::assignment;
 
-/// The assignments of the file at `path`, in file order; errors name the file and line.
-pub fn read(path: &Path) -> Result<Vec<(String, f64)>, String> {
+/// The assignments of the file at `path`, in file order, with their 1-based line numbers (after
+/// a leading byte-order mark); errors name the file and line.
+fn read(path: &Path) -> Result<Vec<(usize, String, f64)>, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     text.lines()
         .enumerate()
         .map(|(i, line)| (i + 1, line.split('#').next().unwrap_or("").trim()))
         .filter(|(_, line)| !line.is_empty())
-        .map(|(n, line)| assignment(line).map_err(|e| format!("{}:{n}: {e}", path.display())))
+        .map(|(n, line)| {
+            assignment(line)
+                .map(|(name, value)| (n, name, value))
+                .map_err(|e| format!("{}:{n}: {e}", path.display()))
+        })
         .collect()
 }
 
@@ -45,16 +51,51 @@ pub fn system(
             known.join(", ")
         )
     })?;
-    let mut assignments = match file {
-        Some(path) => read(path)?,
+    // Each assignment with where it came from, for the messages.
+    let mut assignments: Vec<(String, String, f64)> = match file {
+        Some(path) => read(path)?
+            .into_iter()
+            .map(|(n, name, value)| (format!("{}:{n}", path.display()), name, value))
+            .collect(),
         None => Vec::new(),
     };
     for p in params {
-        assignments.push(assignment(p)?);
+        let (name, value) = assignment(p).map_err(|e| format!("--param {p}: {e}"))?;
+        assignments.push((format!("--param {p}"), name, value));
     }
     let mut system = System::new(generated);
-    for (name, value) in assignments {
-        system = system.with_param(&name, value).map_err(|e| e.to_string())?;
+    for (source, name, value) in assignments {
+        system = system
+            .with_param(&name, value)
+            .map_err(|e| format!("{source}: {e}"))?;
+        physically_valid(generated.info(), &name, value).map_err(|e| format!("{source}: {e}"))?;
     }
     Ok(system)
+}
+
+/// Whether `value` of parameter `name` of `info` is one the model can run with: within the
+/// spec's bounds (`min`, `max`) where it declares them, and not negative for a parameter of a
+/// force law (stiffness, damping, friction, a characteristic's scale: see
+/// [`ModelInfo::elements`](occupant_generated::ModelInfo)).
+pub fn physically_valid(
+    info: &occupant_generated::ModelInfo,
+    name: &str,
+    value: f64,
+) -> Result<(), String> {
+    let Some(i) = info.parameters.iter().position(|p| p.name == name) else {
+        return Ok(());
+    };
+    let p = &info.parameters[i];
+    if value < p.min || value > p.max {
+        return Err(format!(
+            "parameter `{name}` = {value} is outside the bounds [{}, {}] {} that model-spec/{}.yaml declares",
+            p.min, p.max, p.unit, info.name
+        ));
+    }
+    if value < 0.0 && info.elements.iter().any(|e| e.parameters.contains(&i)) {
+        return Err(format!(
+            "parameter `{name}` = {value} of a force law must not be negative"
+        ));
+    }
+    Ok(())
 }
