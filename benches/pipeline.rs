@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector};
 use occupant_analysis::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
-use occupant_analysis::estimation::{initial_estimate, initial_state, EstimationSettings};
+use occupant_analysis::estimation::{initial_estimate, EstimationSettings};
 use occupant_analysis::identification::{crash_responses, fit, uncertain_parameters, FitSettings};
 use occupant_runtime::estimation::ExtendedKalmanFilter;
 use occupant_runtime::linear::{
@@ -162,7 +162,7 @@ fn estimation(c: &mut Criterion) {
     });
 
     let settings = EstimationSettings::default();
-    let x0: DVector<f64> = initial_estimate(&initial_state(&run), &model.x_star, &settings);
+    let x0: DVector<f64> = initial_estimate(&run.settling().state(), &model.x_star, &settings);
     let p0 = DMatrix::identity(nx, nx) * 1e-6;
     let mut filter = ExtendedKalmanFilter::new(&system, &model.channels.y, 1e-4, weights, x0, p0);
     let true_state = DVector::from_iterator(nx, run.q(k).iter().chain(run.qd(k)).copied());

@@ -9,7 +9,8 @@ use std::path::Path;
 
 use occupant_analysis::crash::{to_g, ActuatorLimits, CrashResult, CrashSettings};
 use occupant_analysis::estimate_in_loop::{
-    compare_loops, run_case, Estimators, LoopCase, LoopCriteria, Reading, ScenarioOutcome,
+    compare_loops, run_case, Estimators, LoopCase, LoopCriteria, LoopFailure, Reading,
+    ScenarioOutcome,
 };
 use occupant_analysis::identification::{Scenario, PERCENTILES};
 use occupant_runtime::System;
@@ -90,7 +91,7 @@ pub fn report(
                     .expect("every case ran")
             };
             let ideal = find(Reading::Truth);
-            let cost = |r: &Result<LoopCriteria, String>| match (r, ideal) {
+            let cost = |r: &Result<LoopCriteria, LoopFailure>| match (r, ideal) {
                 (Ok(c), Ok(i)) => format!("{:+.1} / {:+.1}", c.peak - i.peak, c.a3ms - i.a3ms),
                 (Err(e), _) => short(e),
                 (Ok(_), Err(_)) => "-".to_owned(),
@@ -118,19 +119,10 @@ pub fn report(
     Ok(s)
 }
 
-/// A failed run in a table cell: a divergence with its time, or the start of the message.
-fn short(error: &str) -> String {
-    match error.find(" at t = ") {
-        Some(i) => {
-            let t: String = error[i + 8..]
-                .chars()
-                .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == 'e' || *c == '-')
-                .collect();
-            match t.parse::<f64>() {
-                Ok(t) => format!("diverged at {:.1} ms", 1e3 * t),
-                Err(_) => "failed".to_owned(),
-            }
-        }
+/// A failed run in a table cell: a divergence with its time, or "failed".
+fn short(failure: &LoopFailure) -> String {
+    match failure.time {
+        Some(t) => format!("diverged at {:.1} ms", 1e3 * t),
         None => "failed".to_owned(),
     }
 }
@@ -154,7 +146,11 @@ fn write_csv(out: &Path, outcomes: &[ScenarioOutcome]) -> Result<(), String> {
                         c.peak, c.a3ms, c.excursion, c.peak_belt_force, c.tracking, c.energy_error
                     )
                 }
-                Err(e) => writeln!(csv, "{head},,,,,,,,,,{}", e.replace([',', '\n'], ";")),
+                Err(e) => writeln!(
+                    csv,
+                    "{head},,,,,,,,,,{}",
+                    e.message.replace([',', '\n'], ";")
+                ),
             }
             .expect("a String");
         }

@@ -9,7 +9,6 @@
 //! x* + (1 ± e)(x(t0) - x*) of the plant's settled state (see
 //! [`initial_estimate`](crate::estimation::initial_estimate)).
 
-use nalgebra::DVector;
 use occupant_runtime::linear::{design_estimator, linearize, Drift, EstimatorDesign, NoiseWeights};
 use occupant_runtime::{System, Workspace};
 
@@ -159,10 +158,7 @@ pub fn run_case(
         settings: estimation,
     } = estimators;
     let settling = settle(plant, settings)?;
-    let x_true = DVector::from_iterator(
-        2 * settling.q.len(),
-        settling.q.iter().chain(&settling.qd).copied(),
-    );
+    let x_true = settling.state();
     let x0 = initial_estimate(&x_true, &design.model.x_star, estimation);
     let mut lti;
     let mut ekf;
@@ -226,12 +222,29 @@ impl LoopCriteria {
     }
 }
 
-/// One scenario of the comparison: each case's criteria, or why the run failed (a loop that
-/// the estimate destabilizes fails with the time).
+/// Why a run of the comparison failed: the message, and the time for a loop that diverged or
+/// whose estimator failed (a loop the estimate destabilizes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoopFailure {
+    /// When (s), if the run failed during the crash.
+    pub time: Option<f64>,
+    pub message: String,
+}
+
+impl LoopFailure {
+    fn of(error: &dyn std::fmt::Display, time: Option<f64>) -> Self {
+        Self {
+            time,
+            message: error.to_string(),
+        }
+    }
+}
+
+/// One scenario of the comparison: each case's criteria, or why the run failed.
 #[derive(Debug, Clone)]
 pub struct ScenarioOutcome {
     pub scenario: Scenario,
-    pub cases: Vec<(LoopCase, Result<LoopCriteria, String>)>,
+    pub cases: Vec<(LoopCase, Result<LoopCriteria, LoopFailure>)>,
 }
 
 /// Runs every case on every scenario (the plant's occupant scaled to the scenario's size), in
@@ -250,11 +263,11 @@ pub fn compare_loops(
     let results = parallel_map(&jobs, threads, |&(s, case)| {
         let scenario = &scenarios[s];
         scale_occupant(plant, &scenario.occupant)
-            .map_err(|e| e.to_string())
+            .map_err(|e| LoopFailure::of(&e, None))
             .and_then(|plant| {
                 run_case(&plant, estimators, &scenario.pulse, case, settings)
                     .and_then(|run| LoopCriteria::of(&run))
-                    .map_err(|e| e.to_string())
+                    .map_err(|e| LoopFailure::of(&e, e.time()))
             })
     });
     let mut results = results.into_iter();

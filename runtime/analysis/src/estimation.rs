@@ -196,12 +196,6 @@ impl Estimate {
     }
 }
 
-/// The true state [q; qd] of the run at its first sample.
-pub fn initial_state(run: &CrashResult) -> DVector<f64> {
-    let (q, qd) = (run.q(0), run.qd(0));
-    DVector::from_iterator(q.len() + qd.len(), q.iter().chain(qd).copied())
-}
-
 /// x* + (1 ± e)(x(t0) - x*) with a random sign per state, for the true initial state `x0`.
 pub fn initial_estimate(
     x0: &DVector<f64>,
@@ -265,7 +259,7 @@ pub fn run_lti_estimator(
     run: &CrashResult,
     settings: &EstimationSettings,
 ) -> Result<Estimate> {
-    let x0 = initial_estimate(&initial_state(run), &design.model.x_star, settings);
+    let x0 = initial_estimate(&run.settling().state(), &design.model.x_star, settings);
     let mut observer = LtiObserver::new(system, design, &x0);
     run_observer(
         EstimatorKind::Lti,
@@ -285,7 +279,7 @@ pub fn run_ekf(
     run: &CrashResult,
     settings: &EstimationSettings,
 ) -> Result<Estimate> {
-    let x_true = initial_state(run);
+    let x_true = run.settling().state();
     let x0 = initial_estimate(&x_true, &design.model.x_star, settings);
     let mut observer = ekf_observer(system, design, x0, &x_true, settings);
     run_observer(

@@ -97,6 +97,16 @@ pub enum ClosedLoopError {
     },
 }
 
+impl ClosedLoopError {
+    /// When the run failed (s), for a divergence or an estimator's failure.
+    pub fn time(&self) -> Option<f64> {
+        match self {
+            Self::Diverged { t, .. } | Self::Estimator { t, .. } => Some(*t),
+            _ => None,
+        }
+    }
+}
+
 /// `Result` with [`ClosedLoopError`].
 pub type ClosedLoopResult<T> = std::result::Result<T, ClosedLoopError>;
 

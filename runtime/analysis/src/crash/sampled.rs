@@ -124,12 +124,11 @@ pub(super) fn run(
         Feedback::Estimate { measured, .. } => vec![0.0; measured.len()],
     };
     let samples = (times.len() - 1) * per_output;
+    // Sample k: the output time it follows plus whole periods, so that the output times are hit
+    // exactly and each interval ends where the next begins.
+    let sample_time = |k: usize| times[k / per_output] + (k % per_output) as f64 * h;
     for k in 0..=samples {
-        let t = if k % per_output == 0 {
-            times[k / per_output]
-        } else {
-            times[k / per_output] + (k % per_output) as f64 * h
-        };
+        let t = sample_time(k);
         // 1. The sensors, with the force held since the last sample.
         let signals = if k % per_output == 0 {
             recorder.record(t, &x)
@@ -183,13 +182,14 @@ pub(super) fn run(
                 .map_err(|error| ClosedLoopError::Estimator { t, error })?;
         }
         // 5. The loop to the next sample.
-        let next = if (k + 1) % per_output == 0 {
-            times[(k + 1) / per_output]
-        } else {
-            t + h
-        };
-        let stats = integrate(&mut ode, integrator, &[t, next], &mut x, |_, _| Ok(()))
-            .map_err(|e| recorder.failure(e))?;
+        let stats = integrate(
+            &mut ode,
+            integrator,
+            &[t, sample_time(k + 1)],
+            &mut x,
+            |_, _| Ok(()),
+        )
+        .map_err(|e| recorder.failure(e))?;
         recorder.result.add_stats(stats);
     }
     Ok(())

@@ -205,6 +205,16 @@ pub struct Settling {
     pub stats: Stats,
 }
 
+impl Settling {
+    /// The settled state [q; qd]: the crash's initial state.
+    pub fn state(&self) -> nalgebra::DVector<f64> {
+        nalgebra::DVector::from_iterator(
+            self.q.len() + self.qd.len(),
+            self.q.iter().chain(&self.qd).copied(),
+        )
+    }
+}
+
 /// Whether the pelvis stayed on the seat during the crash.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeatCheck {
@@ -280,7 +290,8 @@ pub fn run_crash(
     restraint: &Restraint,
     settings: &CrashSettings,
 ) -> ClosedLoopResult<CrashResult> {
-    validate(settings)?;
+    // The restraint and the roles before settling (which checks the settings), so that a bad
+    // input fails before any integration; `crash_from` checks them for its other callers.
     restraint.validate()?;
     CrashRoles::resolve(system.info())?;
     let settling = settle(system, settings)?;
