@@ -56,7 +56,7 @@ parameters:
   - {name: c_seat, value: 1.5e3, unit: N s/m, min: 100.0, max: 5.0e3}
   - {name: k_back, value: 5.0e4, unit: N/m, min: 1.0e4, max: 3.0e5}
   - {name: c_back, value: 1.0e3, unit: N s/m, min: 100.0, max: 5.0e3}
-  - {name: mu_seat, value: 0.0, unit: "1", min: 0.0, max: 1.0}   # seat friction: 0.4 for fabric on clothing (approx.), off by default (README)
+  - {name: mu_seat, value: 0.4, unit: "1", min: 0.0, max: 1.0}   # seat friction: fabric on clothing (approx., README)
   - {name: k_floor, value: 2.0e5, unit: N/m, min: 5.0e4, max: 1.0e6}
   - {name: c_floor, value: 2.0e3, unit: N s/m, min: 100.0, max: 1.0e4}
   - {name: k_bolster, value: 3.0e5, unit: N/m, min: 5.0e4, max: 1.0e6, uncertain: true}

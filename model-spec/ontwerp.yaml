@@ -44,7 +44,7 @@ parameters:
   - {name: c_knie, value: 2.0, unit: N m s/rad, min: 0.05, max: 50.0}
   - {name: k_zitting, value: 7.5e4, unit: N/m, min: 2.0e4, max: 3.0e5, uncertain: true}
   - {name: c_zitting, value: 1.5e3, unit: N s/m, min: 100.0, max: 5.0e3}
-  - {name: mu_zitting, value: 0.0, unit: "1", min: 0.0, max: 1.0}
+  - {name: mu_zitting, value: 0.4, unit: "1", min: 0.0, max: 1.0}
   - {name: k_leuning, value: 5.0e4, unit: N/m, min: 1.0e4, max: 3.0e5}
   - {name: c_leuning, value: 1.0e3, unit: N s/m, min: 100.0, max: 5.0e3}
   - {name: k_vloer, value: 2.0e5, unit: N/m, min: 5.0e4, max: 1.0e6}

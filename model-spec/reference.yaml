@@ -85,7 +85,7 @@ parameters:
   - {name: c_back_lower, value: 500.0, unit: N s/m}
   - {name: f_back_upper, value: 1.0, unit: "1"}
   - {name: c_back_upper, value: 500.0, unit: N s/m}
-  - {name: mu_seat, value: 0.0, unit: "1", min: 0.0, max: 1.0}   # seat friction: 0.4 for fabric on clothing (approx.), off by default (README)
+  - {name: mu_seat, value: 0.4, unit: "1", min: 0.0, max: 1.0}   # seat friction: fabric on clothing (approx., README)
   - {name: f_knee_bolster, value: 1.0, unit: "1"}
   - {name: c_knee_bolster, value: 1500.0, unit: N s/m}
   - {name: f_heel, value: 1.0, unit: "1"}

@@ -1,7 +1,8 @@
 //! `occupant linearize`: the LTI model (3) about one instant of the controlled crash, written as
-//! JSON and CSV: the paper's point x* = [q(t); 0] with w* = u* = 0, or (`--full-state`) the
-//! crash's whole state and inputs at t.
+//! JSON and CSV: the paper's point x* = [q(t); 0] with w* = u* = 0 (without the contacts'
+//! friction, as the pipeline's scan), or (`--full-state`) the crash's whole state and inputs at t.
 
+use occupant_analysis::at_rest::linearize_at_rest;
 use occupant_analysis::scan::sample_at;
 use occupant_runtime::linear::linearize;
 use occupant_runtime::Workspace;
@@ -32,22 +33,13 @@ pub fn run(args: &Args) -> Result<(), String> {
     let channels = occupant_analysis::roles::linear_channels(system.info(), "the linearization")
         .map_err(|e| e.to_string())?;
     let k = sample_at(run, args.time).map_err(e)?;
-    let nq = system.info().nq();
-    let (qd, inputs) = if args.full_state {
-        (run.qd(k).to_vec(), run.inputs(k).to_vec())
-    } else {
-        (vec![0.0; nq], vec![0.0; system.info().nu()])
-    };
     let mut ws = Workspace::new(system.info());
-    let model = linearize(
-        system,
-        &mut ws,
-        &channels,
-        args.time,
-        run.q(k),
-        &qd,
-        &inputs,
-    )
+    let model = if args.full_state {
+        let (qd, inputs) = (run.qd(k), run.inputs(k));
+        linearize(system, &mut ws, &channels, args.time, run.q(k), qd, inputs)
+    } else {
+        linearize_at_rest(system, &mut ws, &channels, args.time, run.q(k))
+    }
     .map_err(e)?;
     let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
     write_linear_model(&args.crash.out, &stem, &model, None)?;

@@ -81,10 +81,12 @@ fn pipeline_writes_every_artifact_and_a_consistent_summary() {
     // The scan has the paper's 15 operating points.
     let scan = std::fs::read_to_string(out.join("linearization_scan.csv")).unwrap();
     assert_eq!(scan.lines().count(), 16);
-    // The estimator rows: chest RMS error within the 15 %, EKF no worse.
+    // The estimator rows: with the seat's friction, which the LTI model leaves out, the EKF's
+    // chest RMS error within 5 % and below the LTI estimator's (the paper's 15 % for the LTI
+    // estimator holds without the friction: runtime/analysis/tests/estimation.rs).
     let lti = number_after(&summary, "| LTI (paper) |");
     let ekf = number_after(&summary, "| EKF |");
-    assert!(lti <= 15.0 && ekf <= lti, "LTI {lti} %, EKF {ekf} %");
+    assert!(ekf <= 5.0 && ekf < lti, "LTI {lti} %, EKF {ekf} %");
     let residual = number_after(&summary, "relative residual");
     assert!(residual <= 1e-9, "Riccati residual {residual}");
     // The linear model's JSON holds A (22 x 22) and the names.

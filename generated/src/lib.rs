@@ -215,8 +215,13 @@ pub enum ElementKind {
     JointSpring,
     /// A point-to-point spring-damper.
     Spring,
-    /// A Kelvin contact with the interior.
+    /// A Kelvin contact with the interior: its normal force.
     Contact,
+    /// A contact's tangential (regularized Coulomb) friction: its coefficient. Its force vanishes
+    /// at rest, where its slope, mu F_n / eps, is the regularization's and no motion's: the
+    /// analyses that work at rest (the settling's equilibrium, the linearizations at zero
+    /// velocity) leave it out.
+    ContactFriction,
     /// A belt's elasticity (and damping).
     Belt,
     /// The capstan friction of one of a belt's pulleys.

@@ -418,12 +418,18 @@ impl Spec {
         }
         for c in &self.contacts {
             let mut exprs = vec![&c.damping];
-            exprs.extend(c.friction.as_ref().map(|f| &f.coefficient));
             match &c.elastic {
                 ContactElastic::Linear(k) => exprs.push(k),
                 ContactElastic::Table(points) => exprs.extend(points.iter().map(|(_, f)| f)),
             }
             push(c.name.clone(), "Contact", exprs);
+            if let Some(friction) = &c.friction {
+                push(
+                    format!("{}.friction", c.name),
+                    "ContactFriction",
+                    vec![&friction.coefficient],
+                );
+            }
         }
         for b in &self.belts {
             let exprs = match &b.compliance {

@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "c6b0f42d42f7e30fb17004196354390fd0d95d1bfed792f99891abb5713f05a1";
+pub const SPEC_HASH: &str = "8246a2264e1ae7656b960b72b20e677fc4208df793389c40782745ac37acf4d8";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -375,7 +375,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "mu_seat",
             unit: "1",
-            default: 0.0,
+            default: 0.4,
             min: 0.0,
             max: 1.0,
             uncertain: false,
@@ -574,17 +574,32 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32, 35],
+            parameters: &[31, 32],
+        },
+        crate::Element {
+            name: "seat_pelvis.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[35],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32, 35],
+            parameters: &[31, 32],
+        },
+        crate::Element {
+            name: "seat_thighs.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[35],
         },
         crate::Element {
             name: "seat_back",
             kind: crate::ElementKind::Contact,
-            parameters: &[33, 34, 35],
+            parameters: &[33, 34],
+        },
+        crate::Element {
+            name: "seat_back.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[35],
         },
         crate::Element {
             name: "knee_bolster",
@@ -683,7 +698,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     1500.0,
     50000.0,
     1000.0,
-    0.0,
+    0.4,
     200000.0,
     2000.0,
     300000.0,

@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "3dc7562a1d9c50f0d40210c8391802a54fa21ae6482633addec702ebcd3e9f04";
+pub const SPEC_HASH: &str = "085ca6e72f19674db2e10c2c9f65cd19aa8234216fa515e3efd51d3fcfe8dbb3";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -359,7 +359,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "mu_zitting",
             unit: "1",
-            default: 0.0,
+            default: 0.4,
             min: 0.0,
             max: 1.0,
             uncertain: false,
@@ -574,17 +574,32 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "zitting_bekken",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32, 33],
+            parameters: &[31, 32],
+        },
+        crate::Element {
+            name: "zitting_bekken.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[33],
         },
         crate::Element {
             name: "zitting_dijen",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32, 33],
+            parameters: &[31, 32],
+        },
+        crate::Element {
+            name: "zitting_dijen.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[33],
         },
         crate::Element {
             name: "leuning",
             kind: crate::ElementKind::Contact,
-            parameters: &[33, 34, 35],
+            parameters: &[34, 35],
+        },
+        crate::Element {
+            name: "leuning.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[33],
         },
         crate::Element {
             name: "kniestuk",
@@ -681,7 +696,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     2.0,
     75000.0,
     1500.0,
-    0.0,
+    0.4,
     50000.0,
     1000.0,
     200000.0,

@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "edeef6e38d2ced15dea5e122030a9455e38acbd4cfc19864ad1584f0bbd4a313";
+pub const SPEC_HASH: &str = "8d5965f991bf18cf25f800c5b062d92b03746a728a1452f59561c2ae9a31d9e2";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -617,7 +617,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "mu_seat",
             unit: "1",
-            default: 0.0,
+            default: 0.4,
             min: 0.0,
             max: 1.0,
             uncertain: false,
@@ -897,22 +897,42 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[52, 53, 60],
+            parameters: &[52, 53],
+        },
+        crate::Element {
+            name: "seat_pelvis.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[60],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[54, 55, 60],
+            parameters: &[54, 55],
+        },
+        crate::Element {
+            name: "seat_thighs.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[60],
         },
         crate::Element {
             name: "back_lower",
             kind: crate::ElementKind::Contact,
-            parameters: &[56, 57, 60],
+            parameters: &[56, 57],
+        },
+        crate::Element {
+            name: "back_lower.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[60],
         },
         crate::Element {
             name: "back_upper",
             kind: crate::ElementKind::Contact,
-            parameters: &[58, 59, 60],
+            parameters: &[58, 59],
+        },
+        crate::Element {
+            name: "back_upper.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[60],
         },
         crate::Element {
             name: "knee_bolster",
@@ -1041,7 +1061,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     500.0,
     1.0,
     500.0,
-    0.0,
+    0.4,
     1.0,
     1500.0,
     1.0,

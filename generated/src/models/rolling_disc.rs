@@ -96,7 +96,12 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "disc_floor",
             kind: crate::ElementKind::Contact,
-            parameters: &[1, 2, 3],
+            parameters: &[1, 2],
+        },
+        crate::Element {
+            name: "disc_floor.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[3],
         },
     ],
     spec_file: "rolling_disc.yaml",

@@ -9,9 +9,10 @@
 //! x* + (1 ± e)(x(t0) - x*) of the plant's settled state (see
 //! [`initial_estimate`](crate::estimation::initial_estimate)).
 
-use occupant_runtime::linear::{design_estimator, linearize, Drift, EstimatorDesign, NoiseWeights};
+use occupant_runtime::linear::{design_estimator, Drift, EstimatorDesign, NoiseWeights};
 use occupant_runtime::{System, Workspace};
 
+use crate::at_rest::linearize_at_rest;
 use crate::crash::{
     run_crash, run_sampled_crash, settle, to_g, ActuatorLimits, ActuatorUsage, ClosedLoopError,
     CrashResult, CrashSettings, Feedback, Pulse, Restraint, SampledController, TRACKING_START,
@@ -122,7 +123,8 @@ pub struct Estimators<'d, 's, 'a> {
 
 /// The paper's estimator for `system`: its LTI model about the settled state of `settings`
 /// with w = u = 0 (tau = 0, the operating point the pipeline's scan selects on the design
-/// model), the Kalman gain for `weights`, sampled at `step` s.
+/// model; without the contacts' friction, see [`at_rest`](crate::at_rest)), the Kalman gain
+/// for `weights`, sampled at `step` s.
 pub fn paper_design(
     system: &System,
     settings: &CrashSettings,
@@ -133,9 +135,8 @@ pub fn paper_design(
     let settling = settle(system, settings)?;
     let channels = crate::roles::linear_channels(info, "the estimator design")
         .map_err(ClosedLoopError::MissingRole)?;
-    let (qd, inputs) = (vec![0.0; info.nq()], vec![0.0; info.nu()]);
     let mut ws = Workspace::new(info);
-    let model = linearize(system, &mut ws, &channels, 0.0, &settling.q, &qd, &inputs)?;
+    let model = linearize_at_rest(system, &mut ws, &channels, 0.0, &settling.q)?;
     Ok(design_estimator(&model, weights, Drift::Dropped, step)?)
 }
 

@@ -6,11 +6,13 @@
 //! replays, sensitivity analysis, identification and robustness ([`identification`]).
 //!
 //! The runtime provides the models' simulation, linearization and estimators; this crate adds
-//! the models' roles in the paper (the belt force, the pulse, the chest). Each module keeps its
+//! the models' roles in the paper (the belt force, the pulse, the chest), and what the analyses
+//! at rest leave out ([`at_rest`]: the contacts' friction). Each module keeps its
 //! own error type; [`AnalysisError`] wraps them and the runtime's
 //! [`Error`](occupant_runtime::Error) for callers that handle them together. SI units
 //! throughout.
 
+pub mod at_rest;
 pub mod crash;
 mod error;
 pub mod estimate_in_loop;

@@ -4,10 +4,11 @@
 
 use nalgebra::{DMatrix, DVector};
 use occupant_runtime::linear::{
-    linearize, simulate_linear, spectral_abscissa, Drift, LinearChannels, LinearModel,
+    simulate_linear, spectral_abscissa, Drift, LinearChannels, LinearModel,
 };
 use occupant_runtime::{Error, Result, System, Workspace};
 
+use crate::at_rest::linearize_at_rest;
 use crate::crash::CrashResult;
 
 /// The paper's operating times tau_k = 10 k ms, k = 0..14 (s).
@@ -87,7 +88,8 @@ pub fn run_channels(run: &CrashResult, channels: &LinearChannels) -> (DMatrix<f6
     )
 }
 
-/// Linearizes `system` about [q(tau); 0] with zero inputs for each tau in `taus` (s, sample
+/// Linearizes `system` about [q(tau); 0] with zero inputs (without its contacts' friction: see
+/// [`at_rest`](crate::at_rest)) for each tau in `taus` (s, sample
 /// times of `run`), simulates each model from the run's initial state on the run's inputs and
 /// compares its outputs with the run's.
 pub fn scan_operating_points(
@@ -103,20 +105,10 @@ pub fn scan_operating_points(
         2 * run.q(0).len(),
         run.q(0).iter().chain(run.qd(0)).copied(),
     );
-    let zero_velocity = vec![0.0; system.info().nq()];
-    let zero_inputs = vec![0.0; system.info().nu()];
     let mut points = Vec::with_capacity(taus.len());
     for &tau in taus {
         let k = sample_at(run, tau)?;
-        let model = linearize(
-            system,
-            &mut ws,
-            channels,
-            tau,
-            run.q(k),
-            &zero_velocity,
-            &zero_inputs,
-        )?;
+        let model = linearize_at_rest(system, &mut ws, channels, tau, run.q(k))?;
         let errors = |drift| -> Result<OutputErrors> {
             let outputs = simulate_linear(&model, drift, &x0, &inputs, step)?;
             Ok(compare(&outputs, &truth))

@@ -149,88 +149,89 @@ fn an_estimator_that_knows_the_true_state_reproduces_the_ideal_sampled_loop_exac
     assert_eq!(ideal.controller_reading(), ideal.chest_deceleration());
 }
 
-/// The EKF loop stays stable with and without the actuator limits. The paper's LTI estimator
-/// in the loop does not: without limits the loop runs away when the belt's load reverses (it
-/// reels in metres of webbing that the estimator, linearized about the seated occupant, does not
-/// follow), which is reported as a divergence with its time; with the car's actuator the limits
-/// bound it, and its estimate is off by several times the plateau (the summary says so).
+/// The RMS of the controller's reading minus the true chest deceleration over the crash,
+/// relative to the reference's plateau.
+fn reading_error(run: &CrashResult) -> f64 {
+    let (read, truth) = (run.controller_reading(), run.chest_deceleration());
+    let sum: f64 = read.iter().zip(&truth).map(|(r, z)| (r - z).powi(2)).sum();
+    (sum / read.len() as f64).sqrt() / run.reference().plateau()
+}
+
+/// Both estimate loops stay stable on the default pulse, with and without the actuator limits.
+/// The EKF's follows the ideal loop (its model is the plant); the paper's LTI estimator's is
+/// bounded but off: linearized about the seated occupant without the seat's friction, its
+/// estimate errs by about 40 % of the plateau without limits, and the controller acts on the
+/// error.
 #[test]
-fn the_estimate_loops_are_stable_on_the_default_pulse_or_reported_diverged_with_the_time() {
+fn the_estimate_loops_are_stable_on_the_default_pulse() {
     let (system, pulse) = (system(), default_pulse());
     let settings = CrashSettings::default();
     let estimators = estimators(&system);
-    let ideal = run_crash(&system, &pulse, &Restraint::paper_controller(), &settings).unwrap();
-    let ideal_criteria = LoopCriteria::of(&ideal).unwrap();
-    let stable = [
-        (Reading::Ekf, ActuatorLimits::NONE),
-        (Reading::Ekf, ActuatorLimits::PRODUCTION),
-    ];
-    for (reading, limits) in stable {
-        let case = LoopCase::Controlled { reading, limits };
-        let run = run_case(&system, estimators, &pulse, case, &settings)
-            .unwrap_or_else(|e| panic!("{reading:?}, {limits:?}: {e}"));
-        let criteria = LoopCriteria::of(&run).unwrap();
-        // The estimate's error over the crash, relative to the reference's plateau.
-        let (read, truth) = (run.controller_reading(), run.chest_deceleration());
-        let error = (read
-            .iter()
-            .zip(&truth)
-            .map(|(r, z)| (r - z).powi(2))
-            .sum::<f64>()
-            / read.len() as f64)
-            .sqrt()
-            / run.reference().plateau();
-        println!(
-            "{}: peak {:.2} g (ideal {:.2}), a3ms {:.2} g, excursion {:.3} m, tracking {:.1} %, estimate RMS error {:.1} % of the plateau",
-            case.label(),
-            criteria.peak,
-            ideal_criteria.peak,
-            criteria.a3ms,
-            criteria.excursion,
-            100.0 * criteria.tracking,
-            100.0 * error
-        );
-        assert!(criteria.peak.is_finite() && criteria.peak < 1.5 * ideal_criteria.peak);
-        // With the car actuator the chest uses more travel (6 kN at most): 0.34 m.
-        assert!(criteria.excursion < 0.45, "{criteria:?}");
-        assert!(criteria.tracking < 0.5, "{criteria:?}");
-        assert!(error < 0.5, "{error}");
+    for limits in [ActuatorLimits::NONE, ActuatorLimits::PRODUCTION] {
+        let ideal = run_crash(&system, &pulse, &Restraint::controller(limits), &settings).unwrap();
+        let ideal = LoopCriteria::of(&ideal).unwrap();
+        for reading in [Reading::Ekf, Reading::Lti] {
+            let case = LoopCase::Controlled { reading, limits };
+            let run = run_case(&system, estimators, &pulse, case, &settings)
+                .unwrap_or_else(|e| panic!("{}: {e}", case.label()));
+            let criteria = LoopCriteria::of(&run).unwrap();
+            let error = reading_error(&run);
+            println!(
+                "{}: peak {:.2} g (ideal {:.2}), a3ms {:.2} g, excursion {:.3} m (ideal {:.3}), tracking {:.1} %, estimate RMS error {:.1} % of the plateau",
+                case.label(),
+                criteria.peak,
+                ideal.peak,
+                criteria.a3ms,
+                criteria.excursion,
+                ideal.excursion,
+                100.0 * criteria.tracking,
+                100.0 * error
+            );
+            // Stable: the whole crash, the chest within the travel the interior leaves.
+            assert!(criteria.peak.is_finite() && criteria.excursion < 0.45, "{criteria:?}");
+            match reading {
+                Reading::Ekf => {
+                    assert!((criteria.peak - ideal.peak).abs() < 0.05 * ideal.peak);
+                    assert!((criteria.excursion - ideal.excursion).abs() < 0.01);
+                    assert!(error < 0.05, "{error}");
+                }
+                _ => {
+                    assert!(criteria.peak < 2.5 * ideal.peak, "{criteria:?}");
+                    // Without limits the controller holds the estimate near the truth; with
+                    // the car's it cannot, and the estimate runs off (by over 4 plateaus) while
+                    // the limits bound the plant.
+                    if limits == ActuatorLimits::NONE {
+                        assert!(error < 1.0, "{error}");
+                    }
+                }
+            }
+        }
     }
-    let limited = LoopCase::Controlled {
-        reading: Reading::Lti,
-        limits: ActuatorLimits::PRODUCTION,
+}
+
+/// A loop that the estimate destabilizes is reported as such, with the time: without the
+/// seat's friction the occupant slides further than with it, the paper's LTI estimator (the
+/// same design: it is linearized without the friction) loses the chest when the belt's load
+/// reverses, and the unlimited controller reels in metres of webbing.
+#[test]
+fn a_loop_the_estimate_destabilizes_is_reported_diverged_with_the_time() {
+    let (nominal, pulse) = (system(), default_pulse());
+    let plant = nominal.clone().with_param("mu_seat", 0.0).unwrap();
+    let settings = CrashSettings::default();
+    let estimators = Estimators {
+        system: &plant,
+        ..estimators(&nominal)
     };
-    let run = run_case(&system, estimators, &pulse, limited, &settings).expect("bounded");
-    let (read, truth) = (run.controller_reading(), run.chest_deceleration());
-    let worst = read
-        .iter()
-        .zip(&truth)
-        .map(|(r, z)| (r - z).abs())
-        .fold(0.0, f64::max);
-    let criteria = LoopCriteria::of(&run).unwrap();
-    println!(
-        "{}: peak {:.2} g, excursion {:.3} m, largest estimate error {:.0} g",
-        limited.label(),
-        criteria.peak,
-        criteria.excursion,
-        worst / 9.80665
-    );
-    assert!(
-        worst > run.reference().plateau(),
-        "the LTI loop works after all"
-    );
     let unlimited = LoopCase::Controlled {
         reading: Reading::Lti,
         limits: ActuatorLimits::NONE,
     };
-    match run_case(&system, estimators, &pulse, unlimited, &settings) {
-        Err(ClosedLoopError::Diverged { t, reason, .. }) => {
-            println!(
-                "{}: diverged at {:.1} ms: {reason}",
-                unlimited.label(),
-                1e3 * t
-            );
+    match run_case(&plant, estimators, &pulse, unlimited, &settings) {
+        Err(error @ ClosedLoopError::Diverged { .. }) => {
+            let t = error.time().expect("a divergence has its time");
+            println!("{}: {error}", unlimited.label());
             assert!((0.05..0.14).contains(&t), "{t}");
+            assert!(error.to_string().contains(&format!("t = {t}")), "{error}");
         }
         Ok(run) => panic!("stable after all: {:?}", LoopCriteria::of(&run)),
         Err(e) => panic!("{e}"),

@@ -11,7 +11,7 @@ use std::sync::OnceLock;
 
 use nalgebra::{DMatrix, DVector};
 use occupant_analysis::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
-use occupant_analysis::estimation::{run_ekf, run_lti_estimator, EstimationSettings};
+use occupant_analysis::estimation::{run_ekf, run_lti_estimator, Estimate, EstimationSettings};
 use occupant_analysis::scan::{sample_at, scan_operating_points};
 use occupant_generated::design::Design;
 use occupant_runtime::estimation::SplitMix64;
@@ -44,22 +44,24 @@ fn scored() -> (usize, usize) {
     )
 }
 
+/// The paper's controlled crash of `system` on the default pulse.
+fn controlled_crash_of(system: &System) -> CrashResult {
+    let pulse = Pulse::read_csv(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../model-spec/pulses/frontal_15ms.csv"),
+    )
+    .unwrap();
+    run_crash(
+        system,
+        &pulse,
+        &Restraint::paper_controller(),
+        &CrashSettings::default(),
+    )
+    .unwrap()
+}
+
 fn controlled_crash() -> &'static CrashResult {
     static RUN: OnceLock<CrashResult> = OnceLock::new();
-    RUN.get_or_init(|| {
-        let pulse = Pulse::read_csv(
-            PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-                .join("../../model-spec/pulses/frontal_15ms.csv"),
-        )
-        .unwrap();
-        run_crash(
-            &system(),
-            &pulse,
-            &Restraint::paper_controller(),
-            &CrashSettings::default(),
-        )
-        .unwrap()
-    })
+    RUN.get_or_init(|| controlled_crash_of(&system()))
 }
 
 /// The paper's LTI model about [q(tau); 0] of the controlled crash.
@@ -188,40 +190,57 @@ fn realtime_step_is_the_sampled_design_with_the_nonlinear_outputs() {
         .is_err());
 }
 
-#[test]
-fn lti_estimator_meets_the_paper_on_the_nonlinear_model() {
-    let system = system();
-    let run = controlled_crash();
-    let scan = scan_operating_points(&system, run, &channels(), &[0.0, 0.04]).unwrap();
+/// The LTI estimator of the pipeline (the scan's best of tau = 0 and 40 ms, the default weights)
+/// and the EKF over the controlled crash of `system`: the belt's convergence time (s) and both
+/// chest RMS errors over 20-140 ms relative to the unfiltered peak.
+fn estimator_errors(system: &System, run: &CrashResult) -> (f64, f64, f64) {
+    let scan = scan_operating_points(system, run, &channels(), &[0.0, 0.04]).unwrap();
     let model = &scan.best().model;
     let design = design_estimator(model, NoiseWeights::default(), Drift::Dropped, 1e-4).unwrap();
-    let estimate =
-        run_lti_estimator(&system, &design, run, &EstimationSettings::default()).unwrap();
+    let settings = EstimationSettings::default();
     let (chest, belt) = scored();
-    let converged = estimate.convergence_time(belt, 0.01).unwrap().unwrap();
-    assert!(
-        converged <= 0.010,
-        "belt error within 1 % after {converged} s"
-    );
-    let chest_error =
-        estimate.rms_error(chest, 0.02, 0.14).unwrap() / estimate.peak(chest).unwrap();
-    println!(
-        "LTI estimator: chest RMS error 20-140 ms = {:.1} % of peak",
-        100.0 * chest_error
-    );
-    assert!(chest_error <= 0.15, "chest RMS error {chest_error}");
+    let error = |e: &Estimate| e.rms_error(chest, 0.02, 0.14).unwrap() / e.peak(chest).unwrap();
+    let lti = run_lti_estimator(system, &design, run, &settings).unwrap();
+    let ekf = run_ekf(system, &design, run, &settings).unwrap();
+    let converged = lti.convergence_time(belt, 0.01).unwrap().unwrap();
+    (converged, error(&lti), error(&ekf))
+}
 
-    // The EKF, on the same run and from the same initial estimate, does better.
-    let ekf = run_ekf(&system, &design, run, &EstimationSettings::default()).unwrap();
-    let ekf_chest = ekf.rms_error(chest, 0.02, 0.14).unwrap() / ekf.peak(chest).unwrap();
+/// The paper's claim, on the paper's design model (whose seat has no friction): the LTI
+/// estimator's chest error within 15 %, its belt error within 1 % after 10 ms; the EKF does
+/// better.
+#[test]
+fn lti_estimator_meets_the_paper_on_the_frictionless_design_model() {
+    let system = system().with_param("mu_seat", 0.0).unwrap();
+    let run = controlled_crash_of(&system);
+    let (converged, lti, ekf) = estimator_errors(&system, &run);
     println!(
-        "EKF: chest RMS error 20-140 ms = {:.1} % of peak",
-        100.0 * ekf_chest
+        "without seat friction: chest RMS error 20-140 ms LTI {:.1} %, EKF {:.1} % of peak; belt within 1 % after {:.1} ms",
+        100.0 * lti,
+        100.0 * ekf,
+        1e3 * converged
     );
-    assert!(
-        ekf_chest < chest_error,
-        "EKF {ekf_chest} vs LTI {chest_error}"
+    assert!(converged <= 0.010, "belt error within 1 % after {converged} s");
+    assert!(lti <= 0.15, "LTI chest RMS error {lti}");
+    assert!(ekf < lti, "EKF {ekf} vs LTI {lti}");
+}
+
+/// With the seat's friction (the default), which the LTI model leaves out (it is linearized at
+/// rest), the LTI estimator's chest error grows to about 40 %; the EKF, which carries the
+/// friction, stays within 5 %.
+#[test]
+fn with_seat_friction_the_ekf_stays_accurate_and_the_lti_estimator_does_not() {
+    let system = system();
+    let (converged, lti, ekf) = estimator_errors(&system, controlled_crash());
+    println!(
+        "with seat friction: chest RMS error 20-140 ms LTI {:.1} %, EKF {:.1} % of peak; belt within 1 % after {:.1} ms",
+        100.0 * lti,
+        100.0 * ekf,
+        1e3 * converged
     );
+    assert!(converged <= 0.010, "belt error within 1 % after {converged} s");
+    assert!(ekf <= 0.05, "EKF chest RMS error {ekf}");
+    assert!(lti > 0.15 && lti < 0.6, "LTI chest RMS error {lti}");
 }
 
 #[test]

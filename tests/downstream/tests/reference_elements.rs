@@ -170,7 +170,8 @@ fn contact_oracle(c: &ContactSpec, p: &[f64], q: &[f64], qd: &[f64]) -> ContactE
     }
 }
 
-/// Parameters with the belt and the joint dampers off: Q_nc (u = w = 0) is the contacts'.
+/// Parameters with the belt, the joint dampers and the seat's friction off: Q_nc (u = w = 0) is
+/// the contacts' normal forces.
 fn contact_parameters(rng: &mut Rng) -> Vec<f64> {
     let mut p = defaults();
     for name in JOINT_DAMPERS {
@@ -178,6 +179,8 @@ fn contact_parameters(rng: &mut Rng) -> Vec<f64> {
     }
     p[pidx("ea_webbing")] = 0.0;
     p[pidx("ca_webbing")] = 0.0;
+    // The oracle is of the normal forces (contact_friction.rs checks the friction).
+    p[pidx("mu_seat")] = 0.0;
     // Random law parameters, each contact its own, so that a contact reading another's is seen.
     for c in contacts() {
         p[pidx(c.scale)] = rng.uniform(0.5, 2.0);

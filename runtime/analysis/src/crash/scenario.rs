@@ -67,6 +67,7 @@ use occupant_runtime::{
 };
 
 use super::actuator::ActuatorUsage;
+use crate::at_rest::without_contact_friction;
 use super::cfc::{cfc_filter_with, ChannelFrequencyClass, FilterConstant};
 use super::closed_loop::{
     Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
@@ -472,10 +473,12 @@ impl Recorder<'_, '_> {
 
 /// The settling phase of [`run_crash`] on its own: from the spec's initial state with w = 0 and
 /// `settings.settling_retractor`, for `settings.settle_duration` with the numerical drag, then
-/// Newton's method on the static equilibrium (see the module documentation). The crash and the
+/// Newton's method on the static equilibrium (see the module documentation), all without the
+/// contacts' friction, which vanishes at rest ([`at_rest`](crate::at_rest)). The crash and the
 /// open-loop replays of a reference run start from its state.
 pub fn settle(system: &System, settings: &CrashSettings) -> ClosedLoopResult<Settling> {
     validate(settings)?;
+    let system = &without_contact_friction(system);
     let info = system.info();
     let mut settle = ClosedLoop::settling(system, settings.settling_retractor)?
         .with_drag(settings.settle_drag)?;

@@ -148,6 +148,7 @@ pub fn kind_name(kind: ElementKind) -> &'static str {
         ElementKind::JointSpring => "joint spring",
         ElementKind::Spring => "spring",
         ElementKind::Contact => "contact",
+        ElementKind::ContactFriction => "contact friction",
         ElementKind::Belt => "belt elasticity",
         ElementKind::Pulley => "pulley friction",
     }
