@@ -251,8 +251,8 @@ pub struct ModelInfo {
     pub parameters: &'static [Parameter],
     pub inputs: &'static [Input],
     pub outputs: &'static [Output],
-    /// The force elements, in spec order: joint springs, springs, contacts, belts (each belt's
-    /// elasticity, then its pulleys).
+    /// The force elements, in spec order: joint springs, springs, contacts (each contact, then
+    /// its friction if it has one), belts (each belt's elasticity, then its pulleys).
     pub elements: &'static [Element],
     /// The spec's file name (`design.yaml`), for messages that point into it.
     pub spec_file: &'static str,
