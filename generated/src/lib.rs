@@ -133,6 +133,15 @@ macro_rules! impl_model {
             fn energy(&self, p: &[f64], q: &[f64], qd: &[f64]) -> [f64; 2] {
                 energy($crate::fixed(p), $crate::fixed(q), $crate::fixed(qd))
             }
+            fn drawing(&self, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], g: &mut [f64]) {
+                drawing(
+                    $crate::fixed(p),
+                    $crate::fixed(q),
+                    $crate::fixed(qd),
+                    $crate::fixed(u),
+                    $crate::fixed_mut(g),
+                )
+            }
         }
     };
 }
@@ -258,6 +267,94 @@ pub struct ModelInfo {
     pub spec_file: &'static str,
     /// What the analyses read of the model.
     pub roles: Roles,
+    /// What a drawing of the model shows, and where [`Model::drawing`] writes it.
+    pub drawing: Drawing,
+}
+
+/// What a drawing of a model shows at a state (an animation of a crash, say), as the layout of
+/// the array g that [`Model::drawing`] fills: every drawn point's position in the ground (for
+/// the occupant models: vehicle) frame at g[2 i] (x) and g[2 i + 1] (z), m, then scalars at the
+/// indices the bodies, contacts and belts name. Generated from the spec's geometry, so it draws
+/// any model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Drawing {
+    /// The number of entries of g.
+    pub entries: usize,
+    pub points: &'static [DrawnPoint],
+    pub bodies: &'static [DrawnBody],
+    pub contacts: &'static [DrawnContact],
+    pub springs: &'static [DrawnSpring],
+    pub belts: &'static [DrawnBelt],
+}
+
+impl Drawing {
+    /// Nothing to draw (hand-written test models).
+    pub const NONE: Drawing = Drawing {
+        entries: 0,
+        points: &[],
+        bodies: &[],
+        contacts: &[],
+        springs: &[],
+        belts: &[],
+    };
+}
+
+/// A drawn point: `body.point`, `body.com`, `joint.parent` or `joint.child` (the joint's location
+/// on its parent and on its child), `contact.center` or `ground.point`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DrawnPoint {
+    pub name: &'static str,
+    /// Into [`ModelInfo`]'s bodies (as [`Drawing::bodies`]); `None`: fixed to ground.
+    pub body: Option<usize>,
+}
+
+/// A body: indices into [`Drawing::points`] of its centre of mass, its named points and its
+/// joints (its own first, then its children's: the segments between them are its skeleton), and
+/// the g index of the cosine of its absolute angle (the sine follows).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DrawnBody {
+    pub name: &'static str,
+    pub com: usize,
+    pub points: &'static [usize],
+    pub joints: &'static [usize],
+    pub orientation: usize,
+}
+
+/// A contact's shape: g indices of its sizes (m) and, for an ellipse, its angle in the body
+/// frame (rad).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DrawnShape {
+    Circle { radius: usize },
+    Ellipse { a: usize, b: usize, angle: usize },
+}
+
+/// A contact: its body, centre and shape, and the two ground points of its surface segment
+/// (the free side to the left of the first -> the second).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DrawnContact {
+    pub name: &'static str,
+    pub body: usize,
+    pub center: usize,
+    pub shape: DrawnShape,
+    pub surface: [usize; 2],
+}
+
+/// A point-to-point spring between two drawn points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DrawnSpring {
+    pub name: &'static str,
+    pub ends: [usize; 2],
+}
+
+/// A belt: its path points (driven end to anchor), where along the path each span starts (a
+/// span runs from the driven end or a friction pulley to the next pulley or the anchor, with one
+/// tension), and the g index of span 0's tension (N); span k's is at `tensions + k`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DrawnBelt {
+    pub name: &'static str,
+    pub path: &'static [usize],
+    pub spans: &'static [usize],
+    pub tensions: usize,
 }
 
 /// The channels and bodies that the analyses (crash, estimation, identification, robustness)
@@ -381,6 +478,11 @@ pub trait Model {
     );
     /// Kinetic and potential energy [T, V] in J.
     fn energy(&self, p: &[f64], q: &[f64], qd: &[f64]) -> [f64; 2];
+    /// The drawing g(q, qd, u): [`ModelInfo::drawing`]'s `entries`, laid out as it says.
+    /// The default, for a model with nothing to draw ([`Drawing::NONE`]), writes nothing.
+    fn drawing(&self, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], g: &mut [f64]) {
+        let _ = (p, q, qd, u, g);
+    }
 }
 
 /// Length-checked views of slices as the fixed-size arrays the generated functions take.

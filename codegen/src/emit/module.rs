@@ -10,6 +10,7 @@ use symbolica::prelude::*;
 
 use super::expression::{ident, number};
 use super::function::{emit, Arg, Entry, Function, Output, Symbols};
+use crate::spec::drawing::{Drawing, DrawnShape, Scalar};
 use crate::spec::{CoordinateKind, InputKind, Spec};
 use crate::symbolic::{symbols::symbols, Equations};
 use crate::Error;
@@ -94,6 +95,15 @@ pub fn module(
                 format!("d {} / d {}", output(i), input(j)),
             );
         }
+    }
+
+    let layout = crate::spec::drawing::drawing(spec);
+    for (i, p) in layout.points.iter().enumerate() {
+        labels.insert(("g", 2 * i), format!("{} x", p.name));
+        labels.insert(("g", 2 * i + 1), format!("{} z", p.name));
+    }
+    for (i, label) in scalar_labels(spec, &layout).into_iter().enumerate() {
+        labels.insert(("g", 2 * layout.points.len() + i), label);
     }
 
     // M is symmetric: its upper triangle is evaluated, then mirrored.
@@ -196,6 +206,13 @@ pub fn module(
             returns: None,
         },
         Function {
+            name: "drawing",
+            doc: " The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).",
+            args: &[P, Q, Qd, U],
+            outputs: vec![vector("g", quote!(NG), &eq.drawing)],
+            returns: None,
+        },
+        Function {
             name: "energy",
             doc: " Kinetic and potential energy [T, V], J.",
             args: &[P, Q, Qd],
@@ -221,9 +238,10 @@ pub fn module(
         bodies.push(tokens);
     }
 
-    let info = info(spec, file_name);
+    let info = info(spec, file_name, &layout);
     let structs = argument_structs(spec);
-    let [nq, np, nu, ny] = [nq, spec.parameters.len(), nu, ny].map(Literal::usize_unsuffixed);
+    let [nq, np, nu, ny, ng] =
+        [nq, spec.parameters.len(), nu, ny, layout.entries()].map(Literal::usize_unsuffixed);
     let type_name = format_ident!("{}", camel(&spec.name));
     let doc = format!(
         " {}",
@@ -251,6 +269,8 @@ pub fn module(
         pub const NU: usize = #nu;
         /// Number of outputs.
         pub const NY: usize = #ny;
+        /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+        pub const NG: usize = #ng;
 
         #info
 
@@ -401,7 +421,7 @@ fn argument_structs(spec: &Spec) -> TokenStream {
 }
 
 /// The `INFO` constant: names, kinds, units and defaults in array order.
-fn info(spec: &Spec, file: &str) -> TokenStream {
+fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
     let coordinates = spec.coordinates.iter().map(|c| {
         let name = &c.name;
         let kind = ident(if c.kind == CoordinateKind::Rotation { "Rotation" } else { "Translation" });
@@ -440,6 +460,7 @@ fn info(spec: &Spec, file: &str) -> TokenStream {
         quote!(crate::Element { name: #name, kind: crate::ElementKind::#kind, parameters: &[#(#parameters),*] })
     });
     let roles = roles(spec);
+    let drawing = drawing(layout);
     let (name, generator) = (&spec.name, crate::GENERATOR);
     quote! {
         /// Dimensions, names and defaults, in the order of every array.
@@ -454,8 +475,96 @@ fn info(spec: &Spec, file: &str) -> TokenStream {
             elements: &[#(#elements),*],
             spec_file: #file,
             roles: #roles,
+            drawing: #drawing,
         };
     }
+}
+
+/// The `drawing` field of `INFO`: the layout of g by name and index.
+fn drawing(d: &Drawing) -> TokenStream {
+    let n = |i: usize| Literal::usize_unsuffixed(i);
+    let body = |b: Option<usize>| match b {
+        Some(b) => {
+            let b = n(b);
+            quote!(Some(#b))
+        }
+        None => quote!(None),
+    };
+    let points = d.points.iter().map(|p| {
+        let (name, body) = (&p.name, body(p.body));
+        quote!(crate::DrawnPoint { name: #name, body: #body })
+    });
+    let bodies = d.bodies.iter().map(|b| {
+        let (name, com, orientation) = (&b.name, n(b.com), n(b.orientation));
+        let points = b.points.iter().map(|&i| n(i));
+        let joints = b.joints.iter().map(|&i| n(i));
+        quote!(crate::DrawnBody { name: #name, com: #com, points: &[#(#points),*], joints: &[#(#joints),*], orientation: #orientation })
+    });
+    let contacts = d.contacts.iter().map(|c| {
+        let (name, body, center) = (&c.name, n(c.body), n(c.center));
+        let [from, to] = c.surface.map(n);
+        let shape = match c.shape {
+            DrawnShape::Circle { radius } => {
+                let radius = n(radius);
+                quote!(crate::DrawnShape::Circle { radius: #radius })
+            }
+            DrawnShape::Ellipse { a, b, angle } => {
+                let [a, b, angle] = [a, b, angle].map(n);
+                quote!(crate::DrawnShape::Ellipse { a: #a, b: #b, angle: #angle })
+            }
+        };
+        quote!(crate::DrawnContact { name: #name, body: #body, center: #center, shape: #shape, surface: [#from, #to] })
+    });
+    let springs = d.springs.iter().map(|(name, [from, to])| {
+        let [from, to] = [*from, *to].map(n);
+        quote!(crate::DrawnSpring { name: #name, ends: [#from, #to] })
+    });
+    let belts = d.belts.iter().map(|b| {
+        let (name, tensions) = (&b.name, n(b.tensions));
+        let path = b.path.iter().map(|&i| n(i));
+        let spans = b.spans.iter().map(|&i| n(i));
+        quote!(crate::DrawnBelt { name: #name, path: &[#(#path),*], spans: &[#(#spans),*], tensions: #tensions })
+    });
+    quote! {
+        crate::Drawing {
+            entries: NG,
+            points: &[#(#points),*],
+            bodies: &[#(#bodies),*],
+            contacts: &[#(#contacts),*],
+            springs: &[#(#springs),*],
+            belts: &[#(#belts),*],
+        }
+    }
+}
+
+/// The labels of g's scalars, in order.
+fn scalar_labels(spec: &Spec, d: &Drawing) -> Vec<String> {
+    let mut shapes = HashMap::new();
+    for c in &d.contacts {
+        match c.shape {
+            DrawnShape::Circle { radius } => {
+                shapes.insert(radius, format!("{} radius", c.name));
+            }
+            DrawnShape::Ellipse { a, b, angle } => {
+                shapes.insert(a, format!("{} semi-axis a", c.name));
+                shapes.insert(b, format!("{} semi-axis b", c.name));
+                shapes.insert(angle, format!("{} angle", c.name));
+            }
+        }
+    }
+    let offset = 2 * d.points.len();
+    d.scalars
+        .iter()
+        .enumerate()
+        .map(|(i, s)| match s {
+            Scalar::Cos(b) => format!("cos {}", spec.bodies[*b].name),
+            Scalar::Sin(b) => format!("sin {}", spec.bodies[*b].name),
+            Scalar::Value(_) => shapes.remove(&(offset + i)).unwrap_or_default(),
+            Scalar::Tension { belt, span } => {
+                format!("{} span {span} tension", spec.belts[*belt].name)
+            }
+        })
+        .collect()
 }
 
 /// The `roles` field of `INFO`.

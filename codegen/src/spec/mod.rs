@@ -1,5 +1,6 @@
 //! The model spec: YAML on disk -> validated [`Spec`]. No symbolic work happens here.
 
+pub mod drawing;
 pub mod error;
 pub mod expr;
 pub mod model;

@@ -10,6 +10,7 @@ use std::collections::HashMap;
 
 use symbolica::prelude::*;
 
+use crate::spec::drawing::Scalar;
 use crate::spec::{self, Component, Derivative, Element, Formulation, Frame, OutputKind, Spec};
 use kinematics::{vec2, Kinematics};
 use symbols::{symbols, to_atom};
@@ -40,6 +41,8 @@ pub struct Equations {
     pub outputs: Vec<Atom>,
     /// dy/dq, dy/dqd, dy/dqdd, dy/du, row-major.
     pub output_jacobians: [Vec<Atom>; 4],
+    /// g(q, qd, u): what a drawing shows, laid out as [`spec::drawing::drawing`] says.
+    pub drawing: Vec<Atom>,
     /// The intermediates the expressions refer to.
     pub graph: graph::Graph,
 }
@@ -220,7 +223,9 @@ pub fn derive(spec: &Spec) -> Equations {
             graph.jacobian(&outputs, u),
         ]
     });
+    let drawing = crate::timing::stage("drawing", || drawing(spec, &k, &element_forces));
     Equations {
+        drawing,
         graph,
         kinetic,
         potential,
@@ -235,6 +240,30 @@ pub fn derive(spec: &Spec) -> Equations {
         outputs,
         output_jacobians,
     }
+}
+
+/// The entries of g (see [`spec::drawing`]): positions of the drawn points, each body's cos and
+/// sin, the contacts' shape values and the belts' span tensions (those a span's `force` output
+/// reads).
+fn drawing(spec: &Spec, k: &Kinematics, element_forces: &[(Element, Vec<Atom>)]) -> Vec<Atom> {
+    let layout = spec::drawing::drawing(spec);
+    let mut g = Vec::with_capacity(layout.entries());
+    for p in &layout.points {
+        g.extend(k.position(p.body, &vec2(&p.local)));
+    }
+    for scalar in &layout.scalars {
+        g.push(match scalar {
+            Scalar::Cos(b) => kinematics::cos_sin(k.body_angle(*b)).0,
+            Scalar::Sin(b) => kinematics::cos_sin(k.body_angle(*b)).1,
+            Scalar::Value(e) => to_atom(e),
+            Scalar::Tension { belt, span } => element_forces
+                .iter()
+                .find(|(e, _)| *e == Element::Belt(*belt))
+                .map(|(_, f)| f[*span].clone())
+                .expect("every belt's tensions are derived"),
+        });
+    }
+    g
 }
 
 /// The centre of mass of a body as the intermediates `{name}_com_x`, `{name}_com_z`.

@@ -18,6 +18,9 @@ pub const NU: usize = 1;
 /// Number of outputs.
 pub const NY: usize = 4;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 28;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "belt_pulley",
@@ -145,6 +148,84 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "actuator.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "actuator.end",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "x_act.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "arm.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "arm.guide",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "swing.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "load.com",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "load.hook",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "z_load.child",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "ground.pulley",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "actuator",
+                com: 0,
+                points: &[1],
+                joints: &[2],
+                orientation: 20,
+            },
+            crate::DrawnBody {
+                name: "arm",
+                com: 3,
+                points: &[4],
+                joints: &[5],
+                orientation: 22,
+            },
+            crate::DrawnBody {
+                name: "load",
+                com: 6,
+                points: &[7],
+                joints: &[8],
+                orientation: 24,
+            },
+        ],
+        contacts: &[],
+        springs: &[],
+        belts: &[
+            crate::DrawnBelt {
+                name: "belt",
+                path: &[1, 9, 4, 7],
+                spans: &[0, 1],
+                tensions: 26,
+            },
+        ],
     },
 };
 
@@ -1115,6 +1196,126 @@ pub fn output_jacobians(
         * (belt_span1_tension__d_z_load_dot - belt_span0_tension__d_z_load_dot)
         + belt_segment2_length__d_belt_segment2_dz
             * (belt_span1_tension - belt_span0_tension);
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let qd = Coordinates::new(qd);
+    let cos_swing = cos(q.swing);
+    let sin_swing = sin(q.swing);
+    g.fill(0.0);
+    let belt_segment0_dx = 0.3 + q.x_act;
+    let belt_segment1_dx = 0.05 + 0.3 * cos_swing;
+    let belt_segment1_dz = 0.3 * sin_swing;
+    let belt_segment2_dx = 0.4 - 0.3 * cos_swing;
+    let belt_segment2_dz = q.z_load - 1.0 - 0.3 * sin_swing;
+    let belt_segment0_length = sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment1_length = sqrt(
+        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+    );
+    let belt_segment2_length = sqrt(
+        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+    );
+    let belt_stretch = belt_segment0_length - 1.6 + belt_segment1_length
+        + belt_segment2_length;
+    let belt_segment0_length__d_belt_segment0_dx = belt_segment0_dx
+        / sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment0_length_rate = qd.x_act * belt_segment0_length__d_belt_segment0_dx;
+    let belt_segment1_dx_rate = -qd.swing * belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
+        / sqrt(
+            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+        );
+    let belt_segment1_dz_rate = 0.3 * qd.swing * cos_swing;
+    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
+        / sqrt(
+            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+        );
+    let belt_segment1_length_rate = belt_segment1_dx_rate
+        * belt_segment1_length__d_belt_segment1_dx
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
+    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
+        / sqrt(
+            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+        );
+    let belt_segment2_dz_rate = qd.z_load - 0.3 * qd.swing * cos_swing;
+    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
+        / sqrt(
+            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+        );
+    let belt_segment2_length_rate = belt_segment2_dz_rate
+        * belt_segment2_length__d_belt_segment2_dz
+        - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx;
+    let belt_stretch_rate = belt_segment0_length_rate + belt_segment1_length_rate
+        + belt_segment2_length_rate;
+    let belt_span0_tension = step(belt_stretch)
+        * max0(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
+    let belt_pulley_cross = -belt_segment0_dx * belt_segment1_dz;
+    let belt_pulley_dot = belt_segment0_dx * belt_segment1_dx;
+    let belt_pulley_wrap = max0(atan2(belt_pulley_cross, belt_pulley_dot));
+    let belt_pulley_slip_rate = belt_segment1_length_rate + belt_segment2_length_rate;
+    let belt_span1_tension = exp(
+        p.beta * belt_pulley_wrap * belt_pulley_slip_rate
+            / sqrt(0.000001 + belt_pulley_slip_rate * belt_pulley_slip_rate),
+    ) * belt_span0_tension;
+    // actuator.com x
+    g[0] = -0.3 - q.x_act;
+    // actuator.com z
+    g[1] = 1.0;
+    // actuator.end x
+    g[2] = -0.3 - q.x_act;
+    // actuator.end z
+    g[3] = 1.0;
+    // x_act.child x
+    g[4] = -0.3 - q.x_act;
+    // x_act.child z
+    g[5] = 1.0;
+    // arm.com x
+    g[6] = 0.05 + 0.15 * cos_swing;
+    // arm.com z
+    g[7] = 1.0 + 0.15 * sin_swing;
+    // arm.guide x
+    g[8] = 0.05 + 0.3 * cos_swing;
+    // arm.guide z
+    g[9] = 1.0 + 0.3 * sin_swing;
+    // swing.child x
+    g[10] = 0.05;
+    // swing.child z
+    g[11] = 1.0;
+    // load.com x
+    g[12] = 0.45;
+    // load.com z
+    g[13] = q.z_load;
+    // load.hook x
+    g[14] = 0.45;
+    // load.hook z
+    g[15] = q.z_load;
+    // z_load.child x
+    g[16] = 0.45;
+    // z_load.child z
+    g[17] = q.z_load;
+    // ground.pulley z
+    g[19] = 1.0;
+    // cos actuator
+    g[20] = 1.0;
+    // cos arm
+    g[22] = cos(q.swing);
+    // sin arm
+    g[23] = sin(q.swing);
+    // cos load
+    g[24] = 1.0;
+    // belt span 0 tension
+    g[26] = belt_span0_tension;
+    // belt span 1 tension
+    g[27] = belt_span1_tension;
 }
 
 /// Kinetic and potential energy [T, V], J.

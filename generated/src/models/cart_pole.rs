@@ -18,6 +18,9 @@ pub const NU: usize = 1;
 /// Number of outputs.
 pub const NY: usize = 3;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 18;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "cart_pole",
@@ -133,6 +136,58 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "cart.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "cart.pivot",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "x_cart.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "phi.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pole.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "pole.tip",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "phi.child",
+                body: Some(1),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "cart",
+                com: 0,
+                points: &[1],
+                joints: &[2, 3],
+                orientation: 14,
+            },
+            crate::DrawnBody {
+                name: "pole",
+                com: 4,
+                points: &[5],
+                joints: &[6],
+                orientation: 16,
+            },
+        ],
+        contacts: &[],
+        springs: &[],
+        belts: &[],
     },
 };
 
@@ -459,6 +514,51 @@ pub fn output_jacobians(
     dy_dqdd[2] = 1.0;
     // d tip_ax / d phi_ddot
     dy_dqdd[3] = -p.l_pole * pole_cos;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    _qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    g.fill(0.0);
+    let pole_cos = cos(q.phi);
+    let pole_sin = sin(q.phi);
+    // cart.com x
+    g[0] = q.x_cart;
+    // cart.pivot x
+    g[2] = q.x_cart;
+    // cart.pivot z
+    g[3] = 0.1;
+    // x_cart.child x
+    g[4] = q.x_cart;
+    // phi.parent x
+    g[6] = q.x_cart;
+    // phi.parent z
+    g[7] = 0.1;
+    // pole.com x
+    g[8] = q.x_cart - 0.5 * p.l_pole * pole_sin;
+    // pole.com z
+    g[9] = 0.1 + 0.5 * p.l_pole * pole_cos;
+    // pole.tip x
+    g[10] = q.x_cart - p.l_pole * pole_sin;
+    // pole.tip z
+    g[11] = 0.1 + p.l_pole * pole_cos;
+    // phi.child x
+    g[12] = q.x_cart;
+    // phi.child z
+    g[13] = 0.1;
+    // cos cart
+    g[14] = 1.0;
+    // cos pole
+    g[16] = cos(q.phi);
+    // sin pole
+    g[17] = sin(q.phi);
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -18,6 +18,9 @@ pub const NU: usize = 0;
 /// Number of outputs.
 pub const NY: usize = 1;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 98;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "chain10",
@@ -268,6 +271,242 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "rod1.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "rod1.tip",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "q1.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "q2.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "rod2.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "rod2.tip",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "q2.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "q3.parent",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "rod3.com",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "rod3.tip",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "q3.child",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "q4.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "rod4.com",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "rod4.tip",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "q4.child",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "q5.parent",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "rod5.com",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "rod5.tip",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "q5.child",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "q6.parent",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "rod6.com",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "rod6.tip",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "q6.child",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "q7.parent",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "rod7.com",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "rod7.tip",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "q7.child",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "q8.parent",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "rod8.com",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "rod8.tip",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "q8.child",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "q9.parent",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "rod9.com",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "rod9.tip",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "q9.child",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "q10.parent",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "rod10.com",
+                body: Some(9),
+            },
+            crate::DrawnPoint {
+                name: "rod10.tip",
+                body: Some(9),
+            },
+            crate::DrawnPoint {
+                name: "q10.child",
+                body: Some(9),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "rod1",
+                com: 0,
+                points: &[1],
+                joints: &[2, 3],
+                orientation: 78,
+            },
+            crate::DrawnBody {
+                name: "rod2",
+                com: 4,
+                points: &[5],
+                joints: &[6, 7],
+                orientation: 80,
+            },
+            crate::DrawnBody {
+                name: "rod3",
+                com: 8,
+                points: &[9],
+                joints: &[10, 11],
+                orientation: 82,
+            },
+            crate::DrawnBody {
+                name: "rod4",
+                com: 12,
+                points: &[13],
+                joints: &[14, 15],
+                orientation: 84,
+            },
+            crate::DrawnBody {
+                name: "rod5",
+                com: 16,
+                points: &[17],
+                joints: &[18, 19],
+                orientation: 86,
+            },
+            crate::DrawnBody {
+                name: "rod6",
+                com: 20,
+                points: &[21],
+                joints: &[22, 23],
+                orientation: 88,
+            },
+            crate::DrawnBody {
+                name: "rod7",
+                com: 24,
+                points: &[25],
+                joints: &[26, 27],
+                orientation: 90,
+            },
+            crate::DrawnBody {
+                name: "rod8",
+                com: 28,
+                points: &[29],
+                joints: &[30, 31],
+                orientation: 92,
+            },
+            crate::DrawnBody {
+                name: "rod9",
+                com: 32,
+                points: &[33],
+                joints: &[34, 35],
+                orientation: 94,
+            },
+            crate::DrawnBody {
+                name: "rod10",
+                com: 36,
+                points: &[37],
+                joints: &[38],
+                orientation: 96,
+            },
+        ],
+        contacts: &[],
+        springs: &[],
+        belts: &[],
     },
 };
 
@@ -10325,6 +10564,253 @@ pub fn output_jacobians(
     dy_dq[8] = p.l10 * rod10_cos + rod10_z__d_q9;
     // d tip_z / d q10
     dy_dq[9] = p.l10 * rod10_cos;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    _qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    g.fill(0.0);
+    let rod1_cos = cos(q.q1);
+    let rod1_sin = sin(q.q1);
+    let rod2_cos = cos(q.q1 + q.q2);
+    let rod2_sin = sin(q.q1 + q.q2);
+    let rod2_x = p.l1 * rod1_cos;
+    let rod2_z = p.l1 * rod1_sin;
+    let rod3_cos = cos(q.q1 + q.q2 + q.q3);
+    let rod3_sin = sin(q.q1 + q.q2 + q.q3);
+    let rod3_x = p.l2 * rod2_cos + rod2_x;
+    let rod3_z = p.l2 * rod2_sin + rod2_z;
+    let rod4_cos = cos(q.q1 + q.q2 + q.q3 + q.q4);
+    let rod4_sin = sin(q.q1 + q.q2 + q.q3 + q.q4);
+    let rod4_x = p.l3 * rod3_cos + rod3_x;
+    let rod4_z = p.l3 * rod3_sin + rod3_z;
+    let rod5_cos = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5);
+    let rod5_sin = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5);
+    let rod5_x = p.l4 * rod4_cos + rod4_x;
+    let rod5_z = p.l4 * rod4_sin + rod4_z;
+    let rod6_cos = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6);
+    let rod6_sin = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6);
+    let rod6_x = p.l5 * rod5_cos + rod5_x;
+    let rod6_z = p.l5 * rod5_sin + rod5_z;
+    let rod7_cos = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7);
+    let rod7_sin = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7);
+    let rod7_x = p.l6 * rod6_cos + rod6_x;
+    let rod7_z = p.l6 * rod6_sin + rod6_z;
+    let rod8_cos = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8);
+    let rod8_sin = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8);
+    let rod8_x = p.l7 * rod7_cos + rod7_x;
+    let rod8_z = p.l7 * rod7_sin + rod7_z;
+    let rod9_cos = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
+    let rod9_sin = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
+    let rod9_x = p.l8 * rod8_cos + rod8_x;
+    let rod9_z = p.l8 * rod8_sin + rod8_z;
+    let rod10_cos = cos(
+        q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9,
+    );
+    let rod10_sin = sin(
+        q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9,
+    );
+    let rod10_x = p.l9 * rod9_cos + rod9_x;
+    let rod10_z = p.l9 * rod9_sin + rod9_z;
+    // rod1.com x
+    g[0] = 0.5 * p.l1 * rod1_cos;
+    // rod1.com z
+    g[1] = 0.5 * p.l1 * rod1_sin;
+    // rod1.tip x
+    g[2] = p.l1 * rod1_cos;
+    // rod1.tip z
+    g[3] = p.l1 * rod1_sin;
+    // q2.parent x
+    g[6] = p.l1 * rod1_cos;
+    // q2.parent z
+    g[7] = p.l1 * rod1_sin;
+    // rod2.com x
+    g[8] = 0.5 * p.l2 * rod2_cos + rod2_x;
+    // rod2.com z
+    g[9] = 0.5 * p.l2 * rod2_sin + rod2_z;
+    // rod2.tip x
+    g[10] = p.l2 * rod2_cos + rod2_x;
+    // rod2.tip z
+    g[11] = p.l2 * rod2_sin + rod2_z;
+    // q2.child x
+    g[12] = rod2_x;
+    // q2.child z
+    g[13] = rod2_z;
+    // q3.parent x
+    g[14] = p.l2 * rod2_cos + rod2_x;
+    // q3.parent z
+    g[15] = p.l2 * rod2_sin + rod2_z;
+    // rod3.com x
+    g[16] = 0.5 * p.l3 * rod3_cos + rod3_x;
+    // rod3.com z
+    g[17] = 0.5 * p.l3 * rod3_sin + rod3_z;
+    // rod3.tip x
+    g[18] = p.l3 * rod3_cos + rod3_x;
+    // rod3.tip z
+    g[19] = p.l3 * rod3_sin + rod3_z;
+    // q3.child x
+    g[20] = rod3_x;
+    // q3.child z
+    g[21] = rod3_z;
+    // q4.parent x
+    g[22] = p.l3 * rod3_cos + rod3_x;
+    // q4.parent z
+    g[23] = p.l3 * rod3_sin + rod3_z;
+    // rod4.com x
+    g[24] = 0.5 * p.l4 * rod4_cos + rod4_x;
+    // rod4.com z
+    g[25] = 0.5 * p.l4 * rod4_sin + rod4_z;
+    // rod4.tip x
+    g[26] = p.l4 * rod4_cos + rod4_x;
+    // rod4.tip z
+    g[27] = p.l4 * rod4_sin + rod4_z;
+    // q4.child x
+    g[28] = rod4_x;
+    // q4.child z
+    g[29] = rod4_z;
+    // q5.parent x
+    g[30] = p.l4 * rod4_cos + rod4_x;
+    // q5.parent z
+    g[31] = p.l4 * rod4_sin + rod4_z;
+    // rod5.com x
+    g[32] = 0.5 * p.l5 * rod5_cos + rod5_x;
+    // rod5.com z
+    g[33] = 0.5 * p.l5 * rod5_sin + rod5_z;
+    // rod5.tip x
+    g[34] = p.l5 * rod5_cos + rod5_x;
+    // rod5.tip z
+    g[35] = p.l5 * rod5_sin + rod5_z;
+    // q5.child x
+    g[36] = rod5_x;
+    // q5.child z
+    g[37] = rod5_z;
+    // q6.parent x
+    g[38] = p.l5 * rod5_cos + rod5_x;
+    // q6.parent z
+    g[39] = p.l5 * rod5_sin + rod5_z;
+    // rod6.com x
+    g[40] = 0.5 * p.l6 * rod6_cos + rod6_x;
+    // rod6.com z
+    g[41] = 0.5 * p.l6 * rod6_sin + rod6_z;
+    // rod6.tip x
+    g[42] = p.l6 * rod6_cos + rod6_x;
+    // rod6.tip z
+    g[43] = p.l6 * rod6_sin + rod6_z;
+    // q6.child x
+    g[44] = rod6_x;
+    // q6.child z
+    g[45] = rod6_z;
+    // q7.parent x
+    g[46] = p.l6 * rod6_cos + rod6_x;
+    // q7.parent z
+    g[47] = p.l6 * rod6_sin + rod6_z;
+    // rod7.com x
+    g[48] = 0.5 * p.l7 * rod7_cos + rod7_x;
+    // rod7.com z
+    g[49] = 0.5 * p.l7 * rod7_sin + rod7_z;
+    // rod7.tip x
+    g[50] = p.l7 * rod7_cos + rod7_x;
+    // rod7.tip z
+    g[51] = p.l7 * rod7_sin + rod7_z;
+    // q7.child x
+    g[52] = rod7_x;
+    // q7.child z
+    g[53] = rod7_z;
+    // q8.parent x
+    g[54] = p.l7 * rod7_cos + rod7_x;
+    // q8.parent z
+    g[55] = p.l7 * rod7_sin + rod7_z;
+    // rod8.com x
+    g[56] = 0.5 * p.l8 * rod8_cos + rod8_x;
+    // rod8.com z
+    g[57] = 0.5 * p.l8 * rod8_sin + rod8_z;
+    // rod8.tip x
+    g[58] = p.l8 * rod8_cos + rod8_x;
+    // rod8.tip z
+    g[59] = p.l8 * rod8_sin + rod8_z;
+    // q8.child x
+    g[60] = rod8_x;
+    // q8.child z
+    g[61] = rod8_z;
+    // q9.parent x
+    g[62] = p.l8 * rod8_cos + rod8_x;
+    // q9.parent z
+    g[63] = p.l8 * rod8_sin + rod8_z;
+    // rod9.com x
+    g[64] = 0.5 * p.l9 * rod9_cos + rod9_x;
+    // rod9.com z
+    g[65] = 0.5 * p.l9 * rod9_sin + rod9_z;
+    // rod9.tip x
+    g[66] = p.l9 * rod9_cos + rod9_x;
+    // rod9.tip z
+    g[67] = p.l9 * rod9_sin + rod9_z;
+    // q9.child x
+    g[68] = rod9_x;
+    // q9.child z
+    g[69] = rod9_z;
+    // q10.parent x
+    g[70] = p.l9 * rod9_cos + rod9_x;
+    // q10.parent z
+    g[71] = p.l9 * rod9_sin + rod9_z;
+    // rod10.com x
+    g[72] = 0.5 * p.l10 * rod10_cos + rod10_x;
+    // rod10.com z
+    g[73] = 0.5 * p.l10 * rod10_sin + rod10_z;
+    // rod10.tip x
+    g[74] = p.l10 * rod10_cos + rod10_x;
+    // rod10.tip z
+    g[75] = p.l10 * rod10_sin + rod10_z;
+    // q10.child x
+    g[76] = rod10_x;
+    // q10.child z
+    g[77] = rod10_z;
+    // cos rod1
+    g[78] = cos(q.q1);
+    // sin rod1
+    g[79] = sin(q.q1);
+    // cos rod2
+    g[80] = cos(q.q1 + q.q2);
+    // sin rod2
+    g[81] = sin(q.q1 + q.q2);
+    // cos rod3
+    g[82] = cos(q.q1 + q.q2 + q.q3);
+    // sin rod3
+    g[83] = sin(q.q1 + q.q2 + q.q3);
+    // cos rod4
+    g[84] = cos(q.q1 + q.q2 + q.q3 + q.q4);
+    // sin rod4
+    g[85] = sin(q.q1 + q.q2 + q.q3 + q.q4);
+    // cos rod5
+    g[86] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5);
+    // sin rod5
+    g[87] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5);
+    // cos rod6
+    g[88] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6);
+    // sin rod6
+    g[89] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6);
+    // cos rod7
+    g[90] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7);
+    // sin rod7
+    g[91] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7);
+    // cos rod8
+    g[92] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8);
+    // sin rod8
+    g[93] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8);
+    // cos rod9
+    g[94] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
+    // sin rod9
+    g[95] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
+    // cos rod10
+    g[96] = cos(q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
+    // sin rod10
+    g[97] = sin(q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
 }
 
 /// Kinetic and potential energy [T, V], J.

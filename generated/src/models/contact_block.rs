@@ -18,6 +18,9 @@ pub const NU: usize = 0;
 /// Number of outputs.
 pub const NY: usize = 3;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 26;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "contact_block",
@@ -125,6 +128,84 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "block.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block.foot",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block.nose",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "free.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "foot_floor.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_a",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_b",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "nose_wall.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.wall_b",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.wall_a",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "block",
+                com: 0,
+                points: &[1, 2],
+                joints: &[3],
+                orientation: 20,
+            },
+        ],
+        contacts: &[
+            crate::DrawnContact {
+                name: "foot_floor",
+                body: 0,
+                center: 4,
+                shape: crate::DrawnShape::Ellipse {
+                    a: 22,
+                    b: 23,
+                    angle: 24,
+                },
+                surface: [5, 6],
+            },
+            crate::DrawnContact {
+                name: "nose_wall",
+                body: 0,
+                center: 7,
+                shape: crate::DrawnShape::Circle {
+                    radius: 25,
+                },
+                surface: [8, 9],
+            },
+        ],
+        springs: &[],
+        belts: &[],
     },
 };
 
@@ -731,6 +812,66 @@ pub fn output_jacobians(
     dy_dqd[5] = nose_wall_force__d_pitch_dot;
     // d block_az / d z_ddot
     dy_dqdd[7] = 1.0;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    _p: &[f64; NP],
+    q: &[f64; NQ],
+    _qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let q = Coordinates::new(q);
+    g.fill(0.0);
+    let block_cos = cos(q.pitch);
+    let block_sin = sin(q.pitch);
+    // block.com x
+    g[0] = q.x;
+    // block.com z
+    g[1] = q.z;
+    // block.foot x
+    g[2] = 0.1 * block_sin + q.x;
+    // block.foot z
+    g[3] = q.z - 0.1 * block_cos;
+    // block.nose x
+    g[4] = 0.2 * block_cos - 0.05 * block_sin + q.x;
+    // block.nose z
+    g[5] = 0.05 * block_cos + 0.2 * block_sin + q.z;
+    // free.child x
+    g[6] = q.x;
+    // free.child z
+    g[7] = q.z;
+    // foot_floor.center x
+    g[8] = 0.1 * block_sin + q.x;
+    // foot_floor.center z
+    g[9] = q.z - 0.1 * block_cos;
+    // ground.floor_a x
+    g[10] = -2.0;
+    // ground.floor_b x
+    g[12] = 2.0;
+    // nose_wall.center x
+    g[14] = 0.2 * block_cos - 0.05 * block_sin + q.x;
+    // nose_wall.center z
+    g[15] = 0.05 * block_cos + 0.2 * block_sin + q.z;
+    // ground.wall_b x
+    g[16] = 0.8;
+    // ground.wall_a x
+    g[18] = 1.0;
+    // ground.wall_a z
+    g[19] = 1.5;
+    // cos block
+    g[20] = cos(q.pitch);
+    // sin block
+    g[21] = sin(q.pitch);
+    // foot_floor semi-axis a
+    g[22] = 0.12;
+    // foot_floor semi-axis b
+    g[23] = 0.06;
+    // foot_floor angle
+    g[24] = 0.2;
+    // nose_wall radius
+    g[25] = 0.05;
 }
 
 /// Kinetic and potential energy [T, V], J.

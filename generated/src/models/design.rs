@@ -18,6 +18,9 @@ pub const NU: usize = 2;
 /// Number of outputs.
 pub const NY: usize = 17;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 149;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "design",
@@ -658,6 +661,385 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             masses: &[0, 1, 2, 3, 4, 5, 6, 7],
             inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
         }),
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "pelvis.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis.lumbar",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis.lap",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis.buttock",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis_free.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "lumbar.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "hip.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "abdomen.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "abdomen.top",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "lumbar.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "thoracic.parent",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "thorax.com",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.accelerometer",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.t1",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.shoulder",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.back",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.clavicle",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.sternum",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thoracic.child",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "neck_base.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "shoulder.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "neck.com",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "neck.top",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "neck_base.child",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "head_nod.parent",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "head.com",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "head_nod.child",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "arms.com",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "shoulder.child",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "thighs.com",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "thighs.knee",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "thighs.kneecap",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "thighs.seat",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "hip.child",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "knee.parent",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "shanks.com",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "shanks.heel",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "shanks.toe",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "knee.child",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "actuator.com",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "actuator.belt",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "retractor.child",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "seat_pelvis.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.cushion_rear",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.cushion_front",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "seat_thighs.center",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "seat_back.center",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "ground.back_top",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.back_bottom",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "knee_bolster.center",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "ground.bolster_low",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.bolster_high",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "floor_heel.center",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_rear",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_front",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "toeboard.center",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "ground.toeboard_low",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.toeboard_high",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.dring",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.buckle",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.anchor",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "pelvis",
+                com: 0,
+                points: &[1, 2, 3],
+                joints: &[4, 5, 6],
+                orientation: 122,
+            },
+            crate::DrawnBody {
+                name: "abdomen",
+                com: 7,
+                points: &[8],
+                joints: &[9, 10],
+                orientation: 124,
+            },
+            crate::DrawnBody {
+                name: "thorax",
+                com: 11,
+                points: &[12, 13, 14, 15, 16, 17],
+                joints: &[18, 19, 20],
+                orientation: 126,
+            },
+            crate::DrawnBody {
+                name: "neck",
+                com: 21,
+                points: &[22],
+                joints: &[23, 24],
+                orientation: 128,
+            },
+            crate::DrawnBody {
+                name: "head",
+                com: 25,
+                points: &[],
+                joints: &[26],
+                orientation: 130,
+            },
+            crate::DrawnBody {
+                name: "arms",
+                com: 27,
+                points: &[],
+                joints: &[28],
+                orientation: 132,
+            },
+            crate::DrawnBody {
+                name: "thighs",
+                com: 29,
+                points: &[30, 31, 32],
+                joints: &[33, 34],
+                orientation: 134,
+            },
+            crate::DrawnBody {
+                name: "shanks",
+                com: 35,
+                points: &[36, 37],
+                joints: &[38],
+                orientation: 136,
+            },
+            crate::DrawnBody {
+                name: "actuator",
+                com: 39,
+                points: &[40],
+                joints: &[41],
+                orientation: 138,
+            },
+        ],
+        contacts: &[
+            crate::DrawnContact {
+                name: "seat_pelvis",
+                body: 0,
+                center: 42,
+                shape: crate::DrawnShape::Circle {
+                    radius: 140,
+                },
+                surface: [43, 44],
+            },
+            crate::DrawnContact {
+                name: "seat_thighs",
+                body: 6,
+                center: 45,
+                shape: crate::DrawnShape::Circle {
+                    radius: 141,
+                },
+                surface: [43, 44],
+            },
+            crate::DrawnContact {
+                name: "seat_back",
+                body: 2,
+                center: 46,
+                shape: crate::DrawnShape::Circle {
+                    radius: 142,
+                },
+                surface: [47, 48],
+            },
+            crate::DrawnContact {
+                name: "knee_bolster",
+                body: 6,
+                center: 49,
+                shape: crate::DrawnShape::Circle {
+                    radius: 143,
+                },
+                surface: [50, 51],
+            },
+            crate::DrawnContact {
+                name: "floor_heel",
+                body: 7,
+                center: 52,
+                shape: crate::DrawnShape::Circle {
+                    radius: 144,
+                },
+                surface: [53, 54],
+            },
+            crate::DrawnContact {
+                name: "toeboard",
+                body: 7,
+                center: 55,
+                shape: crate::DrawnShape::Circle {
+                    radius: 145,
+                },
+                surface: [56, 57],
+            },
+        ],
+        springs: &[],
+        belts: &[
+            crate::DrawnBelt {
+                name: "belt",
+                path: &[40, 58, 16, 17, 59, 2, 60],
+                spans: &[0, 1, 4],
+                tensions: 146,
+            },
+        ],
     },
 };
 
@@ -10609,6 +10991,491 @@ pub fn output_jacobians(
     dy_du[1] = -(a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z));
     // d a_chest_x / d w
     dy_du[3] = -1.0;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let qd = Coordinates::new(qd);
+    g.fill(0.0);
+    let pelvis_cos = cos(q.pitch_pelvis);
+    let pelvis_sin = sin(q.pitch_pelvis);
+    let abdomen_cos = cos(q.lumbar + q.pitch_pelvis);
+    let abdomen_sin = sin(q.lumbar + q.pitch_pelvis);
+    let abdomen_x = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
+    let abdomen_z = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
+    let thorax_cos = cos(q.lumbar + q.pitch_pelvis + q.thoracic);
+    let thorax_sin = sin(q.lumbar + q.pitch_pelvis + q.thoracic);
+    let thorax_x = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    let thorax_z = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
+    let neck_cos = cos(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    let neck_sin = sin(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    let neck_x = thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin;
+    let neck_z = 0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z;
+    let head_cos = cos(
+        q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic,
+    );
+    let head_sin = sin(
+        q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic,
+    );
+    let head_x = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
+    let head_z = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
+    let arms_cos = cos(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
+    let arms_sin = sin(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
+    let arms_x = thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin;
+    let arms_z = 0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z;
+    let thighs_cos = cos(q.hip + q.pitch_pelvis);
+    let thighs_sin = sin(q.hip + q.pitch_pelvis);
+    let shanks_cos = cos(q.hip + q.knee + q.pitch_pelvis);
+    let shanks_sin = sin(q.hip + q.knee + q.pitch_pelvis);
+    let shanks_x = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
+    let shanks_z = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
+    let actuator_z = 0.05 + q.belt_payout;
+    let pelvis_cos_rate = -qd.pitch_pelvis * pelvis_sin;
+    let pelvis_sin_rate = qd.pitch_pelvis * pelvis_cos;
+    let abdomen_cos_rate = abdomen_sin * (-qd.lumbar - qd.pitch_pelvis);
+    let abdomen_sin_rate = abdomen_cos * (qd.lumbar + qd.pitch_pelvis);
+    let abdomen_x_rate = qd.x_pelvis - 0.08 * pelvis_cos_rate - 0.12 * pelvis_sin_rate;
+    let abdomen_z_rate = 0.12 * pelvis_cos_rate - 0.08 * pelvis_sin_rate + qd.z_pelvis;
+    let thorax_cos_rate = thorax_sin * (-qd.lumbar - qd.pitch_pelvis - qd.thoracic);
+    let thorax_sin_rate = thorax_cos * (qd.lumbar + qd.pitch_pelvis + qd.thoracic);
+    let thorax_x_rate = abdomen_x_rate - 0.05 * abdomen_cos_rate
+        - 0.15 * abdomen_sin_rate;
+    let thorax_z_rate = 0.15 * abdomen_cos_rate - 0.05 * abdomen_sin_rate
+        + abdomen_z_rate;
+    let belt_segment0_dz = 0.72 - actuator_z;
+    let belt_segment1_dx = 0.32 - 0.25 * thorax_sin + thorax_x;
+    let belt_segment1_dz = 0.25 * thorax_cos - 0.72 + thorax_z;
+    let belt_segment2_dx = 0.17 * thorax_cos + 0.17 * thorax_sin;
+    let belt_segment2_dz = 0.17 * thorax_sin - 0.17 * thorax_cos;
+    let belt_segment3_dx = 0.08 * thorax_sin - 0.05 - 0.17 * thorax_cos - thorax_x;
+    let belt_segment3_dz = -0.08 - 0.08 * thorax_cos - 0.17 * thorax_sin - thorax_z;
+    let belt_segment4_dx = 0.05 + 0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis;
+    let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
+    let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
+    let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
+    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment1_length = sqrt(
+        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+    );
+    let belt_segment2_length = sqrt(
+        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+    );
+    let belt_segment3_length = sqrt(
+        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
+    );
+    let belt_segment4_length = sqrt(
+        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
+    );
+    let belt_segment5_length = sqrt(
+        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
+    );
+    let belt_stretch = belt_segment0_length - p.belt_rest_length + belt_segment1_length
+        + belt_segment2_length + belt_segment3_length + belt_segment4_length
+        + belt_segment5_length;
+    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
+        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length_rate = -qd.belt_payout
+        * belt_segment0_length__d_belt_segment0_dz;
+    let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
+    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
+        / sqrt(
+            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+        );
+    let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
+    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
+        / sqrt(
+            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+        );
+    let belt_segment1_length_rate = belt_segment1_dx_rate
+        * belt_segment1_length__d_belt_segment1_dx
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
+    let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
+    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
+        / sqrt(
+            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+        );
+    let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
+    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
+        / sqrt(
+            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+        );
+    let belt_segment2_length_rate = belt_segment2_dx_rate
+        * belt_segment2_length__d_belt_segment2_dx
+        + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
+    let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
+        - thorax_x_rate;
+    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
+        / sqrt(
+            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
+        );
+    let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
+        - thorax_z_rate;
+    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
+        / sqrt(
+            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
+        );
+    let belt_segment3_length_rate = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
+    let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
+        + qd.x_pelvis;
+    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
+        / sqrt(
+            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
+        );
+    let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
+        + qd.z_pelvis;
+    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
+        / sqrt(
+            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
+        );
+    let belt_segment4_length_rate = belt_segment4_dx_rate
+        * belt_segment4_length__d_belt_segment4_dx
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
+    let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
+        - qd.x_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
+        / sqrt(
+            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
+        );
+    let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
+        - qd.z_pelvis;
+    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
+        / sqrt(
+            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
+        );
+    let belt_segment5_length_rate = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
+    let belt_stretch_rate = belt_segment0_length_rate + belt_segment1_length_rate
+        + belt_segment2_length_rate + belt_segment3_length_rate
+        + belt_segment4_length_rate + belt_segment5_length_rate;
+    let belt_span0_tension = step(belt_stretch)
+        * max0(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
+    let belt_dring_cross = belt_segment0_dz * belt_segment1_dx;
+    let belt_dring_dot = belt_segment0_dz * belt_segment1_dz;
+    let belt_dring_wrap = max0(atan2(belt_dring_cross, belt_dring_dot));
+    let belt_dring_slip_rate = belt_segment1_length_rate + belt_segment2_length_rate
+        + belt_segment3_length_rate + belt_segment4_length_rate
+        + belt_segment5_length_rate;
+    let belt_span1_tension = exp(
+        p.beta_dring * belt_dring_wrap * belt_dring_slip_rate
+            / sqrt(0.0001 + belt_dring_slip_rate * belt_dring_slip_rate),
+    ) * belt_span0_tension;
+    let belt_buckle_cross = belt_segment3_dx * belt_segment4_dz
+        - belt_segment3_dz * belt_segment4_dx;
+    let belt_buckle_dot = belt_segment3_dx * belt_segment4_dx
+        + belt_segment3_dz * belt_segment4_dz;
+    let belt_buckle_wrap = max0(atan2(belt_buckle_cross, belt_buckle_dot));
+    let belt_buckle_slip_rate = belt_segment4_length_rate + belt_segment5_length_rate;
+    let belt_span2_tension = exp(
+        p.beta_buckle * belt_buckle_wrap * belt_buckle_slip_rate
+            / sqrt(0.0001 + belt_buckle_slip_rate * belt_buckle_slip_rate),
+    ) * belt_span1_tension;
+    // pelvis.com x
+    g[0] = q.x_pelvis - 0.03 * pelvis_cos - 0.05 * pelvis_sin;
+    // pelvis.com z
+    g[1] = 0.05 * pelvis_cos - 0.03 * pelvis_sin + q.z_pelvis;
+    // pelvis.lumbar x
+    g[2] = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
+    // pelvis.lumbar z
+    g[3] = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
+    // pelvis.lap x
+    g[4] = 0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis;
+    // pelvis.lap z
+    g[5] = 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
+    // pelvis.buttock x
+    g[6] = 0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis;
+    // pelvis.buttock z
+    g[7] = q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin;
+    // pelvis_free.child x
+    g[8] = q.x_pelvis;
+    // pelvis_free.child z
+    g[9] = q.z_pelvis;
+    // lumbar.parent x
+    g[10] = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
+    // lumbar.parent z
+    g[11] = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
+    // hip.parent x
+    g[12] = q.x_pelvis;
+    // hip.parent z
+    g[13] = q.z_pelvis;
+    // abdomen.com x
+    g[14] = abdomen_x - 0.02 * abdomen_cos - 0.08 * abdomen_sin;
+    // abdomen.com z
+    g[15] = 0.08 * abdomen_cos - 0.02 * abdomen_sin + abdomen_z;
+    // abdomen.top x
+    g[16] = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    // abdomen.top z
+    g[17] = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
+    // lumbar.child x
+    g[18] = abdomen_x;
+    // lumbar.child z
+    g[19] = abdomen_z;
+    // thoracic.parent x
+    g[20] = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    // thoracic.parent z
+    g[21] = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
+    // thorax.com x
+    g[22] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
+    // thorax.com z
+    g[23] = 0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z;
+    // thorax.accelerometer x
+    g[24] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
+    // thorax.accelerometer z
+    g[25] = 0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z;
+    // thorax.t1 x
+    g[26] = thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin;
+    // thorax.t1 z
+    g[27] = 0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z;
+    // thorax.shoulder x
+    g[28] = thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin;
+    // thorax.shoulder z
+    g[29] = 0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z;
+    // thorax.back x
+    g[30] = thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin;
+    // thorax.back z
+    g[31] = 0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z;
+    // thorax.clavicle x
+    g[32] = thorax_x - 0.25 * thorax_sin;
+    // thorax.clavicle z
+    g[33] = 0.25 * thorax_cos + thorax_z;
+    // thorax.sternum x
+    g[34] = 0.17 * thorax_cos - 0.08 * thorax_sin + thorax_x;
+    // thorax.sternum z
+    g[35] = 0.08 * thorax_cos + 0.17 * thorax_sin + thorax_z;
+    // thoracic.child x
+    g[36] = thorax_x;
+    // thoracic.child z
+    g[37] = thorax_z;
+    // neck_base.parent x
+    g[38] = thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin;
+    // neck_base.parent z
+    g[39] = 0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z;
+    // shoulder.parent x
+    g[40] = thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin;
+    // shoulder.parent z
+    g[41] = 0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z;
+    // neck.com x
+    g[42] = 0.01 * neck_cos - 0.055 * neck_sin + neck_x;
+    // neck.com z
+    g[43] = 0.055 * neck_cos + 0.01 * neck_sin + neck_z;
+    // neck.top x
+    g[44] = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
+    // neck.top z
+    g[45] = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
+    // neck_base.child x
+    g[46] = neck_x;
+    // neck_base.child z
+    g[47] = neck_z;
+    // head_nod.parent x
+    g[48] = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
+    // head_nod.parent z
+    g[49] = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
+    // head.com x
+    g[50] = 0.03 * head_cos - 0.06 * head_sin + head_x;
+    // head.com z
+    g[51] = 0.06 * head_cos + 0.03 * head_sin + head_z;
+    // head_nod.child x
+    g[52] = head_x;
+    // head_nod.child z
+    g[53] = head_z;
+    // arms.com x
+    g[54] = 0.12 * arms_cos + 0.18 * arms_sin + arms_x;
+    // arms.com z
+    g[55] = 0.12 * arms_sin - 0.18 * arms_cos + arms_z;
+    // shoulder.child x
+    g[56] = arms_x;
+    // shoulder.child z
+    g[57] = arms_z;
+    // thighs.com x
+    g[58] = 0.2 * thighs_cos - 0.02 * thighs_sin + q.x_pelvis;
+    // thighs.com z
+    g[59] = 0.02 * thighs_cos + 0.2 * thighs_sin + q.z_pelvis;
+    // thighs.knee x
+    g[60] = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
+    // thighs.knee z
+    g[61] = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
+    // thighs.kneecap x
+    g[62] = 0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis;
+    // thighs.kneecap z
+    g[63] = 0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis;
+    // thighs.seat x
+    g[64] = 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
+    // thighs.seat z
+    g[65] = 0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis;
+    // hip.child x
+    g[66] = q.x_pelvis;
+    // hip.child z
+    g[67] = q.z_pelvis;
+    // knee.parent x
+    g[68] = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
+    // knee.parent z
+    g[69] = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
+    // shanks.com x
+    g[70] = 0.07 * shanks_cos + 0.22 * shanks_sin + shanks_x;
+    // shanks.com z
+    g[71] = 0.07 * shanks_sin - 0.22 * shanks_cos + shanks_z;
+    // shanks.heel x
+    g[72] = 0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x;
+    // shanks.heel z
+    g[73] = 0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z;
+    // shanks.toe x
+    g[74] = 0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x;
+    // shanks.toe z
+    g[75] = 0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z;
+    // knee.child x
+    g[76] = shanks_x;
+    // knee.child z
+    g[77] = shanks_z;
+    // actuator.com x
+    g[78] = -0.32;
+    // actuator.com z
+    g[79] = actuator_z;
+    // actuator.belt x
+    g[80] = -0.32;
+    // actuator.belt z
+    g[81] = actuator_z;
+    // retractor.child x
+    g[82] = -0.32;
+    // retractor.child z
+    g[83] = actuator_z;
+    // seat_pelvis.center x
+    g[84] = 0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis;
+    // seat_pelvis.center z
+    g[85] = q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin;
+    // ground.cushion_rear x
+    g[86] = -0.4;
+    // ground.cushion_rear z
+    g[87] = -0.1;
+    // ground.cushion_front x
+    g[88] = 0.35;
+    // ground.cushion_front z
+    g[89] = -0.1;
+    // seat_thighs.center x
+    g[90] = 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
+    // seat_thighs.center z
+    g[91] = 0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis;
+    // seat_back.center x
+    g[92] = thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin;
+    // seat_back.center z
+    g[93] = 0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z;
+    // ground.back_top x
+    g[94] = -0.424;
+    // ground.back_top z
+    g[95] = 0.672;
+    // ground.back_bottom x
+    g[96] = -0.15;
+    // ground.back_bottom z
+    g[97] = -0.08;
+    // knee_bolster.center x
+    g[98] = 0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis;
+    // knee_bolster.center z
+    g[99] = 0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis;
+    // ground.bolster_low x
+    g[100] = 0.56;
+    // ground.bolster_low z
+    g[101] = -0.1;
+    // ground.bolster_high x
+    g[102] = 0.58;
+    // ground.bolster_high z
+    g[103] = 0.25;
+    // floor_heel.center x
+    g[104] = 0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x;
+    // floor_heel.center z
+    g[105] = 0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z;
+    // ground.floor_rear x
+    g[106] = 0.2;
+    // ground.floor_rear z
+    g[107] = -0.38;
+    // ground.floor_front x
+    g[108] = 0.9;
+    // ground.floor_front z
+    g[109] = -0.38;
+    // toeboard.center x
+    g[110] = 0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x;
+    // toeboard.center z
+    g[111] = 0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z;
+    // ground.toeboard_low x
+    g[112] = 0.72;
+    // ground.toeboard_low z
+    g[113] = -0.38;
+    // ground.toeboard_high x
+    g[114] = 0.94;
+    // ground.toeboard_high z
+    g[115] = -0.04;
+    // ground.dring x
+    g[116] = -0.32;
+    // ground.dring z
+    g[117] = 0.72;
+    // ground.buckle x
+    g[118] = -0.05;
+    // ground.buckle z
+    g[119] = -0.08;
+    // ground.anchor x
+    g[120] = -0.1;
+    // ground.anchor z
+    g[121] = -0.1;
+    // cos pelvis
+    g[122] = cos(q.pitch_pelvis);
+    // sin pelvis
+    g[123] = sin(q.pitch_pelvis);
+    // cos abdomen
+    g[124] = cos(q.lumbar + q.pitch_pelvis);
+    // sin abdomen
+    g[125] = sin(q.lumbar + q.pitch_pelvis);
+    // cos thorax
+    g[126] = cos(q.lumbar + q.pitch_pelvis + q.thoracic);
+    // sin thorax
+    g[127] = sin(q.lumbar + q.pitch_pelvis + q.thoracic);
+    // cos neck
+    g[128] = cos(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    // sin neck
+    g[129] = sin(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    // cos head
+    g[130] = cos(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    // sin head
+    g[131] = sin(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    // cos arms
+    g[132] = cos(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
+    // sin arms
+    g[133] = sin(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
+    // cos thighs
+    g[134] = cos(q.hip + q.pitch_pelvis);
+    // sin thighs
+    g[135] = sin(q.hip + q.pitch_pelvis);
+    // cos shanks
+    g[136] = cos(q.hip + q.knee + q.pitch_pelvis);
+    // sin shanks
+    g[137] = sin(q.hip + q.knee + q.pitch_pelvis);
+    // cos actuator
+    g[138] = 1.0;
+    // seat_pelvis radius
+    g[140] = 0.09;
+    // seat_thighs radius
+    g[141] = 0.07;
+    // seat_back radius
+    g[142] = 0.1;
+    // knee_bolster radius
+    g[143] = 0.05;
+    // floor_heel radius
+    g[144] = 0.04;
+    // toeboard radius
+    g[145] = 0.04;
+    // belt span 0 tension
+    g[146] = belt_span0_tension;
+    // belt span 1 tension
+    g[147] = belt_span1_tension;
+    // belt span 2 tension
+    g[148] = belt_span2_tension;
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -18,6 +18,9 @@ pub const NU: usize = 2;
 /// Number of outputs.
 pub const NY: usize = 17;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 149;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "ontwerp",
@@ -658,6 +661,385 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             masses: &[0, 1, 2, 3, 4, 5, 6, 7],
             inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
         }),
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "bekken.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "bekken.lendewervel",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "bekken.schoot",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "bekken.bil",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "bekken_vrij.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "lende.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "heup.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "buik.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "buik.boven",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "lende.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "rug.parent",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "borst.com",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "borst.versnellingsopnemer",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "borst.borstwervel",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "borst.schouderpunt",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "borst.rugpunt",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "borst.sleutelbeen",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "borst.borstbeen",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "rug.child",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "nekbasis.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "schouder.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "nek.com",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "nek.boven",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "nekbasis.child",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "knik.parent",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "hoofd.com",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "knik.child",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "armen.com",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "schouder.child",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "dijen.com",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "dijen.kniepunt",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "dijen.knieschijf",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "dijen.zitvlak",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "heup.child",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "knie.parent",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "onderbenen.com",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "onderbenen.hiel",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "onderbenen.teen",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "knie.child",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "aandrijving.com",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "aandrijving.gordelpunt",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "oproller.child",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "zitting_bekken.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.kussen_achter",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.kussen_voor",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "zitting_dijen.center",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "leuning.center",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "ground.leuning_boven",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.leuning_onder",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "kniestuk.center",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "ground.kniestuk_laag",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.kniestuk_hoog",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "vloer_hiel.center",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "ground.vloer_achter",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.vloer_voor",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "voetplaat.center",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "ground.voetplaat_laag",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.voetplaat_hoog",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.ring",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.gesp",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.anker",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "bekken",
+                com: 0,
+                points: &[1, 2, 3],
+                joints: &[4, 5, 6],
+                orientation: 122,
+            },
+            crate::DrawnBody {
+                name: "buik",
+                com: 7,
+                points: &[8],
+                joints: &[9, 10],
+                orientation: 124,
+            },
+            crate::DrawnBody {
+                name: "borst",
+                com: 11,
+                points: &[12, 13, 14, 15, 16, 17],
+                joints: &[18, 19, 20],
+                orientation: 126,
+            },
+            crate::DrawnBody {
+                name: "nek",
+                com: 21,
+                points: &[22],
+                joints: &[23, 24],
+                orientation: 128,
+            },
+            crate::DrawnBody {
+                name: "hoofd",
+                com: 25,
+                points: &[],
+                joints: &[26],
+                orientation: 130,
+            },
+            crate::DrawnBody {
+                name: "armen",
+                com: 27,
+                points: &[],
+                joints: &[28],
+                orientation: 132,
+            },
+            crate::DrawnBody {
+                name: "dijen",
+                com: 29,
+                points: &[30, 31, 32],
+                joints: &[33, 34],
+                orientation: 134,
+            },
+            crate::DrawnBody {
+                name: "onderbenen",
+                com: 35,
+                points: &[36, 37],
+                joints: &[38],
+                orientation: 136,
+            },
+            crate::DrawnBody {
+                name: "aandrijving",
+                com: 39,
+                points: &[40],
+                joints: &[41],
+                orientation: 138,
+            },
+        ],
+        contacts: &[
+            crate::DrawnContact {
+                name: "zitting_bekken",
+                body: 0,
+                center: 42,
+                shape: crate::DrawnShape::Circle {
+                    radius: 140,
+                },
+                surface: [43, 44],
+            },
+            crate::DrawnContact {
+                name: "zitting_dijen",
+                body: 6,
+                center: 45,
+                shape: crate::DrawnShape::Circle {
+                    radius: 141,
+                },
+                surface: [43, 44],
+            },
+            crate::DrawnContact {
+                name: "leuning",
+                body: 2,
+                center: 46,
+                shape: crate::DrawnShape::Circle {
+                    radius: 142,
+                },
+                surface: [47, 48],
+            },
+            crate::DrawnContact {
+                name: "kniestuk",
+                body: 6,
+                center: 49,
+                shape: crate::DrawnShape::Circle {
+                    radius: 143,
+                },
+                surface: [50, 51],
+            },
+            crate::DrawnContact {
+                name: "vloer_hiel",
+                body: 7,
+                center: 52,
+                shape: crate::DrawnShape::Circle {
+                    radius: 144,
+                },
+                surface: [53, 54],
+            },
+            crate::DrawnContact {
+                name: "voetplaat",
+                body: 7,
+                center: 55,
+                shape: crate::DrawnShape::Circle {
+                    radius: 145,
+                },
+                surface: [56, 57],
+            },
+        ],
+        springs: &[],
+        belts: &[
+            crate::DrawnBelt {
+                name: "gordel",
+                path: &[40, 58, 16, 17, 59, 2, 60],
+                spans: &[0, 1, 4],
+                tensions: 146,
+            },
+        ],
     },
 };
 
@@ -11062,6 +11444,496 @@ pub fn output_jacobians(
     dy_du[1] = -(a_borst_x / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z));
     // d a_borst_x / d vertraging
     dy_du[3] = -1.0;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let qd = Coordinates::new(qd);
+    g.fill(0.0);
+    let bekken_cos = cos(q.kanteling_bekken);
+    let bekken_sin = sin(q.kanteling_bekken);
+    let buik_cos = cos(q.kanteling_bekken + q.lende);
+    let buik_sin = sin(q.kanteling_bekken + q.lende);
+    let buik_x = q.x_bekken - 0.08 * bekken_cos - 0.12 * bekken_sin;
+    let buik_z = 0.12 * bekken_cos - 0.08 * bekken_sin + q.z_bekken;
+    let borst_cos = cos(q.kanteling_bekken + q.lende + q.rug);
+    let borst_sin = sin(q.kanteling_bekken + q.lende + q.rug);
+    let borst_x = buik_x - 0.05 * buik_cos - 0.15 * buik_sin;
+    let borst_z = 0.15 * buik_cos - 0.05 * buik_sin + buik_z;
+    let nek_cos = cos(q.kanteling_bekken + q.lende + q.nekbasis + q.rug);
+    let nek_sin = sin(q.kanteling_bekken + q.lende + q.nekbasis + q.rug);
+    let nek_x = borst_x - 0.09 * borst_cos - 0.28 * borst_sin;
+    let nek_z = 0.28 * borst_cos - 0.09 * borst_sin + borst_z;
+    let hoofd_cos = cos(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug);
+    let hoofd_sin = sin(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug);
+    let hoofd_x = 0.02 * nek_cos - 0.11 * nek_sin + nek_x;
+    let hoofd_z = 0.11 * nek_cos + 0.02 * nek_sin + nek_z;
+    let armen_cos = cos(q.kanteling_bekken + q.lende + q.rug + q.schouder);
+    let armen_sin = sin(q.kanteling_bekken + q.lende + q.rug + q.schouder);
+    let armen_x = borst_x - 0.06 * borst_cos - 0.24 * borst_sin;
+    let armen_z = 0.24 * borst_cos - 0.06 * borst_sin + borst_z;
+    let dijen_cos = cos(q.heup + q.kanteling_bekken);
+    let dijen_sin = sin(q.heup + q.kanteling_bekken);
+    let onderbenen_cos = cos(q.heup + q.kanteling_bekken + q.knie);
+    let onderbenen_sin = sin(q.heup + q.kanteling_bekken + q.knie);
+    let onderbenen_x = 0.43 * dijen_cos - 0.06 * dijen_sin + q.x_bekken;
+    let onderbenen_z = 0.06 * dijen_cos + 0.43 * dijen_sin + q.z_bekken;
+    let aandrijving_z = 0.05 + q.uitgerold;
+    let bekken_cos_rate = -qd.kanteling_bekken * bekken_sin;
+    let bekken_sin_rate = qd.kanteling_bekken * bekken_cos;
+    let buik_cos_rate = buik_sin * (-qd.kanteling_bekken - qd.lende);
+    let buik_sin_rate = buik_cos * (qd.kanteling_bekken + qd.lende);
+    let buik_x_rate = qd.x_bekken - 0.08 * bekken_cos_rate - 0.12 * bekken_sin_rate;
+    let buik_z_rate = 0.12 * bekken_cos_rate - 0.08 * bekken_sin_rate + qd.z_bekken;
+    let borst_cos_rate = borst_sin * (-qd.kanteling_bekken - qd.lende - qd.rug);
+    let borst_sin_rate = borst_cos * (qd.kanteling_bekken + qd.lende + qd.rug);
+    let borst_x_rate = buik_x_rate - 0.05 * buik_cos_rate - 0.15 * buik_sin_rate;
+    let borst_z_rate = 0.15 * buik_cos_rate - 0.05 * buik_sin_rate + buik_z_rate;
+    let gordel_segment0_dz = 0.72 - aandrijving_z;
+    let gordel_segment1_dx = 0.32 - 0.25 * borst_sin + borst_x;
+    let gordel_segment1_dz = 0.25 * borst_cos - 0.72 + borst_z;
+    let gordel_segment2_dx = 0.17 * borst_cos + 0.17 * borst_sin;
+    let gordel_segment2_dz = 0.17 * borst_sin - 0.17 * borst_cos;
+    let gordel_segment3_dx = 0.08 * borst_sin - 0.05 - 0.17 * borst_cos - borst_x;
+    let gordel_segment3_dz = -0.08 - 0.08 * borst_cos - 0.17 * borst_sin - borst_z;
+    let gordel_segment4_dx = 0.05 + 0.08 * bekken_cos - 0.05 * bekken_sin + q.x_bekken;
+    let gordel_segment4_dz = 0.08 + 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
+    let gordel_segment5_dx = 0.05 * bekken_sin - 0.1 - 0.08 * bekken_cos - q.x_bekken;
+    let gordel_segment5_dz = -0.1 - 0.05 * bekken_cos - 0.08 * bekken_sin - q.z_bekken;
+    let gordel_segment0_length = sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment1_length = sqrt(
+        gordel_segment1_dx * gordel_segment1_dx + gordel_segment1_dz * gordel_segment1_dz,
+    );
+    let gordel_segment2_length = sqrt(
+        gordel_segment2_dx * gordel_segment2_dx + gordel_segment2_dz * gordel_segment2_dz,
+    );
+    let gordel_segment3_length = sqrt(
+        gordel_segment3_dx * gordel_segment3_dx + gordel_segment3_dz * gordel_segment3_dz,
+    );
+    let gordel_segment4_length = sqrt(
+        gordel_segment4_dx * gordel_segment4_dx + gordel_segment4_dz * gordel_segment4_dz,
+    );
+    let gordel_segment5_length = sqrt(
+        gordel_segment5_dx * gordel_segment5_dx + gordel_segment5_dz * gordel_segment5_dz,
+    );
+    let gordel_stretch = gordel_segment0_length - p.gordel_rest_length
+        + gordel_segment1_length + gordel_segment2_length + gordel_segment3_length
+        + gordel_segment4_length + gordel_segment5_length;
+    let gordel_segment0_length__d_gordel_segment0_dz = gordel_segment0_dz
+        / sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment0_length_rate = -qd.uitgerold
+        * gordel_segment0_length__d_gordel_segment0_dz;
+    let gordel_segment1_dx_rate = borst_x_rate - 0.25 * borst_sin_rate;
+    let gordel_segment1_length__d_gordel_segment1_dx = gordel_segment1_dx
+        / sqrt(
+            gordel_segment1_dx * gordel_segment1_dx
+                + gordel_segment1_dz * gordel_segment1_dz,
+        );
+    let gordel_segment1_dz_rate = 0.25 * borst_cos_rate + borst_z_rate;
+    let gordel_segment1_length__d_gordel_segment1_dz = gordel_segment1_dz
+        / sqrt(
+            gordel_segment1_dx * gordel_segment1_dx
+                + gordel_segment1_dz * gordel_segment1_dz,
+        );
+    let gordel_segment1_length_rate = gordel_segment1_dx_rate
+        * gordel_segment1_length__d_gordel_segment1_dx
+        + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz;
+    let gordel_segment2_dx_rate = 0.17 * borst_cos_rate + 0.17 * borst_sin_rate;
+    let gordel_segment2_length__d_gordel_segment2_dx = gordel_segment2_dx
+        / sqrt(
+            gordel_segment2_dx * gordel_segment2_dx
+                + gordel_segment2_dz * gordel_segment2_dz,
+        );
+    let gordel_segment2_dz_rate = 0.17 * borst_sin_rate - 0.17 * borst_cos_rate;
+    let gordel_segment2_length__d_gordel_segment2_dz = gordel_segment2_dz
+        / sqrt(
+            gordel_segment2_dx * gordel_segment2_dx
+                + gordel_segment2_dz * gordel_segment2_dz,
+        );
+    let gordel_segment2_length_rate = gordel_segment2_dx_rate
+        * gordel_segment2_length__d_gordel_segment2_dx
+        + gordel_segment2_dz_rate * gordel_segment2_length__d_gordel_segment2_dz;
+    let gordel_segment3_dx_rate = 0.08 * borst_sin_rate - 0.17 * borst_cos_rate
+        - borst_x_rate;
+    let gordel_segment3_length__d_gordel_segment3_dx = gordel_segment3_dx
+        / sqrt(
+            gordel_segment3_dx * gordel_segment3_dx
+                + gordel_segment3_dz * gordel_segment3_dz,
+        );
+    let gordel_segment3_dz_rate = -0.08 * borst_cos_rate - 0.17 * borst_sin_rate
+        - borst_z_rate;
+    let gordel_segment3_length__d_gordel_segment3_dz = gordel_segment3_dz
+        / sqrt(
+            gordel_segment3_dx * gordel_segment3_dx
+                + gordel_segment3_dz * gordel_segment3_dz,
+        );
+    let gordel_segment3_length_rate = gordel_segment3_dx_rate
+        * gordel_segment3_length__d_gordel_segment3_dx
+        + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz;
+    let gordel_segment4_dx_rate = 0.08 * bekken_cos_rate - 0.05 * bekken_sin_rate
+        + qd.x_bekken;
+    let gordel_segment4_length__d_gordel_segment4_dx = gordel_segment4_dx
+        / sqrt(
+            gordel_segment4_dx * gordel_segment4_dx
+                + gordel_segment4_dz * gordel_segment4_dz,
+        );
+    let gordel_segment4_dz_rate = 0.05 * bekken_cos_rate + 0.08 * bekken_sin_rate
+        + qd.z_bekken;
+    let gordel_segment4_length__d_gordel_segment4_dz = gordel_segment4_dz
+        / sqrt(
+            gordel_segment4_dx * gordel_segment4_dx
+                + gordel_segment4_dz * gordel_segment4_dz,
+        );
+    let gordel_segment4_length_rate = gordel_segment4_dx_rate
+        * gordel_segment4_length__d_gordel_segment4_dx
+        + gordel_segment4_dz_rate * gordel_segment4_length__d_gordel_segment4_dz;
+    let gordel_segment5_dx_rate = 0.05 * bekken_sin_rate - 0.08 * bekken_cos_rate
+        - qd.x_bekken;
+    let gordel_segment5_length__d_gordel_segment5_dx = gordel_segment5_dx
+        / sqrt(
+            gordel_segment5_dx * gordel_segment5_dx
+                + gordel_segment5_dz * gordel_segment5_dz,
+        );
+    let gordel_segment5_dz_rate = -0.05 * bekken_cos_rate - 0.08 * bekken_sin_rate
+        - qd.z_bekken;
+    let gordel_segment5_length__d_gordel_segment5_dz = gordel_segment5_dz
+        / sqrt(
+            gordel_segment5_dx * gordel_segment5_dx
+                + gordel_segment5_dz * gordel_segment5_dz,
+        );
+    let gordel_segment5_length_rate = gordel_segment5_dx_rate
+        * gordel_segment5_length__d_gordel_segment5_dx
+        + gordel_segment5_dz_rate * gordel_segment5_length__d_gordel_segment5_dz;
+    let gordel_stretch_rate = gordel_segment0_length_rate + gordel_segment1_length_rate
+        + gordel_segment2_length_rate + gordel_segment3_length_rate
+        + gordel_segment4_length_rate + gordel_segment5_length_rate;
+    let gordel_span0_tension = step(gordel_stretch)
+        * max0(p.c_gordel * gordel_stretch_rate + p.k_gordel * gordel_stretch);
+    let gordel_ring_cross = gordel_segment0_dz * gordel_segment1_dx;
+    let gordel_ring_dot = gordel_segment0_dz * gordel_segment1_dz;
+    let gordel_ring_wrap = max0(atan2(gordel_ring_cross, gordel_ring_dot));
+    let gordel_ring_slip_rate = gordel_segment1_length_rate + gordel_segment2_length_rate
+        + gordel_segment3_length_rate + gordel_segment4_length_rate
+        + gordel_segment5_length_rate;
+    let gordel_span1_tension = exp(
+        p.beta_ring * gordel_ring_wrap * gordel_ring_slip_rate
+            / sqrt(0.0001 + gordel_ring_slip_rate * gordel_ring_slip_rate),
+    ) * gordel_span0_tension;
+    let gordel_gesp_cross = gordel_segment3_dx * gordel_segment4_dz
+        - gordel_segment3_dz * gordel_segment4_dx;
+    let gordel_gesp_dot = gordel_segment3_dx * gordel_segment4_dx
+        + gordel_segment3_dz * gordel_segment4_dz;
+    let gordel_gesp_wrap = max0(atan2(gordel_gesp_cross, gordel_gesp_dot));
+    let gordel_gesp_slip_rate = gordel_segment4_length_rate
+        + gordel_segment5_length_rate;
+    let gordel_span2_tension = exp(
+        p.beta_gesp * gordel_gesp_wrap * gordel_gesp_slip_rate
+            / sqrt(0.0001 + gordel_gesp_slip_rate * gordel_gesp_slip_rate),
+    ) * gordel_span1_tension;
+    // bekken.com x
+    g[0] = q.x_bekken - 0.03 * bekken_cos - 0.05 * bekken_sin;
+    // bekken.com z
+    g[1] = 0.05 * bekken_cos - 0.03 * bekken_sin + q.z_bekken;
+    // bekken.lendewervel x
+    g[2] = q.x_bekken - 0.08 * bekken_cos - 0.12 * bekken_sin;
+    // bekken.lendewervel z
+    g[3] = 0.12 * bekken_cos - 0.08 * bekken_sin + q.z_bekken;
+    // bekken.schoot x
+    g[4] = 0.08 * bekken_cos - 0.05 * bekken_sin + q.x_bekken;
+    // bekken.schoot z
+    g[5] = 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
+    // bekken.bil x
+    g[6] = 0.01 * bekken_sin - 0.04 * bekken_cos + q.x_bekken;
+    // bekken.bil z
+    g[7] = q.z_bekken - 0.01 * bekken_cos - 0.04 * bekken_sin;
+    // bekken_vrij.child x
+    g[8] = q.x_bekken;
+    // bekken_vrij.child z
+    g[9] = q.z_bekken;
+    // lende.parent x
+    g[10] = q.x_bekken - 0.08 * bekken_cos - 0.12 * bekken_sin;
+    // lende.parent z
+    g[11] = 0.12 * bekken_cos - 0.08 * bekken_sin + q.z_bekken;
+    // heup.parent x
+    g[12] = q.x_bekken;
+    // heup.parent z
+    g[13] = q.z_bekken;
+    // buik.com x
+    g[14] = buik_x - 0.02 * buik_cos - 0.08 * buik_sin;
+    // buik.com z
+    g[15] = 0.08 * buik_cos - 0.02 * buik_sin + buik_z;
+    // buik.boven x
+    g[16] = buik_x - 0.05 * buik_cos - 0.15 * buik_sin;
+    // buik.boven z
+    g[17] = 0.15 * buik_cos - 0.05 * buik_sin + buik_z;
+    // lende.child x
+    g[18] = buik_x;
+    // lende.child z
+    g[19] = buik_z;
+    // rug.parent x
+    g[20] = buik_x - 0.05 * buik_cos - 0.15 * buik_sin;
+    // rug.parent z
+    g[21] = 0.15 * buik_cos - 0.05 * buik_sin + buik_z;
+    // borst.com x
+    g[22] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
+    // borst.com z
+    g[23] = 0.13 * borst_cos + 0.02 * borst_sin + borst_z;
+    // borst.versnellingsopnemer x
+    g[24] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
+    // borst.versnellingsopnemer z
+    g[25] = 0.13 * borst_cos + 0.02 * borst_sin + borst_z;
+    // borst.borstwervel x
+    g[26] = borst_x - 0.09 * borst_cos - 0.28 * borst_sin;
+    // borst.borstwervel z
+    g[27] = 0.28 * borst_cos - 0.09 * borst_sin + borst_z;
+    // borst.schouderpunt x
+    g[28] = borst_x - 0.06 * borst_cos - 0.24 * borst_sin;
+    // borst.schouderpunt z
+    g[29] = 0.24 * borst_cos - 0.06 * borst_sin + borst_z;
+    // borst.rugpunt x
+    g[30] = borst_x - 0.08 * borst_cos - 0.12 * borst_sin;
+    // borst.rugpunt z
+    g[31] = 0.12 * borst_cos - 0.08 * borst_sin + borst_z;
+    // borst.sleutelbeen x
+    g[32] = borst_x - 0.25 * borst_sin;
+    // borst.sleutelbeen z
+    g[33] = 0.25 * borst_cos + borst_z;
+    // borst.borstbeen x
+    g[34] = 0.17 * borst_cos - 0.08 * borst_sin + borst_x;
+    // borst.borstbeen z
+    g[35] = 0.08 * borst_cos + 0.17 * borst_sin + borst_z;
+    // rug.child x
+    g[36] = borst_x;
+    // rug.child z
+    g[37] = borst_z;
+    // nekbasis.parent x
+    g[38] = borst_x - 0.09 * borst_cos - 0.28 * borst_sin;
+    // nekbasis.parent z
+    g[39] = 0.28 * borst_cos - 0.09 * borst_sin + borst_z;
+    // schouder.parent x
+    g[40] = borst_x - 0.06 * borst_cos - 0.24 * borst_sin;
+    // schouder.parent z
+    g[41] = 0.24 * borst_cos - 0.06 * borst_sin + borst_z;
+    // nek.com x
+    g[42] = 0.01 * nek_cos - 0.055 * nek_sin + nek_x;
+    // nek.com z
+    g[43] = 0.055 * nek_cos + 0.01 * nek_sin + nek_z;
+    // nek.boven x
+    g[44] = 0.02 * nek_cos - 0.11 * nek_sin + nek_x;
+    // nek.boven z
+    g[45] = 0.11 * nek_cos + 0.02 * nek_sin + nek_z;
+    // nekbasis.child x
+    g[46] = nek_x;
+    // nekbasis.child z
+    g[47] = nek_z;
+    // knik.parent x
+    g[48] = 0.02 * nek_cos - 0.11 * nek_sin + nek_x;
+    // knik.parent z
+    g[49] = 0.11 * nek_cos + 0.02 * nek_sin + nek_z;
+    // hoofd.com x
+    g[50] = 0.03 * hoofd_cos - 0.06 * hoofd_sin + hoofd_x;
+    // hoofd.com z
+    g[51] = 0.06 * hoofd_cos + 0.03 * hoofd_sin + hoofd_z;
+    // knik.child x
+    g[52] = hoofd_x;
+    // knik.child z
+    g[53] = hoofd_z;
+    // armen.com x
+    g[54] = 0.12 * armen_cos + 0.18 * armen_sin + armen_x;
+    // armen.com z
+    g[55] = 0.12 * armen_sin - 0.18 * armen_cos + armen_z;
+    // schouder.child x
+    g[56] = armen_x;
+    // schouder.child z
+    g[57] = armen_z;
+    // dijen.com x
+    g[58] = 0.2 * dijen_cos - 0.02 * dijen_sin + q.x_bekken;
+    // dijen.com z
+    g[59] = 0.02 * dijen_cos + 0.2 * dijen_sin + q.z_bekken;
+    // dijen.kniepunt x
+    g[60] = 0.43 * dijen_cos - 0.06 * dijen_sin + q.x_bekken;
+    // dijen.kniepunt z
+    g[61] = 0.06 * dijen_cos + 0.43 * dijen_sin + q.z_bekken;
+    // dijen.knieschijf x
+    g[62] = 0.46 * dijen_cos - 0.07 * dijen_sin + q.x_bekken;
+    // dijen.knieschijf z
+    g[63] = 0.07 * dijen_cos + 0.46 * dijen_sin + q.z_bekken;
+    // dijen.zitvlak x
+    g[64] = 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
+    // dijen.zitvlak z
+    g[65] = 0.2 * dijen_sin - 0.03 * dijen_cos + q.z_bekken;
+    // heup.child x
+    g[66] = q.x_bekken;
+    // heup.child z
+    g[67] = q.z_bekken;
+    // knie.parent x
+    g[68] = 0.43 * dijen_cos - 0.06 * dijen_sin + q.x_bekken;
+    // knie.parent z
+    g[69] = 0.06 * dijen_cos + 0.43 * dijen_sin + q.z_bekken;
+    // onderbenen.com x
+    g[70] = 0.07 * onderbenen_cos + 0.22 * onderbenen_sin + onderbenen_x;
+    // onderbenen.com z
+    g[71] = 0.07 * onderbenen_sin - 0.22 * onderbenen_cos + onderbenen_z;
+    // onderbenen.hiel x
+    g[72] = 0.12 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
+    // onderbenen.hiel z
+    g[73] = 0.12 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
+    // onderbenen.teen x
+    g[74] = 0.27 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
+    // onderbenen.teen z
+    g[75] = 0.27 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
+    // knie.child x
+    g[76] = onderbenen_x;
+    // knie.child z
+    g[77] = onderbenen_z;
+    // aandrijving.com x
+    g[78] = -0.32;
+    // aandrijving.com z
+    g[79] = aandrijving_z;
+    // aandrijving.gordelpunt x
+    g[80] = -0.32;
+    // aandrijving.gordelpunt z
+    g[81] = aandrijving_z;
+    // oproller.child x
+    g[82] = -0.32;
+    // oproller.child z
+    g[83] = aandrijving_z;
+    // zitting_bekken.center x
+    g[84] = 0.01 * bekken_sin - 0.04 * bekken_cos + q.x_bekken;
+    // zitting_bekken.center z
+    g[85] = q.z_bekken - 0.01 * bekken_cos - 0.04 * bekken_sin;
+    // ground.kussen_achter x
+    g[86] = -0.4;
+    // ground.kussen_achter z
+    g[87] = -0.1;
+    // ground.kussen_voor x
+    g[88] = 0.35;
+    // ground.kussen_voor z
+    g[89] = -0.1;
+    // zitting_dijen.center x
+    g[90] = 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
+    // zitting_dijen.center z
+    g[91] = 0.2 * dijen_sin - 0.03 * dijen_cos + q.z_bekken;
+    // leuning.center x
+    g[92] = borst_x - 0.08 * borst_cos - 0.12 * borst_sin;
+    // leuning.center z
+    g[93] = 0.12 * borst_cos - 0.08 * borst_sin + borst_z;
+    // ground.leuning_boven x
+    g[94] = -0.424;
+    // ground.leuning_boven z
+    g[95] = 0.672;
+    // ground.leuning_onder x
+    g[96] = -0.15;
+    // ground.leuning_onder z
+    g[97] = -0.08;
+    // kniestuk.center x
+    g[98] = 0.46 * dijen_cos - 0.07 * dijen_sin + q.x_bekken;
+    // kniestuk.center z
+    g[99] = 0.07 * dijen_cos + 0.46 * dijen_sin + q.z_bekken;
+    // ground.kniestuk_laag x
+    g[100] = 0.56;
+    // ground.kniestuk_laag z
+    g[101] = -0.1;
+    // ground.kniestuk_hoog x
+    g[102] = 0.58;
+    // ground.kniestuk_hoog z
+    g[103] = 0.25;
+    // vloer_hiel.center x
+    g[104] = 0.12 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
+    // vloer_hiel.center z
+    g[105] = 0.12 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
+    // ground.vloer_achter x
+    g[106] = 0.2;
+    // ground.vloer_achter z
+    g[107] = -0.38;
+    // ground.vloer_voor x
+    g[108] = 0.9;
+    // ground.vloer_voor z
+    g[109] = -0.38;
+    // voetplaat.center x
+    g[110] = 0.27 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
+    // voetplaat.center z
+    g[111] = 0.27 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
+    // ground.voetplaat_laag x
+    g[112] = 0.72;
+    // ground.voetplaat_laag z
+    g[113] = -0.38;
+    // ground.voetplaat_hoog x
+    g[114] = 0.94;
+    // ground.voetplaat_hoog z
+    g[115] = -0.04;
+    // ground.ring x
+    g[116] = -0.32;
+    // ground.ring z
+    g[117] = 0.72;
+    // ground.gesp x
+    g[118] = -0.05;
+    // ground.gesp z
+    g[119] = -0.08;
+    // ground.anker x
+    g[120] = -0.1;
+    // ground.anker z
+    g[121] = -0.1;
+    // cos bekken
+    g[122] = cos(q.kanteling_bekken);
+    // sin bekken
+    g[123] = sin(q.kanteling_bekken);
+    // cos buik
+    g[124] = cos(q.kanteling_bekken + q.lende);
+    // sin buik
+    g[125] = sin(q.kanteling_bekken + q.lende);
+    // cos borst
+    g[126] = cos(q.kanteling_bekken + q.lende + q.rug);
+    // sin borst
+    g[127] = sin(q.kanteling_bekken + q.lende + q.rug);
+    // cos nek
+    g[128] = cos(q.kanteling_bekken + q.lende + q.nekbasis + q.rug);
+    // sin nek
+    g[129] = sin(q.kanteling_bekken + q.lende + q.nekbasis + q.rug);
+    // cos hoofd
+    g[130] = cos(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug);
+    // sin hoofd
+    g[131] = sin(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug);
+    // cos armen
+    g[132] = cos(q.kanteling_bekken + q.lende + q.rug + q.schouder);
+    // sin armen
+    g[133] = sin(q.kanteling_bekken + q.lende + q.rug + q.schouder);
+    // cos dijen
+    g[134] = cos(q.heup + q.kanteling_bekken);
+    // sin dijen
+    g[135] = sin(q.heup + q.kanteling_bekken);
+    // cos onderbenen
+    g[136] = cos(q.heup + q.kanteling_bekken + q.knie);
+    // sin onderbenen
+    g[137] = sin(q.heup + q.kanteling_bekken + q.knie);
+    // cos aandrijving
+    g[138] = 1.0;
+    // zitting_bekken radius
+    g[140] = 0.09;
+    // zitting_dijen radius
+    g[141] = 0.07;
+    // leuning radius
+    g[142] = 0.1;
+    // kniestuk radius
+    g[143] = 0.05;
+    // vloer_hiel radius
+    g[144] = 0.04;
+    // voetplaat radius
+    g[145] = 0.04;
+    // gordel span 0 tension
+    g[146] = gordel_span0_tension;
+    // gordel span 1 tension
+    g[147] = gordel_span1_tension;
+    // gordel span 2 tension
+    g[148] = gordel_span2_tension;
 }
 
 /// Kinetic and potential energy [T, V], J.

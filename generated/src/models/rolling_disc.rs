@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "8311f6e67941da79f54142b375b2b0a5189d44128a74732e34c36e54062b640a";
 
-use crate::math::{max0, sqrt, step};
+use crate::math::{cos, max0, sin, sqrt, step};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 3;
@@ -17,6 +17,9 @@ pub const NU: usize = 0;
 
 /// Number of outputs.
 pub const NY: usize = 3;
+
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 15;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -117,6 +120,57 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "disc.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "disc.hub",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "free.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "disc_floor.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_a",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_b",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "disc",
+                com: 0,
+                points: &[1],
+                joints: &[2],
+                orientation: 12,
+            },
+        ],
+        contacts: &[
+            crate::DrawnContact {
+                name: "disc_floor",
+                body: 0,
+                center: 3,
+                shape: crate::DrawnShape::Circle {
+                    radius: 14,
+                },
+                surface: [4, 5],
+            },
+        ],
+        springs: &[],
+        belts: &[],
     },
 };
 
@@ -434,6 +488,44 @@ pub fn output_jacobians(
     dy_dqd[5] = disc_floor_friction_power__d_spin_dot;
     // d hub_vx / d x_dot
     dy_dqd[6] = 1.0;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    _p: &[f64; NP],
+    q: &[f64; NQ],
+    _qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let q = Coordinates::new(q);
+    g.fill(0.0);
+    // disc.com x
+    g[0] = q.x;
+    // disc.com z
+    g[1] = q.z;
+    // disc.hub x
+    g[2] = q.x;
+    // disc.hub z
+    g[3] = q.z;
+    // free.child x
+    g[4] = q.x;
+    // free.child z
+    g[5] = q.z;
+    // disc_floor.center x
+    g[6] = q.x;
+    // disc_floor.center z
+    g[7] = q.z;
+    // ground.floor_a x
+    g[8] = -5.0;
+    // ground.floor_b x
+    g[10] = 50.0;
+    // cos disc
+    g[12] = cos(q.spin);
+    // sin disc
+    g[13] = sin(q.spin);
+    // disc_floor radius
+    g[14] = 0.1;
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -18,6 +18,9 @@ pub const NU: usize = 1;
 /// Number of outputs.
 pub const NY: usize = 2;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 16;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "sensitivity_probe",
@@ -129,6 +132,59 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "driven.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "x_driven.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "tied.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "x_tied.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "driven.origin",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "tied.origin",
+                body: Some(1),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "driven",
+                com: 0,
+                points: &[],
+                joints: &[1],
+                orientation: 12,
+            },
+            crate::DrawnBody {
+                name: "tied",
+                com: 2,
+                points: &[],
+                joints: &[3],
+                orientation: 14,
+            },
+        ],
+        contacts: &[],
+        springs: &[
+            crate::DrawnSpring {
+                name: "tie",
+                ends: [4, 5],
+            },
+        ],
+        belts: &[],
     },
 };
 
@@ -429,6 +485,34 @@ pub fn output_jacobians(
     dy_dq[2] = 1.0;
     // d a_driven / d x_driven_ddot
     dy_dqdd[0] = 1.0;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    _p: &[f64; NP],
+    q: &[f64; NQ],
+    _qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let q = Coordinates::new(q);
+    g.fill(0.0);
+    // driven.com x
+    g[0] = q.x_driven;
+    // x_driven.child x
+    g[2] = q.x_driven;
+    // tied.com x
+    g[4] = 1.0 + q.x_tied;
+    // x_tied.child x
+    g[6] = 1.0 + q.x_tied;
+    // driven.origin x
+    g[8] = q.x_driven;
+    // tied.origin x
+    g[10] = 1.0 + q.x_tied;
+    // cos driven
+    g[12] = 1.0;
+    // cos tied
+    g[14] = 1.0;
 }
 
 /// Kinetic and potential energy [T, V], J.

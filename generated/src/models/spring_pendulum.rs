@@ -18,6 +18,9 @@ pub const NU: usize = 0;
 /// Number of outputs.
 pub const NY: usize = 1;
 
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 20;
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "spring_pendulum",
@@ -131,6 +134,67 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_height: None,
         seat_forces: None,
         occupant: None,
+    },
+    drawing: crate::Drawing {
+        entries: NG,
+        points: &[
+            crate::DrawnPoint {
+                name: "block.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block.eye",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block.hinge",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block_free.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "swing.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "arm.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "swing.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "ground.anchor",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "block",
+                com: 0,
+                points: &[1, 2],
+                joints: &[3, 4],
+                orientation: 16,
+            },
+            crate::DrawnBody {
+                name: "arm",
+                com: 5,
+                points: &[],
+                joints: &[6],
+                orientation: 18,
+            },
+        ],
+        contacts: &[],
+        springs: &[
+            crate::DrawnSpring {
+                name: "tie",
+                ends: [7, 1],
+            },
+        ],
+        belts: &[],
     },
 };
 
@@ -1010,6 +1074,61 @@ pub fn output_jacobians(
     dy_dq[1] = tie_tension__d_zb;
     // d tie_force / d pitch
     dy_dq[2] = tie_tension__d_pitch;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+pub fn drawing(
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    _qd: &[f64; NQ],
+    _u: &[f64; NU],
+    g: &mut [f64; NG],
+) {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let cos_pitch = cos(q.pitch);
+    let cos_pitch_swing = cos(q.pitch + q.swing);
+    let sin_pitch = sin(q.pitch);
+    let sin_pitch_swing = sin(q.pitch + q.swing);
+    g.fill(0.0);
+    // block.com x
+    g[0] = q.xb;
+    // block.com z
+    g[1] = q.zb;
+    // block.eye x
+    g[2] = q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch;
+    // block.eye z
+    g[3] = q.zb + 0.1 * cos_pitch + 0.05 * sin_pitch;
+    // block.hinge x
+    g[4] = q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
+    // block.hinge z
+    g[5] = q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
+    // block_free.child x
+    g[6] = q.xb;
+    // block_free.child z
+    g[7] = q.zb;
+    // swing.parent x
+    g[8] = q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
+    // swing.parent z
+    g[9] = q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
+    // arm.com x
+    g[10] = 0.5 * p.l_arm * cos_pitch_swing + q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
+    // arm.com z
+    g[11] = 0.5 * p.l_arm * sin_pitch_swing + q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
+    // swing.child x
+    g[12] = q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
+    // swing.child z
+    g[13] = q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
+    // ground.anchor z
+    g[15] = 1.0;
+    // cos block
+    g[16] = cos(q.pitch);
+    // sin block
+    g[17] = sin(q.pitch);
+    // cos arm
+    g[18] = cos(q.pitch + q.swing);
+    // sin arm
+    g[19] = sin(q.pitch + q.swing);
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -188,7 +188,10 @@ fn the_estimate_loops_are_stable_on_the_default_pulse() {
                 100.0 * error
             );
             // Stable: the whole crash, the chest within the travel the interior leaves.
-            assert!(criteria.peak.is_finite() && criteria.excursion < 0.45, "{criteria:?}");
+            assert!(
+                criteria.peak.is_finite() && criteria.excursion < 0.45,
+                "{criteria:?}"
+            );
             match reading {
                 Reading::Ekf => {
                     assert!((criteria.peak - ideal.peak).abs() < 0.05 * ideal.peak);

@@ -220,7 +220,10 @@ fn lti_estimator_meets_the_paper_on_the_frictionless_design_model() {
         100.0 * ekf,
         1e3 * converged
     );
-    assert!(converged <= 0.010, "belt error within 1 % after {converged} s");
+    assert!(
+        converged <= 0.010,
+        "belt error within 1 % after {converged} s"
+    );
     assert!(lti <= 0.15, "LTI chest RMS error {lti}");
     assert!(ekf < lti, "EKF {ekf} vs LTI {lti}");
 }
@@ -238,7 +241,10 @@ fn with_seat_friction_the_ekf_stays_accurate_and_the_lti_estimator_does_not() {
         100.0 * ekf,
         1e3 * converged
     );
-    assert!(converged <= 0.010, "belt error within 1 % after {converged} s");
+    assert!(
+        converged <= 0.010,
+        "belt error within 1 % after {converged} s"
+    );
     assert!(ekf <= 0.05, "EKF chest RMS error {ekf}");
     assert!(lti > 0.15 && lti < 0.6, "LTI chest RMS error {lti}");
 }

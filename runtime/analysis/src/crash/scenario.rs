@@ -67,7 +67,6 @@ use occupant_runtime::{
 };
 
 use super::actuator::ActuatorUsage;
-use crate::at_rest::without_contact_friction;
 use super::cfc::{cfc_filter_with, ChannelFrequencyClass, FilterConstant};
 use super::closed_loop::{
     Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
@@ -78,6 +77,7 @@ use super::pulse::Pulse;
 use super::reference::{ReferenceDeceleration, ReferenceSettings};
 use super::restraint::Restraint;
 use super::sampled::SampledController;
+use crate::at_rest::without_contact_friction;
 use crate::roles::{self, Role};
 
 /// Default length of the settling phase (s).

@@ -34,6 +34,7 @@ pub static INFO: ModelInfo = ModelInfo {
     elements: &[],
     spec_file: "(hand-written)",
     roles: occupant_generated::Roles::NONE,
+    drawing: occupant_generated::Drawing::NONE,
 };
 
 /// Position (m) and velocity (m/s) at time `t` (s) of the underdamped oscillator with mass `m`,

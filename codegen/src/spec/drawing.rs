@@ -1,0 +1,224 @@
+//! What a drawing of a model shows, laid out as the generated `drawing` function's array g: every
+//! drawn point's position in the ground (vehicle) frame, then each body's orientation, the
+//! contacts' shape sizes and the belts' span tensions. No symbolic work: the layout names the
+//! quantities, `symbolic::drawing` derives them, and the emitter writes both (the metadata
+//! `INFO.drawing` and the function) from this one list, so that they cannot disagree.
+
+use super::expr::Expr;
+use super::model::{Contact, PointRef, Shape, Spec, Vec2};
+
+/// A drawn point: its position is g[2 i] (x) and g[2 i + 1] (z), m.
+#[derive(Debug, Clone)]
+pub struct DrawnPoint {
+    /// `body.point`, `body.com`, `joint.parent` / `joint.child` (the joint's location in the
+    /// parent's and the child's frame), `contact.center` or `ground.point`.
+    pub name: String,
+    /// `None`: fixed to ground.
+    pub body: Option<usize>,
+    pub local: Vec2,
+}
+
+/// One scalar of g after the points.
+#[derive(Debug, Clone)]
+pub enum Scalar {
+    /// cos or sin of a body's absolute angle.
+    Cos(usize),
+    Sin(usize),
+    /// A geometric value of the spec (a contact's radius, semi-axis or angle).
+    Value(Expr),
+    /// The tension (N) of span `span` of belt `belt`: the force a `force` output of that span
+    /// reads.
+    Tension {
+        belt: usize,
+        span: usize,
+    },
+}
+
+/// A body: its centre of mass, named points and joint locations (indices into the points), and
+/// the g index of the cosine of its angle (the sine follows).
+#[derive(Debug, Clone)]
+pub struct DrawnBody {
+    pub name: String,
+    pub com: usize,
+    pub points: Vec<usize>,
+    /// Its own joint's location, then those of its children's joints: the segments between them
+    /// are the body's skeleton.
+    pub joints: Vec<usize>,
+    pub orientation: usize,
+}
+
+/// A contact's shape (g indices of its sizes, m, and angle, rad, in the body frame).
+#[derive(Debug, Clone, Copy)]
+pub enum DrawnShape {
+    Circle { radius: usize },
+    Ellipse { a: usize, b: usize, angle: usize },
+}
+
+#[derive(Debug, Clone)]
+pub struct DrawnContact {
+    pub name: String,
+    pub body: usize,
+    pub center: usize,
+    pub shape: DrawnShape,
+    /// The surface segment's end points (ground).
+    pub surface: [usize; 2],
+}
+
+#[derive(Debug, Clone)]
+pub struct DrawnBelt {
+    pub name: String,
+    /// Its path points, from the driven end to the anchor.
+    pub path: Vec<usize>,
+    /// Where each span starts along the path: a span runs from the driven end or a friction
+    /// pulley to the next pulley or the anchor, with one tension.
+    pub spans: Vec<usize>,
+    /// The g index of span 0's tension; span k's is at `tensions + k`.
+    pub tensions: usize,
+}
+
+/// The whole layout: g has `2 points.len() + scalars.len()` entries.
+#[derive(Debug, Clone, Default)]
+pub struct Drawing {
+    pub points: Vec<DrawnPoint>,
+    pub scalars: Vec<Scalar>,
+    pub bodies: Vec<DrawnBody>,
+    pub contacts: Vec<DrawnContact>,
+    /// Point-to-point springs: name and end points.
+    pub springs: Vec<(String, [usize; 2])>,
+    pub belts: Vec<DrawnBelt>,
+}
+
+impl Drawing {
+    /// The number of entries of g.
+    pub fn entries(&self) -> usize {
+        2 * self.points.len() + self.scalars.len()
+    }
+
+    /// The index of the point named `name`, added if new.
+    fn point(&mut self, name: String, body: Option<usize>, local: &Vec2) -> usize {
+        if let Some(i) = self.points.iter().position(|p| p.name == name) {
+            return i;
+        }
+        self.points.push(DrawnPoint {
+            name,
+            body,
+            local: local.clone(),
+        });
+        self.points.len() - 1
+    }
+
+    fn reference(&mut self, p: &PointRef) -> usize {
+        self.point(p.label.clone(), p.body, &p.local)
+    }
+
+    /// The g index of a new scalar.
+    fn scalar(&mut self, s: Scalar) -> usize {
+        self.scalars.push(s);
+        self.scalars.len() - 1
+    }
+}
+
+/// The drawing of `spec`: bodies (in spec order, each with its centre of mass, its named points
+/// and its joints), contacts, springs and belts. Scalar indices are made absolute (past the
+/// points) at the end.
+pub fn drawing(spec: &Spec) -> Drawing {
+    let mut d = Drawing::default();
+    let mut bodies = Vec::new();
+    for (b, body) in spec.bodies.iter().enumerate() {
+        let com = d.point(format!("{}.com", body.name), Some(b), &body.com);
+        let points = body
+            .points
+            .iter()
+            .map(|(name, at)| d.point(format!("{}.{name}", body.name), Some(b), at))
+            .collect();
+        let mut joints = Vec::new();
+        for joint in spec.joints.iter().filter(|j| j.child == b) {
+            joints.push(d.point(format!("{}.child", joint.name), Some(b), &joint.child_at));
+        }
+        for joint in spec.joints.iter().filter(|j| j.parent == Some(b)) {
+            joints.push(d.point(format!("{}.parent", joint.name), Some(b), &joint.parent_at));
+        }
+        let orientation = d.scalar(Scalar::Cos(b));
+        d.scalar(Scalar::Sin(b));
+        bodies.push(DrawnBody {
+            name: body.name.clone(),
+            com,
+            points,
+            joints,
+            orientation,
+        });
+    }
+    let contacts: Vec<DrawnContact> = spec.contacts.iter().map(|c| contact(&mut d, c)).collect();
+    let springs = spec
+        .springs
+        .iter()
+        .map(|s| (s.name.clone(), [d.reference(&s.from), d.reference(&s.to)]))
+        .collect();
+    let mut belts = Vec::new();
+    for (i, belt) in spec.belts.iter().enumerate() {
+        let path: Vec<usize> = belt.path.iter().map(|p| d.reference(&p.point)).collect();
+        let spans: Vec<usize> = std::iter::once(0).chain(belt.pulleys()).collect();
+        let tensions = d.scalars.len();
+        for span in 0..spans.len() {
+            d.scalar(Scalar::Tension { belt: i, span });
+        }
+        belts.push(DrawnBelt {
+            name: belt.name.clone(),
+            path,
+            spans,
+            tensions,
+        });
+    }
+    // Scalars follow the points in g.
+    let offset = 2 * d.points.len();
+    for b in &mut bodies {
+        b.orientation += offset;
+    }
+    let contacts = contacts
+        .into_iter()
+        .map(|mut c| {
+            c.shape = match c.shape {
+                DrawnShape::Circle { radius } => DrawnShape::Circle {
+                    radius: radius + offset,
+                },
+                DrawnShape::Ellipse { a, b, angle } => DrawnShape::Ellipse {
+                    a: a + offset,
+                    b: b + offset,
+                    angle: angle + offset,
+                },
+            };
+            c
+        })
+        .collect();
+    for b in &mut belts {
+        b.tensions += offset;
+    }
+    Drawing {
+        bodies,
+        contacts,
+        springs,
+        belts,
+        ..d
+    }
+}
+
+fn contact(d: &mut Drawing, c: &Contact) -> DrawnContact {
+    let center = d.point(format!("{}.center", c.name), Some(c.body), &c.center);
+    let shape = match &c.shape {
+        Shape::Circle { radius } => DrawnShape::Circle {
+            radius: d.scalar(Scalar::Value(radius.clone())),
+        },
+        Shape::Ellipse { a, b, angle } => DrawnShape::Ellipse {
+            a: d.scalar(Scalar::Value(a.clone())),
+            b: d.scalar(Scalar::Value(b.clone())),
+            angle: d.scalar(Scalar::Value(angle.clone())),
+        },
+    };
+    DrawnContact {
+        name: c.name.clone(),
+        body: c.body,
+        center,
+        shape,
+        surface: [d.reference(&c.surface[0]), d.reference(&c.surface[1])],
+    }
+}
