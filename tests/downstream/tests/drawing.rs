@@ -1,0 +1,177 @@
+//! The generated drawing (`INFO.drawing`, `Model::drawing`) against what the geometry must
+//! satisfy whatever the state: a revolute joint's location is the same point on its parent and
+//! on its child, every body moves rigidly (the vectors between its points keep their lengths and
+//! turn by the angle its own cos and sin say), ground points stay, and the belt's span tensions
+//! and a point's position are what the outputs of the same quantities read.
+
+mod common;
+
+use common::{defaults, Rng};
+use occupant_generated::{design, reference, Drawing, Model};
+
+/// g at state (q, qd) with the inputs `u`.
+fn draw(model: &dyn Model, q: &[f64], qd: &[f64], u: &[f64]) -> Vec<f64> {
+    let info = model.info();
+    let mut g = vec![f64::NAN; info.drawing.entries];
+    model.drawing(&defaults(model), q, qd, u, &mut g);
+    g
+}
+
+fn point(g: &[f64], i: usize) -> [f64; 2] {
+    [g[2 * i], g[2 * i + 1]]
+}
+
+fn index(d: &Drawing, name: &str) -> usize {
+    d.points
+        .iter()
+        .position(|p| p.name == name)
+        .unwrap_or_else(|| panic!("no drawn point {name}"))
+}
+
+/// The spec's initial state perturbed by up to `r` (m or rad, m/s or rad/s).
+fn state(model: &dyn Model, rng: &mut Rng, r: f64) -> (Vec<f64>, Vec<f64>) {
+    let c = model.info().coordinates;
+    let q = c
+        .iter()
+        .map(|c| c.initial_position + rng.uniform(-r, r))
+        .collect();
+    let qd = c.iter().map(|_| rng.uniform(-r, r)).collect();
+    (q, qd)
+}
+
+fn check_geometry(model: &dyn Model, revolute: &[&str]) {
+    let info = model.info();
+    let d = &info.drawing;
+    let u = vec![0.0; info.nu()];
+    let (q0, qd0) = state(model, &mut Rng::new(0), 0.0);
+    let g0 = draw(model, &q0, &qd0, &u);
+    assert!(
+        g0.iter().all(|v| v.is_finite()),
+        "{}: every entry written",
+        info.name
+    );
+    let mut rng = Rng::new(7);
+    for _ in 0..50 {
+        let (q, qd) = state(model, &mut rng, 0.3);
+        let g = draw(model, &q, &qd, &u);
+        for joint in revolute {
+            let (a, b) = (
+                index(d, &format!("{joint}.parent")),
+                index(d, &format!("{joint}.child")),
+            );
+            let (pa, pb) = (point(&g, a), point(&g, b));
+            assert!(
+                (pa[0] - pb[0]).hypot(pa[1] - pb[1]) < 1e-12,
+                "{}: joint {joint} apart: {pa:?} {pb:?}",
+                info.name
+            );
+        }
+        for (i, p) in d.points.iter().enumerate() {
+            if p.body.is_none() {
+                assert_eq!(point(&g, i), point(&g0, i), "{} stays", p.name);
+            }
+        }
+        for body in d.bodies {
+            let (c, s) = (g[body.orientation], g[body.orientation + 1]);
+            let (c0, s0) = (g0[body.orientation], g0[body.orientation + 1]);
+            assert!((c * c + s * s - 1.0).abs() < 1e-12);
+            // The rotation from the initial to this state: R(theta - theta0).
+            let (cr, sr) = (c * c0 + s * s0, s * c0 - c * s0);
+            let members: Vec<usize> = d
+                .points
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.body == Some(d.bodies.iter().position(|b| b == body).unwrap()))
+                .map(|(i, _)| i)
+                .collect();
+            assert!(members.contains(&body.com) && body.points.iter().all(|p| members.contains(p)));
+            for &i in &members {
+                let (v, v0) = (
+                    sub(point(&g, i), point(&g, body.com)),
+                    sub(point(&g0, i), point(&g0, body.com)),
+                );
+                let turned = [cr * v0[0] - sr * v0[1], sr * v0[0] + cr * v0[1]];
+                assert!(
+                    (v[0] - turned[0]).abs() < 1e-12 && (v[1] - turned[1]).abs() < 1e-12,
+                    "{}: {} does not move with {}: {v:?} vs {turned:?}",
+                    info.name,
+                    d.points[i].name,
+                    body.name
+                );
+            }
+        }
+    }
+}
+
+fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+#[test]
+fn the_design_models_drawing_is_rigid_and_jointed() {
+    check_geometry(
+        &design::Design,
+        &[
+            "lumbar",
+            "thoracic",
+            "neck_base",
+            "head_nod",
+            "shoulder",
+            "hip",
+            "knee",
+        ],
+    );
+}
+
+#[test]
+fn the_reference_models_drawing_is_rigid_and_jointed() {
+    let model = &reference::Reference;
+    let info = model.info();
+    // Every joint of the reference model with a parent body is a hinge but the sternum's slide.
+    let revolute: Vec<String> = info
+        .drawing
+        .points
+        .iter()
+        .filter_map(|p| p.name.strip_suffix(".parent").map(str::to_owned))
+        .filter(|j| j != "chest")
+        .collect();
+    assert!(revolute.len() >= 10, "{revolute:?}");
+    let revolute: Vec<&str> = revolute.iter().map(String::as_str).collect();
+    check_geometry(model, &revolute);
+}
+
+/// The span tensions and a point's position in g are what the outputs `F_retractor`,
+/// `F_shoulder`, `F_lap` and `chest_x` read, at states with the belt taut and slipping.
+#[test]
+fn the_drawings_tensions_and_positions_are_the_outputs() {
+    let model = &design::Design;
+    let info = model.info();
+    let d = &info.drawing;
+    let out = |name: &str| info.outputs.iter().position(|o| o.name == name).unwrap();
+    let belt = &d.belts[0];
+    assert_eq!(
+        belt.spans,
+        &[0, 1, 4],
+        "spans start at the driven end, the D-ring, the buckle"
+    );
+    let chest = index(d, "thorax.accelerometer");
+    let mut rng = Rng::new(3);
+    let mut taut = 0;
+    for _ in 0..200 {
+        let (q, qd) = state(model, &mut rng, 0.2);
+        let u = [rng.uniform(0.0, 5e3), rng.uniform(0.0, 300.0)];
+        let g = draw(model, &q, &qd, &u);
+        let mut y = vec![0.0; info.ny()];
+        model.outputs(&defaults(model), &q, &qd, &vec![0.0; info.nq()], &u, &mut y);
+        for (span, name) in ["F_retractor", "F_shoulder", "F_lap"].iter().enumerate() {
+            let (t, f) = (g[belt.tensions + span], y[out(name)]);
+            assert!(
+                (t - f).abs() <= 1e-9 * f.abs().max(1.0),
+                "{name}: {t} vs {f}"
+            );
+        }
+        taut += usize::from(y[out("F_retractor")] > 0.0);
+        assert_eq!(g[2 * chest], y[out("chest_x")]);
+    }
+    assert!(taut > 20, "only {taut} states with the belt taut");
+}
