@@ -294,13 +294,13 @@ fn spec_edits_give_diffs_of_their_own_size() -> Result<(), String> {
             None,
         ),
         (
-            "add a body point nothing uses",
+            "add a body point nothing but the drawing uses",
             replace(
                 "      - {name: kneecap, at: [0.46, 0.07]}",
                 "      - {name: kneecap, at: [0.46, 0.07]}\n      - {name: spare, at: [0.3, 0.0]}",
             ),
-            1.0,
-            Some(&["SPEC_HASH"]),
+            10.0,
+            Some(&["SPEC_HASH", "NG", "INFO", "drawing"]),
         ),
         (
             "rename a parameter",

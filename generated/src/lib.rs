@@ -134,13 +134,12 @@ macro_rules! impl_model {
                 energy($crate::fixed(p), $crate::fixed(q), $crate::fixed(qd))
             }
             fn drawing(&self, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], g: &mut [f64]) {
-                drawing(
+                g.copy_from_slice(&drawing(
                     $crate::fixed(p),
                     $crate::fixed(q),
                     $crate::fixed(qd),
                     $crate::fixed(u),
-                    $crate::fixed_mut(g),
-                )
+                ))
             }
         }
     };
@@ -272,14 +271,16 @@ pub struct ModelInfo {
 }
 
 /// What a drawing of a model shows at a state (an animation of a crash, say), as the layout of
-/// the array g that [`Model::drawing`] fills: every drawn point's position in the ground (for
-/// the occupant models: vehicle) frame at g[2 i] (x) and g[2 i + 1] (z), m, then scalars at the
-/// indices the bodies, contacts and belts name. Generated from the spec's geometry, so it draws
-/// any model.
+/// the array g that [`Model::drawing`] fills: first `scalars` values at the indices the bodies,
+/// contacts and belts name, then every drawn point's position in the ground (for the occupant
+/// models: vehicle) frame, x then z in m, in the order of `points` ([`Drawing::position`]).
+/// Points are referred to by name. Generated from the spec's geometry, so it draws any model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Drawing {
     /// The number of entries of g.
     pub entries: usize,
+    /// The number of scalars before the points.
+    pub scalars: usize,
     pub points: &'static [DrawnPoint],
     pub bodies: &'static [DrawnBody],
     pub contacts: &'static [DrawnContact],
@@ -291,12 +292,24 @@ impl Drawing {
     /// Nothing to draw (hand-written test models).
     pub const NONE: Drawing = Drawing {
         entries: 0,
+        scalars: 0,
         points: &[],
         bodies: &[],
         contacts: &[],
         springs: &[],
         belts: &[],
     };
+
+    /// The index in `points` of the point called `name`.
+    pub fn point(&self, name: &str) -> Option<usize> {
+        self.points.iter().position(|p| p.name == name)
+    }
+
+    /// The position [x, z] (m) in g of the point called `name`.
+    pub fn position(&self, g: &[f64], name: &str) -> Option<[f64; 2]> {
+        let i = self.scalars + 2 * self.point(name)?;
+        Some([g[i], g[i + 1]])
+    }
 }
 
 /// A drawn point: `body.point`, `body.com`, `joint.parent` or `joint.child` (the joint's location
@@ -304,19 +317,19 @@ impl Drawing {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DrawnPoint {
     pub name: &'static str,
-    /// Into [`ModelInfo`]'s bodies (as [`Drawing::bodies`]); `None`: fixed to ground.
+    /// Into [`Drawing::bodies`] (the spec's bodies); `None`: fixed to ground.
     pub body: Option<usize>,
 }
 
-/// A body: indices into [`Drawing::points`] of its centre of mass, its named points and its
-/// joints (its own first, then its children's: the segments between them are its skeleton), and
-/// the g index of the cosine of its absolute angle (the sine follows).
+/// A body: its centre of mass, named points and joints (its own first, then its children's: the
+/// segments between them are its skeleton), by name, and the g index of the cosine of its
+/// absolute angle (the sine follows).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DrawnBody {
     pub name: &'static str,
-    pub com: usize,
-    pub points: &'static [usize],
-    pub joints: &'static [usize],
+    pub com: &'static str,
+    pub points: &'static [&'static str],
+    pub joints: &'static [&'static str],
     pub orientation: usize,
 }
 
@@ -328,22 +341,22 @@ pub enum DrawnShape {
     Ellipse { a: usize, b: usize, angle: usize },
 }
 
-/// A contact: its body, centre and shape, and the two ground points of its surface segment
-/// (the free side to the left of the first -> the second).
+/// A contact: its body (into [`Drawing::bodies`]), centre and shape, and the two ground points of
+/// its surface segment (the free side to the left of the first -> the second).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DrawnContact {
     pub name: &'static str,
     pub body: usize,
-    pub center: usize,
+    pub center: &'static str,
     pub shape: DrawnShape,
-    pub surface: [usize; 2],
+    pub surface: [&'static str; 2],
 }
 
 /// A point-to-point spring between two drawn points.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DrawnSpring {
     pub name: &'static str,
-    pub ends: [usize; 2],
+    pub ends: [&'static str; 2],
 }
 
 /// A belt: its path points (driven end to anchor), where along the path each span starts (a
@@ -352,7 +365,7 @@ pub struct DrawnSpring {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DrawnBelt {
     pub name: &'static str,
-    pub path: &'static [usize],
+    pub path: &'static [&'static str],
     pub spans: &'static [usize],
     pub tensions: usize,
 }

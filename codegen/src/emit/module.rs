@@ -10,7 +10,7 @@ use symbolica::prelude::*;
 
 use super::expression::{ident, number};
 use super::function::{emit, Arg, Entry, Function, Output, Symbols};
-use crate::spec::drawing::{Drawing, DrawnShape, Scalar};
+use crate::spec::drawing::{Drawing, DrawnShape};
 use crate::spec::{CoordinateKind, InputKind, Spec};
 use crate::symbolic::{symbols::symbols, Equations};
 use crate::Error;
@@ -98,13 +98,6 @@ pub fn module(
     }
 
     let layout = crate::spec::drawing::drawing(spec);
-    for (i, p) in layout.points.iter().enumerate() {
-        labels.insert(("g", 2 * i), format!("{} x", p.name));
-        labels.insert(("g", 2 * i + 1), format!("{} z", p.name));
-    }
-    for (i, label) in scalar_labels(spec, &layout).into_iter().enumerate() {
-        labels.insert(("g", 2 * layout.points.len() + i), label);
-    }
 
     // M is symmetric: its upper triangle is evaluated, then mirrored.
     let mass = || Output {
@@ -207,10 +200,10 @@ pub fn module(
         },
         Function {
             name: "drawing",
-            doc: " The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).",
+            doc: " The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).",
             args: &[P, Q, Qd, U],
-            outputs: vec![vector("g", quote!(NG), &eq.drawing)],
-            returns: None,
+            outputs: Vec::new(),
+            returns: Some(eq.drawing.clone()),
         },
         Function {
             name: "energy",
@@ -480,29 +473,30 @@ fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
     }
 }
 
-/// The `drawing` field of `INFO`: the layout of g by name and index.
+/// The `drawing` field of `INFO`: the layout of g, points by name, scalars by index.
 fn drawing(d: &Drawing) -> TokenStream {
     let n = |i: usize| Literal::usize_unsuffixed(i);
-    let body = |b: Option<usize>| match b {
-        Some(b) => {
-            let b = n(b);
-            quote!(Some(#b))
-        }
-        None => quote!(None),
-    };
+    let name = |i: usize| d.points[i].name.as_str();
     let points = d.points.iter().map(|p| {
-        let (name, body) = (&p.name, body(p.body));
-        quote!(crate::DrawnPoint { name: #name, body: #body })
+        let body = match p.body {
+            Some(b) => {
+                let b = n(b);
+                quote!(Some(#b))
+            }
+            None => quote!(None),
+        };
+        let point = &p.name;
+        quote!(crate::DrawnPoint { name: #point, body: #body })
     });
     let bodies = d.bodies.iter().map(|b| {
-        let (name, com, orientation) = (&b.name, n(b.com), n(b.orientation));
-        let points = b.points.iter().map(|&i| n(i));
-        let joints = b.joints.iter().map(|&i| n(i));
-        quote!(crate::DrawnBody { name: #name, com: #com, points: &[#(#points),*], joints: &[#(#joints),*], orientation: #orientation })
+        let (body, com, orientation) = (&b.name, name(b.com), n(b.orientation));
+        let points = b.points.iter().map(|&i| name(i));
+        let joints = b.joints.iter().map(|&i| name(i));
+        quote!(crate::DrawnBody { name: #body, com: #com, points: &[#(#points),*], joints: &[#(#joints),*], orientation: #orientation })
     });
     let contacts = d.contacts.iter().map(|c| {
-        let (name, body, center) = (&c.name, n(c.body), n(c.center));
-        let [from, to] = c.surface.map(n);
+        let (contact, body, center) = (&c.name, n(c.body), name(c.center));
+        let [from, to] = c.surface.map(name);
         let shape = match c.shape {
             DrawnShape::Circle { radius } => {
                 let radius = n(radius);
@@ -513,21 +507,23 @@ fn drawing(d: &Drawing) -> TokenStream {
                 quote!(crate::DrawnShape::Ellipse { a: #a, b: #b, angle: #angle })
             }
         };
-        quote!(crate::DrawnContact { name: #name, body: #body, center: #center, shape: #shape, surface: [#from, #to] })
+        quote!(crate::DrawnContact { name: #contact, body: #body, center: #center, shape: #shape, surface: [#from, #to] })
     });
-    let springs = d.springs.iter().map(|(name, [from, to])| {
-        let [from, to] = [*from, *to].map(n);
-        quote!(crate::DrawnSpring { name: #name, ends: [#from, #to] })
+    let springs = d.springs.iter().map(|(spring, [from, to])| {
+        let [from, to] = [*from, *to].map(name);
+        quote!(crate::DrawnSpring { name: #spring, ends: [#from, #to] })
     });
     let belts = d.belts.iter().map(|b| {
-        let (name, tensions) = (&b.name, n(b.tensions));
-        let path = b.path.iter().map(|&i| n(i));
+        let (belt, tensions) = (&b.name, n(b.tensions));
+        let path = b.path.iter().map(|&i| name(i));
         let spans = b.spans.iter().map(|&i| n(i));
-        quote!(crate::DrawnBelt { name: #name, path: &[#(#path),*], spans: &[#(#spans),*], tensions: #tensions })
+        quote!(crate::DrawnBelt { name: #belt, path: &[#(#path),*], spans: &[#(#spans),*], tensions: #tensions })
     });
+    let scalars = n(d.scalars.len());
     quote! {
         crate::Drawing {
             entries: NG,
+            scalars: #scalars,
             points: &[#(#points),*],
             bodies: &[#(#bodies),*],
             contacts: &[#(#contacts),*],
@@ -535,36 +531,6 @@ fn drawing(d: &Drawing) -> TokenStream {
             belts: &[#(#belts),*],
         }
     }
-}
-
-/// The labels of g's scalars, in order.
-fn scalar_labels(spec: &Spec, d: &Drawing) -> Vec<String> {
-    let mut shapes = HashMap::new();
-    for c in &d.contacts {
-        match c.shape {
-            DrawnShape::Circle { radius } => {
-                shapes.insert(radius, format!("{} radius", c.name));
-            }
-            DrawnShape::Ellipse { a, b, angle } => {
-                shapes.insert(a, format!("{} semi-axis a", c.name));
-                shapes.insert(b, format!("{} semi-axis b", c.name));
-                shapes.insert(angle, format!("{} angle", c.name));
-            }
-        }
-    }
-    let offset = 2 * d.points.len();
-    d.scalars
-        .iter()
-        .enumerate()
-        .map(|(i, s)| match s {
-            Scalar::Cos(b) => format!("cos {}", spec.bodies[*b].name),
-            Scalar::Sin(b) => format!("sin {}", spec.bodies[*b].name),
-            Scalar::Value(_) => shapes.remove(&(offset + i)).unwrap_or_default(),
-            Scalar::Tension { belt, span } => {
-                format!("{} span {span} tension", spec.belts[*belt].name)
-            }
-        })
-        .collect()
 }
 
 /// The `roles` field of `INFO`.

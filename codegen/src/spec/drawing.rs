@@ -1,13 +1,16 @@
-//! What a drawing of a model shows, laid out as the generated `drawing` function's array g: every
-//! drawn point's position in the ground (vehicle) frame, then each body's orientation, the
-//! contacts' shape sizes and the belts' span tensions. No symbolic work: the layout names the
-//! quantities, `symbolic::drawing` derives them, and the emitter writes both (the metadata
-//! `INFO.drawing` and the function) from this one list, so that they cannot disagree.
+//! What a drawing of a model shows, laid out as the generated `drawing` function's array g: the
+//! scalars first (each body's orientation, the contacts' shape sizes, the belts' span tensions),
+//! then every drawn point's position in the ground (vehicle) frame. No symbolic work: the layout
+//! names the quantities, `symbolic::drawing` derives them, and the emitter writes both (the
+//! metadata `INFO.drawing` and the function) from this one list, so that they cannot disagree.
+//! The metadata refers to points by name, and the scalars come first, so that a new body point
+//! adds its own entries and moves no other's index.
 
 use super::expr::Expr;
 use super::model::{Contact, PointRef, Shape, Spec, Vec2};
 
-/// A drawn point: its position is g[2 i] (x) and g[2 i + 1] (z), m.
+/// A drawn point, the i-th: its position is g[s + 2 i] (x) and g[s + 2 i + 1] (z), m, after the
+/// s scalars.
 #[derive(Debug, Clone)]
 pub struct DrawnPoint {
     /// `body.point`, `body.com`, `joint.parent` / `joint.child` (the joint's location in the
@@ -18,7 +21,7 @@ pub struct DrawnPoint {
     pub local: Vec2,
 }
 
-/// One scalar of g after the points.
+/// One scalar of g (they come first).
 #[derive(Debug, Clone)]
 pub enum Scalar {
     /// cos or sin of a body's absolute angle.
@@ -76,7 +79,8 @@ pub struct DrawnBelt {
     pub tensions: usize,
 }
 
-/// The whole layout: g has `2 points.len() + scalars.len()` entries.
+/// The whole layout: g has `scalars.len() + 2 points.len()` entries. Points are referred to by
+/// their index in `points`, scalars by their index in g.
 #[derive(Debug, Clone, Default)]
 pub struct Drawing {
     pub points: Vec<DrawnPoint>,
@@ -91,7 +95,7 @@ pub struct Drawing {
 impl Drawing {
     /// The number of entries of g.
     pub fn entries(&self) -> usize {
-        2 * self.points.len() + self.scalars.len()
+        self.scalars.len() + 2 * self.points.len()
     }
 
     /// The index of the point named `name`, added if new.
@@ -119,8 +123,7 @@ impl Drawing {
 }
 
 /// The drawing of `spec`: bodies (in spec order, each with its centre of mass, its named points
-/// and its joints), contacts, springs and belts. Scalar indices are made absolute (past the
-/// points) at the end.
+/// and its joints), contacts, springs and belts.
 pub fn drawing(spec: &Spec) -> Drawing {
     let mut d = Drawing::default();
     let mut bodies = Vec::new();
@@ -148,7 +151,7 @@ pub fn drawing(spec: &Spec) -> Drawing {
             orientation,
         });
     }
-    let contacts: Vec<DrawnContact> = spec.contacts.iter().map(|c| contact(&mut d, c)).collect();
+    let contacts = spec.contacts.iter().map(|c| contact(&mut d, c)).collect();
     let springs = spec
         .springs
         .iter()
@@ -168,30 +171,6 @@ pub fn drawing(spec: &Spec) -> Drawing {
             spans,
             tensions,
         });
-    }
-    // Scalars follow the points in g.
-    let offset = 2 * d.points.len();
-    for b in &mut bodies {
-        b.orientation += offset;
-    }
-    let contacts = contacts
-        .into_iter()
-        .map(|mut c| {
-            c.shape = match c.shape {
-                DrawnShape::Circle { radius } => DrawnShape::Circle {
-                    radius: radius + offset,
-                },
-                DrawnShape::Ellipse { a, b, angle } => DrawnShape::Ellipse {
-                    a: a + offset,
-                    b: b + offset,
-                    angle: angle + offset,
-                },
-            };
-            c
-        })
-        .collect();
-    for b in &mut belts {
-        b.tensions += offset;
     }
     Drawing {
         bodies,

@@ -242,15 +242,12 @@ pub fn derive(spec: &Spec) -> Equations {
     }
 }
 
-/// The entries of g (see [`spec::drawing`]): positions of the drawn points, each body's cos and
-/// sin, the contacts' shape values and the belts' span tensions (those a span's `force` output
-/// reads).
+/// The entries of g (see [`spec::drawing`]): each body's cos and sin, the contacts' shape values
+/// and the belts' span tensions (those a span's `force` output reads), then the positions of the
+/// drawn points.
 fn drawing(spec: &Spec, k: &Kinematics, element_forces: &[(Element, Vec<Atom>)]) -> Vec<Atom> {
     let layout = spec::drawing::drawing(spec);
     let mut g = Vec::with_capacity(layout.entries());
-    for p in &layout.points {
-        g.extend(k.position(p.body, &vec2(&p.local)));
-    }
     for scalar in &layout.scalars {
         g.push(match scalar {
             Scalar::Cos(b) => kinematics::cos_sin(k.body_angle(*b)).0,
@@ -262,6 +259,9 @@ fn drawing(spec: &Spec, k: &Kinematics, element_forces: &[(Element, Vec<Atom>)])
                 .map(|(_, f)| f[*span].clone())
                 .expect("every belt's tensions are derived"),
         });
+    }
+    for p in &layout.points {
+        g.extend(k.position(p.body, &vec2(&p.local)));
     }
     g
 }

@@ -151,6 +151,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 8,
         points: &[
             crate::DrawnPoint {
                 name: "actuator.com",
@@ -196,24 +197,24 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "actuator",
-                com: 0,
-                points: &[1],
-                joints: &[2],
-                orientation: 20,
+                com: "actuator.com",
+                points: &["actuator.end"],
+                joints: &["x_act.child"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "arm",
-                com: 3,
-                points: &[4],
-                joints: &[5],
-                orientation: 22,
+                com: "arm.com",
+                points: &["arm.guide"],
+                joints: &["swing.child"],
+                orientation: 2,
             },
             crate::DrawnBody {
                 name: "load",
-                com: 6,
-                points: &[7],
-                joints: &[8],
-                orientation: 24,
+                com: "load.com",
+                points: &["load.hook"],
+                joints: &["z_load.child"],
+                orientation: 4,
             },
         ],
         contacts: &[],
@@ -221,9 +222,9 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belts: &[
             crate::DrawnBelt {
                 name: "belt",
-                path: &[1, 9, 4, 7],
+                path: &["actuator.end", "ground.pulley", "arm.guide", "load.hook"],
                 spans: &[0, 1],
-                tensions: 26,
+                tensions: 6,
             },
         ],
     },
@@ -1198,20 +1199,18 @@ pub fn output_jacobians(
             * (belt_span1_tension - belt_span0_tension);
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 28] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
     let cos_swing = cos(q.swing);
     let sin_swing = sin(q.swing);
-    g.fill(0.0);
     let belt_segment0_dx = 0.3 + q.x_act;
     let belt_segment1_dx = 0.05 + 0.3 * cos_swing;
     let belt_segment1_dz = 0.3 * sin_swing;
@@ -1266,56 +1265,36 @@ pub fn drawing(
         p.beta * belt_pulley_wrap * belt_pulley_slip_rate
             / sqrt(0.000001 + belt_pulley_slip_rate * belt_pulley_slip_rate),
     ) * belt_span0_tension;
-    // actuator.com x
-    g[0] = -0.3 - q.x_act;
-    // actuator.com z
-    g[1] = 1.0;
-    // actuator.end x
-    g[2] = -0.3 - q.x_act;
-    // actuator.end z
-    g[3] = 1.0;
-    // x_act.child x
-    g[4] = -0.3 - q.x_act;
-    // x_act.child z
-    g[5] = 1.0;
-    // arm.com x
-    g[6] = 0.05 + 0.15 * cos_swing;
-    // arm.com z
-    g[7] = 1.0 + 0.15 * sin_swing;
-    // arm.guide x
-    g[8] = 0.05 + 0.3 * cos_swing;
-    // arm.guide z
-    g[9] = 1.0 + 0.3 * sin_swing;
-    // swing.child x
-    g[10] = 0.05;
-    // swing.child z
-    g[11] = 1.0;
-    // load.com x
-    g[12] = 0.45;
-    // load.com z
-    g[13] = q.z_load;
-    // load.hook x
-    g[14] = 0.45;
-    // load.hook z
-    g[15] = q.z_load;
-    // z_load.child x
-    g[16] = 0.45;
-    // z_load.child z
-    g[17] = q.z_load;
-    // ground.pulley z
-    g[19] = 1.0;
-    // cos actuator
-    g[20] = 1.0;
-    // cos arm
-    g[22] = cos(q.swing);
-    // sin arm
-    g[23] = sin(q.swing);
-    // cos load
-    g[24] = 1.0;
-    // belt span 0 tension
-    g[26] = belt_span0_tension;
-    // belt span 1 tension
-    g[27] = belt_span1_tension;
+    [
+        1.0,
+        0.0,
+        cos(q.swing),
+        sin(q.swing),
+        1.0,
+        0.0,
+        belt_span0_tension,
+        belt_span1_tension,
+        -0.3 - q.x_act,
+        1.0,
+        -0.3 - q.x_act,
+        1.0,
+        -0.3 - q.x_act,
+        1.0,
+        0.05 + 0.15 * cos_swing,
+        1.0 + 0.15 * sin_swing,
+        0.05 + 0.3 * cos_swing,
+        1.0 + 0.3 * sin_swing,
+        0.05,
+        1.0,
+        0.45,
+        q.z_load,
+        0.45,
+        q.z_load,
+        0.45,
+        q.z_load,
+        0.0,
+        1.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -139,6 +139,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 4,
         points: &[
             crate::DrawnPoint {
                 name: "cart.com",
@@ -172,17 +173,17 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "cart",
-                com: 0,
-                points: &[1],
-                joints: &[2, 3],
-                orientation: 14,
+                com: "cart.com",
+                points: &["cart.pivot"],
+                joints: &["x_cart.child", "phi.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "pole",
-                com: 4,
-                points: &[5],
-                joints: &[6],
-                orientation: 16,
+                com: "pole.com",
+                points: &["pole.tip"],
+                joints: &["phi.child"],
+                orientation: 2,
             },
         ],
         contacts: &[],
@@ -516,49 +517,37 @@ pub fn output_jacobians(
     dy_dqdd[3] = -p.l_pole * pole_cos;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 18] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
-    g.fill(0.0);
     let pole_cos = cos(q.phi);
     let pole_sin = sin(q.phi);
-    // cart.com x
-    g[0] = q.x_cart;
-    // cart.pivot x
-    g[2] = q.x_cart;
-    // cart.pivot z
-    g[3] = 0.1;
-    // x_cart.child x
-    g[4] = q.x_cart;
-    // phi.parent x
-    g[6] = q.x_cart;
-    // phi.parent z
-    g[7] = 0.1;
-    // pole.com x
-    g[8] = q.x_cart - 0.5 * p.l_pole * pole_sin;
-    // pole.com z
-    g[9] = 0.1 + 0.5 * p.l_pole * pole_cos;
-    // pole.tip x
-    g[10] = q.x_cart - p.l_pole * pole_sin;
-    // pole.tip z
-    g[11] = 0.1 + p.l_pole * pole_cos;
-    // phi.child x
-    g[12] = q.x_cart;
-    // phi.child z
-    g[13] = 0.1;
-    // cos cart
-    g[14] = 1.0;
-    // cos pole
-    g[16] = cos(q.phi);
-    // sin pole
-    g[17] = sin(q.phi);
+    [
+        1.0,
+        0.0,
+        cos(q.phi),
+        sin(q.phi),
+        q.x_cart,
+        0.0,
+        q.x_cart,
+        0.1,
+        q.x_cart,
+        0.0,
+        q.x_cart,
+        0.1,
+        q.x_cart - 0.5 * p.l_pole * pole_sin,
+        0.1 + 0.5 * p.l_pole * pole_cos,
+        q.x_cart - p.l_pole * pole_sin,
+        0.1 + p.l_pole * pole_cos,
+        q.x_cart,
+        0.1,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

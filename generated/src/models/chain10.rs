@@ -274,6 +274,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 20,
         points: &[
             crate::DrawnPoint {
                 name: "rod1.com",
@@ -435,73 +436,73 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "rod1",
-                com: 0,
-                points: &[1],
-                joints: &[2, 3],
-                orientation: 78,
+                com: "rod1.com",
+                points: &["rod1.tip"],
+                joints: &["q1.child", "q2.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "rod2",
-                com: 4,
-                points: &[5],
-                joints: &[6, 7],
-                orientation: 80,
+                com: "rod2.com",
+                points: &["rod2.tip"],
+                joints: &["q2.child", "q3.parent"],
+                orientation: 2,
             },
             crate::DrawnBody {
                 name: "rod3",
-                com: 8,
-                points: &[9],
-                joints: &[10, 11],
-                orientation: 82,
+                com: "rod3.com",
+                points: &["rod3.tip"],
+                joints: &["q3.child", "q4.parent"],
+                orientation: 4,
             },
             crate::DrawnBody {
                 name: "rod4",
-                com: 12,
-                points: &[13],
-                joints: &[14, 15],
-                orientation: 84,
+                com: "rod4.com",
+                points: &["rod4.tip"],
+                joints: &["q4.child", "q5.parent"],
+                orientation: 6,
             },
             crate::DrawnBody {
                 name: "rod5",
-                com: 16,
-                points: &[17],
-                joints: &[18, 19],
-                orientation: 86,
+                com: "rod5.com",
+                points: &["rod5.tip"],
+                joints: &["q5.child", "q6.parent"],
+                orientation: 8,
             },
             crate::DrawnBody {
                 name: "rod6",
-                com: 20,
-                points: &[21],
-                joints: &[22, 23],
-                orientation: 88,
+                com: "rod6.com",
+                points: &["rod6.tip"],
+                joints: &["q6.child", "q7.parent"],
+                orientation: 10,
             },
             crate::DrawnBody {
                 name: "rod7",
-                com: 24,
-                points: &[25],
-                joints: &[26, 27],
-                orientation: 90,
+                com: "rod7.com",
+                points: &["rod7.tip"],
+                joints: &["q7.child", "q8.parent"],
+                orientation: 12,
             },
             crate::DrawnBody {
                 name: "rod8",
-                com: 28,
-                points: &[29],
-                joints: &[30, 31],
-                orientation: 92,
+                com: "rod8.com",
+                points: &["rod8.tip"],
+                joints: &["q8.child", "q9.parent"],
+                orientation: 14,
             },
             crate::DrawnBody {
                 name: "rod9",
-                com: 32,
-                points: &[33],
-                joints: &[34, 35],
-                orientation: 94,
+                com: "rod9.com",
+                points: &["rod9.tip"],
+                joints: &["q9.child", "q10.parent"],
+                orientation: 16,
             },
             crate::DrawnBody {
                 name: "rod10",
-                com: 36,
-                points: &[37],
-                joints: &[38],
-                orientation: 96,
+                com: "rod10.com",
+                points: &["rod10.tip"],
+                joints: &["q10.child"],
+                orientation: 18,
             },
         ],
         contacts: &[],
@@ -10566,17 +10567,15 @@ pub fn output_jacobians(
     dy_dq[9] = p.l10 * rod10_cos;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 98] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
-    g.fill(0.0);
     let rod1_cos = cos(q.q1);
     let rod1_sin = sin(q.q1);
     let rod2_cos = cos(q.q1 + q.q2);
@@ -10619,198 +10618,106 @@ pub fn drawing(
     );
     let rod10_x = p.l9 * rod9_cos + rod9_x;
     let rod10_z = p.l9 * rod9_sin + rod9_z;
-    // rod1.com x
-    g[0] = 0.5 * p.l1 * rod1_cos;
-    // rod1.com z
-    g[1] = 0.5 * p.l1 * rod1_sin;
-    // rod1.tip x
-    g[2] = p.l1 * rod1_cos;
-    // rod1.tip z
-    g[3] = p.l1 * rod1_sin;
-    // q2.parent x
-    g[6] = p.l1 * rod1_cos;
-    // q2.parent z
-    g[7] = p.l1 * rod1_sin;
-    // rod2.com x
-    g[8] = 0.5 * p.l2 * rod2_cos + rod2_x;
-    // rod2.com z
-    g[9] = 0.5 * p.l2 * rod2_sin + rod2_z;
-    // rod2.tip x
-    g[10] = p.l2 * rod2_cos + rod2_x;
-    // rod2.tip z
-    g[11] = p.l2 * rod2_sin + rod2_z;
-    // q2.child x
-    g[12] = rod2_x;
-    // q2.child z
-    g[13] = rod2_z;
-    // q3.parent x
-    g[14] = p.l2 * rod2_cos + rod2_x;
-    // q3.parent z
-    g[15] = p.l2 * rod2_sin + rod2_z;
-    // rod3.com x
-    g[16] = 0.5 * p.l3 * rod3_cos + rod3_x;
-    // rod3.com z
-    g[17] = 0.5 * p.l3 * rod3_sin + rod3_z;
-    // rod3.tip x
-    g[18] = p.l3 * rod3_cos + rod3_x;
-    // rod3.tip z
-    g[19] = p.l3 * rod3_sin + rod3_z;
-    // q3.child x
-    g[20] = rod3_x;
-    // q3.child z
-    g[21] = rod3_z;
-    // q4.parent x
-    g[22] = p.l3 * rod3_cos + rod3_x;
-    // q4.parent z
-    g[23] = p.l3 * rod3_sin + rod3_z;
-    // rod4.com x
-    g[24] = 0.5 * p.l4 * rod4_cos + rod4_x;
-    // rod4.com z
-    g[25] = 0.5 * p.l4 * rod4_sin + rod4_z;
-    // rod4.tip x
-    g[26] = p.l4 * rod4_cos + rod4_x;
-    // rod4.tip z
-    g[27] = p.l4 * rod4_sin + rod4_z;
-    // q4.child x
-    g[28] = rod4_x;
-    // q4.child z
-    g[29] = rod4_z;
-    // q5.parent x
-    g[30] = p.l4 * rod4_cos + rod4_x;
-    // q5.parent z
-    g[31] = p.l4 * rod4_sin + rod4_z;
-    // rod5.com x
-    g[32] = 0.5 * p.l5 * rod5_cos + rod5_x;
-    // rod5.com z
-    g[33] = 0.5 * p.l5 * rod5_sin + rod5_z;
-    // rod5.tip x
-    g[34] = p.l5 * rod5_cos + rod5_x;
-    // rod5.tip z
-    g[35] = p.l5 * rod5_sin + rod5_z;
-    // q5.child x
-    g[36] = rod5_x;
-    // q5.child z
-    g[37] = rod5_z;
-    // q6.parent x
-    g[38] = p.l5 * rod5_cos + rod5_x;
-    // q6.parent z
-    g[39] = p.l5 * rod5_sin + rod5_z;
-    // rod6.com x
-    g[40] = 0.5 * p.l6 * rod6_cos + rod6_x;
-    // rod6.com z
-    g[41] = 0.5 * p.l6 * rod6_sin + rod6_z;
-    // rod6.tip x
-    g[42] = p.l6 * rod6_cos + rod6_x;
-    // rod6.tip z
-    g[43] = p.l6 * rod6_sin + rod6_z;
-    // q6.child x
-    g[44] = rod6_x;
-    // q6.child z
-    g[45] = rod6_z;
-    // q7.parent x
-    g[46] = p.l6 * rod6_cos + rod6_x;
-    // q7.parent z
-    g[47] = p.l6 * rod6_sin + rod6_z;
-    // rod7.com x
-    g[48] = 0.5 * p.l7 * rod7_cos + rod7_x;
-    // rod7.com z
-    g[49] = 0.5 * p.l7 * rod7_sin + rod7_z;
-    // rod7.tip x
-    g[50] = p.l7 * rod7_cos + rod7_x;
-    // rod7.tip z
-    g[51] = p.l7 * rod7_sin + rod7_z;
-    // q7.child x
-    g[52] = rod7_x;
-    // q7.child z
-    g[53] = rod7_z;
-    // q8.parent x
-    g[54] = p.l7 * rod7_cos + rod7_x;
-    // q8.parent z
-    g[55] = p.l7 * rod7_sin + rod7_z;
-    // rod8.com x
-    g[56] = 0.5 * p.l8 * rod8_cos + rod8_x;
-    // rod8.com z
-    g[57] = 0.5 * p.l8 * rod8_sin + rod8_z;
-    // rod8.tip x
-    g[58] = p.l8 * rod8_cos + rod8_x;
-    // rod8.tip z
-    g[59] = p.l8 * rod8_sin + rod8_z;
-    // q8.child x
-    g[60] = rod8_x;
-    // q8.child z
-    g[61] = rod8_z;
-    // q9.parent x
-    g[62] = p.l8 * rod8_cos + rod8_x;
-    // q9.parent z
-    g[63] = p.l8 * rod8_sin + rod8_z;
-    // rod9.com x
-    g[64] = 0.5 * p.l9 * rod9_cos + rod9_x;
-    // rod9.com z
-    g[65] = 0.5 * p.l9 * rod9_sin + rod9_z;
-    // rod9.tip x
-    g[66] = p.l9 * rod9_cos + rod9_x;
-    // rod9.tip z
-    g[67] = p.l9 * rod9_sin + rod9_z;
-    // q9.child x
-    g[68] = rod9_x;
-    // q9.child z
-    g[69] = rod9_z;
-    // q10.parent x
-    g[70] = p.l9 * rod9_cos + rod9_x;
-    // q10.parent z
-    g[71] = p.l9 * rod9_sin + rod9_z;
-    // rod10.com x
-    g[72] = 0.5 * p.l10 * rod10_cos + rod10_x;
-    // rod10.com z
-    g[73] = 0.5 * p.l10 * rod10_sin + rod10_z;
-    // rod10.tip x
-    g[74] = p.l10 * rod10_cos + rod10_x;
-    // rod10.tip z
-    g[75] = p.l10 * rod10_sin + rod10_z;
-    // q10.child x
-    g[76] = rod10_x;
-    // q10.child z
-    g[77] = rod10_z;
-    // cos rod1
-    g[78] = cos(q.q1);
-    // sin rod1
-    g[79] = sin(q.q1);
-    // cos rod2
-    g[80] = cos(q.q1 + q.q2);
-    // sin rod2
-    g[81] = sin(q.q1 + q.q2);
-    // cos rod3
-    g[82] = cos(q.q1 + q.q2 + q.q3);
-    // sin rod3
-    g[83] = sin(q.q1 + q.q2 + q.q3);
-    // cos rod4
-    g[84] = cos(q.q1 + q.q2 + q.q3 + q.q4);
-    // sin rod4
-    g[85] = sin(q.q1 + q.q2 + q.q3 + q.q4);
-    // cos rod5
-    g[86] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5);
-    // sin rod5
-    g[87] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5);
-    // cos rod6
-    g[88] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6);
-    // sin rod6
-    g[89] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6);
-    // cos rod7
-    g[90] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7);
-    // sin rod7
-    g[91] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7);
-    // cos rod8
-    g[92] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8);
-    // sin rod8
-    g[93] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8);
-    // cos rod9
-    g[94] = cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
-    // sin rod9
-    g[95] = sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
-    // cos rod10
-    g[96] = cos(q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
-    // sin rod10
-    g[97] = sin(q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9);
+    [
+        cos(q.q1),
+        sin(q.q1),
+        cos(q.q1 + q.q2),
+        sin(q.q1 + q.q2),
+        cos(q.q1 + q.q2 + q.q3),
+        sin(q.q1 + q.q2 + q.q3),
+        cos(q.q1 + q.q2 + q.q3 + q.q4),
+        sin(q.q1 + q.q2 + q.q3 + q.q4),
+        cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5),
+        sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5),
+        cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6),
+        sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6),
+        cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7),
+        sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7),
+        cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8),
+        sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8),
+        cos(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9),
+        sin(q.q1 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9),
+        cos(q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9),
+        sin(q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9),
+        0.5 * p.l1 * rod1_cos,
+        0.5 * p.l1 * rod1_sin,
+        p.l1 * rod1_cos,
+        p.l1 * rod1_sin,
+        0.0,
+        0.0,
+        p.l1 * rod1_cos,
+        p.l1 * rod1_sin,
+        0.5 * p.l2 * rod2_cos + rod2_x,
+        0.5 * p.l2 * rod2_sin + rod2_z,
+        p.l2 * rod2_cos + rod2_x,
+        p.l2 * rod2_sin + rod2_z,
+        rod2_x,
+        rod2_z,
+        p.l2 * rod2_cos + rod2_x,
+        p.l2 * rod2_sin + rod2_z,
+        0.5 * p.l3 * rod3_cos + rod3_x,
+        0.5 * p.l3 * rod3_sin + rod3_z,
+        p.l3 * rod3_cos + rod3_x,
+        p.l3 * rod3_sin + rod3_z,
+        rod3_x,
+        rod3_z,
+        p.l3 * rod3_cos + rod3_x,
+        p.l3 * rod3_sin + rod3_z,
+        0.5 * p.l4 * rod4_cos + rod4_x,
+        0.5 * p.l4 * rod4_sin + rod4_z,
+        p.l4 * rod4_cos + rod4_x,
+        p.l4 * rod4_sin + rod4_z,
+        rod4_x,
+        rod4_z,
+        p.l4 * rod4_cos + rod4_x,
+        p.l4 * rod4_sin + rod4_z,
+        0.5 * p.l5 * rod5_cos + rod5_x,
+        0.5 * p.l5 * rod5_sin + rod5_z,
+        p.l5 * rod5_cos + rod5_x,
+        p.l5 * rod5_sin + rod5_z,
+        rod5_x,
+        rod5_z,
+        p.l5 * rod5_cos + rod5_x,
+        p.l5 * rod5_sin + rod5_z,
+        0.5 * p.l6 * rod6_cos + rod6_x,
+        0.5 * p.l6 * rod6_sin + rod6_z,
+        p.l6 * rod6_cos + rod6_x,
+        p.l6 * rod6_sin + rod6_z,
+        rod6_x,
+        rod6_z,
+        p.l6 * rod6_cos + rod6_x,
+        p.l6 * rod6_sin + rod6_z,
+        0.5 * p.l7 * rod7_cos + rod7_x,
+        0.5 * p.l7 * rod7_sin + rod7_z,
+        p.l7 * rod7_cos + rod7_x,
+        p.l7 * rod7_sin + rod7_z,
+        rod7_x,
+        rod7_z,
+        p.l7 * rod7_cos + rod7_x,
+        p.l7 * rod7_sin + rod7_z,
+        0.5 * p.l8 * rod8_cos + rod8_x,
+        0.5 * p.l8 * rod8_sin + rod8_z,
+        p.l8 * rod8_cos + rod8_x,
+        p.l8 * rod8_sin + rod8_z,
+        rod8_x,
+        rod8_z,
+        p.l8 * rod8_cos + rod8_x,
+        p.l8 * rod8_sin + rod8_z,
+        0.5 * p.l9 * rod9_cos + rod9_x,
+        0.5 * p.l9 * rod9_sin + rod9_z,
+        p.l9 * rod9_cos + rod9_x,
+        p.l9 * rod9_sin + rod9_z,
+        rod9_x,
+        rod9_z,
+        p.l9 * rod9_cos + rod9_x,
+        p.l9 * rod9_sin + rod9_z,
+        0.5 * p.l10 * rod10_cos + rod10_x,
+        0.5 * p.l10 * rod10_sin + rod10_z,
+        p.l10 * rod10_cos + rod10_x,
+        p.l10 * rod10_sin + rod10_z,
+        rod10_x,
+        rod10_z,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -120,6 +120,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 6,
         points: &[
             crate::DrawnPoint {
                 name: "rod1.com",
@@ -169,24 +170,24 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "rod1",
-                com: 0,
-                points: &[1],
-                joints: &[2, 3],
-                orientation: 22,
+                com: "rod1.com",
+                points: &["rod1.tip"],
+                joints: &["q1.child", "q2.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "rod2",
-                com: 4,
-                points: &[5],
-                joints: &[6, 7],
-                orientation: 24,
+                com: "rod2.com",
+                points: &["rod2.tip"],
+                joints: &["q2.child", "q3.parent"],
+                orientation: 2,
             },
             crate::DrawnBody {
                 name: "rod3",
-                com: 8,
-                points: &[9],
-                joints: &[10],
-                orientation: 26,
+                com: "rod3.com",
+                points: &["rod3.tip"],
+                joints: &["q3.child"],
+                orientation: 4,
             },
         ],
         contacts: &[],
@@ -602,14 +603,13 @@ pub fn output_jacobians(
     dy_dq[2] = p.l3 * cos_q1_q2_q3;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 28] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let cos_q1 = cos(q.q1);
@@ -618,59 +618,36 @@ pub fn drawing(
     let sin_q1 = sin(q.q1);
     let sin_q1_q2 = sin(q.q1 + q.q2);
     let sin_q1_q2_q3 = sin(q.q1 + q.q2 + q.q3);
-    g.fill(0.0);
-    // rod1.com x
-    g[0] = 0.5 * p.l1 * cos_q1;
-    // rod1.com z
-    g[1] = 0.5 * p.l1 * sin_q1;
-    // rod1.tip x
-    g[2] = p.l1 * cos_q1;
-    // rod1.tip z
-    g[3] = p.l1 * sin_q1;
-    // q2.parent x
-    g[6] = p.l1 * cos_q1;
-    // q2.parent z
-    g[7] = p.l1 * sin_q1;
-    // rod2.com x
-    g[8] = p.l1 * cos_q1 + 0.5 * p.l2 * cos_q1_q2;
-    // rod2.com z
-    g[9] = p.l1 * sin_q1 + 0.5 * p.l2 * sin_q1_q2;
-    // rod2.tip x
-    g[10] = p.l1 * cos_q1 + p.l2 * cos_q1_q2;
-    // rod2.tip z
-    g[11] = p.l1 * sin_q1 + p.l2 * sin_q1_q2;
-    // q2.child x
-    g[12] = p.l1 * cos_q1;
-    // q2.child z
-    g[13] = p.l1 * sin_q1;
-    // q3.parent x
-    g[14] = p.l1 * cos_q1 + p.l2 * cos_q1_q2;
-    // q3.parent z
-    g[15] = p.l1 * sin_q1 + p.l2 * sin_q1_q2;
-    // rod3.com x
-    g[16] = p.l1 * cos_q1 + p.l2 * cos_q1_q2 + 0.5 * p.l3 * cos_q1_q2_q3;
-    // rod3.com z
-    g[17] = p.l1 * sin_q1 + p.l2 * sin_q1_q2 + 0.5 * p.l3 * sin_q1_q2_q3;
-    // rod3.tip x
-    g[18] = p.l1 * cos_q1 + p.l2 * cos_q1_q2 + p.l3 * cos_q1_q2_q3;
-    // rod3.tip z
-    g[19] = p.l1 * sin_q1 + p.l2 * sin_q1_q2 + p.l3 * sin_q1_q2_q3;
-    // q3.child x
-    g[20] = p.l1 * cos_q1 + p.l2 * cos_q1_q2;
-    // q3.child z
-    g[21] = p.l1 * sin_q1 + p.l2 * sin_q1_q2;
-    // cos rod1
-    g[22] = cos(q.q1);
-    // sin rod1
-    g[23] = sin(q.q1);
-    // cos rod2
-    g[24] = cos(q.q1 + q.q2);
-    // sin rod2
-    g[25] = sin(q.q1 + q.q2);
-    // cos rod3
-    g[26] = cos(q.q1 + q.q2 + q.q3);
-    // sin rod3
-    g[27] = sin(q.q1 + q.q2 + q.q3);
+    [
+        cos(q.q1),
+        sin(q.q1),
+        cos(q.q1 + q.q2),
+        sin(q.q1 + q.q2),
+        cos(q.q1 + q.q2 + q.q3),
+        sin(q.q1 + q.q2 + q.q3),
+        0.5 * p.l1 * cos_q1,
+        0.5 * p.l1 * sin_q1,
+        p.l1 * cos_q1,
+        p.l1 * sin_q1,
+        0.0,
+        0.0,
+        p.l1 * cos_q1,
+        p.l1 * sin_q1,
+        p.l1 * cos_q1 + 0.5 * p.l2 * cos_q1_q2,
+        p.l1 * sin_q1 + 0.5 * p.l2 * sin_q1_q2,
+        p.l1 * cos_q1 + p.l2 * cos_q1_q2,
+        p.l1 * sin_q1 + p.l2 * sin_q1_q2,
+        p.l1 * cos_q1,
+        p.l1 * sin_q1,
+        p.l1 * cos_q1 + p.l2 * cos_q1_q2,
+        p.l1 * sin_q1 + p.l2 * sin_q1_q2,
+        p.l1 * cos_q1 + p.l2 * cos_q1_q2 + 0.5 * p.l3 * cos_q1_q2_q3,
+        p.l1 * sin_q1 + p.l2 * sin_q1_q2 + 0.5 * p.l3 * sin_q1_q2_q3,
+        p.l1 * cos_q1 + p.l2 * cos_q1_q2 + p.l3 * cos_q1_q2_q3,
+        p.l1 * sin_q1 + p.l2 * sin_q1_q2 + p.l3 * sin_q1_q2_q3,
+        p.l1 * cos_q1 + p.l2 * cos_q1_q2,
+        p.l1 * sin_q1 + p.l2 * sin_q1_q2,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -131,6 +131,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 6,
         points: &[
             crate::DrawnPoint {
                 name: "block.com",
@@ -176,32 +177,32 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "block",
-                com: 0,
-                points: &[1, 2],
-                joints: &[3],
-                orientation: 20,
+                com: "block.com",
+                points: &["block.foot", "block.nose"],
+                joints: &["free.child"],
+                orientation: 0,
             },
         ],
         contacts: &[
             crate::DrawnContact {
                 name: "foot_floor",
                 body: 0,
-                center: 4,
+                center: "foot_floor.center",
                 shape: crate::DrawnShape::Ellipse {
-                    a: 22,
-                    b: 23,
-                    angle: 24,
+                    a: 2,
+                    b: 3,
+                    angle: 4,
                 },
-                surface: [5, 6],
+                surface: ["ground.floor_a", "ground.floor_b"],
             },
             crate::DrawnContact {
                 name: "nose_wall",
                 body: 0,
-                center: 7,
+                center: "nose_wall.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 25,
+                    radius: 5,
                 },
-                surface: [8, 9],
+                surface: ["ground.wall_b", "ground.wall_a"],
             },
         ],
         springs: &[],
@@ -814,64 +815,44 @@ pub fn output_jacobians(
     dy_dqdd[7] = 1.0;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 26] {
     let q = Coordinates::new(q);
-    g.fill(0.0);
     let block_cos = cos(q.pitch);
     let block_sin = sin(q.pitch);
-    // block.com x
-    g[0] = q.x;
-    // block.com z
-    g[1] = q.z;
-    // block.foot x
-    g[2] = 0.1 * block_sin + q.x;
-    // block.foot z
-    g[3] = q.z - 0.1 * block_cos;
-    // block.nose x
-    g[4] = 0.2 * block_cos - 0.05 * block_sin + q.x;
-    // block.nose z
-    g[5] = 0.05 * block_cos + 0.2 * block_sin + q.z;
-    // free.child x
-    g[6] = q.x;
-    // free.child z
-    g[7] = q.z;
-    // foot_floor.center x
-    g[8] = 0.1 * block_sin + q.x;
-    // foot_floor.center z
-    g[9] = q.z - 0.1 * block_cos;
-    // ground.floor_a x
-    g[10] = -2.0;
-    // ground.floor_b x
-    g[12] = 2.0;
-    // nose_wall.center x
-    g[14] = 0.2 * block_cos - 0.05 * block_sin + q.x;
-    // nose_wall.center z
-    g[15] = 0.05 * block_cos + 0.2 * block_sin + q.z;
-    // ground.wall_b x
-    g[16] = 0.8;
-    // ground.wall_a x
-    g[18] = 1.0;
-    // ground.wall_a z
-    g[19] = 1.5;
-    // cos block
-    g[20] = cos(q.pitch);
-    // sin block
-    g[21] = sin(q.pitch);
-    // foot_floor semi-axis a
-    g[22] = 0.12;
-    // foot_floor semi-axis b
-    g[23] = 0.06;
-    // foot_floor angle
-    g[24] = 0.2;
-    // nose_wall radius
-    g[25] = 0.05;
+    [
+        cos(q.pitch),
+        sin(q.pitch),
+        0.12,
+        0.06,
+        0.2,
+        0.05,
+        q.x,
+        q.z,
+        0.1 * block_sin + q.x,
+        q.z - 0.1 * block_cos,
+        0.2 * block_cos - 0.05 * block_sin + q.x,
+        0.05 * block_cos + 0.2 * block_sin + q.z,
+        q.x,
+        q.z,
+        0.1 * block_sin + q.x,
+        q.z - 0.1 * block_cos,
+        -2.0,
+        0.0,
+        2.0,
+        0.0,
+        0.2 * block_cos - 0.05 * block_sin + q.x,
+        0.05 * block_cos + 0.2 * block_sin + q.z,
+        0.8,
+        0.0,
+        1.0,
+        1.5,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -664,6 +664,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 27,
         points: &[
             crate::DrawnPoint {
                 name: "pelvis.com",
@@ -913,131 +914,146 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "pelvis",
-                com: 0,
-                points: &[1, 2, 3],
-                joints: &[4, 5, 6],
-                orientation: 122,
+                com: "pelvis.com",
+                points: &["pelvis.lumbar", "pelvis.lap", "pelvis.buttock"],
+                joints: &["pelvis_free.child", "lumbar.parent", "hip.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "abdomen",
-                com: 7,
-                points: &[8],
-                joints: &[9, 10],
-                orientation: 124,
+                com: "abdomen.com",
+                points: &["abdomen.top"],
+                joints: &["lumbar.child", "thoracic.parent"],
+                orientation: 2,
             },
             crate::DrawnBody {
                 name: "thorax",
-                com: 11,
-                points: &[12, 13, 14, 15, 16, 17],
-                joints: &[18, 19, 20],
-                orientation: 126,
+                com: "thorax.com",
+                points: &[
+                    "thorax.accelerometer",
+                    "thorax.t1",
+                    "thorax.shoulder",
+                    "thorax.back",
+                    "thorax.clavicle",
+                    "thorax.sternum",
+                ],
+                joints: &["thoracic.child", "neck_base.parent", "shoulder.parent"],
+                orientation: 4,
             },
             crate::DrawnBody {
                 name: "neck",
-                com: 21,
-                points: &[22],
-                joints: &[23, 24],
-                orientation: 128,
+                com: "neck.com",
+                points: &["neck.top"],
+                joints: &["neck_base.child", "head_nod.parent"],
+                orientation: 6,
             },
             crate::DrawnBody {
                 name: "head",
-                com: 25,
+                com: "head.com",
                 points: &[],
-                joints: &[26],
-                orientation: 130,
+                joints: &["head_nod.child"],
+                orientation: 8,
             },
             crate::DrawnBody {
                 name: "arms",
-                com: 27,
+                com: "arms.com",
                 points: &[],
-                joints: &[28],
-                orientation: 132,
+                joints: &["shoulder.child"],
+                orientation: 10,
             },
             crate::DrawnBody {
                 name: "thighs",
-                com: 29,
-                points: &[30, 31, 32],
-                joints: &[33, 34],
-                orientation: 134,
+                com: "thighs.com",
+                points: &["thighs.knee", "thighs.kneecap", "thighs.seat"],
+                joints: &["hip.child", "knee.parent"],
+                orientation: 12,
             },
             crate::DrawnBody {
                 name: "shanks",
-                com: 35,
-                points: &[36, 37],
-                joints: &[38],
-                orientation: 136,
+                com: "shanks.com",
+                points: &["shanks.heel", "shanks.toe"],
+                joints: &["knee.child"],
+                orientation: 14,
             },
             crate::DrawnBody {
                 name: "actuator",
-                com: 39,
-                points: &[40],
-                joints: &[41],
-                orientation: 138,
+                com: "actuator.com",
+                points: &["actuator.belt"],
+                joints: &["retractor.child"],
+                orientation: 16,
             },
         ],
         contacts: &[
             crate::DrawnContact {
                 name: "seat_pelvis",
                 body: 0,
-                center: 42,
+                center: "seat_pelvis.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 140,
+                    radius: 18,
                 },
-                surface: [43, 44],
+                surface: ["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_thighs",
                 body: 6,
-                center: 45,
+                center: "seat_thighs.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 141,
+                    radius: 19,
                 },
-                surface: [43, 44],
+                surface: ["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_back",
                 body: 2,
-                center: 46,
+                center: "seat_back.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 142,
+                    radius: 20,
                 },
-                surface: [47, 48],
+                surface: ["ground.back_top", "ground.back_bottom"],
             },
             crate::DrawnContact {
                 name: "knee_bolster",
                 body: 6,
-                center: 49,
+                center: "knee_bolster.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 143,
+                    radius: 21,
                 },
-                surface: [50, 51],
+                surface: ["ground.bolster_low", "ground.bolster_high"],
             },
             crate::DrawnContact {
                 name: "floor_heel",
                 body: 7,
-                center: 52,
+                center: "floor_heel.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 144,
+                    radius: 22,
                 },
-                surface: [53, 54],
+                surface: ["ground.floor_rear", "ground.floor_front"],
             },
             crate::DrawnContact {
                 name: "toeboard",
                 body: 7,
-                center: 55,
+                center: "toeboard.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 145,
+                    radius: 23,
                 },
-                surface: [56, 57],
+                surface: ["ground.toeboard_low", "ground.toeboard_high"],
             },
         ],
         springs: &[],
         belts: &[
             crate::DrawnBelt {
                 name: "belt",
-                path: &[40, 58, 16, 17, 59, 2, 60],
+                path: &[
+                    "actuator.belt",
+                    "ground.dring",
+                    "thorax.clavicle",
+                    "thorax.sternum",
+                    "ground.buckle",
+                    "pelvis.lap",
+                    "ground.anchor",
+                ],
                 spans: &[0, 1, 4],
-                tensions: 146,
+                tensions: 24,
             },
         ],
     },
@@ -10993,18 +11009,16 @@ pub fn output_jacobians(
     dy_du[3] = -1.0;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 149] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
-    g.fill(0.0);
     let pelvis_cos = cos(q.pitch_pelvis);
     let pelvis_sin = sin(q.pitch_pelvis);
     let abdomen_cos = cos(q.lumbar + q.pitch_pelvis);
@@ -11180,302 +11194,157 @@ pub fn drawing(
         p.beta_buckle * belt_buckle_wrap * belt_buckle_slip_rate
             / sqrt(0.0001 + belt_buckle_slip_rate * belt_buckle_slip_rate),
     ) * belt_span1_tension;
-    // pelvis.com x
-    g[0] = q.x_pelvis - 0.03 * pelvis_cos - 0.05 * pelvis_sin;
-    // pelvis.com z
-    g[1] = 0.05 * pelvis_cos - 0.03 * pelvis_sin + q.z_pelvis;
-    // pelvis.lumbar x
-    g[2] = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
-    // pelvis.lumbar z
-    g[3] = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
-    // pelvis.lap x
-    g[4] = 0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis;
-    // pelvis.lap z
-    g[5] = 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
-    // pelvis.buttock x
-    g[6] = 0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis;
-    // pelvis.buttock z
-    g[7] = q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin;
-    // pelvis_free.child x
-    g[8] = q.x_pelvis;
-    // pelvis_free.child z
-    g[9] = q.z_pelvis;
-    // lumbar.parent x
-    g[10] = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
-    // lumbar.parent z
-    g[11] = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
-    // hip.parent x
-    g[12] = q.x_pelvis;
-    // hip.parent z
-    g[13] = q.z_pelvis;
-    // abdomen.com x
-    g[14] = abdomen_x - 0.02 * abdomen_cos - 0.08 * abdomen_sin;
-    // abdomen.com z
-    g[15] = 0.08 * abdomen_cos - 0.02 * abdomen_sin + abdomen_z;
-    // abdomen.top x
-    g[16] = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    // abdomen.top z
-    g[17] = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
-    // lumbar.child x
-    g[18] = abdomen_x;
-    // lumbar.child z
-    g[19] = abdomen_z;
-    // thoracic.parent x
-    g[20] = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    // thoracic.parent z
-    g[21] = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
-    // thorax.com x
-    g[22] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
-    // thorax.com z
-    g[23] = 0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z;
-    // thorax.accelerometer x
-    g[24] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
-    // thorax.accelerometer z
-    g[25] = 0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z;
-    // thorax.t1 x
-    g[26] = thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin;
-    // thorax.t1 z
-    g[27] = 0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z;
-    // thorax.shoulder x
-    g[28] = thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin;
-    // thorax.shoulder z
-    g[29] = 0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z;
-    // thorax.back x
-    g[30] = thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin;
-    // thorax.back z
-    g[31] = 0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z;
-    // thorax.clavicle x
-    g[32] = thorax_x - 0.25 * thorax_sin;
-    // thorax.clavicle z
-    g[33] = 0.25 * thorax_cos + thorax_z;
-    // thorax.sternum x
-    g[34] = 0.17 * thorax_cos - 0.08 * thorax_sin + thorax_x;
-    // thorax.sternum z
-    g[35] = 0.08 * thorax_cos + 0.17 * thorax_sin + thorax_z;
-    // thoracic.child x
-    g[36] = thorax_x;
-    // thoracic.child z
-    g[37] = thorax_z;
-    // neck_base.parent x
-    g[38] = thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin;
-    // neck_base.parent z
-    g[39] = 0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z;
-    // shoulder.parent x
-    g[40] = thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin;
-    // shoulder.parent z
-    g[41] = 0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z;
-    // neck.com x
-    g[42] = 0.01 * neck_cos - 0.055 * neck_sin + neck_x;
-    // neck.com z
-    g[43] = 0.055 * neck_cos + 0.01 * neck_sin + neck_z;
-    // neck.top x
-    g[44] = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
-    // neck.top z
-    g[45] = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
-    // neck_base.child x
-    g[46] = neck_x;
-    // neck_base.child z
-    g[47] = neck_z;
-    // head_nod.parent x
-    g[48] = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
-    // head_nod.parent z
-    g[49] = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
-    // head.com x
-    g[50] = 0.03 * head_cos - 0.06 * head_sin + head_x;
-    // head.com z
-    g[51] = 0.06 * head_cos + 0.03 * head_sin + head_z;
-    // head_nod.child x
-    g[52] = head_x;
-    // head_nod.child z
-    g[53] = head_z;
-    // arms.com x
-    g[54] = 0.12 * arms_cos + 0.18 * arms_sin + arms_x;
-    // arms.com z
-    g[55] = 0.12 * arms_sin - 0.18 * arms_cos + arms_z;
-    // shoulder.child x
-    g[56] = arms_x;
-    // shoulder.child z
-    g[57] = arms_z;
-    // thighs.com x
-    g[58] = 0.2 * thighs_cos - 0.02 * thighs_sin + q.x_pelvis;
-    // thighs.com z
-    g[59] = 0.02 * thighs_cos + 0.2 * thighs_sin + q.z_pelvis;
-    // thighs.knee x
-    g[60] = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
-    // thighs.knee z
-    g[61] = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
-    // thighs.kneecap x
-    g[62] = 0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis;
-    // thighs.kneecap z
-    g[63] = 0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis;
-    // thighs.seat x
-    g[64] = 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
-    // thighs.seat z
-    g[65] = 0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis;
-    // hip.child x
-    g[66] = q.x_pelvis;
-    // hip.child z
-    g[67] = q.z_pelvis;
-    // knee.parent x
-    g[68] = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
-    // knee.parent z
-    g[69] = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
-    // shanks.com x
-    g[70] = 0.07 * shanks_cos + 0.22 * shanks_sin + shanks_x;
-    // shanks.com z
-    g[71] = 0.07 * shanks_sin - 0.22 * shanks_cos + shanks_z;
-    // shanks.heel x
-    g[72] = 0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x;
-    // shanks.heel z
-    g[73] = 0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z;
-    // shanks.toe x
-    g[74] = 0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x;
-    // shanks.toe z
-    g[75] = 0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z;
-    // knee.child x
-    g[76] = shanks_x;
-    // knee.child z
-    g[77] = shanks_z;
-    // actuator.com x
-    g[78] = -0.32;
-    // actuator.com z
-    g[79] = actuator_z;
-    // actuator.belt x
-    g[80] = -0.32;
-    // actuator.belt z
-    g[81] = actuator_z;
-    // retractor.child x
-    g[82] = -0.32;
-    // retractor.child z
-    g[83] = actuator_z;
-    // seat_pelvis.center x
-    g[84] = 0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis;
-    // seat_pelvis.center z
-    g[85] = q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin;
-    // ground.cushion_rear x
-    g[86] = -0.4;
-    // ground.cushion_rear z
-    g[87] = -0.1;
-    // ground.cushion_front x
-    g[88] = 0.35;
-    // ground.cushion_front z
-    g[89] = -0.1;
-    // seat_thighs.center x
-    g[90] = 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
-    // seat_thighs.center z
-    g[91] = 0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis;
-    // seat_back.center x
-    g[92] = thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin;
-    // seat_back.center z
-    g[93] = 0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z;
-    // ground.back_top x
-    g[94] = -0.424;
-    // ground.back_top z
-    g[95] = 0.672;
-    // ground.back_bottom x
-    g[96] = -0.15;
-    // ground.back_bottom z
-    g[97] = -0.08;
-    // knee_bolster.center x
-    g[98] = 0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis;
-    // knee_bolster.center z
-    g[99] = 0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis;
-    // ground.bolster_low x
-    g[100] = 0.56;
-    // ground.bolster_low z
-    g[101] = -0.1;
-    // ground.bolster_high x
-    g[102] = 0.58;
-    // ground.bolster_high z
-    g[103] = 0.25;
-    // floor_heel.center x
-    g[104] = 0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x;
-    // floor_heel.center z
-    g[105] = 0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z;
-    // ground.floor_rear x
-    g[106] = 0.2;
-    // ground.floor_rear z
-    g[107] = -0.38;
-    // ground.floor_front x
-    g[108] = 0.9;
-    // ground.floor_front z
-    g[109] = -0.38;
-    // toeboard.center x
-    g[110] = 0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x;
-    // toeboard.center z
-    g[111] = 0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z;
-    // ground.toeboard_low x
-    g[112] = 0.72;
-    // ground.toeboard_low z
-    g[113] = -0.38;
-    // ground.toeboard_high x
-    g[114] = 0.94;
-    // ground.toeboard_high z
-    g[115] = -0.04;
-    // ground.dring x
-    g[116] = -0.32;
-    // ground.dring z
-    g[117] = 0.72;
-    // ground.buckle x
-    g[118] = -0.05;
-    // ground.buckle z
-    g[119] = -0.08;
-    // ground.anchor x
-    g[120] = -0.1;
-    // ground.anchor z
-    g[121] = -0.1;
-    // cos pelvis
-    g[122] = cos(q.pitch_pelvis);
-    // sin pelvis
-    g[123] = sin(q.pitch_pelvis);
-    // cos abdomen
-    g[124] = cos(q.lumbar + q.pitch_pelvis);
-    // sin abdomen
-    g[125] = sin(q.lumbar + q.pitch_pelvis);
-    // cos thorax
-    g[126] = cos(q.lumbar + q.pitch_pelvis + q.thoracic);
-    // sin thorax
-    g[127] = sin(q.lumbar + q.pitch_pelvis + q.thoracic);
-    // cos neck
-    g[128] = cos(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
-    // sin neck
-    g[129] = sin(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
-    // cos head
-    g[130] = cos(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
-    // sin head
-    g[131] = sin(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
-    // cos arms
-    g[132] = cos(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
-    // sin arms
-    g[133] = sin(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
-    // cos thighs
-    g[134] = cos(q.hip + q.pitch_pelvis);
-    // sin thighs
-    g[135] = sin(q.hip + q.pitch_pelvis);
-    // cos shanks
-    g[136] = cos(q.hip + q.knee + q.pitch_pelvis);
-    // sin shanks
-    g[137] = sin(q.hip + q.knee + q.pitch_pelvis);
-    // cos actuator
-    g[138] = 1.0;
-    // seat_pelvis radius
-    g[140] = 0.09;
-    // seat_thighs radius
-    g[141] = 0.07;
-    // seat_back radius
-    g[142] = 0.1;
-    // knee_bolster radius
-    g[143] = 0.05;
-    // floor_heel radius
-    g[144] = 0.04;
-    // toeboard radius
-    g[145] = 0.04;
-    // belt span 0 tension
-    g[146] = belt_span0_tension;
-    // belt span 1 tension
-    g[147] = belt_span1_tension;
-    // belt span 2 tension
-    g[148] = belt_span2_tension;
+    [
+        cos(q.pitch_pelvis),
+        sin(q.pitch_pelvis),
+        cos(q.lumbar + q.pitch_pelvis),
+        sin(q.lumbar + q.pitch_pelvis),
+        cos(q.lumbar + q.pitch_pelvis + q.thoracic),
+        sin(q.lumbar + q.pitch_pelvis + q.thoracic),
+        cos(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        sin(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        cos(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        sin(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        cos(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic),
+        sin(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic),
+        cos(q.hip + q.pitch_pelvis),
+        sin(q.hip + q.pitch_pelvis),
+        cos(q.hip + q.knee + q.pitch_pelvis),
+        sin(q.hip + q.knee + q.pitch_pelvis),
+        1.0,
+        0.0,
+        0.09,
+        0.07,
+        0.1,
+        0.05,
+        0.04,
+        0.04,
+        belt_span0_tension,
+        belt_span1_tension,
+        belt_span2_tension,
+        q.x_pelvis - 0.03 * pelvis_cos - 0.05 * pelvis_sin,
+        0.05 * pelvis_cos - 0.03 * pelvis_sin + q.z_pelvis,
+        q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin,
+        0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis,
+        0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis,
+        0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis,
+        0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis,
+        q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin,
+        q.x_pelvis,
+        q.z_pelvis,
+        q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin,
+        0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis,
+        q.x_pelvis,
+        q.z_pelvis,
+        abdomen_x - 0.02 * abdomen_cos - 0.08 * abdomen_sin,
+        0.08 * abdomen_cos - 0.02 * abdomen_sin + abdomen_z,
+        abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin,
+        0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z,
+        abdomen_x,
+        abdomen_z,
+        abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin,
+        0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z,
+        0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x,
+        0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z,
+        0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x,
+        0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z,
+        thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin,
+        0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z,
+        thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin,
+        0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z,
+        thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin,
+        0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z,
+        thorax_x - 0.25 * thorax_sin,
+        0.25 * thorax_cos + thorax_z,
+        0.17 * thorax_cos - 0.08 * thorax_sin + thorax_x,
+        0.08 * thorax_cos + 0.17 * thorax_sin + thorax_z,
+        thorax_x,
+        thorax_z,
+        thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin,
+        0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z,
+        thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin,
+        0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z,
+        0.01 * neck_cos - 0.055 * neck_sin + neck_x,
+        0.055 * neck_cos + 0.01 * neck_sin + neck_z,
+        0.02 * neck_cos - 0.11 * neck_sin + neck_x,
+        0.11 * neck_cos + 0.02 * neck_sin + neck_z,
+        neck_x,
+        neck_z,
+        0.02 * neck_cos - 0.11 * neck_sin + neck_x,
+        0.11 * neck_cos + 0.02 * neck_sin + neck_z,
+        0.03 * head_cos - 0.06 * head_sin + head_x,
+        0.06 * head_cos + 0.03 * head_sin + head_z,
+        head_x,
+        head_z,
+        0.12 * arms_cos + 0.18 * arms_sin + arms_x,
+        0.12 * arms_sin - 0.18 * arms_cos + arms_z,
+        arms_x,
+        arms_z,
+        0.2 * thighs_cos - 0.02 * thighs_sin + q.x_pelvis,
+        0.02 * thighs_cos + 0.2 * thighs_sin + q.z_pelvis,
+        0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis,
+        0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis,
+        0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis,
+        0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis,
+        0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis,
+        0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis,
+        q.x_pelvis,
+        q.z_pelvis,
+        0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis,
+        0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis,
+        0.07 * shanks_cos + 0.22 * shanks_sin + shanks_x,
+        0.07 * shanks_sin - 0.22 * shanks_cos + shanks_z,
+        0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        shanks_x,
+        shanks_z,
+        -0.32,
+        actuator_z,
+        -0.32,
+        actuator_z,
+        -0.32,
+        actuator_z,
+        0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis,
+        q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin,
+        -0.4,
+        -0.1,
+        0.35,
+        -0.1,
+        0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis,
+        0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis,
+        thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin,
+        0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z,
+        -0.424,
+        0.672,
+        -0.15,
+        -0.08,
+        0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis,
+        0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis,
+        0.56,
+        -0.1,
+        0.58,
+        0.25,
+        0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        0.2,
+        -0.38,
+        0.9,
+        -0.38,
+        0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        0.72,
+        -0.38,
+        0.94,
+        -0.04,
+        -0.32,
+        0.72,
+        -0.05,
+        -0.08,
+        -0.1,
+        -0.1,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

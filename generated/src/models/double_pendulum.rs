@@ -110,6 +110,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 4,
         points: &[
             crate::DrawnPoint {
                 name: "rod1.com",
@@ -143,17 +144,17 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "rod1",
-                com: 0,
-                points: &[1],
-                joints: &[2, 3],
-                orientation: 14,
+                com: "rod1.com",
+                points: &["rod1.tip"],
+                joints: &["theta1.child", "theta2.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "rod2",
-                com: 4,
-                points: &[5],
-                joints: &[6],
-                orientation: 16,
+                com: "rod2.com",
+                points: &["rod2.tip"],
+                joints: &["theta2.child"],
+                orientation: 2,
             },
         ],
         contacts: &[],
@@ -510,53 +511,39 @@ pub fn output_jacobians(
         / sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z);
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 18] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let cos_theta1 = cos(q.theta1);
     let cos_theta1_theta2 = cos(q.theta1 + q.theta2);
     let sin_theta1 = sin(q.theta1);
     let sin_theta1_theta2 = sin(q.theta1 + q.theta2);
-    g.fill(0.0);
-    // rod1.com x
-    g[0] = 0.5 * p.l1 * cos_theta1;
-    // rod1.com z
-    g[1] = 0.5 * p.l1 * sin_theta1;
-    // rod1.tip x
-    g[2] = p.l1 * cos_theta1;
-    // rod1.tip z
-    g[3] = p.l1 * sin_theta1;
-    // theta2.parent x
-    g[6] = p.l1 * cos_theta1;
-    // theta2.parent z
-    g[7] = p.l1 * sin_theta1;
-    // rod2.com x
-    g[8] = p.l1 * cos_theta1 + 0.5 * p.l2 * cos_theta1_theta2;
-    // rod2.com z
-    g[9] = p.l1 * sin_theta1 + 0.5 * p.l2 * sin_theta1_theta2;
-    // rod2.tip x
-    g[10] = p.l1 * cos_theta1 + p.l2 * cos_theta1_theta2;
-    // rod2.tip z
-    g[11] = p.l1 * sin_theta1 + p.l2 * sin_theta1_theta2;
-    // theta2.child x
-    g[12] = p.l1 * cos_theta1;
-    // theta2.child z
-    g[13] = p.l1 * sin_theta1;
-    // cos rod1
-    g[14] = cos(q.theta1);
-    // sin rod1
-    g[15] = sin(q.theta1);
-    // cos rod2
-    g[16] = cos(q.theta1 + q.theta2);
-    // sin rod2
-    g[17] = sin(q.theta1 + q.theta2);
+    [
+        cos(q.theta1),
+        sin(q.theta1),
+        cos(q.theta1 + q.theta2),
+        sin(q.theta1 + q.theta2),
+        0.5 * p.l1 * cos_theta1,
+        0.5 * p.l1 * sin_theta1,
+        p.l1 * cos_theta1,
+        p.l1 * sin_theta1,
+        0.0,
+        0.0,
+        p.l1 * cos_theta1,
+        p.l1 * sin_theta1,
+        p.l1 * cos_theta1 + 0.5 * p.l2 * cos_theta1_theta2,
+        p.l1 * sin_theta1 + 0.5 * p.l2 * sin_theta1_theta2,
+        p.l1 * cos_theta1 + p.l2 * cos_theta1_theta2,
+        p.l1 * sin_theta1 + p.l2 * sin_theta1_theta2,
+        p.l1 * cos_theta1,
+        p.l1 * sin_theta1,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

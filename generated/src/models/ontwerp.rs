@@ -664,6 +664,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 27,
         points: &[
             crate::DrawnPoint {
                 name: "bekken.com",
@@ -913,131 +914,146 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "bekken",
-                com: 0,
-                points: &[1, 2, 3],
-                joints: &[4, 5, 6],
-                orientation: 122,
+                com: "bekken.com",
+                points: &["bekken.lendewervel", "bekken.schoot", "bekken.bil"],
+                joints: &["bekken_vrij.child", "lende.parent", "heup.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "buik",
-                com: 7,
-                points: &[8],
-                joints: &[9, 10],
-                orientation: 124,
+                com: "buik.com",
+                points: &["buik.boven"],
+                joints: &["lende.child", "rug.parent"],
+                orientation: 2,
             },
             crate::DrawnBody {
                 name: "borst",
-                com: 11,
-                points: &[12, 13, 14, 15, 16, 17],
-                joints: &[18, 19, 20],
-                orientation: 126,
+                com: "borst.com",
+                points: &[
+                    "borst.versnellingsopnemer",
+                    "borst.borstwervel",
+                    "borst.schouderpunt",
+                    "borst.rugpunt",
+                    "borst.sleutelbeen",
+                    "borst.borstbeen",
+                ],
+                joints: &["rug.child", "nekbasis.parent", "schouder.parent"],
+                orientation: 4,
             },
             crate::DrawnBody {
                 name: "nek",
-                com: 21,
-                points: &[22],
-                joints: &[23, 24],
-                orientation: 128,
+                com: "nek.com",
+                points: &["nek.boven"],
+                joints: &["nekbasis.child", "knik.parent"],
+                orientation: 6,
             },
             crate::DrawnBody {
                 name: "hoofd",
-                com: 25,
+                com: "hoofd.com",
                 points: &[],
-                joints: &[26],
-                orientation: 130,
+                joints: &["knik.child"],
+                orientation: 8,
             },
             crate::DrawnBody {
                 name: "armen",
-                com: 27,
+                com: "armen.com",
                 points: &[],
-                joints: &[28],
-                orientation: 132,
+                joints: &["schouder.child"],
+                orientation: 10,
             },
             crate::DrawnBody {
                 name: "dijen",
-                com: 29,
-                points: &[30, 31, 32],
-                joints: &[33, 34],
-                orientation: 134,
+                com: "dijen.com",
+                points: &["dijen.kniepunt", "dijen.knieschijf", "dijen.zitvlak"],
+                joints: &["heup.child", "knie.parent"],
+                orientation: 12,
             },
             crate::DrawnBody {
                 name: "onderbenen",
-                com: 35,
-                points: &[36, 37],
-                joints: &[38],
-                orientation: 136,
+                com: "onderbenen.com",
+                points: &["onderbenen.hiel", "onderbenen.teen"],
+                joints: &["knie.child"],
+                orientation: 14,
             },
             crate::DrawnBody {
                 name: "aandrijving",
-                com: 39,
-                points: &[40],
-                joints: &[41],
-                orientation: 138,
+                com: "aandrijving.com",
+                points: &["aandrijving.gordelpunt"],
+                joints: &["oproller.child"],
+                orientation: 16,
             },
         ],
         contacts: &[
             crate::DrawnContact {
                 name: "zitting_bekken",
                 body: 0,
-                center: 42,
+                center: "zitting_bekken.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 140,
+                    radius: 18,
                 },
-                surface: [43, 44],
+                surface: ["ground.kussen_achter", "ground.kussen_voor"],
             },
             crate::DrawnContact {
                 name: "zitting_dijen",
                 body: 6,
-                center: 45,
+                center: "zitting_dijen.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 141,
+                    radius: 19,
                 },
-                surface: [43, 44],
+                surface: ["ground.kussen_achter", "ground.kussen_voor"],
             },
             crate::DrawnContact {
                 name: "leuning",
                 body: 2,
-                center: 46,
+                center: "leuning.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 142,
+                    radius: 20,
                 },
-                surface: [47, 48],
+                surface: ["ground.leuning_boven", "ground.leuning_onder"],
             },
             crate::DrawnContact {
                 name: "kniestuk",
                 body: 6,
-                center: 49,
+                center: "kniestuk.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 143,
+                    radius: 21,
                 },
-                surface: [50, 51],
+                surface: ["ground.kniestuk_laag", "ground.kniestuk_hoog"],
             },
             crate::DrawnContact {
                 name: "vloer_hiel",
                 body: 7,
-                center: 52,
+                center: "vloer_hiel.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 144,
+                    radius: 22,
                 },
-                surface: [53, 54],
+                surface: ["ground.vloer_achter", "ground.vloer_voor"],
             },
             crate::DrawnContact {
                 name: "voetplaat",
                 body: 7,
-                center: 55,
+                center: "voetplaat.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 145,
+                    radius: 23,
                 },
-                surface: [56, 57],
+                surface: ["ground.voetplaat_laag", "ground.voetplaat_hoog"],
             },
         ],
         springs: &[],
         belts: &[
             crate::DrawnBelt {
                 name: "gordel",
-                path: &[40, 58, 16, 17, 59, 2, 60],
+                path: &[
+                    "aandrijving.gordelpunt",
+                    "ground.ring",
+                    "borst.sleutelbeen",
+                    "borst.borstbeen",
+                    "ground.gesp",
+                    "bekken.schoot",
+                    "ground.anker",
+                ],
                 spans: &[0, 1, 4],
-                tensions: 146,
+                tensions: 24,
             },
         ],
     },
@@ -11446,18 +11462,16 @@ pub fn output_jacobians(
     dy_du[3] = -1.0;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 149] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
-    g.fill(0.0);
     let bekken_cos = cos(q.kanteling_bekken);
     let bekken_sin = sin(q.kanteling_bekken);
     let buik_cos = cos(q.kanteling_bekken + q.lende);
@@ -11638,302 +11652,157 @@ pub fn drawing(
         p.beta_gesp * gordel_gesp_wrap * gordel_gesp_slip_rate
             / sqrt(0.0001 + gordel_gesp_slip_rate * gordel_gesp_slip_rate),
     ) * gordel_span1_tension;
-    // bekken.com x
-    g[0] = q.x_bekken - 0.03 * bekken_cos - 0.05 * bekken_sin;
-    // bekken.com z
-    g[1] = 0.05 * bekken_cos - 0.03 * bekken_sin + q.z_bekken;
-    // bekken.lendewervel x
-    g[2] = q.x_bekken - 0.08 * bekken_cos - 0.12 * bekken_sin;
-    // bekken.lendewervel z
-    g[3] = 0.12 * bekken_cos - 0.08 * bekken_sin + q.z_bekken;
-    // bekken.schoot x
-    g[4] = 0.08 * bekken_cos - 0.05 * bekken_sin + q.x_bekken;
-    // bekken.schoot z
-    g[5] = 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
-    // bekken.bil x
-    g[6] = 0.01 * bekken_sin - 0.04 * bekken_cos + q.x_bekken;
-    // bekken.bil z
-    g[7] = q.z_bekken - 0.01 * bekken_cos - 0.04 * bekken_sin;
-    // bekken_vrij.child x
-    g[8] = q.x_bekken;
-    // bekken_vrij.child z
-    g[9] = q.z_bekken;
-    // lende.parent x
-    g[10] = q.x_bekken - 0.08 * bekken_cos - 0.12 * bekken_sin;
-    // lende.parent z
-    g[11] = 0.12 * bekken_cos - 0.08 * bekken_sin + q.z_bekken;
-    // heup.parent x
-    g[12] = q.x_bekken;
-    // heup.parent z
-    g[13] = q.z_bekken;
-    // buik.com x
-    g[14] = buik_x - 0.02 * buik_cos - 0.08 * buik_sin;
-    // buik.com z
-    g[15] = 0.08 * buik_cos - 0.02 * buik_sin + buik_z;
-    // buik.boven x
-    g[16] = buik_x - 0.05 * buik_cos - 0.15 * buik_sin;
-    // buik.boven z
-    g[17] = 0.15 * buik_cos - 0.05 * buik_sin + buik_z;
-    // lende.child x
-    g[18] = buik_x;
-    // lende.child z
-    g[19] = buik_z;
-    // rug.parent x
-    g[20] = buik_x - 0.05 * buik_cos - 0.15 * buik_sin;
-    // rug.parent z
-    g[21] = 0.15 * buik_cos - 0.05 * buik_sin + buik_z;
-    // borst.com x
-    g[22] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
-    // borst.com z
-    g[23] = 0.13 * borst_cos + 0.02 * borst_sin + borst_z;
-    // borst.versnellingsopnemer x
-    g[24] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
-    // borst.versnellingsopnemer z
-    g[25] = 0.13 * borst_cos + 0.02 * borst_sin + borst_z;
-    // borst.borstwervel x
-    g[26] = borst_x - 0.09 * borst_cos - 0.28 * borst_sin;
-    // borst.borstwervel z
-    g[27] = 0.28 * borst_cos - 0.09 * borst_sin + borst_z;
-    // borst.schouderpunt x
-    g[28] = borst_x - 0.06 * borst_cos - 0.24 * borst_sin;
-    // borst.schouderpunt z
-    g[29] = 0.24 * borst_cos - 0.06 * borst_sin + borst_z;
-    // borst.rugpunt x
-    g[30] = borst_x - 0.08 * borst_cos - 0.12 * borst_sin;
-    // borst.rugpunt z
-    g[31] = 0.12 * borst_cos - 0.08 * borst_sin + borst_z;
-    // borst.sleutelbeen x
-    g[32] = borst_x - 0.25 * borst_sin;
-    // borst.sleutelbeen z
-    g[33] = 0.25 * borst_cos + borst_z;
-    // borst.borstbeen x
-    g[34] = 0.17 * borst_cos - 0.08 * borst_sin + borst_x;
-    // borst.borstbeen z
-    g[35] = 0.08 * borst_cos + 0.17 * borst_sin + borst_z;
-    // rug.child x
-    g[36] = borst_x;
-    // rug.child z
-    g[37] = borst_z;
-    // nekbasis.parent x
-    g[38] = borst_x - 0.09 * borst_cos - 0.28 * borst_sin;
-    // nekbasis.parent z
-    g[39] = 0.28 * borst_cos - 0.09 * borst_sin + borst_z;
-    // schouder.parent x
-    g[40] = borst_x - 0.06 * borst_cos - 0.24 * borst_sin;
-    // schouder.parent z
-    g[41] = 0.24 * borst_cos - 0.06 * borst_sin + borst_z;
-    // nek.com x
-    g[42] = 0.01 * nek_cos - 0.055 * nek_sin + nek_x;
-    // nek.com z
-    g[43] = 0.055 * nek_cos + 0.01 * nek_sin + nek_z;
-    // nek.boven x
-    g[44] = 0.02 * nek_cos - 0.11 * nek_sin + nek_x;
-    // nek.boven z
-    g[45] = 0.11 * nek_cos + 0.02 * nek_sin + nek_z;
-    // nekbasis.child x
-    g[46] = nek_x;
-    // nekbasis.child z
-    g[47] = nek_z;
-    // knik.parent x
-    g[48] = 0.02 * nek_cos - 0.11 * nek_sin + nek_x;
-    // knik.parent z
-    g[49] = 0.11 * nek_cos + 0.02 * nek_sin + nek_z;
-    // hoofd.com x
-    g[50] = 0.03 * hoofd_cos - 0.06 * hoofd_sin + hoofd_x;
-    // hoofd.com z
-    g[51] = 0.06 * hoofd_cos + 0.03 * hoofd_sin + hoofd_z;
-    // knik.child x
-    g[52] = hoofd_x;
-    // knik.child z
-    g[53] = hoofd_z;
-    // armen.com x
-    g[54] = 0.12 * armen_cos + 0.18 * armen_sin + armen_x;
-    // armen.com z
-    g[55] = 0.12 * armen_sin - 0.18 * armen_cos + armen_z;
-    // schouder.child x
-    g[56] = armen_x;
-    // schouder.child z
-    g[57] = armen_z;
-    // dijen.com x
-    g[58] = 0.2 * dijen_cos - 0.02 * dijen_sin + q.x_bekken;
-    // dijen.com z
-    g[59] = 0.02 * dijen_cos + 0.2 * dijen_sin + q.z_bekken;
-    // dijen.kniepunt x
-    g[60] = 0.43 * dijen_cos - 0.06 * dijen_sin + q.x_bekken;
-    // dijen.kniepunt z
-    g[61] = 0.06 * dijen_cos + 0.43 * dijen_sin + q.z_bekken;
-    // dijen.knieschijf x
-    g[62] = 0.46 * dijen_cos - 0.07 * dijen_sin + q.x_bekken;
-    // dijen.knieschijf z
-    g[63] = 0.07 * dijen_cos + 0.46 * dijen_sin + q.z_bekken;
-    // dijen.zitvlak x
-    g[64] = 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
-    // dijen.zitvlak z
-    g[65] = 0.2 * dijen_sin - 0.03 * dijen_cos + q.z_bekken;
-    // heup.child x
-    g[66] = q.x_bekken;
-    // heup.child z
-    g[67] = q.z_bekken;
-    // knie.parent x
-    g[68] = 0.43 * dijen_cos - 0.06 * dijen_sin + q.x_bekken;
-    // knie.parent z
-    g[69] = 0.06 * dijen_cos + 0.43 * dijen_sin + q.z_bekken;
-    // onderbenen.com x
-    g[70] = 0.07 * onderbenen_cos + 0.22 * onderbenen_sin + onderbenen_x;
-    // onderbenen.com z
-    g[71] = 0.07 * onderbenen_sin - 0.22 * onderbenen_cos + onderbenen_z;
-    // onderbenen.hiel x
-    g[72] = 0.12 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
-    // onderbenen.hiel z
-    g[73] = 0.12 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
-    // onderbenen.teen x
-    g[74] = 0.27 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
-    // onderbenen.teen z
-    g[75] = 0.27 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
-    // knie.child x
-    g[76] = onderbenen_x;
-    // knie.child z
-    g[77] = onderbenen_z;
-    // aandrijving.com x
-    g[78] = -0.32;
-    // aandrijving.com z
-    g[79] = aandrijving_z;
-    // aandrijving.gordelpunt x
-    g[80] = -0.32;
-    // aandrijving.gordelpunt z
-    g[81] = aandrijving_z;
-    // oproller.child x
-    g[82] = -0.32;
-    // oproller.child z
-    g[83] = aandrijving_z;
-    // zitting_bekken.center x
-    g[84] = 0.01 * bekken_sin - 0.04 * bekken_cos + q.x_bekken;
-    // zitting_bekken.center z
-    g[85] = q.z_bekken - 0.01 * bekken_cos - 0.04 * bekken_sin;
-    // ground.kussen_achter x
-    g[86] = -0.4;
-    // ground.kussen_achter z
-    g[87] = -0.1;
-    // ground.kussen_voor x
-    g[88] = 0.35;
-    // ground.kussen_voor z
-    g[89] = -0.1;
-    // zitting_dijen.center x
-    g[90] = 0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken;
-    // zitting_dijen.center z
-    g[91] = 0.2 * dijen_sin - 0.03 * dijen_cos + q.z_bekken;
-    // leuning.center x
-    g[92] = borst_x - 0.08 * borst_cos - 0.12 * borst_sin;
-    // leuning.center z
-    g[93] = 0.12 * borst_cos - 0.08 * borst_sin + borst_z;
-    // ground.leuning_boven x
-    g[94] = -0.424;
-    // ground.leuning_boven z
-    g[95] = 0.672;
-    // ground.leuning_onder x
-    g[96] = -0.15;
-    // ground.leuning_onder z
-    g[97] = -0.08;
-    // kniestuk.center x
-    g[98] = 0.46 * dijen_cos - 0.07 * dijen_sin + q.x_bekken;
-    // kniestuk.center z
-    g[99] = 0.07 * dijen_cos + 0.46 * dijen_sin + q.z_bekken;
-    // ground.kniestuk_laag x
-    g[100] = 0.56;
-    // ground.kniestuk_laag z
-    g[101] = -0.1;
-    // ground.kniestuk_hoog x
-    g[102] = 0.58;
-    // ground.kniestuk_hoog z
-    g[103] = 0.25;
-    // vloer_hiel.center x
-    g[104] = 0.12 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
-    // vloer_hiel.center z
-    g[105] = 0.12 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
-    // ground.vloer_achter x
-    g[106] = 0.2;
-    // ground.vloer_achter z
-    g[107] = -0.38;
-    // ground.vloer_voor x
-    g[108] = 0.9;
-    // ground.vloer_voor z
-    g[109] = -0.38;
-    // voetplaat.center x
-    g[110] = 0.27 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x;
-    // voetplaat.center z
-    g[111] = 0.27 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z;
-    // ground.voetplaat_laag x
-    g[112] = 0.72;
-    // ground.voetplaat_laag z
-    g[113] = -0.38;
-    // ground.voetplaat_hoog x
-    g[114] = 0.94;
-    // ground.voetplaat_hoog z
-    g[115] = -0.04;
-    // ground.ring x
-    g[116] = -0.32;
-    // ground.ring z
-    g[117] = 0.72;
-    // ground.gesp x
-    g[118] = -0.05;
-    // ground.gesp z
-    g[119] = -0.08;
-    // ground.anker x
-    g[120] = -0.1;
-    // ground.anker z
-    g[121] = -0.1;
-    // cos bekken
-    g[122] = cos(q.kanteling_bekken);
-    // sin bekken
-    g[123] = sin(q.kanteling_bekken);
-    // cos buik
-    g[124] = cos(q.kanteling_bekken + q.lende);
-    // sin buik
-    g[125] = sin(q.kanteling_bekken + q.lende);
-    // cos borst
-    g[126] = cos(q.kanteling_bekken + q.lende + q.rug);
-    // sin borst
-    g[127] = sin(q.kanteling_bekken + q.lende + q.rug);
-    // cos nek
-    g[128] = cos(q.kanteling_bekken + q.lende + q.nekbasis + q.rug);
-    // sin nek
-    g[129] = sin(q.kanteling_bekken + q.lende + q.nekbasis + q.rug);
-    // cos hoofd
-    g[130] = cos(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug);
-    // sin hoofd
-    g[131] = sin(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug);
-    // cos armen
-    g[132] = cos(q.kanteling_bekken + q.lende + q.rug + q.schouder);
-    // sin armen
-    g[133] = sin(q.kanteling_bekken + q.lende + q.rug + q.schouder);
-    // cos dijen
-    g[134] = cos(q.heup + q.kanteling_bekken);
-    // sin dijen
-    g[135] = sin(q.heup + q.kanteling_bekken);
-    // cos onderbenen
-    g[136] = cos(q.heup + q.kanteling_bekken + q.knie);
-    // sin onderbenen
-    g[137] = sin(q.heup + q.kanteling_bekken + q.knie);
-    // cos aandrijving
-    g[138] = 1.0;
-    // zitting_bekken radius
-    g[140] = 0.09;
-    // zitting_dijen radius
-    g[141] = 0.07;
-    // leuning radius
-    g[142] = 0.1;
-    // kniestuk radius
-    g[143] = 0.05;
-    // vloer_hiel radius
-    g[144] = 0.04;
-    // voetplaat radius
-    g[145] = 0.04;
-    // gordel span 0 tension
-    g[146] = gordel_span0_tension;
-    // gordel span 1 tension
-    g[147] = gordel_span1_tension;
-    // gordel span 2 tension
-    g[148] = gordel_span2_tension;
+    [
+        cos(q.kanteling_bekken),
+        sin(q.kanteling_bekken),
+        cos(q.kanteling_bekken + q.lende),
+        sin(q.kanteling_bekken + q.lende),
+        cos(q.kanteling_bekken + q.lende + q.rug),
+        sin(q.kanteling_bekken + q.lende + q.rug),
+        cos(q.kanteling_bekken + q.lende + q.nekbasis + q.rug),
+        sin(q.kanteling_bekken + q.lende + q.nekbasis + q.rug),
+        cos(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug),
+        sin(q.kanteling_bekken + q.knik + q.lende + q.nekbasis + q.rug),
+        cos(q.kanteling_bekken + q.lende + q.rug + q.schouder),
+        sin(q.kanteling_bekken + q.lende + q.rug + q.schouder),
+        cos(q.heup + q.kanteling_bekken),
+        sin(q.heup + q.kanteling_bekken),
+        cos(q.heup + q.kanteling_bekken + q.knie),
+        sin(q.heup + q.kanteling_bekken + q.knie),
+        1.0,
+        0.0,
+        0.09,
+        0.07,
+        0.1,
+        0.05,
+        0.04,
+        0.04,
+        gordel_span0_tension,
+        gordel_span1_tension,
+        gordel_span2_tension,
+        q.x_bekken - 0.03 * bekken_cos - 0.05 * bekken_sin,
+        0.05 * bekken_cos - 0.03 * bekken_sin + q.z_bekken,
+        q.x_bekken - 0.08 * bekken_cos - 0.12 * bekken_sin,
+        0.12 * bekken_cos - 0.08 * bekken_sin + q.z_bekken,
+        0.08 * bekken_cos - 0.05 * bekken_sin + q.x_bekken,
+        0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken,
+        0.01 * bekken_sin - 0.04 * bekken_cos + q.x_bekken,
+        q.z_bekken - 0.01 * bekken_cos - 0.04 * bekken_sin,
+        q.x_bekken,
+        q.z_bekken,
+        q.x_bekken - 0.08 * bekken_cos - 0.12 * bekken_sin,
+        0.12 * bekken_cos - 0.08 * bekken_sin + q.z_bekken,
+        q.x_bekken,
+        q.z_bekken,
+        buik_x - 0.02 * buik_cos - 0.08 * buik_sin,
+        0.08 * buik_cos - 0.02 * buik_sin + buik_z,
+        buik_x - 0.05 * buik_cos - 0.15 * buik_sin,
+        0.15 * buik_cos - 0.05 * buik_sin + buik_z,
+        buik_x,
+        buik_z,
+        buik_x - 0.05 * buik_cos - 0.15 * buik_sin,
+        0.15 * buik_cos - 0.05 * buik_sin + buik_z,
+        0.02 * borst_cos - 0.13 * borst_sin + borst_x,
+        0.13 * borst_cos + 0.02 * borst_sin + borst_z,
+        0.02 * borst_cos - 0.13 * borst_sin + borst_x,
+        0.13 * borst_cos + 0.02 * borst_sin + borst_z,
+        borst_x - 0.09 * borst_cos - 0.28 * borst_sin,
+        0.28 * borst_cos - 0.09 * borst_sin + borst_z,
+        borst_x - 0.06 * borst_cos - 0.24 * borst_sin,
+        0.24 * borst_cos - 0.06 * borst_sin + borst_z,
+        borst_x - 0.08 * borst_cos - 0.12 * borst_sin,
+        0.12 * borst_cos - 0.08 * borst_sin + borst_z,
+        borst_x - 0.25 * borst_sin,
+        0.25 * borst_cos + borst_z,
+        0.17 * borst_cos - 0.08 * borst_sin + borst_x,
+        0.08 * borst_cos + 0.17 * borst_sin + borst_z,
+        borst_x,
+        borst_z,
+        borst_x - 0.09 * borst_cos - 0.28 * borst_sin,
+        0.28 * borst_cos - 0.09 * borst_sin + borst_z,
+        borst_x - 0.06 * borst_cos - 0.24 * borst_sin,
+        0.24 * borst_cos - 0.06 * borst_sin + borst_z,
+        0.01 * nek_cos - 0.055 * nek_sin + nek_x,
+        0.055 * nek_cos + 0.01 * nek_sin + nek_z,
+        0.02 * nek_cos - 0.11 * nek_sin + nek_x,
+        0.11 * nek_cos + 0.02 * nek_sin + nek_z,
+        nek_x,
+        nek_z,
+        0.02 * nek_cos - 0.11 * nek_sin + nek_x,
+        0.11 * nek_cos + 0.02 * nek_sin + nek_z,
+        0.03 * hoofd_cos - 0.06 * hoofd_sin + hoofd_x,
+        0.06 * hoofd_cos + 0.03 * hoofd_sin + hoofd_z,
+        hoofd_x,
+        hoofd_z,
+        0.12 * armen_cos + 0.18 * armen_sin + armen_x,
+        0.12 * armen_sin - 0.18 * armen_cos + armen_z,
+        armen_x,
+        armen_z,
+        0.2 * dijen_cos - 0.02 * dijen_sin + q.x_bekken,
+        0.02 * dijen_cos + 0.2 * dijen_sin + q.z_bekken,
+        0.43 * dijen_cos - 0.06 * dijen_sin + q.x_bekken,
+        0.06 * dijen_cos + 0.43 * dijen_sin + q.z_bekken,
+        0.46 * dijen_cos - 0.07 * dijen_sin + q.x_bekken,
+        0.07 * dijen_cos + 0.46 * dijen_sin + q.z_bekken,
+        0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken,
+        0.2 * dijen_sin - 0.03 * dijen_cos + q.z_bekken,
+        q.x_bekken,
+        q.z_bekken,
+        0.43 * dijen_cos - 0.06 * dijen_sin + q.x_bekken,
+        0.06 * dijen_cos + 0.43 * dijen_sin + q.z_bekken,
+        0.07 * onderbenen_cos + 0.22 * onderbenen_sin + onderbenen_x,
+        0.07 * onderbenen_sin - 0.22 * onderbenen_cos + onderbenen_z,
+        0.12 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x,
+        0.12 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z,
+        0.27 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x,
+        0.27 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z,
+        onderbenen_x,
+        onderbenen_z,
+        -0.32,
+        aandrijving_z,
+        -0.32,
+        aandrijving_z,
+        -0.32,
+        aandrijving_z,
+        0.01 * bekken_sin - 0.04 * bekken_cos + q.x_bekken,
+        q.z_bekken - 0.01 * bekken_cos - 0.04 * bekken_sin,
+        -0.4,
+        -0.1,
+        0.35,
+        -0.1,
+        0.2 * dijen_cos + 0.03 * dijen_sin + q.x_bekken,
+        0.2 * dijen_sin - 0.03 * dijen_cos + q.z_bekken,
+        borst_x - 0.08 * borst_cos - 0.12 * borst_sin,
+        0.12 * borst_cos - 0.08 * borst_sin + borst_z,
+        -0.424,
+        0.672,
+        -0.15,
+        -0.08,
+        0.46 * dijen_cos - 0.07 * dijen_sin + q.x_bekken,
+        0.07 * dijen_cos + 0.46 * dijen_sin + q.z_bekken,
+        0.56,
+        -0.1,
+        0.58,
+        0.25,
+        0.12 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x,
+        0.12 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z,
+        0.2,
+        -0.38,
+        0.9,
+        -0.38,
+        0.27 * onderbenen_cos + 0.4 * onderbenen_sin + onderbenen_x,
+        0.27 * onderbenen_sin - 0.4 * onderbenen_cos + onderbenen_z,
+        0.72,
+        -0.38,
+        0.94,
+        -0.04,
+        -0.32,
+        0.72,
+        -0.05,
+        -0.08,
+        -0.1,
+        -0.1,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

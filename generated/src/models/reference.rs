@@ -1002,6 +1002,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 42,
         points: &[
             crate::DrawnPoint {
                 name: "pelvis.com",
@@ -1355,189 +1356,209 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "pelvis",
-                com: 0,
-                points: &[1, 2, 3],
-                joints: &[4, 5, 6],
-                orientation: 174,
+                com: "pelvis.com",
+                points: &["pelvis.lumbar", "pelvis.lap", "pelvis.buttock"],
+                joints: &["pelvis_free.child", "lumbar.parent", "hip.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "abdomen",
-                com: 7,
-                points: &[8],
-                joints: &[9, 10],
-                orientation: 176,
+                com: "abdomen.com",
+                points: &["abdomen.top"],
+                joints: &["lumbar.child", "thoracic_lower.parent"],
+                orientation: 2,
             },
             crate::DrawnBody {
                 name: "thorax_lower",
-                com: 11,
-                points: &[12, 13],
-                joints: &[14, 15],
-                orientation: 178,
+                com: "thorax_lower.com",
+                points: &["thorax_lower.top", "thorax_lower.back"],
+                joints: &["thoracic_lower.child", "thoracic_upper.parent"],
+                orientation: 4,
             },
             crate::DrawnBody {
                 name: "thorax_upper",
-                com: 16,
-                points: &[17, 18, 19, 20, 21, 22],
-                joints: &[23, 24, 25, 26],
-                orientation: 180,
+                com: "thorax_upper.com",
+                points: &[
+                    "thorax_upper.accelerometer",
+                    "thorax_upper.t1",
+                    "thorax_upper.shoulder",
+                    "thorax_upper.clavicle",
+                    "thorax_upper.sternum",
+                    "thorax_upper.back",
+                ],
+                joints: &[
+                    "thoracic_upper.child",
+                    "chest.parent",
+                    "neck_lower.parent",
+                    "shoulder.parent",
+                ],
+                orientation: 6,
             },
             crate::DrawnBody {
                 name: "sternum",
-                com: 27,
-                points: &[28],
-                joints: &[29],
-                orientation: 182,
+                com: "sternum.com",
+                points: &["sternum.belt"],
+                joints: &["chest.child"],
+                orientation: 8,
             },
             crate::DrawnBody {
                 name: "neck",
-                com: 30,
-                points: &[31],
-                joints: &[32, 33],
-                orientation: 184,
+                com: "neck.com",
+                points: &["neck.top"],
+                joints: &["neck_lower.child", "neck_upper.parent"],
+                orientation: 10,
             },
             crate::DrawnBody {
                 name: "head",
-                com: 34,
+                com: "head.com",
                 points: &[],
-                joints: &[35],
-                orientation: 186,
+                joints: &["neck_upper.child"],
+                orientation: 12,
             },
             crate::DrawnBody {
                 name: "upper_arms",
-                com: 36,
-                points: &[37],
-                joints: &[38, 39],
-                orientation: 188,
+                com: "upper_arms.com",
+                points: &["upper_arms.elbow"],
+                joints: &["shoulder.child", "elbow.parent"],
+                orientation: 14,
             },
             crate::DrawnBody {
                 name: "forearms",
-                com: 40,
-                points: &[41],
-                joints: &[42, 43],
-                orientation: 190,
+                com: "forearms.com",
+                points: &["forearms.wrist"],
+                joints: &["elbow.child", "wrist.parent"],
+                orientation: 16,
             },
             crate::DrawnBody {
                 name: "hands",
-                com: 44,
+                com: "hands.com",
                 points: &[],
-                joints: &[45],
-                orientation: 192,
+                joints: &["wrist.child"],
+                orientation: 18,
             },
             crate::DrawnBody {
                 name: "thighs",
-                com: 46,
-                points: &[47, 48, 49],
-                joints: &[50, 51],
-                orientation: 194,
+                com: "thighs.com",
+                points: &["thighs.knee", "thighs.kneecap", "thighs.seat"],
+                joints: &["hip.child", "knee.parent"],
+                orientation: 20,
             },
             crate::DrawnBody {
                 name: "shanks",
-                com: 52,
-                points: &[53],
-                joints: &[54, 55],
-                orientation: 196,
+                com: "shanks.com",
+                points: &["shanks.ankle"],
+                joints: &["knee.child", "ankle.parent"],
+                orientation: 22,
             },
             crate::DrawnBody {
                 name: "feet",
-                com: 56,
-                points: &[57, 58],
-                joints: &[59],
-                orientation: 198,
+                com: "feet.com",
+                points: &["feet.heel", "feet.toe"],
+                joints: &["ankle.child"],
+                orientation: 24,
             },
             crate::DrawnBody {
                 name: "actuator",
-                com: 60,
-                points: &[61],
-                joints: &[62],
-                orientation: 200,
+                com: "actuator.com",
+                points: &["actuator.belt"],
+                joints: &["retractor.child"],
+                orientation: 26,
             },
             crate::DrawnBody {
                 name: "webbing_dring",
-                com: 63,
+                com: "webbing_dring.com",
                 points: &[],
-                joints: &[64],
-                orientation: 202,
+                joints: &["dring_slip.child"],
+                orientation: 28,
             },
             crate::DrawnBody {
                 name: "webbing_buckle",
-                com: 65,
+                com: "webbing_buckle.com",
                 points: &[],
-                joints: &[66],
-                orientation: 204,
+                joints: &["buckle_slip.child"],
+                orientation: 30,
             },
         ],
         contacts: &[
             crate::DrawnContact {
                 name: "seat_pelvis",
                 body: 0,
-                center: 67,
+                center: "seat_pelvis.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 206,
+                    radius: 32,
                 },
-                surface: [68, 69],
+                surface: ["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_thighs",
                 body: 10,
-                center: 70,
+                center: "seat_thighs.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 207,
+                    radius: 33,
                 },
-                surface: [68, 69],
+                surface: ["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "back_lower",
                 body: 2,
-                center: 71,
+                center: "back_lower.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 208,
+                    radius: 34,
                 },
-                surface: [72, 73],
+                surface: ["ground.back_top", "ground.back_bottom"],
             },
             crate::DrawnContact {
                 name: "back_upper",
                 body: 3,
-                center: 74,
+                center: "back_upper.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 209,
+                    radius: 35,
                 },
-                surface: [72, 73],
+                surface: ["ground.back_top", "ground.back_bottom"],
             },
             crate::DrawnContact {
                 name: "knee_bolster",
                 body: 10,
-                center: 75,
+                center: "knee_bolster.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 210,
+                    radius: 36,
                 },
-                surface: [76, 77],
+                surface: ["ground.bolster_low", "ground.bolster_high"],
             },
             crate::DrawnContact {
                 name: "floor_heel",
                 body: 12,
-                center: 78,
+                center: "floor_heel.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 211,
+                    radius: 37,
                 },
-                surface: [79, 80],
+                surface: ["ground.floor_rear", "ground.floor_front"],
             },
             crate::DrawnContact {
                 name: "toeboard",
                 body: 12,
-                center: 81,
+                center: "toeboard.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 212,
+                    radius: 38,
                 },
-                surface: [82, 83],
+                surface: ["ground.toeboard_low", "ground.toeboard_high"],
             },
         ],
         springs: &[],
         belts: &[
             crate::DrawnBelt {
                 name: "belt",
-                path: &[61, 84, 20, 28, 85, 2, 86],
+                path: &[
+                    "actuator.belt",
+                    "ground.dring",
+                    "thorax_upper.clavicle",
+                    "sternum.belt",
+                    "ground.buckle",
+                    "pelvis.lap",
+                    "ground.anchor",
+                ],
                 spans: &[0, 1, 4],
-                tensions: 213,
+                tensions: 39,
             },
         ],
     },
@@ -25811,18 +25832,16 @@ pub fn output_jacobians(
     dy_du[3] = -1.0;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 216] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
-    g.fill(0.0);
     let pelvis_cos = cos(q.pitch_pelvis);
     let pelvis_sin = sin(q.pitch_pelvis);
     let abdomen_cos = cos(q.lumbar + q.pitch_pelvis);
@@ -26074,458 +26093,252 @@ pub fn drawing(
             (p.ca_webbing * belt_span2_stretch_rate + p.ea_webbing * belt_span2_stretch)
                 / p.belt_span2_rest_length,
         );
-    // pelvis.com x
-    g[0] = q.x_pelvis - 0.03 * pelvis_cos - 0.05 * pelvis_sin;
-    // pelvis.com z
-    g[1] = 0.05 * pelvis_cos - 0.03 * pelvis_sin + q.z_pelvis;
-    // pelvis.lumbar x
-    g[2] = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
-    // pelvis.lumbar z
-    g[3] = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
-    // pelvis.lap x
-    g[4] = 0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis;
-    // pelvis.lap z
-    g[5] = 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
-    // pelvis.buttock x
-    g[6] = 0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis;
-    // pelvis.buttock z
-    g[7] = q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin;
-    // pelvis_free.child x
-    g[8] = q.x_pelvis;
-    // pelvis_free.child z
-    g[9] = q.z_pelvis;
-    // lumbar.parent x
-    g[10] = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
-    // lumbar.parent z
-    g[11] = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
-    // hip.parent x
-    g[12] = q.x_pelvis;
-    // hip.parent z
-    g[13] = q.z_pelvis;
-    // abdomen.com x
-    g[14] = abdomen_x - 0.02 * abdomen_cos - 0.08 * abdomen_sin;
-    // abdomen.com z
-    g[15] = 0.08 * abdomen_cos - 0.02 * abdomen_sin + abdomen_z;
-    // abdomen.top x
-    g[16] = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    // abdomen.top z
-    g[17] = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
-    // lumbar.child x
-    g[18] = abdomen_x;
-    // lumbar.child z
-    g[19] = abdomen_z;
-    // thoracic_lower.parent x
-    g[20] = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
-    // thoracic_lower.parent z
-    g[21] = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
-    // thorax_lower.com x
-    g[22] = 0.04 * thorax_lower_cos - 0.07 * thorax_lower_sin + thorax_lower_x;
-    // thorax_lower.com z
-    g[23] = 0.07 * thorax_lower_cos + 0.04 * thorax_lower_sin + thorax_lower_z;
-    // thorax_lower.top x
-    g[24] = thorax_lower_x - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    // thorax_lower.top z
-    g[25] = 0.14 * thorax_lower_cos - 0.045 * thorax_lower_sin + thorax_lower_z;
-    // thorax_lower.back x
-    g[26] = thorax_lower_x - 0.07 * thorax_lower_cos - 0.06 * thorax_lower_sin;
-    // thorax_lower.back z
-    g[27] = 0.06 * thorax_lower_cos - 0.07 * thorax_lower_sin + thorax_lower_z;
-    // thoracic_lower.child x
-    g[28] = thorax_lower_x;
-    // thoracic_lower.child z
-    g[29] = thorax_lower_z;
-    // thoracic_upper.parent x
-    g[30] = thorax_lower_x - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin;
-    // thoracic_upper.parent z
-    g[31] = 0.14 * thorax_lower_cos - 0.045 * thorax_lower_sin + thorax_lower_z;
-    // thorax_upper.com x
-    g[32] = 0.06 * thorax_upper_cos - 0.03 * thorax_upper_sin + thorax_upper_x;
-    // thorax_upper.com z
-    g[33] = 0.03 * thorax_upper_cos + 0.06 * thorax_upper_sin + thorax_upper_z;
-    // thorax_upper.accelerometer x
-    g[34] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin + thorax_upper_x;
-    // thorax_upper.accelerometer z
-    g[35] = 0.065 * thorax_upper_sin - 0.01 * thorax_upper_cos + thorax_upper_z;
-    // thorax_upper.t1 x
-    g[36] = thorax_upper_x - 0.045 * thorax_upper_cos - 0.14 * thorax_upper_sin;
-    // thorax_upper.t1 z
-    g[37] = 0.14 * thorax_upper_cos - 0.045 * thorax_upper_sin + thorax_upper_z;
-    // thorax_upper.shoulder x
-    g[38] = thorax_upper_x - 0.015 * thorax_upper_cos - 0.1 * thorax_upper_sin;
-    // thorax_upper.shoulder z
-    g[39] = 0.1 * thorax_upper_cos - 0.015 * thorax_upper_sin + thorax_upper_z;
-    // thorax_upper.clavicle x
-    g[40] = 0.045 * thorax_upper_cos - 0.11 * thorax_upper_sin + thorax_upper_x;
-    // thorax_upper.clavicle z
-    g[41] = 0.11 * thorax_upper_cos + 0.045 * thorax_upper_sin + thorax_upper_z;
-    // thorax_upper.sternum x
-    g[42] = 0.215 * thorax_upper_cos + 0.06 * thorax_upper_sin + thorax_upper_x;
-    // thorax_upper.sternum z
-    g[43] = 0.215 * thorax_upper_sin - 0.06 * thorax_upper_cos + thorax_upper_z;
-    // thorax_upper.back x
-    g[44] = thorax_upper_x - 0.05 * thorax_upper_cos - 0.02 * thorax_upper_sin;
-    // thorax_upper.back z
-    g[45] = 0.02 * thorax_upper_cos - 0.05 * thorax_upper_sin + thorax_upper_z;
-    // thoracic_upper.child x
-    g[46] = thorax_upper_x;
-    // thoracic_upper.child z
-    g[47] = thorax_upper_z;
-    // chest.parent x
-    g[48] = 0.215 * thorax_upper_cos + 0.06 * thorax_upper_sin + thorax_upper_x;
-    // chest.parent z
-    g[49] = 0.215 * thorax_upper_sin - 0.06 * thorax_upper_cos + thorax_upper_z;
-    // neck_lower.parent x
-    g[50] = thorax_upper_x - 0.045 * thorax_upper_cos - 0.14 * thorax_upper_sin;
-    // neck_lower.parent z
-    g[51] = 0.14 * thorax_upper_cos - 0.045 * thorax_upper_sin + thorax_upper_z;
-    // shoulder.parent x
-    g[52] = thorax_upper_x - 0.015 * thorax_upper_cos - 0.1 * thorax_upper_sin;
-    // shoulder.parent z
-    g[53] = 0.1 * thorax_upper_cos - 0.015 * thorax_upper_sin + thorax_upper_z;
-    // sternum.com x
-    g[54] = sternum_x;
-    // sternum.com z
-    g[55] = sternum_z;
-    // sternum.belt x
-    g[56] = sternum_x;
-    // sternum.belt z
-    g[57] = sternum_z;
-    // chest.child x
-    g[58] = sternum_x;
-    // chest.child z
-    g[59] = sternum_z;
-    // neck.com x
-    g[60] = 0.01 * neck_cos - 0.055 * neck_sin + neck_x;
-    // neck.com z
-    g[61] = 0.055 * neck_cos + 0.01 * neck_sin + neck_z;
-    // neck.top x
-    g[62] = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
-    // neck.top z
-    g[63] = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
-    // neck_lower.child x
-    g[64] = neck_x;
-    // neck_lower.child z
-    g[65] = neck_z;
-    // neck_upper.parent x
-    g[66] = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
-    // neck_upper.parent z
-    g[67] = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
-    // head.com x
-    g[68] = 0.03 * head_cos - 0.06 * head_sin + head_x;
-    // head.com z
-    g[69] = 0.06 * head_cos + 0.03 * head_sin + head_z;
-    // neck_upper.child x
-    g[70] = head_x;
-    // neck_upper.child z
-    g[71] = head_z;
-    // upper_arms.com x
-    g[72] = 0.05 * upper_arms_cos + 0.13 * upper_arms_sin + upper_arms_x;
-    // upper_arms.com z
-    g[73] = 0.05 * upper_arms_sin - 0.13 * upper_arms_cos + upper_arms_z;
-    // upper_arms.elbow x
-    g[74] = 0.1 * upper_arms_cos + 0.26 * upper_arms_sin + upper_arms_x;
-    // upper_arms.elbow z
-    g[75] = 0.1 * upper_arms_sin - 0.26 * upper_arms_cos + upper_arms_z;
-    // shoulder.child x
-    g[76] = upper_arms_x;
-    // shoulder.child z
-    g[77] = upper_arms_z;
-    // elbow.parent x
-    g[78] = 0.1 * upper_arms_cos + 0.26 * upper_arms_sin + upper_arms_x;
-    // elbow.parent z
-    g[79] = 0.1 * upper_arms_sin - 0.26 * upper_arms_cos + upper_arms_z;
-    // forearms.com x
-    g[80] = 0.12 * forearms_cos + 0.02 * forearms_sin + forearms_x;
-    // forearms.com z
-    g[81] = 0.12 * forearms_sin - 0.02 * forearms_cos + forearms_z;
-    // forearms.wrist x
-    g[82] = 0.25 * forearms_cos + 0.04 * forearms_sin + forearms_x;
-    // forearms.wrist z
-    g[83] = 0.25 * forearms_sin - 0.04 * forearms_cos + forearms_z;
-    // elbow.child x
-    g[84] = forearms_x;
-    // elbow.child z
-    g[85] = forearms_z;
-    // wrist.parent x
-    g[86] = 0.25 * forearms_cos + 0.04 * forearms_sin + forearms_x;
-    // wrist.parent z
-    g[87] = 0.25 * forearms_sin - 0.04 * forearms_cos + forearms_z;
-    // hands.com x
-    g[88] = 0.05 * hands_cos + hands_x;
-    // hands.com z
-    g[89] = 0.05 * hands_sin + hands_z;
-    // wrist.child x
-    g[90] = hands_x;
-    // wrist.child z
-    g[91] = hands_z;
-    // thighs.com x
-    g[92] = 0.2 * thighs_cos - 0.02 * thighs_sin + q.x_pelvis;
-    // thighs.com z
-    g[93] = 0.02 * thighs_cos + 0.2 * thighs_sin + q.z_pelvis;
-    // thighs.knee x
-    g[94] = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
-    // thighs.knee z
-    g[95] = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
-    // thighs.kneecap x
-    g[96] = 0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis;
-    // thighs.kneecap z
-    g[97] = 0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis;
-    // thighs.seat x
-    g[98] = 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
-    // thighs.seat z
-    g[99] = 0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis;
-    // hip.child x
-    g[100] = q.x_pelvis;
-    // hip.child z
-    g[101] = q.z_pelvis;
-    // knee.parent x
-    g[102] = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
-    // knee.parent z
-    g[103] = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
-    // shanks.com x
-    g[104] = 0.06 * shanks_cos + 0.2 * shanks_sin + shanks_x;
-    // shanks.com z
-    g[105] = 0.06 * shanks_sin - 0.2 * shanks_cos + shanks_z;
-    // shanks.ankle x
-    g[106] = 0.1 * shanks_cos + 0.36 * shanks_sin + shanks_x;
-    // shanks.ankle z
-    g[107] = 0.1 * shanks_sin - 0.36 * shanks_cos + shanks_z;
-    // knee.child x
-    g[108] = shanks_x;
-    // knee.child z
-    g[109] = shanks_z;
-    // ankle.parent x
-    g[110] = 0.1 * shanks_cos + 0.36 * shanks_sin + shanks_x;
-    // ankle.parent z
-    g[111] = 0.1 * shanks_sin - 0.36 * shanks_cos + shanks_z;
-    // feet.com x
-    g[112] = 0.05 * feet_cos + 0.03 * feet_sin + feet_x;
-    // feet.com z
-    g[113] = 0.05 * feet_sin - 0.03 * feet_cos + feet_z;
-    // feet.heel x
-    g[114] = 0.02 * feet_cos + 0.04 * feet_sin + feet_x;
-    // feet.heel z
-    g[115] = 0.02 * feet_sin - 0.04 * feet_cos + feet_z;
-    // feet.toe x
-    g[116] = 0.17 * feet_cos + 0.04 * feet_sin + feet_x;
-    // feet.toe z
-    g[117] = 0.17 * feet_sin - 0.04 * feet_cos + feet_z;
-    // ankle.child x
-    g[118] = feet_x;
-    // ankle.child z
-    g[119] = feet_z;
-    // actuator.com x
-    g[120] = -0.32;
-    // actuator.com z
-    g[121] = actuator_z;
-    // actuator.belt x
-    g[122] = -0.32;
-    // actuator.belt z
-    g[123] = actuator_z;
-    // retractor.child x
-    g[124] = -0.32;
-    // retractor.child z
-    g[125] = actuator_z;
-    // webbing_dring.com x
-    g[126] = webbing_dring_x;
-    // webbing_dring.com z
-    g[127] = webbing_dring_z;
-    // dring_slip.child x
-    g[128] = webbing_dring_x;
-    // dring_slip.child z
-    g[129] = webbing_dring_z;
-    // webbing_buckle.com x
-    g[130] = webbing_buckle_x;
-    // webbing_buckle.com z
-    g[131] = webbing_buckle_z;
-    // buckle_slip.child x
-    g[132] = webbing_buckle_x;
-    // buckle_slip.child z
-    g[133] = webbing_buckle_z;
-    // seat_pelvis.center x
-    g[134] = 0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis;
-    // seat_pelvis.center z
-    g[135] = q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin;
-    // ground.cushion_rear x
-    g[136] = -0.4;
-    // ground.cushion_rear z
-    g[137] = -0.1;
-    // ground.cushion_front x
-    g[138] = 0.35;
-    // ground.cushion_front z
-    g[139] = -0.1;
-    // seat_thighs.center x
-    g[140] = 0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis;
-    // seat_thighs.center z
-    g[141] = 0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis;
-    // back_lower.center x
-    g[142] = thorax_lower_x - 0.07 * thorax_lower_cos - 0.06 * thorax_lower_sin;
-    // back_lower.center z
-    g[143] = 0.06 * thorax_lower_cos - 0.07 * thorax_lower_sin + thorax_lower_z;
-    // ground.back_top x
-    g[144] = -0.424;
-    // ground.back_top z
-    g[145] = 0.672;
-    // ground.back_bottom x
-    g[146] = -0.15;
-    // ground.back_bottom z
-    g[147] = -0.08;
-    // back_upper.center x
-    g[148] = thorax_upper_x - 0.05 * thorax_upper_cos - 0.02 * thorax_upper_sin;
-    // back_upper.center z
-    g[149] = 0.02 * thorax_upper_cos - 0.05 * thorax_upper_sin + thorax_upper_z;
-    // knee_bolster.center x
-    g[150] = 0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis;
-    // knee_bolster.center z
-    g[151] = 0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis;
-    // ground.bolster_low x
-    g[152] = 0.56;
-    // ground.bolster_low z
-    g[153] = -0.1;
-    // ground.bolster_high x
-    g[154] = 0.58;
-    // ground.bolster_high z
-    g[155] = 0.25;
-    // floor_heel.center x
-    g[156] = 0.02 * feet_cos + 0.04 * feet_sin + feet_x;
-    // floor_heel.center z
-    g[157] = 0.02 * feet_sin - 0.04 * feet_cos + feet_z;
-    // ground.floor_rear x
-    g[158] = 0.2;
-    // ground.floor_rear z
-    g[159] = -0.38;
-    // ground.floor_front x
-    g[160] = 0.9;
-    // ground.floor_front z
-    g[161] = -0.38;
-    // toeboard.center x
-    g[162] = 0.17 * feet_cos + 0.04 * feet_sin + feet_x;
-    // toeboard.center z
-    g[163] = 0.17 * feet_sin - 0.04 * feet_cos + feet_z;
-    // ground.toeboard_low x
-    g[164] = 0.72;
-    // ground.toeboard_low z
-    g[165] = -0.38;
-    // ground.toeboard_high x
-    g[166] = 0.94;
-    // ground.toeboard_high z
-    g[167] = -0.04;
-    // ground.dring x
-    g[168] = -0.32;
-    // ground.dring z
-    g[169] = 0.72;
-    // ground.buckle x
-    g[170] = -0.05;
-    // ground.buckle z
-    g[171] = -0.08;
-    // ground.anchor x
-    g[172] = -0.1;
-    // ground.anchor z
-    g[173] = -0.1;
-    // cos pelvis
-    g[174] = cos(q.pitch_pelvis);
-    // sin pelvis
-    g[175] = sin(q.pitch_pelvis);
-    // cos abdomen
-    g[176] = cos(q.lumbar + q.pitch_pelvis);
-    // sin abdomen
-    g[177] = sin(q.lumbar + q.pitch_pelvis);
-    // cos thorax_lower
-    g[178] = cos(q.lumbar + q.pitch_pelvis + q.thoracic_lower);
-    // sin thorax_lower
-    g[179] = sin(q.lumbar + q.pitch_pelvis + q.thoracic_lower);
-    // cos thorax_upper
-    g[180] = cos(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper);
-    // sin thorax_upper
-    g[181] = sin(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper);
-    // cos sternum
-    g[182] = cos(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper);
-    // sin sternum
-    g[183] = sin(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper);
-    // cos neck
-    g[184] = cos(
-        q.lumbar + q.neck_lower + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper,
-    );
-    // sin neck
-    g[185] = sin(
-        q.lumbar + q.neck_lower + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper,
-    );
-    // cos head
-    g[186] = cos(
-        q.lumbar + q.neck_lower + q.neck_upper + q.pitch_pelvis + q.thoracic_lower
-            + q.thoracic_upper,
-    );
-    // sin head
-    g[187] = sin(
-        q.lumbar + q.neck_lower + q.neck_upper + q.pitch_pelvis + q.thoracic_lower
-            + q.thoracic_upper,
-    );
-    // cos upper_arms
-    g[188] = cos(
-        q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower + q.thoracic_upper,
-    );
-    // sin upper_arms
-    g[189] = sin(
-        q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower + q.thoracic_upper,
-    );
-    // cos forearms
-    g[190] = cos(
-        q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
-            + q.thoracic_upper,
-    );
-    // sin forearms
-    g[191] = sin(
-        q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
-            + q.thoracic_upper,
-    );
-    // cos hands
-    g[192] = cos(
-        q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
-            + q.thoracic_upper + q.wrist,
-    );
-    // sin hands
-    g[193] = sin(
-        q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
-            + q.thoracic_upper + q.wrist,
-    );
-    // cos thighs
-    g[194] = cos(q.hip + q.pitch_pelvis);
-    // sin thighs
-    g[195] = sin(q.hip + q.pitch_pelvis);
-    // cos shanks
-    g[196] = cos(q.hip + q.knee + q.pitch_pelvis);
-    // sin shanks
-    g[197] = sin(q.hip + q.knee + q.pitch_pelvis);
-    // cos feet
-    g[198] = cos(q.ankle + q.hip + q.knee + q.pitch_pelvis);
-    // sin feet
-    g[199] = sin(q.ankle + q.hip + q.knee + q.pitch_pelvis);
-    // cos actuator
-    g[200] = 1.0;
-    // cos webbing_dring
-    g[202] = 1.0;
-    // cos webbing_buckle
-    g[204] = 1.0;
-    // seat_pelvis radius
-    g[206] = 0.09;
-    // seat_thighs radius
-    g[207] = 0.07;
-    // back_lower radius
-    g[208] = 0.1;
-    // back_upper radius
-    g[209] = 0.1;
-    // knee_bolster radius
-    g[210] = 0.05;
-    // floor_heel radius
-    g[211] = 0.04;
-    // toeboard radius
-    g[212] = 0.04;
-    // belt span 0 tension
-    g[213] = belt_span0_tension;
-    // belt span 1 tension
-    g[214] = belt_span1_tension;
-    // belt span 2 tension
-    g[215] = belt_span2_tension;
+    [
+        cos(q.pitch_pelvis),
+        sin(q.pitch_pelvis),
+        cos(q.lumbar + q.pitch_pelvis),
+        sin(q.lumbar + q.pitch_pelvis),
+        cos(q.lumbar + q.pitch_pelvis + q.thoracic_lower),
+        sin(q.lumbar + q.pitch_pelvis + q.thoracic_lower),
+        cos(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper),
+        sin(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper),
+        cos(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper),
+        sin(q.lumbar + q.pitch_pelvis + q.thoracic_lower + q.thoracic_upper),
+        cos(
+            q.lumbar + q.neck_lower + q.pitch_pelvis + q.thoracic_lower
+                + q.thoracic_upper,
+        ),
+        sin(
+            q.lumbar + q.neck_lower + q.pitch_pelvis + q.thoracic_lower
+                + q.thoracic_upper,
+        ),
+        cos(
+            q.lumbar + q.neck_lower + q.neck_upper + q.pitch_pelvis + q.thoracic_lower
+                + q.thoracic_upper,
+        ),
+        sin(
+            q.lumbar + q.neck_lower + q.neck_upper + q.pitch_pelvis + q.thoracic_lower
+                + q.thoracic_upper,
+        ),
+        cos(
+            q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower + q.thoracic_upper,
+        ),
+        sin(
+            q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower + q.thoracic_upper,
+        ),
+        cos(
+            q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
+                + q.thoracic_upper,
+        ),
+        sin(
+            q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
+                + q.thoracic_upper,
+        ),
+        cos(
+            q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
+                + q.thoracic_upper + q.wrist,
+        ),
+        sin(
+            q.elbow + q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic_lower
+                + q.thoracic_upper + q.wrist,
+        ),
+        cos(q.hip + q.pitch_pelvis),
+        sin(q.hip + q.pitch_pelvis),
+        cos(q.hip + q.knee + q.pitch_pelvis),
+        sin(q.hip + q.knee + q.pitch_pelvis),
+        cos(q.ankle + q.hip + q.knee + q.pitch_pelvis),
+        sin(q.ankle + q.hip + q.knee + q.pitch_pelvis),
+        1.0,
+        0.0,
+        1.0,
+        0.0,
+        1.0,
+        0.0,
+        0.09,
+        0.07,
+        0.1,
+        0.1,
+        0.05,
+        0.04,
+        0.04,
+        belt_span0_tension,
+        belt_span1_tension,
+        belt_span2_tension,
+        q.x_pelvis - 0.03 * pelvis_cos - 0.05 * pelvis_sin,
+        0.05 * pelvis_cos - 0.03 * pelvis_sin + q.z_pelvis,
+        q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin,
+        0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis,
+        0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis,
+        0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis,
+        0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis,
+        q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin,
+        q.x_pelvis,
+        q.z_pelvis,
+        q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin,
+        0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis,
+        q.x_pelvis,
+        q.z_pelvis,
+        abdomen_x - 0.02 * abdomen_cos - 0.08 * abdomen_sin,
+        0.08 * abdomen_cos - 0.02 * abdomen_sin + abdomen_z,
+        abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin,
+        0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z,
+        abdomen_x,
+        abdomen_z,
+        abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin,
+        0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z,
+        0.04 * thorax_lower_cos - 0.07 * thorax_lower_sin + thorax_lower_x,
+        0.07 * thorax_lower_cos + 0.04 * thorax_lower_sin + thorax_lower_z,
+        thorax_lower_x - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin,
+        0.14 * thorax_lower_cos - 0.045 * thorax_lower_sin + thorax_lower_z,
+        thorax_lower_x - 0.07 * thorax_lower_cos - 0.06 * thorax_lower_sin,
+        0.06 * thorax_lower_cos - 0.07 * thorax_lower_sin + thorax_lower_z,
+        thorax_lower_x,
+        thorax_lower_z,
+        thorax_lower_x - 0.045 * thorax_lower_cos - 0.14 * thorax_lower_sin,
+        0.14 * thorax_lower_cos - 0.045 * thorax_lower_sin + thorax_lower_z,
+        0.06 * thorax_upper_cos - 0.03 * thorax_upper_sin + thorax_upper_x,
+        0.03 * thorax_upper_cos + 0.06 * thorax_upper_sin + thorax_upper_z,
+        0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin + thorax_upper_x,
+        0.065 * thorax_upper_sin - 0.01 * thorax_upper_cos + thorax_upper_z,
+        thorax_upper_x - 0.045 * thorax_upper_cos - 0.14 * thorax_upper_sin,
+        0.14 * thorax_upper_cos - 0.045 * thorax_upper_sin + thorax_upper_z,
+        thorax_upper_x - 0.015 * thorax_upper_cos - 0.1 * thorax_upper_sin,
+        0.1 * thorax_upper_cos - 0.015 * thorax_upper_sin + thorax_upper_z,
+        0.045 * thorax_upper_cos - 0.11 * thorax_upper_sin + thorax_upper_x,
+        0.11 * thorax_upper_cos + 0.045 * thorax_upper_sin + thorax_upper_z,
+        0.215 * thorax_upper_cos + 0.06 * thorax_upper_sin + thorax_upper_x,
+        0.215 * thorax_upper_sin - 0.06 * thorax_upper_cos + thorax_upper_z,
+        thorax_upper_x - 0.05 * thorax_upper_cos - 0.02 * thorax_upper_sin,
+        0.02 * thorax_upper_cos - 0.05 * thorax_upper_sin + thorax_upper_z,
+        thorax_upper_x,
+        thorax_upper_z,
+        0.215 * thorax_upper_cos + 0.06 * thorax_upper_sin + thorax_upper_x,
+        0.215 * thorax_upper_sin - 0.06 * thorax_upper_cos + thorax_upper_z,
+        thorax_upper_x - 0.045 * thorax_upper_cos - 0.14 * thorax_upper_sin,
+        0.14 * thorax_upper_cos - 0.045 * thorax_upper_sin + thorax_upper_z,
+        thorax_upper_x - 0.015 * thorax_upper_cos - 0.1 * thorax_upper_sin,
+        0.1 * thorax_upper_cos - 0.015 * thorax_upper_sin + thorax_upper_z,
+        sternum_x,
+        sternum_z,
+        sternum_x,
+        sternum_z,
+        sternum_x,
+        sternum_z,
+        0.01 * neck_cos - 0.055 * neck_sin + neck_x,
+        0.055 * neck_cos + 0.01 * neck_sin + neck_z,
+        0.02 * neck_cos - 0.11 * neck_sin + neck_x,
+        0.11 * neck_cos + 0.02 * neck_sin + neck_z,
+        neck_x,
+        neck_z,
+        0.02 * neck_cos - 0.11 * neck_sin + neck_x,
+        0.11 * neck_cos + 0.02 * neck_sin + neck_z,
+        0.03 * head_cos - 0.06 * head_sin + head_x,
+        0.06 * head_cos + 0.03 * head_sin + head_z,
+        head_x,
+        head_z,
+        0.05 * upper_arms_cos + 0.13 * upper_arms_sin + upper_arms_x,
+        0.05 * upper_arms_sin - 0.13 * upper_arms_cos + upper_arms_z,
+        0.1 * upper_arms_cos + 0.26 * upper_arms_sin + upper_arms_x,
+        0.1 * upper_arms_sin - 0.26 * upper_arms_cos + upper_arms_z,
+        upper_arms_x,
+        upper_arms_z,
+        0.1 * upper_arms_cos + 0.26 * upper_arms_sin + upper_arms_x,
+        0.1 * upper_arms_sin - 0.26 * upper_arms_cos + upper_arms_z,
+        0.12 * forearms_cos + 0.02 * forearms_sin + forearms_x,
+        0.12 * forearms_sin - 0.02 * forearms_cos + forearms_z,
+        0.25 * forearms_cos + 0.04 * forearms_sin + forearms_x,
+        0.25 * forearms_sin - 0.04 * forearms_cos + forearms_z,
+        forearms_x,
+        forearms_z,
+        0.25 * forearms_cos + 0.04 * forearms_sin + forearms_x,
+        0.25 * forearms_sin - 0.04 * forearms_cos + forearms_z,
+        0.05 * hands_cos + hands_x,
+        0.05 * hands_sin + hands_z,
+        hands_x,
+        hands_z,
+        0.2 * thighs_cos - 0.02 * thighs_sin + q.x_pelvis,
+        0.02 * thighs_cos + 0.2 * thighs_sin + q.z_pelvis,
+        0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis,
+        0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis,
+        0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis,
+        0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis,
+        0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis,
+        0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis,
+        q.x_pelvis,
+        q.z_pelvis,
+        0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis,
+        0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis,
+        0.06 * shanks_cos + 0.2 * shanks_sin + shanks_x,
+        0.06 * shanks_sin - 0.2 * shanks_cos + shanks_z,
+        0.1 * shanks_cos + 0.36 * shanks_sin + shanks_x,
+        0.1 * shanks_sin - 0.36 * shanks_cos + shanks_z,
+        shanks_x,
+        shanks_z,
+        0.1 * shanks_cos + 0.36 * shanks_sin + shanks_x,
+        0.1 * shanks_sin - 0.36 * shanks_cos + shanks_z,
+        0.05 * feet_cos + 0.03 * feet_sin + feet_x,
+        0.05 * feet_sin - 0.03 * feet_cos + feet_z,
+        0.02 * feet_cos + 0.04 * feet_sin + feet_x,
+        0.02 * feet_sin - 0.04 * feet_cos + feet_z,
+        0.17 * feet_cos + 0.04 * feet_sin + feet_x,
+        0.17 * feet_sin - 0.04 * feet_cos + feet_z,
+        feet_x,
+        feet_z,
+        -0.32,
+        actuator_z,
+        -0.32,
+        actuator_z,
+        -0.32,
+        actuator_z,
+        webbing_dring_x,
+        webbing_dring_z,
+        webbing_dring_x,
+        webbing_dring_z,
+        webbing_buckle_x,
+        webbing_buckle_z,
+        webbing_buckle_x,
+        webbing_buckle_z,
+        0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis,
+        q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin,
+        -0.4,
+        -0.1,
+        0.35,
+        -0.1,
+        0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis,
+        0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis,
+        thorax_lower_x - 0.07 * thorax_lower_cos - 0.06 * thorax_lower_sin,
+        0.06 * thorax_lower_cos - 0.07 * thorax_lower_sin + thorax_lower_z,
+        -0.424,
+        0.672,
+        -0.15,
+        -0.08,
+        thorax_upper_x - 0.05 * thorax_upper_cos - 0.02 * thorax_upper_sin,
+        0.02 * thorax_upper_cos - 0.05 * thorax_upper_sin + thorax_upper_z,
+        0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis,
+        0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis,
+        0.56,
+        -0.1,
+        0.58,
+        0.25,
+        0.02 * feet_cos + 0.04 * feet_sin + feet_x,
+        0.02 * feet_sin - 0.04 * feet_cos + feet_z,
+        0.2,
+        -0.38,
+        0.9,
+        -0.38,
+        0.17 * feet_cos + 0.04 * feet_sin + feet_x,
+        0.17 * feet_sin - 0.04 * feet_cos + feet_z,
+        0.72,
+        -0.38,
+        0.94,
+        -0.04,
+        -0.32,
+        0.72,
+        -0.05,
+        -0.08,
+        -0.1,
+        -0.1,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

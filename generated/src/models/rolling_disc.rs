@@ -123,6 +123,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 3,
         points: &[
             crate::DrawnPoint {
                 name: "disc.com",
@@ -152,21 +153,21 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "disc",
-                com: 0,
-                points: &[1],
-                joints: &[2],
-                orientation: 12,
+                com: "disc.com",
+                points: &["disc.hub"],
+                joints: &["free.child"],
+                orientation: 0,
             },
         ],
         contacts: &[
             crate::DrawnContact {
                 name: "disc_floor",
                 body: 0,
-                center: 3,
+                center: "disc_floor.center",
                 shape: crate::DrawnShape::Circle {
-                    radius: 14,
+                    radius: 2,
                 },
-                surface: [4, 5],
+                surface: ["ground.floor_a", "ground.floor_b"],
             },
         ],
         springs: &[],
@@ -490,42 +491,31 @@ pub fn output_jacobians(
     dy_dqd[6] = 1.0;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 15] {
     let q = Coordinates::new(q);
-    g.fill(0.0);
-    // disc.com x
-    g[0] = q.x;
-    // disc.com z
-    g[1] = q.z;
-    // disc.hub x
-    g[2] = q.x;
-    // disc.hub z
-    g[3] = q.z;
-    // free.child x
-    g[4] = q.x;
-    // free.child z
-    g[5] = q.z;
-    // disc_floor.center x
-    g[6] = q.x;
-    // disc_floor.center z
-    g[7] = q.z;
-    // ground.floor_a x
-    g[8] = -5.0;
-    // ground.floor_b x
-    g[10] = 50.0;
-    // cos disc
-    g[12] = cos(q.spin);
-    // sin disc
-    g[13] = sin(q.spin);
-    // disc_floor radius
-    g[14] = 0.1;
+    [
+        cos(q.spin),
+        sin(q.spin),
+        0.1,
+        q.x,
+        q.z,
+        q.x,
+        q.z,
+        q.x,
+        q.z,
+        q.x,
+        q.z,
+        -5.0,
+        0.0,
+        50.0,
+        0.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

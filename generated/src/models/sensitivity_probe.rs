@@ -135,6 +135,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 4,
         points: &[
             crate::DrawnPoint {
                 name: "driven.com",
@@ -164,24 +165,24 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "driven",
-                com: 0,
+                com: "driven.com",
                 points: &[],
-                joints: &[1],
-                orientation: 12,
+                joints: &["x_driven.child"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "tied",
-                com: 2,
+                com: "tied.com",
                 points: &[],
-                joints: &[3],
-                orientation: 14,
+                joints: &["x_tied.child"],
+                orientation: 2,
             },
         ],
         contacts: &[],
         springs: &[
             crate::DrawnSpring {
                 name: "tie",
-                ends: [4, 5],
+                ends: ["driven.origin", "tied.origin"],
             },
         ],
         belts: &[],
@@ -487,32 +488,32 @@ pub fn output_jacobians(
     dy_dqdd[0] = 1.0;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 16] {
     let q = Coordinates::new(q);
-    g.fill(0.0);
-    // driven.com x
-    g[0] = q.x_driven;
-    // x_driven.child x
-    g[2] = q.x_driven;
-    // tied.com x
-    g[4] = 1.0 + q.x_tied;
-    // x_tied.child x
-    g[6] = 1.0 + q.x_tied;
-    // driven.origin x
-    g[8] = q.x_driven;
-    // tied.origin x
-    g[10] = 1.0 + q.x_tied;
-    // cos driven
-    g[12] = 1.0;
-    // cos tied
-    g[14] = 1.0;
+    [
+        1.0,
+        0.0,
+        1.0,
+        0.0,
+        q.x_driven,
+        0.0,
+        q.x_driven,
+        0.0,
+        1.0 + q.x_tied,
+        0.0,
+        1.0 + q.x_tied,
+        0.0,
+        q.x_driven,
+        0.0,
+        1.0 + q.x_tied,
+        0.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -137,6 +137,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
+        scalars: 4,
         points: &[
             crate::DrawnPoint {
                 name: "block.com",
@@ -174,24 +175,24 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         bodies: &[
             crate::DrawnBody {
                 name: "block",
-                com: 0,
-                points: &[1, 2],
-                joints: &[3, 4],
-                orientation: 16,
+                com: "block.com",
+                points: &["block.eye", "block.hinge"],
+                joints: &["block_free.child", "swing.parent"],
+                orientation: 0,
             },
             crate::DrawnBody {
                 name: "arm",
-                com: 5,
+                com: "arm.com",
                 points: &[],
-                joints: &[6],
-                orientation: 18,
+                joints: &["swing.child"],
+                orientation: 2,
             },
         ],
         contacts: &[],
         springs: &[
             crate::DrawnSpring {
                 name: "tie",
-                ends: [7, 1],
+                ends: ["ground.anchor", "block.eye"],
             },
         ],
         belts: &[],
@@ -1076,59 +1077,41 @@ pub fn output_jacobians(
     dy_dq[2] = tie_tension__d_pitch;
 }
 
-/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: positions (m), cos and sin, shape sizes (m, rad), span tensions (N).
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     p: &[f64; NP],
     q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-    g: &mut [f64; NG],
-) {
+) -> [f64; 20] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let cos_pitch = cos(q.pitch);
     let cos_pitch_swing = cos(q.pitch + q.swing);
     let sin_pitch = sin(q.pitch);
     let sin_pitch_swing = sin(q.pitch + q.swing);
-    g.fill(0.0);
-    // block.com x
-    g[0] = q.xb;
-    // block.com z
-    g[1] = q.zb;
-    // block.eye x
-    g[2] = q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch;
-    // block.eye z
-    g[3] = q.zb + 0.1 * cos_pitch + 0.05 * sin_pitch;
-    // block.hinge x
-    g[4] = q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
-    // block.hinge z
-    g[5] = q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
-    // block_free.child x
-    g[6] = q.xb;
-    // block_free.child z
-    g[7] = q.zb;
-    // swing.parent x
-    g[8] = q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
-    // swing.parent z
-    g[9] = q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
-    // arm.com x
-    g[10] = 0.5 * p.l_arm * cos_pitch_swing + q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
-    // arm.com z
-    g[11] = 0.5 * p.l_arm * sin_pitch_swing + q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
-    // swing.child x
-    g[12] = q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch;
-    // swing.child z
-    g[13] = q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch;
-    // ground.anchor z
-    g[15] = 1.0;
-    // cos block
-    g[16] = cos(q.pitch);
-    // sin block
-    g[17] = sin(q.pitch);
-    // cos arm
-    g[18] = cos(q.pitch + q.swing);
-    // sin arm
-    g[19] = sin(q.pitch + q.swing);
+    [
+        cos(q.pitch),
+        sin(q.pitch),
+        cos(q.pitch + q.swing),
+        sin(q.pitch + q.swing),
+        q.xb,
+        q.zb,
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        q.zb + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch,
+        q.xb,
+        q.zb,
+        q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch,
+        0.5 * p.l_arm * cos_pitch_swing + q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        0.5 * p.l_arm * sin_pitch_swing + q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch,
+        q.xb + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        q.zb - 0.05 * cos_pitch + 0.1 * sin_pitch,
+        0.0,
+        1.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -17,14 +17,8 @@ fn draw(model: &dyn Model, q: &[f64], qd: &[f64], u: &[f64]) -> Vec<f64> {
     g
 }
 
-fn point(g: &[f64], i: usize) -> [f64; 2] {
-    [g[2 * i], g[2 * i + 1]]
-}
-
-fn index(d: &Drawing, name: &str) -> usize {
-    d.points
-        .iter()
-        .position(|p| p.name == name)
+fn point(d: &Drawing, g: &[f64], name: &str) -> [f64; 2] {
+    d.position(g, name)
         .unwrap_or_else(|| panic!("no drawn point {name}"))
 }
 
@@ -55,21 +49,21 @@ fn check_geometry(model: &dyn Model, revolute: &[&str]) {
         let (q, qd) = state(model, &mut rng, 0.3);
         let g = draw(model, &q, &qd, &u);
         for joint in revolute {
-            let (a, b) = (
-                index(d, &format!("{joint}.parent")),
-                index(d, &format!("{joint}.child")),
-            );
-            let (pa, pb) = (point(&g, a), point(&g, b));
+            let pa = point(d, &g, &format!("{joint}.parent"));
+            let pb = point(d, &g, &format!("{joint}.child"));
             assert!(
                 (pa[0] - pb[0]).hypot(pa[1] - pb[1]) < 1e-12,
                 "{}: joint {joint} apart: {pa:?} {pb:?}",
                 info.name
             );
         }
-        for (i, p) in d.points.iter().enumerate() {
-            if p.body.is_none() {
-                assert_eq!(point(&g, i), point(&g0, i), "{} stays", p.name);
-            }
+        for p in d.points.iter().filter(|p| p.body.is_none()) {
+            assert_eq!(
+                point(d, &g, p.name),
+                point(d, &g0, p.name),
+                "{} stays",
+                p.name
+            );
         }
         for body in d.bodies {
             let (c, s) = (g[body.orientation], g[body.orientation + 1]);
@@ -77,25 +71,25 @@ fn check_geometry(model: &dyn Model, revolute: &[&str]) {
             assert!((c * c + s * s - 1.0).abs() < 1e-12);
             // The rotation from the initial to this state: R(theta - theta0).
             let (cr, sr) = (c * c0 + s * s0, s * c0 - c * s0);
-            let members: Vec<usize> = d
+            let b = d.bodies.iter().position(|b| b == body);
+            let members: Vec<&str> = d
                 .points
                 .iter()
-                .enumerate()
-                .filter(|(_, p)| p.body == Some(d.bodies.iter().position(|b| b == body).unwrap()))
-                .map(|(i, _)| i)
+                .filter(|p| p.body == b)
+                .map(|p| p.name)
                 .collect();
-            assert!(members.contains(&body.com) && body.points.iter().all(|p| members.contains(p)));
-            for &i in &members {
+            let listed = || body.points.iter().chain(body.joints);
+            assert!(members.contains(&body.com) && listed().all(|p| members.contains(p)));
+            for &member in &members {
                 let (v, v0) = (
-                    sub(point(&g, i), point(&g, body.com)),
-                    sub(point(&g0, i), point(&g0, body.com)),
+                    sub(point(d, &g, member), point(d, &g, body.com)),
+                    sub(point(d, &g0, member), point(d, &g0, body.com)),
                 );
                 let turned = [cr * v0[0] - sr * v0[1], sr * v0[0] + cr * v0[1]];
                 assert!(
                     (v[0] - turned[0]).abs() < 1e-12 && (v[1] - turned[1]).abs() < 1e-12,
-                    "{}: {} does not move with {}: {v:?} vs {turned:?}",
+                    "{}: {member} does not move with {}: {v:?} vs {turned:?}",
                     info.name,
-                    d.points[i].name,
                     body.name
                 );
             }
@@ -154,7 +148,7 @@ fn the_drawings_tensions_and_positions_are_the_outputs() {
         &[0, 1, 4],
         "spans start at the driven end, the D-ring, the buckle"
     );
-    let chest = index(d, "thorax.accelerometer");
+    let chest = d.scalars + 2 * d.point("thorax.accelerometer").unwrap();
     let mut rng = Rng::new(3);
     let mut taut = 0;
     for _ in 0..200 {
@@ -171,7 +165,7 @@ fn the_drawings_tensions_and_positions_are_the_outputs() {
             );
         }
         taut += usize::from(y[out("F_retractor")] > 0.0);
-        assert_eq!(g[2 * chest], y[out("chest_x")]);
+        assert_eq!(g[chest], y[out("chest_x")]);
     }
     assert!(taut > 20, "only {taut} states with the belt taut");
 }
