@@ -3,8 +3,7 @@
 //! dynamics (M, k, Q_nc and the Cholesky solve), the full 2nq x 2nq state Jacobian, the 140 ms
 //! closed-loop crash, and the estimation tools on the design model's LTI model (Riccati solve,
 //! 1000-point frequency response of the four channels, one LTI estimator step with the
-//! nonlinear output equation, one EKF step), and the fit of ten parameters of the design model
-//! to the reference model's crash.
+//! nonlinear output equation, one EKF step). The fit, minutes long, is timed by `benches/fit.rs`.
 //! Codegen runs Symbolica: criterion runs benchmarks one after another on this thread.
 
 use std::path::PathBuf;
@@ -13,7 +12,6 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector};
 use occupant_analysis::crash::{run_crash, CrashResult, CrashSettings, Pulse, Restraint};
 use occupant_analysis::estimation::{initial_estimate, EstimationSettings};
-use occupant_analysis::identification::{crash_responses, fit, uncertain_parameters, FitSettings};
 use occupant_runtime::estimation::ExtendedKalmanFilter;
 use occupant_runtime::linear::{
     design_estimator, frequency_response, kalman_gain, linearize, log_frequencies, Drift,
@@ -177,32 +175,5 @@ fn estimation(c: &mut Criterion) {
     });
 }
 
-/// The fit of the design model's ten uncertain parameters to the reference model's controlled
-/// crash, as `occupant fit` runs it (all cores for the parameter sensitivities). Set
-/// `OCCUPANT_BENCH_SKIP_FIT=1` to leave it out: it takes minutes.
-fn identification(c: &mut Criterion) {
-    if std::env::var_os("OCCUPANT_BENCH_SKIP_FIT").is_some() {
-        return;
-    }
-    let reference = System::new(occupant_generated::model("reference").expect("generated"));
-    let data = crash_responses(&controlled_crash(&reference), "reference").expect("responses");
-    let system = design_system();
-    let parameters = uncertain_parameters(&system);
-    assert_eq!(parameters.len(), 10);
-    let mut group = c.benchmark_group("fit");
-    group.sample_size(10);
-    group.bench_function("design_to_reference/10_parameters", |b| {
-        b.iter(|| fit(&system, &data, &parameters, &FitSettings::default(), |_| {}).expect("fits"))
-    });
-    group.finish();
-}
-
-criterion_group!(
-    benches,
-    codegen,
-    dynamics,
-    crash,
-    estimation,
-    identification
-);
+criterion_group!(benches, codegen, dynamics, crash, estimation);
 criterion_main!(benches);

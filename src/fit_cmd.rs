@@ -1,12 +1,19 @@
 //! `occupant fit`: the design model's uncertain parameters identified on reference responses
-//! (section III-C of the paper), open loop on the reference's belt force and pulse: RMS before
-//! and after, the fitted values, a figure like the paper's Fig. 6 and a parameter file that the
-//! other commands accept (`--params-file`).
+//! (section III-C of the paper), open loop on the reference's belt force and pulse, from many
+//! starts over the bounds: RMS before and after (over the crash, its first 25 ms and 10 ms
+//! windows), the fitted values with their claimed tolerance, the spread of the local optima,
+//! which parameters the data determine, a figure like the paper's Fig. 6 and a parameter file
+//! that the other commands accept (`--params-file`).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use occupant_analysis::identification::{fit, uncertain_parameters, FitSettings, LmSettings};
+use occupant_analysis::identification::{
+    compared_responses, departure_time, fit, uncertain_parameters, window_relative_rms, Fit,
+    FitSettings, LmSettings, LocalOptimum, Progress, Stage, IDENTIFIABILITY_COST_RISE,
+};
+
+use occupant_generated::ModelInfo;
 
 use crate::crash_cmd::write_text;
 use crate::figures::{self, Curve, Panel, XScale};
@@ -15,6 +22,16 @@ use crate::reference_args;
 /// The fitted values, for `--params-file`.
 pub const PARAMETER_FILE: &str = "fit_parameters.txt";
 
+/// The early part of the crash in which the paper's design model agrees best with its reference
+/// (s).
+const EARLY: f64 = 0.025;
+/// The windows of the error table (s).
+const WINDOW: f64 = 0.010;
+/// Where the model departs: the first time the chest's RMS error over the trailing
+/// `DEPARTURE_WINDOW` (s) exceeds `DEPARTURE_LEVEL` of the reference's peak.
+const DEPARTURE_WINDOW: f64 = 0.005;
+const DEPARTURE_LEVEL: f64 = 0.10;
+
 #[derive(clap::Args, Clone)]
 pub struct Args {
     #[command(flatten)]
@@ -22,7 +39,8 @@ pub struct Args {
     /// The model fitted.
     #[arg(long, default_value = "design")]
     model: String,
-    /// Start values: a parameter file applied to the model first.
+    /// Start values: a parameter file applied to the model first (the first start, and the
+    /// scale of the parameters).
     #[arg(long)]
     params_file: Option<PathBuf>,
     /// Parameters to fit, comma-separated; default: those flagged uncertain in the spec.
@@ -31,10 +49,25 @@ pub struct Args {
     /// Weights of the chest deceleration's and the belt displacement's relative RMS errors.
     #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [1.0, 1.0])]
     weights: Vec<f64>,
-    /// Most Levenberg-Marquardt steps.
-    #[arg(long, default_value_t = FitSettings::default().lm.max_iterations)]
+    /// Starts: the model's values and a Latin hypercube over the bounds (1: the model's values
+    /// alone, a single-start fit).
+    #[arg(long, default_value_t = FitSettings::default().starts as u64,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    starts: u64,
+    /// Seed of the starts' Latin hypercube.
+    #[arg(long, default_value_t = FitSettings::default().seed)]
+    seed: u64,
+    /// How many of the explored starts, the best, are refined to convergence.
+    #[arg(long, default_value_t = FitSettings::default().refined as u64,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    refined: u64,
+    /// Most Levenberg-Marquardt steps of each start's exploration.
+    #[arg(long, default_value_t = FitSettings::default().explore.lm.max_iterations)]
+    explore_iterations: usize,
+    /// Most Levenberg-Marquardt steps of each refinement.
+    #[arg(long, default_value_t = FitSettings::default().refine.lm.max_iterations)]
     max_iterations: usize,
-    /// Threads for the parameter sensitivities (0: one per core).
+    /// Threads for the starts and the parameter sensitivities (0: one per core).
     #[arg(long, default_value_t = 0)]
     threads: usize,
 }
@@ -42,11 +75,7 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
     let out = &args.reference.out;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let (responses, label) = reference_args::responses(&args.reference)?;
-    responses
-        .write_csv(out.join("reference_responses.csv"))
-        .map_err(|e| e.to_string())?;
     let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
     let info = system.info();
     let chosen = if args.parameters.is_empty() {
@@ -58,35 +87,84 @@ pub fn run(args: &Args) -> Result<(), String> {
                 info.parameters
                     .iter()
                     .position(|p| p.name == name.trim())
-                    .ok_or_else(|| format!("model `{}` has no parameter `{name}`", info.name))
+                    .ok_or_else(|| {
+                        format!(
+                            "--parameters: model `{}` has no parameter `{name}`",
+                            info.name
+                        )
+                    })
             })
             .collect::<Result<_, _>>()?
     };
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    responses
+        .write_csv(out.join("reference_responses.csv"))
+        .map_err(|e| e.to_string())?;
     let defaults = FitSettings::default();
+    let stage = |stage: Stage, max_iterations: usize| Stage {
+        lm: LmSettings {
+            max_iterations,
+            ..stage.lm
+        },
+        ..stage
+    };
     let settings = FitSettings {
         weights: [args.weights[0], args.weights[1]],
-        lm: LmSettings {
-            max_iterations: args.max_iterations,
-            ..defaults.lm
-        },
+        starts: usize::try_from(args.starts).map_err(|e| format!("--starts: {e}"))?,
+        seed: args.seed,
+        refined: usize::try_from(args.refined).map_err(|e| format!("--refined: {e}"))?,
+        explore: stage(defaults.explore.clone(), args.explore_iterations),
+        refine: stage(defaults.refine.clone(), args.max_iterations),
         threads: args.threads,
         ..defaults
     };
     eprintln!(
-        "fitting {} parameters of `{}` to {label}",
+        "fitting {} parameters of `{}` to {label} from {} starts (seed {})",
         chosen.len(),
-        info.name
+        info.name,
+        settings.starts,
+        settings.seed
     );
-    let result = fit(&system, &responses, &chosen, &settings, |it| {
-        eprintln!(
-            "  step {:>3}: cost {:.4e} after {:.1} s",
-            it.iteration,
-            it.cost,
-            start.elapsed().as_secs_f64()
-        );
-    })
-    .map_err(|e| e.to_string())?;
-    let seconds = start.elapsed().as_secs_f64();
+    let seconds = || start.elapsed().as_secs_f64();
+    let report = |progress: Progress<'_>| match progress {
+        Progress::Explored {
+            start: k,
+            starts,
+            outcome,
+        } => match outcome {
+            Ok(o) => eprintln!(
+                "  start {:>2}/{starts}: cost {:.4e} -> {:.4e} in {} steps{} after {:.1} s",
+                k + 1,
+                o.start_cost,
+                o.cost,
+                o.iterations,
+                bound_note(o, &chosen, info),
+                seconds()
+            ),
+            Err(e) => eprintln!("  start {:>2}/{starts}: failed: {e}", k + 1),
+        },
+        Progress::Refining {
+            start: k,
+            iteration,
+        } => eprintln!(
+            "  refining start {:>2}, step {:>3}: cost {:.4e} after {:.1} s",
+            k + 1,
+            iteration.iteration,
+            iteration.cost,
+            seconds()
+        ),
+        Progress::Refined { start: k, optimum } => eprintln!(
+            "  refined start {:>2}: cost {:.4e} in {} steps ({}){}",
+            k + 1,
+            optimum.cost,
+            optimum.iterations,
+            optimum.termination,
+            bound_note(optimum, &chosen, info)
+        ),
+    };
+    let result =
+        fit(&system, &responses, &chosen, &settings, &report).map_err(|e| e.to_string())?;
+    let seconds = seconds();
 
     let values: Vec<(&str, f64)> = result
         .parameters
@@ -108,8 +186,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         &values,
     )?;
 
-    let reference = occupant_analysis::identification::compared_responses(&responses)
-        .map_err(|e| e.to_string())?;
+    let reference = compared_responses(&responses).map_err(|e| e.to_string())?;
     let mut csv = String::from(
         "t [s],chest reference [m/s^2],chest before [m/s^2],chest after [m/s^2],belt reference [m],belt before [m],belt after [m]\n",
     );
@@ -180,42 +257,240 @@ pub fn run(args: &Args) -> Result<(), String> {
     )?;
     eprintln!("wrote {}", path.display());
 
-    let mut rows = String::new();
+    let summary = summary(
+        &result,
+        &settings,
+        &responses.time,
+        &reference,
+        &label,
+        info,
+        seconds,
+        &out.join(PARAMETER_FILE).display().to_string(),
+    )
+    .map_err(|e| e.to_string())?;
+    print!("{summary}");
+    write_text(&out.join("fit.md"), &summary)
+}
+
+/// ", at bounds: a, b" for the parameters an optimum ends on a bound of, else "".
+fn bound_note(optimum: &LocalOptimum, chosen: &[usize], info: &ModelInfo) -> String {
+    let names = at_bounds(optimum, chosen, info);
+    if names.is_empty() {
+        String::new()
+    } else {
+        format!(", at bounds: {names}")
+    }
+}
+
+/// The names of the parameters an optimum ends on a bound of, comma-separated.
+fn at_bounds(optimum: &LocalOptimum, chosen: &[usize], info: &ModelInfo) -> String {
+    chosen
+        .iter()
+        .zip(&optimum.at_bound)
+        .filter(|(_, &b)| b)
+        .map(|(&i, _)| info.parameters[i].name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// `fit.md`: the errors (whole crash, first 25 ms, 10 ms windows, where the model departs),
+/// the fitted parameters with their tolerance and width, the spread of the local optima and the
+/// identifiability.
+#[allow(clippy::too_many_arguments)]
+fn summary(
+    result: &Fit,
+    settings: &FitSettings,
+    time: &[f64],
+    reference: &[Vec<f64>; 2],
+    label: &str,
+    info: &ModelInfo,
+    seconds: f64,
+    parameter_file: &str,
+) -> Result<String, std::fmt::Error> {
+    let chosen: Vec<usize> = result.parameters.iter().map(|p| p.index).collect();
+    let names: Vec<&str> = result.parameters.iter().map(|p| p.name).collect();
+    let mut s = String::new();
+    writeln!(s, "# Fit of `{}` to {label}\n", info.name)?;
+    writeln!(
+        s,
+        "Multi-start Levenberg-Marquardt on the weighted RMS error (weights chest {}, belt {}): \
+         {} starts (the spec's values and a Latin hypercube over the bounds, seed {}), each \
+         explored by at most {} steps, the best {} refined by at most {}; {} replays, {:.1} s.\n",
+        settings.weights[0],
+        settings.weights[1],
+        settings.starts,
+        settings.seed,
+        settings.explore.lm.max_iterations,
+        settings.refined,
+        settings.refine.lm.max_iterations,
+        result.evaluations,
+        seconds
+    )?;
+    let t0 = time.first().copied().unwrap_or(0.0);
+    let t_end = time.last().copied().unwrap_or(0.0);
+    let pct = |model: &[f64], k: usize, from: f64, to: f64| {
+        100.0 * window_relative_rms(time, model, &reference[k], from, to)
+    };
+    let (before, after) = (&result.before, &result.after);
+    let early_end = t0 + EARLY;
+    writeln!(
+        s,
+        "| RMS error [% of the reference's peak] | spec values | fitted |\n|---|---|---|\n\
+         | chest deceleration (CFC 180) | {:.2} | {:.2} |\n\
+         | chest, first {:.0} ms | {:.2} | {:.2} |\n\
+         | belt displacement | {:.2} | {:.2} |\n\
+         | belt, first {:.0} ms | {:.2} | {:.2} |\n\
+         | cost `(w_c e_c^2 + w_b e_b^2) / 2` | {:.4e} | {:.4e} (reproducible within {:.2e}) |\n",
+        100.0 * before.chest_error,
+        100.0 * after.chest_error,
+        1e3 * EARLY,
+        pct(&before.chest, 0, t0, early_end),
+        pct(&after.chest, 0, t0, early_end),
+        100.0 * before.belt_error,
+        100.0 * after.belt_error,
+        1e3 * EARLY,
+        pct(&before.belt_displacement, 1, t0, early_end),
+        pct(&after.belt_displacement, 1, t0, early_end),
+        result.cost_before,
+        result.cost_after,
+        result.cost_tolerance,
+    )?;
+    let departs = |model: &[f64]| {
+        departure_time(
+            time,
+            model,
+            &reference[0],
+            DEPARTURE_WINDOW,
+            DEPARTURE_LEVEL,
+        )
+        .map_or("never".to_owned(), |t| format!("at {:.1} ms", 1e3 * t))
+    };
+    writeln!(
+        s,
+        "Where the model departs from the reference: the chest's RMS error over the last {:.0} ms \
+         first exceeds {:.0} % of the peak {} with the spec's values, {} fitted. The errors by \
+         window (RMS over the window, % of the whole run's peak):\n",
+        1e3 * DEPARTURE_WINDOW,
+        100.0 * DEPARTURE_LEVEL,
+        departs(&before.chest),
+        departs(&after.chest),
+    )?;
+    writeln!(
+        s,
+        "| window [ms] | chest, spec | chest, fitted | belt, spec | belt, fitted |\n|---|---|---|---|---|"
+    )?;
+    let mut from = t0;
+    while from < t_end {
+        let to = (from + WINDOW).min(t_end + WINDOW);
+        writeln!(
+            s,
+            "| {:.0}-{:.0} | {:.2} | {:.2} | {:.2} | {:.2} |",
+            1e3 * (from - t0),
+            1e3 * (to - t0),
+            pct(&before.chest, 0, from, to),
+            pct(&after.chest, 0, from, to),
+            pct(&before.belt_displacement, 1, from, to),
+            pct(&after.belt_displacement, 1, from, to),
+        )?;
+        from = to;
+    }
+    writeln!(
+        s,
+        "\nThe fitted parameters: the tolerance within which the fit claims the value \
+         reproducible (the largest distance of the {} refined optima's values from the best's; \
+         with one, the width), and the width: the change that raises the cost by {:.0} % with \
+         the others refitted (linearized at the optimum; `not determined` when the data do not \
+         fix it).\n",
+        result.refined.len(),
+        100.0 * IDENTIFIABILITY_COST_RISE,
+    )?;
+    writeln!(
+        s,
+        "| parameter | unit | spec | fitted | tolerance | width | bounds | |\n|---|---|---|---|---|---|---|---|"
+    )?;
+    let amount = |x: f64| {
+        if x.is_finite() {
+            format!("{x:.3e}")
+        } else {
+            "not determined".to_owned()
+        }
+    };
     for p in &result.parameters {
         writeln!(
-            rows,
-            "| {} | {} | {:.4e} | {:.4e} | [{:e}, {:e}] | {} |",
+            s,
+            "| {} | {} | {:.4e} | {:.4e} | {} | {} | [{:e}, {:e}] | {} |",
             p.name,
             p.unit,
             p.initial,
             p.value,
+            amount(p.tolerance),
+            amount(p.width),
             p.min,
             p.max,
             if p.at_bound { "at a bound" } else { "" }
-        )
-        .map_err(|e| e.to_string())?;
+        )?;
     }
-    let summary = format!(
-        "# Fit of `{}` to {label}\n\nLevenberg-Marquardt on the weighted RMS error (weights \
-         chest {}, belt {}), parameter sensitivities by forward differences in parallel: {} \
-         steps, {} replays, {:.1} s, stopped by {}.\n\n\
-         | RMS error [% of the reference's peak] | spec values | fitted |\n|---|---|---|\n\
-         | chest deceleration (CFC 180) | {:.2} | {:.2} |\n| belt displacement | {:.2} | {:.2} |\n\n\
-         | parameter | unit | spec | fitted | bounds | |\n|---|---|---|---|---|---|\n{rows}\n\
-         Written to `{}` (use with `--params-file`).\n",
-        info.name,
-        settings.weights[0],
-        settings.weights[1],
-        result.iterations,
-        result.evaluations,
-        seconds,
-        result.termination,
-        100.0 * result.before.chest_error,
-        100.0 * result.after.chest_error,
-        100.0 * result.before.belt_error,
-        100.0 * result.after.belt_error,
-        out.join(PARAMETER_FILE).display()
-    );
-    print!("{summary}");
-    write_text(&out.join("fit.md"), &summary)
+    writeln!(
+        s,
+        "\nWritten to `{parameter_file}` (use with `--params-file`).\n\n\
+         ## The local optima\n\nEvery start's exploration, and the refinement of the best \
+         (cost `(w_c e_c^2 + w_b e_b^2) / 2`; the values where each ended):\n"
+    )?;
+    writeln!(
+        s,
+        "| start | start cost | explored | refined | {} | at bounds |",
+        names.join(" | ")
+    )?;
+    writeln!(s, "|{}", "---|".repeat(names.len() + 5))?;
+    for (k, outcome) in result.explored.iter().enumerate() {
+        let refined = result.refined.iter().find(|(j, _)| *j == k).map(|(_, o)| o);
+        match outcome {
+            Ok(explored) => {
+                let end = refined.unwrap_or(explored);
+                let values: Vec<String> = end.values.iter().map(|v| format!("{v:.3e}")).collect();
+                writeln!(
+                    s,
+                    "| {}{} | {:.4e} | {:.4e} | {} | {} | {} |",
+                    k + 1,
+                    if k == 0 { " (spec)" } else { "" },
+                    explored.start_cost,
+                    explored.cost,
+                    refined.map_or(String::new(), |o| format!("{:.4e}", o.cost)),
+                    values.join(" | "),
+                    at_bounds(end, &chosen, info),
+                )?;
+            }
+            Err(e) => writeln!(s, "| {} | failed: {e} |", k + 1)?,
+        }
+    }
+    let id = &result.identifiability;
+    writeln!(
+        s,
+        "\n## What the data determine\n\nSingular values of the residuals' Jacobian with \
+         respect to the parameters scaled by their spec values, at the optimum, and the \
+         parameters that make up each one's direction (components above 0.3 in magnitude). A \
+         small singular value is a direction along which the cost hardly changes: a step of \
+         length d along it raises the cost by about sigma^2 d^2 / 2.\n\n\
+         | singular value | direction |\n|---|---|"
+    )?;
+    for (sigma, v) in id.singular_values.iter().zip(&id.directions) {
+        let mut parts: Vec<(f64, &str)> = v
+            .iter()
+            .zip(&names)
+            .filter(|(c, _)| c.abs() > 0.3)
+            .map(|(c, n)| (*c, *n))
+            .collect();
+        parts.sort_by(|a, b| b.0.abs().total_cmp(&a.0.abs()));
+        let sign = if parts.first().is_some_and(|p| p.0 < 0.0) {
+            -1.0
+        } else {
+            1.0
+        };
+        let direction: Vec<String> = parts
+            .iter()
+            .map(|(c, n)| format!("{:+.2} {n}", sign * c))
+            .collect();
+        writeln!(s, "| {sigma:.3e} | {} |", direction.join(", "))?;
+    }
+    Ok(s)
 }

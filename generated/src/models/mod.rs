@@ -6,6 +6,7 @@ pub mod chain10;
 pub mod chain3;
 pub mod contact_block;
 pub mod design;
+pub mod design_elastic;
 pub mod double_pendulum;
 pub mod ontwerp;
 pub mod reference;
@@ -21,6 +22,7 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &chain3::Chain3,
     &contact_block::ContactBlock,
     &design::Design,
+    &design_elastic::DesignElastic,
     &double_pendulum::DoublePendulum,
     &ontwerp::Ontwerp,
     &reference::Reference,

@@ -185,6 +185,10 @@ fn out_of_reach(model_name: &str) -> &'static [(&'static str, &'static str)] {
             ("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0"),
             ("F_heel", "the floor is 10 cm below the heels at q0"),
         ],
+        "design_elastic" => &[
+            ("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0"),
+            ("F_heel", "the floor is 10 cm below the heels at q0"),
+        ],
         "ontwerp" => &[
             ("F_knie", "the bolster is 6 cm ahead of the kneecaps at q0"),
             ("F_hiel", "the floor is 10 cm below the heels at q0"),
@@ -295,6 +299,7 @@ jacobian_tests!(
     chain3,
     contact_block,
     design,
+    design_elastic,
     double_pendulum,
     ontwerp,
     reference,

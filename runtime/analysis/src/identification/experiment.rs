@@ -99,7 +99,60 @@ pub fn filter(class: ChannelFrequencyClass, times: &[f64], values: &[f64]) -> Re
 /// RMS of `model - reference` relative to the largest |reference| (0 when the reference is
 /// identically zero and the model matches it).
 pub fn relative_rms(model: &[f64], reference: &[f64]) -> f64 {
-    let peak = peak_abs(reference);
+    rms_over(model, reference, peak_abs(reference))
+}
+
+/// [`relative_rms`] over the samples at `start <= t < end` of `time` (the error in one part of
+/// a run), still relative to the largest |reference| of the whole run, so that the errors of
+/// the parts of a run compare with each other and with the whole's; 0 for no samples.
+pub fn window_relative_rms(
+    time: &[f64],
+    model: &[f64],
+    reference: &[f64],
+    start: f64,
+    end: f64,
+) -> f64 {
+    let first = time.partition_point(|&t| t < start);
+    let last = time.partition_point(|&t| t < end).max(first);
+    rms_over(
+        &model[first..last],
+        &reference[first..last],
+        peak_abs(reference),
+    )
+}
+
+/// Where `model` departs from `reference`: the first sample time at which the RMS error over
+/// the trailing `window` (s; the samples in `(t - window, t]`, from `time[0] + window` on)
+/// exceeds `level` times the largest |reference|; `None` if it never does.
+pub fn departure_time(
+    time: &[f64],
+    model: &[f64],
+    reference: &[f64],
+    window: f64,
+    level: f64,
+) -> Option<f64> {
+    let threshold = level * peak_abs(reference);
+    // Running sums of the squared errors: the window's mean is a difference of two.
+    let mut sums = Vec::with_capacity(time.len() + 1);
+    sums.push(0.0);
+    for (m, r) in model.iter().zip(reference) {
+        sums.push(sums.last().copied().unwrap_or(0.0) + (m - r) * (m - r));
+    }
+    let t0 = time.first().copied()?;
+    (0..time.len()).find_map(|k| {
+        let t = time[k];
+        if t < t0 + window {
+            return None;
+        }
+        let first = time.partition_point(|&s| s <= t - window);
+        let n = (k + 1 - first) as f64;
+        let rms = ((sums[k + 1] - sums[first]).max(0.0) / n).sqrt();
+        (rms > threshold).then_some(t)
+    })
+}
+
+/// RMS of `model - reference` over `peak` (the RMS itself when `peak` is 0).
+fn rms_over(model: &[f64], reference: &[f64], peak: f64) -> f64 {
     let n = reference.len().max(1) as f64;
     let rms = (model
         .iter()

@@ -7,6 +7,7 @@ mod error;
 mod experiment;
 mod fit;
 mod levenberg_marquardt;
+mod multistart;
 mod parallel;
 mod replay;
 mod responses;
@@ -15,16 +16,23 @@ mod robustness;
 mod sensitivity;
 
 pub use error::{IdentificationError, Result};
-pub use experiment::{filter, relative_rms, run, Channel, Experiment, ResponsePair};
-pub use fit::{fit, uncertain_parameters, Fit, FitSettings, FittedParameter};
+pub use experiment::{
+    departure_time, filter, relative_rms, run, window_relative_rms, Channel, Experiment,
+    ResponsePair,
+};
+pub use fit::{uncertain_parameters, LocalOptimum, Stage};
 pub use levenberg_marquardt::{
     levenberg_marquardt, Bounds, Iteration, LmError, LmSettings, LmSolution, Residuals, Scaling,
     Termination,
 };
+pub use multistart::{
+    fit, start_design, Fit, FitSettings, FittedParameter, Identifiability, Progress,
+    IDENTIFIABILITY_COST_RISE,
+};
 pub use parallel::parallel_map;
 pub use replay::{
-    compare, compared_responses, crash_responses, replay_experiment, replay_integrator,
-    settled_replay, Comparison, CHEST_FILTER,
+    compare, compared_responses, crash_responses, integrator_at, replay_experiment,
+    replay_integrator, settled_replay, Comparison, CHEST_FILTER,
 };
 pub use responses::{Responses, ResponsesProblem};
 pub use responses_csv::ResponsesFileProblem;

@@ -28,10 +28,16 @@ pub fn compared_responses(responses: &Responses) -> Result<ResponsePair> {
 /// tighter than the crash's so that finite differences of the fit's residuals see the
 /// parameters rather than the step-size control.
 pub fn replay_integrator() -> Method {
+    integrator_at(1e-6)
+}
+
+/// ROS34PW2 with the analytic Jacobian at relative tolerance `rtol` and absolute tolerance
+/// `rtol / 1000` (in the states' units: m, rad and their rates).
+pub fn integrator_at(rtol: f64) -> Method {
     Method::Rosenbrock(Rosenbrock {
         control: StepControl {
-            rtol: 1e-6,
-            atol: AbsoluteTolerance::Uniform(1e-9),
+            rtol,
+            atol: AbsoluteTolerance::Uniform(1e-3 * rtol),
             min_step: 1e-14,
             max_steps: 10_000_000,
             ..StepControl::default()

@@ -154,6 +154,41 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
+        // design_elastic.yaml is design.yaml with every belt span elastic and the webbing's
+        // slip through the D-ring and the buckle as two more coordinates: design's ranges, and
+        // the slips' as the reference's (the stretches e_0 = slip_dring - belt_payout, e_1 and
+        // e_2 as in the reference; slip rates from 0.1 to 5 slip_velocity, as there).
+        "design_elastic" => {
+            let ranges = [
+                (-0.01, 0.01, 0.05),  // x_pelvis (m, m/s)
+                (-0.01, 0.005, 0.05), // z_pelvis
+                (-0.03, 0.03, 0.2),   // pitch_pelvis (rad, rad/s)
+                (-0.03, 0.03, 0.2),   // lumbar
+                (-0.03, 0.03, 0.2),   // thoracic
+                (-0.05, 0.05, 0.5),   // neck_base
+                (-0.05, 0.05, 0.5),   // head_nod
+                (-0.05, 0.05, 0.5),   // shoulder
+                (-0.02, 0.02, 0.2),   // hip
+                (-0.03, 0.03, 0.2),   // knee
+                (-0.01, 0.01, 0.05),  // belt_payout
+                (-0.01, 0.01, 0.05),  // slip_dring
+                (-0.01, 0.01, 0.05),  // slip_buckle
+            ];
+            assert_eq!(ranges.len(), nq, "design_elastic has {nq} coordinates");
+            for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
+                (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
+            }
+            for name in ["slip_dring", "slip_buckle"] {
+                let i = info
+                    .coordinates
+                    .iter()
+                    .position(|c| c.name == name)
+                    .unwrap();
+                s.qd_min[i] = 1e-3;
+            }
+            s.u_lo = 0.0;
+            s.u_hi = 200.0;
+        }
         "reference" => {
             // q0 = 0 is design's seated posture (reference.yaml): the buttock and the thighs
             // just touch the cushion and the heels the floor, the lower thorax presses 6.6 mm
@@ -441,7 +476,7 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         "contact_block" => &["floor_force", "wall_force"],
         "rolling_disc" => &["normal_force"],
         "belt_pulley" => &["tension_elastic", "tension_load"],
-        "design" => &[
+        "design" | "design_elastic" => &[
             // The belt's spans: retractor to D-ring, D-ring to buckle, buckle to anchor.
             "F_retractor",
             "F_shoulder",
@@ -581,7 +616,9 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
         // (0, 1)), ground.dring, thorax.clavicle, thorax.sternum, ground.buckle, pelvis.lap,
         // ground.anchor; the pelvis is free (x_pelvis, z_pelvis, pitch_pelvis), the abdomen
         // hinged at pelvis.lumbar, the thorax at abdomen.top.
-        "design" | "ontwerp" => {
+        // design_elastic.yaml: design's path; its slip coordinates (q[11], q[12]) move webbing,
+        // not path points.
+        "design" | "ontwerp" | "design_elastic" => {
             let pelvis = Frame::new([q[0], q[1]], q[2]);
             let abdomen = pelvis.hinge([-0.08, 0.12], q[3]);
             let thorax = abdomen.hinge([-0.05, 0.15], q[4]);
@@ -633,9 +670,9 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
                 })
                 .collect()
         }
-        "contact_block" | "rolling_disc" | "design" | "ontwerp" | "belt_pulley"
-        | "double_pendulum" | "chain3" | "chain10" | "cart_pole" | "spring_pendulum"
-        | "sensitivity_probe" => Vec::new(),
+        "contact_block" | "rolling_disc" | "design" | "ontwerp" | "design_elastic"
+        | "belt_pulley" | "double_pendulum" | "chain3" | "chain10" | "cart_pole"
+        | "spring_pendulum" | "sensitivity_probe" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
