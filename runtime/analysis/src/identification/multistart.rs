@@ -54,8 +54,10 @@ pub struct FitSettings {
 impl Default for FitSettings {
     /// Equal weights; the crash's settling; 24 starts (seed 1) explored by 5 LM steps at rtol
     /// 1e-3 with a 2e-2 difference step (the cost's ripples finer than that are not followed),
-    /// the best 4 refined by at most 25 steps at rtol 1e-5 with a 1e-2 step; LM with unit
-    /// scaling (the parameters are scaled by the system's values).
+    /// the best 3 refined at rtol 1e-5 with a 1e-2 step by at most 25 steps, until a step
+    /// lowers the cost by less than 0.1 % (on the rough cost the descent creeps on by such
+    /// steps, far below the spread of the optima); LM with unit scaling (the parameters are
+    /// scaled by the system's values).
     fn default() -> Self {
         let lm = LmSettings {
             gradient_tolerance: 1e-8,
@@ -77,10 +79,11 @@ impl Default for FitSettings {
                 },
                 integrator: integrator_at(1e-3),
             },
-            refined: 4,
+            refined: 3,
             refine: Stage {
                 lm: LmSettings {
                     max_iterations: 25,
+                    cost_tolerance: 1e-3,
                     fd_step: 1e-2,
                     ..lm
                 },
@@ -105,8 +108,8 @@ pub struct FittedParameter {
     /// The fit ended on a bound.
     pub at_bound: bool,
     /// The claimed reproducibility (in the parameter's unit): the largest distance of a refined
-    /// optimum's value from the best's, or, with one refined optimum, the
-    /// [`width`](Self::width).
+    /// optimum's value from the best's, or, with one refined optimum or for a parameter no
+    /// replay sees (then left at the system's value), the [`width`](Self::width).
     pub tolerance: f64,
     /// The change of this parameter (in its unit) that raises the cost by
     /// [`IDENTIFIABILITY_COST_RISE`] of its value with the other parameters refitted, from the
@@ -376,6 +379,19 @@ pub fn fit(
     let theta = problem.scaled(&best.values);
     let (_, jacobian) = problem.jacobian_at(&theta, &settings.refine, settings.threads)?;
     evaluations += 1 + parameters.len();
+    // A parameter no replay sees (a zero column: a contact never touched) keeps the system's
+    // value rather than its start's, which was drawn at random; the responses are the same.
+    let unseen: Vec<bool> = jacobian
+        .column_iter()
+        .map(|c| c.iter().all(|&v| v == 0.0))
+        .collect();
+    let mut values = best.values.clone();
+    for (k, &i) in parameters.iter().enumerate() {
+        if unseen[k] {
+            values[k] = system.params()[i];
+        }
+    }
+    let theta = problem.scaled(&values);
     let identifiability = Identifiability::of(jacobian);
 
     let info = system.info();
@@ -393,7 +409,7 @@ pub fn fit(
         .map(|(k, &i)| {
             let scale = problem.scales[k];
             let width = scale * identifiability.width(k, best.cost, IDENTIFIABILITY_COST_RISE);
-            let tolerance = match spread {
+            let tolerance = match spread && !unseen[k] {
                 false => width,
                 true => refined
                     .iter()
@@ -405,10 +421,10 @@ pub fn fit(
                 name: info.parameters[i].name,
                 unit: info.parameters[i].unit,
                 initial: system.params()[i],
-                value: best.values[k],
+                value: values[k],
                 min: info.parameters[i].min,
                 max: info.parameters[i].max,
-                at_bound: best.at_bound[k],
+                at_bound: best.at_bound[k] && !unseen[k],
                 tolerance,
                 width,
             }
