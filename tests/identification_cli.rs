@@ -101,6 +101,20 @@ fn fit_writes_a_parameter_file_that_crash_reads() {
     assert!(run.status.success(), "{}", stderr(&run));
 }
 
+/// The multi-start options are validated with their names, before anything runs or is written.
+#[test]
+fn bad_start_options_are_named() {
+    let out = scratch("bad_starts");
+    for (option, value) in [("--starts", "0"), ("--refined", "0"), ("--seed", "one")] {
+        let run_out = out.join(option.trim_start_matches('-'));
+        let run = occupant(&["fit", option, value], &run_out);
+        assert!(!run.status.success());
+        let message = stderr(&run);
+        assert!(message.contains(option), "{message}");
+        assert!(!run_out.exists(), "{:?}", files(&run_out));
+    }
+}
+
 #[test]
 fn a_malformed_reference_file_is_named_with_its_line() {
     let out = scratch("bad_reference");
