@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "f006c7bf189a02ebb22f79ee850bf3e8f751abdf604ebb894167090ba077b9c4";
+pub const SPEC_HASH: &str = "66541170c2263b66dc2b4672f2d5794238df8ac5bb85fd05ddbbcb2ae2a8b04d";
 
 use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
 
@@ -17,6 +17,9 @@ pub const NU: usize = 2;
 
 /// Number of outputs.
 pub const NY: usize = 17;
+
+/// Number of entries of the drawing (`drawing`, `INFO.drawing`).
+pub const NG: usize = 161;
 
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
@@ -387,7 +390,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Parameter {
             name: "mu_seat",
             unit: "1",
-            default: 0.0,
+            default: 0.4,
             min: 0.0,
             max: 1.0,
             uncertain: false,
@@ -610,17 +613,32 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32, 35],
+            parameters: &[31, 32],
+        },
+        crate::Element {
+            name: "seat_pelvis.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[35],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32, 35],
+            parameters: &[31, 32],
+        },
+        crate::Element {
+            name: "seat_thighs.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[35],
         },
         crate::Element {
             name: "seat_back",
             kind: crate::ElementKind::Contact,
-            parameters: &[33, 34, 35],
+            parameters: &[33, 34],
+        },
+        crate::Element {
+            name: "seat_back.friction",
+            kind: crate::ElementKind::ContactFriction,
+            parameters: &[35],
         },
         crate::Element {
             name: "knee_bolster",
@@ -680,6 +698,431 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
         }),
     },
+    drawing: crate::Drawing {
+        entries: NG,
+        scalars: 31,
+        points: &[
+            crate::DrawnPoint {
+                name: "pelvis.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis.lumbar",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis.lap",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis.buttock",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pelvis_free.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "lumbar.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "hip.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "abdomen.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "abdomen.top",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "lumbar.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "thoracic.parent",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "thorax.com",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.accelerometer",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.t1",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.shoulder",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.back",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.clavicle",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thorax.sternum",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "thoracic.child",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "neck_base.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "shoulder.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "neck.com",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "neck.top",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "neck_base.child",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "head_nod.parent",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "head.com",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "head_nod.child",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "arms.com",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "shoulder.child",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "thighs.com",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "thighs.knee",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "thighs.kneecap",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "thighs.seat",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "hip.child",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "knee.parent",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "shanks.com",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "shanks.heel",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "shanks.toe",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "knee.child",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "actuator.com",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "actuator.belt",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "retractor.child",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "webbing_dring.com",
+                body: Some(9),
+            },
+            crate::DrawnPoint {
+                name: "dring_slip.child",
+                body: Some(9),
+            },
+            crate::DrawnPoint {
+                name: "webbing_buckle.com",
+                body: Some(10),
+            },
+            crate::DrawnPoint {
+                name: "buckle_slip.child",
+                body: Some(10),
+            },
+            crate::DrawnPoint {
+                name: "seat_pelvis.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.cushion_rear",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.cushion_front",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "seat_thighs.center",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "seat_back.center",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "ground.back_top",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.back_bottom",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "knee_bolster.center",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "ground.bolster_low",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.bolster_high",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "floor_heel.center",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_rear",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.floor_front",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "toeboard.center",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "ground.toeboard_low",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.toeboard_high",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.dring",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.buckle",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.anchor",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "pelvis",
+                com: "pelvis.com",
+                points: &["pelvis.lumbar", "pelvis.lap", "pelvis.buttock"],
+                joints: &["pelvis_free.child", "lumbar.parent", "hip.parent"],
+                orientation: 0,
+            },
+            crate::DrawnBody {
+                name: "abdomen",
+                com: "abdomen.com",
+                points: &["abdomen.top"],
+                joints: &["lumbar.child", "thoracic.parent"],
+                orientation: 2,
+            },
+            crate::DrawnBody {
+                name: "thorax",
+                com: "thorax.com",
+                points: &[
+                    "thorax.accelerometer",
+                    "thorax.t1",
+                    "thorax.shoulder",
+                    "thorax.back",
+                    "thorax.clavicle",
+                    "thorax.sternum",
+                ],
+                joints: &["thoracic.child", "neck_base.parent", "shoulder.parent"],
+                orientation: 4,
+            },
+            crate::DrawnBody {
+                name: "neck",
+                com: "neck.com",
+                points: &["neck.top"],
+                joints: &["neck_base.child", "head_nod.parent"],
+                orientation: 6,
+            },
+            crate::DrawnBody {
+                name: "head",
+                com: "head.com",
+                points: &[],
+                joints: &["head_nod.child"],
+                orientation: 8,
+            },
+            crate::DrawnBody {
+                name: "arms",
+                com: "arms.com",
+                points: &[],
+                joints: &["shoulder.child"],
+                orientation: 10,
+            },
+            crate::DrawnBody {
+                name: "thighs",
+                com: "thighs.com",
+                points: &["thighs.knee", "thighs.kneecap", "thighs.seat"],
+                joints: &["hip.child", "knee.parent"],
+                orientation: 12,
+            },
+            crate::DrawnBody {
+                name: "shanks",
+                com: "shanks.com",
+                points: &["shanks.heel", "shanks.toe"],
+                joints: &["knee.child"],
+                orientation: 14,
+            },
+            crate::DrawnBody {
+                name: "actuator",
+                com: "actuator.com",
+                points: &["actuator.belt"],
+                joints: &["retractor.child"],
+                orientation: 16,
+            },
+            crate::DrawnBody {
+                name: "webbing_dring",
+                com: "webbing_dring.com",
+                points: &[],
+                joints: &["dring_slip.child"],
+                orientation: 18,
+            },
+            crate::DrawnBody {
+                name: "webbing_buckle",
+                com: "webbing_buckle.com",
+                points: &[],
+                joints: &["buckle_slip.child"],
+                orientation: 20,
+            },
+        ],
+        contacts: &[
+            crate::DrawnContact {
+                name: "seat_pelvis",
+                body: 0,
+                center: "seat_pelvis.center",
+                shape: crate::DrawnShape::Circle {
+                    radius: 22,
+                },
+                surface: ["ground.cushion_rear", "ground.cushion_front"],
+            },
+            crate::DrawnContact {
+                name: "seat_thighs",
+                body: 6,
+                center: "seat_thighs.center",
+                shape: crate::DrawnShape::Circle {
+                    radius: 23,
+                },
+                surface: ["ground.cushion_rear", "ground.cushion_front"],
+            },
+            crate::DrawnContact {
+                name: "seat_back",
+                body: 2,
+                center: "seat_back.center",
+                shape: crate::DrawnShape::Circle {
+                    radius: 24,
+                },
+                surface: ["ground.back_top", "ground.back_bottom"],
+            },
+            crate::DrawnContact {
+                name: "knee_bolster",
+                body: 6,
+                center: "knee_bolster.center",
+                shape: crate::DrawnShape::Circle {
+                    radius: 25,
+                },
+                surface: ["ground.bolster_low", "ground.bolster_high"],
+            },
+            crate::DrawnContact {
+                name: "floor_heel",
+                body: 7,
+                center: "floor_heel.center",
+                shape: crate::DrawnShape::Circle {
+                    radius: 26,
+                },
+                surface: ["ground.floor_rear", "ground.floor_front"],
+            },
+            crate::DrawnContact {
+                name: "toeboard",
+                body: 7,
+                center: "toeboard.center",
+                shape: crate::DrawnShape::Circle {
+                    radius: 27,
+                },
+                surface: ["ground.toeboard_low", "ground.toeboard_high"],
+            },
+        ],
+        springs: &[],
+        belts: &[
+            crate::DrawnBelt {
+                name: "belt",
+                path: &[
+                    "actuator.belt",
+                    "ground.dring",
+                    "thorax.clavicle",
+                    "thorax.sternum",
+                    "ground.buckle",
+                    "pelvis.lap",
+                    "ground.anchor",
+                ],
+                spans: &[0, 1, 4],
+                tensions: 28,
+            },
+        ],
+    },
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].
@@ -719,7 +1162,7 @@ pub const DEFAULT_PARAMETERS: [f64; NP] = [
     1500.0,
     50000.0,
     1000.0,
-    0.0,
+    0.4,
     200000.0,
     2000.0,
     300000.0,
@@ -10605,6 +11048,361 @@ pub fn output_jacobians(
     dy_du[1] = -(a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z));
     // d a_chest_x / d w
     dy_du[3] = -1.0;
+}
+
+/// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
+pub fn drawing(
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    qd: &[f64; NQ],
+    _u: &[f64; NU],
+) -> [f64; 161] {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let qd = Coordinates::new(qd);
+    let pelvis_cos = cos(q.pitch_pelvis);
+    let pelvis_sin = sin(q.pitch_pelvis);
+    let abdomen_cos = cos(q.lumbar + q.pitch_pelvis);
+    let abdomen_sin = sin(q.lumbar + q.pitch_pelvis);
+    let abdomen_x = q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin;
+    let abdomen_z = 0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis;
+    let thorax_cos = cos(q.lumbar + q.pitch_pelvis + q.thoracic);
+    let thorax_sin = sin(q.lumbar + q.pitch_pelvis + q.thoracic);
+    let thorax_x = abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin;
+    let thorax_z = 0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z;
+    let neck_cos = cos(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    let neck_sin = sin(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic);
+    let neck_x = thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin;
+    let neck_z = 0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z;
+    let head_cos = cos(
+        q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic,
+    );
+    let head_sin = sin(
+        q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic,
+    );
+    let head_x = 0.02 * neck_cos - 0.11 * neck_sin + neck_x;
+    let head_z = 0.11 * neck_cos + 0.02 * neck_sin + neck_z;
+    let arms_cos = cos(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
+    let arms_sin = sin(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic);
+    let arms_x = thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin;
+    let arms_z = 0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z;
+    let thighs_cos = cos(q.hip + q.pitch_pelvis);
+    let thighs_sin = sin(q.hip + q.pitch_pelvis);
+    let shanks_cos = cos(q.hip + q.knee + q.pitch_pelvis);
+    let shanks_sin = sin(q.hip + q.knee + q.pitch_pelvis);
+    let shanks_x = 0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis;
+    let shanks_z = 0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis;
+    let actuator_z = 0.05 + q.belt_payout;
+    let webbing_dring_x = (688749461914693.0 / 1000000000000000.0) * q.slip_dring - 0.32;
+    let webbing_dring_z = 0.72
+        - (7249994335944137.0 / 10000000000000000.0) * q.slip_dring;
+    let webbing_buckle_x = (282842712474619.0 / 400000000000000.0) * q.slip_buckle
+        - 0.05;
+    let webbing_buckle_z = (282842712474619.0 / 400000000000000.0) * q.slip_buckle
+        - 0.08;
+    let pelvis_cos_rate = -qd.pitch_pelvis * pelvis_sin;
+    let pelvis_sin_rate = qd.pitch_pelvis * pelvis_cos;
+    let abdomen_cos_rate = abdomen_sin * (-qd.lumbar - qd.pitch_pelvis);
+    let abdomen_sin_rate = abdomen_cos * (qd.lumbar + qd.pitch_pelvis);
+    let abdomen_x_rate = qd.x_pelvis - 0.08 * pelvis_cos_rate - 0.12 * pelvis_sin_rate;
+    let abdomen_z_rate = 0.12 * pelvis_cos_rate - 0.08 * pelvis_sin_rate + qd.z_pelvis;
+    let thorax_cos_rate = thorax_sin * (-qd.lumbar - qd.pitch_pelvis - qd.thoracic);
+    let thorax_sin_rate = thorax_cos * (qd.lumbar + qd.pitch_pelvis + qd.thoracic);
+    let thorax_x_rate = abdomen_x_rate - 0.05 * abdomen_cos_rate
+        - 0.15 * abdomen_sin_rate;
+    let thorax_z_rate = 0.15 * abdomen_cos_rate - 0.05 * abdomen_sin_rate
+        + abdomen_z_rate;
+    let belt_segment0_dz = 0.72 - actuator_z;
+    let belt_segment1_dx = 0.32 - 0.25 * thorax_sin + thorax_x;
+    let belt_segment1_dz = 0.25 * thorax_cos - 0.72 + thorax_z;
+    let belt_segment2_dx = 0.17 * thorax_cos + 0.17 * thorax_sin;
+    let belt_segment2_dz = 0.17 * thorax_sin - 0.17 * thorax_cos;
+    let belt_segment3_dx = 0.08 * thorax_sin - 0.05 - 0.17 * thorax_cos - thorax_x;
+    let belt_segment3_dz = -0.08 - 0.08 * thorax_cos - 0.17 * thorax_sin - thorax_z;
+    let belt_segment4_dx = 0.05 + 0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis;
+    let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
+    let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
+    let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
+    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment1_length = sqrt(
+        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+    );
+    let belt_segment2_length = sqrt(
+        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+    );
+    let belt_segment3_length = sqrt(
+        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
+    );
+    let belt_segment4_length = sqrt(
+        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
+    );
+    let belt_segment5_length = sqrt(
+        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
+    );
+    let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
+        + q.slip_dring;
+    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
+        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length_rate = -qd.belt_payout
+        * belt_segment0_length__d_belt_segment0_dz;
+    let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
+    let belt_span0_tension = step(belt_span0_stretch)
+        * max0(
+            (p.ca_webbing * belt_span0_stretch_rate + p.ea_webbing * belt_span0_stretch)
+                / p.belt_span0_rest_length,
+        );
+    let belt_span1_stretch = belt_segment1_length + belt_segment2_length
+        + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
+    let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
+    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
+        / sqrt(
+            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+        );
+    let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
+    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
+        / sqrt(
+            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
+        );
+    let belt_segment1_length_rate = belt_segment1_dx_rate
+        * belt_segment1_length__d_belt_segment1_dx
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
+    let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
+    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
+        / sqrt(
+            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+        );
+    let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
+    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
+        / sqrt(
+            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
+        );
+    let belt_segment2_length_rate = belt_segment2_dx_rate
+        * belt_segment2_length__d_belt_segment2_dx
+        + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
+    let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
+        - thorax_x_rate;
+    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
+        / sqrt(
+            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
+        );
+    let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
+        - thorax_z_rate;
+    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
+        / sqrt(
+            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
+        );
+    let belt_segment3_length_rate = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
+    let belt_span1_stretch_rate = belt_segment1_length_rate + belt_segment2_length_rate
+        + belt_segment3_length_rate + qd.slip_buckle - qd.slip_dring;
+    let belt_span1_tension = step(belt_span1_stretch)
+        * max0(
+            (p.ca_webbing * belt_span1_stretch_rate + p.ea_webbing * belt_span1_stretch)
+                / p.belt_span1_rest_length,
+        );
+    let belt_span2_stretch = belt_segment4_length + belt_segment5_length
+        - p.belt_span2_rest_length - q.slip_buckle;
+    let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
+        + qd.x_pelvis;
+    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
+        / sqrt(
+            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
+        );
+    let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
+        + qd.z_pelvis;
+    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
+        / sqrt(
+            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
+        );
+    let belt_segment4_length_rate = belt_segment4_dx_rate
+        * belt_segment4_length__d_belt_segment4_dx
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
+    let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
+        - qd.x_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
+        / sqrt(
+            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
+        );
+    let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
+        - qd.z_pelvis;
+    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
+        / sqrt(
+            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
+        );
+    let belt_segment5_length_rate = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
+    let belt_span2_stretch_rate = belt_segment4_length_rate + belt_segment5_length_rate
+        - qd.slip_buckle;
+    let belt_span2_tension = step(belt_span2_stretch)
+        * max0(
+            (p.ca_webbing * belt_span2_stretch_rate + p.ea_webbing * belt_span2_stretch)
+                / p.belt_span2_rest_length,
+        );
+    [
+        cos(q.pitch_pelvis),
+        sin(q.pitch_pelvis),
+        cos(q.lumbar + q.pitch_pelvis),
+        sin(q.lumbar + q.pitch_pelvis),
+        cos(q.lumbar + q.pitch_pelvis + q.thoracic),
+        sin(q.lumbar + q.pitch_pelvis + q.thoracic),
+        cos(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        sin(q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        cos(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        sin(q.head_nod + q.lumbar + q.neck_base + q.pitch_pelvis + q.thoracic),
+        cos(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic),
+        sin(q.lumbar + q.pitch_pelvis + q.shoulder + q.thoracic),
+        cos(q.hip + q.pitch_pelvis),
+        sin(q.hip + q.pitch_pelvis),
+        cos(q.hip + q.knee + q.pitch_pelvis),
+        sin(q.hip + q.knee + q.pitch_pelvis),
+        1.0,
+        0.0,
+        1.0,
+        0.0,
+        1.0,
+        0.0,
+        0.09,
+        0.07,
+        0.1,
+        0.05,
+        0.04,
+        0.04,
+        belt_span0_tension,
+        belt_span1_tension,
+        belt_span2_tension,
+        q.x_pelvis - 0.03 * pelvis_cos - 0.05 * pelvis_sin,
+        0.05 * pelvis_cos - 0.03 * pelvis_sin + q.z_pelvis,
+        q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin,
+        0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis,
+        0.08 * pelvis_cos - 0.05 * pelvis_sin + q.x_pelvis,
+        0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis,
+        0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis,
+        q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin,
+        q.x_pelvis,
+        q.z_pelvis,
+        q.x_pelvis - 0.08 * pelvis_cos - 0.12 * pelvis_sin,
+        0.12 * pelvis_cos - 0.08 * pelvis_sin + q.z_pelvis,
+        q.x_pelvis,
+        q.z_pelvis,
+        abdomen_x - 0.02 * abdomen_cos - 0.08 * abdomen_sin,
+        0.08 * abdomen_cos - 0.02 * abdomen_sin + abdomen_z,
+        abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin,
+        0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z,
+        abdomen_x,
+        abdomen_z,
+        abdomen_x - 0.05 * abdomen_cos - 0.15 * abdomen_sin,
+        0.15 * abdomen_cos - 0.05 * abdomen_sin + abdomen_z,
+        0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x,
+        0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z,
+        0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x,
+        0.13 * thorax_cos + 0.02 * thorax_sin + thorax_z,
+        thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin,
+        0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z,
+        thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin,
+        0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z,
+        thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin,
+        0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z,
+        thorax_x - 0.25 * thorax_sin,
+        0.25 * thorax_cos + thorax_z,
+        0.17 * thorax_cos - 0.08 * thorax_sin + thorax_x,
+        0.08 * thorax_cos + 0.17 * thorax_sin + thorax_z,
+        thorax_x,
+        thorax_z,
+        thorax_x - 0.09 * thorax_cos - 0.28 * thorax_sin,
+        0.28 * thorax_cos - 0.09 * thorax_sin + thorax_z,
+        thorax_x - 0.06 * thorax_cos - 0.24 * thorax_sin,
+        0.24 * thorax_cos - 0.06 * thorax_sin + thorax_z,
+        0.01 * neck_cos - 0.055 * neck_sin + neck_x,
+        0.055 * neck_cos + 0.01 * neck_sin + neck_z,
+        0.02 * neck_cos - 0.11 * neck_sin + neck_x,
+        0.11 * neck_cos + 0.02 * neck_sin + neck_z,
+        neck_x,
+        neck_z,
+        0.02 * neck_cos - 0.11 * neck_sin + neck_x,
+        0.11 * neck_cos + 0.02 * neck_sin + neck_z,
+        0.03 * head_cos - 0.06 * head_sin + head_x,
+        0.06 * head_cos + 0.03 * head_sin + head_z,
+        head_x,
+        head_z,
+        0.12 * arms_cos + 0.18 * arms_sin + arms_x,
+        0.12 * arms_sin - 0.18 * arms_cos + arms_z,
+        arms_x,
+        arms_z,
+        0.2 * thighs_cos - 0.02 * thighs_sin + q.x_pelvis,
+        0.02 * thighs_cos + 0.2 * thighs_sin + q.z_pelvis,
+        0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis,
+        0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis,
+        0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis,
+        0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis,
+        0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis,
+        0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis,
+        q.x_pelvis,
+        q.z_pelvis,
+        0.43 * thighs_cos - 0.06 * thighs_sin + q.x_pelvis,
+        0.06 * thighs_cos + 0.43 * thighs_sin + q.z_pelvis,
+        0.07 * shanks_cos + 0.22 * shanks_sin + shanks_x,
+        0.07 * shanks_sin - 0.22 * shanks_cos + shanks_z,
+        0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        shanks_x,
+        shanks_z,
+        -0.32,
+        actuator_z,
+        -0.32,
+        actuator_z,
+        -0.32,
+        actuator_z,
+        webbing_dring_x,
+        webbing_dring_z,
+        webbing_dring_x,
+        webbing_dring_z,
+        webbing_buckle_x,
+        webbing_buckle_z,
+        webbing_buckle_x,
+        webbing_buckle_z,
+        0.01 * pelvis_sin - 0.04 * pelvis_cos + q.x_pelvis,
+        q.z_pelvis - 0.01 * pelvis_cos - 0.04 * pelvis_sin,
+        -0.4,
+        -0.1,
+        0.35,
+        -0.1,
+        0.2 * thighs_cos + 0.03 * thighs_sin + q.x_pelvis,
+        0.2 * thighs_sin - 0.03 * thighs_cos + q.z_pelvis,
+        thorax_x - 0.08 * thorax_cos - 0.12 * thorax_sin,
+        0.12 * thorax_cos - 0.08 * thorax_sin + thorax_z,
+        -0.424,
+        0.672,
+        -0.15,
+        -0.08,
+        0.46 * thighs_cos - 0.07 * thighs_sin + q.x_pelvis,
+        0.07 * thighs_cos + 0.46 * thighs_sin + q.z_pelvis,
+        0.56,
+        -0.1,
+        0.58,
+        0.25,
+        0.12 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.12 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        0.2,
+        -0.38,
+        0.9,
+        -0.38,
+        0.27 * shanks_cos + 0.4 * shanks_sin + shanks_x,
+        0.27 * shanks_sin - 0.4 * shanks_cos + shanks_z,
+        0.72,
+        -0.38,
+        0.94,
+        -0.04,
+        -0.32,
+        0.72,
+        -0.05,
+        -0.08,
+        -0.1,
+        -0.1,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.
