@@ -227,14 +227,17 @@ fn a_single_start_recovers_a_small_perturbation() {
     }
 }
 
-/// Four parameters of the design model perturbed by +-30 %, the D-ring's friction, the seat,
-/// the thoracic spine and the belt: the descent from the spec's values ends in another local
-/// minimum (the responses still 0.5 % off and the parameters 12-66 %), while the multi-start
-/// fit, one of whose starts lands in the truth's basin, recovers them to 1e-3 and its
-/// responses to 1e-4.
+/// Four parameters of the design model on the frictionless seat (`mu_seat` = 0, where the cost
+/// is rougher: with the seat's friction a single start recovers even factors of 2 on these
+/// four) perturbed by +-30 %, the D-ring's friction, the seat, the thoracic spine and the belt:
+/// the descent from the spec's values ends in another local minimum (the responses still 0.5 %
+/// off and the parameters 12-66 %), while the multi-start fit, one of whose starts lands in the
+/// truth's basin, recovers them to 1e-3 and its responses to 1e-4.
 #[test]
 fn a_multi_start_fit_recovers_what_a_single_start_misses() {
-    let nominal = System::new(&design::Design);
+    let nominal = System::new(&design::Design)
+        .with_param("mu_seat", 0.0)
+        .unwrap();
     let info = nominal.info();
     let chosen: Vec<usize> = ["beta_dring", "k_seat", "k_thoracic", "k_belt"]
         .iter()
