@@ -1,14 +1,14 @@
 //! The CSV conventions shared by the writers and loaders: a header of `name [unit]` fields, then
 //! rows of numbers.
 
-use std::fs::{self, File};
+use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use occupant_generated::ModelInfo;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::output;
 use crate::naming::coordinate_column;
 
 /// The leading columns of a model run: `t [s]`, the coordinates, their velocities `d_<name>` and
@@ -31,38 +31,15 @@ pub fn model_columns(info: &ModelInfo) -> Vec<String> {
     header
 }
 
-/// Writes `header` (comma-separated) and `rows` of numbers that round-trip exactly to `path`. The
-/// file is written beside `path` under a temporary name and renamed into place, so `path` never
-/// holds a partial file and no temporary is left behind on failure.
+/// Writes `header` (comma-separated) and `rows` of numbers that round-trip exactly to `path`,
+/// all or nothing through [`output::write_file`]: `path` never holds a partial file, nothing is
+/// left behind on failure, and a `path` that is not a regular file is refused.
 pub fn write_csv<R>(path: &Path, header: &[String], rows: R) -> Result<()>
 where
     R: IntoIterator,
     R::Item: IntoIterator<Item = f64>,
 {
-    let io_error = |source| Error::Io {
-        action: "write",
-        path: path.to_path_buf(),
-        source,
-    };
-    let name = path.file_name().ok_or_else(|| {
-        io_error(io::Error::new(
-            io::ErrorKind::InvalidInput,
-            "the path does not name a file",
-        ))
-    })?;
-    static WRITES: AtomicUsize = AtomicUsize::new(0);
-    let temporary = path.with_file_name(format!(
-        ".{}.{}-{}.tmp",
-        name.to_string_lossy(),
-        std::process::id(),
-        WRITES.fetch_add(1, Ordering::Relaxed)
-    ));
-    let written = write_to(&temporary, header, rows).and_then(|()| fs::rename(&temporary, path));
-    if written.is_err() {
-        // Best effort: the temporary may not even exist.
-        let _ = fs::remove_file(&temporary);
-    }
-    written.map_err(io_error)
+    output::write_file(path, |staged| write_to(staged, header, rows))
 }
 
 fn write_to<R>(path: &Path, header: &[String], rows: R) -> io::Result<()>

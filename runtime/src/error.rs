@@ -184,6 +184,11 @@ pub enum Error {
         path: PathBuf,
         source: io::Error,
     },
+    /// An output path that exists and is not a regular file (`kind` says what it is): refused,
+    /// not replaced.
+    NotAFile { path: PathBuf, kind: &'static str },
+    /// An output directory (or one of its ancestors) that exists and is not a directory.
+    NotADirectory { path: PathBuf },
     /// A malformed tabulated-signal file; `line` counts from 1.
     SignalFile {
         path: PathBuf,
@@ -268,6 +273,16 @@ impl fmt::Display for Error {
                 path,
                 source,
             } => write!(f, "cannot {action} {}: {source}", path.display()),
+            Self::NotAFile { path, kind } => write!(
+                f,
+                "{} exists and is {kind}, not a regular file: refused and left as it is",
+                path.display()
+            ),
+            Self::NotADirectory { path } => write!(
+                f,
+                "{} exists and is not a directory: cannot write outputs into it",
+                path.display()
+            ),
             Self::SignalFile {
                 path,
                 line,

@@ -16,6 +16,7 @@ mod integrate;
 pub mod linear;
 mod multibody_ode;
 pub mod naming;
+pub mod output;
 mod ode;
 mod signal;
 mod simulate;

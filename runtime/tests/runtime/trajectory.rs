@@ -110,12 +110,22 @@ fn a_failed_write_is_an_error_and_leaves_nothing_behind() {
     );
     assert_eq!(fs::read_dir(&dir).unwrap().count(), 0);
 
-    // A directory in the way: the temporary is written, the rename fails and it is removed.
+    // A directory in the way: refused before anything is written, and left as it was.
     let blocked = dir.join("blocked");
     fs::create_dir(&blocked).unwrap();
     fs::write(blocked.join("inner"), "x").unwrap();
     let error = pendulum_trajectory().write_csv(&blocked).unwrap_err();
-    assert!(matches!(error, Error::Io { .. }), "{error:?}");
+    assert!(
+        matches!(
+            error,
+            Error::NotAFile {
+                kind: "a directory",
+                ..
+            }
+        ),
+        "{error:?}"
+    );
+    assert_eq!(fs::read_to_string(blocked.join("inner")).unwrap(), "x");
     let names: Vec<_> = fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().file_name())
