@@ -4,6 +4,8 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::output_dir::Outputs;
+
 use occupant_analysis::crash::{
     run_crash, to_g, ActuatorLimits, CrashResult, CrashSettings, FilterConstant, Pulse,
 };
@@ -114,9 +116,11 @@ pub enum Case {
 }
 
 pub fn run(args: &Args) -> Result<(), String> {
-    let crash = execute(args, &EstimateOptions::default())?;
+    let out = Outputs::new("--out", &args.out)?;
+    let crash = execute(args, &EstimateOptions::default(), &out)?;
     print!("{}", crash.summary);
-    write_text(&args.out.join("summary.md"), &crash.summary)
+    out.text("summary.md", &crash.summary)?;
+    out.commit()
 }
 
 /// What [`execute`] ran: the system, the cases by name and the summary's Markdown.
@@ -126,14 +130,13 @@ pub struct Crash {
     pub summary: String,
 }
 
-/// Runs the cases `args` asks for and writes their CSV and figures into `args.out`; an
-/// estimate in the loop is designed and started as `estimate` says.
-pub fn execute(args: &Args, estimate: &EstimateOptions) -> Result<Crash, String> {
+/// Runs the cases `args` asks for and stages their CSV and figures in `out`; an estimate in
+/// the loop is designed and started as `estimate` says.
+pub fn execute(args: &Args, estimate: &EstimateOptions, out: &Outputs) -> Result<Crash, String> {
     let system =
         crate::parameter_file::system(&args.model, args.params_file.as_deref(), &args.params)?;
     let pulse = pulse(&args.pulse)?;
-    let settings = settings(args);
-    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let settings = settings(args)?;
     let design = if args.feedback == FeedbackArg::Truth {
         None
     } else {
@@ -167,13 +170,12 @@ pub fn execute(args: &Args, estimate: &EstimateOptions) -> Result<Crash, String>
                 "{name} crash simulated in {:.1} ms",
                 start.elapsed().as_secs_f64() * 1e3
             );
-            let csv = args.out.join(format!("{name}.csv"));
+            let csv = out.path(&format!("{name}.csv"))?;
             result.write_csv(&csv).map_err(|e| e.to_string())?;
-            eprintln!("wrote {}", csv.display());
             cases.push((name, result));
         }
     }
-    write_figures(&args.out, &pulse, &cases)?;
+    write_figures(out, &pulse, &cases)?;
     let summary = summary(args, &pulse, &cases)?;
     Ok(Crash {
         system,
@@ -182,18 +184,13 @@ pub fn execute(args: &Args, estimate: &EstimateOptions) -> Result<Crash, String>
     })
 }
 
-/// Writes `text` to `path` through a temporary file, so a failure leaves no half-written file.
-pub fn write_text(path: &Path, text: &str) -> Result<(), String> {
-    let temp = path.with_extension("tmp");
-    std::fs::write(&temp, text)
-        .and_then(|_| std::fs::rename(&temp, path))
-        .map_err(|e| format!("{}: {e}", path.display()))?;
-    eprintln!("wrote {}", path.display());
-    Ok(())
-}
-
-/// The crash settings of `args`: the defaults with the chest travel asked for.
-pub fn settings(args: &Args) -> CrashSettings {
+/// The crash settings of `args`: the defaults with the chest travel asked for. Checks the
+/// options' values first (`--travel`, `--load-limit`), naming the option.
+pub fn settings(args: &Args) -> Result<CrashSettings, String> {
+    crate::option_check::positive("--travel", args.travel, f64::MAX, "m")?;
+    if let Some(limit) = args.load_limit {
+        crate::option_check::positive("--load-limit", limit, f64::MAX, "N")?;
+    }
     let mut settings = CrashSettings {
         filter_constant: match args.filter_constant {
             FilterArg::J211 => FilterConstant::SaeJ211,
@@ -202,7 +199,7 @@ pub fn settings(args: &Args) -> CrashSettings {
         ..CrashSettings::default()
     };
     settings.reference.available_travel = args.travel;
-    settings
+    Ok(settings)
 }
 
 /// The pulse named on the command line: an analytic shape or a CSV file.
@@ -248,14 +245,18 @@ struct Series {
     a_ref: Vec<f64>,
 }
 
-fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<(), String> {
+fn write_figures(
+    out: &Outputs,
+    pulse: &Pulse,
+    cases: &[(&str, CrashResult)],
+) -> Result<(), String> {
     let t: Vec<f64> = (0..=1400)
         .map(|k| k as f64 * pulse.end() / 1400.0)
         .collect();
     let w: Vec<f64> = t.iter().map(|&t| pulse.w(t)).collect();
-    let path = out.join("fig2_pulse.svg");
     figures::write(
-        &path,
+        out,
+        "fig2_pulse.svg",
         "Vehicle deceleration (Fig. 2)",
         "t [ms]",
         XScale::Linear,
@@ -269,7 +270,6 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
             }],
         }],
     )?;
-    eprintln!("wrote {}", path.display());
     let Some((_, first)) = cases.first() else {
         return Ok(());
     };
@@ -327,16 +327,14 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
             curves: curves(|s| &s.x_belt),
         },
     ];
-    let path = out.join("fig4_crash.svg");
     figures::write(
-        &path,
+        out,
+        "fig4_crash.svg",
         "Belt force, chest acceleration and belt displacement (Fig. 4)",
         "t [ms]",
         XScale::Linear,
         &panels,
-    )?;
-    eprintln!("wrote {}", path.display());
-    Ok(())
+    )
 }
 
 fn summary(args: &Args, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<String, String> {

@@ -5,7 +5,6 @@
 //! pulse, with the car's actuator).
 
 use std::fmt::Write as _;
-use std::path::Path;
 
 use occupant_analysis::crash::{to_g, ActuatorLimits, CrashResult, CrashSettings};
 use occupant_analysis::estimate_in_loop::{
@@ -15,17 +14,18 @@ use occupant_analysis::estimate_in_loop::{
 use occupant_analysis::identification::{Scenario, PERCENTILES};
 use occupant_runtime::System;
 
-use crate::crash_cmd::{self, write_text};
+use crate::crash_cmd;
 use crate::figures::{self, Curve, Panel, XScale};
+use crate::output_dir::Outputs;
 
-/// The summary's section; writes the CSV and the figure into `out`.
+/// The summary's section; stages the CSV and the figure in `out`.
 pub fn report(
-    out: &Path,
+    out: &Outputs,
     system: &System,
     estimators: Estimators,
     crash: &crash_cmd::Args,
 ) -> Result<String, String> {
-    let settings = crash_cmd::settings(crash);
+    let settings = crash_cmd::settings(crash)?;
     let pulse = crash_cmd::pulse(&crash.pulse)?;
     let label = crash.pulse.display().to_string();
     let mut scenarios = vec![Scenario {
@@ -127,7 +127,7 @@ fn short(failure: &LoopFailure) -> String {
     }
 }
 
-fn write_csv(out: &Path, outcomes: &[ScenarioOutcome]) -> Result<(), String> {
+fn write_csv(out: &Outputs, outcomes: &[ScenarioOutcome]) -> Result<(), String> {
     let mut csv = String::from("pulse,occupant,case,peak a_chest [g],a3ms [g],chest excursion [m],peak belt force [N],tracking [-],force used [-],force rate used [-],stroke used [-],energy balance [-],failure\n");
     for outcome in outcomes {
         for (case, result) in &outcome.cases {
@@ -155,13 +155,13 @@ fn write_csv(out: &Path, outcomes: &[ScenarioOutcome]) -> Result<(), String> {
             .expect("a String");
         }
     }
-    write_text(&out.join("estimate_in_loop.csv"), &csv)
+    out.text("estimate_in_loop.csv", &csv)
 }
 
 /// Chest acceleration (CFC 180) and belt force of the ideal, LTI and EKF loops with the car's
 /// actuator on the crash's pulse.
 fn figure(
-    out: &Path,
+    out: &Outputs,
     system: &System,
     estimators: Estimators,
     pulse: &occupant_analysis::crash::Pulse,
@@ -201,9 +201,9 @@ fn figure(
             })
             .collect()
     };
-    let path = out.join("fig_estimate_in_loop.svg");
     figures::write(
-        &path,
+        out,
+        "fig_estimate_in_loop.svg",
         "The estimate in the loop, car actuator",
         "t [ms]",
         XScale::Linear,
@@ -217,7 +217,5 @@ fn figure(
                 curves: curves(|r| &r.belt),
             },
         ],
-    )?;
-    eprintln!("wrote {}", path.display());
-    Ok(())
+    )
 }

@@ -1,10 +1,10 @@
 //! SVG line plots for the reports (plotters' SVG backend: text as SVG text, no font files).
 
-use std::path::Path;
-
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+
+use crate::output_dir::Outputs;
 
 /// One curve: a legend label, x and y values, and whether it is drawn dashed.
 pub struct Curve<'a> {
@@ -35,19 +35,19 @@ pub enum XScale {
     Log,
 }
 
-/// Writes panels stacked vertically with a shared x axis to `path` (written to a temporary
-/// file first, so a failure leaves no half-written figure).
+/// Stages panels stacked vertically with a shared x axis as the figure `name` of `out`.
 pub fn write(
-    path: &Path,
+    out: &Outputs,
+    name: &str,
     title: &str,
     x_label: &str,
     scale: XScale,
     panels: &[Panel],
 ) -> Result<(), String> {
-    let temp = path.with_extension("svg.tmp");
+    let path = out.path(name)?;
     let height = 260 * panels.len() as u32 + 40;
     {
-        let root = SVGBackend::new(&temp, (800, height)).into_drawing_area();
+        let root = SVGBackend::new(&path, (800, height)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let root = root
             .titled(title, ("sans-serif", 20))
@@ -57,7 +57,7 @@ pub fn write(
         }
         root.present().map_err(|e| e.to_string())?;
     }
-    std::fs::rename(&temp, path).map_err(|e| format!("{}: {e}", path.display()))
+    Ok(())
 }
 
 fn draw_panel(
@@ -146,18 +146,19 @@ where
 }
 
 /// Horizontal bars: one row per label with one bar per series (values in %), and a dashed
-/// vertical line at `threshold` (%). Written through a temporary file like [`write`].
+/// vertical line at `threshold` (%), staged as the figure `name` of `out`.
 pub fn write_bars(
-    path: &Path,
+    out: &Outputs,
+    name: &str,
     title: &str,
     labels: &[String],
     series: &[(&str, Vec<f64>)],
     threshold: f64,
 ) -> Result<(), String> {
     if labels.is_empty() {
-        return Err(format!("{}: no bars to draw", path.display()));
+        return Err(format!("{name}: no bars to draw"));
     }
-    let temp = path.with_extension("svg.tmp");
+    let path = out.path(name)?;
     let rows = labels.len();
     let height = 22 * rows as u32 + 120;
     let top = series
@@ -167,7 +168,7 @@ pub fn write_bars(
         .fold(threshold, f64::max)
         * 1.05;
     {
-        let root = SVGBackend::new(&temp, (900, height)).into_drawing_area();
+        let root = SVGBackend::new(&path, (900, height)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let root = root
             .titled(title, ("sans-serif", 20))
@@ -227,5 +228,5 @@ pub fn write_bars(
             .map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())?;
     }
-    std::fs::rename(&temp, path).map_err(|e| format!("{}: {e}", path.display()))
+    Ok(())
 }

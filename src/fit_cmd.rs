@@ -8,8 +8,8 @@ use std::path::PathBuf;
 
 use occupant_analysis::identification::{fit, uncertain_parameters, FitSettings, LmSettings};
 
-use crate::crash_cmd::write_text;
 use crate::figures::{self, Curve, Panel, XScale};
+use crate::output_dir::Outputs;
 use crate::reference_args;
 
 /// The fitted values, for `--params-file`.
@@ -41,12 +41,23 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
-    let out = &args.reference.out;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let (responses, label) = reference_args::responses(&args.reference)?;
-    responses
-        .write_csv(out.join("reference_responses.csv"))
-        .map_err(|e| e.to_string())?;
+    // Every option before the reference (a crash, or a file) is read.
+    let [chest_weight, belt_weight] = args.weights[..] else {
+        return Err(format!(
+            "--weights: expected two weights (chest,belt), got {}: {:?}",
+            args.weights.len(),
+            args.weights
+        ));
+    };
+    for weight in [chest_weight, belt_weight] {
+        crate::option_check::non_negative("--weights", weight, f64::MAX, "")?;
+    }
+    if chest_weight + belt_weight == 0.0 {
+        return Err("--weights: at least one weight must be positive".to_owned());
+    }
+    if args.max_iterations == 0 {
+        return Err("--max-iterations: must be at least 1".to_owned());
+    }
     let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
     let info = system.info();
     let chosen = if args.parameters.is_empty() {
@@ -58,13 +69,23 @@ pub fn run(args: &Args) -> Result<(), String> {
                 info.parameters
                     .iter()
                     .position(|p| p.name == name.trim())
-                    .ok_or_else(|| format!("model `{}` has no parameter `{name}`", info.name))
+                    .ok_or_else(|| {
+                        format!(
+                            "--parameters: model `{}` has no parameter `{name}`",
+                            info.name
+                        )
+                    })
             })
             .collect::<Result<_, _>>()?
     };
+    let out = Outputs::new("--out", &args.reference.out)?;
+    let (responses, label) = reference_args::responses(&args.reference)?;
+    responses
+        .write_csv(out.path("reference_responses.csv")?)
+        .map_err(|e| e.to_string())?;
     let defaults = FitSettings::default();
     let settings = FitSettings {
-        weights: [args.weights[0], args.weights[1]],
+        weights: [chest_weight, belt_weight],
         lm: LmSettings {
             max_iterations: args.max_iterations,
             ..defaults.lm
@@ -94,7 +115,8 @@ pub fn run(args: &Args) -> Result<(), String> {
         .map(|p| (p.name, p.value))
         .collect();
     crate::parameter_file::write(
-        &out.join(PARAMETER_FILE),
+        &out,
+        PARAMETER_FILE,
         &[
             format!("model {}: fitted to {label} by `occupant fit`", info.name),
             format!(
@@ -126,7 +148,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         )
         .map_err(|e| e.to_string())?;
     }
-    write_text(&out.join("fit.csv"), &csv)?;
+    out.text("fit.csv", &csv)?;
     let ms: Vec<f64> = responses.time.iter().map(|t| 1e3 * t).collect();
     let mm = |v: &[f64]| v.iter().map(|x| 1e3 * x).collect::<Vec<f64>>();
     let (belt_ref, belt_before, belt_after) = (
@@ -156,9 +178,9 @@ pub fn run(args: &Args) -> Result<(), String> {
             },
         ]
     }
-    let path = out.join("fig6_fit.svg");
     figures::write(
-        &path,
+        &out,
+        "fig6_fit.svg",
         "Open loop on the reference's F_belt and a_veh (cf. the paper's Fig. 6)",
         "t [ms]",
         XScale::Linear,
@@ -178,7 +200,6 @@ pub fn run(args: &Args) -> Result<(), String> {
             },
         ],
     )?;
-    eprintln!("wrote {}", path.display());
 
     let mut rows = String::new();
     for p in &result.parameters {
@@ -214,8 +235,9 @@ pub fn run(args: &Args) -> Result<(), String> {
         100.0 * result.after.chest_error,
         100.0 * result.before.belt_error,
         100.0 * result.after.belt_error,
-        out.join(PARAMETER_FILE).display()
+        out.destination(PARAMETER_FILE).display()
     );
     print!("{summary}");
-    write_text(&out.join("fit.md"), &summary)
+    out.text("fit.md", &summary)?;
+    out.commit()
 }

@@ -6,13 +6,12 @@
 //! continuous intensity).
 
 use std::fmt::Write as _;
-use std::path::Path;
 
 use nalgebra::DMatrix;
 use occupant_runtime::linear::{EstimatorDesign, LinearModel};
 use serde_json::{json, Value};
 
-use crate::crash_cmd::write_text;
+use crate::output_dir::Outputs;
 
 /// One exported matrix: its name, values and the names of its rows and columns.
 struct Named<'m> {
@@ -91,10 +90,10 @@ fn rows(m: &DMatrix<f64>) -> Value {
         .collect::<Vec<_>>())
 }
 
-/// Writes `stem.json` and `stem.csv` for `model` into `dir`, with the matrices of the Kalman
+/// Stages `stem.json` and `stem.csv` for `model` in `out`, with the matrices of the Kalman
 /// `design` of the model when given (with its sample time `step_s` and `measurement_sigma`).
 pub fn write_linear_model(
-    dir: &Path,
+    out: &Outputs,
     stem: &str,
     model: &LinearModel,
     design: Option<&EstimatorDesign>,
@@ -125,6 +124,6 @@ pub fn write_linear_model(
         }
     }
     let text = serde_json::to_string(&Value::Object(object)).map_err(|e| e.to_string())?;
-    write_text(&dir.join(format!("{stem}.json")), &text)?;
-    write_text(&dir.join(format!("{stem}.csv")), &csv)
+    out.text(&format!("{stem}.json"), &text)?;
+    out.text(&format!("{stem}.csv"), &csv)
 }

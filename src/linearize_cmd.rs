@@ -2,12 +2,14 @@
 //! JSON and CSV: the paper's point x* = [q(t); 0] with w* = u* = 0, or (`--full-state`) the
 //! crash's whole state and inputs at t.
 
-use occupant_analysis::scan::sample_at;
+use occupant_analysis::crash::crash_times;
+use occupant_analysis::scan::{sample_at, sample_index};
 use occupant_runtime::linear::linearize;
 use occupant_runtime::Workspace;
 
 use crate::crash_cmd::{self, Case};
 use crate::linear_export::write_linear_model;
+use crate::output_dir::Outputs;
 
 #[derive(clap::Args, Clone)]
 pub struct Args {
@@ -26,7 +28,20 @@ pub fn run(args: &Args) -> Result<(), String> {
         case: Case::Controlled,
         ..args.crash.clone()
     };
-    let crash = crash_cmd::execute(&crash_args, &crash_cmd::EstimateOptions::default())?;
+    // The time is checked against the crash's samples before the crash runs.
+    let settings = crash_cmd::settings(&args.crash)?;
+    let times = crash_times(&crash_cmd::pulse(&args.crash.pulse)?, &settings);
+    sample_index(&times, args.time).map_err(|_| {
+        format!(
+            "--time {}: not a sample time of the crash (every {} s from {} s to {} s)",
+            args.time,
+            settings.output_interval,
+            times[0],
+            times[times.len() - 1]
+        )
+    })?;
+    let out = Outputs::new("--out", &args.crash.out)?;
+    let crash = crash_cmd::execute(&crash_args, &crash_cmd::EstimateOptions::default(), &out)?;
     let (system, run) = (&crash.system, &crash.cases[0].1);
     let e = |e: occupant_runtime::Error| e.to_string();
     let channels = occupant_analysis::roles::linear_channels(system.info(), "the linearization")
@@ -50,7 +65,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     )
     .map_err(e)?;
     let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
-    write_linear_model(&args.crash.out, &stem, &model, None)?;
+    write_linear_model(&out, &stem, &model, None)?;
+    out.commit()?;
     println!(
         "linearized about t = {} s ({}): |f(x*, w*, u*)| = {:.3e}",
         args.time,

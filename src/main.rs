@@ -16,6 +16,8 @@ mod fit_cmd;
 mod fmu_cmd;
 mod linear_export;
 mod linearize_cmd;
+mod option_check;
+mod output_dir;
 mod parameter_file;
 mod pipeline_cmd;
 mod reference_args;

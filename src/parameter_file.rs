@@ -5,7 +5,7 @@ use std::path::Path;
 
 use occupant_runtime::System;
 
-use crate::crash_cmd::write_text;
+use crate::output_dir::Outputs;
 use crate::simulate_cmd::assignment;
 
 /// The assignments of the file at `path`, in file order, with their 1-based line numbers (after
@@ -25,13 +25,18 @@ fn read(path: &Path) -> Result<Vec<(usize, String, f64)>, String> {
         .collect()
 }
 
-/// Writes `values` (name, value) under the comment lines `header` to `path`, atomically.
-pub fn write(path: &Path, header: &[String], values: &[(&str, f64)]) -> Result<(), String> {
+/// Stages `values` (name, value) under the comment lines `header` as the file `name` of `out`.
+pub fn write(
+    out: &Outputs,
+    name: &str,
+    header: &[String],
+    values: &[(&str, f64)],
+) -> Result<(), String> {
     let mut text: String = header.iter().map(|h| format!("# {h}\n")).collect();
     for (name, value) in values {
         text += &format!("{name} = {value:e}\n");
     }
-    write_text(path, &text)
+    out.text(name, &text)
 }
 
 /// The generated model `model` with the parameters of `file` (if any), then the `NAME=VALUE`

@@ -5,7 +5,7 @@
 //! estimators on other pulses. CSV, SVG and a summary (Markdown and on screen) into `--out`.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use nalgebra::DVector;
 use occupant_analysis::crash::{run_crash, to_g, CrashResult, Restraint, PAPER_GAIN};
@@ -20,9 +20,11 @@ use occupant_runtime::linear::{
 };
 use occupant_runtime::System;
 
-use crate::crash_cmd::{self, write_text, Case};
+use crate::crash_cmd::{self, Case};
 use crate::figures::{self, Curve, Panel, XScale};
 use crate::linear_export::write_linear_model;
+use crate::option_check::{non_negative, positive};
+use crate::output_dir::Outputs;
 
 /// What needs the model's roles here, in messages.
 const ANALYSIS: &str = "the pipeline";
@@ -79,24 +81,30 @@ impl Default for Args {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
+    // The belt displacement is measured in m and stays below a metre: a noise above that
+    // measures nothing.
+    positive(
+        "--position-noise",
+        args.position_noise,
+        f64::MAX,
+        "(m or rad)^2/s",
+    )?;
+    positive(
+        "--velocity-noise",
+        args.velocity_noise,
+        f64::MAX,
+        "(m/s or rad/s)^2/s",
+    )?;
+    positive("--measurement-noise", args.measurement_noise, 1.0, "m")?;
+    non_negative("--sensor-noise", args.sensor_noise, 1.0, "m")?;
+    non_negative("--initial-error", args.initial_error, 1.0, "")?;
     let weights = NoiseWeights {
         position: args.position_noise,
         velocity: args.velocity_noise,
         measurement: args.measurement_noise,
     };
-    weights.validate().map_err(|e| e.to_string())?;
-    for (name, value) in [
-        ("sensor noise", args.sensor_noise),
-        ("initial error", args.initial_error),
-    ] {
-        if !(value >= 0.0 && value.is_finite()) {
-            return Err(format!(
-                "--{}: must be finite and >= 0, is {value}",
-                name.replace(' ', "-")
-            ));
-        }
-    }
-    let out = &args.crash.out;
+    let outputs = Outputs::new("--out", &args.crash.out)?;
+    let out = &outputs;
     let crash_args = crash_cmd::Args {
         case: Case::Both,
         ..args.crash.clone()
@@ -107,7 +115,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         measurement_noise: args.sensor_noise,
     };
     let options = crash_cmd::EstimateOptions { weights, settings };
-    let crash = crash_cmd::execute(&crash_args, &options)?;
+    let crash = crash_cmd::execute(&crash_args, &options, out)?;
     let system = &crash.system;
     let controlled = &crash
         .cases
@@ -153,7 +161,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     )
     .expect("a String");
     print!("{summary}");
-    write_text(&out.join("summary.md"), &summary)
+    out.text("summary.md", &summary)?;
+    outputs.commit()
 }
 
 /// The outputs the estimators are scored on, from the model's roles: the chest's resultant
@@ -210,7 +219,7 @@ fn scan_summary(scan: &LinearizationScan, z: &str, y: &str) -> Result<String, St
     Ok(s)
 }
 
-fn write_scan(out: &Path, scan: &LinearizationScan) -> Result<(), String> {
+fn write_scan(out: &Outputs, scan: &LinearizationScan) -> Result<(), String> {
     let mut csv = String::from("tau [s],rms z paper [m/s^2],rms y paper [m],rms z drift [m/s^2],rms y drift [m],max re eig A [1/s]\n");
     for p in &scan.points {
         writeln!(
@@ -225,11 +234,11 @@ fn write_scan(out: &Path, scan: &LinearizationScan) -> Result<(), String> {
         )
         .expect("a String");
     }
-    write_text(&out.join("linearization_scan.csv"), &csv)
+    out.text("linearization_scan.csv", &csv)
 }
 
 /// Figs. 7 and 8 with their CSV; returns the open loop's margins.
-fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, String> {
+fn frequency_figures(out: &Outputs, model: &LinearModel) -> Result<LoopMargins, String> {
     let f = log_frequencies(FREQUENCIES.0, FREQUENCIES.1, FREQUENCIES.2);
     let response = frequency_response(&model.a, &model.b(), &model.c(), &model.d(), &f)
         .map_err(|e| e.to_string())?;
@@ -250,7 +259,7 @@ fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, Str
         }
         csv.push('\n');
     }
-    write_text(&out.join("bode.csv"), &csv)?;
+    out.text("bode.csv", &csv)?;
     let labels = [
         "|G11| w -> z [dB]",
         "|G12| u -> z [dB]",
@@ -270,13 +279,11 @@ fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, Str
             }],
         })
         .collect();
-    let path = out.join("fig7_bode.svg");
     let title = format!(
         "Bode gains of the LTI model at tau = {:.0} ms (Fig. 7)",
         model.time * 1e3
     );
-    figures::write(&path, &title, "f [Hz]", XScale::Log, &panels)?;
-    eprintln!("wrote {}", path.display());
+    figures::write(out, "fig7_bode.svg", &title, "f [Hz]", XScale::Log, &panels)?;
 
     // The open loop on the grid from the G12 channel already computed; the margins' refinement
     // evaluates it between grid points.
@@ -289,9 +296,9 @@ fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, Str
     let gain = |f: f64| integral_loop_gain(model, PAPER_GAIN, f).unwrap_or(f64::NAN.into());
     let margins = loop_margins(gain, &f);
     let (magnitude, phase) = bode(&open);
-    let path = out.join("fig8_open_loop.svg");
     figures::write(
-        &path,
+        out,
+        "fig8_open_loop.svg",
         "Open loop L = -C(s) G12(s), C(s) = 5e5/s (Fig. 8)",
         "f [Hz]",
         XScale::Log,
@@ -316,7 +323,6 @@ fn frequency_figures(out: &Path, model: &LinearModel) -> Result<LoopMargins, Str
             },
         ],
     )?;
-    eprintln!("wrote {}", path.display());
     Ok(margins)
 }
 
@@ -349,7 +355,7 @@ fn loop_summary(model: &LinearModel, margins: &LoopMargins) -> Result<String, St
 }
 
 fn observability_summary(
-    out: &Path,
+    out: &Outputs,
     model: &LinearModel,
     run: &CrashResult,
     y: &str,
@@ -388,7 +394,7 @@ fn observability_summary(
         )
         .expect("a String");
     }
-    write_text(&out.join("observability.csv"), &csv)?;
+    out.text("observability.csv", &csv)?;
     let weakest = detect
         .modes
         .iter()
@@ -420,7 +426,7 @@ fn observability_summary(
 
 /// Fig. 10: chest acceleration and belt displacement, true and estimated.
 fn estimator_figure(
-    out: &Path,
+    out: &Outputs,
     lti: &Estimate,
     ekf: &Estimate,
     scored: &Scored,
@@ -442,12 +448,12 @@ fn estimator_figure(
         )
         .expect("a String");
     }
-    write_text(&out.join("estimator.csv"), &csv)?;
+    out.text("estimator.csv", &csv)?;
     let (z_true, z_lti, z_ekf) = (in_g(z_true), in_g(z_lti), in_g(z_ekf));
     let (y_true, y_lti, y_ekf) = (in_mm(y_true), in_mm(y_lti), in_mm(y_ekf));
-    let path = out.join("fig10_estimator.svg");
     figures::write(
-        &path,
+        out,
+        "fig10_estimator.svg",
         "Estimated chest acceleration and belt displacement (Fig. 10)",
         "t [ms]",
         XScale::Linear,
@@ -462,7 +468,6 @@ fn estimator_figure(
             },
         ],
     )?;
-    eprintln!("wrote {}", path.display());
     Ok(())
 }
 
@@ -549,7 +554,7 @@ fn other_pulses(
     scored: &Scored,
 ) -> Result<String, String> {
     let mut s = String::from("\n# Estimators on other pulses (design unchanged)\n\n| pulse | LTI chest RMS [% of the unfiltered peak] | [% of the CFC 180 peak] | EKF chest RMS [% of the unfiltered peak] | [% of the CFC 180 peak] |\n|---|---|---|---|---|\n");
-    let crash_settings = crash_cmd::settings(crash_args);
+    let crash_settings = crash_cmd::settings(crash_args)?;
     for spec in OTHER_PULSES {
         let pulse = crash_cmd::pulse(&PathBuf::from(spec))?;
         let run = run_crash(

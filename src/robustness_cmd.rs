@@ -7,8 +7,9 @@ use std::path::PathBuf;
 use occupant_analysis::crash::CrashSettings;
 use occupant_analysis::identification::{replay_integrator, robustness, Scenario, PERCENTILES};
 
-use crate::crash_cmd::{self, write_text, DEFAULT_PULSE};
+use crate::crash_cmd::{self, DEFAULT_PULSE};
 use crate::fit_cmd::PARAMETER_FILE;
+use crate::output_dir::Outputs;
 
 /// The pulses besides the default one (`crash --pulse` syntax): delta-v 10-18 m/s, three shapes.
 const PULSES: [&str; 6] = [
@@ -65,7 +66,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             args.params_file.display()
         ));
     }
-    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let out = Outputs::new("--out", &args.out)?;
     let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
     let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;
     let nominal = crate::parameter_file::system(&args.model, None, &[])?;
@@ -113,7 +114,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             })
         })
         .collect();
-    write_text(&args.out.join("robustness.csv"), &csv)?;
+    out.text("robustness.csv", &csv)?;
     let summary = format!(
         "# Robustness of the fitted `{}` model\n\nEach scenario: the `{}` model's controlled \
          crash, replayed open loop on the design model with the fitted parameters \
@@ -135,5 +136,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
     );
     print!("{summary}");
-    write_text(&args.out.join("robustness.md"), &summary)
+    out.text("robustness.md", &summary)?;
+    out.commit()
 }

@@ -10,8 +10,8 @@ use occupant_analysis::identification::{
     replay_integrator, sensitivity, settled_replay, SensitivitySettings, Variation,
 };
 
-use crate::crash_cmd::write_text;
 use crate::figures;
+use crate::output_dir::Outputs;
 use crate::reference_args;
 
 /// Bars in the figure: the largest changes.
@@ -40,10 +40,12 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
-    let out = &args.reference.out;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let (responses, label) = reference_args::responses(&args.reference)?;
+    // Every option before the reference (a crash, or a file) is read.
+    crate::option_check::positive("--perturbation", args.perturbation, f64::MAX, "")?;
+    crate::option_check::positive("--threshold", args.threshold, f64::MAX, "")?;
     let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
+    let out = Outputs::new("--out", &args.reference.out)?;
+    let (responses, label) = reference_args::responses(&args.reference)?;
     let settings = SensitivitySettings {
         perturbation: args.perturbation,
         threshold: args.threshold,
@@ -88,7 +90,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             .map_err(|e| e.to_string())?;
         }
     }
-    write_text(&out.join("sensitivity.csv"), &csv)?;
+    out.text("sensitivity.csv", &csv)?;
 
     let mut ranked: Vec<_> = analysis.rows.iter().collect();
     let size = |c: Option<[f64; 2]>| c.map_or(f64::INFINITY, |c| c[0].max(c[1]));
@@ -96,7 +98,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     ranked.truncate(FIGURE_ROWS);
     let labels: Vec<String> = ranked.iter().map(|r| r.label.clone()).collect();
     figures::write_bars(
-        &out.join("fig_sensitivity.svg"),
+        &out,
+        "fig_sensitivity.svg",
         &format!(
             "Sensitivity of `{}` (the {} largest; +{:.0} % per parameter)",
             args.model,
@@ -116,7 +119,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         ],
         100.0 * args.threshold,
     )?;
-    eprintln!("wrote {}", out.join("fig_sensitivity.svg").display());
 
     let flagged = analysis.rows.iter().filter(|r| r.flagged).count();
     let summary = format!(
@@ -138,5 +140,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         start.elapsed().as_secs_f64()
     );
     print!("{summary}");
-    write_text(&out.join("sensitivity.md"), &summary)
+    out.text("sensitivity.md", &summary)?;
+    out.commit()
 }

@@ -7,6 +7,7 @@ use occupant_runtime::{
     TabulatedInputs,
 };
 
+use crate::output_dir::Outputs;
 use crate::Integrator;
 
 #[derive(clap::Args)]
@@ -60,7 +61,19 @@ pub fn assignment(text: &str) -> Result<(String, f64), String> {
 }
 
 pub fn run(args: &Args) -> Result<(), String> {
+    use crate::option_check::positive;
+    positive("--duration", args.duration, f64::MAX, "s")?;
+    positive(
+        "--output-interval",
+        args.output_interval,
+        args.duration,
+        "s",
+    )?;
+    positive("--step", args.step, f64::MAX, "s")?;
+    positive("--rtol", args.rtol, 1.0, "")?;
+    positive("--atol", args.atol, f64::MAX, "")?;
     let system = crate::parameter_file::system(&args.model, None, &args.params)?;
+    let (out, name) = Outputs::for_file("--out", &args.out)?;
     let info = system.info();
     let method = match args.method {
         Integrator::Rk4 => Method::Rk4(Rk4 { step: args.step }),
@@ -98,14 +111,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
     }
     .map_err(|e| e.to_string())?;
-    if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    trajectory.write_csv(&args.out).map_err(|e| e.to_string())?;
-    eprintln!(
-        "wrote {} ({} samples)",
-        args.out.display(),
-        trajectory.len()
-    );
+    trajectory
+        .write_csv(out.path(&name)?)
+        .map_err(|e| e.to_string())?;
+    out.commit()?;
+    eprintln!("{} samples", trajectory.len());
     Ok(())
 }

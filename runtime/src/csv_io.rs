@@ -8,8 +8,8 @@ use std::path::Path;
 use occupant_generated::ModelInfo;
 
 use crate::error::Result;
-use crate::output;
 use crate::naming::coordinate_column;
+use crate::output;
 
 /// The leading columns of a model run: `t [s]`, the coordinates, their velocities `d_<name>` and
 /// accelerations `dd_<name>`, the outputs and the inputs.

@@ -40,7 +40,10 @@ impl Staging {
         } else {
             dir
         };
-        fn io_error<'a>(action: &'static str, path: &'a Path) -> impl FnOnce(io::Error) -> Error + 'a {
+        fn io_error<'a>(
+            action: &'static str,
+            path: &'a Path,
+        ) -> impl FnOnce(io::Error) -> Error + 'a {
             move |source| Error::Io {
                 action,
                 path: path.to_path_buf(),
@@ -50,7 +53,13 @@ impl Staging {
         // The nearest ancestor of `dir` (itself included) that exists.
         let existing = dir
             .ancestors()
-            .map(|a| if a.as_os_str().is_empty() { Path::new(".") } else { a })
+            .map(|a| {
+                if a.as_os_str().is_empty() {
+                    Path::new(".")
+                } else {
+                    a
+                }
+            })
             .find(|a| fs::symlink_metadata(a).is_ok())
             .unwrap_or(Path::new("."));
         if !fs::metadata(existing).is_ok_and(|m| m.is_dir()) {
@@ -250,10 +259,8 @@ mod tests {
     use super::*;
 
     fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!(
-            "occupant-output-{name}-{}",
-            std::process::id()
-        ));
+        let dir =
+            std::env::temp_dir().join(format!("occupant-output-{name}-{}", std::process::id()));
         let _ = fs::remove_dir_all(&dir);
         fs::create_dir_all(&dir).unwrap();
         dir

@@ -62,9 +62,15 @@ impl LinearizationScan {
 
 /// The sample of `run` at time `t` (s), which must lie on its grid.
 pub fn sample_at(run: &CrashResult, t: f64) -> Result<usize> {
-    let times = run.times();
-    let step = times.get(1).map_or(f64::INFINITY, |t1| t1 - times[0]);
-    let k = ((t - times[0]) / step).round();
+    sample_index(run.times(), t)
+}
+
+/// The index of `t` (s) in the uniform sample `times` (within 1 % of a step), e.g. those of
+/// [`crash_times`](crate::crash::crash_times), to check an operating time before the crash.
+pub fn sample_index(times: &[f64], t: f64) -> Result<usize> {
+    let t0 = times.first().copied().unwrap_or(f64::NAN);
+    let step = times.get(1).map_or(f64::INFINITY, |t1| t1 - t0);
+    let k = ((t - t0) / step).round();
     if k >= 0.0 && (k as usize) < times.len() && (times[k as usize] - t).abs() <= 0.01 * step {
         Ok(k as usize)
     } else {

@@ -39,8 +39,9 @@ pub enum Error {
     DuplicateName { model: &'static str, name: String },
     /// The FMU library is not where it was looked for.
     LibraryMissing { looked_in: Vec<PathBuf> },
-    /// The output path exists and is not a regular file.
-    OutputNotAFile { path: PathBuf },
+    /// The output path cannot take the FMU (it exists and is not a regular file, its folder is
+    /// not a directory, the move into place failed).
+    Output(occupant_runtime::Error),
     /// Reading or writing a file failed.
     Io {
         action: &'static str,
@@ -104,11 +105,7 @@ impl fmt::Display for Error {
                     places.join(", ")
                 )
             }
-            Self::OutputNotAFile { path } => write!(
-                f,
-                "--out {} exists and is not a regular file",
-                path.display()
-            ),
+            Self::Output(error) => write!(f, "--out: {error}"),
             Self::Io {
                 action,
                 path,
@@ -127,7 +124,7 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Self::Io { source, .. } => Some(source),
-            Self::Evaluation(error) => Some(error),
+            Self::Evaluation(error) | Self::Output(error) => Some(error),
             _ => None,
         }
     }

@@ -2,11 +2,11 @@
 //! `binaries/<platform>/<modelIdentifier><suffix>`, written to a temporary file beside the
 //! output and renamed over it, so that a failed run leaves the output as it was.
 
-use std::fs::{self, File};
-use std::io::Write;
+use std::fs;
 use std::path::{Path, PathBuf};
 
 use occupant_generated::Model;
+use occupant_runtime::output::Staging;
 
 use crate::archive::{zip, Entry};
 use crate::description::model_description;
@@ -56,36 +56,26 @@ pub fn locate_library(dir: &Path) -> Result<PathBuf> {
         })
 }
 
-/// Writes the FMU of `model` with the shared library `library` to `out` (`--out`), replacing a
-/// regular file there and refusing anything else.
+/// Writes the FMU of `model` with the shared library `library` to `out` (`--out`), all or
+/// nothing through [`occupant_runtime::output::Staging`]: a regular file there is replaced
+/// once the archive is complete, anything else is refused, and the folder of `out` is created
+/// only then.
 pub fn write_fmu(model: &'static (dyn Model + Sync), library: &Path, out: &Path) -> Result<()> {
     let info = model.info();
     let description = model_description(info)?;
-    if fs::metadata(out).is_ok_and(|m| !m.is_file()) {
-        return Err(Error::OutputNotAFile {
+    let file_name = out.file_name().ok_or_else(|| {
+        Error::Output(occupant_runtime::Error::NotAFile {
             path: out.to_path_buf(),
-        });
-    }
+            kind: "not a file name",
+        })
+    })?;
+    let staging = Staging::new(out.parent().unwrap_or(Path::new(""))).map_err(Error::Output)?;
+    let staged = staging.path(file_name).map_err(Error::Output)?;
     let binary = fs::read(library).map_err(|source| Error::Io {
         action: READ_LIBRARY,
         path: library.to_path_buf(),
         source,
     })?;
-    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        fs::create_dir_all(dir).map_err(|source| Error::Io {
-            action: "create the folder of --out",
-            path: dir.to_path_buf(),
-            source,
-        })?;
-    }
-    let file_name = out.file_name().ok_or_else(|| Error::OutputNotAFile {
-        path: out.to_path_buf(),
-    })?;
-    let temporary = out.with_file_name(format!(
-        ".{}.{}.partial",
-        file_name.to_string_lossy(),
-        std::process::id()
-    ));
     let binary_name = format!(
         "binaries/{}/{}{}",
         platform_tuple(),
@@ -107,27 +97,10 @@ pub fn write_fmu(model: &'static (dyn Model + Sync), library: &Path, out: &Path)
     let archive = zip(&entries).ok_or_else(|| Error::ArchiveTooLarge {
         library: library.to_path_buf(),
     })?;
-    let written = write_file(&temporary, &archive).and_then(|()| {
-        fs::rename(&temporary, out).map_err(|source| Error::Io {
-            action: "move the FMU into place at --out",
-            path: out.to_path_buf(),
-            source,
-        })
-    });
-    if written.is_err() {
-        let _ = fs::remove_file(&temporary);
-    }
-    written
-}
-
-/// `bytes` into a new file at `path`, synced to the disk.
-fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io_error = |source| Error::Io {
+    fs::write(&staged, &archive).map_err(|source| Error::Io {
         action: "write the FMU next to --out",
-        path: path.to_path_buf(),
+        path: out.to_path_buf(),
         source,
-    };
-    let mut file = File::create(path).map_err(io_error)?;
-    file.write_all(bytes).map_err(io_error)?;
-    file.sync_all().map_err(io_error)
+    })?;
+    staging.commit().map(|_| ()).map_err(Error::Output)
 }

@@ -362,8 +362,7 @@ pub(super) fn crash_from(
         &settling.qd,
         restraint.integrator_state_for(settling.belt_force),
     )?;
-    let t0 = pulse.start().min(0.0);
-    let times = sample_times(t0, pulse.end() + settings.margin, settings.output_interval);
+    let times = crash_times(pulse, settings);
     let result = CrashResult {
         info,
         layout,
@@ -647,6 +646,13 @@ pub const EQUILIBRIUM_TOLERANCE: f64 = 1e-9;
 
 /// The most Newton steps on the static equilibrium.
 const EQUILIBRIUM_ITERATIONS: usize = 50;
+
+/// The sample times (s) of the crash on `pulse` with `settings`: from t = 0 (or the pulse's
+/// start, if earlier) to the pulse's end plus the margin, every output interval.
+pub fn crash_times(pulse: &Pulse, settings: &CrashSettings) -> Vec<f64> {
+    let t0 = pulse.start().min(0.0);
+    sample_times(t0, pulse.end() + settings.margin, settings.output_interval)
+}
 
 /// t0, t0 + dt, ... up to the first whole multiple of dt at or after `end`.
 fn sample_times(t0: f64, end: f64, dt: f64) -> Vec<f64> {

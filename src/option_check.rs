@@ -1,0 +1,33 @@
+//! Option values checked before a command runs or writes anything, each error naming the option.
+
+/// Refuses `value` of `option` unless it is finite, positive and at most `max` (`unit` for the
+/// message).
+pub fn positive(option: &str, value: f64, max: f64, unit: &str) -> Result<(), String> {
+    if value > 0.0 && value <= max && value.is_finite() {
+        return Ok(());
+    }
+    Err(format!(
+        "{option} {value}: must be positive and finite{}",
+        bound(max, unit)
+    ))
+}
+
+/// Refuses `value` of `option` unless it is finite, not negative and at most `max`.
+pub fn non_negative(option: &str, value: f64, max: f64, unit: &str) -> Result<(), String> {
+    if value >= 0.0 && value <= max && value.is_finite() {
+        return Ok(());
+    }
+    Err(format!(
+        "{option} {value}: must be finite and >= 0{}",
+        bound(max, unit)
+    ))
+}
+
+fn bound(max: f64, unit: &str) -> String {
+    match (max < f64::MAX, unit.is_empty()) {
+        (true, true) => format!(", at most {max}"),
+        (true, false) => format!(", at most {max} {unit}"),
+        (false, true) => String::new(),
+        (false, false) => format!(" ({unit})"),
+    }
+}

@@ -1,0 +1,67 @@
+//! The output directory of a command (`--out`), all or nothing: every command stages its files
+//! through [`occupant_runtime::output::Staging`] (the one writer) and commits them as its last
+//! step, so a failed run leaves `--out` exactly as it was, and an output path that exists and
+//! is not a regular file is refused. Errors name the option.
+
+use std::path::{Path, PathBuf};
+
+use occupant_runtime::output::Staging;
+
+/// The files of one run for the directory of an option (`--out`).
+pub struct Outputs {
+    staging: Staging,
+    option: &'static str,
+}
+
+impl Outputs {
+    /// Stages files for the directory `dir`, given by `option`; nothing is created in or for
+    /// it before [`commit`](Self::commit).
+    pub fn new(option: &'static str, dir: &Path) -> Result<Self, String> {
+        let staging = Staging::new(dir).map_err(|e| format!("{option}: {e}"))?;
+        Ok(Self { staging, option })
+    }
+
+    /// Stages the one file `path` of `option` (its folder is created on commit), as
+    /// (outputs, its file name).
+    pub fn for_file(option: &'static str, path: &Path) -> Result<(Self, String), String> {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .ok_or_else(|| format!("{option} {}: does not name a file", path.display()))?;
+        let outputs = Self::new(option, path.parent().unwrap_or(Path::new("")))?;
+        outputs.path(&name)?;
+        Ok((outputs, name))
+    }
+
+    /// Where to write the output file `name`: its path in the staging directory.
+    pub fn path(&self, name: &str) -> Result<PathBuf, String> {
+        self.staging
+            .path(name)
+            .map_err(|e| format!("{}: {e}", self.option))
+    }
+
+    /// Stages `text` as the file `name`.
+    pub fn text(&self, name: &str, text: &str) -> Result<(), String> {
+        self.staging
+            .write(name, text)
+            .map_err(|e| format!("{}: {e}", self.option))
+    }
+
+    /// The path `name` will have once committed, for messages and reports.
+    pub fn destination(&self, name: &str) -> PathBuf {
+        self.staging.destination(name)
+    }
+
+    /// Moves every staged file into place and says so on stderr.
+    pub fn commit(self) -> Result<(), String> {
+        let option = self.option;
+        for path in self
+            .staging
+            .commit()
+            .map_err(|e| format!("{option}: {e}"))?
+        {
+            eprintln!("wrote {}", path.display());
+        }
+        Ok(())
+    }
+}
