@@ -105,7 +105,7 @@ fn bad_estimator_settings_fail_cleanly() {
     let run = occupant(&["pipeline", "--measurement-noise=-1"], &out);
     assert!(!run.status.success());
     let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(stderr.contains("measurement noise"), "{stderr}");
+    assert!(stderr.contains("--measurement-noise"), "{stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
     // Rejected before anything ran or was written.
     assert!(!out.exists(), "{} was created", out.display());
@@ -123,10 +123,12 @@ fn linearize_about_the_crash_state() {
     let csv = std::fs::read_to_string(out.join("linear_model_50.0ms.csv")).unwrap();
     // 22 x 22 + 22 x 2 + 22 x 2 + 2 x 2 entries and the header.
     assert_eq!(csv.lines().count(), 1 + 22 * 22 + 2 * 22 + 2 * 22 + 4);
-    // Off the sample grid: an error naming the setting.
+    // Off the sample grid: an error naming the option, before the crash runs.
     let off = occupant(&["linearize", "--time", "0.05003"], &out);
     assert!(!off.status.success());
-    assert!(String::from_utf8_lossy(&off.stderr).contains("operating time"));
+    let stderr = String::from_utf8_lossy(&off.stderr);
+    assert!(stderr.contains("--time 0.05003: not a sample time"), "{stderr}");
+    assert!(!stderr.contains("crash simulated"), "{stderr}");
 }
 
 /// Every analysis command takes the model by name: an unknown one is refused with the list of

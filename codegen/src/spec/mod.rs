@@ -18,17 +18,48 @@ pub use error::SpecError;
 pub use model::*;
 pub use posture::position;
 
+/// The largest spec file, in bytes (the bundled ones are under 20 kB).
+pub const MAX_SPEC_BYTES: u64 = 1 << 20;
+
 /// Reads, parses and validates one spec file.
 pub fn load(path: &Path) -> Result<Spec, SpecError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        SpecError::new(
-            path,
-            serde_saphyr::Location::UNKNOWN,
-            "(file)",
-            format!("cannot read: {e}"),
-        )
+    let unreadable = |message: String| {
+        SpecError::new(path, serde_saphyr::Location::UNKNOWN, "(file)", message)
+    };
+    let size = std::fs::metadata(path)
+        .map_err(|e| unreadable(format!("cannot read: {e}")))?
+        .len();
+    if size > MAX_SPEC_BYTES {
+        return Err(unreadable(format!(
+            "the file is {size} bytes, more than the limit of {MAX_SPEC_BYTES} for a spec"
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| unreadable(format!("cannot read: {e}")))?;
+    parse_bytes(path, &bytes)
+}
+
+/// Parses and validates spec bytes, which must be UTF-8 (an error names the line and column of
+/// the first invalid byte); `path` names the file in messages.
+pub fn parse_bytes(path: &Path, bytes: &[u8]) -> Result<Spec, SpecError> {
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        let valid = &bytes[..e.valid_up_to()];
+        let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
+        let line_start = valid.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+        // The column counts characters, as the YAML parser's do.
+        let column = String::from_utf8_lossy(&valid[line_start..]).chars().count() + 1;
+        SpecError {
+            file: path.to_path_buf(),
+            line: line as u64,
+            column: column as u64,
+            field: "(file)".to_owned(),
+            message: format!(
+                "not UTF-8: invalid byte 0x{:02x} at byte offset {}",
+                bytes[e.valid_up_to()],
+                e.valid_up_to()
+            ),
+        }
     })?;
-    parse(path, &text)
+    parse(path, text)
 }
 
 /// Parses and validates spec text; `path` names the file in messages.

@@ -142,6 +142,9 @@ impl<'a> Resolved<'a> {
     }
 }
 
+/// The longest name (model, parameter, body, ...), in characters.
+pub const MAX_NAME_LENGTH: usize = 64;
+
 /// Rust's keywords, strict and reserved (2021 edition and later): names become identifiers
 /// of the generated code.
 const RUST_KEYWORDS: [&str; 52] = [
@@ -202,6 +205,16 @@ impl Validator<'_> {
 
     fn check_identifier(&self, name: &raw::Name, field: &str) -> Result<()> {
         let s = &name.value;
+        if s.chars().count() > MAX_NAME_LENGTH {
+            return Err(self.err(
+                name.referenced,
+                field,
+                format!(
+                    "the name is {} characters long, more than the limit of {MAX_NAME_LENGTH} (names become identifiers and file names of the generated code)",
+                    s.chars().count()
+                ),
+            ));
+        }
         let ok = s.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
             && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
             && !s.ends_with('_');
