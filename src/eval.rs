@@ -9,61 +9,9 @@
 use std::path::Path;
 
 use occupant_runtime::{forward_dynamics, state_jacobian, System, Workspace};
-use serde_json::{json, Map, Value};
+use serde_json::{json, Value};
 
-/// Reads `key` of the state file as a vector: an array in model order, or an object by name
-/// (names not given take `default`).
-fn vector(
-    state: &Map<String, Value>,
-    key: &str,
-    names: &[&str],
-    default: &[f64],
-    file: &Path,
-) -> Result<Vec<f64>, String> {
-    let bad = |what: String| format!("{}: field `{key}`: {what}", file.display());
-    let number = |v: &Value, at: &str| -> Result<f64, String> {
-        let x = v
-            .as_f64()
-            .ok_or_else(|| bad(format!("{at} is not a number")))?;
-        if x.is_finite() {
-            Ok(x)
-        } else {
-            Err(bad(format!("{at} is not finite")))
-        }
-    };
-    match state.get(key) {
-        None => Ok(default.to_vec()),
-        Some(Value::Array(items)) => {
-            if items.len() != names.len() {
-                return Err(bad(format!(
-                    "expected {} values ({}), got {}",
-                    names.len(),
-                    names.join(", "),
-                    items.len()
-                )));
-            }
-            items
-                .iter()
-                .enumerate()
-                .map(|(i, v)| number(v, &format!("entry {i}")))
-                .collect()
-        }
-        Some(Value::Object(map)) => {
-            let mut out = default.to_vec();
-            for (name, v) in map {
-                let i = names.iter().position(|n| n == name).ok_or_else(|| {
-                    bad(format!(
-                        "unknown name '{name}' (known: {})",
-                        names.join(", ")
-                    ))
-                })?;
-                out[i] = number(v, name)?;
-            }
-            Ok(out)
-        }
-        Some(_) => Err(bad("expected an array or an object".into())),
-    }
-}
+use crate::eval_state::State;
 
 pub fn run(spec_path: &Path, state_path: &Path) -> Result<(), String> {
     let spec = occupant_codegen::spec::load(spec_path).map_err(|e| e.to_string())?;
@@ -83,46 +31,10 @@ pub fn run(spec_path: &Path, state_path: &Path) -> Result<(), String> {
     }
     let text = std::fs::read_to_string(state_path)
         .map_err(|e| format!("{}: {e}", state_path.display()))?;
-    let state: Value = serde_json::from_str(&text)
-        .map_err(|e| format!("{}:{}:{}: {e}", state_path.display(), e.line(), e.column()))?;
-    let Value::Object(state) = state else {
-        return Err(format!(
-            "{}: expected a JSON object with q, qd, u and parameters",
-            state_path.display()
-        ));
-    };
-    for key in state.keys() {
-        if !["q", "qd", "u", "parameters"].contains(&key.as_str()) {
-            return Err(format!(
-                "{}: unknown field `{key}` (expected q, qd, u, parameters)",
-                state_path.display()
-            ));
-        }
-    }
+    let State { q, qd, u, p } = State::parse(&text, info, state_path)?;
     let coordinate_names: Vec<&str> = info.coordinates.iter().map(|c| c.name).collect();
-    let q0: Vec<f64> = info
-        .coordinates
-        .iter()
-        .map(|c| c.initial_position)
-        .collect();
-    let qd0: Vec<f64> = info
-        .coordinates
-        .iter()
-        .map(|c| c.initial_velocity)
-        .collect();
-    let q = vector(&state, "q", &coordinate_names, &q0, state_path)?;
-    let qd = vector(&state, "qd", &coordinate_names, &qd0, state_path)?;
     let input_names: Vec<&str> = info.inputs.iter().map(|i| i.name).collect();
-    let u = vector(&state, "u", &input_names, &vec![0.0; info.nu()], state_path)?;
     let parameter_names: Vec<&str> = info.parameters.iter().map(|p| p.name).collect();
-    let defaults: Vec<f64> = info.parameters.iter().map(|p| p.default).collect();
-    let p = vector(
-        &state,
-        "parameters",
-        &parameter_names,
-        &defaults,
-        state_path,
-    )?;
     let mut system = System::new(model);
     for (name, value) in parameter_names.iter().zip(&p) {
         system = system.with_param(name, *value).map_err(|e| e.to_string())?;

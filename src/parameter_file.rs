@@ -6,23 +6,13 @@ use std::path::Path;
 use occupant_runtime::System;
 
 use crate::output_dir::Outputs;
-use crate::simulate_cmd::assignment;
+use crate::parameter_text::assignment;
 
-/// The assignments of the file at `path`, in file order, with their 1-based line numbers (after
-/// a leading byte-order mark); errors name the file and line.
+/// The assignments of the file at `path`, in file order, with their 1-based line numbers;
+/// errors name the file and line.
 fn read(path: &Path) -> Result<Vec<(usize, String, f64)>, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-    text.lines()
-        .enumerate()
-        .map(|(i, line)| (i + 1, line.split('#').next().unwrap_or("").trim()))
-        .filter(|(_, line)| !line.is_empty())
-        .map(|(n, line)| {
-            assignment(line)
-                .map(|(name, value)| (n, name, value))
-                .map_err(|e| format!("{}:{n}: {e}", path.display()))
-        })
-        .collect()
+    crate::parameter_text::parse(&text, path)
 }
 
 /// Stages `values` (name, value) under the comment lines `header` as the file `name` of `out`.
@@ -79,9 +69,10 @@ pub fn system(
 }
 
 /// Whether `value` of parameter `name` of `info` is one the model can run with: within the
-/// spec's bounds (`min`, `max`) where it declares them, and not negative for a parameter of a
-/// force law (stiffness, damping, friction, a characteristic's scale: see
-/// [`ModelInfo::elements`](occupant_generated::ModelInfo)).
+/// spec's bounds (`min`, `max`) where it declares them, positive for a mass or an inertia (by
+/// its unit, the only mark the generated metadata carries: see [`mass_or_inertia`]), and not
+/// negative for a parameter of a force law (stiffness, damping, friction, a characteristic's
+/// scale: see [`ModelInfo::elements`](occupant_generated::ModelInfo)).
 pub fn physically_valid(
     info: &occupant_generated::ModelInfo,
     name: &str,
@@ -97,10 +88,34 @@ pub fn physically_valid(
             p.min, p.max, p.unit, info.name
         ));
     }
+    if let Some(what) = mass_or_inertia(p.unit) {
+        if value <= 0.0 {
+            return Err(format!(
+                "parameter `{name}` = {value} is {what} (unit {}) and must be positive",
+                p.unit
+            ));
+        }
+    }
     if value < 0.0 && info.elements.iter().any(|e| e.parameters.contains(&i)) {
         return Err(format!(
             "parameter `{name}` = {value} of a force law must not be negative"
         ));
     }
     Ok(())
+}
+
+/// "a mass" for a parameter in kg, "an inertia" for one in kg m^2 (written `kg m^2`, `kg*m^2`,
+/// `kg m²` or `kg·m^2`), else `None`. The spec's unit is free text for reports; the generated
+/// metadata does not say which parameters the bodies' masses and inertias read.
+fn mass_or_inertia(unit: &str) -> Option<&'static str> {
+    let compact: String = unit
+        .chars()
+        .filter(|c| !c.is_whitespace() && !matches!(c, '*' | '·' | '^'))
+        .map(|c| if c == '²' { '2' } else { c })
+        .collect();
+    match compact.as_str() {
+        "kg" => Some("a mass"),
+        "kgm2" => Some("an inertia"),
+        _ => None,
+    }
 }

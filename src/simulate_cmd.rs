@@ -8,6 +8,7 @@ use occupant_runtime::{
 };
 
 use crate::output_dir::Outputs;
+use crate::parameter_text::assignment;
 use crate::Integrator;
 
 #[derive(clap::Args)]
@@ -43,21 +44,6 @@ pub struct Args {
     /// Where to write the trajectory.
     #[arg(long, default_value = "out/trajectory.csv")]
     out: PathBuf,
-}
-
-/// `NAME=VALUE` with a finite value.
-pub fn assignment(text: &str) -> Result<(String, f64), String> {
-    let (name, value) = text
-        .split_once('=')
-        .ok_or_else(|| format!("'{text}' is not NAME=VALUE"))?;
-    let value: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{text}': '{value}' is not a number"))?;
-    if !value.is_finite() {
-        return Err(format!("'{text}': the value must be finite"));
-    }
-    Ok((name.trim().to_string(), value))
 }
 
 pub fn run(args: &Args) -> Result<(), String> {

@@ -127,7 +127,10 @@ fn linearize_about_the_crash_state() {
     let off = occupant(&["linearize", "--time", "0.05003"], &out);
     assert!(!off.status.success());
     let stderr = String::from_utf8_lossy(&off.stderr);
-    assert!(stderr.contains("--time 0.05003: not a sample time"), "{stderr}");
+    assert!(
+        stderr.contains("--time 0.05003: not a sample time"),
+        "{stderr}"
+    );
     assert!(!stderr.contains("crash simulated"), "{stderr}");
 }
 

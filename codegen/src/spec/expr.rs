@@ -489,13 +489,26 @@ mod tests {
         assert!(error.message.contains("nested 301 levels deep"), "{error}");
         // Pow keeps its degree: 64 is the limit, 65 is refused, whatever the base.
         assert!(Expr::parse("(a*2)^64", &lookup).is_ok());
-        for text in ["(a*2)^1000000*0.05", "(a*b)^33", "2^65", "(a^8)^9", "a^-(70)"] {
+        for text in [
+            "(a*2)^1000000*0.05",
+            "(a*b)^33",
+            "2^65",
+            "(a^8)^9",
+            "a^-(70)",
+        ] {
             let error = Expr::parse(text, &lookup).unwrap_err();
-            assert!(error.message.contains("expands to degree"), "{text}: {error}");
+            assert!(
+                error.message.contains("expands to degree"),
+                "{text}: {error}"
+            );
         }
         // Substitution: a derived expression's nodes count where it is used.
         let big = Expr::parse(&vec!["a*b"; 100].join("+"), &lookup).unwrap();
-        let derived = |name: &str| (name == "big").then(|| big.clone()).or_else(|| lookup(name));
+        let derived = |name: &str| {
+            (name == "big")
+                .then(|| big.clone())
+                .or_else(|| lookup(name))
+        };
         let many = vec!["big"; 40].join("*0+");
         let error = Expr::parse(&many, &derived).unwrap_err();
         assert!(error.message.contains("more than 10000 nodes"), "{error}");

@@ -23,9 +23,8 @@ pub const MAX_SPEC_BYTES: u64 = 1 << 20;
 
 /// Reads, parses and validates one spec file.
 pub fn load(path: &Path) -> Result<Spec, SpecError> {
-    let unreadable = |message: String| {
-        SpecError::new(path, serde_saphyr::Location::UNKNOWN, "(file)", message)
-    };
+    let unreadable =
+        |message: String| SpecError::new(path, serde_saphyr::Location::UNKNOWN, "(file)", message);
     let size = std::fs::metadata(path)
         .map_err(|e| unreadable(format!("cannot read: {e}")))?
         .len();
@@ -46,7 +45,10 @@ pub fn parse_bytes(path: &Path, bytes: &[u8]) -> Result<Spec, SpecError> {
         let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
         let line_start = valid.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
         // The column counts characters, as the YAML parser's do.
-        let column = String::from_utf8_lossy(&valid[line_start..]).chars().count() + 1;
+        let column = String::from_utf8_lossy(&valid[line_start..])
+            .chars()
+            .count()
+            + 1;
         SpecError {
             file: path.to_path_buf(),
             line: line as u64,
