@@ -55,6 +55,12 @@ impl Signal {
         parse_csv(&text, path)
     }
 
+    /// Parses the text of a signal file read from `path` (named in errors), like
+    /// [`read_csv`](Self::read_csv).
+    pub fn parse_csv(text: &str, path: &Path) -> Result<Self> {
+        parse_csv(text, path)
+    }
+
     /// The file the signal was read from.
     pub fn path(&self) -> &Path {
         &self.path

@@ -61,7 +61,13 @@ impl Pulse {
             path: path.to_path_buf(),
             source,
         })?;
-        let table = pulse_csv::parse(&text, path)?;
+        Self::parse_csv(&text, path)
+    }
+
+    /// Parses the text of a pulse file read from `path` (named in errors and kept as the
+    /// table's source), like [`read_csv`](Self::read_csv).
+    pub fn parse_csv(text: &str, path: &Path) -> Result<Self> {
+        let table = pulse_csv::parse(text, path)?;
         check_table(&table.times)?;
         Ok(Self {
             shape: Shape::Table {
