@@ -845,3 +845,96 @@ fn unknown_role_is_an_error() {
         &["unknown field"],
     );
 }
+
+/// Limits before any symbolic work: nesting, length, the work bound of the expansion, and names.
+#[test]
+fn expressions_beyond_the_limits_are_refused_at_their_place() {
+    // 10,000 signs deep (the stack overflow of the issue) and 100,000 parentheses: the length.
+    let deep = format!("inertia: {}0.05{}", "-(".repeat(10_000), ")".repeat(10_000));
+    let text = variant(&[("inertia: 0.05", &deep)]);
+    let place = at(&text, &deep, "-(");
+    rejects(
+        &text,
+        place,
+        "bodies[0].inertia",
+        &["30004 characters", "4096"],
+    );
+    let parentheses = format!("inertia: {}0.05{}", "(".repeat(50_000), ")".repeat(50_000));
+    let text = variant(&[("inertia: 0.05", &parentheses)]);
+    let place = at(&text, &parentheses, "(");
+    rejects(
+        &text,
+        place,
+        "bodies[0].inertia",
+        &["characters long", "4096"],
+    );
+    // Within the length, too deep: refused before the parser recurses past the limit.
+    let nested = format!("inertia: {}0.05{}", "-(".repeat(300), ")".repeat(300));
+    let text = variant(&[("inertia: 0.05", &nested)]);
+    let place = at(&text, &nested, "-(");
+    rejects(
+        &text,
+        place,
+        "bodies[0].inertia",
+        &["nested more than 200 levels"],
+    );
+    // A valid expression whose expansion would keep the symbolic phase busy for minutes.
+    let text = variant(&[("mass: 0.5", "mass: (m1*2)^1000000*0.05")]);
+    let place = at(&text, "mass: (m1*2)^1000000*0.05", "(m1");
+    rejects(
+        &text,
+        place,
+        "bodies[1].mass",
+        &["degree 1e6", "limit of 64"],
+    );
+    // Just inside the bound is accepted.
+    assert!(parse(&variant(&[("mass: 0.5", "mass: (m1*0.5)^64*0.5")])).is_ok());
+}
+
+#[test]
+fn names_beyond_the_length_limit_and_invalid_utf8_are_refused_at_their_place() {
+    let long = "m".repeat(10_000);
+    let text = variant(&[("name: base", &format!("name: {long}"))]);
+    let place = at(&text, &format!("name: {long}"), &long);
+    rejects(&text, place, "name", &["10000 characters", "limit of 64"]);
+
+    let text = variant(&[("radius: 0.05", "radius: 0.0\u{fffd}5")]);
+    let mut bytes = text.into_bytes();
+    let k = bytes
+        .windows(3)
+        .position(|w| w == "\u{fffd}".as_bytes())
+        .unwrap();
+    bytes.splice(k..k + 3, [0xff]);
+    let line = bytes[..k].iter().filter(|&&b| b == b'\n').count() as u64 + 1;
+    let column = (k - bytes[..k].iter().rposition(|&b| b == b'\n').unwrap()) as u64;
+    let e = spec::parse_bytes(Path::new("bad.yaml"), &bytes).unwrap_err();
+    assert_eq!((e.line, e.column), (line, column), "{e}");
+    assert!(e.message.contains("not UTF-8") && e.message.contains(&format!("byte offset {k}")));
+}
+
+/// The YAML library's wording is rephrased in the spec's terms where it would not be clear.
+#[test]
+fn yaml_errors_are_worded_for_the_spec() {
+    for (text, words) in [
+        ("name: base\nname: again\n", "duplicate key `name`"),
+        ("name: base\nbodies: 3\n", "expected a list"),
+        ("- a\n- b\n", "expected a mapping"),
+        ("name: a\n  b: c\n", "check the indentation"),
+        ("", "the file is empty"),
+        ("name: &a x\nb: *c\n", "anchor"),
+    ] {
+        let e = parse(text).unwrap_err();
+        assert!(e.message.contains(words), "{text:?}: {e}");
+        for leak in [
+            "DuplicateKeyPolicy",
+            "Options",
+            "sequence start",
+            "mapping start",
+            "in this context",
+            "at line",
+        ] {
+            assert!(!e.message.contains(leak), "{text:?}: {e}");
+        }
+        assert!(e.line >= 1 && e.column >= 1, "{e}");
+    }
+}

@@ -127,6 +127,7 @@ fn located_error(
         Some((_, message)) => message.to_string(),
         None => first.to_string(),
     };
+    let message = in_spec_terms(&message, text);
     let named = named_field(&message);
     let at = (location.line(), location.column());
     let found = tree.and_then(|t| find(t, "", at));
@@ -146,6 +147,34 @@ fn located_error(
         (None, None) => key_before(text, location),
     };
     SpecError::new(path, location, field, message)
+}
+
+/// The YAML library's message in the spec's terms, where its wording names the library's
+/// internals (options, parser events) rather than what is wrong in the file.
+fn in_spec_terms(message: &str, text: &str) -> String {
+    if let Some(key) = message.strip_prefix("duplicate mapping key: ") {
+        let key = key.split(',').next().unwrap_or(key).trim();
+        return format!("duplicate key `{key}`: each key may appear once in a mapping");
+    }
+    if message.starts_with("unexpected end of input") {
+        return if text.trim().is_empty() {
+            "the file is empty: a spec is a mapping with at least `name` and `bodies`".to_owned()
+        } else {
+            "unexpected end of the file".to_owned()
+        };
+    }
+    let rephrased = match message {
+        "expected sequence start" => "expected a list (`- item` lines or `[a, b]`)",
+        "expected mapping start" => "expected a mapping of `key: value` entries",
+        "mapping values are not allowed in this context" => {
+            "a `key: value` where none can start: check the indentation of this line and of the one before"
+        }
+        "alias references unknown anchor" => {
+            "an alias `*name` of an anchor `&name` that is not defined before it"
+        }
+        _ => return message.to_owned(),
+    };
+    rephrased.to_owned()
 }
 
 /// The untyped shape of a YAML document, with the location of every key and value.
