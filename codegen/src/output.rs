@@ -120,6 +120,20 @@ pub fn write(
     generated: &Generated,
     mode: WriteMode,
 ) -> Result<Vec<PathBuf>, Error> {
+    // Every destination first: one that exists and is not a regular file (a FIFO would block
+    // the comparison below, a link would be replaced) is refused before anything is written.
+    for file in &generated.files {
+        let path = out_dir.join(&file.path);
+        if std::fs::symlink_metadata(&path).is_ok_and(|m| !m.file_type().is_file()) {
+            return Err(Error::Io {
+                source: std::io::Error::new(
+                    std::io::ErrorKind::InvalidInput,
+                    "exists and is not a regular file: refused and left as it is",
+                ),
+                path,
+            });
+        }
+    }
     let mut changed = Vec::new();
     if generated.complete {
         for path in orphans(out_dir, generated) {

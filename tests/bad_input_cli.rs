@@ -1,0 +1,389 @@
+//! Bad input and faults (issue 13), one test per category: no crash, no hang past a limit, no
+//! wrong acceptance, no output replaced or half written, no error without its place. Every
+//! failed command leaves its output directory byte for byte as it was, and nothing beside it.
+//! Runs the CLI (the generated crate's build step runs Symbolica: under the lock).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("bad_input_{name}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn occupant(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_occupant"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs")
+}
+
+/// Fails cleanly (non-zero, no panic) with every one of `words` in its message.
+fn refused(run: &Output, words: &[&str]) -> String {
+    let stderr = String::from_utf8_lossy(&run.stderr).into_owned();
+    assert!(!run.status.success(), "accepted: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    for w in words {
+        assert!(stderr.contains(w), "message lacks {w:?}: {stderr}");
+    }
+    stderr
+}
+
+/// Every entry under `dir` (relative path, kind, bytes of a file, target of a link), sorted.
+fn listing(dir: &Path) -> Vec<(PathBuf, String, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).unwrap() {
+            let path = entry.unwrap().path();
+            let meta = std::fs::symlink_metadata(&path).unwrap();
+            let relative = path.strip_prefix(dir).unwrap().to_path_buf();
+            let kind = format!("{:?}", meta.file_type());
+            let bytes = if meta.is_file() {
+                std::fs::read(&path).unwrap()
+            } else if meta.file_type().is_symlink() {
+                std::fs::read_link(&path)
+                    .unwrap()
+                    .into_os_string()
+                    .into_encoded_bytes()
+            } else {
+                Vec::new()
+            };
+            if meta.is_dir() {
+                stack.push(path.clone());
+            }
+            out.push((relative, kind, bytes));
+        }
+    }
+    out.sort();
+    out
+}
+
+/// A reference-responses file of four 1 ms samples: valid, and quick to fit and replay.
+const SHORT_REFERENCE: &str = "t [ms],a_chest [g],x_belt [mm],F_belt [kN],a_vehicle [g]\n\
+    0,0,0,0.05,0\n1,0.02,0,0.06,0.6\n2,0.5,1,0.5,3\n3,1.5,2.5,1.2,6\n";
+
+/// Every command that writes, on an input that fails after it would have written files (a
+/// controlled crash that diverges after the uncontrolled one succeeded, a late output whose
+/// name is taken by a directory, a missing library), leaves its output directory and its
+/// parent exactly as they were: the old files unchanged, no new ones, no temporaries.
+#[test]
+fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
+    let root = scratch("unchanged");
+    let reference = root.join("short.csv");
+    std::fs::write(&reference, SHORT_REFERENCE).unwrap();
+    let params = root.join("bad_params.txt");
+    std::fs::write(&params, "k_seat = -1\n").unwrap();
+    let out = root.join("out");
+    let o = out.to_str().unwrap().to_owned();
+    let file = |name: &str| out.join(name).to_str().unwrap().to_owned();
+    let cases: Vec<(Vec<String>, Option<&str>, &str)> = vec![
+        // (arguments, a late output name taken by a directory, what the error says)
+        (
+            vec![
+                "crash".into(),
+                "--feedback".into(),
+                "lti".into(),
+                "--out".into(),
+                o.clone(),
+            ],
+            None,
+            "controlled crash (LTI estimate",
+        ),
+        (
+            vec!["crash".into(), "--out".into(), o.clone()],
+            Some("summary.md"),
+            "summary.md exists and is a directory",
+        ),
+        (
+            vec!["linearize".into(), "--out".into(), o.clone()],
+            Some("linear_model_40.0ms.json"),
+            "is a directory",
+        ),
+        (
+            vec![
+                "pipeline".into(),
+                "--feedback".into(),
+                "lti".into(),
+                "--out".into(),
+                o.clone(),
+            ],
+            None,
+            "controlled crash",
+        ),
+        (
+            vec![
+                "fit".into(),
+                "--reference-data".into(),
+                reference.to_str().unwrap().into(),
+                "--max-iterations".into(),
+                "1".into(),
+                "--out".into(),
+                o.clone(),
+            ],
+            Some("fit.md"),
+            "fit.md exists and is a directory",
+        ),
+        (
+            vec![
+                "sensitivity".into(),
+                "--reference-data".into(),
+                reference.to_str().unwrap().into(),
+                "--out".into(),
+                o.clone(),
+            ],
+            Some("sensitivity.md"),
+            "is a directory",
+        ),
+        (
+            vec![
+                "robustness".into(),
+                "--params-file".into(),
+                params.to_str().unwrap().into(),
+                "--out".into(),
+                o.clone(),
+            ],
+            None,
+            "bad_params.txt:1",
+        ),
+        (
+            vec![
+                "simulate".into(),
+                "--model".into(),
+                "double_pendulum".into(),
+                "--inputs-csv".into(),
+                reference.to_str().unwrap().into(),
+                "--out".into(),
+                file("summary.md"),
+            ],
+            None,
+            "short.csv",
+        ),
+        (
+            vec![
+                "fmu".into(),
+                "--model".into(),
+                "design".into(),
+                "--library".into(),
+                root.join("missing.so").to_str().unwrap().into(),
+                "--out".into(),
+                file("design.fmu"),
+            ],
+            None,
+            "--library",
+        ),
+        (
+            vec![
+                "generate".into(),
+                "model-spec/no_such_spec.yaml".into(),
+                "--out".into(),
+                o.clone(),
+            ],
+            None,
+            "no_such_spec.yaml",
+        ),
+    ];
+    for (args, taken, words) in cases {
+        let _ = std::fs::remove_dir_all(&out);
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("summary.md"), "an earlier run's summary\n").unwrap();
+        std::fs::write(out.join("uncontrolled.csv"), "t [s]\n0\n").unwrap();
+        if let Some(name) = taken {
+            let _ = std::fs::remove_file(out.join(name));
+            std::fs::create_dir_all(out.join(name)).unwrap();
+        }
+        let before = listing(&root);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let run = occupant(&args);
+        refused(&run, &[words]);
+        assert_eq!(
+            listing(&root),
+            before,
+            "`{}` changed its output",
+            args.join(" ")
+        );
+    }
+    // A missing output directory is not created by a failed run, nor its parents.
+    let missing = root.join("new").join("out");
+    let run = occupant(&[
+        "crash",
+        "--feedback",
+        "lti",
+        "--out",
+        missing.to_str().unwrap(),
+    ]);
+    refused(&run, &["controlled crash"]);
+    assert!(!root.join("new").exists());
+}
+
+/// An output path that exists and is not a regular file (a FIFO, a symbolic link, a directory)
+/// is refused and left as it was; nothing else of the run is moved in.
+#[cfg(unix)]
+#[test]
+fn an_output_that_is_not_a_regular_file_is_refused_and_left_intact() {
+    let root = scratch("not_a_file");
+    let fifo = root.join("fifo.csv");
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let target = root.join("target.txt");
+    std::fs::write(&target, "the link's target\n").unwrap();
+    let link = root.join("link.csv");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let before = listing(&root);
+    for (path, kind) in [(&fifo, "a FIFO"), (&link, "a symbolic link")] {
+        let run = occupant(&[
+            "simulate",
+            "--model",
+            "double_pendulum",
+            "--duration",
+            "0.1",
+            "--out",
+            path.to_str().unwrap(),
+        ]);
+        refused(&run, &["--out", kind, "not a regular file"]);
+        assert_eq!(listing(&root), before);
+    }
+    // In an output directory: the crash's summary is a link; the CSVs are not moved in either.
+    let out = root.join("out");
+    std::fs::create_dir(&out).unwrap();
+    std::os::unix::fs::symlink(&target, out.join("summary.md")).unwrap();
+    let before = listing(&root);
+    let run = occupant(&[
+        "crash",
+        "--case",
+        "uncontrolled",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    refused(&run, &["summary.md exists and is a symbolic link"]);
+    assert_eq!(listing(&root), before);
+    assert_eq!(
+        std::fs::read_to_string(&target).unwrap(),
+        "the link's target\n"
+    );
+}
+
+/// Crashes: a spec nested 10,000 deep (which overflowed the stack) is refused with its place.
+#[test]
+fn a_deeply_nested_spec_is_refused_without_a_crash() {
+    let root = scratch("deep_spec");
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model-spec/cart_pole.yaml"),
+    )
+    .unwrap();
+    let deep = format!("{}0.05{}", "-(".repeat(10_000), ")".repeat(10_000));
+    let spec = root.join("deep.yaml");
+    let first_number = text.find("value: ").expect("a parameter value") + "value: ".len();
+    let end = first_number + text[first_number..].find([',', '}']).unwrap();
+    std::fs::write(
+        &spec,
+        format!("{}{deep}{}", &text[..first_number], &text[end..]),
+    )
+    .unwrap();
+    let out = root.join("generated");
+    let run = occupant(&[
+        "generate",
+        spec.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    refused(&run, &["deep.yaml:", "characters long", "limit of 4096"]);
+    assert!(!out.exists());
+}
+
+/// Hangs and limits: a pulse of 1e-300 s or 1e6 s and an expansion bound.
+#[test]
+fn limits_are_refused_with_the_limit_in_the_message() {
+    let root = scratch("limits");
+    let out = root.join("out");
+    for pulse in ["half-sine:15:1e-300", "half-sine:15:1e6"] {
+        let run = occupant(&["crash", "--pulse", pulse, "--out", out.to_str().unwrap()]);
+        refused(&run, &["--pulse", pulse]);
+    }
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model-spec/cart_pole.yaml"),
+    )
+    .unwrap();
+    let spec = root.join("bomb.yaml");
+    let bomb = text.replacen("mass: m_pole", "mass: (m_pole*2)^1000000*0.05", 1);
+    assert_ne!(bomb, text, "cart_pole.yaml has a pole of mass m_pole");
+    std::fs::write(&spec, bomb).unwrap();
+    let start = std::time::Instant::now();
+    let run = occupant(&[
+        "generate",
+        spec.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    refused(&run, &["bomb.yaml:", "mass", "degree 1e6", "limit of 64"]);
+    assert!(
+        start.elapsed().as_secs() < 60,
+        "not refused before the symbolic phase"
+    );
+    assert!(!out.exists());
+}
+
+/// Wrong acceptances: a zero or negative mass or inertia, from every source.
+#[test]
+fn masses_and_inertias_must_be_positive_wherever_they_enter() {
+    let root = scratch("masses");
+    let out = root.join("out");
+    let o = out.to_str().unwrap();
+    let run = occupant(&["crash", "--param", "m_pelvis=0", "--out", o]);
+    refused(
+        &run,
+        &["--param m_pelvis=0", "a mass (unit kg)", "must be positive"],
+    );
+    let file = root.join("p.txt");
+    std::fs::write(&file, "# sizes\ni_head = -0.01\n").unwrap();
+    let run = occupant(&["crash", "--params-file", file.to_str().unwrap(), "--out", o]);
+    refused(
+        &run,
+        &["p.txt:2", "i_head", "an inertia", "must be positive"],
+    );
+    let state = root.join("state.json");
+    std::fs::write(&state, r#"{"parameters": {"m_thorax": -3}}"#).unwrap();
+    let run = occupant(&[
+        "eval",
+        "model-spec/design.yaml",
+        "--state",
+        state.to_str().unwrap(),
+    ]);
+    refused(&run, &["state.json", "m_thorax", "a mass"]);
+    assert!(!out.exists());
+}
+
+/// Errors name their place: option values checked before anything runs, file and line.
+#[test]
+fn errors_name_the_option_or_the_file_and_line() {
+    let root = scratch("places");
+    let out = root.join("out");
+    let o = out.to_str().unwrap();
+    let run = occupant(&["fit", "--weights", "2", "3,4", "--out", o]);
+    refused(&run, &["--weights", "two weights", "got 3"]);
+    let run = occupant(&["pipeline", "--sensor-noise", "1e300", "--out", o]);
+    let stderr = refused(&run, &["--sensor-noise", "at most 1 m"]);
+    assert!(
+        !stderr.contains("crash simulated"),
+        "checked after the crash: {stderr}"
+    );
+    let run = occupant(&["linearize", "--time", "99", "--out", o]);
+    let stderr = refused(&run, &["--time 99", "not a sample time"]);
+    assert!(
+        !stderr.contains("crash simulated"),
+        "checked after the crash: {stderr}"
+    );
+    let run = occupant(&["crash", "--travel=-1", "--out", o]);
+    refused(&run, &["--travel -1"]);
+    let file = root.join("p.txt");
+    std::fs::write(&file, "\u{feff}k_seat = 5e4\n\nno_such_parameter = 1\n").unwrap();
+    let run = occupant(&["crash", "--params-file", file.to_str().unwrap(), "--out", o]);
+    refused(&run, &["p.txt:3", "no_such_parameter"]);
+    assert!(!out.exists());
+}
