@@ -118,9 +118,11 @@ pub enum Case {
 pub fn run(args: &Args) -> Result<(), String> {
     let out = Outputs::new("--out", &args.out)?;
     let crash = execute(args, &EstimateOptions::default(), &out)?;
-    print!("{}", crash.summary);
     out.text("summary.md", &crash.summary)?;
-    out.commit()
+    // The summary is printed once the files are in place (a failed commit prints none).
+    out.commit()?;
+    print!("{}", crash.summary);
+    Ok(())
 }
 
 /// What [`execute`] ran: the system, the cases by name and the summary's Markdown.

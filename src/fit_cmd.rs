@@ -237,7 +237,9 @@ pub fn run(args: &Args) -> Result<(), String> {
         100.0 * result.after.belt_error,
         out.destination(PARAMETER_FILE).display()
     );
-    print!("{summary}");
     out.text("fit.md", &summary)?;
-    out.commit()
+    // The summary is printed once the files are in place (a failed commit prints none).
+    out.commit()?;
+    print!("{summary}");
+    Ok(())
 }

@@ -160,9 +160,11 @@ pub fn run(args: &Args) -> Result<(), String> {
         start.elapsed().as_secs_f64()
     )
     .expect("a String");
-    print!("{summary}");
     out.text("summary.md", &summary)?;
-    outputs.commit()
+    // The summary is printed once the files are in place (a failed commit prints none).
+    outputs.commit()?;
+    print!("{summary}");
+    Ok(())
 }
 
 /// The outputs the estimators are scored on, from the model's roles: the chest's resultant

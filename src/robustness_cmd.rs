@@ -135,7 +135,9 @@ pub fn run(args: &Args) -> Result<(), String> {
             format!("\nFailed replays:\n\n{}", failures.concat())
         }
     );
-    print!("{summary}");
     out.text("robustness.md", &summary)?;
-    out.commit()
+    // The summary is printed once the files are in place (a failed commit prints none).
+    out.commit()?;
+    print!("{summary}");
+    Ok(())
 }

@@ -139,7 +139,9 @@ pub fn run(args: &Args) -> Result<(), String> {
         100.0 * args.threshold,
         start.elapsed().as_secs_f64()
     );
-    print!("{summary}");
     out.text("sensitivity.md", &summary)?;
-    out.commit()
+    // The summary is printed once the files are in place (a failed commit prints none).
+    out.commit()?;
+    print!("{summary}");
+    Ok(())
 }

@@ -738,6 +738,16 @@ const HEADER: &str = "t [s],a [m/s^2]\n";
 #[test]
 fn each_malformed_pulse_file_is_rejected_with_its_line() {
     use PulseFileProblem as P;
+    // Beyond the pulse limits (found by the fuzz target): named at the table's last row.
+    assert!(matches!(
+        rejected(
+            "too_long",
+            "t [s],a [m/s^2]\n0.00,1.875\n0.138,1\n51.40,0\n\n",
+            4,
+            "from 1 ms to 2 s"
+        ),
+        P::OutsideLimits { .. }
+    ));
     assert_eq!(rejected("empty", "", 1, "empty"), P::Empty);
     assert_eq!(rejected("blank", "\n  \n", 1, "empty"), P::Empty);
     assert!(matches!(

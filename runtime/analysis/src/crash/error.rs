@@ -40,11 +40,14 @@ pub enum PulseFileProblem {
         time: f64,
         median_step: f64,
     },
+    /// A table beyond the pulse limits (duration, samples), reported at its last row.
+    OutsideLimits { reason: String },
 }
 
 impl fmt::Display for PulseFileProblem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            Self::OutsideLimits { reason } => f.write_str(reason),
             Self::Empty => f.write_str(
                 "the file is empty; expected the header `t [s],a [m/s^2]` and data rows",
             ),

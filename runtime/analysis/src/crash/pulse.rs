@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use super::error::{require, CrashError, Result};
+use super::error::{require, CrashError, PulseFileProblem, Result};
 use super::pulse_csv;
 use super::series::{check_series, interpolate};
 
@@ -68,7 +68,18 @@ impl Pulse {
     /// table's source), like [`read_csv`](Self::read_csv).
     pub fn parse_csv(text: &str, path: &Path) -> Result<Self> {
         let table = pulse_csv::parse(text, path)?;
-        check_table(&table.times)?;
+        check_table(&table.times).map_err(|e| CrashError::PulseFile {
+            path: path.to_path_buf(),
+            line: text
+                .lines()
+                .enumerate()
+                .filter(|(_, l)| !l.trim().is_empty())
+                .last()
+                .map_or(1, |(i, _)| i + 1),
+            problem: PulseFileProblem::OutsideLimits {
+                reason: e.to_string(),
+            },
+        })?;
         Ok(Self {
             shape: Shape::Table {
                 path: Some(path.to_path_buf()),
