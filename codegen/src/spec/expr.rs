@@ -126,7 +126,7 @@ impl Expr {
             });
         }
         let degree = expr.degree();
-        if !(degree <= MAX_EXPRESSION_DEGREE) {
+        if degree.is_nan() || degree > MAX_EXPRESSION_DEGREE {
             return Err(ExprError {
                 offset: 0,
                 message: format!(
