@@ -23,8 +23,11 @@ use spec::expr::{
     Expr, MAX_EXPRESSION_DEGREE, MAX_EXPRESSION_DEPTH, MAX_EXPRESSION_LENGTH, MAX_EXPRESSION_NODES,
 };
 
+/// One fuzz target: arbitrary bytes in, a panic on a finding.
+pub type Target = fn(&[u8]);
+
 /// The targets by name, in the order of `fuzz/Cargo.toml`.
-pub const TARGETS: [(&str, fn(&[u8])); 7] = [
+pub const TARGETS: [(&str, Target); 7] = [
     ("spec", spec),
     ("expression", expression),
     ("pulse_csv", pulse_csv),
@@ -43,7 +46,10 @@ fn text(data: &[u8]) -> Option<&str> {
 
 /// An error message must say where: the file, and for a file's content a line.
 fn located(message: &str) {
-    assert!(message.contains(FILE), "an error without its file: {message}");
+    assert!(
+        message.contains(FILE),
+        "an error without its file: {message}"
+    );
 }
 
 /// A spec: parsed and validated (no symbolic work). An error names the file, a line and a
@@ -53,7 +59,12 @@ pub fn spec(data: &[u8]) {
         Ok(spec) => assert!(!spec.name.is_empty()),
         Err(e) => {
             located(&e.to_string());
-            assert!(e.line >= 1 && e.column >= 1, "an error at {}:{}: {e}", e.line, e.column);
+            assert!(
+                e.line >= 1 && e.column >= 1,
+                "an error at {}:{}: {e}",
+                e.line,
+                e.column
+            );
         }
     }
 }
@@ -114,7 +125,11 @@ pub fn signal_csv(data: &[u8]) {
         Ok(signal) => {
             let mut out = vec![0.0; signal.columns().len()];
             let times = signal.time().values();
-            for t in [times[0], times[times.len() - 1], 0.5 * (times[0] + times[times.len() - 1])] {
+            for t in [
+                times[0],
+                times[times.len() - 1],
+                0.5 * (times[0] + times[times.len() - 1]),
+            ] {
                 signal.sample(t, &mut out);
                 assert!(out.iter().all(|v| v.is_finite()));
             }
@@ -145,7 +160,13 @@ pub fn eval_state(data: &[u8]) {
         Ok(s) => {
             assert_eq!((s.q.len(), s.qd.len()), (info.nq(), info.nq()));
             assert_eq!((s.u.len(), s.p.len()), (info.nu(), info.np()));
-            assert!(s.q.iter().chain(&s.qd).chain(&s.u).chain(&s.p).all(|v| v.is_finite()));
+            assert!(s
+                .q
+                .iter()
+                .chain(&s.qd)
+                .chain(&s.u)
+                .chain(&s.p)
+                .all(|v| v.is_finite()));
         }
         Err(e) => located(&e),
     }

@@ -9,10 +9,49 @@ use std::path::{Path, PathBuf};
 
 /// Tokens the formats give a meaning to: structure, numbers at the edges, nesting, encodings.
 const TOKENS: &[&[u8]] = &[
-    b"-(", b"(", b")", b"^", b"^1000000", b"*", b"/", b"e308", b"1e-320", b"nan", b"inf", b"-0",
-    b"\n", b"\r\n", b",", b":", b": ", b"- ", b"[", b"]", b"{", b"}", b"\"", b"'", b"#", b"=",
-    b"&a", b"*a", b"!!str ", b"---\n", b"\xef\xbb\xbf", b"\xff", b"\xc3", b"  ", b"\t",
-    b"[s]", b"[ms]", b"[g]", b"null", b"true", b"0.0", b"1e9", b"99999999999999999999",
+    b"-(",
+    b"(",
+    b")",
+    b"^",
+    b"^1000000",
+    b"*",
+    b"/",
+    b"e308",
+    b"1e-320",
+    b"nan",
+    b"inf",
+    b"-0",
+    b"\n",
+    b"\r\n",
+    b",",
+    b":",
+    b": ",
+    b"- ",
+    b"[",
+    b"]",
+    b"{",
+    b"}",
+    b"\"",
+    b"'",
+    b"#",
+    b"=",
+    b"&a",
+    b"*a",
+    b"!!str ",
+    b"---\n",
+    b"\xef\xbb\xbf",
+    b"\xff",
+    b"\xc3",
+    b"  ",
+    b"\t",
+    b"[s]",
+    b"[ms]",
+    b"[g]",
+    b"null",
+    b"true",
+    b"0.0",
+    b"1e9",
+    b"99999999999999999999",
 ];
 
 /// xorshift64*: small, seeded, the same sequence everywhere.
@@ -43,7 +82,11 @@ fn mutate(rng: &mut Rng, input: &[u8], other: &[u8]) -> Vec<u8> {
             }
             1 => {
                 let token = TOKENS[rng.below(TOKENS.len())];
-                let times = if rng.below(8) == 0 { 1 + rng.below(3000) } else { 1 };
+                let times = if rng.below(8) == 0 {
+                    1 + rng.below(3000)
+                } else {
+                    1
+                };
                 let insert: Vec<u8> = token.repeat(times);
                 data.splice(at..at, insert);
             }
@@ -73,7 +116,9 @@ fn mutate(rng: &mut Rng, input: &[u8], other: &[u8]) -> Vec<u8> {
 }
 
 fn seeds(target: &str) -> Vec<Vec<u8>> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus").join(target);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("corpus")
+        .join(target);
     let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .map(|e| e.unwrap().path())
@@ -91,7 +136,10 @@ fn check(target: &str, run: fn(&[u8]), data: &[u8], n: usize) {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join(format!("corpus-test-{n}"));
         std::fs::write(&path, data).unwrap();
-        panic!("target {target} failed on input {n}: kept as {}", path.display());
+        panic!(
+            "target {target} failed on input {n}: kept as {}",
+            path.display()
+        );
     }
 }
 
@@ -110,7 +158,11 @@ fn fuzz(target: &str) {
     for (n, seed) in seeds.iter().enumerate() {
         check(target, run, seed, n);
     }
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ target.len() as u64 * 0x1000_0001);
+    // Seeded by the target's name (FNV-1a), so each target has its own sequence.
+    let seed = target.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    let mut rng = Rng(seed);
     for n in 0..iterations {
         let input = &seeds[rng.below(seeds.len())];
         let other = &seeds[rng.below(seeds.len())];
