@@ -15,8 +15,8 @@ use occupant_analysis::identification::{
 
 use occupant_generated::ModelInfo;
 
-use crate::crash_cmd::write_text;
 use crate::figures::{self, Curve, Panel, XScale};
+use crate::output_dir::Outputs;
 use crate::reference_args;
 
 /// The fitted values, for `--params-file`.
@@ -74,8 +74,23 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
-    let out = &args.reference.out;
-    let (responses, label) = reference_args::responses(&args.reference)?;
+    // Every option before the reference (a crash, or a file) is read.
+    let [chest_weight, belt_weight] = args.weights[..] else {
+        return Err(format!(
+            "--weights: expected two weights (chest,belt), got {}: {:?}",
+            args.weights.len(),
+            args.weights
+        ));
+    };
+    for weight in [chest_weight, belt_weight] {
+        crate::option_check::non_negative("--weights", weight, f64::MAX, "")?;
+    }
+    if chest_weight + belt_weight == 0.0 {
+        return Err("--weights: at least one weight must be positive".to_owned());
+    }
+    if args.max_iterations == 0 {
+        return Err("--max-iterations: must be at least 1".to_owned());
+    }
     let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
     let info = system.info();
     let chosen = if args.parameters.is_empty() {
@@ -96,9 +111,10 @@ pub fn run(args: &Args) -> Result<(), String> {
             })
             .collect::<Result<_, _>>()?
     };
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let out = Outputs::new("--out", &args.reference.out)?;
+    let (responses, label) = reference_args::responses(&args.reference)?;
     responses
-        .write_csv(out.join("reference_responses.csv"))
+        .write_csv(out.path("reference_responses.csv")?)
         .map_err(|e| e.to_string())?;
     let defaults = FitSettings::default();
     let stage = |stage: Stage, max_iterations: usize| Stage {
@@ -109,7 +125,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         ..stage
     };
     let settings = FitSettings {
-        weights: [args.weights[0], args.weights[1]],
+        weights: [chest_weight, belt_weight],
         starts: usize::try_from(args.starts).map_err(|e| format!("--starts: {e}"))?,
         seed: args.seed,
         refined: usize::try_from(args.refined).map_err(|e| format!("--refined: {e}"))?,
@@ -172,7 +188,8 @@ pub fn run(args: &Args) -> Result<(), String> {
         .map(|p| (p.name, p.value))
         .collect();
     crate::parameter_file::write(
-        &out.join(PARAMETER_FILE),
+        &out,
+        PARAMETER_FILE,
         &[
             format!("model {}: fitted to {label} by `occupant fit`", info.name),
             format!(
@@ -203,7 +220,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         )
         .map_err(|e| e.to_string())?;
     }
-    write_text(&out.join("fit.csv"), &csv)?;
+    out.text("fit.csv", &csv)?;
     let ms: Vec<f64> = responses.time.iter().map(|t| 1e3 * t).collect();
     let mm = |v: &[f64]| v.iter().map(|x| 1e3 * x).collect::<Vec<f64>>();
     let (belt_ref, belt_before, belt_after) = (
@@ -233,9 +250,9 @@ pub fn run(args: &Args) -> Result<(), String> {
             },
         ]
     }
-    let path = out.join("fig6_fit.svg");
     figures::write(
-        &path,
+        &out,
+        "fig6_fit.svg",
         "Open loop on the reference's F_belt and a_veh (cf. the paper's Fig. 6)",
         "t [ms]",
         XScale::Linear,
@@ -255,7 +272,6 @@ pub fn run(args: &Args) -> Result<(), String> {
             },
         ],
     )?;
-    eprintln!("wrote {}", path.display());
 
     let summary = summary(
         &result,
@@ -265,11 +281,14 @@ pub fn run(args: &Args) -> Result<(), String> {
         &label,
         info,
         seconds,
-        &out.join(PARAMETER_FILE).display().to_string(),
+        &out.destination(PARAMETER_FILE).display().to_string(),
     )
     .map_err(|e| e.to_string())?;
+    out.text("fit.md", &summary)?;
+    // The summary is printed once the files are in place (a failed commit prints none).
+    out.commit()?;
     print!("{summary}");
-    write_text(&out.join("fit.md"), &summary)
+    Ok(())
 }
 
 /// ", at bounds: a, b" for the parameters an optimum ends on a bound of, else "".

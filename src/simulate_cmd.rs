@@ -7,6 +7,8 @@ use occupant_runtime::{
     TabulatedInputs,
 };
 
+use crate::output_dir::Outputs;
+use crate::parameter_text::assignment;
 use crate::Integrator;
 
 #[derive(clap::Args)]
@@ -44,23 +46,20 @@ pub struct Args {
     out: PathBuf,
 }
 
-/// `NAME=VALUE` with a finite value.
-pub fn assignment(text: &str) -> Result<(String, f64), String> {
-    let (name, value) = text
-        .split_once('=')
-        .ok_or_else(|| format!("'{text}' is not NAME=VALUE"))?;
-    let value: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{text}': '{value}' is not a number"))?;
-    if !value.is_finite() {
-        return Err(format!("'{text}': the value must be finite"));
-    }
-    Ok((name.trim().to_string(), value))
-}
-
 pub fn run(args: &Args) -> Result<(), String> {
+    use crate::option_check::positive;
+    positive("--duration", args.duration, f64::MAX, "s")?;
+    positive(
+        "--output-interval",
+        args.output_interval,
+        args.duration,
+        "s",
+    )?;
+    positive("--step", args.step, f64::MAX, "s")?;
+    positive("--rtol", args.rtol, 1.0, "")?;
+    positive("--atol", args.atol, f64::MAX, "")?;
     let system = crate::parameter_file::system(&args.model, None, &args.params)?;
+    let (out, name) = Outputs::for_file("--out", &args.out)?;
     let info = system.info();
     let method = match args.method {
         Integrator::Rk4 => Method::Rk4(Rk4 { step: args.step }),
@@ -98,14 +97,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
     }
     .map_err(|e| e.to_string())?;
-    if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    }
-    trajectory.write_csv(&args.out).map_err(|e| e.to_string())?;
-    eprintln!(
-        "wrote {} ({} samples)",
-        args.out.display(),
-        trajectory.len()
-    );
+    trajectory
+        .write_csv(out.path(&name)?)
+        .map_err(|e| e.to_string())?;
+    out.commit()?;
+    eprintln!("{} samples", trajectory.len());
     Ok(())
 }

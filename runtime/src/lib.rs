@@ -17,6 +17,7 @@ pub mod linear;
 mod multibody_ode;
 pub mod naming;
 mod ode;
+pub mod output;
 mod signal;
 mod simulate;
 mod system;
