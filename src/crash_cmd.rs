@@ -13,6 +13,7 @@ use occupant_runtime::linear::NoiseWeights;
 use occupant_runtime::System;
 
 use crate::figures::{self, Curve, Panel, XScale};
+use crate::report::{self, Report};
 
 /// The bundled default pulse (relative to the workspace).
 pub const DEFAULT_PULSE: &str = "model-spec/pulses/frontal_15ms.csv";
@@ -116,8 +117,22 @@ pub enum Case {
 pub fn run(args: &Args) -> Result<(), String> {
     let crash = execute(args, &EstimateOptions::default())?;
     print!("{}", crash.summary);
-    write_text(&args.out.join("summary.md"), &crash.summary)
+    write_text(&args.out.join("summary.md"), &crash.summary)?;
+    report::write(
+        &args.out,
+        report::FILE,
+        &Report {
+            title: format!("Frontal crash of the {} model", crash.system.info().name),
+            animations: report::crash_animations(&crash.system, &crash.cases),
+            plots: report::crash_plots(&crash.cases)?,
+            summary: &crash.summary,
+            figures: &FIGURES,
+        },
+    )
 }
+
+/// The crash's figures, in the order of the report.
+pub const FIGURES: [&str; 2] = ["fig2_pulse.svg", "fig4_crash.svg"];
 
 /// What [`execute`] ran: the system, the cases by name and the summary's Markdown.
 pub struct Crash {
@@ -238,14 +253,45 @@ fn ms(t: &[f64]) -> Vec<f64> {
     t.iter().map(|t| t * 1e3).collect()
 }
 
-/// The recorded signals of one case, in plot units (ms, N, g, mm).
-struct Series {
-    name: String,
-    t: Vec<f64>,
-    belt: Vec<f64>,
-    chest: Vec<f64>,
-    x_belt: Vec<f64>,
-    a_ref: Vec<f64>,
+/// The recorded signals of one case, in plot units (ms, N, g, mm): Fig. 4's and the report's.
+pub struct Series {
+    pub name: String,
+    pub t: Vec<f64>,
+    /// The belt force u at the retractor, N.
+    pub belt: Vec<f64>,
+    /// The chest's resultant acceleration after CFC 180, g.
+    pub chest: Vec<f64>,
+    /// The belt displacement (role `belt_displacement`), mm.
+    pub x_belt: Vec<f64>,
+    /// The reference deceleration a_ref, g.
+    pub a_ref: Vec<f64>,
+}
+
+/// The signals of every case, in plot units.
+pub fn series(cases: &[(&str, CrashResult)]) -> Result<Vec<Series>, String> {
+    let Some((_, first)) = cases.first() else {
+        return Ok(Vec::new());
+    };
+    let belt = occupant_analysis::roles::index(
+        first.info(),
+        occupant_analysis::roles::Role::BeltDisplacement,
+        "the crash's Fig. 4",
+    )
+    .map_err(|e| e.to_string())?;
+    cases
+        .iter()
+        .map(|(name, r)| {
+            let chest = r.chest_resultant_cfc180().map_err(|e| e.to_string())?;
+            Ok(Series {
+                name: name.to_string(),
+                t: ms(r.times()),
+                belt: r.belt_force(),
+                chest: chest.iter().map(|a| to_g(*a)).collect(),
+                x_belt: r.output(belt).iter().map(|x| x * 1e3).collect(),
+                a_ref: r.reference_values().iter().map(|a| to_g(*a)).collect(),
+            })
+        })
+        .collect()
 }
 
 fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<(), String> {
@@ -270,29 +316,10 @@ fn write_figures(out: &Path, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Re
         }],
     )?;
     eprintln!("wrote {}", path.display());
-    let Some((_, first)) = cases.first() else {
+    if cases.is_empty() {
         return Ok(());
-    };
-    let belt = occupant_analysis::roles::index(
-        first.info(),
-        occupant_analysis::roles::Role::BeltDisplacement,
-        "the crash's Fig. 4",
-    )
-    .map_err(|e| e.to_string())?;
-    let series: Vec<Series> = cases
-        .iter()
-        .map(|(name, r)| {
-            let chest = r.chest_resultant_cfc180().map_err(|e| e.to_string())?;
-            Ok(Series {
-                name: name.to_string(),
-                t: ms(r.times()),
-                belt: r.belt_force(),
-                chest: chest.iter().map(|a| to_g(*a)).collect(),
-                x_belt: r.output(belt).iter().map(|x| x * 1e3).collect(),
-                a_ref: r.reference_values().iter().map(|a| to_g(*a)).collect(),
-            })
-        })
-        .collect::<Result<_, String>>()?;
+    }
+    let series = series(cases)?;
     let curves = |pick: fn(&Series) -> &Vec<f64>| -> Vec<Curve> {
         series
             .iter()

@@ -10,7 +10,12 @@ use occupant_analysis::identification::{fit, uncertain_parameters, FitSettings, 
 
 use crate::crash_cmd::write_text;
 use crate::figures::{self, Curve, Panel, XScale};
+use crate::progress::Progress;
 use crate::reference_args;
+use crate::report::{self, Plot, Report};
+
+/// The fit's page (beside the pipeline's `report.html` when both write into one directory).
+pub const REPORT_FILE: &str = "fit_report.html";
 
 /// The fitted values, for `--params-file`.
 pub const PARAMETER_FILE: &str = "fit_parameters.txt";
@@ -77,15 +82,17 @@ pub fn run(args: &Args) -> Result<(), String> {
         chosen.len(),
         info.name
     );
+    let progress = Progress::new("fit");
     let result = fit(&system, &responses, &chosen, &settings, |it| {
-        eprintln!(
-            "  step {:>3}: cost {:.4e} after {:.1} s",
+        progress.show(
             it.iteration,
-            it.cost,
-            start.elapsed().as_secs_f64()
+            settings.lm.max_iterations,
+            "steps",
+            &format!("{} replays, cost {:.4e}", it.evaluations, it.cost),
         );
-    })
-    .map_err(|e| e.to_string())?;
+    });
+    progress.finish();
+    let result = result.map_err(|e| e.to_string())?;
     let seconds = start.elapsed().as_secs_f64();
 
     let values: Vec<(&str, f64)> = result
@@ -156,29 +163,34 @@ pub fn run(args: &Args) -> Result<(), String> {
             },
         ]
     }
-    let path = out.join("fig6_fit.svg");
+    let path = out.join(FIGURE);
+    let panels = [
+        Panel {
+            y_label: "chest deceleration, CFC 180 [m/s^2]",
+            curves: curves(
+                &ms,
+                &reference[0],
+                &result.before.chest,
+                &result.after.chest,
+            ),
+        },
+        Panel {
+            y_label: "belt displacement [mm]",
+            curves: curves(&ms, &belt_ref, &belt_before, &belt_after),
+        },
+    ];
     figures::write(
         &path,
         "Open loop on the reference's F_belt and a_veh (cf. the paper's Fig. 6)",
         "t [ms]",
         XScale::Linear,
-        &[
-            Panel {
-                y_label: "chest deceleration, CFC 180 [m/s^2]",
-                curves: curves(
-                    &ms,
-                    &reference[0],
-                    &result.before.chest,
-                    &result.after.chest,
-                ),
-            },
-            Panel {
-                y_label: "belt displacement [mm]",
-                curves: curves(&ms, &belt_ref, &belt_before, &belt_after),
-            },
-        ],
+        &panels,
     )?;
     eprintln!("wrote {}", path.display());
+    let plots = vec![
+        Plot::of_panel("Chest deceleration: reference and design model", &panels[0]),
+        Plot::of_panel("Belt displacement: reference and design model", &panels[1]),
+    ];
 
     let mut rows = String::new();
     for p in &result.parameters {
@@ -217,5 +229,19 @@ pub fn run(args: &Args) -> Result<(), String> {
         out.join(PARAMETER_FILE).display()
     );
     print!("{summary}");
-    write_text(&out.join("fit.md"), &summary)
+    write_text(&out.join("fit.md"), &summary)?;
+    report::write(
+        out,
+        REPORT_FILE,
+        &Report {
+            title: format!("Fit of the {} model to {label}", info.name),
+            animations: Vec::new(),
+            plots,
+            summary: &summary,
+            figures: &[FIGURE],
+        },
+    )
 }
+
+/// The fit's figure (the paper's Fig. 6).
+const FIGURE: &str = "fig6_fit.svg";

@@ -23,6 +23,7 @@ use occupant_runtime::System;
 use crate::crash_cmd::{self, write_text, Case};
 use crate::figures::{self, Curve, Panel, XScale};
 use crate::linear_export::write_linear_model;
+use crate::report::{self, Plot, Report};
 
 /// What needs the model's roles here, in messages.
 const ANALYSIS: &str = "the pipeline";
@@ -137,7 +138,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     write_linear_model(out, "linear_model", model, Some(&design))?;
     let lti = run_lti_estimator(system, &design, controlled, &settings).map_err(e)?;
     let ekf = run_ekf(system, &design, controlled, &settings).map_err(e)?;
-    estimator_figure(out, &lti, &ekf, &scored)?;
+    let estimator_plots = estimator_figure(out, &lti, &ekf, &scored)?;
     summary += &estimator_summary(&design, &lti, &ekf, controlled, &scored)?;
     summary += &other_pulses(system, &crash_args, &design, &settings, &scored)?;
     let estimators = Estimators {
@@ -153,8 +154,34 @@ pub fn run(args: &Args) -> Result<(), String> {
     )
     .expect("a String");
     print!("{summary}");
-    write_text(&out.join("summary.md"), &summary)
+    write_text(&out.join("summary.md"), &summary)?;
+    let mut plots = report::crash_plots(&crash.cases)?;
+    plots.extend(estimator_plots);
+    report::write(
+        out,
+        report::FILE,
+        &Report {
+            title: format!(
+                "Crash, linearization and estimation of the {} model",
+                info.name
+            ),
+            animations: report::crash_animations(system, &crash.cases),
+            plots,
+            summary: &summary,
+            figures: &FIGURES,
+        },
+    )
 }
+
+/// The pipeline's figures, in the order of the report.
+const FIGURES: [&str; 6] = [
+    crash_cmd::FIGURES[0],
+    crash_cmd::FIGURES[1],
+    "fig7_bode.svg",
+    "fig8_open_loop.svg",
+    "fig10_estimator.svg",
+    "fig_estimate_in_loop.svg",
+];
 
 /// The outputs the estimators are scored on, from the model's roles: the chest's resultant
 /// acceleration (estimated through the nonlinear output equation) and the belt displacement.
@@ -418,13 +445,14 @@ fn observability_summary(
     ))
 }
 
-/// Fig. 10: chest acceleration and belt displacement, true and estimated.
+/// Fig. 10: chest acceleration and belt displacement, true and estimated; returns the same
+/// curves as the report's plots.
 fn estimator_figure(
     out: &Path,
     lti: &Estimate,
     ekf: &Estimate,
     scored: &Scored,
-) -> Result<(), String> {
+) -> Result<Vec<Plot>, String> {
     let e = |e: occupant_runtime::Error| e.to_string();
     let t: Vec<f64> = lti.times.iter().map(|t| t * 1e3).collect();
     let in_g = |v: Vec<f64>| v.into_iter().map(to_g).collect::<Vec<_>>();
@@ -446,24 +474,33 @@ fn estimator_figure(
     let (z_true, z_lti, z_ekf) = (in_g(z_true), in_g(z_lti), in_g(z_ekf));
     let (y_true, y_lti, y_ekf) = (in_mm(y_true), in_mm(y_lti), in_mm(y_ekf));
     let path = out.join("fig10_estimator.svg");
+    let panels = [
+        Panel {
+            y_label: "a_chest [g]",
+            curves: truth_and_estimates(&t, [&z_true, &z_lti, &z_ekf]),
+        },
+        Panel {
+            y_label: "x_belt [mm]",
+            curves: truth_and_estimates(&t, [&y_true, &y_lti, &y_ekf]),
+        },
+    ];
     figures::write(
         &path,
         "Estimated chest acceleration and belt displacement (Fig. 10)",
         "t [ms]",
         XScale::Linear,
-        &[
-            Panel {
-                y_label: "a_chest [g]",
-                curves: truth_and_estimates(&t, [&z_true, &z_lti, &z_ekf]),
-            },
-            Panel {
-                y_label: "x_belt [mm]",
-                curves: truth_and_estimates(&t, [&y_true, &y_lti, &y_ekf]),
-            },
-        ],
+        &panels,
     )?;
     eprintln!("wrote {}", path.display());
-    Ok(())
+    let titles = [
+        "Chest acceleration (resultant), estimated",
+        "Belt displacement, estimated",
+    ];
+    Ok(panels
+        .iter()
+        .zip(titles)
+        .map(|(panel, title)| Plot::of_panel(title, panel))
+        .collect())
 }
 
 /// The curves of one Fig. 10 panel: the design model's values solid, the estimates dashed.

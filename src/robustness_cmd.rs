@@ -9,6 +9,8 @@ use occupant_analysis::identification::{replay_integrator, robustness, Scenario,
 
 use crate::crash_cmd::{self, write_text, DEFAULT_PULSE};
 use crate::fit_cmd::PARAMETER_FILE;
+use crate::progress::Progress;
+use crate::report::{self, Report};
 
 /// The pulses besides the default one (`crash --pulse` syntax): delta-v 10-18 m/s, three shapes.
 const PULSES: [&str; 6] = [
@@ -70,6 +72,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;
     let nominal = crate::parameter_file::system(&args.model, None, &[])?;
     let scenarios = scenarios()?;
+    let progress = Progress::new("robustness");
     let rows = robustness(
         &reference,
         &[fitted, nominal],
@@ -77,8 +80,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         &CrashSettings::default(),
         &replay_integrator(),
         args.threads,
-    )
-    .map_err(|e| e.to_string())?;
+        &|done, total| progress.show(done, total, "scenarios", ""),
+    );
+    progress.finish();
+    let rows = rows.map_err(|e| e.to_string())?;
 
     let mut csv = String::from(
         "pulse,occupant,chest fitted [%],belt fitted [%],chest spec [%],belt spec [%]\n",
@@ -135,5 +140,19 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
     );
     print!("{summary}");
-    write_text(&args.out.join("robustness.md"), &summary)
+    write_text(&args.out.join("robustness.md"), &summary)?;
+    report::write(
+        &args.out,
+        REPORT_FILE,
+        &Report {
+            title: format!("Robustness of the fitted {} model", args.model),
+            animations: Vec::new(),
+            plots: Vec::new(),
+            summary: &summary,
+            figures: &[],
+        },
+    )
 }
+
+/// The robustness page (beside the pipeline's `report.html` and the fit's page).
+pub const REPORT_FILE: &str = "robustness_report.html";

@@ -12,6 +12,7 @@ use occupant_analysis::identification::{
 
 use crate::crash_cmd::write_text;
 use crate::figures;
+use crate::progress::Progress;
 use crate::reference_args;
 
 /// Bars in the figure: the largest changes.
@@ -50,12 +51,15 @@ pub fn run(args: &Args) -> Result<(), String> {
         threads: args.threads,
     };
     let crash = CrashSettings::default();
+    let progress = Progress::new("sensitivity");
     let analysis = sensitivity(
         &system,
         |s| settled_replay(s, &responses, &crash, replay_integrator()),
         &settings,
-    )
-    .map_err(|e| e.to_string())?;
+        &|done, total| progress.show(done, total, "variations", ""),
+    );
+    progress.finish();
+    let analysis = analysis.map_err(|e| e.to_string())?;
 
     let percent = |c: Option<[f64; 2]>, k: usize| c.map_or(f64::NAN, |c| 100.0 * c[k]);
     let mut csv = String::from("variation,kind,chest change [%],belt change [%],flagged,failure\n");

@@ -62,6 +62,7 @@ fn pipeline_writes_every_artifact_and_a_consistent_summary() {
         "estimator.csv",
         "fig10_estimator.svg",
         "summary.md",
+        "report.html",
     ] {
         let path = out.join(file);
         assert!(

@@ -196,6 +196,7 @@ fn sensitivity_flags_what_matters_on_the_probe() {
         &system,
         |_| Ok(experiment.clone()),
         &SensitivitySettings::default(),
+        &|_, _| {},
     )
     .unwrap();
     let row = |label: &str| {

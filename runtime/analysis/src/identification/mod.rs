@@ -21,7 +21,7 @@ pub use levenberg_marquardt::{
     levenberg_marquardt, Bounds, Iteration, LmError, LmSettings, LmSolution, Residuals, Scaling,
     Termination,
 };
-pub use parallel::parallel_map;
+pub use parallel::{parallel_map, parallel_map_with_progress};
 pub use replay::{
     compare, compared_responses, crash_responses, replay_experiment, replay_integrator,
     settled_replay, Comparison, CHEST_FILTER,

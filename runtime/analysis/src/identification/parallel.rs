@@ -11,6 +11,24 @@ pub fn parallel_map<T: Sync, R: Send>(
     threads: usize,
     f: impl Fn(&T) -> R + Sync,
 ) -> Vec<R> {
+    parallel_map_with_progress(items, threads, f, &|_, _| {})
+}
+
+/// [`parallel_map`] that calls `progress(done, total)` as each item is finished (from the
+/// thread that finished it; `done` counts up to `total = items.len()`), for a progress line.
+pub fn parallel_map_with_progress<T: Sync, R: Send>(
+    items: &[T],
+    threads: usize,
+    f: impl Fn(&T) -> R + Sync,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Vec<R> {
+    let total = items.len();
+    let finished = AtomicUsize::new(0);
+    let f = |item: &T| {
+        let r = f(item);
+        progress(finished.fetch_add(1, Ordering::Relaxed) + 1, total);
+        r
+    };
     let threads = match threads {
         0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
         n => n,

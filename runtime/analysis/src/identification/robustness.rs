@@ -8,7 +8,7 @@ use crate::crash::{run_crash, CrashSettings, Pulse, Restraint};
 use crate::roles;
 
 use super::error::{IdentificationError, Result};
-use super::parallel::parallel_map;
+use super::parallel::parallel_map_with_progress;
 use super::replay::{compare, crash_responses, Comparison};
 
 /// An occupant size as factors on the 50th percentile male's segment masses and lengths.
@@ -81,7 +81,8 @@ pub struct RobustnessRow {
 
 /// Runs every scenario in parallel (`threads`, 0: one per core): the scaled reference model's
 /// controlled crash, then each scaled design model replaying it. A failed design replay is
-/// reported in its row; a failed reference crash fails the whole analysis.
+/// reported in its row; a failed reference crash fails the whole analysis. `progress(done,
+/// total)` is called as each scenario is finished.
 pub fn robustness(
     reference: &System,
     designs: &[System],
@@ -89,8 +90,9 @@ pub fn robustness(
     settings: &CrashSettings,
     integrator: &Method,
     threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<RobustnessRow>> {
-    parallel_map(scenarios, threads, |scenario| {
+    let run = |scenario: &Scenario| {
         let reference = scale_occupant(reference, &scenario.occupant)?;
         let crash = run_crash(
             &reference,
@@ -111,7 +113,8 @@ pub fn robustness(
             scenario: scenario.clone(),
             comparisons,
         })
-    })
-    .into_iter()
-    .collect()
+    };
+    parallel_map_with_progress(scenarios, threads, run, progress)
+        .into_iter()
+        .collect()
 }

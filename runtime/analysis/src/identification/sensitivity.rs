@@ -8,7 +8,7 @@ use occupant_runtime::System;
 
 use super::error::{IdentificationError, Result};
 use super::experiment::{relative_rms, run, Experiment, ResponsePair};
-use super::parallel::parallel_map;
+use super::parallel::parallel_map_with_progress;
 
 /// How the analysis perturbs and what it flags.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,11 +68,13 @@ pub struct Sensitivity {
 /// Runs the analysis of `system`. `experiment` builds the open-loop run of a (varied) system:
 /// e.g. settles it and drives it by a reference run's inputs. Parameters whose default is zero
 /// are not perturbed (a relative change leaves them), and elements without parameters cannot
-/// be switched off; neither gets a row. Fails when the nominal run fails.
+/// be switched off; neither gets a row. Fails when the nominal run fails. `progress(done,
+/// total)` is called as each variation is finished.
 pub fn sensitivity(
     system: &System,
     experiment: impl Fn(&System) -> Result<Experiment> + Sync,
     settings: &SensitivitySettings,
+    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Sensitivity> {
     for (name, value) in [
         ("perturbation", settings.perturbation),
@@ -100,7 +102,7 @@ pub fn sensitivity(
             variations.push((Variation::ElementOff { index }, label));
         }
     }
-    let rows = parallel_map(&variations, settings.threads, |(variation, label)| {
+    let run_one = |(variation, label): &(Variation, String)| {
         let outcome = varied(system, variation).and_then(|varied| {
             let responses = run(&varied, &experiment(&varied)?)?;
             Ok([0, 1].map(|k| relative_rms(&responses[k], &nominal[k])))
@@ -116,7 +118,8 @@ pub fn sensitivity(
             change,
             failure,
         }
-    });
+    };
+    let rows = parallel_map_with_progress(&variations, settings.threads, run_one, progress);
     Ok(Sensitivity {
         nominal,
         rows,
