@@ -88,7 +88,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             it.iteration,
             settings.lm.max_iterations,
             "steps",
-            &format!("{} replays, cost {:.4e}", it.evaluations, it.cost),
+            &format!("cost {:.4e} after {} evaluations", it.cost, it.evaluations),
         );
     });
     progress.finish();

@@ -90,7 +90,7 @@ fn table(rows: &[&str]) -> String {
 }
 
 /// Escapes `text` and renders its `code` and **bold** spans.
-fn inline(text: &str) -> String {
+pub fn inline(text: &str) -> String {
     let mut html = String::new();
     for (k, part) in text.split('`').enumerate() {
         // An odd number of backticks leaves the last part outside a span.

@@ -143,10 +143,11 @@ pub fn write(out: &Path, file: &str, report: &Report) -> Result<(), String> {
     .map_err(|e| e.to_string())?
     // Inside <script>, "</" would end the element; "<\/" is the same JSON string.
     .replace("</", "<\\/");
-    let title = markdown::escape(&report.title);
     let mut html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>{title}</title>\n<style>\n{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n"
+         <title>{}</title>\n<style>\n{STYLE}</style>\n</head>\n<body>\n<h1>{}</h1>\n",
+        markdown::escape(&report.title.replace('`', "")),
+        markdown::inline(&report.title)
     );
     if !report.animations.is_empty() {
         html += &format!(

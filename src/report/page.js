@@ -28,6 +28,7 @@
   plots.forEach(function (p) { end = Math.max(end, p.x1); });
   var state = { t: 0, playing: true, last: null };
   var controls = makeControls();
+  if (!views.length && !plots.length) controls.box.style.display = "none";
 
   var hash = /[#&]t=([-0-9.eE]+)/.exec(window.location.hash);
   if (hash) {
@@ -76,11 +77,13 @@
     box.appendChild(play);
     box.appendChild(slider);
     box.appendChild(label);
-    var note = document.createElement("span");
-    note.className = "note";
-    note.textContent = "slow motion 1:" + SLOW_MOTION + ", frames every " + data.frame_step_ms + " ms";
-    box.appendChild(note);
-    return { play: play, slider: slider, label: label };
+    if (data.animations.length) {
+      var note = document.createElement("span");
+      note.className = "note";
+      note.textContent = "slow motion 1:" + SLOW_MOTION + ", frames every " + data.frame_step_ms + " ms";
+      box.appendChild(note);
+    }
+    return { box: box, play: play, slider: slider, label: label };
   }
 
   function setTime(t) {

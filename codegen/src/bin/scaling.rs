@@ -86,7 +86,7 @@ fn run() -> Result<(), String> {
     specs.extend(OCCUPANT_SPECS.iter().map(PathBuf::from));
 
     let mut rows = Vec::new();
-    for spec in &specs {
+    for (k, spec) in specs.iter().enumerate() {
         let start = Instant::now();
         let generated = occupant_codegen::generate(std::slice::from_ref(spec), &[])
             .map_err(|e| e.to_string())?;
@@ -116,18 +116,24 @@ fn run() -> Result<(), String> {
             lines: module.contents.lines().count(),
         };
         eprintln!(
-            "{}: {} coordinates, generated in {:.2} s, {} lines",
-            row.name, row.nq, row.seconds, row.lines
+            "[generate {}/{}] {}: {} coordinates, generated in {:.2} s, {} lines",
+            k + 1,
+            specs.len(),
+            row.name,
+            row.nq,
+            row.seconds,
+            row.lines
         );
         rows.push(row);
     }
     let mut table = String::from(
         "| model | coordinates | codegen [s] | operations, dynamics | operations, all | generated lines | rustc [s] | dynamics [us] | force Jacobians [us] |\n|---|---|---|---|---|---|---|---|---|\n",
     );
-    for row in &rows {
+    for (k, row) in rows.iter().enumerate() {
         // Compiled one at a time after all generation: Symbolica is done by then.
         let timing = if evaluate {
-            evaluation_times(&out, &row.name)?
+            let step = format!("[compile {}/{}] {}", k + 1, rows.len(), row.name);
+            evaluation_times(&out, &row.name, &step)?
         } else {
             None
         };
@@ -190,8 +196,9 @@ struct Timing {
 
 /// Builds a scratch crate that links the generated crate of model `name` (written under
 /// `out/generated/name`) and times its `dynamics` and `force_jacobians`. A failed compilation
-/// (rustc killed for memory, say) is reported and leaves the times empty.
-fn evaluation_times(out: &Path, name: &str) -> Result<Option<Timing>, String> {
+/// (rustc killed for memory, say) is reported and leaves the times empty. `step` heads its log
+/// lines (`[compile 3/12] chain10`).
+fn evaluation_times(out: &Path, name: &str, step: &str) -> Result<Option<Timing>, String> {
     let write = |path: PathBuf, text: &str| {
         std::fs::create_dir_all(path.parent().expect("a file in a directory"))
             .and_then(|()| std::fs::write(&path, text))
@@ -212,7 +219,7 @@ fn evaluation_times(out: &Path, name: &str) -> Result<Option<Timing>, String> {
         ),
     )?;
     write(eval.join("src/main.rs"), EVAL_MAIN)?;
-    eprintln!("{name}: compiling the generated code (release)...");
+    eprintln!("{step}: compiling the generated code (release)...");
     let target = out.join("target").join(name);
     let start = Instant::now();
     let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
@@ -224,14 +231,14 @@ fn evaluation_times(out: &Path, name: &str) -> Result<Option<Timing>, String> {
         .map_err(|e| format!("cargo: {e}"))?;
     let compile = start.elapsed().as_secs_f64();
     if !status.success() {
-        eprintln!("{name}: the generated code did not compile ({status}) after {compile:.0} s");
+        eprintln!("{step}: the generated code did not compile ({status}) after {compile:.0} s");
         return Ok(Some(Timing {
             compile,
             dynamics: None,
             jacobians: None,
         }));
     }
-    eprintln!("{name}: compiled in {compile:.0} s");
+    eprintln!("{step}: compiled in {compile:.0} s");
     let output = Command::new(target.join("release/scaling-eval"))
         .output()
         .map_err(|e| format!("scaling-eval: {e}"))?;
