@@ -17,7 +17,12 @@ use occupant_generated::ModelInfo;
 
 use crate::figures::{self, Curve, Panel, XScale};
 use crate::output_dir::Outputs;
+use crate::progress;
 use crate::reference_args;
+use crate::report::{self, Plot, Report};
+
+/// The fit's page (beside the pipeline's `report.html` when both write into one directory).
+pub const REPORT_FILE: &str = "fit_report.html";
 
 /// The fitted values, for `--params-file`.
 pub const PARAMETER_FILE: &str = "fit_parameters.txt";
@@ -141,46 +146,32 @@ pub fn run(args: &Args) -> Result<(), String> {
         settings.starts,
         settings.seed
     );
-    let seconds = || start.elapsed().as_secs_f64();
-    let report = |progress: Progress<'_>| match progress {
-        Progress::Explored {
-            start: k,
-            starts,
-            outcome,
-        } => match outcome {
-            Ok(o) => eprintln!(
-                "  start {:>2}/{starts}: cost {:.4e} -> {:.4e} in {} steps{} after {:.1} s",
-                k + 1,
-                o.start_cost,
-                o.cost,
-                o.iterations,
-                bound_note(o, &chosen, info),
-                seconds()
-            ),
-            Err(e) => eprintln!("  start {:>2}/{starts}: failed: {e}", k + 1),
-        },
+    let line = progress::Progress::new("fit");
+    let explored = std::sync::atomic::AtomicUsize::new(0);
+    let report = |event: Progress<'_>| match event {
+        Progress::Explored { starts, outcome, .. } => {
+            let done = 1 + explored.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let detail = match outcome {
+                Ok(o) => format!("last cost {:.4e}", o.cost),
+                Err(e) => format!("last failed: {e}"),
+            };
+            line.show(done, starts, "starts explored", &detail);
+        }
         Progress::Refining {
             start: k,
             iteration,
-        } => eprintln!(
-            "  refining start {:>2}, step {:>3}: cost {:.4e} after {:.1} s",
-            k + 1,
+        } => line.show(
             iteration.iteration,
-            iteration.cost,
-            seconds()
+            settings.refine.lm.max_iterations,
+            "refinement steps",
+            &format!("start {}, cost {:.4e}", k + 1, iteration.cost),
         ),
-        Progress::Refined { start: k, optimum } => eprintln!(
-            "  refined start {:>2}: cost {:.4e} in {} steps ({}){}",
-            k + 1,
-            optimum.cost,
-            optimum.iterations,
-            optimum.termination,
-            bound_note(optimum, &chosen, info)
-        ),
+        Progress::Refined { .. } => {}
     };
-    let result =
-        fit(&system, &responses, &chosen, &settings, &report).map_err(|e| e.to_string())?;
-    let seconds = seconds();
+    let result = fit(&system, &responses, &chosen, &settings, &report);
+    line.finish();
+    let result = result.map_err(|e| e.to_string())?;
+    let seconds = start.elapsed().as_secs_f64();
 
     let values: Vec<(&str, f64)> = result
         .parameters
@@ -250,28 +241,33 @@ pub fn run(args: &Args) -> Result<(), String> {
             },
         ]
     }
+    let panels = [
+        Panel {
+            y_label: "chest deceleration, CFC 180 [m/s^2]",
+            curves: curves(
+                &ms,
+                &reference[0],
+                &result.before.chest,
+                &result.after.chest,
+            ),
+        },
+        Panel {
+            y_label: "belt displacement [mm]",
+            curves: curves(&ms, &belt_ref, &belt_before, &belt_after),
+        },
+    ];
     figures::write(
         &out,
         "fig6_fit.svg",
         "Open loop on the reference's F_belt and a_veh (cf. the paper's Fig. 6)",
         "t [ms]",
         XScale::Linear,
-        &[
-            Panel {
-                y_label: "chest deceleration, CFC 180 [m/s^2]",
-                curves: curves(
-                    &ms,
-                    &reference[0],
-                    &result.before.chest,
-                    &result.after.chest,
-                ),
-            },
-            Panel {
-                y_label: "belt displacement [mm]",
-                curves: curves(&ms, &belt_ref, &belt_before, &belt_after),
-            },
-        ],
+        &panels,
     )?;
+    let plots = vec![
+        Plot::of_panel("Chest deceleration: reference and design model", &panels[0]),
+        Plot::of_panel("Belt displacement: reference and design model", &panels[1]),
+    ];
 
     let summary = summary(
         &result,
@@ -285,20 +281,21 @@ pub fn run(args: &Args) -> Result<(), String> {
     )
     .map_err(|e| e.to_string())?;
     out.text("fit.md", &summary)?;
+    report::write(
+        &out,
+        REPORT_FILE,
+        &Report {
+            title: format!("Fit of the {} model to {label}", info.name),
+            animations: Vec::new(),
+            plots,
+            summary: &summary,
+            figures: &[FIGURE],
+        },
+    )?;
     // The summary is printed once the files are in place (a failed commit prints none).
     out.commit()?;
     print!("{summary}");
     Ok(())
-}
-
-/// ", at bounds: a, b" for the parameters an optimum ends on a bound of, else "".
-fn bound_note(optimum: &LocalOptimum, chosen: &[usize], info: &ModelInfo) -> String {
-    let names = at_bounds(optimum, chosen, info);
-    if names.is_empty() {
-        String::new()
-    } else {
-        format!(", at bounds: {names}")
-    }
 }
 
 /// The names of the parameters an optimum ends on a bound of, comma-separated.
@@ -513,3 +510,6 @@ fn summary(
     }
     Ok(s)
 }
+
+/// The fit's figure (the paper's Fig. 6).
+const FIGURE: &str = "fig6_fit.svg";

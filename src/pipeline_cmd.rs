@@ -25,6 +25,7 @@ use crate::figures::{self, Curve, Panel, XScale};
 use crate::linear_export::write_linear_model;
 use crate::option_check::{non_negative, positive};
 use crate::output_dir::Outputs;
+use crate::report::{self, Plot, Report};
 
 /// What needs the model's roles here, in messages.
 const ANALYSIS: &str = "the pipeline";
@@ -145,7 +146,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     write_linear_model(out, "linear_model", model, Some(&design))?;
     let lti = run_lti_estimator(system, &design, controlled, &settings).map_err(e)?;
     let ekf = run_ekf(system, &design, controlled, &settings).map_err(e)?;
-    estimator_figure(out, &lti, &ekf, &scored)?;
+    let estimator_plots = estimator_figure(out, &lti, &ekf, &scored)?;
     summary += &estimator_summary(&design, &lti, &ekf, controlled, &scored)?;
     summary += &other_pulses(system, &crash_args, &design, &settings, &scored)?;
     let estimators = Estimators {
@@ -161,11 +162,37 @@ pub fn run(args: &Args) -> Result<(), String> {
     )
     .expect("a String");
     out.text("summary.md", &summary)?;
+    let mut plots = report::crash_plots(&crash.cases)?;
+    plots.extend(estimator_plots);
+    report::write(
+        out,
+        report::FILE,
+        &Report {
+            title: format!(
+                "Crash, linearization and estimation of the {} model",
+                info.name
+            ),
+            animations: report::crash_animations(system, &crash.cases),
+            plots,
+            summary: &summary,
+            figures: &FIGURES,
+        },
+    )?;
     // The summary is printed once the files are in place (a failed commit prints none).
     outputs.commit()?;
     print!("{summary}");
     Ok(())
 }
+
+/// The pipeline's figures, in the order of the report.
+const FIGURES: [&str; 6] = [
+    crash_cmd::FIGURES[0],
+    crash_cmd::FIGURES[1],
+    "fig7_bode.svg",
+    "fig8_open_loop.svg",
+    "fig10_estimator.svg",
+    "fig_estimate_in_loop.svg",
+];
 
 /// The outputs the estimators are scored on, from the model's roles: the chest's resultant
 /// acceleration (estimated through the nonlinear output equation) and the belt displacement.
@@ -426,13 +453,14 @@ fn observability_summary(
     ))
 }
 
-/// Fig. 10: chest acceleration and belt displacement, true and estimated.
+/// Fig. 10: chest acceleration and belt displacement, true and estimated; returns the same
+/// curves as the report's plots.
 fn estimator_figure(
     out: &Outputs,
     lti: &Estimate,
     ekf: &Estimate,
     scored: &Scored,
-) -> Result<(), String> {
+) -> Result<Vec<Plot>, String> {
     let e = |e: occupant_runtime::Error| e.to_string();
     let t: Vec<f64> = lti.times.iter().map(|t| t * 1e3).collect();
     let in_g = |v: Vec<f64>| v.into_iter().map(to_g).collect::<Vec<_>>();
@@ -453,24 +481,33 @@ fn estimator_figure(
     out.text("estimator.csv", &csv)?;
     let (z_true, z_lti, z_ekf) = (in_g(z_true), in_g(z_lti), in_g(z_ekf));
     let (y_true, y_lti, y_ekf) = (in_mm(y_true), in_mm(y_lti), in_mm(y_ekf));
+    let panels = [
+        Panel {
+            y_label: "a_chest [g]",
+            curves: truth_and_estimates(&t, [&z_true, &z_lti, &z_ekf]),
+        },
+        Panel {
+            y_label: "x_belt [mm]",
+            curves: truth_and_estimates(&t, [&y_true, &y_lti, &y_ekf]),
+        },
+    ];
     figures::write(
         out,
         "fig10_estimator.svg",
         "Estimated chest acceleration and belt displacement (Fig. 10)",
         "t [ms]",
         XScale::Linear,
-        &[
-            Panel {
-                y_label: "a_chest [g]",
-                curves: truth_and_estimates(&t, [&z_true, &z_lti, &z_ekf]),
-            },
-            Panel {
-                y_label: "x_belt [mm]",
-                curves: truth_and_estimates(&t, [&y_true, &y_lti, &y_ekf]),
-            },
-        ],
+        &panels,
     )?;
-    Ok(())
+    let titles = [
+        "Chest acceleration (resultant), estimated",
+        "Belt displacement, estimated",
+    ];
+    Ok(panels
+        .iter()
+        .zip(titles)
+        .map(|(panel, title)| Plot::of_panel(title, panel))
+        .collect())
 }
 
 /// The curves of one Fig. 10 panel: the design model's values solid, the estimates dashed.

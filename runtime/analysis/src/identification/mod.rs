@@ -29,7 +29,7 @@ pub use multistart::{
     fit, start_design, Fit, FitSettings, FittedParameter, Identifiability, Progress,
     IDENTIFIABILITY_COST_RISE,
 };
-pub use parallel::parallel_map;
+pub use parallel::{parallel_map, parallel_map_with_progress};
 pub use replay::{
     compare, compared_responses, crash_responses, integrator_at, replay_experiment,
     replay_integrator, settled_replay, Comparison, CHEST_FILTER,
