@@ -149,7 +149,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     let line = progress::Progress::new("fit");
     let explored = std::sync::atomic::AtomicUsize::new(0);
     let report = |event: Progress<'_>| match event {
-        Progress::Explored { starts, outcome, .. } => {
+        Progress::Explored {
+            starts, outcome, ..
+        } => {
             let done = 1 + explored.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             let detail = match outcome {
                 Ok(o) => format!("last cost {:.4e}", o.cost),
