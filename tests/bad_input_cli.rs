@@ -67,7 +67,8 @@ const SHORT_REFERENCE: &str = "t [ms],a_chest [g],x_belt [mm],F_belt [kN],a_vehi
     0,0,0,0.05,0\n1,0.02,0,0.06,0.6\n2,0.5,1,0.5,3\n3,1.5,2.5,1.2,6\n";
 
 /// Every command that writes, on an input that fails after it would have written files (a
-/// controlled crash that diverges after the uncontrolled one succeeded, a late output whose
+/// controlled crash that diverges after the uncontrolled one succeeded (the LTI estimate in the
+/// loop on the frictionless seat), a late output whose
 /// name is taken by a directory, a missing library), leaves its output directory and its
 /// parent exactly as they were: the old files unchanged, no new ones, no temporaries.
 #[test]
@@ -87,6 +88,8 @@ fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
                 "crash".into(),
                 "--feedback".into(),
                 "lti".into(),
+                "--param".into(),
+                "mu_seat=0".into(),
                 "--out".into(),
                 o.clone(),
             ],
@@ -108,6 +111,8 @@ fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
                 "pipeline".into(),
                 "--feedback".into(),
                 "lti".into(),
+                "--param".into(),
+                "mu_seat=0".into(),
                 "--out".into(),
                 o.clone(),
             ],
@@ -212,6 +217,8 @@ fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
         "crash",
         "--feedback",
         "lti",
+        "--param",
+        "mu_seat=0",
         "--out",
         missing.to_str().unwrap(),
     ]);

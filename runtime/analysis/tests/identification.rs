@@ -399,6 +399,16 @@ fn identifiability_of_a_known_jacobian() {
     assert!((id.width(0, cost, rise) - (2.0 * rise * cost).sqrt()).abs() < 1e-14);
     assert!((id.width(1, cost, rise) - (2.0 * rise * cost).sqrt() / 3.0).abs() < 1e-14);
     assert!(id.width(2, cost, rise).is_infinite());
+    // Fewer residuals than parameters (a short reference record): every direction is there,
+    // the unseen one with no curvature.
+    let mut short = nalgebra::DMatrix::zeros(1, 3);
+    short[(0, 2)] = 2.0;
+    let id = Identifiability::of(short);
+    assert_eq!(id.singular_values.len(), 3);
+    assert!((id.singular_values[0] - 2.0).abs() < 1e-14);
+    assert_eq!(id.directions.len(), 3);
+    assert!((id.width(2, cost, rise) - (2.0 * rise * cost).sqrt() / 2.0).abs() < 1e-14);
+    assert!(id.width(0, cost, rise).is_infinite() && id.width(1, cost, rise).is_infinite());
 }
 
 /// The windowed error and the departure time on a model that is exact until 50 ms and then off

@@ -156,10 +156,13 @@ pub struct Identifiability {
 }
 
 impl Identifiability {
-    /// The singular value decomposition of `j` (residuals x parameters).
+    /// The singular value decomposition of `j` (residuals x parameters). With fewer residuals
+    /// than parameters, `j` is padded with zero rows (which leave `J^T J` as it is) so that
+    /// every parameter direction is there, the ones the data cannot see with singular value 0.
     pub fn of(j: DMatrix<f64>) -> Self {
         let n = j.ncols();
-        let svd = j.svd(false, true);
+        let rows = j.nrows().max(n);
+        let svd = j.resize_vertically(rows, 0.0).svd(false, true);
         let v_t = svd.v_t.expect("requested");
         let mut order: Vec<usize> = (0..n).collect();
         order.sort_by(|&a, &b| svd.singular_values[b].total_cmp(&svd.singular_values[a]));
