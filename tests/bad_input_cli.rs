@@ -4,33 +4,10 @@
 //! Runs the CLI (the generated crate's build step runs Symbolica: under the lock).
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("bad_input_{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn occupant(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_occupant"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
-
-/// Fails cleanly (non-zero, no panic) with every one of `words` in its message.
-fn refused(run: &Output, words: &[&str]) -> String {
-    let stderr = String::from_utf8_lossy(&run.stderr).into_owned();
-    assert!(!run.status.success(), "accepted: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    for w in words {
-        assert!(stderr.contains(w), "message lacks {w:?}: {stderr}");
-    }
-    stderr
-}
+mod common;
+use common::{occupant, refused, scratch};
 
 /// Every entry under `dir` (relative path, kind, bytes of a file, target of a link), sorted.
 fn listing(dir: &Path) -> Vec<(PathBuf, String, Vec<u8>)> {
@@ -73,7 +50,7 @@ const SHORT_REFERENCE: &str = "t [ms],a_chest [g],x_belt [mm],F_belt [kN],a_vehi
 /// parent exactly as they were: the old files unchanged, no new ones, no temporaries.
 #[test]
 fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
-    let root = scratch("unchanged");
+    let root = scratch("bad_input_unchanged");
     let reference = root.join("short.csv");
     std::fs::write(&reference, SHORT_REFERENCE).unwrap();
     let params = root.join("bad_params.txt");
@@ -231,7 +208,7 @@ fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
 #[cfg(unix)]
 #[test]
 fn an_output_that_is_not_a_regular_file_is_refused_and_left_intact() {
-    let root = scratch("not_a_file");
+    let root = scratch("bad_input_not_a_file");
     let fifo = root.join("fifo.csv");
     assert!(Command::new("mkfifo")
         .arg(&fifo)
@@ -279,7 +256,7 @@ fn an_output_that_is_not_a_regular_file_is_refused_and_left_intact() {
 /// Crashes: a spec nested 10,000 deep (which overflowed the stack) is refused with its place.
 #[test]
 fn a_deeply_nested_spec_is_refused_without_a_crash() {
-    let root = scratch("deep_spec");
+    let root = scratch("bad_input_deep_spec");
     let text = std::fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("model-spec/cart_pole.yaml"),
     )
@@ -307,7 +284,7 @@ fn a_deeply_nested_spec_is_refused_without_a_crash() {
 /// Hangs and limits: a pulse of 1e-300 s or 1e6 s and an expansion bound.
 #[test]
 fn limits_are_refused_with_the_limit_in_the_message() {
-    let root = scratch("limits");
+    let root = scratch("bad_input_limits");
     let out = root.join("out");
     for pulse in ["half-sine:15:1e-300", "half-sine:15:1e6"] {
         let run = occupant(&["crash", "--pulse", pulse, "--out", out.to_str().unwrap()]);
@@ -339,7 +316,7 @@ fn limits_are_refused_with_the_limit_in_the_message() {
 /// Wrong acceptances: a zero or negative mass or inertia, from every source.
 #[test]
 fn masses_and_inertias_must_be_positive_wherever_they_enter() {
-    let root = scratch("masses");
+    let root = scratch("bad_input_masses");
     let out = root.join("out");
     let o = out.to_str().unwrap();
     let run = occupant(&["crash", "--param", "m_pelvis=0", "--out", o]);
@@ -369,7 +346,7 @@ fn masses_and_inertias_must_be_positive_wherever_they_enter() {
 /// Errors name their place: option values checked before anything runs, file and line.
 #[test]
 fn errors_name_the_option_or_the_file_and_line() {
-    let root = scratch("places");
+    let root = scratch("bad_input_places");
     let out = root.join("out");
     let o = out.to_str().unwrap();
     let run = occupant(&["fit", "--weights", "2", "3,4", "--out", o]);

@@ -3,26 +3,16 @@
 //! model is not defined refused. No Symbolica here (`eval` only parses the spec).
 
 use std::path::PathBuf;
-use std::process::Command;
 
 use serde_json::{json, Value};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod common;
+use common::{occupant, scratch};
 
 /// Runs `eval` of `spec` at `state`: the JSON printed, or the error message.
 fn eval(spec: &str, state: &Value, file: &PathBuf) -> Result<Value, String> {
     std::fs::write(file, serde_json::to_string(state).unwrap()).unwrap();
-    let run = Command::new(env!("CARGO_BIN_EXE_occupant"))
-        .args(["eval", spec, "--state"])
-        .arg(file)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs");
+    let run = occupant(&["eval", spec, "--state", file.to_str().unwrap()]);
     if run.status.success() {
         Ok(serde_json::from_slice(&run.stdout).expect("JSON"))
     } else {

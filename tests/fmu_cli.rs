@@ -7,7 +7,7 @@
 //! cannot pass by not running.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use occupant_fmu::layout::{Layout, Variable};
 use occupant_generated::ModelInfo;
@@ -18,20 +18,8 @@ use occupant_runtime::{
 };
 use serde_json::{json, Value};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn occupant(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_occupant"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::{occupant, scratch};
 
 fn path(p: &Path) -> &str {
     p.to_str().unwrap()

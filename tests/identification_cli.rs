@@ -3,29 +3,10 @@
 //! reference CSV or parameter file, a missing fit) rejected with the file and line, a non-zero
 //! exit and nothing written. No Symbolica here.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn occupant(args: &[&str], out: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_occupant"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
-
-fn stderr(run: &Output) -> String {
-    String::from_utf8_lossy(&run.stderr).into_owned()
-}
+mod common;
+use common::{occupant_into, scratch, stderr};
 
 /// The names of the files in `dir`.
 fn files(dir: &Path) -> Vec<String> {
@@ -42,7 +23,7 @@ fn files(dir: &Path) -> Vec<String> {
 #[test]
 fn fit_writes_a_parameter_file_that_crash_reads() {
     let out = scratch("fit");
-    let run = occupant(
+    let run = occupant_into(
         &[
             "fit",
             "--parameters",
@@ -74,7 +55,7 @@ fn fit_writes_a_parameter_file_that_crash_reads() {
 
     let crash_out = out.join("crash");
     let params = out.join("fit_parameters.txt");
-    let run = occupant(
+    let run = occupant_into(
         &[
             "crash",
             "--case",
@@ -86,7 +67,7 @@ fn fit_writes_a_parameter_file_that_crash_reads() {
     );
     assert!(run.status.success(), "{}", stderr(&run));
     // The fitted responses are a valid reference: `fit` reads its own export back.
-    let run = occupant(
+    let run = occupant_into(
         &[
             "fit",
             "--reference-data",
@@ -107,7 +88,7 @@ fn bad_start_options_are_named() {
     let out = scratch("bad_starts");
     for (option, value) in [("--starts", "0"), ("--refined", "0"), ("--seed", "one")] {
         let run_out = out.join(option.trim_start_matches('-'));
-        let run = occupant(&["fit", option, value], &run_out);
+        let run = occupant_into(&["fit", option, value], &run_out);
         assert!(!run.status.success());
         let message = stderr(&run);
         assert!(message.contains(option), "{message}");
@@ -125,7 +106,7 @@ fn a_malformed_reference_file_is_named_with_its_line() {
     )
     .unwrap();
     let run_out = out.join("run");
-    let run = occupant(
+    let run = occupant_into(
         &["fit", "--reference-data", data.to_str().unwrap()],
         &run_out,
     );
@@ -149,7 +130,7 @@ fn a_malformed_parameter_file_is_named_with_its_line() {
     let params = out.join("p.txt");
     std::fs::write(&params, "# fitted\nk_belt = 1.6e5\nbeta_dring = lots\n").unwrap();
     let run_out = out.join("run");
-    let run = occupant(
+    let run = occupant_into(
         &["crash", "--params-file", params.to_str().unwrap()],
         &run_out,
     );
@@ -160,7 +141,7 @@ fn a_malformed_parameter_file_is_named_with_its_line() {
         "{message}"
     );
     std::fs::write(&params, "k_nothing = 1\n").unwrap();
-    let run = occupant(
+    let run = occupant_into(
         &["crash", "--params-file", params.to_str().unwrap()],
         &run_out,
     );
@@ -173,7 +154,7 @@ fn a_malformed_parameter_file_is_named_with_its_line() {
 fn robustness_needs_a_fit() {
     let out = scratch("robustness");
     let missing = out.join("none.txt");
-    let run = occupant(
+    let run = occupant_into(
         &["robustness", "--params-file", missing.to_str().unwrap()],
         &out,
     );
@@ -191,7 +172,7 @@ fn robustness_needs_a_fit() {
 #[test]
 fn sensitivity_writes_its_table_and_figure() {
     let out = scratch("sensitivity");
-    let run = occupant(&["sensitivity", "--model", "design"], &out);
+    let run = occupant_into(&["sensitivity", "--model", "design"], &out);
     assert!(run.status.success(), "{}", stderr(&run));
     let csv = std::fs::read_to_string(out.join("sensitivity.csv")).unwrap();
     let info = occupant_generated::design::INFO;

@@ -3,32 +3,15 @@
 //! the value (the option, or the file and line) in the error, a non-zero exit and no output
 //! written. No Symbolica here.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn occupant(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_occupant"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::{occupant, scratch};
 
 /// Fails with every one of `words` in its message, and `out` was not created.
 fn refused(run: &Output, words: &[&str], out: &Path) {
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(!run.status.success(), "accepted: {stderr}");
-    for w in words {
-        assert!(stderr.contains(w), "message lacks {w:?}: {stderr}");
-    }
-    assert!(!stderr.contains("panicked"), "{stderr}");
+    common::refused(run, words);
     assert!(!out.exists(), "{} was written", out.display());
 }
 

@@ -3,24 +3,8 @@
 //! non-zero exit and no summary written. No Symbolica here (the binary only runs it for
 //! `generate`).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
-
-fn occupant(args: &[&str], out: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_occupant"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::{occupant_into, refused, scratch};
 
 /// The number after `label` in `text`, e.g. the percentage in a table row.
 fn number_after(text: &str, label: &str) -> f64 {
@@ -41,7 +25,7 @@ fn number_after(text: &str, label: &str) -> f64 {
 #[test]
 fn pipeline_writes_every_artifact_and_a_consistent_summary() {
     let out = scratch("pipeline");
-    let run = occupant(&["pipeline"], &out);
+    let run = occupant_into(&["pipeline"], &out);
     assert!(
         run.status.success(),
         "{}",
@@ -104,12 +88,9 @@ fn pipeline_writes_every_artifact_and_a_consistent_summary() {
 
 #[test]
 fn bad_estimator_settings_fail_cleanly() {
-    let out = scratch("pipeline_bad");
-    let run = occupant(&["pipeline", "--measurement-noise=-1"], &out);
-    assert!(!run.status.success());
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(stderr.contains("--measurement-noise"), "{stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
+    let out = scratch("pipeline_bad").join("out");
+    let run = occupant_into(&["pipeline", "--measurement-noise=-1"], &out);
+    refused(&run, &["--measurement-noise"]);
     // Rejected before anything ran or was written.
     assert!(!out.exists(), "{} was created", out.display());
 }
@@ -117,7 +98,7 @@ fn bad_estimator_settings_fail_cleanly() {
 #[test]
 fn linearize_about_the_crash_state() {
     let out = scratch("linearize");
-    let run = occupant(&["linearize", "--time", "0.05", "--full-state"], &out);
+    let run = occupant_into(&["linearize", "--time", "0.05", "--full-state"], &out);
     assert!(
         run.status.success(),
         "{}",
@@ -127,7 +108,7 @@ fn linearize_about_the_crash_state() {
     // 22 x 22 + 22 x 2 + 22 x 2 + 2 x 2 entries and the header.
     assert_eq!(csv.lines().count(), 1 + 22 * 22 + 2 * 22 + 2 * 22 + 4);
     // Off the sample grid: an error naming the option, before the crash runs.
-    let off = occupant(&["linearize", "--time", "0.05003"], &out);
+    let off = occupant_into(&["linearize", "--time", "0.05003"], &out);
     assert!(!off.status.success());
     let stderr = String::from_utf8_lossy(&off.stderr);
     assert!(
@@ -143,7 +124,7 @@ fn linearize_about_the_crash_state() {
 fn analyses_take_the_model_by_name() {
     let out = scratch("model-by-name");
     for command in ["crash", "pipeline", "linearize", "sensitivity", "fit"] {
-        let run = occupant(&[command, "--model", "no_such_model"], &out);
+        let run = occupant_into(&[command, "--model", "no_such_model"], &out);
         let stderr = String::from_utf8_lossy(&run.stderr);
         assert!(!run.status.success(), "{command} accepted an unknown model");
         assert!(
@@ -151,7 +132,7 @@ fn analyses_take_the_model_by_name() {
             "{command}: {stderr}"
         );
     }
-    let run = occupant(&["crash", "--model", "double_pendulum"], &out);
+    let run = occupant_into(&["crash", "--model", "double_pendulum"], &out);
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(!run.status.success());
     assert!(

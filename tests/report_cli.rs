@@ -6,30 +6,16 @@
 //! the plots' cursor moves with the time, and the screenshots differ where the occupant is and
 //! show the belt in its colour. On the design and the reference model.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
+
+mod common;
+use common::{occupant_into, scratch};
 
 /// The belt's colour in the page (`BELT` in src/report/page.js), RGB.
 const BELT: [u8; 3] = [0xe8, 0x70, 0x0a];
 /// The browser window, CSS pixels: the animation is at the top of the page.
 const WINDOW: (u32, u32) = (1200, 700);
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn occupant(args: &[&str], out: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_occupant"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
 
 /// Headless Chromium on `url` with `args` (`--dump-dom`, `--screenshot=...`), offline: a proxy
 /// to a closed port, every host unresolvable, no background traffic, its own profile.
@@ -168,7 +154,7 @@ fn belt_pixels(shot: &Shot, b: [usize; 4]) -> usize {
 
 fn check_report(model: &str) {
     let out = scratch(&format!("report_{model}"));
-    let run = occupant(&["crash", "--model", model], &out);
+    let run = occupant_into(&["crash", "--model", model], &out);
     assert!(
         run.status.success(),
         "{}",
