@@ -78,6 +78,22 @@ pub struct Sampling {
     pub qdd_r: f64,
 }
 
+/// The design model's sampling ranges (q_lo, q_hi, qd_r) per coordinate, in its order (see
+/// [`sampling`]); design_elastic's begin with them.
+const DESIGN_RANGES: [(f64, f64, f64); 11] = [
+    (-0.01, 0.01, 0.05),  // x_pelvis (m, m/s)
+    (-0.01, 0.005, 0.05), // z_pelvis
+    (-0.03, 0.03, 0.2),   // pitch_pelvis (rad, rad/s)
+    (-0.03, 0.03, 0.2),   // lumbar
+    (-0.03, 0.03, 0.2),   // thoracic
+    (-0.05, 0.05, 0.5),   // neck_base
+    (-0.05, 0.05, 0.5),   // head_nod
+    (-0.05, 0.05, 0.5),   // shoulder
+    (-0.02, 0.02, 0.2),   // hip
+    (-0.03, 0.03, 0.2),   // knee
+    (-0.01, 0.01, 0.05),  // belt_payout
+];
+
 /// The sampling ranges of a model: small perturbations of the spec's initial state with plausible
 /// velocities, widened for contact_block and belt_pulley along the coordinates that bring the
 /// block to the floor and the wall, and the belt taut, and narrowed for design and reference to
@@ -133,24 +149,10 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             // the seat, payout < 0 (the actuator pulled into the retractor) or the occupant
             // moving forward tightens the belt. The knee bolster (6 cm ahead of the knees) and
             // the floor (10 cm below the heels) stay out of reach.
-            let ranges = [
-                (-0.01, 0.01, 0.05),  // x_pelvis (m, m/s)
-                (-0.01, 0.005, 0.05), // z_pelvis
-                (-0.03, 0.03, 0.2),   // pitch_pelvis (rad, rad/s)
-                (-0.03, 0.03, 0.2),   // lumbar
-                (-0.03, 0.03, 0.2),   // thoracic
-                (-0.05, 0.05, 0.5),   // neck_base
-                (-0.05, 0.05, 0.5),   // head_nod
-                (-0.05, 0.05, 0.5),   // shoulder
-                (-0.02, 0.02, 0.2),   // hip
-                (-0.03, 0.03, 0.2),   // knee
-                (-0.01, 0.01, 0.05),  // belt_payout
-            ];
-            assert_eq!(ranges.len(), nq, "design has {nq} coordinates");
-            for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
+            assert_eq!(DESIGN_RANGES.len(), nq, "design has {nq} coordinates");
+            for (i, (lo, hi, v)) in DESIGN_RANGES.into_iter().enumerate() {
                 (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
             }
-            // u: belt force at the retractor (N), pulling; w: crash pulse (m/s^2), frontal.
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
@@ -159,21 +161,11 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
         // the slips' as the reference's (the stretches e_0 = slip_dring - belt_payout, e_1 and
         // e_2 as in the reference; slip rates from 0.1 to 5 slip_velocity, as there).
         "design_elastic" => {
-            let ranges = [
-                (-0.01, 0.01, 0.05),  // x_pelvis (m, m/s)
-                (-0.01, 0.005, 0.05), // z_pelvis
-                (-0.03, 0.03, 0.2),   // pitch_pelvis (rad, rad/s)
-                (-0.03, 0.03, 0.2),   // lumbar
-                (-0.03, 0.03, 0.2),   // thoracic
-                (-0.05, 0.05, 0.5),   // neck_base
-                (-0.05, 0.05, 0.5),   // head_nod
-                (-0.05, 0.05, 0.5),   // shoulder
-                (-0.02, 0.02, 0.2),   // hip
-                (-0.03, 0.03, 0.2),   // knee
-                (-0.01, 0.01, 0.05),  // belt_payout
-                (-0.01, 0.01, 0.05),  // slip_dring
-                (-0.01, 0.01, 0.05),  // slip_buckle
+            let slips = [
+                (-0.01, 0.01, 0.05), // slip_dring (m, m/s)
+                (-0.01, 0.01, 0.05), // slip_buckle
             ];
+            let ranges: Vec<_> = DESIGN_RANGES.into_iter().chain(slips).collect();
             assert_eq!(ranges.len(), nq, "design_elastic has {nq} coordinates");
             for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
                 (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
