@@ -111,10 +111,12 @@ pub fn existing_models(out_dir: &Path) -> Vec<String> {
     names
 }
 
-/// Writes the files under `out_dir` where their bytes differ (atomically: temp file, then
-/// rename), and removes the generated files of models no longer generated when `generated` is
-/// complete; or with [`WriteMode::Check`] reports them as stale. Returns the paths that
-/// differed.
+/// Writes the files under `out_dir` where their bytes differ, and removes the generated files
+/// of models no longer generated when `generated` is complete; or with [`WriteMode::Check`]
+/// reports them as stale. Returns the paths that differed. Every changed file is first written
+/// beside its destination, and only when all are written are they renamed into place and the
+/// orphans removed: a failed write leaves the files under `out_dir` as they were (its
+/// temporaries removed).
 pub fn write(
     out_dir: &Path,
     generated: &Generated,
@@ -134,39 +136,51 @@ pub fn write(
             });
         }
     }
-    let mut changed = Vec::new();
-    if generated.complete {
-        for path in orphans(out_dir, generated) {
-            if mode == WriteMode::Write {
-                std::fs::remove_file(&path).map_err(|source| Error::Io {
-                    path: path.clone(),
-                    source,
-                })?;
-            }
-            changed.push(path);
-        }
+    let orphans = if generated.complete {
+        orphans(out_dir, generated)
+    } else {
+        Vec::new()
+    };
+    let changed_files: Vec<&GeneratedFile> = generated
+        .files
+        .iter()
+        .filter(|f| {
+            std::fs::read(out_dir.join(&f.path)).ok().as_deref() != Some(f.contents.as_bytes())
+        })
+        .collect();
+    let mut changed = orphans.clone();
+    changed.extend(changed_files.iter().map(|f| out_dir.join(&f.path)));
+    match mode {
+        WriteMode::Check if !changed.is_empty() => return Err(Error::Stale(changed)),
+        WriteMode::Check => return Ok(changed),
+        WriteMode::Write => {}
     }
-    for file in &generated.files {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| Error::Io { path, source }
+    };
+    let mut staged = Vec::new();
+    let written = changed_files.iter().try_for_each(|file| {
         let path = out_dir.join(&file.path);
-        if std::fs::read(&path).ok().as_deref() == Some(file.contents.as_bytes()) {
-            continue;
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(io(&path))?;
         }
-        changed.push(path.clone());
-        if mode == WriteMode::Write {
-            let io = |source| Error::Io {
-                path: path.clone(),
-                source,
-            };
-            if let Some(dir) = path.parent() {
-                std::fs::create_dir_all(dir).map_err(io)?;
-            }
-            let temp = path.with_extension("tmp-generate");
-            std::fs::write(&temp, &file.contents).map_err(io)?;
-            std::fs::rename(&temp, &path).map_err(io)?;
+        let temp = path.with_extension("tmp-generate");
+        std::fs::write(&temp, &file.contents).map_err(io(&path))?;
+        staged.push((temp, path));
+        Ok(())
+    });
+    if let Err(e) = written {
+        for (temp, _) in &staged {
+            let _ = std::fs::remove_file(temp);
         }
+        return Err(e);
     }
-    if mode == WriteMode::Check && !changed.is_empty() {
-        return Err(Error::Stale(changed));
+    for (temp, path) in &staged {
+        std::fs::rename(temp, path).map_err(io(path))?;
+    }
+    for path in &orphans {
+        std::fs::remove_file(path).map_err(io(path))?;
     }
     Ok(changed)
 }

@@ -225,7 +225,6 @@ pub fn module(
         }
         helpers.extend(used);
         if let Err(e) = syn::parse2::<syn::ItemFn>(tokens.clone()) {
-            std::fs::write("/tmp/bad_fn.rs", tokens.to_string()).ok();
             return Err(Error::Symbolic(format!("{} does not parse: {e}", f.name)));
         }
         bodies.push(tokens);
