@@ -131,9 +131,10 @@ pub fn run(args: &Args) -> Result<(), String> {
             figures: &FIGURES,
         },
     )?;
-    // The summary is printed once the files are in place (a failed commit prints none).
+    // Printed before the files are moved in: a failed print (a full device; a closed pipe is
+    // not a failure) leaves the output directory as it was.
+    crate::console::print(&crash.summary)?;
     out.commit()?;
-    print!("{}", crash.summary);
     Ok(())
 }
 
@@ -183,10 +184,10 @@ pub fn execute(args: &Args, estimate: &EstimateOptions, out: &Outputs) -> Result
                 None => run_crash(&system, &pulse, &case.restraint(), &settings),
             }
             .map_err(|e| format!("{name} crash ({}): {e}", case.label()))?;
-            eprintln!(
+            crate::console::note(format_args!(
                 "{name} crash simulated in {:.1} ms",
                 start.elapsed().as_secs_f64() * 1e3
-            );
+            ));
             let csv = out.path(&format!("{name}.csv"))?;
             result.write_csv(&csv).map_err(|e| e.to_string())?;
             cases.push((name, result));

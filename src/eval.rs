@@ -148,9 +148,7 @@ pub fn run(spec_path: &Path, state_path: &Path) -> Result<(), String> {
             "B": matrix(&state.b),
         },
     });
-    println!(
-        "{}",
-        serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
-    );
+    let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+    crate::console::print(format_args!("{json}\n"))?;
     Ok(())
 }

@@ -139,13 +139,13 @@ pub fn run(args: &Args) -> Result<(), String> {
         threads: args.threads,
         ..defaults
     };
-    eprintln!(
+    crate::console::note(format_args!(
         "fitting {} parameters of `{}` to {label} from {} starts (seed {})",
         chosen.len(),
         info.name,
         settings.starts,
         settings.seed
-    );
+    ));
     let line = progress::Progress::new("fit");
     let explored = std::sync::atomic::AtomicUsize::new(0);
     let report = |event: Progress<'_>| match event {
@@ -294,9 +294,10 @@ pub fn run(args: &Args) -> Result<(), String> {
             figures: &[FIGURE],
         },
     )?;
-    // The summary is printed once the files are in place (a failed commit prints none).
+    // Printed before the files are moved in: a failed print (a full device; a closed pipe is
+    // not a failure) leaves the output directory as it was.
+    crate::console::print(&summary)?;
     out.commit()?;
-    print!("{summary}");
     Ok(())
 }
 

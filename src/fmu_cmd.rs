@@ -42,7 +42,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         _ => e.to_string(),
     })?;
     let info = model.info();
-    eprintln!(
+    crate::console::note(format_args!(
         "wrote {} (FMI 3.0 Model Exchange and Co-Simulation: {} continuous states, {} inputs, {} outputs, {} tunable parameters; binary for {} from {})",
         out.display(),
         2 * info.nq(),
@@ -51,6 +51,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         info.np(),
         occupant_fmu::platform_tuple(),
         library.display()
-    );
+    ));
     Ok(())
 }

@@ -58,9 +58,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     .map_err(e)?;
     let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
     write_linear_model(&out, &stem, &model, None)?;
-    out.commit()?;
-    println!(
-        "linearized about t = {} s ({}): |f(x*, w*, u*)| = {:.3e}",
+    crate::console::print(format_args!(
+        "linearized about t = {} s ({}): |f(x*, w*, u*)| = {:.3e}\n",
         args.time,
         if args.full_state {
             "the crash's state and inputs"
@@ -68,6 +67,7 @@ pub fn run(args: &Args) -> Result<(), String> {
             "[q(t); 0], w* = u* = 0"
         },
         model.drift.norm()
-    );
+    ))?;
+    out.commit()?;
     Ok(())
 }

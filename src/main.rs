@@ -8,6 +8,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+mod console;
 mod crash_cmd;
 mod estimate_loop_report;
 mod eval;
@@ -112,7 +113,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {}", with_roles_line(message));
+            console::note(format_args!("error: {}", with_roles_line(message)));
             ExitCode::FAILURE
         }
     }
@@ -147,10 +148,10 @@ fn with_roles_line(message: String) -> String {
 fn generate(specs: Vec<PathBuf>, out: &Path, check: bool) -> Result<(), String> {
     let changed = occupant_codegen::run(&specs, out, check).map_err(|e| e.to_string())?;
     for path in &changed {
-        eprintln!("wrote {}", path.display());
+        console::note(format_args!("wrote {}", path.display()));
     }
     if check {
-        eprintln!("{} is up to date", out.display());
+        console::note(format_args!("{} is up to date", out.display()));
     }
     Ok(())
 }

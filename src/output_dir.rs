@@ -60,7 +60,7 @@ impl Outputs {
             .commit()
             .map_err(|e| format!("{option}: {e}"))?
         {
-            eprintln!("wrote {}", path.display());
+            crate::console::note(format_args!("wrote {}", path.display()));
         }
         Ok(())
     }

@@ -178,9 +178,10 @@ pub fn run(args: &Args) -> Result<(), String> {
             figures: &FIGURES,
         },
     )?;
-    // The summary is printed once the files are in place (a failed commit prints none).
+    // Printed before the files are moved in: a failed print (a full device; a closed pipe is
+    // not a failure) leaves the output directory as it was.
+    crate::console::print(&summary)?;
     outputs.commit()?;
-    print!("{summary}");
     Ok(())
 }
 

@@ -47,7 +47,7 @@ impl Progress {
     /// Ends the line, so that what follows starts on a line of its own.
     pub fn finish(&self) {
         if self.shown {
-            eprintln!();
+            crate::console::note("");
         }
     }
 }

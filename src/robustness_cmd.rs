@@ -152,9 +152,10 @@ pub fn run(args: &Args) -> Result<(), String> {
             figures: &[],
         },
     )?;
-    // The summary is printed once the files are in place (a failed commit prints none).
+    // Printed before the files are moved in: a failed print (a full device; a closed pipe is
+    // not a failure) leaves the output directory as it was.
+    crate::console::print(&summary)?;
     out.commit()?;
-    print!("{summary}");
     Ok(())
 }
 

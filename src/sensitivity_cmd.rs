@@ -144,8 +144,9 @@ pub fn run(args: &Args) -> Result<(), String> {
         start.elapsed().as_secs_f64()
     );
     out.text("sensitivity.md", &summary)?;
-    // The summary is printed once the files are in place (a failed commit prints none).
+    // Printed before the files are moved in: a failed print (a full device; a closed pipe is
+    // not a failure) leaves the output directory as it was.
+    crate::console::print(&summary)?;
     out.commit()?;
-    print!("{summary}");
     Ok(())
 }

@@ -101,6 +101,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         .write_csv(out.path(&name)?)
         .map_err(|e| e.to_string())?;
     out.commit()?;
-    eprintln!("{} samples", trajectory.len());
+    crate::console::note(format_args!("{} samples", trajectory.len()));
     Ok(())
 }

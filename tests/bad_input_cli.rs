@@ -371,3 +371,49 @@ fn errors_name_the_option_or_the_file_and_line() {
     refused(&run, &["p.txt:3", "no_such_parameter"]);
     assert!(!out.exists());
 }
+
+/// Standard output that fails: a reader that has gone (`| head`) ends the printing quietly
+/// with the run's files in place; a full device is an error that names standard output and
+/// leaves the output directory as it was (the summary is printed before the files move in).
+/// Neither panics, and an error message to a full standard error still exits 1, not 101.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_failing_standard_output_is_no_panic() {
+    let root = scratch("bad_input_stdout");
+    let run_into = |out: &Path, stdout: std::process::Stdio, stderr: std::process::Stdio| {
+        Command::new(env!("CARGO_BIN_EXE_occupant"))
+            .args(["crash", "--case", "uncontrolled", "--out"])
+            .arg(out)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(stdout)
+            .stderr(stderr)
+            .output()
+            .expect("the binary runs")
+    };
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let closed = root.join("closed");
+    let run = run_into(&closed, writer.into(), std::process::Stdio::piped());
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    assert!(closed.join("summary.md").is_file());
+    let full = || {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap()
+    };
+    let out = root.join("full");
+    let run = run_into(&out, full().into(), std::process::Stdio::piped());
+    refused(&run, &["cannot write to standard output"]);
+    assert!(!out.exists(), "{} was written", out.display());
+    let run = Command::new(env!("CARGO_BIN_EXE_occupant"))
+        .args(["crash", "--pulse", "no-such-pulse"])
+        .stderr(full())
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(1));
+}
