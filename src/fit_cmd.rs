@@ -57,21 +57,23 @@ pub struct Args {
     /// Starts: the model's values and a Latin hypercube over the bounds (1: the model's values
     /// alone, a single-start fit).
     #[arg(long, default_value_t = FitSettings::default().starts as u64,
-          value_parser = clap::value_parser!(u64).range(1..))]
+          value_parser = clap::value_parser!(u64).range(1..=1000))]
     starts: u64,
     /// Seed of the starts' Latin hypercube.
     #[arg(long, default_value_t = FitSettings::default().seed)]
     seed: u64,
     /// How many of the explored starts, the best, are refined to convergence.
     #[arg(long, default_value_t = FitSettings::default().refined as u64,
-          value_parser = clap::value_parser!(u64).range(1..))]
+          value_parser = clap::value_parser!(u64).range(1..=1000))]
     refined: u64,
     /// Most Levenberg-Marquardt steps of each start's exploration.
-    #[arg(long, default_value_t = FitSettings::default().explore.lm.max_iterations)]
-    explore_iterations: usize,
+    #[arg(long, default_value_t = FitSettings::default().explore.lm.max_iterations as u64,
+          value_parser = clap::value_parser!(u64).range(..=1000))]
+    explore_iterations: u64,
     /// Most Levenberg-Marquardt steps of each refinement.
-    #[arg(long, default_value_t = FitSettings::default().refine.lm.max_iterations)]
-    max_iterations: usize,
+    #[arg(long, default_value_t = FitSettings::default().refine.lm.max_iterations as u64,
+          value_parser = clap::value_parser!(u64).range(..=1000))]
+    max_iterations: u64,
     /// Threads for the starts and the parameter sensitivities (0: one per core).
     #[arg(long, default_value_t = 0)]
     threads: usize,
@@ -131,11 +133,12 @@ pub fn run(args: &Args) -> Result<(), String> {
     };
     let settings = FitSettings {
         weights: [chest_weight, belt_weight],
-        starts: usize::try_from(args.starts).map_err(|e| format!("--starts: {e}"))?,
+        // At most 1000 each (the options' ranges).
+        starts: args.starts as usize,
         seed: args.seed,
-        refined: usize::try_from(args.refined).map_err(|e| format!("--refined: {e}"))?,
-        explore: stage(defaults.explore.clone(), args.explore_iterations),
-        refine: stage(defaults.refine.clone(), args.max_iterations),
+        refined: args.refined as usize,
+        explore: stage(defaults.explore.clone(), args.explore_iterations as usize),
+        refine: stage(defaults.refine.clone(), args.max_iterations as usize),
         threads: args.threads,
         ..defaults
     };

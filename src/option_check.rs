@@ -7,7 +7,8 @@ pub fn positive(option: &str, value: f64, max: f64, unit: &str) -> Result<(), St
         return Ok(());
     }
     Err(format!(
-        "{option} {value}: must be positive and finite{}",
+        "{option} {}: must be positive and finite{}",
+        number(value),
         bound(max, unit)
     ))
 }
@@ -18,15 +19,27 @@ pub fn non_negative(option: &str, value: f64, max: f64, unit: &str) -> Result<()
         return Ok(());
     }
     Err(format!(
-        "{option} {value}: must be finite and >= 0{}",
+        "{option} {}: must be finite and >= 0{}",
+        number(value),
         bound(max, unit)
     ))
 }
 
+/// `value` as a person reads it in a message: plain between 1e-4 and 1e15, in exponent
+/// notation outside (not the hundreds of digits of `1e300` written out).
+pub fn number(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() || (1e-4..1e15).contains(&value.abs()) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 fn bound(max: f64, unit: &str) -> String {
+    let max_text = number(max);
     match (max < f64::MAX, unit.is_empty()) {
-        (true, true) => format!(", at most {max}"),
-        (true, false) => format!(", at most {max} {unit}"),
+        (true, true) => format!(", at most {max_text}"),
+        (true, false) => format!(", at most {max_text} {unit}"),
         (false, true) => String::new(),
         (false, false) => format!(" ({unit})"),
     }

@@ -46,8 +46,13 @@ pub struct Args {
     out: PathBuf,
 }
 
+/// The most samples `simulate` records (each a CSV row of every state, output and input).
+const MAX_RECORDED: f64 = 1e6;
+/// The most steps of the fixed-step integrator.
+const MAX_STEPS: f64 = 1e8;
+
 pub fn run(args: &Args) -> Result<(), String> {
-    use crate::option_check::positive;
+    use crate::option_check::{number, positive};
     positive("--duration", args.duration, f64::MAX, "s")?;
     positive(
         "--output-interval",
@@ -55,7 +60,22 @@ pub fn run(args: &Args) -> Result<(), String> {
         args.duration,
         "s",
     )?;
+    if args.duration / args.output_interval > MAX_RECORDED {
+        return Err(format!(
+            "--output-interval {}: must leave at most {MAX_RECORDED:e} recorded samples over \
+             --duration {} s",
+            number(args.output_interval),
+            number(args.duration)
+        ));
+    }
     positive("--step", args.step, f64::MAX, "s")?;
+    if matches!(args.method, Integrator::Rk4) && args.duration / args.step > MAX_STEPS {
+        return Err(format!(
+            "--step {}: must leave at most {MAX_STEPS:e} steps over --duration {} s",
+            number(args.step),
+            number(args.duration)
+        ));
+    }
     positive("--rtol", args.rtol, 1.0, "")?;
     positive("--atol", args.atol, f64::MAX, "")?;
     let system = crate::parameter_file::system(&args.model, None, &args.params)?;

@@ -286,10 +286,33 @@ fn a_deeply_nested_spec_is_refused_without_a_crash() {
 fn limits_are_refused_with_the_limit_in_the_message() {
     let root = scratch("bad_input_limits");
     let out = root.join("out");
+    let o = out.to_str().unwrap();
     for pulse in ["half-sine:15:1e-300", "half-sine:15:1e6"] {
         let run = occupant(&["crash", "--pulse", pulse, "--out", out.to_str().unwrap()]);
         refused(&run, &["--pulse", pulse]);
     }
+    // Work and memory: the fit's starts and steps, simulate's recorded samples and steps.
+    let run = occupant(&["fit", "--starts", "99999999999", "--out", o]);
+    refused(&run, &["--starts", "1..=1000"]);
+    let run = occupant(&["fit", "--max-iterations", "5000", "--out", o]);
+    refused(&run, &["--max-iterations", "0..=1000"]);
+    let simulate = |extra: &[&str]| {
+        let trajectory = out.join("t.csv");
+        let mut args = vec!["simulate", "--model", "double_pendulum", "--method", "rk4"];
+        args.extend(extra);
+        args.extend(["--out", trajectory.to_str().unwrap()]);
+        occupant(&args)
+    };
+    let run = simulate(&["--step", "1e-15"]);
+    refused(
+        &run,
+        &["--step 1e-15", "at most 1e8 steps", "--duration 1 s"],
+    );
+    let run = simulate(&["--duration", "99999"]);
+    refused(
+        &run,
+        &["--output-interval 0.001", "at most 1e6 recorded samples"],
+    );
     let text = std::fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR")).join("model-spec/cart_pole.yaml"),
     )
