@@ -92,6 +92,9 @@ impl Staging {
                 path
             }
         };
+        if let Some(folder) = staging.parent() {
+            remove_abandoned(folder, &label);
+        }
         Ok(Self {
             dir: dir.to_path_buf(),
             staging,
@@ -254,6 +257,39 @@ pub fn write_file(path: &Path, write: impl FnOnce(&Path) -> io::Result<()>) -> R
     staging.commit().map(|_| ())
 }
 
+/// Removes from `folder` the staging folders for `label` of runs that ended without removing
+/// theirs (a process killed or interrupted: a drop never ran), named as [`Staging::new`] names
+/// them, whose process no longer runs. Best effort, and Linux only, where `/proc` says which
+/// processes run; a folder of a live process, or of another label, is left alone.
+#[cfg(target_os = "linux")]
+fn remove_abandoned(folder: &Path, label: &str) {
+    let Ok(entries) = fs::read_dir(folder) else {
+        return;
+    };
+    let prefix = format!(".{label}.");
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(run) = name
+            .to_str()
+            .and_then(|n| n.strip_prefix(&prefix))
+            .and_then(|n| n.strip_suffix(".partial"))
+        else {
+            continue;
+        };
+        let Some((pid, count)) = run.split_once('-') else {
+            continue;
+        };
+        let named = pid.parse::<u32>().is_ok() && count.parse::<usize>().is_ok();
+        let gone = named && !Path::new("/proc").join(pid).exists();
+        if gone && entry.file_type().is_ok_and(|t| t.is_dir()) {
+            let _ = fs::remove_dir_all(entry.path());
+        }
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn remove_abandoned(_: &Path, _: &str) {}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -300,6 +336,27 @@ mod tests {
         assert_eq!(moved, [out.join("a.csv"), out.join("b.csv")]);
         assert_eq!(fs::read_to_string(out.join("a.csv")).unwrap(), "new");
         assert_eq!(listing(&root).len(), 1, "the staging folder is gone");
+    }
+
+    /// A staging folder that a killed run left beside the output is removed by the next run
+    /// for the same output; one of a live process or of another output is not.
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn a_killed_run_s_staging_is_removed_by_the_next() {
+        let root = scratch("abandoned");
+        let out = root.join("out");
+        fs::create_dir(&out).unwrap();
+        let gone = root.join(format!(".out.{}-0.partial", u32::MAX));
+        let live = root.join(format!(".out.{}-999.partial", std::process::id()));
+        let other = root.join(format!(".other.{}-0.partial", u32::MAX));
+        for dir in [&gone, &live, &other] {
+            fs::create_dir(dir).unwrap();
+            fs::write(dir.join("summary.md"), "half").unwrap();
+        }
+        let staging = Staging::new(&out).unwrap();
+        assert!(!gone.exists());
+        assert!(live.join("summary.md").exists() && other.join("summary.md").exists());
+        drop(staging);
     }
 
     #[test]
