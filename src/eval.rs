@@ -29,7 +29,7 @@ pub fn run(spec_path: &Path, state_path: &Path) -> Result<(), String> {
             spec_path.display()
         ));
     }
-    let text = std::fs::read_to_string(state_path)
+    let text = occupant_runtime::input_file::read_text(state_path)
         .map_err(|e| format!("{}: {e}", state_path.display()))?;
     let State { q, qd, u, p } = State::parse(&text, info, state_path)?;
     let coordinate_names: Vec<&str> = info.coordinates.iter().map(|c| c.name).collect();

@@ -440,3 +440,42 @@ fn a_failing_standard_output_is_no_panic() {
         .unwrap();
     assert_eq!(run.status.code(), Some(1));
 }
+
+/// Hangs: an input that is not a regular file (a FIFO nobody writes to, which a read would
+/// wait on for ever) is refused before it is opened, and a text file is not packed as the
+/// FMU's library.
+#[cfg(unix)]
+#[test]
+fn an_input_that_is_not_a_regular_file_is_refused_without_blocking() {
+    let root = scratch("bad_input_fifo_inputs");
+    let fifo = root.join("fifo.csv");
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let text = root.join("library.so");
+    std::fs::write(&text, "not a library\n").unwrap();
+    let out = root.join("out");
+    let (f, o) = (fifo.to_str().unwrap(), out.to_str().unwrap());
+    for option in ["--pulse", "--params-file"] {
+        let run = occupant(&["crash", option, f, "--out", o]);
+        refused(&run, &["fifo.csv", "not a regular file"]);
+    }
+    let fmu = out.join("design.fmu");
+    let fmu = fmu.to_str().unwrap();
+    let run = occupant(&["fmu", "--model", "design", "--library", f, "--out", fmu]);
+    refused(&run, &["--library", "not a regular file"]);
+    let library = text.to_str().unwrap();
+    let run = occupant(&[
+        "fmu",
+        "--model",
+        "design",
+        "--library",
+        library,
+        "--out",
+        fmu,
+    ]);
+    refused(&run, &["--library", "not a shared library"]);
+    assert!(!out.exists());
+}

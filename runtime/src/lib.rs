@@ -11,6 +11,7 @@ pub mod csv_io;
 mod dynamics;
 mod error;
 pub mod estimation;
+pub mod input_file;
 mod inputs;
 mod integrate;
 pub mod linear;

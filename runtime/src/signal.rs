@@ -1,7 +1,6 @@
 //! Piecewise-linear tabulated signals read from CSV: a time column and one or more named value
 //! columns under a header of `name [unit]` fields.
 
-use std::fs;
 use std::path::{Path, PathBuf};
 
 use crate::csv_io::{content_lines, split_name_unit};
@@ -47,7 +46,7 @@ impl Signal {
     /// skipped. Errors name the file and the line (and the column).
     pub fn read_csv(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = fs::read_to_string(path).map_err(|source| Error::Io {
+        let text = crate::input_file::read_text(path).map_err(|source| Error::Io {
             action: "read",
             path: path.to_path_buf(),
             source,

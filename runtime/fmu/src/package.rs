@@ -34,6 +34,19 @@ pub fn platform_tuple() -> String {
     format!("{}-{os}", std::env::consts::ARCH)
 }
 
+/// Whether `bytes` begin as this platform's shared libraries do: ELF, Mach-O (thin or fat) or
+/// PE; anything on another platform.
+fn is_shared_library(bytes: &[u8]) -> bool {
+    match std::env::consts::OS {
+        "macos" => [0xfeed_facf_u32, 0xcafe_babe]
+            .iter()
+            .any(|m| bytes.starts_with(&m.to_le_bytes()) || bytes.starts_with(&m.to_be_bytes())),
+        "windows" => bytes.starts_with(b"MZ"),
+        "linux" | "freebsd" | "netbsd" | "openbsd" | "android" => bytes.starts_with(b"\x7fELF"),
+        _ => true,
+    }
+}
+
 /// The newest of `dir/LIBRARY_FILE` and `dir/deps/LIBRARY_FILE`, `dir` being the folder of a
 /// cargo profile (`target/release`): where `cargo build -p occupant-fmu` puts the library, and
 /// where a build of a crate that depends on it does.
@@ -71,11 +84,22 @@ pub fn write_fmu(model: &'static (dyn Model + Sync), library: &Path, out: &Path)
     })?;
     let staging = Staging::new(out.parent().unwrap_or(Path::new(""))).map_err(Error::Output)?;
     let staged = staging.path(file_name).map_err(Error::Output)?;
-    let binary = fs::read(library).map_err(|source| Error::Io {
-        action: READ_LIBRARY,
-        path: library.to_path_buf(),
-        source,
-    })?;
+    let binary = occupant_runtime::input_file::read_bytes(library)
+        .and_then(|bytes| {
+            if is_shared_library(&bytes) {
+                Ok(bytes)
+            } else {
+                Err(std::io::Error::new(
+                    std::io::ErrorKind::InvalidData,
+                    format!("not a shared library for {}", platform_tuple()),
+                ))
+            }
+        })
+        .map_err(|source| Error::Io {
+            action: READ_LIBRARY,
+            path: library.to_path_buf(),
+            source,
+        })?;
     let binary_name = format!(
         "binaries/{}/{}{}",
         platform_tuple(),

@@ -13,7 +13,6 @@
 //! shapes.
 
 use std::f64::consts::PI;
-use std::fs;
 use std::path::{Path, PathBuf};
 
 use super::error::{require, CrashError, PulseFileProblem, Result};
@@ -57,10 +56,11 @@ impl Pulse {
     /// [`GAP_FACTOR`](super::GAP_FACTOR) median steps), fewer than two rows.
     pub fn read_csv(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = fs::read_to_string(path).map_err(|source| CrashError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text =
+            occupant_runtime::input_file::read_text(path).map_err(|source| CrashError::Io {
+                path: path.to_path_buf(),
+                source,
+            })?;
         Self::parse_csv(&text, path)
     }
 

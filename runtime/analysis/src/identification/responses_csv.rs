@@ -42,7 +42,6 @@
 //! the last one).
 
 use std::fmt;
-use std::fs;
 use std::io;
 use std::path::Path;
 
@@ -271,10 +270,12 @@ impl Responses {
     /// an unreadable one with [`IdentificationError::Io`].
     pub fn read_csv(path: impl AsRef<Path>) -> Result<Responses> {
         let path = path.as_ref();
-        let text = fs::read_to_string(path).map_err(|source| IdentificationError::Io {
-            action: "read",
-            path: path.to_path_buf(),
-            source,
+        let text = occupant_runtime::input_file::read_text(path).map_err(|source| {
+            IdentificationError::Io {
+                action: "read",
+                path: path.to_path_buf(),
+                source,
+            }
         })?;
         Self::parse_csv(&text, path)
     }
