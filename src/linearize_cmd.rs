@@ -25,6 +25,9 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<(), String> {
+    if matches!(args.crash.case, Case::Uncontrolled) {
+        return Err("--case uncontrolled: linearize takes the controlled crash".to_owned());
+    }
     let crash_args = crash_cmd::Args {
         case: Case::Controlled,
         ..args.crash.clone()

@@ -104,6 +104,23 @@ pub fn run(args: &Args) -> Result<(), String> {
         velocity: args.velocity_noise,
         measurement: args.measurement_noise,
     };
+    if !matches!(args.crash.case, Case::Both) {
+        return Err("--case: the pipeline runs both crashes (`crash --case` runs one)".to_owned());
+    }
+    let scan_end = *paper_operating_times().last().expect("the paper's times");
+    let pulse = crash_cmd::pulse(&args.crash.pulse)?;
+    if pulse.end() < scan_end.max(ERROR_WINDOW.1) {
+        return Err(format!(
+            "--pulse {}: ends at {:.1} ms; the pipeline scans the crash at the paper's times up \
+             to {:.0} ms and scores the estimators over {:.0}-{:.0} ms, so it needs a pulse that \
+             lasts that long (`crash` takes any)",
+            args.crash.pulse.display(),
+            pulse.end() * 1e3,
+            scan_end * 1e3,
+            ERROR_WINDOW.0 * 1e3,
+            ERROR_WINDOW.1 * 1e3
+        ));
+    }
     let outputs = Outputs::new("--out", &args.crash.out)?;
     let out = &outputs;
     let crash_args = crash_cmd::Args {
@@ -567,7 +584,7 @@ fn estimator_summary(
     );
     let unfiltered = to_g(lti.peak(scored.chest).map_err(|e| e.to_string())?);
     let filtered = to_g(run.chest_peak().map_err(|e| e.to_string())?);
-    writeln!(s, "Chest RMS error of the unfiltered resultant over 20-140 ms, relative to its unfiltered peak ({unfiltered:.1} g, set by the spikes at the belt's slip reversals) and to the CFC 180 peak of the criteria ({filtered:.1} g).\n").expect("a String");
+    writeln!(s, "Chest RMS error of the unfiltered resultant over {:.0}-{:.0} ms, relative to its unfiltered peak ({unfiltered:.1} g, set by the spikes at the belt's slip reversals) and to the CFC 180 peak of the criteria ({filtered:.1} g).\n", ERROR_WINDOW.0 * 1e3, ERROR_WINDOW.1 * 1e3).expect("a String");
     s += "| estimator | chest RMS error [% of the unfiltered peak] | [% of the CFC 180 peak] | belt error within 1 % of peak after [ms] |\n|---|---|---|---|\n";
     for (name, estimate) in [("LTI (paper)", lti), ("EKF", ekf)] {
         let score = scores(estimate, run, scored)?;

@@ -386,6 +386,19 @@ fn errors_name_the_option_or_the_file_and_line() {
         !stderr.contains("crash simulated"),
         "checked after the crash: {stderr}"
     );
+    let run = occupant(&["pipeline", "--pulse", "half-sine:15:0.08", "--out", o]);
+    let stderr = refused(
+        &run,
+        &["--pulse half-sine:15:0.08", "ends at 80.0 ms", "140 ms"],
+    );
+    assert!(
+        !stderr.contains("crash simulated"),
+        "checked after the crash: {stderr}"
+    );
+    let run = occupant(&["pipeline", "--case", "uncontrolled", "--out", o]);
+    refused(&run, &["--case", "both crashes"]);
+    let run = occupant(&["linearize", "--case", "uncontrolled", "--out", o]);
+    refused(&run, &["--case uncontrolled", "controlled crash"]);
     let run = occupant(&["crash", "--travel=-1", "--out", o]);
     refused(&run, &["--travel -1"]);
     let file = root.join("p.txt");
