@@ -116,8 +116,14 @@ pub fn run(args: &Args) -> Result<(), String> {
                         )
                     })
             })
-            .collect::<Result<_, _>>()?
+            .collect::<Result<Vec<usize>, _>>()?
     };
+    if let Some(k) = (1..chosen.len()).find(|&k| chosen[..k].contains(&chosen[k])) {
+        return Err(format!(
+            "--parameters: `{}` is named twice",
+            info.parameters[chosen[k]].name
+        ));
+    }
     let out = Outputs::new("--out", &args.reference.out)?;
     let (responses, label) = reference_args::responses(&args.reference)?;
     responses

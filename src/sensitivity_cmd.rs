@@ -42,7 +42,7 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
     // Every option before the reference (a crash, or a file) is read.
-    crate::option_check::positive("--perturbation", args.perturbation, f64::MAX, "")?;
+    crate::option_check::positive("--perturbation", args.perturbation, 1.0, "")?;
     crate::option_check::positive("--threshold", args.threshold, f64::MAX, "")?;
     let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
     let out = Outputs::new("--out", &args.reference.out)?;

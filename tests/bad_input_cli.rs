@@ -374,6 +374,10 @@ fn errors_name_the_option_or_the_file_and_line() {
     let o = out.to_str().unwrap();
     let run = occupant(&["fit", "--weights", "2", "3,4", "--out", o]);
     refused(&run, &["--weights", "two weights", "got 3"]);
+    let run = occupant(&["fit", "--parameters", "k_seat,k_belt,k_seat", "--out", o]);
+    refused(&run, &["--parameters", "`k_seat` is named twice"]);
+    let run = occupant(&["sensitivity", "--perturbation", "1e308", "--out", o]);
+    refused(&run, &["--perturbation 1e308", "at most 1"]);
     let run = occupant(&["pipeline", "--sensor-noise", "1e300", "--out", o]);
     let stderr = refused(&run, &["--sensor-noise", "at most 1 m"]);
     assert!(
