@@ -397,14 +397,14 @@ fn summary(args: &Args, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<
             .fold(0.0, f64::max);
         writeln!(
             s,
-            "| {name} | {:.1} | {:.1} | {:.1} | {:.3} | {:.0} | {} | {:.1} |",
+            "| {name} | {:.1} | {:.1} | {:.1} | {:.3} | {:.0} | {} | {} |",
             to_g(r.chest_peak().map_err(|e| e.to_string())?),
             to_g(r.chest_a3ms_cumulative().map_err(|e| e.to_string())?),
             to_g(r.chest_a3ms_single_window().map_err(|e| e.to_string())?),
             r.chest_excursion().map_err(|e| e.to_string())?,
             belt_peak,
             if r.seat_check().on_seat { "yes" } else { "no" },
-            100.0 * r.tracking_error(0.020),
+            percent_of_plateau(r.tracking_error(0.020)),
         )
         .map_err(e)?;
     }
@@ -445,6 +445,16 @@ fn summary(args: &Args, pulse: &Pulse, cases: &[(&str, CrashResult)]) -> Result<
 
 /// How close the run came to its actuator's limits (the command u_c of a controller, the belt
 /// force of a locked retractor), as a sentence.
+/// A tracking error relative to the plateau, in %: `-` for a pulse without one (no crash, no
+/// reference to track).
+pub fn percent_of_plateau(relative: f64) -> String {
+    if relative.is_finite() {
+        format!("{:.1}", 100.0 * relative)
+    } else {
+        "- (no plateau)".to_owned()
+    }
+}
+
 pub fn actuator_line(name: &str, run: &CrashResult) -> String {
     let usage = run.actuator_usage();
     let [force, rate, stroke] = usage.fractions();

@@ -64,13 +64,13 @@ pub fn report(
                 };
                 writeln!(
                     s,
-                    "| {} | {:.1} | {:.1} | {:.3} | {:.0} | {:.1} | {used} |",
+                    "| {} | {:.1} | {:.1} | {:.3} | {:.0} | {} | {used} |",
                     case.label(),
                     c.peak,
                     c.a3ms,
                     c.excursion,
                     c.peak_belt_force,
-                    100.0 * c.tracking
+                    crate::crash_cmd::percent_of_plateau(c.tracking)
                 )
                 .expect("a String");
             }

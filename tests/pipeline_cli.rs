@@ -146,3 +146,26 @@ fn analyses_take_the_model_by_name() {
         "a refused crash wrote its summary"
     );
 }
+
+/// A pulse of zero deceleration (no crash) has no plateau to track: the summary says so
+/// instead of printing an infinite percentage, and has no non-finite number anywhere.
+#[test]
+fn a_pulse_without_a_plateau_has_no_tracking_error() {
+    let out = scratch("no_plateau");
+    let run = occupant_into(&["crash", "--pulse", "half-sine:0:0.1"], &out);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(summary.contains("| - (no plateau) |"), "{summary}");
+    for word in ["inf", "NaN"] {
+        assert!(
+            !summary
+                .split(|c: char| !c.is_alphanumeric())
+                .any(|w| w == word),
+            "{word} in:\n{summary}"
+        );
+    }
+}

@@ -1028,7 +1028,7 @@ impl CrashResult {
     }
 
     /// The RMS of the tracking error z - a_ref over the samples from `from` (s) to the end of
-    /// the run, relative to the plateau A.
+    /// the run, relative to the plateau A (not finite for a pulse whose plateau is 0).
     pub fn tracking_error(&self, from: f64) -> f64 {
         let (mut sum, mut n) = (0.0, 0usize);
         for (k, &t) in self.time.iter().enumerate() {
