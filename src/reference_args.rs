@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use occupant_analysis::crash::{run_crash, Restraint};
+use occupant_analysis::crash::{run_crash, ChannelFrequencyClass, FilterConstant, Restraint};
 use occupant_analysis::identification::{crash_responses, Responses};
 
 use crate::crash_cmd::{self, DEFAULT_PULSE};
@@ -13,7 +13,7 @@ use crate::crash_cmd::{self, DEFAULT_PULSE};
 pub struct Args {
     /// Reference responses from a CSV file (`t`, `a_chest`, `x_belt`, `F_belt`, `a_vehicle`
     /// with units in the header); default: the reference model's controlled crash.
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["reference_model", "pulse"])]
     pub reference_data: Option<PathBuf>,
     /// The model whose controlled crash is the reference (without `--reference-data`).
     #[arg(long, default_value = "reference")]
@@ -30,6 +30,7 @@ pub struct Args {
 pub fn responses(args: &Args) -> Result<(Responses, String), String> {
     if let Some(path) = &args.reference_data {
         let responses = Responses::read_csv(path).map_err(|e| e.to_string())?;
+        check_scorable(&responses).map_err(|e| format!("{}: {e}", path.display()))?;
         return Ok((responses, format!("`{}`", path.display())));
     }
     let system = crate::parameter_file::system(&args.reference_model, None, &[])?;
@@ -48,4 +49,35 @@ pub fn responses(args: &Args) -> Result<(Responses, String), String> {
     );
     let responses = crash_responses(&crash, &label).map_err(|e| e.to_string())?;
     Ok((responses, label))
+}
+
+/// Refuses reference responses from a file that the fit and the sensitivity analysis cannot
+/// score: fewer than three samples, or samples too far apart for the chest's CFC 180 filter
+/// (with either filter constant), or a chest deceleration or belt displacement that is zero
+/// throughout (their errors are relative to their peaks).
+fn check_scorable(r: &Responses) -> Result<(), String> {
+    if r.time.len() < 3 {
+        return Err(format!(
+            "{} samples; the CFC filters need at least 3",
+            r.time.len()
+        ));
+    }
+    let mut steps: Vec<f64> = r.time.windows(2).map(|w| w[1] - w[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    let rate = 1.0 / steps[steps.len() / 2];
+    let min = ChannelFrequencyClass::Cfc180.min_sample_rate(FilterConstant::Iso6487);
+    if rate <= min {
+        return Err(format!(
+            "samples at {rate:.4} Hz (the median step); the chest's CFC 180 filter needs more \
+             than {min:.0} Hz"
+        ));
+    }
+    for (column, values) in [("a_chest", &r.chest), ("x_belt", &r.belt_displacement)] {
+        if values.iter().all(|&v| v == 0.0) {
+            return Err(format!(
+                "column `{column}` is zero on every row: the errors are relative to its peak"
+            ));
+        }
+    }
+    Ok(())
 }

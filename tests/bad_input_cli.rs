@@ -376,6 +376,27 @@ fn errors_name_the_option_or_the_file_and_line() {
     refused(&run, &["--weights", "two weights", "got 3"]);
     let run = occupant(&["fit", "--parameters", "k_seat,k_belt,k_seat", "--out", o]);
     refused(&run, &["--parameters", "`k_seat` is named twice"]);
+    for (name, text, words) in [
+        ("zeros.csv", "t [ms],a_chest [g],x_belt [mm],F_belt [kN],a_vehicle [g]\n0,0,0,0,0\n1,0,0,0,1\n2,0,0,0,2\n", "`a_chest` is zero on every row"),
+        ("sparse.csv", "t [s],a_chest [g],x_belt [mm],F_belt [kN],a_vehicle [g]\n0,0,0,0,0\n0.02,1,1,1,1\n0.04,2,2,2,2\n", "samples at 50.0000 Hz"),
+        ("two.csv", "t [ms],a_chest [g],x_belt [mm],F_belt [kN],a_vehicle [g]\n0,0,0,0,0\n1,1,1,1,1\n", "2 samples"),
+    ] {
+        let file = root.join(name);
+        std::fs::write(&file, text).unwrap();
+        let run = occupant(&["fit", "--reference-data", file.to_str().unwrap(), "--out", o]);
+        refused(&run, &[name, words]);
+    }
+    let run = occupant(&[
+        "fit",
+        "--reference-data",
+        "r.csv",
+        "--pulse",
+        "half-sine:15:0.1",
+    ]);
+    refused(
+        &run,
+        &["--reference-data", "--pulse", "cannot be used with"],
+    );
     let run = occupant(&["sensitivity", "--perturbation", "1e308", "--out", o]);
     refused(&run, &["--perturbation 1e308", "at most 1"]);
     let run = occupant(&["pipeline", "--sensor-noise", "1e300", "--out", o]);
