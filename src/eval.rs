@@ -31,7 +31,9 @@ pub fn run(spec_path: &Path, state_path: &Path) -> Result<(), String> {
     }
     let text = occupant_runtime::input_file::read_text(state_path)
         .map_err(|e| format!("{}: {e}", state_path.display()))?;
-    let State { q, qd, u, p } = State::parse(&text, info, state_path)?;
+    // A byte-order mark before the JSON, as the CSV and parameter files allow it.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let State { q, qd, u, p } = State::parse(text, info, state_path)?;
     let coordinate_names: Vec<&str> = info.coordinates.iter().map(|c| c.name).collect();
     let input_names: Vec<&str> = info.inputs.iter().map(|i| i.name).collect();
     let parameter_names: Vec<&str> = info.parameters.iter().map(|p| p.name).collect();

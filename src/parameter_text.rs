@@ -22,9 +22,11 @@ pub fn assignment(text: &str) -> Result<(String, f64), String> {
 /// The assignments of parameter-file `text` (read from `path`, for messages), in file order,
 /// with their 1-based line numbers (after a leading byte-order mark); errors name the file and
 /// line.
+/// A name assigned twice is refused with both lines.
 pub fn parse(text: &str, path: &Path) -> Result<Vec<(usize, String, f64)>, String> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    text.lines()
+    let assignments: Vec<(usize, String, f64)> = text
+        .lines()
         .enumerate()
         .map(|(i, line)| (i + 1, line.split('#').next().unwrap_or("").trim()))
         .filter(|(_, line)| !line.is_empty())
@@ -33,5 +35,14 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<(usize, String, f64)>, Strin
                 .map(|(name, value)| (n, name, value))
                 .map_err(|e| format!("{}:{n}: {e}", path.display()))
         })
-        .collect()
+        .collect::<Result<_, _>>()?;
+    for (k, (n, name, _)) in assignments.iter().enumerate() {
+        if let Some((first, ..)) = assignments[..k].iter().find(|(_, other, _)| other == name) {
+            return Err(format!(
+                "{}:{n}: `{name}` is set again (first on line {first})",
+                path.display()
+            ));
+        }
+    }
+    Ok(assignments)
 }

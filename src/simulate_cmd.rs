@@ -50,6 +50,8 @@ pub struct Args {
 const MAX_RECORDED: f64 = 1e6;
 /// The most steps of the fixed-step integrator.
 const MAX_STEPS: f64 = 1e8;
+/// The smallest relative tolerance of the adaptive integrator: 50 ulp of f64.
+const MIN_RTOL: f64 = 1e-14;
 
 pub fn run(args: &Args) -> Result<(), String> {
     use crate::option_check::{number, positive};
@@ -77,6 +79,13 @@ pub fn run(args: &Args) -> Result<(), String> {
         ));
     }
     positive("--rtol", args.rtol, 1.0, "")?;
+    if args.rtol < MIN_RTOL {
+        return Err(format!(
+            "--rtol {}: at least {MIN_RTOL:e} (below it, the rounding of the state exceeds \
+             the tolerance and the step shrinks to nothing)",
+            number(args.rtol)
+        ));
+    }
     positive("--atol", args.atol, f64::MAX, "")?;
     let system = crate::parameter_file::system(&args.model, None, &args.params)?;
     let (out, name) = Outputs::for_file("--out", &args.out)?;
@@ -104,12 +113,14 @@ pub fn run(args: &Args) -> Result<(), String> {
         None => {
             let mut values = vec![0.0; info.nu()];
             for a in &args.inputs {
-                let (name, value) = assignment(a)?;
+                let (name, value) = assignment(a).map_err(|e| format!("--input {a}: {e}"))?;
                 let i = info
                     .inputs
                     .iter()
                     .position(|i| i.name == name)
-                    .ok_or_else(|| format!("model '{}' has no input '{name}'", info.name))?;
+                    .ok_or_else(|| {
+                        format!("--input {a}: model '{}' has no input '{name}'", info.name)
+                    })?;
                 values[i] = value;
             }
             let inputs = ConstantInputs::new(info, values).map_err(|e| e.to_string())?;

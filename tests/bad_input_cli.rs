@@ -308,6 +308,8 @@ fn limits_are_refused_with_the_limit_in_the_message() {
         &run,
         &["--step 1e-15", "at most 1e8 steps", "--duration 1 s"],
     );
+    let run = occupant(&["simulate", "--model", "double_pendulum", "--rtol", "1e-300"]);
+    refused(&run, &["--rtol 1e-300", "at least 1e-14"]);
     let run = simulate(&["--duration", "99999"]);
     refused(
         &run,
@@ -355,7 +357,8 @@ fn masses_and_inertias_must_be_positive_wherever_they_enter() {
         &["p.txt:2", "i_head", "an inertia", "must be positive"],
     );
     let state = root.join("state.json");
-    std::fs::write(&state, r#"{"parameters": {"m_thorax": -3}}"#).unwrap();
+    // After a byte-order mark, which the state is read past as the CSV files are.
+    std::fs::write(&state, "\u{feff}{\"parameters\": {\"m_thorax\": -3}}").unwrap();
     let run = occupant(&[
         "eval",
         "model-spec/design.yaml",
@@ -430,6 +433,12 @@ fn errors_name_the_option_or_the_file_and_line() {
     std::fs::write(&file, "\u{feff}k_seat = 5e4\n\nno_such_parameter = 1\n").unwrap();
     let run = occupant(&["crash", "--params-file", file.to_str().unwrap(), "--out", o]);
     refused(&run, &["p.txt:3", "no_such_parameter"]);
+    std::fs::write(&file, "k_seat = 5e4\nk_belt = 1e5\nk_seat = 6e4\n").unwrap();
+    let run = occupant(&["crash", "--params-file", file.to_str().unwrap(), "--out", o]);
+    refused(
+        &run,
+        &["p.txt:3", "`k_seat` is set again (first on line 1)"],
+    );
     assert!(!out.exists());
 }
 
