@@ -10,7 +10,7 @@ use crate::parameter_text::assignment;
 
 /// The assignments of the file at `path`, in file order, with their 1-based line numbers;
 /// errors name the file and line.
-fn read(path: &Path) -> Result<Vec<(usize, String, f64)>, String> {
+pub fn read(path: &Path) -> Result<Vec<(usize, String, f64)>, String> {
     let text = occupant_runtime::input_file::read_text(path)
         .map_err(|e| format!("{}: {e}", path.display()))?;
     crate::parameter_text::parse(&text, path)

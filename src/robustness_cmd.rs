@@ -68,6 +68,13 @@ pub fn run(args: &Args) -> Result<(), String> {
             args.params_file.display()
         ));
     }
+    if crate::parameter_file::read(&args.params_file)?.is_empty() {
+        return Err(format!(
+            "{}: no parameter in it; robustness compares a fit (`occupant fit` writes \
+             {PARAMETER_FILE}) with the spec's values",
+            args.params_file.display()
+        ));
+    }
     let out = Outputs::new("--out", &args.out)?;
     let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
     let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;

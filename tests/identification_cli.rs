@@ -165,6 +165,20 @@ fn robustness_needs_a_fit() {
         stderr(&run)
     );
     assert!(files(&out).is_empty(), "{:?}", files(&out));
+    // An empty parameter file is no fit either.
+    let empty = out.join("empty.txt");
+    std::fs::write(&empty, "# nothing fitted\n").unwrap();
+    let run = occupant_into(
+        &["robustness", "--params-file", empty.to_str().unwrap()],
+        &out,
+    );
+    assert!(!run.status.success());
+    assert!(
+        stderr(&run).contains("empty.txt: no parameter in it"),
+        "{}",
+        stderr(&run)
+    );
+    assert_eq!(files(&out), ["empty.txt"]);
 }
 
 /// The sensitivity analysis of the design model on the reference's inputs: a row per parameter
