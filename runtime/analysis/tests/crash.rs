@@ -744,7 +744,7 @@ fn each_malformed_pulse_file_is_rejected_with_its_line() {
             "too_long",
             "t [s],a [m/s^2]\n0.00,1.875\n0.138,1\n51.40,0\n\n",
             4,
-            "from 1 ms to 2 s"
+            "from 3 ms to 2 s"
         ),
         P::OutsideLimits { .. }
     ));

@@ -365,8 +365,9 @@ fn check_level(name: &'static str, value: f64) -> Result<()> {
     )
 }
 
-/// The shortest pulse (s) a crash accepts: 1 ms, ten output samples.
-pub const MIN_PULSE_DURATION: f64 = 1e-3;
+/// The shortest pulse (s) a crash accepts: 3 ms, the window of the a3ms criterion (thirty
+/// output samples).
+pub const MIN_PULSE_DURATION: f64 = 3e-3;
 /// The longest pulse (s) a crash accepts: 2 s, 20,000 output samples; frontal crash pulses
 /// last 60-200 ms.
 pub const MAX_PULSE_DURATION: f64 = 2.0;
@@ -378,7 +379,7 @@ fn check_duration(name: &'static str, value: f64) -> Result<()> {
         name,
         value,
         (MIN_PULSE_DURATION..=MAX_PULSE_DURATION).contains(&value),
-        "must be from 1 ms to 2 s (MIN_PULSE_DURATION, MAX_PULSE_DURATION)",
+        "must be from 3 ms to 2 s (MIN_PULSE_DURATION, MAX_PULSE_DURATION)",
     )
 }
 
