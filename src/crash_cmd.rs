@@ -205,7 +205,8 @@ pub fn execute(args: &Args, estimate: &EstimateOptions, out: &Outputs) -> Result
 /// The crash settings of `args`: the defaults with the chest travel asked for. Checks the
 /// options' values first (`--travel`, `--load-limit`), naming the option.
 pub fn settings(args: &Args) -> Result<CrashSettings, String> {
-    crate::option_check::positive("--travel", args.travel, f64::MAX, "m")?;
+    // The chest's room before the interior: a car's is well under a metre.
+    crate::option_check::positive("--travel", args.travel, 2.0, "m")?;
     if let Some(limit) = args.load_limit {
         crate::option_check::positive("--load-limit", limit, f64::MAX, "N")?;
     }

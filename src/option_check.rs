@@ -25,15 +25,7 @@ pub fn non_negative(option: &str, value: f64, max: f64, unit: &str) -> Result<()
     ))
 }
 
-/// `value` as a person reads it in a message: plain between 1e-4 and 1e15, in exponent
-/// notation outside (not the hundreds of digits of `1e300` written out).
-pub fn number(value: f64) -> String {
-    if value == 0.0 || !value.is_finite() || (1e-4..1e15).contains(&value.abs()) {
-        format!("{value}")
-    } else {
-        format!("{value:e}")
-    }
-}
+pub use occupant_runtime::readable as number;
 
 fn bound(max: f64, unit: &str) -> String {
     let max_text = number(max);

@@ -429,6 +429,15 @@ fn errors_name_the_option_or_the_file_and_line() {
     refused(&run, &["--case uncontrolled", "controlled crash"]);
     let run = occupant(&["crash", "--travel=-1", "--out", o]);
     refused(&run, &["--travel -1"]);
+    // Numbers far from 1 in exponent notation, not written out in hundreds of digits.
+    let run = occupant(&["crash", "--travel", "1e308", "--out", o]);
+    let stderr = refused(&run, &["--travel 1e308", "at most 2 m"]);
+    assert!(!stderr.contains("00000000"), "{stderr}");
+    let pulse = root.join("late.csv");
+    std::fs::write(&pulse, "t [s],a [m/s^2]\n0,0\n1e300,1\n").unwrap();
+    let run = occupant(&["crash", "--pulse", pulse.to_str().unwrap(), "--out", o]);
+    let stderr = refused(&run, &["late.csv", "1e300"]);
+    assert!(!stderr.contains("00000000"), "{stderr}");
     let file = root.join("p.txt");
     std::fs::write(&file, "\u{feff}k_seat = 5e4\n\nno_such_parameter = 1\n").unwrap();
     let run = occupant(&["crash", "--params-file", file.to_str().unwrap(), "--out", o]);

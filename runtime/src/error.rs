@@ -31,6 +31,17 @@ impl NamedValues {
     }
 }
 
+/// `value` as a person reads it in a message: plain between 1e-4 and 1e15 (and 0, and the
+/// non-finite ones), in exponent notation outside, not the hundreds of digits of `1e300`
+/// written out.
+pub fn readable(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() || (1e-4..1e15).contains(&value.abs()) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 impl fmt::Display for NamedValues {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for (i, (label, value)) in self.0.iter().enumerate() {
@@ -234,7 +245,11 @@ impl fmt::Display for Error {
                 name,
                 value,
                 requirement,
-            } => write!(f, "invalid setting {name} = {value}: {requirement}"),
+            } => write!(
+                f,
+                "invalid setting {name} = {}: {requirement}",
+                readable(*value)
+            ),
             Self::SingularMassMatrix { t, q, pivot, value } => write!(
                 f,
                 "mass matrix is not positive definite at t = {t} s, q = [{q}] (pivot {pivot} is {value:e})"

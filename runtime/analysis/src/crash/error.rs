@@ -210,7 +210,11 @@ impl fmt::Display for CrashError {
                 name,
                 value,
                 requirement,
-            } => write!(f, "invalid {name} = {value}: {requirement}"),
+            } => write!(
+                f,
+                "invalid {name} = {}: {requirement}",
+                occupant_runtime::readable(*value)
+            ),
             Self::Series { what, problem } => write!(f, "{what}: {problem}"),
             Self::SampleRateTooLow {
                 cfc,
