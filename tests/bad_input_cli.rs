@@ -203,6 +203,13 @@ fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
     assert!(!root.join("new").exists());
 }
 
+/// A FIFO at `path`, by the system's `mkfifo`.
+#[cfg(unix)]
+fn make_fifo(path: &Path) {
+    let made = Command::new("mkfifo").arg(path).status().unwrap();
+    assert!(made.success(), "mkfifo {}", path.display());
+}
+
 /// An output path that exists and is not a regular file (a FIFO, a symbolic link, a directory)
 /// is refused and left as it was; nothing else of the run is moved in.
 #[cfg(unix)]
@@ -210,11 +217,7 @@ fn every_command_leaves_its_output_directory_as_it_was_when_it_fails() {
 fn an_output_that_is_not_a_regular_file_is_refused_and_left_intact() {
     let root = scratch("bad_input_not_a_file");
     let fifo = root.join("fifo.csv");
-    assert!(Command::new("mkfifo")
-        .arg(&fifo)
-        .status()
-        .unwrap()
-        .success());
+    make_fifo(&fifo);
     let target = root.join("target.txt");
     std::fs::write(&target, "the link's target\n").unwrap();
     let link = root.join("link.csv");
@@ -505,11 +508,7 @@ fn a_failing_standard_output_is_no_panic() {
 fn an_input_that_is_not_a_regular_file_is_refused_without_blocking() {
     let root = scratch("bad_input_fifo_inputs");
     let fifo = root.join("fifo.csv");
-    assert!(Command::new("mkfifo")
-        .arg(&fifo)
-        .status()
-        .unwrap()
-        .success());
+    make_fifo(&fifo);
     let text = root.join("library.so");
     std::fs::write(&text, "not a library\n").unwrap();
     let out = root.join("out");
