@@ -116,8 +116,23 @@ pub enum Case {
     Both,
 }
 
+/// The files [`execute`] writes for `case`: each case's CSV and the figures.
+pub fn files(case: Case) -> Vec<&'static str> {
+    let mut files = Vec::new();
+    if case != Case::Controlled {
+        files.push("uncontrolled.csv");
+    }
+    if case != Case::Uncontrolled {
+        files.push("controlled.csv");
+    }
+    files.extend(FIGURES);
+    files
+}
+
 pub fn run(args: &Args) -> Result<(), String> {
-    let out = Outputs::new("--out", &args.out)?;
+    let mut names = files(args.case);
+    names.extend(["summary.md", report::FILE]);
+    let out = Outputs::new("--out", &args.out, &names)?;
     let crash = execute(args, &EstimateOptions::default(), &out)?;
     out.text("summary.md", &crash.summary)?;
     report::write(

@@ -124,7 +124,18 @@ pub fn run(args: &Args) -> Result<(), String> {
             info.parameters[chosen[k]].name
         ));
     }
-    let out = Outputs::new("--out", &args.reference.out)?;
+    let out = Outputs::new(
+        "--out",
+        &args.reference.out,
+        &[
+            "reference_responses.csv",
+            "fit.csv",
+            FIGURE,
+            "fit.md",
+            REPORT_FILE,
+            PARAMETER_FILE,
+        ],
+    )?;
     let (responses, label) = reference_args::responses(&args.reference)?;
     responses
         .write_csv(out.path("reference_responses.csv")?)

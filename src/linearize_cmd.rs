@@ -44,7 +44,11 @@ pub fn run(args: &Args) -> Result<(), String> {
             times[times.len() - 1]
         )
     })?;
-    let out = Outputs::new("--out", &args.crash.out)?;
+    let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
+    let mut names = crash_cmd::files(Case::Controlled);
+    let (json, csv) = (format!("{stem}.json"), format!("{stem}.csv"));
+    names.extend([json.as_str(), csv.as_str()]);
+    let out = Outputs::new("--out", &args.crash.out, &names)?;
     let crash = crash_cmd::execute(&crash_args, &crash_cmd::EstimateOptions::default(), &out)?;
     let (system, run) = (&crash.system, &crash.cases[0].1);
     let e = |e: occupant_runtime::Error| e.to_string();
@@ -59,7 +63,6 @@ pub fn run(args: &Args) -> Result<(), String> {
         linearize_at_rest(system, &mut ws, &channels, args.time, run.q(k))
     }
     .map_err(e)?;
-    let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
     write_linear_model(&out, &stem, &model, None)?;
     crate::console::print(format_args!(
         "linearized about t = {} s ({}): |f(x*, w*, u*)| = {:.3e}\n",

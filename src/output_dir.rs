@@ -11,14 +11,26 @@ use occupant_runtime::output::Staging;
 pub struct Outputs {
     staging: Staging,
     option: &'static str,
+    /// The names of the files the command may write, declared up front.
+    files: Vec<String>,
 }
 
 impl Outputs {
-    /// Stages files for the directory `dir`, given by `option`; nothing is created in or for
-    /// it before [`commit`](Self::commit).
-    pub fn new(option: &'static str, dir: &Path) -> Result<Self, String> {
+    /// Stages the files `files` (plain names) for the directory `dir`, given by `option`;
+    /// nothing is created in or for it before [`commit`](Self::commit). Their destinations are
+    /// checked now, before the command's work: one that exists and is not a regular file is
+    /// refused here, not after a long computation.
+    pub fn new(option: &'static str, dir: &Path, files: &[&str]) -> Result<Self, String> {
         let staging = Staging::new(dir).map_err(|e| format!("{option}: {e}"))?;
-        Ok(Self { staging, option })
+        let outputs = Self {
+            staging,
+            option,
+            files: files.iter().map(|f| f.to_string()).collect(),
+        };
+        for name in files {
+            outputs.path(name)?;
+        }
+        Ok(outputs)
     }
 
     /// Stages the one file `path` of `option` (its folder is created on commit), as
@@ -28,13 +40,19 @@ impl Outputs {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .ok_or_else(|| format!("{option} {}: does not name a file", path.display()))?;
-        let outputs = Self::new(option, path.parent().unwrap_or(Path::new("")))?;
-        outputs.path(&name)?;
+        let outputs = Self::new(option, path.parent().unwrap_or(Path::new("")), &[&name])?;
         Ok((outputs, name))
     }
 
-    /// Where to write the output file `name`: its path in the staging directory.
+    /// Where to write the output file `name`: its path in the staging directory. A name the
+    /// command did not declare is refused (a bug: its destination was not checked up front).
     pub fn path(&self, name: &str) -> Result<PathBuf, String> {
+        if !self.files.iter().any(|f| f == name) {
+            return Err(format!(
+                "{}: {name} is not among the files declared for it (a bug)",
+                self.option
+            ));
+        }
         self.staging
             .path(name)
             .map_err(|e| format!("{}: {e}", self.option))
@@ -42,6 +60,7 @@ impl Outputs {
 
     /// Stages `text` as the file `name`.
     pub fn text(&self, name: &str, text: &str) -> Result<(), String> {
+        self.path(name)?;
         self.staging
             .write(name, text)
             .map_err(|e| format!("{}: {e}", self.option))

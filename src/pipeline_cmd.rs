@@ -121,7 +121,20 @@ pub fn run(args: &Args) -> Result<(), String> {
             ERROR_WINDOW.1 * 1e3
         ));
     }
-    let outputs = Outputs::new("--out", &args.crash.out)?;
+    let mut names = crash_cmd::files(Case::Both);
+    names.extend([
+        "summary.md",
+        report::FILE,
+        "linearization_scan.csv",
+        "linear_model.json",
+        "linear_model.csv",
+        "bode.csv",
+        "observability.csv",
+        "estimator.csv",
+        "estimate_in_loop.csv",
+    ]);
+    names.extend(&FIGURES[crash_cmd::FIGURES.len()..]);
+    let outputs = Outputs::new("--out", &args.crash.out, &names)?;
     let out = &outputs;
     let crash_args = crash_cmd::Args {
         case: Case::Both,

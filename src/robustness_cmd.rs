@@ -75,7 +75,11 @@ pub fn run(args: &Args) -> Result<(), String> {
             args.params_file.display()
         ));
     }
-    let out = Outputs::new("--out", &args.out)?;
+    let out = Outputs::new(
+        "--out",
+        &args.out,
+        &["robustness.csv", "robustness.md", REPORT_FILE],
+    )?;
     let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
     let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;
     let nominal = crate::parameter_file::system(&args.model, None, &[])?;

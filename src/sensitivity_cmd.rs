@@ -45,7 +45,11 @@ pub fn run(args: &Args) -> Result<(), String> {
     crate::option_check::positive("--perturbation", args.perturbation, 1.0, "")?;
     crate::option_check::positive("--threshold", args.threshold, f64::MAX, "")?;
     let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
-    let out = Outputs::new("--out", &args.reference.out)?;
+    let out = Outputs::new(
+        "--out",
+        &args.reference.out,
+        &["sensitivity.csv", "fig_sensitivity.svg", "sensitivity.md"],
+    )?;
     let (responses, label) = reference_args::responses(&args.reference)?;
     let settings = SensitivitySettings {
         perturbation: args.perturbation,

@@ -430,6 +430,16 @@ fn errors_name_the_option_or_the_file_and_line() {
     refused(&run, &["--case", "both crashes"]);
     let run = occupant(&["linearize", "--case", "uncontrolled", "--out", o]);
     refused(&run, &["--case uncontrolled", "controlled crash"]);
+    // A taken output name is refused before the work, not after a long fit.
+    let taken = root.join("taken");
+    std::fs::create_dir_all(taken.join("fit_report.html")).unwrap();
+    let run = occupant(&["fit", "--out", taken.to_str().unwrap()]);
+    let stderr = refused(&run, &["fit_report.html exists and is a directory"]);
+    assert!(
+        !stderr.contains("fitting"),
+        "checked after the fit began: {stderr}"
+    );
+    std::fs::remove_dir_all(&taken).unwrap();
     let run = occupant(&["crash", "--travel=-1", "--out", o]);
     refused(&run, &["--travel -1"]);
     // Numbers far from 1 in exponent notation, not written out in hundreds of digits.
