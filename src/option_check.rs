@@ -8,7 +8,7 @@ pub fn positive(option: &str, value: f64, max: f64, unit: &str) -> Result<(), St
     }
     Err(format!(
         "{option} {}: must be positive and finite{}",
-        number(value),
+        readable(value),
         bound(max, unit)
     ))
 }
@@ -20,15 +20,15 @@ pub fn non_negative(option: &str, value: f64, max: f64, unit: &str) -> Result<()
     }
     Err(format!(
         "{option} {}: must be finite and >= 0{}",
-        number(value),
+        readable(value),
         bound(max, unit)
     ))
 }
 
-pub use occupant_runtime::readable as number;
+use occupant_runtime::readable;
 
 fn bound(max: f64, unit: &str) -> String {
-    let max_text = number(max);
+    let max_text = readable(max);
     match (max < f64::MAX, unit.is_empty()) {
         (true, true) => format!(", at most {max_text}"),
         (true, false) => format!(", at most {max_text} {unit}"),

@@ -44,15 +44,10 @@ impl Outputs {
         Ok((outputs, name))
     }
 
-    /// Where to write the output file `name`: its path in the staging directory. A name the
-    /// command did not declare is refused (a bug: its destination was not checked up front).
+    /// Where to write the output file `name` (a declared one): its path in the staging
+    /// directory.
     pub fn path(&self, name: &str) -> Result<PathBuf, String> {
-        if !self.files.iter().any(|f| f == name) {
-            return Err(format!(
-                "{}: {name} is not among the files declared for it (a bug)",
-                self.option
-            ));
-        }
+        self.declared(name)?;
         self.staging
             .path(name)
             .map_err(|e| format!("{}: {e}", self.option))
@@ -60,10 +55,22 @@ impl Outputs {
 
     /// Stages `text` as the file `name`.
     pub fn text(&self, name: &str, text: &str) -> Result<(), String> {
-        self.path(name)?;
+        self.declared(name)?;
         self.staging
             .write(name, text)
             .map_err(|e| format!("{}: {e}", self.option))
+    }
+
+    /// Refuses a name the command did not declare (a bug: its destination was not checked up
+    /// front).
+    fn declared(&self, name: &str) -> Result<(), String> {
+        if self.files.iter().any(|f| f == name) {
+            return Ok(());
+        }
+        Err(format!(
+            "{}: {name} is not among the files declared for it (a bug)",
+            self.option
+        ))
     }
 
     /// The path `name` will have once committed, for messages and reports.

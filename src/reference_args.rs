@@ -62,9 +62,7 @@ fn check_scorable(r: &Responses) -> Result<(), String> {
             r.time.len()
         ));
     }
-    let mut steps: Vec<f64> = r.time.windows(2).map(|w| w[1] - w[0]).collect();
-    steps.sort_by(f64::total_cmp);
-    let rate = 1.0 / steps[steps.len() / 2];
+    let rate = 1.0 / occupant_runtime::csv_io::median_step(&r.time);
     let min = ChannelFrequencyClass::Cfc180.min_sample_rate(FilterConstant::Iso6487);
     if rate <= min {
         return Err(format!(

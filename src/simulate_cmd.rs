@@ -54,7 +54,8 @@ const MAX_STEPS: f64 = 1e8;
 const MIN_RTOL: f64 = 1e-14;
 
 pub fn run(args: &Args) -> Result<(), String> {
-    use crate::option_check::{number, positive};
+    use crate::option_check::positive;
+    use occupant_runtime::readable;
     positive("--duration", args.duration, f64::MAX, "s")?;
     positive(
         "--output-interval",
@@ -66,16 +67,16 @@ pub fn run(args: &Args) -> Result<(), String> {
         return Err(format!(
             "--output-interval {}: must leave at most {MAX_RECORDED:e} recorded samples over \
              --duration {} s",
-            number(args.output_interval),
-            number(args.duration)
+            readable(args.output_interval),
+            readable(args.duration)
         ));
     }
     positive("--step", args.step, f64::MAX, "s")?;
     if matches!(args.method, Integrator::Rk4) && args.duration / args.step > MAX_STEPS {
         return Err(format!(
             "--step {}: must leave at most {MAX_STEPS:e} steps over --duration {} s",
-            number(args.step),
-            number(args.duration)
+            readable(args.step),
+            readable(args.duration)
         ));
     }
     positive("--rtol", args.rtol, 1.0, "")?;
@@ -83,7 +84,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         return Err(format!(
             "--rtol {}: at least {MIN_RTOL:e} (below it, the rounding of the state exceeds \
              the tolerance and the step shrinks to nothing)",
-            number(args.rtol)
+            readable(args.rtol)
         ));
     }
     positive("--atol", args.atol, f64::MAX, "")?;

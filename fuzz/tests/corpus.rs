@@ -1,4 +1,5 @@
-//! Every fuzz target on stable Rust, deterministically: each seed of `corpus/<target>/`, then
+//! Every fuzz target on stable Rust, deterministically: each seed of `corpus/<target>/` (and,
+//! for the spec and pulse targets, the bundled specs and pulses of `model-spec/`), then
 //! seeded mutations of the seeds (byte flips, insertions of tokens the formats care about,
 //! deletions, duplications and splices), `OCCUPANT_FUZZ_ITERATIONS` per target (default 3000).
 //! A failing input is written to `artifacts/<target>/` and its name is in the failure. The
@@ -115,15 +116,32 @@ fn mutate(rng: &mut Rng, input: &[u8], other: &[u8]) -> Vec<u8> {
     data
 }
 
-fn seeds(target: &str) -> Vec<Vec<u8>> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("corpus")
-        .join(target);
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .map(|e| e.unwrap().path())
-        .collect();
+/// The bundled files that seed a target besides `corpus/<target>/`, read where they are so
+/// that the seeds follow the specs and pulses as they change: (target, folder from the project
+/// root, file ending).
+const BUNDLED: [(&str, &str, &str); 2] = [
+    ("spec", "model-spec", "yaml"),
+    ("pulse_csv", "model-spec/pulses", "csv"),
+];
+
+/// The files of `dir` (those ending in `ending`, when given), sorted; none when it is missing.
+fn files(dir: &Path, ending: Option<&str>) -> Vec<PathBuf> {
+    let mut paths: Vec<PathBuf> = match std::fs::read_dir(dir) {
+        Ok(entries) => entries.map(|e| e.unwrap().path()).collect(),
+        Err(_) => Vec::new(),
+    };
+    paths.retain(|p| ending.is_none_or(|e| p.extension().is_some_and(|x| x == e)));
     paths.sort();
+    paths
+}
+
+fn seeds(target: &str) -> Vec<Vec<u8>> {
+    let fuzz = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut paths = files(&fuzz.join("corpus").join(target), None);
+    for (_, folder, ending) in BUNDLED.iter().filter(|(t, ..)| *t == target) {
+        paths.extend(files(&fuzz.join("..").join(folder), Some(ending)));
+    }
+    assert!(!paths.is_empty(), "no seeds for {target}");
     paths.iter().map(|p| std::fs::read(p).unwrap()).collect()
 }
 

@@ -94,17 +94,22 @@ pub fn split_name_unit(field: &str) -> Option<(&str, &str)> {
 /// steps, with the median step: a gap where rows are probably missing. `times` strictly
 /// increasing, at least two.
 pub fn first_gap(times: &[f64], factor: f64) -> Option<(usize, f64)> {
-    let steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let mut sorted = steps.clone();
+    let median = median_step(times);
+    times
+        .windows(2)
+        .position(|w| w[1] - w[0] > factor * median)
+        .map(|i| (i + 1, median))
+}
+
+/// The median of the steps between successive `times` (at least two); the mean of the middle
+/// two for an even number of steps.
+pub fn median_step(times: &[f64]) -> f64 {
+    let mut sorted: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
     sorted.sort_by(f64::total_cmp);
     let n = sorted.len();
-    let median = if n % 2 == 1 {
+    if n % 2 == 1 {
         sorted[n / 2]
     } else {
         0.5 * (sorted[n / 2 - 1] + sorted[n / 2])
-    };
-    steps
-        .iter()
-        .position(|&step| step > factor * median)
-        .map(|i| (i + 1, median))
+    }
 }
