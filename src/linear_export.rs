@@ -4,6 +4,12 @@
 //! of the filter Riccati equation A P + P A^T - P C2^T V^-1 C2 P + W = 0 (V = sigma^2 h: the
 //! per-sample standard deviation sigma of the measurement at the sample time h, as a
 //! continuous intensity).
+//!
+//! The JSON also holds what reproduces the matrices from the nonlinear model: the point (`x_star`,
+//! `inputs_star` for every model input by name) and the `parameters` the model was expanded
+//! with, in which the force laws listed in `left_out` (with their values in the crash, and why)
+//! are zero. `occupant eval` at those parameters, at x* +- h and the inputs +- h, gives A, B, C
+//! and D by central differences (tests/linear_model_cli.rs does exactly that).
 
 use std::fmt::Write as _;
 
@@ -107,6 +113,32 @@ pub fn write_linear_model(
     object.insert("outputs_z_y".into(), json!(model.output_names()));
     object.insert("x_star".into(), json!(model.x_star.as_slice()));
     object.insert("drift".into(), json!(model.drift.as_slice()));
+    let info = model.info;
+    let by_name = |names: &mut dyn Iterator<Item = &'static str>, values: &[f64]| {
+        Value::Object(
+            names
+                .zip(values)
+                .map(|(n, v)| (n.to_owned(), json!(v)))
+                .collect(),
+        )
+    };
+    object.insert(
+        "inputs_star".into(),
+        by_name(&mut info.inputs.iter().map(|i| i.name), &model.inputs_star),
+    );
+    object.insert(
+        "parameters".into(),
+        by_name(&mut info.parameters.iter().map(|p| p.name), &model.params),
+    );
+    let left_out = model.left_out.iter().map(|l| {
+        let names = l.parameters.iter().map(|&p| info.parameters[p].name);
+        json!({
+            "element": l.element,
+            "parameters_set_to_zero": by_name(&mut names.clone(), &l.values),
+            "why": l.why,
+        })
+    });
+    object.insert("left_out".into(), json!(left_out.collect::<Vec<_>>()));
     object.insert("z_star".into(), json!(model.z_star.as_slice()));
     object.insert("y_star".into(), json!(model.y_star.as_slice()));
     if let Some(d) = design {

@@ -12,25 +12,52 @@
 //! slip law is part of the models the paper linearizes.
 
 use occupant_generated::ElementKind;
-use occupant_runtime::linear::{linearize, LinearChannels, LinearModel};
+use occupant_runtime::linear::{linearize, LeftOut, LinearChannels, LinearModel};
 use occupant_runtime::{Result, System, Workspace};
 
-/// `system` with the coefficient of every contact friction (the parameters of the
-/// [`ElementKind::ContactFriction`] elements) set to zero, except a parameter that another
-/// force law shares: that one, and with it that contact's friction, stays.
-pub fn without_contact_friction<'a>(system: &System<'a>) -> System<'a> {
+/// Why the analyses at rest leave the contacts' friction out (the module's doc, in one line, as
+/// the exported linear models state it).
+const WHY: &str =
+    "regularized Coulomb friction: zero force at rest, and its slope there, mu F_n / \
+                   eps, is the regularization's damping, not a sliding occupant's";
+
+/// The contact frictions of `system` that the analyses at rest leave out: every
+/// [`ElementKind::ContactFriction`] element with the parameters of its own (a parameter that
+/// another force law shares stays, and with it that contact's friction), with their values.
+pub fn contact_friction(system: &System) -> Vec<LeftOut> {
     let info = system.info();
-    let mut params = system.params().to_vec();
     let friction = |kind| kind == ElementKind::ContactFriction;
-    for e in info.elements.iter().filter(|e| friction(e.kind)) {
-        for &p in e.parameters {
-            let shared = info
-                .elements
+    info.elements
+        .iter()
+        .filter(|e| friction(e.kind))
+        .filter_map(|e| {
+            let parameters: Vec<usize> = e
+                .parameters
                 .iter()
-                .any(|other| !friction(other.kind) && other.parameters.contains(&p));
-            if !shared {
-                params[p] = 0.0;
-            }
+                .copied()
+                .filter(|p| {
+                    !info
+                        .elements
+                        .iter()
+                        .any(|other| !friction(other.kind) && other.parameters.contains(p))
+                })
+                .collect();
+            (!parameters.is_empty()).then(|| LeftOut {
+                element: e.name,
+                values: parameters.iter().map(|&p| system.params()[p]).collect(),
+                parameters,
+                why: WHY,
+            })
+        })
+        .collect()
+}
+
+/// `system` without the laws of [`contact_friction`]: their parameters set to zero.
+pub fn without_contact_friction<'a>(system: &System<'a>) -> System<'a> {
+    let mut params = system.params().to_vec();
+    for left_out in contact_friction(system) {
+        for p in left_out.parameters {
+            params[p] = 0.0;
         }
     }
     system
@@ -40,7 +67,8 @@ pub fn without_contact_friction<'a>(system: &System<'a>) -> System<'a> {
 }
 
 /// The paper's LTI model (3) about x* = [q; 0] with w* = u* = 0 at time `t` (s), of `system`
-/// without its contacts' friction ([`without_contact_friction`]).
+/// without its contacts' friction ([`without_contact_friction`]; the model's
+/// [`left_out`](LinearModel::left_out) names them, and its parameters are the reduced ones).
 pub fn linearize_at_rest(
     system: &System,
     ws: &mut Workspace,
@@ -50,7 +78,7 @@ pub fn linearize_at_rest(
 ) -> Result<LinearModel> {
     let info = system.info();
     let (qd, inputs) = (vec![0.0; info.nq()], vec![0.0; info.nu()]);
-    linearize(
+    let mut model = linearize(
         &without_contact_friction(system),
         ws,
         channels,
@@ -58,5 +86,7 @@ pub fn linearize_at_rest(
         q,
         &qd,
         &inputs,
-    )
+    )?;
+    model.left_out = contact_friction(system);
+    Ok(model)
 }

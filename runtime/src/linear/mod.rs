@@ -22,7 +22,7 @@ pub use feedback::{integral_closed_loop, integral_loop, integral_loop_gain};
 pub use frequency::*;
 pub use lyapunov::*;
 pub use margins::*;
-pub use model::{linearize, LinearChannels, LinearModel};
+pub use model::{linearize, LeftOut, LinearChannels, LinearModel};
 pub use observability::{
     observability_energy, pbh_detectability, Detectability, ModeTest, ObservabilityEnergy,
 };

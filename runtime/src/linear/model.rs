@@ -92,6 +92,26 @@ pub struct LinearModel {
     /// z and y at the point.
     pub z_star: DVector<f64>,
     pub y_star: DVector<f64>,
+    /// The parameter values the model was expanded with, in the model's order: those of the
+    /// system given to [`linearize`]. With them, the generated equations at x* and the inputs at
+    /// the point reproduce every matrix above by finite differences.
+    pub params: Vec<f64>,
+    /// The force laws left out of the expansion: set to zero in [`params`](Self::params) by the
+    /// caller that linearized a reduced model (empty from [`linearize`] itself).
+    pub left_out: Vec<LeftOut>,
+}
+
+/// A force law left out of a linearization, by setting its parameters to zero.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LeftOut {
+    /// The force element, as the model names it.
+    pub element: &'static str,
+    /// Indices into the model's parameters that were set to zero.
+    pub parameters: Vec<usize>,
+    /// Their values in the system the caller was given, in the order of `parameters`.
+    pub values: Vec<f64>,
+    /// Why the law is left out.
+    pub why: &'static str,
 }
 
 /// Linearizes `system` about positions `q`, velocities `qd` and model inputs `inputs` (all the
@@ -157,6 +177,8 @@ pub fn linearize(
         z_star: values.select_rows(&channels.z),
         y_star: values.select_rows(&channels.y),
         channels: channels.clone(),
+        params: p.to_vec(),
+        left_out: Vec::new(),
     };
     Ok(model)
 }
