@@ -189,6 +189,14 @@ pub enum Error {
     },
     /// A linear-systems computation failed (discretization, Riccati, Gramian, ...).
     Linear(crate::linear::LinearError),
+    /// A step of the real-time LTI estimator ([`occupant_realtime::LtiEstimator`]) failed: M(q̂)
+    /// at the estimate was not positive definite, or a slice had the wrong length. `t` is the
+    /// sample's time in s where the caller knows it (the analyses' observers); `None` when the
+    /// step's own error was converted by `?`.
+    Estimator {
+        t: Option<f64>,
+        error: occupant_realtime::EstimatorError,
+    },
     /// Reading or writing a file failed.
     Io {
         action: &'static str,
@@ -284,6 +292,13 @@ impl fmt::Display for Error {
                 "gave up after the maximum of {max_steps} steps at t = {t} s: {state}"
             ),
             Self::Linear(error) => write!(f, "{error}"),
+            Self::Estimator { t, error } => {
+                f.write_str("the LTI estimator's step failed")?;
+                if let Some(t) = t {
+                    write!(f, " at t = {t} s")?;
+                }
+                write!(f, ": {error}")
+            }
             Self::Io {
                 action,
                 path,
@@ -333,6 +348,7 @@ impl std::error::Error for Error {
         match self {
             Self::Io { source, .. } => Some(source),
             Self::Linear(error) => Some(error),
+            Self::Estimator { error, .. } => Some(error),
             _ => None,
         }
     }
@@ -341,6 +357,13 @@ impl std::error::Error for Error {
 impl From<crate::linear::LinearError> for Error {
     fn from(error: crate::linear::LinearError) -> Self {
         Self::Linear(error)
+    }
+}
+
+/// The real-time estimator's error without the time, which its step does not know.
+impl From<occupant_realtime::EstimatorError> for Error {
+    fn from(error: occupant_realtime::EstimatorError) -> Self {
+        Self::Estimator { t: None, error }
     }
 }
 

@@ -7,6 +7,7 @@ use crate::crash::{ClosedLoopError, CrashError};
 use crate::identification::IdentificationError;
 use crate::iso_mme::IsoMmeError;
 use crate::rating::RatingError;
+use crate::roles::MissingRole;
 
 /// `Result` with this crate's [`AnalysisError`].
 pub type Result<T, E = AnalysisError> = std::result::Result<T, E>;
@@ -27,6 +28,9 @@ pub enum AnalysisError {
     Rating(RatingError),
     /// An ISO-MME test that cannot be read, or channels that cannot be written as one.
     IsoMme(IsoMmeError),
+    /// The model's spec declares no role the analysis needs (the estimator design's channels;
+    /// a crash's or a fit's missing role comes inside their own errors).
+    MissingRole(MissingRole),
 }
 
 impl fmt::Display for AnalysisError {
@@ -38,6 +42,7 @@ impl fmt::Display for AnalysisError {
             Self::Identification(error) => write!(f, "{error}"),
             Self::Rating(error) => write!(f, "{error}"),
             Self::IsoMme(error) => write!(f, "{error}"),
+            Self::MissingRole(error) => write!(f, "{error}"),
         }
     }
 }
@@ -51,6 +56,7 @@ impl std::error::Error for AnalysisError {
             Self::Identification(error) => Some(error),
             Self::Rating(error) => Some(error),
             Self::IsoMme(error) => Some(error),
+            Self::MissingRole(error) => Some(error),
         }
     }
 }
@@ -63,6 +69,14 @@ impl From<occupant_runtime::Error> for AnalysisError {
 
 impl From<occupant_runtime::linear::LinearError> for AnalysisError {
     fn from(error: occupant_runtime::linear::LinearError) -> Self {
+        Self::Runtime(error.into())
+    }
+}
+
+/// A step of the real-time estimator (`occupant_realtime`), as the runtime's error without a
+/// time.
+impl From<occupant_realtime::EstimatorError> for AnalysisError {
+    fn from(error: occupant_realtime::EstimatorError) -> Self {
         Self::Runtime(error.into())
     }
 }
@@ -94,5 +108,11 @@ impl From<RatingError> for AnalysisError {
 impl From<IsoMmeError> for AnalysisError {
     fn from(error: IsoMmeError) -> Self {
         Self::IsoMme(error)
+    }
+}
+
+impl From<MissingRole> for AnalysisError {
+    fn from(error: MissingRole) -> Self {
+        Self::MissingRole(error)
     }
 }

@@ -133,8 +133,7 @@ pub fn paper_design(
 ) -> crate::Result<EstimatorDesign> {
     let info = system.info();
     let settling = settle(system, settings)?;
-    let channels = crate::roles::linear_channels(info, "the estimator design")
-        .map_err(ClosedLoopError::MissingRole)?;
+    let channels = crate::roles::linear_channels(info, "the estimator design")?;
     let mut ws = Workspace::new(info);
     let model = linearize_at_rest(system, &mut ws, &channels, 0.0, &settling.q)?;
     Ok(design_estimator(&model, weights, Drift::Dropped, step)?)

@@ -8,7 +8,7 @@
 use nalgebra::{DMatrix, DVector};
 use occupant_realtime::LtiEstimator;
 use occupant_runtime::estimation::{ExtendedKalmanFilter, SplitMix64};
-use occupant_runtime::linear::{EstimatorDesign, LinearError};
+use occupant_runtime::linear::EstimatorDesign;
 use occupant_runtime::{Error, Result, System};
 
 use crate::crash::CrashResult;
@@ -77,25 +77,22 @@ impl<'d> LtiObserver<'d> {
     }
 }
 
-/// An LTI estimator's failure as the runtime's error, with the time.
-fn lti_error(t: f64, error: occupant_realtime::EstimatorError) -> Error {
-    Error::Linear(LinearError::Unsolvable {
-        what: "LTI estimator step",
-        reason: format!("{error:?} at t = {t} s"),
-    })
+/// An LTI estimator's failure as the runtime's error, with the sample's time `t` (s).
+fn lti_error(t: f64) -> impl Fn(occupant_realtime::EstimatorError) -> Error {
+    move |error| Error::Estimator { t: Some(t), error }
 }
 
 impl Observer for LtiObserver<'_> {
     fn estimate(&mut self, t: f64, inputs: &[f64], outputs: &mut [f64]) -> Result<()> {
         self.estimator
             .estimate(&self.dx, &mut self.scratch, inputs, outputs)
-            .map_err(|e| lti_error(t, e))
+            .map_err(lti_error(t))
     }
 
     fn update(&mut self, t: f64, inputs: &[f64], y: &[f64]) -> Result<()> {
         self.estimator
             .advance(&mut self.dx, &mut self.scratch, inputs, y)
-            .map_err(|e| lti_error(t, e))
+            .map_err(lti_error(t))
     }
 }
 

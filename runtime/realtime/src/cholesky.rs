@@ -10,6 +10,18 @@ pub struct PivotFailure {
     pub value: f64,
 }
 
+impl core::fmt::Display for PivotFailure {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "the matrix is not positive definite: Cholesky pivot {} is {:e}",
+            self.index, self.value
+        )
+    }
+}
+
+impl core::error::Error for PivotFailure {}
+
 /// Overwrites the lower triangle of the symmetric n x n matrix `a` with L such that A = L L^T,
 /// and the strict upper triangle with L^T (so that solves read columns of L as contiguous
 /// rows). Reads only the lower triangle of `a`.
@@ -147,12 +159,17 @@ mod tests {
         let mut a = vec![f64::NAN];
         assert_eq!(factor(&mut a, 1).unwrap_err().index, 0);
         let mut a = vec![4.0, 0.0, 0.0, -1.0];
+        let failure = factor(&mut a, 2).unwrap_err();
         assert_eq!(
-            factor(&mut a, 2),
-            Err(PivotFailure {
+            failure,
+            PivotFailure {
                 index: 1,
                 value: -1.0
-            })
+            }
+        );
+        assert_eq!(
+            std::format!("{failure}"),
+            "the matrix is not positive definite: Cholesky pivot 1 is -1e0"
         );
     }
 }

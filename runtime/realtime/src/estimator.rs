@@ -21,6 +21,24 @@ pub enum EstimatorError {
     },
 }
 
+impl core::fmt::Display for EstimatorError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::SingularMassMatrix { index, value } => write!(
+                f,
+                "M(q) at the estimate is not positive definite (pivot {index} is {value:e})"
+            ),
+            Self::Dimension {
+                what,
+                expected,
+                actual,
+            } => write!(f, "{what} has {actual} values, expected {expected}"),
+        }
+    }
+}
+
+impl core::error::Error for EstimatorError {}
+
 /// The discrete estimator's data, borrowed so that it can live in static or stack memory.
 /// Dimensions: nq coordinates, nx = 2 nq states, ni model inputs, nm measured outputs,
 /// nd = nw + nu inputs of the LTI model, nv = nd + nm + 1 columns of Γ.

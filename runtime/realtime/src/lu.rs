@@ -7,6 +7,18 @@ pub struct SingularPivot {
     pub index: usize,
 }
 
+impl core::fmt::Display for SingularPivot {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "the matrix is singular: column {} has no nonzero pivot at or below the diagonal",
+            self.index
+        )
+    }
+}
+
+impl core::error::Error for SingularPivot {}
+
 /// P A = L U in place for the n x n row-major `a`: L below the diagonal (unit diagonal
 /// implied), U on and above it; `pivots` (n entries) receives the row exchanges.
 pub fn factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<(), SingularPivot> {
@@ -134,7 +146,13 @@ mod tests {
         for (i, got) in first.iter().enumerate() {
             assert!((got - x[i * 2]).abs() <= 1e-14, "{got} vs {}", x[i * 2]);
         }
+        // The second row is twice the first: nothing is left below the second pivot.
         let mut singular = [1.0, 2.0, 2.0, 4.0];
-        assert!(factor(&mut singular, 2, &mut pivots).is_err());
+        let failure = factor(&mut singular, 2, &mut pivots).unwrap_err();
+        assert_eq!(failure, SingularPivot { index: 1 });
+        assert_eq!(
+            std::format!("{failure}"),
+            "the matrix is singular: column 1 has no nonzero pivot at or below the diagonal"
+        );
     }
 }

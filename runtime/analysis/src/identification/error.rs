@@ -88,8 +88,13 @@ impl std::error::Error for IdentificationError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Self::Io { source, .. } => Some(source),
+            Self::Simulation(e) => Some(e),
+            Self::ClosedLoop(e) => Some(e),
+            Self::Fit(e) => Some(e),
             Self::MissingRole(e) => Some(e),
-            _ => None,
+            Self::ResponsesFile { .. } | Self::Responses { .. } | Self::InvalidSetting { .. } => {
+                None
+            }
         }
     }
 }

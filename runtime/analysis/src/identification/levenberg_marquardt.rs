@@ -341,7 +341,14 @@ impl<E: fmt::Display> fmt::Display for LmError<E> {
     }
 }
 
-impl<E: fmt::Debug + fmt::Display> std::error::Error for LmError<E> {}
+impl<E: std::error::Error + 'static> std::error::Error for LmError<E> {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Self::Evaluation(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 /// Minimizes `0.5 |r(p)|^2` over `bounds` from `p0`, calling `progress` after each accepted step.
 ///
