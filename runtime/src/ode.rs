@@ -4,7 +4,8 @@ use crate::error::{Error, Result};
 
 /// The shape of F that the linearly implicit integrators exploit; the explicit ones ignore it.
 /// With p = `second_order` and k = `quadratures`, x = [positions (p); the rest; quadratures
-/// (k)], 2 p + k <= n.
+/// (k)], 2 p + k <= n. The default, p = k = 0, claims no structure: every integrator treats F
+/// as a general first-order system.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Structure {
     /// p: x_i' = x_{p+i} exactly for i < p (positions followed by their velocities), so the

@@ -26,7 +26,8 @@ pub struct EstimationSettings {
 }
 
 impl Default for EstimationSettings {
-    /// The paper's 20 % initial error, seed 1, no noise.
+    /// `initial_error` 0.2 (the paper's 20 %: Δx̂(t0) = (1 ± 0.2)(x(t0) - x*)), `seed` 1,
+    /// `measurement_noise` 0 (none).
     fn default() -> Self {
         Self {
             initial_error: 0.2,

@@ -76,6 +76,10 @@ pub struct RatingSettings {
 }
 
 impl Default for RatingSettings {
+    /// ISO/TS 18571:2014's values (all dimensionless): corridors a0 0.05 and b0 0.5 of max
+    /// |reference| with kz 2; phase shift up to eps_P 0.2 of the samples with kP 1; eps_M 0.5
+    /// with kM 1; eps_S 2.0 with kS 1; the warping band 0.1 of the samples; weights w_Z 0.4,
+    /// w_P, w_M and w_S 0.2 each.
     fn default() -> Self {
         Self {
             inner_corridor: 0.05,

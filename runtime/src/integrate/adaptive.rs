@@ -40,7 +40,8 @@ pub struct StepControl {
 }
 
 impl Default for StepControl {
-    /// rtol 1e-6, atol 1e-9, safety 0.9, steps from 1e-12 s up to unbounded, 100 000 steps.
+    /// rtol 1e-6, atol 1e-9 (uniform, in the state's units), safety 0.9, steps from 1e-12 s up
+    /// to unbounded, the first by Hairer's rule, at most 100 000 steps.
     fn default() -> Self {
         Self {
             rtol: 1e-6,

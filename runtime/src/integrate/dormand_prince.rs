@@ -32,8 +32,9 @@ pub struct DormandPrince {
 }
 
 impl Default for DormandPrince {
-    /// The defaults of [`StepControl`]: rtol 1e-6, atol 1e-9, safety 0.9, steps from 1e-12 s
-    /// up to unbounded, 100 000 steps.
+    /// The defaults of [`StepControl`]: rtol 1e-6, atol 1e-9 (uniform, in the state's units),
+    /// safety 0.9, steps from 1e-12 s up to unbounded, the first by Hairer's rule, at most
+    /// 100 000 steps.
     fn default() -> Self {
         let StepControl {
             rtol,

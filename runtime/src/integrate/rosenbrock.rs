@@ -30,7 +30,8 @@ pub struct Rosenbrock {
 }
 
 impl Default for Rosenbrock {
-    /// [`StepControl::default`], a fresh Jacobian at every step.
+    /// [`StepControl::default`] (rtol 1e-6, atol 1e-9, safety 0.9, steps from 1e-12 s, at
+    /// most 100 000 steps), a fresh Jacobian at every step (`jacobian_reuse` 1).
     fn default() -> Self {
         Self {
             control: StepControl::default(),

@@ -27,10 +27,11 @@ pub struct NoiseWeights {
 }
 
 impl Default for NoiseWeights {
-    /// Tuned on the README's estimation example: position noise dominating the velocity noise
-    /// makes the filter follow the displacement measurement (0.1 mm noise) closely; the
-    /// estimates of the unmeasured outputs are insensitive to the values over several decades
-    /// in that regime.
+    /// `position` 1 (m or rad)^2/s, `velocity` 1e-3 (m/s or rad/s)^2/s, `measurement` 1e-4 m
+    /// (0.1 mm per sample: at the pipeline's 10 kHz, V = sigma^2 h = 1e-12 m^2 s). Tuned on
+    /// the README's estimation example: position noise dominating the velocity noise makes the
+    /// filter follow the displacement measurement closely; the estimates of the unmeasured
+    /// outputs are insensitive to the values over several decades in that regime.
     fn default() -> Self {
         Self {
             position: 1.0,

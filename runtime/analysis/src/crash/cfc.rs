@@ -30,7 +30,7 @@ use super::series::{check_series, check_values, uniform_step};
 /// The factor between the CFC and the design (prewarping) frequency of the 2-pole section.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
 pub enum FilterConstant {
-    /// SAE J211-1: 2.0775.
+    /// SAE J211-1: 2.0775; the default.
     #[default]
     SaeJ211,
     /// ISO 6487: 25/12 (2.08333...).

@@ -26,7 +26,8 @@ pub const MIN_PRE_TRIGGER_SAMPLES: usize = 10;
 /// Whether the pre-trigger's mean is removed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum OffsetRemoval {
-    /// Subtract the mean of the rows before t = 0 (when there are enough of them).
+    /// Subtract the mean of the rows before t = 0 (when there are enough of them); the
+    /// default.
     #[default]
     PreTrigger,
     /// Report it only.
@@ -36,7 +37,7 @@ pub enum OffsetRemoval {
 /// The sign of the record's values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PulseSign {
-    /// As recorded: a deceleration, positive while the vehicle slows down.
+    /// As recorded: a deceleration, positive while the vehicle slows down; the default.
     #[default]
     AsRecorded,
     /// Negated: the record is the vehicle's x acceleration (SAE J211 sign).
@@ -46,7 +47,7 @@ pub enum PulseSign {
 /// What drives the occupant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PulseFilter {
-    /// The record after CFC 60.
+    /// The record after CFC 60; the default.
     #[default]
     Cfc60,
     /// The record as it is.
@@ -63,7 +64,11 @@ impl PulseFilter {
     }
 }
 
-/// How a record is conditioned.
+/// How a record is conditioned. The default is SAE J211 / ISO 6487 practice, what `crash`
+/// does with a pulse file unless told otherwise: the pre-trigger mean removed
+/// ([`OffsetRemoval::PreTrigger`]), the values as recorded ([`PulseSign::AsRecorded`]), the
+/// occupant driven by the record after CFC 60 ([`PulseFilter::Cfc60`]) with SAE J211's filter
+/// constant 2.0775 ([`FilterConstant::SaeJ211`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RecordOptions {
     pub offset: OffsetRemoval,

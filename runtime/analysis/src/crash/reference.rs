@@ -104,8 +104,9 @@ pub struct ReferenceSettings {
 }
 
 impl Default for ReferenceSettings {
-    /// s_avail = [`DEFAULT_AVAILABLE_TRAVEL`], grid step [`DEFAULT_GRID_STEP`], the chest
-    /// stopped relative to the vehicle by the end of the pulse.
+    /// s_avail = [`DEFAULT_AVAILABLE_TRAVEL`] (0.30 m), grid step [`DEFAULT_GRID_STEP`] (1e-4
+    /// s), the chest stopped relative to the vehicle by the end of the pulse
+    /// (`stop_by_pulse_end` true).
     fn default() -> Self {
         Self {
             available_travel: DEFAULT_AVAILABLE_TRAVEL,

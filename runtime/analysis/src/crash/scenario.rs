@@ -160,9 +160,13 @@ pub struct CrashSettings {
 }
 
 impl Default for CrashSettings {
-    /// 0.3 s settling with [`Restraint::locked`], no margin, 0.1 ms samples,
-    /// [`default_integrator`] for the crash and ROS34PW2 at rtol 1e-3 for settling (see the
-    /// module documentation), [`ReferenceSettings::default`] (0.30 m of travel).
+    /// 0.3 s settling ([`DEFAULT_SETTLE_DURATION`]) with [`Restraint::locked`] and a drag of
+    /// 15 1/s ([`DEFAULT_SETTLE_DRAG`]), finished by Newton's method on the static equilibrium;
+    /// no margin (0 s); samples every 0.1 ms ([`DEFAULT_OUTPUT_INTERVAL`]); the crash by
+    /// [`default_integrator`] (ROS34PW2 at rtol 4e-5, atol 1e-7) and the settling by ROS34PW2
+    /// at rtol 1e-3, atol 1e-5 (see the module documentation); [`ReferenceSettings::default`]
+    /// (0.30 m of travel, a 1e-4 s grid); SAE J211's filter constant 2.0775
+    /// ([`FilterConstant::SaeJ211`]).
     fn default() -> Self {
         Self {
             settle_duration: DEFAULT_SETTLE_DURATION,

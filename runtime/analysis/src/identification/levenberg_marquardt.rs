@@ -170,6 +170,10 @@ pub struct LmSettings {
 }
 
 impl Default for LmSettings {
+    /// At most 200 accepted steps; gradient tolerance 1e-12, step tolerance 1e-10, cost
+    /// tolerance 1e-14 (dimensionless); initial damping 1e-3 (a start believed good); Moré's
+    /// Jacobian scaling ([`Scaling::Jacobian`]); forward-difference step sqrt(machine
+    /// epsilon), about 1.5e-8 relative.
     fn default() -> Self {
         Self {
             max_iterations: 200,

@@ -57,7 +57,9 @@ impl Default for FitSettings {
     /// the best 3 refined at rtol 1e-5 with a 1e-2 step by at most 25 steps, until a step
     /// lowers the cost by less than 0.1 % (on the rough cost the descent creeps on by such
     /// steps, far below the spread of the optima); LM with unit scaling (the parameters are
-    /// scaled by the system's values).
+    /// scaled by the system's values), gradient, step and cost tolerances 1e-8, 1e-7 and
+    /// 1e-9 (dimensionless) and otherwise [`LmSettings::default`]; one thread per core
+    /// (`threads` 0).
     fn default() -> Self {
         let lm = LmSettings {
             gradient_tolerance: 1e-8,

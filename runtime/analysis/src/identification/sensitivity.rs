@@ -22,7 +22,8 @@ pub struct SensitivitySettings {
 }
 
 impl Default for SensitivitySettings {
-    /// +20 % on each parameter, the paper's 10 % threshold, all cores.
+    /// `perturbation` 0.2 (+20 % on each parameter), `threshold` 0.1 (the paper's 10 %),
+    /// `threads` 0 (one per core).
     fn default() -> Self {
         Self {
             perturbation: 0.2,
