@@ -39,8 +39,44 @@ pub fn without_contact_friction<'a>(system: &System<'a>) -> System<'a> {
         .expect("the system's own parameters, some set to zero, have its length and are finite")
 }
 
-/// The paper's LTI model (3) about x* = [q; 0] with w* = u* = 0 at time `t` (s), of `system`
-/// without its contacts' friction ([`without_contact_friction`]).
+/// The paper's LTI model (3) about the design point x* = [q; 0] with w* = u* = 0 at time `t`
+/// (s): [`linearize`] of `system` without its contacts' friction
+/// ([`without_contact_friction`]). At zero velocity a contact's friction force and its
+/// derivatives by the positions vanish, so this leaves out exactly its regularization slope
+/// mu F_n / eps: the velocity columns of A (and of C1 and C2, through qdd) differ from
+/// [`linearize`]'s at the same point, x*, the drift, B1, B2, the D matrices, z* and y* do not.
+/// The pipeline, its scan of operating points ([`scan`](crate::scan)) and the estimator design
+/// ([`paper_design`](crate::estimate_in_loop::paper_design)) use it; for an arbitrary state
+/// (velocities and inputs of a crash, every element included) call [`linearize`].
+///
+/// On the design model's settled state (the pipeline's tau = 0 ms), the slope is what keeps
+/// A's slowest mode near the imaginary axis:
+///
+/// ```
+/// use occupant_analysis::at_rest::linearize_at_rest;
+/// use occupant_analysis::crash::{settle, CrashSettings};
+/// use occupant_analysis::roles::linear_channels;
+/// use occupant_runtime::linear::{linearize, spectral_abscissa};
+/// use occupant_runtime::{System, Workspace};
+///
+/// let system = System::new(&occupant_generated::design::Design);
+/// let info = system.info();
+/// let q = settle(&system, &CrashSettings::default())?.q;
+/// let channels = linear_channels(info, "this example")?;
+/// let mut ws = Workspace::new(info);
+/// let at_rest = linearize_at_rest(&system, &mut ws, &channels, 0.0, &q)?;
+/// let (qd, inputs) = (vec![0.0; info.nq()], vec![0.0; info.nu()]);
+/// let full = linearize(&system, &mut ws, &channels, 0.0, &q, &qd, &inputs)?;
+///
+/// // Only the derivatives by the velocities differ (A's last nq columns).
+/// let difference = &full.a - &at_rest.a;
+/// assert_eq!(difference.columns(0, info.nq()).amax(), 0.0);
+/// assert!(difference.amax() > 1e4);
+/// let abscissa = |a| spectral_abscissa("A", a);
+/// assert!((abscissa(&at_rest.a)? - -0.214).abs() < 2e-3);
+/// assert!((abscissa(&full.a)? - -0.035).abs() < 2e-3);
+/// # Ok::<(), occupant_analysis::AnalysisError>(())
+/// ```
 pub fn linearize_at_rest(
     system: &System,
     ws: &mut Workspace,

@@ -94,9 +94,19 @@ pub struct LinearModel {
     pub y_star: DVector<f64>,
 }
 
-/// Linearizes `system` about positions `q`, velocities `qd` and model inputs `inputs` (all the
-/// model's inputs, in its order) from the generated analytic Jacobians; `t` (s) labels the point
-/// and errors. For the paper's (3) pass qd = 0 and inputs = 0.
+/// The full first-order Taylor expansion of `system` about an arbitrary point: positions `q`,
+/// velocities `qd` and model inputs `inputs` (all the model's inputs, in its order), from the
+/// generated analytic Jacobians, every force element included; `t` (s) labels the point and
+/// errors. For a state of a trajectory with its velocities and inputs (the CLI's `linearize
+/// --full-state`) or any state of your own.
+///
+/// Not the paper's LTI model (3) of the pipeline: about a state at rest (qd = 0) of a model
+/// with contact friction, A keeps the friction's regularization slope mu F_n / eps (about 3e4
+/// N s/m under the design model's pelvis), a damping no sliding occupant has, which glues the
+/// occupant to the seat. `occupant_analysis::at_rest::linearize_at_rest` (crate
+/// `occupant-analysis`) is this function about [q; 0] with w = u = 0 without that slope: on the
+/// design model's settled state the spectral abscissa of A is -0.035 1/s here and -0.214 1/s
+/// there.
 pub fn linearize(
     system: &System,
     ws: &mut Workspace,
