@@ -7,7 +7,7 @@
 //! The estimators are designed once, on the nominal model (as a car's would be: it does not
 //! know the occupant), and run on the scenario's plant; the estimate starts at
 //! x* + (1 ± e)(x(t0) - x*) of the plant's settled state (see
-//! [`initial_estimate`](crate::estimation::initial_estimate)).
+//! [`initial_estimate`]).
 
 use occupant_runtime::linear::{design_estimator, Drift, EstimatorDesign, NoiseWeights};
 use occupant_runtime::{System, Workspace};
@@ -239,6 +239,15 @@ impl LoopFailure {
         }
     }
 }
+
+/// The failed run's message, which already says when for a loop that diverged.
+impl std::fmt::Display for LoopFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for LoopFailure {}
 
 /// One scenario of the comparison: each case's criteria, or why the run failed.
 #[derive(Debug, Clone)]

@@ -10,9 +10,10 @@
 //! The runtime provides the models' simulation, linearization and estimators; this crate adds
 //! the models' roles in the paper (the belt force, the pulse, the chest), and what the analyses
 //! at rest leave out ([`at_rest`]: the contacts' friction). Each module keeps its
-//! own error type; [`AnalysisError`] wraps them and the runtime's
-//! [`Error`](occupant_runtime::Error) for callers that handle them together. SI units
-//! throughout.
+//! own error type; [`AnalysisError`] wraps them, the runtime's
+//! [`Error`](occupant_runtime::Error), a [`MissingRole`](roles::MissingRole) and the real-time
+//! estimator's [`EstimatorError`](occupant_realtime::EstimatorError) for callers that handle
+//! them together: each converts into it by `?`. SI units throughout.
 //!
 //! # Crash the design model with the belt-force controller
 //!

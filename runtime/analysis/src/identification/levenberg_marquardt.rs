@@ -345,14 +345,9 @@ impl<E: fmt::Display> fmt::Display for LmError<E> {
     }
 }
 
-impl<E: std::error::Error + 'static> std::error::Error for LmError<E> {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            Self::Evaluation(e) => Some(e),
-            _ => None,
-        }
-    }
-}
+/// Without a `source()`: the problem's error `E` need only be displayable (a `String` will do),
+/// and its message is part of this one's.
+impl<E: fmt::Debug + fmt::Display> std::error::Error for LmError<E> {}
 
 /// Minimizes `0.5 |r(p)|^2` over `bounds` from `p0`, calling `progress` after each accepted step.
 ///
