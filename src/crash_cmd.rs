@@ -7,13 +7,12 @@ use std::path::{Path, PathBuf};
 use crate::output_dir::Outputs;
 
 use occupant_analysis::crash::{
-    check_validity, condition, run_crash, to_g, ActuatorLimits, CrashResult, CrashSettings,
-    FilterConstant, OffsetRemoval, Pulse, PulseFilter, PulseSign, RecordOptions, RecordReport,
-    Validity, ValidityLimits,
+    condition, to_g, ActuatorLimits, CrashResult, CrashSettings, FilterConstant, OffsetRemoval,
+    Pulse, PulseFilter, PulseShape, PulseSign, RecordOptions, RecordReport, ValidityLimits,
+    BUNDLED_DEFAULT_PATH,
 };
-use occupant_analysis::estimate_in_loop::{paper_design, run_case, Estimators, LoopCase, Reading};
-use occupant_analysis::estimation::EstimationSettings;
-use occupant_runtime::linear::NoiseWeights;
+use occupant_analysis::estimate_in_loop::{EstimatorOptions, LoopCase, Reading};
+use occupant_analysis::pipeline::{run_named_crash, CrashRun};
 use occupant_runtime::System;
 
 use occupant_analysis::iso_mme::Test;
@@ -22,7 +21,7 @@ use crate::figures::{self, Curve, Panel, XScale};
 use crate::report::{self, Report};
 
 /// The bundled default pulse (relative to the workspace).
-pub const DEFAULT_PULSE: &str = "model-spec/pulses/frontal_15ms.csv";
+pub const DEFAULT_PULSE: &str = BUNDLED_DEFAULT_PATH;
 
 /// Also flattened into `pipeline` and `linearize`, so it forms no argument group of its own.
 #[derive(clap::Args, Clone)]
@@ -150,6 +149,13 @@ impl Args {
         load_pulse(&self.pulse, &self.record_options())
     }
 
+    /// The uncontrolled case: the locked retractor, with the load limiter asked for.
+    pub fn uncontrolled_case(&self) -> LoopCase {
+        LoopCase::Locked {
+            load_limit: self.load_limit,
+        }
+    }
+
     /// The controlled case: what the controller reads and its actuator.
     pub fn controlled_case(&self) -> LoopCase {
         LoopCase::Controlled {
@@ -164,14 +170,6 @@ impl Args {
             },
         }
     }
-}
-
-/// How an estimate in the loop is designed and started: the Kalman weights and the
-/// estimation settings (initial error, seed, sensor noise).
-#[derive(Clone, Copy, Default)]
-pub struct EstimateOptions {
-    pub weights: NoiseWeights,
-    pub settings: EstimationSettings,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -198,15 +196,16 @@ pub fn run(args: &Args) -> Result<Status, String> {
     let mut names = files(args.case);
     names.extend(["summary.md", report::FILE]);
     let out = Outputs::new("--out", &args.out, &names)?;
-    let crash = execute(args, &EstimateOptions::default(), &out)?;
+    let crash = execute(args, &EstimatorOptions::default(), &out)?;
+    let cases = crash.cases();
     out.text("summary.md", &crash.summary)?;
     report::write(
         &out,
         report::FILE,
         &Report {
             title: format!("Frontal crash of the {} model", crash.system.info().name),
-            animations: report::crash_animations(&crash.system, &crash.cases),
-            plots: report::crash_plots(&crash.cases)?,
+            animations: report::crash_animations(&crash.system, &cases),
+            plots: report::crash_plots(&cases)?,
             summary: &crash.summary,
             figures: &FIGURES,
         },
@@ -221,20 +220,28 @@ pub fn run(args: &Args) -> Result<Status, String> {
 /// The crash's figures, in the order of the report.
 pub const FIGURES: [&str; 2] = ["fig2_pulse.svg", "fig4_crash.svg"];
 
-/// What [`execute`] ran: the system, the cases by name, their validity and the summary's
-/// Markdown.
+/// What [`execute`] ran: the system, the runs and the summary's Markdown.
 pub struct Crash {
     pub system: System<'static>,
-    pub cases: Vec<(&'static str, CrashResult)>,
-    pub validity: Vec<(&'static str, Validity)>,
+    pub runs: Vec<CrashRun>,
     pub summary: String,
 }
 
 impl Crash {
-    /// Whether any case was flagged ([`Validity`]).
-    pub fn flagged(&self) -> bool {
-        self.validity.iter().any(|(_, v)| !v.is_valid())
+    /// The runs, as [`stage`] and the report take them.
+    pub fn cases(&self) -> Vec<&CrashRun> {
+        self.runs.iter().collect()
     }
+
+    /// Whether any case was flagged ([`Validity`](occupant_analysis::crash::Validity)).
+    pub fn flagged(&self) -> bool {
+        flagged(&self.cases())
+    }
+}
+
+/// Whether any of `runs` was flagged ([`Validity`](occupant_analysis::crash::Validity)).
+pub fn flagged(runs: &[&CrashRun]) -> bool {
+    runs.iter().any(|run| !run.validity.is_valid())
 }
 
 /// How a command that reports crash results ended: every result valid, or some flagged
@@ -259,68 +266,62 @@ impl Status {
 
 /// Runs the cases `args` asks for and stages their CSV and figures in `out`; an estimate in
 /// the loop is designed and started as `estimate` says.
-pub fn execute(args: &Args, estimate: &EstimateOptions, out: &Outputs) -> Result<Crash, String> {
+pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Result<Crash, String> {
     let system =
         crate::parameter_file::system(&args.model, args.params_file.as_deref(), &args.params)?;
     let loaded = args.pulse()?;
-    let pulse = loaded.pulse.clone();
     let settings = settings(args)?;
-    let design = if args.feedback == FeedbackArg::Truth {
-        None
-    } else {
-        let step = settings.output_interval;
-        Some(paper_design(&system, &settings, estimate.weights, step).map_err(|e| e.to_string())?)
-    };
-
-    let uncontrolled = LoopCase::Locked {
-        load_limit: args.load_limit,
-    };
-    let mut cases: Vec<(&str, CrashResult)> = Vec::new();
+    let mut runs = Vec::new();
     for (name, case, wanted) in [
-        ("uncontrolled", uncontrolled, Case::Uncontrolled),
+        ("uncontrolled", args.uncontrolled_case(), Case::Uncontrolled),
         ("controlled", args.controlled_case(), Case::Controlled),
     ] {
         if args.case == wanted || args.case == Case::Both {
-            let start = std::time::Instant::now();
-            let result = match &design {
-                Some(design) => {
-                    let estimators = Estimators {
-                        system: &system,
-                        design,
-                        settings: &estimate.settings,
-                    };
-                    run_case(&system, estimators, &pulse, case, &settings)
-                }
-                None => run_crash(&system, &pulse, &case.restraint(), &settings),
-            }
-            .map_err(|e| format!("{name} crash ({}): {e}", case.label()))?;
-            crate::console::note(format_args!(
-                "{name} crash simulated in {:.1} ms",
-                start.elapsed().as_secs_f64() * 1e3
-            ));
-            let csv = out.path(&format!("{name}.csv"))?;
-            result.write_csv(&csv).map_err(|e| e.to_string())?;
-            let title = format!("{name} crash of the {} model", system.info().name);
-            let test =
-                occupant_analysis::iso_mme::crash_test(&result, &name.to_uppercase(), &title)
-                    .map_err(|e| format!("{name} crash as an ISO-MME test: {e}"))?;
-            out.bytes(&format!("{name}_iso.zip"), &test)?;
-            cases.push((name, result));
+            let limits = ValidityLimits::default();
+            let run = run_named_crash(
+                name,
+                case,
+                &system,
+                &loaded.pulse,
+                &settings,
+                estimate,
+                &limits,
+            );
+            runs.push(run.map_err(|e| e.to_string())?);
         }
     }
-    write_figures(out, &pulse, &cases)?;
-    let limits = ValidityLimits::default();
-    let validity: Vec<(&'static str, Validity)> = cases
-        .iter()
-        .map(|(name, r)| (*name, check_validity(r, &limits)))
-        .collect();
-    let summary = summary(args, &loaded, &cases, &validity)?;
+    let summary = stage(out, args, &loaded, &runs.iter().collect::<Vec<_>>())?;
     Ok(Crash {
         system,
-        cases,
-        validity,
+        runs,
         summary,
     })
+}
+
+/// Notes how long each of `runs` took, stages its CSV and ISO-MME test and the figures in
+/// `out`, and returns the summary's Markdown.
+pub fn stage(
+    out: &Outputs,
+    args: &Args,
+    loaded: &LoadedPulse,
+    runs: &[&CrashRun],
+) -> Result<String, String> {
+    for run in runs {
+        let name = run.name;
+        crate::console::note(format_args!(
+            "{name} crash simulated in {:.1} ms",
+            run.elapsed.as_secs_f64() * 1e3
+        ));
+        let csv = out.path(&format!("{name}.csv"))?;
+        run.result.write_csv(&csv).map_err(|e| e.to_string())?;
+        let title = format!("{name} crash of the {} model", run.result.info().name);
+        let test =
+            occupant_analysis::iso_mme::crash_test(&run.result, &name.to_uppercase(), &title)
+                .map_err(|e| format!("{name} crash as an ISO-MME test: {e}"))?;
+        out.bytes(&format!("{name}_iso.zip"), &test)?;
+    }
+    write_figures(out, &loaded.pulse, runs)?;
+    summary(args, loaded, runs)
 }
 
 /// The crash settings of `args`: the defaults with the chest travel asked for. Checks the
@@ -405,17 +406,22 @@ pub fn load_pulse(arg: &Path, options: &RecordOptions) -> Result<LoadedPulse, St
                 .map_err(|_| format!("--pulse {text}: '{x}' is not a number"))
         })
         .collect::<Result<_, _>>()?;
-    let pulse = match (shape, values.as_slice()) {
-        ("half-sine", [dv, t]) => Pulse::half_sine_with_delta_v(*dv, *t),
-        ("haversine", [dv, t]) => Pulse::haversine_with_delta_v(*dv, *t),
-        ("trapezoid", [dv, t, rise, fall]) => Pulse::trapezoid_with_delta_v(*dv, *t, *rise, *fall),
+    let shape = match (shape, values.as_slice()) {
+        ("half-sine", &[delta_v, duration]) => PulseShape::HalfSine { delta_v, duration },
+        ("haversine", &[delta_v, duration]) => PulseShape::Haversine { delta_v, duration },
+        ("trapezoid", &[delta_v, duration, rise, fall]) => PulseShape::Trapezoid {
+            delta_v,
+            duration,
+            rise,
+            fall,
+        },
         _ => {
             return Err(format!(
             "--pulse {text}: expected half-sine:DV:T, haversine:DV:T or trapezoid:DV:T:RISE:FALL"
         ))
         }
     };
-    let pulse = pulse.map_err(|e| format!("--pulse {text}: {e}"))?;
+    let pulse = shape.pulse().map_err(|e| format!("--pulse {text}: {e}"))?;
     Ok(LoadedPulse {
         pulse,
         record: None,
@@ -441,22 +447,23 @@ pub struct Series {
 }
 
 /// The signals of every case, in plot units.
-pub fn series(cases: &[(&str, CrashResult)]) -> Result<Vec<Series>, String> {
-    let Some((_, first)) = cases.first() else {
+pub fn series(cases: &[&CrashRun]) -> Result<Vec<Series>, String> {
+    let Some(first) = cases.first() else {
         return Ok(Vec::new());
     };
     let belt = occupant_analysis::roles::index(
-        first.info(),
+        first.result.info(),
         occupant_analysis::roles::Role::BeltDisplacement,
         "the crash's Fig. 4",
     )
     .map_err(|e| e.to_string())?;
     cases
         .iter()
-        .map(|(name, r)| {
+        .map(|case| {
+            let r = &case.result;
             let chest = r.chest_resultant_cfc180().map_err(|e| e.to_string())?;
             Ok(Series {
-                name: name.to_string(),
+                name: case.name.to_string(),
                 t: ms(r.times()),
                 belt: r.belt_force(),
                 chest: chest.iter().map(|a| to_g(*a)).collect(),
@@ -467,11 +474,7 @@ pub fn series(cases: &[(&str, CrashResult)]) -> Result<Vec<Series>, String> {
         .collect()
 }
 
-fn write_figures(
-    out: &Outputs,
-    pulse: &Pulse,
-    cases: &[(&str, CrashResult)],
-) -> Result<(), String> {
+fn write_figures(out: &Outputs, pulse: &Pulse, cases: &[&CrashRun]) -> Result<(), String> {
     // From the record's start (its pre-trigger part) to its end.
     let start = pulse.start().min(0.0);
     let t: Vec<f64> = (0..=2000)
@@ -542,12 +545,7 @@ fn write_figures(
     )
 }
 
-fn summary(
-    args: &Args,
-    loaded: &LoadedPulse,
-    cases: &[(&str, CrashResult)],
-    validity: &[(&str, Validity)],
-) -> Result<String, String> {
+fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<String, String> {
     let path = &args.pulse;
     let pulse = &loaded.pulse;
     let mut s = String::new();
@@ -567,17 +565,18 @@ fn summary(
     if let Some(record) = &loaded.record {
         s += &record_line(record);
     }
-    if let Some((_, r)) = cases.first() {
-        s += &window_line(r);
+    if let Some(first) = cases.first() {
+        s += &window_line(&first.result);
     }
-    if let Some((_, r)) = cases.first() {
-        let reference = r.reference();
+    if let Some(first) = cases.first() {
+        let reference = first.result.reference();
         writeln!(s, "Reference a_ref: plateau {:.1} m/s^2 ({:.1} g), chest travel {:.3} m of {:.3} m available.\n", reference.plateau(), to_g(reference.plateau()), reference.max_excursion(), reference.available_travel()).map_err(e)?;
     }
-    writeln!(s, "Chest: the resultant of the forward and vertical accelerations, each filtered at CFC 180 (SAE J211); peak belt force: the actuator's input u at the retractor (not a span's tension) after CFC 60; filter constant {}. Pelvis on seat: the seat cushion (the outputs of role seat_forces together) carries a positive force at every sample; below the table, the smallest sum and when, and from when each contact carries nothing.\n", cases.first().map_or(FilterConstant::SaeJ211, |(_, r)| r.filter_constant()).label()).map_err(e)?;
+    writeln!(s, "Chest: the resultant of the forward and vertical accelerations, each filtered at CFC 180 (SAE J211); peak belt force: the actuator's input u at the retractor (not a span's tension) after CFC 60; filter constant {}. Pelvis on seat: the seat cushion (the outputs of role seat_forces together) carries a positive force at every sample; below the table, the smallest sum and when, and from when each contact carries nothing.\n", cases.first().map_or(FilterConstant::SaeJ211, |c| c.result.filter_constant()).label()).map_err(e)?;
     writeln!(s, "| case | peak a_chest [g] | a3ms cumulative [g] | a3ms single window [g] | chest excursion [m] | peak belt force [N] | pelvis on seat | tracking RMS after 20 ms [% of plateau] |").map_err(e)?;
     writeln!(s, "|---|---|---|---|---|---|---|---|").map_err(e)?;
-    for (name, r) in cases {
+    for case in cases {
+        let (name, r) = (case.name, &case.result);
         let belt_peak = r
             .belt_force_cfc60()
             .map_err(|e| e.to_string())?
@@ -597,7 +596,8 @@ fn summary(
         )
         .map_err(e)?;
     }
-    for (name, r) in cases {
+    for case in cases {
+        let (name, r) = (case.name, &case.result);
         let seat = r.seat_check();
         write!(
             s,
@@ -623,13 +623,13 @@ fn summary(
         }
         s += ".\n";
     }
-    if cases.iter().any(|(name, _)| *name == "controlled") {
+    if cases.iter().any(|case| case.name == "controlled") {
         writeln!(s, "\nControlled: {}.", args.controlled_case().label()).map_err(e)?;
     }
-    for (name, r) in cases {
-        s += &actuator_line(name, r);
+    for case in cases {
+        s += &actuator_line(case.name, &case.result);
     }
-    s += &validity_section(validity, args.allow_invalid);
+    s += &validity_section(cases, args.allow_invalid);
     Ok(s)
 }
 
@@ -694,9 +694,9 @@ pub fn window_line(run: &CrashResult) -> String {
 }
 
 /// The validity flags of every case, as a Markdown section.
-pub fn validity_section(validity: &[(&str, Validity)], allowed: bool) -> String {
+fn validity_section(cases: &[&CrashRun], allowed: bool) -> String {
     let mut s = String::from("\n## Validity\n\n");
-    if validity.iter().all(|(_, v)| v.is_valid()) {
+    if !flagged(cases) {
         s += "Every result is within the model's range (declared joint ranges, the available \
               travel) and physically plausible (chest, belt force, payout rate, energy \
               balance).\n";
@@ -704,9 +704,9 @@ pub fn validity_section(validity: &[(&str, Validity)], allowed: bool) -> String 
     }
     s += "**Flagged: these results are outside the range the model is meant for, or \
           implausible; do not act on their figures.**\n\n";
-    for (name, v) in validity {
-        for flag in &v.flags {
-            s += &format!("- {name}: {flag}\n");
+    for case in cases {
+        for flag in &case.validity.flags {
+            s += &format!("- {}: {flag}\n", case.name);
         }
     }
     s += if allowed {

@@ -1,47 +1,24 @@
-//! The pipeline's part on the estimate in the loop: every case of
-//! [`LoopCase::comparison`] on the default pulse and over the robustness scenarios (pulses x
-//! occupant sizes), as a table in the summary, `estimate_in_loop.csv` and
+//! The pipeline's part on the estimate in the loop, rendered from its [`LoopComparison`]
+//! (every case of [`LoopCase::comparison`] on the crash's pulse and over the robustness
+//! scenarios, pulses x occupant sizes): a table in the summary, `estimate_in_loop.csv` and
 //! `fig_estimate_in_loop.svg` (chest acceleration and belt force of the loops on the crash's
 //! pulse, with the car's actuator).
 
 use std::fmt::Write as _;
 
-use occupant_analysis::crash::{to_g, ActuatorLimits, CrashResult, CrashSettings};
+use occupant_analysis::crash::{to_g, ActuatorLimits};
 use occupant_analysis::estimate_in_loop::{
-    compare_loops, run_case, Estimators, LoopCase, LoopCriteria, LoopFailure, Reading,
-    ScenarioOutcome,
+    LoopCase, LoopComparison, LoopCriteria, LoopFailure, Reading, ScenarioOutcome,
 };
-use occupant_analysis::identification::{Scenario, PERCENTILES};
-use occupant_runtime::System;
 
-use crate::crash_cmd;
 use crate::figures::{self, Curve, Panel, XScale};
 use crate::output_dir::Outputs;
 
 /// The summary's section; stages the CSV and the figure in `out`.
-pub fn report(
-    out: &Outputs,
-    system: &System,
-    estimators: Estimators,
-    crash: &crash_cmd::Args,
-) -> Result<String, String> {
-    let settings = crash_cmd::settings(crash)?;
-    let pulse = crash.pulse()?.pulse;
-    let label = crash.pulse.display().to_string();
-    let mut scenarios = vec![Scenario {
-        pulse_label: label.clone(),
-        pulse: pulse.clone(),
-        occupant: PERCENTILES[1],
-    }];
-    scenarios.extend(
-        crate::robustness_cmd::scenarios()?
-            .into_iter()
-            .filter(|s| !(s.pulse_label == label && s.occupant == PERCENTILES[1])),
-    );
-    let cases = LoopCase::comparison();
-    let outcomes = compare_loops(system, estimators, &scenarios, &cases, &settings, 0);
-    write_csv(out, &outcomes)?;
-    figure(out, system, estimators, &pulse, &settings)?;
+pub fn report(out: &Outputs, comparison: &LoopComparison) -> Result<String, String> {
+    let outcomes = &comparison.outcomes;
+    write_csv(out, outcomes)?;
+    figure(out, comparison)?;
 
     let mut s = String::from(
         "\n# The estimate in the loop\n\nThe controller C(s) = 5e5/s reading the true chest acceleration (continuously: the paper's loop), or the estimate of the LTI estimator or the EKF from the measured belt displacement (sampled at 10 kHz, the force held between samples, the estimators designed once on the nominal model), without actuator limits and with a car's (6 kN, 1 kN/ms, 0.15 m reel-in); and the locked retractor with and without a 4 kN load limiter. Chest after CFC 180, belt force (the actuator's input u) after CFC 60; the use of each limit as % of it.\n\n",
@@ -80,7 +57,7 @@ pub fn report(
         }
     }
     s += "\nWhat the estimate costs against the ideal loop on every scenario: peak a_chest / a3ms in g (ideal), and the estimate loops' differences from it.\n\n| pulse | occupant | actuator | ideal | LTI estimate | EKF estimate |\n|---|---|---|---|---|---|\n";
-    for outcome in &outcomes {
+    for outcome in outcomes {
         for limits in [ActuatorLimits::NONE, ActuatorLimits::PRODUCTION] {
             let find = |reading| {
                 outcome
@@ -159,14 +136,8 @@ fn write_csv(out: &Outputs, outcomes: &[ScenarioOutcome]) -> Result<(), String> 
 }
 
 /// Chest acceleration (CFC 180) and belt force of the ideal, LTI and EKF loops with the car's
-/// actuator on the crash's pulse.
-fn figure(
-    out: &Outputs,
-    system: &System,
-    estimators: Estimators,
-    pulse: &occupant_analysis::crash::Pulse,
-    settings: &CrashSettings,
-) -> Result<(), String> {
+/// actuator on the crash's pulse (those that ran).
+fn figure(out: &Outputs, comparison: &LoopComparison) -> Result<(), String> {
     struct Run {
         label: String,
         t: Vec<f64>,
@@ -174,13 +145,8 @@ fn figure(
         belt: Vec<f64>,
     }
     let mut runs = Vec::new();
-    for reading in [Reading::Truth, Reading::Lti, Reading::Ekf] {
-        let case = LoopCase::Controlled {
-            reading,
-            limits: ActuatorLimits::PRODUCTION,
-        };
-        let Ok(run): Result<CrashResult, _> = run_case(system, estimators, pulse, case, settings)
-        else {
+    for (case, run) in &comparison.car_actuator_runs {
+        let Ok(run) = run else {
             continue;
         };
         let chest = run.chest_resultant_cfc180().map_err(|e| e.to_string())?;

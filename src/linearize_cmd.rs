@@ -4,6 +4,7 @@
 
 use occupant_analysis::at_rest::linearize_at_rest;
 use occupant_analysis::crash::crash_times;
+use occupant_analysis::estimate_in_loop::EstimatorOptions;
 use occupant_analysis::scan::{sample_at, sample_index};
 use occupant_runtime::linear::linearize;
 use occupant_runtime::Workspace;
@@ -49,8 +50,8 @@ pub fn run(args: &Args) -> Result<(), String> {
     let (json, csv) = (format!("{stem}.json"), format!("{stem}.csv"));
     names.extend([json.as_str(), csv.as_str()]);
     let out = Outputs::new("--out", &args.crash.out, &names)?;
-    let crash = crash_cmd::execute(&crash_args, &crash_cmd::EstimateOptions::default(), &out)?;
-    let (system, run) = (&crash.system, &crash.cases[0].1);
+    let crash = crash_cmd::execute(&crash_args, &EstimatorOptions::default(), &out)?;
+    let (system, run) = (&crash.system, &crash.runs[0].result);
     let e = |e: occupant_runtime::Error| e.to_string();
     let channels = occupant_analysis::roles::linear_channels(system.info(), "the linearization")
         .map_err(|e| e.to_string())?;

@@ -5,40 +5,12 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use occupant_analysis::crash::CrashSettings;
-use occupant_analysis::identification::{replay_integrator, robustness, Scenario, PERCENTILES};
+use occupant_analysis::identification::{replay_integrator, robustness, robustness_scenarios};
 
-use crate::crash_cmd::{self, DEFAULT_PULSE};
 use crate::fit_cmd::PARAMETER_FILE;
 use crate::output_dir::Outputs;
 use crate::progress::Progress;
 use crate::report::{self, Report};
-
-/// The pulses besides the default one (`crash --pulse` syntax): delta-v 10-18 m/s, three shapes.
-const PULSES: [&str; 6] = [
-    "half-sine:10:0.08",
-    "half-sine:15:0.1",
-    "haversine:12:0.12",
-    "haversine:18:0.11",
-    "trapezoid:14:0.1:0.015:0.03",
-    "trapezoid:18:0.12:0.02:0.02",
-];
-
-/// The robustness scenarios: the default pulse and [`PULSES`], each with the three occupant
-/// sizes of [`PERCENTILES`].
-pub fn scenarios() -> Result<Vec<Scenario>, String> {
-    let mut scenarios = Vec::new();
-    for label in std::iter::once(DEFAULT_PULSE).chain(PULSES) {
-        let pulse = crash_cmd::pulse(label.as_ref())?;
-        for occupant in PERCENTILES {
-            scenarios.push(Scenario {
-                pulse_label: label.to_owned(),
-                pulse: pulse.clone(),
-                occupant,
-            });
-        }
-    }
-    Ok(scenarios)
-}
 
 #[derive(clap::Args, Clone)]
 pub struct Args {
@@ -83,7 +55,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
     let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;
     let nominal = crate::parameter_file::system(&args.model, None, &[])?;
-    let scenarios = scenarios()?;
+    let scenarios = robustness_scenarios().map_err(|e| e.to_string())?;
     let progress = Progress::new("robustness");
     let rows = robustness(
         &reference,

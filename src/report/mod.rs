@@ -11,7 +11,7 @@
 pub mod frames;
 mod markdown;
 
-use occupant_analysis::crash::CrashResult;
+use occupant_analysis::pipeline::CrashRun;
 use occupant_runtime::System;
 use serde::Serialize;
 
@@ -92,7 +92,7 @@ pub const FILE: &str = "report.html";
 /// The crash's time histories (Fig. 4's signals): the chest's resultant acceleration after
 /// CFC 180 with a_ref, the belt force and the belt displacement, each case a curve (the
 /// uncontrolled one dashed, as in the figure).
-pub fn crash_plots(cases: &[(&str, CrashResult)]) -> Result<Vec<Plot>, String> {
+pub fn crash_plots(cases: &[&CrashRun]) -> Result<Vec<Plot>, String> {
     let signals = crate::crash_cmd::series(cases)?;
     let curves = |pick: fn(&crate::crash_cmd::Series) -> &Vec<f64>| -> Vec<Series> {
         signals
@@ -124,10 +124,10 @@ pub fn crash_plots(cases: &[(&str, CrashResult)]) -> Result<Vec<Plot>, String> {
 }
 
 /// The animations of the crash's cases (all of one system), each labelled by its case.
-pub fn crash_animations(system: &System, cases: &[(&str, CrashResult)]) -> Vec<Animation> {
+pub fn crash_animations(system: &System, cases: &[&CrashRun]) -> Vec<Animation> {
     cases
         .iter()
-        .map(|(name, run)| frames::animation(name, system, run))
+        .map(|case| frames::animation(case.name, system, &case.result))
         .collect()
 }
 

@@ -21,7 +21,7 @@ use crate::crash::{
 use crate::estimation::{
     ekf_observer, initial_estimate, EstimationSettings, LtiObserver, Observer, SensorNoise,
 };
-use crate::identification::{parallel_map, scale_occupant, Scenario};
+use crate::identification::{parallel_map, scale_occupant, Scenario, PERCENTILES};
 
 /// What the controller reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -138,6 +138,40 @@ pub fn paper_design(
     let mut ws = Workspace::new(info);
     let model = linearize_at_rest(system, &mut ws, &channels, 0.0, &settling.q)?;
     Ok(design_estimator(&model, weights, Drift::Dropped, step)?)
+}
+
+/// How the estimators of a loop are designed and started: the Kalman weights, and the
+/// initial error, seed and sensor noise.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EstimatorOptions {
+    /// The Kalman design's weights (default [`NoiseWeights::default`]).
+    pub weights: NoiseWeights,
+    /// How the estimate starts and what the sensor adds (default
+    /// [`EstimationSettings::default`]: 20 % initial error, seed 1, no noise).
+    pub estimation: EstimationSettings,
+}
+
+/// Runs `case` on `system` under `pulse` on its own: an estimate in the loop reads the
+/// paper's estimator for `system` ([`paper_design`] with the options' weights, sampled at the
+/// crash's output interval), started as the options say; the ideal loop and the locked
+/// retractor need none.
+pub fn run_with_paper_design(
+    system: &System,
+    pulse: &Pulse,
+    case: LoopCase,
+    settings: &CrashSettings,
+    options: &EstimatorOptions,
+) -> crate::Result<CrashResult> {
+    if case.reading() == Reading::Truth {
+        return Ok(run_crash(system, pulse, &case.restraint(), settings)?);
+    }
+    let design = paper_design(system, settings, options.weights, settings.output_interval)?;
+    let estimators = Estimators {
+        system,
+        design: &design,
+        settings: &options.estimation,
+    };
+    Ok(run_case(system, estimators, pulse, case, settings)?)
 }
 
 /// Runs `case` on `plant` under `pulse`: the continuous crash for the ideal loop and the
@@ -282,4 +316,70 @@ pub fn compare_loops(
                 .collect(),
         })
         .collect()
+}
+
+/// The comparison on one crash: every case of [`LoopCase::comparison`] on the crash's pulse
+/// with the nominal occupant and over the scenarios, and the loops with the car's actuator on
+/// the crash's pulse as recorded runs.
+#[derive(Debug, Clone)]
+pub struct LoopComparison {
+    /// One outcome per scenario; the first is the crash's pulse with the nominal occupant
+    /// (the 50th percentile male, [`PERCENTILES`]`[1]`).
+    pub outcomes: Vec<ScenarioOutcome>,
+    /// The controlled loop reading each of [`Reading::Truth`], [`Reading::Lti`] and
+    /// [`Reading::Ekf`] with [`ActuatorLimits::PRODUCTION`] on the crash's pulse and the plant
+    /// as given: the recorded run, or why it failed.
+    pub car_actuator_runs: Vec<(LoopCase, Result<CrashResult, LoopFailure>)>,
+}
+
+/// Compares the loops on the crash `pulse` (labelled `pulse_label`) and over `scenarios`: the
+/// crash's scenario (its pulse, the nominal occupant) first, then every scenario but one of
+/// the same label and occupant, each with every case of [`LoopCase::comparison`] (in parallel
+/// on `threads`, 0: one per core, see [`compare_loops`]); then the car actuator's loops on the
+/// crash's pulse, recorded.
+pub fn compare_on_crash(
+    plant: &System,
+    estimators: Estimators,
+    pulse_label: &str,
+    pulse: &Pulse,
+    scenarios: &[Scenario],
+    settings: &CrashSettings,
+    threads: usize,
+) -> LoopComparison {
+    let nominal = PERCENTILES[1];
+    let mut all = vec![Scenario {
+        pulse_label: pulse_label.to_owned(),
+        pulse: pulse.clone(),
+        occupant: nominal,
+    }];
+    all.extend(
+        scenarios
+            .iter()
+            .filter(|s| !(s.pulse_label == pulse_label && s.occupant == nominal))
+            .cloned(),
+    );
+    let outcomes = compare_loops(
+        plant,
+        estimators,
+        &all,
+        &LoopCase::comparison(),
+        settings,
+        threads,
+    );
+    let car_actuator_runs = [Reading::Truth, Reading::Lti, Reading::Ekf]
+        .into_iter()
+        .map(|reading| {
+            let case = LoopCase::Controlled {
+                reading,
+                limits: ActuatorLimits::PRODUCTION,
+            };
+            let run = run_case(plant, estimators, pulse, case, settings)
+                .map_err(|e| LoopFailure::of(&e, e.time()));
+            (case, run)
+        })
+        .collect();
+    LoopComparison {
+        outcomes,
+        car_actuator_runs,
+    }
 }

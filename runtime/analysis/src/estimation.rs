@@ -45,6 +45,16 @@ pub enum EstimatorKind {
     Ekf,
 }
 
+impl EstimatorKind {
+    /// Its name in tables: `LTI (paper)` or `EKF`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Lti => "LTI (paper)",
+            Self::Ekf => "EKF",
+        }
+    }
+}
+
 /// A state estimator stepped once per sample, as a real-time loop runs it: at each sample
 /// first [`estimate`](Observer::estimate) (the outputs at the estimate from the measurements
 /// before this one, which the controller may read), then [`update`](Observer::update) with

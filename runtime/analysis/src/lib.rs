@@ -21,6 +21,7 @@ pub mod estimate_in_loop;
 pub mod estimation;
 pub mod identification;
 pub mod iso_mme;
+pub mod pipeline;
 pub mod rating;
 pub mod roles;
 pub mod scan;

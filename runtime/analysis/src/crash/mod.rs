@@ -17,6 +17,7 @@ mod error;
 mod injury;
 mod pulse;
 mod pulse_csv;
+mod pulse_shape;
 mod record;
 mod reference;
 mod restraint;
@@ -45,6 +46,7 @@ pub use pulse::{
     Pulse, BUNDLED_DEFAULT_PATH, MAX_PULSE_DURATION, MAX_PULSE_SAMPLES, MIN_PULSE_DURATION,
 };
 pub use pulse_csv::GAP_FACTOR;
+pub use pulse_shape::{LabelledPulse, PulseShape};
 pub use record::{
     condition, OffsetRemoval, PulseFilter, PulseSign, RecordOptions, RecordReport,
     MIN_PRE_TRIGGER_SAMPLES,

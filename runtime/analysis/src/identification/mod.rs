@@ -37,7 +37,8 @@ pub use replay::{
 pub use responses::{Responses, ResponsesProblem};
 pub use responses_csv::ResponsesFileProblem;
 pub use robustness::{
-    robustness, scale_occupant, OccupantScaling, RobustnessRow, Scenario, PERCENTILES,
+    robustness, robustness_scenarios, scale_occupant, OccupantScaling, RobustnessRow, Scenario,
+    PERCENTILES, ROBUSTNESS_PULSES,
 };
 pub use sensitivity::{
     kind_name, sensitivity, Sensitivity, SensitivityRow, SensitivitySettings, Variation,

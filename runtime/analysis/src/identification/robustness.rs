@@ -4,7 +4,7 @@
 
 use occupant_runtime::{Method, System};
 
-use crate::crash::{run_crash, CrashSettings, Pulse, Restraint};
+use crate::crash::{run_crash, CrashSettings, LabelledPulse, Pulse, PulseShape, Restraint};
 use crate::roles;
 
 use super::error::{IdentificationError, Result};
@@ -69,6 +69,58 @@ pub struct Scenario {
     pub pulse_label: String,
     pub pulse: Pulse,
     pub occupant: OccupantScaling,
+}
+
+/// The robustness pulses besides the bundled default: delta-v 10-18 m/s, three shapes.
+pub const ROBUSTNESS_PULSES: [PulseShape; 6] = [
+    PulseShape::HalfSine {
+        delta_v: 10.0,
+        duration: 0.08,
+    },
+    PulseShape::HalfSine {
+        delta_v: 15.0,
+        duration: 0.1,
+    },
+    PulseShape::Haversine {
+        delta_v: 12.0,
+        duration: 0.12,
+    },
+    PulseShape::Haversine {
+        delta_v: 18.0,
+        duration: 0.11,
+    },
+    PulseShape::Trapezoid {
+        delta_v: 14.0,
+        duration: 0.1,
+        rise: 0.015,
+        fall: 0.03,
+    },
+    PulseShape::Trapezoid {
+        delta_v: 18.0,
+        duration: 0.12,
+        rise: 0.02,
+        fall: 0.02,
+    },
+];
+
+/// The robustness scenarios, 21 of them: the bundled default pulse
+/// ([`LabelledPulse::bundled_default`]) and the [`ROBUSTNESS_PULSES`], each with the three
+/// occupant sizes of [`PERCENTILES`] (pulse by pulse, the sizes in their order).
+pub fn robustness_scenarios() -> crate::Result<Vec<Scenario>> {
+    let mut pulses = vec![LabelledPulse::bundled_default()?];
+    for shape in ROBUSTNESS_PULSES {
+        pulses.push(LabelledPulse::of(shape)?);
+    }
+    Ok(pulses
+        .into_iter()
+        .flat_map(|p| {
+            PERCENTILES.map(|occupant| Scenario {
+                pulse_label: p.label.clone(),
+                pulse: p.pulse.clone(),
+                occupant,
+            })
+        })
+        .collect())
 }
 
 /// The design models against the reference in one scenario.
