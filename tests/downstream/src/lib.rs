@@ -1,6 +1,8 @@
-//! A downstream user of the generated dynamics: it links `occupant-generated` and
-//! `occupant-runtime` only, so building it proves that the generated equations of motion need
-//! no Symbolica. Its tests (in `tests/`) are the oracle tests of the generated equations.
+//! A downstream user of the generated dynamics: it links `occupant-generated`,
+//! `occupant-runtime`, `occupant-analysis` and `occupant-realtime`, and no Symbolica, so
+//! building it proves that the generated equations of motion and the analyses need none. Its
+//! tests (in `tests/`) are the oracle tests of the generated equations, and the paper's
+//! pipeline run through the library (`tests/pipeline.rs`).
 
 use occupant_generated::double_pendulum::DoublePendulum;
 use occupant_runtime::{

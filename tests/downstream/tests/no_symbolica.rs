@@ -1,6 +1,7 @@
 //! Oracle: the downstream crate and the FMU's library are users of the generated equations
 //! only, so their normal and build dependency trees (as `cargo tree` resolves them from the lock
-//! file) must contain the generated models and the runtime, and nothing from Symbolica.
+//! file) must contain the generated models and the runtime (and, for the downstream crate, the
+//! analyses), and nothing from Symbolica.
 
 use std::process::Command;
 
@@ -36,14 +37,17 @@ fn tree(package: &str) -> String {
 
 #[test]
 fn dependency_trees_have_no_symbolica() {
-    for package in ["occupant-downstream", "occupant-fmu"] {
+    // The downstream crate also runs the analyses (the pipeline through the library).
+    let analyses: &[&str] = &["occupant-analysis", "occupant-realtime"];
+    for (package, also) in [("occupant-downstream", analyses), ("occupant-fmu", &[])] {
         let listed = tree(package);
         let names: Vec<&str> = listed
             .lines()
             .filter_map(|l| l.split_whitespace().next())
             .collect();
         println!("cargo tree -p {package} lists {} lines", names.len());
-        for required in [package, "occupant-generated", "occupant-runtime"] {
+        let required = [package, "occupant-generated", "occupant-runtime"];
+        for &required in required.iter().chain(also) {
             assert!(
                 names.contains(&required),
                 "cargo tree -p {package} does not list {required}:\n{listed}"
