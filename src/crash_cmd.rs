@@ -240,7 +240,7 @@ impl Crash {
 }
 
 /// Whether any of `runs` was flagged ([`Validity`](occupant_analysis::crash::Validity)).
-pub fn flagged(runs: &[&CrashRun]) -> bool {
+fn flagged(runs: &[&CrashRun]) -> bool {
     runs.iter().any(|run| !run.validity.is_valid())
 }
 
@@ -271,13 +271,13 @@ pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Resul
         crate::parameter_file::system(&args.model, args.params_file.as_deref(), &args.params)?;
     let loaded = args.pulse()?;
     let settings = settings(args)?;
+    let limits = ValidityLimits::default();
     let mut runs = Vec::new();
     for (name, case, wanted) in [
         ("uncontrolled", args.uncontrolled_case(), Case::Uncontrolled),
         ("controlled", args.controlled_case(), Case::Controlled),
     ] {
         if args.case == wanted || args.case == Case::Both {
-            let limits = ValidityLimits::default();
             let run = run_named_crash(
                 name,
                 case,

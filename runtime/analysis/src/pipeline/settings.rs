@@ -7,27 +7,16 @@ use occupant_runtime::linear::Drift;
 
 use crate::crash::{ActuatorLimits, CrashSettings, LabelledPulse, PulseShape, ValidityLimits};
 use crate::estimate_in_loop::{EstimatorOptions, LoopCase, Reading};
-use crate::identification::{robustness_scenarios, Scenario};
+use crate::identification::{robustness_scenarios, Scenario, ROBUSTNESS_PULSES};
 use crate::scan::{paper_operating_times, DETECTABILITY_TOLERANCE};
 
-/// The other pulses the estimators run on, their design unchanged: a 15 m/s half-sine of
-/// 100 ms, a 12 m/s haversine of 120 ms and an 18 m/s trapezoid of 120 ms (20 ms rise and
-/// fall).
+/// The other pulses the estimators run on, their design unchanged: three of the
+/// [`ROBUSTNESS_PULSES`], a 15 m/s half-sine of 100 ms, a 12 m/s haversine of 120 ms and an
+/// 18 m/s trapezoid of 120 ms (20 ms rise and fall).
 pub const OTHER_PULSES: [PulseShape; 3] = [
-    PulseShape::HalfSine {
-        delta_v: 15.0,
-        duration: 0.1,
-    },
-    PulseShape::Haversine {
-        delta_v: 12.0,
-        duration: 0.12,
-    },
-    PulseShape::Trapezoid {
-        delta_v: 18.0,
-        duration: 0.12,
-        rise: 0.02,
-        fall: 0.02,
-    },
+    ROBUSTNESS_PULSES[1],
+    ROBUSTNESS_PULSES[2],
+    ROBUSTNESS_PULSES[5],
 ];
 
 /// The frequencies of the Bode diagrams: `count` points spaced logarithmically from `from` to
