@@ -1,8 +1,9 @@
 //! Frontal-crash inputs and outputs: the crash pulse w(t) that drives an occupant model (a
 //! record, or an analytic [`PulseShape`]; with the label tables show it by, a
 //! [`LabelledPulse`]), the SAE J211 / ISO 6487 channel frequency class filters for its
-//! signals, and the injury criteria computed from them (peak, a3ms, forward excursion). SI units throughout; every failure is a
-//! [`CrashError`] value that names the file and line, the sample or the parameter.
+//! signals, and the injury criteria computed from them (peak, a3ms, forward excursion). SI
+//! units throughout; every failure is a [`CrashError`] value that names the file and line, the
+//! sample or the parameter.
 //!
 //! The closed loop of van der Laan et al. (ACC 2007, Fig. 3) on top of them: the optimal
 //! reference chest deceleration a_ref ([`ReferenceDeceleration`]), the belt-force laws at the
