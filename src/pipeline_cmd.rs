@@ -280,8 +280,8 @@ fn frequency_figures(
         write!(csv, ",|{name}| [dB],arg {name} [deg]").expect("a String");
     }
     csv.push('\n');
-    for k in 0..f.len() {
-        write!(csv, "{:e}", f[k]).expect("a String");
+    for (k, f) in f.iter().enumerate() {
+        write!(csv, "{f:e}").expect("a String");
         for channel in &frequency.channels {
             let bode = &channel.bode;
             write!(csv, ",{:e},{:e}", bode.magnitude_db[k], bode.phase_deg[k]).expect("a String");

@@ -33,11 +33,12 @@ pub enum PipelineStep {
     },
 }
 
-/// A failed step of the pipeline and why.
+/// A failed step of the pipeline and why (the analysis error boxed, so that the pipeline's
+/// `Result`s stay small).
 #[derive(Debug)]
 pub struct PipelineError {
     pub step: PipelineStep,
-    pub source: AnalysisError,
+    pub source: Box<AnalysisError>,
 }
 
 impl PipelineError {
@@ -45,7 +46,7 @@ impl PipelineError {
     pub(crate) fn at<E: Into<AnalysisError>>(step: PipelineStep) -> impl FnOnce(E) -> Self {
         move |error| Self {
             step,
-            source: error.into(),
+            source: Box::new(error.into()),
         }
     }
 }
@@ -75,6 +76,6 @@ impl fmt::Display for PipelineError {
 
 impl std::error::Error for PipelineError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        Some(&self.source)
+        Some(self.source.as_ref())
     }
 }
