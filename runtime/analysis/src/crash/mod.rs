@@ -1,7 +1,9 @@
-//! Frontal-crash inputs and outputs: the crash pulse w(t) that drives an occupant model, the
-//! SAE J211 / ISO 6487 channel frequency class filters for its signals, and the injury criteria
-//! computed from them (peak, a3ms, forward excursion). SI units throughout; every failure is a
-//! [`CrashError`] value that names the file and line, the sample or the parameter.
+//! Frontal-crash inputs and outputs: the crash pulse w(t) that drives an occupant model (a
+//! record, or an analytic [`PulseShape`]; with the label tables show it by, a
+//! [`LabelledPulse`]), the SAE J211 / ISO 6487 channel frequency class filters for its
+//! signals, and the injury criteria computed from them (peak, a3ms, forward excursion). SI
+//! units throughout; every failure is a [`CrashError`] value that names the file and line, the
+//! sample or the parameter.
 //!
 //! The closed loop of van der Laan et al. (ACC 2007, Fig. 3) on top of them: the optimal
 //! reference chest deceleration a_ref ([`ReferenceDeceleration`]), the belt-force laws at the
@@ -17,6 +19,7 @@ mod error;
 mod injury;
 mod pulse;
 mod pulse_csv;
+mod pulse_shape;
 mod record;
 mod reference;
 mod restraint;
@@ -45,6 +48,7 @@ pub use pulse::{
     Pulse, BUNDLED_DEFAULT_PATH, MAX_PULSE_DURATION, MAX_PULSE_SAMPLES, MIN_PULSE_DURATION,
 };
 pub use pulse_csv::GAP_FACTOR;
+pub use pulse_shape::{LabelledPulse, PulseShape};
 pub use record::{
     condition, OffsetRemoval, PulseFilter, PulseSign, RecordOptions, RecordReport,
     MIN_PRE_TRIGGER_SAMPLES,
