@@ -119,6 +119,38 @@
 //! # Ok(())
 //! # }
 //! ```
+//!
+//! # Run the paper's pipeline
+//!
+//! [`pipeline::run_pipeline`] is what the CLI's default command computes, returned as data
+//! (the CLI only renders it); [`pipeline::PipelineSettings::default`] is the CLI's default
+//! run. Here without the estimate-in-the-loop comparison's 21 scenarios and the three other
+//! pulses, which take most of its time:
+//!
+//! ```
+//! use occupant_analysis::crash::LabelledPulse;
+//! use occupant_analysis::pipeline::{run_pipeline, PipelineSettings};
+//! use occupant_runtime::System;
+//!
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let system = System::new(&occupant_generated::design::Design);
+//! let settings = PipelineSettings {
+//!     loop_scenarios: Vec::new(),
+//!     other_pulses: Vec::new(),
+//!     ..PipelineSettings::default()
+//! };
+//! let result = run_pipeline(&system, &LabelledPulse::bundled_default()?, &settings)?;
+//!
+//! // The README's estimators on the default pulse: the chest resultant's RMS error over the
+//! // error window, relative to its peak, 44.4 % (LTI) and 1.1 % (EKF).
+//! let runs = &result.estimators;
+//! assert!((runs.lti.scores.chest - 0.444).abs() < 5e-4);
+//! assert!((runs.ekf.scores.chest - 0.011).abs() < 5e-4);
+//! // The scan's operating point: the settled occupant, tau = 0.
+//! assert_eq!(result.model().time, 0.0);
+//! # Ok(())
+//! # }
+//! ```
 
 pub mod at_rest;
 pub mod crash;
