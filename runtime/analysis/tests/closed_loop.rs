@@ -2,7 +2,7 @@
 //! deceleration against a closed form and its constraints on the default pulse, the restraint
 //! laws, the energy balance of whole crashes, non-negative belt and contact forces, the
 //! plausibility of the default uncontrolled crash, the controller's tracking, the integrator
-//! tolerance study, the settled initial state, errors as values, the CSV file, and the
+//! tolerance study, the settled initial state (from the spec's state and from another), errors as values, the CSV file, and the
 //! allocation-free right-hand side.
 //!
 //! The two default crashes (locked retractor, paper controller) are run once and shared. Slow in
@@ -15,13 +15,17 @@ use std::fs;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
+use occupant_analysis::at_rest::without_contact_friction;
 use occupant_analysis::crash::{
-    run_crash, to_g, ActuatorLimits, ClosedLoop, ClosedLoopError, CrashResult, CrashSettings,
-    Pulse, ReferenceDeceleration, ReferenceSettings, Restraint, DEFAULT_AVAILABLE_TRAVEL,
-    STOP_DAMPING, STOP_STIFFNESS, TRACKING_START,
+    run_crash, settle, settle_from, to_g, ActuatorLimits, ClosedLoop, ClosedLoopError, CrashResult,
+    CrashSettings, Pulse, ReferenceDeceleration, ReferenceSettings, Restraint,
+    DEFAULT_AVAILABLE_TRAVEL, LOCKED_STIFFNESS, STOP_DAMPING, STOP_STIFFNESS, TRACKING_START,
 };
 use occupant_generated::design::Design;
-use occupant_runtime::{AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rosenbrock, System};
+use occupant_runtime::{
+    forward_dynamics, AbsoluteTolerance, DormandPrince, Method, OdeSystem, Rosenbrock, System,
+    Workspace,
+};
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
@@ -555,6 +559,51 @@ fn settling_ends_in_static_equilibrium_on_the_seat() {
     // The crash starts at rest: no chest acceleration before the pulse acts.
     assert!(run.chest_deceleration()[0].abs() <= 1e-6);
     assert_eq!(run.times()[0], 0.0);
+}
+
+/// The settling from another start ([`settle_from`]) locks the retractor where that start's
+/// webbing is: the settled payout is the start's plus the locked retractor's stretch u / k,
+/// and the settled state is a static equilibrium by the model's own forward dynamics (without
+/// the contacts' friction, which vanishes at rest). From the spec's state it is [`settle`]'s.
+#[test]
+fn settling_from_another_start_locks_the_retractor_there() {
+    let system = System::new(&Design);
+    let info = system.info();
+    let settings = CrashSettings::default();
+    let payout = info.roles.belt_payout.unwrap();
+    let (q0, qd0) = system.initial_state();
+    assert_eq!(
+        settle_from(&system, &settings, &q0, &qd0).unwrap(),
+        settle(&system, &settings).unwrap()
+    );
+    let mut shifted = q0.clone();
+    shifted[payout] += 5e-3;
+    for start in [&q0, &shifted] {
+        let settled = settle_from(&system, &settings, start, &qd0).unwrap();
+        let stretch = settled.belt_force / LOCKED_STIFFNESS;
+        println!(
+            "start payout {:.4} m: settled payout {:.6} m, belt force {:.3} N",
+            start[payout], settled.q[payout], settled.belt_force
+        );
+        assert!((settled.q[payout] - (start[payout] + stretch)).abs() < 1e-12);
+        let mut u = vec![0.0; info.nu()];
+        u[info.roles.belt_force.unwrap()] = settled.belt_force;
+        let mut qdd = vec![0.0; info.nq()];
+        let mut ws = Workspace::new(info);
+        let frictionless = without_contact_friction(&system);
+        forward_dynamics(
+            &frictionless,
+            &mut ws,
+            0.0,
+            &settled.q,
+            &settled.qd,
+            &u,
+            &mut qdd,
+        )
+        .unwrap();
+        let residual = qdd.iter().fold(0.0_f64, |m, a| m.max(a.abs()));
+        assert!(residual < 1e-6, "largest acceleration {residual}");
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -55,10 +55,10 @@ pub use reference::{
 pub use restraint::{Restraint, LOCKED_DAMPING, LOCKED_STIFFNESS, PAPER_GAIN, TYPICAL_LOAD_LIMIT};
 pub use sampled::{run_sampled_crash, Feedback, SampledController, DEFAULT_SAMPLE_RATE};
 pub use scenario::{
-    crash_times, default_integrator, run_crash, settle, CrashResult, CrashSettings, MinForce,
-    SeatCheck, Settling, DEFAULT_OUTPUT_INTERVAL, DEFAULT_SETTLE_DRAG, DEFAULT_SETTLE_DURATION,
-    DIVERGENCE_ROTATION, DIVERGENCE_SPEED, DIVERGENCE_TRANSLATION, EQUILIBRIUM_TOLERANCE,
-    TRACKING_START,
+    crash_times, default_integrator, run_crash, settle, settle_from, CrashResult, CrashSettings,
+    MinForce, SeatCheck, Settling, DEFAULT_OUTPUT_INTERVAL, DEFAULT_SETTLE_DRAG,
+    DEFAULT_SETTLE_DURATION, DIVERGENCE_ROTATION, DIVERGENCE_SPEED, DIVERGENCE_TRANSLATION,
+    EQUILIBRIUM_TOLERANCE, TRACKING_START,
 };
 pub use series::UNIFORM_STEP_TOLERANCE;
 pub(crate) use series::{check_series, interpolate, uniform_step};

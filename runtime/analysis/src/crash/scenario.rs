@@ -569,14 +569,28 @@ impl Recorder<'_, '_> {
 /// contacts' friction, which vanishes at rest ([`at_rest`](crate::at_rest)). The crash and the
 /// open-loop replays of a reference run start from its state.
 pub fn settle(system: &System, settings: &CrashSettings) -> ClosedLoopResult<Settling> {
+    let (q0, qd0) = system.initial_state();
+    settle_from(system, settings, &q0, &qd0)
+}
+
+/// [`settle`] from the positions `q0` (m or rad) and velocities `qd0` (m/s or rad/s) instead of
+/// the spec's initial state, the retractor locked at `q0`'s payout: an FMU settles from its
+/// states' values at initialization, which an importer may have set.
+pub fn settle_from(
+    system: &System,
+    settings: &CrashSettings,
+    q0: &[f64],
+    qd0: &[f64],
+) -> ClosedLoopResult<Settling> {
     validate(settings)?;
     let system = &without_contact_friction(system);
     let info = system.info();
-    let mut settle = ClosedLoop::settling(system, settings.settling_retractor)?
+    let settle = ClosedLoop::settling(system, settings.settling_retractor)?
         .with_drag(settings.settle_drag)?;
+    let mut x = settle.initial_state(q0, qd0, 0.0)?;
+    let payout = settle.channels().payout;
+    let mut settle = settle.with_lock_position(q0[payout]);
     let layout = settle.layout();
-    let (q0, qd0) = system.initial_state();
-    let mut x = settle.initial_state(&q0, &qd0, 0.0)?;
     let mut settle_stats = Stats::default();
     if settings.settle_duration > 0.0 {
         let times = sample_times(0.0, settings.settle_duration, 1e-3);
