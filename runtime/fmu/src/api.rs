@@ -1,9 +1,9 @@
 //! The FMI 3.0 C API (`fmi3Functions.h`, without prefix, as a shared library exports it), by
 //! hand against the standard's function types. Model Exchange is provided in full, and
 //! Co-Simulation without Event Mode or intermediate updates; the functions of Scheduled
-//! Execution, clocks, FMU states and variables of types other than Float64 exist because an
-//! importer may bind every symbol, and fail with a logged message (or succeed on empty
-//! arrays).
+//! Execution, clocks, FMU states and variables of types other than Float64 and Boolean exist
+//! because an importer may bind every symbol, and fail with a logged message (or succeed on
+//! empty arrays).
 //!
 //! # Safety
 //!
@@ -319,6 +319,9 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: *mut c_void) -> St
             Interface::ModelExchange => Mode::Event,
             Interface::CoSimulation => Mode::Step,
         };
+        i.require("fmi3ExitInitializationMode", &[Mode::Initialization])?;
+        // The initial state (with start_settled, the settled one) before leaving.
+        i.end_initialization()?;
         i.transition("fmi3ExitInitializationMode", &[Mode::Initialization], next)
     })
 }
@@ -391,6 +394,44 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     })
 }
 
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    instance: *mut c_void,
+    value_references: *const u32,
+    n_value_references: usize,
+    values: *mut bool,
+    n_values: usize,
+) -> Status {
+    with(instance, |i| {
+        same_len(n_value_references, n_values)?;
+        let vrs = array("value references", value_references, n_value_references)?;
+        let values = array_mut("values", values, n_values)?;
+        for (value, &vr) in values.iter_mut().zip(vrs) {
+            *value = i.get_boolean(vr)?;
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    instance: *mut c_void,
+    value_references: *const u32,
+    n_value_references: usize,
+    values: *const bool,
+    n_values: usize,
+) -> Status {
+    with(instance, |i| {
+        same_len(n_value_references, n_values)?;
+        let vrs = array("value references", value_references, n_value_references)?;
+        let values = array("values", values, n_values)?;
+        for (&value, &vr) in values.iter().zip(vrs) {
+            i.set_boolean(vr, value)?;
+        }
+        Ok(())
+    })
+}
+
 /// A getter and a setter of a variable type the FMU has no variables of: they succeed on no
 /// value references and fail on any.
 macro_rules! no_variables_of_type {
@@ -429,12 +470,11 @@ no_variables_of_type! {
     fmi3GetUInt32, fmi3SetUInt32, u32;
     fmi3GetInt64, fmi3SetInt64, i64;
     fmi3GetUInt64, fmi3SetUInt64, u64;
-    fmi3GetBoolean, fmi3SetBoolean, bool;
     fmi3GetString, fmi3SetString, *const c_char;
 }
 
-/// Every variable is a Float64: any value reference passed to another type's accessor is
-/// refused as unknown to that type.
+/// Every variable but the Boolean `start_settled` is a Float64: any value reference passed to
+/// another type's accessor is refused as unknown to that type.
 unsafe fn no_such_variables(
     instance: *mut c_void,
     value_references: *const u32,
@@ -769,8 +809,9 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
 ) -> Status {
     with(instance, |i| {
         let out = array_mut("continuous states", continuous_states, n_continuous_states)?;
-        same_len(i.states().len(), out.len())?;
-        out.copy_from_slice(i.states());
+        let states = i.states()?;
+        same_len(states.len(), out.len())?;
+        out.copy_from_slice(states);
         Ok(())
     })
 }
@@ -784,7 +825,7 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
 ) -> Status {
     with(instance, |i| {
         let out = array_mut("nominals", nominals, n_continuous_states)?;
-        same_len(i.states().len(), out.len())?;
+        same_len(i.layout().nx(), out.len())?;
         out.fill(1.0);
         Ok(())
     })
@@ -807,7 +848,7 @@ pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
     n_continuous_states: *mut usize,
 ) -> Status {
     with(instance, |i| {
-        put(n_continuous_states, i.states().len());
+        put(n_continuous_states, i.layout().nx());
         Ok(())
     })
 }

@@ -96,7 +96,7 @@ fn check_names(layout: &Layout) -> Result<()> {
 
 /// `<UnitDefinitions>`: every unit the variables use, with its SI base units.
 fn write_units(xml: &mut String, layout: &Layout) {
-    let units: BTreeSet<String> = layout.variables().map(|v| layout.unit(v)).collect();
+    let units: BTreeSet<String> = layout.variables().filter_map(|v| layout.unit(v)).collect();
     xml.push_str("  <UnitDefinitions>\n");
     for unit in &units {
         match base_unit(unit) {
@@ -116,7 +116,7 @@ fn write_units(xml: &mut String, layout: &Layout) {
     xml.push_str("  </UnitDefinitions>\n");
 }
 
-/// One `<Float64>` element.
+/// One `<Float64>` element, or the `<Boolean>` of `start_settled`.
 fn write_variable(xml: &mut String, layout: &Layout, variable: Variable) {
     let info = layout.info();
     let nq = info.nq();
@@ -135,9 +135,15 @@ fn write_variable(xml: &mut String, layout: &Layout, variable: Variable) {
                 coordinate.initial_velocity
             };
             let what = if i < nq { "coordinate" } else { "velocity" };
+            // A model that settles may replace the start values at initialization.
+            let initial = if layout.settling().is_some() {
+                "approx"
+            } else {
+                "exact"
+            };
             (
                 format!(
-                    r#"causality="local" variability="continuous" initial="exact" start="{}""#,
+                    r#"causality="local" variability="continuous" initial="{initial}" start="{}""#,
                     number(start)
                 ),
                 format!("Continuous state {i}: generalized {what} {}", i % nq),
@@ -180,13 +186,42 @@ fn write_variable(xml: &mut String, layout: &Layout, variable: Variable) {
             };
             (attributes, description.to_owned())
         }
+        Variable::SettledBeltForce => (
+            r#"causality="calculatedParameter" variability="fixed" initial="calculated""#
+                .to_owned(),
+            "Belt force the locked retractor holds in the settled state (see start_settled), \
+             computed at initialization with the parameters' values then: feed it as the belt \
+             force to keep the occupant at rest there; the crash command's restraints start \
+             from it"
+                .to_owned(),
+        ),
+        Variable::StartSettled => return write_start_settled(xml, layout),
     };
     let _ = writeln!(
         xml,
         r#"    <Float64 name="{}" valueReference="{vr}" description="{}" {attributes} unit="{}"/>"#,
         escape(&layout.name(variable)),
         escape(&description),
-        escape(&layout.unit(variable)),
+        escape(&layout.unit(variable).unwrap_or_default()),
+    );
+}
+
+/// The `<Boolean>` parameter `start_settled` of a model that settles.
+fn write_start_settled(xml: &mut String, layout: &Layout) {
+    let _ = writeln!(
+        xml,
+        r#"    <Boolean name="start_settled" valueReference="{}" description="{}" causality="parameter" variability="fixed" start="false"/>"#,
+        layout.value_reference(Variable::StartSettled),
+        escape(&format!(
+            "true: start from the settled state. At initialization the occupant settles on the \
+             seat from the states' values (their start values unless set), with no inputs and \
+             the retractor locked, as the crash command settles it before the crash (0.3 s with \
+             a numerical drag, then Newton's method on the static equilibrium, without the \
+             seat's friction, which vanishes at rest), with the parameters' values at \
+             initialization; the states become that equilibrium (velocities 0) and {} the belt \
+             force that holds it. false: the states' values are the initial state.",
+            layout.name(Variable::SettledBeltForce)
+        )),
     );
 }
 
@@ -220,11 +255,22 @@ fn write_structure(xml: &mut String, layout: &Layout) {
     for i in 0..nx {
         unknown(xml, "ContinuousStateDerivative", Variable::Derivative(i));
     }
+    // In value-reference order: a model that settles computes its states (initial="approx")
+    // and the settled belt force at initialization.
+    let settles = layout.settling().is_some();
+    if settles {
+        for i in 0..nx {
+            unknown(xml, "InitialUnknown", Variable::State(i));
+        }
+    }
     for i in 0..nx {
         unknown(xml, "InitialUnknown", Variable::Derivative(i));
     }
     for k in 0..info.ny() {
         unknown(xml, "InitialUnknown", Variable::Output(k));
+    }
+    if settles {
+        unknown(xml, "InitialUnknown", Variable::SettledBeltForce);
     }
 }
 
@@ -255,12 +301,21 @@ mod tests {
                 .unwrap_or_else(|e| panic!("{}: {e}", model.info().name));
             let info = model.info();
             let count = |needle: &str| xml.matches(needle).count();
+            // A model that settles: start_settled, the settled belt force, and its states
+            // computed at initialization.
+            let settles = usize::from(Layout::new(info).settling().is_some());
             assert_eq!(
                 count("<Float64 "),
-                1 + 4 * info.nq() + info.nu() + info.ny() + info.np()
+                1 + 4 * info.nq() + info.nu() + info.ny() + info.np() + settles
             );
+            assert_eq!(count("<Boolean "), settles);
+            assert_eq!(count(r#"initial="approx""#), settles * 2 * info.nq());
+            assert_eq!(count(r#"causality="calculatedParameter""#), settles);
             assert_eq!(count("<ContinuousStateDerivative "), 2 * info.nq());
-            assert_eq!(count("<InitialUnknown "), 2 * info.nq() + info.ny());
+            assert_eq!(
+                count("<InitialUnknown "),
+                (2 + 2 * settles) * info.nq() + info.ny() + settles
+            );
             assert_eq!(count(r#"variability="tunable""#), info.np());
             assert_eq!(count(" derivative=\""), 2 * info.nq());
             assert_eq!(count("<ModelExchange modelIdentifier="), 1);

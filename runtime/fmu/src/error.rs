@@ -14,6 +14,14 @@ pub enum Error {
     NotSettable { name: String, mode: &'static str },
     /// A parameter set to NaN or an infinity.
     NonFiniteParameter { name: String, value: f64 },
+    /// A variable read or set through the accessor of another type.
+    WrongType {
+        name: String,
+        accessor: &'static str,
+        variable_type: &'static str,
+    },
+    /// The occupant did not settle on the seat (the settled start or its belt force).
+    Settling(occupant_analysis::crash::ClosedLoopError),
     /// A function called in a mode that does not allow it.
     WrongMode {
         function: &'static str,
@@ -64,6 +72,20 @@ impl fmt::Display for Error {
             Self::NonFiniteParameter { name, value } => {
                 write!(f, "parameter `{name}` must be finite, got {value}")
             }
+            Self::WrongType {
+                name,
+                accessor,
+                variable_type,
+            } => write!(
+                f,
+                "variable `{name}` is a {variable_type}: it is not read or set through the \
+                 {accessor} functions"
+            ),
+            Self::Settling(error) => write!(
+                f,
+                "the occupant does not settle on the seat from the states' values with these \
+                 parameters (start_settled, or the settled belt force asked for): {error}"
+            ),
             Self::WrongMode { function, mode } => {
                 write!(f, "{function} cannot be called in {mode}")
             }
@@ -125,6 +147,7 @@ impl std::error::Error for Error {
         match self {
             Self::Io { source, .. } => Some(source),
             Self::Evaluation(error) | Self::Output(error) => Some(error),
+            Self::Settling(error) => Some(error),
             _ => None,
         }
     }

@@ -3,8 +3,14 @@
 //! at them (the accelerations, the outputs, the Jacobians), kept until one of them changes. A
 //! Co-Simulation instance integrates itself over each communication step with the runtime's
 //! Rosenbrock method.
+//!
+//! Until initialization ends the states set are the start, and the initial state comes from it:
+//! the start itself, or with `start_settled` the crash's settling from it
+//! ([`settle_from`] with the crash's default settings and the current parameters), computed
+//! when a state, derivative or output is first read or initialization ends.
 
 use nalgebra::DMatrix;
+use occupant_analysis::crash::{settle_from, CrashSettings, Settling};
 use occupant_generated::Model;
 use occupant_runtime::{
     forward_dynamics, integrate, state_jacobian_into, AbsoluteTolerance, ConstantInputs, Method,
@@ -73,6 +79,19 @@ pub struct Instance {
     x: Vec<f64>,
     /// Inputs, in the order and units of the model's inputs.
     u: Vec<f64>,
+    /// Whether initialization starts from the settled state (the FMU's `start_settled`).
+    start_settled: bool,
+    /// The states as the importer left them before initialization ended (their start values
+    /// or the values set): the initial state, or the settling's start.
+    start: Vec<f64>,
+    /// Whether `x` is the initial state of `start`, `start_settled` and the parameters
+    /// (always, once initialization has ended).
+    initialized: bool,
+    /// The settling from `start`, once computed: with the current parameters until
+    /// initialization ends, fixed from then on.
+    settled: Option<Settling>,
+    /// The parameters at the end of initialization, for a settling first asked for after it.
+    initial_system: Option<System<'static>>,
     /// qdd at the current point, when `evaluated`.
     qdd: Vec<f64>,
     /// The outputs at the current point, when `evaluated`.
@@ -91,6 +110,7 @@ impl Instance {
         let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());
         let system = System::new(model);
         let (q0, qd0) = system.initial_state();
+        let x: Vec<f64> = q0.into_iter().chain(qd0).collect();
         Self {
             interface,
             tolerance: DEFAULT_TOLERANCE,
@@ -99,8 +119,13 @@ impl Instance {
             system,
             mode: Mode::Instantiated,
             time: 0.0,
-            x: q0.into_iter().chain(qd0).collect(),
+            start: x.clone(),
+            x,
             u: vec![0.0; nu],
+            start_settled: false,
+            initialized: true,
+            settled: None,
+            initial_system: None,
             qdd: vec![0.0; nq],
             y: vec![0.0; ny],
             evaluated: false,
@@ -141,6 +166,62 @@ impl Instance {
     /// The interface the instance was instantiated for.
     pub fn interface(&self) -> Interface {
         self.interface
+    }
+
+    /// Whether initialization has not ended yet: the states set are the start.
+    fn initializing(&self) -> bool {
+        matches!(self.mode, Mode::Instantiated | Mode::Initialization)
+    }
+
+    /// Makes `x` the initial state (while initializing): the start, or with `start_settled`
+    /// the settled state. Fails when the occupant does not settle.
+    fn initialize(&mut self) -> Result<()> {
+        if self.initialized {
+            return Ok(());
+        }
+        self.x = if self.start_settled {
+            let settled = self.settling()?;
+            settled.q.iter().chain(&settled.qd).copied().collect()
+        } else {
+            self.start.clone()
+        };
+        self.initialized = true;
+        self.changed();
+        Ok(())
+    }
+
+    /// The end of initialization: the initial state in place, and the parameters kept for the
+    /// settled belt force if it was not computed yet (it is fixed from now on).
+    pub fn end_initialization(&mut self) -> Result<()> {
+        self.initialize()?;
+        if self.settled.is_none() {
+            self.initial_system = Some(self.system.clone());
+        }
+        Ok(())
+    }
+
+    /// The settling from `start` with the parameters of initialization: computed on first use,
+    /// then kept until initialization ends, and after it.
+    fn settling(&mut self) -> Result<&Settling> {
+        let settled = match self.settled.take() {
+            Some(settled) => settled,
+            None => {
+                let nq = self.layout.info().nq();
+                let system = self.initial_system.as_ref().unwrap_or(&self.system);
+                let (q0, qd0) = self.start.split_at(nq);
+                settle_from(system, &CrashSettings::default(), q0, qd0).map_err(Error::Settling)?
+            }
+        };
+        Ok(self.settled.insert(settled))
+    }
+
+    /// While initializing, forgets the initial state and the settling of the former start or
+    /// parameters.
+    fn start_changed(&mut self) {
+        if self.initializing() {
+            self.initialized = false;
+            self.settled = None;
+        }
     }
 
     /// Sets the Co-Simulation integrator's relative tolerance.
@@ -194,9 +275,10 @@ impl Instance {
         self.changed();
     }
 
-    /// The continuous state x = [q; qd].
-    pub fn states(&self) -> &[f64] {
-        &self.x
+    /// The continuous state x = [q; qd] (the initial state while initializing).
+    pub fn states(&mut self) -> Result<&[f64]> {
+        self.initialize()?;
+        Ok(&self.x)
     }
 
     /// Sets the continuous state x = [q; qd].
@@ -207,8 +289,8 @@ impl Instance {
         Ok(())
     }
 
-    /// Sets the variable `vr` to `value`: a state, an input, or (outside Continuous-Time Mode)
-    /// a parameter.
+    /// Sets the Float64 variable `vr` to `value`: a state (while initializing, the start), an
+    /// input, or (outside Continuous-Time Mode) a parameter.
     pub fn set(&mut self, vr: u32, value: f64) -> Result<()> {
         let variable = self.variable(vr)?;
         let not_settable = |instance: &Self| Error::NotSettable {
@@ -219,6 +301,10 @@ impl Instance {
             return Err(not_settable(self));
         }
         match variable {
+            Variable::State(i) if self.initializing() => {
+                self.start[i] = value;
+                self.start_changed();
+            }
             Variable::State(i) => self.x[i] = value,
             Variable::Input(k) => self.u[k] = value,
             Variable::Parameter(k) if self.mode != Mode::ContinuousTime => {
@@ -230,19 +316,63 @@ impl Instance {
                     });
                 }
                 self.system = self.system.clone().with_param(name, value)?;
+                self.start_changed();
             }
+            Variable::StartSettled => return Err(self.not_float64(variable)),
             _ => return Err(not_settable(self)),
         }
         self.changed();
         Ok(())
     }
 
-    /// The value of the variable `vr`, evaluating the model if it is a derivative or an output.
+    /// Sets the Boolean `start_settled` (variability fixed: only while initializing).
+    pub fn set_boolean(&mut self, vr: u32, value: bool) -> Result<()> {
+        let variable = self.variable(vr)?;
+        if variable != Variable::StartSettled {
+            return Err(self.not_boolean(variable));
+        }
+        if !self.initializing() {
+            return Err(Error::NotSettable {
+                name: self.layout.name(variable),
+                mode: self.mode.name(),
+            });
+        }
+        self.start_settled = value;
+        self.initialized = false;
+        Ok(())
+    }
+
+    /// The value of the Boolean `start_settled`.
+    pub fn get_boolean(&self, vr: u32) -> Result<bool> {
+        match self.variable(vr)? {
+            Variable::StartSettled => Ok(self.start_settled),
+            other => Err(self.not_boolean(other)),
+        }
+    }
+
+    fn not_boolean(&self, variable: Variable) -> Error {
+        Error::WrongType {
+            name: self.layout.name(variable),
+            accessor: "Boolean",
+            variable_type: "Float64",
+        }
+    }
+
+    fn not_float64(&self, variable: Variable) -> Error {
+        Error::WrongType {
+            name: self.layout.name(variable),
+            accessor: "Float64",
+            variable_type: "Boolean",
+        }
+    }
+
+    /// The value of the Float64 variable `vr`, evaluating the model if it is a derivative or an
+    /// output, and settling the occupant if it is the settled belt force.
     pub fn get(&mut self, vr: u32) -> Result<f64> {
         let nq = self.layout.info().nq();
         Ok(match self.variable(vr)? {
             Variable::Time => self.time,
-            Variable::State(i) => self.x[i],
+            Variable::State(i) => self.states()?[i],
             Variable::Derivative(i) if i < nq => self.x[nq + i],
             Variable::Derivative(i) => {
                 self.evaluate()?;
@@ -254,6 +384,8 @@ impl Instance {
                 self.y[k]
             }
             Variable::Parameter(k) => self.system.params()[k],
+            Variable::SettledBeltForce => self.settling()?.belt_force,
+            variable @ Variable::StartSettled => return Err(self.not_float64(variable)),
         })
     }
 
@@ -368,6 +500,7 @@ impl Instance {
 
     /// qdd and the outputs at the current point.
     fn evaluate(&mut self) -> Result<()> {
+        self.initialize()?;
         if self.evaluated {
             return Ok(());
         }
@@ -551,6 +684,87 @@ mod tests {
                 assert_eq!(column[i], row[j]);
             }
         }
+    }
+
+    /// The design model's instance with `start_settled` and `k_seat` (N/m) set before
+    /// initialization, its value references of `k_seat`, `start_settled` and the settled belt
+    /// force.
+    fn settling_design(start_settled: bool, k_seat: f64) -> (Instance, [u32; 3]) {
+        let model = occupant_generated::model("design").unwrap();
+        let mut instance = Instance::new(model, Interface::CoSimulation);
+        let layout = *instance.layout();
+        let k = model
+            .info()
+            .parameters
+            .iter()
+            .position(|p| p.name == "k_seat")
+            .unwrap();
+        let vrs = [
+            Variable::Parameter(k),
+            Variable::StartSettled,
+            Variable::SettledBeltForce,
+        ]
+        .map(|v| layout.value_reference(v));
+        instance.set(vrs[0], k_seat).unwrap();
+        instance.set_boolean(vrs[1], start_settled).unwrap();
+        instance.mode = Mode::Initialization;
+        (instance, vrs)
+    }
+
+    #[test]
+    fn the_settled_start_settles_with_the_parameters_of_initialization() {
+        let (mut instance, [k_seat, start_settled, belt]) = settling_design(true, 5e4);
+        let system = |k: f64| {
+            System::new(occupant_generated::model("design").unwrap())
+                .with_param("k_seat", k)
+                .unwrap()
+        };
+        let settled = |k| occupant_analysis::crash::settle(&system(k), &CrashSettings::default());
+        let expected = settled(5e4).unwrap();
+        let x: Vec<f64> = expected.q.iter().chain(&expected.qd).copied().collect();
+        // Read in Initialization Mode, then settled anew after a parameter changes there.
+        assert_eq!(instance.states().unwrap(), &x[..]);
+        assert_eq!(instance.get(belt).unwrap(), expected.belt_force);
+        instance.set(k_seat, 1e5).unwrap();
+        instance.end_initialization().unwrap();
+        instance.mode = Mode::Step;
+        let stiffer = settled(1e5).unwrap();
+        let x: Vec<f64> = stiffer.q.iter().chain(&stiffer.qd).copied().collect();
+        assert_eq!(instance.states().unwrap(), &x[..]);
+        assert_ne!(stiffer.q, expected.q);
+        // Fixed after initialization: a tunable parameter changed in Step Mode leaves the
+        // settled belt force as it was, and start_settled cannot be set.
+        instance.set(k_seat, 2e5).unwrap();
+        assert_eq!(instance.get(belt).unwrap(), stiffer.belt_force);
+        assert!(matches!(
+            instance.set_boolean(start_settled, false),
+            Err(Error::NotSettable { .. })
+        ));
+        assert!(matches!(
+            instance.get(start_settled),
+            Err(Error::WrongType { .. })
+        ));
+        assert!(matches!(
+            instance.get_boolean(belt),
+            Err(Error::WrongType { .. })
+        ));
+    }
+
+    #[test]
+    fn without_the_settled_start_the_start_values_stay_and_the_belt_force_is_still_the_settled_one()
+    {
+        let (mut instance, [k_seat, _, belt]) = settling_design(false, 5e4);
+        let start = instance.start.clone();
+        instance.end_initialization().unwrap();
+        instance.mode = Mode::Step;
+        assert_eq!(instance.states().unwrap(), &start[..]);
+        // Asked for only after initialization, with the parameters it ended with.
+        instance.set(k_seat, 2e5).unwrap();
+        let system = System::new(occupant_generated::model("design").unwrap())
+            .with_param("k_seat", 5e4)
+            .unwrap();
+        let expected = occupant_analysis::crash::settle(&system, &CrashSettings::default());
+        assert_eq!(instance.get(belt).unwrap(), expected.unwrap().belt_force);
     }
 
     #[test]

@@ -99,8 +99,7 @@ mod tests {
     fn every_unit_of_every_model_parses() {
         for model in occupant_generated::MODELS {
             let layout = crate::layout::Layout::new(model.info());
-            for variable in layout.variables() {
-                let unit = layout.unit(variable);
+            for unit in layout.variables().filter_map(|v| layout.unit(v)) {
                 assert!(base_unit(&unit).is_some(), "{unit}");
             }
         }
