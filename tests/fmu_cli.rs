@@ -1,7 +1,9 @@
 //! `occupant fmu` through the binary: the FMU of the design model loaded, validated and run by
 //! FMPy (`tests/fmu/check_fmu.py`), as Model Exchange and as Co-Simulation, against the runtime's own simulation of the same model and
-//! its analytic Jacobians; and bad input refused with a message naming the option, a non-zero
-//! exit and the output left as it was.
+//! its analytic Jacobians; its settled start against the crash command's, and a crash pulse fed
+//! to it held over each step against the project's run (`tests/fmu/crash_start.py`); and bad
+//! input refused with a message naming the option, a non-zero exit and the output left as it
+//! was.
 //!
 //! Needs python3 with fmpy (`.ci/run` installs it): without them the test fails, so that it
 //! cannot pass by not running.
@@ -9,12 +11,13 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use occupant_analysis::crash::Pulse;
 use occupant_fmu::layout::{Layout, Variable};
 use occupant_generated::ModelInfo;
 use occupant_runtime::linear::{linearize, LinearChannels};
 use occupant_runtime::{
-    simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Method, SimulationSettings, System,
-    Trajectory, Workspace,
+    simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Method, Signal, SimulationSettings,
+    System, Trajectory, Workspace,
 };
 use serde_json::{json, Value};
 
@@ -363,6 +366,278 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
         assert!(
             relative < bound,
             "{check} derivative differs by {relative:.2e} relative: {measured}"
+        );
+    }
+}
+
+/// The crash command's CSV of `case` written into `dir` for `args` (beside `--out`, `--case`).
+fn crash_csv(dir: &Path, case: &str, args: &[&str]) -> Signal {
+    let run = occupant(
+        &[
+            &[
+                "crash",
+                "--case",
+                case,
+                "--allow-invalid",
+                "--out",
+                path(dir),
+            ],
+            args,
+        ]
+        .concat(),
+    );
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    Signal::read_csv(dir.join(format!("{case}.csv"))).unwrap()
+}
+
+/// Column `name` of `csv` (the time column is `t`).
+fn column(csv: &Signal, name: &str) -> Vec<f64> {
+    if name == "t" {
+        return csv.time().values().to_vec();
+    }
+    csv.columns()
+        .iter()
+        .find(|c| c.name() == name)
+        .unwrap_or_else(|| panic!("the crash CSV has no column {name}"))
+        .values()
+        .to_vec()
+}
+
+/// The belt force (N) the pulse runs hold fixed: a load limiter's 4 kN, from t = 0.
+const FIXED_BELT_FORCE: f64 = occupant_analysis::crash::TYPICAL_LOAD_LIMIT;
+
+/// The project's run of `system` under the crash's pulse w(t) (`csv`'s `w` column, linear
+/// between its rows, as the crash interpolates its pulse) with the belt force fixed at
+/// [`FIXED_BELT_FORCE`], from the crash's settled state (the CSV's first row), by the runtime's
+/// Dormand-Prince at 1e-10 with its steps bounded by the rows' 0.1 ms, recorded every 0.1 ms.
+fn fixed_force_run(system: &System, csv: &Signal) -> Samples {
+    let info = system.info();
+    let layout = Layout::new(info);
+    let times = column(csv, "t");
+    let (t0, end) = (times[0], times[times.len() - 1]);
+    let pulse = Pulse::from_table(times.clone(), column(csv, "w")).unwrap();
+    let state: Vec<f64> = (0..layout.nx())
+        .map(|i| column(csv, &layout.name(Variable::State(i)))[0])
+        .collect();
+    let (q0, qd0) = state.split_at(info.nq());
+    let (belt, pulse_input) = (
+        info.roles.belt_force.unwrap(),
+        info.roles.crash_pulse.unwrap(),
+    );
+    let inputs = |t: f64, _: &[f64], _: &[f64], u: &mut [f64]| {
+        u.fill(0.0);
+        u[belt] = FIXED_BELT_FORCE;
+        u[pulse_input] = pulse.w(t0 + t);
+    };
+    let mut settings = dormand_prince(end - t0);
+    settings.output_interval = 1e-4;
+    settings.method = settings.method.bounded_by(pulse.resolution());
+    let run = simulate(system, &inputs, q0, qd0, &settings).unwrap();
+    let mut samples = Samples::default();
+    for (k, &t) in run.times().iter().enumerate() {
+        samples.push(t0 + t, &run, k);
+    }
+    samples
+}
+
+/// The settled start (`start_settled`) and the pulse's feeding, through FMPy
+/// (`tests/fmu/crash_start.py`) against the crash command's own results.
+///
+/// Settled start: with `start_settled` and a changed tunable parameter (k_seat = 5e4 N/m, the
+/// default 7.5e4) the FMU's states, state derivatives and outputs after initialization, fed
+/// its own `u_settled` and the crash's w at t = 0, are the first row of the crash command's CSV
+/// for that parameter (the settled state, which a changed parameter changes), in Co-Simulation
+/// and Model Exchange; and from there, held at `u_settled` with w = 0, the occupant stays at
+/// rest.
+///
+/// Pulse: on the bundled pulses with the belt force fixed at 4 kN, the FMU in Co-Simulation at
+/// 1 ms and 0.1 ms steps with w held over each step at its value at the step's start, at its
+/// midpoint and as the step's mean, against the project's run with w continuous in time
+/// ([`fixed_force_run`]). The measure is the chest's forward acceleration (role
+/// `chest_acceleration`, what the paper's controller tracks): its RMS difference over the step
+/// ends relative to its peak.
+#[test]
+fn the_fmu_starts_where_the_crash_settles_and_follows_a_pulse_held_at_step_midpoints() {
+    let dir = scratch("fmu_crash_start");
+    let fmu = dir.join("design.fmu");
+    let made = occupant(&["fmu", "--model", "design", "--out", path(&fmu)]);
+    assert!(
+        made.status.success(),
+        "{}",
+        String::from_utf8_lossy(&made.stderr)
+    );
+    let model = occupant_generated::model("design").unwrap();
+    let info = model.info();
+    let layout = Layout::new(info);
+
+    // The settled state for k_seat = 5e4 N/m: the crash's first row (a short pulse: only the
+    // start matters).
+    let changed = dir.join("k_seat");
+    let settled = crash_csv(
+        &changed,
+        "uncontrolled",
+        &["--param", "k_seat=5e4", "--pulse", "half-sine:2:0.01"],
+    );
+    let row = |name: &str| column(&settled, name)[0];
+
+    let pulses: Vec<(&str, Signal)> = [
+        ("frontal_15ms", "model-spec/pulses/frontal_15ms.csv"),
+        ("nhtsa10146_camry", "model-spec/pulses/nhtsa10146_camry.csv"),
+    ]
+    .into_iter()
+    .map(|(name, file)| {
+        let pulse = Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+        (
+            name,
+            crash_csv(&dir.join(name), "uncontrolled", &["--pulse", path(&pulse)]),
+        )
+    })
+    .collect();
+    let system = System::new(model);
+    let velocities: Vec<String> = (info.nq()..layout.nx())
+        .map(|i| layout.name(Variable::State(i)))
+        .collect();
+    let pulse_input = &info.inputs[info.roles.crash_pulse.unwrap()];
+    let cases = json!({
+        "tolerance": COSIMULATION_RTOL,
+        "inputs": {
+            "belt": info.inputs[info.roles.belt_force.unwrap()].name,
+            "pulse": pulse_input.name,
+            "settled_belt": layout.name(Variable::SettledBeltForce),
+        },
+        "settled": {
+            "parameters": { "k_seat": 5e4 },
+            "w": row(pulse_input.name),
+        },
+        "at_rest": { "stop_time": 0.05, "velocities": velocities },
+        "pulses": pulses.iter().map(|(name, csv)| json!({
+            "name": name,
+            "parameters": {},
+            "belt_force": FIXED_BELT_FORCE,
+            "steps": [1e-3, 1e-4],
+            "pulse_time": column(csv, "t"),
+            "pulse": column(csv, "w"),
+            "reference": fixed_force_run(&system, csv).to_json(info),
+        })).collect::<Vec<_>>(),
+    });
+    let cases_json = dir.join("cases.json");
+    std::fs::write(&cases_json, cases.to_string()).unwrap();
+    let report = run_in_fmpy("crash_start.py", &[&fmu, &cases_json]);
+
+    // The settled start: the crash's first row, to the last digits (the same settling, the same
+    // equations; the crash's belt force is its restraint's law at the settled payout).
+    let belt = &info.inputs[info.roles.belt_force.unwrap()];
+    for interface in ["cs", "me"] {
+        let got = &report["settled"][interface];
+        assert_eq!(got["start_settled_default"], json!(false));
+        let u_settled = got["u_settled"].as_f64().unwrap();
+        let u_crash = row(belt.name);
+        assert!(
+            (u_settled - u_crash).abs() <= 1e-12 * u_crash.abs(),
+            "{interface}: u_settled {u_settled} N, the crash's {u_crash} N"
+        );
+        // Every state, state derivative and output; the crash CSV writes der(q) as d_q and
+        // der(d_q) as dd_q.
+        let nq = info.nq();
+        let mut worst = (0.0, String::new());
+        for variable in layout.variables().filter(|v| {
+            matches!(
+                v,
+                Variable::State(_) | Variable::Derivative(_) | Variable::Output(_)
+            )
+        }) {
+            let name = layout.name(variable);
+            let crash_name = match variable {
+                Variable::Derivative(i) => {
+                    let prefix = if i < nq { "d_" } else { "dd_" };
+                    format!("{prefix}{}", info.coordinates[i % nq].name)
+                }
+                _ => name.clone(),
+            };
+            let value = got["variables"][&name].as_f64().unwrap();
+            let expected = row(&crash_name);
+            let difference = (value - expected).abs() / expected.abs().max(1.0);
+            if difference >= worst.0 {
+                worst = (difference, name);
+            }
+        }
+        println!(
+            "settled start ({interface}): u_settled {u_settled:.6} N; largest difference from the \
+             crash's first row {:.1e} ({})",
+            worst.0, worst.1
+        );
+        assert!(
+            worst.0 < 1e-9,
+            "{interface}: {} differs by {:.2e}",
+            worst.1,
+            worst.0
+        );
+    }
+    let rest = report["at_rest"]["max_speed"].as_f64().unwrap();
+    println!("held at u_settled with w = 0 for 50 ms: largest speed {rest:.1e}");
+    assert!(rest < 1e-6, "the settled start moves at {rest}");
+
+    // The pulse, held over each step, against the project's run: the chest's forward
+    // acceleration (RMS and largest difference over the step ends, relative to its peak) and
+    // its position in the vehicle (largest difference, m).
+    let chest = &info.outputs[info.roles.chest_acceleration.unwrap()].name;
+    let position = &info.outputs[info.roles.chest_position.unwrap()].name;
+    for (name, _) in &pulses {
+        let mut chest_position = Vec::new();
+        for h in ["0.001", "0.0001"] {
+            let measure = |hold: &str| {
+                let variables = &report["pulses"][name][h][hold]["variables"];
+                let number = |name: &str, key| variables[name][key].as_f64().unwrap();
+                let peak = number(chest, "max_abs_value");
+                [
+                    number(chest, "rms_error") / peak,
+                    number(chest, "max_abs_error") / peak,
+                    number(position, "max_abs_error"),
+                ]
+            };
+            let [start, midpoint, mean] = ["start", "midpoint", "mean"].map(measure);
+            println!(
+                "{name}, {h} s steps, w held at the step's start / midpoint / mean: {chest} \
+                 differs from the project's run by {:.2e} / {:.2e} / {:.2e} RMS and {:.2e} / \
+                 {:.2e} / {:.2e} at most (of its peak), {position} by {:.1e} / {:.1e} / {:.1e} m",
+                start[0],
+                midpoint[0],
+                mean[0],
+                start[1],
+                midpoint[1],
+                mean[1],
+                start[2],
+                midpoint[2],
+                mean[2]
+            );
+            // The midpoint: the chest acceleration within 0.5 % RMS of its peak at 1 ms steps
+            // and 0.03 % at 0.1 ms (measured 0.30 % and 0.013 % at most); holding the start
+            // lags the pulse by half a step, which moves the chest 10 times as far.
+            let bound = if h == "0.001" { 5e-3 } else { 3e-4 };
+            assert!(
+                midpoint[0] < bound,
+                "{name}, {h} s steps: the midpoint hold differs by {:.2e} RMS",
+                midpoint[0]
+            );
+            assert!(
+                start[2] > 10.0 * midpoint[2],
+                "{name}, {h} s steps: the start hold moves the chest {:.1e} m, the midpoint \
+                 {:.1e} m",
+                start[2],
+                midpoint[2]
+            );
+            chest_position.push(midpoint[2]);
+        }
+        // Second order in the step: a tenth of the step, a hundredth of the difference
+        // (measured 0.010 and 0.027); the start hold's is first order.
+        assert!(
+            chest_position[1] < 0.05 * chest_position[0],
+            "{name}: the midpoint hold's chest position difference {chest_position:?} m at 1 \
+             and 0.1 ms steps"
         );
     }
 }
