@@ -250,9 +250,8 @@ fn run_in_fmpy(script: &str, args: &[&Path]) -> Value {
     })
 }
 
-#[test]
-fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
-    let dir = scratch("fmu_fmpy");
+/// The design model's FMU, written by the CLI into `dir`.
+fn design_fmu(dir: &Path) -> PathBuf {
     let fmu = dir.join("design.fmu");
     let made = occupant(&["fmu", "--model", "design", "--out", path(&fmu)]);
     assert!(
@@ -260,6 +259,13 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
         "{}",
         String::from_utf8_lossy(&made.stderr)
     );
+    fmu
+}
+
+#[test]
+fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
+    let dir = scratch("fmu_fmpy");
+    let fmu = design_fmu(&dir);
 
     let model = occupant_generated::model("design").unwrap();
     let system = System::new(model);
@@ -463,13 +469,7 @@ fn fixed_force_run(system: &System, csv: &Signal) -> Samples {
 #[test]
 fn the_fmu_starts_where_the_crash_settles_and_follows_a_pulse_held_at_step_midpoints() {
     let dir = scratch("fmu_crash_start");
-    let fmu = dir.join("design.fmu");
-    let made = occupant(&["fmu", "--model", "design", "--out", path(&fmu)]);
-    assert!(
-        made.status.success(),
-        "{}",
-        String::from_utf8_lossy(&made.stderr)
-    );
+    let fmu = design_fmu(&dir);
     let model = occupant_generated::model("design").unwrap();
     let info = model.info();
     let layout = Layout::new(info);

@@ -356,80 +356,54 @@ pub unsafe extern "C" fn fmi3Reset(instance: *mut c_void) -> Status {
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetFloat64(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *mut f64,
-    n_values: usize,
-) -> Status {
-    with(instance, |i| {
-        same_len(n_value_references, n_values)?;
-        let vrs = array("value references", value_references, n_value_references)?;
-        let values = array_mut("values", values, n_values)?;
-        for (value, &vr) in values.iter_mut().zip(vrs) {
-            *value = i.get(vr)?;
+/// The getter and the setter of a variable type the FMU has variables of: each value
+/// reference's value by the instance's `$read`, each set to its value by `$write`.
+macro_rules! variables_of_type {
+    ($($get:ident, $set:ident, $ty:ty, $read:path, $write:path;)*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            instance: *mut c_void,
+            value_references: *const u32,
+            n_value_references: usize,
+            values: *mut $ty,
+            n_values: usize,
+        ) -> Status {
+            with(instance, |i| {
+                same_len(n_value_references, n_values)?;
+                let vrs = array("value references", value_references, n_value_references)?;
+                let values = array_mut("values", values, n_values)?;
+                for (value, &vr) in values.iter_mut().zip(vrs) {
+                    *value = $read(i, vr)?;
+                }
+                Ok(())
+            })
         }
-        Ok(())
-    })
+
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            instance: *mut c_void,
+            value_references: *const u32,
+            n_value_references: usize,
+            values: *const $ty,
+            n_values: usize,
+        ) -> Status {
+            with(instance, |i| {
+                same_len(n_value_references, n_values)?;
+                let vrs = array("value references", value_references, n_value_references)?;
+                let values = array("values", values, n_values)?;
+                for (&value, &vr) in values.iter().zip(vrs) {
+                    $write(i, vr, value)?;
+                }
+                Ok(())
+            })
+        }
+    )*};
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetFloat64(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *const f64,
-    n_values: usize,
-) -> Status {
-    with(instance, |i| {
-        same_len(n_value_references, n_values)?;
-        let vrs = array("value references", value_references, n_value_references)?;
-        let values = array("values", values, n_values)?;
-        for (&value, &vr) in values.iter().zip(vrs) {
-            i.set(vr, value)?;
-        }
-        Ok(())
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetBoolean(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *mut bool,
-    n_values: usize,
-) -> Status {
-    with(instance, |i| {
-        same_len(n_value_references, n_values)?;
-        let vrs = array("value references", value_references, n_value_references)?;
-        let values = array_mut("values", values, n_values)?;
-        for (value, &vr) in values.iter_mut().zip(vrs) {
-            *value = i.get_boolean(vr)?;
-        }
-        Ok(())
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetBoolean(
-    instance: *mut c_void,
-    value_references: *const u32,
-    n_value_references: usize,
-    values: *const bool,
-    n_values: usize,
-) -> Status {
-    with(instance, |i| {
-        same_len(n_value_references, n_values)?;
-        let vrs = array("value references", value_references, n_value_references)?;
-        let values = array("values", values, n_values)?;
-        for (&value, &vr) in values.iter().zip(vrs) {
-            i.set_boolean(vr, value)?;
-        }
-        Ok(())
-    })
+// Every variable is a Float64 but the Boolean `start_settled`.
+variables_of_type! {
+    fmi3GetFloat64, fmi3SetFloat64, f64, Instance::get, Instance::set;
+    fmi3GetBoolean, fmi3SetBoolean, bool, Instance::get_boolean, Instance::set_boolean;
 }
 
 /// A getter and a setter of a variable type the FMU has no variables of: they succeed on no

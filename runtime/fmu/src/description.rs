@@ -218,8 +218,8 @@ fn write_start_settled(xml: &mut String, layout: &Layout) {
              the retractor locked, as the crash command settles it before the crash (0.3 s with \
              a numerical drag, then Newton's method on the static equilibrium, without the \
              seat's friction, which vanishes at rest), with the parameters' values at \
-             initialization; the states become that equilibrium (velocities 0) and {} the belt \
-             force that holds it. false: the states' values are the initial state.",
+             initialization; the states become that equilibrium (velocities 0), and {} is the \
+             belt force that holds it. false: the states' values are the initial state.",
             layout.name(Variable::SettledBeltForce)
         )),
     );
