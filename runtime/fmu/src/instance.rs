@@ -373,7 +373,7 @@ impl Instance {
         Ok(match self.variable(vr)? {
             Variable::Time => self.time,
             Variable::State(i) => self.states()?[i],
-            Variable::Derivative(i) if i < nq => self.x[nq + i],
+            Variable::Derivative(i) if i < nq => self.states()?[nq + i],
             Variable::Derivative(i) => {
                 self.evaluate()?;
                 self.qdd[i - nq]
@@ -748,6 +748,29 @@ mod tests {
             instance.get_boolean(belt),
             Err(Error::WrongType { .. })
         ));
+    }
+
+    #[test]
+    fn read_while_initializing_a_derivative_is_the_initial_state_s() {
+        // A start moving forward at 0.1 m/s: der(x_pelvis) = d_x_pelvis read first, before any
+        // state, is that speed, or with the settled start 0 (the settling ends at rest).
+        for (start_settled, expected) in [(false, 0.1), (true, 0.0)] {
+            let (mut instance, _) = settling_design(start_settled, 7.5e4);
+            let layout = *instance.layout();
+            let nq = layout.info().nq();
+            instance
+                .set(layout.value_reference(Variable::State(nq)), 0.1)
+                .unwrap();
+            for variable in [Variable::Derivative(0), Variable::State(nq)] {
+                let vr = layout.value_reference(variable);
+                assert_eq!(
+                    instance.get(vr).unwrap(),
+                    expected,
+                    "{}, start_settled {start_settled}",
+                    layout.name(variable)
+                );
+            }
+        }
     }
 
     #[test]
