@@ -4,7 +4,10 @@
 //! f = k + Q_nc, `dMa_dq` = d(M(q) a)/dq at a = qdd, the outputs' `dy_dq`, `dy_dqd`,
 //! `dy_dqdd`, `dy_du` (partial, at fixed qdd), and the state Jacobian of [qd; qdd]: `A`
 //! (d/d[q; qd]) and `B` (d/du). Numbers are read and written exactly (shortest round-trip
-//! decimal forms). A non-finite result is an error naming the quantity.
+//! decimal forms). An entry that is not finite at the state (the model is not defined there,
+//! or it overflows) is `null`, listed under `undefined` with its quantity, row and column
+//! names (and on stderr), and every other entry is printed: a state is never refused for one
+//! entry.
 
 use std::path::Path;
 
@@ -54,6 +57,15 @@ pub fn run(spec_path: Option<&Path>, model: Option<&str>, state_path: &Path) -> 
             .map_err(|e| format!("{}: field `parameters`: {e}", state_path.display()))?;
     }
 
+    let named = |names: &[&str], values: &[f64]| -> Value {
+        Value::Object(
+            names
+                .iter()
+                .zip(values)
+                .map(|(n, v)| (n.to_string(), json!(v)))
+                .collect(),
+        )
+    };
     let (nq, nu, ny) = (info.nq(), info.nu(), info.ny());
     let mut m = vec![0.0; nq * nq];
     let (mut k, mut qnc, mut qdd, mut y) =
@@ -62,7 +74,12 @@ pub fn run(spec_path: Option<&Path>, model: Option<&str>, state_path: &Path) -> 
     model.bias_forces(&p, &q, &qd, &mut k);
     model.nonconservative_forces(&p, &q, &qd, &u, &mut qnc);
     let mut ws = Workspace::new(info);
-    forward_dynamics(&system, &mut ws, 0.0, &q, &qd, &u, &mut qdd).map_err(|e| e.to_string())?;
+    // Where M cannot be factored, qdd and what depends on it are undefined (NaN): the rest is
+    // still printed.
+    if let Err(e) = forward_dynamics(&system, &mut ws, 0.0, &q, &qd, &u, &mut qdd) {
+        crate::console::note(format_args!("eval: no accelerations at this state: {e}"));
+        qdd.fill(f64::NAN);
+    }
     model.outputs(&p, &q, &qd, &qdd, &u, &mut y);
     let [kinetic, potential] = model.energy(&p, &q, &qd);
     let (mut df_dq, mut df_dqd, mut df_du) =
@@ -87,51 +104,42 @@ pub fn run(spec_path: Option<&Path>, model: Option<&str>, state_path: &Path) -> 
         &mut dy_dqdd,
         &mut dy_du,
     );
-    let state = state_jacobian(&system, &mut ws, 0.0, &q, &qd, &u).map_err(|e| e.to_string())?;
-    let rows = |values: &[f64], columns: usize| -> Vec<Vec<f64>> {
-        values.chunks(columns.max(1)).map(<[f64]>::to_vec).collect()
+    // Row-major (nalgebra stores by columns); undefined with qdd.
+    let (a, b) = match state_jacobian(&system, &mut ws, 0.0, &q, &qd, &u) {
+        Ok(state) => (
+            state.a.transpose().as_slice().to_vec(),
+            state.b.transpose().as_slice().to_vec(),
+        ),
+        Err(_) => (vec![f64::NAN; 4 * nq * nq], vec![f64::NAN; 2 * nq * nu]),
     };
-    let matrix = |a: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
-        a.row_iter().map(|r| r.iter().copied().collect()).collect()
-    };
-    let named = |names: &[&str], values: &[f64]| -> Value {
-        Value::Object(
-            names
-                .iter()
-                .zip(values)
-                .map(|(n, v)| (n.to_string(), json!(v)))
-                .collect(),
-        )
-    };
+
     let output_names: Vec<&str> = info.outputs.iter().map(|o| o.name).collect();
-    let results: [(&str, &[f64]); 16] = [
-        ("M", &m),
-        ("k", &k),
-        ("Q_nc", &qnc),
-        ("qdd", &qdd),
-        ("outputs", &y),
-        ("energy", &[kinetic, potential]),
-        ("df_dq", &df_dq),
-        ("df_dqd", &df_dqd),
-        ("df_du", &df_du),
-        ("dMa_dq", &dma_dq),
-        ("dy_dq", &dy_dq),
-        ("dy_dqd", &dy_dqd),
-        ("dy_dqdd", &dy_dqdd),
-        ("dy_du", &dy_du),
-        ("A", state.a.as_slice()),
-        ("B", state.b.as_slice()),
-    ];
-    for (name, values) in results {
-        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-            return Err(format!(
-                "{}: `{name}` entry {i} is {} at this state: the model is not defined there",
-                state_path.display(),
-                values[i]
-            ));
+    let suffixed = |suffix: &str| -> Vec<String> {
+        coordinate_names
+            .iter()
+            .map(|c| format!("{c}{suffix}"))
+            .collect()
+    };
+    let owned = |names: &[&str]| -> Vec<String> { names.iter().map(|n| n.to_string()).collect() };
+    let (coordinates, velocities, accelerations) = (
+        owned(&coordinate_names),
+        suffixed("_dot"),
+        suffixed("_ddot"),
+    );
+    let (inputs, outputs) = (owned(&input_names), owned(&output_names));
+    let states: Vec<String> = coordinates.iter().chain(&velocities).cloned().collect();
+    let energies = owned(&["kinetic", "potential"]);
+    let mut undefined = Vec::new();
+    let mut table = |quantity: &'static str, values: &[f64], rows: &[String], shape: Shape| {
+        Table {
+            quantity,
+            values,
+            rows,
+            shape,
         }
-    }
-    let report = json!({
+        .json(&mut undefined)
+    };
+    let mut report = json!({
         "model": info.name,
         "spec_hash": info.spec_hash,
         "coordinates": coordinate_names,
@@ -141,26 +149,128 @@ pub fn run(spec_path: Option<&Path>, model: Option<&str>, state_path: &Path) -> 
         "qd": qd,
         "u": named(&input_names, &u),
         "parameters": named(&parameter_names, &p),
-        "M": rows(&m, nq),
-        "k": k,
-        "Q_nc": qnc,
-        "qdd": qdd,
-        "outputs": named(&output_names, &y),
-        "energy": {"kinetic": kinetic, "potential": potential},
+        "M": table("M", &m, &coordinates, Shape::Matrix(&coordinates)),
+        "k": table("k", &k, &coordinates, Shape::List),
+        "Q_nc": table("Q_nc", &qnc, &coordinates, Shape::List),
+        "qdd": table("qdd", &qdd, &coordinates, Shape::List),
+        "outputs": table("outputs", &y, &outputs, Shape::ByName),
+        "energy": table("energy", &[kinetic, potential], &energies, Shape::ByName),
         "jacobians": {
-            "df_dq": rows(&df_dq, nq),
-            "df_dqd": rows(&df_dqd, nq),
-            "df_du": rows(&df_du, nu),
-            "dMa_dq": rows(&dma_dq, nq),
-            "dy_dq": rows(&dy_dq, nq),
-            "dy_dqd": rows(&dy_dqd, nq),
-            "dy_dqdd": rows(&dy_dqdd, nq),
-            "dy_du": rows(&dy_du, nu),
-            "A": matrix(&state.a),
-            "B": matrix(&state.b),
+            "df_dq": table("df_dq", &df_dq, &coordinates, Shape::Matrix(&coordinates)),
+            "df_dqd": table("df_dqd", &df_dqd, &coordinates, Shape::Matrix(&velocities)),
+            "df_du": table("df_du", &df_du, &coordinates, Shape::Matrix(&inputs)),
+            "dMa_dq": table("dMa_dq", &dma_dq, &coordinates, Shape::Matrix(&coordinates)),
+            "dy_dq": table("dy_dq", &dy_dq, &outputs, Shape::Matrix(&coordinates)),
+            "dy_dqd": table("dy_dqd", &dy_dqd, &outputs, Shape::Matrix(&velocities)),
+            "dy_dqdd": table("dy_dqdd", &dy_dqdd, &outputs, Shape::Matrix(&accelerations)),
+            "dy_du": table("dy_du", &dy_du, &outputs, Shape::Matrix(&inputs)),
+            "A": table("A", &a, &states, Shape::Matrix(&states)),
+            "B": table("B", &b, &states, Shape::Matrix(&inputs)),
         },
     });
+    if !undefined.is_empty() {
+        crate::console::note(format_args!(
+            "eval: {} entries are not finite at this state (null in the JSON, listed under \
+             `undefined`): {}",
+            undefined.len(),
+            undefined
+                .iter()
+                .map(Undefined::label)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    report["undefined"] = Value::Array(undefined.iter().map(Undefined::json).collect());
     let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
     crate::console::print(format_args!("{json}\n"))?;
     Ok(())
+}
+
+/// How a quantity is printed: a vector as an array or as an object by its rows' names, or a
+/// row-major matrix, as rows, with these column names.
+enum Shape<'a> {
+    List,
+    ByName,
+    Matrix(&'a [String]),
+}
+
+/// A quantity that `eval` prints, with the names of its rows.
+struct Table<'a> {
+    quantity: &'static str,
+    values: &'a [f64],
+    rows: &'a [String],
+    shape: Shape<'a>,
+}
+
+impl Table<'_> {
+    /// The quantity as JSON, each entry that is not finite (JSON has no NaN) `null` and added
+    /// to `undefined`.
+    fn json(&self, undefined: &mut Vec<Undefined>) -> Value {
+        let columns = match self.shape {
+            Shape::Matrix(columns) => columns,
+            Shape::List | Shape::ByName => &[],
+        };
+        let mut entry = |i: usize| -> Value {
+            let value = self.values[i];
+            if value.is_finite() {
+                return json!(value);
+            }
+            let (row, column) = match columns.len() {
+                0 => (i, None),
+                n => (i / n, Some(columns[i % n].clone())),
+            };
+            undefined.push(Undefined {
+                quantity: self.quantity,
+                row: self.rows[row].clone(),
+                column,
+                value,
+            });
+            Value::Null
+        };
+        match self.shape {
+            Shape::List => Value::Array((0..self.values.len()).map(&mut entry).collect()),
+            Shape::ByName => Value::Object(
+                (0..self.values.len())
+                    .map(|i| (self.rows[i].clone(), entry(i)))
+                    .collect(),
+            ),
+            // A matrix without columns (df/du of a model without inputs) has no rows.
+            Shape::Matrix(columns) => {
+                let n = columns.len();
+                Value::Array(
+                    (0..self.values.len() / n.max(1))
+                        .map(|r| Value::Array((r * n..(r + 1) * n).map(&mut entry).collect()))
+                        .collect(),
+                )
+            }
+        }
+    }
+}
+
+/// An entry that is not a finite number at the state: the model is not defined there (a NaN,
+/// 0/0 where no subgradient is generated) or overflows.
+struct Undefined {
+    quantity: &'static str,
+    row: String,
+    column: Option<String>,
+    value: f64,
+}
+
+impl Undefined {
+    /// `dy_dq[tip_speed, phi] = NaN`.
+    fn label(&self) -> String {
+        match &self.column {
+            Some(column) => format!("{}[{}, {column}] = {}", self.quantity, self.row, self.value),
+            None => format!("{}[{}] = {}", self.quantity, self.row, self.value),
+        }
+    }
+
+    fn json(&self) -> Value {
+        json!({
+            "quantity": self.quantity,
+            "row": self.row,
+            "column": self.column,
+            "value": self.value.to_string(),
+        })
+    }
 }

@@ -1,6 +1,8 @@
 //! `occupant eval` as a reference for other tools: numbers read and written exactly, the
-//! Jacobians it prints against central differences of its own values, and a state where the
-//! model is not defined refused. No Symbolica here (`eval` only parses the spec).
+//! Jacobians it prints against central differences of its own values (at rest too, where a
+//! resultant takes its zero subgradient), and the entries of a state where the model is not
+//! defined reported as undefined with the rest printed. No Symbolica here (`eval` only parses
+//! the spec).
 
 use std::path::PathBuf;
 
@@ -77,12 +79,55 @@ fn numbers_come_back_bit_for_bit() {
 }
 
 #[test]
+fn the_printed_jacobians_match_central_differences_of_the_printed_values() {
+    cart_pole_jacobians_match_central_differences(
+        "eval_jacobians",
+        &[0.3, -0.7],
+        &[0.4, 1.1],
+        &[2.5],
+    );
+}
+
+/// At rest the pole tip's speed, a resultant, is |0|: its derivatives are the zero subgradient
+/// (exactly what central differences of |v| give at v = 0, the resultant being even in qd), and
+/// every other entry is defined and agrees with central differences as anywhere else.
+#[test]
+fn at_rest_a_resultant_has_the_zero_subgradient_and_every_entry_is_defined() {
+    let base = cart_pole_jacobians_match_central_differences(
+        "eval_rest",
+        &[0.1, 0.3],
+        &[0.0, 0.0],
+        &[0.0],
+    );
+    assert_eq!(base["undefined"], json!([]));
+    assert_eq!(base["outputs"]["tip_speed"], json!(0.0));
+    let row = |quantity: &str| matrix(&base["jacobians"][quantity])[2].clone();
+    for quantity in ["dy_dq", "dy_dqd", "dy_dqdd"] {
+        assert!(
+            row(quantity).iter().all(|&v| v == 0.0),
+            "{quantity}: {:?}",
+            row(quantity)
+        );
+    }
+    // The tip's acceleration, not at rest, has non-zero derivatives there.
+    assert!(matrix(&base["jacobians"]["dy_dqdd"])[1]
+        .iter()
+        .any(|&v| v != 0.0));
+}
+
+/// Evaluates cart_pole at (`q`, `qd`, `u`) in the scratch folder `name`, checks every printed
+/// Jacobian against central differences of the printed values, and returns the evaluation.
 // The column indexes the perturbed variable in several matrices at once.
 #[allow(clippy::needless_range_loop)]
-fn the_printed_jacobians_match_central_differences_of_the_printed_values() {
-    let dir = scratch("eval_jacobians");
+fn cart_pole_jacobians_match_central_differences(
+    name: &str,
+    q: &[f64],
+    qd: &[f64],
+    u: &[f64],
+) -> Value {
+    let dir = scratch(name);
     let file = dir.join("state.json");
-    let (q, qd, u) = (vec![0.3, -0.7], vec![0.4, 1.1], vec![2.5]);
+    let (q, qd, u) = (q.to_vec(), qd.to_vec(), u.to_vec());
     let at = |q: &[f64], qd: &[f64], u: &[f64]| {
         eval(
             "model-spec/cart_pole.yaml",
@@ -195,15 +240,69 @@ fn the_printed_jacobians_match_central_differences_of_the_printed_values() {
             );
         }
     }
+    base
 }
 
+/// Where an entry has no value the others are still printed: the belt of belt_pulley with its
+/// driven end on the pulley (x_act = -0.3) has no wrap angle's derivative there (atan2 at the
+/// origin), so the force Jacobians' columns of the positions that move those points are NaN,
+/// while M, k, Q_nc, qdd and the remaining entries are numbers.
 #[test]
-fn a_state_where_the_model_is_not_defined_is_an_error() {
+fn entries_undefined_at_a_state_are_null_and_named_and_the_rest_is_printed() {
     let dir = scratch("eval_undefined");
-    let state = json!({"q": [0.0, 0.1], "qd": [1e200, 0.0], "u": [0.0]});
-    let error = eval("model-spec/cart_pole.yaml", &state, &dir.join("state.json")).unwrap_err();
-    assert!(error.contains("is not defined there"), "{error}");
-    assert!(error.contains("state.json"), "{error}");
+    let file = dir.join("state.json");
+    let state = json!({"q": [-0.3, -1.3, 0.2], "qd": [0.0, 0.0, 0.0], "u": [0.0]});
+    std::fs::write(&file, state.to_string()).unwrap();
+    let run = occupant(&[
+        "eval",
+        "--model",
+        "belt_pulley",
+        "--state",
+        file.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", common::stderr(&run));
+    let out: Value = serde_json::from_slice(&run.stdout).unwrap();
+    for quantity in ["k", "Q_nc", "qdd"] {
+        assert_eq!(vector(&out[quantity]).len(), 3, "{quantity}");
+    }
+    assert_eq!(matrix(&out["M"]).len(), 3);
+    let undefined = out["undefined"].as_array().unwrap();
+    let entry = json!({"quantity": "df_dq", "row": "swing", "column": "x_act", "value": "NaN"});
+    assert!(undefined.contains(&entry), "{undefined:?}");
+    // Each listed entry is null where it is printed, and only those are.
+    let coordinates = ["x_act", "swing", "z_load"];
+    let mut nulls = 0;
+    for (i, row) in out["jacobians"]["df_dq"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+    {
+        for (j, value) in row.as_array().unwrap().iter().enumerate() {
+            let listed = undefined.contains(&json!({"quantity": "df_dq", "row": coordinates[i],
+                "column": coordinates[j], "value": "NaN"}));
+            assert_eq!(value.is_null(), listed, "df_dq[{i}][{j}] = {value}");
+            nulls += usize::from(listed);
+        }
+    }
+    assert!(nulls > 0);
+    assert!(undefined
+        .iter()
+        .all(|u| u["quantity"] != "M" && u["quantity"] != "qdd"));
+    let stderr = common::stderr(&run);
+    assert!(stderr.contains("df_dq[swing, x_act] = NaN"), "{stderr}");
+    // An overflow is reported the same way: k grows as qd^2.
+    let state = json!({"q": [0.0, 0.1], "qd": [1e200, 1e200], "u": [0.0]});
+    let out = eval("model-spec/cart_pole.yaml", &state, &file).unwrap();
+    assert!(out["k"][1].is_null(), "{}", out["k"]);
+    assert!(matrix(&out["M"]).iter().flatten().all(|m| m.is_finite()));
+    let listed = out["undefined"].as_array().unwrap();
+    assert!(
+        listed
+            .iter()
+            .any(|u| u["quantity"] == "k" && u["row"] == "phi"),
+        "{listed:?}"
+    );
 }
 
 #[test]

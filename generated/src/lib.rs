@@ -599,4 +599,20 @@ mod math {
             0.0
         }
     }
+
+    /// The length sqrt(x^2 + z^2) of the vector (x, z) (a segment's, a resultant's).
+    pub fn norm(x: f64, z: f64) -> f64 {
+        sqrt(x * x + z * z)
+    }
+
+    /// a / b, and 0 where b = 0: a length's derivative a / |v| along a component a is the
+    /// zero subgradient at v = 0 (model-spec/README.md), where a / b would be 0 / 0. A NaN
+    /// stays a NaN.
+    pub fn div0(a: f64, b: f64) -> f64 {
+        if b == 0.0 {
+            0.0
+        } else {
+            a / b
+        }
+    }
 }

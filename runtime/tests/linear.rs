@@ -1,13 +1,16 @@
 //! The LTI model (3), its discretization and observability against independent oracles:
-//! central finite differences of the nonlinear design model, closed-form exponentials and
+//! central finite differences of the nonlinear design model (and of the cart-pole at rest, a
+//! resultant output at its non-differentiable zero), closed-form exponentials and
 //! Gramians, and the PBH test on systems built to fail it. The estimators about an operating
 //! point of a crash are tested in `occupant-analysis` (`runtime/analysis/tests/estimation.rs`).
 
 use nalgebra::{DMatrix, DVector};
+use occupant_generated::cart_pole::CartPole;
 use occupant_generated::design::Design;
 use occupant_runtime::estimation::SplitMix64;
 use occupant_runtime::linear::{
-    linearize, observability_energy, pbh_detectability, zero_order_hold, LinearChannels,
+    design_estimator, linearize, observability_energy, pbh_detectability, zero_order_hold, Drift,
+    LinearChannels, LinearModel, NoiseWeights,
 };
 use occupant_runtime::{forward_dynamics, System, Workspace};
 
@@ -69,51 +72,103 @@ fn linear_model_matches_central_finite_differences() {
             "drift, trial {trial}"
         );
 
-        let n = 2 * nq;
-        let zy: Vec<usize> = c.z.iter().chain(&c.y).copied().collect();
-        let (mut a_fd, mut c_fd) = (DMatrix::zeros(n, n), DMatrix::zeros(zy.len(), n));
-        for j in 0..n {
-            let h = 1e-6 * x[j].abs().max(1e-2);
-            let (mut plus, mut minus) = (x.clone(), x.clone());
-            plus[j] += h;
-            minus[j] -= h;
-            let ((fp, yp), (fm, ym)) = (
-                nonlinear(&system, &plus, &inputs),
-                nonlinear(&system, &minus, &inputs),
-            );
-            a_fd.set_column(j, &((fp - fm) / (2.0 * h)));
-            for (r, &i) in zy.iter().enumerate() {
-                c_fd[(r, j)] = (yp[i] - ym[i]) / (2.0 * h);
-            }
-        }
-        let (mut b_fd, mut d_fd) = (DMatrix::zeros(n, 2), DMatrix::zeros(zy.len(), 2));
-        for (col, &i) in c.w.iter().chain(&c.u).enumerate() {
-            let h = 1e-6 * inputs[i].abs().max(1.0);
-            let (mut plus, mut minus) = (inputs, inputs);
-            plus[i] += h;
-            minus[i] -= h;
-            let ((fp, yp), (fm, ym)) = (
-                nonlinear(&system, &x, &plus),
-                nonlinear(&system, &x, &minus),
-            );
-            b_fd.set_column(col, &((fp - fm) / (2.0 * h)));
-            for (r, &o) in zy.iter().enumerate() {
-                d_fd[(r, col)] = (yp[o] - ym[o]) / (2.0 * h);
-            }
-        }
-        for (name, actual, expected) in [
-            ("A", model.a.clone(), a_fd),
-            ("[B1 B2]", model.b(), b_fd),
-            ("[C1; C2]", model.c(), c_fd),
-            ("[D11 D12; D21 D22]", model.d(), d_fd),
-        ] {
-            let error = relative_error(&actual, &expected);
-            assert!(
-                error <= 1e-6,
-                "{name}, trial {trial}: relative error {error:e}"
-            );
+        let expected = central_differences(&system, &c, &x, &inputs);
+        assert_matches(&model, expected, &format!("trial {trial}"));
+    }
+}
+
+/// [A, [B1 B2], [C1; C2], [D11 D12; D21 D22]] by central differences of the nonlinear model
+/// at x = [q; qd] under `inputs`.
+fn central_differences(
+    system: &System,
+    c: &LinearChannels,
+    x: &[f64],
+    inputs: &[f64],
+) -> [DMatrix<f64>; 4] {
+    let n = x.len();
+    let zy: Vec<usize> = c.z.iter().chain(&c.y).copied().collect();
+    let (mut a_fd, mut c_fd) = (DMatrix::zeros(n, n), DMatrix::zeros(zy.len(), n));
+    for j in 0..n {
+        let h = 1e-6 * x[j].abs().max(1e-2);
+        let (mut plus, mut minus) = (x.to_vec(), x.to_vec());
+        plus[j] += h;
+        minus[j] -= h;
+        let ((fp, yp), (fm, ym)) = (
+            nonlinear(system, &plus, inputs),
+            nonlinear(system, &minus, inputs),
+        );
+        a_fd.set_column(j, &((fp - fm) / (2.0 * h)));
+        for (r, &i) in zy.iter().enumerate() {
+            c_fd[(r, j)] = (yp[i] - ym[i]) / (2.0 * h);
         }
     }
+    let columns = c.w.len() + c.u.len();
+    let (mut b_fd, mut d_fd) = (
+        DMatrix::zeros(n, columns),
+        DMatrix::zeros(zy.len(), columns),
+    );
+    for (col, &i) in c.w.iter().chain(&c.u).enumerate() {
+        let h = 1e-6 * inputs[i].abs().max(1.0);
+        let (mut plus, mut minus) = (inputs.to_vec(), inputs.to_vec());
+        plus[i] += h;
+        minus[i] -= h;
+        let ((fp, yp), (fm, ym)) = (nonlinear(system, x, &plus), nonlinear(system, x, &minus));
+        b_fd.set_column(col, &((fp - fm) / (2.0 * h)));
+        for (r, &o) in zy.iter().enumerate() {
+            d_fd[(r, col)] = (yp[o] - ym[o]) / (2.0 * h);
+        }
+    }
+    [a_fd, b_fd, c_fd, d_fd]
+}
+
+/// Asserts that `model`'s matrices match `expected` ([`central_differences`]) to 1e-6.
+fn assert_matches(model: &LinearModel, expected: [DMatrix<f64>; 4], label: &str) {
+    let [a_fd, b_fd, c_fd, d_fd] = expected;
+    for (name, actual, expected) in [
+        ("A", model.a.clone(), a_fd),
+        ("[B1 B2]", model.b(), b_fd),
+        ("[C1; C2]", model.c(), c_fd),
+        ("[D11 D12; D21 D22]", model.d(), d_fd),
+    ] {
+        let error = relative_error(&actual, &expected);
+        assert!(error <= 1e-6, "{name}, {label}: relative error {error:e}");
+    }
+}
+
+/// The cart-pole at rest in its equilibrium (cart at the spring's rest, pole upright), where
+/// the pole tip's speed, a resultant output, is |0| and has no derivative: its rows of the
+/// linear model are the zero subgradient, as central differences of |v| give there, the other
+/// rows agree with central differences, and the Kalman design measuring the cart's position and
+/// the tip's speed converges (with 0/0 in C2 it had nothing to work on).
+#[test]
+fn a_model_with_a_resultant_linearizes_and_designs_its_estimator_at_rest() {
+    let system = System::new(&CartPole);
+    let info = system.info();
+    let c = LinearChannels::by_name(info, &["tip_ax"], &["cart_x", "tip_speed"]).unwrap();
+    let (q, qd, inputs) = ([0.0, 0.0], [0.0, 0.0], [0.0]);
+    let mut ws = Workspace::new(info);
+    let model = linearize(&system, &mut ws, &c, 0.0, &q, &qd, &inputs).unwrap();
+    assert!(
+        model.drift.iter().all(|&v| v == 0.0),
+        "not at rest: {}",
+        model.drift
+    );
+    assert_eq!(model.y_star[1], 0.0);
+    assert!(model.c2.row(1).iter().all(|&v| v == 0.0), "{}", model.c2);
+    assert!(model.d22.row(1).iter().all(|&v| v == 0.0), "{}", model.d22);
+    let x: Vec<f64> = q.iter().chain(&qd).copied().collect();
+    assert_matches(
+        &model,
+        central_differences(&system, &c, &x, &inputs),
+        "at rest",
+    );
+    let design = design_estimator(&model, NoiseWeights::default(), Drift::Dropped, 1e-3).unwrap();
+    assert!(
+        design.filter.max_real_part < 0.0,
+        "{}",
+        design.filter.max_real_part
+    );
+    assert!(design.sampled.phi.iter().all(|v| v.is_finite()));
 }
 
 #[test]

@@ -601,6 +601,10 @@ fn helper(f: Symbol) -> Result<&'static str, Error> {
         "step"
     } else if f == s.atan2 {
         "atan2"
+    } else if f == s.norm {
+        "norm"
+    } else if f == s.div0 {
+        "div0"
     } else {
         return Err(Error::Symbolic(format!(
             "no Rust helper for function {}",

@@ -11,7 +11,7 @@ use serde::Serialize;
 use symbolica::prelude::*;
 
 use super::expression::{ident, Printer, Scope};
-use crate::spec::{CoordinateKind, Spec};
+use crate::spec::{Component, CoordinateKind, OutputKind, Spec};
 use crate::symbolic::symbols::to_atom;
 use crate::symbolic::Equations;
 use crate::{Error, GENERATOR};
@@ -255,8 +255,94 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
     context.insert("inertial_jacobian", &inertial_jacobian);
     context.insert("output_jacobians", &output_jacobians);
     context.insert("intermediates", &defined);
+    context.insert("non_smooth", &non_smooth(spec));
     tera::Tera::one_off(TEMPLATE, &context, false)
         .map_err(|e| Error::Symbolic(format!("report template: {e}")))
+}
+
+/// Where this model's equations are not differentiable and what the generated Jacobians are
+/// there (model-spec/README.md, "Non-smooth laws and their Jacobians"), one item per kind of
+/// point the model has.
+fn non_smooth(spec: &Spec) -> Vec<String> {
+    let names = |items: Vec<&str>| {
+        items
+            .iter()
+            .map(|n| format!("`{n}`"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut lengths = Vec::new();
+    if !spec.springs.is_empty() {
+        lengths.push(format!(
+            "the springs' ({})",
+            names(spec.springs.iter().map(|s| s.name.as_str()).collect())
+        ));
+    }
+    if !spec.belts.is_empty() {
+        lengths.push(format!(
+            "the segments' of belts {}",
+            names(spec.belts.iter().map(|b| b.name.as_str()).collect())
+        ));
+    }
+    let resultants: Vec<&str> = spec
+        .outputs
+        .iter()
+        .filter(|o| {
+            matches!(
+                o.kind,
+                OutputKind::Point {
+                    component: Component::Resultant,
+                    ..
+                }
+            )
+        })
+        .map(|o| o.name.as_str())
+        .collect();
+    if !resultants.is_empty() {
+        lengths.push(format!("the resultant outputs' ({})", names(resultants)));
+    }
+    let mut items = Vec::new();
+    if !lengths.is_empty() {
+        items.push(format!(
+            "Lengths `norm(x, z)`, {}: at a zero vector, where a length has no derivative, its \
+             derivatives are the zero subgradient (`div0(x, 0) = 0`), so a resultant of a \
+             velocity or acceleration at rest has zero Jacobian rows; elsewhere they are exact.",
+            lengths.join(", ")
+        ));
+    }
+    if !spec.contacts.is_empty() {
+        items.push(format!(
+            "Contacts {}: at exactly zero penetration, and with the centre at an end of the \
+             surface, the force and its Jacobians are the inactive side's (zero); near there \
+             they are the derivatives of the side the state is on (one-sided).",
+            names(spec.contacts.iter().map(|c| c.name.as_str()).collect())
+        ));
+    }
+    let frictions: Vec<&str> = spec
+        .contacts
+        .iter()
+        .filter(|c| c.friction.is_some())
+        .map(|c| c.name.as_str())
+        .collect();
+    if !frictions.is_empty() {
+        items.push(format!(
+            "Contact friction of {}: smooth (regularized over `friction_velocity` eps); at \
+             zero slip dF_t/dv_t = -mu F / eps is the regularization's slope, where Coulomb's \
+             law has none (it is set-valued there).",
+            names(frictions)
+        ));
+    }
+    if !spec.belts.is_empty() {
+        items.push(format!(
+            "Belts {}: at exactly zero stretch a span's tension and its Jacobians are the slack \
+             side's (zero), and a wrap angle at a straightened pulley is zero and one-sided the \
+             same way; the capstan friction is smooth (`slip_velocity` eps, slope 1/eps at zero \
+             slip). A wrap angle at two coincident path points has no derivative: its Jacobians \
+             are NaN there (`occupant eval` reports them undefined).",
+            names(spec.belts.iter().map(|b| b.name.as_str()).collect())
+        ));
+    }
+    items
 }
 
 /// An expression laid out as the generated code lays it out (prettyplease), so that a change

@@ -36,12 +36,13 @@ pub struct SpringForce {
 
 pub fn spring(k: &Kinematics, graph: &mut Graph, s: &Spring) -> SpringForce {
     let d = sub2(&k.position_of(&s.to), &k.position_of(&s.from));
-    let length = norm2(&d);
+    let name = &s.name;
+    // The energy in the named length: V's derivatives are chain-ruled through it, as the
+    // length's derivatives (the zero subgradient at zero length, `norm`).
+    let length = graph.define(&format!("{name}_length"), norm2(&d));
     let stretch = &length - &to_atom(&s.rest_length);
     let stiffness = to_atom(&s.stiffness);
     let energy = Atom::num((1, 2)) * &stiffness * &stretch * &stretch;
-    let name = &s.name;
-    let length = graph.define(&format!("{name}_length"), length);
     let rate = graph.along_velocities(&length);
     let damper = graph.define(&format!("{name}_damper_force"), to_atom(&s.damping) * rate);
     let tension = graph.define(

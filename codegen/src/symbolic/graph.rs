@@ -65,7 +65,7 @@ pub struct Graph {
 const RESERVED: &[&str] = &[
     "p", "q", "qd", "qdd", "u", "m", "k", "qnc", "f", "y", "e", "z", "df_dq", "df_dqd", "df_du",
     "dma_dq", "dy_dq", "dy_dqd", "dy_dqdd", "dy_du", "sin", "cos", "sqrt", "exp", "ln", "abs",
-    "max0", "step", "atan2", "powi", "powf",
+    "max0", "step", "atan2", "powi", "powf", "norm", "div0",
 ];
 
 impl Graph {
@@ -189,8 +189,8 @@ impl Graph {
         let mut out = match direction {
             Direction::Symbol(x) if e.contains_symbol(x) => e.derivative(x),
             Direction::Symbol(_) => Atom::num(0),
-            Direction::Velocities => self.partial_rate(e, &symbols().q, &symbols().v),
-            Direction::Accelerations => self.partial_rate(e, &symbols().v, &symbols().a),
+            Direction::Velocities => self.partial_rate(e, None, &symbols().q, &symbols().v),
+            Direction::Accelerations => self.partial_rate(e, None, &symbols().v, &symbols().a),
         };
         for k in self.direct(e) {
             let dz = self.intermediate_derivative(k, direction);
@@ -204,12 +204,40 @@ impl Graph {
 
     /// `sum_i (partial e / partial x_i) y_i`, a coefficient equal to an intermediate written as
     /// that intermediate: the rate of `cos(theta)` refers to the `sin(theta)` already defined.
-    fn partial_rate(&self, e: &Atom, x: &[Symbol], y: &[Symbol]) -> Atom {
+    /// `own`: `e` is the definition of that intermediate (see [`Graph::definition_partial`]).
+    fn partial_rate(&self, e: &Atom, own: Option<usize>, x: &[Symbol], y: &[Symbol]) -> Atom {
         let present = e.get_all_symbols(false);
         let mut out = Atom::num(0);
         for (xi, yi) in x.iter().zip(y).filter(|(xi, _)| present.contains(xi)) {
-            let c = e.derivative(*xi);
+            let c = match own {
+                Some(k) => self.definition_partial(k, *xi),
+                None => e.derivative(*xi),
+            };
             out += self.existing(&c).unwrap_or(c) * Atom::var(*yi);
+        }
+        out
+    }
+
+    /// The partial derivative of intermediate k's definition by the symbol x, every other
+    /// symbol held fixed. A length refers to itself: for `z_k = norm(a, b)` it is
+    /// `div0(a, z_k) da/dx + div0(b, z_k) db/dx`, the zero subgradient where a = b = 0, where
+    /// differentiating the definition would write `norm(a, b)` again in place of `z_k` (and the
+    /// generated code compute the square root again).
+    fn definition_partial(&self, k: usize, x: Symbol) -> Atom {
+        let s = symbols();
+        let definition = &self.definitions[k].value;
+        let AtomView::Fun(call) = definition.as_view() else {
+            return definition.derivative(x);
+        };
+        if call.get_symbol() != s.norm {
+            return definition.derivative(x);
+        }
+        let length = Atom::var(self.definitions[k].symbol);
+        let mut out = Atom::num(0);
+        for argument in call.iter().map(|a| a.to_owned()) {
+            if argument.contains_symbol(x) {
+                out += s.div0(argument.clone(), length.clone()) * argument.derivative(x);
+            }
         }
         out
     }
@@ -231,10 +259,14 @@ impl Graph {
         }
         let definition = self.definitions[k].value.clone();
         let mut d = match direction {
-            Direction::Symbol(x) if definition.contains_symbol(x) => definition.derivative(x),
+            Direction::Symbol(x) if definition.contains_symbol(x) => self.definition_partial(k, x),
             Direction::Symbol(_) => Atom::num(0),
-            Direction::Velocities => self.partial_rate(&definition, &symbols().q, &symbols().v),
-            Direction::Accelerations => self.partial_rate(&definition, &symbols().v, &symbols().a),
+            Direction::Velocities => {
+                self.partial_rate(&definition, Some(k), &symbols().q, &symbols().v)
+            }
+            Direction::Accelerations => {
+                self.partial_rate(&definition, Some(k), &symbols().v, &symbols().a)
+            }
         };
         for j in self.direct(&definition) {
             let dz = self.intermediate_derivative(j, direction);
@@ -270,8 +302,7 @@ impl Graph {
         if let Some(p) = self.partials.get(&(k, j)) {
             return p.clone();
         }
-        let z = self.definitions[j].symbol;
-        let p = self.definitions[k].value.derivative(z);
+        let p = self.definition_partial(k, self.definitions[j].symbol);
         let name = format!(
             "{}__d_{}",
             self.definitions[k].name, self.definitions[j].name

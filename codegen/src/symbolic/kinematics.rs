@@ -304,7 +304,13 @@ pub fn sub2(a: &V2, b: &V2) -> V2 {
     [&a[0] - &b[0], &a[1] - &b[1]]
 }
 
-/// |v| as sqrt(v.v).
+/// |v|: `norm(x, z)`, whose derivative is the zero subgradient at v = 0 (`symbols.rs`), or for
+/// a constant v (a contact's surface) sqrt(v.v), which is a number.
 pub fn norm2(v: &V2) -> Atom {
-    function!(Symbol::SQRT, dot2(v, v).expand())
+    if v.iter().all(|c| c.get_all_symbols(false).is_empty()) {
+        function!(Symbol::SQRT, dot2(v, v).expand())
+    } else {
+        let [x, z] = v.clone().map(|c| c.expand());
+        symbols().norm(x, z)
+    }
 }

@@ -412,10 +412,11 @@ fn output(
                 Component::X => r[0].expand(),
                 Component::Z => r[1].expand(),
                 Component::Resultant => {
-                    // Named components: the resultant's Jacobian refers to them.
+                    // Named components and the resultant itself: its Jacobian refers to them,
+                    // and is the zero subgradient where the vector is zero (`norm`).
                     let [x, z] = [("x", &r[0]), ("z", &r[1])]
                         .map(|(axis, c)| graph.define(&format!("{}_{axis}", o.name), c.expand()));
-                    function!(Symbol::SQRT, (&x * &x + &z * &z).expand())
+                    graph.define(&o.name, s.norm(x, z))
                 }
             }
         }

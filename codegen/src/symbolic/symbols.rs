@@ -27,6 +27,13 @@ pub struct Symbols {
     pub step: Symbol,
     /// `atan2(y, x)`, the angle of (x, y) in (-pi, pi].
     pub atan2: Symbol,
+    /// `norm(x, z) = sqrt(x^2 + z^2)`, the length of a vector: its derivative along argument
+    /// i is `div0(arg_i, norm(x, z))`, so at the zero vector, where the length has no
+    /// derivative, it is the zero subgradient (the smallest element of the subdifferential, the
+    /// unit disc).
+    pub norm: Symbol,
+    /// `div0(a, b) = a / b`, and 0 where b = 0 (a NaN in a or b still gives NaN).
+    pub div0: Symbol,
     /// Intermediates z0, z1, ...: created on demand, always in index order.
     z: Mutex<Vec<Symbol>>,
 }
@@ -77,6 +84,35 @@ fn create() -> Symbols {
         },
         eval = EvaluationInfo::new().register(|x: &[f64]| x[0].atan2(x[1]))
     );
+    let div0 = symbol!(
+        "div0",
+        der = |f, arg, out| {
+            if let AtomView::Fun(call) = f {
+                let args: Vec<Atom> = call.iter().map(|a| a.to_owned()).collect();
+                if let [a, b] = args.as_slice() {
+                    // Exact where b != 0: d(a/b)/da = 1/b, d(a/b)/db = -a/b^2.
+                    let div0 = symbol!("div0");
+                    **out = if arg == 0 {
+                        function!(div0, Atom::num(1), b.to_owned())
+                    } else {
+                        -function!(div0, a.to_owned(), b * b)
+                    };
+                }
+            }
+        },
+        eval = EvaluationInfo::new().register(|x: &[f64]| ratio_or_zero(x[0], x[1]))
+    );
+    let norm = symbol!(
+        "norm",
+        der = |f, arg, out| {
+            if let AtomView::Fun(call) = f {
+                if let Some(x) = call.iter().nth(arg) {
+                    **out = function!(symbol!("div0"), x.to_owned(), f.to_owned());
+                }
+            }
+        },
+        eval = EvaluationInfo::new().register(|x: &[f64]| (x[0] * x[0] + x[1] * x[1]).sqrt())
+    );
     Symbols {
         q,
         v,
@@ -86,6 +122,8 @@ fn create() -> Symbols {
         max0,
         step,
         atan2,
+        norm,
+        div0,
         z: Mutex::new(Vec::new()),
     }
 }
@@ -109,6 +147,21 @@ impl Symbols {
     }
     pub fn atan2(&self, y: Atom, x: Atom) -> Atom {
         function!(self.atan2, y, x)
+    }
+    pub fn norm(&self, x: Atom, z: Atom) -> Atom {
+        function!(self.norm, x, z)
+    }
+    pub fn div0(&self, a: Atom, b: Atom) -> Atom {
+        function!(self.div0, a, b)
+    }
+}
+
+/// `a / b`, 0 where `b = 0`: the generated helper of the same name.
+fn ratio_or_zero(a: f64, b: f64) -> f64 {
+    if b == 0.0 {
+        0.0
+    } else {
+        a / b
     }
 }
 

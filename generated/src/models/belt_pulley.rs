@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "bfea0c9be6ba7d030f68a2bc499374870ad25a8c894738744296f9a933d128a2";
 
-use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
+use crate::math::{atan2, cos, div0, exp, max0, norm, sin, sqrt, step};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 3;
@@ -353,40 +353,38 @@ pub fn nonconservative_forces(
     let belt_segment1_dz = 0.3 * sin_swing;
     let belt_segment2_dx = 0.4 - 0.3 * cos_swing;
     let belt_segment2_dz = q.z_load - 1.0 - 0.3 * sin_swing;
-    let belt_segment0_length = sqrt(belt_segment0_dx * belt_segment0_dx);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
+    let belt_segment0_length = norm(belt_segment0_dx, 0.0);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
     let belt_stretch = belt_segment0_length - 1.6 + belt_segment1_length
         + belt_segment2_length;
-    let belt_segment0_length__d_belt_segment0_dx = belt_segment0_dx
-        / sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment0_length__d_belt_segment0_dx = div0(
+        belt_segment0_dx,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = qd.x_act * belt_segment0_length__d_belt_segment0_dx;
     let belt_segment1_dx_rate = -qd.swing * belt_segment1_dz;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.3 * qd.swing * cos_swing;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = qd.z_load - 0.3 * qd.swing * cos_swing;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx;
@@ -441,40 +439,38 @@ pub fn dynamics(
     let belt_segment1_dz = 0.3 * sin_swing;
     let belt_segment2_dx = 0.4 - 0.3 * cos_swing;
     let belt_segment2_dz = q.z_load - 1.0 - 0.3 * sin_swing;
-    let belt_segment0_length = sqrt(belt_segment0_dx * belt_segment0_dx);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
+    let belt_segment0_length = norm(belt_segment0_dx, 0.0);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
     let belt_stretch = belt_segment0_length - 1.6 + belt_segment1_length
         + belt_segment2_length;
-    let belt_segment0_length__d_belt_segment0_dx = belt_segment0_dx
-        / sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment0_length__d_belt_segment0_dx = div0(
+        belt_segment0_dx,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = qd.x_act * belt_segment0_length__d_belt_segment0_dx;
     let belt_segment1_dx_rate = -qd.swing * belt_segment1_dz;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.3 * qd.swing * cos_swing;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = qd.z_load - 0.3 * qd.swing * cos_swing;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx;
@@ -537,40 +533,38 @@ pub fn force_jacobians(
     let belt_segment1_dz = 0.3 * sin_swing;
     let belt_segment2_dx = 0.4 - 0.3 * cos_swing;
     let belt_segment2_dz = q.z_load - 1.0 - 0.3 * sin_swing;
-    let belt_segment0_length = sqrt(belt_segment0_dx * belt_segment0_dx);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
+    let belt_segment0_length = norm(belt_segment0_dx, 0.0);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
     let belt_stretch = belt_segment0_length - 1.6 + belt_segment1_length
         + belt_segment2_length;
-    let belt_segment0_length__d_belt_segment0_dx = belt_segment0_dx
-        / sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment0_length__d_belt_segment0_dx = div0(
+        belt_segment0_dx,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = qd.x_act * belt_segment0_length__d_belt_segment0_dx;
     let belt_segment1_dx_rate = -qd.swing * belt_segment1_dz;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.3 * qd.swing * cos_swing;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = qd.z_load - 0.3 * qd.swing * cos_swing;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx;
@@ -593,15 +587,21 @@ pub fn force_jacobians(
     let belt_segment2_length__d_swing = belt_segment1_dz
         * belt_segment2_length__d_belt_segment2_dx
         - belt_segment2_length__d_belt_segment2_dz * belt_segment1_dz__d_swing;
-    let belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx = 1.0
-        / sqrt(belt_segment0_dx * belt_segment0_dx)
-        - belt_segment0_dx * belt_segment0_dx
-            / (belt_segment0_dx * belt_segment0_dx
-                * sqrt(belt_segment0_dx * belt_segment0_dx));
+    let belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx = div0(
+        1.0,
+        belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_length = -div0(
+        belt_segment0_dx,
+        belt_segment0_length * belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dx__d_x_act = belt_segment0_length__d_belt_segment0_dx
+        * belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_length
+        + belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx;
     let belt_span0_tension__d_belt_stretch = p.k_belt * step(belt_stretch)
         * step(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
     let belt_segment0_length_rate__d_x_act = qd.x_act
-        * belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx;
+        * belt_segment0_length__d_belt_segment0_dx__d_x_act;
     let belt_span0_tension__d_belt_stretch_rate = p.c_belt * step(belt_stretch)
         * step(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
     let belt_span0_tension__d_x_act = belt_segment0_length__d_belt_segment0_dx
@@ -610,76 +610,52 @@ pub fn force_jacobians(
     let belt_stretch__d_swing = belt_segment1_length__d_swing
         + belt_segment2_length__d_swing;
     let belt_segment1_dx_rate__d_swing = -qd.swing * belt_segment1_dz__d_swing;
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dx * belt_segment1_dx
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dz = -(belt_segment1_dx
-        * belt_segment1_dz
-        / ((belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-            * sqrt(
-                belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-            )));
-    let belt_segment1_length__d_belt_segment1_dx__d_swing = belt_segment1_dz__d_swing
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dz
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+        1.0,
+        belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+        belt_segment1_dx,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_swing = belt_segment1_length__d_swing
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
         - belt_segment1_dz
             * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment1_dz_rate__d_swing = -0.3 * qd.swing * sin_swing;
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dz * belt_segment1_dz
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+        belt_segment1_dz,
+        belt_segment1_length * belt_segment1_length,
+    );
     let belt_segment1_length__d_belt_segment1_dz__d_swing = belt_segment1_dz__d_swing
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz
-        - belt_segment1_dz
-            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dz;
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_swing
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_swing = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_swing
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_swing
         + belt_segment1_length__d_belt_segment1_dx * belt_segment1_dx_rate__d_swing
         + belt_segment1_length__d_belt_segment1_dz * belt_segment1_dz_rate__d_swing;
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dx * belt_segment2_dx
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(belt_segment2_dx
-        * belt_segment2_dz
-        / ((belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-            * sqrt(
-                belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-            )));
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+        1.0,
+        belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+        belt_segment2_dx,
+        belt_segment2_length * belt_segment2_length,
+    );
     let belt_segment2_length__d_belt_segment2_dx__d_swing = belt_segment1_dz
         * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_swing
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
+    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+        belt_segment2_dz,
+        belt_segment2_length * belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dz__d_swing = belt_segment2_length__d_swing
+        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length
         - belt_segment1_dz__d_swing
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
-    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dz * belt_segment2_dz
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dz__d_swing = belt_segment1_dz
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        - belt_segment1_dz__d_swing
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
     let belt_segment2_length_rate__d_swing = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz__d_swing
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx__d_swing
@@ -690,10 +666,14 @@ pub fn force_jacobians(
     let belt_span0_tension__d_swing = belt_span0_tension__d_belt_stretch
         * belt_stretch__d_swing
         + belt_span0_tension__d_belt_stretch_rate * belt_stretch_rate__d_swing;
+    let belt_segment2_length__d_belt_segment2_dx__d_z_load = belt_segment2_length__d_belt_segment2_dz
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
+    let belt_segment2_length__d_belt_segment2_dz__d_z_load = belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_belt_segment2_dz
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_z_load = belt_segment2_dz_rate
-        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz
-        - belt_segment1_dx_rate
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        * belt_segment2_length__d_belt_segment2_dz__d_z_load
+        - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx__d_z_load;
     let belt_span0_tension__d_z_load = belt_segment2_length__d_belt_segment2_dz
         * belt_span0_tension__d_belt_stretch
         + belt_span0_tension__d_belt_stretch_rate * belt_segment2_length_rate__d_z_load;
@@ -749,6 +729,9 @@ pub fn force_jacobians(
     let belt_span1_tension__d_z_load = belt_segment2_length_rate__d_z_load
         * belt_span1_tension__d_belt_pulley_slip_rate
         + belt_span0_tension__d_z_load * belt_span1_tension__d_belt_span0_tension;
+    let belt_segment2_length__d_swing__d_z_load = belt_segment1_dz
+        * belt_segment2_length__d_belt_segment2_dx__d_z_load
+        - belt_segment1_dz__d_swing * belt_segment2_length__d_belt_segment2_dz__d_z_load;
     let belt_span0_tension__d_x_act_dot = belt_segment0_length__d_belt_segment0_dx
         * belt_span0_tension__d_belt_stretch_rate;
     let belt_span0_tension__d_swing_dot = belt_span0_tension__d_belt_stretch_rate
@@ -765,8 +748,7 @@ pub fn force_jacobians(
         + belt_span1_tension__d_belt_span0_tension * belt_span0_tension__d_z_load_dot;
     // d f[x_act] / d x_act
     df_dq[0] = -belt_segment0_length__d_belt_segment0_dx * belt_span0_tension__d_x_act
-        - belt_span0_tension
-            * belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx;
+        - belt_span0_tension * belt_segment0_length__d_belt_segment0_dx__d_x_act;
     // d f[x_act] / d swing
     df_dq[1] = -belt_segment0_length__d_belt_segment0_dx * belt_span0_tension__d_swing;
     // d f[x_act] / d z_load
@@ -781,7 +763,7 @@ pub fn force_jacobians(
         - belt_span1_tension__d_swing
             * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
     // d f[swing] / d z_load
-    df_dq[5] = -belt_span1_tension * belt_segment2_length__d_belt_segment2_dz__d_swing
+    df_dq[5] = -belt_span1_tension * belt_segment2_length__d_swing__d_z_load
         - belt_span1_tension__d_z_load
             * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
     // d f[z_load] / d x_act
@@ -791,8 +773,7 @@ pub fn force_jacobians(
         - belt_span1_tension * belt_segment2_length__d_belt_segment2_dz__d_swing;
     // d f[z_load] / d z_load
     df_dq[8] = -belt_segment2_length__d_belt_segment2_dz * belt_span1_tension__d_z_load
-        - belt_span1_tension
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+        - belt_span1_tension * belt_segment2_length__d_belt_segment2_dz__d_z_load;
     // d f[x_act] / d x_act_dot
     df_dqd[0] = -5.0
         - belt_segment0_length__d_belt_segment0_dx * belt_span0_tension__d_x_act_dot;
@@ -854,40 +835,38 @@ pub fn outputs(
     let belt_segment1_dz = 0.3 * sin_swing;
     let belt_segment2_dx = 0.4 - 0.3 * cos_swing;
     let belt_segment2_dz = q.z_load - 1.0 - 0.3 * sin_swing;
-    let belt_segment0_length = sqrt(belt_segment0_dx * belt_segment0_dx);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
+    let belt_segment0_length = norm(belt_segment0_dx, 0.0);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
     let belt_stretch = belt_segment0_length - 1.6 + belt_segment1_length
         + belt_segment2_length;
-    let belt_segment0_length__d_belt_segment0_dx = belt_segment0_dx
-        / sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment0_length__d_belt_segment0_dx = div0(
+        belt_segment0_dx,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = qd.x_act * belt_segment0_length__d_belt_segment0_dx;
     let belt_segment1_dx_rate = -qd.swing * belt_segment1_dz;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.3 * qd.swing * cos_swing;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = qd.z_load - 0.3 * qd.swing * cos_swing;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx;
@@ -940,40 +919,38 @@ pub fn output_jacobians(
     let belt_segment1_dz = 0.3 * sin_swing;
     let belt_segment2_dx = 0.4 - 0.3 * cos_swing;
     let belt_segment2_dz = q.z_load - 1.0 - 0.3 * sin_swing;
-    let belt_segment0_length = sqrt(belt_segment0_dx * belt_segment0_dx);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
+    let belt_segment0_length = norm(belt_segment0_dx, 0.0);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
     let belt_stretch = belt_segment0_length - 1.6 + belt_segment1_length
         + belt_segment2_length;
-    let belt_segment0_length__d_belt_segment0_dx = belt_segment0_dx
-        / sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment0_length__d_belt_segment0_dx = div0(
+        belt_segment0_dx,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = qd.x_act * belt_segment0_length__d_belt_segment0_dx;
     let belt_segment1_dx_rate = -qd.swing * belt_segment1_dz;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.3 * qd.swing * cos_swing;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = qd.z_load - 0.3 * qd.swing * cos_swing;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx;
@@ -996,15 +973,21 @@ pub fn output_jacobians(
     let belt_segment2_length__d_swing = belt_segment1_dz
         * belt_segment2_length__d_belt_segment2_dx
         - belt_segment2_length__d_belt_segment2_dz * belt_segment1_dz__d_swing;
-    let belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx = 1.0
-        / sqrt(belt_segment0_dx * belt_segment0_dx)
-        - belt_segment0_dx * belt_segment0_dx
-            / (belt_segment0_dx * belt_segment0_dx
-                * sqrt(belt_segment0_dx * belt_segment0_dx));
+    let belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx = div0(
+        1.0,
+        belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_length = -div0(
+        belt_segment0_dx,
+        belt_segment0_length * belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dx__d_x_act = belt_segment0_length__d_belt_segment0_dx
+        * belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_length
+        + belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx;
     let belt_span0_tension__d_belt_stretch = p.k_belt * step(belt_stretch)
         * step(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
     let belt_segment0_length_rate__d_x_act = qd.x_act
-        * belt_segment0_length__d_belt_segment0_dx__d_belt_segment0_dx;
+        * belt_segment0_length__d_belt_segment0_dx__d_x_act;
     let belt_span0_tension__d_belt_stretch_rate = p.c_belt * step(belt_stretch)
         * step(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
     let belt_span0_tension__d_x_act = belt_segment0_length__d_belt_segment0_dx
@@ -1013,76 +996,52 @@ pub fn output_jacobians(
     let belt_stretch__d_swing = belt_segment1_length__d_swing
         + belt_segment2_length__d_swing;
     let belt_segment1_dx_rate__d_swing = -qd.swing * belt_segment1_dz__d_swing;
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dx * belt_segment1_dx
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dz = -(belt_segment1_dx
-        * belt_segment1_dz
-        / ((belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-            * sqrt(
-                belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-            )));
-    let belt_segment1_length__d_belt_segment1_dx__d_swing = belt_segment1_dz__d_swing
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dz
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+        1.0,
+        belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+        belt_segment1_dx,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_swing = belt_segment1_length__d_swing
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
         - belt_segment1_dz
             * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment1_dz_rate__d_swing = -0.3 * qd.swing * sin_swing;
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dz * belt_segment1_dz
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+        belt_segment1_dz,
+        belt_segment1_length * belt_segment1_length,
+    );
     let belt_segment1_length__d_belt_segment1_dz__d_swing = belt_segment1_dz__d_swing
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz
-        - belt_segment1_dz
-            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dz;
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_swing
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_swing = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_swing
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_swing
         + belt_segment1_length__d_belt_segment1_dx * belt_segment1_dx_rate__d_swing
         + belt_segment1_length__d_belt_segment1_dz * belt_segment1_dz_rate__d_swing;
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dx * belt_segment2_dx
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(belt_segment2_dx
-        * belt_segment2_dz
-        / ((belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-            * sqrt(
-                belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-            )));
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+        1.0,
+        belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+        belt_segment2_dx,
+        belt_segment2_length * belt_segment2_length,
+    );
     let belt_segment2_length__d_belt_segment2_dx__d_swing = belt_segment1_dz
         * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_swing
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
+    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+        belt_segment2_dz,
+        belt_segment2_length * belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dz__d_swing = belt_segment2_length__d_swing
+        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length
         - belt_segment1_dz__d_swing
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
-    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dz * belt_segment2_dz
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dz__d_swing = belt_segment1_dz
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        - belt_segment1_dz__d_swing
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
     let belt_segment2_length_rate__d_swing = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz__d_swing
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx__d_swing
@@ -1093,10 +1052,14 @@ pub fn output_jacobians(
     let belt_span0_tension__d_swing = belt_span0_tension__d_belt_stretch
         * belt_stretch__d_swing
         + belt_span0_tension__d_belt_stretch_rate * belt_stretch_rate__d_swing;
+    let belt_segment2_length__d_belt_segment2_dx__d_z_load = belt_segment2_length__d_belt_segment2_dz
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
+    let belt_segment2_length__d_belt_segment2_dz__d_z_load = belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_belt_segment2_dz
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_z_load = belt_segment2_dz_rate
-        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz
-        - belt_segment1_dx_rate
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        * belt_segment2_length__d_belt_segment2_dz__d_z_load
+        - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx__d_z_load;
     let belt_span0_tension__d_z_load = belt_segment2_length__d_belt_segment2_dz
         * belt_span0_tension__d_belt_stretch
         + belt_span0_tension__d_belt_stretch_rate * belt_segment2_length_rate__d_z_load;
@@ -1223,40 +1186,38 @@ pub fn drawing(
     let belt_segment1_dz = 0.3 * sin_swing;
     let belt_segment2_dx = 0.4 - 0.3 * cos_swing;
     let belt_segment2_dz = q.z_load - 1.0 - 0.3 * sin_swing;
-    let belt_segment0_length = sqrt(belt_segment0_dx * belt_segment0_dx);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
+    let belt_segment0_length = norm(belt_segment0_dx, 0.0);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
     let belt_stretch = belt_segment0_length - 1.6 + belt_segment1_length
         + belt_segment2_length;
-    let belt_segment0_length__d_belt_segment0_dx = belt_segment0_dx
-        / sqrt(belt_segment0_dx * belt_segment0_dx);
+    let belt_segment0_length__d_belt_segment0_dx = div0(
+        belt_segment0_dx,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = qd.x_act * belt_segment0_length__d_belt_segment0_dx;
     let belt_segment1_dx_rate = -qd.swing * belt_segment1_dz;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.3 * qd.swing * cos_swing;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = qd.z_load - 0.3 * qd.swing * cos_swing;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dz_rate
         * belt_segment2_length__d_belt_segment2_dz
         - belt_segment1_dx_rate * belt_segment2_length__d_belt_segment2_dx;

@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "bb510dfd1e5b4f484cabf7809b1deb58bf665c425904287053aa2b9d9696db53";
 
-use crate::math::{cos, sin, sqrt};
+use crate::math::{cos, div0, norm, sin};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 2;
@@ -463,12 +463,13 @@ pub fn outputs(
     let pole_sin = sin(q.phi);
     let tip_speed_x = qd.x_cart - qd.phi * p.l_pole * pole_cos;
     let tip_speed_z = -qd.phi * p.l_pole * pole_sin;
+    let tip_speed = norm(tip_speed_x, tip_speed_z);
     // cart_x
     y[0] = q.x_cart;
     // tip_ax
     y[1] = p.l_pole * (qd.phi * qd.phi * pole_sin - qdd.phi * pole_cos) + qdd.x_cart;
     // tip_speed
-    y[2] = sqrt(tip_speed_x * tip_speed_x + tip_speed_z * tip_speed_z);
+    y[2] = tip_speed;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -496,27 +497,30 @@ pub fn output_jacobians(
     let pole_sin = sin(q.phi);
     let tip_speed_x = qd.x_cart - qd.phi * p.l_pole * pole_cos;
     let tip_speed_z = -qd.phi * p.l_pole * pole_sin;
+    let tip_speed = norm(tip_speed_x, tip_speed_z);
     let tip_speed_x__d_pole_cos = -qd.phi * p.l_pole;
     let tip_speed_x__d_phi = -pole_sin * tip_speed_x__d_pole_cos;
+    let tip_speed__d_tip_speed_x = div0(tip_speed_x, tip_speed);
     let tip_speed_z__d_phi = pole_cos * tip_speed_x__d_pole_cos;
+    let tip_speed__d_tip_speed_z = div0(tip_speed_z, tip_speed);
+    let tip_speed__d_phi = tip_speed_x__d_phi * tip_speed__d_tip_speed_x
+        + tip_speed_z__d_phi * tip_speed__d_tip_speed_z;
     let tip_speed_x__d_phi_dot = -p.l_pole * pole_cos;
     let tip_speed_z__d_phi_dot = -p.l_pole * pole_sin;
+    let tip_speed__d_phi_dot = tip_speed__d_tip_speed_x * tip_speed_x__d_phi_dot
+        + tip_speed__d_tip_speed_z * tip_speed_z__d_phi_dot;
     // d cart_x / d x_cart
     dy_dq[0] = 1.0;
     // d tip_ax / d phi
     dy_dq[3] = p.l_pole * (qdd.phi * pole_sin + qd.phi * qd.phi * pole_cos);
     // d tip_speed / d phi
-    dy_dq[5] = (tip_speed_x * tip_speed_x__d_phi + tip_speed_z * tip_speed_z__d_phi)
-        / sqrt(tip_speed_x * tip_speed_x + tip_speed_z * tip_speed_z);
+    dy_dq[5] = tip_speed__d_phi;
     // d tip_ax / d phi_dot
     dy_dqd[3] = 2.0 * qd.phi * p.l_pole * pole_sin;
     // d tip_speed / d x_cart_dot
-    dy_dqd[4] = tip_speed_x
-        / sqrt(tip_speed_x * tip_speed_x + tip_speed_z * tip_speed_z);
+    dy_dqd[4] = tip_speed__d_tip_speed_x;
     // d tip_speed / d phi_dot
-    dy_dqd[5] = (tip_speed_x * tip_speed_x__d_phi_dot
-        + tip_speed_z * tip_speed_z__d_phi_dot)
-        / sqrt(tip_speed_x * tip_speed_x + tip_speed_z * tip_speed_z);
+    dy_dqd[5] = tip_speed__d_phi_dot;
     // d tip_ax / d x_cart_ddot
     dy_dqdd[2] = 1.0;
     // d tip_ax / d phi_ddot

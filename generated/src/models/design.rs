@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "f129a23d00173bb815935af27ed5b07e23170546559de3170f57b10a00b30812";
 
-use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
+use crate::math::{atan2, cos, div0, exp, max0, norm, sin, sqrt, step};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 11;
@@ -2354,97 +2354,89 @@ pub fn nonconservative_forces(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_stretch = belt_segment0_length - p.belt_rest_length + belt_segment1_length
         + belt_segment2_length + belt_segment3_length + belt_segment4_length
         + belt_segment5_length;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -2851,97 +2843,89 @@ pub fn dynamics(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_stretch = belt_segment0_length - p.belt_rest_length + belt_segment1_length
         + belt_segment2_length + belt_segment3_length + belt_segment4_length
         + belt_segment5_length;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -3945,97 +3929,89 @@ pub fn force_jacobians(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_stretch = belt_segment0_length - p.belt_rest_length + belt_segment1_length
         + belt_segment2_length + belt_segment3_length + belt_segment4_length
         + belt_segment5_length;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -4308,88 +4284,92 @@ pub fn force_jacobians(
         * step(0.4049691346263317 - toeboard_along);
     let toeboard_force__d_x_pelvis = 0.8395701571521511
         * toeboard_force__d_toeboard_penetration;
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dx * belt_segment1_dx
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
-    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dx * belt_segment3_dx
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dx * belt_segment4_dx
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
-    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dx * belt_segment5_dx
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+        1.0,
+        belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+        belt_segment1_dx,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        + belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = div0(
+        1.0,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length = -div0(
+        belt_segment3_dx,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = div0(
+        1.0,
+        belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length = -div0(
+        belt_segment4_dx,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length
+        + belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx;
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = div0(
+        1.0,
+        belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length = -div0(
+        belt_segment5_dx,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length
+        - belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
     let belt_stretch__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
         - belt_segment3_length__d_belt_segment3_dx
         + belt_segment4_length__d_belt_segment4_dx
         - belt_segment5_length__d_belt_segment5_dx;
     let belt_span0_tension__d_belt_stretch = p.k_belt * step(belt_stretch)
         * step(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx = -(belt_segment1_dx
-        * belt_segment1_dz
-        / ((belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-            * sqrt(
-                belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-            )));
+    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+        belt_segment1_dz,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dz__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_x_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx = -(belt_segment3_dx
-        * belt_segment3_dz
-        / ((belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-            * sqrt(
-                belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-            )));
-    let belt_segment3_length_rate__d_x_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx = -(belt_segment4_dx
-        * belt_segment4_dz
-        / ((belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-            * sqrt(
-                belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-            )));
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length = -div0(
+        belt_segment3_dz,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_x_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length = -div0(
+        belt_segment4_dz,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dz__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_x_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx = -(belt_segment5_dx
-        * belt_segment5_dz
-        / ((belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-            * sqrt(
-                belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-            )));
-    let belt_segment5_length_rate__d_x_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        * belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length = -div0(
+        belt_segment5_dz,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dz__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_x_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
     let belt_stretch_rate__d_x_pelvis = belt_segment1_length_rate__d_x_pelvis
         + belt_segment3_length_rate__d_x_pelvis + belt_segment4_length_rate__d_x_pelvis
         + belt_segment5_length_rate__d_x_pelvis;
@@ -4484,62 +4464,42 @@ pub fn force_jacobians(
         * knee_bolster_force__d_knee_bolster_penetration;
     let toeboard_force__d_z_pelvis = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration;
+    let belt_segment1_length__d_belt_segment1_dx__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
+    let belt_segment3_length__d_belt_segment3_dx__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dz
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
+    let belt_segment4_length__d_belt_segment4_dx__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
+    let belt_segment5_length__d_belt_segment5_dx__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dz
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
     let belt_stretch__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
         - belt_segment3_length__d_belt_segment3_dz
         + belt_segment4_length__d_belt_segment4_dz
         - belt_segment5_length__d_belt_segment5_dz;
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dz * belt_segment1_dz
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dz__d_z_pelvis = belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_belt_segment1_dz
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_z_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dz * belt_segment3_dz
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length_rate__d_z_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dz * belt_segment4_dz
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_belt_segment3_dz__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        - belt_segment3_length__d_belt_segment3_dz
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_z_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
+    let belt_segment4_length__d_belt_segment4_dz__d_z_pelvis = belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_belt_segment4_dz
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_z_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dz * belt_segment5_dz
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length_rate__d_z_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+        * belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+    let belt_segment5_length__d_belt_segment5_dz__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        - belt_segment5_length__d_belt_segment5_dz
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_z_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
     let belt_stretch_rate__d_z_pelvis = belt_segment1_length_rate__d_z_pelvis
         + belt_segment3_length_rate__d_z_pelvis + belt_segment4_length_rate__d_z_pelvis
         + belt_segment5_length_rate__d_z_pelvis;
@@ -4685,20 +4645,20 @@ pub fn force_jacobians(
             * toeboard_force__d_toeboard_penetration_rate;
     let belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
         * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
     let belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
         * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
     let belt_stretch__d_pitch_pelvis = belt_segment1_length__d_pitch_pelvis
         + belt_segment2_length__d_pitch_pelvis + belt_segment3_length__d_pitch_pelvis
         + belt_segment4_length__d_pitch_pelvis + belt_segment5_length__d_pitch_pelvis;
@@ -4706,10 +4666,10 @@ pub fn force_jacobians(
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_dz_rate__d_pitch_pelvis = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_pitch_pelvis;
-    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dz__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_pitch_pelvis = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
         + belt_segment1_dz_rate
@@ -4720,40 +4680,28 @@ pub fn force_jacobians(
             * belt_segment1_dz_rate__d_pitch_pelvis;
     let belt_segment2_dx_rate__d_pitch_pelvis = 0.17 * thorax_cos_rate__d_pitch_pelvis
         + 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dx * belt_segment2_dx
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(belt_segment2_dx
-        * belt_segment2_dz
-        / ((belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-            * sqrt(
-                belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-            )));
-    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+        1.0,
+        belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+        belt_segment2_dx,
+        belt_segment2_length * belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx__d_pitch_pelvis
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let belt_segment2_dz_rate__d_pitch_pelvis = 0.17 * thorax_sin_rate__d_pitch_pelvis
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dz * belt_segment2_dz
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
+    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+        belt_segment2_dz,
+        belt_segment2_length * belt_segment2_length,
+    );
     let belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_pitch_pelvis = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis
         + belt_segment2_dz_rate
@@ -4766,10 +4714,10 @@ pub fn force_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_pitch_pelvis;
     let belt_segment3_dz_rate__d_pitch_pelvis = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dz__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_pitch_pelvis = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis
         + belt_segment3_dz_rate
@@ -4782,10 +4730,10 @@ pub fn force_jacobians(
         - 0.08 * pelvis_sin_rate;
     let belt_segment4_dz_rate__d_pitch_pelvis = 0.08 * pelvis_cos_rate
         - 0.05 * pelvis_sin_rate;
-    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
+    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dz__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_pitch_pelvis = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
         + belt_segment4_dz_rate
@@ -4798,10 +4746,10 @@ pub fn force_jacobians(
         + 0.08 * pelvis_sin_rate;
     let belt_segment5_dz_rate__d_pitch_pelvis = 0.05 * pelvis_sin_rate
         - 0.08 * pelvis_cos_rate;
-    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dz__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
     let belt_segment5_length_rate__d_pitch_pelvis = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis
         + belt_segment5_dz_rate
@@ -4941,22 +4889,22 @@ pub fn force_jacobians(
         + seat_back_friction__d_seat_back_slip_rate * seat_back_along_rate__d_lumbar;
     let belt_segment1_length__d_belt_segment1_dx__d_lumbar = belt_segment1_dx__d_lumbar
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment3_length__d_belt_segment3_dx__d_lumbar = belt_segment3_dx__d_lumbar
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_stretch__d_lumbar = belt_segment1_length__d_lumbar
         + belt_segment2_length__d_pitch_pelvis + belt_segment3_length__d_lumbar;
     let belt_segment1_dx_rate__d_lumbar = thorax_x_rate__d_lumbar
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_dz_rate__d_lumbar = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_lumbar;
-    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dx__d_lumbar
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dz__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_lumbar = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_lumbar
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_lumbar
@@ -4966,10 +4914,10 @@ pub fn force_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_lumbar;
     let belt_segment3_dz_rate__d_lumbar = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_lumbar;
-    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dz__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_lumbar = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_lumbar
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_lumbar
@@ -5032,20 +4980,20 @@ pub fn force_jacobians(
     let seat_back_friction__d_thoracic = seat_back_friction__d_seat_back_force
         * seat_back_force__d_thoracic
         + seat_back_friction__d_seat_back_slip_rate * seat_back_along_rate__d_thoracic;
-    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        - 0.25 * thorax_cos
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment3_length__d_belt_segment3_dx__d_thoracic = belt_segment3_dx__d_thoracic
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_stretch__d_thoracic = belt_segment1_length__d_thoracic
         + belt_segment2_length__d_pitch_pelvis + belt_segment3_length__d_thoracic;
-    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
+    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length
         - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment1_length_rate__d_thoracic = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_thoracic
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_thoracic
@@ -5057,10 +5005,10 @@ pub fn force_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
     let belt_segment3_dz_rate__d_thoracic = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dz__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_thoracic = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_thoracic
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_thoracic
@@ -5123,13 +5071,19 @@ pub fn force_jacobians(
         + toeboard_penetration__d_knee * toeboard_force__d_toeboard_penetration;
     let shanks_com_x_rate_rate__d_knee = 0.07 * shanks_cos_rate_rate__d_pitch_pelvis
         + 0.22 * shanks_sin_rate_rate__d_pitch_pelvis;
-    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = 1.0
-        / sqrt(belt_segment0_dz * belt_segment0_dz)
-        - belt_segment0_dz * belt_segment0_dz
-            / (belt_segment0_dz * belt_segment0_dz
-                * sqrt(belt_segment0_dz * belt_segment0_dz));
-    let belt_segment0_length_rate__d_belt_payout = qd.belt_payout
-        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = div0(
+        1.0,
+        belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length = -div0(
+        belt_segment0_dz,
+        belt_segment0_length * belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_payout = -belt_segment0_length__d_belt_segment0_dz
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length
+        - belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+    let belt_segment0_length_rate__d_belt_payout = -qd.belt_payout
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
     let belt_span0_tension__d_belt_payout = belt_span0_tension__d_belt_stretch_rate
         * belt_segment0_length_rate__d_belt_payout
         - belt_segment0_length__d_belt_segment0_dz * belt_span0_tension__d_belt_stretch;
@@ -5240,22 +5194,38 @@ pub fn force_jacobians(
         + floor_heel_penetration__d_knee * floor_heel_force__d_floor_heel_penetration;
     let shanks_com_z_rate_rate__d_knee = 0.07 * shanks_sin_rate_rate__d_pitch_pelvis
         - 0.22 * shanks_cos_rate_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_pitch_pelvis__d_x_pelvis = -belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment5_length__d_pitch_pelvis__d_x_pelvis = -belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        - belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
-    let belt_segment3_length__d_pitch_pelvis__d_z_pelvis = -belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
-    let belt_segment5_length__d_pitch_pelvis__d_z_pelvis = -belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        - belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+    let belt_segment1_length__d_pitch_pelvis__d_x_pelvis = belt_segment1_dx__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_pitch_pelvis__d_x_pelvis = belt_segment3_dx__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_segment4_length__d_pitch_pelvis__d_x_pelvis = belt_segment4_dx__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        + belt_segment4_dz__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+    let belt_segment5_length__d_pitch_pelvis__d_x_pelvis = belt_segment5_dx__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+        + belt_segment5_dz__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
+    let belt_segment1_length__d_pitch_pelvis__d_z_pelvis = belt_segment1_dx__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_pitch_pelvis__d_z_pelvis = belt_segment3_dx__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
+    let belt_segment4_length__d_pitch_pelvis__d_z_pelvis = belt_segment4_dx__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        + belt_segment4_dz__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+    let belt_segment5_length__d_pitch_pelvis__d_z_pelvis = belt_segment5_dx__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+        + belt_segment5_dz__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
     let seat_pelvis_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.01 * pelvis_cos
         - 0.04 * pelvis_sin;
     let seat_thighs_penetration__d_pitch_pelvis__d_pitch_pelvis = 0.2 * thighs_sin
@@ -5422,14 +5392,22 @@ pub fn force_jacobians(
     let toeboard_penetration__d_pitch_pelvis__d_knee = -0.44398445369399053 * shanks_cos
         - 0.1891502177583964 * shanks_sin;
     let shanks_com_x__d_pitch_pelvis__d_knee = -0.07 * shanks_cos - 0.22 * shanks_sin;
-    let belt_segment3_length__d_lumbar__d_x_pelvis = -belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment3_length__d_lumbar__d_z_pelvis = -belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment1_length__d_lumbar__d_x_pelvis = belt_segment1_dx__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_lumbar__d_x_pelvis = belt_segment3_dx__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_segment1_length__d_lumbar__d_z_pelvis = belt_segment1_dx__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_lumbar__d_z_pelvis = belt_segment3_dx__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
     let belt_segment1_length__d_lumbar__d_pitch_pelvis = belt_segment1_dx__d_lumbar
         * (belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
             + belt_segment1_length__d_belt_segment1_dz)
@@ -5469,14 +5447,20 @@ pub fn force_jacobians(
         + belt_segment3_length__d_belt_segment3_dx
             * belt_segment3_dx__d_pitch_pelvis__d_thoracic
         + belt_segment3_length__d_belt_segment3_dz * belt_segment3_dx__d_thoracic;
-    let belt_segment3_length__d_thoracic__d_x_pelvis = -belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment3_length__d_thoracic__d_z_pelvis = -belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment1_length__d_thoracic__d_x_pelvis = -0.25 * thorax_cos
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        - 0.25 * thorax_sin * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_thoracic__d_x_pelvis = belt_segment3_dx__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_segment1_length__d_thoracic__d_z_pelvis = -0.25 * thorax_cos
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        - 0.25 * thorax_sin * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_thoracic__d_z_pelvis = belt_segment3_dx__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
     let belt_segment1_length__d_thoracic__d_pitch_pelvis = thorax_cos
         * (-0.25 * belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
             - 0.25 * belt_segment1_length__d_belt_segment1_dz)
@@ -5909,11 +5893,11 @@ pub fn force_jacobians(
         - 0.22 * shanks_cos_rate_rate__d_pitch_pelvis_dot;
     // d f[x_pelvis] / d x_pelvis
     df_dq[0] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx)
+        * (belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+            - belt_segment1_length__d_belt_segment1_dx__d_x_pelvis)
         + belt_span2_tension
-            * (-belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-                - belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx)
+            * (belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+                - belt_segment4_length__d_belt_segment4_dx__d_x_pelvis)
         + 0.9395743517859316 * seat_back_force__d_x_pelvis
         - belt_span1_tension__d_x_pelvis
             * (belt_segment1_length__d_belt_segment1_dx
@@ -5926,11 +5910,11 @@ pub fn force_jacobians(
         - 0.8395701571521511 * toeboard_force__d_x_pelvis;
     // d f[x_pelvis] / d z_pelvis
     df_dq[1] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx)
+        * (belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+            - belt_segment1_length__d_belt_segment1_dx__d_z_pelvis)
         + belt_span2_tension
-            * (-belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-                - belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx)
+            * (belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+                - belt_segment4_length__d_belt_segment4_dx__d_z_pelvis)
         + 0.9395743517859316 * seat_back_force__d_z_pelvis
         - belt_span1_tension__d_z_pelvis
             * (belt_segment1_length__d_belt_segment1_dx
@@ -6026,11 +6010,11 @@ pub fn force_jacobians(
                 - belt_segment5_length__d_belt_segment5_dx);
     // d f[z_pelvis] / d x_pelvis
     df_dq[11] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-            - belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx)
+        * (belt_segment3_length__d_belt_segment3_dz__d_x_pelvis
+            - belt_segment1_length__d_belt_segment1_dz__d_x_pelvis)
         + belt_span2_tension
-            * (-belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-                - belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx)
+            * (belt_segment5_length__d_belt_segment5_dz__d_x_pelvis
+                - belt_segment4_length__d_belt_segment4_dz__d_x_pelvis)
         + 0.05704979053851295 * knee_bolster_force__d_x_pelvis
         - belt_span1_tension__d_x_pelvis
             * (belt_segment1_length__d_belt_segment1_dz
@@ -6043,11 +6027,11 @@ pub fn force_jacobians(
         + 0.5432512781572744 * toeboard_force__d_x_pelvis;
     // d f[z_pelvis] / d z_pelvis
     df_dq[12] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz
-            - belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz)
+        * (belt_segment3_length__d_belt_segment3_dz__d_z_pelvis
+            - belt_segment1_length__d_belt_segment1_dz__d_z_pelvis)
         + belt_span2_tension
-            * (-belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz
-                - belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz)
+            * (belt_segment5_length__d_belt_segment5_dz__d_z_pelvis
+                - belt_segment4_length__d_belt_segment4_dz__d_z_pelvis)
         + 0.05704979053851295 * knee_bolster_force__d_z_pelvis
         - belt_span1_tension__d_z_pelvis
             * (belt_segment1_length__d_belt_segment1_dz
@@ -6147,10 +6131,10 @@ pub fn force_jacobians(
                 - belt_segment5_length__d_belt_segment5_dz);
     // d f[pitch_pelvis] / d x_pelvis
     df_dq[22] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
+        * (-belt_segment1_length__d_pitch_pelvis__d_x_pelvis
             - belt_segment3_length__d_pitch_pelvis__d_x_pelvis)
         + belt_span2_tension
-            * (-belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
+            * (-belt_segment4_length__d_pitch_pelvis__d_x_pelvis
                 - belt_segment5_length__d_pitch_pelvis__d_x_pelvis)
         + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_tension__d_x_pelvis
@@ -6165,10 +6149,10 @@ pub fn force_jacobians(
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis;
     // d f[pitch_pelvis] / d z_pelvis
     df_dq[23] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis
+        * (-belt_segment1_length__d_pitch_pelvis__d_z_pelvis
             - belt_segment3_length__d_pitch_pelvis__d_z_pelvis)
         + belt_span2_tension
-            * (-belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis
+            * (-belt_segment4_length__d_pitch_pelvis__d_z_pelvis
                 - belt_segment5_length__d_pitch_pelvis__d_z_pelvis)
         + floor_heel_penetration__d_pitch_pelvis
             * floor_heel_force__d_floor_heel_penetration
@@ -6484,7 +6468,7 @@ pub fn force_jacobians(
                 + belt_segment5_length__d_pitch_pelvis);
     // d f[lumbar] / d x_pelvis
     df_dq[33] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dx__d_lumbar
+        * (-belt_segment1_length__d_lumbar__d_x_pelvis
             - belt_segment3_length__d_lumbar__d_x_pelvis)
         + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_x_pelvis
@@ -6493,7 +6477,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_lumbar * seat_back_force__d_x_pelvis;
     // d f[lumbar] / d z_pelvis
     df_dq[34] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dz__d_lumbar
+        * (-belt_segment1_length__d_lumbar__d_z_pelvis
             - belt_segment3_length__d_lumbar__d_z_pelvis)
         + seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_z_pelvis
@@ -6695,7 +6679,7 @@ pub fn force_jacobians(
             + belt_segment3_length__d_lumbar);
     // d f[thoracic] / d x_pelvis
     df_dq[44] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dx__d_thoracic
+        * (-belt_segment1_length__d_thoracic__d_x_pelvis
             - belt_segment3_length__d_thoracic__d_x_pelvis)
         + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_x_pelvis
@@ -6704,7 +6688,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_thoracic * seat_back_force__d_x_pelvis;
     // d f[thoracic] / d z_pelvis
     df_dq[45] = belt_span1_tension
-        * (-belt_segment1_length__d_belt_segment1_dz__d_thoracic
+        * (-belt_segment1_length__d_thoracic__d_z_pelvis
             - belt_segment3_length__d_thoracic__d_z_pelvis)
         + seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_z_pelvis
@@ -7174,8 +7158,7 @@ pub fn force_jacobians(
     // d f[belt_payout] / d belt_payout
     df_dq[120] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_payout
-        - belt_span0_tension
-            * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+        + belt_span0_tension * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
     // d f[x_pelvis] / d x_pelvis_dot
     df_dqd[0] = 0.9395743517859316 * seat_back_force__d_x_pelvis_dot
         - belt_span1_tension__d_x_pelvis_dot
@@ -9103,97 +9086,89 @@ pub fn outputs(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_stretch = belt_segment0_length - p.belt_rest_length + belt_segment1_length
         + belt_segment2_length + belt_segment3_length + belt_segment4_length
         + belt_segment5_length;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -9287,8 +9262,9 @@ pub fn outputs(
         + qd.lumbar * thorax_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
+    let a_chest = norm(a_chest_x, a_chest_z);
     // a_chest
-    y[0] = sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    y[0] = a_chest;
     // a_chest_x
     y[1] = thorax_cos
         * (qd.lumbar * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
@@ -9598,97 +9574,89 @@ pub fn output_jacobians(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_stretch = belt_segment0_length - p.belt_rest_length + belt_segment1_length
         + belt_segment2_length + belt_segment3_length + belt_segment4_length
         + belt_segment5_length;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -9819,88 +9787,92 @@ pub fn output_jacobians(
         * step(0.4049691346263317 - toeboard_along);
     let toeboard_force__d_x_pelvis = 0.8395701571521511
         * toeboard_force__d_toeboard_penetration;
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dx * belt_segment1_dx
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
-    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dx * belt_segment3_dx
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dx * belt_segment4_dx
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
-    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dx * belt_segment5_dx
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+        1.0,
+        belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+        belt_segment1_dx,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        + belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = div0(
+        1.0,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length = -div0(
+        belt_segment3_dx,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = div0(
+        1.0,
+        belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length = -div0(
+        belt_segment4_dx,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length
+        + belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx;
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = div0(
+        1.0,
+        belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length = -div0(
+        belt_segment5_dx,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length
+        - belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
     let belt_stretch__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
         - belt_segment3_length__d_belt_segment3_dx
         + belt_segment4_length__d_belt_segment4_dx
         - belt_segment5_length__d_belt_segment5_dx;
     let belt_span0_tension__d_belt_stretch = p.k_belt * step(belt_stretch)
         * step(p.c_belt * belt_stretch_rate + p.k_belt * belt_stretch);
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx = -(belt_segment1_dx
-        * belt_segment1_dz
-        / ((belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-            * sqrt(
-                belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-            )));
+    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+        belt_segment1_dz,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dz__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_x_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx = -(belt_segment3_dx
-        * belt_segment3_dz
-        / ((belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-            * sqrt(
-                belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-            )));
-    let belt_segment3_length_rate__d_x_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx = -(belt_segment4_dx
-        * belt_segment4_dz
-        / ((belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-            * sqrt(
-                belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-            )));
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length = -div0(
+        belt_segment3_dz,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_x_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length = -div0(
+        belt_segment4_dz,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dz__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_x_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx = -(belt_segment5_dx
-        * belt_segment5_dz
-        / ((belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-            * sqrt(
-                belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-            )));
-    let belt_segment5_length_rate__d_x_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        * belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length = -div0(
+        belt_segment5_dz,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dz__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_x_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
     let belt_stretch_rate__d_x_pelvis = belt_segment1_length_rate__d_x_pelvis
         + belt_segment3_length_rate__d_x_pelvis + belt_segment4_length_rate__d_x_pelvis
         + belt_segment5_length_rate__d_x_pelvis;
@@ -9989,62 +9961,42 @@ pub fn output_jacobians(
         * knee_bolster_force__d_knee_bolster_penetration;
     let toeboard_force__d_z_pelvis = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration;
+    let belt_segment1_length__d_belt_segment1_dx__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
+    let belt_segment3_length__d_belt_segment3_dx__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dz
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
+    let belt_segment4_length__d_belt_segment4_dx__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
+    let belt_segment5_length__d_belt_segment5_dx__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dz
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
     let belt_stretch__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
         - belt_segment3_length__d_belt_segment3_dz
         + belt_segment4_length__d_belt_segment4_dz
         - belt_segment5_length__d_belt_segment5_dz;
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dz * belt_segment1_dz
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dz__d_z_pelvis = belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_belt_segment1_dz
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_z_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dz * belt_segment3_dz
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length_rate__d_z_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dz * belt_segment4_dz
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_belt_segment3_dz__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        - belt_segment3_length__d_belt_segment3_dz
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_z_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
+    let belt_segment4_length__d_belt_segment4_dz__d_z_pelvis = belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_belt_segment4_dz
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_z_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dz * belt_segment5_dz
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length_rate__d_z_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+        * belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+    let belt_segment5_length__d_belt_segment5_dz__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        - belt_segment5_length__d_belt_segment5_dz
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_z_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
     let belt_stretch_rate__d_z_pelvis = belt_segment1_length_rate__d_z_pelvis
         + belt_segment3_length_rate__d_z_pelvis + belt_segment4_length_rate__d_z_pelvis
         + belt_segment5_length_rate__d_z_pelvis;
@@ -10167,20 +10119,20 @@ pub fn output_jacobians(
             * toeboard_force__d_toeboard_penetration_rate;
     let belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
         * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
     let belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
         * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
     let belt_stretch__d_pitch_pelvis = belt_segment1_length__d_pitch_pelvis
         + belt_segment2_length__d_pitch_pelvis + belt_segment3_length__d_pitch_pelvis
         + belt_segment4_length__d_pitch_pelvis + belt_segment5_length__d_pitch_pelvis;
@@ -10188,10 +10140,10 @@ pub fn output_jacobians(
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_dz_rate__d_pitch_pelvis = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_pitch_pelvis;
-    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dz__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_pitch_pelvis = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
         + belt_segment1_dz_rate
@@ -10202,40 +10154,28 @@ pub fn output_jacobians(
             * belt_segment1_dz_rate__d_pitch_pelvis;
     let belt_segment2_dx_rate__d_pitch_pelvis = 0.17 * thorax_cos_rate__d_pitch_pelvis
         + 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dx * belt_segment2_dx
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(belt_segment2_dx
-        * belt_segment2_dz
-        / ((belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-            * sqrt(
-                belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-            )));
-    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+        1.0,
+        belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+        belt_segment2_dx,
+        belt_segment2_length * belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx__d_pitch_pelvis
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let belt_segment2_dz_rate__d_pitch_pelvis = 0.17 * thorax_sin_rate__d_pitch_pelvis
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dz * belt_segment2_dz
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
+    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+        belt_segment2_dz,
+        belt_segment2_length * belt_segment2_length,
+    );
     let belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_pitch_pelvis = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis
         + belt_segment2_dz_rate
@@ -10248,10 +10188,10 @@ pub fn output_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_pitch_pelvis;
     let belt_segment3_dz_rate__d_pitch_pelvis = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dz__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_pitch_pelvis = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis
         + belt_segment3_dz_rate
@@ -10264,10 +10204,10 @@ pub fn output_jacobians(
         - 0.08 * pelvis_sin_rate;
     let belt_segment4_dz_rate__d_pitch_pelvis = 0.08 * pelvis_cos_rate
         - 0.05 * pelvis_sin_rate;
-    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
+    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dz__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_pitch_pelvis = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
         + belt_segment4_dz_rate
@@ -10280,10 +10220,10 @@ pub fn output_jacobians(
         + 0.08 * pelvis_sin_rate;
     let belt_segment5_dz_rate__d_pitch_pelvis = 0.05 * pelvis_sin_rate
         - 0.08 * pelvis_cos_rate;
-    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dz__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
     let belt_segment5_length_rate__d_pitch_pelvis = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis
         + belt_segment5_dz_rate
@@ -10344,22 +10284,22 @@ pub fn output_jacobians(
         + seat_back_penetration__d_lumbar * seat_back_force__d_seat_back_penetration;
     let belt_segment1_length__d_belt_segment1_dx__d_lumbar = belt_segment1_dx__d_lumbar
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment3_length__d_belt_segment3_dx__d_lumbar = belt_segment3_dx__d_lumbar
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_stretch__d_lumbar = belt_segment1_length__d_lumbar
         + belt_segment2_length__d_pitch_pelvis + belt_segment3_length__d_lumbar;
     let belt_segment1_dx_rate__d_lumbar = thorax_x_rate__d_lumbar
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_dz_rate__d_lumbar = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_lumbar;
-    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dx__d_lumbar
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dz__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_lumbar = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_lumbar
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_lumbar
@@ -10369,10 +10309,10 @@ pub fn output_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_lumbar;
     let belt_segment3_dz_rate__d_lumbar = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_lumbar;
-    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dz__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_lumbar = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_lumbar
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_lumbar
@@ -10409,20 +10349,20 @@ pub fn output_jacobians(
     let seat_back_force__d_thoracic = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_thoracic
         + seat_back_penetration__d_thoracic * seat_back_force__d_seat_back_penetration;
-    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        - 0.25 * thorax_cos
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment3_length__d_belt_segment3_dx__d_thoracic = belt_segment3_dx__d_thoracic
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_stretch__d_thoracic = belt_segment1_length__d_thoracic
         + belt_segment2_length__d_pitch_pelvis + belt_segment3_length__d_thoracic;
-    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
+    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length
         - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment1_length_rate__d_thoracic = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_thoracic
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_thoracic
@@ -10434,10 +10374,10 @@ pub fn output_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
     let belt_segment3_dz_rate__d_thoracic = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dz__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_thoracic = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_thoracic
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_thoracic
@@ -10474,13 +10414,19 @@ pub fn output_jacobians(
     let toeboard_force__d_knee = toeboard_force__d_toeboard_penetration_rate
         * toeboard_penetration_rate__d_knee
         + toeboard_penetration__d_knee * toeboard_force__d_toeboard_penetration;
-    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = 1.0
-        / sqrt(belt_segment0_dz * belt_segment0_dz)
-        - belt_segment0_dz * belt_segment0_dz
-            / (belt_segment0_dz * belt_segment0_dz
-                * sqrt(belt_segment0_dz * belt_segment0_dz));
-    let belt_segment0_length_rate__d_belt_payout = qd.belt_payout
-        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = div0(
+        1.0,
+        belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length = -div0(
+        belt_segment0_dz,
+        belt_segment0_length * belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_payout = -belt_segment0_length__d_belt_segment0_dz
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length
+        - belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+    let belt_segment0_length_rate__d_belt_payout = -qd.belt_payout
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
     let belt_span0_tension__d_belt_payout = belt_span0_tension__d_belt_stretch_rate
         * belt_segment0_length_rate__d_belt_payout
         - belt_segment0_length__d_belt_segment0_dz * belt_span0_tension__d_belt_stretch;
@@ -10654,6 +10600,7 @@ pub fn output_jacobians(
         + qd.lumbar * thorax_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
+    let a_chest = norm(a_chest_x, a_chest_z);
     let a_chest_x__d_thorax_cos = qd.lumbar
         * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
         + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
@@ -10681,6 +10628,7 @@ pub fn output_jacobians(
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_lumbar
         + thorax_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_pitch_pelvis;
+    let a_chest__d_a_chest_x = div0(a_chest_x, a_chest);
     let a_chest_z__d_thorax_cos = qd.lumbar
         * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
         + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
@@ -10693,6 +10641,9 @@ pub fn output_jacobians(
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_lumbar
         + thorax_x__d_pitch_pelvis__d_pitch_pelvis
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_pitch_pelvis;
+    let a_chest__d_a_chest_z = div0(a_chest_z, a_chest);
+    let a_chest__d_pitch_pelvis = a_chest_x__d_pitch_pelvis * a_chest__d_a_chest_x
+        + a_chest_z__d_pitch_pelvis * a_chest__d_a_chest_z;
     let a_chest_x__d_lumbar = thorax_x__d_pitch_pelvis__d_lumbar
         * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
@@ -10704,10 +10655,14 @@ pub fn output_jacobians(
             * (a_chest_x__d_thorax_x__d_pitch_pelvis__d_lumbar
                 + a_chest_x__d_thorax_x__d_pitch_pelvis__d_pitch_pelvis)
         + thorax_cos * a_chest_x__d_thorax_cos - thorax_sin * a_chest_z__d_thorax_cos;
+    let a_chest__d_lumbar = a_chest__d_a_chest_x * a_chest_x__d_lumbar
+        + a_chest__d_a_chest_z * a_chest_z__d_lumbar;
     let a_chest_x__d_thoracic = thorax_cos * a_chest_x__d_thorax_sin
         - thorax_sin * a_chest_x__d_thorax_cos;
     let a_chest_z__d_thoracic = thorax_cos * a_chest_x__d_thorax_cos
         - thorax_sin * a_chest_z__d_thorax_cos;
+    let a_chest__d_thoracic = a_chest__d_a_chest_x * a_chest_x__d_thoracic
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic;
     let neck_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis = 0.28 * thorax_cos
         - 0.09 * thorax_sin + thorax_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis;
     let head_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis = 0.11 * neck_cos
@@ -10739,6 +10694,9 @@ pub fn output_jacobians(
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_pitch_pelvis - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
+    let a_chest__d_pitch_pelvis_dot = a_chest__d_a_chest_x
+        * a_chest_x__d_pitch_pelvis_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_pitch_pelvis_dot;
     let a_chest_x__d_lumbar_dot = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
             + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
@@ -10751,12 +10709,16 @@ pub fn output_jacobians(
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
+    let a_chest__d_lumbar_dot = a_chest__d_a_chest_x * a_chest_x__d_lumbar_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_lumbar_dot;
     let a_chest_x__d_thoracic_dot = thorax_cos
         * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
         + thorax_sin * (0.26 * qd.lumbar + 0.26 * qd.pitch_pelvis + 0.26 * qd.thoracic);
     let a_chest_z__d_thoracic_dot = thorax_cos
         * (-0.26 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
         + thorax_sin * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic);
+    let a_chest__d_thoracic_dot = a_chest__d_a_chest_x * a_chest_x__d_thoracic_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_dot;
     let seat_pelvis_friction_power__d_x_pelvis_dot = -seat_pelvis_friction
         - seat_pelvis_slip_rate * seat_pelvis_friction__d_seat_pelvis_slip_rate;
     let seat_pelvis_friction_power__d_z_pelvis_dot = -seat_pelvis_slip_rate
@@ -10764,16 +10726,18 @@ pub fn output_jacobians(
     let seat_pelvis_friction_power__d_pitch_pelvis_dot = -seat_pelvis_friction
         * seat_pelvis_slip_rate__d_pitch_pelvis_dot
         - seat_pelvis_slip_rate * seat_pelvis_friction__d_pitch_pelvis_dot;
+    let a_chest__d_pitch_pelvis_ddot = thorax_com_x__d_pitch_pelvis
+        * a_chest__d_a_chest_x + thorax_com_z__d_pitch_pelvis * a_chest__d_a_chest_z;
+    let a_chest__d_lumbar_ddot = thorax_com_x__d_lumbar * a_chest__d_a_chest_x
+        + thorax_com_z__d_lumbar * a_chest__d_a_chest_z;
+    let a_chest__d_thoracic_ddot = thorax_com_x__d_thoracic * a_chest__d_a_chest_x
+        + thorax_com_z__d_thoracic * a_chest__d_a_chest_z;
     // d a_chest / d pitch_pelvis
-    dy_dq[2] = (a_chest_x * a_chest_x__d_pitch_pelvis
-        + a_chest_z * a_chest_z__d_pitch_pelvis)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[2] = a_chest__d_pitch_pelvis;
     // d a_chest / d lumbar
-    dy_dq[3] = (a_chest_x * a_chest_x__d_lumbar + a_chest_z * a_chest_z__d_lumbar)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[3] = a_chest__d_lumbar;
     // d a_chest / d thoracic
-    dy_dq[4] = (a_chest_x * a_chest_x__d_thoracic + a_chest_z * a_chest_z__d_thoracic)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[4] = a_chest__d_thoracic;
     // d a_chest_x / d pitch_pelvis
     dy_dq[13] = qdd.lumbar * thorax_x__d_pitch_pelvis__d_lumbar
         + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
@@ -11375,17 +11339,11 @@ pub fn output_jacobians(
     // d P_seat_friction / d pitch_pelvis
     dy_dq[222] = seat_pelvis_friction_power__d_pitch_pelvis;
     // d a_chest / d pitch_pelvis_dot
-    dy_dqd[2] = (a_chest_x * a_chest_x__d_pitch_pelvis_dot
-        + a_chest_z * a_chest_z__d_pitch_pelvis_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[2] = a_chest__d_pitch_pelvis_dot;
     // d a_chest / d lumbar_dot
-    dy_dqd[3] = (a_chest_x * a_chest_x__d_lumbar_dot
-        + a_chest_z * a_chest_z__d_lumbar_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[3] = a_chest__d_lumbar_dot;
     // d a_chest / d thoracic_dot
-    dy_dqd[4] = (a_chest_x * a_chest_x__d_thoracic_dot
-        + a_chest_z * a_chest_z__d_thoracic_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[4] = a_chest__d_thoracic_dot;
     // d a_chest_x / d pitch_pelvis_dot
     dy_dqd[13] = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
@@ -11651,21 +11609,15 @@ pub fn output_jacobians(
     // d P_seat_friction / d pitch_pelvis_dot
     dy_dqd[222] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
     // d a_chest / d x_pelvis_ddot
-    dy_dqdd[0] = a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[0] = a_chest__d_a_chest_x;
     // d a_chest / d z_pelvis_ddot
-    dy_dqdd[1] = a_chest_z / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[1] = a_chest__d_a_chest_z;
     // d a_chest / d pitch_pelvis_ddot
-    dy_dqdd[2] = (thorax_com_x__d_pitch_pelvis * a_chest_x
-        + thorax_com_z__d_pitch_pelvis * a_chest_z)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[2] = a_chest__d_pitch_pelvis_ddot;
     // d a_chest / d lumbar_ddot
-    dy_dqdd[3] = (thorax_com_x__d_lumbar * a_chest_x
-        + thorax_com_z__d_lumbar * a_chest_z)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[3] = a_chest__d_lumbar_ddot;
     // d a_chest / d thoracic_ddot
-    dy_dqdd[4] = (thorax_com_x__d_thoracic * a_chest_x
-        + thorax_com_z__d_thoracic * a_chest_z)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[4] = a_chest__d_thoracic_ddot;
     // d a_chest_x / d x_pelvis_ddot
     dy_dqdd[11] = 1.0;
     // d a_chest_x / d pitch_pelvis_ddot
@@ -11715,7 +11667,7 @@ pub fn output_jacobians(
     // d a_pelvis_z / d pitch_pelvis_ddot
     dy_dqdd[200] = -0.03 * pelvis_cos - 0.05 * pelvis_sin;
     // d a_chest / d w
-    dy_du[1] = -(a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z));
+    dy_du[1] = -a_chest__d_a_chest_x;
     // d a_chest_x / d w
     dy_du[3] = -1.0;
     // d a_head_x / d w
@@ -11790,97 +11742,89 @@ pub fn drawing(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_stretch = belt_segment0_length - p.belt_rest_length + belt_segment1_length
         + belt_segment2_length + belt_segment3_length + belt_segment4_length
         + belt_segment5_length;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;

@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "e2cdd305e308d9b8b5e8a0a97779f4ec8e5e43debbeede336f003a6d907f99fe";
 
-use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
+use crate::math::{atan2, cos, div0, exp, max0, norm, sin, sqrt, step};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 13;
@@ -2448,26 +2448,18 @@ pub fn nonconservative_forces(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -2479,43 +2471,43 @@ pub fn nonconservative_forces(
     let belt_span1_stretch = belt_segment1_length + belt_segment2_length
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -2530,31 +2522,31 @@ pub fn nonconservative_forces(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -2965,26 +2957,18 @@ pub fn dynamics(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -2996,43 +2980,43 @@ pub fn dynamics(
     let belt_span1_stretch = belt_segment1_length + belt_segment2_length
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -3047,31 +3031,31 @@ pub fn dynamics(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -4088,26 +4072,18 @@ pub fn force_jacobians(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -4119,43 +4095,43 @@ pub fn force_jacobians(
     let belt_span1_stretch = belt_segment1_length + belt_segment2_length
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -4170,31 +4146,31 @@ pub fn force_jacobians(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -4479,44 +4455,46 @@ pub fn force_jacobians(
             (p.ca_webbing * belt_span1_stretch_rate + p.ea_webbing * belt_span1_stretch)
                 / p.belt_span1_rest_length,
         ) / p.belt_span1_rest_length;
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dx * belt_segment1_dx
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx = -(belt_segment1_dx
-        * belt_segment1_dz
-        / ((belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-            * sqrt(
-                belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-            )));
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+        1.0,
+        belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+        belt_segment1_dx,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        + belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+        belt_segment1_dz,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dz__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_x_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dx * belt_segment3_dx
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx = -(belt_segment3_dx
-        * belt_segment3_dz
-        / ((belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-            * sqrt(
-                belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-            )));
-    let belt_segment3_length_rate__d_x_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = div0(
+        1.0,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length = -div0(
+        belt_segment3_dx,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length = -div0(
+        belt_segment3_dz,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_x_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
     let belt_span1_stretch_rate__d_x_pelvis = belt_segment1_length_rate__d_x_pelvis
         + belt_segment3_length_rate__d_x_pelvis;
     let belt_span1_tension__d_belt_span1_stretch_rate = p.ca_webbing
@@ -4535,44 +4513,46 @@ pub fn force_jacobians(
             (p.ca_webbing * belt_span2_stretch_rate + p.ea_webbing * belt_span2_stretch)
                 / p.belt_span2_rest_length,
         ) / p.belt_span2_rest_length;
-    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dx * belt_segment4_dx
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx = -(belt_segment4_dx
-        * belt_segment4_dz
-        / ((belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-            * sqrt(
-                belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-            )));
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = div0(
+        1.0,
+        belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length = -div0(
+        belt_segment4_dx,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length
+        + belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx;
+    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length = -div0(
+        belt_segment4_dz,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dz__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_x_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
-    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dx * belt_segment5_dx
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx = -(belt_segment5_dx
-        * belt_segment5_dz
-        / ((belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-            * sqrt(
-                belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-            )));
-    let belt_segment5_length_rate__d_x_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        * belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = div0(
+        1.0,
+        belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length = -div0(
+        belt_segment5_dx,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length
+        - belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
+    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length = -div0(
+        belt_segment5_dz,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dz__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_x_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
     let belt_span2_stretch_rate__d_x_pelvis = belt_segment4_length_rate__d_x_pelvis
         + belt_segment5_length_rate__d_x_pelvis;
     let belt_span2_tension__d_belt_span2_stretch_rate = p.ca_webbing
@@ -4585,10 +4565,10 @@ pub fn force_jacobians(
         * belt_span2_tension__d_belt_span2_stretch
         + belt_span2_stretch_rate__d_x_pelvis
             * belt_span2_tension__d_belt_span2_stretch_rate;
-    let belt_span1_stretch__d_x_pelvis__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
-    let belt_span2_stretch__d_x_pelvis__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
+    let belt_span1_stretch__d_x_pelvis__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        - belt_segment3_length__d_belt_segment3_dx__d_x_pelvis;
+    let belt_span2_stretch__d_x_pelvis__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        - belt_segment5_length__d_belt_segment5_dx__d_x_pelvis;
     let seat_pelvis_force__d_seat_pelvis_penetration = p.k_seat * step(seat_pelvis_along)
         * step(seat_pelvis_penetration) * step(0.75 - seat_pelvis_along)
         * step(
@@ -4615,74 +4595,54 @@ pub fn force_jacobians(
         * knee_bolster_force__d_knee_bolster_penetration;
     let toeboard_force__d_z_pelvis = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration;
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dz * belt_segment1_dz
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dx__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
+    let belt_segment1_length__d_belt_segment1_dz__d_z_pelvis = belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_belt_segment1_dz
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_z_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dz * belt_segment3_dz
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length_rate__d_z_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_belt_segment3_dx__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dz
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
+    let belt_segment3_length__d_belt_segment3_dz__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        - belt_segment3_length__d_belt_segment3_dz
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_z_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
     let belt_span1_stretch_rate__d_z_pelvis = belt_segment1_length_rate__d_z_pelvis
         + belt_segment3_length_rate__d_z_pelvis;
     let belt_span1_tension__d_z_pelvis = belt_span1_stretch__d_z_pelvis
         * belt_span1_tension__d_belt_span1_stretch
         + belt_span1_tension__d_belt_span1_stretch_rate
             * belt_span1_stretch_rate__d_z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dz * belt_segment4_dz
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
+    let belt_segment4_length__d_belt_segment4_dx__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
+    let belt_segment4_length__d_belt_segment4_dz__d_z_pelvis = belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_belt_segment4_dz
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_z_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dz * belt_segment5_dz
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length_rate__d_z_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+        * belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dz
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
+    let belt_segment5_length__d_belt_segment5_dz__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        - belt_segment5_length__d_belt_segment5_dz
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_z_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
     let belt_span2_stretch_rate__d_z_pelvis = belt_segment4_length_rate__d_z_pelvis
         + belt_segment5_length_rate__d_z_pelvis;
     let belt_span2_tension__d_z_pelvis = belt_span2_stretch__d_z_pelvis
         * belt_span2_tension__d_belt_span2_stretch
         + belt_span2_tension__d_belt_span2_stretch_rate
             * belt_span2_stretch_rate__d_z_pelvis;
-    let belt_span1_stretch__d_x_pelvis__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_span2_stretch__d_x_pelvis__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+    let belt_span1_stretch__d_x_pelvis__d_z_pelvis = belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        - belt_segment3_length__d_belt_segment3_dx__d_z_pelvis;
+    let belt_span2_stretch__d_x_pelvis__d_z_pelvis = belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        - belt_segment5_length__d_belt_segment5_dx__d_z_pelvis;
     let seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * pelvis_cos_rate
         - 0.01 * pelvis_sin_rate;
     let seat_pelvis_force__d_seat_pelvis_penetration_rate = p.c_seat
@@ -4804,14 +4764,14 @@ pub fn force_jacobians(
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_pitch_pelvis = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_pitch_pelvis;
-    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dz__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_pitch_pelvis = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
         + belt_segment1_dz_rate
@@ -4822,40 +4782,28 @@ pub fn force_jacobians(
             * belt_segment1_dz_rate__d_pitch_pelvis;
     let belt_segment2_dx_rate__d_pitch_pelvis = 0.17 * thorax_cos_rate__d_pitch_pelvis
         + 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dx * belt_segment2_dx
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(belt_segment2_dx
-        * belt_segment2_dz
-        / ((belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-            * sqrt(
-                belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-            )));
-    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+        1.0,
+        belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+        belt_segment2_dx,
+        belt_segment2_length * belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx__d_pitch_pelvis
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let belt_segment2_dz_rate__d_pitch_pelvis = 0.17 * thorax_sin_rate__d_pitch_pelvis
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dz * belt_segment2_dz
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
+    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+        belt_segment2_dz,
+        belt_segment2_length * belt_segment2_length,
+    );
     let belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_pitch_pelvis = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis
         + belt_segment2_dz_rate
@@ -4868,14 +4816,14 @@ pub fn force_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_pitch_pelvis;
     let belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment3_dz_rate__d_pitch_pelvis = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dz__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_pitch_pelvis = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis
         + belt_segment3_dz_rate
@@ -4895,14 +4843,14 @@ pub fn force_jacobians(
         - 0.08 * pelvis_sin_rate;
     let belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
         * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
     let belt_segment4_dz_rate__d_pitch_pelvis = 0.08 * pelvis_cos_rate
         - 0.05 * pelvis_sin_rate;
-    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
+    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dz__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_pitch_pelvis = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
         + belt_segment4_dz_rate
@@ -4915,14 +4863,14 @@ pub fn force_jacobians(
         + 0.08 * pelvis_sin_rate;
     let belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
         * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
     let belt_segment5_dz_rate__d_pitch_pelvis = 0.05 * pelvis_sin_rate
         - 0.08 * pelvis_cos_rate;
-    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dz__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
     let belt_segment5_length_rate__d_pitch_pelvis = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis
         + belt_segment5_dz_rate
@@ -5036,14 +4984,14 @@ pub fn force_jacobians(
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_length__d_belt_segment1_dx__d_lumbar = belt_segment1_dx__d_lumbar
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_lumbar = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_lumbar;
-    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dx__d_lumbar
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dz__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_lumbar = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_lumbar
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_lumbar
@@ -5053,14 +5001,14 @@ pub fn force_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_lumbar;
     let belt_segment3_length__d_belt_segment3_dx__d_lumbar = belt_segment3_dx__d_lumbar
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment3_dz_rate__d_lumbar = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_lumbar;
-    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dz__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_lumbar = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_lumbar
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_lumbar
@@ -5107,14 +5055,14 @@ pub fn force_jacobians(
     let seat_back_friction__d_thoracic = seat_back_friction__d_seat_back_force
         * seat_back_force__d_thoracic
         + seat_back_friction__d_seat_back_slip_rate * seat_back_along_rate__d_thoracic;
-    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        - 0.25 * thorax_cos
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length
         - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment1_length_rate__d_thoracic = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_thoracic
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_thoracic
@@ -5126,14 +5074,14 @@ pub fn force_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
     let belt_segment3_length__d_belt_segment3_dx__d_thoracic = belt_segment3_dx__d_thoracic
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment3_dz_rate__d_thoracic = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dz__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_thoracic = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_thoracic
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_thoracic
@@ -5180,15 +5128,19 @@ pub fn force_jacobians(
         + toeboard_penetration__d_knee * toeboard_force__d_toeboard_penetration;
     let shanks_com_x_rate_rate__d_knee = 0.07 * shanks_cos_rate_rate__d_pitch_pelvis
         + 0.22 * shanks_sin_rate_rate__d_pitch_pelvis;
+    let belt_span1_stretch__d_z_pelvis__d_x_pelvis = belt_segment1_length__d_belt_segment1_dz__d_x_pelvis
+        - belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_span2_stretch__d_z_pelvis__d_x_pelvis = belt_segment4_length__d_belt_segment4_dz__d_x_pelvis
+        - belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
     let floor_heel_force__d_floor_heel_penetration = p.k_floor * step(floor_heel_along)
         * step(floor_heel_penetration) * step(0.7 - floor_heel_along)
         * step(
             p.c_floor * floor_heel_penetration_rate + p.k_floor * floor_heel_penetration,
         );
-    let belt_span1_stretch__d_z_pelvis__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz
-        + belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
-    let belt_span2_stretch__d_z_pelvis__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz
-        + belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+    let belt_span1_stretch__d_z_pelvis__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz__d_z_pelvis
+        - belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
+    let belt_span2_stretch__d_z_pelvis__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz__d_z_pelvis
+        - belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
     let floor_heel_penetration_rate__d_pitch_pelvis = 0.4
         * shanks_cos_rate__d_pitch_pelvis - 0.12 * shanks_sin_rate__d_pitch_pelvis
         - shanks_z_rate__d_pitch_pelvis;
@@ -5291,29 +5243,45 @@ pub fn force_jacobians(
         + floor_heel_penetration__d_knee * floor_heel_force__d_floor_heel_penetration;
     let shanks_com_z_rate_rate__d_knee = 0.07 * shanks_sin_rate_rate__d_pitch_pelvis
         - 0.22 * shanks_cos_rate_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_pitch_pelvis__d_x_pelvis = -belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_span1_stretch__d_pitch_pelvis__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
+    let belt_segment1_length__d_pitch_pelvis__d_x_pelvis = belt_segment1_dx__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_pitch_pelvis__d_x_pelvis = belt_segment3_dx__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_span1_stretch__d_pitch_pelvis__d_x_pelvis = belt_segment1_length__d_pitch_pelvis__d_x_pelvis
         + belt_segment3_length__d_pitch_pelvis__d_x_pelvis;
-    let belt_segment5_length__d_pitch_pelvis__d_x_pelvis = -belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        - belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
-    let belt_span2_stretch__d_pitch_pelvis__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
+    let belt_segment4_length__d_pitch_pelvis__d_x_pelvis = belt_segment4_dx__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        + belt_segment4_dz__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+    let belt_segment5_length__d_pitch_pelvis__d_x_pelvis = belt_segment5_dx__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+        + belt_segment5_dz__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
+    let belt_span2_stretch__d_pitch_pelvis__d_x_pelvis = belt_segment4_length__d_pitch_pelvis__d_x_pelvis
         + belt_segment5_length__d_pitch_pelvis__d_x_pelvis;
-    let belt_segment3_length__d_pitch_pelvis__d_z_pelvis = -belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
-    let belt_span1_stretch__d_pitch_pelvis__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis
+    let belt_segment1_length__d_pitch_pelvis__d_z_pelvis = belt_segment1_dx__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_pitch_pelvis__d_z_pelvis = belt_segment3_dx__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
+    let belt_span1_stretch__d_pitch_pelvis__d_z_pelvis = belt_segment1_length__d_pitch_pelvis__d_z_pelvis
         + belt_segment3_length__d_pitch_pelvis__d_z_pelvis;
-    let belt_segment5_length__d_pitch_pelvis__d_z_pelvis = -belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        - belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
-    let belt_span2_stretch__d_pitch_pelvis__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis
+    let belt_segment4_length__d_pitch_pelvis__d_z_pelvis = belt_segment4_dx__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        + belt_segment4_dz__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+    let belt_segment5_length__d_pitch_pelvis__d_z_pelvis = belt_segment5_dx__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+        + belt_segment5_dz__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
+    let belt_span2_stretch__d_pitch_pelvis__d_z_pelvis = belt_segment4_length__d_pitch_pelvis__d_z_pelvis
         + belt_segment5_length__d_pitch_pelvis__d_z_pelvis;
     let seat_pelvis_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.01 * pelvis_cos
         - 0.04 * pelvis_sin;
@@ -5492,17 +5460,25 @@ pub fn force_jacobians(
     let toeboard_penetration__d_pitch_pelvis__d_knee = -0.44398445369399053 * shanks_cos
         - 0.1891502177583964 * shanks_sin;
     let shanks_com_x__d_pitch_pelvis__d_knee = -0.07 * shanks_cos - 0.22 * shanks_sin;
-    let belt_segment3_length__d_lumbar__d_x_pelvis = -belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_span1_stretch__d_lumbar__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx__d_lumbar
+    let belt_segment1_length__d_lumbar__d_x_pelvis = belt_segment1_dx__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_lumbar__d_x_pelvis = belt_segment3_dx__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_span1_stretch__d_lumbar__d_x_pelvis = belt_segment1_length__d_lumbar__d_x_pelvis
         + belt_segment3_length__d_lumbar__d_x_pelvis;
-    let belt_segment3_length__d_lumbar__d_z_pelvis = -belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
-    let belt_span1_stretch__d_lumbar__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz__d_lumbar
+    let belt_segment1_length__d_lumbar__d_z_pelvis = belt_segment1_dx__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_lumbar__d_z_pelvis = belt_segment3_dx__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
+    let belt_span1_stretch__d_lumbar__d_z_pelvis = belt_segment1_length__d_lumbar__d_z_pelvis
         + belt_segment3_length__d_lumbar__d_z_pelvis;
     let belt_segment1_length__d_lumbar__d_pitch_pelvis = belt_segment1_dx__d_lumbar
         * (belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
@@ -5552,17 +5528,23 @@ pub fn force_jacobians(
     let belt_span1_stretch__d_lumbar__d_thoracic = belt_segment1_length__d_lumbar__d_thoracic
         + belt_segment2_length__d_pitch_pelvis__d_pitch_pelvis
         + belt_segment3_length__d_lumbar__d_thoracic;
-    let belt_segment3_length__d_thoracic__d_x_pelvis = -belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_span1_stretch__d_thoracic__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx__d_thoracic
+    let belt_segment1_length__d_thoracic__d_x_pelvis = -0.25 * thorax_cos
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        - 0.25 * thorax_sin * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_thoracic__d_x_pelvis = belt_segment3_dx__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+    let belt_span1_stretch__d_thoracic__d_x_pelvis = belt_segment1_length__d_thoracic__d_x_pelvis
         + belt_segment3_length__d_thoracic__d_x_pelvis;
-    let belt_segment3_length__d_thoracic__d_z_pelvis = -belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
-    let belt_span1_stretch__d_thoracic__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz__d_thoracic
+    let belt_segment1_length__d_thoracic__d_z_pelvis = -0.25 * thorax_cos
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        - 0.25 * thorax_sin * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_thoracic__d_z_pelvis = belt_segment3_dx__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
+    let belt_span1_stretch__d_thoracic__d_z_pelvis = belt_segment1_length__d_thoracic__d_z_pelvis
         + belt_segment3_length__d_thoracic__d_z_pelvis;
     let belt_segment1_length__d_thoracic__d_pitch_pelvis = thorax_cos
         * (-0.25 * belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
@@ -5612,19 +5594,25 @@ pub fn force_jacobians(
     let belt_span1_stretch__d_thoracic__d_thoracic = belt_segment1_length__d_thoracic__d_thoracic
         + belt_segment2_length__d_pitch_pelvis__d_pitch_pelvis
         + belt_segment3_length__d_thoracic__d_thoracic;
-    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = 1.0
-        / sqrt(belt_segment0_dz * belt_segment0_dz)
-        - belt_segment0_dz * belt_segment0_dz
-            / (belt_segment0_dz * belt_segment0_dz
-                * sqrt(belt_segment0_dz * belt_segment0_dz));
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = div0(
+        1.0,
+        belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length = -div0(
+        belt_segment0_dz,
+        belt_segment0_length * belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_payout = -belt_segment0_length__d_belt_segment0_dz
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length
+        - belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
     let belt_span0_tension__d_belt_span0_stretch = p.ea_webbing
         * step(belt_span0_stretch)
         * step(
             (p.ca_webbing * belt_span0_stretch_rate + p.ea_webbing * belt_span0_stretch)
                 / p.belt_span0_rest_length,
         ) / p.belt_span0_rest_length;
-    let belt_segment0_length_rate__d_belt_payout = qd.belt_payout
-        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+    let belt_segment0_length_rate__d_belt_payout = -qd.belt_payout
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
     let belt_span0_tension__d_belt_span0_stretch_rate = p.ca_webbing
         * step(belt_span0_stretch)
         * step(
@@ -6231,9 +6219,9 @@ pub fn force_jacobians(
     // d f[z_pelvis] / d x_pelvis
     df_dq[13] = 0.05704979053851295 * knee_bolster_force__d_x_pelvis
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_x_pelvis
-        - belt_span1_tension * belt_span1_stretch__d_x_pelvis__d_z_pelvis
+        - belt_span1_tension * belt_span1_stretch__d_z_pelvis__d_x_pelvis
         - belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_x_pelvis
-        - belt_span2_tension * belt_span2_stretch__d_x_pelvis__d_z_pelvis
+        - belt_span2_tension * belt_span2_stretch__d_z_pelvis__d_x_pelvis
         + 0.3423449100922144 * seat_back_force__d_x_pelvis
         - 0.9395743517859316 * seat_back_friction__d_x_pelvis
         + 0.5432512781572744 * toeboard_force__d_x_pelvis;
@@ -7235,8 +7223,7 @@ pub fn force_jacobians(
     // d f[belt_payout] / d belt_payout
     df_dq[140] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_payout
-        - belt_span0_tension
-            * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+        + belt_span0_tension * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
     // d f[belt_payout] / d slip_dring
     df_dq[141] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_span0_stretch;
@@ -9154,26 +9141,18 @@ pub fn outputs(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -9185,43 +9164,43 @@ pub fn outputs(
     let belt_span1_stretch = belt_segment1_length + belt_segment2_length
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -9236,31 +9215,31 @@ pub fn outputs(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -9354,8 +9333,9 @@ pub fn outputs(
         + qd.lumbar * thorax_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
+    let a_chest = norm(a_chest_x, a_chest_z);
     // a_chest
-    y[0] = sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    y[0] = a_chest;
     // a_chest_x
     y[1] = thorax_cos
         * (qd.lumbar * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
@@ -9664,26 +9644,18 @@ pub fn output_jacobians(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -9695,43 +9667,43 @@ pub fn output_jacobians(
     let belt_span1_stretch = belt_segment1_length + belt_segment2_length
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -9746,31 +9718,31 @@ pub fn output_jacobians(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -9918,44 +9890,46 @@ pub fn output_jacobians(
             (p.ca_webbing * belt_span1_stretch_rate + p.ea_webbing * belt_span1_stretch)
                 / p.belt_span1_rest_length,
         ) / p.belt_span1_rest_length;
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dx * belt_segment1_dx
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx = -(belt_segment1_dx
-        * belt_segment1_dz
-        / ((belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-            * sqrt(
-                belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-            )));
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+        1.0,
+        belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+        belt_segment1_dx,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        + belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+        belt_segment1_dz,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dz__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_x_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dx * belt_segment3_dx
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx = -(belt_segment3_dx
-        * belt_segment3_dz
-        / ((belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-            * sqrt(
-                belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-            )));
-    let belt_segment3_length_rate__d_x_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = div0(
+        1.0,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length = -div0(
+        belt_segment3_dx,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length = -div0(
+        belt_segment3_dz,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_x_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
     let belt_span1_stretch_rate__d_x_pelvis = belt_segment1_length_rate__d_x_pelvis
         + belt_segment3_length_rate__d_x_pelvis;
     let belt_span1_tension__d_belt_span1_stretch_rate = p.ca_webbing
@@ -9974,44 +9948,46 @@ pub fn output_jacobians(
             (p.ca_webbing * belt_span2_stretch_rate + p.ea_webbing * belt_span2_stretch)
                 / p.belt_span2_rest_length,
         ) / p.belt_span2_rest_length;
-    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dx * belt_segment4_dx
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx = -(belt_segment4_dx
-        * belt_segment4_dz
-        / ((belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-            * sqrt(
-                belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-            )));
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = div0(
+        1.0,
+        belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length = -div0(
+        belt_segment4_dx,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length
+        + belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx;
+    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length = -div0(
+        belt_segment4_dz,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dz__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_x_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
-    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dx * belt_segment5_dx
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx = -(belt_segment5_dx
-        * belt_segment5_dz
-        / ((belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-            * sqrt(
-                belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-            )));
-    let belt_segment5_length_rate__d_x_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        * belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = div0(
+        1.0,
+        belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length = -div0(
+        belt_segment5_dx,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length
+        - belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
+    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length = -div0(
+        belt_segment5_dz,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dz__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_x_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
     let belt_span2_stretch_rate__d_x_pelvis = belt_segment4_length_rate__d_x_pelvis
         + belt_segment5_length_rate__d_x_pelvis;
     let belt_span2_tension__d_belt_span2_stretch_rate = p.ca_webbing
@@ -10044,64 +10020,44 @@ pub fn output_jacobians(
         * knee_bolster_force__d_knee_bolster_penetration;
     let toeboard_force__d_z_pelvis = -0.5432512781572744
         * toeboard_force__d_toeboard_penetration;
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dz * belt_segment1_dz
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dx__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
+    let belt_segment1_length__d_belt_segment1_dz__d_z_pelvis = belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_belt_segment1_dz
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_z_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dz * belt_segment3_dz
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length_rate__d_z_pelvis = -belt_segment3_dx_rate
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - belt_segment3_dz_rate
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_belt_segment3_dx__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dz
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
+    let belt_segment3_length__d_belt_segment3_dz__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        - belt_segment3_length__d_belt_segment3_dz
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_z_pelvis = belt_segment3_dx_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
     let belt_span1_stretch_rate__d_z_pelvis = belt_segment1_length_rate__d_z_pelvis
         + belt_segment3_length_rate__d_z_pelvis;
     let belt_span1_tension__d_z_pelvis = belt_span1_stretch__d_z_pelvis
         * belt_span1_tension__d_belt_span1_stretch
         + belt_span1_tension__d_belt_span1_stretch_rate
             * belt_span1_stretch_rate__d_z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dz * belt_segment4_dz
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
+    let belt_segment4_length__d_belt_segment4_dx__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
+    let belt_segment4_length__d_belt_segment4_dz__d_z_pelvis = belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_belt_segment4_dz
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_z_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dz * belt_segment5_dz
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length_rate__d_z_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+        * belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dz
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
+    let belt_segment5_length__d_belt_segment5_dz__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        - belt_segment5_length__d_belt_segment5_dz
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_z_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
     let belt_span2_stretch_rate__d_z_pelvis = belt_segment4_length_rate__d_z_pelvis
         + belt_segment5_length_rate__d_z_pelvis;
     let belt_span2_tension__d_z_pelvis = belt_span2_stretch__d_z_pelvis
@@ -10206,14 +10162,14 @@ pub fn output_jacobians(
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_pitch_pelvis = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_pitch_pelvis;
-    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dz__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_pitch_pelvis = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
         + belt_segment1_dz_rate
@@ -10224,40 +10180,28 @@ pub fn output_jacobians(
             * belt_segment1_dz_rate__d_pitch_pelvis;
     let belt_segment2_dx_rate__d_pitch_pelvis = 0.17 * thorax_cos_rate__d_pitch_pelvis
         + 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dx * belt_segment2_dx
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(belt_segment2_dx
-        * belt_segment2_dz
-        / ((belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-            * sqrt(
-                belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-            )));
-    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+        1.0,
+        belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+        belt_segment2_dx,
+        belt_segment2_length * belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx__d_pitch_pelvis
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let belt_segment2_dz_rate__d_pitch_pelvis = 0.17 * thorax_sin_rate__d_pitch_pelvis
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dz * belt_segment2_dz
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
+    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+        belt_segment2_dz,
+        belt_segment2_length * belt_segment2_length,
+    );
     let belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis = belt_segment2_dx
-        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz
-        + belt_segment2_dx__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_pitch_pelvis = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis
         + belt_segment2_dz_rate
@@ -10270,14 +10214,14 @@ pub fn output_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_pitch_pelvis;
     let belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment3_dz_rate__d_pitch_pelvis = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dx__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_dz__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_pitch_pelvis = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis
         + belt_segment3_dz_rate
@@ -10297,14 +10241,14 @@ pub fn output_jacobians(
         - 0.08 * pelvis_sin_rate;
     let belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
         * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
     let belt_segment4_dz_rate__d_pitch_pelvis = 0.08 * pelvis_cos_rate
         - 0.05 * pelvis_sin_rate;
-    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
+    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dz__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_pitch_pelvis = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
         + belt_segment4_dz_rate
@@ -10317,14 +10261,14 @@ pub fn output_jacobians(
         + 0.08 * pelvis_sin_rate;
     let belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
         * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
     let belt_segment5_dz_rate__d_pitch_pelvis = 0.05 * pelvis_sin_rate
         - 0.08 * pelvis_cos_rate;
-    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dz__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
     let belt_segment5_length_rate__d_pitch_pelvis = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis
         + belt_segment5_dz_rate
@@ -10355,14 +10299,14 @@ pub fn output_jacobians(
         - 0.25 * thorax_sin_rate__d_pitch_pelvis;
     let belt_segment1_length__d_belt_segment1_dx__d_lumbar = belt_segment1_dx__d_lumbar
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_lumbar = 0.25 * thorax_cos_rate__d_pitch_pelvis
         + thorax_z_rate__d_lumbar;
-    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dx__d_lumbar
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dz__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_lumbar = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_lumbar
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_lumbar
@@ -10372,14 +10316,14 @@ pub fn output_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis - thorax_x_rate__d_lumbar;
     let belt_segment3_length__d_belt_segment3_dx__d_lumbar = belt_segment3_dx__d_lumbar
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment3_dz_rate__d_lumbar = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis - thorax_z_rate__d_lumbar;
-    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dx__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_dz__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_lumbar = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_lumbar
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_lumbar
@@ -10398,14 +10342,14 @@ pub fn output_jacobians(
     let seat_back_force__d_thoracic = seat_back_force__d_seat_back_penetration_rate
         * seat_back_penetration_rate__d_thoracic
         + seat_back_penetration__d_thoracic * seat_back_force__d_seat_back_penetration;
-    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+    let belt_segment1_length__d_belt_segment1_dx__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        - 0.25 * thorax_cos
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = belt_segment1_length__d_thoracic
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length
         - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-    let belt_segment1_length__d_belt_segment1_dz__d_thoracic = -0.25 * thorax_cos
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        - 0.25 * thorax_sin
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
     let belt_segment1_length_rate__d_thoracic = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_thoracic
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_thoracic
@@ -10417,14 +10361,14 @@ pub fn output_jacobians(
         - 0.17 * thorax_cos_rate__d_pitch_pelvis;
     let belt_segment3_length__d_belt_segment3_dx__d_thoracic = belt_segment3_dx__d_thoracic
         * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
     let belt_segment3_dz_rate__d_thoracic = -0.08 * thorax_cos_rate__d_pitch_pelvis
         - 0.17 * thorax_sin_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dx__d_thoracic
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + belt_segment3_dz__d_thoracic
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+    let belt_segment3_length__d_belt_segment3_dz__d_thoracic = belt_segment3_dz__d_thoracic
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        + belt_segment3_length__d_thoracic
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
     let belt_segment3_length_rate__d_thoracic = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx__d_thoracic
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz__d_thoracic
@@ -10483,19 +10427,25 @@ pub fn output_jacobians(
     let head_x__d_pitch_pelvis__d_thoracic = 0.11 * neck_sin - 0.02 * neck_cos
         + neck_x__d_pitch_pelvis__d_thoracic;
     let head_x__d_pitch_pelvis__d_neck_base = 0.11 * neck_sin - 0.02 * neck_cos;
-    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = 1.0
-        / sqrt(belt_segment0_dz * belt_segment0_dz)
-        - belt_segment0_dz * belt_segment0_dz
-            / (belt_segment0_dz * belt_segment0_dz
-                * sqrt(belt_segment0_dz * belt_segment0_dz));
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = div0(
+        1.0,
+        belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length = -div0(
+        belt_segment0_dz,
+        belt_segment0_length * belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_payout = -belt_segment0_length__d_belt_segment0_dz
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length
+        - belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
     let belt_span0_tension__d_belt_span0_stretch = p.ea_webbing
         * step(belt_span0_stretch)
         * step(
             (p.ca_webbing * belt_span0_stretch_rate + p.ea_webbing * belt_span0_stretch)
                 / p.belt_span0_rest_length,
         ) / p.belt_span0_rest_length;
-    let belt_segment0_length_rate__d_belt_payout = qd.belt_payout
-        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+    let belt_segment0_length_rate__d_belt_payout = -qd.belt_payout
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
     let belt_span0_tension__d_belt_span0_stretch_rate = p.ca_webbing
         * step(belt_span0_stretch)
         * step(
@@ -10752,6 +10702,7 @@ pub fn output_jacobians(
         + qd.lumbar * thorax_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
+    let a_chest = norm(a_chest_x, a_chest_z);
     let a_chest_x__d_thorax_cos = qd.lumbar
         * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
         + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
@@ -10779,6 +10730,7 @@ pub fn output_jacobians(
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_lumbar
         + thorax_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_pitch_pelvis;
+    let a_chest__d_a_chest_x = div0(a_chest_x, a_chest);
     let a_chest_z__d_thorax_cos = qd.lumbar
         * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
         + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
@@ -10791,6 +10743,9 @@ pub fn output_jacobians(
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_lumbar
         + thorax_x__d_pitch_pelvis__d_pitch_pelvis
             * a_chest_x__d_thorax_x__d_pitch_pelvis__d_pitch_pelvis;
+    let a_chest__d_a_chest_z = div0(a_chest_z, a_chest);
+    let a_chest__d_pitch_pelvis = a_chest_x__d_pitch_pelvis * a_chest__d_a_chest_x
+        + a_chest_z__d_pitch_pelvis * a_chest__d_a_chest_z;
     let a_chest_x__d_lumbar = thorax_x__d_pitch_pelvis__d_lumbar
         * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
@@ -10802,10 +10757,14 @@ pub fn output_jacobians(
             * (a_chest_x__d_thorax_x__d_pitch_pelvis__d_lumbar
                 + a_chest_x__d_thorax_x__d_pitch_pelvis__d_pitch_pelvis)
         + thorax_cos * a_chest_x__d_thorax_cos - thorax_sin * a_chest_z__d_thorax_cos;
+    let a_chest__d_lumbar = a_chest__d_a_chest_x * a_chest_x__d_lumbar
+        + a_chest__d_a_chest_z * a_chest_z__d_lumbar;
     let a_chest_x__d_thoracic = thorax_cos * a_chest_x__d_thorax_sin
         - thorax_sin * a_chest_x__d_thorax_cos;
     let a_chest_z__d_thoracic = thorax_cos * a_chest_x__d_thorax_cos
         - thorax_sin * a_chest_z__d_thorax_cos;
+    let a_chest__d_thoracic = a_chest__d_a_chest_x * a_chest_x__d_thoracic
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic;
     let neck_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis = 0.28 * thorax_cos
         - 0.09 * thorax_sin + thorax_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis;
     let head_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis = 0.11 * neck_cos
@@ -10837,6 +10796,9 @@ pub fn output_jacobians(
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_pitch_pelvis - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
+    let a_chest__d_pitch_pelvis_dot = a_chest__d_a_chest_x
+        * a_chest_x__d_pitch_pelvis_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_pitch_pelvis_dot;
     let a_chest_x__d_lumbar_dot = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
             + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
@@ -10849,12 +10811,16 @@ pub fn output_jacobians(
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
+    let a_chest__d_lumbar_dot = a_chest__d_a_chest_x * a_chest_x__d_lumbar_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_lumbar_dot;
     let a_chest_x__d_thoracic_dot = thorax_cos
         * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
         + thorax_sin * (0.26 * qd.lumbar + 0.26 * qd.pitch_pelvis + 0.26 * qd.thoracic);
     let a_chest_z__d_thoracic_dot = thorax_cos
         * (-0.26 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
         + thorax_sin * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic);
+    let a_chest__d_thoracic_dot = a_chest__d_a_chest_x * a_chest_x__d_thoracic_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_dot;
     let seat_pelvis_friction_power__d_x_pelvis_dot = -seat_pelvis_friction
         - seat_pelvis_slip_rate * seat_pelvis_friction__d_seat_pelvis_slip_rate;
     let seat_pelvis_friction_power__d_z_pelvis_dot = -seat_pelvis_slip_rate
@@ -10862,16 +10828,18 @@ pub fn output_jacobians(
     let seat_pelvis_friction_power__d_pitch_pelvis_dot = -seat_pelvis_friction
         * seat_pelvis_slip_rate__d_pitch_pelvis_dot
         - seat_pelvis_slip_rate * seat_pelvis_friction__d_pitch_pelvis_dot;
+    let a_chest__d_pitch_pelvis_ddot = thorax_com_x__d_pitch_pelvis
+        * a_chest__d_a_chest_x + thorax_com_z__d_pitch_pelvis * a_chest__d_a_chest_z;
+    let a_chest__d_lumbar_ddot = thorax_com_x__d_lumbar * a_chest__d_a_chest_x
+        + thorax_com_z__d_lumbar * a_chest__d_a_chest_z;
+    let a_chest__d_thoracic_ddot = thorax_com_x__d_thoracic * a_chest__d_a_chest_x
+        + thorax_com_z__d_thoracic * a_chest__d_a_chest_z;
     // d a_chest / d pitch_pelvis
-    dy_dq[2] = (a_chest_x * a_chest_x__d_pitch_pelvis
-        + a_chest_z * a_chest_z__d_pitch_pelvis)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[2] = a_chest__d_pitch_pelvis;
     // d a_chest / d lumbar
-    dy_dq[3] = (a_chest_x * a_chest_x__d_lumbar + a_chest_z * a_chest_z__d_lumbar)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[3] = a_chest__d_lumbar;
     // d a_chest / d thoracic
-    dy_dq[4] = (a_chest_x * a_chest_x__d_thoracic + a_chest_z * a_chest_z__d_thoracic)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[4] = a_chest__d_thoracic;
     // d a_chest_x / d pitch_pelvis
     dy_dq[15] = qdd.lumbar * thorax_x__d_pitch_pelvis__d_lumbar
         + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
@@ -11450,17 +11418,11 @@ pub fn output_jacobians(
     // d P_seat_friction / d pitch_pelvis
     dy_dq[262] = seat_pelvis_friction_power__d_pitch_pelvis;
     // d a_chest / d pitch_pelvis_dot
-    dy_dqd[2] = (a_chest_x * a_chest_x__d_pitch_pelvis_dot
-        + a_chest_z * a_chest_z__d_pitch_pelvis_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[2] = a_chest__d_pitch_pelvis_dot;
     // d a_chest / d lumbar_dot
-    dy_dqd[3] = (a_chest_x * a_chest_x__d_lumbar_dot
-        + a_chest_z * a_chest_z__d_lumbar_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[3] = a_chest__d_lumbar_dot;
     // d a_chest / d thoracic_dot
-    dy_dqd[4] = (a_chest_x * a_chest_x__d_thoracic_dot
-        + a_chest_z * a_chest_z__d_thoracic_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[4] = a_chest__d_thoracic_dot;
     // d a_chest_x / d pitch_pelvis_dot
     dy_dqd[15] = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
@@ -11694,21 +11656,15 @@ pub fn output_jacobians(
     // d P_seat_friction / d pitch_pelvis_dot
     dy_dqd[262] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
     // d a_chest / d x_pelvis_ddot
-    dy_dqdd[0] = a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[0] = a_chest__d_a_chest_x;
     // d a_chest / d z_pelvis_ddot
-    dy_dqdd[1] = a_chest_z / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[1] = a_chest__d_a_chest_z;
     // d a_chest / d pitch_pelvis_ddot
-    dy_dqdd[2] = (thorax_com_x__d_pitch_pelvis * a_chest_x
-        + thorax_com_z__d_pitch_pelvis * a_chest_z)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[2] = a_chest__d_pitch_pelvis_ddot;
     // d a_chest / d lumbar_ddot
-    dy_dqdd[3] = (thorax_com_x__d_lumbar * a_chest_x
-        + thorax_com_z__d_lumbar * a_chest_z)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[3] = a_chest__d_lumbar_ddot;
     // d a_chest / d thoracic_ddot
-    dy_dqdd[4] = (thorax_com_x__d_thoracic * a_chest_x
-        + thorax_com_z__d_thoracic * a_chest_z)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[4] = a_chest__d_thoracic_ddot;
     // d a_chest_x / d x_pelvis_ddot
     dy_dqdd[13] = 1.0;
     // d a_chest_x / d pitch_pelvis_ddot
@@ -11758,7 +11714,7 @@ pub fn output_jacobians(
     // d a_pelvis_z / d pitch_pelvis_ddot
     dy_dqdd[236] = -0.03 * pelvis_cos - 0.05 * pelvis_sin;
     // d a_chest / d w
-    dy_du[1] = -(a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z));
+    dy_du[1] = -a_chest__d_a_chest_x;
     // d a_chest_x / d w
     dy_du[3] = -1.0;
     // d a_head_x / d w
@@ -11840,26 +11796,18 @@ pub fn drawing(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -11871,43 +11819,43 @@ pub fn drawing(
     let belt_span1_stretch = belt_segment1_length + belt_segment2_length
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = thorax_x_rate - 0.25 * thorax_sin_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.25 * thorax_cos_rate + thorax_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = 0.17 * thorax_cos_rate + 0.17 * thorax_sin_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = 0.17 * thorax_sin_rate - 0.17 * thorax_cos_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
     let belt_segment3_dx_rate = 0.08 * thorax_sin_rate - 0.17 * thorax_cos_rate
         - thorax_x_rate;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
     let belt_segment3_dz_rate = -0.08 * thorax_cos_rate - 0.17 * thorax_sin_rate
         - thorax_z_rate;
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = belt_segment3_dx_rate
         * belt_segment3_length__d_belt_segment3_dx
         + belt_segment3_dz_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -11922,31 +11870,31 @@ pub fn drawing(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;

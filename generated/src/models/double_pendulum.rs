@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "06a490c519107afc670c1a2976fc2fb8dc62478a524061647eefeff7319e2984";
 
-use crate::math::{cos, sin, sqrt};
+use crate::math::{cos, div0, norm, sin};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 2;
@@ -398,6 +398,7 @@ pub fn outputs(
             * (qd.theta1 * (-qd.theta1 - 2.0 * qd.theta2) - qd.theta2 * qd.theta2)
             + cos_theta1_theta2 * (qdd.theta1 + qdd.theta2))
         + p.l1 * (qdd.theta1 * cos_theta1 - qd.theta1 * qd.theta1 * sin_theta1);
+    let tip_a = norm(tip_a_x, tip_a_z);
     // tip_ax
     y[0] = p.l2
         * (cos_theta1_theta2
@@ -405,7 +406,7 @@ pub fn outputs(
             + sin_theta1_theta2 * (-qdd.theta1 - qdd.theta2))
         + p.l1 * (-qdd.theta1 * sin_theta1 - qd.theta1 * qd.theta1 * cos_theta1);
     // tip_a
-    y[1] = sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z);
+    y[1] = tip_a;
     // tip_z
     y[2] = p.l1 * sin_theta1 + p.l2 * sin_theta1_theta2;
     // elbow
@@ -446,11 +447,16 @@ pub fn output_jacobians(
             * (qd.theta1 * (-qd.theta1 - 2.0 * qd.theta2) - qd.theta2 * qd.theta2)
             + cos_theta1_theta2 * (qdd.theta1 + qdd.theta2))
         + p.l1 * (qdd.theta1 * cos_theta1 - qd.theta1 * qd.theta1 * sin_theta1);
+    let tip_a = norm(tip_a_x, tip_a_z);
     let tip_a_x__d_theta1 = p.l2
         * (sin_theta1_theta2
             * (qd.theta1 * (qd.theta1 + 2.0 * qd.theta2) + qd.theta2 * qd.theta2)
             + cos_theta1_theta2 * (-qdd.theta1 - qdd.theta2))
         + p.l1 * (qd.theta1 * qd.theta1 * sin_theta1 - qdd.theta1 * cos_theta1);
+    let tip_a__d_tip_a_x = div0(tip_a_x, tip_a);
+    let tip_a__d_tip_a_z = div0(tip_a_z, tip_a);
+    let tip_a__d_theta1 = tip_a_x * tip_a__d_tip_a_z
+        + tip_a_x__d_theta1 * tip_a__d_tip_a_x;
     let tip_a_x__d_theta2 = p.l2
         * (sin_theta1_theta2
             * (qd.theta1 * (qd.theta1 + 2.0 * qd.theta2) + qd.theta2 * qd.theta2)
@@ -459,18 +465,28 @@ pub fn output_jacobians(
         * (cos_theta1_theta2
             * (qd.theta1 * (-qd.theta1 - 2.0 * qd.theta2) - qd.theta2 * qd.theta2)
             + sin_theta1_theta2 * (-qdd.theta1 - qdd.theta2));
+    let tip_a__d_theta2 = tip_a__d_tip_a_x * tip_a_x__d_theta2
+        + tip_a__d_tip_a_z * tip_a_z__d_theta2;
     let tip_a_x__d_theta1_dot = p.l2 * cos_theta1_theta2
         * (-2.0 * qd.theta1 - 2.0 * qd.theta2) - 2.0 * qd.theta1 * p.l1 * cos_theta1;
     let tip_a_z__d_theta1_dot = p.l2 * sin_theta1_theta2
         * (-2.0 * qd.theta1 - 2.0 * qd.theta2) - 2.0 * qd.theta1 * p.l1 * sin_theta1;
+    let tip_a__d_theta1_dot = tip_a__d_tip_a_x * tip_a_x__d_theta1_dot
+        + tip_a__d_tip_a_z * tip_a_z__d_theta1_dot;
     let tip_a_x__d_theta2_dot = p.l2 * cos_theta1_theta2
         * (-2.0 * qd.theta1 - 2.0 * qd.theta2);
     let tip_a_z__d_theta2_dot = p.l2 * sin_theta1_theta2
         * (-2.0 * qd.theta1 - 2.0 * qd.theta2);
+    let tip_a__d_theta2_dot = tip_a__d_tip_a_x * tip_a_x__d_theta2_dot
+        + tip_a__d_tip_a_z * tip_a_z__d_theta2_dot;
     let tip_a_x__d_theta1_ddot = -p.l1 * sin_theta1 - p.l2 * sin_theta1_theta2;
     let tip_a_z__d_theta1_ddot = p.l1 * cos_theta1 + p.l2 * cos_theta1_theta2;
+    let tip_a__d_theta1_ddot = tip_a__d_tip_a_x * tip_a_x__d_theta1_ddot
+        + tip_a__d_tip_a_z * tip_a_z__d_theta1_ddot;
     let tip_a_x__d_theta2_ddot = -p.l2 * sin_theta1_theta2;
     let tip_a_z__d_theta2_ddot = p.l2 * cos_theta1_theta2;
+    let tip_a__d_theta2_ddot = tip_a__d_tip_a_x * tip_a_x__d_theta2_ddot
+        + tip_a__d_tip_a_z * tip_a_z__d_theta2_ddot;
     // d tip_ax / d theta1
     dy_dq[0] = p.l2
         * (sin_theta1_theta2
@@ -483,11 +499,9 @@ pub fn output_jacobians(
             * (qd.theta1 * (qd.theta1 + 2.0 * qd.theta2) + qd.theta2 * qd.theta2)
             + cos_theta1_theta2 * (-qdd.theta1 - qdd.theta2));
     // d tip_a / d theta1
-    dy_dq[2] = tip_a_x
-        * ((tip_a_x__d_theta1 + tip_a_z) / sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z));
+    dy_dq[2] = tip_a__d_theta1;
     // d tip_a / d theta2
-    dy_dq[3] = (tip_a_x * tip_a_x__d_theta2 + tip_a_z * tip_a_z__d_theta2)
-        / sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z);
+    dy_dq[3] = tip_a__d_theta2;
     // d tip_z / d theta1
     dy_dq[4] = p.l1 * cos_theta1 + p.l2 * cos_theta1_theta2;
     // d tip_z / d theta2
@@ -500,21 +514,17 @@ pub fn output_jacobians(
     // d tip_ax / d theta2_dot
     dy_dqd[1] = p.l2 * cos_theta1_theta2 * (-2.0 * qd.theta1 - 2.0 * qd.theta2);
     // d tip_a / d theta1_dot
-    dy_dqd[2] = (tip_a_x * tip_a_x__d_theta1_dot + tip_a_z * tip_a_z__d_theta1_dot)
-        / sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z);
+    dy_dqd[2] = tip_a__d_theta1_dot;
     // d tip_a / d theta2_dot
-    dy_dqd[3] = (tip_a_x * tip_a_x__d_theta2_dot + tip_a_z * tip_a_z__d_theta2_dot)
-        / sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z);
+    dy_dqd[3] = tip_a__d_theta2_dot;
     // d tip_ax / d theta1_ddot
     dy_dqdd[0] = -p.l1 * sin_theta1 - p.l2 * sin_theta1_theta2;
     // d tip_ax / d theta2_ddot
     dy_dqdd[1] = -p.l2 * sin_theta1_theta2;
     // d tip_a / d theta1_ddot
-    dy_dqdd[2] = (tip_a_x * tip_a_x__d_theta1_ddot + tip_a_z * tip_a_z__d_theta1_ddot)
-        / sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z);
+    dy_dqdd[2] = tip_a__d_theta1_ddot;
     // d tip_a / d theta2_ddot
-    dy_dqdd[3] = (tip_a_x * tip_a_x__d_theta2_ddot + tip_a_z * tip_a_z__d_theta2_ddot)
-        / sqrt(tip_a_x * tip_a_x + tip_a_z * tip_a_z);
+    dy_dqdd[3] = tip_a__d_theta2_ddot;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

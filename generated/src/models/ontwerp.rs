@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "75598626ee94a42c9d86b7febeb0cf43199f6d2448f033122f4b1071651d5388";
 
-use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
+use crate::math::{atan2, cos, div0, exp, max0, norm, sin, sqrt, step};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 11;
@@ -2360,107 +2360,89 @@ pub fn nonconservative_forces(
     let gordel_segment4_dz = 0.08 + 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
     let gordel_segment5_dx = 0.05 * bekken_sin - 0.1 - 0.08 * bekken_cos - q.x_bekken;
     let gordel_segment5_dz = -0.1 - 0.05 * bekken_cos - 0.08 * bekken_sin - q.z_bekken;
-    let gordel_segment0_length = sqrt(gordel_segment0_dz * gordel_segment0_dz);
-    let gordel_segment1_length = sqrt(
-        gordel_segment1_dx * gordel_segment1_dx + gordel_segment1_dz * gordel_segment1_dz,
-    );
-    let gordel_segment2_length = sqrt(
-        gordel_segment2_dx * gordel_segment2_dx + gordel_segment2_dz * gordel_segment2_dz,
-    );
-    let gordel_segment3_length = sqrt(
-        gordel_segment3_dx * gordel_segment3_dx + gordel_segment3_dz * gordel_segment3_dz,
-    );
-    let gordel_segment4_length = sqrt(
-        gordel_segment4_dx * gordel_segment4_dx + gordel_segment4_dz * gordel_segment4_dz,
-    );
-    let gordel_segment5_length = sqrt(
-        gordel_segment5_dx * gordel_segment5_dx + gordel_segment5_dz * gordel_segment5_dz,
-    );
+    let gordel_segment0_length = norm(0.0, gordel_segment0_dz);
+    let gordel_segment1_length = norm(gordel_segment1_dx, gordel_segment1_dz);
+    let gordel_segment2_length = norm(gordel_segment2_dx, gordel_segment2_dz);
+    let gordel_segment3_length = norm(gordel_segment3_dx, gordel_segment3_dz);
+    let gordel_segment4_length = norm(gordel_segment4_dx, gordel_segment4_dz);
+    let gordel_segment5_length = norm(gordel_segment5_dx, gordel_segment5_dz);
     let gordel_stretch = gordel_segment0_length - p.gordel_rest_length
         + gordel_segment1_length + gordel_segment2_length + gordel_segment3_length
         + gordel_segment4_length + gordel_segment5_length;
-    let gordel_segment0_length__d_gordel_segment0_dz = gordel_segment0_dz
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment0_length__d_gordel_segment0_dz = div0(
+        gordel_segment0_dz,
+        gordel_segment0_length,
+    );
     let gordel_segment0_length_rate = -qd.uitgerold
         * gordel_segment0_length__d_gordel_segment0_dz;
     let gordel_segment1_dx_rate = borst_x_rate - 0.25 * borst_sin_rate;
-    let gordel_segment1_length__d_gordel_segment1_dx = gordel_segment1_dx
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dx = div0(
+        gordel_segment1_dx,
+        gordel_segment1_length,
+    );
     let gordel_segment1_dz_rate = 0.25 * borst_cos_rate + borst_z_rate;
-    let gordel_segment1_length__d_gordel_segment1_dz = gordel_segment1_dz
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dz = div0(
+        gordel_segment1_dz,
+        gordel_segment1_length,
+    );
     let gordel_segment1_length_rate = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz;
     let gordel_segment2_dx_rate = 0.17 * borst_cos_rate + 0.17 * borst_sin_rate;
-    let gordel_segment2_length__d_gordel_segment2_dx = gordel_segment2_dx
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dx = div0(
+        gordel_segment2_dx,
+        gordel_segment2_length,
+    );
     let gordel_segment2_dz_rate = 0.17 * borst_sin_rate - 0.17 * borst_cos_rate;
-    let gordel_segment2_length__d_gordel_segment2_dz = gordel_segment2_dz
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dz = div0(
+        gordel_segment2_dz,
+        gordel_segment2_length,
+    );
     let gordel_segment2_length_rate = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx
         + gordel_segment2_dz_rate * gordel_segment2_length__d_gordel_segment2_dz;
     let gordel_segment3_dx_rate = 0.08 * borst_sin_rate - 0.17 * borst_cos_rate
         - borst_x_rate;
-    let gordel_segment3_length__d_gordel_segment3_dx = gordel_segment3_dx
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dx = div0(
+        gordel_segment3_dx,
+        gordel_segment3_length,
+    );
     let gordel_segment3_dz_rate = -0.08 * borst_cos_rate - 0.17 * borst_sin_rate
         - borst_z_rate;
-    let gordel_segment3_length__d_gordel_segment3_dz = gordel_segment3_dz
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dz = div0(
+        gordel_segment3_dz,
+        gordel_segment3_length,
+    );
     let gordel_segment3_length_rate = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz;
     let gordel_segment4_dx_rate = 0.08 * bekken_cos_rate - 0.05 * bekken_sin_rate
         + qd.x_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dx = gordel_segment4_dx
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dx = div0(
+        gordel_segment4_dx,
+        gordel_segment4_length,
+    );
     let gordel_segment4_dz_rate = 0.05 * bekken_cos_rate + 0.08 * bekken_sin_rate
         + qd.z_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dz = gordel_segment4_dz
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dz = div0(
+        gordel_segment4_dz,
+        gordel_segment4_length,
+    );
     let gordel_segment4_length_rate = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx
         + gordel_segment4_dz_rate * gordel_segment4_length__d_gordel_segment4_dz;
     let gordel_segment5_dx_rate = 0.05 * bekken_sin_rate - 0.08 * bekken_cos_rate
         - qd.x_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dx = gordel_segment5_dx
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dx = div0(
+        gordel_segment5_dx,
+        gordel_segment5_length,
+    );
     let gordel_segment5_dz_rate = -0.05 * bekken_cos_rate - 0.08 * bekken_sin_rate
         - qd.z_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dz = gordel_segment5_dz
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dz = div0(
+        gordel_segment5_dz,
+        gordel_segment5_length,
+    );
     let gordel_segment5_length_rate = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx
         + gordel_segment5_dz_rate * gordel_segment5_length__d_gordel_segment5_dz;
@@ -2887,107 +2869,89 @@ pub fn dynamics(
     let gordel_segment4_dz = 0.08 + 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
     let gordel_segment5_dx = 0.05 * bekken_sin - 0.1 - 0.08 * bekken_cos - q.x_bekken;
     let gordel_segment5_dz = -0.1 - 0.05 * bekken_cos - 0.08 * bekken_sin - q.z_bekken;
-    let gordel_segment0_length = sqrt(gordel_segment0_dz * gordel_segment0_dz);
-    let gordel_segment1_length = sqrt(
-        gordel_segment1_dx * gordel_segment1_dx + gordel_segment1_dz * gordel_segment1_dz,
-    );
-    let gordel_segment2_length = sqrt(
-        gordel_segment2_dx * gordel_segment2_dx + gordel_segment2_dz * gordel_segment2_dz,
-    );
-    let gordel_segment3_length = sqrt(
-        gordel_segment3_dx * gordel_segment3_dx + gordel_segment3_dz * gordel_segment3_dz,
-    );
-    let gordel_segment4_length = sqrt(
-        gordel_segment4_dx * gordel_segment4_dx + gordel_segment4_dz * gordel_segment4_dz,
-    );
-    let gordel_segment5_length = sqrt(
-        gordel_segment5_dx * gordel_segment5_dx + gordel_segment5_dz * gordel_segment5_dz,
-    );
+    let gordel_segment0_length = norm(0.0, gordel_segment0_dz);
+    let gordel_segment1_length = norm(gordel_segment1_dx, gordel_segment1_dz);
+    let gordel_segment2_length = norm(gordel_segment2_dx, gordel_segment2_dz);
+    let gordel_segment3_length = norm(gordel_segment3_dx, gordel_segment3_dz);
+    let gordel_segment4_length = norm(gordel_segment4_dx, gordel_segment4_dz);
+    let gordel_segment5_length = norm(gordel_segment5_dx, gordel_segment5_dz);
     let gordel_stretch = gordel_segment0_length - p.gordel_rest_length
         + gordel_segment1_length + gordel_segment2_length + gordel_segment3_length
         + gordel_segment4_length + gordel_segment5_length;
-    let gordel_segment0_length__d_gordel_segment0_dz = gordel_segment0_dz
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment0_length__d_gordel_segment0_dz = div0(
+        gordel_segment0_dz,
+        gordel_segment0_length,
+    );
     let gordel_segment0_length_rate = -qd.uitgerold
         * gordel_segment0_length__d_gordel_segment0_dz;
     let gordel_segment1_dx_rate = borst_x_rate - 0.25 * borst_sin_rate;
-    let gordel_segment1_length__d_gordel_segment1_dx = gordel_segment1_dx
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dx = div0(
+        gordel_segment1_dx,
+        gordel_segment1_length,
+    );
     let gordel_segment1_dz_rate = 0.25 * borst_cos_rate + borst_z_rate;
-    let gordel_segment1_length__d_gordel_segment1_dz = gordel_segment1_dz
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dz = div0(
+        gordel_segment1_dz,
+        gordel_segment1_length,
+    );
     let gordel_segment1_length_rate = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz;
     let gordel_segment2_dx_rate = 0.17 * borst_cos_rate + 0.17 * borst_sin_rate;
-    let gordel_segment2_length__d_gordel_segment2_dx = gordel_segment2_dx
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dx = div0(
+        gordel_segment2_dx,
+        gordel_segment2_length,
+    );
     let gordel_segment2_dz_rate = 0.17 * borst_sin_rate - 0.17 * borst_cos_rate;
-    let gordel_segment2_length__d_gordel_segment2_dz = gordel_segment2_dz
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dz = div0(
+        gordel_segment2_dz,
+        gordel_segment2_length,
+    );
     let gordel_segment2_length_rate = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx
         + gordel_segment2_dz_rate * gordel_segment2_length__d_gordel_segment2_dz;
     let gordel_segment3_dx_rate = 0.08 * borst_sin_rate - 0.17 * borst_cos_rate
         - borst_x_rate;
-    let gordel_segment3_length__d_gordel_segment3_dx = gordel_segment3_dx
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dx = div0(
+        gordel_segment3_dx,
+        gordel_segment3_length,
+    );
     let gordel_segment3_dz_rate = -0.08 * borst_cos_rate - 0.17 * borst_sin_rate
         - borst_z_rate;
-    let gordel_segment3_length__d_gordel_segment3_dz = gordel_segment3_dz
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dz = div0(
+        gordel_segment3_dz,
+        gordel_segment3_length,
+    );
     let gordel_segment3_length_rate = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz;
     let gordel_segment4_dx_rate = 0.08 * bekken_cos_rate - 0.05 * bekken_sin_rate
         + qd.x_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dx = gordel_segment4_dx
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dx = div0(
+        gordel_segment4_dx,
+        gordel_segment4_length,
+    );
     let gordel_segment4_dz_rate = 0.05 * bekken_cos_rate + 0.08 * bekken_sin_rate
         + qd.z_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dz = gordel_segment4_dz
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dz = div0(
+        gordel_segment4_dz,
+        gordel_segment4_length,
+    );
     let gordel_segment4_length_rate = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx
         + gordel_segment4_dz_rate * gordel_segment4_length__d_gordel_segment4_dz;
     let gordel_segment5_dx_rate = 0.05 * bekken_sin_rate - 0.08 * bekken_cos_rate
         - qd.x_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dx = gordel_segment5_dx
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dx = div0(
+        gordel_segment5_dx,
+        gordel_segment5_length,
+    );
     let gordel_segment5_dz_rate = -0.05 * bekken_cos_rate - 0.08 * bekken_sin_rate
         - qd.z_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dz = gordel_segment5_dz
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dz = div0(
+        gordel_segment5_dz,
+        gordel_segment5_length,
+    );
     let gordel_segment5_length_rate = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx
         + gordel_segment5_dz_rate * gordel_segment5_length__d_gordel_segment5_dz;
@@ -4014,107 +3978,89 @@ pub fn force_jacobians(
     let gordel_segment4_dz = 0.08 + 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
     let gordel_segment5_dx = 0.05 * bekken_sin - 0.1 - 0.08 * bekken_cos - q.x_bekken;
     let gordel_segment5_dz = -0.1 - 0.05 * bekken_cos - 0.08 * bekken_sin - q.z_bekken;
-    let gordel_segment0_length = sqrt(gordel_segment0_dz * gordel_segment0_dz);
-    let gordel_segment1_length = sqrt(
-        gordel_segment1_dx * gordel_segment1_dx + gordel_segment1_dz * gordel_segment1_dz,
-    );
-    let gordel_segment2_length = sqrt(
-        gordel_segment2_dx * gordel_segment2_dx + gordel_segment2_dz * gordel_segment2_dz,
-    );
-    let gordel_segment3_length = sqrt(
-        gordel_segment3_dx * gordel_segment3_dx + gordel_segment3_dz * gordel_segment3_dz,
-    );
-    let gordel_segment4_length = sqrt(
-        gordel_segment4_dx * gordel_segment4_dx + gordel_segment4_dz * gordel_segment4_dz,
-    );
-    let gordel_segment5_length = sqrt(
-        gordel_segment5_dx * gordel_segment5_dx + gordel_segment5_dz * gordel_segment5_dz,
-    );
+    let gordel_segment0_length = norm(0.0, gordel_segment0_dz);
+    let gordel_segment1_length = norm(gordel_segment1_dx, gordel_segment1_dz);
+    let gordel_segment2_length = norm(gordel_segment2_dx, gordel_segment2_dz);
+    let gordel_segment3_length = norm(gordel_segment3_dx, gordel_segment3_dz);
+    let gordel_segment4_length = norm(gordel_segment4_dx, gordel_segment4_dz);
+    let gordel_segment5_length = norm(gordel_segment5_dx, gordel_segment5_dz);
     let gordel_stretch = gordel_segment0_length - p.gordel_rest_length
         + gordel_segment1_length + gordel_segment2_length + gordel_segment3_length
         + gordel_segment4_length + gordel_segment5_length;
-    let gordel_segment0_length__d_gordel_segment0_dz = gordel_segment0_dz
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment0_length__d_gordel_segment0_dz = div0(
+        gordel_segment0_dz,
+        gordel_segment0_length,
+    );
     let gordel_segment0_length_rate = -qd.uitgerold
         * gordel_segment0_length__d_gordel_segment0_dz;
     let gordel_segment1_dx_rate = borst_x_rate - 0.25 * borst_sin_rate;
-    let gordel_segment1_length__d_gordel_segment1_dx = gordel_segment1_dx
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dx = div0(
+        gordel_segment1_dx,
+        gordel_segment1_length,
+    );
     let gordel_segment1_dz_rate = 0.25 * borst_cos_rate + borst_z_rate;
-    let gordel_segment1_length__d_gordel_segment1_dz = gordel_segment1_dz
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dz = div0(
+        gordel_segment1_dz,
+        gordel_segment1_length,
+    );
     let gordel_segment1_length_rate = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz;
     let gordel_segment2_dx_rate = 0.17 * borst_cos_rate + 0.17 * borst_sin_rate;
-    let gordel_segment2_length__d_gordel_segment2_dx = gordel_segment2_dx
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dx = div0(
+        gordel_segment2_dx,
+        gordel_segment2_length,
+    );
     let gordel_segment2_dz_rate = 0.17 * borst_sin_rate - 0.17 * borst_cos_rate;
-    let gordel_segment2_length__d_gordel_segment2_dz = gordel_segment2_dz
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dz = div0(
+        gordel_segment2_dz,
+        gordel_segment2_length,
+    );
     let gordel_segment2_length_rate = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx
         + gordel_segment2_dz_rate * gordel_segment2_length__d_gordel_segment2_dz;
     let gordel_segment3_dx_rate = 0.08 * borst_sin_rate - 0.17 * borst_cos_rate
         - borst_x_rate;
-    let gordel_segment3_length__d_gordel_segment3_dx = gordel_segment3_dx
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dx = div0(
+        gordel_segment3_dx,
+        gordel_segment3_length,
+    );
     let gordel_segment3_dz_rate = -0.08 * borst_cos_rate - 0.17 * borst_sin_rate
         - borst_z_rate;
-    let gordel_segment3_length__d_gordel_segment3_dz = gordel_segment3_dz
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dz = div0(
+        gordel_segment3_dz,
+        gordel_segment3_length,
+    );
     let gordel_segment3_length_rate = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz;
     let gordel_segment4_dx_rate = 0.08 * bekken_cos_rate - 0.05 * bekken_sin_rate
         + qd.x_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dx = gordel_segment4_dx
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dx = div0(
+        gordel_segment4_dx,
+        gordel_segment4_length,
+    );
     let gordel_segment4_dz_rate = 0.05 * bekken_cos_rate + 0.08 * bekken_sin_rate
         + qd.z_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dz = gordel_segment4_dz
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dz = div0(
+        gordel_segment4_dz,
+        gordel_segment4_length,
+    );
     let gordel_segment4_length_rate = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx
         + gordel_segment4_dz_rate * gordel_segment4_length__d_gordel_segment4_dz;
     let gordel_segment5_dx_rate = 0.05 * bekken_sin_rate - 0.08 * bekken_cos_rate
         - qd.x_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dx = gordel_segment5_dx
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dx = div0(
+        gordel_segment5_dx,
+        gordel_segment5_length,
+    );
     let gordel_segment5_dz_rate = -0.05 * bekken_cos_rate - 0.08 * bekken_sin_rate
         - qd.z_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dz = gordel_segment5_dz
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dz = div0(
+        gordel_segment5_dz,
+        gordel_segment5_length,
+    );
     let gordel_segment5_length_rate = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx
         + gordel_segment5_dz_rate * gordel_segment5_length__d_gordel_segment5_dz;
@@ -4393,108 +4339,96 @@ pub fn force_jacobians(
         ) * step(0.4049691346263317 - voetplaat_along);
     let voetplaat_force__d_x_bekken = 0.8395701571521511
         * voetplaat_force__d_voetplaat_penetration;
-    let gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx = 1.0
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        )
-        - gordel_segment1_dx * gordel_segment1_dx
-            / ((gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz)
-                * sqrt(
-                    gordel_segment1_dx * gordel_segment1_dx
-                        + gordel_segment1_dz * gordel_segment1_dz,
-                ));
-    let gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx = 1.0
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        )
-        - gordel_segment3_dx * gordel_segment3_dx
-            / ((gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz)
-                * sqrt(
-                    gordel_segment3_dx * gordel_segment3_dx
-                        + gordel_segment3_dz * gordel_segment3_dz,
-                ));
-    let gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx = 1.0
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        )
-        - gordel_segment4_dx * gordel_segment4_dx
-            / ((gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz)
-                * sqrt(
-                    gordel_segment4_dx * gordel_segment4_dx
-                        + gordel_segment4_dz * gordel_segment4_dz,
-                ));
-    let gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx = 1.0
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        )
-        - gordel_segment5_dx * gordel_segment5_dx
-            / ((gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz)
-                * sqrt(
-                    gordel_segment5_dx * gordel_segment5_dx
-                        + gordel_segment5_dz * gordel_segment5_dz,
-                ));
+    let gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx = div0(
+        1.0,
+        gordel_segment1_length,
+    );
+    let gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length = -div0(
+        gordel_segment1_dx,
+        gordel_segment1_length * gordel_segment1_length,
+    );
+    let gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken = gordel_segment1_length__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length
+        + gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx;
+    let gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx = div0(
+        1.0,
+        gordel_segment3_length,
+    );
+    let gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length = -div0(
+        gordel_segment3_dx,
+        gordel_segment3_length * gordel_segment3_length,
+    );
+    let gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken = -gordel_segment3_length__d_gordel_segment3_dx
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length
+        - gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx;
+    let gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx = div0(
+        1.0,
+        gordel_segment4_length,
+    );
+    let gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length = -div0(
+        gordel_segment4_dx,
+        gordel_segment4_length * gordel_segment4_length,
+    );
+    let gordel_segment4_length__d_gordel_segment4_dx__d_x_bekken = gordel_segment4_length__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length
+        + gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx;
+    let gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx = div0(
+        1.0,
+        gordel_segment5_length,
+    );
+    let gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length = -div0(
+        gordel_segment5_dx,
+        gordel_segment5_length * gordel_segment5_length,
+    );
+    let gordel_segment5_length__d_gordel_segment5_dx__d_x_bekken = -gordel_segment5_length__d_gordel_segment5_dx
+        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length
+        - gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx;
     let gordel_stretch__d_x_bekken = gordel_segment1_length__d_gordel_segment1_dx
         - gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment4_length__d_gordel_segment4_dx
         - gordel_segment5_length__d_gordel_segment5_dx;
     let gordel_span0_tension__d_gordel_stretch = p.k_gordel * step(gordel_stretch)
         * step(p.c_gordel * gordel_stretch_rate + p.k_gordel * gordel_stretch);
-    let gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx = -(gordel_segment1_dx
-        * gordel_segment1_dz
-        / ((gordel_segment1_dx * gordel_segment1_dx
-            + gordel_segment1_dz * gordel_segment1_dz)
-            * sqrt(
-                gordel_segment1_dx * gordel_segment1_dx
-                    + gordel_segment1_dz * gordel_segment1_dz,
-            )));
+    let gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length = -div0(
+        gordel_segment1_dz,
+        gordel_segment1_length * gordel_segment1_length,
+    );
+    let gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken = gordel_segment1_length__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_x_bekken = gordel_segment1_dx_rate
-        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken
         + gordel_segment1_dz_rate
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx = -(gordel_segment3_dx
-        * gordel_segment3_dz
-        / ((gordel_segment3_dx * gordel_segment3_dx
-            + gordel_segment3_dz * gordel_segment3_dz)
-            * sqrt(
-                gordel_segment3_dx * gordel_segment3_dx
-                    + gordel_segment3_dz * gordel_segment3_dz,
-            )));
-    let gordel_segment3_length_rate__d_x_bekken = -gordel_segment3_dx_rate
-        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        - gordel_segment3_dz_rate
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
-    let gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx = -(gordel_segment4_dx
-        * gordel_segment4_dz
-        / ((gordel_segment4_dx * gordel_segment4_dx
-            + gordel_segment4_dz * gordel_segment4_dz)
-            * sqrt(
-                gordel_segment4_dx * gordel_segment4_dx
-                    + gordel_segment4_dz * gordel_segment4_dz,
-            )));
+            * gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length = -div0(
+        gordel_segment3_dz,
+        gordel_segment3_length * gordel_segment3_length,
+    );
+    let gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken = -gordel_segment3_length__d_gordel_segment3_dx
+        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
+    let gordel_segment3_length_rate__d_x_bekken = gordel_segment3_dx_rate
+        * gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken
+        + gordel_segment3_dz_rate
+            * gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken;
+    let gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length = -div0(
+        gordel_segment4_dz,
+        gordel_segment4_length * gordel_segment4_length,
+    );
+    let gordel_segment4_length__d_gordel_segment4_dz__d_x_bekken = gordel_segment4_length__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length;
     let gordel_segment4_length_rate__d_x_bekken = gordel_segment4_dx_rate
-        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dx__d_x_bekken
         + gordel_segment4_dz_rate
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx;
-    let gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx = -(gordel_segment5_dx
-        * gordel_segment5_dz
-        / ((gordel_segment5_dx * gordel_segment5_dx
-            + gordel_segment5_dz * gordel_segment5_dz)
-            * sqrt(
-                gordel_segment5_dx * gordel_segment5_dx
-                    + gordel_segment5_dz * gordel_segment5_dz,
-            )));
-    let gordel_segment5_length_rate__d_x_bekken = -gordel_segment5_dx_rate
-        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
-        - gordel_segment5_dz_rate
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx;
+            * gordel_segment4_length__d_gordel_segment4_dz__d_x_bekken;
+    let gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length = -div0(
+        gordel_segment5_dz,
+        gordel_segment5_length * gordel_segment5_length,
+    );
+    let gordel_segment5_length__d_gordel_segment5_dz__d_x_bekken = -gordel_segment5_length__d_gordel_segment5_dx
+        * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length;
+    let gordel_segment5_length_rate__d_x_bekken = gordel_segment5_dx_rate
+        * gordel_segment5_length__d_gordel_segment5_dx__d_x_bekken
+        + gordel_segment5_dz_rate
+            * gordel_segment5_length__d_gordel_segment5_dz__d_x_bekken;
     let gordel_stretch_rate__d_x_bekken = gordel_segment1_length_rate__d_x_bekken
         + gordel_segment3_length_rate__d_x_bekken
         + gordel_segment4_length_rate__d_x_bekken
@@ -4598,74 +4532,46 @@ pub fn force_jacobians(
         * kniestuk_force__d_kniestuk_penetration;
     let voetplaat_force__d_z_bekken = -0.5432512781572744
         * voetplaat_force__d_voetplaat_penetration;
+    let gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken = gordel_segment1_length__d_gordel_segment1_dz
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length;
+    let gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken = -gordel_segment3_length__d_gordel_segment3_dz
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
+    let gordel_segment4_length__d_gordel_segment4_dx__d_z_bekken = gordel_segment4_length__d_gordel_segment4_dz
+        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length;
+    let gordel_segment5_length__d_gordel_segment5_dx__d_z_bekken = -gordel_segment5_length__d_gordel_segment5_dz
+        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length;
     let gordel_stretch__d_z_bekken = gordel_segment1_length__d_gordel_segment1_dz
         - gordel_segment3_length__d_gordel_segment3_dz
         + gordel_segment4_length__d_gordel_segment4_dz
         - gordel_segment5_length__d_gordel_segment5_dz;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz = 1.0
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        )
-        - gordel_segment1_dz * gordel_segment1_dz
-            / ((gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz)
-                * sqrt(
-                    gordel_segment1_dx * gordel_segment1_dx
-                        + gordel_segment1_dz * gordel_segment1_dz,
-                ));
+    let gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken = gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        + gordel_segment1_length__d_gordel_segment1_dz
+            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_z_bekken = gordel_segment1_dx_rate
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken
         + gordel_segment1_dz_rate
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz = 1.0
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        )
-        - gordel_segment3_dz * gordel_segment3_dz
-            / ((gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz)
-                * sqrt(
-                    gordel_segment3_dx * gordel_segment3_dx
-                        + gordel_segment3_dz * gordel_segment3_dz,
-                ));
-    let gordel_segment3_length_rate__d_z_bekken = -gordel_segment3_dx_rate
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        - gordel_segment3_dz_rate
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
-    let gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dz = 1.0
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        )
-        - gordel_segment4_dz * gordel_segment4_dz
-            / ((gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz)
-                * sqrt(
-                    gordel_segment4_dx * gordel_segment4_dx
-                        + gordel_segment4_dz * gordel_segment4_dz,
-                ));
+            * gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken = -gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        - gordel_segment3_length__d_gordel_segment3_dz
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
+    let gordel_segment3_length_rate__d_z_bekken = gordel_segment3_dx_rate
+        * gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken
+        + gordel_segment3_dz_rate
+            * gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken;
+    let gordel_segment4_length__d_gordel_segment4_dz__d_z_bekken = gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
+        + gordel_segment4_length__d_gordel_segment4_dz
+            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length;
     let gordel_segment4_length_rate__d_z_bekken = gordel_segment4_dx_rate
-        * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dx__d_z_bekken
         + gordel_segment4_dz_rate
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dz;
-    let gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz = 1.0
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        )
-        - gordel_segment5_dz * gordel_segment5_dz
-            / ((gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz)
-                * sqrt(
-                    gordel_segment5_dx * gordel_segment5_dx
-                        + gordel_segment5_dz * gordel_segment5_dz,
-                ));
-    let gordel_segment5_length_rate__d_z_bekken = -gordel_segment5_dx_rate
-        * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx
-        - gordel_segment5_dz_rate
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz;
+            * gordel_segment4_length__d_gordel_segment4_dz__d_z_bekken;
+    let gordel_segment5_length__d_gordel_segment5_dz__d_z_bekken = -gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
+        - gordel_segment5_length__d_gordel_segment5_dz
+            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length;
+    let gordel_segment5_length_rate__d_z_bekken = gordel_segment5_dx_rate
+        * gordel_segment5_length__d_gordel_segment5_dx__d_z_bekken
+        + gordel_segment5_dz_rate
+            * gordel_segment5_length__d_gordel_segment5_dz__d_z_bekken;
     let gordel_stretch_rate__d_z_bekken = gordel_segment1_length_rate__d_z_bekken
         + gordel_segment3_length_rate__d_z_bekken
         + gordel_segment4_length_rate__d_z_bekken
@@ -4824,20 +4730,20 @@ pub fn force_jacobians(
             * voetplaat_force__d_voetplaat_penetration_rate;
     let gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken = gordel_segment1_dx__d_kanteling_bekken
         * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_kanteling_bekken
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
+        + gordel_segment1_length__d_kanteling_bekken
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length;
     let gordel_segment3_length__d_gordel_segment3_dx__d_kanteling_bekken = gordel_segment3_dx__d_kanteling_bekken
         * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_kanteling_bekken
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
+        + gordel_segment3_length__d_kanteling_bekken
+            * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
     let gordel_segment4_length__d_gordel_segment4_dx__d_kanteling_bekken = gordel_segment4_dx__d_kanteling_bekken
         * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
-        + gordel_segment4_dz__d_kanteling_bekken
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx;
+        + gordel_segment4_length__d_kanteling_bekken
+            * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length;
     let gordel_segment5_length__d_gordel_segment5_dx__d_kanteling_bekken = gordel_segment5_dx__d_kanteling_bekken
         * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
-        + gordel_segment5_dz__d_kanteling_bekken
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx;
+        + gordel_segment5_length__d_kanteling_bekken
+            * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length;
     let gordel_stretch__d_kanteling_bekken = gordel_segment1_length__d_kanteling_bekken
         + gordel_segment2_length__d_kanteling_bekken
         + gordel_segment3_length__d_kanteling_bekken
@@ -4847,10 +4753,10 @@ pub fn force_jacobians(
         - 0.25 * borst_sin_rate__d_kanteling_bekken;
     let gordel_segment1_dz_rate__d_kanteling_bekken = 0.25
         * borst_cos_rate__d_kanteling_bekken + borst_z_rate__d_kanteling_bekken;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_kanteling_bekken = gordel_segment1_dx__d_kanteling_bekken
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_kanteling_bekken
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
+    let gordel_segment1_length__d_gordel_segment1_dz__d_kanteling_bekken = gordel_segment1_dz__d_kanteling_bekken
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        + gordel_segment1_length__d_kanteling_bekken
+            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_kanteling_bekken = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken
         + gordel_segment1_dz_rate
@@ -4861,48 +4767,28 @@ pub fn force_jacobians(
             * gordel_segment1_dz_rate__d_kanteling_bekken;
     let gordel_segment2_dx_rate__d_kanteling_bekken = 0.17
         * borst_cos_rate__d_kanteling_bekken + 0.17 * borst_sin_rate__d_kanteling_bekken;
-    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx = 1.0
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        )
-        - gordel_segment2_dx * gordel_segment2_dx
-            / ((gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz)
-                * sqrt(
-                    gordel_segment2_dx * gordel_segment2_dx
-                        + gordel_segment2_dz * gordel_segment2_dz,
-                ));
-    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dz = -(gordel_segment2_dx
-        * gordel_segment2_dz
-        / ((gordel_segment2_dx * gordel_segment2_dx
-            + gordel_segment2_dz * gordel_segment2_dz)
-            * sqrt(
-                gordel_segment2_dx * gordel_segment2_dx
-                    + gordel_segment2_dz * gordel_segment2_dz,
-            )));
-    let gordel_segment2_length__d_gordel_segment2_dx__d_kanteling_bekken = gordel_segment2_dx
-        * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dz
-        + gordel_segment2_dx__d_kanteling_bekken
-            * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx;
+    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx = div0(
+        1.0,
+        gordel_segment2_length,
+    );
+    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_length = -div0(
+        gordel_segment2_dx,
+        gordel_segment2_length * gordel_segment2_length,
+    );
+    let gordel_segment2_length__d_gordel_segment2_dx__d_kanteling_bekken = gordel_segment2_dx__d_kanteling_bekken
+        * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx
+        + gordel_segment2_length__d_kanteling_bekken
+            * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_length;
     let gordel_segment2_dz_rate__d_kanteling_bekken = 0.17
         * borst_sin_rate__d_kanteling_bekken - 0.17 * borst_cos_rate__d_kanteling_bekken;
-    let gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_dz = 1.0
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        )
-        - gordel_segment2_dz * gordel_segment2_dz
-            / ((gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz)
-                * sqrt(
-                    gordel_segment2_dx * gordel_segment2_dx
-                        + gordel_segment2_dz * gordel_segment2_dz,
-                ));
+    let gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_length = -div0(
+        gordel_segment2_dz,
+        gordel_segment2_length * gordel_segment2_length,
+    );
     let gordel_segment2_length__d_gordel_segment2_dz__d_kanteling_bekken = gordel_segment2_dx
-        * gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_dz
-        + gordel_segment2_dx__d_kanteling_bekken
-            * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dz;
+        * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx
+        + gordel_segment2_length__d_kanteling_bekken
+            * gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_length;
     let gordel_segment2_length_rate__d_kanteling_bekken = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx__d_kanteling_bekken
         + gordel_segment2_dz_rate
@@ -4917,10 +4803,10 @@ pub fn force_jacobians(
     let gordel_segment3_dz_rate__d_kanteling_bekken = -0.08
         * borst_cos_rate__d_kanteling_bekken - 0.17 * borst_sin_rate__d_kanteling_bekken
         - borst_z_rate__d_kanteling_bekken;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_kanteling_bekken = gordel_segment3_dx__d_kanteling_bekken
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_kanteling_bekken
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_kanteling_bekken = gordel_segment3_dz__d_kanteling_bekken
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        + gordel_segment3_length__d_kanteling_bekken
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
     let gordel_segment3_length_rate__d_kanteling_bekken = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx__d_kanteling_bekken
         + gordel_segment3_dz_rate
@@ -4933,10 +4819,10 @@ pub fn force_jacobians(
         - 0.08 * bekken_sin_rate;
     let gordel_segment4_dz_rate__d_kanteling_bekken = 0.08 * bekken_cos_rate
         - 0.05 * bekken_sin_rate;
-    let gordel_segment4_length__d_gordel_segment4_dz__d_kanteling_bekken = gordel_segment4_dx__d_kanteling_bekken
-        * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx
-        + gordel_segment4_dz__d_kanteling_bekken
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dz;
+    let gordel_segment4_length__d_gordel_segment4_dz__d_kanteling_bekken = gordel_segment4_dz__d_kanteling_bekken
+        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
+        + gordel_segment4_length__d_kanteling_bekken
+            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length;
     let gordel_segment4_length_rate__d_kanteling_bekken = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx__d_kanteling_bekken
         + gordel_segment4_dz_rate
@@ -4949,10 +4835,10 @@ pub fn force_jacobians(
         + 0.08 * bekken_sin_rate;
     let gordel_segment5_dz_rate__d_kanteling_bekken = 0.05 * bekken_sin_rate
         - 0.08 * bekken_cos_rate;
-    let gordel_segment5_length__d_gordel_segment5_dz__d_kanteling_bekken = gordel_segment5_dx__d_kanteling_bekken
-        * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx
-        + gordel_segment5_dz__d_kanteling_bekken
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz;
+    let gordel_segment5_length__d_gordel_segment5_dz__d_kanteling_bekken = gordel_segment5_dz__d_kanteling_bekken
+        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
+        + gordel_segment5_length__d_kanteling_bekken
+            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length;
     let gordel_segment5_length_rate__d_kanteling_bekken = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx__d_kanteling_bekken
         + gordel_segment5_dz_rate
@@ -5104,22 +4990,22 @@ pub fn force_jacobians(
         + leuning_friction__d_leuning_slip_rate * leuning_along_rate__d_lende;
     let gordel_segment1_length__d_gordel_segment1_dx__d_lende = gordel_segment1_dx__d_lende
         * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_lende
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
+        + gordel_segment1_length__d_lende
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length;
     let gordel_segment3_length__d_gordel_segment3_dx__d_lende = gordel_segment3_dx__d_lende
         * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_lende
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
+        + gordel_segment3_length__d_lende
+            * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
     let gordel_stretch__d_lende = gordel_segment1_length__d_lende
         + gordel_segment2_length__d_kanteling_bekken + gordel_segment3_length__d_lende;
     let gordel_segment1_dx_rate__d_lende = borst_x_rate__d_lende
         - 0.25 * borst_sin_rate__d_kanteling_bekken;
     let gordel_segment1_dz_rate__d_lende = 0.25 * borst_cos_rate__d_kanteling_bekken
         + borst_z_rate__d_lende;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_lende = gordel_segment1_dx__d_lende
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_lende
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
+    let gordel_segment1_length__d_gordel_segment1_dz__d_lende = gordel_segment1_dz__d_lende
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        + gordel_segment1_length__d_lende
+            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_lende = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx__d_lende
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz__d_lende
@@ -5130,10 +5016,10 @@ pub fn force_jacobians(
         - 0.17 * borst_cos_rate__d_kanteling_bekken - borst_x_rate__d_lende;
     let gordel_segment3_dz_rate__d_lende = -0.08 * borst_cos_rate__d_kanteling_bekken
         - 0.17 * borst_sin_rate__d_kanteling_bekken - borst_z_rate__d_lende;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_lende = gordel_segment3_dx__d_lende
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_lende
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_lende = gordel_segment3_dz__d_lende
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        + gordel_segment3_length__d_lende
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
     let gordel_segment3_length_rate__d_lende = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx__d_lende
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz__d_lende
@@ -5197,20 +5083,20 @@ pub fn force_jacobians(
     let leuning_friction__d_rug = leuning_friction__d_leuning_force
         * leuning_force__d_rug
         + leuning_friction__d_leuning_slip_rate * leuning_along_rate__d_rug;
-    let gordel_segment1_length__d_gordel_segment1_dx__d_rug = -0.25 * borst_cos
-        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
-        - 0.25 * borst_sin
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
+    let gordel_segment1_length__d_gordel_segment1_dx__d_rug = gordel_segment1_length__d_rug
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length
+        - 0.25 * borst_cos
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx;
     let gordel_segment3_length__d_gordel_segment3_dx__d_rug = gordel_segment3_dx__d_rug
         * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_rug
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
+        + gordel_segment3_length__d_rug
+            * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
     let gordel_stretch__d_rug = gordel_segment1_length__d_rug
         + gordel_segment2_length__d_kanteling_bekken + gordel_segment3_length__d_rug;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_rug = -0.25 * borst_cos
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
+    let gordel_segment1_length__d_gordel_segment1_dz__d_rug = gordel_segment1_length__d_rug
+        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length
         - 0.25 * borst_sin
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx;
     let gordel_segment1_length_rate__d_rug = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx__d_rug
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz__d_rug
@@ -5222,10 +5108,10 @@ pub fn force_jacobians(
         - 0.17 * borst_cos_rate__d_kanteling_bekken;
     let gordel_segment3_dz_rate__d_rug = -0.08 * borst_cos_rate__d_kanteling_bekken
         - 0.17 * borst_sin_rate__d_kanteling_bekken;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_rug = gordel_segment3_dx__d_rug
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_rug
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_rug = gordel_segment3_dz__d_rug
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        + gordel_segment3_length__d_rug
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
     let gordel_segment3_length_rate__d_rug = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx__d_rug
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz__d_rug
@@ -5291,13 +5177,19 @@ pub fn force_jacobians(
     let onderbenen_com_x_rate_rate__d_knie = 0.07
         * onderbenen_cos_rate_rate__d_kanteling_bekken
         + 0.22 * onderbenen_sin_rate_rate__d_kanteling_bekken;
-    let gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz = 1.0
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz)
-        - gordel_segment0_dz * gordel_segment0_dz
-            / (gordel_segment0_dz * gordel_segment0_dz
-                * sqrt(gordel_segment0_dz * gordel_segment0_dz));
-    let gordel_segment0_length_rate__d_uitgerold = qd.uitgerold
-        * gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz;
+    let gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz = div0(
+        1.0,
+        gordel_segment0_length,
+    );
+    let gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_length = -div0(
+        gordel_segment0_dz,
+        gordel_segment0_length * gordel_segment0_length,
+    );
+    let gordel_segment0_length__d_gordel_segment0_dz__d_uitgerold = -gordel_segment0_length__d_gordel_segment0_dz
+        * gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_length
+        - gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz;
+    let gordel_segment0_length_rate__d_uitgerold = -qd.uitgerold
+        * gordel_segment0_length__d_gordel_segment0_dz__d_uitgerold;
     let gordel_span0_tension__d_uitgerold = gordel_span0_tension__d_gordel_stretch_rate
         * gordel_segment0_length_rate__d_uitgerold
         - gordel_segment0_length__d_gordel_segment0_dz
@@ -5427,22 +5319,38 @@ pub fn force_jacobians(
     let onderbenen_com_z_rate_rate__d_knie = 0.07
         * onderbenen_sin_rate_rate__d_kanteling_bekken
         - 0.22 * onderbenen_cos_rate_rate__d_kanteling_bekken;
-    let gordel_segment3_length__d_kanteling_bekken__d_x_bekken = -gordel_segment3_dx__d_kanteling_bekken
-        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        - gordel_segment3_dz__d_kanteling_bekken
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
-    let gordel_segment5_length__d_kanteling_bekken__d_x_bekken = -gordel_segment5_dx__d_kanteling_bekken
-        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
-        - gordel_segment5_dz__d_kanteling_bekken
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx;
-    let gordel_segment3_length__d_kanteling_bekken__d_z_bekken = -gordel_segment3_dx__d_kanteling_bekken
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        - gordel_segment3_dz__d_kanteling_bekken
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
-    let gordel_segment5_length__d_kanteling_bekken__d_z_bekken = -gordel_segment5_dx__d_kanteling_bekken
-        * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx
-        - gordel_segment5_dz__d_kanteling_bekken
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz;
+    let gordel_segment1_length__d_kanteling_bekken__d_x_bekken = gordel_segment1_dx__d_kanteling_bekken
+        * gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken
+        + gordel_segment1_dz__d_kanteling_bekken
+            * gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken;
+    let gordel_segment3_length__d_kanteling_bekken__d_x_bekken = gordel_segment3_dx__d_kanteling_bekken
+        * gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken
+        + gordel_segment3_dz__d_kanteling_bekken
+            * gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken;
+    let gordel_segment4_length__d_kanteling_bekken__d_x_bekken = gordel_segment4_dx__d_kanteling_bekken
+        * gordel_segment4_length__d_gordel_segment4_dx__d_x_bekken
+        + gordel_segment4_dz__d_kanteling_bekken
+            * gordel_segment4_length__d_gordel_segment4_dz__d_x_bekken;
+    let gordel_segment5_length__d_kanteling_bekken__d_x_bekken = gordel_segment5_dx__d_kanteling_bekken
+        * gordel_segment5_length__d_gordel_segment5_dx__d_x_bekken
+        + gordel_segment5_dz__d_kanteling_bekken
+            * gordel_segment5_length__d_gordel_segment5_dz__d_x_bekken;
+    let gordel_segment1_length__d_kanteling_bekken__d_z_bekken = gordel_segment1_dx__d_kanteling_bekken
+        * gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken
+        + gordel_segment1_dz__d_kanteling_bekken
+            * gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken;
+    let gordel_segment3_length__d_kanteling_bekken__d_z_bekken = gordel_segment3_dx__d_kanteling_bekken
+        * gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken
+        + gordel_segment3_dz__d_kanteling_bekken
+            * gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken;
+    let gordel_segment4_length__d_kanteling_bekken__d_z_bekken = gordel_segment4_dx__d_kanteling_bekken
+        * gordel_segment4_length__d_gordel_segment4_dx__d_z_bekken
+        + gordel_segment4_dz__d_kanteling_bekken
+            * gordel_segment4_length__d_gordel_segment4_dz__d_z_bekken;
+    let gordel_segment5_length__d_kanteling_bekken__d_z_bekken = gordel_segment5_dx__d_kanteling_bekken
+        * gordel_segment5_length__d_gordel_segment5_dx__d_z_bekken
+        + gordel_segment5_dz__d_kanteling_bekken
+            * gordel_segment5_length__d_gordel_segment5_dz__d_z_bekken;
     let zitting_bekken_penetration__d_kanteling_bekken__d_kanteling_bekken = -0.01
         * bekken_cos - 0.04 * bekken_sin;
     let zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken = 0.2
@@ -5616,14 +5524,22 @@ pub fn force_jacobians(
         * onderbenen_cos - 0.1891502177583964 * onderbenen_sin;
     let onderbenen_com_x__d_kanteling_bekken__d_knie = -0.07 * onderbenen_cos
         - 0.22 * onderbenen_sin;
-    let gordel_segment3_length__d_lende__d_x_bekken = -gordel_segment3_dx__d_lende
-        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        - gordel_segment3_dz__d_lende
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
-    let gordel_segment3_length__d_lende__d_z_bekken = -gordel_segment3_dx__d_lende
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        - gordel_segment3_dz__d_lende
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment1_length__d_lende__d_x_bekken = gordel_segment1_dx__d_lende
+        * gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken
+        + gordel_segment1_dz__d_lende
+            * gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken;
+    let gordel_segment3_length__d_lende__d_x_bekken = gordel_segment3_dx__d_lende
+        * gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken
+        + gordel_segment3_dz__d_lende
+            * gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken;
+    let gordel_segment1_length__d_lende__d_z_bekken = gordel_segment1_dx__d_lende
+        * gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken
+        + gordel_segment1_dz__d_lende
+            * gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken;
+    let gordel_segment3_length__d_lende__d_z_bekken = gordel_segment3_dx__d_lende
+        * gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken
+        + gordel_segment3_dz__d_lende
+            * gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken;
     let gordel_segment1_length__d_lende__d_kanteling_bekken = gordel_segment1_dx__d_lende
         * (gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken
             + gordel_segment1_length__d_gordel_segment1_dz)
@@ -5666,14 +5582,20 @@ pub fn force_jacobians(
         + gordel_segment3_length__d_gordel_segment3_dx
             * gordel_segment3_dx__d_kanteling_bekken__d_rug
         + gordel_segment3_length__d_gordel_segment3_dz * gordel_segment3_dx__d_rug;
-    let gordel_segment3_length__d_rug__d_x_bekken = -gordel_segment3_dx__d_rug
-        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        - gordel_segment3_dz__d_rug
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
-    let gordel_segment3_length__d_rug__d_z_bekken = -gordel_segment3_dx__d_rug
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        - gordel_segment3_dz__d_rug
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment1_length__d_rug__d_x_bekken = -0.25 * borst_cos
+        * gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken
+        - 0.25 * borst_sin * gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken;
+    let gordel_segment3_length__d_rug__d_x_bekken = gordel_segment3_dx__d_rug
+        * gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken
+        + gordel_segment3_dz__d_rug
+            * gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken;
+    let gordel_segment1_length__d_rug__d_z_bekken = -0.25 * borst_cos
+        * gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken
+        - 0.25 * borst_sin * gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken;
+    let gordel_segment3_length__d_rug__d_z_bekken = gordel_segment3_dx__d_rug
+        * gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken
+        + gordel_segment3_dz__d_rug
+            * gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken;
     let gordel_segment1_length__d_rug__d_kanteling_bekken = borst_cos
         * (-0.25 * gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken
             - 0.25 * gordel_segment1_length__d_gordel_segment1_dz)
@@ -6112,11 +6034,11 @@ pub fn force_jacobians(
         - 0.22 * onderbenen_cos_rate_rate__d_kanteling_bekken_dot;
     // d f[x_bekken] / d x_bekken
     df_dq[0] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
-            - gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx)
+        * (gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken
+            - gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken)
         + gordel_span2_tension
-            * (-gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
-                - gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx)
+            * (gordel_segment5_length__d_gordel_segment5_dx__d_x_bekken
+                - gordel_segment4_length__d_gordel_segment4_dx__d_x_bekken)
         + 0.9395743517859316 * leuning_force__d_x_bekken
         - gordel_span1_tension__d_x_bekken
             * (gordel_segment1_length__d_gordel_segment1_dx
@@ -6129,11 +6051,11 @@ pub fn force_jacobians(
         - 0.8395701571521511 * voetplaat_force__d_x_bekken;
     // d f[x_bekken] / d z_bekken
     df_dq[1] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
-            - gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx)
+        * (gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken
+            - gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken)
         + gordel_span2_tension
-            * (-gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx
-                - gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx)
+            * (gordel_segment5_length__d_gordel_segment5_dx__d_z_bekken
+                - gordel_segment4_length__d_gordel_segment4_dx__d_z_bekken)
         + 0.9395743517859316 * leuning_force__d_z_bekken
         - gordel_span1_tension__d_z_bekken
             * (gordel_segment1_length__d_gordel_segment1_dx
@@ -6230,11 +6152,11 @@ pub fn force_jacobians(
                 - gordel_segment5_length__d_gordel_segment5_dx);
     // d f[z_bekken] / d x_bekken
     df_dq[11] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
-            - gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx)
+        * (gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken
+            - gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken)
         + gordel_span2_tension
-            * (-gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx
-                - gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx)
+            * (gordel_segment5_length__d_gordel_segment5_dz__d_x_bekken
+                - gordel_segment4_length__d_gordel_segment4_dz__d_x_bekken)
         + 0.05704979053851295 * kniestuk_force__d_x_bekken
         - gordel_span1_tension__d_x_bekken
             * (gordel_segment1_length__d_gordel_segment1_dz
@@ -6247,11 +6169,11 @@ pub fn force_jacobians(
         + 0.5432512781572744 * voetplaat_force__d_x_bekken;
     // d f[z_bekken] / d z_bekken
     df_dq[12] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz
-            - gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz)
+        * (gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken
+            - gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken)
         + gordel_span2_tension
-            * (-gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dz
-                - gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz)
+            * (gordel_segment5_length__d_gordel_segment5_dz__d_z_bekken
+                - gordel_segment4_length__d_gordel_segment4_dz__d_z_bekken)
         + 0.05704979053851295 * kniestuk_force__d_z_bekken
         - gordel_span1_tension__d_z_bekken
             * (gordel_segment1_length__d_gordel_segment1_dz
@@ -6353,10 +6275,10 @@ pub fn force_jacobians(
                 - gordel_segment5_length__d_gordel_segment5_dz);
     // d f[kanteling_bekken] / d x_bekken
     df_dq[22] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken
+        * (-gordel_segment1_length__d_kanteling_bekken__d_x_bekken
             - gordel_segment3_length__d_kanteling_bekken__d_x_bekken)
         + gordel_span2_tension
-            * (-gordel_segment4_length__d_gordel_segment4_dx__d_kanteling_bekken
+            * (-gordel_segment4_length__d_kanteling_bekken__d_x_bekken
                 - gordel_segment5_length__d_kanteling_bekken__d_x_bekken)
         + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_x_bekken
@@ -6371,10 +6293,10 @@ pub fn force_jacobians(
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_x_bekken;
     // d f[kanteling_bekken] / d z_bekken
     df_dq[23] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dz__d_kanteling_bekken
+        * (-gordel_segment1_length__d_kanteling_bekken__d_z_bekken
             - gordel_segment3_length__d_kanteling_bekken__d_z_bekken)
         + gordel_span2_tension
-            * (-gordel_segment4_length__d_gordel_segment4_dz__d_kanteling_bekken
+            * (-gordel_segment4_length__d_kanteling_bekken__d_z_bekken
                 - gordel_segment5_length__d_kanteling_bekken__d_z_bekken)
         + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_z_bekken
@@ -6717,7 +6639,7 @@ pub fn force_jacobians(
                 + gordel_segment5_length__d_kanteling_bekken);
     // d f[lende] / d x_bekken
     df_dq[33] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dx__d_lende
+        * (-gordel_segment1_length__d_lende__d_x_bekken
             - gordel_segment3_length__d_lende__d_x_bekken)
         + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_x_bekken
@@ -6727,7 +6649,7 @@ pub fn force_jacobians(
         - leuning_penetration__d_lende * leuning_force__d_x_bekken;
     // d f[lende] / d z_bekken
     df_dq[34] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dz__d_lende
+        * (-gordel_segment1_length__d_lende__d_z_bekken
             - gordel_segment3_length__d_lende__d_z_bekken)
         + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_z_bekken
@@ -6931,7 +6853,7 @@ pub fn force_jacobians(
             + gordel_segment3_length__d_lende);
     // d f[rug] / d x_bekken
     df_dq[44] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dx__d_rug
+        * (-gordel_segment1_length__d_rug__d_x_bekken
             - gordel_segment3_length__d_rug__d_x_bekken)
         + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_x_bekken
@@ -6940,7 +6862,7 @@ pub fn force_jacobians(
         - leuning_penetration__d_rug * leuning_force__d_x_bekken;
     // d f[rug] / d z_bekken
     df_dq[45] = gordel_span1_tension
-        * (-gordel_segment1_length__d_gordel_segment1_dz__d_rug
+        * (-gordel_segment1_length__d_rug__d_z_bekken
             - gordel_segment3_length__d_rug__d_z_bekken)
         + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_z_bekken
@@ -7417,8 +7339,8 @@ pub fn force_jacobians(
     // d f[uitgerold] / d uitgerold
     df_dq[120] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_uitgerold
-        - gordel_span0_tension
-            * gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz;
+        + gordel_span0_tension
+            * gordel_segment0_length__d_gordel_segment0_dz__d_uitgerold;
     // d f[x_bekken] / d x_bekken_dot
     df_dqd[0] = 0.9395743517859316 * leuning_force__d_x_bekken_dot
         - gordel_span1_tension__d_x_bekken_dot
@@ -9444,107 +9366,89 @@ pub fn outputs(
     let gordel_segment4_dz = 0.08 + 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
     let gordel_segment5_dx = 0.05 * bekken_sin - 0.1 - 0.08 * bekken_cos - q.x_bekken;
     let gordel_segment5_dz = -0.1 - 0.05 * bekken_cos - 0.08 * bekken_sin - q.z_bekken;
-    let gordel_segment0_length = sqrt(gordel_segment0_dz * gordel_segment0_dz);
-    let gordel_segment1_length = sqrt(
-        gordel_segment1_dx * gordel_segment1_dx + gordel_segment1_dz * gordel_segment1_dz,
-    );
-    let gordel_segment2_length = sqrt(
-        gordel_segment2_dx * gordel_segment2_dx + gordel_segment2_dz * gordel_segment2_dz,
-    );
-    let gordel_segment3_length = sqrt(
-        gordel_segment3_dx * gordel_segment3_dx + gordel_segment3_dz * gordel_segment3_dz,
-    );
-    let gordel_segment4_length = sqrt(
-        gordel_segment4_dx * gordel_segment4_dx + gordel_segment4_dz * gordel_segment4_dz,
-    );
-    let gordel_segment5_length = sqrt(
-        gordel_segment5_dx * gordel_segment5_dx + gordel_segment5_dz * gordel_segment5_dz,
-    );
+    let gordel_segment0_length = norm(0.0, gordel_segment0_dz);
+    let gordel_segment1_length = norm(gordel_segment1_dx, gordel_segment1_dz);
+    let gordel_segment2_length = norm(gordel_segment2_dx, gordel_segment2_dz);
+    let gordel_segment3_length = norm(gordel_segment3_dx, gordel_segment3_dz);
+    let gordel_segment4_length = norm(gordel_segment4_dx, gordel_segment4_dz);
+    let gordel_segment5_length = norm(gordel_segment5_dx, gordel_segment5_dz);
     let gordel_stretch = gordel_segment0_length - p.gordel_rest_length
         + gordel_segment1_length + gordel_segment2_length + gordel_segment3_length
         + gordel_segment4_length + gordel_segment5_length;
-    let gordel_segment0_length__d_gordel_segment0_dz = gordel_segment0_dz
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment0_length__d_gordel_segment0_dz = div0(
+        gordel_segment0_dz,
+        gordel_segment0_length,
+    );
     let gordel_segment0_length_rate = -qd.uitgerold
         * gordel_segment0_length__d_gordel_segment0_dz;
     let gordel_segment1_dx_rate = borst_x_rate - 0.25 * borst_sin_rate;
-    let gordel_segment1_length__d_gordel_segment1_dx = gordel_segment1_dx
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dx = div0(
+        gordel_segment1_dx,
+        gordel_segment1_length,
+    );
     let gordel_segment1_dz_rate = 0.25 * borst_cos_rate + borst_z_rate;
-    let gordel_segment1_length__d_gordel_segment1_dz = gordel_segment1_dz
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dz = div0(
+        gordel_segment1_dz,
+        gordel_segment1_length,
+    );
     let gordel_segment1_length_rate = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz;
     let gordel_segment2_dx_rate = 0.17 * borst_cos_rate + 0.17 * borst_sin_rate;
-    let gordel_segment2_length__d_gordel_segment2_dx = gordel_segment2_dx
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dx = div0(
+        gordel_segment2_dx,
+        gordel_segment2_length,
+    );
     let gordel_segment2_dz_rate = 0.17 * borst_sin_rate - 0.17 * borst_cos_rate;
-    let gordel_segment2_length__d_gordel_segment2_dz = gordel_segment2_dz
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dz = div0(
+        gordel_segment2_dz,
+        gordel_segment2_length,
+    );
     let gordel_segment2_length_rate = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx
         + gordel_segment2_dz_rate * gordel_segment2_length__d_gordel_segment2_dz;
     let gordel_segment3_dx_rate = 0.08 * borst_sin_rate - 0.17 * borst_cos_rate
         - borst_x_rate;
-    let gordel_segment3_length__d_gordel_segment3_dx = gordel_segment3_dx
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dx = div0(
+        gordel_segment3_dx,
+        gordel_segment3_length,
+    );
     let gordel_segment3_dz_rate = -0.08 * borst_cos_rate - 0.17 * borst_sin_rate
         - borst_z_rate;
-    let gordel_segment3_length__d_gordel_segment3_dz = gordel_segment3_dz
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dz = div0(
+        gordel_segment3_dz,
+        gordel_segment3_length,
+    );
     let gordel_segment3_length_rate = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz;
     let gordel_segment4_dx_rate = 0.08 * bekken_cos_rate - 0.05 * bekken_sin_rate
         + qd.x_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dx = gordel_segment4_dx
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dx = div0(
+        gordel_segment4_dx,
+        gordel_segment4_length,
+    );
     let gordel_segment4_dz_rate = 0.05 * bekken_cos_rate + 0.08 * bekken_sin_rate
         + qd.z_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dz = gordel_segment4_dz
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dz = div0(
+        gordel_segment4_dz,
+        gordel_segment4_length,
+    );
     let gordel_segment4_length_rate = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx
         + gordel_segment4_dz_rate * gordel_segment4_length__d_gordel_segment4_dz;
     let gordel_segment5_dx_rate = 0.05 * bekken_sin_rate - 0.08 * bekken_cos_rate
         - qd.x_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dx = gordel_segment5_dx
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dx = div0(
+        gordel_segment5_dx,
+        gordel_segment5_length,
+    );
     let gordel_segment5_dz_rate = -0.05 * bekken_cos_rate - 0.08 * bekken_sin_rate
         - qd.z_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dz = gordel_segment5_dz
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dz = div0(
+        gordel_segment5_dz,
+        gordel_segment5_length,
+    );
     let gordel_segment5_length_rate = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx
         + gordel_segment5_dz_rate * gordel_segment5_length__d_gordel_segment5_dz;
@@ -9640,8 +9544,9 @@ pub fn outputs(
         + qdd.kanteling_bekken * borst_z__d_kanteling_bekken
         + qd.kanteling_bekken * qd.kanteling_bekken * borst_x__d_kanteling_bekken
         + qdd.lende * borst_z__d_lende + qdd.z_bekken;
+    let a_borst = norm(a_borst_x, a_borst_z);
     // a_borst
-    y[0] = sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    y[0] = a_borst;
     // a_borst_x
     y[1] = borst_cos
         * (qd.kanteling_bekken
@@ -9949,107 +9854,89 @@ pub fn output_jacobians(
     let gordel_segment4_dz = 0.08 + 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
     let gordel_segment5_dx = 0.05 * bekken_sin - 0.1 - 0.08 * bekken_cos - q.x_bekken;
     let gordel_segment5_dz = -0.1 - 0.05 * bekken_cos - 0.08 * bekken_sin - q.z_bekken;
-    let gordel_segment0_length = sqrt(gordel_segment0_dz * gordel_segment0_dz);
-    let gordel_segment1_length = sqrt(
-        gordel_segment1_dx * gordel_segment1_dx + gordel_segment1_dz * gordel_segment1_dz,
-    );
-    let gordel_segment2_length = sqrt(
-        gordel_segment2_dx * gordel_segment2_dx + gordel_segment2_dz * gordel_segment2_dz,
-    );
-    let gordel_segment3_length = sqrt(
-        gordel_segment3_dx * gordel_segment3_dx + gordel_segment3_dz * gordel_segment3_dz,
-    );
-    let gordel_segment4_length = sqrt(
-        gordel_segment4_dx * gordel_segment4_dx + gordel_segment4_dz * gordel_segment4_dz,
-    );
-    let gordel_segment5_length = sqrt(
-        gordel_segment5_dx * gordel_segment5_dx + gordel_segment5_dz * gordel_segment5_dz,
-    );
+    let gordel_segment0_length = norm(0.0, gordel_segment0_dz);
+    let gordel_segment1_length = norm(gordel_segment1_dx, gordel_segment1_dz);
+    let gordel_segment2_length = norm(gordel_segment2_dx, gordel_segment2_dz);
+    let gordel_segment3_length = norm(gordel_segment3_dx, gordel_segment3_dz);
+    let gordel_segment4_length = norm(gordel_segment4_dx, gordel_segment4_dz);
+    let gordel_segment5_length = norm(gordel_segment5_dx, gordel_segment5_dz);
     let gordel_stretch = gordel_segment0_length - p.gordel_rest_length
         + gordel_segment1_length + gordel_segment2_length + gordel_segment3_length
         + gordel_segment4_length + gordel_segment5_length;
-    let gordel_segment0_length__d_gordel_segment0_dz = gordel_segment0_dz
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment0_length__d_gordel_segment0_dz = div0(
+        gordel_segment0_dz,
+        gordel_segment0_length,
+    );
     let gordel_segment0_length_rate = -qd.uitgerold
         * gordel_segment0_length__d_gordel_segment0_dz;
     let gordel_segment1_dx_rate = borst_x_rate - 0.25 * borst_sin_rate;
-    let gordel_segment1_length__d_gordel_segment1_dx = gordel_segment1_dx
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dx = div0(
+        gordel_segment1_dx,
+        gordel_segment1_length,
+    );
     let gordel_segment1_dz_rate = 0.25 * borst_cos_rate + borst_z_rate;
-    let gordel_segment1_length__d_gordel_segment1_dz = gordel_segment1_dz
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dz = div0(
+        gordel_segment1_dz,
+        gordel_segment1_length,
+    );
     let gordel_segment1_length_rate = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz;
     let gordel_segment2_dx_rate = 0.17 * borst_cos_rate + 0.17 * borst_sin_rate;
-    let gordel_segment2_length__d_gordel_segment2_dx = gordel_segment2_dx
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dx = div0(
+        gordel_segment2_dx,
+        gordel_segment2_length,
+    );
     let gordel_segment2_dz_rate = 0.17 * borst_sin_rate - 0.17 * borst_cos_rate;
-    let gordel_segment2_length__d_gordel_segment2_dz = gordel_segment2_dz
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dz = div0(
+        gordel_segment2_dz,
+        gordel_segment2_length,
+    );
     let gordel_segment2_length_rate = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx
         + gordel_segment2_dz_rate * gordel_segment2_length__d_gordel_segment2_dz;
     let gordel_segment3_dx_rate = 0.08 * borst_sin_rate - 0.17 * borst_cos_rate
         - borst_x_rate;
-    let gordel_segment3_length__d_gordel_segment3_dx = gordel_segment3_dx
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dx = div0(
+        gordel_segment3_dx,
+        gordel_segment3_length,
+    );
     let gordel_segment3_dz_rate = -0.08 * borst_cos_rate - 0.17 * borst_sin_rate
         - borst_z_rate;
-    let gordel_segment3_length__d_gordel_segment3_dz = gordel_segment3_dz
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dz = div0(
+        gordel_segment3_dz,
+        gordel_segment3_length,
+    );
     let gordel_segment3_length_rate = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz;
     let gordel_segment4_dx_rate = 0.08 * bekken_cos_rate - 0.05 * bekken_sin_rate
         + qd.x_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dx = gordel_segment4_dx
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dx = div0(
+        gordel_segment4_dx,
+        gordel_segment4_length,
+    );
     let gordel_segment4_dz_rate = 0.05 * bekken_cos_rate + 0.08 * bekken_sin_rate
         + qd.z_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dz = gordel_segment4_dz
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dz = div0(
+        gordel_segment4_dz,
+        gordel_segment4_length,
+    );
     let gordel_segment4_length_rate = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx
         + gordel_segment4_dz_rate * gordel_segment4_length__d_gordel_segment4_dz;
     let gordel_segment5_dx_rate = 0.05 * bekken_sin_rate - 0.08 * bekken_cos_rate
         - qd.x_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dx = gordel_segment5_dx
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dx = div0(
+        gordel_segment5_dx,
+        gordel_segment5_length,
+    );
     let gordel_segment5_dz_rate = -0.05 * bekken_cos_rate - 0.08 * bekken_sin_rate
         - qd.z_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dz = gordel_segment5_dz
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dz = div0(
+        gordel_segment5_dz,
+        gordel_segment5_length,
+    );
     let gordel_segment5_length_rate = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx
         + gordel_segment5_dz_rate * gordel_segment5_length__d_gordel_segment5_dz;
@@ -10188,108 +10075,96 @@ pub fn output_jacobians(
         ) * step(0.4049691346263317 - voetplaat_along);
     let voetplaat_force__d_x_bekken = 0.8395701571521511
         * voetplaat_force__d_voetplaat_penetration;
-    let gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx = 1.0
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        )
-        - gordel_segment1_dx * gordel_segment1_dx
-            / ((gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz)
-                * sqrt(
-                    gordel_segment1_dx * gordel_segment1_dx
-                        + gordel_segment1_dz * gordel_segment1_dz,
-                ));
-    let gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx = 1.0
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        )
-        - gordel_segment3_dx * gordel_segment3_dx
-            / ((gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz)
-                * sqrt(
-                    gordel_segment3_dx * gordel_segment3_dx
-                        + gordel_segment3_dz * gordel_segment3_dz,
-                ));
-    let gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx = 1.0
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        )
-        - gordel_segment4_dx * gordel_segment4_dx
-            / ((gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz)
-                * sqrt(
-                    gordel_segment4_dx * gordel_segment4_dx
-                        + gordel_segment4_dz * gordel_segment4_dz,
-                ));
-    let gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx = 1.0
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        )
-        - gordel_segment5_dx * gordel_segment5_dx
-            / ((gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz)
-                * sqrt(
-                    gordel_segment5_dx * gordel_segment5_dx
-                        + gordel_segment5_dz * gordel_segment5_dz,
-                ));
+    let gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx = div0(
+        1.0,
+        gordel_segment1_length,
+    );
+    let gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length = -div0(
+        gordel_segment1_dx,
+        gordel_segment1_length * gordel_segment1_length,
+    );
+    let gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken = gordel_segment1_length__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length
+        + gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx;
+    let gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx = div0(
+        1.0,
+        gordel_segment3_length,
+    );
+    let gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length = -div0(
+        gordel_segment3_dx,
+        gordel_segment3_length * gordel_segment3_length,
+    );
+    let gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken = -gordel_segment3_length__d_gordel_segment3_dx
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length
+        - gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx;
+    let gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx = div0(
+        1.0,
+        gordel_segment4_length,
+    );
+    let gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length = -div0(
+        gordel_segment4_dx,
+        gordel_segment4_length * gordel_segment4_length,
+    );
+    let gordel_segment4_length__d_gordel_segment4_dx__d_x_bekken = gordel_segment4_length__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length
+        + gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx;
+    let gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx = div0(
+        1.0,
+        gordel_segment5_length,
+    );
+    let gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length = -div0(
+        gordel_segment5_dx,
+        gordel_segment5_length * gordel_segment5_length,
+    );
+    let gordel_segment5_length__d_gordel_segment5_dx__d_x_bekken = -gordel_segment5_length__d_gordel_segment5_dx
+        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length
+        - gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx;
     let gordel_stretch__d_x_bekken = gordel_segment1_length__d_gordel_segment1_dx
         - gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment4_length__d_gordel_segment4_dx
         - gordel_segment5_length__d_gordel_segment5_dx;
     let gordel_span0_tension__d_gordel_stretch = p.k_gordel * step(gordel_stretch)
         * step(p.c_gordel * gordel_stretch_rate + p.k_gordel * gordel_stretch);
-    let gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx = -(gordel_segment1_dx
-        * gordel_segment1_dz
-        / ((gordel_segment1_dx * gordel_segment1_dx
-            + gordel_segment1_dz * gordel_segment1_dz)
-            * sqrt(
-                gordel_segment1_dx * gordel_segment1_dx
-                    + gordel_segment1_dz * gordel_segment1_dz,
-            )));
+    let gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length = -div0(
+        gordel_segment1_dz,
+        gordel_segment1_length * gordel_segment1_length,
+    );
+    let gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken = gordel_segment1_length__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_x_bekken = gordel_segment1_dx_rate
-        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken
         + gordel_segment1_dz_rate
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx = -(gordel_segment3_dx
-        * gordel_segment3_dz
-        / ((gordel_segment3_dx * gordel_segment3_dx
-            + gordel_segment3_dz * gordel_segment3_dz)
-            * sqrt(
-                gordel_segment3_dx * gordel_segment3_dx
-                    + gordel_segment3_dz * gordel_segment3_dz,
-            )));
-    let gordel_segment3_length_rate__d_x_bekken = -gordel_segment3_dx_rate
-        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        - gordel_segment3_dz_rate
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
-    let gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx = -(gordel_segment4_dx
-        * gordel_segment4_dz
-        / ((gordel_segment4_dx * gordel_segment4_dx
-            + gordel_segment4_dz * gordel_segment4_dz)
-            * sqrt(
-                gordel_segment4_dx * gordel_segment4_dx
-                    + gordel_segment4_dz * gordel_segment4_dz,
-            )));
+            * gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length = -div0(
+        gordel_segment3_dz,
+        gordel_segment3_length * gordel_segment3_length,
+    );
+    let gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken = -gordel_segment3_length__d_gordel_segment3_dx
+        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
+    let gordel_segment3_length_rate__d_x_bekken = gordel_segment3_dx_rate
+        * gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken
+        + gordel_segment3_dz_rate
+            * gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken;
+    let gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length = -div0(
+        gordel_segment4_dz,
+        gordel_segment4_length * gordel_segment4_length,
+    );
+    let gordel_segment4_length__d_gordel_segment4_dz__d_x_bekken = gordel_segment4_length__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length;
     let gordel_segment4_length_rate__d_x_bekken = gordel_segment4_dx_rate
-        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dx__d_x_bekken
         + gordel_segment4_dz_rate
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx;
-    let gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx = -(gordel_segment5_dx
-        * gordel_segment5_dz
-        / ((gordel_segment5_dx * gordel_segment5_dx
-            + gordel_segment5_dz * gordel_segment5_dz)
-            * sqrt(
-                gordel_segment5_dx * gordel_segment5_dx
-                    + gordel_segment5_dz * gordel_segment5_dz,
-            )));
-    let gordel_segment5_length_rate__d_x_bekken = -gordel_segment5_dx_rate
-        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
-        - gordel_segment5_dz_rate
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx;
+            * gordel_segment4_length__d_gordel_segment4_dz__d_x_bekken;
+    let gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length = -div0(
+        gordel_segment5_dz,
+        gordel_segment5_length * gordel_segment5_length,
+    );
+    let gordel_segment5_length__d_gordel_segment5_dz__d_x_bekken = -gordel_segment5_length__d_gordel_segment5_dx
+        * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length;
+    let gordel_segment5_length_rate__d_x_bekken = gordel_segment5_dx_rate
+        * gordel_segment5_length__d_gordel_segment5_dx__d_x_bekken
+        + gordel_segment5_dz_rate
+            * gordel_segment5_length__d_gordel_segment5_dz__d_x_bekken;
     let gordel_stretch_rate__d_x_bekken = gordel_segment1_length_rate__d_x_bekken
         + gordel_segment3_length_rate__d_x_bekken
         + gordel_segment4_length_rate__d_x_bekken
@@ -10386,74 +10261,46 @@ pub fn output_jacobians(
         * kniestuk_force__d_kniestuk_penetration;
     let voetplaat_force__d_z_bekken = -0.5432512781572744
         * voetplaat_force__d_voetplaat_penetration;
+    let gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken = gordel_segment1_length__d_gordel_segment1_dz
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length;
+    let gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken = -gordel_segment3_length__d_gordel_segment3_dz
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
+    let gordel_segment4_length__d_gordel_segment4_dx__d_z_bekken = gordel_segment4_length__d_gordel_segment4_dz
+        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length;
+    let gordel_segment5_length__d_gordel_segment5_dx__d_z_bekken = -gordel_segment5_length__d_gordel_segment5_dz
+        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length;
     let gordel_stretch__d_z_bekken = gordel_segment1_length__d_gordel_segment1_dz
         - gordel_segment3_length__d_gordel_segment3_dz
         + gordel_segment4_length__d_gordel_segment4_dz
         - gordel_segment5_length__d_gordel_segment5_dz;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz = 1.0
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        )
-        - gordel_segment1_dz * gordel_segment1_dz
-            / ((gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz)
-                * sqrt(
-                    gordel_segment1_dx * gordel_segment1_dx
-                        + gordel_segment1_dz * gordel_segment1_dz,
-                ));
+    let gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken = gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        + gordel_segment1_length__d_gordel_segment1_dz
+            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_z_bekken = gordel_segment1_dx_rate
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
+        * gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken
         + gordel_segment1_dz_rate
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz = 1.0
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        )
-        - gordel_segment3_dz * gordel_segment3_dz
-            / ((gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz)
-                * sqrt(
-                    gordel_segment3_dx * gordel_segment3_dx
-                        + gordel_segment3_dz * gordel_segment3_dz,
-                ));
-    let gordel_segment3_length_rate__d_z_bekken = -gordel_segment3_dx_rate
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        - gordel_segment3_dz_rate
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
-    let gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dz = 1.0
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        )
-        - gordel_segment4_dz * gordel_segment4_dz
-            / ((gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz)
-                * sqrt(
-                    gordel_segment4_dx * gordel_segment4_dx
-                        + gordel_segment4_dz * gordel_segment4_dz,
-                ));
+            * gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken = -gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        - gordel_segment3_length__d_gordel_segment3_dz
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
+    let gordel_segment3_length_rate__d_z_bekken = gordel_segment3_dx_rate
+        * gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken
+        + gordel_segment3_dz_rate
+            * gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken;
+    let gordel_segment4_length__d_gordel_segment4_dz__d_z_bekken = gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
+        + gordel_segment4_length__d_gordel_segment4_dz
+            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length;
     let gordel_segment4_length_rate__d_z_bekken = gordel_segment4_dx_rate
-        * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx
+        * gordel_segment4_length__d_gordel_segment4_dx__d_z_bekken
         + gordel_segment4_dz_rate
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dz;
-    let gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz = 1.0
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        )
-        - gordel_segment5_dz * gordel_segment5_dz
-            / ((gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz)
-                * sqrt(
-                    gordel_segment5_dx * gordel_segment5_dx
-                        + gordel_segment5_dz * gordel_segment5_dz,
-                ));
-    let gordel_segment5_length_rate__d_z_bekken = -gordel_segment5_dx_rate
-        * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx
-        - gordel_segment5_dz_rate
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz;
+            * gordel_segment4_length__d_gordel_segment4_dz__d_z_bekken;
+    let gordel_segment5_length__d_gordel_segment5_dz__d_z_bekken = -gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
+        - gordel_segment5_length__d_gordel_segment5_dz
+            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length;
+    let gordel_segment5_length_rate__d_z_bekken = gordel_segment5_dx_rate
+        * gordel_segment5_length__d_gordel_segment5_dx__d_z_bekken
+        + gordel_segment5_dz_rate
+            * gordel_segment5_length__d_gordel_segment5_dz__d_z_bekken;
     let gordel_stretch_rate__d_z_bekken = gordel_segment1_length_rate__d_z_bekken
         + gordel_segment3_length_rate__d_z_bekken
         + gordel_segment4_length_rate__d_z_bekken
@@ -10587,20 +10434,20 @@ pub fn output_jacobians(
             * voetplaat_force__d_voetplaat_penetration_rate;
     let gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken = gordel_segment1_dx__d_kanteling_bekken
         * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_kanteling_bekken
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
+        + gordel_segment1_length__d_kanteling_bekken
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length;
     let gordel_segment3_length__d_gordel_segment3_dx__d_kanteling_bekken = gordel_segment3_dx__d_kanteling_bekken
         * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_kanteling_bekken
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
+        + gordel_segment3_length__d_kanteling_bekken
+            * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
     let gordel_segment4_length__d_gordel_segment4_dx__d_kanteling_bekken = gordel_segment4_dx__d_kanteling_bekken
         * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
-        + gordel_segment4_dz__d_kanteling_bekken
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx;
+        + gordel_segment4_length__d_kanteling_bekken
+            * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_length;
     let gordel_segment5_length__d_gordel_segment5_dx__d_kanteling_bekken = gordel_segment5_dx__d_kanteling_bekken
         * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
-        + gordel_segment5_dz__d_kanteling_bekken
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx;
+        + gordel_segment5_length__d_kanteling_bekken
+            * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_length;
     let gordel_stretch__d_kanteling_bekken = gordel_segment1_length__d_kanteling_bekken
         + gordel_segment2_length__d_kanteling_bekken
         + gordel_segment3_length__d_kanteling_bekken
@@ -10610,10 +10457,10 @@ pub fn output_jacobians(
         - 0.25 * borst_sin_rate__d_kanteling_bekken;
     let gordel_segment1_dz_rate__d_kanteling_bekken = 0.25
         * borst_cos_rate__d_kanteling_bekken + borst_z_rate__d_kanteling_bekken;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_kanteling_bekken = gordel_segment1_dx__d_kanteling_bekken
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_kanteling_bekken
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
+    let gordel_segment1_length__d_gordel_segment1_dz__d_kanteling_bekken = gordel_segment1_dz__d_kanteling_bekken
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        + gordel_segment1_length__d_kanteling_bekken
+            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_kanteling_bekken = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken
         + gordel_segment1_dz_rate
@@ -10624,48 +10471,28 @@ pub fn output_jacobians(
             * gordel_segment1_dz_rate__d_kanteling_bekken;
     let gordel_segment2_dx_rate__d_kanteling_bekken = 0.17
         * borst_cos_rate__d_kanteling_bekken + 0.17 * borst_sin_rate__d_kanteling_bekken;
-    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx = 1.0
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        )
-        - gordel_segment2_dx * gordel_segment2_dx
-            / ((gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz)
-                * sqrt(
-                    gordel_segment2_dx * gordel_segment2_dx
-                        + gordel_segment2_dz * gordel_segment2_dz,
-                ));
-    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dz = -(gordel_segment2_dx
-        * gordel_segment2_dz
-        / ((gordel_segment2_dx * gordel_segment2_dx
-            + gordel_segment2_dz * gordel_segment2_dz)
-            * sqrt(
-                gordel_segment2_dx * gordel_segment2_dx
-                    + gordel_segment2_dz * gordel_segment2_dz,
-            )));
-    let gordel_segment2_length__d_gordel_segment2_dx__d_kanteling_bekken = gordel_segment2_dx
-        * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dz
-        + gordel_segment2_dx__d_kanteling_bekken
-            * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx;
+    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx = div0(
+        1.0,
+        gordel_segment2_length,
+    );
+    let gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_length = -div0(
+        gordel_segment2_dx,
+        gordel_segment2_length * gordel_segment2_length,
+    );
+    let gordel_segment2_length__d_gordel_segment2_dx__d_kanteling_bekken = gordel_segment2_dx__d_kanteling_bekken
+        * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx
+        + gordel_segment2_length__d_kanteling_bekken
+            * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_length;
     let gordel_segment2_dz_rate__d_kanteling_bekken = 0.17
         * borst_sin_rate__d_kanteling_bekken - 0.17 * borst_cos_rate__d_kanteling_bekken;
-    let gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_dz = 1.0
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        )
-        - gordel_segment2_dz * gordel_segment2_dz
-            / ((gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz)
-                * sqrt(
-                    gordel_segment2_dx * gordel_segment2_dx
-                        + gordel_segment2_dz * gordel_segment2_dz,
-                ));
+    let gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_length = -div0(
+        gordel_segment2_dz,
+        gordel_segment2_length * gordel_segment2_length,
+    );
     let gordel_segment2_length__d_gordel_segment2_dz__d_kanteling_bekken = gordel_segment2_dx
-        * gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_dz
-        + gordel_segment2_dx__d_kanteling_bekken
-            * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dz;
+        * gordel_segment2_length__d_gordel_segment2_dx__d_gordel_segment2_dx
+        + gordel_segment2_length__d_kanteling_bekken
+            * gordel_segment2_length__d_gordel_segment2_dz__d_gordel_segment2_length;
     let gordel_segment2_length_rate__d_kanteling_bekken = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx__d_kanteling_bekken
         + gordel_segment2_dz_rate
@@ -10680,10 +10507,10 @@ pub fn output_jacobians(
     let gordel_segment3_dz_rate__d_kanteling_bekken = -0.08
         * borst_cos_rate__d_kanteling_bekken - 0.17 * borst_sin_rate__d_kanteling_bekken
         - borst_z_rate__d_kanteling_bekken;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_kanteling_bekken = gordel_segment3_dx__d_kanteling_bekken
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_kanteling_bekken
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_kanteling_bekken = gordel_segment3_dz__d_kanteling_bekken
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        + gordel_segment3_length__d_kanteling_bekken
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
     let gordel_segment3_length_rate__d_kanteling_bekken = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx__d_kanteling_bekken
         + gordel_segment3_dz_rate
@@ -10696,10 +10523,10 @@ pub fn output_jacobians(
         - 0.08 * bekken_sin_rate;
     let gordel_segment4_dz_rate__d_kanteling_bekken = 0.08 * bekken_cos_rate
         - 0.05 * bekken_sin_rate;
-    let gordel_segment4_length__d_gordel_segment4_dz__d_kanteling_bekken = gordel_segment4_dx__d_kanteling_bekken
-        * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dx
-        + gordel_segment4_dz__d_kanteling_bekken
-            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_dz;
+    let gordel_segment4_length__d_gordel_segment4_dz__d_kanteling_bekken = gordel_segment4_dz__d_kanteling_bekken
+        * gordel_segment4_length__d_gordel_segment4_dx__d_gordel_segment4_dx
+        + gordel_segment4_length__d_kanteling_bekken
+            * gordel_segment4_length__d_gordel_segment4_dz__d_gordel_segment4_length;
     let gordel_segment4_length_rate__d_kanteling_bekken = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx__d_kanteling_bekken
         + gordel_segment4_dz_rate
@@ -10712,10 +10539,10 @@ pub fn output_jacobians(
         + 0.08 * bekken_sin_rate;
     let gordel_segment5_dz_rate__d_kanteling_bekken = 0.05 * bekken_sin_rate
         - 0.08 * bekken_cos_rate;
-    let gordel_segment5_length__d_gordel_segment5_dz__d_kanteling_bekken = gordel_segment5_dx__d_kanteling_bekken
-        * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dx
-        + gordel_segment5_dz__d_kanteling_bekken
-            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_dz;
+    let gordel_segment5_length__d_gordel_segment5_dz__d_kanteling_bekken = gordel_segment5_dz__d_kanteling_bekken
+        * gordel_segment5_length__d_gordel_segment5_dx__d_gordel_segment5_dx
+        + gordel_segment5_length__d_kanteling_bekken
+            * gordel_segment5_length__d_gordel_segment5_dz__d_gordel_segment5_length;
     let gordel_segment5_length_rate__d_kanteling_bekken = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx__d_kanteling_bekken
         + gordel_segment5_dz_rate
@@ -10779,22 +10606,22 @@ pub fn output_jacobians(
         + leuning_penetration__d_lende * leuning_force__d_leuning_penetration;
     let gordel_segment1_length__d_gordel_segment1_dx__d_lende = gordel_segment1_dx__d_lende
         * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_lende
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
+        + gordel_segment1_length__d_lende
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length;
     let gordel_segment3_length__d_gordel_segment3_dx__d_lende = gordel_segment3_dx__d_lende
         * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_lende
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
+        + gordel_segment3_length__d_lende
+            * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
     let gordel_stretch__d_lende = gordel_segment1_length__d_lende
         + gordel_segment2_length__d_kanteling_bekken + gordel_segment3_length__d_lende;
     let gordel_segment1_dx_rate__d_lende = borst_x_rate__d_lende
         - 0.25 * borst_sin_rate__d_kanteling_bekken;
     let gordel_segment1_dz_rate__d_lende = 0.25 * borst_cos_rate__d_kanteling_bekken
         + borst_z_rate__d_lende;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_lende = gordel_segment1_dx__d_lende
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
-        + gordel_segment1_dz__d_lende
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
+    let gordel_segment1_length__d_gordel_segment1_dz__d_lende = gordel_segment1_dz__d_lende
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
+        + gordel_segment1_length__d_lende
+            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length;
     let gordel_segment1_length_rate__d_lende = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx__d_lende
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz__d_lende
@@ -10805,10 +10632,10 @@ pub fn output_jacobians(
         - 0.17 * borst_cos_rate__d_kanteling_bekken - borst_x_rate__d_lende;
     let gordel_segment3_dz_rate__d_lende = -0.08 * borst_cos_rate__d_kanteling_bekken
         - 0.17 * borst_sin_rate__d_kanteling_bekken - borst_z_rate__d_lende;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_lende = gordel_segment3_dx__d_lende
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_lende
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_lende = gordel_segment3_dz__d_lende
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        + gordel_segment3_length__d_lende
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
     let gordel_segment3_length_rate__d_lende = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx__d_lende
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz__d_lende
@@ -10846,20 +10673,20 @@ pub fn output_jacobians(
     let leuning_force__d_rug = leuning_force__d_leuning_penetration_rate
         * leuning_penetration_rate__d_rug
         + leuning_penetration__d_rug * leuning_force__d_leuning_penetration;
-    let gordel_segment1_length__d_gordel_segment1_dx__d_rug = -0.25 * borst_cos
-        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx
-        - 0.25 * borst_sin
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx;
+    let gordel_segment1_length__d_gordel_segment1_dx__d_rug = gordel_segment1_length__d_rug
+        * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_length
+        - 0.25 * borst_cos
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx;
     let gordel_segment3_length__d_gordel_segment3_dx__d_rug = gordel_segment3_dx__d_rug
         * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_rug
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx;
+        + gordel_segment3_length__d_rug
+            * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_length;
     let gordel_stretch__d_rug = gordel_segment1_length__d_rug
         + gordel_segment2_length__d_kanteling_bekken + gordel_segment3_length__d_rug;
-    let gordel_segment1_length__d_gordel_segment1_dz__d_rug = -0.25 * borst_cos
-        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dx
+    let gordel_segment1_length__d_gordel_segment1_dz__d_rug = gordel_segment1_length__d_rug
+        * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_length
         - 0.25 * borst_sin
-            * gordel_segment1_length__d_gordel_segment1_dz__d_gordel_segment1_dz;
+            * gordel_segment1_length__d_gordel_segment1_dx__d_gordel_segment1_dx;
     let gordel_segment1_length_rate__d_rug = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx__d_rug
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz__d_rug
@@ -10871,10 +10698,10 @@ pub fn output_jacobians(
         - 0.17 * borst_cos_rate__d_kanteling_bekken;
     let gordel_segment3_dz_rate__d_rug = -0.08 * borst_cos_rate__d_kanteling_bekken
         - 0.17 * borst_sin_rate__d_kanteling_bekken;
-    let gordel_segment3_length__d_gordel_segment3_dz__d_rug = gordel_segment3_dx__d_rug
-        * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dx
-        + gordel_segment3_dz__d_rug
-            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_dz;
+    let gordel_segment3_length__d_gordel_segment3_dz__d_rug = gordel_segment3_dz__d_rug
+        * gordel_segment3_length__d_gordel_segment3_dx__d_gordel_segment3_dx
+        + gordel_segment3_length__d_rug
+            * gordel_segment3_length__d_gordel_segment3_dz__d_gordel_segment3_length;
     let gordel_segment3_length_rate__d_rug = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx__d_rug
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz__d_rug
@@ -10911,13 +10738,19 @@ pub fn output_jacobians(
     let voetplaat_force__d_knie = voetplaat_force__d_voetplaat_penetration_rate
         * voetplaat_penetration_rate__d_knie
         + voetplaat_penetration__d_knie * voetplaat_force__d_voetplaat_penetration;
-    let gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz = 1.0
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz)
-        - gordel_segment0_dz * gordel_segment0_dz
-            / (gordel_segment0_dz * gordel_segment0_dz
-                * sqrt(gordel_segment0_dz * gordel_segment0_dz));
-    let gordel_segment0_length_rate__d_uitgerold = qd.uitgerold
-        * gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz;
+    let gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz = div0(
+        1.0,
+        gordel_segment0_length,
+    );
+    let gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_length = -div0(
+        gordel_segment0_dz,
+        gordel_segment0_length * gordel_segment0_length,
+    );
+    let gordel_segment0_length__d_gordel_segment0_dz__d_uitgerold = -gordel_segment0_length__d_gordel_segment0_dz
+        * gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_length
+        - gordel_segment0_length__d_gordel_segment0_dz__d_gordel_segment0_dz;
+    let gordel_segment0_length_rate__d_uitgerold = -qd.uitgerold
+        * gordel_segment0_length__d_gordel_segment0_dz__d_uitgerold;
     let gordel_span0_tension__d_uitgerold = gordel_span0_tension__d_gordel_stretch_rate
         * gordel_segment0_length_rate__d_uitgerold
         - gordel_segment0_length__d_gordel_segment0_dz
@@ -11100,6 +10933,7 @@ pub fn output_jacobians(
         + qdd.kanteling_bekken * borst_z__d_kanteling_bekken
         + qd.kanteling_bekken * qd.kanteling_bekken * borst_x__d_kanteling_bekken
         + qdd.lende * borst_z__d_lende + qdd.z_bekken;
+    let a_borst = norm(a_borst_x, a_borst_z);
     let a_borst_x__d_borst_cos = qd.kanteling_bekken
         * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug) - 0.13 * qdd.kanteling_bekken
@@ -11127,6 +10961,7 @@ pub fn output_jacobians(
             * a_borst_x__d_borst_x__d_kanteling_bekken__d_lende
         + qdd.kanteling_bekken * borst_x__d_kanteling_bekken__d_kanteling_bekken
         + qdd.lende * borst_x__d_kanteling_bekken__d_lende;
+    let a_borst__d_a_borst_x = div0(a_borst_x, a_borst);
     let a_borst_z__d_borst_cos = qd.kanteling_bekken
         * (-0.13 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
         + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug) + 0.02 * qdd.kanteling_bekken
@@ -11139,6 +10974,9 @@ pub fn output_jacobians(
             * a_borst_x__d_borst_x__d_kanteling_bekken__d_lende
         + qdd.kanteling_bekken * borst_x__d_kanteling_bekken
         + qdd.lende * borst_x__d_lende;
+    let a_borst__d_a_borst_z = div0(a_borst_z, a_borst);
+    let a_borst__d_kanteling_bekken = a_borst_x__d_kanteling_bekken
+        * a_borst__d_a_borst_x + a_borst_z__d_kanteling_bekken * a_borst__d_a_borst_z;
     let a_borst_x__d_lende = borst_x__d_kanteling_bekken__d_lende
         * (qdd.kanteling_bekken + qdd.lende)
         + borst_x__d_kanteling_bekken__d_lende__d_kanteling_bekken
@@ -11150,10 +10988,14 @@ pub fn output_jacobians(
             + a_borst_x__d_borst_x__d_kanteling_bekken__d_lende)
         + borst_x__d_lende * (qdd.kanteling_bekken + qdd.lende)
         + borst_cos * a_borst_x__d_borst_cos - borst_sin * a_borst_z__d_borst_cos;
+    let a_borst__d_lende = a_borst__d_a_borst_x * a_borst_x__d_lende
+        + a_borst__d_a_borst_z * a_borst_z__d_lende;
     let a_borst_x__d_rug = borst_cos * a_borst_x__d_borst_sin
         - borst_sin * a_borst_x__d_borst_cos;
     let a_borst_z__d_rug = borst_cos * a_borst_x__d_borst_cos
         - borst_sin * a_borst_z__d_borst_cos;
+    let a_borst__d_rug = a_borst__d_a_borst_x * a_borst_x__d_rug
+        + a_borst__d_a_borst_z * a_borst_z__d_rug;
     let nek_x__d_kanteling_bekken__d_kanteling_bekken__d_kanteling_bekken = 0.28
         * borst_cos - 0.09 * borst_sin
         + borst_x__d_kanteling_bekken__d_kanteling_bekken__d_kanteling_bekken;
@@ -11185,6 +11027,9 @@ pub fn output_jacobians(
         + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + 2.0 * qd.kanteling_bekken * borst_x__d_kanteling_bekken
         + 2.0 * qd.lende * borst_x__d_lende;
+    let a_borst__d_kanteling_bekken_dot = a_borst__d_a_borst_x
+        * a_borst_x__d_kanteling_bekken_dot
+        + a_borst__d_a_borst_z * a_borst_z__d_kanteling_bekken_dot;
     let a_borst_x__d_lende_dot = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_sin * (0.26 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug)
@@ -11194,12 +11039,16 @@ pub fn output_jacobians(
         * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
         + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_x__d_lende * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende);
+    let a_borst__d_lende_dot = a_borst__d_a_borst_x * a_borst_x__d_lende_dot
+        + a_borst__d_a_borst_z * a_borst_z__d_lende_dot;
     let a_borst_x__d_rug_dot = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_sin * (0.26 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug);
     let a_borst_z__d_rug_dot = borst_cos
         * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
         + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug);
+    let a_borst__d_rug_dot = a_borst__d_a_borst_x * a_borst_x__d_rug_dot
+        + a_borst__d_a_borst_z * a_borst_z__d_rug_dot;
     let zitting_bekken_friction_power__d_x_bekken_dot = -zitting_bekken_friction
         - zitting_bekken_slip_rate * zitting_bekken_friction__d_zitting_bekken_slip_rate;
     let zitting_bekken_friction_power__d_z_bekken_dot = -zitting_bekken_slip_rate
@@ -11207,16 +11056,18 @@ pub fn output_jacobians(
     let zitting_bekken_friction_power__d_kanteling_bekken_dot = -zitting_bekken_friction
         * zitting_bekken_slip_rate__d_kanteling_bekken_dot
         - zitting_bekken_slip_rate * zitting_bekken_friction__d_kanteling_bekken_dot;
+    let a_borst__d_kanteling_bekken_ddot = borst_com_x__d_kanteling_bekken
+        * a_borst__d_a_borst_x + borst_com_z__d_kanteling_bekken * a_borst__d_a_borst_z;
+    let a_borst__d_lende_ddot = borst_com_x__d_lende * a_borst__d_a_borst_x
+        + borst_com_z__d_lende * a_borst__d_a_borst_z;
+    let a_borst__d_rug_ddot = borst_com_x__d_rug * a_borst__d_a_borst_x
+        + borst_com_z__d_rug * a_borst__d_a_borst_z;
     // d a_borst / d kanteling_bekken
-    dy_dq[2] = (a_borst_x * a_borst_x__d_kanteling_bekken
-        + a_borst_z * a_borst_z__d_kanteling_bekken)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dq[2] = a_borst__d_kanteling_bekken;
     // d a_borst / d lende
-    dy_dq[3] = (a_borst_x * a_borst_x__d_lende + a_borst_z * a_borst_z__d_lende)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dq[3] = a_borst__d_lende;
     // d a_borst / d rug
-    dy_dq[4] = (a_borst_x * a_borst_x__d_rug + a_borst_z * a_borst_z__d_rug)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dq[4] = a_borst__d_rug;
     // d a_borst_x / d kanteling_bekken
     dy_dq[13] = borst_cos
         * (qd.kanteling_bekken
@@ -11771,15 +11622,11 @@ pub fn output_jacobians(
     // d P_zitting_wrijving / d kanteling_bekken
     dy_dq[222] = zitting_bekken_friction_power__d_kanteling_bekken;
     // d a_borst / d kanteling_bekken_dot
-    dy_dqd[2] = (a_borst_x * a_borst_x__d_kanteling_bekken_dot
-        + a_borst_z * a_borst_z__d_kanteling_bekken_dot)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqd[2] = a_borst__d_kanteling_bekken_dot;
     // d a_borst / d lende_dot
-    dy_dqd[3] = (a_borst_x * a_borst_x__d_lende_dot + a_borst_z * a_borst_z__d_lende_dot)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqd[3] = a_borst__d_lende_dot;
     // d a_borst / d rug_dot
-    dy_dqd[4] = (a_borst_x * a_borst_x__d_rug_dot + a_borst_z * a_borst_z__d_rug_dot)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqd[4] = a_borst__d_rug_dot;
     // d a_borst_x / d kanteling_bekken_dot
     dy_dqd[13] = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
@@ -12040,19 +11887,15 @@ pub fn output_jacobians(
     // d P_zitting_wrijving / d kanteling_bekken_dot
     dy_dqd[222] = zitting_bekken_friction_power__d_kanteling_bekken_dot;
     // d a_borst / d x_bekken_ddot
-    dy_dqdd[0] = a_borst_x / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqdd[0] = a_borst__d_a_borst_x;
     // d a_borst / d z_bekken_ddot
-    dy_dqdd[1] = a_borst_z / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqdd[1] = a_borst__d_a_borst_z;
     // d a_borst / d kanteling_bekken_ddot
-    dy_dqdd[2] = (borst_com_x__d_kanteling_bekken * a_borst_x
-        + borst_com_z__d_kanteling_bekken * a_borst_z)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqdd[2] = a_borst__d_kanteling_bekken_ddot;
     // d a_borst / d lende_ddot
-    dy_dqdd[3] = (borst_com_x__d_lende * a_borst_x + borst_com_z__d_lende * a_borst_z)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqdd[3] = a_borst__d_lende_ddot;
     // d a_borst / d rug_ddot
-    dy_dqdd[4] = (borst_com_x__d_rug * a_borst_x + borst_com_z__d_rug * a_borst_z)
-        / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z);
+    dy_dqdd[4] = a_borst__d_rug_ddot;
     // d a_borst_x / d x_bekken_ddot
     dy_dqdd[11] = 1.0;
     // d a_borst_x / d kanteling_bekken_ddot
@@ -12102,7 +11945,7 @@ pub fn output_jacobians(
     // d a_bekken_z / d kanteling_bekken_ddot
     dy_dqdd[200] = -0.03 * bekken_cos - 0.05 * bekken_sin;
     // d a_borst / d vertraging
-    dy_du[1] = -(a_borst_x / sqrt(a_borst_x * a_borst_x + a_borst_z * a_borst_z));
+    dy_du[1] = -a_borst__d_a_borst_x;
     // d a_borst_x / d vertraging
     dy_du[3] = -1.0;
     // d a_hoofd_x / d vertraging
@@ -12171,107 +12014,89 @@ pub fn drawing(
     let gordel_segment4_dz = 0.08 + 0.05 * bekken_cos + 0.08 * bekken_sin + q.z_bekken;
     let gordel_segment5_dx = 0.05 * bekken_sin - 0.1 - 0.08 * bekken_cos - q.x_bekken;
     let gordel_segment5_dz = -0.1 - 0.05 * bekken_cos - 0.08 * bekken_sin - q.z_bekken;
-    let gordel_segment0_length = sqrt(gordel_segment0_dz * gordel_segment0_dz);
-    let gordel_segment1_length = sqrt(
-        gordel_segment1_dx * gordel_segment1_dx + gordel_segment1_dz * gordel_segment1_dz,
-    );
-    let gordel_segment2_length = sqrt(
-        gordel_segment2_dx * gordel_segment2_dx + gordel_segment2_dz * gordel_segment2_dz,
-    );
-    let gordel_segment3_length = sqrt(
-        gordel_segment3_dx * gordel_segment3_dx + gordel_segment3_dz * gordel_segment3_dz,
-    );
-    let gordel_segment4_length = sqrt(
-        gordel_segment4_dx * gordel_segment4_dx + gordel_segment4_dz * gordel_segment4_dz,
-    );
-    let gordel_segment5_length = sqrt(
-        gordel_segment5_dx * gordel_segment5_dx + gordel_segment5_dz * gordel_segment5_dz,
-    );
+    let gordel_segment0_length = norm(0.0, gordel_segment0_dz);
+    let gordel_segment1_length = norm(gordel_segment1_dx, gordel_segment1_dz);
+    let gordel_segment2_length = norm(gordel_segment2_dx, gordel_segment2_dz);
+    let gordel_segment3_length = norm(gordel_segment3_dx, gordel_segment3_dz);
+    let gordel_segment4_length = norm(gordel_segment4_dx, gordel_segment4_dz);
+    let gordel_segment5_length = norm(gordel_segment5_dx, gordel_segment5_dz);
     let gordel_stretch = gordel_segment0_length - p.gordel_rest_length
         + gordel_segment1_length + gordel_segment2_length + gordel_segment3_length
         + gordel_segment4_length + gordel_segment5_length;
-    let gordel_segment0_length__d_gordel_segment0_dz = gordel_segment0_dz
-        / sqrt(gordel_segment0_dz * gordel_segment0_dz);
+    let gordel_segment0_length__d_gordel_segment0_dz = div0(
+        gordel_segment0_dz,
+        gordel_segment0_length,
+    );
     let gordel_segment0_length_rate = -qd.uitgerold
         * gordel_segment0_length__d_gordel_segment0_dz;
     let gordel_segment1_dx_rate = borst_x_rate - 0.25 * borst_sin_rate;
-    let gordel_segment1_length__d_gordel_segment1_dx = gordel_segment1_dx
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dx = div0(
+        gordel_segment1_dx,
+        gordel_segment1_length,
+    );
     let gordel_segment1_dz_rate = 0.25 * borst_cos_rate + borst_z_rate;
-    let gordel_segment1_length__d_gordel_segment1_dz = gordel_segment1_dz
-        / sqrt(
-            gordel_segment1_dx * gordel_segment1_dx
-                + gordel_segment1_dz * gordel_segment1_dz,
-        );
+    let gordel_segment1_length__d_gordel_segment1_dz = div0(
+        gordel_segment1_dz,
+        gordel_segment1_length,
+    );
     let gordel_segment1_length_rate = gordel_segment1_dx_rate
         * gordel_segment1_length__d_gordel_segment1_dx
         + gordel_segment1_dz_rate * gordel_segment1_length__d_gordel_segment1_dz;
     let gordel_segment2_dx_rate = 0.17 * borst_cos_rate + 0.17 * borst_sin_rate;
-    let gordel_segment2_length__d_gordel_segment2_dx = gordel_segment2_dx
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dx = div0(
+        gordel_segment2_dx,
+        gordel_segment2_length,
+    );
     let gordel_segment2_dz_rate = 0.17 * borst_sin_rate - 0.17 * borst_cos_rate;
-    let gordel_segment2_length__d_gordel_segment2_dz = gordel_segment2_dz
-        / sqrt(
-            gordel_segment2_dx * gordel_segment2_dx
-                + gordel_segment2_dz * gordel_segment2_dz,
-        );
+    let gordel_segment2_length__d_gordel_segment2_dz = div0(
+        gordel_segment2_dz,
+        gordel_segment2_length,
+    );
     let gordel_segment2_length_rate = gordel_segment2_dx_rate
         * gordel_segment2_length__d_gordel_segment2_dx
         + gordel_segment2_dz_rate * gordel_segment2_length__d_gordel_segment2_dz;
     let gordel_segment3_dx_rate = 0.08 * borst_sin_rate - 0.17 * borst_cos_rate
         - borst_x_rate;
-    let gordel_segment3_length__d_gordel_segment3_dx = gordel_segment3_dx
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dx = div0(
+        gordel_segment3_dx,
+        gordel_segment3_length,
+    );
     let gordel_segment3_dz_rate = -0.08 * borst_cos_rate - 0.17 * borst_sin_rate
         - borst_z_rate;
-    let gordel_segment3_length__d_gordel_segment3_dz = gordel_segment3_dz
-        / sqrt(
-            gordel_segment3_dx * gordel_segment3_dx
-                + gordel_segment3_dz * gordel_segment3_dz,
-        );
+    let gordel_segment3_length__d_gordel_segment3_dz = div0(
+        gordel_segment3_dz,
+        gordel_segment3_length,
+    );
     let gordel_segment3_length_rate = gordel_segment3_dx_rate
         * gordel_segment3_length__d_gordel_segment3_dx
         + gordel_segment3_dz_rate * gordel_segment3_length__d_gordel_segment3_dz;
     let gordel_segment4_dx_rate = 0.08 * bekken_cos_rate - 0.05 * bekken_sin_rate
         + qd.x_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dx = gordel_segment4_dx
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dx = div0(
+        gordel_segment4_dx,
+        gordel_segment4_length,
+    );
     let gordel_segment4_dz_rate = 0.05 * bekken_cos_rate + 0.08 * bekken_sin_rate
         + qd.z_bekken;
-    let gordel_segment4_length__d_gordel_segment4_dz = gordel_segment4_dz
-        / sqrt(
-            gordel_segment4_dx * gordel_segment4_dx
-                + gordel_segment4_dz * gordel_segment4_dz,
-        );
+    let gordel_segment4_length__d_gordel_segment4_dz = div0(
+        gordel_segment4_dz,
+        gordel_segment4_length,
+    );
     let gordel_segment4_length_rate = gordel_segment4_dx_rate
         * gordel_segment4_length__d_gordel_segment4_dx
         + gordel_segment4_dz_rate * gordel_segment4_length__d_gordel_segment4_dz;
     let gordel_segment5_dx_rate = 0.05 * bekken_sin_rate - 0.08 * bekken_cos_rate
         - qd.x_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dx = gordel_segment5_dx
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dx = div0(
+        gordel_segment5_dx,
+        gordel_segment5_length,
+    );
     let gordel_segment5_dz_rate = -0.05 * bekken_cos_rate - 0.08 * bekken_sin_rate
         - qd.z_bekken;
-    let gordel_segment5_length__d_gordel_segment5_dz = gordel_segment5_dz
-        / sqrt(
-            gordel_segment5_dx * gordel_segment5_dx
-                + gordel_segment5_dz * gordel_segment5_dz,
-        );
+    let gordel_segment5_length__d_gordel_segment5_dz = div0(
+        gordel_segment5_dz,
+        gordel_segment5_length,
+    );
     let gordel_segment5_length_rate = gordel_segment5_dx_rate
         * gordel_segment5_length__d_gordel_segment5_dx
         + gordel_segment5_dz_rate * gordel_segment5_length__d_gordel_segment5_dz;

@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "99b06854465120a2077427a1eb51d8bf15a9030c9464d33d3933ef2d6639d101";
 
-use crate::math::{atan2, cos, exp, max0, sin, sqrt, step};
+use crate::math::{atan2, cos, div0, exp, max0, norm, sin, sqrt, step};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 18;
@@ -4402,26 +4402,18 @@ pub fn nonconservative_forces(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -4434,42 +4426,42 @@ pub fn nonconservative_forces(
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = 0.045 * thorax_upper_cos_rate
         - 0.11 * thorax_upper_sin_rate + thorax_upper_x_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.11 * thorax_upper_cos_rate
         + 0.045 * thorax_upper_sin_rate + thorax_upper_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = sternum_x_rate - 0.045 * thorax_upper_cos_rate
         + 0.11 * thorax_upper_sin_rate - thorax_upper_x_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = sternum_z_rate - 0.11 * thorax_upper_cos_rate
         - 0.045 * thorax_upper_sin_rate - thorax_upper_z_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = -sternum_x_rate
         * belt_segment3_length__d_belt_segment3_dx
         - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -4484,31 +4476,31 @@ pub fn nonconservative_forces(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -5345,26 +5337,18 @@ pub fn dynamics(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -5377,42 +5361,42 @@ pub fn dynamics(
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = 0.045 * thorax_upper_cos_rate
         - 0.11 * thorax_upper_sin_rate + thorax_upper_x_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.11 * thorax_upper_cos_rate
         + 0.045 * thorax_upper_sin_rate + thorax_upper_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = sternum_x_rate - 0.045 * thorax_upper_cos_rate
         + 0.11 * thorax_upper_sin_rate - thorax_upper_x_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = sternum_z_rate - 0.11 * thorax_upper_cos_rate
         - 0.045 * thorax_upper_sin_rate - thorax_upper_z_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = -sternum_x_rate
         * belt_segment3_length__d_belt_segment3_dx
         - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -5427,31 +5411,31 @@ pub fn dynamics(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -7798,20 +7782,32 @@ pub fn force_jacobians(
         toeboard_force__d_x_pelvis: f64,
         belt_span1_tension__d_belt_span1_stretch: f64,
         belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx: f64,
-        belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx: f64,
+        belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length: f64,
+        belt_segment1_length__d_belt_segment1_dx__d_x_pelvis: f64,
+        belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length: f64,
+        belt_segment1_length__d_belt_segment1_dz__d_x_pelvis: f64,
         belt_segment1_length_rate__d_x_pelvis: f64,
         belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx: f64,
-        belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx: f64,
+        belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length: f64,
+        belt_segment3_length__d_belt_segment3_dx__d_x_pelvis: f64,
+        belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length: f64,
+        belt_segment3_length__d_belt_segment3_dz__d_x_pelvis: f64,
         belt_segment3_length_rate__d_x_pelvis: f64,
         belt_span1_stretch_rate__d_x_pelvis: f64,
         belt_span1_tension__d_belt_span1_stretch_rate: f64,
         belt_span1_tension__d_x_pelvis: f64,
         belt_span2_tension__d_belt_span2_stretch: f64,
         belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx: f64,
-        belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx: f64,
+        belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length: f64,
+        belt_segment4_length__d_belt_segment4_dx__d_x_pelvis: f64,
+        belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length: f64,
+        belt_segment4_length__d_belt_segment4_dz__d_x_pelvis: f64,
         belt_segment4_length_rate__d_x_pelvis: f64,
         belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx: f64,
-        belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx: f64,
+        belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length: f64,
+        belt_segment5_length__d_belt_segment5_dx__d_x_pelvis: f64,
+        belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length: f64,
+        belt_segment5_length__d_belt_segment5_dz__d_x_pelvis: f64,
         belt_segment5_length_rate__d_x_pelvis: f64,
         belt_span2_stretch_rate__d_x_pelvis: f64,
         belt_span2_tension__d_belt_span2_stretch_rate: f64,
@@ -7838,15 +7834,19 @@ pub fn force_jacobians(
         knee_bolster_force__d_z_pelvis: f64,
         toeboard_elastic_force__d_z_pelvis: f64,
         toeboard_force__d_z_pelvis: f64,
-        belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz: f64,
+        belt_segment1_length__d_belt_segment1_dx__d_z_pelvis: f64,
+        belt_segment1_length__d_belt_segment1_dz__d_z_pelvis: f64,
         belt_segment1_length_rate__d_z_pelvis: f64,
-        belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz: f64,
+        belt_segment3_length__d_belt_segment3_dx__d_z_pelvis: f64,
+        belt_segment3_length__d_belt_segment3_dz__d_z_pelvis: f64,
         belt_segment3_length_rate__d_z_pelvis: f64,
         belt_span1_stretch_rate__d_z_pelvis: f64,
         belt_span1_tension__d_z_pelvis: f64,
-        belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz: f64,
+        belt_segment4_length__d_belt_segment4_dx__d_z_pelvis: f64,
+        belt_segment4_length__d_belt_segment4_dz__d_z_pelvis: f64,
         belt_segment4_length_rate__d_z_pelvis: f64,
-        belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz: f64,
+        belt_segment5_length__d_belt_segment5_dx__d_z_pelvis: f64,
+        belt_segment5_length__d_belt_segment5_dz__d_z_pelvis: f64,
         belt_segment5_length_rate__d_z_pelvis: f64,
         belt_span2_stretch_rate__d_z_pelvis: f64,
         belt_span2_tension__d_z_pelvis: f64,
@@ -7918,11 +7918,11 @@ pub fn force_jacobians(
         sternum_x_rate__d_pitch_pelvis: f64,
         belt_segment2_dx_rate__d_pitch_pelvis: f64,
         belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx: f64,
-        belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz: f64,
+        belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length: f64,
         belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis: f64,
         sternum_z_rate__d_pitch_pelvis: f64,
         belt_segment2_dz_rate__d_pitch_pelvis: f64,
-        belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz: f64,
+        belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length: f64,
         belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis: f64,
         belt_segment2_length_rate__d_pitch_pelvis: f64,
         belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis: f64,
@@ -8156,6 +8156,8 @@ pub fn force_jacobians(
         toeboard_elastic_force__d_ankle: f64,
         toeboard_force__d_ankle: f64,
         feet_com_x_rate_rate__d_ankle: f64,
+        belt_span1_stretch__d_z_pelvis__d_x_pelvis: f64,
+        belt_span2_stretch__d_z_pelvis__d_x_pelvis: f64,
         floor_heel_elastic_force__d_floor_heel_penetration: f64,
         floor_heel_force__d_floor_heel_elastic_force: f64,
         floor_heel_force__d_z_pelvis: f64,
@@ -8257,12 +8259,16 @@ pub fn force_jacobians(
         floor_heel_elastic_force__d_ankle: f64,
         floor_heel_force__d_ankle: f64,
         feet_com_z_rate_rate__d_ankle: f64,
+        belt_segment1_length__d_pitch_pelvis__d_x_pelvis: f64,
         belt_segment3_length__d_pitch_pelvis__d_x_pelvis: f64,
         belt_span1_stretch__d_pitch_pelvis__d_x_pelvis: f64,
+        belt_segment4_length__d_pitch_pelvis__d_x_pelvis: f64,
         belt_segment5_length__d_pitch_pelvis__d_x_pelvis: f64,
         belt_span2_stretch__d_pitch_pelvis__d_x_pelvis: f64,
+        belt_segment1_length__d_pitch_pelvis__d_z_pelvis: f64,
         belt_segment3_length__d_pitch_pelvis__d_z_pelvis: f64,
         belt_span1_stretch__d_pitch_pelvis__d_z_pelvis: f64,
+        belt_segment4_length__d_pitch_pelvis__d_z_pelvis: f64,
         belt_segment5_length__d_pitch_pelvis__d_z_pelvis: f64,
         belt_span2_stretch__d_pitch_pelvis__d_z_pelvis: f64,
         seat_pelvis_penetration__d_pitch_pelvis__d_pitch_pelvis: f64,
@@ -8397,8 +8403,10 @@ pub fn force_jacobians(
         floor_heel_penetration__d_pitch_pelvis__d_ankle: f64,
         toeboard_penetration__d_pitch_pelvis__d_ankle: f64,
         feet_com_x__d_pitch_pelvis__d_ankle: f64,
+        belt_segment1_length__d_lumbar__d_x_pelvis: f64,
         belt_segment3_length__d_lumbar__d_x_pelvis: f64,
         belt_span1_stretch__d_lumbar__d_x_pelvis: f64,
+        belt_segment1_length__d_lumbar__d_z_pelvis: f64,
         belt_segment3_length__d_lumbar__d_z_pelvis: f64,
         belt_span1_stretch__d_lumbar__d_z_pelvis: f64,
         belt_segment1_length__d_lumbar__d_pitch_pelvis: f64,
@@ -8420,8 +8428,10 @@ pub fn force_jacobians(
         belt_segment2_length__d_lumbar__d_chest_deflection: f64,
         belt_segment3_length__d_lumbar__d_chest_deflection: f64,
         belt_span1_stretch__d_lumbar__d_chest_deflection: f64,
+        belt_segment1_length__d_thoracic_lower__d_x_pelvis: f64,
         belt_segment3_length__d_thoracic_lower__d_x_pelvis: f64,
         belt_span1_stretch__d_thoracic_lower__d_x_pelvis: f64,
+        belt_segment1_length__d_thoracic_lower__d_z_pelvis: f64,
         belt_segment3_length__d_thoracic_lower__d_z_pelvis: f64,
         belt_span1_stretch__d_thoracic_lower__d_z_pelvis: f64,
         belt_segment1_length__d_thoracic_lower__d_pitch_pelvis: f64,
@@ -8443,8 +8453,10 @@ pub fn force_jacobians(
         belt_segment2_length__d_thoracic_lower__d_chest_deflection: f64,
         belt_segment3_length__d_thoracic_lower__d_chest_deflection: f64,
         belt_span1_stretch__d_thoracic_lower__d_chest_deflection: f64,
+        belt_segment1_length__d_thoracic_upper__d_x_pelvis: f64,
         belt_segment3_length__d_thoracic_upper__d_x_pelvis: f64,
         belt_span1_stretch__d_thoracic_upper__d_x_pelvis: f64,
+        belt_segment1_length__d_thoracic_upper__d_z_pelvis: f64,
         belt_segment3_length__d_thoracic_upper__d_z_pelvis: f64,
         belt_span1_stretch__d_thoracic_upper__d_z_pelvis: f64,
         belt_segment1_length__d_thoracic_upper__d_pitch_pelvis: f64,
@@ -8484,6 +8496,8 @@ pub fn force_jacobians(
         belt_segment3_length__d_chest_deflection__d_chest_deflection: f64,
         belt_span1_stretch__d_chest_deflection__d_chest_deflection: f64,
         belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz: f64,
+        belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length: f64,
+        belt_segment0_length__d_belt_segment0_dz__d_belt_payout: f64,
         belt_span0_tension__d_belt_span0_stretch: f64,
         belt_segment0_length_rate__d_belt_payout: f64,
         belt_span0_tension__d_belt_span0_stretch_rate: f64,
@@ -9291,31 +9305,18 @@ pub fn force_jacobians(
             - q.x_pelvis;
         z.belt_segment5_dz = -0.1 - 0.05 * z.pelvis_cos - 0.08 * z.pelvis_sin
             - q.z_pelvis;
-        z.belt_segment0_length = sqrt(z.belt_segment0_dz * z.belt_segment0_dz);
-        z.belt_segment1_length = sqrt(
-            z.belt_segment1_dx * z.belt_segment1_dx
-                + z.belt_segment1_dz * z.belt_segment1_dz,
-        );
-        z.belt_segment2_length = sqrt(
-            z.belt_segment2_dx * z.belt_segment2_dx
-                + z.belt_segment2_dz * z.belt_segment2_dz,
-        );
-        z.belt_segment3_length = sqrt(
-            z.belt_segment3_dx * z.belt_segment3_dx
-                + z.belt_segment3_dz * z.belt_segment3_dz,
-        );
-        z.belt_segment4_length = sqrt(
-            z.belt_segment4_dx * z.belt_segment4_dx
-                + z.belt_segment4_dz * z.belt_segment4_dz,
-        );
-        z.belt_segment5_length = sqrt(
-            z.belt_segment5_dx * z.belt_segment5_dx
-                + z.belt_segment5_dz * z.belt_segment5_dz,
-        );
+        z.belt_segment0_length = norm(0.0, z.belt_segment0_dz);
+        z.belt_segment1_length = norm(z.belt_segment1_dx, z.belt_segment1_dz);
+        z.belt_segment2_length = norm(z.belt_segment2_dx, z.belt_segment2_dz);
+        z.belt_segment3_length = norm(z.belt_segment3_dx, z.belt_segment3_dz);
+        z.belt_segment4_length = norm(z.belt_segment4_dx, z.belt_segment4_dz);
+        z.belt_segment5_length = norm(z.belt_segment5_dx, z.belt_segment5_dz);
         z.belt_span0_stretch = z.belt_segment0_length - p.belt_span0_rest_length
             + q.slip_dring;
-        z.belt_segment0_length__d_belt_segment0_dz = z.belt_segment0_dz
-            / sqrt(z.belt_segment0_dz * z.belt_segment0_dz);
+        z.belt_segment0_length__d_belt_segment0_dz = div0(
+            z.belt_segment0_dz,
+            z.belt_segment0_length,
+        );
         z.belt_segment0_length_rate = -qd.belt_payout
             * z.belt_segment0_length__d_belt_segment0_dz;
         z.belt_span0_stretch_rate = z.belt_segment0_length_rate + qd.slip_dring;
@@ -9329,48 +9330,42 @@ pub fn force_jacobians(
             - q.slip_dring;
         z.belt_segment1_dx_rate = 0.045 * z.thorax_upper_cos_rate
             - 0.11 * z.thorax_upper_sin_rate + z.thorax_upper_x_rate;
-        z.belt_segment1_length__d_belt_segment1_dx = z.belt_segment1_dx
-            / sqrt(
-                z.belt_segment1_dx * z.belt_segment1_dx
-                    + z.belt_segment1_dz * z.belt_segment1_dz,
-            );
+        z.belt_segment1_length__d_belt_segment1_dx = div0(
+            z.belt_segment1_dx,
+            z.belt_segment1_length,
+        );
         z.belt_segment1_dz_rate = 0.11 * z.thorax_upper_cos_rate
             + 0.045 * z.thorax_upper_sin_rate + z.thorax_upper_z_rate;
-        z.belt_segment1_length__d_belt_segment1_dz = z.belt_segment1_dz
-            / sqrt(
-                z.belt_segment1_dx * z.belt_segment1_dx
-                    + z.belt_segment1_dz * z.belt_segment1_dz,
-            );
+        z.belt_segment1_length__d_belt_segment1_dz = div0(
+            z.belt_segment1_dz,
+            z.belt_segment1_length,
+        );
         z.belt_segment1_length_rate = z.belt_segment1_dx_rate
             * z.belt_segment1_length__d_belt_segment1_dx
             + z.belt_segment1_dz_rate * z.belt_segment1_length__d_belt_segment1_dz;
         z.belt_segment2_dx_rate = z.sternum_x_rate - 0.045 * z.thorax_upper_cos_rate
             + 0.11 * z.thorax_upper_sin_rate - z.thorax_upper_x_rate;
-        z.belt_segment2_length__d_belt_segment2_dx = z.belt_segment2_dx
-            / sqrt(
-                z.belt_segment2_dx * z.belt_segment2_dx
-                    + z.belt_segment2_dz * z.belt_segment2_dz,
-            );
+        z.belt_segment2_length__d_belt_segment2_dx = div0(
+            z.belt_segment2_dx,
+            z.belt_segment2_length,
+        );
         z.belt_segment2_dz_rate = z.sternum_z_rate - 0.11 * z.thorax_upper_cos_rate
             - 0.045 * z.thorax_upper_sin_rate - z.thorax_upper_z_rate;
-        z.belt_segment2_length__d_belt_segment2_dz = z.belt_segment2_dz
-            / sqrt(
-                z.belt_segment2_dx * z.belt_segment2_dx
-                    + z.belt_segment2_dz * z.belt_segment2_dz,
-            );
+        z.belt_segment2_length__d_belt_segment2_dz = div0(
+            z.belt_segment2_dz,
+            z.belt_segment2_length,
+        );
         z.belt_segment2_length_rate = z.belt_segment2_dx_rate
             * z.belt_segment2_length__d_belt_segment2_dx
             + z.belt_segment2_dz_rate * z.belt_segment2_length__d_belt_segment2_dz;
-        z.belt_segment3_length__d_belt_segment3_dx = z.belt_segment3_dx
-            / sqrt(
-                z.belt_segment3_dx * z.belt_segment3_dx
-                    + z.belt_segment3_dz * z.belt_segment3_dz,
-            );
-        z.belt_segment3_length__d_belt_segment3_dz = z.belt_segment3_dz
-            / sqrt(
-                z.belt_segment3_dx * z.belt_segment3_dx
-                    + z.belt_segment3_dz * z.belt_segment3_dz,
-            );
+        z.belt_segment3_length__d_belt_segment3_dx = div0(
+            z.belt_segment3_dx,
+            z.belt_segment3_length,
+        );
+        z.belt_segment3_length__d_belt_segment3_dz = div0(
+            z.belt_segment3_dz,
+            z.belt_segment3_length,
+        );
         z.belt_segment3_length_rate = -z.sternum_x_rate
             * z.belt_segment3_length__d_belt_segment3_dx
             - z.sternum_z_rate * z.belt_segment3_length__d_belt_segment3_dz;
@@ -9386,35 +9381,31 @@ pub fn force_jacobians(
             - p.belt_span2_rest_length - q.slip_buckle;
         z.belt_segment4_dx_rate = 0.08 * z.pelvis_cos_rate - 0.05 * z.pelvis_sin_rate
             + qd.x_pelvis;
-        z.belt_segment4_length__d_belt_segment4_dx = z.belt_segment4_dx
-            / sqrt(
-                z.belt_segment4_dx * z.belt_segment4_dx
-                    + z.belt_segment4_dz * z.belt_segment4_dz,
-            );
+        z.belt_segment4_length__d_belt_segment4_dx = div0(
+            z.belt_segment4_dx,
+            z.belt_segment4_length,
+        );
         z.belt_segment4_dz_rate = 0.05 * z.pelvis_cos_rate + 0.08 * z.pelvis_sin_rate
             + qd.z_pelvis;
-        z.belt_segment4_length__d_belt_segment4_dz = z.belt_segment4_dz
-            / sqrt(
-                z.belt_segment4_dx * z.belt_segment4_dx
-                    + z.belt_segment4_dz * z.belt_segment4_dz,
-            );
+        z.belt_segment4_length__d_belt_segment4_dz = div0(
+            z.belt_segment4_dz,
+            z.belt_segment4_length,
+        );
         z.belt_segment4_length_rate = z.belt_segment4_dx_rate
             * z.belt_segment4_length__d_belt_segment4_dx
             + z.belt_segment4_dz_rate * z.belt_segment4_length__d_belt_segment4_dz;
         z.belt_segment5_dx_rate = 0.05 * z.pelvis_sin_rate - 0.08 * z.pelvis_cos_rate
             - qd.x_pelvis;
-        z.belt_segment5_length__d_belt_segment5_dx = z.belt_segment5_dx
-            / sqrt(
-                z.belt_segment5_dx * z.belt_segment5_dx
-                    + z.belt_segment5_dz * z.belt_segment5_dz,
-            );
+        z.belt_segment5_length__d_belt_segment5_dx = div0(
+            z.belt_segment5_dx,
+            z.belt_segment5_length,
+        );
         z.belt_segment5_dz_rate = -0.05 * z.pelvis_cos_rate - 0.08 * z.pelvis_sin_rate
             - qd.z_pelvis;
-        z.belt_segment5_length__d_belt_segment5_dz = z.belt_segment5_dz
-            / sqrt(
-                z.belt_segment5_dx * z.belt_segment5_dx
-                    + z.belt_segment5_dz * z.belt_segment5_dz,
-            );
+        z.belt_segment5_length__d_belt_segment5_dz = div0(
+            z.belt_segment5_dz,
+            z.belt_segment5_length,
+        );
         z.belt_segment5_length_rate = z.belt_segment5_dx_rate
             * z.belt_segment5_length__d_belt_segment5_dx
             + z.belt_segment5_dz_rate * z.belt_segment5_length__d_belt_segment5_dz;
@@ -10092,54 +10083,51 @@ pub fn force_jacobians(
                 (p.ca_webbing * z.belt_span1_stretch_rate
                     + p.ea_webbing * z.belt_span1_stretch) / p.belt_span1_rest_length,
             ) / p.belt_span1_rest_length;
-        z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-            / sqrt(
-                z.belt_segment1_dx * z.belt_segment1_dx
-                    + z.belt_segment1_dz * z.belt_segment1_dz,
-            )
-            - z.belt_segment1_dx * z.belt_segment1_dx
-                / ((z.belt_segment1_dx * z.belt_segment1_dx
-                    + z.belt_segment1_dz * z.belt_segment1_dz)
-                    * sqrt(
-                        z.belt_segment1_dx * z.belt_segment1_dx
-                            + z.belt_segment1_dz * z.belt_segment1_dz,
-                    ));
-        z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx = -(z
-            .belt_segment1_dx * z.belt_segment1_dz
-            / ((z.belt_segment1_dx * z.belt_segment1_dx
-                + z.belt_segment1_dz * z.belt_segment1_dz)
-                * sqrt(
-                    z.belt_segment1_dx * z.belt_segment1_dx
-                        + z.belt_segment1_dz * z.belt_segment1_dz,
-                )));
+        z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+            1.0,
+            z.belt_segment1_length,
+        );
+        z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+            z.belt_segment1_dx,
+            z.belt_segment1_length * z.belt_segment1_length,
+        );
+        z.belt_segment1_length__d_belt_segment1_dx__d_x_pelvis = z
+            .belt_segment1_length__d_belt_segment1_dx
+            * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+            + z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+        z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+            z.belt_segment1_dz,
+            z.belt_segment1_length * z.belt_segment1_length,
+        );
+        z.belt_segment1_length__d_belt_segment1_dz__d_x_pelvis = z
+            .belt_segment1_length__d_belt_segment1_dx
+            * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
         z.belt_segment1_length_rate__d_x_pelvis = z.belt_segment1_dx_rate
-            * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+            * z.belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
             + z.belt_segment1_dz_rate
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-        z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = 1.0
-            / sqrt(
-                z.belt_segment3_dx * z.belt_segment3_dx
-                    + z.belt_segment3_dz * z.belt_segment3_dz,
-            )
-            - z.belt_segment3_dx * z.belt_segment3_dx
-                / ((z.belt_segment3_dx * z.belt_segment3_dx
-                    + z.belt_segment3_dz * z.belt_segment3_dz)
-                    * sqrt(
-                        z.belt_segment3_dx * z.belt_segment3_dx
-                            + z.belt_segment3_dz * z.belt_segment3_dz,
-                    ));
-        z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx = -(z
-            .belt_segment3_dx * z.belt_segment3_dz
-            / ((z.belt_segment3_dx * z.belt_segment3_dx
-                + z.belt_segment3_dz * z.belt_segment3_dz)
-                * sqrt(
-                    z.belt_segment3_dx * z.belt_segment3_dx
-                        + z.belt_segment3_dz * z.belt_segment3_dz,
-                )));
-        z.belt_segment3_length_rate__d_x_pelvis = z.sternum_x_rate
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-            + z.sternum_z_rate
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+                * z.belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+        z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = div0(
+            1.0,
+            z.belt_segment3_length,
+        );
+        z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length = -div0(
+            z.belt_segment3_dx,
+            z.belt_segment3_length * z.belt_segment3_length,
+        );
+        z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis = -z
+            .belt_segment3_length__d_belt_segment3_dx
+            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+            - z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+        z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length = -div0(
+            z.belt_segment3_dz,
+            z.belt_segment3_length * z.belt_segment3_length,
+        );
+        z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis = -z
+            .belt_segment3_length__d_belt_segment3_dx
+            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+        z.belt_segment3_length_rate__d_x_pelvis = -z.sternum_x_rate
+            * z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+            - z.sternum_z_rate * z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
         z.belt_span1_stretch_rate__d_x_pelvis = z.belt_segment1_length_rate__d_x_pelvis
             + z.belt_segment3_length_rate__d_x_pelvis;
         z.belt_span1_tension__d_belt_span1_stretch_rate = p.ca_webbing
@@ -10158,54 +10146,52 @@ pub fn force_jacobians(
                 (p.ca_webbing * z.belt_span2_stretch_rate
                     + p.ea_webbing * z.belt_span2_stretch) / p.belt_span2_rest_length,
             ) / p.belt_span2_rest_length;
-        z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = 1.0
-            / sqrt(
-                z.belt_segment4_dx * z.belt_segment4_dx
-                    + z.belt_segment4_dz * z.belt_segment4_dz,
-            )
-            - z.belt_segment4_dx * z.belt_segment4_dx
-                / ((z.belt_segment4_dx * z.belt_segment4_dx
-                    + z.belt_segment4_dz * z.belt_segment4_dz)
-                    * sqrt(
-                        z.belt_segment4_dx * z.belt_segment4_dx
-                            + z.belt_segment4_dz * z.belt_segment4_dz,
-                    ));
-        z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx = -(z
-            .belt_segment4_dx * z.belt_segment4_dz
-            / ((z.belt_segment4_dx * z.belt_segment4_dx
-                + z.belt_segment4_dz * z.belt_segment4_dz)
-                * sqrt(
-                    z.belt_segment4_dx * z.belt_segment4_dx
-                        + z.belt_segment4_dz * z.belt_segment4_dz,
-                )));
+        z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = div0(
+            1.0,
+            z.belt_segment4_length,
+        );
+        z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length = -div0(
+            z.belt_segment4_dx,
+            z.belt_segment4_length * z.belt_segment4_length,
+        );
+        z.belt_segment4_length__d_belt_segment4_dx__d_x_pelvis = z
+            .belt_segment4_length__d_belt_segment4_dx
+            * z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length
+            + z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx;
+        z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length = -div0(
+            z.belt_segment4_dz,
+            z.belt_segment4_length * z.belt_segment4_length,
+        );
+        z.belt_segment4_length__d_belt_segment4_dz__d_x_pelvis = z
+            .belt_segment4_length__d_belt_segment4_dx
+            * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
         z.belt_segment4_length_rate__d_x_pelvis = z.belt_segment4_dx_rate
-            * z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+            * z.belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
             + z.belt_segment4_dz_rate
-                * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
-        z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = 1.0
-            / sqrt(
-                z.belt_segment5_dx * z.belt_segment5_dx
-                    + z.belt_segment5_dz * z.belt_segment5_dz,
-            )
-            - z.belt_segment5_dx * z.belt_segment5_dx
-                / ((z.belt_segment5_dx * z.belt_segment5_dx
-                    + z.belt_segment5_dz * z.belt_segment5_dz)
-                    * sqrt(
-                        z.belt_segment5_dx * z.belt_segment5_dx
-                            + z.belt_segment5_dz * z.belt_segment5_dz,
-                    ));
-        z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx = -(z
-            .belt_segment5_dx * z.belt_segment5_dz
-            / ((z.belt_segment5_dx * z.belt_segment5_dx
-                + z.belt_segment5_dz * z.belt_segment5_dz)
-                * sqrt(
-                    z.belt_segment5_dx * z.belt_segment5_dx
-                        + z.belt_segment5_dz * z.belt_segment5_dz,
-                )));
-        z.belt_segment5_length_rate__d_x_pelvis = -z.belt_segment5_dx_rate
-            * z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-            - z.belt_segment5_dz_rate
-                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+                * z.belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+        z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = div0(
+            1.0,
+            z.belt_segment5_length,
+        );
+        z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length = -div0(
+            z.belt_segment5_dx,
+            z.belt_segment5_length * z.belt_segment5_length,
+        );
+        z.belt_segment5_length__d_belt_segment5_dx__d_x_pelvis = -z
+            .belt_segment5_length__d_belt_segment5_dx
+            * z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length
+            - z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
+        z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length = -div0(
+            z.belt_segment5_dz,
+            z.belt_segment5_length * z.belt_segment5_length,
+        );
+        z.belt_segment5_length__d_belt_segment5_dz__d_x_pelvis = -z
+            .belt_segment5_length__d_belt_segment5_dx
+            * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+        z.belt_segment5_length_rate__d_x_pelvis = z.belt_segment5_dx_rate
+            * z.belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+            + z.belt_segment5_dz_rate
+                * z.belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
         z.belt_span2_stretch_rate__d_x_pelvis = z.belt_segment4_length_rate__d_x_pelvis
             + z.belt_segment5_length_rate__d_x_pelvis;
         z.belt_span2_tension__d_belt_span2_stretch_rate = p.ca_webbing
@@ -10219,11 +10205,11 @@ pub fn force_jacobians(
             + z.belt_span2_stretch_rate__d_x_pelvis
                 * z.belt_span2_tension__d_belt_span2_stretch_rate;
         z.belt_span1_stretch__d_x_pelvis__d_x_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-            + z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+            .belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+            - z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis;
         z.belt_span2_stretch__d_x_pelvis__d_x_pelvis = z
-            .belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-            + z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
+            .belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+            - z.belt_segment5_length__d_belt_segment5_dx__d_x_pelvis;
         z.seat_pelvis_elastic_force__d_seat_pelvis_penetration = p.f_seat_pelvis
             * (60000.0 * step(z.seat_pelvis_penetration)
                 + 30000.0 * step(z.seat_pelvis_penetration - 0.01)
@@ -10303,76 +10289,55 @@ pub fn force_jacobians(
             * z.toeboard_elastic_force__d_toeboard_penetration;
         z.toeboard_force__d_z_pelvis = z.toeboard_force__d_toeboard_elastic_force
             * z.toeboard_elastic_force__d_z_pelvis;
-        z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-            / sqrt(
-                z.belt_segment1_dx * z.belt_segment1_dx
-                    + z.belt_segment1_dz * z.belt_segment1_dz,
-            )
-            - z.belt_segment1_dz * z.belt_segment1_dz
-                / ((z.belt_segment1_dx * z.belt_segment1_dx
-                    + z.belt_segment1_dz * z.belt_segment1_dz)
-                    * sqrt(
-                        z.belt_segment1_dx * z.belt_segment1_dx
-                            + z.belt_segment1_dz * z.belt_segment1_dz,
-                    ));
+        z.belt_segment1_length__d_belt_segment1_dx__d_z_pelvis = z
+            .belt_segment1_length__d_belt_segment1_dz
+            * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
+        z.belt_segment1_length__d_belt_segment1_dz__d_z_pelvis = z
+            .belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+            + z.belt_segment1_length__d_belt_segment1_dz
+                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
         z.belt_segment1_length_rate__d_z_pelvis = z.belt_segment1_dx_rate
-            * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
+            * z.belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
             + z.belt_segment1_dz_rate
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
-        z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz = 1.0
-            / sqrt(
-                z.belt_segment3_dx * z.belt_segment3_dx
-                    + z.belt_segment3_dz * z.belt_segment3_dz,
-            )
-            - z.belt_segment3_dz * z.belt_segment3_dz
-                / ((z.belt_segment3_dx * z.belt_segment3_dx
-                    + z.belt_segment3_dz * z.belt_segment3_dz)
-                    * sqrt(
-                        z.belt_segment3_dx * z.belt_segment3_dx
-                            + z.belt_segment3_dz * z.belt_segment3_dz,
-                    ));
-        z.belt_segment3_length_rate__d_z_pelvis = z.sternum_x_rate
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            + z.sternum_z_rate
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+                * z.belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+        z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis = -z
+            .belt_segment3_length__d_belt_segment3_dz
+            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
+        z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis = -z
+            .belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+            - z.belt_segment3_length__d_belt_segment3_dz
+                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+        z.belt_segment3_length_rate__d_z_pelvis = -z.sternum_x_rate
+            * z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+            - z.sternum_z_rate * z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
         z.belt_span1_stretch_rate__d_z_pelvis = z.belt_segment1_length_rate__d_z_pelvis
             + z.belt_segment3_length_rate__d_z_pelvis;
         z.belt_span1_tension__d_z_pelvis = z.belt_span1_stretch__d_z_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch
             + z.belt_span1_tension__d_belt_span1_stretch_rate
                 * z.belt_span1_stretch_rate__d_z_pelvis;
-        z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz = 1.0
-            / sqrt(
-                z.belt_segment4_dx * z.belt_segment4_dx
-                    + z.belt_segment4_dz * z.belt_segment4_dz,
-            )
-            - z.belt_segment4_dz * z.belt_segment4_dz
-                / ((z.belt_segment4_dx * z.belt_segment4_dx
-                    + z.belt_segment4_dz * z.belt_segment4_dz)
-                    * sqrt(
-                        z.belt_segment4_dx * z.belt_segment4_dx
-                            + z.belt_segment4_dz * z.belt_segment4_dz,
-                    ));
+        z.belt_segment4_length__d_belt_segment4_dx__d_z_pelvis = z
+            .belt_segment4_length__d_belt_segment4_dz
+            * z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
+        z.belt_segment4_length__d_belt_segment4_dz__d_z_pelvis = z
+            .belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+            + z.belt_segment4_length__d_belt_segment4_dz
+                * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
         z.belt_segment4_length_rate__d_z_pelvis = z.belt_segment4_dx_rate
-            * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
+            * z.belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
             + z.belt_segment4_dz_rate
-                * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
-        z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz = 1.0
-            / sqrt(
-                z.belt_segment5_dx * z.belt_segment5_dx
-                    + z.belt_segment5_dz * z.belt_segment5_dz,
-            )
-            - z.belt_segment5_dz * z.belt_segment5_dz
-                / ((z.belt_segment5_dx * z.belt_segment5_dx
-                    + z.belt_segment5_dz * z.belt_segment5_dz)
-                    * sqrt(
-                        z.belt_segment5_dx * z.belt_segment5_dx
-                            + z.belt_segment5_dz * z.belt_segment5_dz,
-                    ));
-        z.belt_segment5_length_rate__d_z_pelvis = -z.belt_segment5_dx_rate
-            * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-            - z.belt_segment5_dz_rate
-                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+                * z.belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+        z.belt_segment5_length__d_belt_segment5_dx__d_z_pelvis = -z
+            .belt_segment5_length__d_belt_segment5_dz
+            * z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
+        z.belt_segment5_length__d_belt_segment5_dz__d_z_pelvis = -z
+            .belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+            - z.belt_segment5_length__d_belt_segment5_dz
+                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+        z.belt_segment5_length_rate__d_z_pelvis = z.belt_segment5_dx_rate
+            * z.belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+            + z.belt_segment5_dz_rate
+                * z.belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
         z.belt_span2_stretch_rate__d_z_pelvis = z.belt_segment4_length_rate__d_z_pelvis
             + z.belt_segment5_length_rate__d_z_pelvis;
         z.belt_span2_tension__d_z_pelvis = z.belt_span2_stretch__d_z_pelvis
@@ -10380,11 +10345,11 @@ pub fn force_jacobians(
             + z.belt_span2_tension__d_belt_span2_stretch_rate
                 * z.belt_span2_stretch_rate__d_z_pelvis;
         z.belt_span1_stretch__d_x_pelvis__d_z_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-            + z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+            .belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+            - z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis;
         z.belt_span2_stretch__d_x_pelvis__d_z_pelvis = z
-            .belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-            + z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+            .belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+            - z.belt_segment5_length__d_belt_segment5_dx__d_z_pelvis;
         z.seat_pelvis_penetration_rate__d_pitch_pelvis = 0.04 * z.pelvis_cos_rate
             - 0.01 * z.pelvis_sin_rate;
         z.seat_pelvis_force__d_seat_pelvis_penetration_rate = (p.c_seat_pelvis
@@ -10727,17 +10692,17 @@ pub fn force_jacobians(
         z.belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis = z
             .belt_segment1_dx__d_pitch_pelvis
             * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_pitch_pelvis
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+            + z.belt_segment1_length__d_pitch_pelvis
+                * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
         z.belt_segment1_dz_rate__d_pitch_pelvis = 0.11
             * z.thorax_upper_cos_rate__d_pitch_pelvis
             + 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis
             + z.thorax_upper_z_rate__d_pitch_pelvis;
         z.belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = z
-            .belt_segment1_dx__d_pitch_pelvis
-            * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_pitch_pelvis
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            .belt_segment1_dz__d_pitch_pelvis
+            * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+            + z.belt_segment1_length__d_pitch_pelvis
+                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
         z.belt_segment1_length_rate__d_pitch_pelvis = z.belt_segment1_dx_rate
             * z.belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
             + z.belt_segment1_dz_rate
@@ -10755,31 +10720,19 @@ pub fn force_jacobians(
             - 0.045 * z.thorax_upper_cos_rate__d_pitch_pelvis
             + 0.11 * z.thorax_upper_sin_rate__d_pitch_pelvis
             - z.thorax_upper_x_rate__d_pitch_pelvis;
-        z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-            / sqrt(
-                z.belt_segment2_dx * z.belt_segment2_dx
-                    + z.belt_segment2_dz * z.belt_segment2_dz,
-            )
-            - z.belt_segment2_dx * z.belt_segment2_dx
-                / ((z.belt_segment2_dx * z.belt_segment2_dx
-                    + z.belt_segment2_dz * z.belt_segment2_dz)
-                    * sqrt(
-                        z.belt_segment2_dx * z.belt_segment2_dx
-                            + z.belt_segment2_dz * z.belt_segment2_dz,
-                    ));
-        z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(z
-            .belt_segment2_dx * z.belt_segment2_dz
-            / ((z.belt_segment2_dx * z.belt_segment2_dx
-                + z.belt_segment2_dz * z.belt_segment2_dz)
-                * sqrt(
-                    z.belt_segment2_dx * z.belt_segment2_dx
-                        + z.belt_segment2_dz * z.belt_segment2_dz,
-                )));
+        z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+            1.0,
+            z.belt_segment2_length,
+        );
+        z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+            z.belt_segment2_dx,
+            z.belt_segment2_length * z.belt_segment2_length,
+        );
         z.belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = z
             .belt_segment2_dx__d_pitch_pelvis
             * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-            + z.belt_segment2_dz__d_pitch_pelvis
-                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+            + z.belt_segment2_length__d_pitch_pelvis
+                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
         z.sternum_z_rate__d_pitch_pelvis = qd.chest_deflection * z.thorax_upper_cos
             + z.sternum_x__d_thorax_upper_cos * z.thorax_upper_sin_rate__d_pitch_pelvis
             - 0.06 * z.thorax_upper_cos_rate__d_pitch_pelvis
@@ -10788,23 +10741,15 @@ pub fn force_jacobians(
             - 0.11 * z.thorax_upper_cos_rate__d_pitch_pelvis
             - 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis
             - z.thorax_upper_z_rate__d_pitch_pelvis;
-        z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-            / sqrt(
-                z.belt_segment2_dx * z.belt_segment2_dx
-                    + z.belt_segment2_dz * z.belt_segment2_dz,
-            )
-            - z.belt_segment2_dz * z.belt_segment2_dz
-                / ((z.belt_segment2_dx * z.belt_segment2_dx
-                    + z.belt_segment2_dz * z.belt_segment2_dz)
-                    * sqrt(
-                        z.belt_segment2_dx * z.belt_segment2_dx
-                            + z.belt_segment2_dz * z.belt_segment2_dz,
-                    ));
+        z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+            z.belt_segment2_dz,
+            z.belt_segment2_length * z.belt_segment2_length,
+        );
         z.belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis = z
-            .belt_segment2_dx__d_pitch_pelvis
-            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-            + z.belt_segment2_dz__d_pitch_pelvis
-                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+            .belt_segment2_dz__d_pitch_pelvis
+            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+            + z.belt_segment2_length__d_pitch_pelvis
+                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
         z.belt_segment2_length_rate__d_pitch_pelvis = z.belt_segment2_dx_rate
             * z.belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis
             + z.belt_segment2_dz_rate
@@ -10813,16 +10758,16 @@ pub fn force_jacobians(
                 * z.belt_segment2_dx_rate__d_pitch_pelvis
             + z.belt_segment2_length__d_belt_segment2_dz
                 * z.belt_segment2_dz_rate__d_pitch_pelvis;
-        z.belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = -z
-            .sternum_x__d_pitch_pelvis
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        z.belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = z
+            .belt_segment3_length__d_pitch_pelvis
+            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+            - z.sternum_x__d_pitch_pelvis
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+        z.belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = z
+            .belt_segment3_length__d_pitch_pelvis
+            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
             - z.sternum_z__d_pitch_pelvis
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-        z.belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = -z
-            .sternum_x__d_pitch_pelvis
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            - z.sternum_z__d_pitch_pelvis
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
         z.belt_segment3_length_rate__d_pitch_pelvis = -z
             .belt_segment3_length__d_belt_segment3_dx * z.sternum_x_rate__d_pitch_pelvis
             - z.belt_segment3_length__d_belt_segment3_dz
@@ -10844,15 +10789,15 @@ pub fn force_jacobians(
         z.belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis = z
             .belt_segment4_dx__d_pitch_pelvis
             * z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-            + z.belt_segment4_dz__d_pitch_pelvis
-                * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
+            + z.belt_segment4_length__d_pitch_pelvis
+                * z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
         z.belt_segment4_dz_rate__d_pitch_pelvis = 0.08 * z.pelvis_cos_rate
             - 0.05 * z.pelvis_sin_rate;
         z.belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = z
-            .belt_segment4_dx__d_pitch_pelvis
-            * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-            + z.belt_segment4_dz__d_pitch_pelvis
-                * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
+            .belt_segment4_dz__d_pitch_pelvis
+            * z.belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+            + z.belt_segment4_length__d_pitch_pelvis
+                * z.belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
         z.belt_segment4_length_rate__d_pitch_pelvis = z.belt_segment4_dx_rate
             * z.belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
             + z.belt_segment4_dz_rate
@@ -10866,15 +10811,15 @@ pub fn force_jacobians(
         z.belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis = z
             .belt_segment5_dx__d_pitch_pelvis
             * z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-            + z.belt_segment5_dz__d_pitch_pelvis
-                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+            + z.belt_segment5_length__d_pitch_pelvis
+                * z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
         z.belt_segment5_dz_rate__d_pitch_pelvis = 0.05 * z.pelvis_sin_rate
             - 0.08 * z.pelvis_cos_rate;
         z.belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = z
-            .belt_segment5_dx__d_pitch_pelvis
-            * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-            + z.belt_segment5_dz__d_pitch_pelvis
-                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+            .belt_segment5_dz__d_pitch_pelvis
+            * z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+            + z.belt_segment5_length__d_pitch_pelvis
+                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
         z.belt_segment5_length_rate__d_pitch_pelvis = z.belt_segment5_dx_rate
             * z.belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis
             + z.belt_segment5_dz_rate
@@ -11097,17 +11042,17 @@ pub fn force_jacobians(
         z.belt_segment1_length__d_belt_segment1_dx__d_lumbar = z
             .belt_segment1_dx__d_lumbar
             * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_lumbar
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+            + z.belt_segment1_length__d_lumbar
+                * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
         z.belt_segment1_dz_rate__d_lumbar = 0.11
             * z.thorax_upper_cos_rate__d_pitch_pelvis
             + 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis
             + z.thorax_upper_z_rate__d_lumbar;
         z.belt_segment1_length__d_belt_segment1_dz__d_lumbar = z
-            .belt_segment1_dx__d_lumbar
-            * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_lumbar
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            .belt_segment1_dz__d_lumbar
+            * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+            + z.belt_segment1_length__d_lumbar
+                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
         z.belt_segment1_length_rate__d_lumbar = z.belt_segment1_dx_rate
             * z.belt_segment1_length__d_belt_segment1_dx__d_lumbar
             + z.belt_segment1_dz_rate
@@ -11128,8 +11073,8 @@ pub fn force_jacobians(
         z.belt_segment2_length__d_belt_segment2_dx__d_lumbar = z
             .belt_segment2_dx__d_lumbar
             * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-            + z.belt_segment2_dz__d_lumbar
-                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+            + z.belt_segment2_length__d_lumbar
+                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
         z.sternum_z_rate__d_lumbar = qd.chest_deflection * z.thorax_upper_cos
             + z.sternum_x__d_thorax_upper_cos * z.thorax_upper_sin_rate__d_pitch_pelvis
             - 0.06 * z.thorax_upper_cos_rate__d_pitch_pelvis
@@ -11139,10 +11084,10 @@ pub fn force_jacobians(
             - 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis
             - z.thorax_upper_z_rate__d_lumbar;
         z.belt_segment2_length__d_belt_segment2_dz__d_lumbar = z
-            .belt_segment2_dx__d_lumbar
-            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-            + z.belt_segment2_dz__d_lumbar
-                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+            .belt_segment2_dz__d_lumbar
+            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+            + z.belt_segment2_length__d_lumbar
+                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
         z.belt_segment2_length_rate__d_lumbar = z.belt_segment2_dx_rate
             * z.belt_segment2_length__d_belt_segment2_dx__d_lumbar
             + z.belt_segment2_dz_rate
@@ -11151,14 +11096,16 @@ pub fn force_jacobians(
                 * z.belt_segment2_dx_rate__d_lumbar
             + z.belt_segment2_length__d_belt_segment2_dz
                 * z.belt_segment2_dz_rate__d_lumbar;
-        z.belt_segment3_length__d_belt_segment3_dx__d_lumbar = -z.sternum_x__d_lumbar
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        z.belt_segment3_length__d_belt_segment3_dx__d_lumbar = z
+            .belt_segment3_length__d_lumbar
+            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+            - z.sternum_x__d_lumbar
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+        z.belt_segment3_length__d_belt_segment3_dz__d_lumbar = z
+            .belt_segment3_length__d_lumbar
+            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
             - z.sternum_z__d_lumbar
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-        z.belt_segment3_length__d_belt_segment3_dz__d_lumbar = -z.sternum_x__d_lumbar
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            - z.sternum_z__d_lumbar
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
         z.belt_segment3_length_rate__d_lumbar = -z
             .belt_segment3_length__d_belt_segment3_dx * z.sternum_x_rate__d_lumbar
             - z.belt_segment3_length__d_belt_segment3_dz * z.sternum_z_rate__d_lumbar
@@ -11282,17 +11229,17 @@ pub fn force_jacobians(
         z.belt_segment1_length__d_belt_segment1_dx__d_thoracic_lower = z
             .belt_segment1_dx__d_thoracic_lower
             * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_thoracic_lower
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+            + z.belt_segment1_length__d_thoracic_lower
+                * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
         z.belt_segment1_dz_rate__d_thoracic_lower = 0.11
             * z.thorax_upper_cos_rate__d_pitch_pelvis
             + 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis
             + z.thorax_upper_z_rate__d_thoracic_lower;
         z.belt_segment1_length__d_belt_segment1_dz__d_thoracic_lower = z
-            .belt_segment1_dx__d_thoracic_lower
-            * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_thoracic_lower
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            .belt_segment1_dz__d_thoracic_lower
+            * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+            + z.belt_segment1_length__d_thoracic_lower
+                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
         z.belt_segment1_length_rate__d_thoracic_lower = z.belt_segment1_dx_rate
             * z.belt_segment1_length__d_belt_segment1_dx__d_thoracic_lower
             + z.belt_segment1_dz_rate
@@ -11313,8 +11260,8 @@ pub fn force_jacobians(
         z.belt_segment2_length__d_belt_segment2_dx__d_thoracic_lower = z
             .belt_segment2_dx__d_thoracic_lower
             * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-            + z.belt_segment2_dz__d_thoracic_lower
-                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+            + z.belt_segment2_length__d_thoracic_lower
+                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
         z.sternum_z_rate__d_thoracic_lower = qd.chest_deflection * z.thorax_upper_cos
             + z.sternum_x__d_thorax_upper_cos * z.thorax_upper_sin_rate__d_pitch_pelvis
             - 0.06 * z.thorax_upper_cos_rate__d_pitch_pelvis
@@ -11324,10 +11271,10 @@ pub fn force_jacobians(
             - 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis
             - z.thorax_upper_z_rate__d_thoracic_lower;
         z.belt_segment2_length__d_belt_segment2_dz__d_thoracic_lower = z
-            .belt_segment2_dx__d_thoracic_lower
-            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-            + z.belt_segment2_dz__d_thoracic_lower
-                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+            .belt_segment2_dz__d_thoracic_lower
+            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+            + z.belt_segment2_length__d_thoracic_lower
+                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
         z.belt_segment2_length_rate__d_thoracic_lower = z.belt_segment2_dx_rate
             * z.belt_segment2_length__d_belt_segment2_dx__d_thoracic_lower
             + z.belt_segment2_dz_rate
@@ -11336,16 +11283,16 @@ pub fn force_jacobians(
                 * z.belt_segment2_dx_rate__d_thoracic_lower
             + z.belt_segment2_length__d_belt_segment2_dz
                 * z.belt_segment2_dz_rate__d_thoracic_lower;
-        z.belt_segment3_length__d_belt_segment3_dx__d_thoracic_lower = -z
-            .sternum_x__d_thoracic_lower
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        z.belt_segment3_length__d_belt_segment3_dx__d_thoracic_lower = z
+            .belt_segment3_length__d_thoracic_lower
+            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+            - z.sternum_x__d_thoracic_lower
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+        z.belt_segment3_length__d_belt_segment3_dz__d_thoracic_lower = z
+            .belt_segment3_length__d_thoracic_lower
+            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
             - z.sternum_z__d_thoracic_lower
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-        z.belt_segment3_length__d_belt_segment3_dz__d_thoracic_lower = -z
-            .sternum_x__d_thoracic_lower
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            - z.sternum_z__d_thoracic_lower
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
         z.belt_segment3_length_rate__d_thoracic_lower = -z
             .belt_segment3_length__d_belt_segment3_dx
             * z.sternum_x_rate__d_thoracic_lower
@@ -11446,16 +11393,16 @@ pub fn force_jacobians(
         z.belt_segment1_length__d_belt_segment1_dx__d_thoracic_upper = z
             .belt_segment1_dx__d_thoracic_upper
             * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_thoracic_upper
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+            + z.belt_segment1_length__d_thoracic_upper
+                * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
         z.belt_segment1_dz_rate__d_thoracic_upper = 0.11
             * z.thorax_upper_cos_rate__d_pitch_pelvis
             + 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis;
         z.belt_segment1_length__d_belt_segment1_dz__d_thoracic_upper = z
-            .belt_segment1_dx__d_thoracic_upper
-            * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-            + z.belt_segment1_dz__d_thoracic_upper
-                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+            .belt_segment1_dz__d_thoracic_upper
+            * z.belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+            + z.belt_segment1_length__d_thoracic_upper
+                * z.belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
         z.belt_segment1_length_rate__d_thoracic_upper = z.belt_segment1_dx_rate
             * z.belt_segment1_length__d_belt_segment1_dx__d_thoracic_upper
             + z.belt_segment1_dz_rate
@@ -11474,8 +11421,8 @@ pub fn force_jacobians(
         z.belt_segment2_length__d_belt_segment2_dx__d_thoracic_upper = z
             .belt_segment2_dx__d_thoracic_upper
             * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-            + z.belt_segment2_dz__d_thoracic_upper
-                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+            + z.belt_segment2_length__d_thoracic_upper
+                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
         z.sternum_z_rate__d_thoracic_upper = qd.chest_deflection * z.thorax_upper_cos
             + z.sternum_x__d_thorax_upper_cos * z.thorax_upper_sin_rate__d_pitch_pelvis
             - 0.06 * z.thorax_upper_cos_rate__d_pitch_pelvis;
@@ -11483,10 +11430,10 @@ pub fn force_jacobians(
             - 0.11 * z.thorax_upper_cos_rate__d_pitch_pelvis
             - 0.045 * z.thorax_upper_sin_rate__d_pitch_pelvis;
         z.belt_segment2_length__d_belt_segment2_dz__d_thoracic_upper = z
-            .belt_segment2_dx__d_thoracic_upper
-            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-            + z.belt_segment2_dz__d_thoracic_upper
-                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+            .belt_segment2_dz__d_thoracic_upper
+            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+            + z.belt_segment2_length__d_thoracic_upper
+                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
         z.belt_segment2_length_rate__d_thoracic_upper = z.belt_segment2_dx_rate
             * z.belt_segment2_length__d_belt_segment2_dx__d_thoracic_upper
             + z.belt_segment2_dz_rate
@@ -11495,16 +11442,16 @@ pub fn force_jacobians(
                 * z.belt_segment2_dx_rate__d_thoracic_upper
             + z.belt_segment2_length__d_belt_segment2_dz
                 * z.belt_segment2_dz_rate__d_thoracic_upper;
-        z.belt_segment3_length__d_belt_segment3_dx__d_thoracic_upper = -z
-            .sternum_x__d_thoracic_upper
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        z.belt_segment3_length__d_belt_segment3_dx__d_thoracic_upper = z
+            .belt_segment3_length__d_thoracic_upper
+            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+            - z.sternum_x__d_thoracic_upper
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+        z.belt_segment3_length__d_belt_segment3_dz__d_thoracic_upper = z
+            .belt_segment3_length__d_thoracic_upper
+            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
             - z.sternum_z__d_thoracic_upper
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-        z.belt_segment3_length__d_belt_segment3_dz__d_thoracic_upper = -z
-            .sternum_x__d_thoracic_upper
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            - z.sternum_z__d_thoracic_upper
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
         z.belt_segment3_length_rate__d_thoracic_upper = -z
             .belt_segment3_length__d_belt_segment3_dx
             * z.sternum_x_rate__d_thoracic_upper
@@ -11571,31 +11518,31 @@ pub fn force_jacobians(
             * z.hands_cos_rate_rate__d_pitch_pelvis
             + z.hands_x_rate_rate__d_thoracic_upper;
         z.belt_segment2_length__d_belt_segment2_dx__d_chest_deflection = z
-            .thorax_upper_cos
-            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-            + z.thorax_upper_sin
-                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+            .belt_segment2_length__d_chest_deflection
+            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length
+            + z.thorax_upper_cos
+                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
         z.belt_segment2_length__d_belt_segment2_dz__d_chest_deflection = z
-            .thorax_upper_cos
-            * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
+            .belt_segment2_length__d_chest_deflection
+            * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length
             + z.thorax_upper_sin
-                * z.belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+                * z.belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
         z.belt_segment2_length_rate__d_chest_deflection = z.belt_segment2_dx_rate
             * z.belt_segment2_length__d_belt_segment2_dx__d_chest_deflection
             + z.belt_segment2_dz_rate
                 * z.belt_segment2_length__d_belt_segment2_dz__d_chest_deflection
             + z.thorax_upper_cos_rate * z.belt_segment2_length__d_belt_segment2_dx
             + z.thorax_upper_sin_rate * z.belt_segment2_length__d_belt_segment2_dz;
-        z.belt_segment3_length__d_belt_segment3_dx__d_chest_deflection = -z
-            .thorax_upper_cos
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        z.belt_segment3_length__d_belt_segment3_dx__d_chest_deflection = z
+            .belt_segment3_length__d_chest_deflection
+            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+            - z.thorax_upper_cos
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+        z.belt_segment3_length__d_belt_segment3_dz__d_chest_deflection = z
+            .belt_segment3_length__d_chest_deflection
+            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
             - z.thorax_upper_sin
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-        z.belt_segment3_length__d_belt_segment3_dz__d_chest_deflection = -z
-            .thorax_upper_cos
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            - z.thorax_upper_sin
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+                * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
         z.belt_segment3_length_rate__d_chest_deflection = -z.sternum_x_rate
             * z.belt_segment3_length__d_belt_segment3_dx__d_chest_deflection
             - z.sternum_z_rate
@@ -11676,6 +11623,12 @@ pub fn force_jacobians(
                 * z.toeboard_penetration_rate__d_ankle;
         z.feet_com_x_rate_rate__d_ankle = 0.05 * z.feet_cos_rate_rate__d_pitch_pelvis
             + 0.03 * z.feet_sin_rate_rate__d_pitch_pelvis;
+        z.belt_span1_stretch__d_z_pelvis__d_x_pelvis = z
+            .belt_segment1_length__d_belt_segment1_dz__d_x_pelvis
+            - z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+        z.belt_span2_stretch__d_z_pelvis__d_x_pelvis = z
+            .belt_segment4_length__d_belt_segment4_dz__d_x_pelvis
+            - z.belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
         z.floor_heel_elastic_force__d_floor_heel_penetration = p.f_heel
             * (200000.0 * step(z.floor_heel_penetration)
                 + (400000.0 / 3.0) * step(z.floor_heel_penetration - 0.02)
@@ -11700,11 +11653,11 @@ pub fn force_jacobians(
             .floor_heel_elastic_force__d_floor_heel_penetration
             * z.floor_heel_force__d_floor_heel_elastic_force;
         z.belt_span1_stretch__d_z_pelvis__d_z_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz
-            + z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            .belt_segment1_length__d_belt_segment1_dz__d_z_pelvis
+            - z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
         z.belt_span2_stretch__d_z_pelvis__d_z_pelvis = z
-            .belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz
-            + z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+            .belt_segment4_length__d_belt_segment4_dz__d_z_pelvis
+            - z.belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
         z.floor_heel_penetration_rate__d_pitch_pelvis = 0.04
             * z.feet_cos_rate__d_pitch_pelvis - 0.02 * z.feet_sin_rate__d_pitch_pelvis
             - z.feet_z_rate__d_pitch_pelvis;
@@ -12048,41 +12001,75 @@ pub fn force_jacobians(
             - 0.02 * z.feet_sin_rate__d_pitch_pelvis;
         z.floor_heel_elastic_force__d_ankle = z.floor_heel_penetration__d_ankle
             * z.floor_heel_elastic_force__d_floor_heel_penetration;
+    }
+    part0(&p, &q, &qd, &u, &mut z, df_dq, df_dqd, df_du);
+    #[inline(never)]
+    #[allow(unused_variables, clippy::too_many_arguments)]
+    fn part1(
+        p: &Parameters,
+        q: &Coordinates,
+        qd: &Coordinates,
+        u: &Inputs,
+        z: &mut Intermediates,
+        df_dq: &mut [f64; NQ * NQ],
+        df_dqd: &mut [f64; NQ * NQ],
+        df_du: &mut [f64; NQ * NU],
+    ) {
         z.floor_heel_force__d_ankle = z.floor_heel_force__d_floor_heel_elastic_force
             * z.floor_heel_elastic_force__d_ankle
             + z.floor_heel_force__d_floor_heel_penetration_rate
                 * z.floor_heel_penetration_rate__d_ankle;
         z.feet_com_z_rate_rate__d_ankle = 0.05 * z.feet_sin_rate_rate__d_pitch_pelvis
             - 0.03 * z.feet_cos_rate_rate__d_pitch_pelvis;
-        z.belt_segment3_length__d_pitch_pelvis__d_x_pelvis = z.sternum_x__d_pitch_pelvis
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-            + z.sternum_z__d_pitch_pelvis
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        z.belt_segment1_length__d_pitch_pelvis__d_x_pelvis = z
+            .belt_segment1_dx__d_pitch_pelvis
+            * z.belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+            + z.belt_segment1_dz__d_pitch_pelvis
+                * z.belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+        z.belt_segment3_length__d_pitch_pelvis__d_x_pelvis = -z.sternum_x__d_pitch_pelvis
+            * z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+            - z.sternum_z__d_pitch_pelvis
+                * z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
         z.belt_span1_stretch__d_pitch_pelvis__d_x_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
+            .belt_segment1_length__d_pitch_pelvis__d_x_pelvis
             + z.belt_segment3_length__d_pitch_pelvis__d_x_pelvis;
-        z.belt_segment5_length__d_pitch_pelvis__d_x_pelvis = -z
+        z.belt_segment4_length__d_pitch_pelvis__d_x_pelvis = z
+            .belt_segment4_dx__d_pitch_pelvis
+            * z.belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+            + z.belt_segment4_dz__d_pitch_pelvis
+                * z.belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+        z.belt_segment5_length__d_pitch_pelvis__d_x_pelvis = z
             .belt_segment5_dx__d_pitch_pelvis
-            * z.belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-            - z.belt_segment5_dz__d_pitch_pelvis
-                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+            * z.belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+            + z.belt_segment5_dz__d_pitch_pelvis
+                * z.belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
         z.belt_span2_stretch__d_pitch_pelvis__d_x_pelvis = z
-            .belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
+            .belt_segment4_length__d_pitch_pelvis__d_x_pelvis
             + z.belt_segment5_length__d_pitch_pelvis__d_x_pelvis;
-        z.belt_segment3_length__d_pitch_pelvis__d_z_pelvis = z.sternum_x__d_pitch_pelvis
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            + z.sternum_z__d_pitch_pelvis
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+        z.belt_segment1_length__d_pitch_pelvis__d_z_pelvis = z
+            .belt_segment1_dx__d_pitch_pelvis
+            * z.belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+            + z.belt_segment1_dz__d_pitch_pelvis
+                * z.belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+        z.belt_segment3_length__d_pitch_pelvis__d_z_pelvis = -z.sternum_x__d_pitch_pelvis
+            * z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+            - z.sternum_z__d_pitch_pelvis
+                * z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
         z.belt_span1_stretch__d_pitch_pelvis__d_z_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis
+            .belt_segment1_length__d_pitch_pelvis__d_z_pelvis
             + z.belt_segment3_length__d_pitch_pelvis__d_z_pelvis;
-        z.belt_segment5_length__d_pitch_pelvis__d_z_pelvis = -z
+        z.belt_segment4_length__d_pitch_pelvis__d_z_pelvis = z
+            .belt_segment4_dx__d_pitch_pelvis
+            * z.belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+            + z.belt_segment4_dz__d_pitch_pelvis
+                * z.belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+        z.belt_segment5_length__d_pitch_pelvis__d_z_pelvis = z
             .belt_segment5_dx__d_pitch_pelvis
-            * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-            - z.belt_segment5_dz__d_pitch_pelvis
-                * z.belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+            * z.belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+            + z.belt_segment5_dz__d_pitch_pelvis
+                * z.belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
         z.belt_span2_stretch__d_pitch_pelvis__d_z_pelvis = z
-            .belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis
+            .belt_segment4_length__d_pitch_pelvis__d_z_pelvis
             + z.belt_segment5_length__d_pitch_pelvis__d_z_pelvis;
         z.seat_pelvis_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.01 * z.pelvis_cos
             - 0.04 * z.pelvis_sin;
@@ -12107,20 +12094,6 @@ pub fn force_jacobians(
             * z.thorax_upper_cos - 0.04013181938745229 * z.thorax_upper_sin
             - 0.9395743517859316 * z.thorax_upper_x__d_pitch_pelvis
             + 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis;
-    }
-    part0(&p, &q, &qd, &u, &mut z, df_dq, df_dqd, df_du);
-    #[inline(never)]
-    #[allow(unused_variables, clippy::too_many_arguments)]
-    fn part1(
-        p: &Parameters,
-        q: &Coordinates,
-        qd: &Coordinates,
-        u: &Inputs,
-        z: &mut Intermediates,
-        df_dq: &mut [f64; NQ * NQ],
-        df_dqd: &mut [f64; NQ * NQ],
-        df_du: &mut [f64; NQ * NU],
-    ) {
         z.back_upper_penetration__d_pitch_pelvis__d_pitch_pelvis = -0.04013181938745229
             * z.thorax_upper_cos - 0.035908732540329356 * z.thorax_upper_sin
             - 0.3423449100922144 * z.thorax_upper_x__d_pitch_pelvis
@@ -12530,19 +12503,27 @@ pub fn force_jacobians(
         z.toeboard_penetration__d_pitch_pelvis__d_ankle = 0.05876991100065058
             * z.feet_sin - 0.16445697784215668 * z.feet_cos;
         z.feet_com_x__d_pitch_pelvis__d_ankle = -0.05 * z.feet_cos - 0.03 * z.feet_sin;
-        z.belt_segment3_length__d_lumbar__d_x_pelvis = z.sternum_x__d_lumbar
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-            + z.sternum_z__d_lumbar
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        z.belt_segment1_length__d_lumbar__d_x_pelvis = z.belt_segment1_dx__d_lumbar
+            * z.belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+            + z.belt_segment1_dz__d_lumbar
+                * z.belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+        z.belt_segment3_length__d_lumbar__d_x_pelvis = -z.sternum_x__d_lumbar
+            * z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+            - z.sternum_z__d_lumbar
+                * z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
         z.belt_span1_stretch__d_lumbar__d_x_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dx__d_lumbar
+            .belt_segment1_length__d_lumbar__d_x_pelvis
             + z.belt_segment3_length__d_lumbar__d_x_pelvis;
-        z.belt_segment3_length__d_lumbar__d_z_pelvis = z.sternum_x__d_lumbar
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            + z.sternum_z__d_lumbar
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+        z.belt_segment1_length__d_lumbar__d_z_pelvis = z.belt_segment1_dx__d_lumbar
+            * z.belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+            + z.belt_segment1_dz__d_lumbar
+                * z.belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+        z.belt_segment3_length__d_lumbar__d_z_pelvis = -z.sternum_x__d_lumbar
+            * z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+            - z.sternum_z__d_lumbar
+                * z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
         z.belt_span1_stretch__d_lumbar__d_z_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dz__d_lumbar
+            .belt_segment1_length__d_lumbar__d_z_pelvis
             + z.belt_segment3_length__d_lumbar__d_z_pelvis;
         z.belt_segment1_length__d_lumbar__d_pitch_pelvis = z.belt_segment1_dx__d_lumbar
             * (z.belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
@@ -12667,21 +12648,31 @@ pub fn force_jacobians(
         z.belt_span1_stretch__d_lumbar__d_chest_deflection = z
             .belt_segment2_length__d_lumbar__d_chest_deflection
             + z.belt_segment3_length__d_lumbar__d_chest_deflection;
-        z.belt_segment3_length__d_thoracic_lower__d_x_pelvis = z
+        z.belt_segment1_length__d_thoracic_lower__d_x_pelvis = z
+            .belt_segment1_dx__d_thoracic_lower
+            * z.belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+            + z.belt_segment1_dz__d_thoracic_lower
+                * z.belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+        z.belt_segment3_length__d_thoracic_lower__d_x_pelvis = -z
             .sternum_x__d_thoracic_lower
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-            + z.sternum_z__d_thoracic_lower
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+            * z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+            - z.sternum_z__d_thoracic_lower
+                * z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
         z.belt_span1_stretch__d_thoracic_lower__d_x_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dx__d_thoracic_lower
+            .belt_segment1_length__d_thoracic_lower__d_x_pelvis
             + z.belt_segment3_length__d_thoracic_lower__d_x_pelvis;
-        z.belt_segment3_length__d_thoracic_lower__d_z_pelvis = z
+        z.belt_segment1_length__d_thoracic_lower__d_z_pelvis = z
+            .belt_segment1_dx__d_thoracic_lower
+            * z.belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+            + z.belt_segment1_dz__d_thoracic_lower
+                * z.belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+        z.belt_segment3_length__d_thoracic_lower__d_z_pelvis = -z
             .sternum_x__d_thoracic_lower
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            + z.sternum_z__d_thoracic_lower
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            * z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+            - z.sternum_z__d_thoracic_lower
+                * z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
         z.belt_span1_stretch__d_thoracic_lower__d_z_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dz__d_thoracic_lower
+            .belt_segment1_length__d_thoracic_lower__d_z_pelvis
             + z.belt_segment3_length__d_thoracic_lower__d_z_pelvis;
         z.belt_segment1_length__d_thoracic_lower__d_pitch_pelvis = z
             .belt_segment1_dx__d_thoracic_lower
@@ -12814,21 +12805,31 @@ pub fn force_jacobians(
         z.belt_span1_stretch__d_thoracic_lower__d_chest_deflection = z
             .belt_segment2_length__d_thoracic_lower__d_chest_deflection
             + z.belt_segment3_length__d_thoracic_lower__d_chest_deflection;
-        z.belt_segment3_length__d_thoracic_upper__d_x_pelvis = z
+        z.belt_segment1_length__d_thoracic_upper__d_x_pelvis = z
+            .belt_segment1_dx__d_thoracic_upper
+            * z.belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+            + z.belt_segment1_dz__d_thoracic_upper
+                * z.belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+        z.belt_segment3_length__d_thoracic_upper__d_x_pelvis = -z
             .sternum_x__d_thoracic_upper
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-            + z.sternum_z__d_thoracic_upper
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+            * z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+            - z.sternum_z__d_thoracic_upper
+                * z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
         z.belt_span1_stretch__d_thoracic_upper__d_x_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dx__d_thoracic_upper
+            .belt_segment1_length__d_thoracic_upper__d_x_pelvis
             + z.belt_segment3_length__d_thoracic_upper__d_x_pelvis;
-        z.belt_segment3_length__d_thoracic_upper__d_z_pelvis = z
+        z.belt_segment1_length__d_thoracic_upper__d_z_pelvis = z
+            .belt_segment1_dx__d_thoracic_upper
+            * z.belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+            + z.belt_segment1_dz__d_thoracic_upper
+                * z.belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+        z.belt_segment3_length__d_thoracic_upper__d_z_pelvis = -z
             .sternum_x__d_thoracic_upper
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            + z.sternum_z__d_thoracic_upper
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            * z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+            - z.sternum_z__d_thoracic_upper
+                * z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
         z.belt_span1_stretch__d_thoracic_upper__d_z_pelvis = z
-            .belt_segment1_length__d_belt_segment1_dz__d_thoracic_upper
+            .belt_segment1_length__d_thoracic_upper__d_z_pelvis
             + z.belt_segment3_length__d_thoracic_upper__d_z_pelvis;
         z.belt_segment1_length__d_thoracic_upper__d_pitch_pelvis = z
             .belt_segment1_dx__d_thoracic_upper
@@ -12959,14 +12960,14 @@ pub fn force_jacobians(
         z.belt_span1_stretch__d_thoracic_upper__d_chest_deflection = z
             .belt_segment2_length__d_thoracic_upper__d_chest_deflection
             + z.belt_segment3_length__d_thoracic_upper__d_chest_deflection;
-        z.belt_segment3_length__d_chest_deflection__d_x_pelvis = z.thorax_upper_cos
-            * z.belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-            + z.thorax_upper_sin
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-        z.belt_segment3_length__d_chest_deflection__d_z_pelvis = z.thorax_upper_cos
-            * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-            + z.thorax_upper_sin
-                * z.belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+        z.belt_segment3_length__d_chest_deflection__d_x_pelvis = -z.thorax_upper_cos
+            * z.belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+            - z.thorax_upper_sin
+                * z.belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
+        z.belt_segment3_length__d_chest_deflection__d_z_pelvis = -z.thorax_upper_cos
+            * z.belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+            - z.thorax_upper_sin
+                * z.belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
         z.belt_segment2_length__d_chest_deflection__d_pitch_pelvis = z.thorax_upper_cos
             * (z.belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis
                 + z.belt_segment2_length__d_belt_segment2_dz)
@@ -13040,19 +13041,26 @@ pub fn force_jacobians(
         z.belt_span1_stretch__d_chest_deflection__d_chest_deflection = z
             .belt_segment2_length__d_chest_deflection__d_chest_deflection
             + z.belt_segment3_length__d_chest_deflection__d_chest_deflection;
-        z.belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = 1.0
-            / sqrt(z.belt_segment0_dz * z.belt_segment0_dz)
-            - z.belt_segment0_dz * z.belt_segment0_dz
-                / (z.belt_segment0_dz * z.belt_segment0_dz
-                    * sqrt(z.belt_segment0_dz * z.belt_segment0_dz));
+        z.belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = div0(
+            1.0,
+            z.belt_segment0_length,
+        );
+        z.belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length = -div0(
+            z.belt_segment0_dz,
+            z.belt_segment0_length * z.belt_segment0_length,
+        );
+        z.belt_segment0_length__d_belt_segment0_dz__d_belt_payout = -z
+            .belt_segment0_length__d_belt_segment0_dz
+            * z.belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length
+            - z.belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
         z.belt_span0_tension__d_belt_span0_stretch = p.ea_webbing
             * step(z.belt_span0_stretch)
             * step(
                 (p.ca_webbing * z.belt_span0_stretch_rate
                     + p.ea_webbing * z.belt_span0_stretch) / p.belt_span0_rest_length,
             ) / p.belt_span0_rest_length;
-        z.belt_segment0_length_rate__d_belt_payout = qd.belt_payout
-            * z.belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+        z.belt_segment0_length_rate__d_belt_payout = -qd.belt_payout
+            * z.belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
         z.belt_span0_tension__d_belt_span0_stretch_rate = p.ca_webbing
             * step(z.belt_span0_stretch)
             * step(
@@ -14236,9 +14244,9 @@ pub fn force_jacobians(
             + 0.3423449100922144 * z.back_upper_force__d_x_pelvis
             - 0.9395743517859316 * z.back_upper_friction__d_x_pelvis
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_x_pelvis
-            - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_z_pelvis
+            - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_x_pelvis
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_x_pelvis
-            - z.belt_span2_tension * z.belt_span2_stretch__d_x_pelvis__d_z_pelvis
+            - z.belt_span2_tension * z.belt_span2_stretch__d_z_pelvis__d_x_pelvis
             + 0.05704979053851295 * z.knee_bolster_force__d_x_pelvis
             + 0.5432512781572744 * z.toeboard_force__d_x_pelvis;
         // d f[z_pelvis] / d z_pelvis
@@ -17371,8 +17379,8 @@ pub fn force_jacobians(
         // d f[belt_payout] / d belt_payout
         df_dq[285] = z.belt_segment0_length__d_belt_segment0_dz
             * z.belt_span0_tension__d_belt_payout
-            - z.belt_span0_tension
-                * z.belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+            + z.belt_span0_tension
+                * z.belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
         // d f[belt_payout] / d slip_dring
         df_dq[286] = z.belt_segment0_length__d_belt_segment0_dz
             * z.belt_span0_tension__d_belt_span0_stretch;
@@ -22657,26 +22665,18 @@ pub fn outputs(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -22689,42 +22689,42 @@ pub fn outputs(
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = 0.045 * thorax_upper_cos_rate
         - 0.11 * thorax_upper_sin_rate + thorax_upper_x_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.11 * thorax_upper_cos_rate
         + 0.045 * thorax_upper_sin_rate + thorax_upper_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = sternum_x_rate - 0.045 * thorax_upper_cos_rate
         + 0.11 * thorax_upper_sin_rate - thorax_upper_x_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = sternum_z_rate - 0.11 * thorax_upper_cos_rate
         - 0.045 * thorax_upper_sin_rate - thorax_upper_z_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = -sternum_x_rate
         * belt_segment3_length__d_belt_segment3_dx
         - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -22739,31 +22739,31 @@ pub fn outputs(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -22920,8 +22920,9 @@ pub fn outputs(
         + qdd.thoracic_lower * thorax_upper_z__d_thoracic_lower
         + qd.thoracic_lower * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower
         + qdd.z_pelvis;
+    let a_chest = norm(a_chest_x, a_chest_z);
     // a_chest
-    y[0] = sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    y[0] = a_chest;
     // a_chest_x
     y[1] = thorax_upper_cos
         * (qd.lumbar
@@ -23441,26 +23442,18 @@ pub fn output_jacobians(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -23473,42 +23466,42 @@ pub fn output_jacobians(
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = 0.045 * thorax_upper_cos_rate
         - 0.11 * thorax_upper_sin_rate + thorax_upper_x_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.11 * thorax_upper_cos_rate
         + 0.045 * thorax_upper_sin_rate + thorax_upper_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = sternum_x_rate - 0.045 * thorax_upper_cos_rate
         + 0.11 * thorax_upper_sin_rate - thorax_upper_x_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = sternum_z_rate - 0.11 * thorax_upper_cos_rate
         - 0.045 * thorax_upper_sin_rate - thorax_upper_z_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = -sternum_x_rate
         * belt_segment3_length__d_belt_segment3_dx
         - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -23523,31 +23516,31 @@ pub fn output_jacobians(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;
@@ -23840,43 +23833,46 @@ pub fn output_jacobians(
             (p.ca_webbing * belt_span1_stretch_rate + p.ea_webbing * belt_span1_stretch)
                 / p.belt_span1_rest_length,
         ) / p.belt_span1_rest_length;
-    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dx * belt_segment1_dx
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx = -(belt_segment1_dx
-        * belt_segment1_dz
-        / ((belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-            * sqrt(
-                belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-            )));
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx = div0(
+        1.0,
+        belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length = -div0(
+        belt_segment1_dx,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dx__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length
+        + belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx;
+    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length = -div0(
+        belt_segment1_dz,
+        belt_segment1_length * belt_segment1_length,
+    );
+    let belt_segment1_length__d_belt_segment1_dz__d_x_pelvis = belt_segment1_length__d_belt_segment1_dx
+        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_x_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
-    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dx * belt_segment3_dx
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx = -(belt_segment3_dx
-        * belt_segment3_dz
-        / ((belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-            * sqrt(
-                belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-            )));
-    let belt_segment3_length_rate__d_x_pelvis = sternum_x_rate
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
-        + sternum_z_rate * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
+        * belt_segment1_length__d_belt_segment1_dx__d_x_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_x_pelvis;
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx = div0(
+        1.0,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length = -div0(
+        belt_segment3_dx,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dx__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length = -div0(
+        belt_segment3_dz,
+        belt_segment3_length * belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz__d_x_pelvis = -belt_segment3_length__d_belt_segment3_dx
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_x_pelvis = -sternum_x_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
+        - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz__d_x_pelvis;
     let belt_span1_stretch_rate__d_x_pelvis = belt_segment1_length_rate__d_x_pelvis
         + belt_segment3_length_rate__d_x_pelvis;
     let belt_span1_tension__d_belt_span1_stretch_rate = p.ca_webbing
@@ -23895,44 +23891,46 @@ pub fn output_jacobians(
             (p.ca_webbing * belt_span2_stretch_rate + p.ea_webbing * belt_span2_stretch)
                 / p.belt_span2_rest_length,
         ) / p.belt_span2_rest_length;
-    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dx * belt_segment4_dx
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx = -(belt_segment4_dx
-        * belt_segment4_dz
-        / ((belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-            * sqrt(
-                belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-            )));
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx = div0(
+        1.0,
+        belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length = -div0(
+        belt_segment4_dx,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dx__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length
+        + belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx;
+    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length = -div0(
+        belt_segment4_dz,
+        belt_segment4_length * belt_segment4_length,
+    );
+    let belt_segment4_length__d_belt_segment4_dz__d_x_pelvis = belt_segment4_length__d_belt_segment4_dx
+        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_x_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
-    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dx * belt_segment5_dx
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx = -(belt_segment5_dx
-        * belt_segment5_dz
-        / ((belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-            * sqrt(
-                belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-            )));
-    let belt_segment5_length_rate__d_x_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        * belt_segment4_length__d_belt_segment4_dx__d_x_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_x_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx = div0(
+        1.0,
+        belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length = -div0(
+        belt_segment5_dx,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dx__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length
+        - belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx;
+    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length = -div0(
+        belt_segment5_dz,
+        belt_segment5_length * belt_segment5_length,
+    );
+    let belt_segment5_length__d_belt_segment5_dz__d_x_pelvis = -belt_segment5_length__d_belt_segment5_dx
+        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_x_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_x_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_x_pelvis;
     let belt_span2_stretch_rate__d_x_pelvis = belt_segment4_length_rate__d_x_pelvis
         + belt_segment5_length_rate__d_x_pelvis;
     let belt_span2_tension__d_belt_span2_stretch_rate = p.ca_webbing
@@ -24009,63 +24007,44 @@ pub fn output_jacobians(
         * toeboard_elastic_force__d_toeboard_penetration;
     let toeboard_force__d_z_pelvis = toeboard_force__d_toeboard_elastic_force
         * toeboard_elastic_force__d_z_pelvis;
-    let belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz = 1.0
-        / sqrt(belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz)
-        - belt_segment1_dz * belt_segment1_dz
-            / ((belt_segment1_dx * belt_segment1_dx
-                + belt_segment1_dz * belt_segment1_dz)
-                * sqrt(
-                    belt_segment1_dx * belt_segment1_dx
-                        + belt_segment1_dz * belt_segment1_dz,
-                ));
+    let belt_segment1_length__d_belt_segment1_dx__d_z_pelvis = belt_segment1_length__d_belt_segment1_dz
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
+    let belt_segment1_length__d_belt_segment1_dz__d_z_pelvis = belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_belt_segment1_dz
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_z_pelvis = belt_segment1_dx_rate
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz_rate
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
-    let belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz = 1.0
-        / sqrt(belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz)
-        - belt_segment3_dz * belt_segment3_dz
-            / ((belt_segment3_dx * belt_segment3_dx
-                + belt_segment3_dz * belt_segment3_dz)
-                * sqrt(
-                    belt_segment3_dx * belt_segment3_dx
-                        + belt_segment3_dz * belt_segment3_dz,
-                ));
-    let belt_segment3_length_rate__d_z_pelvis = sternum_x_rate
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        + sternum_z_rate * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+        * belt_segment1_length__d_belt_segment1_dx__d_z_pelvis
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_z_pelvis;
+    let belt_segment3_length__d_belt_segment3_dx__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dz
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length;
+    let belt_segment3_length__d_belt_segment3_dz__d_z_pelvis = -belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+        - belt_segment3_length__d_belt_segment3_dz
+            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length;
+    let belt_segment3_length_rate__d_z_pelvis = -sternum_x_rate
+        * belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
+        - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz__d_z_pelvis;
     let belt_span1_stretch_rate__d_z_pelvis = belt_segment1_length_rate__d_z_pelvis
         + belt_segment3_length_rate__d_z_pelvis;
     let belt_span1_tension__d_z_pelvis = belt_span1_stretch__d_z_pelvis
         * belt_span1_tension__d_belt_span1_stretch
         + belt_span1_tension__d_belt_span1_stretch_rate
             * belt_span1_stretch_rate__d_z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz = 1.0
-        / sqrt(belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz)
-        - belt_segment4_dz * belt_segment4_dz
-            / ((belt_segment4_dx * belt_segment4_dx
-                + belt_segment4_dz * belt_segment4_dz)
-                * sqrt(
-                    belt_segment4_dx * belt_segment4_dx
-                        + belt_segment4_dz * belt_segment4_dz,
-                ));
+    let belt_segment4_length__d_belt_segment4_dx__d_z_pelvis = belt_segment4_length__d_belt_segment4_dz
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
+    let belt_segment4_length__d_belt_segment4_dz__d_z_pelvis = belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_belt_segment4_dz
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_z_pelvis = belt_segment4_dx_rate
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz_rate
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
-    let belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz = 1.0
-        / sqrt(belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz)
-        - belt_segment5_dz * belt_segment5_dz
-            / ((belt_segment5_dx * belt_segment5_dx
-                + belt_segment5_dz * belt_segment5_dz)
-                * sqrt(
-                    belt_segment5_dx * belt_segment5_dx
-                        + belt_segment5_dz * belt_segment5_dz,
-                ));
-    let belt_segment5_length_rate__d_z_pelvis = -belt_segment5_dx_rate
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        - belt_segment5_dz_rate
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+        * belt_segment4_length__d_belt_segment4_dx__d_z_pelvis
+        + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz__d_z_pelvis;
+    let belt_segment5_length__d_belt_segment5_dx__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dz
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
+    let belt_segment5_length__d_belt_segment5_dz__d_z_pelvis = -belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        - belt_segment5_length__d_belt_segment5_dz
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
+    let belt_segment5_length_rate__d_z_pelvis = belt_segment5_dx_rate
+        * belt_segment5_length__d_belt_segment5_dx__d_z_pelvis
+        + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz__d_z_pelvis;
     let belt_span2_stretch_rate__d_z_pelvis = belt_segment4_length_rate__d_z_pelvis
         + belt_segment5_length_rate__d_z_pelvis;
     let belt_span2_tension__d_z_pelvis = belt_span2_stretch__d_z_pelvis
@@ -24319,16 +24298,16 @@ pub fn output_jacobians(
         + thorax_upper_x_rate__d_pitch_pelvis;
     let belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_pitch_pelvis = 0.11
         * thorax_upper_cos_rate__d_pitch_pelvis
         + 0.045 * thorax_upper_sin_rate__d_pitch_pelvis
         + thorax_upper_z_rate__d_pitch_pelvis;
-    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dx__d_pitch_pelvis
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_pitch_pelvis
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis = belt_segment1_dz__d_pitch_pelvis
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_pitch_pelvis
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_pitch_pelvis = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis
         + belt_segment1_dz_rate
@@ -24345,25 +24324,18 @@ pub fn output_jacobians(
         - 0.045 * thorax_upper_cos_rate__d_pitch_pelvis
         + 0.11 * thorax_upper_sin_rate__d_pitch_pelvis
         - thorax_upper_x_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dx * belt_segment2_dx
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz = -(belt_segment2_dx
-        * belt_segment2_dz
-        / ((belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-            * sqrt(
-                belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-            )));
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx = div0(
+        1.0,
+        belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length = -div0(
+        belt_segment2_dx,
+        belt_segment2_length * belt_segment2_length,
+    );
     let belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis = belt_segment2_dx__d_pitch_pelvis
         * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-        + belt_segment2_dz__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let sternum_z_rate__d_pitch_pelvis = qd.chest_deflection * thorax_upper_cos
         + sternum_x__d_thorax_upper_cos * thorax_upper_sin_rate__d_pitch_pelvis
         - 0.06 * thorax_upper_cos_rate__d_pitch_pelvis
@@ -24372,19 +24344,14 @@ pub fn output_jacobians(
         - 0.11 * thorax_upper_cos_rate__d_pitch_pelvis
         - 0.045 * thorax_upper_sin_rate__d_pitch_pelvis
         - thorax_upper_z_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz = 1.0
-        / sqrt(belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz)
-        - belt_segment2_dz * belt_segment2_dz
-            / ((belt_segment2_dx * belt_segment2_dx
-                + belt_segment2_dz * belt_segment2_dz)
-                * sqrt(
-                    belt_segment2_dx * belt_segment2_dx
-                        + belt_segment2_dz * belt_segment2_dz,
-                ));
-    let belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis = belt_segment2_dx__d_pitch_pelvis
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dz__d_pitch_pelvis
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+    let belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length = -div0(
+        belt_segment2_dz,
+        belt_segment2_length * belt_segment2_length,
+    );
+    let belt_segment2_length__d_belt_segment2_dz__d_pitch_pelvis = belt_segment2_dz__d_pitch_pelvis
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_pitch_pelvis
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_pitch_pelvis = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_pitch_pelvis
         + belt_segment2_dz_rate
@@ -24393,14 +24360,14 @@ pub fn output_jacobians(
             * belt_segment2_dx_rate__d_pitch_pelvis
         + belt_segment2_length__d_belt_segment2_dz
             * belt_segment2_dz_rate__d_pitch_pelvis;
-    let belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = -sternum_x__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+    let belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis = belt_segment3_length__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - sternum_x__d_pitch_pelvis
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = belt_segment3_length__d_pitch_pelvis
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
         - sternum_z__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis = -sternum_x__d_pitch_pelvis
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - sternum_z__d_pitch_pelvis
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
     let belt_segment3_length_rate__d_pitch_pelvis = -belt_segment3_length__d_belt_segment3_dx
         * sternum_x_rate__d_pitch_pelvis
         - belt_segment3_length__d_belt_segment3_dz * sternum_z_rate__d_pitch_pelvis
@@ -24417,14 +24384,14 @@ pub fn output_jacobians(
         - 0.08 * pelvis_sin_rate;
     let belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
         * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx;
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_length;
     let belt_segment4_dz_rate__d_pitch_pelvis = 0.08 * pelvis_cos_rate
         - 0.05 * pelvis_sin_rate;
-    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dx__d_pitch_pelvis
-        * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dx
-        + belt_segment4_dz__d_pitch_pelvis
-            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_dz;
+    let belt_segment4_length__d_belt_segment4_dz__d_pitch_pelvis = belt_segment4_dz__d_pitch_pelvis
+        * belt_segment4_length__d_belt_segment4_dx__d_belt_segment4_dx
+        + belt_segment4_length__d_pitch_pelvis
+            * belt_segment4_length__d_belt_segment4_dz__d_belt_segment4_length;
     let belt_segment4_length_rate__d_pitch_pelvis = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx__d_pitch_pelvis
         + belt_segment4_dz_rate
@@ -24437,14 +24404,14 @@ pub fn output_jacobians(
         + 0.08 * pelvis_sin_rate;
     let belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
         * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx;
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_length;
     let belt_segment5_dz_rate__d_pitch_pelvis = 0.05 * pelvis_sin_rate
         - 0.08 * pelvis_cos_rate;
-    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dx__d_pitch_pelvis
-        * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dx
-        + belt_segment5_dz__d_pitch_pelvis
-            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_dz;
+    let belt_segment5_length__d_belt_segment5_dz__d_pitch_pelvis = belt_segment5_dz__d_pitch_pelvis
+        * belt_segment5_length__d_belt_segment5_dx__d_belt_segment5_dx
+        + belt_segment5_length__d_pitch_pelvis
+            * belt_segment5_length__d_belt_segment5_dz__d_belt_segment5_length;
     let belt_segment5_length_rate__d_pitch_pelvis = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx__d_pitch_pelvis
         + belt_segment5_dz_rate
@@ -24494,14 +24461,14 @@ pub fn output_jacobians(
         - 0.11 * thorax_upper_sin_rate__d_pitch_pelvis + thorax_upper_x_rate__d_lumbar;
     let belt_segment1_length__d_belt_segment1_dx__d_lumbar = belt_segment1_dx__d_lumbar
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_lumbar = 0.11 * thorax_upper_cos_rate__d_pitch_pelvis
         + 0.045 * thorax_upper_sin_rate__d_pitch_pelvis + thorax_upper_z_rate__d_lumbar;
-    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dx__d_lumbar
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_lumbar
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_lumbar = belt_segment1_dz__d_lumbar
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_lumbar
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_lumbar = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_lumbar
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz__d_lumbar
@@ -24515,31 +24482,31 @@ pub fn output_jacobians(
         + 0.11 * thorax_upper_sin_rate__d_pitch_pelvis - thorax_upper_x_rate__d_lumbar;
     let belt_segment2_length__d_belt_segment2_dx__d_lumbar = belt_segment2_dx__d_lumbar
         * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-        + belt_segment2_dz__d_lumbar
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        + belt_segment2_length__d_lumbar
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let sternum_z_rate__d_lumbar = qd.chest_deflection * thorax_upper_cos
         + sternum_x__d_thorax_upper_cos * thorax_upper_sin_rate__d_pitch_pelvis
         - 0.06 * thorax_upper_cos_rate__d_pitch_pelvis + thorax_upper_z_rate__d_lumbar;
     let belt_segment2_dz_rate__d_lumbar = sternum_z_rate__d_lumbar
         - 0.11 * thorax_upper_cos_rate__d_pitch_pelvis
         - 0.045 * thorax_upper_sin_rate__d_pitch_pelvis - thorax_upper_z_rate__d_lumbar;
-    let belt_segment2_length__d_belt_segment2_dz__d_lumbar = belt_segment2_dx__d_lumbar
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dz__d_lumbar
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+    let belt_segment2_length__d_belt_segment2_dz__d_lumbar = belt_segment2_dz__d_lumbar
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_lumbar
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_lumbar = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_lumbar
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz__d_lumbar
         + belt_segment2_length__d_belt_segment2_dx * belt_segment2_dx_rate__d_lumbar
         + belt_segment2_length__d_belt_segment2_dz * belt_segment2_dz_rate__d_lumbar;
-    let belt_segment3_length__d_belt_segment3_dx__d_lumbar = -sternum_x__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+    let belt_segment3_length__d_belt_segment3_dx__d_lumbar = belt_segment3_length__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - sternum_x__d_lumbar
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = belt_segment3_length__d_lumbar
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
         - sternum_z__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment3_length__d_belt_segment3_dz__d_lumbar = -sternum_x__d_lumbar
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - sternum_z__d_lumbar
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
     let belt_segment3_length_rate__d_lumbar = -belt_segment3_length__d_belt_segment3_dx
         * sternum_x_rate__d_lumbar
         - belt_segment3_length__d_belt_segment3_dz * sternum_z_rate__d_lumbar
@@ -24583,16 +24550,16 @@ pub fn output_jacobians(
         + thorax_upper_x_rate__d_thoracic_lower;
     let belt_segment1_length__d_belt_segment1_dx__d_thoracic_lower = belt_segment1_dx__d_thoracic_lower
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_thoracic_lower
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_thoracic_lower
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_thoracic_lower = 0.11
         * thorax_upper_cos_rate__d_pitch_pelvis
         + 0.045 * thorax_upper_sin_rate__d_pitch_pelvis
         + thorax_upper_z_rate__d_thoracic_lower;
-    let belt_segment1_length__d_belt_segment1_dz__d_thoracic_lower = belt_segment1_dx__d_thoracic_lower
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_thoracic_lower
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_thoracic_lower = belt_segment1_dz__d_thoracic_lower
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_thoracic_lower
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_thoracic_lower = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_thoracic_lower
         + belt_segment1_dz_rate
@@ -24611,8 +24578,8 @@ pub fn output_jacobians(
         - thorax_upper_x_rate__d_thoracic_lower;
     let belt_segment2_length__d_belt_segment2_dx__d_thoracic_lower = belt_segment2_dx__d_thoracic_lower
         * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-        + belt_segment2_dz__d_thoracic_lower
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        + belt_segment2_length__d_thoracic_lower
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let sternum_z_rate__d_thoracic_lower = qd.chest_deflection * thorax_upper_cos
         + sternum_x__d_thorax_upper_cos * thorax_upper_sin_rate__d_pitch_pelvis
         - 0.06 * thorax_upper_cos_rate__d_pitch_pelvis
@@ -24621,10 +24588,10 @@ pub fn output_jacobians(
         - 0.11 * thorax_upper_cos_rate__d_pitch_pelvis
         - 0.045 * thorax_upper_sin_rate__d_pitch_pelvis
         - thorax_upper_z_rate__d_thoracic_lower;
-    let belt_segment2_length__d_belt_segment2_dz__d_thoracic_lower = belt_segment2_dx__d_thoracic_lower
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dz__d_thoracic_lower
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+    let belt_segment2_length__d_belt_segment2_dz__d_thoracic_lower = belt_segment2_dz__d_thoracic_lower
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_thoracic_lower
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_thoracic_lower = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_thoracic_lower
         + belt_segment2_dz_rate
@@ -24633,14 +24600,14 @@ pub fn output_jacobians(
             * belt_segment2_dx_rate__d_thoracic_lower
         + belt_segment2_length__d_belt_segment2_dz
             * belt_segment2_dz_rate__d_thoracic_lower;
-    let belt_segment3_length__d_belt_segment3_dx__d_thoracic_lower = -sternum_x__d_thoracic_lower
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+    let belt_segment3_length__d_belt_segment3_dx__d_thoracic_lower = belt_segment3_length__d_thoracic_lower
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - sternum_x__d_thoracic_lower
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_thoracic_lower = belt_segment3_length__d_thoracic_lower
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
         - sternum_z__d_thoracic_lower
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment3_length__d_belt_segment3_dz__d_thoracic_lower = -sternum_x__d_thoracic_lower
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - sternum_z__d_thoracic_lower
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
     let belt_segment3_length_rate__d_thoracic_lower = -belt_segment3_length__d_belt_segment3_dx
         * sternum_x_rate__d_thoracic_lower
         - belt_segment3_length__d_belt_segment3_dz * sternum_z_rate__d_thoracic_lower
@@ -24667,15 +24634,15 @@ pub fn output_jacobians(
         - 0.11 * thorax_upper_sin_rate__d_pitch_pelvis;
     let belt_segment1_length__d_belt_segment1_dx__d_thoracic_upper = belt_segment1_dx__d_thoracic_upper
         * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
-        + belt_segment1_dz__d_thoracic_upper
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx;
+        + belt_segment1_length__d_thoracic_upper
+            * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_length;
     let belt_segment1_dz_rate__d_thoracic_upper = 0.11
         * thorax_upper_cos_rate__d_pitch_pelvis
         + 0.045 * thorax_upper_sin_rate__d_pitch_pelvis;
-    let belt_segment1_length__d_belt_segment1_dz__d_thoracic_upper = belt_segment1_dx__d_thoracic_upper
-        * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dx
-        + belt_segment1_dz__d_thoracic_upper
-            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_dz;
+    let belt_segment1_length__d_belt_segment1_dz__d_thoracic_upper = belt_segment1_dz__d_thoracic_upper
+        * belt_segment1_length__d_belt_segment1_dx__d_belt_segment1_dx
+        + belt_segment1_length__d_thoracic_upper
+            * belt_segment1_length__d_belt_segment1_dz__d_belt_segment1_length;
     let belt_segment1_length_rate__d_thoracic_upper = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx__d_thoracic_upper
         + belt_segment1_dz_rate
@@ -24692,18 +24659,18 @@ pub fn output_jacobians(
         + 0.11 * thorax_upper_sin_rate__d_pitch_pelvis;
     let belt_segment2_length__d_belt_segment2_dx__d_thoracic_upper = belt_segment2_dx__d_thoracic_upper
         * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
-        + belt_segment2_dz__d_thoracic_upper
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
+        + belt_segment2_length__d_thoracic_upper
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length;
     let sternum_z_rate__d_thoracic_upper = qd.chest_deflection * thorax_upper_cos
         + sternum_x__d_thorax_upper_cos * thorax_upper_sin_rate__d_pitch_pelvis
         - 0.06 * thorax_upper_cos_rate__d_pitch_pelvis;
     let belt_segment2_dz_rate__d_thoracic_upper = sternum_z_rate__d_thoracic_upper
         - 0.11 * thorax_upper_cos_rate__d_pitch_pelvis
         - 0.045 * thorax_upper_sin_rate__d_pitch_pelvis;
-    let belt_segment2_length__d_belt_segment2_dz__d_thoracic_upper = belt_segment2_dx__d_thoracic_upper
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + belt_segment2_dz__d_thoracic_upper
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+    let belt_segment2_length__d_belt_segment2_dz__d_thoracic_upper = belt_segment2_dz__d_thoracic_upper
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+        + belt_segment2_length__d_thoracic_upper
+            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length;
     let belt_segment2_length_rate__d_thoracic_upper = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_thoracic_upper
         + belt_segment2_dz_rate
@@ -24712,14 +24679,14 @@ pub fn output_jacobians(
             * belt_segment2_dx_rate__d_thoracic_upper
         + belt_segment2_length__d_belt_segment2_dz
             * belt_segment2_dz_rate__d_thoracic_upper;
-    let belt_segment3_length__d_belt_segment3_dx__d_thoracic_upper = -sternum_x__d_thoracic_upper
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+    let belt_segment3_length__d_belt_segment3_dx__d_thoracic_upper = belt_segment3_length__d_thoracic_upper
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - sternum_x__d_thoracic_upper
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_thoracic_upper = belt_segment3_length__d_thoracic_upper
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
         - sternum_z__d_thoracic_upper
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment3_length__d_belt_segment3_dz__d_thoracic_upper = -sternum_x__d_thoracic_upper
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - sternum_z__d_thoracic_upper
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
     let belt_segment3_length_rate__d_thoracic_upper = -belt_segment3_length__d_belt_segment3_dx
         * sternum_x_rate__d_thoracic_upper
         - belt_segment3_length__d_belt_segment3_dz * sternum_z_rate__d_thoracic_upper
@@ -24732,28 +24699,28 @@ pub fn output_jacobians(
         * belt_span1_tension__d_belt_span1_stretch
         + belt_span1_tension__d_belt_span1_stretch_rate
             * belt_span1_stretch_rate__d_thoracic_upper;
-    let belt_segment2_length__d_belt_segment2_dx__d_chest_deflection = thorax_upper_cos
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx
+    let belt_segment2_length__d_belt_segment2_dx__d_chest_deflection = belt_segment2_length__d_chest_deflection
+        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_length
+        + thorax_upper_cos
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
+    let belt_segment2_length__d_belt_segment2_dz__d_chest_deflection = belt_segment2_length__d_chest_deflection
+        * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_length
         + thorax_upper_sin
-            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz;
-    let belt_segment2_length__d_belt_segment2_dz__d_chest_deflection = thorax_upper_cos
-        * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dz
-        + thorax_upper_sin
-            * belt_segment2_length__d_belt_segment2_dz__d_belt_segment2_dz;
+            * belt_segment2_length__d_belt_segment2_dx__d_belt_segment2_dx;
     let belt_segment2_length_rate__d_chest_deflection = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx__d_chest_deflection
         + belt_segment2_dz_rate
             * belt_segment2_length__d_belt_segment2_dz__d_chest_deflection
         + thorax_upper_cos_rate * belt_segment2_length__d_belt_segment2_dx
         + thorax_upper_sin_rate * belt_segment2_length__d_belt_segment2_dz;
-    let belt_segment3_length__d_belt_segment3_dx__d_chest_deflection = -thorax_upper_cos
-        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx
+    let belt_segment3_length__d_belt_segment3_dx__d_chest_deflection = belt_segment3_length__d_chest_deflection
+        * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_length
+        - thorax_upper_cos
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
+    let belt_segment3_length__d_belt_segment3_dz__d_chest_deflection = belt_segment3_length__d_chest_deflection
+        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_length
         - thorax_upper_sin
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx;
-    let belt_segment3_length__d_belt_segment3_dz__d_chest_deflection = -thorax_upper_cos
-        * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dx
-        - thorax_upper_sin
-            * belt_segment3_length__d_belt_segment3_dz__d_belt_segment3_dz;
+            * belt_segment3_length__d_belt_segment3_dx__d_belt_segment3_dx;
     let belt_segment3_length_rate__d_chest_deflection = -sternum_x_rate
         * belt_segment3_length__d_belt_segment3_dx__d_chest_deflection
         - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz__d_chest_deflection
@@ -24886,19 +24853,25 @@ pub fn output_jacobians(
     let head_x__d_pitch_pelvis__d_thoracic_upper = 0.11 * neck_sin - 0.02 * neck_cos
         + neck_x__d_pitch_pelvis__d_thoracic_upper;
     let head_x__d_pitch_pelvis__d_neck_lower = 0.11 * neck_sin - 0.02 * neck_cos;
-    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = 1.0
-        / sqrt(belt_segment0_dz * belt_segment0_dz)
-        - belt_segment0_dz * belt_segment0_dz
-            / (belt_segment0_dz * belt_segment0_dz
-                * sqrt(belt_segment0_dz * belt_segment0_dz));
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz = div0(
+        1.0,
+        belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length = -div0(
+        belt_segment0_dz,
+        belt_segment0_length * belt_segment0_length,
+    );
+    let belt_segment0_length__d_belt_segment0_dz__d_belt_payout = -belt_segment0_length__d_belt_segment0_dz
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_length
+        - belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
     let belt_span0_tension__d_belt_span0_stretch = p.ea_webbing
         * step(belt_span0_stretch)
         * step(
             (p.ca_webbing * belt_span0_stretch_rate + p.ea_webbing * belt_span0_stretch)
                 / p.belt_span0_rest_length,
         ) / p.belt_span0_rest_length;
-    let belt_segment0_length_rate__d_belt_payout = qd.belt_payout
-        * belt_segment0_length__d_belt_segment0_dz__d_belt_segment0_dz;
+    let belt_segment0_length_rate__d_belt_payout = -qd.belt_payout
+        * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
     let belt_span0_tension__d_belt_span0_stretch_rate = p.ca_webbing
         * step(belt_span0_stretch)
         * step(
@@ -25252,6 +25225,7 @@ pub fn output_jacobians(
         + qdd.thoracic_lower * thorax_upper_z__d_thoracic_lower
         + qd.thoracic_lower * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower
         + qdd.z_pelvis;
+    let a_chest = norm(a_chest_x, a_chest_z);
     let a_chest_x__d_thorax_upper_cos = qd.lumbar
         * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
@@ -25302,6 +25276,7 @@ pub fn output_jacobians(
             * a_chest_x__d_thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower__d_pitch_pelvis
             * a_chest_x__d_thorax_upper_x__d_pitch_pelvis__d_thoracic_lower;
+    let a_chest__d_a_chest_x = div0(a_chest_x, a_chest);
     let a_chest_z__d_thorax_upper_cos = qd.lumbar
         * (0.01 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
             + 0.02 * qd.thoracic_upper)
@@ -25322,6 +25297,9 @@ pub fn output_jacobians(
             * a_chest_x__d_thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
             * a_chest_x__d_thorax_upper_x__d_pitch_pelvis__d_thoracic_lower;
+    let a_chest__d_a_chest_z = div0(a_chest_z, a_chest);
+    let a_chest__d_pitch_pelvis = a_chest_x__d_pitch_pelvis * a_chest__d_a_chest_x
+        + a_chest_z__d_pitch_pelvis * a_chest__d_a_chest_z;
     let a_chest_x__d_lumbar = thorax_upper_x__d_pitch_pelvis__d_lumbar
         * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_upper_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
@@ -25341,6 +25319,8 @@ pub fn output_jacobians(
         - thorax_upper_sin * a_chest_z__d_thorax_upper_cos
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
             * a_chest_x__d_thorax_upper_x__d_pitch_pelvis__d_thoracic_lower;
+    let a_chest__d_lumbar = a_chest__d_a_chest_x * a_chest_x__d_lumbar
+        + a_chest__d_a_chest_z * a_chest_z__d_lumbar;
     let a_chest_x__d_thoracic_lower = thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
         * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic_lower)
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower__d_pitch_pelvis
@@ -25357,10 +25337,14 @@ pub fn output_jacobians(
             * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic_lower)
         + thorax_upper_cos * a_chest_x__d_thorax_upper_cos
         - thorax_upper_sin * a_chest_z__d_thorax_upper_cos;
+    let a_chest__d_thoracic_lower = a_chest__d_a_chest_x * a_chest_x__d_thoracic_lower
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_lower;
     let a_chest_x__d_thoracic_upper = thorax_upper_cos * a_chest_x__d_thorax_upper_sin
         - thorax_upper_sin * a_chest_x__d_thorax_upper_cos;
     let a_chest_z__d_thoracic_upper = thorax_upper_cos * a_chest_x__d_thorax_upper_cos
         - thorax_upper_sin * a_chest_z__d_thorax_upper_cos;
+    let a_chest__d_thoracic_upper = a_chest__d_a_chest_x * a_chest_x__d_thoracic_upper
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_upper;
     let neck_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis = 0.14 * thorax_upper_cos
         - 0.045 * thorax_upper_sin
         + thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis;
@@ -25404,6 +25388,9 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic_upper) + 2.0 * qd.lumbar * thorax_upper_x__d_lumbar
         + 2.0 * qd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis
         + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower;
+    let a_chest__d_pitch_pelvis_dot = a_chest__d_a_chest_x
+        * a_chest_x__d_pitch_pelvis_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_pitch_pelvis_dot;
     let a_chest_x__d_lumbar_dot = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
@@ -25421,6 +25408,8 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic_upper)
         + thorax_upper_x__d_lumbar * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
         + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower;
+    let a_chest__d_lumbar_dot = a_chest__d_a_chest_x * a_chest_x__d_lumbar_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_lumbar_dot;
     let a_chest_x__d_thoracic_lower_dot = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
@@ -25437,6 +25426,9 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic_upper)
         + thorax_upper_x__d_thoracic_lower
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower);
+    let a_chest__d_thoracic_lower_dot = a_chest__d_a_chest_x
+        * a_chest_x__d_thoracic_lower_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_lower_dot;
     let a_chest_x__d_thoracic_upper_dot = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
@@ -25449,6 +25441,9 @@ pub fn output_jacobians(
         + thorax_upper_sin
             * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
                 - 0.13 * qd.thoracic_upper);
+    let a_chest__d_thoracic_upper_dot = a_chest__d_a_chest_x
+        * a_chest_x__d_thoracic_upper_dot
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_upper_dot;
     let seat_pelvis_friction_power__d_x_pelvis_dot = -seat_pelvis_friction
         - seat_pelvis_slip_rate * seat_pelvis_friction__d_seat_pelvis_slip_rate;
     let seat_pelvis_friction_power__d_z_pelvis_dot = -seat_pelvis_slip_rate
@@ -25460,33 +25455,37 @@ pub fn output_jacobians(
         - 0.065 * thorax_upper_sin + thorax_upper_x__d_pitch_pelvis;
     let a_chest_z__d_pitch_pelvis_ddot = 0.065 * thorax_upper_cos
         + 0.01 * thorax_upper_sin + thorax_upper_z__d_pitch_pelvis;
+    let a_chest__d_pitch_pelvis_ddot = a_chest__d_a_chest_x
+        * a_chest_x__d_pitch_pelvis_ddot
+        + a_chest__d_a_chest_z * a_chest_z__d_pitch_pelvis_ddot;
     let a_chest_x__d_lumbar_ddot = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
         + thorax_upper_x__d_lumbar;
     let a_chest_z__d_lumbar_ddot = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
         + thorax_upper_z__d_lumbar;
+    let a_chest__d_lumbar_ddot = a_chest__d_a_chest_x * a_chest_x__d_lumbar_ddot
+        + a_chest__d_a_chest_z * a_chest_z__d_lumbar_ddot;
     let a_chest_x__d_thoracic_lower_ddot = 0.01 * thorax_upper_cos
         - 0.065 * thorax_upper_sin + thorax_upper_x__d_thoracic_lower;
     let a_chest_z__d_thoracic_lower_ddot = 0.065 * thorax_upper_cos
         + 0.01 * thorax_upper_sin + thorax_upper_z__d_thoracic_lower;
+    let a_chest__d_thoracic_lower_ddot = a_chest__d_a_chest_x
+        * a_chest_x__d_thoracic_lower_ddot
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_lower_ddot;
     let a_chest_x__d_thoracic_upper_ddot = 0.01 * thorax_upper_cos
         - 0.065 * thorax_upper_sin;
     let a_chest_z__d_thoracic_upper_ddot = 0.065 * thorax_upper_cos
         + 0.01 * thorax_upper_sin;
+    let a_chest__d_thoracic_upper_ddot = a_chest__d_a_chest_x
+        * a_chest_x__d_thoracic_upper_ddot
+        + a_chest__d_a_chest_z * a_chest_z__d_thoracic_upper_ddot;
     // d a_chest / d pitch_pelvis
-    dy_dq[2] = (a_chest_x * a_chest_x__d_pitch_pelvis
-        + a_chest_z * a_chest_z__d_pitch_pelvis)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[2] = a_chest__d_pitch_pelvis;
     // d a_chest / d lumbar
-    dy_dq[3] = (a_chest_x * a_chest_x__d_lumbar + a_chest_z * a_chest_z__d_lumbar)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[3] = a_chest__d_lumbar;
     // d a_chest / d thoracic_lower
-    dy_dq[4] = (a_chest_x * a_chest_x__d_thoracic_lower
-        + a_chest_z * a_chest_z__d_thoracic_lower)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[4] = a_chest__d_thoracic_lower;
     // d a_chest / d thoracic_upper
-    dy_dq[5] = (a_chest_x * a_chest_x__d_thoracic_upper
-        + a_chest_z * a_chest_z__d_thoracic_upper)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dq[5] = a_chest__d_thoracic_upper;
     // d a_chest_x / d pitch_pelvis
     dy_dq[20] = qdd.lumbar * thorax_upper_x__d_pitch_pelvis__d_lumbar
         + qdd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
@@ -26529,21 +26528,13 @@ pub fn output_jacobians(
     // d P_seat_friction / d pitch_pelvis
     dy_dq[398] = seat_pelvis_friction_power__d_pitch_pelvis;
     // d a_chest / d pitch_pelvis_dot
-    dy_dqd[2] = (a_chest_x * a_chest_x__d_pitch_pelvis_dot
-        + a_chest_z * a_chest_z__d_pitch_pelvis_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[2] = a_chest__d_pitch_pelvis_dot;
     // d a_chest / d lumbar_dot
-    dy_dqd[3] = (a_chest_x * a_chest_x__d_lumbar_dot
-        + a_chest_z * a_chest_z__d_lumbar_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[3] = a_chest__d_lumbar_dot;
     // d a_chest / d thoracic_lower_dot
-    dy_dqd[4] = (a_chest_x * a_chest_x__d_thoracic_lower_dot
-        + a_chest_z * a_chest_z__d_thoracic_lower_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[4] = a_chest__d_thoracic_lower_dot;
     // d a_chest / d thoracic_upper_dot
-    dy_dqd[5] = (a_chest_x * a_chest_x__d_thoracic_upper_dot
-        + a_chest_z * a_chest_z__d_thoracic_upper_dot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqd[5] = a_chest__d_thoracic_upper_dot;
     // d a_chest_x / d pitch_pelvis_dot
     dy_dqd[20] = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
@@ -26886,25 +26877,17 @@ pub fn output_jacobians(
     // d P_seat_friction / d pitch_pelvis_dot
     dy_dqd[398] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
     // d a_chest / d x_pelvis_ddot
-    dy_dqdd[0] = a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[0] = a_chest__d_a_chest_x;
     // d a_chest / d z_pelvis_ddot
-    dy_dqdd[1] = a_chest_z / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[1] = a_chest__d_a_chest_z;
     // d a_chest / d pitch_pelvis_ddot
-    dy_dqdd[2] = (a_chest_x * a_chest_x__d_pitch_pelvis_ddot
-        + a_chest_z * a_chest_z__d_pitch_pelvis_ddot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[2] = a_chest__d_pitch_pelvis_ddot;
     // d a_chest / d lumbar_ddot
-    dy_dqdd[3] = (a_chest_x * a_chest_x__d_lumbar_ddot
-        + a_chest_z * a_chest_z__d_lumbar_ddot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[3] = a_chest__d_lumbar_ddot;
     // d a_chest / d thoracic_lower_ddot
-    dy_dqdd[4] = (a_chest_x * a_chest_x__d_thoracic_lower_ddot
-        + a_chest_z * a_chest_z__d_thoracic_lower_ddot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[4] = a_chest__d_thoracic_lower_ddot;
     // d a_chest / d thoracic_upper_ddot
-    dy_dqdd[5] = (a_chest_x * a_chest_x__d_thoracic_upper_ddot
-        + a_chest_z * a_chest_z__d_thoracic_upper_ddot)
-        / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z);
+    dy_dqdd[5] = a_chest__d_thoracic_upper_ddot;
     // d a_chest_x / d x_pelvis_ddot
     dy_dqdd[18] = 1.0;
     // d a_chest_x / d pitch_pelvis_ddot
@@ -26968,7 +26951,7 @@ pub fn output_jacobians(
     // d a_pelvis_z / d pitch_pelvis_ddot
     dy_dqdd[362] = -0.03 * pelvis_cos - 0.05 * pelvis_sin;
     // d a_chest / d w
-    dy_du[1] = -(a_chest_x / sqrt(a_chest_x * a_chest_x + a_chest_z * a_chest_z));
+    dy_du[1] = -a_chest__d_a_chest_x;
     // d a_chest_x / d w
     dy_du[3] = -1.0;
     // d a_head_x / d w
@@ -27121,26 +27104,18 @@ pub fn drawing(
     let belt_segment4_dz = 0.08 + 0.05 * pelvis_cos + 0.08 * pelvis_sin + q.z_pelvis;
     let belt_segment5_dx = 0.05 * pelvis_sin - 0.1 - 0.08 * pelvis_cos - q.x_pelvis;
     let belt_segment5_dz = -0.1 - 0.05 * pelvis_cos - 0.08 * pelvis_sin - q.z_pelvis;
-    let belt_segment0_length = sqrt(belt_segment0_dz * belt_segment0_dz);
-    let belt_segment1_length = sqrt(
-        belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-    );
-    let belt_segment2_length = sqrt(
-        belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-    );
-    let belt_segment3_length = sqrt(
-        belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-    );
-    let belt_segment4_length = sqrt(
-        belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-    );
-    let belt_segment5_length = sqrt(
-        belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-    );
+    let belt_segment0_length = norm(0.0, belt_segment0_dz);
+    let belt_segment1_length = norm(belt_segment1_dx, belt_segment1_dz);
+    let belt_segment2_length = norm(belt_segment2_dx, belt_segment2_dz);
+    let belt_segment3_length = norm(belt_segment3_dx, belt_segment3_dz);
+    let belt_segment4_length = norm(belt_segment4_dx, belt_segment4_dz);
+    let belt_segment5_length = norm(belt_segment5_dx, belt_segment5_dz);
     let belt_span0_stretch = belt_segment0_length - p.belt_span0_rest_length
         + q.slip_dring;
-    let belt_segment0_length__d_belt_segment0_dz = belt_segment0_dz
-        / sqrt(belt_segment0_dz * belt_segment0_dz);
+    let belt_segment0_length__d_belt_segment0_dz = div0(
+        belt_segment0_dz,
+        belt_segment0_length,
+    );
     let belt_segment0_length_rate = -qd.belt_payout
         * belt_segment0_length__d_belt_segment0_dz;
     let belt_span0_stretch_rate = belt_segment0_length_rate + qd.slip_dring;
@@ -27153,42 +27128,42 @@ pub fn drawing(
         + belt_segment3_length - p.belt_span1_rest_length + q.slip_buckle - q.slip_dring;
     let belt_segment1_dx_rate = 0.045 * thorax_upper_cos_rate
         - 0.11 * thorax_upper_sin_rate + thorax_upper_x_rate;
-    let belt_segment1_length__d_belt_segment1_dx = belt_segment1_dx
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
     let belt_segment1_dz_rate = 0.11 * thorax_upper_cos_rate
         + 0.045 * thorax_upper_sin_rate + thorax_upper_z_rate;
-    let belt_segment1_length__d_belt_segment1_dz = belt_segment1_dz
-        / sqrt(
-            belt_segment1_dx * belt_segment1_dx + belt_segment1_dz * belt_segment1_dz,
-        );
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
     let belt_segment1_length_rate = belt_segment1_dx_rate
         * belt_segment1_length__d_belt_segment1_dx
         + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
     let belt_segment2_dx_rate = sternum_x_rate - 0.045 * thorax_upper_cos_rate
         + 0.11 * thorax_upper_sin_rate - thorax_upper_x_rate;
-    let belt_segment2_length__d_belt_segment2_dx = belt_segment2_dx
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dx = div0(
+        belt_segment2_dx,
+        belt_segment2_length,
+    );
     let belt_segment2_dz_rate = sternum_z_rate - 0.11 * thorax_upper_cos_rate
         - 0.045 * thorax_upper_sin_rate - thorax_upper_z_rate;
-    let belt_segment2_length__d_belt_segment2_dz = belt_segment2_dz
-        / sqrt(
-            belt_segment2_dx * belt_segment2_dx + belt_segment2_dz * belt_segment2_dz,
-        );
+    let belt_segment2_length__d_belt_segment2_dz = div0(
+        belt_segment2_dz,
+        belt_segment2_length,
+    );
     let belt_segment2_length_rate = belt_segment2_dx_rate
         * belt_segment2_length__d_belt_segment2_dx
         + belt_segment2_dz_rate * belt_segment2_length__d_belt_segment2_dz;
-    let belt_segment3_length__d_belt_segment3_dx = belt_segment3_dx
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
-    let belt_segment3_length__d_belt_segment3_dz = belt_segment3_dz
-        / sqrt(
-            belt_segment3_dx * belt_segment3_dx + belt_segment3_dz * belt_segment3_dz,
-        );
+    let belt_segment3_length__d_belt_segment3_dx = div0(
+        belt_segment3_dx,
+        belt_segment3_length,
+    );
+    let belt_segment3_length__d_belt_segment3_dz = div0(
+        belt_segment3_dz,
+        belt_segment3_length,
+    );
     let belt_segment3_length_rate = -sternum_x_rate
         * belt_segment3_length__d_belt_segment3_dx
         - sternum_z_rate * belt_segment3_length__d_belt_segment3_dz;
@@ -27203,31 +27178,31 @@ pub fn drawing(
         - p.belt_span2_rest_length - q.slip_buckle;
     let belt_segment4_dx_rate = 0.08 * pelvis_cos_rate - 0.05 * pelvis_sin_rate
         + qd.x_pelvis;
-    let belt_segment4_length__d_belt_segment4_dx = belt_segment4_dx
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dx = div0(
+        belt_segment4_dx,
+        belt_segment4_length,
+    );
     let belt_segment4_dz_rate = 0.05 * pelvis_cos_rate + 0.08 * pelvis_sin_rate
         + qd.z_pelvis;
-    let belt_segment4_length__d_belt_segment4_dz = belt_segment4_dz
-        / sqrt(
-            belt_segment4_dx * belt_segment4_dx + belt_segment4_dz * belt_segment4_dz,
-        );
+    let belt_segment4_length__d_belt_segment4_dz = div0(
+        belt_segment4_dz,
+        belt_segment4_length,
+    );
     let belt_segment4_length_rate = belt_segment4_dx_rate
         * belt_segment4_length__d_belt_segment4_dx
         + belt_segment4_dz_rate * belt_segment4_length__d_belt_segment4_dz;
     let belt_segment5_dx_rate = 0.05 * pelvis_sin_rate - 0.08 * pelvis_cos_rate
         - qd.x_pelvis;
-    let belt_segment5_length__d_belt_segment5_dx = belt_segment5_dx
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dx = div0(
+        belt_segment5_dx,
+        belt_segment5_length,
+    );
     let belt_segment5_dz_rate = -0.05 * pelvis_cos_rate - 0.08 * pelvis_sin_rate
         - qd.z_pelvis;
-    let belt_segment5_length__d_belt_segment5_dz = belt_segment5_dz
-        / sqrt(
-            belt_segment5_dx * belt_segment5_dx + belt_segment5_dz * belt_segment5_dz,
-        );
+    let belt_segment5_length__d_belt_segment5_dz = div0(
+        belt_segment5_dz,
+        belt_segment5_length,
+    );
     let belt_segment5_length_rate = belt_segment5_dx_rate
         * belt_segment5_length__d_belt_segment5_dx
         + belt_segment5_dz_rate * belt_segment5_length__d_belt_segment5_dz;

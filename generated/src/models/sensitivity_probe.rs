@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "91f7dee623f20fccb83f2c6cd752bcb854d5e193ad3fd6e7fd1e33c8058e7a51";
 
-use crate::math::sqrt;
+use crate::math::{div0, norm};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 2;
@@ -289,22 +289,13 @@ pub fn mass_matrix(p: &[f64; NP], _q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
 pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], _qd: &[f64; NQ], k: &mut [f64; NQ]) {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
+    let tie_length = norm(1.0 - q.x_driven + q.x_tied, 0.0);
+    let tie_length__d_x_driven = -div0(1.0 - q.x_driven + q.x_tied, tie_length);
     // k[x_driven]
-    k[0] = p.k_tie
-        * (p.tie_rest_length
-            * ((q.x_driven - 1.0 - q.x_tied)
-                / sqrt(
-                    q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                )) + 1.0 - q.x_driven + q.x_tied) - q.x_driven * p.k_driven;
+    k[0] = p.k_tie * tie_length__d_x_driven * (p.tie_rest_length - tie_length)
+        - q.x_driven * p.k_driven;
     // k[x_tied]
-    k[1] = p.k_tie
-        * (p.tie_rest_length
-            * ((1.0 - q.x_driven + q.x_tied)
-                / sqrt(
-                    q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                )) + q.x_driven - 1.0 - q.x_tied);
+    k[1] = p.k_tie * tie_length__d_x_driven * (tie_length - p.tie_rest_length);
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -337,27 +328,17 @@ pub fn dynamics(
     let qd = Coordinates::new(qd);
     let u = Inputs::new(u);
     m.fill(0.0);
+    let tie_length = norm(1.0 - q.x_driven + q.x_tied, 0.0);
+    let tie_length__d_x_driven = -div0(1.0 - q.x_driven + q.x_tied, tie_length);
     // M[x_driven, x_driven]
     m[0] = p.m_driven;
     // M[x_tied, x_tied]
     m[3] = p.m_tied;
     // f[x_driven]
-    f[0] = p.k_tie
-        * (p.tie_rest_length
-            * ((q.x_driven - 1.0 - q.x_tied)
-                / sqrt(
-                    q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                )) + 1.0 - q.x_driven + q.x_tied) + u.push - q.x_driven * p.k_driven
-        - qd.x_driven * p.c_driven;
+    f[0] = p.k_tie * tie_length__d_x_driven * (p.tie_rest_length - tie_length) + u.push
+        - q.x_driven * p.k_driven - qd.x_driven * p.c_driven;
     // f[x_tied]
-    f[1] = p.k_tie
-        * (p.tie_rest_length
-            * ((1.0 - q.x_driven + q.x_tied)
-                / sqrt(
-                    q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                )) + q.x_driven - 1.0 - q.x_tied);
+    f[1] = p.k_tie * tie_length__d_x_driven * (tie_length - p.tie_rest_length);
 }
 
 /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
@@ -374,70 +355,31 @@ pub fn force_jacobians(
     let q = Coordinates::new(q);
     df_dqd.fill(0.0);
     df_du.fill(0.0);
+    let tie_length = norm(1.0 - q.x_driven + q.x_tied, 0.0);
+    let tie_length__d_x_driven = -div0(1.0 - q.x_driven + q.x_tied, tie_length);
+    let tie_length__d_x_driven__d_tie_length = div0(
+        1.0 - q.x_driven + q.x_tied,
+        tie_length * tie_length,
+    );
+    let tie_length__d_x_driven__d_x_driven = tie_length__d_x_driven
+        * tie_length__d_x_driven__d_tie_length + div0(1.0, tie_length);
+    let tie_length__d_x_driven__d_x_tied = -tie_length__d_x_driven
+        * tie_length__d_x_driven__d_tie_length - div0(1.0, tie_length);
     // d f[x_driven] / d x_driven
-    df_dq[0] = p.k_tie
-        * (p.tie_rest_length
-            * ((2.0 * q.x_driven - 2.0 - 2.0 * q.x_tied)
-                * ((0.5 - 0.5 * q.x_driven + 0.5 * q.x_tied)
-                    / ((q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0)
-                        * sqrt(
-                            q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                                + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                        )))
-                + 1.0
-                    / sqrt(
-                        q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                            + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                    )) - 1.0) - p.k_driven;
+    df_dq[0] = tie_length__d_x_driven__d_x_driven * p.k_tie
+        * (p.tie_rest_length - tie_length) - p.k_driven
+        - p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven;
     // d f[x_driven] / d x_tied
-    df_dq[1] = p.k_tie
-        * (p.tie_rest_length
-            * ((2.0 - 2.0 * q.x_driven + 2.0 * q.x_tied)
-                * ((0.5 - 0.5 * q.x_driven + 0.5 * q.x_tied)
-                    / ((q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0)
-                        * sqrt(
-                            q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                                + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                        )))
-                - 1.0
-                    / sqrt(
-                        q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                            + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                    )) + 1.0);
+    df_dq[1] = p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven
+        + tie_length__d_x_driven__d_x_tied * p.k_tie * (p.tie_rest_length - tie_length);
     // d f[x_tied] / d x_driven
-    df_dq[2] = p.k_tie
-        * (p.tie_rest_length
-            * ((2.0 * q.x_driven - 2.0 - 2.0 * q.x_tied)
-                * ((0.5 * q.x_driven - 0.5 - 0.5 * q.x_tied)
-                    / ((q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0)
-                        * sqrt(
-                            q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                                + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                        )))
-                - 1.0
-                    / sqrt(
-                        q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                            + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                    )) + 1.0);
+    df_dq[2] = p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven
+        + tie_length__d_x_driven__d_x_driven * p.k_tie
+            * (tie_length - p.tie_rest_length);
     // d f[x_tied] / d x_tied
-    df_dq[3] = p.k_tie
-        * (p.tie_rest_length
-            * ((2.0 - 2.0 * q.x_driven + 2.0 * q.x_tied)
-                * ((0.5 * q.x_driven - 0.5 - 0.5 * q.x_tied)
-                    / ((q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                        + q.x_tied * (2.0 + q.x_tied) + 1.0)
-                        * sqrt(
-                            q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                                + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                        )))
-                + 1.0
-                    / sqrt(
-                        q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                            + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                    )) - 1.0);
+    df_dq[3] = tie_length__d_x_driven__d_x_tied * p.k_tie
+        * (tie_length - p.tie_rest_length)
+        - p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven;
     // d f[x_driven] / d x_driven_dot
     df_dqd[0] = -p.c_driven;
     // d f[x_driven] / d push
@@ -527,17 +469,13 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
+    let tie_length = norm(1.0 - q.x_driven + q.x_tied, 0.0);
     [
         0.5 * qd.x_driven * qd.x_driven * p.m_driven
             + 0.5 * qd.x_tied * qd.x_tied * p.m_tied,
         p.k_tie
-            * (q.x_driven * (0.5 * q.x_driven - 1.0 - q.x_tied)
-                + p.tie_rest_length
-                    * (0.5 * p.tie_rest_length
-                        - sqrt(
-                            q.x_driven * (q.x_driven - 2.0 - 2.0 * q.x_tied)
-                                + q.x_tied * (2.0 + q.x_tied) + 1.0,
-                        )) + q.x_tied * (1.0 + 0.5 * q.x_tied) + 0.5)
+            * (tie_length * (0.5 * tie_length - p.tie_rest_length)
+                + 0.5 * p.tie_rest_length * p.tie_rest_length)
             + 0.5 * q.x_driven * q.x_driven * p.k_driven,
     ]
 }

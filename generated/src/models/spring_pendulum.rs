@@ -4,7 +4,7 @@
 /// SHA-256 of the spec this module was generated from.
 pub const SPEC_HASH: &str = "ae11e4e6f27838ff5e561733ef0abf6fd22474cd0a84099b800e3d75eafa2604";
 
-use crate::math::{cos, sin, sqrt};
+use crate::math::{cos, div0, norm, powi, sin};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 4;
@@ -340,61 +340,43 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let sin_pitch = sin(q.pitch);
     let sin_pitch_swing = sin(q.pitch + q.swing);
     let sin_swing = sin(q.swing);
+    let tie_length = norm(
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+    );
+    let tie_length__d_xb = div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length);
+    let tie_length__d_zb = div0(
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        tie_length,
+    );
+    let tie_length__d_pitch = (-0.1 * cos_pitch - 0.05 * sin_pitch)
+        * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
+        + (0.05 * cos_pitch - 0.1 * sin_pitch)
+            * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
     // k[xb]
-    k[0] = p.k_tie
-        * ((0.5 * q.xb + 0.025 * cos_pitch - 0.05 * sin_pitch)
-            / sqrt(
-                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-            ) + 0.1 * sin_pitch - q.xb - 0.05 * cos_pitch)
-        + p.m_bob
+    k[0] = p.m_bob
+        * (qd.pitch
             * (qd.pitch
-                * (qd.pitch
-                    * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch
-                        + 0.05 * sin_pitch) + qd.swing * p.l_arm * cos_pitch_swing)
-                + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing);
+                * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch)
+                + qd.swing * p.l_arm * cos_pitch_swing)
+            + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing)
+        + p.k_tie * tie_length__d_xb * (0.5 - tie_length);
     // k[zb]
-    k[1] = p.k_tie
-        * ((0.5 * q.zb - 0.5 + 0.05 * cos_pitch + 0.025 * sin_pitch)
-            / sqrt(
-                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-            ) + 1.0 - q.zb - 0.1 * cos_pitch - 0.05 * sin_pitch)
-        + p.m_bob
+    k[1] = p.m_bob
+        * (qd.pitch
             * (qd.pitch
-                * (qd.pitch
-                    * (0.5 * p.l_arm * sin_pitch_swing - 0.05 * cos_pitch
-                        + 0.1 * sin_pitch) + qd.swing * p.l_arm * sin_pitch_swing)
-                + 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing - 9.81)
-        - 9.81 * p.m_block;
+                * (0.5 * p.l_arm * sin_pitch_swing - 0.05 * cos_pitch + 0.1 * sin_pitch)
+                + qd.swing * p.l_arm * sin_pitch_swing)
+            + 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing - 9.81)
+        + p.k_tie * tie_length__d_zb * (0.5 - tie_length) - 9.81 * p.m_block;
     // k[pitch]
-    k[2] = p.k_tie
-        * (cos_pitch
-            * ((0.025 * q.zb - 0.025 - 0.05 * q.xb)
-                / sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                ) + 0.05 + 0.1 * q.xb - 0.05 * q.zb)
-            + sin_pitch
-                * ((0.05 - 0.025 * q.xb - 0.05 * q.zb)
-                    / sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    ) + 0.05 * q.xb - 0.1 + 0.1 * q.zb))
-        + p.m_bob
-            * (p.l_arm
-                * (qd.swing
-                    * (qd.pitch * (0.05 * cos_swing + 0.1 * sin_swing)
-                        + qd.swing * (0.025 * cos_swing + 0.05 * sin_swing))
-                    - 4.905 * cos_pitch_swing) - 0.981 * cos_pitch - 0.4905 * sin_pitch);
+    k[2] = p.m_bob
+        * (p.l_arm
+            * (qd.swing
+                * (qd.pitch * (0.05 * cos_swing + 0.1 * sin_swing)
+                    + qd.swing * (0.025 * cos_swing + 0.05 * sin_swing))
+                - 4.905 * cos_pitch_swing) - 0.981 * cos_pitch - 0.4905 * sin_pitch)
+        + p.k_tie * tie_length__d_pitch * (0.5 - tie_length);
     // k[swing]
     k[3] = p.l_arm * p.m_bob
         * (qd.pitch * qd.pitch * (-0.025 * cos_swing - 0.05 * sin_swing)
@@ -431,6 +413,19 @@ pub fn dynamics(
     let sin_pitch_swing = sin(q.pitch + q.swing);
     let sin_swing = sin(q.swing);
     m.fill(0.0);
+    let tie_length = norm(
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+    );
+    let tie_length__d_xb = div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length);
+    let tie_length__d_zb = div0(
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        tie_length,
+    );
+    let tie_length__d_pitch = (-0.1 * cos_pitch - 0.05 * sin_pitch)
+        * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
+        + (0.05 * cos_pitch - 0.1 * sin_pitch)
+            * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
     // M[xb, xb]
     m[0] = p.m_block + p.m_bob;
     // M[xb, pitch]
@@ -465,60 +460,29 @@ pub fn dynamics(
     // M[swing, pitch]
     m[14] = m[11];
     // f[xb]
-    f[0] = p.k_tie
-        * ((0.5 * q.xb + 0.025 * cos_pitch - 0.05 * sin_pitch)
-            / sqrt(
-                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-            ) + 0.1 * sin_pitch - q.xb - 0.05 * cos_pitch)
-        + p.m_bob
+    f[0] = p.m_bob
+        * (qd.pitch
             * (qd.pitch
-                * (qd.pitch
-                    * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch
-                        + 0.05 * sin_pitch) + qd.swing * p.l_arm * cos_pitch_swing)
-                + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing);
+                * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch)
+                + qd.swing * p.l_arm * cos_pitch_swing)
+            + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing)
+        + p.k_tie * tie_length__d_xb * (0.5 - tie_length);
     // f[zb]
-    f[1] = p.k_tie
-        * ((0.5 * q.zb - 0.5 + 0.05 * cos_pitch + 0.025 * sin_pitch)
-            / sqrt(
-                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-            ) + 1.0 - q.zb - 0.1 * cos_pitch - 0.05 * sin_pitch)
-        + p.m_bob
+    f[1] = p.m_bob
+        * (qd.pitch
             * (qd.pitch
-                * (qd.pitch
-                    * (0.5 * p.l_arm * sin_pitch_swing - 0.05 * cos_pitch
-                        + 0.1 * sin_pitch) + qd.swing * p.l_arm * sin_pitch_swing)
-                + 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing - 9.81)
-        - 9.81 * p.m_block;
+                * (0.5 * p.l_arm * sin_pitch_swing - 0.05 * cos_pitch + 0.1 * sin_pitch)
+                + qd.swing * p.l_arm * sin_pitch_swing)
+            + 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing - 9.81)
+        + p.k_tie * tie_length__d_zb * (0.5 - tie_length) - 9.81 * p.m_block;
     // f[pitch]
-    f[2] = p.k_tie
-        * (cos_pitch
-            * ((0.025 * q.zb - 0.025 - 0.05 * q.xb)
-                / sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                ) + 0.05 + 0.1 * q.xb - 0.05 * q.zb)
-            + sin_pitch
-                * ((0.05 - 0.025 * q.xb - 0.05 * q.zb)
-                    / sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    ) + 0.05 * q.xb - 0.1 + 0.1 * q.zb))
-        + p.m_bob
-            * (p.l_arm
-                * (qd.swing
-                    * (qd.pitch * (0.05 * cos_swing + 0.1 * sin_swing)
-                        + qd.swing * (0.025 * cos_swing + 0.05 * sin_swing))
-                    - 4.905 * cos_pitch_swing) - 0.981 * cos_pitch - 0.4905 * sin_pitch);
+    f[2] = p.m_bob
+        * (p.l_arm
+            * (qd.swing
+                * (qd.pitch * (0.05 * cos_swing + 0.1 * sin_swing)
+                    + qd.swing * (0.025 * cos_swing + 0.05 * sin_swing))
+                - 4.905 * cos_pitch_swing) - 0.981 * cos_pitch - 0.4905 * sin_pitch)
+        + p.k_tie * tie_length__d_pitch * (0.5 - tie_length);
     // f[swing]
     f[3] = p.l_arm * p.m_bob
         * (qd.pitch * qd.pitch * (-0.025 * cos_swing - 0.05 * sin_swing)
@@ -546,383 +510,103 @@ pub fn force_jacobians(
     let sin_swing = sin(q.swing);
     df_dq.fill(0.0);
     df_dqd.fill(0.0);
+    let tie_length = norm(
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+    );
+    let tie_length__d_xb = div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length);
+    let tie_length__d_zb = div0(
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        tie_length,
+    );
+    let tie_length__d_pitch = (-0.1 * cos_pitch - 0.05 * sin_pitch)
+        * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
+        + (0.05 * cos_pitch - 0.1 * sin_pitch)
+            * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
+    let tie_length__d_xb__d_tie_length = -div0(
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        tie_length * tie_length,
+    );
+    let tie_length__d_xb__d_xb = tie_length__d_xb * tie_length__d_xb__d_tie_length
+        + div0(1.0, tie_length);
+    let tie_length__d_xb__d_zb = tie_length__d_zb * tie_length__d_xb__d_tie_length;
+    let tie_length__d_xb__d_pitch = tie_length__d_pitch * tie_length__d_xb__d_tie_length
+        + (-0.1 * cos_pitch - 0.05 * sin_pitch) * div0(1.0, tie_length);
+    let tie_length__d_zb__d_tie_length = -div0(
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        tie_length * tie_length,
+    );
+    let tie_length__d_zb__d_xb = tie_length__d_xb * tie_length__d_zb__d_tie_length;
+    let tie_length__d_zb__d_zb = tie_length__d_zb * tie_length__d_zb__d_tie_length
+        + div0(1.0, tie_length);
+    let tie_length__d_zb__d_pitch = tie_length__d_pitch * tie_length__d_zb__d_tie_length
+        + (0.05 * cos_pitch - 0.1 * sin_pitch) * div0(1.0, tie_length);
+    let tie_length__d_pitch__d_tie_length = -(-0.1 * cos_pitch - 0.05 * sin_pitch)
+        * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length * tie_length)
+        - (0.05 * cos_pitch - 0.1 * sin_pitch)
+            * div0(
+                q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+                tie_length * tie_length,
+            );
+    let tie_length__d_pitch__d_xb = tie_length__d_xb * tie_length__d_pitch__d_tie_length
+        + (-0.1 * cos_pitch - 0.05 * sin_pitch) * div0(1.0, tie_length);
+    let tie_length__d_pitch__d_zb = tie_length__d_zb * tie_length__d_pitch__d_tie_length
+        + (0.05 * cos_pitch - 0.1 * sin_pitch) * div0(1.0, tie_length);
+    let tie_length__d_pitch__d_pitch = div0(1.0, tie_length)
+        * (powi(0.05 * cos_pitch - 0.1 * sin_pitch, 2)
+            + powi(-0.1 * cos_pitch - 0.05 * sin_pitch, 2))
+        + tie_length__d_pitch * tie_length__d_pitch__d_tie_length
+        + (0.1 * sin_pitch - 0.05 * cos_pitch)
+            * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
+        + (-0.1 * cos_pitch - 0.05 * sin_pitch)
+            * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
     // d f[xb] / d xb
-    df_dq[0] = p.k_tie
-        * ((2.0 * q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-            * ((0.025 * sin_pitch - 0.25 * q.xb - 0.0125 * cos_pitch)
-                / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                    * sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    )))
-            + 0.5
-                / sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                ) - 1.0);
+    df_dq[0] = tie_length__d_xb__d_xb * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_xb * tie_length__d_xb;
     // d f[xb] / d zb
-    df_dq[1] = p.k_tie
-        * ((2.0 * q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-            * (0.025 * sin_pitch - 0.25 * q.xb - 0.0125 * cos_pitch)
-            / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                * sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                )));
+    df_dq[1] = tie_length__d_xb__d_zb * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_xb * tie_length__d_zb;
     // d f[xb] / d pitch
-    df_dq[2] = p.k_tie
-        * (cos_pitch
-            * (0.1
-                - 0.05
-                    / sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    )
-                - 0.0125
-                    * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                        + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                    / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                        * sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        )))
-            + sin_pitch
-                * (0.05
-                    - 0.025
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        )
-                    + 0.025
-                        * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                            + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                        / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                            * sqrt(
-                                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                            )))
-            - 0.25 * q.xb
-                * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                    + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                    * sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    )))
-        + p.m_bob
+    df_dq[2] = p.m_bob
+        * (qd.pitch
             * (qd.pitch
-                * (qd.pitch
-                    * (0.05 * cos_pitch - 0.5 * p.l_arm * sin_pitch_swing
-                        - 0.1 * sin_pitch) - qd.swing * p.l_arm * sin_pitch_swing)
-                - 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing);
+                * (0.05 * cos_pitch - 0.5 * p.l_arm * sin_pitch_swing - 0.1 * sin_pitch)
+                - qd.swing * p.l_arm * sin_pitch_swing)
+            - 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing)
+        + tie_length__d_xb__d_pitch * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_xb * tie_length__d_pitch;
     // d f[xb] / d swing
     df_dq[3] = p.l_arm * p.m_bob * sin_pitch_swing
         * (qd.pitch * (-0.5 * qd.pitch - qd.swing) - 0.5 * qd.swing * qd.swing);
     // d f[zb] / d xb
-    df_dq[4] = p.k_tie * (2.0 * q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-        * ((0.25 - 0.25 * q.zb - 0.025 * cos_pitch - 0.0125 * sin_pitch)
-            / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                * sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                )));
+    df_dq[4] = tie_length__d_zb__d_xb * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_xb * tie_length__d_zb;
     // d f[zb] / d zb
-    df_dq[5] = p.k_tie
-        * ((2.0 * q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-            * (0.25 - 0.25 * q.zb - 0.025 * cos_pitch - 0.0125 * sin_pitch)
-            / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                * sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                ))
-            + 0.5
-                / sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                ) - 1.0);
+    df_dq[5] = tie_length__d_zb__d_zb * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_zb * tie_length__d_zb;
     // d f[zb] / d pitch
-    df_dq[6] = p.k_tie
-        * ((cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-            + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-            * ((0.25 - 0.25 * q.zb - 0.025 * cos_pitch - 0.0125 * sin_pitch)
-                / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                    * sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    )))
-            + cos_pitch
-                * (0.025
-                    / sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    ) - 0.05)
-            + sin_pitch
-                * (0.1
-                    - 0.05
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        )))
-        + p.m_bob
+    df_dq[6] = p.m_bob
+        * (qd.pitch
             * (qd.pitch
-                * (qd.pitch
-                    * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch
-                        + 0.05 * sin_pitch) + qd.swing * p.l_arm * cos_pitch_swing)
-                + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing);
+                * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch)
+                + qd.swing * p.l_arm * cos_pitch_swing)
+            + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing)
+        + tie_length__d_zb__d_pitch * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_zb * tie_length__d_pitch;
     // d f[zb] / d swing
     df_dq[7] = p.l_arm * p.m_bob * cos_pitch_swing
         * (qd.pitch * (0.5 * qd.pitch + qd.swing) + 0.5 * qd.swing * qd.swing);
     // d f[pitch] / d xb
-    df_dq[8] = p.k_tie
-        * ((2.0 * q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-            * ((cos_pitch * (0.0125 + 0.025 * q.xb - 0.0125 * q.zb)
-                + sin_pitch * (0.0125 * q.xb - 0.025 + 0.025 * q.zb))
-                / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                    * sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    )))
-            + cos_pitch
-                * (0.1
-                    - 0.05
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        ))
-            + sin_pitch
-                * (0.05
-                    - 0.025
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        )));
+    df_dq[8] = tie_length__d_pitch__d_xb * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_xb * tie_length__d_pitch;
     // d f[pitch] / d zb
-    df_dq[9] = p.k_tie
-        * ((2.0 * q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-            * (cos_pitch * (0.0125 + 0.025 * q.xb - 0.0125 * q.zb)
-                + sin_pitch * (0.0125 * q.xb - 0.025 + 0.025 * q.zb))
-            / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                * sqrt(
-                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                ))
-            + cos_pitch
-                * (0.025
-                    / sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    ) - 0.05)
-            + sin_pitch
-                * (0.1
-                    - 0.05
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        )));
+    df_dq[9] = tie_length__d_pitch__d_zb * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_zb * tie_length__d_pitch;
     // d f[pitch] / d pitch
-    df_dq[10] = p.k_tie
-        * (cos_pitch
-            * (q.xb
-                * (0.05
-                    - 0.025
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        )
-                    + 0.025
-                        * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                            + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                        / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                            * sqrt(
-                                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                            )))
-                + q.zb
-                    * (0.1
-                        - 0.05
-                            / sqrt(
-                                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                            )
-                        - 0.0125
-                            * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                                + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                            / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                                * sqrt(
-                                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                                )))
-                + 0.05
-                    / sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    ) - 0.1
-                + 0.0125
-                    * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                        + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                    / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                        * sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        )))
-            + sin_pitch
-                * (q.xb
-                    * (0.05
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        ) - 0.1
-                        + 0.0125
-                            * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                                + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                            / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                                * sqrt(
-                                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                                )))
-                    + q.zb
-                        * (0.05
-                            - 0.025
-                                / sqrt(
-                                    q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                        + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                        + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                        + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                                )
-                            + 0.025
-                                * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                                    + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                                / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                                    * sqrt(
-                                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                                    )))
-                    + 0.025
-                        / sqrt(
-                            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                        ) - 0.05
-                    - 0.025
-                        * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-                            + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-                        / ((q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0)
-                            * sqrt(
-                                q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                                    + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                                    + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                                    + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                            ))))
-        + p.m_bob
-            * (4.905 * p.l_arm * sin_pitch_swing - 0.4905 * cos_pitch
-                + 0.981 * sin_pitch);
+    df_dq[10] = p.m_bob
+        * (4.905 * p.l_arm * sin_pitch_swing - 0.4905 * cos_pitch + 0.981 * sin_pitch)
+        + tie_length__d_pitch__d_pitch * p.k_tie * (0.5 - tie_length)
+        - p.k_tie * tie_length__d_pitch * tie_length__d_pitch;
     // d f[pitch] / d swing
     df_dq[11] = p.l_arm * p.m_bob
         * (qd.swing
@@ -1020,11 +704,9 @@ pub fn outputs(
     let q = Coordinates::new(q);
     let cos_pitch = cos(q.pitch);
     let sin_pitch = sin(q.pitch);
-    let tie_length = sqrt(
-        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
+    let tie_length = norm(
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
     );
     let tie_tension = p.k_tie * (tie_length - 0.5);
     // tie_force
@@ -1051,29 +733,19 @@ pub fn output_jacobians(
     dy_dq.fill(0.0);
     dy_dqd.fill(0.0);
     dy_dqdd.fill(0.0);
-    let tie_length__d_xb = 0.5 * (2.0 * q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-        / sqrt(
-            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-        );
-    let tie_length__d_zb = 0.5 * (2.0 * q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-        / sqrt(
-            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-        );
-    let tie_length__d_pitch = 0.5
-        * (cos_pitch * (0.1 * q.zb - 0.1 - 0.2 * q.xb)
-            + sin_pitch * (0.2 - 0.1 * q.xb - 0.2 * q.zb))
-        / sqrt(
-            q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-        );
+    let tie_length = norm(
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+    );
+    let tie_length__d_xb = div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length);
+    let tie_length__d_zb = div0(
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+        tie_length,
+    );
+    let tie_length__d_pitch = (-0.1 * cos_pitch - 0.05 * sin_pitch)
+        * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
+        + (0.05 * cos_pitch - 0.1 * sin_pitch)
+            * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
     let tie_tension__d_xb = p.k_tie * tie_length__d_xb;
     let tie_tension__d_zb = p.k_tie * tie_length__d_zb;
     let tie_tension__d_pitch = p.k_tie * tie_length__d_pitch;
@@ -1133,6 +805,10 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     let sin_pitch = sin(q.pitch);
     let sin_pitch_swing = sin(q.pitch + q.swing);
     let sin_swing = sin(q.swing);
+    let tie_length = norm(
+        q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch,
+        q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
+    );
     [
         p.m_bob
             * (qd.pitch
@@ -1151,22 +827,11 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
                 + 0.5 * qd.zb * qd.zb)
             + p.m_block * (0.5 * qd.xb * qd.xb + 0.5 * qd.zb * qd.zb)
             + 0.5 * qd.pitch * qd.pitch * p.i_block,
-        p.k_tie
-            * (q.zb * (0.5 * q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch)
-                + q.xb * (0.5 * q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch)
-                + cos_pitch * (0.00625 * cos_pitch - 0.1)
-                + sin_pitch * (0.00625 * sin_pitch - 0.05) + 0.625
-                - 0.5
-                    * sqrt(
-                        q.zb * (q.zb - 2.0 + 0.2 * cos_pitch + 0.1 * sin_pitch)
-                            + q.xb * (q.xb + 0.1 * cos_pitch - 0.2 * sin_pitch)
-                            + cos_pitch * (0.0125 * cos_pitch - 0.2)
-                            + sin_pitch * (0.0125 * sin_pitch - 0.1) + 1.0,
-                    ))
-            + p.m_bob
-                * (4.905 * p.l_arm * sin_pitch_swing + 9.81 * q.zb - 0.4905 * cos_pitch
-                    + 0.981 * sin_pitch)
+        p.m_bob
+            * (4.905 * p.l_arm * sin_pitch_swing + 9.81 * q.zb - 0.4905 * cos_pitch
+                + 0.981 * sin_pitch)
             + p.k_hinge * (q.swing * (1.2 + 0.5 * q.swing) + 0.72)
+            + p.k_tie * (tie_length * (0.5 * tie_length - 0.5) + 0.125)
             + 9.81 * q.zb * p.m_block,
     ]
 }
