@@ -411,6 +411,7 @@ fn changed_items(before: &str, after: &str) -> Vec<String> {
             "pub static ",
             "pub const ",
             "pub struct ",
+            "pub mod ",
             "impl ",
         ] {
             if let Some(rest) = line.strip_prefix(prefix) {
@@ -437,7 +438,8 @@ fn changed_items(before: &str, after: &str) -> Vec<String> {
 /// `dynamics`, `force_jacobians`, `outputs`, `output_jacobians`) where the report lists them
 /// once, so a change to an element's geometry costs up to about five times the report's lines;
 /// an added output appears in two functions (`outputs` and its Jacobians, with more entries
-/// than the report prints).
+/// than the report prints) and adds its named row (`output::knee_x`): every entry is written at
+/// named indices, so an output added first renumbers no later one.
 fn spec_edits_give_diffs_of_their_own_size() -> Result<(), String> {
     let dir = scratch("edits");
     let base = std::fs::read_to_string(workspace().join("model-spec/design.yaml")).unwrap();
@@ -469,7 +471,17 @@ fn spec_edits_give_diffs_of_their_own_size() -> Result<(), String> {
                 "  - {name: knee_x, kind: position, point: thighs.knee, component: x}\n  - {name: P_friction,",
             ),
             5.0,
-            Some(&["SPEC_HASH", "NY", "INFO", "outputs", "output_jacobians"]),
+            Some(&["SPEC_HASH", "NY", "output", "INFO", "outputs", "output_jacobians"]),
+        ),
+        (
+            // Every later output keeps its named row: only the next one's definition changes.
+            "add an output first",
+            replace(
+                "  - {name: a_chest, kind: acceleration",
+                "  - {name: knee_x, kind: position, point: thighs.knee, component: x}\n  - {name: a_chest, kind: acceleration",
+            ),
+            5.0,
+            Some(&["SPEC_HASH", "NY", "output", "INFO", "outputs", "output_jacobians"]),
         ),
         (
             "move a ground point",

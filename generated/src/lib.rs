@@ -148,9 +148,15 @@ macro_rules! impl_model {
 /// The generated model modules and [`MODELS`], their list. Formatted by the generator, so
 /// rustfmt leaves them alone; the lints relaxed here are those that long generated equations
 /// trip without being wrong: literals that happen to be close to a constant (0.3183 is not
-/// 1/pi), spec names that are not snake case (`F_seat`), and long functions.
+/// 1/pi), spec names that are not snake case (`F_seat`) nor upper case (the named indices
+/// `output::a_chest`, `coordinate::lumbar`), and long functions.
 #[rustfmt::skip]
-#[allow(non_snake_case, clippy::approx_constant, clippy::too_many_lines)]
+#[allow(
+    non_snake_case,
+    non_upper_case_globals,
+    clippy::approx_constant,
+    clippy::too_many_lines
+)]
 mod models;
 
 pub use models::*;

@@ -67,9 +67,14 @@ impl Arg {
     }
 }
 
-/// One value written by a function: `array[index] = value`.
+/// One value written by a function: `array[at] = value`.
 pub struct Entry {
+    /// The entry's place in its flat array, which `at` names.
     pub index: usize,
+    /// The place as the code writes it, from the module's named indices
+    /// (`coordinate::x_pelvis * NQ + coordinate::lumbar`): an inserted coordinate or output
+    /// renumbers no entry.
+    pub at: TokenStream,
     pub value: Atom,
 }
 
@@ -79,8 +84,9 @@ pub struct Output {
     /// Its length, as an expression of the module's constants (`NQ * NQ`).
     pub len: TokenStream,
     pub entries: Vec<Entry>,
-    /// (to, from): entries copied after the others (M's lower triangle).
-    pub mirror: Vec<(usize, usize)>,
+    /// (to, from): entries copied after the others (M's lower triangle): the place written
+    /// and the index of the entry copied.
+    pub mirror: Vec<(TokenStream, usize)>,
 }
 
 /// A generated function.
@@ -189,18 +195,16 @@ pub fn emit(
             zero_fill.push(quote!(#array.fill(0.0);));
         }
         for e in nonzero {
-            let (index, value) = (Literal::usize_unsuffixed(e.index), printer.print(&e.value)?);
-            statements.push(quote!(#array[#index] = #value;));
+            let (at, value) = (&e.at, printer.print(&e.value)?);
+            statements.push(quote!(#array[#at] = #value;));
         }
-        for &(to, from) in &o.mirror {
-            if o.entries
+        for (to, from) in &o.mirror {
+            if let Some(e) = o
+                .entries
                 .iter()
-                .any(|e| e.index == from && !e.value.is_zero())
+                .find(|e| e.index == *from && !e.value.is_zero())
             {
-                let (to, from) = (
-                    Literal::usize_unsuffixed(to),
-                    Literal::usize_unsuffixed(from),
-                );
+                let from = &e.at;
                 statements.push(quote!(#array[#to] = #array[#from];));
             }
         }

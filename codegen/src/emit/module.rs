@@ -60,45 +60,20 @@ pub fn module(
         sort_names: &sort_names,
     };
 
-    // Labels of the entries, written as comments above them.
-    let mut labels: HashMap<(&str, usize), String> = HashMap::new();
+    // Each entry's place through the named indices (`coordinate::lumbar`, `output::a_chest`).
+    let at_coordinate = |i: usize| index("coordinate", coordinate(i));
+    let at_output = |i: usize| index("output", output(i));
+    let at_input = |i: usize| index("input", input(i));
+    // Row r, column c of a row-major matrix with `columns` columns (a constant's name).
+    let at_matrix = |r: TokenStream, c: TokenStream, columns: &str| {
+        let columns = ident(columns);
+        quote!(#r * #columns + #c)
+    };
     let upper: Vec<(usize, usize)> = (0..nq).flat_map(|i| (i..nq).map(move |j| (i, j))).collect();
-    for i in 0..nq {
-        for j in 0..nq {
-            let (ci, cj) = (coordinate(i), coordinate(j));
-            labels.insert(("m", i * nq + j), format!("M[{ci}, {cj}]"));
-            labels.insert(("df_dq", i * nq + j), format!("d f[{ci}] / d {cj}"));
-            labels.insert(("df_dqd", i * nq + j), format!("d f[{ci}] / d {cj}_dot"));
-            labels.insert(("dma_dq", i * nq + j), format!("d (M qdd)[{ci}] / d {cj}"));
-        }
-        for j in 0..nu {
-            labels.insert(
-                ("df_du", i * nu + j),
-                format!("d f[{}] / d {}", coordinate(i), input(j)),
-            );
-        }
-        labels.insert(("k", i), format!("k[{}]", coordinate(i)));
-        labels.insert(("qnc", i), format!("Q_nc[{}]", coordinate(i)));
-        labels.insert(("f", i), format!("f[{}]", coordinate(i)));
-    }
-    for i in 0..ny {
-        labels.insert(("y", i), output(i).to_string());
-        for j in 0..nq {
-            let (o, c) = (output(i), coordinate(j));
-            labels.insert(("dy_dq", i * nq + j), format!("d {o} / d {c}"));
-            labels.insert(("dy_dqd", i * nq + j), format!("d {o} / d {c}_dot"));
-            labels.insert(("dy_dqdd", i * nq + j), format!("d {o} / d {c}_ddot"));
-        }
-        for j in 0..nu {
-            labels.insert(
-                ("dy_du", i * nu + j),
-                format!("d {} / d {}", output(i), input(j)),
-            );
-        }
-    }
 
     let layout = crate::spec::drawing::drawing(spec);
 
+    let m_at = |i: usize, j: usize| at_matrix(at_coordinate(i), at_coordinate(j), "NQ");
     // M is symmetric: its upper triangle is evaluated, then mirrored.
     let mass = || Output {
         array: "m",
@@ -107,28 +82,45 @@ pub fn module(
             .iter()
             .map(|&(i, j)| Entry {
                 index: i * nq + j,
+                at: m_at(i, j),
                 value: eq.mass[i][j].clone(),
             })
             .collect(),
         mirror: upper
             .iter()
             .filter(|(i, j)| i != j)
-            .map(|&(i, j)| (j * nq + i, i * nq + j))
+            .map(|&(i, j)| (m_at(j, i), i * nq + j))
             .collect(),
     };
-    let vector = |array: &'static str, len: TokenStream, values: &[Atom]| Output {
-        array,
-        len,
-        entries: values
-            .iter()
-            .enumerate()
-            .map(|(index, v)| Entry {
-                index,
-                value: v.clone(),
-            })
-            .collect(),
-        mirror: Vec::new(),
-    };
+    // An array of `values`, row-major over `rows` x `columns` (the places of a row and of a
+    // column, `columns` the name of their number; none for a vector).
+    let array =
+        |array: &'static str,
+         len: TokenStream,
+         values: &[Atom],
+         rows: &dyn Fn(usize) -> TokenStream,
+         columns: Option<(&dyn Fn(usize) -> TokenStream, &str, usize)>| Output {
+            array,
+            len,
+            entries: values
+                .iter()
+                .enumerate()
+                .map(|(index, v)| Entry {
+                    index,
+                    at: match columns {
+                        None => rows(index),
+                        Some((column, name, n)) => {
+                            at_matrix(rows(index / n), column(index % n), name)
+                        }
+                    },
+                    value: v.clone(),
+                })
+                .collect(),
+            mirror: Vec::new(),
+        };
+    let vector = |name, len, values: &[Atom]| array(name, len, values, &at_coordinate, None);
+    let by_coordinate = Some((&at_coordinate as &dyn Fn(usize) -> TokenStream, "NQ", nq));
+    let by_input = Some((&at_input as &dyn Fn(usize) -> TokenStream, "NU", nu));
     use Arg::{
         Accelerations as Qdd, Inputs as U, Parameters as P, Positions as Q, Velocities as Qd,
     };
@@ -166,9 +158,9 @@ pub fn module(
             doc: " df/dq, df/dqd and df/du of f = k + Q_nc, row-major.",
             args: &[P, Q, Qd, U],
             outputs: vec![
-                vector("df_dq", quote!(NQ * NQ), &eq.force_jacobians[0]),
-                vector("df_dqd", quote!(NQ * NQ), &eq.force_jacobians[1]),
-                vector("df_du", quote!(NQ * NU), &eq.force_jacobians[2]),
+                array("df_dq", quote!(NQ * NQ), &eq.force_jacobians[0], &at_coordinate, by_coordinate),
+                array("df_dqd", quote!(NQ * NQ), &eq.force_jacobians[1], &at_coordinate, by_coordinate),
+                array("df_du", quote!(NQ * NU), &eq.force_jacobians[2], &at_coordinate, by_input),
             ],
             returns: None,
         },
@@ -176,14 +168,14 @@ pub fn module(
             name: "mass_matrix_derivative",
             doc: " d(M(q) qdd)/dq, row-major.",
             args: &[P, Q, Qdd],
-            outputs: vec![vector("dma_dq", quote!(NQ * NQ), &eq.inertial_jacobian)],
+            outputs: vec![array("dma_dq", quote!(NQ * NQ), &eq.inertial_jacobian, &at_coordinate, by_coordinate)],
             returns: None,
         },
         Function {
             name: "outputs",
             doc: " Outputs y(q, qd, qdd, u).",
             args: &[P, Q, Qd, Qdd, U],
-            outputs: vec![vector("y", quote!(NY), &eq.outputs)],
+            outputs: vec![array("y", quote!(NY), &eq.outputs, &at_output, None)],
             returns: None,
         },
         Function {
@@ -191,10 +183,10 @@ pub fn module(
             doc: " dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.",
             args: &[P, Q, Qd, Qdd, U],
             outputs: vec![
-                vector("dy_dq", quote!(NY * NQ), &eq.output_jacobians[0]),
-                vector("dy_dqd", quote!(NY * NQ), &eq.output_jacobians[1]),
-                vector("dy_dqdd", quote!(NY * NQ), &eq.output_jacobians[2]),
-                vector("dy_du", quote!(NY * NU), &eq.output_jacobians[3]),
+                array("dy_dq", quote!(NY * NQ), &eq.output_jacobians[0], &at_output, by_coordinate),
+                array("dy_dqd", quote!(NY * NQ), &eq.output_jacobians[1], &at_output, by_coordinate),
+                array("dy_dqdd", quote!(NY * NQ), &eq.output_jacobians[2], &at_output, by_coordinate),
+                array("dy_du", quote!(NY * NU), &eq.output_jacobians[3], &at_output, by_input),
             ],
             returns: None,
         },
@@ -231,6 +223,29 @@ pub fn module(
     }
 
     let info = info(spec, file_name, &layout);
+    let indices = [
+        indices(
+            "coordinate",
+            "Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.",
+            &spec.coordinates.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(),
+        ),
+        indices(
+            "parameter",
+            "Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.",
+            &spec.parameters.iter().map(|p| p.name.as_str()).collect::<Vec<_>>(),
+        ),
+        indices(
+            "input",
+            "Each input's index in `u`, and its column in the input Jacobians.",
+            &spec.inputs.iter().map(|i| i.name.as_str()).collect::<Vec<_>>(),
+        ),
+        indices(
+            "output",
+            "Each output's index in `y`, and its row in the output Jacobians.",
+            &spec.outputs.iter().map(|o| o.name.as_str()).collect::<Vec<_>>(),
+        ),
+    ];
+    let indices = quote!(#(#indices)*);
     let structs = argument_structs(spec);
     let [nq, np, nu, ny, ng] =
         [nq, spec.parameters.len(), nu, ny, layout.entries()].map(Literal::usize_unsuffixed);
@@ -264,6 +279,8 @@ pub fn module(
         /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
         pub const NG: usize = #ng;
 
+        #indices
+
         #info
 
         /// Parameter values from the spec, in the order of [`INFO`].
@@ -286,56 +303,67 @@ pub fn module(
         ))
     })?;
     let text = prettyplease::unparse(&file);
-    Ok((format!("{header}{}", annotate(&text, &labels)), stats))
+    Ok((format!("{header}{}", separate_items(&text)), stats))
 }
 
-/// The formatted code with a comment naming each entry above the line that writes it
-/// (`// M[x_pelvis, pitch_pelvis]` above `m[2] = ...`), and blank lines between items.
-fn annotate(text: &str, labels: &HashMap<(&str, usize), String>) -> String {
+/// The formatted code with blank lines between items.
+fn separate_items(text: &str) -> String {
     let mut out = String::with_capacity(text.len() * 11 / 10);
     let mut previous_closed_item = false;
     for line in text.lines() {
-        let trimmed = line.trim_start();
-        let indent = &line[..line.len() - trimmed.len()];
-        if previous_closed_item && !line.is_empty() && indent.is_empty() {
+        let top_level = !line.starts_with(' ');
+        if previous_closed_item && !line.is_empty() && top_level {
             out.push('\n');
         }
-        previous_closed_item = indent.is_empty() && (line.ends_with('}') || line.ends_with(';'));
-        if let Some((array, rest)) = trimmed.split_once('[') {
-            if let Some((index, after)) = rest.split_once(']') {
-                if after.starts_with(" = ") {
-                    if let Some(label) = index
-                        .parse::<usize>()
-                        .ok()
-                        .and_then(|i| labels.get(&(array, i)))
-                    {
-                        out.push_str(indent);
-                        out.push_str("// ");
-                        out.push_str(label);
-                        out.push('\n');
-                    }
-                }
-            }
-        }
+        previous_closed_item = top_level && (line.ends_with('}') || line.ends_with(';'));
         out.push_str(line);
         out.push('\n');
     }
     out
 }
 
+/// The module `name` of named indices into the arrays of `names`, each defined from the one
+/// before it (`pub const lumbar: usize = pitch_pelvis + 1;`), so that a name inserted into the
+/// spec adds its line and changes the definition after it, and renumbers nothing.
+fn indices(name: &str, doc: &str, names: &[&str]) -> TokenStream {
+    let constants = names.iter().enumerate().map(|(i, n)| {
+        let n = ident(n);
+        let value = match i {
+            0 => quote!(0),
+            _ => {
+                let previous = ident(names[i - 1]);
+                quote!(#previous + 1)
+            }
+        };
+        quote!(pub const #n: usize = #value;)
+    });
+    let (name, doc) = (ident(name), format!(" {doc}"));
+    let rule =
+        " Each is defined from the one before it: a name inserted in the spec renumbers none.";
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #rule]
+        pub mod #name {
+            #(#constants)*
+        }
+    }
+}
+
 /// `Parameters`, `Coordinates` and `Inputs`: the argument arrays as named fields.
 fn argument_structs(spec: &Spec) -> TokenStream {
-    let fields = |names: Vec<(&str, String)>| -> (Vec<TokenStream>, Vec<TokenStream>) {
-        names
-            .iter()
-            .enumerate()
-            .map(|(i, (name, doc))| {
-                let (name, i) = (ident(name), Literal::usize_unsuffixed(i));
-                let doc = format!(" {doc}");
-                (quote!(#[doc = #doc] pub #name: f64), quote!(#name: a[#i]))
-            })
-            .unzip()
-    };
+    // The fields and their values `name: a[module::name]`, by the named indices of `module`.
+    let fields =
+        |module: &str, names: Vec<(&str, String)>| -> (Vec<TokenStream>, Vec<TokenStream>) {
+            names
+                .iter()
+                .map(|(name, doc)| {
+                    let (at, name) = (index(module, name), ident(name));
+                    let doc = format!(" {doc}");
+                    (quote!(#[doc = #doc] pub #name: f64), quote!(#name: a[#at]))
+                })
+                .unzip()
+        };
     let unit = |u: &str| {
         if u.is_empty() {
             "1".to_string()
@@ -344,6 +372,7 @@ fn argument_structs(spec: &Spec) -> TokenStream {
         }
     };
     let (p_fields, p_init) = fields(
+        "parameter",
         spec.parameters
             .iter()
             .map(|p| {
@@ -357,6 +386,7 @@ fn argument_structs(spec: &Spec) -> TokenStream {
             .collect(),
     );
     let (q_fields, q_init) = fields(
+        "coordinate",
         spec.coordinates
             .iter()
             .map(|c| {
@@ -369,6 +399,7 @@ fn argument_structs(spec: &Spec) -> TokenStream {
             .collect(),
     );
     let (u_fields, u_init) = fields(
+        "input",
         spec.inputs
             .iter()
             .map(|i| (i.name.as_str(), unit(&i.unit)))
@@ -449,7 +480,7 @@ fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
     });
     let elements = spec.elements().into_iter().map(|e| {
         let (name, kind) = (&e.name, ident(e.kind));
-        let parameters = e.parameters.iter().map(|&i| Literal::usize_unsuffixed(i));
+        let parameters = e.parameters.iter().map(|&i| parameter(spec, i));
         quote!(crate::Element { name: #name, kind: crate::ElementKind::#kind, parameters: &[#(#parameters),*] })
     });
     let roles = roles(spec);
@@ -536,22 +567,20 @@ fn drawing(d: &Drawing) -> TokenStream {
 /// The `roles` field of `INFO`.
 fn roles(spec: &Spec) -> TokenStream {
     let r = &spec.roles;
-    let index = |i: &Option<usize>| match i {
+    let some = |i: &Option<usize>, name: &dyn Fn(usize) -> TokenStream| match i {
         Some(i) => {
-            let i = Literal::usize_unsuffixed(*i);
+            let i = name(*i);
             quote!(Some(#i))
         }
         None => quote!(None),
     };
-    let list = |v: &[usize]| {
-        let v = v.iter().map(|&i| Literal::usize_unsuffixed(i));
-        quote!(&[#(#v),*])
-    };
-    let [belt_force, crash_pulse, belt_payout, belt_displacement, chest_acceleration, chest_vertical_acceleration, chest_resultant, chest_position, pelvis_height, head_acceleration, head_vertical_acceleration, pelvis_acceleration, pelvis_vertical_acceleration] =
+    let input = |i: usize| index("input", &spec.inputs[i].name);
+    let output = |i: usize| index("output", &spec.outputs[i].name);
+    let coordinate = |i: usize| index("coordinate", &spec.coordinates[i].name);
+    let [belt_force, crash_pulse] = [&r.belt_force, &r.crash_pulse].map(|i| some(i, &input));
+    let belt_payout = some(&r.belt_payout, &coordinate);
+    let [belt_displacement, chest_acceleration, chest_vertical_acceleration, chest_resultant, chest_position, pelvis_height, head_acceleration, head_vertical_acceleration, pelvis_acceleration, pelvis_vertical_acceleration] =
         [
-            &r.belt_force,
-            &r.crash_pulse,
-            &r.belt_payout,
             &r.belt_displacement,
             &r.chest_acceleration,
             &r.chest_vertical_acceleration,
@@ -563,10 +592,14 @@ fn roles(spec: &Spec) -> TokenStream {
             &r.pelvis_acceleration,
             &r.pelvis_vertical_acceleration,
         ]
-        .map(index);
+        .map(|i| some(i, &output));
+    let list = |v: &[usize], name: &dyn Fn(usize) -> TokenStream| {
+        let v = v.iter().map(|&i| name(i));
+        quote!(&[#(#v),*])
+    };
     let seat_forces = match &r.seat_forces {
         Some(v) => {
-            let v = list(v);
+            let v = list(v, &output);
             quote!(Some(#v))
         }
         None => quote!(None),
@@ -586,7 +619,8 @@ fn roles(spec: &Spec) -> TokenStream {
             inertias.dedup();
             inertias.retain(|i| !masses.contains(i));
             let names = bodies.iter().map(|&b| &spec.bodies[b].name);
-            let (masses, inertias) = (list(&masses), list(&inertias));
+            let by_name = |i: usize| parameter(spec, i);
+            let (masses, inertias) = (list(&masses, &by_name), list(&inertias, &by_name));
             quote!(Some(crate::Occupant { bodies: &[#(#names),*], masses: #masses, inertias: #inertias }))
         }
         None => quote!(None),
@@ -608,6 +642,17 @@ fn roles(spec: &Spec) -> TokenStream {
         seat_forces: #seat_forces,
         occupant: #occupant,
     })
+}
+
+/// The named index `module::name` (`parameter::k_seat`, `output::a_chest`) of [`indices`].
+fn index(module: &str, name: &str) -> TokenStream {
+    let (module, name) = (ident(module), ident(name));
+    quote!(#module::#name)
+}
+
+/// The named index of run-time parameter `i`.
+fn parameter(spec: &Spec, i: usize) -> TokenStream {
+    index("parameter", &spec.parameters[i].name)
 }
 
 /// `double_pendulum` -> `DoublePendulum`.

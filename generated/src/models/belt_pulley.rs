@@ -21,6 +21,43 @@ pub const NY: usize = 4;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 28;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x_act: usize = 0;
+    pub const swing: usize = x_act + 1;
+    pub const z_load: usize = swing + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_act: usize = 0;
+    pub const m_load: usize = m_act + 1;
+    pub const k_belt: usize = m_load + 1;
+    pub const c_belt: usize = k_belt + 1;
+    pub const beta: usize = c_belt + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {
+    pub const pull: usize = 0;
+}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const x_belt: usize = 0;
+    pub const tension_elastic: usize = x_belt + 1;
+    pub const tension_load: usize = tension_elastic + 1;
+    pub const friction_power: usize = tension_load + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "belt_pulley",
@@ -130,12 +167,12 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "belt",
             kind: crate::ElementKind::Belt,
-            parameters: &[2, 3],
+            parameters: &[parameter::k_belt, parameter::c_belt],
         },
         crate::Element {
             name: "belt.pulley",
             kind: crate::ElementKind::Pulley,
-            parameters: &[4],
+            parameters: &[parameter::beta],
         },
     ],
     spec_file: "belt_pulley.yaml",
@@ -263,11 +300,11 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_act: a[0],
-            m_load: a[1],
-            k_belt: a[2],
-            c_belt: a[3],
-            beta: a[4],
+            m_act: a[parameter::m_act],
+            m_load: a[parameter::m_load],
+            k_belt: a[parameter::k_belt],
+            c_belt: a[parameter::c_belt],
+            beta: a[parameter::beta],
         }
     }
 }
@@ -288,9 +325,9 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x_act: a[0],
-            swing: a[1],
-            z_load: a[2],
+            x_act: a[coordinate::x_act],
+            swing: a[coordinate::swing],
+            z_load: a[coordinate::z_load],
         }
     }
 }
@@ -306,7 +343,7 @@ impl Inputs {
     #[inline(always)]
     pub fn new(a: &[f64; NU]) -> Self {
         let _ = a;
-        Inputs { pull: a[0] }
+        Inputs { pull: a[input::pull] }
     }
 }
 
@@ -314,12 +351,9 @@ impl Inputs {
 pub fn mass_matrix(p: &[f64; NP], _q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let p = Parameters::new(p);
     m.fill(0.0);
-    // M[x_act, x_act]
-    m[0] = p.m_act;
-    // M[swing, swing]
-    m[4] = 0.02125;
-    // M[z_load, z_load]
-    m[8] = p.m_load;
+    m[coordinate::x_act * NQ + coordinate::x_act] = p.m_act;
+    m[coordinate::swing * NQ + coordinate::swing] = 0.02125;
+    m[coordinate::z_load * NQ + coordinate::z_load] = p.m_load;
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -328,10 +362,8 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], _qd: &[f64; NQ], k: &mut [f64; 
     let q = Coordinates::new(q);
     let cos_swing = cos(q.swing);
     k.fill(0.0);
-    // k[swing]
-    k[1] = -65.0 - 50.0 * q.swing - 0.73575 * cos_swing;
-    // k[z_load]
-    k[2] = -9.81 * p.m_load;
+    k[coordinate::swing] = -65.0 - 50.0 * q.swing - 0.73575 * cos_swing;
+    k[coordinate::z_load] = -9.81 * p.m_load;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -407,15 +439,13 @@ pub fn nonconservative_forces(
     let belt_segment2_length__d_swing = belt_segment1_dz
         * belt_segment2_length__d_belt_segment2_dx
         - belt_segment2_length__d_belt_segment2_dz * belt_segment1_dz__d_swing;
-    // Q_nc[x_act]
-    qnc[0] = u.pull - belt_segment0_length__d_belt_segment0_dx * belt_span0_tension
-        - 5.0 * qd.x_act;
-    // Q_nc[swing]
-    qnc[1] = -belt_span1_tension
+    qnc[coordinate::x_act] = u.pull
+        - belt_segment0_length__d_belt_segment0_dx * belt_span0_tension - 5.0 * qd.x_act;
+    qnc[coordinate::swing] = -belt_span1_tension
         * (belt_segment1_length__d_swing + belt_segment2_length__d_swing)
         - 0.5 * qd.swing;
-    // Q_nc[z_load]
-    qnc[2] = -belt_segment2_length__d_belt_segment2_dz * belt_span1_tension;
+    qnc[coordinate::z_load] = -belt_segment2_length__d_belt_segment2_dz
+        * belt_span1_tension;
 }
 
 /// M(q) and f = k + Q_nc together, sharing intermediates.
@@ -493,23 +523,17 @@ pub fn dynamics(
     let belt_segment2_length__d_swing = belt_segment1_dz
         * belt_segment2_length__d_belt_segment2_dx
         - belt_segment2_length__d_belt_segment2_dz * belt_segment1_dz__d_swing;
-    // M[x_act, x_act]
-    m[0] = p.m_act;
-    // M[swing, swing]
-    m[4] = 0.02125;
-    // M[z_load, z_load]
-    m[8] = p.m_load;
-    // f[x_act]
-    f[0] = u.pull - belt_segment0_length__d_belt_segment0_dx * belt_span0_tension
-        - 5.0 * qd.x_act;
-    // f[swing]
-    f[1] = -65.0
+    m[coordinate::x_act * NQ + coordinate::x_act] = p.m_act;
+    m[coordinate::swing * NQ + coordinate::swing] = 0.02125;
+    m[coordinate::z_load * NQ + coordinate::z_load] = p.m_load;
+    f[coordinate::x_act] = u.pull
+        - belt_segment0_length__d_belt_segment0_dx * belt_span0_tension - 5.0 * qd.x_act;
+    f[coordinate::swing] = -65.0
         - belt_span1_tension
             * (belt_segment1_length__d_swing + belt_segment2_length__d_swing)
         - 50.0 * q.swing - 0.5 * qd.swing - 0.73575 * cos_swing;
-    // f[z_load]
-    f[2] = -belt_segment2_length__d_belt_segment2_dz * belt_span1_tension
-        - 9.81 * p.m_load;
+    f[coordinate::z_load] = -belt_segment2_length__d_belt_segment2_dz
+        * belt_span1_tension - 9.81 * p.m_load;
 }
 
 /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
@@ -746,64 +770,52 @@ pub fn force_jacobians(
     let belt_span1_tension__d_z_load_dot = belt_segment2_length__d_belt_segment2_dz
         * belt_span1_tension__d_belt_pulley_slip_rate
         + belt_span1_tension__d_belt_span0_tension * belt_span0_tension__d_z_load_dot;
-    // d f[x_act] / d x_act
-    df_dq[0] = -belt_segment0_length__d_belt_segment0_dx * belt_span0_tension__d_x_act
+    df_dq[coordinate::x_act * NQ + coordinate::x_act] = -belt_segment0_length__d_belt_segment0_dx
+        * belt_span0_tension__d_x_act
         - belt_span0_tension * belt_segment0_length__d_belt_segment0_dx__d_x_act;
-    // d f[x_act] / d swing
-    df_dq[1] = -belt_segment0_length__d_belt_segment0_dx * belt_span0_tension__d_swing;
-    // d f[x_act] / d z_load
-    df_dq[2] = -belt_segment0_length__d_belt_segment0_dx * belt_span0_tension__d_z_load;
-    // d f[swing] / d x_act
-    df_dq[3] = -belt_span1_tension__d_x_act
+    df_dq[coordinate::x_act * NQ + coordinate::swing] = -belt_segment0_length__d_belt_segment0_dx
+        * belt_span0_tension__d_swing;
+    df_dq[coordinate::x_act * NQ + coordinate::z_load] = -belt_segment0_length__d_belt_segment0_dx
+        * belt_span0_tension__d_z_load;
+    df_dq[coordinate::swing * NQ + coordinate::x_act] = -belt_span1_tension__d_x_act
         * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
-    // d f[swing] / d swing
-    df_dq[4] = belt_span1_tension
+    df_dq[coordinate::swing * NQ + coordinate::swing] = belt_span1_tension
         * (-belt_segment1_length__d_swing__d_swing
             - belt_segment2_length__d_swing__d_swing) + 0.73575 * sin_swing - 50.0
         - belt_span1_tension__d_swing
             * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
-    // d f[swing] / d z_load
-    df_dq[5] = -belt_span1_tension * belt_segment2_length__d_swing__d_z_load
+    df_dq[coordinate::swing * NQ + coordinate::z_load] = -belt_span1_tension
+        * belt_segment2_length__d_swing__d_z_load
         - belt_span1_tension__d_z_load
             * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
-    // d f[z_load] / d x_act
-    df_dq[6] = -belt_segment2_length__d_belt_segment2_dz * belt_span1_tension__d_x_act;
-    // d f[z_load] / d swing
-    df_dq[7] = -belt_segment2_length__d_belt_segment2_dz * belt_span1_tension__d_swing
+    df_dq[coordinate::z_load * NQ + coordinate::x_act] = -belt_segment2_length__d_belt_segment2_dz
+        * belt_span1_tension__d_x_act;
+    df_dq[coordinate::z_load * NQ + coordinate::swing] = -belt_segment2_length__d_belt_segment2_dz
+        * belt_span1_tension__d_swing
         - belt_span1_tension * belt_segment2_length__d_belt_segment2_dz__d_swing;
-    // d f[z_load] / d z_load
-    df_dq[8] = -belt_segment2_length__d_belt_segment2_dz * belt_span1_tension__d_z_load
+    df_dq[coordinate::z_load * NQ + coordinate::z_load] = -belt_segment2_length__d_belt_segment2_dz
+        * belt_span1_tension__d_z_load
         - belt_span1_tension * belt_segment2_length__d_belt_segment2_dz__d_z_load;
-    // d f[x_act] / d x_act_dot
-    df_dqd[0] = -5.0
+    df_dqd[coordinate::x_act * NQ + coordinate::x_act] = -5.0
         - belt_segment0_length__d_belt_segment0_dx * belt_span0_tension__d_x_act_dot;
-    // d f[x_act] / d swing_dot
-    df_dqd[1] = -belt_segment0_length__d_belt_segment0_dx
+    df_dqd[coordinate::x_act * NQ + coordinate::swing] = -belt_segment0_length__d_belt_segment0_dx
         * belt_span0_tension__d_swing_dot;
-    // d f[x_act] / d z_load_dot
-    df_dqd[2] = -belt_segment0_length__d_belt_segment0_dx
+    df_dqd[coordinate::x_act * NQ + coordinate::z_load] = -belt_segment0_length__d_belt_segment0_dx
         * belt_span0_tension__d_z_load_dot;
-    // d f[swing] / d x_act_dot
-    df_dqd[3] = -belt_span1_tension__d_x_act_dot
+    df_dqd[coordinate::swing * NQ + coordinate::x_act] = -belt_span1_tension__d_x_act_dot
         * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
-    // d f[swing] / d swing_dot
-    df_dqd[4] = -0.5
+    df_dqd[coordinate::swing * NQ + coordinate::swing] = -0.5
         - belt_span1_tension__d_swing_dot
             * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
-    // d f[swing] / d z_load_dot
-    df_dqd[5] = -belt_span1_tension__d_z_load_dot
+    df_dqd[coordinate::swing * NQ + coordinate::z_load] = -belt_span1_tension__d_z_load_dot
         * (belt_segment1_length__d_swing + belt_segment2_length__d_swing);
-    // d f[z_load] / d x_act_dot
-    df_dqd[6] = -belt_segment2_length__d_belt_segment2_dz
+    df_dqd[coordinate::z_load * NQ + coordinate::x_act] = -belt_segment2_length__d_belt_segment2_dz
         * belt_span1_tension__d_x_act_dot;
-    // d f[z_load] / d swing_dot
-    df_dqd[7] = -belt_segment2_length__d_belt_segment2_dz
+    df_dqd[coordinate::z_load * NQ + coordinate::swing] = -belt_segment2_length__d_belt_segment2_dz
         * belt_span1_tension__d_swing_dot;
-    // d f[z_load] / d z_load_dot
-    df_dqd[8] = -belt_segment2_length__d_belt_segment2_dz
+    df_dqd[coordinate::z_load * NQ + coordinate::z_load] = -belt_segment2_length__d_belt_segment2_dz
         * belt_span1_tension__d_z_load_dot;
-    // d f[x_act] / d pull
-    df_du[0] = 1.0;
+    df_du[coordinate::x_act * NU + input::pull] = 1.0;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -882,14 +894,11 @@ pub fn outputs(
         p.beta * belt_pulley_wrap * belt_pulley_slip_rate
             / sqrt(0.000001 + belt_pulley_slip_rate * belt_pulley_slip_rate),
     ) * belt_span0_tension;
-    // x_belt
-    y[0] = q.x_act;
-    // tension_elastic
-    y[1] = belt_span0_tension;
-    // tension_load
-    y[2] = belt_span1_tension;
-    // friction_power
-    y[3] = belt_pulley_slip_rate * (belt_span1_tension - belt_span0_tension);
+    y[output::x_belt] = q.x_act;
+    y[output::tension_elastic] = belt_span0_tension;
+    y[output::tension_load] = belt_span1_tension;
+    y[output::friction_power] = belt_pulley_slip_rate
+        * (belt_span1_tension - belt_span0_tension);
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -1117,53 +1126,34 @@ pub fn output_jacobians(
     let belt_span1_tension__d_z_load_dot = belt_segment2_length__d_belt_segment2_dz
         * belt_span1_tension__d_belt_pulley_slip_rate
         + belt_span1_tension__d_belt_span0_tension * belt_span0_tension__d_z_load_dot;
-    // d x_belt / d x_act
-    dy_dq[0] = 1.0;
-    // d tension_elastic / d x_act
-    dy_dq[3] = belt_span0_tension__d_x_act;
-    // d tension_elastic / d swing
-    dy_dq[4] = belt_span0_tension__d_swing;
-    // d tension_elastic / d z_load
-    dy_dq[5] = belt_span0_tension__d_z_load;
-    // d tension_load / d x_act
-    dy_dq[6] = belt_span1_tension__d_x_act;
-    // d tension_load / d swing
-    dy_dq[7] = belt_span1_tension__d_swing;
-    // d tension_load / d z_load
-    dy_dq[8] = belt_span1_tension__d_z_load;
-    // d friction_power / d x_act
-    dy_dq[9] = belt_pulley_slip_rate
+    dy_dq[output::x_belt * NQ + coordinate::x_act] = 1.0;
+    dy_dq[output::tension_elastic * NQ + coordinate::x_act] = belt_span0_tension__d_x_act;
+    dy_dq[output::tension_elastic * NQ + coordinate::swing] = belt_span0_tension__d_swing;
+    dy_dq[output::tension_elastic * NQ + coordinate::z_load] = belt_span0_tension__d_z_load;
+    dy_dq[output::tension_load * NQ + coordinate::x_act] = belt_span1_tension__d_x_act;
+    dy_dq[output::tension_load * NQ + coordinate::swing] = belt_span1_tension__d_swing;
+    dy_dq[output::tension_load * NQ + coordinate::z_load] = belt_span1_tension__d_z_load;
+    dy_dq[output::friction_power * NQ + coordinate::x_act] = belt_pulley_slip_rate
         * (belt_span1_tension__d_x_act - belt_span0_tension__d_x_act);
-    // d friction_power / d swing
-    dy_dq[10] = belt_pulley_slip_rate
+    dy_dq[output::friction_power * NQ + coordinate::swing] = belt_pulley_slip_rate
         * (belt_span1_tension__d_swing - belt_span0_tension__d_swing)
         + belt_stretch_rate__d_swing * (belt_span1_tension - belt_span0_tension);
-    // d friction_power / d z_load
-    dy_dq[11] = belt_pulley_slip_rate
+    dy_dq[output::friction_power * NQ + coordinate::z_load] = belt_pulley_slip_rate
         * (belt_span1_tension__d_z_load - belt_span0_tension__d_z_load)
         + belt_segment2_length_rate__d_z_load
             * (belt_span1_tension - belt_span0_tension);
-    // d tension_elastic / d x_act_dot
-    dy_dqd[3] = belt_span0_tension__d_x_act_dot;
-    // d tension_elastic / d swing_dot
-    dy_dqd[4] = belt_span0_tension__d_swing_dot;
-    // d tension_elastic / d z_load_dot
-    dy_dqd[5] = belt_span0_tension__d_z_load_dot;
-    // d tension_load / d x_act_dot
-    dy_dqd[6] = belt_span1_tension__d_x_act_dot;
-    // d tension_load / d swing_dot
-    dy_dqd[7] = belt_span1_tension__d_swing_dot;
-    // d tension_load / d z_load_dot
-    dy_dqd[8] = belt_span1_tension__d_z_load_dot;
-    // d friction_power / d x_act_dot
-    dy_dqd[9] = belt_pulley_slip_rate
+    dy_dqd[output::tension_elastic * NQ + coordinate::x_act] = belt_span0_tension__d_x_act_dot;
+    dy_dqd[output::tension_elastic * NQ + coordinate::swing] = belt_span0_tension__d_swing_dot;
+    dy_dqd[output::tension_elastic * NQ + coordinate::z_load] = belt_span0_tension__d_z_load_dot;
+    dy_dqd[output::tension_load * NQ + coordinate::x_act] = belt_span1_tension__d_x_act_dot;
+    dy_dqd[output::tension_load * NQ + coordinate::swing] = belt_span1_tension__d_swing_dot;
+    dy_dqd[output::tension_load * NQ + coordinate::z_load] = belt_span1_tension__d_z_load_dot;
+    dy_dqd[output::friction_power * NQ + coordinate::x_act] = belt_pulley_slip_rate
         * (belt_span1_tension__d_x_act_dot - belt_span0_tension__d_x_act_dot);
-    // d friction_power / d swing_dot
-    dy_dqd[10] = belt_pulley_slip_rate
+    dy_dqd[output::friction_power * NQ + coordinate::swing] = belt_pulley_slip_rate
         * (belt_span1_tension__d_swing_dot - belt_span0_tension__d_swing_dot)
         + belt_stretch__d_swing * (belt_span1_tension - belt_span0_tension);
-    // d friction_power / d z_load_dot
-    dy_dqd[11] = belt_pulley_slip_rate
+    dy_dqd[output::friction_power * NQ + coordinate::z_load] = belt_pulley_slip_rate
         * (belt_span1_tension__d_z_load_dot - belt_span0_tension__d_z_load_dot)
         + belt_segment2_length__d_belt_segment2_dz
             * (belt_span1_tension - belt_span0_tension);

@@ -21,6 +21,42 @@ pub const NY: usize = 3;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 18;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x_cart: usize = 0;
+    pub const phi: usize = x_cart + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_cart: usize = 0;
+    pub const m_pole: usize = m_cart + 1;
+    pub const l_pole: usize = m_pole + 1;
+    pub const k_cart: usize = l_pole + 1;
+    pub const c_cart: usize = k_cart + 1;
+    pub const c_pole: usize = c_cart + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {
+    pub const push: usize = 0;
+}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const cart_x: usize = 0;
+    pub const tip_ax: usize = cart_x + 1;
+    pub const tip_speed: usize = tip_ax + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "cart_pole",
@@ -117,12 +153,12 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "x_cart",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[3, 4],
+            parameters: &[parameter::k_cart, parameter::c_cart],
         },
         crate::Element {
             name: "phi",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[5],
+            parameters: &[parameter::c_pole],
         },
     ],
     spec_file: "cart_pole.yaml",
@@ -226,12 +262,12 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_cart: a[0],
-            m_pole: a[1],
-            l_pole: a[2],
-            k_cart: a[3],
-            c_cart: a[4],
-            c_pole: a[5],
+            m_cart: a[parameter::m_cart],
+            m_pole: a[parameter::m_pole],
+            l_pole: a[parameter::l_pole],
+            k_cart: a[parameter::k_cart],
+            c_cart: a[parameter::c_cart],
+            c_pole: a[parameter::c_pole],
         }
     }
 }
@@ -250,8 +286,8 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x_cart: a[0],
-            phi: a[1],
+            x_cart: a[coordinate::x_cart],
+            phi: a[coordinate::phi],
         }
     }
 }
@@ -267,7 +303,7 @@ impl Inputs {
     #[inline(always)]
     pub fn new(a: &[f64; NU]) -> Self {
         let _ = a;
-        Inputs { push: a[0] }
+        Inputs { push: a[input::push] }
     }
 }
 
@@ -279,16 +315,13 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let pole_sin = sin(q.phi);
     let pole_com_x__d_phi = -0.5 * p.l_pole * pole_cos;
     let pole_com_z__d_phi = -0.5 * p.l_pole * pole_sin;
-    // M[x_cart, x_cart]
-    m[0] = p.m_cart + p.m_pole;
-    // M[x_cart, phi]
-    m[1] = p.m_pole * pole_com_x__d_phi;
-    // M[phi, phi]
-    m[3] = p.m_pole
+    m[coordinate::x_cart * NQ + coordinate::x_cart] = p.m_cart + p.m_pole;
+    m[coordinate::x_cart * NQ + coordinate::phi] = p.m_pole * pole_com_x__d_phi;
+    m[coordinate::phi * NQ + coordinate::phi] = p.m_pole
         * ((1.0 / 12.0) * p.l_pole * p.l_pole + pole_com_x__d_phi * pole_com_x__d_phi
             + pole_com_z__d_phi * pole_com_z__d_phi);
-    // M[phi, x_cart]
-    m[2] = m[1];
+    m[coordinate::phi * NQ + coordinate::x_cart] = m[coordinate::x_cart * NQ
+        + coordinate::phi];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -306,10 +339,8 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let pole_com_x_rate_rate = -0.5 * p.l_pole * pole_sin_rate_rate;
     let pole_cos_rate_rate = -qd.phi * pole_sin_rate;
     let pole_com_z_rate_rate = 0.5 * p.l_pole * pole_cos_rate_rate;
-    // k[x_cart]
-    k[0] = -p.m_pole * pole_com_x_rate_rate - q.x_cart * p.k_cart;
-    // k[phi]
-    k[1] = p.m_pole
+    k[coordinate::x_cart] = -p.m_pole * pole_com_x_rate_rate - q.x_cart * p.k_cart;
+    k[coordinate::phi] = p.m_pole
         * (4.905 * p.l_pole * pole_sin - pole_com_x__d_phi * pole_com_x_rate_rate
             - pole_com_z__d_phi * pole_com_z_rate_rate);
 }
@@ -325,10 +356,8 @@ pub fn nonconservative_forces(
     let p = Parameters::new(p);
     let qd = Coordinates::new(qd);
     let u = Inputs::new(u);
-    // Q_nc[x_cart]
-    qnc[0] = u.push - qd.x_cart * p.c_cart;
-    // Q_nc[phi]
-    qnc[1] = -qd.phi * p.c_pole;
+    qnc[coordinate::x_cart] = u.push - qd.x_cart * p.c_cart;
+    qnc[coordinate::phi] = -qd.phi * p.c_pole;
 }
 
 /// M(q) and f = k + Q_nc together, sharing intermediates.
@@ -354,21 +383,16 @@ pub fn dynamics(
     let pole_com_x_rate_rate = -0.5 * p.l_pole * pole_sin_rate_rate;
     let pole_cos_rate_rate = -qd.phi * pole_sin_rate;
     let pole_com_z_rate_rate = 0.5 * p.l_pole * pole_cos_rate_rate;
-    // M[x_cart, x_cart]
-    m[0] = p.m_cart + p.m_pole;
-    // M[x_cart, phi]
-    m[1] = p.m_pole * pole_com_x__d_phi;
-    // M[phi, phi]
-    m[3] = p.m_pole
+    m[coordinate::x_cart * NQ + coordinate::x_cart] = p.m_cart + p.m_pole;
+    m[coordinate::x_cart * NQ + coordinate::phi] = p.m_pole * pole_com_x__d_phi;
+    m[coordinate::phi * NQ + coordinate::phi] = p.m_pole
         * ((1.0 / 12.0) * p.l_pole * p.l_pole + pole_com_x__d_phi * pole_com_x__d_phi
             + pole_com_z__d_phi * pole_com_z__d_phi);
-    // M[phi, x_cart]
-    m[2] = m[1];
-    // f[x_cart]
-    f[0] = u.push - p.m_pole * pole_com_x_rate_rate - q.x_cart * p.k_cart
-        - qd.x_cart * p.c_cart;
-    // f[phi]
-    f[1] = p.m_pole
+    m[coordinate::phi * NQ + coordinate::x_cart] = m[coordinate::x_cart * NQ
+        + coordinate::phi];
+    f[coordinate::x_cart] = u.push - p.m_pole * pole_com_x_rate_rate
+        - q.x_cart * p.k_cart - qd.x_cart * p.c_cart;
+    f[coordinate::phi] = p.m_pole
         * (4.905 * p.l_pole * pole_sin - pole_com_x__d_phi * pole_com_x_rate_rate
             - pole_com_z__d_phi * pole_com_z_rate_rate) - qd.phi * p.c_pole;
 }
@@ -402,22 +426,17 @@ pub fn force_jacobians(
         * pole_sin_rate_rate__d_phi_dot;
     let pole_cos_rate_rate__d_phi_dot = -qd.phi * pole_cos - pole_sin_rate;
     let pole_com_z_rate_rate__d_phi_dot = 0.5 * p.l_pole * pole_cos_rate_rate__d_phi_dot;
-    // d f[x_cart] / d x_cart
-    df_dq[0] = -p.k_cart;
-    // d f[x_cart] / d phi
-    df_dq[1] = p.m_pole * pole_com_z_rate_rate;
-    // d f[phi] / d phi
-    df_dq[3] = 4.905 * p.m_pole * p.l_pole * pole_cos;
-    // d f[x_cart] / d x_cart_dot
-    df_dqd[0] = -p.c_cart;
-    // d f[x_cart] / d phi_dot
-    df_dqd[1] = -p.m_pole * pole_com_x_rate_rate__d_phi_dot;
-    // d f[phi] / d phi_dot
-    df_dqd[3] = p.m_pole
+    df_dq[coordinate::x_cart * NQ + coordinate::x_cart] = -p.k_cart;
+    df_dq[coordinate::x_cart * NQ + coordinate::phi] = p.m_pole * pole_com_z_rate_rate;
+    df_dq[coordinate::phi * NQ + coordinate::phi] = 4.905 * p.m_pole * p.l_pole
+        * pole_cos;
+    df_dqd[coordinate::x_cart * NQ + coordinate::x_cart] = -p.c_cart;
+    df_dqd[coordinate::x_cart * NQ + coordinate::phi] = -p.m_pole
+        * pole_com_x_rate_rate__d_phi_dot;
+    df_dqd[coordinate::phi * NQ + coordinate::phi] = p.m_pole
         * (-pole_com_x__d_phi * pole_com_x_rate_rate__d_phi_dot
             - pole_com_z__d_phi * pole_com_z_rate_rate__d_phi_dot) - p.c_pole;
-    // d f[x_cart] / d push
-    df_du[0] = 1.0;
+    df_du[coordinate::x_cart * NU + input::push] = 1.0;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -439,10 +458,9 @@ pub fn mass_matrix_derivative(
     let pole_cos_rate_accel = -qdd.phi * pole_sin;
     let pole_com_z_rate_accel = 0.5 * p.l_pole * pole_cos_rate_accel;
     let pole_com_z_rate_accel__d_phi = -0.5 * p.l_pole * pole_sin_rate_accel;
-    // d (M qdd)[x_cart] / d phi
-    dma_dq[1] = -p.m_pole * pole_com_z_rate_accel;
-    // d (M qdd)[phi] / d phi
-    dma_dq[3] = p.m_pole * pole_com_z__d_phi
+    dma_dq[coordinate::x_cart * NQ + coordinate::phi] = -p.m_pole
+        * pole_com_z_rate_accel;
+    dma_dq[coordinate::phi * NQ + coordinate::phi] = p.m_pole * pole_com_z__d_phi
         * (pole_com_z_rate_accel__d_phi - pole_com_x_rate_accel);
 }
 
@@ -464,12 +482,10 @@ pub fn outputs(
     let tip_speed_x = qd.x_cart - qd.phi * p.l_pole * pole_cos;
     let tip_speed_z = -qd.phi * p.l_pole * pole_sin;
     let tip_speed = norm(tip_speed_x, tip_speed_z);
-    // cart_x
-    y[0] = q.x_cart;
-    // tip_ax
-    y[1] = p.l_pole * (qd.phi * qd.phi * pole_sin - qdd.phi * pole_cos) + qdd.x_cart;
-    // tip_speed
-    y[2] = tip_speed;
+    y[output::cart_x] = q.x_cart;
+    y[output::tip_ax] = p.l_pole * (qd.phi * qd.phi * pole_sin - qdd.phi * pole_cos)
+        + qdd.x_cart;
+    y[output::tip_speed] = tip_speed;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -509,22 +525,15 @@ pub fn output_jacobians(
     let tip_speed_z__d_phi_dot = -p.l_pole * pole_sin;
     let tip_speed__d_phi_dot = tip_speed__d_tip_speed_x * tip_speed_x__d_phi_dot
         + tip_speed__d_tip_speed_z * tip_speed_z__d_phi_dot;
-    // d cart_x / d x_cart
-    dy_dq[0] = 1.0;
-    // d tip_ax / d phi
-    dy_dq[3] = p.l_pole * (qdd.phi * pole_sin + qd.phi * qd.phi * pole_cos);
-    // d tip_speed / d phi
-    dy_dq[5] = tip_speed__d_phi;
-    // d tip_ax / d phi_dot
-    dy_dqd[3] = 2.0 * qd.phi * p.l_pole * pole_sin;
-    // d tip_speed / d x_cart_dot
-    dy_dqd[4] = tip_speed__d_tip_speed_x;
-    // d tip_speed / d phi_dot
-    dy_dqd[5] = tip_speed__d_phi_dot;
-    // d tip_ax / d x_cart_ddot
-    dy_dqdd[2] = 1.0;
-    // d tip_ax / d phi_ddot
-    dy_dqdd[3] = -p.l_pole * pole_cos;
+    dy_dq[output::cart_x * NQ + coordinate::x_cart] = 1.0;
+    dy_dq[output::tip_ax * NQ + coordinate::phi] = p.l_pole
+        * (qdd.phi * pole_sin + qd.phi * qd.phi * pole_cos);
+    dy_dq[output::tip_speed * NQ + coordinate::phi] = tip_speed__d_phi;
+    dy_dqd[output::tip_ax * NQ + coordinate::phi] = 2.0 * qd.phi * p.l_pole * pole_sin;
+    dy_dqd[output::tip_speed * NQ + coordinate::x_cart] = tip_speed__d_tip_speed_x;
+    dy_dqd[output::tip_speed * NQ + coordinate::phi] = tip_speed__d_phi_dot;
+    dy_dqdd[output::tip_ax * NQ + coordinate::x_cart] = 1.0;
+    dy_dqdd[output::tip_ax * NQ + coordinate::phi] = -p.l_pole * pole_cos;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

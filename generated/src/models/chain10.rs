@@ -21,6 +21,60 @@ pub const NY: usize = 1;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 98;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const q1: usize = 0;
+    pub const q2: usize = q1 + 1;
+    pub const q3: usize = q2 + 1;
+    pub const q4: usize = q3 + 1;
+    pub const q5: usize = q4 + 1;
+    pub const q6: usize = q5 + 1;
+    pub const q7: usize = q6 + 1;
+    pub const q8: usize = q7 + 1;
+    pub const q9: usize = q8 + 1;
+    pub const q10: usize = q9 + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m1: usize = 0;
+    pub const l1: usize = m1 + 1;
+    pub const m2: usize = l1 + 1;
+    pub const l2: usize = m2 + 1;
+    pub const m3: usize = l2 + 1;
+    pub const l3: usize = m3 + 1;
+    pub const m4: usize = l3 + 1;
+    pub const l4: usize = m4 + 1;
+    pub const m5: usize = l4 + 1;
+    pub const l5: usize = m5 + 1;
+    pub const m6: usize = l5 + 1;
+    pub const l6: usize = m6 + 1;
+    pub const m7: usize = l6 + 1;
+    pub const l7: usize = m7 + 1;
+    pub const m8: usize = l7 + 1;
+    pub const l8: usize = m8 + 1;
+    pub const m9: usize = l8 + 1;
+    pub const l9: usize = m9 + 1;
+    pub const m10: usize = l9 + 1;
+    pub const l10: usize = m10 + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const tip_z: usize = 0;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "chain10",
@@ -602,26 +656,26 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m1: a[0],
-            l1: a[1],
-            m2: a[2],
-            l2: a[3],
-            m3: a[4],
-            l3: a[5],
-            m4: a[6],
-            l4: a[7],
-            m5: a[8],
-            l5: a[9],
-            m6: a[10],
-            l6: a[11],
-            m7: a[12],
-            l7: a[13],
-            m8: a[14],
-            l8: a[15],
-            m9: a[16],
-            l9: a[17],
-            m10: a[18],
-            l10: a[19],
+            m1: a[parameter::m1],
+            l1: a[parameter::l1],
+            m2: a[parameter::m2],
+            l2: a[parameter::l2],
+            m3: a[parameter::m3],
+            l3: a[parameter::l3],
+            m4: a[parameter::m4],
+            l4: a[parameter::l4],
+            m5: a[parameter::m5],
+            l5: a[parameter::l5],
+            m6: a[parameter::m6],
+            l6: a[parameter::l6],
+            m7: a[parameter::m7],
+            l7: a[parameter::l7],
+            m8: a[parameter::m8],
+            l8: a[parameter::l8],
+            m9: a[parameter::m9],
+            l9: a[parameter::l9],
+            m10: a[parameter::m10],
+            l10: a[parameter::l10],
         }
     }
 }
@@ -656,16 +710,16 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            q1: a[0],
-            q2: a[1],
-            q3: a[2],
-            q4: a[3],
-            q5: a[4],
-            q6: a[5],
-            q7: a[6],
-            q8: a[7],
-            q9: a[8],
-            q10: a[9],
+            q1: a[coordinate::q1],
+            q2: a[coordinate::q2],
+            q3: a[coordinate::q3],
+            q4: a[coordinate::q4],
+            q5: a[coordinate::q5],
+            q6: a[coordinate::q6],
+            q7: a[coordinate::q7],
+            q8: a[coordinate::q8],
+            q9: a[coordinate::q9],
+            q10: a[coordinate::q10],
         }
     }
 }
@@ -910,8 +964,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let rod10_com_z__d_q9 = 0.5 * p.l10 * rod10_cos + rod10_z__d_q9;
     let rod10_com_x__d_q10 = -0.5 * p.l10 * rod10_sin;
     let rod10_com_z__d_q10 = 0.5 * p.l10 * rod10_cos;
-    // M[q1, q1]
-    m[0] = p.m1
+    m[coordinate::q1 * NQ + coordinate::q1] = p.m1
         * ((1.0 / 12.0) * p.l1 * p.l1 + rod1_com_x * rod1_com_x
             + rod1_com_z * rod1_com_z)
         + p.m10
@@ -941,8 +994,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_x
                 + rod9_com_x__d_q1 * rod9_com_x__d_q1);
-    // M[q1, q2]
-    m[1] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q2] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q2
             + rod10_com_x__d_q1 * rod10_com_x__d_q2)
         + p.m2
@@ -969,8 +1021,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q2
                 + rod9_com_x__d_q1 * rod9_com_x__d_q2);
-    // M[q1, q3]
-    m[2] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q3] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q3
             + rod10_com_x__d_q1 * rod10_com_x__d_q3)
         + p.m3
@@ -994,8 +1045,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q3
                 + rod9_com_x__d_q1 * rod9_com_x__d_q3);
-    // M[q1, q4]
-    m[3] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q4
             + rod10_com_x__d_q1 * rod10_com_x__d_q4)
         + p.m4
@@ -1016,8 +1066,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q4
                 + rod9_com_x__d_q1 * rod9_com_x__d_q4);
-    // M[q1, q5]
-    m[4] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q5
             + rod10_com_x__d_q1 * rod10_com_x__d_q5)
         + p.m5
@@ -1035,8 +1084,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q5
                 + rod9_com_x__d_q1 * rod9_com_x__d_q5);
-    // M[q1, q6]
-    m[5] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q6
             + rod10_com_x__d_q1 * rod10_com_x__d_q6)
         + p.m6
@@ -1051,8 +1099,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q6
                 + rod9_com_x__d_q1 * rod9_com_x__d_q6);
-    // M[q1, q7]
-    m[6] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q7
             + rod10_com_x__d_q1 * rod10_com_x__d_q7)
         + p.m7
@@ -1064,8 +1111,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q7
                 + rod9_com_x__d_q1 * rod9_com_x__d_q7);
-    // M[q1, q8]
-    m[7] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q8
             + rod10_com_x__d_q1 * rod10_com_x__d_q8)
         + p.m8
@@ -1074,19 +1120,16 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q8
                 + rod9_com_x__d_q1 * rod9_com_x__d_q8);
-    // M[q1, q9]
-    m[8] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q9
             + rod10_com_x__d_q1 * rod10_com_x__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q9
                 + rod9_com_x__d_q1 * rod9_com_x__d_q9);
-    // M[q1, q10]
-    m[9] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q10
             + rod10_com_x__d_q1 * rod10_com_x__d_q10);
-    // M[q2, q2]
-    m[11] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q2] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q2
             + rod10_com_z__d_q2 * rod10_com_z__d_q2)
         + p.m2
@@ -1113,8 +1156,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q2
                 + rod9_com_z__d_q2 * rod9_com_z__d_q2);
-    // M[q2, q3]
-    m[12] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q3] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q3
             + rod10_com_z__d_q2 * rod10_com_z__d_q3)
         + p.m3
@@ -1138,8 +1180,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q3
                 + rod9_com_z__d_q2 * rod9_com_z__d_q3);
-    // M[q2, q4]
-    m[13] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q4
             + rod10_com_z__d_q2 * rod10_com_z__d_q4)
         + p.m4
@@ -1160,8 +1201,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q4
                 + rod9_com_z__d_q2 * rod9_com_z__d_q4);
-    // M[q2, q5]
-    m[14] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q5
             + rod10_com_z__d_q2 * rod10_com_z__d_q5)
         + p.m5
@@ -1179,8 +1219,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q5
                 + rod9_com_z__d_q2 * rod9_com_z__d_q5);
-    // M[q2, q6]
-    m[15] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q6
             + rod10_com_z__d_q2 * rod10_com_z__d_q6)
         + p.m6
@@ -1195,8 +1234,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q6
                 + rod9_com_z__d_q2 * rod9_com_z__d_q6);
-    // M[q2, q7]
-    m[16] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q7
             + rod10_com_z__d_q2 * rod10_com_z__d_q7)
         + p.m7
@@ -1208,8 +1246,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q7
                 + rod9_com_z__d_q2 * rod9_com_z__d_q7);
-    // M[q2, q8]
-    m[17] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q8
             + rod10_com_z__d_q2 * rod10_com_z__d_q8)
         + p.m8
@@ -1218,19 +1255,16 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q8
                 + rod9_com_z__d_q2 * rod9_com_z__d_q8);
-    // M[q2, q9]
-    m[18] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q9
             + rod10_com_z__d_q2 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q9
                 + rod9_com_z__d_q2 * rod9_com_z__d_q9);
-    // M[q2, q10]
-    m[19] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q10
             + rod10_com_z__d_q2 * rod10_com_z__d_q10);
-    // M[q3, q3]
-    m[22] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q3] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q3
             + rod10_com_z__d_q3 * rod10_com_z__d_q3)
         + p.m3
@@ -1254,8 +1288,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q3
                 + rod9_com_z__d_q3 * rod9_com_z__d_q3);
-    // M[q3, q4]
-    m[23] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q4
             + rod10_com_z__d_q3 * rod10_com_z__d_q4)
         + p.m4
@@ -1276,8 +1309,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q4
                 + rod9_com_z__d_q3 * rod9_com_z__d_q4);
-    // M[q3, q5]
-    m[24] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q5
             + rod10_com_z__d_q3 * rod10_com_z__d_q5)
         + p.m5
@@ -1295,8 +1327,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q5
                 + rod9_com_z__d_q3 * rod9_com_z__d_q5);
-    // M[q3, q6]
-    m[25] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q6
             + rod10_com_z__d_q3 * rod10_com_z__d_q6)
         + p.m6
@@ -1311,8 +1342,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q6
                 + rod9_com_z__d_q3 * rod9_com_z__d_q6);
-    // M[q3, q7]
-    m[26] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q7
             + rod10_com_z__d_q3 * rod10_com_z__d_q7)
         + p.m7
@@ -1324,8 +1354,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q7
                 + rod9_com_z__d_q3 * rod9_com_z__d_q7);
-    // M[q3, q8]
-    m[27] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q8
             + rod10_com_z__d_q3 * rod10_com_z__d_q8)
         + p.m8
@@ -1334,19 +1363,16 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q8
                 + rod9_com_z__d_q3 * rod9_com_z__d_q8);
-    // M[q3, q9]
-    m[28] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q9
             + rod10_com_z__d_q3 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q9
                 + rod9_com_z__d_q3 * rod9_com_z__d_q9);
-    // M[q3, q10]
-    m[29] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q10
             + rod10_com_z__d_q3 * rod10_com_z__d_q10);
-    // M[q4, q4]
-    m[33] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q4
             + rod10_com_z__d_q4 * rod10_com_z__d_q4)
         + p.m4
@@ -1367,8 +1393,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q4
                 + rod9_com_z__d_q4 * rod9_com_z__d_q4);
-    // M[q4, q5]
-    m[34] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q5
             + rod10_com_z__d_q4 * rod10_com_z__d_q5)
         + p.m5
@@ -1386,8 +1411,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q5
                 + rod9_com_z__d_q4 * rod9_com_z__d_q5);
-    // M[q4, q6]
-    m[35] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q6
             + rod10_com_z__d_q4 * rod10_com_z__d_q6)
         + p.m6
@@ -1402,8 +1426,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q6
                 + rod9_com_z__d_q4 * rod9_com_z__d_q6);
-    // M[q4, q7]
-    m[36] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q7
             + rod10_com_z__d_q4 * rod10_com_z__d_q7)
         + p.m7
@@ -1415,8 +1438,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q7
                 + rod9_com_z__d_q4 * rod9_com_z__d_q7);
-    // M[q4, q8]
-    m[37] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q8
             + rod10_com_z__d_q4 * rod10_com_z__d_q8)
         + p.m8
@@ -1425,19 +1447,16 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q8
                 + rod9_com_z__d_q4 * rod9_com_z__d_q8);
-    // M[q4, q9]
-    m[38] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q9
             + rod10_com_z__d_q4 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q9
                 + rod9_com_z__d_q4 * rod9_com_z__d_q9);
-    // M[q4, q10]
-    m[39] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q10
             + rod10_com_z__d_q4 * rod10_com_z__d_q10);
-    // M[q5, q5]
-    m[44] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q5
             + rod10_com_z__d_q5 * rod10_com_z__d_q5)
         + p.m5
@@ -1455,8 +1474,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q5
                 + rod9_com_z__d_q5 * rod9_com_z__d_q5);
-    // M[q5, q6]
-    m[45] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q6
             + rod10_com_z__d_q5 * rod10_com_z__d_q6)
         + p.m6
@@ -1471,8 +1489,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q6
                 + rod9_com_z__d_q5 * rod9_com_z__d_q6);
-    // M[q5, q7]
-    m[46] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q7
             + rod10_com_z__d_q5 * rod10_com_z__d_q7)
         + p.m7
@@ -1484,8 +1501,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q7
                 + rod9_com_z__d_q5 * rod9_com_z__d_q7);
-    // M[q5, q8]
-    m[47] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q8
             + rod10_com_z__d_q5 * rod10_com_z__d_q8)
         + p.m8
@@ -1494,19 +1510,16 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q8
                 + rod9_com_z__d_q5 * rod9_com_z__d_q8);
-    // M[q5, q9]
-    m[48] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q9
             + rod10_com_z__d_q5 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q9
                 + rod9_com_z__d_q5 * rod9_com_z__d_q9);
-    // M[q5, q10]
-    m[49] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q10
             + rod10_com_z__d_q5 * rod10_com_z__d_q10);
-    // M[q6, q6]
-    m[55] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q6
             + rod10_com_z__d_q6 * rod10_com_z__d_q6)
         + p.m6
@@ -1521,8 +1534,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z__d_q6);
-    // M[q6, q7]
-    m[56] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q7
             + rod10_com_z__d_q6 * rod10_com_z__d_q7)
         + p.m7
@@ -1534,8 +1546,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q7
                 + rod9_com_z__d_q6 * rod9_com_z__d_q7);
-    // M[q6, q8]
-    m[57] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q8
             + rod10_com_z__d_q6 * rod10_com_z__d_q8)
         + p.m8
@@ -1544,19 +1555,16 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q8
                 + rod9_com_z__d_q6 * rod9_com_z__d_q8);
-    // M[q6, q9]
-    m[58] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q9
             + rod10_com_z__d_q6 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q9
                 + rod9_com_z__d_q6 * rod9_com_z__d_q9);
-    // M[q6, q10]
-    m[59] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q10
             + rod10_com_z__d_q6 * rod10_com_z__d_q10);
-    // M[q7, q7]
-    m[66] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q7
             + rod10_com_z__d_q7 * rod10_com_z__d_q7)
         + p.m7
@@ -1568,8 +1576,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q7 * rod9_com_x__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z__d_q7);
-    // M[q7, q8]
-    m[67] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q8
             + rod10_com_z__d_q7 * rod10_com_z__d_q8)
         + p.m8
@@ -1578,19 +1585,16 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q7 * rod9_com_x__d_q8
                 + rod9_com_z__d_q7 * rod9_com_z__d_q8);
-    // M[q7, q9]
-    m[68] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q9
             + rod10_com_z__d_q7 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q7 * rod9_com_x__d_q9
                 + rod9_com_z__d_q7 * rod9_com_z__d_q9);
-    // M[q7, q10]
-    m[69] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q10
             + rod10_com_z__d_q7 * rod10_com_z__d_q10);
-    // M[q8, q8]
-    m[77] = p.m10
+    m[coordinate::q8 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q8 * rod10_com_x__d_q8
             + rod10_com_z__d_q8 * rod10_com_z__d_q8)
         + p.m8
@@ -1599,122 +1603,72 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q8 * rod9_com_x__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z__d_q8);
-    // M[q8, q9]
-    m[78] = p.m10
+    m[coordinate::q8 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q8 * rod10_com_x__d_q9
             + rod10_com_z__d_q8 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q8 * rod9_com_x__d_q9
                 + rod9_com_z__d_q8 * rod9_com_z__d_q9);
-    // M[q8, q10]
-    m[79] = p.m10
+    m[coordinate::q8 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q8 * rod10_com_x__d_q10
             + rod10_com_z__d_q8 * rod10_com_z__d_q10);
-    // M[q9, q9]
-    m[88] = p.m10
+    m[coordinate::q9 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q9 * rod10_com_x__d_q9
             + rod10_com_z__d_q9 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q9 * rod9_com_x__d_q9
                 + rod9_com_z__d_q9 * rod9_com_z__d_q9);
-    // M[q9, q10]
-    m[89] = p.m10
+    m[coordinate::q9 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q9 * rod10_com_x__d_q10
             + rod10_com_z__d_q9 * rod10_com_z__d_q10);
-    // M[q10, q10]
-    m[99] = p.m10
+    m[coordinate::q10 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q10 * rod10_com_x__d_q10
             + rod10_com_z__d_q10 * rod10_com_z__d_q10);
-    // M[q2, q1]
-    m[10] = m[1];
-    // M[q3, q1]
-    m[20] = m[2];
-    // M[q4, q1]
-    m[30] = m[3];
-    // M[q5, q1]
-    m[40] = m[4];
-    // M[q6, q1]
-    m[50] = m[5];
-    // M[q7, q1]
-    m[60] = m[6];
-    // M[q8, q1]
-    m[70] = m[7];
-    // M[q9, q1]
-    m[80] = m[8];
-    // M[q10, q1]
-    m[90] = m[9];
-    // M[q3, q2]
-    m[21] = m[12];
-    // M[q4, q2]
-    m[31] = m[13];
-    // M[q5, q2]
-    m[41] = m[14];
-    // M[q6, q2]
-    m[51] = m[15];
-    // M[q7, q2]
-    m[61] = m[16];
-    // M[q8, q2]
-    m[71] = m[17];
-    // M[q9, q2]
-    m[81] = m[18];
-    // M[q10, q2]
-    m[91] = m[19];
-    // M[q4, q3]
-    m[32] = m[23];
-    // M[q5, q3]
-    m[42] = m[24];
-    // M[q6, q3]
-    m[52] = m[25];
-    // M[q7, q3]
-    m[62] = m[26];
-    // M[q8, q3]
-    m[72] = m[27];
-    // M[q9, q3]
-    m[82] = m[28];
-    // M[q10, q3]
-    m[92] = m[29];
-    // M[q5, q4]
-    m[43] = m[34];
-    // M[q6, q4]
-    m[53] = m[35];
-    // M[q7, q4]
-    m[63] = m[36];
-    // M[q8, q4]
-    m[73] = m[37];
-    // M[q9, q4]
-    m[83] = m[38];
-    // M[q10, q4]
-    m[93] = m[39];
-    // M[q6, q5]
-    m[54] = m[45];
-    // M[q7, q5]
-    m[64] = m[46];
-    // M[q8, q5]
-    m[74] = m[47];
-    // M[q9, q5]
-    m[84] = m[48];
-    // M[q10, q5]
-    m[94] = m[49];
-    // M[q7, q6]
-    m[65] = m[56];
-    // M[q8, q6]
-    m[75] = m[57];
-    // M[q9, q6]
-    m[85] = m[58];
-    // M[q10, q6]
-    m[95] = m[59];
-    // M[q8, q7]
-    m[76] = m[67];
-    // M[q9, q7]
-    m[86] = m[68];
-    // M[q10, q7]
-    m[96] = m[69];
-    // M[q9, q8]
-    m[87] = m[78];
-    // M[q10, q8]
-    m[97] = m[79];
-    // M[q10, q9]
-    m[98] = m[89];
+    m[coordinate::q2 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q2];
+    m[coordinate::q3 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q3];
+    m[coordinate::q4 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q4];
+    m[coordinate::q5 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q10];
+    m[coordinate::q3 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q3];
+    m[coordinate::q4 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q4];
+    m[coordinate::q5 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q10];
+    m[coordinate::q4 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q4];
+    m[coordinate::q5 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q10];
+    m[coordinate::q5 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q10];
+    m[coordinate::q6 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q10];
+    m[coordinate::q7 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q10];
+    m[coordinate::q8 * NQ + coordinate::q7] = m[coordinate::q7 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q7] = m[coordinate::q7 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q7] = m[coordinate::q7 * NQ + coordinate::q10];
+    m[coordinate::q9 * NQ + coordinate::q8] = m[coordinate::q8 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q8] = m[coordinate::q8 * NQ + coordinate::q10];
+    m[coordinate::q10 * NQ + coordinate::q9] = m[coordinate::q9 * NQ + coordinate::q10];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -2060,8 +2014,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let rod10_sin_rate_rate = rod10_cos_rate * rod10_sin_rate__d_rod10_cos;
     let rod10_z_rate_rate = p.l9 * rod9_sin_rate_rate + rod9_z_rate_rate;
     let rod10_com_z_rate_rate = 0.5 * p.l10 * rod10_sin_rate_rate + rod10_z_rate_rate;
-    // k[q1]
-    k[0] = p.m10
+    k[coordinate::q1] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x * rod10_com_z_rate_rate
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate - 9.81 * rod10_x)
         + p.m2
@@ -2091,8 +2044,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m1
             * (rod1_com_z * rod1_com_x_rate_rate - 4.905 * p.l1 * rod1_cos
                 - rod1_com_x * rod1_com_z_rate_rate);
-    // k[q2]
-    k[1] = p.m10
+    k[coordinate::q2] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q2 * rod10_com_x_rate_rate
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q2)
         + p.m3
@@ -2119,8 +2071,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m2
             * (-4.905 * p.l2 * rod2_cos - rod2_com_x__d_q2 * rod2_com_x_rate_rate
                 - rod2_com_z__d_q2 * rod2_com_z_rate_rate);
-    // k[q3]
-    k[2] = p.m10
+    k[coordinate::q3] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q3 * rod10_com_x_rate_rate
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q3)
         + p.m4
@@ -2144,8 +2095,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m3
             * (-4.905 * p.l3 * rod3_cos - rod3_com_x__d_q3 * rod3_com_x_rate_rate
                 - rod3_com_z__d_q3 * rod3_com_z_rate_rate);
-    // k[q4]
-    k[3] = p.m10
+    k[coordinate::q4] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q4 * rod10_com_x_rate_rate
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q4)
         + p.m5
@@ -2166,8 +2116,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m4
             * (-4.905 * p.l4 * rod4_cos - rod4_com_x__d_q4 * rod4_com_x_rate_rate
                 - rod4_com_z__d_q4 * rod4_com_z_rate_rate);
-    // k[q5]
-    k[4] = p.m10
+    k[coordinate::q5] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q5 * rod10_com_x_rate_rate
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q5)
         + p.m6
@@ -2185,8 +2134,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m5
             * (-4.905 * p.l5 * rod5_cos - rod5_com_x__d_q5 * rod5_com_x_rate_rate
                 - rod5_com_z__d_q5 * rod5_com_z_rate_rate);
-    // k[q6]
-    k[5] = p.m10
+    k[coordinate::q6] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q6 * rod10_com_x_rate_rate
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q6)
         + p.m7
@@ -2201,8 +2149,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m6
             * (-4.905 * p.l6 * rod6_cos - rod6_com_x__d_q6 * rod6_com_x_rate_rate
                 - rod6_com_z__d_q6 * rod6_com_z_rate_rate);
-    // k[q7]
-    k[6] = p.m10
+    k[coordinate::q7] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q7 * rod10_com_x_rate_rate
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q7)
         + p.m8
@@ -2214,8 +2161,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m7
             * (-4.905 * p.l7 * rod7_cos - rod7_com_x__d_q7 * rod7_com_x_rate_rate
                 - rod7_com_z__d_q7 * rod7_com_z_rate_rate);
-    // k[q8]
-    k[7] = p.m10
+    k[coordinate::q8] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q8 * rod10_com_x_rate_rate
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q8)
         + p.m9
@@ -2224,15 +2170,13 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m8
             * (-4.905 * p.l8 * rod8_cos - rod8_com_x__d_q8 * rod8_com_x_rate_rate
                 - rod8_com_z__d_q8 * rod8_com_z_rate_rate);
-    // k[q9]
-    k[8] = p.m10
+    k[coordinate::q9] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q9 * rod10_com_x_rate_rate
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q9)
         + p.m9
             * (-4.905 * p.l9 * rod9_cos - rod9_com_x__d_q9 * rod9_com_x_rate_rate
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate);
-    // k[q10]
-    k[9] = p.m10
+    k[coordinate::q10] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate);
 }
@@ -2598,8 +2542,7 @@ pub fn dynamics(
     let rod10_sin_rate_rate = rod10_cos_rate * rod10_sin_rate__d_rod10_cos;
     let rod10_z_rate_rate = p.l9 * rod9_sin_rate_rate + rod9_z_rate_rate;
     let rod10_com_z_rate_rate = 0.5 * p.l10 * rod10_sin_rate_rate + rod10_z_rate_rate;
-    // M[q1, q1]
-    m[0] = p.m1
+    m[coordinate::q1 * NQ + coordinate::q1] = p.m1
         * ((1.0 / 12.0) * p.l1 * p.l1 + rod1_com_x * rod1_com_x
             + rod1_com_z * rod1_com_z)
         + p.m10
@@ -2629,8 +2572,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_x
                 + rod9_com_x__d_q1 * rod9_com_x__d_q1);
-    // M[q1, q2]
-    m[1] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q2] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q2
             + rod10_com_x__d_q1 * rod10_com_x__d_q2)
         + p.m2
@@ -2657,8 +2599,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q2
                 + rod9_com_x__d_q1 * rod9_com_x__d_q2);
-    // M[q1, q3]
-    m[2] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q3] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q3
             + rod10_com_x__d_q1 * rod10_com_x__d_q3)
         + p.m3
@@ -2682,8 +2623,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q3
                 + rod9_com_x__d_q1 * rod9_com_x__d_q3);
-    // M[q1, q4]
-    m[3] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q4
             + rod10_com_x__d_q1 * rod10_com_x__d_q4)
         + p.m4
@@ -2704,8 +2644,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q4
                 + rod9_com_x__d_q1 * rod9_com_x__d_q4);
-    // M[q1, q5]
-    m[4] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q5
             + rod10_com_x__d_q1 * rod10_com_x__d_q5)
         + p.m5
@@ -2723,8 +2662,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q5
                 + rod9_com_x__d_q1 * rod9_com_x__d_q5);
-    // M[q1, q6]
-    m[5] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q6
             + rod10_com_x__d_q1 * rod10_com_x__d_q6)
         + p.m6
@@ -2739,8 +2677,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q6
                 + rod9_com_x__d_q1 * rod9_com_x__d_q6);
-    // M[q1, q7]
-    m[6] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q7
             + rod10_com_x__d_q1 * rod10_com_x__d_q7)
         + p.m7
@@ -2752,8 +2689,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q7
                 + rod9_com_x__d_q1 * rod9_com_x__d_q7);
-    // M[q1, q8]
-    m[7] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q8
             + rod10_com_x__d_q1 * rod10_com_x__d_q8)
         + p.m8
@@ -2762,19 +2698,16 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q8
                 + rod9_com_x__d_q1 * rod9_com_x__d_q8);
-    // M[q1, q9]
-    m[8] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q9
             + rod10_com_x__d_q1 * rod10_com_x__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x * rod9_com_z__d_q9
                 + rod9_com_x__d_q1 * rod9_com_x__d_q9);
-    // M[q1, q10]
-    m[9] = p.m10
+    m[coordinate::q1 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x * rod10_com_z__d_q10
             + rod10_com_x__d_q1 * rod10_com_x__d_q10);
-    // M[q2, q2]
-    m[11] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q2] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q2
             + rod10_com_z__d_q2 * rod10_com_z__d_q2)
         + p.m2
@@ -2801,8 +2734,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q2
                 + rod9_com_z__d_q2 * rod9_com_z__d_q2);
-    // M[q2, q3]
-    m[12] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q3] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q3
             + rod10_com_z__d_q2 * rod10_com_z__d_q3)
         + p.m3
@@ -2826,8 +2758,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q3
                 + rod9_com_z__d_q2 * rod9_com_z__d_q3);
-    // M[q2, q4]
-    m[13] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q4
             + rod10_com_z__d_q2 * rod10_com_z__d_q4)
         + p.m4
@@ -2848,8 +2779,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q4
                 + rod9_com_z__d_q2 * rod9_com_z__d_q4);
-    // M[q2, q5]
-    m[14] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q5
             + rod10_com_z__d_q2 * rod10_com_z__d_q5)
         + p.m5
@@ -2867,8 +2797,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q5
                 + rod9_com_z__d_q2 * rod9_com_z__d_q5);
-    // M[q2, q6]
-    m[15] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q6
             + rod10_com_z__d_q2 * rod10_com_z__d_q6)
         + p.m6
@@ -2883,8 +2812,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q6
                 + rod9_com_z__d_q2 * rod9_com_z__d_q6);
-    // M[q2, q7]
-    m[16] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q7
             + rod10_com_z__d_q2 * rod10_com_z__d_q7)
         + p.m7
@@ -2896,8 +2824,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q7
                 + rod9_com_z__d_q2 * rod9_com_z__d_q7);
-    // M[q2, q8]
-    m[17] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q8
             + rod10_com_z__d_q2 * rod10_com_z__d_q8)
         + p.m8
@@ -2906,19 +2833,16 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q8
                 + rod9_com_z__d_q2 * rod9_com_z__d_q8);
-    // M[q2, q9]
-    m[18] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q9
             + rod10_com_z__d_q2 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q2 * rod9_com_x__d_q9
                 + rod9_com_z__d_q2 * rod9_com_z__d_q9);
-    // M[q2, q10]
-    m[19] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q2 * rod10_com_x__d_q10
             + rod10_com_z__d_q2 * rod10_com_z__d_q10);
-    // M[q3, q3]
-    m[22] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q3] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q3
             + rod10_com_z__d_q3 * rod10_com_z__d_q3)
         + p.m3
@@ -2942,8 +2866,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q3
                 + rod9_com_z__d_q3 * rod9_com_z__d_q3);
-    // M[q3, q4]
-    m[23] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q4
             + rod10_com_z__d_q3 * rod10_com_z__d_q4)
         + p.m4
@@ -2964,8 +2887,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q4
                 + rod9_com_z__d_q3 * rod9_com_z__d_q4);
-    // M[q3, q5]
-    m[24] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q5
             + rod10_com_z__d_q3 * rod10_com_z__d_q5)
         + p.m5
@@ -2983,8 +2905,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q5
                 + rod9_com_z__d_q3 * rod9_com_z__d_q5);
-    // M[q3, q6]
-    m[25] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q6
             + rod10_com_z__d_q3 * rod10_com_z__d_q6)
         + p.m6
@@ -2999,8 +2920,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q6
                 + rod9_com_z__d_q3 * rod9_com_z__d_q6);
-    // M[q3, q7]
-    m[26] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q7
             + rod10_com_z__d_q3 * rod10_com_z__d_q7)
         + p.m7
@@ -3012,8 +2932,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q7
                 + rod9_com_z__d_q3 * rod9_com_z__d_q7);
-    // M[q3, q8]
-    m[27] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q8
             + rod10_com_z__d_q3 * rod10_com_z__d_q8)
         + p.m8
@@ -3022,19 +2941,16 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q8
                 + rod9_com_z__d_q3 * rod9_com_z__d_q8);
-    // M[q3, q9]
-    m[28] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q9
             + rod10_com_z__d_q3 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q3 * rod9_com_x__d_q9
                 + rod9_com_z__d_q3 * rod9_com_z__d_q9);
-    // M[q3, q10]
-    m[29] = p.m10
+    m[coordinate::q3 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q3 * rod10_com_x__d_q10
             + rod10_com_z__d_q3 * rod10_com_z__d_q10);
-    // M[q4, q4]
-    m[33] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q4] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q4
             + rod10_com_z__d_q4 * rod10_com_z__d_q4)
         + p.m4
@@ -3055,8 +2971,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q4
                 + rod9_com_z__d_q4 * rod9_com_z__d_q4);
-    // M[q4, q5]
-    m[34] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q5
             + rod10_com_z__d_q4 * rod10_com_z__d_q5)
         + p.m5
@@ -3074,8 +2989,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q5
                 + rod9_com_z__d_q4 * rod9_com_z__d_q5);
-    // M[q4, q6]
-    m[35] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q6
             + rod10_com_z__d_q4 * rod10_com_z__d_q6)
         + p.m6
@@ -3090,8 +3004,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q6
                 + rod9_com_z__d_q4 * rod9_com_z__d_q6);
-    // M[q4, q7]
-    m[36] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q7
             + rod10_com_z__d_q4 * rod10_com_z__d_q7)
         + p.m7
@@ -3103,8 +3016,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q7
                 + rod9_com_z__d_q4 * rod9_com_z__d_q7);
-    // M[q4, q8]
-    m[37] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q8
             + rod10_com_z__d_q4 * rod10_com_z__d_q8)
         + p.m8
@@ -3113,19 +3025,16 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q8
                 + rod9_com_z__d_q4 * rod9_com_z__d_q8);
-    // M[q4, q9]
-    m[38] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q9
             + rod10_com_z__d_q4 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q4 * rod9_com_x__d_q9
                 + rod9_com_z__d_q4 * rod9_com_z__d_q9);
-    // M[q4, q10]
-    m[39] = p.m10
+    m[coordinate::q4 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q4 * rod10_com_x__d_q10
             + rod10_com_z__d_q4 * rod10_com_z__d_q10);
-    // M[q5, q5]
-    m[44] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q5] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q5
             + rod10_com_z__d_q5 * rod10_com_z__d_q5)
         + p.m5
@@ -3143,8 +3052,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q5
                 + rod9_com_z__d_q5 * rod9_com_z__d_q5);
-    // M[q5, q6]
-    m[45] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q6
             + rod10_com_z__d_q5 * rod10_com_z__d_q6)
         + p.m6
@@ -3159,8 +3067,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q6
                 + rod9_com_z__d_q5 * rod9_com_z__d_q6);
-    // M[q5, q7]
-    m[46] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q7
             + rod10_com_z__d_q5 * rod10_com_z__d_q7)
         + p.m7
@@ -3172,8 +3079,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q7
                 + rod9_com_z__d_q5 * rod9_com_z__d_q7);
-    // M[q5, q8]
-    m[47] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q8
             + rod10_com_z__d_q5 * rod10_com_z__d_q8)
         + p.m8
@@ -3182,19 +3088,16 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q8
                 + rod9_com_z__d_q5 * rod9_com_z__d_q8);
-    // M[q5, q9]
-    m[48] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q9
             + rod10_com_z__d_q5 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q5 * rod9_com_x__d_q9
                 + rod9_com_z__d_q5 * rod9_com_z__d_q9);
-    // M[q5, q10]
-    m[49] = p.m10
+    m[coordinate::q5 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q5 * rod10_com_x__d_q10
             + rod10_com_z__d_q5 * rod10_com_z__d_q10);
-    // M[q6, q6]
-    m[55] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q6] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q6
             + rod10_com_z__d_q6 * rod10_com_z__d_q6)
         + p.m6
@@ -3209,8 +3112,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z__d_q6);
-    // M[q6, q7]
-    m[56] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q7
             + rod10_com_z__d_q6 * rod10_com_z__d_q7)
         + p.m7
@@ -3222,8 +3124,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q7
                 + rod9_com_z__d_q6 * rod9_com_z__d_q7);
-    // M[q6, q8]
-    m[57] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q8
             + rod10_com_z__d_q6 * rod10_com_z__d_q8)
         + p.m8
@@ -3232,19 +3133,16 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q8
                 + rod9_com_z__d_q6 * rod9_com_z__d_q8);
-    // M[q6, q9]
-    m[58] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q9
             + rod10_com_z__d_q6 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q6 * rod9_com_x__d_q9
                 + rod9_com_z__d_q6 * rod9_com_z__d_q9);
-    // M[q6, q10]
-    m[59] = p.m10
+    m[coordinate::q6 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q6 * rod10_com_x__d_q10
             + rod10_com_z__d_q6 * rod10_com_z__d_q10);
-    // M[q7, q7]
-    m[66] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q7] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q7
             + rod10_com_z__d_q7 * rod10_com_z__d_q7)
         + p.m7
@@ -3256,8 +3154,7 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q7 * rod9_com_x__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z__d_q7);
-    // M[q7, q8]
-    m[67] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q8
             + rod10_com_z__d_q7 * rod10_com_z__d_q8)
         + p.m8
@@ -3266,19 +3163,16 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q7 * rod9_com_x__d_q8
                 + rod9_com_z__d_q7 * rod9_com_z__d_q8);
-    // M[q7, q9]
-    m[68] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q9
             + rod10_com_z__d_q7 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q7 * rod9_com_x__d_q9
                 + rod9_com_z__d_q7 * rod9_com_z__d_q9);
-    // M[q7, q10]
-    m[69] = p.m10
+    m[coordinate::q7 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q7 * rod10_com_x__d_q10
             + rod10_com_z__d_q7 * rod10_com_z__d_q10);
-    // M[q8, q8]
-    m[77] = p.m10
+    m[coordinate::q8 * NQ + coordinate::q8] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q8 * rod10_com_x__d_q8
             + rod10_com_z__d_q8 * rod10_com_z__d_q8)
         + p.m8
@@ -3287,124 +3181,73 @@ pub fn dynamics(
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q8 * rod9_com_x__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z__d_q8);
-    // M[q8, q9]
-    m[78] = p.m10
+    m[coordinate::q8 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q8 * rod10_com_x__d_q9
             + rod10_com_z__d_q8 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q8 * rod9_com_x__d_q9
                 + rod9_com_z__d_q8 * rod9_com_z__d_q9);
-    // M[q8, q10]
-    m[79] = p.m10
+    m[coordinate::q8 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q8 * rod10_com_x__d_q10
             + rod10_com_z__d_q8 * rod10_com_z__d_q10);
-    // M[q9, q9]
-    m[88] = p.m10
+    m[coordinate::q9 * NQ + coordinate::q9] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q9 * rod10_com_x__d_q9
             + rod10_com_z__d_q9 * rod10_com_z__d_q9)
         + p.m9
             * ((1.0 / 12.0) * p.l9 * p.l9 + rod9_com_x__d_q9 * rod9_com_x__d_q9
                 + rod9_com_z__d_q9 * rod9_com_z__d_q9);
-    // M[q9, q10]
-    m[89] = p.m10
+    m[coordinate::q9 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q9 * rod10_com_x__d_q10
             + rod10_com_z__d_q9 * rod10_com_z__d_q10);
-    // M[q10, q10]
-    m[99] = p.m10
+    m[coordinate::q10 * NQ + coordinate::q10] = p.m10
         * ((1.0 / 12.0) * p.l10 * p.l10 + rod10_com_x__d_q10 * rod10_com_x__d_q10
             + rod10_com_z__d_q10 * rod10_com_z__d_q10);
-    // M[q2, q1]
-    m[10] = m[1];
-    // M[q3, q1]
-    m[20] = m[2];
-    // M[q4, q1]
-    m[30] = m[3];
-    // M[q5, q1]
-    m[40] = m[4];
-    // M[q6, q1]
-    m[50] = m[5];
-    // M[q7, q1]
-    m[60] = m[6];
-    // M[q8, q1]
-    m[70] = m[7];
-    // M[q9, q1]
-    m[80] = m[8];
-    // M[q10, q1]
-    m[90] = m[9];
-    // M[q3, q2]
-    m[21] = m[12];
-    // M[q4, q2]
-    m[31] = m[13];
-    // M[q5, q2]
-    m[41] = m[14];
-    // M[q6, q2]
-    m[51] = m[15];
-    // M[q7, q2]
-    m[61] = m[16];
-    // M[q8, q2]
-    m[71] = m[17];
-    // M[q9, q2]
-    m[81] = m[18];
-    // M[q10, q2]
-    m[91] = m[19];
-    // M[q4, q3]
-    m[32] = m[23];
-    // M[q5, q3]
-    m[42] = m[24];
-    // M[q6, q3]
-    m[52] = m[25];
-    // M[q7, q3]
-    m[62] = m[26];
-    // M[q8, q3]
-    m[72] = m[27];
-    // M[q9, q3]
-    m[82] = m[28];
-    // M[q10, q3]
-    m[92] = m[29];
-    // M[q5, q4]
-    m[43] = m[34];
-    // M[q6, q4]
-    m[53] = m[35];
-    // M[q7, q4]
-    m[63] = m[36];
-    // M[q8, q4]
-    m[73] = m[37];
-    // M[q9, q4]
-    m[83] = m[38];
-    // M[q10, q4]
-    m[93] = m[39];
-    // M[q6, q5]
-    m[54] = m[45];
-    // M[q7, q5]
-    m[64] = m[46];
-    // M[q8, q5]
-    m[74] = m[47];
-    // M[q9, q5]
-    m[84] = m[48];
-    // M[q10, q5]
-    m[94] = m[49];
-    // M[q7, q6]
-    m[65] = m[56];
-    // M[q8, q6]
-    m[75] = m[57];
-    // M[q9, q6]
-    m[85] = m[58];
-    // M[q10, q6]
-    m[95] = m[59];
-    // M[q8, q7]
-    m[76] = m[67];
-    // M[q9, q7]
-    m[86] = m[68];
-    // M[q10, q7]
-    m[96] = m[69];
-    // M[q9, q8]
-    m[87] = m[78];
-    // M[q10, q8]
-    m[97] = m[79];
-    // M[q10, q9]
-    m[98] = m[89];
-    // f[q1]
-    f[0] = p.m10
+    m[coordinate::q2 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q2];
+    m[coordinate::q3 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q3];
+    m[coordinate::q4 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q4];
+    m[coordinate::q5 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q10];
+    m[coordinate::q3 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q3];
+    m[coordinate::q4 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q4];
+    m[coordinate::q5 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q10];
+    m[coordinate::q4 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q4];
+    m[coordinate::q5 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q3] = m[coordinate::q3 * NQ + coordinate::q10];
+    m[coordinate::q5 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q5];
+    m[coordinate::q6 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q4] = m[coordinate::q4 * NQ + coordinate::q10];
+    m[coordinate::q6 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q6];
+    m[coordinate::q7 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q5] = m[coordinate::q5 * NQ + coordinate::q10];
+    m[coordinate::q7 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q7];
+    m[coordinate::q8 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q6] = m[coordinate::q6 * NQ + coordinate::q10];
+    m[coordinate::q8 * NQ + coordinate::q7] = m[coordinate::q7 * NQ + coordinate::q8];
+    m[coordinate::q9 * NQ + coordinate::q7] = m[coordinate::q7 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q7] = m[coordinate::q7 * NQ + coordinate::q10];
+    m[coordinate::q9 * NQ + coordinate::q8] = m[coordinate::q8 * NQ + coordinate::q9];
+    m[coordinate::q10 * NQ + coordinate::q8] = m[coordinate::q8 * NQ + coordinate::q10];
+    m[coordinate::q10 * NQ + coordinate::q9] = m[coordinate::q9 * NQ + coordinate::q10];
+    f[coordinate::q1] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x * rod10_com_z_rate_rate
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate - 9.81 * rod10_x)
         + p.m2
@@ -3434,8 +3277,7 @@ pub fn dynamics(
         + p.m1
             * (rod1_com_z * rod1_com_x_rate_rate - 4.905 * p.l1 * rod1_cos
                 - rod1_com_x * rod1_com_z_rate_rate);
-    // f[q2]
-    f[1] = p.m10
+    f[coordinate::q2] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q2 * rod10_com_x_rate_rate
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q2)
         + p.m3
@@ -3462,8 +3304,7 @@ pub fn dynamics(
         + p.m2
             * (-4.905 * p.l2 * rod2_cos - rod2_com_x__d_q2 * rod2_com_x_rate_rate
                 - rod2_com_z__d_q2 * rod2_com_z_rate_rate);
-    // f[q3]
-    f[2] = p.m10
+    f[coordinate::q3] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q3 * rod10_com_x_rate_rate
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q3)
         + p.m4
@@ -3487,8 +3328,7 @@ pub fn dynamics(
         + p.m3
             * (-4.905 * p.l3 * rod3_cos - rod3_com_x__d_q3 * rod3_com_x_rate_rate
                 - rod3_com_z__d_q3 * rod3_com_z_rate_rate);
-    // f[q4]
-    f[3] = p.m10
+    f[coordinate::q4] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q4 * rod10_com_x_rate_rate
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q4)
         + p.m5
@@ -3509,8 +3349,7 @@ pub fn dynamics(
         + p.m4
             * (-4.905 * p.l4 * rod4_cos - rod4_com_x__d_q4 * rod4_com_x_rate_rate
                 - rod4_com_z__d_q4 * rod4_com_z_rate_rate);
-    // f[q5]
-    f[4] = p.m10
+    f[coordinate::q5] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q5 * rod10_com_x_rate_rate
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q5)
         + p.m6
@@ -3528,8 +3367,7 @@ pub fn dynamics(
         + p.m5
             * (-4.905 * p.l5 * rod5_cos - rod5_com_x__d_q5 * rod5_com_x_rate_rate
                 - rod5_com_z__d_q5 * rod5_com_z_rate_rate);
-    // f[q6]
-    f[5] = p.m10
+    f[coordinate::q6] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q6 * rod10_com_x_rate_rate
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q6)
         + p.m7
@@ -3544,8 +3382,7 @@ pub fn dynamics(
         + p.m6
             * (-4.905 * p.l6 * rod6_cos - rod6_com_x__d_q6 * rod6_com_x_rate_rate
                 - rod6_com_z__d_q6 * rod6_com_z_rate_rate);
-    // f[q7]
-    f[6] = p.m10
+    f[coordinate::q7] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q7 * rod10_com_x_rate_rate
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q7)
         + p.m8
@@ -3557,8 +3394,7 @@ pub fn dynamics(
         + p.m7
             * (-4.905 * p.l7 * rod7_cos - rod7_com_x__d_q7 * rod7_com_x_rate_rate
                 - rod7_com_z__d_q7 * rod7_com_z_rate_rate);
-    // f[q8]
-    f[7] = p.m10
+    f[coordinate::q8] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q8 * rod10_com_x_rate_rate
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q8)
         + p.m9
@@ -3567,15 +3403,13 @@ pub fn dynamics(
         + p.m8
             * (-4.905 * p.l8 * rod8_cos - rod8_com_x__d_q8 * rod8_com_x_rate_rate
                 - rod8_com_z__d_q8 * rod8_com_z_rate_rate);
-    // f[q9]
-    f[8] = p.m10
+    f[coordinate::q9] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q9 * rod10_com_x_rate_rate
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate - 9.81 * rod10_z__d_q9)
         + p.m9
             * (-4.905 * p.l9 * rod9_cos - rod9_com_x__d_q9 * rod9_com_x_rate_rate
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate);
-    // f[q10]
-    f[9] = p.m10
+    f[coordinate::q10] = p.m10
         * (-4.905 * p.l10 * rod10_cos - rod10_com_x__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate);
 }
@@ -4802,8 +4636,7 @@ pub fn force_jacobians(
         + rod10_z_rate_rate__d_q9_dot;
     let rod10_com_x_rate_rate__d_q10_dot = 0.5 * p.l10 * rod10_cos_rate_rate__d_q1_dot;
     let rod10_com_z_rate_rate__d_q10_dot = 0.5 * p.l10 * rod10_sin_rate_rate__d_q1_dot;
-    // d f[q1] / d q1
-    df_dq[0] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q1 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q1
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q1 - 9.81 * rod10_x__d_q1)
@@ -4840,8 +4673,7 @@ pub fn force_jacobians(
                 + 4.905 * p.l9 * rod9_sin - rod9_com_x * rod9_com_z_rate_rate__d_q1
                 - rod9_com_x_rate_rate * rod9_com_x__d_q1__d_q1 - 9.81 * rod9_x__d_q1)
         + 4.905 * p.m1 * p.l1 * rod1_sin;
-    // d f[q1] / d q2
-    df_dq[1] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q2] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q2
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q2
             - rod10_com_x__d_q2 * rod10_com_z_rate_rate
@@ -4886,8 +4718,7 @@ pub fn force_jacobians(
                 - rod2_com_x__d_q1 * rod2_com_x_rate_rate__d_q2
                 - rod2_com_x__d_q2 * rod2_com_z_rate_rate
                 + rod2_com_z__d_q2 * rod2_com_x_rate_rate);
-    // d f[q1] / d q3
-    df_dq[2] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q3] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q3
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q3
             - rod10_com_x__d_q3 * rod10_com_z_rate_rate
@@ -4927,8 +4758,7 @@ pub fn force_jacobians(
                 - rod3_com_x__d_q1 * rod3_com_x_rate_rate__d_q3
                 - rod3_com_x__d_q3 * rod3_com_z_rate_rate
                 + rod3_com_z__d_q3 * rod3_com_x_rate_rate);
-    // d f[q1] / d q4
-    df_dq[3] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q4] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q4
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q4
             - rod10_com_x__d_q4 * rod10_com_z_rate_rate
@@ -4963,8 +4793,7 @@ pub fn force_jacobians(
                 - rod4_com_x__d_q1 * rod4_com_x_rate_rate__d_q4
                 - rod4_com_x__d_q4 * rod4_com_z_rate_rate
                 + rod4_com_z__d_q4 * rod4_com_x_rate_rate);
-    // d f[q1] / d q5
-    df_dq[4] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q5] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q5
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q5
             - rod10_com_x__d_q5 * rod10_com_z_rate_rate
@@ -4994,8 +4823,7 @@ pub fn force_jacobians(
                 - rod5_com_x__d_q1 * rod5_com_x_rate_rate__d_q5
                 - rod5_com_x__d_q5 * rod5_com_z_rate_rate
                 + rod5_com_z__d_q5 * rod5_com_x_rate_rate);
-    // d f[q1] / d q6
-    df_dq[5] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q6] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q6
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q6
             - rod10_com_x__d_q6 * rod10_com_z_rate_rate
@@ -5020,8 +4848,7 @@ pub fn force_jacobians(
                 - rod6_com_x__d_q1 * rod6_com_x_rate_rate__d_q6
                 - rod6_com_x__d_q6 * rod6_com_z_rate_rate
                 + rod6_com_z__d_q6 * rod6_com_x_rate_rate);
-    // d f[q1] / d q7
-    df_dq[6] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q7] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q7
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q7
             - rod10_com_x__d_q7 * rod10_com_z_rate_rate
@@ -5041,8 +4868,7 @@ pub fn force_jacobians(
                 - rod7_com_x__d_q1 * rod7_com_x_rate_rate__d_q7
                 - rod7_com_x__d_q7 * rod7_com_z_rate_rate
                 + rod7_com_z__d_q7 * rod7_com_x_rate_rate);
-    // d f[q1] / d q8
-    df_dq[7] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q8] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q8
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q8
             - rod10_com_x__d_q8 * rod10_com_z_rate_rate
@@ -5057,8 +4883,7 @@ pub fn force_jacobians(
                 - rod8_com_x__d_q1 * rod8_com_x_rate_rate__d_q8
                 - rod8_com_x__d_q8 * rod8_com_z_rate_rate
                 + rod8_com_z__d_q8 * rod8_com_x_rate_rate);
-    // d f[q1] / d q9
-    df_dq[8] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q9
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
@@ -5068,14 +4893,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q9
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q1] / d q10
-    df_dq[9] = p.m10
+    df_dq[coordinate::q1 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x * rod10_com_z_rate_rate__d_q10
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q10
             - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate);
-    // d f[q2] / d q1
-    df_dq[10] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q2 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q2
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q2)
@@ -5111,8 +4934,7 @@ pub fn force_jacobians(
             * (rod2_com_x__d_q2 * (-rod2_com_x_rate_rate__d_q1 - rod2_com_z_rate_rate)
                 + rod2_com_z__d_q2 * (rod2_com_x_rate_rate - rod2_com_z_rate_rate__d_q1)
                 + 4.905 * p.l2 * rod2_sin);
-    // d f[q2] / d q2
-    df_dq[11] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q2 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q2
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q2)
@@ -5148,8 +4970,7 @@ pub fn force_jacobians(
             * (rod2_com_x__d_q2 * (-rod2_com_x_rate_rate__d_q2 - rod2_com_z_rate_rate)
                 + rod2_com_z__d_q2 * (rod2_com_x_rate_rate - rod2_com_z_rate_rate__d_q2)
                 + 4.905 * p.l2 * rod2_sin);
-    // d f[q2] / d q3
-    df_dq[12] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q3] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q3
             - rod10_com_x__d_q3 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q3
@@ -5189,8 +5010,7 @@ pub fn force_jacobians(
                 - rod3_com_x__d_q3 * rod3_com_z_rate_rate
                 - rod3_com_z__d_q2 * rod3_com_z_rate_rate__d_q3
                 + rod3_com_z__d_q3 * rod3_com_x_rate_rate);
-    // d f[q2] / d q4
-    df_dq[13] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q4] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q4
             - rod10_com_x__d_q4 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q4
@@ -5225,8 +5045,7 @@ pub fn force_jacobians(
                 - rod4_com_x__d_q4 * rod4_com_z_rate_rate
                 - rod4_com_z__d_q2 * rod4_com_z_rate_rate__d_q4
                 + rod4_com_z__d_q4 * rod4_com_x_rate_rate);
-    // d f[q2] / d q5
-    df_dq[14] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q5] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q5
             - rod10_com_x__d_q5 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
@@ -5256,8 +5075,7 @@ pub fn force_jacobians(
                 - rod5_com_x__d_q5 * rod5_com_z_rate_rate
                 - rod5_com_z__d_q2 * rod5_com_z_rate_rate__d_q5
                 + rod5_com_z__d_q5 * rod5_com_x_rate_rate);
-    // d f[q2] / d q6
-    df_dq[15] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q6] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q6
             - rod10_com_x__d_q6 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
@@ -5282,8 +5100,7 @@ pub fn force_jacobians(
                 - rod6_com_x__d_q6 * rod6_com_z_rate_rate
                 - rod6_com_z__d_q2 * rod6_com_z_rate_rate__d_q6
                 + rod6_com_z__d_q6 * rod6_com_x_rate_rate);
-    // d f[q2] / d q7
-    df_dq[16] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q7] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q7
             - rod10_com_x__d_q7 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
@@ -5303,8 +5120,7 @@ pub fn force_jacobians(
                 - rod7_com_x__d_q7 * rod7_com_z_rate_rate
                 - rod7_com_z__d_q2 * rod7_com_z_rate_rate__d_q7
                 + rod7_com_z__d_q7 * rod7_com_x_rate_rate);
-    // d f[q2] / d q8
-    df_dq[17] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q8] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q8
             - rod10_com_x__d_q8 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
@@ -5319,8 +5135,7 @@ pub fn force_jacobians(
                 - rod8_com_x__d_q8 * rod8_com_z_rate_rate
                 - rod8_com_z__d_q2 * rod8_com_z_rate_rate__d_q8
                 + rod8_com_z__d_q8 * rod8_com_x_rate_rate);
-    // d f[q2] / d q9
-    df_dq[18] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
@@ -5330,14 +5145,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q9
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q2] / d q10
-    df_dq[19] = p.m10
+    df_dq[coordinate::q2 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q10);
-    // d f[q3] / d q1
-    df_dq[20] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q3 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q3
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q3)
@@ -5369,8 +5182,7 @@ pub fn force_jacobians(
             * (rod3_com_x__d_q3 * (-rod3_com_x_rate_rate__d_q1 - rod3_com_z_rate_rate)
                 + rod3_com_z__d_q3 * (rod3_com_x_rate_rate - rod3_com_z_rate_rate__d_q1)
                 + 4.905 * p.l3 * rod3_sin);
-    // d f[q3] / d q2
-    df_dq[21] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q3 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q3
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q3)
@@ -5402,8 +5214,7 @@ pub fn force_jacobians(
             * (rod3_com_x__d_q3 * (-rod3_com_x_rate_rate__d_q2 - rod3_com_z_rate_rate)
                 + rod3_com_z__d_q3 * (rod3_com_x_rate_rate - rod3_com_z_rate_rate__d_q2)
                 + 4.905 * p.l3 * rod3_sin);
-    // d f[q3] / d q3
-    df_dq[22] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q3 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q3
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q3 - 9.81 * rod10_x__d_q3)
@@ -5435,8 +5246,7 @@ pub fn force_jacobians(
             * (rod3_com_x__d_q3 * (-rod3_com_x_rate_rate__d_q3 - rod3_com_z_rate_rate)
                 + rod3_com_z__d_q3 * (rod3_com_x_rate_rate - rod3_com_z_rate_rate__d_q3)
                 + 4.905 * p.l3 * rod3_sin);
-    // d f[q3] / d q4
-    df_dq[23] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q4] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q4
             - rod10_com_x__d_q4 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q4
@@ -5471,8 +5281,7 @@ pub fn force_jacobians(
                 - rod4_com_x__d_q4 * rod4_com_z_rate_rate
                 - rod4_com_z__d_q3 * rod4_com_z_rate_rate__d_q4
                 + rod4_com_z__d_q4 * rod4_com_x_rate_rate);
-    // d f[q3] / d q5
-    df_dq[24] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q5] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q5
             - rod10_com_x__d_q5 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
@@ -5502,8 +5311,7 @@ pub fn force_jacobians(
                 - rod5_com_x__d_q5 * rod5_com_z_rate_rate
                 - rod5_com_z__d_q3 * rod5_com_z_rate_rate__d_q5
                 + rod5_com_z__d_q5 * rod5_com_x_rate_rate);
-    // d f[q3] / d q6
-    df_dq[25] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q6] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q6
             - rod10_com_x__d_q6 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
@@ -5528,8 +5336,7 @@ pub fn force_jacobians(
                 - rod6_com_x__d_q6 * rod6_com_z_rate_rate
                 - rod6_com_z__d_q3 * rod6_com_z_rate_rate__d_q6
                 + rod6_com_z__d_q6 * rod6_com_x_rate_rate);
-    // d f[q3] / d q7
-    df_dq[26] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q7] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q7
             - rod10_com_x__d_q7 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
@@ -5549,8 +5356,7 @@ pub fn force_jacobians(
                 - rod7_com_x__d_q7 * rod7_com_z_rate_rate
                 - rod7_com_z__d_q3 * rod7_com_z_rate_rate__d_q7
                 + rod7_com_z__d_q7 * rod7_com_x_rate_rate);
-    // d f[q3] / d q8
-    df_dq[27] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q8] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q8
             - rod10_com_x__d_q8 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
@@ -5565,8 +5371,7 @@ pub fn force_jacobians(
                 - rod8_com_x__d_q8 * rod8_com_z_rate_rate
                 - rod8_com_z__d_q3 * rod8_com_z_rate_rate__d_q8
                 + rod8_com_z__d_q8 * rod8_com_x_rate_rate);
-    // d f[q3] / d q9
-    df_dq[28] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
@@ -5576,14 +5381,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q9
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q3] / d q10
-    df_dq[29] = p.m10
+    df_dq[coordinate::q3 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q10);
-    // d f[q4] / d q1
-    df_dq[30] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q4 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q4
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q4)
@@ -5611,8 +5414,7 @@ pub fn force_jacobians(
             * (rod4_com_x__d_q4 * (-rod4_com_x_rate_rate__d_q1 - rod4_com_z_rate_rate)
                 + rod4_com_z__d_q4 * (rod4_com_x_rate_rate - rod4_com_z_rate_rate__d_q1)
                 + 4.905 * p.l4 * rod4_sin);
-    // d f[q4] / d q2
-    df_dq[31] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q4 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q4
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q4)
@@ -5640,8 +5442,7 @@ pub fn force_jacobians(
             * (rod4_com_x__d_q4 * (-rod4_com_x_rate_rate__d_q2 - rod4_com_z_rate_rate)
                 + rod4_com_z__d_q4 * (rod4_com_x_rate_rate - rod4_com_z_rate_rate__d_q2)
                 + 4.905 * p.l4 * rod4_sin);
-    // d f[q4] / d q3
-    df_dq[32] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q4 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q4
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q3 - 9.81 * rod10_x__d_q4)
@@ -5669,8 +5470,7 @@ pub fn force_jacobians(
             * (rod4_com_x__d_q4 * (-rod4_com_x_rate_rate__d_q3 - rod4_com_z_rate_rate)
                 + rod4_com_z__d_q4 * (rod4_com_x_rate_rate - rod4_com_z_rate_rate__d_q3)
                 + 4.905 * p.l4 * rod4_sin);
-    // d f[q4] / d q4
-    df_dq[33] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q4 * (-rod10_com_x_rate_rate__d_q4 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q4
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q4 - 9.81 * rod10_x__d_q4)
@@ -5698,8 +5498,7 @@ pub fn force_jacobians(
             * (rod4_com_x__d_q4 * (-rod4_com_x_rate_rate__d_q4 - rod4_com_z_rate_rate)
                 + rod4_com_z__d_q4 * (rod4_com_x_rate_rate - rod4_com_z_rate_rate__d_q4)
                 + 4.905 * p.l4 * rod4_sin);
-    // d f[q4] / d q5
-    df_dq[34] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q5] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q5
             - rod10_com_x__d_q5 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
@@ -5729,8 +5528,7 @@ pub fn force_jacobians(
                 - rod5_com_x__d_q5 * rod5_com_z_rate_rate
                 - rod5_com_z__d_q4 * rod5_com_z_rate_rate__d_q5
                 + rod5_com_z__d_q5 * rod5_com_x_rate_rate);
-    // d f[q4] / d q6
-    df_dq[35] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q6] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q6
             - rod10_com_x__d_q6 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
@@ -5755,8 +5553,7 @@ pub fn force_jacobians(
                 - rod6_com_x__d_q6 * rod6_com_z_rate_rate
                 - rod6_com_z__d_q4 * rod6_com_z_rate_rate__d_q6
                 + rod6_com_z__d_q6 * rod6_com_x_rate_rate);
-    // d f[q4] / d q7
-    df_dq[36] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q7] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q7
             - rod10_com_x__d_q7 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
@@ -5776,8 +5573,7 @@ pub fn force_jacobians(
                 - rod7_com_x__d_q7 * rod7_com_z_rate_rate
                 - rod7_com_z__d_q4 * rod7_com_z_rate_rate__d_q7
                 + rod7_com_z__d_q7 * rod7_com_x_rate_rate);
-    // d f[q4] / d q8
-    df_dq[37] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q8] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q8
             - rod10_com_x__d_q8 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
@@ -5792,8 +5588,7 @@ pub fn force_jacobians(
                 - rod8_com_x__d_q8 * rod8_com_z_rate_rate
                 - rod8_com_z__d_q4 * rod8_com_z_rate_rate__d_q8
                 + rod8_com_z__d_q8 * rod8_com_x_rate_rate);
-    // d f[q4] / d q9
-    df_dq[38] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
@@ -5803,14 +5598,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q9
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q4] / d q10
-    df_dq[39] = p.m10
+    df_dq[coordinate::q4 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q10);
-    // d f[q5] / d q1
-    df_dq[40] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q5 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q5)
@@ -5834,8 +5627,7 @@ pub fn force_jacobians(
             * (rod5_com_x__d_q5 * (-rod5_com_x_rate_rate__d_q1 - rod5_com_z_rate_rate)
                 + rod5_com_z__d_q5 * (rod5_com_x_rate_rate - rod5_com_z_rate_rate__d_q1)
                 + 4.905 * p.l5 * rod5_sin);
-    // d f[q5] / d q2
-    df_dq[41] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q5 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q5)
@@ -5859,8 +5651,7 @@ pub fn force_jacobians(
             * (rod5_com_x__d_q5 * (-rod5_com_x_rate_rate__d_q2 - rod5_com_z_rate_rate)
                 + rod5_com_z__d_q5 * (rod5_com_x_rate_rate - rod5_com_z_rate_rate__d_q2)
                 + 4.905 * p.l5 * rod5_sin);
-    // d f[q5] / d q3
-    df_dq[42] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q5 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q3 - 9.81 * rod10_x__d_q5)
@@ -5884,8 +5675,7 @@ pub fn force_jacobians(
             * (rod5_com_x__d_q5 * (-rod5_com_x_rate_rate__d_q3 - rod5_com_z_rate_rate)
                 + rod5_com_z__d_q5 * (rod5_com_x_rate_rate - rod5_com_z_rate_rate__d_q3)
                 + 4.905 * p.l5 * rod5_sin);
-    // d f[q5] / d q4
-    df_dq[43] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q5 * (-rod10_com_x_rate_rate__d_q4 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q4 - 9.81 * rod10_x__d_q5)
@@ -5909,8 +5699,7 @@ pub fn force_jacobians(
             * (rod5_com_x__d_q5 * (-rod5_com_x_rate_rate__d_q4 - rod5_com_z_rate_rate)
                 + rod5_com_z__d_q5 * (rod5_com_x_rate_rate - rod5_com_z_rate_rate__d_q4)
                 + 4.905 * p.l5 * rod5_sin);
-    // d f[q5] / d q5
-    df_dq[44] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q5 * (-rod10_com_x_rate_rate__d_q5 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q5
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q5 - 9.81 * rod10_x__d_q5)
@@ -5934,8 +5723,7 @@ pub fn force_jacobians(
             * (rod5_com_x__d_q5 * (-rod5_com_x_rate_rate__d_q5 - rod5_com_z_rate_rate)
                 + rod5_com_z__d_q5 * (rod5_com_x_rate_rate - rod5_com_z_rate_rate__d_q5)
                 + 4.905 * p.l5 * rod5_sin);
-    // d f[q5] / d q6
-    df_dq[45] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q6] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q6
             - rod10_com_x__d_q6 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
@@ -5960,8 +5748,7 @@ pub fn force_jacobians(
                 - rod6_com_x__d_q6 * rod6_com_z_rate_rate
                 - rod6_com_z__d_q5 * rod6_com_z_rate_rate__d_q6
                 + rod6_com_z__d_q6 * rod6_com_x_rate_rate);
-    // d f[q5] / d q7
-    df_dq[46] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q7] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q7
             - rod10_com_x__d_q7 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
@@ -5981,8 +5768,7 @@ pub fn force_jacobians(
                 - rod7_com_x__d_q7 * rod7_com_z_rate_rate
                 - rod7_com_z__d_q5 * rod7_com_z_rate_rate__d_q7
                 + rod7_com_z__d_q7 * rod7_com_x_rate_rate);
-    // d f[q5] / d q8
-    df_dq[47] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q8] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q8
             - rod10_com_x__d_q8 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
@@ -5997,8 +5783,7 @@ pub fn force_jacobians(
                 - rod8_com_x__d_q8 * rod8_com_z_rate_rate
                 - rod8_com_z__d_q5 * rod8_com_z_rate_rate__d_q8
                 + rod8_com_z__d_q8 * rod8_com_x_rate_rate);
-    // d f[q5] / d q9
-    df_dq[48] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
@@ -6008,14 +5793,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q9
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q5] / d q10
-    df_dq[49] = p.m10
+    df_dq[coordinate::q5 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q10);
-    // d f[q6] / d q1
-    df_dq[50] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q6 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q6)
@@ -6035,8 +5818,7 @@ pub fn force_jacobians(
             * (rod6_com_x__d_q6 * (-rod6_com_x_rate_rate__d_q1 - rod6_com_z_rate_rate)
                 + rod6_com_z__d_q6 * (rod6_com_x_rate_rate - rod6_com_z_rate_rate__d_q1)
                 + 4.905 * p.l6 * rod6_sin);
-    // d f[q6] / d q2
-    df_dq[51] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q6 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q6)
@@ -6056,8 +5838,7 @@ pub fn force_jacobians(
             * (rod6_com_x__d_q6 * (-rod6_com_x_rate_rate__d_q2 - rod6_com_z_rate_rate)
                 + rod6_com_z__d_q6 * (rod6_com_x_rate_rate - rod6_com_z_rate_rate__d_q2)
                 + 4.905 * p.l6 * rod6_sin);
-    // d f[q6] / d q3
-    df_dq[52] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q6 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q3 - 9.81 * rod10_x__d_q6)
@@ -6077,8 +5858,7 @@ pub fn force_jacobians(
             * (rod6_com_x__d_q6 * (-rod6_com_x_rate_rate__d_q3 - rod6_com_z_rate_rate)
                 + rod6_com_z__d_q6 * (rod6_com_x_rate_rate - rod6_com_z_rate_rate__d_q3)
                 + 4.905 * p.l6 * rod6_sin);
-    // d f[q6] / d q4
-    df_dq[53] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q6 * (-rod10_com_x_rate_rate__d_q4 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q4 - 9.81 * rod10_x__d_q6)
@@ -6098,8 +5878,7 @@ pub fn force_jacobians(
             * (rod6_com_x__d_q6 * (-rod6_com_x_rate_rate__d_q4 - rod6_com_z_rate_rate)
                 + rod6_com_z__d_q6 * (rod6_com_x_rate_rate - rod6_com_z_rate_rate__d_q4)
                 + 4.905 * p.l6 * rod6_sin);
-    // d f[q6] / d q5
-    df_dq[54] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q6 * (-rod10_com_x_rate_rate__d_q5 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q5 - 9.81 * rod10_x__d_q6)
@@ -6119,8 +5898,7 @@ pub fn force_jacobians(
             * (rod6_com_x__d_q6 * (-rod6_com_x_rate_rate__d_q5 - rod6_com_z_rate_rate)
                 + rod6_com_z__d_q6 * (rod6_com_x_rate_rate - rod6_com_z_rate_rate__d_q5)
                 + 4.905 * p.l6 * rod6_sin);
-    // d f[q6] / d q6
-    df_dq[55] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q6 * (-rod10_com_x_rate_rate__d_q6 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q6
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q6 - 9.81 * rod10_x__d_q6)
@@ -6140,8 +5918,7 @@ pub fn force_jacobians(
             * (rod6_com_x__d_q6 * (-rod6_com_x_rate_rate__d_q6 - rod6_com_z_rate_rate)
                 + rod6_com_z__d_q6 * (rod6_com_x_rate_rate - rod6_com_z_rate_rate__d_q6)
                 + 4.905 * p.l6 * rod6_sin);
-    // d f[q6] / d q7
-    df_dq[56] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q7] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q7
             - rod10_com_x__d_q7 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
@@ -6161,8 +5938,7 @@ pub fn force_jacobians(
                 - rod7_com_x__d_q7 * rod7_com_z_rate_rate
                 - rod7_com_z__d_q6 * rod7_com_z_rate_rate__d_q7
                 + rod7_com_z__d_q7 * rod7_com_x_rate_rate);
-    // d f[q6] / d q8
-    df_dq[57] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q8] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q8
             - rod10_com_x__d_q8 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
@@ -6177,8 +5953,7 @@ pub fn force_jacobians(
                 - rod8_com_x__d_q8 * rod8_com_z_rate_rate
                 - rod8_com_z__d_q6 * rod8_com_z_rate_rate__d_q8
                 + rod8_com_z__d_q8 * rod8_com_x_rate_rate);
-    // d f[q6] / d q9
-    df_dq[58] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
@@ -6188,14 +5963,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q9
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q6] / d q10
-    df_dq[59] = p.m10
+    df_dq[coordinate::q6 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q10);
-    // d f[q7] / d q1
-    df_dq[60] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q7 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q7)
@@ -6211,8 +5984,7 @@ pub fn force_jacobians(
             * (rod7_com_x__d_q7 * (-rod7_com_x_rate_rate__d_q1 - rod7_com_z_rate_rate)
                 + rod7_com_z__d_q7 * (rod7_com_x_rate_rate - rod7_com_z_rate_rate__d_q1)
                 + 4.905 * p.l7 * rod7_sin);
-    // d f[q7] / d q2
-    df_dq[61] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q7 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q7)
@@ -6228,8 +6000,7 @@ pub fn force_jacobians(
             * (rod7_com_x__d_q7 * (-rod7_com_x_rate_rate__d_q2 - rod7_com_z_rate_rate)
                 + rod7_com_z__d_q7 * (rod7_com_x_rate_rate - rod7_com_z_rate_rate__d_q2)
                 + 4.905 * p.l7 * rod7_sin);
-    // d f[q7] / d q3
-    df_dq[62] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q7 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q3 - 9.81 * rod10_x__d_q7)
@@ -6245,8 +6016,7 @@ pub fn force_jacobians(
             * (rod7_com_x__d_q7 * (-rod7_com_x_rate_rate__d_q3 - rod7_com_z_rate_rate)
                 + rod7_com_z__d_q7 * (rod7_com_x_rate_rate - rod7_com_z_rate_rate__d_q3)
                 + 4.905 * p.l7 * rod7_sin);
-    // d f[q7] / d q4
-    df_dq[63] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q7 * (-rod10_com_x_rate_rate__d_q4 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q4 - 9.81 * rod10_x__d_q7)
@@ -6262,8 +6032,7 @@ pub fn force_jacobians(
             * (rod7_com_x__d_q7 * (-rod7_com_x_rate_rate__d_q4 - rod7_com_z_rate_rate)
                 + rod7_com_z__d_q7 * (rod7_com_x_rate_rate - rod7_com_z_rate_rate__d_q4)
                 + 4.905 * p.l7 * rod7_sin);
-    // d f[q7] / d q5
-    df_dq[64] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q7 * (-rod10_com_x_rate_rate__d_q5 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q5 - 9.81 * rod10_x__d_q7)
@@ -6279,8 +6048,7 @@ pub fn force_jacobians(
             * (rod7_com_x__d_q7 * (-rod7_com_x_rate_rate__d_q5 - rod7_com_z_rate_rate)
                 + rod7_com_z__d_q7 * (rod7_com_x_rate_rate - rod7_com_z_rate_rate__d_q5)
                 + 4.905 * p.l7 * rod7_sin);
-    // d f[q7] / d q6
-    df_dq[65] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q7 * (-rod10_com_x_rate_rate__d_q6 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q6 - 9.81 * rod10_x__d_q7)
@@ -6296,8 +6064,7 @@ pub fn force_jacobians(
             * (rod7_com_x__d_q7 * (-rod7_com_x_rate_rate__d_q6 - rod7_com_z_rate_rate)
                 + rod7_com_z__d_q7 * (rod7_com_x_rate_rate - rod7_com_z_rate_rate__d_q6)
                 + 4.905 * p.l7 * rod7_sin);
-    // d f[q7] / d q7
-    df_dq[66] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q7 * (-rod10_com_x_rate_rate__d_q7 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q7
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q7 - 9.81 * rod10_x__d_q7)
@@ -6313,8 +6080,7 @@ pub fn force_jacobians(
             * (rod7_com_x__d_q7 * (-rod7_com_x_rate_rate__d_q7 - rod7_com_z_rate_rate)
                 + rod7_com_z__d_q7 * (rod7_com_x_rate_rate - rod7_com_z_rate_rate__d_q7)
                 + 4.905 * p.l7 * rod7_sin);
-    // d f[q7] / d q8
-    df_dq[67] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q8] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q8
             - rod10_com_x__d_q8 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
@@ -6329,8 +6095,7 @@ pub fn force_jacobians(
                 - rod8_com_x__d_q8 * rod8_com_z_rate_rate
                 - rod8_com_z__d_q7 * rod8_com_z_rate_rate__d_q8
                 + rod8_com_z__d_q8 * rod8_com_x_rate_rate);
-    // d f[q7] / d q9
-    df_dq[68] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
@@ -6340,14 +6105,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q9
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q7] / d q10
-    df_dq[69] = p.m10
+    df_dq[coordinate::q7 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q10);
-    // d f[q8] / d q1
-    df_dq[70] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q8)
@@ -6359,8 +6122,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q1 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q1)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q2
-    df_dq[71] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q8)
@@ -6372,8 +6134,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q2 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q2)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q3
-    df_dq[72] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q3 - 9.81 * rod10_x__d_q8)
@@ -6385,8 +6146,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q3 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q3)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q4
-    df_dq[73] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q4 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q4 - 9.81 * rod10_x__d_q8)
@@ -6398,8 +6158,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q4 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q4)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q5
-    df_dq[74] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q5 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q5 - 9.81 * rod10_x__d_q8)
@@ -6411,8 +6170,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q5 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q5)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q6
-    df_dq[75] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q6 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q6 - 9.81 * rod10_x__d_q8)
@@ -6424,8 +6182,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q6 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q6)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q7
-    df_dq[76] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q7 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q7 - 9.81 * rod10_x__d_q8)
@@ -6437,8 +6194,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q7 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q7)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q8
-    df_dq[77] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q8 * (-rod10_com_x_rate_rate__d_q8 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q8
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q8 - 9.81 * rod10_x__d_q8)
@@ -6450,8 +6206,7 @@ pub fn force_jacobians(
             * (rod8_com_x__d_q8 * (-rod8_com_x_rate_rate__d_q8 - rod8_com_z_rate_rate)
                 + rod8_com_z__d_q8 * (rod8_com_x_rate_rate - rod8_com_z_rate_rate__d_q8)
                 + 4.905 * p.l8 * rod8_sin);
-    // d f[q8] / d q9
-    df_dq[78] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q9] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q9
             - rod10_com_x__d_q9 * rod10_com_z_rate_rate
             - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
@@ -6461,14 +6216,12 @@ pub fn force_jacobians(
                 - rod9_com_x__d_q9 * rod9_com_z_rate_rate
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q9
                 + rod9_com_z__d_q9 * rod9_com_x_rate_rate);
-    // d f[q8] / d q10
-    df_dq[79] = p.m10
+    df_dq[coordinate::q8 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q10);
-    // d f[q9] / d q1
-    df_dq[80] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q1 - 9.81 * rod10_x__d_q9)
@@ -6476,8 +6229,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q1 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q1)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q2
-    df_dq[81] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q2 - 9.81 * rod10_x__d_q9)
@@ -6485,8 +6237,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q2 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q2)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q3
-    df_dq[82] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q3 - 9.81 * rod10_x__d_q9)
@@ -6494,8 +6245,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q3 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q3)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q4
-    df_dq[83] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q4 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q4 - 9.81 * rod10_x__d_q9)
@@ -6503,8 +6253,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q4 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q4)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q5
-    df_dq[84] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q5 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q5 - 9.81 * rod10_x__d_q9)
@@ -6512,8 +6261,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q5 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q5)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q6
-    df_dq[85] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q6 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q6 - 9.81 * rod10_x__d_q9)
@@ -6521,8 +6269,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q6 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q6)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q7
-    df_dq[86] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q7 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q7 - 9.81 * rod10_x__d_q9)
@@ -6530,8 +6277,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q7 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q7)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q8
-    df_dq[87] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q8 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q8 - 9.81 * rod10_x__d_q9)
@@ -6539,8 +6285,7 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q8 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q8)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q9
-    df_dq[88] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q9 * (-rod10_com_x_rate_rate__d_q9 - rod10_com_z_rate_rate)
             + 4.905 * p.l10 * rod10_sin - rod10_com_x_rate_rate * rod10_com_x__d_q1__d_q9
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q9 - 9.81 * rod10_x__d_q9)
@@ -6548,64 +6293,52 @@ pub fn force_jacobians(
             * (rod9_com_x__d_q9 * (-rod9_com_x_rate_rate__d_q9 - rod9_com_z_rate_rate)
                 + rod9_com_z__d_q9 * (rod9_com_x_rate_rate - rod9_com_z_rate_rate__d_q9)
                 + 4.905 * p.l9 * rod9_sin);
-    // d f[q9] / d q10
-    df_dq[89] = p.m10
+    df_dq[coordinate::q9 * NQ + coordinate::q10] = p.m10
         * (4.905 * p.l10 * rod10_sin - rod10_com_x__d_q10 * rod10_com_z_rate_rate
             - rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q10
             + rod10_com_z__d_q10 * rod10_com_x_rate_rate
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q10);
-    // d f[q10] / d q1
-    df_dq[90] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q1 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q1)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q2
-    df_dq[91] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q2 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q2)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q3
-    df_dq[92] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q3 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q3)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q4
-    df_dq[93] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q4 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q4)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q5
-    df_dq[94] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q5 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q5)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q6
-    df_dq[95] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q6 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q6)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q7
-    df_dq[96] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q7 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q7)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q8
-    df_dq[97] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q8 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q8)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q9
-    df_dq[98] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q9 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q9)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q10] / d q10
-    df_dq[99] = p.m10
+    df_dq[coordinate::q10 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * (-rod10_com_x_rate_rate__d_q10 - rod10_com_z_rate_rate)
             + rod10_com_z__d_q10 * (rod10_com_x_rate_rate - rod10_com_z_rate_rate__d_q10)
             + 4.905 * p.l10 * rod10_sin);
-    // d f[q1] / d q1_dot
-    df_dqd[0] = p.m1
+    df_dqd[coordinate::q1 * NQ + coordinate::q1] = p.m1
         * (rod1_com_z * rod1_com_x_rate_rate__d_q1_dot
             - rod1_com_x * rod1_com_z_rate_rate__d_q1_dot)
         + p.m10
@@ -6635,8 +6368,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q1_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q1_dot);
-    // d f[q1] / d q2_dot
-    df_dqd[1] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q2_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q2_dot)
         + p.m2
@@ -6663,8 +6395,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q2_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q2_dot);
-    // d f[q1] / d q3_dot
-    df_dqd[2] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q3_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q3_dot)
         + p.m3
@@ -6688,8 +6419,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q3_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q3_dot);
-    // d f[q1] / d q4_dot
-    df_dqd[3] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q4_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q4_dot)
         + p.m4
@@ -6710,8 +6440,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q4_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q4_dot);
-    // d f[q1] / d q5_dot
-    df_dqd[4] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q5_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q5_dot)
         + p.m5
@@ -6729,8 +6458,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q5_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q5_dot);
-    // d f[q1] / d q6_dot
-    df_dqd[5] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q6_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q6_dot)
         + p.m6
@@ -6745,8 +6473,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q6_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q6_dot);
-    // d f[q1] / d q7_dot
-    df_dqd[6] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q7_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q7_dot)
         + p.m7
@@ -6758,8 +6485,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q7_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q7_dot);
-    // d f[q1] / d q8_dot
-    df_dqd[7] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q8_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q8_dot)
         + p.m8
@@ -6768,19 +6494,16 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q8_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q8_dot);
-    // d f[q1] / d q9_dot
-    df_dqd[8] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q9_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x * rod9_com_z_rate_rate__d_q9_dot
                 - rod9_com_x__d_q1 * rod9_com_x_rate_rate__d_q9_dot);
-    // d f[q1] / d q10_dot
-    df_dqd[9] = p.m10
+    df_dqd[coordinate::q1 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x * rod10_com_z_rate_rate__d_q10_dot
             - rod10_com_x__d_q1 * rod10_com_x_rate_rate__d_q10_dot);
-    // d f[q2] / d q1_dot
-    df_dqd[10] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m2
@@ -6807,8 +6530,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q2] / d q2_dot
-    df_dqd[11] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m2
@@ -6835,8 +6557,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q2] / d q3_dot
-    df_dqd[12] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m3
@@ -6860,8 +6581,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q2] / d q4_dot
-    df_dqd[13] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m4
@@ -6882,8 +6602,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q2] / d q5_dot
-    df_dqd[14] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m5
@@ -6901,8 +6620,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q2] / d q6_dot
-    df_dqd[15] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m6
@@ -6917,8 +6635,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q2] / d q7_dot
-    df_dqd[16] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m7
@@ -6930,8 +6647,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q2] / d q8_dot
-    df_dqd[17] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m8
@@ -6940,19 +6656,16 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q2] / d q9_dot
-    df_dqd[18] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q2 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q2 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q2] / d q10_dot
-    df_dqd[19] = p.m10
+    df_dqd[coordinate::q2 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q2 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q2 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q3] / d q1_dot
-    df_dqd[20] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m3
@@ -6976,8 +6689,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q3] / d q2_dot
-    df_dqd[21] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m3
@@ -7001,8 +6713,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q3] / d q3_dot
-    df_dqd[22] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m3
@@ -7026,8 +6737,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q3] / d q4_dot
-    df_dqd[23] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m4
@@ -7048,8 +6758,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q3] / d q5_dot
-    df_dqd[24] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m5
@@ -7067,8 +6776,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q3] / d q6_dot
-    df_dqd[25] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m6
@@ -7083,8 +6791,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q3] / d q7_dot
-    df_dqd[26] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m7
@@ -7096,8 +6803,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q3] / d q8_dot
-    df_dqd[27] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m8
@@ -7106,19 +6812,16 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q3] / d q9_dot
-    df_dqd[28] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q3 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q3 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q3] / d q10_dot
-    df_dqd[29] = p.m10
+    df_dqd[coordinate::q3 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q3 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q3 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q4] / d q1_dot
-    df_dqd[30] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m4
@@ -7139,8 +6842,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q4] / d q2_dot
-    df_dqd[31] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m4
@@ -7161,8 +6863,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q4] / d q3_dot
-    df_dqd[32] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m4
@@ -7183,8 +6884,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q4] / d q4_dot
-    df_dqd[33] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m4
@@ -7205,8 +6905,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q4] / d q5_dot
-    df_dqd[34] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m5
@@ -7224,8 +6923,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q4] / d q6_dot
-    df_dqd[35] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m6
@@ -7240,8 +6938,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q4] / d q7_dot
-    df_dqd[36] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m7
@@ -7253,8 +6950,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q4] / d q8_dot
-    df_dqd[37] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m8
@@ -7263,19 +6959,16 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q4] / d q9_dot
-    df_dqd[38] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q4 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q4 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q4] / d q10_dot
-    df_dqd[39] = p.m10
+    df_dqd[coordinate::q4 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q4 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q4 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q5] / d q1_dot
-    df_dqd[40] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m5
@@ -7293,8 +6986,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q5] / d q2_dot
-    df_dqd[41] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m5
@@ -7312,8 +7004,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q5] / d q3_dot
-    df_dqd[42] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m5
@@ -7331,8 +7022,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q5] / d q4_dot
-    df_dqd[43] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m5
@@ -7350,8 +7040,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q5] / d q5_dot
-    df_dqd[44] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m5
@@ -7369,8 +7058,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q5] / d q6_dot
-    df_dqd[45] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m6
@@ -7385,8 +7073,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q5] / d q7_dot
-    df_dqd[46] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m7
@@ -7398,8 +7085,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q5] / d q8_dot
-    df_dqd[47] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m8
@@ -7408,19 +7094,16 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q5] / d q9_dot
-    df_dqd[48] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q5 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q5 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q5] / d q10_dot
-    df_dqd[49] = p.m10
+    df_dqd[coordinate::q5 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q5 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q5 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q6] / d q1_dot
-    df_dqd[50] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m6
@@ -7435,8 +7118,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q6] / d q2_dot
-    df_dqd[51] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m6
@@ -7451,8 +7133,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q6] / d q3_dot
-    df_dqd[52] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m6
@@ -7467,8 +7148,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q6] / d q4_dot
-    df_dqd[53] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m6
@@ -7483,8 +7163,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q6] / d q5_dot
-    df_dqd[54] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m6
@@ -7499,8 +7178,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q6] / d q6_dot
-    df_dqd[55] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m6
@@ -7515,8 +7193,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q6] / d q7_dot
-    df_dqd[56] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m7
@@ -7528,8 +7205,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q6] / d q8_dot
-    df_dqd[57] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m8
@@ -7538,19 +7214,16 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q6] / d q9_dot
-    df_dqd[58] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q6 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q6 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q6] / d q10_dot
-    df_dqd[59] = p.m10
+    df_dqd[coordinate::q6 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q6 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q6 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q7] / d q1_dot
-    df_dqd[60] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m7
@@ -7562,8 +7235,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q7] / d q2_dot
-    df_dqd[61] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m7
@@ -7575,8 +7247,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q7] / d q3_dot
-    df_dqd[62] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m7
@@ -7588,8 +7259,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q7] / d q4_dot
-    df_dqd[63] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m7
@@ -7601,8 +7271,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q7] / d q5_dot
-    df_dqd[64] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m7
@@ -7614,8 +7283,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q7] / d q6_dot
-    df_dqd[65] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m7
@@ -7627,8 +7295,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q7] / d q7_dot
-    df_dqd[66] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m7
@@ -7640,8 +7307,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q7] / d q8_dot
-    df_dqd[67] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m8
@@ -7650,19 +7316,16 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q7] / d q9_dot
-    df_dqd[68] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q7 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q7 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q7] / d q10_dot
-    df_dqd[69] = p.m10
+    df_dqd[coordinate::q7 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q7 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q7 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q8] / d q1_dot
-    df_dqd[70] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m8
@@ -7671,8 +7334,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q8] / d q2_dot
-    df_dqd[71] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m8
@@ -7681,8 +7343,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q8] / d q3_dot
-    df_dqd[72] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m8
@@ -7691,8 +7352,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q8] / d q4_dot
-    df_dqd[73] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m8
@@ -7701,8 +7361,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q8] / d q5_dot
-    df_dqd[74] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m8
@@ -7711,8 +7370,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q8] / d q6_dot
-    df_dqd[75] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m8
@@ -7721,8 +7379,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q8] / d q7_dot
-    df_dqd[76] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m8
@@ -7731,8 +7388,7 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q8] / d q8_dot
-    df_dqd[77] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m8
@@ -7741,122 +7397,100 @@ pub fn force_jacobians(
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q8] / d q9_dot
-    df_dqd[78] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q8 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q8 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q8] / d q10_dot
-    df_dqd[79] = p.m10
+    df_dqd[coordinate::q8 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q8 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q8 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q9] / d q1_dot
-    df_dqd[80] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q1_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q1_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q1_dot);
-    // d f[q9] / d q2_dot
-    df_dqd[81] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q2_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q2_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q2_dot);
-    // d f[q9] / d q3_dot
-    df_dqd[82] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q3_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q3_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q3_dot);
-    // d f[q9] / d q4_dot
-    df_dqd[83] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q4_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q4_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q4_dot);
-    // d f[q9] / d q5_dot
-    df_dqd[84] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q5_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q5_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q5_dot);
-    // d f[q9] / d q6_dot
-    df_dqd[85] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q6_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q6_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q6_dot);
-    // d f[q9] / d q7_dot
-    df_dqd[86] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q7_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q7_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q7_dot);
-    // d f[q9] / d q8_dot
-    df_dqd[87] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q8_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q8_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q8_dot);
-    // d f[q9] / d q9_dot
-    df_dqd[88] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q9_dot)
         + p.m9
             * (-rod9_com_x__d_q9 * rod9_com_x_rate_rate__d_q9_dot
                 - rod9_com_z__d_q9 * rod9_com_z_rate_rate__d_q9_dot);
-    // d f[q9] / d q10_dot
-    df_dqd[89] = p.m10
+    df_dqd[coordinate::q9 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q9 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q9 * rod10_com_z_rate_rate__d_q10_dot);
-    // d f[q10] / d q1_dot
-    df_dqd[90] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q1] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q1_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q1_dot);
-    // d f[q10] / d q2_dot
-    df_dqd[91] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q2] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q2_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q2_dot);
-    // d f[q10] / d q3_dot
-    df_dqd[92] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q3] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q3_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q3_dot);
-    // d f[q10] / d q4_dot
-    df_dqd[93] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q4] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q4_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q4_dot);
-    // d f[q10] / d q5_dot
-    df_dqd[94] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q5] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q5_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q5_dot);
-    // d f[q10] / d q6_dot
-    df_dqd[95] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q6] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q6_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q6_dot);
-    // d f[q10] / d q7_dot
-    df_dqd[96] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q7] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q7_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q7_dot);
-    // d f[q10] / d q8_dot
-    df_dqd[97] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q8] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q8_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q8_dot);
-    // d f[q10] / d q9_dot
-    df_dqd[98] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q9] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q9_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q9_dot);
-    // d f[q10] / d q10_dot
-    df_dqd[99] = p.m10
+    df_dqd[coordinate::q10 * NQ + coordinate::q10] = p.m10
         * (-rod10_com_x__d_q10 * rod10_com_x_rate_rate__d_q10_dot
             - rod10_com_z__d_q10 * rod10_com_z_rate_rate__d_q10_dot);
 }
@@ -8646,8 +8280,7 @@ pub fn mass_matrix_derivative(
         + rod10_z_rate_accel__d_q9;
     let rod10_com_x_rate_accel__d_q10 = 0.5 * p.l10 * rod10_cos_rate_accel__d_q1;
     let rod10_com_z_rate_accel__d_q10 = 0.5 * p.l10 * rod10_sin_rate_accel__d_q1;
-    // d (M qdd)[q1] / d q1
-    dma_dq[0] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q1 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x * rod10_com_z_rate_accel__d_q1
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q1)
@@ -8683,8 +8316,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q1 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x * rod9_com_z_rate_accel__d_q1
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q1);
-    // d (M qdd)[q1] / d q2
-    dma_dq[1] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q2
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q2
             + rod10_com_x__d_q2 * rod10_com_z_rate_accel
@@ -8729,8 +8361,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q2
                 + rod9_com_x__d_q2 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q2);
-    // d (M qdd)[q1] / d q3
-    dma_dq[2] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q3
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q3
             + rod10_com_x__d_q3 * rod10_com_z_rate_accel
@@ -8770,8 +8401,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q3
                 + rod9_com_x__d_q3 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q3);
-    // d (M qdd)[q1] / d q4
-    dma_dq[3] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q4
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q4
             + rod10_com_x__d_q4 * rod10_com_z_rate_accel
@@ -8806,8 +8436,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q4
                 + rod9_com_x__d_q4 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q4);
-    // d (M qdd)[q1] / d q5
-    dma_dq[4] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q5
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q5
             + rod10_com_x__d_q5 * rod10_com_z_rate_accel
@@ -8837,8 +8466,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q5
                 + rod9_com_x__d_q5 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5);
-    // d (M qdd)[q1] / d q6
-    dma_dq[5] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q6
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q6
             + rod10_com_x__d_q6 * rod10_com_z_rate_accel
@@ -8863,8 +8491,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q6
                 + rod9_com_x__d_q6 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6);
-    // d (M qdd)[q1] / d q7
-    dma_dq[6] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q7
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q7
             + rod10_com_x__d_q7 * rod10_com_z_rate_accel
@@ -8884,8 +8511,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q7
                 + rod9_com_x__d_q7 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7);
-    // d (M qdd)[q1] / d q8
-    dma_dq[7] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q8
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q8
             + rod10_com_x__d_q8 * rod10_com_z_rate_accel
@@ -8900,8 +8526,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q8
                 + rod9_com_x__d_q8 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8);
-    // d (M qdd)[q1] / d q9
-    dma_dq[8] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q9
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
@@ -8911,14 +8536,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q1 * rod9_com_x_rate_accel__d_q9
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q1] / d q10
-    dma_dq[9] = p.m10
+    dma_dq[coordinate::q1 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x * rod10_com_z_rate_accel__d_q10
             + rod10_com_x__d_q1 * rod10_com_x_rate_accel__d_q10
             + rod10_com_x__d_q10 * rod10_com_z_rate_accel
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel);
-    // d (M qdd)[q2] / d q1
-    dma_dq[10] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q2 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q2
             + rod10_com_z__d_q2 * rod10_com_z_rate_accel__d_q1)
@@ -8954,8 +8577,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q2 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q2
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q1);
-    // d (M qdd)[q2] / d q2
-    dma_dq[11] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q2 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q2
             + rod10_com_z__d_q2 * rod10_com_z_rate_accel__d_q2)
@@ -8991,8 +8613,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q2 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q2
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q2);
-    // d (M qdd)[q2] / d q3
-    dma_dq[12] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q3
             + rod10_com_x__d_q3 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q3
@@ -9032,8 +8653,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q3 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q3
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q3);
-    // d (M qdd)[q2] / d q4
-    dma_dq[13] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q4
             + rod10_com_x__d_q4 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q4
@@ -9068,8 +8688,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q4 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q4
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q4);
-    // d (M qdd)[q2] / d q5
-    dma_dq[14] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q5
             + rod10_com_x__d_q5 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
@@ -9099,8 +8718,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q5 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q5);
-    // d (M qdd)[q2] / d q6
-    dma_dq[15] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q6
             + rod10_com_x__d_q6 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
@@ -9125,8 +8743,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q6 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q6);
-    // d (M qdd)[q2] / d q7
-    dma_dq[16] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q7
             + rod10_com_x__d_q7 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
@@ -9146,8 +8763,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q7 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q7);
-    // d (M qdd)[q2] / d q8
-    dma_dq[17] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q8
             + rod10_com_x__d_q8 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
@@ -9162,8 +8778,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q8 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q8);
-    // d (M qdd)[q2] / d q9
-    dma_dq[18] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
@@ -9173,14 +8788,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 + rod9_com_z__d_q2 * rod9_com_z_rate_accel__d_q9
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q2] / d q10
-    dma_dq[19] = p.m10
+    dma_dq[coordinate::q2 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q2 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q2 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q3] / d q1
-    dma_dq[20] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q3 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q3
             + rod10_com_z__d_q3 * rod10_com_z_rate_accel__d_q1)
@@ -9212,8 +8825,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q3 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q3
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q1);
-    // d (M qdd)[q3] / d q2
-    dma_dq[21] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q3 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q3
             + rod10_com_z__d_q3 * rod10_com_z_rate_accel__d_q2)
@@ -9245,8 +8857,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q3 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q3
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q2);
-    // d (M qdd)[q3] / d q3
-    dma_dq[22] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q3 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q3
             + rod10_com_z__d_q3 * rod10_com_z_rate_accel__d_q3)
@@ -9278,8 +8889,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q3 * (rod9_com_x_rate_accel__d_q3 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q3
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q3);
-    // d (M qdd)[q3] / d q4
-    dma_dq[23] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q3 * rod10_com_x_rate_accel__d_q4
             + rod10_com_x__d_q4 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q4
@@ -9314,8 +8924,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q4 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q4
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q4);
-    // d (M qdd)[q3] / d q5
-    dma_dq[24] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q3 * rod10_com_x_rate_accel__d_q5
             + rod10_com_x__d_q5 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
@@ -9345,8 +8954,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q5 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q5);
-    // d (M qdd)[q3] / d q6
-    dma_dq[25] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q3 * rod10_com_x_rate_accel__d_q6
             + rod10_com_x__d_q6 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
@@ -9371,8 +8979,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q6 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q6);
-    // d (M qdd)[q3] / d q7
-    dma_dq[26] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q3 * rod10_com_x_rate_accel__d_q7
             + rod10_com_x__d_q7 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
@@ -9392,8 +8999,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q7 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q7);
-    // d (M qdd)[q3] / d q8
-    dma_dq[27] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q3 * rod10_com_x_rate_accel__d_q8
             + rod10_com_x__d_q8 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
@@ -9408,8 +9014,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q8 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q8);
-    // d (M qdd)[q3] / d q9
-    dma_dq[28] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q3 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
@@ -9419,14 +9024,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 + rod9_com_z__d_q3 * rod9_com_z_rate_accel__d_q9
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q3] / d q10
-    dma_dq[29] = p.m10
+    dma_dq[coordinate::q3 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q3 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q3 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q4] / d q1
-    dma_dq[30] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q4 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q4
             + rod10_com_z__d_q4 * rod10_com_z_rate_accel__d_q1)
@@ -9454,8 +9057,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q4 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q4
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q1);
-    // d (M qdd)[q4] / d q2
-    dma_dq[31] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q4 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q4
             + rod10_com_z__d_q4 * rod10_com_z_rate_accel__d_q2)
@@ -9483,8 +9085,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q4 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q4
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q2);
-    // d (M qdd)[q4] / d q3
-    dma_dq[32] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q4 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q4
             + rod10_com_z__d_q4 * rod10_com_z_rate_accel__d_q3)
@@ -9512,8 +9113,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q4 * (rod9_com_x_rate_accel__d_q3 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q4
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q3);
-    // d (M qdd)[q4] / d q4
-    dma_dq[33] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q4 * (rod10_com_x_rate_accel__d_q4 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q4
             + rod10_com_z__d_q4 * rod10_com_z_rate_accel__d_q4)
@@ -9541,8 +9141,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q4 * (rod9_com_x_rate_accel__d_q4 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q4
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q4);
-    // d (M qdd)[q4] / d q5
-    dma_dq[34] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q4 * rod10_com_x_rate_accel__d_q5
             + rod10_com_x__d_q5 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
@@ -9572,8 +9171,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q5 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q5);
-    // d (M qdd)[q4] / d q6
-    dma_dq[35] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q4 * rod10_com_x_rate_accel__d_q6
             + rod10_com_x__d_q6 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
@@ -9598,8 +9196,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q6 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q6);
-    // d (M qdd)[q4] / d q7
-    dma_dq[36] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q4 * rod10_com_x_rate_accel__d_q7
             + rod10_com_x__d_q7 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
@@ -9619,8 +9216,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q7 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q7);
-    // d (M qdd)[q4] / d q8
-    dma_dq[37] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q4 * rod10_com_x_rate_accel__d_q8
             + rod10_com_x__d_q8 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
@@ -9635,8 +9231,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q8 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q8);
-    // d (M qdd)[q4] / d q9
-    dma_dq[38] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q4 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
@@ -9646,14 +9241,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 + rod9_com_z__d_q4 * rod9_com_z_rate_accel__d_q9
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q4] / d q10
-    dma_dq[39] = p.m10
+    dma_dq[coordinate::q4 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q4 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q4 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q5] / d q1
-    dma_dq[40] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q5 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
             + rod10_com_z__d_q5 * rod10_com_z_rate_accel__d_q1)
@@ -9677,8 +9270,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q5 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q1);
-    // d (M qdd)[q5] / d q2
-    dma_dq[41] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q5 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
             + rod10_com_z__d_q5 * rod10_com_z_rate_accel__d_q2)
@@ -9702,8 +9294,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q5 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q2);
-    // d (M qdd)[q5] / d q3
-    dma_dq[42] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q5 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
             + rod10_com_z__d_q5 * rod10_com_z_rate_accel__d_q3)
@@ -9727,8 +9318,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q5 * (rod9_com_x_rate_accel__d_q3 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q3);
-    // d (M qdd)[q5] / d q4
-    dma_dq[43] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q5 * (rod10_com_x_rate_accel__d_q4 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
             + rod10_com_z__d_q5 * rod10_com_z_rate_accel__d_q4)
@@ -9752,8 +9342,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q5 * (rod9_com_x_rate_accel__d_q4 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q4);
-    // d (M qdd)[q5] / d q5
-    dma_dq[44] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q5 * (rod10_com_x_rate_accel__d_q5 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q5
             + rod10_com_z__d_q5 * rod10_com_z_rate_accel__d_q5)
@@ -9777,8 +9366,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q5 * (rod9_com_x_rate_accel__d_q5 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q5
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q5);
-    // d (M qdd)[q5] / d q6
-    dma_dq[45] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q5 * rod10_com_x_rate_accel__d_q6
             + rod10_com_x__d_q6 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
@@ -9803,8 +9391,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q6 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q6);
-    // d (M qdd)[q5] / d q7
-    dma_dq[46] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q5 * rod10_com_x_rate_accel__d_q7
             + rod10_com_x__d_q7 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
@@ -9824,8 +9411,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q7 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q7);
-    // d (M qdd)[q5] / d q8
-    dma_dq[47] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q5 * rod10_com_x_rate_accel__d_q8
             + rod10_com_x__d_q8 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
@@ -9840,8 +9426,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q8 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q8);
-    // d (M qdd)[q5] / d q9
-    dma_dq[48] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q5 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
@@ -9851,14 +9436,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 + rod9_com_z__d_q5 * rod9_com_z_rate_accel__d_q9
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q5] / d q10
-    dma_dq[49] = p.m10
+    dma_dq[coordinate::q5 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q5 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q5 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q6] / d q1
-    dma_dq[50] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q6 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
             + rod10_com_z__d_q6 * rod10_com_z_rate_accel__d_q1)
@@ -9878,8 +9461,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q6 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q1);
-    // d (M qdd)[q6] / d q2
-    dma_dq[51] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q6 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
             + rod10_com_z__d_q6 * rod10_com_z_rate_accel__d_q2)
@@ -9899,8 +9481,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q6 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q2);
-    // d (M qdd)[q6] / d q3
-    dma_dq[52] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q6 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
             + rod10_com_z__d_q6 * rod10_com_z_rate_accel__d_q3)
@@ -9920,8 +9501,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q6 * (rod9_com_x_rate_accel__d_q3 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q3);
-    // d (M qdd)[q6] / d q4
-    dma_dq[53] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q6 * (rod10_com_x_rate_accel__d_q4 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
             + rod10_com_z__d_q6 * rod10_com_z_rate_accel__d_q4)
@@ -9941,8 +9521,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q6 * (rod9_com_x_rate_accel__d_q4 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q4);
-    // d (M qdd)[q6] / d q5
-    dma_dq[54] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q6 * (rod10_com_x_rate_accel__d_q5 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
             + rod10_com_z__d_q6 * rod10_com_z_rate_accel__d_q5)
@@ -9962,8 +9541,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q6 * (rod9_com_x_rate_accel__d_q5 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q5);
-    // d (M qdd)[q6] / d q6
-    dma_dq[55] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q6 * (rod10_com_x_rate_accel__d_q6 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q6
             + rod10_com_z__d_q6 * rod10_com_z_rate_accel__d_q6)
@@ -9983,8 +9561,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q6 * (rod9_com_x_rate_accel__d_q6 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q6
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q6);
-    // d (M qdd)[q6] / d q7
-    dma_dq[56] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q6 * rod10_com_x_rate_accel__d_q7
             + rod10_com_x__d_q7 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
@@ -10004,8 +9581,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q7 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q7);
-    // d (M qdd)[q6] / d q8
-    dma_dq[57] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q6 * rod10_com_x_rate_accel__d_q8
             + rod10_com_x__d_q8 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
@@ -10020,8 +9596,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q8 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q8);
-    // d (M qdd)[q6] / d q9
-    dma_dq[58] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q6 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
@@ -10031,14 +9606,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 + rod9_com_z__d_q6 * rod9_com_z_rate_accel__d_q9
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q6] / d q10
-    dma_dq[59] = p.m10
+    dma_dq[coordinate::q6 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q6 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q6 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q7] / d q1
-    dma_dq[60] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q7 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q1)
@@ -10054,8 +9627,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q7 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q1);
-    // d (M qdd)[q7] / d q2
-    dma_dq[61] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q7 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q2)
@@ -10071,8 +9643,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q7 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q2);
-    // d (M qdd)[q7] / d q3
-    dma_dq[62] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q7 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q3)
@@ -10088,8 +9659,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q7 * (rod9_com_x_rate_accel__d_q3 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q3);
-    // d (M qdd)[q7] / d q4
-    dma_dq[63] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q7 * (rod10_com_x_rate_accel__d_q4 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q4)
@@ -10105,8 +9675,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q7 * (rod9_com_x_rate_accel__d_q4 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q4);
-    // d (M qdd)[q7] / d q5
-    dma_dq[64] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q7 * (rod10_com_x_rate_accel__d_q5 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q5)
@@ -10122,8 +9691,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q7 * (rod9_com_x_rate_accel__d_q5 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q5);
-    // d (M qdd)[q7] / d q6
-    dma_dq[65] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q7 * (rod10_com_x_rate_accel__d_q6 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q6)
@@ -10139,8 +9707,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q7 * (rod9_com_x_rate_accel__d_q6 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q6);
-    // d (M qdd)[q7] / d q7
-    dma_dq[66] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q7 * (rod10_com_x_rate_accel__d_q7 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q7
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q7)
@@ -10156,8 +9723,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q7 * (rod9_com_x_rate_accel__d_q7 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q7
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q7);
-    // d (M qdd)[q7] / d q8
-    dma_dq[67] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q7 * rod10_com_x_rate_accel__d_q8
             + rod10_com_x__d_q8 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
@@ -10172,8 +9738,7 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q8 * rod9_com_z_rate_accel
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q8);
-    // d (M qdd)[q7] / d q9
-    dma_dq[68] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q7 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
@@ -10183,14 +9748,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 + rod9_com_z__d_q7 * rod9_com_z_rate_accel__d_q9
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q7] / d q10
-    dma_dq[69] = p.m10
+    dma_dq[coordinate::q7 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q7 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q7 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q8] / d q1
-    dma_dq[70] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q1)
@@ -10202,8 +9765,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q1);
-    // d (M qdd)[q8] / d q2
-    dma_dq[71] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q2)
@@ -10215,8 +9777,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q2);
-    // d (M qdd)[q8] / d q3
-    dma_dq[72] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q3)
@@ -10228,8 +9789,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q3 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q3);
-    // d (M qdd)[q8] / d q4
-    dma_dq[73] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q4 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q4)
@@ -10241,8 +9801,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q4 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q4);
-    // d (M qdd)[q8] / d q5
-    dma_dq[74] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q5 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q5)
@@ -10254,8 +9813,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q5 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q5);
-    // d (M qdd)[q8] / d q6
-    dma_dq[75] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q6 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q6)
@@ -10267,8 +9825,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q6 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q6);
-    // d (M qdd)[q8] / d q7
-    dma_dq[76] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q7 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q7)
@@ -10280,8 +9837,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q7 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q7);
-    // d (M qdd)[q8] / d q8
-    dma_dq[77] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q8 * (rod10_com_x_rate_accel__d_q8 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q8
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q8)
@@ -10293,8 +9849,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q8 * (rod9_com_x_rate_accel__d_q8 + rod9_com_z_rate_accel)
                 + rod9_com_x_rate_accel * rod9_com_x__d_q1__d_q8
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q8);
-    // d (M qdd)[q8] / d q9
-    dma_dq[78] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q8 * rod10_com_x_rate_accel__d_q9
             + rod10_com_x__d_q9 * rod10_com_z_rate_accel
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
@@ -10304,14 +9859,12 @@ pub fn mass_matrix_derivative(
                 + rod9_com_x__d_q9 * rod9_com_z_rate_accel
                 + rod9_com_z__d_q8 * rod9_com_z_rate_accel__d_q9
                 - rod9_com_z__d_q9 * rod9_com_x_rate_accel);
-    // d (M qdd)[q8] / d q10
-    dma_dq[79] = p.m10
+    dma_dq[coordinate::q8 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q8 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q8 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q9] / d q1
-    dma_dq[80] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q1)
@@ -10319,8 +9872,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q1 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q1 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q2
-    dma_dq[81] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q2)
@@ -10328,8 +9880,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q2 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q2 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q3
-    dma_dq[82] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q3)
@@ -10337,8 +9888,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q3 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q3 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q4
-    dma_dq[83] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q4 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q4)
@@ -10346,8 +9896,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q4 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q4 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q5
-    dma_dq[84] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q5 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q5)
@@ -10355,8 +9904,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q5 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q5 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q6
-    dma_dq[85] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q6 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q6)
@@ -10364,8 +9912,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q6 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q6 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q7
-    dma_dq[86] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q7 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q7)
@@ -10373,8 +9920,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q7 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q7 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q8
-    dma_dq[87] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q8 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q8)
@@ -10382,8 +9928,7 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q8 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q8 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q9
-    dma_dq[88] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q9 * (rod10_com_x_rate_accel__d_q9 + rod10_com_z_rate_accel)
             + rod10_com_x_rate_accel * rod10_com_x__d_q1__d_q9
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q9)
@@ -10391,59 +9936,48 @@ pub fn mass_matrix_derivative(
             * (rod9_com_x__d_q9 * (rod9_com_x_rate_accel__d_q9 + rod9_com_z_rate_accel)
                 + rod9_com_z__d_q9
                     * (rod9_com_z_rate_accel__d_q9 - rod9_com_x_rate_accel));
-    // d (M qdd)[q9] / d q10
-    dma_dq[89] = p.m10
+    dma_dq[coordinate::q9 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * rod10_com_z_rate_accel
             + rod10_com_x__d_q9 * rod10_com_x_rate_accel__d_q10
             - rod10_com_z__d_q10 * rod10_com_x_rate_accel
             + rod10_com_z__d_q9 * rod10_com_z_rate_accel__d_q10);
-    // d (M qdd)[q10] / d q1
-    dma_dq[90] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q1] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q1 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q1 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q2
-    dma_dq[91] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q2] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q2 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q2 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q3
-    dma_dq[92] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q3] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q3 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q3 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q4
-    dma_dq[93] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q4] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q4 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q4 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q5
-    dma_dq[94] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q5] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q5 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q5 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q6
-    dma_dq[95] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q6] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q6 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q6 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q7
-    dma_dq[96] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q7] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q7 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q7 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q8
-    dma_dq[97] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q8] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q8 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q8 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q9
-    dma_dq[98] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q9] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q9 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q9 - rod10_com_x_rate_accel));
-    // d (M qdd)[q10] / d q10
-    dma_dq[99] = p.m10
+    dma_dq[coordinate::q10 * NQ + coordinate::q10] = p.m10
         * (rod10_com_x__d_q10 * (rod10_com_x_rate_accel__d_q10 + rod10_com_z_rate_accel)
             + rod10_com_z__d_q10
                 * (rod10_com_z_rate_accel__d_q10 - rod10_com_x_rate_accel));
@@ -10481,8 +10015,7 @@ pub fn outputs(
         q.q1 + q.q10 + q.q2 + q.q3 + q.q4 + q.q5 + q.q6 + q.q7 + q.q8 + q.q9,
     );
     let rod10_z = p.l9 * rod9_sin + rod9_z;
-    // tip_z
-    y[0] = p.l10 * rod10_sin + rod10_z;
+    y[output::tip_z] = p.l10 * rod10_sin + rod10_z;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -10559,26 +10092,16 @@ pub fn output_jacobians(
     let rod9_z__d_q8 = p.l8 * rod8_cos;
     let rod10_z__d_q8 = p.l9 * rod9_cos + rod9_z__d_q8;
     let rod10_z__d_q9 = p.l9 * rod9_cos;
-    // d tip_z / d q1
-    dy_dq[0] = p.l10 * rod10_cos + rod10_x;
-    // d tip_z / d q2
-    dy_dq[1] = p.l10 * rod10_cos + rod10_z__d_q2;
-    // d tip_z / d q3
-    dy_dq[2] = p.l10 * rod10_cos + rod10_z__d_q3;
-    // d tip_z / d q4
-    dy_dq[3] = p.l10 * rod10_cos + rod10_z__d_q4;
-    // d tip_z / d q5
-    dy_dq[4] = p.l10 * rod10_cos + rod10_z__d_q5;
-    // d tip_z / d q6
-    dy_dq[5] = p.l10 * rod10_cos + rod10_z__d_q6;
-    // d tip_z / d q7
-    dy_dq[6] = p.l10 * rod10_cos + rod10_z__d_q7;
-    // d tip_z / d q8
-    dy_dq[7] = p.l10 * rod10_cos + rod10_z__d_q8;
-    // d tip_z / d q9
-    dy_dq[8] = p.l10 * rod10_cos + rod10_z__d_q9;
-    // d tip_z / d q10
-    dy_dq[9] = p.l10 * rod10_cos;
+    dy_dq[output::tip_z * NQ + coordinate::q1] = p.l10 * rod10_cos + rod10_x;
+    dy_dq[output::tip_z * NQ + coordinate::q2] = p.l10 * rod10_cos + rod10_z__d_q2;
+    dy_dq[output::tip_z * NQ + coordinate::q3] = p.l10 * rod10_cos + rod10_z__d_q3;
+    dy_dq[output::tip_z * NQ + coordinate::q4] = p.l10 * rod10_cos + rod10_z__d_q4;
+    dy_dq[output::tip_z * NQ + coordinate::q5] = p.l10 * rod10_cos + rod10_z__d_q5;
+    dy_dq[output::tip_z * NQ + coordinate::q6] = p.l10 * rod10_cos + rod10_z__d_q6;
+    dy_dq[output::tip_z * NQ + coordinate::q7] = p.l10 * rod10_cos + rod10_z__d_q7;
+    dy_dq[output::tip_z * NQ + coordinate::q8] = p.l10 * rod10_cos + rod10_z__d_q8;
+    dy_dq[output::tip_z * NQ + coordinate::q9] = p.l10 * rod10_cos + rod10_z__d_q9;
+    dy_dq[output::tip_z * NQ + coordinate::q10] = p.l10 * rod10_cos;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

@@ -21,6 +21,39 @@ pub const NY: usize = 1;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 28;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const q1: usize = 0;
+    pub const q2: usize = q1 + 1;
+    pub const q3: usize = q2 + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m1: usize = 0;
+    pub const l1: usize = m1 + 1;
+    pub const m2: usize = l1 + 1;
+    pub const l2: usize = m2 + 1;
+    pub const m3: usize = l2 + 1;
+    pub const l3: usize = m3 + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const tip_z: usize = 0;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "chain3",
@@ -231,12 +264,12 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m1: a[0],
-            l1: a[1],
-            m2: a[2],
-            l2: a[3],
-            m3: a[4],
-            l3: a[5],
+            m1: a[parameter::m1],
+            l1: a[parameter::l1],
+            m2: a[parameter::m2],
+            l2: a[parameter::l2],
+            m3: a[parameter::m3],
+            l3: a[parameter::l3],
         }
     }
 }
@@ -257,9 +290,9 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            q1: a[0],
-            q2: a[1],
-            q3: a[2],
+            q1: a[coordinate::q1],
+            q2: a[coordinate::q2],
+            q3: a[coordinate::q3],
         }
     }
 }
@@ -283,33 +316,26 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let cos_q2 = cos(q.q2);
     let cos_q2_q3 = cos(q.q2 + q.q3);
     let cos_q3 = cos(q.q3);
-    // M[q1, q1]
-    m[0] = p.l1
+    m[coordinate::q1 * NQ + coordinate::q1] = p.l1
         * (p.l1 * ((1.0 / 3.0) * p.m1 + p.m2 + p.m3)
             + p.l2 * cos_q2 * (p.m2 + 2.0 * p.m3) + p.m3 * p.l3 * cos_q2_q3)
         + p.l2 * (p.l2 * ((1.0 / 3.0) * p.m2 + p.m3) + p.m3 * p.l3 * cos_q3)
         + (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
-    // M[q1, q2]
-    m[1] = p.l2
+    m[coordinate::q1 * NQ + coordinate::q2] = p.l2
         * (p.m3 * (p.l1 * cos_q2 + p.l2 + p.l3 * cos_q3)
             + p.m2 * (0.5 * p.l1 * cos_q2 + (1.0 / 3.0) * p.l2))
         + p.l3 * p.m3 * (0.5 * p.l1 * cos_q2_q3 + (1.0 / 3.0) * p.l3);
-    // M[q1, q3]
-    m[2] = p.l3 * p.m3
+    m[coordinate::q1 * NQ + coordinate::q3] = p.l3 * p.m3
         * (0.5 * p.l1 * cos_q2_q3 + 0.5 * p.l2 * cos_q3 + (1.0 / 3.0) * p.l3);
-    // M[q2, q2]
-    m[4] = p.l2 * (p.l2 * ((1.0 / 3.0) * p.m2 + p.m3) + p.m3 * p.l3 * cos_q3)
+    m[coordinate::q2 * NQ + coordinate::q2] = p.l2
+        * (p.l2 * ((1.0 / 3.0) * p.m2 + p.m3) + p.m3 * p.l3 * cos_q3)
         + (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
-    // M[q2, q3]
-    m[5] = p.l3 * p.m3 * (0.5 * p.l2 * cos_q3 + (1.0 / 3.0) * p.l3);
-    // M[q3, q3]
-    m[8] = (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
-    // M[q2, q1]
-    m[3] = m[1];
-    // M[q3, q1]
-    m[6] = m[2];
-    // M[q3, q2]
-    m[7] = m[5];
+    m[coordinate::q2 * NQ + coordinate::q3] = p.l3 * p.m3
+        * (0.5 * p.l2 * cos_q3 + (1.0 / 3.0) * p.l3);
+    m[coordinate::q3 * NQ + coordinate::q3] = (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
+    m[coordinate::q2 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q2];
+    m[coordinate::q3 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q3];
+    m[coordinate::q3 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q3];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -323,8 +349,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let sin_q2 = sin(q.q2);
     let sin_q2_q3 = sin(q.q2 + q.q3);
     let sin_q3 = sin(q.q3);
-    // k[q1]
-    k[0] = p.m3
+    k[coordinate::q1] = p.m3
         * (p.l3
             * (qd.q3
                 * (p.l1 * sin_q2_q3 * (qd.q1 + qd.q2 + 0.5 * qd.q3)
@@ -336,15 +361,13 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.l1
             * (p.m2 * (p.l2 * qd.q2 * sin_q2 * (qd.q1 + 0.5 * qd.q2) - 9.81 * cos_q1)
                 - 4.905 * p.m1 * cos_q1) - 4.905 * p.m2 * p.l2 * cos_q1_q2;
-    // k[q2]
-    k[1] = p.l2
+    k[coordinate::q2] = p.l2
         * (p.m3
             * (p.l3 * qd.q3 * sin_q3 * (qd.q1 + qd.q2 + 0.5 * qd.q3)
                 - qd.q1 * qd.q1 * p.l1 * sin_q2 - 9.81 * cos_q1_q2)
             + p.m2 * (-0.5 * qd.q1 * qd.q1 * p.l1 * sin_q2 - 4.905 * cos_q1_q2))
         + p.l3 * p.m3 * (-0.5 * qd.q1 * qd.q1 * p.l1 * sin_q2_q3 - 4.905 * cos_q1_q2_q3);
-    // k[q3]
-    k[2] = p.l3 * p.m3
+    k[coordinate::q3] = p.l3 * p.m3
         * (p.l2 * sin_q3 * (qd.q1 * (-0.5 * qd.q1 - qd.q2) - 0.5 * qd.q2 * qd.q2)
             - 0.5 * qd.q1 * qd.q1 * p.l1 * sin_q2_q3 - 4.905 * cos_q1_q2_q3);
 }
@@ -381,35 +404,27 @@ pub fn dynamics(
     let sin_q2 = sin(q.q2);
     let sin_q2_q3 = sin(q.q2 + q.q3);
     let sin_q3 = sin(q.q3);
-    // M[q1, q1]
-    m[0] = p.l1
+    m[coordinate::q1 * NQ + coordinate::q1] = p.l1
         * (p.l1 * ((1.0 / 3.0) * p.m1 + p.m2 + p.m3)
             + p.l2 * cos_q2 * (p.m2 + 2.0 * p.m3) + p.m3 * p.l3 * cos_q2_q3)
         + p.l2 * (p.l2 * ((1.0 / 3.0) * p.m2 + p.m3) + p.m3 * p.l3 * cos_q3)
         + (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
-    // M[q1, q2]
-    m[1] = p.l2
+    m[coordinate::q1 * NQ + coordinate::q2] = p.l2
         * (p.m3 * (p.l1 * cos_q2 + p.l2 + p.l3 * cos_q3)
             + p.m2 * (0.5 * p.l1 * cos_q2 + (1.0 / 3.0) * p.l2))
         + p.l3 * p.m3 * (0.5 * p.l1 * cos_q2_q3 + (1.0 / 3.0) * p.l3);
-    // M[q1, q3]
-    m[2] = p.l3 * p.m3
+    m[coordinate::q1 * NQ + coordinate::q3] = p.l3 * p.m3
         * (0.5 * p.l1 * cos_q2_q3 + 0.5 * p.l2 * cos_q3 + (1.0 / 3.0) * p.l3);
-    // M[q2, q2]
-    m[4] = p.l2 * (p.l2 * ((1.0 / 3.0) * p.m2 + p.m3) + p.m3 * p.l3 * cos_q3)
+    m[coordinate::q2 * NQ + coordinate::q2] = p.l2
+        * (p.l2 * ((1.0 / 3.0) * p.m2 + p.m3) + p.m3 * p.l3 * cos_q3)
         + (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
-    // M[q2, q3]
-    m[5] = p.l3 * p.m3 * (0.5 * p.l2 * cos_q3 + (1.0 / 3.0) * p.l3);
-    // M[q3, q3]
-    m[8] = (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
-    // M[q2, q1]
-    m[3] = m[1];
-    // M[q3, q1]
-    m[6] = m[2];
-    // M[q3, q2]
-    m[7] = m[5];
-    // f[q1]
-    f[0] = p.m3
+    m[coordinate::q2 * NQ + coordinate::q3] = p.l3 * p.m3
+        * (0.5 * p.l2 * cos_q3 + (1.0 / 3.0) * p.l3);
+    m[coordinate::q3 * NQ + coordinate::q3] = (1.0 / 3.0) * p.m3 * p.l3 * p.l3;
+    m[coordinate::q2 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q2];
+    m[coordinate::q3 * NQ + coordinate::q1] = m[coordinate::q1 * NQ + coordinate::q3];
+    m[coordinate::q3 * NQ + coordinate::q2] = m[coordinate::q2 * NQ + coordinate::q3];
+    f[coordinate::q1] = p.m3
         * (p.l3
             * (qd.q3
                 * (p.l1 * sin_q2_q3 * (qd.q1 + qd.q2 + 0.5 * qd.q3)
@@ -421,15 +436,13 @@ pub fn dynamics(
         + p.l1
             * (p.m2 * (p.l2 * qd.q2 * sin_q2 * (qd.q1 + 0.5 * qd.q2) - 9.81 * cos_q1)
                 - 4.905 * p.m1 * cos_q1) - 4.905 * p.m2 * p.l2 * cos_q1_q2;
-    // f[q2]
-    f[1] = p.l2
+    f[coordinate::q2] = p.l2
         * (p.m3
             * (p.l3 * qd.q3 * sin_q3 * (qd.q1 + qd.q2 + 0.5 * qd.q3)
                 - qd.q1 * qd.q1 * p.l1 * sin_q2 - 9.81 * cos_q1_q2)
             + p.m2 * (-0.5 * qd.q1 * qd.q1 * p.l1 * sin_q2 - 4.905 * cos_q1_q2))
         + p.l3 * p.m3 * (-0.5 * qd.q1 * qd.q1 * p.l1 * sin_q2_q3 - 4.905 * cos_q1_q2_q3);
-    // f[q3]
-    f[2] = p.l3 * p.m3
+    f[coordinate::q3] = p.l3 * p.m3
         * (p.l2 * sin_q3 * (qd.q1 * (-0.5 * qd.q1 - qd.q2) - 0.5 * qd.q2 * qd.q2)
             - 0.5 * qd.q1 * qd.q1 * p.l1 * sin_q2_q3 - 4.905 * cos_q1_q2_q3);
 }
@@ -457,12 +470,11 @@ pub fn force_jacobians(
     let sin_q2_q3 = sin(q.q2 + q.q3);
     let sin_q3 = sin(q.q3);
     df_dqd.fill(0.0);
-    // d f[q1] / d q1
-    df_dq[0] = p.l1 * sin_q1 * (4.905 * p.m1 + 9.81 * p.m2 + 9.81 * p.m3)
+    df_dq[coordinate::q1 * NQ + coordinate::q1] = p.l1 * sin_q1
+        * (4.905 * p.m1 + 9.81 * p.m2 + 9.81 * p.m3)
         + p.l2 * sin_q1_q2 * (4.905 * p.m2 + 9.81 * p.m3)
         + 4.905 * p.m3 * p.l3 * sin_q1_q2_q3;
-    // d f[q1] / d q2
-    df_dq[1] = p.l1
+    df_dq[coordinate::q1 * NQ + coordinate::q2] = p.l1
         * (p.m3
             * (p.l3 * cos_q2_q3
                 * (qd.q2 * (qd.q1 + 0.5 * qd.q2 + qd.q3) + qd.q3 * (qd.q1 + 0.5 * qd.q3))
@@ -470,61 +482,48 @@ pub fn force_jacobians(
             + p.l2 * p.m2 * qd.q2 * cos_q2 * (qd.q1 + 0.5 * qd.q2))
         + p.l2 * sin_q1_q2 * (4.905 * p.m2 + 9.81 * p.m3)
         + 4.905 * p.m3 * p.l3 * sin_q1_q2_q3;
-    // d f[q1] / d q3
-    df_dq[2] = p.l3 * p.m3
+    df_dq[coordinate::q1 * NQ + coordinate::q3] = p.l3 * p.m3
         * (qd.q3
             * (p.l1 * cos_q2_q3 * (qd.q1 + qd.q2 + 0.5 * qd.q3)
                 + p.l2 * cos_q3 * (qd.q1 + qd.q2 + 0.5 * qd.q3))
             + p.l1 * qd.q2 * cos_q2_q3 * (qd.q1 + 0.5 * qd.q2) + 4.905 * sin_q1_q2_q3);
-    // d f[q2] / d q1
-    df_dq[3] = p.l2 * sin_q1_q2 * (4.905 * p.m2 + 9.81 * p.m3)
-        + 4.905 * p.m3 * p.l3 * sin_q1_q2_q3;
-    // d f[q2] / d q2
-    df_dq[4] = p.l2
+    df_dq[coordinate::q2 * NQ + coordinate::q1] = p.l2 * sin_q1_q2
+        * (4.905 * p.m2 + 9.81 * p.m3) + 4.905 * p.m3 * p.l3 * sin_q1_q2_q3;
+    df_dq[coordinate::q2 * NQ + coordinate::q2] = p.l2
         * (p.l1 * qd.q1 * qd.q1 * cos_q2 * (-0.5 * p.m2 - p.m3)
             + sin_q1_q2 * (4.905 * p.m2 + 9.81 * p.m3))
         + p.l3 * p.m3 * (4.905 * sin_q1_q2_q3 - 0.5 * qd.q1 * qd.q1 * p.l1 * cos_q2_q3);
-    // d f[q2] / d q3
-    df_dq[5] = p.l3 * p.m3
+    df_dq[coordinate::q2 * NQ + coordinate::q3] = p.l3 * p.m3
         * (p.l2 * qd.q3 * cos_q3 * (qd.q1 + qd.q2 + 0.5 * qd.q3) + 4.905 * sin_q1_q2_q3
             - 0.5 * qd.q1 * qd.q1 * p.l1 * cos_q2_q3);
-    // d f[q3] / d q1
-    df_dq[6] = 4.905 * p.m3 * p.l3 * sin_q1_q2_q3;
-    // d f[q3] / d q2
-    df_dq[7] = p.l3 * p.m3
+    df_dq[coordinate::q3 * NQ + coordinate::q1] = 4.905 * p.m3 * p.l3 * sin_q1_q2_q3;
+    df_dq[coordinate::q3 * NQ + coordinate::q2] = p.l3 * p.m3
         * (4.905 * sin_q1_q2_q3 - 0.5 * qd.q1 * qd.q1 * p.l1 * cos_q2_q3);
-    // d f[q3] / d q3
-    df_dq[8] = p.l3 * p.m3
+    df_dq[coordinate::q3 * NQ + coordinate::q3] = p.l3 * p.m3
         * (p.l2 * cos_q3 * (qd.q1 * (-0.5 * qd.q1 - qd.q2) - 0.5 * qd.q2 * qd.q2)
             + 4.905 * sin_q1_q2_q3 - 0.5 * qd.q1 * qd.q1 * p.l1 * cos_q2_q3);
-    // d f[q1] / d q1_dot
-    df_dqd[0] = p.l1
+    df_dqd[coordinate::q1 * NQ + coordinate::q1] = p.l1
         * (p.m3 * (p.l3 * sin_q2_q3 * (qd.q2 + qd.q3) + 2.0 * qd.q2 * p.l2 * sin_q2)
             + qd.q2 * p.m2 * p.l2 * sin_q2) + p.l2 * p.m3 * p.l3 * qd.q3 * sin_q3;
-    // d f[q1] / d q2_dot
-    df_dqd[1] = p.l1
+    df_dqd[coordinate::q1 * NQ + coordinate::q2] = p.l1
         * (p.m3
             * (p.l3 * sin_q2_q3 * (qd.q1 + qd.q2 + qd.q3)
                 + p.l2 * sin_q2 * (2.0 * qd.q1 + 2.0 * qd.q2))
             + p.l2 * p.m2 * sin_q2 * (qd.q1 + qd.q2))
         + p.l2 * p.m3 * p.l3 * qd.q3 * sin_q3;
-    // d f[q1] / d q3_dot
-    df_dqd[2] = p.l3 * p.m3
+    df_dqd[coordinate::q1 * NQ + coordinate::q3] = p.l3 * p.m3
         * (p.l1 * sin_q2_q3 * (qd.q1 + qd.q2 + qd.q3)
             + p.l2 * sin_q3 * (qd.q1 + qd.q2 + qd.q3));
-    // d f[q2] / d q1_dot
-    df_dqd[3] = p.l1 * qd.q1
+    df_dqd[coordinate::q2 * NQ + coordinate::q1] = p.l1 * qd.q1
         * (p.l2 * sin_q2 * (-p.m2 - 2.0 * p.m3) - p.m3 * p.l3 * sin_q2_q3)
         + p.l2 * p.m3 * p.l3 * qd.q3 * sin_q3;
-    // d f[q2] / d q2_dot
-    df_dqd[4] = qd.q3 * p.l2 * p.m3 * p.l3 * sin_q3;
-    // d f[q2] / d q3_dot
-    df_dqd[5] = p.l2 * p.l3 * p.m3 * sin_q3 * (qd.q1 + qd.q2 + qd.q3);
-    // d f[q3] / d q1_dot
-    df_dqd[6] = p.l3 * p.m3
+    df_dqd[coordinate::q2 * NQ + coordinate::q2] = qd.q3 * p.l2 * p.m3 * p.l3 * sin_q3;
+    df_dqd[coordinate::q2 * NQ + coordinate::q3] = p.l2 * p.l3 * p.m3 * sin_q3
+        * (qd.q1 + qd.q2 + qd.q3);
+    df_dqd[coordinate::q3 * NQ + coordinate::q1] = p.l3 * p.m3
         * (p.l2 * sin_q3 * (-qd.q1 - qd.q2) - qd.q1 * p.l1 * sin_q2_q3);
-    // d f[q3] / d q2_dot
-    df_dqd[7] = p.l2 * p.l3 * p.m3 * sin_q3 * (-qd.q1 - qd.q2);
+    df_dqd[coordinate::q3 * NQ + coordinate::q2] = p.l2 * p.l3 * p.m3 * sin_q3
+        * (-qd.q1 - qd.q2);
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -541,26 +540,24 @@ pub fn mass_matrix_derivative(
     let sin_q2_q3 = sin(q.q2 + q.q3);
     let sin_q3 = sin(q.q3);
     dma_dq.fill(0.0);
-    // d (M qdd)[q1] / d q2
-    dma_dq[1] = qdd.q1 * p.l1
+    dma_dq[coordinate::q1 * NQ + coordinate::q2] = qdd.q1 * p.l1
         * (p.l2 * sin_q2 * (-p.m2 - 2.0 * p.m3) - p.m3 * p.l3 * sin_q2_q3)
         + qdd.q2 * p.l1
             * (p.l2 * sin_q2 * (-0.5 * p.m2 - p.m3) - 0.5 * p.m3 * p.l3 * sin_q2_q3)
         - 0.5 * qdd.q3 * p.l1 * p.m3 * p.l3 * sin_q2_q3;
-    // d (M qdd)[q1] / d q3
-    dma_dq[2] = qdd.q1 * p.l3 * p.m3 * (-p.l1 * sin_q2_q3 - p.l2 * sin_q3)
+    dma_dq[coordinate::q1 * NQ + coordinate::q3] = qdd.q1 * p.l3 * p.m3
+        * (-p.l1 * sin_q2_q3 - p.l2 * sin_q3)
         + qdd.q2 * p.l3 * p.m3 * (-0.5 * p.l1 * sin_q2_q3 - p.l2 * sin_q3)
         + qdd.q3 * p.l3 * p.m3 * (-0.5 * p.l1 * sin_q2_q3 - 0.5 * p.l2 * sin_q3);
-    // d (M qdd)[q2] / d q2
-    dma_dq[4] = qdd.q1 * p.l1
+    dma_dq[coordinate::q2 * NQ + coordinate::q2] = qdd.q1 * p.l1
         * (p.l2 * sin_q2 * (-0.5 * p.m2 - p.m3) - 0.5 * p.m3 * p.l3 * sin_q2_q3);
-    // d (M qdd)[q2] / d q3
-    dma_dq[5] = p.l2 * p.l3 * p.m3 * sin_q3 * (-qdd.q2 - 0.5 * qdd.q3)
+    dma_dq[coordinate::q2 * NQ + coordinate::q3] = p.l2 * p.l3 * p.m3 * sin_q3
+        * (-qdd.q2 - 0.5 * qdd.q3)
         + qdd.q1 * p.l3 * p.m3 * (-0.5 * p.l1 * sin_q2_q3 - p.l2 * sin_q3);
-    // d (M qdd)[q3] / d q2
-    dma_dq[7] = -0.5 * qdd.q1 * p.l1 * p.m3 * p.l3 * sin_q2_q3;
-    // d (M qdd)[q3] / d q3
-    dma_dq[8] = qdd.q1 * p.l3 * p.m3 * (-0.5 * p.l1 * sin_q2_q3 - 0.5 * p.l2 * sin_q3)
+    dma_dq[coordinate::q3 * NQ + coordinate::q2] = -0.5 * qdd.q1 * p.l1 * p.m3 * p.l3
+        * sin_q2_q3;
+    dma_dq[coordinate::q3 * NQ + coordinate::q3] = qdd.q1 * p.l3 * p.m3
+        * (-0.5 * p.l1 * sin_q2_q3 - 0.5 * p.l2 * sin_q3)
         - 0.5 * qdd.q2 * p.l2 * p.m3 * p.l3 * sin_q3;
 }
 
@@ -578,8 +575,7 @@ pub fn outputs(
     let sin_q1 = sin(q.q1);
     let sin_q1_q2 = sin(q.q1 + q.q2);
     let sin_q1_q2_q3 = sin(q.q1 + q.q2 + q.q3);
-    // tip_z
-    y[0] = p.l1 * sin_q1 + p.l2 * sin_q1_q2 + p.l3 * sin_q1_q2_q3;
+    y[output::tip_z] = p.l1 * sin_q1 + p.l2 * sin_q1_q2 + p.l3 * sin_q1_q2_q3;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -602,12 +598,10 @@ pub fn output_jacobians(
     let cos_q1_q2_q3 = cos(q.q1 + q.q2 + q.q3);
     dy_dqd.fill(0.0);
     dy_dqdd.fill(0.0);
-    // d tip_z / d q1
-    dy_dq[0] = p.l1 * cos_q1 + p.l2 * cos_q1_q2 + p.l3 * cos_q1_q2_q3;
-    // d tip_z / d q2
-    dy_dq[1] = p.l2 * cos_q1_q2 + p.l3 * cos_q1_q2_q3;
-    // d tip_z / d q3
-    dy_dq[2] = p.l3 * cos_q1_q2_q3;
+    dy_dq[output::tip_z * NQ + coordinate::q1] = p.l1 * cos_q1 + p.l2 * cos_q1_q2
+        + p.l3 * cos_q1_q2_q3;
+    dy_dq[output::tip_z * NQ + coordinate::q2] = p.l2 * cos_q1_q2 + p.l3 * cos_q1_q2_q3;
+    dy_dq[output::tip_z * NQ + coordinate::q3] = p.l3 * cos_q1_q2_q3;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

@@ -21,6 +21,40 @@ pub const NY: usize = 3;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 26;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x: usize = 0;
+    pub const z: usize = x + 1;
+    pub const pitch: usize = z + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m: usize = 0;
+    pub const k_floor: usize = m + 1;
+    pub const c_floor: usize = k_floor + 1;
+    pub const k_wall: usize = c_floor + 1;
+    pub const c_wall: usize = k_wall + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const floor_force: usize = 0;
+    pub const wall_force: usize = floor_force + 1;
+    pub const block_az: usize = wall_force + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "contact_block",
@@ -110,12 +144,12 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "foot_floor",
             kind: crate::ElementKind::Contact,
-            parameters: &[1, 2],
+            parameters: &[parameter::k_floor, parameter::c_floor],
         },
         crate::Element {
             name: "nose_wall",
             kind: crate::ElementKind::Contact,
-            parameters: &[3, 4],
+            parameters: &[parameter::k_wall, parameter::c_wall],
         },
     ],
     spec_file: "contact_block.yaml",
@@ -243,11 +277,11 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m: a[0],
-            k_floor: a[1],
-            c_floor: a[2],
-            k_wall: a[3],
-            c_wall: a[4],
+            m: a[parameter::m],
+            k_floor: a[parameter::k_floor],
+            c_floor: a[parameter::c_floor],
+            k_wall: a[parameter::k_wall],
+            c_wall: a[parameter::c_wall],
         }
     }
 }
@@ -268,9 +302,9 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x: a[0],
-            z: a[1],
-            pitch: a[2],
+            x: a[coordinate::x],
+            z: a[coordinate::z],
+            pitch: a[coordinate::pitch],
         }
     }
 }
@@ -291,20 +325,16 @@ impl Inputs {
 pub fn mass_matrix(p: &[f64; NP], _q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let p = Parameters::new(p);
     m.fill(0.0);
-    // M[x, x]
-    m[0] = p.m;
-    // M[z, z]
-    m[4] = p.m;
-    // M[pitch, pitch]
-    m[8] = 0.04;
+    m[coordinate::x * NQ + coordinate::x] = p.m;
+    m[coordinate::z * NQ + coordinate::z] = p.m;
+    m[coordinate::pitch * NQ + coordinate::pitch] = 0.04;
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
 pub fn bias_forces(p: &[f64; NP], _q: &[f64; NQ], _qd: &[f64; NQ], k: &mut [f64; NQ]) {
     let p = Parameters::new(p);
     k.fill(0.0);
-    // k[z]
-    k[1] = -9.81 * p.m;
+    k[coordinate::z] = -9.81 * p.m;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -359,12 +389,9 @@ pub fn nonconservative_forces(
         * max0(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration);
     let nose_wall_penetration__d_pitch = -0.07599413905233532 * block_cos
         - 0.19163739413197603 * block_sin;
-    // Q_nc[x]
-    qnc[0] = -0.9912279006826347 * nose_wall_force;
-    // Q_nc[z]
-    qnc[1] = foot_floor_force + 0.13216372009101796 * nose_wall_force;
-    // Q_nc[pitch]
-    qnc[2] = -foot_floor_force * foot_floor_penetration__d_pitch
+    qnc[coordinate::x] = -0.9912279006826347 * nose_wall_force;
+    qnc[coordinate::z] = foot_floor_force + 0.13216372009101796 * nose_wall_force;
+    qnc[coordinate::pitch] = -foot_floor_force * foot_floor_penetration__d_pitch
         - nose_wall_force * nose_wall_penetration__d_pitch;
 }
 
@@ -422,18 +449,13 @@ pub fn dynamics(
         * max0(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration);
     let nose_wall_penetration__d_pitch = -0.07599413905233532 * block_cos
         - 0.19163739413197603 * block_sin;
-    // M[x, x]
-    m[0] = p.m;
-    // M[z, z]
-    m[4] = p.m;
-    // M[pitch, pitch]
-    m[8] = 0.04;
-    // f[x]
-    f[0] = -0.9912279006826347 * nose_wall_force;
-    // f[z]
-    f[1] = foot_floor_force - 9.81 * p.m + 0.13216372009101796 * nose_wall_force;
-    // f[pitch]
-    f[2] = -foot_floor_force * foot_floor_penetration__d_pitch
+    m[coordinate::x * NQ + coordinate::x] = p.m;
+    m[coordinate::z * NQ + coordinate::z] = p.m;
+    m[coordinate::pitch * NQ + coordinate::pitch] = 0.04;
+    f[coordinate::x] = -0.9912279006826347 * nose_wall_force;
+    f[coordinate::z] = foot_floor_force - 9.81 * p.m
+        + 0.13216372009101796 * nose_wall_force;
+    f[coordinate::pitch] = -foot_floor_force * foot_floor_penetration__d_pitch
         - nose_wall_force * nose_wall_penetration__d_pitch;
 }
 
@@ -572,53 +594,47 @@ pub fn force_jacobians(
         * nose_wall_force__d_nose_wall_penetration_rate;
     let foot_floor_force__d_pitch_dot = foot_floor_penetration__d_pitch
         * foot_floor_force__d_foot_floor_penetration_rate;
-    // d f[x] / d x
-    df_dq[0] = -0.9912279006826347 * nose_wall_force__d_x;
-    // d f[x] / d z
-    df_dq[1] = -0.9912279006826347 * nose_wall_force__d_z;
-    // d f[x] / d pitch
-    df_dq[2] = -0.9912279006826347 * nose_wall_force__d_pitch;
-    // d f[z] / d x
-    df_dq[3] = 0.13216372009101796 * nose_wall_force__d_x;
-    // d f[z] / d z
-    df_dq[4] = 0.13216372009101796 * nose_wall_force__d_z
-        - foot_floor_force__d_foot_floor_penetration;
-    // d f[z] / d pitch
-    df_dq[5] = foot_floor_force__d_pitch
+    df_dq[coordinate::x * NQ + coordinate::x] = -0.9912279006826347
+        * nose_wall_force__d_x;
+    df_dq[coordinate::x * NQ + coordinate::z] = -0.9912279006826347
+        * nose_wall_force__d_z;
+    df_dq[coordinate::x * NQ + coordinate::pitch] = -0.9912279006826347
+        * nose_wall_force__d_pitch;
+    df_dq[coordinate::z * NQ + coordinate::x] = 0.13216372009101796
+        * nose_wall_force__d_x;
+    df_dq[coordinate::z * NQ + coordinate::z] = 0.13216372009101796
+        * nose_wall_force__d_z - foot_floor_force__d_foot_floor_penetration;
+    df_dq[coordinate::z * NQ + coordinate::pitch] = foot_floor_force__d_pitch
         + 0.13216372009101796 * nose_wall_force__d_pitch;
-    // d f[pitch] / d x
-    df_dq[6] = -nose_wall_penetration__d_pitch * nose_wall_force__d_x;
-    // d f[pitch] / d z
-    df_dq[7] = foot_floor_penetration__d_pitch
+    df_dq[coordinate::pitch * NQ + coordinate::x] = -nose_wall_penetration__d_pitch
+        * nose_wall_force__d_x;
+    df_dq[coordinate::pitch * NQ + coordinate::z] = foot_floor_penetration__d_pitch
         * foot_floor_force__d_foot_floor_penetration
         - nose_wall_penetration__d_pitch * nose_wall_force__d_z;
-    // d f[pitch] / d pitch
-    df_dq[8] = -foot_floor_force * foot_floor_penetration__d_pitch__d_pitch
+    df_dq[coordinate::pitch * NQ + coordinate::pitch] = -foot_floor_force
+        * foot_floor_penetration__d_pitch__d_pitch
         - foot_floor_penetration__d_pitch * foot_floor_force__d_pitch
         - nose_wall_force * nose_wall_penetration__d_pitch__d_pitch
         - nose_wall_penetration__d_pitch * nose_wall_force__d_pitch;
-    // d f[x] / d x_dot
-    df_dqd[0] = -0.9912279006826347 * nose_wall_force__d_x_dot;
-    // d f[x] / d z_dot
-    df_dqd[1] = -0.9912279006826347 * nose_wall_force__d_z_dot;
-    // d f[x] / d pitch_dot
-    df_dqd[2] = -0.9912279006826347 * nose_wall_force__d_pitch_dot;
-    // d f[z] / d x_dot
-    df_dqd[3] = 0.13216372009101796 * nose_wall_force__d_x_dot;
-    // d f[z] / d z_dot
-    df_dqd[4] = 0.13216372009101796 * nose_wall_force__d_z_dot
-        - foot_floor_force__d_foot_floor_penetration_rate;
-    // d f[z] / d pitch_dot
-    df_dqd[5] = foot_floor_force__d_pitch_dot
+    df_dqd[coordinate::x * NQ + coordinate::x] = -0.9912279006826347
+        * nose_wall_force__d_x_dot;
+    df_dqd[coordinate::x * NQ + coordinate::z] = -0.9912279006826347
+        * nose_wall_force__d_z_dot;
+    df_dqd[coordinate::x * NQ + coordinate::pitch] = -0.9912279006826347
+        * nose_wall_force__d_pitch_dot;
+    df_dqd[coordinate::z * NQ + coordinate::x] = 0.13216372009101796
+        * nose_wall_force__d_x_dot;
+    df_dqd[coordinate::z * NQ + coordinate::z] = 0.13216372009101796
+        * nose_wall_force__d_z_dot - foot_floor_force__d_foot_floor_penetration_rate;
+    df_dqd[coordinate::z * NQ + coordinate::pitch] = foot_floor_force__d_pitch_dot
         + 0.13216372009101796 * nose_wall_force__d_pitch_dot;
-    // d f[pitch] / d x_dot
-    df_dqd[6] = -nose_wall_penetration__d_pitch * nose_wall_force__d_x_dot;
-    // d f[pitch] / d z_dot
-    df_dqd[7] = foot_floor_penetration__d_pitch
+    df_dqd[coordinate::pitch * NQ + coordinate::x] = -nose_wall_penetration__d_pitch
+        * nose_wall_force__d_x_dot;
+    df_dqd[coordinate::pitch * NQ + coordinate::z] = foot_floor_penetration__d_pitch
         * foot_floor_force__d_foot_floor_penetration_rate
         - nose_wall_penetration__d_pitch * nose_wall_force__d_z_dot;
-    // d f[pitch] / d pitch_dot
-    df_dqd[8] = -foot_floor_penetration__d_pitch * foot_floor_force__d_pitch_dot
+    df_dqd[coordinate::pitch * NQ + coordinate::pitch] = -foot_floor_penetration__d_pitch
+        * foot_floor_force__d_pitch_dot
         - nose_wall_penetration__d_pitch * nose_wall_force__d_pitch_dot;
 }
 
@@ -678,12 +694,9 @@ pub fn outputs(
     let nose_wall_force = step(nose_wall_along) * step(nose_wall_penetration)
         * step(1.5132745950421558 - nose_wall_along)
         * max0(p.c_wall * nose_wall_penetration_rate + p.k_wall * nose_wall_penetration);
-    // floor_force
-    y[0] = foot_floor_force;
-    // wall_force
-    y[1] = nose_wall_force;
-    // block_az
-    y[2] = qdd.z;
+    y[output::floor_force] = foot_floor_force;
+    y[output::wall_force] = nose_wall_force;
+    y[output::block_az] = qdd.z;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -798,28 +811,17 @@ pub fn output_jacobians(
         * nose_wall_force__d_nose_wall_penetration_rate;
     let foot_floor_force__d_pitch_dot = foot_floor_penetration__d_pitch
         * foot_floor_force__d_foot_floor_penetration_rate;
-    // d floor_force / d z
-    dy_dq[1] = -foot_floor_force__d_foot_floor_penetration;
-    // d floor_force / d pitch
-    dy_dq[2] = foot_floor_force__d_pitch;
-    // d wall_force / d x
-    dy_dq[3] = nose_wall_force__d_x;
-    // d wall_force / d z
-    dy_dq[4] = nose_wall_force__d_z;
-    // d wall_force / d pitch
-    dy_dq[5] = nose_wall_force__d_pitch;
-    // d floor_force / d z_dot
-    dy_dqd[1] = -foot_floor_force__d_foot_floor_penetration_rate;
-    // d floor_force / d pitch_dot
-    dy_dqd[2] = foot_floor_force__d_pitch_dot;
-    // d wall_force / d x_dot
-    dy_dqd[3] = nose_wall_force__d_x_dot;
-    // d wall_force / d z_dot
-    dy_dqd[4] = nose_wall_force__d_z_dot;
-    // d wall_force / d pitch_dot
-    dy_dqd[5] = nose_wall_force__d_pitch_dot;
-    // d block_az / d z_ddot
-    dy_dqdd[7] = 1.0;
+    dy_dq[output::floor_force * NQ + coordinate::z] = -foot_floor_force__d_foot_floor_penetration;
+    dy_dq[output::floor_force * NQ + coordinate::pitch] = foot_floor_force__d_pitch;
+    dy_dq[output::wall_force * NQ + coordinate::x] = nose_wall_force__d_x;
+    dy_dq[output::wall_force * NQ + coordinate::z] = nose_wall_force__d_z;
+    dy_dq[output::wall_force * NQ + coordinate::pitch] = nose_wall_force__d_pitch;
+    dy_dqd[output::floor_force * NQ + coordinate::z] = -foot_floor_force__d_foot_floor_penetration_rate;
+    dy_dqd[output::floor_force * NQ + coordinate::pitch] = foot_floor_force__d_pitch_dot;
+    dy_dqd[output::wall_force * NQ + coordinate::x] = nose_wall_force__d_x_dot;
+    dy_dqd[output::wall_force * NQ + coordinate::z] = nose_wall_force__d_z_dot;
+    dy_dqd[output::wall_force * NQ + coordinate::pitch] = nose_wall_force__d_pitch_dot;
+    dy_dqdd[output::block_az * NQ + coordinate::z] = 1.0;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

@@ -21,6 +21,109 @@ pub const NY: usize = 21;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 149;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x_pelvis: usize = 0;
+    pub const z_pelvis: usize = x_pelvis + 1;
+    pub const pitch_pelvis: usize = z_pelvis + 1;
+    pub const lumbar: usize = pitch_pelvis + 1;
+    pub const thoracic: usize = lumbar + 1;
+    pub const neck_base: usize = thoracic + 1;
+    pub const head_nod: usize = neck_base + 1;
+    pub const shoulder: usize = head_nod + 1;
+    pub const hip: usize = shoulder + 1;
+    pub const knee: usize = hip + 1;
+    pub const belt_payout: usize = knee + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_pelvis: usize = 0;
+    pub const m_abdomen: usize = m_pelvis + 1;
+    pub const m_thorax: usize = m_abdomen + 1;
+    pub const m_neck: usize = m_thorax + 1;
+    pub const m_head: usize = m_neck + 1;
+    pub const m_arms: usize = m_head + 1;
+    pub const m_thighs: usize = m_arms + 1;
+    pub const m_shanks: usize = m_thighs + 1;
+    pub const m_actuator: usize = m_shanks + 1;
+    pub const i_pelvis: usize = m_actuator + 1;
+    pub const i_abdomen: usize = i_pelvis + 1;
+    pub const i_thorax: usize = i_abdomen + 1;
+    pub const i_neck: usize = i_thorax + 1;
+    pub const i_head: usize = i_neck + 1;
+    pub const i_arms: usize = i_head + 1;
+    pub const i_thighs: usize = i_arms + 1;
+    pub const i_shanks: usize = i_thighs + 1;
+    pub const k_lumbar: usize = i_shanks + 1;
+    pub const c_lumbar: usize = k_lumbar + 1;
+    pub const k_thoracic: usize = c_lumbar + 1;
+    pub const c_thoracic: usize = k_thoracic + 1;
+    pub const k_neck: usize = c_thoracic + 1;
+    pub const c_neck: usize = k_neck + 1;
+    pub const k_head: usize = c_neck + 1;
+    pub const c_head: usize = k_head + 1;
+    pub const k_shoulder: usize = c_head + 1;
+    pub const c_shoulder: usize = k_shoulder + 1;
+    pub const k_hip: usize = c_shoulder + 1;
+    pub const c_hip: usize = k_hip + 1;
+    pub const k_knee: usize = c_hip + 1;
+    pub const c_knee: usize = k_knee + 1;
+    pub const k_seat: usize = c_knee + 1;
+    pub const c_seat: usize = k_seat + 1;
+    pub const k_back: usize = c_seat + 1;
+    pub const c_back: usize = k_back + 1;
+    pub const mu_seat: usize = c_back + 1;
+    pub const k_floor: usize = mu_seat + 1;
+    pub const c_floor: usize = k_floor + 1;
+    pub const k_bolster: usize = c_floor + 1;
+    pub const c_bolster: usize = k_bolster + 1;
+    pub const k_belt: usize = c_bolster + 1;
+    pub const c_belt: usize = k_belt + 1;
+    pub const beta_dring: usize = c_belt + 1;
+    pub const beta_buckle: usize = beta_dring + 1;
+    pub const belt_rest_length: usize = beta_buckle + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {
+    pub const u: usize = 0;
+    pub const w: usize = u + 1;
+}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const a_chest: usize = 0;
+    pub const a_chest_x: usize = a_chest + 1;
+    pub const a_chest_z: usize = a_chest_x + 1;
+    pub const x_belt: usize = a_chest_z + 1;
+    pub const F_retractor: usize = x_belt + 1;
+    pub const F_shoulder: usize = F_retractor + 1;
+    pub const F_lap: usize = F_shoulder + 1;
+    pub const chest_x: usize = F_lap + 1;
+    pub const pelvis_z: usize = chest_x + 1;
+    pub const F_knee: usize = pelvis_z + 1;
+    pub const F_seat: usize = F_knee + 1;
+    pub const F_seat_thighs: usize = F_seat + 1;
+    pub const F_back: usize = F_seat_thighs + 1;
+    pub const F_heel: usize = F_back + 1;
+    pub const F_toe: usize = F_heel + 1;
+    pub const a_head_x: usize = F_toe + 1;
+    pub const a_head_z: usize = a_head_x + 1;
+    pub const a_pelvis_x: usize = a_head_z + 1;
+    pub const a_pelvis_z: usize = a_pelvis_x + 1;
+    pub const P_friction: usize = a_pelvis_z + 1;
+    pub const P_seat_friction: usize = P_friction + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "design",
@@ -569,115 +672,115 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "lumbar",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[17, 18],
+            parameters: &[parameter::k_lumbar, parameter::c_lumbar],
         },
         crate::Element {
             name: "thoracic",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[19, 20],
+            parameters: &[parameter::k_thoracic, parameter::c_thoracic],
         },
         crate::Element {
             name: "neck_base",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[21, 22],
+            parameters: &[parameter::k_neck, parameter::c_neck],
         },
         crate::Element {
             name: "head_nod",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[23, 24],
+            parameters: &[parameter::k_head, parameter::c_head],
         },
         crate::Element {
             name: "shoulder",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[25, 26],
+            parameters: &[parameter::k_shoulder, parameter::c_shoulder],
         },
         crate::Element {
             name: "hip",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[27, 28],
+            parameters: &[parameter::k_hip, parameter::c_hip],
         },
         crate::Element {
             name: "knee",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[29, 30],
+            parameters: &[parameter::k_knee, parameter::c_knee],
         },
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[parameter::k_seat, parameter::c_seat],
         },
         crate::Element {
             name: "seat_pelvis.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[35],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[parameter::k_seat, parameter::c_seat],
         },
         crate::Element {
             name: "seat_thighs.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[35],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "seat_back",
             kind: crate::ElementKind::Contact,
-            parameters: &[33, 34],
+            parameters: &[parameter::k_back, parameter::c_back],
         },
         crate::Element {
             name: "seat_back.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[35],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "knee_bolster",
             kind: crate::ElementKind::Contact,
-            parameters: &[38, 39],
+            parameters: &[parameter::k_bolster, parameter::c_bolster],
         },
         crate::Element {
             name: "floor_heel",
             kind: crate::ElementKind::Contact,
-            parameters: &[36, 37],
+            parameters: &[parameter::k_floor, parameter::c_floor],
         },
         crate::Element {
             name: "toeboard",
             kind: crate::ElementKind::Contact,
-            parameters: &[36, 37],
+            parameters: &[parameter::k_floor, parameter::c_floor],
         },
         crate::Element {
             name: "belt",
             kind: crate::ElementKind::Belt,
-            parameters: &[40, 41],
+            parameters: &[parameter::k_belt, parameter::c_belt],
         },
         crate::Element {
             name: "belt.dring",
             kind: crate::ElementKind::Pulley,
-            parameters: &[42],
+            parameters: &[parameter::beta_dring],
         },
         crate::Element {
             name: "belt.buckle",
             kind: crate::ElementKind::Pulley,
-            parameters: &[43],
+            parameters: &[parameter::beta_buckle],
         },
     ],
     spec_file: "design.yaml",
     roles: crate::Roles {
-        belt_force: Some(0),
-        crash_pulse: Some(1),
-        belt_payout: Some(10),
-        belt_displacement: Some(3),
-        chest_acceleration: Some(1),
-        chest_vertical_acceleration: Some(2),
-        chest_resultant: Some(0),
-        chest_position: Some(7),
-        pelvis_height: Some(8),
-        head_acceleration: Some(15),
-        head_vertical_acceleration: Some(16),
-        pelvis_acceleration: Some(17),
-        pelvis_vertical_acceleration: Some(18),
-        seat_forces: Some(&[10, 11]),
+        belt_force: Some(input::u),
+        crash_pulse: Some(input::w),
+        belt_payout: Some(coordinate::belt_payout),
+        belt_displacement: Some(output::x_belt),
+        chest_acceleration: Some(output::a_chest_x),
+        chest_vertical_acceleration: Some(output::a_chest_z),
+        chest_resultant: Some(output::a_chest),
+        chest_position: Some(output::chest_x),
+        pelvis_height: Some(output::pelvis_z),
+        head_acceleration: Some(output::a_head_x),
+        head_vertical_acceleration: Some(output::a_head_z),
+        pelvis_acceleration: Some(output::a_pelvis_x),
+        pelvis_vertical_acceleration: Some(output::a_pelvis_z),
+        seat_forces: Some(&[output::F_seat, output::F_seat_thighs]),
         occupant: Some(crate::Occupant {
             bodies: &[
                 "pelvis",
@@ -689,8 +792,26 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 "thighs",
                 "shanks",
             ],
-            masses: &[0, 1, 2, 3, 4, 5, 6, 7],
-            inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
+            masses: &[
+                parameter::m_pelvis,
+                parameter::m_abdomen,
+                parameter::m_thorax,
+                parameter::m_neck,
+                parameter::m_head,
+                parameter::m_arms,
+                parameter::m_thighs,
+                parameter::m_shanks,
+            ],
+            inertias: &[
+                parameter::i_pelvis,
+                parameter::i_abdomen,
+                parameter::i_thorax,
+                parameter::i_neck,
+                parameter::i_head,
+                parameter::i_arms,
+                parameter::i_thighs,
+                parameter::i_shanks,
+            ],
         }),
     },
     drawing: crate::Drawing {
@@ -1242,51 +1363,51 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_pelvis: a[0],
-            m_abdomen: a[1],
-            m_thorax: a[2],
-            m_neck: a[3],
-            m_head: a[4],
-            m_arms: a[5],
-            m_thighs: a[6],
-            m_shanks: a[7],
-            m_actuator: a[8],
-            i_pelvis: a[9],
-            i_abdomen: a[10],
-            i_thorax: a[11],
-            i_neck: a[12],
-            i_head: a[13],
-            i_arms: a[14],
-            i_thighs: a[15],
-            i_shanks: a[16],
-            k_lumbar: a[17],
-            c_lumbar: a[18],
-            k_thoracic: a[19],
-            c_thoracic: a[20],
-            k_neck: a[21],
-            c_neck: a[22],
-            k_head: a[23],
-            c_head: a[24],
-            k_shoulder: a[25],
-            c_shoulder: a[26],
-            k_hip: a[27],
-            c_hip: a[28],
-            k_knee: a[29],
-            c_knee: a[30],
-            k_seat: a[31],
-            c_seat: a[32],
-            k_back: a[33],
-            c_back: a[34],
-            mu_seat: a[35],
-            k_floor: a[36],
-            c_floor: a[37],
-            k_bolster: a[38],
-            c_bolster: a[39],
-            k_belt: a[40],
-            c_belt: a[41],
-            beta_dring: a[42],
-            beta_buckle: a[43],
-            belt_rest_length: a[44],
+            m_pelvis: a[parameter::m_pelvis],
+            m_abdomen: a[parameter::m_abdomen],
+            m_thorax: a[parameter::m_thorax],
+            m_neck: a[parameter::m_neck],
+            m_head: a[parameter::m_head],
+            m_arms: a[parameter::m_arms],
+            m_thighs: a[parameter::m_thighs],
+            m_shanks: a[parameter::m_shanks],
+            m_actuator: a[parameter::m_actuator],
+            i_pelvis: a[parameter::i_pelvis],
+            i_abdomen: a[parameter::i_abdomen],
+            i_thorax: a[parameter::i_thorax],
+            i_neck: a[parameter::i_neck],
+            i_head: a[parameter::i_head],
+            i_arms: a[parameter::i_arms],
+            i_thighs: a[parameter::i_thighs],
+            i_shanks: a[parameter::i_shanks],
+            k_lumbar: a[parameter::k_lumbar],
+            c_lumbar: a[parameter::c_lumbar],
+            k_thoracic: a[parameter::k_thoracic],
+            c_thoracic: a[parameter::c_thoracic],
+            k_neck: a[parameter::k_neck],
+            c_neck: a[parameter::c_neck],
+            k_head: a[parameter::k_head],
+            c_head: a[parameter::c_head],
+            k_shoulder: a[parameter::k_shoulder],
+            c_shoulder: a[parameter::c_shoulder],
+            k_hip: a[parameter::k_hip],
+            c_hip: a[parameter::c_hip],
+            k_knee: a[parameter::k_knee],
+            c_knee: a[parameter::c_knee],
+            k_seat: a[parameter::k_seat],
+            c_seat: a[parameter::c_seat],
+            k_back: a[parameter::k_back],
+            c_back: a[parameter::c_back],
+            mu_seat: a[parameter::mu_seat],
+            k_floor: a[parameter::k_floor],
+            c_floor: a[parameter::c_floor],
+            k_bolster: a[parameter::k_bolster],
+            c_bolster: a[parameter::c_bolster],
+            k_belt: a[parameter::k_belt],
+            c_belt: a[parameter::c_belt],
+            beta_dring: a[parameter::beta_dring],
+            beta_buckle: a[parameter::beta_buckle],
+            belt_rest_length: a[parameter::belt_rest_length],
         }
     }
 }
@@ -1323,17 +1444,17 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x_pelvis: a[0],
-            z_pelvis: a[1],
-            pitch_pelvis: a[2],
-            lumbar: a[3],
-            thoracic: a[4],
-            neck_base: a[5],
-            head_nod: a[6],
-            shoulder: a[7],
-            hip: a[8],
-            knee: a[9],
-            belt_payout: a[10],
+            x_pelvis: a[coordinate::x_pelvis],
+            z_pelvis: a[coordinate::z_pelvis],
+            pitch_pelvis: a[coordinate::pitch_pelvis],
+            lumbar: a[coordinate::lumbar],
+            thoracic: a[coordinate::thoracic],
+            neck_base: a[coordinate::neck_base],
+            head_nod: a[coordinate::head_nod],
+            shoulder: a[coordinate::shoulder],
+            hip: a[coordinate::hip],
+            knee: a[coordinate::knee],
+            belt_payout: a[coordinate::belt_payout],
         }
     }
 }
@@ -1351,7 +1472,10 @@ impl Inputs {
     #[inline(always)]
     pub fn new(a: &[f64; NU]) -> Self {
         let _ = a;
-        Inputs { u: a[0], w: a[1] }
+        Inputs {
+            u: a[input::u],
+            w: a[input::w],
+        }
     }
 }
 
@@ -1476,66 +1600,57 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let arms_com_z__d_shoulder = 0.12 * arms_cos + 0.18 * arms_sin;
     let shanks_com_x__d_knee = 0.22 * shanks_cos - 0.07 * shanks_sin;
     let shanks_com_z__d_knee = 0.07 * shanks_cos + 0.22 * shanks_sin;
-    // M[x_pelvis, x_pelvis]
-    m[0] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[x_pelvis, pitch_pelvis]
-    m[2] = p.m_abdomen * abdomen_com_x__d_pitch_pelvis
-        + p.m_arms * arms_com_x__d_pitch_pelvis + p.m_head * head_com_x__d_pitch_pelvis
-        + p.m_neck * neck_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_x__d_pitch_pelvis + p.m_arms * arms_com_x__d_pitch_pelvis
+        + p.m_head * head_com_x__d_pitch_pelvis + p.m_neck * neck_com_x__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_x__d_pitch_pelvis
         + p.m_shanks * shanks_com_x__d_pitch_pelvis
         + p.m_thighs * thighs_com_x__d_pitch_pelvis
         + p.m_thorax * thorax_com_x__d_pitch_pelvis;
-    // M[x_pelvis, lumbar]
-    m[3] = p.m_abdomen * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
+    m[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
         + p.m_head * head_com_x__d_lumbar + p.m_neck * neck_com_x__d_lumbar
         + p.m_thorax * thorax_com_x__d_lumbar;
-    // M[x_pelvis, thoracic]
-    m[4] = p.m_arms * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
         + p.m_neck * neck_com_x__d_thoracic + p.m_thorax * thorax_com_x__d_thoracic;
-    // M[x_pelvis, neck_base]
-    m[5] = p.m_head * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
-    // M[x_pelvis, head_nod]
-    m[6] = p.m_head * head_com_x__d_head_nod;
-    // M[x_pelvis, shoulder]
-    m[7] = p.m_arms * arms_com_x__d_shoulder;
-    // M[x_pelvis, hip]
-    m[8] = p.m_shanks * shanks_com_x__d_pitch_pelvis
-        + p.m_thighs * thighs_com_x__d_pitch_pelvis;
-    // M[x_pelvis, knee]
-    m[9] = p.m_shanks * shanks_com_x__d_knee;
-    // M[z_pelvis, z_pelvis]
-    m[12] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[z_pelvis, pitch_pelvis]
-    m[13] = p.m_abdomen * abdomen_com_z__d_pitch_pelvis
-        + p.m_arms * arms_com_z__d_pitch_pelvis + p.m_head * head_com_z__d_pitch_pelvis
-        + p.m_neck * neck_com_z__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
+    m[coordinate::x_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_x__d_head_nod;
+    m[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_x__d_shoulder;
+    m[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_x__d_pitch_pelvis + p.m_thighs * thighs_com_x__d_pitch_pelvis;
+    m[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_x__d_knee;
+    m[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_z__d_pitch_pelvis + p.m_arms * arms_com_z__d_pitch_pelvis
+        + p.m_head * head_com_z__d_pitch_pelvis + p.m_neck * neck_com_z__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_z__d_pitch_pelvis
         + p.m_shanks * shanks_com_z__d_pitch_pelvis
         + p.m_thighs * thighs_com_z__d_pitch_pelvis
         + p.m_thorax * thorax_com_z__d_pitch_pelvis;
-    // M[z_pelvis, lumbar]
-    m[14] = p.m_abdomen * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
+    m[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
         + p.m_head * head_com_z__d_lumbar + p.m_neck * neck_com_z__d_lumbar
         + p.m_thorax * thorax_com_z__d_lumbar;
-    // M[z_pelvis, thoracic]
-    m[15] = p.m_arms * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
         + p.m_neck * neck_com_z__d_thoracic + p.m_thorax * thorax_com_z__d_thoracic;
-    // M[z_pelvis, neck_base]
-    m[16] = p.m_head * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
-    // M[z_pelvis, head_nod]
-    m[17] = p.m_head * head_com_z__d_head_nod;
-    // M[z_pelvis, shoulder]
-    m[18] = p.m_arms * arms_com_z__d_shoulder;
-    // M[z_pelvis, hip]
-    m[19] = p.m_shanks * shanks_com_z__d_pitch_pelvis
-        + p.m_thighs * thighs_com_z__d_pitch_pelvis;
-    // M[z_pelvis, knee]
-    m[20] = p.m_shanks * shanks_com_z__d_knee;
-    // M[pitch_pelvis, pitch_pelvis]
-    m[24] = p.m_abdomen
+    m[coordinate::z_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
+    m[coordinate::z_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_z__d_head_nod;
+    m[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_z__d_shoulder;
+    m[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_z__d_pitch_pelvis + p.m_thighs * thighs_com_z__d_pitch_pelvis;
+    m[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_z__d_knee;
+    m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_pitch_pelvis
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_pitch_pelvis)
         + p.m_arms
@@ -1561,8 +1676,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_pitch_pelvis)
         + p.i_abdomen + p.i_arms + p.i_head + p.i_neck + p.i_pelvis + p.i_shanks
         + p.i_thighs + p.i_thorax;
-    // M[pitch_pelvis, lumbar]
-    m[25] = p.m_abdomen
+    m[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -1578,8 +1692,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_lumbar
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, thoracic]
-    m[26] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_thoracic
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_thoracic)
         + p.m_head
@@ -1592,36 +1705,30 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_thoracic
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, neck_base]
-    m[27] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_base
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_pitch_pelvis * neck_com_x__d_neck_base
                 + neck_com_z__d_pitch_pelvis * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[pitch_pelvis, head_nod]
-    m[28] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_head_nod
             + head_com_z__d_pitch_pelvis * head_com_z__d_head_nod) + p.i_head;
-    // M[pitch_pelvis, shoulder]
-    m[29] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_shoulder
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_shoulder) + p.i_arms;
-    // M[pitch_pelvis, hip]
-    m[30] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[pitch_pelvis, knee]
-    m[31] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[lumbar, lumbar]
-    m[36] = p.m_abdomen
+    m[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_lumbar * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -1637,8 +1744,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_lumbar * thorax_com_x__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, thoracic]
-    m[37] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_thoracic
             + arms_com_z__d_lumbar * arms_com_z__d_thoracic)
         + p.m_head
@@ -1651,23 +1757,19 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_lumbar * thorax_com_x__d_thoracic
                 + thorax_com_z__d_lumbar * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, neck_base]
-    m[38] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_base
             + head_com_z__d_lumbar * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_lumbar * neck_com_x__d_neck_base
                 + neck_com_z__d_lumbar * neck_com_z__d_neck_base) + p.i_head + p.i_neck;
-    // M[lumbar, head_nod]
-    m[39] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_head_nod
             + head_com_z__d_lumbar * head_com_z__d_head_nod) + p.i_head;
-    // M[lumbar, shoulder]
-    m[40] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_shoulder
             + arms_com_z__d_lumbar * arms_com_z__d_shoulder) + p.i_arms;
-    // M[thoracic, thoracic]
-    m[48] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_thoracic
             + arms_com_z__d_thoracic * arms_com_z__d_thoracic)
         + p.m_head
@@ -1680,124 +1782,113 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_thoracic * thorax_com_x__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[thoracic, neck_base]
-    m[49] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_neck_base
             + head_com_z__d_thoracic * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_thoracic * neck_com_x__d_neck_base
                 + neck_com_z__d_thoracic * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[thoracic, head_nod]
-    m[50] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_head_nod
             + head_com_z__d_thoracic * head_com_z__d_head_nod) + p.i_head;
-    // M[thoracic, shoulder]
-    m[51] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_shoulder
             + arms_com_z__d_thoracic * arms_com_z__d_shoulder) + p.i_arms;
-    // M[neck_base, neck_base]
-    m[60] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_neck_base
             + head_com_z__d_neck_base * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_neck_base * neck_com_x__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[neck_base, head_nod]
-    m[61] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_head_nod
             + head_com_z__d_neck_base * head_com_z__d_head_nod) + p.i_head;
-    // M[head_nod, head_nod]
-    m[72] = p.m_head
+    m[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_x__d_head_nod
             + head_com_z__d_head_nod * head_com_z__d_head_nod) + p.i_head;
-    // M[shoulder, shoulder]
-    m[84] = p.m_arms
+    m[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder * arms_com_x__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z__d_shoulder) + p.i_arms;
-    // M[hip, hip]
-    m[96] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[hip, knee]
-    m[97] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[knee, knee]
-    m[108] = p.m_shanks
+    m[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_x__d_knee
             + shanks_com_z__d_knee * shanks_com_z__d_knee) + p.i_shanks;
-    // M[belt_payout, belt_payout]
-    m[120] = p.m_actuator;
-    // M[pitch_pelvis, x_pelvis]
-    m[22] = m[2];
-    // M[lumbar, x_pelvis]
-    m[33] = m[3];
-    // M[thoracic, x_pelvis]
-    m[44] = m[4];
-    // M[neck_base, x_pelvis]
-    m[55] = m[5];
-    // M[head_nod, x_pelvis]
-    m[66] = m[6];
-    // M[shoulder, x_pelvis]
-    m[77] = m[7];
-    // M[hip, x_pelvis]
-    m[88] = m[8];
-    // M[knee, x_pelvis]
-    m[99] = m[9];
-    // M[pitch_pelvis, z_pelvis]
-    m[23] = m[13];
-    // M[lumbar, z_pelvis]
-    m[34] = m[14];
-    // M[thoracic, z_pelvis]
-    m[45] = m[15];
-    // M[neck_base, z_pelvis]
-    m[56] = m[16];
-    // M[head_nod, z_pelvis]
-    m[67] = m[17];
-    // M[shoulder, z_pelvis]
-    m[78] = m[18];
-    // M[hip, z_pelvis]
-    m[89] = m[19];
-    // M[knee, z_pelvis]
-    m[100] = m[20];
-    // M[lumbar, pitch_pelvis]
-    m[35] = m[25];
-    // M[thoracic, pitch_pelvis]
-    m[46] = m[26];
-    // M[neck_base, pitch_pelvis]
-    m[57] = m[27];
-    // M[head_nod, pitch_pelvis]
-    m[68] = m[28];
-    // M[shoulder, pitch_pelvis]
-    m[79] = m[29];
-    // M[hip, pitch_pelvis]
-    m[90] = m[30];
-    // M[knee, pitch_pelvis]
-    m[101] = m[31];
-    // M[thoracic, lumbar]
-    m[47] = m[37];
-    // M[neck_base, lumbar]
-    m[58] = m[38];
-    // M[head_nod, lumbar]
-    m[69] = m[39];
-    // M[shoulder, lumbar]
-    m[80] = m[40];
-    // M[neck_base, thoracic]
-    m[59] = m[49];
-    // M[head_nod, thoracic]
-    m[70] = m[50];
-    // M[shoulder, thoracic]
-    m[81] = m[51];
-    // M[head_nod, neck_base]
-    m[71] = m[61];
-    // M[knee, hip]
-    m[107] = m[97];
+    m[coordinate::belt_payout * NQ + coordinate::belt_payout] = p.m_actuator;
+    m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::thoracic * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::shoulder];
+    m[coordinate::neck_base * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::shoulder];
+    m[coordinate::head_nod * NQ + coordinate::neck_base] = m[coordinate::neck_base * NQ
+        + coordinate::head_nod];
+    m[coordinate::knee * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::knee];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -2031,13 +2122,12 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let shanks_z_rate_rate = 0.06 * thighs_cos_rate_rate + 0.43 * thighs_sin_rate_rate;
     let shanks_com_z_rate_rate = 0.07 * shanks_sin_rate_rate
         - 0.22 * shanks_cos_rate_rate + shanks_z_rate_rate;
-    // k[x_pelvis]
-    k[0] = -p.m_abdomen * abdomen_com_x_rate_rate - p.m_arms * arms_com_x_rate_rate
-        - p.m_head * head_com_x_rate_rate - p.m_neck * neck_com_x_rate_rate
-        - p.m_pelvis * pelvis_com_x_rate_rate - p.m_shanks * shanks_com_x_rate_rate
-        - p.m_thighs * thighs_com_x_rate_rate - p.m_thorax * thorax_com_x_rate_rate;
-    // k[z_pelvis]
-    k[1] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
+    k[coordinate::x_pelvis] = -p.m_abdomen * abdomen_com_x_rate_rate
+        - p.m_arms * arms_com_x_rate_rate - p.m_head * head_com_x_rate_rate
+        - p.m_neck * neck_com_x_rate_rate - p.m_pelvis * pelvis_com_x_rate_rate
+        - p.m_shanks * shanks_com_x_rate_rate - p.m_thighs * thighs_com_x_rate_rate
+        - p.m_thorax * thorax_com_x_rate_rate;
+    k[coordinate::z_pelvis] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
         + p.m_arms * (-9.81 - arms_com_z_rate_rate)
         + p.m_head * (-9.81 - head_com_z_rate_rate)
         + p.m_neck * (-9.81 - neck_com_z_rate_rate)
@@ -2045,8 +2135,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m_shanks * (-9.81 - shanks_com_z_rate_rate)
         + p.m_thighs * (-9.81 - thighs_com_z_rate_rate)
         + p.m_thorax * (-9.81 - thorax_com_z_rate_rate);
-    // k[pitch_pelvis]
-    k[2] = p.m_abdomen
+    k[coordinate::pitch_pelvis] = p.m_abdomen
         * (0.1962 * abdomen_cos - abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate
             - abdomen_com_z__d_pitch_pelvis * abdomen_com_z_rate_rate
             + 0.7848 * abdomen_sin - 9.81 * abdomen_z__d_pitch_pelvis)
@@ -2082,8 +2171,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos);
-    // k[lumbar]
-    k[3] = p.m_arms
+    k[coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate
             - arms_com_z__d_lumbar * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_lumbar)
@@ -2103,8 +2191,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (0.1962 * abdomen_cos - abdomen_com_x__d_lumbar * abdomen_com_x_rate_rate
                 - abdomen_com_z__d_lumbar * abdomen_com_z_rate_rate
                 + 0.7848 * abdomen_sin) - q.lumbar * p.k_lumbar;
-    // k[thoracic]
-    k[4] = p.m_arms
+    k[coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate
             - arms_com_z__d_thoracic * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_thoracic)
@@ -2120,8 +2207,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (1.2753 * thorax_sin - thorax_com_x__d_thoracic * thorax_com_x_rate_rate
                 - thorax_com_z__d_thoracic * thorax_com_z_rate_rate
                 - 0.1962 * thorax_cos) - q.thoracic * p.k_thoracic;
-    // k[neck_base]
-    k[5] = p.m_head
+    k[coordinate::neck_base] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_base * head_com_x_rate_rate
             - head_com_z__d_neck_base * head_com_z_rate_rate - 0.2943 * head_cos
             - 9.81 * head_z__d_neck_base)
@@ -2129,18 +2215,15 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (0.53955 * neck_sin - neck_com_x__d_neck_base * neck_com_x_rate_rate
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate - 0.0981 * neck_cos)
         - q.neck_base * p.k_neck;
-    // k[head_nod]
-    k[6] = p.m_head
+    k[coordinate::head_nod] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_head_nod * head_com_x_rate_rate
             - head_com_z__d_head_nod * head_com_z_rate_rate - 0.2943 * head_cos)
         - q.head_nod * p.k_head;
-    // k[shoulder]
-    k[7] = p.m_arms
+    k[coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate
             - arms_com_z__d_shoulder * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin) - q.shoulder * p.k_shoulder;
-    // k[hip]
-    k[8] = p.m_shanks
+    k[coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin - 9.81 * shanks_z__d_pitch_pelvis)
@@ -2149,13 +2232,11 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos) - q.hip * p.k_hip;
-    // k[knee]
-    k[9] = p.m_shanks
+    k[coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate
             - shanks_com_z__d_knee * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin) - q.knee * p.k_knee;
-    // k[belt_payout]
-    k[10] = -9.81 * p.m_actuator;
+    k[coordinate::belt_payout] = -9.81 * p.m_actuator;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -2524,8 +2605,7 @@ pub fn nonconservative_forces(
     let head_x__d_thoracic = neck_x__d_thoracic - 0.11 * neck_cos - 0.02 * neck_sin;
     let arms_x__d_thoracic = 0.06 * thorax_sin - 0.24 * thorax_cos;
     let head_x__d_neck_base = -0.11 * neck_cos - 0.02 * neck_sin;
-    // Q_nc[x_pelvis]
-    qnc[0] = 0.9395743517859316 * seat_back_force
+    qnc[coordinate::x_pelvis] = 0.9395743517859316 * seat_back_force
         - belt_span1_tension
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -2538,8 +2618,7 @@ pub fn nonconservative_forces(
         + u.w
             * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
                 + p.m_thighs + p.m_thorax);
-    // Q_nc[z_pelvis]
-    qnc[1] = floor_heel_force
+    qnc[coordinate::z_pelvis] = floor_heel_force
         - belt_span1_tension
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -2549,8 +2628,8 @@ pub fn nonconservative_forces(
         + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
         - 0.9395743517859316 * seat_back_friction + seat_pelvis_force + seat_thighs_force
         + 0.5432512781572744 * toeboard_force;
-    // Q_nc[pitch_pelvis]
-    qnc[2] = seat_back_friction * (0.1 + seat_back_along__d_pitch_pelvis)
+    qnc[coordinate::pitch_pelvis] = seat_back_friction
+        * (0.1 + seat_back_along__d_pitch_pelvis)
         + seat_pelvis_friction * (0.09 + seat_pelvis_along__d_pitch_pelvis)
         + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
@@ -2579,8 +2658,7 @@ pub fn nonconservative_forces(
         - seat_pelvis_force * seat_pelvis_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // Q_nc[lumbar]
-    qnc[3] = seat_back_friction * (0.1 + seat_back_along__d_lumbar)
+    qnc[coordinate::lumbar] = seat_back_friction * (0.1 + seat_back_along__d_lumbar)
         + u.w
             * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
                 + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
@@ -2592,8 +2670,7 @@ pub fn nonconservative_forces(
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar) - qd.lumbar * p.c_lumbar
         - seat_back_force * seat_back_penetration__d_lumbar;
-    // Q_nc[thoracic]
-    qnc[4] = seat_back_friction * (0.1 + seat_back_along__d_thoracic)
+    qnc[coordinate::thoracic] = seat_back_friction * (0.1 + seat_back_along__d_thoracic)
         + u.w
             * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
                 + p.m_head * (head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin)
@@ -2604,19 +2681,16 @@ pub fn nonconservative_forces(
                 + belt_segment3_length__d_thoracic)
         - seat_back_force * seat_back_penetration__d_thoracic
         - qd.thoracic * p.c_thoracic;
-    // Q_nc[neck_base]
-    qnc[5] = u.w
+    qnc[coordinate::neck_base] = u.w
         * (p.m_head * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
             + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin))
         - qd.neck_base * p.c_neck;
-    // Q_nc[head_nod]
-    qnc[6] = u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin)
+    qnc[coordinate::head_nod] = u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin)
         - qd.head_nod * p.c_head;
-    // Q_nc[shoulder]
-    qnc[7] = u.w * p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin)
+    qnc[coordinate::shoulder] = u.w * p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin)
         - qd.shoulder * p.c_shoulder;
-    // Q_nc[hip]
-    qnc[8] = seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
+    qnc[coordinate::hip] = seat_thighs_friction
+        * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
             * (p.m_shanks
                 * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
@@ -2625,12 +2699,11 @@ pub fn nonconservative_forces(
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // Q_nc[knee]
-    qnc[9] = u.w * p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin)
+    qnc[coordinate::knee] = u.w * p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin)
         - floor_heel_force * floor_heel_penetration__d_knee - qd.knee * p.c_knee
         - toeboard_force * toeboard_penetration__d_knee;
-    // Q_nc[belt_payout]
-    qnc[10] = belt_segment0_length__d_belt_segment0_dz * belt_span0_tension - u.u;
+    qnc[coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
+        * belt_span0_tension - u.u;
 }
 
 /// M(q) and f = k + Q_nc together, sharing intermediates.
@@ -3174,66 +3247,57 @@ pub fn dynamics(
     let shanks_z_rate_rate = 0.06 * thighs_cos_rate_rate + 0.43 * thighs_sin_rate_rate;
     let shanks_com_z_rate_rate = 0.07 * shanks_sin_rate_rate
         - 0.22 * shanks_cos_rate_rate + shanks_z_rate_rate;
-    // M[x_pelvis, x_pelvis]
-    m[0] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[x_pelvis, pitch_pelvis]
-    m[2] = p.m_abdomen * abdomen_com_x__d_pitch_pelvis
-        + p.m_arms * arms_com_x__d_pitch_pelvis + p.m_head * head_com_x__d_pitch_pelvis
-        + p.m_neck * neck_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_x__d_pitch_pelvis + p.m_arms * arms_com_x__d_pitch_pelvis
+        + p.m_head * head_com_x__d_pitch_pelvis + p.m_neck * neck_com_x__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_x__d_pitch_pelvis
         + p.m_shanks * shanks_com_x__d_pitch_pelvis
         + p.m_thighs * thighs_com_x__d_pitch_pelvis
         + p.m_thorax * thorax_com_x__d_pitch_pelvis;
-    // M[x_pelvis, lumbar]
-    m[3] = p.m_abdomen * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
+    m[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
         + p.m_head * head_com_x__d_lumbar + p.m_neck * neck_com_x__d_lumbar
         + p.m_thorax * thorax_com_x__d_lumbar;
-    // M[x_pelvis, thoracic]
-    m[4] = p.m_arms * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
         + p.m_neck * neck_com_x__d_thoracic + p.m_thorax * thorax_com_x__d_thoracic;
-    // M[x_pelvis, neck_base]
-    m[5] = p.m_head * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
-    // M[x_pelvis, head_nod]
-    m[6] = p.m_head * head_com_x__d_head_nod;
-    // M[x_pelvis, shoulder]
-    m[7] = p.m_arms * arms_com_x__d_shoulder;
-    // M[x_pelvis, hip]
-    m[8] = p.m_shanks * shanks_com_x__d_pitch_pelvis
-        + p.m_thighs * thighs_com_x__d_pitch_pelvis;
-    // M[x_pelvis, knee]
-    m[9] = p.m_shanks * shanks_com_x__d_knee;
-    // M[z_pelvis, z_pelvis]
-    m[12] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[z_pelvis, pitch_pelvis]
-    m[13] = p.m_abdomen * abdomen_com_z__d_pitch_pelvis
-        + p.m_arms * arms_com_z__d_pitch_pelvis + p.m_head * head_com_z__d_pitch_pelvis
-        + p.m_neck * neck_com_z__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
+    m[coordinate::x_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_x__d_head_nod;
+    m[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_x__d_shoulder;
+    m[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_x__d_pitch_pelvis + p.m_thighs * thighs_com_x__d_pitch_pelvis;
+    m[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_x__d_knee;
+    m[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_z__d_pitch_pelvis + p.m_arms * arms_com_z__d_pitch_pelvis
+        + p.m_head * head_com_z__d_pitch_pelvis + p.m_neck * neck_com_z__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_z__d_pitch_pelvis
         + p.m_shanks * shanks_com_z__d_pitch_pelvis
         + p.m_thighs * thighs_com_z__d_pitch_pelvis
         + p.m_thorax * thorax_com_z__d_pitch_pelvis;
-    // M[z_pelvis, lumbar]
-    m[14] = p.m_abdomen * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
+    m[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
         + p.m_head * head_com_z__d_lumbar + p.m_neck * neck_com_z__d_lumbar
         + p.m_thorax * thorax_com_z__d_lumbar;
-    // M[z_pelvis, thoracic]
-    m[15] = p.m_arms * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
         + p.m_neck * neck_com_z__d_thoracic + p.m_thorax * thorax_com_z__d_thoracic;
-    // M[z_pelvis, neck_base]
-    m[16] = p.m_head * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
-    // M[z_pelvis, head_nod]
-    m[17] = p.m_head * head_com_z__d_head_nod;
-    // M[z_pelvis, shoulder]
-    m[18] = p.m_arms * arms_com_z__d_shoulder;
-    // M[z_pelvis, hip]
-    m[19] = p.m_shanks * shanks_com_z__d_pitch_pelvis
-        + p.m_thighs * thighs_com_z__d_pitch_pelvis;
-    // M[z_pelvis, knee]
-    m[20] = p.m_shanks * shanks_com_z__d_knee;
-    // M[pitch_pelvis, pitch_pelvis]
-    m[24] = p.m_abdomen
+    m[coordinate::z_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
+    m[coordinate::z_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_z__d_head_nod;
+    m[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_z__d_shoulder;
+    m[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_z__d_pitch_pelvis + p.m_thighs * thighs_com_z__d_pitch_pelvis;
+    m[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_z__d_knee;
+    m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_pitch_pelvis
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_pitch_pelvis)
         + p.m_arms
@@ -3259,8 +3323,7 @@ pub fn dynamics(
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_pitch_pelvis)
         + p.i_abdomen + p.i_arms + p.i_head + p.i_neck + p.i_pelvis + p.i_shanks
         + p.i_thighs + p.i_thorax;
-    // M[pitch_pelvis, lumbar]
-    m[25] = p.m_abdomen
+    m[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -3276,8 +3339,7 @@ pub fn dynamics(
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_lumbar
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, thoracic]
-    m[26] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_thoracic
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_thoracic)
         + p.m_head
@@ -3290,36 +3352,30 @@ pub fn dynamics(
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_thoracic
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, neck_base]
-    m[27] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_base
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_pitch_pelvis * neck_com_x__d_neck_base
                 + neck_com_z__d_pitch_pelvis * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[pitch_pelvis, head_nod]
-    m[28] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_head_nod
             + head_com_z__d_pitch_pelvis * head_com_z__d_head_nod) + p.i_head;
-    // M[pitch_pelvis, shoulder]
-    m[29] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_shoulder
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_shoulder) + p.i_arms;
-    // M[pitch_pelvis, hip]
-    m[30] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[pitch_pelvis, knee]
-    m[31] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[lumbar, lumbar]
-    m[36] = p.m_abdomen
+    m[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_lumbar * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -3335,8 +3391,7 @@ pub fn dynamics(
             * (thorax_com_x__d_lumbar * thorax_com_x__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, thoracic]
-    m[37] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_thoracic
             + arms_com_z__d_lumbar * arms_com_z__d_thoracic)
         + p.m_head
@@ -3349,23 +3404,19 @@ pub fn dynamics(
             * (thorax_com_x__d_lumbar * thorax_com_x__d_thoracic
                 + thorax_com_z__d_lumbar * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, neck_base]
-    m[38] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_base
             + head_com_z__d_lumbar * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_lumbar * neck_com_x__d_neck_base
                 + neck_com_z__d_lumbar * neck_com_z__d_neck_base) + p.i_head + p.i_neck;
-    // M[lumbar, head_nod]
-    m[39] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_head_nod
             + head_com_z__d_lumbar * head_com_z__d_head_nod) + p.i_head;
-    // M[lumbar, shoulder]
-    m[40] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_shoulder
             + arms_com_z__d_lumbar * arms_com_z__d_shoulder) + p.i_arms;
-    // M[thoracic, thoracic]
-    m[48] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_thoracic
             + arms_com_z__d_thoracic * arms_com_z__d_thoracic)
         + p.m_head
@@ -3378,126 +3429,114 @@ pub fn dynamics(
             * (thorax_com_x__d_thoracic * thorax_com_x__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[thoracic, neck_base]
-    m[49] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_neck_base
             + head_com_z__d_thoracic * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_thoracic * neck_com_x__d_neck_base
                 + neck_com_z__d_thoracic * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[thoracic, head_nod]
-    m[50] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_head_nod
             + head_com_z__d_thoracic * head_com_z__d_head_nod) + p.i_head;
-    // M[thoracic, shoulder]
-    m[51] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_shoulder
             + arms_com_z__d_thoracic * arms_com_z__d_shoulder) + p.i_arms;
-    // M[neck_base, neck_base]
-    m[60] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_neck_base
             + head_com_z__d_neck_base * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_neck_base * neck_com_x__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[neck_base, head_nod]
-    m[61] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_head_nod
             + head_com_z__d_neck_base * head_com_z__d_head_nod) + p.i_head;
-    // M[head_nod, head_nod]
-    m[72] = p.m_head
+    m[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_x__d_head_nod
             + head_com_z__d_head_nod * head_com_z__d_head_nod) + p.i_head;
-    // M[shoulder, shoulder]
-    m[84] = p.m_arms
+    m[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder * arms_com_x__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z__d_shoulder) + p.i_arms;
-    // M[hip, hip]
-    m[96] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[hip, knee]
-    m[97] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[knee, knee]
-    m[108] = p.m_shanks
+    m[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_x__d_knee
             + shanks_com_z__d_knee * shanks_com_z__d_knee) + p.i_shanks;
-    // M[belt_payout, belt_payout]
-    m[120] = p.m_actuator;
-    // M[pitch_pelvis, x_pelvis]
-    m[22] = m[2];
-    // M[lumbar, x_pelvis]
-    m[33] = m[3];
-    // M[thoracic, x_pelvis]
-    m[44] = m[4];
-    // M[neck_base, x_pelvis]
-    m[55] = m[5];
-    // M[head_nod, x_pelvis]
-    m[66] = m[6];
-    // M[shoulder, x_pelvis]
-    m[77] = m[7];
-    // M[hip, x_pelvis]
-    m[88] = m[8];
-    // M[knee, x_pelvis]
-    m[99] = m[9];
-    // M[pitch_pelvis, z_pelvis]
-    m[23] = m[13];
-    // M[lumbar, z_pelvis]
-    m[34] = m[14];
-    // M[thoracic, z_pelvis]
-    m[45] = m[15];
-    // M[neck_base, z_pelvis]
-    m[56] = m[16];
-    // M[head_nod, z_pelvis]
-    m[67] = m[17];
-    // M[shoulder, z_pelvis]
-    m[78] = m[18];
-    // M[hip, z_pelvis]
-    m[89] = m[19];
-    // M[knee, z_pelvis]
-    m[100] = m[20];
-    // M[lumbar, pitch_pelvis]
-    m[35] = m[25];
-    // M[thoracic, pitch_pelvis]
-    m[46] = m[26];
-    // M[neck_base, pitch_pelvis]
-    m[57] = m[27];
-    // M[head_nod, pitch_pelvis]
-    m[68] = m[28];
-    // M[shoulder, pitch_pelvis]
-    m[79] = m[29];
-    // M[hip, pitch_pelvis]
-    m[90] = m[30];
-    // M[knee, pitch_pelvis]
-    m[101] = m[31];
-    // M[thoracic, lumbar]
-    m[47] = m[37];
-    // M[neck_base, lumbar]
-    m[58] = m[38];
-    // M[head_nod, lumbar]
-    m[69] = m[39];
-    // M[shoulder, lumbar]
-    m[80] = m[40];
-    // M[neck_base, thoracic]
-    m[59] = m[49];
-    // M[head_nod, thoracic]
-    m[70] = m[50];
-    // M[shoulder, thoracic]
-    m[81] = m[51];
-    // M[head_nod, neck_base]
-    m[71] = m[61];
-    // M[knee, hip]
-    m[107] = m[97];
-    // f[x_pelvis]
-    f[0] = 0.9395743517859316 * seat_back_force
+    m[coordinate::belt_payout * NQ + coordinate::belt_payout] = p.m_actuator;
+    m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::thoracic * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::shoulder];
+    m[coordinate::neck_base * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::shoulder];
+    m[coordinate::head_nod * NQ + coordinate::neck_base] = m[coordinate::neck_base * NQ
+        + coordinate::head_nod];
+    m[coordinate::knee * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::knee];
+    f[coordinate::x_pelvis] = 0.9395743517859316 * seat_back_force
         - belt_span1_tension
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -3514,8 +3553,7 @@ pub fn dynamics(
         + u.w
             * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
                 + p.m_thighs + p.m_thorax);
-    // f[z_pelvis]
-    f[1] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
+    f[coordinate::z_pelvis] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
         + p.m_arms * (-9.81 - arms_com_z_rate_rate)
         + p.m_head * (-9.81 - head_com_z_rate_rate)
         + p.m_neck * (-9.81 - neck_com_z_rate_rate)
@@ -3532,8 +3570,7 @@ pub fn dynamics(
         + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
         - 0.9395743517859316 * seat_back_friction + seat_pelvis_force + seat_thighs_force
         + 0.5432512781572744 * toeboard_force;
-    // f[pitch_pelvis]
-    f[2] = p.m_abdomen
+    f[coordinate::pitch_pelvis] = p.m_abdomen
         * (0.1962 * abdomen_cos - abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate
             - abdomen_com_z__d_pitch_pelvis * abdomen_com_z_rate_rate
             + 0.7848 * abdomen_sin - 9.81 * abdomen_z__d_pitch_pelvis)
@@ -3598,8 +3635,7 @@ pub fn dynamics(
         - seat_pelvis_force * seat_pelvis_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // f[lumbar]
-    f[3] = p.m_arms
+    f[coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate
             - arms_com_z__d_lumbar * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_lumbar)
@@ -3631,8 +3667,7 @@ pub fn dynamics(
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar) - q.lumbar * p.k_lumbar
         - qd.lumbar * p.c_lumbar - seat_back_force * seat_back_penetration__d_lumbar;
-    // f[thoracic]
-    f[4] = p.m_arms
+    f[coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate
             - arms_com_z__d_thoracic * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_thoracic)
@@ -3659,8 +3694,7 @@ pub fn dynamics(
                 + belt_segment3_length__d_thoracic)
         - seat_back_force * seat_back_penetration__d_thoracic - q.thoracic * p.k_thoracic
         - qd.thoracic * p.c_thoracic;
-    // f[neck_base]
-    f[5] = p.m_head
+    f[coordinate::neck_base] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_base * head_com_x_rate_rate
             - head_com_z__d_neck_base * head_com_z_rate_rate - 0.2943 * head_cos
             - 9.81 * head_z__d_neck_base)
@@ -3671,20 +3705,17 @@ pub fn dynamics(
             * (p.m_head * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
                 + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin))
         - q.neck_base * p.k_neck - qd.neck_base * p.c_neck;
-    // f[head_nod]
-    f[6] = p.m_head
+    f[coordinate::head_nod] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_head_nod * head_com_x_rate_rate
             - head_com_z__d_head_nod * head_com_z_rate_rate - 0.2943 * head_cos)
         + u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin) - q.head_nod * p.k_head
         - qd.head_nod * p.c_head;
-    // f[shoulder]
-    f[7] = p.m_arms
+    f[coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate
             - arms_com_z__d_shoulder * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin) + u.w * p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin)
         - q.shoulder * p.k_shoulder - qd.shoulder * p.c_shoulder;
-    // f[hip]
-    f[8] = p.m_shanks
+    f[coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin - 9.81 * shanks_z__d_pitch_pelvis)
@@ -3703,17 +3734,15 @@ pub fn dynamics(
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // f[knee]
-    f[9] = p.m_shanks
+    f[coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate
             - shanks_com_z__d_knee * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin)
         + u.w * p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin)
         - floor_heel_force * floor_heel_penetration__d_knee - q.knee * p.k_knee
         - qd.knee * p.c_knee - toeboard_force * toeboard_penetration__d_knee;
-    // f[belt_payout]
-    f[10] = belt_segment0_length__d_belt_segment0_dz * belt_span0_tension
-        - 9.81 * p.m_actuator - u.u;
+    f[coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
+        * belt_span0_tension - 9.81 * p.m_actuator - u.u;
 }
 
 /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
@@ -5891,8 +5920,7 @@ pub fn force_jacobians(
     let shanks_com_z_rate_rate__d_knee_dot = 0.07
         * shanks_sin_rate_rate__d_pitch_pelvis_dot
         - 0.22 * shanks_cos_rate_rate__d_pitch_pelvis_dot;
-    // d f[x_pelvis] / d x_pelvis
-    df_dq[0] = belt_span1_tension
+    df_dq[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_x_pelvis
             - belt_segment1_length__d_belt_segment1_dx__d_x_pelvis)
         + belt_span2_tension
@@ -5908,8 +5936,7 @@ pub fn force_jacobians(
         - 0.9983713344239766 * knee_bolster_force__d_x_pelvis
         + 0.3423449100922144 * seat_back_friction__d_x_pelvis
         - 0.8395701571521511 * toeboard_force__d_x_pelvis;
-    // d f[x_pelvis] / d z_pelvis
-    df_dq[1] = belt_span1_tension
+    df_dq[coordinate::x_pelvis * NQ + coordinate::z_pelvis] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_z_pelvis
             - belt_segment1_length__d_belt_segment1_dx__d_z_pelvis)
         + belt_span2_tension
@@ -5926,8 +5953,7 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_friction__d_z_pelvis
         + seat_pelvis_friction__d_z_pelvis + seat_thighs_friction__d_z_pelvis
         - 0.8395701571521511 * toeboard_force__d_z_pelvis;
-    // d f[x_pelvis] / d pitch_pelvis
-    df_dq[2] = belt_span1_tension
+    df_dq[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_pitch_pelvis
             - belt_segment1_length__d_belt_segment1_dx__d_pitch_pelvis)
         + belt_span2_tension
@@ -5952,8 +5978,7 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_friction__d_pitch_pelvis
         + seat_pelvis_friction__d_pitch_pelvis + seat_thighs_friction__d_pitch_pelvis
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
-    // d f[x_pelvis] / d lumbar
-    df_dq[3] = belt_span1_tension
+    df_dq[coordinate::x_pelvis * NQ + coordinate::lumbar] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_lumbar
             - belt_segment1_length__d_belt_segment1_dx__d_lumbar)
         + 0.9395743517859316 * seat_back_force__d_lumbar
@@ -5969,8 +5994,7 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_x_rate_rate__d_lumbar
         - p.m_thorax * thorax_com_x_rate_rate__d_lumbar
         + 0.3423449100922144 * seat_back_friction__d_lumbar;
-    // d f[x_pelvis] / d thoracic
-    df_dq[4] = belt_span1_tension
+    df_dq[coordinate::x_pelvis * NQ + coordinate::thoracic] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dx__d_thoracic
             - belt_segment1_length__d_belt_segment1_dx__d_thoracic)
         + 0.9395743517859316 * seat_back_force__d_thoracic
@@ -5985,31 +6009,27 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_x_rate_rate__d_thoracic
         - p.m_thorax * thorax_com_x_rate_rate__d_thoracic
         + 0.3423449100922144 * seat_back_friction__d_thoracic;
-    // d f[x_pelvis] / d neck_base
-    df_dq[5] = -p.m_head * head_com_x_rate_rate__d_neck_base
+    df_dq[coordinate::x_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_x_rate_rate__d_neck_base
         - p.m_neck * neck_com_x_rate_rate__d_neck_base;
-    // d f[x_pelvis] / d head_nod
-    df_dq[6] = -p.m_head * head_com_x_rate_rate__d_head_nod;
-    // d f[x_pelvis] / d shoulder
-    df_dq[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder;
-    // d f[x_pelvis] / d hip
-    df_dq[8] = seat_thighs_friction__d_pitch_pelvis
+    df_dq[coordinate::x_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_x_rate_rate__d_head_nod;
+    df_dq[coordinate::x_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_x_rate_rate__d_shoulder;
+    df_dq[coordinate::x_pelvis * NQ + coordinate::hip] = seat_thighs_friction__d_pitch_pelvis
         - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
-    // d f[x_pelvis] / d knee
-    df_dq[9] = -p.m_shanks * shanks_com_x_rate_rate__d_knee
-        - 0.8395701571521511 * toeboard_force__d_knee;
-    // d f[x_pelvis] / d belt_payout
-    df_dq[10] = -belt_span1_tension__d_belt_payout
+    df_dq[coordinate::x_pelvis * NQ + coordinate::knee] = -p.m_shanks
+        * shanks_com_x_rate_rate__d_knee - 0.8395701571521511 * toeboard_force__d_knee;
+    df_dq[coordinate::x_pelvis * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout
         * (belt_segment1_length__d_belt_segment1_dx
             - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_belt_payout
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx);
-    // d f[z_pelvis] / d x_pelvis
-    df_dq[11] = belt_span1_tension
+    df_dq[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_x_pelvis
             - belt_segment1_length__d_belt_segment1_dz__d_x_pelvis)
         + belt_span2_tension
@@ -6025,8 +6045,7 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_force__d_x_pelvis
         - 0.9395743517859316 * seat_back_friction__d_x_pelvis
         + 0.5432512781572744 * toeboard_force__d_x_pelvis;
-    // d f[z_pelvis] / d z_pelvis
-    df_dq[12] = belt_span1_tension
+    df_dq[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_z_pelvis
             - belt_segment1_length__d_belt_segment1_dz__d_z_pelvis)
         + belt_span2_tension
@@ -6045,8 +6064,7 @@ pub fn force_jacobians(
         - seat_pelvis_force__d_seat_pelvis_penetration
         - seat_thighs_force__d_seat_thighs_penetration
         + 0.5432512781572744 * toeboard_force__d_z_pelvis;
-    // d f[z_pelvis] / d pitch_pelvis
-    df_dq[13] = belt_span1_tension
+    df_dq[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_pitch_pelvis
             - belt_segment1_length__d_belt_segment1_dz__d_pitch_pelvis)
         + belt_span2_tension
@@ -6072,8 +6090,7 @@ pub fn force_jacobians(
         - 0.9395743517859316 * seat_back_friction__d_pitch_pelvis
         + seat_pelvis_force__d_pitch_pelvis + seat_thighs_force__d_pitch_pelvis
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis;
-    // d f[z_pelvis] / d lumbar
-    df_dq[14] = belt_span1_tension
+    df_dq[coordinate::z_pelvis * NQ + coordinate::lumbar] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_lumbar
             - belt_segment1_length__d_belt_segment1_dz__d_lumbar)
         + 0.3423449100922144 * seat_back_force__d_lumbar
@@ -6089,8 +6106,7 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_z_rate_rate__d_lumbar
         - p.m_thorax * thorax_com_z_rate_rate__d_lumbar
         - 0.9395743517859316 * seat_back_friction__d_lumbar;
-    // d f[z_pelvis] / d thoracic
-    df_dq[15] = belt_span1_tension
+    df_dq[coordinate::z_pelvis * NQ + coordinate::thoracic] = belt_span1_tension
         * (belt_segment3_length__d_belt_segment3_dz__d_thoracic
             - belt_segment1_length__d_belt_segment1_dz__d_thoracic)
         + 0.3423449100922144 * seat_back_force__d_thoracic
@@ -6105,32 +6121,29 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_z_rate_rate__d_thoracic
         - p.m_thorax * thorax_com_z_rate_rate__d_thoracic
         - 0.9395743517859316 * seat_back_friction__d_thoracic;
-    // d f[z_pelvis] / d neck_base
-    df_dq[16] = -p.m_head * head_com_z_rate_rate__d_neck_base
+    df_dq[coordinate::z_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_z_rate_rate__d_neck_base
         - p.m_neck * neck_com_z_rate_rate__d_neck_base;
-    // d f[z_pelvis] / d head_nod
-    df_dq[17] = -p.m_head * head_com_z_rate_rate__d_head_nod;
-    // d f[z_pelvis] / d shoulder
-    df_dq[18] = -p.m_arms * arms_com_z_rate_rate__d_shoulder;
-    // d f[z_pelvis] / d hip
-    df_dq[19] = floor_heel_force__d_pitch_pelvis
+    df_dq[coordinate::z_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_z_rate_rate__d_head_nod;
+    df_dq[coordinate::z_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_z_rate_rate__d_shoulder;
+    df_dq[coordinate::z_pelvis * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis
         + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis
         + seat_thighs_force__d_pitch_pelvis
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis;
-    // d f[z_pelvis] / d knee
-    df_dq[20] = floor_heel_force__d_knee - p.m_shanks * shanks_com_z_rate_rate__d_knee
+    df_dq[coordinate::z_pelvis * NQ + coordinate::knee] = floor_heel_force__d_knee
+        - p.m_shanks * shanks_com_z_rate_rate__d_knee
         + 0.5432512781572744 * toeboard_force__d_knee;
-    // d f[z_pelvis] / d belt_payout
-    df_dq[21] = -belt_span1_tension__d_belt_payout
+    df_dq[coordinate::z_pelvis * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout
         * (belt_segment1_length__d_belt_segment1_dz
             - belt_segment3_length__d_belt_segment3_dz)
         - belt_span2_tension__d_belt_payout
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz);
-    // d f[pitch_pelvis] / d x_pelvis
-    df_dq[22] = belt_span1_tension
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = belt_span1_tension
         * (-belt_segment1_length__d_pitch_pelvis__d_x_pelvis
             - belt_segment3_length__d_pitch_pelvis__d_x_pelvis)
         + belt_span2_tension
@@ -6147,8 +6160,7 @@ pub fn force_jacobians(
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_x_pelvis
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_x_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis;
-    // d f[pitch_pelvis] / d z_pelvis
-    df_dq[23] = belt_span1_tension
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = belt_span1_tension
         * (-belt_segment1_length__d_pitch_pelvis__d_z_pelvis
             - belt_segment3_length__d_pitch_pelvis__d_z_pelvis)
         + belt_span2_tension
@@ -6173,8 +6185,7 @@ pub fn force_jacobians(
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis;
-    // d f[pitch_pelvis] / d pitch_pelvis
-    df_dq[24] = p.m_abdomen
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis
             * (-abdomen_com_x_rate_rate__d_pitch_pelvis - abdomen_com_z_rate_rate)
             + u.w * abdomen_x__d_pitch_pelvis__d_pitch_pelvis
@@ -6277,8 +6288,7 @@ pub fn force_jacobians(
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[pitch_pelvis] / d lumbar
-    df_dq[25] = p.m_arms
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_arms
         * (u.w * arms_x__d_pitch_pelvis__d_lumbar
             - arms_com_x__d_lumbar * arms_com_z_rate_rate
             - arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_lumbar
@@ -6336,8 +6346,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_lumbar
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[pitch_pelvis] / d thoracic
-    df_dq[26] = p.m_arms
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (u.w * arms_x__d_pitch_pelvis__d_thoracic
             - arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_thoracic
             - arms_com_x__d_thoracic * arms_com_z_rate_rate
@@ -6386,8 +6395,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_thoracic
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[pitch_pelvis] / d neck_base
-    df_dq[27] = p.m_head
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (u.w * head_x__d_pitch_pelvis__d_neck_base
             - head_com_x__d_neck_base * head_com_z_rate_rate
             - head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_neck_base
@@ -6403,24 +6411,21 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[pitch_pelvis] / d head_nod
-    df_dq[28] = p.m_head
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_pitch_pelvis * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[pitch_pelvis] / d shoulder
-    df_dq[29] = p.m_arms
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_shoulder
             - arms_com_x__d_shoulder * arms_com_z_rate_rate
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_pitch_pelvis * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[pitch_pelvis] / d hip
-    df_dq[30] = p.m_shanks
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             + u.w * shanks_x__d_pitch_pelvis__d_pitch_pelvis
@@ -6447,8 +6452,7 @@ pub fn force_jacobians(
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[pitch_pelvis] / d knee
-    df_dq[31] = p.m_shanks
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_z_rate_rate
             - shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -6459,15 +6463,13 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee;
-    // d f[pitch_pelvis] / d belt_payout
-    df_dq[32] = -belt_span1_tension__d_belt_payout
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout
         * (belt_segment1_length__d_pitch_pelvis + belt_segment2_length__d_pitch_pelvis
             + belt_segment3_length__d_pitch_pelvis)
         - belt_span2_tension__d_belt_payout
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis);
-    // d f[lumbar] / d x_pelvis
-    df_dq[33] = belt_span1_tension
+    df_dq[coordinate::lumbar * NQ + coordinate::x_pelvis] = belt_span1_tension
         * (-belt_segment1_length__d_lumbar__d_x_pelvis
             - belt_segment3_length__d_lumbar__d_x_pelvis)
         + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_lumbar)
@@ -6475,8 +6477,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_x_pelvis;
-    // d f[lumbar] / d z_pelvis
-    df_dq[34] = belt_span1_tension
+    df_dq[coordinate::lumbar * NQ + coordinate::z_pelvis] = belt_span1_tension
         * (-belt_segment1_length__d_lumbar__d_z_pelvis
             - belt_segment3_length__d_lumbar__d_z_pelvis)
         + seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_lumbar)
@@ -6484,8 +6485,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_z_pelvis;
-    // d f[lumbar] / d pitch_pelvis
-    df_dq[35] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_lumbar
             * (-arms_com_x_rate_rate__d_pitch_pelvis - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_lumbar
@@ -6539,8 +6539,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_lumbar * seat_back_force__d_pitch_pelvis
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[lumbar] / d lumbar
-    df_dq[36] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_lumbar
             * (-arms_com_x_rate_rate__d_lumbar - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_lumbar
@@ -6594,8 +6593,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_lumbar * seat_back_force__d_lumbar
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[lumbar] / d thoracic
-    df_dq[37] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (u.w * arms_x__d_pitch_pelvis__d_thoracic
             - arms_com_x__d_lumbar * arms_com_x_rate_rate__d_thoracic
             - arms_com_x__d_thoracic * arms_com_z_rate_rate
@@ -6640,8 +6638,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_lumbar * seat_back_force__d_thoracic
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[lumbar] / d neck_base
-    df_dq[38] = p.m_head
+    df_dq[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (u.w * head_x__d_pitch_pelvis__d_neck_base
             - head_com_x__d_lumbar * head_com_x_rate_rate__d_neck_base
             - head_com_x__d_neck_base * head_com_z_rate_rate
@@ -6657,28 +6654,24 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[lumbar] / d head_nod
-    df_dq[39] = p.m_head
+    df_dq[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_lumbar * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_lumbar * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[lumbar] / d shoulder
-    df_dq[40] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate__d_shoulder
             - arms_com_x__d_shoulder * arms_com_z_rate_rate
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_lumbar * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[lumbar] / d belt_payout
-    df_dq[43] = -belt_span1_tension__d_belt_payout
+    df_dq[coordinate::lumbar * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout
         * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
             + belt_segment3_length__d_lumbar);
-    // d f[thoracic] / d x_pelvis
-    df_dq[44] = belt_span1_tension
+    df_dq[coordinate::thoracic * NQ + coordinate::x_pelvis] = belt_span1_tension
         * (-belt_segment1_length__d_thoracic__d_x_pelvis
             - belt_segment3_length__d_thoracic__d_x_pelvis)
         + seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_thoracic)
@@ -6686,8 +6679,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_x_pelvis;
-    // d f[thoracic] / d z_pelvis
-    df_dq[45] = belt_span1_tension
+    df_dq[coordinate::thoracic * NQ + coordinate::z_pelvis] = belt_span1_tension
         * (-belt_segment1_length__d_thoracic__d_z_pelvis
             - belt_segment3_length__d_thoracic__d_z_pelvis)
         + seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_thoracic)
@@ -6695,8 +6687,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_z_pelvis;
-    // d f[thoracic] / d pitch_pelvis
-    df_dq[46] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_thoracic
             * (-arms_com_x_rate_rate__d_pitch_pelvis - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_thoracic
@@ -6741,8 +6732,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_pitch_pelvis * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[thoracic] / d lumbar
-    df_dq[47] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_thoracic
             * (-arms_com_x_rate_rate__d_lumbar - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_thoracic
@@ -6787,8 +6777,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_lumbar * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[thoracic] / d thoracic
-    df_dq[48] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic
             * (-arms_com_x_rate_rate__d_thoracic - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_thoracic
@@ -6833,8 +6822,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_thoracic * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[thoracic] / d neck_base
-    df_dq[49] = p.m_head
+    df_dq[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (u.w * head_x__d_pitch_pelvis__d_neck_base
             - head_com_x__d_neck_base * head_com_z_rate_rate
             - head_com_x__d_thoracic * head_com_x_rate_rate__d_neck_base
@@ -6850,28 +6838,24 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[thoracic] / d head_nod
-    df_dq[50] = p.m_head
+    df_dq[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_thoracic * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_thoracic * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[thoracic] / d shoulder
-    df_dq[51] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_z_rate_rate
             - arms_com_x__d_thoracic * arms_com_x_rate_rate__d_shoulder
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[thoracic] / d belt_payout
-    df_dq[54] = -belt_span1_tension__d_belt_payout
+    df_dq[coordinate::thoracic * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout
         * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
             + belt_segment3_length__d_thoracic);
-    // d f[neck_base] / d pitch_pelvis
-    df_dq[57] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_pitch_pelvis - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -6887,8 +6871,7 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d lumbar
-    df_dq[58] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_lumbar - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -6904,8 +6887,7 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d thoracic
-    df_dq[59] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_thoracic - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -6921,8 +6903,7 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d neck_base
-    df_dq[60] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_neck_base - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -6938,100 +6919,87 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_neck
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d head_nod
-    df_dq[61] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_neck_base * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d pitch_pelvis
-    df_dq[68] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_pitch_pelvis - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_pitch_pelvis)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d lumbar
-    df_dq[69] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_lumbar - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_lumbar)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d thoracic
-    df_dq[70] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_thoracic - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_thoracic)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d neck_base
-    df_dq[71] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_neck_base - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_neck_base)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d head_nod
-    df_dq[72] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_head_nod - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_head;
-    // d f[shoulder] / d pitch_pelvis
-    df_dq[79] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_pitch_pelvis - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_pitch_pelvis)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[shoulder] / d lumbar
-    df_dq[80] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_lumbar - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_lumbar)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[shoulder] / d thoracic
-    df_dq[81] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_thoracic - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_thoracic)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[shoulder] / d shoulder
-    df_dq[84] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_shoulder - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772) - p.k_shoulder;
-    // d f[hip] / d x_pelvis
-    df_dq[88] = -knee_bolster_penetration__d_pitch_pelvis
+    df_dq[coordinate::hip * NQ + coordinate::x_pelvis] = -knee_bolster_penetration__d_pitch_pelvis
         * knee_bolster_force__d_x_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis;
-    // d f[hip] / d z_pelvis
-    df_dq[89] = floor_heel_penetration__d_pitch_pelvis
+    df_dq[coordinate::hip * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis
         + seat_thighs_friction__d_z_pelvis * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis;
-    // d f[hip] / d pitch_pelvis
-    df_dq[90] = p.m_shanks
+    df_dq[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             + u.w * shanks_x__d_pitch_pelvis__d_pitch_pelvis
@@ -7058,8 +7026,7 @@ pub fn force_jacobians(
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[hip] / d hip
-    df_dq[96] = p.m_shanks
+    df_dq[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             + u.w * shanks_x__d_pitch_pelvis__d_pitch_pelvis
@@ -7087,8 +7054,7 @@ pub fn force_jacobians(
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[hip] / d knee
-    df_dq[97] = p.m_shanks
+    df_dq[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_z_rate_rate
             - shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7099,14 +7065,12 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee;
-    // d f[knee] / d x_pelvis
-    df_dq[99] = -toeboard_penetration__d_knee * toeboard_force__d_x_pelvis;
-    // d f[knee] / d z_pelvis
-    df_dq[100] = floor_heel_penetration__d_knee
+    df_dq[coordinate::knee * NQ + coordinate::x_pelvis] = -toeboard_penetration__d_knee
+        * toeboard_force__d_x_pelvis;
+    df_dq[coordinate::knee * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_knee
         * floor_heel_force__d_floor_heel_penetration
         - toeboard_penetration__d_knee * toeboard_force__d_z_pelvis;
-    // d f[knee] / d pitch_pelvis
-    df_dq[101] = p.m_shanks
+    df_dq[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_knee
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7117,8 +7081,7 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis;
-    // d f[knee] / d hip
-    df_dq[107] = p.m_shanks
+    df_dq[coordinate::knee * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_knee
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7129,8 +7092,7 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis;
-    // d f[knee] / d knee
-    df_dq[108] = p.m_shanks
+    df_dq[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee
             * (-shanks_com_x_rate_rate__d_knee - shanks_com_z_rate_rate)
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7141,26 +7103,21 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_knee * toeboard_force__d_knee;
-    // d f[belt_payout] / d x_pelvis
-    df_dq[110] = belt_segment0_length__d_belt_segment0_dz
+    df_dq[coordinate::belt_payout * NQ + coordinate::x_pelvis] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_x_pelvis;
-    // d f[belt_payout] / d z_pelvis
-    df_dq[111] = belt_segment0_length__d_belt_segment0_dz
+    df_dq[coordinate::belt_payout * NQ + coordinate::z_pelvis] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_z_pelvis;
-    // d f[belt_payout] / d pitch_pelvis
-    df_dq[112] = belt_segment0_length__d_belt_segment0_dz
+    df_dq[coordinate::belt_payout * NQ + coordinate::pitch_pelvis] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_pitch_pelvis;
-    // d f[belt_payout] / d lumbar
-    df_dq[113] = belt_segment0_length__d_belt_segment0_dz * belt_span0_tension__d_lumbar;
-    // d f[belt_payout] / d thoracic
-    df_dq[114] = belt_segment0_length__d_belt_segment0_dz
+    df_dq[coordinate::belt_payout * NQ + coordinate::lumbar] = belt_segment0_length__d_belt_segment0_dz
+        * belt_span0_tension__d_lumbar;
+    df_dq[coordinate::belt_payout * NQ + coordinate::thoracic] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_thoracic;
-    // d f[belt_payout] / d belt_payout
-    df_dq[120] = belt_segment0_length__d_belt_segment0_dz
+    df_dq[coordinate::belt_payout * NQ + coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_payout
         + belt_span0_tension * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
-    // d f[x_pelvis] / d x_pelvis_dot
-    df_dqd[0] = 0.9395743517859316 * seat_back_force__d_x_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = 0.9395743517859316
+        * seat_back_force__d_x_pelvis_dot
         - belt_span1_tension__d_x_pelvis_dot
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -7172,8 +7129,8 @@ pub fn force_jacobians(
         + seat_pelvis_friction__d_seat_pelvis_slip_rate
         + seat_thighs_friction__d_seat_thighs_slip_rate
         - 0.8395701571521511 * toeboard_force__d_x_pelvis_dot;
-    // d f[x_pelvis] / d z_pelvis_dot
-    df_dqd[1] = 0.9395743517859316 * seat_back_force__d_z_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::z_pelvis] = 0.9395743517859316
+        * seat_back_force__d_z_pelvis_dot
         - belt_span1_tension__d_z_pelvis_dot
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -7184,8 +7141,8 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_friction__d_z_pelvis_dot
         + seat_pelvis_friction__d_z_pelvis_dot + seat_thighs_friction__d_z_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_z_pelvis_dot;
-    // d f[x_pelvis] / d pitch_pelvis_dot
-    df_dqd[2] = 0.9395743517859316 * seat_back_force__d_pitch_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = 0.9395743517859316
+        * seat_back_force__d_pitch_pelvis_dot
         - belt_span1_tension__d_pitch_pelvis_dot
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -7205,8 +7162,8 @@ pub fn force_jacobians(
         + seat_pelvis_friction__d_pitch_pelvis_dot
         + seat_thighs_friction__d_pitch_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[x_pelvis] / d lumbar_dot
-    df_dqd[3] = 0.9395743517859316 * seat_back_force__d_lumbar_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::lumbar] = 0.9395743517859316
+        * seat_back_force__d_lumbar_dot
         - belt_span1_tension__d_lumbar_dot
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -7219,8 +7176,8 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_x_rate_rate__d_lumbar_dot
         - p.m_thorax * thorax_com_x_rate_rate__d_lumbar_dot
         + 0.3423449100922144 * seat_back_friction__d_lumbar_dot;
-    // d f[x_pelvis] / d thoracic_dot
-    df_dqd[4] = 0.9395743517859316 * seat_back_force__d_thoracic_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::thoracic] = 0.9395743517859316
+        * seat_back_force__d_thoracic_dot
         - belt_span1_tension__d_thoracic_dot
             * (belt_segment1_length__d_belt_segment1_dx
                 - belt_segment3_length__d_belt_segment3_dx)
@@ -7232,31 +7189,29 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_x_rate_rate__d_thoracic_dot
         - p.m_thorax * thorax_com_x_rate_rate__d_thoracic_dot
         + 0.3423449100922144 * seat_back_friction__d_thoracic_dot;
-    // d f[x_pelvis] / d neck_base_dot
-    df_dqd[5] = -p.m_head * head_com_x_rate_rate__d_neck_base_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_x_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_x_rate_rate__d_neck_base_dot;
-    // d f[x_pelvis] / d head_nod_dot
-    df_dqd[6] = -p.m_head * head_com_x_rate_rate__d_head_nod_dot;
-    // d f[x_pelvis] / d shoulder_dot
-    df_dqd[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder_dot;
-    // d f[x_pelvis] / d hip_dot
-    df_dqd[8] = seat_thighs_friction__d_pitch_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_x_rate_rate__d_head_nod_dot;
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_x_rate_rate__d_shoulder_dot;
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::hip] = seat_thighs_friction__d_pitch_pelvis_dot
         - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[x_pelvis] / d knee_dot
-    df_dqd[9] = -p.m_shanks * shanks_com_x_rate_rate__d_knee_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::knee] = -p.m_shanks
+        * shanks_com_x_rate_rate__d_knee_dot
         - 0.8395701571521511 * toeboard_force__d_knee_dot;
-    // d f[x_pelvis] / d belt_payout_dot
-    df_dqd[10] = -belt_span1_tension__d_belt_payout_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout_dot
         * (belt_segment1_length__d_belt_segment1_dx
             - belt_segment3_length__d_belt_segment3_dx)
         - belt_span2_tension__d_belt_payout_dot
             * (belt_segment4_length__d_belt_segment4_dx
                 - belt_segment5_length__d_belt_segment5_dx);
-    // d f[z_pelvis] / d x_pelvis_dot
-    df_dqd[11] = 0.05704979053851295 * knee_bolster_force__d_x_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = 0.05704979053851295
+        * knee_bolster_force__d_x_pelvis_dot
         - belt_span1_tension__d_x_pelvis_dot
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -7266,8 +7221,8 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_force__d_x_pelvis_dot
         - 0.9395743517859316 * seat_back_friction__d_x_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_x_pelvis_dot;
-    // d f[z_pelvis] / d z_pelvis_dot
-    df_dqd[12] = 0.05704979053851295 * knee_bolster_force__d_z_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = 0.05704979053851295
+        * knee_bolster_force__d_z_pelvis_dot
         - belt_span1_tension__d_z_pelvis_dot
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -7280,8 +7235,7 @@ pub fn force_jacobians(
         - seat_pelvis_force__d_seat_pelvis_penetration_rate
         - seat_thighs_force__d_seat_thighs_penetration_rate
         + 0.5432512781572744 * toeboard_force__d_z_pelvis_dot;
-    // d f[z_pelvis] / d pitch_pelvis_dot
-    df_dqd[13] = floor_heel_force__d_pitch_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis_dot
         - belt_span1_tension__d_pitch_pelvis_dot
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -7301,8 +7255,8 @@ pub fn force_jacobians(
         - 0.9395743517859316 * seat_back_friction__d_pitch_pelvis_dot
         + seat_pelvis_force__d_pitch_pelvis_dot + seat_thighs_force__d_pitch_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[z_pelvis] / d lumbar_dot
-    df_dqd[14] = 0.3423449100922144 * seat_back_force__d_lumbar_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::lumbar] = 0.3423449100922144
+        * seat_back_force__d_lumbar_dot
         - belt_span1_tension__d_lumbar_dot
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -7315,8 +7269,8 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_z_rate_rate__d_lumbar_dot
         - p.m_thorax * thorax_com_z_rate_rate__d_lumbar_dot
         - 0.9395743517859316 * seat_back_friction__d_lumbar_dot;
-    // d f[z_pelvis] / d thoracic_dot
-    df_dqd[15] = 0.3423449100922144 * seat_back_force__d_thoracic_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::thoracic] = 0.3423449100922144
+        * seat_back_force__d_thoracic_dot
         - belt_span1_tension__d_thoracic_dot
             * (belt_segment1_length__d_belt_segment1_dz
                 - belt_segment3_length__d_belt_segment3_dz)
@@ -7328,33 +7282,29 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_z_rate_rate__d_thoracic_dot
         - p.m_thorax * thorax_com_z_rate_rate__d_thoracic_dot
         - 0.9395743517859316 * seat_back_friction__d_thoracic_dot;
-    // d f[z_pelvis] / d neck_base_dot
-    df_dqd[16] = -p.m_head * head_com_z_rate_rate__d_neck_base_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_z_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_z_rate_rate__d_neck_base_dot;
-    // d f[z_pelvis] / d head_nod_dot
-    df_dqd[17] = -p.m_head * head_com_z_rate_rate__d_head_nod_dot;
-    // d f[z_pelvis] / d shoulder_dot
-    df_dqd[18] = -p.m_arms * arms_com_z_rate_rate__d_shoulder_dot;
-    // d f[z_pelvis] / d hip_dot
-    df_dqd[19] = floor_heel_force__d_pitch_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_z_rate_rate__d_head_nod_dot;
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_z_rate_rate__d_shoulder_dot;
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis_dot
         + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis_dot
         + seat_thighs_force__d_pitch_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[z_pelvis] / d knee_dot
-    df_dqd[20] = floor_heel_force__d_knee_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::knee] = floor_heel_force__d_knee_dot
         - p.m_shanks * shanks_com_z_rate_rate__d_knee_dot
         + 0.5432512781572744 * toeboard_force__d_knee_dot;
-    // d f[z_pelvis] / d belt_payout_dot
-    df_dqd[21] = -belt_span1_tension__d_belt_payout_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout_dot
         * (belt_segment1_length__d_belt_segment1_dz
             - belt_segment3_length__d_belt_segment3_dz)
         - belt_span2_tension__d_belt_payout_dot
             * (belt_segment4_length__d_belt_segment4_dz
                 - belt_segment5_length__d_belt_segment5_dz);
-    // d f[pitch_pelvis] / d x_pelvis_dot
-    df_dqd[22] = seat_back_friction__d_x_pelvis_dot
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis_dot
         * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_tension__d_x_pelvis_dot
             * (belt_segment1_length__d_pitch_pelvis
@@ -7370,8 +7320,7 @@ pub fn force_jacobians(
         + seat_thighs_friction__d_seat_thighs_slip_rate
             * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis_dot;
-    // d f[pitch_pelvis] / d z_pelvis_dot
-    df_dqd[23] = floor_heel_penetration__d_pitch_pelvis
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate
         - belt_span1_tension__d_z_pelvis_dot
             * (belt_segment1_length__d_pitch_pelvis
@@ -7392,8 +7341,7 @@ pub fn force_jacobians(
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration_rate
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis_dot;
-    // d f[pitch_pelvis] / d pitch_pelvis_dot
-    df_dqd[24] = p.m_abdomen
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (-abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate__d_pitch_pelvis_dot
             - abdomen_com_z__d_pitch_pelvis
                 * abdomen_com_z_rate_rate__d_pitch_pelvis_dot)
@@ -7442,8 +7390,7 @@ pub fn force_jacobians(
             * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[pitch_pelvis] / d lumbar_dot
-    df_dqd[25] = p.m_abdomen
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (-abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate__d_lumbar_dot
             - abdomen_com_z__d_pitch_pelvis * abdomen_com_z_rate_rate__d_lumbar_dot)
         + p.m_arms
@@ -7467,8 +7414,7 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis)
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_lumbar_dot;
-    // d f[pitch_pelvis] / d thoracic_dot
-    df_dqd[26] = p.m_arms
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_pitch_pelvis * arms_com_z_rate_rate__d_thoracic_dot)
         + p.m_head
@@ -7489,23 +7435,19 @@ pub fn force_jacobians(
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis)
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_thoracic_dot;
-    // d f[pitch_pelvis] / d neck_base_dot
-    df_dqd[27] = p.m_head
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_pitch_pelvis * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_pitch_pelvis * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_pitch_pelvis * neck_com_z_rate_rate__d_neck_base_dot);
-    // d f[pitch_pelvis] / d head_nod_dot
-    df_dqd[28] = p.m_head
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_pitch_pelvis * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[pitch_pelvis] / d shoulder_dot
-    df_dqd[29] = p.m_arms
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_pitch_pelvis * arms_com_z_rate_rate__d_shoulder_dot);
-    // d f[pitch_pelvis] / d hip_dot
-    df_dqd[30] = p.m_shanks
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_thighs
@@ -7519,33 +7461,30 @@ pub fn force_jacobians(
             * knee_bolster_force__d_pitch_pelvis_dot
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[pitch_pelvis] / d knee_dot
-    df_dqd[31] = p.m_shanks
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_knee_dot)
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_knee_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee_dot;
-    // d f[pitch_pelvis] / d belt_payout_dot
-    df_dqd[32] = -belt_span1_tension__d_belt_payout_dot
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout_dot
         * (belt_segment1_length__d_pitch_pelvis + belt_segment2_length__d_pitch_pelvis
             + belt_segment3_length__d_pitch_pelvis)
         - belt_span2_tension__d_belt_payout_dot
             * (belt_segment4_length__d_pitch_pelvis
                 + belt_segment5_length__d_pitch_pelvis);
-    // d f[lumbar] / d x_pelvis_dot
-    df_dqd[33] = seat_back_friction__d_x_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
+    df_dqd[coordinate::lumbar * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis_dot
+        * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_x_pelvis_dot
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_x_pelvis_dot;
-    // d f[lumbar] / d z_pelvis_dot
-    df_dqd[34] = seat_back_friction__d_z_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
+    df_dqd[coordinate::lumbar * NQ + coordinate::z_pelvis] = seat_back_friction__d_z_pelvis_dot
+        * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_tension__d_z_pelvis_dot
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_z_pelvis_dot;
-    // d f[lumbar] / d pitch_pelvis_dot
-    df_dqd[35] = p.m_abdomen
+    df_dqd[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (-abdomen_com_x__d_lumbar * abdomen_com_x_rate_rate__d_pitch_pelvis_dot
             - abdomen_com_z__d_lumbar * abdomen_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_arms
@@ -7565,8 +7504,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_pitch_pelvis_dot;
-    // d f[lumbar] / d lumbar_dot
-    df_dqd[36] = p.m_abdomen
+    df_dqd[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (-abdomen_com_x__d_lumbar * abdomen_com_x_rate_rate__d_lumbar_dot
             - abdomen_com_z__d_lumbar * abdomen_com_z_rate_rate__d_lumbar_dot)
         + p.m_arms
@@ -7586,8 +7524,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar) - p.c_lumbar
         - seat_back_penetration__d_lumbar * seat_back_force__d_lumbar_dot;
-    // d f[lumbar] / d thoracic_dot
-    df_dqd[37] = p.m_arms
+    df_dqd[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_lumbar * arms_com_z_rate_rate__d_thoracic_dot)
         + p.m_head
@@ -7604,39 +7541,34 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_lumbar)
         - seat_back_penetration__d_lumbar * seat_back_force__d_thoracic_dot;
-    // d f[lumbar] / d neck_base_dot
-    df_dqd[38] = p.m_head
+    df_dqd[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_lumbar * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_lumbar * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_lumbar * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_lumbar * neck_com_z_rate_rate__d_neck_base_dot);
-    // d f[lumbar] / d head_nod_dot
-    df_dqd[39] = p.m_head
+    df_dqd[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_lumbar * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_lumbar * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[lumbar] / d shoulder_dot
-    df_dqd[40] = p.m_arms
+    df_dqd[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_lumbar * arms_com_z_rate_rate__d_shoulder_dot);
-    // d f[lumbar] / d belt_payout_dot
-    df_dqd[43] = -belt_span1_tension__d_belt_payout_dot
+    df_dqd[coordinate::lumbar * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout_dot
         * (belt_segment1_length__d_lumbar + belt_segment2_length__d_pitch_pelvis
             + belt_segment3_length__d_lumbar);
-    // d f[thoracic] / d x_pelvis_dot
-    df_dqd[44] = seat_back_friction__d_x_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
+    df_dqd[coordinate::thoracic * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis_dot
+        * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_x_pelvis_dot
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_x_pelvis_dot;
-    // d f[thoracic] / d z_pelvis_dot
-    df_dqd[45] = seat_back_friction__d_z_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
+    df_dqd[coordinate::thoracic * NQ + coordinate::z_pelvis] = seat_back_friction__d_z_pelvis_dot
+        * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_tension__d_z_pelvis_dot
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_z_pelvis_dot;
-    // d f[thoracic] / d pitch_pelvis_dot
-    df_dqd[46] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_pitch_pelvis_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_head
@@ -7653,8 +7585,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_pitch_pelvis_dot;
-    // d f[thoracic] / d lumbar_dot
-    df_dqd[47] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_lumbar_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_lumbar_dot)
         + p.m_head
@@ -7671,8 +7602,7 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic)
         - seat_back_penetration__d_thoracic * seat_back_force__d_lumbar_dot;
-    // d f[thoracic] / d thoracic_dot
-    df_dqd[48] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_thoracic_dot)
         + p.m_head
@@ -7689,102 +7619,82 @@ pub fn force_jacobians(
             * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
                 + belt_segment3_length__d_thoracic) - p.c_thoracic
         - seat_back_penetration__d_thoracic * seat_back_force__d_thoracic_dot;
-    // d f[thoracic] / d neck_base_dot
-    df_dqd[49] = p.m_head
+    df_dqd[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_thoracic * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_thoracic * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_thoracic * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_thoracic * neck_com_z_rate_rate__d_neck_base_dot);
-    // d f[thoracic] / d head_nod_dot
-    df_dqd[50] = p.m_head
+    df_dqd[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_thoracic * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_thoracic * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[thoracic] / d shoulder_dot
-    df_dqd[51] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_shoulder_dot);
-    // d f[thoracic] / d belt_payout_dot
-    df_dqd[54] = -belt_span1_tension__d_belt_payout_dot
+    df_dqd[coordinate::thoracic * NQ + coordinate::belt_payout] = -belt_span1_tension__d_belt_payout_dot
         * (belt_segment1_length__d_thoracic + belt_segment2_length__d_pitch_pelvis
             + belt_segment3_length__d_thoracic);
-    // d f[neck_base] / d pitch_pelvis_dot
-    df_dqd[57] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_pitch_pelvis_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_pitch_pelvis_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_pitch_pelvis_dot);
-    // d f[neck_base] / d lumbar_dot
-    df_dqd[58] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::lumbar] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_lumbar_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_lumbar_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_lumbar_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_lumbar_dot);
-    // d f[neck_base] / d thoracic_dot
-    df_dqd[59] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::thoracic] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_thoracic_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_thoracic_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_thoracic_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_thoracic_dot);
-    // d f[neck_base] / d neck_base_dot
-    df_dqd[60] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_neck_base_dot)
         - p.c_neck;
-    // d f[neck_base] / d head_nod_dot
-    df_dqd[61] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[head_nod] / d pitch_pelvis_dot
-    df_dqd[68] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_pitch_pelvis_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_pitch_pelvis_dot);
-    // d f[head_nod] / d lumbar_dot
-    df_dqd[69] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::lumbar] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_lumbar_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_lumbar_dot);
-    // d f[head_nod] / d thoracic_dot
-    df_dqd[70] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::thoracic] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_thoracic_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_thoracic_dot);
-    // d f[head_nod] / d neck_base_dot
-    df_dqd[71] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_neck_base_dot);
-    // d f[head_nod] / d head_nod_dot
-    df_dqd[72] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_head_nod_dot) - p.c_head;
-    // d f[shoulder] / d pitch_pelvis_dot
-    df_dqd[79] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_pitch_pelvis_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_pitch_pelvis_dot);
-    // d f[shoulder] / d lumbar_dot
-    df_dqd[80] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_lumbar_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_lumbar_dot);
-    // d f[shoulder] / d thoracic_dot
-    df_dqd[81] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_thoracic_dot);
-    // d f[shoulder] / d shoulder_dot
-    df_dqd[84] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_shoulder_dot)
         - p.c_shoulder;
-    // d f[hip] / d x_pelvis_dot
-    df_dqd[88] = seat_thighs_friction__d_seat_thighs_slip_rate
+    df_dqd[coordinate::hip * NQ + coordinate::x_pelvis] = seat_thighs_friction__d_seat_thighs_slip_rate
         * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_x_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis_dot;
-    // d f[hip] / d z_pelvis_dot
-    df_dqd[89] = floor_heel_penetration__d_pitch_pelvis
+    df_dqd[coordinate::hip * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis_dot
         + seat_thighs_friction__d_z_pelvis_dot
@@ -7792,8 +7702,7 @@ pub fn force_jacobians(
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration_rate
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis_dot;
-    // d f[hip] / d pitch_pelvis_dot
-    df_dqd[90] = p.m_shanks
+    df_dqd[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_thighs
@@ -7807,8 +7716,7 @@ pub fn force_jacobians(
             * knee_bolster_force__d_pitch_pelvis_dot
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[hip] / d hip_dot
-    df_dqd[96] = p.m_shanks
+    df_dqd[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_thighs
@@ -7822,59 +7730,46 @@ pub fn force_jacobians(
             * knee_bolster_force__d_pitch_pelvis_dot
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[hip] / d knee_dot
-    df_dqd[97] = p.m_shanks
+    df_dqd[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_knee_dot)
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_knee_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee_dot;
-    // d f[knee] / d x_pelvis_dot
-    df_dqd[99] = -toeboard_penetration__d_knee * toeboard_force__d_x_pelvis_dot;
-    // d f[knee] / d z_pelvis_dot
-    df_dqd[100] = floor_heel_penetration__d_knee
+    df_dqd[coordinate::knee * NQ + coordinate::x_pelvis] = -toeboard_penetration__d_knee
+        * toeboard_force__d_x_pelvis_dot;
+    df_dqd[coordinate::knee * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_knee
         * floor_heel_force__d_floor_heel_penetration_rate
         - toeboard_penetration__d_knee * toeboard_force__d_z_pelvis_dot;
-    // d f[knee] / d pitch_pelvis_dot
-    df_dqd[101] = p.m_shanks
+    df_dqd[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_knee * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         - floor_heel_penetration__d_knee * floor_heel_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis_dot;
-    // d f[knee] / d hip_dot
-    df_dqd[107] = p.m_shanks
+    df_dqd[coordinate::knee * NQ + coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_knee * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         - floor_heel_penetration__d_knee * floor_heel_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis_dot;
-    // d f[knee] / d knee_dot
-    df_dqd[108] = p.m_shanks
+    df_dqd[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate__d_knee_dot
             - shanks_com_z__d_knee * shanks_com_z_rate_rate__d_knee_dot) - p.c_knee
         - floor_heel_penetration__d_knee * floor_heel_force__d_knee_dot
         - toeboard_penetration__d_knee * toeboard_force__d_knee_dot;
-    // d f[belt_payout] / d x_pelvis_dot
-    df_dqd[110] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::x_pelvis] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_x_pelvis_dot;
-    // d f[belt_payout] / d z_pelvis_dot
-    df_dqd[111] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::z_pelvis] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_z_pelvis_dot;
-    // d f[belt_payout] / d pitch_pelvis_dot
-    df_dqd[112] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::pitch_pelvis] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_pitch_pelvis_dot;
-    // d f[belt_payout] / d lumbar_dot
-    df_dqd[113] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::lumbar] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_lumbar_dot;
-    // d f[belt_payout] / d thoracic_dot
-    df_dqd[114] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::thoracic] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_thoracic_dot;
-    // d f[belt_payout] / d belt_payout_dot
-    df_dqd[120] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_payout_dot;
-    // d f[x_pelvis] / d w
-    df_du[1] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // d f[pitch_pelvis] / d w
-    df_du[5] = p.m_abdomen
+    df_du[coordinate::x_pelvis * NU + input::w] = p.m_abdomen + p.m_arms + p.m_head
+        + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    df_du[coordinate::pitch_pelvis * NU + input::w] = p.m_abdomen
         * (0.02 * abdomen_sin - 0.08 * abdomen_cos + abdomen_x__d_pitch_pelvis)
         + p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_pitch_pelvis)
         + p.m_head * (head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin)
@@ -7883,32 +7778,30 @@ pub fn force_jacobians(
         + p.m_thorax * (thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin)
         + p.m_pelvis * (0.03 * pelvis_sin - 0.05 * pelvis_cos)
         + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin);
-    // d f[lumbar] / d w
-    df_du[7] = p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
+    df_du[coordinate::lumbar * NU + input::w] = p.m_arms
+        * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
         + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
         + p.m_neck * (neck_x__d_lumbar - 0.055 * neck_cos - 0.01 * neck_sin)
         + p.m_thorax * (thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin)
         + p.m_abdomen * (0.02 * abdomen_sin - 0.08 * abdomen_cos);
-    // d f[thoracic] / d w
-    df_du[9] = p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
+    df_du[coordinate::thoracic * NU + input::w] = p.m_arms
+        * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
         + p.m_head * (head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin)
         + p.m_neck * (neck_x__d_thoracic - 0.055 * neck_cos - 0.01 * neck_sin)
         + p.m_thorax * (-0.13 * thorax_cos - 0.02 * thorax_sin);
-    // d f[neck_base] / d w
-    df_du[11] = p.m_head * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
+    df_du[coordinate::neck_base * NU + input::w] = p.m_head
+        * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
         + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin);
-    // d f[head_nod] / d w
-    df_du[13] = p.m_head * (-0.06 * head_cos - 0.03 * head_sin);
-    // d f[shoulder] / d w
-    df_du[15] = p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin);
-    // d f[hip] / d w
-    df_du[17] = p.m_shanks
+    df_du[coordinate::head_nod * NU + input::w] = p.m_head
+        * (-0.06 * head_cos - 0.03 * head_sin);
+    df_du[coordinate::shoulder * NU + input::w] = p.m_arms
+        * (0.18 * arms_cos - 0.12 * arms_sin);
+    df_du[coordinate::hip * NU + input::w] = p.m_shanks
         * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
         + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin);
-    // d f[knee] / d w
-    df_du[19] = p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin);
-    // d f[belt_payout] / d u
-    df_du[20] = -1.0;
+    df_du[coordinate::knee * NU + input::w] = p.m_shanks
+        * (0.22 * shanks_cos - 0.07 * shanks_sin);
+    df_du[coordinate::belt_payout * NU + input::u] = -1.0;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -8406,8 +8299,8 @@ pub fn mass_matrix_derivative(
         - 0.18 * arms_cos_rate_accel__d_pitch_pelvis;
     let shanks_com_z_rate_accel__d_knee = 0.07 * shanks_sin_rate_accel__d_pitch_pelvis
         - 0.22 * shanks_cos_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d pitch_pelvis
-    dma_dq[2] = p.m_abdomen * abdomen_com_x_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_x_rate_accel__d_pitch_pelvis
         + p.m_arms * arms_com_x_rate_accel__d_pitch_pelvis
         + p.m_head * head_com_x_rate_accel__d_pitch_pelvis
         + p.m_neck * neck_com_x_rate_accel__d_pitch_pelvis
@@ -8415,31 +8308,30 @@ pub fn mass_matrix_derivative(
         + p.m_shanks * shanks_com_x_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_x_rate_accel__d_pitch_pelvis
         + p.m_thorax * thorax_com_x_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d lumbar
-    dma_dq[3] = p.m_abdomen * abdomen_com_x_rate_accel__d_lumbar
-        + p.m_arms * arms_com_x_rate_accel__d_lumbar
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_x_rate_accel__d_lumbar + p.m_arms * arms_com_x_rate_accel__d_lumbar
         + p.m_head * head_com_x_rate_accel__d_lumbar
         + p.m_neck * neck_com_x_rate_accel__d_lumbar
         + p.m_thorax * thorax_com_x_rate_accel__d_lumbar;
-    // d (M qdd)[x_pelvis] / d thoracic
-    dma_dq[4] = p.m_arms * arms_com_x_rate_accel__d_thoracic
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_x_rate_accel__d_thoracic
         + p.m_head * head_com_x_rate_accel__d_thoracic
         + p.m_neck * neck_com_x_rate_accel__d_thoracic
         + p.m_thorax * thorax_com_x_rate_accel__d_thoracic;
-    // d (M qdd)[x_pelvis] / d neck_base
-    dma_dq[5] = p.m_head * head_com_x_rate_accel__d_neck_base
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_x_rate_accel__d_neck_base
         + p.m_neck * neck_com_x_rate_accel__d_neck_base;
-    // d (M qdd)[x_pelvis] / d head_nod
-    dma_dq[6] = p.m_head * head_com_x_rate_accel__d_head_nod;
-    // d (M qdd)[x_pelvis] / d shoulder
-    dma_dq[7] = p.m_arms * arms_com_x_rate_accel__d_shoulder;
-    // d (M qdd)[x_pelvis] / d hip
-    dma_dq[8] = p.m_shanks * shanks_com_x_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_x_rate_accel__d_head_nod;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_x_rate_accel__d_shoulder;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_x_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_x_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d knee
-    dma_dq[9] = p.m_shanks * shanks_com_x_rate_accel__d_knee;
-    // d (M qdd)[z_pelvis] / d pitch_pelvis
-    dma_dq[13] = p.m_abdomen * abdomen_com_z_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_shanks
+        * shanks_com_x_rate_accel__d_knee;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_z_rate_accel__d_pitch_pelvis
         + p.m_arms * arms_com_z_rate_accel__d_pitch_pelvis
         + p.m_head * head_com_z_rate_accel__d_pitch_pelvis
         + p.m_neck * neck_com_z_rate_accel__d_pitch_pelvis
@@ -8447,31 +8339,29 @@ pub fn mass_matrix_derivative(
         + p.m_shanks * shanks_com_z_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_z_rate_accel__d_pitch_pelvis
         + p.m_thorax * thorax_com_z_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[z_pelvis] / d lumbar
-    dma_dq[14] = p.m_abdomen * abdomen_com_z_rate_accel__d_lumbar
-        + p.m_arms * arms_com_z_rate_accel__d_lumbar
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_z_rate_accel__d_lumbar + p.m_arms * arms_com_z_rate_accel__d_lumbar
         + p.m_head * head_com_z_rate_accel__d_lumbar
         + p.m_neck * neck_com_z_rate_accel__d_lumbar
         + p.m_thorax * thorax_com_z_rate_accel__d_lumbar;
-    // d (M qdd)[z_pelvis] / d thoracic
-    dma_dq[15] = p.m_arms * arms_com_z_rate_accel__d_thoracic
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_z_rate_accel__d_thoracic
         + p.m_head * head_com_z_rate_accel__d_thoracic
         + p.m_neck * neck_com_z_rate_accel__d_thoracic
         + p.m_thorax * thorax_com_z_rate_accel__d_thoracic;
-    // d (M qdd)[z_pelvis] / d neck_base
-    dma_dq[16] = p.m_head * head_com_z_rate_accel__d_neck_base
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_z_rate_accel__d_neck_base
         + p.m_neck * neck_com_z_rate_accel__d_neck_base;
-    // d (M qdd)[z_pelvis] / d head_nod
-    dma_dq[17] = p.m_head * head_com_z_rate_accel__d_head_nod;
-    // d (M qdd)[z_pelvis] / d shoulder
-    dma_dq[18] = p.m_arms * arms_com_z_rate_accel__d_shoulder;
-    // d (M qdd)[z_pelvis] / d hip
-    dma_dq[19] = p.m_shanks * shanks_com_z_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_z_rate_accel__d_head_nod;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_z_rate_accel__d_shoulder;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_z_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_z_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[z_pelvis] / d knee
-    dma_dq[20] = p.m_shanks * shanks_com_z_rate_accel__d_knee;
-    // d (M qdd)[pitch_pelvis] / d pitch_pelvis
-    dma_dq[24] = p.m_abdomen
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_shanks
+        * shanks_com_z_rate_accel__d_knee;
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis
             * (abdomen_com_x_rate_accel__d_pitch_pelvis + abdomen_com_z_rate_accel)
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8512,8 +8402,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thorax_com_z__d_pitch_pelvis
                     * thorax_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[pitch_pelvis] / d lumbar
-    dma_dq[25] = p.m_abdomen
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar * abdomen_com_z_rate_accel
             + abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_accel__d_lumbar
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_lumbar
@@ -8538,8 +8427,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x__d_pitch_pelvis * thorax_com_x_rate_accel__d_lumbar
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_lumbar
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[pitch_pelvis] / d thoracic
-    dma_dq[26] = p.m_arms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x_rate_accel__d_thoracic
             + arms_com_x__d_thoracic * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8559,8 +8447,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x__d_thoracic * thorax_com_z_rate_accel
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[pitch_pelvis] / d neck_base
-    dma_dq[27] = p.m_head
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_z_rate_accel
             + head_com_x__d_pitch_pelvis * head_com_x_rate_accel__d_neck_base
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8570,20 +8457,17 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_pitch_pelvis * neck_com_x_rate_accel__d_neck_base
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_pitch_pelvis * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[pitch_pelvis] / d head_nod
-    dma_dq[28] = p.m_head
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_pitch_pelvis * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_pitch_pelvis * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[pitch_pelvis] / d shoulder
-    dma_dq[29] = p.m_arms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x_rate_accel__d_shoulder
             + arms_com_x__d_shoulder * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_pitch_pelvis * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[pitch_pelvis] / d hip
-    dma_dq[30] = p.m_shanks
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8594,14 +8478,12 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[pitch_pelvis] / d knee
-    dma_dq[31] = p.m_shanks
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_z_rate_accel
             + shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_accel__d_knee
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_accel__d_knee);
-    // d (M qdd)[lumbar] / d pitch_pelvis
-    dma_dq[35] = p.m_abdomen
+    dma_dq[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_lumbar
             * (abdomen_com_x_rate_accel__d_pitch_pelvis + abdomen_com_z_rate_accel)
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_lumbar
@@ -8626,8 +8508,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_pitch_pelvis + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[lumbar] / d lumbar
-    dma_dq[36] = p.m_abdomen
+    dma_dq[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar
             * (abdomen_com_x_rate_accel__d_lumbar + abdomen_com_z_rate_accel)
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_lumbar
@@ -8652,8 +8533,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_lumbar + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[lumbar] / d thoracic
-    dma_dq[37] = p.m_arms
+    dma_dq[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x_rate_accel__d_thoracic
             + arms_com_x__d_thoracic * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8673,8 +8553,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x__d_thoracic * thorax_com_z_rate_accel
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_lumbar * thorax_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[lumbar] / d neck_base
-    dma_dq[38] = p.m_head
+    dma_dq[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_lumbar * head_com_x_rate_accel__d_neck_base
             + head_com_x__d_neck_base * head_com_z_rate_accel
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8684,20 +8563,17 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_neck_base * neck_com_z_rate_accel
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_lumbar * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[lumbar] / d head_nod
-    dma_dq[39] = p.m_head
+    dma_dq[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_lumbar * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_lumbar * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[lumbar] / d shoulder
-    dma_dq[40] = p.m_arms
+    dma_dq[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x_rate_accel__d_shoulder
             + arms_com_x__d_shoulder * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_lumbar * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[thoracic] / d pitch_pelvis
-    dma_dq[46] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_thoracic
             * (arms_com_x_rate_accel__d_pitch_pelvis + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8717,8 +8593,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_pitch_pelvis + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[thoracic] / d lumbar
-    dma_dq[47] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_thoracic
             * (arms_com_x_rate_accel__d_lumbar + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8738,8 +8613,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_lumbar + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[thoracic] / d thoracic
-    dma_dq[48] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic
             * (arms_com_x_rate_accel__d_thoracic + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8759,8 +8633,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_thoracic + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[thoracic] / d neck_base
-    dma_dq[49] = p.m_head
+    dma_dq[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_z_rate_accel
             + head_com_x__d_thoracic * head_com_x_rate_accel__d_neck_base
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8770,20 +8643,17 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_thoracic * neck_com_x_rate_accel__d_neck_base
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_thoracic * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[thoracic] / d head_nod
-    dma_dq[50] = p.m_head
+    dma_dq[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_thoracic * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_thoracic * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[thoracic] / d shoulder
-    dma_dq[51] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder * arms_com_z_rate_accel
             + arms_com_x__d_thoracic * arms_com_x_rate_accel__d_shoulder
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_thoracic * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[neck_base] / d pitch_pelvis
-    dma_dq[57] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_pitch_pelvis + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8793,8 +8663,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_pitch_pelvis + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[neck_base] / d lumbar
-    dma_dq[58] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_lumbar + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8804,8 +8673,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_lumbar + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[neck_base] / d thoracic
-    dma_dq[59] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_thoracic + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8815,8 +8683,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_thoracic + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[neck_base] / d neck_base
-    dma_dq[60] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_neck_base + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8826,68 +8693,57 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_neck_base + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[neck_base] / d head_nod
-    dma_dq[61] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_neck_base * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_neck_base * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[head_nod] / d pitch_pelvis
-    dma_dq[68] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_pitch_pelvis + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[head_nod] / d lumbar
-    dma_dq[69] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_lumbar + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[head_nod] / d thoracic
-    dma_dq[70] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_thoracic + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[head_nod] / d neck_base
-    dma_dq[71] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_neck_base + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[head_nod] / d head_nod
-    dma_dq[72] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_head_nod + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[shoulder] / d pitch_pelvis
-    dma_dq[79] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_pitch_pelvis + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[shoulder] / d lumbar
-    dma_dq[80] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_lumbar + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[shoulder] / d thoracic
-    dma_dq[81] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_thoracic + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[shoulder] / d shoulder
-    dma_dq[84] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_shoulder + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[hip] / d pitch_pelvis
-    dma_dq[90] = p.m_shanks
+    dma_dq[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8898,8 +8754,7 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[hip] / d hip
-    dma_dq[96] = p.m_shanks
+    dma_dq[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8910,26 +8765,22 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[hip] / d knee
-    dma_dq[97] = p.m_shanks
+    dma_dq[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_z_rate_accel
             + shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_accel__d_knee
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_accel__d_knee);
-    // d (M qdd)[knee] / d pitch_pelvis
-    dma_dq[101] = p.m_shanks
+    dma_dq[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_knee
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_knee * shanks_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[knee] / d hip
-    dma_dq[107] = p.m_shanks
+    dma_dq[coordinate::knee * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_knee
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_knee * shanks_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[knee] / d knee
-    dma_dq[108] = p.m_shanks
+    dma_dq[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee
             * (shanks_com_x_rate_accel__d_knee + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
@@ -9263,10 +9114,8 @@ pub fn outputs(
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
     let a_chest = norm(a_chest_x, a_chest_z);
-    // a_chest
-    y[0] = a_chest;
-    // a_chest_x
-    y[1] = thorax_cos
+    y[output::a_chest] = a_chest;
+    y[output::a_chest_x] = thorax_cos
         * (qd.lumbar * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
@@ -9282,8 +9131,7 @@ pub fn outputs(
         + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
         - u.w + qdd.x_pelvis;
-    // a_chest_z
-    y[2] = thorax_cos
+    y[output::a_chest_z] = thorax_cos
         * (qd.lumbar * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
             + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
             + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
@@ -9297,32 +9145,19 @@ pub fn outputs(
         + qd.lumbar * thorax_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
-    // x_belt
-    y[3] = q.belt_payout;
-    // F_retractor
-    y[4] = belt_span0_tension;
-    // F_shoulder
-    y[5] = belt_span1_tension;
-    // F_lap
-    y[6] = belt_span2_tension;
-    // chest_x
-    y[7] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
-    // pelvis_z
-    y[8] = q.z_pelvis;
-    // F_knee
-    y[9] = knee_bolster_force;
-    // F_seat
-    y[10] = seat_pelvis_force;
-    // F_seat_thighs
-    y[11] = seat_thighs_force;
-    // F_back
-    y[12] = seat_back_force;
-    // F_heel
-    y[13] = floor_heel_force;
-    // F_toe
-    y[14] = toeboard_force;
-    // a_head_x
-    y[15] = head_cos
+    y[output::x_belt] = q.belt_payout;
+    y[output::F_retractor] = belt_span0_tension;
+    y[output::F_shoulder] = belt_span1_tension;
+    y[output::F_lap] = belt_span2_tension;
+    y[output::chest_x] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
+    y[output::pelvis_z] = q.z_pelvis;
+    y[output::F_knee] = knee_bolster_force;
+    y[output::F_seat] = seat_pelvis_force;
+    y[output::F_seat_thighs] = seat_thighs_force;
+    y[output::F_back] = seat_back_force;
+    y[output::F_heel] = floor_heel_force;
+    y[output::F_toe] = toeboard_force;
+    y[output::a_head_x] = head_cos
         * (qd.head_nod
             * (-0.03 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
@@ -9358,8 +9193,7 @@ pub fn outputs(
         + qdd.neck_base * head_x__d_neck_base + qdd.pitch_pelvis * head_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic * head_x__d_thoracic - u.w + qdd.x_pelvis;
-    // a_head_z
-    y[16] = head_cos
+    y[output::a_head_z] = head_cos
         * (qd.head_nod
             * (-0.06 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
                 - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
@@ -9396,23 +9230,20 @@ pub fn outputs(
         + qdd.pitch_pelvis * head_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis
         + qdd.thoracic * head_z__d_thoracic + qdd.z_pelvis;
-    // a_pelvis_x
-    y[17] = pelvis_cos
+    y[output::a_pelvis_x] = pelvis_cos
         * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         + pelvis_sin
             * (0.03 * qdd.pitch_pelvis + 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         + qdd.x_pelvis - u.w;
-    // a_pelvis_z
-    y[18] = pelvis_cos
+    y[output::a_pelvis_z] = pelvis_cos
         * (-0.03 * qdd.pitch_pelvis - 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         + pelvis_sin
             * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         + qdd.z_pelvis;
-    // P_friction
-    y[19] = belt_buckle_slip_rate * (belt_span2_tension - belt_span1_tension)
+    y[output::P_friction] = belt_buckle_slip_rate
+        * (belt_span2_tension - belt_span1_tension)
         + belt_dring_slip_rate * (belt_span1_tension - belt_span0_tension);
-    // P_seat_friction
-    y[20] = seat_pelvis_friction_power;
+    y[output::P_seat_friction] = seat_pelvis_friction_power;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -10732,14 +10563,11 @@ pub fn output_jacobians(
         + thorax_com_z__d_lumbar * a_chest__d_a_chest_z;
     let a_chest__d_thoracic_ddot = thorax_com_x__d_thoracic * a_chest__d_a_chest_x
         + thorax_com_z__d_thoracic * a_chest__d_a_chest_z;
-    // d a_chest / d pitch_pelvis
-    dy_dq[2] = a_chest__d_pitch_pelvis;
-    // d a_chest / d lumbar
-    dy_dq[3] = a_chest__d_lumbar;
-    // d a_chest / d thoracic
-    dy_dq[4] = a_chest__d_thoracic;
-    // d a_chest_x / d pitch_pelvis
-    dy_dq[13] = qdd.lumbar * thorax_x__d_pitch_pelvis__d_lumbar
+    dy_dq[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis;
+    dy_dq[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar;
+    dy_dq[output::a_chest * NQ + coordinate::thoracic] = a_chest__d_thoracic;
+    dy_dq[output::a_chest_x * NQ + coordinate::pitch_pelvis] = qdd.lumbar
+        * thorax_x__d_pitch_pelvis__d_lumbar
         + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis
             * thorax_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
@@ -10757,8 +10585,8 @@ pub fn output_jacobians(
                 - 0.02 * qd.thoracic * qd.thoracic)
         + thorax_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis * qd.lumbar
             * (qd.lumbar + 2.0 * qd.pitch_pelvis);
-    // d a_chest_x / d lumbar
-    dy_dq[14] = thorax_x__d_pitch_pelvis__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_chest_x * NQ + coordinate::lumbar] = thorax_x__d_pitch_pelvis__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -10774,8 +10602,7 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
                 - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
                 - 0.02 * qd.thoracic * qd.thoracic);
-    // d a_chest_x / d thoracic
-    dy_dq[15] = thorax_cos
+    dy_dq[output::a_chest_x * NQ + coordinate::thoracic] = thorax_cos
         * (qd.lumbar * (0.13 * qd.lumbar + 0.26 * qd.pitch_pelvis + 0.26 * qd.thoracic)
             + qd.pitch_pelvis * (0.13 * qd.pitch_pelvis + 0.26 * qd.thoracic)
             + 0.13 * qd.thoracic * qd.thoracic - 0.02 * qdd.lumbar
@@ -10786,9 +10613,8 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
                 - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
                 - 0.02 * qd.thoracic * qd.thoracic);
-    // d a_chest_z / d pitch_pelvis
-    dy_dq[24] = qdd.lumbar * thorax_x__d_lumbar
-        + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
+    dy_dq[output::a_chest_z * NQ + coordinate::pitch_pelvis] = qdd.lumbar
+        * thorax_x__d_lumbar + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
         + thorax_cos
             * (qd.lumbar
@@ -10804,8 +10630,8 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic * qd.thoracic)
         + thorax_x__d_pitch_pelvis__d_lumbar * qd.lumbar
             * (qd.lumbar + 2.0 * qd.pitch_pelvis);
-    // d a_chest_z / d lumbar
-    dy_dq[25] = thorax_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_chest_z * NQ + coordinate::lumbar] = thorax_x__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_x__d_pitch_pelvis__d_lumbar
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -10821,8 +10647,7 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
                 + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
                 - 0.13 * qd.thoracic * qd.thoracic);
-    // d a_chest_z / d thoracic
-    dy_dq[26] = thorax_cos
+    dy_dq[output::a_chest_z * NQ + coordinate::thoracic] = thorax_cos
         * (qd.lumbar * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
@@ -10833,102 +10658,57 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
                 + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
                 - 0.13 * qd.thoracic * qd.thoracic);
-    // d x_belt / d belt_payout
-    dy_dq[43] = 1.0;
-    // d F_retractor / d x_pelvis
-    dy_dq[44] = belt_span0_tension__d_x_pelvis;
-    // d F_retractor / d z_pelvis
-    dy_dq[45] = belt_span0_tension__d_z_pelvis;
-    // d F_retractor / d pitch_pelvis
-    dy_dq[46] = belt_span0_tension__d_pitch_pelvis;
-    // d F_retractor / d lumbar
-    dy_dq[47] = belt_span0_tension__d_lumbar;
-    // d F_retractor / d thoracic
-    dy_dq[48] = belt_span0_tension__d_thoracic;
-    // d F_retractor / d belt_payout
-    dy_dq[54] = belt_span0_tension__d_belt_payout;
-    // d F_shoulder / d x_pelvis
-    dy_dq[55] = belt_span1_tension__d_x_pelvis;
-    // d F_shoulder / d z_pelvis
-    dy_dq[56] = belt_span1_tension__d_z_pelvis;
-    // d F_shoulder / d pitch_pelvis
-    dy_dq[57] = belt_span1_tension__d_pitch_pelvis;
-    // d F_shoulder / d lumbar
-    dy_dq[58] = belt_span1_tension__d_lumbar;
-    // d F_shoulder / d thoracic
-    dy_dq[59] = belt_span1_tension__d_thoracic;
-    // d F_shoulder / d belt_payout
-    dy_dq[65] = belt_span1_tension__d_belt_payout;
-    // d F_lap / d x_pelvis
-    dy_dq[66] = belt_span2_tension__d_x_pelvis;
-    // d F_lap / d z_pelvis
-    dy_dq[67] = belt_span2_tension__d_z_pelvis;
-    // d F_lap / d pitch_pelvis
-    dy_dq[68] = belt_span2_tension__d_pitch_pelvis;
-    // d F_lap / d lumbar
-    dy_dq[69] = belt_span2_tension__d_lumbar;
-    // d F_lap / d thoracic
-    dy_dq[70] = belt_span2_tension__d_thoracic;
-    // d F_lap / d belt_payout
-    dy_dq[76] = belt_span2_tension__d_belt_payout;
-    // d chest_x / d x_pelvis
-    dy_dq[77] = 1.0;
-    // d chest_x / d pitch_pelvis
-    dy_dq[79] = thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d chest_x / d lumbar
-    dy_dq[80] = thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d chest_x / d thoracic
-    dy_dq[81] = -0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d pelvis_z / d z_pelvis
-    dy_dq[89] = 1.0;
-    // d F_knee / d x_pelvis
-    dy_dq[99] = knee_bolster_force__d_x_pelvis;
-    // d F_knee / d z_pelvis
-    dy_dq[100] = knee_bolster_force__d_z_pelvis;
-    // d F_knee / d pitch_pelvis
-    dy_dq[101] = knee_bolster_force__d_pitch_pelvis;
-    // d F_knee / d hip
-    dy_dq[107] = knee_bolster_force__d_pitch_pelvis;
-    // d F_seat / d z_pelvis
-    dy_dq[111] = -seat_pelvis_force__d_seat_pelvis_penetration;
-    // d F_seat / d pitch_pelvis
-    dy_dq[112] = seat_pelvis_force__d_pitch_pelvis;
-    // d F_seat_thighs / d z_pelvis
-    dy_dq[122] = -seat_thighs_force__d_seat_thighs_penetration;
-    // d F_seat_thighs / d pitch_pelvis
-    dy_dq[123] = seat_thighs_force__d_pitch_pelvis;
-    // d F_seat_thighs / d hip
-    dy_dq[129] = seat_thighs_force__d_pitch_pelvis;
-    // d F_back / d x_pelvis
-    dy_dq[132] = seat_back_force__d_x_pelvis;
-    // d F_back / d z_pelvis
-    dy_dq[133] = seat_back_force__d_z_pelvis;
-    // d F_back / d pitch_pelvis
-    dy_dq[134] = seat_back_force__d_pitch_pelvis;
-    // d F_back / d lumbar
-    dy_dq[135] = seat_back_force__d_lumbar;
-    // d F_back / d thoracic
-    dy_dq[136] = seat_back_force__d_thoracic;
-    // d F_heel / d z_pelvis
-    dy_dq[144] = -floor_heel_force__d_floor_heel_penetration;
-    // d F_heel / d pitch_pelvis
-    dy_dq[145] = floor_heel_force__d_pitch_pelvis;
-    // d F_heel / d hip
-    dy_dq[151] = floor_heel_force__d_pitch_pelvis;
-    // d F_heel / d knee
-    dy_dq[152] = floor_heel_force__d_knee;
-    // d F_toe / d x_pelvis
-    dy_dq[154] = toeboard_force__d_x_pelvis;
-    // d F_toe / d z_pelvis
-    dy_dq[155] = toeboard_force__d_z_pelvis;
-    // d F_toe / d pitch_pelvis
-    dy_dq[156] = toeboard_force__d_pitch_pelvis;
-    // d F_toe / d hip
-    dy_dq[162] = toeboard_force__d_pitch_pelvis;
-    // d F_toe / d knee
-    dy_dq[163] = toeboard_force__d_knee;
-    // d a_head_x / d pitch_pelvis
-    dy_dq[167] = head_cos
+    dy_dq[output::x_belt * NQ + coordinate::belt_payout] = 1.0;
+    dy_dq[output::F_retractor * NQ + coordinate::x_pelvis] = belt_span0_tension__d_x_pelvis;
+    dy_dq[output::F_retractor * NQ + coordinate::z_pelvis] = belt_span0_tension__d_z_pelvis;
+    dy_dq[output::F_retractor * NQ + coordinate::pitch_pelvis] = belt_span0_tension__d_pitch_pelvis;
+    dy_dq[output::F_retractor * NQ + coordinate::lumbar] = belt_span0_tension__d_lumbar;
+    dy_dq[output::F_retractor * NQ + coordinate::thoracic] = belt_span0_tension__d_thoracic;
+    dy_dq[output::F_retractor * NQ + coordinate::belt_payout] = belt_span0_tension__d_belt_payout;
+    dy_dq[output::F_shoulder * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar;
+    dy_dq[output::F_shoulder * NQ + coordinate::thoracic] = belt_span1_tension__d_thoracic;
+    dy_dq[output::F_shoulder * NQ + coordinate::belt_payout] = belt_span1_tension__d_belt_payout;
+    dy_dq[output::F_lap * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::lumbar] = belt_span2_tension__d_lumbar;
+    dy_dq[output::F_lap * NQ + coordinate::thoracic] = belt_span2_tension__d_thoracic;
+    dy_dq[output::F_lap * NQ + coordinate::belt_payout] = belt_span2_tension__d_belt_payout;
+    dy_dq[output::chest_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dq[output::chest_x * NQ + coordinate::pitch_pelvis] = thorax_x__d_pitch_pelvis
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dq[output::chest_x * NQ + coordinate::lumbar] = thorax_x__d_lumbar
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dq[output::chest_x * NQ + coordinate::thoracic] = -0.13 * thorax_cos
+        - 0.02 * thorax_sin;
+    dy_dq[output::pelvis_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dq[output::F_knee * NQ + coordinate::x_pelvis] = knee_bolster_force__d_x_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::z_pelvis] = knee_bolster_force__d_z_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::pitch_pelvis] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::hip] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[output::F_seat * NQ + coordinate::z_pelvis] = -seat_pelvis_force__d_seat_pelvis_penetration;
+    dy_dq[output::F_seat * NQ + coordinate::pitch_pelvis] = seat_pelvis_force__d_pitch_pelvis;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::z_pelvis] = -seat_thighs_force__d_seat_thighs_penetration;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::pitch_pelvis] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::hip] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::x_pelvis] = seat_back_force__d_x_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::z_pelvis] = seat_back_force__d_z_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::pitch_pelvis] = seat_back_force__d_pitch_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::lumbar] = seat_back_force__d_lumbar;
+    dy_dq[output::F_back * NQ + coordinate::thoracic] = seat_back_force__d_thoracic;
+    dy_dq[output::F_heel * NQ + coordinate::z_pelvis] = -floor_heel_force__d_floor_heel_penetration;
+    dy_dq[output::F_heel * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[output::F_heel * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[output::F_heel * NQ + coordinate::knee] = floor_heel_force__d_knee;
+    dy_dq[output::F_toe * NQ + coordinate::x_pelvis] = toeboard_force__d_x_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::z_pelvis] = toeboard_force__d_z_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::pitch_pelvis] = toeboard_force__d_pitch_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::hip] = toeboard_force__d_pitch_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::knee] = toeboard_force__d_knee;
+    dy_dq[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_cos
         * (qd.head_nod
             * (0.06 * qd.head_nod + 0.12 * qd.lumbar + 0.12 * qd.neck_base
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic)
@@ -10967,8 +10747,8 @@ pub fn output_jacobians(
         + qd.pitch_pelvis * qd.pitch_pelvis
             * head_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d lumbar
-    dy_dq[168] = head_x__d_pitch_pelvis__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_head_x * NQ + coordinate::lumbar] = head_x__d_pitch_pelvis__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + head_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -11006,8 +10786,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic)
         + qdd.neck_base * head_x__d_pitch_pelvis__d_neck_base
         + qdd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d thoracic
-    dy_dq[169] = head_x__d_pitch_pelvis__d_thoracic
+    dy_dq[output::a_head_x * NQ + coordinate::thoracic] = head_x__d_pitch_pelvis__d_thoracic
         * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic)
         + head_x__d_pitch_pelvis__d_thoracic__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -11044,8 +10823,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic)
         + qdd.neck_base * head_x__d_pitch_pelvis__d_neck_base;
-    // d a_head_x / d neck_base
-    dy_dq[170] = head_x__d_pitch_pelvis__d_neck_base
+    dy_dq[output::a_head_x * NQ + coordinate::neck_base] = head_x__d_pitch_pelvis__d_neck_base
         * (qdd.lumbar + qdd.neck_base + qdd.pitch_pelvis + qdd.thoracic)
         + head_x__d_pitch_pelvis__d_neck_base__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -11081,8 +10859,7 @@ pub fn output_jacobians(
                 - 0.06 * qdd.head_nod - 0.06 * qdd.lumbar - 0.06 * qdd.neck_base
                 - 0.06 * qdd.pitch_pelvis - 0.06 * qdd.thoracic
                 - 0.03 * qd.thoracic * qd.thoracic);
-    // d a_head_x / d head_nod
-    dy_dq[171] = head_cos
+    dy_dq[output::a_head_x * NQ + coordinate::head_nod] = head_cos
         * (qd.head_nod
             * (0.06 * qd.head_nod + 0.12 * qd.lumbar + 0.12 * qd.neck_base
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic)
@@ -11108,8 +10885,7 @@ pub fn output_jacobians(
                 - 0.06 * qdd.head_nod - 0.06 * qdd.lumbar - 0.06 * qdd.neck_base
                 - 0.06 * qdd.pitch_pelvis - 0.06 * qdd.thoracic
                 - 0.03 * qd.thoracic * qd.thoracic);
-    // d a_head_z / d pitch_pelvis
-    dy_dq[178] = head_cos
+    dy_dq[output::a_head_z * NQ + coordinate::pitch_pelvis] = head_cos
         * (qd.head_nod
             * (-0.03 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
@@ -11147,8 +10923,8 @@ pub fn output_jacobians(
         + qdd.pitch_pelvis * head_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d lumbar
-    dy_dq[179] = head_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_head_z * NQ + coordinate::lumbar] = head_x__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + head_x__d_pitch_pelvis__d_lumbar
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -11186,8 +10962,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_thoracic * qd.thoracic
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic)
         + qdd.neck_base * head_x__d_neck_base + qdd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d thoracic
-    dy_dq[180] = head_x__d_pitch_pelvis__d_thoracic
+    dy_dq[output::a_head_z * NQ + coordinate::thoracic] = head_x__d_pitch_pelvis__d_thoracic
         * (qd.pitch_pelvis * qd.pitch_pelvis
             + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
             + qd.thoracic * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic))
@@ -11223,8 +10998,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_neck_base * qd.neck_base
             * (2.0 * qd.lumbar + qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic) + qdd.neck_base * head_x__d_neck_base;
-    // d a_head_z / d neck_base
-    dy_dq[181] = head_x__d_neck_base
+    dy_dq[output::a_head_z * NQ + coordinate::neck_base] = head_x__d_neck_base
         * (qdd.lumbar + qdd.neck_base + qdd.pitch_pelvis + qdd.thoracic)
         + head_x__d_pitch_pelvis__d_neck_base
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -11261,8 +11035,7 @@ pub fn output_jacobians(
                 + 0.03 * qdd.head_nod + 0.03 * qdd.lumbar + 0.03 * qdd.neck_base
                 + 0.03 * qdd.pitch_pelvis + 0.03 * qdd.thoracic
                 - 0.06 * qd.thoracic * qd.thoracic);
-    // d a_head_z / d head_nod
-    dy_dq[182] = head_cos
+    dy_dq[output::a_head_z * NQ + coordinate::head_nod] = head_cos
         * (qd.head_nod
             * (-0.03 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
@@ -11289,181 +11062,126 @@ pub fn output_jacobians(
                 + 0.03 * qdd.head_nod + 0.03 * qdd.lumbar + 0.03 * qdd.neck_base
                 + 0.03 * qdd.pitch_pelvis + 0.03 * qdd.thoracic
                 - 0.06 * qd.thoracic * qd.thoracic);
-    // d a_pelvis_x / d pitch_pelvis
-    dy_dq[189] = pelvis_cos
+    dy_dq[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = pelvis_cos
         * (0.03 * qdd.pitch_pelvis + 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         - pelvis_sin
             * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis);
-    // d a_pelvis_z / d pitch_pelvis
-    dy_dq[200] = pelvis_cos
+    dy_dq[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = pelvis_cos
         * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         - pelvis_sin
             * (-0.03 * qdd.pitch_pelvis - 0.05 * qd.pitch_pelvis * qd.pitch_pelvis);
-    // d P_friction / d x_pelvis
-    dy_dq[209] = belt_buckle_slip_rate * belt_span2_tension__d_x_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::x_pelvis] = belt_buckle_slip_rate
+        * belt_span2_tension__d_x_pelvis
         + belt_buckle_slip_rate__d_x_pelvis * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_x_pelvis
         + belt_span1_tension__d_x_pelvis * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_x_pelvis * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d z_pelvis
-    dy_dq[210] = belt_buckle_slip_rate * belt_span2_tension__d_z_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::z_pelvis] = belt_buckle_slip_rate
+        * belt_span2_tension__d_z_pelvis
         + belt_buckle_slip_rate__d_z_pelvis * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_z_pelvis
         + belt_span1_tension__d_z_pelvis * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_z_pelvis * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d pitch_pelvis
-    dy_dq[211] = belt_buckle_slip_rate * belt_span2_tension__d_pitch_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::pitch_pelvis] = belt_buckle_slip_rate
+        * belt_span2_tension__d_pitch_pelvis
         + belt_buckle_slip_rate__d_pitch_pelvis
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_pitch_pelvis
         + belt_span1_tension__d_pitch_pelvis
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_pitch_pelvis * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d lumbar
-    dy_dq[212] = belt_buckle_slip_rate * belt_span2_tension__d_lumbar
+    dy_dq[output::P_friction * NQ + coordinate::lumbar] = belt_buckle_slip_rate
+        * belt_span2_tension__d_lumbar
         - belt_dring_slip_rate * belt_span0_tension__d_lumbar
         + belt_span1_tension__d_lumbar * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_lumbar * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d thoracic
-    dy_dq[213] = belt_buckle_slip_rate * belt_span2_tension__d_thoracic
+    dy_dq[output::P_friction * NQ + coordinate::thoracic] = belt_buckle_slip_rate
+        * belt_span2_tension__d_thoracic
         - belt_dring_slip_rate * belt_span0_tension__d_thoracic
         + belt_span1_tension__d_thoracic * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch_rate__d_thoracic * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d belt_payout
-    dy_dq[219] = belt_buckle_slip_rate * belt_span2_tension__d_belt_payout
+    dy_dq[output::P_friction * NQ + coordinate::belt_payout] = belt_buckle_slip_rate
+        * belt_span2_tension__d_belt_payout
         - belt_dring_slip_rate * belt_span0_tension__d_belt_payout
         + belt_span1_tension__d_belt_payout
             * (belt_dring_slip_rate - belt_buckle_slip_rate);
-    // d P_seat_friction / d z_pelvis
-    dy_dq[221] = seat_pelvis_friction_power__d_z_pelvis;
-    // d P_seat_friction / d pitch_pelvis
-    dy_dq[222] = seat_pelvis_friction_power__d_pitch_pelvis;
-    // d a_chest / d pitch_pelvis_dot
-    dy_dqd[2] = a_chest__d_pitch_pelvis_dot;
-    // d a_chest / d lumbar_dot
-    dy_dqd[3] = a_chest__d_lumbar_dot;
-    // d a_chest / d thoracic_dot
-    dy_dqd[4] = a_chest__d_thoracic_dot;
-    // d a_chest_x / d pitch_pelvis_dot
-    dy_dqd[13] = qd.lumbar
+    dy_dq[output::P_seat_friction * NQ + coordinate::z_pelvis] = seat_pelvis_friction_power__d_z_pelvis;
+    dy_dq[output::P_seat_friction * NQ + coordinate::pitch_pelvis] = seat_pelvis_friction_power__d_pitch_pelvis;
+    dy_dqd[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis_dot;
+    dy_dqd[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar_dot;
+    dy_dqd[output::a_chest * NQ + coordinate::thoracic] = a_chest__d_thoracic_dot;
+    dy_dqd[output::a_chest_x * NQ + coordinate::pitch_pelvis] = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
             + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
         + qd.pitch_pelvis
             * (0.26 * thorax_sin - 0.04 * thorax_cos
                 + 2.0 * thorax_x__d_pitch_pelvis__d_pitch_pelvis)
         + qd.thoracic * (0.26 * thorax_sin - 0.04 * thorax_cos);
-    // d a_chest_x / d lumbar_dot
-    dy_dqd[14] = qd.lumbar
+    dy_dqd[output::a_chest_x * NQ + coordinate::lumbar] = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
             + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
         + qd.pitch_pelvis
             * (0.26 * thorax_sin - 0.04 * thorax_cos
                 + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
         + qd.thoracic * (0.26 * thorax_sin - 0.04 * thorax_cos);
-    // d a_chest_x / d thoracic_dot
-    dy_dqd[15] = thorax_cos
+    dy_dqd[output::a_chest_x * NQ + coordinate::thoracic] = thorax_cos
         * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
         + thorax_sin * (0.26 * qd.lumbar + 0.26 * qd.pitch_pelvis + 0.26 * qd.thoracic);
-    // d a_chest_z / d pitch_pelvis_dot
-    dy_dqd[24] = qd.lumbar
+    dy_dqd[output::a_chest_z * NQ + coordinate::pitch_pelvis] = qd.lumbar
         * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_pitch_pelvis - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
-    // d a_chest_z / d lumbar_dot
-    dy_dqd[25] = qd.lumbar
+    dy_dqd[output::a_chest_z * NQ + coordinate::lumbar] = qd.lumbar
         * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
-    // d a_chest_z / d thoracic_dot
-    dy_dqd[26] = thorax_cos
+    dy_dqd[output::a_chest_z * NQ + coordinate::thoracic] = thorax_cos
         * (-0.26 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
         + thorax_sin * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic);
-    // d F_retractor / d x_pelvis_dot
-    dy_dqd[44] = belt_span0_tension__d_x_pelvis_dot;
-    // d F_retractor / d z_pelvis_dot
-    dy_dqd[45] = belt_span0_tension__d_z_pelvis_dot;
-    // d F_retractor / d pitch_pelvis_dot
-    dy_dqd[46] = belt_span0_tension__d_pitch_pelvis_dot;
-    // d F_retractor / d lumbar_dot
-    dy_dqd[47] = belt_span0_tension__d_lumbar_dot;
-    // d F_retractor / d thoracic_dot
-    dy_dqd[48] = belt_span0_tension__d_thoracic_dot;
-    // d F_retractor / d belt_payout_dot
-    dy_dqd[54] = belt_span0_tension__d_belt_payout_dot;
-    // d F_shoulder / d x_pelvis_dot
-    dy_dqd[55] = belt_span1_tension__d_x_pelvis_dot;
-    // d F_shoulder / d z_pelvis_dot
-    dy_dqd[56] = belt_span1_tension__d_z_pelvis_dot;
-    // d F_shoulder / d pitch_pelvis_dot
-    dy_dqd[57] = belt_span1_tension__d_pitch_pelvis_dot;
-    // d F_shoulder / d lumbar_dot
-    dy_dqd[58] = belt_span1_tension__d_lumbar_dot;
-    // d F_shoulder / d thoracic_dot
-    dy_dqd[59] = belt_span1_tension__d_thoracic_dot;
-    // d F_shoulder / d belt_payout_dot
-    dy_dqd[65] = belt_span1_tension__d_belt_payout_dot;
-    // d F_lap / d x_pelvis_dot
-    dy_dqd[66] = belt_span2_tension__d_x_pelvis_dot;
-    // d F_lap / d z_pelvis_dot
-    dy_dqd[67] = belt_span2_tension__d_z_pelvis_dot;
-    // d F_lap / d pitch_pelvis_dot
-    dy_dqd[68] = belt_span2_tension__d_pitch_pelvis_dot;
-    // d F_lap / d lumbar_dot
-    dy_dqd[69] = belt_span2_tension__d_lumbar_dot;
-    // d F_lap / d thoracic_dot
-    dy_dqd[70] = belt_span2_tension__d_thoracic_dot;
-    // d F_lap / d belt_payout_dot
-    dy_dqd[76] = belt_span2_tension__d_belt_payout_dot;
-    // d F_knee / d x_pelvis_dot
-    dy_dqd[99] = knee_bolster_force__d_x_pelvis_dot;
-    // d F_knee / d z_pelvis_dot
-    dy_dqd[100] = knee_bolster_force__d_z_pelvis_dot;
-    // d F_knee / d pitch_pelvis_dot
-    dy_dqd[101] = knee_bolster_force__d_pitch_pelvis_dot;
-    // d F_knee / d hip_dot
-    dy_dqd[107] = knee_bolster_force__d_pitch_pelvis_dot;
-    // d F_seat / d z_pelvis_dot
-    dy_dqd[111] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    // d F_seat / d pitch_pelvis_dot
-    dy_dqd[112] = seat_pelvis_force__d_pitch_pelvis_dot;
-    // d F_seat_thighs / d z_pelvis_dot
-    dy_dqd[122] = -seat_thighs_force__d_seat_thighs_penetration_rate;
-    // d F_seat_thighs / d pitch_pelvis_dot
-    dy_dqd[123] = seat_thighs_force__d_pitch_pelvis_dot;
-    // d F_seat_thighs / d hip_dot
-    dy_dqd[129] = seat_thighs_force__d_pitch_pelvis_dot;
-    // d F_back / d x_pelvis_dot
-    dy_dqd[132] = seat_back_force__d_x_pelvis_dot;
-    // d F_back / d z_pelvis_dot
-    dy_dqd[133] = seat_back_force__d_z_pelvis_dot;
-    // d F_back / d pitch_pelvis_dot
-    dy_dqd[134] = seat_back_force__d_pitch_pelvis_dot;
-    // d F_back / d lumbar_dot
-    dy_dqd[135] = seat_back_force__d_lumbar_dot;
-    // d F_back / d thoracic_dot
-    dy_dqd[136] = seat_back_force__d_thoracic_dot;
-    // d F_heel / d z_pelvis_dot
-    dy_dqd[144] = -floor_heel_force__d_floor_heel_penetration_rate;
-    // d F_heel / d pitch_pelvis_dot
-    dy_dqd[145] = floor_heel_force__d_pitch_pelvis_dot;
-    // d F_heel / d hip_dot
-    dy_dqd[151] = floor_heel_force__d_pitch_pelvis_dot;
-    // d F_heel / d knee_dot
-    dy_dqd[152] = floor_heel_force__d_knee_dot;
-    // d F_toe / d x_pelvis_dot
-    dy_dqd[154] = toeboard_force__d_x_pelvis_dot;
-    // d F_toe / d z_pelvis_dot
-    dy_dqd[155] = toeboard_force__d_z_pelvis_dot;
-    // d F_toe / d pitch_pelvis_dot
-    dy_dqd[156] = toeboard_force__d_pitch_pelvis_dot;
-    // d F_toe / d hip_dot
-    dy_dqd[162] = toeboard_force__d_pitch_pelvis_dot;
-    // d F_toe / d knee_dot
-    dy_dqd[163] = toeboard_force__d_knee_dot;
-    // d a_head_x / d pitch_pelvis_dot
-    dy_dqd[167] = head_cos
+    dy_dqd[output::F_retractor * NQ + coordinate::x_pelvis] = belt_span0_tension__d_x_pelvis_dot;
+    dy_dqd[output::F_retractor * NQ + coordinate::z_pelvis] = belt_span0_tension__d_z_pelvis_dot;
+    dy_dqd[output::F_retractor * NQ + coordinate::pitch_pelvis] = belt_span0_tension__d_pitch_pelvis_dot;
+    dy_dqd[output::F_retractor * NQ + coordinate::lumbar] = belt_span0_tension__d_lumbar_dot;
+    dy_dqd[output::F_retractor * NQ + coordinate::thoracic] = belt_span0_tension__d_thoracic_dot;
+    dy_dqd[output::F_retractor * NQ + coordinate::belt_payout] = belt_span0_tension__d_belt_payout_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::thoracic] = belt_span1_tension__d_thoracic_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::belt_payout] = belt_span1_tension__d_belt_payout_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::lumbar] = belt_span2_tension__d_lumbar_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::thoracic] = belt_span2_tension__d_thoracic_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::belt_payout] = belt_span2_tension__d_belt_payout_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::x_pelvis] = knee_bolster_force__d_x_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::z_pelvis] = knee_bolster_force__d_z_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::pitch_pelvis] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::hip] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat * NQ + coordinate::z_pelvis] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    dy_dqd[output::F_seat * NQ + coordinate::pitch_pelvis] = seat_pelvis_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::z_pelvis] = -seat_thighs_force__d_seat_thighs_penetration_rate;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::pitch_pelvis] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::hip] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::x_pelvis] = seat_back_force__d_x_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::z_pelvis] = seat_back_force__d_z_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::pitch_pelvis] = seat_back_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::lumbar] = seat_back_force__d_lumbar_dot;
+    dy_dqd[output::F_back * NQ + coordinate::thoracic] = seat_back_force__d_thoracic_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::z_pelvis] = -floor_heel_force__d_floor_heel_penetration_rate;
+    dy_dqd[output::F_heel * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::knee] = floor_heel_force__d_knee_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::x_pelvis] = toeboard_force__d_x_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::z_pelvis] = toeboard_force__d_z_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::pitch_pelvis] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::hip] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::knee] = toeboard_force__d_knee_dot;
+    dy_dqd[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11473,8 +11191,7 @@ pub fn output_jacobians(
         + 2.0 * qd.neck_base * head_x__d_pitch_pelvis__d_neck_base
         + 2.0 * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + 2.0 * qd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d lumbar_dot
-    dy_dqd[168] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::lumbar] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11483,8 +11200,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_lumbar * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
         + 2.0 * qd.neck_base * head_x__d_pitch_pelvis__d_neck_base
         + 2.0 * qd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d thoracic_dot
-    dy_dqd[169] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::thoracic] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11493,8 +11209,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_thoracic
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic)
         + 2.0 * qd.neck_base * head_x__d_pitch_pelvis__d_neck_base;
-    // d a_head_x / d neck_base_dot
-    dy_dqd[170] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::neck_base] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11503,15 +11218,13 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_neck_base
             * (2.0 * qd.lumbar + 2.0 * qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic);
-    // d a_head_x / d head_nod_dot
-    dy_dqd[171] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::head_nod] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
             * (0.12 * qd.head_nod + 0.12 * qd.lumbar + 0.12 * qd.neck_base
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic);
-    // d a_head_z / d pitch_pelvis_dot
-    dy_dqd[178] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::pitch_pelvis] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11520,8 +11233,7 @@ pub fn output_jacobians(
         + 2.0 * qd.lumbar * head_x__d_lumbar + 2.0 * qd.neck_base * head_x__d_neck_base
         + 2.0 * qd.pitch_pelvis * head_x__d_pitch_pelvis
         + 2.0 * qd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d lumbar_dot
-    dy_dqd[179] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::lumbar] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11530,8 +11242,7 @@ pub fn output_jacobians(
         + head_x__d_lumbar * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
         + 2.0 * qd.neck_base * head_x__d_neck_base
         + 2.0 * qd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d thoracic_dot
-    dy_dqd[180] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::thoracic] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11540,8 +11251,7 @@ pub fn output_jacobians(
         + head_x__d_thoracic
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic)
         + 2.0 * qd.neck_base * head_x__d_neck_base;
-    // d a_head_z / d neck_base_dot
-    dy_dqd[181] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::neck_base] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11550,130 +11260,111 @@ pub fn output_jacobians(
         + head_x__d_neck_base
             * (2.0 * qd.lumbar + 2.0 * qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic);
-    // d a_head_z / d head_nod_dot
-    dy_dqd[182] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::head_nod] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
             * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic);
-    // d a_pelvis_x / d pitch_pelvis_dot
-    dy_dqd[189] = qd.pitch_pelvis * (0.06 * pelvis_cos + 0.1 * pelvis_sin);
-    // d a_pelvis_z / d pitch_pelvis_dot
-    dy_dqd[200] = qd.pitch_pelvis * (0.06 * pelvis_sin - 0.1 * pelvis_cos);
-    // d P_friction / d x_pelvis_dot
-    dy_dqd[209] = belt_buckle_slip_rate * belt_span2_tension__d_x_pelvis_dot
+    dy_dqd[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = qd.pitch_pelvis
+        * (0.06 * pelvis_cos + 0.1 * pelvis_sin);
+    dy_dqd[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = qd.pitch_pelvis
+        * (0.06 * pelvis_sin - 0.1 * pelvis_cos);
+    dy_dqd[output::P_friction * NQ + coordinate::x_pelvis] = belt_buckle_slip_rate
+        * belt_span2_tension__d_x_pelvis_dot
         + belt_buckle_slip_rate__d_x_pelvis_dot
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_x_pelvis_dot
         + belt_span1_tension__d_x_pelvis_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_x_pelvis * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d z_pelvis_dot
-    dy_dqd[210] = belt_buckle_slip_rate * belt_span2_tension__d_z_pelvis_dot
+    dy_dqd[output::P_friction * NQ + coordinate::z_pelvis] = belt_buckle_slip_rate
+        * belt_span2_tension__d_z_pelvis_dot
         + belt_buckle_slip_rate__d_z_pelvis_dot
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_z_pelvis_dot
         + belt_span1_tension__d_z_pelvis_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_z_pelvis * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d pitch_pelvis_dot
-    dy_dqd[211] = belt_buckle_slip_rate * belt_span2_tension__d_pitch_pelvis_dot
+    dy_dqd[output::P_friction * NQ + coordinate::pitch_pelvis] = belt_buckle_slip_rate
+        * belt_span2_tension__d_pitch_pelvis_dot
         + belt_buckle_slip_rate__d_pitch_pelvis_dot
             * (belt_span2_tension - belt_span1_tension)
         - belt_dring_slip_rate * belt_span0_tension__d_pitch_pelvis_dot
         + belt_span1_tension__d_pitch_pelvis_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_pitch_pelvis * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d lumbar_dot
-    dy_dqd[212] = belt_buckle_slip_rate * belt_span2_tension__d_lumbar_dot
+    dy_dqd[output::P_friction * NQ + coordinate::lumbar] = belt_buckle_slip_rate
+        * belt_span2_tension__d_lumbar_dot
         - belt_dring_slip_rate * belt_span0_tension__d_lumbar_dot
         + belt_span1_tension__d_lumbar_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_lumbar * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d thoracic_dot
-    dy_dqd[213] = belt_buckle_slip_rate * belt_span2_tension__d_thoracic_dot
+    dy_dqd[output::P_friction * NQ + coordinate::thoracic] = belt_buckle_slip_rate
+        * belt_span2_tension__d_thoracic_dot
         - belt_dring_slip_rate * belt_span0_tension__d_thoracic_dot
         + belt_span1_tension__d_thoracic_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate)
         + belt_stretch__d_thoracic * (belt_span1_tension - belt_span0_tension);
-    // d P_friction / d belt_payout_dot
-    dy_dqd[219] = belt_buckle_slip_rate * belt_span2_tension__d_belt_payout_dot
+    dy_dqd[output::P_friction * NQ + coordinate::belt_payout] = belt_buckle_slip_rate
+        * belt_span2_tension__d_belt_payout_dot
         - belt_dring_slip_rate * belt_span0_tension__d_belt_payout_dot
         + belt_span1_tension__d_belt_payout_dot
             * (belt_dring_slip_rate - belt_buckle_slip_rate);
-    // d P_seat_friction / d x_pelvis_dot
-    dy_dqd[220] = seat_pelvis_friction_power__d_x_pelvis_dot;
-    // d P_seat_friction / d z_pelvis_dot
-    dy_dqd[221] = seat_pelvis_friction_power__d_z_pelvis_dot;
-    // d P_seat_friction / d pitch_pelvis_dot
-    dy_dqd[222] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
-    // d a_chest / d x_pelvis_ddot
-    dy_dqdd[0] = a_chest__d_a_chest_x;
-    // d a_chest / d z_pelvis_ddot
-    dy_dqdd[1] = a_chest__d_a_chest_z;
-    // d a_chest / d pitch_pelvis_ddot
-    dy_dqdd[2] = a_chest__d_pitch_pelvis_ddot;
-    // d a_chest / d lumbar_ddot
-    dy_dqdd[3] = a_chest__d_lumbar_ddot;
-    // d a_chest / d thoracic_ddot
-    dy_dqdd[4] = a_chest__d_thoracic_ddot;
-    // d a_chest_x / d x_pelvis_ddot
-    dy_dqdd[11] = 1.0;
-    // d a_chest_x / d pitch_pelvis_ddot
-    dy_dqdd[13] = thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d a_chest_x / d lumbar_ddot
-    dy_dqdd[14] = thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d a_chest_x / d thoracic_ddot
-    dy_dqdd[15] = -0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d a_chest_z / d z_pelvis_ddot
-    dy_dqdd[23] = 1.0;
-    // d a_chest_z / d pitch_pelvis_ddot
-    dy_dqdd[24] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_z__d_pitch_pelvis;
-    // d a_chest_z / d lumbar_ddot
-    dy_dqdd[25] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_z__d_lumbar;
-    // d a_chest_z / d thoracic_ddot
-    dy_dqdd[26] = 0.02 * thorax_cos - 0.13 * thorax_sin;
-    // d a_head_x / d x_pelvis_ddot
-    dy_dqdd[165] = 1.0;
-    // d a_head_x / d pitch_pelvis_ddot
-    dy_dqdd[167] = head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d lumbar_ddot
-    dy_dqdd[168] = head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d thoracic_ddot
-    dy_dqdd[169] = head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d neck_base_ddot
-    dy_dqdd[170] = head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d head_nod_ddot
-    dy_dqdd[171] = -0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_z / d z_pelvis_ddot
-    dy_dqdd[177] = 1.0;
-    // d a_head_z / d pitch_pelvis_ddot
-    dy_dqdd[178] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_pitch_pelvis;
-    // d a_head_z / d lumbar_ddot
-    dy_dqdd[179] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_lumbar;
-    // d a_head_z / d thoracic_ddot
-    dy_dqdd[180] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_thoracic;
-    // d a_head_z / d neck_base_ddot
-    dy_dqdd[181] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_neck_base;
-    // d a_head_z / d head_nod_ddot
-    dy_dqdd[182] = 0.03 * head_cos - 0.06 * head_sin;
-    // d a_pelvis_x / d x_pelvis_ddot
-    dy_dqdd[187] = 1.0;
-    // d a_pelvis_x / d pitch_pelvis_ddot
-    dy_dqdd[189] = 0.03 * pelvis_sin - 0.05 * pelvis_cos;
-    // d a_pelvis_z / d z_pelvis_ddot
-    dy_dqdd[199] = 1.0;
-    // d a_pelvis_z / d pitch_pelvis_ddot
-    dy_dqdd[200] = -0.03 * pelvis_cos - 0.05 * pelvis_sin;
-    // d a_chest / d w
-    dy_du[1] = -a_chest__d_a_chest_x;
-    // d a_chest_x / d w
-    dy_du[3] = -1.0;
-    // d a_head_x / d w
-    dy_du[31] = -1.0;
-    // d a_pelvis_x / d w
-    dy_du[35] = -1.0;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::x_pelvis] = seat_pelvis_friction_power__d_x_pelvis_dot;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::z_pelvis] = seat_pelvis_friction_power__d_z_pelvis_dot;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::pitch_pelvis] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
+    dy_dqdd[output::a_chest * NQ + coordinate::x_pelvis] = a_chest__d_a_chest_x;
+    dy_dqdd[output::a_chest * NQ + coordinate::z_pelvis] = a_chest__d_a_chest_z;
+    dy_dqdd[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis_ddot;
+    dy_dqdd[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar_ddot;
+    dy_dqdd[output::a_chest * NQ + coordinate::thoracic] = a_chest__d_thoracic_ddot;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::pitch_pelvis] = thorax_x__d_pitch_pelvis
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::lumbar] = thorax_x__d_lumbar
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::thoracic] = -0.13 * thorax_cos
+        - 0.02 * thorax_sin;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::pitch_pelvis] = 0.02 * thorax_cos
+        - 0.13 * thorax_sin + thorax_z__d_pitch_pelvis;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::lumbar] = 0.02 * thorax_cos
+        - 0.13 * thorax_sin + thorax_z__d_lumbar;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::thoracic] = 0.02 * thorax_cos
+        - 0.13 * thorax_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_x__d_pitch_pelvis
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::lumbar] = head_x__d_lumbar
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::thoracic] = head_x__d_thoracic
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::neck_base] = head_x__d_neck_base
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::head_nod] = -0.06 * head_cos
+        - 0.03 * head_sin;
+    dy_dqdd[output::a_head_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_head_z * NQ + coordinate::pitch_pelvis] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_pitch_pelvis;
+    dy_dqdd[output::a_head_z * NQ + coordinate::lumbar] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_lumbar;
+    dy_dqdd[output::a_head_z * NQ + coordinate::thoracic] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_thoracic;
+    dy_dqdd[output::a_head_z * NQ + coordinate::neck_base] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_neck_base;
+    dy_dqdd[output::a_head_z * NQ + coordinate::head_nod] = 0.03 * head_cos
+        - 0.06 * head_sin;
+    dy_dqdd[output::a_pelvis_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = 0.03 * pelvis_sin
+        - 0.05 * pelvis_cos;
+    dy_dqdd[output::a_pelvis_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = -0.03 * pelvis_cos
+        - 0.05 * pelvis_sin;
+    dy_du[output::a_chest * NU + input::w] = -a_chest__d_a_chest_x;
+    dy_du[output::a_chest_x * NU + input::w] = -1.0;
+    dy_du[output::a_head_x * NU + input::w] = -1.0;
+    dy_du[output::a_pelvis_x * NU + input::w] = -1.0;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

@@ -21,6 +21,114 @@ pub const NY: usize = 21;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 161;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x_pelvis: usize = 0;
+    pub const z_pelvis: usize = x_pelvis + 1;
+    pub const pitch_pelvis: usize = z_pelvis + 1;
+    pub const lumbar: usize = pitch_pelvis + 1;
+    pub const thoracic: usize = lumbar + 1;
+    pub const neck_base: usize = thoracic + 1;
+    pub const head_nod: usize = neck_base + 1;
+    pub const shoulder: usize = head_nod + 1;
+    pub const hip: usize = shoulder + 1;
+    pub const knee: usize = hip + 1;
+    pub const belt_payout: usize = knee + 1;
+    pub const slip_dring: usize = belt_payout + 1;
+    pub const slip_buckle: usize = slip_dring + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_pelvis: usize = 0;
+    pub const m_abdomen: usize = m_pelvis + 1;
+    pub const m_thorax: usize = m_abdomen + 1;
+    pub const m_neck: usize = m_thorax + 1;
+    pub const m_head: usize = m_neck + 1;
+    pub const m_arms: usize = m_head + 1;
+    pub const m_thighs: usize = m_arms + 1;
+    pub const m_shanks: usize = m_thighs + 1;
+    pub const m_actuator: usize = m_shanks + 1;
+    pub const i_pelvis: usize = m_actuator + 1;
+    pub const i_abdomen: usize = i_pelvis + 1;
+    pub const i_thorax: usize = i_abdomen + 1;
+    pub const i_neck: usize = i_thorax + 1;
+    pub const i_head: usize = i_neck + 1;
+    pub const i_arms: usize = i_head + 1;
+    pub const i_thighs: usize = i_arms + 1;
+    pub const i_shanks: usize = i_thighs + 1;
+    pub const k_lumbar: usize = i_shanks + 1;
+    pub const c_lumbar: usize = k_lumbar + 1;
+    pub const k_thoracic: usize = c_lumbar + 1;
+    pub const c_thoracic: usize = k_thoracic + 1;
+    pub const k_neck: usize = c_thoracic + 1;
+    pub const c_neck: usize = k_neck + 1;
+    pub const k_head: usize = c_neck + 1;
+    pub const c_head: usize = k_head + 1;
+    pub const k_shoulder: usize = c_head + 1;
+    pub const c_shoulder: usize = k_shoulder + 1;
+    pub const k_hip: usize = c_shoulder + 1;
+    pub const c_hip: usize = k_hip + 1;
+    pub const k_knee: usize = c_hip + 1;
+    pub const c_knee: usize = k_knee + 1;
+    pub const k_seat: usize = c_knee + 1;
+    pub const c_seat: usize = k_seat + 1;
+    pub const k_back: usize = c_seat + 1;
+    pub const c_back: usize = k_back + 1;
+    pub const mu_seat: usize = c_back + 1;
+    pub const k_floor: usize = mu_seat + 1;
+    pub const c_floor: usize = k_floor + 1;
+    pub const k_bolster: usize = c_floor + 1;
+    pub const c_bolster: usize = k_bolster + 1;
+    pub const ea_webbing: usize = c_bolster + 1;
+    pub const ca_webbing: usize = ea_webbing + 1;
+    pub const m_webbing: usize = ca_webbing + 1;
+    pub const beta_dring: usize = m_webbing + 1;
+    pub const beta_buckle: usize = beta_dring + 1;
+    pub const belt_span0_rest_length: usize = beta_buckle + 1;
+    pub const belt_span1_rest_length: usize = belt_span0_rest_length + 1;
+    pub const belt_span2_rest_length: usize = belt_span1_rest_length + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {
+    pub const u: usize = 0;
+    pub const w: usize = u + 1;
+}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const a_chest: usize = 0;
+    pub const a_chest_x: usize = a_chest + 1;
+    pub const a_chest_z: usize = a_chest_x + 1;
+    pub const x_belt: usize = a_chest_z + 1;
+    pub const F_retractor: usize = x_belt + 1;
+    pub const F_shoulder: usize = F_retractor + 1;
+    pub const F_lap: usize = F_shoulder + 1;
+    pub const chest_x: usize = F_lap + 1;
+    pub const pelvis_z: usize = chest_x + 1;
+    pub const F_knee: usize = pelvis_z + 1;
+    pub const F_seat: usize = F_knee + 1;
+    pub const F_seat_thighs: usize = F_seat + 1;
+    pub const F_back: usize = F_seat_thighs + 1;
+    pub const F_heel: usize = F_back + 1;
+    pub const F_toe: usize = F_heel + 1;
+    pub const a_head_x: usize = F_toe + 1;
+    pub const a_head_z: usize = a_head_x + 1;
+    pub const a_pelvis_x: usize = a_head_z + 1;
+    pub const a_pelvis_z: usize = a_pelvis_x + 1;
+    pub const P_friction: usize = a_pelvis_z + 1;
+    pub const P_seat_friction: usize = P_friction + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "design_elastic",
@@ -607,115 +715,115 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "lumbar",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[17, 18],
+            parameters: &[parameter::k_lumbar, parameter::c_lumbar],
         },
         crate::Element {
             name: "thoracic",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[19, 20],
+            parameters: &[parameter::k_thoracic, parameter::c_thoracic],
         },
         crate::Element {
             name: "neck_base",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[21, 22],
+            parameters: &[parameter::k_neck, parameter::c_neck],
         },
         crate::Element {
             name: "head_nod",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[23, 24],
+            parameters: &[parameter::k_head, parameter::c_head],
         },
         crate::Element {
             name: "shoulder",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[25, 26],
+            parameters: &[parameter::k_shoulder, parameter::c_shoulder],
         },
         crate::Element {
             name: "hip",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[27, 28],
+            parameters: &[parameter::k_hip, parameter::c_hip],
         },
         crate::Element {
             name: "knee",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[29, 30],
+            parameters: &[parameter::k_knee, parameter::c_knee],
         },
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[parameter::k_seat, parameter::c_seat],
         },
         crate::Element {
             name: "seat_pelvis.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[35],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[parameter::k_seat, parameter::c_seat],
         },
         crate::Element {
             name: "seat_thighs.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[35],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "seat_back",
             kind: crate::ElementKind::Contact,
-            parameters: &[33, 34],
+            parameters: &[parameter::k_back, parameter::c_back],
         },
         crate::Element {
             name: "seat_back.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[35],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "knee_bolster",
             kind: crate::ElementKind::Contact,
-            parameters: &[38, 39],
+            parameters: &[parameter::k_bolster, parameter::c_bolster],
         },
         crate::Element {
             name: "floor_heel",
             kind: crate::ElementKind::Contact,
-            parameters: &[36, 37],
+            parameters: &[parameter::k_floor, parameter::c_floor],
         },
         crate::Element {
             name: "toeboard",
             kind: crate::ElementKind::Contact,
-            parameters: &[36, 37],
+            parameters: &[parameter::k_floor, parameter::c_floor],
         },
         crate::Element {
             name: "belt",
             kind: crate::ElementKind::Belt,
-            parameters: &[40, 41],
+            parameters: &[parameter::ea_webbing, parameter::ca_webbing],
         },
         crate::Element {
             name: "belt.dring",
             kind: crate::ElementKind::Pulley,
-            parameters: &[43],
+            parameters: &[parameter::beta_dring],
         },
         crate::Element {
             name: "belt.buckle",
             kind: crate::ElementKind::Pulley,
-            parameters: &[44],
+            parameters: &[parameter::beta_buckle],
         },
     ],
     spec_file: "design_elastic.yaml",
     roles: crate::Roles {
-        belt_force: Some(0),
-        crash_pulse: Some(1),
-        belt_payout: Some(10),
-        belt_displacement: Some(3),
-        chest_acceleration: Some(1),
-        chest_vertical_acceleration: Some(2),
-        chest_resultant: Some(0),
-        chest_position: Some(7),
-        pelvis_height: Some(8),
-        head_acceleration: Some(15),
-        head_vertical_acceleration: Some(16),
-        pelvis_acceleration: Some(17),
-        pelvis_vertical_acceleration: Some(18),
-        seat_forces: Some(&[10, 11]),
+        belt_force: Some(input::u),
+        crash_pulse: Some(input::w),
+        belt_payout: Some(coordinate::belt_payout),
+        belt_displacement: Some(output::x_belt),
+        chest_acceleration: Some(output::a_chest_x),
+        chest_vertical_acceleration: Some(output::a_chest_z),
+        chest_resultant: Some(output::a_chest),
+        chest_position: Some(output::chest_x),
+        pelvis_height: Some(output::pelvis_z),
+        head_acceleration: Some(output::a_head_x),
+        head_vertical_acceleration: Some(output::a_head_z),
+        pelvis_acceleration: Some(output::a_pelvis_x),
+        pelvis_vertical_acceleration: Some(output::a_pelvis_z),
+        seat_forces: Some(&[output::F_seat, output::F_seat_thighs]),
         occupant: Some(crate::Occupant {
             bodies: &[
                 "pelvis",
@@ -727,8 +835,26 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 "thighs",
                 "shanks",
             ],
-            masses: &[0, 1, 2, 3, 4, 5, 6, 7],
-            inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
+            masses: &[
+                parameter::m_pelvis,
+                parameter::m_abdomen,
+                parameter::m_thorax,
+                parameter::m_neck,
+                parameter::m_head,
+                parameter::m_arms,
+                parameter::m_thighs,
+                parameter::m_shanks,
+            ],
+            inertias: &[
+                parameter::i_pelvis,
+                parameter::i_abdomen,
+                parameter::i_thorax,
+                parameter::i_neck,
+                parameter::i_head,
+                parameter::i_arms,
+                parameter::i_thighs,
+                parameter::i_shanks,
+            ],
         }),
     },
     drawing: crate::Drawing {
@@ -1319,54 +1445,54 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_pelvis: a[0],
-            m_abdomen: a[1],
-            m_thorax: a[2],
-            m_neck: a[3],
-            m_head: a[4],
-            m_arms: a[5],
-            m_thighs: a[6],
-            m_shanks: a[7],
-            m_actuator: a[8],
-            i_pelvis: a[9],
-            i_abdomen: a[10],
-            i_thorax: a[11],
-            i_neck: a[12],
-            i_head: a[13],
-            i_arms: a[14],
-            i_thighs: a[15],
-            i_shanks: a[16],
-            k_lumbar: a[17],
-            c_lumbar: a[18],
-            k_thoracic: a[19],
-            c_thoracic: a[20],
-            k_neck: a[21],
-            c_neck: a[22],
-            k_head: a[23],
-            c_head: a[24],
-            k_shoulder: a[25],
-            c_shoulder: a[26],
-            k_hip: a[27],
-            c_hip: a[28],
-            k_knee: a[29],
-            c_knee: a[30],
-            k_seat: a[31],
-            c_seat: a[32],
-            k_back: a[33],
-            c_back: a[34],
-            mu_seat: a[35],
-            k_floor: a[36],
-            c_floor: a[37],
-            k_bolster: a[38],
-            c_bolster: a[39],
-            ea_webbing: a[40],
-            ca_webbing: a[41],
-            m_webbing: a[42],
-            beta_dring: a[43],
-            beta_buckle: a[44],
-            belt_span0_rest_length: a[45],
-            belt_span1_rest_length: a[46],
-            belt_span2_rest_length: a[47],
+            m_pelvis: a[parameter::m_pelvis],
+            m_abdomen: a[parameter::m_abdomen],
+            m_thorax: a[parameter::m_thorax],
+            m_neck: a[parameter::m_neck],
+            m_head: a[parameter::m_head],
+            m_arms: a[parameter::m_arms],
+            m_thighs: a[parameter::m_thighs],
+            m_shanks: a[parameter::m_shanks],
+            m_actuator: a[parameter::m_actuator],
+            i_pelvis: a[parameter::i_pelvis],
+            i_abdomen: a[parameter::i_abdomen],
+            i_thorax: a[parameter::i_thorax],
+            i_neck: a[parameter::i_neck],
+            i_head: a[parameter::i_head],
+            i_arms: a[parameter::i_arms],
+            i_thighs: a[parameter::i_thighs],
+            i_shanks: a[parameter::i_shanks],
+            k_lumbar: a[parameter::k_lumbar],
+            c_lumbar: a[parameter::c_lumbar],
+            k_thoracic: a[parameter::k_thoracic],
+            c_thoracic: a[parameter::c_thoracic],
+            k_neck: a[parameter::k_neck],
+            c_neck: a[parameter::c_neck],
+            k_head: a[parameter::k_head],
+            c_head: a[parameter::c_head],
+            k_shoulder: a[parameter::k_shoulder],
+            c_shoulder: a[parameter::c_shoulder],
+            k_hip: a[parameter::k_hip],
+            c_hip: a[parameter::c_hip],
+            k_knee: a[parameter::k_knee],
+            c_knee: a[parameter::c_knee],
+            k_seat: a[parameter::k_seat],
+            c_seat: a[parameter::c_seat],
+            k_back: a[parameter::k_back],
+            c_back: a[parameter::c_back],
+            mu_seat: a[parameter::mu_seat],
+            k_floor: a[parameter::k_floor],
+            c_floor: a[parameter::c_floor],
+            k_bolster: a[parameter::k_bolster],
+            c_bolster: a[parameter::c_bolster],
+            ea_webbing: a[parameter::ea_webbing],
+            ca_webbing: a[parameter::ca_webbing],
+            m_webbing: a[parameter::m_webbing],
+            beta_dring: a[parameter::beta_dring],
+            beta_buckle: a[parameter::beta_buckle],
+            belt_span0_rest_length: a[parameter::belt_span0_rest_length],
+            belt_span1_rest_length: a[parameter::belt_span1_rest_length],
+            belt_span2_rest_length: a[parameter::belt_span2_rest_length],
         }
     }
 }
@@ -1407,19 +1533,19 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x_pelvis: a[0],
-            z_pelvis: a[1],
-            pitch_pelvis: a[2],
-            lumbar: a[3],
-            thoracic: a[4],
-            neck_base: a[5],
-            head_nod: a[6],
-            shoulder: a[7],
-            hip: a[8],
-            knee: a[9],
-            belt_payout: a[10],
-            slip_dring: a[11],
-            slip_buckle: a[12],
+            x_pelvis: a[coordinate::x_pelvis],
+            z_pelvis: a[coordinate::z_pelvis],
+            pitch_pelvis: a[coordinate::pitch_pelvis],
+            lumbar: a[coordinate::lumbar],
+            thoracic: a[coordinate::thoracic],
+            neck_base: a[coordinate::neck_base],
+            head_nod: a[coordinate::head_nod],
+            shoulder: a[coordinate::shoulder],
+            hip: a[coordinate::hip],
+            knee: a[coordinate::knee],
+            belt_payout: a[coordinate::belt_payout],
+            slip_dring: a[coordinate::slip_dring],
+            slip_buckle: a[coordinate::slip_buckle],
         }
     }
 }
@@ -1437,7 +1563,10 @@ impl Inputs {
     #[inline(always)]
     pub fn new(a: &[f64; NU]) -> Self {
         let _ = a;
-        Inputs { u: a[0], w: a[1] }
+        Inputs {
+            u: a[input::u],
+            w: a[input::w],
+        }
     }
 }
 
@@ -1562,66 +1691,57 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let arms_com_z__d_shoulder = 0.12 * arms_cos + 0.18 * arms_sin;
     let shanks_com_x__d_knee = 0.22 * shanks_cos - 0.07 * shanks_sin;
     let shanks_com_z__d_knee = 0.07 * shanks_cos + 0.22 * shanks_sin;
-    // M[x_pelvis, x_pelvis]
-    m[0] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[x_pelvis, pitch_pelvis]
-    m[2] = p.m_abdomen * abdomen_com_x__d_pitch_pelvis
-        + p.m_arms * arms_com_x__d_pitch_pelvis + p.m_head * head_com_x__d_pitch_pelvis
-        + p.m_neck * neck_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_x__d_pitch_pelvis + p.m_arms * arms_com_x__d_pitch_pelvis
+        + p.m_head * head_com_x__d_pitch_pelvis + p.m_neck * neck_com_x__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_x__d_pitch_pelvis
         + p.m_shanks * shanks_com_x__d_pitch_pelvis
         + p.m_thighs * thighs_com_x__d_pitch_pelvis
         + p.m_thorax * thorax_com_x__d_pitch_pelvis;
-    // M[x_pelvis, lumbar]
-    m[3] = p.m_abdomen * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
+    m[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
         + p.m_head * head_com_x__d_lumbar + p.m_neck * neck_com_x__d_lumbar
         + p.m_thorax * thorax_com_x__d_lumbar;
-    // M[x_pelvis, thoracic]
-    m[4] = p.m_arms * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
         + p.m_neck * neck_com_x__d_thoracic + p.m_thorax * thorax_com_x__d_thoracic;
-    // M[x_pelvis, neck_base]
-    m[5] = p.m_head * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
-    // M[x_pelvis, head_nod]
-    m[6] = p.m_head * head_com_x__d_head_nod;
-    // M[x_pelvis, shoulder]
-    m[7] = p.m_arms * arms_com_x__d_shoulder;
-    // M[x_pelvis, hip]
-    m[8] = p.m_shanks * shanks_com_x__d_pitch_pelvis
-        + p.m_thighs * thighs_com_x__d_pitch_pelvis;
-    // M[x_pelvis, knee]
-    m[9] = p.m_shanks * shanks_com_x__d_knee;
-    // M[z_pelvis, z_pelvis]
-    m[14] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[z_pelvis, pitch_pelvis]
-    m[15] = p.m_abdomen * abdomen_com_z__d_pitch_pelvis
-        + p.m_arms * arms_com_z__d_pitch_pelvis + p.m_head * head_com_z__d_pitch_pelvis
-        + p.m_neck * neck_com_z__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
+    m[coordinate::x_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_x__d_head_nod;
+    m[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_x__d_shoulder;
+    m[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_x__d_pitch_pelvis + p.m_thighs * thighs_com_x__d_pitch_pelvis;
+    m[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_x__d_knee;
+    m[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_z__d_pitch_pelvis + p.m_arms * arms_com_z__d_pitch_pelvis
+        + p.m_head * head_com_z__d_pitch_pelvis + p.m_neck * neck_com_z__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_z__d_pitch_pelvis
         + p.m_shanks * shanks_com_z__d_pitch_pelvis
         + p.m_thighs * thighs_com_z__d_pitch_pelvis
         + p.m_thorax * thorax_com_z__d_pitch_pelvis;
-    // M[z_pelvis, lumbar]
-    m[16] = p.m_abdomen * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
+    m[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
         + p.m_head * head_com_z__d_lumbar + p.m_neck * neck_com_z__d_lumbar
         + p.m_thorax * thorax_com_z__d_lumbar;
-    // M[z_pelvis, thoracic]
-    m[17] = p.m_arms * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
         + p.m_neck * neck_com_z__d_thoracic + p.m_thorax * thorax_com_z__d_thoracic;
-    // M[z_pelvis, neck_base]
-    m[18] = p.m_head * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
-    // M[z_pelvis, head_nod]
-    m[19] = p.m_head * head_com_z__d_head_nod;
-    // M[z_pelvis, shoulder]
-    m[20] = p.m_arms * arms_com_z__d_shoulder;
-    // M[z_pelvis, hip]
-    m[21] = p.m_shanks * shanks_com_z__d_pitch_pelvis
-        + p.m_thighs * thighs_com_z__d_pitch_pelvis;
-    // M[z_pelvis, knee]
-    m[22] = p.m_shanks * shanks_com_z__d_knee;
-    // M[pitch_pelvis, pitch_pelvis]
-    m[28] = p.m_abdomen
+    m[coordinate::z_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
+    m[coordinate::z_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_z__d_head_nod;
+    m[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_z__d_shoulder;
+    m[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_z__d_pitch_pelvis + p.m_thighs * thighs_com_z__d_pitch_pelvis;
+    m[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_z__d_knee;
+    m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_pitch_pelvis
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_pitch_pelvis)
         + p.m_arms
@@ -1647,8 +1767,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_pitch_pelvis)
         + p.i_abdomen + p.i_arms + p.i_head + p.i_neck + p.i_pelvis + p.i_shanks
         + p.i_thighs + p.i_thorax;
-    // M[pitch_pelvis, lumbar]
-    m[29] = p.m_abdomen
+    m[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -1664,8 +1783,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_lumbar
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, thoracic]
-    m[30] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_thoracic
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_thoracic)
         + p.m_head
@@ -1678,36 +1796,30 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_thoracic
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, neck_base]
-    m[31] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_base
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_pitch_pelvis * neck_com_x__d_neck_base
                 + neck_com_z__d_pitch_pelvis * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[pitch_pelvis, head_nod]
-    m[32] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_head_nod
             + head_com_z__d_pitch_pelvis * head_com_z__d_head_nod) + p.i_head;
-    // M[pitch_pelvis, shoulder]
-    m[33] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_shoulder
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_shoulder) + p.i_arms;
-    // M[pitch_pelvis, hip]
-    m[34] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[pitch_pelvis, knee]
-    m[35] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[lumbar, lumbar]
-    m[42] = p.m_abdomen
+    m[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_lumbar * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -1723,8 +1835,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_lumbar * thorax_com_x__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, thoracic]
-    m[43] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_thoracic
             + arms_com_z__d_lumbar * arms_com_z__d_thoracic)
         + p.m_head
@@ -1737,23 +1848,19 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_lumbar * thorax_com_x__d_thoracic
                 + thorax_com_z__d_lumbar * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, neck_base]
-    m[44] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_base
             + head_com_z__d_lumbar * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_lumbar * neck_com_x__d_neck_base
                 + neck_com_z__d_lumbar * neck_com_z__d_neck_base) + p.i_head + p.i_neck;
-    // M[lumbar, head_nod]
-    m[45] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_head_nod
             + head_com_z__d_lumbar * head_com_z__d_head_nod) + p.i_head;
-    // M[lumbar, shoulder]
-    m[46] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_shoulder
             + arms_com_z__d_lumbar * arms_com_z__d_shoulder) + p.i_arms;
-    // M[thoracic, thoracic]
-    m[56] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_thoracic
             + arms_com_z__d_thoracic * arms_com_z__d_thoracic)
         + p.m_head
@@ -1766,128 +1873,117 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thorax_com_x__d_thoracic * thorax_com_x__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[thoracic, neck_base]
-    m[57] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_neck_base
             + head_com_z__d_thoracic * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_thoracic * neck_com_x__d_neck_base
                 + neck_com_z__d_thoracic * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[thoracic, head_nod]
-    m[58] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_head_nod
             + head_com_z__d_thoracic * head_com_z__d_head_nod) + p.i_head;
-    // M[thoracic, shoulder]
-    m[59] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_shoulder
             + arms_com_z__d_thoracic * arms_com_z__d_shoulder) + p.i_arms;
-    // M[neck_base, neck_base]
-    m[70] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_neck_base
             + head_com_z__d_neck_base * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_neck_base * neck_com_x__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[neck_base, head_nod]
-    m[71] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_head_nod
             + head_com_z__d_neck_base * head_com_z__d_head_nod) + p.i_head;
-    // M[head_nod, head_nod]
-    m[84] = p.m_head
+    m[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_x__d_head_nod
             + head_com_z__d_head_nod * head_com_z__d_head_nod) + p.i_head;
-    // M[shoulder, shoulder]
-    m[98] = p.m_arms
+    m[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder * arms_com_x__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z__d_shoulder) + p.i_arms;
-    // M[hip, hip]
-    m[112] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[hip, knee]
-    m[113] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[knee, knee]
-    m[126] = p.m_shanks
+    m[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_x__d_knee
             + shanks_com_z__d_knee * shanks_com_z__d_knee) + p.i_shanks;
-    // M[belt_payout, belt_payout]
-    m[140] = p.m_actuator;
-    // M[slip_dring, slip_dring]
-    m[154] = 0.9999999999999998 * p.m_webbing;
-    // M[slip_buckle, slip_buckle]
-    m[168] = 0.9999999999999999 * p.m_webbing;
-    // M[pitch_pelvis, x_pelvis]
-    m[26] = m[2];
-    // M[lumbar, x_pelvis]
-    m[39] = m[3];
-    // M[thoracic, x_pelvis]
-    m[52] = m[4];
-    // M[neck_base, x_pelvis]
-    m[65] = m[5];
-    // M[head_nod, x_pelvis]
-    m[78] = m[6];
-    // M[shoulder, x_pelvis]
-    m[91] = m[7];
-    // M[hip, x_pelvis]
-    m[104] = m[8];
-    // M[knee, x_pelvis]
-    m[117] = m[9];
-    // M[pitch_pelvis, z_pelvis]
-    m[27] = m[15];
-    // M[lumbar, z_pelvis]
-    m[40] = m[16];
-    // M[thoracic, z_pelvis]
-    m[53] = m[17];
-    // M[neck_base, z_pelvis]
-    m[66] = m[18];
-    // M[head_nod, z_pelvis]
-    m[79] = m[19];
-    // M[shoulder, z_pelvis]
-    m[92] = m[20];
-    // M[hip, z_pelvis]
-    m[105] = m[21];
-    // M[knee, z_pelvis]
-    m[118] = m[22];
-    // M[lumbar, pitch_pelvis]
-    m[41] = m[29];
-    // M[thoracic, pitch_pelvis]
-    m[54] = m[30];
-    // M[neck_base, pitch_pelvis]
-    m[67] = m[31];
-    // M[head_nod, pitch_pelvis]
-    m[80] = m[32];
-    // M[shoulder, pitch_pelvis]
-    m[93] = m[33];
-    // M[hip, pitch_pelvis]
-    m[106] = m[34];
-    // M[knee, pitch_pelvis]
-    m[119] = m[35];
-    // M[thoracic, lumbar]
-    m[55] = m[43];
-    // M[neck_base, lumbar]
-    m[68] = m[44];
-    // M[head_nod, lumbar]
-    m[81] = m[45];
-    // M[shoulder, lumbar]
-    m[94] = m[46];
-    // M[neck_base, thoracic]
-    m[69] = m[57];
-    // M[head_nod, thoracic]
-    m[82] = m[58];
-    // M[shoulder, thoracic]
-    m[95] = m[59];
-    // M[head_nod, neck_base]
-    m[83] = m[71];
-    // M[knee, hip]
-    m[125] = m[113];
+    m[coordinate::belt_payout * NQ + coordinate::belt_payout] = p.m_actuator;
+    m[coordinate::slip_dring * NQ + coordinate::slip_dring] = 0.9999999999999998
+        * p.m_webbing;
+    m[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = 0.9999999999999999
+        * p.m_webbing;
+    m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::thoracic * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::shoulder];
+    m[coordinate::neck_base * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::shoulder];
+    m[coordinate::head_nod * NQ + coordinate::neck_base] = m[coordinate::neck_base * NQ
+        + coordinate::head_nod];
+    m[coordinate::knee * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::knee];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -2121,13 +2217,12 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let shanks_z_rate_rate = 0.06 * thighs_cos_rate_rate + 0.43 * thighs_sin_rate_rate;
     let shanks_com_z_rate_rate = 0.07 * shanks_sin_rate_rate
         - 0.22 * shanks_cos_rate_rate + shanks_z_rate_rate;
-    // k[x_pelvis]
-    k[0] = -p.m_abdomen * abdomen_com_x_rate_rate - p.m_arms * arms_com_x_rate_rate
-        - p.m_head * head_com_x_rate_rate - p.m_neck * neck_com_x_rate_rate
-        - p.m_pelvis * pelvis_com_x_rate_rate - p.m_shanks * shanks_com_x_rate_rate
-        - p.m_thighs * thighs_com_x_rate_rate - p.m_thorax * thorax_com_x_rate_rate;
-    // k[z_pelvis]
-    k[1] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
+    k[coordinate::x_pelvis] = -p.m_abdomen * abdomen_com_x_rate_rate
+        - p.m_arms * arms_com_x_rate_rate - p.m_head * head_com_x_rate_rate
+        - p.m_neck * neck_com_x_rate_rate - p.m_pelvis * pelvis_com_x_rate_rate
+        - p.m_shanks * shanks_com_x_rate_rate - p.m_thighs * thighs_com_x_rate_rate
+        - p.m_thorax * thorax_com_x_rate_rate;
+    k[coordinate::z_pelvis] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
         + p.m_arms * (-9.81 - arms_com_z_rate_rate)
         + p.m_head * (-9.81 - head_com_z_rate_rate)
         + p.m_neck * (-9.81 - neck_com_z_rate_rate)
@@ -2135,8 +2230,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m_shanks * (-9.81 - shanks_com_z_rate_rate)
         + p.m_thighs * (-9.81 - thighs_com_z_rate_rate)
         + p.m_thorax * (-9.81 - thorax_com_z_rate_rate);
-    // k[pitch_pelvis]
-    k[2] = p.m_abdomen
+    k[coordinate::pitch_pelvis] = p.m_abdomen
         * (0.1962 * abdomen_cos - abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate
             - abdomen_com_z__d_pitch_pelvis * abdomen_com_z_rate_rate
             + 0.7848 * abdomen_sin - 9.81 * abdomen_z__d_pitch_pelvis)
@@ -2172,8 +2266,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos);
-    // k[lumbar]
-    k[3] = p.m_arms
+    k[coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate
             - arms_com_z__d_lumbar * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_lumbar)
@@ -2193,8 +2286,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (0.1962 * abdomen_cos - abdomen_com_x__d_lumbar * abdomen_com_x_rate_rate
                 - abdomen_com_z__d_lumbar * abdomen_com_z_rate_rate
                 + 0.7848 * abdomen_sin) - q.lumbar * p.k_lumbar;
-    // k[thoracic]
-    k[4] = p.m_arms
+    k[coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate
             - arms_com_z__d_thoracic * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_thoracic)
@@ -2210,8 +2302,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (1.2753 * thorax_sin - thorax_com_x__d_thoracic * thorax_com_x_rate_rate
                 - thorax_com_z__d_thoracic * thorax_com_z_rate_rate
                 - 0.1962 * thorax_cos) - q.thoracic * p.k_thoracic;
-    // k[neck_base]
-    k[5] = p.m_head
+    k[coordinate::neck_base] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_base * head_com_x_rate_rate
             - head_com_z__d_neck_base * head_com_z_rate_rate - 0.2943 * head_cos
             - 9.81 * head_z__d_neck_base)
@@ -2219,18 +2310,15 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (0.53955 * neck_sin - neck_com_x__d_neck_base * neck_com_x_rate_rate
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate - 0.0981 * neck_cos)
         - q.neck_base * p.k_neck;
-    // k[head_nod]
-    k[6] = p.m_head
+    k[coordinate::head_nod] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_head_nod * head_com_x_rate_rate
             - head_com_z__d_head_nod * head_com_z_rate_rate - 0.2943 * head_cos)
         - q.head_nod * p.k_head;
-    // k[shoulder]
-    k[7] = p.m_arms
+    k[coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate
             - arms_com_z__d_shoulder * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin) - q.shoulder * p.k_shoulder;
-    // k[hip]
-    k[8] = p.m_shanks
+    k[coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin - 9.81 * shanks_z__d_pitch_pelvis)
@@ -2239,17 +2327,15 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos) - q.hip * p.k_hip;
-    // k[knee]
-    k[9] = p.m_shanks
+    k[coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate
             - shanks_com_z__d_knee * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin) - q.knee * p.k_knee;
-    // k[belt_payout]
-    k[10] = -9.81 * p.m_actuator;
-    // k[slip_dring]
-    k[11] = (7112244443561199000.0 / 1000000000000000000.0) * p.m_webbing;
-    // k[slip_buckle]
-    k[12] = -(277468700937601250.0 / 40000000000000000.0) * p.m_webbing;
+    k[coordinate::belt_payout] = -9.81 * p.m_actuator;
+    k[coordinate::slip_dring] = (7112244443561199000.0 / 1000000000000000000.0)
+        * p.m_webbing;
+    k[coordinate::slip_buckle] = -(277468700937601250.0 / 40000000000000000.0)
+        * p.m_webbing;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -2650,8 +2736,7 @@ pub fn nonconservative_forces(
     let head_x__d_thoracic = neck_x__d_thoracic - 0.11 * neck_cos - 0.02 * neck_sin;
     let arms_x__d_thoracic = 0.06 * thorax_sin - 0.24 * thorax_cos;
     let head_x__d_neck_base = -0.11 * neck_cos - 0.02 * neck_sin;
-    // Q_nc[x_pelvis]
-    qnc[0] = 0.9395743517859316 * seat_back_force
+    qnc[coordinate::x_pelvis] = 0.9395743517859316 * seat_back_force
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis
         - belt_span2_tension * belt_span2_stretch__d_x_pelvis
         - 0.9983713344239766 * knee_bolster_force
@@ -2660,14 +2745,14 @@ pub fn nonconservative_forces(
         + u.w
             * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
                 + p.m_thighs + p.m_thorax);
-    // Q_nc[z_pelvis]
-    qnc[1] = floor_heel_force - belt_span1_tension * belt_span1_stretch__d_z_pelvis
+    qnc[coordinate::z_pelvis] = floor_heel_force
+        - belt_span1_tension * belt_span1_stretch__d_z_pelvis
         - belt_span2_tension * belt_span2_stretch__d_z_pelvis
         + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
         - 0.9395743517859316 * seat_back_friction + seat_pelvis_force + seat_thighs_force
         + 0.5432512781572744 * toeboard_force;
-    // Q_nc[pitch_pelvis]
-    qnc[2] = seat_back_friction * (0.1 + seat_back_along__d_pitch_pelvis)
+    qnc[coordinate::pitch_pelvis] = seat_back_friction
+        * (0.1 + seat_back_along__d_pitch_pelvis)
         + seat_pelvis_friction * (0.09 + seat_pelvis_along__d_pitch_pelvis)
         + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
@@ -2691,8 +2776,7 @@ pub fn nonconservative_forces(
         - seat_pelvis_force * seat_pelvis_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // Q_nc[lumbar]
-    qnc[3] = seat_back_friction * (0.1 + seat_back_along__d_lumbar)
+    qnc[coordinate::lumbar] = seat_back_friction * (0.1 + seat_back_along__d_lumbar)
         + u.w
             * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
                 + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
@@ -2702,8 +2786,7 @@ pub fn nonconservative_forces(
                 + p.m_abdomen * (0.02 * abdomen_sin - 0.08 * abdomen_cos))
         - belt_span1_tension * belt_span1_stretch__d_lumbar - qd.lumbar * p.c_lumbar
         - seat_back_force * seat_back_penetration__d_lumbar;
-    // Q_nc[thoracic]
-    qnc[4] = seat_back_friction * (0.1 + seat_back_along__d_thoracic)
+    qnc[coordinate::thoracic] = seat_back_friction * (0.1 + seat_back_along__d_thoracic)
         + u.w
             * (p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
                 + p.m_head * (head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin)
@@ -2712,19 +2795,16 @@ pub fn nonconservative_forces(
         - belt_span1_tension * belt_span1_stretch__d_thoracic
         - seat_back_force * seat_back_penetration__d_thoracic
         - qd.thoracic * p.c_thoracic;
-    // Q_nc[neck_base]
-    qnc[5] = u.w
+    qnc[coordinate::neck_base] = u.w
         * (p.m_head * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
             + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin))
         - qd.neck_base * p.c_neck;
-    // Q_nc[head_nod]
-    qnc[6] = u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin)
+    qnc[coordinate::head_nod] = u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin)
         - qd.head_nod * p.c_head;
-    // Q_nc[shoulder]
-    qnc[7] = u.w * p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin)
+    qnc[coordinate::shoulder] = u.w * p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin)
         - qd.shoulder * p.c_shoulder;
-    // Q_nc[hip]
-    qnc[8] = seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
+    qnc[coordinate::hip] = seat_thighs_friction
+        * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
             * (p.m_shanks
                 * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
@@ -2733,17 +2813,16 @@ pub fn nonconservative_forces(
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // Q_nc[knee]
-    qnc[9] = u.w * p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin)
+    qnc[coordinate::knee] = u.w * p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin)
         - floor_heel_force * floor_heel_penetration__d_knee - qd.knee * p.c_knee
         - toeboard_force * toeboard_penetration__d_knee;
-    // Q_nc[belt_payout]
-    qnc[10] = belt_segment0_length__d_belt_segment0_dz * belt_span0_tension - u.u;
-    // Q_nc[slip_dring]
-    qnc[11] = belt_span1_tension - belt_dring_friction - belt_span0_tension
+    qnc[coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
+        * belt_span0_tension - u.u;
+    qnc[coordinate::slip_dring] = belt_span1_tension - belt_dring_friction
+        - belt_span0_tension
         + (688749461914693.0 / 1000000000000000.0) * p.m_webbing * u.w;
-    // Q_nc[slip_buckle]
-    qnc[12] = belt_span2_tension - belt_buckle_friction - belt_span1_tension
+    qnc[coordinate::slip_buckle] = belt_span2_tension - belt_buckle_friction
+        - belt_span1_tension
         + (282842712474619.0 / 400000000000000.0) * p.m_webbing * u.w;
 }
 
@@ -3320,66 +3399,57 @@ pub fn dynamics(
     let shanks_z_rate_rate = 0.06 * thighs_cos_rate_rate + 0.43 * thighs_sin_rate_rate;
     let shanks_com_z_rate_rate = 0.07 * shanks_sin_rate_rate
         - 0.22 * shanks_cos_rate_rate + shanks_z_rate_rate;
-    // M[x_pelvis, x_pelvis]
-    m[0] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[x_pelvis, pitch_pelvis]
-    m[2] = p.m_abdomen * abdomen_com_x__d_pitch_pelvis
-        + p.m_arms * arms_com_x__d_pitch_pelvis + p.m_head * head_com_x__d_pitch_pelvis
-        + p.m_neck * neck_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_x__d_pitch_pelvis + p.m_arms * arms_com_x__d_pitch_pelvis
+        + p.m_head * head_com_x__d_pitch_pelvis + p.m_neck * neck_com_x__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_x__d_pitch_pelvis
         + p.m_shanks * shanks_com_x__d_pitch_pelvis
         + p.m_thighs * thighs_com_x__d_pitch_pelvis
         + p.m_thorax * thorax_com_x__d_pitch_pelvis;
-    // M[x_pelvis, lumbar]
-    m[3] = p.m_abdomen * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
+    m[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_x__d_lumbar + p.m_arms * arms_com_x__d_lumbar
         + p.m_head * head_com_x__d_lumbar + p.m_neck * neck_com_x__d_lumbar
         + p.m_thorax * thorax_com_x__d_lumbar;
-    // M[x_pelvis, thoracic]
-    m[4] = p.m_arms * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_x__d_thoracic + p.m_head * head_com_x__d_thoracic
         + p.m_neck * neck_com_x__d_thoracic + p.m_thorax * thorax_com_x__d_thoracic;
-    // M[x_pelvis, neck_base]
-    m[5] = p.m_head * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
-    // M[x_pelvis, head_nod]
-    m[6] = p.m_head * head_com_x__d_head_nod;
-    // M[x_pelvis, shoulder]
-    m[7] = p.m_arms * arms_com_x__d_shoulder;
-    // M[x_pelvis, hip]
-    m[8] = p.m_shanks * shanks_com_x__d_pitch_pelvis
-        + p.m_thighs * thighs_com_x__d_pitch_pelvis;
-    // M[x_pelvis, knee]
-    m[9] = p.m_shanks * shanks_com_x__d_knee;
-    // M[z_pelvis, z_pelvis]
-    m[14] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // M[z_pelvis, pitch_pelvis]
-    m[15] = p.m_abdomen * abdomen_com_z__d_pitch_pelvis
-        + p.m_arms * arms_com_z__d_pitch_pelvis + p.m_head * head_com_z__d_pitch_pelvis
-        + p.m_neck * neck_com_z__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_x__d_neck_base + p.m_neck * neck_com_x__d_neck_base;
+    m[coordinate::x_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_x__d_head_nod;
+    m[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_x__d_shoulder;
+    m[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_x__d_pitch_pelvis + p.m_thighs * thighs_com_x__d_pitch_pelvis;
+    m[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_x__d_knee;
+    m[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = p.m_abdomen + p.m_arms
+        + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    m[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_z__d_pitch_pelvis + p.m_arms * arms_com_z__d_pitch_pelvis
+        + p.m_head * head_com_z__d_pitch_pelvis + p.m_neck * neck_com_z__d_pitch_pelvis
         + p.m_pelvis * pelvis_com_z__d_pitch_pelvis
         + p.m_shanks * shanks_com_z__d_pitch_pelvis
         + p.m_thighs * thighs_com_z__d_pitch_pelvis
         + p.m_thorax * thorax_com_z__d_pitch_pelvis;
-    // M[z_pelvis, lumbar]
-    m[16] = p.m_abdomen * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
+    m[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_z__d_lumbar + p.m_arms * arms_com_z__d_lumbar
         + p.m_head * head_com_z__d_lumbar + p.m_neck * neck_com_z__d_lumbar
         + p.m_thorax * thorax_com_z__d_lumbar;
-    // M[z_pelvis, thoracic]
-    m[17] = p.m_arms * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_z__d_thoracic + p.m_head * head_com_z__d_thoracic
         + p.m_neck * neck_com_z__d_thoracic + p.m_thorax * thorax_com_z__d_thoracic;
-    // M[z_pelvis, neck_base]
-    m[18] = p.m_head * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
-    // M[z_pelvis, head_nod]
-    m[19] = p.m_head * head_com_z__d_head_nod;
-    // M[z_pelvis, shoulder]
-    m[20] = p.m_arms * arms_com_z__d_shoulder;
-    // M[z_pelvis, hip]
-    m[21] = p.m_shanks * shanks_com_z__d_pitch_pelvis
-        + p.m_thighs * thighs_com_z__d_pitch_pelvis;
-    // M[z_pelvis, knee]
-    m[22] = p.m_shanks * shanks_com_z__d_knee;
-    // M[pitch_pelvis, pitch_pelvis]
-    m[28] = p.m_abdomen
+    m[coordinate::z_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_z__d_neck_base + p.m_neck * neck_com_z__d_neck_base;
+    m[coordinate::z_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_z__d_head_nod;
+    m[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_z__d_shoulder;
+    m[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_z__d_pitch_pelvis + p.m_thighs * thighs_com_z__d_pitch_pelvis;
+    m[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_shanks * shanks_com_z__d_knee;
+    m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_pitch_pelvis
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_pitch_pelvis)
         + p.m_arms
@@ -3405,8 +3475,7 @@ pub fn dynamics(
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_pitch_pelvis)
         + p.i_abdomen + p.i_arms + p.i_head + p.i_neck + p.i_pelvis + p.i_shanks
         + p.i_thighs + p.i_thorax;
-    // M[pitch_pelvis, lumbar]
-    m[29] = p.m_abdomen
+    m[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_pitch_pelvis * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -3422,8 +3491,7 @@ pub fn dynamics(
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_lumbar
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, thoracic]
-    m[30] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_thoracic
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_thoracic)
         + p.m_head
@@ -3436,36 +3504,30 @@ pub fn dynamics(
             * (thorax_com_x__d_pitch_pelvis * thorax_com_x__d_thoracic
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[pitch_pelvis, neck_base]
-    m[31] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_base
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_pitch_pelvis * neck_com_x__d_neck_base
                 + neck_com_z__d_pitch_pelvis * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[pitch_pelvis, head_nod]
-    m[32] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_head_nod
             + head_com_z__d_pitch_pelvis * head_com_z__d_head_nod) + p.i_head;
-    // M[pitch_pelvis, shoulder]
-    m[33] = p.m_arms
+    m[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x__d_shoulder
             + arms_com_z__d_pitch_pelvis * arms_com_z__d_shoulder) + p.i_arms;
-    // M[pitch_pelvis, hip]
-    m[34] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[pitch_pelvis, knee]
-    m[35] = p.m_shanks
+    m[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[lumbar, lumbar]
-    m[42] = p.m_abdomen
+    m[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar * abdomen_com_x__d_lumbar
             + abdomen_com_z__d_lumbar * abdomen_com_z__d_lumbar)
         + p.m_arms
@@ -3481,8 +3543,7 @@ pub fn dynamics(
             * (thorax_com_x__d_lumbar * thorax_com_x__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z__d_lumbar) + p.i_abdomen
         + p.i_arms + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, thoracic]
-    m[43] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_thoracic
             + arms_com_z__d_lumbar * arms_com_z__d_thoracic)
         + p.m_head
@@ -3495,23 +3556,19 @@ pub fn dynamics(
             * (thorax_com_x__d_lumbar * thorax_com_x__d_thoracic
                 + thorax_com_z__d_lumbar * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[lumbar, neck_base]
-    m[44] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_base
             + head_com_z__d_lumbar * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_lumbar * neck_com_x__d_neck_base
                 + neck_com_z__d_lumbar * neck_com_z__d_neck_base) + p.i_head + p.i_neck;
-    // M[lumbar, head_nod]
-    m[45] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_head_nod
             + head_com_z__d_lumbar * head_com_z__d_head_nod) + p.i_head;
-    // M[lumbar, shoulder]
-    m[46] = p.m_arms
+    m[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x__d_shoulder
             + arms_com_z__d_lumbar * arms_com_z__d_shoulder) + p.i_arms;
-    // M[thoracic, thoracic]
-    m[56] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_thoracic
             + arms_com_z__d_thoracic * arms_com_z__d_thoracic)
         + p.m_head
@@ -3524,130 +3581,118 @@ pub fn dynamics(
             * (thorax_com_x__d_thoracic * thorax_com_x__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z__d_thoracic) + p.i_arms
         + p.i_head + p.i_neck + p.i_thorax;
-    // M[thoracic, neck_base]
-    m[57] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_neck_base
             + head_com_z__d_thoracic * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_thoracic * neck_com_x__d_neck_base
                 + neck_com_z__d_thoracic * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[thoracic, head_nod]
-    m[58] = p.m_head
+    m[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_thoracic * head_com_x__d_head_nod
             + head_com_z__d_thoracic * head_com_z__d_head_nod) + p.i_head;
-    // M[thoracic, shoulder]
-    m[59] = p.m_arms
+    m[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_thoracic * arms_com_x__d_shoulder
             + arms_com_z__d_thoracic * arms_com_z__d_shoulder) + p.i_arms;
-    // M[neck_base, neck_base]
-    m[70] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_neck_base
             + head_com_z__d_neck_base * head_com_z__d_neck_base)
         + p.m_neck
             * (neck_com_x__d_neck_base * neck_com_x__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z__d_neck_base) + p.i_head
         + p.i_neck;
-    // M[neck_base, head_nod]
-    m[71] = p.m_head
+    m[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_neck_base * head_com_x__d_head_nod
             + head_com_z__d_neck_base * head_com_z__d_head_nod) + p.i_head;
-    // M[head_nod, head_nod]
-    m[84] = p.m_head
+    m[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_x__d_head_nod
             + head_com_z__d_head_nod * head_com_z__d_head_nod) + p.i_head;
-    // M[shoulder, shoulder]
-    m[98] = p.m_arms
+    m[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder * arms_com_x__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z__d_shoulder) + p.i_arms;
-    // M[hip, hip]
-    m[112] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_pitch_pelvis
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_pitch_pelvis)
         + p.m_thighs
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis)
         + p.i_shanks + p.i_thighs;
-    // M[hip, knee]
-    m[113] = p.m_shanks
+    m[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_shanks;
-    // M[knee, knee]
-    m[126] = p.m_shanks
+    m[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_x__d_knee
             + shanks_com_z__d_knee * shanks_com_z__d_knee) + p.i_shanks;
-    // M[belt_payout, belt_payout]
-    m[140] = p.m_actuator;
-    // M[slip_dring, slip_dring]
-    m[154] = 0.9999999999999998 * p.m_webbing;
-    // M[slip_buckle, slip_buckle]
-    m[168] = 0.9999999999999999 * p.m_webbing;
-    // M[pitch_pelvis, x_pelvis]
-    m[26] = m[2];
-    // M[lumbar, x_pelvis]
-    m[39] = m[3];
-    // M[thoracic, x_pelvis]
-    m[52] = m[4];
-    // M[neck_base, x_pelvis]
-    m[65] = m[5];
-    // M[head_nod, x_pelvis]
-    m[78] = m[6];
-    // M[shoulder, x_pelvis]
-    m[91] = m[7];
-    // M[hip, x_pelvis]
-    m[104] = m[8];
-    // M[knee, x_pelvis]
-    m[117] = m[9];
-    // M[pitch_pelvis, z_pelvis]
-    m[27] = m[15];
-    // M[lumbar, z_pelvis]
-    m[40] = m[16];
-    // M[thoracic, z_pelvis]
-    m[53] = m[17];
-    // M[neck_base, z_pelvis]
-    m[66] = m[18];
-    // M[head_nod, z_pelvis]
-    m[79] = m[19];
-    // M[shoulder, z_pelvis]
-    m[92] = m[20];
-    // M[hip, z_pelvis]
-    m[105] = m[21];
-    // M[knee, z_pelvis]
-    m[118] = m[22];
-    // M[lumbar, pitch_pelvis]
-    m[41] = m[29];
-    // M[thoracic, pitch_pelvis]
-    m[54] = m[30];
-    // M[neck_base, pitch_pelvis]
-    m[67] = m[31];
-    // M[head_nod, pitch_pelvis]
-    m[80] = m[32];
-    // M[shoulder, pitch_pelvis]
-    m[93] = m[33];
-    // M[hip, pitch_pelvis]
-    m[106] = m[34];
-    // M[knee, pitch_pelvis]
-    m[119] = m[35];
-    // M[thoracic, lumbar]
-    m[55] = m[43];
-    // M[neck_base, lumbar]
-    m[68] = m[44];
-    // M[head_nod, lumbar]
-    m[81] = m[45];
-    // M[shoulder, lumbar]
-    m[94] = m[46];
-    // M[neck_base, thoracic]
-    m[69] = m[57];
-    // M[head_nod, thoracic]
-    m[82] = m[58];
-    // M[shoulder, thoracic]
-    m[95] = m[59];
-    // M[head_nod, neck_base]
-    m[83] = m[71];
-    // M[knee, hip]
-    m[125] = m[113];
-    // f[x_pelvis]
-    f[0] = 0.9395743517859316 * seat_back_force
+    m[coordinate::belt_payout * NQ + coordinate::belt_payout] = p.m_actuator;
+    m[coordinate::slip_dring * NQ + coordinate::slip_dring] = 0.9999999999999998
+        * p.m_webbing;
+    m[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = 0.9999999999999999
+        * p.m_webbing;
+    m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::lumbar];
+    m[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::shoulder];
+    m[coordinate::hip * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::thoracic * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic];
+    m[coordinate::neck_base * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::shoulder];
+    m[coordinate::neck_base * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::neck_base];
+    m[coordinate::head_nod * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::head_nod];
+    m[coordinate::shoulder * NQ + coordinate::thoracic] = m[coordinate::thoracic * NQ
+        + coordinate::shoulder];
+    m[coordinate::head_nod * NQ + coordinate::neck_base] = m[coordinate::neck_base * NQ
+        + coordinate::head_nod];
+    m[coordinate::knee * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::knee];
+    f[coordinate::x_pelvis] = 0.9395743517859316 * seat_back_force
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis
         - belt_span2_tension * belt_span2_stretch__d_x_pelvis
         - 0.9983713344239766 * knee_bolster_force - p.m_abdomen * abdomen_com_x_rate_rate
@@ -3660,8 +3705,7 @@ pub fn dynamics(
         + u.w
             * (p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
                 + p.m_thighs + p.m_thorax);
-    // f[z_pelvis]
-    f[1] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
+    f[coordinate::z_pelvis] = p.m_abdomen * (-9.81 - abdomen_com_z_rate_rate)
         + p.m_arms * (-9.81 - arms_com_z_rate_rate)
         + p.m_head * (-9.81 - head_com_z_rate_rate)
         + p.m_neck * (-9.81 - neck_com_z_rate_rate)
@@ -3674,8 +3718,7 @@ pub fn dynamics(
         + 0.05704979053851295 * knee_bolster_force + 0.3423449100922144 * seat_back_force
         - 0.9395743517859316 * seat_back_friction + seat_pelvis_force + seat_thighs_force
         + 0.5432512781572744 * toeboard_force;
-    // f[pitch_pelvis]
-    f[2] = p.m_abdomen
+    f[coordinate::pitch_pelvis] = p.m_abdomen
         * (0.1962 * abdomen_cos - abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate
             - abdomen_com_z__d_pitch_pelvis * abdomen_com_z_rate_rate
             + 0.7848 * abdomen_sin - 9.81 * abdomen_z__d_pitch_pelvis)
@@ -3735,8 +3778,7 @@ pub fn dynamics(
         - seat_pelvis_force * seat_pelvis_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // f[lumbar]
-    f[3] = p.m_arms
+    f[coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate
             - arms_com_z__d_lumbar * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_lumbar)
@@ -3766,8 +3808,7 @@ pub fn dynamics(
                 + p.m_abdomen * (0.02 * abdomen_sin - 0.08 * abdomen_cos))
         - belt_span1_tension * belt_span1_stretch__d_lumbar - q.lumbar * p.k_lumbar
         - qd.lumbar * p.c_lumbar - seat_back_force * seat_back_penetration__d_lumbar;
-    // f[thoracic]
-    f[4] = p.m_arms
+    f[coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate
             - arms_com_z__d_thoracic * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin - 9.81 * arms_z__d_thoracic)
@@ -3792,8 +3833,7 @@ pub fn dynamics(
         - belt_span1_tension * belt_span1_stretch__d_thoracic
         - seat_back_force * seat_back_penetration__d_thoracic - q.thoracic * p.k_thoracic
         - qd.thoracic * p.c_thoracic;
-    // f[neck_base]
-    f[5] = p.m_head
+    f[coordinate::neck_base] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_base * head_com_x_rate_rate
             - head_com_z__d_neck_base * head_com_z_rate_rate - 0.2943 * head_cos
             - 9.81 * head_z__d_neck_base)
@@ -3804,20 +3844,17 @@ pub fn dynamics(
             * (p.m_head * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
                 + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin))
         - q.neck_base * p.k_neck - qd.neck_base * p.c_neck;
-    // f[head_nod]
-    f[6] = p.m_head
+    f[coordinate::head_nod] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_head_nod * head_com_x_rate_rate
             - head_com_z__d_head_nod * head_com_z_rate_rate - 0.2943 * head_cos)
         + u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin) - q.head_nod * p.k_head
         - qd.head_nod * p.c_head;
-    // f[shoulder]
-    f[7] = p.m_arms
+    f[coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate
             - arms_com_z__d_shoulder * arms_com_z_rate_rate - 1.1772 * arms_cos
             - 1.7658 * arms_sin) + u.w * p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin)
         - q.shoulder * p.k_shoulder - qd.shoulder * p.c_shoulder;
-    // f[hip]
-    f[8] = p.m_shanks
+    f[coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin - 9.81 * shanks_z__d_pitch_pelvis)
@@ -3836,24 +3873,20 @@ pub fn dynamics(
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // f[knee]
-    f[9] = p.m_shanks
+    f[coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate
             - shanks_com_z__d_knee * shanks_com_z_rate_rate - 0.6867 * shanks_cos
             - 2.1582 * shanks_sin)
         + u.w * p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin)
         - floor_heel_force * floor_heel_penetration__d_knee - q.knee * p.k_knee
         - qd.knee * p.c_knee - toeboard_force * toeboard_penetration__d_knee;
-    // f[belt_payout]
-    f[10] = belt_segment0_length__d_belt_segment0_dz * belt_span0_tension
-        - 9.81 * p.m_actuator - u.u;
-    // f[slip_dring]
-    f[11] = p.m_webbing
+    f[coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
+        * belt_span0_tension - 9.81 * p.m_actuator - u.u;
+    f[coordinate::slip_dring] = p.m_webbing
         * ((7112244443561199000.0 / 1000000000000000000.0)
             + (688749461914693.0 / 1000000000000000.0) * u.w) + belt_span1_tension
         - belt_dring_friction - belt_span0_tension;
-    // f[slip_buckle]
-    f[12] = p.m_webbing
+    f[coordinate::slip_buckle] = p.m_webbing
         * ((282842712474619.0 / 400000000000000.0) * u.w
             - (277468700937601250.0 / 40000000000000000.0)) + belt_span2_tension
         - belt_buckle_friction - belt_span1_tension;
@@ -6138,8 +6171,8 @@ pub fn force_jacobians(
                 - qd.slip_buckle * qd.slip_buckle
                     / ((0.0001 + qd.slip_buckle * qd.slip_buckle)
                         * sqrt(0.0001 + qd.slip_buckle * qd.slip_buckle)));
-    // d f[x_pelvis] / d x_pelvis
-    df_dq[0] = 0.9395743517859316 * seat_back_force__d_x_pelvis
+    df_dq[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = 0.9395743517859316
+        * seat_back_force__d_x_pelvis
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_x_pelvis
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis__d_x_pelvis
         - belt_span2_stretch__d_x_pelvis * belt_span2_tension__d_x_pelvis
@@ -6147,8 +6180,8 @@ pub fn force_jacobians(
         - 0.9983713344239766 * knee_bolster_force__d_x_pelvis
         + 0.3423449100922144 * seat_back_friction__d_x_pelvis
         - 0.8395701571521511 * toeboard_force__d_x_pelvis;
-    // d f[x_pelvis] / d z_pelvis
-    df_dq[1] = 0.9395743517859316 * seat_back_force__d_z_pelvis
+    df_dq[coordinate::x_pelvis * NQ + coordinate::z_pelvis] = 0.9395743517859316
+        * seat_back_force__d_z_pelvis
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_z_pelvis
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis__d_z_pelvis
         - belt_span2_stretch__d_x_pelvis * belt_span2_tension__d_z_pelvis
@@ -6157,8 +6190,8 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_friction__d_z_pelvis
         + seat_pelvis_friction__d_z_pelvis + seat_thighs_friction__d_z_pelvis
         - 0.8395701571521511 * toeboard_force__d_z_pelvis;
-    // d f[x_pelvis] / d pitch_pelvis
-    df_dq[2] = 0.9395743517859316 * seat_back_force__d_pitch_pelvis
+    df_dq[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = 0.9395743517859316
+        * seat_back_force__d_pitch_pelvis
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_pitch_pelvis
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis__d_pitch_pelvis
         - belt_span2_stretch__d_x_pelvis * belt_span2_tension__d_pitch_pelvis
@@ -6175,8 +6208,8 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_friction__d_pitch_pelvis
         + seat_pelvis_friction__d_pitch_pelvis + seat_thighs_friction__d_pitch_pelvis
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
-    // d f[x_pelvis] / d lumbar
-    df_dq[3] = 0.9395743517859316 * seat_back_force__d_lumbar
+    df_dq[coordinate::x_pelvis * NQ + coordinate::lumbar] = 0.9395743517859316
+        * seat_back_force__d_lumbar
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_lumbar
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis__d_lumbar
         - p.m_abdomen * abdomen_com_x_rate_rate__d_lumbar
@@ -6185,8 +6218,8 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_x_rate_rate__d_lumbar
         - p.m_thorax * thorax_com_x_rate_rate__d_lumbar
         + 0.3423449100922144 * seat_back_friction__d_lumbar;
-    // d f[x_pelvis] / d thoracic
-    df_dq[4] = 0.9395743517859316 * seat_back_force__d_thoracic
+    df_dq[coordinate::x_pelvis * NQ + coordinate::thoracic] = 0.9395743517859316
+        * seat_back_force__d_thoracic
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_thoracic
         - belt_span1_tension * belt_span1_stretch__d_x_pelvis__d_thoracic
         - p.m_arms * arms_com_x_rate_rate__d_thoracic
@@ -6194,30 +6227,27 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_x_rate_rate__d_thoracic
         - p.m_thorax * thorax_com_x_rate_rate__d_thoracic
         + 0.3423449100922144 * seat_back_friction__d_thoracic;
-    // d f[x_pelvis] / d neck_base
-    df_dq[5] = -p.m_head * head_com_x_rate_rate__d_neck_base
+    df_dq[coordinate::x_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_x_rate_rate__d_neck_base
         - p.m_neck * neck_com_x_rate_rate__d_neck_base;
-    // d f[x_pelvis] / d head_nod
-    df_dq[6] = -p.m_head * head_com_x_rate_rate__d_head_nod;
-    // d f[x_pelvis] / d shoulder
-    df_dq[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder;
-    // d f[x_pelvis] / d hip
-    df_dq[8] = seat_thighs_friction__d_pitch_pelvis
+    df_dq[coordinate::x_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_x_rate_rate__d_head_nod;
+    df_dq[coordinate::x_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_x_rate_rate__d_shoulder;
+    df_dq[coordinate::x_pelvis * NQ + coordinate::hip] = seat_thighs_friction__d_pitch_pelvis
         - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis;
-    // d f[x_pelvis] / d knee
-    df_dq[9] = -p.m_shanks * shanks_com_x_rate_rate__d_knee
-        - 0.8395701571521511 * toeboard_force__d_knee;
-    // d f[x_pelvis] / d slip_dring
-    df_dq[11] = belt_span1_stretch__d_x_pelvis
+    df_dq[coordinate::x_pelvis * NQ + coordinate::knee] = -p.m_shanks
+        * shanks_com_x_rate_rate__d_knee - 0.8395701571521511 * toeboard_force__d_knee;
+    df_dq[coordinate::x_pelvis * NQ + coordinate::slip_dring] = belt_span1_stretch__d_x_pelvis
         * belt_span1_tension__d_belt_span1_stretch;
-    // d f[x_pelvis] / d slip_buckle
-    df_dq[12] = belt_span2_stretch__d_x_pelvis * belt_span2_tension__d_belt_span2_stretch
+    df_dq[coordinate::x_pelvis * NQ + coordinate::slip_buckle] = belt_span2_stretch__d_x_pelvis
+        * belt_span2_tension__d_belt_span2_stretch
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_belt_span1_stretch;
-    // d f[z_pelvis] / d x_pelvis
-    df_dq[13] = 0.05704979053851295 * knee_bolster_force__d_x_pelvis
+    df_dq[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = 0.05704979053851295
+        * knee_bolster_force__d_x_pelvis
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_x_pelvis
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis__d_x_pelvis
         - belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_x_pelvis
@@ -6225,8 +6255,8 @@ pub fn force_jacobians(
         + 0.3423449100922144 * seat_back_force__d_x_pelvis
         - 0.9395743517859316 * seat_back_friction__d_x_pelvis
         + 0.5432512781572744 * toeboard_force__d_x_pelvis;
-    // d f[z_pelvis] / d z_pelvis
-    df_dq[14] = 0.05704979053851295 * knee_bolster_force__d_z_pelvis
+    df_dq[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = 0.05704979053851295
+        * knee_bolster_force__d_z_pelvis
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_z_pelvis
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis__d_z_pelvis
         - belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_z_pelvis
@@ -6237,8 +6267,7 @@ pub fn force_jacobians(
         - seat_pelvis_force__d_seat_pelvis_penetration
         - seat_thighs_force__d_seat_thighs_penetration
         + 0.5432512781572744 * toeboard_force__d_z_pelvis;
-    // d f[z_pelvis] / d pitch_pelvis
-    df_dq[15] = floor_heel_force__d_pitch_pelvis
+    df_dq[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_pitch_pelvis
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis__d_pitch_pelvis
         - belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_pitch_pelvis
@@ -6256,8 +6285,8 @@ pub fn force_jacobians(
         - 0.9395743517859316 * seat_back_friction__d_pitch_pelvis
         + seat_pelvis_force__d_pitch_pelvis + seat_thighs_force__d_pitch_pelvis
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis;
-    // d f[z_pelvis] / d lumbar
-    df_dq[16] = 0.3423449100922144 * seat_back_force__d_lumbar
+    df_dq[coordinate::z_pelvis * NQ + coordinate::lumbar] = 0.3423449100922144
+        * seat_back_force__d_lumbar
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_lumbar
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis__d_lumbar
         - p.m_abdomen * abdomen_com_z_rate_rate__d_lumbar
@@ -6266,8 +6295,8 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_z_rate_rate__d_lumbar
         - p.m_thorax * thorax_com_z_rate_rate__d_lumbar
         - 0.9395743517859316 * seat_back_friction__d_lumbar;
-    // d f[z_pelvis] / d thoracic
-    df_dq[17] = 0.3423449100922144 * seat_back_force__d_thoracic
+    df_dq[coordinate::z_pelvis * NQ + coordinate::thoracic] = 0.3423449100922144
+        * seat_back_force__d_thoracic
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_thoracic
         - belt_span1_tension * belt_span1_stretch__d_z_pelvis__d_thoracic
         - p.m_arms * arms_com_z_rate_rate__d_thoracic
@@ -6275,31 +6304,29 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_z_rate_rate__d_thoracic
         - p.m_thorax * thorax_com_z_rate_rate__d_thoracic
         - 0.9395743517859316 * seat_back_friction__d_thoracic;
-    // d f[z_pelvis] / d neck_base
-    df_dq[18] = -p.m_head * head_com_z_rate_rate__d_neck_base
+    df_dq[coordinate::z_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_z_rate_rate__d_neck_base
         - p.m_neck * neck_com_z_rate_rate__d_neck_base;
-    // d f[z_pelvis] / d head_nod
-    df_dq[19] = -p.m_head * head_com_z_rate_rate__d_head_nod;
-    // d f[z_pelvis] / d shoulder
-    df_dq[20] = -p.m_arms * arms_com_z_rate_rate__d_shoulder;
-    // d f[z_pelvis] / d hip
-    df_dq[21] = floor_heel_force__d_pitch_pelvis
+    df_dq[coordinate::z_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_z_rate_rate__d_head_nod;
+    df_dq[coordinate::z_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_z_rate_rate__d_shoulder;
+    df_dq[coordinate::z_pelvis * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis
         + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis
         + seat_thighs_force__d_pitch_pelvis
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis;
-    // d f[z_pelvis] / d knee
-    df_dq[22] = floor_heel_force__d_knee - p.m_shanks * shanks_com_z_rate_rate__d_knee
+    df_dq[coordinate::z_pelvis * NQ + coordinate::knee] = floor_heel_force__d_knee
+        - p.m_shanks * shanks_com_z_rate_rate__d_knee
         + 0.5432512781572744 * toeboard_force__d_knee;
-    // d f[z_pelvis] / d slip_dring
-    df_dq[24] = belt_span1_stretch__d_z_pelvis
+    df_dq[coordinate::z_pelvis * NQ + coordinate::slip_dring] = belt_span1_stretch__d_z_pelvis
         * belt_span1_tension__d_belt_span1_stretch;
-    // d f[z_pelvis] / d slip_buckle
-    df_dq[25] = belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_belt_span2_stretch
+    df_dq[coordinate::z_pelvis * NQ + coordinate::slip_buckle] = belt_span2_stretch__d_z_pelvis
+        * belt_span2_tension__d_belt_span2_stretch
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_belt_span1_stretch;
-    // d f[pitch_pelvis] / d x_pelvis
-    df_dq[26] = seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_pitch_pelvis)
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis
+        * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_stretch__d_pitch_pelvis * belt_span1_tension__d_x_pelvis
         - belt_span1_tension * belt_span1_stretch__d_pitch_pelvis__d_x_pelvis
         - belt_span2_stretch__d_pitch_pelvis * belt_span2_tension__d_x_pelvis
@@ -6307,8 +6334,7 @@ pub fn force_jacobians(
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_x_pelvis
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_x_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis;
-    // d f[pitch_pelvis] / d z_pelvis
-    df_dq[27] = floor_heel_penetration__d_pitch_pelvis
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration
         - belt_span1_stretch__d_pitch_pelvis * belt_span1_tension__d_z_pelvis
         - belt_span1_tension * belt_span1_stretch__d_pitch_pelvis__d_z_pelvis
@@ -6324,8 +6350,7 @@ pub fn force_jacobians(
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis;
-    // d f[pitch_pelvis] / d pitch_pelvis
-    df_dq[28] = p.m_abdomen
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis
             * (-abdomen_com_x_rate_rate__d_pitch_pelvis - abdomen_com_z_rate_rate)
             + u.w * abdomen_x__d_pitch_pelvis__d_pitch_pelvis
@@ -6418,8 +6443,7 @@ pub fn force_jacobians(
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[pitch_pelvis] / d lumbar
-    df_dq[29] = p.m_arms
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_arms
         * (u.w * arms_x__d_pitch_pelvis__d_lumbar
             - arms_com_x__d_lumbar * arms_com_z_rate_rate
             - arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_lumbar
@@ -6468,8 +6492,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_lumbar
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[pitch_pelvis] / d thoracic
-    df_dq[30] = p.m_arms
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (u.w * arms_x__d_pitch_pelvis__d_thoracic
             - arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_thoracic
             - arms_com_x__d_thoracic * arms_com_z_rate_rate
@@ -6509,8 +6532,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_thoracic
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[pitch_pelvis] / d neck_base
-    df_dq[31] = p.m_head
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (u.w * head_x__d_pitch_pelvis__d_neck_base
             - head_com_x__d_neck_base * head_com_z_rate_rate
             - head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_neck_base
@@ -6526,24 +6548,21 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[pitch_pelvis] / d head_nod
-    df_dq[32] = p.m_head
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_pitch_pelvis * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[pitch_pelvis] / d shoulder
-    df_dq[33] = p.m_arms
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_shoulder
             - arms_com_x__d_shoulder * arms_com_z_rate_rate
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_pitch_pelvis * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[pitch_pelvis] / d hip
-    df_dq[34] = p.m_shanks
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             + u.w * shanks_x__d_pitch_pelvis__d_pitch_pelvis
@@ -6570,8 +6589,7 @@ pub fn force_jacobians(
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[pitch_pelvis] / d knee
-    df_dq[35] = p.m_shanks
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_z_rate_rate
             - shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -6582,25 +6600,22 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee;
-    // d f[pitch_pelvis] / d slip_dring
-    df_dq[37] = belt_span1_stretch__d_pitch_pelvis
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::slip_dring] = belt_span1_stretch__d_pitch_pelvis
         * belt_span1_tension__d_belt_span1_stretch;
-    // d f[pitch_pelvis] / d slip_buckle
-    df_dq[38] = belt_span2_stretch__d_pitch_pelvis
+    df_dq[coordinate::pitch_pelvis * NQ + coordinate::slip_buckle] = belt_span2_stretch__d_pitch_pelvis
         * belt_span2_tension__d_belt_span2_stretch
         - belt_span1_stretch__d_pitch_pelvis * belt_span1_tension__d_belt_span1_stretch;
-    // d f[lumbar] / d x_pelvis
-    df_dq[39] = seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_lumbar)
+    df_dq[coordinate::lumbar * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis
+        * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_stretch__d_lumbar * belt_span1_tension__d_x_pelvis
         - belt_span1_tension * belt_span1_stretch__d_lumbar__d_x_pelvis
         - seat_back_penetration__d_lumbar * seat_back_force__d_x_pelvis;
-    // d f[lumbar] / d z_pelvis
-    df_dq[40] = seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_lumbar)
+    df_dq[coordinate::lumbar * NQ + coordinate::z_pelvis] = seat_back_friction__d_z_pelvis
+        * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_stretch__d_lumbar * belt_span1_tension__d_z_pelvis
         - belt_span1_tension * belt_span1_stretch__d_lumbar__d_z_pelvis
         - seat_back_penetration__d_lumbar * seat_back_force__d_z_pelvis;
-    // d f[lumbar] / d pitch_pelvis
-    df_dq[41] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_lumbar
             * (-arms_com_x_rate_rate__d_pitch_pelvis - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_lumbar
@@ -6649,8 +6664,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_lumbar * seat_back_force__d_pitch_pelvis
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[lumbar] / d lumbar
-    df_dq[42] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_lumbar
             * (-arms_com_x_rate_rate__d_lumbar - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_lumbar
@@ -6699,8 +6713,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_lumbar * seat_back_force__d_lumbar
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[lumbar] / d thoracic
-    df_dq[43] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (u.w * arms_x__d_pitch_pelvis__d_thoracic
             - arms_com_x__d_lumbar * arms_com_x_rate_rate__d_thoracic
             - arms_com_x__d_thoracic * arms_com_z_rate_rate
@@ -6740,8 +6753,7 @@ pub fn force_jacobians(
         - seat_back_penetration__d_lumbar * seat_back_force__d_thoracic
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[lumbar] / d neck_base
-    df_dq[44] = p.m_head
+    df_dq[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (u.w * head_x__d_pitch_pelvis__d_neck_base
             - head_com_x__d_lumbar * head_com_x_rate_rate__d_neck_base
             - head_com_x__d_neck_base * head_com_z_rate_rate
@@ -6757,38 +6769,35 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[lumbar] / d head_nod
-    df_dq[45] = p.m_head
+    df_dq[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_lumbar * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_lumbar * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[lumbar] / d shoulder
-    df_dq[46] = p.m_arms
+    df_dq[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate__d_shoulder
             - arms_com_x__d_shoulder * arms_com_z_rate_rate
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_lumbar * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[lumbar] / d slip_dring
-    df_dq[50] = belt_span1_stretch__d_lumbar * belt_span1_tension__d_belt_span1_stretch;
-    // d f[lumbar] / d slip_buckle
-    df_dq[51] = -belt_span1_stretch__d_lumbar * belt_span1_tension__d_belt_span1_stretch;
-    // d f[thoracic] / d x_pelvis
-    df_dq[52] = seat_back_friction__d_x_pelvis * (0.1 + seat_back_along__d_thoracic)
+    df_dq[coordinate::lumbar * NQ + coordinate::slip_dring] = belt_span1_stretch__d_lumbar
+        * belt_span1_tension__d_belt_span1_stretch;
+    df_dq[coordinate::lumbar * NQ + coordinate::slip_buckle] = -belt_span1_stretch__d_lumbar
+        * belt_span1_tension__d_belt_span1_stretch;
+    df_dq[coordinate::thoracic * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis
+        * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_stretch__d_thoracic * belt_span1_tension__d_x_pelvis
         - belt_span1_tension * belt_span1_stretch__d_thoracic__d_x_pelvis
         - seat_back_penetration__d_thoracic * seat_back_force__d_x_pelvis;
-    // d f[thoracic] / d z_pelvis
-    df_dq[53] = seat_back_friction__d_z_pelvis * (0.1 + seat_back_along__d_thoracic)
+    df_dq[coordinate::thoracic * NQ + coordinate::z_pelvis] = seat_back_friction__d_z_pelvis
+        * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_stretch__d_thoracic * belt_span1_tension__d_z_pelvis
         - belt_span1_tension * belt_span1_stretch__d_thoracic__d_z_pelvis
         - seat_back_penetration__d_thoracic * seat_back_force__d_z_pelvis;
-    // d f[thoracic] / d pitch_pelvis
-    df_dq[54] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_thoracic
             * (-arms_com_x_rate_rate__d_pitch_pelvis - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_thoracic
@@ -6828,8 +6837,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_pitch_pelvis * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[thoracic] / d lumbar
-    df_dq[55] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_thoracic
             * (-arms_com_x_rate_rate__d_lumbar - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_thoracic
@@ -6869,8 +6877,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_lumbar * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[thoracic] / d thoracic
-    df_dq[56] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic
             * (-arms_com_x_rate_rate__d_thoracic - arms_com_z_rate_rate)
             + u.w * arms_x__d_pitch_pelvis__d_thoracic
@@ -6910,8 +6917,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_thoracic * (0.1 + seat_back_along__d_thoracic)
         + thorax_cos * p.m_thorax * (1.2753 - 0.02 * u.w)
         - thorax_sin * p.m_thorax * (-0.1962 - 0.13 * u.w);
-    // d f[thoracic] / d neck_base
-    df_dq[57] = p.m_head
+    df_dq[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (u.w * head_x__d_pitch_pelvis__d_neck_base
             - head_com_x__d_neck_base * head_com_z_rate_rate
             - head_com_x__d_thoracic * head_com_x_rate_rate__d_neck_base
@@ -6927,30 +6933,25 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[thoracic] / d head_nod
-    df_dq[58] = p.m_head
+    df_dq[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_thoracic * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_thoracic * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[thoracic] / d shoulder
-    df_dq[59] = p.m_arms
+    df_dq[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_z_rate_rate
             - arms_com_x__d_thoracic * arms_com_x_rate_rate__d_shoulder
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[thoracic] / d slip_dring
-    df_dq[63] = belt_span1_stretch__d_thoracic
+    df_dq[coordinate::thoracic * NQ + coordinate::slip_dring] = belt_span1_stretch__d_thoracic
         * belt_span1_tension__d_belt_span1_stretch;
-    // d f[thoracic] / d slip_buckle
-    df_dq[64] = -belt_span1_stretch__d_thoracic
+    df_dq[coordinate::thoracic * NQ + coordinate::slip_buckle] = -belt_span1_stretch__d_thoracic
         * belt_span1_tension__d_belt_span1_stretch;
-    // d f[neck_base] / d pitch_pelvis
-    df_dq[67] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_pitch_pelvis - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -6966,8 +6967,7 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d lumbar
-    df_dq[68] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_lumbar - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -6983,8 +6983,7 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d thoracic
-    df_dq[69] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_thoracic - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -7000,8 +6999,7 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d neck_base
-    df_dq[70] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base
             * (-head_com_x_rate_rate__d_neck_base - head_com_z_rate_rate)
             + u.w * head_x__d_pitch_pelvis__d_neck_base
@@ -7017,100 +7015,87 @@ pub fn force_jacobians(
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_neck
         + neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
         - neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-    // d f[neck_base] / d head_nod
-    df_dq[71] = p.m_head
+    df_dq[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_z_rate_rate
             - head_com_x__d_neck_base * head_com_x_rate_rate__d_head_nod
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d pitch_pelvis
-    df_dq[80] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_pitch_pelvis - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_pitch_pelvis)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d lumbar
-    df_dq[81] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_lumbar - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_lumbar)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d thoracic
-    df_dq[82] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_thoracic - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_thoracic)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d neck_base
-    df_dq[83] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_neck_base - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_neck_base)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-    // d f[head_nod] / d head_nod
-    df_dq[84] = p.m_head
+    df_dq[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod
             * (-head_com_x_rate_rate__d_head_nod - head_com_z_rate_rate)
             - head_com_x_rate_rate * head_com_x__d_pitch_pelvis__d_head_nod
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_head_nod)
         + head_cos * p.m_head * (0.5886 - 0.03 * u.w)
         - head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_head;
-    // d f[shoulder] / d pitch_pelvis
-    df_dq[93] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_pitch_pelvis - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_pitch_pelvis)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[shoulder] / d lumbar
-    df_dq[94] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_lumbar - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_lumbar)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[shoulder] / d thoracic
-    df_dq[95] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_thoracic - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_thoracic)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772);
-    // d f[shoulder] / d shoulder
-    df_dq[98] = p.m_arms
+    df_dq[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder
             * (-arms_com_x_rate_rate__d_shoulder - arms_com_z_rate_rate)
             - arms_com_x_rate_rate * arms_com_x__d_pitch_pelvis__d_shoulder
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_shoulder)
         + arms_cos * p.m_arms * (-1.7658 - 0.12 * u.w)
         - arms_sin * p.m_arms * (0.18 * u.w - 1.1772) - p.k_shoulder;
-    // d f[hip] / d x_pelvis
-    df_dq[104] = -knee_bolster_penetration__d_pitch_pelvis
+    df_dq[coordinate::hip * NQ + coordinate::x_pelvis] = -knee_bolster_penetration__d_pitch_pelvis
         * knee_bolster_force__d_x_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis;
-    // d f[hip] / d z_pelvis
-    df_dq[105] = floor_heel_penetration__d_pitch_pelvis
+    df_dq[coordinate::hip * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis
         + seat_thighs_friction__d_z_pelvis * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis;
-    // d f[hip] / d pitch_pelvis
-    df_dq[106] = p.m_shanks
+    df_dq[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             + u.w * shanks_x__d_pitch_pelvis__d_pitch_pelvis
@@ -7137,8 +7122,7 @@ pub fn force_jacobians(
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[hip] / d hip
-    df_dq[112] = p.m_shanks
+    df_dq[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             + u.w * shanks_x__d_pitch_pelvis__d_pitch_pelvis
@@ -7166,8 +7150,7 @@ pub fn force_jacobians(
         - thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis;
-    // d f[hip] / d knee
-    df_dq[113] = p.m_shanks
+    df_dq[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_z_rate_rate
             - shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7178,14 +7161,12 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee;
-    // d f[knee] / d x_pelvis
-    df_dq[117] = -toeboard_penetration__d_knee * toeboard_force__d_x_pelvis;
-    // d f[knee] / d z_pelvis
-    df_dq[118] = floor_heel_penetration__d_knee
+    df_dq[coordinate::knee * NQ + coordinate::x_pelvis] = -toeboard_penetration__d_knee
+        * toeboard_force__d_x_pelvis;
+    df_dq[coordinate::knee * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_knee
         * floor_heel_force__d_floor_heel_penetration
         - toeboard_penetration__d_knee * toeboard_force__d_z_pelvis;
-    // d f[knee] / d pitch_pelvis
-    df_dq[119] = p.m_shanks
+    df_dq[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_knee
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7196,8 +7177,7 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis;
-    // d f[knee] / d hip
-    df_dq[125] = p.m_shanks
+    df_dq[coordinate::knee * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_knee
             * (-shanks_com_x_rate_rate__d_pitch_pelvis - shanks_com_z_rate_rate)
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7208,8 +7188,7 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis;
-    // d f[knee] / d knee
-    df_dq[126] = p.m_shanks
+    df_dq[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee
             * (-shanks_com_x_rate_rate__d_knee - shanks_com_z_rate_rate)
             - shanks_com_x_rate_rate * shanks_com_x__d_pitch_pelvis__d_knee
@@ -7220,54 +7199,44 @@ pub fn force_jacobians(
         - shanks_sin * p.m_shanks * (0.22 * u.w - 0.6867)
         - toeboard_force * toeboard_penetration__d_pitch_pelvis__d_knee
         - toeboard_penetration__d_knee * toeboard_force__d_knee;
-    // d f[belt_payout] / d belt_payout
-    df_dq[140] = belt_segment0_length__d_belt_segment0_dz
+    df_dq[coordinate::belt_payout * NQ + coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_payout
         + belt_span0_tension * belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
-    // d f[belt_payout] / d slip_dring
-    df_dq[141] = belt_segment0_length__d_belt_segment0_dz
+    df_dq[coordinate::belt_payout * NQ + coordinate::slip_dring] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_span0_stretch;
-    // d f[slip_dring] / d x_pelvis
-    df_dq[143] = belt_span1_tension__d_x_pelvis - belt_dring_friction__d_x_pelvis;
-    // d f[slip_dring] / d z_pelvis
-    df_dq[144] = belt_span1_tension__d_z_pelvis - belt_dring_friction__d_z_pelvis;
-    // d f[slip_dring] / d pitch_pelvis
-    df_dq[145] = belt_span1_tension__d_pitch_pelvis
+    df_dq[coordinate::slip_dring * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis
+        - belt_dring_friction__d_x_pelvis;
+    df_dq[coordinate::slip_dring * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis
+        - belt_dring_friction__d_z_pelvis;
+    df_dq[coordinate::slip_dring * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis
         - belt_dring_friction__d_pitch_pelvis;
-    // d f[slip_dring] / d lumbar
-    df_dq[146] = belt_span1_tension__d_lumbar - belt_dring_friction__d_lumbar;
-    // d f[slip_dring] / d thoracic
-    df_dq[147] = belt_span1_tension__d_thoracic - belt_dring_friction__d_thoracic;
-    // d f[slip_dring] / d belt_payout
-    df_dq[153] = -belt_dring_friction__d_belt_payout - belt_span0_tension__d_belt_payout;
-    // d f[slip_dring] / d slip_dring
-    df_dq[154] = -belt_dring_friction__d_slip_dring
+    df_dq[coordinate::slip_dring * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar
+        - belt_dring_friction__d_lumbar;
+    df_dq[coordinate::slip_dring * NQ + coordinate::thoracic] = belt_span1_tension__d_thoracic
+        - belt_dring_friction__d_thoracic;
+    df_dq[coordinate::slip_dring * NQ + coordinate::belt_payout] = -belt_dring_friction__d_belt_payout
+        - belt_span0_tension__d_belt_payout;
+    df_dq[coordinate::slip_dring * NQ + coordinate::slip_dring] = -belt_dring_friction__d_slip_dring
         - belt_span0_tension__d_belt_span0_stretch
         - belt_span1_tension__d_belt_span1_stretch;
-    // d f[slip_dring] / d slip_buckle
-    df_dq[155] = belt_span1_tension__d_belt_span1_stretch;
-    // d f[slip_buckle] / d x_pelvis
-    df_dq[156] = belt_span2_tension__d_x_pelvis - belt_buckle_friction__d_x_pelvis
-        - belt_span1_tension__d_x_pelvis;
-    // d f[slip_buckle] / d z_pelvis
-    df_dq[157] = belt_span2_tension__d_z_pelvis - belt_buckle_friction__d_z_pelvis
-        - belt_span1_tension__d_z_pelvis;
-    // d f[slip_buckle] / d pitch_pelvis
-    df_dq[158] = belt_span2_tension__d_pitch_pelvis
+    df_dq[coordinate::slip_dring * NQ + coordinate::slip_buckle] = belt_span1_tension__d_belt_span1_stretch;
+    df_dq[coordinate::slip_buckle * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis
+        - belt_buckle_friction__d_x_pelvis - belt_span1_tension__d_x_pelvis;
+    df_dq[coordinate::slip_buckle * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis
+        - belt_buckle_friction__d_z_pelvis - belt_span1_tension__d_z_pelvis;
+    df_dq[coordinate::slip_buckle * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis
         - belt_buckle_friction__d_pitch_pelvis - belt_span1_tension__d_pitch_pelvis;
-    // d f[slip_buckle] / d lumbar
-    df_dq[159] = -belt_buckle_friction__d_lumbar - belt_span1_tension__d_lumbar;
-    // d f[slip_buckle] / d thoracic
-    df_dq[160] = -belt_buckle_friction__d_thoracic - belt_span1_tension__d_thoracic;
-    // d f[slip_buckle] / d slip_dring
-    df_dq[167] = belt_span1_tension__d_belt_span1_stretch
+    df_dq[coordinate::slip_buckle * NQ + coordinate::lumbar] = -belt_buckle_friction__d_lumbar
+        - belt_span1_tension__d_lumbar;
+    df_dq[coordinate::slip_buckle * NQ + coordinate::thoracic] = -belt_buckle_friction__d_thoracic
+        - belt_span1_tension__d_thoracic;
+    df_dq[coordinate::slip_buckle * NQ + coordinate::slip_dring] = belt_span1_tension__d_belt_span1_stretch
         - belt_buckle_friction__d_slip_dring;
-    // d f[slip_buckle] / d slip_buckle
-    df_dq[168] = belt_buckle_friction__d_slip_dring
+    df_dq[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = belt_buckle_friction__d_slip_dring
         - belt_span1_tension__d_belt_span1_stretch
         - belt_span2_tension__d_belt_span2_stretch;
-    // d f[x_pelvis] / d x_pelvis_dot
-    df_dqd[0] = 0.9395743517859316 * seat_back_force__d_x_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = 0.9395743517859316
+        * seat_back_force__d_x_pelvis_dot
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_x_pelvis_dot
         - belt_span2_stretch__d_x_pelvis * belt_span2_tension__d_x_pelvis_dot
         - 0.9983713344239766 * knee_bolster_force__d_x_pelvis_dot
@@ -7275,16 +7244,16 @@ pub fn force_jacobians(
         + seat_pelvis_friction__d_seat_pelvis_slip_rate
         + seat_thighs_friction__d_seat_thighs_slip_rate
         - 0.8395701571521511 * toeboard_force__d_x_pelvis_dot;
-    // d f[x_pelvis] / d z_pelvis_dot
-    df_dqd[1] = 0.9395743517859316 * seat_back_force__d_z_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::z_pelvis] = 0.9395743517859316
+        * seat_back_force__d_z_pelvis_dot
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_z_pelvis_dot
         - belt_span2_stretch__d_x_pelvis * belt_span2_tension__d_z_pelvis_dot
         - 0.9983713344239766 * knee_bolster_force__d_z_pelvis_dot
         + 0.3423449100922144 * seat_back_friction__d_z_pelvis_dot
         + seat_pelvis_friction__d_z_pelvis_dot + seat_thighs_friction__d_z_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_z_pelvis_dot;
-    // d f[x_pelvis] / d pitch_pelvis_dot
-    df_dqd[2] = 0.9395743517859316 * seat_back_force__d_pitch_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = 0.9395743517859316
+        * seat_back_force__d_pitch_pelvis_dot
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_pitch_pelvis_dot
         - belt_span2_stretch__d_x_pelvis * belt_span2_tension__d_pitch_pelvis_dot
         - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis_dot
@@ -7300,8 +7269,8 @@ pub fn force_jacobians(
         + seat_pelvis_friction__d_pitch_pelvis_dot
         + seat_thighs_friction__d_pitch_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[x_pelvis] / d lumbar_dot
-    df_dqd[3] = 0.9395743517859316 * seat_back_force__d_lumbar_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::lumbar] = 0.9395743517859316
+        * seat_back_force__d_lumbar_dot
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_lumbar_dot
         - p.m_abdomen * abdomen_com_x_rate_rate__d_lumbar_dot
         - p.m_arms * arms_com_x_rate_rate__d_lumbar_dot
@@ -7309,46 +7278,43 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_x_rate_rate__d_lumbar_dot
         - p.m_thorax * thorax_com_x_rate_rate__d_lumbar_dot
         + 0.3423449100922144 * seat_back_friction__d_lumbar_dot;
-    // d f[x_pelvis] / d thoracic_dot
-    df_dqd[4] = 0.9395743517859316 * seat_back_force__d_thoracic_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::thoracic] = 0.9395743517859316
+        * seat_back_force__d_thoracic_dot
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_thoracic_dot
         - p.m_arms * arms_com_x_rate_rate__d_thoracic_dot
         - p.m_head * head_com_x_rate_rate__d_thoracic_dot
         - p.m_neck * neck_com_x_rate_rate__d_thoracic_dot
         - p.m_thorax * thorax_com_x_rate_rate__d_thoracic_dot
         + 0.3423449100922144 * seat_back_friction__d_thoracic_dot;
-    // d f[x_pelvis] / d neck_base_dot
-    df_dqd[5] = -p.m_head * head_com_x_rate_rate__d_neck_base_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_x_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_x_rate_rate__d_neck_base_dot;
-    // d f[x_pelvis] / d head_nod_dot
-    df_dqd[6] = -p.m_head * head_com_x_rate_rate__d_head_nod_dot;
-    // d f[x_pelvis] / d shoulder_dot
-    df_dqd[7] = -p.m_arms * arms_com_x_rate_rate__d_shoulder_dot;
-    // d f[x_pelvis] / d hip_dot
-    df_dqd[8] = seat_thighs_friction__d_pitch_pelvis_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_x_rate_rate__d_head_nod_dot;
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_x_rate_rate__d_shoulder_dot;
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::hip] = seat_thighs_friction__d_pitch_pelvis_dot
         - 0.9983713344239766 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_shanks * shanks_com_x_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_x_rate_rate__d_pitch_pelvis_dot
         - 0.8395701571521511 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[x_pelvis] / d knee_dot
-    df_dqd[9] = -p.m_shanks * shanks_com_x_rate_rate__d_knee_dot
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::knee] = -p.m_shanks
+        * shanks_com_x_rate_rate__d_knee_dot
         - 0.8395701571521511 * toeboard_force__d_knee_dot;
-    // d f[x_pelvis] / d slip_dring_dot
-    df_dqd[11] = belt_span1_stretch__d_x_pelvis
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::slip_dring] = belt_span1_stretch__d_x_pelvis
         * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[x_pelvis] / d slip_buckle_dot
-    df_dqd[12] = belt_span2_stretch__d_x_pelvis
+    df_dqd[coordinate::x_pelvis * NQ + coordinate::slip_buckle] = belt_span2_stretch__d_x_pelvis
         * belt_span2_tension__d_belt_span2_stretch_rate
         - belt_span1_stretch__d_x_pelvis * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[z_pelvis] / d x_pelvis_dot
-    df_dqd[13] = 0.05704979053851295 * knee_bolster_force__d_x_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = 0.05704979053851295
+        * knee_bolster_force__d_x_pelvis_dot
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_x_pelvis_dot
         - belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_x_pelvis_dot
         + 0.3423449100922144 * seat_back_force__d_x_pelvis_dot
         - 0.9395743517859316 * seat_back_friction__d_x_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_x_pelvis_dot;
-    // d f[z_pelvis] / d z_pelvis_dot
-    df_dqd[14] = 0.05704979053851295 * knee_bolster_force__d_z_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = 0.05704979053851295
+        * knee_bolster_force__d_z_pelvis_dot
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_z_pelvis_dot
         - belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_z_pelvis_dot
         - floor_heel_force__d_floor_heel_penetration_rate
@@ -7357,8 +7323,7 @@ pub fn force_jacobians(
         - seat_pelvis_force__d_seat_pelvis_penetration_rate
         - seat_thighs_force__d_seat_thighs_penetration_rate
         + 0.5432512781572744 * toeboard_force__d_z_pelvis_dot;
-    // d f[z_pelvis] / d pitch_pelvis_dot
-    df_dqd[15] = floor_heel_force__d_pitch_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis_dot
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_pitch_pelvis_dot
         - belt_span2_stretch__d_z_pelvis * belt_span2_tension__d_pitch_pelvis_dot
         + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis_dot
@@ -7374,8 +7339,8 @@ pub fn force_jacobians(
         - 0.9395743517859316 * seat_back_friction__d_pitch_pelvis_dot
         + seat_pelvis_force__d_pitch_pelvis_dot + seat_thighs_force__d_pitch_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[z_pelvis] / d lumbar_dot
-    df_dqd[16] = 0.3423449100922144 * seat_back_force__d_lumbar_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::lumbar] = 0.3423449100922144
+        * seat_back_force__d_lumbar_dot
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_lumbar_dot
         - p.m_abdomen * abdomen_com_z_rate_rate__d_lumbar_dot
         - p.m_arms * arms_com_z_rate_rate__d_lumbar_dot
@@ -7383,41 +7348,36 @@ pub fn force_jacobians(
         - p.m_neck * neck_com_z_rate_rate__d_lumbar_dot
         - p.m_thorax * thorax_com_z_rate_rate__d_lumbar_dot
         - 0.9395743517859316 * seat_back_friction__d_lumbar_dot;
-    // d f[z_pelvis] / d thoracic_dot
-    df_dqd[17] = 0.3423449100922144 * seat_back_force__d_thoracic_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::thoracic] = 0.3423449100922144
+        * seat_back_force__d_thoracic_dot
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_thoracic_dot
         - p.m_arms * arms_com_z_rate_rate__d_thoracic_dot
         - p.m_head * head_com_z_rate_rate__d_thoracic_dot
         - p.m_neck * neck_com_z_rate_rate__d_thoracic_dot
         - p.m_thorax * thorax_com_z_rate_rate__d_thoracic_dot
         - 0.9395743517859316 * seat_back_friction__d_thoracic_dot;
-    // d f[z_pelvis] / d neck_base_dot
-    df_dqd[18] = -p.m_head * head_com_z_rate_rate__d_neck_base_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::neck_base] = -p.m_head
+        * head_com_z_rate_rate__d_neck_base_dot
         - p.m_neck * neck_com_z_rate_rate__d_neck_base_dot;
-    // d f[z_pelvis] / d head_nod_dot
-    df_dqd[19] = -p.m_head * head_com_z_rate_rate__d_head_nod_dot;
-    // d f[z_pelvis] / d shoulder_dot
-    df_dqd[20] = -p.m_arms * arms_com_z_rate_rate__d_shoulder_dot;
-    // d f[z_pelvis] / d hip_dot
-    df_dqd[21] = floor_heel_force__d_pitch_pelvis_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::head_nod] = -p.m_head
+        * head_com_z_rate_rate__d_head_nod_dot;
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::shoulder] = -p.m_arms
+        * arms_com_z_rate_rate__d_shoulder_dot;
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis_dot
         + 0.05704979053851295 * knee_bolster_force__d_pitch_pelvis_dot
         - p.m_shanks * shanks_com_z_rate_rate__d_pitch_pelvis_dot
         - p.m_thighs * thighs_com_z_rate_rate__d_pitch_pelvis_dot
         + seat_thighs_force__d_pitch_pelvis_dot
         + 0.5432512781572744 * toeboard_force__d_pitch_pelvis_dot;
-    // d f[z_pelvis] / d knee_dot
-    df_dqd[22] = floor_heel_force__d_knee_dot
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::knee] = floor_heel_force__d_knee_dot
         - p.m_shanks * shanks_com_z_rate_rate__d_knee_dot
         + 0.5432512781572744 * toeboard_force__d_knee_dot;
-    // d f[z_pelvis] / d slip_dring_dot
-    df_dqd[24] = belt_span1_stretch__d_z_pelvis
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::slip_dring] = belt_span1_stretch__d_z_pelvis
         * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[z_pelvis] / d slip_buckle_dot
-    df_dqd[25] = belt_span2_stretch__d_z_pelvis
+    df_dqd[coordinate::z_pelvis * NQ + coordinate::slip_buckle] = belt_span2_stretch__d_z_pelvis
         * belt_span2_tension__d_belt_span2_stretch_rate
         - belt_span1_stretch__d_z_pelvis * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[pitch_pelvis] / d x_pelvis_dot
-    df_dqd[26] = seat_back_friction__d_x_pelvis_dot
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis_dot
         * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_stretch__d_pitch_pelvis * belt_span1_tension__d_x_pelvis_dot
         - belt_span2_stretch__d_pitch_pelvis * belt_span2_tension__d_x_pelvis_dot
@@ -7428,8 +7388,7 @@ pub fn force_jacobians(
         + seat_thighs_friction__d_seat_thighs_slip_rate
             * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis_dot;
-    // d f[pitch_pelvis] / d z_pelvis_dot
-    df_dqd[27] = floor_heel_penetration__d_pitch_pelvis
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate
         - belt_span1_stretch__d_pitch_pelvis * belt_span1_tension__d_z_pelvis_dot
         - belt_span2_stretch__d_pitch_pelvis * belt_span2_tension__d_z_pelvis_dot
@@ -7445,8 +7404,7 @@ pub fn force_jacobians(
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration_rate
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis_dot;
-    // d f[pitch_pelvis] / d pitch_pelvis_dot
-    df_dqd[28] = p.m_abdomen
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (-abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate__d_pitch_pelvis_dot
             - abdomen_com_z__d_pitch_pelvis
                 * abdomen_com_z_rate_rate__d_pitch_pelvis_dot)
@@ -7490,8 +7448,7 @@ pub fn force_jacobians(
             * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[pitch_pelvis] / d lumbar_dot
-    df_dqd[29] = p.m_abdomen
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (-abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_rate__d_lumbar_dot
             - abdomen_com_z__d_pitch_pelvis * abdomen_com_z_rate_rate__d_lumbar_dot)
         + p.m_arms
@@ -7509,8 +7466,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_lumbar_dot * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_stretch__d_pitch_pelvis * belt_span1_tension__d_lumbar_dot
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_lumbar_dot;
-    // d f[pitch_pelvis] / d thoracic_dot
-    df_dqd[30] = p.m_arms
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_pitch_pelvis * arms_com_z_rate_rate__d_thoracic_dot)
         + p.m_head
@@ -7525,23 +7481,19 @@ pub fn force_jacobians(
         + seat_back_friction__d_thoracic_dot * (0.1 + seat_back_along__d_pitch_pelvis)
         - belt_span1_stretch__d_pitch_pelvis * belt_span1_tension__d_thoracic_dot
         - seat_back_penetration__d_pitch_pelvis * seat_back_force__d_thoracic_dot;
-    // d f[pitch_pelvis] / d neck_base_dot
-    df_dqd[31] = p.m_head
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_pitch_pelvis * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_pitch_pelvis * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_pitch_pelvis * neck_com_z_rate_rate__d_neck_base_dot);
-    // d f[pitch_pelvis] / d head_nod_dot
-    df_dqd[32] = p.m_head
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_pitch_pelvis * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_pitch_pelvis * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[pitch_pelvis] / d shoulder_dot
-    df_dqd[33] = p.m_arms
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_pitch_pelvis * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_pitch_pelvis * arms_com_z_rate_rate__d_shoulder_dot);
-    // d f[pitch_pelvis] / d hip_dot
-    df_dqd[34] = p.m_shanks
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_thighs
@@ -7555,30 +7507,26 @@ pub fn force_jacobians(
             * knee_bolster_force__d_pitch_pelvis_dot
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[pitch_pelvis] / d knee_dot
-    df_dqd[35] = p.m_shanks
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_knee_dot)
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_knee_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee_dot;
-    // d f[pitch_pelvis] / d slip_dring_dot
-    df_dqd[37] = belt_span1_stretch__d_pitch_pelvis
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::slip_dring] = belt_span1_stretch__d_pitch_pelvis
         * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[pitch_pelvis] / d slip_buckle_dot
-    df_dqd[38] = belt_span2_stretch__d_pitch_pelvis
+    df_dqd[coordinate::pitch_pelvis * NQ + coordinate::slip_buckle] = belt_span2_stretch__d_pitch_pelvis
         * belt_span2_tension__d_belt_span2_stretch_rate
         - belt_span1_stretch__d_pitch_pelvis
             * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[lumbar] / d x_pelvis_dot
-    df_dqd[39] = seat_back_friction__d_x_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
+    df_dqd[coordinate::lumbar * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis_dot
+        * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_stretch__d_lumbar * belt_span1_tension__d_x_pelvis_dot
         - seat_back_penetration__d_lumbar * seat_back_force__d_x_pelvis_dot;
-    // d f[lumbar] / d z_pelvis_dot
-    df_dqd[40] = seat_back_friction__d_z_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
+    df_dqd[coordinate::lumbar * NQ + coordinate::z_pelvis] = seat_back_friction__d_z_pelvis_dot
+        * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_stretch__d_lumbar * belt_span1_tension__d_z_pelvis_dot
         - seat_back_penetration__d_lumbar * seat_back_force__d_z_pelvis_dot;
-    // d f[lumbar] / d pitch_pelvis_dot
-    df_dqd[41] = p.m_abdomen
+    df_dqd[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (-abdomen_com_x__d_lumbar * abdomen_com_x_rate_rate__d_pitch_pelvis_dot
             - abdomen_com_z__d_lumbar * abdomen_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_arms
@@ -7596,8 +7544,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_pitch_pelvis_dot * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_stretch__d_lumbar * belt_span1_tension__d_pitch_pelvis_dot
         - seat_back_penetration__d_lumbar * seat_back_force__d_pitch_pelvis_dot;
-    // d f[lumbar] / d lumbar_dot
-    df_dqd[42] = p.m_abdomen
+    df_dqd[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (-abdomen_com_x__d_lumbar * abdomen_com_x_rate_rate__d_lumbar_dot
             - abdomen_com_z__d_lumbar * abdomen_com_z_rate_rate__d_lumbar_dot)
         + p.m_arms
@@ -7615,8 +7562,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_lumbar_dot * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_stretch__d_lumbar * belt_span1_tension__d_lumbar_dot - p.c_lumbar
         - seat_back_penetration__d_lumbar * seat_back_force__d_lumbar_dot;
-    // d f[lumbar] / d thoracic_dot
-    df_dqd[43] = p.m_arms
+    df_dqd[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_lumbar * arms_com_z_rate_rate__d_thoracic_dot)
         + p.m_head
@@ -7631,37 +7577,31 @@ pub fn force_jacobians(
         + seat_back_friction__d_thoracic_dot * (0.1 + seat_back_along__d_lumbar)
         - belt_span1_stretch__d_lumbar * belt_span1_tension__d_thoracic_dot
         - seat_back_penetration__d_lumbar * seat_back_force__d_thoracic_dot;
-    // d f[lumbar] / d neck_base_dot
-    df_dqd[44] = p.m_head
+    df_dqd[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_lumbar * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_lumbar * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_lumbar * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_lumbar * neck_com_z_rate_rate__d_neck_base_dot);
-    // d f[lumbar] / d head_nod_dot
-    df_dqd[45] = p.m_head
+    df_dqd[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_lumbar * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_lumbar * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[lumbar] / d shoulder_dot
-    df_dqd[46] = p.m_arms
+    df_dqd[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_lumbar * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_lumbar * arms_com_z_rate_rate__d_shoulder_dot);
-    // d f[lumbar] / d slip_dring_dot
-    df_dqd[50] = belt_span1_stretch__d_lumbar
+    df_dqd[coordinate::lumbar * NQ + coordinate::slip_dring] = belt_span1_stretch__d_lumbar
         * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[lumbar] / d slip_buckle_dot
-    df_dqd[51] = -belt_span1_stretch__d_lumbar
+    df_dqd[coordinate::lumbar * NQ + coordinate::slip_buckle] = -belt_span1_stretch__d_lumbar
         * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[thoracic] / d x_pelvis_dot
-    df_dqd[52] = seat_back_friction__d_x_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
+    df_dqd[coordinate::thoracic * NQ + coordinate::x_pelvis] = seat_back_friction__d_x_pelvis_dot
+        * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_stretch__d_thoracic * belt_span1_tension__d_x_pelvis_dot
         - seat_back_penetration__d_thoracic * seat_back_force__d_x_pelvis_dot;
-    // d f[thoracic] / d z_pelvis_dot
-    df_dqd[53] = seat_back_friction__d_z_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
+    df_dqd[coordinate::thoracic * NQ + coordinate::z_pelvis] = seat_back_friction__d_z_pelvis_dot
+        * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_stretch__d_thoracic * belt_span1_tension__d_z_pelvis_dot
         - seat_back_penetration__d_thoracic * seat_back_force__d_z_pelvis_dot;
-    // d f[thoracic] / d pitch_pelvis_dot
-    df_dqd[54] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_pitch_pelvis_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_head
@@ -7676,8 +7616,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_pitch_pelvis_dot * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_stretch__d_thoracic * belt_span1_tension__d_pitch_pelvis_dot
         - seat_back_penetration__d_thoracic * seat_back_force__d_pitch_pelvis_dot;
-    // d f[thoracic] / d lumbar_dot
-    df_dqd[55] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_lumbar_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_lumbar_dot)
         + p.m_head
@@ -7692,8 +7631,7 @@ pub fn force_jacobians(
         + seat_back_friction__d_lumbar_dot * (0.1 + seat_back_along__d_thoracic)
         - belt_span1_stretch__d_thoracic * belt_span1_tension__d_lumbar_dot
         - seat_back_penetration__d_thoracic * seat_back_force__d_lumbar_dot;
-    // d f[thoracic] / d thoracic_dot
-    df_dqd[56] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_thoracic_dot)
         + p.m_head
@@ -7709,104 +7647,83 @@ pub fn force_jacobians(
         - belt_span1_stretch__d_thoracic * belt_span1_tension__d_thoracic_dot
         - p.c_thoracic
         - seat_back_penetration__d_thoracic * seat_back_force__d_thoracic_dot;
-    // d f[thoracic] / d neck_base_dot
-    df_dqd[57] = p.m_head
+    df_dqd[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_thoracic * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_thoracic * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_thoracic * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_thoracic * neck_com_z_rate_rate__d_neck_base_dot);
-    // d f[thoracic] / d head_nod_dot
-    df_dqd[58] = p.m_head
+    df_dqd[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_thoracic * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_thoracic * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[thoracic] / d shoulder_dot
-    df_dqd[59] = p.m_arms
+    df_dqd[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_thoracic * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_thoracic * arms_com_z_rate_rate__d_shoulder_dot);
-    // d f[thoracic] / d slip_dring_dot
-    df_dqd[63] = belt_span1_stretch__d_thoracic
+    df_dqd[coordinate::thoracic * NQ + coordinate::slip_dring] = belt_span1_stretch__d_thoracic
         * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[thoracic] / d slip_buckle_dot
-    df_dqd[64] = -belt_span1_stretch__d_thoracic
+    df_dqd[coordinate::thoracic * NQ + coordinate::slip_buckle] = -belt_span1_stretch__d_thoracic
         * belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[neck_base] / d pitch_pelvis_dot
-    df_dqd[67] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_pitch_pelvis_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_pitch_pelvis_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_pitch_pelvis_dot);
-    // d f[neck_base] / d lumbar_dot
-    df_dqd[68] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::lumbar] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_lumbar_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_lumbar_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_lumbar_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_lumbar_dot);
-    // d f[neck_base] / d thoracic_dot
-    df_dqd[69] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::thoracic] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_thoracic_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_thoracic_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_thoracic_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_thoracic_dot);
-    // d f[neck_base] / d neck_base_dot
-    df_dqd[70] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_neck_base_dot)
         + p.m_neck
             * (-neck_com_x__d_neck_base * neck_com_x_rate_rate__d_neck_base_dot
                 - neck_com_z__d_neck_base * neck_com_z_rate_rate__d_neck_base_dot)
         - p.c_neck;
-    // d f[neck_base] / d head_nod_dot
-    df_dqd[71] = p.m_head
+    df_dqd[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_neck_base * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_neck_base * head_com_z_rate_rate__d_head_nod_dot);
-    // d f[head_nod] / d pitch_pelvis_dot
-    df_dqd[80] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_pitch_pelvis_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_pitch_pelvis_dot);
-    // d f[head_nod] / d lumbar_dot
-    df_dqd[81] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::lumbar] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_lumbar_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_lumbar_dot);
-    // d f[head_nod] / d thoracic_dot
-    df_dqd[82] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::thoracic] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_thoracic_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_thoracic_dot);
-    // d f[head_nod] / d neck_base_dot
-    df_dqd[83] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::neck_base] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_neck_base_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_neck_base_dot);
-    // d f[head_nod] / d head_nod_dot
-    df_dqd[84] = p.m_head
+    df_dqd[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (-head_com_x__d_head_nod * head_com_x_rate_rate__d_head_nod_dot
             - head_com_z__d_head_nod * head_com_z_rate_rate__d_head_nod_dot) - p.c_head;
-    // d f[shoulder] / d pitch_pelvis_dot
-    df_dqd[93] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_pitch_pelvis_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_pitch_pelvis_dot);
-    // d f[shoulder] / d lumbar_dot
-    df_dqd[94] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_lumbar_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_lumbar_dot);
-    // d f[shoulder] / d thoracic_dot
-    df_dqd[95] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::thoracic] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_thoracic_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_thoracic_dot);
-    // d f[shoulder] / d shoulder_dot
-    df_dqd[98] = p.m_arms
+    df_dqd[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (-arms_com_x__d_shoulder * arms_com_x_rate_rate__d_shoulder_dot
             - arms_com_z__d_shoulder * arms_com_z_rate_rate__d_shoulder_dot)
         - p.c_shoulder;
-    // d f[hip] / d x_pelvis_dot
-    df_dqd[104] = seat_thighs_friction__d_seat_thighs_slip_rate
+    df_dqd[coordinate::hip * NQ + coordinate::x_pelvis] = seat_thighs_friction__d_seat_thighs_slip_rate
         * (0.07 + seat_thighs_along__d_pitch_pelvis)
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_x_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_x_pelvis_dot;
-    // d f[hip] / d z_pelvis_dot
-    df_dqd[105] = floor_heel_penetration__d_pitch_pelvis
+    df_dqd[coordinate::hip * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_pitch_pelvis
         * floor_heel_force__d_floor_heel_penetration_rate
         - knee_bolster_penetration__d_pitch_pelvis * knee_bolster_force__d_z_pelvis_dot
         + seat_thighs_friction__d_z_pelvis_dot
@@ -7814,8 +7731,7 @@ pub fn force_jacobians(
         + seat_thighs_penetration__d_pitch_pelvis
             * seat_thighs_force__d_seat_thighs_penetration_rate
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_z_pelvis_dot;
-    // d f[hip] / d pitch_pelvis_dot
-    df_dqd[106] = p.m_shanks
+    df_dqd[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_thighs
@@ -7829,8 +7745,7 @@ pub fn force_jacobians(
             * knee_bolster_force__d_pitch_pelvis_dot
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[hip] / d hip_dot
-    df_dqd[112] = p.m_shanks
+    df_dqd[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         + p.m_thighs
@@ -7844,88 +7759,65 @@ pub fn force_jacobians(
             * knee_bolster_force__d_pitch_pelvis_dot
         - seat_thighs_penetration__d_pitch_pelvis * seat_thighs_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_pitch_pelvis_dot;
-    // d f[hip] / d knee_dot
-    df_dqd[113] = p.m_shanks
+    df_dqd[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_rate__d_knee_dot
             - shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_rate__d_knee_dot)
         - floor_heel_penetration__d_pitch_pelvis * floor_heel_force__d_knee_dot
         - toeboard_penetration__d_pitch_pelvis * toeboard_force__d_knee_dot;
-    // d f[knee] / d x_pelvis_dot
-    df_dqd[117] = -toeboard_penetration__d_knee * toeboard_force__d_x_pelvis_dot;
-    // d f[knee] / d z_pelvis_dot
-    df_dqd[118] = floor_heel_penetration__d_knee
+    df_dqd[coordinate::knee * NQ + coordinate::x_pelvis] = -toeboard_penetration__d_knee
+        * toeboard_force__d_x_pelvis_dot;
+    df_dqd[coordinate::knee * NQ + coordinate::z_pelvis] = floor_heel_penetration__d_knee
         * floor_heel_force__d_floor_heel_penetration_rate
         - toeboard_penetration__d_knee * toeboard_force__d_z_pelvis_dot;
-    // d f[knee] / d pitch_pelvis_dot
-    df_dqd[119] = p.m_shanks
+    df_dqd[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_knee * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         - floor_heel_penetration__d_knee * floor_heel_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis_dot;
-    // d f[knee] / d hip_dot
-    df_dqd[125] = p.m_shanks
+    df_dqd[coordinate::knee * NQ + coordinate::hip] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - shanks_com_z__d_knee * shanks_com_z_rate_rate__d_pitch_pelvis_dot)
         - floor_heel_penetration__d_knee * floor_heel_force__d_pitch_pelvis_dot
         - toeboard_penetration__d_knee * toeboard_force__d_pitch_pelvis_dot;
-    // d f[knee] / d knee_dot
-    df_dqd[126] = p.m_shanks
+    df_dqd[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (-shanks_com_x__d_knee * shanks_com_x_rate_rate__d_knee_dot
             - shanks_com_z__d_knee * shanks_com_z_rate_rate__d_knee_dot) - p.c_knee
         - floor_heel_penetration__d_knee * floor_heel_force__d_knee_dot
         - toeboard_penetration__d_knee * toeboard_force__d_knee_dot;
-    // d f[belt_payout] / d belt_payout_dot
-    df_dqd[140] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_payout_dot;
-    // d f[belt_payout] / d slip_dring_dot
-    df_dqd[141] = belt_segment0_length__d_belt_segment0_dz
+    df_dqd[coordinate::belt_payout * NQ + coordinate::slip_dring] = belt_segment0_length__d_belt_segment0_dz
         * belt_span0_tension__d_belt_span0_stretch_rate;
-    // d f[slip_dring] / d x_pelvis_dot
-    df_dqd[143] = belt_span1_tension__d_x_pelvis_dot;
-    // d f[slip_dring] / d z_pelvis_dot
-    df_dqd[144] = belt_span1_tension__d_z_pelvis_dot;
-    // d f[slip_dring] / d pitch_pelvis_dot
-    df_dqd[145] = belt_span1_tension__d_pitch_pelvis_dot;
-    // d f[slip_dring] / d lumbar_dot
-    df_dqd[146] = belt_span1_tension__d_lumbar_dot;
-    // d f[slip_dring] / d thoracic_dot
-    df_dqd[147] = belt_span1_tension__d_thoracic_dot;
-    // d f[slip_dring] / d belt_payout_dot
-    df_dqd[153] = -belt_dring_friction__d_belt_payout_dot
+    df_dqd[coordinate::slip_dring * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis_dot;
+    df_dqd[coordinate::slip_dring * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis_dot;
+    df_dqd[coordinate::slip_dring * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis_dot;
+    df_dqd[coordinate::slip_dring * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar_dot;
+    df_dqd[coordinate::slip_dring * NQ + coordinate::thoracic] = belt_span1_tension__d_thoracic_dot;
+    df_dqd[coordinate::slip_dring * NQ + coordinate::belt_payout] = -belt_dring_friction__d_belt_payout_dot
         - belt_span0_tension__d_belt_payout_dot;
-    // d f[slip_dring] / d slip_dring_dot
-    df_dqd[154] = -belt_dring_friction__d_slip_dring_dot
+    df_dqd[coordinate::slip_dring * NQ + coordinate::slip_dring] = -belt_dring_friction__d_slip_dring_dot
         - belt_span0_tension__d_belt_span0_stretch_rate
         - belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[slip_dring] / d slip_buckle_dot
-    df_dqd[155] = belt_span1_tension__d_belt_span1_stretch_rate;
-    // d f[slip_buckle] / d x_pelvis_dot
-    df_dqd[156] = belt_span2_tension__d_x_pelvis_dot
+    df_dqd[coordinate::slip_dring * NQ + coordinate::slip_buckle] = belt_span1_tension__d_belt_span1_stretch_rate;
+    df_dqd[coordinate::slip_buckle * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis_dot
         - belt_buckle_friction__d_x_pelvis_dot - belt_span1_tension__d_x_pelvis_dot;
-    // d f[slip_buckle] / d z_pelvis_dot
-    df_dqd[157] = belt_span2_tension__d_z_pelvis_dot
+    df_dqd[coordinate::slip_buckle * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis_dot
         - belt_buckle_friction__d_z_pelvis_dot - belt_span1_tension__d_z_pelvis_dot;
-    // d f[slip_buckle] / d pitch_pelvis_dot
-    df_dqd[158] = belt_span2_tension__d_pitch_pelvis_dot
+    df_dqd[coordinate::slip_buckle * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis_dot
         - belt_buckle_friction__d_pitch_pelvis_dot
         - belt_span1_tension__d_pitch_pelvis_dot;
-    // d f[slip_buckle] / d lumbar_dot
-    df_dqd[159] = -belt_buckle_friction__d_lumbar_dot - belt_span1_tension__d_lumbar_dot;
-    // d f[slip_buckle] / d thoracic_dot
-    df_dqd[160] = -belt_buckle_friction__d_thoracic_dot
+    df_dqd[coordinate::slip_buckle * NQ + coordinate::lumbar] = -belt_buckle_friction__d_lumbar_dot
+        - belt_span1_tension__d_lumbar_dot;
+    df_dqd[coordinate::slip_buckle * NQ + coordinate::thoracic] = -belt_buckle_friction__d_thoracic_dot
         - belt_span1_tension__d_thoracic_dot;
-    // d f[slip_buckle] / d slip_dring_dot
-    df_dqd[167] = belt_span1_tension__d_belt_span1_stretch_rate
+    df_dqd[coordinate::slip_buckle * NQ + coordinate::slip_dring] = belt_span1_tension__d_belt_span1_stretch_rate
         - belt_buckle_friction__d_slip_dring_dot;
-    // d f[slip_buckle] / d slip_buckle_dot
-    df_dqd[168] = -belt_buckle_friction__d_slip_buckle_dot
+    df_dqd[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = -belt_buckle_friction__d_slip_buckle_dot
         - belt_span1_tension__d_belt_span1_stretch_rate
         - belt_span2_tension__d_belt_span2_stretch_rate;
-    // d f[x_pelvis] / d w
-    df_du[1] = p.m_abdomen + p.m_arms + p.m_head + p.m_neck + p.m_pelvis + p.m_shanks
-        + p.m_thighs + p.m_thorax;
-    // d f[pitch_pelvis] / d w
-    df_du[5] = p.m_abdomen
+    df_du[coordinate::x_pelvis * NU + input::w] = p.m_abdomen + p.m_arms + p.m_head
+        + p.m_neck + p.m_pelvis + p.m_shanks + p.m_thighs + p.m_thorax;
+    df_du[coordinate::pitch_pelvis * NU + input::w] = p.m_abdomen
         * (0.02 * abdomen_sin - 0.08 * abdomen_cos + abdomen_x__d_pitch_pelvis)
         + p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_pitch_pelvis)
         + p.m_head * (head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin)
@@ -7934,36 +7826,34 @@ pub fn force_jacobians(
         + p.m_thorax * (thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin)
         + p.m_pelvis * (0.03 * pelvis_sin - 0.05 * pelvis_cos)
         + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin);
-    // d f[lumbar] / d w
-    df_du[7] = p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
+    df_du[coordinate::lumbar * NU + input::w] = p.m_arms
+        * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_lumbar)
         + p.m_head * (head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin)
         + p.m_neck * (neck_x__d_lumbar - 0.055 * neck_cos - 0.01 * neck_sin)
         + p.m_thorax * (thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin)
         + p.m_abdomen * (0.02 * abdomen_sin - 0.08 * abdomen_cos);
-    // d f[thoracic] / d w
-    df_du[9] = p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
+    df_du[coordinate::thoracic * NU + input::w] = p.m_arms
+        * (0.18 * arms_cos - 0.12 * arms_sin + arms_x__d_thoracic)
         + p.m_head * (head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin)
         + p.m_neck * (neck_x__d_thoracic - 0.055 * neck_cos - 0.01 * neck_sin)
         + p.m_thorax * (-0.13 * thorax_cos - 0.02 * thorax_sin);
-    // d f[neck_base] / d w
-    df_du[11] = p.m_head * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
+    df_du[coordinate::neck_base * NU + input::w] = p.m_head
+        * (head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin)
         + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin);
-    // d f[head_nod] / d w
-    df_du[13] = p.m_head * (-0.06 * head_cos - 0.03 * head_sin);
-    // d f[shoulder] / d w
-    df_du[15] = p.m_arms * (0.18 * arms_cos - 0.12 * arms_sin);
-    // d f[hip] / d w
-    df_du[17] = p.m_shanks
+    df_du[coordinate::head_nod * NU + input::w] = p.m_head
+        * (-0.06 * head_cos - 0.03 * head_sin);
+    df_du[coordinate::shoulder * NU + input::w] = p.m_arms
+        * (0.18 * arms_cos - 0.12 * arms_sin);
+    df_du[coordinate::hip * NU + input::w] = p.m_shanks
         * (0.22 * shanks_cos - 0.07 * shanks_sin + shanks_x__d_pitch_pelvis)
         + p.m_thighs * (-0.02 * thighs_cos - 0.2 * thighs_sin);
-    // d f[knee] / d w
-    df_du[19] = p.m_shanks * (0.22 * shanks_cos - 0.07 * shanks_sin);
-    // d f[belt_payout] / d u
-    df_du[20] = -1.0;
-    // d f[slip_dring] / d w
-    df_du[23] = (688749461914693.0 / 1000000000000000.0) * p.m_webbing;
-    // d f[slip_buckle] / d w
-    df_du[25] = (282842712474619.0 / 400000000000000.0) * p.m_webbing;
+    df_du[coordinate::knee * NU + input::w] = p.m_shanks
+        * (0.22 * shanks_cos - 0.07 * shanks_sin);
+    df_du[coordinate::belt_payout * NU + input::u] = -1.0;
+    df_du[coordinate::slip_dring * NU + input::w] = (688749461914693.0
+        / 1000000000000000.0) * p.m_webbing;
+    df_du[coordinate::slip_buckle * NU + input::w] = (282842712474619.0
+        / 400000000000000.0) * p.m_webbing;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -8461,8 +8351,8 @@ pub fn mass_matrix_derivative(
         - 0.18 * arms_cos_rate_accel__d_pitch_pelvis;
     let shanks_com_z_rate_accel__d_knee = 0.07 * shanks_sin_rate_accel__d_pitch_pelvis
         - 0.22 * shanks_cos_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d pitch_pelvis
-    dma_dq[2] = p.m_abdomen * abdomen_com_x_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_x_rate_accel__d_pitch_pelvis
         + p.m_arms * arms_com_x_rate_accel__d_pitch_pelvis
         + p.m_head * head_com_x_rate_accel__d_pitch_pelvis
         + p.m_neck * neck_com_x_rate_accel__d_pitch_pelvis
@@ -8470,31 +8360,30 @@ pub fn mass_matrix_derivative(
         + p.m_shanks * shanks_com_x_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_x_rate_accel__d_pitch_pelvis
         + p.m_thorax * thorax_com_x_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d lumbar
-    dma_dq[3] = p.m_abdomen * abdomen_com_x_rate_accel__d_lumbar
-        + p.m_arms * arms_com_x_rate_accel__d_lumbar
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_x_rate_accel__d_lumbar + p.m_arms * arms_com_x_rate_accel__d_lumbar
         + p.m_head * head_com_x_rate_accel__d_lumbar
         + p.m_neck * neck_com_x_rate_accel__d_lumbar
         + p.m_thorax * thorax_com_x_rate_accel__d_lumbar;
-    // d (M qdd)[x_pelvis] / d thoracic
-    dma_dq[4] = p.m_arms * arms_com_x_rate_accel__d_thoracic
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_x_rate_accel__d_thoracic
         + p.m_head * head_com_x_rate_accel__d_thoracic
         + p.m_neck * neck_com_x_rate_accel__d_thoracic
         + p.m_thorax * thorax_com_x_rate_accel__d_thoracic;
-    // d (M qdd)[x_pelvis] / d neck_base
-    dma_dq[5] = p.m_head * head_com_x_rate_accel__d_neck_base
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_x_rate_accel__d_neck_base
         + p.m_neck * neck_com_x_rate_accel__d_neck_base;
-    // d (M qdd)[x_pelvis] / d head_nod
-    dma_dq[6] = p.m_head * head_com_x_rate_accel__d_head_nod;
-    // d (M qdd)[x_pelvis] / d shoulder
-    dma_dq[7] = p.m_arms * arms_com_x_rate_accel__d_shoulder;
-    // d (M qdd)[x_pelvis] / d hip
-    dma_dq[8] = p.m_shanks * shanks_com_x_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_x_rate_accel__d_head_nod;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_x_rate_accel__d_shoulder;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_x_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_x_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d knee
-    dma_dq[9] = p.m_shanks * shanks_com_x_rate_accel__d_knee;
-    // d (M qdd)[z_pelvis] / d pitch_pelvis
-    dma_dq[15] = p.m_abdomen * abdomen_com_z_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_shanks
+        * shanks_com_x_rate_accel__d_knee;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
+        * abdomen_com_z_rate_accel__d_pitch_pelvis
         + p.m_arms * arms_com_z_rate_accel__d_pitch_pelvis
         + p.m_head * head_com_z_rate_accel__d_pitch_pelvis
         + p.m_neck * neck_com_z_rate_accel__d_pitch_pelvis
@@ -8502,31 +8391,29 @@ pub fn mass_matrix_derivative(
         + p.m_shanks * shanks_com_z_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_z_rate_accel__d_pitch_pelvis
         + p.m_thorax * thorax_com_z_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[z_pelvis] / d lumbar
-    dma_dq[16] = p.m_abdomen * abdomen_com_z_rate_accel__d_lumbar
-        + p.m_arms * arms_com_z_rate_accel__d_lumbar
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
+        * abdomen_com_z_rate_accel__d_lumbar + p.m_arms * arms_com_z_rate_accel__d_lumbar
         + p.m_head * head_com_z_rate_accel__d_lumbar
         + p.m_neck * neck_com_z_rate_accel__d_lumbar
         + p.m_thorax * thorax_com_z_rate_accel__d_lumbar;
-    // d (M qdd)[z_pelvis] / d thoracic
-    dma_dq[17] = p.m_arms * arms_com_z_rate_accel__d_thoracic
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::thoracic] = p.m_arms
+        * arms_com_z_rate_accel__d_thoracic
         + p.m_head * head_com_z_rate_accel__d_thoracic
         + p.m_neck * neck_com_z_rate_accel__d_thoracic
         + p.m_thorax * thorax_com_z_rate_accel__d_thoracic;
-    // d (M qdd)[z_pelvis] / d neck_base
-    dma_dq[18] = p.m_head * head_com_z_rate_accel__d_neck_base
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::neck_base] = p.m_head
+        * head_com_z_rate_accel__d_neck_base
         + p.m_neck * neck_com_z_rate_accel__d_neck_base;
-    // d (M qdd)[z_pelvis] / d head_nod
-    dma_dq[19] = p.m_head * head_com_z_rate_accel__d_head_nod;
-    // d (M qdd)[z_pelvis] / d shoulder
-    dma_dq[20] = p.m_arms * arms_com_z_rate_accel__d_shoulder;
-    // d (M qdd)[z_pelvis] / d hip
-    dma_dq[21] = p.m_shanks * shanks_com_z_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::head_nod] = p.m_head
+        * head_com_z_rate_accel__d_head_nod;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_arms
+        * arms_com_z_rate_accel__d_shoulder;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_shanks
+        * shanks_com_z_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_z_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[z_pelvis] / d knee
-    dma_dq[22] = p.m_shanks * shanks_com_z_rate_accel__d_knee;
-    // d (M qdd)[pitch_pelvis] / d pitch_pelvis
-    dma_dq[28] = p.m_abdomen
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_shanks
+        * shanks_com_z_rate_accel__d_knee;
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_pitch_pelvis
             * (abdomen_com_x_rate_accel__d_pitch_pelvis + abdomen_com_z_rate_accel)
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8567,8 +8454,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thorax_com_z__d_pitch_pelvis
                     * thorax_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[pitch_pelvis] / d lumbar
-    dma_dq[29] = p.m_abdomen
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar * abdomen_com_z_rate_accel
             + abdomen_com_x__d_pitch_pelvis * abdomen_com_x_rate_accel__d_lumbar
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_lumbar
@@ -8593,8 +8479,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x__d_pitch_pelvis * thorax_com_x_rate_accel__d_lumbar
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_lumbar
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[pitch_pelvis] / d thoracic
-    dma_dq[30] = p.m_arms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x_rate_accel__d_thoracic
             + arms_com_x__d_thoracic * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8614,8 +8499,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x__d_thoracic * thorax_com_z_rate_accel
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_pitch_pelvis * thorax_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[pitch_pelvis] / d neck_base
-    dma_dq[31] = p.m_head
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_z_rate_accel
             + head_com_x__d_pitch_pelvis * head_com_x_rate_accel__d_neck_base
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8625,20 +8509,17 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_pitch_pelvis * neck_com_x_rate_accel__d_neck_base
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_pitch_pelvis * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[pitch_pelvis] / d head_nod
-    dma_dq[32] = p.m_head
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_pitch_pelvis * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_pitch_pelvis * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[pitch_pelvis] / d shoulder
-    dma_dq[33] = p.m_arms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_pitch_pelvis * arms_com_x_rate_accel__d_shoulder
             + arms_com_x__d_shoulder * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_pitch_pelvis * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[pitch_pelvis] / d hip
-    dma_dq[34] = p.m_shanks
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8649,14 +8530,12 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[pitch_pelvis] / d knee
-    dma_dq[35] = p.m_shanks
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_z_rate_accel
             + shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_accel__d_knee
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_accel__d_knee);
-    // d (M qdd)[lumbar] / d pitch_pelvis
-    dma_dq[41] = p.m_abdomen
+    dma_dq[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_abdomen
         * (abdomen_com_x__d_lumbar
             * (abdomen_com_x_rate_accel__d_pitch_pelvis + abdomen_com_z_rate_accel)
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_lumbar
@@ -8681,8 +8560,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_pitch_pelvis + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[lumbar] / d lumbar
-    dma_dq[42] = p.m_abdomen
+    dma_dq[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_abdomen
         * (abdomen_com_x__d_lumbar
             * (abdomen_com_x_rate_accel__d_lumbar + abdomen_com_z_rate_accel)
             + abdomen_com_x_rate_accel * abdomen_com_x__d_pitch_pelvis__d_lumbar
@@ -8707,8 +8585,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_lumbar + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_lumbar
                 + thorax_com_z__d_lumbar * thorax_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[lumbar] / d thoracic
-    dma_dq[43] = p.m_arms
+    dma_dq[coordinate::lumbar * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x_rate_accel__d_thoracic
             + arms_com_x__d_thoracic * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8728,8 +8605,7 @@ pub fn mass_matrix_derivative(
                 + thorax_com_x__d_thoracic * thorax_com_z_rate_accel
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_lumbar * thorax_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[lumbar] / d neck_base
-    dma_dq[44] = p.m_head
+    dma_dq[coordinate::lumbar * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_lumbar * head_com_x_rate_accel__d_neck_base
             + head_com_x__d_neck_base * head_com_z_rate_accel
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8739,20 +8615,17 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_neck_base * neck_com_z_rate_accel
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_lumbar * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[lumbar] / d head_nod
-    dma_dq[45] = p.m_head
+    dma_dq[coordinate::lumbar * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_lumbar * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_lumbar * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[lumbar] / d shoulder
-    dma_dq[46] = p.m_arms
+    dma_dq[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_lumbar * arms_com_x_rate_accel__d_shoulder
             + arms_com_x__d_shoulder * arms_com_z_rate_accel
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_lumbar * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[thoracic] / d pitch_pelvis
-    dma_dq[54] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_thoracic
             * (arms_com_x_rate_accel__d_pitch_pelvis + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8772,8 +8645,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_pitch_pelvis + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[thoracic] / d lumbar
-    dma_dq[55] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_thoracic
             * (arms_com_x_rate_accel__d_lumbar + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8793,8 +8665,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_lumbar + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[thoracic] / d thoracic
-    dma_dq[56] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_thoracic
             * (arms_com_x_rate_accel__d_thoracic + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_thoracic
@@ -8814,8 +8685,7 @@ pub fn mass_matrix_derivative(
                 * (thorax_com_x_rate_accel__d_thoracic + thorax_com_z_rate_accel)
                 + thorax_com_x_rate_accel * thorax_com_x__d_pitch_pelvis__d_thoracic
                 + thorax_com_z__d_thoracic * thorax_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[thoracic] / d neck_base
-    dma_dq[57] = p.m_head
+    dma_dq[coordinate::thoracic * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base * head_com_z_rate_accel
             + head_com_x__d_thoracic * head_com_x_rate_accel__d_neck_base
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8825,20 +8695,17 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_thoracic * neck_com_x_rate_accel__d_neck_base
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_thoracic * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[thoracic] / d head_nod
-    dma_dq[58] = p.m_head
+    dma_dq[coordinate::thoracic * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_thoracic * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_thoracic * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[thoracic] / d shoulder
-    dma_dq[59] = p.m_arms
+    dma_dq[coordinate::thoracic * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder * arms_com_z_rate_accel
             + arms_com_x__d_thoracic * arms_com_x_rate_accel__d_shoulder
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_thoracic * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[neck_base] / d pitch_pelvis
-    dma_dq[67] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_pitch_pelvis + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8848,8 +8715,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_pitch_pelvis + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[neck_base] / d lumbar
-    dma_dq[68] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_lumbar + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8859,8 +8725,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_lumbar + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[neck_base] / d thoracic
-    dma_dq[69] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_thoracic + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8870,8 +8735,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_thoracic + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[neck_base] / d neck_base
-    dma_dq[70] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_neck_base
             * (head_com_x_rate_accel__d_neck_base + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_base
@@ -8881,68 +8745,57 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_neck_base + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_base
                 + neck_com_z__d_neck_base * neck_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[neck_base] / d head_nod
-    dma_dq[71] = p.m_head
+    dma_dq[coordinate::neck_base * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod * head_com_z_rate_accel
             + head_com_x__d_neck_base * head_com_x_rate_accel__d_head_nod
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_neck_base * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[head_nod] / d pitch_pelvis
-    dma_dq[80] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_pitch_pelvis + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[head_nod] / d lumbar
-    dma_dq[81] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_lumbar + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[head_nod] / d thoracic
-    dma_dq[82] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::thoracic] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_thoracic + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[head_nod] / d neck_base
-    dma_dq[83] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::neck_base] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_neck_base + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_neck_base);
-    // d (M qdd)[head_nod] / d head_nod
-    dma_dq[84] = p.m_head
+    dma_dq[coordinate::head_nod * NQ + coordinate::head_nod] = p.m_head
         * (head_com_x__d_head_nod
             * (head_com_x_rate_accel__d_head_nod + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_head_nod
             + head_com_z__d_head_nod * head_com_z_rate_accel__d_head_nod);
-    // d (M qdd)[shoulder] / d pitch_pelvis
-    dma_dq[93] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_pitch_pelvis + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[shoulder] / d lumbar
-    dma_dq[94] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_lumbar + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[shoulder] / d thoracic
-    dma_dq[95] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::thoracic] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_thoracic + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_thoracic);
-    // d (M qdd)[shoulder] / d shoulder
-    dma_dq[98] = p.m_arms
+    dma_dq[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_arms
         * (arms_com_x__d_shoulder
             * (arms_com_x_rate_accel__d_shoulder + arms_com_z_rate_accel)
             + arms_com_x_rate_accel * arms_com_x__d_pitch_pelvis__d_shoulder
             + arms_com_z__d_shoulder * arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[hip] / d pitch_pelvis
-    dma_dq[106] = p.m_shanks
+    dma_dq[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8953,8 +8806,7 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[hip] / d hip
-    dma_dq[112] = p.m_shanks
+    dma_dq[coordinate::hip * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_pitch_pelvis
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -8965,26 +8817,22 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[hip] / d knee
-    dma_dq[113] = p.m_shanks
+    dma_dq[coordinate::hip * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee * shanks_com_z_rate_accel
             + shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_accel__d_knee
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_accel__d_knee);
-    // d (M qdd)[knee] / d pitch_pelvis
-    dma_dq[119] = p.m_shanks
+    dma_dq[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_shanks
         * (shanks_com_x__d_knee
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_knee * shanks_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[knee] / d hip
-    dma_dq[125] = p.m_shanks
+    dma_dq[coordinate::knee * NQ + coordinate::hip] = p.m_shanks
         * (shanks_com_x__d_knee
             * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
             + shanks_com_z__d_knee * shanks_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[knee] / d knee
-    dma_dq[126] = p.m_shanks
+    dma_dq[coordinate::knee * NQ + coordinate::knee] = p.m_shanks
         * (shanks_com_x__d_knee
             * (shanks_com_x_rate_accel__d_knee + shanks_com_z_rate_accel)
             + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
@@ -9334,10 +9182,8 @@ pub fn outputs(
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
     let a_chest = norm(a_chest_x, a_chest_z);
-    // a_chest
-    y[0] = a_chest;
-    // a_chest_x
-    y[1] = thorax_cos
+    y[output::a_chest] = a_chest;
+    y[output::a_chest_x] = thorax_cos
         * (qd.lumbar * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
@@ -9353,8 +9199,7 @@ pub fn outputs(
         + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
         - u.w + qdd.x_pelvis;
-    // a_chest_z
-    y[2] = thorax_cos
+    y[output::a_chest_z] = thorax_cos
         * (qd.lumbar * (-0.13 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
             + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
             + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
@@ -9368,32 +9213,19 @@ pub fn outputs(
         + qd.lumbar * thorax_x__d_lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
         + qdd.lumbar * thorax_z__d_lumbar + qdd.pitch_pelvis * thorax_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis + qdd.z_pelvis;
-    // x_belt
-    y[3] = q.belt_payout;
-    // F_retractor
-    y[4] = belt_span0_tension;
-    // F_shoulder
-    y[5] = belt_span1_tension;
-    // F_lap
-    y[6] = belt_span2_tension;
-    // chest_x
-    y[7] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
-    // pelvis_z
-    y[8] = q.z_pelvis;
-    // F_knee
-    y[9] = knee_bolster_force;
-    // F_seat
-    y[10] = seat_pelvis_force;
-    // F_seat_thighs
-    y[11] = seat_thighs_force;
-    // F_back
-    y[12] = seat_back_force;
-    // F_heel
-    y[13] = floor_heel_force;
-    // F_toe
-    y[14] = toeboard_force;
-    // a_head_x
-    y[15] = head_cos
+    y[output::x_belt] = q.belt_payout;
+    y[output::F_retractor] = belt_span0_tension;
+    y[output::F_shoulder] = belt_span1_tension;
+    y[output::F_lap] = belt_span2_tension;
+    y[output::chest_x] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_x;
+    y[output::pelvis_z] = q.z_pelvis;
+    y[output::F_knee] = knee_bolster_force;
+    y[output::F_seat] = seat_pelvis_force;
+    y[output::F_seat_thighs] = seat_thighs_force;
+    y[output::F_back] = seat_back_force;
+    y[output::F_heel] = floor_heel_force;
+    y[output::F_toe] = toeboard_force;
+    y[output::a_head_x] = head_cos
         * (qd.head_nod
             * (-0.03 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
@@ -9429,8 +9261,7 @@ pub fn outputs(
         + qdd.neck_base * head_x__d_neck_base + qdd.pitch_pelvis * head_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic * head_x__d_thoracic - u.w + qdd.x_pelvis;
-    // a_head_z
-    y[16] = head_cos
+    y[output::a_head_z] = head_cos
         * (qd.head_nod
             * (-0.06 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
                 - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
@@ -9467,22 +9298,19 @@ pub fn outputs(
         + qdd.pitch_pelvis * head_z__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis
         + qdd.thoracic * head_z__d_thoracic + qdd.z_pelvis;
-    // a_pelvis_x
-    y[17] = pelvis_cos
+    y[output::a_pelvis_x] = pelvis_cos
         * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         + pelvis_sin
             * (0.03 * qdd.pitch_pelvis + 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         + qdd.x_pelvis - u.w;
-    // a_pelvis_z
-    y[18] = pelvis_cos
+    y[output::a_pelvis_z] = pelvis_cos
         * (-0.03 * qdd.pitch_pelvis - 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         + pelvis_sin
             * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         + qdd.z_pelvis;
-    // P_friction
-    y[19] = qd.slip_buckle * belt_buckle_friction + qd.slip_dring * belt_dring_friction;
-    // P_seat_friction
-    y[20] = seat_pelvis_friction_power;
+    y[output::P_friction] = qd.slip_buckle * belt_buckle_friction
+        + qd.slip_dring * belt_dring_friction;
+    y[output::P_seat_friction] = seat_pelvis_friction_power;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -10834,14 +10662,11 @@ pub fn output_jacobians(
         + thorax_com_z__d_lumbar * a_chest__d_a_chest_z;
     let a_chest__d_thoracic_ddot = thorax_com_x__d_thoracic * a_chest__d_a_chest_x
         + thorax_com_z__d_thoracic * a_chest__d_a_chest_z;
-    // d a_chest / d pitch_pelvis
-    dy_dq[2] = a_chest__d_pitch_pelvis;
-    // d a_chest / d lumbar
-    dy_dq[3] = a_chest__d_lumbar;
-    // d a_chest / d thoracic
-    dy_dq[4] = a_chest__d_thoracic;
-    // d a_chest_x / d pitch_pelvis
-    dy_dq[15] = qdd.lumbar * thorax_x__d_pitch_pelvis__d_lumbar
+    dy_dq[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis;
+    dy_dq[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar;
+    dy_dq[output::a_chest * NQ + coordinate::thoracic] = a_chest__d_thoracic;
+    dy_dq[output::a_chest_x * NQ + coordinate::pitch_pelvis] = qdd.lumbar
+        * thorax_x__d_pitch_pelvis__d_lumbar
         + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis
             * thorax_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
@@ -10859,8 +10684,8 @@ pub fn output_jacobians(
                 - 0.02 * qd.thoracic * qd.thoracic)
         + thorax_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis * qd.lumbar
             * (qd.lumbar + 2.0 * qd.pitch_pelvis);
-    // d a_chest_x / d lumbar
-    dy_dq[16] = thorax_x__d_pitch_pelvis__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_chest_x * NQ + coordinate::lumbar] = thorax_x__d_pitch_pelvis__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -10876,8 +10701,7 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
                 - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
                 - 0.02 * qd.thoracic * qd.thoracic);
-    // d a_chest_x / d thoracic
-    dy_dq[17] = thorax_cos
+    dy_dq[output::a_chest_x * NQ + coordinate::thoracic] = thorax_cos
         * (qd.lumbar * (0.13 * qd.lumbar + 0.26 * qd.pitch_pelvis + 0.26 * qd.thoracic)
             + qd.pitch_pelvis * (0.13 * qd.pitch_pelvis + 0.26 * qd.thoracic)
             + 0.13 * qd.thoracic * qd.thoracic - 0.02 * qdd.lumbar
@@ -10888,9 +10712,8 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
                 - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
                 - 0.02 * qd.thoracic * qd.thoracic);
-    // d a_chest_z / d pitch_pelvis
-    dy_dq[28] = qdd.lumbar * thorax_x__d_lumbar
-        + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
+    dy_dq[output::a_chest_z * NQ + coordinate::pitch_pelvis] = qdd.lumbar
+        * thorax_x__d_lumbar + qdd.pitch_pelvis * thorax_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * thorax_x__d_pitch_pelvis__d_pitch_pelvis
         + thorax_cos
             * (qd.lumbar
@@ -10906,8 +10729,8 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic * qd.thoracic)
         + thorax_x__d_pitch_pelvis__d_lumbar * qd.lumbar
             * (qd.lumbar + 2.0 * qd.pitch_pelvis);
-    // d a_chest_z / d lumbar
-    dy_dq[29] = thorax_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_chest_z * NQ + coordinate::lumbar] = thorax_x__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_x__d_pitch_pelvis__d_lumbar
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -10923,8 +10746,7 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
                 + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
                 - 0.13 * qd.thoracic * qd.thoracic);
-    // d a_chest_z / d thoracic
-    dy_dq[30] = thorax_cos
+    dy_dq[output::a_chest_z * NQ + coordinate::thoracic] = thorax_cos
         * (qd.lumbar * (-0.02 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             + qd.pitch_pelvis * (-0.02 * qd.pitch_pelvis - 0.04 * qd.thoracic)
             - 0.13 * qdd.lumbar - 0.13 * qdd.pitch_pelvis - 0.13 * qdd.thoracic
@@ -10935,92 +10757,52 @@ pub fn output_jacobians(
                 + qd.pitch_pelvis * (-0.13 * qd.pitch_pelvis - 0.26 * qd.thoracic)
                 + 0.02 * qdd.lumbar + 0.02 * qdd.pitch_pelvis + 0.02 * qdd.thoracic
                 - 0.13 * qd.thoracic * qd.thoracic);
-    // d x_belt / d belt_payout
-    dy_dq[49] = 1.0;
-    // d F_retractor / d belt_payout
-    dy_dq[62] = belt_span0_tension__d_belt_payout;
-    // d F_retractor / d slip_dring
-    dy_dq[63] = belt_span0_tension__d_belt_span0_stretch;
-    // d F_shoulder / d x_pelvis
-    dy_dq[65] = belt_span1_tension__d_x_pelvis;
-    // d F_shoulder / d z_pelvis
-    dy_dq[66] = belt_span1_tension__d_z_pelvis;
-    // d F_shoulder / d pitch_pelvis
-    dy_dq[67] = belt_span1_tension__d_pitch_pelvis;
-    // d F_shoulder / d lumbar
-    dy_dq[68] = belt_span1_tension__d_lumbar;
-    // d F_shoulder / d thoracic
-    dy_dq[69] = belt_span1_tension__d_thoracic;
-    // d F_shoulder / d slip_dring
-    dy_dq[76] = -belt_span1_tension__d_belt_span1_stretch;
-    // d F_shoulder / d slip_buckle
-    dy_dq[77] = belt_span1_tension__d_belt_span1_stretch;
-    // d F_lap / d x_pelvis
-    dy_dq[78] = belt_span2_tension__d_x_pelvis;
-    // d F_lap / d z_pelvis
-    dy_dq[79] = belt_span2_tension__d_z_pelvis;
-    // d F_lap / d pitch_pelvis
-    dy_dq[80] = belt_span2_tension__d_pitch_pelvis;
-    // d F_lap / d slip_buckle
-    dy_dq[90] = -belt_span2_tension__d_belt_span2_stretch;
-    // d chest_x / d x_pelvis
-    dy_dq[91] = 1.0;
-    // d chest_x / d pitch_pelvis
-    dy_dq[93] = thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d chest_x / d lumbar
-    dy_dq[94] = thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d chest_x / d thoracic
-    dy_dq[95] = -0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d pelvis_z / d z_pelvis
-    dy_dq[105] = 1.0;
-    // d F_knee / d x_pelvis
-    dy_dq[117] = knee_bolster_force__d_x_pelvis;
-    // d F_knee / d z_pelvis
-    dy_dq[118] = knee_bolster_force__d_z_pelvis;
-    // d F_knee / d pitch_pelvis
-    dy_dq[119] = knee_bolster_force__d_pitch_pelvis;
-    // d F_knee / d hip
-    dy_dq[125] = knee_bolster_force__d_pitch_pelvis;
-    // d F_seat / d z_pelvis
-    dy_dq[131] = -seat_pelvis_force__d_seat_pelvis_penetration;
-    // d F_seat / d pitch_pelvis
-    dy_dq[132] = seat_pelvis_force__d_pitch_pelvis;
-    // d F_seat_thighs / d z_pelvis
-    dy_dq[144] = -seat_thighs_force__d_seat_thighs_penetration;
-    // d F_seat_thighs / d pitch_pelvis
-    dy_dq[145] = seat_thighs_force__d_pitch_pelvis;
-    // d F_seat_thighs / d hip
-    dy_dq[151] = seat_thighs_force__d_pitch_pelvis;
-    // d F_back / d x_pelvis
-    dy_dq[156] = seat_back_force__d_x_pelvis;
-    // d F_back / d z_pelvis
-    dy_dq[157] = seat_back_force__d_z_pelvis;
-    // d F_back / d pitch_pelvis
-    dy_dq[158] = seat_back_force__d_pitch_pelvis;
-    // d F_back / d lumbar
-    dy_dq[159] = seat_back_force__d_lumbar;
-    // d F_back / d thoracic
-    dy_dq[160] = seat_back_force__d_thoracic;
-    // d F_heel / d z_pelvis
-    dy_dq[170] = -floor_heel_force__d_floor_heel_penetration;
-    // d F_heel / d pitch_pelvis
-    dy_dq[171] = floor_heel_force__d_pitch_pelvis;
-    // d F_heel / d hip
-    dy_dq[177] = floor_heel_force__d_pitch_pelvis;
-    // d F_heel / d knee
-    dy_dq[178] = floor_heel_force__d_knee;
-    // d F_toe / d x_pelvis
-    dy_dq[182] = toeboard_force__d_x_pelvis;
-    // d F_toe / d z_pelvis
-    dy_dq[183] = toeboard_force__d_z_pelvis;
-    // d F_toe / d pitch_pelvis
-    dy_dq[184] = toeboard_force__d_pitch_pelvis;
-    // d F_toe / d hip
-    dy_dq[190] = toeboard_force__d_pitch_pelvis;
-    // d F_toe / d knee
-    dy_dq[191] = toeboard_force__d_knee;
-    // d a_head_x / d pitch_pelvis
-    dy_dq[197] = head_cos
+    dy_dq[output::x_belt * NQ + coordinate::belt_payout] = 1.0;
+    dy_dq[output::F_retractor * NQ + coordinate::belt_payout] = belt_span0_tension__d_belt_payout;
+    dy_dq[output::F_retractor * NQ + coordinate::slip_dring] = belt_span0_tension__d_belt_span0_stretch;
+    dy_dq[output::F_shoulder * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar;
+    dy_dq[output::F_shoulder * NQ + coordinate::thoracic] = belt_span1_tension__d_thoracic;
+    dy_dq[output::F_shoulder * NQ + coordinate::slip_dring] = -belt_span1_tension__d_belt_span1_stretch;
+    dy_dq[output::F_shoulder * NQ + coordinate::slip_buckle] = belt_span1_tension__d_belt_span1_stretch;
+    dy_dq[output::F_lap * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::slip_buckle] = -belt_span2_tension__d_belt_span2_stretch;
+    dy_dq[output::chest_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dq[output::chest_x * NQ + coordinate::pitch_pelvis] = thorax_x__d_pitch_pelvis
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dq[output::chest_x * NQ + coordinate::lumbar] = thorax_x__d_lumbar
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dq[output::chest_x * NQ + coordinate::thoracic] = -0.13 * thorax_cos
+        - 0.02 * thorax_sin;
+    dy_dq[output::pelvis_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dq[output::F_knee * NQ + coordinate::x_pelvis] = knee_bolster_force__d_x_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::z_pelvis] = knee_bolster_force__d_z_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::pitch_pelvis] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::hip] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[output::F_seat * NQ + coordinate::z_pelvis] = -seat_pelvis_force__d_seat_pelvis_penetration;
+    dy_dq[output::F_seat * NQ + coordinate::pitch_pelvis] = seat_pelvis_force__d_pitch_pelvis;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::z_pelvis] = -seat_thighs_force__d_seat_thighs_penetration;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::pitch_pelvis] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::hip] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::x_pelvis] = seat_back_force__d_x_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::z_pelvis] = seat_back_force__d_z_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::pitch_pelvis] = seat_back_force__d_pitch_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::lumbar] = seat_back_force__d_lumbar;
+    dy_dq[output::F_back * NQ + coordinate::thoracic] = seat_back_force__d_thoracic;
+    dy_dq[output::F_heel * NQ + coordinate::z_pelvis] = -floor_heel_force__d_floor_heel_penetration;
+    dy_dq[output::F_heel * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[output::F_heel * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[output::F_heel * NQ + coordinate::knee] = floor_heel_force__d_knee;
+    dy_dq[output::F_toe * NQ + coordinate::x_pelvis] = toeboard_force__d_x_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::z_pelvis] = toeboard_force__d_z_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::pitch_pelvis] = toeboard_force__d_pitch_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::hip] = toeboard_force__d_pitch_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::knee] = toeboard_force__d_knee;
+    dy_dq[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_cos
         * (qd.head_nod
             * (0.06 * qd.head_nod + 0.12 * qd.lumbar + 0.12 * qd.neck_base
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic)
@@ -11059,8 +10841,8 @@ pub fn output_jacobians(
         + qd.pitch_pelvis * qd.pitch_pelvis
             * head_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d lumbar
-    dy_dq[198] = head_x__d_pitch_pelvis__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_head_x * NQ + coordinate::lumbar] = head_x__d_pitch_pelvis__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + head_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -11098,8 +10880,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic)
         + qdd.neck_base * head_x__d_pitch_pelvis__d_neck_base
         + qdd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d thoracic
-    dy_dq[199] = head_x__d_pitch_pelvis__d_thoracic
+    dy_dq[output::a_head_x * NQ + coordinate::thoracic] = head_x__d_pitch_pelvis__d_thoracic
         * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic)
         + head_x__d_pitch_pelvis__d_thoracic__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -11136,8 +10917,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic)
         + qdd.neck_base * head_x__d_pitch_pelvis__d_neck_base;
-    // d a_head_x / d neck_base
-    dy_dq[200] = head_x__d_pitch_pelvis__d_neck_base
+    dy_dq[output::a_head_x * NQ + coordinate::neck_base] = head_x__d_pitch_pelvis__d_neck_base
         * (qdd.lumbar + qdd.neck_base + qdd.pitch_pelvis + qdd.thoracic)
         + head_x__d_pitch_pelvis__d_neck_base__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -11173,8 +10953,7 @@ pub fn output_jacobians(
                 - 0.06 * qdd.head_nod - 0.06 * qdd.lumbar - 0.06 * qdd.neck_base
                 - 0.06 * qdd.pitch_pelvis - 0.06 * qdd.thoracic
                 - 0.03 * qd.thoracic * qd.thoracic);
-    // d a_head_x / d head_nod
-    dy_dq[201] = head_cos
+    dy_dq[output::a_head_x * NQ + coordinate::head_nod] = head_cos
         * (qd.head_nod
             * (0.06 * qd.head_nod + 0.12 * qd.lumbar + 0.12 * qd.neck_base
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic)
@@ -11200,8 +10979,7 @@ pub fn output_jacobians(
                 - 0.06 * qdd.head_nod - 0.06 * qdd.lumbar - 0.06 * qdd.neck_base
                 - 0.06 * qdd.pitch_pelvis - 0.06 * qdd.thoracic
                 - 0.03 * qd.thoracic * qd.thoracic);
-    // d a_head_z / d pitch_pelvis
-    dy_dq[210] = head_cos
+    dy_dq[output::a_head_z * NQ + coordinate::pitch_pelvis] = head_cos
         * (qd.head_nod
             * (-0.03 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
@@ -11239,8 +11017,8 @@ pub fn output_jacobians(
         + qdd.pitch_pelvis * head_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d lumbar
-    dy_dq[211] = head_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_head_z * NQ + coordinate::lumbar] = head_x__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + head_x__d_pitch_pelvis__d_lumbar
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -11278,8 +11056,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_thoracic * qd.thoracic
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic)
         + qdd.neck_base * head_x__d_neck_base + qdd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d thoracic
-    dy_dq[212] = head_x__d_pitch_pelvis__d_thoracic
+    dy_dq[output::a_head_z * NQ + coordinate::thoracic] = head_x__d_pitch_pelvis__d_thoracic
         * (qd.pitch_pelvis * qd.pitch_pelvis
             + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
             + qd.thoracic * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic))
@@ -11315,8 +11092,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_neck_base * qd.neck_base
             * (2.0 * qd.lumbar + qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic) + qdd.neck_base * head_x__d_neck_base;
-    // d a_head_z / d neck_base
-    dy_dq[213] = head_x__d_neck_base
+    dy_dq[output::a_head_z * NQ + coordinate::neck_base] = head_x__d_neck_base
         * (qdd.lumbar + qdd.neck_base + qdd.pitch_pelvis + qdd.thoracic)
         + head_x__d_pitch_pelvis__d_neck_base
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -11353,8 +11129,7 @@ pub fn output_jacobians(
                 + 0.03 * qdd.head_nod + 0.03 * qdd.lumbar + 0.03 * qdd.neck_base
                 + 0.03 * qdd.pitch_pelvis + 0.03 * qdd.thoracic
                 - 0.06 * qd.thoracic * qd.thoracic);
-    // d a_head_z / d head_nod
-    dy_dq[214] = head_cos
+    dy_dq[output::a_head_z * NQ + coordinate::head_nod] = head_cos
         * (qd.head_nod
             * (-0.03 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
@@ -11381,158 +11156,107 @@ pub fn output_jacobians(
                 + 0.03 * qdd.head_nod + 0.03 * qdd.lumbar + 0.03 * qdd.neck_base
                 + 0.03 * qdd.pitch_pelvis + 0.03 * qdd.thoracic
                 - 0.06 * qd.thoracic * qd.thoracic);
-    // d a_pelvis_x / d pitch_pelvis
-    dy_dq[223] = pelvis_cos
+    dy_dq[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = pelvis_cos
         * (0.03 * qdd.pitch_pelvis + 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         - pelvis_sin
             * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis);
-    // d a_pelvis_z / d pitch_pelvis
-    dy_dq[236] = pelvis_cos
+    dy_dq[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = pelvis_cos
         * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         - pelvis_sin
             * (-0.03 * qdd.pitch_pelvis - 0.05 * qd.pitch_pelvis * qd.pitch_pelvis);
-    // d P_friction / d x_pelvis
-    dy_dq[247] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::x_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_x_pelvis
         + qd.slip_dring * belt_dring_friction__d_x_pelvis;
-    // d P_friction / d z_pelvis
-    dy_dq[248] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::z_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_z_pelvis
         + qd.slip_dring * belt_dring_friction__d_z_pelvis;
-    // d P_friction / d pitch_pelvis
-    dy_dq[249] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::pitch_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_pitch_pelvis
         + qd.slip_dring * belt_dring_friction__d_pitch_pelvis;
-    // d P_friction / d lumbar
-    dy_dq[250] = qd.slip_buckle * belt_buckle_friction__d_lumbar
-        + qd.slip_dring * belt_dring_friction__d_lumbar;
-    // d P_friction / d thoracic
-    dy_dq[251] = qd.slip_buckle * belt_buckle_friction__d_thoracic
+    dy_dq[output::P_friction * NQ + coordinate::lumbar] = qd.slip_buckle
+        * belt_buckle_friction__d_lumbar + qd.slip_dring * belt_dring_friction__d_lumbar;
+    dy_dq[output::P_friction * NQ + coordinate::thoracic] = qd.slip_buckle
+        * belt_buckle_friction__d_thoracic
         + qd.slip_dring * belt_dring_friction__d_thoracic;
-    // d P_friction / d belt_payout
-    dy_dq[257] = qd.slip_dring * belt_dring_friction__d_belt_payout;
-    // d P_friction / d slip_dring
-    dy_dq[258] = qd.slip_buckle * belt_buckle_friction__d_slip_dring
+    dy_dq[output::P_friction * NQ + coordinate::belt_payout] = qd.slip_dring
+        * belt_dring_friction__d_belt_payout;
+    dy_dq[output::P_friction * NQ + coordinate::slip_dring] = qd.slip_buckle
+        * belt_buckle_friction__d_slip_dring
         + qd.slip_dring * belt_dring_friction__d_slip_dring;
-    // d P_friction / d slip_buckle
-    dy_dq[259] = -qd.slip_buckle * belt_buckle_friction__d_slip_dring;
-    // d P_seat_friction / d z_pelvis
-    dy_dq[261] = seat_pelvis_friction_power__d_z_pelvis;
-    // d P_seat_friction / d pitch_pelvis
-    dy_dq[262] = seat_pelvis_friction_power__d_pitch_pelvis;
-    // d a_chest / d pitch_pelvis_dot
-    dy_dqd[2] = a_chest__d_pitch_pelvis_dot;
-    // d a_chest / d lumbar_dot
-    dy_dqd[3] = a_chest__d_lumbar_dot;
-    // d a_chest / d thoracic_dot
-    dy_dqd[4] = a_chest__d_thoracic_dot;
-    // d a_chest_x / d pitch_pelvis_dot
-    dy_dqd[15] = qd.lumbar
+    dy_dq[output::P_friction * NQ + coordinate::slip_buckle] = -qd.slip_buckle
+        * belt_buckle_friction__d_slip_dring;
+    dy_dq[output::P_seat_friction * NQ + coordinate::z_pelvis] = seat_pelvis_friction_power__d_z_pelvis;
+    dy_dq[output::P_seat_friction * NQ + coordinate::pitch_pelvis] = seat_pelvis_friction_power__d_pitch_pelvis;
+    dy_dqd[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis_dot;
+    dy_dqd[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar_dot;
+    dy_dqd[output::a_chest * NQ + coordinate::thoracic] = a_chest__d_thoracic_dot;
+    dy_dqd[output::a_chest_x * NQ + coordinate::pitch_pelvis] = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
             + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
         + qd.pitch_pelvis
             * (0.26 * thorax_sin - 0.04 * thorax_cos
                 + 2.0 * thorax_x__d_pitch_pelvis__d_pitch_pelvis)
         + qd.thoracic * (0.26 * thorax_sin - 0.04 * thorax_cos);
-    // d a_chest_x / d lumbar_dot
-    dy_dqd[16] = qd.lumbar
+    dy_dqd[output::a_chest_x * NQ + coordinate::lumbar] = qd.lumbar
         * (0.26 * thorax_sin - 0.04 * thorax_cos
             + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
         + qd.pitch_pelvis
             * (0.26 * thorax_sin - 0.04 * thorax_cos
                 + 2.0 * thorax_x__d_pitch_pelvis__d_lumbar)
         + qd.thoracic * (0.26 * thorax_sin - 0.04 * thorax_cos);
-    // d a_chest_x / d thoracic_dot
-    dy_dqd[17] = thorax_cos
+    dy_dqd[output::a_chest_x * NQ + coordinate::thoracic] = thorax_cos
         * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic)
         + thorax_sin * (0.26 * qd.lumbar + 0.26 * qd.pitch_pelvis + 0.26 * qd.thoracic);
-    // d a_chest_z / d pitch_pelvis_dot
-    dy_dqd[28] = qd.lumbar
+    dy_dqd[output::a_chest_z * NQ + coordinate::pitch_pelvis] = qd.lumbar
         * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_pitch_pelvis - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
-    // d a_chest_z / d lumbar_dot
-    dy_dqd[29] = qd.lumbar
+    dy_dqd[output::a_chest_z * NQ + coordinate::lumbar] = qd.lumbar
         * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.pitch_pelvis
             * (2.0 * thorax_x__d_lumbar - 0.26 * thorax_cos - 0.04 * thorax_sin)
         + qd.thoracic * (-0.26 * thorax_cos - 0.04 * thorax_sin);
-    // d a_chest_z / d thoracic_dot
-    dy_dqd[30] = thorax_cos
+    dy_dqd[output::a_chest_z * NQ + coordinate::thoracic] = thorax_cos
         * (-0.26 * qd.lumbar - 0.26 * qd.pitch_pelvis - 0.26 * qd.thoracic)
         + thorax_sin * (-0.04 * qd.lumbar - 0.04 * qd.pitch_pelvis - 0.04 * qd.thoracic);
-    // d F_retractor / d belt_payout_dot
-    dy_dqd[62] = belt_span0_tension__d_belt_payout_dot;
-    // d F_retractor / d slip_dring_dot
-    dy_dqd[63] = belt_span0_tension__d_belt_span0_stretch_rate;
-    // d F_shoulder / d x_pelvis_dot
-    dy_dqd[65] = belt_span1_tension__d_x_pelvis_dot;
-    // d F_shoulder / d z_pelvis_dot
-    dy_dqd[66] = belt_span1_tension__d_z_pelvis_dot;
-    // d F_shoulder / d pitch_pelvis_dot
-    dy_dqd[67] = belt_span1_tension__d_pitch_pelvis_dot;
-    // d F_shoulder / d lumbar_dot
-    dy_dqd[68] = belt_span1_tension__d_lumbar_dot;
-    // d F_shoulder / d thoracic_dot
-    dy_dqd[69] = belt_span1_tension__d_thoracic_dot;
-    // d F_shoulder / d slip_dring_dot
-    dy_dqd[76] = -belt_span1_tension__d_belt_span1_stretch_rate;
-    // d F_shoulder / d slip_buckle_dot
-    dy_dqd[77] = belt_span1_tension__d_belt_span1_stretch_rate;
-    // d F_lap / d x_pelvis_dot
-    dy_dqd[78] = belt_span2_tension__d_x_pelvis_dot;
-    // d F_lap / d z_pelvis_dot
-    dy_dqd[79] = belt_span2_tension__d_z_pelvis_dot;
-    // d F_lap / d pitch_pelvis_dot
-    dy_dqd[80] = belt_span2_tension__d_pitch_pelvis_dot;
-    // d F_lap / d slip_buckle_dot
-    dy_dqd[90] = -belt_span2_tension__d_belt_span2_stretch_rate;
-    // d F_knee / d x_pelvis_dot
-    dy_dqd[117] = knee_bolster_force__d_x_pelvis_dot;
-    // d F_knee / d z_pelvis_dot
-    dy_dqd[118] = knee_bolster_force__d_z_pelvis_dot;
-    // d F_knee / d pitch_pelvis_dot
-    dy_dqd[119] = knee_bolster_force__d_pitch_pelvis_dot;
-    // d F_knee / d hip_dot
-    dy_dqd[125] = knee_bolster_force__d_pitch_pelvis_dot;
-    // d F_seat / d z_pelvis_dot
-    dy_dqd[131] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    // d F_seat / d pitch_pelvis_dot
-    dy_dqd[132] = seat_pelvis_force__d_pitch_pelvis_dot;
-    // d F_seat_thighs / d z_pelvis_dot
-    dy_dqd[144] = -seat_thighs_force__d_seat_thighs_penetration_rate;
-    // d F_seat_thighs / d pitch_pelvis_dot
-    dy_dqd[145] = seat_thighs_force__d_pitch_pelvis_dot;
-    // d F_seat_thighs / d hip_dot
-    dy_dqd[151] = seat_thighs_force__d_pitch_pelvis_dot;
-    // d F_back / d x_pelvis_dot
-    dy_dqd[156] = seat_back_force__d_x_pelvis_dot;
-    // d F_back / d z_pelvis_dot
-    dy_dqd[157] = seat_back_force__d_z_pelvis_dot;
-    // d F_back / d pitch_pelvis_dot
-    dy_dqd[158] = seat_back_force__d_pitch_pelvis_dot;
-    // d F_back / d lumbar_dot
-    dy_dqd[159] = seat_back_force__d_lumbar_dot;
-    // d F_back / d thoracic_dot
-    dy_dqd[160] = seat_back_force__d_thoracic_dot;
-    // d F_heel / d z_pelvis_dot
-    dy_dqd[170] = -floor_heel_force__d_floor_heel_penetration_rate;
-    // d F_heel / d pitch_pelvis_dot
-    dy_dqd[171] = floor_heel_force__d_pitch_pelvis_dot;
-    // d F_heel / d hip_dot
-    dy_dqd[177] = floor_heel_force__d_pitch_pelvis_dot;
-    // d F_heel / d knee_dot
-    dy_dqd[178] = floor_heel_force__d_knee_dot;
-    // d F_toe / d x_pelvis_dot
-    dy_dqd[182] = toeboard_force__d_x_pelvis_dot;
-    // d F_toe / d z_pelvis_dot
-    dy_dqd[183] = toeboard_force__d_z_pelvis_dot;
-    // d F_toe / d pitch_pelvis_dot
-    dy_dqd[184] = toeboard_force__d_pitch_pelvis_dot;
-    // d F_toe / d hip_dot
-    dy_dqd[190] = toeboard_force__d_pitch_pelvis_dot;
-    // d F_toe / d knee_dot
-    dy_dqd[191] = toeboard_force__d_knee_dot;
-    // d a_head_x / d pitch_pelvis_dot
-    dy_dqd[197] = head_cos
+    dy_dqd[output::F_retractor * NQ + coordinate::belt_payout] = belt_span0_tension__d_belt_payout_dot;
+    dy_dqd[output::F_retractor * NQ + coordinate::slip_dring] = belt_span0_tension__d_belt_span0_stretch_rate;
+    dy_dqd[output::F_shoulder * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::thoracic] = belt_span1_tension__d_thoracic_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::slip_dring] = -belt_span1_tension__d_belt_span1_stretch_rate;
+    dy_dqd[output::F_shoulder * NQ + coordinate::slip_buckle] = belt_span1_tension__d_belt_span1_stretch_rate;
+    dy_dqd[output::F_lap * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::slip_buckle] = -belt_span2_tension__d_belt_span2_stretch_rate;
+    dy_dqd[output::F_knee * NQ + coordinate::x_pelvis] = knee_bolster_force__d_x_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::z_pelvis] = knee_bolster_force__d_z_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::pitch_pelvis] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::hip] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat * NQ + coordinate::z_pelvis] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    dy_dqd[output::F_seat * NQ + coordinate::pitch_pelvis] = seat_pelvis_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::z_pelvis] = -seat_thighs_force__d_seat_thighs_penetration_rate;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::pitch_pelvis] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::hip] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::x_pelvis] = seat_back_force__d_x_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::z_pelvis] = seat_back_force__d_z_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::pitch_pelvis] = seat_back_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::lumbar] = seat_back_force__d_lumbar_dot;
+    dy_dqd[output::F_back * NQ + coordinate::thoracic] = seat_back_force__d_thoracic_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::z_pelvis] = -floor_heel_force__d_floor_heel_penetration_rate;
+    dy_dqd[output::F_heel * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::knee] = floor_heel_force__d_knee_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::x_pelvis] = toeboard_force__d_x_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::z_pelvis] = toeboard_force__d_z_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::pitch_pelvis] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::hip] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::knee] = toeboard_force__d_knee_dot;
+    dy_dqd[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11542,8 +11266,7 @@ pub fn output_jacobians(
         + 2.0 * qd.neck_base * head_x__d_pitch_pelvis__d_neck_base
         + 2.0 * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + 2.0 * qd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d lumbar_dot
-    dy_dqd[198] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::lumbar] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11552,8 +11275,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_lumbar * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
         + 2.0 * qd.neck_base * head_x__d_pitch_pelvis__d_neck_base
         + 2.0 * qd.thoracic * head_x__d_pitch_pelvis__d_thoracic;
-    // d a_head_x / d thoracic_dot
-    dy_dqd[199] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::thoracic] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11562,8 +11284,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_thoracic
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic)
         + 2.0 * qd.neck_base * head_x__d_pitch_pelvis__d_neck_base;
-    // d a_head_x / d neck_base_dot
-    dy_dqd[200] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::neck_base] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
@@ -11572,15 +11293,13 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_neck_base
             * (2.0 * qd.lumbar + 2.0 * qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic);
-    // d a_head_x / d head_nod_dot
-    dy_dqd[201] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::head_nod] = head_cos
         * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic)
         + head_sin
             * (0.12 * qd.head_nod + 0.12 * qd.lumbar + 0.12 * qd.neck_base
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic);
-    // d a_head_z / d pitch_pelvis_dot
-    dy_dqd[210] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::pitch_pelvis] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11589,8 +11308,7 @@ pub fn output_jacobians(
         + 2.0 * qd.lumbar * head_x__d_lumbar + 2.0 * qd.neck_base * head_x__d_neck_base
         + 2.0 * qd.pitch_pelvis * head_x__d_pitch_pelvis
         + 2.0 * qd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d lumbar_dot
-    dy_dqd[211] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::lumbar] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11599,8 +11317,7 @@ pub fn output_jacobians(
         + head_x__d_lumbar * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
         + 2.0 * qd.neck_base * head_x__d_neck_base
         + 2.0 * qd.thoracic * head_x__d_thoracic;
-    // d a_head_z / d thoracic_dot
-    dy_dqd[212] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::thoracic] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11609,8 +11326,7 @@ pub fn output_jacobians(
         + head_x__d_thoracic
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic)
         + 2.0 * qd.neck_base * head_x__d_neck_base;
-    // d a_head_z / d neck_base_dot
-    dy_dqd[213] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::neck_base] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
@@ -11619,108 +11335,87 @@ pub fn output_jacobians(
         + head_x__d_neck_base
             * (2.0 * qd.lumbar + 2.0 * qd.neck_base + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic);
-    // d a_head_z / d head_nod_dot
-    dy_dqd[214] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::head_nod] = head_cos
         * (-0.12 * qd.head_nod - 0.12 * qd.lumbar - 0.12 * qd.neck_base
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic)
         + head_sin
             * (-0.06 * qd.head_nod - 0.06 * qd.lumbar - 0.06 * qd.neck_base
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic);
-    // d a_pelvis_x / d pitch_pelvis_dot
-    dy_dqd[223] = qd.pitch_pelvis * (0.06 * pelvis_cos + 0.1 * pelvis_sin);
-    // d a_pelvis_z / d pitch_pelvis_dot
-    dy_dqd[236] = qd.pitch_pelvis * (0.06 * pelvis_sin - 0.1 * pelvis_cos);
-    // d P_friction / d x_pelvis_dot
-    dy_dqd[247] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis_dot;
-    // d P_friction / d z_pelvis_dot
-    dy_dqd[248] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis_dot;
-    // d P_friction / d pitch_pelvis_dot
-    dy_dqd[249] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis_dot;
-    // d P_friction / d lumbar_dot
-    dy_dqd[250] = qd.slip_buckle * belt_buckle_friction__d_lumbar_dot;
-    // d P_friction / d thoracic_dot
-    dy_dqd[251] = qd.slip_buckle * belt_buckle_friction__d_thoracic_dot;
-    // d P_friction / d belt_payout_dot
-    dy_dqd[257] = qd.slip_dring * belt_dring_friction__d_belt_payout_dot;
-    // d P_friction / d slip_dring_dot
-    dy_dqd[258] = belt_dring_friction
+    dy_dqd[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = qd.pitch_pelvis
+        * (0.06 * pelvis_cos + 0.1 * pelvis_sin);
+    dy_dqd[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = qd.pitch_pelvis
+        * (0.06 * pelvis_sin - 0.1 * pelvis_cos);
+    dy_dqd[output::P_friction * NQ + coordinate::x_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_x_pelvis_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::z_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_z_pelvis_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::pitch_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_pitch_pelvis_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::lumbar] = qd.slip_buckle
+        * belt_buckle_friction__d_lumbar_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::thoracic] = qd.slip_buckle
+        * belt_buckle_friction__d_thoracic_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::belt_payout] = qd.slip_dring
+        * belt_dring_friction__d_belt_payout_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::slip_dring] = belt_dring_friction
         + qd.slip_buckle * belt_buckle_friction__d_slip_dring_dot
         + qd.slip_dring * belt_dring_friction__d_slip_dring_dot;
-    // d P_friction / d slip_buckle_dot
-    dy_dqd[259] = belt_buckle_friction
+    dy_dqd[output::P_friction * NQ + coordinate::slip_buckle] = belt_buckle_friction
         + qd.slip_buckle * belt_buckle_friction__d_slip_buckle_dot;
-    // d P_seat_friction / d x_pelvis_dot
-    dy_dqd[260] = seat_pelvis_friction_power__d_x_pelvis_dot;
-    // d P_seat_friction / d z_pelvis_dot
-    dy_dqd[261] = seat_pelvis_friction_power__d_z_pelvis_dot;
-    // d P_seat_friction / d pitch_pelvis_dot
-    dy_dqd[262] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
-    // d a_chest / d x_pelvis_ddot
-    dy_dqdd[0] = a_chest__d_a_chest_x;
-    // d a_chest / d z_pelvis_ddot
-    dy_dqdd[1] = a_chest__d_a_chest_z;
-    // d a_chest / d pitch_pelvis_ddot
-    dy_dqdd[2] = a_chest__d_pitch_pelvis_ddot;
-    // d a_chest / d lumbar_ddot
-    dy_dqdd[3] = a_chest__d_lumbar_ddot;
-    // d a_chest / d thoracic_ddot
-    dy_dqdd[4] = a_chest__d_thoracic_ddot;
-    // d a_chest_x / d x_pelvis_ddot
-    dy_dqdd[13] = 1.0;
-    // d a_chest_x / d pitch_pelvis_ddot
-    dy_dqdd[15] = thorax_x__d_pitch_pelvis - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d a_chest_x / d lumbar_ddot
-    dy_dqdd[16] = thorax_x__d_lumbar - 0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d a_chest_x / d thoracic_ddot
-    dy_dqdd[17] = -0.13 * thorax_cos - 0.02 * thorax_sin;
-    // d a_chest_z / d z_pelvis_ddot
-    dy_dqdd[27] = 1.0;
-    // d a_chest_z / d pitch_pelvis_ddot
-    dy_dqdd[28] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_z__d_pitch_pelvis;
-    // d a_chest_z / d lumbar_ddot
-    dy_dqdd[29] = 0.02 * thorax_cos - 0.13 * thorax_sin + thorax_z__d_lumbar;
-    // d a_chest_z / d thoracic_ddot
-    dy_dqdd[30] = 0.02 * thorax_cos - 0.13 * thorax_sin;
-    // d a_head_x / d x_pelvis_ddot
-    dy_dqdd[195] = 1.0;
-    // d a_head_x / d pitch_pelvis_ddot
-    dy_dqdd[197] = head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d lumbar_ddot
-    dy_dqdd[198] = head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d thoracic_ddot
-    dy_dqdd[199] = head_x__d_thoracic - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d neck_base_ddot
-    dy_dqdd[200] = head_x__d_neck_base - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d head_nod_ddot
-    dy_dqdd[201] = -0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_z / d z_pelvis_ddot
-    dy_dqdd[209] = 1.0;
-    // d a_head_z / d pitch_pelvis_ddot
-    dy_dqdd[210] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_pitch_pelvis;
-    // d a_head_z / d lumbar_ddot
-    dy_dqdd[211] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_lumbar;
-    // d a_head_z / d thoracic_ddot
-    dy_dqdd[212] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_thoracic;
-    // d a_head_z / d neck_base_ddot
-    dy_dqdd[213] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_neck_base;
-    // d a_head_z / d head_nod_ddot
-    dy_dqdd[214] = 0.03 * head_cos - 0.06 * head_sin;
-    // d a_pelvis_x / d x_pelvis_ddot
-    dy_dqdd[221] = 1.0;
-    // d a_pelvis_x / d pitch_pelvis_ddot
-    dy_dqdd[223] = 0.03 * pelvis_sin - 0.05 * pelvis_cos;
-    // d a_pelvis_z / d z_pelvis_ddot
-    dy_dqdd[235] = 1.0;
-    // d a_pelvis_z / d pitch_pelvis_ddot
-    dy_dqdd[236] = -0.03 * pelvis_cos - 0.05 * pelvis_sin;
-    // d a_chest / d w
-    dy_du[1] = -a_chest__d_a_chest_x;
-    // d a_chest_x / d w
-    dy_du[3] = -1.0;
-    // d a_head_x / d w
-    dy_du[31] = -1.0;
-    // d a_pelvis_x / d w
-    dy_du[35] = -1.0;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::x_pelvis] = seat_pelvis_friction_power__d_x_pelvis_dot;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::z_pelvis] = seat_pelvis_friction_power__d_z_pelvis_dot;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::pitch_pelvis] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
+    dy_dqdd[output::a_chest * NQ + coordinate::x_pelvis] = a_chest__d_a_chest_x;
+    dy_dqdd[output::a_chest * NQ + coordinate::z_pelvis] = a_chest__d_a_chest_z;
+    dy_dqdd[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis_ddot;
+    dy_dqdd[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar_ddot;
+    dy_dqdd[output::a_chest * NQ + coordinate::thoracic] = a_chest__d_thoracic_ddot;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::pitch_pelvis] = thorax_x__d_pitch_pelvis
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::lumbar] = thorax_x__d_lumbar
+        - 0.13 * thorax_cos - 0.02 * thorax_sin;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::thoracic] = -0.13 * thorax_cos
+        - 0.02 * thorax_sin;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::pitch_pelvis] = 0.02 * thorax_cos
+        - 0.13 * thorax_sin + thorax_z__d_pitch_pelvis;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::lumbar] = 0.02 * thorax_cos
+        - 0.13 * thorax_sin + thorax_z__d_lumbar;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::thoracic] = 0.02 * thorax_cos
+        - 0.13 * thorax_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_x__d_pitch_pelvis
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::lumbar] = head_x__d_lumbar
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::thoracic] = head_x__d_thoracic
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::neck_base] = head_x__d_neck_base
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::head_nod] = -0.06 * head_cos
+        - 0.03 * head_sin;
+    dy_dqdd[output::a_head_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_head_z * NQ + coordinate::pitch_pelvis] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_pitch_pelvis;
+    dy_dqdd[output::a_head_z * NQ + coordinate::lumbar] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_lumbar;
+    dy_dqdd[output::a_head_z * NQ + coordinate::thoracic] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_thoracic;
+    dy_dqdd[output::a_head_z * NQ + coordinate::neck_base] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_neck_base;
+    dy_dqdd[output::a_head_z * NQ + coordinate::head_nod] = 0.03 * head_cos
+        - 0.06 * head_sin;
+    dy_dqdd[output::a_pelvis_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = 0.03 * pelvis_sin
+        - 0.05 * pelvis_cos;
+    dy_dqdd[output::a_pelvis_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = -0.03 * pelvis_cos
+        - 0.05 * pelvis_sin;
+    dy_du[output::a_chest * NU + input::w] = -a_chest__d_a_chest_x;
+    dy_du[output::a_chest_x * NU + input::w] = -1.0;
+    dy_du[output::a_head_x * NU + input::w] = -1.0;
+    dy_du[output::a_pelvis_x * NU + input::w] = -1.0;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

@@ -21,6 +21,39 @@ pub const NY: usize = 4;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 18;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const theta1: usize = 0;
+    pub const theta2: usize = theta1 + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m1: usize = 0;
+    pub const m2: usize = m1 + 1;
+    pub const l1: usize = m2 + 1;
+    pub const l2: usize = l1 + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const tip_ax: usize = 0;
+    pub const tip_a: usize = tip_ax + 1;
+    pub const tip_z: usize = tip_a + 1;
+    pub const elbow: usize = tip_z + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "double_pendulum",
@@ -193,10 +226,10 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m1: a[0],
-            m2: a[1],
-            l1: a[2],
-            l2: a[3],
+            m1: a[parameter::m1],
+            m2: a[parameter::m2],
+            l1: a[parameter::l1],
+            l2: a[parameter::l2],
         }
     }
 }
@@ -215,8 +248,8 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            theta1: a[0],
-            theta2: a[1],
+            theta1: a[coordinate::theta1],
+            theta2: a[coordinate::theta2],
         }
     }
 }
@@ -238,15 +271,14 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let cos_theta2 = cos(q.theta2);
-    // M[theta1, theta1]
-    m[0] = p.l1 * (p.l1 * ((1.0 / 3.0) * p.m1 + p.m2) + p.m2 * p.l2 * cos_theta2)
+    m[coordinate::theta1 * NQ + coordinate::theta1] = p.l1
+        * (p.l1 * ((1.0 / 3.0) * p.m1 + p.m2) + p.m2 * p.l2 * cos_theta2)
         + (1.0 / 3.0) * p.m2 * p.l2 * p.l2;
-    // M[theta1, theta2]
-    m[1] = p.l2 * p.m2 * (0.5 * p.l1 * cos_theta2 + (1.0 / 3.0) * p.l2);
-    // M[theta2, theta2]
-    m[3] = (1.0 / 3.0) * p.m2 * p.l2 * p.l2;
-    // M[theta2, theta1]
-    m[2] = m[1];
+    m[coordinate::theta1 * NQ + coordinate::theta2] = p.l2 * p.m2
+        * (0.5 * p.l1 * cos_theta2 + (1.0 / 3.0) * p.l2);
+    m[coordinate::theta2 * NQ + coordinate::theta2] = (1.0 / 3.0) * p.m2 * p.l2 * p.l2;
+    m[coordinate::theta2 * NQ + coordinate::theta1] = m[coordinate::theta1 * NQ
+        + coordinate::theta2];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -257,14 +289,12 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let cos_theta1 = cos(q.theta1);
     let cos_theta1_theta2 = cos(q.theta1 + q.theta2);
     let sin_theta2 = sin(q.theta2);
-    // k[theta1]
-    k[0] = p.l1
+    k[coordinate::theta1] = p.l1
         * (p.m2
             * (p.l2 * qd.theta2 * sin_theta2 * (qd.theta1 + 0.5 * qd.theta2)
                 - 9.81 * cos_theta1) - 4.905 * p.m1 * cos_theta1)
         - 4.905 * p.m2 * p.l2 * cos_theta1_theta2;
-    // k[theta2]
-    k[1] = p.l2 * p.m2
+    k[coordinate::theta2] = p.l2 * p.m2
         * (-0.5 * qd.theta1 * qd.theta1 * p.l1 * sin_theta2 - 4.905 * cos_theta1_theta2);
 }
 
@@ -295,23 +325,20 @@ pub fn dynamics(
     let cos_theta1_theta2 = cos(q.theta1 + q.theta2);
     let cos_theta2 = cos(q.theta2);
     let sin_theta2 = sin(q.theta2);
-    // M[theta1, theta1]
-    m[0] = p.l1 * (p.l1 * ((1.0 / 3.0) * p.m1 + p.m2) + p.m2 * p.l2 * cos_theta2)
+    m[coordinate::theta1 * NQ + coordinate::theta1] = p.l1
+        * (p.l1 * ((1.0 / 3.0) * p.m1 + p.m2) + p.m2 * p.l2 * cos_theta2)
         + (1.0 / 3.0) * p.m2 * p.l2 * p.l2;
-    // M[theta1, theta2]
-    m[1] = p.l2 * p.m2 * (0.5 * p.l1 * cos_theta2 + (1.0 / 3.0) * p.l2);
-    // M[theta2, theta2]
-    m[3] = (1.0 / 3.0) * p.m2 * p.l2 * p.l2;
-    // M[theta2, theta1]
-    m[2] = m[1];
-    // f[theta1]
-    f[0] = p.l1
+    m[coordinate::theta1 * NQ + coordinate::theta2] = p.l2 * p.m2
+        * (0.5 * p.l1 * cos_theta2 + (1.0 / 3.0) * p.l2);
+    m[coordinate::theta2 * NQ + coordinate::theta2] = (1.0 / 3.0) * p.m2 * p.l2 * p.l2;
+    m[coordinate::theta2 * NQ + coordinate::theta1] = m[coordinate::theta1 * NQ
+        + coordinate::theta2];
+    f[coordinate::theta1] = p.l1
         * (p.m2
             * (p.l2 * qd.theta2 * sin_theta2 * (qd.theta1 + 0.5 * qd.theta2)
                 - 9.81 * cos_theta1) - 4.905 * p.m1 * cos_theta1)
         - 4.905 * p.m2 * p.l2 * cos_theta1_theta2;
-    // f[theta2]
-    f[1] = p.l2 * p.m2
+    f[coordinate::theta2] = p.l2 * p.m2
         * (-0.5 * qd.theta1 * qd.theta1 * p.l1 * sin_theta2 - 4.905 * cos_theta1_theta2);
 }
 
@@ -333,24 +360,21 @@ pub fn force_jacobians(
     let sin_theta1_theta2 = sin(q.theta1 + q.theta2);
     let sin_theta2 = sin(q.theta2);
     df_dqd.fill(0.0);
-    // d f[theta1] / d theta1
-    df_dq[0] = p.l1 * sin_theta1 * (4.905 * p.m1 + 9.81 * p.m2)
-        + 4.905 * p.m2 * p.l2 * sin_theta1_theta2;
-    // d f[theta1] / d theta2
-    df_dq[1] = p.l2 * p.m2
+    df_dq[coordinate::theta1 * NQ + coordinate::theta1] = p.l1 * sin_theta1
+        * (4.905 * p.m1 + 9.81 * p.m2) + 4.905 * p.m2 * p.l2 * sin_theta1_theta2;
+    df_dq[coordinate::theta1 * NQ + coordinate::theta2] = p.l2 * p.m2
         * (p.l1 * qd.theta2 * cos_theta2 * (qd.theta1 + 0.5 * qd.theta2)
             + 4.905 * sin_theta1_theta2);
-    // d f[theta2] / d theta1
-    df_dq[2] = 4.905 * p.m2 * p.l2 * sin_theta1_theta2;
-    // d f[theta2] / d theta2
-    df_dq[3] = p.l2 * p.m2
+    df_dq[coordinate::theta2 * NQ + coordinate::theta1] = 4.905 * p.m2 * p.l2
+        * sin_theta1_theta2;
+    df_dq[coordinate::theta2 * NQ + coordinate::theta2] = p.l2 * p.m2
         * (4.905 * sin_theta1_theta2 - 0.5 * qd.theta1 * qd.theta1 * p.l1 * cos_theta2);
-    // d f[theta1] / d theta1_dot
-    df_dqd[0] = qd.theta2 * p.m2 * p.l1 * p.l2 * sin_theta2;
-    // d f[theta1] / d theta2_dot
-    df_dqd[1] = p.l1 * p.l2 * p.m2 * sin_theta2 * (qd.theta1 + qd.theta2);
-    // d f[theta2] / d theta1_dot
-    df_dqd[2] = -qd.theta1 * p.m2 * p.l1 * p.l2 * sin_theta2;
+    df_dqd[coordinate::theta1 * NQ + coordinate::theta1] = qd.theta2 * p.m2 * p.l1 * p.l2
+        * sin_theta2;
+    df_dqd[coordinate::theta1 * NQ + coordinate::theta2] = p.l1 * p.l2 * p.m2
+        * sin_theta2 * (qd.theta1 + qd.theta2);
+    df_dqd[coordinate::theta2 * NQ + coordinate::theta1] = -qd.theta1 * p.m2 * p.l1
+        * p.l2 * sin_theta2;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -365,10 +389,10 @@ pub fn mass_matrix_derivative(
     let qdd = Coordinates::new(qdd);
     let sin_theta2 = sin(q.theta2);
     dma_dq.fill(0.0);
-    // d (M qdd)[theta1] / d theta2
-    dma_dq[1] = p.l1 * p.l2 * p.m2 * sin_theta2 * (-qdd.theta1 - 0.5 * qdd.theta2);
-    // d (M qdd)[theta2] / d theta2
-    dma_dq[3] = -0.5 * qdd.theta1 * p.m2 * p.l1 * p.l2 * sin_theta2;
+    dma_dq[coordinate::theta1 * NQ + coordinate::theta2] = p.l1 * p.l2 * p.m2
+        * sin_theta2 * (-qdd.theta1 - 0.5 * qdd.theta2);
+    dma_dq[coordinate::theta2 * NQ + coordinate::theta2] = -0.5 * qdd.theta1 * p.m2
+        * p.l1 * p.l2 * sin_theta2;
 }
 
 /// Outputs y(q, qd, qdd, u).
@@ -399,18 +423,14 @@ pub fn outputs(
             + cos_theta1_theta2 * (qdd.theta1 + qdd.theta2))
         + p.l1 * (qdd.theta1 * cos_theta1 - qd.theta1 * qd.theta1 * sin_theta1);
     let tip_a = norm(tip_a_x, tip_a_z);
-    // tip_ax
-    y[0] = p.l2
+    y[output::tip_ax] = p.l2
         * (cos_theta1_theta2
             * (qd.theta1 * (-qd.theta1 - 2.0 * qd.theta2) - qd.theta2 * qd.theta2)
             + sin_theta1_theta2 * (-qdd.theta1 - qdd.theta2))
         + p.l1 * (-qdd.theta1 * sin_theta1 - qd.theta1 * qd.theta1 * cos_theta1);
-    // tip_a
-    y[1] = tip_a;
-    // tip_z
-    y[2] = p.l1 * sin_theta1 + p.l2 * sin_theta1_theta2;
-    // elbow
-    y[3] = q.theta2;
+    y[output::tip_a] = tip_a;
+    y[output::tip_z] = p.l1 * sin_theta1 + p.l2 * sin_theta1_theta2;
+    y[output::elbow] = q.theta2;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -487,44 +507,32 @@ pub fn output_jacobians(
     let tip_a_z__d_theta2_ddot = p.l2 * cos_theta1_theta2;
     let tip_a__d_theta2_ddot = tip_a__d_tip_a_x * tip_a_x__d_theta2_ddot
         + tip_a__d_tip_a_z * tip_a_z__d_theta2_ddot;
-    // d tip_ax / d theta1
-    dy_dq[0] = p.l2
+    dy_dq[output::tip_ax * NQ + coordinate::theta1] = p.l2
         * (sin_theta1_theta2
             * (qd.theta1 * (qd.theta1 + 2.0 * qd.theta2) + qd.theta2 * qd.theta2)
             + cos_theta1_theta2 * (-qdd.theta1 - qdd.theta2))
         + p.l1 * (qd.theta1 * qd.theta1 * sin_theta1 - qdd.theta1 * cos_theta1);
-    // d tip_ax / d theta2
-    dy_dq[1] = p.l2
+    dy_dq[output::tip_ax * NQ + coordinate::theta2] = p.l2
         * (sin_theta1_theta2
             * (qd.theta1 * (qd.theta1 + 2.0 * qd.theta2) + qd.theta2 * qd.theta2)
             + cos_theta1_theta2 * (-qdd.theta1 - qdd.theta2));
-    // d tip_a / d theta1
-    dy_dq[2] = tip_a__d_theta1;
-    // d tip_a / d theta2
-    dy_dq[3] = tip_a__d_theta2;
-    // d tip_z / d theta1
-    dy_dq[4] = p.l1 * cos_theta1 + p.l2 * cos_theta1_theta2;
-    // d tip_z / d theta2
-    dy_dq[5] = p.l2 * cos_theta1_theta2;
-    // d elbow / d theta2
-    dy_dq[7] = 1.0;
-    // d tip_ax / d theta1_dot
-    dy_dqd[0] = p.l2 * cos_theta1_theta2 * (-2.0 * qd.theta1 - 2.0 * qd.theta2)
-        - 2.0 * qd.theta1 * p.l1 * cos_theta1;
-    // d tip_ax / d theta2_dot
-    dy_dqd[1] = p.l2 * cos_theta1_theta2 * (-2.0 * qd.theta1 - 2.0 * qd.theta2);
-    // d tip_a / d theta1_dot
-    dy_dqd[2] = tip_a__d_theta1_dot;
-    // d tip_a / d theta2_dot
-    dy_dqd[3] = tip_a__d_theta2_dot;
-    // d tip_ax / d theta1_ddot
-    dy_dqdd[0] = -p.l1 * sin_theta1 - p.l2 * sin_theta1_theta2;
-    // d tip_ax / d theta2_ddot
-    dy_dqdd[1] = -p.l2 * sin_theta1_theta2;
-    // d tip_a / d theta1_ddot
-    dy_dqdd[2] = tip_a__d_theta1_ddot;
-    // d tip_a / d theta2_ddot
-    dy_dqdd[3] = tip_a__d_theta2_ddot;
+    dy_dq[output::tip_a * NQ + coordinate::theta1] = tip_a__d_theta1;
+    dy_dq[output::tip_a * NQ + coordinate::theta2] = tip_a__d_theta2;
+    dy_dq[output::tip_z * NQ + coordinate::theta1] = p.l1 * cos_theta1
+        + p.l2 * cos_theta1_theta2;
+    dy_dq[output::tip_z * NQ + coordinate::theta2] = p.l2 * cos_theta1_theta2;
+    dy_dq[output::elbow * NQ + coordinate::theta2] = 1.0;
+    dy_dqd[output::tip_ax * NQ + coordinate::theta1] = p.l2 * cos_theta1_theta2
+        * (-2.0 * qd.theta1 - 2.0 * qd.theta2) - 2.0 * qd.theta1 * p.l1 * cos_theta1;
+    dy_dqd[output::tip_ax * NQ + coordinate::theta2] = p.l2 * cos_theta1_theta2
+        * (-2.0 * qd.theta1 - 2.0 * qd.theta2);
+    dy_dqd[output::tip_a * NQ + coordinate::theta1] = tip_a__d_theta1_dot;
+    dy_dqd[output::tip_a * NQ + coordinate::theta2] = tip_a__d_theta2_dot;
+    dy_dqdd[output::tip_ax * NQ + coordinate::theta1] = -p.l1 * sin_theta1
+        - p.l2 * sin_theta1_theta2;
+    dy_dqdd[output::tip_ax * NQ + coordinate::theta2] = -p.l2 * sin_theta1_theta2;
+    dy_dqdd[output::tip_a * NQ + coordinate::theta1] = tip_a__d_theta1_ddot;
+    dy_dqdd[output::tip_a * NQ + coordinate::theta2] = tip_a__d_theta2_ddot;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

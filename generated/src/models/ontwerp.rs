@@ -21,6 +21,109 @@ pub const NY: usize = 21;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 149;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x_bekken: usize = 0;
+    pub const z_bekken: usize = x_bekken + 1;
+    pub const kanteling_bekken: usize = z_bekken + 1;
+    pub const lende: usize = kanteling_bekken + 1;
+    pub const rug: usize = lende + 1;
+    pub const nekbasis: usize = rug + 1;
+    pub const knik: usize = nekbasis + 1;
+    pub const schouder: usize = knik + 1;
+    pub const heup: usize = schouder + 1;
+    pub const knie: usize = heup + 1;
+    pub const uitgerold: usize = knie + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_bekken: usize = 0;
+    pub const m_buik: usize = m_bekken + 1;
+    pub const m_borst: usize = m_buik + 1;
+    pub const m_nek: usize = m_borst + 1;
+    pub const m_hoofd: usize = m_nek + 1;
+    pub const m_armen: usize = m_hoofd + 1;
+    pub const m_dijen: usize = m_armen + 1;
+    pub const m_onderbenen: usize = m_dijen + 1;
+    pub const m_aandrijving: usize = m_onderbenen + 1;
+    pub const j_bekken: usize = m_aandrijving + 1;
+    pub const j_buik: usize = j_bekken + 1;
+    pub const j_borst: usize = j_buik + 1;
+    pub const j_nek: usize = j_borst + 1;
+    pub const j_hoofd: usize = j_nek + 1;
+    pub const j_armen: usize = j_hoofd + 1;
+    pub const j_dijen: usize = j_armen + 1;
+    pub const j_onderbenen: usize = j_dijen + 1;
+    pub const k_lende: usize = j_onderbenen + 1;
+    pub const c_lende: usize = k_lende + 1;
+    pub const k_rug: usize = c_lende + 1;
+    pub const c_rug: usize = k_rug + 1;
+    pub const k_nek: usize = c_rug + 1;
+    pub const c_nek: usize = k_nek + 1;
+    pub const k_knik: usize = c_nek + 1;
+    pub const c_knik: usize = k_knik + 1;
+    pub const k_schouder: usize = c_knik + 1;
+    pub const c_schouder: usize = k_schouder + 1;
+    pub const k_heup: usize = c_schouder + 1;
+    pub const c_heup: usize = k_heup + 1;
+    pub const k_knie: usize = c_heup + 1;
+    pub const c_knie: usize = k_knie + 1;
+    pub const k_zitting: usize = c_knie + 1;
+    pub const c_zitting: usize = k_zitting + 1;
+    pub const mu_zitting: usize = c_zitting + 1;
+    pub const k_leuning: usize = mu_zitting + 1;
+    pub const c_leuning: usize = k_leuning + 1;
+    pub const k_vloer: usize = c_leuning + 1;
+    pub const c_vloer: usize = k_vloer + 1;
+    pub const k_kniestuk: usize = c_vloer + 1;
+    pub const c_kniestuk: usize = k_kniestuk + 1;
+    pub const k_gordel: usize = c_kniestuk + 1;
+    pub const c_gordel: usize = k_gordel + 1;
+    pub const beta_ring: usize = c_gordel + 1;
+    pub const beta_gesp: usize = beta_ring + 1;
+    pub const gordel_rest_length: usize = beta_gesp + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {
+    pub const trekkracht: usize = 0;
+    pub const vertraging: usize = trekkracht + 1;
+}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const a_borst: usize = 0;
+    pub const a_borst_x: usize = a_borst + 1;
+    pub const a_borst_z: usize = a_borst_x + 1;
+    pub const x_gordel: usize = a_borst_z + 1;
+    pub const F_oproller: usize = x_gordel + 1;
+    pub const F_schouder: usize = F_oproller + 1;
+    pub const F_schoot: usize = F_schouder + 1;
+    pub const borst_x: usize = F_schoot + 1;
+    pub const bekken_z: usize = borst_x + 1;
+    pub const F_knie: usize = bekken_z + 1;
+    pub const F_zitting: usize = F_knie + 1;
+    pub const F_zitting_dijen: usize = F_zitting + 1;
+    pub const F_leuning: usize = F_zitting_dijen + 1;
+    pub const F_hiel: usize = F_leuning + 1;
+    pub const F_teen: usize = F_hiel + 1;
+    pub const a_hoofd_x: usize = F_teen + 1;
+    pub const a_hoofd_z: usize = a_hoofd_x + 1;
+    pub const a_bekken_x: usize = a_hoofd_z + 1;
+    pub const a_bekken_z: usize = a_bekken_x + 1;
+    pub const P_wrijving: usize = a_bekken_z + 1;
+    pub const P_zitting_wrijving: usize = P_wrijving + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "ontwerp",
@@ -569,115 +672,115 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "lende",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[17, 18],
+            parameters: &[parameter::k_lende, parameter::c_lende],
         },
         crate::Element {
             name: "rug",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[19, 20],
+            parameters: &[parameter::k_rug, parameter::c_rug],
         },
         crate::Element {
             name: "nekbasis",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[21, 22],
+            parameters: &[parameter::k_nek, parameter::c_nek],
         },
         crate::Element {
             name: "knik",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[23, 24],
+            parameters: &[parameter::k_knik, parameter::c_knik],
         },
         crate::Element {
             name: "schouder",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[25, 26],
+            parameters: &[parameter::k_schouder, parameter::c_schouder],
         },
         crate::Element {
             name: "heup",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[27, 28],
+            parameters: &[parameter::k_heup, parameter::c_heup],
         },
         crate::Element {
             name: "knie",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[29, 30],
+            parameters: &[parameter::k_knie, parameter::c_knie],
         },
         crate::Element {
             name: "zitting_bekken",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[parameter::k_zitting, parameter::c_zitting],
         },
         crate::Element {
             name: "zitting_bekken.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[33],
+            parameters: &[parameter::mu_zitting],
         },
         crate::Element {
             name: "zitting_dijen",
             kind: crate::ElementKind::Contact,
-            parameters: &[31, 32],
+            parameters: &[parameter::k_zitting, parameter::c_zitting],
         },
         crate::Element {
             name: "zitting_dijen.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[33],
+            parameters: &[parameter::mu_zitting],
         },
         crate::Element {
             name: "leuning",
             kind: crate::ElementKind::Contact,
-            parameters: &[34, 35],
+            parameters: &[parameter::k_leuning, parameter::c_leuning],
         },
         crate::Element {
             name: "leuning.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[33],
+            parameters: &[parameter::mu_zitting],
         },
         crate::Element {
             name: "kniestuk",
             kind: crate::ElementKind::Contact,
-            parameters: &[38, 39],
+            parameters: &[parameter::k_kniestuk, parameter::c_kniestuk],
         },
         crate::Element {
             name: "vloer_hiel",
             kind: crate::ElementKind::Contact,
-            parameters: &[36, 37],
+            parameters: &[parameter::k_vloer, parameter::c_vloer],
         },
         crate::Element {
             name: "voetplaat",
             kind: crate::ElementKind::Contact,
-            parameters: &[36, 37],
+            parameters: &[parameter::k_vloer, parameter::c_vloer],
         },
         crate::Element {
             name: "gordel",
             kind: crate::ElementKind::Belt,
-            parameters: &[40, 41],
+            parameters: &[parameter::k_gordel, parameter::c_gordel],
         },
         crate::Element {
             name: "gordel.ring",
             kind: crate::ElementKind::Pulley,
-            parameters: &[42],
+            parameters: &[parameter::beta_ring],
         },
         crate::Element {
             name: "gordel.gesp",
             kind: crate::ElementKind::Pulley,
-            parameters: &[43],
+            parameters: &[parameter::beta_gesp],
         },
     ],
     spec_file: "ontwerp.yaml",
     roles: crate::Roles {
-        belt_force: Some(0),
-        crash_pulse: Some(1),
-        belt_payout: Some(10),
-        belt_displacement: Some(3),
-        chest_acceleration: Some(1),
-        chest_vertical_acceleration: Some(2),
-        chest_resultant: Some(0),
-        chest_position: Some(7),
-        pelvis_height: Some(8),
-        head_acceleration: Some(15),
-        head_vertical_acceleration: Some(16),
-        pelvis_acceleration: Some(17),
-        pelvis_vertical_acceleration: Some(18),
-        seat_forces: Some(&[10, 11]),
+        belt_force: Some(input::trekkracht),
+        crash_pulse: Some(input::vertraging),
+        belt_payout: Some(coordinate::uitgerold),
+        belt_displacement: Some(output::x_gordel),
+        chest_acceleration: Some(output::a_borst_x),
+        chest_vertical_acceleration: Some(output::a_borst_z),
+        chest_resultant: Some(output::a_borst),
+        chest_position: Some(output::borst_x),
+        pelvis_height: Some(output::bekken_z),
+        head_acceleration: Some(output::a_hoofd_x),
+        head_vertical_acceleration: Some(output::a_hoofd_z),
+        pelvis_acceleration: Some(output::a_bekken_x),
+        pelvis_vertical_acceleration: Some(output::a_bekken_z),
+        seat_forces: Some(&[output::F_zitting, output::F_zitting_dijen]),
         occupant: Some(crate::Occupant {
             bodies: &[
                 "bekken",
@@ -689,8 +792,26 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 "dijen",
                 "onderbenen",
             ],
-            masses: &[0, 1, 2, 3, 4, 5, 6, 7],
-            inertias: &[9, 10, 11, 12, 13, 14, 15, 16],
+            masses: &[
+                parameter::m_bekken,
+                parameter::m_buik,
+                parameter::m_borst,
+                parameter::m_nek,
+                parameter::m_hoofd,
+                parameter::m_armen,
+                parameter::m_dijen,
+                parameter::m_onderbenen,
+            ],
+            inertias: &[
+                parameter::j_bekken,
+                parameter::j_buik,
+                parameter::j_borst,
+                parameter::j_nek,
+                parameter::j_hoofd,
+                parameter::j_armen,
+                parameter::j_dijen,
+                parameter::j_onderbenen,
+            ],
         }),
     },
     drawing: crate::Drawing {
@@ -1242,51 +1363,51 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_bekken: a[0],
-            m_buik: a[1],
-            m_borst: a[2],
-            m_nek: a[3],
-            m_hoofd: a[4],
-            m_armen: a[5],
-            m_dijen: a[6],
-            m_onderbenen: a[7],
-            m_aandrijving: a[8],
-            j_bekken: a[9],
-            j_buik: a[10],
-            j_borst: a[11],
-            j_nek: a[12],
-            j_hoofd: a[13],
-            j_armen: a[14],
-            j_dijen: a[15],
-            j_onderbenen: a[16],
-            k_lende: a[17],
-            c_lende: a[18],
-            k_rug: a[19],
-            c_rug: a[20],
-            k_nek: a[21],
-            c_nek: a[22],
-            k_knik: a[23],
-            c_knik: a[24],
-            k_schouder: a[25],
-            c_schouder: a[26],
-            k_heup: a[27],
-            c_heup: a[28],
-            k_knie: a[29],
-            c_knie: a[30],
-            k_zitting: a[31],
-            c_zitting: a[32],
-            mu_zitting: a[33],
-            k_leuning: a[34],
-            c_leuning: a[35],
-            k_vloer: a[36],
-            c_vloer: a[37],
-            k_kniestuk: a[38],
-            c_kniestuk: a[39],
-            k_gordel: a[40],
-            c_gordel: a[41],
-            beta_ring: a[42],
-            beta_gesp: a[43],
-            gordel_rest_length: a[44],
+            m_bekken: a[parameter::m_bekken],
+            m_buik: a[parameter::m_buik],
+            m_borst: a[parameter::m_borst],
+            m_nek: a[parameter::m_nek],
+            m_hoofd: a[parameter::m_hoofd],
+            m_armen: a[parameter::m_armen],
+            m_dijen: a[parameter::m_dijen],
+            m_onderbenen: a[parameter::m_onderbenen],
+            m_aandrijving: a[parameter::m_aandrijving],
+            j_bekken: a[parameter::j_bekken],
+            j_buik: a[parameter::j_buik],
+            j_borst: a[parameter::j_borst],
+            j_nek: a[parameter::j_nek],
+            j_hoofd: a[parameter::j_hoofd],
+            j_armen: a[parameter::j_armen],
+            j_dijen: a[parameter::j_dijen],
+            j_onderbenen: a[parameter::j_onderbenen],
+            k_lende: a[parameter::k_lende],
+            c_lende: a[parameter::c_lende],
+            k_rug: a[parameter::k_rug],
+            c_rug: a[parameter::c_rug],
+            k_nek: a[parameter::k_nek],
+            c_nek: a[parameter::c_nek],
+            k_knik: a[parameter::k_knik],
+            c_knik: a[parameter::c_knik],
+            k_schouder: a[parameter::k_schouder],
+            c_schouder: a[parameter::c_schouder],
+            k_heup: a[parameter::k_heup],
+            c_heup: a[parameter::c_heup],
+            k_knie: a[parameter::k_knie],
+            c_knie: a[parameter::c_knie],
+            k_zitting: a[parameter::k_zitting],
+            c_zitting: a[parameter::c_zitting],
+            mu_zitting: a[parameter::mu_zitting],
+            k_leuning: a[parameter::k_leuning],
+            c_leuning: a[parameter::c_leuning],
+            k_vloer: a[parameter::k_vloer],
+            c_vloer: a[parameter::c_vloer],
+            k_kniestuk: a[parameter::k_kniestuk],
+            c_kniestuk: a[parameter::c_kniestuk],
+            k_gordel: a[parameter::k_gordel],
+            c_gordel: a[parameter::c_gordel],
+            beta_ring: a[parameter::beta_ring],
+            beta_gesp: a[parameter::beta_gesp],
+            gordel_rest_length: a[parameter::gordel_rest_length],
         }
     }
 }
@@ -1323,17 +1444,17 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x_bekken: a[0],
-            z_bekken: a[1],
-            kanteling_bekken: a[2],
-            lende: a[3],
-            rug: a[4],
-            nekbasis: a[5],
-            knik: a[6],
-            schouder: a[7],
-            heup: a[8],
-            knie: a[9],
-            uitgerold: a[10],
+            x_bekken: a[coordinate::x_bekken],
+            z_bekken: a[coordinate::z_bekken],
+            kanteling_bekken: a[coordinate::kanteling_bekken],
+            lende: a[coordinate::lende],
+            rug: a[coordinate::rug],
+            nekbasis: a[coordinate::nekbasis],
+            knik: a[coordinate::knik],
+            schouder: a[coordinate::schouder],
+            heup: a[coordinate::heup],
+            knie: a[coordinate::knie],
+            uitgerold: a[coordinate::uitgerold],
         }
     }
 }
@@ -1352,8 +1473,8 @@ impl Inputs {
     pub fn new(a: &[f64; NU]) -> Self {
         let _ = a;
         Inputs {
-            trekkracht: a[0],
-            vertraging: a[1],
+            trekkracht: a[input::trekkracht],
+            vertraging: a[input::vertraging],
         }
     }
 }
@@ -1473,68 +1594,59 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let armen_com_z__d_schouder = 0.12 * armen_cos + 0.18 * armen_sin;
     let onderbenen_com_x__d_knie = 0.22 * onderbenen_cos - 0.07 * onderbenen_sin;
     let onderbenen_com_z__d_knie = 0.07 * onderbenen_cos + 0.22 * onderbenen_sin;
-    // M[x_bekken, x_bekken]
-    m[0] = p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
-        + p.m_nek + p.m_onderbenen;
-    // M[x_bekken, kanteling_bekken]
-    m[2] = p.m_armen * armen_com_x__d_kanteling_bekken
-        + p.m_bekken * bekken_com_x__d_kanteling_bekken
+    m[coordinate::x_bekken * NQ + coordinate::x_bekken] = p.m_armen + p.m_bekken
+        + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd + p.m_nek + p.m_onderbenen;
+    m[coordinate::x_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
+        * armen_com_x__d_kanteling_bekken + p.m_bekken * bekken_com_x__d_kanteling_bekken
         + p.m_borst * borst_com_x__d_kanteling_bekken
         + p.m_buik * buik_com_x__d_kanteling_bekken
         + p.m_dijen * dijen_com_x__d_kanteling_bekken
         + p.m_hoofd * hoofd_com_x__d_kanteling_bekken
         + p.m_nek * nek_com_x__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_x__d_kanteling_bekken;
-    // M[x_bekken, lende]
-    m[3] = p.m_armen * armen_com_x__d_lende + p.m_borst * borst_com_x__d_lende
-        + p.m_buik * buik_com_x__d_lende + p.m_hoofd * hoofd_com_x__d_lende
-        + p.m_nek * nek_com_x__d_lende;
-    // M[x_bekken, rug]
-    m[4] = p.m_armen * armen_com_x__d_rug + p.m_borst * borst_com_x__d_rug
-        + p.m_hoofd * hoofd_com_x__d_rug + p.m_nek * nek_com_x__d_rug;
-    // M[x_bekken, nekbasis]
-    m[5] = p.m_hoofd * hoofd_com_x__d_nekbasis + p.m_nek * nek_com_x__d_nekbasis;
-    // M[x_bekken, knik]
-    m[6] = p.m_hoofd * hoofd_com_x__d_knik;
-    // M[x_bekken, schouder]
-    m[7] = p.m_armen * armen_com_x__d_schouder;
-    // M[x_bekken, heup]
-    m[8] = p.m_dijen * dijen_com_x__d_kanteling_bekken
+    m[coordinate::x_bekken * NQ + coordinate::lende] = p.m_armen * armen_com_x__d_lende
+        + p.m_borst * borst_com_x__d_lende + p.m_buik * buik_com_x__d_lende
+        + p.m_hoofd * hoofd_com_x__d_lende + p.m_nek * nek_com_x__d_lende;
+    m[coordinate::x_bekken * NQ + coordinate::rug] = p.m_armen * armen_com_x__d_rug
+        + p.m_borst * borst_com_x__d_rug + p.m_hoofd * hoofd_com_x__d_rug
+        + p.m_nek * nek_com_x__d_rug;
+    m[coordinate::x_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
+        * hoofd_com_x__d_nekbasis + p.m_nek * nek_com_x__d_nekbasis;
+    m[coordinate::x_bekken * NQ + coordinate::knik] = p.m_hoofd * hoofd_com_x__d_knik;
+    m[coordinate::x_bekken * NQ + coordinate::schouder] = p.m_armen
+        * armen_com_x__d_schouder;
+    m[coordinate::x_bekken * NQ + coordinate::heup] = p.m_dijen
+        * dijen_com_x__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_x__d_kanteling_bekken;
-    // M[x_bekken, knie]
-    m[9] = p.m_onderbenen * onderbenen_com_x__d_knie;
-    // M[z_bekken, z_bekken]
-    m[12] = p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
-        + p.m_nek + p.m_onderbenen;
-    // M[z_bekken, kanteling_bekken]
-    m[13] = p.m_armen * armen_com_z__d_kanteling_bekken
-        + p.m_bekken * bekken_com_z__d_kanteling_bekken
+    m[coordinate::x_bekken * NQ + coordinate::knie] = p.m_onderbenen
+        * onderbenen_com_x__d_knie;
+    m[coordinate::z_bekken * NQ + coordinate::z_bekken] = p.m_armen + p.m_bekken
+        + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd + p.m_nek + p.m_onderbenen;
+    m[coordinate::z_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
+        * armen_com_z__d_kanteling_bekken + p.m_bekken * bekken_com_z__d_kanteling_bekken
         + p.m_borst * borst_com_z__d_kanteling_bekken
         + p.m_buik * buik_com_z__d_kanteling_bekken
         + p.m_dijen * dijen_com_z__d_kanteling_bekken
         + p.m_hoofd * hoofd_com_z__d_kanteling_bekken
         + p.m_nek * nek_com_z__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_z__d_kanteling_bekken;
-    // M[z_bekken, lende]
-    m[14] = p.m_armen * armen_com_z__d_lende + p.m_borst * borst_com_z__d_lende
-        + p.m_buik * buik_com_z__d_lende + p.m_hoofd * hoofd_com_z__d_lende
-        + p.m_nek * nek_com_z__d_lende;
-    // M[z_bekken, rug]
-    m[15] = p.m_armen * armen_com_z__d_rug + p.m_borst * borst_com_z__d_rug
-        + p.m_hoofd * hoofd_com_z__d_rug + p.m_nek * nek_com_z__d_rug;
-    // M[z_bekken, nekbasis]
-    m[16] = p.m_hoofd * hoofd_com_z__d_nekbasis + p.m_nek * nek_com_z__d_nekbasis;
-    // M[z_bekken, knik]
-    m[17] = p.m_hoofd * hoofd_com_z__d_knik;
-    // M[z_bekken, schouder]
-    m[18] = p.m_armen * armen_com_z__d_schouder;
-    // M[z_bekken, heup]
-    m[19] = p.m_dijen * dijen_com_z__d_kanteling_bekken
+    m[coordinate::z_bekken * NQ + coordinate::lende] = p.m_armen * armen_com_z__d_lende
+        + p.m_borst * borst_com_z__d_lende + p.m_buik * buik_com_z__d_lende
+        + p.m_hoofd * hoofd_com_z__d_lende + p.m_nek * nek_com_z__d_lende;
+    m[coordinate::z_bekken * NQ + coordinate::rug] = p.m_armen * armen_com_z__d_rug
+        + p.m_borst * borst_com_z__d_rug + p.m_hoofd * hoofd_com_z__d_rug
+        + p.m_nek * nek_com_z__d_rug;
+    m[coordinate::z_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
+        * hoofd_com_z__d_nekbasis + p.m_nek * nek_com_z__d_nekbasis;
+    m[coordinate::z_bekken * NQ + coordinate::knik] = p.m_hoofd * hoofd_com_z__d_knik;
+    m[coordinate::z_bekken * NQ + coordinate::schouder] = p.m_armen
+        * armen_com_z__d_schouder;
+    m[coordinate::z_bekken * NQ + coordinate::heup] = p.m_dijen
+        * dijen_com_z__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_z__d_kanteling_bekken;
-    // M[z_bekken, knie]
-    m[20] = p.m_onderbenen * onderbenen_com_z__d_knie;
-    // M[kanteling_bekken, kanteling_bekken]
-    m[24] = p.m_armen
+    m[coordinate::z_bekken * NQ + coordinate::knie] = p.m_onderbenen
+        * onderbenen_com_z__d_knie;
+    m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_kanteling_bekken
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_kanteling_bekken)
         + p.m_bekken
@@ -1561,8 +1673,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z__d_kanteling_bekken) + p.j_armen + p.j_bekken
         + p.j_borst + p.j_buik + p.j_dijen + p.j_hoofd + p.j_nek + p.j_onderbenen;
-    // M[kanteling_bekken, lende]
-    m[25] = p.m_armen
+    m[coordinate::kanteling_bekken * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_lende
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_lende)
         + p.m_borst
@@ -1578,8 +1689,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (nek_com_x__d_kanteling_bekken * nek_com_x__d_lende
                 + nek_com_z__d_kanteling_bekken * nek_com_z__d_lende) + p.j_armen
         + p.j_borst + p.j_buik + p.j_hoofd + p.j_nek;
-    // M[kanteling_bekken, rug]
-    m[26] = p.m_armen
+    m[coordinate::kanteling_bekken * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_rug
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_rug)
         + p.m_borst
@@ -1592,24 +1702,20 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (nek_com_x__d_kanteling_bekken * nek_com_x__d_rug
                 + nek_com_z__d_kanteling_bekken * nek_com_z__d_rug) + p.j_armen
         + p.j_borst + p.j_hoofd + p.j_nek;
-    // M[kanteling_bekken, nekbasis]
-    m[27] = p.m_hoofd
+    m[coordinate::kanteling_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_kanteling_bekken * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_kanteling_bekken * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_kanteling_bekken * nek_com_x__d_nekbasis
                 + nek_com_z__d_kanteling_bekken * nek_com_z__d_nekbasis) + p.j_hoofd
         + p.j_nek;
-    // M[kanteling_bekken, knik]
-    m[28] = p.m_hoofd
+    m[coordinate::kanteling_bekken * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_kanteling_bekken * hoofd_com_x__d_knik
             + hoofd_com_z__d_kanteling_bekken * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[kanteling_bekken, schouder]
-    m[29] = p.m_armen
+    m[coordinate::kanteling_bekken * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_schouder
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_schouder) + p.j_armen;
-    // M[kanteling_bekken, heup]
-    m[30] = p.m_dijen
+    m[coordinate::kanteling_bekken * NQ + coordinate::heup] = p.m_dijen
         * (dijen_com_x__d_kanteling_bekken * dijen_com_x__d_kanteling_bekken
             + dijen_com_z__d_kanteling_bekken * dijen_com_z__d_kanteling_bekken)
         + p.m_onderbenen
@@ -1617,13 +1723,11 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 * onderbenen_com_x__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z__d_kanteling_bekken) + p.j_dijen + p.j_onderbenen;
-    // M[kanteling_bekken, knie]
-    m[31] = p.m_onderbenen
+    m[coordinate::kanteling_bekken * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x__d_knie
             + onderbenen_com_z__d_kanteling_bekken * onderbenen_com_z__d_knie)
         + p.j_onderbenen;
-    // M[lende, lende]
-    m[36] = p.m_armen
+    m[coordinate::lende * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x__d_lende
             + armen_com_z__d_lende * armen_com_z__d_lende)
         + p.m_borst
@@ -1639,8 +1743,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (nek_com_x__d_lende * nek_com_x__d_lende
                 + nek_com_z__d_lende * nek_com_z__d_lende) + p.j_armen + p.j_borst
         + p.j_buik + p.j_hoofd + p.j_nek;
-    // M[lende, rug]
-    m[37] = p.m_armen
+    m[coordinate::lende * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x__d_rug
             + armen_com_z__d_lende * armen_com_z__d_rug)
         + p.m_borst
@@ -1653,23 +1756,19 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (nek_com_x__d_lende * nek_com_x__d_rug
                 + nek_com_z__d_lende * nek_com_z__d_rug) + p.j_armen + p.j_borst
         + p.j_hoofd + p.j_nek;
-    // M[lende, nekbasis]
-    m[38] = p.m_hoofd
+    m[coordinate::lende * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_lende * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_lende * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_lende * nek_com_x__d_nekbasis
                 + nek_com_z__d_lende * nek_com_z__d_nekbasis) + p.j_hoofd + p.j_nek;
-    // M[lende, knik]
-    m[39] = p.m_hoofd
+    m[coordinate::lende * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_lende * hoofd_com_x__d_knik
             + hoofd_com_z__d_lende * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[lende, schouder]
-    m[40] = p.m_armen
+    m[coordinate::lende * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x__d_schouder
             + armen_com_z__d_lende * armen_com_z__d_schouder) + p.j_armen;
-    // M[rug, rug]
-    m[48] = p.m_armen
+    m[coordinate::rug * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_rug * armen_com_x__d_rug
             + armen_com_z__d_rug * armen_com_z__d_rug)
         + p.m_borst
@@ -1681,42 +1780,34 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m_nek
             * (nek_com_x__d_rug * nek_com_x__d_rug + nek_com_z__d_rug * nek_com_z__d_rug)
         + p.j_armen + p.j_borst + p.j_hoofd + p.j_nek;
-    // M[rug, nekbasis]
-    m[49] = p.m_hoofd
+    m[coordinate::rug * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_rug * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_rug * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_rug * nek_com_x__d_nekbasis
                 + nek_com_z__d_rug * nek_com_z__d_nekbasis) + p.j_hoofd + p.j_nek;
-    // M[rug, knik]
-    m[50] = p.m_hoofd
+    m[coordinate::rug * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_rug * hoofd_com_x__d_knik
             + hoofd_com_z__d_rug * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[rug, schouder]
-    m[51] = p.m_armen
+    m[coordinate::rug * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_rug * armen_com_x__d_schouder
             + armen_com_z__d_rug * armen_com_z__d_schouder) + p.j_armen;
-    // M[nekbasis, nekbasis]
-    m[60] = p.m_hoofd
+    m[coordinate::nekbasis * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_nekbasis * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_nekbasis * nek_com_x__d_nekbasis
                 + nek_com_z__d_nekbasis * nek_com_z__d_nekbasis) + p.j_hoofd + p.j_nek;
-    // M[nekbasis, knik]
-    m[61] = p.m_hoofd
+    m[coordinate::nekbasis * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis * hoofd_com_x__d_knik
             + hoofd_com_z__d_nekbasis * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[knik, knik]
-    m[72] = p.m_hoofd
+    m[coordinate::knik * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_knik * hoofd_com_x__d_knik
             + hoofd_com_z__d_knik * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[schouder, schouder]
-    m[84] = p.m_armen
+    m[coordinate::schouder * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_schouder * armen_com_x__d_schouder
             + armen_com_z__d_schouder * armen_com_z__d_schouder) + p.j_armen;
-    // M[heup, heup]
-    m[96] = p.m_dijen
+    m[coordinate::heup * NQ + coordinate::heup] = p.m_dijen
         * (dijen_com_x__d_kanteling_bekken * dijen_com_x__d_kanteling_bekken
             + dijen_com_z__d_kanteling_bekken * dijen_com_z__d_kanteling_bekken)
         + p.m_onderbenen
@@ -1724,81 +1815,78 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 * onderbenen_com_x__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z__d_kanteling_bekken) + p.j_dijen + p.j_onderbenen;
-    // M[heup, knie]
-    m[97] = p.m_onderbenen
+    m[coordinate::heup * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x__d_knie
             + onderbenen_com_z__d_kanteling_bekken * onderbenen_com_z__d_knie)
         + p.j_onderbenen;
-    // M[knie, knie]
-    m[108] = p.m_onderbenen
+    m[coordinate::knie * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_knie * onderbenen_com_x__d_knie
             + onderbenen_com_z__d_knie * onderbenen_com_z__d_knie) + p.j_onderbenen;
-    // M[uitgerold, uitgerold]
-    m[120] = p.m_aandrijving;
-    // M[kanteling_bekken, x_bekken]
-    m[22] = m[2];
-    // M[lende, x_bekken]
-    m[33] = m[3];
-    // M[rug, x_bekken]
-    m[44] = m[4];
-    // M[nekbasis, x_bekken]
-    m[55] = m[5];
-    // M[knik, x_bekken]
-    m[66] = m[6];
-    // M[schouder, x_bekken]
-    m[77] = m[7];
-    // M[heup, x_bekken]
-    m[88] = m[8];
-    // M[knie, x_bekken]
-    m[99] = m[9];
-    // M[kanteling_bekken, z_bekken]
-    m[23] = m[13];
-    // M[lende, z_bekken]
-    m[34] = m[14];
-    // M[rug, z_bekken]
-    m[45] = m[15];
-    // M[nekbasis, z_bekken]
-    m[56] = m[16];
-    // M[knik, z_bekken]
-    m[67] = m[17];
-    // M[schouder, z_bekken]
-    m[78] = m[18];
-    // M[heup, z_bekken]
-    m[89] = m[19];
-    // M[knie, z_bekken]
-    m[100] = m[20];
-    // M[lende, kanteling_bekken]
-    m[35] = m[25];
-    // M[rug, kanteling_bekken]
-    m[46] = m[26];
-    // M[nekbasis, kanteling_bekken]
-    m[57] = m[27];
-    // M[knik, kanteling_bekken]
-    m[68] = m[28];
-    // M[schouder, kanteling_bekken]
-    m[79] = m[29];
-    // M[heup, kanteling_bekken]
-    m[90] = m[30];
-    // M[knie, kanteling_bekken]
-    m[101] = m[31];
-    // M[rug, lende]
-    m[47] = m[37];
-    // M[nekbasis, lende]
-    m[58] = m[38];
-    // M[knik, lende]
-    m[69] = m[39];
-    // M[schouder, lende]
-    m[80] = m[40];
-    // M[nekbasis, rug]
-    m[59] = m[49];
-    // M[knik, rug]
-    m[70] = m[50];
-    // M[schouder, rug]
-    m[81] = m[51];
-    // M[knik, nekbasis]
-    m[71] = m[61];
-    // M[knie, heup]
-    m[107] = m[97];
+    m[coordinate::uitgerold * NQ + coordinate::uitgerold] = p.m_aandrijving;
+    m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken] = m[coordinate::x_bekken
+        * NQ + coordinate::kanteling_bekken];
+    m[coordinate::lende * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::lende];
+    m[coordinate::rug * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::schouder];
+    m[coordinate::heup * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::heup];
+    m[coordinate::knie * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::knie];
+    m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken] = m[coordinate::z_bekken
+        * NQ + coordinate::kanteling_bekken];
+    m[coordinate::lende * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::lende];
+    m[coordinate::rug * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::schouder];
+    m[coordinate::heup * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::heup];
+    m[coordinate::knie * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::knie];
+    m[coordinate::lende * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::lende];
+    m[coordinate::rug * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::schouder];
+    m[coordinate::heup * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::heup];
+    m[coordinate::knie * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::knie];
+    m[coordinate::rug * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::schouder];
+    m[coordinate::nekbasis * NQ + coordinate::rug] = m[coordinate::rug * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::rug] = m[coordinate::rug * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::rug] = m[coordinate::rug * NQ
+        + coordinate::schouder];
+    m[coordinate::knik * NQ + coordinate::nekbasis] = m[coordinate::nekbasis * NQ
+        + coordinate::knik];
+    m[coordinate::knie * NQ + coordinate::heup] = m[coordinate::heup * NQ
+        + coordinate::knie];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -2024,13 +2112,12 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
     let onderbenen_z_rate_rate = 0.06 * dijen_cos_rate_rate + 0.43 * dijen_sin_rate_rate;
     let onderbenen_com_z_rate_rate = 0.07 * onderbenen_sin_rate_rate
         - 0.22 * onderbenen_cos_rate_rate + onderbenen_z_rate_rate;
-    // k[x_bekken]
-    k[0] = -p.m_armen * armen_com_x_rate_rate - p.m_bekken * bekken_com_x_rate_rate
-        - p.m_borst * borst_com_x_rate_rate - p.m_buik * buik_com_x_rate_rate
-        - p.m_dijen * dijen_com_x_rate_rate - p.m_hoofd * hoofd_com_x_rate_rate
-        - p.m_nek * nek_com_x_rate_rate - p.m_onderbenen * onderbenen_com_x_rate_rate;
-    // k[z_bekken]
-    k[1] = p.m_armen * (-9.81 - armen_com_z_rate_rate)
+    k[coordinate::x_bekken] = -p.m_armen * armen_com_x_rate_rate
+        - p.m_bekken * bekken_com_x_rate_rate - p.m_borst * borst_com_x_rate_rate
+        - p.m_buik * buik_com_x_rate_rate - p.m_dijen * dijen_com_x_rate_rate
+        - p.m_hoofd * hoofd_com_x_rate_rate - p.m_nek * nek_com_x_rate_rate
+        - p.m_onderbenen * onderbenen_com_x_rate_rate;
+    k[coordinate::z_bekken] = p.m_armen * (-9.81 - armen_com_z_rate_rate)
         + p.m_bekken * (-9.81 - bekken_com_z_rate_rate)
         + p.m_borst * (-9.81 - borst_com_z_rate_rate)
         + p.m_buik * (-9.81 - buik_com_z_rate_rate)
@@ -2038,8 +2125,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m_hoofd * (-9.81 - hoofd_com_z_rate_rate)
         + p.m_nek * (-9.81 - nek_com_z_rate_rate)
         + p.m_onderbenen * (-9.81 - onderbenen_com_z_rate_rate);
-    // k[kanteling_bekken]
-    k[2] = p.m_armen
+    k[coordinate::kanteling_bekken] = p.m_armen
         * (-armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate
             - armen_com_z__d_kanteling_bekken * armen_com_z_rate_rate
             - 1.1772 * armen_cos - 1.7658 * armen_sin
@@ -2077,8 +2163,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - dijen_com_x__d_kanteling_bekken * dijen_com_x_rate_rate
                 - dijen_com_z__d_kanteling_bekken * dijen_com_z_rate_rate
                 - 1.962 * dijen_cos);
-    // k[lende]
-    k[3] = p.m_armen
+    k[coordinate::lende] = p.m_armen
         * (-armen_com_x__d_lende * armen_com_x_rate_rate
             - armen_com_z__d_lende * armen_com_z_rate_rate - 1.1772 * armen_cos
             - 1.7658 * armen_sin - 9.81 * armen_z__d_lende)
@@ -2098,8 +2183,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (0.1962 * buik_cos - buik_com_x__d_lende * buik_com_x_rate_rate
                 - buik_com_z__d_lende * buik_com_z_rate_rate + 0.7848 * buik_sin)
         - q.lende * p.k_lende;
-    // k[rug]
-    k[4] = p.m_armen
+    k[coordinate::rug] = p.m_armen
         * (-armen_com_x__d_rug * armen_com_x_rate_rate
             - armen_com_z__d_rug * armen_com_z_rate_rate - 1.1772 * armen_cos
             - 1.7658 * armen_sin - 9.81 * armen_z__d_rug)
@@ -2115,8 +2199,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (1.2753 * borst_sin - borst_com_x__d_rug * borst_com_x_rate_rate
                 - borst_com_z__d_rug * borst_com_z_rate_rate - 0.1962 * borst_cos)
         - q.rug * p.k_rug;
-    // k[nekbasis]
-    k[5] = p.m_hoofd
+    k[coordinate::nekbasis] = p.m_hoofd
         * (0.5886 * hoofd_sin - hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate - 0.2943 * hoofd_cos
             - 9.81 * hoofd_z__d_nekbasis)
@@ -2124,18 +2207,15 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (0.53955 * nek_sin - nek_com_x__d_nekbasis * nek_com_x_rate_rate
                 - nek_com_z__d_nekbasis * nek_com_z_rate_rate - 0.0981 * nek_cos)
         - q.nekbasis * p.k_nek;
-    // k[knik]
-    k[6] = p.m_hoofd
+    k[coordinate::knik] = p.m_hoofd
         * (0.5886 * hoofd_sin - hoofd_com_x__d_knik * hoofd_com_x_rate_rate
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate - 0.2943 * hoofd_cos)
         - q.knik * p.k_knik;
-    // k[schouder]
-    k[7] = p.m_armen
+    k[coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_schouder * armen_com_x_rate_rate
             - armen_com_z__d_schouder * armen_com_z_rate_rate - 1.1772 * armen_cos
             - 1.7658 * armen_sin) - q.schouder * p.k_schouder;
-    // k[heup]
-    k[8] = p.m_onderbenen
+    k[coordinate::heup] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate
             - onderbenen_com_z__d_kanteling_bekken * onderbenen_com_z_rate_rate
             - 0.6867 * onderbenen_cos - 2.1582 * onderbenen_sin
@@ -2145,13 +2225,11 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - dijen_com_x__d_kanteling_bekken * dijen_com_x_rate_rate
                 - dijen_com_z__d_kanteling_bekken * dijen_com_z_rate_rate
                 - 1.962 * dijen_cos) - q.heup * p.k_heup;
-    // k[knie]
-    k[9] = p.m_onderbenen
+    k[coordinate::knie] = p.m_onderbenen
         * (-onderbenen_com_x__d_knie * onderbenen_com_x_rate_rate
             - onderbenen_com_z__d_knie * onderbenen_com_z_rate_rate
             - 0.6867 * onderbenen_cos - 2.1582 * onderbenen_sin) - q.knie * p.k_knie;
-    // k[uitgerold]
-    k[10] = -9.81 * p.m_aandrijving;
+    k[coordinate::uitgerold] = -9.81 * p.m_aandrijving;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -2538,8 +2616,7 @@ pub fn nonconservative_forces(
     let hoofd_x__d_rug = nek_x__d_rug - 0.11 * nek_cos - 0.02 * nek_sin;
     let armen_x__d_rug = 0.06 * borst_sin - 0.24 * borst_cos;
     let hoofd_x__d_nekbasis = -0.11 * nek_cos - 0.02 * nek_sin;
-    // Q_nc[x_bekken]
-    qnc[0] = 0.9395743517859316 * leuning_force
+    qnc[coordinate::x_bekken] = 0.9395743517859316 * leuning_force
         - gordel_span1_tension
             * (gordel_segment1_length__d_gordel_segment1_dx
                 - gordel_segment3_length__d_gordel_segment3_dx)
@@ -2551,8 +2628,7 @@ pub fn nonconservative_forces(
             * (p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
                 + p.m_nek + p.m_onderbenen) - 0.8395701571521511 * voetplaat_force
         + zitting_bekken_friction + zitting_dijen_friction;
-    // Q_nc[z_bekken]
-    qnc[1] = 0.05704979053851295 * kniestuk_force
+    qnc[coordinate::z_bekken] = 0.05704979053851295 * kniestuk_force
         - gordel_span1_tension
             * (gordel_segment1_length__d_gordel_segment1_dz
                 - gordel_segment3_length__d_gordel_segment3_dz)
@@ -2562,8 +2638,8 @@ pub fn nonconservative_forces(
         + 0.3423449100922144 * leuning_force - 0.9395743517859316 * leuning_friction
         + vloer_hiel_force + 0.5432512781572744 * voetplaat_force + zitting_bekken_force
         + zitting_dijen_force;
-    // Q_nc[kanteling_bekken]
-    qnc[2] = leuning_friction * (0.1 + leuning_along__d_kanteling_bekken)
+    qnc[coordinate::kanteling_bekken] = leuning_friction
+        * (0.1 + leuning_along__d_kanteling_bekken)
         + zitting_bekken_friction * (0.09 + zitting_bekken_along__d_kanteling_bekken)
         + zitting_dijen_friction * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + u.vertraging
@@ -2595,8 +2671,7 @@ pub fn nonconservative_forces(
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken
         - zitting_bekken_force * zitting_bekken_penetration__d_kanteling_bekken
         - zitting_dijen_force * zitting_dijen_penetration__d_kanteling_bekken;
-    // Q_nc[lende]
-    qnc[3] = leuning_friction * (0.1 + leuning_along__d_lende)
+    qnc[coordinate::lende] = leuning_friction * (0.1 + leuning_along__d_lende)
         + u.vertraging
             * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_lende)
                 + p.m_borst * (borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin)
@@ -2608,8 +2683,7 @@ pub fn nonconservative_forces(
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende) - qd.lende * p.c_lende
         - leuning_force * leuning_penetration__d_lende;
-    // Q_nc[rug]
-    qnc[4] = leuning_friction * (0.1 + leuning_along__d_rug)
+    qnc[coordinate::rug] = leuning_friction * (0.1 + leuning_along__d_rug)
         + u.vertraging
             * (p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_rug)
                 + p.m_hoofd * (hoofd_x__d_rug - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
@@ -2619,18 +2693,15 @@ pub fn nonconservative_forces(
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_force * leuning_penetration__d_rug - qd.rug * p.c_rug;
-    // Q_nc[nekbasis]
-    qnc[5] = u.vertraging
+    qnc[coordinate::nekbasis] = u.vertraging
         * (p.m_hoofd * (hoofd_x__d_nekbasis - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
             + p.m_nek * (-0.055 * nek_cos - 0.01 * nek_sin)) - qd.nekbasis * p.c_nek;
-    // Q_nc[knik]
-    qnc[6] = u.vertraging * p.m_hoofd * (-0.06 * hoofd_cos - 0.03 * hoofd_sin)
-        - qd.knik * p.c_knik;
-    // Q_nc[schouder]
-    qnc[7] = u.vertraging * p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin)
-        - qd.schouder * p.c_schouder;
-    // Q_nc[heup]
-    qnc[8] = zitting_dijen_friction * (0.07 + zitting_dijen_along__d_kanteling_bekken)
+    qnc[coordinate::knik] = u.vertraging * p.m_hoofd
+        * (-0.06 * hoofd_cos - 0.03 * hoofd_sin) - qd.knik * p.c_knik;
+    qnc[coordinate::schouder] = u.vertraging * p.m_armen
+        * (0.18 * armen_cos - 0.12 * armen_sin) - qd.schouder * p.c_schouder;
+    qnc[coordinate::heup] = zitting_dijen_friction
+        * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + u.vertraging
             * (p.m_onderbenen
                 * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin
@@ -2640,14 +2711,12 @@ pub fn nonconservative_forces(
         - vloer_hiel_force * vloer_hiel_penetration__d_kanteling_bekken
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken
         - zitting_dijen_force * zitting_dijen_penetration__d_kanteling_bekken;
-    // Q_nc[knie]
-    qnc[9] = u.vertraging * p.m_onderbenen
+    qnc[coordinate::knie] = u.vertraging * p.m_onderbenen
         * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin) - qd.knie * p.c_knie
         - vloer_hiel_force * vloer_hiel_penetration__d_knie
         - voetplaat_force * voetplaat_penetration__d_knie;
-    // Q_nc[uitgerold]
-    qnc[10] = gordel_segment0_length__d_gordel_segment0_dz * gordel_span0_tension
-        - u.trekkracht;
+    qnc[coordinate::uitgerold] = gordel_segment0_length__d_gordel_segment0_dz
+        * gordel_span0_tension - u.trekkracht;
 }
 
 /// M(q) and f = k + Q_nc together, sharing intermediates.
@@ -3204,68 +3273,59 @@ pub fn dynamics(
     let onderbenen_z_rate_rate = 0.06 * dijen_cos_rate_rate + 0.43 * dijen_sin_rate_rate;
     let onderbenen_com_z_rate_rate = 0.07 * onderbenen_sin_rate_rate
         - 0.22 * onderbenen_cos_rate_rate + onderbenen_z_rate_rate;
-    // M[x_bekken, x_bekken]
-    m[0] = p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
-        + p.m_nek + p.m_onderbenen;
-    // M[x_bekken, kanteling_bekken]
-    m[2] = p.m_armen * armen_com_x__d_kanteling_bekken
-        + p.m_bekken * bekken_com_x__d_kanteling_bekken
+    m[coordinate::x_bekken * NQ + coordinate::x_bekken] = p.m_armen + p.m_bekken
+        + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd + p.m_nek + p.m_onderbenen;
+    m[coordinate::x_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
+        * armen_com_x__d_kanteling_bekken + p.m_bekken * bekken_com_x__d_kanteling_bekken
         + p.m_borst * borst_com_x__d_kanteling_bekken
         + p.m_buik * buik_com_x__d_kanteling_bekken
         + p.m_dijen * dijen_com_x__d_kanteling_bekken
         + p.m_hoofd * hoofd_com_x__d_kanteling_bekken
         + p.m_nek * nek_com_x__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_x__d_kanteling_bekken;
-    // M[x_bekken, lende]
-    m[3] = p.m_armen * armen_com_x__d_lende + p.m_borst * borst_com_x__d_lende
-        + p.m_buik * buik_com_x__d_lende + p.m_hoofd * hoofd_com_x__d_lende
-        + p.m_nek * nek_com_x__d_lende;
-    // M[x_bekken, rug]
-    m[4] = p.m_armen * armen_com_x__d_rug + p.m_borst * borst_com_x__d_rug
-        + p.m_hoofd * hoofd_com_x__d_rug + p.m_nek * nek_com_x__d_rug;
-    // M[x_bekken, nekbasis]
-    m[5] = p.m_hoofd * hoofd_com_x__d_nekbasis + p.m_nek * nek_com_x__d_nekbasis;
-    // M[x_bekken, knik]
-    m[6] = p.m_hoofd * hoofd_com_x__d_knik;
-    // M[x_bekken, schouder]
-    m[7] = p.m_armen * armen_com_x__d_schouder;
-    // M[x_bekken, heup]
-    m[8] = p.m_dijen * dijen_com_x__d_kanteling_bekken
+    m[coordinate::x_bekken * NQ + coordinate::lende] = p.m_armen * armen_com_x__d_lende
+        + p.m_borst * borst_com_x__d_lende + p.m_buik * buik_com_x__d_lende
+        + p.m_hoofd * hoofd_com_x__d_lende + p.m_nek * nek_com_x__d_lende;
+    m[coordinate::x_bekken * NQ + coordinate::rug] = p.m_armen * armen_com_x__d_rug
+        + p.m_borst * borst_com_x__d_rug + p.m_hoofd * hoofd_com_x__d_rug
+        + p.m_nek * nek_com_x__d_rug;
+    m[coordinate::x_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
+        * hoofd_com_x__d_nekbasis + p.m_nek * nek_com_x__d_nekbasis;
+    m[coordinate::x_bekken * NQ + coordinate::knik] = p.m_hoofd * hoofd_com_x__d_knik;
+    m[coordinate::x_bekken * NQ + coordinate::schouder] = p.m_armen
+        * armen_com_x__d_schouder;
+    m[coordinate::x_bekken * NQ + coordinate::heup] = p.m_dijen
+        * dijen_com_x__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_x__d_kanteling_bekken;
-    // M[x_bekken, knie]
-    m[9] = p.m_onderbenen * onderbenen_com_x__d_knie;
-    // M[z_bekken, z_bekken]
-    m[12] = p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
-        + p.m_nek + p.m_onderbenen;
-    // M[z_bekken, kanteling_bekken]
-    m[13] = p.m_armen * armen_com_z__d_kanteling_bekken
-        + p.m_bekken * bekken_com_z__d_kanteling_bekken
+    m[coordinate::x_bekken * NQ + coordinate::knie] = p.m_onderbenen
+        * onderbenen_com_x__d_knie;
+    m[coordinate::z_bekken * NQ + coordinate::z_bekken] = p.m_armen + p.m_bekken
+        + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd + p.m_nek + p.m_onderbenen;
+    m[coordinate::z_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
+        * armen_com_z__d_kanteling_bekken + p.m_bekken * bekken_com_z__d_kanteling_bekken
         + p.m_borst * borst_com_z__d_kanteling_bekken
         + p.m_buik * buik_com_z__d_kanteling_bekken
         + p.m_dijen * dijen_com_z__d_kanteling_bekken
         + p.m_hoofd * hoofd_com_z__d_kanteling_bekken
         + p.m_nek * nek_com_z__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_z__d_kanteling_bekken;
-    // M[z_bekken, lende]
-    m[14] = p.m_armen * armen_com_z__d_lende + p.m_borst * borst_com_z__d_lende
-        + p.m_buik * buik_com_z__d_lende + p.m_hoofd * hoofd_com_z__d_lende
-        + p.m_nek * nek_com_z__d_lende;
-    // M[z_bekken, rug]
-    m[15] = p.m_armen * armen_com_z__d_rug + p.m_borst * borst_com_z__d_rug
-        + p.m_hoofd * hoofd_com_z__d_rug + p.m_nek * nek_com_z__d_rug;
-    // M[z_bekken, nekbasis]
-    m[16] = p.m_hoofd * hoofd_com_z__d_nekbasis + p.m_nek * nek_com_z__d_nekbasis;
-    // M[z_bekken, knik]
-    m[17] = p.m_hoofd * hoofd_com_z__d_knik;
-    // M[z_bekken, schouder]
-    m[18] = p.m_armen * armen_com_z__d_schouder;
-    // M[z_bekken, heup]
-    m[19] = p.m_dijen * dijen_com_z__d_kanteling_bekken
+    m[coordinate::z_bekken * NQ + coordinate::lende] = p.m_armen * armen_com_z__d_lende
+        + p.m_borst * borst_com_z__d_lende + p.m_buik * buik_com_z__d_lende
+        + p.m_hoofd * hoofd_com_z__d_lende + p.m_nek * nek_com_z__d_lende;
+    m[coordinate::z_bekken * NQ + coordinate::rug] = p.m_armen * armen_com_z__d_rug
+        + p.m_borst * borst_com_z__d_rug + p.m_hoofd * hoofd_com_z__d_rug
+        + p.m_nek * nek_com_z__d_rug;
+    m[coordinate::z_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
+        * hoofd_com_z__d_nekbasis + p.m_nek * nek_com_z__d_nekbasis;
+    m[coordinate::z_bekken * NQ + coordinate::knik] = p.m_hoofd * hoofd_com_z__d_knik;
+    m[coordinate::z_bekken * NQ + coordinate::schouder] = p.m_armen
+        * armen_com_z__d_schouder;
+    m[coordinate::z_bekken * NQ + coordinate::heup] = p.m_dijen
+        * dijen_com_z__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_z__d_kanteling_bekken;
-    // M[z_bekken, knie]
-    m[20] = p.m_onderbenen * onderbenen_com_z__d_knie;
-    // M[kanteling_bekken, kanteling_bekken]
-    m[24] = p.m_armen
+    m[coordinate::z_bekken * NQ + coordinate::knie] = p.m_onderbenen
+        * onderbenen_com_z__d_knie;
+    m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_kanteling_bekken
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_kanteling_bekken)
         + p.m_bekken
@@ -3292,8 +3352,7 @@ pub fn dynamics(
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z__d_kanteling_bekken) + p.j_armen + p.j_bekken
         + p.j_borst + p.j_buik + p.j_dijen + p.j_hoofd + p.j_nek + p.j_onderbenen;
-    // M[kanteling_bekken, lende]
-    m[25] = p.m_armen
+    m[coordinate::kanteling_bekken * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_lende
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_lende)
         + p.m_borst
@@ -3309,8 +3368,7 @@ pub fn dynamics(
             * (nek_com_x__d_kanteling_bekken * nek_com_x__d_lende
                 + nek_com_z__d_kanteling_bekken * nek_com_z__d_lende) + p.j_armen
         + p.j_borst + p.j_buik + p.j_hoofd + p.j_nek;
-    // M[kanteling_bekken, rug]
-    m[26] = p.m_armen
+    m[coordinate::kanteling_bekken * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_rug
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_rug)
         + p.m_borst
@@ -3323,24 +3381,20 @@ pub fn dynamics(
             * (nek_com_x__d_kanteling_bekken * nek_com_x__d_rug
                 + nek_com_z__d_kanteling_bekken * nek_com_z__d_rug) + p.j_armen
         + p.j_borst + p.j_hoofd + p.j_nek;
-    // M[kanteling_bekken, nekbasis]
-    m[27] = p.m_hoofd
+    m[coordinate::kanteling_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_kanteling_bekken * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_kanteling_bekken * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_kanteling_bekken * nek_com_x__d_nekbasis
                 + nek_com_z__d_kanteling_bekken * nek_com_z__d_nekbasis) + p.j_hoofd
         + p.j_nek;
-    // M[kanteling_bekken, knik]
-    m[28] = p.m_hoofd
+    m[coordinate::kanteling_bekken * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_kanteling_bekken * hoofd_com_x__d_knik
             + hoofd_com_z__d_kanteling_bekken * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[kanteling_bekken, schouder]
-    m[29] = p.m_armen
+    m[coordinate::kanteling_bekken * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x__d_schouder
             + armen_com_z__d_kanteling_bekken * armen_com_z__d_schouder) + p.j_armen;
-    // M[kanteling_bekken, heup]
-    m[30] = p.m_dijen
+    m[coordinate::kanteling_bekken * NQ + coordinate::heup] = p.m_dijen
         * (dijen_com_x__d_kanteling_bekken * dijen_com_x__d_kanteling_bekken
             + dijen_com_z__d_kanteling_bekken * dijen_com_z__d_kanteling_bekken)
         + p.m_onderbenen
@@ -3348,13 +3402,11 @@ pub fn dynamics(
                 * onderbenen_com_x__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z__d_kanteling_bekken) + p.j_dijen + p.j_onderbenen;
-    // M[kanteling_bekken, knie]
-    m[31] = p.m_onderbenen
+    m[coordinate::kanteling_bekken * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x__d_knie
             + onderbenen_com_z__d_kanteling_bekken * onderbenen_com_z__d_knie)
         + p.j_onderbenen;
-    // M[lende, lende]
-    m[36] = p.m_armen
+    m[coordinate::lende * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x__d_lende
             + armen_com_z__d_lende * armen_com_z__d_lende)
         + p.m_borst
@@ -3370,8 +3422,7 @@ pub fn dynamics(
             * (nek_com_x__d_lende * nek_com_x__d_lende
                 + nek_com_z__d_lende * nek_com_z__d_lende) + p.j_armen + p.j_borst
         + p.j_buik + p.j_hoofd + p.j_nek;
-    // M[lende, rug]
-    m[37] = p.m_armen
+    m[coordinate::lende * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x__d_rug
             + armen_com_z__d_lende * armen_com_z__d_rug)
         + p.m_borst
@@ -3384,23 +3435,19 @@ pub fn dynamics(
             * (nek_com_x__d_lende * nek_com_x__d_rug
                 + nek_com_z__d_lende * nek_com_z__d_rug) + p.j_armen + p.j_borst
         + p.j_hoofd + p.j_nek;
-    // M[lende, nekbasis]
-    m[38] = p.m_hoofd
+    m[coordinate::lende * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_lende * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_lende * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_lende * nek_com_x__d_nekbasis
                 + nek_com_z__d_lende * nek_com_z__d_nekbasis) + p.j_hoofd + p.j_nek;
-    // M[lende, knik]
-    m[39] = p.m_hoofd
+    m[coordinate::lende * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_lende * hoofd_com_x__d_knik
             + hoofd_com_z__d_lende * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[lende, schouder]
-    m[40] = p.m_armen
+    m[coordinate::lende * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x__d_schouder
             + armen_com_z__d_lende * armen_com_z__d_schouder) + p.j_armen;
-    // M[rug, rug]
-    m[48] = p.m_armen
+    m[coordinate::rug * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_rug * armen_com_x__d_rug
             + armen_com_z__d_rug * armen_com_z__d_rug)
         + p.m_borst
@@ -3412,42 +3459,34 @@ pub fn dynamics(
         + p.m_nek
             * (nek_com_x__d_rug * nek_com_x__d_rug + nek_com_z__d_rug * nek_com_z__d_rug)
         + p.j_armen + p.j_borst + p.j_hoofd + p.j_nek;
-    // M[rug, nekbasis]
-    m[49] = p.m_hoofd
+    m[coordinate::rug * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_rug * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_rug * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_rug * nek_com_x__d_nekbasis
                 + nek_com_z__d_rug * nek_com_z__d_nekbasis) + p.j_hoofd + p.j_nek;
-    // M[rug, knik]
-    m[50] = p.m_hoofd
+    m[coordinate::rug * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_rug * hoofd_com_x__d_knik
             + hoofd_com_z__d_rug * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[rug, schouder]
-    m[51] = p.m_armen
+    m[coordinate::rug * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_rug * armen_com_x__d_schouder
             + armen_com_z__d_rug * armen_com_z__d_schouder) + p.j_armen;
-    // M[nekbasis, nekbasis]
-    m[60] = p.m_hoofd
+    m[coordinate::nekbasis * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis * hoofd_com_x__d_nekbasis
             + hoofd_com_z__d_nekbasis * hoofd_com_z__d_nekbasis)
         + p.m_nek
             * (nek_com_x__d_nekbasis * nek_com_x__d_nekbasis
                 + nek_com_z__d_nekbasis * nek_com_z__d_nekbasis) + p.j_hoofd + p.j_nek;
-    // M[nekbasis, knik]
-    m[61] = p.m_hoofd
+    m[coordinate::nekbasis * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis * hoofd_com_x__d_knik
             + hoofd_com_z__d_nekbasis * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[knik, knik]
-    m[72] = p.m_hoofd
+    m[coordinate::knik * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_knik * hoofd_com_x__d_knik
             + hoofd_com_z__d_knik * hoofd_com_z__d_knik) + p.j_hoofd;
-    // M[schouder, schouder]
-    m[84] = p.m_armen
+    m[coordinate::schouder * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_schouder * armen_com_x__d_schouder
             + armen_com_z__d_schouder * armen_com_z__d_schouder) + p.j_armen;
-    // M[heup, heup]
-    m[96] = p.m_dijen
+    m[coordinate::heup * NQ + coordinate::heup] = p.m_dijen
         * (dijen_com_x__d_kanteling_bekken * dijen_com_x__d_kanteling_bekken
             + dijen_com_z__d_kanteling_bekken * dijen_com_z__d_kanteling_bekken)
         + p.m_onderbenen
@@ -3455,83 +3494,79 @@ pub fn dynamics(
                 * onderbenen_com_x__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z__d_kanteling_bekken) + p.j_dijen + p.j_onderbenen;
-    // M[heup, knie]
-    m[97] = p.m_onderbenen
+    m[coordinate::heup * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x__d_knie
             + onderbenen_com_z__d_kanteling_bekken * onderbenen_com_z__d_knie)
         + p.j_onderbenen;
-    // M[knie, knie]
-    m[108] = p.m_onderbenen
+    m[coordinate::knie * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_knie * onderbenen_com_x__d_knie
             + onderbenen_com_z__d_knie * onderbenen_com_z__d_knie) + p.j_onderbenen;
-    // M[uitgerold, uitgerold]
-    m[120] = p.m_aandrijving;
-    // M[kanteling_bekken, x_bekken]
-    m[22] = m[2];
-    // M[lende, x_bekken]
-    m[33] = m[3];
-    // M[rug, x_bekken]
-    m[44] = m[4];
-    // M[nekbasis, x_bekken]
-    m[55] = m[5];
-    // M[knik, x_bekken]
-    m[66] = m[6];
-    // M[schouder, x_bekken]
-    m[77] = m[7];
-    // M[heup, x_bekken]
-    m[88] = m[8];
-    // M[knie, x_bekken]
-    m[99] = m[9];
-    // M[kanteling_bekken, z_bekken]
-    m[23] = m[13];
-    // M[lende, z_bekken]
-    m[34] = m[14];
-    // M[rug, z_bekken]
-    m[45] = m[15];
-    // M[nekbasis, z_bekken]
-    m[56] = m[16];
-    // M[knik, z_bekken]
-    m[67] = m[17];
-    // M[schouder, z_bekken]
-    m[78] = m[18];
-    // M[heup, z_bekken]
-    m[89] = m[19];
-    // M[knie, z_bekken]
-    m[100] = m[20];
-    // M[lende, kanteling_bekken]
-    m[35] = m[25];
-    // M[rug, kanteling_bekken]
-    m[46] = m[26];
-    // M[nekbasis, kanteling_bekken]
-    m[57] = m[27];
-    // M[knik, kanteling_bekken]
-    m[68] = m[28];
-    // M[schouder, kanteling_bekken]
-    m[79] = m[29];
-    // M[heup, kanteling_bekken]
-    m[90] = m[30];
-    // M[knie, kanteling_bekken]
-    m[101] = m[31];
-    // M[rug, lende]
-    m[47] = m[37];
-    // M[nekbasis, lende]
-    m[58] = m[38];
-    // M[knik, lende]
-    m[69] = m[39];
-    // M[schouder, lende]
-    m[80] = m[40];
-    // M[nekbasis, rug]
-    m[59] = m[49];
-    // M[knik, rug]
-    m[70] = m[50];
-    // M[schouder, rug]
-    m[81] = m[51];
-    // M[knik, nekbasis]
-    m[71] = m[61];
-    // M[knie, heup]
-    m[107] = m[97];
-    // f[x_bekken]
-    f[0] = 0.9395743517859316 * leuning_force
+    m[coordinate::uitgerold * NQ + coordinate::uitgerold] = p.m_aandrijving;
+    m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken] = m[coordinate::x_bekken
+        * NQ + coordinate::kanteling_bekken];
+    m[coordinate::lende * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::lende];
+    m[coordinate::rug * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::schouder];
+    m[coordinate::heup * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::heup];
+    m[coordinate::knie * NQ + coordinate::x_bekken] = m[coordinate::x_bekken * NQ
+        + coordinate::knie];
+    m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken] = m[coordinate::z_bekken
+        * NQ + coordinate::kanteling_bekken];
+    m[coordinate::lende * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::lende];
+    m[coordinate::rug * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::schouder];
+    m[coordinate::heup * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::heup];
+    m[coordinate::knie * NQ + coordinate::z_bekken] = m[coordinate::z_bekken * NQ
+        + coordinate::knie];
+    m[coordinate::lende * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::lende];
+    m[coordinate::rug * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::schouder];
+    m[coordinate::heup * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::heup];
+    m[coordinate::knie * NQ + coordinate::kanteling_bekken] = m[coordinate::kanteling_bekken
+        * NQ + coordinate::knie];
+    m[coordinate::rug * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::rug];
+    m[coordinate::nekbasis * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::lende] = m[coordinate::lende * NQ
+        + coordinate::schouder];
+    m[coordinate::nekbasis * NQ + coordinate::rug] = m[coordinate::rug * NQ
+        + coordinate::nekbasis];
+    m[coordinate::knik * NQ + coordinate::rug] = m[coordinate::rug * NQ
+        + coordinate::knik];
+    m[coordinate::schouder * NQ + coordinate::rug] = m[coordinate::rug * NQ
+        + coordinate::schouder];
+    m[coordinate::knik * NQ + coordinate::nekbasis] = m[coordinate::nekbasis * NQ
+        + coordinate::knik];
+    m[coordinate::knie * NQ + coordinate::heup] = m[coordinate::heup * NQ
+        + coordinate::knie];
+    f[coordinate::x_bekken] = 0.9395743517859316 * leuning_force
         - gordel_span1_tension
             * (gordel_segment1_length__d_gordel_segment1_dx
                 - gordel_segment3_length__d_gordel_segment3_dx)
@@ -3547,8 +3582,7 @@ pub fn dynamics(
             * (p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
                 + p.m_nek + p.m_onderbenen) - 0.8395701571521511 * voetplaat_force
         + zitting_bekken_friction + zitting_dijen_friction;
-    // f[z_bekken]
-    f[1] = p.m_armen * (-9.81 - armen_com_z_rate_rate)
+    f[coordinate::z_bekken] = p.m_armen * (-9.81 - armen_com_z_rate_rate)
         + p.m_bekken * (-9.81 - bekken_com_z_rate_rate)
         + p.m_borst * (-9.81 - borst_com_z_rate_rate)
         + p.m_buik * (-9.81 - buik_com_z_rate_rate)
@@ -3566,8 +3600,7 @@ pub fn dynamics(
         + 0.3423449100922144 * leuning_force - 0.9395743517859316 * leuning_friction
         + vloer_hiel_force + 0.5432512781572744 * voetplaat_force + zitting_bekken_force
         + zitting_dijen_force;
-    // f[kanteling_bekken]
-    f[2] = p.m_armen
+    f[coordinate::kanteling_bekken] = p.m_armen
         * (-armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate
             - armen_com_z__d_kanteling_bekken * armen_com_z_rate_rate
             - 1.1772 * armen_cos - 1.7658 * armen_sin
@@ -3637,8 +3670,7 @@ pub fn dynamics(
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken
         - zitting_bekken_force * zitting_bekken_penetration__d_kanteling_bekken
         - zitting_dijen_force * zitting_dijen_penetration__d_kanteling_bekken;
-    // f[lende]
-    f[3] = p.m_armen
+    f[coordinate::lende] = p.m_armen
         * (-armen_com_x__d_lende * armen_com_x_rate_rate
             - armen_com_z__d_lende * armen_com_z_rate_rate - 1.1772 * armen_cos
             - 1.7658 * armen_sin - 9.81 * armen_z__d_lende)
@@ -3669,8 +3701,7 @@ pub fn dynamics(
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende) - q.lende * p.k_lende
         - qd.lende * p.c_lende - leuning_force * leuning_penetration__d_lende;
-    // f[rug]
-    f[4] = p.m_armen
+    f[coordinate::rug] = p.m_armen
         * (-armen_com_x__d_rug * armen_com_x_rate_rate
             - armen_com_z__d_rug * armen_com_z_rate_rate - 1.1772 * armen_cos
             - 1.7658 * armen_sin - 9.81 * armen_z__d_rug)
@@ -3696,8 +3727,7 @@ pub fn dynamics(
                 + gordel_segment3_length__d_rug)
         - leuning_force * leuning_penetration__d_rug - q.rug * p.k_rug
         - qd.rug * p.c_rug;
-    // f[nekbasis]
-    f[5] = p.m_hoofd
+    f[coordinate::nekbasis] = p.m_hoofd
         * (0.5886 * hoofd_sin - hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate - 0.2943 * hoofd_cos
             - 9.81 * hoofd_z__d_nekbasis)
@@ -3708,21 +3738,18 @@ pub fn dynamics(
             * (p.m_hoofd * (hoofd_x__d_nekbasis - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
                 + p.m_nek * (-0.055 * nek_cos - 0.01 * nek_sin)) - q.nekbasis * p.k_nek
         - qd.nekbasis * p.c_nek;
-    // f[knik]
-    f[6] = p.m_hoofd
+    f[coordinate::knik] = p.m_hoofd
         * (0.5886 * hoofd_sin - hoofd_com_x__d_knik * hoofd_com_x_rate_rate
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate - 0.2943 * hoofd_cos)
         + u.vertraging * p.m_hoofd * (-0.06 * hoofd_cos - 0.03 * hoofd_sin)
         - q.knik * p.k_knik - qd.knik * p.c_knik;
-    // f[schouder]
-    f[7] = p.m_armen
+    f[coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_schouder * armen_com_x_rate_rate
             - armen_com_z__d_schouder * armen_com_z_rate_rate - 1.1772 * armen_cos
             - 1.7658 * armen_sin)
         + u.vertraging * p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin)
         - q.schouder * p.k_schouder - qd.schouder * p.c_schouder;
-    // f[heup]
-    f[8] = p.m_onderbenen
+    f[coordinate::heup] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate
             - onderbenen_com_z__d_kanteling_bekken * onderbenen_com_z_rate_rate
             - 0.6867 * onderbenen_cos - 2.1582 * onderbenen_sin
@@ -3742,8 +3769,7 @@ pub fn dynamics(
         - vloer_hiel_force * vloer_hiel_penetration__d_kanteling_bekken
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken
         - zitting_dijen_force * zitting_dijen_penetration__d_kanteling_bekken;
-    // f[knie]
-    f[9] = p.m_onderbenen
+    f[coordinate::knie] = p.m_onderbenen
         * (-onderbenen_com_x__d_knie * onderbenen_com_x_rate_rate
             - onderbenen_com_z__d_knie * onderbenen_com_z_rate_rate
             - 0.6867 * onderbenen_cos - 2.1582 * onderbenen_sin)
@@ -3751,9 +3777,8 @@ pub fn dynamics(
         - q.knie * p.k_knie - qd.knie * p.c_knie
         - vloer_hiel_force * vloer_hiel_penetration__d_knie
         - voetplaat_force * voetplaat_penetration__d_knie;
-    // f[uitgerold]
-    f[10] = gordel_segment0_length__d_gordel_segment0_dz * gordel_span0_tension
-        - 9.81 * p.m_aandrijving - u.trekkracht;
+    f[coordinate::uitgerold] = gordel_segment0_length__d_gordel_segment0_dz
+        * gordel_span0_tension - 9.81 * p.m_aandrijving - u.trekkracht;
 }
 
 /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
@@ -6032,8 +6057,7 @@ pub fn force_jacobians(
     let onderbenen_com_z_rate_rate__d_knie_dot = 0.07
         * onderbenen_sin_rate_rate__d_kanteling_bekken_dot
         - 0.22 * onderbenen_cos_rate_rate__d_kanteling_bekken_dot;
-    // d f[x_bekken] / d x_bekken
-    df_dq[0] = gordel_span1_tension
+    df_dq[coordinate::x_bekken * NQ + coordinate::x_bekken] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dx__d_x_bekken
             - gordel_segment1_length__d_gordel_segment1_dx__d_x_bekken)
         + gordel_span2_tension
@@ -6049,8 +6073,7 @@ pub fn force_jacobians(
         - 0.9983713344239766 * kniestuk_force__d_x_bekken
         + 0.3423449100922144 * leuning_friction__d_x_bekken
         - 0.8395701571521511 * voetplaat_force__d_x_bekken;
-    // d f[x_bekken] / d z_bekken
-    df_dq[1] = gordel_span1_tension
+    df_dq[coordinate::x_bekken * NQ + coordinate::z_bekken] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dx__d_z_bekken
             - gordel_segment1_length__d_gordel_segment1_dx__d_z_bekken)
         + gordel_span2_tension
@@ -6067,8 +6090,7 @@ pub fn force_jacobians(
         + 0.3423449100922144 * leuning_friction__d_z_bekken
         - 0.8395701571521511 * voetplaat_force__d_z_bekken
         + zitting_bekken_friction__d_z_bekken + zitting_dijen_friction__d_z_bekken;
-    // d f[x_bekken] / d kanteling_bekken
-    df_dq[2] = gordel_span1_tension
+    df_dq[coordinate::x_bekken * NQ + coordinate::kanteling_bekken] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dx__d_kanteling_bekken
             - gordel_segment1_length__d_gordel_segment1_dx__d_kanteling_bekken)
         + gordel_span2_tension
@@ -6094,8 +6116,7 @@ pub fn force_jacobians(
         - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken
         + zitting_bekken_friction__d_kanteling_bekken
         + zitting_dijen_friction__d_kanteling_bekken;
-    // d f[x_bekken] / d lende
-    df_dq[3] = gordel_span1_tension
+    df_dq[coordinate::x_bekken * NQ + coordinate::lende] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dx__d_lende
             - gordel_segment1_length__d_gordel_segment1_dx__d_lende)
         + 0.9395743517859316 * leuning_force__d_lende
@@ -6111,8 +6132,7 @@ pub fn force_jacobians(
         - p.m_buik * buik_com_x_rate_rate__d_lende
         - p.m_hoofd * hoofd_com_x_rate_rate__d_lende
         - p.m_nek * nek_com_x_rate_rate__d_lende;
-    // d f[x_bekken] / d rug
-    df_dq[4] = gordel_span1_tension
+    df_dq[coordinate::x_bekken * NQ + coordinate::rug] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dx__d_rug
             - gordel_segment1_length__d_gordel_segment1_dx__d_rug)
         + 0.9395743517859316 * leuning_force__d_rug
@@ -6127,31 +6147,27 @@ pub fn force_jacobians(
         - p.m_borst * borst_com_x_rate_rate__d_rug
         - p.m_hoofd * hoofd_com_x_rate_rate__d_rug
         - p.m_nek * nek_com_x_rate_rate__d_rug;
-    // d f[x_bekken] / d nekbasis
-    df_dq[5] = -p.m_hoofd * hoofd_com_x_rate_rate__d_nekbasis
-        - p.m_nek * nek_com_x_rate_rate__d_nekbasis;
-    // d f[x_bekken] / d knik
-    df_dq[6] = -p.m_hoofd * hoofd_com_x_rate_rate__d_knik;
-    // d f[x_bekken] / d schouder
-    df_dq[7] = -p.m_armen * armen_com_x_rate_rate__d_schouder;
-    // d f[x_bekken] / d heup
-    df_dq[8] = zitting_dijen_friction__d_kanteling_bekken
+    df_dq[coordinate::x_bekken * NQ + coordinate::nekbasis] = -p.m_hoofd
+        * hoofd_com_x_rate_rate__d_nekbasis - p.m_nek * nek_com_x_rate_rate__d_nekbasis;
+    df_dq[coordinate::x_bekken * NQ + coordinate::knik] = -p.m_hoofd
+        * hoofd_com_x_rate_rate__d_knik;
+    df_dq[coordinate::x_bekken * NQ + coordinate::schouder] = -p.m_armen
+        * armen_com_x_rate_rate__d_schouder;
+    df_dq[coordinate::x_bekken * NQ + coordinate::heup] = zitting_dijen_friction__d_kanteling_bekken
         - 0.9983713344239766 * kniestuk_force__d_kanteling_bekken
         - p.m_dijen * dijen_com_x_rate_rate__d_kanteling_bekken
         - p.m_onderbenen * onderbenen_com_x_rate_rate__d_kanteling_bekken
         - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken;
-    // d f[x_bekken] / d knie
-    df_dq[9] = -p.m_onderbenen * onderbenen_com_x_rate_rate__d_knie
+    df_dq[coordinate::x_bekken * NQ + coordinate::knie] = -p.m_onderbenen
+        * onderbenen_com_x_rate_rate__d_knie
         - 0.8395701571521511 * voetplaat_force__d_knie;
-    // d f[x_bekken] / d uitgerold
-    df_dq[10] = -gordel_span1_tension__d_uitgerold
+    df_dq[coordinate::x_bekken * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold
         * (gordel_segment1_length__d_gordel_segment1_dx
             - gordel_segment3_length__d_gordel_segment3_dx)
         - gordel_span2_tension__d_uitgerold
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx);
-    // d f[z_bekken] / d x_bekken
-    df_dq[11] = gordel_span1_tension
+    df_dq[coordinate::z_bekken * NQ + coordinate::x_bekken] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dz__d_x_bekken
             - gordel_segment1_length__d_gordel_segment1_dz__d_x_bekken)
         + gordel_span2_tension
@@ -6167,8 +6183,7 @@ pub fn force_jacobians(
         + 0.3423449100922144 * leuning_force__d_x_bekken
         - 0.9395743517859316 * leuning_friction__d_x_bekken
         + 0.5432512781572744 * voetplaat_force__d_x_bekken;
-    // d f[z_bekken] / d z_bekken
-    df_dq[12] = gordel_span1_tension
+    df_dq[coordinate::z_bekken * NQ + coordinate::z_bekken] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dz__d_z_bekken
             - gordel_segment1_length__d_gordel_segment1_dz__d_z_bekken)
         + gordel_span2_tension
@@ -6187,8 +6202,7 @@ pub fn force_jacobians(
         + 0.5432512781572744 * voetplaat_force__d_z_bekken
         - zitting_bekken_force__d_zitting_bekken_penetration
         - zitting_dijen_force__d_zitting_dijen_penetration;
-    // d f[z_bekken] / d kanteling_bekken
-    df_dq[13] = gordel_span1_tension
+    df_dq[coordinate::z_bekken * NQ + coordinate::kanteling_bekken] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dz__d_kanteling_bekken
             - gordel_segment1_length__d_gordel_segment1_dz__d_kanteling_bekken)
         + gordel_span2_tension
@@ -6215,8 +6229,7 @@ pub fn force_jacobians(
         + 0.5432512781572744 * voetplaat_force__d_kanteling_bekken
         + zitting_bekken_force__d_kanteling_bekken
         + zitting_dijen_force__d_kanteling_bekken;
-    // d f[z_bekken] / d lende
-    df_dq[14] = gordel_span1_tension
+    df_dq[coordinate::z_bekken * NQ + coordinate::lende] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dz__d_lende
             - gordel_segment1_length__d_gordel_segment1_dz__d_lende)
         + 0.3423449100922144 * leuning_force__d_lende
@@ -6232,8 +6245,7 @@ pub fn force_jacobians(
         - p.m_buik * buik_com_z_rate_rate__d_lende
         - p.m_hoofd * hoofd_com_z_rate_rate__d_lende
         - p.m_nek * nek_com_z_rate_rate__d_lende;
-    // d f[z_bekken] / d rug
-    df_dq[15] = gordel_span1_tension
+    df_dq[coordinate::z_bekken * NQ + coordinate::rug] = gordel_span1_tension
         * (gordel_segment3_length__d_gordel_segment3_dz__d_rug
             - gordel_segment1_length__d_gordel_segment1_dz__d_rug)
         + 0.3423449100922144 * leuning_force__d_rug
@@ -6248,33 +6260,29 @@ pub fn force_jacobians(
         - p.m_borst * borst_com_z_rate_rate__d_rug
         - p.m_hoofd * hoofd_com_z_rate_rate__d_rug
         - p.m_nek * nek_com_z_rate_rate__d_rug;
-    // d f[z_bekken] / d nekbasis
-    df_dq[16] = -p.m_hoofd * hoofd_com_z_rate_rate__d_nekbasis
-        - p.m_nek * nek_com_z_rate_rate__d_nekbasis;
-    // d f[z_bekken] / d knik
-    df_dq[17] = -p.m_hoofd * hoofd_com_z_rate_rate__d_knik;
-    // d f[z_bekken] / d schouder
-    df_dq[18] = -p.m_armen * armen_com_z_rate_rate__d_schouder;
-    // d f[z_bekken] / d heup
-    df_dq[19] = 0.05704979053851295 * kniestuk_force__d_kanteling_bekken
+    df_dq[coordinate::z_bekken * NQ + coordinate::nekbasis] = -p.m_hoofd
+        * hoofd_com_z_rate_rate__d_nekbasis - p.m_nek * nek_com_z_rate_rate__d_nekbasis;
+    df_dq[coordinate::z_bekken * NQ + coordinate::knik] = -p.m_hoofd
+        * hoofd_com_z_rate_rate__d_knik;
+    df_dq[coordinate::z_bekken * NQ + coordinate::schouder] = -p.m_armen
+        * armen_com_z_rate_rate__d_schouder;
+    df_dq[coordinate::z_bekken * NQ + coordinate::heup] = 0.05704979053851295
+        * kniestuk_force__d_kanteling_bekken
         - p.m_dijen * dijen_com_z_rate_rate__d_kanteling_bekken
         - p.m_onderbenen * onderbenen_com_z_rate_rate__d_kanteling_bekken
         + vloer_hiel_force__d_kanteling_bekken
         + 0.5432512781572744 * voetplaat_force__d_kanteling_bekken
         + zitting_dijen_force__d_kanteling_bekken;
-    // d f[z_bekken] / d knie
-    df_dq[20] = vloer_hiel_force__d_knie
+    df_dq[coordinate::z_bekken * NQ + coordinate::knie] = vloer_hiel_force__d_knie
         - p.m_onderbenen * onderbenen_com_z_rate_rate__d_knie
         + 0.5432512781572744 * voetplaat_force__d_knie;
-    // d f[z_bekken] / d uitgerold
-    df_dq[21] = -gordel_span1_tension__d_uitgerold
+    df_dq[coordinate::z_bekken * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold
         * (gordel_segment1_length__d_gordel_segment1_dz
             - gordel_segment3_length__d_gordel_segment3_dz)
         - gordel_span2_tension__d_uitgerold
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz);
-    // d f[kanteling_bekken] / d x_bekken
-    df_dq[22] = gordel_span1_tension
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::x_bekken] = gordel_span1_tension
         * (-gordel_segment1_length__d_kanteling_bekken__d_x_bekken
             - gordel_segment3_length__d_kanteling_bekken__d_x_bekken)
         + gordel_span2_tension
@@ -6291,8 +6299,7 @@ pub fn force_jacobians(
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_x_bekken
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_x_bekken
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_x_bekken;
-    // d f[kanteling_bekken] / d z_bekken
-    df_dq[23] = gordel_span1_tension
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::z_bekken] = gordel_span1_tension
         * (-gordel_segment1_length__d_kanteling_bekken__d_z_bekken
             - gordel_segment3_length__d_kanteling_bekken__d_z_bekken)
         + gordel_span2_tension
@@ -6319,8 +6326,7 @@ pub fn force_jacobians(
             * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration;
-    // d f[kanteling_bekken] / d kanteling_bekken
-    df_dq[24] = p.m_armen
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_kanteling_bekken
             * (-armen_com_x_rate_rate__d_kanteling_bekken - armen_com_z_rate_rate)
             + u.vertraging * armen_x__d_kanteling_bekken__d_kanteling_bekken
@@ -6439,8 +6445,7 @@ pub fn force_jacobians(
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
         + zitting_dijen_friction__d_kanteling_bekken
             * (0.07 + zitting_dijen_along__d_kanteling_bekken);
-    // d f[kanteling_bekken] / d lende
-    df_dq[25] = p.m_armen
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::lende] = p.m_armen
         * (u.vertraging * armen_x__d_kanteling_bekken__d_lende
             - armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate__d_lende
             - armen_com_x__d_lende * armen_com_z_rate_rate
@@ -6498,8 +6503,7 @@ pub fn force_jacobians(
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_lende
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[kanteling_bekken] / d rug
-    df_dq[26] = p.m_armen
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::rug] = p.m_armen
         * (u.vertraging * armen_x__d_kanteling_bekken__d_rug
             - armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate__d_rug
             - armen_com_x__d_rug * armen_com_z_rate_rate
@@ -6548,8 +6552,7 @@ pub fn force_jacobians(
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_rug
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[kanteling_bekken] / d nekbasis
-    df_dq[27] = p.m_hoofd
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
         * (u.vertraging * hoofd_x__d_kanteling_bekken__d_nekbasis
             - hoofd_com_x__d_kanteling_bekken * hoofd_com_x_rate_rate__d_nekbasis
             - hoofd_com_x__d_nekbasis * hoofd_com_z_rate_rate
@@ -6565,24 +6568,21 @@ pub fn force_jacobians(
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[kanteling_bekken] / d knik
-    df_dq[28] = p.m_hoofd
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_kanteling_bekken * hoofd_com_x_rate_rate__d_knik
             - hoofd_com_x__d_knik * hoofd_com_z_rate_rate
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_kanteling_bekken * hoofd_com_z_rate_rate__d_knik)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[kanteling_bekken] / d schouder
-    df_dq[29] = p.m_armen
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate__d_schouder
             - armen_com_x__d_schouder * armen_com_z_rate_rate
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_schouder
             - armen_com_z__d_kanteling_bekken * armen_com_z_rate_rate__d_schouder)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772);
-    // d f[kanteling_bekken] / d heup
-    df_dq[30] = p.m_onderbenen
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::heup] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken
             * (-onderbenen_com_x_rate_rate__d_kanteling_bekken
                 - onderbenen_com_z_rate_rate)
@@ -6617,8 +6617,7 @@ pub fn force_jacobians(
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
         + zitting_dijen_friction__d_kanteling_bekken
             * (0.07 + zitting_dijen_along__d_kanteling_bekken);
-    // d f[kanteling_bekken] / d knie
-    df_dq[31] = p.m_onderbenen
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::knie] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate__d_knie
             - onderbenen_com_x__d_knie * onderbenen_com_z_rate_rate
             - onderbenen_com_x_rate_rate * onderbenen_com_x__d_kanteling_bekken__d_knie
@@ -6629,16 +6628,14 @@ pub fn force_jacobians(
         - vloer_hiel_penetration__d_kanteling_bekken * vloer_hiel_force__d_knie
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken__d_knie
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_knie;
-    // d f[kanteling_bekken] / d uitgerold
-    df_dq[32] = -gordel_span1_tension__d_uitgerold
+    df_dq[coordinate::kanteling_bekken * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold
         * (gordel_segment1_length__d_kanteling_bekken
             + gordel_segment2_length__d_kanteling_bekken
             + gordel_segment3_length__d_kanteling_bekken)
         - gordel_span2_tension__d_uitgerold
             * (gordel_segment4_length__d_kanteling_bekken
                 + gordel_segment5_length__d_kanteling_bekken);
-    // d f[lende] / d x_bekken
-    df_dq[33] = gordel_span1_tension
+    df_dq[coordinate::lende * NQ + coordinate::x_bekken] = gordel_span1_tension
         * (-gordel_segment1_length__d_lende__d_x_bekken
             - gordel_segment3_length__d_lende__d_x_bekken)
         + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_lende)
@@ -6647,8 +6644,7 @@ pub fn force_jacobians(
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_x_bekken;
-    // d f[lende] / d z_bekken
-    df_dq[34] = gordel_span1_tension
+    df_dq[coordinate::lende * NQ + coordinate::z_bekken] = gordel_span1_tension
         * (-gordel_segment1_length__d_lende__d_z_bekken
             - gordel_segment3_length__d_lende__d_z_bekken)
         + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_lende)
@@ -6657,8 +6653,7 @@ pub fn force_jacobians(
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_z_bekken;
-    // d f[lende] / d kanteling_bekken
-    df_dq[35] = p.m_armen
+    df_dq[coordinate::lende * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_lende
             * (-armen_com_x_rate_rate__d_kanteling_bekken - armen_com_z_rate_rate)
             + u.vertraging * armen_x__d_kanteling_bekken__d_lende
@@ -6713,8 +6708,7 @@ pub fn force_jacobians(
         - leuning_penetration__d_lende * leuning_force__d_kanteling_bekken
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[lende] / d lende
-    df_dq[36] = p.m_armen
+    df_dq[coordinate::lende * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_lende
             * (-armen_com_x_rate_rate__d_lende - armen_com_z_rate_rate)
             + u.vertraging * armen_x__d_kanteling_bekken__d_lende
@@ -6768,8 +6762,7 @@ pub fn force_jacobians(
         - leuning_penetration__d_lende * leuning_force__d_lende
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[lende] / d rug
-    df_dq[37] = p.m_armen
+    df_dq[coordinate::lende * NQ + coordinate::rug] = p.m_armen
         * (u.vertraging * armen_x__d_kanteling_bekken__d_rug
             - armen_com_x__d_lende * armen_com_x_rate_rate__d_rug
             - armen_com_x__d_rug * armen_com_z_rate_rate
@@ -6814,8 +6807,7 @@ pub fn force_jacobians(
         - leuning_penetration__d_lende * leuning_force__d_rug
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[lende] / d nekbasis
-    df_dq[38] = p.m_hoofd
+    df_dq[coordinate::lende * NQ + coordinate::nekbasis] = p.m_hoofd
         * (u.vertraging * hoofd_x__d_kanteling_bekken__d_nekbasis
             - hoofd_com_x__d_lende * hoofd_com_x_rate_rate__d_nekbasis
             - hoofd_com_x__d_nekbasis * hoofd_com_z_rate_rate
@@ -6831,28 +6823,24 @@ pub fn force_jacobians(
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[lende] / d knik
-    df_dq[39] = p.m_hoofd
+    df_dq[coordinate::lende * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_z_rate_rate
             - hoofd_com_x__d_lende * hoofd_com_x_rate_rate__d_knik
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_lende * hoofd_com_z_rate_rate__d_knik)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[lende] / d schouder
-    df_dq[40] = p.m_armen
+    df_dq[coordinate::lende * NQ + coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_lende * armen_com_x_rate_rate__d_schouder
             - armen_com_x__d_schouder * armen_com_z_rate_rate
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_schouder
             - armen_com_z__d_lende * armen_com_z_rate_rate__d_schouder)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772);
-    // d f[lende] / d uitgerold
-    df_dq[43] = -gordel_span1_tension__d_uitgerold
+    df_dq[coordinate::lende * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold
         * (gordel_segment1_length__d_lende + gordel_segment2_length__d_kanteling_bekken
             + gordel_segment3_length__d_lende);
-    // d f[rug] / d x_bekken
-    df_dq[44] = gordel_span1_tension
+    df_dq[coordinate::rug * NQ + coordinate::x_bekken] = gordel_span1_tension
         * (-gordel_segment1_length__d_rug__d_x_bekken
             - gordel_segment3_length__d_rug__d_x_bekken)
         + leuning_friction__d_x_bekken * (0.1 + leuning_along__d_rug)
@@ -6860,8 +6848,7 @@ pub fn force_jacobians(
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_x_bekken;
-    // d f[rug] / d z_bekken
-    df_dq[45] = gordel_span1_tension
+    df_dq[coordinate::rug * NQ + coordinate::z_bekken] = gordel_span1_tension
         * (-gordel_segment1_length__d_rug__d_z_bekken
             - gordel_segment3_length__d_rug__d_z_bekken)
         + leuning_friction__d_z_bekken * (0.1 + leuning_along__d_rug)
@@ -6869,8 +6856,7 @@ pub fn force_jacobians(
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_z_bekken;
-    // d f[rug] / d kanteling_bekken
-    df_dq[46] = p.m_armen
+    df_dq[coordinate::rug * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_rug
             * (-armen_com_x_rate_rate__d_kanteling_bekken - armen_com_z_rate_rate)
             + u.vertraging * armen_x__d_kanteling_bekken__d_rug
@@ -6915,8 +6901,7 @@ pub fn force_jacobians(
         + leuning_friction__d_kanteling_bekken * (0.1 + leuning_along__d_rug)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[rug] / d lende
-    df_dq[47] = p.m_armen
+    df_dq[coordinate::rug * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_rug * (-armen_com_x_rate_rate__d_lende - armen_com_z_rate_rate)
             + u.vertraging * armen_x__d_kanteling_bekken__d_rug
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_rug
@@ -6957,8 +6942,7 @@ pub fn force_jacobians(
         + leuning_friction__d_lende * (0.1 + leuning_along__d_rug)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[rug] / d rug
-    df_dq[48] = p.m_armen
+    df_dq[coordinate::rug * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_rug * (-armen_com_x_rate_rate__d_rug - armen_com_z_rate_rate)
             + u.vertraging * armen_x__d_kanteling_bekken__d_rug
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_rug
@@ -6998,8 +6982,7 @@ pub fn force_jacobians(
         + leuning_friction__d_rug * (0.1 + leuning_along__d_rug)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[rug] / d nekbasis
-    df_dq[49] = p.m_hoofd
+    df_dq[coordinate::rug * NQ + coordinate::nekbasis] = p.m_hoofd
         * (u.vertraging * hoofd_x__d_kanteling_bekken__d_nekbasis
             - hoofd_com_x__d_nekbasis * hoofd_com_z_rate_rate
             - hoofd_com_x__d_rug * hoofd_com_x_rate_rate__d_nekbasis
@@ -7015,28 +6998,24 @@ pub fn force_jacobians(
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[rug] / d knik
-    df_dq[50] = p.m_hoofd
+    df_dq[coordinate::rug * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_z_rate_rate
             - hoofd_com_x__d_rug * hoofd_com_x_rate_rate__d_knik
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_rug * hoofd_com_z_rate_rate__d_knik)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[rug] / d schouder
-    df_dq[51] = p.m_armen
+    df_dq[coordinate::rug * NQ + coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_rug * armen_com_x_rate_rate__d_schouder
             - armen_com_x__d_schouder * armen_com_z_rate_rate
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_schouder
             - armen_com_z__d_rug * armen_com_z_rate_rate__d_schouder)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772);
-    // d f[rug] / d uitgerold
-    df_dq[54] = -gordel_span1_tension__d_uitgerold
+    df_dq[coordinate::rug * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold
         * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
             + gordel_segment3_length__d_rug);
-    // d f[nekbasis] / d kanteling_bekken
-    df_dq[57] = p.m_hoofd
+    df_dq[coordinate::nekbasis * NQ + coordinate::kanteling_bekken] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (-hoofd_com_x_rate_rate__d_kanteling_bekken - hoofd_com_z_rate_rate)
             + u.vertraging * hoofd_x__d_kanteling_bekken__d_nekbasis
@@ -7052,8 +7031,7 @@ pub fn force_jacobians(
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[nekbasis] / d lende
-    df_dq[58] = p.m_hoofd
+    df_dq[coordinate::nekbasis * NQ + coordinate::lende] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (-hoofd_com_x_rate_rate__d_lende - hoofd_com_z_rate_rate)
             + u.vertraging * hoofd_x__d_kanteling_bekken__d_nekbasis
@@ -7069,8 +7047,7 @@ pub fn force_jacobians(
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[nekbasis] / d rug
-    df_dq[59] = p.m_hoofd
+    df_dq[coordinate::nekbasis * NQ + coordinate::rug] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (-hoofd_com_x_rate_rate__d_rug - hoofd_com_z_rate_rate)
             + u.vertraging * hoofd_x__d_kanteling_bekken__d_nekbasis
@@ -7086,8 +7063,7 @@ pub fn force_jacobians(
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging)
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[nekbasis] / d nekbasis
-    df_dq[60] = p.m_hoofd
+    df_dq[coordinate::nekbasis * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (-hoofd_com_x_rate_rate__d_nekbasis - hoofd_com_z_rate_rate)
             + u.vertraging * hoofd_x__d_kanteling_bekken__d_nekbasis
@@ -7103,89 +7079,78 @@ pub fn force_jacobians(
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging) - p.k_nek
         + nek_cos * p.m_nek * (0.53955 - 0.01 * u.vertraging)
         - nek_sin * p.m_nek * (-0.0981 - 0.055 * u.vertraging);
-    // d f[nekbasis] / d knik
-    df_dq[61] = p.m_hoofd
+    df_dq[coordinate::nekbasis * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_z_rate_rate
             - hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate__d_knik
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate__d_knik)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[knik] / d kanteling_bekken
-    df_dq[68] = p.m_hoofd
+    df_dq[coordinate::knik * NQ + coordinate::kanteling_bekken] = p.m_hoofd
         * (hoofd_com_x__d_knik
             * (-hoofd_com_x_rate_rate__d_kanteling_bekken - hoofd_com_z_rate_rate)
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_kanteling_bekken)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[knik] / d lende
-    df_dq[69] = p.m_hoofd
+    df_dq[coordinate::knik * NQ + coordinate::lende] = p.m_hoofd
         * (hoofd_com_x__d_knik
             * (-hoofd_com_x_rate_rate__d_lende - hoofd_com_z_rate_rate)
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_lende)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[knik] / d rug
-    df_dq[70] = p.m_hoofd
+    df_dq[coordinate::knik * NQ + coordinate::rug] = p.m_hoofd
         * (hoofd_com_x__d_knik * (-hoofd_com_x_rate_rate__d_rug - hoofd_com_z_rate_rate)
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_rug)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[knik] / d nekbasis
-    df_dq[71] = p.m_hoofd
+    df_dq[coordinate::knik * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_knik
             * (-hoofd_com_x_rate_rate__d_nekbasis - hoofd_com_z_rate_rate)
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_nekbasis)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging);
-    // d f[knik] / d knik
-    df_dq[72] = p.m_hoofd
+    df_dq[coordinate::knik * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_knik * (-hoofd_com_x_rate_rate__d_knik - hoofd_com_z_rate_rate)
             - hoofd_com_x_rate_rate * hoofd_com_x__d_kanteling_bekken__d_knik
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_knik)
         + hoofd_cos * p.m_hoofd * (0.5886 - 0.03 * u.vertraging)
         - hoofd_sin * p.m_hoofd * (-0.2943 - 0.06 * u.vertraging) - p.k_knik;
-    // d f[schouder] / d kanteling_bekken
-    df_dq[79] = p.m_armen
+    df_dq[coordinate::schouder * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_schouder
             * (-armen_com_x_rate_rate__d_kanteling_bekken - armen_com_z_rate_rate)
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_schouder
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_kanteling_bekken)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772);
-    // d f[schouder] / d lende
-    df_dq[80] = p.m_armen
+    df_dq[coordinate::schouder * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_schouder
             * (-armen_com_x_rate_rate__d_lende - armen_com_z_rate_rate)
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_schouder
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_lende)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772);
-    // d f[schouder] / d rug
-    df_dq[81] = p.m_armen
+    df_dq[coordinate::schouder * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_schouder
             * (-armen_com_x_rate_rate__d_rug - armen_com_z_rate_rate)
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_schouder
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_rug)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772);
-    // d f[schouder] / d schouder
-    df_dq[84] = p.m_armen
+    df_dq[coordinate::schouder * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_schouder
             * (-armen_com_x_rate_rate__d_schouder - armen_com_z_rate_rate)
             - armen_com_x_rate_rate * armen_com_x__d_kanteling_bekken__d_schouder
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_schouder)
         + armen_cos * p.m_armen * (-1.7658 - 0.12 * u.vertraging)
         - armen_sin * p.m_armen * (0.18 * u.vertraging - 1.1772) - p.k_schouder;
-    // d f[heup] / d x_bekken
-    df_dq[88] = -kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_x_bekken
+    df_dq[coordinate::heup * NQ + coordinate::x_bekken] = -kniestuk_penetration__d_kanteling_bekken
+        * kniestuk_force__d_x_bekken
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_x_bekken;
-    // d f[heup] / d z_bekken
-    df_dq[89] = vloer_hiel_penetration__d_kanteling_bekken
+    df_dq[coordinate::heup * NQ + coordinate::z_bekken] = vloer_hiel_penetration__d_kanteling_bekken
         * vloer_hiel_force__d_vloer_hiel_penetration
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_z_bekken
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_z_bekken
@@ -7193,8 +7158,7 @@ pub fn force_jacobians(
             * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration;
-    // d f[heup] / d kanteling_bekken
-    df_dq[90] = p.m_onderbenen
+    df_dq[coordinate::heup * NQ + coordinate::kanteling_bekken] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken
             * (-onderbenen_com_x_rate_rate__d_kanteling_bekken
                 - onderbenen_com_z_rate_rate)
@@ -7229,8 +7193,7 @@ pub fn force_jacobians(
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
         + zitting_dijen_friction__d_kanteling_bekken
             * (0.07 + zitting_dijen_along__d_kanteling_bekken);
-    // d f[heup] / d heup
-    df_dq[96] = p.m_onderbenen
+    df_dq[coordinate::heup * NQ + coordinate::heup] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken
             * (-onderbenen_com_x_rate_rate__d_kanteling_bekken
                 - onderbenen_com_z_rate_rate)
@@ -7265,8 +7228,7 @@ pub fn force_jacobians(
             * zitting_dijen_penetration__d_kanteling_bekken__d_kanteling_bekken
         + zitting_dijen_friction__d_kanteling_bekken
             * (0.07 + zitting_dijen_along__d_kanteling_bekken);
-    // d f[heup] / d knie
-    df_dq[97] = p.m_onderbenen
+    df_dq[coordinate::heup * NQ + coordinate::knie] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate__d_knie
             - onderbenen_com_x__d_knie * onderbenen_com_z_rate_rate
             - onderbenen_com_x_rate_rate * onderbenen_com_x__d_kanteling_bekken__d_knie
@@ -7277,14 +7239,12 @@ pub fn force_jacobians(
         - vloer_hiel_penetration__d_kanteling_bekken * vloer_hiel_force__d_knie
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken__d_knie
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_knie;
-    // d f[knie] / d x_bekken
-    df_dq[99] = -voetplaat_penetration__d_knie * voetplaat_force__d_x_bekken;
-    // d f[knie] / d z_bekken
-    df_dq[100] = vloer_hiel_penetration__d_knie
+    df_dq[coordinate::knie * NQ + coordinate::x_bekken] = -voetplaat_penetration__d_knie
+        * voetplaat_force__d_x_bekken;
+    df_dq[coordinate::knie * NQ + coordinate::z_bekken] = vloer_hiel_penetration__d_knie
         * vloer_hiel_force__d_vloer_hiel_penetration
         - voetplaat_penetration__d_knie * voetplaat_force__d_z_bekken;
-    // d f[knie] / d kanteling_bekken
-    df_dq[101] = p.m_onderbenen
+    df_dq[coordinate::knie * NQ + coordinate::kanteling_bekken] = p.m_onderbenen
         * (onderbenen_com_x__d_knie
             * (-onderbenen_com_x_rate_rate__d_kanteling_bekken
                 - onderbenen_com_z_rate_rate)
@@ -7296,8 +7256,7 @@ pub fn force_jacobians(
         - vloer_hiel_penetration__d_knie * vloer_hiel_force__d_kanteling_bekken
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken__d_knie
         - voetplaat_penetration__d_knie * voetplaat_force__d_kanteling_bekken;
-    // d f[knie] / d heup
-    df_dq[107] = p.m_onderbenen
+    df_dq[coordinate::knie * NQ + coordinate::heup] = p.m_onderbenen
         * (onderbenen_com_x__d_knie
             * (-onderbenen_com_x_rate_rate__d_kanteling_bekken
                 - onderbenen_com_z_rate_rate)
@@ -7309,8 +7268,7 @@ pub fn force_jacobians(
         - vloer_hiel_penetration__d_knie * vloer_hiel_force__d_kanteling_bekken
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken__d_knie
         - voetplaat_penetration__d_knie * voetplaat_force__d_kanteling_bekken;
-    // d f[knie] / d knie
-    df_dq[108] = p.m_onderbenen
+    df_dq[coordinate::knie * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_knie
             * (-onderbenen_com_x_rate_rate__d_knie - onderbenen_com_z_rate_rate)
             - onderbenen_com_x_rate_rate * onderbenen_com_x__d_kanteling_bekken__d_knie
@@ -7321,28 +7279,22 @@ pub fn force_jacobians(
         - vloer_hiel_penetration__d_knie * vloer_hiel_force__d_knie
         - voetplaat_force * voetplaat_penetration__d_kanteling_bekken__d_knie
         - voetplaat_penetration__d_knie * voetplaat_force__d_knie;
-    // d f[uitgerold] / d x_bekken
-    df_dq[110] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dq[coordinate::uitgerold * NQ + coordinate::x_bekken] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_x_bekken;
-    // d f[uitgerold] / d z_bekken
-    df_dq[111] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dq[coordinate::uitgerold * NQ + coordinate::z_bekken] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_z_bekken;
-    // d f[uitgerold] / d kanteling_bekken
-    df_dq[112] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dq[coordinate::uitgerold * NQ + coordinate::kanteling_bekken] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_kanteling_bekken;
-    // d f[uitgerold] / d lende
-    df_dq[113] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dq[coordinate::uitgerold * NQ + coordinate::lende] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_lende;
-    // d f[uitgerold] / d rug
-    df_dq[114] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dq[coordinate::uitgerold * NQ + coordinate::rug] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_rug;
-    // d f[uitgerold] / d uitgerold
-    df_dq[120] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dq[coordinate::uitgerold * NQ + coordinate::uitgerold] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_uitgerold
         + gordel_span0_tension
             * gordel_segment0_length__d_gordel_segment0_dz__d_uitgerold;
-    // d f[x_bekken] / d x_bekken_dot
-    df_dqd[0] = 0.9395743517859316 * leuning_force__d_x_bekken_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::x_bekken] = 0.9395743517859316
+        * leuning_force__d_x_bekken_dot
         - gordel_span1_tension__d_x_bekken_dot
             * (gordel_segment1_length__d_gordel_segment1_dx
                 - gordel_segment3_length__d_gordel_segment3_dx)
@@ -7354,8 +7306,8 @@ pub fn force_jacobians(
         - 0.8395701571521511 * voetplaat_force__d_x_bekken_dot
         + zitting_bekken_friction__d_zitting_bekken_slip_rate
         + zitting_dijen_friction__d_zitting_dijen_slip_rate;
-    // d f[x_bekken] / d z_bekken_dot
-    df_dqd[1] = 0.9395743517859316 * leuning_force__d_z_bekken_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::z_bekken] = 0.9395743517859316
+        * leuning_force__d_z_bekken_dot
         - gordel_span1_tension__d_z_bekken_dot
             * (gordel_segment1_length__d_gordel_segment1_dx
                 - gordel_segment3_length__d_gordel_segment3_dx)
@@ -7367,8 +7319,8 @@ pub fn force_jacobians(
         - 0.8395701571521511 * voetplaat_force__d_z_bekken_dot
         + zitting_bekken_friction__d_z_bekken_dot
         + zitting_dijen_friction__d_z_bekken_dot;
-    // d f[x_bekken] / d kanteling_bekken_dot
-    df_dqd[2] = 0.9395743517859316 * leuning_force__d_kanteling_bekken_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::kanteling_bekken] = 0.9395743517859316
+        * leuning_force__d_kanteling_bekken_dot
         - gordel_span1_tension__d_kanteling_bekken_dot
             * (gordel_segment1_length__d_gordel_segment1_dx
                 - gordel_segment3_length__d_gordel_segment3_dx)
@@ -7388,8 +7340,8 @@ pub fn force_jacobians(
         - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken_dot
         + zitting_bekken_friction__d_kanteling_bekken_dot
         + zitting_dijen_friction__d_kanteling_bekken_dot;
-    // d f[x_bekken] / d lende_dot
-    df_dqd[3] = 0.9395743517859316 * leuning_force__d_lende_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::lende] = 0.9395743517859316
+        * leuning_force__d_lende_dot
         - gordel_span1_tension__d_lende_dot
             * (gordel_segment1_length__d_gordel_segment1_dx
                 - gordel_segment3_length__d_gordel_segment3_dx)
@@ -7402,8 +7354,8 @@ pub fn force_jacobians(
         - p.m_buik * buik_com_x_rate_rate__d_lende_dot
         - p.m_hoofd * hoofd_com_x_rate_rate__d_lende_dot
         - p.m_nek * nek_com_x_rate_rate__d_lende_dot;
-    // d f[x_bekken] / d rug_dot
-    df_dqd[4] = 0.9395743517859316 * leuning_force__d_rug_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::rug] = 0.9395743517859316
+        * leuning_force__d_rug_dot
         - gordel_span1_tension__d_rug_dot
             * (gordel_segment1_length__d_gordel_segment1_dx
                 - gordel_segment3_length__d_gordel_segment3_dx)
@@ -7415,31 +7367,29 @@ pub fn force_jacobians(
         - p.m_borst * borst_com_x_rate_rate__d_rug_dot
         - p.m_hoofd * hoofd_com_x_rate_rate__d_rug_dot
         - p.m_nek * nek_com_x_rate_rate__d_rug_dot;
-    // d f[x_bekken] / d nekbasis_dot
-    df_dqd[5] = -p.m_hoofd * hoofd_com_x_rate_rate__d_nekbasis_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::nekbasis] = -p.m_hoofd
+        * hoofd_com_x_rate_rate__d_nekbasis_dot
         - p.m_nek * nek_com_x_rate_rate__d_nekbasis_dot;
-    // d f[x_bekken] / d knik_dot
-    df_dqd[6] = -p.m_hoofd * hoofd_com_x_rate_rate__d_knik_dot;
-    // d f[x_bekken] / d schouder_dot
-    df_dqd[7] = -p.m_armen * armen_com_x_rate_rate__d_schouder_dot;
-    // d f[x_bekken] / d heup_dot
-    df_dqd[8] = zitting_dijen_friction__d_kanteling_bekken_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::knik] = -p.m_hoofd
+        * hoofd_com_x_rate_rate__d_knik_dot;
+    df_dqd[coordinate::x_bekken * NQ + coordinate::schouder] = -p.m_armen
+        * armen_com_x_rate_rate__d_schouder_dot;
+    df_dqd[coordinate::x_bekken * NQ + coordinate::heup] = zitting_dijen_friction__d_kanteling_bekken_dot
         - 0.9983713344239766 * kniestuk_force__d_kanteling_bekken_dot
         - p.m_dijen * dijen_com_x_rate_rate__d_kanteling_bekken_dot
         - p.m_onderbenen * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
         - 0.8395701571521511 * voetplaat_force__d_kanteling_bekken_dot;
-    // d f[x_bekken] / d knie_dot
-    df_dqd[9] = -p.m_onderbenen * onderbenen_com_x_rate_rate__d_knie_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::knie] = -p.m_onderbenen
+        * onderbenen_com_x_rate_rate__d_knie_dot
         - 0.8395701571521511 * voetplaat_force__d_knie_dot;
-    // d f[x_bekken] / d uitgerold_dot
-    df_dqd[10] = -gordel_span1_tension__d_uitgerold_dot
+    df_dqd[coordinate::x_bekken * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold_dot
         * (gordel_segment1_length__d_gordel_segment1_dx
             - gordel_segment3_length__d_gordel_segment3_dx)
         - gordel_span2_tension__d_uitgerold_dot
             * (gordel_segment4_length__d_gordel_segment4_dx
                 - gordel_segment5_length__d_gordel_segment5_dx);
-    // d f[z_bekken] / d x_bekken_dot
-    df_dqd[11] = 0.05704979053851295 * kniestuk_force__d_x_bekken_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::x_bekken] = 0.05704979053851295
+        * kniestuk_force__d_x_bekken_dot
         - gordel_span1_tension__d_x_bekken_dot
             * (gordel_segment1_length__d_gordel_segment1_dz
                 - gordel_segment3_length__d_gordel_segment3_dz)
@@ -7449,8 +7399,8 @@ pub fn force_jacobians(
         + 0.3423449100922144 * leuning_force__d_x_bekken_dot
         - 0.9395743517859316 * leuning_friction__d_x_bekken_dot
         + 0.5432512781572744 * voetplaat_force__d_x_bekken_dot;
-    // d f[z_bekken] / d z_bekken_dot
-    df_dqd[12] = 0.05704979053851295 * kniestuk_force__d_z_bekken_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::z_bekken] = 0.05704979053851295
+        * kniestuk_force__d_z_bekken_dot
         - gordel_span1_tension__d_z_bekken_dot
             * (gordel_segment1_length__d_gordel_segment1_dz
                 - gordel_segment3_length__d_gordel_segment3_dz)
@@ -7463,8 +7413,8 @@ pub fn force_jacobians(
         + 0.5432512781572744 * voetplaat_force__d_z_bekken_dot
         - zitting_bekken_force__d_zitting_bekken_penetration_rate
         - zitting_dijen_force__d_zitting_dijen_penetration_rate;
-    // d f[z_bekken] / d kanteling_bekken_dot
-    df_dqd[13] = 0.05704979053851295 * kniestuk_force__d_kanteling_bekken_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::kanteling_bekken] = 0.05704979053851295
+        * kniestuk_force__d_kanteling_bekken_dot
         - gordel_span1_tension__d_kanteling_bekken_dot
             * (gordel_segment1_length__d_gordel_segment1_dz
                 - gordel_segment3_length__d_gordel_segment3_dz)
@@ -7485,8 +7435,8 @@ pub fn force_jacobians(
         + 0.5432512781572744 * voetplaat_force__d_kanteling_bekken_dot
         + zitting_bekken_force__d_kanteling_bekken_dot
         + zitting_dijen_force__d_kanteling_bekken_dot;
-    // d f[z_bekken] / d lende_dot
-    df_dqd[14] = 0.3423449100922144 * leuning_force__d_lende_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::lende] = 0.3423449100922144
+        * leuning_force__d_lende_dot
         - gordel_span1_tension__d_lende_dot
             * (gordel_segment1_length__d_gordel_segment1_dz
                 - gordel_segment3_length__d_gordel_segment3_dz)
@@ -7499,8 +7449,8 @@ pub fn force_jacobians(
         - p.m_buik * buik_com_z_rate_rate__d_lende_dot
         - p.m_hoofd * hoofd_com_z_rate_rate__d_lende_dot
         - p.m_nek * nek_com_z_rate_rate__d_lende_dot;
-    // d f[z_bekken] / d rug_dot
-    df_dqd[15] = 0.3423449100922144 * leuning_force__d_rug_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::rug] = 0.3423449100922144
+        * leuning_force__d_rug_dot
         - gordel_span1_tension__d_rug_dot
             * (gordel_segment1_length__d_gordel_segment1_dz
                 - gordel_segment3_length__d_gordel_segment3_dz)
@@ -7512,33 +7462,30 @@ pub fn force_jacobians(
         - p.m_borst * borst_com_z_rate_rate__d_rug_dot
         - p.m_hoofd * hoofd_com_z_rate_rate__d_rug_dot
         - p.m_nek * nek_com_z_rate_rate__d_rug_dot;
-    // d f[z_bekken] / d nekbasis_dot
-    df_dqd[16] = -p.m_hoofd * hoofd_com_z_rate_rate__d_nekbasis_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::nekbasis] = -p.m_hoofd
+        * hoofd_com_z_rate_rate__d_nekbasis_dot
         - p.m_nek * nek_com_z_rate_rate__d_nekbasis_dot;
-    // d f[z_bekken] / d knik_dot
-    df_dqd[17] = -p.m_hoofd * hoofd_com_z_rate_rate__d_knik_dot;
-    // d f[z_bekken] / d schouder_dot
-    df_dqd[18] = -p.m_armen * armen_com_z_rate_rate__d_schouder_dot;
-    // d f[z_bekken] / d heup_dot
-    df_dqd[19] = 0.05704979053851295 * kniestuk_force__d_kanteling_bekken_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::knik] = -p.m_hoofd
+        * hoofd_com_z_rate_rate__d_knik_dot;
+    df_dqd[coordinate::z_bekken * NQ + coordinate::schouder] = -p.m_armen
+        * armen_com_z_rate_rate__d_schouder_dot;
+    df_dqd[coordinate::z_bekken * NQ + coordinate::heup] = 0.05704979053851295
+        * kniestuk_force__d_kanteling_bekken_dot
         - p.m_dijen * dijen_com_z_rate_rate__d_kanteling_bekken_dot
         - p.m_onderbenen * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot
         + vloer_hiel_force__d_kanteling_bekken_dot
         + 0.5432512781572744 * voetplaat_force__d_kanteling_bekken_dot
         + zitting_dijen_force__d_kanteling_bekken_dot;
-    // d f[z_bekken] / d knie_dot
-    df_dqd[20] = vloer_hiel_force__d_knie_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::knie] = vloer_hiel_force__d_knie_dot
         - p.m_onderbenen * onderbenen_com_z_rate_rate__d_knie_dot
         + 0.5432512781572744 * voetplaat_force__d_knie_dot;
-    // d f[z_bekken] / d uitgerold_dot
-    df_dqd[21] = -gordel_span1_tension__d_uitgerold_dot
+    df_dqd[coordinate::z_bekken * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold_dot
         * (gordel_segment1_length__d_gordel_segment1_dz
             - gordel_segment3_length__d_gordel_segment3_dz)
         - gordel_span2_tension__d_uitgerold_dot
             * (gordel_segment4_length__d_gordel_segment4_dz
                 - gordel_segment5_length__d_gordel_segment5_dz);
-    // d f[kanteling_bekken] / d x_bekken_dot
-    df_dqd[22] = leuning_friction__d_x_bekken_dot
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::x_bekken] = leuning_friction__d_x_bekken_dot
         * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_x_bekken_dot
             * (gordel_segment1_length__d_kanteling_bekken
@@ -7554,8 +7501,7 @@ pub fn force_jacobians(
             * (0.09 + zitting_bekken_along__d_kanteling_bekken)
         + zitting_dijen_friction__d_zitting_dijen_slip_rate
             * (0.07 + zitting_dijen_along__d_kanteling_bekken);
-    // d f[kanteling_bekken] / d z_bekken_dot
-    df_dqd[23] = leuning_friction__d_z_bekken_dot
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::z_bekken] = leuning_friction__d_z_bekken_dot
         * (0.1 + leuning_along__d_kanteling_bekken)
         - gordel_span1_tension__d_z_bekken_dot
             * (gordel_segment1_length__d_kanteling_bekken
@@ -7577,8 +7523,7 @@ pub fn force_jacobians(
             * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration_rate;
-    // d f[kanteling_bekken] / d kanteling_bekken_dot
-    df_dqd[24] = p.m_armen
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (-armen_com_x__d_kanteling_bekken
             * armen_com_x_rate_rate__d_kanteling_bekken_dot
             - armen_com_z__d_kanteling_bekken
@@ -7642,8 +7587,7 @@ pub fn force_jacobians(
             * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         - zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_kanteling_bekken_dot;
-    // d f[kanteling_bekken] / d lende_dot
-    df_dqd[25] = p.m_armen
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::lende] = p.m_armen
         * (-armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate__d_lende_dot
             - armen_com_z__d_kanteling_bekken * armen_com_z_rate_rate__d_lende_dot)
         + p.m_borst
@@ -7667,8 +7611,7 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_kanteling_bekken
                 + gordel_segment5_length__d_kanteling_bekken)
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_lende_dot;
-    // d f[kanteling_bekken] / d rug_dot
-    df_dqd[26] = p.m_armen
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::rug] = p.m_armen
         * (-armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate__d_rug_dot
             - armen_com_z__d_kanteling_bekken * armen_com_z_rate_rate__d_rug_dot)
         + p.m_borst
@@ -7689,23 +7632,19 @@ pub fn force_jacobians(
             * (gordel_segment4_length__d_kanteling_bekken
                 + gordel_segment5_length__d_kanteling_bekken)
         - leuning_penetration__d_kanteling_bekken * leuning_force__d_rug_dot;
-    // d f[kanteling_bekken] / d nekbasis_dot
-    df_dqd[27] = p.m_hoofd
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
         * (-hoofd_com_x__d_kanteling_bekken * hoofd_com_x_rate_rate__d_nekbasis_dot
             - hoofd_com_z__d_kanteling_bekken * hoofd_com_z_rate_rate__d_nekbasis_dot)
         + p.m_nek
             * (-nek_com_x__d_kanteling_bekken * nek_com_x_rate_rate__d_nekbasis_dot
                 - nek_com_z__d_kanteling_bekken * nek_com_z_rate_rate__d_nekbasis_dot);
-    // d f[kanteling_bekken] / d knik_dot
-    df_dqd[28] = p.m_hoofd
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_kanteling_bekken * hoofd_com_x_rate_rate__d_knik_dot
             - hoofd_com_z__d_kanteling_bekken * hoofd_com_z_rate_rate__d_knik_dot);
-    // d f[kanteling_bekken] / d schouder_dot
-    df_dqd[29] = p.m_armen
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_kanteling_bekken * armen_com_x_rate_rate__d_schouder_dot
             - armen_com_z__d_kanteling_bekken * armen_com_z_rate_rate__d_schouder_dot);
-    // d f[kanteling_bekken] / d heup_dot
-    df_dqd[30] = p.m_dijen
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::heup] = p.m_dijen
         * (-dijen_com_x__d_kanteling_bekken
             * dijen_com_x_rate_rate__d_kanteling_bekken_dot
             - dijen_com_z__d_kanteling_bekken
@@ -7725,37 +7664,34 @@ pub fn force_jacobians(
             * voetplaat_force__d_kanteling_bekken_dot
         - zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_kanteling_bekken_dot;
-    // d f[kanteling_bekken] / d knie_dot
-    df_dqd[31] = p.m_onderbenen
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::knie] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate__d_knie_dot
             - onderbenen_com_z__d_kanteling_bekken
                 * onderbenen_com_z_rate_rate__d_knie_dot)
         - vloer_hiel_penetration__d_kanteling_bekken * vloer_hiel_force__d_knie_dot
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_knie_dot;
-    // d f[kanteling_bekken] / d uitgerold_dot
-    df_dqd[32] = -gordel_span1_tension__d_uitgerold_dot
+    df_dqd[coordinate::kanteling_bekken * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold_dot
         * (gordel_segment1_length__d_kanteling_bekken
             + gordel_segment2_length__d_kanteling_bekken
             + gordel_segment3_length__d_kanteling_bekken)
         - gordel_span2_tension__d_uitgerold_dot
             * (gordel_segment4_length__d_kanteling_bekken
                 + gordel_segment5_length__d_kanteling_bekken);
-    // d f[lende] / d x_bekken_dot
-    df_dqd[33] = leuning_friction__d_x_bekken_dot * (0.1 + leuning_along__d_lende)
+    df_dqd[coordinate::lende * NQ + coordinate::x_bekken] = leuning_friction__d_x_bekken_dot
+        * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_x_bekken_dot
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_x_bekken_dot;
-    // d f[lende] / d z_bekken_dot
-    df_dqd[34] = leuning_friction__d_z_bekken_dot * (0.1 + leuning_along__d_lende)
+    df_dqd[coordinate::lende * NQ + coordinate::z_bekken] = leuning_friction__d_z_bekken_dot
+        * (0.1 + leuning_along__d_lende)
         - gordel_span1_tension__d_z_bekken_dot
             * (gordel_segment1_length__d_lende
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_z_bekken_dot;
-    // d f[lende] / d kanteling_bekken_dot
-    df_dqd[35] = p.m_armen
+    df_dqd[coordinate::lende * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (-armen_com_x__d_lende * armen_com_x_rate_rate__d_kanteling_bekken_dot
             - armen_com_z__d_lende * armen_com_z_rate_rate__d_kanteling_bekken_dot)
         + p.m_borst
@@ -7776,8 +7712,7 @@ pub fn force_jacobians(
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_kanteling_bekken_dot;
-    // d f[lende] / d lende_dot
-    df_dqd[36] = p.m_armen
+    df_dqd[coordinate::lende * NQ + coordinate::lende] = p.m_armen
         * (-armen_com_x__d_lende * armen_com_x_rate_rate__d_lende_dot
             - armen_com_z__d_lende * armen_com_z_rate_rate__d_lende_dot)
         + p.m_borst
@@ -7798,8 +7733,7 @@ pub fn force_jacobians(
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_lende_dot;
-    // d f[lende] / d rug_dot
-    df_dqd[37] = p.m_armen
+    df_dqd[coordinate::lende * NQ + coordinate::rug] = p.m_armen
         * (-armen_com_x__d_lende * armen_com_x_rate_rate__d_rug_dot
             - armen_com_z__d_lende * armen_com_z_rate_rate__d_rug_dot)
         + p.m_borst
@@ -7817,39 +7751,34 @@ pub fn force_jacobians(
                 + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_lende)
         - leuning_penetration__d_lende * leuning_force__d_rug_dot;
-    // d f[lende] / d nekbasis_dot
-    df_dqd[38] = p.m_hoofd
+    df_dqd[coordinate::lende * NQ + coordinate::nekbasis] = p.m_hoofd
         * (-hoofd_com_x__d_lende * hoofd_com_x_rate_rate__d_nekbasis_dot
             - hoofd_com_z__d_lende * hoofd_com_z_rate_rate__d_nekbasis_dot)
         + p.m_nek
             * (-nek_com_x__d_lende * nek_com_x_rate_rate__d_nekbasis_dot
                 - nek_com_z__d_lende * nek_com_z_rate_rate__d_nekbasis_dot);
-    // d f[lende] / d knik_dot
-    df_dqd[39] = p.m_hoofd
+    df_dqd[coordinate::lende * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_lende * hoofd_com_x_rate_rate__d_knik_dot
             - hoofd_com_z__d_lende * hoofd_com_z_rate_rate__d_knik_dot);
-    // d f[lende] / d schouder_dot
-    df_dqd[40] = p.m_armen
+    df_dqd[coordinate::lende * NQ + coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_lende * armen_com_x_rate_rate__d_schouder_dot
             - armen_com_z__d_lende * armen_com_z_rate_rate__d_schouder_dot);
-    // d f[lende] / d uitgerold_dot
-    df_dqd[43] = -gordel_span1_tension__d_uitgerold_dot
+    df_dqd[coordinate::lende * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold_dot
         * (gordel_segment1_length__d_lende + gordel_segment2_length__d_kanteling_bekken
             + gordel_segment3_length__d_lende);
-    // d f[rug] / d x_bekken_dot
-    df_dqd[44] = leuning_friction__d_x_bekken_dot * (0.1 + leuning_along__d_rug)
+    df_dqd[coordinate::rug * NQ + coordinate::x_bekken] = leuning_friction__d_x_bekken_dot
+        * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_x_bekken_dot
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_x_bekken_dot;
-    // d f[rug] / d z_bekken_dot
-    df_dqd[45] = leuning_friction__d_z_bekken_dot * (0.1 + leuning_along__d_rug)
+    df_dqd[coordinate::rug * NQ + coordinate::z_bekken] = leuning_friction__d_z_bekken_dot
+        * (0.1 + leuning_along__d_rug)
         - gordel_span1_tension__d_z_bekken_dot
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_z_bekken_dot;
-    // d f[rug] / d kanteling_bekken_dot
-    df_dqd[46] = p.m_armen
+    df_dqd[coordinate::rug * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (-armen_com_x__d_rug * armen_com_x_rate_rate__d_kanteling_bekken_dot
             - armen_com_z__d_rug * armen_com_z_rate_rate__d_kanteling_bekken_dot)
         + p.m_borst
@@ -7866,8 +7795,7 @@ pub fn force_jacobians(
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_kanteling_bekken_dot;
-    // d f[rug] / d lende_dot
-    df_dqd[47] = p.m_armen
+    df_dqd[coordinate::rug * NQ + coordinate::lende] = p.m_armen
         * (-armen_com_x__d_rug * armen_com_x_rate_rate__d_lende_dot
             - armen_com_z__d_rug * armen_com_z_rate_rate__d_lende_dot)
         + p.m_borst
@@ -7884,8 +7812,7 @@ pub fn force_jacobians(
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_lende_dot;
-    // d f[rug] / d rug_dot
-    df_dqd[48] = p.m_armen
+    df_dqd[coordinate::rug * NQ + coordinate::rug] = p.m_armen
         * (-armen_com_x__d_rug * armen_com_x_rate_rate__d_rug_dot
             - armen_com_z__d_rug * armen_com_z_rate_rate__d_rug_dot)
         + p.m_borst
@@ -7902,101 +7829,81 @@ pub fn force_jacobians(
             * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
                 + gordel_segment3_length__d_rug)
         - leuning_penetration__d_rug * leuning_force__d_rug_dot;
-    // d f[rug] / d nekbasis_dot
-    df_dqd[49] = p.m_hoofd
+    df_dqd[coordinate::rug * NQ + coordinate::nekbasis] = p.m_hoofd
         * (-hoofd_com_x__d_rug * hoofd_com_x_rate_rate__d_nekbasis_dot
             - hoofd_com_z__d_rug * hoofd_com_z_rate_rate__d_nekbasis_dot)
         + p.m_nek
             * (-nek_com_x__d_rug * nek_com_x_rate_rate__d_nekbasis_dot
                 - nek_com_z__d_rug * nek_com_z_rate_rate__d_nekbasis_dot);
-    // d f[rug] / d knik_dot
-    df_dqd[50] = p.m_hoofd
+    df_dqd[coordinate::rug * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_rug * hoofd_com_x_rate_rate__d_knik_dot
             - hoofd_com_z__d_rug * hoofd_com_z_rate_rate__d_knik_dot);
-    // d f[rug] / d schouder_dot
-    df_dqd[51] = p.m_armen
+    df_dqd[coordinate::rug * NQ + coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_rug * armen_com_x_rate_rate__d_schouder_dot
             - armen_com_z__d_rug * armen_com_z_rate_rate__d_schouder_dot);
-    // d f[rug] / d uitgerold_dot
-    df_dqd[54] = -gordel_span1_tension__d_uitgerold_dot
+    df_dqd[coordinate::rug * NQ + coordinate::uitgerold] = -gordel_span1_tension__d_uitgerold_dot
         * (gordel_segment1_length__d_rug + gordel_segment2_length__d_kanteling_bekken
             + gordel_segment3_length__d_rug);
-    // d f[nekbasis] / d kanteling_bekken_dot
-    df_dqd[57] = p.m_hoofd
+    df_dqd[coordinate::nekbasis * NQ + coordinate::kanteling_bekken] = p.m_hoofd
         * (-hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate__d_kanteling_bekken_dot
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate__d_kanteling_bekken_dot)
         + p.m_nek
             * (-nek_com_x__d_nekbasis * nek_com_x_rate_rate__d_kanteling_bekken_dot
                 - nek_com_z__d_nekbasis * nek_com_z_rate_rate__d_kanteling_bekken_dot);
-    // d f[nekbasis] / d lende_dot
-    df_dqd[58] = p.m_hoofd
+    df_dqd[coordinate::nekbasis * NQ + coordinate::lende] = p.m_hoofd
         * (-hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate__d_lende_dot
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate__d_lende_dot)
         + p.m_nek
             * (-nek_com_x__d_nekbasis * nek_com_x_rate_rate__d_lende_dot
                 - nek_com_z__d_nekbasis * nek_com_z_rate_rate__d_lende_dot);
-    // d f[nekbasis] / d rug_dot
-    df_dqd[59] = p.m_hoofd
+    df_dqd[coordinate::nekbasis * NQ + coordinate::rug] = p.m_hoofd
         * (-hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate__d_rug_dot
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate__d_rug_dot)
         + p.m_nek
             * (-nek_com_x__d_nekbasis * nek_com_x_rate_rate__d_rug_dot
                 - nek_com_z__d_nekbasis * nek_com_z_rate_rate__d_rug_dot);
-    // d f[nekbasis] / d nekbasis_dot
-    df_dqd[60] = p.m_hoofd
+    df_dqd[coordinate::nekbasis * NQ + coordinate::nekbasis] = p.m_hoofd
         * (-hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate__d_nekbasis_dot
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate__d_nekbasis_dot)
         + p.m_nek
             * (-nek_com_x__d_nekbasis * nek_com_x_rate_rate__d_nekbasis_dot
                 - nek_com_z__d_nekbasis * nek_com_z_rate_rate__d_nekbasis_dot) - p.c_nek;
-    // d f[nekbasis] / d knik_dot
-    df_dqd[61] = p.m_hoofd
+    df_dqd[coordinate::nekbasis * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_nekbasis * hoofd_com_x_rate_rate__d_knik_dot
             - hoofd_com_z__d_nekbasis * hoofd_com_z_rate_rate__d_knik_dot);
-    // d f[knik] / d kanteling_bekken_dot
-    df_dqd[68] = p.m_hoofd
+    df_dqd[coordinate::knik * NQ + coordinate::kanteling_bekken] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_x_rate_rate__d_kanteling_bekken_dot
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_kanteling_bekken_dot);
-    // d f[knik] / d lende_dot
-    df_dqd[69] = p.m_hoofd
+    df_dqd[coordinate::knik * NQ + coordinate::lende] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_x_rate_rate__d_lende_dot
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_lende_dot);
-    // d f[knik] / d rug_dot
-    df_dqd[70] = p.m_hoofd
+    df_dqd[coordinate::knik * NQ + coordinate::rug] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_x_rate_rate__d_rug_dot
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_rug_dot);
-    // d f[knik] / d nekbasis_dot
-    df_dqd[71] = p.m_hoofd
+    df_dqd[coordinate::knik * NQ + coordinate::nekbasis] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_x_rate_rate__d_nekbasis_dot
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_nekbasis_dot);
-    // d f[knik] / d knik_dot
-    df_dqd[72] = p.m_hoofd
+    df_dqd[coordinate::knik * NQ + coordinate::knik] = p.m_hoofd
         * (-hoofd_com_x__d_knik * hoofd_com_x_rate_rate__d_knik_dot
             - hoofd_com_z__d_knik * hoofd_com_z_rate_rate__d_knik_dot) - p.c_knik;
-    // d f[schouder] / d kanteling_bekken_dot
-    df_dqd[79] = p.m_armen
+    df_dqd[coordinate::schouder * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (-armen_com_x__d_schouder * armen_com_x_rate_rate__d_kanteling_bekken_dot
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_kanteling_bekken_dot);
-    // d f[schouder] / d lende_dot
-    df_dqd[80] = p.m_armen
+    df_dqd[coordinate::schouder * NQ + coordinate::lende] = p.m_armen
         * (-armen_com_x__d_schouder * armen_com_x_rate_rate__d_lende_dot
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_lende_dot);
-    // d f[schouder] / d rug_dot
-    df_dqd[81] = p.m_armen
+    df_dqd[coordinate::schouder * NQ + coordinate::rug] = p.m_armen
         * (-armen_com_x__d_schouder * armen_com_x_rate_rate__d_rug_dot
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_rug_dot);
-    // d f[schouder] / d schouder_dot
-    df_dqd[84] = p.m_armen
+    df_dqd[coordinate::schouder * NQ + coordinate::schouder] = p.m_armen
         * (-armen_com_x__d_schouder * armen_com_x_rate_rate__d_schouder_dot
             - armen_com_z__d_schouder * armen_com_z_rate_rate__d_schouder_dot)
         - p.c_schouder;
-    // d f[heup] / d x_bekken_dot
-    df_dqd[88] = zitting_dijen_friction__d_zitting_dijen_slip_rate
+    df_dqd[coordinate::heup * NQ + coordinate::x_bekken] = zitting_dijen_friction__d_zitting_dijen_slip_rate
         * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_x_bekken_dot
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_x_bekken_dot;
-    // d f[heup] / d z_bekken_dot
-    df_dqd[89] = vloer_hiel_penetration__d_kanteling_bekken
+    df_dqd[coordinate::heup * NQ + coordinate::z_bekken] = vloer_hiel_penetration__d_kanteling_bekken
         * vloer_hiel_force__d_vloer_hiel_penetration_rate
         - kniestuk_penetration__d_kanteling_bekken * kniestuk_force__d_z_bekken_dot
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_z_bekken_dot
@@ -8004,8 +7911,7 @@ pub fn force_jacobians(
             * (0.07 + zitting_dijen_along__d_kanteling_bekken)
         + zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_zitting_dijen_penetration_rate;
-    // d f[heup] / d kanteling_bekken_dot
-    df_dqd[90] = p.m_dijen
+    df_dqd[coordinate::heup * NQ + coordinate::kanteling_bekken] = p.m_dijen
         * (-dijen_com_x__d_kanteling_bekken
             * dijen_com_x_rate_rate__d_kanteling_bekken_dot
             - dijen_com_z__d_kanteling_bekken
@@ -8025,8 +7931,7 @@ pub fn force_jacobians(
             * voetplaat_force__d_kanteling_bekken_dot
         - zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_kanteling_bekken_dot;
-    // d f[heup] / d heup_dot
-    df_dqd[96] = p.m_dijen
+    df_dqd[coordinate::heup * NQ + coordinate::heup] = p.m_dijen
         * (-dijen_com_x__d_kanteling_bekken
             * dijen_com_x_rate_rate__d_kanteling_bekken_dot
             - dijen_com_z__d_kanteling_bekken
@@ -8046,62 +7951,49 @@ pub fn force_jacobians(
             * voetplaat_force__d_kanteling_bekken_dot
         - zitting_dijen_penetration__d_kanteling_bekken
             * zitting_dijen_force__d_kanteling_bekken_dot;
-    // d f[heup] / d knie_dot
-    df_dqd[97] = p.m_onderbenen
+    df_dqd[coordinate::heup * NQ + coordinate::knie] = p.m_onderbenen
         * (-onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_rate__d_knie_dot
             - onderbenen_com_z__d_kanteling_bekken
                 * onderbenen_com_z_rate_rate__d_knie_dot)
         - vloer_hiel_penetration__d_kanteling_bekken * vloer_hiel_force__d_knie_dot
         - voetplaat_penetration__d_kanteling_bekken * voetplaat_force__d_knie_dot;
-    // d f[knie] / d x_bekken_dot
-    df_dqd[99] = -voetplaat_penetration__d_knie * voetplaat_force__d_x_bekken_dot;
-    // d f[knie] / d z_bekken_dot
-    df_dqd[100] = vloer_hiel_penetration__d_knie
+    df_dqd[coordinate::knie * NQ + coordinate::x_bekken] = -voetplaat_penetration__d_knie
+        * voetplaat_force__d_x_bekken_dot;
+    df_dqd[coordinate::knie * NQ + coordinate::z_bekken] = vloer_hiel_penetration__d_knie
         * vloer_hiel_force__d_vloer_hiel_penetration_rate
         - voetplaat_penetration__d_knie * voetplaat_force__d_z_bekken_dot;
-    // d f[knie] / d kanteling_bekken_dot
-    df_dqd[101] = p.m_onderbenen
+    df_dqd[coordinate::knie * NQ + coordinate::kanteling_bekken] = p.m_onderbenen
         * (-onderbenen_com_x__d_knie * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
             - onderbenen_com_z__d_knie
                 * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot)
         - vloer_hiel_penetration__d_knie * vloer_hiel_force__d_kanteling_bekken_dot
         - voetplaat_penetration__d_knie * voetplaat_force__d_kanteling_bekken_dot;
-    // d f[knie] / d heup_dot
-    df_dqd[107] = p.m_onderbenen
+    df_dqd[coordinate::knie * NQ + coordinate::heup] = p.m_onderbenen
         * (-onderbenen_com_x__d_knie * onderbenen_com_x_rate_rate__d_kanteling_bekken_dot
             - onderbenen_com_z__d_knie
                 * onderbenen_com_z_rate_rate__d_kanteling_bekken_dot)
         - vloer_hiel_penetration__d_knie * vloer_hiel_force__d_kanteling_bekken_dot
         - voetplaat_penetration__d_knie * voetplaat_force__d_kanteling_bekken_dot;
-    // d f[knie] / d knie_dot
-    df_dqd[108] = p.m_onderbenen
+    df_dqd[coordinate::knie * NQ + coordinate::knie] = p.m_onderbenen
         * (-onderbenen_com_x__d_knie * onderbenen_com_x_rate_rate__d_knie_dot
             - onderbenen_com_z__d_knie * onderbenen_com_z_rate_rate__d_knie_dot)
         - p.c_knie - vloer_hiel_penetration__d_knie * vloer_hiel_force__d_knie_dot
         - voetplaat_penetration__d_knie * voetplaat_force__d_knie_dot;
-    // d f[uitgerold] / d x_bekken_dot
-    df_dqd[110] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dqd[coordinate::uitgerold * NQ + coordinate::x_bekken] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_x_bekken_dot;
-    // d f[uitgerold] / d z_bekken_dot
-    df_dqd[111] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dqd[coordinate::uitgerold * NQ + coordinate::z_bekken] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_z_bekken_dot;
-    // d f[uitgerold] / d kanteling_bekken_dot
-    df_dqd[112] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dqd[coordinate::uitgerold * NQ + coordinate::kanteling_bekken] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_kanteling_bekken_dot;
-    // d f[uitgerold] / d lende_dot
-    df_dqd[113] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dqd[coordinate::uitgerold * NQ + coordinate::lende] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_lende_dot;
-    // d f[uitgerold] / d rug_dot
-    df_dqd[114] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dqd[coordinate::uitgerold * NQ + coordinate::rug] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_rug_dot;
-    // d f[uitgerold] / d uitgerold_dot
-    df_dqd[120] = gordel_segment0_length__d_gordel_segment0_dz
+    df_dqd[coordinate::uitgerold * NQ + coordinate::uitgerold] = gordel_segment0_length__d_gordel_segment0_dz
         * gordel_span0_tension__d_uitgerold_dot;
-    // d f[x_bekken] / d vertraging
-    df_du[1] = p.m_armen + p.m_bekken + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd
-        + p.m_nek + p.m_onderbenen;
-    // d f[kanteling_bekken] / d vertraging
-    df_du[5] = p.m_armen
+    df_du[coordinate::x_bekken * NU + input::vertraging] = p.m_armen + p.m_bekken
+        + p.m_borst + p.m_buik + p.m_dijen + p.m_hoofd + p.m_nek + p.m_onderbenen;
+    df_du[coordinate::kanteling_bekken * NU + input::vertraging] = p.m_armen
         * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_kanteling_bekken)
         + p.m_borst * (borst_x__d_kanteling_bekken - 0.13 * borst_cos - 0.02 * borst_sin)
         + p.m_buik * (0.02 * buik_sin - 0.08 * buik_cos + buik_x__d_kanteling_bekken)
@@ -8112,33 +8004,31 @@ pub fn force_jacobians(
                 + onderbenen_x__d_kanteling_bekken)
         + p.m_bekken * (0.03 * bekken_sin - 0.05 * bekken_cos)
         + p.m_dijen * (-0.02 * dijen_cos - 0.2 * dijen_sin);
-    // d f[lende] / d vertraging
-    df_du[7] = p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_lende)
+    df_du[coordinate::lende * NU + input::vertraging] = p.m_armen
+        * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_lende)
         + p.m_borst * (borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin)
         + p.m_hoofd * (hoofd_x__d_lende - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
         + p.m_nek * (nek_x__d_lende - 0.055 * nek_cos - 0.01 * nek_sin)
         + p.m_buik * (0.02 * buik_sin - 0.08 * buik_cos);
-    // d f[rug] / d vertraging
-    df_du[9] = p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_rug)
+    df_du[coordinate::rug * NU + input::vertraging] = p.m_armen
+        * (0.18 * armen_cos - 0.12 * armen_sin + armen_x__d_rug)
         + p.m_hoofd * (hoofd_x__d_rug - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
         + p.m_nek * (nek_x__d_rug - 0.055 * nek_cos - 0.01 * nek_sin)
         + p.m_borst * (-0.13 * borst_cos - 0.02 * borst_sin);
-    // d f[nekbasis] / d vertraging
-    df_du[11] = p.m_hoofd * (hoofd_x__d_nekbasis - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
+    df_du[coordinate::nekbasis * NU + input::vertraging] = p.m_hoofd
+        * (hoofd_x__d_nekbasis - 0.06 * hoofd_cos - 0.03 * hoofd_sin)
         + p.m_nek * (-0.055 * nek_cos - 0.01 * nek_sin);
-    // d f[knik] / d vertraging
-    df_du[13] = p.m_hoofd * (-0.06 * hoofd_cos - 0.03 * hoofd_sin);
-    // d f[schouder] / d vertraging
-    df_du[15] = p.m_armen * (0.18 * armen_cos - 0.12 * armen_sin);
-    // d f[heup] / d vertraging
-    df_du[17] = p.m_onderbenen
+    df_du[coordinate::knik * NU + input::vertraging] = p.m_hoofd
+        * (-0.06 * hoofd_cos - 0.03 * hoofd_sin);
+    df_du[coordinate::schouder * NU + input::vertraging] = p.m_armen
+        * (0.18 * armen_cos - 0.12 * armen_sin);
+    df_du[coordinate::heup * NU + input::vertraging] = p.m_onderbenen
         * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin
             + onderbenen_x__d_kanteling_bekken)
         + p.m_dijen * (-0.02 * dijen_cos - 0.2 * dijen_sin);
-    // d f[knie] / d vertraging
-    df_du[19] = p.m_onderbenen * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin);
-    // d f[uitgerold] / d trekkracht
-    df_du[20] = -1.0;
+    df_du[coordinate::knie * NU + input::vertraging] = p.m_onderbenen
+        * (0.22 * onderbenen_cos - 0.07 * onderbenen_sin);
+    df_du[coordinate::uitgerold * NU + input::trekkracht] = -1.0;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -8649,8 +8539,8 @@ pub fn mass_matrix_derivative(
     let onderbenen_com_z_rate_accel__d_knie = 0.07
         * onderbenen_sin_rate_accel__d_kanteling_bekken
         - 0.22 * onderbenen_cos_rate_accel__d_kanteling_bekken;
-    // d (M qdd)[x_bekken] / d kanteling_bekken
-    dma_dq[2] = p.m_armen * armen_com_x_rate_accel__d_kanteling_bekken
+    dma_dq[coordinate::x_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
+        * armen_com_x_rate_accel__d_kanteling_bekken
         + p.m_bekken * bekken_com_x_rate_accel__d_kanteling_bekken
         + p.m_borst * borst_com_x_rate_accel__d_kanteling_bekken
         + p.m_buik * buik_com_x_rate_accel__d_kanteling_bekken
@@ -8658,31 +8548,29 @@ pub fn mass_matrix_derivative(
         + p.m_hoofd * hoofd_com_x_rate_accel__d_kanteling_bekken
         + p.m_nek * nek_com_x_rate_accel__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_x_rate_accel__d_kanteling_bekken;
-    // d (M qdd)[x_bekken] / d lende
-    dma_dq[3] = p.m_armen * armen_com_x_rate_accel__d_lende
-        + p.m_borst * borst_com_x_rate_accel__d_lende
+    dma_dq[coordinate::x_bekken * NQ + coordinate::lende] = p.m_armen
+        * armen_com_x_rate_accel__d_lende + p.m_borst * borst_com_x_rate_accel__d_lende
         + p.m_buik * buik_com_x_rate_accel__d_lende
         + p.m_hoofd * hoofd_com_x_rate_accel__d_lende
         + p.m_nek * nek_com_x_rate_accel__d_lende;
-    // d (M qdd)[x_bekken] / d rug
-    dma_dq[4] = p.m_armen * armen_com_x_rate_accel__d_rug
-        + p.m_borst * borst_com_x_rate_accel__d_rug
+    dma_dq[coordinate::x_bekken * NQ + coordinate::rug] = p.m_armen
+        * armen_com_x_rate_accel__d_rug + p.m_borst * borst_com_x_rate_accel__d_rug
         + p.m_hoofd * hoofd_com_x_rate_accel__d_rug
         + p.m_nek * nek_com_x_rate_accel__d_rug;
-    // d (M qdd)[x_bekken] / d nekbasis
-    dma_dq[5] = p.m_hoofd * hoofd_com_x_rate_accel__d_nekbasis
+    dma_dq[coordinate::x_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
+        * hoofd_com_x_rate_accel__d_nekbasis
         + p.m_nek * nek_com_x_rate_accel__d_nekbasis;
-    // d (M qdd)[x_bekken] / d knik
-    dma_dq[6] = p.m_hoofd * hoofd_com_x_rate_accel__d_knik;
-    // d (M qdd)[x_bekken] / d schouder
-    dma_dq[7] = p.m_armen * armen_com_x_rate_accel__d_schouder;
-    // d (M qdd)[x_bekken] / d heup
-    dma_dq[8] = p.m_dijen * dijen_com_x_rate_accel__d_kanteling_bekken
+    dma_dq[coordinate::x_bekken * NQ + coordinate::knik] = p.m_hoofd
+        * hoofd_com_x_rate_accel__d_knik;
+    dma_dq[coordinate::x_bekken * NQ + coordinate::schouder] = p.m_armen
+        * armen_com_x_rate_accel__d_schouder;
+    dma_dq[coordinate::x_bekken * NQ + coordinate::heup] = p.m_dijen
+        * dijen_com_x_rate_accel__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_x_rate_accel__d_kanteling_bekken;
-    // d (M qdd)[x_bekken] / d knie
-    dma_dq[9] = p.m_onderbenen * onderbenen_com_x_rate_accel__d_knie;
-    // d (M qdd)[z_bekken] / d kanteling_bekken
-    dma_dq[13] = p.m_armen * armen_com_z_rate_accel__d_kanteling_bekken
+    dma_dq[coordinate::x_bekken * NQ + coordinate::knie] = p.m_onderbenen
+        * onderbenen_com_x_rate_accel__d_knie;
+    dma_dq[coordinate::z_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
+        * armen_com_z_rate_accel__d_kanteling_bekken
         + p.m_bekken * bekken_com_z_rate_accel__d_kanteling_bekken
         + p.m_borst * borst_com_z_rate_accel__d_kanteling_bekken
         + p.m_buik * buik_com_z_rate_accel__d_kanteling_bekken
@@ -8690,31 +8578,28 @@ pub fn mass_matrix_derivative(
         + p.m_hoofd * hoofd_com_z_rate_accel__d_kanteling_bekken
         + p.m_nek * nek_com_z_rate_accel__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_z_rate_accel__d_kanteling_bekken;
-    // d (M qdd)[z_bekken] / d lende
-    dma_dq[14] = p.m_armen * armen_com_z_rate_accel__d_lende
-        + p.m_borst * borst_com_z_rate_accel__d_lende
+    dma_dq[coordinate::z_bekken * NQ + coordinate::lende] = p.m_armen
+        * armen_com_z_rate_accel__d_lende + p.m_borst * borst_com_z_rate_accel__d_lende
         + p.m_buik * buik_com_z_rate_accel__d_lende
         + p.m_hoofd * hoofd_com_z_rate_accel__d_lende
         + p.m_nek * nek_com_z_rate_accel__d_lende;
-    // d (M qdd)[z_bekken] / d rug
-    dma_dq[15] = p.m_armen * armen_com_z_rate_accel__d_rug
-        + p.m_borst * borst_com_z_rate_accel__d_rug
+    dma_dq[coordinate::z_bekken * NQ + coordinate::rug] = p.m_armen
+        * armen_com_z_rate_accel__d_rug + p.m_borst * borst_com_z_rate_accel__d_rug
         + p.m_hoofd * hoofd_com_z_rate_accel__d_rug
         + p.m_nek * nek_com_z_rate_accel__d_rug;
-    // d (M qdd)[z_bekken] / d nekbasis
-    dma_dq[16] = p.m_hoofd * hoofd_com_z_rate_accel__d_nekbasis
+    dma_dq[coordinate::z_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
+        * hoofd_com_z_rate_accel__d_nekbasis
         + p.m_nek * nek_com_z_rate_accel__d_nekbasis;
-    // d (M qdd)[z_bekken] / d knik
-    dma_dq[17] = p.m_hoofd * hoofd_com_z_rate_accel__d_knik;
-    // d (M qdd)[z_bekken] / d schouder
-    dma_dq[18] = p.m_armen * armen_com_z_rate_accel__d_schouder;
-    // d (M qdd)[z_bekken] / d heup
-    dma_dq[19] = p.m_dijen * dijen_com_z_rate_accel__d_kanteling_bekken
+    dma_dq[coordinate::z_bekken * NQ + coordinate::knik] = p.m_hoofd
+        * hoofd_com_z_rate_accel__d_knik;
+    dma_dq[coordinate::z_bekken * NQ + coordinate::schouder] = p.m_armen
+        * armen_com_z_rate_accel__d_schouder;
+    dma_dq[coordinate::z_bekken * NQ + coordinate::heup] = p.m_dijen
+        * dijen_com_z_rate_accel__d_kanteling_bekken
         + p.m_onderbenen * onderbenen_com_z_rate_accel__d_kanteling_bekken;
-    // d (M qdd)[z_bekken] / d knie
-    dma_dq[20] = p.m_onderbenen * onderbenen_com_z_rate_accel__d_knie;
-    // d (M qdd)[kanteling_bekken] / d kanteling_bekken
-    dma_dq[24] = p.m_armen
+    dma_dq[coordinate::z_bekken * NQ + coordinate::knie] = p.m_onderbenen
+        * onderbenen_com_z_rate_accel__d_knie;
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_kanteling_bekken
             * (armen_com_x_rate_accel__d_kanteling_bekken + armen_com_z_rate_accel)
             + armen_com_x_rate_accel
@@ -8771,8 +8656,7 @@ pub fn mass_matrix_derivative(
                     * onderbenen_com_x__d_kanteling_bekken__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[kanteling_bekken] / d lende
-    dma_dq[25] = p.m_armen
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x_rate_accel__d_lende
             + armen_com_x__d_lende * armen_com_z_rate_accel
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_lende
@@ -8797,8 +8681,7 @@ pub fn mass_matrix_derivative(
                 + nek_com_x__d_lende * nek_com_z_rate_accel
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_lende
                 + nek_com_z__d_kanteling_bekken * nek_com_z_rate_accel__d_lende);
-    // d (M qdd)[kanteling_bekken] / d rug
-    dma_dq[26] = p.m_armen
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x_rate_accel__d_rug
             + armen_com_x__d_rug * armen_com_z_rate_accel
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_rug
@@ -8818,8 +8701,7 @@ pub fn mass_matrix_derivative(
                 + nek_com_x__d_rug * nek_com_z_rate_accel
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_rug
                 + nek_com_z__d_kanteling_bekken * nek_com_z_rate_accel__d_rug);
-    // d (M qdd)[kanteling_bekken] / d nekbasis
-    dma_dq[27] = p.m_hoofd
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_kanteling_bekken * hoofd_com_x_rate_accel__d_nekbasis
             + hoofd_com_x__d_nekbasis * hoofd_com_z_rate_accel
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_nekbasis
@@ -8829,20 +8711,17 @@ pub fn mass_matrix_derivative(
                 + nek_com_x__d_nekbasis * nek_com_z_rate_accel
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_nekbasis
                 + nek_com_z__d_kanteling_bekken * nek_com_z_rate_accel__d_nekbasis);
-    // d (M qdd)[kanteling_bekken] / d knik
-    dma_dq[28] = p.m_hoofd
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_kanteling_bekken * hoofd_com_x_rate_accel__d_knik
             + hoofd_com_x__d_knik * hoofd_com_z_rate_accel
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_kanteling_bekken * hoofd_com_z_rate_accel__d_knik);
-    // d (M qdd)[kanteling_bekken] / d schouder
-    dma_dq[29] = p.m_armen
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_kanteling_bekken * armen_com_x_rate_accel__d_schouder
             + armen_com_x__d_schouder * armen_com_z_rate_accel
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_schouder
             + armen_com_z__d_kanteling_bekken * armen_com_z_rate_accel__d_schouder);
-    // d (M qdd)[kanteling_bekken] / d heup
-    dma_dq[30] = p.m_dijen
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::heup] = p.m_dijen
         * (dijen_com_x__d_kanteling_bekken
             * (dijen_com_x_rate_accel__d_kanteling_bekken + dijen_com_z_rate_accel)
             + dijen_com_x_rate_accel
@@ -8857,15 +8736,13 @@ pub fn mass_matrix_derivative(
                     * onderbenen_com_x__d_kanteling_bekken__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[kanteling_bekken] / d knie
-    dma_dq[31] = p.m_onderbenen
+    dma_dq[coordinate::kanteling_bekken * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_accel__d_knie
             + onderbenen_com_x__d_knie * onderbenen_com_z_rate_accel
             + onderbenen_com_x_rate_accel * onderbenen_com_x__d_kanteling_bekken__d_knie
             + onderbenen_com_z__d_kanteling_bekken
                 * onderbenen_com_z_rate_accel__d_knie);
-    // d (M qdd)[lende] / d kanteling_bekken
-    dma_dq[35] = p.m_armen
+    dma_dq[coordinate::lende * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_lende
             * (armen_com_x_rate_accel__d_kanteling_bekken + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_lende
@@ -8890,8 +8767,7 @@ pub fn mass_matrix_derivative(
                 * (nek_com_x_rate_accel__d_kanteling_bekken + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_lende
                 + nek_com_z__d_lende * nek_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[lende] / d lende
-    dma_dq[36] = p.m_armen
+    dma_dq[coordinate::lende * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_lende
             * (armen_com_x_rate_accel__d_lende + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_lende
@@ -8916,8 +8792,7 @@ pub fn mass_matrix_derivative(
                 * (nek_com_x_rate_accel__d_lende + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_lende
                 + nek_com_z__d_lende * nek_com_z_rate_accel__d_lende);
-    // d (M qdd)[lende] / d rug
-    dma_dq[37] = p.m_armen
+    dma_dq[coordinate::lende * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x_rate_accel__d_rug
             + armen_com_x__d_rug * armen_com_z_rate_accel
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_rug
@@ -8937,8 +8812,7 @@ pub fn mass_matrix_derivative(
                 + nek_com_x__d_rug * nek_com_z_rate_accel
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_rug
                 + nek_com_z__d_lende * nek_com_z_rate_accel__d_rug);
-    // d (M qdd)[lende] / d nekbasis
-    dma_dq[38] = p.m_hoofd
+    dma_dq[coordinate::lende * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_lende * hoofd_com_x_rate_accel__d_nekbasis
             + hoofd_com_x__d_nekbasis * hoofd_com_z_rate_accel
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_nekbasis
@@ -8948,20 +8822,17 @@ pub fn mass_matrix_derivative(
                 + nek_com_x__d_nekbasis * nek_com_z_rate_accel
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_nekbasis
                 + nek_com_z__d_lende * nek_com_z_rate_accel__d_nekbasis);
-    // d (M qdd)[lende] / d knik
-    dma_dq[39] = p.m_hoofd
+    dma_dq[coordinate::lende * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_knik * hoofd_com_z_rate_accel
             + hoofd_com_x__d_lende * hoofd_com_x_rate_accel__d_knik
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_lende * hoofd_com_z_rate_accel__d_knik);
-    // d (M qdd)[lende] / d schouder
-    dma_dq[40] = p.m_armen
+    dma_dq[coordinate::lende * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_lende * armen_com_x_rate_accel__d_schouder
             + armen_com_x__d_schouder * armen_com_z_rate_accel
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_schouder
             + armen_com_z__d_lende * armen_com_z_rate_accel__d_schouder);
-    // d (M qdd)[rug] / d kanteling_bekken
-    dma_dq[46] = p.m_armen
+    dma_dq[coordinate::rug * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_rug
             * (armen_com_x_rate_accel__d_kanteling_bekken + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_rug
@@ -8981,8 +8852,7 @@ pub fn mass_matrix_derivative(
                 * (nek_com_x_rate_accel__d_kanteling_bekken + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_rug
                 + nek_com_z__d_rug * nek_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[rug] / d lende
-    dma_dq[47] = p.m_armen
+    dma_dq[coordinate::rug * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_rug
             * (armen_com_x_rate_accel__d_lende + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_rug
@@ -9001,8 +8871,7 @@ pub fn mass_matrix_derivative(
             * (nek_com_x__d_rug * (nek_com_x_rate_accel__d_lende + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_rug
                 + nek_com_z__d_rug * nek_com_z_rate_accel__d_lende);
-    // d (M qdd)[rug] / d rug
-    dma_dq[48] = p.m_armen
+    dma_dq[coordinate::rug * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_rug * (armen_com_x_rate_accel__d_rug + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_rug
             + armen_com_z__d_rug * armen_com_z_rate_accel__d_rug)
@@ -9020,8 +8889,7 @@ pub fn mass_matrix_derivative(
             * (nek_com_x__d_rug * (nek_com_x_rate_accel__d_rug + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_rug
                 + nek_com_z__d_rug * nek_com_z_rate_accel__d_rug);
-    // d (M qdd)[rug] / d nekbasis
-    dma_dq[49] = p.m_hoofd
+    dma_dq[coordinate::rug * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis * hoofd_com_z_rate_accel
             + hoofd_com_x__d_rug * hoofd_com_x_rate_accel__d_nekbasis
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_nekbasis
@@ -9031,20 +8899,17 @@ pub fn mass_matrix_derivative(
                 + nek_com_x__d_rug * nek_com_x_rate_accel__d_nekbasis
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_nekbasis
                 + nek_com_z__d_rug * nek_com_z_rate_accel__d_nekbasis);
-    // d (M qdd)[rug] / d knik
-    dma_dq[50] = p.m_hoofd
+    dma_dq[coordinate::rug * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_knik * hoofd_com_z_rate_accel
             + hoofd_com_x__d_rug * hoofd_com_x_rate_accel__d_knik
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_rug * hoofd_com_z_rate_accel__d_knik);
-    // d (M qdd)[rug] / d schouder
-    dma_dq[51] = p.m_armen
+    dma_dq[coordinate::rug * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_rug * armen_com_x_rate_accel__d_schouder
             + armen_com_x__d_schouder * armen_com_z_rate_accel
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_schouder
             + armen_com_z__d_rug * armen_com_z_rate_accel__d_schouder);
-    // d (M qdd)[nekbasis] / d kanteling_bekken
-    dma_dq[57] = p.m_hoofd
+    dma_dq[coordinate::nekbasis * NQ + coordinate::kanteling_bekken] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (hoofd_com_x_rate_accel__d_kanteling_bekken + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_nekbasis
@@ -9054,8 +8919,7 @@ pub fn mass_matrix_derivative(
                 * (nek_com_x_rate_accel__d_kanteling_bekken + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_nekbasis
                 + nek_com_z__d_nekbasis * nek_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[nekbasis] / d lende
-    dma_dq[58] = p.m_hoofd
+    dma_dq[coordinate::nekbasis * NQ + coordinate::lende] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (hoofd_com_x_rate_accel__d_lende + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_nekbasis
@@ -9065,8 +8929,7 @@ pub fn mass_matrix_derivative(
                 * (nek_com_x_rate_accel__d_lende + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_nekbasis
                 + nek_com_z__d_nekbasis * nek_com_z_rate_accel__d_lende);
-    // d (M qdd)[nekbasis] / d rug
-    dma_dq[59] = p.m_hoofd
+    dma_dq[coordinate::nekbasis * NQ + coordinate::rug] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (hoofd_com_x_rate_accel__d_rug + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_nekbasis
@@ -9076,8 +8939,7 @@ pub fn mass_matrix_derivative(
                 * (nek_com_x_rate_accel__d_rug + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_nekbasis
                 + nek_com_z__d_nekbasis * nek_com_z_rate_accel__d_rug);
-    // d (M qdd)[nekbasis] / d nekbasis
-    dma_dq[60] = p.m_hoofd
+    dma_dq[coordinate::nekbasis * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_nekbasis
             * (hoofd_com_x_rate_accel__d_nekbasis + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_nekbasis
@@ -9087,67 +8949,56 @@ pub fn mass_matrix_derivative(
                 * (nek_com_x_rate_accel__d_nekbasis + nek_com_z_rate_accel)
                 + nek_com_x_rate_accel * nek_com_x__d_kanteling_bekken__d_nekbasis
                 + nek_com_z__d_nekbasis * nek_com_z_rate_accel__d_nekbasis);
-    // d (M qdd)[nekbasis] / d knik
-    dma_dq[61] = p.m_hoofd
+    dma_dq[coordinate::nekbasis * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_knik * hoofd_com_z_rate_accel
             + hoofd_com_x__d_nekbasis * hoofd_com_x_rate_accel__d_knik
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_nekbasis * hoofd_com_z_rate_accel__d_knik);
-    // d (M qdd)[knik] / d kanteling_bekken
-    dma_dq[68] = p.m_hoofd
+    dma_dq[coordinate::knik * NQ + coordinate::kanteling_bekken] = p.m_hoofd
         * (hoofd_com_x__d_knik
             * (hoofd_com_x_rate_accel__d_kanteling_bekken + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_knik * hoofd_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[knik] / d lende
-    dma_dq[69] = p.m_hoofd
+    dma_dq[coordinate::knik * NQ + coordinate::lende] = p.m_hoofd
         * (hoofd_com_x__d_knik
             * (hoofd_com_x_rate_accel__d_lende + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_knik * hoofd_com_z_rate_accel__d_lende);
-    // d (M qdd)[knik] / d rug
-    dma_dq[70] = p.m_hoofd
+    dma_dq[coordinate::knik * NQ + coordinate::rug] = p.m_hoofd
         * (hoofd_com_x__d_knik * (hoofd_com_x_rate_accel__d_rug + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_knik * hoofd_com_z_rate_accel__d_rug);
-    // d (M qdd)[knik] / d nekbasis
-    dma_dq[71] = p.m_hoofd
+    dma_dq[coordinate::knik * NQ + coordinate::nekbasis] = p.m_hoofd
         * (hoofd_com_x__d_knik
             * (hoofd_com_x_rate_accel__d_nekbasis + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_knik * hoofd_com_z_rate_accel__d_nekbasis);
-    // d (M qdd)[knik] / d knik
-    dma_dq[72] = p.m_hoofd
+    dma_dq[coordinate::knik * NQ + coordinate::knik] = p.m_hoofd
         * (hoofd_com_x__d_knik
             * (hoofd_com_x_rate_accel__d_knik + hoofd_com_z_rate_accel)
             + hoofd_com_x_rate_accel * hoofd_com_x__d_kanteling_bekken__d_knik
             + hoofd_com_z__d_knik * hoofd_com_z_rate_accel__d_knik);
-    // d (M qdd)[schouder] / d kanteling_bekken
-    dma_dq[79] = p.m_armen
+    dma_dq[coordinate::schouder * NQ + coordinate::kanteling_bekken] = p.m_armen
         * (armen_com_x__d_schouder
             * (armen_com_x_rate_accel__d_kanteling_bekken + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_schouder
             + armen_com_z__d_schouder * armen_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[schouder] / d lende
-    dma_dq[80] = p.m_armen
+    dma_dq[coordinate::schouder * NQ + coordinate::lende] = p.m_armen
         * (armen_com_x__d_schouder
             * (armen_com_x_rate_accel__d_lende + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_schouder
             + armen_com_z__d_schouder * armen_com_z_rate_accel__d_lende);
-    // d (M qdd)[schouder] / d rug
-    dma_dq[81] = p.m_armen
+    dma_dq[coordinate::schouder * NQ + coordinate::rug] = p.m_armen
         * (armen_com_x__d_schouder
             * (armen_com_x_rate_accel__d_rug + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_schouder
             + armen_com_z__d_schouder * armen_com_z_rate_accel__d_rug);
-    // d (M qdd)[schouder] / d schouder
-    dma_dq[84] = p.m_armen
+    dma_dq[coordinate::schouder * NQ + coordinate::schouder] = p.m_armen
         * (armen_com_x__d_schouder
             * (armen_com_x_rate_accel__d_schouder + armen_com_z_rate_accel)
             + armen_com_x_rate_accel * armen_com_x__d_kanteling_bekken__d_schouder
             + armen_com_z__d_schouder * armen_com_z_rate_accel__d_schouder);
-    // d (M qdd)[heup] / d kanteling_bekken
-    dma_dq[90] = p.m_dijen
+    dma_dq[coordinate::heup * NQ + coordinate::kanteling_bekken] = p.m_dijen
         * (dijen_com_x__d_kanteling_bekken
             * (dijen_com_x_rate_accel__d_kanteling_bekken + dijen_com_z_rate_accel)
             + dijen_com_x_rate_accel
@@ -9162,8 +9013,7 @@ pub fn mass_matrix_derivative(
                     * onderbenen_com_x__d_kanteling_bekken__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[heup] / d heup
-    dma_dq[96] = p.m_dijen
+    dma_dq[coordinate::heup * NQ + coordinate::heup] = p.m_dijen
         * (dijen_com_x__d_kanteling_bekken
             * (dijen_com_x_rate_accel__d_kanteling_bekken + dijen_com_z_rate_accel)
             + dijen_com_x_rate_accel
@@ -9178,31 +9028,27 @@ pub fn mass_matrix_derivative(
                     * onderbenen_com_x__d_kanteling_bekken__d_kanteling_bekken
                 + onderbenen_com_z__d_kanteling_bekken
                     * onderbenen_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[heup] / d knie
-    dma_dq[97] = p.m_onderbenen
+    dma_dq[coordinate::heup * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_kanteling_bekken * onderbenen_com_x_rate_accel__d_knie
             + onderbenen_com_x__d_knie * onderbenen_com_z_rate_accel
             + onderbenen_com_x_rate_accel * onderbenen_com_x__d_kanteling_bekken__d_knie
             + onderbenen_com_z__d_kanteling_bekken
                 * onderbenen_com_z_rate_accel__d_knie);
-    // d (M qdd)[knie] / d kanteling_bekken
-    dma_dq[101] = p.m_onderbenen
+    dma_dq[coordinate::knie * NQ + coordinate::kanteling_bekken] = p.m_onderbenen
         * (onderbenen_com_x__d_knie
             * (onderbenen_com_x_rate_accel__d_kanteling_bekken
                 + onderbenen_com_z_rate_accel)
             + onderbenen_com_x_rate_accel * onderbenen_com_x__d_kanteling_bekken__d_knie
             + onderbenen_com_z__d_knie
                 * onderbenen_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[knie] / d heup
-    dma_dq[107] = p.m_onderbenen
+    dma_dq[coordinate::knie * NQ + coordinate::heup] = p.m_onderbenen
         * (onderbenen_com_x__d_knie
             * (onderbenen_com_x_rate_accel__d_kanteling_bekken
                 + onderbenen_com_z_rate_accel)
             + onderbenen_com_x_rate_accel * onderbenen_com_x__d_kanteling_bekken__d_knie
             + onderbenen_com_z__d_knie
                 * onderbenen_com_z_rate_accel__d_kanteling_bekken);
-    // d (M qdd)[knie] / d knie
-    dma_dq[108] = p.m_onderbenen
+    dma_dq[coordinate::knie * NQ + coordinate::knie] = p.m_onderbenen
         * (onderbenen_com_x__d_knie
             * (onderbenen_com_x_rate_accel__d_knie + onderbenen_com_z_rate_accel)
             + onderbenen_com_x_rate_accel * onderbenen_com_x__d_kanteling_bekken__d_knie
@@ -9545,10 +9391,8 @@ pub fn outputs(
         + qd.kanteling_bekken * qd.kanteling_bekken * borst_x__d_kanteling_bekken
         + qdd.lende * borst_z__d_lende + qdd.z_bekken;
     let a_borst = norm(a_borst_x, a_borst_z);
-    // a_borst
-    y[0] = a_borst;
-    // a_borst_x
-    y[1] = borst_cos
+    y[output::a_borst] = a_borst;
+    y[output::a_borst_x] = borst_cos
         * (qd.kanteling_bekken
             * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
             + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug) - 0.13 * qdd.kanteling_bekken
@@ -9564,8 +9408,7 @@ pub fn outputs(
         + qd.kanteling_bekken * qd.kanteling_bekken
             * borst_x__d_kanteling_bekken__d_kanteling_bekken
         + qdd.lende * borst_x__d_lende - u.vertraging + qdd.x_bekken;
-    // a_borst_z
-    y[2] = borst_cos
+    y[output::a_borst_z] = borst_cos
         * (qd.kanteling_bekken
             * (-0.13 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
             + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug) + 0.02 * qdd.kanteling_bekken
@@ -9580,32 +9423,19 @@ pub fn outputs(
         + qdd.kanteling_bekken * borst_z__d_kanteling_bekken
         + qd.kanteling_bekken * qd.kanteling_bekken * borst_x__d_kanteling_bekken
         + qdd.lende * borst_z__d_lende + qdd.z_bekken;
-    // x_gordel
-    y[3] = q.uitgerold;
-    // F_oproller
-    y[4] = gordel_span0_tension;
-    // F_schouder
-    y[5] = gordel_span1_tension;
-    // F_schoot
-    y[6] = gordel_span2_tension;
-    // borst_x
-    y[7] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
-    // bekken_z
-    y[8] = q.z_bekken;
-    // F_knie
-    y[9] = kniestuk_force;
-    // F_zitting
-    y[10] = zitting_bekken_force;
-    // F_zitting_dijen
-    y[11] = zitting_dijen_force;
-    // F_leuning
-    y[12] = leuning_force;
-    // F_hiel
-    y[13] = vloer_hiel_force;
-    // F_teen
-    y[14] = voetplaat_force;
-    // a_hoofd_x
-    y[15] = hoofd_cos
+    y[output::x_gordel] = q.uitgerold;
+    y[output::F_oproller] = gordel_span0_tension;
+    y[output::F_schouder] = gordel_span1_tension;
+    y[output::F_schoot] = gordel_span2_tension;
+    y[output::borst_x] = 0.02 * borst_cos - 0.13 * borst_sin + borst_x;
+    y[output::bekken_z] = q.z_bekken;
+    y[output::F_knie] = kniestuk_force;
+    y[output::F_zitting] = zitting_bekken_force;
+    y[output::F_zitting_dijen] = zitting_dijen_force;
+    y[output::F_leuning] = leuning_force;
+    y[output::F_hiel] = vloer_hiel_force;
+    y[output::F_teen] = voetplaat_force;
+    y[output::a_hoofd_x] = hoofd_cos
         * (qd.kanteling_bekken
             * (-0.03 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
                 - 0.06 * qd.nekbasis - 0.06 * qd.rug)
@@ -9638,8 +9468,7 @@ pub fn outputs(
             * hoofd_x__d_kanteling_bekken__d_kanteling_bekken
         + qdd.lende * hoofd_x__d_lende + qdd.nekbasis * hoofd_x__d_nekbasis
         + qdd.rug * hoofd_x__d_rug - u.vertraging + qdd.x_bekken;
-    // a_hoofd_z
-    y[16] = hoofd_cos
+    y[output::a_hoofd_z] = hoofd_cos
         * (qd.kanteling_bekken
             * (-0.06 * qd.kanteling_bekken - 0.12 * qd.knik - 0.12 * qd.lende
                 - 0.12 * qd.nekbasis - 0.12 * qd.rug)
@@ -9669,26 +9498,23 @@ pub fn outputs(
         + qd.kanteling_bekken * qd.kanteling_bekken * hoofd_x__d_kanteling_bekken
         + qdd.lende * hoofd_z__d_lende + qdd.nekbasis * hoofd_z__d_nekbasis
         + qdd.rug * hoofd_z__d_rug + qdd.z_bekken;
-    // a_bekken_x
-    y[17] = bekken_cos
+    y[output::a_bekken_x] = bekken_cos
         * (0.03 * qd.kanteling_bekken * qd.kanteling_bekken
             - 0.05 * qdd.kanteling_bekken)
         + bekken_sin
             * (0.03 * qdd.kanteling_bekken
                 + 0.05 * qd.kanteling_bekken * qd.kanteling_bekken) + qdd.x_bekken
         - u.vertraging;
-    // a_bekken_z
-    y[18] = bekken_cos
+    y[output::a_bekken_z] = bekken_cos
         * (-0.03 * qdd.kanteling_bekken
             - 0.05 * qd.kanteling_bekken * qd.kanteling_bekken)
         + bekken_sin
             * (0.03 * qd.kanteling_bekken * qd.kanteling_bekken
                 - 0.05 * qdd.kanteling_bekken) + qdd.z_bekken;
-    // P_wrijving
-    y[19] = gordel_gesp_slip_rate * (gordel_span2_tension - gordel_span1_tension)
+    y[output::P_wrijving] = gordel_gesp_slip_rate
+        * (gordel_span2_tension - gordel_span1_tension)
         + gordel_ring_slip_rate * (gordel_span1_tension - gordel_span0_tension);
-    // P_zitting_wrijving
-    y[20] = zitting_bekken_friction_power;
+    y[output::P_zitting_wrijving] = zitting_bekken_friction_power;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -11062,14 +10888,10 @@ pub fn output_jacobians(
         + borst_com_z__d_lende * a_borst__d_a_borst_z;
     let a_borst__d_rug_ddot = borst_com_x__d_rug * a_borst__d_a_borst_x
         + borst_com_z__d_rug * a_borst__d_a_borst_z;
-    // d a_borst / d kanteling_bekken
-    dy_dq[2] = a_borst__d_kanteling_bekken;
-    // d a_borst / d lende
-    dy_dq[3] = a_borst__d_lende;
-    // d a_borst / d rug
-    dy_dq[4] = a_borst__d_rug;
-    // d a_borst_x / d kanteling_bekken
-    dy_dq[13] = borst_cos
+    dy_dq[output::a_borst * NQ + coordinate::kanteling_bekken] = a_borst__d_kanteling_bekken;
+    dy_dq[output::a_borst * NQ + coordinate::lende] = a_borst__d_lende;
+    dy_dq[output::a_borst * NQ + coordinate::rug] = a_borst__d_rug;
+    dy_dq[output::a_borst_x * NQ + coordinate::kanteling_bekken] = borst_cos
         * (qd.kanteling_bekken
             * (0.13 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug)
             + qd.lende * (0.13 * qd.lende + 0.26 * qd.rug) + 0.13 * qd.rug * qd.rug
@@ -11086,8 +10908,8 @@ pub fn output_jacobians(
         + qd.kanteling_bekken * qd.kanteling_bekken
             * borst_x__d_kanteling_bekken__d_kanteling_bekken__d_kanteling_bekken
         + qdd.lende * borst_x__d_kanteling_bekken__d_lende;
-    // d a_borst_x / d lende
-    dy_dq[14] = borst_x__d_kanteling_bekken__d_lende * (qdd.kanteling_bekken + qdd.lende)
+    dy_dq[output::a_borst_x * NQ + coordinate::lende] = borst_x__d_kanteling_bekken__d_lende
+        * (qdd.kanteling_bekken + qdd.lende)
         + borst_x__d_kanteling_bekken__d_lende__d_kanteling_bekken
             * (qd.kanteling_bekken * qd.kanteling_bekken
                 + qd.lende * (2.0 * qd.kanteling_bekken + qd.lende))
@@ -11102,8 +10924,7 @@ pub fn output_jacobians(
                 + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug)
                 - 0.13 * qdd.kanteling_bekken - 0.13 * qdd.lende - 0.13 * qdd.rug
                 - 0.02 * qd.rug * qd.rug);
-    // d a_borst_x / d rug
-    dy_dq[15] = borst_cos
+    dy_dq[output::a_borst_x * NQ + coordinate::rug] = borst_cos
         * (qd.kanteling_bekken
             * (0.13 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug)
             + qd.lende * (0.13 * qd.lende + 0.26 * qd.rug) + 0.13 * qd.rug * qd.rug
@@ -11114,8 +10935,7 @@ pub fn output_jacobians(
                 + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug)
                 - 0.13 * qdd.kanteling_bekken - 0.13 * qdd.lende - 0.13 * qdd.rug
                 - 0.02 * qd.rug * qd.rug);
-    // d a_borst_z / d kanteling_bekken
-    dy_dq[24] = borst_cos
+    dy_dq[output::a_borst_z * NQ + coordinate::kanteling_bekken] = borst_cos
         * (qd.kanteling_bekken
             * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
             + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug) - 0.13 * qdd.kanteling_bekken
@@ -11132,8 +10952,7 @@ pub fn output_jacobians(
         + qd.kanteling_bekken * qd.kanteling_bekken
             * borst_x__d_kanteling_bekken__d_kanteling_bekken
         + qdd.lende * borst_x__d_lende;
-    // d a_borst_z / d lende
-    dy_dq[25] = borst_x__d_kanteling_bekken__d_lende
+    dy_dq[output::a_borst_z * NQ + coordinate::lende] = borst_x__d_kanteling_bekken__d_lende
         * (qd.kanteling_bekken * qd.kanteling_bekken
             + qd.lende * (2.0 * qd.kanteling_bekken + qd.lende))
         + borst_x__d_lende * (qdd.kanteling_bekken + qdd.lende)
@@ -11149,8 +10968,7 @@ pub fn output_jacobians(
                 + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug)
                 + 0.02 * qdd.kanteling_bekken + 0.02 * qdd.lende + 0.02 * qdd.rug
                 - 0.13 * qd.rug * qd.rug);
-    // d a_borst_z / d rug
-    dy_dq[26] = borst_cos
+    dy_dq[output::a_borst_z * NQ + coordinate::rug] = borst_cos
         * (qd.kanteling_bekken
             * (-0.02 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
             + qd.lende * (-0.02 * qd.lende - 0.04 * qd.rug) - 0.13 * qdd.kanteling_bekken
@@ -11161,102 +10979,56 @@ pub fn output_jacobians(
                 + qd.lende * (-0.13 * qd.lende - 0.26 * qd.rug)
                 + 0.02 * qdd.kanteling_bekken + 0.02 * qdd.lende + 0.02 * qdd.rug
                 - 0.13 * qd.rug * qd.rug);
-    // d x_gordel / d uitgerold
-    dy_dq[43] = 1.0;
-    // d F_oproller / d x_bekken
-    dy_dq[44] = gordel_span0_tension__d_x_bekken;
-    // d F_oproller / d z_bekken
-    dy_dq[45] = gordel_span0_tension__d_z_bekken;
-    // d F_oproller / d kanteling_bekken
-    dy_dq[46] = gordel_span0_tension__d_kanteling_bekken;
-    // d F_oproller / d lende
-    dy_dq[47] = gordel_span0_tension__d_lende;
-    // d F_oproller / d rug
-    dy_dq[48] = gordel_span0_tension__d_rug;
-    // d F_oproller / d uitgerold
-    dy_dq[54] = gordel_span0_tension__d_uitgerold;
-    // d F_schouder / d x_bekken
-    dy_dq[55] = gordel_span1_tension__d_x_bekken;
-    // d F_schouder / d z_bekken
-    dy_dq[56] = gordel_span1_tension__d_z_bekken;
-    // d F_schouder / d kanteling_bekken
-    dy_dq[57] = gordel_span1_tension__d_kanteling_bekken;
-    // d F_schouder / d lende
-    dy_dq[58] = gordel_span1_tension__d_lende;
-    // d F_schouder / d rug
-    dy_dq[59] = gordel_span1_tension__d_rug;
-    // d F_schouder / d uitgerold
-    dy_dq[65] = gordel_span1_tension__d_uitgerold;
-    // d F_schoot / d x_bekken
-    dy_dq[66] = gordel_span2_tension__d_x_bekken;
-    // d F_schoot / d z_bekken
-    dy_dq[67] = gordel_span2_tension__d_z_bekken;
-    // d F_schoot / d kanteling_bekken
-    dy_dq[68] = gordel_span2_tension__d_kanteling_bekken;
-    // d F_schoot / d lende
-    dy_dq[69] = gordel_span2_tension__d_lende;
-    // d F_schoot / d rug
-    dy_dq[70] = gordel_span2_tension__d_rug;
-    // d F_schoot / d uitgerold
-    dy_dq[76] = gordel_span2_tension__d_uitgerold;
-    // d borst_x / d x_bekken
-    dy_dq[77] = 1.0;
-    // d borst_x / d kanteling_bekken
-    dy_dq[79] = borst_x__d_kanteling_bekken - 0.13 * borst_cos - 0.02 * borst_sin;
-    // d borst_x / d lende
-    dy_dq[80] = borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin;
-    // d borst_x / d rug
-    dy_dq[81] = -0.13 * borst_cos - 0.02 * borst_sin;
-    // d bekken_z / d z_bekken
-    dy_dq[89] = 1.0;
-    // d F_knie / d x_bekken
-    dy_dq[99] = kniestuk_force__d_x_bekken;
-    // d F_knie / d z_bekken
-    dy_dq[100] = kniestuk_force__d_z_bekken;
-    // d F_knie / d kanteling_bekken
-    dy_dq[101] = kniestuk_force__d_kanteling_bekken;
-    // d F_knie / d heup
-    dy_dq[107] = kniestuk_force__d_kanteling_bekken;
-    // d F_zitting / d z_bekken
-    dy_dq[111] = -zitting_bekken_force__d_zitting_bekken_penetration;
-    // d F_zitting / d kanteling_bekken
-    dy_dq[112] = zitting_bekken_force__d_kanteling_bekken;
-    // d F_zitting_dijen / d z_bekken
-    dy_dq[122] = -zitting_dijen_force__d_zitting_dijen_penetration;
-    // d F_zitting_dijen / d kanteling_bekken
-    dy_dq[123] = zitting_dijen_force__d_kanteling_bekken;
-    // d F_zitting_dijen / d heup
-    dy_dq[129] = zitting_dijen_force__d_kanteling_bekken;
-    // d F_leuning / d x_bekken
-    dy_dq[132] = leuning_force__d_x_bekken;
-    // d F_leuning / d z_bekken
-    dy_dq[133] = leuning_force__d_z_bekken;
-    // d F_leuning / d kanteling_bekken
-    dy_dq[134] = leuning_force__d_kanteling_bekken;
-    // d F_leuning / d lende
-    dy_dq[135] = leuning_force__d_lende;
-    // d F_leuning / d rug
-    dy_dq[136] = leuning_force__d_rug;
-    // d F_hiel / d z_bekken
-    dy_dq[144] = -vloer_hiel_force__d_vloer_hiel_penetration;
-    // d F_hiel / d kanteling_bekken
-    dy_dq[145] = vloer_hiel_force__d_kanteling_bekken;
-    // d F_hiel / d heup
-    dy_dq[151] = vloer_hiel_force__d_kanteling_bekken;
-    // d F_hiel / d knie
-    dy_dq[152] = vloer_hiel_force__d_knie;
-    // d F_teen / d x_bekken
-    dy_dq[154] = voetplaat_force__d_x_bekken;
-    // d F_teen / d z_bekken
-    dy_dq[155] = voetplaat_force__d_z_bekken;
-    // d F_teen / d kanteling_bekken
-    dy_dq[156] = voetplaat_force__d_kanteling_bekken;
-    // d F_teen / d heup
-    dy_dq[162] = voetplaat_force__d_kanteling_bekken;
-    // d F_teen / d knie
-    dy_dq[163] = voetplaat_force__d_knie;
-    // d a_hoofd_x / d kanteling_bekken
-    dy_dq[167] = hoofd_cos
+    dy_dq[output::x_gordel * NQ + coordinate::uitgerold] = 1.0;
+    dy_dq[output::F_oproller * NQ + coordinate::x_bekken] = gordel_span0_tension__d_x_bekken;
+    dy_dq[output::F_oproller * NQ + coordinate::z_bekken] = gordel_span0_tension__d_z_bekken;
+    dy_dq[output::F_oproller * NQ + coordinate::kanteling_bekken] = gordel_span0_tension__d_kanteling_bekken;
+    dy_dq[output::F_oproller * NQ + coordinate::lende] = gordel_span0_tension__d_lende;
+    dy_dq[output::F_oproller * NQ + coordinate::rug] = gordel_span0_tension__d_rug;
+    dy_dq[output::F_oproller * NQ + coordinate::uitgerold] = gordel_span0_tension__d_uitgerold;
+    dy_dq[output::F_schouder * NQ + coordinate::x_bekken] = gordel_span1_tension__d_x_bekken;
+    dy_dq[output::F_schouder * NQ + coordinate::z_bekken] = gordel_span1_tension__d_z_bekken;
+    dy_dq[output::F_schouder * NQ + coordinate::kanteling_bekken] = gordel_span1_tension__d_kanteling_bekken;
+    dy_dq[output::F_schouder * NQ + coordinate::lende] = gordel_span1_tension__d_lende;
+    dy_dq[output::F_schouder * NQ + coordinate::rug] = gordel_span1_tension__d_rug;
+    dy_dq[output::F_schouder * NQ + coordinate::uitgerold] = gordel_span1_tension__d_uitgerold;
+    dy_dq[output::F_schoot * NQ + coordinate::x_bekken] = gordel_span2_tension__d_x_bekken;
+    dy_dq[output::F_schoot * NQ + coordinate::z_bekken] = gordel_span2_tension__d_z_bekken;
+    dy_dq[output::F_schoot * NQ + coordinate::kanteling_bekken] = gordel_span2_tension__d_kanteling_bekken;
+    dy_dq[output::F_schoot * NQ + coordinate::lende] = gordel_span2_tension__d_lende;
+    dy_dq[output::F_schoot * NQ + coordinate::rug] = gordel_span2_tension__d_rug;
+    dy_dq[output::F_schoot * NQ + coordinate::uitgerold] = gordel_span2_tension__d_uitgerold;
+    dy_dq[output::borst_x * NQ + coordinate::x_bekken] = 1.0;
+    dy_dq[output::borst_x * NQ + coordinate::kanteling_bekken] = borst_x__d_kanteling_bekken
+        - 0.13 * borst_cos - 0.02 * borst_sin;
+    dy_dq[output::borst_x * NQ + coordinate::lende] = borst_x__d_lende - 0.13 * borst_cos
+        - 0.02 * borst_sin;
+    dy_dq[output::borst_x * NQ + coordinate::rug] = -0.13 * borst_cos - 0.02 * borst_sin;
+    dy_dq[output::bekken_z * NQ + coordinate::z_bekken] = 1.0;
+    dy_dq[output::F_knie * NQ + coordinate::x_bekken] = kniestuk_force__d_x_bekken;
+    dy_dq[output::F_knie * NQ + coordinate::z_bekken] = kniestuk_force__d_z_bekken;
+    dy_dq[output::F_knie * NQ + coordinate::kanteling_bekken] = kniestuk_force__d_kanteling_bekken;
+    dy_dq[output::F_knie * NQ + coordinate::heup] = kniestuk_force__d_kanteling_bekken;
+    dy_dq[output::F_zitting * NQ + coordinate::z_bekken] = -zitting_bekken_force__d_zitting_bekken_penetration;
+    dy_dq[output::F_zitting * NQ + coordinate::kanteling_bekken] = zitting_bekken_force__d_kanteling_bekken;
+    dy_dq[output::F_zitting_dijen * NQ + coordinate::z_bekken] = -zitting_dijen_force__d_zitting_dijen_penetration;
+    dy_dq[output::F_zitting_dijen * NQ + coordinate::kanteling_bekken] = zitting_dijen_force__d_kanteling_bekken;
+    dy_dq[output::F_zitting_dijen * NQ + coordinate::heup] = zitting_dijen_force__d_kanteling_bekken;
+    dy_dq[output::F_leuning * NQ + coordinate::x_bekken] = leuning_force__d_x_bekken;
+    dy_dq[output::F_leuning * NQ + coordinate::z_bekken] = leuning_force__d_z_bekken;
+    dy_dq[output::F_leuning * NQ + coordinate::kanteling_bekken] = leuning_force__d_kanteling_bekken;
+    dy_dq[output::F_leuning * NQ + coordinate::lende] = leuning_force__d_lende;
+    dy_dq[output::F_leuning * NQ + coordinate::rug] = leuning_force__d_rug;
+    dy_dq[output::F_hiel * NQ + coordinate::z_bekken] = -vloer_hiel_force__d_vloer_hiel_penetration;
+    dy_dq[output::F_hiel * NQ + coordinate::kanteling_bekken] = vloer_hiel_force__d_kanteling_bekken;
+    dy_dq[output::F_hiel * NQ + coordinate::heup] = vloer_hiel_force__d_kanteling_bekken;
+    dy_dq[output::F_hiel * NQ + coordinate::knie] = vloer_hiel_force__d_knie;
+    dy_dq[output::F_teen * NQ + coordinate::x_bekken] = voetplaat_force__d_x_bekken;
+    dy_dq[output::F_teen * NQ + coordinate::z_bekken] = voetplaat_force__d_z_bekken;
+    dy_dq[output::F_teen * NQ + coordinate::kanteling_bekken] = voetplaat_force__d_kanteling_bekken;
+    dy_dq[output::F_teen * NQ + coordinate::heup] = voetplaat_force__d_kanteling_bekken;
+    dy_dq[output::F_teen * NQ + coordinate::knie] = voetplaat_force__d_knie;
+    dy_dq[output::a_hoofd_x * NQ + coordinate::kanteling_bekken] = hoofd_cos
         * (qd.kanteling_bekken
             * (0.06 * qd.kanteling_bekken + 0.12 * qd.knik + 0.12 * qd.lende
                 + 0.12 * qd.nekbasis + 0.12 * qd.rug)
@@ -11289,8 +11061,7 @@ pub fn output_jacobians(
         + qdd.lende * hoofd_x__d_kanteling_bekken__d_lende
         + qdd.nekbasis * hoofd_x__d_kanteling_bekken__d_nekbasis
         + qdd.rug * hoofd_x__d_kanteling_bekken__d_rug;
-    // d a_hoofd_x / d lende
-    dy_dq[168] = hoofd_x__d_kanteling_bekken__d_lende
+    dy_dq[output::a_hoofd_x * NQ + coordinate::lende] = hoofd_x__d_kanteling_bekken__d_lende
         * (qdd.kanteling_bekken + qdd.lende)
         + hoofd_x__d_kanteling_bekken__d_lende__d_kanteling_bekken
             * (qd.kanteling_bekken * qd.kanteling_bekken
@@ -11323,8 +11094,7 @@ pub fn output_jacobians(
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + qd.rug)
         + qdd.nekbasis * hoofd_x__d_kanteling_bekken__d_nekbasis
         + qdd.rug * hoofd_x__d_kanteling_bekken__d_rug;
-    // d a_hoofd_x / d rug
-    dy_dq[169] = hoofd_x__d_kanteling_bekken__d_rug
+    dy_dq[output::a_hoofd_x * NQ + coordinate::rug] = hoofd_x__d_kanteling_bekken__d_rug
         * (qdd.kanteling_bekken + qdd.lende + qdd.rug)
         + hoofd_x__d_kanteling_bekken__d_rug__d_kanteling_bekken
             * (qd.kanteling_bekken * qd.kanteling_bekken
@@ -11355,8 +11125,7 @@ pub fn output_jacobians(
         + hoofd_x__d_kanteling_bekken__d_nekbasis__d_kanteling_bekken * qd.nekbasis
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + qd.nekbasis + 2.0 * qd.rug)
         + qdd.nekbasis * hoofd_x__d_kanteling_bekken__d_nekbasis;
-    // d a_hoofd_x / d nekbasis
-    dy_dq[170] = hoofd_x__d_kanteling_bekken__d_nekbasis
+    dy_dq[output::a_hoofd_x * NQ + coordinate::nekbasis] = hoofd_x__d_kanteling_bekken__d_nekbasis
         * (qdd.kanteling_bekken + qdd.lende + qdd.nekbasis + qdd.rug)
         + hoofd_x__d_kanteling_bekken__d_nekbasis__d_kanteling_bekken
             * (qd.kanteling_bekken * qd.kanteling_bekken
@@ -11387,8 +11156,7 @@ pub fn output_jacobians(
                 + qd.nekbasis * (-0.03 * qd.nekbasis - 0.06 * qd.rug)
                 - 0.06 * qdd.kanteling_bekken - 0.06 * qdd.knik - 0.06 * qdd.lende
                 - 0.06 * qdd.nekbasis - 0.06 * qdd.rug - 0.03 * qd.rug * qd.rug);
-    // d a_hoofd_x / d knik
-    dy_dq[171] = hoofd_cos
+    dy_dq[output::a_hoofd_x * NQ + coordinate::knik] = hoofd_cos
         * (qd.kanteling_bekken
             * (0.06 * qd.kanteling_bekken + 0.12 * qd.knik + 0.12 * qd.lende
                 + 0.12 * qd.nekbasis + 0.12 * qd.rug)
@@ -11409,8 +11177,7 @@ pub fn output_jacobians(
                 + qd.nekbasis * (-0.03 * qd.nekbasis - 0.06 * qd.rug)
                 - 0.06 * qdd.kanteling_bekken - 0.06 * qdd.knik - 0.06 * qdd.lende
                 - 0.06 * qdd.nekbasis - 0.06 * qdd.rug - 0.03 * qd.rug * qd.rug);
-    // d a_hoofd_z / d kanteling_bekken
-    dy_dq[178] = hoofd_cos
+    dy_dq[output::a_hoofd_z * NQ + coordinate::kanteling_bekken] = hoofd_cos
         * (qd.kanteling_bekken
             * (-0.03 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
                 - 0.06 * qd.nekbasis - 0.06 * qd.rug)
@@ -11443,8 +11210,7 @@ pub fn output_jacobians(
             * hoofd_x__d_kanteling_bekken__d_kanteling_bekken
         + qdd.lende * hoofd_x__d_lende + qdd.nekbasis * hoofd_x__d_nekbasis
         + qdd.rug * hoofd_x__d_rug;
-    // d a_hoofd_z / d lende
-    dy_dq[179] = hoofd_x__d_kanteling_bekken__d_lende
+    dy_dq[output::a_hoofd_z * NQ + coordinate::lende] = hoofd_x__d_kanteling_bekken__d_lende
         * (qd.kanteling_bekken * qd.kanteling_bekken
             + qd.lende * (2.0 * qd.kanteling_bekken + qd.lende))
         + hoofd_x__d_lende * (qdd.kanteling_bekken + qdd.lende)
@@ -11475,8 +11241,7 @@ pub fn output_jacobians(
         + hoofd_x__d_kanteling_bekken__d_rug * qd.rug
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + qd.rug)
         + qdd.nekbasis * hoofd_x__d_nekbasis + qdd.rug * hoofd_x__d_rug;
-    // d a_hoofd_z / d rug
-    dy_dq[180] = hoofd_x__d_kanteling_bekken__d_rug
+    dy_dq[output::a_hoofd_z * NQ + coordinate::rug] = hoofd_x__d_kanteling_bekken__d_rug
         * (qd.kanteling_bekken * qd.kanteling_bekken
             + qd.lende * (2.0 * qd.kanteling_bekken + qd.lende)
             + qd.rug * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + qd.rug))
@@ -11506,8 +11271,7 @@ pub fn output_jacobians(
         + hoofd_x__d_kanteling_bekken__d_nekbasis * qd.nekbasis
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + qd.nekbasis + 2.0 * qd.rug)
         + qdd.nekbasis * hoofd_x__d_nekbasis;
-    // d a_hoofd_z / d nekbasis
-    dy_dq[181] = hoofd_x__d_kanteling_bekken__d_nekbasis
+    dy_dq[output::a_hoofd_z * NQ + coordinate::nekbasis] = hoofd_x__d_kanteling_bekken__d_nekbasis
         * (qd.kanteling_bekken * qd.kanteling_bekken
             + qd.lende * (2.0 * qd.kanteling_bekken + qd.lende)
             + qd.nekbasis
@@ -11538,8 +11302,7 @@ pub fn output_jacobians(
                 + qd.nekbasis * (-0.06 * qd.nekbasis - 0.12 * qd.rug)
                 + 0.03 * qdd.kanteling_bekken + 0.03 * qdd.knik + 0.03 * qdd.lende
                 + 0.03 * qdd.nekbasis + 0.03 * qdd.rug - 0.06 * qd.rug * qd.rug);
-    // d a_hoofd_z / d knik
-    dy_dq[182] = hoofd_cos
+    dy_dq[output::a_hoofd_z * NQ + coordinate::knik] = hoofd_cos
         * (qd.kanteling_bekken
             * (-0.03 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
                 - 0.06 * qd.nekbasis - 0.06 * qd.rug)
@@ -11561,22 +11324,20 @@ pub fn output_jacobians(
                 + qd.nekbasis * (-0.06 * qd.nekbasis - 0.12 * qd.rug)
                 + 0.03 * qdd.kanteling_bekken + 0.03 * qdd.knik + 0.03 * qdd.lende
                 + 0.03 * qdd.nekbasis + 0.03 * qdd.rug - 0.06 * qd.rug * qd.rug);
-    // d a_bekken_x / d kanteling_bekken
-    dy_dq[189] = bekken_cos
+    dy_dq[output::a_bekken_x * NQ + coordinate::kanteling_bekken] = bekken_cos
         * (0.03 * qdd.kanteling_bekken
             + 0.05 * qd.kanteling_bekken * qd.kanteling_bekken)
         - bekken_sin
             * (0.03 * qd.kanteling_bekken * qd.kanteling_bekken
                 - 0.05 * qdd.kanteling_bekken);
-    // d a_bekken_z / d kanteling_bekken
-    dy_dq[200] = bekken_cos
+    dy_dq[output::a_bekken_z * NQ + coordinate::kanteling_bekken] = bekken_cos
         * (0.03 * qd.kanteling_bekken * qd.kanteling_bekken
             - 0.05 * qdd.kanteling_bekken)
         - bekken_sin
             * (-0.03 * qdd.kanteling_bekken
                 - 0.05 * qd.kanteling_bekken * qd.kanteling_bekken);
-    // d P_wrijving / d x_bekken
-    dy_dq[209] = gordel_gesp_slip_rate * gordel_span2_tension__d_x_bekken
+    dy_dq[output::P_wrijving * NQ + coordinate::x_bekken] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_x_bekken
         + gordel_gesp_slip_rate__d_x_bekken
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_x_bekken
@@ -11584,8 +11345,8 @@ pub fn output_jacobians(
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch_rate__d_x_bekken
             * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d z_bekken
-    dy_dq[210] = gordel_gesp_slip_rate * gordel_span2_tension__d_z_bekken
+    dy_dq[output::P_wrijving * NQ + coordinate::z_bekken] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_z_bekken
         + gordel_gesp_slip_rate__d_z_bekken
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_z_bekken
@@ -11593,8 +11354,8 @@ pub fn output_jacobians(
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch_rate__d_z_bekken
             * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d kanteling_bekken
-    dy_dq[211] = gordel_gesp_slip_rate * gordel_span2_tension__d_kanteling_bekken
+    dy_dq[output::P_wrijving * NQ + coordinate::kanteling_bekken] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_kanteling_bekken
         + gordel_gesp_slip_rate__d_kanteling_bekken
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_kanteling_bekken
@@ -11602,146 +11363,93 @@ pub fn output_jacobians(
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch_rate__d_kanteling_bekken
             * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d lende
-    dy_dq[212] = gordel_gesp_slip_rate * gordel_span2_tension__d_lende
+    dy_dq[output::P_wrijving * NQ + coordinate::lende] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_lende
         - gordel_ring_slip_rate * gordel_span0_tension__d_lende
         + gordel_span1_tension__d_lende * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch_rate__d_lende * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d rug
-    dy_dq[213] = gordel_gesp_slip_rate * gordel_span2_tension__d_rug
+    dy_dq[output::P_wrijving * NQ + coordinate::rug] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_rug
         - gordel_ring_slip_rate * gordel_span0_tension__d_rug
         + gordel_span1_tension__d_rug * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch_rate__d_rug * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d uitgerold
-    dy_dq[219] = gordel_gesp_slip_rate * gordel_span2_tension__d_uitgerold
+    dy_dq[output::P_wrijving * NQ + coordinate::uitgerold] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_uitgerold
         - gordel_ring_slip_rate * gordel_span0_tension__d_uitgerold
         + gordel_span1_tension__d_uitgerold
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate);
-    // d P_zitting_wrijving / d z_bekken
-    dy_dq[221] = zitting_bekken_friction_power__d_z_bekken;
-    // d P_zitting_wrijving / d kanteling_bekken
-    dy_dq[222] = zitting_bekken_friction_power__d_kanteling_bekken;
-    // d a_borst / d kanteling_bekken_dot
-    dy_dqd[2] = a_borst__d_kanteling_bekken_dot;
-    // d a_borst / d lende_dot
-    dy_dqd[3] = a_borst__d_lende_dot;
-    // d a_borst / d rug_dot
-    dy_dqd[4] = a_borst__d_rug_dot;
-    // d a_borst_x / d kanteling_bekken_dot
-    dy_dqd[13] = borst_cos
+    dy_dq[output::P_zitting_wrijving * NQ + coordinate::z_bekken] = zitting_bekken_friction_power__d_z_bekken;
+    dy_dq[output::P_zitting_wrijving * NQ + coordinate::kanteling_bekken] = zitting_bekken_friction_power__d_kanteling_bekken;
+    dy_dqd[output::a_borst * NQ + coordinate::kanteling_bekken] = a_borst__d_kanteling_bekken_dot;
+    dy_dqd[output::a_borst * NQ + coordinate::lende] = a_borst__d_lende_dot;
+    dy_dqd[output::a_borst * NQ + coordinate::rug] = a_borst__d_rug_dot;
+    dy_dqd[output::a_borst_x * NQ + coordinate::kanteling_bekken] = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_sin * (0.26 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug)
         + 2.0 * qd.kanteling_bekken * borst_x__d_kanteling_bekken__d_kanteling_bekken
         + 2.0 * qd.lende * borst_x__d_kanteling_bekken__d_lende;
-    // d a_borst_x / d lende_dot
-    dy_dqd[14] = borst_cos
+    dy_dqd[output::a_borst_x * NQ + coordinate::lende] = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_sin * (0.26 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug)
         + borst_x__d_kanteling_bekken__d_lende
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende);
-    // d a_borst_x / d rug_dot
-    dy_dqd[15] = borst_cos
+    dy_dqd[output::a_borst_x * NQ + coordinate::rug] = borst_cos
         * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_sin * (0.26 * qd.kanteling_bekken + 0.26 * qd.lende + 0.26 * qd.rug);
-    // d a_borst_z / d kanteling_bekken_dot
-    dy_dqd[24] = borst_cos
+    dy_dqd[output::a_borst_z * NQ + coordinate::kanteling_bekken] = borst_cos
         * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
         + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + 2.0 * qd.kanteling_bekken * borst_x__d_kanteling_bekken
         + 2.0 * qd.lende * borst_x__d_lende;
-    // d a_borst_z / d lende_dot
-    dy_dqd[25] = borst_cos
+    dy_dqd[output::a_borst_z * NQ + coordinate::lende] = borst_cos
         * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
         + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug)
         + borst_x__d_lende * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende);
-    // d a_borst_z / d rug_dot
-    dy_dqd[26] = borst_cos
+    dy_dqd[output::a_borst_z * NQ + coordinate::rug] = borst_cos
         * (-0.26 * qd.kanteling_bekken - 0.26 * qd.lende - 0.26 * qd.rug)
         + borst_sin * (-0.04 * qd.kanteling_bekken - 0.04 * qd.lende - 0.04 * qd.rug);
-    // d F_oproller / d x_bekken_dot
-    dy_dqd[44] = gordel_span0_tension__d_x_bekken_dot;
-    // d F_oproller / d z_bekken_dot
-    dy_dqd[45] = gordel_span0_tension__d_z_bekken_dot;
-    // d F_oproller / d kanteling_bekken_dot
-    dy_dqd[46] = gordel_span0_tension__d_kanteling_bekken_dot;
-    // d F_oproller / d lende_dot
-    dy_dqd[47] = gordel_span0_tension__d_lende_dot;
-    // d F_oproller / d rug_dot
-    dy_dqd[48] = gordel_span0_tension__d_rug_dot;
-    // d F_oproller / d uitgerold_dot
-    dy_dqd[54] = gordel_span0_tension__d_uitgerold_dot;
-    // d F_schouder / d x_bekken_dot
-    dy_dqd[55] = gordel_span1_tension__d_x_bekken_dot;
-    // d F_schouder / d z_bekken_dot
-    dy_dqd[56] = gordel_span1_tension__d_z_bekken_dot;
-    // d F_schouder / d kanteling_bekken_dot
-    dy_dqd[57] = gordel_span1_tension__d_kanteling_bekken_dot;
-    // d F_schouder / d lende_dot
-    dy_dqd[58] = gordel_span1_tension__d_lende_dot;
-    // d F_schouder / d rug_dot
-    dy_dqd[59] = gordel_span1_tension__d_rug_dot;
-    // d F_schouder / d uitgerold_dot
-    dy_dqd[65] = gordel_span1_tension__d_uitgerold_dot;
-    // d F_schoot / d x_bekken_dot
-    dy_dqd[66] = gordel_span2_tension__d_x_bekken_dot;
-    // d F_schoot / d z_bekken_dot
-    dy_dqd[67] = gordel_span2_tension__d_z_bekken_dot;
-    // d F_schoot / d kanteling_bekken_dot
-    dy_dqd[68] = gordel_span2_tension__d_kanteling_bekken_dot;
-    // d F_schoot / d lende_dot
-    dy_dqd[69] = gordel_span2_tension__d_lende_dot;
-    // d F_schoot / d rug_dot
-    dy_dqd[70] = gordel_span2_tension__d_rug_dot;
-    // d F_schoot / d uitgerold_dot
-    dy_dqd[76] = gordel_span2_tension__d_uitgerold_dot;
-    // d F_knie / d x_bekken_dot
-    dy_dqd[99] = kniestuk_force__d_x_bekken_dot;
-    // d F_knie / d z_bekken_dot
-    dy_dqd[100] = kniestuk_force__d_z_bekken_dot;
-    // d F_knie / d kanteling_bekken_dot
-    dy_dqd[101] = kniestuk_force__d_kanteling_bekken_dot;
-    // d F_knie / d heup_dot
-    dy_dqd[107] = kniestuk_force__d_kanteling_bekken_dot;
-    // d F_zitting / d z_bekken_dot
-    dy_dqd[111] = -zitting_bekken_force__d_zitting_bekken_penetration_rate;
-    // d F_zitting / d kanteling_bekken_dot
-    dy_dqd[112] = zitting_bekken_force__d_kanteling_bekken_dot;
-    // d F_zitting_dijen / d z_bekken_dot
-    dy_dqd[122] = -zitting_dijen_force__d_zitting_dijen_penetration_rate;
-    // d F_zitting_dijen / d kanteling_bekken_dot
-    dy_dqd[123] = zitting_dijen_force__d_kanteling_bekken_dot;
-    // d F_zitting_dijen / d heup_dot
-    dy_dqd[129] = zitting_dijen_force__d_kanteling_bekken_dot;
-    // d F_leuning / d x_bekken_dot
-    dy_dqd[132] = leuning_force__d_x_bekken_dot;
-    // d F_leuning / d z_bekken_dot
-    dy_dqd[133] = leuning_force__d_z_bekken_dot;
-    // d F_leuning / d kanteling_bekken_dot
-    dy_dqd[134] = leuning_force__d_kanteling_bekken_dot;
-    // d F_leuning / d lende_dot
-    dy_dqd[135] = leuning_force__d_lende_dot;
-    // d F_leuning / d rug_dot
-    dy_dqd[136] = leuning_force__d_rug_dot;
-    // d F_hiel / d z_bekken_dot
-    dy_dqd[144] = -vloer_hiel_force__d_vloer_hiel_penetration_rate;
-    // d F_hiel / d kanteling_bekken_dot
-    dy_dqd[145] = vloer_hiel_force__d_kanteling_bekken_dot;
-    // d F_hiel / d heup_dot
-    dy_dqd[151] = vloer_hiel_force__d_kanteling_bekken_dot;
-    // d F_hiel / d knie_dot
-    dy_dqd[152] = vloer_hiel_force__d_knie_dot;
-    // d F_teen / d x_bekken_dot
-    dy_dqd[154] = voetplaat_force__d_x_bekken_dot;
-    // d F_teen / d z_bekken_dot
-    dy_dqd[155] = voetplaat_force__d_z_bekken_dot;
-    // d F_teen / d kanteling_bekken_dot
-    dy_dqd[156] = voetplaat_force__d_kanteling_bekken_dot;
-    // d F_teen / d heup_dot
-    dy_dqd[162] = voetplaat_force__d_kanteling_bekken_dot;
-    // d F_teen / d knie_dot
-    dy_dqd[163] = voetplaat_force__d_knie_dot;
-    // d a_hoofd_x / d kanteling_bekken_dot
-    dy_dqd[167] = hoofd_cos
+    dy_dqd[output::F_oproller * NQ + coordinate::x_bekken] = gordel_span0_tension__d_x_bekken_dot;
+    dy_dqd[output::F_oproller * NQ + coordinate::z_bekken] = gordel_span0_tension__d_z_bekken_dot;
+    dy_dqd[output::F_oproller * NQ + coordinate::kanteling_bekken] = gordel_span0_tension__d_kanteling_bekken_dot;
+    dy_dqd[output::F_oproller * NQ + coordinate::lende] = gordel_span0_tension__d_lende_dot;
+    dy_dqd[output::F_oproller * NQ + coordinate::rug] = gordel_span0_tension__d_rug_dot;
+    dy_dqd[output::F_oproller * NQ + coordinate::uitgerold] = gordel_span0_tension__d_uitgerold_dot;
+    dy_dqd[output::F_schouder * NQ + coordinate::x_bekken] = gordel_span1_tension__d_x_bekken_dot;
+    dy_dqd[output::F_schouder * NQ + coordinate::z_bekken] = gordel_span1_tension__d_z_bekken_dot;
+    dy_dqd[output::F_schouder * NQ + coordinate::kanteling_bekken] = gordel_span1_tension__d_kanteling_bekken_dot;
+    dy_dqd[output::F_schouder * NQ + coordinate::lende] = gordel_span1_tension__d_lende_dot;
+    dy_dqd[output::F_schouder * NQ + coordinate::rug] = gordel_span1_tension__d_rug_dot;
+    dy_dqd[output::F_schouder * NQ + coordinate::uitgerold] = gordel_span1_tension__d_uitgerold_dot;
+    dy_dqd[output::F_schoot * NQ + coordinate::x_bekken] = gordel_span2_tension__d_x_bekken_dot;
+    dy_dqd[output::F_schoot * NQ + coordinate::z_bekken] = gordel_span2_tension__d_z_bekken_dot;
+    dy_dqd[output::F_schoot * NQ + coordinate::kanteling_bekken] = gordel_span2_tension__d_kanteling_bekken_dot;
+    dy_dqd[output::F_schoot * NQ + coordinate::lende] = gordel_span2_tension__d_lende_dot;
+    dy_dqd[output::F_schoot * NQ + coordinate::rug] = gordel_span2_tension__d_rug_dot;
+    dy_dqd[output::F_schoot * NQ + coordinate::uitgerold] = gordel_span2_tension__d_uitgerold_dot;
+    dy_dqd[output::F_knie * NQ + coordinate::x_bekken] = kniestuk_force__d_x_bekken_dot;
+    dy_dqd[output::F_knie * NQ + coordinate::z_bekken] = kniestuk_force__d_z_bekken_dot;
+    dy_dqd[output::F_knie * NQ + coordinate::kanteling_bekken] = kniestuk_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_knie * NQ + coordinate::heup] = kniestuk_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_zitting * NQ + coordinate::z_bekken] = -zitting_bekken_force__d_zitting_bekken_penetration_rate;
+    dy_dqd[output::F_zitting * NQ + coordinate::kanteling_bekken] = zitting_bekken_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_zitting_dijen * NQ + coordinate::z_bekken] = -zitting_dijen_force__d_zitting_dijen_penetration_rate;
+    dy_dqd[output::F_zitting_dijen * NQ + coordinate::kanteling_bekken] = zitting_dijen_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_zitting_dijen * NQ + coordinate::heup] = zitting_dijen_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_leuning * NQ + coordinate::x_bekken] = leuning_force__d_x_bekken_dot;
+    dy_dqd[output::F_leuning * NQ + coordinate::z_bekken] = leuning_force__d_z_bekken_dot;
+    dy_dqd[output::F_leuning * NQ + coordinate::kanteling_bekken] = leuning_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_leuning * NQ + coordinate::lende] = leuning_force__d_lende_dot;
+    dy_dqd[output::F_leuning * NQ + coordinate::rug] = leuning_force__d_rug_dot;
+    dy_dqd[output::F_hiel * NQ + coordinate::z_bekken] = -vloer_hiel_force__d_vloer_hiel_penetration_rate;
+    dy_dqd[output::F_hiel * NQ + coordinate::kanteling_bekken] = vloer_hiel_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_hiel * NQ + coordinate::heup] = vloer_hiel_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_hiel * NQ + coordinate::knie] = vloer_hiel_force__d_knie_dot;
+    dy_dqd[output::F_teen * NQ + coordinate::x_bekken] = voetplaat_force__d_x_bekken_dot;
+    dy_dqd[output::F_teen * NQ + coordinate::z_bekken] = voetplaat_force__d_z_bekken_dot;
+    dy_dqd[output::F_teen * NQ + coordinate::kanteling_bekken] = voetplaat_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_teen * NQ + coordinate::heup] = voetplaat_force__d_kanteling_bekken_dot;
+    dy_dqd[output::F_teen * NQ + coordinate::knie] = voetplaat_force__d_knie_dot;
+    dy_dqd[output::a_hoofd_x * NQ + coordinate::kanteling_bekken] = hoofd_cos
         * (-0.06 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
             - 0.06 * qd.nekbasis - 0.06 * qd.rug)
         + hoofd_sin
@@ -11751,8 +11459,7 @@ pub fn output_jacobians(
         + 2.0 * qd.lende * hoofd_x__d_kanteling_bekken__d_lende
         + 2.0 * qd.nekbasis * hoofd_x__d_kanteling_bekken__d_nekbasis
         + 2.0 * qd.rug * hoofd_x__d_kanteling_bekken__d_rug;
-    // d a_hoofd_x / d lende_dot
-    dy_dqd[168] = hoofd_cos
+    dy_dqd[output::a_hoofd_x * NQ + coordinate::lende] = hoofd_cos
         * (-0.06 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
             - 0.06 * qd.nekbasis - 0.06 * qd.rug)
         + hoofd_sin
@@ -11762,8 +11469,7 @@ pub fn output_jacobians(
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende)
         + 2.0 * qd.nekbasis * hoofd_x__d_kanteling_bekken__d_nekbasis
         + 2.0 * qd.rug * hoofd_x__d_kanteling_bekken__d_rug;
-    // d a_hoofd_x / d rug_dot
-    dy_dqd[169] = hoofd_cos
+    dy_dqd[output::a_hoofd_x * NQ + coordinate::rug] = hoofd_cos
         * (-0.06 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
             - 0.06 * qd.nekbasis - 0.06 * qd.rug)
         + hoofd_sin
@@ -11772,8 +11478,7 @@ pub fn output_jacobians(
         + hoofd_x__d_kanteling_bekken__d_rug
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + 2.0 * qd.rug)
         + 2.0 * qd.nekbasis * hoofd_x__d_kanteling_bekken__d_nekbasis;
-    // d a_hoofd_x / d nekbasis_dot
-    dy_dqd[170] = hoofd_cos
+    dy_dqd[output::a_hoofd_x * NQ + coordinate::nekbasis] = hoofd_cos
         * (-0.06 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
             - 0.06 * qd.nekbasis - 0.06 * qd.rug)
         + hoofd_sin
@@ -11782,15 +11487,13 @@ pub fn output_jacobians(
         + hoofd_x__d_kanteling_bekken__d_nekbasis
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + 2.0 * qd.nekbasis
                 + 2.0 * qd.rug);
-    // d a_hoofd_x / d knik_dot
-    dy_dqd[171] = hoofd_cos
+    dy_dqd[output::a_hoofd_x * NQ + coordinate::knik] = hoofd_cos
         * (-0.06 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
             - 0.06 * qd.nekbasis - 0.06 * qd.rug)
         + hoofd_sin
             * (0.12 * qd.kanteling_bekken + 0.12 * qd.knik + 0.12 * qd.lende
                 + 0.12 * qd.nekbasis + 0.12 * qd.rug);
-    // d a_hoofd_z / d kanteling_bekken_dot
-    dy_dqd[178] = hoofd_cos
+    dy_dqd[output::a_hoofd_z * NQ + coordinate::kanteling_bekken] = hoofd_cos
         * (-0.12 * qd.kanteling_bekken - 0.12 * qd.knik - 0.12 * qd.lende
             - 0.12 * qd.nekbasis - 0.12 * qd.rug)
         + hoofd_sin
@@ -11799,8 +11502,7 @@ pub fn output_jacobians(
         + 2.0 * qd.kanteling_bekken * hoofd_x__d_kanteling_bekken
         + 2.0 * qd.lende * hoofd_x__d_lende + 2.0 * qd.nekbasis * hoofd_x__d_nekbasis
         + 2.0 * qd.rug * hoofd_x__d_rug;
-    // d a_hoofd_z / d lende_dot
-    dy_dqd[179] = hoofd_cos
+    dy_dqd[output::a_hoofd_z * NQ + coordinate::lende] = hoofd_cos
         * (-0.12 * qd.kanteling_bekken - 0.12 * qd.knik - 0.12 * qd.lende
             - 0.12 * qd.nekbasis - 0.12 * qd.rug)
         + hoofd_sin
@@ -11808,8 +11510,7 @@ pub fn output_jacobians(
                 - 0.06 * qd.nekbasis - 0.06 * qd.rug)
         + hoofd_x__d_lende * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende)
         + 2.0 * qd.nekbasis * hoofd_x__d_nekbasis + 2.0 * qd.rug * hoofd_x__d_rug;
-    // d a_hoofd_z / d rug_dot
-    dy_dqd[180] = hoofd_cos
+    dy_dqd[output::a_hoofd_z * NQ + coordinate::rug] = hoofd_cos
         * (-0.12 * qd.kanteling_bekken - 0.12 * qd.knik - 0.12 * qd.lende
             - 0.12 * qd.nekbasis - 0.12 * qd.rug)
         + hoofd_sin
@@ -11817,8 +11518,7 @@ pub fn output_jacobians(
                 - 0.06 * qd.nekbasis - 0.06 * qd.rug)
         + hoofd_x__d_rug * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + 2.0 * qd.rug)
         + 2.0 * qd.nekbasis * hoofd_x__d_nekbasis;
-    // d a_hoofd_z / d nekbasis_dot
-    dy_dqd[181] = hoofd_cos
+    dy_dqd[output::a_hoofd_z * NQ + coordinate::nekbasis] = hoofd_cos
         * (-0.12 * qd.kanteling_bekken - 0.12 * qd.knik - 0.12 * qd.lende
             - 0.12 * qd.nekbasis - 0.12 * qd.rug)
         + hoofd_sin
@@ -11827,35 +11527,34 @@ pub fn output_jacobians(
         + hoofd_x__d_nekbasis
             * (2.0 * qd.kanteling_bekken + 2.0 * qd.lende + 2.0 * qd.nekbasis
                 + 2.0 * qd.rug);
-    // d a_hoofd_z / d knik_dot
-    dy_dqd[182] = hoofd_cos
+    dy_dqd[output::a_hoofd_z * NQ + coordinate::knik] = hoofd_cos
         * (-0.12 * qd.kanteling_bekken - 0.12 * qd.knik - 0.12 * qd.lende
             - 0.12 * qd.nekbasis - 0.12 * qd.rug)
         + hoofd_sin
             * (-0.06 * qd.kanteling_bekken - 0.06 * qd.knik - 0.06 * qd.lende
                 - 0.06 * qd.nekbasis - 0.06 * qd.rug);
-    // d a_bekken_x / d kanteling_bekken_dot
-    dy_dqd[189] = qd.kanteling_bekken * (0.06 * bekken_cos + 0.1 * bekken_sin);
-    // d a_bekken_z / d kanteling_bekken_dot
-    dy_dqd[200] = qd.kanteling_bekken * (0.06 * bekken_sin - 0.1 * bekken_cos);
-    // d P_wrijving / d x_bekken_dot
-    dy_dqd[209] = gordel_gesp_slip_rate * gordel_span2_tension__d_x_bekken_dot
+    dy_dqd[output::a_bekken_x * NQ + coordinate::kanteling_bekken] = qd.kanteling_bekken
+        * (0.06 * bekken_cos + 0.1 * bekken_sin);
+    dy_dqd[output::a_bekken_z * NQ + coordinate::kanteling_bekken] = qd.kanteling_bekken
+        * (0.06 * bekken_sin - 0.1 * bekken_cos);
+    dy_dqd[output::P_wrijving * NQ + coordinate::x_bekken] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_x_bekken_dot
         + gordel_gesp_slip_rate__d_x_bekken_dot
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_x_bekken_dot
         + gordel_span1_tension__d_x_bekken_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_x_bekken * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d z_bekken_dot
-    dy_dqd[210] = gordel_gesp_slip_rate * gordel_span2_tension__d_z_bekken_dot
+    dy_dqd[output::P_wrijving * NQ + coordinate::z_bekken] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_z_bekken_dot
         + gordel_gesp_slip_rate__d_z_bekken_dot
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_z_bekken_dot
         + gordel_span1_tension__d_z_bekken_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_z_bekken * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d kanteling_bekken_dot
-    dy_dqd[211] = gordel_gesp_slip_rate * gordel_span2_tension__d_kanteling_bekken_dot
+    dy_dqd[output::P_wrijving * NQ + coordinate::kanteling_bekken] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_kanteling_bekken_dot
         + gordel_gesp_slip_rate__d_kanteling_bekken_dot
             * (gordel_span2_tension - gordel_span1_tension)
         - gordel_ring_slip_rate * gordel_span0_tension__d_kanteling_bekken_dot
@@ -11863,95 +11562,77 @@ pub fn output_jacobians(
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_kanteling_bekken
             * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d lende_dot
-    dy_dqd[212] = gordel_gesp_slip_rate * gordel_span2_tension__d_lende_dot
+    dy_dqd[output::P_wrijving * NQ + coordinate::lende] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_lende_dot
         - gordel_ring_slip_rate * gordel_span0_tension__d_lende_dot
         + gordel_span1_tension__d_lende_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_lende * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d rug_dot
-    dy_dqd[213] = gordel_gesp_slip_rate * gordel_span2_tension__d_rug_dot
+    dy_dqd[output::P_wrijving * NQ + coordinate::rug] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_rug_dot
         - gordel_ring_slip_rate * gordel_span0_tension__d_rug_dot
         + gordel_span1_tension__d_rug_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate)
         + gordel_stretch__d_rug * (gordel_span1_tension - gordel_span0_tension);
-    // d P_wrijving / d uitgerold_dot
-    dy_dqd[219] = gordel_gesp_slip_rate * gordel_span2_tension__d_uitgerold_dot
+    dy_dqd[output::P_wrijving * NQ + coordinate::uitgerold] = gordel_gesp_slip_rate
+        * gordel_span2_tension__d_uitgerold_dot
         - gordel_ring_slip_rate * gordel_span0_tension__d_uitgerold_dot
         + gordel_span1_tension__d_uitgerold_dot
             * (gordel_ring_slip_rate - gordel_gesp_slip_rate);
-    // d P_zitting_wrijving / d x_bekken_dot
-    dy_dqd[220] = zitting_bekken_friction_power__d_x_bekken_dot;
-    // d P_zitting_wrijving / d z_bekken_dot
-    dy_dqd[221] = zitting_bekken_friction_power__d_z_bekken_dot;
-    // d P_zitting_wrijving / d kanteling_bekken_dot
-    dy_dqd[222] = zitting_bekken_friction_power__d_kanteling_bekken_dot;
-    // d a_borst / d x_bekken_ddot
-    dy_dqdd[0] = a_borst__d_a_borst_x;
-    // d a_borst / d z_bekken_ddot
-    dy_dqdd[1] = a_borst__d_a_borst_z;
-    // d a_borst / d kanteling_bekken_ddot
-    dy_dqdd[2] = a_borst__d_kanteling_bekken_ddot;
-    // d a_borst / d lende_ddot
-    dy_dqdd[3] = a_borst__d_lende_ddot;
-    // d a_borst / d rug_ddot
-    dy_dqdd[4] = a_borst__d_rug_ddot;
-    // d a_borst_x / d x_bekken_ddot
-    dy_dqdd[11] = 1.0;
-    // d a_borst_x / d kanteling_bekken_ddot
-    dy_dqdd[13] = borst_x__d_kanteling_bekken - 0.13 * borst_cos - 0.02 * borst_sin;
-    // d a_borst_x / d lende_ddot
-    dy_dqdd[14] = borst_x__d_lende - 0.13 * borst_cos - 0.02 * borst_sin;
-    // d a_borst_x / d rug_ddot
-    dy_dqdd[15] = -0.13 * borst_cos - 0.02 * borst_sin;
-    // d a_borst_z / d z_bekken_ddot
-    dy_dqdd[23] = 1.0;
-    // d a_borst_z / d kanteling_bekken_ddot
-    dy_dqdd[24] = 0.02 * borst_cos - 0.13 * borst_sin + borst_z__d_kanteling_bekken;
-    // d a_borst_z / d lende_ddot
-    dy_dqdd[25] = 0.02 * borst_cos - 0.13 * borst_sin + borst_z__d_lende;
-    // d a_borst_z / d rug_ddot
-    dy_dqdd[26] = 0.02 * borst_cos - 0.13 * borst_sin;
-    // d a_hoofd_x / d x_bekken_ddot
-    dy_dqdd[165] = 1.0;
-    // d a_hoofd_x / d kanteling_bekken_ddot
-    dy_dqdd[167] = hoofd_x__d_kanteling_bekken - 0.06 * hoofd_cos - 0.03 * hoofd_sin;
-    // d a_hoofd_x / d lende_ddot
-    dy_dqdd[168] = hoofd_x__d_lende - 0.06 * hoofd_cos - 0.03 * hoofd_sin;
-    // d a_hoofd_x / d rug_ddot
-    dy_dqdd[169] = hoofd_x__d_rug - 0.06 * hoofd_cos - 0.03 * hoofd_sin;
-    // d a_hoofd_x / d nekbasis_ddot
-    dy_dqdd[170] = hoofd_x__d_nekbasis - 0.06 * hoofd_cos - 0.03 * hoofd_sin;
-    // d a_hoofd_x / d knik_ddot
-    dy_dqdd[171] = -0.06 * hoofd_cos - 0.03 * hoofd_sin;
-    // d a_hoofd_z / d z_bekken_ddot
-    dy_dqdd[177] = 1.0;
-    // d a_hoofd_z / d kanteling_bekken_ddot
-    dy_dqdd[178] = 0.03 * hoofd_cos - 0.06 * hoofd_sin + hoofd_z__d_kanteling_bekken;
-    // d a_hoofd_z / d lende_ddot
-    dy_dqdd[179] = 0.03 * hoofd_cos - 0.06 * hoofd_sin + hoofd_z__d_lende;
-    // d a_hoofd_z / d rug_ddot
-    dy_dqdd[180] = 0.03 * hoofd_cos - 0.06 * hoofd_sin + hoofd_z__d_rug;
-    // d a_hoofd_z / d nekbasis_ddot
-    dy_dqdd[181] = 0.03 * hoofd_cos - 0.06 * hoofd_sin + hoofd_z__d_nekbasis;
-    // d a_hoofd_z / d knik_ddot
-    dy_dqdd[182] = 0.03 * hoofd_cos - 0.06 * hoofd_sin;
-    // d a_bekken_x / d x_bekken_ddot
-    dy_dqdd[187] = 1.0;
-    // d a_bekken_x / d kanteling_bekken_ddot
-    dy_dqdd[189] = 0.03 * bekken_sin - 0.05 * bekken_cos;
-    // d a_bekken_z / d z_bekken_ddot
-    dy_dqdd[199] = 1.0;
-    // d a_bekken_z / d kanteling_bekken_ddot
-    dy_dqdd[200] = -0.03 * bekken_cos - 0.05 * bekken_sin;
-    // d a_borst / d vertraging
-    dy_du[1] = -a_borst__d_a_borst_x;
-    // d a_borst_x / d vertraging
-    dy_du[3] = -1.0;
-    // d a_hoofd_x / d vertraging
-    dy_du[31] = -1.0;
-    // d a_bekken_x / d vertraging
-    dy_du[35] = -1.0;
+    dy_dqd[output::P_zitting_wrijving * NQ + coordinate::x_bekken] = zitting_bekken_friction_power__d_x_bekken_dot;
+    dy_dqd[output::P_zitting_wrijving * NQ + coordinate::z_bekken] = zitting_bekken_friction_power__d_z_bekken_dot;
+    dy_dqd[output::P_zitting_wrijving * NQ + coordinate::kanteling_bekken] = zitting_bekken_friction_power__d_kanteling_bekken_dot;
+    dy_dqdd[output::a_borst * NQ + coordinate::x_bekken] = a_borst__d_a_borst_x;
+    dy_dqdd[output::a_borst * NQ + coordinate::z_bekken] = a_borst__d_a_borst_z;
+    dy_dqdd[output::a_borst * NQ + coordinate::kanteling_bekken] = a_borst__d_kanteling_bekken_ddot;
+    dy_dqdd[output::a_borst * NQ + coordinate::lende] = a_borst__d_lende_ddot;
+    dy_dqdd[output::a_borst * NQ + coordinate::rug] = a_borst__d_rug_ddot;
+    dy_dqdd[output::a_borst_x * NQ + coordinate::x_bekken] = 1.0;
+    dy_dqdd[output::a_borst_x * NQ + coordinate::kanteling_bekken] = borst_x__d_kanteling_bekken
+        - 0.13 * borst_cos - 0.02 * borst_sin;
+    dy_dqdd[output::a_borst_x * NQ + coordinate::lende] = borst_x__d_lende
+        - 0.13 * borst_cos - 0.02 * borst_sin;
+    dy_dqdd[output::a_borst_x * NQ + coordinate::rug] = -0.13 * borst_cos
+        - 0.02 * borst_sin;
+    dy_dqdd[output::a_borst_z * NQ + coordinate::z_bekken] = 1.0;
+    dy_dqdd[output::a_borst_z * NQ + coordinate::kanteling_bekken] = 0.02 * borst_cos
+        - 0.13 * borst_sin + borst_z__d_kanteling_bekken;
+    dy_dqdd[output::a_borst_z * NQ + coordinate::lende] = 0.02 * borst_cos
+        - 0.13 * borst_sin + borst_z__d_lende;
+    dy_dqdd[output::a_borst_z * NQ + coordinate::rug] = 0.02 * borst_cos
+        - 0.13 * borst_sin;
+    dy_dqdd[output::a_hoofd_x * NQ + coordinate::x_bekken] = 1.0;
+    dy_dqdd[output::a_hoofd_x * NQ + coordinate::kanteling_bekken] = hoofd_x__d_kanteling_bekken
+        - 0.06 * hoofd_cos - 0.03 * hoofd_sin;
+    dy_dqdd[output::a_hoofd_x * NQ + coordinate::lende] = hoofd_x__d_lende
+        - 0.06 * hoofd_cos - 0.03 * hoofd_sin;
+    dy_dqdd[output::a_hoofd_x * NQ + coordinate::rug] = hoofd_x__d_rug - 0.06 * hoofd_cos
+        - 0.03 * hoofd_sin;
+    dy_dqdd[output::a_hoofd_x * NQ + coordinate::nekbasis] = hoofd_x__d_nekbasis
+        - 0.06 * hoofd_cos - 0.03 * hoofd_sin;
+    dy_dqdd[output::a_hoofd_x * NQ + coordinate::knik] = -0.06 * hoofd_cos
+        - 0.03 * hoofd_sin;
+    dy_dqdd[output::a_hoofd_z * NQ + coordinate::z_bekken] = 1.0;
+    dy_dqdd[output::a_hoofd_z * NQ + coordinate::kanteling_bekken] = 0.03 * hoofd_cos
+        - 0.06 * hoofd_sin + hoofd_z__d_kanteling_bekken;
+    dy_dqdd[output::a_hoofd_z * NQ + coordinate::lende] = 0.03 * hoofd_cos
+        - 0.06 * hoofd_sin + hoofd_z__d_lende;
+    dy_dqdd[output::a_hoofd_z * NQ + coordinate::rug] = 0.03 * hoofd_cos
+        - 0.06 * hoofd_sin + hoofd_z__d_rug;
+    dy_dqdd[output::a_hoofd_z * NQ + coordinate::nekbasis] = 0.03 * hoofd_cos
+        - 0.06 * hoofd_sin + hoofd_z__d_nekbasis;
+    dy_dqdd[output::a_hoofd_z * NQ + coordinate::knik] = 0.03 * hoofd_cos
+        - 0.06 * hoofd_sin;
+    dy_dqdd[output::a_bekken_x * NQ + coordinate::x_bekken] = 1.0;
+    dy_dqdd[output::a_bekken_x * NQ + coordinate::kanteling_bekken] = 0.03 * bekken_sin
+        - 0.05 * bekken_cos;
+    dy_dqdd[output::a_bekken_z * NQ + coordinate::z_bekken] = 1.0;
+    dy_dqdd[output::a_bekken_z * NQ + coordinate::kanteling_bekken] = -0.03 * bekken_cos
+        - 0.05 * bekken_sin;
+    dy_du[output::a_borst * NU + input::vertraging] = -a_borst__d_a_borst_x;
+    dy_du[output::a_borst_x * NU + input::vertraging] = -1.0;
+    dy_du[output::a_hoofd_x * NU + input::vertraging] = -1.0;
+    dy_du[output::a_bekken_x * NU + input::vertraging] = -1.0;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

@@ -21,6 +21,149 @@ pub const NY: usize = 23;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 216;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x_pelvis: usize = 0;
+    pub const z_pelvis: usize = x_pelvis + 1;
+    pub const pitch_pelvis: usize = z_pelvis + 1;
+    pub const lumbar: usize = pitch_pelvis + 1;
+    pub const thoracic_lower: usize = lumbar + 1;
+    pub const thoracic_upper: usize = thoracic_lower + 1;
+    pub const chest_deflection: usize = thoracic_upper + 1;
+    pub const neck_lower: usize = chest_deflection + 1;
+    pub const neck_upper: usize = neck_lower + 1;
+    pub const shoulder: usize = neck_upper + 1;
+    pub const elbow: usize = shoulder + 1;
+    pub const wrist: usize = elbow + 1;
+    pub const hip: usize = wrist + 1;
+    pub const knee: usize = hip + 1;
+    pub const ankle: usize = knee + 1;
+    pub const belt_payout: usize = ankle + 1;
+    pub const slip_dring: usize = belt_payout + 1;
+    pub const slip_buckle: usize = slip_dring + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_pelvis: usize = 0;
+    pub const m_lumbar: usize = m_pelvis + 1;
+    pub const m_thorax_lower: usize = m_lumbar + 1;
+    pub const m_thorax_upper: usize = m_thorax_lower + 1;
+    pub const m_sternum: usize = m_thorax_upper + 1;
+    pub const m_neck: usize = m_sternum + 1;
+    pub const m_head: usize = m_neck + 1;
+    pub const m_upper_arms: usize = m_head + 1;
+    pub const m_forearms: usize = m_upper_arms + 1;
+    pub const m_hands: usize = m_forearms + 1;
+    pub const m_thighs: usize = m_hands + 1;
+    pub const m_shanks: usize = m_thighs + 1;
+    pub const m_feet: usize = m_shanks + 1;
+    pub const m_actuator: usize = m_feet + 1;
+    pub const m_webbing: usize = m_actuator + 1;
+    pub const i_pelvis: usize = m_webbing + 1;
+    pub const i_lumbar: usize = i_pelvis + 1;
+    pub const i_thorax_lower: usize = i_lumbar + 1;
+    pub const i_thorax_upper: usize = i_thorax_lower + 1;
+    pub const i_sternum: usize = i_thorax_upper + 1;
+    pub const i_neck: usize = i_sternum + 1;
+    pub const i_head: usize = i_neck + 1;
+    pub const i_upper_arms: usize = i_head + 1;
+    pub const i_forearms: usize = i_upper_arms + 1;
+    pub const i_hands: usize = i_forearms + 1;
+    pub const i_thighs: usize = i_hands + 1;
+    pub const i_shanks: usize = i_thighs + 1;
+    pub const i_feet: usize = i_shanks + 1;
+    pub const k_lumbar: usize = i_feet + 1;
+    pub const c_lumbar: usize = k_lumbar + 1;
+    pub const k_thoracic_lower: usize = c_lumbar + 1;
+    pub const c_thoracic_lower: usize = k_thoracic_lower + 1;
+    pub const k_thoracic_upper: usize = c_thoracic_lower + 1;
+    pub const c_thoracic_upper: usize = k_thoracic_upper + 1;
+    pub const k_chest: usize = c_thoracic_upper + 1;
+    pub const c_chest: usize = k_chest + 1;
+    pub const k_neck_lower: usize = c_chest + 1;
+    pub const c_neck_lower: usize = k_neck_lower + 1;
+    pub const k_neck_upper: usize = c_neck_lower + 1;
+    pub const c_neck_upper: usize = k_neck_upper + 1;
+    pub const k_shoulder: usize = c_neck_upper + 1;
+    pub const c_shoulder: usize = k_shoulder + 1;
+    pub const k_elbow: usize = c_shoulder + 1;
+    pub const c_elbow: usize = k_elbow + 1;
+    pub const k_wrist: usize = c_elbow + 1;
+    pub const c_wrist: usize = k_wrist + 1;
+    pub const k_hip: usize = c_wrist + 1;
+    pub const c_hip: usize = k_hip + 1;
+    pub const k_knee: usize = c_hip + 1;
+    pub const c_knee: usize = k_knee + 1;
+    pub const k_ankle: usize = c_knee + 1;
+    pub const c_ankle: usize = k_ankle + 1;
+    pub const f_seat_pelvis: usize = c_ankle + 1;
+    pub const c_seat_pelvis: usize = f_seat_pelvis + 1;
+    pub const f_seat_thighs: usize = c_seat_pelvis + 1;
+    pub const c_seat_thighs: usize = f_seat_thighs + 1;
+    pub const f_back_lower: usize = c_seat_thighs + 1;
+    pub const c_back_lower: usize = f_back_lower + 1;
+    pub const f_back_upper: usize = c_back_lower + 1;
+    pub const c_back_upper: usize = f_back_upper + 1;
+    pub const mu_seat: usize = c_back_upper + 1;
+    pub const f_knee_bolster: usize = mu_seat + 1;
+    pub const c_knee_bolster: usize = f_knee_bolster + 1;
+    pub const f_heel: usize = c_knee_bolster + 1;
+    pub const c_heel: usize = f_heel + 1;
+    pub const f_toe: usize = c_heel + 1;
+    pub const c_toe: usize = f_toe + 1;
+    pub const r_foam: usize = c_toe + 1;
+    pub const r_trim: usize = r_foam + 1;
+    pub const ea_webbing: usize = r_trim + 1;
+    pub const ca_webbing: usize = ea_webbing + 1;
+    pub const beta_dring: usize = ca_webbing + 1;
+    pub const beta_buckle: usize = beta_dring + 1;
+    pub const belt_span0_rest_length: usize = beta_buckle + 1;
+    pub const belt_span1_rest_length: usize = belt_span0_rest_length + 1;
+    pub const belt_span2_rest_length: usize = belt_span1_rest_length + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {
+    pub const u: usize = 0;
+    pub const w: usize = u + 1;
+}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const a_chest: usize = 0;
+    pub const a_chest_x: usize = a_chest + 1;
+    pub const a_chest_z: usize = a_chest_x + 1;
+    pub const x_belt: usize = a_chest_z + 1;
+    pub const F_retractor: usize = x_belt + 1;
+    pub const F_shoulder: usize = F_retractor + 1;
+    pub const F_lap: usize = F_shoulder + 1;
+    pub const chest_x: usize = F_lap + 1;
+    pub const pelvis_z: usize = chest_x + 1;
+    pub const D_chest: usize = pelvis_z + 1;
+    pub const F_knee: usize = D_chest + 1;
+    pub const F_seat: usize = F_knee + 1;
+    pub const F_seat_thighs: usize = F_seat + 1;
+    pub const F_back: usize = F_seat_thighs + 1;
+    pub const F_back_lower: usize = F_back + 1;
+    pub const F_heel: usize = F_back_lower + 1;
+    pub const F_toe: usize = F_heel + 1;
+    pub const a_head_x: usize = F_toe + 1;
+    pub const a_head_z: usize = a_head_x + 1;
+    pub const a_pelvis_x: usize = a_head_z + 1;
+    pub const a_pelvis_z: usize = a_pelvis_x + 1;
+    pub const P_friction: usize = a_pelvis_z + 1;
+    pub const P_seat_friction: usize = P_friction + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "reference",
@@ -874,150 +1017,150 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "lumbar",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[28, 29],
+            parameters: &[parameter::k_lumbar, parameter::c_lumbar],
         },
         crate::Element {
             name: "thoracic_lower",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[30, 31],
+            parameters: &[parameter::k_thoracic_lower, parameter::c_thoracic_lower],
         },
         crate::Element {
             name: "thoracic_upper",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[32, 33],
+            parameters: &[parameter::k_thoracic_upper, parameter::c_thoracic_upper],
         },
         crate::Element {
             name: "chest",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[34, 35],
+            parameters: &[parameter::k_chest, parameter::c_chest],
         },
         crate::Element {
             name: "neck_lower",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[36, 37],
+            parameters: &[parameter::k_neck_lower, parameter::c_neck_lower],
         },
         crate::Element {
             name: "neck_upper",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[38, 39],
+            parameters: &[parameter::k_neck_upper, parameter::c_neck_upper],
         },
         crate::Element {
             name: "shoulder",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[40, 41],
+            parameters: &[parameter::k_shoulder, parameter::c_shoulder],
         },
         crate::Element {
             name: "elbow",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[42, 43],
+            parameters: &[parameter::k_elbow, parameter::c_elbow],
         },
         crate::Element {
             name: "wrist",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[44, 45],
+            parameters: &[parameter::k_wrist, parameter::c_wrist],
         },
         crate::Element {
             name: "hip",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[46, 47],
+            parameters: &[parameter::k_hip, parameter::c_hip],
         },
         crate::Element {
             name: "knee",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[48, 49],
+            parameters: &[parameter::k_knee, parameter::c_knee],
         },
         crate::Element {
             name: "ankle",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[50, 51],
+            parameters: &[parameter::k_ankle, parameter::c_ankle],
         },
         crate::Element {
             name: "seat_pelvis",
             kind: crate::ElementKind::Contact,
-            parameters: &[52, 53],
+            parameters: &[parameter::f_seat_pelvis, parameter::c_seat_pelvis],
         },
         crate::Element {
             name: "seat_pelvis.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[60],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "seat_thighs",
             kind: crate::ElementKind::Contact,
-            parameters: &[54, 55],
+            parameters: &[parameter::f_seat_thighs, parameter::c_seat_thighs],
         },
         crate::Element {
             name: "seat_thighs.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[60],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "back_lower",
             kind: crate::ElementKind::Contact,
-            parameters: &[56, 57],
+            parameters: &[parameter::f_back_lower, parameter::c_back_lower],
         },
         crate::Element {
             name: "back_lower.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[60],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "back_upper",
             kind: crate::ElementKind::Contact,
-            parameters: &[58, 59],
+            parameters: &[parameter::f_back_upper, parameter::c_back_upper],
         },
         crate::Element {
             name: "back_upper.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[60],
+            parameters: &[parameter::mu_seat],
         },
         crate::Element {
             name: "knee_bolster",
             kind: crate::ElementKind::Contact,
-            parameters: &[61, 62],
+            parameters: &[parameter::f_knee_bolster, parameter::c_knee_bolster],
         },
         crate::Element {
             name: "floor_heel",
             kind: crate::ElementKind::Contact,
-            parameters: &[63, 64],
+            parameters: &[parameter::f_heel, parameter::c_heel],
         },
         crate::Element {
             name: "toeboard",
             kind: crate::ElementKind::Contact,
-            parameters: &[65, 66],
+            parameters: &[parameter::f_toe, parameter::c_toe],
         },
         crate::Element {
             name: "belt",
             kind: crate::ElementKind::Belt,
-            parameters: &[69, 70],
+            parameters: &[parameter::ea_webbing, parameter::ca_webbing],
         },
         crate::Element {
             name: "belt.dring",
             kind: crate::ElementKind::Pulley,
-            parameters: &[71],
+            parameters: &[parameter::beta_dring],
         },
         crate::Element {
             name: "belt.buckle",
             kind: crate::ElementKind::Pulley,
-            parameters: &[72],
+            parameters: &[parameter::beta_buckle],
         },
     ],
     spec_file: "reference.yaml",
     roles: crate::Roles {
-        belt_force: Some(0),
-        crash_pulse: Some(1),
-        belt_payout: Some(15),
-        belt_displacement: Some(3),
-        chest_acceleration: Some(1),
-        chest_vertical_acceleration: Some(2),
-        chest_resultant: Some(0),
-        chest_position: Some(7),
-        pelvis_height: Some(8),
-        head_acceleration: Some(17),
-        head_vertical_acceleration: Some(18),
-        pelvis_acceleration: Some(19),
-        pelvis_vertical_acceleration: Some(20),
-        seat_forces: Some(&[11, 12]),
+        belt_force: Some(input::u),
+        crash_pulse: Some(input::w),
+        belt_payout: Some(coordinate::belt_payout),
+        belt_displacement: Some(output::x_belt),
+        chest_acceleration: Some(output::a_chest_x),
+        chest_vertical_acceleration: Some(output::a_chest_z),
+        chest_resultant: Some(output::a_chest),
+        chest_position: Some(output::chest_x),
+        pelvis_height: Some(output::pelvis_z),
+        head_acceleration: Some(output::a_head_x),
+        head_vertical_acceleration: Some(output::a_head_z),
+        pelvis_acceleration: Some(output::a_pelvis_x),
+        pelvis_vertical_acceleration: Some(output::a_pelvis_z),
+        seat_forces: Some(&[output::F_seat, output::F_seat_thighs]),
         occupant: Some(crate::Occupant {
             bodies: &[
                 "pelvis",
@@ -1034,8 +1177,36 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 "shanks",
                 "feet",
             ],
-            masses: &[0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12],
-            inertias: &[15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27],
+            masses: &[
+                parameter::m_pelvis,
+                parameter::m_lumbar,
+                parameter::m_thorax_lower,
+                parameter::m_thorax_upper,
+                parameter::m_sternum,
+                parameter::m_neck,
+                parameter::m_head,
+                parameter::m_upper_arms,
+                parameter::m_forearms,
+                parameter::m_hands,
+                parameter::m_thighs,
+                parameter::m_shanks,
+                parameter::m_feet,
+            ],
+            inertias: &[
+                parameter::i_pelvis,
+                parameter::i_lumbar,
+                parameter::i_thorax_lower,
+                parameter::i_thorax_upper,
+                parameter::i_sternum,
+                parameter::i_neck,
+                parameter::i_head,
+                parameter::i_upper_arms,
+                parameter::i_forearms,
+                parameter::i_hands,
+                parameter::i_thighs,
+                parameter::i_shanks,
+                parameter::i_feet,
+            ],
         }),
     },
     drawing: crate::Drawing {
@@ -1847,82 +2018,82 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_pelvis: a[0],
-            m_lumbar: a[1],
-            m_thorax_lower: a[2],
-            m_thorax_upper: a[3],
-            m_sternum: a[4],
-            m_neck: a[5],
-            m_head: a[6],
-            m_upper_arms: a[7],
-            m_forearms: a[8],
-            m_hands: a[9],
-            m_thighs: a[10],
-            m_shanks: a[11],
-            m_feet: a[12],
-            m_actuator: a[13],
-            m_webbing: a[14],
-            i_pelvis: a[15],
-            i_lumbar: a[16],
-            i_thorax_lower: a[17],
-            i_thorax_upper: a[18],
-            i_sternum: a[19],
-            i_neck: a[20],
-            i_head: a[21],
-            i_upper_arms: a[22],
-            i_forearms: a[23],
-            i_hands: a[24],
-            i_thighs: a[25],
-            i_shanks: a[26],
-            i_feet: a[27],
-            k_lumbar: a[28],
-            c_lumbar: a[29],
-            k_thoracic_lower: a[30],
-            c_thoracic_lower: a[31],
-            k_thoracic_upper: a[32],
-            c_thoracic_upper: a[33],
-            k_chest: a[34],
-            c_chest: a[35],
-            k_neck_lower: a[36],
-            c_neck_lower: a[37],
-            k_neck_upper: a[38],
-            c_neck_upper: a[39],
-            k_shoulder: a[40],
-            c_shoulder: a[41],
-            k_elbow: a[42],
-            c_elbow: a[43],
-            k_wrist: a[44],
-            c_wrist: a[45],
-            k_hip: a[46],
-            c_hip: a[47],
-            k_knee: a[48],
-            c_knee: a[49],
-            k_ankle: a[50],
-            c_ankle: a[51],
-            f_seat_pelvis: a[52],
-            c_seat_pelvis: a[53],
-            f_seat_thighs: a[54],
-            c_seat_thighs: a[55],
-            f_back_lower: a[56],
-            c_back_lower: a[57],
-            f_back_upper: a[58],
-            c_back_upper: a[59],
-            mu_seat: a[60],
-            f_knee_bolster: a[61],
-            c_knee_bolster: a[62],
-            f_heel: a[63],
-            c_heel: a[64],
-            f_toe: a[65],
-            c_toe: a[66],
-            r_foam: a[67],
-            r_trim: a[68],
-            ea_webbing: a[69],
-            ca_webbing: a[70],
-            beta_dring: a[71],
-            beta_buckle: a[72],
-            belt_span0_rest_length: a[73],
-            belt_span1_rest_length: a[74],
-            belt_span2_rest_length: a[75],
+            m_pelvis: a[parameter::m_pelvis],
+            m_lumbar: a[parameter::m_lumbar],
+            m_thorax_lower: a[parameter::m_thorax_lower],
+            m_thorax_upper: a[parameter::m_thorax_upper],
+            m_sternum: a[parameter::m_sternum],
+            m_neck: a[parameter::m_neck],
+            m_head: a[parameter::m_head],
+            m_upper_arms: a[parameter::m_upper_arms],
+            m_forearms: a[parameter::m_forearms],
+            m_hands: a[parameter::m_hands],
+            m_thighs: a[parameter::m_thighs],
+            m_shanks: a[parameter::m_shanks],
+            m_feet: a[parameter::m_feet],
+            m_actuator: a[parameter::m_actuator],
+            m_webbing: a[parameter::m_webbing],
+            i_pelvis: a[parameter::i_pelvis],
+            i_lumbar: a[parameter::i_lumbar],
+            i_thorax_lower: a[parameter::i_thorax_lower],
+            i_thorax_upper: a[parameter::i_thorax_upper],
+            i_sternum: a[parameter::i_sternum],
+            i_neck: a[parameter::i_neck],
+            i_head: a[parameter::i_head],
+            i_upper_arms: a[parameter::i_upper_arms],
+            i_forearms: a[parameter::i_forearms],
+            i_hands: a[parameter::i_hands],
+            i_thighs: a[parameter::i_thighs],
+            i_shanks: a[parameter::i_shanks],
+            i_feet: a[parameter::i_feet],
+            k_lumbar: a[parameter::k_lumbar],
+            c_lumbar: a[parameter::c_lumbar],
+            k_thoracic_lower: a[parameter::k_thoracic_lower],
+            c_thoracic_lower: a[parameter::c_thoracic_lower],
+            k_thoracic_upper: a[parameter::k_thoracic_upper],
+            c_thoracic_upper: a[parameter::c_thoracic_upper],
+            k_chest: a[parameter::k_chest],
+            c_chest: a[parameter::c_chest],
+            k_neck_lower: a[parameter::k_neck_lower],
+            c_neck_lower: a[parameter::c_neck_lower],
+            k_neck_upper: a[parameter::k_neck_upper],
+            c_neck_upper: a[parameter::c_neck_upper],
+            k_shoulder: a[parameter::k_shoulder],
+            c_shoulder: a[parameter::c_shoulder],
+            k_elbow: a[parameter::k_elbow],
+            c_elbow: a[parameter::c_elbow],
+            k_wrist: a[parameter::k_wrist],
+            c_wrist: a[parameter::c_wrist],
+            k_hip: a[parameter::k_hip],
+            c_hip: a[parameter::c_hip],
+            k_knee: a[parameter::k_knee],
+            c_knee: a[parameter::c_knee],
+            k_ankle: a[parameter::k_ankle],
+            c_ankle: a[parameter::c_ankle],
+            f_seat_pelvis: a[parameter::f_seat_pelvis],
+            c_seat_pelvis: a[parameter::c_seat_pelvis],
+            f_seat_thighs: a[parameter::f_seat_thighs],
+            c_seat_thighs: a[parameter::c_seat_thighs],
+            f_back_lower: a[parameter::f_back_lower],
+            c_back_lower: a[parameter::c_back_lower],
+            f_back_upper: a[parameter::f_back_upper],
+            c_back_upper: a[parameter::c_back_upper],
+            mu_seat: a[parameter::mu_seat],
+            f_knee_bolster: a[parameter::f_knee_bolster],
+            c_knee_bolster: a[parameter::c_knee_bolster],
+            f_heel: a[parameter::f_heel],
+            c_heel: a[parameter::c_heel],
+            f_toe: a[parameter::f_toe],
+            c_toe: a[parameter::c_toe],
+            r_foam: a[parameter::r_foam],
+            r_trim: a[parameter::r_trim],
+            ea_webbing: a[parameter::ea_webbing],
+            ca_webbing: a[parameter::ca_webbing],
+            beta_dring: a[parameter::beta_dring],
+            beta_buckle: a[parameter::beta_buckle],
+            belt_span0_rest_length: a[parameter::belt_span0_rest_length],
+            belt_span1_rest_length: a[parameter::belt_span1_rest_length],
+            belt_span2_rest_length: a[parameter::belt_span2_rest_length],
         }
     }
 }
@@ -1973,24 +2144,24 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x_pelvis: a[0],
-            z_pelvis: a[1],
-            pitch_pelvis: a[2],
-            lumbar: a[3],
-            thoracic_lower: a[4],
-            thoracic_upper: a[5],
-            chest_deflection: a[6],
-            neck_lower: a[7],
-            neck_upper: a[8],
-            shoulder: a[9],
-            elbow: a[10],
-            wrist: a[11],
-            hip: a[12],
-            knee: a[13],
-            ankle: a[14],
-            belt_payout: a[15],
-            slip_dring: a[16],
-            slip_buckle: a[17],
+            x_pelvis: a[coordinate::x_pelvis],
+            z_pelvis: a[coordinate::z_pelvis],
+            pitch_pelvis: a[coordinate::pitch_pelvis],
+            lumbar: a[coordinate::lumbar],
+            thoracic_lower: a[coordinate::thoracic_lower],
+            thoracic_upper: a[coordinate::thoracic_upper],
+            chest_deflection: a[coordinate::chest_deflection],
+            neck_lower: a[coordinate::neck_lower],
+            neck_upper: a[coordinate::neck_upper],
+            shoulder: a[coordinate::shoulder],
+            elbow: a[coordinate::elbow],
+            wrist: a[coordinate::wrist],
+            hip: a[coordinate::hip],
+            knee: a[coordinate::knee],
+            ankle: a[coordinate::ankle],
+            belt_payout: a[coordinate::belt_payout],
+            slip_dring: a[coordinate::slip_dring],
+            slip_buckle: a[coordinate::slip_buckle],
         }
     }
 }
@@ -2008,7 +2179,10 @@ impl Inputs {
     #[inline(always)]
     pub fn new(a: &[f64; NU]) -> Self {
         let _ = a;
-        Inputs { u: a[0], w: a[1] }
+        Inputs {
+            u: a[input::u],
+            w: a[input::w],
+        }
     }
 }
 
@@ -2344,13 +2518,12 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let feet_com_z__d_knee = 0.05 * feet_cos + 0.03 * feet_sin + feet_z__d_knee;
     let feet_com_x__d_ankle = 0.03 * feet_cos - 0.05 * feet_sin;
     let feet_com_z__d_ankle = 0.05 * feet_cos + 0.03 * feet_sin;
-    // M[x_pelvis, x_pelvis]
-    m[0] = p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
-        + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
-        + p.m_thorax_upper + p.m_upper_arms;
-    // M[x_pelvis, pitch_pelvis]
-    m[2] = p.m_feet * feet_com_x__d_pitch_pelvis
-        + p.m_forearms * forearms_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = p.m_feet + p.m_forearms
+        + p.m_hands + p.m_head + p.m_lumbar + p.m_neck + p.m_pelvis + p.m_shanks
+        + p.m_sternum + p.m_thighs + p.m_thorax_lower + p.m_thorax_upper
+        + p.m_upper_arms;
+    m[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
+        * feet_com_x__d_pitch_pelvis + p.m_forearms * forearms_com_x__d_pitch_pelvis
         + p.m_hands * hands_com_x__d_pitch_pelvis + p.m_head * head_com_x__d_pitch_pelvis
         + p.m_lumbar * abdomen_com_x__d_pitch_pelvis
         + p.m_neck * neck_com_x__d_pitch_pelvis
@@ -2361,59 +2534,52 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m_thorax_lower * thorax_lower_com_x__d_pitch_pelvis
         + p.m_thorax_upper * thorax_upper_com_x__d_pitch_pelvis
         + p.m_upper_arms * upper_arms_com_x__d_pitch_pelvis;
-    // M[x_pelvis, lumbar]
-    m[3] = p.m_forearms * forearms_com_x__d_lumbar + p.m_hands * hands_com_x__d_lumbar
+    m[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_forearms
+        * forearms_com_x__d_lumbar + p.m_hands * hands_com_x__d_lumbar
         + p.m_head * head_com_x__d_lumbar + p.m_lumbar * abdomen_com_x__d_lumbar
         + p.m_neck * neck_com_x__d_lumbar + p.m_sternum * sternum_x__d_lumbar
         + p.m_thorax_lower * thorax_lower_com_x__d_lumbar
         + p.m_thorax_upper * thorax_upper_com_x__d_lumbar
         + p.m_upper_arms * upper_arms_com_x__d_lumbar;
-    // M[x_pelvis, thoracic_lower]
-    m[4] = p.m_forearms * forearms_com_x__d_thoracic_lower
-        + p.m_hands * hands_com_x__d_thoracic_lower
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
+        * forearms_com_x__d_thoracic_lower + p.m_hands * hands_com_x__d_thoracic_lower
         + p.m_head * head_com_x__d_thoracic_lower
         + p.m_neck * neck_com_x__d_thoracic_lower
         + p.m_sternum * sternum_x__d_thoracic_lower
         + p.m_thorax_lower * thorax_lower_com_x__d_thoracic_lower
         + p.m_thorax_upper * thorax_upper_com_x__d_thoracic_lower
         + p.m_upper_arms * upper_arms_com_x__d_thoracic_lower;
-    // M[x_pelvis, thoracic_upper]
-    m[5] = p.m_forearms * forearms_com_x__d_thoracic_upper
-        + p.m_hands * hands_com_x__d_thoracic_upper
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
+        * forearms_com_x__d_thoracic_upper + p.m_hands * hands_com_x__d_thoracic_upper
         + p.m_head * head_com_x__d_thoracic_upper
         + p.m_neck * neck_com_x__d_thoracic_upper
         + p.m_sternum * sternum_x__d_thoracic_upper
         + p.m_thorax_upper * thorax_upper_com_x__d_thoracic_upper
         + p.m_upper_arms * upper_arms_com_x__d_thoracic_upper;
-    // M[x_pelvis, chest_deflection]
-    m[6] = p.m_sternum * thorax_upper_cos;
-    // M[x_pelvis, neck_lower]
-    m[7] = p.m_head * head_com_x__d_neck_lower + p.m_neck * neck_com_x__d_neck_lower;
-    // M[x_pelvis, neck_upper]
-    m[8] = p.m_head * head_com_x__d_neck_upper;
-    // M[x_pelvis, shoulder]
-    m[9] = p.m_forearms * forearms_com_x__d_shoulder
-        + p.m_hands * hands_com_x__d_shoulder
+    m[coordinate::x_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
+        * thorax_upper_cos;
+    m[coordinate::x_pelvis * NQ + coordinate::neck_lower] = p.m_head
+        * head_com_x__d_neck_lower + p.m_neck * neck_com_x__d_neck_lower;
+    m[coordinate::x_pelvis * NQ + coordinate::neck_upper] = p.m_head
+        * head_com_x__d_neck_upper;
+    m[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_forearms
+        * forearms_com_x__d_shoulder + p.m_hands * hands_com_x__d_shoulder
         + p.m_upper_arms * upper_arms_com_x__d_shoulder;
-    // M[x_pelvis, elbow]
-    m[10] = p.m_forearms * forearms_com_x__d_elbow + p.m_hands * hands_com_x__d_elbow;
-    // M[x_pelvis, wrist]
-    m[11] = -0.05 * p.m_hands * hands_sin;
-    // M[x_pelvis, hip]
-    m[12] = p.m_feet * feet_com_x__d_pitch_pelvis
-        + p.m_shanks * shanks_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::elbow] = p.m_forearms
+        * forearms_com_x__d_elbow + p.m_hands * hands_com_x__d_elbow;
+    m[coordinate::x_pelvis * NQ + coordinate::wrist] = -0.05 * p.m_hands * hands_sin;
+    m[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_feet
+        * feet_com_x__d_pitch_pelvis + p.m_shanks * shanks_com_x__d_pitch_pelvis
         + p.m_thighs * thighs_com_x__d_pitch_pelvis;
-    // M[x_pelvis, knee]
-    m[13] = p.m_feet * feet_com_x__d_knee + p.m_shanks * shanks_com_x__d_knee;
-    // M[x_pelvis, ankle]
-    m[14] = p.m_feet * feet_com_x__d_ankle;
-    // M[z_pelvis, z_pelvis]
-    m[19] = p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
-        + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
-        + p.m_thorax_upper + p.m_upper_arms;
-    // M[z_pelvis, pitch_pelvis]
-    m[20] = p.m_feet * feet_com_z__d_pitch_pelvis
-        + p.m_forearms * forearms_com_z__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_feet * feet_com_x__d_knee
+        + p.m_shanks * shanks_com_x__d_knee;
+    m[coordinate::x_pelvis * NQ + coordinate::ankle] = p.m_feet * feet_com_x__d_ankle;
+    m[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = p.m_feet + p.m_forearms
+        + p.m_hands + p.m_head + p.m_lumbar + p.m_neck + p.m_pelvis + p.m_shanks
+        + p.m_sternum + p.m_thighs + p.m_thorax_lower + p.m_thorax_upper
+        + p.m_upper_arms;
+    m[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
+        * feet_com_z__d_pitch_pelvis + p.m_forearms * forearms_com_z__d_pitch_pelvis
         + p.m_hands * hands_com_z__d_pitch_pelvis + p.m_head * head_com_z__d_pitch_pelvis
         + p.m_lumbar * abdomen_com_z__d_pitch_pelvis
         + p.m_neck * neck_com_z__d_pitch_pelvis
@@ -2424,54 +2590,47 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.m_thorax_lower * thorax_lower_com_z__d_pitch_pelvis
         + p.m_thorax_upper * thorax_upper_com_z__d_pitch_pelvis
         + p.m_upper_arms * upper_arms_com_z__d_pitch_pelvis;
-    // M[z_pelvis, lumbar]
-    m[21] = p.m_forearms * forearms_com_z__d_lumbar + p.m_hands * hands_com_z__d_lumbar
+    m[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_forearms
+        * forearms_com_z__d_lumbar + p.m_hands * hands_com_z__d_lumbar
         + p.m_head * head_com_z__d_lumbar + p.m_lumbar * abdomen_com_z__d_lumbar
         + p.m_neck * neck_com_z__d_lumbar + p.m_sternum * sternum_z__d_lumbar
         + p.m_thorax_lower * thorax_lower_com_z__d_lumbar
         + p.m_thorax_upper * thorax_upper_com_z__d_lumbar
         + p.m_upper_arms * upper_arms_com_z__d_lumbar;
-    // M[z_pelvis, thoracic_lower]
-    m[22] = p.m_forearms * forearms_com_z__d_thoracic_lower
-        + p.m_hands * hands_com_z__d_thoracic_lower
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
+        * forearms_com_z__d_thoracic_lower + p.m_hands * hands_com_z__d_thoracic_lower
         + p.m_head * head_com_z__d_thoracic_lower
         + p.m_neck * neck_com_z__d_thoracic_lower
         + p.m_sternum * sternum_z__d_thoracic_lower
         + p.m_thorax_lower * thorax_lower_com_z__d_thoracic_lower
         + p.m_thorax_upper * thorax_upper_com_z__d_thoracic_lower
         + p.m_upper_arms * upper_arms_com_z__d_thoracic_lower;
-    // M[z_pelvis, thoracic_upper]
-    m[23] = p.m_forearms * forearms_com_z__d_thoracic_upper
-        + p.m_hands * hands_com_z__d_thoracic_upper
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
+        * forearms_com_z__d_thoracic_upper + p.m_hands * hands_com_z__d_thoracic_upper
         + p.m_head * head_com_z__d_thoracic_upper
         + p.m_neck * neck_com_z__d_thoracic_upper
         + p.m_sternum * sternum_z__d_thoracic_upper
         + p.m_thorax_upper * thorax_upper_com_z__d_thoracic_upper
         + p.m_upper_arms * upper_arms_com_z__d_thoracic_upper;
-    // M[z_pelvis, chest_deflection]
-    m[24] = p.m_sternum * thorax_upper_sin;
-    // M[z_pelvis, neck_lower]
-    m[25] = p.m_head * head_com_z__d_neck_lower + p.m_neck * neck_com_z__d_neck_lower;
-    // M[z_pelvis, neck_upper]
-    m[26] = p.m_head * head_com_z__d_neck_upper;
-    // M[z_pelvis, shoulder]
-    m[27] = p.m_forearms * forearms_com_z__d_shoulder
-        + p.m_hands * hands_com_z__d_shoulder
+    m[coordinate::z_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
+        * thorax_upper_sin;
+    m[coordinate::z_pelvis * NQ + coordinate::neck_lower] = p.m_head
+        * head_com_z__d_neck_lower + p.m_neck * neck_com_z__d_neck_lower;
+    m[coordinate::z_pelvis * NQ + coordinate::neck_upper] = p.m_head
+        * head_com_z__d_neck_upper;
+    m[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_forearms
+        * forearms_com_z__d_shoulder + p.m_hands * hands_com_z__d_shoulder
         + p.m_upper_arms * upper_arms_com_z__d_shoulder;
-    // M[z_pelvis, elbow]
-    m[28] = p.m_forearms * forearms_com_z__d_elbow + p.m_hands * hands_com_z__d_elbow;
-    // M[z_pelvis, wrist]
-    m[29] = 0.05 * p.m_hands * hands_cos;
-    // M[z_pelvis, hip]
-    m[30] = p.m_feet * feet_com_z__d_pitch_pelvis
-        + p.m_shanks * shanks_com_z__d_pitch_pelvis
+    m[coordinate::z_pelvis * NQ + coordinate::elbow] = p.m_forearms
+        * forearms_com_z__d_elbow + p.m_hands * hands_com_z__d_elbow;
+    m[coordinate::z_pelvis * NQ + coordinate::wrist] = 0.05 * p.m_hands * hands_cos;
+    m[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_feet
+        * feet_com_z__d_pitch_pelvis + p.m_shanks * shanks_com_z__d_pitch_pelvis
         + p.m_thighs * thighs_com_z__d_pitch_pelvis;
-    // M[z_pelvis, knee]
-    m[31] = p.m_feet * feet_com_z__d_knee + p.m_shanks * shanks_com_z__d_knee;
-    // M[z_pelvis, ankle]
-    m[32] = p.m_feet * feet_com_z__d_ankle;
-    // M[pitch_pelvis, pitch_pelvis]
-    m[38] = p.m_feet
+    m[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_feet * feet_com_z__d_knee
+        + p.m_shanks * shanks_com_z__d_knee;
+    m[coordinate::z_pelvis * NQ + coordinate::ankle] = p.m_feet * feet_com_z__d_ankle;
+    m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_pitch_pelvis
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_pitch_pelvis)
         + p.m_forearms
@@ -2515,8 +2674,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
         + p.i_feet + p.i_forearms + p.i_hands + p.i_head + p.i_lumbar + p.i_neck
         + p.i_pelvis + p.i_shanks + p.i_sternum + p.i_thighs + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[pitch_pelvis, lumbar]
-    m[39] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_lumbar
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_lumbar)
         + p.m_hands
@@ -2545,8 +2703,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_lumbar)
         + p.i_forearms + p.i_hands + p.i_head + p.i_lumbar + p.i_neck + p.i_sternum
         + p.i_thorax_lower + p.i_thorax_upper + p.i_upper_arms;
-    // M[pitch_pelvis, thoracic_lower]
-    m[40] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_thoracic_lower
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_thoracic_lower)
         + p.m_hands
@@ -2574,8 +2731,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_thoracic_lower)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[pitch_pelvis, thoracic_upper]
-    m[41] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -2599,24 +2755,20 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_thoracic_upper)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper
         + p.i_upper_arms;
-    // M[pitch_pelvis, chest_deflection]
-    m[42] = p.m_sternum
+    m[coordinate::pitch_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_pitch_pelvis
             + thorax_upper_sin * sternum_z__d_pitch_pelvis);
-    // M[pitch_pelvis, neck_lower]
-    m[43] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_lower
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_pitch_pelvis * neck_com_x__d_neck_lower
                 + neck_com_z__d_pitch_pelvis * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[pitch_pelvis, neck_upper]
-    m[44] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_upper
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_upper) + p.i_head;
-    // M[pitch_pelvis, shoulder]
-    m[45] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_shoulder
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -2626,20 +2778,17 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (upper_arms_com_x__d_pitch_pelvis * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[pitch_pelvis, elbow]
-    m[46] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_elbow
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_pitch_pelvis * hands_com_x__d_elbow
                 + hands_com_z__d_pitch_pelvis * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[pitch_pelvis, wrist]
-    m[47] = p.m_hands
+    m[coordinate::pitch_pelvis * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_pitch_pelvis
             - 0.05 * hands_sin * hands_com_x__d_pitch_pelvis) + p.i_hands;
-    // M[pitch_pelvis, hip]
-    m[48] = p.m_feet
+    m[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_pitch_pelvis
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_pitch_pelvis)
         + p.m_shanks
@@ -2649,20 +2798,17 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis) + p.i_feet
         + p.i_shanks + p.i_thighs;
-    // M[pitch_pelvis, knee]
-    m[49] = p.m_feet
+    m[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_knee
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_knee)
         + p.m_shanks
             * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
                 + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_feet
         + p.i_shanks;
-    // M[pitch_pelvis, ankle]
-    m[50] = p.m_feet
+    m[coordinate::pitch_pelvis * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_ankle
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_ankle) + p.i_feet;
-    // M[lumbar, lumbar]
-    m[57] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_lumbar
             + forearms_com_z__d_lumbar * forearms_com_z__d_lumbar)
         + p.m_hands
@@ -2691,8 +2837,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_lumbar) + p.i_forearms
         + p.i_hands + p.i_head + p.i_lumbar + p.i_neck + p.i_sternum + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[lumbar, thoracic_lower]
-    m[58] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_thoracic_lower
             + forearms_com_z__d_lumbar * forearms_com_z__d_thoracic_lower)
         + p.m_hands
@@ -2718,8 +2863,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_thoracic_lower)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[lumbar, thoracic_upper]
-    m[59] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_lumbar * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -2742,23 +2886,19 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_thoracic_upper)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper
         + p.i_upper_arms;
-    // M[lumbar, chest_deflection]
-    m[60] = p.m_sternum
+    m[coordinate::lumbar * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_lumbar
             + thorax_upper_sin * sternum_z__d_lumbar);
-    // M[lumbar, neck_lower]
-    m[61] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_lower
             + head_com_z__d_lumbar * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_lumbar * neck_com_x__d_neck_lower
                 + neck_com_z__d_lumbar * neck_com_z__d_neck_lower) + p.i_head + p.i_neck;
-    // M[lumbar, neck_upper]
-    m[62] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_upper
             + head_com_z__d_lumbar * head_com_z__d_neck_upper) + p.i_head;
-    // M[lumbar, shoulder]
-    m[63] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_shoulder
             + forearms_com_z__d_lumbar * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -2768,20 +2908,17 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (upper_arms_com_x__d_lumbar * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[lumbar, elbow]
-    m[64] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_elbow
             + forearms_com_z__d_lumbar * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_lumbar * hands_com_x__d_elbow
                 + hands_com_z__d_lumbar * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[lumbar, wrist]
-    m[65] = p.m_hands
+    m[coordinate::lumbar * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_lumbar
             - 0.05 * hands_sin * hands_com_x__d_lumbar) + p.i_hands;
-    // M[thoracic_lower, thoracic_lower]
-    m[76] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_thoracic_lower
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_thoracic_lower)
         + p.m_hands
@@ -2812,8 +2949,7 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                     * upper_arms_com_z__d_thoracic_lower) + p.i_forearms + p.i_hands
         + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_lower + p.i_thorax_upper
         + p.i_upper_arms;
-    // M[thoracic_lower, thoracic_upper]
-    m[77] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -2838,24 +2974,20 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_thoracic_lower
                     * upper_arms_com_z__d_thoracic_upper) + p.i_forearms + p.i_hands
         + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper + p.i_upper_arms;
-    // M[thoracic_lower, chest_deflection]
-    m[78] = p.m_sternum
+    m[coordinate::thoracic_lower * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_thoracic_lower
             + thorax_upper_sin * sternum_z__d_thoracic_lower);
-    // M[thoracic_lower, neck_lower]
-    m[79] = p.m_head
+    m[coordinate::thoracic_lower * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_thoracic_lower * head_com_x__d_neck_lower
             + head_com_z__d_thoracic_lower * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_thoracic_lower * neck_com_x__d_neck_lower
                 + neck_com_z__d_thoracic_lower * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[thoracic_lower, neck_upper]
-    m[80] = p.m_head
+    m[coordinate::thoracic_lower * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_thoracic_lower * head_com_x__d_neck_upper
             + head_com_z__d_thoracic_lower * head_com_z__d_neck_upper) + p.i_head;
-    // M[thoracic_lower, shoulder]
-    m[81] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_shoulder
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -2865,20 +2997,17 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (upper_arms_com_x__d_thoracic_lower * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_thoracic_lower * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[thoracic_lower, elbow]
-    m[82] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_elbow
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_thoracic_lower * hands_com_x__d_elbow
                 + hands_com_z__d_thoracic_lower * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[thoracic_lower, wrist]
-    m[83] = p.m_hands
+    m[coordinate::thoracic_lower * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_thoracic_lower
             - 0.05 * hands_sin * hands_com_x__d_thoracic_lower) + p.i_hands;
-    // M[thoracic_upper, thoracic_upper]
-    m[95] = p.m_forearms
+    m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_thoracic_upper * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -2903,24 +3032,20 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
                 + upper_arms_com_z__d_thoracic_upper
                     * upper_arms_com_z__d_thoracic_upper) + p.i_forearms + p.i_hands
         + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper + p.i_upper_arms;
-    // M[thoracic_upper, chest_deflection]
-    m[96] = p.m_sternum
+    m[coordinate::thoracic_upper * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_thoracic_upper
             + thorax_upper_sin * sternum_z__d_thoracic_upper);
-    // M[thoracic_upper, neck_lower]
-    m[97] = p.m_head
+    m[coordinate::thoracic_upper * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_thoracic_upper * head_com_x__d_neck_lower
             + head_com_z__d_thoracic_upper * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_thoracic_upper * neck_com_x__d_neck_lower
                 + neck_com_z__d_thoracic_upper * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[thoracic_upper, neck_upper]
-    m[98] = p.m_head
+    m[coordinate::thoracic_upper * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_thoracic_upper * head_com_x__d_neck_upper
             + head_com_z__d_thoracic_upper * head_com_z__d_neck_upper) + p.i_head;
-    // M[thoracic_upper, shoulder]
-    m[99] = p.m_forearms
+    m[coordinate::thoracic_upper * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper * forearms_com_x__d_shoulder
             + forearms_com_z__d_thoracic_upper * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -2930,39 +3055,32 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (upper_arms_com_x__d_thoracic_upper * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_thoracic_upper * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[thoracic_upper, elbow]
-    m[100] = p.m_forearms
+    m[coordinate::thoracic_upper * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper * forearms_com_x__d_elbow
             + forearms_com_z__d_thoracic_upper * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_thoracic_upper * hands_com_x__d_elbow
                 + hands_com_z__d_thoracic_upper * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[thoracic_upper, wrist]
-    m[101] = p.m_hands
+    m[coordinate::thoracic_upper * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_thoracic_upper
             - 0.05 * hands_sin * hands_com_x__d_thoracic_upper) + p.i_hands;
-    // M[chest_deflection, chest_deflection]
-    m[114] = p.m_sternum
+    m[coordinate::chest_deflection * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * thorax_upper_cos + thorax_upper_sin * thorax_upper_sin);
-    // M[neck_lower, neck_lower]
-    m[133] = p.m_head
+    m[coordinate::neck_lower * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_neck_lower * head_com_x__d_neck_lower
             + head_com_z__d_neck_lower * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_neck_lower * neck_com_x__d_neck_lower
                 + neck_com_z__d_neck_lower * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[neck_lower, neck_upper]
-    m[134] = p.m_head
+    m[coordinate::neck_lower * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_lower * head_com_x__d_neck_upper
             + head_com_z__d_neck_lower * head_com_z__d_neck_upper) + p.i_head;
-    // M[neck_upper, neck_upper]
-    m[152] = p.m_head
+    m[coordinate::neck_upper * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_upper * head_com_x__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z__d_neck_upper) + p.i_head;
-    // M[shoulder, shoulder]
-    m[171] = p.m_forearms
+    m[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_shoulder * forearms_com_x__d_shoulder
             + forearms_com_z__d_shoulder * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -2972,35 +3090,29 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (upper_arms_com_x__d_shoulder * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_shoulder * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[shoulder, elbow]
-    m[172] = p.m_forearms
+    m[coordinate::shoulder * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_shoulder * forearms_com_x__d_elbow
             + forearms_com_z__d_shoulder * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_shoulder * hands_com_x__d_elbow
                 + hands_com_z__d_shoulder * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[shoulder, wrist]
-    m[173] = p.m_hands
+    m[coordinate::shoulder * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_shoulder
             - 0.05 * hands_sin * hands_com_x__d_shoulder) + p.i_hands;
-    // M[elbow, elbow]
-    m[190] = p.m_forearms
+    m[coordinate::elbow * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow * forearms_com_x__d_elbow
             + forearms_com_z__d_elbow * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_elbow * hands_com_x__d_elbow
                 + hands_com_z__d_elbow * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[elbow, wrist]
-    m[191] = p.m_hands
+    m[coordinate::elbow * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_elbow
             - 0.05 * hands_sin * hands_com_x__d_elbow) + p.i_hands;
-    // M[wrist, wrist]
-    m[209] = p.m_hands
+    m[coordinate::wrist * NQ + coordinate::wrist] = p.m_hands
         * (0.0025 * hands_cos * hands_cos + 0.0025 * hands_sin * hands_sin) + p.i_hands;
-    // M[hip, hip]
-    m[228] = p.m_feet
+    m[coordinate::hip * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_pitch_pelvis
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_pitch_pelvis)
         + p.m_shanks
@@ -3010,171 +3122,165 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis) + p.i_feet
         + p.i_shanks + p.i_thighs;
-    // M[hip, knee]
-    m[229] = p.m_feet
+    m[coordinate::hip * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_knee
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_knee)
         + p.m_shanks
             * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
                 + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_feet
         + p.i_shanks;
-    // M[hip, ankle]
-    m[230] = p.m_feet
+    m[coordinate::hip * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_ankle
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_ankle) + p.i_feet;
-    // M[knee, knee]
-    m[247] = p.m_feet
+    m[coordinate::knee * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_knee * feet_com_x__d_knee
             + feet_com_z__d_knee * feet_com_z__d_knee)
         + p.m_shanks
             * (shanks_com_x__d_knee * shanks_com_x__d_knee
                 + shanks_com_z__d_knee * shanks_com_z__d_knee) + p.i_feet + p.i_shanks;
-    // M[knee, ankle]
-    m[248] = p.m_feet
+    m[coordinate::knee * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_knee * feet_com_x__d_ankle
             + feet_com_z__d_knee * feet_com_z__d_ankle) + p.i_feet;
-    // M[ankle, ankle]
-    m[266] = p.m_feet
+    m[coordinate::ankle * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_ankle * feet_com_x__d_ankle
             + feet_com_z__d_ankle * feet_com_z__d_ankle) + p.i_feet;
-    // M[belt_payout, belt_payout]
-    m[285] = p.m_actuator;
-    // M[slip_dring, slip_dring]
-    m[304] = 0.9999999999999998 * p.m_webbing;
-    // M[slip_buckle, slip_buckle]
-    m[323] = 0.9999999999999999 * p.m_webbing;
-    // M[pitch_pelvis, x_pelvis]
-    m[36] = m[2];
-    // M[lumbar, x_pelvis]
-    m[54] = m[3];
-    // M[thoracic_lower, x_pelvis]
-    m[72] = m[4];
-    // M[thoracic_upper, x_pelvis]
-    m[90] = m[5];
-    // M[chest_deflection, x_pelvis]
-    m[108] = m[6];
-    // M[neck_lower, x_pelvis]
-    m[126] = m[7];
-    // M[neck_upper, x_pelvis]
-    m[144] = m[8];
-    // M[shoulder, x_pelvis]
-    m[162] = m[9];
-    // M[elbow, x_pelvis]
-    m[180] = m[10];
-    // M[wrist, x_pelvis]
-    m[198] = m[11];
-    // M[hip, x_pelvis]
-    m[216] = m[12];
-    // M[knee, x_pelvis]
-    m[234] = m[13];
-    // M[ankle, x_pelvis]
-    m[252] = m[14];
-    // M[pitch_pelvis, z_pelvis]
-    m[37] = m[20];
-    // M[lumbar, z_pelvis]
-    m[55] = m[21];
-    // M[thoracic_lower, z_pelvis]
-    m[73] = m[22];
-    // M[thoracic_upper, z_pelvis]
-    m[91] = m[23];
-    // M[chest_deflection, z_pelvis]
-    m[109] = m[24];
-    // M[neck_lower, z_pelvis]
-    m[127] = m[25];
-    // M[neck_upper, z_pelvis]
-    m[145] = m[26];
-    // M[shoulder, z_pelvis]
-    m[163] = m[27];
-    // M[elbow, z_pelvis]
-    m[181] = m[28];
-    // M[wrist, z_pelvis]
-    m[199] = m[29];
-    // M[hip, z_pelvis]
-    m[217] = m[30];
-    // M[knee, z_pelvis]
-    m[235] = m[31];
-    // M[ankle, z_pelvis]
-    m[253] = m[32];
-    // M[lumbar, pitch_pelvis]
-    m[56] = m[39];
-    // M[thoracic_lower, pitch_pelvis]
-    m[74] = m[40];
-    // M[thoracic_upper, pitch_pelvis]
-    m[92] = m[41];
-    // M[chest_deflection, pitch_pelvis]
-    m[110] = m[42];
-    // M[neck_lower, pitch_pelvis]
-    m[128] = m[43];
-    // M[neck_upper, pitch_pelvis]
-    m[146] = m[44];
-    // M[shoulder, pitch_pelvis]
-    m[164] = m[45];
-    // M[elbow, pitch_pelvis]
-    m[182] = m[46];
-    // M[wrist, pitch_pelvis]
-    m[200] = m[47];
-    // M[hip, pitch_pelvis]
-    m[218] = m[48];
-    // M[knee, pitch_pelvis]
-    m[236] = m[49];
-    // M[ankle, pitch_pelvis]
-    m[254] = m[50];
-    // M[thoracic_lower, lumbar]
-    m[75] = m[58];
-    // M[thoracic_upper, lumbar]
-    m[93] = m[59];
-    // M[chest_deflection, lumbar]
-    m[111] = m[60];
-    // M[neck_lower, lumbar]
-    m[129] = m[61];
-    // M[neck_upper, lumbar]
-    m[147] = m[62];
-    // M[shoulder, lumbar]
-    m[165] = m[63];
-    // M[elbow, lumbar]
-    m[183] = m[64];
-    // M[wrist, lumbar]
-    m[201] = m[65];
-    // M[thoracic_upper, thoracic_lower]
-    m[94] = m[77];
-    // M[chest_deflection, thoracic_lower]
-    m[112] = m[78];
-    // M[neck_lower, thoracic_lower]
-    m[130] = m[79];
-    // M[neck_upper, thoracic_lower]
-    m[148] = m[80];
-    // M[shoulder, thoracic_lower]
-    m[166] = m[81];
-    // M[elbow, thoracic_lower]
-    m[184] = m[82];
-    // M[wrist, thoracic_lower]
-    m[202] = m[83];
-    // M[chest_deflection, thoracic_upper]
-    m[113] = m[96];
-    // M[neck_lower, thoracic_upper]
-    m[131] = m[97];
-    // M[neck_upper, thoracic_upper]
-    m[149] = m[98];
-    // M[shoulder, thoracic_upper]
-    m[167] = m[99];
-    // M[elbow, thoracic_upper]
-    m[185] = m[100];
-    // M[wrist, thoracic_upper]
-    m[203] = m[101];
-    // M[neck_upper, neck_lower]
-    m[151] = m[134];
-    // M[elbow, shoulder]
-    m[189] = m[172];
-    // M[wrist, shoulder]
-    m[207] = m[173];
-    // M[wrist, elbow]
-    m[208] = m[191];
-    // M[knee, hip]
-    m[246] = m[229];
-    // M[ankle, hip]
-    m[264] = m[230];
-    // M[ankle, knee]
-    m[265] = m[248];
+    m[coordinate::belt_payout * NQ + coordinate::belt_payout] = p.m_actuator;
+    m[coordinate::slip_dring * NQ + coordinate::slip_dring] = 0.9999999999999998
+        * p.m_webbing;
+    m[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = 0.9999999999999999
+        * p.m_webbing;
+    m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis
+        * NQ + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::wrist];
+    m[coordinate::hip * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::ankle];
+    m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis
+        * NQ + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::wrist];
+    m[coordinate::hip * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::ankle];
+    m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::lumbar];
+    m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::wrist];
+    m[coordinate::hip * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::ankle];
+    m[coordinate::thoracic_lower * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::wrist];
+    m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::wrist];
+    m[coordinate::chest_deflection * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::wrist];
+    m[coordinate::neck_upper * NQ + coordinate::neck_lower] = m[coordinate::neck_lower
+        * NQ + coordinate::neck_upper];
+    m[coordinate::elbow * NQ + coordinate::shoulder] = m[coordinate::shoulder * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::shoulder] = m[coordinate::shoulder * NQ
+        + coordinate::wrist];
+    m[coordinate::wrist * NQ + coordinate::elbow] = m[coordinate::elbow * NQ
+        + coordinate::wrist];
+    m[coordinate::knee * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::ankle];
+    m[coordinate::ankle * NQ + coordinate::knee] = m[coordinate::knee * NQ
+        + coordinate::ankle];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -3711,17 +3817,16 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + shanks_z_rate_rate;
     let feet_com_z_rate_rate = 0.05 * feet_sin_rate_rate - 0.03 * feet_cos_rate_rate
         + feet_z_rate_rate;
-    // k[x_pelvis]
-    k[0] = -p.m_feet * feet_com_x_rate_rate - p.m_forearms * forearms_com_x_rate_rate
-        - p.m_hands * hands_com_x_rate_rate - p.m_head * head_com_x_rate_rate
-        - p.m_lumbar * abdomen_com_x_rate_rate - p.m_neck * neck_com_x_rate_rate
-        - p.m_pelvis * pelvis_com_x_rate_rate - p.m_shanks * shanks_com_x_rate_rate
-        - p.m_sternum * sternum_x_rate_rate - p.m_thighs * thighs_com_x_rate_rate
+    k[coordinate::x_pelvis] = -p.m_feet * feet_com_x_rate_rate
+        - p.m_forearms * forearms_com_x_rate_rate - p.m_hands * hands_com_x_rate_rate
+        - p.m_head * head_com_x_rate_rate - p.m_lumbar * abdomen_com_x_rate_rate
+        - p.m_neck * neck_com_x_rate_rate - p.m_pelvis * pelvis_com_x_rate_rate
+        - p.m_shanks * shanks_com_x_rate_rate - p.m_sternum * sternum_x_rate_rate
+        - p.m_thighs * thighs_com_x_rate_rate
         - p.m_thorax_lower * thorax_lower_com_x_rate_rate
         - p.m_thorax_upper * thorax_upper_com_x_rate_rate
         - p.m_upper_arms * upper_arms_com_x_rate_rate;
-    // k[z_pelvis]
-    k[1] = p.m_feet * (-9.81 - feet_com_z_rate_rate)
+    k[coordinate::z_pelvis] = p.m_feet * (-9.81 - feet_com_z_rate_rate)
         + p.m_forearms * (-9.81 - forearms_com_z_rate_rate)
         + p.m_hands * (-9.81 - hands_com_z_rate_rate)
         + p.m_head * (-9.81 - head_com_z_rate_rate)
@@ -3734,8 +3839,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m_thorax_lower * (-9.81 - thorax_lower_com_z_rate_rate)
         + p.m_thorax_upper * (-9.81 - thorax_upper_com_z_rate_rate)
         + p.m_upper_arms * (-9.81 - upper_arms_com_z_rate_rate);
-    // k[pitch_pelvis]
-    k[2] = p.m_feet
+    k[coordinate::pitch_pelvis] = p.m_feet
         * (-feet_com_x__d_pitch_pelvis * feet_com_x_rate_rate
             - feet_com_z__d_pitch_pelvis * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin - 9.81 * feet_z__d_pitch_pelvis)
@@ -3794,8 +3898,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m_sternum
             * (sternum_z__d_pitch_pelvis * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_pitch_pelvis * sternum_x_rate_rate);
-    // k[lumbar]
-    k[3] = p.m_forearms
+    k[coordinate::lumbar] = p.m_forearms
         * (-forearms_com_x__d_lumbar * forearms_com_x_rate_rate
             - forearms_com_z__d_lumbar * forearms_com_z_rate_rate - 1.1772 * forearms_cos
             - 0.1962 * forearms_sin - 9.81 * forearms_z__d_lumbar)
@@ -3833,8 +3936,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         + p.m_sternum
             * (sternum_z__d_lumbar * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_lumbar * sternum_x_rate_rate) - q.lumbar * p.k_lumbar;
-    // k[thoracic_lower]
-    k[4] = p.m_forearms
+    k[coordinate::thoracic_lower] = p.m_forearms
         * (-forearms_com_x__d_thoracic_lower * forearms_com_x_rate_rate
             - forearms_com_z__d_thoracic_lower * forearms_com_z_rate_rate
             - 1.1772 * forearms_cos - 0.1962 * forearms_sin
@@ -3870,8 +3972,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (sternum_z__d_thoracic_lower * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_thoracic_lower * sternum_x_rate_rate)
         - q.thoracic_lower * p.k_thoracic_lower;
-    // k[thoracic_upper]
-    k[5] = p.m_forearms
+    k[coordinate::thoracic_upper] = p.m_forearms
         * (-forearms_com_x__d_thoracic_upper * forearms_com_x_rate_rate
             - forearms_com_z__d_thoracic_upper * forearms_com_z_rate_rate
             - 1.1772 * forearms_cos - 0.1962 * forearms_sin
@@ -3902,12 +4003,10 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (sternum_z__d_thoracic_upper * (-9.81 - sternum_z_rate_rate)
                 - sternum_x__d_thoracic_upper * sternum_x_rate_rate)
         - q.thoracic_upper * p.k_thoracic_upper;
-    // k[chest_deflection]
-    k[6] = p.m_sternum
+    k[coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_sin * (-9.81 - sternum_z_rate_rate)
             - thorax_upper_cos * sternum_x_rate_rate) - q.chest_deflection * p.k_chest;
-    // k[neck_lower]
-    k[7] = p.m_head
+    k[coordinate::neck_lower] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_lower * head_com_x_rate_rate
             - head_com_z__d_neck_lower * head_com_z_rate_rate - 0.2943 * head_cos
             - 9.81 * head_z__d_neck_lower)
@@ -3915,13 +4014,11 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (0.53955 * neck_sin - neck_com_x__d_neck_lower * neck_com_x_rate_rate
                 - neck_com_z__d_neck_lower * neck_com_z_rate_rate - 0.0981 * neck_cos)
         - q.neck_lower * p.k_neck_lower;
-    // k[neck_upper]
-    k[8] = p.m_head
+    k[coordinate::neck_upper] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_upper * head_com_x_rate_rate
             - head_com_z__d_neck_upper * head_com_z_rate_rate - 0.2943 * head_cos)
         - q.neck_upper * p.k_neck_upper;
-    // k[shoulder]
-    k[9] = p.m_forearms
+    k[coordinate::shoulder] = p.m_forearms
         * (-forearms_com_x__d_shoulder * forearms_com_x_rate_rate
             - forearms_com_z__d_shoulder * forearms_com_z_rate_rate
             - 1.1772 * forearms_cos - 0.1962 * forearms_sin
@@ -3935,8 +4032,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - upper_arms_com_z__d_shoulder * upper_arms_com_z_rate_rate
                 - 0.4905 * upper_arms_cos - 1.2753 * upper_arms_sin)
         - q.shoulder * p.k_shoulder;
-    // k[elbow]
-    k[10] = p.m_forearms
+    k[coordinate::elbow] = p.m_forearms
         * (-forearms_com_x__d_elbow * forearms_com_x_rate_rate
             - forearms_com_z__d_elbow * forearms_com_z_rate_rate - 1.1772 * forearms_cos
             - 0.1962 * forearms_sin)
@@ -3944,12 +4040,10 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (-hands_com_x__d_elbow * hands_com_x_rate_rate
                 - hands_com_z__d_elbow * hands_com_z_rate_rate - 0.4905 * hands_cos
                 - 9.81 * hands_z__d_elbow) - q.elbow * p.k_elbow;
-    // k[wrist]
-    k[11] = p.m_hands
+    k[coordinate::wrist] = p.m_hands
         * (hands_cos * (-0.4905 - 0.05 * hands_com_z_rate_rate)
             + 0.05 * hands_sin * hands_com_x_rate_rate) - q.wrist * p.k_wrist;
-    // k[hip]
-    k[12] = p.m_feet
+    k[coordinate::hip] = p.m_feet
         * (-feet_com_x__d_pitch_pelvis * feet_com_x_rate_rate
             - feet_com_z__d_pitch_pelvis * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin - 9.81 * feet_z__d_pitch_pelvis)
@@ -3963,8 +4057,7 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
                 - thighs_com_x__d_pitch_pelvis * thighs_com_x_rate_rate
                 - thighs_com_z__d_pitch_pelvis * thighs_com_z_rate_rate
                 - 1.962 * thighs_cos) - q.hip * p.k_hip;
-    // k[knee]
-    k[13] = p.m_feet
+    k[coordinate::knee] = p.m_feet
         * (-feet_com_x__d_knee * feet_com_x_rate_rate
             - feet_com_z__d_knee * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin - 9.81 * feet_z__d_knee)
@@ -3972,17 +4065,15 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
             * (-shanks_com_x__d_knee * shanks_com_x_rate_rate
                 - shanks_com_z__d_knee * shanks_com_z_rate_rate - 0.5886 * shanks_cos
                 - 1.962 * shanks_sin) - q.knee * p.k_knee;
-    // k[ankle]
-    k[14] = p.m_feet
+    k[coordinate::ankle] = p.m_feet
         * (-feet_com_x__d_ankle * feet_com_x_rate_rate
             - feet_com_z__d_ankle * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin) - q.ankle * p.k_ankle;
-    // k[belt_payout]
-    k[15] = -9.81 * p.m_actuator;
-    // k[slip_dring]
-    k[16] = (7112244443561199000.0 / 1000000000000000000.0) * p.m_webbing;
-    // k[slip_buckle]
-    k[17] = -(277468700937601250.0 / 40000000000000000.0) * p.m_webbing;
+    k[coordinate::belt_payout] = -9.81 * p.m_actuator;
+    k[coordinate::slip_dring] = (7112244443561199000.0 / 1000000000000000000.0)
+        * p.m_webbing;
+    k[coordinate::slip_buckle] = -(277468700937601250.0 / 40000000000000000.0)
+        * p.m_webbing;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -4700,8 +4791,7 @@ pub fn nonconservative_forces(
     let hands_x__d_shoulder = 0.04 * forearms_cos - 0.25 * forearms_sin
         + forearms_x__d_shoulder;
     let hands_x__d_elbow = 0.04 * forearms_cos - 0.25 * forearms_sin;
-    // Q_nc[x_pelvis]
-    qnc[0] = 0.9395743517859316 * back_lower_force
+    qnc[coordinate::x_pelvis] = 0.9395743517859316 * back_lower_force
         + 0.3423449100922144 * back_lower_friction
         + 0.9395743517859316 * back_upper_force
         + 0.3423449100922144 * back_upper_friction
@@ -4713,8 +4803,7 @@ pub fn nonconservative_forces(
             * (p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
                 + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
                 + p.m_thorax_upper + p.m_upper_arms);
-    // Q_nc[z_pelvis]
-    qnc[1] = 0.3423449100922144 * back_lower_force
+    qnc[coordinate::z_pelvis] = 0.3423449100922144 * back_lower_force
         - 0.9395743517859316 * back_lower_friction
         + 0.3423449100922144 * back_upper_force
         - 0.9395743517859316 * back_upper_friction
@@ -4722,8 +4811,8 @@ pub fn nonconservative_forces(
         - belt_span2_tension * belt_span2_stretch__d_z_pelvis + floor_heel_force
         + 0.05704979053851295 * knee_bolster_force + seat_pelvis_force
         + seat_thighs_force + 0.5432512781572744 * toeboard_force;
-    // Q_nc[pitch_pelvis]
-    qnc[2] = back_lower_friction * (0.1 + back_lower_along__d_pitch_pelvis)
+    qnc[coordinate::pitch_pelvis] = back_lower_friction
+        * (0.1 + back_lower_along__d_pitch_pelvis)
         + back_upper_friction * (0.1 + back_upper_along__d_pitch_pelvis)
         + seat_pelvis_friction * (0.09 + seat_pelvis_along__d_pitch_pelvis)
         + seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
@@ -4762,8 +4851,7 @@ pub fn nonconservative_forces(
         - seat_pelvis_force * seat_pelvis_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // Q_nc[lumbar]
-    qnc[3] = back_lower_friction * (0.1 + back_lower_along__d_lumbar)
+    qnc[coordinate::lumbar] = back_lower_friction * (0.1 + back_lower_along__d_lumbar)
         + back_upper_friction * (0.1 + back_upper_along__d_lumbar)
         + u.w
             * (p.m_forearms
@@ -4785,8 +4873,8 @@ pub fn nonconservative_forces(
         - back_lower_force * back_lower_penetration__d_lumbar
         - back_upper_force * back_upper_penetration__d_lumbar
         - belt_span1_tension * belt_span1_stretch__d_lumbar - qd.lumbar * p.c_lumbar;
-    // Q_nc[thoracic_lower]
-    qnc[4] = back_lower_friction * (0.1 + back_lower_along__d_thoracic_lower)
+    qnc[coordinate::thoracic_lower] = back_lower_friction
+        * (0.1 + back_lower_along__d_thoracic_lower)
         + back_upper_friction * (0.1 + back_upper_along__d_thoracic_lower)
         + u.w
             * (p.m_forearms
@@ -4809,8 +4897,8 @@ pub fn nonconservative_forces(
         - back_upper_force * back_upper_penetration__d_thoracic_lower
         - belt_span1_tension * belt_span1_stretch__d_thoracic_lower
         - qd.thoracic_lower * p.c_thoracic_lower;
-    // Q_nc[thoracic_upper]
-    qnc[5] = back_upper_friction * (0.1 + back_upper_along__d_thoracic_upper)
+    qnc[coordinate::thoracic_upper] = back_upper_friction
+        * (0.1 + back_upper_along__d_thoracic_upper)
         + u.w
             * (p.m_forearms
                 * (0.02 * forearms_cos - 0.12 * forearms_sin
@@ -4828,33 +4916,27 @@ pub fn nonconservative_forces(
         - back_upper_force * back_upper_penetration__d_thoracic_upper
         - belt_span1_tension * belt_span1_stretch__d_thoracic_upper
         - qd.thoracic_upper * p.c_thoracic_upper;
-    // Q_nc[chest_deflection]
-    qnc[6] = p.m_sternum * u.w * thorax_upper_cos
+    qnc[coordinate::chest_deflection] = p.m_sternum * u.w * thorax_upper_cos
         - belt_span1_tension * belt_span1_stretch__d_chest_deflection
         - qd.chest_deflection * p.c_chest;
-    // Q_nc[neck_lower]
-    qnc[7] = u.w
+    qnc[coordinate::neck_lower] = u.w
         * (p.m_head * (head_x__d_neck_lower - 0.06 * head_cos - 0.03 * head_sin)
             + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin))
         - qd.neck_lower * p.c_neck_lower;
-    // Q_nc[neck_upper]
-    qnc[8] = u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin)
+    qnc[coordinate::neck_upper] = u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin)
         - qd.neck_upper * p.c_neck_upper;
-    // Q_nc[shoulder]
-    qnc[9] = u.w
+    qnc[coordinate::shoulder] = u.w
         * (p.m_forearms
             * (0.02 * forearms_cos - 0.12 * forearms_sin + forearms_x__d_shoulder)
             + p.m_hands * (hands_x__d_shoulder - 0.05 * hands_sin)
             + p.m_upper_arms * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin))
         - qd.shoulder * p.c_shoulder;
-    // Q_nc[elbow]
-    qnc[10] = u.w
+    qnc[coordinate::elbow] = u.w
         * (p.m_forearms * (0.02 * forearms_cos - 0.12 * forearms_sin)
             + p.m_hands * (hands_x__d_elbow - 0.05 * hands_sin)) - qd.elbow * p.c_elbow;
-    // Q_nc[wrist]
-    qnc[11] = -0.05 * p.m_hands * u.w * hands_sin - qd.wrist * p.c_wrist;
-    // Q_nc[hip]
-    qnc[12] = seat_thighs_friction * (0.07 + seat_thighs_along__d_pitch_pelvis)
+    qnc[coordinate::wrist] = -0.05 * p.m_hands * u.w * hands_sin - qd.wrist * p.c_wrist;
+    qnc[coordinate::hip] = seat_thighs_friction
+        * (0.07 + seat_thighs_along__d_pitch_pelvis)
         + u.w
             * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_pitch_pelvis)
                 + p.m_shanks
@@ -4864,23 +4946,21 @@ pub fn nonconservative_forces(
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // Q_nc[knee]
-    qnc[13] = u.w
+    qnc[coordinate::knee] = u.w
         * (p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin + feet_x__d_knee)
             + p.m_shanks * (0.2 * shanks_cos - 0.06 * shanks_sin))
         - floor_heel_force * floor_heel_penetration__d_knee - qd.knee * p.c_knee
         - toeboard_force * toeboard_penetration__d_knee;
-    // Q_nc[ankle]
-    qnc[14] = u.w * p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin) - qd.ankle * p.c_ankle
-        - floor_heel_force * floor_heel_penetration__d_ankle
+    qnc[coordinate::ankle] = u.w * p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin)
+        - qd.ankle * p.c_ankle - floor_heel_force * floor_heel_penetration__d_ankle
         - toeboard_force * toeboard_penetration__d_ankle;
-    // Q_nc[belt_payout]
-    qnc[15] = belt_segment0_length__d_belt_segment0_dz * belt_span0_tension - u.u;
-    // Q_nc[slip_dring]
-    qnc[16] = belt_span1_tension - belt_dring_friction - belt_span0_tension
+    qnc[coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
+        * belt_span0_tension - u.u;
+    qnc[coordinate::slip_dring] = belt_span1_tension - belt_dring_friction
+        - belt_span0_tension
         + (688749461914693.0 / 1000000000000000.0) * p.m_webbing * u.w;
-    // Q_nc[slip_buckle]
-    qnc[17] = belt_span2_tension - belt_buckle_friction - belt_span1_tension
+    qnc[coordinate::slip_buckle] = belt_span2_tension - belt_buckle_friction
+        - belt_span1_tension
         + (282842712474619.0 / 400000000000000.0) * p.m_webbing * u.w;
 }
 
@@ -5972,13 +6052,12 @@ pub fn dynamics(
         + shanks_z_rate_rate;
     let feet_com_z_rate_rate = 0.05 * feet_sin_rate_rate - 0.03 * feet_cos_rate_rate
         + feet_z_rate_rate;
-    // M[x_pelvis, x_pelvis]
-    m[0] = p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
-        + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
-        + p.m_thorax_upper + p.m_upper_arms;
-    // M[x_pelvis, pitch_pelvis]
-    m[2] = p.m_feet * feet_com_x__d_pitch_pelvis
-        + p.m_forearms * forearms_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = p.m_feet + p.m_forearms
+        + p.m_hands + p.m_head + p.m_lumbar + p.m_neck + p.m_pelvis + p.m_shanks
+        + p.m_sternum + p.m_thighs + p.m_thorax_lower + p.m_thorax_upper
+        + p.m_upper_arms;
+    m[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
+        * feet_com_x__d_pitch_pelvis + p.m_forearms * forearms_com_x__d_pitch_pelvis
         + p.m_hands * hands_com_x__d_pitch_pelvis + p.m_head * head_com_x__d_pitch_pelvis
         + p.m_lumbar * abdomen_com_x__d_pitch_pelvis
         + p.m_neck * neck_com_x__d_pitch_pelvis
@@ -5989,59 +6068,52 @@ pub fn dynamics(
         + p.m_thorax_lower * thorax_lower_com_x__d_pitch_pelvis
         + p.m_thorax_upper * thorax_upper_com_x__d_pitch_pelvis
         + p.m_upper_arms * upper_arms_com_x__d_pitch_pelvis;
-    // M[x_pelvis, lumbar]
-    m[3] = p.m_forearms * forearms_com_x__d_lumbar + p.m_hands * hands_com_x__d_lumbar
+    m[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_forearms
+        * forearms_com_x__d_lumbar + p.m_hands * hands_com_x__d_lumbar
         + p.m_head * head_com_x__d_lumbar + p.m_lumbar * abdomen_com_x__d_lumbar
         + p.m_neck * neck_com_x__d_lumbar + p.m_sternum * sternum_x__d_lumbar
         + p.m_thorax_lower * thorax_lower_com_x__d_lumbar
         + p.m_thorax_upper * thorax_upper_com_x__d_lumbar
         + p.m_upper_arms * upper_arms_com_x__d_lumbar;
-    // M[x_pelvis, thoracic_lower]
-    m[4] = p.m_forearms * forearms_com_x__d_thoracic_lower
-        + p.m_hands * hands_com_x__d_thoracic_lower
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
+        * forearms_com_x__d_thoracic_lower + p.m_hands * hands_com_x__d_thoracic_lower
         + p.m_head * head_com_x__d_thoracic_lower
         + p.m_neck * neck_com_x__d_thoracic_lower
         + p.m_sternum * sternum_x__d_thoracic_lower
         + p.m_thorax_lower * thorax_lower_com_x__d_thoracic_lower
         + p.m_thorax_upper * thorax_upper_com_x__d_thoracic_lower
         + p.m_upper_arms * upper_arms_com_x__d_thoracic_lower;
-    // M[x_pelvis, thoracic_upper]
-    m[5] = p.m_forearms * forearms_com_x__d_thoracic_upper
-        + p.m_hands * hands_com_x__d_thoracic_upper
+    m[coordinate::x_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
+        * forearms_com_x__d_thoracic_upper + p.m_hands * hands_com_x__d_thoracic_upper
         + p.m_head * head_com_x__d_thoracic_upper
         + p.m_neck * neck_com_x__d_thoracic_upper
         + p.m_sternum * sternum_x__d_thoracic_upper
         + p.m_thorax_upper * thorax_upper_com_x__d_thoracic_upper
         + p.m_upper_arms * upper_arms_com_x__d_thoracic_upper;
-    // M[x_pelvis, chest_deflection]
-    m[6] = p.m_sternum * thorax_upper_cos;
-    // M[x_pelvis, neck_lower]
-    m[7] = p.m_head * head_com_x__d_neck_lower + p.m_neck * neck_com_x__d_neck_lower;
-    // M[x_pelvis, neck_upper]
-    m[8] = p.m_head * head_com_x__d_neck_upper;
-    // M[x_pelvis, shoulder]
-    m[9] = p.m_forearms * forearms_com_x__d_shoulder
-        + p.m_hands * hands_com_x__d_shoulder
+    m[coordinate::x_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
+        * thorax_upper_cos;
+    m[coordinate::x_pelvis * NQ + coordinate::neck_lower] = p.m_head
+        * head_com_x__d_neck_lower + p.m_neck * neck_com_x__d_neck_lower;
+    m[coordinate::x_pelvis * NQ + coordinate::neck_upper] = p.m_head
+        * head_com_x__d_neck_upper;
+    m[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_forearms
+        * forearms_com_x__d_shoulder + p.m_hands * hands_com_x__d_shoulder
         + p.m_upper_arms * upper_arms_com_x__d_shoulder;
-    // M[x_pelvis, elbow]
-    m[10] = p.m_forearms * forearms_com_x__d_elbow + p.m_hands * hands_com_x__d_elbow;
-    // M[x_pelvis, wrist]
-    m[11] = -0.05 * p.m_hands * hands_sin;
-    // M[x_pelvis, hip]
-    m[12] = p.m_feet * feet_com_x__d_pitch_pelvis
-        + p.m_shanks * shanks_com_x__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::elbow] = p.m_forearms
+        * forearms_com_x__d_elbow + p.m_hands * hands_com_x__d_elbow;
+    m[coordinate::x_pelvis * NQ + coordinate::wrist] = -0.05 * p.m_hands * hands_sin;
+    m[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_feet
+        * feet_com_x__d_pitch_pelvis + p.m_shanks * shanks_com_x__d_pitch_pelvis
         + p.m_thighs * thighs_com_x__d_pitch_pelvis;
-    // M[x_pelvis, knee]
-    m[13] = p.m_feet * feet_com_x__d_knee + p.m_shanks * shanks_com_x__d_knee;
-    // M[x_pelvis, ankle]
-    m[14] = p.m_feet * feet_com_x__d_ankle;
-    // M[z_pelvis, z_pelvis]
-    m[19] = p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
-        + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
-        + p.m_thorax_upper + p.m_upper_arms;
-    // M[z_pelvis, pitch_pelvis]
-    m[20] = p.m_feet * feet_com_z__d_pitch_pelvis
-        + p.m_forearms * forearms_com_z__d_pitch_pelvis
+    m[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_feet * feet_com_x__d_knee
+        + p.m_shanks * shanks_com_x__d_knee;
+    m[coordinate::x_pelvis * NQ + coordinate::ankle] = p.m_feet * feet_com_x__d_ankle;
+    m[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = p.m_feet + p.m_forearms
+        + p.m_hands + p.m_head + p.m_lumbar + p.m_neck + p.m_pelvis + p.m_shanks
+        + p.m_sternum + p.m_thighs + p.m_thorax_lower + p.m_thorax_upper
+        + p.m_upper_arms;
+    m[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
+        * feet_com_z__d_pitch_pelvis + p.m_forearms * forearms_com_z__d_pitch_pelvis
         + p.m_hands * hands_com_z__d_pitch_pelvis + p.m_head * head_com_z__d_pitch_pelvis
         + p.m_lumbar * abdomen_com_z__d_pitch_pelvis
         + p.m_neck * neck_com_z__d_pitch_pelvis
@@ -6052,54 +6124,47 @@ pub fn dynamics(
         + p.m_thorax_lower * thorax_lower_com_z__d_pitch_pelvis
         + p.m_thorax_upper * thorax_upper_com_z__d_pitch_pelvis
         + p.m_upper_arms * upper_arms_com_z__d_pitch_pelvis;
-    // M[z_pelvis, lumbar]
-    m[21] = p.m_forearms * forearms_com_z__d_lumbar + p.m_hands * hands_com_z__d_lumbar
+    m[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_forearms
+        * forearms_com_z__d_lumbar + p.m_hands * hands_com_z__d_lumbar
         + p.m_head * head_com_z__d_lumbar + p.m_lumbar * abdomen_com_z__d_lumbar
         + p.m_neck * neck_com_z__d_lumbar + p.m_sternum * sternum_z__d_lumbar
         + p.m_thorax_lower * thorax_lower_com_z__d_lumbar
         + p.m_thorax_upper * thorax_upper_com_z__d_lumbar
         + p.m_upper_arms * upper_arms_com_z__d_lumbar;
-    // M[z_pelvis, thoracic_lower]
-    m[22] = p.m_forearms * forearms_com_z__d_thoracic_lower
-        + p.m_hands * hands_com_z__d_thoracic_lower
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
+        * forearms_com_z__d_thoracic_lower + p.m_hands * hands_com_z__d_thoracic_lower
         + p.m_head * head_com_z__d_thoracic_lower
         + p.m_neck * neck_com_z__d_thoracic_lower
         + p.m_sternum * sternum_z__d_thoracic_lower
         + p.m_thorax_lower * thorax_lower_com_z__d_thoracic_lower
         + p.m_thorax_upper * thorax_upper_com_z__d_thoracic_lower
         + p.m_upper_arms * upper_arms_com_z__d_thoracic_lower;
-    // M[z_pelvis, thoracic_upper]
-    m[23] = p.m_forearms * forearms_com_z__d_thoracic_upper
-        + p.m_hands * hands_com_z__d_thoracic_upper
+    m[coordinate::z_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
+        * forearms_com_z__d_thoracic_upper + p.m_hands * hands_com_z__d_thoracic_upper
         + p.m_head * head_com_z__d_thoracic_upper
         + p.m_neck * neck_com_z__d_thoracic_upper
         + p.m_sternum * sternum_z__d_thoracic_upper
         + p.m_thorax_upper * thorax_upper_com_z__d_thoracic_upper
         + p.m_upper_arms * upper_arms_com_z__d_thoracic_upper;
-    // M[z_pelvis, chest_deflection]
-    m[24] = p.m_sternum * thorax_upper_sin;
-    // M[z_pelvis, neck_lower]
-    m[25] = p.m_head * head_com_z__d_neck_lower + p.m_neck * neck_com_z__d_neck_lower;
-    // M[z_pelvis, neck_upper]
-    m[26] = p.m_head * head_com_z__d_neck_upper;
-    // M[z_pelvis, shoulder]
-    m[27] = p.m_forearms * forearms_com_z__d_shoulder
-        + p.m_hands * hands_com_z__d_shoulder
+    m[coordinate::z_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
+        * thorax_upper_sin;
+    m[coordinate::z_pelvis * NQ + coordinate::neck_lower] = p.m_head
+        * head_com_z__d_neck_lower + p.m_neck * neck_com_z__d_neck_lower;
+    m[coordinate::z_pelvis * NQ + coordinate::neck_upper] = p.m_head
+        * head_com_z__d_neck_upper;
+    m[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_forearms
+        * forearms_com_z__d_shoulder + p.m_hands * hands_com_z__d_shoulder
         + p.m_upper_arms * upper_arms_com_z__d_shoulder;
-    // M[z_pelvis, elbow]
-    m[28] = p.m_forearms * forearms_com_z__d_elbow + p.m_hands * hands_com_z__d_elbow;
-    // M[z_pelvis, wrist]
-    m[29] = 0.05 * p.m_hands * hands_cos;
-    // M[z_pelvis, hip]
-    m[30] = p.m_feet * feet_com_z__d_pitch_pelvis
-        + p.m_shanks * shanks_com_z__d_pitch_pelvis
+    m[coordinate::z_pelvis * NQ + coordinate::elbow] = p.m_forearms
+        * forearms_com_z__d_elbow + p.m_hands * hands_com_z__d_elbow;
+    m[coordinate::z_pelvis * NQ + coordinate::wrist] = 0.05 * p.m_hands * hands_cos;
+    m[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_feet
+        * feet_com_z__d_pitch_pelvis + p.m_shanks * shanks_com_z__d_pitch_pelvis
         + p.m_thighs * thighs_com_z__d_pitch_pelvis;
-    // M[z_pelvis, knee]
-    m[31] = p.m_feet * feet_com_z__d_knee + p.m_shanks * shanks_com_z__d_knee;
-    // M[z_pelvis, ankle]
-    m[32] = p.m_feet * feet_com_z__d_ankle;
-    // M[pitch_pelvis, pitch_pelvis]
-    m[38] = p.m_feet
+    m[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_feet * feet_com_z__d_knee
+        + p.m_shanks * shanks_com_z__d_knee;
+    m[coordinate::z_pelvis * NQ + coordinate::ankle] = p.m_feet * feet_com_z__d_ankle;
+    m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_pitch_pelvis
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_pitch_pelvis)
         + p.m_forearms
@@ -6143,8 +6208,7 @@ pub fn dynamics(
         + p.i_feet + p.i_forearms + p.i_hands + p.i_head + p.i_lumbar + p.i_neck
         + p.i_pelvis + p.i_shanks + p.i_sternum + p.i_thighs + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[pitch_pelvis, lumbar]
-    m[39] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_lumbar
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_lumbar)
         + p.m_hands
@@ -6173,8 +6237,7 @@ pub fn dynamics(
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_lumbar)
         + p.i_forearms + p.i_hands + p.i_head + p.i_lumbar + p.i_neck + p.i_sternum
         + p.i_thorax_lower + p.i_thorax_upper + p.i_upper_arms;
-    // M[pitch_pelvis, thoracic_lower]
-    m[40] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_thoracic_lower
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_thoracic_lower)
         + p.m_hands
@@ -6202,8 +6265,7 @@ pub fn dynamics(
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_thoracic_lower)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[pitch_pelvis, thoracic_upper]
-    m[41] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -6227,24 +6289,20 @@ pub fn dynamics(
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_thoracic_upper)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper
         + p.i_upper_arms;
-    // M[pitch_pelvis, chest_deflection]
-    m[42] = p.m_sternum
+    m[coordinate::pitch_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_pitch_pelvis
             + thorax_upper_sin * sternum_z__d_pitch_pelvis);
-    // M[pitch_pelvis, neck_lower]
-    m[43] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_lower
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_pitch_pelvis * neck_com_x__d_neck_lower
                 + neck_com_z__d_pitch_pelvis * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[pitch_pelvis, neck_upper]
-    m[44] = p.m_head
+    m[coordinate::pitch_pelvis * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_pitch_pelvis * head_com_x__d_neck_upper
             + head_com_z__d_pitch_pelvis * head_com_z__d_neck_upper) + p.i_head;
-    // M[pitch_pelvis, shoulder]
-    m[45] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_shoulder
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -6254,20 +6312,17 @@ pub fn dynamics(
             * (upper_arms_com_x__d_pitch_pelvis * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_pitch_pelvis * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[pitch_pelvis, elbow]
-    m[46] = p.m_forearms
+    m[coordinate::pitch_pelvis * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x__d_elbow
             + forearms_com_z__d_pitch_pelvis * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_pitch_pelvis * hands_com_x__d_elbow
                 + hands_com_z__d_pitch_pelvis * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[pitch_pelvis, wrist]
-    m[47] = p.m_hands
+    m[coordinate::pitch_pelvis * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_pitch_pelvis
             - 0.05 * hands_sin * hands_com_x__d_pitch_pelvis) + p.i_hands;
-    // M[pitch_pelvis, hip]
-    m[48] = p.m_feet
+    m[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_pitch_pelvis
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_pitch_pelvis)
         + p.m_shanks
@@ -6277,20 +6332,17 @@ pub fn dynamics(
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis) + p.i_feet
         + p.i_shanks + p.i_thighs;
-    // M[pitch_pelvis, knee]
-    m[49] = p.m_feet
+    m[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_knee
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_knee)
         + p.m_shanks
             * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
                 + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_feet
         + p.i_shanks;
-    // M[pitch_pelvis, ankle]
-    m[50] = p.m_feet
+    m[coordinate::pitch_pelvis * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_ankle
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_ankle) + p.i_feet;
-    // M[lumbar, lumbar]
-    m[57] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_lumbar
             + forearms_com_z__d_lumbar * forearms_com_z__d_lumbar)
         + p.m_hands
@@ -6319,8 +6371,7 @@ pub fn dynamics(
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_lumbar) + p.i_forearms
         + p.i_hands + p.i_head + p.i_lumbar + p.i_neck + p.i_sternum + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[lumbar, thoracic_lower]
-    m[58] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_thoracic_lower
             + forearms_com_z__d_lumbar * forearms_com_z__d_thoracic_lower)
         + p.m_hands
@@ -6346,8 +6397,7 @@ pub fn dynamics(
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_thoracic_lower)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_lower
         + p.i_thorax_upper + p.i_upper_arms;
-    // M[lumbar, thoracic_upper]
-    m[59] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_lumbar * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -6370,23 +6420,19 @@ pub fn dynamics(
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_thoracic_upper)
         + p.i_forearms + p.i_hands + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper
         + p.i_upper_arms;
-    // M[lumbar, chest_deflection]
-    m[60] = p.m_sternum
+    m[coordinate::lumbar * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_lumbar
             + thorax_upper_sin * sternum_z__d_lumbar);
-    // M[lumbar, neck_lower]
-    m[61] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_lower
             + head_com_z__d_lumbar * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_lumbar * neck_com_x__d_neck_lower
                 + neck_com_z__d_lumbar * neck_com_z__d_neck_lower) + p.i_head + p.i_neck;
-    // M[lumbar, neck_upper]
-    m[62] = p.m_head
+    m[coordinate::lumbar * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_lumbar * head_com_x__d_neck_upper
             + head_com_z__d_lumbar * head_com_z__d_neck_upper) + p.i_head;
-    // M[lumbar, shoulder]
-    m[63] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_shoulder
             + forearms_com_z__d_lumbar * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -6396,20 +6442,17 @@ pub fn dynamics(
             * (upper_arms_com_x__d_lumbar * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[lumbar, elbow]
-    m[64] = p.m_forearms
+    m[coordinate::lumbar * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x__d_elbow
             + forearms_com_z__d_lumbar * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_lumbar * hands_com_x__d_elbow
                 + hands_com_z__d_lumbar * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[lumbar, wrist]
-    m[65] = p.m_hands
+    m[coordinate::lumbar * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_lumbar
             - 0.05 * hands_sin * hands_com_x__d_lumbar) + p.i_hands;
-    // M[thoracic_lower, thoracic_lower]
-    m[76] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_thoracic_lower
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_thoracic_lower)
         + p.m_hands
@@ -6440,8 +6483,7 @@ pub fn dynamics(
                     * upper_arms_com_z__d_thoracic_lower) + p.i_forearms + p.i_hands
         + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_lower + p.i_thorax_upper
         + p.i_upper_arms;
-    // M[thoracic_lower, thoracic_upper]
-    m[77] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -6466,24 +6508,20 @@ pub fn dynamics(
                 + upper_arms_com_z__d_thoracic_lower
                     * upper_arms_com_z__d_thoracic_upper) + p.i_forearms + p.i_hands
         + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper + p.i_upper_arms;
-    // M[thoracic_lower, chest_deflection]
-    m[78] = p.m_sternum
+    m[coordinate::thoracic_lower * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_thoracic_lower
             + thorax_upper_sin * sternum_z__d_thoracic_lower);
-    // M[thoracic_lower, neck_lower]
-    m[79] = p.m_head
+    m[coordinate::thoracic_lower * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_thoracic_lower * head_com_x__d_neck_lower
             + head_com_z__d_thoracic_lower * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_thoracic_lower * neck_com_x__d_neck_lower
                 + neck_com_z__d_thoracic_lower * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[thoracic_lower, neck_upper]
-    m[80] = p.m_head
+    m[coordinate::thoracic_lower * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_thoracic_lower * head_com_x__d_neck_upper
             + head_com_z__d_thoracic_lower * head_com_z__d_neck_upper) + p.i_head;
-    // M[thoracic_lower, shoulder]
-    m[81] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_shoulder
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -6493,20 +6531,17 @@ pub fn dynamics(
             * (upper_arms_com_x__d_thoracic_lower * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_thoracic_lower * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[thoracic_lower, elbow]
-    m[82] = p.m_forearms
+    m[coordinate::thoracic_lower * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x__d_elbow
             + forearms_com_z__d_thoracic_lower * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_thoracic_lower * hands_com_x__d_elbow
                 + hands_com_z__d_thoracic_lower * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[thoracic_lower, wrist]
-    m[83] = p.m_hands
+    m[coordinate::thoracic_lower * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_thoracic_lower
             - 0.05 * hands_sin * hands_com_x__d_thoracic_lower) + p.i_hands;
-    // M[thoracic_upper, thoracic_upper]
-    m[95] = p.m_forearms
+    m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper * forearms_com_x__d_thoracic_upper
             + forearms_com_z__d_thoracic_upper * forearms_com_z__d_thoracic_upper)
         + p.m_hands
@@ -6531,24 +6566,20 @@ pub fn dynamics(
                 + upper_arms_com_z__d_thoracic_upper
                     * upper_arms_com_z__d_thoracic_upper) + p.i_forearms + p.i_hands
         + p.i_head + p.i_neck + p.i_sternum + p.i_thorax_upper + p.i_upper_arms;
-    // M[thoracic_upper, chest_deflection]
-    m[96] = p.m_sternum
+    m[coordinate::thoracic_upper * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * sternum_x__d_thoracic_upper
             + thorax_upper_sin * sternum_z__d_thoracic_upper);
-    // M[thoracic_upper, neck_lower]
-    m[97] = p.m_head
+    m[coordinate::thoracic_upper * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_thoracic_upper * head_com_x__d_neck_lower
             + head_com_z__d_thoracic_upper * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_thoracic_upper * neck_com_x__d_neck_lower
                 + neck_com_z__d_thoracic_upper * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[thoracic_upper, neck_upper]
-    m[98] = p.m_head
+    m[coordinate::thoracic_upper * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_thoracic_upper * head_com_x__d_neck_upper
             + head_com_z__d_thoracic_upper * head_com_z__d_neck_upper) + p.i_head;
-    // M[thoracic_upper, shoulder]
-    m[99] = p.m_forearms
+    m[coordinate::thoracic_upper * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper * forearms_com_x__d_shoulder
             + forearms_com_z__d_thoracic_upper * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -6558,39 +6589,32 @@ pub fn dynamics(
             * (upper_arms_com_x__d_thoracic_upper * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_thoracic_upper * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[thoracic_upper, elbow]
-    m[100] = p.m_forearms
+    m[coordinate::thoracic_upper * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper * forearms_com_x__d_elbow
             + forearms_com_z__d_thoracic_upper * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_thoracic_upper * hands_com_x__d_elbow
                 + hands_com_z__d_thoracic_upper * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[thoracic_upper, wrist]
-    m[101] = p.m_hands
+    m[coordinate::thoracic_upper * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_thoracic_upper
             - 0.05 * hands_sin * hands_com_x__d_thoracic_upper) + p.i_hands;
-    // M[chest_deflection, chest_deflection]
-    m[114] = p.m_sternum
+    m[coordinate::chest_deflection * NQ + coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * thorax_upper_cos + thorax_upper_sin * thorax_upper_sin);
-    // M[neck_lower, neck_lower]
-    m[133] = p.m_head
+    m[coordinate::neck_lower * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_neck_lower * head_com_x__d_neck_lower
             + head_com_z__d_neck_lower * head_com_z__d_neck_lower)
         + p.m_neck
             * (neck_com_x__d_neck_lower * neck_com_x__d_neck_lower
                 + neck_com_z__d_neck_lower * neck_com_z__d_neck_lower) + p.i_head
         + p.i_neck;
-    // M[neck_lower, neck_upper]
-    m[134] = p.m_head
+    m[coordinate::neck_lower * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_lower * head_com_x__d_neck_upper
             + head_com_z__d_neck_lower * head_com_z__d_neck_upper) + p.i_head;
-    // M[neck_upper, neck_upper]
-    m[152] = p.m_head
+    m[coordinate::neck_upper * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_upper * head_com_x__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z__d_neck_upper) + p.i_head;
-    // M[shoulder, shoulder]
-    m[171] = p.m_forearms
+    m[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_shoulder * forearms_com_x__d_shoulder
             + forearms_com_z__d_shoulder * forearms_com_z__d_shoulder)
         + p.m_hands
@@ -6600,35 +6624,29 @@ pub fn dynamics(
             * (upper_arms_com_x__d_shoulder * upper_arms_com_x__d_shoulder
                 + upper_arms_com_z__d_shoulder * upper_arms_com_z__d_shoulder)
         + p.i_forearms + p.i_hands + p.i_upper_arms;
-    // M[shoulder, elbow]
-    m[172] = p.m_forearms
+    m[coordinate::shoulder * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_shoulder * forearms_com_x__d_elbow
             + forearms_com_z__d_shoulder * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_shoulder * hands_com_x__d_elbow
                 + hands_com_z__d_shoulder * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[shoulder, wrist]
-    m[173] = p.m_hands
+    m[coordinate::shoulder * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_shoulder
             - 0.05 * hands_sin * hands_com_x__d_shoulder) + p.i_hands;
-    // M[elbow, elbow]
-    m[190] = p.m_forearms
+    m[coordinate::elbow * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow * forearms_com_x__d_elbow
             + forearms_com_z__d_elbow * forearms_com_z__d_elbow)
         + p.m_hands
             * (hands_com_x__d_elbow * hands_com_x__d_elbow
                 + hands_com_z__d_elbow * hands_com_z__d_elbow) + p.i_forearms
         + p.i_hands;
-    // M[elbow, wrist]
-    m[191] = p.m_hands
+    m[coordinate::elbow * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_cos * hands_com_z__d_elbow
             - 0.05 * hands_sin * hands_com_x__d_elbow) + p.i_hands;
-    // M[wrist, wrist]
-    m[209] = p.m_hands
+    m[coordinate::wrist * NQ + coordinate::wrist] = p.m_hands
         * (0.0025 * hands_cos * hands_cos + 0.0025 * hands_sin * hands_sin) + p.i_hands;
-    // M[hip, hip]
-    m[228] = p.m_feet
+    m[coordinate::hip * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_pitch_pelvis
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_pitch_pelvis)
         + p.m_shanks
@@ -6638,173 +6656,166 @@ pub fn dynamics(
             * (thighs_com_x__d_pitch_pelvis * thighs_com_x__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis * thighs_com_z__d_pitch_pelvis) + p.i_feet
         + p.i_shanks + p.i_thighs;
-    // M[hip, knee]
-    m[229] = p.m_feet
+    m[coordinate::hip * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_knee
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_knee)
         + p.m_shanks
             * (shanks_com_x__d_pitch_pelvis * shanks_com_x__d_knee
                 + shanks_com_z__d_pitch_pelvis * shanks_com_z__d_knee) + p.i_feet
         + p.i_shanks;
-    // M[hip, ankle]
-    m[230] = p.m_feet
+    m[coordinate::hip * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_pitch_pelvis * feet_com_x__d_ankle
             + feet_com_z__d_pitch_pelvis * feet_com_z__d_ankle) + p.i_feet;
-    // M[knee, knee]
-    m[247] = p.m_feet
+    m[coordinate::knee * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_knee * feet_com_x__d_knee
             + feet_com_z__d_knee * feet_com_z__d_knee)
         + p.m_shanks
             * (shanks_com_x__d_knee * shanks_com_x__d_knee
                 + shanks_com_z__d_knee * shanks_com_z__d_knee) + p.i_feet + p.i_shanks;
-    // M[knee, ankle]
-    m[248] = p.m_feet
+    m[coordinate::knee * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_knee * feet_com_x__d_ankle
             + feet_com_z__d_knee * feet_com_z__d_ankle) + p.i_feet;
-    // M[ankle, ankle]
-    m[266] = p.m_feet
+    m[coordinate::ankle * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_ankle * feet_com_x__d_ankle
             + feet_com_z__d_ankle * feet_com_z__d_ankle) + p.i_feet;
-    // M[belt_payout, belt_payout]
-    m[285] = p.m_actuator;
-    // M[slip_dring, slip_dring]
-    m[304] = 0.9999999999999998 * p.m_webbing;
-    // M[slip_buckle, slip_buckle]
-    m[323] = 0.9999999999999999 * p.m_webbing;
-    // M[pitch_pelvis, x_pelvis]
-    m[36] = m[2];
-    // M[lumbar, x_pelvis]
-    m[54] = m[3];
-    // M[thoracic_lower, x_pelvis]
-    m[72] = m[4];
-    // M[thoracic_upper, x_pelvis]
-    m[90] = m[5];
-    // M[chest_deflection, x_pelvis]
-    m[108] = m[6];
-    // M[neck_lower, x_pelvis]
-    m[126] = m[7];
-    // M[neck_upper, x_pelvis]
-    m[144] = m[8];
-    // M[shoulder, x_pelvis]
-    m[162] = m[9];
-    // M[elbow, x_pelvis]
-    m[180] = m[10];
-    // M[wrist, x_pelvis]
-    m[198] = m[11];
-    // M[hip, x_pelvis]
-    m[216] = m[12];
-    // M[knee, x_pelvis]
-    m[234] = m[13];
-    // M[ankle, x_pelvis]
-    m[252] = m[14];
-    // M[pitch_pelvis, z_pelvis]
-    m[37] = m[20];
-    // M[lumbar, z_pelvis]
-    m[55] = m[21];
-    // M[thoracic_lower, z_pelvis]
-    m[73] = m[22];
-    // M[thoracic_upper, z_pelvis]
-    m[91] = m[23];
-    // M[chest_deflection, z_pelvis]
-    m[109] = m[24];
-    // M[neck_lower, z_pelvis]
-    m[127] = m[25];
-    // M[neck_upper, z_pelvis]
-    m[145] = m[26];
-    // M[shoulder, z_pelvis]
-    m[163] = m[27];
-    // M[elbow, z_pelvis]
-    m[181] = m[28];
-    // M[wrist, z_pelvis]
-    m[199] = m[29];
-    // M[hip, z_pelvis]
-    m[217] = m[30];
-    // M[knee, z_pelvis]
-    m[235] = m[31];
-    // M[ankle, z_pelvis]
-    m[253] = m[32];
-    // M[lumbar, pitch_pelvis]
-    m[56] = m[39];
-    // M[thoracic_lower, pitch_pelvis]
-    m[74] = m[40];
-    // M[thoracic_upper, pitch_pelvis]
-    m[92] = m[41];
-    // M[chest_deflection, pitch_pelvis]
-    m[110] = m[42];
-    // M[neck_lower, pitch_pelvis]
-    m[128] = m[43];
-    // M[neck_upper, pitch_pelvis]
-    m[146] = m[44];
-    // M[shoulder, pitch_pelvis]
-    m[164] = m[45];
-    // M[elbow, pitch_pelvis]
-    m[182] = m[46];
-    // M[wrist, pitch_pelvis]
-    m[200] = m[47];
-    // M[hip, pitch_pelvis]
-    m[218] = m[48];
-    // M[knee, pitch_pelvis]
-    m[236] = m[49];
-    // M[ankle, pitch_pelvis]
-    m[254] = m[50];
-    // M[thoracic_lower, lumbar]
-    m[75] = m[58];
-    // M[thoracic_upper, lumbar]
-    m[93] = m[59];
-    // M[chest_deflection, lumbar]
-    m[111] = m[60];
-    // M[neck_lower, lumbar]
-    m[129] = m[61];
-    // M[neck_upper, lumbar]
-    m[147] = m[62];
-    // M[shoulder, lumbar]
-    m[165] = m[63];
-    // M[elbow, lumbar]
-    m[183] = m[64];
-    // M[wrist, lumbar]
-    m[201] = m[65];
-    // M[thoracic_upper, thoracic_lower]
-    m[94] = m[77];
-    // M[chest_deflection, thoracic_lower]
-    m[112] = m[78];
-    // M[neck_lower, thoracic_lower]
-    m[130] = m[79];
-    // M[neck_upper, thoracic_lower]
-    m[148] = m[80];
-    // M[shoulder, thoracic_lower]
-    m[166] = m[81];
-    // M[elbow, thoracic_lower]
-    m[184] = m[82];
-    // M[wrist, thoracic_lower]
-    m[202] = m[83];
-    // M[chest_deflection, thoracic_upper]
-    m[113] = m[96];
-    // M[neck_lower, thoracic_upper]
-    m[131] = m[97];
-    // M[neck_upper, thoracic_upper]
-    m[149] = m[98];
-    // M[shoulder, thoracic_upper]
-    m[167] = m[99];
-    // M[elbow, thoracic_upper]
-    m[185] = m[100];
-    // M[wrist, thoracic_upper]
-    m[203] = m[101];
-    // M[neck_upper, neck_lower]
-    m[151] = m[134];
-    // M[elbow, shoulder]
-    m[189] = m[172];
-    // M[wrist, shoulder]
-    m[207] = m[173];
-    // M[wrist, elbow]
-    m[208] = m[191];
-    // M[knee, hip]
-    m[246] = m[229];
-    // M[ankle, hip]
-    m[264] = m[230];
-    // M[ankle, knee]
-    m[265] = m[248];
-    // f[x_pelvis]
-    f[0] = 0.9395743517859316 * back_lower_force
+    m[coordinate::belt_payout * NQ + coordinate::belt_payout] = p.m_actuator;
+    m[coordinate::slip_dring * NQ + coordinate::slip_dring] = 0.9999999999999998
+        * p.m_webbing;
+    m[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = 0.9999999999999999
+        * p.m_webbing;
+    m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis
+        * NQ + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::wrist];
+    m[coordinate::hip * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::x_pelvis] = m[coordinate::x_pelvis * NQ
+        + coordinate::ankle];
+    m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::pitch_pelvis];
+    m[coordinate::lumbar * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::lumbar];
+    m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis
+        * NQ + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::wrist];
+    m[coordinate::hip * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::z_pelvis] = m[coordinate::z_pelvis * NQ
+        + coordinate::ankle];
+    m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::lumbar];
+    m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::wrist];
+    m[coordinate::hip * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::hip];
+    m[coordinate::knee * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::pitch_pelvis] = m[coordinate::pitch_pelvis
+        * NQ + coordinate::ankle];
+    m[coordinate::thoracic_lower * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic_lower];
+    m[coordinate::thoracic_upper * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::lumbar] = m[coordinate::lumbar * NQ
+        + coordinate::wrist];
+    m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::thoracic_upper];
+    m[coordinate::chest_deflection * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::thoracic_lower] = m[coordinate::thoracic_lower
+        * NQ + coordinate::wrist];
+    m[coordinate::chest_deflection * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::chest_deflection];
+    m[coordinate::neck_lower * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::neck_lower];
+    m[coordinate::neck_upper * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::neck_upper];
+    m[coordinate::shoulder * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::shoulder];
+    m[coordinate::elbow * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::thoracic_upper] = m[coordinate::thoracic_upper
+        * NQ + coordinate::wrist];
+    m[coordinate::neck_upper * NQ + coordinate::neck_lower] = m[coordinate::neck_lower
+        * NQ + coordinate::neck_upper];
+    m[coordinate::elbow * NQ + coordinate::shoulder] = m[coordinate::shoulder * NQ
+        + coordinate::elbow];
+    m[coordinate::wrist * NQ + coordinate::shoulder] = m[coordinate::shoulder * NQ
+        + coordinate::wrist];
+    m[coordinate::wrist * NQ + coordinate::elbow] = m[coordinate::elbow * NQ
+        + coordinate::wrist];
+    m[coordinate::knee * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::knee];
+    m[coordinate::ankle * NQ + coordinate::hip] = m[coordinate::hip * NQ
+        + coordinate::ankle];
+    m[coordinate::ankle * NQ + coordinate::knee] = m[coordinate::knee * NQ
+        + coordinate::ankle];
+    f[coordinate::x_pelvis] = 0.9395743517859316 * back_lower_force
         + 0.3423449100922144 * back_lower_friction
         + 0.9395743517859316 * back_upper_force
         + 0.3423449100922144 * back_upper_friction
@@ -6824,8 +6835,7 @@ pub fn dynamics(
             * (p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
                 + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
                 + p.m_thorax_upper + p.m_upper_arms);
-    // f[z_pelvis]
-    f[1] = p.m_feet * (-9.81 - feet_com_z_rate_rate)
+    f[coordinate::z_pelvis] = p.m_feet * (-9.81 - feet_com_z_rate_rate)
         + p.m_forearms * (-9.81 - forearms_com_z_rate_rate)
         + p.m_hands * (-9.81 - hands_com_z_rate_rate)
         + p.m_head * (-9.81 - head_com_z_rate_rate)
@@ -6846,8 +6856,7 @@ pub fn dynamics(
         - belt_span2_tension * belt_span2_stretch__d_z_pelvis + floor_heel_force
         + 0.05704979053851295 * knee_bolster_force + seat_pelvis_force
         + seat_thighs_force + 0.5432512781572744 * toeboard_force;
-    // f[pitch_pelvis]
-    f[2] = p.m_feet
+    f[coordinate::pitch_pelvis] = p.m_feet
         * (-feet_com_x__d_pitch_pelvis * feet_com_x_rate_rate
             - feet_com_z__d_pitch_pelvis * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin - 9.81 * feet_z__d_pitch_pelvis)
@@ -6945,8 +6954,7 @@ pub fn dynamics(
         - seat_pelvis_force * seat_pelvis_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // f[lumbar]
-    f[3] = p.m_forearms
+    f[coordinate::lumbar] = p.m_forearms
         * (-forearms_com_x__d_lumbar * forearms_com_x_rate_rate
             - forearms_com_z__d_lumbar * forearms_com_z_rate_rate - 1.1772 * forearms_cos
             - 0.1962 * forearms_sin - 9.81 * forearms_z__d_lumbar)
@@ -7007,8 +7015,7 @@ pub fn dynamics(
         - back_upper_force * back_upper_penetration__d_lumbar
         - belt_span1_tension * belt_span1_stretch__d_lumbar - q.lumbar * p.k_lumbar
         - qd.lumbar * p.c_lumbar;
-    // f[thoracic_lower]
-    f[4] = p.m_forearms
+    f[coordinate::thoracic_lower] = p.m_forearms
         * (-forearms_com_x__d_thoracic_lower * forearms_com_x_rate_rate
             - forearms_com_z__d_thoracic_lower * forearms_com_z_rate_rate
             - 1.1772 * forearms_cos - 0.1962 * forearms_sin
@@ -7066,8 +7073,7 @@ pub fn dynamics(
         - back_upper_force * back_upper_penetration__d_thoracic_lower
         - belt_span1_tension * belt_span1_stretch__d_thoracic_lower
         - q.thoracic_lower * p.k_thoracic_lower - qd.thoracic_lower * p.c_thoracic_lower;
-    // f[thoracic_upper]
-    f[5] = p.m_forearms
+    f[coordinate::thoracic_upper] = p.m_forearms
         * (-forearms_com_x__d_thoracic_upper * forearms_com_x_rate_rate
             - forearms_com_z__d_thoracic_upper * forearms_com_z_rate_rate
             - 1.1772 * forearms_cos - 0.1962 * forearms_sin
@@ -7115,14 +7121,12 @@ pub fn dynamics(
         - back_upper_force * back_upper_penetration__d_thoracic_upper
         - belt_span1_tension * belt_span1_stretch__d_thoracic_upper
         - q.thoracic_upper * p.k_thoracic_upper - qd.thoracic_upper * p.c_thoracic_upper;
-    // f[chest_deflection]
-    f[6] = p.m_sternum
+    f[coordinate::chest_deflection] = p.m_sternum
         * (thorax_upper_cos * (u.w - sternum_x_rate_rate)
             + thorax_upper_sin * (-9.81 - sternum_z_rate_rate))
         - belt_span1_tension * belt_span1_stretch__d_chest_deflection
         - q.chest_deflection * p.k_chest - qd.chest_deflection * p.c_chest;
-    // f[neck_lower]
-    f[7] = p.m_head
+    f[coordinate::neck_lower] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_lower * head_com_x_rate_rate
             - head_com_z__d_neck_lower * head_com_z_rate_rate - 0.2943 * head_cos
             - 9.81 * head_z__d_neck_lower)
@@ -7133,14 +7137,12 @@ pub fn dynamics(
             * (p.m_head * (head_x__d_neck_lower - 0.06 * head_cos - 0.03 * head_sin)
                 + p.m_neck * (-0.055 * neck_cos - 0.01 * neck_sin))
         - q.neck_lower * p.k_neck_lower - qd.neck_lower * p.c_neck_lower;
-    // f[neck_upper]
-    f[8] = p.m_head
+    f[coordinate::neck_upper] = p.m_head
         * (0.5886 * head_sin - head_com_x__d_neck_upper * head_com_x_rate_rate
             - head_com_z__d_neck_upper * head_com_z_rate_rate - 0.2943 * head_cos)
         + u.w * p.m_head * (-0.06 * head_cos - 0.03 * head_sin)
         - q.neck_upper * p.k_neck_upper - qd.neck_upper * p.c_neck_upper;
-    // f[shoulder]
-    f[9] = p.m_forearms
+    f[coordinate::shoulder] = p.m_forearms
         * (-forearms_com_x__d_shoulder * forearms_com_x_rate_rate
             - forearms_com_z__d_shoulder * forearms_com_z_rate_rate
             - 1.1772 * forearms_cos - 0.1962 * forearms_sin
@@ -7159,8 +7161,7 @@ pub fn dynamics(
                 + p.m_hands * (hands_x__d_shoulder - 0.05 * hands_sin)
                 + p.m_upper_arms * (0.13 * upper_arms_cos - 0.05 * upper_arms_sin))
         - q.shoulder * p.k_shoulder - qd.shoulder * p.c_shoulder;
-    // f[elbow]
-    f[10] = p.m_forearms
+    f[coordinate::elbow] = p.m_forearms
         * (-forearms_com_x__d_elbow * forearms_com_x_rate_rate
             - forearms_com_z__d_elbow * forearms_com_z_rate_rate - 1.1772 * forearms_cos
             - 0.1962 * forearms_sin)
@@ -7172,13 +7173,11 @@ pub fn dynamics(
             * (p.m_forearms * (0.02 * forearms_cos - 0.12 * forearms_sin)
                 + p.m_hands * (hands_x__d_elbow - 0.05 * hands_sin))
         - q.elbow * p.k_elbow - qd.elbow * p.c_elbow;
-    // f[wrist]
-    f[11] = p.m_hands
+    f[coordinate::wrist] = p.m_hands
         * (hands_cos * (-0.4905 - 0.05 * hands_com_z_rate_rate)
             + hands_sin * (0.05 * hands_com_x_rate_rate - 0.05 * u.w))
         - q.wrist * p.k_wrist - qd.wrist * p.c_wrist;
-    // f[hip]
-    f[12] = p.m_feet
+    f[coordinate::hip] = p.m_feet
         * (-feet_com_x__d_pitch_pelvis * feet_com_x_rate_rate
             - feet_com_z__d_pitch_pelvis * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin - 9.81 * feet_z__d_pitch_pelvis)
@@ -7203,8 +7202,7 @@ pub fn dynamics(
         - knee_bolster_force * knee_bolster_penetration__d_pitch_pelvis
         - seat_thighs_force * seat_thighs_penetration__d_pitch_pelvis
         - toeboard_force * toeboard_penetration__d_pitch_pelvis;
-    // f[knee]
-    f[13] = p.m_feet
+    f[coordinate::knee] = p.m_feet
         * (-feet_com_x__d_knee * feet_com_x_rate_rate
             - feet_com_z__d_knee * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin - 9.81 * feet_z__d_knee)
@@ -7217,24 +7215,20 @@ pub fn dynamics(
                 + p.m_shanks * (0.2 * shanks_cos - 0.06 * shanks_sin))
         - floor_heel_force * floor_heel_penetration__d_knee - q.knee * p.k_knee
         - qd.knee * p.c_knee - toeboard_force * toeboard_penetration__d_knee;
-    // f[ankle]
-    f[14] = p.m_feet
+    f[coordinate::ankle] = p.m_feet
         * (-feet_com_x__d_ankle * feet_com_x_rate_rate
             - feet_com_z__d_ankle * feet_com_z_rate_rate - 0.4905 * feet_cos
             - 0.2943 * feet_sin) + u.w * p.m_feet * (0.03 * feet_cos - 0.05 * feet_sin)
         - q.ankle * p.k_ankle - qd.ankle * p.c_ankle
         - floor_heel_force * floor_heel_penetration__d_ankle
         - toeboard_force * toeboard_penetration__d_ankle;
-    // f[belt_payout]
-    f[15] = belt_segment0_length__d_belt_segment0_dz * belt_span0_tension
-        - 9.81 * p.m_actuator - u.u;
-    // f[slip_dring]
-    f[16] = p.m_webbing
+    f[coordinate::belt_payout] = belt_segment0_length__d_belt_segment0_dz
+        * belt_span0_tension - 9.81 * p.m_actuator - u.u;
+    f[coordinate::slip_dring] = p.m_webbing
         * ((7112244443561199000.0 / 1000000000000000000.0)
             + (688749461914693.0 / 1000000000000000.0) * u.w) + belt_span1_tension
         - belt_dring_friction - belt_span0_tension;
-    // f[slip_buckle]
-    f[17] = p.m_webbing
+    f[coordinate::slip_buckle] = p.m_webbing
         * ((282842712474619.0 / 400000000000000.0) * u.w
             - (277468700937601250.0 / 40000000000000000.0)) + belt_span2_tension
         - belt_buckle_friction - belt_span1_tension;
@@ -14105,8 +14099,8 @@ pub fn force_jacobians(
                     - qd.slip_buckle * qd.slip_buckle
                         / ((0.0001 + qd.slip_buckle * qd.slip_buckle)
                             * sqrt(0.0001 + qd.slip_buckle * qd.slip_buckle)));
-        // d f[x_pelvis] / d x_pelvis
-        df_dq[0] = 0.9395743517859316 * z.back_lower_force__d_x_pelvis
+        df_dq[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = 0.9395743517859316
+            * z.back_lower_force__d_x_pelvis
             + 0.3423449100922144 * z.back_lower_friction__d_x_pelvis
             + 0.9395743517859316 * z.back_upper_force__d_x_pelvis
             + 0.3423449100922144 * z.back_upper_friction__d_x_pelvis
@@ -14116,8 +14110,8 @@ pub fn force_jacobians(
             - z.belt_span2_tension * z.belt_span2_stretch__d_x_pelvis__d_x_pelvis
             - 0.9983713344239766 * z.knee_bolster_force__d_x_pelvis
             - 0.8395701571521511 * z.toeboard_force__d_x_pelvis;
-        // d f[x_pelvis] / d z_pelvis
-        df_dq[1] = 0.9395743517859316 * z.back_lower_force__d_z_pelvis
+        df_dq[coordinate::x_pelvis * NQ + coordinate::z_pelvis] = 0.9395743517859316
+            * z.back_lower_force__d_z_pelvis
             + 0.3423449100922144 * z.back_lower_friction__d_z_pelvis
             + 0.9395743517859316 * z.back_upper_force__d_z_pelvis
             + 0.3423449100922144 * z.back_upper_friction__d_z_pelvis
@@ -14128,8 +14122,8 @@ pub fn force_jacobians(
             - 0.9983713344239766 * z.knee_bolster_force__d_z_pelvis
             + z.seat_pelvis_friction__d_z_pelvis + z.seat_thighs_friction__d_z_pelvis
             - 0.8395701571521511 * z.toeboard_force__d_z_pelvis;
-        // d f[x_pelvis] / d pitch_pelvis
-        df_dq[2] = 0.9395743517859316 * z.back_lower_force__d_pitch_pelvis
+        df_dq[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = 0.9395743517859316
+            * z.back_lower_force__d_pitch_pelvis
             + 0.3423449100922144 * z.back_lower_friction__d_pitch_pelvis
             + 0.9395743517859316 * z.back_upper_force__d_pitch_pelvis
             + 0.3423449100922144 * z.back_upper_friction__d_pitch_pelvis
@@ -14154,8 +14148,8 @@ pub fn force_jacobians(
             + z.seat_pelvis_friction__d_pitch_pelvis
             + z.seat_thighs_friction__d_pitch_pelvis
             - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis;
-        // d f[x_pelvis] / d lumbar
-        df_dq[3] = 0.9395743517859316 * z.back_lower_force__d_lumbar
+        df_dq[coordinate::x_pelvis * NQ + coordinate::lumbar] = 0.9395743517859316
+            * z.back_lower_force__d_lumbar
             + 0.3423449100922144 * z.back_lower_friction__d_lumbar
             + 0.9395743517859316 * z.back_upper_force__d_lumbar
             + 0.3423449100922144 * z.back_upper_friction__d_lumbar
@@ -14170,8 +14164,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_lumbar
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_lumbar
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_lumbar;
-        // d f[x_pelvis] / d thoracic_lower
-        df_dq[4] = 0.9395743517859316 * z.back_lower_force__d_thoracic_lower
+        df_dq[coordinate::x_pelvis * NQ + coordinate::thoracic_lower] = 0.9395743517859316
+            * z.back_lower_force__d_thoracic_lower
             + 0.3423449100922144 * z.back_lower_friction__d_thoracic_lower
             + 0.9395743517859316 * z.back_upper_force__d_thoracic_lower
             + 0.3423449100922144 * z.back_upper_friction__d_thoracic_lower
@@ -14185,8 +14179,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_thoracic_lower
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_thoracic_lower
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_lower;
-        // d f[x_pelvis] / d thoracic_upper
-        df_dq[5] = 0.9395743517859316 * z.back_upper_force__d_thoracic_upper
+        df_dq[coordinate::x_pelvis * NQ + coordinate::thoracic_upper] = 0.9395743517859316
+            * z.back_upper_force__d_thoracic_upper
             + 0.3423449100922144 * z.back_upper_friction__d_thoracic_upper
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension * z.belt_span1_stretch__d_x_pelvis__d_thoracic_upper
@@ -14197,49 +14191,47 @@ pub fn force_jacobians(
             - p.m_sternum * z.sternum_x_rate_rate__d_thoracic_upper
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_thoracic_upper
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_upper;
-        // d f[x_pelvis] / d chest_deflection
-        df_dq[6] = z.belt_span1_tension
+        df_dq[coordinate::x_pelvis * NQ + coordinate::chest_deflection] = z
+            .belt_span1_tension
             * z.belt_segment3_length__d_belt_segment3_dx__d_chest_deflection
             - z.belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_chest_deflection
             - p.m_sternum * z.thorax_upper_cos_rate_rate;
-        // d f[x_pelvis] / d neck_lower
-        df_dq[7] = -p.m_head * z.head_com_x_rate_rate__d_neck_lower
+        df_dq[coordinate::x_pelvis * NQ + coordinate::neck_lower] = -p.m_head
+            * z.head_com_x_rate_rate__d_neck_lower
             - p.m_neck * z.neck_com_x_rate_rate__d_neck_lower;
-        // d f[x_pelvis] / d neck_upper
-        df_dq[8] = -p.m_head * z.head_com_x_rate_rate__d_neck_upper;
-        // d f[x_pelvis] / d shoulder
-        df_dq[9] = -p.m_forearms * z.forearms_com_x_rate_rate__d_shoulder
+        df_dq[coordinate::x_pelvis * NQ + coordinate::neck_upper] = -p.m_head
+            * z.head_com_x_rate_rate__d_neck_upper;
+        df_dq[coordinate::x_pelvis * NQ + coordinate::shoulder] = -p.m_forearms
+            * z.forearms_com_x_rate_rate__d_shoulder
             - p.m_hands * z.hands_com_x_rate_rate__d_shoulder
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_shoulder;
-        // d f[x_pelvis] / d elbow
-        df_dq[10] = -p.m_forearms * z.forearms_com_x_rate_rate__d_elbow
+        df_dq[coordinate::x_pelvis * NQ + coordinate::elbow] = -p.m_forearms
+            * z.forearms_com_x_rate_rate__d_elbow
             - p.m_hands * z.hands_com_x_rate_rate__d_elbow;
-        // d f[x_pelvis] / d wrist
-        df_dq[11] = -0.05 * p.m_hands * z.hands_cos_rate_rate__d_pitch_pelvis;
-        // d f[x_pelvis] / d hip
-        df_dq[12] = z.seat_thighs_friction__d_pitch_pelvis
+        df_dq[coordinate::x_pelvis * NQ + coordinate::wrist] = -0.05 * p.m_hands
+            * z.hands_cos_rate_rate__d_pitch_pelvis;
+        df_dq[coordinate::x_pelvis * NQ + coordinate::hip] = z
+            .seat_thighs_friction__d_pitch_pelvis
             - 0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis
             - p.m_shanks * z.shanks_com_x_rate_rate__d_pitch_pelvis
             - p.m_thighs * z.thighs_com_x_rate_rate__d_pitch_pelvis
             - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis;
-        // d f[x_pelvis] / d knee
-        df_dq[13] = -p.m_feet * z.feet_com_x_rate_rate__d_knee
+        df_dq[coordinate::x_pelvis * NQ + coordinate::knee] = -p.m_feet
+            * z.feet_com_x_rate_rate__d_knee
             - p.m_shanks * z.shanks_com_x_rate_rate__d_knee
             - 0.8395701571521511 * z.toeboard_force__d_knee;
-        // d f[x_pelvis] / d ankle
-        df_dq[14] = -p.m_feet * z.feet_com_x_rate_rate__d_ankle
+        df_dq[coordinate::x_pelvis * NQ + coordinate::ankle] = -p.m_feet
+            * z.feet_com_x_rate_rate__d_ankle
             - 0.8395701571521511 * z.toeboard_force__d_ankle;
-        // d f[x_pelvis] / d slip_dring
-        df_dq[16] = z.belt_span1_stretch__d_x_pelvis
-            * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[x_pelvis] / d slip_buckle
-        df_dq[17] = z.belt_span2_stretch__d_x_pelvis
-            * z.belt_span2_tension__d_belt_span2_stretch
+        df_dq[coordinate::x_pelvis * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_x_pelvis * z.belt_span1_tension__d_belt_span1_stretch;
+        df_dq[coordinate::x_pelvis * NQ + coordinate::slip_buckle] = z
+            .belt_span2_stretch__d_x_pelvis * z.belt_span2_tension__d_belt_span2_stretch
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[z_pelvis] / d x_pelvis
-        df_dq[18] = 0.3423449100922144 * z.back_lower_force__d_x_pelvis
+        df_dq[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = 0.3423449100922144
+            * z.back_lower_force__d_x_pelvis
             - 0.9395743517859316 * z.back_lower_friction__d_x_pelvis
             + 0.3423449100922144 * z.back_upper_force__d_x_pelvis
             - 0.9395743517859316 * z.back_upper_friction__d_x_pelvis
@@ -14249,8 +14241,8 @@ pub fn force_jacobians(
             - z.belt_span2_tension * z.belt_span2_stretch__d_z_pelvis__d_x_pelvis
             + 0.05704979053851295 * z.knee_bolster_force__d_x_pelvis
             + 0.5432512781572744 * z.toeboard_force__d_x_pelvis;
-        // d f[z_pelvis] / d z_pelvis
-        df_dq[19] = 0.3423449100922144 * z.back_lower_force__d_z_pelvis
+        df_dq[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = 0.3423449100922144
+            * z.back_lower_force__d_z_pelvis
             - 0.9395743517859316 * z.back_lower_friction__d_z_pelvis
             + 0.3423449100922144 * z.back_upper_force__d_z_pelvis
             - 0.9395743517859316 * z.back_upper_friction__d_z_pelvis
@@ -14262,8 +14254,8 @@ pub fn force_jacobians(
             + 0.05704979053851295 * z.knee_bolster_force__d_z_pelvis
             + z.seat_pelvis_force__d_z_pelvis + z.seat_thighs_force__d_z_pelvis
             + 0.5432512781572744 * z.toeboard_force__d_z_pelvis;
-        // d f[z_pelvis] / d pitch_pelvis
-        df_dq[20] = 0.3423449100922144 * z.back_lower_force__d_pitch_pelvis
+        df_dq[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = 0.3423449100922144
+            * z.back_lower_force__d_pitch_pelvis
             - 0.9395743517859316 * z.back_lower_friction__d_pitch_pelvis
             + 0.3423449100922144 * z.back_upper_force__d_pitch_pelvis
             - 0.9395743517859316 * z.back_upper_friction__d_pitch_pelvis
@@ -14288,8 +14280,8 @@ pub fn force_jacobians(
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_pitch_pelvis
             + z.seat_pelvis_force__d_pitch_pelvis + z.seat_thighs_force__d_pitch_pelvis
             + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis;
-        // d f[z_pelvis] / d lumbar
-        df_dq[21] = 0.3423449100922144 * z.back_lower_force__d_lumbar
+        df_dq[coordinate::z_pelvis * NQ + coordinate::lumbar] = 0.3423449100922144
+            * z.back_lower_force__d_lumbar
             - 0.9395743517859316 * z.back_lower_friction__d_lumbar
             + 0.3423449100922144 * z.back_upper_force__d_lumbar
             - 0.9395743517859316 * z.back_upper_friction__d_lumbar
@@ -14304,8 +14296,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_z_rate_rate__d_lumbar
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_lumbar
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_lumbar;
-        // d f[z_pelvis] / d thoracic_lower
-        df_dq[22] = 0.3423449100922144 * z.back_lower_force__d_thoracic_lower
+        df_dq[coordinate::z_pelvis * NQ + coordinate::thoracic_lower] = 0.3423449100922144
+            * z.back_lower_force__d_thoracic_lower
             - 0.9395743517859316 * z.back_lower_friction__d_thoracic_lower
             + 0.3423449100922144 * z.back_upper_force__d_thoracic_lower
             - 0.9395743517859316 * z.back_upper_friction__d_thoracic_lower
@@ -14319,8 +14311,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_z_rate_rate__d_thoracic_lower
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_thoracic_lower
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_lower;
-        // d f[z_pelvis] / d thoracic_upper
-        df_dq[23] = 0.3423449100922144 * z.back_upper_force__d_thoracic_upper
+        df_dq[coordinate::z_pelvis * NQ + coordinate::thoracic_upper] = 0.3423449100922144
+            * z.back_upper_force__d_thoracic_upper
             - 0.9395743517859316 * z.back_upper_friction__d_thoracic_upper
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_thoracic_upper
             - z.belt_span1_tension * z.belt_span1_stretch__d_z_pelvis__d_thoracic_upper
@@ -14331,53 +14323,48 @@ pub fn force_jacobians(
             - p.m_sternum * z.sternum_z_rate_rate__d_thoracic_upper
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_thoracic_upper
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_upper;
-        // d f[z_pelvis] / d chest_deflection
-        df_dq[24] = z.belt_span1_tension
+        df_dq[coordinate::z_pelvis * NQ + coordinate::chest_deflection] = z
+            .belt_span1_tension
             * z.belt_segment3_length__d_belt_segment3_dz__d_chest_deflection
             - z.belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_chest_deflection
             - p.m_sternum * z.thorax_upper_sin_rate_rate;
-        // d f[z_pelvis] / d neck_lower
-        df_dq[25] = -p.m_head * z.head_com_z_rate_rate__d_neck_lower
+        df_dq[coordinate::z_pelvis * NQ + coordinate::neck_lower] = -p.m_head
+            * z.head_com_z_rate_rate__d_neck_lower
             - p.m_neck * z.neck_com_z_rate_rate__d_neck_lower;
-        // d f[z_pelvis] / d neck_upper
-        df_dq[26] = -p.m_head * z.head_com_z_rate_rate__d_neck_upper;
-        // d f[z_pelvis] / d shoulder
-        df_dq[27] = -p.m_forearms * z.forearms_com_z_rate_rate__d_shoulder
+        df_dq[coordinate::z_pelvis * NQ + coordinate::neck_upper] = -p.m_head
+            * z.head_com_z_rate_rate__d_neck_upper;
+        df_dq[coordinate::z_pelvis * NQ + coordinate::shoulder] = -p.m_forearms
+            * z.forearms_com_z_rate_rate__d_shoulder
             - p.m_hands * z.hands_com_z_rate_rate__d_shoulder
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_shoulder;
-        // d f[z_pelvis] / d elbow
-        df_dq[28] = -p.m_forearms * z.forearms_com_z_rate_rate__d_elbow
+        df_dq[coordinate::z_pelvis * NQ + coordinate::elbow] = -p.m_forearms
+            * z.forearms_com_z_rate_rate__d_elbow
             - p.m_hands * z.hands_com_z_rate_rate__d_elbow;
-        // d f[z_pelvis] / d wrist
-        df_dq[29] = -0.05 * p.m_hands * z.hands_sin_rate_rate__d_pitch_pelvis;
-        // d f[z_pelvis] / d hip
-        df_dq[30] = z.floor_heel_force__d_pitch_pelvis
+        df_dq[coordinate::z_pelvis * NQ + coordinate::wrist] = -0.05 * p.m_hands
+            * z.hands_sin_rate_rate__d_pitch_pelvis;
+        df_dq[coordinate::z_pelvis * NQ + coordinate::hip] = z
+            .floor_heel_force__d_pitch_pelvis
             + 0.05704979053851295 * z.knee_bolster_force__d_pitch_pelvis
             - p.m_feet * z.feet_com_z_rate_rate__d_pitch_pelvis
             - p.m_shanks * z.shanks_com_z_rate_rate__d_pitch_pelvis
             - p.m_thighs * z.thighs_com_z_rate_rate__d_pitch_pelvis
             + z.seat_thighs_force__d_pitch_pelvis
             + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis;
-        // d f[z_pelvis] / d knee
-        df_dq[31] = z.floor_heel_force__d_knee
+        df_dq[coordinate::z_pelvis * NQ + coordinate::knee] = z.floor_heel_force__d_knee
             - p.m_feet * z.feet_com_z_rate_rate__d_knee
             - p.m_shanks * z.shanks_com_z_rate_rate__d_knee
             + 0.5432512781572744 * z.toeboard_force__d_knee;
-        // d f[z_pelvis] / d ankle
-        df_dq[32] = z.floor_heel_force__d_ankle
-            - p.m_feet * z.feet_com_z_rate_rate__d_ankle
+        df_dq[coordinate::z_pelvis * NQ + coordinate::ankle] = z
+            .floor_heel_force__d_ankle - p.m_feet * z.feet_com_z_rate_rate__d_ankle
             + 0.5432512781572744 * z.toeboard_force__d_ankle;
-        // d f[z_pelvis] / d slip_dring
-        df_dq[34] = z.belt_span1_stretch__d_z_pelvis
-            * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[z_pelvis] / d slip_buckle
-        df_dq[35] = z.belt_span2_stretch__d_z_pelvis
-            * z.belt_span2_tension__d_belt_span2_stretch
+        df_dq[coordinate::z_pelvis * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_z_pelvis * z.belt_span1_tension__d_belt_span1_stretch;
+        df_dq[coordinate::z_pelvis * NQ + coordinate::slip_buckle] = z
+            .belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_belt_span2_stretch
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[pitch_pelvis] / d x_pelvis
-        df_dq[36] = z.back_lower_friction__d_x_pelvis
-            * (0.1 + z.back_lower_along__d_pitch_pelvis)
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = z
+            .back_lower_friction__d_x_pelvis * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis * z.back_lower_force__d_x_pelvis
             + z.back_upper_friction__d_x_pelvis
                 * (0.1 + z.back_upper_along__d_pitch_pelvis)
@@ -14389,9 +14376,8 @@ pub fn force_jacobians(
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_x_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis;
-        // d f[pitch_pelvis] / d z_pelvis
-        df_dq[37] = z.back_lower_friction__d_z_pelvis
-            * (0.1 + z.back_lower_along__d_pitch_pelvis)
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = z
+            .back_lower_friction__d_z_pelvis * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis * z.back_lower_force__d_z_pelvis
             + z.back_upper_friction__d_z_pelvis
                 * (0.1 + z.back_upper_along__d_pitch_pelvis)
@@ -14410,8 +14396,7 @@ pub fn force_jacobians(
                 * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.seat_thighs_penetration__d_pitch_pelvis * z.seat_thighs_force__d_z_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_z_pelvis;
-        // d f[pitch_pelvis] / d pitch_pelvis
-        df_dq[38] = u.w
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = u.w
             * (p.m_hands
                 * (z.hands_x__d_pitch_pelvis__d_pitch_pelvis - 0.05 * z.hands_cos)
                 + p.m_feet * z.feet_x__d_pitch_pelvis__d_pitch_pelvis
@@ -14594,8 +14579,7 @@ pub fn force_jacobians(
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_pitch_pelvis
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[pitch_pelvis] / d lumbar
-        df_dq[39] = p.m_hands
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_lumbar - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_lumbar * z.hands_com_z_rate_rate
@@ -14697,8 +14681,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[pitch_pelvis] / d thoracic_lower
-        df_dq[40] = p.m_hands
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic_lower] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_thoracic_lower - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_pitch_pelvis
@@ -14808,8 +14791,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[pitch_pelvis] / d thoracic_upper
-        df_dq[41] = p.m_hands
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic_upper] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_thoracic_upper - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_pitch_pelvis
@@ -14898,8 +14880,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[pitch_pelvis] / d chest_deflection
-        df_dq[42] = p.m_sternum
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
             * (-z.sternum_x__d_pitch_pelvis * z.thorax_upper_cos_rate_rate
                 - z.sternum_z__d_pitch_pelvis * z.thorax_upper_sin_rate_rate)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
@@ -14908,8 +14889,7 @@ pub fn force_jacobians(
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_pitch_pelvis__d_chest_deflection
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[pitch_pelvis] / d neck_lower
-        df_dq[43] = p.m_head
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_lower] = p.m_head
             * (u.w * z.head_x__d_pitch_pelvis__d_neck_lower
                 - z.head_com_x__d_neck_lower * z.head_com_z_rate_rate
                 - z.head_com_x__d_pitch_pelvis * z.head_com_x_rate_rate__d_neck_lower
@@ -14926,16 +14906,14 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[pitch_pelvis] / d neck_upper
-        df_dq[44] = p.m_head
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_z_rate_rate
                 - z.head_com_x__d_pitch_pelvis * z.head_com_x_rate_rate__d_neck_upper
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_pitch_pelvis * z.head_com_z_rate_rate__d_neck_upper)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[pitch_pelvis] / d shoulder
-        df_dq[45] = p.m_hands
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_pitch_pelvis * z.hands_com_x_rate_rate__d_shoulder
@@ -14965,8 +14943,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[pitch_pelvis] / d elbow
-        df_dq[46] = p.m_hands
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::elbow] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin - z.hands_com_x__d_elbow * z.hands_com_z_rate_rate
                 - z.hands_com_x__d_pitch_pelvis * z.hands_com_x_rate_rate__d_elbow
@@ -14983,16 +14960,14 @@ pub fn force_jacobians(
                         * z.forearms_com_z_rate_rate__d_elbow)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[pitch_pelvis] / d wrist
-        df_dq[47] = p.m_hands
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::wrist] = p.m_hands
             * (z.hands_cos * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 + z.hands_sin * (0.4905 + 0.05 * z.hands_com_z_rate_rate)
                 - 0.05 * z.hands_com_x__d_pitch_pelvis
                     * z.hands_cos_rate_rate__d_pitch_pelvis
                 - 0.05 * z.hands_com_z__d_pitch_pelvis
                     * z.hands_sin_rate_rate__d_pitch_pelvis);
-        // d f[pitch_pelvis] / d hip
-        df_dq[48] = p.m_feet
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_feet
             * (z.feet_com_x__d_pitch_pelvis
                 * (-z.feet_com_x_rate_rate__d_pitch_pelvis - z.feet_com_z_rate_rate)
                 + u.w * z.feet_x__d_pitch_pelvis__d_pitch_pelvis
@@ -15039,8 +15014,7 @@ pub fn force_jacobians(
             - z.thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_pitch_pelvis;
-        // d f[pitch_pelvis] / d knee
-        df_dq[49] = p.m_feet
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_feet
             * (u.w * z.feet_x__d_pitch_pelvis__d_knee
                 - z.feet_com_x__d_knee * z.feet_com_z_rate_rate
                 - z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_knee
@@ -15060,8 +15034,7 @@ pub fn force_jacobians(
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_knee
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_knee;
-        // d f[pitch_pelvis] / d ankle
-        df_dq[50] = p.m_feet
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::ankle] = p.m_feet
             * (-z.feet_com_x__d_ankle * z.feet_com_z_rate_rate
                 - z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_ankle
                 - z.feet_com_x_rate_rate * z.feet_com_x__d_pitch_pelvis__d_ankle
@@ -15072,32 +15045,29 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_ankle
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_ankle
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_ankle;
-        // d f[pitch_pelvis] / d slip_dring
-        df_dq[52] = z.belt_span1_stretch__d_pitch_pelvis
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_pitch_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[pitch_pelvis] / d slip_buckle
-        df_dq[53] = z.belt_span2_stretch__d_pitch_pelvis
+        df_dq[coordinate::pitch_pelvis * NQ + coordinate::slip_buckle] = z
+            .belt_span2_stretch__d_pitch_pelvis
             * z.belt_span2_tension__d_belt_span2_stretch
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[lumbar] / d x_pelvis
-        df_dq[54] = z.back_lower_friction__d_x_pelvis
-            * (0.1 + z.back_lower_along__d_lumbar)
+        df_dq[coordinate::lumbar * NQ + coordinate::x_pelvis] = z
+            .back_lower_friction__d_x_pelvis * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_x_pelvis
             + z.back_upper_friction__d_x_pelvis * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_x_pelvis;
-        // d f[lumbar] / d z_pelvis
-        df_dq[55] = z.back_lower_friction__d_z_pelvis
-            * (0.1 + z.back_lower_along__d_lumbar)
+        df_dq[coordinate::lumbar * NQ + coordinate::z_pelvis] = z
+            .back_lower_friction__d_z_pelvis * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_z_pelvis
             + z.back_upper_friction__d_z_pelvis * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_z_pelvis;
-        // d f[lumbar] / d pitch_pelvis
-        df_dq[56] = p.m_hands
+        df_dq[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_hands
             * (z.hands_com_x__d_lumbar
                 * (-z.hands_com_x_rate_rate__d_pitch_pelvis - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_lumbar - 0.05 * z.hands_cos)
@@ -15199,8 +15169,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[lumbar] / d lumbar
-        df_dq[57] = p.m_hands
+        df_dq[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_hands
             * (z.hands_com_x__d_lumbar
                 * (-z.hands_com_x_rate_rate__d_lumbar - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_lumbar - 0.05 * z.hands_cos)
@@ -15297,8 +15266,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[lumbar] / d thoracic_lower
-        df_dq[58] = p.m_hands
+        df_dq[coordinate::lumbar * NQ + coordinate::thoracic_lower] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_thoracic_lower - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_lumbar * z.hands_com_x_rate_rate__d_thoracic_lower
@@ -15397,8 +15365,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[lumbar] / d thoracic_upper
-        df_dq[59] = p.m_hands
+        df_dq[coordinate::lumbar * NQ + coordinate::thoracic_upper] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_thoracic_upper - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_lumbar * z.hands_com_x_rate_rate__d_thoracic_upper
@@ -15477,16 +15444,14 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[lumbar] / d chest_deflection
-        df_dq[60] = p.m_sternum
+        df_dq[coordinate::lumbar * NQ + coordinate::chest_deflection] = p.m_sternum
             * (-z.sternum_x__d_lumbar * z.thorax_upper_cos_rate_rate
                 - z.sternum_z__d_lumbar * z.thorax_upper_sin_rate_rate)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_chest_deflection
             - z.belt_span1_tension * z.belt_span1_stretch__d_lumbar__d_chest_deflection
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[lumbar] / d neck_lower
-        df_dq[61] = p.m_head
+        df_dq[coordinate::lumbar * NQ + coordinate::neck_lower] = p.m_head
             * (u.w * z.head_x__d_pitch_pelvis__d_neck_lower
                 - z.head_com_x__d_lumbar * z.head_com_x_rate_rate__d_neck_lower
                 - z.head_com_x__d_neck_lower * z.head_com_z_rate_rate
@@ -15502,16 +15467,14 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[lumbar] / d neck_upper
-        df_dq[62] = p.m_head
+        df_dq[coordinate::lumbar * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_lumbar * z.head_com_x_rate_rate__d_neck_upper
                 - z.head_com_x__d_neck_upper * z.head_com_z_rate_rate
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_lumbar * z.head_com_z_rate_rate__d_neck_upper)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[lumbar] / d shoulder
-        df_dq[63] = p.m_hands
+        df_dq[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_lumbar * z.hands_com_x_rate_rate__d_shoulder
@@ -15539,8 +15502,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[lumbar] / d elbow
-        df_dq[64] = p.m_hands
+        df_dq[coordinate::lumbar * NQ + coordinate::elbow] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin - z.hands_com_x__d_elbow * z.hands_com_z_rate_rate
                 - z.hands_com_x__d_lumbar * z.hands_com_x_rate_rate__d_elbow
@@ -15555,21 +15517,18 @@ pub fn force_jacobians(
                     - z.forearms_com_z__d_lumbar * z.forearms_com_z_rate_rate__d_elbow)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[lumbar] / d wrist
-        df_dq[65] = p.m_hands
+        df_dq[coordinate::lumbar * NQ + coordinate::wrist] = p.m_hands
             * (z.hands_cos * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 + z.hands_sin * (0.4905 + 0.05 * z.hands_com_z_rate_rate)
                 - 0.05 * z.hands_com_x__d_lumbar * z.hands_cos_rate_rate__d_pitch_pelvis
                 - 0.05 * z.hands_com_z__d_lumbar
                     * z.hands_sin_rate_rate__d_pitch_pelvis);
-        // d f[lumbar] / d slip_dring
-        df_dq[70] = z.belt_span1_stretch__d_lumbar
-            * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[lumbar] / d slip_buckle
-        df_dq[71] = -z.belt_span1_stretch__d_lumbar
-            * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[thoracic_lower] / d x_pelvis
-        df_dq[72] = z.back_lower_friction__d_x_pelvis
+        df_dq[coordinate::lumbar * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_belt_span1_stretch;
+        df_dq[coordinate::lumbar * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_belt_span1_stretch;
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::x_pelvis] = z
+            .back_lower_friction__d_x_pelvis
             * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_penetration__d_thoracic_lower * z.back_lower_force__d_x_pelvis
             + z.back_upper_friction__d_x_pelvis
@@ -15577,8 +15536,8 @@ pub fn force_jacobians(
             - z.back_upper_penetration__d_thoracic_lower * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_thoracic_lower * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_lower__d_x_pelvis;
-        // d f[thoracic_lower] / d z_pelvis
-        df_dq[73] = z.back_lower_friction__d_z_pelvis
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::z_pelvis] = z
+            .back_lower_friction__d_z_pelvis
             * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_penetration__d_thoracic_lower * z.back_lower_force__d_z_pelvis
             + z.back_upper_friction__d_z_pelvis
@@ -15586,8 +15545,7 @@ pub fn force_jacobians(
             - z.back_upper_penetration__d_thoracic_lower * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_thoracic_lower * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_lower__d_z_pelvis;
-        // d f[thoracic_lower] / d pitch_pelvis
-        df_dq[74] = p.m_hands
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis] = p.m_hands
             * (z.hands_com_x__d_thoracic_lower
                 * (-z.hands_com_x_rate_rate__d_pitch_pelvis - z.hands_com_z_rate_rate)
                 + u.w
@@ -15692,8 +15650,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_lower] / d lumbar
-        df_dq[75] = p.m_hands
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::lumbar] = p.m_hands
             * (z.hands_com_x__d_thoracic_lower
                 * (-z.hands_com_x_rate_rate__d_lumbar - z.hands_com_z_rate_rate)
                 + u.w
@@ -15791,8 +15748,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_lower] / d thoracic_lower
-        df_dq[76] = p.m_hands
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower] = p.m_hands
             * (z.hands_com_x__d_thoracic_lower
                 * (-z.hands_com_x_rate_rate__d_thoracic_lower - z.hands_com_z_rate_rate)
                 + u.w
@@ -15900,8 +15856,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_lower] / d thoracic_upper
-        df_dq[77] = p.m_hands
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::thoracic_upper] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_thoracic_upper - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_thoracic_lower
@@ -15991,8 +15946,8 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_lower] / d chest_deflection
-        df_dq[78] = p.m_sternum
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::chest_deflection] = p
+            .m_sternum
             * (-z.sternum_x__d_thoracic_lower * z.thorax_upper_cos_rate_rate
                 - z.sternum_z__d_thoracic_lower * z.thorax_upper_sin_rate_rate)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
@@ -16001,8 +15956,7 @@ pub fn force_jacobians(
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_lower__d_chest_deflection
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[thoracic_lower] / d neck_lower
-        df_dq[79] = p.m_head
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::neck_lower] = p.m_head
             * (u.w * z.head_x__d_pitch_pelvis__d_neck_lower
                 - z.head_com_x__d_neck_lower * z.head_com_z_rate_rate
                 - z.head_com_x__d_thoracic_lower * z.head_com_x_rate_rate__d_neck_lower
@@ -16020,16 +15974,14 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[thoracic_lower] / d neck_upper
-        df_dq[80] = p.m_head
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_z_rate_rate
                 - z.head_com_x__d_thoracic_lower * z.head_com_x_rate_rate__d_neck_upper
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_thoracic_lower * z.head_com_z_rate_rate__d_neck_upper)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[thoracic_lower] / d shoulder
-        df_dq[81] = p.m_hands
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::shoulder] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_shoulder * z.hands_com_z_rate_rate
@@ -16059,8 +16011,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_lower] / d elbow
-        df_dq[82] = p.m_hands
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::elbow] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin - z.hands_com_x__d_elbow * z.hands_com_z_rate_rate
                 - z.hands_com_x__d_thoracic_lower * z.hands_com_x_rate_rate__d_elbow
@@ -16077,34 +16028,32 @@ pub fn force_jacobians(
                         * z.forearms_com_z_rate_rate__d_elbow)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[thoracic_lower] / d wrist
-        df_dq[83] = p.m_hands
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::wrist] = p.m_hands
             * (z.hands_cos * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 + z.hands_sin * (0.4905 + 0.05 * z.hands_com_z_rate_rate)
                 - 0.05 * z.hands_com_x__d_thoracic_lower
                     * z.hands_cos_rate_rate__d_pitch_pelvis
                 - 0.05 * z.hands_com_z__d_thoracic_lower
                     * z.hands_sin_rate_rate__d_pitch_pelvis);
-        // d f[thoracic_lower] / d slip_dring
-        df_dq[88] = z.belt_span1_stretch__d_thoracic_lower
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_thoracic_lower
             * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[thoracic_lower] / d slip_buckle
-        df_dq[89] = -z.belt_span1_stretch__d_thoracic_lower
+        df_dq[coordinate::thoracic_lower * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_thoracic_lower
             * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[thoracic_upper] / d x_pelvis
-        df_dq[90] = z.back_upper_friction__d_x_pelvis
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::x_pelvis] = z
+            .back_upper_friction__d_x_pelvis
             * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper * z.back_upper_force__d_x_pelvis
             - z.belt_span1_stretch__d_thoracic_upper * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_upper__d_x_pelvis;
-        // d f[thoracic_upper] / d z_pelvis
-        df_dq[91] = z.back_upper_friction__d_z_pelvis
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::z_pelvis] = z
+            .back_upper_friction__d_z_pelvis
             * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper * z.back_upper_force__d_z_pelvis
             - z.belt_span1_stretch__d_thoracic_upper * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension * z.belt_span1_stretch__d_thoracic_upper__d_z_pelvis;
-        // d f[thoracic_upper] / d pitch_pelvis
-        df_dq[92] = p.m_hands
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis] = p.m_hands
             * (z.hands_com_x__d_thoracic_upper
                 * (-z.hands_com_x_rate_rate__d_pitch_pelvis - z.hands_com_z_rate_rate)
                 + u.w
@@ -16189,8 +16138,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_upper] / d lumbar
-        df_dq[93] = p.m_hands
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::lumbar] = p.m_hands
             * (z.hands_com_x__d_thoracic_upper
                 * (-z.hands_com_x_rate_rate__d_lumbar - z.hands_com_z_rate_rate)
                 + u.w
@@ -16269,8 +16217,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_upper] / d thoracic_lower
-        df_dq[94] = p.m_hands
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower] = p.m_hands
             * (z.hands_com_x__d_thoracic_upper
                 * (-z.hands_com_x_rate_rate__d_thoracic_lower - z.hands_com_z_rate_rate)
                 + u.w
@@ -16358,8 +16305,7 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_upper] / d thoracic_upper
-        df_dq[95] = p.m_hands
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper] = p.m_hands
             * (z.hands_com_x__d_thoracic_upper
                 * (-z.hands_com_x_rate_rate__d_thoracic_upper - z.hands_com_z_rate_rate)
                 + u.w
@@ -16447,8 +16393,8 @@ pub fn force_jacobians(
             - z.thorax_upper_sin * p.m_thorax_upper * (-0.5886 - 0.03 * u.w)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_upper] / d chest_deflection
-        df_dq[96] = p.m_sternum
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::chest_deflection] = p
+            .m_sternum
             * (-z.sternum_x__d_thoracic_upper * z.thorax_upper_cos_rate_rate
                 - z.sternum_z__d_thoracic_upper * z.thorax_upper_sin_rate_rate)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
@@ -16457,8 +16403,7 @@ pub fn force_jacobians(
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_thoracic_upper__d_chest_deflection
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[thoracic_upper] / d neck_lower
-        df_dq[97] = p.m_head
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::neck_lower] = p.m_head
             * (u.w * z.head_x__d_pitch_pelvis__d_neck_lower
                 - z.head_com_x__d_neck_lower * z.head_com_z_rate_rate
                 - z.head_com_x__d_thoracic_upper * z.head_com_x_rate_rate__d_neck_lower
@@ -16476,16 +16421,14 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[thoracic_upper] / d neck_upper
-        df_dq[98] = p.m_head
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_z_rate_rate
                 - z.head_com_x__d_thoracic_upper * z.head_com_x_rate_rate__d_neck_upper
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_thoracic_upper * z.head_com_z_rate_rate__d_neck_upper)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[thoracic_upper] / d shoulder
-        df_dq[99] = p.m_hands
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::shoulder] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin
                 - z.hands_com_x__d_shoulder * z.hands_com_z_rate_rate
@@ -16515,8 +16458,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[thoracic_upper] / d elbow
-        df_dq[100] = p.m_hands
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::elbow] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin - z.hands_com_x__d_elbow * z.hands_com_z_rate_rate
                 - z.hands_com_x__d_thoracic_upper * z.hands_com_x_rate_rate__d_elbow
@@ -16533,32 +16475,28 @@ pub fn force_jacobians(
                         * z.forearms_com_z_rate_rate__d_elbow)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[thoracic_upper] / d wrist
-        df_dq[101] = p.m_hands
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::wrist] = p.m_hands
             * (z.hands_cos * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 + z.hands_sin * (0.4905 + 0.05 * z.hands_com_z_rate_rate)
                 - 0.05 * z.hands_com_x__d_thoracic_upper
                     * z.hands_cos_rate_rate__d_pitch_pelvis
                 - 0.05 * z.hands_com_z__d_thoracic_upper
                     * z.hands_sin_rate_rate__d_pitch_pelvis);
-        // d f[thoracic_upper] / d slip_dring
-        df_dq[106] = z.belt_span1_stretch__d_thoracic_upper
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_thoracic_upper
             * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[thoracic_upper] / d slip_buckle
-        df_dq[107] = -z.belt_span1_stretch__d_thoracic_upper
+        df_dq[coordinate::thoracic_upper * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_thoracic_upper
             * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[chest_deflection] / d x_pelvis
-        df_dq[108] = -z.belt_span1_stretch__d_chest_deflection
-            * z.belt_span1_tension__d_x_pelvis
+        df_dq[coordinate::chest_deflection * NQ + coordinate::x_pelvis] = -z
+            .belt_span1_stretch__d_chest_deflection * z.belt_span1_tension__d_x_pelvis
             - z.belt_span1_tension
                 * z.belt_segment3_length__d_chest_deflection__d_x_pelvis;
-        // d f[chest_deflection] / d z_pelvis
-        df_dq[109] = -z.belt_span1_stretch__d_chest_deflection
-            * z.belt_span1_tension__d_z_pelvis
+        df_dq[coordinate::chest_deflection * NQ + coordinate::z_pelvis] = -z
+            .belt_span1_stretch__d_chest_deflection * z.belt_span1_tension__d_z_pelvis
             - z.belt_span1_tension
                 * z.belt_segment3_length__d_chest_deflection__d_z_pelvis;
-        // d f[chest_deflection] / d pitch_pelvis
-        df_dq[110] = p.m_sternum
+        df_dq[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis] = p.m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_pitch_pelvis
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_pitch_pelvis)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
@@ -16567,16 +16505,15 @@ pub fn force_jacobians(
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_chest_deflection__d_pitch_pelvis
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[chest_deflection] / d lumbar
-        df_dq[111] = p.m_sternum
+        df_dq[coordinate::chest_deflection * NQ + coordinate::lumbar] = p.m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_lumbar
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_lumbar)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
             - z.belt_span1_stretch__d_chest_deflection * z.belt_span1_tension__d_lumbar
             - z.belt_span1_tension * z.belt_span1_stretch__d_chest_deflection__d_lumbar
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[chest_deflection] / d thoracic_lower
-        df_dq[112] = p.m_sternum
+        df_dq[coordinate::chest_deflection * NQ + coordinate::thoracic_lower] = p
+            .m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_thoracic_lower
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_thoracic_lower)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
@@ -16585,8 +16522,8 @@ pub fn force_jacobians(
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_chest_deflection__d_thoracic_lower
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[chest_deflection] / d thoracic_upper
-        df_dq[113] = p.m_sternum
+        df_dq[coordinate::chest_deflection * NQ + coordinate::thoracic_upper] = p
+            .m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_thoracic_upper
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_thoracic_upper)
             + z.thorax_upper_cos * p.m_sternum * (-9.81 - z.sternum_z_rate_rate)
@@ -16595,8 +16532,8 @@ pub fn force_jacobians(
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_chest_deflection__d_thoracic_upper
             - z.thorax_upper_sin * p.m_sternum * (u.w - z.sternum_x_rate_rate);
-        // d f[chest_deflection] / d chest_deflection
-        df_dq[114] = p.m_sternum
+        df_dq[coordinate::chest_deflection * NQ + coordinate::chest_deflection] = p
+            .m_sternum
             * (-z.thorax_upper_cos * z.thorax_upper_cos_rate_rate
                 - z.thorax_upper_sin * z.thorax_upper_sin_rate_rate)
             - z.belt_span1_stretch__d_chest_deflection
@@ -16604,14 +16541,13 @@ pub fn force_jacobians(
             - z.belt_span1_tension
                 * z.belt_span1_stretch__d_chest_deflection__d_chest_deflection
             - p.k_chest;
-        // d f[chest_deflection] / d slip_dring
-        df_dq[124] = z.belt_span1_stretch__d_chest_deflection
+        df_dq[coordinate::chest_deflection * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_chest_deflection
             * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[chest_deflection] / d slip_buckle
-        df_dq[125] = -z.belt_span1_stretch__d_chest_deflection
+        df_dq[coordinate::chest_deflection * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_chest_deflection
             * z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[neck_lower] / d pitch_pelvis
-        df_dq[128] = p.m_head
+        df_dq[coordinate::neck_lower * NQ + coordinate::pitch_pelvis] = p.m_head
             * (z.head_com_x__d_neck_lower
                 * (-z.head_com_x_rate_rate__d_pitch_pelvis - z.head_com_z_rate_rate)
                 + u.w * z.head_x__d_pitch_pelvis__d_neck_lower
@@ -16628,8 +16564,7 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[neck_lower] / d lumbar
-        df_dq[129] = p.m_head
+        df_dq[coordinate::neck_lower * NQ + coordinate::lumbar] = p.m_head
             * (z.head_com_x__d_neck_lower
                 * (-z.head_com_x_rate_rate__d_lumbar - z.head_com_z_rate_rate)
                 + u.w * z.head_x__d_pitch_pelvis__d_neck_lower
@@ -16645,8 +16580,7 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[neck_lower] / d thoracic_lower
-        df_dq[130] = p.m_head
+        df_dq[coordinate::neck_lower * NQ + coordinate::thoracic_lower] = p.m_head
             * (z.head_com_x__d_neck_lower
                 * (-z.head_com_x_rate_rate__d_thoracic_lower - z.head_com_z_rate_rate)
                 + u.w * z.head_x__d_pitch_pelvis__d_neck_lower
@@ -16664,8 +16598,7 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[neck_lower] / d thoracic_upper
-        df_dq[131] = p.m_head
+        df_dq[coordinate::neck_lower * NQ + coordinate::thoracic_upper] = p.m_head
             * (z.head_com_x__d_neck_lower
                 * (-z.head_com_x_rate_rate__d_thoracic_upper - z.head_com_z_rate_rate)
                 + u.w * z.head_x__d_pitch_pelvis__d_neck_lower
@@ -16683,8 +16616,7 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w)
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[neck_lower] / d neck_lower
-        df_dq[133] = p.m_head
+        df_dq[coordinate::neck_lower * NQ + coordinate::neck_lower] = p.m_head
             * (z.head_com_x__d_neck_lower
                 * (-z.head_com_x_rate_rate__d_neck_lower - z.head_com_z_rate_rate)
                 + u.w * z.head_x__d_pitch_pelvis__d_neck_lower
@@ -16700,64 +16632,56 @@ pub fn force_jacobians(
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_neck_lower
             + z.neck_cos * p.m_neck * (0.53955 - 0.01 * u.w)
             - z.neck_sin * p.m_neck * (-0.0981 - 0.055 * u.w);
-        // d f[neck_lower] / d neck_upper
-        df_dq[134] = p.m_head
+        df_dq[coordinate::neck_lower * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_neck_lower * z.head_com_x_rate_rate__d_neck_upper
                 - z.head_com_x__d_neck_upper * z.head_com_z_rate_rate
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_neck_lower * z.head_com_z_rate_rate__d_neck_upper)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[neck_upper] / d pitch_pelvis
-        df_dq[146] = p.m_head
+        df_dq[coordinate::neck_upper * NQ + coordinate::pitch_pelvis] = p.m_head
             * (z.head_com_x__d_neck_upper
                 * (-z.head_com_x_rate_rate__d_pitch_pelvis - z.head_com_z_rate_rate)
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_pitch_pelvis)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[neck_upper] / d lumbar
-        df_dq[147] = p.m_head
+        df_dq[coordinate::neck_upper * NQ + coordinate::lumbar] = p.m_head
             * (z.head_com_x__d_neck_upper
                 * (-z.head_com_x_rate_rate__d_lumbar - z.head_com_z_rate_rate)
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_lumbar)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[neck_upper] / d thoracic_lower
-        df_dq[148] = p.m_head
+        df_dq[coordinate::neck_upper * NQ + coordinate::thoracic_lower] = p.m_head
             * (z.head_com_x__d_neck_upper
                 * (-z.head_com_x_rate_rate__d_thoracic_lower - z.head_com_z_rate_rate)
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_thoracic_lower)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[neck_upper] / d thoracic_upper
-        df_dq[149] = p.m_head
+        df_dq[coordinate::neck_upper * NQ + coordinate::thoracic_upper] = p.m_head
             * (z.head_com_x__d_neck_upper
                 * (-z.head_com_x_rate_rate__d_thoracic_upper - z.head_com_z_rate_rate)
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_thoracic_upper)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[neck_upper] / d neck_lower
-        df_dq[151] = p.m_head
+        df_dq[coordinate::neck_upper * NQ + coordinate::neck_lower] = p.m_head
             * (z.head_com_x__d_neck_upper
                 * (-z.head_com_x_rate_rate__d_neck_lower - z.head_com_z_rate_rate)
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_neck_lower)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w);
-        // d f[neck_upper] / d neck_upper
-        df_dq[152] = p.m_head
+        df_dq[coordinate::neck_upper * NQ + coordinate::neck_upper] = p.m_head
             * (z.head_com_x__d_neck_upper
                 * (-z.head_com_x_rate_rate__d_neck_upper - z.head_com_z_rate_rate)
                 - z.head_com_x_rate_rate * z.head_com_x__d_pitch_pelvis__d_neck_upper
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_neck_upper)
             + z.head_cos * p.m_head * (0.5886 - 0.03 * u.w)
             - z.head_sin * p.m_head * (-0.2943 - 0.06 * u.w) - p.k_neck_upper;
-        // d f[shoulder] / d pitch_pelvis
-        df_dq[164] = p.m_hands
+        df_dq[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_hands
             * (z.hands_com_x__d_shoulder
                 * (-z.hands_com_x_rate_rate__d_pitch_pelvis - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
@@ -16787,8 +16711,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[shoulder] / d lumbar
-        df_dq[165] = p.m_hands
+        df_dq[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_hands
             * (z.hands_com_x__d_shoulder
                 * (-z.hands_com_x_rate_rate__d_lumbar - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
@@ -16817,8 +16740,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[shoulder] / d thoracic_lower
-        df_dq[166] = p.m_hands
+        df_dq[coordinate::shoulder * NQ + coordinate::thoracic_lower] = p.m_hands
             * (z.hands_com_x__d_shoulder
                 * (-z.hands_com_x_rate_rate__d_thoracic_lower - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
@@ -16848,8 +16770,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[shoulder] / d thoracic_upper
-        df_dq[167] = p.m_hands
+        df_dq[coordinate::shoulder * NQ + coordinate::thoracic_upper] = p.m_hands
             * (z.hands_com_x__d_shoulder
                 * (-z.hands_com_x_rate_rate__d_thoracic_upper - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
@@ -16879,8 +16800,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772)
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[shoulder] / d shoulder
-        df_dq[171] = p.m_hands
+        df_dq[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_hands
             * (z.hands_com_x__d_shoulder
                 * (-z.hands_com_x_rate_rate__d_shoulder - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_shoulder - 0.05 * z.hands_cos)
@@ -16910,8 +16830,7 @@ pub fn force_jacobians(
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772) - p.k_shoulder
             + z.upper_arms_cos * p.m_upper_arms * (-1.2753 - 0.05 * u.w)
             - z.upper_arms_sin * p.m_upper_arms * (0.13 * u.w - 0.4905);
-        // d f[shoulder] / d elbow
-        df_dq[172] = p.m_hands
+        df_dq[coordinate::shoulder * NQ + coordinate::elbow] = p.m_hands
             * (u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
                 + 0.4905 * z.hands_sin - z.hands_com_x__d_elbow * z.hands_com_z_rate_rate
                 - z.hands_com_x__d_shoulder * z.hands_com_x_rate_rate__d_elbow
@@ -16926,16 +16845,14 @@ pub fn force_jacobians(
                     - z.forearms_com_z__d_shoulder * z.forearms_com_z_rate_rate__d_elbow)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[shoulder] / d wrist
-        df_dq[173] = p.m_hands
+        df_dq[coordinate::shoulder * NQ + coordinate::wrist] = p.m_hands
             * (z.hands_cos * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 + z.hands_sin * (0.4905 + 0.05 * z.hands_com_z_rate_rate)
                 - 0.05 * z.hands_com_x__d_shoulder
                     * z.hands_cos_rate_rate__d_pitch_pelvis
                 - 0.05 * z.hands_com_z__d_shoulder
                     * z.hands_sin_rate_rate__d_pitch_pelvis);
-        // d f[elbow] / d pitch_pelvis
-        df_dq[182] = p.m_hands
+        df_dq[coordinate::elbow * NQ + coordinate::pitch_pelvis] = p.m_hands
             * (z.hands_com_x__d_elbow
                 * (-z.hands_com_x_rate_rate__d_pitch_pelvis - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
@@ -16953,8 +16870,7 @@ pub fn force_jacobians(
                         * z.forearms_com_z_rate_rate__d_pitch_pelvis)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[elbow] / d lumbar
-        df_dq[183] = p.m_hands
+        df_dq[coordinate::elbow * NQ + coordinate::lumbar] = p.m_hands
             * (z.hands_com_x__d_elbow
                 * (-z.hands_com_x_rate_rate__d_lumbar - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
@@ -16971,8 +16887,7 @@ pub fn force_jacobians(
                     - z.forearms_com_z__d_elbow * z.forearms_com_z_rate_rate__d_lumbar)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[elbow] / d thoracic_lower
-        df_dq[184] = p.m_hands
+        df_dq[coordinate::elbow * NQ + coordinate::thoracic_lower] = p.m_hands
             * (z.hands_com_x__d_elbow
                 * (-z.hands_com_x_rate_rate__d_thoracic_lower - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
@@ -16990,8 +16905,7 @@ pub fn force_jacobians(
                         * z.forearms_com_z_rate_rate__d_thoracic_lower)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[elbow] / d thoracic_upper
-        df_dq[185] = p.m_hands
+        df_dq[coordinate::elbow * NQ + coordinate::thoracic_upper] = p.m_hands
             * (z.hands_com_x__d_elbow
                 * (-z.hands_com_x_rate_rate__d_thoracic_upper - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
@@ -17009,8 +16923,7 @@ pub fn force_jacobians(
                         * z.forearms_com_z_rate_rate__d_thoracic_upper)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[elbow] / d shoulder
-        df_dq[189] = p.m_hands
+        df_dq[coordinate::elbow * NQ + coordinate::shoulder] = p.m_hands
             * (z.hands_com_x__d_elbow
                 * (-z.hands_com_x_rate_rate__d_shoulder - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
@@ -17027,8 +16940,7 @@ pub fn force_jacobians(
                     - z.forearms_com_z__d_elbow * z.forearms_com_z_rate_rate__d_shoulder)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772);
-        // d f[elbow] / d elbow
-        df_dq[190] = p.m_hands
+        df_dq[coordinate::elbow * NQ + coordinate::elbow] = p.m_hands
             * (z.hands_com_x__d_elbow
                 * (-z.hands_com_x_rate_rate__d_elbow - z.hands_com_z_rate_rate)
                 + u.w * (z.hands_x__d_pitch_pelvis__d_elbow - 0.05 * z.hands_cos)
@@ -17044,76 +16956,66 @@ pub fn force_jacobians(
                     - z.forearms_com_z__d_elbow * z.forearms_com_z_rate_rate__d_elbow)
             + z.forearms_cos * p.m_forearms * (-0.1962 - 0.12 * u.w)
             - z.forearms_sin * p.m_forearms * (0.02 * u.w - 1.1772) - p.k_elbow;
-        // d f[elbow] / d wrist
-        df_dq[191] = p.m_hands
+        df_dq[coordinate::elbow * NQ + coordinate::wrist] = p.m_hands
             * (z.hands_cos * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 + z.hands_sin * (0.4905 + 0.05 * z.hands_com_z_rate_rate)
                 - 0.05 * z.hands_com_x__d_elbow * z.hands_cos_rate_rate__d_pitch_pelvis
                 - 0.05 * z.hands_com_z__d_elbow * z.hands_sin_rate_rate__d_pitch_pelvis);
-        // d f[wrist] / d pitch_pelvis
-        df_dq[200] = z.hands_cos
+        df_dq[coordinate::wrist * NQ + coordinate::pitch_pelvis] = z.hands_cos
             * (p.m_hands * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 - 0.05 * p.m_hands * z.hands_com_z_rate_rate__d_pitch_pelvis)
             + z.hands_sin
                 * (0.05 * p.m_hands * z.hands_com_x_rate_rate__d_pitch_pelvis
                     - p.m_hands * (-0.4905 - 0.05 * z.hands_com_z_rate_rate));
-        // d f[wrist] / d lumbar
-        df_dq[201] = z.hands_cos
+        df_dq[coordinate::wrist * NQ + coordinate::lumbar] = z.hands_cos
             * (p.m_hands * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 - 0.05 * p.m_hands * z.hands_com_z_rate_rate__d_lumbar)
             + z.hands_sin
                 * (0.05 * p.m_hands * z.hands_com_x_rate_rate__d_lumbar
                     - p.m_hands * (-0.4905 - 0.05 * z.hands_com_z_rate_rate));
-        // d f[wrist] / d thoracic_lower
-        df_dq[202] = z.hands_cos
+        df_dq[coordinate::wrist * NQ + coordinate::thoracic_lower] = z.hands_cos
             * (p.m_hands * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 - 0.05 * p.m_hands * z.hands_com_z_rate_rate__d_thoracic_lower)
             + z.hands_sin
                 * (0.05 * p.m_hands * z.hands_com_x_rate_rate__d_thoracic_lower
                     - p.m_hands * (-0.4905 - 0.05 * z.hands_com_z_rate_rate));
-        // d f[wrist] / d thoracic_upper
-        df_dq[203] = z.hands_cos
+        df_dq[coordinate::wrist * NQ + coordinate::thoracic_upper] = z.hands_cos
             * (p.m_hands * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 - 0.05 * p.m_hands * z.hands_com_z_rate_rate__d_thoracic_upper)
             + z.hands_sin
                 * (0.05 * p.m_hands * z.hands_com_x_rate_rate__d_thoracic_upper
                     - p.m_hands * (-0.4905 - 0.05 * z.hands_com_z_rate_rate));
-        // d f[wrist] / d shoulder
-        df_dq[207] = z.hands_cos
+        df_dq[coordinate::wrist * NQ + coordinate::shoulder] = z.hands_cos
             * (p.m_hands * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 - 0.05 * p.m_hands * z.hands_com_z_rate_rate__d_shoulder)
             + z.hands_sin
                 * (0.05 * p.m_hands * z.hands_com_x_rate_rate__d_shoulder
                     - p.m_hands * (-0.4905 - 0.05 * z.hands_com_z_rate_rate));
-        // d f[wrist] / d elbow
-        df_dq[208] = z.hands_cos
+        df_dq[coordinate::wrist * NQ + coordinate::elbow] = z.hands_cos
             * (p.m_hands * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 - 0.05 * p.m_hands * z.hands_com_z_rate_rate__d_elbow)
             + z.hands_sin
                 * (0.05 * p.m_hands * z.hands_com_x_rate_rate__d_elbow
                     - p.m_hands * (-0.4905 - 0.05 * z.hands_com_z_rate_rate));
-        // d f[wrist] / d wrist
-        df_dq[209] = z.hands_cos
+        df_dq[coordinate::wrist * NQ + coordinate::wrist] = z.hands_cos
             * (p.m_hands * (0.05 * z.hands_com_x_rate_rate - 0.05 * u.w)
                 - 0.0025 * p.m_hands * z.hands_sin_rate_rate__d_pitch_pelvis)
             + z.hands_sin
                 * (0.0025 * p.m_hands * z.hands_cos_rate_rate__d_pitch_pelvis
                     - p.m_hands * (-0.4905 - 0.05 * z.hands_com_z_rate_rate))
             - p.k_wrist;
-        // d f[hip] / d x_pelvis
-        df_dq[216] = -z.knee_bolster_penetration__d_pitch_pelvis
-            * z.knee_bolster_force__d_x_pelvis
+        df_dq[coordinate::hip * NQ + coordinate::x_pelvis] = -z
+            .knee_bolster_penetration__d_pitch_pelvis * z.knee_bolster_force__d_x_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis;
-        // d f[hip] / d z_pelvis
-        df_dq[217] = z.seat_thighs_friction__d_z_pelvis
+        df_dq[coordinate::hip * NQ + coordinate::z_pelvis] = z
+            .seat_thighs_friction__d_z_pelvis
             * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_z_pelvis
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_z_pelvis
             - z.seat_thighs_penetration__d_pitch_pelvis * z.seat_thighs_force__d_z_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_z_pelvis;
-        // d f[hip] / d pitch_pelvis
-        df_dq[218] = p.m_feet
+        df_dq[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_feet
             * (z.feet_com_x__d_pitch_pelvis
                 * (-z.feet_com_x_rate_rate__d_pitch_pelvis - z.feet_com_z_rate_rate)
                 + u.w * z.feet_x__d_pitch_pelvis__d_pitch_pelvis
@@ -17160,8 +17062,7 @@ pub fn force_jacobians(
             - z.thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_pitch_pelvis;
-        // d f[hip] / d hip
-        df_dq[228] = p.m_feet
+        df_dq[coordinate::hip * NQ + coordinate::hip] = p.m_feet
             * (z.feet_com_x__d_pitch_pelvis
                 * (-z.feet_com_x_rate_rate__d_pitch_pelvis - z.feet_com_z_rate_rate)
                 + u.w * z.feet_x__d_pitch_pelvis__d_pitch_pelvis
@@ -17208,8 +17109,7 @@ pub fn force_jacobians(
             - z.thighs_sin * p.m_thighs * (-1.962 - 0.02 * u.w)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_pitch_pelvis
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_pitch_pelvis;
-        // d f[hip] / d knee
-        df_dq[229] = p.m_feet
+        df_dq[coordinate::hip * NQ + coordinate::knee] = p.m_feet
             * (u.w * z.feet_x__d_pitch_pelvis__d_knee
                 - z.feet_com_x__d_knee * z.feet_com_z_rate_rate
                 - z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_knee
@@ -17229,8 +17129,7 @@ pub fn force_jacobians(
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_knee
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_knee;
-        // d f[hip] / d ankle
-        df_dq[230] = p.m_feet
+        df_dq[coordinate::hip * NQ + coordinate::ankle] = p.m_feet
             * (-z.feet_com_x__d_ankle * z.feet_com_z_rate_rate
                 - z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_ankle
                 - z.feet_com_x_rate_rate * z.feet_com_x__d_pitch_pelvis__d_ankle
@@ -17241,13 +17140,12 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_ankle
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_ankle
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_ankle;
-        // d f[knee] / d x_pelvis
-        df_dq[234] = -z.toeboard_penetration__d_knee * z.toeboard_force__d_x_pelvis;
-        // d f[knee] / d z_pelvis
-        df_dq[235] = -z.floor_heel_penetration__d_knee * z.floor_heel_force__d_z_pelvis
+        df_dq[coordinate::knee * NQ + coordinate::x_pelvis] = -z
+            .toeboard_penetration__d_knee * z.toeboard_force__d_x_pelvis;
+        df_dq[coordinate::knee * NQ + coordinate::z_pelvis] = -z
+            .floor_heel_penetration__d_knee * z.floor_heel_force__d_z_pelvis
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_z_pelvis;
-        // d f[knee] / d pitch_pelvis
-        df_dq[236] = p.m_feet
+        df_dq[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_feet
             * (z.feet_com_x__d_knee
                 * (-z.feet_com_x_rate_rate__d_pitch_pelvis - z.feet_com_z_rate_rate)
                 + u.w * z.feet_x__d_pitch_pelvis__d_knee
@@ -17268,8 +17166,7 @@ pub fn force_jacobians(
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_knee
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_pitch_pelvis;
-        // d f[knee] / d hip
-        df_dq[246] = p.m_feet
+        df_dq[coordinate::knee * NQ + coordinate::hip] = p.m_feet
             * (z.feet_com_x__d_knee
                 * (-z.feet_com_x_rate_rate__d_pitch_pelvis - z.feet_com_z_rate_rate)
                 + u.w * z.feet_x__d_pitch_pelvis__d_knee
@@ -17290,8 +17187,7 @@ pub fn force_jacobians(
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_knee
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_pitch_pelvis;
-        // d f[knee] / d knee
-        df_dq[247] = p.m_feet
+        df_dq[coordinate::knee * NQ + coordinate::knee] = p.m_feet
             * (z.feet_com_x__d_knee
                 * (-z.feet_com_x_rate_rate__d_knee - z.feet_com_z_rate_rate)
                 + u.w * z.feet_x__d_pitch_pelvis__d_knee
@@ -17311,8 +17207,7 @@ pub fn force_jacobians(
             - z.shanks_sin * p.m_shanks * (0.2 * u.w - 0.5886)
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_knee
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_knee;
-        // d f[knee] / d ankle
-        df_dq[248] = p.m_feet
+        df_dq[coordinate::knee * NQ + coordinate::ankle] = p.m_feet
             * (-z.feet_com_x__d_ankle * z.feet_com_z_rate_rate
                 - z.feet_com_x__d_knee * z.feet_com_x_rate_rate__d_ankle
                 - z.feet_com_x_rate_rate * z.feet_com_x__d_pitch_pelvis__d_ankle
@@ -17323,13 +17218,12 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_knee * z.floor_heel_force__d_ankle
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_ankle
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_ankle;
-        // d f[ankle] / d x_pelvis
-        df_dq[252] = -z.toeboard_penetration__d_ankle * z.toeboard_force__d_x_pelvis;
-        // d f[ankle] / d z_pelvis
-        df_dq[253] = -z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_z_pelvis
+        df_dq[coordinate::ankle * NQ + coordinate::x_pelvis] = -z
+            .toeboard_penetration__d_ankle * z.toeboard_force__d_x_pelvis;
+        df_dq[coordinate::ankle * NQ + coordinate::z_pelvis] = -z
+            .floor_heel_penetration__d_ankle * z.floor_heel_force__d_z_pelvis
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_z_pelvis;
-        // d f[ankle] / d pitch_pelvis
-        df_dq[254] = p.m_feet
+        df_dq[coordinate::ankle * NQ + coordinate::pitch_pelvis] = p.m_feet
             * (z.feet_com_x__d_ankle
                 * (-z.feet_com_x_rate_rate__d_pitch_pelvis - z.feet_com_z_rate_rate)
                 - z.feet_com_x_rate_rate * z.feet_com_x__d_pitch_pelvis__d_ankle
@@ -17340,8 +17234,7 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_pitch_pelvis
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_ankle
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_pitch_pelvis;
-        // d f[ankle] / d hip
-        df_dq[264] = p.m_feet
+        df_dq[coordinate::ankle * NQ + coordinate::hip] = p.m_feet
             * (z.feet_com_x__d_ankle
                 * (-z.feet_com_x_rate_rate__d_pitch_pelvis - z.feet_com_z_rate_rate)
                 - z.feet_com_x_rate_rate * z.feet_com_x__d_pitch_pelvis__d_ankle
@@ -17352,8 +17245,7 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_pitch_pelvis
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_ankle
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_pitch_pelvis;
-        // d f[ankle] / d knee
-        df_dq[265] = p.m_feet
+        df_dq[coordinate::ankle * NQ + coordinate::knee] = p.m_feet
             * (z.feet_com_x__d_ankle
                 * (-z.feet_com_x_rate_rate__d_knee - z.feet_com_z_rate_rate)
                 - z.feet_com_x_rate_rate * z.feet_com_x__d_pitch_pelvis__d_ankle
@@ -17364,8 +17256,7 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_knee
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_ankle
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_knee;
-        // d f[ankle] / d ankle
-        df_dq[266] = p.m_feet
+        df_dq[coordinate::ankle * NQ + coordinate::ankle] = p.m_feet
             * (z.feet_com_x__d_ankle
                 * (-z.feet_com_x_rate_rate__d_ankle - z.feet_com_z_rate_rate)
                 - z.feet_com_x_rate_rate * z.feet_com_x__d_pitch_pelvis__d_ankle
@@ -17376,72 +17267,67 @@ pub fn force_jacobians(
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_ankle - p.k_ankle
             - z.toeboard_force * z.toeboard_penetration__d_pitch_pelvis__d_ankle
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_ankle;
-        // d f[belt_payout] / d belt_payout
-        df_dq[285] = z.belt_segment0_length__d_belt_segment0_dz
+        df_dq[coordinate::belt_payout * NQ + coordinate::belt_payout] = z
+            .belt_segment0_length__d_belt_segment0_dz
             * z.belt_span0_tension__d_belt_payout
             + z.belt_span0_tension
                 * z.belt_segment0_length__d_belt_segment0_dz__d_belt_payout;
-        // d f[belt_payout] / d slip_dring
-        df_dq[286] = z.belt_segment0_length__d_belt_segment0_dz
+        df_dq[coordinate::belt_payout * NQ + coordinate::slip_dring] = z
+            .belt_segment0_length__d_belt_segment0_dz
             * z.belt_span0_tension__d_belt_span0_stretch;
-        // d f[slip_dring] / d x_pelvis
-        df_dq[288] = z.belt_span1_tension__d_x_pelvis
-            - z.belt_dring_friction__d_x_pelvis;
-        // d f[slip_dring] / d z_pelvis
-        df_dq[289] = z.belt_span1_tension__d_z_pelvis
-            - z.belt_dring_friction__d_z_pelvis;
-        // d f[slip_dring] / d pitch_pelvis
-        df_dq[290] = z.belt_span1_tension__d_pitch_pelvis
-            - z.belt_dring_friction__d_pitch_pelvis;
-        // d f[slip_dring] / d lumbar
-        df_dq[291] = z.belt_span1_tension__d_lumbar - z.belt_dring_friction__d_lumbar;
-        // d f[slip_dring] / d thoracic_lower
-        df_dq[292] = z.belt_span1_tension__d_thoracic_lower
+        df_dq[coordinate::slip_dring * NQ + coordinate::x_pelvis] = z
+            .belt_span1_tension__d_x_pelvis - z.belt_dring_friction__d_x_pelvis;
+        df_dq[coordinate::slip_dring * NQ + coordinate::z_pelvis] = z
+            .belt_span1_tension__d_z_pelvis - z.belt_dring_friction__d_z_pelvis;
+        df_dq[coordinate::slip_dring * NQ + coordinate::pitch_pelvis] = z
+            .belt_span1_tension__d_pitch_pelvis - z.belt_dring_friction__d_pitch_pelvis;
+        df_dq[coordinate::slip_dring * NQ + coordinate::lumbar] = z
+            .belt_span1_tension__d_lumbar - z.belt_dring_friction__d_lumbar;
+        df_dq[coordinate::slip_dring * NQ + coordinate::thoracic_lower] = z
+            .belt_span1_tension__d_thoracic_lower
             - z.belt_dring_friction__d_thoracic_lower;
-        // d f[slip_dring] / d thoracic_upper
-        df_dq[293] = z.belt_span1_tension__d_thoracic_upper
+        df_dq[coordinate::slip_dring * NQ + coordinate::thoracic_upper] = z
+            .belt_span1_tension__d_thoracic_upper
             - z.belt_dring_friction__d_thoracic_upper;
-        // d f[slip_dring] / d chest_deflection
-        df_dq[294] = z.belt_span1_tension__d_chest_deflection;
-        // d f[slip_dring] / d belt_payout
-        df_dq[303] = -z.belt_dring_friction__d_belt_payout
-            - z.belt_span0_tension__d_belt_payout;
-        // d f[slip_dring] / d slip_dring
-        df_dq[304] = -z.belt_dring_friction__d_slip_dring
+        df_dq[coordinate::slip_dring * NQ + coordinate::chest_deflection] = z
+            .belt_span1_tension__d_chest_deflection;
+        df_dq[coordinate::slip_dring * NQ + coordinate::belt_payout] = -z
+            .belt_dring_friction__d_belt_payout - z.belt_span0_tension__d_belt_payout;
+        df_dq[coordinate::slip_dring * NQ + coordinate::slip_dring] = -z
+            .belt_dring_friction__d_slip_dring
             - z.belt_span0_tension__d_belt_span0_stretch
             - z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[slip_dring] / d slip_buckle
-        df_dq[305] = z.belt_span1_tension__d_belt_span1_stretch;
-        // d f[slip_buckle] / d x_pelvis
-        df_dq[306] = z.belt_span2_tension__d_x_pelvis
-            - z.belt_buckle_friction__d_x_pelvis - z.belt_span1_tension__d_x_pelvis;
-        // d f[slip_buckle] / d z_pelvis
-        df_dq[307] = z.belt_span2_tension__d_z_pelvis
-            - z.belt_buckle_friction__d_z_pelvis - z.belt_span1_tension__d_z_pelvis;
-        // d f[slip_buckle] / d pitch_pelvis
-        df_dq[308] = z.belt_span2_tension__d_pitch_pelvis
-            - z.belt_buckle_friction__d_pitch_pelvis
+        df_dq[coordinate::slip_dring * NQ + coordinate::slip_buckle] = z
+            .belt_span1_tension__d_belt_span1_stretch;
+        df_dq[coordinate::slip_buckle * NQ + coordinate::x_pelvis] = z
+            .belt_span2_tension__d_x_pelvis - z.belt_buckle_friction__d_x_pelvis
+            - z.belt_span1_tension__d_x_pelvis;
+        df_dq[coordinate::slip_buckle * NQ + coordinate::z_pelvis] = z
+            .belt_span2_tension__d_z_pelvis - z.belt_buckle_friction__d_z_pelvis
+            - z.belt_span1_tension__d_z_pelvis;
+        df_dq[coordinate::slip_buckle * NQ + coordinate::pitch_pelvis] = z
+            .belt_span2_tension__d_pitch_pelvis - z.belt_buckle_friction__d_pitch_pelvis
             - z.belt_span1_tension__d_pitch_pelvis;
-        // d f[slip_buckle] / d lumbar
-        df_dq[309] = -z.belt_buckle_friction__d_lumbar - z.belt_span1_tension__d_lumbar;
-        // d f[slip_buckle] / d thoracic_lower
-        df_dq[310] = -z.belt_buckle_friction__d_thoracic_lower
+        df_dq[coordinate::slip_buckle * NQ + coordinate::lumbar] = -z
+            .belt_buckle_friction__d_lumbar - z.belt_span1_tension__d_lumbar;
+        df_dq[coordinate::slip_buckle * NQ + coordinate::thoracic_lower] = -z
+            .belt_buckle_friction__d_thoracic_lower
             - z.belt_span1_tension__d_thoracic_lower;
-        // d f[slip_buckle] / d thoracic_upper
-        df_dq[311] = -z.belt_buckle_friction__d_thoracic_upper
+        df_dq[coordinate::slip_buckle * NQ + coordinate::thoracic_upper] = -z
+            .belt_buckle_friction__d_thoracic_upper
             - z.belt_span1_tension__d_thoracic_upper;
-        // d f[slip_buckle] / d chest_deflection
-        df_dq[312] = -z.belt_buckle_friction__d_chest_deflection
+        df_dq[coordinate::slip_buckle * NQ + coordinate::chest_deflection] = -z
+            .belt_buckle_friction__d_chest_deflection
             - z.belt_span1_tension__d_chest_deflection;
-        // d f[slip_buckle] / d slip_dring
-        df_dq[322] = z.belt_span1_tension__d_belt_span1_stretch
+        df_dq[coordinate::slip_buckle * NQ + coordinate::slip_dring] = z
+            .belt_span1_tension__d_belt_span1_stretch
             - z.belt_buckle_friction__d_slip_dring;
-        // d f[slip_buckle] / d slip_buckle
-        df_dq[323] = z.belt_buckle_friction__d_slip_dring
+        df_dq[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = z
+            .belt_buckle_friction__d_slip_dring
             - z.belt_span1_tension__d_belt_span1_stretch
             - z.belt_span2_tension__d_belt_span2_stretch;
-        // d f[x_pelvis] / d x_pelvis_dot
-        df_dqd[0] = 0.9395743517859316 * z.back_lower_force__d_x_pelvis_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::x_pelvis] = 0.9395743517859316
+            * z.back_lower_force__d_x_pelvis_dot
             + 0.3423449100922144 * z.back_lower_friction__d_x_pelvis_dot
             + 0.9395743517859316 * z.back_upper_force__d_x_pelvis_dot
             + 0.3423449100922144 * z.back_upper_friction__d_x_pelvis_dot
@@ -17451,8 +17337,8 @@ pub fn force_jacobians(
             + z.seat_pelvis_friction__d_seat_pelvis_slip_rate
             + z.seat_thighs_friction__d_seat_thighs_slip_rate
             - 0.8395701571521511 * z.toeboard_force__d_x_pelvis_dot;
-        // d f[x_pelvis] / d z_pelvis_dot
-        df_dqd[1] = 0.9395743517859316 * z.back_lower_force__d_z_pelvis_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::z_pelvis] = 0.9395743517859316
+            * z.back_lower_force__d_z_pelvis_dot
             + 0.3423449100922144 * z.back_lower_friction__d_z_pelvis_dot
             + 0.9395743517859316 * z.back_upper_force__d_z_pelvis_dot
             + 0.3423449100922144 * z.back_upper_friction__d_z_pelvis_dot
@@ -17462,8 +17348,8 @@ pub fn force_jacobians(
             + z.seat_pelvis_friction__d_z_pelvis_dot
             + z.seat_thighs_friction__d_z_pelvis_dot
             - 0.8395701571521511 * z.toeboard_force__d_z_pelvis_dot;
-        // d f[x_pelvis] / d pitch_pelvis_dot
-        df_dqd[2] = 0.9395743517859316 * z.back_lower_force__d_pitch_pelvis_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = 0.9395743517859316
+            * z.back_lower_force__d_pitch_pelvis_dot
             + 0.3423449100922144 * z.back_lower_friction__d_pitch_pelvis_dot
             + 0.9395743517859316 * z.back_upper_force__d_pitch_pelvis_dot
             + 0.3423449100922144 * z.back_upper_friction__d_pitch_pelvis_dot
@@ -17486,8 +17372,8 @@ pub fn force_jacobians(
             + z.seat_pelvis_friction__d_pitch_pelvis_dot
             + z.seat_thighs_friction__d_pitch_pelvis_dot
             - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[x_pelvis] / d lumbar_dot
-        df_dqd[3] = 0.9395743517859316 * z.back_lower_force__d_lumbar_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::lumbar] = 0.9395743517859316
+            * z.back_lower_force__d_lumbar_dot
             + 0.3423449100922144 * z.back_lower_friction__d_lumbar_dot
             + 0.9395743517859316 * z.back_upper_force__d_lumbar_dot
             + 0.3423449100922144 * z.back_upper_friction__d_lumbar_dot
@@ -17501,8 +17387,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_lumbar_dot
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_lumbar_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_lumbar_dot;
-        // d f[x_pelvis] / d thoracic_lower_dot
-        df_dqd[4] = 0.9395743517859316 * z.back_lower_force__d_thoracic_lower_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::thoracic_lower] = 0.9395743517859316
+            * z.back_lower_force__d_thoracic_lower_dot
             + 0.3423449100922144 * z.back_lower_friction__d_thoracic_lower_dot
             + 0.9395743517859316 * z.back_upper_force__d_thoracic_lower_dot
             + 0.3423449100922144 * z.back_upper_friction__d_thoracic_lower_dot
@@ -17516,8 +17402,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_x_rate_rate__d_thoracic_lower_dot
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_thoracic_lower_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot;
-        // d f[x_pelvis] / d thoracic_upper_dot
-        df_dqd[5] = 0.9395743517859316 * z.back_upper_force__d_thoracic_upper_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::thoracic_upper] = 0.9395743517859316
+            * z.back_upper_force__d_thoracic_upper_dot
             + 0.3423449100922144 * z.back_upper_friction__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_thoracic_upper_dot
@@ -17528,48 +17414,48 @@ pub fn force_jacobians(
             - p.m_sternum * z.sternum_x_rate_rate__d_thoracic_upper_dot
             - p.m_thorax_upper * z.thorax_upper_com_x_rate_rate__d_thoracic_upper_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_thoracic_upper_dot;
-        // d f[x_pelvis] / d chest_deflection_dot
-        df_dqd[6] = -z.belt_span1_stretch__d_x_pelvis
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::chest_deflection] = -z
+            .belt_span1_stretch__d_x_pelvis
             * z.belt_span1_tension__d_chest_deflection_dot
             - 2.0 * p.m_sternum * z.thorax_upper_cos_rate;
-        // d f[x_pelvis] / d neck_lower_dot
-        df_dqd[7] = -p.m_head * z.head_com_x_rate_rate__d_neck_lower_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::neck_lower] = -p.m_head
+            * z.head_com_x_rate_rate__d_neck_lower_dot
             - p.m_neck * z.neck_com_x_rate_rate__d_neck_lower_dot;
-        // d f[x_pelvis] / d neck_upper_dot
-        df_dqd[8] = -p.m_head * z.head_com_x_rate_rate__d_neck_upper_dot;
-        // d f[x_pelvis] / d shoulder_dot
-        df_dqd[9] = -p.m_forearms * z.forearms_com_x_rate_rate__d_shoulder_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::neck_upper] = -p.m_head
+            * z.head_com_x_rate_rate__d_neck_upper_dot;
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::shoulder] = -p.m_forearms
+            * z.forearms_com_x_rate_rate__d_shoulder_dot
             - p.m_hands * z.hands_com_x_rate_rate__d_shoulder_dot
             - p.m_upper_arms * z.upper_arms_com_x_rate_rate__d_shoulder_dot;
-        // d f[x_pelvis] / d elbow_dot
-        df_dqd[10] = -p.m_forearms * z.forearms_com_x_rate_rate__d_elbow_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::elbow] = -p.m_forearms
+            * z.forearms_com_x_rate_rate__d_elbow_dot
             - p.m_hands * z.hands_com_x_rate_rate__d_elbow_dot;
-        // d f[x_pelvis] / d wrist_dot
-        df_dqd[11] = -0.05 * p.m_hands * z.hands_cos_rate_rate__d_pitch_pelvis_dot;
-        // d f[x_pelvis] / d hip_dot
-        df_dqd[12] = z.seat_thighs_friction__d_pitch_pelvis_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::wrist] = -0.05 * p.m_hands
+            * z.hands_cos_rate_rate__d_pitch_pelvis_dot;
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::hip] = z
+            .seat_thighs_friction__d_pitch_pelvis_dot
             - 0.9983713344239766 * z.knee_bolster_force__d_pitch_pelvis_dot
             - p.m_feet * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_shanks * z.shanks_com_x_rate_rate__d_pitch_pelvis_dot
             - p.m_thighs * z.thighs_com_x_rate_rate__d_pitch_pelvis_dot
             - 0.8395701571521511 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[x_pelvis] / d knee_dot
-        df_dqd[13] = -p.m_feet * z.feet_com_x_rate_rate__d_knee_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::knee] = -p.m_feet
+            * z.feet_com_x_rate_rate__d_knee_dot
             - p.m_shanks * z.shanks_com_x_rate_rate__d_knee_dot
             - 0.8395701571521511 * z.toeboard_force__d_knee_dot;
-        // d f[x_pelvis] / d ankle_dot
-        df_dqd[14] = -p.m_feet * z.feet_com_x_rate_rate__d_ankle_dot
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::ankle] = -p.m_feet
+            * z.feet_com_x_rate_rate__d_ankle_dot
             - 0.8395701571521511 * z.toeboard_force__d_ankle_dot;
-        // d f[x_pelvis] / d slip_dring_dot
-        df_dqd[16] = z.belt_span1_stretch__d_x_pelvis
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_x_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[x_pelvis] / d slip_buckle_dot
-        df_dqd[17] = z.belt_span2_stretch__d_x_pelvis
+        df_dqd[coordinate::x_pelvis * NQ + coordinate::slip_buckle] = z
+            .belt_span2_stretch__d_x_pelvis
             * z.belt_span2_tension__d_belt_span2_stretch_rate
             - z.belt_span1_stretch__d_x_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[z_pelvis] / d x_pelvis_dot
-        df_dqd[18] = 0.3423449100922144 * z.back_lower_force__d_x_pelvis_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = 0.3423449100922144
+            * z.back_lower_force__d_x_pelvis_dot
             - 0.9395743517859316 * z.back_lower_friction__d_x_pelvis_dot
             + 0.3423449100922144 * z.back_upper_force__d_x_pelvis_dot
             - 0.9395743517859316 * z.back_upper_friction__d_x_pelvis_dot
@@ -17577,8 +17463,8 @@ pub fn force_jacobians(
             - z.belt_span2_stretch__d_z_pelvis * z.belt_span2_tension__d_x_pelvis_dot
             + 0.05704979053851295 * z.knee_bolster_force__d_x_pelvis_dot
             + 0.5432512781572744 * z.toeboard_force__d_x_pelvis_dot;
-        // d f[z_pelvis] / d z_pelvis_dot
-        df_dqd[19] = 0.3423449100922144 * z.back_lower_force__d_z_pelvis_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::z_pelvis] = 0.3423449100922144
+            * z.back_lower_force__d_z_pelvis_dot
             - 0.9395743517859316 * z.back_lower_friction__d_z_pelvis_dot
             + 0.3423449100922144 * z.back_upper_force__d_z_pelvis_dot
             - 0.9395743517859316 * z.back_upper_friction__d_z_pelvis_dot
@@ -17589,8 +17475,8 @@ pub fn force_jacobians(
             - z.seat_pelvis_force__d_seat_pelvis_penetration_rate
             - z.seat_thighs_force__d_seat_thighs_penetration_rate
             + 0.5432512781572744 * z.toeboard_force__d_z_pelvis_dot;
-        // d f[z_pelvis] / d pitch_pelvis_dot
-        df_dqd[20] = 0.3423449100922144 * z.back_lower_force__d_pitch_pelvis_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = 0.3423449100922144
+            * z.back_lower_force__d_pitch_pelvis_dot
             - 0.9395743517859316 * z.back_lower_friction__d_pitch_pelvis_dot
             + 0.3423449100922144 * z.back_upper_force__d_pitch_pelvis_dot
             - 0.9395743517859316 * z.back_upper_friction__d_pitch_pelvis_dot
@@ -17614,8 +17500,8 @@ pub fn force_jacobians(
             + z.seat_pelvis_force__d_pitch_pelvis_dot
             + z.seat_thighs_force__d_pitch_pelvis_dot
             + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[z_pelvis] / d lumbar_dot
-        df_dqd[21] = 0.3423449100922144 * z.back_lower_force__d_lumbar_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::lumbar] = 0.3423449100922144
+            * z.back_lower_force__d_lumbar_dot
             - 0.9395743517859316 * z.back_lower_friction__d_lumbar_dot
             + 0.3423449100922144 * z.back_upper_force__d_lumbar_dot
             - 0.9395743517859316 * z.back_upper_friction__d_lumbar_dot
@@ -17629,8 +17515,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_z_rate_rate__d_lumbar_dot
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_lumbar_dot
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_lumbar_dot;
-        // d f[z_pelvis] / d thoracic_lower_dot
-        df_dqd[22] = 0.3423449100922144 * z.back_lower_force__d_thoracic_lower_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::thoracic_lower] = 0.3423449100922144
+            * z.back_lower_force__d_thoracic_lower_dot
             - 0.9395743517859316 * z.back_lower_friction__d_thoracic_lower_dot
             + 0.3423449100922144 * z.back_upper_force__d_thoracic_lower_dot
             - 0.9395743517859316 * z.back_upper_friction__d_thoracic_lower_dot
@@ -17644,8 +17530,8 @@ pub fn force_jacobians(
             - p.m_thorax_lower * z.thorax_lower_com_z_rate_rate__d_thoracic_lower_dot
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_thoracic_lower_dot
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot;
-        // d f[z_pelvis] / d thoracic_upper_dot
-        df_dqd[23] = 0.3423449100922144 * z.back_upper_force__d_thoracic_upper_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::thoracic_upper] = 0.3423449100922144
+            * z.back_upper_force__d_thoracic_upper_dot
             - 0.9395743517859316 * z.back_upper_friction__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_thoracic_upper_dot
@@ -17656,51 +17542,50 @@ pub fn force_jacobians(
             - p.m_sternum * z.sternum_z_rate_rate__d_thoracic_upper_dot
             - p.m_thorax_upper * z.thorax_upper_com_z_rate_rate__d_thoracic_upper_dot
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_thoracic_upper_dot;
-        // d f[z_pelvis] / d chest_deflection_dot
-        df_dqd[24] = -z.belt_span1_stretch__d_z_pelvis
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::chest_deflection] = -z
+            .belt_span1_stretch__d_z_pelvis
             * z.belt_span1_tension__d_chest_deflection_dot
             - 2.0 * p.m_sternum * z.thorax_upper_sin_rate;
-        // d f[z_pelvis] / d neck_lower_dot
-        df_dqd[25] = -p.m_head * z.head_com_z_rate_rate__d_neck_lower_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::neck_lower] = -p.m_head
+            * z.head_com_z_rate_rate__d_neck_lower_dot
             - p.m_neck * z.neck_com_z_rate_rate__d_neck_lower_dot;
-        // d f[z_pelvis] / d neck_upper_dot
-        df_dqd[26] = -p.m_head * z.head_com_z_rate_rate__d_neck_upper_dot;
-        // d f[z_pelvis] / d shoulder_dot
-        df_dqd[27] = -p.m_forearms * z.forearms_com_z_rate_rate__d_shoulder_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::neck_upper] = -p.m_head
+            * z.head_com_z_rate_rate__d_neck_upper_dot;
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::shoulder] = -p.m_forearms
+            * z.forearms_com_z_rate_rate__d_shoulder_dot
             - p.m_hands * z.hands_com_z_rate_rate__d_shoulder_dot
             - p.m_upper_arms * z.upper_arms_com_z_rate_rate__d_shoulder_dot;
-        // d f[z_pelvis] / d elbow_dot
-        df_dqd[28] = -p.m_forearms * z.forearms_com_z_rate_rate__d_elbow_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::elbow] = -p.m_forearms
+            * z.forearms_com_z_rate_rate__d_elbow_dot
             - p.m_hands * z.hands_com_z_rate_rate__d_elbow_dot;
-        // d f[z_pelvis] / d wrist_dot
-        df_dqd[29] = -0.05 * p.m_hands * z.hands_sin_rate_rate__d_pitch_pelvis_dot;
-        // d f[z_pelvis] / d hip_dot
-        df_dqd[30] = z.floor_heel_force__d_pitch_pelvis_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::wrist] = -0.05 * p.m_hands
+            * z.hands_sin_rate_rate__d_pitch_pelvis_dot;
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::hip] = z
+            .floor_heel_force__d_pitch_pelvis_dot
             + 0.05704979053851295 * z.knee_bolster_force__d_pitch_pelvis_dot
             - p.m_feet * z.feet_com_z_rate_rate__d_pitch_pelvis_dot
             - p.m_shanks * z.shanks_com_z_rate_rate__d_pitch_pelvis_dot
             - p.m_thighs * z.thighs_com_z_rate_rate__d_pitch_pelvis_dot
             + z.seat_thighs_force__d_pitch_pelvis_dot
             + 0.5432512781572744 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[z_pelvis] / d knee_dot
-        df_dqd[31] = z.floor_heel_force__d_knee_dot
-            - p.m_feet * z.feet_com_z_rate_rate__d_knee_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::knee] = z
+            .floor_heel_force__d_knee_dot - p.m_feet * z.feet_com_z_rate_rate__d_knee_dot
             - p.m_shanks * z.shanks_com_z_rate_rate__d_knee_dot
             + 0.5432512781572744 * z.toeboard_force__d_knee_dot;
-        // d f[z_pelvis] / d ankle_dot
-        df_dqd[32] = z.floor_heel_force__d_ankle_dot
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::ankle] = z
+            .floor_heel_force__d_ankle_dot
             - p.m_feet * z.feet_com_z_rate_rate__d_ankle_dot
             + 0.5432512781572744 * z.toeboard_force__d_ankle_dot;
-        // d f[z_pelvis] / d slip_dring_dot
-        df_dqd[34] = z.belt_span1_stretch__d_z_pelvis
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_z_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[z_pelvis] / d slip_buckle_dot
-        df_dqd[35] = z.belt_span2_stretch__d_z_pelvis
+        df_dqd[coordinate::z_pelvis * NQ + coordinate::slip_buckle] = z
+            .belt_span2_stretch__d_z_pelvis
             * z.belt_span2_tension__d_belt_span2_stretch_rate
             - z.belt_span1_stretch__d_z_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[pitch_pelvis] / d x_pelvis_dot
-        df_dqd[36] = z.back_lower_friction__d_x_pelvis_dot
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = z
+            .back_lower_friction__d_x_pelvis_dot
             * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis
                 * z.back_lower_force__d_x_pelvis_dot
@@ -17717,8 +17602,8 @@ pub fn force_jacobians(
             + z.seat_thighs_friction__d_seat_thighs_slip_rate
                 * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis_dot;
-        // d f[pitch_pelvis] / d z_pelvis_dot
-        df_dqd[37] = z.back_lower_friction__d_z_pelvis_dot
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = z
+            .back_lower_friction__d_z_pelvis_dot
             * (0.1 + z.back_lower_along__d_pitch_pelvis)
             - z.back_lower_penetration__d_pitch_pelvis
                 * z.back_lower_force__d_z_pelvis_dot
@@ -17741,8 +17626,7 @@ pub fn force_jacobians(
             + z.seat_thighs_penetration__d_pitch_pelvis
                 * z.seat_thighs_force__d_seat_thighs_penetration_rate
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_z_pelvis_dot;
-        // d f[pitch_pelvis] / d pitch_pelvis_dot
-        df_dqd[38] = p.m_feet
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_pitch_pelvis
                     * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
@@ -17832,8 +17716,7 @@ pub fn force_jacobians(
                 * z.seat_thighs_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_pitch_pelvis
                 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[pitch_pelvis] / d lumbar_dot
-        df_dqd[39] = p.m_forearms
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_forearms
             * (-z.forearms_com_x__d_pitch_pelvis
                 * z.forearms_com_x_rate_rate__d_lumbar_dot
                 - z.forearms_com_z__d_pitch_pelvis
@@ -17880,8 +17763,7 @@ pub fn force_jacobians(
                 * (0.1 + z.back_upper_along__d_pitch_pelvis)
             - z.back_upper_penetration__d_pitch_pelvis * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_pitch_pelvis * z.belt_span1_tension__d_lumbar_dot;
-        // d f[pitch_pelvis] / d thoracic_lower_dot
-        df_dqd[40] = p.m_forearms
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
             * (-z.forearms_com_x__d_pitch_pelvis
                 * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
                 - z.forearms_com_z__d_pitch_pelvis
@@ -17931,8 +17813,7 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_thoracic_lower_dot;
-        // d f[pitch_pelvis] / d thoracic_upper_dot
-        df_dqd[41] = p.m_forearms
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
             * (-z.forearms_com_x__d_pitch_pelvis
                 * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
                 - z.forearms_com_z__d_pitch_pelvis
@@ -17973,14 +17854,13 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_thoracic_upper_dot;
-        // d f[pitch_pelvis] / d chest_deflection_dot
-        df_dqd[42] = p.m_sternum
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::chest_deflection] = p
+            .m_sternum
             * (-2.0 * z.thorax_upper_cos_rate * z.sternum_x__d_pitch_pelvis
                 - 2.0 * z.thorax_upper_sin_rate * z.sternum_z__d_pitch_pelvis)
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_chest_deflection_dot;
-        // d f[pitch_pelvis] / d neck_lower_dot
-        df_dqd[43] = p.m_head
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::neck_lower] = p.m_head
             * (-z.head_com_x__d_pitch_pelvis * z.head_com_x_rate_rate__d_neck_lower_dot
                 - z.head_com_z__d_pitch_pelvis
                     * z.head_com_z_rate_rate__d_neck_lower_dot)
@@ -17989,13 +17869,11 @@ pub fn force_jacobians(
                     * z.neck_com_x_rate_rate__d_neck_lower_dot
                     - z.neck_com_z__d_pitch_pelvis
                         * z.neck_com_z_rate_rate__d_neck_lower_dot);
-        // d f[pitch_pelvis] / d neck_upper_dot
-        df_dqd[44] = p.m_head
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_pitch_pelvis * z.head_com_x_rate_rate__d_neck_upper_dot
                 - z.head_com_z__d_pitch_pelvis
                     * z.head_com_z_rate_rate__d_neck_upper_dot);
-        // d f[pitch_pelvis] / d shoulder_dot
-        df_dqd[45] = p.m_forearms
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_forearms
             * (-z.forearms_com_x__d_pitch_pelvis
                 * z.forearms_com_x_rate_rate__d_shoulder_dot
                 - z.forearms_com_z__d_pitch_pelvis
@@ -18010,8 +17888,7 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_shoulder_dot
                     - z.upper_arms_com_z__d_pitch_pelvis
                         * z.upper_arms_com_z_rate_rate__d_shoulder_dot);
-        // d f[pitch_pelvis] / d elbow_dot
-        df_dqd[46] = p.m_forearms
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::elbow] = p.m_forearms
             * (-z.forearms_com_x__d_pitch_pelvis
                 * z.forearms_com_x_rate_rate__d_elbow_dot
                 - z.forearms_com_z__d_pitch_pelvis
@@ -18020,14 +17897,12 @@ pub fn force_jacobians(
                 * (-z.hands_com_x__d_pitch_pelvis * z.hands_com_x_rate_rate__d_elbow_dot
                     - z.hands_com_z__d_pitch_pelvis
                         * z.hands_com_z_rate_rate__d_elbow_dot);
-        // d f[pitch_pelvis] / d wrist_dot
-        df_dqd[47] = p.m_hands
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::wrist] = p.m_hands
             * (-0.05 * z.hands_com_x__d_pitch_pelvis
                 * z.hands_cos_rate_rate__d_pitch_pelvis_dot
                 - 0.05 * z.hands_com_z__d_pitch_pelvis
                     * z.hands_sin_rate_rate__d_pitch_pelvis_dot);
-        // d f[pitch_pelvis] / d hip_dot
-        df_dqd[48] = p.m_feet
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_pitch_pelvis
                     * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
@@ -18051,8 +17926,7 @@ pub fn force_jacobians(
                 * z.seat_thighs_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_pitch_pelvis
                 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[pitch_pelvis] / d knee_dot
-        df_dqd[49] = p.m_feet
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_knee_dot
                 - z.feet_com_z__d_pitch_pelvis * z.feet_com_z_rate_rate__d_knee_dot)
             + p.m_shanks
@@ -18061,38 +17935,34 @@ pub fn force_jacobians(
                         * z.shanks_com_z_rate_rate__d_knee_dot)
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_knee_dot
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_knee_dot;
-        // d f[pitch_pelvis] / d ankle_dot
-        df_dqd[50] = p.m_feet
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::ankle] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_ankle_dot
                 - z.feet_com_z__d_pitch_pelvis * z.feet_com_z_rate_rate__d_ankle_dot)
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_ankle_dot
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_ankle_dot;
-        // d f[pitch_pelvis] / d slip_dring_dot
-        df_dqd[52] = z.belt_span1_stretch__d_pitch_pelvis
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_pitch_pelvis
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[pitch_pelvis] / d slip_buckle_dot
-        df_dqd[53] = z.belt_span2_stretch__d_pitch_pelvis
+        df_dqd[coordinate::pitch_pelvis * NQ + coordinate::slip_buckle] = z
+            .belt_span2_stretch__d_pitch_pelvis
             * z.belt_span2_tension__d_belt_span2_stretch_rate
             - z.belt_span1_stretch__d_pitch_pelvis
                 * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[lumbar] / d x_pelvis_dot
-        df_dqd[54] = z.back_lower_friction__d_x_pelvis_dot
-            * (0.1 + z.back_lower_along__d_lumbar)
+        df_dqd[coordinate::lumbar * NQ + coordinate::x_pelvis] = z
+            .back_lower_friction__d_x_pelvis_dot * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_x_pelvis_dot
             + z.back_upper_friction__d_x_pelvis_dot
                 * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_x_pelvis_dot;
-        // d f[lumbar] / d z_pelvis_dot
-        df_dqd[55] = z.back_lower_friction__d_z_pelvis_dot
-            * (0.1 + z.back_lower_along__d_lumbar)
+        df_dqd[coordinate::lumbar * NQ + coordinate::z_pelvis] = z
+            .back_lower_friction__d_z_pelvis_dot * (0.1 + z.back_lower_along__d_lumbar)
             - z.back_lower_penetration__d_lumbar * z.back_lower_force__d_z_pelvis_dot
             + z.back_upper_friction__d_z_pelvis_dot
                 * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_z_pelvis_dot;
-        // d f[lumbar] / d pitch_pelvis_dot
-        df_dqd[56] = p.m_forearms
+        df_dqd[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_forearms
             * (-z.forearms_com_x__d_lumbar
                 * z.forearms_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.forearms_com_z__d_lumbar
@@ -18139,8 +18009,7 @@ pub fn force_jacobians(
                 * (0.1 + z.back_upper_along__d_lumbar)
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_pitch_pelvis_dot;
-        // d f[lumbar] / d lumbar_dot
-        df_dqd[57] = p.m_forearms
+        df_dqd[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_forearms
             * (-z.forearms_com_x__d_lumbar * z.forearms_com_x_rate_rate__d_lumbar_dot
                 - z.forearms_com_z__d_lumbar * z.forearms_com_z_rate_rate__d_lumbar_dot)
             + p.m_hands
@@ -18180,8 +18049,7 @@ pub fn force_jacobians(
             - z.back_upper_penetration__d_lumbar * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_lumbar * z.belt_span1_tension__d_lumbar_dot
             - p.c_lumbar;
-        // d f[lumbar] / d thoracic_lower_dot
-        df_dqd[58] = p.m_forearms
+        df_dqd[coordinate::lumbar * NQ + coordinate::thoracic_lower] = p.m_forearms
             * (-z.forearms_com_x__d_lumbar
                 * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
                 - z.forearms_com_z__d_lumbar
@@ -18228,8 +18096,7 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_lumbar
                 * z.belt_span1_tension__d_thoracic_lower_dot;
-        // d f[lumbar] / d thoracic_upper_dot
-        df_dqd[59] = p.m_forearms
+        df_dqd[coordinate::lumbar * NQ + coordinate::thoracic_upper] = p.m_forearms
             * (-z.forearms_com_x__d_lumbar
                 * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
                 - z.forearms_com_z__d_lumbar
@@ -18267,25 +18134,21 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_lumbar
                 * z.belt_span1_tension__d_thoracic_upper_dot;
-        // d f[lumbar] / d chest_deflection_dot
-        df_dqd[60] = p.m_sternum
+        df_dqd[coordinate::lumbar * NQ + coordinate::chest_deflection] = p.m_sternum
             * (-2.0 * z.thorax_upper_cos_rate * z.sternum_x__d_lumbar
                 - 2.0 * z.thorax_upper_sin_rate * z.sternum_z__d_lumbar)
             - z.belt_span1_stretch__d_lumbar
                 * z.belt_span1_tension__d_chest_deflection_dot;
-        // d f[lumbar] / d neck_lower_dot
-        df_dqd[61] = p.m_head
+        df_dqd[coordinate::lumbar * NQ + coordinate::neck_lower] = p.m_head
             * (-z.head_com_x__d_lumbar * z.head_com_x_rate_rate__d_neck_lower_dot
                 - z.head_com_z__d_lumbar * z.head_com_z_rate_rate__d_neck_lower_dot)
             + p.m_neck
                 * (-z.neck_com_x__d_lumbar * z.neck_com_x_rate_rate__d_neck_lower_dot
                     - z.neck_com_z__d_lumbar * z.neck_com_z_rate_rate__d_neck_lower_dot);
-        // d f[lumbar] / d neck_upper_dot
-        df_dqd[62] = p.m_head
+        df_dqd[coordinate::lumbar * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_lumbar * z.head_com_x_rate_rate__d_neck_upper_dot
                 - z.head_com_z__d_lumbar * z.head_com_z_rate_rate__d_neck_upper_dot);
-        // d f[lumbar] / d shoulder_dot
-        df_dqd[63] = p.m_forearms
+        df_dqd[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_forearms
             * (-z.forearms_com_x__d_lumbar * z.forearms_com_x_rate_rate__d_shoulder_dot
                 - z.forearms_com_z__d_lumbar
                     * z.forearms_com_z_rate_rate__d_shoulder_dot)
@@ -18297,27 +18160,25 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_shoulder_dot
                     - z.upper_arms_com_z__d_lumbar
                         * z.upper_arms_com_z_rate_rate__d_shoulder_dot);
-        // d f[lumbar] / d elbow_dot
-        df_dqd[64] = p.m_forearms
+        df_dqd[coordinate::lumbar * NQ + coordinate::elbow] = p.m_forearms
             * (-z.forearms_com_x__d_lumbar * z.forearms_com_x_rate_rate__d_elbow_dot
                 - z.forearms_com_z__d_lumbar * z.forearms_com_z_rate_rate__d_elbow_dot)
             + p.m_hands
                 * (-z.hands_com_x__d_lumbar * z.hands_com_x_rate_rate__d_elbow_dot
                     - z.hands_com_z__d_lumbar * z.hands_com_z_rate_rate__d_elbow_dot);
-        // d f[lumbar] / d wrist_dot
-        df_dqd[65] = p.m_hands
+        df_dqd[coordinate::lumbar * NQ + coordinate::wrist] = p.m_hands
             * (-0.05 * z.hands_com_x__d_lumbar
                 * z.hands_cos_rate_rate__d_pitch_pelvis_dot
                 - 0.05 * z.hands_com_z__d_lumbar
                     * z.hands_sin_rate_rate__d_pitch_pelvis_dot);
-        // d f[lumbar] / d slip_dring_dot
-        df_dqd[70] = z.belt_span1_stretch__d_lumbar
+        df_dqd[coordinate::lumbar * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_lumbar
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[lumbar] / d slip_buckle_dot
-        df_dqd[71] = -z.belt_span1_stretch__d_lumbar
+        df_dqd[coordinate::lumbar * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_lumbar
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[thoracic_lower] / d x_pelvis_dot
-        df_dqd[72] = z.back_lower_friction__d_x_pelvis_dot
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::x_pelvis] = z
+            .back_lower_friction__d_x_pelvis_dot
             * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_penetration__d_thoracic_lower
                 * z.back_lower_force__d_x_pelvis_dot
@@ -18327,8 +18188,8 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_x_pelvis_dot;
-        // d f[thoracic_lower] / d z_pelvis_dot
-        df_dqd[73] = z.back_lower_friction__d_z_pelvis_dot
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::z_pelvis] = z
+            .back_lower_friction__d_z_pelvis_dot
             * (0.1 + z.back_lower_along__d_thoracic_lower)
             - z.back_lower_penetration__d_thoracic_lower
                 * z.back_lower_force__d_z_pelvis_dot
@@ -18338,8 +18199,7 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_z_pelvis_dot;
-        // d f[thoracic_lower] / d pitch_pelvis_dot
-        df_dqd[74] = p.m_forearms
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_lower
                 * z.forearms_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.forearms_com_z__d_thoracic_lower
@@ -18389,8 +18249,7 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_pitch_pelvis_dot;
-        // d f[thoracic_lower] / d lumbar_dot
-        df_dqd[75] = p.m_forearms
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::lumbar] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_lower
                 * z.forearms_com_x_rate_rate__d_lumbar_dot
                 - z.forearms_com_z__d_thoracic_lower
@@ -18437,8 +18296,8 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_lumbar_dot;
-        // d f[thoracic_lower] / d thoracic_lower_dot
-        df_dqd[76] = p.m_forearms
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower] = p
+            .m_forearms
             * (-z.forearms_com_x__d_thoracic_lower
                 * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
                 - z.forearms_com_z__d_thoracic_lower
@@ -18488,8 +18347,8 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_thoracic_lower_dot - p.c_thoracic_lower;
-        // d f[thoracic_lower] / d thoracic_upper_dot
-        df_dqd[77] = p.m_forearms
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::thoracic_upper] = p
+            .m_forearms
             * (-z.forearms_com_x__d_thoracic_lower
                 * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
                 - z.forearms_com_z__d_thoracic_lower
@@ -18530,14 +18389,13 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_thoracic_upper_dot;
-        // d f[thoracic_lower] / d chest_deflection_dot
-        df_dqd[78] = p.m_sternum
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::chest_deflection] = p
+            .m_sternum
             * (-2.0 * z.thorax_upper_cos_rate * z.sternum_x__d_thoracic_lower
                 - 2.0 * z.thorax_upper_sin_rate * z.sternum_z__d_thoracic_lower)
             - z.belt_span1_stretch__d_thoracic_lower
                 * z.belt_span1_tension__d_chest_deflection_dot;
-        // d f[thoracic_lower] / d neck_lower_dot
-        df_dqd[79] = p.m_head
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::neck_lower] = p.m_head
             * (-z.head_com_x__d_thoracic_lower * z.head_com_x_rate_rate__d_neck_lower_dot
                 - z.head_com_z__d_thoracic_lower
                     * z.head_com_z_rate_rate__d_neck_lower_dot)
@@ -18546,13 +18404,11 @@ pub fn force_jacobians(
                     * z.neck_com_x_rate_rate__d_neck_lower_dot
                     - z.neck_com_z__d_thoracic_lower
                         * z.neck_com_z_rate_rate__d_neck_lower_dot);
-        // d f[thoracic_lower] / d neck_upper_dot
-        df_dqd[80] = p.m_head
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_thoracic_lower * z.head_com_x_rate_rate__d_neck_upper_dot
                 - z.head_com_z__d_thoracic_lower
                     * z.head_com_z_rate_rate__d_neck_upper_dot);
-        // d f[thoracic_lower] / d shoulder_dot
-        df_dqd[81] = p.m_forearms
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::shoulder] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_lower
                 * z.forearms_com_x_rate_rate__d_shoulder_dot
                 - z.forearms_com_z__d_thoracic_lower
@@ -18567,8 +18423,7 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_shoulder_dot
                     - z.upper_arms_com_z__d_thoracic_lower
                         * z.upper_arms_com_z_rate_rate__d_shoulder_dot);
-        // d f[thoracic_lower] / d elbow_dot
-        df_dqd[82] = p.m_forearms
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::elbow] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_lower
                 * z.forearms_com_x_rate_rate__d_elbow_dot
                 - z.forearms_com_z__d_thoracic_lower
@@ -18578,34 +18433,32 @@ pub fn force_jacobians(
                     * z.hands_com_x_rate_rate__d_elbow_dot
                     - z.hands_com_z__d_thoracic_lower
                         * z.hands_com_z_rate_rate__d_elbow_dot);
-        // d f[thoracic_lower] / d wrist_dot
-        df_dqd[83] = p.m_hands
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::wrist] = p.m_hands
             * (-0.05 * z.hands_com_x__d_thoracic_lower
                 * z.hands_cos_rate_rate__d_pitch_pelvis_dot
                 - 0.05 * z.hands_com_z__d_thoracic_lower
                     * z.hands_sin_rate_rate__d_pitch_pelvis_dot);
-        // d f[thoracic_lower] / d slip_dring_dot
-        df_dqd[88] = z.belt_span1_stretch__d_thoracic_lower
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_thoracic_lower
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[thoracic_lower] / d slip_buckle_dot
-        df_dqd[89] = -z.belt_span1_stretch__d_thoracic_lower
+        df_dqd[coordinate::thoracic_lower * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_thoracic_lower
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[thoracic_upper] / d x_pelvis_dot
-        df_dqd[90] = z.back_upper_friction__d_x_pelvis_dot
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::x_pelvis] = z
+            .back_upper_friction__d_x_pelvis_dot
             * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper
                 * z.back_upper_force__d_x_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_x_pelvis_dot;
-        // d f[thoracic_upper] / d z_pelvis_dot
-        df_dqd[91] = z.back_upper_friction__d_z_pelvis_dot
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::z_pelvis] = z
+            .back_upper_friction__d_z_pelvis_dot
             * (0.1 + z.back_upper_along__d_thoracic_upper)
             - z.back_upper_penetration__d_thoracic_upper
                 * z.back_upper_force__d_z_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_z_pelvis_dot;
-        // d f[thoracic_upper] / d pitch_pelvis_dot
-        df_dqd[92] = p.m_forearms
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_upper
                 * z.forearms_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.forearms_com_z__d_thoracic_upper
@@ -18646,8 +18499,7 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_pitch_pelvis_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_pitch_pelvis_dot;
-        // d f[thoracic_upper] / d lumbar_dot
-        df_dqd[93] = p.m_forearms
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::lumbar] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_upper
                 * z.forearms_com_x_rate_rate__d_lumbar_dot
                 - z.forearms_com_z__d_thoracic_upper
@@ -18685,8 +18537,8 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_lumbar_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_lumbar_dot;
-        // d f[thoracic_upper] / d thoracic_lower_dot
-        df_dqd[94] = p.m_forearms
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower] = p
+            .m_forearms
             * (-z.forearms_com_x__d_thoracic_upper
                 * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
                 - z.forearms_com_z__d_thoracic_upper
@@ -18727,8 +18579,8 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_lower_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_thoracic_lower_dot;
-        // d f[thoracic_upper] / d thoracic_upper_dot
-        df_dqd[95] = p.m_forearms
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper] = p
+            .m_forearms
             * (-z.forearms_com_x__d_thoracic_upper
                 * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
                 - z.forearms_com_z__d_thoracic_upper
@@ -18769,14 +18621,13 @@ pub fn force_jacobians(
                 * z.back_upper_force__d_thoracic_upper_dot
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_thoracic_upper_dot - p.c_thoracic_upper;
-        // d f[thoracic_upper] / d chest_deflection_dot
-        df_dqd[96] = p.m_sternum
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::chest_deflection] = p
+            .m_sternum
             * (-2.0 * z.thorax_upper_cos_rate * z.sternum_x__d_thoracic_upper
                 - 2.0 * z.thorax_upper_sin_rate * z.sternum_z__d_thoracic_upper)
             - z.belt_span1_stretch__d_thoracic_upper
                 * z.belt_span1_tension__d_chest_deflection_dot;
-        // d f[thoracic_upper] / d neck_lower_dot
-        df_dqd[97] = p.m_head
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::neck_lower] = p.m_head
             * (-z.head_com_x__d_thoracic_upper * z.head_com_x_rate_rate__d_neck_lower_dot
                 - z.head_com_z__d_thoracic_upper
                     * z.head_com_z_rate_rate__d_neck_lower_dot)
@@ -18785,13 +18636,11 @@ pub fn force_jacobians(
                     * z.neck_com_x_rate_rate__d_neck_lower_dot
                     - z.neck_com_z__d_thoracic_upper
                         * z.neck_com_z_rate_rate__d_neck_lower_dot);
-        // d f[thoracic_upper] / d neck_upper_dot
-        df_dqd[98] = p.m_head
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_thoracic_upper * z.head_com_x_rate_rate__d_neck_upper_dot
                 - z.head_com_z__d_thoracic_upper
                     * z.head_com_z_rate_rate__d_neck_upper_dot);
-        // d f[thoracic_upper] / d shoulder_dot
-        df_dqd[99] = p.m_forearms
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::shoulder] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_upper
                 * z.forearms_com_x_rate_rate__d_shoulder_dot
                 - z.forearms_com_z__d_thoracic_upper
@@ -18806,8 +18655,7 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_shoulder_dot
                     - z.upper_arms_com_z__d_thoracic_upper
                         * z.upper_arms_com_z_rate_rate__d_shoulder_dot);
-        // d f[thoracic_upper] / d elbow_dot
-        df_dqd[100] = p.m_forearms
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::elbow] = p.m_forearms
             * (-z.forearms_com_x__d_thoracic_upper
                 * z.forearms_com_x_rate_rate__d_elbow_dot
                 - z.forearms_com_z__d_thoracic_upper
@@ -18817,62 +18665,59 @@ pub fn force_jacobians(
                     * z.hands_com_x_rate_rate__d_elbow_dot
                     - z.hands_com_z__d_thoracic_upper
                         * z.hands_com_z_rate_rate__d_elbow_dot);
-        // d f[thoracic_upper] / d wrist_dot
-        df_dqd[101] = p.m_hands
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::wrist] = p.m_hands
             * (-0.05 * z.hands_com_x__d_thoracic_upper
                 * z.hands_cos_rate_rate__d_pitch_pelvis_dot
                 - 0.05 * z.hands_com_z__d_thoracic_upper
                     * z.hands_sin_rate_rate__d_pitch_pelvis_dot);
-        // d f[thoracic_upper] / d slip_dring_dot
-        df_dqd[106] = z.belt_span1_stretch__d_thoracic_upper
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_thoracic_upper
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[thoracic_upper] / d slip_buckle_dot
-        df_dqd[107] = -z.belt_span1_stretch__d_thoracic_upper
+        df_dqd[coordinate::thoracic_upper * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_thoracic_upper
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[chest_deflection] / d x_pelvis_dot
-        df_dqd[108] = -z.belt_span1_stretch__d_chest_deflection
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::x_pelvis] = -z
+            .belt_span1_stretch__d_chest_deflection
             * z.belt_span1_tension__d_x_pelvis_dot;
-        // d f[chest_deflection] / d z_pelvis_dot
-        df_dqd[109] = -z.belt_span1_stretch__d_chest_deflection
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::z_pelvis] = -z
+            .belt_span1_stretch__d_chest_deflection
             * z.belt_span1_tension__d_z_pelvis_dot;
-        // d f[chest_deflection] / d pitch_pelvis_dot
-        df_dqd[110] = p.m_sternum
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis] = p
+            .m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_pitch_pelvis_dot
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_pitch_pelvis_dot)
             - z.belt_span1_stretch__d_chest_deflection
                 * z.belt_span1_tension__d_pitch_pelvis_dot;
-        // d f[chest_deflection] / d lumbar_dot
-        df_dqd[111] = p.m_sternum
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::lumbar] = p.m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_lumbar_dot
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_lumbar_dot)
             - z.belt_span1_stretch__d_chest_deflection
                 * z.belt_span1_tension__d_lumbar_dot;
-        // d f[chest_deflection] / d thoracic_lower_dot
-        df_dqd[112] = p.m_sternum
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::thoracic_lower] = p
+            .m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_thoracic_lower_dot
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_thoracic_lower_dot)
             - z.belt_span1_stretch__d_chest_deflection
                 * z.belt_span1_tension__d_thoracic_lower_dot;
-        // d f[chest_deflection] / d thoracic_upper_dot
-        df_dqd[113] = p.m_sternum
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::thoracic_upper] = p
+            .m_sternum
             * (-z.thorax_upper_cos * z.sternum_x_rate_rate__d_thoracic_upper_dot
                 - z.thorax_upper_sin * z.sternum_z_rate_rate__d_thoracic_upper_dot)
             - z.belt_span1_stretch__d_chest_deflection
                 * z.belt_span1_tension__d_thoracic_upper_dot;
-        // d f[chest_deflection] / d chest_deflection_dot
-        df_dqd[114] = p.m_sternum
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::chest_deflection] = p
+            .m_sternum
             * (-2.0 * z.thorax_upper_cos * z.thorax_upper_cos_rate
                 - 2.0 * z.thorax_upper_sin * z.thorax_upper_sin_rate)
             - z.belt_span1_stretch__d_chest_deflection
                 * z.belt_span1_tension__d_chest_deflection_dot - p.c_chest;
-        // d f[chest_deflection] / d slip_dring_dot
-        df_dqd[124] = z.belt_span1_stretch__d_chest_deflection
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::slip_dring] = z
+            .belt_span1_stretch__d_chest_deflection
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[chest_deflection] / d slip_buckle_dot
-        df_dqd[125] = -z.belt_span1_stretch__d_chest_deflection
+        df_dqd[coordinate::chest_deflection * NQ + coordinate::slip_buckle] = -z
+            .belt_span1_stretch__d_chest_deflection
             * z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[neck_lower] / d pitch_pelvis_dot
-        df_dqd[128] = p.m_head
+        df_dqd[coordinate::neck_lower * NQ + coordinate::pitch_pelvis] = p.m_head
             * (-z.head_com_x__d_neck_lower * z.head_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.head_com_z__d_neck_lower
                     * z.head_com_z_rate_rate__d_pitch_pelvis_dot)
@@ -18881,15 +18726,13 @@ pub fn force_jacobians(
                     * z.neck_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.neck_com_z__d_neck_lower
                         * z.neck_com_z_rate_rate__d_pitch_pelvis_dot);
-        // d f[neck_lower] / d lumbar_dot
-        df_dqd[129] = p.m_head
+        df_dqd[coordinate::neck_lower * NQ + coordinate::lumbar] = p.m_head
             * (-z.head_com_x__d_neck_lower * z.head_com_x_rate_rate__d_lumbar_dot
                 - z.head_com_z__d_neck_lower * z.head_com_z_rate_rate__d_lumbar_dot)
             + p.m_neck
                 * (-z.neck_com_x__d_neck_lower * z.neck_com_x_rate_rate__d_lumbar_dot
                     - z.neck_com_z__d_neck_lower * z.neck_com_z_rate_rate__d_lumbar_dot);
-        // d f[neck_lower] / d thoracic_lower_dot
-        df_dqd[130] = p.m_head
+        df_dqd[coordinate::neck_lower * NQ + coordinate::thoracic_lower] = p.m_head
             * (-z.head_com_x__d_neck_lower * z.head_com_x_rate_rate__d_thoracic_lower_dot
                 - z.head_com_z__d_neck_lower
                     * z.head_com_z_rate_rate__d_thoracic_lower_dot)
@@ -18898,8 +18741,7 @@ pub fn force_jacobians(
                     * z.neck_com_x_rate_rate__d_thoracic_lower_dot
                     - z.neck_com_z__d_neck_lower
                         * z.neck_com_z_rate_rate__d_thoracic_lower_dot);
-        // d f[neck_lower] / d thoracic_upper_dot
-        df_dqd[131] = p.m_head
+        df_dqd[coordinate::neck_lower * NQ + coordinate::thoracic_upper] = p.m_head
             * (-z.head_com_x__d_neck_lower * z.head_com_x_rate_rate__d_thoracic_upper_dot
                 - z.head_com_z__d_neck_lower
                     * z.head_com_z_rate_rate__d_thoracic_upper_dot)
@@ -18908,48 +18750,39 @@ pub fn force_jacobians(
                     * z.neck_com_x_rate_rate__d_thoracic_upper_dot
                     - z.neck_com_z__d_neck_lower
                         * z.neck_com_z_rate_rate__d_thoracic_upper_dot);
-        // d f[neck_lower] / d neck_lower_dot
-        df_dqd[133] = p.m_head
+        df_dqd[coordinate::neck_lower * NQ + coordinate::neck_lower] = p.m_head
             * (-z.head_com_x__d_neck_lower * z.head_com_x_rate_rate__d_neck_lower_dot
                 - z.head_com_z__d_neck_lower * z.head_com_z_rate_rate__d_neck_lower_dot)
             + p.m_neck
                 * (-z.neck_com_x__d_neck_lower * z.neck_com_x_rate_rate__d_neck_lower_dot
                     - z.neck_com_z__d_neck_lower
                         * z.neck_com_z_rate_rate__d_neck_lower_dot) - p.c_neck_lower;
-        // d f[neck_lower] / d neck_upper_dot
-        df_dqd[134] = p.m_head
+        df_dqd[coordinate::neck_lower * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_neck_lower * z.head_com_x_rate_rate__d_neck_upper_dot
                 - z.head_com_z__d_neck_lower * z.head_com_z_rate_rate__d_neck_upper_dot);
-        // d f[neck_upper] / d pitch_pelvis_dot
-        df_dqd[146] = p.m_head
+        df_dqd[coordinate::neck_upper * NQ + coordinate::pitch_pelvis] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.head_com_z__d_neck_upper
                     * z.head_com_z_rate_rate__d_pitch_pelvis_dot);
-        // d f[neck_upper] / d lumbar_dot
-        df_dqd[147] = p.m_head
+        df_dqd[coordinate::neck_upper * NQ + coordinate::lumbar] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_x_rate_rate__d_lumbar_dot
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_lumbar_dot);
-        // d f[neck_upper] / d thoracic_lower_dot
-        df_dqd[148] = p.m_head
+        df_dqd[coordinate::neck_upper * NQ + coordinate::thoracic_lower] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_x_rate_rate__d_thoracic_lower_dot
                 - z.head_com_z__d_neck_upper
                     * z.head_com_z_rate_rate__d_thoracic_lower_dot);
-        // d f[neck_upper] / d thoracic_upper_dot
-        df_dqd[149] = p.m_head
+        df_dqd[coordinate::neck_upper * NQ + coordinate::thoracic_upper] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_x_rate_rate__d_thoracic_upper_dot
                 - z.head_com_z__d_neck_upper
                     * z.head_com_z_rate_rate__d_thoracic_upper_dot);
-        // d f[neck_upper] / d neck_lower_dot
-        df_dqd[151] = p.m_head
+        df_dqd[coordinate::neck_upper * NQ + coordinate::neck_lower] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_x_rate_rate__d_neck_lower_dot
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_neck_lower_dot);
-        // d f[neck_upper] / d neck_upper_dot
-        df_dqd[152] = p.m_head
+        df_dqd[coordinate::neck_upper * NQ + coordinate::neck_upper] = p.m_head
             * (-z.head_com_x__d_neck_upper * z.head_com_x_rate_rate__d_neck_upper_dot
                 - z.head_com_z__d_neck_upper * z.head_com_z_rate_rate__d_neck_upper_dot)
             - p.c_neck_upper;
-        // d f[shoulder] / d pitch_pelvis_dot
-        df_dqd[164] = p.m_forearms
+        df_dqd[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_forearms
             * (-z.forearms_com_x__d_shoulder
                 * z.forearms_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.forearms_com_z__d_shoulder
@@ -18964,8 +18797,7 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.upper_arms_com_z__d_shoulder
                         * z.upper_arms_com_z_rate_rate__d_pitch_pelvis_dot);
-        // d f[shoulder] / d lumbar_dot
-        df_dqd[165] = p.m_forearms
+        df_dqd[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_forearms
             * (-z.forearms_com_x__d_shoulder * z.forearms_com_x_rate_rate__d_lumbar_dot
                 - z.forearms_com_z__d_shoulder
                     * z.forearms_com_z_rate_rate__d_lumbar_dot)
@@ -18977,8 +18809,7 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_lumbar_dot
                     - z.upper_arms_com_z__d_shoulder
                         * z.upper_arms_com_z_rate_rate__d_lumbar_dot);
-        // d f[shoulder] / d thoracic_lower_dot
-        df_dqd[166] = p.m_forearms
+        df_dqd[coordinate::shoulder * NQ + coordinate::thoracic_lower] = p.m_forearms
             * (-z.forearms_com_x__d_shoulder
                 * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
                 - z.forearms_com_z__d_shoulder
@@ -18993,8 +18824,7 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_lower_dot
                     - z.upper_arms_com_z__d_shoulder
                         * z.upper_arms_com_z_rate_rate__d_thoracic_lower_dot);
-        // d f[shoulder] / d thoracic_upper_dot
-        df_dqd[167] = p.m_forearms
+        df_dqd[coordinate::shoulder * NQ + coordinate::thoracic_upper] = p.m_forearms
             * (-z.forearms_com_x__d_shoulder
                 * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
                 - z.forearms_com_z__d_shoulder
@@ -19009,8 +18839,7 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_thoracic_upper_dot
                     - z.upper_arms_com_z__d_shoulder
                         * z.upper_arms_com_z_rate_rate__d_thoracic_upper_dot);
-        // d f[shoulder] / d shoulder_dot
-        df_dqd[171] = p.m_forearms
+        df_dqd[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_forearms
             * (-z.forearms_com_x__d_shoulder * z.forearms_com_x_rate_rate__d_shoulder_dot
                 - z.forearms_com_z__d_shoulder
                     * z.forearms_com_z_rate_rate__d_shoulder_dot)
@@ -19023,21 +18852,18 @@ pub fn force_jacobians(
                     * z.upper_arms_com_x_rate_rate__d_shoulder_dot
                     - z.upper_arms_com_z__d_shoulder
                         * z.upper_arms_com_z_rate_rate__d_shoulder_dot) - p.c_shoulder;
-        // d f[shoulder] / d elbow_dot
-        df_dqd[172] = p.m_forearms
+        df_dqd[coordinate::shoulder * NQ + coordinate::elbow] = p.m_forearms
             * (-z.forearms_com_x__d_shoulder * z.forearms_com_x_rate_rate__d_elbow_dot
                 - z.forearms_com_z__d_shoulder * z.forearms_com_z_rate_rate__d_elbow_dot)
             + p.m_hands
                 * (-z.hands_com_x__d_shoulder * z.hands_com_x_rate_rate__d_elbow_dot
                     - z.hands_com_z__d_shoulder * z.hands_com_z_rate_rate__d_elbow_dot);
-        // d f[shoulder] / d wrist_dot
-        df_dqd[173] = p.m_hands
+        df_dqd[coordinate::shoulder * NQ + coordinate::wrist] = p.m_hands
             * (-0.05 * z.hands_com_x__d_shoulder
                 * z.hands_cos_rate_rate__d_pitch_pelvis_dot
                 - 0.05 * z.hands_com_z__d_shoulder
                     * z.hands_sin_rate_rate__d_pitch_pelvis_dot);
-        // d f[elbow] / d pitch_pelvis_dot
-        df_dqd[182] = p.m_forearms
+        df_dqd[coordinate::elbow * NQ + coordinate::pitch_pelvis] = p.m_forearms
             * (-z.forearms_com_x__d_elbow
                 * z.forearms_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.forearms_com_z__d_elbow
@@ -19046,15 +18872,13 @@ pub fn force_jacobians(
                 * (-z.hands_com_x__d_elbow * z.hands_com_x_rate_rate__d_pitch_pelvis_dot
                     - z.hands_com_z__d_elbow
                         * z.hands_com_z_rate_rate__d_pitch_pelvis_dot);
-        // d f[elbow] / d lumbar_dot
-        df_dqd[183] = p.m_forearms
+        df_dqd[coordinate::elbow * NQ + coordinate::lumbar] = p.m_forearms
             * (-z.forearms_com_x__d_elbow * z.forearms_com_x_rate_rate__d_lumbar_dot
                 - z.forearms_com_z__d_elbow * z.forearms_com_z_rate_rate__d_lumbar_dot)
             + p.m_hands
                 * (-z.hands_com_x__d_elbow * z.hands_com_x_rate_rate__d_lumbar_dot
                     - z.hands_com_z__d_elbow * z.hands_com_z_rate_rate__d_lumbar_dot);
-        // d f[elbow] / d thoracic_lower_dot
-        df_dqd[184] = p.m_forearms
+        df_dqd[coordinate::elbow * NQ + coordinate::thoracic_lower] = p.m_forearms
             * (-z.forearms_com_x__d_elbow
                 * z.forearms_com_x_rate_rate__d_thoracic_lower_dot
                 - z.forearms_com_z__d_elbow
@@ -19064,8 +18888,7 @@ pub fn force_jacobians(
                     * z.hands_com_x_rate_rate__d_thoracic_lower_dot
                     - z.hands_com_z__d_elbow
                         * z.hands_com_z_rate_rate__d_thoracic_lower_dot);
-        // d f[elbow] / d thoracic_upper_dot
-        df_dqd[185] = p.m_forearms
+        df_dqd[coordinate::elbow * NQ + coordinate::thoracic_upper] = p.m_forearms
             * (-z.forearms_com_x__d_elbow
                 * z.forearms_com_x_rate_rate__d_thoracic_upper_dot
                 - z.forearms_com_z__d_elbow
@@ -19075,63 +18898,53 @@ pub fn force_jacobians(
                     * z.hands_com_x_rate_rate__d_thoracic_upper_dot
                     - z.hands_com_z__d_elbow
                         * z.hands_com_z_rate_rate__d_thoracic_upper_dot);
-        // d f[elbow] / d shoulder_dot
-        df_dqd[189] = p.m_forearms
+        df_dqd[coordinate::elbow * NQ + coordinate::shoulder] = p.m_forearms
             * (-z.forearms_com_x__d_elbow * z.forearms_com_x_rate_rate__d_shoulder_dot
                 - z.forearms_com_z__d_elbow * z.forearms_com_z_rate_rate__d_shoulder_dot)
             + p.m_hands
                 * (-z.hands_com_x__d_elbow * z.hands_com_x_rate_rate__d_shoulder_dot
                     - z.hands_com_z__d_elbow * z.hands_com_z_rate_rate__d_shoulder_dot);
-        // d f[elbow] / d elbow_dot
-        df_dqd[190] = p.m_forearms
+        df_dqd[coordinate::elbow * NQ + coordinate::elbow] = p.m_forearms
             * (-z.forearms_com_x__d_elbow * z.forearms_com_x_rate_rate__d_elbow_dot
                 - z.forearms_com_z__d_elbow * z.forearms_com_z_rate_rate__d_elbow_dot)
             + p.m_hands
                 * (-z.hands_com_x__d_elbow * z.hands_com_x_rate_rate__d_elbow_dot
                     - z.hands_com_z__d_elbow * z.hands_com_z_rate_rate__d_elbow_dot)
             - p.c_elbow;
-        // d f[elbow] / d wrist_dot
-        df_dqd[191] = p.m_hands
+        df_dqd[coordinate::elbow * NQ + coordinate::wrist] = p.m_hands
             * (-0.05 * z.hands_com_x__d_elbow * z.hands_cos_rate_rate__d_pitch_pelvis_dot
                 - 0.05 * z.hands_com_z__d_elbow
                     * z.hands_sin_rate_rate__d_pitch_pelvis_dot);
-        // d f[wrist] / d pitch_pelvis_dot
-        df_dqd[200] = p.m_hands
+        df_dqd[coordinate::wrist * NQ + coordinate::pitch_pelvis] = p.m_hands
             * (0.05 * z.hands_sin * z.hands_com_x_rate_rate__d_pitch_pelvis_dot
                 - 0.05 * z.hands_cos * z.hands_com_z_rate_rate__d_pitch_pelvis_dot);
-        // d f[wrist] / d lumbar_dot
-        df_dqd[201] = p.m_hands
+        df_dqd[coordinate::wrist * NQ + coordinate::lumbar] = p.m_hands
             * (0.05 * z.hands_sin * z.hands_com_x_rate_rate__d_lumbar_dot
                 - 0.05 * z.hands_cos * z.hands_com_z_rate_rate__d_lumbar_dot);
-        // d f[wrist] / d thoracic_lower_dot
-        df_dqd[202] = p.m_hands
+        df_dqd[coordinate::wrist * NQ + coordinate::thoracic_lower] = p.m_hands
             * (0.05 * z.hands_sin * z.hands_com_x_rate_rate__d_thoracic_lower_dot
                 - 0.05 * z.hands_cos * z.hands_com_z_rate_rate__d_thoracic_lower_dot);
-        // d f[wrist] / d thoracic_upper_dot
-        df_dqd[203] = p.m_hands
+        df_dqd[coordinate::wrist * NQ + coordinate::thoracic_upper] = p.m_hands
             * (0.05 * z.hands_sin * z.hands_com_x_rate_rate__d_thoracic_upper_dot
                 - 0.05 * z.hands_cos * z.hands_com_z_rate_rate__d_thoracic_upper_dot);
-        // d f[wrist] / d shoulder_dot
-        df_dqd[207] = p.m_hands
+        df_dqd[coordinate::wrist * NQ + coordinate::shoulder] = p.m_hands
             * (0.05 * z.hands_sin * z.hands_com_x_rate_rate__d_shoulder_dot
                 - 0.05 * z.hands_cos * z.hands_com_z_rate_rate__d_shoulder_dot);
-        // d f[wrist] / d elbow_dot
-        df_dqd[208] = p.m_hands
+        df_dqd[coordinate::wrist * NQ + coordinate::elbow] = p.m_hands
             * (0.05 * z.hands_sin * z.hands_com_x_rate_rate__d_elbow_dot
                 - 0.05 * z.hands_cos * z.hands_com_z_rate_rate__d_elbow_dot);
-        // d f[wrist] / d wrist_dot
-        df_dqd[209] = p.m_hands
+        df_dqd[coordinate::wrist * NQ + coordinate::wrist] = p.m_hands
             * (0.0025 * z.hands_sin * z.hands_cos_rate_rate__d_pitch_pelvis_dot
                 - 0.0025 * z.hands_cos * z.hands_sin_rate_rate__d_pitch_pelvis_dot)
             - p.c_wrist;
-        // d f[hip] / d x_pelvis_dot
-        df_dqd[216] = z.seat_thighs_friction__d_seat_thighs_slip_rate
+        df_dqd[coordinate::hip * NQ + coordinate::x_pelvis] = z
+            .seat_thighs_friction__d_seat_thighs_slip_rate
             * (0.07 + z.seat_thighs_along__d_pitch_pelvis)
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_x_pelvis_dot
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_x_pelvis_dot;
-        // d f[hip] / d z_pelvis_dot
-        df_dqd[217] = z.floor_heel_penetration__d_pitch_pelvis
+        df_dqd[coordinate::hip * NQ + coordinate::z_pelvis] = z
+            .floor_heel_penetration__d_pitch_pelvis
             * z.floor_heel_force__d_floor_heel_penetration_rate
             - z.knee_bolster_penetration__d_pitch_pelvis
                 * z.knee_bolster_force__d_z_pelvis_dot
@@ -19140,8 +18953,7 @@ pub fn force_jacobians(
             + z.seat_thighs_penetration__d_pitch_pelvis
                 * z.seat_thighs_force__d_seat_thighs_penetration_rate
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_z_pelvis_dot;
-        // d f[hip] / d pitch_pelvis_dot
-        df_dqd[218] = p.m_feet
+        df_dqd[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_pitch_pelvis
                     * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
@@ -19165,8 +18977,7 @@ pub fn force_jacobians(
                 * z.seat_thighs_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_pitch_pelvis
                 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[hip] / d hip_dot
-        df_dqd[228] = p.m_feet
+        df_dqd[coordinate::hip * NQ + coordinate::hip] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_pitch_pelvis
                     * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
@@ -19190,8 +19001,7 @@ pub fn force_jacobians(
                 * z.seat_thighs_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_pitch_pelvis
                 * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[hip] / d knee_dot
-        df_dqd[229] = p.m_feet
+        df_dqd[coordinate::hip * NQ + coordinate::knee] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_knee_dot
                 - z.feet_com_z__d_pitch_pelvis * z.feet_com_z_rate_rate__d_knee_dot)
             + p.m_shanks
@@ -19200,20 +19010,18 @@ pub fn force_jacobians(
                         * z.shanks_com_z_rate_rate__d_knee_dot)
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_knee_dot
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_knee_dot;
-        // d f[hip] / d ankle_dot
-        df_dqd[230] = p.m_feet
+        df_dqd[coordinate::hip * NQ + coordinate::ankle] = p.m_feet
             * (-z.feet_com_x__d_pitch_pelvis * z.feet_com_x_rate_rate__d_ankle_dot
                 - z.feet_com_z__d_pitch_pelvis * z.feet_com_z_rate_rate__d_ankle_dot)
             - z.floor_heel_penetration__d_pitch_pelvis * z.floor_heel_force__d_ankle_dot
             - z.toeboard_penetration__d_pitch_pelvis * z.toeboard_force__d_ankle_dot;
-        // d f[knee] / d x_pelvis_dot
-        df_dqd[234] = -z.toeboard_penetration__d_knee * z.toeboard_force__d_x_pelvis_dot;
-        // d f[knee] / d z_pelvis_dot
-        df_dqd[235] = z.floor_heel_penetration__d_knee
+        df_dqd[coordinate::knee * NQ + coordinate::x_pelvis] = -z
+            .toeboard_penetration__d_knee * z.toeboard_force__d_x_pelvis_dot;
+        df_dqd[coordinate::knee * NQ + coordinate::z_pelvis] = z
+            .floor_heel_penetration__d_knee
             * z.floor_heel_force__d_floor_heel_penetration_rate
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_z_pelvis_dot;
-        // d f[knee] / d pitch_pelvis_dot
-        df_dqd[236] = p.m_feet
+        df_dqd[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_feet
             * (-z.feet_com_x__d_knee * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_knee * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
             + p.m_shanks
@@ -19222,8 +19030,7 @@ pub fn force_jacobians(
                         * z.shanks_com_z_rate_rate__d_pitch_pelvis_dot)
             - z.floor_heel_penetration__d_knee * z.floor_heel_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[knee] / d hip_dot
-        df_dqd[246] = p.m_feet
+        df_dqd[coordinate::knee * NQ + coordinate::hip] = p.m_feet
             * (-z.feet_com_x__d_knee * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_knee * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
             + p.m_shanks
@@ -19232,8 +19039,7 @@ pub fn force_jacobians(
                         * z.shanks_com_z_rate_rate__d_pitch_pelvis_dot)
             - z.floor_heel_penetration__d_knee * z.floor_heel_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[knee] / d knee_dot
-        df_dqd[247] = p.m_feet
+        df_dqd[coordinate::knee * NQ + coordinate::knee] = p.m_feet
             * (-z.feet_com_x__d_knee * z.feet_com_x_rate_rate__d_knee_dot
                 - z.feet_com_z__d_knee * z.feet_com_z_rate_rate__d_knee_dot)
             + p.m_shanks
@@ -19242,110 +19048,99 @@ pub fn force_jacobians(
             - p.c_knee
             - z.floor_heel_penetration__d_knee * z.floor_heel_force__d_knee_dot
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_knee_dot;
-        // d f[knee] / d ankle_dot
-        df_dqd[248] = p.m_feet
+        df_dqd[coordinate::knee * NQ + coordinate::ankle] = p.m_feet
             * (-z.feet_com_x__d_knee * z.feet_com_x_rate_rate__d_ankle_dot
                 - z.feet_com_z__d_knee * z.feet_com_z_rate_rate__d_ankle_dot)
             - z.floor_heel_penetration__d_knee * z.floor_heel_force__d_ankle_dot
             - z.toeboard_penetration__d_knee * z.toeboard_force__d_ankle_dot;
-        // d f[ankle] / d x_pelvis_dot
-        df_dqd[252] = -z.toeboard_penetration__d_ankle
-            * z.toeboard_force__d_x_pelvis_dot;
-        // d f[ankle] / d z_pelvis_dot
-        df_dqd[253] = z.floor_heel_penetration__d_ankle
+        df_dqd[coordinate::ankle * NQ + coordinate::x_pelvis] = -z
+            .toeboard_penetration__d_ankle * z.toeboard_force__d_x_pelvis_dot;
+        df_dqd[coordinate::ankle * NQ + coordinate::z_pelvis] = z
+            .floor_heel_penetration__d_ankle
             * z.floor_heel_force__d_floor_heel_penetration_rate
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_z_pelvis_dot;
-        // d f[ankle] / d pitch_pelvis_dot
-        df_dqd[254] = p.m_feet
+        df_dqd[coordinate::ankle * NQ + coordinate::pitch_pelvis] = p.m_feet
             * (-z.feet_com_x__d_ankle * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_ankle * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[ankle] / d hip_dot
-        df_dqd[264] = p.m_feet
+        df_dqd[coordinate::ankle * NQ + coordinate::hip] = p.m_feet
             * (-z.feet_com_x__d_ankle * z.feet_com_x_rate_rate__d_pitch_pelvis_dot
                 - z.feet_com_z__d_ankle * z.feet_com_z_rate_rate__d_pitch_pelvis_dot)
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_pitch_pelvis_dot
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_pitch_pelvis_dot;
-        // d f[ankle] / d knee_dot
-        df_dqd[265] = p.m_feet
+        df_dqd[coordinate::ankle * NQ + coordinate::knee] = p.m_feet
             * (-z.feet_com_x__d_ankle * z.feet_com_x_rate_rate__d_knee_dot
                 - z.feet_com_z__d_ankle * z.feet_com_z_rate_rate__d_knee_dot)
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_knee_dot
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_knee_dot;
-        // d f[ankle] / d ankle_dot
-        df_dqd[266] = p.m_feet
+        df_dqd[coordinate::ankle * NQ + coordinate::ankle] = p.m_feet
             * (-z.feet_com_x__d_ankle * z.feet_com_x_rate_rate__d_ankle_dot
                 - z.feet_com_z__d_ankle * z.feet_com_z_rate_rate__d_ankle_dot)
             - p.c_ankle
             - z.floor_heel_penetration__d_ankle * z.floor_heel_force__d_ankle_dot
             - z.toeboard_penetration__d_ankle * z.toeboard_force__d_ankle_dot;
-        // d f[belt_payout] / d belt_payout_dot
-        df_dqd[285] = z.belt_segment0_length__d_belt_segment0_dz
+        df_dqd[coordinate::belt_payout * NQ + coordinate::belt_payout] = z
+            .belt_segment0_length__d_belt_segment0_dz
             * z.belt_span0_tension__d_belt_payout_dot;
-        // d f[belt_payout] / d slip_dring_dot
-        df_dqd[286] = z.belt_segment0_length__d_belt_segment0_dz
+        df_dqd[coordinate::belt_payout * NQ + coordinate::slip_dring] = z
+            .belt_segment0_length__d_belt_segment0_dz
             * z.belt_span0_tension__d_belt_span0_stretch_rate;
-        // d f[slip_dring] / d x_pelvis_dot
-        df_dqd[288] = z.belt_span1_tension__d_x_pelvis_dot;
-        // d f[slip_dring] / d z_pelvis_dot
-        df_dqd[289] = z.belt_span1_tension__d_z_pelvis_dot;
-        // d f[slip_dring] / d pitch_pelvis_dot
-        df_dqd[290] = z.belt_span1_tension__d_pitch_pelvis_dot;
-        // d f[slip_dring] / d lumbar_dot
-        df_dqd[291] = z.belt_span1_tension__d_lumbar_dot;
-        // d f[slip_dring] / d thoracic_lower_dot
-        df_dqd[292] = z.belt_span1_tension__d_thoracic_lower_dot;
-        // d f[slip_dring] / d thoracic_upper_dot
-        df_dqd[293] = z.belt_span1_tension__d_thoracic_upper_dot;
-        // d f[slip_dring] / d chest_deflection_dot
-        df_dqd[294] = z.belt_span1_tension__d_chest_deflection_dot;
-        // d f[slip_dring] / d belt_payout_dot
-        df_dqd[303] = -z.belt_dring_friction__d_belt_payout_dot
+        df_dqd[coordinate::slip_dring * NQ + coordinate::x_pelvis] = z
+            .belt_span1_tension__d_x_pelvis_dot;
+        df_dqd[coordinate::slip_dring * NQ + coordinate::z_pelvis] = z
+            .belt_span1_tension__d_z_pelvis_dot;
+        df_dqd[coordinate::slip_dring * NQ + coordinate::pitch_pelvis] = z
+            .belt_span1_tension__d_pitch_pelvis_dot;
+        df_dqd[coordinate::slip_dring * NQ + coordinate::lumbar] = z
+            .belt_span1_tension__d_lumbar_dot;
+        df_dqd[coordinate::slip_dring * NQ + coordinate::thoracic_lower] = z
+            .belt_span1_tension__d_thoracic_lower_dot;
+        df_dqd[coordinate::slip_dring * NQ + coordinate::thoracic_upper] = z
+            .belt_span1_tension__d_thoracic_upper_dot;
+        df_dqd[coordinate::slip_dring * NQ + coordinate::chest_deflection] = z
+            .belt_span1_tension__d_chest_deflection_dot;
+        df_dqd[coordinate::slip_dring * NQ + coordinate::belt_payout] = -z
+            .belt_dring_friction__d_belt_payout_dot
             - z.belt_span0_tension__d_belt_payout_dot;
-        // d f[slip_dring] / d slip_dring_dot
-        df_dqd[304] = -z.belt_dring_friction__d_slip_dring_dot
+        df_dqd[coordinate::slip_dring * NQ + coordinate::slip_dring] = -z
+            .belt_dring_friction__d_slip_dring_dot
             - z.belt_span0_tension__d_belt_span0_stretch_rate
             - z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[slip_dring] / d slip_buckle_dot
-        df_dqd[305] = z.belt_span1_tension__d_belt_span1_stretch_rate;
-        // d f[slip_buckle] / d x_pelvis_dot
-        df_dqd[306] = z.belt_span2_tension__d_x_pelvis_dot
-            - z.belt_buckle_friction__d_x_pelvis_dot
+        df_dqd[coordinate::slip_dring * NQ + coordinate::slip_buckle] = z
+            .belt_span1_tension__d_belt_span1_stretch_rate;
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::x_pelvis] = z
+            .belt_span2_tension__d_x_pelvis_dot - z.belt_buckle_friction__d_x_pelvis_dot
             - z.belt_span1_tension__d_x_pelvis_dot;
-        // d f[slip_buckle] / d z_pelvis_dot
-        df_dqd[307] = z.belt_span2_tension__d_z_pelvis_dot
-            - z.belt_buckle_friction__d_z_pelvis_dot
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::z_pelvis] = z
+            .belt_span2_tension__d_z_pelvis_dot - z.belt_buckle_friction__d_z_pelvis_dot
             - z.belt_span1_tension__d_z_pelvis_dot;
-        // d f[slip_buckle] / d pitch_pelvis_dot
-        df_dqd[308] = z.belt_span2_tension__d_pitch_pelvis_dot
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::pitch_pelvis] = z
+            .belt_span2_tension__d_pitch_pelvis_dot
             - z.belt_buckle_friction__d_pitch_pelvis_dot
             - z.belt_span1_tension__d_pitch_pelvis_dot;
-        // d f[slip_buckle] / d lumbar_dot
-        df_dqd[309] = -z.belt_buckle_friction__d_lumbar_dot
-            - z.belt_span1_tension__d_lumbar_dot;
-        // d f[slip_buckle] / d thoracic_lower_dot
-        df_dqd[310] = -z.belt_buckle_friction__d_thoracic_lower_dot
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::lumbar] = -z
+            .belt_buckle_friction__d_lumbar_dot - z.belt_span1_tension__d_lumbar_dot;
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::thoracic_lower] = -z
+            .belt_buckle_friction__d_thoracic_lower_dot
             - z.belt_span1_tension__d_thoracic_lower_dot;
-        // d f[slip_buckle] / d thoracic_upper_dot
-        df_dqd[311] = -z.belt_buckle_friction__d_thoracic_upper_dot
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::thoracic_upper] = -z
+            .belt_buckle_friction__d_thoracic_upper_dot
             - z.belt_span1_tension__d_thoracic_upper_dot;
-        // d f[slip_buckle] / d chest_deflection_dot
-        df_dqd[312] = -z.belt_buckle_friction__d_chest_deflection_dot
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::chest_deflection] = -z
+            .belt_buckle_friction__d_chest_deflection_dot
             - z.belt_span1_tension__d_chest_deflection_dot;
-        // d f[slip_buckle] / d slip_dring_dot
-        df_dqd[322] = z.belt_span1_tension__d_belt_span1_stretch_rate
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::slip_dring] = z
+            .belt_span1_tension__d_belt_span1_stretch_rate
             - z.belt_buckle_friction__d_slip_dring_dot;
-        // d f[slip_buckle] / d slip_buckle_dot
-        df_dqd[323] = -z.belt_buckle_friction__d_slip_buckle_dot
+        df_dqd[coordinate::slip_buckle * NQ + coordinate::slip_buckle] = -z
+            .belt_buckle_friction__d_slip_buckle_dot
             - z.belt_span1_tension__d_belt_span1_stretch_rate
             - z.belt_span2_tension__d_belt_span2_stretch_rate;
-        // d f[x_pelvis] / d w
-        df_du[1] = p.m_feet + p.m_forearms + p.m_hands + p.m_head + p.m_lumbar + p.m_neck
-            + p.m_pelvis + p.m_shanks + p.m_sternum + p.m_thighs + p.m_thorax_lower
-            + p.m_thorax_upper + p.m_upper_arms;
-        // d f[pitch_pelvis] / d w
-        df_du[5] = p.m_feet
+        df_du[coordinate::x_pelvis * NU + input::w] = p.m_feet + p.m_forearms + p.m_hands
+            + p.m_head + p.m_lumbar + p.m_neck + p.m_pelvis + p.m_shanks + p.m_sternum
+            + p.m_thighs + p.m_thorax_lower + p.m_thorax_upper + p.m_upper_arms;
+        df_du[coordinate::pitch_pelvis * NU + input::w] = p.m_feet
             * (0.03 * z.feet_cos - 0.05 * z.feet_sin + z.feet_x__d_pitch_pelvis)
             + p.m_forearms
                 * (0.02 * z.forearms_cos - 0.12 * z.forearms_sin
@@ -19372,8 +19167,7 @@ pub fn force_jacobians(
             + p.m_pelvis * (0.03 * z.pelvis_sin - 0.05 * z.pelvis_cos)
             + p.m_thighs * (-0.02 * z.thighs_cos - 0.2 * z.thighs_sin)
             + p.m_sternum * z.sternum_x__d_pitch_pelvis;
-        // d f[lumbar] / d w
-        df_du[7] = p.m_forearms
+        df_du[coordinate::lumbar * NU + input::w] = p.m_forearms
             * (0.02 * z.forearms_cos - 0.12 * z.forearms_sin + z.forearms_x__d_lumbar)
             + p.m_head * (z.head_x__d_lumbar - 0.06 * z.head_cos - 0.03 * z.head_sin)
             + p.m_neck * (z.neck_x__d_lumbar - 0.055 * z.neck_cos - 0.01 * z.neck_sin)
@@ -19389,8 +19183,7 @@ pub fn force_jacobians(
             + p.m_hands * (z.hands_x__d_lumbar - 0.05 * z.hands_sin)
             + p.m_lumbar * (0.02 * z.abdomen_sin - 0.08 * z.abdomen_cos)
             + p.m_sternum * z.sternum_x__d_lumbar;
-        // d f[thoracic_lower] / d w
-        df_du[9] = p.m_forearms
+        df_du[coordinate::thoracic_lower * NU + input::w] = p.m_forearms
             * (0.02 * z.forearms_cos - 0.12 * z.forearms_sin
                 + z.forearms_x__d_thoracic_lower)
             + p.m_head
@@ -19406,8 +19199,7 @@ pub fn force_jacobians(
             + p.m_hands * (z.hands_x__d_thoracic_lower - 0.05 * z.hands_sin)
             + p.m_thorax_lower * (-0.07 * z.thorax_lower_cos - 0.04 * z.thorax_lower_sin)
             + p.m_sternum * z.sternum_x__d_thoracic_lower;
-        // d f[thoracic_upper] / d w
-        df_du[11] = p.m_forearms
+        df_du[coordinate::thoracic_upper * NU + input::w] = p.m_forearms
             * (0.02 * z.forearms_cos - 0.12 * z.forearms_sin
                 + z.forearms_x__d_thoracic_upper)
             + p.m_head
@@ -19420,41 +19212,36 @@ pub fn force_jacobians(
             + p.m_hands * (z.hands_x__d_thoracic_upper - 0.05 * z.hands_sin)
             + p.m_thorax_upper * (-0.03 * z.thorax_upper_cos - 0.06 * z.thorax_upper_sin)
             + p.m_sternum * z.sternum_x__d_thoracic_upper;
-        // d f[chest_deflection] / d w
-        df_du[13] = p.m_sternum * z.thorax_upper_cos;
-        // d f[neck_lower] / d w
-        df_du[15] = p.m_head
+        df_du[coordinate::chest_deflection * NU + input::w] = p.m_sternum
+            * z.thorax_upper_cos;
+        df_du[coordinate::neck_lower * NU + input::w] = p.m_head
             * (z.head_x__d_neck_lower - 0.06 * z.head_cos - 0.03 * z.head_sin)
             + p.m_neck * (-0.055 * z.neck_cos - 0.01 * z.neck_sin);
-        // d f[neck_upper] / d w
-        df_du[17] = p.m_head * (-0.06 * z.head_cos - 0.03 * z.head_sin);
-        // d f[shoulder] / d w
-        df_du[19] = p.m_forearms
+        df_du[coordinate::neck_upper * NU + input::w] = p.m_head
+            * (-0.06 * z.head_cos - 0.03 * z.head_sin);
+        df_du[coordinate::shoulder * NU + input::w] = p.m_forearms
             * (0.02 * z.forearms_cos - 0.12 * z.forearms_sin + z.forearms_x__d_shoulder)
             + p.m_hands * (z.hands_x__d_shoulder - 0.05 * z.hands_sin)
             + p.m_upper_arms * (0.13 * z.upper_arms_cos - 0.05 * z.upper_arms_sin);
-        // d f[elbow] / d w
-        df_du[21] = p.m_forearms * (0.02 * z.forearms_cos - 0.12 * z.forearms_sin)
+        df_du[coordinate::elbow * NU + input::w] = p.m_forearms
+            * (0.02 * z.forearms_cos - 0.12 * z.forearms_sin)
             + p.m_hands * (z.hands_x__d_elbow - 0.05 * z.hands_sin);
-        // d f[wrist] / d w
-        df_du[23] = -0.05 * p.m_hands * z.hands_sin;
-        // d f[hip] / d w
-        df_du[25] = p.m_feet
+        df_du[coordinate::wrist * NU + input::w] = -0.05 * p.m_hands * z.hands_sin;
+        df_du[coordinate::hip * NU + input::w] = p.m_feet
             * (0.03 * z.feet_cos - 0.05 * z.feet_sin + z.feet_x__d_pitch_pelvis)
             + p.m_shanks
                 * (0.2 * z.shanks_cos - 0.06 * z.shanks_sin + z.shanks_x__d_pitch_pelvis)
             + p.m_thighs * (-0.02 * z.thighs_cos - 0.2 * z.thighs_sin);
-        // d f[knee] / d w
-        df_du[27] = p.m_feet * (0.03 * z.feet_cos - 0.05 * z.feet_sin + z.feet_x__d_knee)
+        df_du[coordinate::knee * NU + input::w] = p.m_feet
+            * (0.03 * z.feet_cos - 0.05 * z.feet_sin + z.feet_x__d_knee)
             + p.m_shanks * (0.2 * z.shanks_cos - 0.06 * z.shanks_sin);
-        // d f[ankle] / d w
-        df_du[29] = p.m_feet * (0.03 * z.feet_cos - 0.05 * z.feet_sin);
-        // d f[belt_payout] / d u
-        df_du[30] = -1.0;
-        // d f[slip_dring] / d w
-        df_du[33] = (688749461914693.0 / 1000000000000000.0) * p.m_webbing;
-        // d f[slip_buckle] / d w
-        df_du[35] = (282842712474619.0 / 400000000000000.0) * p.m_webbing;
+        df_du[coordinate::ankle * NU + input::w] = p.m_feet
+            * (0.03 * z.feet_cos - 0.05 * z.feet_sin);
+        df_du[coordinate::belt_payout * NU + input::u] = -1.0;
+        df_du[coordinate::slip_dring * NU + input::w] = (688749461914693.0
+            / 1000000000000000.0) * p.m_webbing;
+        df_du[coordinate::slip_buckle * NU + input::w] = (282842712474619.0
+            / 400000000000000.0) * p.m_webbing;
     }
     part1(&p, &q, &qd, &u, &mut z, df_dq, df_dqd, df_du);
 }
@@ -20686,8 +20473,8 @@ pub fn mass_matrix_derivative(
         - 0.03 * feet_cos_rate_accel__d_pitch_pelvis + feet_z_rate_accel__d_knee;
     let feet_com_z_rate_accel__d_ankle = 0.05 * feet_sin_rate_accel__d_pitch_pelvis
         - 0.03 * feet_cos_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d pitch_pelvis
-    dma_dq[2] = p.m_feet * feet_com_x_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
+        * feet_com_x_rate_accel__d_pitch_pelvis
         + p.m_forearms * forearms_com_x_rate_accel__d_pitch_pelvis
         + p.m_hands * hands_com_x_rate_accel__d_pitch_pelvis
         + p.m_head * head_com_x_rate_accel__d_pitch_pelvis
@@ -20700,8 +20487,8 @@ pub fn mass_matrix_derivative(
         + p.m_thorax_lower * thorax_lower_com_x_rate_accel__d_pitch_pelvis
         + p.m_thorax_upper * thorax_upper_com_x_rate_accel__d_pitch_pelvis
         + p.m_upper_arms * upper_arms_com_x_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d lumbar
-    dma_dq[3] = p.m_forearms * forearms_com_x_rate_accel__d_lumbar
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::lumbar] = p.m_forearms
+        * forearms_com_x_rate_accel__d_lumbar
         + p.m_hands * hands_com_x_rate_accel__d_lumbar
         + p.m_head * head_com_x_rate_accel__d_lumbar
         + p.m_lumbar * abdomen_com_x_rate_accel__d_lumbar
@@ -20710,8 +20497,8 @@ pub fn mass_matrix_derivative(
         + p.m_thorax_lower * thorax_lower_com_x_rate_accel__d_lumbar
         + p.m_thorax_upper * thorax_upper_com_x_rate_accel__d_lumbar
         + p.m_upper_arms * upper_arms_com_x_rate_accel__d_lumbar;
-    // d (M qdd)[x_pelvis] / d thoracic_lower
-    dma_dq[4] = p.m_forearms * forearms_com_x_rate_accel__d_thoracic_lower
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
+        * forearms_com_x_rate_accel__d_thoracic_lower
         + p.m_hands * hands_com_x_rate_accel__d_thoracic_lower
         + p.m_head * head_com_x_rate_accel__d_thoracic_lower
         + p.m_neck * neck_com_x_rate_accel__d_thoracic_lower
@@ -20719,41 +20506,40 @@ pub fn mass_matrix_derivative(
         + p.m_thorax_lower * thorax_lower_com_x_rate_accel__d_thoracic_lower
         + p.m_thorax_upper * thorax_upper_com_x_rate_accel__d_thoracic_lower
         + p.m_upper_arms * upper_arms_com_x_rate_accel__d_thoracic_lower;
-    // d (M qdd)[x_pelvis] / d thoracic_upper
-    dma_dq[5] = p.m_forearms * forearms_com_x_rate_accel__d_thoracic_upper
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
+        * forearms_com_x_rate_accel__d_thoracic_upper
         + p.m_hands * hands_com_x_rate_accel__d_thoracic_upper
         + p.m_head * head_com_x_rate_accel__d_thoracic_upper
         + p.m_neck * neck_com_x_rate_accel__d_thoracic_upper
         + p.m_sternum * sternum_x_rate_accel__d_thoracic_upper
         + p.m_thorax_upper * thorax_upper_com_x_rate_accel__d_thoracic_upper
         + p.m_upper_arms * upper_arms_com_x_rate_accel__d_thoracic_upper;
-    // d (M qdd)[x_pelvis] / d chest_deflection
-    dma_dq[6] = p.m_sternum * thorax_upper_cos_rate_accel;
-    // d (M qdd)[x_pelvis] / d neck_lower
-    dma_dq[7] = p.m_head * head_com_x_rate_accel__d_neck_lower
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
+        * thorax_upper_cos_rate_accel;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::neck_lower] = p.m_head
+        * head_com_x_rate_accel__d_neck_lower
         + p.m_neck * neck_com_x_rate_accel__d_neck_lower;
-    // d (M qdd)[x_pelvis] / d neck_upper
-    dma_dq[8] = p.m_head * head_com_x_rate_accel__d_neck_upper;
-    // d (M qdd)[x_pelvis] / d shoulder
-    dma_dq[9] = p.m_forearms * forearms_com_x_rate_accel__d_shoulder
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::neck_upper] = p.m_head
+        * head_com_x_rate_accel__d_neck_upper;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::shoulder] = p.m_forearms
+        * forearms_com_x_rate_accel__d_shoulder
         + p.m_hands * hands_com_x_rate_accel__d_shoulder
         + p.m_upper_arms * upper_arms_com_x_rate_accel__d_shoulder;
-    // d (M qdd)[x_pelvis] / d elbow
-    dma_dq[10] = p.m_forearms * forearms_com_x_rate_accel__d_elbow
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::elbow] = p.m_forearms
+        * forearms_com_x_rate_accel__d_elbow
         + p.m_hands * hands_com_x_rate_accel__d_elbow;
-    // d (M qdd)[x_pelvis] / d wrist
-    dma_dq[11] = 0.05 * p.m_hands * hands_cos_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d hip
-    dma_dq[12] = p.m_feet * feet_com_x_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::wrist] = 0.05 * p.m_hands
+        * hands_cos_rate_accel__d_pitch_pelvis;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::hip] = p.m_feet
+        * feet_com_x_rate_accel__d_pitch_pelvis
         + p.m_shanks * shanks_com_x_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_x_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[x_pelvis] / d knee
-    dma_dq[13] = p.m_feet * feet_com_x_rate_accel__d_knee
-        + p.m_shanks * shanks_com_x_rate_accel__d_knee;
-    // d (M qdd)[x_pelvis] / d ankle
-    dma_dq[14] = p.m_feet * feet_com_x_rate_accel__d_ankle;
-    // d (M qdd)[z_pelvis] / d pitch_pelvis
-    dma_dq[20] = p.m_feet * feet_com_z_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::knee] = p.m_feet
+        * feet_com_x_rate_accel__d_knee + p.m_shanks * shanks_com_x_rate_accel__d_knee;
+    dma_dq[coordinate::x_pelvis * NQ + coordinate::ankle] = p.m_feet
+        * feet_com_x_rate_accel__d_ankle;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
+        * feet_com_z_rate_accel__d_pitch_pelvis
         + p.m_forearms * forearms_com_z_rate_accel__d_pitch_pelvis
         + p.m_hands * hands_com_z_rate_accel__d_pitch_pelvis
         + p.m_head * head_com_z_rate_accel__d_pitch_pelvis
@@ -20766,8 +20552,8 @@ pub fn mass_matrix_derivative(
         + p.m_thorax_lower * thorax_lower_com_z_rate_accel__d_pitch_pelvis
         + p.m_thorax_upper * thorax_upper_com_z_rate_accel__d_pitch_pelvis
         + p.m_upper_arms * upper_arms_com_z_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[z_pelvis] / d lumbar
-    dma_dq[21] = p.m_forearms * forearms_com_z_rate_accel__d_lumbar
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::lumbar] = p.m_forearms
+        * forearms_com_z_rate_accel__d_lumbar
         + p.m_hands * hands_com_z_rate_accel__d_lumbar
         + p.m_head * head_com_z_rate_accel__d_lumbar
         + p.m_lumbar * abdomen_com_z_rate_accel__d_lumbar
@@ -20776,8 +20562,8 @@ pub fn mass_matrix_derivative(
         + p.m_thorax_lower * thorax_lower_com_z_rate_accel__d_lumbar
         + p.m_thorax_upper * thorax_upper_com_z_rate_accel__d_lumbar
         + p.m_upper_arms * upper_arms_com_z_rate_accel__d_lumbar;
-    // d (M qdd)[z_pelvis] / d thoracic_lower
-    dma_dq[22] = p.m_forearms * forearms_com_z_rate_accel__d_thoracic_lower
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
+        * forearms_com_z_rate_accel__d_thoracic_lower
         + p.m_hands * hands_com_z_rate_accel__d_thoracic_lower
         + p.m_head * head_com_z_rate_accel__d_thoracic_lower
         + p.m_neck * neck_com_z_rate_accel__d_thoracic_lower
@@ -20785,41 +20571,39 @@ pub fn mass_matrix_derivative(
         + p.m_thorax_lower * thorax_lower_com_z_rate_accel__d_thoracic_lower
         + p.m_thorax_upper * thorax_upper_com_z_rate_accel__d_thoracic_lower
         + p.m_upper_arms * upper_arms_com_z_rate_accel__d_thoracic_lower;
-    // d (M qdd)[z_pelvis] / d thoracic_upper
-    dma_dq[23] = p.m_forearms * forearms_com_z_rate_accel__d_thoracic_upper
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
+        * forearms_com_z_rate_accel__d_thoracic_upper
         + p.m_hands * hands_com_z_rate_accel__d_thoracic_upper
         + p.m_head * head_com_z_rate_accel__d_thoracic_upper
         + p.m_neck * neck_com_z_rate_accel__d_thoracic_upper
         + p.m_sternum * sternum_z_rate_accel__d_thoracic_upper
         + p.m_thorax_upper * thorax_upper_com_z_rate_accel__d_thoracic_upper
         + p.m_upper_arms * upper_arms_com_z_rate_accel__d_thoracic_upper;
-    // d (M qdd)[z_pelvis] / d chest_deflection
-    dma_dq[24] = p.m_sternum * thorax_upper_sin_rate_accel;
-    // d (M qdd)[z_pelvis] / d neck_lower
-    dma_dq[25] = p.m_head * head_com_z_rate_accel__d_neck_lower
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
+        * thorax_upper_sin_rate_accel;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::neck_lower] = p.m_head
+        * head_com_z_rate_accel__d_neck_lower
         + p.m_neck * neck_com_z_rate_accel__d_neck_lower;
-    // d (M qdd)[z_pelvis] / d neck_upper
-    dma_dq[26] = p.m_head * head_com_z_rate_accel__d_neck_upper;
-    // d (M qdd)[z_pelvis] / d shoulder
-    dma_dq[27] = p.m_forearms * forearms_com_z_rate_accel__d_shoulder
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::neck_upper] = p.m_head
+        * head_com_z_rate_accel__d_neck_upper;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::shoulder] = p.m_forearms
+        * forearms_com_z_rate_accel__d_shoulder
         + p.m_hands * hands_com_z_rate_accel__d_shoulder
         + p.m_upper_arms * upper_arms_com_z_rate_accel__d_shoulder;
-    // d (M qdd)[z_pelvis] / d elbow
-    dma_dq[28] = p.m_forearms * forearms_com_z_rate_accel__d_elbow
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::elbow] = p.m_forearms
+        * forearms_com_z_rate_accel__d_elbow
         + p.m_hands * hands_com_z_rate_accel__d_elbow;
-    // d (M qdd)[z_pelvis] / d wrist
-    dma_dq[29] = 0.05 * p.m_hands * hands_sin_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[z_pelvis] / d hip
-    dma_dq[30] = p.m_feet * feet_com_z_rate_accel__d_pitch_pelvis
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::wrist] = 0.05 * p.m_hands
+        * hands_sin_rate_accel__d_pitch_pelvis;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::hip] = p.m_feet
+        * feet_com_z_rate_accel__d_pitch_pelvis
         + p.m_shanks * shanks_com_z_rate_accel__d_pitch_pelvis
         + p.m_thighs * thighs_com_z_rate_accel__d_pitch_pelvis;
-    // d (M qdd)[z_pelvis] / d knee
-    dma_dq[31] = p.m_feet * feet_com_z_rate_accel__d_knee
-        + p.m_shanks * shanks_com_z_rate_accel__d_knee;
-    // d (M qdd)[z_pelvis] / d ankle
-    dma_dq[32] = p.m_feet * feet_com_z_rate_accel__d_ankle;
-    // d (M qdd)[pitch_pelvis] / d pitch_pelvis
-    dma_dq[38] = p.m_feet
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::knee] = p.m_feet
+        * feet_com_z_rate_accel__d_knee + p.m_shanks * shanks_com_z_rate_accel__d_knee;
+    dma_dq[coordinate::z_pelvis * NQ + coordinate::ankle] = p.m_feet
+        * feet_com_z_rate_accel__d_ankle;
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis] = p.m_feet
         * (feet_com_x__d_pitch_pelvis
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -20897,8 +20681,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + upper_arms_com_z__d_pitch_pelvis
                     * upper_arms_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[pitch_pelvis] / d lumbar
-    dma_dq[39] = p.m_forearms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_z_rate_accel
             + forearms_com_x__d_pitch_pelvis * forearms_com_x_rate_accel__d_lumbar
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_lumbar
@@ -20952,8 +20735,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_lumbar
                 + upper_arms_com_z__d_pitch_pelvis
                     * upper_arms_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[pitch_pelvis] / d thoracic_lower
-    dma_dq[40] = p.m_forearms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x_rate_accel__d_thoracic_lower
             + forearms_com_x__d_thoracic_lower * forearms_com_z_rate_accel
             + forearms_com_x_rate_accel
@@ -21004,8 +20786,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_lower
                 + upper_arms_com_z__d_pitch_pelvis
                     * upper_arms_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[pitch_pelvis] / d thoracic_upper
-    dma_dq[41] = p.m_forearms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x_rate_accel__d_thoracic_upper
             + forearms_com_x__d_thoracic_upper * forearms_com_z_rate_accel
             + forearms_com_x_rate_accel
@@ -21048,14 +20829,12 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_upper
                 + upper_arms_com_z__d_pitch_pelvis
                     * upper_arms_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[pitch_pelvis] / d chest_deflection
-    dma_dq[42] = p.m_sternum
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::chest_deflection] = p.m_sternum
         * (sternum_x__d_pitch_pelvis * thorax_upper_cos_rate_accel
             + sternum_z__d_pitch_pelvis * thorax_upper_sin_rate_accel
             + thorax_upper_cos * sternum_z_rate_accel
             - thorax_upper_sin * sternum_x_rate_accel);
-    // d (M qdd)[pitch_pelvis] / d neck_lower
-    dma_dq[43] = p.m_head
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_neck_lower * head_com_z_rate_accel
             + head_com_x__d_pitch_pelvis * head_com_x_rate_accel__d_neck_lower
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21065,14 +20844,12 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_pitch_pelvis * neck_com_x_rate_accel__d_neck_lower
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_pitch_pelvis * neck_com_z_rate_accel__d_neck_lower);
-    // d (M qdd)[pitch_pelvis] / d neck_upper
-    dma_dq[44] = p.m_head
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_upper * head_com_z_rate_accel
             + head_com_x__d_pitch_pelvis * head_com_x_rate_accel__d_neck_upper
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_pitch_pelvis * head_com_z_rate_accel__d_neck_upper);
-    // d (M qdd)[pitch_pelvis] / d shoulder
-    dma_dq[45] = p.m_forearms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_pitch_pelvis * forearms_com_x_rate_accel__d_shoulder
             + forearms_com_x__d_shoulder * forearms_com_z_rate_accel
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -21089,8 +20866,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_pitch_pelvis
                     * upper_arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[pitch_pelvis] / d elbow
-    dma_dq[46] = p.m_forearms
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow * forearms_com_z_rate_accel
             + forearms_com_x__d_pitch_pelvis * forearms_com_x_rate_accel__d_elbow
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -21100,14 +20876,12 @@ pub fn mass_matrix_derivative(
                 + hands_com_x__d_pitch_pelvis * hands_com_x_rate_accel__d_elbow
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_pitch_pelvis * hands_com_z_rate_accel__d_elbow);
-    // d (M qdd)[pitch_pelvis] / d wrist
-    dma_dq[47] = p.m_hands
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_com_x__d_pitch_pelvis * hands_cos_rate_accel__d_pitch_pelvis
             + 0.05 * hands_com_z__d_pitch_pelvis * hands_sin_rate_accel__d_pitch_pelvis
             - 0.05 * hands_cos * hands_com_x_rate_accel
             - 0.05 * hands_sin * hands_com_z_rate_accel);
-    // d (M qdd)[pitch_pelvis] / d hip
-    dma_dq[48] = p.m_feet
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_pitch_pelvis
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -21123,8 +20897,7 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[pitch_pelvis] / d knee
-    dma_dq[49] = p.m_feet
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_knee * feet_com_z_rate_accel
             + feet_com_x__d_pitch_pelvis * feet_com_x_rate_accel__d_knee
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_knee
@@ -21134,14 +20907,12 @@ pub fn mass_matrix_derivative(
                 + shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_accel__d_knee
                 + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
                 + shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_accel__d_knee);
-    // d (M qdd)[pitch_pelvis] / d ankle
-    dma_dq[50] = p.m_feet
+    dma_dq[coordinate::pitch_pelvis * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_ankle * feet_com_z_rate_accel
             + feet_com_x__d_pitch_pelvis * feet_com_x_rate_accel__d_ankle
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_ankle
             + feet_com_z__d_pitch_pelvis * feet_com_z_rate_accel__d_ankle);
-    // d (M qdd)[lumbar] / d pitch_pelvis
-    dma_dq[56] = p.m_forearms
+    dma_dq[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = p.m_forearms
         * (forearms_com_x__d_lumbar
             * (forearms_com_x_rate_accel__d_pitch_pelvis + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_lumbar
@@ -21195,8 +20966,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_lumbar
                 + upper_arms_com_z__d_lumbar
                     * upper_arms_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[lumbar] / d lumbar
-    dma_dq[57] = p.m_forearms
+    dma_dq[coordinate::lumbar * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_lumbar
             * (forearms_com_x_rate_accel__d_lumbar + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_lumbar
@@ -21246,8 +21016,7 @@ pub fn mass_matrix_derivative(
                 + upper_arms_com_x_rate_accel
                     * upper_arms_com_x__d_pitch_pelvis__d_lumbar
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[lumbar] / d thoracic_lower
-    dma_dq[58] = p.m_forearms
+    dma_dq[coordinate::lumbar * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x_rate_accel__d_thoracic_lower
             + forearms_com_x__d_thoracic_lower * forearms_com_z_rate_accel
             + forearms_com_x_rate_accel
@@ -21296,8 +21065,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_lower
                 + upper_arms_com_z__d_lumbar
                     * upper_arms_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[lumbar] / d thoracic_upper
-    dma_dq[59] = p.m_forearms
+    dma_dq[coordinate::lumbar * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x_rate_accel__d_thoracic_upper
             + forearms_com_x__d_thoracic_upper * forearms_com_z_rate_accel
             + forearms_com_x_rate_accel
@@ -21338,14 +21106,12 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_upper
                 + upper_arms_com_z__d_lumbar
                     * upper_arms_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[lumbar] / d chest_deflection
-    dma_dq[60] = p.m_sternum
+    dma_dq[coordinate::lumbar * NQ + coordinate::chest_deflection] = p.m_sternum
         * (sternum_x__d_lumbar * thorax_upper_cos_rate_accel
             + sternum_z__d_lumbar * thorax_upper_sin_rate_accel
             + thorax_upper_cos * sternum_z_rate_accel
             - thorax_upper_sin * sternum_x_rate_accel);
-    // d (M qdd)[lumbar] / d neck_lower
-    dma_dq[61] = p.m_head
+    dma_dq[coordinate::lumbar * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_lumbar * head_com_x_rate_accel__d_neck_lower
             + head_com_x__d_neck_lower * head_com_z_rate_accel
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21355,14 +21121,12 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_neck_lower * neck_com_z_rate_accel
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_lumbar * neck_com_z_rate_accel__d_neck_lower);
-    // d (M qdd)[lumbar] / d neck_upper
-    dma_dq[62] = p.m_head
+    dma_dq[coordinate::lumbar * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_lumbar * head_com_x_rate_accel__d_neck_upper
             + head_com_x__d_neck_upper * head_com_z_rate_accel
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_lumbar * head_com_z_rate_accel__d_neck_upper);
-    // d (M qdd)[lumbar] / d shoulder
-    dma_dq[63] = p.m_forearms
+    dma_dq[coordinate::lumbar * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_lumbar * forearms_com_x_rate_accel__d_shoulder
             + forearms_com_x__d_shoulder * forearms_com_z_rate_accel
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -21378,8 +21142,7 @@ pub fn mass_matrix_derivative(
                 + upper_arms_com_x_rate_accel
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_lumbar * upper_arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[lumbar] / d elbow
-    dma_dq[64] = p.m_forearms
+    dma_dq[coordinate::lumbar * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow * forearms_com_z_rate_accel
             + forearms_com_x__d_lumbar * forearms_com_x_rate_accel__d_elbow
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -21389,14 +21152,12 @@ pub fn mass_matrix_derivative(
                 + hands_com_x__d_lumbar * hands_com_x_rate_accel__d_elbow
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_lumbar * hands_com_z_rate_accel__d_elbow);
-    // d (M qdd)[lumbar] / d wrist
-    dma_dq[65] = p.m_hands
+    dma_dq[coordinate::lumbar * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_com_x__d_lumbar * hands_cos_rate_accel__d_pitch_pelvis
             + 0.05 * hands_com_z__d_lumbar * hands_sin_rate_accel__d_pitch_pelvis
             - 0.05 * hands_cos * hands_com_x_rate_accel
             - 0.05 * hands_sin * hands_com_z_rate_accel);
-    // d (M qdd)[thoracic_lower] / d pitch_pelvis
-    dma_dq[74] = p.m_forearms
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower
             * (forearms_com_x_rate_accel__d_pitch_pelvis + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel
@@ -21447,8 +21208,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_lower
                 + upper_arms_com_z__d_thoracic_lower
                     * upper_arms_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[thoracic_lower] / d lumbar
-    dma_dq[75] = p.m_forearms
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower
             * (forearms_com_x_rate_accel__d_lumbar + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel
@@ -21497,8 +21257,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_lower
                 + upper_arms_com_z__d_thoracic_lower
                     * upper_arms_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[thoracic_lower] / d thoracic_lower
-    dma_dq[76] = p.m_forearms
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower
             * (forearms_com_x_rate_accel__d_thoracic_lower + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel
@@ -21550,8 +21309,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_lower
                 + upper_arms_com_z__d_thoracic_lower
                     * upper_arms_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[thoracic_lower] / d thoracic_upper
-    dma_dq[77] = p.m_forearms
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_thoracic_lower * forearms_com_x_rate_accel__d_thoracic_upper
             + forearms_com_x__d_thoracic_upper * forearms_com_z_rate_accel
             + forearms_com_x_rate_accel
@@ -21595,14 +21353,12 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_upper
                 + upper_arms_com_z__d_thoracic_lower
                     * upper_arms_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[thoracic_lower] / d chest_deflection
-    dma_dq[78] = p.m_sternum
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::chest_deflection] = p.m_sternum
         * (sternum_x__d_thoracic_lower * thorax_upper_cos_rate_accel
             + sternum_z__d_thoracic_lower * thorax_upper_sin_rate_accel
             + thorax_upper_cos * sternum_z_rate_accel
             - thorax_upper_sin * sternum_x_rate_accel);
-    // d (M qdd)[thoracic_lower] / d neck_lower
-    dma_dq[79] = p.m_head
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_neck_lower * head_com_z_rate_accel
             + head_com_x__d_thoracic_lower * head_com_x_rate_accel__d_neck_lower
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21612,14 +21368,12 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_thoracic_lower * neck_com_x_rate_accel__d_neck_lower
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_thoracic_lower * neck_com_z_rate_accel__d_neck_lower);
-    // d (M qdd)[thoracic_lower] / d neck_upper
-    dma_dq[80] = p.m_head
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_upper * head_com_z_rate_accel
             + head_com_x__d_thoracic_lower * head_com_x_rate_accel__d_neck_upper
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_thoracic_lower * head_com_z_rate_accel__d_neck_upper);
-    // d (M qdd)[thoracic_lower] / d shoulder
-    dma_dq[81] = p.m_forearms
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_shoulder * forearms_com_z_rate_accel
             + forearms_com_x__d_thoracic_lower * forearms_com_x_rate_accel__d_shoulder
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -21637,8 +21391,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_thoracic_lower
                     * upper_arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[thoracic_lower] / d elbow
-    dma_dq[82] = p.m_forearms
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow * forearms_com_z_rate_accel
             + forearms_com_x__d_thoracic_lower * forearms_com_x_rate_accel__d_elbow
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -21648,14 +21401,12 @@ pub fn mass_matrix_derivative(
                 + hands_com_x__d_thoracic_lower * hands_com_x_rate_accel__d_elbow
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_thoracic_lower * hands_com_z_rate_accel__d_elbow);
-    // d (M qdd)[thoracic_lower] / d wrist
-    dma_dq[83] = p.m_hands
+    dma_dq[coordinate::thoracic_lower * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_com_x__d_thoracic_lower * hands_cos_rate_accel__d_pitch_pelvis
             + 0.05 * hands_com_z__d_thoracic_lower * hands_sin_rate_accel__d_pitch_pelvis
             - 0.05 * hands_cos * hands_com_x_rate_accel
             - 0.05 * hands_sin * hands_com_z_rate_accel);
-    // d (M qdd)[thoracic_upper] / d pitch_pelvis
-    dma_dq[92] = p.m_forearms
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper
             * (forearms_com_x_rate_accel__d_pitch_pelvis + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel
@@ -21698,8 +21449,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_upper
                 + upper_arms_com_z__d_thoracic_upper
                     * upper_arms_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[thoracic_upper] / d lumbar
-    dma_dq[93] = p.m_forearms
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper
             * (forearms_com_x_rate_accel__d_lumbar + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel
@@ -21740,8 +21490,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_upper
                 + upper_arms_com_z__d_thoracic_upper
                     * upper_arms_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[thoracic_upper] / d thoracic_lower
-    dma_dq[94] = p.m_forearms
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper
             * (forearms_com_x_rate_accel__d_thoracic_lower + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel
@@ -21785,8 +21534,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_upper
                 + upper_arms_com_z__d_thoracic_upper
                     * upper_arms_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[thoracic_upper] / d thoracic_upper
-    dma_dq[95] = p.m_forearms
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_thoracic_upper
             * (forearms_com_x_rate_accel__d_thoracic_upper + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel
@@ -21830,14 +21578,12 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_thoracic_upper
                 + upper_arms_com_z__d_thoracic_upper
                     * upper_arms_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[thoracic_upper] / d chest_deflection
-    dma_dq[96] = p.m_sternum
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::chest_deflection] = p.m_sternum
         * (sternum_x__d_thoracic_upper * thorax_upper_cos_rate_accel
             + sternum_z__d_thoracic_upper * thorax_upper_sin_rate_accel
             + thorax_upper_cos * sternum_z_rate_accel
             - thorax_upper_sin * sternum_x_rate_accel);
-    // d (M qdd)[thoracic_upper] / d neck_lower
-    dma_dq[97] = p.m_head
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_neck_lower * head_com_z_rate_accel
             + head_com_x__d_thoracic_upper * head_com_x_rate_accel__d_neck_lower
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21847,14 +21593,12 @@ pub fn mass_matrix_derivative(
                 + neck_com_x__d_thoracic_upper * neck_com_x_rate_accel__d_neck_lower
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_thoracic_upper * neck_com_z_rate_accel__d_neck_lower);
-    // d (M qdd)[thoracic_upper] / d neck_upper
-    dma_dq[98] = p.m_head
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_upper * head_com_z_rate_accel
             + head_com_x__d_thoracic_upper * head_com_x_rate_accel__d_neck_upper
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_thoracic_upper * head_com_z_rate_accel__d_neck_upper);
-    // d (M qdd)[thoracic_upper] / d shoulder
-    dma_dq[99] = p.m_forearms
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_shoulder * forearms_com_z_rate_accel
             + forearms_com_x__d_thoracic_upper * forearms_com_x_rate_accel__d_shoulder
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -21872,8 +21616,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_thoracic_upper
                     * upper_arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[thoracic_upper] / d elbow
-    dma_dq[100] = p.m_forearms
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow * forearms_com_z_rate_accel
             + forearms_com_x__d_thoracic_upper * forearms_com_x_rate_accel__d_elbow
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -21883,41 +21626,35 @@ pub fn mass_matrix_derivative(
                 + hands_com_x__d_thoracic_upper * hands_com_x_rate_accel__d_elbow
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_thoracic_upper * hands_com_z_rate_accel__d_elbow);
-    // d (M qdd)[thoracic_upper] / d wrist
-    dma_dq[101] = p.m_hands
+    dma_dq[coordinate::thoracic_upper * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_com_x__d_thoracic_upper * hands_cos_rate_accel__d_pitch_pelvis
             + 0.05 * hands_com_z__d_thoracic_upper * hands_sin_rate_accel__d_pitch_pelvis
             - 0.05 * hands_cos * hands_com_x_rate_accel
             - 0.05 * hands_sin * hands_com_z_rate_accel);
-    // d (M qdd)[chest_deflection] / d pitch_pelvis
-    dma_dq[110] = p.m_sternum
+    dma_dq[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis] = p.m_sternum
         * (thorax_upper_cos
             * (sternum_x_rate_accel__d_pitch_pelvis + sternum_z_rate_accel)
             + thorax_upper_sin
                 * (sternum_z_rate_accel__d_pitch_pelvis - sternum_x_rate_accel));
-    // d (M qdd)[chest_deflection] / d lumbar
-    dma_dq[111] = p.m_sternum
+    dma_dq[coordinate::chest_deflection * NQ + coordinate::lumbar] = p.m_sternum
         * (thorax_upper_cos * (sternum_x_rate_accel__d_lumbar + sternum_z_rate_accel)
             + thorax_upper_sin
                 * (sternum_z_rate_accel__d_lumbar - sternum_x_rate_accel));
-    // d (M qdd)[chest_deflection] / d thoracic_lower
-    dma_dq[112] = p.m_sternum
+    dma_dq[coordinate::chest_deflection * NQ + coordinate::thoracic_lower] = p.m_sternum
         * (thorax_upper_cos
             * (sternum_x_rate_accel__d_thoracic_lower + sternum_z_rate_accel)
             + thorax_upper_sin
                 * (sternum_z_rate_accel__d_thoracic_lower - sternum_x_rate_accel));
-    // d (M qdd)[chest_deflection] / d thoracic_upper
-    dma_dq[113] = p.m_sternum
+    dma_dq[coordinate::chest_deflection * NQ + coordinate::thoracic_upper] = p.m_sternum
         * (thorax_upper_cos
             * (sternum_x_rate_accel__d_thoracic_upper + sternum_z_rate_accel)
             + thorax_upper_sin
                 * (sternum_z_rate_accel__d_thoracic_upper - sternum_x_rate_accel));
-    // d (M qdd)[chest_deflection] / d chest_deflection
-    dma_dq[114] = p.m_sternum
+    dma_dq[coordinate::chest_deflection * NQ + coordinate::chest_deflection] = p
+        .m_sternum
         * (thorax_upper_cos * thorax_upper_cos_rate_accel
             + thorax_upper_sin * thorax_upper_sin_rate_accel);
-    // d (M qdd)[neck_lower] / d pitch_pelvis
-    dma_dq[128] = p.m_head
+    dma_dq[coordinate::neck_lower * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_neck_lower
             * (head_com_x_rate_accel__d_pitch_pelvis + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21927,8 +21664,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_pitch_pelvis + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_neck_lower * neck_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[neck_lower] / d lumbar
-    dma_dq[129] = p.m_head
+    dma_dq[coordinate::neck_lower * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_neck_lower
             * (head_com_x_rate_accel__d_lumbar + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21938,8 +21674,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_lumbar + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_neck_lower * neck_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[neck_lower] / d thoracic_lower
-    dma_dq[130] = p.m_head
+    dma_dq[coordinate::neck_lower * NQ + coordinate::thoracic_lower] = p.m_head
         * (head_com_x__d_neck_lower
             * (head_com_x_rate_accel__d_thoracic_lower + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21949,8 +21684,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_thoracic_lower + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_neck_lower * neck_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[neck_lower] / d thoracic_upper
-    dma_dq[131] = p.m_head
+    dma_dq[coordinate::neck_lower * NQ + coordinate::thoracic_upper] = p.m_head
         * (head_com_x__d_neck_lower
             * (head_com_x_rate_accel__d_thoracic_upper + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21960,8 +21694,7 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_thoracic_upper + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_neck_lower * neck_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[neck_lower] / d neck_lower
-    dma_dq[133] = p.m_head
+    dma_dq[coordinate::neck_lower * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_neck_lower
             * (head_com_x_rate_accel__d_neck_lower + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_lower
@@ -21971,50 +21704,42 @@ pub fn mass_matrix_derivative(
                 * (neck_com_x_rate_accel__d_neck_lower + neck_com_z_rate_accel)
                 + neck_com_x_rate_accel * neck_com_x__d_pitch_pelvis__d_neck_lower
                 + neck_com_z__d_neck_lower * neck_com_z_rate_accel__d_neck_lower);
-    // d (M qdd)[neck_lower] / d neck_upper
-    dma_dq[134] = p.m_head
+    dma_dq[coordinate::neck_lower * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_lower * head_com_x_rate_accel__d_neck_upper
             + head_com_x__d_neck_upper * head_com_z_rate_accel
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_neck_lower * head_com_z_rate_accel__d_neck_upper);
-    // d (M qdd)[neck_upper] / d pitch_pelvis
-    dma_dq[146] = p.m_head
+    dma_dq[coordinate::neck_upper * NQ + coordinate::pitch_pelvis] = p.m_head
         * (head_com_x__d_neck_upper
             * (head_com_x_rate_accel__d_pitch_pelvis + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[neck_upper] / d lumbar
-    dma_dq[147] = p.m_head
+    dma_dq[coordinate::neck_upper * NQ + coordinate::lumbar] = p.m_head
         * (head_com_x__d_neck_upper
             * (head_com_x_rate_accel__d_lumbar + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[neck_upper] / d thoracic_lower
-    dma_dq[148] = p.m_head
+    dma_dq[coordinate::neck_upper * NQ + coordinate::thoracic_lower] = p.m_head
         * (head_com_x__d_neck_upper
             * (head_com_x_rate_accel__d_thoracic_lower + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[neck_upper] / d thoracic_upper
-    dma_dq[149] = p.m_head
+    dma_dq[coordinate::neck_upper * NQ + coordinate::thoracic_upper] = p.m_head
         * (head_com_x__d_neck_upper
             * (head_com_x_rate_accel__d_thoracic_upper + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[neck_upper] / d neck_lower
-    dma_dq[151] = p.m_head
+    dma_dq[coordinate::neck_upper * NQ + coordinate::neck_lower] = p.m_head
         * (head_com_x__d_neck_upper
             * (head_com_x_rate_accel__d_neck_lower + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z_rate_accel__d_neck_lower);
-    // d (M qdd)[neck_upper] / d neck_upper
-    dma_dq[152] = p.m_head
+    dma_dq[coordinate::neck_upper * NQ + coordinate::neck_upper] = p.m_head
         * (head_com_x__d_neck_upper
             * (head_com_x_rate_accel__d_neck_upper + head_com_z_rate_accel)
             + head_com_x_rate_accel * head_com_x__d_pitch_pelvis__d_neck_upper
             + head_com_z__d_neck_upper * head_com_z_rate_accel__d_neck_upper);
-    // d (M qdd)[shoulder] / d pitch_pelvis
-    dma_dq[164] = p.m_forearms
+    dma_dq[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = p.m_forearms
         * (forearms_com_x__d_shoulder
             * (forearms_com_x_rate_accel__d_pitch_pelvis + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -22032,8 +21757,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_shoulder
                     * upper_arms_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[shoulder] / d lumbar
-    dma_dq[165] = p.m_forearms
+    dma_dq[coordinate::shoulder * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_shoulder
             * (forearms_com_x_rate_accel__d_lumbar + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -22049,8 +21773,7 @@ pub fn mass_matrix_derivative(
                 + upper_arms_com_x_rate_accel
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_shoulder * upper_arms_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[shoulder] / d thoracic_lower
-    dma_dq[166] = p.m_forearms
+    dma_dq[coordinate::shoulder * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_shoulder
             * (forearms_com_x_rate_accel__d_thoracic_lower + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -22068,8 +21791,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_shoulder
                     * upper_arms_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[shoulder] / d thoracic_upper
-    dma_dq[167] = p.m_forearms
+    dma_dq[coordinate::shoulder * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_shoulder
             * (forearms_com_x_rate_accel__d_thoracic_upper + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -22087,8 +21809,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_shoulder
                     * upper_arms_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[shoulder] / d shoulder
-    dma_dq[171] = p.m_forearms
+    dma_dq[coordinate::shoulder * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_shoulder
             * (forearms_com_x_rate_accel__d_shoulder + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_shoulder
@@ -22105,8 +21826,7 @@ pub fn mass_matrix_derivative(
                     * upper_arms_com_x__d_pitch_pelvis__d_shoulder
                 + upper_arms_com_z__d_shoulder
                     * upper_arms_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[shoulder] / d elbow
-    dma_dq[172] = p.m_forearms
+    dma_dq[coordinate::shoulder * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow * forearms_com_z_rate_accel
             + forearms_com_x__d_shoulder * forearms_com_x_rate_accel__d_elbow
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -22116,14 +21836,12 @@ pub fn mass_matrix_derivative(
                 + hands_com_x__d_shoulder * hands_com_x_rate_accel__d_elbow
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_shoulder * hands_com_z_rate_accel__d_elbow);
-    // d (M qdd)[shoulder] / d wrist
-    dma_dq[173] = p.m_hands
+    dma_dq[coordinate::shoulder * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_com_x__d_shoulder * hands_cos_rate_accel__d_pitch_pelvis
             + 0.05 * hands_com_z__d_shoulder * hands_sin_rate_accel__d_pitch_pelvis
             - 0.05 * hands_cos * hands_com_x_rate_accel
             - 0.05 * hands_sin * hands_com_z_rate_accel);
-    // d (M qdd)[elbow] / d pitch_pelvis
-    dma_dq[182] = p.m_forearms
+    dma_dq[coordinate::elbow * NQ + coordinate::pitch_pelvis] = p.m_forearms
         * (forearms_com_x__d_elbow
             * (forearms_com_x_rate_accel__d_pitch_pelvis + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -22133,8 +21851,7 @@ pub fn mass_matrix_derivative(
                 * (hands_com_x_rate_accel__d_pitch_pelvis + hands_com_z_rate_accel)
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_elbow * hands_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[elbow] / d lumbar
-    dma_dq[183] = p.m_forearms
+    dma_dq[coordinate::elbow * NQ + coordinate::lumbar] = p.m_forearms
         * (forearms_com_x__d_elbow
             * (forearms_com_x_rate_accel__d_lumbar + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -22144,8 +21861,7 @@ pub fn mass_matrix_derivative(
                 * (hands_com_x_rate_accel__d_lumbar + hands_com_z_rate_accel)
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_elbow * hands_com_z_rate_accel__d_lumbar);
-    // d (M qdd)[elbow] / d thoracic_lower
-    dma_dq[184] = p.m_forearms
+    dma_dq[coordinate::elbow * NQ + coordinate::thoracic_lower] = p.m_forearms
         * (forearms_com_x__d_elbow
             * (forearms_com_x_rate_accel__d_thoracic_lower + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -22155,8 +21871,7 @@ pub fn mass_matrix_derivative(
                 * (hands_com_x_rate_accel__d_thoracic_lower + hands_com_z_rate_accel)
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_elbow * hands_com_z_rate_accel__d_thoracic_lower);
-    // d (M qdd)[elbow] / d thoracic_upper
-    dma_dq[185] = p.m_forearms
+    dma_dq[coordinate::elbow * NQ + coordinate::thoracic_upper] = p.m_forearms
         * (forearms_com_x__d_elbow
             * (forearms_com_x_rate_accel__d_thoracic_upper + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -22166,8 +21881,7 @@ pub fn mass_matrix_derivative(
                 * (hands_com_x_rate_accel__d_thoracic_upper + hands_com_z_rate_accel)
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_elbow * hands_com_z_rate_accel__d_thoracic_upper);
-    // d (M qdd)[elbow] / d shoulder
-    dma_dq[189] = p.m_forearms
+    dma_dq[coordinate::elbow * NQ + coordinate::shoulder] = p.m_forearms
         * (forearms_com_x__d_elbow
             * (forearms_com_x_rate_accel__d_shoulder + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -22177,8 +21891,7 @@ pub fn mass_matrix_derivative(
                 * (hands_com_x_rate_accel__d_shoulder + hands_com_z_rate_accel)
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_elbow * hands_com_z_rate_accel__d_shoulder);
-    // d (M qdd)[elbow] / d elbow
-    dma_dq[190] = p.m_forearms
+    dma_dq[coordinate::elbow * NQ + coordinate::elbow] = p.m_forearms
         * (forearms_com_x__d_elbow
             * (forearms_com_x_rate_accel__d_elbow + forearms_com_z_rate_accel)
             + forearms_com_x_rate_accel * forearms_com_x__d_pitch_pelvis__d_elbow
@@ -22188,67 +21901,58 @@ pub fn mass_matrix_derivative(
                 * (hands_com_x_rate_accel__d_elbow + hands_com_z_rate_accel)
                 + hands_com_x_rate_accel * hands_com_x__d_pitch_pelvis__d_elbow
                 + hands_com_z__d_elbow * hands_com_z_rate_accel__d_elbow);
-    // d (M qdd)[elbow] / d wrist
-    dma_dq[191] = p.m_hands
+    dma_dq[coordinate::elbow * NQ + coordinate::wrist] = p.m_hands
         * (0.05 * hands_com_x__d_elbow * hands_cos_rate_accel__d_pitch_pelvis
             + 0.05 * hands_com_z__d_elbow * hands_sin_rate_accel__d_pitch_pelvis
             - 0.05 * hands_cos * hands_com_x_rate_accel
             - 0.05 * hands_sin * hands_com_z_rate_accel);
-    // d (M qdd)[wrist] / d pitch_pelvis
-    dma_dq[200] = p.m_hands
+    dma_dq[coordinate::wrist * NQ + coordinate::pitch_pelvis] = p.m_hands
         * (hands_cos
             * (0.05 * hands_com_z_rate_accel__d_pitch_pelvis
                 - 0.05 * hands_com_x_rate_accel)
             + hands_sin
                 * (-0.05 * hands_com_x_rate_accel__d_pitch_pelvis
                     - 0.05 * hands_com_z_rate_accel));
-    // d (M qdd)[wrist] / d lumbar
-    dma_dq[201] = p.m_hands
+    dma_dq[coordinate::wrist * NQ + coordinate::lumbar] = p.m_hands
         * (hands_cos
             * (0.05 * hands_com_z_rate_accel__d_lumbar - 0.05 * hands_com_x_rate_accel)
             + hands_sin
                 * (-0.05 * hands_com_x_rate_accel__d_lumbar
                     - 0.05 * hands_com_z_rate_accel));
-    // d (M qdd)[wrist] / d thoracic_lower
-    dma_dq[202] = p.m_hands
+    dma_dq[coordinate::wrist * NQ + coordinate::thoracic_lower] = p.m_hands
         * (hands_cos
             * (0.05 * hands_com_z_rate_accel__d_thoracic_lower
                 - 0.05 * hands_com_x_rate_accel)
             + hands_sin
                 * (-0.05 * hands_com_x_rate_accel__d_thoracic_lower
                     - 0.05 * hands_com_z_rate_accel));
-    // d (M qdd)[wrist] / d thoracic_upper
-    dma_dq[203] = p.m_hands
+    dma_dq[coordinate::wrist * NQ + coordinate::thoracic_upper] = p.m_hands
         * (hands_cos
             * (0.05 * hands_com_z_rate_accel__d_thoracic_upper
                 - 0.05 * hands_com_x_rate_accel)
             + hands_sin
                 * (-0.05 * hands_com_x_rate_accel__d_thoracic_upper
                     - 0.05 * hands_com_z_rate_accel));
-    // d (M qdd)[wrist] / d shoulder
-    dma_dq[207] = p.m_hands
+    dma_dq[coordinate::wrist * NQ + coordinate::shoulder] = p.m_hands
         * (hands_cos
             * (0.05 * hands_com_z_rate_accel__d_shoulder - 0.05 * hands_com_x_rate_accel)
             + hands_sin
                 * (-0.05 * hands_com_x_rate_accel__d_shoulder
                     - 0.05 * hands_com_z_rate_accel));
-    // d (M qdd)[wrist] / d elbow
-    dma_dq[208] = p.m_hands
+    dma_dq[coordinate::wrist * NQ + coordinate::elbow] = p.m_hands
         * (hands_cos
             * (0.05 * hands_com_z_rate_accel__d_elbow - 0.05 * hands_com_x_rate_accel)
             + hands_sin
                 * (-0.05 * hands_com_x_rate_accel__d_elbow
                     - 0.05 * hands_com_z_rate_accel));
-    // d (M qdd)[wrist] / d wrist
-    dma_dq[209] = p.m_hands
+    dma_dq[coordinate::wrist * NQ + coordinate::wrist] = p.m_hands
         * (hands_cos
             * (0.0025 * hands_sin_rate_accel__d_pitch_pelvis
                 - 0.05 * hands_com_x_rate_accel)
             + hands_sin
                 * (-0.05 * hands_com_z_rate_accel
                     - 0.0025 * hands_cos_rate_accel__d_pitch_pelvis));
-    // d (M qdd)[hip] / d pitch_pelvis
-    dma_dq[218] = p.m_feet
+    dma_dq[coordinate::hip * NQ + coordinate::pitch_pelvis] = p.m_feet
         * (feet_com_x__d_pitch_pelvis
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -22264,8 +21968,7 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[hip] / d hip
-    dma_dq[228] = p.m_feet
+    dma_dq[coordinate::hip * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_pitch_pelvis
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_pitch_pelvis
@@ -22281,8 +21984,7 @@ pub fn mass_matrix_derivative(
                 + thighs_com_x_rate_accel * thighs_com_x__d_pitch_pelvis__d_pitch_pelvis
                 + thighs_com_z__d_pitch_pelvis
                     * thighs_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[hip] / d knee
-    dma_dq[229] = p.m_feet
+    dma_dq[coordinate::hip * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_knee * feet_com_z_rate_accel
             + feet_com_x__d_pitch_pelvis * feet_com_x_rate_accel__d_knee
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_knee
@@ -22292,14 +21994,12 @@ pub fn mass_matrix_derivative(
                 + shanks_com_x__d_pitch_pelvis * shanks_com_x_rate_accel__d_knee
                 + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
                 + shanks_com_z__d_pitch_pelvis * shanks_com_z_rate_accel__d_knee);
-    // d (M qdd)[hip] / d ankle
-    dma_dq[230] = p.m_feet
+    dma_dq[coordinate::hip * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_ankle * feet_com_z_rate_accel
             + feet_com_x__d_pitch_pelvis * feet_com_x_rate_accel__d_ankle
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_ankle
             + feet_com_z__d_pitch_pelvis * feet_com_z_rate_accel__d_ankle);
-    // d (M qdd)[knee] / d pitch_pelvis
-    dma_dq[236] = p.m_feet
+    dma_dq[coordinate::knee * NQ + coordinate::pitch_pelvis] = p.m_feet
         * (feet_com_x__d_knee
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_knee
@@ -22309,8 +22009,7 @@ pub fn mass_matrix_derivative(
                 * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
                 + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
                 + shanks_com_z__d_knee * shanks_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[knee] / d hip
-    dma_dq[246] = p.m_feet
+    dma_dq[coordinate::knee * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_knee
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_knee
@@ -22320,8 +22019,7 @@ pub fn mass_matrix_derivative(
                 * (shanks_com_x_rate_accel__d_pitch_pelvis + shanks_com_z_rate_accel)
                 + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
                 + shanks_com_z__d_knee * shanks_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[knee] / d knee
-    dma_dq[247] = p.m_feet
+    dma_dq[coordinate::knee * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_knee * (feet_com_x_rate_accel__d_knee + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_knee
             + feet_com_z__d_knee * feet_com_z_rate_accel__d_knee)
@@ -22330,31 +22028,26 @@ pub fn mass_matrix_derivative(
                 * (shanks_com_x_rate_accel__d_knee + shanks_com_z_rate_accel)
                 + shanks_com_x_rate_accel * shanks_com_x__d_pitch_pelvis__d_knee
                 + shanks_com_z__d_knee * shanks_com_z_rate_accel__d_knee);
-    // d (M qdd)[knee] / d ankle
-    dma_dq[248] = p.m_feet
+    dma_dq[coordinate::knee * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_ankle * feet_com_z_rate_accel
             + feet_com_x__d_knee * feet_com_x_rate_accel__d_ankle
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_ankle
             + feet_com_z__d_knee * feet_com_z_rate_accel__d_ankle);
-    // d (M qdd)[ankle] / d pitch_pelvis
-    dma_dq[254] = p.m_feet
+    dma_dq[coordinate::ankle * NQ + coordinate::pitch_pelvis] = p.m_feet
         * (feet_com_x__d_ankle
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_ankle
             + feet_com_z__d_ankle * feet_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[ankle] / d hip
-    dma_dq[264] = p.m_feet
+    dma_dq[coordinate::ankle * NQ + coordinate::hip] = p.m_feet
         * (feet_com_x__d_ankle
             * (feet_com_x_rate_accel__d_pitch_pelvis + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_ankle
             + feet_com_z__d_ankle * feet_com_z_rate_accel__d_pitch_pelvis);
-    // d (M qdd)[ankle] / d knee
-    dma_dq[265] = p.m_feet
+    dma_dq[coordinate::ankle * NQ + coordinate::knee] = p.m_feet
         * (feet_com_x__d_ankle * (feet_com_x_rate_accel__d_knee + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_ankle
             + feet_com_z__d_ankle * feet_com_z_rate_accel__d_knee);
-    // d (M qdd)[ankle] / d ankle
-    dma_dq[266] = p.m_feet
+    dma_dq[coordinate::ankle * NQ + coordinate::ankle] = p.m_feet
         * (feet_com_x__d_ankle * (feet_com_x_rate_accel__d_ankle + feet_com_z_rate_accel)
             + feet_com_x_rate_accel * feet_com_x__d_pitch_pelvis__d_ankle
             + feet_com_z__d_ankle * feet_com_z_rate_accel__d_ankle);
@@ -22921,10 +22614,8 @@ pub fn outputs(
         + qd.thoracic_lower * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower
         + qdd.z_pelvis;
     let a_chest = norm(a_chest_x, a_chest_z);
-    // a_chest
-    y[0] = a_chest;
-    // a_chest_x
-    y[1] = thorax_upper_cos
+    y[output::a_chest] = a_chest;
+    y[output::a_chest_x] = thorax_upper_cos
         * (qd.lumbar
             * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
                 - 0.13 * qd.thoracic_upper)
@@ -22960,8 +22651,7 @@ pub fn outputs(
         + qdd.thoracic_lower * thorax_upper_x__d_thoracic_lower
         + qd.thoracic_lower * qd.thoracic_lower
             * thorax_upper_x__d_pitch_pelvis__d_thoracic_lower - u.w + qdd.x_pelvis;
-    // a_chest_z
-    y[2] = thorax_upper_cos
+    y[output::a_chest_z] = thorax_upper_cos
         * (qd.lumbar
             * (0.01 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
                 + 0.02 * qd.thoracic_upper)
@@ -22994,36 +22684,22 @@ pub fn outputs(
         + qdd.thoracic_lower * thorax_upper_z__d_thoracic_lower
         + qd.thoracic_lower * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower
         + qdd.z_pelvis;
-    // x_belt
-    y[3] = q.belt_payout;
-    // F_retractor
-    y[4] = belt_span0_tension;
-    // F_shoulder
-    y[5] = belt_span1_tension;
-    // F_lap
-    y[6] = belt_span2_tension;
-    // chest_x
-    y[7] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin + thorax_upper_x;
-    // pelvis_z
-    y[8] = q.z_pelvis;
-    // D_chest
-    y[9] = q.chest_deflection;
-    // F_knee
-    y[10] = knee_bolster_force;
-    // F_seat
-    y[11] = seat_pelvis_force;
-    // F_seat_thighs
-    y[12] = seat_thighs_force;
-    // F_back
-    y[13] = back_upper_force;
-    // F_back_lower
-    y[14] = back_lower_force;
-    // F_heel
-    y[15] = floor_heel_force;
-    // F_toe
-    y[16] = toeboard_force;
-    // a_head_x
-    y[17] = head_cos
+    y[output::x_belt] = q.belt_payout;
+    y[output::F_retractor] = belt_span0_tension;
+    y[output::F_shoulder] = belt_span1_tension;
+    y[output::F_lap] = belt_span2_tension;
+    y[output::chest_x] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
+        + thorax_upper_x;
+    y[output::pelvis_z] = q.z_pelvis;
+    y[output::D_chest] = q.chest_deflection;
+    y[output::F_knee] = knee_bolster_force;
+    y[output::F_seat] = seat_pelvis_force;
+    y[output::F_seat_thighs] = seat_thighs_force;
+    y[output::F_back] = back_upper_force;
+    y[output::F_back_lower] = back_lower_force;
+    y[output::F_heel] = floor_heel_force;
+    y[output::F_toe] = toeboard_force;
+    y[output::a_head_x] = head_cos
         * (qd.lumbar
             * (-0.03 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
@@ -23076,8 +22752,7 @@ pub fn outputs(
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic_lower * head_x__d_thoracic_lower
         + qdd.thoracic_upper * head_x__d_thoracic_upper - u.w + qdd.x_pelvis;
-    // a_head_z
-    y[18] = head_cos
+    y[output::a_head_z] = head_cos
         * (qd.lumbar
             * (-0.06 * qd.lumbar - 0.12 * qd.neck_lower - 0.12 * qd.neck_upper
                 - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic_lower
@@ -23130,22 +22805,19 @@ pub fn outputs(
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis
         + qdd.thoracic_lower * head_z__d_thoracic_lower
         + qdd.thoracic_upper * head_z__d_thoracic_upper + qdd.z_pelvis;
-    // a_pelvis_x
-    y[19] = pelvis_cos
+    y[output::a_pelvis_x] = pelvis_cos
         * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         + pelvis_sin
             * (0.03 * qdd.pitch_pelvis + 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         + qdd.x_pelvis - u.w;
-    // a_pelvis_z
-    y[20] = pelvis_cos
+    y[output::a_pelvis_z] = pelvis_cos
         * (-0.03 * qdd.pitch_pelvis - 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         + pelvis_sin
             * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         + qdd.z_pelvis;
-    // P_friction
-    y[21] = qd.slip_buckle * belt_buckle_friction + qd.slip_dring * belt_dring_friction;
-    // P_seat_friction
-    y[22] = seat_pelvis_friction_power;
+    y[output::P_friction] = qd.slip_buckle * belt_buckle_friction
+        + qd.slip_dring * belt_dring_friction;
+    y[output::P_seat_friction] = seat_pelvis_friction_power;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -25478,16 +25150,12 @@ pub fn output_jacobians(
     let a_chest__d_thoracic_upper_ddot = a_chest__d_a_chest_x
         * a_chest_x__d_thoracic_upper_ddot
         + a_chest__d_a_chest_z * a_chest_z__d_thoracic_upper_ddot;
-    // d a_chest / d pitch_pelvis
-    dy_dq[2] = a_chest__d_pitch_pelvis;
-    // d a_chest / d lumbar
-    dy_dq[3] = a_chest__d_lumbar;
-    // d a_chest / d thoracic_lower
-    dy_dq[4] = a_chest__d_thoracic_lower;
-    // d a_chest / d thoracic_upper
-    dy_dq[5] = a_chest__d_thoracic_upper;
-    // d a_chest_x / d pitch_pelvis
-    dy_dq[20] = qdd.lumbar * thorax_upper_x__d_pitch_pelvis__d_lumbar
+    dy_dq[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis;
+    dy_dq[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar;
+    dy_dq[output::a_chest * NQ + coordinate::thoracic_lower] = a_chest__d_thoracic_lower;
+    dy_dq[output::a_chest * NQ + coordinate::thoracic_upper] = a_chest__d_thoracic_upper;
+    dy_dq[output::a_chest_x * NQ + coordinate::pitch_pelvis] = qdd.lumbar
+        * thorax_upper_x__d_pitch_pelvis__d_lumbar
         + qdd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis
             * thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
@@ -25521,8 +25189,7 @@ pub fn output_jacobians(
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower__d_pitch_pelvis
             * qd.thoracic_lower
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic_lower);
-    // d a_chest_x / d lumbar
-    dy_dq[21] = thorax_upper_x__d_pitch_pelvis__d_lumbar
+    dy_dq[output::a_chest_x * NQ + coordinate::lumbar] = thorax_upper_x__d_pitch_pelvis__d_lumbar
         * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_upper_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -25555,8 +25222,7 @@ pub fn output_jacobians(
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower__d_pitch_pelvis
             * qd.thoracic_lower
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic_lower);
-    // d a_chest_x / d thoracic_lower
-    dy_dq[22] = thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
+    dy_dq[output::a_chest_x * NQ + coordinate::thoracic_lower] = thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
         * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic_lower)
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -25587,8 +25253,7 @@ pub fn output_jacobians(
                 + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
                 + 0.01 * qdd.thoracic_upper
                 - 0.065 * qd.thoracic_upper * qd.thoracic_upper);
-    // d a_chest_x / d thoracic_upper
-    dy_dq[23] = thorax_upper_cos
+    dy_dq[output::a_chest_x * NQ + coordinate::thoracic_upper] = thorax_upper_cos
         * (qd.lumbar
             * (-0.01 * qd.lumbar - 0.02 * qd.pitch_pelvis - 0.02 * qd.thoracic_lower
                 - 0.02 * qd.thoracic_upper)
@@ -25610,9 +25275,8 @@ pub fn output_jacobians(
                 + 0.01 * qdd.lumbar + 0.01 * qdd.pitch_pelvis + 0.01 * qdd.thoracic_lower
                 + 0.01 * qdd.thoracic_upper
                 - 0.065 * qd.thoracic_upper * qd.thoracic_upper);
-    // d a_chest_z / d pitch_pelvis
-    dy_dq[38] = qdd.lumbar * thorax_upper_x__d_lumbar
-        + qdd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis
+    dy_dq[output::a_chest_z * NQ + coordinate::pitch_pelvis] = qdd.lumbar
+        * thorax_upper_x__d_lumbar + qdd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis
         + qd.pitch_pelvis * qd.pitch_pelvis
             * thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic_lower * thorax_upper_x__d_thoracic_lower
@@ -25644,8 +25308,8 @@ pub fn output_jacobians(
             * (qd.lumbar + 2.0 * qd.pitch_pelvis)
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower * qd.thoracic_lower
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic_lower);
-    // d a_chest_z / d lumbar
-    dy_dq[39] = thorax_upper_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_chest_z * NQ + coordinate::lumbar] = thorax_upper_x__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + thorax_upper_x__d_pitch_pelvis__d_lumbar
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -25676,8 +25340,7 @@ pub fn output_jacobians(
                 + 0.01 * qd.thoracic_upper * qd.thoracic_upper)
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower * qd.thoracic_lower
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + qd.thoracic_lower);
-    // d a_chest_z / d thoracic_lower
-    dy_dq[40] = thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
+    dy_dq[output::a_chest_z * NQ + coordinate::thoracic_lower] = thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
         * (qd.pitch_pelvis * qd.pitch_pelvis
             + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
             + qd.thoracic_lower
@@ -25708,8 +25371,7 @@ pub fn output_jacobians(
                 + 0.065 * qdd.lumbar + 0.065 * qdd.pitch_pelvis
                 + 0.065 * qdd.thoracic_lower + 0.065 * qdd.thoracic_upper
                 + 0.01 * qd.thoracic_upper * qd.thoracic_upper);
-    // d a_chest_z / d thoracic_upper
-    dy_dq[41] = thorax_upper_cos
+    dy_dq[output::a_chest_z * NQ + coordinate::thoracic_upper] = thorax_upper_cos
         * (qd.lumbar
             * (-0.065 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
                 - 0.13 * qd.thoracic_upper)
@@ -25731,119 +25393,65 @@ pub fn output_jacobians(
                 + 0.065 * qdd.lumbar + 0.065 * qdd.pitch_pelvis
                 + 0.065 * qdd.thoracic_lower + 0.065 * qdd.thoracic_upper
                 + 0.01 * qd.thoracic_upper * qd.thoracic_upper);
-    // d x_belt / d belt_payout
-    dy_dq[69] = 1.0;
-    // d F_retractor / d belt_payout
-    dy_dq[87] = belt_span0_tension__d_belt_payout;
-    // d F_retractor / d slip_dring
-    dy_dq[88] = belt_span0_tension__d_belt_span0_stretch;
-    // d F_shoulder / d x_pelvis
-    dy_dq[90] = belt_span1_tension__d_x_pelvis;
-    // d F_shoulder / d z_pelvis
-    dy_dq[91] = belt_span1_tension__d_z_pelvis;
-    // d F_shoulder / d pitch_pelvis
-    dy_dq[92] = belt_span1_tension__d_pitch_pelvis;
-    // d F_shoulder / d lumbar
-    dy_dq[93] = belt_span1_tension__d_lumbar;
-    // d F_shoulder / d thoracic_lower
-    dy_dq[94] = belt_span1_tension__d_thoracic_lower;
-    // d F_shoulder / d thoracic_upper
-    dy_dq[95] = belt_span1_tension__d_thoracic_upper;
-    // d F_shoulder / d chest_deflection
-    dy_dq[96] = belt_span1_tension__d_chest_deflection;
-    // d F_shoulder / d slip_dring
-    dy_dq[106] = -belt_span1_tension__d_belt_span1_stretch;
-    // d F_shoulder / d slip_buckle
-    dy_dq[107] = belt_span1_tension__d_belt_span1_stretch;
-    // d F_lap / d x_pelvis
-    dy_dq[108] = belt_span2_tension__d_x_pelvis;
-    // d F_lap / d z_pelvis
-    dy_dq[109] = belt_span2_tension__d_z_pelvis;
-    // d F_lap / d pitch_pelvis
-    dy_dq[110] = belt_span2_tension__d_pitch_pelvis;
-    // d F_lap / d slip_buckle
-    dy_dq[125] = -belt_span2_tension__d_belt_span2_stretch;
-    // d chest_x / d x_pelvis
-    dy_dq[126] = 1.0;
-    // d chest_x / d pitch_pelvis
-    dy_dq[128] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
-        + thorax_upper_x__d_pitch_pelvis;
-    // d chest_x / d lumbar
-    dy_dq[129] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
-        + thorax_upper_x__d_lumbar;
-    // d chest_x / d thoracic_lower
-    dy_dq[130] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
-        + thorax_upper_x__d_thoracic_lower;
-    // d chest_x / d thoracic_upper
-    dy_dq[131] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin;
-    // d pelvis_z / d z_pelvis
-    dy_dq[145] = 1.0;
-    // d D_chest / d chest_deflection
-    dy_dq[168] = 1.0;
-    // d F_knee / d x_pelvis
-    dy_dq[180] = knee_bolster_force__d_x_pelvis;
-    // d F_knee / d z_pelvis
-    dy_dq[181] = knee_bolster_force__d_z_pelvis;
-    // d F_knee / d pitch_pelvis
-    dy_dq[182] = knee_bolster_force__d_pitch_pelvis;
-    // d F_knee / d hip
-    dy_dq[192] = knee_bolster_force__d_pitch_pelvis;
-    // d F_seat / d z_pelvis
-    dy_dq[199] = seat_pelvis_force__d_z_pelvis;
-    // d F_seat / d pitch_pelvis
-    dy_dq[200] = seat_pelvis_force__d_pitch_pelvis;
-    // d F_seat_thighs / d z_pelvis
-    dy_dq[217] = seat_thighs_force__d_z_pelvis;
-    // d F_seat_thighs / d pitch_pelvis
-    dy_dq[218] = seat_thighs_force__d_pitch_pelvis;
-    // d F_seat_thighs / d hip
-    dy_dq[228] = seat_thighs_force__d_pitch_pelvis;
-    // d F_back / d x_pelvis
-    dy_dq[234] = back_upper_force__d_x_pelvis;
-    // d F_back / d z_pelvis
-    dy_dq[235] = back_upper_force__d_z_pelvis;
-    // d F_back / d pitch_pelvis
-    dy_dq[236] = back_upper_force__d_pitch_pelvis;
-    // d F_back / d lumbar
-    dy_dq[237] = back_upper_force__d_lumbar;
-    // d F_back / d thoracic_lower
-    dy_dq[238] = back_upper_force__d_thoracic_lower;
-    // d F_back / d thoracic_upper
-    dy_dq[239] = back_upper_force__d_thoracic_upper;
-    // d F_back_lower / d x_pelvis
-    dy_dq[252] = back_lower_force__d_x_pelvis;
-    // d F_back_lower / d z_pelvis
-    dy_dq[253] = back_lower_force__d_z_pelvis;
-    // d F_back_lower / d pitch_pelvis
-    dy_dq[254] = back_lower_force__d_pitch_pelvis;
-    // d F_back_lower / d lumbar
-    dy_dq[255] = back_lower_force__d_lumbar;
-    // d F_back_lower / d thoracic_lower
-    dy_dq[256] = back_lower_force__d_thoracic_lower;
-    // d F_heel / d z_pelvis
-    dy_dq[271] = floor_heel_force__d_z_pelvis;
-    // d F_heel / d pitch_pelvis
-    dy_dq[272] = floor_heel_force__d_pitch_pelvis;
-    // d F_heel / d hip
-    dy_dq[282] = floor_heel_force__d_pitch_pelvis;
-    // d F_heel / d knee
-    dy_dq[283] = floor_heel_force__d_knee;
-    // d F_heel / d ankle
-    dy_dq[284] = floor_heel_force__d_ankle;
-    // d F_toe / d x_pelvis
-    dy_dq[288] = toeboard_force__d_x_pelvis;
-    // d F_toe / d z_pelvis
-    dy_dq[289] = toeboard_force__d_z_pelvis;
-    // d F_toe / d pitch_pelvis
-    dy_dq[290] = toeboard_force__d_pitch_pelvis;
-    // d F_toe / d hip
-    dy_dq[300] = toeboard_force__d_pitch_pelvis;
-    // d F_toe / d knee
-    dy_dq[301] = toeboard_force__d_knee;
-    // d F_toe / d ankle
-    dy_dq[302] = toeboard_force__d_ankle;
-    // d a_head_x / d pitch_pelvis
-    dy_dq[308] = head_cos
+    dy_dq[output::x_belt * NQ + coordinate::belt_payout] = 1.0;
+    dy_dq[output::F_retractor * NQ + coordinate::belt_payout] = belt_span0_tension__d_belt_payout;
+    dy_dq[output::F_retractor * NQ + coordinate::slip_dring] = belt_span0_tension__d_belt_span0_stretch;
+    dy_dq[output::F_shoulder * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis;
+    dy_dq[output::F_shoulder * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar;
+    dy_dq[output::F_shoulder * NQ + coordinate::thoracic_lower] = belt_span1_tension__d_thoracic_lower;
+    dy_dq[output::F_shoulder * NQ + coordinate::thoracic_upper] = belt_span1_tension__d_thoracic_upper;
+    dy_dq[output::F_shoulder * NQ + coordinate::chest_deflection] = belt_span1_tension__d_chest_deflection;
+    dy_dq[output::F_shoulder * NQ + coordinate::slip_dring] = -belt_span1_tension__d_belt_span1_stretch;
+    dy_dq[output::F_shoulder * NQ + coordinate::slip_buckle] = belt_span1_tension__d_belt_span1_stretch;
+    dy_dq[output::F_lap * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis;
+    dy_dq[output::F_lap * NQ + coordinate::slip_buckle] = -belt_span2_tension__d_belt_span2_stretch;
+    dy_dq[output::chest_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dq[output::chest_x * NQ + coordinate::pitch_pelvis] = 0.01 * thorax_upper_cos
+        - 0.065 * thorax_upper_sin + thorax_upper_x__d_pitch_pelvis;
+    dy_dq[output::chest_x * NQ + coordinate::lumbar] = 0.01 * thorax_upper_cos
+        - 0.065 * thorax_upper_sin + thorax_upper_x__d_lumbar;
+    dy_dq[output::chest_x * NQ + coordinate::thoracic_lower] = 0.01 * thorax_upper_cos
+        - 0.065 * thorax_upper_sin + thorax_upper_x__d_thoracic_lower;
+    dy_dq[output::chest_x * NQ + coordinate::thoracic_upper] = 0.01 * thorax_upper_cos
+        - 0.065 * thorax_upper_sin;
+    dy_dq[output::pelvis_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dq[output::D_chest * NQ + coordinate::chest_deflection] = 1.0;
+    dy_dq[output::F_knee * NQ + coordinate::x_pelvis] = knee_bolster_force__d_x_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::z_pelvis] = knee_bolster_force__d_z_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::pitch_pelvis] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[output::F_knee * NQ + coordinate::hip] = knee_bolster_force__d_pitch_pelvis;
+    dy_dq[output::F_seat * NQ + coordinate::z_pelvis] = seat_pelvis_force__d_z_pelvis;
+    dy_dq[output::F_seat * NQ + coordinate::pitch_pelvis] = seat_pelvis_force__d_pitch_pelvis;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::z_pelvis] = seat_thighs_force__d_z_pelvis;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::pitch_pelvis] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[output::F_seat_thighs * NQ + coordinate::hip] = seat_thighs_force__d_pitch_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::x_pelvis] = back_upper_force__d_x_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::z_pelvis] = back_upper_force__d_z_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::pitch_pelvis] = back_upper_force__d_pitch_pelvis;
+    dy_dq[output::F_back * NQ + coordinate::lumbar] = back_upper_force__d_lumbar;
+    dy_dq[output::F_back * NQ + coordinate::thoracic_lower] = back_upper_force__d_thoracic_lower;
+    dy_dq[output::F_back * NQ + coordinate::thoracic_upper] = back_upper_force__d_thoracic_upper;
+    dy_dq[output::F_back_lower * NQ + coordinate::x_pelvis] = back_lower_force__d_x_pelvis;
+    dy_dq[output::F_back_lower * NQ + coordinate::z_pelvis] = back_lower_force__d_z_pelvis;
+    dy_dq[output::F_back_lower * NQ + coordinate::pitch_pelvis] = back_lower_force__d_pitch_pelvis;
+    dy_dq[output::F_back_lower * NQ + coordinate::lumbar] = back_lower_force__d_lumbar;
+    dy_dq[output::F_back_lower * NQ + coordinate::thoracic_lower] = back_lower_force__d_thoracic_lower;
+    dy_dq[output::F_heel * NQ + coordinate::z_pelvis] = floor_heel_force__d_z_pelvis;
+    dy_dq[output::F_heel * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[output::F_heel * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis;
+    dy_dq[output::F_heel * NQ + coordinate::knee] = floor_heel_force__d_knee;
+    dy_dq[output::F_heel * NQ + coordinate::ankle] = floor_heel_force__d_ankle;
+    dy_dq[output::F_toe * NQ + coordinate::x_pelvis] = toeboard_force__d_x_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::z_pelvis] = toeboard_force__d_z_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::pitch_pelvis] = toeboard_force__d_pitch_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::hip] = toeboard_force__d_pitch_pelvis;
+    dy_dq[output::F_toe * NQ + coordinate::knee] = toeboard_force__d_knee;
+    dy_dq[output::F_toe * NQ + coordinate::ankle] = toeboard_force__d_ankle;
+    dy_dq[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_cos
         * (qd.lumbar
             * (0.06 * qd.lumbar + 0.12 * qd.neck_lower + 0.12 * qd.neck_upper
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic_lower
@@ -25898,8 +25506,8 @@ pub fn output_jacobians(
             * head_x__d_pitch_pelvis__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic_lower * head_x__d_pitch_pelvis__d_thoracic_lower
         + qdd.thoracic_upper * head_x__d_pitch_pelvis__d_thoracic_upper;
-    // d a_head_x / d lumbar
-    dy_dq[309] = head_x__d_pitch_pelvis__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_head_x * NQ + coordinate::lumbar] = head_x__d_pitch_pelvis__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + head_x__d_pitch_pelvis__d_lumbar__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -25955,8 +25563,7 @@ pub fn output_jacobians(
         + qdd.neck_lower * head_x__d_pitch_pelvis__d_neck_lower
         + qdd.thoracic_lower * head_x__d_pitch_pelvis__d_thoracic_lower
         + qdd.thoracic_upper * head_x__d_pitch_pelvis__d_thoracic_upper;
-    // d a_head_x / d thoracic_lower
-    dy_dq[310] = head_x__d_pitch_pelvis__d_thoracic_lower
+    dy_dq[output::a_head_x * NQ + coordinate::thoracic_lower] = head_x__d_pitch_pelvis__d_thoracic_lower
         * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic_lower)
         + head_x__d_pitch_pelvis__d_thoracic_lower__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -26012,8 +25619,7 @@ pub fn output_jacobians(
                 + qd.thoracic_upper)
         + qdd.neck_lower * head_x__d_pitch_pelvis__d_neck_lower
         + qdd.thoracic_upper * head_x__d_pitch_pelvis__d_thoracic_upper;
-    // d a_head_x / d thoracic_upper
-    dy_dq[311] = head_x__d_pitch_pelvis__d_thoracic_upper
+    dy_dq[output::a_head_x * NQ + coordinate::thoracic_upper] = head_x__d_pitch_pelvis__d_thoracic_upper
         * (qdd.lumbar + qdd.pitch_pelvis + qdd.thoracic_lower + qdd.thoracic_upper)
         + head_x__d_pitch_pelvis__d_thoracic_upper__d_pitch_pelvis
             * (qd.pitch_pelvis * qd.pitch_pelvis
@@ -26068,8 +25674,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + qd.neck_lower + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic_lower + 2.0 * qd.thoracic_upper)
         + qdd.neck_lower * head_x__d_pitch_pelvis__d_neck_lower;
-    // d a_head_x / d neck_lower
-    dy_dq[313] = head_x__d_pitch_pelvis__d_neck_lower
+    dy_dq[output::a_head_x * NQ + coordinate::neck_lower] = head_x__d_pitch_pelvis__d_neck_lower
         * (qdd.lumbar + qdd.neck_lower + qdd.pitch_pelvis + qdd.thoracic_lower
             + qdd.thoracic_upper)
         + head_x__d_pitch_pelvis__d_neck_lower__d_pitch_pelvis
@@ -26124,8 +25729,7 @@ pub fn output_jacobians(
                 - 0.06 * qdd.pitch_pelvis - 0.06 * qdd.thoracic_lower
                 - 0.06 * qdd.thoracic_upper
                 - 0.03 * qd.thoracic_upper * qd.thoracic_upper);
-    // d a_head_x / d neck_upper
-    dy_dq[314] = head_cos
+    dy_dq[output::a_head_x * NQ + coordinate::neck_upper] = head_cos
         * (qd.lumbar
             * (0.06 * qd.lumbar + 0.12 * qd.neck_lower + 0.12 * qd.neck_upper
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic_lower
@@ -26164,8 +25768,7 @@ pub fn output_jacobians(
                 - 0.06 * qdd.pitch_pelvis - 0.06 * qdd.thoracic_lower
                 - 0.06 * qdd.thoracic_upper
                 - 0.03 * qd.thoracic_upper * qd.thoracic_upper);
-    // d a_head_z / d pitch_pelvis
-    dy_dq[326] = head_cos
+    dy_dq[output::a_head_z * NQ + coordinate::pitch_pelvis] = head_cos
         * (qd.lumbar
             * (-0.03 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
@@ -26219,8 +25822,8 @@ pub fn output_jacobians(
         + qd.pitch_pelvis * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + qdd.thoracic_lower * head_x__d_thoracic_lower
         + qdd.thoracic_upper * head_x__d_thoracic_upper;
-    // d a_head_z / d lumbar
-    dy_dq[327] = head_x__d_lumbar * (qdd.lumbar + qdd.pitch_pelvis)
+    dy_dq[output::a_head_z * NQ + coordinate::lumbar] = head_x__d_lumbar
+        * (qdd.lumbar + qdd.pitch_pelvis)
         + head_x__d_pitch_pelvis__d_lumbar
             * (qd.pitch_pelvis * qd.pitch_pelvis
                 + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis))
@@ -26276,8 +25879,7 @@ pub fn output_jacobians(
                 + qd.thoracic_upper) + qdd.neck_lower * head_x__d_neck_lower
         + qdd.thoracic_lower * head_x__d_thoracic_lower
         + qdd.thoracic_upper * head_x__d_thoracic_upper;
-    // d a_head_z / d thoracic_lower
-    dy_dq[328] = head_x__d_pitch_pelvis__d_thoracic_lower
+    dy_dq[output::a_head_z * NQ + coordinate::thoracic_lower] = head_x__d_pitch_pelvis__d_thoracic_lower
         * (qd.pitch_pelvis * qd.pitch_pelvis
             + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
             + qd.thoracic_lower
@@ -26332,8 +25934,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower
                 + qd.thoracic_upper) + qdd.neck_lower * head_x__d_neck_lower
         + qdd.thoracic_upper * head_x__d_thoracic_upper;
-    // d a_head_z / d thoracic_upper
-    dy_dq[329] = head_x__d_pitch_pelvis__d_thoracic_upper
+    dy_dq[output::a_head_z * NQ + coordinate::thoracic_upper] = head_x__d_pitch_pelvis__d_thoracic_upper
         * (qd.pitch_pelvis * qd.pitch_pelvis
             + qd.lumbar * (qd.lumbar + 2.0 * qd.pitch_pelvis)
             + qd.thoracic_lower
@@ -26389,8 +25990,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + qd.neck_lower + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic_lower + 2.0 * qd.thoracic_upper)
         + qdd.neck_lower * head_x__d_neck_lower;
-    // d a_head_z / d neck_lower
-    dy_dq[331] = head_x__d_neck_lower
+    dy_dq[output::a_head_z * NQ + coordinate::neck_lower] = head_x__d_neck_lower
         * (qdd.lumbar + qdd.neck_lower + qdd.pitch_pelvis + qdd.thoracic_lower
             + qdd.thoracic_upper)
         + head_x__d_pitch_pelvis__d_neck_lower
@@ -26446,8 +26046,7 @@ pub fn output_jacobians(
                 + 0.03 * qdd.pitch_pelvis + 0.03 * qdd.thoracic_lower
                 + 0.03 * qdd.thoracic_upper
                 - 0.06 * qd.thoracic_upper * qd.thoracic_upper);
-    // d a_head_z / d neck_upper
-    dy_dq[332] = head_cos
+    dy_dq[output::a_head_z * NQ + coordinate::neck_upper] = head_cos
         * (qd.lumbar
             * (-0.03 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
@@ -26486,57 +26085,47 @@ pub fn output_jacobians(
                 + 0.03 * qdd.pitch_pelvis + 0.03 * qdd.thoracic_lower
                 + 0.03 * qdd.thoracic_upper
                 - 0.06 * qd.thoracic_upper * qd.thoracic_upper);
-    // d a_pelvis_x / d pitch_pelvis
-    dy_dq[344] = pelvis_cos
+    dy_dq[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = pelvis_cos
         * (0.03 * qdd.pitch_pelvis + 0.05 * qd.pitch_pelvis * qd.pitch_pelvis)
         - pelvis_sin
             * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis);
-    // d a_pelvis_z / d pitch_pelvis
-    dy_dq[362] = pelvis_cos
+    dy_dq[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = pelvis_cos
         * (0.03 * qd.pitch_pelvis * qd.pitch_pelvis - 0.05 * qdd.pitch_pelvis)
         - pelvis_sin
             * (-0.03 * qdd.pitch_pelvis - 0.05 * qd.pitch_pelvis * qd.pitch_pelvis);
-    // d P_friction / d x_pelvis
-    dy_dq[378] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::x_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_x_pelvis
         + qd.slip_dring * belt_dring_friction__d_x_pelvis;
-    // d P_friction / d z_pelvis
-    dy_dq[379] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::z_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_z_pelvis
         + qd.slip_dring * belt_dring_friction__d_z_pelvis;
-    // d P_friction / d pitch_pelvis
-    dy_dq[380] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis
+    dy_dq[output::P_friction * NQ + coordinate::pitch_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_pitch_pelvis
         + qd.slip_dring * belt_dring_friction__d_pitch_pelvis;
-    // d P_friction / d lumbar
-    dy_dq[381] = qd.slip_buckle * belt_buckle_friction__d_lumbar
-        + qd.slip_dring * belt_dring_friction__d_lumbar;
-    // d P_friction / d thoracic_lower
-    dy_dq[382] = qd.slip_buckle * belt_buckle_friction__d_thoracic_lower
+    dy_dq[output::P_friction * NQ + coordinate::lumbar] = qd.slip_buckle
+        * belt_buckle_friction__d_lumbar + qd.slip_dring * belt_dring_friction__d_lumbar;
+    dy_dq[output::P_friction * NQ + coordinate::thoracic_lower] = qd.slip_buckle
+        * belt_buckle_friction__d_thoracic_lower
         + qd.slip_dring * belt_dring_friction__d_thoracic_lower;
-    // d P_friction / d thoracic_upper
-    dy_dq[383] = qd.slip_buckle * belt_buckle_friction__d_thoracic_upper
+    dy_dq[output::P_friction * NQ + coordinate::thoracic_upper] = qd.slip_buckle
+        * belt_buckle_friction__d_thoracic_upper
         + qd.slip_dring * belt_dring_friction__d_thoracic_upper;
-    // d P_friction / d chest_deflection
-    dy_dq[384] = qd.slip_buckle * belt_buckle_friction__d_chest_deflection;
-    // d P_friction / d belt_payout
-    dy_dq[393] = qd.slip_dring * belt_dring_friction__d_belt_payout;
-    // d P_friction / d slip_dring
-    dy_dq[394] = qd.slip_buckle * belt_buckle_friction__d_slip_dring
+    dy_dq[output::P_friction * NQ + coordinate::chest_deflection] = qd.slip_buckle
+        * belt_buckle_friction__d_chest_deflection;
+    dy_dq[output::P_friction * NQ + coordinate::belt_payout] = qd.slip_dring
+        * belt_dring_friction__d_belt_payout;
+    dy_dq[output::P_friction * NQ + coordinate::slip_dring] = qd.slip_buckle
+        * belt_buckle_friction__d_slip_dring
         + qd.slip_dring * belt_dring_friction__d_slip_dring;
-    // d P_friction / d slip_buckle
-    dy_dq[395] = -qd.slip_buckle * belt_buckle_friction__d_slip_dring;
-    // d P_seat_friction / d z_pelvis
-    dy_dq[397] = seat_pelvis_friction_power__d_z_pelvis;
-    // d P_seat_friction / d pitch_pelvis
-    dy_dq[398] = seat_pelvis_friction_power__d_pitch_pelvis;
-    // d a_chest / d pitch_pelvis_dot
-    dy_dqd[2] = a_chest__d_pitch_pelvis_dot;
-    // d a_chest / d lumbar_dot
-    dy_dqd[3] = a_chest__d_lumbar_dot;
-    // d a_chest / d thoracic_lower_dot
-    dy_dqd[4] = a_chest__d_thoracic_lower_dot;
-    // d a_chest / d thoracic_upper_dot
-    dy_dqd[5] = a_chest__d_thoracic_upper_dot;
-    // d a_chest_x / d pitch_pelvis_dot
-    dy_dqd[20] = thorax_upper_cos
+    dy_dq[output::P_friction * NQ + coordinate::slip_buckle] = -qd.slip_buckle
+        * belt_buckle_friction__d_slip_dring;
+    dy_dq[output::P_seat_friction * NQ + coordinate::z_pelvis] = seat_pelvis_friction_power__d_z_pelvis;
+    dy_dq[output::P_seat_friction * NQ + coordinate::pitch_pelvis] = seat_pelvis_friction_power__d_pitch_pelvis;
+    dy_dqd[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis_dot;
+    dy_dqd[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar_dot;
+    dy_dqd[output::a_chest * NQ + coordinate::thoracic_lower] = a_chest__d_thoracic_lower_dot;
+    dy_dqd[output::a_chest * NQ + coordinate::thoracic_upper] = a_chest__d_thoracic_upper_dot;
+    dy_dqd[output::a_chest_x * NQ + coordinate::pitch_pelvis] = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
         + thorax_upper_sin
@@ -26545,8 +26134,7 @@ pub fn output_jacobians(
         + 2.0 * qd.lumbar * thorax_upper_x__d_pitch_pelvis__d_lumbar
         + 2.0 * qd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis__d_pitch_pelvis
         + 2.0 * qd.thoracic_lower * thorax_upper_x__d_pitch_pelvis__d_thoracic_lower;
-    // d a_chest_x / d lumbar_dot
-    dy_dqd[21] = thorax_upper_cos
+    dy_dqd[output::a_chest_x * NQ + coordinate::lumbar] = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
         + thorax_upper_sin
@@ -26555,8 +26143,7 @@ pub fn output_jacobians(
         + thorax_upper_x__d_pitch_pelvis__d_lumbar
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
         + 2.0 * qd.thoracic_lower * thorax_upper_x__d_pitch_pelvis__d_thoracic_lower;
-    // d a_chest_x / d thoracic_lower_dot
-    dy_dqd[22] = thorax_upper_cos
+    dy_dqd[output::a_chest_x * NQ + coordinate::thoracic_lower] = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
         + thorax_upper_sin
@@ -26564,15 +26151,13 @@ pub fn output_jacobians(
                 - 0.02 * qd.thoracic_upper)
         + thorax_upper_x__d_pitch_pelvis__d_thoracic_lower
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower);
-    // d a_chest_x / d thoracic_upper_dot
-    dy_dqd[23] = thorax_upper_cos
+    dy_dqd[output::a_chest_x * NQ + coordinate::thoracic_upper] = thorax_upper_cos
         * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
             - 0.13 * qd.thoracic_upper)
         + thorax_upper_sin
             * (-0.02 * qd.lumbar - 0.02 * qd.pitch_pelvis - 0.02 * qd.thoracic_lower
                 - 0.02 * qd.thoracic_upper);
-    // d a_chest_z / d pitch_pelvis_dot
-    dy_dqd[38] = thorax_upper_cos
+    dy_dqd[output::a_chest_z * NQ + coordinate::pitch_pelvis] = thorax_upper_cos
         * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
             + 0.02 * qd.thoracic_upper)
         + thorax_upper_sin
@@ -26580,8 +26165,7 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic_upper) + 2.0 * qd.lumbar * thorax_upper_x__d_lumbar
         + 2.0 * qd.pitch_pelvis * thorax_upper_x__d_pitch_pelvis
         + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower;
-    // d a_chest_z / d lumbar_dot
-    dy_dqd[39] = thorax_upper_cos
+    dy_dqd[output::a_chest_z * NQ + coordinate::lumbar] = thorax_upper_cos
         * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
             + 0.02 * qd.thoracic_upper)
         + thorax_upper_sin
@@ -26589,8 +26173,7 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic_upper)
         + thorax_upper_x__d_lumbar * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis)
         + 2.0 * qd.thoracic_lower * thorax_upper_x__d_thoracic_lower;
-    // d a_chest_z / d thoracic_lower_dot
-    dy_dqd[40] = thorax_upper_cos
+    dy_dqd[output::a_chest_z * NQ + coordinate::thoracic_lower] = thorax_upper_cos
         * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
             + 0.02 * qd.thoracic_upper)
         + thorax_upper_sin
@@ -26598,107 +26181,59 @@ pub fn output_jacobians(
                 - 0.13 * qd.thoracic_upper)
         + thorax_upper_x__d_thoracic_lower
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower);
-    // d a_chest_z / d thoracic_upper_dot
-    dy_dqd[41] = thorax_upper_cos
+    dy_dqd[output::a_chest_z * NQ + coordinate::thoracic_upper] = thorax_upper_cos
         * (0.02 * qd.lumbar + 0.02 * qd.pitch_pelvis + 0.02 * qd.thoracic_lower
             + 0.02 * qd.thoracic_upper)
         + thorax_upper_sin
             * (-0.13 * qd.lumbar - 0.13 * qd.pitch_pelvis - 0.13 * qd.thoracic_lower
                 - 0.13 * qd.thoracic_upper);
-    // d F_retractor / d belt_payout_dot
-    dy_dqd[87] = belt_span0_tension__d_belt_payout_dot;
-    // d F_retractor / d slip_dring_dot
-    dy_dqd[88] = belt_span0_tension__d_belt_span0_stretch_rate;
-    // d F_shoulder / d x_pelvis_dot
-    dy_dqd[90] = belt_span1_tension__d_x_pelvis_dot;
-    // d F_shoulder / d z_pelvis_dot
-    dy_dqd[91] = belt_span1_tension__d_z_pelvis_dot;
-    // d F_shoulder / d pitch_pelvis_dot
-    dy_dqd[92] = belt_span1_tension__d_pitch_pelvis_dot;
-    // d F_shoulder / d lumbar_dot
-    dy_dqd[93] = belt_span1_tension__d_lumbar_dot;
-    // d F_shoulder / d thoracic_lower_dot
-    dy_dqd[94] = belt_span1_tension__d_thoracic_lower_dot;
-    // d F_shoulder / d thoracic_upper_dot
-    dy_dqd[95] = belt_span1_tension__d_thoracic_upper_dot;
-    // d F_shoulder / d chest_deflection_dot
-    dy_dqd[96] = belt_span1_tension__d_chest_deflection_dot;
-    // d F_shoulder / d slip_dring_dot
-    dy_dqd[106] = -belt_span1_tension__d_belt_span1_stretch_rate;
-    // d F_shoulder / d slip_buckle_dot
-    dy_dqd[107] = belt_span1_tension__d_belt_span1_stretch_rate;
-    // d F_lap / d x_pelvis_dot
-    dy_dqd[108] = belt_span2_tension__d_x_pelvis_dot;
-    // d F_lap / d z_pelvis_dot
-    dy_dqd[109] = belt_span2_tension__d_z_pelvis_dot;
-    // d F_lap / d pitch_pelvis_dot
-    dy_dqd[110] = belt_span2_tension__d_pitch_pelvis_dot;
-    // d F_lap / d slip_buckle_dot
-    dy_dqd[125] = -belt_span2_tension__d_belt_span2_stretch_rate;
-    // d F_knee / d x_pelvis_dot
-    dy_dqd[180] = knee_bolster_force__d_x_pelvis_dot;
-    // d F_knee / d z_pelvis_dot
-    dy_dqd[181] = knee_bolster_force__d_z_pelvis_dot;
-    // d F_knee / d pitch_pelvis_dot
-    dy_dqd[182] = knee_bolster_force__d_pitch_pelvis_dot;
-    // d F_knee / d hip_dot
-    dy_dqd[192] = knee_bolster_force__d_pitch_pelvis_dot;
-    // d F_seat / d z_pelvis_dot
-    dy_dqd[199] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
-    // d F_seat / d pitch_pelvis_dot
-    dy_dqd[200] = seat_pelvis_force__d_pitch_pelvis_dot;
-    // d F_seat_thighs / d z_pelvis_dot
-    dy_dqd[217] = -seat_thighs_force__d_seat_thighs_penetration_rate;
-    // d F_seat_thighs / d pitch_pelvis_dot
-    dy_dqd[218] = seat_thighs_force__d_pitch_pelvis_dot;
-    // d F_seat_thighs / d hip_dot
-    dy_dqd[228] = seat_thighs_force__d_pitch_pelvis_dot;
-    // d F_back / d x_pelvis_dot
-    dy_dqd[234] = back_upper_force__d_x_pelvis_dot;
-    // d F_back / d z_pelvis_dot
-    dy_dqd[235] = back_upper_force__d_z_pelvis_dot;
-    // d F_back / d pitch_pelvis_dot
-    dy_dqd[236] = back_upper_force__d_pitch_pelvis_dot;
-    // d F_back / d lumbar_dot
-    dy_dqd[237] = back_upper_force__d_lumbar_dot;
-    // d F_back / d thoracic_lower_dot
-    dy_dqd[238] = back_upper_force__d_thoracic_lower_dot;
-    // d F_back / d thoracic_upper_dot
-    dy_dqd[239] = back_upper_force__d_thoracic_upper_dot;
-    // d F_back_lower / d x_pelvis_dot
-    dy_dqd[252] = back_lower_force__d_x_pelvis_dot;
-    // d F_back_lower / d z_pelvis_dot
-    dy_dqd[253] = back_lower_force__d_z_pelvis_dot;
-    // d F_back_lower / d pitch_pelvis_dot
-    dy_dqd[254] = back_lower_force__d_pitch_pelvis_dot;
-    // d F_back_lower / d lumbar_dot
-    dy_dqd[255] = back_lower_force__d_lumbar_dot;
-    // d F_back_lower / d thoracic_lower_dot
-    dy_dqd[256] = back_lower_force__d_thoracic_lower_dot;
-    // d F_heel / d z_pelvis_dot
-    dy_dqd[271] = -floor_heel_force__d_floor_heel_penetration_rate;
-    // d F_heel / d pitch_pelvis_dot
-    dy_dqd[272] = floor_heel_force__d_pitch_pelvis_dot;
-    // d F_heel / d hip_dot
-    dy_dqd[282] = floor_heel_force__d_pitch_pelvis_dot;
-    // d F_heel / d knee_dot
-    dy_dqd[283] = floor_heel_force__d_knee_dot;
-    // d F_heel / d ankle_dot
-    dy_dqd[284] = floor_heel_force__d_ankle_dot;
-    // d F_toe / d x_pelvis_dot
-    dy_dqd[288] = toeboard_force__d_x_pelvis_dot;
-    // d F_toe / d z_pelvis_dot
-    dy_dqd[289] = toeboard_force__d_z_pelvis_dot;
-    // d F_toe / d pitch_pelvis_dot
-    dy_dqd[290] = toeboard_force__d_pitch_pelvis_dot;
-    // d F_toe / d hip_dot
-    dy_dqd[300] = toeboard_force__d_pitch_pelvis_dot;
-    // d F_toe / d knee_dot
-    dy_dqd[301] = toeboard_force__d_knee_dot;
-    // d F_toe / d ankle_dot
-    dy_dqd[302] = toeboard_force__d_ankle_dot;
-    // d a_head_x / d pitch_pelvis_dot
-    dy_dqd[308] = head_cos
+    dy_dqd[output::F_retractor * NQ + coordinate::belt_payout] = belt_span0_tension__d_belt_payout_dot;
+    dy_dqd[output::F_retractor * NQ + coordinate::slip_dring] = belt_span0_tension__d_belt_span0_stretch_rate;
+    dy_dqd[output::F_shoulder * NQ + coordinate::x_pelvis] = belt_span1_tension__d_x_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::z_pelvis] = belt_span1_tension__d_z_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::pitch_pelvis] = belt_span1_tension__d_pitch_pelvis_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::lumbar] = belt_span1_tension__d_lumbar_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::thoracic_lower] = belt_span1_tension__d_thoracic_lower_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::thoracic_upper] = belt_span1_tension__d_thoracic_upper_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::chest_deflection] = belt_span1_tension__d_chest_deflection_dot;
+    dy_dqd[output::F_shoulder * NQ + coordinate::slip_dring] = -belt_span1_tension__d_belt_span1_stretch_rate;
+    dy_dqd[output::F_shoulder * NQ + coordinate::slip_buckle] = belt_span1_tension__d_belt_span1_stretch_rate;
+    dy_dqd[output::F_lap * NQ + coordinate::x_pelvis] = belt_span2_tension__d_x_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::z_pelvis] = belt_span2_tension__d_z_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::pitch_pelvis] = belt_span2_tension__d_pitch_pelvis_dot;
+    dy_dqd[output::F_lap * NQ + coordinate::slip_buckle] = -belt_span2_tension__d_belt_span2_stretch_rate;
+    dy_dqd[output::F_knee * NQ + coordinate::x_pelvis] = knee_bolster_force__d_x_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::z_pelvis] = knee_bolster_force__d_z_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::pitch_pelvis] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_knee * NQ + coordinate::hip] = knee_bolster_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat * NQ + coordinate::z_pelvis] = -seat_pelvis_force__d_seat_pelvis_penetration_rate;
+    dy_dqd[output::F_seat * NQ + coordinate::pitch_pelvis] = seat_pelvis_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::z_pelvis] = -seat_thighs_force__d_seat_thighs_penetration_rate;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::pitch_pelvis] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_seat_thighs * NQ + coordinate::hip] = seat_thighs_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::x_pelvis] = back_upper_force__d_x_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::z_pelvis] = back_upper_force__d_z_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::pitch_pelvis] = back_upper_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_back * NQ + coordinate::lumbar] = back_upper_force__d_lumbar_dot;
+    dy_dqd[output::F_back * NQ + coordinate::thoracic_lower] = back_upper_force__d_thoracic_lower_dot;
+    dy_dqd[output::F_back * NQ + coordinate::thoracic_upper] = back_upper_force__d_thoracic_upper_dot;
+    dy_dqd[output::F_back_lower * NQ + coordinate::x_pelvis] = back_lower_force__d_x_pelvis_dot;
+    dy_dqd[output::F_back_lower * NQ + coordinate::z_pelvis] = back_lower_force__d_z_pelvis_dot;
+    dy_dqd[output::F_back_lower * NQ + coordinate::pitch_pelvis] = back_lower_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_back_lower * NQ + coordinate::lumbar] = back_lower_force__d_lumbar_dot;
+    dy_dqd[output::F_back_lower * NQ + coordinate::thoracic_lower] = back_lower_force__d_thoracic_lower_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::z_pelvis] = -floor_heel_force__d_floor_heel_penetration_rate;
+    dy_dqd[output::F_heel * NQ + coordinate::pitch_pelvis] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::hip] = floor_heel_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::knee] = floor_heel_force__d_knee_dot;
+    dy_dqd[output::F_heel * NQ + coordinate::ankle] = floor_heel_force__d_ankle_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::x_pelvis] = toeboard_force__d_x_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::z_pelvis] = toeboard_force__d_z_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::pitch_pelvis] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::hip] = toeboard_force__d_pitch_pelvis_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::knee] = toeboard_force__d_knee_dot;
+    dy_dqd[output::F_toe * NQ + coordinate::ankle] = toeboard_force__d_ankle_dot;
+    dy_dqd[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_cos
         * (-0.06 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
             - 0.06 * qd.thoracic_upper)
@@ -26711,8 +26246,7 @@ pub fn output_jacobians(
         + 2.0 * qd.pitch_pelvis * head_x__d_pitch_pelvis__d_pitch_pelvis
         + 2.0 * qd.thoracic_lower * head_x__d_pitch_pelvis__d_thoracic_lower
         + 2.0 * qd.thoracic_upper * head_x__d_pitch_pelvis__d_thoracic_upper;
-    // d a_head_x / d lumbar_dot
-    dy_dqd[309] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::lumbar] = head_cos
         * (-0.06 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
             - 0.06 * qd.thoracic_upper)
@@ -26724,8 +26258,7 @@ pub fn output_jacobians(
         + 2.0 * qd.neck_lower * head_x__d_pitch_pelvis__d_neck_lower
         + 2.0 * qd.thoracic_lower * head_x__d_pitch_pelvis__d_thoracic_lower
         + 2.0 * qd.thoracic_upper * head_x__d_pitch_pelvis__d_thoracic_upper;
-    // d a_head_x / d thoracic_lower_dot
-    dy_dqd[310] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::thoracic_lower] = head_cos
         * (-0.06 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
             - 0.06 * qd.thoracic_upper)
@@ -26737,8 +26270,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower)
         + 2.0 * qd.neck_lower * head_x__d_pitch_pelvis__d_neck_lower
         + 2.0 * qd.thoracic_upper * head_x__d_pitch_pelvis__d_thoracic_upper;
-    // d a_head_x / d thoracic_upper_dot
-    dy_dqd[311] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::thoracic_upper] = head_cos
         * (-0.06 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
             - 0.06 * qd.thoracic_upper)
@@ -26750,8 +26282,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower
                 + 2.0 * qd.thoracic_upper)
         + 2.0 * qd.neck_lower * head_x__d_pitch_pelvis__d_neck_lower;
-    // d a_head_x / d neck_lower_dot
-    dy_dqd[313] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::neck_lower] = head_cos
         * (-0.06 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
             - 0.06 * qd.thoracic_upper)
@@ -26762,8 +26293,7 @@ pub fn output_jacobians(
         + head_x__d_pitch_pelvis__d_neck_lower
             * (2.0 * qd.lumbar + 2.0 * qd.neck_lower + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic_lower + 2.0 * qd.thoracic_upper);
-    // d a_head_x / d neck_upper_dot
-    dy_dqd[314] = head_cos
+    dy_dqd[output::a_head_x * NQ + coordinate::neck_upper] = head_cos
         * (-0.06 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
             - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
             - 0.06 * qd.thoracic_upper)
@@ -26771,8 +26301,7 @@ pub fn output_jacobians(
             * (0.12 * qd.lumbar + 0.12 * qd.neck_lower + 0.12 * qd.neck_upper
                 + 0.12 * qd.pitch_pelvis + 0.12 * qd.thoracic_lower
                 + 0.12 * qd.thoracic_upper);
-    // d a_head_z / d pitch_pelvis_dot
-    dy_dqd[326] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::pitch_pelvis] = head_cos
         * (-0.12 * qd.lumbar - 0.12 * qd.neck_lower - 0.12 * qd.neck_upper
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic_lower
             - 0.12 * qd.thoracic_upper)
@@ -26784,8 +26313,7 @@ pub fn output_jacobians(
         + 2.0 * qd.pitch_pelvis * head_x__d_pitch_pelvis
         + 2.0 * qd.thoracic_lower * head_x__d_thoracic_lower
         + 2.0 * qd.thoracic_upper * head_x__d_thoracic_upper;
-    // d a_head_z / d lumbar_dot
-    dy_dqd[327] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::lumbar] = head_cos
         * (-0.12 * qd.lumbar - 0.12 * qd.neck_lower - 0.12 * qd.neck_upper
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic_lower
             - 0.12 * qd.thoracic_upper)
@@ -26797,8 +26325,7 @@ pub fn output_jacobians(
         + 2.0 * qd.neck_lower * head_x__d_neck_lower
         + 2.0 * qd.thoracic_lower * head_x__d_thoracic_lower
         + 2.0 * qd.thoracic_upper * head_x__d_thoracic_upper;
-    // d a_head_z / d thoracic_lower_dot
-    dy_dqd[328] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::thoracic_lower] = head_cos
         * (-0.12 * qd.lumbar - 0.12 * qd.neck_lower - 0.12 * qd.neck_upper
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic_lower
             - 0.12 * qd.thoracic_upper)
@@ -26810,8 +26337,7 @@ pub fn output_jacobians(
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower)
         + 2.0 * qd.neck_lower * head_x__d_neck_lower
         + 2.0 * qd.thoracic_upper * head_x__d_thoracic_upper;
-    // d a_head_z / d thoracic_upper_dot
-    dy_dqd[329] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::thoracic_upper] = head_cos
         * (-0.12 * qd.lumbar - 0.12 * qd.neck_lower - 0.12 * qd.neck_upper
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic_lower
             - 0.12 * qd.thoracic_upper)
@@ -26822,8 +26348,7 @@ pub fn output_jacobians(
         + head_x__d_thoracic_upper
             * (2.0 * qd.lumbar + 2.0 * qd.pitch_pelvis + 2.0 * qd.thoracic_lower
                 + 2.0 * qd.thoracic_upper) + 2.0 * qd.neck_lower * head_x__d_neck_lower;
-    // d a_head_z / d neck_lower_dot
-    dy_dqd[331] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::neck_lower] = head_cos
         * (-0.12 * qd.lumbar - 0.12 * qd.neck_lower - 0.12 * qd.neck_upper
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic_lower
             - 0.12 * qd.thoracic_upper)
@@ -26834,8 +26359,7 @@ pub fn output_jacobians(
         + head_x__d_neck_lower
             * (2.0 * qd.lumbar + 2.0 * qd.neck_lower + 2.0 * qd.pitch_pelvis
                 + 2.0 * qd.thoracic_lower + 2.0 * qd.thoracic_upper);
-    // d a_head_z / d neck_upper_dot
-    dy_dqd[332] = head_cos
+    dy_dqd[output::a_head_z * NQ + coordinate::neck_upper] = head_cos
         * (-0.12 * qd.lumbar - 0.12 * qd.neck_lower - 0.12 * qd.neck_upper
             - 0.12 * qd.pitch_pelvis - 0.12 * qd.thoracic_lower
             - 0.12 * qd.thoracic_upper)
@@ -26843,121 +26367,94 @@ pub fn output_jacobians(
             * (-0.06 * qd.lumbar - 0.06 * qd.neck_lower - 0.06 * qd.neck_upper
                 - 0.06 * qd.pitch_pelvis - 0.06 * qd.thoracic_lower
                 - 0.06 * qd.thoracic_upper);
-    // d a_pelvis_x / d pitch_pelvis_dot
-    dy_dqd[344] = qd.pitch_pelvis * (0.06 * pelvis_cos + 0.1 * pelvis_sin);
-    // d a_pelvis_z / d pitch_pelvis_dot
-    dy_dqd[362] = qd.pitch_pelvis * (0.06 * pelvis_sin - 0.1 * pelvis_cos);
-    // d P_friction / d x_pelvis_dot
-    dy_dqd[378] = qd.slip_buckle * belt_buckle_friction__d_x_pelvis_dot;
-    // d P_friction / d z_pelvis_dot
-    dy_dqd[379] = qd.slip_buckle * belt_buckle_friction__d_z_pelvis_dot;
-    // d P_friction / d pitch_pelvis_dot
-    dy_dqd[380] = qd.slip_buckle * belt_buckle_friction__d_pitch_pelvis_dot;
-    // d P_friction / d lumbar_dot
-    dy_dqd[381] = qd.slip_buckle * belt_buckle_friction__d_lumbar_dot;
-    // d P_friction / d thoracic_lower_dot
-    dy_dqd[382] = qd.slip_buckle * belt_buckle_friction__d_thoracic_lower_dot;
-    // d P_friction / d thoracic_upper_dot
-    dy_dqd[383] = qd.slip_buckle * belt_buckle_friction__d_thoracic_upper_dot;
-    // d P_friction / d chest_deflection_dot
-    dy_dqd[384] = qd.slip_buckle * belt_buckle_friction__d_chest_deflection_dot;
-    // d P_friction / d belt_payout_dot
-    dy_dqd[393] = qd.slip_dring * belt_dring_friction__d_belt_payout_dot;
-    // d P_friction / d slip_dring_dot
-    dy_dqd[394] = belt_dring_friction
+    dy_dqd[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = qd.pitch_pelvis
+        * (0.06 * pelvis_cos + 0.1 * pelvis_sin);
+    dy_dqd[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = qd.pitch_pelvis
+        * (0.06 * pelvis_sin - 0.1 * pelvis_cos);
+    dy_dqd[output::P_friction * NQ + coordinate::x_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_x_pelvis_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::z_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_z_pelvis_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::pitch_pelvis] = qd.slip_buckle
+        * belt_buckle_friction__d_pitch_pelvis_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::lumbar] = qd.slip_buckle
+        * belt_buckle_friction__d_lumbar_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::thoracic_lower] = qd.slip_buckle
+        * belt_buckle_friction__d_thoracic_lower_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::thoracic_upper] = qd.slip_buckle
+        * belt_buckle_friction__d_thoracic_upper_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::chest_deflection] = qd.slip_buckle
+        * belt_buckle_friction__d_chest_deflection_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::belt_payout] = qd.slip_dring
+        * belt_dring_friction__d_belt_payout_dot;
+    dy_dqd[output::P_friction * NQ + coordinate::slip_dring] = belt_dring_friction
         + qd.slip_buckle * belt_buckle_friction__d_slip_dring_dot
         + qd.slip_dring * belt_dring_friction__d_slip_dring_dot;
-    // d P_friction / d slip_buckle_dot
-    dy_dqd[395] = belt_buckle_friction
+    dy_dqd[output::P_friction * NQ + coordinate::slip_buckle] = belt_buckle_friction
         + qd.slip_buckle * belt_buckle_friction__d_slip_buckle_dot;
-    // d P_seat_friction / d x_pelvis_dot
-    dy_dqd[396] = seat_pelvis_friction_power__d_x_pelvis_dot;
-    // d P_seat_friction / d z_pelvis_dot
-    dy_dqd[397] = seat_pelvis_friction_power__d_z_pelvis_dot;
-    // d P_seat_friction / d pitch_pelvis_dot
-    dy_dqd[398] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
-    // d a_chest / d x_pelvis_ddot
-    dy_dqdd[0] = a_chest__d_a_chest_x;
-    // d a_chest / d z_pelvis_ddot
-    dy_dqdd[1] = a_chest__d_a_chest_z;
-    // d a_chest / d pitch_pelvis_ddot
-    dy_dqdd[2] = a_chest__d_pitch_pelvis_ddot;
-    // d a_chest / d lumbar_ddot
-    dy_dqdd[3] = a_chest__d_lumbar_ddot;
-    // d a_chest / d thoracic_lower_ddot
-    dy_dqdd[4] = a_chest__d_thoracic_lower_ddot;
-    // d a_chest / d thoracic_upper_ddot
-    dy_dqdd[5] = a_chest__d_thoracic_upper_ddot;
-    // d a_chest_x / d x_pelvis_ddot
-    dy_dqdd[18] = 1.0;
-    // d a_chest_x / d pitch_pelvis_ddot
-    dy_dqdd[20] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
-        + thorax_upper_x__d_pitch_pelvis;
-    // d a_chest_x / d lumbar_ddot
-    dy_dqdd[21] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
-        + thorax_upper_x__d_lumbar;
-    // d a_chest_x / d thoracic_lower_ddot
-    dy_dqdd[22] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin
-        + thorax_upper_x__d_thoracic_lower;
-    // d a_chest_x / d thoracic_upper_ddot
-    dy_dqdd[23] = 0.01 * thorax_upper_cos - 0.065 * thorax_upper_sin;
-    // d a_chest_z / d z_pelvis_ddot
-    dy_dqdd[37] = 1.0;
-    // d a_chest_z / d pitch_pelvis_ddot
-    dy_dqdd[38] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
-        + thorax_upper_z__d_pitch_pelvis;
-    // d a_chest_z / d lumbar_ddot
-    dy_dqdd[39] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
-        + thorax_upper_z__d_lumbar;
-    // d a_chest_z / d thoracic_lower_ddot
-    dy_dqdd[40] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin
-        + thorax_upper_z__d_thoracic_lower;
-    // d a_chest_z / d thoracic_upper_ddot
-    dy_dqdd[41] = 0.065 * thorax_upper_cos + 0.01 * thorax_upper_sin;
-    // d a_head_x / d x_pelvis_ddot
-    dy_dqdd[306] = 1.0;
-    // d a_head_x / d pitch_pelvis_ddot
-    dy_dqdd[308] = head_x__d_pitch_pelvis - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d lumbar_ddot
-    dy_dqdd[309] = head_x__d_lumbar - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d thoracic_lower_ddot
-    dy_dqdd[310] = head_x__d_thoracic_lower - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d thoracic_upper_ddot
-    dy_dqdd[311] = head_x__d_thoracic_upper - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d neck_lower_ddot
-    dy_dqdd[313] = head_x__d_neck_lower - 0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_x / d neck_upper_ddot
-    dy_dqdd[314] = -0.06 * head_cos - 0.03 * head_sin;
-    // d a_head_z / d z_pelvis_ddot
-    dy_dqdd[325] = 1.0;
-    // d a_head_z / d pitch_pelvis_ddot
-    dy_dqdd[326] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_pitch_pelvis;
-    // d a_head_z / d lumbar_ddot
-    dy_dqdd[327] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_lumbar;
-    // d a_head_z / d thoracic_lower_ddot
-    dy_dqdd[328] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_thoracic_lower;
-    // d a_head_z / d thoracic_upper_ddot
-    dy_dqdd[329] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_thoracic_upper;
-    // d a_head_z / d neck_lower_ddot
-    dy_dqdd[331] = 0.03 * head_cos - 0.06 * head_sin + head_z__d_neck_lower;
-    // d a_head_z / d neck_upper_ddot
-    dy_dqdd[332] = 0.03 * head_cos - 0.06 * head_sin;
-    // d a_pelvis_x / d x_pelvis_ddot
-    dy_dqdd[342] = 1.0;
-    // d a_pelvis_x / d pitch_pelvis_ddot
-    dy_dqdd[344] = 0.03 * pelvis_sin - 0.05 * pelvis_cos;
-    // d a_pelvis_z / d z_pelvis_ddot
-    dy_dqdd[361] = 1.0;
-    // d a_pelvis_z / d pitch_pelvis_ddot
-    dy_dqdd[362] = -0.03 * pelvis_cos - 0.05 * pelvis_sin;
-    // d a_chest / d w
-    dy_du[1] = -a_chest__d_a_chest_x;
-    // d a_chest_x / d w
-    dy_du[3] = -1.0;
-    // d a_head_x / d w
-    dy_du[35] = -1.0;
-    // d a_pelvis_x / d w
-    dy_du[39] = -1.0;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::x_pelvis] = seat_pelvis_friction_power__d_x_pelvis_dot;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::z_pelvis] = seat_pelvis_friction_power__d_z_pelvis_dot;
+    dy_dqd[output::P_seat_friction * NQ + coordinate::pitch_pelvis] = seat_pelvis_friction_power__d_pitch_pelvis_dot;
+    dy_dqdd[output::a_chest * NQ + coordinate::x_pelvis] = a_chest__d_a_chest_x;
+    dy_dqdd[output::a_chest * NQ + coordinate::z_pelvis] = a_chest__d_a_chest_z;
+    dy_dqdd[output::a_chest * NQ + coordinate::pitch_pelvis] = a_chest__d_pitch_pelvis_ddot;
+    dy_dqdd[output::a_chest * NQ + coordinate::lumbar] = a_chest__d_lumbar_ddot;
+    dy_dqdd[output::a_chest * NQ + coordinate::thoracic_lower] = a_chest__d_thoracic_lower_ddot;
+    dy_dqdd[output::a_chest * NQ + coordinate::thoracic_upper] = a_chest__d_thoracic_upper_ddot;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::pitch_pelvis] = 0.01 * thorax_upper_cos
+        - 0.065 * thorax_upper_sin + thorax_upper_x__d_pitch_pelvis;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::lumbar] = 0.01 * thorax_upper_cos
+        - 0.065 * thorax_upper_sin + thorax_upper_x__d_lumbar;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::thoracic_lower] = 0.01
+        * thorax_upper_cos - 0.065 * thorax_upper_sin + thorax_upper_x__d_thoracic_lower;
+    dy_dqdd[output::a_chest_x * NQ + coordinate::thoracic_upper] = 0.01
+        * thorax_upper_cos - 0.065 * thorax_upper_sin;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::pitch_pelvis] = 0.065 * thorax_upper_cos
+        + 0.01 * thorax_upper_sin + thorax_upper_z__d_pitch_pelvis;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::lumbar] = 0.065 * thorax_upper_cos
+        + 0.01 * thorax_upper_sin + thorax_upper_z__d_lumbar;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::thoracic_lower] = 0.065
+        * thorax_upper_cos + 0.01 * thorax_upper_sin + thorax_upper_z__d_thoracic_lower;
+    dy_dqdd[output::a_chest_z * NQ + coordinate::thoracic_upper] = 0.065
+        * thorax_upper_cos + 0.01 * thorax_upper_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_head_x * NQ + coordinate::pitch_pelvis] = head_x__d_pitch_pelvis
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::lumbar] = head_x__d_lumbar
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::thoracic_lower] = head_x__d_thoracic_lower
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::thoracic_upper] = head_x__d_thoracic_upper
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::neck_lower] = head_x__d_neck_lower
+        - 0.06 * head_cos - 0.03 * head_sin;
+    dy_dqdd[output::a_head_x * NQ + coordinate::neck_upper] = -0.06 * head_cos
+        - 0.03 * head_sin;
+    dy_dqdd[output::a_head_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_head_z * NQ + coordinate::pitch_pelvis] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_pitch_pelvis;
+    dy_dqdd[output::a_head_z * NQ + coordinate::lumbar] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_lumbar;
+    dy_dqdd[output::a_head_z * NQ + coordinate::thoracic_lower] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_thoracic_lower;
+    dy_dqdd[output::a_head_z * NQ + coordinate::thoracic_upper] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_thoracic_upper;
+    dy_dqdd[output::a_head_z * NQ + coordinate::neck_lower] = 0.03 * head_cos
+        - 0.06 * head_sin + head_z__d_neck_lower;
+    dy_dqdd[output::a_head_z * NQ + coordinate::neck_upper] = 0.03 * head_cos
+        - 0.06 * head_sin;
+    dy_dqdd[output::a_pelvis_x * NQ + coordinate::x_pelvis] = 1.0;
+    dy_dqdd[output::a_pelvis_x * NQ + coordinate::pitch_pelvis] = 0.03 * pelvis_sin
+        - 0.05 * pelvis_cos;
+    dy_dqdd[output::a_pelvis_z * NQ + coordinate::z_pelvis] = 1.0;
+    dy_dqdd[output::a_pelvis_z * NQ + coordinate::pitch_pelvis] = -0.03 * pelvis_cos
+        - 0.05 * pelvis_sin;
+    dy_du[output::a_chest * NU + input::w] = -a_chest__d_a_chest_x;
+    dy_du[output::a_chest_x * NU + input::w] = -1.0;
+    dy_du[output::a_head_x * NU + input::w] = -1.0;
+    dy_du[output::a_pelvis_x * NU + input::w] = -1.0;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

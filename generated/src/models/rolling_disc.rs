@@ -21,6 +21,39 @@ pub const NY: usize = 3;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 15;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x: usize = 0;
+    pub const z: usize = x + 1;
+    pub const spin: usize = z + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m: usize = 0;
+    pub const k_floor: usize = m + 1;
+    pub const c_floor: usize = k_floor + 1;
+    pub const mu: usize = c_floor + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const normal_force: usize = 0;
+    pub const friction_power: usize = normal_force + 1;
+    pub const hub_vx: usize = friction_power + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "rolling_disc",
@@ -102,12 +135,12 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "disc_floor",
             kind: crate::ElementKind::Contact,
-            parameters: &[1, 2],
+            parameters: &[parameter::k_floor, parameter::c_floor],
         },
         crate::Element {
             name: "disc_floor.friction",
             kind: crate::ElementKind::ContactFriction,
-            parameters: &[3],
+            parameters: &[parameter::mu],
         },
     ],
     spec_file: "rolling_disc.yaml",
@@ -206,10 +239,10 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m: a[0],
-            k_floor: a[1],
-            c_floor: a[2],
-            mu: a[3],
+            m: a[parameter::m],
+            k_floor: a[parameter::k_floor],
+            c_floor: a[parameter::c_floor],
+            mu: a[parameter::mu],
         }
     }
 }
@@ -230,9 +263,9 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x: a[0],
-            z: a[1],
-            spin: a[2],
+            x: a[coordinate::x],
+            z: a[coordinate::z],
+            spin: a[coordinate::spin],
         }
     }
 }
@@ -253,20 +286,16 @@ impl Inputs {
 pub fn mass_matrix(p: &[f64; NP], _q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let p = Parameters::new(p);
     m.fill(0.0);
-    // M[x, x]
-    m[0] = p.m;
-    // M[z, z]
-    m[4] = p.m;
-    // M[spin, spin]
-    m[8] = 0.01;
+    m[coordinate::x * NQ + coordinate::x] = p.m;
+    m[coordinate::z * NQ + coordinate::z] = p.m;
+    m[coordinate::spin * NQ + coordinate::spin] = 0.01;
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
 pub fn bias_forces(p: &[f64; NP], _q: &[f64; NQ], _qd: &[f64; NQ], k: &mut [f64; NQ]) {
     let p = Parameters::new(p);
     k.fill(0.0);
-    // k[z]
-    k[1] = -9.81 * p.m;
+    k[coordinate::z] = -9.81 * p.m;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -288,12 +317,9 @@ pub fn nonconservative_forces(
     let disc_floor_slip_rate = 0.1 * qd.spin + qd.x;
     let disc_floor_friction = -(p.mu * disc_floor_force * disc_floor_slip_rate
         / sqrt(0.000001 + disc_floor_slip_rate * disc_floor_slip_rate));
-    // Q_nc[x]
-    qnc[0] = disc_floor_friction;
-    // Q_nc[z]
-    qnc[1] = disc_floor_force;
-    // Q_nc[spin]
-    qnc[2] = 0.1 * disc_floor_friction;
+    qnc[coordinate::x] = disc_floor_friction;
+    qnc[coordinate::z] = disc_floor_force;
+    qnc[coordinate::spin] = 0.1 * disc_floor_friction;
 }
 
 /// M(q) and f = k + Q_nc together, sharing intermediates.
@@ -317,18 +343,12 @@ pub fn dynamics(
     let disc_floor_slip_rate = 0.1 * qd.spin + qd.x;
     let disc_floor_friction = -(p.mu * disc_floor_force * disc_floor_slip_rate
         / sqrt(0.000001 + disc_floor_slip_rate * disc_floor_slip_rate));
-    // M[x, x]
-    m[0] = p.m;
-    // M[z, z]
-    m[4] = p.m;
-    // M[spin, spin]
-    m[8] = 0.01;
-    // f[x]
-    f[0] = disc_floor_friction;
-    // f[z]
-    f[1] = disc_floor_force - 9.81 * p.m;
-    // f[spin]
-    f[2] = 0.1 * disc_floor_friction;
+    m[coordinate::x * NQ + coordinate::x] = p.m;
+    m[coordinate::z * NQ + coordinate::z] = p.m;
+    m[coordinate::spin * NQ + coordinate::spin] = 0.01;
+    f[coordinate::x] = disc_floor_friction;
+    f[coordinate::z] = disc_floor_force - 9.81 * p.m;
+    f[coordinate::spin] = 0.1 * disc_floor_friction;
 }
 
 /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
@@ -369,26 +389,19 @@ pub fn force_jacobians(
         * step(p.k_floor * disc_floor_penetration - qd.z * p.c_floor);
     let disc_floor_friction__d_z_dot = disc_floor_friction__d_disc_floor_force
         * disc_floor_force__d_z_dot;
-    // d f[x] / d z
-    df_dq[1] = disc_floor_friction__d_z;
-    // d f[z] / d z
-    df_dq[4] = -disc_floor_force__d_disc_floor_penetration;
-    // d f[spin] / d z
-    df_dq[7] = 0.1 * disc_floor_friction__d_z;
-    // d f[x] / d x_dot
-    df_dqd[0] = disc_floor_friction__d_disc_floor_slip_rate;
-    // d f[x] / d z_dot
-    df_dqd[1] = disc_floor_friction__d_z_dot;
-    // d f[x] / d spin_dot
-    df_dqd[2] = 0.1 * disc_floor_friction__d_disc_floor_slip_rate;
-    // d f[z] / d z_dot
-    df_dqd[4] = disc_floor_force__d_z_dot;
-    // d f[spin] / d x_dot
-    df_dqd[6] = 0.1 * disc_floor_friction__d_disc_floor_slip_rate;
-    // d f[spin] / d z_dot
-    df_dqd[7] = 0.1 * disc_floor_friction__d_z_dot;
-    // d f[spin] / d spin_dot
-    df_dqd[8] = 0.01 * disc_floor_friction__d_disc_floor_slip_rate;
+    df_dq[coordinate::x * NQ + coordinate::z] = disc_floor_friction__d_z;
+    df_dq[coordinate::z * NQ + coordinate::z] = -disc_floor_force__d_disc_floor_penetration;
+    df_dq[coordinate::spin * NQ + coordinate::z] = 0.1 * disc_floor_friction__d_z;
+    df_dqd[coordinate::x * NQ + coordinate::x] = disc_floor_friction__d_disc_floor_slip_rate;
+    df_dqd[coordinate::x * NQ + coordinate::z] = disc_floor_friction__d_z_dot;
+    df_dqd[coordinate::x * NQ + coordinate::spin] = 0.1
+        * disc_floor_friction__d_disc_floor_slip_rate;
+    df_dqd[coordinate::z * NQ + coordinate::z] = disc_floor_force__d_z_dot;
+    df_dqd[coordinate::spin * NQ + coordinate::x] = 0.1
+        * disc_floor_friction__d_disc_floor_slip_rate;
+    df_dqd[coordinate::spin * NQ + coordinate::z] = 0.1 * disc_floor_friction__d_z_dot;
+    df_dqd[coordinate::spin * NQ + coordinate::spin] = 0.01
+        * disc_floor_friction__d_disc_floor_slip_rate;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -422,12 +435,9 @@ pub fn outputs(
     let disc_floor_friction = -(p.mu * disc_floor_force * disc_floor_slip_rate
         / sqrt(0.000001 + disc_floor_slip_rate * disc_floor_slip_rate));
     let disc_floor_friction_power = -disc_floor_slip_rate * disc_floor_friction;
-    // normal_force
-    y[0] = disc_floor_force;
-    // friction_power
-    y[1] = disc_floor_friction_power;
-    // hub_vx
-    y[2] = qd.x;
+    y[output::normal_force] = disc_floor_force;
+    y[output::friction_power] = disc_floor_friction_power;
+    y[output::hub_vx] = qd.x;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -482,20 +492,13 @@ pub fn output_jacobians(
         * disc_floor_friction__d_z_dot;
     let disc_floor_friction_power__d_spin_dot = -0.1 * disc_floor_friction
         - 0.1 * disc_floor_slip_rate * disc_floor_friction__d_disc_floor_slip_rate;
-    // d normal_force / d z
-    dy_dq[1] = -disc_floor_force__d_disc_floor_penetration;
-    // d friction_power / d z
-    dy_dq[4] = disc_floor_friction_power__d_z;
-    // d normal_force / d z_dot
-    dy_dqd[1] = disc_floor_force__d_z_dot;
-    // d friction_power / d x_dot
-    dy_dqd[3] = disc_floor_friction_power__d_x_dot;
-    // d friction_power / d z_dot
-    dy_dqd[4] = disc_floor_friction_power__d_z_dot;
-    // d friction_power / d spin_dot
-    dy_dqd[5] = disc_floor_friction_power__d_spin_dot;
-    // d hub_vx / d x_dot
-    dy_dqd[6] = 1.0;
+    dy_dq[output::normal_force * NQ + coordinate::z] = -disc_floor_force__d_disc_floor_penetration;
+    dy_dq[output::friction_power * NQ + coordinate::z] = disc_floor_friction_power__d_z;
+    dy_dqd[output::normal_force * NQ + coordinate::z] = disc_floor_force__d_z_dot;
+    dy_dqd[output::friction_power * NQ + coordinate::x] = disc_floor_friction_power__d_x_dot;
+    dy_dqd[output::friction_power * NQ + coordinate::z] = disc_floor_friction_power__d_z_dot;
+    dy_dqd[output::friction_power * NQ + coordinate::spin] = disc_floor_friction_power__d_spin_dot;
+    dy_dqd[output::hub_vx * NQ + coordinate::x] = 1.0;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

@@ -21,6 +21,41 @@ pub const NY: usize = 2;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 16;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const x_driven: usize = 0;
+    pub const x_tied: usize = x_driven + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_driven: usize = 0;
+    pub const m_tied: usize = m_driven + 1;
+    pub const k_driven: usize = m_tied + 1;
+    pub const c_driven: usize = k_driven + 1;
+    pub const k_tie: usize = c_driven + 1;
+    pub const tie_rest_length: usize = k_tie + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {
+    pub const push: usize = 0;
+}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const a_driven: usize = 0;
+    pub const x_driven_out: usize = a_driven + 1;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "sensitivity_probe",
@@ -113,12 +148,12 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "x_driven",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[2, 3],
+            parameters: &[parameter::k_driven, parameter::c_driven],
         },
         crate::Element {
             name: "tie",
             kind: crate::ElementKind::Spring,
-            parameters: &[4],
+            parameters: &[parameter::k_tie],
         },
     ],
     spec_file: "sensitivity_probe.yaml",
@@ -230,12 +265,12 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_driven: a[0],
-            m_tied: a[1],
-            k_driven: a[2],
-            c_driven: a[3],
-            k_tie: a[4],
-            tie_rest_length: a[5],
+            m_driven: a[parameter::m_driven],
+            m_tied: a[parameter::m_tied],
+            k_driven: a[parameter::k_driven],
+            c_driven: a[parameter::c_driven],
+            k_tie: a[parameter::k_tie],
+            tie_rest_length: a[parameter::tie_rest_length],
         }
     }
 }
@@ -254,8 +289,8 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            x_driven: a[0],
-            x_tied: a[1],
+            x_driven: a[coordinate::x_driven],
+            x_tied: a[coordinate::x_tied],
         }
     }
 }
@@ -271,7 +306,7 @@ impl Inputs {
     #[inline(always)]
     pub fn new(a: &[f64; NU]) -> Self {
         let _ = a;
-        Inputs { push: a[0] }
+        Inputs { push: a[input::push] }
     }
 }
 
@@ -279,10 +314,8 @@ impl Inputs {
 pub fn mass_matrix(p: &[f64; NP], _q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let p = Parameters::new(p);
     m.fill(0.0);
-    // M[x_driven, x_driven]
-    m[0] = p.m_driven;
-    // M[x_tied, x_tied]
-    m[3] = p.m_tied;
+    m[coordinate::x_driven * NQ + coordinate::x_driven] = p.m_driven;
+    m[coordinate::x_tied * NQ + coordinate::x_tied] = p.m_tied;
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -291,11 +324,10 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], _qd: &[f64; NQ], k: &mut [f64; 
     let q = Coordinates::new(q);
     let tie_length = norm(1.0 - q.x_driven + q.x_tied, 0.0);
     let tie_length__d_x_driven = -div0(1.0 - q.x_driven + q.x_tied, tie_length);
-    // k[x_driven]
-    k[0] = p.k_tie * tie_length__d_x_driven * (p.tie_rest_length - tie_length)
-        - q.x_driven * p.k_driven;
-    // k[x_tied]
-    k[1] = p.k_tie * tie_length__d_x_driven * (tie_length - p.tie_rest_length);
+    k[coordinate::x_driven] = p.k_tie * tie_length__d_x_driven
+        * (p.tie_rest_length - tie_length) - q.x_driven * p.k_driven;
+    k[coordinate::x_tied] = p.k_tie * tie_length__d_x_driven
+        * (tie_length - p.tie_rest_length);
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -310,8 +342,7 @@ pub fn nonconservative_forces(
     let qd = Coordinates::new(qd);
     let u = Inputs::new(u);
     qnc.fill(0.0);
-    // Q_nc[x_driven]
-    qnc[0] = u.push - qd.x_driven * p.c_driven;
+    qnc[coordinate::x_driven] = u.push - qd.x_driven * p.c_driven;
 }
 
 /// M(q) and f = k + Q_nc together, sharing intermediates.
@@ -330,15 +361,13 @@ pub fn dynamics(
     m.fill(0.0);
     let tie_length = norm(1.0 - q.x_driven + q.x_tied, 0.0);
     let tie_length__d_x_driven = -div0(1.0 - q.x_driven + q.x_tied, tie_length);
-    // M[x_driven, x_driven]
-    m[0] = p.m_driven;
-    // M[x_tied, x_tied]
-    m[3] = p.m_tied;
-    // f[x_driven]
-    f[0] = p.k_tie * tie_length__d_x_driven * (p.tie_rest_length - tie_length) + u.push
-        - q.x_driven * p.k_driven - qd.x_driven * p.c_driven;
-    // f[x_tied]
-    f[1] = p.k_tie * tie_length__d_x_driven * (tie_length - p.tie_rest_length);
+    m[coordinate::x_driven * NQ + coordinate::x_driven] = p.m_driven;
+    m[coordinate::x_tied * NQ + coordinate::x_tied] = p.m_tied;
+    f[coordinate::x_driven] = p.k_tie * tie_length__d_x_driven
+        * (p.tie_rest_length - tie_length) + u.push - q.x_driven * p.k_driven
+        - qd.x_driven * p.c_driven;
+    f[coordinate::x_tied] = p.k_tie * tie_length__d_x_driven
+        * (tie_length - p.tie_rest_length);
 }
 
 /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
@@ -365,25 +394,21 @@ pub fn force_jacobians(
         * tie_length__d_x_driven__d_tie_length + div0(1.0, tie_length);
     let tie_length__d_x_driven__d_x_tied = -tie_length__d_x_driven
         * tie_length__d_x_driven__d_tie_length - div0(1.0, tie_length);
-    // d f[x_driven] / d x_driven
-    df_dq[0] = tie_length__d_x_driven__d_x_driven * p.k_tie
-        * (p.tie_rest_length - tie_length) - p.k_driven
+    df_dq[coordinate::x_driven * NQ + coordinate::x_driven] = tie_length__d_x_driven__d_x_driven
+        * p.k_tie * (p.tie_rest_length - tie_length) - p.k_driven
         - p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven;
-    // d f[x_driven] / d x_tied
-    df_dq[1] = p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven
+    df_dq[coordinate::x_driven * NQ + coordinate::x_tied] = p.k_tie
+        * tie_length__d_x_driven * tie_length__d_x_driven
         + tie_length__d_x_driven__d_x_tied * p.k_tie * (p.tie_rest_length - tie_length);
-    // d f[x_tied] / d x_driven
-    df_dq[2] = p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven
+    df_dq[coordinate::x_tied * NQ + coordinate::x_driven] = p.k_tie
+        * tie_length__d_x_driven * tie_length__d_x_driven
         + tie_length__d_x_driven__d_x_driven * p.k_tie
             * (tie_length - p.tie_rest_length);
-    // d f[x_tied] / d x_tied
-    df_dq[3] = tie_length__d_x_driven__d_x_tied * p.k_tie
-        * (tie_length - p.tie_rest_length)
+    df_dq[coordinate::x_tied * NQ + coordinate::x_tied] = tie_length__d_x_driven__d_x_tied
+        * p.k_tie * (tie_length - p.tie_rest_length)
         - p.k_tie * tie_length__d_x_driven * tie_length__d_x_driven;
-    // d f[x_driven] / d x_driven_dot
-    df_dqd[0] = -p.c_driven;
-    // d f[x_driven] / d push
-    df_du[0] = 1.0;
+    df_dqd[coordinate::x_driven * NQ + coordinate::x_driven] = -p.c_driven;
+    df_du[coordinate::x_driven * NU + input::push] = 1.0;
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -407,10 +432,8 @@ pub fn outputs(
 ) {
     let q = Coordinates::new(q);
     let qdd = Coordinates::new(qdd);
-    // a_driven
-    y[0] = qdd.x_driven;
-    // x_driven_out
-    y[1] = q.x_driven;
+    y[output::a_driven] = qdd.x_driven;
+    y[output::x_driven_out] = q.x_driven;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -430,10 +453,8 @@ pub fn output_jacobians(
     dy_dqd.fill(0.0);
     dy_dqdd.fill(0.0);
     dy_du.fill(0.0);
-    // d x_driven_out / d x_driven
-    dy_dq[2] = 1.0;
-    // d a_driven / d x_driven_ddot
-    dy_dqdd[0] = 1.0;
+    dy_dq[output::x_driven_out * NQ + coordinate::x_driven] = 1.0;
+    dy_dqdd[output::a_driven * NQ + coordinate::x_driven] = 1.0;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).

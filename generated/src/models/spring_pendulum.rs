@@ -21,6 +21,40 @@ pub const NY: usize = 1;
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 20;
 
+/// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod coordinate {
+    pub const xb: usize = 0;
+    pub const zb: usize = xb + 1;
+    pub const pitch: usize = zb + 1;
+    pub const swing: usize = pitch + 1;
+}
+
+/// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod parameter {
+    pub const m_block: usize = 0;
+    pub const i_block: usize = m_block + 1;
+    pub const m_bob: usize = i_block + 1;
+    pub const l_arm: usize = m_bob + 1;
+    pub const k_tie: usize = l_arm + 1;
+    pub const k_hinge: usize = k_tie + 1;
+}
+
+/// Each input's index in `u`, and its column in the input Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod input {}
+
+/// Each output's index in `y`, and its row in the output Jacobians.
+///
+/// Each is defined from the one before it: a name inserted in the spec renumbers none.
+pub mod output {
+    pub const tie_force: usize = 0;
+}
+
 /// Dimensions, names and defaults, in the order of every array.
 pub static INFO: crate::ModelInfo = crate::ModelInfo {
     name: "spring_pendulum",
@@ -117,12 +151,12 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Element {
             name: "swing",
             kind: crate::ElementKind::JointSpring,
-            parameters: &[5],
+            parameters: &[parameter::k_hinge],
         },
         crate::Element {
             name: "tie",
             kind: crate::ElementKind::Spring,
-            parameters: &[4],
+            parameters: &[parameter::k_tie],
         },
     ],
     spec_file: "spring_pendulum.yaml",
@@ -235,12 +269,12 @@ impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
         Parameters {
-            m_block: a[0],
-            i_block: a[1],
-            m_bob: a[2],
-            l_arm: a[3],
-            k_tie: a[4],
-            k_hinge: a[5],
+            m_block: a[parameter::m_block],
+            i_block: a[parameter::i_block],
+            m_bob: a[parameter::m_bob],
+            l_arm: a[parameter::l_arm],
+            k_tie: a[parameter::k_tie],
+            k_hinge: a[parameter::k_hinge],
         }
     }
 }
@@ -263,10 +297,10 @@ impl Coordinates {
     #[inline(always)]
     pub fn new(a: &[f64; NQ]) -> Self {
         Coordinates {
-            xb: a[0],
-            zb: a[1],
-            pitch: a[2],
-            swing: a[3],
+            xb: a[coordinate::xb],
+            zb: a[coordinate::zb],
+            pitch: a[coordinate::pitch],
+            swing: a[coordinate::swing],
         }
     }
 }
@@ -294,39 +328,33 @@ pub fn mass_matrix(p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
     let sin_pitch_swing = sin(q.pitch + q.swing);
     let sin_swing = sin(q.swing);
     m.fill(0.0);
-    // M[xb, xb]
-    m[0] = p.m_block + p.m_bob;
-    // M[xb, pitch]
-    m[2] = p.m_bob
+    m[coordinate::xb * NQ + coordinate::xb] = p.m_block + p.m_bob;
+    m[coordinate::xb * NQ + coordinate::pitch] = p.m_bob
         * (0.05 * cos_pitch - 0.5 * p.l_arm * sin_pitch_swing - 0.1 * sin_pitch);
-    // M[xb, swing]
-    m[3] = -0.5 * p.m_bob * p.l_arm * sin_pitch_swing;
-    // M[zb, zb]
-    m[5] = p.m_block + p.m_bob;
-    // M[zb, pitch]
-    m[6] = p.m_bob
+    m[coordinate::xb * NQ + coordinate::swing] = -0.5 * p.m_bob * p.l_arm
+        * sin_pitch_swing;
+    m[coordinate::zb * NQ + coordinate::zb] = p.m_block + p.m_bob;
+    m[coordinate::zb * NQ + coordinate::pitch] = p.m_bob
         * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch);
-    // M[zb, swing]
-    m[7] = 0.5 * p.m_bob * p.l_arm * cos_pitch_swing;
-    // M[pitch, pitch]
-    m[10] = p.m_bob
+    m[coordinate::zb * NQ + coordinate::swing] = 0.5 * p.m_bob * p.l_arm
+        * cos_pitch_swing;
+    m[coordinate::pitch * NQ + coordinate::pitch] = p.m_bob
         * (p.l_arm * ((1.0 / 3.0) * p.l_arm + 0.1 * cos_swing - 0.05 * sin_swing)
             + 0.0125) + p.i_block;
-    // M[pitch, swing]
-    m[11] = p.l_arm * p.m_bob
+    m[coordinate::pitch * NQ + coordinate::swing] = p.l_arm * p.m_bob
         * ((1.0 / 3.0) * p.l_arm + 0.05 * cos_swing - 0.025 * sin_swing);
-    // M[swing, swing]
-    m[15] = (1.0 / 3.0) * p.m_bob * p.l_arm * p.l_arm;
-    // M[pitch, xb]
-    m[8] = m[2];
-    // M[swing, xb]
-    m[12] = m[3];
-    // M[pitch, zb]
-    m[9] = m[6];
-    // M[swing, zb]
-    m[13] = m[7];
-    // M[swing, pitch]
-    m[14] = m[11];
+    m[coordinate::swing * NQ + coordinate::swing] = (1.0 / 3.0) * p.m_bob * p.l_arm
+        * p.l_arm;
+    m[coordinate::pitch * NQ + coordinate::xb] = m[coordinate::xb * NQ
+        + coordinate::pitch];
+    m[coordinate::swing * NQ + coordinate::xb] = m[coordinate::xb * NQ
+        + coordinate::swing];
+    m[coordinate::pitch * NQ + coordinate::zb] = m[coordinate::zb * NQ
+        + coordinate::pitch];
+    m[coordinate::swing * NQ + coordinate::zb] = m[coordinate::zb * NQ
+        + coordinate::swing];
+    m[coordinate::swing * NQ + coordinate::pitch] = m[coordinate::pitch * NQ
+        + coordinate::swing];
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
@@ -353,32 +381,28 @@ pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; N
         * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
         + (0.05 * cos_pitch - 0.1 * sin_pitch)
             * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
-    // k[xb]
-    k[0] = p.m_bob
+    k[coordinate::xb] = p.m_bob
         * (qd.pitch
             * (qd.pitch
                 * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch)
                 + qd.swing * p.l_arm * cos_pitch_swing)
             + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing)
         + p.k_tie * tie_length__d_xb * (0.5 - tie_length);
-    // k[zb]
-    k[1] = p.m_bob
+    k[coordinate::zb] = p.m_bob
         * (qd.pitch
             * (qd.pitch
                 * (0.5 * p.l_arm * sin_pitch_swing - 0.05 * cos_pitch + 0.1 * sin_pitch)
                 + qd.swing * p.l_arm * sin_pitch_swing)
             + 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing - 9.81)
         + p.k_tie * tie_length__d_zb * (0.5 - tie_length) - 9.81 * p.m_block;
-    // k[pitch]
-    k[2] = p.m_bob
+    k[coordinate::pitch] = p.m_bob
         * (p.l_arm
             * (qd.swing
                 * (qd.pitch * (0.05 * cos_swing + 0.1 * sin_swing)
                     + qd.swing * (0.025 * cos_swing + 0.05 * sin_swing))
                 - 4.905 * cos_pitch_swing) - 0.981 * cos_pitch - 0.4905 * sin_pitch)
         + p.k_tie * tie_length__d_pitch * (0.5 - tie_length);
-    // k[swing]
-    k[3] = p.l_arm * p.m_bob
+    k[coordinate::swing] = p.l_arm * p.m_bob
         * (qd.pitch * qd.pitch * (-0.025 * cos_swing - 0.05 * sin_swing)
             - 4.905 * cos_pitch_swing) + p.k_hinge * (-1.2 - q.swing);
 }
@@ -426,65 +450,55 @@ pub fn dynamics(
         * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
         + (0.05 * cos_pitch - 0.1 * sin_pitch)
             * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
-    // M[xb, xb]
-    m[0] = p.m_block + p.m_bob;
-    // M[xb, pitch]
-    m[2] = p.m_bob
+    m[coordinate::xb * NQ + coordinate::xb] = p.m_block + p.m_bob;
+    m[coordinate::xb * NQ + coordinate::pitch] = p.m_bob
         * (0.05 * cos_pitch - 0.5 * p.l_arm * sin_pitch_swing - 0.1 * sin_pitch);
-    // M[xb, swing]
-    m[3] = -0.5 * p.m_bob * p.l_arm * sin_pitch_swing;
-    // M[zb, zb]
-    m[5] = p.m_block + p.m_bob;
-    // M[zb, pitch]
-    m[6] = p.m_bob
+    m[coordinate::xb * NQ + coordinate::swing] = -0.5 * p.m_bob * p.l_arm
+        * sin_pitch_swing;
+    m[coordinate::zb * NQ + coordinate::zb] = p.m_block + p.m_bob;
+    m[coordinate::zb * NQ + coordinate::pitch] = p.m_bob
         * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch);
-    // M[zb, swing]
-    m[7] = 0.5 * p.m_bob * p.l_arm * cos_pitch_swing;
-    // M[pitch, pitch]
-    m[10] = p.m_bob
+    m[coordinate::zb * NQ + coordinate::swing] = 0.5 * p.m_bob * p.l_arm
+        * cos_pitch_swing;
+    m[coordinate::pitch * NQ + coordinate::pitch] = p.m_bob
         * (p.l_arm * ((1.0 / 3.0) * p.l_arm + 0.1 * cos_swing - 0.05 * sin_swing)
             + 0.0125) + p.i_block;
-    // M[pitch, swing]
-    m[11] = p.l_arm * p.m_bob
+    m[coordinate::pitch * NQ + coordinate::swing] = p.l_arm * p.m_bob
         * ((1.0 / 3.0) * p.l_arm + 0.05 * cos_swing - 0.025 * sin_swing);
-    // M[swing, swing]
-    m[15] = (1.0 / 3.0) * p.m_bob * p.l_arm * p.l_arm;
-    // M[pitch, xb]
-    m[8] = m[2];
-    // M[swing, xb]
-    m[12] = m[3];
-    // M[pitch, zb]
-    m[9] = m[6];
-    // M[swing, zb]
-    m[13] = m[7];
-    // M[swing, pitch]
-    m[14] = m[11];
-    // f[xb]
-    f[0] = p.m_bob
+    m[coordinate::swing * NQ + coordinate::swing] = (1.0 / 3.0) * p.m_bob * p.l_arm
+        * p.l_arm;
+    m[coordinate::pitch * NQ + coordinate::xb] = m[coordinate::xb * NQ
+        + coordinate::pitch];
+    m[coordinate::swing * NQ + coordinate::xb] = m[coordinate::xb * NQ
+        + coordinate::swing];
+    m[coordinate::pitch * NQ + coordinate::zb] = m[coordinate::zb * NQ
+        + coordinate::pitch];
+    m[coordinate::swing * NQ + coordinate::zb] = m[coordinate::zb * NQ
+        + coordinate::swing];
+    m[coordinate::swing * NQ + coordinate::pitch] = m[coordinate::pitch * NQ
+        + coordinate::swing];
+    f[coordinate::xb] = p.m_bob
         * (qd.pitch
             * (qd.pitch
                 * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch)
                 + qd.swing * p.l_arm * cos_pitch_swing)
             + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing)
         + p.k_tie * tie_length__d_xb * (0.5 - tie_length);
-    // f[zb]
-    f[1] = p.m_bob
+    f[coordinate::zb] = p.m_bob
         * (qd.pitch
             * (qd.pitch
                 * (0.5 * p.l_arm * sin_pitch_swing - 0.05 * cos_pitch + 0.1 * sin_pitch)
                 + qd.swing * p.l_arm * sin_pitch_swing)
             + 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing - 9.81)
         + p.k_tie * tie_length__d_zb * (0.5 - tie_length) - 9.81 * p.m_block;
-    // f[pitch]
-    f[2] = p.m_bob
+    f[coordinate::pitch] = p.m_bob
         * (p.l_arm
             * (qd.swing
                 * (qd.pitch * (0.05 * cos_swing + 0.1 * sin_swing)
                     + qd.swing * (0.025 * cos_swing + 0.05 * sin_swing))
                 - 4.905 * cos_pitch_swing) - 0.981 * cos_pitch - 0.4905 * sin_pitch)
         + p.k_tie * tie_length__d_pitch * (0.5 - tie_length);
-    // f[swing]
-    f[3] = p.l_arm * p.m_bob
+    f[coordinate::swing] = p.l_arm * p.m_bob
         * (qd.pitch * qd.pitch * (-0.025 * cos_swing - 0.05 * sin_swing)
             - 4.905 * cos_pitch_swing) + p.k_hinge * (-1.2 - q.swing);
 }
@@ -560,14 +574,11 @@ pub fn force_jacobians(
             * div0(q.xb + 0.05 * cos_pitch - 0.1 * sin_pitch, tie_length)
         + (-0.1 * cos_pitch - 0.05 * sin_pitch)
             * div0(q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch, tie_length);
-    // d f[xb] / d xb
-    df_dq[0] = tie_length__d_xb__d_xb * p.k_tie * (0.5 - tie_length)
-        - p.k_tie * tie_length__d_xb * tie_length__d_xb;
-    // d f[xb] / d zb
-    df_dq[1] = tie_length__d_xb__d_zb * p.k_tie * (0.5 - tie_length)
-        - p.k_tie * tie_length__d_xb * tie_length__d_zb;
-    // d f[xb] / d pitch
-    df_dq[2] = p.m_bob
+    df_dq[coordinate::xb * NQ + coordinate::xb] = tie_length__d_xb__d_xb * p.k_tie
+        * (0.5 - tie_length) - p.k_tie * tie_length__d_xb * tie_length__d_xb;
+    df_dq[coordinate::xb * NQ + coordinate::zb] = tie_length__d_xb__d_zb * p.k_tie
+        * (0.5 - tie_length) - p.k_tie * tie_length__d_xb * tie_length__d_zb;
+    df_dq[coordinate::xb * NQ + coordinate::pitch] = p.m_bob
         * (qd.pitch
             * (qd.pitch
                 * (0.05 * cos_pitch - 0.5 * p.l_arm * sin_pitch_swing - 0.1 * sin_pitch)
@@ -575,17 +586,13 @@ pub fn force_jacobians(
             - 0.5 * qd.swing * qd.swing * p.l_arm * sin_pitch_swing)
         + tie_length__d_xb__d_pitch * p.k_tie * (0.5 - tie_length)
         - p.k_tie * tie_length__d_xb * tie_length__d_pitch;
-    // d f[xb] / d swing
-    df_dq[3] = p.l_arm * p.m_bob * sin_pitch_swing
+    df_dq[coordinate::xb * NQ + coordinate::swing] = p.l_arm * p.m_bob * sin_pitch_swing
         * (qd.pitch * (-0.5 * qd.pitch - qd.swing) - 0.5 * qd.swing * qd.swing);
-    // d f[zb] / d xb
-    df_dq[4] = tie_length__d_zb__d_xb * p.k_tie * (0.5 - tie_length)
-        - p.k_tie * tie_length__d_xb * tie_length__d_zb;
-    // d f[zb] / d zb
-    df_dq[5] = tie_length__d_zb__d_zb * p.k_tie * (0.5 - tie_length)
-        - p.k_tie * tie_length__d_zb * tie_length__d_zb;
-    // d f[zb] / d pitch
-    df_dq[6] = p.m_bob
+    df_dq[coordinate::zb * NQ + coordinate::xb] = tie_length__d_zb__d_xb * p.k_tie
+        * (0.5 - tie_length) - p.k_tie * tie_length__d_xb * tie_length__d_zb;
+    df_dq[coordinate::zb * NQ + coordinate::zb] = tie_length__d_zb__d_zb * p.k_tie
+        * (0.5 - tie_length) - p.k_tie * tie_length__d_zb * tie_length__d_zb;
+    df_dq[coordinate::zb * NQ + coordinate::pitch] = p.m_bob
         * (qd.pitch
             * (qd.pitch
                 * (0.5 * p.l_arm * cos_pitch_swing + 0.1 * cos_pitch + 0.05 * sin_pitch)
@@ -593,52 +600,43 @@ pub fn force_jacobians(
             + 0.5 * qd.swing * qd.swing * p.l_arm * cos_pitch_swing)
         + tie_length__d_zb__d_pitch * p.k_tie * (0.5 - tie_length)
         - p.k_tie * tie_length__d_zb * tie_length__d_pitch;
-    // d f[zb] / d swing
-    df_dq[7] = p.l_arm * p.m_bob * cos_pitch_swing
+    df_dq[coordinate::zb * NQ + coordinate::swing] = p.l_arm * p.m_bob * cos_pitch_swing
         * (qd.pitch * (0.5 * qd.pitch + qd.swing) + 0.5 * qd.swing * qd.swing);
-    // d f[pitch] / d xb
-    df_dq[8] = tie_length__d_pitch__d_xb * p.k_tie * (0.5 - tie_length)
-        - p.k_tie * tie_length__d_xb * tie_length__d_pitch;
-    // d f[pitch] / d zb
-    df_dq[9] = tie_length__d_pitch__d_zb * p.k_tie * (0.5 - tie_length)
-        - p.k_tie * tie_length__d_zb * tie_length__d_pitch;
-    // d f[pitch] / d pitch
-    df_dq[10] = p.m_bob
+    df_dq[coordinate::pitch * NQ + coordinate::xb] = tie_length__d_pitch__d_xb * p.k_tie
+        * (0.5 - tie_length) - p.k_tie * tie_length__d_xb * tie_length__d_pitch;
+    df_dq[coordinate::pitch * NQ + coordinate::zb] = tie_length__d_pitch__d_zb * p.k_tie
+        * (0.5 - tie_length) - p.k_tie * tie_length__d_zb * tie_length__d_pitch;
+    df_dq[coordinate::pitch * NQ + coordinate::pitch] = p.m_bob
         * (4.905 * p.l_arm * sin_pitch_swing - 0.4905 * cos_pitch + 0.981 * sin_pitch)
         + tie_length__d_pitch__d_pitch * p.k_tie * (0.5 - tie_length)
         - p.k_tie * tie_length__d_pitch * tie_length__d_pitch;
-    // d f[pitch] / d swing
-    df_dq[11] = p.l_arm * p.m_bob
+    df_dq[coordinate::pitch * NQ + coordinate::swing] = p.l_arm * p.m_bob
         * (qd.swing
             * (qd.pitch * (0.1 * cos_swing - 0.05 * sin_swing)
                 + qd.swing * (0.05 * cos_swing - 0.025 * sin_swing))
             + 4.905 * sin_pitch_swing);
-    // d f[swing] / d pitch
-    df_dq[14] = 4.905 * p.m_bob * p.l_arm * sin_pitch_swing;
-    // d f[swing] / d swing
-    df_dq[15] = p.l_arm * p.m_bob
+    df_dq[coordinate::swing * NQ + coordinate::pitch] = 4.905 * p.m_bob * p.l_arm
+        * sin_pitch_swing;
+    df_dq[coordinate::swing * NQ + coordinate::swing] = p.l_arm * p.m_bob
         * (qd.pitch * qd.pitch * (0.025 * sin_swing - 0.05 * cos_swing)
             + 4.905 * sin_pitch_swing) - p.k_hinge;
-    // d f[xb] / d pitch_dot
-    df_dqd[2] = p.m_bob
+    df_dqd[coordinate::xb * NQ + coordinate::pitch] = p.m_bob
         * (qd.pitch * (p.l_arm * cos_pitch_swing + 0.2 * cos_pitch + 0.1 * sin_pitch)
             + p.l_arm * cos_pitch_swing * qd.swing);
-    // d f[xb] / d swing_dot
-    df_dqd[3] = p.l_arm * p.m_bob * cos_pitch_swing * (qd.pitch + qd.swing);
-    // d f[zb] / d pitch_dot
-    df_dqd[6] = p.m_bob
+    df_dqd[coordinate::xb * NQ + coordinate::swing] = p.l_arm * p.m_bob * cos_pitch_swing
+        * (qd.pitch + qd.swing);
+    df_dqd[coordinate::zb * NQ + coordinate::pitch] = p.m_bob
         * (qd.pitch * (p.l_arm * sin_pitch_swing - 0.1 * cos_pitch + 0.2 * sin_pitch)
             + p.l_arm * sin_pitch_swing * qd.swing);
-    // d f[zb] / d swing_dot
-    df_dqd[7] = p.l_arm * p.m_bob * sin_pitch_swing * (qd.pitch + qd.swing);
-    // d f[pitch] / d pitch_dot
-    df_dqd[10] = p.l_arm * p.m_bob * qd.swing * (0.05 * cos_swing + 0.1 * sin_swing);
-    // d f[pitch] / d swing_dot
-    df_dqd[11] = p.l_arm * p.m_bob
+    df_dqd[coordinate::zb * NQ + coordinate::swing] = p.l_arm * p.m_bob * sin_pitch_swing
+        * (qd.pitch + qd.swing);
+    df_dqd[coordinate::pitch * NQ + coordinate::pitch] = p.l_arm * p.m_bob * qd.swing
+        * (0.05 * cos_swing + 0.1 * sin_swing);
+    df_dqd[coordinate::pitch * NQ + coordinate::swing] = p.l_arm * p.m_bob
         * (qd.pitch * (0.05 * cos_swing + 0.1 * sin_swing)
             + qd.swing * (0.05 * cos_swing + 0.1 * sin_swing));
-    // d f[swing] / d pitch_dot
-    df_dqd[14] = p.l_arm * p.m_bob * qd.pitch * (-0.05 * cos_swing - 0.1 * sin_swing);
+    df_dqd[coordinate::swing * NQ + coordinate::pitch] = p.l_arm * p.m_bob * qd.pitch
+        * (-0.05 * cos_swing - 0.1 * sin_swing);
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -658,35 +656,27 @@ pub fn mass_matrix_derivative(
     let sin_pitch_swing = sin(q.pitch + q.swing);
     let sin_swing = sin(q.swing);
     dma_dq.fill(0.0);
-    // d (M qdd)[xb] / d pitch
-    dma_dq[2] = qdd.pitch * p.m_bob
+    dma_dq[coordinate::xb * NQ + coordinate::pitch] = qdd.pitch * p.m_bob
         * (-0.5 * p.l_arm * cos_pitch_swing - 0.1 * cos_pitch - 0.05 * sin_pitch)
         - 0.5 * qdd.swing * p.m_bob * p.l_arm * cos_pitch_swing;
-    // d (M qdd)[xb] / d swing
-    dma_dq[3] = p.l_arm * p.m_bob * cos_pitch_swing
+    dma_dq[coordinate::xb * NQ + coordinate::swing] = p.l_arm * p.m_bob * cos_pitch_swing
         * (-0.5 * qdd.pitch - 0.5 * qdd.swing);
-    // d (M qdd)[zb] / d pitch
-    dma_dq[6] = qdd.pitch * p.m_bob
+    dma_dq[coordinate::zb * NQ + coordinate::pitch] = qdd.pitch * p.m_bob
         * (0.05 * cos_pitch - 0.5 * p.l_arm * sin_pitch_swing - 0.1 * sin_pitch)
         - 0.5 * qdd.swing * p.m_bob * p.l_arm * sin_pitch_swing;
-    // d (M qdd)[zb] / d swing
-    dma_dq[7] = p.l_arm * p.m_bob * sin_pitch_swing
+    dma_dq[coordinate::zb * NQ + coordinate::swing] = p.l_arm * p.m_bob * sin_pitch_swing
         * (-0.5 * qdd.pitch - 0.5 * qdd.swing);
-    // d (M qdd)[pitch] / d pitch
-    dma_dq[10] = qdd.xb * p.m_bob
+    dma_dq[coordinate::pitch * NQ + coordinate::pitch] = qdd.xb * p.m_bob
         * (-0.5 * p.l_arm * cos_pitch_swing - 0.1 * cos_pitch - 0.05 * sin_pitch)
         + qdd.zb * p.m_bob
             * (0.05 * cos_pitch - 0.5 * p.l_arm * sin_pitch_swing - 0.1 * sin_pitch);
-    // d (M qdd)[pitch] / d swing
-    dma_dq[11] = p.l_arm * p.m_bob
+    dma_dq[coordinate::pitch * NQ + coordinate::swing] = p.l_arm * p.m_bob
         * (-0.5 * qdd.xb * cos_pitch_swing - 0.5 * qdd.zb * sin_pitch_swing)
         + qdd.pitch * p.l_arm * p.m_bob * (-0.05 * cos_swing - 0.1 * sin_swing)
         + qdd.swing * p.l_arm * p.m_bob * (-0.025 * cos_swing - 0.05 * sin_swing);
-    // d (M qdd)[swing] / d pitch
-    dma_dq[14] = p.l_arm * p.m_bob
+    dma_dq[coordinate::swing * NQ + coordinate::pitch] = p.l_arm * p.m_bob
         * (-0.5 * qdd.xb * cos_pitch_swing - 0.5 * qdd.zb * sin_pitch_swing);
-    // d (M qdd)[swing] / d swing
-    dma_dq[15] = p.l_arm * p.m_bob
+    dma_dq[coordinate::swing * NQ + coordinate::swing] = p.l_arm * p.m_bob
         * (-0.5 * qdd.xb * cos_pitch_swing - 0.5 * qdd.zb * sin_pitch_swing)
         + qdd.pitch * p.l_arm * p.m_bob * (-0.025 * cos_swing - 0.05 * sin_swing);
 }
@@ -709,8 +699,7 @@ pub fn outputs(
         q.zb - 1.0 + 0.1 * cos_pitch + 0.05 * sin_pitch,
     );
     let tie_tension = p.k_tie * (tie_length - 0.5);
-    // tie_force
-    y[0] = tie_tension;
+    y[output::tie_force] = tie_tension;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -749,12 +738,9 @@ pub fn output_jacobians(
     let tie_tension__d_xb = p.k_tie * tie_length__d_xb;
     let tie_tension__d_zb = p.k_tie * tie_length__d_zb;
     let tie_tension__d_pitch = p.k_tie * tie_length__d_pitch;
-    // d tie_force / d xb
-    dy_dq[0] = tie_tension__d_xb;
-    // d tie_force / d zb
-    dy_dq[1] = tie_tension__d_zb;
-    // d tie_force / d pitch
-    dy_dq[2] = tie_tension__d_pitch;
+    dy_dq[output::tie_force * NQ + coordinate::xb] = tie_tension__d_xb;
+    dy_dq[output::tie_force * NQ + coordinate::zb] = tie_tension__d_zb;
+    dy_dq[output::tie_force * NQ + coordinate::pitch] = tie_tension__d_pitch;
 }
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
