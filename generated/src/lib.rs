@@ -148,9 +148,15 @@ macro_rules! impl_model {
 /// The generated model modules and [`MODELS`], their list. Formatted by the generator, so
 /// rustfmt leaves them alone; the lints relaxed here are those that long generated equations
 /// trip without being wrong: literals that happen to be close to a constant (0.3183 is not
-/// 1/pi), spec names that are not snake case (`F_seat`), and long functions.
+/// 1/pi), spec names that are not snake case (`F_seat`) nor upper case (the named indices
+/// `output::a_chest`, `coordinate::lumbar`), and long functions.
 #[rustfmt::skip]
-#[allow(non_snake_case, clippy::approx_constant, clippy::too_many_lines)]
+#[allow(
+    non_snake_case,
+    non_upper_case_globals,
+    clippy::approx_constant,
+    clippy::too_many_lines
+)]
 mod models;
 
 pub use models::*;
@@ -597,6 +603,22 @@ mod math {
             1.0
         } else {
             0.0
+        }
+    }
+
+    /// The length sqrt(x^2 + z^2) of the vector (x, z) (a segment's, a resultant's).
+    pub fn norm(x: f64, z: f64) -> f64 {
+        sqrt(x * x + z * z)
+    }
+
+    /// a / b, and 0 where b = 0: a length's derivative a / |v| along a component a is the
+    /// zero subgradient at v = 0 (model-spec/README.md), where a / b would be 0 / 0. A NaN
+    /// stays a NaN.
+    pub fn div0(a: f64, b: f64) -> f64 {
+        if b == 0.0 {
+            0.0
+        } else {
+            a / b
         }
     }
 }
