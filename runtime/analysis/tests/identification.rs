@@ -263,9 +263,12 @@ fn a_multi_start_fit_recovers_what_a_single_start_misses() {
         "the single start found the truth ({name} within {error}, cost {})",
         single.cost_after
     );
+    // Three refined: the order of the explored starts' costs is rounding-sensitive (the module's
+    // doc), and a regeneration that changed the evaluation order (issue 26's lengths as named
+    // intermediates) put the truth's basin third of the eight.
     let settings = FitSettings {
         starts: 8,
-        refined: 2,
+        refined: 3,
         ..FitSettings::default()
     };
     let multi = fit(&nominal, &data, &chosen, &settings, &|_| {}).unwrap();

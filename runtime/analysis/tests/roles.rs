@@ -188,7 +188,10 @@ fn renamed_model_gives_the_design_linearization_and_estimators() {
     }
     assert_eq!(ta, tb, "the scan selects the same operating point");
     println!("LTI estimator {la:.6} / {lb:.6}, EKF {ea:.6} / {eb:.6}");
-    assert!((la - lb).abs() < 1e-9 && (ea - eb).abs() < 1e-9);
+    // The two models' code differs in its names and so in the order of some sums: A agrees to
+    // rounding (above), which the Riccati solve and the exact sampling of the stiff model
+    // amplify to about 3e-9 of the LTI estimator's error.
+    assert!((la - lb).abs() < 1e-8 * la && (ea - eb).abs() < 1e-8 * ea);
 }
 
 /// The design model with one role taken away.
