@@ -13,7 +13,7 @@ parameters:
   - {name: c_cart, value: 1.5, unit: N s/m}
   - {name: c_pole, value: 0.05, unit: N m s/rad}
 inputs:
-  - {name: push, kind: force, unit: N, description: horizontal force on the cart}
+  - {name: push, kind: force, unit: N, description: "horizontal force on the cart, positive along +x"}
 bodies:
   - name: cart
     mass: m_cart

@@ -69,8 +69,8 @@ parameters:
   - {name: beta_buckle, value: 0.15, unit: "1", min: 0.0, max: 0.5, uncertain: true}
 
 inputs:
-  - {name: u, kind: force, unit: N, description: belt force F_belt at the retractor}
-  - {name: w, kind: field, unit: m/s^2, description: "crash pulse: vehicle deceleration a_veh, positive in a frontal crash"}
+  - {name: u, kind: force, unit: N}   # F_belt; its description (and w's) derived: sign from the load and the roles
+  - {name: w, kind: field, unit: m/s^2}   # a_veh, the vehicle's deceleration
 
 # The vehicle decelerates by w, so in the vehicle frame every body feels m w forward.
 field: {input: w, direction: [1.0, 0.0]}

@@ -11,7 +11,7 @@ parameters:
   - {name: c_driven, value: 2.0, unit: N s/m}
   - {name: k_tie, value: 1.0e-3, unit: N/m}
 inputs:
-  - {name: push, kind: force, unit: N, description: force on the driven cart}
+  - {name: push, kind: force, unit: N, description: "force on the driven cart, positive along +x"}
 ground:
   points:
     - {name: rail, at: [0.0, 0.0]}

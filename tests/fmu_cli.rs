@@ -1,7 +1,8 @@
 //! `occupant fmu` through the binary: the FMU of the design model loaded, validated and run by
 //! FMPy (`tests/fmu/check_fmu.py`), as Model Exchange and as Co-Simulation, against the runtime's own simulation of the same model and
-//! its analytic Jacobians; and bad input refused with a message naming the option, a non-zero
-//! exit and the output left as it was.
+//! its analytic Jacobians, its inputs' and outputs' descriptions naming their signs; and bad
+//! input refused with a message naming the option, a non-zero exit and the output left as it
+//! was.
 //!
 //! Needs python3 with fmpy (`.ci/run` installs it): without them the test fails, so that it
 //! cannot pass by not running.
@@ -309,6 +310,31 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
         json!([]),
         "FMPy's validation of the model description"
     );
+    // The inputs and the main outputs say their sign conventions (README, "FMU export").
+    for (name, words) in [
+        (
+            "w",
+            &["crash pulse", "positive while the vehicle decelerates"][..],
+        ),
+        (
+            "u",
+            &["belt force", "positive retracts webbing into the retractor"],
+        ),
+        (
+            "a_chest_x",
+            &[
+                "forward acceleration",
+                "x forward",
+                "negative while the point slows down",
+            ],
+        ),
+        ("x_belt", &["belt payout", "positive as the belt comes out"]),
+    ] {
+        let text = report["descriptions"][name].as_str().unwrap_or_default();
+        for word in words {
+            assert!(text.contains(word), "{name}: {word:?} not in {text:?}");
+        }
+    }
     // Agreement to the integrators' tolerance: each variable's largest difference relative to
     // its magnitude (at least 1e-3, in m, rad, m/s, rad/s, N or m/s^2, for variables that stay
     // near 0). CVode at 1e-8 leaves about 1e-6 in the states; the belt's and the contacts'

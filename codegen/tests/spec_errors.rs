@@ -1211,3 +1211,55 @@ fn range_and_ranges_fit_the_joint() {
     let place = at(&text, "ranges: {phi", "{phi");
     rejects(&text, place, "joints[1].ranges", &["`range: [min, max]`"]);
 }
+
+/// A `description` replaces the derived one, and must be one line, not blank and not too long;
+/// each fault is reported at the description.
+#[test]
+fn descriptions_are_one_line_of_text() {
+    let given = "{name: push, kind: force, description: \"the cart's push\"}";
+    let text = variant(&[("{name: push, kind: force}", given)]);
+    assert_eq!(
+        parse(&text).unwrap().inputs[0].description,
+        "the cart's push"
+    );
+    for (description, words) in [
+        ("\"  \"", &["must not be blank"][..]),
+        ("\"two\\nlines\"", &["one line of text"]),
+        (
+            &format!("\"{}\"", "x".repeat(501)),
+            &["501 characters", "limit of 500"],
+        ),
+    ] {
+        let edited = format!("component: z, description: {description}}}");
+        let t = variant(&[("component: z}", &edited)]);
+        let loc = at(&t, &edited, description);
+        rejects(&t, loc, "outputs[1].description", words);
+    }
+}
+
+/// Without a `description` the generator derives one from the definition, with the sign.
+#[test]
+fn descriptions_are_derived_from_the_definitions() {
+    let spec = parse(BASE).unwrap();
+    let push = &spec.inputs[0].description;
+    for words in [
+        "Force of load push_force",
+        "cart.origin along (1, 0)",
+        "positive along",
+    ] {
+        assert!(push.contains(words), "{words:?} not in {push:?}");
+    }
+    let tip_z = &spec.outputs[1].description;
+    for words in [
+        "z component",
+        "position of pole.tip",
+        "positive along +z (up)",
+    ] {
+        assert!(tip_z.contains(words), "{words:?} not in {tip_z:?}");
+    }
+    let cart_x = &spec.outputs[0].description;
+    assert!(
+        cart_x.contains("translation (m) of cart along (1, 0)"),
+        "{cart_x:?}"
+    );
+}

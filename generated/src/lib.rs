@@ -217,6 +217,11 @@ pub struct Input {
     pub name: &'static str,
     pub unit: &'static str,
     pub kind: InputKind,
+    /// What the input is and its sign convention, one sentence: the spec's `description`, or
+    /// derived by the generator from the load or field it drives and its role (the belt force
+    /// "positive retracts webbing into the retractor", the crash pulse "positive while the
+    /// vehicle decelerates").
+    pub description: &'static str,
 }
 
 /// One output.
@@ -224,6 +229,11 @@ pub struct Input {
 pub struct Output {
     pub name: &'static str,
     pub unit: &'static str,
+    /// What the output measures and its sign convention, one sentence: the spec's
+    /// `description`, or derived by the generator from its kind, point, component, frame or
+    /// element and its role (the chest's forward acceleration "negative while the point slows
+    /// down moving along +x").
+    pub description: &'static str,
 }
 
 /// What kind of force element an [`Element`] is.

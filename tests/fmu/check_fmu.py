@@ -200,6 +200,11 @@ def main():
         "archive_problem": archive_problem,
         "archive_entries": entries,
         "validation_problems": problems,
+        "descriptions": {
+            v.name: v.description
+            for v in model_description.modelVariables
+            if v.causality in ("input", "output")
+        },
         "cases": {
             case["name"]: simulate(
                 fmu,

@@ -466,17 +466,17 @@ fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
         quote!(crate::Parameter { name: #name, unit: #unit, default: #default, min: #min, max: #max, uncertain: #uncertain })
     });
     let inputs = spec.inputs.iter().map(|i| {
-        let (name, unit) = (&i.name, &i.unit);
+        let (name, unit, description) = (&i.name, &i.unit, &i.description);
         let kind = ident(if i.kind == InputKind::Force {
             "Force"
         } else {
             "Field"
         });
-        quote!(crate::Input { name: #name, unit: #unit, kind: crate::InputKind::#kind })
+        quote!(crate::Input { name: #name, unit: #unit, kind: crate::InputKind::#kind, description: #description })
     });
     let outputs = spec.outputs.iter().map(|o| {
-        let (name, unit) = (&o.name, &o.unit);
-        quote!(crate::Output { name: #name, unit: #unit })
+        let (name, unit, description) = (&o.name, &o.unit, &o.description);
+        quote!(crate::Output { name: #name, unit: #unit, description: #description })
     });
     let elements = spec.elements().into_iter().map(|e| {
         let (name, kind) = (&e.name, ident(e.kind));

@@ -157,7 +157,7 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
     let mut outputs = Vec::new();
     for (o, e) in spec.outputs.iter().zip(&eq.outputs) {
         outputs.push(Entry {
-            label: format!("{} [{}]", o.name, o.unit),
+            label: format!("{} [{}]: {}", o.name, o.unit, o.description),
             expression: print(e)?,
         });
     }
@@ -241,7 +241,7 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
             .iter()
             .map(|i| Row {
                 name: i.name.clone(),
-                value: i.unit.clone(),
+                value: format!("[{}]: {}", i.unit, i.description),
             })
             .collect::<Vec<_>>(),
     );

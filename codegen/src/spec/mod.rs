@@ -1,5 +1,6 @@
 //! The model spec: YAML on disk -> validated [`Spec`]. No symbolic work happens here.
 
+mod describe;
 pub mod drawing;
 pub mod error;
 pub mod expr;

@@ -101,6 +101,9 @@ pub struct Input {
     pub name: String,
     pub unit: String,
     pub kind: InputKind,
+    /// Physical meaning and sign convention: the spec's `description`, or derived from the
+    /// input's use ([`super::describe`]).
+    pub description: String,
 }
 
 /// The acceleration field: every body feels `m * w * direction` with `w` the input.
@@ -388,6 +391,9 @@ pub struct Output {
     pub name: String,
     pub unit: String,
     pub kind: OutputKind,
+    /// Physical meaning and sign convention: the spec's `description`, or derived from the
+    /// definition ([`super::describe`]).
+    pub description: String,
 }
 
 /// A force element and the run-time parameters of its force law, for the generated metadata.

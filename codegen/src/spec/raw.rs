@@ -201,8 +201,7 @@ pub struct RawInput {
     pub name: Name,
     pub kind: Spanned<InputKindRaw>,
     pub unit: Option<Spanned<String>>,
-    #[serde(default)]
-    pub description: String,
+    pub description: Option<Spanned<String>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -416,4 +415,5 @@ pub struct RawOutput {
     pub coordinate: Option<Name>,
     pub element: Option<Name>,
     pub span: Option<Spanned<usize>>,
+    pub description: Option<Spanned<String>>,
 }

@@ -222,7 +222,8 @@ impl Graph {
     /// symbol held fixed. A length refers to itself: for `z_k = norm(a, b)` it is
     /// `div0(a, z_k) da/dx + div0(b, z_k) db/dx`, the zero subgradient where a = b = 0, where
     /// differentiating the definition would write `norm(a, b)` again in place of `z_k` (and the
-    /// generated code compute the square root again).
+    /// generated code compute the square root again). (One reciprocal `div0(1, z_k)` shared by
+    /// the partials, multiplied, measured more instructions and more time than a division each.)
     fn definition_partial(&self, k: usize, x: Symbol) -> Atom {
         let s = symbols();
         let definition = &self.definitions[k].value;

@@ -30,7 +30,8 @@ pub struct Symbols {
     /// `norm(x, z) = sqrt(x^2 + z^2)`, the length of a vector: its derivative along argument
     /// i is `div0(arg_i, norm(x, z))`, so at the zero vector, where the length has no
     /// derivative, it is the zero subgradient (the smallest element of the subdifferential, the
-    /// unit disc).
+    /// unit disc). A length defined as an intermediate refers to itself instead
+    /// (`Graph::definition_partial`).
     pub norm: Symbol,
     /// `div0(a, b) = a / b`, and 0 where b = 0 (a NaN in a or b still gives NaN).
     pub div0: Symbol,

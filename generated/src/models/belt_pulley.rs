@@ -133,24 +133,29 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "pull",
             unit: "N",
             kind: crate::InputKind::Force,
+            description: "Force of load actuator_force, applied at actuator.end along (-1, 0) in ground axes (z up), positive along that direction.",
         },
     ],
     outputs: &[
         crate::Output {
             name: "x_belt",
             unit: "m",
+            description: "Coordinate x_act: the translation (m) of actuator along (-1, 0) in ground axes at joint x_act, positive along that direction.",
         },
         crate::Output {
             name: "tension_elastic",
             unit: "N",
+            description: "Tension of span 0 of belt belt, from actuator.end to ground.pulley: never negative, zero while slack.",
         },
         crate::Output {
             name: "tension_load",
             unit: "N",
+            description: "Tension of span 1 of belt belt, from ground.pulley to load.hook: never negative, zero while slack.",
         },
         crate::Output {
             name: "friction_power",
             unit: "W",
+            description: "Power dissipated by the capstan friction of belt belt at its pulleys ground.pulley: never negative.",
         },
     ],
     elements: &[

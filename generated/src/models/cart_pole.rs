@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "bb510dfd1e5b4f484cabf7809b1deb58bf665c425904287053aa2b9d9696db53";
+pub const SPEC_HASH: &str = "7a993e70d3d996f084c11961bf07a09e2eec44c01d8ad4930d3868ccaabb10f4";
 
 use crate::math::{cos, div0, norm, sin};
 
@@ -133,20 +133,24 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "push",
             unit: "N",
             kind: crate::InputKind::Force,
+            description: "horizontal force on the cart, positive along +x",
         },
     ],
     outputs: &[
         crate::Output {
             name: "cart_x",
             unit: "m",
+            description: "Coordinate x_cart: the translation (m) of cart along (1, 0) in ground axes at joint x_cart, positive along that direction.",
         },
         crate::Output {
             name: "tip_ax",
             unit: "m/s^2",
+            description: "The x component, in ground axes (z up), of the acceleration of pole.tip (gravity not included); positive along +x, so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "tip_speed",
             unit: "m/s",
+            description: "The magnitude sqrt(x^2 + z^2) of the velocity of pole.tip relative to ground: never negative, and where it is zero its derivatives are the zero subgradient.",
         },
     ],
     elements: &[

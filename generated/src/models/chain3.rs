@@ -137,6 +137,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Output {
             name: "tip_z",
             unit: "m",
+            description: "The z component, in ground axes (z up), of the position of rod3.tip relative to ground; positive along +z (up).",
         },
     ],
     elements: &[],

@@ -130,14 +130,17 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Output {
             name: "floor_force",
             unit: "N",
+            description: "Normal force of contact foot_floor between body block and the surface ground.floor_a -> ground.floor_b: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "wall_force",
             unit: "N",
+            description: "Normal force of contact nose_wall between body block and the surface ground.wall_b -> ground.wall_a: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "block_az",
             unit: "m/s^2",
+            description: "The z component, in ground axes (z up), of the acceleration of block.origin (gravity not included); positive along +z (up).",
         },
     ],
     elements: &[

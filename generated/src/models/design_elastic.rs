@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "e2cdd305e308d9b8b5e8a0a97779f4ec8e5e43debbeede336f003a6d907f99fe";
+pub const SPEC_HASH: &str = "3254920014dad754c42759c8aa59d332b986eb428e0bfaa1793c4cec5fc0be21";
 
 use crate::math::{atan2, cos, div0, exp, max0, norm, sin, sqrt, step};
 
@@ -618,97 +618,120 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "u",
             unit: "N",
             kind: crate::InputKind::Force,
+            description: "The belt force the controller sets (roles.belt_force); force of load belt_actuator, applied at actuator.belt along (0, -1) in vehicle axes (ground; x forward, z up), positive along that direction; it pulls against the belt payout: positive retracts webbing into the retractor.",
         },
         crate::Input {
             name: "w",
             unit: "m/s^2",
             kind: crate::InputKind::Field,
+            description: "The crash pulse (roles.crash_pulse); the magnitude w of the acceleration field: the ground frame (the vehicle) accelerates by -w (1, 0) relative to inertial space, so every body feels the force m w (1, 0) at its centre of mass; positive while the vehicle decelerates moving along (1, 0) (forward), as in a frontal crash.",
         },
     ],
     outputs: &[
         crate::Output {
             name: "a_chest",
             unit: "m/s^2",
+            description: "The chest's resultant acceleration (roles.chest_resultant); the magnitude sqrt(x^2 + z^2) of the acceleration of thorax.accelerometer relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads): never negative, and where it is zero its derivatives are the zero subgradient.",
         },
         crate::Output {
             name: "a_chest_x",
             unit: "m/s^2",
+            description: "The chest's forward acceleration (roles.chest_acceleration); the x component, in vehicle axes (ground; x forward, z up), of the acceleration of thorax.accelerometer relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +x (forward), so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "a_chest_z",
             unit: "m/s^2",
+            description: "The chest's vertical acceleration (roles.chest_vertical_acceleration); the z component, in vehicle axes (ground; x forward, z up), of the acceleration of thorax.accelerometer relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +z (up).",
         },
         crate::Output {
             name: "x_belt",
             unit: "m",
+            description: "The belt displacement the retractor's sensor measures (roles.belt_displacement); coordinate belt_payout: the translation (m) of actuator along (0, 1) in ground axes at joint retractor, positive along that direction; the belt payout (roles.belt_payout): webbing paid out of the retractor, positive as the belt comes out.",
         },
         crate::Output {
             name: "F_retractor",
             unit: "N",
+            description: "Tension of span 0 of belt belt, from actuator.belt to ground.dring: never negative, zero while slack.",
         },
         crate::Output {
             name: "F_shoulder",
             unit: "N",
+            description: "Tension of span 1 of belt belt, from ground.dring to ground.buckle: never negative, zero while slack.",
         },
         crate::Output {
             name: "F_lap",
             unit: "N",
+            description: "Tension of span 2 of belt belt, from ground.buckle to ground.anchor: never negative, zero while slack.",
         },
         crate::Output {
             name: "chest_x",
             unit: "m",
+            description: "The chest's forward position in the vehicle (roles.chest_position); the x component, in vehicle axes (ground; x forward, z up), of the position of thorax.accelerometer relative to ground; positive along +x (forward).",
         },
         crate::Output {
             name: "pelvis_z",
             unit: "m",
+            description: "The pelvis's height in the vehicle (roles.pelvis_height); the z component, in vehicle axes (ground; x forward, z up), of the position of pelvis.origin relative to ground; positive along +z (up).",
         },
         crate::Output {
             name: "F_knee",
             unit: "N",
+            description: "Normal force of contact knee_bolster between body thighs and the surface ground.bolster_low -> ground.bolster_high: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_seat",
             unit: "N",
+            description: "A seat-cushion force (roles.seat_forces); normal force of contact seat_pelvis between body pelvis and the surface ground.cushion_rear -> ground.cushion_front: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_seat_thighs",
             unit: "N",
+            description: "A seat-cushion force (roles.seat_forces); normal force of contact seat_thighs between body thighs and the surface ground.cushion_rear -> ground.cushion_front: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_back",
             unit: "N",
+            description: "Normal force of contact seat_back between body thorax and the surface ground.back_top -> ground.back_bottom: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_heel",
             unit: "N",
+            description: "Normal force of contact floor_heel between body shanks and the surface ground.floor_rear -> ground.floor_front: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_toe",
             unit: "N",
+            description: "Normal force of contact toeboard between body shanks and the surface ground.toeboard_low -> ground.toeboard_high: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "a_head_x",
             unit: "m/s^2",
+            description: "The head's forward acceleration (roles.head_acceleration); the x component, in vehicle axes (ground; x forward, z up), of the acceleration of head.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +x (forward), so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "a_head_z",
             unit: "m/s^2",
+            description: "The head's vertical acceleration (roles.head_vertical_acceleration); the z component, in vehicle axes (ground; x forward, z up), of the acceleration of head.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +z (up).",
         },
         crate::Output {
             name: "a_pelvis_x",
             unit: "m/s^2",
+            description: "The pelvis's forward acceleration (roles.pelvis_acceleration); the x component, in vehicle axes (ground; x forward, z up), of the acceleration of pelvis.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +x (forward), so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "a_pelvis_z",
             unit: "m/s^2",
+            description: "The pelvis's vertical acceleration (roles.pelvis_vertical_acceleration); the z component, in vehicle axes (ground; x forward, z up), of the acceleration of pelvis.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +z (up).",
         },
         crate::Output {
             name: "P_friction",
             unit: "W",
+            description: "Power dissipated by the capstan friction of belt belt at its pulleys ground.dring, ground.buckle: never negative.",
         },
         crate::Output {
             name: "P_seat_friction",
             unit: "W",
+            description: "Power dissipated by the friction of contact seat_pelvis: never negative.",
         },
     ],
     elements: &[

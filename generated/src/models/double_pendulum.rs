@@ -114,18 +114,22 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Output {
             name: "tip_ax",
             unit: "m/s^2",
+            description: "The x component, in ground axes (z up), of the acceleration of rod2.tip (gravity not included); positive along +x, so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "tip_a",
             unit: "m/s^2",
+            description: "The magnitude sqrt(x^2 + z^2) of the acceleration of rod2.tip (gravity not included): never negative, and where it is zero its derivatives are the zero subgradient.",
         },
         crate::Output {
             name: "tip_z",
             unit: "m",
+            description: "The z component, in ground axes (z up), of the position of rod2.tip relative to ground; positive along +z (up).",
         },
         crate::Output {
             name: "elbow",
             unit: "rad",
+            description: "Coordinate theta2: the angle (rad) of rod2 relative to rod1 at joint theta2, positive turning +x toward +z (counterclockwise).",
         },
     ],
     elements: &[],

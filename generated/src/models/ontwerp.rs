@@ -575,97 +575,120 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "trekkracht",
             unit: "N",
             kind: crate::InputKind::Force,
+            description: "The belt force the controller sets (roles.belt_force); force of load gordelaandrijving, applied at aandrijving.gordelpunt along (0, -1) in vehicle axes (ground; x forward, z up), positive along that direction; it pulls against the belt payout: positive retracts webbing into the retractor.",
         },
         crate::Input {
             name: "vertraging",
             unit: "m/s^2",
             kind: crate::InputKind::Field,
+            description: "The crash pulse (roles.crash_pulse); the magnitude w of the acceleration field: the ground frame (the vehicle) accelerates by -w (1, 0) relative to inertial space, so every body feels the force m w (1, 0) at its centre of mass; positive while the vehicle decelerates moving along (1, 0) (forward), as in a frontal crash.",
         },
     ],
     outputs: &[
         crate::Output {
             name: "a_borst",
             unit: "m/s^2",
+            description: "The chest's resultant acceleration (roles.chest_resultant); the magnitude sqrt(x^2 + z^2) of the acceleration of borst.versnellingsopnemer relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads): never negative, and where it is zero its derivatives are the zero subgradient.",
         },
         crate::Output {
             name: "a_borst_x",
             unit: "m/s^2",
+            description: "The chest's forward acceleration (roles.chest_acceleration); the x component, in vehicle axes (ground; x forward, z up), of the acceleration of borst.versnellingsopnemer relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +x (forward), so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "a_borst_z",
             unit: "m/s^2",
+            description: "The chest's vertical acceleration (roles.chest_vertical_acceleration); the z component, in vehicle axes (ground; x forward, z up), of the acceleration of borst.versnellingsopnemer relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +z (up).",
         },
         crate::Output {
             name: "x_gordel",
             unit: "m",
+            description: "The belt displacement the retractor's sensor measures (roles.belt_displacement); coordinate uitgerold: the translation (m) of aandrijving along (0, 1) in ground axes at joint oproller, positive along that direction; the belt payout (roles.belt_payout): webbing paid out of the retractor, positive as the belt comes out.",
         },
         crate::Output {
             name: "F_oproller",
             unit: "N",
+            description: "Tension of span 0 of belt gordel, from aandrijving.gordelpunt to ground.ring: never negative, zero while slack.",
         },
         crate::Output {
             name: "F_schouder",
             unit: "N",
+            description: "Tension of span 1 of belt gordel, from ground.ring to ground.gesp: never negative, zero while slack.",
         },
         crate::Output {
             name: "F_schoot",
             unit: "N",
+            description: "Tension of span 2 of belt gordel, from ground.gesp to ground.anker: never negative, zero while slack.",
         },
         crate::Output {
             name: "borst_x",
             unit: "m",
+            description: "The chest's forward position in the vehicle (roles.chest_position); the x component, in vehicle axes (ground; x forward, z up), of the position of borst.versnellingsopnemer relative to ground; positive along +x (forward).",
         },
         crate::Output {
             name: "bekken_z",
             unit: "m",
+            description: "The pelvis's height in the vehicle (roles.pelvis_height); the z component, in vehicle axes (ground; x forward, z up), of the position of bekken.origin relative to ground; positive along +z (up).",
         },
         crate::Output {
             name: "F_knie",
             unit: "N",
+            description: "Normal force of contact kniestuk between body dijen and the surface ground.kniestuk_laag -> ground.kniestuk_hoog: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_zitting",
             unit: "N",
+            description: "A seat-cushion force (roles.seat_forces); normal force of contact zitting_bekken between body bekken and the surface ground.kussen_achter -> ground.kussen_voor: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_zitting_dijen",
             unit: "N",
+            description: "A seat-cushion force (roles.seat_forces); normal force of contact zitting_dijen between body dijen and the surface ground.kussen_achter -> ground.kussen_voor: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_leuning",
             unit: "N",
+            description: "Normal force of contact leuning between body borst and the surface ground.leuning_boven -> ground.leuning_onder: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_hiel",
             unit: "N",
+            description: "Normal force of contact vloer_hiel between body onderbenen and the surface ground.vloer_achter -> ground.vloer_voor: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "F_teen",
             unit: "N",
+            description: "Normal force of contact voetplaat between body onderbenen and the surface ground.voetplaat_laag -> ground.voetplaat_hoog: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "a_hoofd_x",
             unit: "m/s^2",
+            description: "The head's forward acceleration (roles.head_acceleration); the x component, in vehicle axes (ground; x forward, z up), of the acceleration of hoofd.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +x (forward), so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "a_hoofd_z",
             unit: "m/s^2",
+            description: "The head's vertical acceleration (roles.head_vertical_acceleration); the z component, in vehicle axes (ground; x forward, z up), of the acceleration of hoofd.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +z (up).",
         },
         crate::Output {
             name: "a_bekken_x",
             unit: "m/s^2",
+            description: "The pelvis's forward acceleration (roles.pelvis_acceleration); the x component, in vehicle axes (ground; x forward, z up), of the acceleration of bekken.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +x (forward), so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "a_bekken_z",
             unit: "m/s^2",
+            description: "The pelvis's vertical acceleration (roles.pelvis_vertical_acceleration); the z component, in vehicle axes (ground; x forward, z up), of the acceleration of bekken.com relative to inertial space (the ground frame's own acceleration -w (1, 0) included, gravity not: what an accelerometer reads); positive along +z (up).",
         },
         crate::Output {
             name: "P_wrijving",
             unit: "W",
+            description: "Power dissipated by the capstan friction of belt gordel at its pulleys ground.ring, ground.gesp: never negative.",
         },
         crate::Output {
             name: "P_zitting_wrijving",
             unit: "W",
+            description: "Power dissipated by the friction of contact zitting_bekken: never negative.",
         },
     ],
     elements: &[

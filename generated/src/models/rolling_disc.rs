@@ -121,14 +121,17 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Output {
             name: "normal_force",
             unit: "N",
+            description: "Normal force of contact disc_floor between body disc and the surface ground.floor_a -> ground.floor_b: never negative, zero unless it penetrates.",
         },
         crate::Output {
             name: "friction_power",
             unit: "W",
+            description: "Power dissipated by the friction of contact disc_floor: never negative.",
         },
         crate::Output {
             name: "hub_vx",
             unit: "m/s",
+            description: "The x component, in ground axes (z up), of the velocity of disc.hub relative to ground; positive along +x.",
         },
     ],
     elements: &[

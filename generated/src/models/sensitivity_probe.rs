@@ -2,7 +2,7 @@
 // run `cargo run -- generate`.
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "91f7dee623f20fccb83f2c6cd752bcb854d5e193ad3fd6e7fd1e33c8058e7a51";
+pub const SPEC_HASH: &str = "4cd355432c182989485f80faadeb7777e33a28a7b0d22272d9d1b9e3db78b104";
 
 use crate::math::{div0, norm};
 
@@ -132,16 +132,19 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "push",
             unit: "N",
             kind: crate::InputKind::Force,
+            description: "force on the driven cart, positive along +x",
         },
     ],
     outputs: &[
         crate::Output {
             name: "a_driven",
             unit: "m/s^2",
+            description: "The x component, in ground axes (z up), of the acceleration of driven.origin (gravity not included); positive along +x, so negative while the point slows down moving along +x.",
         },
         crate::Output {
             name: "x_driven_out",
             unit: "m",
+            description: "Coordinate x_driven: the translation (m) of driven along (1, 0) in ground axes at joint x_driven, positive along that direction.",
         },
     ],
     elements: &[

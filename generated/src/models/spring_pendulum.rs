@@ -145,6 +145,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Output {
             name: "tie_force",
             unit: "N",
+            description: "Tension of spring tie: positive pulling its ends together, negative pushing them apart.",
         },
     ],
     elements: &[

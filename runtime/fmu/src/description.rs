@@ -4,7 +4,7 @@
 use std::collections::BTreeSet;
 use std::fmt::Write;
 
-use occupant_generated::{InputKind, ModelInfo};
+use occupant_generated::ModelInfo;
 
 use crate::error::{Error, Result};
 use crate::layout::{Layout, Variable};
@@ -150,16 +150,14 @@ fn write_variable(xml: &mut String, layout: &Layout, variable: Variable) {
             ),
             format!("Time derivative of continuous state {i}"),
         ),
+        // What the generator says of each input and output: its meaning and sign convention.
         Variable::Input(k) => (
             r#"causality="input" variability="continuous" start="0.0""#.to_owned(),
-            match info.inputs[k].kind {
-                InputKind::Force => "Force applied by a load element".to_owned(),
-                InputKind::Field => "Acceleration field acting on every body".to_owned(),
-            },
+            info.inputs[k].description.to_owned(),
         ),
-        Variable::Output(_) => (
+        Variable::Output(k) => (
             r#"causality="output" variability="continuous""#.to_owned(),
-            "Output".to_owned(),
+            info.outputs[k].description.to_owned(),
         ),
         Variable::Parameter(k) => {
             let p = &info.parameters[k];
@@ -291,6 +289,34 @@ mod tests {
             format!(r#"unit="{}""#, escape(p.unit)),
         ] {
             assert!(line.contains(&attribute), "{attribute} not in {line}");
+        }
+    }
+
+    /// Each input and output is described by the generator's sentence of its meaning and sign
+    /// (the design FMU's signs are checked through FMPy in tests/fmu_cli.rs).
+    #[test]
+    fn inputs_and_outputs_carry_the_generated_descriptions() {
+        for model in occupant_generated::MODELS {
+            let info = model.info();
+            let xml = model_description(info).unwrap();
+            let described = info
+                .inputs
+                .iter()
+                .map(|i| (i.name, i.description))
+                .chain(info.outputs.iter().map(|o| (o.name, o.description)));
+            for (name, description) in described {
+                let line = xml
+                    .lines()
+                    .find(|l| l.contains(&format!(r#"<Float64 name="{name}""#)))
+                    .unwrap_or_else(|| panic!("{}: no variable {name}", info.name));
+                let attribute = format!(r#"description="{}""#, escape(description));
+                assert!(
+                    line.contains(&attribute),
+                    "{}: {attribute} not in {line}",
+                    info.name
+                );
+                assert!(!description.is_empty(), "{}: {name}", info.name);
+            }
         }
     }
 

@@ -31,10 +31,13 @@ pub(super) fn inputs(s: &mut Resolved, raw: &[Spanned<raw::RawInput>]) -> Result
             .unit
             .as_ref()
             .map_or(default_unit.to_string(), |u| u.value.clone());
+        let description =
+            s.v.description(&ri.description, &format!("inputs[{i}].description"))?;
         s.spec.inputs.push(Input {
             name: ri.name.value.clone(),
             unit,
             kind,
+            description,
         });
     }
     Ok(())

@@ -50,6 +50,7 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
     if let Some(r) = &raw.roles {
         s.spec.roles = s.roles(r)?;
     }
+    super::describe::describe(&mut s.spec);
     Ok(s.spec)
 }
 
@@ -151,6 +152,9 @@ impl<'a> Resolved<'a> {
 /// The longest name (model, parameter, body, ...), in characters.
 pub const MAX_NAME_LENGTH: usize = 64;
 
+/// The longest `description` of an input or output, in characters: a sentence or two.
+pub const MAX_DESCRIPTION_LENGTH: usize = 500;
+
 /// Rust's keywords, strict and reserved (2021 edition and later): names become identifiers
 /// of the generated code.
 const RUST_KEYWORDS: [&str; 52] = [
@@ -207,6 +211,33 @@ impl Validator<'_> {
         message: impl Into<String>,
     ) -> SpecError {
         SpecError::new(self.file, at, field, message)
+    }
+
+    /// An input's or output's `description`, which replaces the derived one: one line of text
+    /// (it is written into the generated metadata, the report's lists and the FMU's
+    /// modelDescription.xml) of at most [`MAX_DESCRIPTION_LENGTH`] characters, not blank. `""`
+    /// when there is none: the description is then derived ([`super::super::describe`]).
+    fn description(&self, given: &Option<Spanned<String>>, field: &str) -> Result<String> {
+        let Some(d) = given else {
+            return Ok(String::new());
+        };
+        let text = &d.value;
+        let problem = if text.trim().is_empty() {
+            Some("a description must not be blank: leave it out to have one derived".to_owned())
+        } else if text.chars().any(char::is_control) {
+            Some("a description is one line of text, without line breaks or tabs".to_owned())
+        } else if text.chars().count() > MAX_DESCRIPTION_LENGTH {
+            Some(format!(
+                "the description is {} characters long, more than the limit of {MAX_DESCRIPTION_LENGTH}",
+                text.chars().count()
+            ))
+        } else {
+            None
+        };
+        match problem {
+            Some(message) => Err(self.err(d.referenced, field, message)),
+            None => Ok(text.trim().to_owned()),
+        }
     }
 
     fn check_identifier(&self, name: &raw::Name, field: &str) -> Result<()> {

@@ -32,6 +32,9 @@ fn output(s: &mut Resolved, ro: &Spanned<raw::RawOutput>, field: &str) -> Result
         name: o.name.value.clone(),
         unit: unit.to_string(),
         kind,
+        description: s
+            .v
+            .description(&o.description, &format!("{field}.description"))?,
     })
 }
 

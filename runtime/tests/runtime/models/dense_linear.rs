@@ -26,11 +26,13 @@ pub static INFO: ModelInfo = ModelInfo {
             name: "u0",
             unit: "N",
             kind: InputKind::Force,
+            description: "first force",
         },
         Input {
             name: "u1",
             unit: "N",
             kind: InputKind::Force,
+            description: "second force",
         },
     ],
     outputs: &[],

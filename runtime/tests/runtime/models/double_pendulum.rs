@@ -25,10 +25,12 @@ pub static INFO: ModelInfo = ModelInfo {
         name: "tau",
         unit: "N m",
         kind: InputKind::Force,
+        description: "torque at the shoulder",
     }],
     outputs: &[Output {
         name: "tip_height",
         unit: "m",
+        description: "the tip's height",
     }],
     elements: &[],
     spec_file: "(hand-written)",

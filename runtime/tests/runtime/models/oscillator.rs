@@ -20,15 +20,18 @@ pub static INFO: ModelInfo = ModelInfo {
         name: "F",
         unit: "N",
         kind: InputKind::Force,
+        description: "force on the mass along x",
     }],
     outputs: &[
         Output {
             name: "spring_force",
             unit: "N",
+            description: "k x, positive stretched",
         },
         Output {
             name: "acceleration",
             unit: "m/s^2",
+            description: "x''",
         },
     ],
     elements: &[],
