@@ -1241,25 +1241,25 @@ fn descriptions_are_one_line_of_text() {
 #[test]
 fn descriptions_are_derived_from_the_definitions() {
     let spec = parse(BASE).unwrap();
-    let push = &spec.inputs[0].description;
-    for words in [
+    let says = |text: &str, words: &[&str]| {
+        for word in words {
+            assert!(text.contains(word), "{word:?} not in {text:?}");
+        }
+    };
+    let push = [
         "Force of load push_force",
         "cart.origin along (1, 0)",
         "positive along",
-    ] {
-        assert!(push.contains(words), "{words:?} not in {push:?}");
-    }
-    let tip_z = &spec.outputs[1].description;
-    for words in [
+    ];
+    says(&spec.inputs[0].description, &push);
+    let tip_z = [
         "z component",
         "position of pole.tip",
         "positive along +z (up)",
-    ] {
-        assert!(tip_z.contains(words), "{words:?} not in {tip_z:?}");
-    }
-    let cart_x = &spec.outputs[0].description;
-    assert!(
-        cart_x.contains("translation (m) of cart along (1, 0)"),
-        "{cart_x:?}"
+    ];
+    says(&spec.outputs[1].description, &tip_z);
+    says(
+        &spec.outputs[0].description,
+        &["translation (m) of cart along (1, 0)"],
     );
 }

@@ -92,35 +92,54 @@ pub fn module(
             .map(|&(i, j)| (m_at(j, i), i * nq + j))
             .collect(),
     };
-    // An array of `values`, row-major over `rows` x `columns` (the places of a row and of a
-    // column, `columns` the name of their number; none for a vector).
-    let array =
-        |array: &'static str,
-         len: TokenStream,
-         values: &[Atom],
-         rows: &dyn Fn(usize) -> TokenStream,
-         columns: Option<(&dyn Fn(usize) -> TokenStream, &str, usize)>| Output {
-            array,
-            len,
-            entries: values
-                .iter()
-                .enumerate()
-                .map(|(index, v)| Entry {
-                    index,
-                    at: match columns {
-                        None => rows(index),
-                        Some((column, name, n)) => {
-                            at_matrix(rows(index / n), column(index % n), name)
-                        }
-                    },
-                    value: v.clone(),
-                })
-                .collect(),
-            mirror: Vec::new(),
-        };
-    let vector = |name, len, values: &[Atom]| array(name, len, values, &at_coordinate, None);
-    let by_coordinate = Some((&at_coordinate as &dyn Fn(usize) -> TokenStream, "NQ", nq));
-    let by_input = Some((&at_input as &dyn Fn(usize) -> TokenStream, "NU", nu));
+    let by_coordinate = Axis {
+        place: &at_coordinate,
+        count: "NQ",
+        len: nq,
+    };
+    let by_output = Axis {
+        place: &at_output,
+        count: "NY",
+        len: ny,
+    };
+    let by_input = Axis {
+        place: &at_input,
+        count: "NU",
+        len: nu,
+    };
+    // An array of `values`: a vector along `rows`, or row-major over `rows` x `columns`.
+    let array = |array: &'static str, values: &[Atom], rows: Axis, columns: Option<Axis>| Output {
+        array,
+        len: match columns {
+            None => {
+                let r = ident(rows.count);
+                quote!(#r)
+            }
+            Some(c) => {
+                let (r, c) = (ident(rows.count), ident(c.count));
+                quote!(#r * #c)
+            }
+        },
+        entries: values
+            .iter()
+            .enumerate()
+            .map(|(index, v)| Entry {
+                index,
+                at: match columns {
+                    None => (rows.place)(index),
+                    Some(c) => at_matrix(
+                        (rows.place)(index / c.len),
+                        (c.place)(index % c.len),
+                        c.count,
+                    ),
+                },
+                value: v.clone(),
+            })
+            .collect(),
+        mirror: Vec::new(),
+    };
+    let vector = |name, values: &[Atom]| array(name, values, by_coordinate, None);
+    let square = |name, values: &[Atom]| array(name, values, by_coordinate, Some(by_coordinate));
     use Arg::{
         Accelerations as Qdd, Inputs as U, Parameters as P, Positions as Q, Velocities as Qd,
     };
@@ -136,21 +155,21 @@ pub fn module(
             name: "bias_forces",
             doc: " k(q, qd): Coriolis, centrifugal and conservative forces.",
             args: &[P, Q, Qd],
-            outputs: vec![vector("k", quote!(NQ), &eq.bias)],
+            outputs: vec![vector("k", &eq.bias)],
             returns: None,
         },
         Function {
             name: "nonconservative_forces",
             doc: " Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.",
             args: &[P, Q, Qd, U],
-            outputs: vec![vector("qnc", quote!(NQ), &eq.nonconservative)],
+            outputs: vec![vector("qnc", &eq.nonconservative)],
             returns: None,
         },
         Function {
             name: "dynamics",
             doc: " M(q) and f = k + Q_nc together, sharing intermediates.",
             args: &[P, Q, Qd, U],
-            outputs: vec![mass(), vector("f", quote!(NQ), &eq.forces)],
+            outputs: vec![mass(), vector("f", &eq.forces)],
             returns: None,
         },
         Function {
@@ -158,9 +177,9 @@ pub fn module(
             doc: " df/dq, df/dqd and df/du of f = k + Q_nc, row-major.",
             args: &[P, Q, Qd, U],
             outputs: vec![
-                array("df_dq", quote!(NQ * NQ), &eq.force_jacobians[0], &at_coordinate, by_coordinate),
-                array("df_dqd", quote!(NQ * NQ), &eq.force_jacobians[1], &at_coordinate, by_coordinate),
-                array("df_du", quote!(NQ * NU), &eq.force_jacobians[2], &at_coordinate, by_input),
+                square("df_dq", &eq.force_jacobians[0]),
+                square("df_dqd", &eq.force_jacobians[1]),
+                array("df_du", &eq.force_jacobians[2], by_coordinate, Some(by_input)),
             ],
             returns: None,
         },
@@ -168,14 +187,14 @@ pub fn module(
             name: "mass_matrix_derivative",
             doc: " d(M(q) qdd)/dq, row-major.",
             args: &[P, Q, Qdd],
-            outputs: vec![array("dma_dq", quote!(NQ * NQ), &eq.inertial_jacobian, &at_coordinate, by_coordinate)],
+            outputs: vec![square("dma_dq", &eq.inertial_jacobian)],
             returns: None,
         },
         Function {
             name: "outputs",
             doc: " Outputs y(q, qd, qdd, u).",
             args: &[P, Q, Qd, Qdd, U],
-            outputs: vec![array("y", quote!(NY), &eq.outputs, &at_output, None)],
+            outputs: vec![array("y", &eq.outputs, by_output, None)],
             returns: None,
         },
         Function {
@@ -183,10 +202,10 @@ pub fn module(
             doc: " dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.",
             args: &[P, Q, Qd, Qdd, U],
             outputs: vec![
-                array("dy_dq", quote!(NY * NQ), &eq.output_jacobians[0], &at_output, by_coordinate),
-                array("dy_dqd", quote!(NY * NQ), &eq.output_jacobians[1], &at_output, by_coordinate),
-                array("dy_dqdd", quote!(NY * NQ), &eq.output_jacobians[2], &at_output, by_coordinate),
-                array("dy_du", quote!(NY * NU), &eq.output_jacobians[3], &at_output, by_input),
+                array("dy_dq", &eq.output_jacobians[0], by_output, Some(by_coordinate)),
+                array("dy_dqd", &eq.output_jacobians[1], by_output, Some(by_coordinate)),
+                array("dy_dqdd", &eq.output_jacobians[2], by_output, Some(by_coordinate)),
+                array("dy_du", &eq.output_jacobians[3], by_output, Some(by_input)),
             ],
             returns: None,
         },
@@ -223,28 +242,30 @@ pub fn module(
     }
 
     let info = info(spec, file_name, &layout);
-    let indices = [
-        indices(
+    // (module, what its indices index, the names in array order)
+    let named: [(&str, &str, Vec<&str>); 4] = [
+        (
             "coordinate",
             "Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.",
-            &spec.coordinates.iter().map(|c| c.name.as_str()).collect::<Vec<_>>(),
+            spec.coordinates.iter().map(|c| c.name.as_str()).collect(),
         ),
-        indices(
+        (
             "parameter",
             "Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.",
-            &spec.parameters.iter().map(|p| p.name.as_str()).collect::<Vec<_>>(),
+            spec.parameters.iter().map(|p| p.name.as_str()).collect(),
         ),
-        indices(
+        (
             "input",
             "Each input's index in `u`, and its column in the input Jacobians.",
-            &spec.inputs.iter().map(|i| i.name.as_str()).collect::<Vec<_>>(),
+            spec.inputs.iter().map(|i| i.name.as_str()).collect(),
         ),
-        indices(
+        (
             "output",
             "Each output's index in `y`, and its row in the output Jacobians.",
-            &spec.outputs.iter().map(|o| o.name.as_str()).collect::<Vec<_>>(),
+            spec.outputs.iter().map(|o| o.name.as_str()).collect(),
         ),
     ];
+    let indices = named.map(|(module, doc, names)| indices(module, doc, &names));
     let indices = quote!(#(#indices)*);
     let structs = argument_structs(spec);
     let [nq, np, nu, ny, ng] =
@@ -642,6 +663,15 @@ fn roles(spec: &Spec) -> TokenStream {
         seat_forces: #seat_forces,
         occupant: #occupant,
     })
+}
+
+/// One dimension of a generated array: the place of each index (`coordinate::lumbar`), the
+/// constant of their number (`NQ`) and that number.
+#[derive(Clone, Copy)]
+struct Axis<'a> {
+    place: &'a dyn Fn(usize) -> TokenStream,
+    count: &'static str,
+    len: usize,
 }
 
 /// The named index `module::name` (`parameter::k_seat`, `output::a_chest`) of [`indices`].
