@@ -233,7 +233,10 @@ fn a_single_start_recovers_a_small_perturbation() {
 /// belt: the descent from the spec's values ends in another local minimum (a parameter more than
 /// 5 % off, the cost above 1e-4), while the multi-start fit, one of whose starts lands in the
 /// truth's basin, recovers them to 1e-3 and its responses to 1e-4. (At +-30 % a single start
-/// has found the truth since the crash's controller waits for the trigger.)
+/// has found the truth since the crash's controller waits for the trigger.) The best three of
+/// the eight explored starts are refined, as many as the default refines: with two, whether the
+/// truth's basin ranked among them moved with a rounding-level change of the equations (the
+/// belt's second derivatives through its lengths, issue 26).
 #[test]
 fn a_multi_start_fit_recovers_what_a_single_start_misses() {
     let nominal = System::new(&design::Design)
@@ -265,7 +268,7 @@ fn a_multi_start_fit_recovers_what_a_single_start_misses() {
     );
     let settings = FitSettings {
         starts: 8,
-        refined: 2,
+        refined: 3,
         ..FitSettings::default()
     };
     let multi = fit(&nominal, &data, &chosen, &settings, &|_| {}).unwrap();

@@ -136,7 +136,11 @@ fn renamed_model_gives_the_design_crash() {
 /// The LTI model about the settled state, the scan's choice of operating point and the
 /// estimators, both models on the design model's controlled crash (their own crashes differ at
 /// rounding level, which the estimators' errors, set by spikes at the belt's slip reversal,
-/// would amplify: see the crash's test above).
+/// would amplify: see the crash's test above). The two LTI models differ by rounding (A by
+/// about 5e-15 of its largest entry), which the Kalman design and the crash's run amplify: the
+/// LTI estimator's score (0.43) differed by 9.8e-10 before the lengths' subgradient
+/// (issue 26) and 1.2e-9 after it, so the scores are compared to 1e-8, six orders above their
+/// inputs' difference and far below any change in the estimator.
 #[test]
 fn renamed_model_gives_the_design_linearization_and_estimators() {
     let mut results = Vec::new();
@@ -188,7 +192,7 @@ fn renamed_model_gives_the_design_linearization_and_estimators() {
     }
     assert_eq!(ta, tb, "the scan selects the same operating point");
     println!("LTI estimator {la:.6} / {lb:.6}, EKF {ea:.6} / {eb:.6}");
-    assert!((la - lb).abs() < 1e-9 && (ea - eb).abs() < 1e-9);
+    assert!((la - lb).abs() < 1e-8 && (ea - eb).abs() < 1e-8);
 }
 
 /// The design model with one role taken away.
