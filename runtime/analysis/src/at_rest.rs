@@ -54,11 +54,14 @@ pub fn contact_friction(system: &System) -> Vec<LeftOut> {
 
 /// `system` without the laws of [`contact_friction`]: their parameters set to zero.
 pub fn without_contact_friction<'a>(system: &System<'a>) -> System<'a> {
+    without(system, &contact_friction(system))
+}
+
+/// `system` with the parameters of the laws `left_out` set to zero.
+fn without<'a>(system: &System<'a>, left_out: &[LeftOut]) -> System<'a> {
     let mut params = system.params().to_vec();
-    for left_out in contact_friction(system) {
-        for p in left_out.parameters {
-            params[p] = 0.0;
-        }
+    for p in left_out.iter().flat_map(|l| &l.parameters) {
+        params[*p] = 0.0;
     }
     system
         .clone()
@@ -114,8 +117,9 @@ pub fn linearize_at_rest(
 ) -> Result<LinearModel> {
     let info = system.info();
     let (qd, inputs) = (vec![0.0; info.nq()], vec![0.0; info.nu()]);
+    let left_out = contact_friction(system);
     let mut model = linearize(
-        &without_contact_friction(system),
+        &without(system, &left_out),
         ws,
         channels,
         t,
@@ -123,6 +127,6 @@ pub fn linearize_at_rest(
         &qd,
         &inputs,
     )?;
-    model.left_out = contact_friction(system);
+    model.left_out = left_out;
     Ok(model)
 }
