@@ -25,7 +25,9 @@ pub struct Args {
     full_state: bool,
 }
 
-pub fn run(args: &Args) -> Result<(), String> {
+/// Exits flagged, as `crash` does, when the crash linearized is: its summary (`summary.md`, with
+/// the "Validity" section) says why.
+pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     if matches!(args.crash.case, Case::Uncontrolled) {
         return Err("--case uncontrolled: linearize takes the controlled crash".to_owned());
     }
@@ -48,7 +50,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let stem = format!("linear_model_{:.1}ms", args.time * 1e3);
     let mut names = crash_cmd::files(Case::Controlled);
     let (json, csv) = (format!("{stem}.json"), format!("{stem}.csv"));
-    names.extend([json.as_str(), csv.as_str()]);
+    names.extend([json.as_str(), csv.as_str(), "summary.md"]);
     let out = Outputs::new("--out", &args.crash.out, &names)?;
     let crash = crash_cmd::execute(&crash_args, &EstimatorOptions::default(), &out)?;
     let (system, run) = (&crash.system, &crash.runs[0].result);
@@ -65,6 +67,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     }
     .map_err(e)?;
     write_linear_model(&out, &stem, &model, None)?;
+    out.text("summary.md", &crash.summary)?;
     crate::console::print(format_args!(
         "linearized about t = {} s ({}): |f(x*, w*, u*)| = {:.3e}\n",
         args.time,
@@ -76,5 +79,5 @@ pub fn run(args: &Args) -> Result<(), String> {
         model.drift.norm()
     ))?;
     out.commit()?;
-    Ok(())
+    Ok(crash_cmd::Status::of(crash.flagged(), &args.crash))
 }

@@ -110,7 +110,7 @@ fn main() -> ExitCode {
     let result = match command {
         Command::Pipeline(args) => pipeline_cmd::run(&args),
         Command::Crash(args) => crash_cmd::run(&args),
-        Command::Linearize(args) => valid(linearize_cmd::run(&args)),
+        Command::Linearize(args) => linearize_cmd::run(&args),
         Command::Sensitivity(args) => valid(sensitivity_cmd::run(&args)),
         Command::Fit(args) => valid(fit_cmd::run(&args)),
         Command::Robustness(args) => valid(robustness_cmd::run(&args)),

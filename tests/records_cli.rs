@@ -85,10 +85,10 @@ fn the_measured_record_crashes_with_every_feedback_and_actuator() {
 fn a_flagged_run_exits_3_unless_allowed_and_says_why() {
     // 5 cm of travel: the reference cannot keep the chest within it, so the excursion passes
     // the available travel and the run is flagged.
-    let crash = |dir: &str, extra: &[&str]| {
+    let run_of = |command: &'static str, dir: &str, extra: &[&str]| {
         let out = scratch(dir);
         let mut args = vec![
-            "crash",
+            command,
             "--pulse",
             RECORD,
             "--travel",
@@ -101,7 +101,7 @@ fn a_flagged_run_exits_3_unless_allowed_and_says_why() {
         let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
         (run, summary)
     };
-    let (run, summary) = crash("record-flagged", &[]);
+    let (run, summary) = run_of("crash", "record-flagged", &[]);
     assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
     assert!(
         summary.contains("chest excursion beyond 0.05000 m from")
@@ -109,9 +109,16 @@ fn a_flagged_run_exits_3_unless_allowed_and_says_why() {
         "{summary}"
     );
     assert!(stderr(&run).contains("--allow-invalid"));
-    let (run, summary) = crash("record-allowed", &["--allow-invalid"]);
+    let (run, summary) = run_of("crash", "record-allowed", &["--allow-invalid"]);
     assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
     assert!(summary.contains("exits 0 (--allow-invalid)"), "{summary}");
+    // A linearization about the flagged crash says so too.
+    let (run, summary) = run_of("linearize", "record-linearized", &[]);
+    assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
+    assert!(
+        summary.contains("chest excursion beyond 0.05000 m from"),
+        "{summary}"
+    );
 }
 
 #[test]
