@@ -16,29 +16,46 @@ use serde_json::{json, Value};
 
 use crate::eval_state::State;
 
+/// The generated model whose spec is the text at `spec_path`: the one generated from these
+/// bytes (its SHA-256, as the build step compares them), else a refusal that says whether the
+/// spec changed since its model was generated or was never generated.
+fn generated_from(
+    spec_path: &Path,
+) -> Result<&'static (dyn occupant_generated::Model + Sync), String> {
+    use sha2::{Digest, Sha256};
+
+    let text = occupant_runtime::input_file::read_text(spec_path)
+        .map_err(|e| format!("{}: {e}", spec_path.display()))?;
+    let hash: String = Sha256::digest(text.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    let models = occupant_generated::MODELS;
+    if let Some(model) = models.iter().find(|m| m.info().spec_hash == hash) {
+        return Ok(*model);
+    }
+    let file = spec_path.file_name().unwrap_or_default().to_string_lossy();
+    Err(match models.iter().find(|m| m.info().spec_file == file) {
+        Some(model) => format!(
+            "generated code for '{}' is stale ({} changed since it was generated): regenerate \
+             (`cargo run --release --features regenerate`)",
+            model.info().name,
+            spec_path.display()
+        ),
+        None => format!(
+            "{}: no generated model comes from this spec: add it to model-spec/ and regenerate \
+             (`cargo run --release --features regenerate`)",
+            spec_path.display()
+        ),
+    })
+}
+
 /// `eval` of the model of the spec at `spec_path` (checked against its generated code) or of
 /// the generated model `model` by name, at the state in `state_path`.
 pub fn run(spec_path: Option<&Path>, model: Option<&str>, state_path: &Path) -> Result<(), String> {
     let model = match (spec_path, model) {
         (_, Some(name)) => crate::parameter_file::system(name, None, &[])?.model(),
-        (Some(spec_path), None) => {
-            let spec = occupant_codegen::spec::load(spec_path).map_err(|e| e.to_string())?;
-            let model = occupant_generated::model(&spec.name).ok_or_else(|| {
-                format!(
-                    "no generated model '{}': run `cargo run -- generate`",
-                    spec.name
-                )
-            })?;
-            if model.info().spec_hash != spec.hash {
-                return Err(format!(
-                    "generated code for '{}' is stale ({} changed since): run `cargo run -- \
-                     generate`",
-                    spec.name,
-                    spec_path.display()
-                ));
-            }
-            model
-        }
+        (Some(spec_path), None) => generated_from(spec_path)?,
         (None, None) => return Err("eval: give a spec or --model NAME".to_owned()),
     };
     let info = model.info();

@@ -44,7 +44,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Regenerate generated/ from specs (what `cargo build` does when a spec changes).
+    /// Regenerate generated/ from specs (what the build step does when a spec changes); needs
+    /// the `regenerate` feature, which compiles the generator and Symbolica.
     Generate {
         /// Spec files; default: every model-spec/*.yaml.
         specs: Vec<PathBuf>,
@@ -163,6 +164,7 @@ fn with_roles_line(message: String) -> String {
     }
 }
 
+#[cfg(feature = "regenerate")]
 fn generate(specs: Vec<PathBuf>, out: &Path, check: bool) -> Result<(), String> {
     let changed = occupant_codegen::run(&specs, out, check).map_err(|e| e.to_string())?;
     for path in &changed {
@@ -172,6 +174,18 @@ fn generate(specs: Vec<PathBuf>, out: &Path, check: bool) -> Result<(), String> 
         console::note(format_args!("{} is up to date", out.display()));
     }
     Ok(())
+}
+
+/// Without the generator: the command that builds it.
+#[cfg(not(feature = "regenerate"))]
+fn generate(_: Vec<PathBuf>, _: &Path, _: bool) -> Result<(), String> {
+    Err(
+        "generate: this build of the CLI has no generator (it needs Symbolica): run `cargo run \
+         --release --features regenerate -- generate ...` (it compiles Symbolica the first \
+         time, about 10 minutes on 2 cores), or `cargo run --release -p occupant-codegen --bin \
+         generate -- ...`"
+            .to_owned(),
+    )
 }
 
 #[cfg(test)]

@@ -327,3 +327,38 @@ fn eval_takes_the_model_by_name_as_every_command_does() {
     ]);
     assert_eq!(both.status.code(), Some(2));
 }
+
+/// `eval SPEC` finds the model generated from those bytes (by SHA-256, as the build step
+/// compares them), wherever the spec lies; an edited copy is refused as stale, naming its
+/// model, and a spec no model was generated from is refused as such.
+#[test]
+fn eval_of_a_spec_matches_it_with_its_generated_model_by_hash() {
+    let dir = scratch("eval_spec_hash");
+    let file = dir.join("rest.json");
+    std::fs::write(&file, r#"{"q": [0.1, 0.2, 0.3], "qd": [0, 0, 0], "u": []}"#).unwrap();
+    let state = file.to_str().unwrap();
+    let text = std::fs::read_to_string("model-spec/chain3.yaml").unwrap();
+    let moved = dir.join("elsewhere.yaml");
+    std::fs::write(&moved, &text).unwrap();
+    let by_copy = occupant(&["eval", moved.to_str().unwrap(), "--state", state]);
+    let by_name = occupant(&["eval", "--model", "chain3", "--state", state]);
+    assert!(by_copy.status.success(), "{}", common::stderr(&by_copy));
+    assert_eq!(by_copy.stdout, by_name.stdout);
+    let edited = dir.join("chain3.yaml");
+    std::fs::write(&edited, format!("{text}# an edit\n")).unwrap();
+    let stale = occupant(&["eval", edited.to_str().unwrap(), "--state", state]);
+    common::refused(
+        &stale,
+        &[
+            "'chain3' is stale",
+            "chain3.yaml changed",
+            "--features regenerate",
+        ],
+    );
+    std::fs::write(&moved, format!("{text}# an edit\n")).unwrap();
+    let unknown = occupant(&["eval", moved.to_str().unwrap(), "--state", state]);
+    common::refused(
+        &unknown,
+        &["elsewhere.yaml", "no generated model comes from this spec"],
+    );
+}

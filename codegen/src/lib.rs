@@ -47,7 +47,7 @@ impl fmt::Display for Error {
             Error::Symbolic(m) => write!(f, "code generation failed: {m}"),
             Error::Duplicate { path, message } => write!(f, "{}: {message}", path.display()),
             Error::Stale(paths) => {
-                write!(f, "generated files are stale (run `cargo run -- generate` and commit the result):")?;
+                write!(f, "generated files are stale (regenerate: `cargo run --release --features regenerate`, and commit the result):")?;
                 for p in paths {
                     write!(f, "\n  {}", p.display())?;
                 }

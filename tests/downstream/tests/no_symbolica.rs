@@ -1,7 +1,8 @@
 //! Oracle: the downstream crate and the FMU's library are users of the generated equations
-//! only, so their normal and build dependency trees (as `cargo tree` resolves them from the lock
-//! file) must contain the generated models and the runtime (and, for the downstream crate, the
-//! analyses), and nothing from Symbolica.
+//! only, and so is the CLI without its `regenerate` feature (the README's first command), so
+//! their normal and build dependency trees (as `cargo tree` resolves them from the lock file)
+//! must contain the generated models and the runtime (and, for the downstream crate and the
+//! CLI, the analyses), and nothing from Symbolica.
 
 use std::process::Command;
 
@@ -39,7 +40,11 @@ fn tree(package: &str) -> String {
 fn dependency_trees_have_no_symbolica() {
     // The downstream crate also runs the analyses (the pipeline through the library).
     let analyses: &[&str] = &["occupant-analysis", "occupant-realtime"];
-    for (package, also) in [("occupant-downstream", analyses), ("occupant-fmu", &[])] {
+    for (package, also) in [
+        ("occupant-downstream", analyses),
+        ("occupant-fmu", &[]),
+        ("occupant", &["occupant-analysis", "occupant-fmu"]),
+    ] {
         let listed = tree(package);
         let names: Vec<&str> = listed
             .lines()
