@@ -47,9 +47,10 @@ pub struct Args {
     /// Load limiter of the locked retractor, N (default: none).
     #[arg(long)]
     pub load_limit: Option<f64>,
-    /// What the controller reads: the true chest acceleration (continuously, the paper's loop),
-    /// or the estimate of the paper's LTI estimator or of the EKF from the measured belt
-    /// displacement (sampled at 10 kHz, the force held between samples).
+    /// What the controller reads: the true chest acceleration (`truth`: continuously, the
+    /// paper's loop; `sampled-truth`: sampled as the estimate loops are), or the estimate of the
+    /// paper's LTI estimator or of the EKF from the measured belt displacement (sampled at 10 kHz,
+    /// the force held between samples).
     #[arg(long, value_enum, default_value_t = FeedbackArg::Truth)]
     pub feedback: FeedbackArg,
     /// The CFC filters' design constant: SAE J211's 2.0775 or ISO 6487's 25/12 (0.28 % apart).
@@ -108,6 +109,7 @@ pub enum PulseFilterArg {
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum FeedbackArg {
     Truth,
+    SampledTruth,
     Lti,
     Ekf,
 }
@@ -161,6 +163,7 @@ impl Args {
         LoopCase::Controlled {
             reading: match self.feedback {
                 FeedbackArg::Truth => Reading::Truth,
+                FeedbackArg::SampledTruth => Reading::SampledTruth,
                 FeedbackArg::Lti => Reading::Lti,
                 FeedbackArg::Ekf => Reading::Ekf,
             },

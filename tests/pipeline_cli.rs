@@ -169,3 +169,82 @@ fn a_pulse_without_a_plateau_has_no_tracking_error() {
         );
     }
 }
+
+/// `crash --feedback sampled-truth`: the paper's controller reading the true chest
+/// deceleration sampled at 10 kHz, its force held between samples (the loop an FMU user closes
+/// outside). Oracles: its exported signals follow the sampled law exactly, xi_{k+1} = xi_k +
+/// h (a_ref_k - z_k) (forward Euler at the 0.1 ms rows, zero while releasing below zero
+/// force), from the sample the controller starts at (its trigger, where xi first moves) to the
+/// end, which the continuous loop's do not; and it stays within a few percent of the
+/// continuous loop (first order in the period: the README's 1.7 % RMS of the belt force).
+#[test]
+fn the_sampled_ideal_loop_is_the_sampled_law_on_the_true_chest_deceleration() {
+    use occupant_runtime::Signal;
+    let column = |csv: &Signal, name: &str| -> Vec<f64> {
+        csv.columns()
+            .iter()
+            .find(|c| c.name() == name)
+            .unwrap_or_else(|| panic!("no column {name}"))
+            .values()
+            .to_vec()
+    };
+    let run = |feedback: &str| {
+        let out = scratch(&format!("sampled_truth_{feedback}"));
+        let run = occupant_into(
+            &["crash", "--case", "controlled", "--feedback", feedback],
+            &out,
+        );
+        assert!(run.status.success(), "{}", common::stderr(&run));
+        Signal::read_csv(out.join("controlled.csv")).unwrap()
+    };
+    let sampled = run("sampled-truth");
+    let continuous = run("truth");
+    let h = 1e-4;
+    // The largest departure from the sampled law, relative to the largest xi.
+    let departure = |csv: &Signal| {
+        let (xi, a_ref, z) = (
+            column(csv, "xi"),
+            column(csv, "a_ref"),
+            column(csv, "z_read"),
+        );
+        let scale = xi.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let start = (0..xi.len() - 1)
+            .find(|&k| xi[k + 1] != xi[k])
+            .expect("the controller acts");
+        assert!(
+            start < xi.len() / 10,
+            "the controller starts at row {start}"
+        );
+        (start..xi.len() - 1)
+            .map(|k| {
+                let error = a_ref[k] - z[k];
+                let step = if xi[k] <= 0.0 && error < 0.0 {
+                    0.0
+                } else {
+                    h * error
+                };
+                (xi[k + 1] - xi[k] - step).abs() / scale
+            })
+            .fold(0.0, f64::max)
+    };
+    let (law_sampled, law_continuous) = (departure(&sampled), departure(&continuous));
+    println!("departure from the sampled law: sampled {law_sampled:.2e}, continuous {law_continuous:.2e}");
+    assert!(law_sampled < 1e-9, "{law_sampled:e}");
+    assert!(law_continuous > 1e-4, "{law_continuous:e}");
+    let (u_s, u_c) = (column(&sampled, "u"), column(&continuous, "u"));
+    assert_eq!(u_s.len(), u_c.len());
+    let peak = u_c.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
+    let rms = (u_s
+        .iter()
+        .zip(&u_c)
+        .map(|(a, b)| (a - b).powi(2))
+        .sum::<f64>()
+        / u_c.len() as f64)
+        .sqrt()
+        / peak;
+    println!(
+        "belt force, sampled against continuous: {:.2} % RMS of the peak",
+        100.0 * rms
+    );
+    assert!((0.005..0.03).contains(&rms), "{rms}");
+}

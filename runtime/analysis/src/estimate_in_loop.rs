@@ -28,6 +28,10 @@ use crate::identification::{parallel_map, scale_occupant, Scenario, PERCENTILES}
 pub enum Reading {
     /// The true chest acceleration, continuously: the paper's loop.
     Truth,
+    /// The true chest acceleration sampled at the estimators' rate, the force held between
+    /// samples: the loop a real-time controller runs if it could measure the chest, and the
+    /// reference the estimate loops are compared with sample for sample (an FMU user's loop).
+    SampledTruth,
     /// The paper's LTI estimator's estimate, sampled at its design rate.
     Lti,
     /// The extended Kalman filter's estimate, sampled at the design rate.
@@ -39,6 +43,7 @@ impl Reading {
     pub fn label(self) -> &'static str {
         match self {
             Self::Truth => "ideal (true a_chest)",
+            Self::SampledTruth => "ideal, sampled (true a_chest)",
             Self::Lti => "LTI estimate",
             Self::Ekf => "EKF estimate",
         }
@@ -152,8 +157,8 @@ pub struct EstimatorOptions {
 
 /// Runs `case` on `system` under `pulse` on its own: an estimate in the loop reads the
 /// paper's estimator for `system` ([`paper_design`] with the options' weights, sampled at the
-/// crash's output interval), started as the options say; the ideal loop and the locked
-/// retractor need none.
+/// crash's output interval), started as the options say; the ideal loops (continuous and
+/// sampled at the crash's output interval) and the locked retractor need none.
 pub fn run_with_paper_design(
     system: &System,
     pulse: &Pulse,
@@ -161,8 +166,24 @@ pub fn run_with_paper_design(
     settings: &CrashSettings,
     options: &EstimatorOptions,
 ) -> crate::Result<CrashResult> {
-    if case.reading() == Reading::Truth {
-        return Ok(run_crash(system, pulse, &case.restraint(), settings)?);
+    match case.reading() {
+        Reading::Truth => return Ok(run_crash(system, pulse, &case.restraint(), settings)?),
+        Reading::SampledTruth => {
+            let mut controller = SampledController {
+                rate: 1.0 / settings.output_interval,
+                feedback: Feedback::Truth,
+            };
+            let settling = settle(system, settings)?;
+            return Ok(run_sampled_crash(
+                system,
+                pulse,
+                &case.restraint(),
+                settings,
+                settling,
+                &mut controller,
+            )?);
+        }
+        Reading::Lti | Reading::Ekf => {}
     }
     let design = paper_design(system, settings, options.weights, settings.output_interval)?;
     let estimators = Estimators {
@@ -174,7 +195,8 @@ pub fn run_with_paper_design(
 }
 
 /// Runs `case` on `plant` under `pulse`: the continuous crash for the ideal loop and the
-/// locked retractor, the sampled loop at the design's rate for an estimate.
+/// locked retractor, the sampled loop at the design's rate for an estimate and for the sampled
+/// ideal loop.
 pub fn run_case(
     plant: &System,
     estimators: Estimators,
@@ -196,20 +218,26 @@ pub fn run_case(
     let x0 = initial_estimate(&x_true, &design.model.x_star, estimation);
     let mut lti;
     let mut ekf;
-    let observer: &mut dyn Observer = if reading == Reading::Lti {
-        lti = LtiObserver::new(system, design, &x0);
-        &mut lti
-    } else {
-        ekf = ekf_observer(system, design, x0, &x_true, estimation);
-        &mut ekf
+    let feedback = match reading {
+        Reading::SampledTruth => Feedback::Truth,
+        _ => {
+            let observer: &mut dyn Observer = if reading == Reading::Lti {
+                lti = LtiObserver::new(system, design, &x0);
+                &mut lti
+            } else {
+                ekf = ekf_observer(system, design, x0, &x_true, estimation);
+                &mut ekf
+            };
+            Feedback::Estimate {
+                observer,
+                measured: &design.model.channels.y,
+                noise: SensorNoise::new(estimation),
+            }
+        }
     };
     let mut controller = SampledController {
         rate: 1.0 / design.sampled.step,
-        feedback: Feedback::Estimate {
-            observer,
-            measured: &design.model.channels.y,
-            noise: SensorNoise::new(estimation),
-        },
+        feedback,
     };
     run_sampled_crash(
         plant,
