@@ -8,8 +8,8 @@ use crate::output_dir::Outputs;
 
 use occupant_analysis::crash::{
     condition, to_g, ActuatorLimits, CrashResult, CrashSettings, FilterConstant, OffsetRemoval,
-    Pulse, PulseFilter, PulseShape, PulseSign, RecordOptions, RecordReport, ValidityLimits,
-    BUNDLED_DEFAULT_PATH,
+    Pulse, PulseFilter, PulseShape, PulseSign, RecordOptions, RecordReport, Validity,
+    ValidityLimits, BUNDLED_DEFAULT_PATH,
 };
 use occupant_analysis::estimate_in_loop::{EstimatorOptions, LoopCase, Reading};
 use occupant_analysis::pipeline::{run_named_crash, CrashRun};
@@ -94,6 +94,14 @@ pub enum SignArg {
     Flip,
 }
 
+/// The conditioning's sign for `--pulse-sign`.
+pub fn pulse_sign(arg: SignArg) -> PulseSign {
+    match arg {
+        SignArg::AsRecorded => PulseSign::AsRecorded,
+        SignArg::Flip => PulseSign::Flipped,
+    }
+}
+
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum OffsetArg {
     Remove,
@@ -134,10 +142,7 @@ impl Args {
                 OffsetArg::Remove => OffsetRemoval::PreTrigger,
                 OffsetArg::Keep => OffsetRemoval::Keep,
             },
-            sign: match self.pulse_sign {
-                SignArg::AsRecorded => PulseSign::AsRecorded,
-                SignArg::Flip => PulseSign::Flipped,
-            },
+            sign: pulse_sign(self.pulse_sign),
             filter: match self.pulse_filter {
                 PulseFilterArg::Cfc60 => PulseFilter::Cfc60,
                 PulseFilterArg::None => PulseFilter::None,
@@ -217,7 +222,7 @@ pub fn run(args: &Args) -> Result<Status, String> {
     // not a failure) leaves the output directory as it was.
     crate::console::print(&crash.summary)?;
     out.commit()?;
-    Ok(Status::of(crash.flagged(), args))
+    Ok(Status::of(crash.flagged(), args.allow_invalid))
 }
 
 /// The crash's figures, in the order of the report.
@@ -257,9 +262,10 @@ pub enum Status {
 }
 
 impl Status {
-    /// [`Status::Flagged`] when `flagged` and the run does not allow invalid results.
-    pub fn of(flagged: bool, args: &Args) -> Self {
-        if flagged && !args.allow_invalid {
+    /// [`Status::Flagged`] when `flagged` and the run does not allow invalid results
+    /// (`--allow-invalid`).
+    pub fn of(flagged: bool, allowed: bool) -> Self {
+        if flagged && !allowed {
             Self::Flagged
         } else {
             Self::Valid
@@ -364,11 +370,6 @@ fn filter_constant(arg: FilterArg) -> FilterConstant {
         FilterArg::J211 => FilterConstant::SaeJ211,
         FilterArg::Iso6487 => FilterConstant::Iso6487,
     }
-}
-
-/// The pulse named on the command line with the default conditioning (see [`load_pulse`]).
-pub fn pulse(arg: &Path) -> Result<Pulse, String> {
-    Ok(load_pulse(arg, &RecordOptions::default())?.pulse)
 }
 
 /// The pulse named on the command line: an analytic shape, or a CSV file conditioned as
@@ -632,7 +633,8 @@ fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<Str
     for case in cases {
         s += &actuator_line(case.name, &case.result);
     }
-    s += &validity_section(cases, args.allow_invalid);
+    let validities: Vec<(&str, &Validity)> = cases.iter().map(|c| (c.name, &c.validity)).collect();
+    s += &validity_section(&validities, args.allow_invalid);
     Ok(s)
 }
 
@@ -696,10 +698,10 @@ pub fn window_line(run: &CrashResult) -> String {
     )
 }
 
-/// The validity flags of every case, as a Markdown section.
-fn validity_section(cases: &[&CrashRun], allowed: bool) -> String {
+/// The validity flags of every named run, as a Markdown section.
+pub fn validity_section(runs: &[(&str, &Validity)], allowed: bool) -> String {
     let mut s = String::from("\n## Validity\n\n");
-    if !flagged(cases) {
+    if runs.iter().all(|(_, v)| v.is_valid()) {
         s += "Every result is within the model's range (declared joint ranges, the available \
               travel) and physically plausible (chest, belt force, payout rate, energy \
               balance).\n";
@@ -707,9 +709,9 @@ fn validity_section(cases: &[&CrashRun], allowed: bool) -> String {
     }
     s += "**Flagged: these results are outside the range the model is meant for, or \
           implausible; do not act on their figures.**\n\n";
-    for case in cases {
-        for flag in &case.validity.flags {
-            s += &format!("- {}: {flag}\n", case.name);
+    for (name, validity) in runs {
+        for flag in &validity.flags {
+            s += &format!("- {name}: {flag}\n");
         }
     }
     s += if allowed {

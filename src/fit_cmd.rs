@@ -79,7 +79,7 @@ pub struct Args {
     threads: usize,
 }
 
-pub fn run(args: &Args) -> Result<(), String> {
+pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     let start = std::time::Instant::now();
     // Every option before the reference (a crash, or a file) is read.
     let [chest_weight, belt_weight] = args.weights[..] else {
@@ -136,7 +136,8 @@ pub fn run(args: &Args) -> Result<(), String> {
             PARAMETER_FILE,
         ],
     )?;
-    let (responses, label) = reference_args::responses(&args.reference)?;
+    let reference_run = reference_args::responses(&args.reference)?;
+    let (responses, label) = (&reference_run.responses, &reference_run.label);
     responses
         .write_csv(out.path("reference_responses.csv")?)
         .map_err(|e| e.to_string())?;
@@ -301,7 +302,8 @@ pub fn run(args: &Args) -> Result<(), String> {
         seconds,
         &out.destination(PARAMETER_FILE).display().to_string(),
     )
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| e.to_string())?
+        + &reference_run.validity_section();
     out.text("fit.md", &summary)?;
     report::write(
         &out,
@@ -318,7 +320,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     // not a failure) leaves the output directory as it was.
     crate::console::print(&summary)?;
     out.commit()?;
-    Ok(())
+    Ok(reference_run.status())
 }
 
 /// The names of the parameters an optimum ends on a bound of, comma-separated.

@@ -79,5 +79,8 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
         model.drift.norm()
     ))?;
     out.commit()?;
-    Ok(crash_cmd::Status::of(crash.flagged(), &args.crash))
+    Ok(crash_cmd::Status::of(
+        crash.flagged(),
+        args.crash.allow_invalid,
+    ))
 }

@@ -183,7 +183,10 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     // not a failure) leaves the output directory as it was.
     crate::console::print(&summary)?;
     outputs.commit()?;
-    Ok(crash_cmd::Status::of(result.crashes.flagged(), crash))
+    Ok(crash_cmd::Status::of(
+        result.crashes.flagged(),
+        crash.allow_invalid,
+    ))
 }
 
 /// The pipeline's figures, in the order of the report.

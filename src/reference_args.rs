@@ -1,15 +1,19 @@
 //! Where the reference responses of `sensitivity` and `fit` come from: a CSV file of another
-//! simulator or a sled test, or by default the reference model's controlled crash.
+//! simulator or a sled test, or by default the reference model's controlled crash, whose
+//! validity is checked as `crash` checks its runs (a flagged reference exits with status 3).
 
 use std::path::PathBuf;
 
-use occupant_analysis::crash::{run_crash, ChannelFrequencyClass, FilterConstant, Restraint};
+use occupant_analysis::crash::{
+    check_validity, run_crash, ChannelFrequencyClass, FilterConstant, RecordOptions, Restraint,
+    Validity, ValidityLimits,
+};
 use occupant_analysis::identification::{crash_responses, Responses};
 
 use occupant_analysis::iso_mme::{reference_responses, ResponseCodes, Test};
 use occupant_analysis::AnalysisError;
 
-use crate::crash_cmd::{self, DEFAULT_PULSE};
+use crate::crash_cmd::{self, SignArg, Status, DEFAULT_PULSE};
 
 #[derive(clap::Args, Clone)]
 #[group(skip)]
@@ -24,13 +28,51 @@ pub struct Args {
     /// Crash pulse of the reference crash (as `crash --pulse`).
     #[arg(long, default_value = DEFAULT_PULSE)]
     pub pulse: PathBuf,
+    /// The sign of a pulse file's values (as `crash --pulse-sign`): `as-recorded` (a
+    /// deceleration, positive while the vehicle slows down) or `flip` (the vehicle's x
+    /// acceleration, SAE J211 sign).
+    #[arg(long, value_enum, default_value_t = SignArg::AsRecorded, conflicts_with = "reference_data")]
+    pub pulse_sign: SignArg,
+    /// Exit 0 even when the reference crash is flagged as outside the reference model's range
+    /// or implausible (the flags are still printed and reported); without it such a run exits
+    /// with status 3 after writing its files.
+    #[arg(long)]
+    pub allow_invalid: bool,
     /// Output directory.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
 }
 
-/// The reference responses `args` name, and a label for reports.
-pub fn responses(args: &Args) -> Result<(Responses, String), String> {
+/// The reference responses of a run, what they are, and whether they can be acted on.
+pub struct Reference {
+    pub responses: Responses,
+    /// What they are, for reports.
+    pub label: String,
+    /// The reference crash's validity (none for responses read from a file: the model's range
+    /// says nothing of them).
+    pub validity: Option<Validity>,
+    /// Whether flagged results exit 0 (`--allow-invalid`).
+    allowed: bool,
+}
+
+impl Reference {
+    /// The reference crash's validity, as the summary's section (empty for a file).
+    pub fn validity_section(&self) -> String {
+        self.validity.as_ref().map_or_else(String::new, |v| {
+            crash_cmd::validity_section(&[("reference crash", v)], self.allowed)
+        })
+    }
+
+    /// How the run ends: flagged (exit 3) when the reference crash is, unless allowed.
+    pub fn status(&self) -> Status {
+        let flagged = self.validity.as_ref().is_some_and(|v| !v.is_valid());
+        Status::of(flagged, self.allowed)
+    }
+}
+
+/// The reference responses `args` name.
+pub fn responses(args: &Args) -> Result<Reference, String> {
+    let allowed = args.allow_invalid;
     if let Some(path) = &args.reference_data {
         let iso_mme = path.is_dir()
             || path
@@ -47,10 +89,19 @@ pub fn responses(args: &Args) -> Result<(Responses, String), String> {
         }
         .map_err(|e| e.to_string())?;
         check_scorable(&responses).map_err(|e| format!("{}: {e}", path.display()))?;
-        return Ok((responses, format!("`{}`", path.display())));
+        return Ok(Reference {
+            responses,
+            label: format!("`{}`", path.display()),
+            validity: None,
+            allowed,
+        });
     }
     let system = crate::parameter_file::system(&args.reference_model, None, &[])?;
-    let pulse = crash_cmd::pulse(&args.pulse)?;
+    let options = RecordOptions {
+        sign: crash_cmd::pulse_sign(args.pulse_sign),
+        ..RecordOptions::default()
+    };
+    let pulse = crash_cmd::load_pulse(&args.pulse, &options)?.pulse;
     let crash = run_crash(
         &system,
         &pulse,
@@ -58,13 +109,19 @@ pub fn responses(args: &Args) -> Result<(Responses, String), String> {
         &Default::default(),
     )
     .map_err(|e| format!("reference crash: {e}"))?;
+    let validity = check_validity(&crash, &ValidityLimits::default());
     let label = format!(
         "the `{}` model's controlled crash on `{}`",
         args.reference_model,
         args.pulse.display()
     );
     let responses = crash_responses(&crash, &label).map_err(|e| e.to_string())?;
-    Ok((responses, label))
+    Ok(Reference {
+        responses,
+        label,
+        validity: Some(validity),
+        allowed,
+    })
 }
 
 /// Refuses reference responses from a file that the fit and the sensitivity analysis cannot

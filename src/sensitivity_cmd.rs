@@ -39,7 +39,7 @@ pub struct Args {
     threads: usize,
 }
 
-pub fn run(args: &Args) -> Result<(), String> {
+pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     let start = std::time::Instant::now();
     // Every option before the reference (a crash, or a file) is read.
     crate::option_check::positive("--perturbation", args.perturbation, 1.0, "")?;
@@ -50,7 +50,8 @@ pub fn run(args: &Args) -> Result<(), String> {
         &args.reference.out,
         &["sensitivity.csv", "fig_sensitivity.svg", "sensitivity.md"],
     )?;
-    let (responses, label) = reference_args::responses(&args.reference)?;
+    let reference_run = reference_args::responses(&args.reference)?;
+    let (responses, label) = (&reference_run.responses, &reference_run.label);
     let settings = SensitivitySettings {
         perturbation: args.perturbation,
         threshold: args.threshold,
@@ -146,11 +147,11 @@ pub fn run(args: &Args) -> Result<(), String> {
         100.0 * args.perturbation,
         100.0 * args.threshold,
         start.elapsed().as_secs_f64()
-    );
+    ) + &reference_run.validity_section();
     out.text("sensitivity.md", &summary)?;
     // Printed before the files are moved in: a failed print (a full device; a closed pipe is
     // not a failure) leaves the output directory as it was.
     crate::console::print(&summary)?;
     out.commit()?;
-    Ok(())
+    Ok(reference_run.status())
 }

@@ -313,3 +313,91 @@ fn a_crash_written_as_an_iso_mme_test_drives_a_crash_and_a_fit() {
         ],
     );
 }
+
+/// The reference crash of `fit` and `sensitivity` is checked as `crash` checks its runs: on a
+/// 40 g half-sine the reference model leaves its declared joint ranges, so both write their
+/// files with the flags in a "Validity" section and exit with status 3 (0 with
+/// `--allow-invalid`); and a record in the lab's sign is refused with how to flip it, and
+/// accepted with `--pulse-sign flip`, as `crash` does.
+#[test]
+fn the_reference_crash_of_fit_and_sensitivity_is_checked_and_takes_the_pulse_sign() {
+    let dir = scratch("reference-validity");
+    let quick = [
+        "--starts",
+        "2",
+        "--refined",
+        "1",
+        "--explore-iterations",
+        "2",
+        "--max-iterations",
+        "2",
+    ];
+    let severe = "half-sine:40:0.08";
+    let fit = |extra: &[&str], out: &str| {
+        let mut args = vec!["fit"];
+        args.extend(quick);
+        args.extend(extra);
+        let out = dir.join(out);
+        let run = occupant_into(&args, &out);
+        (
+            run,
+            std::fs::read_to_string(out.join("fit.md")).unwrap_or_default(),
+        )
+    };
+    let (run, summary) = fit(&["--pulse", severe], "flagged");
+    assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
+    assert!(
+        summary.contains("## Validity")
+            && summary.contains("- reference crash: coordinate ")
+            && summary.contains("exits with status 3"),
+        "{summary}"
+    );
+    assert!(stderr(&run).contains("--allow-invalid"));
+    let (run, summary) = fit(&["--pulse", severe, "--allow-invalid"], "allowed");
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    assert!(summary.contains("exits 0 (--allow-invalid)"), "{summary}");
+    // The default pulse's reference crash is valid: the section says so, and the fit exits 0.
+    let (run, summary) = fit(&[], "valid");
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    assert!(
+        summary.contains("Every result is within the model's range"),
+        "{summary}"
+    );
+
+    let out = dir.join("sensitivity");
+    let run = occupant_into(&["sensitivity", "--pulse", severe, "--threads", "2"], &out);
+    assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
+    let summary = std::fs::read_to_string(out.join("sensitivity.md")).unwrap();
+    assert!(
+        summary.contains("- reference crash: coordinate "),
+        "{summary}"
+    );
+
+    // The record negated: the vehicle's x acceleration, SAE J211's sign.
+    let text =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(RECORD))
+            .unwrap();
+    let mut negated = String::from("t [s],ax [g]\n");
+    for line in text.lines().skip(1) {
+        let (t, a) = line.split_once(',').unwrap();
+        negated += &format!("{t},{}\n", -a.parse::<f64>().unwrap());
+    }
+    let file = dir.join("ax.csv");
+    std::fs::write(&file, negated).unwrap();
+    let file = file.to_str().unwrap();
+    for command in ["fit", "sensitivity"] {
+        let out = dir.join(format!("{command}-sign"));
+        let run = occupant_into(&[command, "--pulse", file], &out);
+        refused(&run, &["speeds up", "--pulse-sign flip", "ax.csv"]);
+        assert!(!out.exists());
+    }
+    // Flipped back, it is the record: the reference crash's responses are the same numbers.
+    let (run, summary) = fit(&["--pulse", file, "--pulse-sign", "flip"], "flipped");
+    assert!(matches!(run.status.code(), Some(0 | 3)), "{}", stderr(&run));
+    assert!(summary.contains("ax.csv"), "{summary}");
+    let (run, _) = fit(&["--pulse", RECORD], "recorded");
+    assert!(matches!(run.status.code(), Some(0 | 3)), "{}", stderr(&run));
+    let responses =
+        |out: &str| std::fs::read_to_string(dir.join(out).join("reference_responses.csv")).unwrap();
+    assert_eq!(responses("flipped"), responses("recorded"));
+}
