@@ -191,7 +191,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         ),
         Progress::Refined { .. } => {}
     };
-    let result = fit(&system, &responses, &chosen, &settings, &report);
+    let result = fit(&system, responses, &chosen, &settings, &report);
     line.finish();
     let result = result.map_err(|e| e.to_string())?;
     let seconds = start.elapsed().as_secs_f64();
@@ -217,7 +217,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         &values,
     )?;
 
-    let reference = compared_responses(&responses).map_err(|e| e.to_string())?;
+    let reference = compared_responses(responses).map_err(|e| e.to_string())?;
     let mut csv = String::from(
         "t [s],chest reference [m/s^2],chest before [m/s^2],chest after [m/s^2],belt reference [m],belt before [m],belt after [m]\n",
     );
@@ -297,7 +297,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         &settings,
         &responses.time,
         &reference,
-        &label,
+        label,
         info,
         seconds,
         &out.destination(PARAMETER_FILE).display().to_string(),

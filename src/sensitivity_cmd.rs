@@ -61,7 +61,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     let progress = Progress::new("sensitivity");
     let analysis = sensitivity(
         &system,
-        |s| settled_replay(s, &responses, &crash, replay_integrator()),
+        |s| settled_replay(s, responses, &crash, replay_integrator()),
         &settings,
         &|done, total| progress.show(done, total, "variations", ""),
     );
