@@ -114,7 +114,7 @@ fn main() -> ExitCode {
         Command::Linearize(args) => linearize_cmd::run(&args),
         Command::Sensitivity(args) => sensitivity_cmd::run(&args),
         Command::Fit(args) => fit_cmd::run(&args),
-        Command::Robustness(args) => valid(robustness_cmd::run(&args)),
+        Command::Robustness(args) => robustness_cmd::run(&args),
         Command::Generate { specs, out, check } => valid(generate(specs, &out, check)),
         Command::Simulate(args) => valid(simulate_cmd::run(&args)),
         Command::Fmu(args) => valid(fmu_cmd::run(&args)),

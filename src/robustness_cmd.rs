@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use occupant_analysis::crash::CrashSettings;
+use occupant_analysis::crash::{CrashSettings, Validity};
 use occupant_analysis::identification::{replay_integrator, robustness, robustness_scenarios};
 
 use crate::fit_cmd::PARAMETER_FILE;
@@ -29,9 +29,14 @@ pub struct Args {
     /// Threads (0: one per core).
     #[arg(long, default_value_t = 0)]
     threads: usize,
+    /// Exit 0 even when a scenario's reference crash is flagged as outside the reference
+    /// model's range or implausible (the flags are still printed and reported); without it such
+    /// a run exits with status 3 after writing its files.
+    #[arg(long)]
+    allow_invalid: bool,
 }
 
-pub fn run(args: &Args) -> Result<(), String> {
+pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     let start = std::time::Instant::now();
     if !args.params_file.exists() {
         return Err(format!(
@@ -70,7 +75,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let rows = rows.map_err(|e| e.to_string())?;
 
     let mut csv = String::from(
-        "pulse,occupant,chest fitted [%],belt fitted [%],chest spec [%],belt spec [%]\n",
+        "pulse,occupant,chest fitted [%],belt fitted [%],chest spec [%],belt spec [%],reference flagged\n",
     );
     let mut table = String::new();
     for row in &rows {
@@ -81,9 +86,11 @@ pub fn run(args: &Args) -> Result<(), String> {
                 Err(_) => "failed".to_owned(),
             })
         });
+        let flagged = if row.validity.is_valid() { "no" } else { "yes" };
         let cells: Vec<String> = [s.pulse_label.clone(), s.occupant.name.to_owned()]
             .into_iter()
             .chain(errors)
+            .chain([flagged.to_owned()])
             .collect();
         writeln!(csv, "{}", cells.join(",")).map_err(|e| e.to_string())?;
         writeln!(table, "| `{}` | {} |", cells[0], cells[1..].join(" | "))
@@ -103,15 +110,26 @@ pub fn run(args: &Args) -> Result<(), String> {
         })
         .collect();
     out.text("robustness.csv", &csv)?;
+    let labels: Vec<String> = rows
+        .iter()
+        .map(|r| format!("`{}`, {}", r.scenario.pulse_label, r.scenario.occupant.name))
+        .collect();
+    let validities: Vec<(&str, &Validity)> = labels
+        .iter()
+        .zip(&rows)
+        .map(|(label, r)| (label.as_str(), &r.validity))
+        .collect();
+    let flagged = rows.iter().any(|r| !r.validity.is_valid());
     let summary = format!(
         "# Robustness of the fitted `{}` model\n\nEach scenario: the `{}` model's controlled \
          crash, replayed open loop on the design model with the fitted parameters \
          (`{}`) and with the spec's. Occupant sizes scale the segment masses and inertias of \
          both models (the geometry stays the 50th percentile's). {} scenarios in parallel, \
          {:.1} s. RMS error in % of the reference's peak (chest deceleration after CFC 180, \
-         belt displacement).\n\n\
-         | pulse | occupant | chest, fitted | belt, fitted | chest, spec | belt, spec |\n\
-         |---|---|---|---|---|---|\n{table}{}",
+         belt displacement); \"reference flagged\": the reference crash left the reference \
+         model's range or is implausible (\"Validity\", below).\n\n\
+         | pulse | occupant | chest, fitted | belt, fitted | chest, spec | belt, spec | reference flagged |\n\
+         |---|---|---|---|---|---|---|\n{table}{}{}",
         args.model,
         args.reference_model,
         args.params_file.display(),
@@ -121,7 +139,8 @@ pub fn run(args: &Args) -> Result<(), String> {
             String::new()
         } else {
             format!("\nFailed replays:\n\n{}", failures.concat())
-        }
+        },
+        crate::crash_cmd::validity_section(&validities, args.allow_invalid),
     );
     out.text("robustness.md", &summary)?;
     report::write(
@@ -139,7 +158,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     // not a failure) leaves the output directory as it was.
     crate::console::print(&summary)?;
     out.commit()?;
-    Ok(())
+    Ok(crate::crash_cmd::Status::of(flagged, args.allow_invalid))
 }
 
 /// The robustness page (beside the pipeline's `report.html` and the fit's page).

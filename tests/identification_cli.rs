@@ -181,6 +181,46 @@ fn robustness_needs_a_fit() {
     assert_eq!(files(&out), ["empty.txt"]);
 }
 
+/// Each scenario's reference crash is checked as `crash` checks its runs: the paper's unlimited
+/// controller drives the webbing faster than 20 m/s on the severe bundled pulses (and the
+/// reference model's energy balance opens past 1e-2 on some), so those rows say "yes" under
+/// "reference flagged", the summary lists the flags with their scenario, and the run exits 3
+/// (0 with `--allow-invalid`); the default pulse's crashes are valid for every size. The
+/// reference crashes do not depend on the design model's parameters.
+#[test]
+fn robustness_flags_the_scenarios_whose_reference_crash_is_flagged() {
+    let out = scratch("robustness_validity");
+    let params = out.join("fit.txt");
+    std::fs::write(&params, "k_seat = 6e4\n").unwrap();
+    let run = |extra: &[&str], dir: &str| {
+        let mut args = vec!["robustness", "--params-file", params.to_str().unwrap()];
+        args.extend(extra);
+        occupant_into(&args, &out.join(dir))
+    };
+    let flagged = run(&[], "flagged");
+    assert_eq!(flagged.status.code(), Some(3), "{}", stderr(&flagged));
+    let csv = std::fs::read_to_string(out.join("flagged/robustness.csv")).unwrap();
+    let summary = std::fs::read_to_string(out.join("flagged/robustness.md")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 21);
+    for row in &rows {
+        let yes = *row.last().unwrap() == "yes";
+        let listed = summary.contains(&format!("- `{}`, {}: ", row[0], row[1]));
+        assert_eq!(yes, listed, "{row:?}:\n{summary}");
+        if row[0].ends_with("frontal_15ms.csv") {
+            assert!(!yes, "{row:?}");
+        }
+    }
+    assert!(rows.iter().any(|r| *r.last().unwrap() == "yes"));
+    assert!(summary.contains("payout rate beyond"), "{summary}");
+    let allowed = run(&["--allow-invalid"], "allowed");
+    assert_eq!(allowed.status.code(), Some(0), "{}", stderr(&allowed));
+}
+
 /// The sensitivity analysis of the design model on the reference's inputs: a row per parameter
 /// and per element in the CSV, the flagged ones in the report, and the figure.
 #[test]

@@ -4,7 +4,10 @@
 
 use occupant_runtime::{Method, System};
 
-use crate::crash::{run_crash, CrashSettings, LabelledPulse, Pulse, PulseShape, Restraint};
+use crate::crash::{
+    check_validity, run_crash, CrashSettings, LabelledPulse, Pulse, PulseShape, Restraint,
+    Validity, ValidityLimits,
+};
 use crate::roles;
 
 use super::error::{IdentificationError, Result};
@@ -127,6 +130,9 @@ pub fn robustness_scenarios() -> crate::Result<Vec<Scenario>> {
 #[derive(Debug, Clone)]
 pub struct RobustnessRow {
     pub scenario: Scenario,
+    /// Whether the reference crash is within the reference model's range and plausible
+    /// ([`ValidityLimits::default`]): the replays are scored against it.
+    pub validity: Validity,
     /// Each design model's open-loop comparison (in the order given), or why it failed.
     pub comparisons: Vec<std::result::Result<Comparison, String>>,
 }
@@ -152,6 +158,7 @@ pub fn robustness(
             &Restraint::paper_controller(),
             settings,
         )?;
+        let validity = check_validity(&crash, &ValidityLimits::default());
         let data = crash_responses(&crash, &scenario.pulse_label)?;
         let comparisons = designs
             .iter()
@@ -163,6 +170,7 @@ pub fn robustness(
             .collect();
         Ok(RobustnessRow {
             scenario: scenario.clone(),
+            validity,
             comparisons,
         })
     };
