@@ -41,8 +41,9 @@ pub fn report(out: &Outputs, comparison: &LoopComparison) -> Result<String, Stri
                 };
                 writeln!(
                     s,
-                    "| {} | {:.1} | {:.1} | {:.3} | {:.0} | {} | {used} |",
+                    "| {}{} | {:.1} | {:.1} | {:.3} | {:.0} | {} | {used} |",
                     case.label(),
+                    mark(c),
                     c.peak,
                     c.a3ms,
                     c.excursion,
@@ -56,6 +57,7 @@ pub fn report(out: &Outputs, comparison: &LoopComparison) -> Result<String, Stri
             }
         }
     }
+    s += &footnote(ran(std::slice::from_ref(default), |_| true));
     s += "\nWhat the estimate costs against the ideal loop on every scenario: peak a_chest / a3ms in g (ideal), and the estimate loops' differences from it.\n\n| pulse | occupant | actuator | ideal | LTI estimate | EKF estimate |\n|---|---|---|---|---|---|\n";
     for outcome in outcomes {
         for limits in [ActuatorLimits::NONE, ActuatorLimits::PRODUCTION] {
@@ -69,7 +71,12 @@ pub fn report(out: &Outputs, comparison: &LoopComparison) -> Result<String, Stri
             };
             let ideal = find(Reading::Truth);
             let cost = |r: &Result<LoopCriteria, LoopFailure>| match (r, ideal) {
-                (Ok(c), Ok(i)) => format!("{:+.1} / {:+.1}", c.peak - i.peak, c.a3ms - i.a3ms),
+                (Ok(c), Ok(i)) => format!(
+                    "{:+.1} / {:+.1}{}",
+                    c.peak - i.peak,
+                    c.a3ms - i.a3ms,
+                    mark(c)
+                ),
                 (Err(e), _) => short(e),
                 (Ok(_), Err(_)) => "-".to_owned(),
             };
@@ -84,7 +91,7 @@ pub fn report(out: &Outputs, comparison: &LoopComparison) -> Result<String, Stri
                     "car"
                 },
                 match ideal {
-                    Ok(c) => format!("{:.1} / {:.1}", c.peak, c.a3ms),
+                    Ok(c) => format!("{:.1} / {:.1}{}", c.peak, c.a3ms, mark(c)),
                     Err(e) => short(e),
                 },
                 cost(find(Reading::Lti)),
@@ -93,7 +100,48 @@ pub fn report(out: &Outputs, comparison: &LoopComparison) -> Result<String, Stri
             .expect("a String");
         }
     }
+    s += &footnote(ran(outcomes, |case| {
+        matches!(case, LoopCase::Controlled { .. })
+    }));
     Ok(s)
+}
+
+/// The mark of a flagged run's figures in the tables.
+fn mark(criteria: &LoopCriteria) -> &'static str {
+    if criteria.validity.is_valid() {
+        ""
+    } else {
+        " †"
+    }
+}
+
+/// What the mark means, under a table of `runs` (those that ran), with how many it marks.
+fn footnote<'a>(runs: impl Iterator<Item = &'a LoopCriteria>) -> String {
+    let (mut total, mut flagged) = (0, 0);
+    for run in runs {
+        total += 1;
+        flagged += usize::from(!run.validity.is_valid());
+    }
+    if flagged == 0 {
+        return String::new();
+    }
+    format!(
+        "\n† {flagged} of these {total} runs are flagged: outside the range the model is meant \
+         for, or implausible (as `crash` flags a run: \"Validity\"); do not act on their \
+         figures. `estimate_in_loop.csv` names what each left (column `flagged`).\n"
+    )
+}
+
+/// The runs of `outcomes` that ran, of the cases `shown` selects.
+fn ran<'a>(
+    outcomes: &'a [ScenarioOutcome],
+    shown: fn(&LoopCase) -> bool,
+) -> impl Iterator<Item = &'a LoopCriteria> {
+    outcomes
+        .iter()
+        .flat_map(|o| &o.cases)
+        .filter(move |(case, _)| shown(case))
+        .filter_map(|(_, r)| r.as_ref().ok())
 }
 
 /// A failed run in a table cell: a divergence with its time, or "failed".
@@ -105,7 +153,7 @@ fn short(failure: &LoopFailure) -> String {
 }
 
 fn write_csv(out: &Outputs, outcomes: &[ScenarioOutcome]) -> Result<(), String> {
-    let mut csv = String::from("pulse,occupant,case,peak a_chest [g],a3ms [g],chest excursion [m],peak belt force [N],tracking [-],force used [-],force rate used [-],stroke used [-],energy balance [-],failure\n");
+    let mut csv = String::from("pulse,occupant,case,peak a_chest [g],a3ms [g],chest excursion [m],peak belt force [N],tracking [-],force used [-],force rate used [-],stroke used [-],energy balance [-],flagged,failure\n");
     for outcome in outcomes {
         for (case, result) in &outcome.cases {
             let head = format!(
@@ -117,15 +165,27 @@ fn write_csv(out: &Outputs, outcomes: &[ScenarioOutcome]) -> Result<(), String> 
             match result {
                 Ok(c) => {
                     let [f, r, st] = c.usage.fractions();
+                    let flags: Vec<&str> = c
+                        .validity
+                        .flags
+                        .iter()
+                        .map(|f| f.quantity.as_str())
+                        .collect();
                     writeln!(
                         csv,
-                        "{head},{},{},{},{},{},{f},{r},{st},{},",
-                        c.peak, c.a3ms, c.excursion, c.peak_belt_force, c.tracking, c.energy_error
+                        "{head},{},{},{},{},{},{f},{r},{st},{},{},",
+                        c.peak,
+                        c.a3ms,
+                        c.excursion,
+                        c.peak_belt_force,
+                        c.tracking,
+                        c.energy_error,
+                        flags.join("; ").replace(',', ";")
                     )
                 }
                 Err(e) => writeln!(
                     csv,
-                    "{head},,,,,,,,,,{}",
+                    "{head},,,,,,,,,,,{}",
                     e.message.replace([',', '\n'], ";")
                 ),
             }

@@ -84,6 +84,48 @@ fn pipeline_writes_every_artifact_and_a_consistent_summary() {
         json["outputs_z_y"],
         serde_json::json!(["a_chest_x", "x_belt"])
     );
+    loop_runs_are_flagged_by_their_own_figures(&out, &summary);
+}
+
+/// The estimate-in-the-loop runs are checked as `crash` checks its runs. Oracle: the figures
+/// `estimate_in_loop.csv` exports for each run, against the bounds of "Validity of a result": a
+/// chest excursion beyond the 0.30 m of travel, a CFC 180 chest peak beyond 120 g and a CFC 60
+/// belt force beyond 22.2 kN are flagged as such, and only then; the summary says how many of
+/// the runs its tables mark.
+fn loop_runs_are_flagged_by_their_own_figures(out: &std::path::Path, summary: &str) {
+    let csv = std::fs::read_to_string(out.join("estimate_in_loop.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let at = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (excursion, peak, force, flagged) = (
+        at("chest excursion [m]"),
+        at("peak a_chest [g]"),
+        at("peak belt force [N]"),
+        at("flagged"),
+    );
+    let (mut ran, mut marked) = (0, 0);
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        let Ok(x) = cells[excursion].parse::<f64>() else {
+            continue; // a run that failed
+        };
+        ran += 1;
+        let flags = cells[flagged];
+        marked += usize::from(!flags.is_empty());
+        for (value, bound, quantity) in [
+            (x, 0.30, "chest excursion"),
+            (cells[peak].parse().unwrap(), 120.0, "chest resultant"),
+            (cells[force].parse().unwrap(), 22_241.0, "belt force"),
+        ] {
+            assert_eq!(
+                value > bound,
+                flags.contains(quantity),
+                "{quantity} {value} against {bound}: {line}"
+            );
+        }
+    }
+    assert!(marked > 0 && marked < ran, "{marked} of {ran}");
+    assert!(summary.contains("runs are flagged"), "{summary}");
 }
 
 #[test]

@@ -14,9 +14,9 @@ use occupant_runtime::{System, Workspace};
 
 use crate::at_rest::linearize_at_rest;
 use crate::crash::{
-    run_crash, run_sampled_crash, settle, to_g, ActuatorLimits, ActuatorUsage, ClosedLoopError,
-    CrashResult, CrashSettings, Feedback, Pulse, Restraint, SampledController, TRACKING_START,
-    TYPICAL_LOAD_LIMIT,
+    check_validity, run_crash, run_sampled_crash, settle, to_g, ActuatorLimits, ActuatorUsage,
+    ClosedLoopError, CrashResult, CrashSettings, Feedback, Pulse, Restraint, SampledController,
+    Validity, ValidityLimits, TRACKING_START, TYPICAL_LOAD_LIMIT,
 };
 use crate::estimation::{
     ekf_observer, initial_estimate, EstimationSettings, LtiObserver, Observer, SensorNoise,
@@ -249,8 +249,9 @@ pub fn run_case(
     )
 }
 
-/// The criteria of one run (accelerations in g after CFC 180, forces in N).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The criteria of one run (accelerations in g after CFC 180, forces in N), and whether they
+/// can be acted on.
+#[derive(Debug, Clone, PartialEq)]
 pub struct LoopCriteria {
     /// Peak of the CFC 180 chest resultant (g).
     pub peak: f64,
@@ -267,10 +268,13 @@ pub struct LoopCriteria {
     pub usage: ActuatorUsage,
     /// The energy balance's largest residual relative to the run's energy scale.
     pub energy_error: f64,
+    /// The run's flags against [`ValidityLimits::default`] (as the crash checks its runs): a
+    /// loop the estimate drives out of the model's range is reported with its figures marked.
+    pub validity: Validity,
 }
 
 impl LoopCriteria {
-    /// The criteria of `run`.
+    /// The criteria of `run`, and its validity.
     pub fn of(run: &CrashResult) -> Result<Self, ClosedLoopError> {
         Ok(Self {
             peak: to_g(run.chest_peak()?),
@@ -280,6 +284,7 @@ impl LoopCriteria {
             tracking: run.tracking_error(TRACKING_START),
             usage: run.actuator_usage(),
             energy_error: run.energy_balance_error(),
+            validity: check_validity(run, &ValidityLimits::default()),
         })
     }
 }
