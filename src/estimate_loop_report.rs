@@ -133,10 +133,10 @@ fn footnote<'a>(runs: impl Iterator<Item = &'a LoopCriteria>) -> String {
 }
 
 /// The runs of `outcomes` that ran, of the cases `shown` selects.
-fn ran<'a>(
-    outcomes: &'a [ScenarioOutcome],
+fn ran(
+    outcomes: &[ScenarioOutcome],
     shown: fn(&LoopCase) -> bool,
-) -> impl Iterator<Item = &'a LoopCriteria> {
+) -> impl Iterator<Item = &LoopCriteria> {
     outcomes
         .iter()
         .flat_map(|o| &o.cases)
