@@ -10,6 +10,34 @@ use common::{occupant_into, refused, scratch, stderr};
 
 const RECORD: &str = "model-spec/pulses/nhtsa10146_camry.csv";
 
+/// A fit of a few iterations: what the tests of the fit's inputs and outputs need.
+const QUICK_FIT: [&str; 8] = [
+    "--starts",
+    "2",
+    "--refined",
+    "1",
+    "--explore-iterations",
+    "2",
+    "--max-iterations",
+    "2",
+];
+
+/// The record negated into `dir/ax.csv`: the vehicle's x acceleration, the lab's (SAE J211)
+/// sign, negative in a frontal crash.
+fn negated_record(dir: &std::path::Path) -> std::path::PathBuf {
+    let text =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(RECORD))
+            .unwrap();
+    let mut negated = String::from("t [s],ax [g]\n");
+    for line in text.lines().skip(1) {
+        let (t, a) = line.split_once(',').unwrap();
+        negated += &format!("{t},{}\n", -a.parse::<f64>().unwrap());
+    }
+    let file = dir.join("ax.csv");
+    std::fs::write(&file, negated).unwrap();
+    file
+}
+
 /// The number after `label` in `text`.
 fn number_after(text: &str, label: &str) -> f64 {
     let rest = &text[text
@@ -125,17 +153,7 @@ fn a_flagged_run_exits_3_unless_allowed_and_says_why() {
 fn the_record_in_the_wrong_sign_is_refused_with_how_to_flip_it() {
     // The lab's own sign: the vehicle's x acceleration (negative in a frontal crash).
     let dir = scratch("record-sign");
-    let text =
-        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(RECORD))
-            .unwrap();
-    let mut negated = String::from("t [s],ax [g]\n");
-    for line in text.lines().skip(1) {
-        let (t, a) = line.split_once(',').unwrap();
-        let a: f64 = a.parse().unwrap();
-        negated += &format!("{t},{}\n", -a);
-    }
-    let file = dir.join("ax.csv");
-    std::fs::write(&file, negated).unwrap();
+    let file = negated_record(&dir);
     let file = file.to_str().unwrap();
     let out = dir.join("out");
     let run = occupant_into(&["crash", "--pulse", file], &out);
@@ -214,26 +232,16 @@ fn fit_runs_on_the_record_and_on_reference_data_of_it() {
     // no belt channels), then its responses as reference data: a record's length, pre-trigger
     // and rebound through the replays both ways.
     let dir = scratch("record-fit");
-    let quick = [
-        "--starts",
-        "2",
-        "--refined",
-        "1",
-        "--explore-iterations",
-        "2",
-        "--max-iterations",
-        "2",
-    ];
     let first = dir.join("model");
     let mut args = vec!["fit", "--pulse", RECORD];
-    args.extend(quick);
+    args.extend(QUICK_FIT);
     let run = occupant_into(&args, &first);
     assert!(run.status.success(), "{}", stderr(&run));
     let fit = std::fs::read_to_string(first.join("fit.md")).unwrap();
     assert!(fit.contains("ISO/TS 18571"), "{fit}");
     let data = first.join("reference_responses.csv");
     let mut args = vec!["fit", "--reference-data", data.to_str().unwrap()];
-    args.extend(quick);
+    args.extend(QUICK_FIT);
     let run = occupant_into(&args, &dir.join("data"));
     assert!(run.status.success(), "{}", stderr(&run));
 }
@@ -322,20 +330,10 @@ fn a_crash_written_as_an_iso_mme_test_drives_a_crash_and_a_fit() {
 #[test]
 fn the_reference_crash_of_fit_and_sensitivity_is_checked_and_takes_the_pulse_sign() {
     let dir = scratch("reference-validity");
-    let quick = [
-        "--starts",
-        "2",
-        "--refined",
-        "1",
-        "--explore-iterations",
-        "2",
-        "--max-iterations",
-        "2",
-    ];
     let severe = "half-sine:40:0.08";
     let fit = |extra: &[&str], out: &str| {
         let mut args = vec!["fit"];
-        args.extend(quick);
+        args.extend(QUICK_FIT);
         args.extend(extra);
         let out = dir.join(out);
         let run = occupant_into(&args, &out);
@@ -373,17 +371,7 @@ fn the_reference_crash_of_fit_and_sensitivity_is_checked_and_takes_the_pulse_sig
         "{summary}"
     );
 
-    // The record negated: the vehicle's x acceleration, SAE J211's sign.
-    let text =
-        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(RECORD))
-            .unwrap();
-    let mut negated = String::from("t [s],ax [g]\n");
-    for line in text.lines().skip(1) {
-        let (t, a) = line.split_once(',').unwrap();
-        negated += &format!("{t},{}\n", -a.parse::<f64>().unwrap());
-    }
-    let file = dir.join("ax.csv");
-    std::fs::write(&file, negated).unwrap();
+    let file = negated_record(&dir);
     let file = file.to_str().unwrap();
     for command in ["fit", "sensitivity"] {
         let out = dir.join(format!("{command}-sign"));
