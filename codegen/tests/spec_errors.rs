@@ -85,9 +85,55 @@ const FREE_JOINT: &str = "  - name: free
     initial_position: [0.0, 0.5, 0.0]
 ";
 
+/// A small valid spatial spec: a tensor inertia, a spherical joint, a revolute about a tilted
+/// axis, a spring.
+const SPATIAL: &str = "\
+name: spatial_base
+space: spatial
+gravity: [0, 0, -9.81]
+ground:
+  points:
+    - {name: anchor, at: [0.2, 0.1, 0.0]}
+bodies:
+  - name: arm
+    mass: 1.0
+    inertia: {xx: 0.02, yy: 0.03, zz: 0.04, xy: 0.001}
+    com: [0, 0, -0.2]
+    points:
+      - {name: end, at: [0, 0, -0.4]}
+  - name: hand
+    mass: 0.5
+    inertia: {xx: 0.01, yy: 0.01, zz: 0.01}
+joints:
+  - name: shoulder
+    type: spherical
+    sequence: zyx
+    parent: ground
+    child: arm
+  - name: wrist
+    type: revolute
+    axis: [1, 1, 0]
+    parent: arm
+    child: hand
+    parent_point: end
+springs:
+  - {name: tie, from: ground.anchor, to: hand.origin, stiffness: 10.0}
+outputs:
+  - {name: hand_y, kind: position, point: hand.origin, component: y}
+";
+
 /// `BASE` with each `(find, replace)` applied in turn; each `find` must occur exactly once.
 fn variant(edits: &[(&str, &str)]) -> String {
-    let mut text = BASE.to_string();
+    edit(BASE, edits)
+}
+
+/// `SPATIAL` with each `(find, replace)` applied in turn.
+fn spatial(edits: &[(&str, &str)]) -> String {
+    edit(SPATIAL, edits)
+}
+
+fn edit(base: &str, edits: &[(&str, &str)]) -> String {
+    let mut text = base.to_string();
     for (find, replace) in edits {
         assert_eq!(
             text.matches(find).count(),
@@ -1262,4 +1308,89 @@ fn descriptions_are_derived_from_the_definitions() {
         &spec.outputs[0].description,
         &["translation (m) of cart along (1, 0)"],
     );
+}
+
+#[test]
+fn spatial_base_spec_is_valid() {
+    let spec = parse(SPATIAL).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = spec.coordinates.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["shoulder_rz", "shoulder_ry", "shoulder_rx", "wrist"]);
+    // The spring's rest length is measured in 3D: |(0.2, 0.1, 0) - (0, 0, -0.4)|.
+    let rest = spec.parameters.iter().find(|p| p.name == "tie_rest_length").unwrap();
+    assert!((rest.default - 0.21f64.sqrt()).abs() < 1e-12, "{}", rest.default);
+}
+
+#[test]
+fn spatial_vectors_have_three_components() {
+    let t = spatial(&[("com: [0, 0, -0.2]", "com: [0, -0.2]")]);
+    let loc = at(&t, "com: [0, -0.2]", "[");
+    rejects(&t, loc, "bodies[0].com", &["expected a vector [x, y, z]", "2 value(s)"]);
+}
+
+#[test]
+fn spatial_inertia_must_be_positive_definite() {
+    let t = spatial(&[("{xx: 0.01, yy: 0.01, zz: 0.01}", "{xx: 0.01, yy: 0.01, zz: 0.01, xy: 0.02}")]);
+    let loc = at(&t, "{xx: 0.01, yy: 0.01, zz: 0.01, xy", "{");
+    rejects(&t, loc, "bodies[1].inertia", &["positive definite", "-0.01"]);
+}
+
+#[test]
+fn spatial_inertia_must_satisfy_the_triangle_inequality() {
+    let t = spatial(&[("{xx: 0.01, yy: 0.01, zz: 0.01}", "{xx: 0.01, yy: 0.01, zz: 0.03}")]);
+    let loc = at(&t, "{xx: 0.01, yy: 0.01, zz: 0.03}", "{");
+    rejects(&t, loc, "bodies[1].inertia", &["triangle inequality", "0.03", "0.02"]);
+}
+
+#[test]
+fn spatial_inertia_is_a_tensor_and_planar_one_a_moment() {
+    let t = spatial(&[("{xx: 0.01, yy: 0.01, zz: 0.01}", "0.01")]);
+    let loc = at(&t, "inertia: 0.01", "0");
+    rejects(&t, loc, "bodies[1].inertia", &["tensor", "xx"]);
+    let t = variant(&[("inertia: 0.05", "inertia: {xx: 0.05, yy: 0.05, zz: 0.05}")]);
+    let loc = at(&t, "inertia: {xx: 0.05", "{");
+    rejects(&t, loc, "bodies[0].inertia", &["space: spatial"]);
+}
+
+#[test]
+fn spatial_revolute_needs_a_non_zero_axis() {
+    let t = spatial(&[("axis: [1, 1, 0]", "axis: [0, 0, 0]")]);
+    let loc = at(&t, "axis: [0, 0, 0]", "[");
+    rejects(&t, loc, "joints[1].axis", &["direction must not be zero"]);
+    let t = spatial(&[("    axis: [1, 1, 0]\n", "")]);
+    let loc = at(&t, "- name: wrist", "name");
+    rejects(&t, loc, "joints[1].axis", &["needs an axis"]);
+}
+
+#[test]
+fn rotation_sequences_are_checked() {
+    let t = spatial(&[("sequence: zyx", "sequence: zzx")]);
+    let loc = at(&t, "sequence: zzx", "zzx");
+    rejects(&t, loc, "joints[0].sequence", &["not a rotation sequence"]);
+    let t = spatial(&[("    sequence: zyx\n", "")]);
+    let loc = at(&t, "- name: shoulder", "name");
+    rejects(&t, loc, "joints[0].sequence", &["sequence: zyx"]);
+}
+
+#[test]
+fn spatial_joints_need_a_spatial_model() {
+    let t = variant(&[("    type: planar\n", "    type: spherical\n    sequence: zyx\n")]);
+    let loc = at(&t, "type: spherical", "spherical");
+    rejects(&t, loc, "joints[2].type", &["space: spatial"]);
+    let t = spatial(&[("type: spherical", "type: planar"), ("    sequence: zyx\n", "")]);
+    let loc = at(&t, "type: planar", "planar");
+    rejects(&t, loc, "joints[0].type", &["free"]);
+}
+
+#[test]
+fn planar_only_sections_are_refused_in_a_spatial_model() {
+    let t = spatial(&[("outputs:", "formulation: recursive\noutputs:")]);
+    let loc = at(&t, "formulation: recursive", "recursive");
+    rejects(&t, loc, "formulation", &["expanded"]);
+    let contact = "contacts:\n  - {name: c, body: arm, center: [0, 0, 0], radius: 0.1, surface: [ground.anchor, ground.anchor], stiffness: 1.0, damping: 1.0}\noutputs:";
+    let t = spatial(&[("outputs:", contact)]);
+    let loc = at(&t, "{name: c, body", "{");
+    rejects(&t, loc, "contacts[0]", &["planar only"]);
+    let t = variant(&[("component: z}", "component: y}")]);
+    let loc = at(&t, "component: y}", "y");
+    rejects(&t, loc, "outputs[1].component", &["no y component"]);
 }

@@ -621,6 +621,11 @@ mod math {
         sqrt(x * x + z * z)
     }
 
+    /// The length of a spatial vector (x, y, z), as `norm` is of a planar one.
+    pub fn norm3(x: f64, y: f64, z: f64) -> f64 {
+        sqrt(x * x + y * y + z * z)
+    }
+
     /// a / b, and 0 where b = 0: a length's derivative a / |v| along a component a is the
     /// zero subgradient at v = 0 (model-spec/README.md), where a / b would be 0 / 0. A NaN
     /// stays a NaN.

@@ -603,6 +603,8 @@ fn helper(f: Symbol) -> Result<&'static str, Error> {
         "atan2"
     } else if f == s.norm {
         "norm"
+    } else if f == s.norm3 {
+        "norm3"
     } else if f == s.div0 {
         "div0"
     } else {

@@ -634,7 +634,9 @@ fn roles(spec: &Spec) -> TokenStream {
             masses.sort_unstable();
             masses.dedup();
             for &b in bodies {
-                spec.bodies[b].inertia.parameters(&mut inertias);
+                for entry in &spec.bodies[b].inertia {
+                    entry.parameters(&mut inertias);
+                }
             }
             inertias.sort_unstable();
             inertias.dedup();

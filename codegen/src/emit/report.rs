@@ -11,7 +11,7 @@ use serde::Serialize;
 use symbolica::prelude::*;
 
 use super::expression::{ident, Printer, Scope};
-use crate::spec::{Component, CoordinateKind, OutputKind, Spec};
+use crate::spec::{Component, CoordinateKind, OutputKind, Space, Spec};
 use crate::symbolic::symbols::to_atom;
 use crate::symbolic::Equations;
 use crate::{Error, GENERATOR};
@@ -110,16 +110,47 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
             }
         };
         let m = factor(print(&to_atom(&body.mass))?);
-        let i = factor(print(&to_atom(&body.inertia))?);
-        let [vx, vz] = [&b.velocity[0], &b.velocity[1]].map(&mut print);
-        kinetic.push(Entry {
-            label: format!("{}: 1/2 {m} (vx^2 + vz^2) + 1/2 {i} omega^2, with", b.name),
-            expression: format!(
-                "vx = {}\n  vz = {}\n  omega = {}",
-                vx?,
-                vz?,
-                print(&b.omega)?
+        let inertia = body
+            .inertia
+            .iter()
+            .map(|x| print(&to_atom(x)).map(factor))
+            .collect::<Result<Vec<String>, Error>>()?;
+        let mut components = |vector: &[Atom], names: &[&str]| -> Result<Vec<String>, Error> {
+            names
+                .iter()
+                .zip(vector)
+                .map(|(name, x)| Ok(format!("{name} = {}", print(x)?)))
+                .collect()
+        };
+        let (label, lines) = match spec.space {
+            Space::Planar => (
+                format!("1/2 {m} (vx^2 + vz^2) + 1/2 {} omega^2", inertia[0]),
+                [
+                    components(&b.velocity, &["vx", "vz"])?,
+                    components(&b.omega, &["omega"])?,
+                ]
+                .concat(),
             ),
+            Space::Spatial => (
+                format!(
+                    "1/2 {m} (vx^2 + vy^2 + vz^2) + 1/2 omega . (I omega), I = [[{xx}, {xy}, {xz}], [{xy}, {yy}, {yz}], [{xz}, {yz}, {zz}]] in body axes",
+                    xx = inertia[0],
+                    yy = inertia[1],
+                    zz = inertia[2],
+                    xy = inertia[3],
+                    xz = inertia[4],
+                    yz = inertia[5]
+                ),
+                [
+                    components(&b.velocity, &["vx", "vy", "vz"])?,
+                    components(&b.omega, &["omega_x", "omega_y", "omega_z"])?,
+                ]
+                .concat(),
+            ),
+        };
+        kinetic.push(Entry {
+            label: format!("{}: {label}, with", b.name),
+            expression: lines.join("\n  "),
         });
         potential.push(Entry {
             label: format!("{}: gravity, -m g . r", b.name),
@@ -214,7 +245,7 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
             eq.energy_terms
                 .bodies
                 .iter()
-                .flat_map(|b| b.velocity.iter()),
+                .flat_map(|b| b.velocity.iter().chain(&b.omega)),
         )
         .chain(eq.energy_terms.springs.iter().map(|(_, e)| e))
         .collect();

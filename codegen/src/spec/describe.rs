@@ -4,6 +4,7 @@
 //! the spec gives it. Written into the generated metadata (`Input::description`,
 //! `Output::description`), the report and the FMU's modelDescription.xml.
 
+use super::expr::Expr;
 use super::model::*;
 
 /// Fills in the description of every input and output whose spec gives none.
@@ -29,7 +30,7 @@ struct Axes {
     /// `ground axes` or `vehicle axes (ground; x forward, z up)`.
     name: String,
     /// The field's direction d, if there is a field.
-    field: Option<[f64; 2]>,
+    field: Option<Vec<f64>>,
     /// The ground frame is a vehicle (the spec declares a crash pulse).
     vehicle: bool,
     /// Gravity points along -z.
@@ -38,17 +39,20 @@ struct Axes {
 
 impl Axes {
     fn new(spec: &Spec) -> Axes {
-        let gravity = pair(spec, &spec.gravity);
-        let field = spec.field.as_ref().map(|f| pair(spec, &f.direction));
+        let gravity = values(spec, &spec.gravity);
+        let field = spec.field.as_ref().map(|f| values(spec, &f.direction));
         let vehicle = spec.roles.crash_pulse.is_some();
         let mut words = Vec::new();
-        match field {
-            Some([x, z]) if vehicle && z == 0.0 => {
-                words.push(if x > 0.0 { "x forward" } else { "x rearward" })
+        match field.as_deref() {
+            Some([x, rest @ ..]) if vehicle && rest.iter().all(|c| *c == 0.0) => {
+                words.push(if *x > 0.0 { "x forward" } else { "x rearward" })
             }
             _ => {}
         }
-        let up = gravity[0] == 0.0 && gravity[1] < 0.0;
+        let up = match gravity.as_slice() {
+            [rest @ .., z] => rest.iter().all(|c| *c == 0.0) && *z < 0.0,
+            [] => false,
+        };
         if up {
             words.push("z up");
         }
@@ -85,15 +89,15 @@ fn input(spec: &Spec, i: usize) -> String {
                 parts.push("a force input that drives no load".to_owned());
             }
             for load in loads {
-                let d = pair(spec, &load.direction);
+                let d = values(spec, &load.direction);
                 let mut text = format!(
                     "force of load {}, applied at {} along {} in {}, positive along that direction",
                     load.name,
                     load.point.label,
-                    vector(d),
+                    vector(&d),
                     axes.name
                 );
-                if let Some(payout) = payout_sign(spec, &load.point, d) {
+                if let Some(payout) = payout_sign(spec, &load.point, &d) {
                     text.push_str(payout);
                 }
                 parts.push(text);
@@ -103,7 +107,7 @@ fn input(spec: &Spec, i: usize) -> String {
             if spec.roles.crash_pulse == Some(i) {
                 parts.push("the crash pulse (roles.crash_pulse)".to_owned());
             }
-            let d = axes.field.map_or("d".to_owned(), vector);
+            let d = axes.field.as_deref().map_or("d".to_owned(), vector);
             let frame = if axes.vehicle {
                 "the ground frame (the vehicle)"
             } else {
@@ -129,7 +133,10 @@ fn input(spec: &Spec, i: usize) -> String {
 /// `; positive pulls webbing back in against the belt payout` when the load's point moves with
 /// the belt payout (a translation whose child body carries the point, or one of its
 /// descendants): the sign of the load's direction along the payout's axis.
-fn payout_sign(spec: &Spec, point: &PointRef, direction: [f64; 2]) -> Option<&'static str> {
+fn payout_sign(spec: &Spec, point: &PointRef, direction: &[f64]) -> Option<&'static str> {
+    if spec.space == Space::Spatial {
+        return None;
+    }
     let payout = spec.roles.belt_payout?;
     let joint = spec.joints.iter().find(|j| j.coordinates == [payout])?;
     let JointKind::Prismatic { axis, frame } = &joint.kind else {
@@ -139,7 +146,8 @@ fn payout_sign(spec: &Spec, point: &PointRef, direction: [f64; 2]) -> Option<&'s
     while body != joint.child {
         body = spec.joints.iter().find(|j| j.child == body)?.parent?;
     }
-    let mut a = pair(spec, axis);
+    let a = values(spec, axis);
+    let mut a = [a[0], a[1]];
     if let (AxisFrame::Parent, Some(parent)) = (frame, joint.parent) {
         let (s, c) = angle(spec, parent).sin_cos();
         a = [c * a[0] - s * a[1], s * a[0] + c * a[1]];
@@ -164,9 +172,12 @@ fn angle(spec: &Spec, body: usize) -> f64 {
             break;
         };
         theta += match joint.kind {
-            JointKind::Revolute => spec.coordinates[joint.coordinates[0]].initial_position,
+            JointKind::Revolute { .. } => spec.coordinates[joint.coordinates[0]].initial_position,
             JointKind::Planar => spec.coordinates[joint.coordinates[2]].initial_position,
             JointKind::Prismatic { .. } => 0.0,
+            JointKind::Spherical { .. } | JointKind::Free { .. } => {
+                unreachable!("a planar body's angle: spherical and free joints are spatial")
+            }
         };
         at = joint.parent;
     }
@@ -190,7 +201,7 @@ fn output(spec: &Spec, i: usize) -> String {
                 Derivative::Velocity => "velocity",
                 Derivative::Acceleration => "acceleration",
             };
-            let relative = match (derivative, inertial, axes.field) {
+            let relative = match (derivative, inertial, axes.field.as_deref()) {
                 (Derivative::Acceleration, true, Some(d)) => format!(
                     " relative to inertial space (the ground frame's own acceleration -w {} \
                      included, gravity not: what an accelerometer reads)",
@@ -206,11 +217,19 @@ fn output(spec: &Spec, i: usize) -> String {
             let of = format!("the {what} of {}{relative}", point.label);
             match component {
                 Component::Resultant => parts.push(format!(
-                    "the magnitude sqrt(x^2 + z^2) of {of}: never negative, and where it is zero its \
-                     derivatives are the zero subgradient"
+                    "the magnitude {} of {of}: never negative, and where it is zero its \
+                     derivatives are the zero subgradient",
+                    match spec.space {
+                        Space::Planar => "sqrt(x^2 + z^2)",
+                        Space::Spatial => "sqrt(x^2 + y^2 + z^2)",
+                    }
                 )),
-                Component::X | Component::Z => {
-                    let axis = if *component == Component::X { "x" } else { "z" };
+                Component::X | Component::Y | Component::Z => {
+                    let axis = match component {
+                        Component::X => "x",
+                        Component::Y => "y",
+                        _ => "z",
+                    };
                     parts.push(format!("the {axis} component, in {axes_name}, of {of}"));
                     parts.push(sign(*derivative, axis, &axes, frame, point));
                 }
@@ -291,11 +310,39 @@ fn coordinate(spec: &Spec, c: usize) -> String {
         .map_or("ground", |b| spec.bodies[b].name.as_str());
     let child = &spec.bodies[joint.child].name;
     match &joint.kind {
-        JointKind::Revolute => format!(
+        JointKind::Revolute { axis: None } => format!(
             "the angle (rad) of {child} relative to {parent} at joint {}, positive turning +x \
              toward +z (counterclockwise)",
             joint.name
         ),
+        JointKind::Revolute { axis: Some(axis) } => format!(
+            "the angle (rad) of {child} relative to {parent} at joint {} about the axis {} in \
+             {parent}'s axes, positive turning right-handed about it",
+            joint.name,
+            vector(&values(spec, axis))
+        ),
+        JointKind::Spherical { sequence } | JointKind::Free { sequence } => {
+            let which = joint.coordinates.iter().position(|&k| k == c).unwrap_or(0);
+            let letters: String = sequence.iter().map(|&a| ['x', 'y', 'z'][a]).collect();
+            let translations = joint.coordinates.len() - 3;
+            if which < translations {
+                format!(
+                    "the {} translation (m) of {child}'s joint point from its point on {parent}, \
+                     in {parent}'s axes",
+                    ["x", "y", "z"][which]
+                )
+            } else {
+                let k = which - translations;
+                format!(
+                    "rotation {} of the sequence {letters} of {child} relative to {parent} at \
+                     joint {} (rad): about the {} axis of the frame turned by the rotations \
+                     before it, positive right-handed",
+                    k + 1,
+                    joint.name,
+                    letters.chars().nth(k).unwrap_or('?')
+                )
+            }
+        }
         JointKind::Prismatic { axis, frame } => {
             let axes = match (frame, joint.parent) {
                 (AxisFrame::Parent, Some(_)) => format!("{parent}'s"),
@@ -304,7 +351,7 @@ fn coordinate(spec: &Spec, c: usize) -> String {
             format!(
                 "the translation (m) of {child} along {} in {axes} axes at joint {}, positive \
                  along that direction",
-                vector(pair(spec, axis)),
+                vector(&values(spec, axis)),
                 joint.name
             )
         }
@@ -443,15 +490,16 @@ fn sentence(parts: Vec<String>) -> String {
     format!("{}{}.", first.unwrap_or_default(), chars.as_str())
 }
 
-/// A pair of expressions at the default parameters.
-fn pair(spec: &Spec, v: &Vec2) -> [f64; 2] {
+/// A vector of expressions at the default parameters.
+fn values(spec: &Spec, v: &[Expr]) -> Vec<f64> {
     let p: Vec<f64> = spec.parameters.iter().map(|p| p.default).collect();
-    [v[0].eval(&p), v[1].eval(&p)]
+    v.iter().map(|c| c.eval(&p)).collect()
 }
 
-/// `(0, -1)`.
-fn vector(v: [f64; 2]) -> String {
-    format!("({}, {})", number(v[0]), number(v[1]))
+/// `(0, -1)`, `(0, 0, 1)`.
+fn vector(v: &[f64]) -> String {
+    let parts: Vec<String> = v.iter().map(|&x| number(x)).collect();
+    format!("({})", parts.join(", "))
 }
 
 /// At most three decimals, without trailing zeros: `0.689`, `-1`, `0`.

@@ -7,7 +7,7 @@
 //! adds its own entries and moves no other's index.
 
 use super::expr::Expr;
-use super::model::{Contact, PointRef, Shape, Spec, Vec2};
+use super::model::{Contact, PointRef, Shape, Space, Spec, Vector};
 
 /// A drawn point, the i-th: its position is g[s + 2 i] (x) and g[s + 2 i + 1] (z), m, after the
 /// s scalars.
@@ -18,7 +18,7 @@ pub struct DrawnPoint {
     pub name: String,
     /// `None`: fixed to ground.
     pub body: Option<usize>,
-    pub local: Vec2,
+    pub local: Vector,
 }
 
 /// One scalar of g (they come first).
@@ -99,7 +99,7 @@ impl Drawing {
     }
 
     /// The index of the point named `name`, added if new.
-    fn point(&mut self, name: String, body: Option<usize>, local: &Vec2) -> usize {
+    fn point(&mut self, name: String, body: Option<usize>, local: &Vector) -> usize {
         if let Some(i) = self.points.iter().position(|p| p.name == name) {
             return i;
         }
@@ -123,9 +123,13 @@ impl Drawing {
 }
 
 /// The drawing of `spec`: bodies (in spec order, each with its centre of mass, its named points
-/// and its joints), contacts, springs and belts.
+/// and its joints), contacts, springs and belts. A spatial model has none yet: the layout (x
+/// and z per point, one angle per body) is the plane's.
 pub fn drawing(spec: &Spec) -> Drawing {
     let mut d = Drawing::default();
+    if spec.space == Space::Spatial {
+        return d;
+    }
     let mut bodies = Vec::new();
     for (b, body) in spec.bodies.iter().enumerate() {
         let com = d.point(format!("{}.com", body.name), Some(b), &body.com);

@@ -4,20 +4,42 @@
 
 use super::expr::Expr;
 
-/// A planar vector `[x, z]` of expressions.
-pub type Vec2 = [Expr; 2];
+/// A vector of expressions in the model's space: `[x, z]` in a planar model, `[x, y, z]` in a
+/// spatial one ([`Space`]).
+pub type Vector = Vec<Expr>;
+
+/// Where a model lives: the x-z plane (the default) or space.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Space {
+    /// Points `[x, z]`, one angle per body, a scalar inertia about the axis normal to the plane.
+    Planar,
+    /// Points `[x, y, z]`, a rotation matrix per body, a full inertia tensor.
+    Spatial,
+}
+
+impl Space {
+    /// The number of components of a point or vector.
+    pub fn dimension(self) -> usize {
+        match self {
+            Space::Planar => 2,
+            Space::Spatial => 3,
+        }
+    }
+}
 
 #[derive(Debug, Clone)]
 pub struct Spec {
     /// Model name: a lower-case identifier, also the generated module's name.
     pub name: String,
     pub description: String,
+    /// The plane or space.
+    pub space: Space,
     /// How the kinematics enter the equations.
     pub formulation: Formulation,
     /// SHA-256 of the spec file, hex.
     pub hash: String,
     /// Gravity in ground axes, m/s^2.
-    pub gravity: Vec2,
+    pub gravity: Vector,
     /// Run-time parameters, in the order of the generated parameter array.
     pub parameters: Vec<Parameter>,
     pub inputs: Vec<Input>,
@@ -110,19 +132,21 @@ pub struct Input {
 #[derive(Debug, Clone)]
 pub struct Field {
     pub input: usize,
-    pub direction: Vec2,
+    pub direction: Vector,
 }
 
 #[derive(Debug, Clone)]
 pub struct Body {
     pub name: String,
     pub mass: Expr,
-    /// Centroidal moment of inertia about the axis normal to the plane, kg m^2.
-    pub inertia: Expr,
+    /// Inertia about the centre of mass, kg m^2: planar, `[I]` about the axis normal to the
+    /// plane; spatial, the tensor's entries in body axes `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]`
+    /// (the matrix entries: `Ixy = -∫ x y dm`).
+    pub inertia: Vec<Expr>,
     /// Centre of mass in the body frame, m.
-    pub com: Vec2,
+    pub com: Vector,
     /// Named body-fixed points in the body frame, m.
-    pub points: Vec<(String, Vec2)>,
+    pub points: Vec<(String, Vector)>,
 }
 
 /// How body positions enter T, V and the element laws.
@@ -144,12 +168,32 @@ pub enum AxisFrame {
 
 #[derive(Debug, Clone)]
 pub enum JointKind {
-    /// One rotation coordinate: child frame = parent frame rotated by q.
-    Revolute,
+    /// One rotation coordinate: child frame = parent frame rotated by q, in a planar model about
+    /// the plane's normal (`axis` None), in a spatial one about the unit `axis` (parent frame,
+    /// which the rotation leaves fixed).
+    Revolute { axis: Option<Vector> },
     /// One translation coordinate along a unit axis fixed in the parent frame or in ground.
-    Prismatic { axis: Vec2, frame: AxisFrame },
+    Prismatic { axis: Vector, frame: AxisFrame },
     /// Floating in the plane: x, z (ground axes) and pitch; only from ground.
     Planar,
+    /// Spatial: three successive rotations about the axes `sequence` (0 x, 1 y, 2 z) of the
+    /// frame turned by the rotations before, `R = E_a(q1) E_b(q2) E_c(q3)`.
+    Spherical { sequence: [usize; 3] },
+    /// Spatial: three translations along the parent's axes, then a [`JointKind::Spherical`].
+    Free { sequence: [usize; 3] },
+}
+
+impl JointKind {
+    /// The kind as the spec writes it (`revolute`, `spherical`, ...).
+    pub fn label(&self) -> &'static str {
+        match self {
+            JointKind::Revolute { .. } => "revolute",
+            JointKind::Prismatic { .. } => "prismatic",
+            JointKind::Planar => "planar",
+            JointKind::Spherical { .. } => "spherical",
+            JointKind::Free { .. } => "free",
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -160,9 +204,9 @@ pub struct Joint {
     pub parent: Option<usize>,
     pub child: usize,
     /// Joint location in the parent frame (ground axes for ground), m.
-    pub parent_at: Vec2,
+    pub parent_at: Vector,
     /// Joint location in the child frame, m.
-    pub child_at: Vec2,
+    pub child_at: Vector,
     /// Indices into [`Spec::coordinates`].
     pub coordinates: Vec<usize>,
     /// Linear spring on the joint coordinate: stiffness (N/m or N m/rad) and rest value.
@@ -206,7 +250,7 @@ pub struct PointRef {
     pub label: String,
     /// `None` for ground.
     pub body: Option<usize>,
-    pub local: Vec2,
+    pub local: Vector,
 }
 
 #[derive(Debug, Clone)]
@@ -236,7 +280,7 @@ pub enum Shape {
 pub struct Contact {
     pub name: String,
     pub body: usize,
-    pub center: Vec2,
+    pub center: Vector,
     pub shape: Shape,
     /// Segment end points in ground; the free side is to the left of from -> to.
     pub surface: [PointRef; 2],
@@ -280,7 +324,7 @@ pub struct Load {
     pub input: usize,
     pub point: PointRef,
     /// Direction in ground axes; the force is `input * direction`, N.
-    pub direction: Vec2,
+    pub direction: Vector,
 }
 
 #[derive(Debug, Clone)]
@@ -337,6 +381,8 @@ impl Belt {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Component {
     X,
+    /// Spatial models only.
+    Y,
     Z,
     Resultant,
 }

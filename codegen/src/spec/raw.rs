@@ -41,7 +41,7 @@ impl<'de> Deserialize<'de> for Scalar {
 
 /// A scalar with its location in the file.
 pub type Value = Spanned<Scalar>;
-/// A pair `[x, z]` of scalars.
+/// A list of scalars: a pair `[x, z]` (or `[min, max]`), or a spatial model's `[x, y, z]`.
 pub type Pair = Spanned<Vec<Value>>;
 /// A name, or a `body.point` reference, with its location.
 pub type Name = Spanned<String>;
@@ -130,6 +130,7 @@ pub struct RawSpec {
     pub name: Name,
     #[serde(default)]
     pub description: String,
+    pub space: Option<Spanned<SpaceRaw>>,
     pub formulation: Option<Spanned<FormulationRaw>>,
     pub gravity: Option<Pair>,
     #[serde(default)]
@@ -225,17 +226,74 @@ pub struct RawGround {
     pub points: Vec<Spanned<RawPoint>>,
 }
 
+/// A body's inertia about its centre of mass: a number or expression (planar: the moment about
+/// the plane's normal), or a mapping of the tensor's entries in body axes (spatial).
+#[derive(Debug)]
+pub enum RawInertia {
+    Moment(Scalar),
+    Tensor(RawTensor),
+}
+
+impl<'de> Deserialize<'de> for RawInertia {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct InertiaVisitor;
+        impl<'de> Visitor<'de> for InertiaVisitor {
+            type Value = RawInertia;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number, an expression string or a mapping {xx, yy, zz, xy, xz, yz}")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<RawInertia, E> {
+                Ok(RawInertia::Moment(Scalar::Number(v)))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<RawInertia, E> {
+                Ok(RawInertia::Moment(Scalar::Number(v as f64)))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<RawInertia, E> {
+                Ok(RawInertia::Moment(Scalar::Number(v as f64)))
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<RawInertia, E> {
+                Ok(RawInertia::Moment(Scalar::Expression(v.to_owned())))
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, map: A) -> Result<RawInertia, A::Error> {
+                RawTensor::deserialize(de::value::MapAccessDeserializer::new(map))
+                    .map(RawInertia::Tensor)
+            }
+        }
+        deserializer.deserialize_any(InertiaVisitor)
+    }
+}
+
+/// The entries of an inertia tensor (kg m^2) in body axes, the matrix's own (`xy = -∫ x y dm`);
+/// the products of inertia default to 0.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTensor {
+    pub xx: Value,
+    pub yy: Value,
+    pub zz: Value,
+    pub xy: Option<Value>,
+    pub xz: Option<Value>,
+    pub yz: Option<Value>,
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawBody {
     pub name: Name,
     pub mass: Value,
-    pub inertia: Value,
+    pub inertia: Spanned<RawInertia>,
     pub com: Option<Pair>,
     #[serde(default)]
     pub points: Vec<Spanned<RawPoint>>,
     #[serde(default)]
     pub description: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SpaceRaw {
+    Planar,
+    Spatial,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
@@ -252,6 +310,8 @@ pub enum JointTypeRaw {
     Revolute,
     Prismatic,
     Planar,
+    Spherical,
+    Free,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -280,6 +340,8 @@ pub struct RawJoint {
     pub child_point: Option<Spanned<Location>>,
     pub axis: Option<Pair>,
     pub axis_frame: Option<Spanned<AxisFrameRaw>>,
+    /// The rotation sequence of a spherical or free joint (`zyx`).
+    pub sequence: Option<Spanned<String>>,
     pub coordinates: Option<Spanned<Vec<Name>>>,
     pub spring: Option<Spanned<RawSpringLaw>>,
     pub damping: Option<Value>,
@@ -391,6 +453,7 @@ pub enum OutputKindRaw {
 #[serde(rename_all = "snake_case")]
 pub enum ComponentRaw {
     X,
+    Y,
     Z,
     Resultant,
 }

@@ -9,7 +9,8 @@
 use symbolica::prelude::*;
 
 use super::graph::Graph;
-use super::kinematics::{dot2, norm2, rotate, sub2, vec2, Kinematics, V2};
+use super::kinematics::{dot2, rotate, sub2, vec2, Kinematics, V2};
+use super::placement::{self, norm, Placement};
 use super::symbols::{symbols, to_atom};
 use crate::spec::expr::Expr;
 use crate::spec::{Belt, BeltCompliance, Contact, ContactElastic, Shape, Spec, Spring};
@@ -34,12 +35,12 @@ pub struct SpringForce {
     pub damper: Atom,
 }
 
-pub fn spring(k: &Kinematics, graph: &mut Graph, s: &Spring) -> SpringForce {
-    let d = sub2(&k.position_of(&s.to), &k.position_of(&s.from));
+pub fn spring(k: &dyn Placement, graph: &mut Graph, s: &Spring) -> SpringForce {
+    let d = placement::sub(&k.point_of(&s.to), &k.point_of(&s.from));
     let name = &s.name;
     // The energy in the named length: V's derivatives are chain-ruled through it, as the
     // length's derivatives (the zero subgradient at zero length, `norm`).
-    let length = graph.define(&format!("{name}_length"), norm2(&d));
+    let length = graph.define(&format!("{name}_length"), norm(&d));
     let stretch = &length - &to_atom(&s.rest_length);
     let stiffness = to_atom(&s.stiffness);
     let energy = Atom::num((1, 2)) * &stiffness * &stretch * &stretch;
@@ -79,7 +80,7 @@ pub fn contact(k: &Kinematics, graph: &mut Graph, c: &Contact, q: &mut [Atom]) -
     let a = vec2(&c.surface[0].local);
     let b = vec2(&c.surface[1].local);
     let ab = sub2(&b, &a);
-    let length = norm2(&ab);
+    let length = norm(&ab);
     let t = [&ab[0] / &length, &ab[1] / &length];
     let n: V2 = [-&t[1], t[0].clone()];
     let center = k.position(Some(c.body), &vec2(&c.center));
@@ -218,7 +219,7 @@ pub fn belt(k: &Kinematics, graph: &mut Graph, belt: &Belt, initial_cross: &[f64
     let segments: Vec<Atom> = vectors
         .iter()
         .enumerate()
-        .map(|(i, d)| graph.define(&format!("{name}_segment{i}_length"), norm2(d)))
+        .map(|(i, d)| graph.define(&format!("{name}_segment{i}_length"), norm(d)))
         .collect();
     let pulleys = belt.pulleys();
     // Span j runs from pulley j-1 (or the driven end) to pulley j (or the anchor).
@@ -351,10 +352,10 @@ fn pulley_name(belt: &Belt, i: usize) -> &str {
 }
 
 /// Generalized force of a force (ground axes) applied at a point.
-pub fn point_force(graph: &mut Graph, position: &V2, force: &V2, q: &mut [Atom]) {
+pub fn point_force(graph: &mut Graph, position: &[Atom], force: &[Atom], q: &mut [Atom]) {
     let s = symbols();
     for (i, qi) in q.iter_mut().enumerate() {
-        for c in 0..2 {
+        for c in 0..position.len() {
             let d = graph.derivative(&position[c], s.q[i]);
             if !d.is_zero() {
                 *qi = &*qi + &(&force[c] * &d);
@@ -364,17 +365,17 @@ pub fn point_force(graph: &mut Graph, position: &V2, force: &V2, q: &mut [Atom])
 }
 
 /// Gravity's potential -sum m g.r and the field's potential sum m d.r (times w).
-pub fn mass_potentials(k: &Kinematics, spec: &Spec) -> (Atom, Atom) {
-    let gravity = vec2(&spec.gravity);
-    let direction = spec.field.as_ref().map(|f| vec2(&f.direction));
+pub fn mass_potentials(k: &dyn Placement, spec: &Spec) -> (Atom, Atom) {
+    let gravity = placement::vector(&spec.gravity);
+    let direction = spec.field.as_ref().map(|f| placement::vector(&f.direction));
     let mut v = Atom::num(0);
     let mut phi = Atom::num(0);
     for (b, body) in spec.bodies.iter().enumerate() {
-        let r = k.position(Some(b), &vec2(&body.com));
+        let r = k.point(Some(b), &placement::vector(&body.com));
         let m = to_atom(&body.mass);
-        v = &v - &(&m * &dot2(&gravity, &r));
+        v = &v - &(&m * &placement::dot(&gravity, &r));
         if let Some(d) = &direction {
-            phi = &phi + &(&m * &dot2(d, &r));
+            phi = &phi + &(&m * &placement::dot(d, &r));
         }
     }
     (v.expand(), phi.expand())

@@ -65,7 +65,7 @@ pub struct Graph {
 const RESERVED: &[&str] = &[
     "p", "q", "qd", "qdd", "u", "m", "k", "qnc", "f", "y", "e", "z", "df_dq", "df_dqd", "df_du",
     "dma_dq", "dy_dq", "dy_dqd", "dy_dqdd", "dy_du", "sin", "cos", "sqrt", "exp", "ln", "abs",
-    "max0", "step", "atan2", "powi", "powf", "norm", "div0",
+    "max0", "step", "atan2", "powi", "powf", "norm", "norm3", "div0",
 ];
 
 impl Graph {
@@ -230,7 +230,7 @@ impl Graph {
         let AtomView::Fun(call) = definition.as_view() else {
             return definition.derivative(x);
         };
-        if call.get_symbol() != s.norm {
+        if call.get_symbol() != s.norm && call.get_symbol() != s.norm3 {
             return definition.derivative(x);
         }
         let length = Atom::var(self.definitions[k].symbol);

@@ -12,8 +12,10 @@
 use symbolica::prelude::*;
 
 use super::graph::Graph;
+use super::placement::Placement;
 use super::symbols::{symbols, to_atom};
-use crate::spec::{AxisFrame, Formulation, JointKind, PointRef, Spec, Vec2};
+use crate::spec::expr::Expr;
+use crate::spec::{AxisFrame, Formulation, JointKind, PointRef, Spec};
 
 /// A planar vector of expressions `[x, z]`.
 pub type V2 = [Atom; 2];
@@ -65,7 +67,7 @@ struct Recursive {
     origins: Vec<V2>,
 }
 
-pub fn vec2(v: &Vec2) -> V2 {
+pub fn vec2(v: &[Expr]) -> V2 {
     [to_atom(&v[0]), to_atom(&v[1])]
 }
 
@@ -90,7 +92,7 @@ impl Kinematics {
             let mut offset = FrameSum::default();
             offset.add_term(parent_frame, vec2(&joint.parent_at));
             let child_frame = match &joint.kind {
-                JointKind::Revolute => {
+                JointKind::Revolute { .. } => {
                     let q = Atom::var(s.q[joint.coordinates[0]]);
                     k.angles.push((&k.angles[parent_frame] + &q).expand());
                     k.angles.len() - 1
@@ -111,6 +113,9 @@ impl Kinematics {
                     offset.add_term(0, [Atom::var(s.q[c[0]]), Atom::var(s.q[c[1]])]);
                     k.angles.push(Atom::var(s.q[c[2]]));
                     k.angles.len() - 1
+                }
+                JointKind::Spherical { .. } | JointKind::Free { .. } => {
+                    unreachable!("validated: spherical and free joints are spatial")
                 }
             };
             let child_at = vec2(&joint.child_at);
@@ -304,13 +309,13 @@ pub fn sub2(a: &V2, b: &V2) -> V2 {
     [&a[0] - &b[0], &a[1] - &b[1]]
 }
 
-/// |v|: `norm(x, z)`, whose derivative is the zero subgradient at v = 0 (`symbols.rs`), or for
-/// a constant v (a contact's surface) sqrt(v.v), which is a number.
-pub fn norm2(v: &V2) -> Atom {
-    if v.iter().all(|c| c.get_all_symbols(false).is_empty()) {
-        function!(Symbol::SQRT, dot2(v, v).expand())
-    } else {
-        let [x, z] = v.clone().map(|c| c.expand());
-        symbols().norm(x, z)
+impl Placement for Kinematics {
+    fn point(&self, body: Option<usize>, local: &[Atom]) -> Vec<Atom> {
+        self.position(body, &[local[0].clone(), local[1].clone()])
+            .to_vec()
+    }
+
+    fn in_body_axes(&self, body: usize, v: &[Atom]) -> Vec<Atom> {
+        rotate(&(-self.body_angle(body)), &[v[0].clone(), v[1].clone()]).to_vec()
     }
 }

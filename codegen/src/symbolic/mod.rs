@@ -4,6 +4,8 @@
 mod elements;
 pub mod graph;
 pub mod kinematics;
+pub mod placement;
+pub mod spatial;
 pub mod symbols;
 
 use std::collections::HashMap;
@@ -11,8 +13,12 @@ use std::collections::HashMap;
 use symbolica::prelude::*;
 
 use crate::spec::drawing::Scalar;
-use crate::spec::{self, Component, Derivative, Element, Formulation, Frame, OutputKind, Spec};
+use crate::spec::{
+    self, Component, Derivative, Element, Formulation, Frame, OutputKind, Space, Spec,
+};
 use kinematics::{vec2, Kinematics};
+use placement::{axes, dot, vector, Placement};
+use spatial::Spatial;
 use symbols::{symbols, to_atom};
 
 /// The equations of one model, as expressions in q, v (= qd), a (= qdd), p and u, with every
@@ -57,10 +63,10 @@ pub struct EnergyTerms {
 /// One body's share of T and of the gravitational V.
 pub struct BodyEnergy {
     pub name: String,
-    /// Velocity of the centre of mass in ground axes, m/s.
-    pub velocity: [Atom; 2],
-    /// Angular velocity, rad/s.
-    pub omega: Atom,
+    /// Velocity of the centre of mass in ground axes, m/s: `[x, z]` or `[x, y, z]`.
+    pub velocity: Vec<Atom>,
+    /// Angular velocity, rad/s: planar `[omega]`, spatial `[x, y, z]` in body axes.
+    pub omega: Vec<Atom>,
     /// -m g . r_com, J.
     pub gravity: Atom,
 }
@@ -78,12 +84,18 @@ pub fn derive(spec: &Spec) -> Equations {
         &s.u[..spec.inputs.len()],
     );
     let mut graph = graph::Graph::new(base_names(spec));
-    let k = crate::timing::stage("kinematics", || Kinematics::new(spec, &mut graph));
-    let (kinetic, bodies) =
-        crate::timing::stage("kinetic energy", || kinetic_energy(spec, &k, &mut graph));
+    let frames = crate::timing::stage("kinematics", || match spec.space {
+        Space::Planar => Frames::Planar(Kinematics::new(spec, &mut graph)),
+        Space::Spatial => Frames::Spatial(Spatial::new(spec, &mut graph)),
+    });
+    let placement = frames.placement();
+    let (kinetic, bodies) = crate::timing::stage("kinetic energy", || match &frames {
+        Frames::Planar(k) => kinetic_energy(spec, k, &mut graph),
+        Frames::Spatial(k) => spatial_kinetic_energy(spec, k, &mut graph),
+    });
 
     // Potential energy: gravity, joint springs, point-to-point springs.
-    let (gravity, field_potential) = elements::mass_potentials(&k, spec);
+    let (gravity, field_potential) = elements::mass_potentials(placement, spec);
     let mut potential = gravity;
     let mut springs = Vec::new();
     let mut qnc = vec![Atom::num(0); nq];
@@ -102,7 +114,7 @@ pub fn derive(spec: &Spec) -> Equations {
     let mut element_forces = Vec::new();
     let mut friction_powers = Vec::new();
     for spring in &spec.springs {
-        let f = elements::spring(&k, &mut graph, spring);
+        let f = elements::spring(placement, &mut graph, spring);
         potential = &potential + &f.energy;
         springs.push((format!("spring {}", spring.name), f.energy.clone()));
         elements::along_gradient(&mut graph, &f.length, &f.damper, &mut qnc);
@@ -110,40 +122,15 @@ pub fn derive(spec: &Spec) -> Equations {
     }
     let potential = potential.expand();
 
-    // Non-conservative forces: contacts, belts, loads, the acceleration field.
-    for (i, contact) in spec.contacts.iter().enumerate() {
-        let f = elements::contact(&k, &mut graph, contact, &mut qnc);
-        elements::along_gradient(&mut graph, &f.penetration, &f.force, &mut qnc);
-        element_forces.push((Element::Contact(i), vec![f.force]));
-        if let Some(power) = f.friction_power {
-            friction_powers.push((Element::Contact(i), power));
-        }
-    }
-    for (i, belt) in spec.belts.iter().enumerate() {
-        let crosses: Vec<f64> = belt
-            .pulleys()
-            .iter()
-            .map(|&j| {
-                let [a, p, b] =
-                    [j - 1, j, j + 1].map(|n| spec::position(spec, &belt.path[n].point));
-                (p[0] - a[0]) * (b[1] - p[1]) - (p[1] - a[1]) * (b[0] - p[0])
-            })
-            .collect();
-        let f = elements::belt(&k, &mut graph, belt, &crosses);
-        for (length, tension) in &f.pulls {
-            elements::along_gradient(&mut graph, length, tension, &mut qnc);
-        }
-        for (i, friction) in &f.slip_friction {
-            qnc[*i] = &qnc[*i] - friction;
-        }
-        element_forces.push((Element::Belt(i), f.tensions));
-        friction_powers.push((Element::Belt(i), f.friction_power));
+    // Non-conservative forces: contacts and belts (planar), loads, the acceleration field.
+    if let Frames::Planar(k) = &frames {
+        planar_elements(spec, k, &mut graph, &mut element_forces, &mut friction_powers, &mut qnc);
     }
     for load in &spec.loads {
-        let r = k.position_of(&load.point);
-        let d = vec2(&load.direction);
+        let r = placement.point_of(&load.point);
         let u = Atom::var(s.u[load.input]);
-        elements::point_force(&mut graph, &r, &[&d[0] * &u, &d[1] * &u], &mut qnc);
+        let force: Vec<Atom> = vector(&load.direction).iter().map(|d| d * &u).collect();
+        elements::point_force(&mut graph, &r, &force, &mut qnc);
     }
     let field_input = spec.field.as_ref().map(|f| Atom::var(s.u[f.input]));
     if let Some(w) = &field_input {
@@ -154,7 +141,6 @@ pub fn derive(spec: &Spec) -> Equations {
             }
         }
     }
-
     // Lagrange: M_ij = d2T/dv_i dv_j; k_i = dT/dq_i - sum_j d2T/dv_i dq_j v_j - dV/dq_i.
     let momenta: Vec<Atom> = crate::timing::stage("momenta", || {
         (0..nq)
@@ -179,7 +165,12 @@ pub fn derive(spec: &Spec) -> Equations {
                 e.expand()
             })
             .collect(),
-        Formulation::Recursive => kane_bias(spec, &k, &mut graph, &potential),
+        Formulation::Recursive => {
+            let Frames::Planar(k) = &frames else {
+                unreachable!("validated: a spatial model is expanded")
+            };
+            kane_bias(spec, k, &mut graph, &potential)
+        }
     });
     let inertial: Vec<Atom> = momenta
         .iter()
@@ -206,7 +197,7 @@ pub fn derive(spec: &Spec) -> Equations {
         .map(|o| {
             output(
                 spec,
-                &k,
+                placement,
                 &mut graph,
                 &element_forces,
                 &friction_powers,
@@ -223,7 +214,10 @@ pub fn derive(spec: &Spec) -> Equations {
             graph.jacobian(&outputs, u),
         ]
     });
-    let drawing = crate::timing::stage("drawing", || drawing(spec, &k, &element_forces));
+    let drawing = crate::timing::stage("drawing", || match &frames {
+        Frames::Planar(k) => drawing(spec, k, &element_forces),
+        Frames::Spatial(_) => Vec::new(),
+    });
     Equations {
         drawing,
         graph,
@@ -239,6 +233,61 @@ pub fn derive(spec: &Spec) -> Equations {
         inertial_jacobian,
         outputs,
         output_jacobians,
+    }
+}
+
+/// The kinematics of a planar or a spatial model.
+enum Frames {
+    Planar(Kinematics),
+    Spatial(Spatial),
+}
+
+impl Frames {
+    fn placement(&self) -> &dyn Placement {
+        match self {
+            Frames::Planar(k) => k,
+            Frames::Spatial(k) => k,
+        }
+    }
+}
+
+/// The contacts' and belts' generalized forces (planar models only), their forces and
+/// friction powers for the outputs.
+fn planar_elements(
+    spec: &Spec,
+    k: &Kinematics,
+    graph: &mut graph::Graph,
+    element_forces: &mut Vec<(Element, Vec<Atom>)>,
+    friction_powers: &mut Vec<(Element, Atom)>,
+    qnc: &mut [Atom],
+) {
+    for (i, contact) in spec.contacts.iter().enumerate() {
+        let f = elements::contact(k, graph, contact, qnc);
+        elements::along_gradient(graph, &f.penetration, &f.force, qnc);
+        element_forces.push((Element::Contact(i), vec![f.force]));
+        if let Some(power) = f.friction_power {
+            friction_powers.push((Element::Contact(i), power));
+        }
+    }
+    for (i, belt) in spec.belts.iter().enumerate() {
+        let crosses: Vec<f64> = belt
+            .pulleys()
+            .iter()
+            .map(|&j| {
+                let [a, p, b] =
+                    [j - 1, j, j + 1].map(|n| spec::position(spec, &belt.path[n].point));
+                (p[0] - a[0]) * (b[1] - p[1]) - (p[1] - a[1]) * (b[0] - p[0])
+            })
+            .collect();
+        let f = elements::belt(k, graph, belt, &crosses);
+        for (length, tension) in &f.pulls {
+            elements::along_gradient(graph, length, tension, qnc);
+        }
+        for (i, friction) in &f.slip_friction {
+            qnc[*i] = &qnc[*i] - friction;
+        }
+        element_forces.push((Element::Belt(i), f.tensions));
+        friction_powers.push((Element::Belt(i), f.friction_power));
     }
 }
 
@@ -266,10 +315,13 @@ fn drawing(spec: &Spec, k: &Kinematics, element_forces: &[(Element, Vec<Atom>)])
     g
 }
 
-/// The centre of mass of a body as the intermediates `{name}_com_x`, `{name}_com_z`.
-fn centre(graph: &mut graph::Graph, name: &str, position: &[Atom; 2]) -> [Atom; 2] {
-    [("x", &position[0]), ("z", &position[1])]
+/// The centre of mass of a body as the intermediates `{name}_com_x`, (`_y`,) `{name}_com_z`.
+fn centre(graph: &mut graph::Graph, name: &str, position: &[Atom]) -> Vec<Atom> {
+    axes(position.len())
+        .iter()
+        .zip(position)
         .map(|(axis, x)| graph.define(&format!("{name}_com_{axis}"), x.expand()))
+        .collect()
 }
 
 /// k of the recursive formulation: Lagrange's `dT/dq_i - d/dt(dT/dqd_i) - dV/dq_i` with the
@@ -286,10 +338,13 @@ fn kane_bias(spec: &Spec, k: &Kinematics, graph: &mut graph::Graph, potential: &
         .collect();
     for (b, body) in spec.bodies.iter().enumerate() {
         let r = centre(graph, &body.name, &k.position(Some(b), &vec2(&body.com)));
-        let c = r.clone().map(|x| {
-            let v = graph.along_velocities(&x);
-            graph.along_velocities(&v)
-        });
+        let c: Vec<Atom> = r
+            .iter()
+            .map(|x| {
+                let v = graph.along_velocities(x);
+                graph.along_velocities(&v)
+            })
+            .collect();
         let m = to_atom(&body.mass);
         for (i, k_i) in bias.iter_mut().enumerate() {
             let jx = graph.derivative(&r[0], s.q[i]);
@@ -338,24 +393,56 @@ fn kinetic_energy(
         let (speed_squared, velocity) = match spec.formulation {
             Formulation::Expanded => {
                 let v = k.velocity(&k.body_point(Some(b), &com));
-                (k.dot(&v, &v), k.world(&v))
+                (k.dot(&v, &v), k.world(&v).to_vec())
             }
             Formulation::Recursive => {
                 // The centre `{body}_com_x`, `_z` and its velocity `{body}_com_x_rate`, ...
-                let v = centre(graph, &body.name, &position).map(|x| graph.along_velocities(&x));
-                (kinematics::dot2(&v, &v), v)
+                let v: Vec<Atom> = centre(graph, &body.name, &position)
+                    .iter()
+                    .map(|x| graph.along_velocities(x))
+                    .collect();
+                (dot(&v, &v), v)
             }
         };
         let omega = k.time_derivative(k.body_angle(b));
         let mass = to_atom(&body.mass);
         let translational = &mass * speed_squared;
-        let rotational = to_atom(&body.inertia) * &omega * &omega;
+        let rotational = to_atom(&body.inertia[0]) * &omega * &omega;
+        kinetic = &kinetic + &(Atom::num((1, 2)) * (translational + rotational));
+        bodies.push(BodyEnergy {
+            name: body.name.clone(),
+            velocity,
+            omega: vec![omega],
+            gravity: (-(&mass * &kinematics::dot2(&gravity, &position))).expand(),
+        });
+    }
+    (kinetic.expand(), bodies)
+}
+
+/// T of a spatial model: `1/2 m v.v + 1/2 omega . (I omega)` per body, v the velocity of the
+/// centre (the rate of `{body}_com_x`, ...), omega the angular velocity in body axes, where the
+/// tensor I is constant. Also each body's terms, for the report.
+fn spatial_kinetic_energy(
+    spec: &Spec,
+    k: &Spatial,
+    graph: &mut graph::Graph,
+) -> (Atom, Vec<BodyEnergy>) {
+    let gravity = vector(&spec.gravity);
+    let mut kinetic = Atom::num(0);
+    let mut bodies = Vec::new();
+    for (b, body) in spec.bodies.iter().enumerate() {
+        let position = centre(graph, &body.name, &k.point(Some(b), &vector(&body.com)));
+        let velocity: Vec<Atom> = position.iter().map(|x| graph.along_velocities(x)).collect();
+        let omega = k.omega(b).to_vec();
+        let mass = to_atom(&body.mass);
+        let translational = &mass * dot(&velocity, &velocity);
+        let rotational = spatial::rotational(&vector(&body.inertia), &omega);
         kinetic = &kinetic + &(Atom::num((1, 2)) * (translational + rotational));
         bodies.push(BodyEnergy {
             name: body.name.clone(),
             velocity,
             omega,
-            gravity: (-(&mass * &kinematics::dot2(&gravity, &position))).expand(),
+            gravity: (-(&mass * &dot(&gravity, &position))).expand(),
         });
     }
     (kinetic.expand(), bodies)
@@ -363,7 +450,7 @@ fn kinetic_energy(
 
 fn output(
     spec: &Spec,
-    k: &Kinematics,
+    k: &dyn Placement,
     graph: &mut graph::Graph,
     element_forces: &[(Element, Vec<Atom>)],
     friction_powers: &[(Element, Atom)],
@@ -390,7 +477,7 @@ fn output(
             frame,
             inertial,
         } => {
-            let mut r = k.position_of(point);
+            let mut r = k.point_of(point);
             let steps = match derivative {
                 Derivative::Position => 0,
                 Derivative::Velocity => 1,
@@ -398,25 +485,37 @@ fn output(
             };
             let nq = spec.coordinates.len();
             for _ in 0..steps {
-                r = r.map(|x| graph.time_derivative(&x, nq).expand());
+                r = r
+                    .iter()
+                    .map(|x| graph.time_derivative(x, nq).expand())
+                    .collect();
             }
             if let (true, Some(w), Some(field)) = (*inertial, field_input, &spec.field) {
                 // The field m w d is the inertial force of a frame accelerating by -w d.
-                let d = vec2(&field.direction);
-                r = [&r[0] - &(w * &d[0]), &r[1] - &(w * &d[1])];
+                let d = vector(&field.direction);
+                r = r.iter().zip(&d).map(|(x, d)| x - &(w * d)).collect();
             }
             if let (Frame::Body, Some(b)) = (frame, point.body) {
-                r = kinematics::rotate(&(-k.body_angle(b)), &r);
+                r = k.in_body_axes(b, &r);
             }
+            let last = r.len() - 1;
             match component {
                 Component::X => r[0].expand(),
-                Component::Z => r[1].expand(),
+                Component::Y => r[1].expand(),
+                Component::Z => r[last].expand(),
                 Component::Resultant => {
                     // Named components and the resultant itself: its Jacobian refers to them,
                     // and is the zero subgradient where the vector is zero (`norm`).
-                    let [x, z] = [("x", &r[0]), ("z", &r[1])]
-                        .map(|(axis, c)| graph.define(&format!("{}_{axis}", o.name), c.expand()));
-                    graph.define(&o.name, s.norm(x, z))
+                    let named: Vec<Atom> = axes(r.len())
+                        .iter()
+                        .zip(&r)
+                        .map(|(axis, c)| graph.define(&format!("{}_{axis}", o.name), c.expand()))
+                        .collect();
+                    let length = match named.as_slice() {
+                        [x, z] => s.norm(x.clone(), z.clone()),
+                        _ => s.norm3(named[0].clone(), named[1].clone(), named[2].clone()),
+                    };
+                    graph.define(&o.name, length)
                 }
             }
         }

@@ -33,6 +33,9 @@ pub struct Symbols {
     /// unit disc). A length defined as an intermediate refers to itself instead
     /// (`Graph::definition_partial`).
     pub norm: Symbol,
+    /// `norm3(x, y, z) = sqrt(x^2 + y^2 + z^2)`, a spatial vector's length, differentiated as
+    /// `norm` is.
+    pub norm3: Symbol,
     /// `div0(a, b) = a / b`, and 0 where b = 0 (a NaN in a or b still gives NaN).
     pub div0: Symbol,
     /// Intermediates z0, z1, ...: created on demand, always in index order.
@@ -114,6 +117,19 @@ fn create() -> Symbols {
         },
         eval = EvaluationInfo::new().register(|x: &[f64]| (x[0] * x[0] + x[1] * x[1]).sqrt())
     );
+    // Created after every symbol of the planar models, so that their terms keep their order.
+    let norm3 = symbol!(
+        "norm3",
+        der = |f, arg, out| {
+            if let AtomView::Fun(call) = f {
+                if let Some(x) = call.iter().nth(arg) {
+                    **out = function!(symbol!("div0"), x.to_owned(), f.to_owned());
+                }
+            }
+        },
+        eval = EvaluationInfo::new()
+            .register(|x: &[f64]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt())
+    );
     Symbols {
         q,
         v,
@@ -124,6 +140,7 @@ fn create() -> Symbols {
         step,
         atan2,
         norm,
+        norm3,
         div0,
         z: Mutex::new(Vec::new()),
     }
@@ -151,6 +168,9 @@ impl Symbols {
     }
     pub fn norm(&self, x: Atom, z: Atom) -> Atom {
         function!(self.norm, x, z)
+    }
+    pub fn norm3(&self, x: Atom, y: Atom, z: Atom) -> Atom {
+        function!(self.norm3, x, y, z)
     }
     pub fn div0(&self, a: Atom, b: Atom) -> Atom {
         function!(self.div0, a, b)

@@ -3,8 +3,7 @@
 
 use serde_saphyr::{Location as Loc, Spanned};
 
-use super::super::expr::Expr;
-use super::super::model::{Body, PointRef, Vec2};
+use super::super::model::{Body, PointRef, Space, Vector};
 use super::super::raw;
 use super::{Resolved, Result};
 
@@ -30,7 +29,8 @@ pub(super) fn bodies(s: &mut Resolved, raw: &[Spanned<raw::RawBody>]) -> Result<
     Ok(())
 }
 
-/// A body not named `ground`, with a positive mass and inertia.
+/// A body not named `ground`, with a positive mass and inertia (planar: a moment; spatial: a
+/// tensor, [`super::spatial::inertia_tensor`]).
 fn body(s: &mut Resolved, b: &raw::RawBody, field: &str) -> Result<Body> {
     if b.name.value == "ground" {
         return Err(s.v.err(
@@ -41,11 +41,37 @@ fn body(s: &mut Resolved, b: &raw::RawBody, field: &str) -> Result<Body> {
     }
     s.declare(&b.name, field)?;
     let mass = s.v.positive(&b.mass, &format!("{field}.mass"), "mass")?;
-    let inertia =
-        s.v.positive(&b.inertia, &format!("{field}.inertia"), "inertia")?;
+    let inertia_field = format!("{field}.inertia");
+    let inertia = match (&b.inertia.value, s.v.space) {
+        (raw::RawInertia::Moment(moment), Space::Planar) => {
+            let moment = Spanned {
+                value: moment.clone(),
+                referenced: b.inertia.referenced,
+                defined: b.inertia.defined,
+            };
+            vec![s.v.positive(&moment, &inertia_field, "inertia")?]
+        }
+        (raw::RawInertia::Tensor(tensor), Space::Spatial) => {
+            super::spatial::inertia_tensor(&s.v, tensor, b.inertia.referenced, &inertia_field)?
+        }
+        (raw::RawInertia::Tensor(_), Space::Planar) => {
+            return Err(s.v.err(
+                b.inertia.referenced,
+                inertia_field,
+                "a planar body's inertia is one moment about the axis normal to the plane (kg m^2); a tensor {xx, yy, zz, ...} needs `space: spatial`",
+            ))
+        }
+        (raw::RawInertia::Moment(_), Space::Spatial) => {
+            return Err(s.v.err(
+                b.inertia.referenced,
+                inertia_field,
+                "a spatial body's inertia is its tensor about the centre of mass in body axes, {xx: ..., yy: ..., zz: ..., xy: ..., xz: ..., yz: ...} (kg m^2; the products default to 0)",
+            ))
+        }
+    };
     let com = match &b.com {
-        Some(c) => s.v.pair(c, &format!("{field}.com"))?,
-        None => [Expr::Number(0.0), Expr::Number(0.0)],
+        Some(c) => s.v.vector(c, &format!("{field}.com"))?,
+        None => s.v.zero(),
     };
     let points = s.v.points(&b.points, &format!("{field}.points"))?;
     Ok(Body {
@@ -94,7 +120,7 @@ impl Resolved<'_> {
         };
         let b = self.body_index(&body_name, field)?;
         let local = match (b, point) {
-            (_, "origin") => [Expr::Number(0.0), Expr::Number(0.0)],
+            (_, "origin") => self.v.zero(),
             (Some(b), "com") => self.spec.bodies[b].com.clone(),
             _ => {
                 let points = match b {
@@ -127,9 +153,9 @@ impl Resolved<'_> {
         loc: &Spanned<raw::Location>,
         body: Option<usize>,
         field: &str,
-    ) -> Result<Vec2> {
+    ) -> Result<Vector> {
         match &loc.value {
-            raw::Location::Coordinates(items) => self.v.pair_items(items, loc.referenced, field),
+            raw::Location::Coordinates(items) => self.v.vector_items(items, loc.referenced, field),
             raw::Location::Point(p) => {
                 let owner = body.map_or("ground", |b| self.spec.bodies[b].name.as_str());
                 let name = raw::Name {

@@ -5,7 +5,7 @@ use serde_saphyr::Spanned;
 
 use super::super::expr::Expr;
 use super::super::model::{
-    AxisFrame, Coordinate, CoordinateKind, Formulation, Joint, JointKind, Vec2,
+    AxisFrame, Coordinate, CoordinateKind, Formulation, Joint, JointKind, Space, Vector,
 };
 use super::super::raw;
 use super::super::{MAX_COORDINATES, MAX_EXPANDED_WORK, MAX_RECURSIVE_WORK};
@@ -51,8 +51,8 @@ fn joint(
     )?;
     let kind = kind(&s.v, rj, parent, field)?;
     let coordinates = coordinates(s, jt, &kind, field)?;
-    let spring = spring(&s.v, &jt.spring, coordinates.len(), field)?;
-    let damping = damper(&s.v, &jt.damping, coordinates.len(), field)?;
+    let spring = spring(&s.v, &jt.spring, &kind, coordinates.len(), field)?;
+    let damping = damper(&s.v, &jt.damping, &kind, coordinates.len(), field)?;
     Ok(Joint {
         name: jt.name.value.clone(),
         kind,
@@ -107,16 +107,15 @@ fn joint_location(
     given: &Option<Spanned<raw::Location>>,
     body: Option<usize>,
     field: &str,
-) -> Result<Vec2> {
+) -> Result<Vector> {
     given
         .as_ref()
-        .map_or(Ok([Expr::Number(0.0), Expr::Number(0.0)]), |loc| {
-            s.location(loc, body, field)
-        })
+        .map_or(Ok(s.v.zero()), |loc| s.location(loc, body, field))
 }
 
-/// The joint's kind: a prismatic joint has a non-zero axis (and only it has one), a planar joint
-/// hangs from ground.
+/// The joint's kind: a prismatic joint has a non-zero axis (and in a planar model only it has
+/// one; in a spatial model a revolute joint has one too), a planar joint hangs from ground, a
+/// spherical or free joint (spatial only) has a rotation sequence.
 fn kind(
     v: &Validator,
     rj: &Spanned<raw::RawJoint>,
@@ -124,22 +123,35 @@ fn kind(
     field: &str,
 ) -> Result<JointKind> {
     let jt = &rj.value;
+    let spatial = v.space == Space::Spatial;
+    let axis = |what: &str| match &jt.axis {
+        Some(axis) => v.unit_direction(axis, &format!("{field}.axis")),
+        None => Err(v.err(
+            rj.referenced,
+            format!("{field}.axis"),
+            format!("a {what} joint needs an axis"),
+        )),
+    };
+    let sequence = || super::spatial::sequence(v, &jt.sequence, rj.referenced, field);
     let kind = match jt.kind.value {
-        raw::JointTypeRaw::Revolute => JointKind::Revolute,
+        raw::JointTypeRaw::Revolute if spatial => JointKind::Revolute {
+            axis: Some(axis("spatial revolute")?),
+        },
+        raw::JointTypeRaw::Revolute => JointKind::Revolute { axis: None },
         raw::JointTypeRaw::Prismatic => {
-            let Some(axis) = &jt.axis else {
-                return Err(v.err(
-                    rj.referenced,
-                    format!("{field}.axis"),
-                    "a prismatic joint needs an axis",
-                ));
-            };
-            let axis = v.unit_direction(axis, &format!("{field}.axis"))?;
+            let axis = axis("prismatic")?;
             let frame = match jt.axis_frame.as_ref().map(|f| f.value) {
                 Some(raw::AxisFrameRaw::Ground) => AxisFrame::Ground,
                 _ => AxisFrame::Parent,
             };
             JointKind::Prismatic { axis, frame }
+        }
+        raw::JointTypeRaw::Planar if spatial => {
+            return Err(v.err(
+                jt.kind.referenced,
+                format!("{field}.type"),
+                "a planar joint moves in the plane: a spatial model floats a body on a `free` joint",
+            ))
         }
         raw::JointTypeRaw::Planar => {
             if parent.is_some() {
@@ -151,15 +163,39 @@ fn kind(
             }
             JointKind::Planar
         }
-    };
-    if jt.kind.value != raw::JointTypeRaw::Prismatic {
-        if let Some(axis) = &jt.axis {
+        raw::JointTypeRaw::Spherical | raw::JointTypeRaw::Free if !spatial => {
             return Err(v.err(
-                axis.referenced,
-                format!("{field}.axis"),
-                "only a prismatic joint has an axis",
-            ));
+                jt.kind.referenced,
+                format!("{field}.type"),
+                "spherical and free joints move in space: declare `space: spatial` at the top of the spec",
+            ))
         }
+        raw::JointTypeRaw::Spherical => JointKind::Spherical {
+            sequence: sequence()?,
+        },
+        raw::JointTypeRaw::Free => JointKind::Free {
+            sequence: sequence()?,
+        },
+    };
+    let has_axis = matches!(
+        (&kind, spatial),
+        (JointKind::Prismatic { .. }, _) | (JointKind::Revolute { .. }, true)
+    );
+    if let (false, Some(axis)) = (has_axis, &jt.axis) {
+        let message = if spatial {
+            "only a revolute or prismatic joint has an axis"
+        } else {
+            "only a prismatic joint has an axis"
+        };
+        return Err(v.err(axis.referenced, format!("{field}.axis"), message));
+    }
+    let has_sequence = matches!(kind, JointKind::Spherical { .. } | JointKind::Free { .. });
+    if let (false, Some(given)) = (has_sequence, &jt.sequence) {
+        return Err(v.err(
+            given.referenced,
+            format!("{field}.sequence"),
+            "only a spherical or free joint has a rotation sequence",
+        ));
     }
     Ok(kind)
 }
@@ -190,7 +226,7 @@ fn coordinates(
         n,
         &format!("{field}.initial_velocity"),
     )?;
-    let ranges = ranges(&s.v, jt, &names, &kinds, &q0, field)?;
+    let ranges = ranges(&s.v, jt, kind, &names, &kinds, &q0, field)?;
     let mut indices = Vec::new();
     for k in 0..n {
         let at = jt
@@ -230,6 +266,7 @@ fn coordinates(
 fn ranges(
     v: &Validator,
     jt: &raw::RawJoint,
+    kind: &JointKind,
     names: &[String],
     kinds: &[CoordinateKind],
     q0: &[f64],
@@ -251,7 +288,8 @@ fn ranges(
                 pair.referenced,
                 format!("{field}.range"),
                 format!(
-                    "a planar joint has {} coordinates: declare their ranges by name, `ranges: {{{}: [min, max], ...}}`",
+                    "a {} joint has {} coordinates: declare their ranges by name, `ranges: {{{}: [min, max], ...}}`",
+                    kind.label(),
                     names.len(),
                     names[0]
                 ),
@@ -378,14 +416,41 @@ pub(super) fn work_budget(
 /// The names and kinds of the coordinates of a joint of `kind` named `joint`, by default.
 fn default_coordinates(kind: &JointKind, joint: &str) -> Vec<(String, CoordinateKind)> {
     match kind {
-        JointKind::Revolute => vec![(joint.to_string(), CoordinateKind::Rotation)],
+        JointKind::Revolute { .. } => vec![(joint.to_string(), CoordinateKind::Rotation)],
         JointKind::Prismatic { .. } => vec![(joint.to_string(), CoordinateKind::Translation)],
         JointKind::Planar => vec![
             (format!("{joint}_x"), CoordinateKind::Translation),
             (format!("{joint}_z"), CoordinateKind::Translation),
             (format!("{joint}_pitch"), CoordinateKind::Rotation),
         ],
+        JointKind::Spherical { sequence } => rotations(joint, sequence),
+        JointKind::Free { sequence } => {
+            let mut out: Vec<(String, CoordinateKind)> = ["x", "y", "z"]
+                .iter()
+                .map(|axis| (format!("{joint}_{axis}"), CoordinateKind::Translation))
+                .collect();
+            out.extend(rotations(joint, sequence));
+            out
+        }
     }
+}
+
+/// The default names of a rotation sequence's angles: `{joint}_r{axis}` (`ball_rz`), numbered
+/// where an axis repeats (`ball_rz1`, `ball_rx`, `ball_rz2` for zxz).
+fn rotations(joint: &str, sequence: &[usize; 3]) -> Vec<(String, CoordinateKind)> {
+    let letter = |k: usize| ["x", "y", "z"][sequence[k]];
+    (0..3)
+        .map(|k| {
+            let repeats = sequence.iter().filter(|&&a| a == sequence[k]).count() > 1;
+            let name = if repeats {
+                let nth = sequence[..=k].iter().filter(|&&a| a == sequence[k]).count();
+                format!("{joint}_r{}{nth}", letter(k))
+            } else {
+                format!("{joint}_r{}", letter(k))
+            };
+            (name, CoordinateKind::Rotation)
+        })
+        .collect()
 }
 
 /// The coordinates' names: as given (one per coordinate, each a name), else the defaults.
@@ -448,6 +513,7 @@ fn initial_values(
 fn spring(
     v: &Validator,
     given: &Option<Spanned<raw::RawSpringLaw>>,
+    kind: &JointKind,
     coordinates: usize,
     field: &str,
 ) -> Result<Option<(Expr, Expr)>> {
@@ -456,7 +522,7 @@ fn spring(
         return Err(v.err(
             law.referenced,
             format!("{field}.spring"),
-            "a planar joint takes no spring",
+            format!("a {} joint takes no spring", kind.label()),
         ));
     }
     let stiffness = v.non_negative(
@@ -475,6 +541,7 @@ fn spring(
 fn damper(
     v: &Validator,
     given: &Option<raw::Value>,
+    kind: &JointKind,
     coordinates: usize,
     field: &str,
 ) -> Result<Option<Expr>> {
@@ -483,7 +550,7 @@ fn damper(
         return Err(v.err(
             d.referenced,
             format!("{field}.damping"),
-            "a planar joint takes no damper",
+            format!("a {} joint takes no damper", kind.label()),
         ));
     }
     Ok(Some(v.non_negative(

@@ -22,20 +22,28 @@ mod loads;
 mod outputs;
 mod parameters;
 mod roles;
+mod spatial;
 mod springs;
 
 pub(super) type Result<T> = std::result::Result<T, SpecError>;
 
 /// Resolves and checks a parsed spec.
 pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
-    let mut v = Validator::new(file);
+    let space = match raw.space.as_ref().map(|s| s.value) {
+        None | Some(raw::SpaceRaw::Planar) => Space::Planar,
+        Some(raw::SpaceRaw::Spatial) => Space::Spatial,
+    };
+    let mut v = Validator::new(file, space);
     v.check_identifier(&raw.name, "name")?;
     v.parameters(&raw.parameters)?;
     let gravity = match &raw.gravity {
-        Some(g) => v.pair(g, "gravity")?,
-        None => [Expr::Number(0.0), Expr::Number(-9.81)],
+        Some(g) => v.vector(g, "gravity")?,
+        None => v.zero_with_last(-9.81),
     };
     let mut s = Resolved::new(v, &raw, hash, gravity);
+    if space == Space::Spatial {
+        spatial::planar_only(&s.v, &raw)?;
+    }
     inputs::inputs(&mut s, &raw.inputs)?;
     inputs::field(&mut s, &raw.field, &raw.inputs)?;
     bodies::ground(&mut s, &raw.ground)?;
@@ -60,13 +68,13 @@ struct Resolved<'a> {
     v: Validator<'a>,
     names: Names,
     /// The named points of ground, which the resolved spec keeps only where they are referenced.
-    ground: Vec<(String, Vec2)>,
+    ground: Vec<(String, Vector)>,
     spec: Spec,
 }
 
 impl<'a> Resolved<'a> {
     /// The spec with its name, parameters and gravity, before the first section.
-    fn new(v: Validator<'a>, raw: &raw::RawSpec, hash: String, gravity: Vec2) -> Self {
+    fn new(v: Validator<'a>, raw: &raw::RawSpec, hash: String, gravity: Vector) -> Self {
         // Parameter names (duplicates among them were reported by `parameters`) share one
         // namespace with every other name in the spec.
         let names = Names {
@@ -79,6 +87,7 @@ impl<'a> Resolved<'a> {
         let spec = Spec {
             name: raw.name.value.clone(),
             description: raw.description.clone(),
+            space: v.space,
             formulation: match raw.formulation.as_ref().map(|f| f.value) {
                 None | Some(raw::FormulationRaw::Expanded) => Formulation::Expanded,
                 Some(raw::FormulationRaw::Recursive) => Formulation::Recursive,
@@ -185,6 +194,8 @@ impl Names {
 
 pub(super) struct Validator<'a> {
     file: &'a Path,
+    /// The plane or space: the number of components of points and vectors.
+    space: Space,
     /// Independent parameters: run-time inputs.
     parameters: Vec<Parameter>,
     parameter_index: HashMap<String, usize>,
@@ -193,9 +204,10 @@ pub(super) struct Validator<'a> {
 }
 
 impl<'a> Validator<'a> {
-    fn new(file: &'a Path) -> Self {
+    fn new(file: &'a Path, space: Space) -> Self {
         Validator {
             file,
+            space,
             parameters: Vec::new(),
             parameter_index: HashMap::new(),
             derived: HashMap::new(),
@@ -397,11 +409,11 @@ impl Validator<'_> {
         Ok(points)
     }
 
-    fn pair(&self, pair: &raw::Pair, field: &str) -> Result<Vec2> {
+    fn pair(&self, pair: &raw::Pair, field: &str) -> Result<[Expr; 2]> {
         self.pair_items(&pair.value, pair.referenced, field)
     }
 
-    fn pair_items(&self, items: &[raw::Value], at: Loc, field: &str) -> Result<Vec2> {
+    fn pair_items(&self, items: &[raw::Value], at: Loc, field: &str) -> Result<[Expr; 2]> {
         if items.len() != 2 {
             return Err(self.err(
                 at,
@@ -415,35 +427,79 @@ impl Validator<'_> {
         ])
     }
 
+    /// A point or vector of the model's space: a pair `[x, z]` in a planar model, `[x, y, z]`
+    /// in a spatial one.
+    fn vector(&self, v: &raw::Pair, field: &str) -> Result<Vector> {
+        self.vector_items(&v.value, v.referenced, field)
+    }
+
+    fn vector_items(&self, items: &[raw::Value], at: Loc, field: &str) -> Result<Vector> {
+        if self.space == Space::Planar {
+            return Ok(self.pair_items(items, at, field)?.to_vec());
+        }
+        if items.len() != 3 {
+            return Err(self.err(
+                at,
+                field,
+                format!(
+                    "expected a vector [x, y, z] (the model is spatial), got {} value(s)",
+                    items.len()
+                ),
+            ));
+        }
+        (0..3)
+            .map(|k| self.expr_at(&items[k], at, &format!("{field}[{k}]")))
+            .collect()
+    }
+
+    /// The zero vector of the model's space.
+    fn zero(&self) -> Vector {
+        vec![Expr::Number(0.0); self.space.dimension()]
+    }
+
+    /// The vector of the model's space whose last component (z) is `z`, the others 0.
+    fn zero_with_last(&self, z: f64) -> Vector {
+        let mut v = self.zero();
+        v[self.space.dimension() - 1] = Expr::Number(z);
+        v
+    }
+
     /// A direction, normalized to unit length (must not be zero).
-    fn unit_direction(&self, pair: &raw::Pair, field: &str) -> Result<Vec2> {
-        let [x, z] = self.pair(pair, field)?;
+    fn unit_direction(&self, pair: &raw::Pair, field: &str) -> Result<Vector> {
+        let v = self.vector(pair, field)?;
         let p = self.defaults();
-        let norm = x.eval(&p).hypot(z.eval(&p));
+        let norm = match v.as_slice() {
+            [x, z] => x.eval(&p).hypot(z.eval(&p)),
+            _ => v.iter().map(|c| c.eval(&p).powi(2)).sum::<f64>().sqrt(),
+        };
         if norm == 0.0 {
             return Err(self.err(pair.referenced, field, "direction must not be zero"));
         }
-        let length = Expr::Call(
-            super::expr::Function::Sqrt,
-            Box::new(Expr::Add(
-                Box::new(Expr::Mul(Box::new(x.clone()), Box::new(x.clone()))),
-                Box::new(Expr::Mul(Box::new(z.clone()), Box::new(z.clone()))),
-            )),
-        );
-        match (&x, &z) {
-            (Expr::Number(a), Expr::Number(b)) => {
-                Ok([Expr::Number(a / norm), Expr::Number(b / norm)])
-            }
-            _ => Ok([
-                Expr::Div(Box::new(x), Box::new(length.clone())),
-                Expr::Div(Box::new(z), Box::new(length)),
-            ]),
+        if v.iter().all(|c| matches!(c, Expr::Number(_))) {
+            return Ok(v
+                .iter()
+                .map(|c| Expr::Number(c.eval(&p) / norm))
+                .collect());
         }
+        let squares = v
+            .iter()
+            .map(|c| Expr::Mul(Box::new(c.clone()), Box::new(c.clone())))
+            .reduce(|a, b| Expr::Add(Box::new(a), Box::new(b)))
+            .expect("a vector has components");
+        let length = Expr::Call(super::expr::Function::Sqrt, Box::new(squares));
+        Ok(v
+            .into_iter()
+            .map(|c| Expr::Div(Box::new(c), Box::new(length.clone())))
+            .collect())
     }
 
     /// Named points of a body (or ground): each name unique and neither `origin` nor `com`.
-    fn points(&self, raw: &[Spanned<raw::RawPoint>], field: &str) -> Result<Vec<(String, Vec2)>> {
-        let mut out: Vec<(String, Vec2)> = Vec::new();
+    fn points(
+        &self,
+        raw: &[Spanned<raw::RawPoint>],
+        field: &str,
+    ) -> Result<Vec<(String, Vector)>> {
+        let mut out: Vec<(String, Vector)> = Vec::new();
         for (k, rp) in raw.iter().enumerate() {
             let f = format!("{field}[{k}]");
             self.check_identifier(&rp.value.name, &format!("{f}.name"))?;
@@ -455,7 +511,7 @@ impl Validator<'_> {
                     format!("duplicate point name '{name}' (origin and com are implicit)"),
                 ));
             }
-            out.push((name.clone(), self.pair(&rp.value.at, &format!("{f}.at"))?));
+            out.push((name.clone(), self.vector(&rp.value.at, &format!("{f}.at"))?));
         }
         Ok(out)
     }

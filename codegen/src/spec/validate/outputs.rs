@@ -3,7 +3,7 @@
 
 use serde_saphyr::Spanned;
 
-use super::super::model::{Component, Derivative, Element, Frame, Output, OutputKind};
+use super::super::model::{Component, Derivative, Element, Frame, Output, OutputKind, Space};
 use super::super::raw;
 use super::{Resolved, Result, Validator};
 
@@ -67,6 +67,15 @@ fn point_output(
     let point = s.point_ref(name, &format!("{field}.point"))?;
     let component = match o.component.as_ref().map(|c| c.value) {
         Some(raw::ComponentRaw::X) | None => Component::X,
+        Some(raw::ComponentRaw::Y) if s.v.space == Space::Planar => {
+            let at = o.component.as_ref().map_or(ro.referenced, |c| c.referenced);
+            return Err(s.v.err(
+                at,
+                format!("{field}.component"),
+                "a planar model lives in the x-z plane and has no y component",
+            ));
+        }
+        Some(raw::ComponentRaw::Y) => Component::Y,
         Some(raw::ComponentRaw::Z) => Component::Z,
         Some(raw::ComponentRaw::Resultant) => Component::Resultant,
     };

@@ -1,0 +1,47 @@
+"""MuJoCo's forward dynamics of a model at given states, for tests/mujoco_cli.rs.
+
+Usage: forward.py MODEL.xml STATES.json SITE. STATES.json is a list of {"coordinates": [names],
+"q": [...], "qd": [...]}: each coordinate is the hinge joint of the same name (its qpos and qvel
+address looked up by name, so the map is explicit). Prints JSON: MuJoCo's version and, per
+state, the joint-space mass matrix M (mj_fullM, rows and columns in the state's coordinate
+order), the accelerations qdd (qacc, no controls, no passive forces) and the site's world
+position.
+"""
+
+import json
+import sys
+
+import mujoco
+import numpy as np
+
+
+def main():
+    model = mujoco.MjModel.from_xml_path(sys.argv[1])
+    with open(sys.argv[2]) as f:
+        states = json.load(f)
+    site = sys.argv[3]
+    data = mujoco.MjData(model)
+    results = []
+    for state in states:
+        joints = [model.joint(name) for name in state["coordinates"]]
+        qpos = [int(j.qposadr[0]) for j in joints]
+        dof = [int(j.dofadr[0]) for j in joints]
+        if sorted(dof) != list(range(model.nv)) or model.nq != model.nv:
+            raise SystemExit("the coordinates must be the model's hinges, each once")
+        data.qpos[qpos] = state["q"]
+        data.qvel[dof] = state["qd"]
+        mujoco.mj_forward(model, data)
+        full = np.zeros((model.nv, model.nv))
+        mujoco.mj_fullM(model, full, data.qM)
+        results.append(
+            {
+                "M": full[np.ix_(dof, dof)].tolist(),
+                "qdd": data.qacc[dof].tolist(),
+                "site": data.site(site).xpos.tolist(),
+            }
+        )
+    print(json.dumps({"mujoco": mujoco.__version__, "states": results}))
+
+
+if __name__ == "__main__":
+    main()
