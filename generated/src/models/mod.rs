@@ -8,10 +8,12 @@ pub mod contact_block;
 pub mod design;
 pub mod design_elastic;
 pub mod double_pendulum;
+pub mod heavy_top;
 pub mod ontwerp;
 pub mod reference;
 pub mod rolling_disc;
 pub mod sensitivity_probe;
+pub mod spatial_double_pendulum;
 pub mod spring_pendulum;
 
 /// Every generated model, in module-name order.
@@ -24,9 +26,11 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &design::Design,
     &design_elastic::DesignElastic,
     &double_pendulum::DoublePendulum,
+    &heavy_top::HeavyTop,
     &ontwerp::Ontwerp,
     &reference::Reference,
     &rolling_disc::RollingDisc,
     &sensitivity_probe::SensitivityProbe,
+    &spatial_double_pendulum::SpatialDoublePendulum,
     &spring_pendulum::SpringPendulum,
 ];
