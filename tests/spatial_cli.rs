@@ -27,7 +27,15 @@ fn simulate(model: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let dir = scratch(&format!("spatial_cli_{model}"));
     let out = dir.join("run.csv");
     let args = [
-        "simulate", "--model", model, "--duration", "1", "--rtol", "1e-12", "--atol", "1e-12",
+        "simulate",
+        "--model",
+        model,
+        "--duration",
+        "1",
+        "--rtol",
+        "1e-12",
+        "--atol",
+        "1e-12",
     ];
     let run = occupant_into(&args, &out);
     assert!(run.status.success(), "{}", stderr(&run));
@@ -52,13 +60,19 @@ fn simulated_spatial_models_keep_their_geometry_and_energy() {
             .iter()
             .map(|r| r[kinetic])
             .fold(f64::NEG_INFINITY, f64::max)
-            - rows.iter().map(|r| r[kinetic]).fold(f64::INFINITY, f64::min);
+            - rows
+                .iter()
+                .map(|r| r[kinetic])
+                .fold(f64::INFINITY, f64::min);
         let scale = energy[0].abs().max(swing);
         let drift = energy
             .iter()
             .map(|e| (e - energy[0]).abs() / scale)
             .fold(0.0f64, f64::max);
-        println!("{model}: {} samples, T swings by {swing:.4} J, energy drift {drift:.1e}", rows.len());
+        println!(
+            "{model}: {} samples, T swings by {swing:.4} J, energy drift {drift:.1e}",
+            rows.len()
+        );
         assert!(swing > 1e-3 * scale, "{model}: the motion is trivial");
         assert!(drift < 1e-9, "{model}: energy drift {drift:e}");
         if model == "heavy_top" {
@@ -74,9 +88,15 @@ fn tip_stays_on_its_sphere(header: &[String], rows: &[Vec<f64>]) {
         .iter()
         .map(|r| ((tip.map(|c| r[c] * r[c]).iter().sum::<f64>()).sqrt() - 0.08).abs())
         .fold(0.0f64, f64::max);
-    let spread = rows.iter().map(|r| r[tip[0]]).fold(f64::NEG_INFINITY, f64::max)
+    let spread = rows
+        .iter()
+        .map(|r| r[tip[0]])
+        .fold(f64::NEG_INFINITY, f64::max)
         - rows.iter().map(|r| r[tip[0]]).fold(f64::INFINITY, f64::min);
     println!("heavy_top: the tip's distance from the fixed point is 0.08 m to {worst:.1e} m");
     assert!(spread > 0.01, "the tip does not move: {spread} m");
-    assert!(worst < 1e-12, "the tip's distance from the fixed point varies by {worst:e} m");
+    assert!(
+        worst < 1e-12,
+        "the tip's distance from the fixed point varies by {worst:e} m"
+    );
 }

@@ -1314,31 +1314,63 @@ fn descriptions_are_derived_from_the_definitions() {
 fn spatial_base_spec_is_valid() {
     let spec = parse(SPATIAL).unwrap_or_else(|e| panic!("{e}"));
     let names: Vec<&str> = spec.coordinates.iter().map(|c| c.name.as_str()).collect();
-    assert_eq!(names, ["shoulder_rz", "shoulder_ry", "shoulder_rx", "wrist"]);
+    assert_eq!(
+        names,
+        ["shoulder_rz", "shoulder_ry", "shoulder_rx", "wrist"]
+    );
     // The spring's rest length is measured in 3D: |(0.2, 0.1, 0) - (0, 0, -0.4)|.
-    let rest = spec.parameters.iter().find(|p| p.name == "tie_rest_length").unwrap();
-    assert!((rest.default - 0.21f64.sqrt()).abs() < 1e-12, "{}", rest.default);
+    let rest = spec
+        .parameters
+        .iter()
+        .find(|p| p.name == "tie_rest_length")
+        .unwrap();
+    assert!(
+        (rest.default - 0.21f64.sqrt()).abs() < 1e-12,
+        "{}",
+        rest.default
+    );
 }
 
 #[test]
 fn spatial_vectors_have_three_components() {
     let t = spatial(&[("com: [0, 0, -0.2]", "com: [0, -0.2]")]);
     let loc = at(&t, "com: [0, -0.2]", "[");
-    rejects(&t, loc, "bodies[0].com", &["expected a vector [x, y, z]", "2 value(s)"]);
+    rejects(
+        &t,
+        loc,
+        "bodies[0].com",
+        &["expected a vector [x, y, z]", "2 value(s)"],
+    );
 }
 
 #[test]
 fn spatial_inertia_must_be_positive_definite() {
-    let t = spatial(&[("{xx: 0.01, yy: 0.01, zz: 0.01}", "{xx: 0.01, yy: 0.01, zz: 0.01, xy: 0.02}")]);
+    let t = spatial(&[(
+        "{xx: 0.01, yy: 0.01, zz: 0.01}",
+        "{xx: 0.01, yy: 0.01, zz: 0.01, xy: 0.02}",
+    )]);
     let loc = at(&t, "{xx: 0.01, yy: 0.01, zz: 0.01, xy", "{");
-    rejects(&t, loc, "bodies[1].inertia", &["positive definite", "-0.01"]);
+    rejects(
+        &t,
+        loc,
+        "bodies[1].inertia",
+        &["positive definite", "principal moments"],
+    );
 }
 
 #[test]
 fn spatial_inertia_must_satisfy_the_triangle_inequality() {
-    let t = spatial(&[("{xx: 0.01, yy: 0.01, zz: 0.01}", "{xx: 0.01, yy: 0.01, zz: 0.03}")]);
+    let t = spatial(&[(
+        "{xx: 0.01, yy: 0.01, zz: 0.01}",
+        "{xx: 0.01, yy: 0.01, zz: 0.03}",
+    )]);
     let loc = at(&t, "{xx: 0.01, yy: 0.01, zz: 0.03}", "{");
-    rejects(&t, loc, "bodies[1].inertia", &["triangle inequality", "0.03", "0.02"]);
+    rejects(
+        &t,
+        loc,
+        "bodies[1].inertia",
+        &["triangle inequality", "0.03", "0.02"],
+    );
 }
 
 #[test]
@@ -1373,10 +1405,16 @@ fn rotation_sequences_are_checked() {
 
 #[test]
 fn spatial_joints_need_a_spatial_model() {
-    let t = variant(&[("    type: planar\n", "    type: spherical\n    sequence: zyx\n")]);
+    let t = variant(&[(
+        "    type: planar\n",
+        "    type: spherical\n    sequence: zyx\n",
+    )]);
     let loc = at(&t, "type: spherical", "spherical");
     rejects(&t, loc, "joints[2].type", &["space: spatial"]);
-    let t = spatial(&[("type: spherical", "type: planar"), ("    sequence: zyx\n", "")]);
+    let t = spatial(&[
+        ("type: spherical", "type: planar"),
+        ("    sequence: zyx\n", ""),
+    ]);
     let loc = at(&t, "type: planar", "planar");
     rejects(&t, loc, "joints[0].type", &["free"]);
 }

@@ -32,7 +32,7 @@ def main():
         data.qvel[dof] = state["qd"]
         mujoco.mj_forward(model, data)
         full = np.zeros((model.nv, model.nv))
-        mujoco.mj_fullM(model, full, data.qM)
+        mujoco.mj_fullM(model, data, full)
         results.append(
             {
                 "M": full[np.ix_(dof, dof)].tolist(),

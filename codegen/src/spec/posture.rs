@@ -74,7 +74,10 @@ fn spatial_frames(spec: &Spec) -> Vec<(Matrix, [f64; 3])> {
         // The joint's rotation and its translation in the parent's axes (or ground's).
         let (rotation, local, ground) = match &joint.kind {
             JointKind::Revolute { axis } => {
-                let a = vector(axis.as_deref().expect("validated: a spatial revolute has an axis"));
+                let a = vector(
+                    axis.as_deref()
+                        .expect("validated: a spatial revolute has an axis"),
+                );
                 (about(a, q[c[0]]), [0.0; 3], [0.0; 3])
             }
             JointKind::Prismatic { axis, frame } => {
@@ -84,7 +87,9 @@ fn spatial_frames(spec: &Spec) -> Vec<(Matrix, [f64; 3])> {
                     AxisFrame::Ground => (identity, [0.0; 3], a),
                 }
             }
-            JointKind::Spherical { sequence } => (successive(sequence, &q[c[0]..]), [0.0; 3], [0.0; 3]),
+            JointKind::Spherical { sequence } => {
+                (successive(sequence, &q[c[0]..]), [0.0; 3], [0.0; 3])
+            }
             JointKind::Free { sequence } => (
                 successive(sequence, &q[c[3]..]),
                 [q[c[0]], q[c[1]], q[c[2]]],
@@ -96,7 +101,10 @@ fn spatial_frames(spec: &Spec) -> Vec<(Matrix, [f64; 3])> {
         let parent_at = vector(&joint.parent_at);
         let hinge = apply(&r_p, [0, 1, 2].map(|i| parent_at[i] + local[i]));
         let child = apply(&r_c, vector(&joint.child_at));
-        frames[joint.child] = (r_c, [0, 1, 2].map(|i| o_p[i] + hinge[i] + ground[i] - child[i]));
+        frames[joint.child] = (
+            r_c,
+            [0, 1, 2].map(|i| o_p[i] + hinge[i] + ground[i] - child[i]),
+        );
     }
     frames
 }
@@ -162,6 +170,11 @@ pub fn distance(spec: &Spec, a: &PointRef, b: &PointRef) -> f64 {
     let (pa, pb) = (position(spec, a), position(spec, b));
     match (pa.as_slice(), pb.as_slice()) {
         ([ax, az], [bx, bz]) => (ax - bx).hypot(az - bz),
-        _ => pa.iter().zip(&pb).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt(),
+        _ => pa
+            .iter()
+            .zip(&pb)
+            .map(|(x, y)| (x - y).powi(2))
+            .sum::<f64>()
+            .sqrt(),
     }
 }

@@ -240,7 +240,7 @@ impl<'de> Deserialize<'de> for RawInertia {
         impl<'de> Visitor<'de> for InertiaVisitor {
             type Value = RawInertia;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a number, an expression string or a mapping {xx, yy, zz, xy, xz, yz}")
+                f.write_str("a number or an expression string (spatial: a mapping {xx, yy, zz, xy, xz, yz})")
             }
             fn visit_f64<E: de::Error>(self, v: f64) -> Result<RawInertia, E> {
                 Ok(RawInertia::Moment(Scalar::Number(v)))

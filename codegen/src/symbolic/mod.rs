@@ -124,7 +124,14 @@ pub fn derive(spec: &Spec) -> Equations {
 
     // Non-conservative forces: contacts and belts (planar), loads, the acceleration field.
     if let Frames::Planar(k) = &frames {
-        planar_elements(spec, k, &mut graph, &mut element_forces, &mut friction_powers, &mut qnc);
+        planar_elements(
+            spec,
+            k,
+            &mut graph,
+            &mut element_forces,
+            &mut friction_powers,
+            &mut qnc,
+        );
     }
     for load in &spec.loads {
         let r = placement.point_of(&load.point);

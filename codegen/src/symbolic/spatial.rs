@@ -58,7 +58,10 @@ impl Spatial {
             // translations in the parent's axes and in ground's.
             let (rotation, omega, local, ground) = match &joint.kind {
                 JointKind::Revolute { axis } => {
-                    let a = three(axis.as_deref().expect("validated: a spatial revolute's axis"));
+                    let a = three(
+                        axis.as_deref()
+                            .expect("validated: a spatial revolute's axis"),
+                    );
                     let omega = a.clone().map(|x| x * v(0));
                     (about(&a, &q(0)), omega, zero(), zero())
                 }
@@ -199,7 +202,8 @@ fn successive(sequence: &[usize; 3], q: [Atom; 3], v: [Atom; 3]) -> (M3, V3) {
 
 fn product(a: &M3, b: &M3) -> M3 {
     [0, 1, 2].map(|i| {
-        [0, 1, 2].map(|j| (&a[i][0] * &b[0][j] + &a[i][1] * &b[1][j] + &a[i][2] * &b[2][j]).expand())
+        [0, 1, 2]
+            .map(|j| (&a[i][0] * &b[0][j] + &a[i][1] * &b[1][j] + &a[i][2] * &b[2][j]).expand())
     })
 }
 

@@ -34,7 +34,7 @@ fn coordinate(model: &dyn Model, name: &str) -> usize {
 }
 
 /// Dormand-Prince at tight tolerances from (q0, qd0), no inputs.
-fn run(model: &'static dyn Model, q0: &[f64], qd0: &[f64]) -> Trajectory {
+fn run(model: &'static (dyn Model + Sync), q0: &[f64], qd0: &[f64]) -> Trajectory {
     let system = System::new(model);
     let inputs = ConstantInputs::new(system.info(), Vec::new()).unwrap();
     let settings = SimulationSettings {
@@ -65,7 +65,7 @@ fn precession_rates(m: f64, l: f64, i3: f64, i1: f64, theta: f64, w3: f64) -> [f
 /// Over the run from steady precession at `omega`: the largest |theta - theta0| (rad) and
 /// |psi' - omega| / omega, and psi(T) against omega T, relative.
 fn precession(theta: f64, w3: f64, omega: f64) -> (f64, f64, f64) {
-    let model: &'static dyn Model = &HeavyTop;
+    let model: &'static (dyn Model + Sync) = &HeavyTop;
     let [psi, nutation, spin] = ["precession", "nutation", "spin"].map(|n| coordinate(model, n));
     let mut q0 = vec![0.0; 3];
     let mut qd0 = vec![0.0; 3];
@@ -86,10 +86,14 @@ fn precession(theta: f64, w3: f64, omega: f64) -> (f64, f64, f64) {
 #[test]
 fn heavy_top_precesses_steadily_at_the_closed_form_rate() {
     let model = &HeavyTop;
-    let [m, l, i3, i_com] = ["m_top", "l_top", "i_axial", "i_transverse"].map(|n| parameter(model, n));
+    let [m, l, i3, i_com] =
+        ["m_top", "l_top", "i_axial", "i_transverse"].map(|n| parameter(model, n));
     let i1 = i_com + m * l * l;
     let (theta, w3) = (0.5, 100.0);
-    for (which, omega) in ["slow", "fast"].iter().zip(precession_rates(m, l, i3, i1, theta, w3)) {
+    for (which, omega) in ["slow", "fast"]
+        .iter()
+        .zip(precession_rates(m, l, i3, i1, theta, w3))
+    {
         let (drift, rate, angle) = precession(theta, w3, omega);
         println!(
             "heavy_top, {which} precession {omega:.6} rad/s at nutation {theta} rad, spin {w3} \
@@ -104,16 +108,27 @@ fn heavy_top_precesses_steadily_at_the_closed_form_rate() {
     // Off the closed form's rate by 0.1 %, the top nutates: the check sees the rate.
     let slow = precession_rates(m, l, i3, i1, theta, w3)[0];
     let (drift, _, _) = precession(theta, w3, slow * 1.001);
-    assert!(drift > 1e-6, "0.1 % off the steady rate nutates by only {drift:e} rad");
+    assert!(
+        drift > 1e-6,
+        "0.1 % off the steady rate nutates by only {drift:e} rad"
+    );
 }
 
 #[test]
 fn conservative_spatial_models_keep_their_energy() {
-    let models: [&'static dyn Model; 2] = [&HeavyTop, &SpatialDoublePendulum];
+    let models: [&'static (dyn Model + Sync); 2] = [&HeavyTop, &SpatialDoublePendulum];
     for model in models {
         let info = model.info();
-        let q0: Vec<f64> = info.coordinates.iter().map(|c| c.initial_position).collect();
-        let qd0: Vec<f64> = info.coordinates.iter().map(|c| c.initial_velocity).collect();
+        let q0: Vec<f64> = info
+            .coordinates
+            .iter()
+            .map(|c| c.initial_position)
+            .collect();
+        let qd0: Vec<f64> = info
+            .coordinates
+            .iter()
+            .map(|c| c.initial_velocity)
+            .collect();
         let run = run(model, &q0, &qd0);
         let energy = run.energy();
         let total = |e: &[f64; 2]| e[0] + e[1];

@@ -476,10 +476,7 @@ impl Validator<'_> {
             return Err(self.err(pair.referenced, field, "direction must not be zero"));
         }
         if v.iter().all(|c| matches!(c, Expr::Number(_))) {
-            return Ok(v
-                .iter()
-                .map(|c| Expr::Number(c.eval(&p) / norm))
-                .collect());
+            return Ok(v.iter().map(|c| Expr::Number(c.eval(&p) / norm)).collect());
         }
         let squares = v
             .iter()
@@ -487,18 +484,13 @@ impl Validator<'_> {
             .reduce(|a, b| Expr::Add(Box::new(a), Box::new(b)))
             .expect("a vector has components");
         let length = Expr::Call(super::expr::Function::Sqrt, Box::new(squares));
-        Ok(v
-            .into_iter()
+        Ok(v.into_iter()
             .map(|c| Expr::Div(Box::new(c), Box::new(length.clone())))
             .collect())
     }
 
     /// Named points of a body (or ground): each name unique and neither `origin` nor `com`.
-    fn points(
-        &self,
-        raw: &[Spanned<raw::RawPoint>],
-        field: &str,
-    ) -> Result<Vec<(String, Vector)>> {
+    fn points(&self, raw: &[Spanned<raw::RawPoint>], field: &str) -> Result<Vec<(String, Vector)>> {
         let mut out: Vec<(String, Vector)> = Vec::new();
         for (k, rp) in raw.iter().enumerate() {
             let f = format!("{field}[{k}]");

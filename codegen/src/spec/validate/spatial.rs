@@ -48,11 +48,13 @@ pub(super) fn inertia_tensor(
     at: Loc,
     field: &str,
 ) -> Result<Vec<Expr>> {
-    let zero = |x: &Option<raw::Value>| x.clone().unwrap_or(Spanned {
-        value: raw::Scalar::Number(0.0),
-        referenced: at,
-        defined: at,
-    });
+    let zero = |x: &Option<raw::Value>| {
+        x.clone().unwrap_or(Spanned {
+            value: raw::Scalar::Number(0.0),
+            referenced: at,
+            defined: at,
+        })
+    };
     let entries = [
         ("xx", t.xx.clone()),
         ("yy", t.yy.clone()),
@@ -100,10 +102,10 @@ fn principal_moments(a: [[f64; 3]; 3]) -> [f64; 3] {
         [a[0][0], a[1][1], a[2][2]]
     } else {
         let q = (a[0][0] + a[1][1] + a[2][2]) / 3.0;
-        let p = (((a[0][0] - q).powi(2) + (a[1][1] - q).powi(2) + (a[2][2] - q).powi(2)
-            + 2.0 * off)
-            / 6.0)
-            .sqrt();
+        let p =
+            (((a[0][0] - q).powi(2) + (a[1][1] - q).powi(2) + (a[2][2] - q).powi(2) + 2.0 * off)
+                / 6.0)
+                .sqrt();
         let b = |i: usize, j: usize| (a[i][j] - if i == j { q } else { 0.0 }) / p;
         let det = b(0, 0) * (b(1, 1) * b(2, 2) - b(1, 2) * b(2, 1))
             - b(0, 1) * (b(1, 0) * b(2, 2) - b(1, 2) * b(2, 0))
@@ -133,11 +135,7 @@ pub(super) fn sequence(
             "a spherical or free joint needs its rotation sequence, e.g. `sequence: zyx` (three successive rotations about the axes of the turning frame)",
         ));
     };
-    let axes: Vec<Option<usize>> = text
-        .value
-        .chars()
-        .map(|c| "xyz".find(c))
-        .collect();
+    let axes: Vec<Option<usize>> = text.value.chars().map(|c| "xyz".find(c)).collect();
     let bad = || {
         v.err(
             text.referenced,
