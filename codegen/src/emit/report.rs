@@ -276,6 +276,7 @@ pub fn report(spec: &Spec, eq: &Equations, file_name: &str) -> Result<String, Er
             })
             .collect::<Vec<_>>(),
     );
+    context.insert("spatial", &(spec.space == Space::Spatial));
     context.insert("kinetic", &kinetic);
     context.insert("potential", &potential);
     context.insert("mass", &mass);

@@ -301,10 +301,12 @@ jacobian_tests!(
     design,
     design_elastic,
     double_pendulum,
+    heavy_top,
     ontwerp,
     reference,
     rolling_disc,
     sensitivity_probe,
+    spatial_double_pendulum,
     spring_pendulum,
 );
 

@@ -347,7 +347,10 @@ pub struct JacobianError {
     /// max_ij (|A - F| - noise)+ / max(max|A|, max|F|): relative to the whole matrix.
     pub norm_relative: f64,
     /// The same per row, relative to the row's max-norm, maximized over rows: stricter for rows
-    /// much smaller than the rest.
+    /// much smaller than the rest. A row below what central differences resolve in the whole
+    /// matrix (its entries at most [`UNRESOLVED_ROW`] times the matrix's max-norm: a row that is
+    /// zero analytically, computed through cancelling terms, as the spatial top's `d(Ma)/dq`
+    /// row of its nutation, where both sides are rounding) is left to the norm-relative measure.
     pub row_relative: f64,
     /// max noise / max(max|A|, max|F|): the smallest norm-relative error the comparison can see.
     pub resolution: f64,
@@ -362,6 +365,11 @@ impl JacobianError {
         }
     }
 }
+
+/// The size, relative to a Jacobian's max-norm, below which central differences do not resolve
+/// a row: their rounding error is about eps / h of the matrix's scale, 1e-11 at h = 1e-5, and
+/// measured up to 3e-11 in an analytically zero row (heavy_top).
+pub const UNRESOLVED_ROW: f64 = 1e-9;
 
 pub fn jacobian_error(analytic: &[f64], fd: &FdJacobian) -> JacobianError {
     assert_eq!(analytic.len(), fd.jac.len());
@@ -380,7 +388,11 @@ pub fn jacobian_error(analytic: &[f64], fd: &FdJacobian) -> JacobianError {
     let mut row_relative: f64 = 0.0;
     for i in 0..fd.rows {
         let r = i * fd.cols..(i + 1) * fd.cols;
-        let scale = max_abs(&analytic[r.clone()]).max(max_abs(&fd.jac[r.clone()]));
+        let row_scale = max_abs(&analytic[r.clone()]).max(max_abs(&fd.jac[r.clone()]));
+        if row_scale <= UNRESOLVED_ROW * scale {
+            continue;
+        }
+        let scale = row_scale;
         row_relative = row_relative.max(ratio(max_abs(&excess[r]), scale));
     }
     JacobianError {
@@ -507,8 +519,14 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
             "F_heel",
             "F_toe",
         ],
-        "double_pendulum" | "chain3" | "chain10" | "cart_pole" | "spring_pendulum"
-        | "sensitivity_probe" => &[],
+        "double_pendulum"
+        | "chain3"
+        | "chain10"
+        | "cart_pole"
+        | "spring_pendulum"
+        | "sensitivity_probe"
+        | "heavy_top"
+        | "spatial_double_pendulum" => &[],
         other => panic!("model {other} is not classified in switch_outputs"),
     }
 }
@@ -639,8 +657,16 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
                 pulleys: vec![1, 4],
             })
         }
-        "contact_block" | "rolling_disc" | "double_pendulum" | "chain3" | "chain10"
-        | "cart_pole" | "spring_pendulum" | "sensitivity_probe" => None,
+        "contact_block"
+        | "rolling_disc"
+        | "double_pendulum"
+        | "chain3"
+        | "chain10"
+        | "cart_pole"
+        | "spring_pendulum"
+        | "sensitivity_probe"
+        | "heavy_top"
+        | "spatial_double_pendulum" => None,
         other => panic!("model {other} is not classified in belt_path"),
     }
 }
@@ -662,9 +688,20 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
                 })
                 .collect()
         }
-        "contact_block" | "rolling_disc" | "design" | "ontwerp" | "design_elastic"
-        | "belt_pulley" | "double_pendulum" | "chain3" | "chain10" | "cart_pole"
-        | "spring_pendulum" | "sensitivity_probe" => Vec::new(),
+        "contact_block"
+        | "rolling_disc"
+        | "design"
+        | "ontwerp"
+        | "design_elastic"
+        | "belt_pulley"
+        | "double_pendulum"
+        | "chain3"
+        | "chain10"
+        | "cart_pole"
+        | "spring_pendulum"
+        | "sensitivity_probe"
+        | "heavy_top"
+        | "spatial_double_pendulum" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
