@@ -1,6 +1,7 @@
-//! The model generator: a YAML spec of planar bodies, joints, contacts and belts is expanded into
-//! symbolic T and V, Lagrange's equations M(q) qdd = k(q, qd) + Q_nc(q, qd, u), their Jacobians
-//! and outputs, and emitted as flat Rust and a Markdown equation report.
+//! The model generator: a YAML spec of bodies, joints, contacts and belts, planar or spatial
+//! (`space: spatial`: rigid bodies in 3D on revolute, prismatic, spherical and free joints), is
+//! expanded into symbolic T and V, Lagrange's equations M(q) qdd = k(q, qd) + Q_nc(q, qd, u),
+//! their Jacobians and outputs, and emitted as flat Rust and a Markdown equation report.
 //!
 //! Symbolica does the symbolic work on the calling thread; it runs under its own licence (see the
 //! workspace README). Never call [`generate`] from two threads or processes at once.
