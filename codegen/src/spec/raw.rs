@@ -231,7 +231,7 @@ pub struct RawGround {
 #[derive(Debug)]
 pub enum RawInertia {
     Moment(Scalar),
-    Tensor(RawTensor),
+    Tensor(Box<RawTensor>),
 }
 
 impl<'de> Deserialize<'de> for RawInertia {
@@ -256,7 +256,7 @@ impl<'de> Deserialize<'de> for RawInertia {
             }
             fn visit_map<A: de::MapAccess<'de>>(self, map: A) -> Result<RawInertia, A::Error> {
                 RawTensor::deserialize(de::value::MapAccessDeserializer::new(map))
-                    .map(RawInertia::Tensor)
+                    .map(|t| RawInertia::Tensor(Box::new(t)))
             }
         }
         deserializer.deserialize_any(InertiaVisitor)
