@@ -1,11 +1,13 @@
 //! `occupant simulate` on the spatial models, checked against what their geometry and physics
 //! must satisfy whatever the motion: the heavy top's tip, a point of a rigid body turning about
 //! a fixed point, stays 0.08 m from it; T + V of both conservative models stays constant over
-//! 1 s of Dormand-Prince (the CSV's energy columns); and the motion is not trivial.
+//! 1 s of Dormand-Prince (the CSV's energy columns); and the motion is not trivial. At the
+//! sequence's singular configuration (the top upright, nutation 0, where precession and spin
+//! turn about one axis) `eval` says M is not positive definite, naming the state.
 
 mod common;
 
-use common::{occupant_into, scratch, stderr};
+use common::{occupant, occupant_into, scratch, stderr};
 
 /// The columns of a CSV file by name, from its `name [unit]` header.
 fn columns(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
@@ -98,5 +100,36 @@ fn tip_stays_on_its_sphere(header: &[String], rows: &[Vec<f64>]) {
     assert!(
         worst < 1e-12,
         "the tip's distance from the fixed point varies by {worst:e} m"
+    );
+}
+
+#[test]
+fn the_singular_configuration_is_reported_with_the_state() {
+    let dir = scratch("spatial_cli_singular");
+    let state = dir.join("upright.json");
+    std::fs::write(&state, r#"{"q": [0.3, 0.0, 0.2], "qd": [1.0, 0.5, 50.0]}"#).unwrap();
+    let run = occupant(&[
+        "eval",
+        "--model",
+        "heavy_top",
+        "--state",
+        state.to_str().unwrap(),
+    ]);
+    let message = stderr(&run);
+    assert!(
+        message.contains("mass matrix is not positive definite")
+            && message.contains("q1 (nutation) = 0"),
+        "{message}"
+    );
+    // Precession and spin turn the top about the same (vertical) axis: equal rows of M.
+    let report: serde_json::Value = serde_json::from_slice(&run.stdout).expect("eval prints JSON");
+    let row = |i: usize| -> Vec<f64> {
+        let r = report["M"][i].as_array().unwrap();
+        r.iter().map(|x| x.as_f64().unwrap()).collect()
+    };
+    assert_eq!(row(0), row(2), "M's precession and spin rows at nutation 0");
+    assert!(
+        report["qdd"][0].is_null(),
+        "no accelerations where M is singular"
     );
 }
