@@ -1,9 +1,12 @@
-//! The spatial double pendulum (`model-spec/spatial_double_pendulum.yaml`) against MuJoCo, an
-//! independent engine: `occupant eval --model spatial_double_pendulum` and MuJoCo's `mj_forward`
-//! on the same model (`tests/mujoco/spatial_double_pendulum.xml`, each spherical joint three
-//! hinges in one body) at random states must give the same mass matrix, accelerations and tip
-//! position to 1e-10 relative. The spec's bungee spring is switched off (`k_bungee = 0`) for the
-//! comparison; with it on, the accelerations must differ, so the comparison sees the forces.
+//! The spatial models against MuJoCo, an independent engine: `occupant eval --model NAME` and
+//! MuJoCo's `mj_forward` on the same model (`tests/mujoco/NAME.xml`: each spherical joint three
+//! hinges in one body, a free joint three slides and three hinges) at random states must give the
+//! same mass matrix, accelerations and a point's position to 1e-10 relative.
+//! `spatial_double_pendulum` (full inertia tensors, zyx and xyz spherical joints) is compared with
+//! its bungee spring switched off (`k_bungee = 0`; MuJoCo has no such spring);
+//! `spatial_slider_arm` (a free joint, a revolute about a tilted axis with a spring and damper,
+//! a prismatic along a tilted axis) with everything. A spoiled parameter (the bungee on, the
+//! hinge's spring off) must make the accelerations differ, so the comparison sees the forces.
 //! MuJoCo comes from PyPI (tests/python-requirements.txt) in tests/run's environment.
 
 mod common;
@@ -14,7 +17,6 @@ use std::process::Command;
 use common::{occupant, scratch};
 use serde_json::{json, Value};
 
-const MODEL: &str = "spatial_double_pendulum";
 /// The largest difference allowed, relative to the largest entry of each array.
 const TOLERANCE: f64 = 1e-10;
 /// Random states compared.
@@ -33,12 +35,23 @@ impl Rng {
     }
 }
 
-/// `eval` of the model at (q, qd) with the bungee's stiffness `k_bungee` (N/m).
-fn eval(dir: &Path, q: &[f64], qd: &[f64], k_bungee: f64) -> Value {
+/// A model compared: its MJCF's site at the point whose `x`, `y`, `z` outputs are named, the
+/// parameters set for the comparison, and the ones that must spoil it.
+struct Comparison {
+    model: &'static str,
+    coordinates: usize,
+    site: &'static str,
+    point: [&'static str; 3],
+    parameters: Value,
+    spoiled: Value,
+}
+
+/// `eval` of `model` at (q, qd) with the `parameters` (an object by name).
+fn eval(dir: &Path, model: &str, q: &[f64], qd: &[f64], parameters: &Value) -> Value {
     let file = dir.join("state.json");
-    let state = json!({"q": q, "qd": qd, "parameters": {"k_bungee": k_bungee}});
+    let state = json!({"q": q, "qd": qd, "parameters": parameters});
     std::fs::write(&file, state.to_string()).unwrap();
-    let run = occupant(&["eval", "--model", MODEL, "--state", file.to_str().unwrap()]);
+    let run = occupant(&["eval", "--model", model, "--state", file.to_str().unwrap()]);
     assert!(
         run.status.success(),
         "{}",
@@ -47,9 +60,9 @@ fn eval(dir: &Path, q: &[f64], qd: &[f64], k_bungee: f64) -> Value {
     serde_json::from_slice(&run.stdout).expect("eval prints JSON")
 }
 
-/// MuJoCo's M, qdd and the tip's position at `states` (tests/mujoco/forward.py); fails with
+/// MuJoCo's M, qdd and the site's position at `states` (tests/mujoco/forward.py); fails with
 /// what to install when python3 or mujoco is missing.
-fn mujoco(dir: &Path, states: &[Value]) -> Value {
+fn mujoco(dir: &Path, c: &Comparison, states: &[Value]) -> Value {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/mujoco");
     let file = dir.join("states.json");
     std::fs::write(&file, Value::Array(states.to_vec()).to_string()).unwrap();
@@ -57,9 +70,9 @@ fn mujoco(dir: &Path, states: &[Value]) -> Value {
     let python = std::env::var("OCCUPANT_PYTHON").unwrap_or_else(|_| "python3".to_owned());
     let run = Command::new(&python)
         .arg(root.join("forward.py"))
-        .arg(root.join("spatial_double_pendulum.xml"))
+        .arg(root.join(format!("{}.xml", c.model)))
         .arg(&file)
-        .arg("tip")
+        .arg(c.site)
         .output()
         .unwrap_or_else(|e| {
             panic!("{python} is needed to run MuJoCo ({e}): run the tests with tests/run, which provisions it")
@@ -92,49 +105,77 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
     worst / scale
 }
 
-#[test]
-fn spatial_double_pendulum_matches_mujoco() {
-    let dir = scratch("mujoco_spatial_double_pendulum");
+fn compare(c: &Comparison) {
+    let dir = scratch(&format!("mujoco_{}", c.model));
     let mut rng = Rng(0x5eed_1234_abcd_0001);
     let mut ours = Vec::new();
     let mut states = Vec::new();
     for _ in 0..STATES {
-        // Angles within 1.2 rad, clear of the sequences' singular middle angle (pi/2).
-        let q: Vec<f64> = (0..6).map(|_| rng.uniform(1.2)).collect();
-        let qd: Vec<f64> = (0..6).map(|_| rng.uniform(3.0)).collect();
-        let report = eval(&dir, &q, &qd, 0.0);
+        // Angles (and translations, m) within 1.2, clear of the sequences' singular middle
+        // angle (pi/2).
+        let q: Vec<f64> = (0..c.coordinates).map(|_| rng.uniform(1.2)).collect();
+        let qd: Vec<f64> = (0..c.coordinates).map(|_| rng.uniform(3.0)).collect();
+        let report = eval(&dir, c.model, &q, &qd, &c.parameters);
         states.push(json!({"coordinates": report["coordinates"], "q": q, "qd": qd}));
         ours.push((report, q, qd));
     }
-    let theirs = mujoco(&dir, &states);
+    let theirs = mujoco(&dir, c, &states);
     let version = theirs["mujoco"].as_str().unwrap_or("?").to_owned();
-    let (mut worst_m, mut worst_qdd, mut worst_tip) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut worst_m, mut worst_qdd, mut worst_point) = (0.0f64, 0.0f64, 0.0f64);
     for ((report, q, qd), mj) in ours.iter().zip(theirs["states"].as_array().unwrap()) {
         let y = &report["outputs"];
-        let tip = [&y["tip_x"], &y["tip_y"], &y["tip_z"]].map(|v| v.as_f64().unwrap());
+        let point = c.point.map(|name| y[name].as_f64().unwrap());
         let m = relative(&numbers(&report["M"]), &numbers(&mj["M"]));
         let qdd = relative(&numbers(&report["qdd"]), &numbers(&mj["qdd"]));
-        let at = relative(&tip, &numbers(&mj["site"]));
+        let at = relative(&point, &numbers(&mj["site"]));
         assert!(
             m <= TOLERANCE && qdd <= TOLERANCE && at <= TOLERANCE,
-            "at q = {q:?}, qd = {qd:?}: M differs by {m:e}, qdd by {qdd:e}, the tip by {at:e} (relative) from MuJoCo {version}"
+            "{}: at q = {q:?}, qd = {qd:?}: M differs by {m:e}, qdd by {qdd:e}, the point by {at:e} (relative) from MuJoCo {version}",
+            c.model
         );
         worst_m = worst_m.max(m);
         worst_qdd = worst_qdd.max(qdd);
-        worst_tip = worst_tip.max(at);
+        worst_point = worst_point.max(at);
     }
     println!(
-        "{MODEL} against MuJoCo {version} at {STATES} random states: M {worst_m:.1e}, qdd \
-         {worst_qdd:.1e}, tip position {worst_tip:.1e} (max relative)"
+        "{} against MuJoCo {version} at {STATES} random states: M {worst_m:.1e}, qdd \
+         {worst_qdd:.1e}, {} position {worst_point:.1e} (max relative)",
+        c.model, c.site
     );
 
-    // The comparison sees the forces: the bungee's pull changes qdd well beyond the tolerance.
+    // The comparison sees the forces: the spoiled parameters change qdd beyond the tolerance.
     let (_, q, qd) = &ours[0];
-    let sprung = eval(&dir, q, qd, 20.0);
+    let spoiled = eval(&dir, c.model, q, qd, &c.spoiled);
     let first = &theirs["states"][0];
-    let difference = relative(&numbers(&sprung["qdd"]), &numbers(&first["qdd"]));
+    let difference = relative(&numbers(&spoiled["qdd"]), &numbers(&first["qdd"]));
     assert!(
         difference > 1e-3,
-        "the bungee changes qdd by only {difference:e}"
+        "{}: {} changes qdd by only {difference:e}",
+        c.model,
+        c.spoiled
     );
+}
+
+#[test]
+fn spatial_double_pendulum_matches_mujoco() {
+    compare(&Comparison {
+        model: "spatial_double_pendulum",
+        coordinates: 6,
+        site: "tip",
+        point: ["tip_x", "tip_y", "tip_z"],
+        parameters: json!({"k_bungee": 0.0}),
+        spoiled: json!({"k_bungee": 20.0}),
+    });
+}
+
+#[test]
+fn spatial_slider_arm_matches_mujoco() {
+    compare(&Comparison {
+        model: "spatial_slider_arm",
+        coordinates: 8,
+        site: "com",
+        point: ["slider_x", "slider_y", "slider_z"],
+        parameters: json!({}),
+        spoiled: json!({"k_arm": 0.0}),
+    });
 }

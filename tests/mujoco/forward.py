@@ -1,7 +1,7 @@
 """MuJoCo's forward dynamics of a model at given states, for tests/mujoco_cli.rs.
 
 Usage: forward.py MODEL.xml STATES.json SITE. STATES.json is a list of {"coordinates": [names],
-"q": [...], "qd": [...]}: each coordinate is the hinge joint of the same name (its qpos and qvel
+"q": [...], "qd": [...]}: each coordinate is the hinge or slide joint of the same name (its qpos and qvel
 address looked up by name, so the map is explicit). Prints JSON: MuJoCo's version and, per
 state, the joint-space mass matrix M (mj_fullM, rows and columns in the state's coordinate
 order), the accelerations qdd (qacc, no controls, no passive forces) and the site's world
@@ -27,7 +27,7 @@ def main():
         qpos = [int(j.qposadr[0]) for j in joints]
         dof = [int(j.dofadr[0]) for j in joints]
         if sorted(dof) != list(range(model.nv)) or model.nq != model.nv:
-            raise SystemExit("the coordinates must be the model's hinges, each once")
+            raise SystemExit("the coordinates must be the model's joints, each once")
         data.qpos[qpos] = state["q"]
         data.qvel[dof] = state["qd"]
         mujoco.mj_forward(model, data)

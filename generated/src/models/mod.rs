@@ -14,6 +14,7 @@ pub mod reference;
 pub mod rolling_disc;
 pub mod sensitivity_probe;
 pub mod spatial_double_pendulum;
+pub mod spatial_slider_arm;
 pub mod spring_pendulum;
 
 /// Every generated model, in module-name order.
@@ -32,5 +33,6 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &rolling_disc::RollingDisc,
     &sensitivity_probe::SensitivityProbe,
     &spatial_double_pendulum::SpatialDoublePendulum,
+    &spatial_slider_arm::SpatialSliderArm,
     &spring_pendulum::SpringPendulum,
 ];

@@ -307,6 +307,7 @@ jacobian_tests!(
     rolling_disc,
     sensitivity_probe,
     spatial_double_pendulum,
+    spatial_slider_arm,
     spring_pendulum,
 );
 

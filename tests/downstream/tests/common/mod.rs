@@ -526,7 +526,8 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         | "spring_pendulum"
         | "sensitivity_probe"
         | "heavy_top"
-        | "spatial_double_pendulum" => &[],
+        | "spatial_double_pendulum"
+        | "spatial_slider_arm" => &[],
         other => panic!("model {other} is not classified in switch_outputs"),
     }
 }
