@@ -301,10 +301,13 @@ jacobian_tests!(
     design,
     design_elastic,
     double_pendulum,
+    heavy_top,
     ontwerp,
     reference,
     rolling_disc,
     sensitivity_probe,
+    spatial_double_pendulum,
+    spatial_slider_arm,
     spring_pendulum,
 );
 
