@@ -303,7 +303,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         &out.destination(PARAMETER_FILE).display().to_string(),
     )
     .map_err(|e| e.to_string())?
-        + &reference_run.validity_section();
+        + reference_run.validity_section().as_str();
     out.text("fit.md", &summary)?;
     report::write(
         &out,

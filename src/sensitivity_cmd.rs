@@ -147,7 +147,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         100.0 * args.perturbation,
         100.0 * args.threshold,
         start.elapsed().as_secs_f64()
-    ) + &reference_run.validity_section();
+    ) + reference_run.validity_section().as_str();
     out.text("sensitivity.md", &summary)?;
     // Printed before the files are moved in: a failed print (a full device; a closed pipe is
     // not a failure) leaves the output directory as it was.

@@ -230,15 +230,21 @@ fn the_pipeline_runs_on_the_record_from_any_directory() {
 fn fit_runs_on_the_record_and_on_reference_data_of_it() {
     // The reference model's controlled crash on the record as the reference (the record has
     // no belt channels), then its responses as reference data: a record's length, pre-trigger
-    // and rebound through the replays both ways.
+    // and rebound through the replays both ways. The reference crash leaves its declared
+    // ranges in the rebound, after the crash window, as the crash on the record does: the fit
+    // is written and flagged (exit 3); the data, read from a file, are not checked.
     let dir = scratch("record-fit");
     let first = dir.join("model");
     let mut args = vec!["fit", "--pulse", RECORD];
     args.extend(QUICK_FIT);
     let run = occupant_into(&args, &first);
-    assert!(run.status.success(), "{}", stderr(&run));
+    assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
     let fit = std::fs::read_to_string(first.join("fit.md")).unwrap();
     assert!(fit.contains("ISO/TS 18571"), "{fit}");
+    assert!(
+        fit.contains("- reference crash: coordinate ") && fit.contains("(after the crash window)"),
+        "{fit}"
+    );
     let data = first.join("reference_responses.csv");
     let mut args = vec!["fit", "--reference-data", data.to_str().unwrap()];
     args.extend(QUICK_FIT);
