@@ -169,18 +169,13 @@ pub fn run_with_paper_design(
     match case.reading() {
         Reading::Truth => return Ok(run_crash(system, pulse, &case.restraint(), settings)?),
         Reading::SampledTruth => {
-            let mut controller = SampledController {
-                rate: 1.0 / settings.output_interval,
-                feedback: Feedback::Truth,
-            };
-            let settling = settle(system, settings)?;
-            return Ok(run_sampled_crash(
+            let rate = 1.0 / settings.output_interval;
+            return Ok(run_sampled_truth(
                 system,
                 pulse,
                 &case.restraint(),
                 settings,
-                settling,
-                &mut controller,
+                rate,
             )?);
         }
         Reading::Lti | Reading::Ekf => {}
@@ -205,39 +200,38 @@ pub fn run_case(
     settings: &CrashSettings,
 ) -> Result<CrashResult, ClosedLoopError> {
     let (reading, restraint) = (case.reading(), case.restraint());
-    if reading == Reading::Truth {
-        return run_crash(plant, pulse, &restraint, settings);
-    }
     let Estimators {
         system,
         design,
         settings: estimation,
     } = estimators;
+    match reading {
+        Reading::Truth => return run_crash(plant, pulse, &restraint, settings),
+        Reading::SampledTruth => {
+            let rate = 1.0 / design.sampled.step;
+            return run_sampled_truth(plant, pulse, &restraint, settings, rate);
+        }
+        Reading::Lti | Reading::Ekf => {}
+    }
     let settling = settle(plant, settings)?;
     let x_true = settling.state();
     let x0 = initial_estimate(&x_true, &design.model.x_star, estimation);
     let mut lti;
     let mut ekf;
-    let feedback = match reading {
-        Reading::SampledTruth => Feedback::Truth,
-        _ => {
-            let observer: &mut dyn Observer = if reading == Reading::Lti {
-                lti = LtiObserver::new(system, design, &x0);
-                &mut lti
-            } else {
-                ekf = ekf_observer(system, design, x0, &x_true, estimation);
-                &mut ekf
-            };
-            Feedback::Estimate {
-                observer,
-                measured: &design.model.channels.y,
-                noise: SensorNoise::new(estimation),
-            }
-        }
+    let observer: &mut dyn Observer = if reading == Reading::Lti {
+        lti = LtiObserver::new(system, design, &x0);
+        &mut lti
+    } else {
+        ekf = ekf_observer(system, design, x0, &x_true, estimation);
+        &mut ekf
     };
     let mut controller = SampledController {
         rate: 1.0 / design.sampled.step,
-        feedback,
+        feedback: Feedback::Estimate {
+            observer,
+            measured: &design.model.channels.y,
+            noise: SensorNoise::new(estimation),
+        },
     };
     run_sampled_crash(
         plant,
@@ -247,6 +241,23 @@ pub fn run_case(
         settling,
         &mut controller,
     )
+}
+
+/// The sampled ideal loop: `restraint` (the controller) reading the true chest deceleration at
+/// `rate` (Hz), from the settled state.
+fn run_sampled_truth(
+    plant: &System,
+    pulse: &Pulse,
+    restraint: &Restraint,
+    settings: &CrashSettings,
+    rate: f64,
+) -> Result<CrashResult, ClosedLoopError> {
+    let settling = settle(plant, settings)?;
+    let mut controller = SampledController {
+        rate,
+        feedback: Feedback::Truth,
+    };
+    run_sampled_crash(plant, pulse, restraint, settings, settling, &mut controller)
 }
 
 /// The criteria of one run (accelerations in g after CFC 180, forces in N), and whether they
