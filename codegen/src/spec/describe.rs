@@ -384,12 +384,11 @@ fn force(spec: &Spec, element: Element, span: usize) -> String {
         Element::Contact(c) => {
             let contact = &spec.contacts[c];
             format!(
-                "normal force of contact {} between body {} and the surface {} -> {}: never \
+                "normal force of contact {} between body {} and the surface {}: never \
                  negative, zero unless it penetrates",
                 contact.name,
                 spec.bodies[contact.body].name,
-                contact.surface[0].label,
-                contact.surface[1].label
+                surface(&contact.surface)
             )
         }
         Element::Belt(b) => {
@@ -509,5 +508,16 @@ fn number(x: f64) -> String {
     match text {
         "-0" | "" => "0".to_owned(),
         t => t.to_owned(),
+    }
+}
+
+/// A contact's surface as the report names it: `from -> to`, or the patch's three points.
+fn surface(surface: &Surface) -> String {
+    match surface {
+        Surface::Segment([from, to]) => format!("{} -> {}", from.label, to.label),
+        Surface::Patch([c0, c1, c2]) => format!(
+            "patch with corner {} and edges to {} and {}",
+            c0.label, c1.label, c2.label
+        ),
     }
 }

@@ -7,7 +7,7 @@
 //! adds its own entries and moves no other's index.
 
 use super::expr::Expr;
-use super::model::{Contact, PointRef, Shape, Space, Spec, Vector};
+use super::model::{Contact, PointRef, Shape, Space, Spec, Surface, Vector};
 
 /// A drawn point, the i-th: its position is g[s + 2 i] (x) and g[s + 2 i + 1] (z), m, after the
 /// s scalars.
@@ -196,12 +196,18 @@ fn contact(d: &mut Drawing, c: &Contact) -> DrawnContact {
             b: d.scalar(Scalar::Value(b.clone())),
             angle: d.scalar(Scalar::Value(angle.clone())),
         },
+        Shape::Sphere { .. } | Shape::Ellipsoid { .. } => {
+            unreachable!("a spatial model has no drawing")
+        }
+    };
+    let Surface::Segment([from, to]) = &c.surface else {
+        unreachable!("a spatial model has no drawing")
     };
     DrawnContact {
         name: c.name.clone(),
         body: c.body,
         center,
         shape,
-        surface: [d.reference(&c.surface[0]), d.reference(&c.surface[1])],
+        surface: [d.reference(from), d.reference(to)],
     }
 }

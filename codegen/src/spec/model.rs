@@ -263,17 +263,39 @@ pub struct Spring {
     pub damping: Expr,
 }
 
+/// A contact's shape on its body, m.
 #[derive(Debug, Clone)]
 pub enum Shape {
-    Circle {
-        radius: Expr,
-    },
-    /// Semi-axes along the ellipse's own x and z, rotated by `angle` (rad) in the body frame.
-    Ellipse {
-        a: Expr,
-        b: Expr,
-        angle: Expr,
-    },
+    /// Planar.
+    Circle { radius: Expr },
+    /// Planar: semi-axes along the ellipse's own x and z, rotated by `angle` (rad) in the body
+    /// frame.
+    Ellipse { a: Expr, b: Expr, angle: Expr },
+    /// Spatial.
+    Sphere { radius: Expr },
+    /// Spatial: semi-axes along the body's x, y and z axes.
+    Ellipsoid { semi_axes: [Expr; 3] },
+}
+
+/// The ground surface a contact's shape presses on.
+#[derive(Debug, Clone)]
+pub enum Surface {
+    /// Planar: the segment from -> to; the free side is to its left (the normal is the
+    /// direction turned by +90 degrees, from x towards z).
+    Segment([PointRef; 2]),
+    /// Spatial: the parallelogram with corner `c0` and edges `c0 -> c1` and `c0 -> c2`; the
+    /// free side is along `(c1 - c0) x (c2 - c0)`.
+    Patch([PointRef; 3]),
+}
+
+impl Surface {
+    /// The points that define the surface, in spec order.
+    pub fn points(&self) -> &[PointRef] {
+        match self {
+            Surface::Segment(p) => p,
+            Surface::Patch(p) => p,
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -282,8 +304,7 @@ pub struct Contact {
     pub body: usize,
     pub center: Vector,
     pub shape: Shape,
-    /// Segment end points in ground; the free side is to the left of from -> to.
-    pub surface: [PointRef; 2],
+    pub surface: Surface,
     pub elastic: ContactElastic,
     pub damping: Expr,
     /// Hysteresis: while the penetration decreases the elastic force is scaled by `ratio`

@@ -1,6 +1,8 @@
 //! Symbolic derivation: kinematics -> T and V -> Lagrange's equations
 //! M(q) qdd = k(q, qd) + Q_nc(q, qd, u), outputs, and the Jacobians of all of them.
 
+mod belt;
+mod contact;
 mod elements;
 pub mod graph;
 pub mod kinematics;
@@ -122,17 +124,15 @@ pub fn derive(spec: &Spec) -> Equations {
     }
     let potential = potential.expand();
 
-    // Non-conservative forces: contacts and belts (planar), loads, the acceleration field.
-    if let Frames::Planar(k) = &frames {
-        planar_elements(
-            spec,
-            k,
-            &mut graph,
-            &mut element_forces,
-            &mut friction_powers,
-            &mut qnc,
-        );
-    }
+    // Non-conservative forces: contacts and belts, loads, the acceleration field.
+    contacts_and_belts(
+        spec,
+        &frames,
+        &mut graph,
+        &mut element_forces,
+        &mut friction_powers,
+        &mut qnc,
+    );
     for load in &spec.loads {
         let r = placement.point_of(&load.point);
         let u = Atom::var(s.u[load.input]);
@@ -258,18 +258,21 @@ impl Frames {
     }
 }
 
-/// The contacts' and belts' generalized forces (planar models only), their forces and
-/// friction powers for the outputs.
-fn planar_elements(
+/// The contacts' and belts' generalized forces, their forces and friction powers for the
+/// outputs.
+fn contacts_and_belts(
     spec: &Spec,
-    k: &Kinematics,
+    frames: &Frames,
     graph: &mut graph::Graph,
     element_forces: &mut Vec<(Element, Vec<Atom>)>,
     friction_powers: &mut Vec<(Element, Atom)>,
     qnc: &mut [Atom],
 ) {
     for (i, contact) in spec.contacts.iter().enumerate() {
-        let f = elements::contact(k, graph, contact, qnc);
+        let f = match frames {
+            Frames::Planar(k) => contact::planar(k, graph, contact, qnc),
+            Frames::Spatial(k) => contact::spatial(k, graph, contact, qnc),
+        };
         elements::along_gradient(graph, &f.penetration, &f.force, qnc);
         element_forces.push((Element::Contact(i), vec![f.force]));
         if let Some(power) = f.friction_power {
@@ -277,16 +280,18 @@ fn planar_elements(
         }
     }
     for (i, belt) in spec.belts.iter().enumerate() {
-        let crosses: Vec<f64> = belt
-            .pulleys()
-            .iter()
-            .map(|&j| {
-                let [a, p, b] =
-                    [j - 1, j, j + 1].map(|n| spec::position(spec, &belt.path[n].point));
-                (p[0] - a[0]) * (b[1] - p[1]) - (p[1] - a[1]) * (b[0] - p[0])
-            })
-            .collect();
-        let f = elements::belt(k, graph, belt, &crosses);
+        // In the plane, the side each pulley turns the belt to in the initial state.
+        let crosses: Option<Vec<f64>> = matches!(frames, Frames::Planar(_)).then(|| {
+            belt.pulleys()
+                .iter()
+                .map(|&j| {
+                    let [a, p, b] =
+                        [j - 1, j, j + 1].map(|n| spec::position(spec, &belt.path[n].point));
+                    (p[0] - a[0]) * (b[1] - p[1]) - (p[1] - a[1]) * (b[0] - p[0])
+                })
+                .collect()
+        });
+        let f = belt::belt(frames.placement(), graph, belt, crosses.as_deref());
         for (length, tension) in &f.pulls {
             elements::along_gradient(graph, length, tension, qnc);
         }

@@ -114,6 +114,11 @@ impl Spatial {
     pub fn omega(&self, body: usize) -> &[Atom] {
         &self.omegas[body]
     }
+
+    /// The body-axes vector `v` in ground axes, `R v`.
+    pub fn to_ground(&self, body: usize, v: &[Atom]) -> Vec<Atom> {
+        apply(&self.rotations[body], &[0, 1, 2].map(|i| v[i].clone())).to_vec()
+    }
 }
 
 impl Placement for Spatial {
@@ -198,6 +203,15 @@ fn successive(sequence: &[usize; 3], q: [Atom; 3], v: [Atom; 3]) -> (M3, V3) {
         omega = [0, 1, 2].map(|i| &omega[i] + &axis[i]);
     }
     (rotation, omega.map(|x| x.expand()))
+}
+
+/// `a x b`.
+pub fn cross(a: &[Atom], b: &[Atom]) -> Vec<Atom> {
+    vec![
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
 }
 
 fn product(a: &M3, b: &M3) -> M3 {

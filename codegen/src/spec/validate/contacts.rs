@@ -1,10 +1,13 @@
-//! The `contacts:` section: a circle or ellipse on a moving body against a ground segment, with a
-//! linear or tabulated elastic law, damping and optional unloading hysteresis.
+//! The `contacts:` section: a circle or ellipse on a moving body against a ground segment (a
+//! sphere or ellipsoid against a ground parallelogram in a spatial model), with a linear or
+//! tabulated elastic law, damping, optional unloading hysteresis and optional friction.
 
 use serde_saphyr::Spanned;
 
 use super::super::expr::Expr;
-use super::super::model::{Contact, ContactElastic, ContactFriction, PointRef, Shape, Unloading};
+use super::super::model::{
+    Contact, ContactElastic, ContactFriction, PointRef, Shape, Space, Surface, Unloading,
+};
 use super::super::posture;
 use super::super::raw;
 use super::{Resolved, Result, Validator};
@@ -85,40 +88,50 @@ fn friction(v: &Validator, c: &raw::RawContact, field: &str) -> Result<Option<Co
     }
 }
 
-/// A circle (a positive radius, no angle) or an ellipse (two positive semi-axes, an angle).
+/// The shape: planar, a circle (a positive radius, no angle) or an ellipse (two positive
+/// semi-axes, an angle); spatial, a sphere (a radius) or an ellipsoid (three semi-axes along
+/// the body's axes, no angle).
 fn shape(v: &Validator, rc: &Spanned<raw::RawContact>, field: &str) -> Result<Shape> {
     let c = &rc.value;
+    let spatial = v.space == Space::Spatial;
+    if let (Some(a), true) = (&c.angle, spatial || c.radius.is_some()) {
+        let why = if spatial {
+            "a sphere or an ellipsoid takes no angle: an ellipsoid's semi-axes are along its body's x, y and z axes"
+        } else {
+            "a circle takes no angle"
+        };
+        return Err(v.err(a.referenced, format!("{field}.angle"), why));
+    }
     match (&c.radius, &c.semi_axes) {
         (Some(r), None) => {
-            if let Some(a) = &c.angle {
-                return Err(v.err(
-                    a.referenced,
-                    format!("{field}.angle"),
-                    "a circle takes no angle",
-                ));
-            }
-            Ok(Shape::Circle {
-                radius: v.positive(r, &format!("{field}.radius"), "radius")?,
+            let radius = v.positive(r, &format!("{field}.radius"), "radius")?;
+            Ok(if spatial {
+                Shape::Sphere { radius }
+            } else {
+                Shape::Circle { radius }
             })
         }
         (None, Some(axes)) => {
-            if axes.value.len() != 2 {
+            let n = if spatial { 3 } else { 2 };
+            if axes.value.len() != n {
+                let expected = if spatial { "[a, b, c]" } else { "[a, b]" };
                 return Err(v.err(
                     axes.referenced,
                     format!("{field}.semi_axes"),
-                    "expected [a, b]",
+                    format!("expected {expected}"),
                 ));
             }
-            let a = v.positive(
-                &axes.value[0],
-                &format!("{field}.semi_axes[0]"),
-                "semi-axis",
-            )?;
-            let b = v.positive(
-                &axes.value[1],
-                &format!("{field}.semi_axes[1]"),
-                "semi-axis",
-            )?;
+            let semi_axes = axes
+                .value
+                .iter()
+                .enumerate()
+                .map(|(k, a)| v.positive(a, &format!("{field}.semi_axes[{k}]"), "semi-axis"))
+                .collect::<Result<Vec<Expr>>>()?;
+            if spatial {
+                let semi_axes: [Expr; 3] = semi_axes.try_into().expect("three semi-axes");
+                return Ok(Shape::Ellipsoid { semi_axes });
+            }
+            let [a, b]: [Expr; 2] = semi_axes.try_into().expect("two semi-axes");
             let angle = match &c.angle {
                 Some(x) => v.expr(x, &format!("{field}.angle"))?,
                 None => Expr::Number(0.0),
@@ -128,21 +141,32 @@ fn shape(v: &Validator, rc: &Spanned<raw::RawContact>, field: &str) -> Result<Sh
         _ => Err(v.err(
             rc.referenced,
             field,
-            "give either `radius` (circle) or `semi_axes` (ellipse)",
+            if spatial {
+                "give either `radius` (sphere) or `semi_axes` (ellipsoid)"
+            } else {
+                "give either `radius` (circle) or `semi_axes` (ellipse)"
+            },
         )),
     }
 }
 
-/// The surface segment: two distinct ground points.
-fn surface(s: &Resolved, surface: &Spanned<Vec<raw::Name>>, field: &str) -> Result<[PointRef; 2]> {
-    if surface.value.len() != 2 {
+/// The ground surface: planar, a segment of two distinct points [from, to]; spatial, a
+/// parallelogram patch of three points [corner, edge end, edge end] that are not collinear.
+fn surface(s: &Resolved, surface: &Spanned<Vec<raw::Name>>, field: &str) -> Result<Surface> {
+    let spatial = s.v.space == Space::Spatial;
+    let n = if spatial { 3 } else { 2 };
+    if surface.value.len() != n {
         return Err(s.v.err(
             surface.referenced,
             format!("{field}.surface"),
-            "a surface is two ground points [from, to]",
+            if spatial {
+                "a surface is three ground points [corner, edge end, edge end]: the parallelogram with edges corner -> edge end, its free side along the edges' cross product"
+            } else {
+                "a surface is two ground points [from, to]"
+            },
         ));
     }
-    let mut ends = Vec::new();
+    let mut points = Vec::new();
     for (k, name) in surface.value.iter().enumerate() {
         let p = s.point_ref(name, &format!("{field}.surface[{k}]"))?;
         if p.body.is_some() {
@@ -152,17 +176,42 @@ fn surface(s: &Resolved, surface: &Spanned<Vec<raw::Name>>, field: &str) -> Resu
                 "surface points must be ground points",
             ));
         }
-        ends.push(p);
+        points.push(p);
     }
-    let [a, b]: [PointRef; 2] = ends.try_into().expect("two surface points");
-    if posture::distance(&s.spec, &a, &b) <= 0.0 {
+    if !spatial {
+        let [a, b]: [PointRef; 2] = points.try_into().expect("two surface points");
+        if posture::distance(&s.spec, &a, &b) <= 0.0 {
+            return Err(s.v.err(
+                surface.referenced,
+                format!("{field}.surface"),
+                "the surface segment has zero length",
+            ));
+        }
+        return Ok(Surface::Segment([a, b]));
+    }
+    let [c0, c1, c2]: [PointRef; 3] = points.try_into().expect("three surface points");
+    let at = |p: &PointRef| posture::position(&s.spec, p);
+    let (o, e1, e2) = (at(&c0), at(&c1), at(&c2));
+    let (e1, e2) = (
+        [0, 1, 2].map(|i| e1[i] - o[i]),
+        [0, 1, 2].map(|i| e2[i] - o[i]),
+    );
+    let normal = [
+        e1[1] * e2[2] - e1[2] * e2[1],
+        e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0],
+    ];
+    let area = normal.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let scale = |e: &[f64; 3]| e.iter().map(|x| x * x).sum::<f64>().sqrt();
+    // Relative to the edges' lengths: a sliver of a patch is as degenerate as a point.
+    if !(area > 1e-12 * scale(&e1) * scale(&e2)) {
         return Err(s.v.err(
             surface.referenced,
             format!("{field}.surface"),
-            "the surface segment has zero length",
+            "the surface patch has zero area: its three points are collinear (or two coincide)",
         ));
     }
-    Ok([a, b])
+    Ok(Surface::Patch([c0, c1, c2]))
 }
 
 /// The elastic law: a non-negative stiffness or a force-penetration table.
