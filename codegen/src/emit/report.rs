@@ -325,6 +325,9 @@ fn non_smooth(spec: &Spec) -> Vec<String> {
                 OutputKind::Point {
                     component: Component::Resultant,
                     ..
+                } | OutputKind::AngularVelocity {
+                    component: Some(Component::Resultant),
+                    ..
                 }
             )
         })

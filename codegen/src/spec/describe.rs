@@ -249,6 +249,40 @@ fn output(spec: &Spec, i: usize) -> String {
                 );
             }
         }
+        OutputKind::AngularVelocity {
+            body,
+            component,
+            frame,
+        } => {
+            let name = &spec.bodies[*body].name;
+            parts.push(match component {
+                None => format!(
+                    "the angular velocity of body {name}: the rate of its angle, positive \
+                     counterclockwise from x towards z"
+                ),
+                Some(Component::Resultant) => format!(
+                    "the magnitude sqrt(x^2 + y^2 + z^2) of the angular velocity of body \
+                     {name}: never negative, and where it is zero its derivatives are the zero \
+                     subgradient"
+                ),
+                Some(c) => {
+                    let axis = match c {
+                        Component::X => "x",
+                        Component::Y => "y",
+                        _ => "z",
+                    };
+                    let axes_name = match frame {
+                        Frame::Body => format!("the axes of body {name}"),
+                        Frame::Ground => axes.name.clone(),
+                    };
+                    format!(
+                        "the {axis} component, in {axes_name}, of the angular velocity of body \
+                         {name}: positive turning counterclockwise seen from the positive {axis} \
+                         axis (right-handed)"
+                    )
+                }
+            });
+        }
         OutputKind::Force { element, span } => parts.push(force(spec, *element, *span)),
         OutputKind::FrictionPower { element } => parts.push(match element {
             Element::Belt(b) => {

@@ -441,6 +441,14 @@ pub enum OutputKind {
         inertial: bool,
     },
     Coordinate(usize),
+    /// A body's angular velocity, rad/s: in the plane (`component` `None`) the rate of its angle,
+    /// counterclockwise from x towards z; in space a component in ground or body axes, or the
+    /// magnitude.
+    AngularVelocity {
+        body: usize,
+        component: Option<Component>,
+        frame: Frame,
+    },
     /// Tension or normal force of an element (for a belt: of span `span`), N.
     Force {
         element: Element,

@@ -445,6 +445,7 @@ pub enum OutputKindRaw {
     Velocity,
     Position,
     Coordinate,
+    AngularVelocity,
     Force,
     FrictionPower,
 }
@@ -471,6 +472,7 @@ pub struct RawOutput {
     pub name: Name,
     pub kind: Spanned<OutputKindRaw>,
     pub point: Option<Name>,
+    pub body: Option<Name>,
     pub component: Option<Spanned<ComponentRaw>>,
     pub frame: Option<Spanned<FrameRaw>>,
     #[serde(default)]

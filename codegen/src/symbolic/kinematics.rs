@@ -318,4 +318,8 @@ impl Placement for Kinematics {
     fn in_body_axes(&self, body: usize, v: &[Atom]) -> Vec<Atom> {
         rotate(&(-self.body_angle(body)), &[v[0].clone(), v[1].clone()]).to_vec()
     }
+
+    fn angular_velocity(&self, body: usize, _in_body_axes: bool) -> Vec<Atom> {
+        vec![self.time_derivative(self.body_angle(body))]
+    }
 }

@@ -472,6 +472,19 @@ fn output(
     let s = symbols();
     match &o.kind {
         OutputKind::Coordinate(i) => Atom::var(s.q[*i]),
+        OutputKind::AngularVelocity {
+            body,
+            component,
+            frame,
+        } => {
+            let w = k.angular_velocity(*body, *frame == Frame::Body);
+            match component {
+                None | Some(Component::X) => w[0].clone(),
+                Some(Component::Y) => w[1].clone(),
+                Some(Component::Z) => w[2].clone(),
+                Some(Component::Resultant) => resultant(graph, &o.name, &w),
+            }
+        }
         OutputKind::FrictionPower { element } => friction_powers
             .iter()
             .find(|(e, _)| e == element)
@@ -515,21 +528,24 @@ fn output(
                 Component::X => r[0].expand(),
                 Component::Y => r[1].expand(),
                 Component::Z => r[last].expand(),
-                Component::Resultant => {
-                    // Named components and the resultant itself: its Jacobian refers to them,
-                    // and is the zero subgradient where the vector is zero (`norm`).
-                    let named: Vec<Atom> = axes(r.len())
-                        .iter()
-                        .zip(&r)
-                        .map(|(axis, c)| graph.define(&format!("{}_{axis}", o.name), c.expand()))
-                        .collect();
-                    let length = match named.as_slice() {
-                        [x, z] => s.norm(x.clone(), z.clone()),
-                        _ => s.norm3(named[0].clone(), named[1].clone(), named[2].clone()),
-                    };
-                    graph.define(&o.name, length)
-                }
+                Component::Resultant => resultant(graph, &o.name, &r),
             }
         }
     }
+}
+
+/// The magnitude of `r`, named `name`, over its components named `{name}_x`, ...: its Jacobian
+/// refers to them, and is the zero subgradient where the vector is zero (`norm`).
+fn resultant(graph: &mut graph::Graph, name: &str, r: &[Atom]) -> Atom {
+    let s = symbols();
+    let named: Vec<Atom> = axes(r.len())
+        .iter()
+        .zip(r)
+        .map(|(axis, c)| graph.define(&format!("{name}_{axis}"), c.expand()))
+        .collect();
+    let length = match named.as_slice() {
+        [x, z] => s.norm(x.clone(), z.clone()),
+        _ => s.norm3(named[0].clone(), named[1].clone(), named[2].clone()),
+    };
+    graph.define(name, length)
 }

@@ -16,6 +16,10 @@ pub trait Placement {
     /// The ground-axes vector `v` in the axes of `body` (what a sensor fixed to it reads).
     fn in_body_axes(&self, body: usize, v: &[Atom]) -> Vec<Atom>;
 
+    /// A body's angular velocity, rad/s: planar `[theta']`; spatial `[x, y, z]` in the body's
+    /// axes or, unless `in_body_axes`, in ground's.
+    fn angular_velocity(&self, body: usize, in_body_axes: bool) -> Vec<Atom>;
+
     /// Ground components of a named point.
     fn point_of(&self, p: &PointRef) -> Vec<Atom> {
         self.point(p.body, &vector(&p.local))

@@ -134,6 +134,17 @@ impl Placement for Spatial {
         }
     }
 
+    fn angular_velocity(&self, body: usize, in_body_axes: bool) -> Vec<Atom> {
+        if in_body_axes {
+            self.omegas[body].to_vec()
+        } else {
+            self.to_ground(body, &self.omegas[body])
+                .into_iter()
+                .map(|x| x.expand())
+                .collect()
+        }
+    }
+
     fn in_body_axes(&self, body: usize, v: &[Atom]) -> Vec<Atom> {
         let v = [0, 1, 2].map(|i| v[i].clone());
         apply(&transpose(&self.rotations[body]), &v)

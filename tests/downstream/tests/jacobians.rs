@@ -293,6 +293,7 @@ macro_rules! jacobian_tests {
 }
 
 jacobian_tests!(
+    belt_3d,
     belt_pulley,
     cart_pole,
     chain10,
@@ -304,11 +305,13 @@ jacobian_tests!(
     heavy_top,
     ontwerp,
     reference,
+    rolling_ball,
     rolling_disc,
     sensitivity_probe,
     spatial_double_pendulum,
     spatial_slider_arm,
     spring_pendulum,
+    tumbling_ellipsoid,
 );
 
 /// design in the forward excursion of a frontal crash, which brings the knees to the bolster

@@ -25,6 +25,7 @@ fn output(s: &mut Resolved, ro: &Spanned<raw::RawOutput>, field: &str) -> Result
         | raw::OutputKindRaw::Velocity
         | raw::OutputKindRaw::Position => point_output(s, ro, field)?,
         raw::OutputKindRaw::Coordinate => coordinate_output(s, ro, field)?,
+        raw::OutputKindRaw::AngularVelocity => angular_velocity_output(s, ro, field)?,
         raw::OutputKindRaw::FrictionPower => friction_power_output(s, ro, field)?,
         raw::OutputKindRaw::Force => force_output(s, ro, field)?,
     };
@@ -108,6 +109,69 @@ fn point_output(
         inertial,
     };
     Ok((kind, unit))
+}
+
+/// A moving body's angular velocity (rad/s): in the plane the rate of its angle (no component,
+/// no frame), in space a component (`x`, `y`, `z` or `resultant`) in ground axes or, with
+/// `frame: body`, in the body's.
+fn angular_velocity_output(
+    s: &Resolved,
+    ro: &Spanned<raw::RawOutput>,
+    field: &str,
+) -> Result<(OutputKind, &'static str)> {
+    let o = &ro.value;
+    let name = required(&s.v, &o.body, ro, field, "body")?;
+    let Some(body) = s.body_index(name, &format!("{field}.body"))? else {
+        return Err(s.v.err(
+            name.referenced,
+            format!("{field}.body"),
+            "the ground does not turn: name a moving body",
+        ));
+    };
+    let frame = match o.frame.as_ref().map(|f| f.value) {
+        Some(raw::FrameRaw::Body) => Frame::Body,
+        _ => Frame::Ground,
+    };
+    if s.v.space == Space::Planar {
+        let planar_only = [
+            ("component", o.component.as_ref().map(|c| c.referenced)),
+            ("frame", o.frame.as_ref().map(|f| f.referenced)),
+        ];
+        for (sub, at) in planar_only {
+            if let Some(at) = at {
+                return Err(s.v.err(
+                    at,
+                    format!("{field}.{sub}"),
+                    "a planar body turns about the plane's normal only: its angular velocity is the rate of its angle, with no component or frame",
+                ));
+            }
+        }
+        let kind = OutputKind::AngularVelocity {
+            body,
+            component: None,
+            frame,
+        };
+        return Ok((kind, "rad/s"));
+    }
+    let component = match o.component.as_ref().map(|c| c.value) {
+        Some(raw::ComponentRaw::X) => Component::X,
+        Some(raw::ComponentRaw::Y) => Component::Y,
+        Some(raw::ComponentRaw::Z) => Component::Z,
+        Some(raw::ComponentRaw::Resultant) => Component::Resultant,
+        None => {
+            return Err(s.v.err(
+                ro.referenced,
+                format!("{field}.component"),
+                "missing field `component` (x, y, z or resultant) for a spatial body's angular velocity",
+            ))
+        }
+    };
+    let kind = OutputKind::AngularVelocity {
+        body,
+        component: Some(component),
+        frame,
+    };
+    Ok((kind, "rad/s"))
 }
 
 /// A coordinate, in rad or m.

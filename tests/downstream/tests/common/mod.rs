@@ -127,6 +127,11 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             s.q_lo[1] = -0.12;
             s.q_hi[1] = 0.1;
         }
+        "tumbling_ellipsoid" => {
+            // z: the ellipsoid reaches 0.05 to 0.15 m below its centre, by its orientation.
+            s.q_lo[2] = -0.17;
+            s.q_hi[2] = -0.05;
+        }
         "belt_pulley" => {
             // At q0 the belt is slack by ~0.38 m: pulling the actuator out (x_act > 0) and
             // lowering the load (z_load < 0.2 m) take the slack up. Pulls are positive.
@@ -528,6 +533,8 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         | "heavy_top"
         | "spatial_double_pendulum"
         | "spatial_slider_arm" => &[],
+        "rolling_ball" | "tumbling_ellipsoid" => &["floor_force"],
+        "belt_3d" => &["bob_span_tension", "anchor_span_tension"],
         other => panic!("model {other} is not classified in switch_outputs"),
     }
 }
@@ -667,7 +674,13 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
         | "spring_pendulum"
         | "sensitivity_probe"
         | "heavy_top"
-        | "spatial_double_pendulum" => None,
+        | "spatial_double_pendulum"
+        | "rolling_ball"
+        | "tumbling_ellipsoid" => None,
+        // A spatial belt's wrap angle is unsigned (the angle between its segments'
+        // directions): it has no side to switch, only the straight and the folded belt, which
+        // random states do not meet.
+        "belt_3d" => None,
         other => panic!("model {other} is not classified in belt_path"),
     }
 }
@@ -702,7 +715,10 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
         | "spring_pendulum"
         | "sensitivity_probe"
         | "heavy_top"
-        | "spatial_double_pendulum" => Vec::new(),
+        | "spatial_double_pendulum"
+        | "rolling_ball"
+        | "tumbling_ellipsoid"
+        | "belt_3d" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
