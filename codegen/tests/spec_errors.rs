@@ -1424,11 +1424,72 @@ fn planar_only_sections_are_refused_in_a_spatial_model() {
     let t = spatial(&[("outputs:", "formulation: recursive\noutputs:")]);
     let loc = at(&t, "formulation: recursive", "recursive");
     rejects(&t, loc, "formulation", &["expanded"]);
-    let contact = "contacts:\n  - {name: c, body: arm, center: [0, 0, 0], radius: 0.1, surface: [ground.anchor, ground.anchor], stiffness: 1.0, damping: 1.0}\noutputs:";
-    let t = spatial(&[("outputs:", contact)]);
-    let loc = at(&t, "{name: c, body", "{");
-    rejects(&t, loc, "contacts[0]", &["planar only"]);
     let t = variant(&[("component: z}", "component: y}")]);
     let loc = at(&t, "component: y}", "y");
     rejects(&t, loc, "outputs[1].component", &["no y component"]);
+}
+
+/// A spatial contact: a sphere or an ellipsoid of three semi-axes, no angle, against a patch of
+/// three ground points that are not collinear.
+#[test]
+fn spatial_contacts_are_checked() {
+    let contact = |shape: &str, surface: &str| {
+        let text = format!(
+            "contacts:\n  - {{name: c, body: arm, center: [0, 0, 0], {shape}, surface: [{surface}], stiffness: 1.0, damping: 1.0}}\noutputs:"
+        );
+        spatial(&[
+            ("    - {name: anchor, at: [0.2, 0.1, 0.0]}", "    - {name: anchor, at: [0.2, 0.1, 0.0]}\n    - {name: far_x, at: [1.2, 0.1, 0.0]}\n    - {name: far_y, at: [0.2, 1.1, 0.0]}\n    - {name: beyond, at: [2.2, 0.1, 0.0]}"),
+            ("outputs:", &text),
+        ])
+    };
+    let patch = "ground.anchor, ground.far_x, ground.far_y";
+    parse(&contact("radius: 0.1", patch)).expect("a sphere on a patch");
+    parse(&contact("semi_axes: [0.1, 0.2, 0.3]", patch)).expect("an ellipsoid on a patch");
+    let t = contact("radius: 0.1", "ground.anchor, ground.far_x");
+    let loc = at(&t, "surface: [ground.anchor", "[");
+    rejects(&t, loc, "contacts[0].surface", &["three ground points"]);
+    let t = contact("radius: 0.1", "ground.anchor, ground.far_x, ground.beyond");
+    let loc = at(&t, "surface: [ground.anchor", "[");
+    rejects(&t, loc, "contacts[0].surface", &["zero area", "collinear"]);
+    let t = contact("semi_axes: [0.1, 0.2]", patch);
+    let loc = at(&t, "semi_axes: [0.1", "[");
+    rejects(&t, loc, "contacts[0].semi_axes", &["[a, b, c]"]);
+    let t = contact("semi_axes: [0.1, 0.2, 0.3], angle: 0.2", patch);
+    let loc = at(&t, "angle: 0.2", "0.2");
+    rejects(
+        &t,
+        loc,
+        "contacts[0].angle",
+        &["no angle", "body's x, y and z"],
+    );
+    let t = contact("semi_axes: [0.1, -0.25, 0.3]", patch);
+    let loc = at(&t, "-0.25", "-0.25");
+    rejects(&t, loc, "contacts[0].semi_axes[1]", &["semi-axis"]);
+}
+
+/// An angular velocity names a moving body; in the plane it is the angle's rate, with no
+/// component; in space it needs one.
+#[test]
+fn angular_velocity_outputs_are_checked() {
+    let output = "  - {name: spin, kind: angular_velocity, body: arm, component: z, frame: body}\n";
+    let t = spatial(&[("outputs:\n", &format!("outputs:\n{output}"))]);
+    parse(&t).expect("a spatial body's angular velocity");
+    let t = spatial(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: spin, kind: angular_velocity, body: arm}\n",
+    )]);
+    let loc = at(&t, "{name: spin", "{");
+    rejects(&t, loc, "outputs[0].component", &["x, y, z or resultant"]);
+    let t = spatial(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: spin, kind: angular_velocity, body: ground, component: z}\n",
+    )]);
+    let loc = at(&t, "body: ground", "ground");
+    rejects(&t, loc, "outputs[0].body", &["does not turn"]);
+    let t = variant(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: spin, kind: angular_velocity, body: pole, component: x}\n",
+    )]);
+    let loc = at(&t, "component: x}", "x");
+    rejects(&t, loc, "outputs[0].component", &["rate of its angle"]);
 }
