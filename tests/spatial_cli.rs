@@ -3,7 +3,7 @@
 //! a fixed point, stays 0.08 m from it; T + V of both conservative models stays constant over
 //! 1 s of Dormand-Prince (the CSV's energy columns); and the motion is not trivial. At the
 //! sequence's singular configuration (the top upright, nutation 0, where precession and spin
-//! turn about one axis) `eval` says M is not positive definite, naming the state.
+//! turn about one axis) `eval` names the joint, its sequence and the state.
 
 mod common;
 
@@ -117,8 +117,10 @@ fn the_singular_configuration_is_reported_with_the_state() {
     ]);
     let message = stderr(&run);
     assert!(
-        message.contains("mass matrix is not positive definite")
-            && message.contains("q1 (nutation) = 0"),
+        message.contains(
+            "joint pivot reaches the singular configuration of its rotation sequence zxz"
+        ) && message.contains("q1 (nutation) = 0 rad has |sin| = 0.0e0")
+            && message.contains("heavy_top.yaml"),
         "{message}"
     );
     // Precession and spin turn the top about the same (vertical) axis: equal rows of M.

@@ -288,6 +288,41 @@ pub struct ModelInfo {
     pub roles: Roles,
     /// What a drawing of the model shows, and where [`Model::drawing`] writes it.
     pub drawing: Drawing,
+    /// Where the rotation sequences of the spherical and free joints are singular, in spec
+    /// order (empty for a planar model).
+    pub singularities: &'static [Singularity],
+}
+
+/// Where a spherical or free joint's three successive rotations are singular: there its first
+/// and third axes line up, the angles' rates are not determined by the angular velocity and M
+/// is singular. That is where the middle angle's cosine is zero for a Tait-Bryan sequence
+/// (`zyx`: pitch +-pi/2), its sine for a proper Euler one (`zxz`: nutation 0 or pi).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Singularity {
+    pub joint: &'static str,
+    /// The rotation sequence, e.g. `zyx`.
+    pub sequence: &'static str,
+    /// Into [`ModelInfo::coordinates`]: the middle angle.
+    pub coordinate: usize,
+}
+
+impl Singularity {
+    /// Whether the first and third axes are the same (`zxz`), else all three differ (`zyx`).
+    pub fn proper_euler(&self) -> bool {
+        let axes = self.sequence.as_bytes();
+        axes[0] == axes[2]
+    }
+
+    /// |cos| (Tait-Bryan) or |sin| (proper Euler) of the middle angle in `q`: 0 at the
+    /// singular configuration, 1 farthest from it.
+    pub fn clearance(&self, q: &[f64]) -> f64 {
+        let angle = q[self.coordinate];
+        if self.proper_euler() {
+            angle.sin().abs()
+        } else {
+            angle.cos().abs()
+        }
+    }
 }
 
 /// What a drawing of a model shows at a state (an animation of a crash, say), as the layout of

@@ -1,10 +1,11 @@
 //! Forward dynamics qdd = M(q)^-1 (k + Q_nc) and its linearization about a state.
 
 use nalgebra::DMatrix;
+use occupant_generated::ModelInfo;
 use occupant_realtime::cholesky;
 
 use crate::error::{ensure_len, Error, Result};
-use crate::naming::named_coordinates;
+use crate::naming::{coordinate_label, named_coordinates};
 use crate::system::{System, Workspace};
 
 /// The linearization x' ~ A x + B u of x' = [qd; qdd(q, qd, u)] about one point, x = [q; qd].
@@ -16,9 +17,16 @@ pub struct StateJacobian {
     pub b: DMatrix<f64>,
 }
 
+/// How close to its singular configuration a spherical or free joint may come: the |cos| or
+/// |sin| of its middle angle ([`occupant_generated::Singularity::clearance`]). Within it (0.06
+/// degrees) M's condition number has grown by about 1e6 and the accelerations have lost six
+/// digits, so a motion there is refused rather than integrated.
+pub const SINGULAR_CLEARANCE: f64 = 1e-3;
+
 /// Writes the accelerations qdd (m/s^2 or rad/s^2) at positions `q`, velocities `qd` and inputs
-/// `u`, solving M qdd = f by Cholesky factorization. `t` (s) only labels errors. Does not
-/// allocate.
+/// `u`, solving M qdd = f by Cholesky factorization. `t` (s) only labels errors. A spherical or
+/// free joint within [`SINGULAR_CLEARANCE`] of its singular configuration is an error naming
+/// the joint. Does not allocate unless it fails.
 pub fn forward_dynamics(
     system: &System,
     ws: &mut Workspace,
@@ -35,6 +43,7 @@ pub fn forward_dynamics(
     ensure_len("qdd", info.nq(), qdd.len())?;
     ensure_len("workspace coordinates", info.nq(), ws.nq)?;
     ensure_len("workspace inputs", info.nu(), ws.nu)?;
+    singular_joint(info, t, q)?;
     system
         .model()
         .dynamics(system.params(), q, qd, u, &mut ws.mass, &mut ws.force);
@@ -46,6 +55,28 @@ pub fn forward_dynamics(
     })?;
     qdd.copy_from_slice(&ws.force);
     cholesky::solve(&ws.mass, ws.nq, qdd, 1);
+    Ok(())
+}
+
+/// The first spherical or free joint within [`SINGULAR_CLEARANCE`] of its singular
+/// configuration at `q`, as an error.
+fn singular_joint(info: &ModelInfo, t: f64, q: &[f64]) -> Result<()> {
+    for s in info.singularities {
+        let clearance = s.clearance(q);
+        if clearance < SINGULAR_CLEARANCE {
+            return Err(Error::SingularJoint {
+                t,
+                joint: s.joint,
+                sequence: s.sequence,
+                coordinate: coordinate_label(info, s.coordinate),
+                angle: q[s.coordinate],
+                clearance,
+                proper_euler: s.proper_euler(),
+                q: named_coordinates(info, q),
+                spec_file: info.spec_file,
+            });
+        }
+    }
     Ok(())
 }
 

@@ -165,6 +165,23 @@ pub enum Error {
         /// The pivot's value before its square root.
         value: f64,
     },
+    /// A spherical or free joint's rotation sequence at (or within [`SINGULAR_CLEARANCE`] of)
+    /// its singular configuration, where M is singular.
+    SingularJoint {
+        /// Time in s.
+        t: f64,
+        joint: &'static str,
+        sequence: &'static str,
+        /// The middle angle's coordinate label and value (rad).
+        coordinate: String,
+        angle: f64,
+        /// |cos| or |sin| of the middle angle.
+        clearance: f64,
+        proper_euler: bool,
+        q: NamedValues,
+        /// The spec file, for the message's pointer.
+        spec_file: &'static str,
+    },
     /// A state with a NaN or infinite component.
     NonFiniteState { t: f64, state: NamedValues },
     /// The right-hand side returned NaN or infinite components (listed in `derivative`) at a
@@ -263,6 +280,32 @@ impl fmt::Display for Error {
                 f,
                 "mass matrix is not positive definite at t = {t} s, q = [{q}] (pivot {pivot} is {value:e})"
             ),
+            Self::SingularJoint {
+                t,
+                joint,
+                sequence,
+                coordinate,
+                angle,
+                clearance,
+                proper_euler,
+                q,
+                spec_file,
+            } => {
+                let (function, configuration) = if *proper_euler {
+                    ("sin", "0 or pi")
+                } else {
+                    ("cos", "+-pi/2")
+                };
+                write!(
+                    f,
+                    "joint {joint} reaches the singular configuration of its rotation sequence \
+                     {sequence} at t = {t} s: its middle angle {coordinate} = {angle} rad has \
+                     |{function}| = {clearance:.1e} (singular at {configuration}, where the first \
+                     and third axes line up and M is singular); q = [{q}]. Choose a sequence in \
+                     {spec_file} whose singular configuration the motion avoids \
+                     (model-spec/README.md, \"Spatial models\")"
+                )
+            }
             Self::NonFiniteState { t, state } => {
                 write!(f, "non-finite state at t = {t} s: {state}")
             }

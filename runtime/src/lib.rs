@@ -86,7 +86,7 @@ mod trajectory;
 
 pub use dynamics::{
     forward_dynamics, state_jacobian, state_jacobian_after_dynamics, state_jacobian_into,
-    StateJacobian,
+    StateJacobian, SINGULAR_CLEARANCE,
 };
 pub use error::{ensure_len, readable, Error, NamedValues, Result, SignalProblem};
 pub use inputs::{ConstantInputs, InputSource, TabulatedInputs};

@@ -11,7 +11,7 @@ use symbolica::prelude::*;
 use super::expression::{ident, number};
 use super::function::{emit, Arg, Entry, Function, Output, Symbols};
 use crate::spec::drawing::{Drawing, DrawnShape};
-use crate::spec::{CoordinateKind, InputKind, Spec};
+use crate::spec::{CoordinateKind, InputKind, JointKind, Spec};
 use crate::symbolic::{symbols::symbols, Equations};
 use crate::Error;
 
@@ -506,6 +506,16 @@ fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
     });
     let roles = roles(spec);
     let drawing = drawing(layout);
+    let singularities = spec.joints.iter().filter_map(|j| {
+        let (sequence, middle) = match &j.kind {
+            JointKind::Spherical { sequence } => (sequence, j.coordinates[1]),
+            JointKind::Free { sequence } => (sequence, j.coordinates[4]),
+            _ => return None,
+        };
+        let letters: String = sequence.iter().map(|&a| ["x", "y", "z"][a]).collect();
+        let (joint, coordinate) = (&j.name, Literal::usize_unsuffixed(middle));
+        Some(quote!(crate::Singularity { joint: #joint, sequence: #letters, coordinate: #coordinate }))
+    });
     let (name, generator) = (&spec.name, crate::GENERATOR);
     quote! {
         /// Dimensions, names and defaults, in the order of every array.
@@ -521,6 +531,7 @@ fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
             spec_file: #file,
             roles: #roles,
             drawing: #drawing,
+            singularities: &[#(#singularities),*],
         };
     }
 }

@@ -182,6 +182,13 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         springs: &[],
         belts: &[],
     },
+    singularities: &[
+        crate::Singularity {
+            joint: "pivot",
+            sequence: "zxy",
+            coordinate: 1,
+        },
+    ],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

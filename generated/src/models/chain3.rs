@@ -235,6 +235,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         springs: &[],
         belts: &[],
     },
+    singularities: &[],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -252,6 +252,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         springs: &[],
         belts: &[],
     },
+    singularities: &[],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

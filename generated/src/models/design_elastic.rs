@@ -1305,6 +1305,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             },
         ],
     },
+    singularities: &[],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -1232,6 +1232,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             },
         ],
     },
+    singularities: &[],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -210,6 +210,18 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         springs: &[],
         belts: &[],
     },
+    singularities: &[
+        crate::Singularity {
+            joint: "shoulder",
+            sequence: "zyx",
+            coordinate: 1,
+        },
+        crate::Singularity {
+            joint: "elbow",
+            sequence: "xyz",
+            coordinate: 4,
+        },
+    ],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

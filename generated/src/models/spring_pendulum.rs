@@ -240,6 +240,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         ],
         belts: &[],
     },
+    singularities: &[],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -215,6 +215,13 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         springs: &[],
         belts: &[],
     },
+    singularities: &[
+        crate::Singularity {
+            joint: "float",
+            sequence: "zyx",
+            coordinate: 4,
+        },
+    ],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -40,6 +40,7 @@ pub static INFO: ModelInfo = ModelInfo {
     spec_file: "(hand-written)",
     roles: occupant_generated::Roles::NONE,
     drawing: occupant_generated::Drawing::NONE,
+    singularities: &[],
 };
 
 /// The matrices, as nalgebra matrices for oracles.

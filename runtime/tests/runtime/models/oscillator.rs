@@ -38,6 +38,7 @@ pub static INFO: ModelInfo = ModelInfo {
     spec_file: "(hand-written)",
     roles: occupant_generated::Roles::NONE,
     drawing: occupant_generated::Drawing::NONE,
+    singularities: &[],
 };
 
 /// Position (m) and velocity (m/s) at time `t` (s) of the underdamped oscillator with mass `m`,

@@ -18,6 +18,7 @@ pub static INFO: ModelInfo = ModelInfo {
     spec_file: "(hand-written)",
     roles: occupant_generated::Roles::NONE,
     drawing: occupant_generated::Drawing::NONE,
+    singularities: &[],
 };
 
 impl Model for VanishingMass {
