@@ -209,10 +209,12 @@ pub struct Joint {
     pub child_at: Vector,
     /// Indices into [`Spec::coordinates`].
     pub coordinates: Vec<usize>,
-    /// Linear spring on the joint coordinate: stiffness (N/m or N m/rad) and rest value.
-    pub spring: Option<(Expr, Expr)>,
-    /// Linear damper on the joint coordinate (N s/m or N m s/rad).
-    pub damping: Option<Expr>,
+    /// Linear springs on the joint's coordinates, one per coordinate in their order (empty:
+    /// none): stiffness (N/m or N m/rad) and rest value.
+    pub spring: Vec<(Expr, Expr)>,
+    /// Linear dampers on the joint's coordinates, one per coordinate (empty: none), N s/m or
+    /// N m s/rad.
+    pub damping: Vec<Expr>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -324,8 +324,8 @@ pub enum AxisFrameRaw {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawSpringLaw {
-    pub stiffness: Value,
-    pub rest: Option<Value>,
+    pub stiffness: Spanned<OneOrMany>,
+    pub rest: Option<Spanned<OneOrMany>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -344,7 +344,7 @@ pub struct RawJoint {
     pub sequence: Option<Spanned<String>>,
     pub coordinates: Option<Spanned<Vec<Name>>>,
     pub spring: Option<Spanned<RawSpringLaw>>,
-    pub damping: Option<Value>,
+    pub damping: Option<Spanned<OneOrMany>>,
     pub initial_position: Option<Spanned<OneOrMany>>,
     pub initial_velocity: Option<Spanned<OneOrMany>>,
     /// The declared range `[min, max]` of a one-coordinate joint.

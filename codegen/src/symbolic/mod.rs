@@ -15,6 +15,7 @@ use std::collections::HashMap;
 use symbolica::prelude::*;
 
 use crate::spec::drawing::Scalar;
+use crate::spec::expr::Expr;
 use crate::spec::{
     self, Component, Derivative, Element, Formulation, Frame, OutputKind, Space, Spec,
 };
@@ -102,14 +103,23 @@ pub fn derive(spec: &Spec) -> Equations {
     let mut springs = Vec::new();
     let mut qnc = vec![Atom::num(0); nq];
     for joint in &spec.joints {
-        let i = joint.coordinates[0];
-        if let Some((stiffness, rest)) = &joint.spring {
+        let single = joint.coordinates.len() == 1;
+        for (&i, (stiffness, rest)) in joint.coordinates.iter().zip(&joint.spring) {
+            // A multi-coordinate joint's list may leave a coordinate free with a zero.
+            if !single && *stiffness == Expr::Number(0.0) {
+                continue;
+            }
             let stretch = Atom::var(s.q[i]) - to_atom(rest);
             let energy = Atom::num((1, 2)) * to_atom(stiffness) * &stretch * &stretch;
             potential = &potential + &energy;
-            springs.push((format!("joint spring {}", joint.name), energy));
+            let label = if single {
+                format!("joint spring {}", joint.name)
+            } else {
+                format!("joint spring {} ({})", joint.name, spec.coordinates[i].name)
+            };
+            springs.push((label, energy));
         }
-        if let Some(c) = &joint.damping {
+        for (&i, c) in joint.coordinates.iter().zip(&joint.damping) {
             qnc[i] = &qnc[i] - &(to_atom(c) * Atom::var(s.v[i]));
         }
     }

@@ -10,6 +10,7 @@ pub mod design;
 pub mod design_elastic;
 pub mod double_pendulum;
 pub mod heavy_top;
+pub mod neck_bushing;
 pub mod ontwerp;
 pub mod reference;
 pub mod rolling_ball;
@@ -32,6 +33,7 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &design_elastic::DesignElastic,
     &double_pendulum::DoublePendulum,
     &heavy_top::HeavyTop,
+    &neck_bushing::NeckBushing,
     &ontwerp::Ontwerp,
     &reference::Reference,
     &rolling_ball::RollingBall,

@@ -303,6 +303,7 @@ jacobian_tests!(
     design_elastic,
     double_pendulum,
     heavy_top,
+    neck_bushing,
     ontwerp,
     reference,
     rolling_ball,

@@ -51,8 +51,8 @@ fn joint(
     )?;
     let kind = kind(&s.v, rj, parent, field)?;
     let coordinates = coordinates(s, jt, &kind, field)?;
-    let spring = spring(&s.v, &jt.spring, &kind, coordinates.len(), field)?;
-    let damping = damper(&s.v, &jt.damping, &kind, coordinates.len(), field)?;
+    let spring = spring(&s.v, &jt.spring, coordinates.len(), field)?;
+    let damping = damper(&s.v, &jt.damping, coordinates.len(), field)?;
     Ok(Joint {
         name: jt.name.value.clone(),
         kind,
@@ -508,56 +508,90 @@ fn initial_values(
         .collect()
 }
 
-/// The joint's spring: on a single coordinate, with a non-negative stiffness and a rest value
-/// (zero unless given).
+/// The joint's springs, one per coordinate: non-negative stiffnesses and rest values (zero
+/// unless given), each a scalar for a one-coordinate joint, else a list.
 fn spring(
     v: &Validator,
     given: &Option<Spanned<raw::RawSpringLaw>>,
-    kind: &JointKind,
     coordinates: usize,
     field: &str,
-) -> Result<Option<(Expr, Expr)>> {
-    let Some(law) = given else { return Ok(None) };
-    if coordinates != 1 {
-        return Err(v.err(
-            law.referenced,
-            format!("{field}.spring"),
-            format!("a {} joint takes no spring", kind.label()),
-        ));
-    }
-    let stiffness = v.non_negative(
-        &law.value.stiffness,
-        &format!("{field}.spring.stiffness"),
-        "stiffness",
-    )?;
-    let rest = match &law.value.rest {
-        Some(r) => v.expr(r, &format!("{field}.spring.rest"))?,
-        None => Expr::Number(0.0),
+) -> Result<Vec<(Expr, Expr)>> {
+    let Some(law) = given else {
+        return Ok(Vec::new());
     };
-    Ok(Some((stiffness, rest)))
+    let f = format!("{field}.spring.stiffness");
+    let stiffnesses = per_coordinate(v, &law.value.stiffness, coordinates, &f)?
+        .iter()
+        .enumerate()
+        .map(|(k, x)| v.non_negative(x, &entry(&f, k, coordinates), "stiffness"))
+        .collect::<Result<Vec<Expr>>>()?;
+    let rests = match &law.value.rest {
+        Some(r) => {
+            let f = format!("{field}.spring.rest");
+            per_coordinate(v, r, coordinates, &f)?
+                .iter()
+                .enumerate()
+                .map(|(k, x)| v.expr(x, &entry(&f, k, coordinates)))
+                .collect::<Result<Vec<Expr>>>()?
+        }
+        None => vec![Expr::Number(0.0); coordinates],
+    };
+    Ok(stiffnesses.into_iter().zip(rests).collect())
 }
 
-/// The joint's damper: on a single coordinate, with a non-negative damping.
+/// The joint's dampers, one per coordinate, non-negative: a scalar for a one-coordinate joint,
+/// else a list.
 fn damper(
     v: &Validator,
-    given: &Option<raw::Value>,
-    kind: &JointKind,
+    given: &Option<Spanned<raw::OneOrMany>>,
     coordinates: usize,
     field: &str,
-) -> Result<Option<Expr>> {
-    let Some(d) = given else { return Ok(None) };
-    if coordinates != 1 {
+) -> Result<Vec<Expr>> {
+    let Some(d) = given else {
+        return Ok(Vec::new());
+    };
+    let f = format!("{field}.damping");
+    per_coordinate(v, d, coordinates, &f)?
+        .iter()
+        .enumerate()
+        .map(|(k, x)| v.non_negative(x, &entry(&f, k, coordinates), "damping"))
+        .collect()
+}
+
+/// The `n` values of a per-coordinate field, in the coordinates' order: a single value for a
+/// one-coordinate joint, a list of `n` otherwise; each located where it is written (a single
+/// value at its field).
+fn per_coordinate(
+    v: &Validator,
+    given: &Spanned<raw::OneOrMany>,
+    n: usize,
+    field: &str,
+) -> Result<Vec<raw::Value>> {
+    let items = match &given.value {
+        raw::OneOrMany::One(x) => vec![Spanned {
+            value: x.value.clone(),
+            referenced: given.referenced,
+            defined: given.defined,
+        }],
+        raw::OneOrMany::Many(xs) => xs.clone(),
+    };
+    if items.len() != n {
         return Err(v.err(
-            d.referenced,
-            format!("{field}.damping"),
-            format!("a {} joint takes no damper", kind.label()),
+            given.referenced,
+            field,
+            format!("expected {n} values, one per coordinate of the joint, in their order"),
         ));
     }
-    Ok(Some(v.non_negative(
-        d,
-        &format!("{field}.damping"),
-        "damping",
-    )?))
+    Ok(items)
+}
+
+/// The field of entry `k` of a per-coordinate list (the field itself for one coordinate).
+fn entry(field: &str, k: usize, n: usize) -> String {
+    if n == 1 {
+        field.to_owned()
+    } else {
+        format!("{field}[{k}]")
+    }
 }
 
 /// Every body has a parent joint: one without would be a second root beside ground.

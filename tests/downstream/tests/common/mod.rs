@@ -532,7 +532,8 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         | "sensitivity_probe"
         | "heavy_top"
         | "spatial_double_pendulum"
-        | "spatial_slider_arm" => &[],
+        | "spatial_slider_arm"
+        | "neck_bushing" => &[],
         "rolling_ball" | "tumbling_ellipsoid" => &["floor_force"],
         "belt_3d" => &["bob_span_tension", "anchor_span_tension"],
         other => panic!("model {other} is not classified in switch_outputs"),
