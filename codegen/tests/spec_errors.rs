@@ -1493,3 +1493,32 @@ fn angular_velocity_outputs_are_checked() {
     let loc = at(&t, "component: x}", "x");
     rejects(&t, loc, "outputs[0].component", &["rate of its angle"]);
 }
+
+/// A multi-coordinate joint's spring and damper have one entry per coordinate.
+#[test]
+fn joint_springs_have_one_entry_per_coordinate() {
+    let with = |law: &str| spatial(&[("    child: arm\n", &format!("    child: arm\n{law}"))]);
+    parse(&with(
+        "    spring: {stiffness: [1.0, 2.0, 0.0], rest: [0.1, 0, 0]}\n    damping: [0.1, 0.2, 0.3]\n",
+    ))
+    .expect("three springs and dampers");
+    let t = with("    spring: {stiffness: [1.0, 2.0]}\n");
+    let loc = at(&t, "[1.0, 2.0]", "[");
+    rejects(
+        &t,
+        loc,
+        "joints[0].spring.stiffness",
+        &["expected 3 values", "one per coordinate"],
+    );
+    let t = with("    damping: 0.5\n");
+    let loc = at(&t, "damping: 0.5", "0.5");
+    rejects(&t, loc, "joints[0].damping", &["expected 3 values"]);
+    let t = with("    spring: {stiffness: [1.0, -2.0, 0.0]}\n");
+    let loc = at(&t, "-2.0", "-2.0");
+    rejects(
+        &t,
+        loc,
+        "joints[0].spring.stiffness[1]",
+        &["must not be negative"],
+    );
+}
