@@ -1,0 +1,125 @@
+//! The spatial models' forward dynamics and state Jacobian against MuJoCo's on the same model,
+//! in one run on one machine: the generated code through the runtime (`forward_dynamics`: M, k,
+//! Q_nc and the Cholesky solve; `state_jacobian`: the analytic 2nq x 2nq A) against MuJoCo's
+//! `mj_forward` and its finite-difference `mjd_transitionFD`, timed by `benches/mujoco_timing.py`
+//! on the MJCF the oracle tests compare with (`tests/mujoco/`). Prints a Markdown table (the
+//! README's "Spatial models against MuJoCo"). MuJoCo's Python is `OCCUPANT_PYTHON`, else
+//! `target/python/bin/python` (made by tests/run); without it only our times are printed.
+//!
+//! `cargo bench --bench spatial`.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use occupant_runtime::{forward_dynamics, state_jacobian, System, Workspace};
+
+/// The models timed, each with its MJCF in tests/mujoco/.
+const MODELS: [&str; 2] = ["spatial_double_pendulum", "spatial_slider_arm"];
+/// Calls per batch; the median of 7 batches is reported.
+const CALLS: usize = 20_000;
+
+/// The median over 7 batches of `calls` calls of `f`, s per call.
+fn per_call(calls: usize, mut f: impl FnMut()) -> f64 {
+    let mut times: Vec<f64> = (0..7)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..calls {
+                f();
+            }
+            start.elapsed().as_secs_f64() / calls as f64
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[3]
+}
+
+fn python() -> Option<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let python = std::env::var_os("OCCUPANT_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target/python/bin/python"));
+    python.exists().then_some(python)
+}
+
+/// MuJoCo's version and times (forward, Jacobian, call overhead; s) on `model`'s MJCF.
+fn mujoco(python: &Path, model: &str) -> Option<(String, f64, f64, f64)> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = Command::new(python)
+        .arg(root.join("benches/mujoco_timing.py"))
+        .arg(root.join(format!("tests/mujoco/{model}.xml")))
+        .arg(CALLS.to_string())
+        .output()
+        .ok()?;
+    if !out.status.success() {
+        eprintln!("{}", String::from_utf8_lossy(&out.stderr));
+        return None;
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    // {"mujoco": "4.0.0", "nq": 6, "forward": ..., "jacobian": ..., "overhead": ...}
+    let field = |name: &str| -> Option<&str> {
+        let start = text.find(&format!("\"{name}\": "))? + name.len() + 4;
+        let rest = &text[start..];
+        Some(rest[..rest.find([',', '}'])?].trim().trim_matches('"'))
+    };
+    Some((
+        field("mujoco")?.to_owned(),
+        field("forward")?.parse().ok()?,
+        field("jacobian")?.parse().ok()?,
+        field("overhead")?.parse().ok()?,
+    ))
+}
+
+fn main() {
+    let python = python();
+    println!(
+        "| model | nq | forward dynamics (ours) | mj_forward | state Jacobian (ours, analytic) | mjd_transitionFD |"
+    );
+    println!("|---|---|---|---|---|---|");
+    let mut version = None;
+    for name in MODELS {
+        let model = occupant_generated::model(name).expect("a generated model");
+        let system = System::new(model);
+        let info = model.info();
+        let mut ws = Workspace::new(info);
+        let (mut q, mut qd) = system.initial_state();
+        for (i, x) in q.iter_mut().enumerate() {
+            *x += 0.1 * (i as f64 + 1.0).sin();
+        }
+        for (i, x) in qd.iter_mut().enumerate() {
+            *x = 0.5 * (i as f64 + 2.0).cos();
+        }
+        let u = vec![0.0; info.nu()];
+        let mut qdd = vec![0.0; info.nq()];
+        let forward = per_call(CALLS, || {
+            forward_dynamics(&system, &mut ws, 0.0, &q, &qd, &u, &mut qdd).expect("qdd");
+            std::hint::black_box(&qdd);
+        });
+        let jacobian = per_call(CALLS / 10, || {
+            std::hint::black_box(state_jacobian(&system, &mut ws, 0.0, &q, &qd, &u).expect("A"));
+        });
+        let theirs = python.as_deref().and_then(|p| mujoco(p, name));
+        let us = |s: f64| format!("{:.2} µs", s * 1e6);
+        let (their_forward, their_jacobian) = match &theirs {
+            Some((v, f, j, overhead)) => {
+                version = Some((v.clone(), *overhead));
+                (us(*f), us(*j))
+            }
+            None => ("—".to_owned(), "—".to_owned()),
+        };
+        println!(
+            "| {name} | {} | {} | {their_forward} | {} | {their_jacobian} |",
+            info.nq(),
+            us(forward),
+            us(jacobian)
+        );
+    }
+    match version {
+        Some((v, overhead)) => println!(
+            "\nMuJoCo {v} from Python (each of its calls includes the binding's overhead, {:.2} µs for an empty model's mj_kinematics); medians of 7 batches of {CALLS} calls ({} for the Jacobians).",
+            overhead * 1e6,
+            CALLS / 10
+        ),
+        None => println!("\nMuJoCo not timed: no Python with mujoco (run tests/run once, or set OCCUPANT_PYTHON)."),
+    }
+}
