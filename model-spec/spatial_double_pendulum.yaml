@@ -2,10 +2,13 @@
 # off-axis centres of mass) on spherical joints of different sequences, with a bungee spring from
 # ground to the tip. A validation model: tests/mujoco_cli.rs compares M, qdd and the tip's
 # position with MuJoCo's (tests/mujoco/spatial_double_pendulum.xml, the spring switched off), and
-# T + V is conserved.
+# T + V is conserved. Generated in the recursive formulation (Kane's form of k: half the lines of
+# the expanded one); spatial_double_pendulum_expanded.yaml is the same model in the expanded
+# formulation, and tests/downstream/tests/spatial.rs checks that the two agree.
 name: spatial_double_pendulum
 description: Two links on spherical joints hanging from a ground pivot, with a spring to the tip.
 space: spatial
+formulation: recursive
 gravity: [0.0, 0.0, -9.81]
 parameters:
   - {name: m1, value: 1.2, unit: kg, description: mass of link 1}

@@ -3,9 +3,11 @@
 # pendulum and the top leave out. A validation model: tests/mujoco_cli.rs compares M, qdd (the
 # spring and damper included) and the slider's position with MuJoCo's
 # (tests/mujoco/spatial_slider_arm.xml: the free joint as three slides and three hinges).
+# Generated in the recursive formulation (Kane's form of k: half the lines of the expanded one).
 name: spatial_slider_arm
 description: A free-floating base with an arm on a tilted hinge and a slider on the arm.
 space: spatial
+formulation: recursive
 gravity: [0.0, 0.0, -9.81]
 parameters:
   - {name: k_arm, value: 5.0, unit: N m/rad, description: stiffness of the arm's hinge}

@@ -1,7 +1,8 @@
 //! `cargo run --release -p occupant-codegen --bin scaling -- [--links 2,5,10,20,30]
-//! [--formulation expanded|recursive|both] [--out DIR] [--no-eval]`: how generation scales. For
-//! planar chains of n uniform rods (in the chosen formulations, recursive by default) and for the
-//! bundled occupant models it reports the generation time, the operation counts and the lines of
+//! [--formulation expanded|recursive|both] [--space planar|spatial|both] [--out DIR]
+//! [--no-eval]`: how generation scales. For chains of n uniform rods (in the chosen formulations,
+//! recursive by default; planar by default, or spatial: 3D chains whose hinges alternate between
+//! the x and y axes) and for the bundled occupant models it reports the generation time, the operation counts and the lines of
 //! the emitted module, then compiles each model's code in its own scratch crate (release; one
 //! crate per model keeps rustc's memory to the largest model's) and times the compilation and one
 //! evaluation of `dynamics` (M and f) and of `force_jacobians`. Prints a Markdown table.
@@ -43,6 +44,7 @@ fn main() -> ExitCode {
 fn run() -> Result<(), String> {
     let mut links = vec![2, 5, 10, 20, 30];
     let mut formulations = vec!["recursive"];
+    let mut spaces = vec![Space::Planar];
     let mut out = PathBuf::from("target/scaling");
     let mut evaluate = true;
     let mut args = std::env::args().skip(1);
@@ -67,6 +69,14 @@ fn run() -> Result<(), String> {
                     _ => return Err("--formulation needs expanded, recursive or both".into()),
                 }
             }
+            "--space" => {
+                spaces = match args.next().as_deref() {
+                    Some("planar") => vec![Space::Planar],
+                    Some("spatial") => vec![Space::Spatial],
+                    Some("both") => vec![Space::Planar, Space::Spatial],
+                    _ => return Err("--space needs planar, spatial or both".into()),
+                }
+            }
             "--out" => out = args.next().ok_or("--out needs a directory")?.into(),
             "--no-eval" => evaluate = false,
             other => return Err(format!("unknown argument '{other}'")),
@@ -75,12 +85,14 @@ fn run() -> Result<(), String> {
     let specs_dir = out.join("specs");
     std::fs::create_dir_all(&specs_dir).map_err(|e| format!("{}: {e}", specs_dir.display()))?;
     let mut specs: Vec<PathBuf> = Vec::new();
-    for &n in &links {
-        for formulation in &formulations {
-            let path = specs_dir.join(format!("chain{n}_{formulation}.yaml"));
-            std::fs::write(&path, chain_spec(n, formulation))
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-            specs.push(path);
+    for space in &spaces {
+        for &n in &links {
+            for formulation in &formulations {
+                let (name, text) = chain_spec(*space, n, formulation);
+                let path = specs_dir.join(format!("{name}.yaml"));
+                std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+                specs.push(path);
+            }
         }
     }
     specs.extend(OCCUPANT_SPECS.iter().map(PathBuf::from));
@@ -163,10 +175,27 @@ fn run() -> Result<(), String> {
     Ok(())
 }
 
-/// A chain of `n` uniform rods hinged end to end under gravity, masses and lengths varying
-/// along it, every joint at 0.1 rad, in the given formulation.
-fn chain_spec(n: usize, formulation: &str) -> String {
-    let mut s = format!("name: chain{n}_{formulation}\nformulation: {formulation}\ndescription: {n} uniform rods in series.\ngravity: [0.0, -9.81]\nparameters:\n");
+/// Which chains are measured.
+#[derive(Clone, Copy)]
+enum Space {
+    /// Rods in the x-z plane, each hinged to the one before about the normal to the plane.
+    Planar,
+    /// Rods hanging along -z, each hinged to the one before about the x axis (odd links) or
+    /// the y axis (even ones): a 3D chain of alternating hinges, as MuJoCo's hinges represent it.
+    Spatial,
+}
+
+/// The name and text of a spec of a chain of `n` uniform rods hinged end to end under gravity,
+/// masses and lengths varying along it, every joint at 0.1 rad, in the given formulation.
+fn chain_spec(space: Space, n: usize, formulation: &str) -> (String, String) {
+    let (name, head) = match space {
+        Space::Planar => (format!("chain{n}_{formulation}"), "gravity: [0.0, -9.81]"),
+        Space::Spatial => (
+            format!("spatial_chain{n}_{formulation}"),
+            "space: spatial\ngravity: [0.0, 0.0, -9.81]",
+        ),
+    };
+    let mut s = format!("name: {name}\nformulation: {formulation}\ndescription: {n} uniform rods in series.\n{head}\nparameters:\n");
     for i in 1..=n {
         let (m, l) = (1.0 + 0.1 * i as f64, 0.5 + 0.05 * i as f64);
         let _ = writeln!(s, "  - {{name: m{i}, value: {m:.2}, unit: kg}}");
@@ -174,9 +203,23 @@ fn chain_spec(n: usize, formulation: &str) -> String {
     }
     s += "bodies:\n";
     for i in 1..=n {
+        // A rod about its centre: m l^2/12 about the transverse axes, a thin rod's small
+        // axial moment in space.
+        let (inertia, com, tip) = match space {
+            Space::Planar => (
+                format!("m{i}*l{i}^2/12"),
+                format!("[l{i}/2, 0]"),
+                format!("[l{i}, 0]"),
+            ),
+            Space::Spatial => (
+                format!("{{xx: m{i}*l{i}^2/12, yy: m{i}*l{i}^2/12, zz: m{i}*l{i}^2/600}}"),
+                format!("[0, 0, -l{i}/2]"),
+                format!("[0, 0, -l{i}]"),
+            ),
+        };
         let _ = writeln!(
             s,
-            "  - {{name: rod{i}, mass: m{i}, inertia: m{i}*l{i}^2/12, com: [l{i}/2, 0], points: [{{name: tip, at: [l{i}, 0]}}]}}"
+            "  - {{name: rod{i}, mass: m{i}, inertia: {inertia}, com: {com}, points: [{{name: tip, at: {tip}}}]}}"
         );
     }
     s += "joints:\n";
@@ -186,12 +229,17 @@ fn chain_spec(n: usize, formulation: &str) -> String {
         } else {
             format!("rod{}, parent_point: tip", i - 1)
         };
+        let axis = match space {
+            Space::Planar => "",
+            Space::Spatial if i % 2 == 1 => ", axis: [1, 0, 0]",
+            Space::Spatial => ", axis: [0, 1, 0]",
+        };
         let _ = writeln!(
             s,
-            "  - {{name: theta{i}, type: revolute, parent: {parent}, child: rod{i}, initial_position: 0.1}}"
+            "  - {{name: theta{i}, type: revolute{axis}, parent: {parent}, child: rod{i}, initial_position: 0.1}}"
         );
     }
-    s
+    (name, s)
 }
 
 /// Compile time (s) of one model's scratch crate and the time per call (us) of `dynamics`

@@ -172,12 +172,7 @@ pub fn derive(spec: &Spec) -> Equations {
                 e.expand()
             })
             .collect(),
-        Formulation::Recursive => {
-            let Frames::Planar(k) = &frames else {
-                unreachable!("validated: a spatial model is expanded")
-            };
-            kane_bias(spec, k, &mut graph, &potential)
-        }
+        Formulation::Recursive => kane_bias(spec, &frames, &mut graph, &potential),
     });
     let inertial: Vec<Atom> = momenta
         .iter()
@@ -331,20 +326,31 @@ fn centre(graph: &mut graph::Graph, name: &str, position: &[Atom]) -> Vec<Atom> 
         .collect()
 }
 
-/// k of the recursive formulation: Lagrange's `dT/dq_i - d/dt(dT/dqd_i) - dV/dq_i` with the
-/// identity `d v/d q_i = d/dt(d v/d qd_i)` applied body by body, which cancels the pairs the
-/// general form carries: `k_i = -sum_b m_b (d r_b/d q_i) . c_b - dV/dq_i`, with `r_b` a body's
-/// centre and `c_b` its acceleration at zero qdd (`{body}_com_x_rate_rate`, ...). A planar
-/// body's angular velocity is a sum of coordinate rates with constant coefficients, so its
-/// rotation adds nothing to k.
-fn kane_bias(spec: &Spec, k: &Kinematics, graph: &mut graph::Graph, potential: &Atom) -> Vec<Atom> {
+/// k of the recursive formulation, Kane's form of Lagrange's `dT/dq_i - d/dt(dT/dqd_i) -
+/// dV/dq_i`: the identities `d v/d q_i = d/dt(d v/d qd_i)` (and the same for the angular
+/// velocity) applied body by body cancel the pairs the general form carries, which leaves
+/// `k_i = -sum_b [m_b J_b,i . c_b + W_b,i . hdot_b] - dV/dq_i`. `J_b,i = d r_b/d q_i` is the
+/// partial velocity of a body's centre `r_b`, `c_b` the centre's acceleration at zero qdd
+/// (`{body}_com_x_rate_rate`, ...), N/kg. Spatial bodies add their rotation: `W_b,i =
+/// d omega_b/d qd_i` the partial angular velocity in body axes (`{body}_omega_x__d_{q}_dot`) and
+/// `hdot_b = I_b alpha_b + omega_b x (I_b omega_b)` the rate of the angular momentum about the
+/// centre at zero qdd, in body axes (`{body}_hdot_x`, ..., N m), `alpha_b` the body-axes
+/// angular acceleration at zero qdd (`{body}_omega_x_rate`). A planar body's angular velocity
+/// is a sum of coordinate rates with constant coefficients, so its rotation adds nothing.
+fn kane_bias(
+    spec: &Spec,
+    frames: &Frames,
+    graph: &mut graph::Graph,
+    potential: &Atom,
+) -> Vec<Atom> {
     let s = symbols();
     let nq = spec.coordinates.len();
     let mut bias: Vec<Atom> = (0..nq)
         .map(|i| -graph.derivative(potential, s.q[i]))
         .collect();
     for (b, body) in spec.bodies.iter().enumerate() {
-        let r = centre(graph, &body.name, &k.position(Some(b), &vec2(&body.com)));
+        let at = frames.placement().point(Some(b), &vector(&body.com));
+        let r = centre(graph, &body.name, &at);
         let c: Vec<Atom> = r
             .iter()
             .map(|x| {
@@ -352,16 +358,56 @@ fn kane_bias(spec: &Spec, k: &Kinematics, graph: &mut graph::Graph, potential: &
                 graph.along_velocities(&v)
             })
             .collect();
+        let rotation = match frames {
+            Frames::Planar(_) => None,
+            Frames::Spatial(k) => {
+                let omega = k.omega(b).to_vec();
+                let hdot = angular_momentum_rate(graph, body, &omega);
+                Some((omega, hdot))
+            }
+        };
         let m = to_atom(&body.mass);
         for (i, k_i) in bias.iter_mut().enumerate() {
-            let jx = graph.derivative(&r[0], s.q[i]);
-            let jz = graph.derivative(&r[1], s.q[i]);
-            if !jx.is_zero() || !jz.is_zero() {
-                *k_i = &*k_i - &(&m * (jx * &c[0] + jz * &c[1]));
+            let mut translation = Atom::num(0);
+            for (x, c) in r.iter().zip(&c) {
+                let j = graph.derivative(x, s.q[i]);
+                if !j.is_zero() {
+                    translation += j * c;
+                }
             }
+            let mut term = &m * translation;
+            if let Some((omega, hdot)) = &rotation {
+                for (w, h) in omega.iter().zip(hdot) {
+                    let partial = graph.derivative(w, s.v[i]);
+                    if !partial.is_zero() {
+                        term += partial * h;
+                    }
+                }
+            }
+            *k_i = &*k_i - &term;
         }
     }
     bias.into_iter().map(|e| e.expand()).collect()
+}
+
+/// `I alpha + omega x (I omega)` of a spatial body in its axes at zero qdd, N m: Euler's rate of
+/// its angular momentum about the centre, `alpha` the rate of `omega` (body axes, rad/s) along
+/// the velocities. Each component is the intermediate `{body}_hdot_x`, ....
+fn angular_momentum_rate(graph: &mut graph::Graph, body: &spec::Body, omega: &[Atom]) -> Vec<Atom> {
+    let inertia = vector(&body.inertia);
+    let alpha: Vec<Atom> = omega.iter().map(|w| graph.along_velocities(w)).collect();
+    let turned = spatial::tensor_times(&inertia, &alpha);
+    let momentum = spatial::tensor_times(&inertia, omega);
+    let gyroscopic = [
+        &omega[1] * &momentum[2] - &omega[2] * &momentum[1],
+        &omega[2] * &momentum[0] - &omega[0] * &momentum[2],
+        &omega[0] * &momentum[1] - &omega[1] * &momentum[0],
+    ];
+    axes(3)
+        .iter()
+        .zip(turned.iter().zip(&gyroscopic))
+        .map(|(axis, (t, g))| graph.define(&format!("{}_hdot_{axis}", body.name), (t + g).expand()))
+        .collect()
 }
 
 /// The spec's names of the base symbols, for the names of derivative intermediates:

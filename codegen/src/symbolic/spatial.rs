@@ -140,12 +140,16 @@ impl Placement for Spatial {
 
 /// `omega . (I omega)` for the tensor `[xx, yy, zz, xy, xz, yz]` in the axes of omega.
 pub fn rotational(inertia: &[Atom], omega: &[Atom]) -> Atom {
+    dot(omega, &tensor_times(inertia, omega))
+}
+
+/// `I w` for the tensor `[xx, yy, zz, xy, xz, yz]` and a vector `w` in the same axes.
+pub fn tensor_times(inertia: &[Atom], w: &[Atom]) -> Vec<Atom> {
     let [xx, yy, zz, xy, xz, yz] = [0, 1, 2, 3, 4, 5].map(|k| &inertia[k]);
     let tensor = [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]];
-    let turned: Vec<Atom> = (0..3)
-        .map(|i| dot(&tensor[i].map(|x| x.clone()), omega))
-        .collect();
-    dot(omega, &turned)
+    (0..3)
+        .map(|i| dot(&tensor[i].map(|x| x.clone()), w))
+        .collect()
 }
 
 fn three(v: &[crate::spec::expr::Expr]) -> V3 {

@@ -13,9 +13,12 @@ pub mod ontwerp;
 pub mod reference;
 pub mod rolling_disc;
 pub mod sensitivity_probe;
+pub mod spatial_chain10;
 pub mod spatial_double_pendulum;
+pub mod spatial_double_pendulum_expanded;
 pub mod spatial_slider_arm;
 pub mod spring_pendulum;
+pub mod tennis_racket;
 
 /// Every generated model, in module-name order.
 pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
@@ -32,7 +35,10 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &reference::Reference,
     &rolling_disc::RollingDisc,
     &sensitivity_probe::SensitivityProbe,
+    &spatial_chain10::SpatialChain10,
     &spatial_double_pendulum::SpatialDoublePendulum,
+    &spatial_double_pendulum_expanded::SpatialDoublePendulumExpanded,
     &spatial_slider_arm::SpatialSliderArm,
     &spring_pendulum::SpringPendulum,
+    &tennis_racket::TennisRacket,
 ];

@@ -9,19 +9,9 @@ use super::super::expr::Expr;
 use super::super::raw;
 use super::{Result, Validator};
 
-/// Refuses what a spatial model cannot have yet: the recursive formulation, contacts and belts
-/// (their laws are planar: a circle or ellipse against a ground segment, wrap angles in the
-/// plane).
+/// Refuses what a spatial model cannot have yet: contacts and belts (their laws are planar: a
+/// circle or ellipse against a ground segment, wrap angles in the plane).
 pub(super) fn planar_only(v: &Validator, raw: &raw::RawSpec) -> Result<()> {
-    if let Some(f) = &raw.formulation {
-        if f.value == raw::FormulationRaw::Recursive {
-            return Err(v.err(
-                f.referenced,
-                "formulation",
-                "a spatial model is derived in the expanded formulation only (the recursive one is planar): leave `formulation` out or write `expanded`",
-            ));
-        }
-    }
     let planar_sections: [(&str, Option<Loc>); 2] = [
         ("contacts", raw.contacts.first().map(|c| c.referenced)),
         ("belts", raw.belts.first().map(|b| b.referenced)),
