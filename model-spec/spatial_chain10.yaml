@@ -9,7 +9,9 @@ name: spatial_chain10
 description: Ten links hanging from a ground pivot, hinged about alternating x and y axes.
 space: spatial
 formulation: recursive
-gravity: [0.0, 0.0, -9.81]
+gravity: [0.0, 0.0, -g]
+parameters:
+  - {name: g, value: 9.81, unit: m/s^2, description: gravitational acceleration}
 bodies:
   - name: link1
     mass: 1.15

@@ -5,16 +5,20 @@
 //! `spatial_double_pendulum` (full inertia tensors, zyx and xyz spherical joints) is compared with
 //! its bungee spring switched off (`k_bungee = 0`; MuJoCo has no such spring);
 //! `spatial_slider_arm` (a free joint, a revolute about a tilted axis with a spring and damper,
-//! a prismatic along a tilted axis) with everything. A spoiled parameter (the bungee on, the
-//! hinge's spring off) must make the accelerations differ, so the comparison sees the forces.
+//! a prismatic along a tilted axis) with everything; `spatial_chain10` (ten links on hinges
+//! about alternating axes) with everything, and its motion over 1 s from the spec's initial state
+//! (`occupant simulate`, Dormand-Prince at rtol 1e-12) against MuJoCo's RK4 at a 0.1 ms step. A
+//! spoiled parameter (the bungee on, the hinge's spring off, gravity changed) must make the
+//! accelerations differ, so the comparison sees the forces.
 //! MuJoCo comes from PyPI (tests/python-requirements.txt) in tests/run's environment.
 
 mod common;
 
-use std::path::Path;
+use std::ffi::OsStr;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{occupant, scratch};
+use common::{columns, occupant, occupant_into, scratch, stderr};
 use serde_json::{json, Value};
 
 /// The largest difference allowed, relative to the largest entry of each array.
@@ -60,19 +64,34 @@ fn eval(dir: &Path, model: &str, q: &[f64], qd: &[f64], parameters: &Value) -> V
     serde_json::from_slice(&run.stdout).expect("eval prints JSON")
 }
 
-/// MuJoCo's M, qdd and the site's position at `states` (tests/mujoco/forward.py); fails with
-/// what to install when python3 or mujoco is missing.
+/// MuJoCo's M, qdd and the site's position at `states` (tests/mujoco/forward.py).
 fn mujoco(dir: &Path, c: &Comparison, states: &[Value]) -> Value {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/mujoco");
     let file = dir.join("states.json");
     std::fs::write(&file, Value::Array(states.to_vec()).to_string()).unwrap();
+    let model = mujoco_model(c.model);
+    python(
+        "forward.py",
+        &[model.as_os_str(), file.as_os_str(), c.site.as_ref()],
+    )
+}
+
+/// The MJCF of `model`.
+fn mujoco_model(model: &str) -> PathBuf {
+    mujoco_dir().join(format!("{model}.xml"))
+}
+
+fn mujoco_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/mujoco")
+}
+
+/// The JSON that the script `tests/mujoco/{script}` prints when run with `args`; fails with
+/// what to install when python3 or mujoco is missing.
+fn python(script: &str, args: &[&OsStr]) -> Value {
     // The Python of tests/run's environment (MuJoCo installed), else python3.
     let python = std::env::var("OCCUPANT_PYTHON").unwrap_or_else(|_| "python3".to_owned());
     let run = Command::new(&python)
-        .arg(root.join("forward.py"))
-        .arg(root.join(format!("{}.xml", c.model)))
-        .arg(&file)
-        .arg(c.site)
+        .arg(mujoco_dir().join(script))
+        .args(args)
         .output()
         .unwrap_or_else(|e| {
             panic!("{python} is needed to run MuJoCo ({e}): run the tests with tests/run, which provisions it")
@@ -82,8 +101,8 @@ fn mujoco(dir: &Path, c: &Comparison, states: &[Value]) -> Value {
         !stderr.contains("No module named 'mujoco'"),
         "mujoco is needed for the spatial models' oracle: run the tests with tests/run, which installs it into target/python\n{stderr}"
     );
-    assert!(run.status.success(), "forward.py failed:\n{stderr}");
-    serde_json::from_slice(&run.stdout).expect("forward.py prints JSON")
+    assert!(run.status.success(), "{script} failed:\n{stderr}");
+    serde_json::from_slice(&run.stdout).unwrap_or_else(|e| panic!("{script} prints JSON: {e}"))
 }
 
 fn numbers(v: &Value) -> Vec<f64> {
@@ -178,4 +197,96 @@ fn spatial_slider_arm_matches_mujoco() {
         parameters: json!({}),
         spoiled: json!({"k_arm": 0.0}),
     });
+}
+
+#[test]
+fn spatial_chain10_matches_mujoco() {
+    compare(&Comparison {
+        model: "spatial_chain10",
+        coordinates: 10,
+        site: "tip",
+        point: ["tip_x", "tip_y", "tip_z"],
+        parameters: json!({}),
+        spoiled: json!({"g": 9.0}),
+    });
+}
+
+/// MuJoCo's fixed step for the trajectory, s: its RK4's error over 1 s is then far below the
+/// tolerance.
+const RK4_STEP: f64 = 1e-4;
+/// The chain's coordinates along the two trajectories stay within this, rad.
+const TRAJECTORY_TOLERANCE: f64 = 1e-10;
+
+/// 1 s of `spatial_chain10` from the spec's initial state (every hinge turned, at rest): the
+/// coordinates that `occupant simulate` records every 0.1 s against MuJoCo's RK4 at 0.1 ms.
+#[test]
+fn spatial_chain10_moves_as_in_mujoco() {
+    let dir = scratch("mujoco_trajectory_spatial_chain10");
+    let out = dir.join("run.csv");
+    let args = [
+        "simulate",
+        "--model",
+        "spatial_chain10",
+        "--duration",
+        "1",
+        "--output-interval",
+        "0.1",
+        "--rtol",
+        "1e-12",
+        "--atol",
+        "1e-12",
+    ];
+    let run = occupant_into(&args, &out);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let (header, rows) = columns(&std::fs::read_to_string(&out).unwrap());
+    let names: Vec<String> = (1..=10).map(|i| format!("hinge{i}")).collect();
+    let index = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("no column {name}"))
+    };
+    let q: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|r| names.iter().map(|n| r[index(n)]).collect())
+        .collect();
+    let qd: Vec<f64> = names
+        .iter()
+        .map(|n| rows[0][index(&format!("d_{n}"))])
+        .collect();
+    let times: Vec<f64> = rows.iter().map(|r| r[index("t")]).collect();
+    assert!(
+        (times[times.len() - 1] - 1.0).abs() < 1e-12 && times.len() == 11,
+        "simulate recorded {times:?}"
+    );
+    let file = dir.join("run.json");
+    let start =
+        json!({"coordinates": names, "q": q[0], "qd": qd, "step": RK4_STEP, "times": times});
+    std::fs::write(&file, start.to_string()).unwrap();
+    let model = mujoco_model("spatial_chain10");
+    let theirs = python("trajectory.py", &[model.as_os_str(), file.as_os_str()]);
+    let version = theirs["mujoco"].as_str().unwrap_or("?").to_owned();
+    let mut worst = 0.0f64;
+    let mut travel = 0.0f64;
+    for ((t, ours), mj) in times.iter().zip(&q).zip(theirs["q"].as_array().unwrap()) {
+        let mj = numbers(mj);
+        let difference = ours
+            .iter()
+            .zip(&mj)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(
+            difference <= TRAJECTORY_TOLERANCE,
+            "spatial_chain10 at t = {t} s: q differs from MuJoCo {version}'s RK4 by {difference:e} rad"
+        );
+        worst = worst.max(difference);
+        travel = travel.max(
+            ours.iter()
+                .zip(&q[0])
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs())),
+        );
+    }
+    println!(
+        "spatial_chain10 over 1 s against MuJoCo {version}'s RK4 at {RK4_STEP} s: q within {worst:.1e} rad (the hinges travel up to {travel:.2} rad)"
+    );
+    assert!(travel > 0.5, "the chain hardly moved ({travel} rad)");
 }

@@ -7,22 +7,7 @@
 
 mod common;
 
-use common::{occupant, occupant_into, scratch, stderr};
-
-/// The columns of a CSV file by name, from its `name [unit]` header.
-fn columns(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .expect("a header")
-        .split(',')
-        .map(|h| h.split(" [").next().unwrap_or(h).to_owned())
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
-}
+use common::{columns, occupant, occupant_into, scratch, stderr};
 
 /// The trajectory `simulate --model model` writes, 1 s of Dormand-Prince at rtol 1e-12.
 fn simulate(model: &str) -> (Vec<String>, Vec<Vec<f64>>) {

@@ -1420,10 +1420,14 @@ fn spatial_joints_need_a_spatial_model() {
 }
 
 #[test]
-fn planar_only_sections_are_refused_in_a_spatial_model() {
+fn a_spatial_model_may_be_recursive() {
     let t = spatial(&[("outputs:", "formulation: recursive\noutputs:")]);
-    let loc = at(&t, "formulation: recursive", "recursive");
-    rejects(&t, loc, "formulation", &["expanded"]);
+    let s = parse(&t).expect("a spatial model in the recursive formulation is valid");
+    assert_eq!(s.formulation, spec::Formulation::Recursive);
+}
+
+#[test]
+fn planar_only_sections_are_refused_in_a_spatial_model() {
     let contact = "contacts:\n  - {name: c, body: arm, center: [0, 0, 0], radius: 0.1, surface: [ground.anchor, ground.anchor], stiffness: 1.0, damping: 1.0}\noutputs:";
     let t = spatial(&[("outputs:", contact)]);
     let loc = at(&t, "{name: c, body", "{");

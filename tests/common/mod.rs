@@ -47,3 +47,18 @@ pub fn refused(run: &Output, words: &[&str]) -> String {
     }
     stderr
 }
+
+/// The columns of a CSV file by name, from its `name [unit]` header.
+pub fn columns(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .expect("a header")
+        .split(',')
+        .map(|h| h.split(" [").next().unwrap_or(h).to_owned())
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}

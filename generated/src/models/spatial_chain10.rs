@@ -2,7 +2,7 @@
 // regenerate (`cargo run --release --features regenerate`).
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "3e80fc96bbe6bd823b3105b03d6ea80fa143b3eac2ed2837dba4837ed14196f9";
+pub const SPEC_HASH: &str = "256d066fe4dd102f72ce05da449dbecb9019b933e17f9afb21a390291ce2f1d7";
 
 use crate::math::{cos, sin};
 
@@ -10,7 +10,7 @@ use crate::math::{cos, sin};
 pub const NQ: usize = 10;
 
 /// Number of run-time parameters.
-pub const NP: usize = 0;
+pub const NP: usize = 1;
 
 /// Number of inputs.
 pub const NU: usize = 0;
@@ -40,7 +40,9 @@ pub mod coordinate {
 /// Each run-time parameter's index in `p` and `DEFAULT_PARAMETERS`.
 ///
 /// Each is defined from the one before it: a name inserted in the spec renumbers none.
-pub mod parameter {}
+pub mod parameter {
+    pub const g: usize = 0;
+}
 
 /// Each input's index in `u`, and its column in the input Jacobians.
 ///
@@ -133,7 +135,16 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             range: [f64::NEG_INFINITY, f64::INFINITY],
         },
     ],
-    parameters: &[],
+    parameters: &[
+        crate::Parameter {
+            name: "g",
+            unit: "m/s^2",
+            default: 9.81,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+            uncertain: false,
+        },
+    ],
     inputs: &[],
     outputs: &[
         crate::Output {
@@ -183,7 +194,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].
-pub const DEFAULT_PARAMETERS: [f64; NP] = [];
+pub const DEFAULT_PARAMETERS: [f64; NP] = [9.81];
 
 /// Ten links hanging from a ground pivot, hinged about alternating x and y axes.
 #[derive(Debug, Clone, Copy, Default)]
@@ -191,12 +202,15 @@ pub struct SpatialChain10;
 
 /// The run-time parameters by name, from an array in the order of [`INFO`].
 #[derive(Debug, Clone, Copy)]
-pub struct Parameters {}
+pub struct Parameters {
+    /// m/s^2: gravitational acceleration
+    pub g: f64,
+}
 
 impl Parameters {
     #[inline(always)]
     pub fn new(a: &[f64; NP]) -> Self {
-        Parameters {}
+        Parameters { g: a[parameter::g] }
     }
 }
 
@@ -3679,7 +3693,8 @@ pub fn mass_matrix(_p: &[f64; NP], q: &[f64; NQ], m: &mut [f64; NQ * NQ]) {
 }
 
 /// k(q, qd): Coriolis, centrifugal and conservative forces.
-pub fn bias_forces(_p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; NQ]) {
+pub fn bias_forces(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; NQ]) {
+    let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
     let cos_hinge10 = cos(q.hinge10);
@@ -5722,7 +5737,21 @@ pub fn bias_forces(_p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; 
         + link10_omega_y * (0.0004375 * link10_omega_z - 0.0002917 * link10_omega_y)
         + 0.002187 * link10_omega_z_rate - 0.0004375 * link10_omega_x_rate
         + 0.0001458 * link9_omega_y_rate;
-    k[coordinate::hinge1] = link2_rot_xx * (-link2_hdot_x - link3_hdot_x)
+    k[coordinate::hinge1] = p.g
+        * (0.007 * link10_rot_zx__d_hinge1 + 0.175 * link10_rot_zz__d_hinge1
+            - 0.7 * link10_z__d_hinge1 - 0.01125 * link1_rot_yy + 0.536 * link1_rot_yz
+            + 0.0005 * link2_rot_zx__d_hinge1 + 0.187 * link2_rot_zz__d_hinge1
+            + 0.00025 * link3_rot_zy__d_hinge1 + 0.189 * link3_rot_zz__d_hinge1
+            - 1.05 * link3_z__d_hinge1 + 0.0005 * link4_rot_zx__d_hinge1
+            + 0.19 * link4_rot_zz__d_hinge1 - link4_z__d_hinge1
+            - 0.00025 * link5_rot_zy__d_hinge1 + 0.19 * link5_rot_zz__d_hinge1
+            - 0.95 * link5_z__d_hinge1 + 0.0005 * link6_rot_zx__d_hinge1
+            + 0.189 * link6_rot_zz__d_hinge1 - 0.9 * link6_z__d_hinge1
+            - 0.00825 * link7_rot_zy__d_hinge1 + 0.187 * link7_rot_zz__d_hinge1
+            - 0.85 * link7_z__d_hinge1 + 0.0005 * link8_rot_zx__d_hinge1
+            + 0.184 * link8_rot_zz__d_hinge1 - 0.8 * link8_z__d_hinge1
+            + 0.00025 * link9_rot_zy__d_hinge1 + 0.18 * link9_rot_zz__d_hinge1
+            - 0.75 * link9_z__d_hinge1) + link2_rot_xx * (-link2_hdot_x - link3_hdot_x)
         + link3_omega_y__d_hinge1_dot * (-link3_hdot_y - link4_hdot_y)
         + link4_omega_x__d_hinge1_dot * (-link4_hdot_x - link5_hdot_x)
         + link5_omega_y__d_hinge1_dot * (-link5_hdot_y - link6_hdot_y)
@@ -5730,306 +5759,312 @@ pub fn bias_forces(_p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ], k: &mut [f64; 
         + link7_omega_y__d_hinge1_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge1_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge1_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge1
         - 0.7 * link10_com_y__d_hinge1 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge1 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge1_dot * link10_hdot_x
         - link10_omega_z__d_hinge1_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge1 - 6.867 * link10_z__d_hinge1
         - 1.15 * link1_com_y * link1_com_z_rate_rate
-        - 1.15 * link1_com_y__d_hinge1 * link1_com_y_rate_rate - 0.1103625 * link1_rot_yy
-        + 5.25816 * link1_rot_yz - 1.1 * link2_com_y__d_hinge1 * link2_com_y_rate_rate
+        - 1.15 * link1_com_y__d_hinge1 * link1_com_y_rate_rate
+        - 1.1 * link2_com_y__d_hinge1 * link2_com_y_rate_rate
         - 1.1 * link2_com_z__d_hinge1 * link2_com_z_rate_rate
-        - link2_rot_xz * link2_hdot_z + 0.004905 * link2_rot_zx__d_hinge1
-        + 1.83447 * link2_rot_zz__d_hinge1
+        - link2_rot_xz * link2_hdot_z
         - 1.05 * link3_com_y__d_hinge1 * link3_com_y_rate_rate
         - 1.05 * link3_com_z__d_hinge1 * link3_com_z_rate_rate
-        - link3_omega_z__d_hinge1_dot * link3_hdot_z + 0.0024525 * link3_rot_zy__d_hinge1
-        + 1.85409 * link3_rot_zz__d_hinge1 - 10.3005 * link3_z__d_hinge1
+        - link3_omega_z__d_hinge1_dot * link3_hdot_z
         - link4_com_y__d_hinge1 * link4_com_y_rate_rate
         - link4_com_z__d_hinge1 * link4_com_z_rate_rate
-        - link4_omega_z__d_hinge1_dot * link4_hdot_z + 0.004905 * link4_rot_zx__d_hinge1
-        + 1.8639 * link4_rot_zz__d_hinge1 - 9.81 * link4_z__d_hinge1
+        - link4_omega_z__d_hinge1_dot * link4_hdot_z
         - 0.95 * link5_com_y__d_hinge1 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge1 * link5_com_z_rate_rate
-        - link5_omega_z__d_hinge1_dot * link5_hdot_z - 0.0024525 * link5_rot_zy__d_hinge1
-        + 1.8639 * link5_rot_zz__d_hinge1 - 9.3195 * link5_z__d_hinge1
+        - link5_omega_z__d_hinge1_dot * link5_hdot_z
         - 0.9 * link6_com_y__d_hinge1 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge1 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge1_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge1
-        + 1.85409 * link6_rot_zz__d_hinge1 - 8.829 * link6_z__d_hinge1
+        - link6_omega_z__d_hinge1_dot * link6_hdot_z
         - 0.85 * link7_com_y__d_hinge1 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge1 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge1_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge1
-        + 1.83447 * link7_rot_zz__d_hinge1 - 8.3385 * link7_z__d_hinge1
+        - link7_omega_z__d_hinge1_dot * link7_hdot_z
         - 0.8 * link8_com_y__d_hinge1 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge1 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge1_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge1
-        + 1.80504 * link8_rot_zz__d_hinge1 - 7.848 * link8_z__d_hinge1
+        - link8_omega_z__d_hinge1_dot * link8_hdot_z
         - 0.75 * link9_com_y__d_hinge1 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge1 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge1_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge1
-        + 1.7658 * link9_rot_zz__d_hinge1 - 7.3575 * link9_z__d_hinge1;
-    k[coordinate::hinge2] = link3_rot_xz__d_link2_rot_xz * (-link3_hdot_y - link4_hdot_y)
+        - link9_omega_z__d_hinge1_dot * link9_hdot_z;
+    k[coordinate::hinge2] = p.g
+        * (0.007 * link10_rot_zx__d_hinge2 + 0.175 * link10_rot_zz__d_hinge2
+            - 0.7 * link10_z__d_hinge2 + 0.544 * link2_rot_zx - 0.0005 * link2_rot_zz
+            + 0.00025 * link3_rot_zy__d_hinge2 + 0.189 * link3_rot_zz__d_hinge2
+            + 0.0005 * link4_rot_zx__d_hinge2 + 0.19 * link4_rot_zz__d_hinge2
+            - link4_z__d_hinge2 - 0.00025 * link5_rot_zy__d_hinge2
+            + 0.19 * link5_rot_zz__d_hinge2 - 0.95 * link5_z__d_hinge2
+            + 0.0005 * link6_rot_zx__d_hinge2 + 0.189 * link6_rot_zz__d_hinge2
+            - 0.9 * link6_z__d_hinge2 - 0.00825 * link7_rot_zy__d_hinge2
+            + 0.187 * link7_rot_zz__d_hinge2 - 0.85 * link7_z__d_hinge2
+            + 0.0005 * link8_rot_zx__d_hinge2 + 0.184 * link8_rot_zz__d_hinge2
+            - 0.8 * link8_z__d_hinge2 + 0.00025 * link9_rot_zy__d_hinge2
+            + 0.18 * link9_rot_zz__d_hinge2 - 0.75 * link9_z__d_hinge2)
+        + link3_rot_xz__d_link2_rot_xz * (-link3_hdot_y - link4_hdot_y)
         + link4_omega_x__d_hinge2_dot * (-link4_hdot_x - link5_hdot_x)
         + link5_omega_y__d_hinge2_dot * (-link5_hdot_y - link6_hdot_y)
         + link6_omega_x__d_hinge2_dot * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge2_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge2_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge2_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge2
+        + link3_rot_xy__d_link2_rot_xz * link3_hdot_z
         - 0.7 * link10_com_x__d_hinge2 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge2 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge2 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge2_dot * link10_hdot_x
         - link10_omega_z__d_hinge2_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge2 - 6.867 * link10_z__d_hinge2
         - 1.1 * link2_com_x__d_hinge2 * link2_com_x_rate_rate
         - 1.1 * link2_com_y__d_hinge2 * link2_com_y_rate_rate
         - 1.1 * link2_com_z__d_hinge2 * link2_com_z_rate_rate - link2_hdot_y
-        + 5.33664 * link2_rot_zx - 0.004905 * link2_rot_zz
         - 1.05 * link3_com_x__d_hinge2 * link3_com_x_rate_rate
         - 1.05 * link3_com_y__d_hinge2 * link3_com_y_rate_rate
         - 1.05 * link3_com_z__d_hinge2 * link3_com_z_rate_rate
-        + link3_rot_xy__d_link2_rot_xz * link3_hdot_z
-        + 0.0024525 * link3_rot_zy__d_hinge2 + 1.85409 * link3_rot_zz__d_hinge2
         - link4_com_x__d_hinge2 * link4_com_x_rate_rate
         - link4_com_y__d_hinge2 * link4_com_y_rate_rate
         - link4_com_z__d_hinge2 * link4_com_z_rate_rate
-        - link4_omega_z__d_hinge2_dot * link4_hdot_z + 0.004905 * link4_rot_zx__d_hinge2
-        + 1.8639 * link4_rot_zz__d_hinge2 - 9.81 * link4_z__d_hinge2
+        - link4_omega_z__d_hinge2_dot * link4_hdot_z
         - 0.95 * link5_com_x__d_hinge2 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge2 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge2 * link5_com_z_rate_rate
-        - link5_omega_z__d_hinge2_dot * link5_hdot_z - 0.0024525 * link5_rot_zy__d_hinge2
-        + 1.8639 * link5_rot_zz__d_hinge2 - 9.3195 * link5_z__d_hinge2
+        - link5_omega_z__d_hinge2_dot * link5_hdot_z
         - 0.9 * link6_com_x__d_hinge2 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge2 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge2 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge2_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge2
-        + 1.85409 * link6_rot_zz__d_hinge2 - 8.829 * link6_z__d_hinge2
+        - link6_omega_z__d_hinge2_dot * link6_hdot_z
         - 0.85 * link7_com_x__d_hinge2 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge2 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge2 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge2_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge2
-        + 1.83447 * link7_rot_zz__d_hinge2 - 8.3385 * link7_z__d_hinge2
+        - link7_omega_z__d_hinge2_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge2 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge2 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge2 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge2_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge2
-        + 1.80504 * link8_rot_zz__d_hinge2 - 7.848 * link8_z__d_hinge2
+        - link8_omega_z__d_hinge2_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge2 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge2 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge2 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge2_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge2
-        + 1.7658 * link9_rot_zz__d_hinge2 - 7.3575 * link9_z__d_hinge2;
-    k[coordinate::hinge3] = link4_rot_xx__d_link2_rot_xx * (-link4_hdot_x - link5_hdot_x)
+        - link9_omega_z__d_hinge2_dot * link9_hdot_z;
+    k[coordinate::hinge3] = p.g
+        * (0.007 * link10_rot_zx__d_hinge3 + 0.175 * link10_rot_zz__d_hinge3
+            - 0.7 * link10_z__d_hinge3 + 0.00025 * link3_rot_zz
+            + 0.549 * link3_rot_zz__d_hinge3 + 0.0005 * link4_rot_zx__d_hinge3
+            + 0.19 * link4_rot_zz__d_hinge3 - 0.00025 * link5_rot_zy__d_hinge3
+            + 0.19 * link5_rot_zz__d_hinge3 - 0.95 * link5_z__d_hinge3
+            + 0.0005 * link6_rot_zx__d_hinge3 + 0.189 * link6_rot_zz__d_hinge3
+            - 0.9 * link6_z__d_hinge3 - 0.00825 * link7_rot_zy__d_hinge3
+            + 0.187 * link7_rot_zz__d_hinge3 - 0.85 * link7_z__d_hinge3
+            + 0.0005 * link8_rot_zx__d_hinge3 + 0.184 * link8_rot_zz__d_hinge3
+            - 0.8 * link8_z__d_hinge3 + 0.00025 * link9_rot_zy__d_hinge3
+            + 0.18 * link9_rot_zz__d_hinge3 - 0.75 * link9_z__d_hinge3)
+        + link4_rot_xx__d_link2_rot_xx * (-link4_hdot_x - link5_hdot_x)
         + link5_omega_y__d_hinge3_dot * (-link5_hdot_y - link6_hdot_y)
         + link6_omega_x__d_hinge3_dot * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge3_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge3_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge3_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge3
+        + link4_rot_xx__d_link3_rot_xz * link4_hdot_z
         - 0.7 * link10_com_x__d_hinge3 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge3 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge3 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge3_dot * link10_hdot_x
         - link10_omega_z__d_hinge3_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge3 - 6.867 * link10_z__d_hinge3
         - 1.05 * link3_com_x__d_hinge3 * link3_com_x_rate_rate
         - 1.05 * link3_com_y__d_hinge3 * link3_com_y_rate_rate
         - 1.05 * link3_com_z__d_hinge3 * link3_com_z_rate_rate - link3_hdot_x
-        + 0.0024525 * link3_rot_zz + 5.38569 * link3_rot_zz__d_hinge3
         - link4_com_x__d_hinge3 * link4_com_x_rate_rate
         - link4_com_y__d_hinge3 * link4_com_y_rate_rate
         - link4_com_z__d_hinge3 * link4_com_z_rate_rate
-        + link4_rot_xx__d_link3_rot_xz * link4_hdot_z + 0.004905 * link4_rot_zx__d_hinge3
-        + 1.8639 * link4_rot_zz__d_hinge3
         - 0.95 * link5_com_x__d_hinge3 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge3 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge3 * link5_com_z_rate_rate
-        - link5_omega_z__d_hinge3_dot * link5_hdot_z - 0.0024525 * link5_rot_zy__d_hinge3
-        + 1.8639 * link5_rot_zz__d_hinge3 - 9.3195 * link5_z__d_hinge3
+        - link5_omega_z__d_hinge3_dot * link5_hdot_z
         - 0.9 * link6_com_x__d_hinge3 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge3 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge3 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge3_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge3
-        + 1.85409 * link6_rot_zz__d_hinge3 - 8.829 * link6_z__d_hinge3
+        - link6_omega_z__d_hinge3_dot * link6_hdot_z
         - 0.85 * link7_com_x__d_hinge3 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge3 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge3 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge3_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge3
-        + 1.83447 * link7_rot_zz__d_hinge3 - 8.3385 * link7_z__d_hinge3
+        - link7_omega_z__d_hinge3_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge3 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge3 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge3 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge3_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge3
-        + 1.80504 * link8_rot_zz__d_hinge3 - 7.848 * link8_z__d_hinge3
+        - link8_omega_z__d_hinge3_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge3 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge3 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge3 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge3_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge3
-        + 1.7658 * link9_rot_zz__d_hinge3 - 7.3575 * link9_z__d_hinge3;
-    k[coordinate::hinge4] = link5_rot_xy__d_link3_rot_xy * (-link5_hdot_y - link6_hdot_y)
+        - link9_omega_z__d_hinge3_dot * link9_hdot_z;
+    k[coordinate::hinge4] = p.g
+        * (0.007 * link10_rot_zx__d_hinge4 + 0.175 * link10_rot_zz__d_hinge4
+            - 0.7 * link10_z__d_hinge4 + 0.551 * link4_rot_zx
+            + 0.0005 * link4_rot_zx__d_hinge4 - 0.00025 * link5_rot_zy__d_hinge4
+            + 0.19 * link5_rot_zz__d_hinge4 + 0.0005 * link6_rot_zx__d_hinge4
+            + 0.189 * link6_rot_zz__d_hinge4 - 0.9 * link6_z__d_hinge4
+            - 0.00825 * link7_rot_zy__d_hinge4 + 0.187 * link7_rot_zz__d_hinge4
+            - 0.85 * link7_z__d_hinge4 + 0.0005 * link8_rot_zx__d_hinge4
+            + 0.184 * link8_rot_zz__d_hinge4 - 0.8 * link8_z__d_hinge4
+            + 0.00025 * link9_rot_zy__d_hinge4 + 0.18 * link9_rot_zz__d_hinge4
+            - 0.75 * link9_z__d_hinge4)
+        + link5_rot_xy__d_link3_rot_xy * (-link5_hdot_y - link6_hdot_y)
         + link6_omega_x__d_hinge4_dot * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge4_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge4_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge4_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge4
+        + link5_rot_xy__d_link4_rot_xz * link5_hdot_z
         - 0.7 * link10_com_x__d_hinge4 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge4 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge4 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge4_dot * link10_hdot_x
         - link10_omega_z__d_hinge4_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge4 - 6.867 * link10_z__d_hinge4
         - link4_com_x__d_hinge4 * link4_com_x_rate_rate
         - link4_com_y__d_hinge4 * link4_com_y_rate_rate
         - link4_com_z__d_hinge4 * link4_com_z_rate_rate - link4_hdot_y
-        + 5.40531 * link4_rot_zx + 0.004905 * link4_rot_zx__d_hinge4
         - 0.95 * link5_com_x__d_hinge4 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge4 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge4 * link5_com_z_rate_rate
-        + link5_rot_xy__d_link4_rot_xz * link5_hdot_z
-        - 0.0024525 * link5_rot_zy__d_hinge4 + 1.8639 * link5_rot_zz__d_hinge4
         - 0.9 * link6_com_x__d_hinge4 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge4 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge4 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge4_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge4
-        + 1.85409 * link6_rot_zz__d_hinge4 - 8.829 * link6_z__d_hinge4
+        - link6_omega_z__d_hinge4_dot * link6_hdot_z
         - 0.85 * link7_com_x__d_hinge4 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge4 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge4 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge4_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge4
-        + 1.83447 * link7_rot_zz__d_hinge4 - 8.3385 * link7_z__d_hinge4
+        - link7_omega_z__d_hinge4_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge4 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge4 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge4 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge4_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge4
-        + 1.80504 * link8_rot_zz__d_hinge4 - 7.848 * link8_z__d_hinge4
+        - link8_omega_z__d_hinge4_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge4 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge4 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge4 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge4_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge4
-        + 1.7658 * link9_rot_zz__d_hinge4 - 7.3575 * link9_z__d_hinge4;
-    k[coordinate::hinge5] = link6_rot_xx__d_link4_rot_xx * (-link6_hdot_x - link7_hdot_x)
+        - link9_omega_z__d_hinge4_dot * link9_hdot_z;
+    k[coordinate::hinge5] = p.g
+        * (0.007 * link10_rot_zx__d_hinge5 + 0.175 * link10_rot_zz__d_hinge5
+            - 0.7 * link10_z__d_hinge5 - 0.00025 * link5_rot_zz
+            + 0.55 * link5_rot_zz__d_hinge5 + 0.0005 * link6_rot_zx__d_hinge5
+            + 0.189 * link6_rot_zz__d_hinge5 - 0.00825 * link7_rot_zy__d_hinge5
+            + 0.187 * link7_rot_zz__d_hinge5 - 0.85 * link7_z__d_hinge5
+            + 0.0005 * link8_rot_zx__d_hinge5 + 0.184 * link8_rot_zz__d_hinge5
+            - 0.8 * link8_z__d_hinge5 + 0.00025 * link9_rot_zy__d_hinge5
+            + 0.18 * link9_rot_zz__d_hinge5 - 0.75 * link9_z__d_hinge5)
+        + link6_rot_xx__d_link4_rot_xx * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge5_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge5_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge5_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge5
+        + link6_rot_xx__d_link5_rot_xz * link6_hdot_z
         - 0.7 * link10_com_x__d_hinge5 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge5 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge5 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge5_dot * link10_hdot_x
         - link10_omega_z__d_hinge5_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge5 - 6.867 * link10_z__d_hinge5
         - 0.95 * link5_com_x__d_hinge5 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge5 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge5 * link5_com_z_rate_rate - link5_hdot_x
-        - 0.0024525 * link5_rot_zz + 5.3955 * link5_rot_zz__d_hinge5
         - 0.9 * link6_com_x__d_hinge5 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge5 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge5 * link6_com_z_rate_rate
-        + link6_rot_xx__d_link5_rot_xz * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge5
-        + 1.85409 * link6_rot_zz__d_hinge5
         - 0.85 * link7_com_x__d_hinge5 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge5 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge5 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge5_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge5
-        + 1.83447 * link7_rot_zz__d_hinge5 - 8.3385 * link7_z__d_hinge5
+        - link7_omega_z__d_hinge5_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge5 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge5 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge5 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge5_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge5
-        + 1.80504 * link8_rot_zz__d_hinge5 - 7.848 * link8_z__d_hinge5
+        - link8_omega_z__d_hinge5_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge5 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge5 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge5 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge5_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge5
-        + 1.7658 * link9_rot_zz__d_hinge5 - 7.3575 * link9_z__d_hinge5;
-    k[coordinate::hinge6] = link7_rot_xy__d_link5_rot_xy * (-link7_hdot_y - link8_hdot_y)
+        - link9_omega_z__d_hinge5_dot * link9_hdot_z;
+    k[coordinate::hinge6] = p.g
+        * (0.007 * link10_rot_zx__d_hinge6 + 0.175 * link10_rot_zz__d_hinge6
+            - 0.7 * link10_z__d_hinge6 + 0.546 * link6_rot_zx
+            + 0.0005 * link6_rot_zx__d_hinge6 - 0.00825 * link7_rot_zy__d_hinge6
+            + 0.187 * link7_rot_zz__d_hinge6 + 0.0005 * link8_rot_zx__d_hinge6
+            + 0.184 * link8_rot_zz__d_hinge6 - 0.8 * link8_z__d_hinge6
+            + 0.00025 * link9_rot_zy__d_hinge6 + 0.18 * link9_rot_zz__d_hinge6
+            - 0.75 * link9_z__d_hinge6)
+        + link7_rot_xy__d_link5_rot_xy * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge6_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge6_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge6
+        + link7_rot_xy__d_link6_rot_xz * link7_hdot_z
         - 0.7 * link10_com_x__d_hinge6 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge6 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge6 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge6_dot * link10_hdot_x
         - link10_omega_z__d_hinge6_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge6 - 6.867 * link10_z__d_hinge6
         - 0.9 * link6_com_x__d_hinge6 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge6 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge6 * link6_com_z_rate_rate - link6_hdot_y
-        + 5.35626 * link6_rot_zx + 0.004905 * link6_rot_zx__d_hinge6
         - 0.85 * link7_com_x__d_hinge6 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge6 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge6 * link7_com_z_rate_rate
-        + link7_rot_xy__d_link6_rot_xz * link7_hdot_z
-        - 0.0809325 * link7_rot_zy__d_hinge6 + 1.83447 * link7_rot_zz__d_hinge6
         - 0.8 * link8_com_x__d_hinge6 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge6 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge6 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge6_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge6
-        + 1.80504 * link8_rot_zz__d_hinge6 - 7.848 * link8_z__d_hinge6
+        - link8_omega_z__d_hinge6_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge6 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge6 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge6 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge6_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge6
-        + 1.7658 * link9_rot_zz__d_hinge6 - 7.3575 * link9_z__d_hinge6;
-    k[coordinate::hinge7] = link8_rot_xx__d_link6_rot_xx * (-link8_hdot_x - link9_hdot_x)
+        - link9_omega_z__d_hinge6_dot * link9_hdot_z;
+    k[coordinate::hinge7] = p.g
+        * (0.007 * link10_rot_zx__d_hinge7 + 0.175 * link10_rot_zz__d_hinge7
+            - 0.7 * link10_z__d_hinge7 - 0.00825 * link7_rot_zz
+            + 0.539 * link7_rot_zz__d_hinge7 + 0.0005 * link8_rot_zx__d_hinge7
+            + 0.184 * link8_rot_zz__d_hinge7 + 0.00025 * link9_rot_zy__d_hinge7
+            + 0.18 * link9_rot_zz__d_hinge7 - 0.75 * link9_z__d_hinge7)
+        + link8_rot_xx__d_link6_rot_xx * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge7_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge7
+        + link8_rot_xx__d_link7_rot_xz * link8_hdot_z
         - 0.7 * link10_com_x__d_hinge7 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge7 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge7 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge7_dot * link10_hdot_x
         - link10_omega_z__d_hinge7_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge7 - 6.867 * link10_z__d_hinge7
         - 0.85 * link7_com_x__d_hinge7 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge7 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge7 * link7_com_z_rate_rate - link7_hdot_x
-        - 0.0809325 * link7_rot_zz + 5.28759 * link7_rot_zz__d_hinge7
         - 0.8 * link8_com_x__d_hinge7 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge7 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge7 * link8_com_z_rate_rate
-        + link8_rot_xx__d_link7_rot_xz * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge7
-        + 1.80504 * link8_rot_zz__d_hinge7
         - 0.75 * link9_com_x__d_hinge7 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge7 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge7 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge7_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge7
-        + 1.7658 * link9_rot_zz__d_hinge7 - 7.3575 * link9_z__d_hinge7;
-    k[coordinate::hinge8] = link9_rot_xy__d_link7_rot_xy
-        * (-link10_hdot_y - link9_hdot_y) + 0.06867 * link10_rot_zx__d_hinge8
+        - link9_omega_z__d_hinge7_dot * link9_hdot_z;
+    k[coordinate::hinge8] = p.g
+        * (0.007 * link10_rot_zx__d_hinge8 + 0.175 * link10_rot_zz__d_hinge8
+            - 0.7 * link10_z__d_hinge8 + 0.529 * link8_rot_zx
+            + 0.0005 * link8_rot_zx__d_hinge8 + 0.00025 * link9_rot_zy__d_hinge8
+            + 0.18 * link9_rot_zz__d_hinge8)
+        + link9_rot_xy__d_link7_rot_xy * (-link10_hdot_y - link9_hdot_y)
+        + link9_rot_xy__d_link8_rot_xz * link9_hdot_z
         - 0.7 * link10_com_x__d_hinge8 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge8 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge8 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge8_dot * link10_hdot_x
         - link10_omega_z__d_hinge8_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge8 - 6.867 * link10_z__d_hinge8
         - 0.8 * link8_com_x__d_hinge8 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge8 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge8 * link8_com_z_rate_rate - link8_hdot_y
-        + 5.18949 * link8_rot_zx + 0.004905 * link8_rot_zx__d_hinge8
         - 0.75 * link9_com_x__d_hinge8 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge8 * link9_com_y_rate_rate
-        - 0.75 * link9_com_z__d_hinge8 * link9_com_z_rate_rate
-        + link9_rot_xy__d_link8_rot_xz * link9_hdot_z
-        + 0.0024525 * link9_rot_zy__d_hinge8 + 1.7658 * link9_rot_zz__d_hinge8;
-    k[coordinate::hinge9] = link10_rot_xx__d_link9_rot_xz * link10_hdot_z
+        - 0.75 * link9_com_z__d_hinge8 * link9_com_z_rate_rate;
+    k[coordinate::hinge9] = p.g
+        * (0.007 * link10_rot_zx__d_hinge9 + 0.175 * link10_rot_zz__d_hinge9
+            + 0.00025 * link9_rot_zz + 0.516 * link9_rot_zz__d_hinge9)
+        + link10_rot_xx__d_link9_rot_xz * link10_hdot_z
         - 0.7 * link10_com_x__d_hinge9 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge9 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge9 * link10_com_z_rate_rate
         - link10_rot_xx__d_link8_rot_xx * link10_hdot_x
-        + 0.06867 * link10_rot_zx__d_hinge9 + 1.71675 * link10_rot_zz__d_hinge9
         - 0.75 * link9_com_x__d_hinge9 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge9 * link9_com_y_rate_rate
-        - 0.75 * link9_com_z__d_hinge9 * link9_com_z_rate_rate - link9_hdot_x
-        + 0.0024525 * link9_rot_zz + 5.06196 * link9_rot_zz__d_hinge9;
-    k[coordinate::hinge10] = 1.71675 * link10_rot_zx
+        - 0.75 * link9_com_z__d_hinge9 * link9_com_z_rate_rate - link9_hdot_x;
+    k[coordinate::hinge10] = p.g
+        * (0.175 * link10_rot_zx + 0.007 * link10_rot_zx__d_hinge10)
         - 0.7 * link10_com_x__d_hinge10 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge10 * link10_com_y_rate_rate
-        - 0.7 * link10_com_z__d_hinge10 * link10_com_z_rate_rate - link10_hdot_y
-        + 0.06867 * link10_rot_zx__d_hinge10;
+        - 0.7 * link10_com_z__d_hinge10 * link10_com_z_rate_rate - link10_hdot_y;
 }
 
 /// Q_nc(q, qd, u): dampers, contacts, belts, loads and the acceleration field.
@@ -6045,13 +6080,14 @@ pub fn nonconservative_forces(
 
 /// M(q) and f = k + Q_nc together, sharing intermediates.
 pub fn dynamics(
-    _p: &[f64; NP],
+    p: &[f64; NP],
     q: &[f64; NQ],
     qd: &[f64; NQ],
     _u: &[f64; NU],
     m: &mut [f64; NQ * NQ],
     f: &mut [f64; NQ],
 ) {
+    let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
     let cos_hinge10 = cos(q.hinge10);
@@ -10294,7 +10330,21 @@ pub fn dynamics(
         + coordinate::hinge10];
     m[coordinate::hinge10 * NQ + coordinate::hinge9] = m[coordinate::hinge9 * NQ
         + coordinate::hinge10];
-    f[coordinate::hinge1] = link2_rot_xx * (-link2_hdot_x - link3_hdot_x)
+    f[coordinate::hinge1] = p.g
+        * (0.007 * link10_rot_zx__d_hinge1 + 0.175 * link10_rot_zz__d_hinge1
+            - 0.7 * link10_z__d_hinge1 - 0.01125 * link1_rot_yy + 0.536 * link1_rot_yz
+            + 0.0005 * link2_rot_zx__d_hinge1 + 0.187 * link2_rot_zz__d_hinge1
+            + 0.00025 * link3_rot_zy__d_hinge1 + 0.189 * link3_rot_zz__d_hinge1
+            - 1.05 * link3_z__d_hinge1 + 0.0005 * link4_rot_zx__d_hinge1
+            + 0.19 * link4_rot_zz__d_hinge1 - link4_z__d_hinge1
+            - 0.00025 * link5_rot_zy__d_hinge1 + 0.19 * link5_rot_zz__d_hinge1
+            - 0.95 * link5_z__d_hinge1 + 0.0005 * link6_rot_zx__d_hinge1
+            + 0.189 * link6_rot_zz__d_hinge1 - 0.9 * link6_z__d_hinge1
+            - 0.00825 * link7_rot_zy__d_hinge1 + 0.187 * link7_rot_zz__d_hinge1
+            - 0.85 * link7_z__d_hinge1 + 0.0005 * link8_rot_zx__d_hinge1
+            + 0.184 * link8_rot_zz__d_hinge1 - 0.8 * link8_z__d_hinge1
+            + 0.00025 * link9_rot_zy__d_hinge1 + 0.18 * link9_rot_zz__d_hinge1
+            - 0.75 * link9_z__d_hinge1) + link2_rot_xx * (-link2_hdot_x - link3_hdot_x)
         + link3_omega_y__d_hinge1_dot * (-link3_hdot_y - link4_hdot_y)
         + link4_omega_x__d_hinge1_dot * (-link4_hdot_x - link5_hdot_x)
         + link5_omega_y__d_hinge1_dot * (-link5_hdot_y - link6_hdot_y)
@@ -10302,311 +10352,317 @@ pub fn dynamics(
         + link7_omega_y__d_hinge1_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge1_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge1_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge1
         - 0.7 * link10_com_y__d_hinge1 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge1 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge1_dot * link10_hdot_x
         - link10_omega_z__d_hinge1_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge1 - 6.867 * link10_z__d_hinge1
         - 1.15 * link1_com_y * link1_com_z_rate_rate
-        - 1.15 * link1_com_y__d_hinge1 * link1_com_y_rate_rate - 0.1103625 * link1_rot_yy
-        + 5.25816 * link1_rot_yz - 1.1 * link2_com_y__d_hinge1 * link2_com_y_rate_rate
+        - 1.15 * link1_com_y__d_hinge1 * link1_com_y_rate_rate
+        - 1.1 * link2_com_y__d_hinge1 * link2_com_y_rate_rate
         - 1.1 * link2_com_z__d_hinge1 * link2_com_z_rate_rate
-        - link2_rot_xz * link2_hdot_z + 0.004905 * link2_rot_zx__d_hinge1
-        + 1.83447 * link2_rot_zz__d_hinge1
+        - link2_rot_xz * link2_hdot_z
         - 1.05 * link3_com_y__d_hinge1 * link3_com_y_rate_rate
         - 1.05 * link3_com_z__d_hinge1 * link3_com_z_rate_rate
-        - link3_omega_z__d_hinge1_dot * link3_hdot_z + 0.0024525 * link3_rot_zy__d_hinge1
-        + 1.85409 * link3_rot_zz__d_hinge1 - 10.3005 * link3_z__d_hinge1
+        - link3_omega_z__d_hinge1_dot * link3_hdot_z
         - link4_com_y__d_hinge1 * link4_com_y_rate_rate
         - link4_com_z__d_hinge1 * link4_com_z_rate_rate
-        - link4_omega_z__d_hinge1_dot * link4_hdot_z + 0.004905 * link4_rot_zx__d_hinge1
-        + 1.8639 * link4_rot_zz__d_hinge1 - 9.81 * link4_z__d_hinge1
+        - link4_omega_z__d_hinge1_dot * link4_hdot_z
         - 0.95 * link5_com_y__d_hinge1 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge1 * link5_com_z_rate_rate
-        - link5_omega_z__d_hinge1_dot * link5_hdot_z - 0.0024525 * link5_rot_zy__d_hinge1
-        + 1.8639 * link5_rot_zz__d_hinge1 - 9.3195 * link5_z__d_hinge1
+        - link5_omega_z__d_hinge1_dot * link5_hdot_z
         - 0.9 * link6_com_y__d_hinge1 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge1 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge1_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge1
-        + 1.85409 * link6_rot_zz__d_hinge1 - 8.829 * link6_z__d_hinge1
+        - link6_omega_z__d_hinge1_dot * link6_hdot_z
         - 0.85 * link7_com_y__d_hinge1 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge1 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge1_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge1
-        + 1.83447 * link7_rot_zz__d_hinge1 - 8.3385 * link7_z__d_hinge1
+        - link7_omega_z__d_hinge1_dot * link7_hdot_z
         - 0.8 * link8_com_y__d_hinge1 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge1 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge1_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge1
-        + 1.80504 * link8_rot_zz__d_hinge1 - 7.848 * link8_z__d_hinge1
+        - link8_omega_z__d_hinge1_dot * link8_hdot_z
         - 0.75 * link9_com_y__d_hinge1 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge1 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge1_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge1
-        + 1.7658 * link9_rot_zz__d_hinge1 - 7.3575 * link9_z__d_hinge1;
-    f[coordinate::hinge2] = link3_rot_xz__d_link2_rot_xz * (-link3_hdot_y - link4_hdot_y)
+        - link9_omega_z__d_hinge1_dot * link9_hdot_z;
+    f[coordinate::hinge2] = p.g
+        * (0.007 * link10_rot_zx__d_hinge2 + 0.175 * link10_rot_zz__d_hinge2
+            - 0.7 * link10_z__d_hinge2 + 0.544 * link2_rot_zx - 0.0005 * link2_rot_zz
+            + 0.00025 * link3_rot_zy__d_hinge2 + 0.189 * link3_rot_zz__d_hinge2
+            + 0.0005 * link4_rot_zx__d_hinge2 + 0.19 * link4_rot_zz__d_hinge2
+            - link4_z__d_hinge2 - 0.00025 * link5_rot_zy__d_hinge2
+            + 0.19 * link5_rot_zz__d_hinge2 - 0.95 * link5_z__d_hinge2
+            + 0.0005 * link6_rot_zx__d_hinge2 + 0.189 * link6_rot_zz__d_hinge2
+            - 0.9 * link6_z__d_hinge2 - 0.00825 * link7_rot_zy__d_hinge2
+            + 0.187 * link7_rot_zz__d_hinge2 - 0.85 * link7_z__d_hinge2
+            + 0.0005 * link8_rot_zx__d_hinge2 + 0.184 * link8_rot_zz__d_hinge2
+            - 0.8 * link8_z__d_hinge2 + 0.00025 * link9_rot_zy__d_hinge2
+            + 0.18 * link9_rot_zz__d_hinge2 - 0.75 * link9_z__d_hinge2)
+        + link3_rot_xz__d_link2_rot_xz * (-link3_hdot_y - link4_hdot_y)
         + link4_omega_x__d_hinge2_dot * (-link4_hdot_x - link5_hdot_x)
         + link5_omega_y__d_hinge2_dot * (-link5_hdot_y - link6_hdot_y)
         + link6_omega_x__d_hinge2_dot * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge2_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge2_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge2_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge2
+        + link3_rot_xy__d_link2_rot_xz * link3_hdot_z
         - 0.7 * link10_com_x__d_hinge2 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge2 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge2 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge2_dot * link10_hdot_x
         - link10_omega_z__d_hinge2_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge2 - 6.867 * link10_z__d_hinge2
         - 1.1 * link2_com_x__d_hinge2 * link2_com_x_rate_rate
         - 1.1 * link2_com_y__d_hinge2 * link2_com_y_rate_rate
         - 1.1 * link2_com_z__d_hinge2 * link2_com_z_rate_rate - link2_hdot_y
-        + 5.33664 * link2_rot_zx - 0.004905 * link2_rot_zz
         - 1.05 * link3_com_x__d_hinge2 * link3_com_x_rate_rate
         - 1.05 * link3_com_y__d_hinge2 * link3_com_y_rate_rate
         - 1.05 * link3_com_z__d_hinge2 * link3_com_z_rate_rate
-        + link3_rot_xy__d_link2_rot_xz * link3_hdot_z
-        + 0.0024525 * link3_rot_zy__d_hinge2 + 1.85409 * link3_rot_zz__d_hinge2
         - link4_com_x__d_hinge2 * link4_com_x_rate_rate
         - link4_com_y__d_hinge2 * link4_com_y_rate_rate
         - link4_com_z__d_hinge2 * link4_com_z_rate_rate
-        - link4_omega_z__d_hinge2_dot * link4_hdot_z + 0.004905 * link4_rot_zx__d_hinge2
-        + 1.8639 * link4_rot_zz__d_hinge2 - 9.81 * link4_z__d_hinge2
+        - link4_omega_z__d_hinge2_dot * link4_hdot_z
         - 0.95 * link5_com_x__d_hinge2 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge2 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge2 * link5_com_z_rate_rate
-        - link5_omega_z__d_hinge2_dot * link5_hdot_z - 0.0024525 * link5_rot_zy__d_hinge2
-        + 1.8639 * link5_rot_zz__d_hinge2 - 9.3195 * link5_z__d_hinge2
+        - link5_omega_z__d_hinge2_dot * link5_hdot_z
         - 0.9 * link6_com_x__d_hinge2 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge2 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge2 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge2_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge2
-        + 1.85409 * link6_rot_zz__d_hinge2 - 8.829 * link6_z__d_hinge2
+        - link6_omega_z__d_hinge2_dot * link6_hdot_z
         - 0.85 * link7_com_x__d_hinge2 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge2 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge2 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge2_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge2
-        + 1.83447 * link7_rot_zz__d_hinge2 - 8.3385 * link7_z__d_hinge2
+        - link7_omega_z__d_hinge2_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge2 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge2 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge2 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge2_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge2
-        + 1.80504 * link8_rot_zz__d_hinge2 - 7.848 * link8_z__d_hinge2
+        - link8_omega_z__d_hinge2_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge2 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge2 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge2 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge2_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge2
-        + 1.7658 * link9_rot_zz__d_hinge2 - 7.3575 * link9_z__d_hinge2;
-    f[coordinate::hinge3] = link4_rot_xx__d_link2_rot_xx * (-link4_hdot_x - link5_hdot_x)
+        - link9_omega_z__d_hinge2_dot * link9_hdot_z;
+    f[coordinate::hinge3] = p.g
+        * (0.007 * link10_rot_zx__d_hinge3 + 0.175 * link10_rot_zz__d_hinge3
+            - 0.7 * link10_z__d_hinge3 + 0.00025 * link3_rot_zz
+            + 0.549 * link3_rot_zz__d_hinge3 + 0.0005 * link4_rot_zx__d_hinge3
+            + 0.19 * link4_rot_zz__d_hinge3 - 0.00025 * link5_rot_zy__d_hinge3
+            + 0.19 * link5_rot_zz__d_hinge3 - 0.95 * link5_z__d_hinge3
+            + 0.0005 * link6_rot_zx__d_hinge3 + 0.189 * link6_rot_zz__d_hinge3
+            - 0.9 * link6_z__d_hinge3 - 0.00825 * link7_rot_zy__d_hinge3
+            + 0.187 * link7_rot_zz__d_hinge3 - 0.85 * link7_z__d_hinge3
+            + 0.0005 * link8_rot_zx__d_hinge3 + 0.184 * link8_rot_zz__d_hinge3
+            - 0.8 * link8_z__d_hinge3 + 0.00025 * link9_rot_zy__d_hinge3
+            + 0.18 * link9_rot_zz__d_hinge3 - 0.75 * link9_z__d_hinge3)
+        + link4_rot_xx__d_link2_rot_xx * (-link4_hdot_x - link5_hdot_x)
         + link5_omega_y__d_hinge3_dot * (-link5_hdot_y - link6_hdot_y)
         + link6_omega_x__d_hinge3_dot * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge3_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge3_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge3_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge3
+        + link4_rot_xx__d_link3_rot_xz * link4_hdot_z
         - 0.7 * link10_com_x__d_hinge3 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge3 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge3 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge3_dot * link10_hdot_x
         - link10_omega_z__d_hinge3_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge3 - 6.867 * link10_z__d_hinge3
         - 1.05 * link3_com_x__d_hinge3 * link3_com_x_rate_rate
         - 1.05 * link3_com_y__d_hinge3 * link3_com_y_rate_rate
         - 1.05 * link3_com_z__d_hinge3 * link3_com_z_rate_rate - link3_hdot_x
-        + 0.0024525 * link3_rot_zz + 5.38569 * link3_rot_zz__d_hinge3
         - link4_com_x__d_hinge3 * link4_com_x_rate_rate
         - link4_com_y__d_hinge3 * link4_com_y_rate_rate
         - link4_com_z__d_hinge3 * link4_com_z_rate_rate
-        + link4_rot_xx__d_link3_rot_xz * link4_hdot_z + 0.004905 * link4_rot_zx__d_hinge3
-        + 1.8639 * link4_rot_zz__d_hinge3
         - 0.95 * link5_com_x__d_hinge3 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge3 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge3 * link5_com_z_rate_rate
-        - link5_omega_z__d_hinge3_dot * link5_hdot_z - 0.0024525 * link5_rot_zy__d_hinge3
-        + 1.8639 * link5_rot_zz__d_hinge3 - 9.3195 * link5_z__d_hinge3
+        - link5_omega_z__d_hinge3_dot * link5_hdot_z
         - 0.9 * link6_com_x__d_hinge3 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge3 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge3 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge3_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge3
-        + 1.85409 * link6_rot_zz__d_hinge3 - 8.829 * link6_z__d_hinge3
+        - link6_omega_z__d_hinge3_dot * link6_hdot_z
         - 0.85 * link7_com_x__d_hinge3 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge3 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge3 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge3_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge3
-        + 1.83447 * link7_rot_zz__d_hinge3 - 8.3385 * link7_z__d_hinge3
+        - link7_omega_z__d_hinge3_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge3 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge3 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge3 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge3_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge3
-        + 1.80504 * link8_rot_zz__d_hinge3 - 7.848 * link8_z__d_hinge3
+        - link8_omega_z__d_hinge3_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge3 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge3 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge3 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge3_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge3
-        + 1.7658 * link9_rot_zz__d_hinge3 - 7.3575 * link9_z__d_hinge3;
-    f[coordinate::hinge4] = link5_rot_xy__d_link3_rot_xy * (-link5_hdot_y - link6_hdot_y)
+        - link9_omega_z__d_hinge3_dot * link9_hdot_z;
+    f[coordinate::hinge4] = p.g
+        * (0.007 * link10_rot_zx__d_hinge4 + 0.175 * link10_rot_zz__d_hinge4
+            - 0.7 * link10_z__d_hinge4 + 0.551 * link4_rot_zx
+            + 0.0005 * link4_rot_zx__d_hinge4 - 0.00025 * link5_rot_zy__d_hinge4
+            + 0.19 * link5_rot_zz__d_hinge4 + 0.0005 * link6_rot_zx__d_hinge4
+            + 0.189 * link6_rot_zz__d_hinge4 - 0.9 * link6_z__d_hinge4
+            - 0.00825 * link7_rot_zy__d_hinge4 + 0.187 * link7_rot_zz__d_hinge4
+            - 0.85 * link7_z__d_hinge4 + 0.0005 * link8_rot_zx__d_hinge4
+            + 0.184 * link8_rot_zz__d_hinge4 - 0.8 * link8_z__d_hinge4
+            + 0.00025 * link9_rot_zy__d_hinge4 + 0.18 * link9_rot_zz__d_hinge4
+            - 0.75 * link9_z__d_hinge4)
+        + link5_rot_xy__d_link3_rot_xy * (-link5_hdot_y - link6_hdot_y)
         + link6_omega_x__d_hinge4_dot * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge4_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge4_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge4_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge4
+        + link5_rot_xy__d_link4_rot_xz * link5_hdot_z
         - 0.7 * link10_com_x__d_hinge4 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge4 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge4 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge4_dot * link10_hdot_x
         - link10_omega_z__d_hinge4_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge4 - 6.867 * link10_z__d_hinge4
         - link4_com_x__d_hinge4 * link4_com_x_rate_rate
         - link4_com_y__d_hinge4 * link4_com_y_rate_rate
         - link4_com_z__d_hinge4 * link4_com_z_rate_rate - link4_hdot_y
-        + 5.40531 * link4_rot_zx + 0.004905 * link4_rot_zx__d_hinge4
         - 0.95 * link5_com_x__d_hinge4 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge4 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge4 * link5_com_z_rate_rate
-        + link5_rot_xy__d_link4_rot_xz * link5_hdot_z
-        - 0.0024525 * link5_rot_zy__d_hinge4 + 1.8639 * link5_rot_zz__d_hinge4
         - 0.9 * link6_com_x__d_hinge4 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge4 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge4 * link6_com_z_rate_rate
-        - link6_omega_z__d_hinge4_dot * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge4
-        + 1.85409 * link6_rot_zz__d_hinge4 - 8.829 * link6_z__d_hinge4
+        - link6_omega_z__d_hinge4_dot * link6_hdot_z
         - 0.85 * link7_com_x__d_hinge4 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge4 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge4 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge4_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge4
-        + 1.83447 * link7_rot_zz__d_hinge4 - 8.3385 * link7_z__d_hinge4
+        - link7_omega_z__d_hinge4_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge4 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge4 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge4 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge4_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge4
-        + 1.80504 * link8_rot_zz__d_hinge4 - 7.848 * link8_z__d_hinge4
+        - link8_omega_z__d_hinge4_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge4 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge4 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge4 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge4_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge4
-        + 1.7658 * link9_rot_zz__d_hinge4 - 7.3575 * link9_z__d_hinge4;
-    f[coordinate::hinge5] = link6_rot_xx__d_link4_rot_xx * (-link6_hdot_x - link7_hdot_x)
+        - link9_omega_z__d_hinge4_dot * link9_hdot_z;
+    f[coordinate::hinge5] = p.g
+        * (0.007 * link10_rot_zx__d_hinge5 + 0.175 * link10_rot_zz__d_hinge5
+            - 0.7 * link10_z__d_hinge5 - 0.00025 * link5_rot_zz
+            + 0.55 * link5_rot_zz__d_hinge5 + 0.0005 * link6_rot_zx__d_hinge5
+            + 0.189 * link6_rot_zz__d_hinge5 - 0.00825 * link7_rot_zy__d_hinge5
+            + 0.187 * link7_rot_zz__d_hinge5 - 0.85 * link7_z__d_hinge5
+            + 0.0005 * link8_rot_zx__d_hinge5 + 0.184 * link8_rot_zz__d_hinge5
+            - 0.8 * link8_z__d_hinge5 + 0.00025 * link9_rot_zy__d_hinge5
+            + 0.18 * link9_rot_zz__d_hinge5 - 0.75 * link9_z__d_hinge5)
+        + link6_rot_xx__d_link4_rot_xx * (-link6_hdot_x - link7_hdot_x)
         + link7_omega_y__d_hinge5_dot * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge5_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge5_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge5
+        + link6_rot_xx__d_link5_rot_xz * link6_hdot_z
         - 0.7 * link10_com_x__d_hinge5 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge5 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge5 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge5_dot * link10_hdot_x
         - link10_omega_z__d_hinge5_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge5 - 6.867 * link10_z__d_hinge5
         - 0.95 * link5_com_x__d_hinge5 * link5_com_x_rate_rate
         - 0.95 * link5_com_y__d_hinge5 * link5_com_y_rate_rate
         - 0.95 * link5_com_z__d_hinge5 * link5_com_z_rate_rate - link5_hdot_x
-        - 0.0024525 * link5_rot_zz + 5.3955 * link5_rot_zz__d_hinge5
         - 0.9 * link6_com_x__d_hinge5 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge5 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge5 * link6_com_z_rate_rate
-        + link6_rot_xx__d_link5_rot_xz * link6_hdot_z + 0.004905 * link6_rot_zx__d_hinge5
-        + 1.85409 * link6_rot_zz__d_hinge5
         - 0.85 * link7_com_x__d_hinge5 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge5 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge5 * link7_com_z_rate_rate
-        - link7_omega_z__d_hinge5_dot * link7_hdot_z - 0.0809325 * link7_rot_zy__d_hinge5
-        + 1.83447 * link7_rot_zz__d_hinge5 - 8.3385 * link7_z__d_hinge5
+        - link7_omega_z__d_hinge5_dot * link7_hdot_z
         - 0.8 * link8_com_x__d_hinge5 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge5 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge5 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge5_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge5
-        + 1.80504 * link8_rot_zz__d_hinge5 - 7.848 * link8_z__d_hinge5
+        - link8_omega_z__d_hinge5_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge5 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge5 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge5 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge5_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge5
-        + 1.7658 * link9_rot_zz__d_hinge5 - 7.3575 * link9_z__d_hinge5;
-    f[coordinate::hinge6] = link7_rot_xy__d_link5_rot_xy * (-link7_hdot_y - link8_hdot_y)
+        - link9_omega_z__d_hinge5_dot * link9_hdot_z;
+    f[coordinate::hinge6] = p.g
+        * (0.007 * link10_rot_zx__d_hinge6 + 0.175 * link10_rot_zz__d_hinge6
+            - 0.7 * link10_z__d_hinge6 + 0.546 * link6_rot_zx
+            + 0.0005 * link6_rot_zx__d_hinge6 - 0.00825 * link7_rot_zy__d_hinge6
+            + 0.187 * link7_rot_zz__d_hinge6 + 0.0005 * link8_rot_zx__d_hinge6
+            + 0.184 * link8_rot_zz__d_hinge6 - 0.8 * link8_z__d_hinge6
+            + 0.00025 * link9_rot_zy__d_hinge6 + 0.18 * link9_rot_zz__d_hinge6
+            - 0.75 * link9_z__d_hinge6)
+        + link7_rot_xy__d_link5_rot_xy * (-link7_hdot_y - link8_hdot_y)
         + link8_omega_x__d_hinge6_dot * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge6_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge6
+        + link7_rot_xy__d_link6_rot_xz * link7_hdot_z
         - 0.7 * link10_com_x__d_hinge6 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge6 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge6 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge6_dot * link10_hdot_x
         - link10_omega_z__d_hinge6_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge6 - 6.867 * link10_z__d_hinge6
         - 0.9 * link6_com_x__d_hinge6 * link6_com_x_rate_rate
         - 0.9 * link6_com_y__d_hinge6 * link6_com_y_rate_rate
         - 0.9 * link6_com_z__d_hinge6 * link6_com_z_rate_rate - link6_hdot_y
-        + 5.35626 * link6_rot_zx + 0.004905 * link6_rot_zx__d_hinge6
         - 0.85 * link7_com_x__d_hinge6 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge6 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge6 * link7_com_z_rate_rate
-        + link7_rot_xy__d_link6_rot_xz * link7_hdot_z
-        - 0.0809325 * link7_rot_zy__d_hinge6 + 1.83447 * link7_rot_zz__d_hinge6
         - 0.8 * link8_com_x__d_hinge6 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge6 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge6 * link8_com_z_rate_rate
-        - link8_omega_z__d_hinge6_dot * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge6
-        + 1.80504 * link8_rot_zz__d_hinge6 - 7.848 * link8_z__d_hinge6
+        - link8_omega_z__d_hinge6_dot * link8_hdot_z
         - 0.75 * link9_com_x__d_hinge6 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge6 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge6 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge6_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge6
-        + 1.7658 * link9_rot_zz__d_hinge6 - 7.3575 * link9_z__d_hinge6;
-    f[coordinate::hinge7] = link8_rot_xx__d_link6_rot_xx * (-link8_hdot_x - link9_hdot_x)
+        - link9_omega_z__d_hinge6_dot * link9_hdot_z;
+    f[coordinate::hinge7] = p.g
+        * (0.007 * link10_rot_zx__d_hinge7 + 0.175 * link10_rot_zz__d_hinge7
+            - 0.7 * link10_z__d_hinge7 - 0.00825 * link7_rot_zz
+            + 0.539 * link7_rot_zz__d_hinge7 + 0.0005 * link8_rot_zx__d_hinge7
+            + 0.184 * link8_rot_zz__d_hinge7 + 0.00025 * link9_rot_zy__d_hinge7
+            + 0.18 * link9_rot_zz__d_hinge7 - 0.75 * link9_z__d_hinge7)
+        + link8_rot_xx__d_link6_rot_xx * (-link8_hdot_x - link9_hdot_x)
         + link9_omega_y__d_hinge7_dot * (-link10_hdot_y - link9_hdot_y)
-        + 0.06867 * link10_rot_zx__d_hinge7
+        + link8_rot_xx__d_link7_rot_xz * link8_hdot_z
         - 0.7 * link10_com_x__d_hinge7 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge7 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge7 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge7_dot * link10_hdot_x
         - link10_omega_z__d_hinge7_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge7 - 6.867 * link10_z__d_hinge7
         - 0.85 * link7_com_x__d_hinge7 * link7_com_x_rate_rate
         - 0.85 * link7_com_y__d_hinge7 * link7_com_y_rate_rate
         - 0.85 * link7_com_z__d_hinge7 * link7_com_z_rate_rate - link7_hdot_x
-        - 0.0809325 * link7_rot_zz + 5.28759 * link7_rot_zz__d_hinge7
         - 0.8 * link8_com_x__d_hinge7 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge7 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge7 * link8_com_z_rate_rate
-        + link8_rot_xx__d_link7_rot_xz * link8_hdot_z + 0.004905 * link8_rot_zx__d_hinge7
-        + 1.80504 * link8_rot_zz__d_hinge7
         - 0.75 * link9_com_x__d_hinge7 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge7 * link9_com_y_rate_rate
         - 0.75 * link9_com_z__d_hinge7 * link9_com_z_rate_rate
-        - link9_omega_z__d_hinge7_dot * link9_hdot_z + 0.0024525 * link9_rot_zy__d_hinge7
-        + 1.7658 * link9_rot_zz__d_hinge7 - 7.3575 * link9_z__d_hinge7;
-    f[coordinate::hinge8] = link9_rot_xy__d_link7_rot_xy
-        * (-link10_hdot_y - link9_hdot_y) + 0.06867 * link10_rot_zx__d_hinge8
+        - link9_omega_z__d_hinge7_dot * link9_hdot_z;
+    f[coordinate::hinge8] = p.g
+        * (0.007 * link10_rot_zx__d_hinge8 + 0.175 * link10_rot_zz__d_hinge8
+            - 0.7 * link10_z__d_hinge8 + 0.529 * link8_rot_zx
+            + 0.0005 * link8_rot_zx__d_hinge8 + 0.00025 * link9_rot_zy__d_hinge8
+            + 0.18 * link9_rot_zz__d_hinge8)
+        + link9_rot_xy__d_link7_rot_xy * (-link10_hdot_y - link9_hdot_y)
+        + link9_rot_xy__d_link8_rot_xz * link9_hdot_z
         - 0.7 * link10_com_x__d_hinge8 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge8 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge8 * link10_com_z_rate_rate
         - link10_omega_x__d_hinge8_dot * link10_hdot_x
         - link10_omega_z__d_hinge8_dot * link10_hdot_z
-        + 1.71675 * link10_rot_zz__d_hinge8 - 6.867 * link10_z__d_hinge8
         - 0.8 * link8_com_x__d_hinge8 * link8_com_x_rate_rate
         - 0.8 * link8_com_y__d_hinge8 * link8_com_y_rate_rate
         - 0.8 * link8_com_z__d_hinge8 * link8_com_z_rate_rate - link8_hdot_y
-        + 5.18949 * link8_rot_zx + 0.004905 * link8_rot_zx__d_hinge8
         - 0.75 * link9_com_x__d_hinge8 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge8 * link9_com_y_rate_rate
-        - 0.75 * link9_com_z__d_hinge8 * link9_com_z_rate_rate
-        + link9_rot_xy__d_link8_rot_xz * link9_hdot_z
-        + 0.0024525 * link9_rot_zy__d_hinge8 + 1.7658 * link9_rot_zz__d_hinge8;
-    f[coordinate::hinge9] = link10_rot_xx__d_link9_rot_xz * link10_hdot_z
+        - 0.75 * link9_com_z__d_hinge8 * link9_com_z_rate_rate;
+    f[coordinate::hinge9] = p.g
+        * (0.007 * link10_rot_zx__d_hinge9 + 0.175 * link10_rot_zz__d_hinge9
+            + 0.00025 * link9_rot_zz + 0.516 * link9_rot_zz__d_hinge9)
+        + link10_rot_xx__d_link9_rot_xz * link10_hdot_z
         - 0.7 * link10_com_x__d_hinge9 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge9 * link10_com_y_rate_rate
         - 0.7 * link10_com_z__d_hinge9 * link10_com_z_rate_rate
         - link10_rot_xx__d_link8_rot_xx * link10_hdot_x
-        + 0.06867 * link10_rot_zx__d_hinge9 + 1.71675 * link10_rot_zz__d_hinge9
         - 0.75 * link9_com_x__d_hinge9 * link9_com_x_rate_rate
         - 0.75 * link9_com_y__d_hinge9 * link9_com_y_rate_rate
-        - 0.75 * link9_com_z__d_hinge9 * link9_com_z_rate_rate - link9_hdot_x
-        + 0.0024525 * link9_rot_zz + 5.06196 * link9_rot_zz__d_hinge9;
-    f[coordinate::hinge10] = 1.71675 * link10_rot_zx
+        - 0.75 * link9_com_z__d_hinge9 * link9_com_z_rate_rate - link9_hdot_x;
+    f[coordinate::hinge10] = p.g
+        * (0.175 * link10_rot_zx + 0.007 * link10_rot_zx__d_hinge10)
         - 0.7 * link10_com_x__d_hinge10 * link10_com_x_rate_rate
         - 0.7 * link10_com_y__d_hinge10 * link10_com_y_rate_rate
-        - 0.7 * link10_com_z__d_hinge10 * link10_com_z_rate_rate - link10_hdot_y
-        + 0.06867 * link10_rot_zx__d_hinge10;
+        - 0.7 * link10_com_z__d_hinge10 * link10_com_z_rate_rate - link10_hdot_y;
 }
 
 /// df/dq, df/dqd and df/du of f = k + Q_nc, row-major.
 pub fn force_jacobians(
-    _p: &[f64; NP],
+    p: &[f64; NP],
     q: &[f64; NQ],
     qd: &[f64; NQ],
     _u: &[f64; NU],
@@ -10614,6 +10670,7 @@ pub fn force_jacobians(
     df_dqd: &mut [f64; NQ * NQ],
     _df_du: &mut [f64; NQ * NU],
 ) {
+    let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
     /// The function's intermediates and hoisted calls, by name.
@@ -15763,6 +15820,7 @@ pub fn force_jacobians(
     #[inline(never)]
     #[allow(unused_variables, clippy::too_many_arguments)]
     fn part0(
+        p: &Parameters,
         q: &Coordinates,
         qd: &Coordinates,
         z: &mut Intermediates,
@@ -18336,10 +18394,11 @@ pub fn force_jacobians(
         z.link3_y_rate_rate__d_hinge1 = 0.32 * z.link1_rot_yy_rate_rate
             - 0.34 * z.link2_rot_yz_rate_rate__d_hinge1;
     }
-    part0(&q, &qd, &mut z, df_dq, df_dqd);
+    part0(&p, &q, &qd, &mut z, df_dq, df_dqd);
     #[inline(never)]
     #[allow(unused_variables, clippy::too_many_arguments)]
     fn part1(
+        p: &Parameters,
         q: &Coordinates,
         qd: &Coordinates,
         z: &mut Intermediates,
@@ -22072,10 +22131,11 @@ pub fn force_jacobians(
             * z.link7_rot_yy__d_hinge1__d_hinge6
             + z.link9_rot_xy__d_link8_rot_xz * z.link8_rot_yz__d_hinge1__d_hinge6;
     }
-    part1(&q, &qd, &mut z, df_dq, df_dqd);
+    part1(&p, &q, &qd, &mut z, df_dq, df_dqd);
     #[inline(never)]
     #[allow(unused_variables, clippy::too_many_arguments)]
     fn part2(
+        p: &Parameters,
         q: &Coordinates,
         qd: &Coordinates,
         z: &mut Intermediates,
@@ -25594,10 +25654,11 @@ pub fn force_jacobians(
             * z.link6_omega_x__d_hinge2_dot
             - z.link8_rot_xx__d_link6_rot_xx * z.link7_omega_z__d_hinge2_dot;
     }
-    part2(&q, &qd, &mut z, df_dq, df_dqd);
+    part2(&p, &q, &qd, &mut z, df_dq, df_dqd);
     #[inline(never)]
     #[allow(unused_variables, clippy::too_many_arguments)]
     fn part3(
+        p: &Parameters,
         q: &Coordinates,
         qd: &Coordinates,
         z: &mut Intermediates,
@@ -28390,10 +28451,11 @@ pub fn force_jacobians(
         z.link9_com_z__d_hinge5__d_hinge9 = -0.005 * z.link9_rot_zz__d_hinge5
             - 0.24 * z.link9_rot_zz__d_hinge5__d_hinge9;
     }
-    part3(&q, &qd, &mut z, df_dq, df_dqd);
+    part3(&p, &q, &qd, &mut z, df_dq, df_dqd);
     #[inline(never)]
     #[allow(unused_variables, clippy::too_many_arguments)]
     fn part4(
+        p: &Parameters,
         q: &Coordinates,
         qd: &Coordinates,
         z: &mut Intermediates,
@@ -32187,10 +32249,11 @@ pub fn force_jacobians(
             + z.link8_rot_xx__d_link6_rot_xx * z.link7_rot_xz_rate_rate__d_hinge2_dot
             - z.link8_rot_xx__d_link7_rot_xz * z.link6_rot_xx_rate_rate__d_hinge2_dot;
     }
-    part4(&q, &qd, &mut z, df_dq, df_dqd);
+    part4(&p, &q, &qd, &mut z, df_dq, df_dqd);
     #[inline(never)]
     #[allow(unused_variables, clippy::too_many_arguments)]
     fn part5(
+        p: &Parameters,
         q: &Coordinates,
         qd: &Coordinates,
         z: &mut Intermediates,
@@ -32747,9 +32810,24 @@ pub fn force_jacobians(
         z.link10_com_x_rate_rate__d_hinge10_dot = -0.01
             * z.link10_rot_xx_rate_rate__d_hinge10_dot
             - 0.25 * z.link10_rot_xz_rate_rate__d_hinge10_dot;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge1] = z.link10_com_y__d_hinge1
-            * (-0.7 * z.link10_com_y_rate_rate__d_hinge1
-                - 0.7 * z.link10_com_z_rate_rate)
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_yx__d_hinge1 + 0.175 * z.link10_rot_yz__d_hinge1
+                - 0.7 * z.link10_y__d_hinge1 - 0.536 * z.link1_rot_yy
+                - 0.01125 * z.link1_rot_yz + 0.0005 * z.link2_rot_yx__d_hinge1
+                + 0.187 * z.link2_rot_yz__d_hinge1 + 0.00025 * z.link3_rot_yy__d_hinge1
+                + 0.189 * z.link3_rot_yz__d_hinge1 - 1.05 * z.link3_y__d_hinge1
+                + 0.0005 * z.link4_rot_yx__d_hinge1 + 0.19 * z.link4_rot_yz__d_hinge1
+                - z.link4_y__d_hinge1 - 0.00025 * z.link5_rot_yy__d_hinge1
+                + 0.19 * z.link5_rot_yz__d_hinge1 - 0.95 * z.link5_y__d_hinge1
+                + 0.0005 * z.link6_rot_yx__d_hinge1 + 0.189 * z.link6_rot_yz__d_hinge1
+                - 0.9 * z.link6_y__d_hinge1 - 0.00825 * z.link7_rot_yy__d_hinge1
+                + 0.187 * z.link7_rot_yz__d_hinge1 - 0.85 * z.link7_y__d_hinge1
+                + 0.0005 * z.link8_rot_yx__d_hinge1 + 0.184 * z.link8_rot_yz__d_hinge1
+                - 0.8 * z.link8_y__d_hinge1 + 0.00025 * z.link9_rot_yy__d_hinge1
+                + 0.18 * z.link9_rot_yz__d_hinge1 - 0.75 * z.link9_y__d_hinge1)
+            + z.link10_com_y__d_hinge1
+                * (-0.7 * z.link10_com_y_rate_rate__d_hinge1
+                    - 0.7 * z.link10_com_z_rate_rate)
             + z.link1_com_y__d_hinge1
                 * (-1.15 * z.link1_com_y_rate_rate__d_hinge1
                     - 1.15 * z.link1_com_z_rate_rate)
@@ -32778,44 +32856,51 @@ pub fn force_jacobians(
             + z.link9_com_y__d_hinge1
                 * (-0.75 * z.link9_com_y_rate_rate__d_hinge1
                     - 0.75 * z.link9_com_z_rate_rate)
-            + 0.06867 * z.link10_rot_yx__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge1
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge1
-            + 1.71675 * z.link10_rot_yz__d_hinge1 - 6.867 * z.link10_y__d_hinge1
-            - 5.25816 * z.link1_rot_yy - 0.1103625 * z.link1_rot_yz
             - 1.1 * z.link2_com_y_rate_rate * z.link2_com_y__d_hinge1__d_hinge1
             - 1.1 * z.link2_com_z__d_hinge1 * z.link2_com_z_rate_rate__d_hinge1
-            + 0.004905 * z.link2_rot_yx__d_hinge1 + 1.83447 * z.link2_rot_yz__d_hinge1
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge1__d_hinge1
             - 1.05 * z.link3_com_z__d_hinge1 * z.link3_com_z_rate_rate__d_hinge1
-            + 0.0024525 * z.link3_rot_yy__d_hinge1 + 1.85409 * z.link3_rot_yz__d_hinge1
-            - 10.3005 * z.link3_y__d_hinge1
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge1__d_hinge1
             - z.link4_com_z__d_hinge1 * z.link4_com_z_rate_rate__d_hinge1
-            + 0.004905 * z.link4_rot_yx__d_hinge1 + 1.8639 * z.link4_rot_yz__d_hinge1
-            - 9.81 * z.link4_y__d_hinge1
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge1
             - 0.95 * z.link5_com_z__d_hinge1 * z.link5_com_z_rate_rate__d_hinge1
-            - 0.0024525 * z.link5_rot_yy__d_hinge1 + 1.8639 * z.link5_rot_yz__d_hinge1
-            - 9.3195 * z.link5_y__d_hinge1
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge1
             - 0.9 * z.link6_com_z__d_hinge1 * z.link6_com_z_rate_rate__d_hinge1
-            + 0.004905 * z.link6_rot_yx__d_hinge1 + 1.85409 * z.link6_rot_yz__d_hinge1
-            - 8.829 * z.link6_y__d_hinge1
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge1
             - 0.85 * z.link7_com_z__d_hinge1 * z.link7_com_z_rate_rate__d_hinge1
-            - 0.0809325 * z.link7_rot_yy__d_hinge1 + 1.83447 * z.link7_rot_yz__d_hinge1
-            - 8.3385 * z.link7_y__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge1
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge1
-            + 0.004905 * z.link8_rot_yx__d_hinge1 + 1.80504 * z.link8_rot_yz__d_hinge1
-            - 7.848 * z.link8_y__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge1
-            - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge1
-            + 0.0024525 * z.link9_rot_yy__d_hinge1 + 1.7658 * z.link9_rot_yz__d_hinge1
-            - 7.3575 * z.link9_y__d_hinge1;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge2] = z.link2_rot_xx
-            * (-z.link2_hdot_x__d_hinge2 - z.link2_hdot_z - z.link3_hdot_x__d_hinge2)
+            - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge1;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge2
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge2
+                - 0.7 * z.link10_z__d_hinge1__d_hinge2 + 0.544 * z.link2_rot_zx__d_hinge1
+                - 0.0005 * z.link2_rot_zz__d_hinge1
+                + 0.00025 * z.link3_rot_zy__d_hinge1__d_hinge2
+                + 0.189 * z.link3_rot_zz__d_hinge1__d_hinge2
+                + 0.0005 * z.link4_rot_zx__d_hinge1__d_hinge2
+                + 0.19 * z.link4_rot_zz__d_hinge1__d_hinge2
+                - z.link4_z__d_hinge1__d_hinge2
+                - 0.00025 * z.link5_rot_zy__d_hinge1__d_hinge2
+                + 0.19 * z.link5_rot_zz__d_hinge1__d_hinge2
+                - 0.95 * z.link5_z__d_hinge1__d_hinge2
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge2
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge2
+                - 0.9 * z.link6_z__d_hinge1__d_hinge2
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge2
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge2
+                - 0.85 * z.link7_z__d_hinge1__d_hinge2
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge2
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge2
+                - 0.8 * z.link8_z__d_hinge1__d_hinge2
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge2
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge2
+                - 0.75 * z.link9_z__d_hinge1__d_hinge2)
+            + z.link2_rot_xx
+                * (-z.link2_hdot_x__d_hinge2 - z.link2_hdot_z - z.link3_hdot_x__d_hinge2)
             + z.link2_rot_xz
                 * (z.link2_hdot_x - z.link2_hdot_z__d_hinge2 + z.link3_hdot_x)
             + z.link3_omega_y__d_hinge1_dot
@@ -32832,7 +32917,7 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
             + z.link9_omega_y__d_hinge1_dot
                 * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge2
+            + z.link3_rot_xy__d_hinge2 * (-z.link3_hdot_y - z.link4_hdot_y)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge2
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge2
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge2
@@ -32841,22 +32926,16 @@ pub fn force_jacobians(
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge2
             - z.link10_rot_xx__d_hinge2 * z.link10_hdot_x
             - z.link10_rot_xz__d_hinge2 * z.link10_hdot_z
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge2
-            - 6.867 * z.link10_z__d_hinge1__d_hinge2
             - 1.1 * z.link2_com_y__d_hinge1 * z.link2_com_y_rate_rate__d_hinge2
             - 1.1 * z.link2_com_y_rate_rate * z.link2_com_y__d_hinge1__d_hinge2
             - 1.1 * z.link2_com_z__d_hinge1 * z.link2_com_z_rate_rate__d_hinge2
             - 1.1 * z.link2_com_z_rate_rate * z.link2_com_z__d_hinge1__d_hinge2
-            + 5.33664 * z.link2_rot_zx__d_hinge1 - 0.004905 * z.link2_rot_zz__d_hinge1
             - 1.05 * z.link3_com_y__d_hinge1 * z.link3_com_y_rate_rate__d_hinge2
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge1__d_hinge2
             - 1.05 * z.link3_com_z__d_hinge1 * z.link3_com_z_rate_rate__d_hinge2
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge1__d_hinge2
             - z.link3_omega_z__d_hinge1_dot * z.link3_hdot_z__d_hinge2
-            + z.link3_rot_xy__d_hinge2 * (-z.link3_hdot_y - z.link4_hdot_y)
             - z.link3_rot_xz__d_hinge2 * z.link3_hdot_z
-            + 0.0024525 * z.link3_rot_zy__d_hinge1__d_hinge2
-            + 1.85409 * z.link3_rot_zz__d_hinge1__d_hinge2
             - z.link4_com_y__d_hinge1 * z.link4_com_y_rate_rate__d_hinge2
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge1__d_hinge2
             - z.link4_com_z__d_hinge1 * z.link4_com_z_rate_rate__d_hinge2
@@ -32864,9 +32943,6 @@ pub fn force_jacobians(
             - z.link4_omega_z__d_hinge1_dot * z.link4_hdot_z__d_hinge2
             + z.link4_rot_xx__d_hinge2 * (-z.link4_hdot_x - z.link5_hdot_x)
             - z.link4_rot_xz__d_hinge2 * z.link4_hdot_z
-            + 0.004905 * z.link4_rot_zx__d_hinge1__d_hinge2
-            + 1.8639 * z.link4_rot_zz__d_hinge1__d_hinge2
-            - 9.81 * z.link4_z__d_hinge1__d_hinge2
             - 0.95 * z.link5_com_y__d_hinge1 * z.link5_com_y_rate_rate__d_hinge2
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge2
             - 0.95 * z.link5_com_z__d_hinge1 * z.link5_com_z_rate_rate__d_hinge2
@@ -32874,9 +32950,6 @@ pub fn force_jacobians(
             - z.link5_omega_z__d_hinge1_dot * z.link5_hdot_z__d_hinge2
             + z.link5_rot_xy__d_hinge2 * (-z.link5_hdot_y - z.link6_hdot_y)
             - z.link5_rot_xz__d_hinge2 * z.link5_hdot_z
-            - 0.0024525 * z.link5_rot_zy__d_hinge1__d_hinge2
-            + 1.8639 * z.link5_rot_zz__d_hinge1__d_hinge2
-            - 9.3195 * z.link5_z__d_hinge1__d_hinge2
             - 0.9 * z.link6_com_y__d_hinge1 * z.link6_com_y_rate_rate__d_hinge2
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge2
             - 0.9 * z.link6_com_z__d_hinge1 * z.link6_com_z_rate_rate__d_hinge2
@@ -32884,9 +32957,6 @@ pub fn force_jacobians(
             - z.link6_omega_z__d_hinge1_dot * z.link6_hdot_z__d_hinge2
             + z.link6_rot_xx__d_hinge2 * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_rot_xz__d_hinge2 * z.link6_hdot_z
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge2
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge2
-            - 8.829 * z.link6_z__d_hinge1__d_hinge2
             - 0.85 * z.link7_com_y__d_hinge1 * z.link7_com_y_rate_rate__d_hinge2
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge2
             - 0.85 * z.link7_com_z__d_hinge1 * z.link7_com_z_rate_rate__d_hinge2
@@ -32894,9 +32964,6 @@ pub fn force_jacobians(
             - z.link7_omega_z__d_hinge1_dot * z.link7_hdot_z__d_hinge2
             + z.link7_rot_xy__d_hinge2 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_rot_xz__d_hinge2 * z.link7_hdot_z
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge2
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge2
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge2
             - 0.8 * z.link8_com_y__d_hinge1 * z.link8_com_y_rate_rate__d_hinge2
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge2
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge2
@@ -32904,22 +32971,38 @@ pub fn force_jacobians(
             - z.link8_omega_z__d_hinge1_dot * z.link8_hdot_z__d_hinge2
             + z.link8_rot_xx__d_hinge2 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_rot_xz__d_hinge2 * z.link8_hdot_z
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge2
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge2
-            - 7.848 * z.link8_z__d_hinge1__d_hinge2
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge2
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge2
             - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge2
             + z.link9_rot_xy__d_hinge2 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_rot_xz__d_hinge2 * z.link9_hdot_z
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge2
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge2
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge2;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge3] = z
-            .link3_omega_y__d_hinge1_dot
-            * (z.link3_hdot_z - z.link3_hdot_y__d_hinge3 - z.link4_hdot_y__d_hinge3)
+            - z.link9_rot_xz__d_hinge2 * z.link9_hdot_z;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge3
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge3
+                - 0.7 * z.link10_z__d_hinge1__d_hinge3
+                + 0.549 * z.link3_rot_yy__d_hinge1__d_hinge1
+                + 0.00025 * z.link3_rot_zz__d_hinge1
+                + 0.0005 * z.link4_rot_zx__d_hinge1__d_hinge3
+                + 0.19 * z.link4_rot_zz__d_hinge1__d_hinge3
+                - 0.00025 * z.link5_rot_zy__d_hinge1__d_hinge3
+                + 0.19 * z.link5_rot_zz__d_hinge1__d_hinge3
+                - 0.95 * z.link5_z__d_hinge1__d_hinge3
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge3
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge3
+                - 0.9 * z.link6_z__d_hinge1__d_hinge3
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge3
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge3
+                - 0.85 * z.link7_z__d_hinge1__d_hinge3
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge3
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge3
+                - 0.8 * z.link8_z__d_hinge1__d_hinge3
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge3
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge3
+                - 0.75 * z.link9_z__d_hinge1__d_hinge3)
+            + z.link3_omega_y__d_hinge1_dot
+                * (z.link3_hdot_z - z.link3_hdot_y__d_hinge3 - z.link4_hdot_y__d_hinge3)
             + z.link3_omega_z__d_hinge1_dot
                 * (-z.link3_hdot_z__d_hinge3 - z.link3_hdot_y - z.link4_hdot_y)
             + z.link4_omega_x__d_hinge1_dot
@@ -32934,7 +33017,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
             + z.link9_omega_y__d_hinge1_dot
                 * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge3
+            + z.link4_omega_x__d_hinge1_dot__d_hinge3
+                * (-z.link4_hdot_x - z.link5_hdot_x)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge3
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge3
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge3
@@ -32943,25 +33027,17 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge1_dot__d_hinge3
             - z.link10_omega_x__d_hinge1_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge3
-            - 6.867 * z.link10_z__d_hinge1__d_hinge3
             - z.link2_rot_xx * z.link3_hdot_x__d_hinge3
             - 1.05 * z.link3_com_y__d_hinge1 * z.link3_com_y_rate_rate__d_hinge3
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge1__d_hinge3
             - 1.05 * z.link3_com_z__d_hinge1 * z.link3_com_z_rate_rate__d_hinge3
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge1__d_hinge3
-            + 5.38569 * z.link3_rot_yy__d_hinge1__d_hinge1
-            + 0.0024525 * z.link3_rot_zz__d_hinge1
             - z.link4_com_y__d_hinge1 * z.link4_com_y_rate_rate__d_hinge3
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge1__d_hinge3
             - z.link4_com_z__d_hinge1 * z.link4_com_z_rate_rate__d_hinge3
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge1__d_hinge3
             - z.link4_hdot_z * z.link4_omega_z__d_hinge1_dot__d_hinge3
-            + z.link4_omega_x__d_hinge1_dot__d_hinge3
-                * (-z.link4_hdot_x - z.link5_hdot_x)
             - z.link4_omega_z__d_hinge1_dot * z.link4_hdot_z__d_hinge3
-            + 0.004905 * z.link4_rot_zx__d_hinge1__d_hinge3
-            + 1.8639 * z.link4_rot_zz__d_hinge1__d_hinge3
             - 0.95 * z.link5_com_y__d_hinge1 * z.link5_com_y_rate_rate__d_hinge3
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge3
             - 0.95 * z.link5_com_z__d_hinge1 * z.link5_com_z_rate_rate__d_hinge3
@@ -32970,9 +33046,6 @@ pub fn force_jacobians(
             + z.link5_omega_y__d_hinge1_dot__d_hinge3
                 * (-z.link5_hdot_y - z.link6_hdot_y)
             - z.link5_omega_z__d_hinge1_dot * z.link5_hdot_z__d_hinge3
-            - 0.0024525 * z.link5_rot_zy__d_hinge1__d_hinge3
-            + 1.8639 * z.link5_rot_zz__d_hinge1__d_hinge3
-            - 9.3195 * z.link5_z__d_hinge1__d_hinge3
             - 0.9 * z.link6_com_y__d_hinge1 * z.link6_com_y_rate_rate__d_hinge3
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge3
             - 0.9 * z.link6_com_z__d_hinge1 * z.link6_com_z_rate_rate__d_hinge3
@@ -32981,9 +33054,6 @@ pub fn force_jacobians(
             + z.link6_omega_x__d_hinge1_dot__d_hinge3
                 * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge1_dot * z.link6_hdot_z__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge3
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge3
-            - 8.829 * z.link6_z__d_hinge1__d_hinge3
             - 0.85 * z.link7_com_y__d_hinge1 * z.link7_com_y_rate_rate__d_hinge3
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge3
             - 0.85 * z.link7_com_z__d_hinge1 * z.link7_com_z_rate_rate__d_hinge3
@@ -32992,9 +33062,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge1_dot__d_hinge3
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge1_dot * z.link7_hdot_z__d_hinge3
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge3
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge3
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge3
             - 0.8 * z.link8_com_y__d_hinge1 * z.link8_com_y_rate_rate__d_hinge3
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge3
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge3
@@ -33003,9 +33070,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge1_dot__d_hinge3
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge1_dot * z.link8_hdot_z__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge3
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge3
-            - 7.848 * z.link8_z__d_hinge1__d_hinge3
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge3
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge3
@@ -33013,13 +33077,28 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge3
             + z.link9_omega_y__d_hinge1_dot__d_hinge3
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge3
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge3
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge3;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge4] = z
-            .link4_omega_x__d_hinge1_dot
-            * (-z.link4_hdot_x__d_hinge4 - z.link4_hdot_z - z.link5_hdot_x__d_hinge4)
+            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge3;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge4
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge4
+                - 0.7 * z.link10_z__d_hinge1__d_hinge4 + 0.551 * z.link4_rot_zx__d_hinge1
+                + 0.0005 * z.link4_rot_zx__d_hinge1__d_hinge4
+                - 0.00025 * z.link5_rot_zy__d_hinge1__d_hinge4
+                + 0.19 * z.link5_rot_zz__d_hinge1__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge4
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge4
+                - 0.9 * z.link6_z__d_hinge1__d_hinge4
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge4
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge4
+                - 0.85 * z.link7_z__d_hinge1__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge4
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge4
+                - 0.8 * z.link8_z__d_hinge1__d_hinge4
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge4
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge4
+                - 0.75 * z.link9_z__d_hinge1__d_hinge4)
+            + z.link4_omega_x__d_hinge1_dot
+                * (-z.link4_hdot_x__d_hinge4 - z.link4_hdot_z - z.link5_hdot_x__d_hinge4)
             + z.link5_omega_y__d_hinge1_dot
                 * (-z.link5_hdot_y__d_hinge4 - z.link6_hdot_y__d_hinge4)
             + z.link6_omega_x__d_hinge1_dot
@@ -33030,7 +33109,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
             + z.link9_omega_y__d_hinge1_dot
                 * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge4
+            + z.link4_omega_x__d_hinge1_dot__d_hinge4
+                * (-z.link4_hdot_x - z.link5_hdot_x)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge4
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge4
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge4
@@ -33039,18 +33119,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge1_dot__d_hinge4
             - z.link10_omega_x__d_hinge1_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge4
-            - 6.867 * z.link10_z__d_hinge1__d_hinge4
             - z.link3_omega_y__d_hinge1_dot * z.link4_hdot_y__d_hinge4
             - z.link4_com_y__d_hinge1 * z.link4_com_y_rate_rate__d_hinge4
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge1__d_hinge4
             - z.link4_com_z__d_hinge1 * z.link4_com_z_rate_rate__d_hinge4
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge1__d_hinge4
-            + z.link4_omega_x__d_hinge1_dot__d_hinge4
-                * (-z.link4_hdot_x - z.link5_hdot_x)
             - z.link4_omega_z__d_hinge1_dot * z.link4_hdot_z__d_hinge4
-            + 5.40531 * z.link4_rot_zx__d_hinge1
-            + 0.004905 * z.link4_rot_zx__d_hinge1__d_hinge4
             - 0.95 * z.link5_com_y__d_hinge1 * z.link5_com_y_rate_rate__d_hinge4
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge4
             - 0.95 * z.link5_com_z__d_hinge1 * z.link5_com_z_rate_rate__d_hinge4
@@ -33059,8 +33133,6 @@ pub fn force_jacobians(
             + z.link5_omega_y__d_hinge1_dot__d_hinge4
                 * (-z.link5_hdot_y - z.link6_hdot_y)
             - z.link5_omega_z__d_hinge1_dot * z.link5_hdot_z__d_hinge4
-            - 0.0024525 * z.link5_rot_zy__d_hinge1__d_hinge4
-            + 1.8639 * z.link5_rot_zz__d_hinge1__d_hinge4
             - 0.9 * z.link6_com_y__d_hinge1 * z.link6_com_y_rate_rate__d_hinge4
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge4
             - 0.9 * z.link6_com_z__d_hinge1 * z.link6_com_z_rate_rate__d_hinge4
@@ -33069,9 +33141,6 @@ pub fn force_jacobians(
             + z.link6_omega_x__d_hinge1_dot__d_hinge4
                 * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge1_dot * z.link6_hdot_z__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge4
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge4
-            - 8.829 * z.link6_z__d_hinge1__d_hinge4
             - 0.85 * z.link7_com_y__d_hinge1 * z.link7_com_y_rate_rate__d_hinge4
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge4
             - 0.85 * z.link7_com_z__d_hinge1 * z.link7_com_z_rate_rate__d_hinge4
@@ -33080,9 +33149,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge1_dot__d_hinge4
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge1_dot * z.link7_hdot_z__d_hinge4
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge4
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge4
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge4
             - 0.8 * z.link8_com_y__d_hinge1 * z.link8_com_y_rate_rate__d_hinge4
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge4
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge4
@@ -33091,9 +33157,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge1_dot__d_hinge4
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge1_dot * z.link8_hdot_z__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge4
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge4
-            - 7.848 * z.link8_z__d_hinge1__d_hinge4
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge4
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge4
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge4
@@ -33101,13 +33164,26 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge4
             + z.link9_omega_y__d_hinge1_dot__d_hinge4
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge4
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge4
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge4;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge5] = z
-            .link5_omega_y__d_hinge1_dot
-            * (-z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
+            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge4;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge5
+                - 0.7 * z.link10_z__d_hinge1__d_hinge5
+                - 0.00025 * z.link5_rot_zz__d_hinge1
+                + 0.55 * z.link5_rot_zz__d_hinge1__d_hinge5
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge5
+                - 0.85 * z.link7_z__d_hinge1__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge5
+                - 0.8 * z.link8_z__d_hinge1__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge5
+                - 0.75 * z.link9_z__d_hinge1__d_hinge5)
+            + z.link5_omega_y__d_hinge1_dot
+                * (-z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
             + z.link5_omega_z__d_hinge1_dot
                 * (-z.link5_hdot_z__d_hinge5 - z.link5_hdot_y - z.link6_hdot_y)
             + z.link6_omega_x__d_hinge1_dot
@@ -33118,7 +33194,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
             + z.link9_omega_y__d_hinge1_dot
                 * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge5
+            + z.link6_omega_x__d_hinge1_dot__d_hinge5
+                * (-z.link6_hdot_x - z.link7_hdot_x)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge5
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge5
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge5
@@ -33127,26 +33204,18 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge1_dot__d_hinge5
             - z.link10_omega_x__d_hinge1_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge5
-            - 6.867 * z.link10_z__d_hinge1__d_hinge5
             - z.link4_omega_x__d_hinge1_dot * z.link5_hdot_x__d_hinge5
             - 0.95 * z.link5_com_y__d_hinge1 * z.link5_com_y_rate_rate__d_hinge5
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge1 * z.link5_com_z_rate_rate__d_hinge5
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge1__d_hinge5
             - z.link5_hdot_z * z.link5_omega_z__d_hinge1_dot__d_hinge5
-            - 0.0024525 * z.link5_rot_zz__d_hinge1
-            + 5.3955 * z.link5_rot_zz__d_hinge1__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge1 * z.link6_com_y_rate_rate__d_hinge5
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge5
             - 0.9 * z.link6_com_z__d_hinge1 * z.link6_com_z_rate_rate__d_hinge5
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge1__d_hinge5
             - z.link6_hdot_z * z.link6_omega_z__d_hinge1_dot__d_hinge5
-            + z.link6_omega_x__d_hinge1_dot__d_hinge5
-                * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge1_dot * z.link6_hdot_z__d_hinge5
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge1 * z.link7_com_y_rate_rate__d_hinge5
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge5
             - 0.85 * z.link7_com_z__d_hinge1 * z.link7_com_z_rate_rate__d_hinge5
@@ -33155,9 +33224,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge1_dot__d_hinge5
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge1_dot * z.link7_hdot_z__d_hinge5
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge1 * z.link8_com_y_rate_rate__d_hinge5
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge5
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge5
@@ -33166,9 +33232,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge1_dot__d_hinge5
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge1_dot * z.link8_hdot_z__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge5
-            - 7.848 * z.link8_z__d_hinge1__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge5
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge5
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge5
@@ -33176,20 +33239,30 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge5
             + z.link9_omega_y__d_hinge1_dot__d_hinge5
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge5;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge6] = z
-            .link6_omega_x__d_hinge1_dot
-            * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
+            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge5;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge6
+                - 0.7 * z.link10_z__d_hinge1__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge1
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge6
+                - 0.8 * z.link8_z__d_hinge1__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge6
+                - 0.75 * z.link9_z__d_hinge1__d_hinge6)
+            + z.link6_omega_x__d_hinge1_dot
+                * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
             + z.link7_omega_y__d_hinge1_dot
                 * (-z.link7_hdot_y__d_hinge6 - z.link8_hdot_y__d_hinge6)
             + z.link8_omega_x__d_hinge1_dot
                 * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
             + z.link9_omega_y__d_hinge1_dot
                 * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge6
+            + z.link6_omega_x__d_hinge1_dot__d_hinge6
+                * (-z.link6_hdot_x - z.link7_hdot_x)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge6
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge6
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge6
@@ -33198,18 +33271,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge1_dot__d_hinge6
             - z.link10_omega_x__d_hinge1_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge6
-            - 6.867 * z.link10_z__d_hinge1__d_hinge6
             - z.link5_omega_y__d_hinge1_dot * z.link6_hdot_y__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge1 * z.link6_com_y_rate_rate__d_hinge6
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge1 * z.link6_com_z_rate_rate__d_hinge6
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge1__d_hinge6
-            + z.link6_omega_x__d_hinge1_dot__d_hinge6
-                * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge1_dot * z.link6_hdot_z__d_hinge6
-            + 5.35626 * z.link6_rot_zx__d_hinge1
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge1 * z.link7_com_y_rate_rate__d_hinge6
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge6
             - 0.85 * z.link7_com_z__d_hinge1 * z.link7_com_z_rate_rate__d_hinge6
@@ -33218,8 +33285,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge1_dot__d_hinge6
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge1_dot * z.link7_hdot_z__d_hinge6
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge1 * z.link8_com_y_rate_rate__d_hinge6
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge6
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge6
@@ -33228,9 +33293,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge1_dot__d_hinge6
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge1_dot * z.link8_hdot_z__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge6
-            - 7.848 * z.link8_z__d_hinge1__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge6
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge6
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge6
@@ -33238,20 +33300,28 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge6
             + z.link9_omega_y__d_hinge1_dot__d_hinge6
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge6;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge7] = z
-            .link7_omega_y__d_hinge1_dot
-            * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
+            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge6;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge7
+                - 0.7 * z.link10_z__d_hinge1__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge1
+                + 0.539 * z.link7_rot_zz__d_hinge1__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge7
+                - 0.75 * z.link9_z__d_hinge1__d_hinge7)
+            + z.link7_omega_y__d_hinge1_dot
+                * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
             + z.link7_omega_z__d_hinge1_dot
                 * (-z.link7_hdot_z__d_hinge7 - z.link7_hdot_y - z.link8_hdot_y)
             + z.link8_omega_x__d_hinge1_dot
                 * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
             + z.link9_omega_y__d_hinge1_dot
                 * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge7
+            + z.link8_omega_x__d_hinge1_dot__d_hinge7
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge7
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge7
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge7
@@ -33260,26 +33330,18 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge1_dot__d_hinge7
             - z.link10_omega_x__d_hinge1_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge7
-            - 6.867 * z.link10_z__d_hinge1__d_hinge7
             - z.link6_omega_x__d_hinge1_dot * z.link7_hdot_x__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge1 * z.link7_com_y_rate_rate__d_hinge7
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge1 * z.link7_com_z_rate_rate__d_hinge7
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge1__d_hinge7
             - z.link7_hdot_z * z.link7_omega_z__d_hinge1_dot__d_hinge7
-            - 0.0809325 * z.link7_rot_zz__d_hinge1
-            + 5.28759 * z.link7_rot_zz__d_hinge1__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge1 * z.link8_com_y_rate_rate__d_hinge7
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge7
             - z.link8_hdot_z * z.link8_omega_z__d_hinge1_dot__d_hinge7
-            + z.link8_omega_x__d_hinge1_dot__d_hinge7
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge1_dot * z.link8_hdot_z__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge7
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge7
@@ -33287,16 +33349,20 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge7
             + z.link9_omega_y__d_hinge1_dot__d_hinge7
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge7;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge8] = z
-            .link8_omega_x__d_hinge1_dot
-            * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
+            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge7;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge8
+                - 0.7 * z.link10_z__d_hinge1__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge1
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge8)
+            + z.link8_omega_x__d_hinge1_dot
+                * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
             + z.link9_omega_y__d_hinge1_dot
                 * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge8
+            + z.link8_omega_x__d_hinge1_dot__d_hinge8
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge8
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge8
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge8
@@ -33305,18 +33371,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge1_dot__d_hinge8
             - z.link10_omega_x__d_hinge1_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge8
-            - 6.867 * z.link10_z__d_hinge1__d_hinge8
             - z.link7_omega_y__d_hinge1_dot * z.link8_hdot_y__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge1 * z.link8_com_y_rate_rate__d_hinge8
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge1 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge8
-            + z.link8_omega_x__d_hinge1_dot__d_hinge8
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge1_dot * z.link8_hdot_z__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge1
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge8
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge8
@@ -33324,15 +33384,16 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge8
             + z.link9_omega_y__d_hinge1_dot__d_hinge8
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge8;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge9] = z
-            .link9_omega_y__d_hinge1_dot
-            * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - z.link9_omega_z__d_hinge1_dot * z.link9_hdot_z__d_hinge8;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge1
+                + 0.516 * z.link9_rot_zz__d_hinge1__d_hinge9)
+            + z.link9_omega_y__d_hinge1_dot
+                * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_omega_z__d_hinge1_dot
                 * (-z.link9_hdot_z__d_hinge9 - z.link10_hdot_y - z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge9
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge9
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge9
@@ -33341,91 +33402,111 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge1_dot__d_hinge9
             - z.link10_omega_x__d_hinge1_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge9
             - z.link8_omega_x__d_hinge1_dot * z.link9_hdot_x__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge1 * z.link9_com_y_rate_rate__d_hinge9
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge1 * z.link9_com_z_rate_rate__d_hinge9
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge9
-            - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge1
-            + 5.06196 * z.link9_rot_zz__d_hinge1__d_hinge9;
-        df_dq[coordinate::hinge1 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge1_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
-            + 1.71675 * z.link10_rot_zx__d_hinge1
+            - z.link9_hdot_z * z.link9_omega_z__d_hinge1_dot__d_hinge9;
+        df_dq[coordinate::hinge1 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge1
+                + 0.007 * z.link10_rot_zx__d_hinge1__d_hinge10)
+            + z.link10_omega_x__d_hinge1_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             - 0.7 * z.link10_com_y__d_hinge1 * z.link10_com_y_rate_rate__d_hinge10
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge1 * z.link10_com_z_rate_rate__d_hinge10
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge10
             - z.link10_hdot_x * z.link10_omega_x__d_hinge1_dot__d_hinge10
             - z.link10_omega_z__d_hinge1_dot * z.link10_hdot_z__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge10
             - z.link9_omega_y__d_hinge1_dot * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge2
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge2
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge2
+                - 0.7 * z.link10_z__d_hinge1__d_hinge2 + 0.544 * z.link2_rot_zx__d_hinge1
+                - 0.0005 * z.link2_rot_zz__d_hinge1
+                + 0.00025 * z.link3_rot_zy__d_hinge1__d_hinge2
+                + 0.189 * z.link3_rot_zz__d_hinge1__d_hinge2
+                + 0.0005 * z.link4_rot_zx__d_hinge1__d_hinge2
+                + 0.19 * z.link4_rot_zz__d_hinge1__d_hinge2
+                - z.link4_z__d_hinge1__d_hinge2
+                - 0.00025 * z.link5_rot_zy__d_hinge1__d_hinge2
+                + 0.19 * z.link5_rot_zz__d_hinge1__d_hinge2
+                - 0.95 * z.link5_z__d_hinge1__d_hinge2
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge2
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge2
+                - 0.9 * z.link6_z__d_hinge1__d_hinge2
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge2
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge2
+                - 0.85 * z.link7_z__d_hinge1__d_hinge2
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge2
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge2
+                - 0.8 * z.link8_z__d_hinge1__d_hinge2
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge2
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge2
+                - 0.75 * z.link9_z__d_hinge1__d_hinge2)
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge2
             - 0.7 * z.link10_com_z__d_hinge2 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge2
-            - 6.867 * z.link10_z__d_hinge1__d_hinge2
             - 1.1 * z.link2_com_y__d_hinge2 * z.link2_com_y_rate_rate__d_hinge1
             - 1.1 * z.link2_com_y_rate_rate * z.link2_com_y__d_hinge1__d_hinge2
             - 1.1 * z.link2_com_z__d_hinge2 * z.link2_com_z_rate_rate__d_hinge1
             - 1.1 * z.link2_com_z_rate_rate * z.link2_com_z__d_hinge1__d_hinge2
-            + 5.33664 * z.link2_rot_zx__d_hinge1 - 0.004905 * z.link2_rot_zz__d_hinge1
             - 1.05 * z.link3_com_y__d_hinge2 * z.link3_com_y_rate_rate__d_hinge1
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge1__d_hinge2
             - 1.05 * z.link3_com_z__d_hinge2 * z.link3_com_z_rate_rate__d_hinge1
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge1__d_hinge2
-            + 0.0024525 * z.link3_rot_zy__d_hinge1__d_hinge2
-            + 1.85409 * z.link3_rot_zz__d_hinge1__d_hinge2
             - z.link4_com_y__d_hinge2 * z.link4_com_y_rate_rate__d_hinge1
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge1__d_hinge2
             - z.link4_com_z__d_hinge2 * z.link4_com_z_rate_rate__d_hinge1
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge1__d_hinge2
-            + 0.004905 * z.link4_rot_zx__d_hinge1__d_hinge2
-            + 1.8639 * z.link4_rot_zz__d_hinge1__d_hinge2
-            - 9.81 * z.link4_z__d_hinge1__d_hinge2
             - 0.95 * z.link5_com_y__d_hinge2 * z.link5_com_y_rate_rate__d_hinge1
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge2
             - 0.95 * z.link5_com_z__d_hinge2 * z.link5_com_z_rate_rate__d_hinge1
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge1__d_hinge2
-            - 0.0024525 * z.link5_rot_zy__d_hinge1__d_hinge2
-            + 1.8639 * z.link5_rot_zz__d_hinge1__d_hinge2
-            - 9.3195 * z.link5_z__d_hinge1__d_hinge2
             - 0.9 * z.link6_com_y__d_hinge2 * z.link6_com_y_rate_rate__d_hinge1
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge2
             - 0.9 * z.link6_com_z__d_hinge2 * z.link6_com_z_rate_rate__d_hinge1
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge1__d_hinge2
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge2
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge2
-            - 8.829 * z.link6_z__d_hinge1__d_hinge2
             - 0.85 * z.link7_com_y__d_hinge2 * z.link7_com_y_rate_rate__d_hinge1
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge2
             - 0.85 * z.link7_com_z__d_hinge2 * z.link7_com_z_rate_rate__d_hinge1
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge1__d_hinge2
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge2
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge2
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge2
             - 0.8 * z.link8_com_y__d_hinge2 * z.link8_com_y_rate_rate__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge2
             - 0.8 * z.link8_com_z__d_hinge2 * z.link8_com_z_rate_rate__d_hinge1
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge2
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge2
-            - 7.848 * z.link8_z__d_hinge1__d_hinge2
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge2
             - 0.75 * z.link9_com_z__d_hinge2 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge2
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge2
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge2;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge2] = z
-            .link3_rot_xz__d_link2_rot_xz
-            * (-z.link3_hdot_y__d_hinge2 - z.link4_hdot_y__d_hinge2)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge2;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge2
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge2
+                - 0.7 * z.link10_z__d_hinge2__d_hinge2 - 0.0005 * z.link2_rot_zx
+                - 0.544 * z.link2_rot_zz + 0.00025 * z.link3_rot_zy__d_hinge2__d_hinge2
+                + 0.189 * z.link3_rot_zz__d_hinge2__d_hinge2
+                + 0.0005 * z.link4_rot_zx__d_hinge2__d_hinge2
+                + 0.19 * z.link4_rot_zz__d_hinge2__d_hinge2
+                - z.link4_z__d_hinge2__d_hinge2
+                - 0.00025 * z.link5_rot_zy__d_hinge2__d_hinge2
+                + 0.19 * z.link5_rot_zz__d_hinge2__d_hinge2
+                - 0.95 * z.link5_z__d_hinge2__d_hinge2
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge2
+                + 0.189 * z.link6_rot_zz__d_hinge2__d_hinge2
+                - 0.9 * z.link6_z__d_hinge2__d_hinge2
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge2
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge2
+                - 0.85 * z.link7_z__d_hinge2__d_hinge2
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge2
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge2
+                - 0.8 * z.link8_z__d_hinge2__d_hinge2
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge2
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge2
+                - 0.75 * z.link9_z__d_hinge2__d_hinge2)
+            + z.link3_rot_xz__d_link2_rot_xz
+                * (-z.link3_hdot_y__d_hinge2 - z.link4_hdot_y__d_hinge2)
             + z.link4_omega_x__d_hinge2_dot
                 * (-z.link4_hdot_x__d_hinge2 - z.link5_hdot_x__d_hinge2)
             + z.link5_omega_y__d_hinge2_dot
@@ -33438,7 +33519,7 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
             + z.link9_omega_y__d_hinge2_dot
                 * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge2
+            + z.link3_rot_xy__d_link2_rot_xz * z.link3_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge2
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge2
@@ -33447,25 +33528,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge2
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge2
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge2
-            - 6.867 * z.link10_z__d_hinge2__d_hinge2
             - 1.1 * z.link2_com_x__d_hinge2 * z.link2_com_x_rate_rate__d_hinge2
             - 1.1 * z.link2_com_x_rate_rate * z.link2_com_x__d_hinge2__d_hinge2
             - 1.1 * z.link2_com_y__d_hinge2 * z.link2_com_y_rate_rate__d_hinge2
             - 1.1 * z.link2_com_y_rate_rate * z.link2_com_y__d_hinge2__d_hinge2
             - 1.1 * z.link2_com_z__d_hinge2 * z.link2_com_z_rate_rate__d_hinge2
             - 1.1 * z.link2_com_z_rate_rate * z.link2_com_z__d_hinge2__d_hinge2
-            - z.link2_hdot_y__d_hinge2 - 0.004905 * z.link2_rot_zx
-            - 5.33664 * z.link2_rot_zz
+            - z.link2_hdot_y__d_hinge2
             - 1.05 * z.link3_com_x__d_hinge2 * z.link3_com_x_rate_rate__d_hinge2
             - 1.05 * z.link3_com_x_rate_rate * z.link3_com_x__d_hinge2__d_hinge2
             - 1.05 * z.link3_com_y__d_hinge2 * z.link3_com_y_rate_rate__d_hinge2
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge2__d_hinge2
             - 1.05 * z.link3_com_z__d_hinge2 * z.link3_com_z_rate_rate__d_hinge2
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge2__d_hinge2
-            + z.link3_rot_xy__d_link2_rot_xz * z.link3_hdot_z__d_hinge2
-            + 0.0024525 * z.link3_rot_zy__d_hinge2__d_hinge2
-            + 1.85409 * z.link3_rot_zz__d_hinge2__d_hinge2
             - z.link4_com_x__d_hinge2 * z.link4_com_x_rate_rate__d_hinge2
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge2__d_hinge2
             - z.link4_com_y__d_hinge2 * z.link4_com_y_rate_rate__d_hinge2
@@ -33473,9 +33548,6 @@ pub fn force_jacobians(
             - z.link4_com_z__d_hinge2 * z.link4_com_z_rate_rate__d_hinge2
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge2__d_hinge2
             - z.link4_omega_z__d_hinge2_dot * z.link4_hdot_z__d_hinge2
-            + 0.004905 * z.link4_rot_zx__d_hinge2__d_hinge2
-            + 1.8639 * z.link4_rot_zz__d_hinge2__d_hinge2
-            - 9.81 * z.link4_z__d_hinge2__d_hinge2
             - 0.95 * z.link5_com_x__d_hinge2 * z.link5_com_x_rate_rate__d_hinge2
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge2__d_hinge2
             - 0.95 * z.link5_com_y__d_hinge2 * z.link5_com_y_rate_rate__d_hinge2
@@ -33483,9 +33555,6 @@ pub fn force_jacobians(
             - 0.95 * z.link5_com_z__d_hinge2 * z.link5_com_z_rate_rate__d_hinge2
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge2__d_hinge2
             - z.link5_omega_z__d_hinge2_dot * z.link5_hdot_z__d_hinge2
-            - 0.0024525 * z.link5_rot_zy__d_hinge2__d_hinge2
-            + 1.8639 * z.link5_rot_zz__d_hinge2__d_hinge2
-            - 9.3195 * z.link5_z__d_hinge2__d_hinge2
             - 0.9 * z.link6_com_x__d_hinge2 * z.link6_com_x_rate_rate__d_hinge2
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge2
             - 0.9 * z.link6_com_y__d_hinge2 * z.link6_com_y_rate_rate__d_hinge2
@@ -33493,9 +33562,6 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge2 * z.link6_com_z_rate_rate__d_hinge2
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge2__d_hinge2
             - z.link6_omega_z__d_hinge2_dot * z.link6_hdot_z__d_hinge2
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge2
-            + 1.85409 * z.link6_rot_zz__d_hinge2__d_hinge2
-            - 8.829 * z.link6_z__d_hinge2__d_hinge2
             - 0.85 * z.link7_com_x__d_hinge2 * z.link7_com_x_rate_rate__d_hinge2
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge2
             - 0.85 * z.link7_com_y__d_hinge2 * z.link7_com_y_rate_rate__d_hinge2
@@ -33503,9 +33569,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge2 * z.link7_com_z_rate_rate__d_hinge2
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge2__d_hinge2
             - z.link7_omega_z__d_hinge2_dot * z.link7_hdot_z__d_hinge2
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge2
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge2
-            - 8.3385 * z.link7_z__d_hinge2__d_hinge2
             - 0.8 * z.link8_com_x__d_hinge2 * z.link8_com_x_rate_rate__d_hinge2
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge2
             - 0.8 * z.link8_com_y__d_hinge2 * z.link8_com_y_rate_rate__d_hinge2
@@ -33513,22 +33576,37 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge2 * z.link8_com_z_rate_rate__d_hinge2
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge2
             - z.link8_omega_z__d_hinge2_dot * z.link8_hdot_z__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge2
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge2
-            - 7.848 * z.link8_z__d_hinge2__d_hinge2
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge2
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge2
             - 0.75 * z.link9_com_z__d_hinge2 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge2
-            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge2
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge2
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge2;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge3] = z
-            .link3_rot_xz__d_link2_rot_xz
-            * (z.link3_hdot_z - z.link3_hdot_y__d_hinge3 - z.link4_hdot_y__d_hinge3)
+            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge2;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge3
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge3
+                - 0.7 * z.link10_z__d_hinge2__d_hinge3 - 0.549 * z.link3_rot_zy__d_hinge2
+                + 0.00025 * z.link3_rot_zz__d_hinge2
+                + 0.0005 * z.link4_rot_zx__d_hinge2__d_hinge3
+                + 0.19 * z.link4_rot_zz__d_hinge2__d_hinge3
+                - 0.00025 * z.link5_rot_zy__d_hinge2__d_hinge3
+                + 0.19 * z.link5_rot_zz__d_hinge2__d_hinge3
+                - 0.95 * z.link5_z__d_hinge2__d_hinge3
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge3
+                + 0.189 * z.link6_rot_zz__d_hinge2__d_hinge3
+                - 0.9 * z.link6_z__d_hinge2__d_hinge3
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge3
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge3
+                - 0.85 * z.link7_z__d_hinge2__d_hinge3
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge3
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge3
+                - 0.8 * z.link8_z__d_hinge2__d_hinge3
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge3
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge3
+                - 0.75 * z.link9_z__d_hinge2__d_hinge3)
+            + z.link3_rot_xz__d_link2_rot_xz
+                * (z.link3_hdot_z - z.link3_hdot_y__d_hinge3 - z.link4_hdot_y__d_hinge3)
             + z.link3_rot_xy__d_link2_rot_xz
                 * (z.link3_hdot_z__d_hinge3 + z.link3_hdot_y + z.link4_hdot_y)
             + z.link4_omega_x__d_hinge2_dot
@@ -33543,7 +33621,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
             + z.link9_omega_y__d_hinge2_dot
                 * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge3
+            + z.link4_omega_x__d_hinge2_dot__d_hinge3
+                * (-z.link4_hdot_x - z.link5_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge3
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge3
@@ -33554,15 +33633,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge2_dot__d_hinge3
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge3
-            - 6.867 * z.link10_z__d_hinge2__d_hinge3
             - 1.05 * z.link3_com_x__d_hinge2 * z.link3_com_x_rate_rate__d_hinge3
             - 1.05 * z.link3_com_x_rate_rate * z.link3_com_x__d_hinge2__d_hinge3
             - 1.05 * z.link3_com_y__d_hinge2 * z.link3_com_y_rate_rate__d_hinge3
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge2__d_hinge3
             - 1.05 * z.link3_com_z__d_hinge2 * z.link3_com_z_rate_rate__d_hinge3
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge2__d_hinge3
-            - 5.38569 * z.link3_rot_zy__d_hinge2 + 0.0024525 * z.link3_rot_zz__d_hinge2
             - z.link4_com_x__d_hinge2 * z.link4_com_x_rate_rate__d_hinge3
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge2__d_hinge3
             - z.link4_com_y__d_hinge2 * z.link4_com_y_rate_rate__d_hinge3
@@ -33570,11 +33646,7 @@ pub fn force_jacobians(
             - z.link4_com_z__d_hinge2 * z.link4_com_z_rate_rate__d_hinge3
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge2__d_hinge3
             - z.link4_hdot_z * z.link4_omega_z__d_hinge2_dot__d_hinge3
-            + z.link4_omega_x__d_hinge2_dot__d_hinge3
-                * (-z.link4_hdot_x - z.link5_hdot_x)
             - z.link4_omega_z__d_hinge2_dot * z.link4_hdot_z__d_hinge3
-            + 0.004905 * z.link4_rot_zx__d_hinge2__d_hinge3
-            + 1.8639 * z.link4_rot_zz__d_hinge2__d_hinge3
             - 0.95 * z.link5_com_x__d_hinge2 * z.link5_com_x_rate_rate__d_hinge3
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge2__d_hinge3
             - 0.95 * z.link5_com_y__d_hinge2 * z.link5_com_y_rate_rate__d_hinge3
@@ -33585,9 +33657,6 @@ pub fn force_jacobians(
             + z.link5_omega_y__d_hinge2_dot__d_hinge3
                 * (-z.link5_hdot_y - z.link6_hdot_y)
             - z.link5_omega_z__d_hinge2_dot * z.link5_hdot_z__d_hinge3
-            - 0.0024525 * z.link5_rot_zy__d_hinge2__d_hinge3
-            + 1.8639 * z.link5_rot_zz__d_hinge2__d_hinge3
-            - 9.3195 * z.link5_z__d_hinge2__d_hinge3
             - 0.9 * z.link6_com_x__d_hinge2 * z.link6_com_x_rate_rate__d_hinge3
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge3
             - 0.9 * z.link6_com_y__d_hinge2 * z.link6_com_y_rate_rate__d_hinge3
@@ -33598,9 +33667,6 @@ pub fn force_jacobians(
             + z.link6_omega_x__d_hinge2_dot__d_hinge3
                 * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge2_dot * z.link6_hdot_z__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge3
-            + 1.85409 * z.link6_rot_zz__d_hinge2__d_hinge3
-            - 8.829 * z.link6_z__d_hinge2__d_hinge3
             - 0.85 * z.link7_com_x__d_hinge2 * z.link7_com_x_rate_rate__d_hinge3
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge3
             - 0.85 * z.link7_com_y__d_hinge2 * z.link7_com_y_rate_rate__d_hinge3
@@ -33611,9 +33677,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge2_dot__d_hinge3
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge2_dot * z.link7_hdot_z__d_hinge3
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge3
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge3
-            - 8.3385 * z.link7_z__d_hinge2__d_hinge3
             - 0.8 * z.link8_com_x__d_hinge2 * z.link8_com_x_rate_rate__d_hinge3
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge3
             - 0.8 * z.link8_com_y__d_hinge2 * z.link8_com_y_rate_rate__d_hinge3
@@ -33624,9 +33687,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge2_dot__d_hinge3
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge2_dot * z.link8_hdot_z__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge3
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge3
-            - 7.848 * z.link8_z__d_hinge2__d_hinge3
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge3
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge3
@@ -33636,13 +33696,28 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge3
             + z.link9_omega_y__d_hinge2_dot__d_hinge3
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge3
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge3
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge3;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge4] = z
-            .link4_omega_x__d_hinge2_dot
-            * (-z.link4_hdot_x__d_hinge4 - z.link4_hdot_z - z.link5_hdot_x__d_hinge4)
+            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge3;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge4
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge4
+                - 0.7 * z.link10_z__d_hinge2__d_hinge4 + 0.551 * z.link4_rot_zx__d_hinge2
+                + 0.0005 * z.link4_rot_zx__d_hinge2__d_hinge4
+                - 0.00025 * z.link5_rot_zy__d_hinge2__d_hinge4
+                + 0.19 * z.link5_rot_zz__d_hinge2__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge4
+                + 0.189 * z.link6_rot_zz__d_hinge2__d_hinge4
+                - 0.9 * z.link6_z__d_hinge2__d_hinge4
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge4
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge4
+                - 0.85 * z.link7_z__d_hinge2__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge4
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge4
+                - 0.8 * z.link8_z__d_hinge2__d_hinge4
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge4
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge4
+                - 0.75 * z.link9_z__d_hinge2__d_hinge4)
+            + z.link4_omega_x__d_hinge2_dot
+                * (-z.link4_hdot_x__d_hinge4 - z.link4_hdot_z - z.link5_hdot_x__d_hinge4)
             + z.link4_omega_z__d_hinge2_dot
                 * (z.link4_hdot_x - z.link4_hdot_z__d_hinge4 + z.link5_hdot_x)
             + z.link5_omega_y__d_hinge2_dot
@@ -33655,7 +33730,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
             + z.link9_omega_y__d_hinge2_dot
                 * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge4
+            + z.link5_omega_y__d_hinge2_dot__d_hinge4
+                * (-z.link5_hdot_y - z.link6_hdot_y)
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge4
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge4
@@ -33666,8 +33742,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge2_dot__d_hinge4
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge4
-            - 6.867 * z.link10_z__d_hinge2__d_hinge4
             - z.link3_rot_xz__d_link2_rot_xz * z.link4_hdot_y__d_hinge4
             - z.link4_com_x__d_hinge2 * z.link4_com_x_rate_rate__d_hinge4
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge2__d_hinge4
@@ -33675,8 +33749,6 @@ pub fn force_jacobians(
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge2__d_hinge4
             - z.link4_com_z__d_hinge2 * z.link4_com_z_rate_rate__d_hinge4
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge2__d_hinge4
-            + 5.40531 * z.link4_rot_zx__d_hinge2
-            + 0.004905 * z.link4_rot_zx__d_hinge2__d_hinge4
             - 0.95 * z.link5_com_x__d_hinge2 * z.link5_com_x_rate_rate__d_hinge4
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge2__d_hinge4
             - 0.95 * z.link5_com_y__d_hinge2 * z.link5_com_y_rate_rate__d_hinge4
@@ -33684,11 +33756,7 @@ pub fn force_jacobians(
             - 0.95 * z.link5_com_z__d_hinge2 * z.link5_com_z_rate_rate__d_hinge4
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge2__d_hinge4
             - z.link5_hdot_z * z.link5_omega_z__d_hinge2_dot__d_hinge4
-            + z.link5_omega_y__d_hinge2_dot__d_hinge4
-                * (-z.link5_hdot_y - z.link6_hdot_y)
             - z.link5_omega_z__d_hinge2_dot * z.link5_hdot_z__d_hinge4
-            - 0.0024525 * z.link5_rot_zy__d_hinge2__d_hinge4
-            + 1.8639 * z.link5_rot_zz__d_hinge2__d_hinge4
             - 0.9 * z.link6_com_x__d_hinge2 * z.link6_com_x_rate_rate__d_hinge4
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge4
             - 0.9 * z.link6_com_y__d_hinge2 * z.link6_com_y_rate_rate__d_hinge4
@@ -33699,9 +33767,6 @@ pub fn force_jacobians(
             + z.link6_omega_x__d_hinge2_dot__d_hinge4
                 * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge2_dot * z.link6_hdot_z__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge4
-            + 1.85409 * z.link6_rot_zz__d_hinge2__d_hinge4
-            - 8.829 * z.link6_z__d_hinge2__d_hinge4
             - 0.85 * z.link7_com_x__d_hinge2 * z.link7_com_x_rate_rate__d_hinge4
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge4
             - 0.85 * z.link7_com_y__d_hinge2 * z.link7_com_y_rate_rate__d_hinge4
@@ -33712,9 +33777,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge2_dot__d_hinge4
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge2_dot * z.link7_hdot_z__d_hinge4
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge4
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge4
-            - 8.3385 * z.link7_z__d_hinge2__d_hinge4
             - 0.8 * z.link8_com_x__d_hinge2 * z.link8_com_x_rate_rate__d_hinge4
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge4
             - 0.8 * z.link8_com_y__d_hinge2 * z.link8_com_y_rate_rate__d_hinge4
@@ -33725,9 +33787,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge2_dot__d_hinge4
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge2_dot * z.link8_hdot_z__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge4
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge4
-            - 7.848 * z.link8_z__d_hinge2__d_hinge4
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge4
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge4
@@ -33737,13 +33796,26 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge4
             + z.link9_omega_y__d_hinge2_dot__d_hinge4
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge4
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge4
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge4;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge5] = z
-            .link5_omega_y__d_hinge2_dot
-            * (-z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
+            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge4;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge5
+                - 0.7 * z.link10_z__d_hinge2__d_hinge5
+                - 0.00025 * z.link5_rot_zz__d_hinge2
+                + 0.55 * z.link5_rot_zz__d_hinge2__d_hinge5
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge2__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge5
+                - 0.85 * z.link7_z__d_hinge2__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge5
+                - 0.8 * z.link8_z__d_hinge2__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge5
+                - 0.75 * z.link9_z__d_hinge2__d_hinge5)
+            + z.link5_omega_y__d_hinge2_dot
+                * (-z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
             + z.link5_omega_z__d_hinge2_dot
                 * (-z.link5_hdot_z__d_hinge5 - z.link5_hdot_y - z.link6_hdot_y)
             + z.link6_omega_x__d_hinge2_dot
@@ -33754,7 +33826,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
             + z.link9_omega_y__d_hinge2_dot
                 * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge5
+            + z.link6_omega_x__d_hinge2_dot__d_hinge5
+                * (-z.link6_hdot_x - z.link7_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge5
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge5
@@ -33765,8 +33838,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge2_dot__d_hinge5
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge5
-            - 6.867 * z.link10_z__d_hinge2__d_hinge5
             - z.link4_omega_x__d_hinge2_dot * z.link5_hdot_x__d_hinge5
             - 0.95 * z.link5_com_x__d_hinge2 * z.link5_com_x_rate_rate__d_hinge5
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge2__d_hinge5
@@ -33775,8 +33846,6 @@ pub fn force_jacobians(
             - 0.95 * z.link5_com_z__d_hinge2 * z.link5_com_z_rate_rate__d_hinge5
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge2__d_hinge5
             - z.link5_hdot_z * z.link5_omega_z__d_hinge2_dot__d_hinge5
-            - 0.0024525 * z.link5_rot_zz__d_hinge2
-            + 5.3955 * z.link5_rot_zz__d_hinge2__d_hinge5
             - 0.9 * z.link6_com_x__d_hinge2 * z.link6_com_x_rate_rate__d_hinge5
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge2 * z.link6_com_y_rate_rate__d_hinge5
@@ -33784,11 +33853,7 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge2 * z.link6_com_z_rate_rate__d_hinge5
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge2__d_hinge5
             - z.link6_hdot_z * z.link6_omega_z__d_hinge2_dot__d_hinge5
-            + z.link6_omega_x__d_hinge2_dot__d_hinge5
-                * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge2_dot * z.link6_hdot_z__d_hinge5
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge2__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge2 * z.link7_com_x_rate_rate__d_hinge5
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge2 * z.link7_com_y_rate_rate__d_hinge5
@@ -33799,9 +33864,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge2_dot__d_hinge5
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge2_dot * z.link7_hdot_z__d_hinge5
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge2__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge2 * z.link8_com_x_rate_rate__d_hinge5
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge2 * z.link8_com_y_rate_rate__d_hinge5
@@ -33812,9 +33874,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge2_dot__d_hinge5
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge2_dot * z.link8_hdot_z__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge5
-            - 7.848 * z.link8_z__d_hinge2__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge5
@@ -33824,20 +33883,30 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge5
             + z.link9_omega_y__d_hinge2_dot__d_hinge5
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge5;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge6] = z
-            .link6_omega_x__d_hinge2_dot
-            * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
+            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge5;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge6
+                - 0.7 * z.link10_z__d_hinge2__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge2
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge6
+                - 0.8 * z.link8_z__d_hinge2__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge6
+                - 0.75 * z.link9_z__d_hinge2__d_hinge6)
+            + z.link6_omega_x__d_hinge2_dot
+                * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
             + z.link7_omega_y__d_hinge2_dot
                 * (-z.link7_hdot_y__d_hinge6 - z.link8_hdot_y__d_hinge6)
             + z.link8_omega_x__d_hinge2_dot
                 * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
             + z.link9_omega_y__d_hinge2_dot
                 * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge6
+            + z.link6_omega_x__d_hinge2_dot__d_hinge6
+                * (-z.link6_hdot_x - z.link7_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge6
@@ -33848,8 +33917,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge2_dot__d_hinge6
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge6
-            - 6.867 * z.link10_z__d_hinge2__d_hinge6
             - z.link5_omega_y__d_hinge2_dot * z.link6_hdot_y__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge2 * z.link6_com_x_rate_rate__d_hinge6
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge6
@@ -33857,11 +33924,7 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge2__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge2 * z.link6_com_z_rate_rate__d_hinge6
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge2__d_hinge6
-            + z.link6_omega_x__d_hinge2_dot__d_hinge6
-                * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge2_dot * z.link6_hdot_z__d_hinge6
-            + 5.35626 * z.link6_rot_zx__d_hinge2
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge6
             - 0.85 * z.link7_com_x__d_hinge2 * z.link7_com_x_rate_rate__d_hinge6
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge2 * z.link7_com_y_rate_rate__d_hinge6
@@ -33872,8 +33935,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge2_dot__d_hinge6
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge2_dot * z.link7_hdot_z__d_hinge6
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge2 * z.link8_com_x_rate_rate__d_hinge6
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge2 * z.link8_com_y_rate_rate__d_hinge6
@@ -33884,9 +33945,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge2_dot__d_hinge6
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge2_dot * z.link8_hdot_z__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge6
-            - 7.848 * z.link8_z__d_hinge2__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge6
@@ -33896,20 +33954,28 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge6
             + z.link9_omega_y__d_hinge2_dot__d_hinge6
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge6;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge7] = z
-            .link7_omega_y__d_hinge2_dot
-            * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
+            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge6;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge7
+                - 0.7 * z.link10_z__d_hinge2__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge2
+                + 0.539 * z.link7_rot_zz__d_hinge2__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge7
+                - 0.75 * z.link9_z__d_hinge2__d_hinge7)
+            + z.link7_omega_y__d_hinge2_dot
+                * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
             + z.link7_omega_z__d_hinge2_dot
                 * (-z.link7_hdot_z__d_hinge7 - z.link7_hdot_y - z.link8_hdot_y)
             + z.link8_omega_x__d_hinge2_dot
                 * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
             + z.link9_omega_y__d_hinge2_dot
                 * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge7
+            + z.link8_omega_x__d_hinge2_dot__d_hinge7
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge7
@@ -33920,8 +33986,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge2_dot__d_hinge7
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge7
-            - 6.867 * z.link10_z__d_hinge2__d_hinge7
             - z.link6_omega_x__d_hinge2_dot * z.link7_hdot_x__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge2 * z.link7_com_x_rate_rate__d_hinge7
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge7
@@ -33930,8 +33994,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge2 * z.link7_com_z_rate_rate__d_hinge7
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge2__d_hinge7
             - z.link7_hdot_z * z.link7_omega_z__d_hinge2_dot__d_hinge7
-            - 0.0809325 * z.link7_rot_zz__d_hinge2
-            + 5.28759 * z.link7_rot_zz__d_hinge2__d_hinge7
             - 0.8 * z.link8_com_x__d_hinge2 * z.link8_com_x_rate_rate__d_hinge7
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge2 * z.link8_com_y_rate_rate__d_hinge7
@@ -33939,11 +34001,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge2 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge7
             - z.link8_hdot_z * z.link8_omega_z__d_hinge2_dot__d_hinge7
-            + z.link8_omega_x__d_hinge2_dot__d_hinge7
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge2_dot * z.link8_hdot_z__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge7
@@ -33953,16 +34011,20 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge7
             + z.link9_omega_y__d_hinge2_dot__d_hinge7
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge7;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge8] = z
-            .link8_omega_x__d_hinge2_dot
-            * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
+            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge7;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge8
+                - 0.7 * z.link10_z__d_hinge2__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge2
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge8)
+            + z.link8_omega_x__d_hinge2_dot
+                * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
             + z.link9_omega_y__d_hinge2_dot
                 * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge8
+            + z.link8_omega_x__d_hinge2_dot__d_hinge8
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge8
@@ -33973,8 +34035,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge2_dot__d_hinge8
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge8
-            - 6.867 * z.link10_z__d_hinge2__d_hinge8
             - z.link7_omega_y__d_hinge2_dot * z.link8_hdot_y__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge2 * z.link8_com_x_rate_rate__d_hinge8
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge8
@@ -33982,11 +34042,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge2__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge2 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge8
-            + z.link8_omega_x__d_hinge2_dot__d_hinge8
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge2_dot * z.link8_hdot_z__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge8
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge2 * z.link9_com_y_rate_rate__d_hinge8
@@ -33996,15 +34052,16 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge8
             + z.link9_omega_y__d_hinge2_dot__d_hinge8
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge8;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge9] = z
-            .link9_omega_y__d_hinge2_dot
-            * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - z.link9_omega_z__d_hinge2_dot * z.link9_hdot_z__d_hinge8;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge2
+                + 0.516 * z.link9_rot_zz__d_hinge2__d_hinge9)
+            + z.link9_omega_y__d_hinge2_dot
+                * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_omega_z__d_hinge2_dot
                 * (-z.link9_hdot_z__d_hinge9 - z.link10_hdot_y - z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge9
@@ -34015,7 +34072,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge2_dot__d_hinge9
             - z.link10_omega_x__d_hinge2_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge9
             - z.link8_omega_x__d_hinge2_dot * z.link9_hdot_x__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge2 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge9
@@ -34023,13 +34079,12 @@ pub fn force_jacobians(
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge2 * z.link9_com_z_rate_rate__d_hinge9
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge9
-            - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge2
-            + 5.06196 * z.link9_rot_zz__d_hinge2__d_hinge9;
-        df_dq[coordinate::hinge2 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge2_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
-            + 1.71675 * z.link10_rot_zx__d_hinge2
+            - z.link9_hdot_z * z.link9_omega_z__d_hinge2_dot__d_hinge9;
+        df_dq[coordinate::hinge2 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge2
+                + 0.007 * z.link10_rot_zx__d_hinge2__d_hinge10)
+            + z.link10_omega_x__d_hinge2_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             - 0.7 * z.link10_com_x__d_hinge2 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge2 * z.link10_com_y_rate_rate__d_hinge10
@@ -34038,66 +34093,86 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge10
             - z.link10_hdot_x * z.link10_omega_x__d_hinge2_dot__d_hinge10
             - z.link10_omega_z__d_hinge2_dot * z.link10_hdot_z__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge10
             - z.link9_omega_y__d_hinge2_dot * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge3
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge3
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge3
+                - 0.7 * z.link10_z__d_hinge1__d_hinge3
+                + 0.549 * z.link3_rot_yy__d_hinge1__d_hinge1
+                + 0.00025 * z.link3_rot_zz__d_hinge1
+                + 0.0005 * z.link4_rot_zx__d_hinge1__d_hinge3
+                + 0.19 * z.link4_rot_zz__d_hinge1__d_hinge3
+                - 0.00025 * z.link5_rot_zy__d_hinge1__d_hinge3
+                + 0.19 * z.link5_rot_zz__d_hinge1__d_hinge3
+                - 0.95 * z.link5_z__d_hinge1__d_hinge3
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge3
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge3
+                - 0.9 * z.link6_z__d_hinge1__d_hinge3
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge3
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge3
+                - 0.85 * z.link7_z__d_hinge1__d_hinge3
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge3
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge3
+                - 0.8 * z.link8_z__d_hinge1__d_hinge3
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge3
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge3
+                - 0.75 * z.link9_z__d_hinge1__d_hinge3)
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge3
             - 0.7 * z.link10_com_z__d_hinge3 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge3
-            - 6.867 * z.link10_z__d_hinge1__d_hinge3
             - 1.05 * z.link3_com_y__d_hinge3 * z.link3_com_y_rate_rate__d_hinge1
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge1__d_hinge3
             - 1.05 * z.link3_com_z__d_hinge3 * z.link3_com_z_rate_rate__d_hinge1
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge1__d_hinge3
-            + 5.38569 * z.link3_rot_yy__d_hinge1__d_hinge1
-            + 0.0024525 * z.link3_rot_zz__d_hinge1
             - z.link4_com_y__d_hinge3 * z.link4_com_y_rate_rate__d_hinge1
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge1__d_hinge3
             - z.link4_com_z__d_hinge3 * z.link4_com_z_rate_rate__d_hinge1
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge1__d_hinge3
-            + 0.004905 * z.link4_rot_zx__d_hinge1__d_hinge3
-            + 1.8639 * z.link4_rot_zz__d_hinge1__d_hinge3
             - 0.95 * z.link5_com_y__d_hinge3 * z.link5_com_y_rate_rate__d_hinge1
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge3
             - 0.95 * z.link5_com_z__d_hinge3 * z.link5_com_z_rate_rate__d_hinge1
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge1__d_hinge3
-            - 0.0024525 * z.link5_rot_zy__d_hinge1__d_hinge3
-            + 1.8639 * z.link5_rot_zz__d_hinge1__d_hinge3
-            - 9.3195 * z.link5_z__d_hinge1__d_hinge3
             - 0.9 * z.link6_com_y__d_hinge3 * z.link6_com_y_rate_rate__d_hinge1
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge3
             - 0.9 * z.link6_com_z__d_hinge3 * z.link6_com_z_rate_rate__d_hinge1
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge1__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge3
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge3
-            - 8.829 * z.link6_z__d_hinge1__d_hinge3
             - 0.85 * z.link7_com_y__d_hinge3 * z.link7_com_y_rate_rate__d_hinge1
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge3
             - 0.85 * z.link7_com_z__d_hinge3 * z.link7_com_z_rate_rate__d_hinge1
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge1__d_hinge3
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge3
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge3
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge3
             - 0.8 * z.link8_com_y__d_hinge3 * z.link8_com_y_rate_rate__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge3
             - 0.8 * z.link8_com_z__d_hinge3 * z.link8_com_z_rate_rate__d_hinge1
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge3
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge3
-            - 7.848 * z.link8_z__d_hinge1__d_hinge3
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge3
             - 0.75 * z.link9_com_z__d_hinge3 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge3
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge3
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge3;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge2] = z
-            .link4_rot_xx__d_link2_rot_xx
-            * (-z.link4_hdot_x__d_hinge2 - z.link5_hdot_x__d_hinge2)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge3;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge3
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge3
+                - 0.7 * z.link10_z__d_hinge2__d_hinge3 - 0.549 * z.link3_rot_zy__d_hinge2
+                + 0.00025 * z.link3_rot_zz__d_hinge2
+                + 0.0005 * z.link4_rot_zx__d_hinge2__d_hinge3
+                + 0.19 * z.link4_rot_zz__d_hinge2__d_hinge3
+                - 0.00025 * z.link5_rot_zy__d_hinge2__d_hinge3
+                + 0.19 * z.link5_rot_zz__d_hinge2__d_hinge3
+                - 0.95 * z.link5_z__d_hinge2__d_hinge3
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge3
+                + 0.189 * z.link6_rot_zz__d_hinge2__d_hinge3
+                - 0.9 * z.link6_z__d_hinge2__d_hinge3
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge3
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge3
+                - 0.85 * z.link7_z__d_hinge2__d_hinge3
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge3
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge3
+                - 0.8 * z.link8_z__d_hinge2__d_hinge3
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge3
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge3
+                - 0.75 * z.link9_z__d_hinge2__d_hinge3)
+            + z.link4_rot_xx__d_link2_rot_xx
+                * (-z.link4_hdot_x__d_hinge2 - z.link5_hdot_x__d_hinge2)
             + z.link5_omega_y__d_hinge3_dot
                 * (-z.link5_hdot_y__d_hinge2 - z.link6_hdot_y__d_hinge2)
             + z.link6_omega_x__d_hinge3_dot
@@ -34108,7 +34183,7 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
             + z.link9_omega_y__d_hinge3_dot
                 * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge3
+            + z.link4_rot_xx__d_link3_rot_xz * z.link4_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge3
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge2
@@ -34117,25 +34192,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge3
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge2
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge3
-            - 6.867 * z.link10_z__d_hinge2__d_hinge3
             - 1.05 * z.link3_com_x__d_hinge3 * z.link3_com_x_rate_rate__d_hinge2
             - 1.05 * z.link3_com_x_rate_rate * z.link3_com_x__d_hinge2__d_hinge3
             - 1.05 * z.link3_com_y__d_hinge3 * z.link3_com_y_rate_rate__d_hinge2
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge2__d_hinge3
             - 1.05 * z.link3_com_z__d_hinge3 * z.link3_com_z_rate_rate__d_hinge2
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge2__d_hinge3
-            - z.link3_hdot_x__d_hinge2 - 5.38569 * z.link3_rot_zy__d_hinge2
-            + 0.0024525 * z.link3_rot_zz__d_hinge2
+            - z.link3_hdot_x__d_hinge2
             - z.link4_com_x__d_hinge3 * z.link4_com_x_rate_rate__d_hinge2
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge2__d_hinge3
             - z.link4_com_y__d_hinge3 * z.link4_com_y_rate_rate__d_hinge2
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge2__d_hinge3
             - z.link4_com_z__d_hinge3 * z.link4_com_z_rate_rate__d_hinge2
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge2__d_hinge3
-            + z.link4_rot_xx__d_link3_rot_xz * z.link4_hdot_z__d_hinge2
-            + 0.004905 * z.link4_rot_zx__d_hinge2__d_hinge3
-            + 1.8639 * z.link4_rot_zz__d_hinge2__d_hinge3
             - 0.95 * z.link5_com_x__d_hinge3 * z.link5_com_x_rate_rate__d_hinge2
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge2__d_hinge3
             - 0.95 * z.link5_com_y__d_hinge3 * z.link5_com_y_rate_rate__d_hinge2
@@ -34143,9 +34212,6 @@ pub fn force_jacobians(
             - 0.95 * z.link5_com_z__d_hinge3 * z.link5_com_z_rate_rate__d_hinge2
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge2__d_hinge3
             - z.link5_omega_z__d_hinge3_dot * z.link5_hdot_z__d_hinge2
-            - 0.0024525 * z.link5_rot_zy__d_hinge2__d_hinge3
-            + 1.8639 * z.link5_rot_zz__d_hinge2__d_hinge3
-            - 9.3195 * z.link5_z__d_hinge2__d_hinge3
             - 0.9 * z.link6_com_x__d_hinge3 * z.link6_com_x_rate_rate__d_hinge2
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge3
             - 0.9 * z.link6_com_y__d_hinge3 * z.link6_com_y_rate_rate__d_hinge2
@@ -34153,9 +34219,6 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge3 * z.link6_com_z_rate_rate__d_hinge2
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge2__d_hinge3
             - z.link6_omega_z__d_hinge3_dot * z.link6_hdot_z__d_hinge2
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge3
-            + 1.85409 * z.link6_rot_zz__d_hinge2__d_hinge3
-            - 8.829 * z.link6_z__d_hinge2__d_hinge3
             - 0.85 * z.link7_com_x__d_hinge3 * z.link7_com_x_rate_rate__d_hinge2
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge3
             - 0.85 * z.link7_com_y__d_hinge3 * z.link7_com_y_rate_rate__d_hinge2
@@ -34163,9 +34226,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge3 * z.link7_com_z_rate_rate__d_hinge2
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge2__d_hinge3
             - z.link7_omega_z__d_hinge3_dot * z.link7_hdot_z__d_hinge2
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge3
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge3
-            - 8.3385 * z.link7_z__d_hinge2__d_hinge3
             - 0.8 * z.link8_com_x__d_hinge3 * z.link8_com_x_rate_rate__d_hinge2
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge3
             - 0.8 * z.link8_com_y__d_hinge3 * z.link8_com_y_rate_rate__d_hinge2
@@ -34173,22 +34233,38 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge3 * z.link8_com_z_rate_rate__d_hinge2
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge3
             - z.link8_omega_z__d_hinge3_dot * z.link8_hdot_z__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge3
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge3
-            - 7.848 * z.link8_z__d_hinge2__d_hinge3
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge3
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge3
             - 0.75 * z.link9_com_z__d_hinge3 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge3
-            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge3
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge3
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge3;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge3] = z
-            .link4_rot_xx__d_link2_rot_xx
-            * (-z.link4_hdot_x__d_hinge3 - z.link5_hdot_x__d_hinge3)
+            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge2;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge3
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge3
+                - 0.7 * z.link10_z__d_hinge3__d_hinge3
+                + 0.00025 * z.link3_rot_zz__d_hinge3
+                + 0.549 * z.link3_rot_zz__d_hinge3__d_hinge3
+                + 0.0005 * z.link4_rot_zx__d_hinge3__d_hinge3
+                + 0.19 * z.link4_rot_zz__d_hinge3__d_hinge3
+                - 0.00025 * z.link5_rot_zy__d_hinge3__d_hinge3
+                + 0.19 * z.link5_rot_zz__d_hinge3__d_hinge3
+                - 0.95 * z.link5_z__d_hinge3__d_hinge3
+                + 0.0005 * z.link6_rot_zx__d_hinge3__d_hinge3
+                + 0.189 * z.link6_rot_zz__d_hinge3__d_hinge3
+                - 0.9 * z.link6_z__d_hinge3__d_hinge3
+                - 0.00825 * z.link7_rot_zy__d_hinge3__d_hinge3
+                + 0.187 * z.link7_rot_zz__d_hinge3__d_hinge3
+                - 0.85 * z.link7_z__d_hinge3__d_hinge3
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge3
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge3
+                - 0.8 * z.link8_z__d_hinge3__d_hinge3
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge3
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge3
+                - 0.75 * z.link9_z__d_hinge3__d_hinge3)
+            + z.link4_rot_xx__d_link2_rot_xx
+                * (-z.link4_hdot_x__d_hinge3 - z.link5_hdot_x__d_hinge3)
             + z.link5_omega_y__d_hinge3_dot
                 * (-z.link5_hdot_y__d_hinge3 - z.link6_hdot_y__d_hinge3)
             + z.link6_omega_x__d_hinge3_dot
@@ -34199,7 +34275,7 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
             + z.link9_omega_y__d_hinge3_dot
                 * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge3
+            + z.link4_rot_xx__d_link3_rot_xz * z.link4_hdot_z__d_hinge3
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge3
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge3
@@ -34208,25 +34284,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge3
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge3
-            - 6.867 * z.link10_z__d_hinge3__d_hinge3
             - 1.05 * z.link3_com_x__d_hinge3 * z.link3_com_x_rate_rate__d_hinge3
             - 1.05 * z.link3_com_x_rate_rate * z.link3_com_x__d_hinge3__d_hinge3
             - 1.05 * z.link3_com_y__d_hinge3 * z.link3_com_y_rate_rate__d_hinge3
             - 1.05 * z.link3_com_y_rate_rate * z.link3_com_y__d_hinge3__d_hinge3
             - 1.05 * z.link3_com_z__d_hinge3 * z.link3_com_z_rate_rate__d_hinge3
             - 1.05 * z.link3_com_z_rate_rate * z.link3_com_z__d_hinge3__d_hinge3
-            - z.link3_hdot_x__d_hinge3 + 0.0024525 * z.link3_rot_zz__d_hinge3
-            + 5.38569 * z.link3_rot_zz__d_hinge3__d_hinge3
+            - z.link3_hdot_x__d_hinge3
             - z.link4_com_x__d_hinge3 * z.link4_com_x_rate_rate__d_hinge3
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge3__d_hinge3
             - z.link4_com_y__d_hinge3 * z.link4_com_y_rate_rate__d_hinge3
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge3__d_hinge3
             - z.link4_com_z__d_hinge3 * z.link4_com_z_rate_rate__d_hinge3
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge3__d_hinge3
-            + z.link4_rot_xx__d_link3_rot_xz * z.link4_hdot_z__d_hinge3
-            + 0.004905 * z.link4_rot_zx__d_hinge3__d_hinge3
-            + 1.8639 * z.link4_rot_zz__d_hinge3__d_hinge3
             - 0.95 * z.link5_com_x__d_hinge3 * z.link5_com_x_rate_rate__d_hinge3
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge3__d_hinge3
             - 0.95 * z.link5_com_y__d_hinge3 * z.link5_com_y_rate_rate__d_hinge3
@@ -34234,9 +34304,6 @@ pub fn force_jacobians(
             - 0.95 * z.link5_com_z__d_hinge3 * z.link5_com_z_rate_rate__d_hinge3
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge3__d_hinge3
             - z.link5_omega_z__d_hinge3_dot * z.link5_hdot_z__d_hinge3
-            - 0.0024525 * z.link5_rot_zy__d_hinge3__d_hinge3
-            + 1.8639 * z.link5_rot_zz__d_hinge3__d_hinge3
-            - 9.3195 * z.link5_z__d_hinge3__d_hinge3
             - 0.9 * z.link6_com_x__d_hinge3 * z.link6_com_x_rate_rate__d_hinge3
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge3__d_hinge3
             - 0.9 * z.link6_com_y__d_hinge3 * z.link6_com_y_rate_rate__d_hinge3
@@ -34244,9 +34311,6 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge3 * z.link6_com_z_rate_rate__d_hinge3
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge3__d_hinge3
             - z.link6_omega_z__d_hinge3_dot * z.link6_hdot_z__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge3__d_hinge3
-            + 1.85409 * z.link6_rot_zz__d_hinge3__d_hinge3
-            - 8.829 * z.link6_z__d_hinge3__d_hinge3
             - 0.85 * z.link7_com_x__d_hinge3 * z.link7_com_x_rate_rate__d_hinge3
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge3
             - 0.85 * z.link7_com_y__d_hinge3 * z.link7_com_y_rate_rate__d_hinge3
@@ -34254,9 +34318,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge3 * z.link7_com_z_rate_rate__d_hinge3
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge3__d_hinge3
             - z.link7_omega_z__d_hinge3_dot * z.link7_hdot_z__d_hinge3
-            - 0.0809325 * z.link7_rot_zy__d_hinge3__d_hinge3
-            + 1.83447 * z.link7_rot_zz__d_hinge3__d_hinge3
-            - 8.3385 * z.link7_z__d_hinge3__d_hinge3
             - 0.8 * z.link8_com_x__d_hinge3 * z.link8_com_x_rate_rate__d_hinge3
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge3
             - 0.8 * z.link8_com_y__d_hinge3 * z.link8_com_y_rate_rate__d_hinge3
@@ -34264,22 +34325,34 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge3 * z.link8_com_z_rate_rate__d_hinge3
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge3
             - z.link8_omega_z__d_hinge3_dot * z.link8_hdot_z__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge3
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge3
-            - 7.848 * z.link8_z__d_hinge3__d_hinge3
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge3
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge3
             - 0.75 * z.link9_com_z__d_hinge3 * z.link9_com_z_rate_rate__d_hinge3
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge3
-            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge3
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge3
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge3;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge4] = z
-            .link4_rot_xx__d_link2_rot_xx
-            * (-z.link4_hdot_x__d_hinge4 - z.link4_hdot_z - z.link5_hdot_x__d_hinge4)
+            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge3;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge4
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge4
+                - 0.7 * z.link10_z__d_hinge3__d_hinge4 + 0.551 * z.link4_rot_zx__d_hinge3
+                - 0.0005 * z.link4_rot_zz__d_hinge3
+                - 0.00025 * z.link5_rot_zy__d_hinge3__d_hinge4
+                + 0.19 * z.link5_rot_zz__d_hinge3__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge3__d_hinge4
+                + 0.189 * z.link6_rot_zz__d_hinge3__d_hinge4
+                - 0.9 * z.link6_z__d_hinge3__d_hinge4
+                - 0.00825 * z.link7_rot_zy__d_hinge3__d_hinge4
+                + 0.187 * z.link7_rot_zz__d_hinge3__d_hinge4
+                - 0.85 * z.link7_z__d_hinge3__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge4
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge4
+                - 0.8 * z.link8_z__d_hinge3__d_hinge4
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge4
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge4
+                - 0.75 * z.link9_z__d_hinge3__d_hinge4)
+            + z.link4_rot_xx__d_link2_rot_xx
+                * (-z.link4_hdot_x__d_hinge4 - z.link4_hdot_z - z.link5_hdot_x__d_hinge4)
             + z.link4_rot_xx__d_link3_rot_xz
                 * (z.link4_hdot_z__d_hinge4 - z.link4_hdot_x - z.link5_hdot_x)
             + z.link5_omega_y__d_hinge3_dot
@@ -34292,7 +34365,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
             + z.link9_omega_y__d_hinge3_dot
                 * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge4
+            + z.link5_omega_y__d_hinge3_dot__d_hinge4
+                * (-z.link5_hdot_y - z.link6_hdot_y)
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge4
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge4
@@ -34303,15 +34377,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge3_dot__d_hinge4
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge4
-            - 6.867 * z.link10_z__d_hinge3__d_hinge4
             - z.link4_com_x__d_hinge3 * z.link4_com_x_rate_rate__d_hinge4
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge3__d_hinge4
             - z.link4_com_y__d_hinge3 * z.link4_com_y_rate_rate__d_hinge4
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge3__d_hinge4
             - z.link4_com_z__d_hinge3 * z.link4_com_z_rate_rate__d_hinge4
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge3__d_hinge4
-            + 5.40531 * z.link4_rot_zx__d_hinge3 - 0.004905 * z.link4_rot_zz__d_hinge3
             - 0.95 * z.link5_com_x__d_hinge3 * z.link5_com_x_rate_rate__d_hinge4
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge3__d_hinge4
             - 0.95 * z.link5_com_y__d_hinge3 * z.link5_com_y_rate_rate__d_hinge4
@@ -34319,11 +34390,7 @@ pub fn force_jacobians(
             - 0.95 * z.link5_com_z__d_hinge3 * z.link5_com_z_rate_rate__d_hinge4
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge3__d_hinge4
             - z.link5_hdot_z * z.link5_omega_z__d_hinge3_dot__d_hinge4
-            + z.link5_omega_y__d_hinge3_dot__d_hinge4
-                * (-z.link5_hdot_y - z.link6_hdot_y)
             - z.link5_omega_z__d_hinge3_dot * z.link5_hdot_z__d_hinge4
-            - 0.0024525 * z.link5_rot_zy__d_hinge3__d_hinge4
-            + 1.8639 * z.link5_rot_zz__d_hinge3__d_hinge4
             - 0.9 * z.link6_com_x__d_hinge3 * z.link6_com_x_rate_rate__d_hinge4
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge3__d_hinge4
             - 0.9 * z.link6_com_y__d_hinge3 * z.link6_com_y_rate_rate__d_hinge4
@@ -34334,9 +34401,6 @@ pub fn force_jacobians(
             + z.link6_omega_x__d_hinge3_dot__d_hinge4
                 * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge3_dot * z.link6_hdot_z__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge3__d_hinge4
-            + 1.85409 * z.link6_rot_zz__d_hinge3__d_hinge4
-            - 8.829 * z.link6_z__d_hinge3__d_hinge4
             - 0.85 * z.link7_com_x__d_hinge3 * z.link7_com_x_rate_rate__d_hinge4
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge4
             - 0.85 * z.link7_com_y__d_hinge3 * z.link7_com_y_rate_rate__d_hinge4
@@ -34347,9 +34411,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge3_dot__d_hinge4
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge3_dot * z.link7_hdot_z__d_hinge4
-            - 0.0809325 * z.link7_rot_zy__d_hinge3__d_hinge4
-            + 1.83447 * z.link7_rot_zz__d_hinge3__d_hinge4
-            - 8.3385 * z.link7_z__d_hinge3__d_hinge4
             - 0.8 * z.link8_com_x__d_hinge3 * z.link8_com_x_rate_rate__d_hinge4
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge4
             - 0.8 * z.link8_com_y__d_hinge3 * z.link8_com_y_rate_rate__d_hinge4
@@ -34360,9 +34421,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge3_dot__d_hinge4
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge3_dot * z.link8_hdot_z__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge4
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge4
-            - 7.848 * z.link8_z__d_hinge3__d_hinge4
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge4
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge4
@@ -34372,13 +34430,26 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge3_dot__d_hinge4
             + z.link9_omega_y__d_hinge3_dot__d_hinge4
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge4
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge4
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge4;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge5] = z
-            .link5_omega_y__d_hinge3_dot
-            * (z.link5_hdot_z - z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
+            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge4;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge5
+                - 0.7 * z.link10_z__d_hinge3__d_hinge5
+                - 0.00025 * z.link5_rot_zz__d_hinge3
+                + 0.55 * z.link5_rot_zz__d_hinge3__d_hinge5
+                + 0.0005 * z.link6_rot_zx__d_hinge3__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge3__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge3__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge3__d_hinge5
+                - 0.85 * z.link7_z__d_hinge3__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge5
+                - 0.8 * z.link8_z__d_hinge3__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge5
+                - 0.75 * z.link9_z__d_hinge3__d_hinge5)
+            + z.link5_omega_y__d_hinge3_dot
+                * (z.link5_hdot_z - z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
             + z.link5_omega_z__d_hinge3_dot
                 * (-z.link5_hdot_z__d_hinge5 - z.link5_hdot_y - z.link6_hdot_y)
             + z.link6_omega_x__d_hinge3_dot
@@ -34389,7 +34460,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
             + z.link9_omega_y__d_hinge3_dot
                 * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge5
+            + z.link6_omega_x__d_hinge3_dot__d_hinge5
+                * (-z.link6_hdot_x - z.link7_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge5
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge5
@@ -34400,8 +34472,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge3_dot__d_hinge5
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge5
-            - 6.867 * z.link10_z__d_hinge3__d_hinge5
             - z.link4_rot_xx__d_link2_rot_xx * z.link5_hdot_x__d_hinge5
             - 0.95 * z.link5_com_x__d_hinge3 * z.link5_com_x_rate_rate__d_hinge5
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge3__d_hinge5
@@ -34409,8 +34479,6 @@ pub fn force_jacobians(
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge3__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge3 * z.link5_com_z_rate_rate__d_hinge5
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge3__d_hinge5
-            - 0.0024525 * z.link5_rot_zz__d_hinge3
-            + 5.3955 * z.link5_rot_zz__d_hinge3__d_hinge5
             - 0.9 * z.link6_com_x__d_hinge3 * z.link6_com_x_rate_rate__d_hinge5
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge3__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge3 * z.link6_com_y_rate_rate__d_hinge5
@@ -34418,11 +34486,7 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge3 * z.link6_com_z_rate_rate__d_hinge5
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge3__d_hinge5
             - z.link6_hdot_z * z.link6_omega_z__d_hinge3_dot__d_hinge5
-            + z.link6_omega_x__d_hinge3_dot__d_hinge5
-                * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge3_dot * z.link6_hdot_z__d_hinge5
-            + 0.004905 * z.link6_rot_zx__d_hinge3__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge3__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge3 * z.link7_com_x_rate_rate__d_hinge5
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge3 * z.link7_com_y_rate_rate__d_hinge5
@@ -34433,9 +34497,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge3_dot__d_hinge5
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge3_dot * z.link7_hdot_z__d_hinge5
-            - 0.0809325 * z.link7_rot_zy__d_hinge3__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge3__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge3__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge3 * z.link8_com_x_rate_rate__d_hinge5
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge3 * z.link8_com_y_rate_rate__d_hinge5
@@ -34446,9 +34507,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge3_dot__d_hinge5
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge3_dot * z.link8_hdot_z__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge5
-            - 7.848 * z.link8_z__d_hinge3__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge5
@@ -34458,20 +34516,30 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge3_dot__d_hinge5
             + z.link9_omega_y__d_hinge3_dot__d_hinge5
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge5;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge6] = z
-            .link6_omega_x__d_hinge3_dot
-            * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
+            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge5;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge6
+                - 0.7 * z.link10_z__d_hinge3__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge3
+                + 0.0005 * z.link6_rot_zx__d_hinge3__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge3__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge3__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge6
+                - 0.8 * z.link8_z__d_hinge3__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge6
+                - 0.75 * z.link9_z__d_hinge3__d_hinge6)
+            + z.link6_omega_x__d_hinge3_dot
+                * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
             + z.link7_omega_y__d_hinge3_dot
                 * (-z.link7_hdot_y__d_hinge6 - z.link8_hdot_y__d_hinge6)
             + z.link8_omega_x__d_hinge3_dot
                 * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
             + z.link9_omega_y__d_hinge3_dot
                 * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge6
+            + z.link6_omega_x__d_hinge3_dot__d_hinge6
+                * (-z.link6_hdot_x - z.link7_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge6
@@ -34482,8 +34550,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge3_dot__d_hinge6
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge6
-            - 6.867 * z.link10_z__d_hinge3__d_hinge6
             - z.link5_omega_y__d_hinge3_dot * z.link6_hdot_y__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge3 * z.link6_com_x_rate_rate__d_hinge6
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge3__d_hinge6
@@ -34491,11 +34557,7 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge3__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge3 * z.link6_com_z_rate_rate__d_hinge6
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge3__d_hinge6
-            + z.link6_omega_x__d_hinge3_dot__d_hinge6
-                * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge3_dot * z.link6_hdot_z__d_hinge6
-            + 5.35626 * z.link6_rot_zx__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge3__d_hinge6
             - 0.85 * z.link7_com_x__d_hinge3 * z.link7_com_x_rate_rate__d_hinge6
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge3 * z.link7_com_y_rate_rate__d_hinge6
@@ -34506,8 +34568,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge3_dot__d_hinge6
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge3_dot * z.link7_hdot_z__d_hinge6
-            - 0.0809325 * z.link7_rot_zy__d_hinge3__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge3__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge3 * z.link8_com_x_rate_rate__d_hinge6
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge3 * z.link8_com_y_rate_rate__d_hinge6
@@ -34518,9 +34578,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge3_dot__d_hinge6
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge3_dot * z.link8_hdot_z__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge6
-            - 7.848 * z.link8_z__d_hinge3__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge6
@@ -34530,20 +34587,28 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge3_dot__d_hinge6
             + z.link9_omega_y__d_hinge3_dot__d_hinge6
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge6;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge7] = z
-            .link7_omega_y__d_hinge3_dot
-            * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
+            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge6;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge7
+                - 0.7 * z.link10_z__d_hinge3__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge3
+                + 0.539 * z.link7_rot_zz__d_hinge3__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge7
+                - 0.75 * z.link9_z__d_hinge3__d_hinge7)
+            + z.link7_omega_y__d_hinge3_dot
+                * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
             + z.link7_omega_z__d_hinge3_dot
                 * (-z.link7_hdot_z__d_hinge7 - z.link7_hdot_y - z.link8_hdot_y)
             + z.link8_omega_x__d_hinge3_dot
                 * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
             + z.link9_omega_y__d_hinge3_dot
                 * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge7
+            + z.link8_omega_x__d_hinge3_dot__d_hinge7
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge7
@@ -34554,8 +34619,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge3_dot__d_hinge7
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge7
-            - 6.867 * z.link10_z__d_hinge3__d_hinge7
             - z.link6_omega_x__d_hinge3_dot * z.link7_hdot_x__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge3 * z.link7_com_x_rate_rate__d_hinge7
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge7
@@ -34564,8 +34627,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge3 * z.link7_com_z_rate_rate__d_hinge7
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge3__d_hinge7
             - z.link7_hdot_z * z.link7_omega_z__d_hinge3_dot__d_hinge7
-            - 0.0809325 * z.link7_rot_zz__d_hinge3
-            + 5.28759 * z.link7_rot_zz__d_hinge3__d_hinge7
             - 0.8 * z.link8_com_x__d_hinge3 * z.link8_com_x_rate_rate__d_hinge7
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge3 * z.link8_com_y_rate_rate__d_hinge7
@@ -34573,11 +34634,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge3 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge7
             - z.link8_hdot_z * z.link8_omega_z__d_hinge3_dot__d_hinge7
-            + z.link8_omega_x__d_hinge3_dot__d_hinge7
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge3_dot * z.link8_hdot_z__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge7
@@ -34587,16 +34644,20 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge3_dot__d_hinge7
             + z.link9_omega_y__d_hinge3_dot__d_hinge7
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge7;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge8] = z
-            .link8_omega_x__d_hinge3_dot
-            * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
+            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge7;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge8
+                - 0.7 * z.link10_z__d_hinge3__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge3
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge8)
+            + z.link8_omega_x__d_hinge3_dot
+                * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
             + z.link9_omega_y__d_hinge3_dot
                 * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge8
+            + z.link8_omega_x__d_hinge3_dot__d_hinge8
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge8
@@ -34607,8 +34668,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge3_dot__d_hinge8
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge8
-            - 6.867 * z.link10_z__d_hinge3__d_hinge8
             - z.link7_omega_y__d_hinge3_dot * z.link8_hdot_y__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge3 * z.link8_com_x_rate_rate__d_hinge8
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge8
@@ -34616,11 +34675,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge3__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge3 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge8
-            + z.link8_omega_x__d_hinge3_dot__d_hinge8
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge3_dot * z.link8_hdot_z__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge8
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge3 * z.link9_com_y_rate_rate__d_hinge8
@@ -34630,15 +34685,16 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge3_dot__d_hinge8
             + z.link9_omega_y__d_hinge3_dot__d_hinge8
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge8;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge9] = z
-            .link9_omega_y__d_hinge3_dot
-            * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - z.link9_omega_z__d_hinge3_dot * z.link9_hdot_z__d_hinge8;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge3
+                + 0.516 * z.link9_rot_zz__d_hinge3__d_hinge9)
+            + z.link9_omega_y__d_hinge3_dot
+                * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_omega_z__d_hinge3_dot
                 * (-z.link9_hdot_z__d_hinge9 - z.link10_hdot_y - z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge9
@@ -34649,7 +34705,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge3_dot__d_hinge9
             - z.link10_omega_x__d_hinge3_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge9
             - z.link8_omega_x__d_hinge3_dot * z.link9_hdot_x__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge3 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge9
@@ -34657,13 +34712,12 @@ pub fn force_jacobians(
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge3 * z.link9_com_z_rate_rate__d_hinge9
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge9
-            - z.link9_hdot_z * z.link9_omega_z__d_hinge3_dot__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge3
-            + 5.06196 * z.link9_rot_zz__d_hinge3__d_hinge9;
-        df_dq[coordinate::hinge3 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge3_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
-            + 1.71675 * z.link10_rot_zx__d_hinge3
+            - z.link9_hdot_z * z.link9_omega_z__d_hinge3_dot__d_hinge9;
+        df_dq[coordinate::hinge3 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge3
+                + 0.007 * z.link10_rot_zx__d_hinge3__d_hinge10)
+            + z.link10_omega_x__d_hinge3_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             - 0.7 * z.link10_com_x__d_hinge3 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge3 * z.link10_com_y_rate_rate__d_hinge10
@@ -34672,59 +34726,75 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge10
             - z.link10_hdot_x * z.link10_omega_x__d_hinge3_dot__d_hinge10
             - z.link10_omega_z__d_hinge3_dot * z.link10_hdot_z__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge10
             - z.link9_omega_y__d_hinge3_dot * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge4
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge4
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge4
+                - 0.7 * z.link10_z__d_hinge1__d_hinge4 + 0.551 * z.link4_rot_zx__d_hinge1
+                + 0.0005 * z.link4_rot_zx__d_hinge1__d_hinge4
+                - 0.00025 * z.link5_rot_zy__d_hinge1__d_hinge4
+                + 0.19 * z.link5_rot_zz__d_hinge1__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge4
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge4
+                - 0.9 * z.link6_z__d_hinge1__d_hinge4
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge4
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge4
+                - 0.85 * z.link7_z__d_hinge1__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge4
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge4
+                - 0.8 * z.link8_z__d_hinge1__d_hinge4
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge4
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge4
+                - 0.75 * z.link9_z__d_hinge1__d_hinge4)
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge4
             - 0.7 * z.link10_com_z__d_hinge4 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge4
-            - 6.867 * z.link10_z__d_hinge1__d_hinge4
             - z.link4_com_y__d_hinge4 * z.link4_com_y_rate_rate__d_hinge1
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge1__d_hinge4
             - z.link4_com_z__d_hinge4 * z.link4_com_z_rate_rate__d_hinge1
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge1__d_hinge4
-            + 5.40531 * z.link4_rot_zx__d_hinge1
-            + 0.004905 * z.link4_rot_zx__d_hinge1__d_hinge4
             - 0.95 * z.link5_com_y__d_hinge4 * z.link5_com_y_rate_rate__d_hinge1
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge4
             - 0.95 * z.link5_com_z__d_hinge4 * z.link5_com_z_rate_rate__d_hinge1
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge1__d_hinge4
-            - 0.0024525 * z.link5_rot_zy__d_hinge1__d_hinge4
-            + 1.8639 * z.link5_rot_zz__d_hinge1__d_hinge4
             - 0.9 * z.link6_com_y__d_hinge4 * z.link6_com_y_rate_rate__d_hinge1
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge4
             - 0.9 * z.link6_com_z__d_hinge4 * z.link6_com_z_rate_rate__d_hinge1
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge1__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge4
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge4
-            - 8.829 * z.link6_z__d_hinge1__d_hinge4
             - 0.85 * z.link7_com_y__d_hinge4 * z.link7_com_y_rate_rate__d_hinge1
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge4
             - 0.85 * z.link7_com_z__d_hinge4 * z.link7_com_z_rate_rate__d_hinge1
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge1__d_hinge4
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge4
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge4
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge4
             - 0.8 * z.link8_com_y__d_hinge4 * z.link8_com_y_rate_rate__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge4
             - 0.8 * z.link8_com_z__d_hinge4 * z.link8_com_z_rate_rate__d_hinge1
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge4
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge4
-            - 7.848 * z.link8_z__d_hinge1__d_hinge4
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge4
             - 0.75 * z.link9_com_z__d_hinge4 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge4
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge4
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge4;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge2] = z
-            .link5_rot_xy__d_link3_rot_xy
-            * (-z.link5_hdot_y__d_hinge2 - z.link6_hdot_y__d_hinge2)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge4;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge4
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge4
+                - 0.7 * z.link10_z__d_hinge2__d_hinge4 + 0.551 * z.link4_rot_zx__d_hinge2
+                + 0.0005 * z.link4_rot_zx__d_hinge2__d_hinge4
+                - 0.00025 * z.link5_rot_zy__d_hinge2__d_hinge4
+                + 0.19 * z.link5_rot_zz__d_hinge2__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge4
+                + 0.189 * z.link6_rot_zz__d_hinge2__d_hinge4
+                - 0.9 * z.link6_z__d_hinge2__d_hinge4
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge4
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge4
+                - 0.85 * z.link7_z__d_hinge2__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge4
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge4
+                - 0.8 * z.link8_z__d_hinge2__d_hinge4
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge4
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge4
+                - 0.75 * z.link9_z__d_hinge2__d_hinge4)
+            + z.link5_rot_xy__d_link3_rot_xy
+                * (-z.link5_hdot_y__d_hinge2 - z.link6_hdot_y__d_hinge2)
             + z.link6_omega_x__d_hinge4_dot
                 * (-z.link6_hdot_x__d_hinge2 - z.link7_hdot_x__d_hinge2)
             + z.link7_omega_y__d_hinge4_dot
@@ -34733,7 +34803,7 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
             + z.link9_omega_y__d_hinge4_dot
                 * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge4
+            + z.link5_rot_xy__d_link4_rot_xz * z.link5_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge4
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge2
@@ -34742,25 +34812,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge4
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge2
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge4
-            - 6.867 * z.link10_z__d_hinge2__d_hinge4
             - z.link4_com_x__d_hinge4 * z.link4_com_x_rate_rate__d_hinge2
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge2__d_hinge4
             - z.link4_com_y__d_hinge4 * z.link4_com_y_rate_rate__d_hinge2
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge2__d_hinge4
             - z.link4_com_z__d_hinge4 * z.link4_com_z_rate_rate__d_hinge2
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge2__d_hinge4
-            - z.link4_hdot_y__d_hinge2 + 5.40531 * z.link4_rot_zx__d_hinge2
-            + 0.004905 * z.link4_rot_zx__d_hinge2__d_hinge4
+            - z.link4_hdot_y__d_hinge2
             - 0.95 * z.link5_com_x__d_hinge4 * z.link5_com_x_rate_rate__d_hinge2
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge2__d_hinge4
             - 0.95 * z.link5_com_y__d_hinge4 * z.link5_com_y_rate_rate__d_hinge2
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge2__d_hinge4
             - 0.95 * z.link5_com_z__d_hinge4 * z.link5_com_z_rate_rate__d_hinge2
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge2__d_hinge4
-            + z.link5_rot_xy__d_link4_rot_xz * z.link5_hdot_z__d_hinge2
-            - 0.0024525 * z.link5_rot_zy__d_hinge2__d_hinge4
-            + 1.8639 * z.link5_rot_zz__d_hinge2__d_hinge4
             - 0.9 * z.link6_com_x__d_hinge4 * z.link6_com_x_rate_rate__d_hinge2
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge4
             - 0.9 * z.link6_com_y__d_hinge4 * z.link6_com_y_rate_rate__d_hinge2
@@ -34768,9 +34832,6 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge4 * z.link6_com_z_rate_rate__d_hinge2
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge2__d_hinge4
             - z.link6_omega_z__d_hinge4_dot * z.link6_hdot_z__d_hinge2
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge4
-            + 1.85409 * z.link6_rot_zz__d_hinge2__d_hinge4
-            - 8.829 * z.link6_z__d_hinge2__d_hinge4
             - 0.85 * z.link7_com_x__d_hinge4 * z.link7_com_x_rate_rate__d_hinge2
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge4
             - 0.85 * z.link7_com_y__d_hinge4 * z.link7_com_y_rate_rate__d_hinge2
@@ -34778,9 +34839,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge4 * z.link7_com_z_rate_rate__d_hinge2
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge2__d_hinge4
             - z.link7_omega_z__d_hinge4_dot * z.link7_hdot_z__d_hinge2
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge4
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge4
-            - 8.3385 * z.link7_z__d_hinge2__d_hinge4
             - 0.8 * z.link8_com_x__d_hinge4 * z.link8_com_x_rate_rate__d_hinge2
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge4
             - 0.8 * z.link8_com_y__d_hinge4 * z.link8_com_y_rate_rate__d_hinge2
@@ -34788,22 +34846,34 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge4 * z.link8_com_z_rate_rate__d_hinge2
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge4
             - z.link8_omega_z__d_hinge4_dot * z.link8_hdot_z__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge4
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge4
-            - 7.848 * z.link8_z__d_hinge2__d_hinge4
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge4
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge4
             - 0.75 * z.link9_com_z__d_hinge4 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge4
-            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge4
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge4
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge4;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge3] = z
-            .link5_rot_xy__d_link3_rot_xy
-            * (-z.link5_hdot_y__d_hinge3 - z.link6_hdot_y__d_hinge3)
+            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge2;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge4
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge4
+                - 0.7 * z.link10_z__d_hinge3__d_hinge4 + 0.551 * z.link4_rot_zx__d_hinge3
+                - 0.0005 * z.link4_rot_zz__d_hinge3
+                - 0.00025 * z.link5_rot_zy__d_hinge3__d_hinge4
+                + 0.19 * z.link5_rot_zz__d_hinge3__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge3__d_hinge4
+                + 0.189 * z.link6_rot_zz__d_hinge3__d_hinge4
+                - 0.9 * z.link6_z__d_hinge3__d_hinge4
+                - 0.00825 * z.link7_rot_zy__d_hinge3__d_hinge4
+                + 0.187 * z.link7_rot_zz__d_hinge3__d_hinge4
+                - 0.85 * z.link7_z__d_hinge3__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge4
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge4
+                - 0.8 * z.link8_z__d_hinge3__d_hinge4
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge4
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge4
+                - 0.75 * z.link9_z__d_hinge3__d_hinge4)
+            + z.link5_rot_xy__d_link3_rot_xy
+                * (-z.link5_hdot_y__d_hinge3 - z.link6_hdot_y__d_hinge3)
             + z.link6_omega_x__d_hinge4_dot
                 * (-z.link6_hdot_x__d_hinge3 - z.link7_hdot_x__d_hinge3)
             + z.link7_omega_y__d_hinge4_dot
@@ -34812,7 +34882,7 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
             + z.link9_omega_y__d_hinge4_dot
                 * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge4
+            + z.link5_rot_xy__d_link4_rot_xz * z.link5_hdot_z__d_hinge3
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge4
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge3
@@ -34821,25 +34891,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge4
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge4
-            - 6.867 * z.link10_z__d_hinge3__d_hinge4
             - z.link4_com_x__d_hinge4 * z.link4_com_x_rate_rate__d_hinge3
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge3__d_hinge4
             - z.link4_com_y__d_hinge4 * z.link4_com_y_rate_rate__d_hinge3
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge3__d_hinge4
             - z.link4_com_z__d_hinge4 * z.link4_com_z_rate_rate__d_hinge3
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge3__d_hinge4
-            - z.link4_hdot_y__d_hinge3 + 5.40531 * z.link4_rot_zx__d_hinge3
-            - 0.004905 * z.link4_rot_zz__d_hinge3
+            - z.link4_hdot_y__d_hinge3
             - 0.95 * z.link5_com_x__d_hinge4 * z.link5_com_x_rate_rate__d_hinge3
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge3__d_hinge4
             - 0.95 * z.link5_com_y__d_hinge4 * z.link5_com_y_rate_rate__d_hinge3
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge3__d_hinge4
             - 0.95 * z.link5_com_z__d_hinge4 * z.link5_com_z_rate_rate__d_hinge3
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge3__d_hinge4
-            + z.link5_rot_xy__d_link4_rot_xz * z.link5_hdot_z__d_hinge3
-            - 0.0024525 * z.link5_rot_zy__d_hinge3__d_hinge4
-            + 1.8639 * z.link5_rot_zz__d_hinge3__d_hinge4
             - 0.9 * z.link6_com_x__d_hinge4 * z.link6_com_x_rate_rate__d_hinge3
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge3__d_hinge4
             - 0.9 * z.link6_com_y__d_hinge4 * z.link6_com_y_rate_rate__d_hinge3
@@ -34847,9 +34911,6 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge4 * z.link6_com_z_rate_rate__d_hinge3
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge3__d_hinge4
             - z.link6_omega_z__d_hinge4_dot * z.link6_hdot_z__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge3__d_hinge4
-            + 1.85409 * z.link6_rot_zz__d_hinge3__d_hinge4
-            - 8.829 * z.link6_z__d_hinge3__d_hinge4
             - 0.85 * z.link7_com_x__d_hinge4 * z.link7_com_x_rate_rate__d_hinge3
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge4
             - 0.85 * z.link7_com_y__d_hinge4 * z.link7_com_y_rate_rate__d_hinge3
@@ -34857,9 +34918,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge4 * z.link7_com_z_rate_rate__d_hinge3
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge3__d_hinge4
             - z.link7_omega_z__d_hinge4_dot * z.link7_hdot_z__d_hinge3
-            - 0.0809325 * z.link7_rot_zy__d_hinge3__d_hinge4
-            + 1.83447 * z.link7_rot_zz__d_hinge3__d_hinge4
-            - 8.3385 * z.link7_z__d_hinge3__d_hinge4
             - 0.8 * z.link8_com_x__d_hinge4 * z.link8_com_x_rate_rate__d_hinge3
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge4
             - 0.8 * z.link8_com_y__d_hinge4 * z.link8_com_y_rate_rate__d_hinge3
@@ -34867,22 +34925,34 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge4 * z.link8_com_z_rate_rate__d_hinge3
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge4
             - z.link8_omega_z__d_hinge4_dot * z.link8_hdot_z__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge4
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge4
-            - 7.848 * z.link8_z__d_hinge3__d_hinge4
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge4
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge4
             - 0.75 * z.link9_com_z__d_hinge4 * z.link9_com_z_rate_rate__d_hinge3
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge4
-            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge4
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge4
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge4;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge4] = z
-            .link5_rot_xy__d_link3_rot_xy
-            * (-z.link5_hdot_y__d_hinge4 - z.link6_hdot_y__d_hinge4)
+            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge3;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge4
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge4
+                - 0.7 * z.link10_z__d_hinge4__d_hinge4 + 0.551 * z.link4_rot_zx__d_hinge4
+                + 0.0005 * z.link4_rot_zx__d_hinge4__d_hinge4
+                - 0.00025 * z.link5_rot_zy__d_hinge4__d_hinge4
+                + 0.19 * z.link5_rot_zz__d_hinge4__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge4__d_hinge4
+                + 0.189 * z.link6_rot_zz__d_hinge4__d_hinge4
+                - 0.9 * z.link6_z__d_hinge4__d_hinge4
+                - 0.00825 * z.link7_rot_zy__d_hinge4__d_hinge4
+                + 0.187 * z.link7_rot_zz__d_hinge4__d_hinge4
+                - 0.85 * z.link7_z__d_hinge4__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge4
+                + 0.184 * z.link8_rot_zz__d_hinge4__d_hinge4
+                - 0.8 * z.link8_z__d_hinge4__d_hinge4
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge4
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge4
+                - 0.75 * z.link9_z__d_hinge4__d_hinge4)
+            + z.link5_rot_xy__d_link3_rot_xy
+                * (-z.link5_hdot_y__d_hinge4 - z.link6_hdot_y__d_hinge4)
             + z.link6_omega_x__d_hinge4_dot
                 * (-z.link6_hdot_x__d_hinge4 - z.link7_hdot_x__d_hinge4)
             + z.link7_omega_y__d_hinge4_dot
@@ -34891,7 +34961,7 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
             + z.link9_omega_y__d_hinge4_dot
                 * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge4
+            + z.link5_rot_xy__d_link4_rot_xz * z.link5_hdot_z__d_hinge4
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge4
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge4
@@ -34900,25 +34970,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge4
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge4
-            - 6.867 * z.link10_z__d_hinge4__d_hinge4
             - z.link4_com_x__d_hinge4 * z.link4_com_x_rate_rate__d_hinge4
             - z.link4_com_x_rate_rate * z.link4_com_x__d_hinge4__d_hinge4
             - z.link4_com_y__d_hinge4 * z.link4_com_y_rate_rate__d_hinge4
             - z.link4_com_y_rate_rate * z.link4_com_y__d_hinge4__d_hinge4
             - z.link4_com_z__d_hinge4 * z.link4_com_z_rate_rate__d_hinge4
             - z.link4_com_z_rate_rate * z.link4_com_z__d_hinge4__d_hinge4
-            - z.link4_hdot_y__d_hinge4 + 5.40531 * z.link4_rot_zx__d_hinge4
-            + 0.004905 * z.link4_rot_zx__d_hinge4__d_hinge4
+            - z.link4_hdot_y__d_hinge4
             - 0.95 * z.link5_com_x__d_hinge4 * z.link5_com_x_rate_rate__d_hinge4
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge4__d_hinge4
             - 0.95 * z.link5_com_y__d_hinge4 * z.link5_com_y_rate_rate__d_hinge4
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge4__d_hinge4
             - 0.95 * z.link5_com_z__d_hinge4 * z.link5_com_z_rate_rate__d_hinge4
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge4__d_hinge4
-            + z.link5_rot_xy__d_link4_rot_xz * z.link5_hdot_z__d_hinge4
-            - 0.0024525 * z.link5_rot_zy__d_hinge4__d_hinge4
-            + 1.8639 * z.link5_rot_zz__d_hinge4__d_hinge4
             - 0.9 * z.link6_com_x__d_hinge4 * z.link6_com_x_rate_rate__d_hinge4
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge4__d_hinge4
             - 0.9 * z.link6_com_y__d_hinge4 * z.link6_com_y_rate_rate__d_hinge4
@@ -34926,9 +34990,6 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge4 * z.link6_com_z_rate_rate__d_hinge4
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge4__d_hinge4
             - z.link6_omega_z__d_hinge4_dot * z.link6_hdot_z__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge4__d_hinge4
-            + 1.85409 * z.link6_rot_zz__d_hinge4__d_hinge4
-            - 8.829 * z.link6_z__d_hinge4__d_hinge4
             - 0.85 * z.link7_com_x__d_hinge4 * z.link7_com_x_rate_rate__d_hinge4
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge4__d_hinge4
             - 0.85 * z.link7_com_y__d_hinge4 * z.link7_com_y_rate_rate__d_hinge4
@@ -34936,9 +34997,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge4 * z.link7_com_z_rate_rate__d_hinge4
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge4__d_hinge4
             - z.link7_omega_z__d_hinge4_dot * z.link7_hdot_z__d_hinge4
-            - 0.0809325 * z.link7_rot_zy__d_hinge4__d_hinge4
-            + 1.83447 * z.link7_rot_zz__d_hinge4__d_hinge4
-            - 8.3385 * z.link7_z__d_hinge4__d_hinge4
             - 0.8 * z.link8_com_x__d_hinge4 * z.link8_com_x_rate_rate__d_hinge4
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge4
             - 0.8 * z.link8_com_y__d_hinge4 * z.link8_com_y_rate_rate__d_hinge4
@@ -34946,22 +35004,31 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge4 * z.link8_com_z_rate_rate__d_hinge4
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge4__d_hinge4
             - z.link8_omega_z__d_hinge4_dot * z.link8_hdot_z__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge4
-            + 1.80504 * z.link8_rot_zz__d_hinge4__d_hinge4
-            - 7.848 * z.link8_z__d_hinge4__d_hinge4
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge4
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge4
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge4__d_hinge4
             - 0.75 * z.link9_com_z__d_hinge4 * z.link9_com_z_rate_rate__d_hinge4
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge4
-            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge4
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge4
-            - 7.3575 * z.link9_z__d_hinge4__d_hinge4;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge5] = z
-            .link5_rot_xy__d_link3_rot_xy
-            * (z.link5_hdot_z - z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
+            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge4;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge5
+                - 0.7 * z.link10_z__d_hinge4__d_hinge5 - 0.55 * z.link5_rot_zy__d_hinge4
+                - 0.00025 * z.link5_rot_zz__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge4__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge4__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge4__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge4__d_hinge5
+                - 0.85 * z.link7_z__d_hinge4__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge4__d_hinge5
+                - 0.8 * z.link8_z__d_hinge4__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge5
+                - 0.75 * z.link9_z__d_hinge4__d_hinge5)
+            + z.link5_rot_xy__d_link3_rot_xy
+                * (z.link5_hdot_z - z.link5_hdot_y__d_hinge5 - z.link6_hdot_y__d_hinge5)
             + z.link5_rot_xy__d_link4_rot_xz
                 * (z.link5_hdot_z__d_hinge5 + z.link5_hdot_y + z.link6_hdot_y)
             + z.link6_omega_x__d_hinge4_dot
@@ -34972,7 +35039,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
             + z.link9_omega_y__d_hinge4_dot
                 * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge5
+            + z.link6_omega_x__d_hinge4_dot__d_hinge5
+                * (-z.link6_hdot_x - z.link7_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge5
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge5
@@ -34983,15 +35051,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge4_dot__d_hinge5
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge5
-            - 6.867 * z.link10_z__d_hinge4__d_hinge5
             - 0.95 * z.link5_com_x__d_hinge4 * z.link5_com_x_rate_rate__d_hinge5
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge4__d_hinge5
             - 0.95 * z.link5_com_y__d_hinge4 * z.link5_com_y_rate_rate__d_hinge5
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge4__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge4 * z.link5_com_z_rate_rate__d_hinge5
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge4__d_hinge5
-            - 5.3955 * z.link5_rot_zy__d_hinge4 - 0.0024525 * z.link5_rot_zz__d_hinge4
             - 0.9 * z.link6_com_x__d_hinge4 * z.link6_com_x_rate_rate__d_hinge5
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge4__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge4 * z.link6_com_y_rate_rate__d_hinge5
@@ -34999,11 +35064,7 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_z__d_hinge4 * z.link6_com_z_rate_rate__d_hinge5
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge4__d_hinge5
             - z.link6_hdot_z * z.link6_omega_z__d_hinge4_dot__d_hinge5
-            + z.link6_omega_x__d_hinge4_dot__d_hinge5
-                * (-z.link6_hdot_x - z.link7_hdot_x)
             - z.link6_omega_z__d_hinge4_dot * z.link6_hdot_z__d_hinge5
-            + 0.004905 * z.link6_rot_zx__d_hinge4__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge4__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge4 * z.link7_com_x_rate_rate__d_hinge5
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge4__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge4 * z.link7_com_y_rate_rate__d_hinge5
@@ -35014,9 +35075,6 @@ pub fn force_jacobians(
             + z.link7_omega_y__d_hinge4_dot__d_hinge5
                 * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge4_dot * z.link7_hdot_z__d_hinge5
-            - 0.0809325 * z.link7_rot_zy__d_hinge4__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge4__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge4__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge4 * z.link8_com_x_rate_rate__d_hinge5
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge4 * z.link8_com_y_rate_rate__d_hinge5
@@ -35027,9 +35085,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge4_dot__d_hinge5
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge4_dot * z.link8_hdot_z__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge4__d_hinge5
-            - 7.848 * z.link8_z__d_hinge4__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge5
@@ -35039,13 +35094,22 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge4_dot__d_hinge5
             + z.link9_omega_y__d_hinge4_dot__d_hinge5
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge4__d_hinge5;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge6] = z
-            .link6_omega_x__d_hinge4_dot
-            * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
+            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge5;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge6
+                - 0.7 * z.link10_z__d_hinge4__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge4__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge4__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge4__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge4__d_hinge6
+                - 0.8 * z.link8_z__d_hinge4__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge6
+                - 0.75 * z.link9_z__d_hinge4__d_hinge6)
+            + z.link6_omega_x__d_hinge4_dot
+                * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
             + z.link6_omega_z__d_hinge4_dot
                 * (z.link6_hdot_x - z.link6_hdot_z__d_hinge6 + z.link7_hdot_x)
             + z.link7_omega_y__d_hinge4_dot
@@ -35054,7 +35118,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
             + z.link9_omega_y__d_hinge4_dot
                 * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge6
+            + z.link7_omega_y__d_hinge4_dot__d_hinge6
+                * (-z.link7_hdot_y - z.link8_hdot_y)
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge6
@@ -35065,8 +35130,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge4_dot__d_hinge6
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge6
-            - 6.867 * z.link10_z__d_hinge4__d_hinge6
             - z.link5_rot_xy__d_link3_rot_xy * z.link6_hdot_y__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge4 * z.link6_com_x_rate_rate__d_hinge6
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge4__d_hinge6
@@ -35074,8 +35137,6 @@ pub fn force_jacobians(
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge4__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge4 * z.link6_com_z_rate_rate__d_hinge6
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge4__d_hinge6
-            + 5.35626 * z.link6_rot_zx__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge4__d_hinge6
             - 0.85 * z.link7_com_x__d_hinge4 * z.link7_com_x_rate_rate__d_hinge6
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge4__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge4 * z.link7_com_y_rate_rate__d_hinge6
@@ -35083,11 +35144,7 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge4 * z.link7_com_z_rate_rate__d_hinge6
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge4__d_hinge6
             - z.link7_hdot_z * z.link7_omega_z__d_hinge4_dot__d_hinge6
-            + z.link7_omega_y__d_hinge4_dot__d_hinge6
-                * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge4_dot * z.link7_hdot_z__d_hinge6
-            - 0.0809325 * z.link7_rot_zy__d_hinge4__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge4__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge4 * z.link8_com_x_rate_rate__d_hinge6
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge4 * z.link8_com_y_rate_rate__d_hinge6
@@ -35098,9 +35155,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge4_dot__d_hinge6
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge4_dot * z.link8_hdot_z__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge4__d_hinge6
-            - 7.848 * z.link8_z__d_hinge4__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge6
@@ -35110,20 +35164,28 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge4_dot__d_hinge6
             + z.link9_omega_y__d_hinge4_dot__d_hinge6
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge4__d_hinge6;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge7] = z
-            .link7_omega_y__d_hinge4_dot
-            * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
+            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge6;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge7
+                - 0.7 * z.link10_z__d_hinge4__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge4
+                + 0.539 * z.link7_rot_zz__d_hinge4__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge4__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge7
+                - 0.75 * z.link9_z__d_hinge4__d_hinge7)
+            + z.link7_omega_y__d_hinge4_dot
+                * (-z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
             + z.link7_omega_z__d_hinge4_dot
                 * (-z.link7_hdot_z__d_hinge7 - z.link7_hdot_y - z.link8_hdot_y)
             + z.link8_omega_x__d_hinge4_dot
                 * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
             + z.link9_omega_y__d_hinge4_dot
                 * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge7
+            + z.link8_omega_x__d_hinge4_dot__d_hinge7
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge7
@@ -35134,8 +35196,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge4_dot__d_hinge7
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge7
-            - 6.867 * z.link10_z__d_hinge4__d_hinge7
             - z.link6_omega_x__d_hinge4_dot * z.link7_hdot_x__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge4 * z.link7_com_x_rate_rate__d_hinge7
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge4__d_hinge7
@@ -35144,8 +35204,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge4 * z.link7_com_z_rate_rate__d_hinge7
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge4__d_hinge7
             - z.link7_hdot_z * z.link7_omega_z__d_hinge4_dot__d_hinge7
-            - 0.0809325 * z.link7_rot_zz__d_hinge4
-            + 5.28759 * z.link7_rot_zz__d_hinge4__d_hinge7
             - 0.8 * z.link8_com_x__d_hinge4 * z.link8_com_x_rate_rate__d_hinge7
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge4 * z.link8_com_y_rate_rate__d_hinge7
@@ -35153,11 +35211,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge4 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge4__d_hinge7
             - z.link8_hdot_z * z.link8_omega_z__d_hinge4_dot__d_hinge7
-            + z.link8_omega_x__d_hinge4_dot__d_hinge7
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge4_dot * z.link8_hdot_z__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge4__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge7
@@ -35167,16 +35221,20 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge4_dot__d_hinge7
             + z.link9_omega_y__d_hinge4_dot__d_hinge7
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge4__d_hinge7;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge8] = z
-            .link8_omega_x__d_hinge4_dot
-            * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
+            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge7;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge8
+                - 0.7 * z.link10_z__d_hinge4__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge8)
+            + z.link8_omega_x__d_hinge4_dot
+                * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
             + z.link9_omega_y__d_hinge4_dot
                 * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge8
+            + z.link8_omega_x__d_hinge4_dot__d_hinge8
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge8
@@ -35187,8 +35245,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge4_dot__d_hinge8
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge8
-            - 6.867 * z.link10_z__d_hinge4__d_hinge8
             - z.link7_omega_y__d_hinge4_dot * z.link8_hdot_y__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge4 * z.link8_com_x_rate_rate__d_hinge8
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge8
@@ -35196,11 +35252,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge4__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge4 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge4__d_hinge8
-            + z.link8_omega_x__d_hinge4_dot__d_hinge8
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge4_dot * z.link8_hdot_z__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge8
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge4 * z.link9_com_y_rate_rate__d_hinge8
@@ -35210,15 +35262,16 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge4_dot__d_hinge8
             + z.link9_omega_y__d_hinge4_dot__d_hinge8
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge8;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge9] = z
-            .link9_omega_y__d_hinge4_dot
-            * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - z.link9_omega_z__d_hinge4_dot * z.link9_hdot_z__d_hinge8;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge4
+                + 0.516 * z.link9_rot_zz__d_hinge4__d_hinge9)
+            + z.link9_omega_y__d_hinge4_dot
+                * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_omega_z__d_hinge4_dot
                 * (-z.link9_hdot_z__d_hinge9 - z.link10_hdot_y - z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge9
@@ -35229,7 +35282,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge4_dot__d_hinge9
             - z.link10_omega_x__d_hinge4_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge9
             - z.link8_omega_x__d_hinge4_dot * z.link9_hdot_x__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge4 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge9
@@ -35237,13 +35289,12 @@ pub fn force_jacobians(
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge4__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge4 * z.link9_com_z_rate_rate__d_hinge9
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge9
-            - z.link9_hdot_z * z.link9_omega_z__d_hinge4_dot__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge4
-            + 5.06196 * z.link9_rot_zz__d_hinge4__d_hinge9;
-        df_dq[coordinate::hinge4 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge4_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
-            + 1.71675 * z.link10_rot_zx__d_hinge4
+            - z.link9_hdot_z * z.link9_omega_z__d_hinge4_dot__d_hinge9;
+        df_dq[coordinate::hinge4 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge4
+                + 0.007 * z.link10_rot_zx__d_hinge4__d_hinge10)
+            + z.link10_omega_x__d_hinge4_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             - 0.7 * z.link10_com_x__d_hinge4 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge4 * z.link10_com_y_rate_rate__d_hinge10
@@ -35252,59 +35303,74 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge10
             - z.link10_hdot_x * z.link10_omega_x__d_hinge4_dot__d_hinge10
             - z.link10_omega_z__d_hinge4_dot * z.link10_hdot_z__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge10
             - z.link9_omega_y__d_hinge4_dot * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge5
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge5
+                - 0.7 * z.link10_z__d_hinge1__d_hinge5
+                - 0.00025 * z.link5_rot_zz__d_hinge1
+                + 0.55 * z.link5_rot_zz__d_hinge1__d_hinge5
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge1__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge5
+                - 0.85 * z.link7_z__d_hinge1__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge5
+                - 0.8 * z.link8_z__d_hinge1__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge5
+                - 0.75 * z.link9_z__d_hinge1__d_hinge5)
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge5
             - 0.7 * z.link10_com_z__d_hinge5 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge5
-            - 6.867 * z.link10_z__d_hinge1__d_hinge5
             - 0.95 * z.link5_com_y__d_hinge5 * z.link5_com_y_rate_rate__d_hinge1
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge1__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge5 * z.link5_com_z_rate_rate__d_hinge1
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge1__d_hinge5
-            - 0.0024525 * z.link5_rot_zz__d_hinge1
-            + 5.3955 * z.link5_rot_zz__d_hinge1__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge5 * z.link6_com_y_rate_rate__d_hinge1
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge5
             - 0.9 * z.link6_com_z__d_hinge5 * z.link6_com_z_rate_rate__d_hinge1
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge1__d_hinge5
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge1__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge5 * z.link7_com_y_rate_rate__d_hinge1
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge5
             - 0.85 * z.link7_com_z__d_hinge5 * z.link7_com_z_rate_rate__d_hinge1
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge1__d_hinge5
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge1__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge5 * z.link8_com_y_rate_rate__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge5
             - 0.8 * z.link8_com_z__d_hinge5 * z.link8_com_z_rate_rate__d_hinge1
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge5
-            - 7.848 * z.link8_z__d_hinge1__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge5
             - 0.75 * z.link9_com_z__d_hinge5 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge5;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge2] = z
-            .link6_rot_xx__d_link4_rot_xx
-            * (-z.link6_hdot_x__d_hinge2 - z.link7_hdot_x__d_hinge2)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge5;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge5
+                - 0.7 * z.link10_z__d_hinge2__d_hinge5
+                - 0.00025 * z.link5_rot_zz__d_hinge2
+                + 0.55 * z.link5_rot_zz__d_hinge2__d_hinge5
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge2__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge5
+                - 0.85 * z.link7_z__d_hinge2__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge5
+                - 0.8 * z.link8_z__d_hinge2__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge5
+                - 0.75 * z.link9_z__d_hinge2__d_hinge5)
+            + z.link6_rot_xx__d_link4_rot_xx
+                * (-z.link6_hdot_x__d_hinge2 - z.link7_hdot_x__d_hinge2)
             + z.link7_omega_y__d_hinge5_dot
                 * (-z.link7_hdot_y__d_hinge2 - z.link8_hdot_y__d_hinge2)
             + z.link8_omega_x__d_hinge5_dot
                 * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
             + z.link9_omega_y__d_hinge5_dot
                 * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge5
+            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge5
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge2
@@ -35313,25 +35379,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge5
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge2
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge5
-            - 6.867 * z.link10_z__d_hinge2__d_hinge5
             - 0.95 * z.link5_com_x__d_hinge5 * z.link5_com_x_rate_rate__d_hinge2
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge2__d_hinge5
             - 0.95 * z.link5_com_y__d_hinge5 * z.link5_com_y_rate_rate__d_hinge2
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge2__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge5 * z.link5_com_z_rate_rate__d_hinge2
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge2__d_hinge5
-            - z.link5_hdot_x__d_hinge2 - 0.0024525 * z.link5_rot_zz__d_hinge2
-            + 5.3955 * z.link5_rot_zz__d_hinge2__d_hinge5
+            - z.link5_hdot_x__d_hinge2
             - 0.9 * z.link6_com_x__d_hinge5 * z.link6_com_x_rate_rate__d_hinge2
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge5 * z.link6_com_y_rate_rate__d_hinge2
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge2__d_hinge5
             - 0.9 * z.link6_com_z__d_hinge5 * z.link6_com_z_rate_rate__d_hinge2
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge2__d_hinge5
-            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge2
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge2__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge5 * z.link7_com_x_rate_rate__d_hinge2
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge5 * z.link7_com_y_rate_rate__d_hinge2
@@ -35339,9 +35399,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge5 * z.link7_com_z_rate_rate__d_hinge2
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge2__d_hinge5
             - z.link7_omega_z__d_hinge5_dot * z.link7_hdot_z__d_hinge2
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge2__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge5 * z.link8_com_x_rate_rate__d_hinge2
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge5 * z.link8_com_y_rate_rate__d_hinge2
@@ -35349,29 +35406,39 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge5 * z.link8_com_z_rate_rate__d_hinge2
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge5
             - z.link8_omega_z__d_hinge5_dot * z.link8_hdot_z__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge5
-            - 7.848 * z.link8_z__d_hinge2__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge5
             - 0.75 * z.link9_com_z__d_hinge5 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge5
-            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge5;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge3] = z
-            .link6_rot_xx__d_link4_rot_xx
-            * (-z.link6_hdot_x__d_hinge3 - z.link7_hdot_x__d_hinge3)
+            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge2;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge5
+                - 0.7 * z.link10_z__d_hinge3__d_hinge5
+                - 0.00025 * z.link5_rot_zz__d_hinge3
+                + 0.55 * z.link5_rot_zz__d_hinge3__d_hinge5
+                + 0.0005 * z.link6_rot_zx__d_hinge3__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge3__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge3__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge3__d_hinge5
+                - 0.85 * z.link7_z__d_hinge3__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge5
+                - 0.8 * z.link8_z__d_hinge3__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge5
+                - 0.75 * z.link9_z__d_hinge3__d_hinge5)
+            + z.link6_rot_xx__d_link4_rot_xx
+                * (-z.link6_hdot_x__d_hinge3 - z.link7_hdot_x__d_hinge3)
             + z.link7_omega_y__d_hinge5_dot
                 * (-z.link7_hdot_y__d_hinge3 - z.link8_hdot_y__d_hinge3)
             + z.link8_omega_x__d_hinge5_dot
                 * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
             + z.link9_omega_y__d_hinge5_dot
                 * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge5
+            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge3
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge5
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge3
@@ -35380,25 +35447,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge5
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge5
-            - 6.867 * z.link10_z__d_hinge3__d_hinge5
             - 0.95 * z.link5_com_x__d_hinge5 * z.link5_com_x_rate_rate__d_hinge3
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge3__d_hinge5
             - 0.95 * z.link5_com_y__d_hinge5 * z.link5_com_y_rate_rate__d_hinge3
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge3__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge5 * z.link5_com_z_rate_rate__d_hinge3
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge3__d_hinge5
-            - z.link5_hdot_x__d_hinge3 - 0.0024525 * z.link5_rot_zz__d_hinge3
-            + 5.3955 * z.link5_rot_zz__d_hinge3__d_hinge5
+            - z.link5_hdot_x__d_hinge3
             - 0.9 * z.link6_com_x__d_hinge5 * z.link6_com_x_rate_rate__d_hinge3
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge3__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge5 * z.link6_com_y_rate_rate__d_hinge3
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge3__d_hinge5
             - 0.9 * z.link6_com_z__d_hinge5 * z.link6_com_z_rate_rate__d_hinge3
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge3__d_hinge5
-            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge3__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge3__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge5 * z.link7_com_x_rate_rate__d_hinge3
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge5 * z.link7_com_y_rate_rate__d_hinge3
@@ -35406,9 +35467,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge5 * z.link7_com_z_rate_rate__d_hinge3
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge3__d_hinge5
             - z.link7_omega_z__d_hinge5_dot * z.link7_hdot_z__d_hinge3
-            - 0.0809325 * z.link7_rot_zy__d_hinge3__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge3__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge3__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge5 * z.link8_com_x_rate_rate__d_hinge3
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge5 * z.link8_com_y_rate_rate__d_hinge3
@@ -35416,29 +35474,38 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge5 * z.link8_com_z_rate_rate__d_hinge3
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge5
             - z.link8_omega_z__d_hinge5_dot * z.link8_hdot_z__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge5
-            - 7.848 * z.link8_z__d_hinge3__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge5
             - 0.75 * z.link9_com_z__d_hinge5 * z.link9_com_z_rate_rate__d_hinge3
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge5
-            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge5;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge4] = z
-            .link6_rot_xx__d_link4_rot_xx
-            * (-z.link6_hdot_x__d_hinge4 - z.link7_hdot_x__d_hinge4)
+            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge3;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge5
+                - 0.7 * z.link10_z__d_hinge4__d_hinge5 - 0.55 * z.link5_rot_zy__d_hinge4
+                - 0.00025 * z.link5_rot_zz__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge4__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge4__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge4__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge4__d_hinge5
+                - 0.85 * z.link7_z__d_hinge4__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge4__d_hinge5
+                - 0.8 * z.link8_z__d_hinge4__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge5
+                - 0.75 * z.link9_z__d_hinge4__d_hinge5)
+            + z.link6_rot_xx__d_link4_rot_xx
+                * (-z.link6_hdot_x__d_hinge4 - z.link7_hdot_x__d_hinge4)
             + z.link7_omega_y__d_hinge5_dot
                 * (-z.link7_hdot_y__d_hinge4 - z.link8_hdot_y__d_hinge4)
             + z.link8_omega_x__d_hinge5_dot
                 * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
             + z.link9_omega_y__d_hinge5_dot
                 * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge5
+            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge4
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge5
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge4
@@ -35447,25 +35514,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge5
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge5
-            - 6.867 * z.link10_z__d_hinge4__d_hinge5
             - 0.95 * z.link5_com_x__d_hinge5 * z.link5_com_x_rate_rate__d_hinge4
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge4__d_hinge5
             - 0.95 * z.link5_com_y__d_hinge5 * z.link5_com_y_rate_rate__d_hinge4
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge4__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge5 * z.link5_com_z_rate_rate__d_hinge4
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge4__d_hinge5
-            - z.link5_hdot_x__d_hinge4 - 5.3955 * z.link5_rot_zy__d_hinge4
-            - 0.0024525 * z.link5_rot_zz__d_hinge4
+            - z.link5_hdot_x__d_hinge4
             - 0.9 * z.link6_com_x__d_hinge5 * z.link6_com_x_rate_rate__d_hinge4
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge4__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge5 * z.link6_com_y_rate_rate__d_hinge4
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge4__d_hinge5
             - 0.9 * z.link6_com_z__d_hinge5 * z.link6_com_z_rate_rate__d_hinge4
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge4__d_hinge5
-            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge4__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge4__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge5 * z.link7_com_x_rate_rate__d_hinge4
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge4__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge5 * z.link7_com_y_rate_rate__d_hinge4
@@ -35473,9 +35534,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge5 * z.link7_com_z_rate_rate__d_hinge4
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge4__d_hinge5
             - z.link7_omega_z__d_hinge5_dot * z.link7_hdot_z__d_hinge4
-            - 0.0809325 * z.link7_rot_zy__d_hinge4__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge4__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge4__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge5 * z.link8_com_x_rate_rate__d_hinge4
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge5 * z.link8_com_y_rate_rate__d_hinge4
@@ -35483,29 +35541,39 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge5 * z.link8_com_z_rate_rate__d_hinge4
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge4__d_hinge5
             - z.link8_omega_z__d_hinge5_dot * z.link8_hdot_z__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge4__d_hinge5
-            - 7.848 * z.link8_z__d_hinge4__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge4
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge4__d_hinge5
             - 0.75 * z.link9_com_z__d_hinge5 * z.link9_com_z_rate_rate__d_hinge4
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge5
-            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge4__d_hinge5;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge5] = z
-            .link6_rot_xx__d_link4_rot_xx
-            * (-z.link6_hdot_x__d_hinge5 - z.link7_hdot_x__d_hinge5)
+            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge4;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge5
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge5
+                - 0.7 * z.link10_z__d_hinge5__d_hinge5
+                - 0.00025 * z.link5_rot_zz__d_hinge5
+                + 0.55 * z.link5_rot_zz__d_hinge5__d_hinge5
+                + 0.0005 * z.link6_rot_zx__d_hinge5__d_hinge5
+                + 0.189 * z.link6_rot_zz__d_hinge5__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge5__d_hinge5
+                + 0.187 * z.link7_rot_zz__d_hinge5__d_hinge5
+                - 0.85 * z.link7_z__d_hinge5__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge5__d_hinge5
+                + 0.184 * z.link8_rot_zz__d_hinge5__d_hinge5
+                - 0.8 * z.link8_z__d_hinge5__d_hinge5
+                + 0.00025 * z.link9_rot_zy__d_hinge5__d_hinge5
+                + 0.18 * z.link9_rot_zz__d_hinge5__d_hinge5
+                - 0.75 * z.link9_z__d_hinge5__d_hinge5)
+            + z.link6_rot_xx__d_link4_rot_xx
+                * (-z.link6_hdot_x__d_hinge5 - z.link7_hdot_x__d_hinge5)
             + z.link7_omega_y__d_hinge5_dot
                 * (-z.link7_hdot_y__d_hinge5 - z.link8_hdot_y__d_hinge5)
             + z.link8_omega_x__d_hinge5_dot
                 * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
             + z.link9_omega_y__d_hinge5_dot
                 * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge5
+            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge5
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge5
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge5
@@ -35514,25 +35582,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge5__d_hinge5
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge5
-            - 6.867 * z.link10_z__d_hinge5__d_hinge5
             - 0.95 * z.link5_com_x__d_hinge5 * z.link5_com_x_rate_rate__d_hinge5
             - 0.95 * z.link5_com_x_rate_rate * z.link5_com_x__d_hinge5__d_hinge5
             - 0.95 * z.link5_com_y__d_hinge5 * z.link5_com_y_rate_rate__d_hinge5
             - 0.95 * z.link5_com_y_rate_rate * z.link5_com_y__d_hinge5__d_hinge5
             - 0.95 * z.link5_com_z__d_hinge5 * z.link5_com_z_rate_rate__d_hinge5
             - 0.95 * z.link5_com_z_rate_rate * z.link5_com_z__d_hinge5__d_hinge5
-            - z.link5_hdot_x__d_hinge5 - 0.0024525 * z.link5_rot_zz__d_hinge5
-            + 5.3955 * z.link5_rot_zz__d_hinge5__d_hinge5
+            - z.link5_hdot_x__d_hinge5
             - 0.9 * z.link6_com_x__d_hinge5 * z.link6_com_x_rate_rate__d_hinge5
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge5__d_hinge5
             - 0.9 * z.link6_com_y__d_hinge5 * z.link6_com_y_rate_rate__d_hinge5
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge5__d_hinge5
             - 0.9 * z.link6_com_z__d_hinge5 * z.link6_com_z_rate_rate__d_hinge5
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge5__d_hinge5
-            + z.link6_rot_xx__d_link5_rot_xz * z.link6_hdot_z__d_hinge5
-            + 0.004905 * z.link6_rot_zx__d_hinge5__d_hinge5
-            + 1.85409 * z.link6_rot_zz__d_hinge5__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge5 * z.link7_com_x_rate_rate__d_hinge5
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge5__d_hinge5
             - 0.85 * z.link7_com_y__d_hinge5 * z.link7_com_y_rate_rate__d_hinge5
@@ -35540,9 +35602,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge5 * z.link7_com_z_rate_rate__d_hinge5
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge5__d_hinge5
             - z.link7_omega_z__d_hinge5_dot * z.link7_hdot_z__d_hinge5
-            - 0.0809325 * z.link7_rot_zy__d_hinge5__d_hinge5
-            + 1.83447 * z.link7_rot_zz__d_hinge5__d_hinge5
-            - 8.3385 * z.link7_z__d_hinge5__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge5 * z.link8_com_x_rate_rate__d_hinge5
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge5__d_hinge5
             - 0.8 * z.link8_com_y__d_hinge5 * z.link8_com_y_rate_rate__d_hinge5
@@ -35550,22 +35609,28 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge5 * z.link8_com_z_rate_rate__d_hinge5
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge5__d_hinge5
             - z.link8_omega_z__d_hinge5_dot * z.link8_hdot_z__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge5__d_hinge5
-            + 1.80504 * z.link8_rot_zz__d_hinge5__d_hinge5
-            - 7.848 * z.link8_z__d_hinge5__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge5
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge5
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge5__d_hinge5
             - 0.75 * z.link9_com_z__d_hinge5 * z.link9_com_z_rate_rate__d_hinge5
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge5__d_hinge5
-            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge5__d_hinge5
-            + 1.7658 * z.link9_rot_zz__d_hinge5__d_hinge5
-            - 7.3575 * z.link9_z__d_hinge5__d_hinge5;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge6] = z
-            .link6_rot_xx__d_link4_rot_xx
-            * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
+            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge5;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge6
+                - 0.7 * z.link10_z__d_hinge5__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge5
+                - 0.0005 * z.link6_rot_zz__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge5__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge5__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge5__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge5__d_hinge6
+                - 0.8 * z.link8_z__d_hinge5__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge5__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge5__d_hinge6
+                - 0.75 * z.link9_z__d_hinge5__d_hinge6)
+            + z.link6_rot_xx__d_link4_rot_xx
+                * (-z.link6_hdot_x__d_hinge6 - z.link6_hdot_z - z.link7_hdot_x__d_hinge6)
             + z.link6_rot_xx__d_link5_rot_xz
                 * (z.link6_hdot_z__d_hinge6 - z.link6_hdot_x - z.link7_hdot_x)
             + z.link7_omega_y__d_hinge5_dot
@@ -35574,7 +35639,8 @@ pub fn force_jacobians(
                 * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
             + z.link9_omega_y__d_hinge5_dot
                 * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge6
+            + z.link7_omega_y__d_hinge5_dot__d_hinge6
+                * (-z.link7_hdot_y - z.link8_hdot_y)
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge6
@@ -35585,15 +35651,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge5_dot__d_hinge6
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge6
-            - 6.867 * z.link10_z__d_hinge5__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge5 * z.link6_com_x_rate_rate__d_hinge6
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge5__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge5 * z.link6_com_y_rate_rate__d_hinge6
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge5__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge5 * z.link6_com_z_rate_rate__d_hinge6
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge5__d_hinge6
-            + 5.35626 * z.link6_rot_zx__d_hinge5 - 0.004905 * z.link6_rot_zz__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge5 * z.link7_com_x_rate_rate__d_hinge6
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge5__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge5 * z.link7_com_y_rate_rate__d_hinge6
@@ -35601,11 +35664,7 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_z__d_hinge5 * z.link7_com_z_rate_rate__d_hinge6
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge5__d_hinge6
             - z.link7_hdot_z * z.link7_omega_z__d_hinge5_dot__d_hinge6
-            + z.link7_omega_y__d_hinge5_dot__d_hinge6
-                * (-z.link7_hdot_y - z.link8_hdot_y)
             - z.link7_omega_z__d_hinge5_dot * z.link7_hdot_z__d_hinge6
-            - 0.0809325 * z.link7_rot_zy__d_hinge5__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge5__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge5 * z.link8_com_x_rate_rate__d_hinge6
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge5__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge5 * z.link8_com_y_rate_rate__d_hinge6
@@ -35616,9 +35675,6 @@ pub fn force_jacobians(
             + z.link8_omega_x__d_hinge5_dot__d_hinge6
                 * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge5_dot * z.link8_hdot_z__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge5__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge5__d_hinge6
-            - 7.848 * z.link8_z__d_hinge5__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge6
@@ -35628,20 +35684,28 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge5_dot__d_hinge6
             + z.link9_omega_y__d_hinge5_dot__d_hinge6
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge5__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge5__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge5__d_hinge6;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge7] = z
-            .link7_omega_y__d_hinge5_dot
-            * (z.link7_hdot_z - z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
+            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge6;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge7
+                - 0.7 * z.link10_z__d_hinge5__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge5
+                + 0.539 * z.link7_rot_zz__d_hinge5__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge5__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge5__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge5__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge5__d_hinge7
+                - 0.75 * z.link9_z__d_hinge5__d_hinge7)
+            + z.link7_omega_y__d_hinge5_dot
+                * (z.link7_hdot_z - z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
             + z.link7_omega_z__d_hinge5_dot
                 * (-z.link7_hdot_z__d_hinge7 - z.link7_hdot_y - z.link8_hdot_y)
             + z.link8_omega_x__d_hinge5_dot
                 * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
             + z.link9_omega_y__d_hinge5_dot
                 * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge7
+            + z.link8_omega_x__d_hinge5_dot__d_hinge7
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge7
@@ -35652,8 +35716,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge5_dot__d_hinge7
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge7
-            - 6.867 * z.link10_z__d_hinge5__d_hinge7
             - z.link6_rot_xx__d_link4_rot_xx * z.link7_hdot_x__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge5 * z.link7_com_x_rate_rate__d_hinge7
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge5__d_hinge7
@@ -35661,8 +35723,6 @@ pub fn force_jacobians(
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge5__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge5 * z.link7_com_z_rate_rate__d_hinge7
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge5__d_hinge7
-            - 0.0809325 * z.link7_rot_zz__d_hinge5
-            + 5.28759 * z.link7_rot_zz__d_hinge5__d_hinge7
             - 0.8 * z.link8_com_x__d_hinge5 * z.link8_com_x_rate_rate__d_hinge7
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge5__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge5 * z.link8_com_y_rate_rate__d_hinge7
@@ -35670,11 +35730,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge5 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge5__d_hinge7
             - z.link8_hdot_z * z.link8_omega_z__d_hinge5_dot__d_hinge7
-            + z.link8_omega_x__d_hinge5_dot__d_hinge7
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge5_dot * z.link8_hdot_z__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge5__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge5__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge7
@@ -35684,16 +35740,20 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge5_dot__d_hinge7
             + z.link9_omega_y__d_hinge5_dot__d_hinge7
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge5__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge5__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge5__d_hinge7;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge8] = z
-            .link8_omega_x__d_hinge5_dot
-            * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
+            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge7;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge8
+                - 0.7 * z.link10_z__d_hinge5__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge5__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge5__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge5__d_hinge8)
+            + z.link8_omega_x__d_hinge5_dot
+                * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
             + z.link9_omega_y__d_hinge5_dot
                 * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge8
+            + z.link8_omega_x__d_hinge5_dot__d_hinge8
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge8
@@ -35704,8 +35764,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge5_dot__d_hinge8
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge8
-            - 6.867 * z.link10_z__d_hinge5__d_hinge8
             - z.link7_omega_y__d_hinge5_dot * z.link8_hdot_y__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge5 * z.link8_com_x_rate_rate__d_hinge8
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge5__d_hinge8
@@ -35713,11 +35771,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge5__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge5 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge5__d_hinge8
-            + z.link8_omega_x__d_hinge5_dot__d_hinge8
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge5_dot * z.link8_hdot_z__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge5__d_hinge8
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge5 * z.link9_com_y_rate_rate__d_hinge8
@@ -35727,15 +35781,16 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge5_dot__d_hinge8
             + z.link9_omega_y__d_hinge5_dot__d_hinge8
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge5__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge5__d_hinge8;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge9] = z
-            .link9_omega_y__d_hinge5_dot
-            * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - z.link9_omega_z__d_hinge5_dot * z.link9_hdot_z__d_hinge8;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge5
+                + 0.516 * z.link9_rot_zz__d_hinge5__d_hinge9)
+            + z.link9_omega_y__d_hinge5_dot
+                * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_omega_z__d_hinge5_dot
                 * (-z.link9_hdot_z__d_hinge9 - z.link10_hdot_y - z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge9
@@ -35746,7 +35801,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge5_dot__d_hinge9
             - z.link10_omega_x__d_hinge5_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge9
             - z.link8_omega_x__d_hinge5_dot * z.link9_hdot_x__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge5 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge9
@@ -35754,13 +35808,12 @@ pub fn force_jacobians(
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge5__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge5 * z.link9_com_z_rate_rate__d_hinge9
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge5__d_hinge9
-            - z.link9_hdot_z * z.link9_omega_z__d_hinge5_dot__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge5
-            + 5.06196 * z.link9_rot_zz__d_hinge5__d_hinge9;
-        df_dq[coordinate::hinge5 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge5_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
-            + 1.71675 * z.link10_rot_zx__d_hinge5
+            - z.link9_hdot_z * z.link9_omega_z__d_hinge5_dot__d_hinge9;
+        df_dq[coordinate::hinge5 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge5
+                + 0.007 * z.link10_rot_zx__d_hinge5__d_hinge10)
+            + z.link10_omega_x__d_hinge5_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             - 0.7 * z.link10_com_x__d_hinge5 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge5 * z.link10_com_y_rate_rate__d_hinge10
@@ -35769,50 +35822,60 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge5__d_hinge10
             - z.link10_hdot_x * z.link10_omega_x__d_hinge5_dot__d_hinge10
             - z.link10_omega_z__d_hinge5_dot * z.link10_hdot_z__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge10
             - z.link9_omega_y__d_hinge5_dot * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge6
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge6
+                - 0.7 * z.link10_z__d_hinge1__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge1
+                + 0.0005 * z.link6_rot_zx__d_hinge1__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge1__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge1__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge6
+                - 0.8 * z.link8_z__d_hinge1__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge6
+                - 0.75 * z.link9_z__d_hinge1__d_hinge6)
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge6
             - 0.7 * z.link10_com_z__d_hinge6 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge6
-            - 6.867 * z.link10_z__d_hinge1__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge6 * z.link6_com_y_rate_rate__d_hinge1
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge1__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge6 * z.link6_com_z_rate_rate__d_hinge1
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge1__d_hinge6
-            + 5.35626 * z.link6_rot_zx__d_hinge1
-            + 0.004905 * z.link6_rot_zx__d_hinge1__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge6 * z.link7_com_y_rate_rate__d_hinge1
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge6
             - 0.85 * z.link7_com_z__d_hinge6 * z.link7_com_z_rate_rate__d_hinge1
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge1__d_hinge6
-            - 0.0809325 * z.link7_rot_zy__d_hinge1__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge1__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge6 * z.link8_com_y_rate_rate__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge6
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge1
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge6
-            - 7.848 * z.link8_z__d_hinge1__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge6
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge6;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge2] = z
-            .link7_rot_xy__d_link5_rot_xy
-            * (-z.link7_hdot_y__d_hinge2 - z.link8_hdot_y__d_hinge2)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge6;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge6
+                - 0.7 * z.link10_z__d_hinge2__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge2
+                + 0.0005 * z.link6_rot_zx__d_hinge2__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge2__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge2__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge6
+                - 0.8 * z.link8_z__d_hinge2__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge6
+                - 0.75 * z.link9_z__d_hinge2__d_hinge6)
+            + z.link7_rot_xy__d_link5_rot_xy
+                * (-z.link7_hdot_y__d_hinge2 - z.link8_hdot_y__d_hinge2)
             + z.link8_omega_x__d_hinge6_dot
                 * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
             + z.link9_omega_y__d_hinge6_dot
                 * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge6
+            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge2
@@ -35821,25 +35884,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge6
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge2
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge6
-            - 6.867 * z.link10_z__d_hinge2__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge6 * z.link6_com_x_rate_rate__d_hinge2
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge2__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge6 * z.link6_com_y_rate_rate__d_hinge2
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge2__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge6 * z.link6_com_z_rate_rate__d_hinge2
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge2__d_hinge6
-            - z.link6_hdot_y__d_hinge2 + 5.35626 * z.link6_rot_zx__d_hinge2
-            + 0.004905 * z.link6_rot_zx__d_hinge2__d_hinge6
+            - z.link6_hdot_y__d_hinge2
             - 0.85 * z.link7_com_x__d_hinge6 * z.link7_com_x_rate_rate__d_hinge2
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge6 * z.link7_com_y_rate_rate__d_hinge2
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge2__d_hinge6
             - 0.85 * z.link7_com_z__d_hinge6 * z.link7_com_z_rate_rate__d_hinge2
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge2__d_hinge6
-            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge2
-            - 0.0809325 * z.link7_rot_zy__d_hinge2__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge2__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge6 * z.link8_com_x_rate_rate__d_hinge2
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge6 * z.link8_com_y_rate_rate__d_hinge2
@@ -35847,27 +35904,33 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge2
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge6
             - z.link8_omega_z__d_hinge6_dot * z.link8_hdot_z__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge6
-            - 7.848 * z.link8_z__d_hinge2__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge6
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge6
-            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge6;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge3] = z
-            .link7_rot_xy__d_link5_rot_xy
-            * (-z.link7_hdot_y__d_hinge3 - z.link8_hdot_y__d_hinge3)
+            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge2;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge6
+                - 0.7 * z.link10_z__d_hinge3__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge3
+                + 0.0005 * z.link6_rot_zx__d_hinge3__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge3__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge3__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge6
+                - 0.8 * z.link8_z__d_hinge3__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge6
+                - 0.75 * z.link9_z__d_hinge3__d_hinge6)
+            + z.link7_rot_xy__d_link5_rot_xy
+                * (-z.link7_hdot_y__d_hinge3 - z.link8_hdot_y__d_hinge3)
             + z.link8_omega_x__d_hinge6_dot
                 * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
             + z.link9_omega_y__d_hinge6_dot
                 * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge6
+            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge3
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge3
@@ -35876,25 +35939,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge6
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge6
-            - 6.867 * z.link10_z__d_hinge3__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge6 * z.link6_com_x_rate_rate__d_hinge3
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge3__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge6 * z.link6_com_y_rate_rate__d_hinge3
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge3__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge6 * z.link6_com_z_rate_rate__d_hinge3
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge3__d_hinge6
-            - z.link6_hdot_y__d_hinge3 + 5.35626 * z.link6_rot_zx__d_hinge3
-            + 0.004905 * z.link6_rot_zx__d_hinge3__d_hinge6
+            - z.link6_hdot_y__d_hinge3
             - 0.85 * z.link7_com_x__d_hinge6 * z.link7_com_x_rate_rate__d_hinge3
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge6 * z.link7_com_y_rate_rate__d_hinge3
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge3__d_hinge6
             - 0.85 * z.link7_com_z__d_hinge6 * z.link7_com_z_rate_rate__d_hinge3
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge3__d_hinge6
-            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge3
-            - 0.0809325 * z.link7_rot_zy__d_hinge3__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge3__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge6 * z.link8_com_x_rate_rate__d_hinge3
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge6 * z.link8_com_y_rate_rate__d_hinge3
@@ -35902,27 +35959,33 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge3
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge6
             - z.link8_omega_z__d_hinge6_dot * z.link8_hdot_z__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge6
-            - 7.848 * z.link8_z__d_hinge3__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge6
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge3
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge6
-            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge6;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge4] = z
-            .link7_rot_xy__d_link5_rot_xy
-            * (-z.link7_hdot_y__d_hinge4 - z.link8_hdot_y__d_hinge4)
+            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge3;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge6
+                - 0.7 * z.link10_z__d_hinge4__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge4
+                + 0.0005 * z.link6_rot_zx__d_hinge4__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge4__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge4__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge4__d_hinge6
+                - 0.8 * z.link8_z__d_hinge4__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge6
+                - 0.75 * z.link9_z__d_hinge4__d_hinge6)
+            + z.link7_rot_xy__d_link5_rot_xy
+                * (-z.link7_hdot_y__d_hinge4 - z.link8_hdot_y__d_hinge4)
             + z.link8_omega_x__d_hinge6_dot
                 * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
             + z.link9_omega_y__d_hinge6_dot
                 * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge6
+            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge4
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge4
@@ -35931,25 +35994,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge6
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge6
-            - 6.867 * z.link10_z__d_hinge4__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge6 * z.link6_com_x_rate_rate__d_hinge4
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge4__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge6 * z.link6_com_y_rate_rate__d_hinge4
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge4__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge6 * z.link6_com_z_rate_rate__d_hinge4
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge4__d_hinge6
-            - z.link6_hdot_y__d_hinge4 + 5.35626 * z.link6_rot_zx__d_hinge4
-            + 0.004905 * z.link6_rot_zx__d_hinge4__d_hinge6
+            - z.link6_hdot_y__d_hinge4
             - 0.85 * z.link7_com_x__d_hinge6 * z.link7_com_x_rate_rate__d_hinge4
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge4__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge6 * z.link7_com_y_rate_rate__d_hinge4
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge4__d_hinge6
             - 0.85 * z.link7_com_z__d_hinge6 * z.link7_com_z_rate_rate__d_hinge4
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge4__d_hinge6
-            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge4
-            - 0.0809325 * z.link7_rot_zy__d_hinge4__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge4__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge6 * z.link8_com_x_rate_rate__d_hinge4
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge6 * z.link8_com_y_rate_rate__d_hinge4
@@ -35957,27 +36014,33 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge4
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge4__d_hinge6
             - z.link8_omega_z__d_hinge6_dot * z.link8_hdot_z__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge4__d_hinge6
-            - 7.848 * z.link8_z__d_hinge4__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge4
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge4__d_hinge6
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge4
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge6
-            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge4__d_hinge6;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge5] = z
-            .link7_rot_xy__d_link5_rot_xy
-            * (-z.link7_hdot_y__d_hinge5 - z.link8_hdot_y__d_hinge5)
+            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge4;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge6
+                - 0.7 * z.link10_z__d_hinge5__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge5
+                - 0.0005 * z.link6_rot_zz__d_hinge5
+                - 0.00825 * z.link7_rot_zy__d_hinge5__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge5__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge5__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge5__d_hinge6
+                - 0.8 * z.link8_z__d_hinge5__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge5__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge5__d_hinge6
+                - 0.75 * z.link9_z__d_hinge5__d_hinge6)
+            + z.link7_rot_xy__d_link5_rot_xy
+                * (-z.link7_hdot_y__d_hinge5 - z.link8_hdot_y__d_hinge5)
             + z.link8_omega_x__d_hinge6_dot
                 * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
             + z.link9_omega_y__d_hinge6_dot
                 * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge6
+            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge5
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge5
@@ -35986,25 +36049,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge5__d_hinge6
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge6
-            - 6.867 * z.link10_z__d_hinge5__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge6 * z.link6_com_x_rate_rate__d_hinge5
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge5__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge6 * z.link6_com_y_rate_rate__d_hinge5
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge5__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge6 * z.link6_com_z_rate_rate__d_hinge5
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge5__d_hinge6
-            - z.link6_hdot_y__d_hinge5 + 5.35626 * z.link6_rot_zx__d_hinge5
-            - 0.004905 * z.link6_rot_zz__d_hinge5
+            - z.link6_hdot_y__d_hinge5
             - 0.85 * z.link7_com_x__d_hinge6 * z.link7_com_x_rate_rate__d_hinge5
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge5__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge6 * z.link7_com_y_rate_rate__d_hinge5
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge5__d_hinge6
             - 0.85 * z.link7_com_z__d_hinge6 * z.link7_com_z_rate_rate__d_hinge5
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge5__d_hinge6
-            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge5
-            - 0.0809325 * z.link7_rot_zy__d_hinge5__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge5__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge6 * z.link8_com_x_rate_rate__d_hinge5
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge5__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge6 * z.link8_com_y_rate_rate__d_hinge5
@@ -36012,27 +36069,33 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge5
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge5__d_hinge6
             - z.link8_omega_z__d_hinge6_dot * z.link8_hdot_z__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge5__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge5__d_hinge6
-            - 7.848 * z.link8_z__d_hinge5__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge5
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge5__d_hinge6
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge5
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge5__d_hinge6
-            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge5__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge5__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge5__d_hinge6;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge6] = z
-            .link7_rot_xy__d_link5_rot_xy
-            * (-z.link7_hdot_y__d_hinge6 - z.link8_hdot_y__d_hinge6)
+            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge5;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge6__d_hinge6
+                + 0.175 * z.link10_rot_zz__d_hinge6__d_hinge6
+                - 0.7 * z.link10_z__d_hinge6__d_hinge6 + 0.546 * z.link6_rot_zx__d_hinge6
+                + 0.0005 * z.link6_rot_zx__d_hinge6__d_hinge6
+                - 0.00825 * z.link7_rot_zy__d_hinge6__d_hinge6
+                + 0.187 * z.link7_rot_zz__d_hinge6__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge6__d_hinge6
+                + 0.184 * z.link8_rot_zz__d_hinge6__d_hinge6
+                - 0.8 * z.link8_z__d_hinge6__d_hinge6
+                + 0.00025 * z.link9_rot_zy__d_hinge6__d_hinge6
+                + 0.18 * z.link9_rot_zz__d_hinge6__d_hinge6
+                - 0.75 * z.link9_z__d_hinge6__d_hinge6)
+            + z.link7_rot_xy__d_link5_rot_xy
+                * (-z.link7_hdot_y__d_hinge6 - z.link8_hdot_y__d_hinge6)
             + z.link8_omega_x__d_hinge6_dot
                 * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
             + z.link9_omega_y__d_hinge6_dot
                 * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge6
+            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge6
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge6
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge6
@@ -36041,25 +36104,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge6__d_hinge6
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge6__d_hinge6
-            - 6.867 * z.link10_z__d_hinge6__d_hinge6
             - 0.9 * z.link6_com_x__d_hinge6 * z.link6_com_x_rate_rate__d_hinge6
             - 0.9 * z.link6_com_x_rate_rate * z.link6_com_x__d_hinge6__d_hinge6
             - 0.9 * z.link6_com_y__d_hinge6 * z.link6_com_y_rate_rate__d_hinge6
             - 0.9 * z.link6_com_y_rate_rate * z.link6_com_y__d_hinge6__d_hinge6
             - 0.9 * z.link6_com_z__d_hinge6 * z.link6_com_z_rate_rate__d_hinge6
             - 0.9 * z.link6_com_z_rate_rate * z.link6_com_z__d_hinge6__d_hinge6
-            - z.link6_hdot_y__d_hinge6 + 5.35626 * z.link6_rot_zx__d_hinge6
-            + 0.004905 * z.link6_rot_zx__d_hinge6__d_hinge6
+            - z.link6_hdot_y__d_hinge6
             - 0.85 * z.link7_com_x__d_hinge6 * z.link7_com_x_rate_rate__d_hinge6
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge6__d_hinge6
             - 0.85 * z.link7_com_y__d_hinge6 * z.link7_com_y_rate_rate__d_hinge6
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge6__d_hinge6
             - 0.85 * z.link7_com_z__d_hinge6 * z.link7_com_z_rate_rate__d_hinge6
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge6__d_hinge6
-            + z.link7_rot_xy__d_link6_rot_xz * z.link7_hdot_z__d_hinge6
-            - 0.0809325 * z.link7_rot_zy__d_hinge6__d_hinge6
-            + 1.83447 * z.link7_rot_zz__d_hinge6__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge6 * z.link8_com_x_rate_rate__d_hinge6
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge6__d_hinge6
             - 0.8 * z.link8_com_y__d_hinge6 * z.link8_com_y_rate_rate__d_hinge6
@@ -36067,29 +36124,33 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge6
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge6__d_hinge6
             - z.link8_omega_z__d_hinge6_dot * z.link8_hdot_z__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge6__d_hinge6
-            + 1.80504 * z.link8_rot_zz__d_hinge6__d_hinge6
-            - 7.848 * z.link8_z__d_hinge6__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge6__d_hinge6
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge6
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge6__d_hinge6
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge6
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge6__d_hinge6
-            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge6__d_hinge6
-            + 1.7658 * z.link9_rot_zz__d_hinge6__d_hinge6
-            - 7.3575 * z.link9_z__d_hinge6__d_hinge6;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge7] = z
-            .link7_rot_xy__d_link5_rot_xy
-            * (z.link7_hdot_z - z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
+            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge6;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge6__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge6__d_hinge7
+                - 0.7 * z.link10_z__d_hinge6__d_hinge7 - 0.539 * z.link7_rot_zy__d_hinge6
+                - 0.00825 * z.link7_rot_zz__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge6__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge6__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge6__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge6__d_hinge7
+                - 0.75 * z.link9_z__d_hinge6__d_hinge7)
+            + z.link7_rot_xy__d_link5_rot_xy
+                * (z.link7_hdot_z - z.link7_hdot_y__d_hinge7 - z.link8_hdot_y__d_hinge7)
             + z.link7_rot_xy__d_link6_rot_xz
                 * (z.link7_hdot_z__d_hinge7 + z.link7_hdot_y + z.link8_hdot_y)
             + z.link8_omega_x__d_hinge6_dot
                 * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
             + z.link9_omega_y__d_hinge6_dot
                 * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge7
+            + z.link8_omega_x__d_hinge6_dot__d_hinge7
+                * (-z.link8_hdot_x - z.link9_hdot_x)
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge7
@@ -36100,15 +36161,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge6_dot__d_hinge7
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge6__d_hinge7
-            - 6.867 * z.link10_z__d_hinge6__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge6 * z.link7_com_x_rate_rate__d_hinge7
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge6__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge6 * z.link7_com_y_rate_rate__d_hinge7
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge6__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge6 * z.link7_com_z_rate_rate__d_hinge7
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge6__d_hinge7
-            - 5.28759 * z.link7_rot_zy__d_hinge6 - 0.0809325 * z.link7_rot_zz__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge6 * z.link8_com_x_rate_rate__d_hinge7
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge6__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge6 * z.link8_com_y_rate_rate__d_hinge7
@@ -36116,11 +36174,7 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge6__d_hinge7
             - z.link8_hdot_z * z.link8_omega_z__d_hinge6_dot__d_hinge7
-            + z.link8_omega_x__d_hinge6_dot__d_hinge7
-                * (-z.link8_hdot_x - z.link9_hdot_x)
             - z.link8_omega_z__d_hinge6_dot * z.link8_hdot_z__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge6__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge6__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge6__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge7
@@ -36130,18 +36184,22 @@ pub fn force_jacobians(
             - z.link9_hdot_z * z.link9_omega_z__d_hinge6_dot__d_hinge7
             + z.link9_omega_y__d_hinge6_dot__d_hinge7
                 * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge6__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge6__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge6__d_hinge7;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge8] = z
-            .link8_omega_x__d_hinge6_dot
-            * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
+            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge7;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge6__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge6__d_hinge8
+                - 0.7 * z.link10_z__d_hinge6__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge6__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge6__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge6__d_hinge8)
+            + z.link8_omega_x__d_hinge6_dot
+                * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
             + z.link8_omega_z__d_hinge6_dot
                 * (z.link8_hdot_x - z.link8_hdot_z__d_hinge8 + z.link9_hdot_x)
             + z.link9_omega_y__d_hinge6_dot
                 * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge8
+            + z.link9_omega_y__d_hinge6_dot__d_hinge8
+                * (-z.link10_hdot_y - z.link9_hdot_y)
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge8
@@ -36152,8 +36210,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge6_dot__d_hinge8
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge6__d_hinge8
-            - 6.867 * z.link10_z__d_hinge6__d_hinge8
             - z.link7_rot_xy__d_link5_rot_xy * z.link8_hdot_y__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge6 * z.link8_com_x_rate_rate__d_hinge8
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge6__d_hinge8
@@ -36161,8 +36217,6 @@ pub fn force_jacobians(
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge6__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge6 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge6__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge6__d_hinge8
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge6__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge6 * z.link9_com_y_rate_rate__d_hinge8
@@ -36170,17 +36224,16 @@ pub fn force_jacobians(
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge8
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge6__d_hinge8
             - z.link9_hdot_z * z.link9_omega_z__d_hinge6_dot__d_hinge8
-            + z.link9_omega_y__d_hinge6_dot__d_hinge8
-                * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge6__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge6__d_hinge8;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge9] = z
-            .link9_omega_y__d_hinge6_dot
-            * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - z.link9_omega_z__d_hinge6_dot * z.link9_hdot_z__d_hinge8;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge6__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge6__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge6
+                + 0.516 * z.link9_rot_zz__d_hinge6__d_hinge9)
+            + z.link9_omega_y__d_hinge6_dot
+                * (-z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_omega_z__d_hinge6_dot
                 * (-z.link9_hdot_z__d_hinge9 - z.link10_hdot_y - z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge9
@@ -36191,7 +36244,6 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge6_dot__d_hinge9
             - z.link10_omega_x__d_hinge6_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge6__d_hinge9
             - z.link8_omega_x__d_hinge6_dot * z.link9_hdot_x__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge6 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge6__d_hinge9
@@ -36199,13 +36251,12 @@ pub fn force_jacobians(
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge6__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge6 * z.link9_com_z_rate_rate__d_hinge9
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge6__d_hinge9
-            - z.link9_hdot_z * z.link9_omega_z__d_hinge6_dot__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge6
-            + 5.06196 * z.link9_rot_zz__d_hinge6__d_hinge9;
-        df_dq[coordinate::hinge6 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge6_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
-            + 1.71675 * z.link10_rot_zx__d_hinge6
+            - z.link9_hdot_z * z.link9_omega_z__d_hinge6_dot__d_hinge9;
+        df_dq[coordinate::hinge6 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge6
+                + 0.007 * z.link10_rot_zx__d_hinge6__d_hinge10)
+            + z.link10_omega_x__d_hinge6_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             - 0.7 * z.link10_com_x__d_hinge6 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge6 * z.link10_com_y_rate_rate__d_hinge10
@@ -36214,41 +36265,50 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge6__d_hinge10
             - z.link10_hdot_x * z.link10_omega_x__d_hinge6_dot__d_hinge10
             - z.link10_omega_z__d_hinge6_dot * z.link10_hdot_z__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge10
             - z.link9_omega_y__d_hinge6_dot * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge7
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge7
+                - 0.7 * z.link10_z__d_hinge1__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge1
+                + 0.539 * z.link7_rot_zz__d_hinge1__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge1__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge7
+                - 0.75 * z.link9_z__d_hinge1__d_hinge7)
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge7
             - 0.7 * z.link10_com_z__d_hinge7 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge7
-            - 6.867 * z.link10_z__d_hinge1__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge7 * z.link7_com_y_rate_rate__d_hinge1
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge1__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge7 * z.link7_com_z_rate_rate__d_hinge1
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge1__d_hinge7
-            - 0.0809325 * z.link7_rot_zz__d_hinge1
-            + 5.28759 * z.link7_rot_zz__d_hinge1__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge1
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge1__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge1__d_hinge7;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge2] = z
-            .link8_rot_xx__d_link6_rot_xx
-            * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge7;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge7
+                - 0.7 * z.link10_z__d_hinge2__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge2
+                + 0.539 * z.link7_rot_zz__d_hinge2__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge2__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge7
+                - 0.75 * z.link9_z__d_hinge2__d_hinge7)
+            + z.link8_rot_xx__d_link6_rot_xx
+                * (-z.link8_hdot_x__d_hinge2 - z.link9_hdot_x__d_hinge2)
             + z.link9_omega_y__d_hinge7_dot
                 * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge7
+            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge2
@@ -36257,41 +36317,42 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge7
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge2
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge7
-            - 6.867 * z.link10_z__d_hinge2__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge7 * z.link7_com_x_rate_rate__d_hinge2
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge2__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge7 * z.link7_com_y_rate_rate__d_hinge2
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge2__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge7 * z.link7_com_z_rate_rate__d_hinge2
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge2__d_hinge7
-            - z.link7_hdot_x__d_hinge2 - 0.0809325 * z.link7_rot_zz__d_hinge2
-            + 5.28759 * z.link7_rot_zz__d_hinge2__d_hinge7
+            - z.link7_hdot_x__d_hinge2
             - 0.8 * z.link8_com_x__d_hinge7 * z.link8_com_x_rate_rate__d_hinge2
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge2
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge2__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge2
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge7
-            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge2__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge7
-            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge2__d_hinge7;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge3] = z
-            .link8_rot_xx__d_link6_rot_xx
-            * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
+            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge2;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge7
+                - 0.7 * z.link10_z__d_hinge3__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge3
+                + 0.539 * z.link7_rot_zz__d_hinge3__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge3__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge7
+                - 0.75 * z.link9_z__d_hinge3__d_hinge7)
+            + z.link8_rot_xx__d_link6_rot_xx
+                * (-z.link8_hdot_x__d_hinge3 - z.link9_hdot_x__d_hinge3)
             + z.link9_omega_y__d_hinge7_dot
                 * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge7
+            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge3
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge3
@@ -36300,41 +36361,42 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge7
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge7
-            - 6.867 * z.link10_z__d_hinge3__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge7 * z.link7_com_x_rate_rate__d_hinge3
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge3__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge7 * z.link7_com_y_rate_rate__d_hinge3
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge3__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge7 * z.link7_com_z_rate_rate__d_hinge3
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge3__d_hinge7
-            - z.link7_hdot_x__d_hinge3 - 0.0809325 * z.link7_rot_zz__d_hinge3
-            + 5.28759 * z.link7_rot_zz__d_hinge3__d_hinge7
+            - z.link7_hdot_x__d_hinge3
             - 0.8 * z.link8_com_x__d_hinge7 * z.link8_com_x_rate_rate__d_hinge3
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge3
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge3__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge3
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge7
-            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge3__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge3
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge7
-            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge3__d_hinge7;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge4] = z
-            .link8_rot_xx__d_link6_rot_xx
-            * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
+            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge3;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge7
+                - 0.7 * z.link10_z__d_hinge4__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge4
+                + 0.539 * z.link7_rot_zz__d_hinge4__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge4__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge7
+                - 0.75 * z.link9_z__d_hinge4__d_hinge7)
+            + z.link8_rot_xx__d_link6_rot_xx
+                * (-z.link8_hdot_x__d_hinge4 - z.link9_hdot_x__d_hinge4)
             + z.link9_omega_y__d_hinge7_dot
                 * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge7
+            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge4
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge4
@@ -36343,41 +36405,42 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge7
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge7
-            - 6.867 * z.link10_z__d_hinge4__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge7 * z.link7_com_x_rate_rate__d_hinge4
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge4__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge7 * z.link7_com_y_rate_rate__d_hinge4
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge4__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge7 * z.link7_com_z_rate_rate__d_hinge4
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge4__d_hinge7
-            - z.link7_hdot_x__d_hinge4 - 0.0809325 * z.link7_rot_zz__d_hinge4
-            + 5.28759 * z.link7_rot_zz__d_hinge4__d_hinge7
+            - z.link7_hdot_x__d_hinge4
             - 0.8 * z.link8_com_x__d_hinge7 * z.link8_com_x_rate_rate__d_hinge4
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge4
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge4__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge4
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge4__d_hinge7
-            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge4__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge4
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge4__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge4
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge7
-            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge4__d_hinge7;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge5] = z
-            .link8_rot_xx__d_link6_rot_xx
-            * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
+            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge4;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge7
+                - 0.7 * z.link10_z__d_hinge5__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge5
+                + 0.539 * z.link7_rot_zz__d_hinge5__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge5__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge5__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge5__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge5__d_hinge7
+                - 0.75 * z.link9_z__d_hinge5__d_hinge7)
+            + z.link8_rot_xx__d_link6_rot_xx
+                * (-z.link8_hdot_x__d_hinge5 - z.link9_hdot_x__d_hinge5)
             + z.link9_omega_y__d_hinge7_dot
                 * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge7
+            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge5
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge5
@@ -36386,41 +36449,41 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge5__d_hinge7
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge7
-            - 6.867 * z.link10_z__d_hinge5__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge7 * z.link7_com_x_rate_rate__d_hinge5
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge5__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge7 * z.link7_com_y_rate_rate__d_hinge5
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge5__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge7 * z.link7_com_z_rate_rate__d_hinge5
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge5__d_hinge7
-            - z.link7_hdot_x__d_hinge5 - 0.0809325 * z.link7_rot_zz__d_hinge5
-            + 5.28759 * z.link7_rot_zz__d_hinge5__d_hinge7
+            - z.link7_hdot_x__d_hinge5
             - 0.8 * z.link8_com_x__d_hinge7 * z.link8_com_x_rate_rate__d_hinge5
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge5__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge5
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge5__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge5
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge5__d_hinge7
-            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge5__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge5__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge5
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge5__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge5
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge5__d_hinge7
-            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge5__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge5__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge5__d_hinge7;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge6] = z
-            .link8_rot_xx__d_link6_rot_xx
-            * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
+            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge5;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge6__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge6__d_hinge7
+                - 0.7 * z.link10_z__d_hinge6__d_hinge7 - 0.539 * z.link7_rot_zy__d_hinge6
+                - 0.00825 * z.link7_rot_zz__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge6__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge6__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge6__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge6__d_hinge7
+                - 0.75 * z.link9_z__d_hinge6__d_hinge7)
+            + z.link8_rot_xx__d_link6_rot_xx
+                * (-z.link8_hdot_x__d_hinge6 - z.link9_hdot_x__d_hinge6)
             + z.link9_omega_y__d_hinge7_dot
                 * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge7
+            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge6
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge6
@@ -36429,41 +36492,42 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge6__d_hinge7
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge6__d_hinge7
-            - 6.867 * z.link10_z__d_hinge6__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge7 * z.link7_com_x_rate_rate__d_hinge6
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge6__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge7 * z.link7_com_y_rate_rate__d_hinge6
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge6__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge7 * z.link7_com_z_rate_rate__d_hinge6
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge6__d_hinge7
-            - z.link7_hdot_x__d_hinge6 - 5.28759 * z.link7_rot_zy__d_hinge6
-            - 0.0809325 * z.link7_rot_zz__d_hinge6
+            - z.link7_hdot_x__d_hinge6
             - 0.8 * z.link8_com_x__d_hinge7 * z.link8_com_x_rate_rate__d_hinge6
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge6__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge6
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge6__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge6
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge6__d_hinge7
-            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge6__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge6__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge6__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge6
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge6__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge6
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge6__d_hinge7
-            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge6__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge6__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge6__d_hinge7;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge7] = z
-            .link8_rot_xx__d_link6_rot_xx
-            * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
+            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge6;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge7__d_hinge7
+                + 0.175 * z.link10_rot_zz__d_hinge7__d_hinge7
+                - 0.7 * z.link10_z__d_hinge7__d_hinge7
+                - 0.00825 * z.link7_rot_zz__d_hinge7
+                + 0.539 * z.link7_rot_zz__d_hinge7__d_hinge7
+                + 0.0005 * z.link8_rot_zx__d_hinge7__d_hinge7
+                + 0.184 * z.link8_rot_zz__d_hinge7__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge7__d_hinge7
+                + 0.18 * z.link9_rot_zz__d_hinge7__d_hinge7
+                - 0.75 * z.link9_z__d_hinge7__d_hinge7)
+            + z.link8_rot_xx__d_link6_rot_xx
+                * (-z.link8_hdot_x__d_hinge7 - z.link9_hdot_x__d_hinge7)
             + z.link9_omega_y__d_hinge7_dot
                 * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge7__d_hinge7
+            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge7
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge7__d_hinge7
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge7
@@ -36472,43 +36536,41 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge7__d_hinge7
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge7__d_hinge7
-            - 6.867 * z.link10_z__d_hinge7__d_hinge7
             - 0.85 * z.link7_com_x__d_hinge7 * z.link7_com_x_rate_rate__d_hinge7
             - 0.85 * z.link7_com_x_rate_rate * z.link7_com_x__d_hinge7__d_hinge7
             - 0.85 * z.link7_com_y__d_hinge7 * z.link7_com_y_rate_rate__d_hinge7
             - 0.85 * z.link7_com_y_rate_rate * z.link7_com_y__d_hinge7__d_hinge7
             - 0.85 * z.link7_com_z__d_hinge7 * z.link7_com_z_rate_rate__d_hinge7
             - 0.85 * z.link7_com_z_rate_rate * z.link7_com_z__d_hinge7__d_hinge7
-            - z.link7_hdot_x__d_hinge7 - 0.0809325 * z.link7_rot_zz__d_hinge7
-            + 5.28759 * z.link7_rot_zz__d_hinge7__d_hinge7
+            - z.link7_hdot_x__d_hinge7
             - 0.8 * z.link8_com_x__d_hinge7 * z.link8_com_x_rate_rate__d_hinge7
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge7__d_hinge7
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge7
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge7__d_hinge7
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge7__d_hinge7
-            + z.link8_rot_xx__d_link7_rot_xz * z.link8_hdot_z__d_hinge7
-            + 0.004905 * z.link8_rot_zx__d_hinge7__d_hinge7
-            + 1.80504 * z.link8_rot_zz__d_hinge7__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge7__d_hinge7
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge7
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge7__d_hinge7
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge7
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge7__d_hinge7
-            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge7__d_hinge7
-            + 1.7658 * z.link9_rot_zz__d_hinge7__d_hinge7
-            - 7.3575 * z.link9_z__d_hinge7__d_hinge7;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge8] = z
-            .link8_rot_xx__d_link6_rot_xx
-            * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
+            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge7;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge7__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge7__d_hinge8
+                - 0.7 * z.link10_z__d_hinge7__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge7
+                - 0.0005 * z.link8_rot_zz__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge7__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge7__d_hinge8)
+            + z.link8_rot_xx__d_link6_rot_xx
+                * (-z.link8_hdot_x__d_hinge8 - z.link8_hdot_z - z.link9_hdot_x__d_hinge8)
             + z.link8_rot_xx__d_link7_rot_xz
                 * (z.link8_hdot_z__d_hinge8 - z.link8_hdot_x - z.link9_hdot_x)
             + z.link9_omega_y__d_hinge7_dot
                 * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge7__d_hinge8
+            + z.link9_omega_y__d_hinge7_dot__d_hinge8
+                * (-z.link10_hdot_y - z.link9_hdot_y)
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge7__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge8
@@ -36519,15 +36581,12 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge7_dot__d_hinge8
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge7__d_hinge8
-            - 6.867 * z.link10_z__d_hinge7__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge7 * z.link8_com_x_rate_rate__d_hinge8
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge7__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge7 * z.link8_com_y_rate_rate__d_hinge8
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge7__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge7 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge7__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge7 - 0.004905 * z.link8_rot_zz__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge7__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge8
@@ -36535,17 +36594,16 @@ pub fn force_jacobians(
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge8
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge7__d_hinge8
             - z.link9_hdot_z * z.link9_omega_z__d_hinge7_dot__d_hinge8
-            + z.link9_omega_y__d_hinge7_dot__d_hinge8
-                * (-z.link10_hdot_y - z.link9_hdot_y)
-            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge7__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge7__d_hinge8;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge9] = z
-            .link9_omega_y__d_hinge7_dot
-            * (z.link9_hdot_z - z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - z.link9_omega_z__d_hinge7_dot * z.link9_hdot_z__d_hinge8;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge7__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge7__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge7
+                + 0.516 * z.link9_rot_zz__d_hinge7__d_hinge9)
+            + z.link9_omega_y__d_hinge7_dot
+                * (z.link9_hdot_z - z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_omega_z__d_hinge7_dot
                 * (-z.link9_hdot_z__d_hinge9 - z.link10_hdot_y - z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge7__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge7__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge9
@@ -36556,20 +36614,18 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge7_dot__d_hinge9
             - z.link10_omega_x__d_hinge7_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge7__d_hinge9
             - z.link8_rot_xx__d_link6_rot_xx * z.link9_hdot_x__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge7 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge7__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge7 * z.link9_com_y_rate_rate__d_hinge9
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge7__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge7 * z.link9_com_z_rate_rate__d_hinge9
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge7__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge7
-            + 5.06196 * z.link9_rot_zz__d_hinge7__d_hinge9;
-        df_dq[coordinate::hinge7 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge7_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
-            + 1.71675 * z.link10_rot_zx__d_hinge7
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge7__d_hinge9;
+        df_dq[coordinate::hinge7 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge7
+                + 0.007 * z.link10_rot_zx__d_hinge7__d_hinge10)
+            + z.link10_omega_x__d_hinge7_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             - 0.7 * z.link10_com_x__d_hinge7 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge7__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge7 * z.link10_com_y_rate_rate__d_hinge10
@@ -36578,32 +36634,36 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge7__d_hinge10
             - z.link10_hdot_x * z.link10_omega_x__d_hinge7_dot__d_hinge10
             - z.link10_omega_z__d_hinge7_dot * z.link10_hdot_z__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge7__d_hinge10
             - z.link9_omega_y__d_hinge7_dot * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge8
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge8
+                - 0.7 * z.link10_z__d_hinge1__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge1
+                + 0.0005 * z.link8_rot_zx__d_hinge1__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge1__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge1__d_hinge8)
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge8
             - 0.7 * z.link10_com_z__d_hinge8 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge8
-            - 6.867 * z.link10_z__d_hinge1__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge1
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge1__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge1
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge1__d_hinge8
-            + 5.18949 * z.link8_rot_zx__d_hinge1
-            + 0.004905 * z.link8_rot_zx__d_hinge1__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge1__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge1__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge2] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge8
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge8
+                - 0.7 * z.link10_z__d_hinge2__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge2
+                + 0.0005 * z.link8_rot_zx__d_hinge2__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge2__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge2__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (-z.link10_hdot_y__d_hinge2 - z.link9_hdot_y__d_hinge2)
+            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge2
@@ -36612,29 +36672,29 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge8
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge2
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge2
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge8
-            - 6.867 * z.link10_z__d_hinge2__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge8 * z.link8_com_x_rate_rate__d_hinge2
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge2__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge2
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge2__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge2
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge2__d_hinge8
-            - z.link8_hdot_y__d_hinge2 + 5.18949 * z.link8_rot_zx__d_hinge2
-            + 0.004905 * z.link8_rot_zx__d_hinge2__d_hinge8
+            - z.link8_hdot_y__d_hinge2
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge2
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge8
-            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge2
-            + 0.0024525 * z.link9_rot_zy__d_hinge2__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge2__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge3] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge8
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge8
+                - 0.7 * z.link10_z__d_hinge3__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge3
+                + 0.0005 * z.link8_rot_zx__d_hinge3__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge3__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge3__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (-z.link10_hdot_y__d_hinge3 - z.link9_hdot_y__d_hinge3)
+            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge3
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge3
@@ -36643,29 +36703,29 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge8
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge3
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge3
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge8
-            - 6.867 * z.link10_z__d_hinge3__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge8 * z.link8_com_x_rate_rate__d_hinge3
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge3__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge3
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge3__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge3
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge3__d_hinge8
-            - z.link8_hdot_y__d_hinge3 + 5.18949 * z.link8_rot_zx__d_hinge3
-            + 0.004905 * z.link8_rot_zx__d_hinge3__d_hinge8
+            - z.link8_hdot_y__d_hinge3
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge3
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge8
-            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge3
-            + 0.0024525 * z.link9_rot_zy__d_hinge3__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge3__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge4] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge8
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge8
+                - 0.7 * z.link10_z__d_hinge4__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge4
+                + 0.0005 * z.link8_rot_zx__d_hinge4__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge4__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge4__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (-z.link10_hdot_y__d_hinge4 - z.link9_hdot_y__d_hinge4)
+            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge4
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge4
@@ -36674,29 +36734,29 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge8
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge4
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge4
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge8
-            - 6.867 * z.link10_z__d_hinge4__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge8 * z.link8_com_x_rate_rate__d_hinge4
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge4__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge4
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge4__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge4
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge4__d_hinge8
-            - z.link8_hdot_y__d_hinge4 + 5.18949 * z.link8_rot_zx__d_hinge4
-            + 0.004905 * z.link8_rot_zx__d_hinge4__d_hinge8
+            - z.link8_hdot_y__d_hinge4
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge4
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge4__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge4
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge8
-            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge4
-            + 0.0024525 * z.link9_rot_zy__d_hinge4__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge4__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge5] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge8
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge8
+                - 0.7 * z.link10_z__d_hinge5__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge5
+                + 0.0005 * z.link8_rot_zx__d_hinge5__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge5__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge5__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (-z.link10_hdot_y__d_hinge5 - z.link9_hdot_y__d_hinge5)
+            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge5
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge5
@@ -36705,29 +36765,29 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge5__d_hinge8
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge5
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge5
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge8
-            - 6.867 * z.link10_z__d_hinge5__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge8 * z.link8_com_x_rate_rate__d_hinge5
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge5__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge5
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge5__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge5
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge5__d_hinge8
-            - z.link8_hdot_y__d_hinge5 + 5.18949 * z.link8_rot_zx__d_hinge5
-            + 0.004905 * z.link8_rot_zx__d_hinge5__d_hinge8
+            - z.link8_hdot_y__d_hinge5
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge5
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge5__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge5
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge5__d_hinge8
-            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge5
-            + 0.0024525 * z.link9_rot_zy__d_hinge5__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge5__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge6] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge8
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge5__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge6__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge6__d_hinge8
+                - 0.7 * z.link10_z__d_hinge6__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge6
+                + 0.0005 * z.link8_rot_zx__d_hinge6__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge6__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge6__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (-z.link10_hdot_y__d_hinge6 - z.link9_hdot_y__d_hinge6)
+            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge6
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge6
@@ -36736,29 +36796,29 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge6__d_hinge8
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge6
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge6
-            + 1.71675 * z.link10_rot_zz__d_hinge6__d_hinge8
-            - 6.867 * z.link10_z__d_hinge6__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge8 * z.link8_com_x_rate_rate__d_hinge6
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge6__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge6
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge6__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge6
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge6__d_hinge8
-            - z.link8_hdot_y__d_hinge6 + 5.18949 * z.link8_rot_zx__d_hinge6
-            + 0.004905 * z.link8_rot_zx__d_hinge6__d_hinge8
+            - z.link8_hdot_y__d_hinge6
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge6__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge6
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge6__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge6
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge6__d_hinge8
-            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge6
-            + 0.0024525 * z.link9_rot_zy__d_hinge6__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge6__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge7] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
-            + 0.06867 * z.link10_rot_zx__d_hinge7__d_hinge8
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge6__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge7__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge7__d_hinge8
+                - 0.7 * z.link10_z__d_hinge7__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge7
+                - 0.0005 * z.link8_rot_zz__d_hinge7
+                + 0.00025 * z.link9_rot_zy__d_hinge7__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge7__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (-z.link10_hdot_y__d_hinge7 - z.link9_hdot_y__d_hinge7)
+            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge7
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge7__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge7
@@ -36767,29 +36827,29 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge7__d_hinge8
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge7
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge7
-            + 1.71675 * z.link10_rot_zz__d_hinge7__d_hinge8
-            - 6.867 * z.link10_z__d_hinge7__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge8 * z.link8_com_x_rate_rate__d_hinge7
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge7__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge7
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge7__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge7
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge7__d_hinge8
-            - z.link8_hdot_y__d_hinge7 + 5.18949 * z.link8_rot_zx__d_hinge7
-            - 0.004905 * z.link8_rot_zz__d_hinge7
+            - z.link8_hdot_y__d_hinge7
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge7__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge7
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge7__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge7
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge7__d_hinge8
-            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge7
-            + 0.0024525 * z.link9_rot_zy__d_hinge7__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge7__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge8] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
-            + 0.06867 * z.link10_rot_zx__d_hinge8__d_hinge8
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge7__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge8__d_hinge8
+                + 0.175 * z.link10_rot_zz__d_hinge8__d_hinge8
+                - 0.7 * z.link10_z__d_hinge8__d_hinge8 + 0.529 * z.link8_rot_zx__d_hinge8
+                + 0.0005 * z.link8_rot_zx__d_hinge8__d_hinge8
+                + 0.00025 * z.link9_rot_zy__d_hinge8__d_hinge8
+                + 0.18 * z.link9_rot_zz__d_hinge8__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (-z.link10_hdot_y__d_hinge8 - z.link9_hdot_y__d_hinge8)
+            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge8
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge8__d_hinge8
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge8
@@ -36798,31 +36858,27 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge8__d_hinge8
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge8
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge8
-            + 1.71675 * z.link10_rot_zz__d_hinge8__d_hinge8
-            - 6.867 * z.link10_z__d_hinge8__d_hinge8
             - 0.8 * z.link8_com_x__d_hinge8 * z.link8_com_x_rate_rate__d_hinge8
             - 0.8 * z.link8_com_x_rate_rate * z.link8_com_x__d_hinge8__d_hinge8
             - 0.8 * z.link8_com_y__d_hinge8 * z.link8_com_y_rate_rate__d_hinge8
             - 0.8 * z.link8_com_y_rate_rate * z.link8_com_y__d_hinge8__d_hinge8
             - 0.8 * z.link8_com_z__d_hinge8 * z.link8_com_z_rate_rate__d_hinge8
             - 0.8 * z.link8_com_z_rate_rate * z.link8_com_z__d_hinge8__d_hinge8
-            - z.link8_hdot_y__d_hinge8 + 5.18949 * z.link8_rot_zx__d_hinge8
-            + 0.004905 * z.link8_rot_zx__d_hinge8__d_hinge8
+            - z.link8_hdot_y__d_hinge8
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge8__d_hinge8
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge8
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge8__d_hinge8
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge8
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge8__d_hinge8
-            + z.link9_rot_xy__d_link8_rot_xz * z.link9_hdot_z__d_hinge8
-            + 0.0024525 * z.link9_rot_zy__d_hinge8__d_hinge8
-            + 1.7658 * z.link9_rot_zz__d_hinge8__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge9] = z
-            .link9_rot_xy__d_link7_rot_xy
-            * (z.link9_hdot_z - z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge8__d_hinge8;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge8__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge8__d_hinge9
+                - 0.516 * z.link9_rot_zy__d_hinge8 + 0.00025 * z.link9_rot_zz__d_hinge8)
+            + z.link9_rot_xy__d_link7_rot_xy
+                * (z.link9_hdot_z - z.link10_hdot_y__d_hinge9 - z.link9_hdot_y__d_hinge9)
             + z.link9_rot_xy__d_link8_rot_xz
                 * (z.link9_hdot_z__d_hinge9 + z.link10_hdot_y + z.link9_hdot_y)
-            + 0.06867 * z.link10_rot_zx__d_hinge8__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge8__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge9
@@ -36833,43 +36889,45 @@ pub fn force_jacobians(
             - z.link10_hdot_z * z.link10_omega_z__d_hinge8_dot__d_hinge9
             - z.link10_omega_x__d_hinge8_dot * z.link10_hdot_x__d_hinge9
             - z.link10_omega_z__d_hinge8_dot * z.link10_hdot_z__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge8__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge8 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge8__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge8 * z.link9_com_y_rate_rate__d_hinge9
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge8__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge8 * z.link9_com_z_rate_rate__d_hinge9
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge8__d_hinge9
-            - 5.06196 * z.link9_rot_zy__d_hinge8 + 0.0024525 * z.link9_rot_zz__d_hinge8;
-        df_dq[coordinate::hinge8 * NQ + coordinate::hinge10] = z
-            .link10_omega_x__d_hinge8_dot
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge8__d_hinge9;
+        df_dq[coordinate::hinge8 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge8
+                + 0.007 * z.link10_rot_zx__d_hinge8__d_hinge10)
+            + z.link10_omega_x__d_hinge8_dot
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             + z.link10_omega_z__d_hinge8_dot
                 * (z.link10_hdot_x - z.link10_hdot_z__d_hinge10)
-            + 1.71675 * z.link10_rot_zx__d_hinge8
             - 0.7 * z.link10_com_x__d_hinge8 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge8__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge8 * z.link10_com_y_rate_rate__d_hinge10
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge8__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge8 * z.link10_com_z_rate_rate__d_hinge10
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge8__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge8__d_hinge10
             - z.link9_rot_xy__d_link7_rot_xy * z.link10_hdot_y__d_hinge10;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge1] = 0.06867
-            * z.link10_rot_zx__d_hinge1__d_hinge9
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge1] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge1__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge1__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge1
+                + 0.516 * z.link9_rot_zz__d_hinge1__d_hinge9)
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge9
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge1
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge1__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge1
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge1__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge1
-            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge9
-            + 0.0024525 * z.link9_rot_zz__d_hinge1
-            + 5.06196 * z.link9_rot_zz__d_hinge1__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge2] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge2
+            - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge1__d_hinge9;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge2] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge2__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge2__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge2
+                + 0.516 * z.link9_rot_zz__d_hinge2__d_hinge9)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge2
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge2
@@ -36877,18 +36935,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge2
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge2
-            + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge2__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge2
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge2__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge2
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge2__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge2
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge2__d_hinge9
-            - z.link9_hdot_x__d_hinge2 + 0.0024525 * z.link9_rot_zz__d_hinge2
-            + 5.06196 * z.link9_rot_zz__d_hinge2__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge3] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge3
+            - z.link9_hdot_x__d_hinge2;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge3] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge3__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge3__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge3
+                + 0.516 * z.link9_rot_zz__d_hinge3__d_hinge9)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge3
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge3
@@ -36896,18 +36955,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge3
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge3
-            + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge3__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge3
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge3__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge3
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge3__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge3
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge3__d_hinge9
-            - z.link9_hdot_x__d_hinge3 + 0.0024525 * z.link9_rot_zz__d_hinge3
-            + 5.06196 * z.link9_rot_zz__d_hinge3__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge4] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge4
+            - z.link9_hdot_x__d_hinge3;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge4] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge4__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge4__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge4
+                + 0.516 * z.link9_rot_zz__d_hinge4__d_hinge9)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge4
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge4
@@ -36915,18 +36975,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge4
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge4
-            + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge4__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge4
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge4__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge4
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge4__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge4
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge4__d_hinge9
-            - z.link9_hdot_x__d_hinge4 + 0.0024525 * z.link9_rot_zz__d_hinge4
-            + 5.06196 * z.link9_rot_zz__d_hinge4__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge5] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge5
+            - z.link9_hdot_x__d_hinge4;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge5] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge5__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge5__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge5
+                + 0.516 * z.link9_rot_zz__d_hinge5__d_hinge9)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge5
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge5
@@ -36934,18 +36995,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge5
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge5__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge5
-            + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge5__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge5
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge5__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge5
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge5__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge5
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge5__d_hinge9
-            - z.link9_hdot_x__d_hinge5 + 0.0024525 * z.link9_rot_zz__d_hinge5
-            + 5.06196 * z.link9_rot_zz__d_hinge5__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge6] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge6
+            - z.link9_hdot_x__d_hinge5;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge6] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge6__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge6__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge6
+                + 0.516 * z.link9_rot_zz__d_hinge6__d_hinge9)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge6
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge6
@@ -36953,18 +37015,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge6
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge6__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge6
-            + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge6__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge6
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge6__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge6
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge6__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge6
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge6__d_hinge9
-            - z.link9_hdot_x__d_hinge6 + 0.0024525 * z.link9_rot_zz__d_hinge6
-            + 5.06196 * z.link9_rot_zz__d_hinge6__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge7] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge7
+            - z.link9_hdot_x__d_hinge6;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge7] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge7__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge7__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge7
+                + 0.516 * z.link9_rot_zz__d_hinge7__d_hinge9)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge7
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge7__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge7
@@ -36972,18 +37035,18 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge7
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge7__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge7
-            + 0.06867 * z.link10_rot_zx__d_hinge7__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge7__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge7
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge7__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge7
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge7__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge7
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge7__d_hinge9
-            - z.link9_hdot_x__d_hinge7 + 0.0024525 * z.link9_rot_zz__d_hinge7
-            + 5.06196 * z.link9_rot_zz__d_hinge7__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge8] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge8
+            - z.link9_hdot_x__d_hinge7;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge8] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge8__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge8__d_hinge9
+                - 0.516 * z.link9_rot_zy__d_hinge8 + 0.00025 * z.link9_rot_zz__d_hinge8)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge8
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge8__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge8
@@ -36991,18 +37054,19 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge8
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge8__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge8
-            + 0.06867 * z.link10_rot_zx__d_hinge8__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge8__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge8
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge8__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge8
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge8__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge8
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge8__d_hinge9
-            - z.link9_hdot_x__d_hinge8 - 5.06196 * z.link9_rot_zy__d_hinge8
-            + 0.0024525 * z.link9_rot_zz__d_hinge8;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge9] = z
-            .link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge9
+            - z.link9_hdot_x__d_hinge8;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge9] = p.g
+            * (0.007 * z.link10_rot_zx__d_hinge9__d_hinge9
+                + 0.175 * z.link10_rot_zz__d_hinge9__d_hinge9
+                + 0.00025 * z.link9_rot_zz__d_hinge9
+                + 0.516 * z.link9_rot_zz__d_hinge9__d_hinge9)
+            + z.link10_rot_xx__d_link9_rot_xz * z.link10_hdot_z__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge9__d_hinge9
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge9
@@ -37010,118 +37074,121 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge9
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge9__d_hinge9
             - z.link10_rot_xx__d_link8_rot_xx * z.link10_hdot_x__d_hinge9
-            + 0.06867 * z.link10_rot_zx__d_hinge9__d_hinge9
-            + 1.71675 * z.link10_rot_zz__d_hinge9__d_hinge9
             - 0.75 * z.link9_com_x__d_hinge9 * z.link9_com_x_rate_rate__d_hinge9
             - 0.75 * z.link9_com_x_rate_rate * z.link9_com_x__d_hinge9__d_hinge9
             - 0.75 * z.link9_com_y__d_hinge9 * z.link9_com_y_rate_rate__d_hinge9
             - 0.75 * z.link9_com_y_rate_rate * z.link9_com_y__d_hinge9__d_hinge9
             - 0.75 * z.link9_com_z__d_hinge9 * z.link9_com_z_rate_rate__d_hinge9
             - 0.75 * z.link9_com_z_rate_rate * z.link9_com_z__d_hinge9__d_hinge9
-            - z.link9_hdot_x__d_hinge9 + 0.0024525 * z.link9_rot_zz__d_hinge9
-            + 5.06196 * z.link9_rot_zz__d_hinge9__d_hinge9;
-        df_dq[coordinate::hinge9 * NQ + coordinate::hinge10] = z
-            .link10_rot_xx__d_link8_rot_xx
-            * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
+            - z.link9_hdot_x__d_hinge9;
+        df_dq[coordinate::hinge9 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge9 - 0.007 * z.link10_rot_zz__d_hinge9)
+            + z.link10_rot_xx__d_link8_rot_xx
+                * (-z.link10_hdot_x__d_hinge10 - z.link10_hdot_z)
             + z.link10_rot_xx__d_link9_rot_xz
                 * (z.link10_hdot_z__d_hinge10 - z.link10_hdot_x)
-            + 1.71675 * z.link10_rot_zx__d_hinge9
             - 0.7 * z.link10_com_x__d_hinge9 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge9__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge9 * z.link10_com_y_rate_rate__d_hinge10
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge9__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge9 * z.link10_com_z_rate_rate__d_hinge10
-            - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge9__d_hinge10
-            - 0.06867 * z.link10_rot_zz__d_hinge9;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge1] = 1.71675
-            * z.link10_rot_zx__d_hinge1
+            - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge9__d_hinge10;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge1] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge1
+                + 0.007 * z.link10_rot_zx__d_hinge1__d_hinge10)
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge1
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge1__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge1
-            - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge1__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge2] = 1.71675
-            * z.link10_rot_zx__d_hinge2
+            - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge1__d_hinge10;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge2] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge2
+                + 0.007 * z.link10_rot_zx__d_hinge2__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge2
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge2__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge2
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge2__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge2
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge2__d_hinge10
-            - z.link10_hdot_y__d_hinge2 + 0.06867 * z.link10_rot_zx__d_hinge2__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge3] = 1.71675
-            * z.link10_rot_zx__d_hinge3
+            - z.link10_hdot_y__d_hinge2;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge3] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge3
+                + 0.007 * z.link10_rot_zx__d_hinge3__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge3
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge3__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge3
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge3__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge3
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge3__d_hinge10
-            - z.link10_hdot_y__d_hinge3 + 0.06867 * z.link10_rot_zx__d_hinge3__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge4] = 1.71675
-            * z.link10_rot_zx__d_hinge4
+            - z.link10_hdot_y__d_hinge3;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge4] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge4
+                + 0.007 * z.link10_rot_zx__d_hinge4__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge4
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge4__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge4
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge4__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge4
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge4__d_hinge10
-            - z.link10_hdot_y__d_hinge4 + 0.06867 * z.link10_rot_zx__d_hinge4__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge5] = 1.71675
-            * z.link10_rot_zx__d_hinge5
+            - z.link10_hdot_y__d_hinge4;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge5] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge5
+                + 0.007 * z.link10_rot_zx__d_hinge5__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge5
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge5__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge5
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge5__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge5
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge5__d_hinge10
-            - z.link10_hdot_y__d_hinge5 + 0.06867 * z.link10_rot_zx__d_hinge5__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge6] = 1.71675
-            * z.link10_rot_zx__d_hinge6
+            - z.link10_hdot_y__d_hinge5;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge6] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge6
+                + 0.007 * z.link10_rot_zx__d_hinge6__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge6
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge6__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge6
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge6__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge6
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge6__d_hinge10
-            - z.link10_hdot_y__d_hinge6 + 0.06867 * z.link10_rot_zx__d_hinge6__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge7] = 1.71675
-            * z.link10_rot_zx__d_hinge7
+            - z.link10_hdot_y__d_hinge6;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge7] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge7
+                + 0.007 * z.link10_rot_zx__d_hinge7__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge7
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge7__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge7
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge7__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge7
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge7__d_hinge10
-            - z.link10_hdot_y__d_hinge7 + 0.06867 * z.link10_rot_zx__d_hinge7__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge8] = 1.71675
-            * z.link10_rot_zx__d_hinge8
+            - z.link10_hdot_y__d_hinge7;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge8] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge8
+                + 0.007 * z.link10_rot_zx__d_hinge8__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge8
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge8__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge8
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge8__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge8
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge8__d_hinge10
-            - z.link10_hdot_y__d_hinge8 + 0.06867 * z.link10_rot_zx__d_hinge8__d_hinge10;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge9] = 1.71675
-            * z.link10_rot_zx__d_hinge9
+            - z.link10_hdot_y__d_hinge8;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge9] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge9 - 0.007 * z.link10_rot_zz__d_hinge9)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge9
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge9__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge9
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge9__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge9
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge9__d_hinge10
-            - z.link10_hdot_y__d_hinge9 - 0.06867 * z.link10_rot_zz__d_hinge9;
-        df_dq[coordinate::hinge10 * NQ + coordinate::hinge10] = 1.71675
-            * z.link10_rot_zx__d_hinge10
+            - z.link10_hdot_y__d_hinge9;
+        df_dq[coordinate::hinge10 * NQ + coordinate::hinge10] = p.g
+            * (0.175 * z.link10_rot_zx__d_hinge10
+                + 0.007 * z.link10_rot_zx__d_hinge10__d_hinge10)
             - 0.7 * z.link10_com_x__d_hinge10 * z.link10_com_x_rate_rate__d_hinge10
             - 0.7 * z.link10_com_x_rate_rate * z.link10_com_x__d_hinge10__d_hinge10
             - 0.7 * z.link10_com_y__d_hinge10 * z.link10_com_y_rate_rate__d_hinge10
             - 0.7 * z.link10_com_y_rate_rate * z.link10_com_y__d_hinge10__d_hinge10
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge10
             - 0.7 * z.link10_com_z_rate_rate * z.link10_com_z__d_hinge10__d_hinge10
-            - z.link10_hdot_y__d_hinge10
-            + 0.06867 * z.link10_rot_zx__d_hinge10__d_hinge10;
+            - z.link10_hdot_y__d_hinge10;
         df_dqd[coordinate::hinge1 * NQ + coordinate::hinge1] = z.link2_rot_xx
             * (-z.link2_hdot_x__d_hinge1_dot - z.link3_hdot_x__d_hinge1_dot)
             + z.link3_omega_y__d_hinge1_dot
@@ -39265,7 +39332,7 @@ pub fn force_jacobians(
             - 0.7 * z.link10_com_z__d_hinge10 * z.link10_com_z_rate_rate__d_hinge10_dot
             - z.link10_hdot_y__d_hinge10_dot;
     }
-    part5(&q, &qd, &mut z, df_dq, df_dqd);
+    part5(&p, &q, &qd, &mut z, df_dq, df_dqd);
 }
 
 /// d(M(q) qdd)/dq, row-major.
@@ -59791,7 +59858,8 @@ pub fn drawing(
 }
 
 /// Kinetic and potential energy [T, V], J.
-pub fn energy(_p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
+pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
+    let p = Parameters::new(p);
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
     let cos_hinge10 = cos(q.hinge10);
@@ -60242,16 +60310,16 @@ pub fn energy(_p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
             + 0.375 * link9_com_y_rate * link9_com_y_rate
             + 0.375 * link9_com_z_rate * link9_com_z_rate
             + 0.00108 * link9_omega_z * link9_omega_z,
-        6.867 * link10_z - 0.06867 * link10_rot_zx - 1.71675 * link10_rot_zz
-            - 5.25816 * link1_rot_yy - 0.1103625 * link1_rot_yz - 0.004905 * link2_rot_zx
-            - 1.83447 * link2_rot_zz - 0.0024525 * link3_rot_zy - 1.85409 * link3_rot_zz
-            + 10.3005 * link3_z - 0.004905 * link4_rot_zx - 1.8639 * link4_rot_zz
-            + 9.81 * link4_z + 0.0024525 * link5_rot_zy - 1.8639 * link5_rot_zz
-            + 9.3195 * link5_z - 0.004905 * link6_rot_zx - 1.85409 * link6_rot_zz
-            + 8.829 * link6_z + 0.0809325 * link7_rot_zy - 1.83447 * link7_rot_zz
-            + 8.3385 * link7_z - 0.004905 * link8_rot_zx - 1.80504 * link8_rot_zz
-            + 7.848 * link8_z - 0.0024525 * link9_rot_zy - 1.7658 * link9_rot_zz
-            + 7.3575 * link9_z,
+        p.g
+            * (0.7 * link10_z - 0.007 * link10_rot_zx - 0.175 * link10_rot_zz
+                - 0.536 * link1_rot_yy - 0.01125 * link1_rot_yz - 0.0005 * link2_rot_zx
+                - 0.187 * link2_rot_zz - 0.00025 * link3_rot_zy - 0.189 * link3_rot_zz
+                + 1.05 * link3_z - 0.0005 * link4_rot_zx - 0.19 * link4_rot_zz + link4_z
+                + 0.00025 * link5_rot_zy - 0.19 * link5_rot_zz + 0.95 * link5_z
+                - 0.0005 * link6_rot_zx - 0.189 * link6_rot_zz + 0.9 * link6_z
+                + 0.00825 * link7_rot_zy - 0.187 * link7_rot_zz + 0.85 * link7_z
+                - 0.0005 * link8_rot_zx - 0.184 * link8_rot_zz + 0.8 * link8_z
+                - 0.00025 * link9_rot_zy - 0.18 * link9_rot_zz + 0.75 * link9_z),
     ]
 }
 

@@ -306,9 +306,12 @@ jacobian_tests!(
     reference,
     rolling_disc,
     sensitivity_probe,
+    spatial_chain10,
     spatial_double_pendulum,
+    spatial_double_pendulum_expanded,
     spatial_slider_arm,
     spring_pendulum,
+    tennis_racket,
 );
 
 /// design in the forward excursion of a frontal crash, which brings the knees to the bolster

@@ -1,13 +1,21 @@
-//! The spatial models against closed forms and conservation laws: the heavy symmetric top
-//! (`model-spec/heavy_top.yaml`) started in steady precession keeps its nutation and precesses at
-//! the closed form's rate, for both roots (slow and fast precession), and a start off that rate
-//! nutates; the conservative spatial models (the top, the spatial double pendulum with its
-//! spring) keep T + V over 1 s of Dormand-Prince.
+//! The spatial models against closed forms, conservation laws and each other: the heavy
+//! symmetric top (`model-spec/heavy_top.yaml`) started in steady precession keeps its nutation
+//! and precesses at the closed form's rate, for both roots (slow and fast precession), and a
+//! start off that rate nutates; the conservative spatial models (the top, the spatial double
+//! pendulum with its spring, the ten-link chain) keep T + V over 1 s of Dormand-Prince; the
+//! recursive formulation of the double pendulum gives the expanded one's equations; and a free
+//! body spun about its intermediate axis (`tennis_racket`) flips over while T and its angular
+//! momentum in ground axes stay constant.
 
 mod common;
 
+use common::{defaults, max_abs, max_abs_diff, random_point, sampling, Rng};
+use nalgebra::{DMatrix, DVector};
 use occupant_generated::heavy_top::HeavyTop;
+use occupant_generated::spatial_chain10::SpatialChain10;
 use occupant_generated::spatial_double_pendulum::SpatialDoublePendulum;
+use occupant_generated::spatial_double_pendulum_expanded::SpatialDoublePendulumExpanded;
+use occupant_generated::tennis_racket::TennisRacket;
 use occupant_generated::Model;
 use occupant_runtime::{
     simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Method, SimulationSettings, System,
@@ -28,17 +36,26 @@ fn parameter(model: &dyn Model, name: &str) -> f64 {
     p.unwrap_or_else(|| panic!("no parameter {name}")).default
 }
 
+/// The spec's initial positions and velocities.
+fn initial_state(model: &dyn Model) -> (Vec<f64>, Vec<f64>) {
+    let c = model.info().coordinates;
+    (
+        c.iter().map(|c| c.initial_position).collect(),
+        c.iter().map(|c| c.initial_velocity).collect(),
+    )
+}
+
 fn coordinate(model: &dyn Model, name: &str) -> usize {
     let c = model.info().coordinates.iter().position(|c| c.name == name);
     c.unwrap_or_else(|| panic!("no coordinate {name}"))
 }
 
-/// Dormand-Prince at tight tolerances from (q0, qd0), no inputs.
-fn run(model: &'static (dyn Model + Sync), q0: &[f64], qd0: &[f64]) -> Trajectory {
+/// `duration` s of Dormand-Prince at tight tolerances from (q0, qd0), no inputs.
+fn run(model: &'static (dyn Model + Sync), q0: &[f64], qd0: &[f64], duration: f64) -> Trajectory {
     let system = System::new(model);
     let inputs = ConstantInputs::new(system.info(), Vec::new()).unwrap();
     let settings = SimulationSettings {
-        duration: DURATION,
+        duration,
         output_interval: 0.01,
         method: Method::DormandPrince(DormandPrince {
             rtol: 1e-13,
@@ -72,7 +89,7 @@ fn precession(theta: f64, w3: f64, omega: f64) -> (f64, f64, f64) {
     q0[nutation] = theta;
     qd0[psi] = omega;
     qd0[spin] = w3 - omega * theta.cos();
-    let run = run(model, &q0, &qd0);
+    let run = run(model, &q0, &qd0, DURATION);
     let (mut drift, mut rate) = (0.0f64, 0.0f64);
     for k in 0..run.len() {
         drift = drift.max((run.q(k)[nutation] - theta).abs());
@@ -116,20 +133,12 @@ fn heavy_top_precesses_steadily_at_the_closed_form_rate() {
 
 #[test]
 fn conservative_spatial_models_keep_their_energy() {
-    let models: [&'static (dyn Model + Sync); 2] = [&HeavyTop, &SpatialDoublePendulum];
+    let models: [&'static (dyn Model + Sync); 3] =
+        [&HeavyTop, &SpatialDoublePendulum, &SpatialChain10];
     for model in models {
         let info = model.info();
-        let q0: Vec<f64> = info
-            .coordinates
-            .iter()
-            .map(|c| c.initial_position)
-            .collect();
-        let qd0: Vec<f64> = info
-            .coordinates
-            .iter()
-            .map(|c| c.initial_velocity)
-            .collect();
-        let run = run(model, &q0, &qd0);
+        let (q0, qd0) = initial_state(model);
+        let run = run(model, &q0, &qd0, DURATION);
         let energy = run.energy();
         let total = |e: &[f64; 2]| e[0] + e[1];
         let e0 = total(&energy[0]);
@@ -150,4 +159,184 @@ fn conservative_spatial_models_keep_their_energy() {
         assert!(swing > 1e-3 * scale, "{}: the motion is trivial", info.name);
         assert!(drift <= CONSERVED, "{}: energy drift {drift:e}", info.name);
     }
+}
+
+/// States at which the two formulations are compared.
+const FORMULATION_STATES: usize = 200;
+/// The two formulations agree to this, relative to the largest entry of each array (rounding:
+/// they sum the same terms in different orders).
+const SAME_EQUATIONS: f64 = 1e-12;
+
+/// The recursive formulation (Kane's k) against the expanded one (Lagrange's general form) of
+/// the same spec, `spatial_double_pendulum` and its twin `spatial_double_pendulum_expanded`, at
+/// random states: M, f = k + Q_nc, qdd = M^-1 f, the force Jacobians, d(M a)/dq, the outputs
+/// and the energies.
+#[test]
+fn recursive_and_expanded_formulations_agree() {
+    let (recursive, expanded): (&dyn Model, &dyn Model) =
+        (&SpatialDoublePendulum, &SpatialDoublePendulumExpanded);
+    let info = recursive.info();
+    let nq = info.nq();
+    let p = defaults(recursive);
+    assert_eq!(p, defaults(expanded), "the twins' parameters differ");
+    let s = sampling(info);
+    let mut rng = Rng::new(2401);
+    let mut worst: Vec<(&str, f64)> = Vec::new();
+    for _ in 0..FORMULATION_STATES {
+        let x = random_point(info, &s, &mut rng);
+        let [a, b] = [recursive, expanded].map(|model| {
+            let (mut m, mut f) = (vec![0.0; nq * nq], vec![0.0; nq]);
+            model.dynamics(&p, &x.q, &x.qd, &x.u, &mut m, &mut f);
+            let mass = DMatrix::from_row_slice(nq, nq, &m);
+            let qdd = mass
+                .cholesky()
+                .expect("M is positive definite")
+                .solve(&DVector::from_column_slice(&f));
+            let (mut df_dq, mut df_dqd, mut df_du) =
+                (vec![0.0; nq * nq], vec![0.0; nq * nq], vec![]);
+            model.force_jacobians(&p, &x.q, &x.qd, &x.u, &mut df_dq, &mut df_dqd, &mut df_du);
+            let mut dma_dq = vec![0.0; nq * nq];
+            model.mass_matrix_derivative(&p, &x.q, &x.qdd, &mut dma_dq);
+            let mut y = vec![0.0; info.ny()];
+            model.outputs(&p, &x.q, &x.qd, &x.qdd, &x.u, &mut y);
+            let energy = model.energy(&p, &x.q, &x.qd).to_vec();
+            [
+                ("M", m),
+                ("f", f),
+                ("qdd", qdd.as_slice().to_vec()),
+                ("df_dq", df_dq),
+                ("df_dqd", df_dqd),
+                ("dMa_dq", dma_dq),
+                ("outputs", y),
+                ("energy", energy),
+            ]
+        });
+        for (k, ((name, ours), (_, theirs))) in a.iter().zip(&b).enumerate() {
+            let difference = max_abs_diff(ours, theirs) / max_abs(theirs);
+            assert!(
+                difference <= SAME_EQUATIONS,
+                "{name} of the recursive formulation differs from the expanded one's by {difference:e} (relative) at q = {:?}, qd = {:?}",
+                x.q,
+                x.qd
+            );
+            match worst.get_mut(k) {
+                Some((_, w)) => *w = w.max(difference),
+                None => worst.push((name, difference)),
+            }
+        }
+    }
+    let shown: Vec<String> = worst.iter().map(|(n, w)| format!("{n} {w:.1e}")).collect();
+    println!(
+        "spatial_double_pendulum, recursive against expanded at {FORMULATION_STATES} states (max relative): {}",
+        shown.join(", ")
+    );
+}
+
+/// The twins' specs are one model: equal but for the header comments, `name` and
+/// `formulation`.
+#[test]
+fn the_expanded_twin_is_the_same_spec() {
+    let body = |file: &str| -> Vec<String> {
+        let path = format!("{}/../../model-spec/{file}", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        text.lines()
+            .filter(|l| {
+                !(l.starts_with('#') || l.starts_with("name:") || l.starts_with("formulation:"))
+            })
+            .map(str::to_owned)
+            .collect()
+    };
+    let recursive = body("spatial_double_pendulum.yaml");
+    assert!(recursive.len() > 40, "the spec was not read");
+    assert_eq!(
+        recursive,
+        body("spatial_double_pendulum_expanded.yaml"),
+        "spatial_double_pendulum_expanded.yaml is no longer spatial_double_pendulum.yaml in the expanded formulation"
+    );
+}
+
+/// The box's flips are watched over this long, s (the first comes after about 0.8 s).
+const FLIPPING: f64 = 3.0;
+
+/// The tennis-racket theorem: `tennis_racket` spun at 10 rad/s about its intermediate axis
+/// (body y) with 0.1 rad/s about the other two flips over, the body-axes rate about y reversing
+/// to nearly its opposite, while T and the angular momentum in ground axes, `L = R I omega`,
+/// stay within 1e-9 (relative) of their starts over 3 s of Dormand-Prince. R and omega (body
+/// axes) are read from the model's outputs: R's columns are the positions of the points one
+/// metre along the body axes less the centre's, and omega's components the body-axes velocities
+/// of those points relative to the centre's (`omega x e_y` has z component omega_x, ...). I is
+/// the box's closed form, `m (b^2 + c^2) / 12`, ....
+#[test]
+fn tennis_racket_flips_keeping_its_energy_and_angular_momentum() {
+    let model: &'static (dyn Model + Sync) = &TennisRacket;
+    let info = model.info();
+    let [m, a, b, c] = ["m_box", "a_box", "b_box", "c_box"].map(|n| parameter(model, n));
+    let inertia = [b * b + c * c, a * a + c * c, a * a + b * b].map(|s| m * s / 12.0);
+    let output = |name: &str| {
+        info.outputs
+            .iter()
+            .position(|o| o.name == name)
+            .unwrap_or_else(|| panic!("no output {name}"))
+    };
+    let at = |names: [&str; 3]| names.map(output);
+    let centre = at(["com_x", "com_y", "com_z"]);
+    let axes = [
+        at(["ex_x", "ex_y", "ex_z"]),
+        at(["ey_x", "ey_y", "ey_z"]),
+        at(["ez_x", "ez_y", "ez_z"]),
+    ];
+    let [vx, vy, vz] = ["com_v_body_x", "com_v_body_y", "com_v_body_z"].map(output);
+    let [ey_vz, ez_vx, ex_vy] = ["ey_v_body_z", "ez_v_body_x", "ex_v_body_y"].map(output);
+    // (omega in body axes, L in ground axes, I omega in body axes) at a sample's outputs.
+    let state = |y: &[f64]| {
+        let omega = [y[ey_vz] - y[vz], y[ez_vx] - y[vx], y[ex_vy] - y[vy]];
+        let momentum: [f64; 3] = [0, 1, 2].map(|k| inertia[k] * omega[k]);
+        let column = |k: usize| [0, 1, 2].map(|i| y[axes[k][i]] - y[centre[i]]);
+        let r = [column(0), column(1), column(2)];
+        let ground = [0, 1, 2].map(|i| (0..3).map(|k| r[k][i] * momentum[k]).sum::<f64>());
+        (omega, ground, momentum)
+    };
+    let (q0, qd0) = initial_state(model);
+    let run = run(model, &q0, &qd0, FLIPPING);
+    let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let (omega0, l0, body0) = state(run.outputs(0));
+    let t0 = run.energy()[0][0];
+    let (mut lowest, mut first_reversal) = (f64::INFINITY, None);
+    let (mut drift_l, mut drift_t, mut turned) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 0..run.len() {
+        let (omega, l, body) = state(run.outputs(k));
+        lowest = lowest.min(omega[1]);
+        if omega[1] < 0.0 && first_reversal.is_none() {
+            first_reversal = Some(run.times()[k]);
+        }
+        let difference = [0, 1, 2].map(|i| l[i] - l0[i]);
+        drift_l = drift_l.max(norm(&difference) / norm(&l0));
+        drift_t = drift_t.max((run.energy()[k][0] - t0).abs() / t0);
+        let moved = [0, 1, 2].map(|i| body[i] - body0[i]);
+        turned = turned.max(norm(&moved) / norm(&body0));
+    }
+    println!(
+        "tennis_racket over {FLIPPING} s: omega_y from {:.3} to {lowest:.3} rad/s, first reversal at {first_reversal:?} s; |L - L0| / |L0| <= {drift_l:.1e}, |T - T0| / T0 <= {drift_t:.1e}; I omega in body axes moves by up to {turned:.2} |L0|",
+        omega0[1]
+    );
+    assert!(
+        (omega0[1] - 10.0).abs() < 1e-12,
+        "the outputs give omega_y = {} at the start, not the spec's 10 rad/s",
+        omega0[1]
+    );
+    assert!(
+        lowest < -0.9 * omega0[1],
+        "the intermediate-axis rate reached only {lowest} rad/s: no flip"
+    );
+    assert!(
+        first_reversal.is_some_and(|t| t > 0.3),
+        "omega_y reversed at {first_reversal:?} s, sooner than a slow instability can"
+    );
+    assert!(drift_l <= CONSERVED, "angular momentum drift {drift_l:e}");
+    assert!(drift_t <= CONSERVED, "kinetic energy drift {drift_t:e}");
+    // What is conserved is L in ground axes, not in the body's: there it reverses.
+    assert!(
+        turned > 1.5,
+        "I omega in body axes moved by only {turned} |L0|"
+    );
 }

@@ -527,7 +527,10 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         | "sensitivity_probe"
         | "heavy_top"
         | "spatial_double_pendulum"
-        | "spatial_slider_arm" => &[],
+        | "spatial_slider_arm"
+        | "spatial_chain10"
+        | "spatial_double_pendulum_expanded"
+        | "tennis_racket" => &[],
         other => panic!("model {other} is not classified in switch_outputs"),
     }
 }
