@@ -7,7 +7,8 @@
 //! `spatial_slider_arm` (a free joint, a revolute about a tilted axis with a spring and damper,
 //! a prismatic along a tilted axis) with everything; `spatial_chain10` (ten links on hinges
 //! about alternating axes) with everything, and its motion over 1 s from the spec's initial state
-//! (`occupant simulate`, Dormand-Prince at rtol 1e-12) against MuJoCo's RK4 at a 0.1 ms step. A
+//! (`occupant simulate`, Dormand-Prince at rtol 1e-12) against MuJoCo's RK4 at a 0.1 ms step;
+//! `universal_pendulum` (two universal joints, each two hinges in one body) with everything. A
 //! spoiled parameter (the bungee on, the hinge's spring off, gravity changed) must make the
 //! accelerations differ, so the comparison sees the forces.
 //! MuJoCo comes from PyPI (tests/python-requirements.txt) in tests/run's environment.
@@ -204,6 +205,18 @@ fn spatial_chain10_matches_mujoco() {
     compare(&Comparison {
         model: "spatial_chain10",
         coordinates: 10,
+        site: "tip",
+        point: ["tip_x", "tip_y", "tip_z"],
+        parameters: json!({}),
+        spoiled: json!({"g": 9.0}),
+    });
+}
+
+#[test]
+fn universal_pendulum_matches_mujoco() {
+    compare(&Comparison {
+        model: "universal_pendulum",
+        coordinates: 4,
         site: "tip",
         point: ["tip_x", "tip_y", "tip_z"],
         parameters: json!({}),

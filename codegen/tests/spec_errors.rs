@@ -1419,6 +1419,64 @@ fn spatial_joints_need_a_spatial_model() {
     rejects(&t, loc, "joints[0].type", &["free"]);
 }
 
+/// A universal joint: two perpendicular axes, its coordinates `{joint}_r1`, `{joint}_r2`;
+/// refused with a missing, a single or an oblique axis, in a planar model, and `axes` on
+/// another kind.
+#[test]
+fn universal_joints_are_checked() {
+    let universal = "    type: universal\n    axes: [[1, 1, 0], [-1, 1, 1]]\n";
+    let t = spatial(&[("    type: revolute\n    axis: [1, 1, 0]\n", universal)]);
+    let s = parse(&t).expect("a universal joint with perpendicular axes is valid");
+    let names: Vec<&str> = s.coordinates.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(&names[3..], ["wrist_r1", "wrist_r2"]);
+
+    let oblique = spatial(&[(
+        "    type: revolute\n    axis: [1, 1, 0]\n",
+        "    type: universal\n    axes: [[1, 1, 0], [0, 1, 1]]\n",
+    )]);
+    let loc = at(&oblique, "[[1, 1, 0], [0, 1, 1]]", "[0, 1, 1]");
+    rejects(
+        &oblique,
+        loc,
+        "joints[1].axes[1]",
+        &["perpendicular", "cosine"],
+    );
+    let single = spatial(&[(
+        "    type: revolute\n    axis: [1, 1, 0]\n",
+        "    type: universal\n    axes: [[1, 1, 0]]\n",
+    )]);
+    let loc = at(&single, "axes: [[1, 1, 0]]", "[[");
+    rejects(&single, loc, "joints[1].axes", &["two axes, got 1"]);
+    let missing = spatial(&[
+        ("    axis: [1, 1, 0]\n", ""),
+        ("type: revolute", "type: universal"),
+    ]);
+    let loc = at(&missing, "- name: wrist", "name");
+    rejects(
+        &missing,
+        loc,
+        "joints[1].axes",
+        &["axes: [[1, 0, 0], [0, 1, 0]]"],
+    );
+    let on_a_revolute = spatial(&[(
+        "    axis: [1, 1, 0]\n",
+        "    axis: [1, 1, 0]\n    axes: [[1, 0, 0], [0, 1, 0]]\n",
+    )]);
+    let loc = at(&on_a_revolute, "axes: [[1, 0, 0]", "[[");
+    rejects(
+        &on_a_revolute,
+        loc,
+        "joints[1].axes",
+        &["only a universal joint"],
+    );
+    let planar = variant(&[(
+        "    type: planar\n",
+        "    type: universal\n    axes: [[1, 0, 0], [0, 1, 0]]\n",
+    )]);
+    let loc = at(&planar, "type: universal", "universal");
+    rejects(&planar, loc, "joints[2].type", &["space: spatial"]);
+}
+
 #[test]
 fn a_spatial_model_may_be_recursive() {
     let t = spatial(&[("outputs:", "formulation: recursive\noutputs:")]);

@@ -175,7 +175,7 @@ fn angle(spec: &Spec, body: usize) -> f64 {
             JointKind::Revolute { .. } => spec.coordinates[joint.coordinates[0]].initial_position,
             JointKind::Planar => spec.coordinates[joint.coordinates[2]].initial_position,
             JointKind::Prismatic { .. } => 0.0,
-            JointKind::Spherical { .. } | JointKind::Free { .. } => {
+            JointKind::Spherical { .. } | JointKind::Free { .. } | JointKind::Universal { .. } => {
                 unreachable!("a planar body's angle: spherical and free joints are spatial")
             }
         };
@@ -321,6 +321,20 @@ fn coordinate(spec: &Spec, c: usize) -> String {
             joint.name,
             vector(&values(spec, axis))
         ),
+        JointKind::Universal { axes } => {
+            let which = joint.coordinates.iter().position(|&k| k == c).unwrap_or(0);
+            let whose = if which == 0 {
+                format!("{parent}'s axes")
+            } else {
+                "the axes the first rotation turned".to_owned()
+            };
+            format!(
+                "rotation {} of {child} relative to {parent} at the universal joint {} (rad):                  about the axis {} in {whose}, positive right-handed",
+                which + 1,
+                joint.name,
+                vector(&values(spec, &axes[which]))
+            )
+        }
         JointKind::Spherical { sequence } | JointKind::Free { sequence } => {
             let which = joint.coordinates.iter().position(|&k| k == c).unwrap_or(0);
             let letters: String = sequence.iter().map(|&a| ['x', 'y', 'z'][a]).collect();

@@ -181,6 +181,10 @@ pub enum JointKind {
     Spherical { sequence: [usize; 3] },
     /// Spatial: three translations along the parent's axes, then a [`JointKind::Spherical`].
     Free { sequence: [usize; 3] },
+    /// Spatial: a universal (Hooke's) joint, two rotations about perpendicular unit axes, the
+    /// first in the parent's axes, the second in the frame the first turned:
+    /// `R = E(a1, q1) E(a2, q2)`.
+    Universal { axes: [Vector; 2] },
 }
 
 impl JointKind {
@@ -192,6 +196,7 @@ impl JointKind {
             JointKind::Planar => "planar",
             JointKind::Spherical { .. } => "spherical",
             JointKind::Free { .. } => "free",
+            JointKind::Universal { .. } => "universal",
         }
     }
 }

@@ -33,7 +33,7 @@ fn frames(spec: &Spec) -> Vec<(f64, [f64; 2])> {
                 hinge = add(hinge, [q[joint.coordinates[0]], q[joint.coordinates[1]]]);
                 q[joint.coordinates[2]]
             }
-            JointKind::Spherical { .. } | JointKind::Free { .. } => {
+            JointKind::Spherical { .. } | JointKind::Free { .. } | JointKind::Universal { .. } => {
                 unreachable!("validated: spherical and free joints are spatial")
             }
         };
@@ -93,6 +93,14 @@ fn spatial_frames(spec: &Spec) -> Vec<(Matrix, [f64; 3])> {
             JointKind::Free { sequence } => (
                 successive(sequence, &q[c[3]..]),
                 [q[c[0]], q[c[1]], q[c[2]]],
+                [0.0; 3],
+            ),
+            JointKind::Universal { axes } => (
+                product(
+                    &about(vector(&axes[0]), q[c[0]]),
+                    &about(vector(&axes[1]), q[c[1]]),
+                ),
+                [0.0; 3],
                 [0.0; 3],
             ),
             JointKind::Planar => unreachable!("validated: a planar joint is planar"),

@@ -312,6 +312,7 @@ pub enum JointTypeRaw {
     Planar,
     Spherical,
     Free,
+    Universal,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -342,6 +343,8 @@ pub struct RawJoint {
     pub axis_frame: Option<Spanned<AxisFrameRaw>>,
     /// The rotation sequence of a spherical or free joint (`zyx`).
     pub sequence: Option<Spanned<String>>,
+    /// The two perpendicular axes of a universal joint, `[[x, y, z], [x, y, z]]`.
+    pub axes: Option<Spanned<Vec<Pair>>>,
     pub coordinates: Option<Spanned<Vec<Name>>>,
     pub spring: Option<Spanned<RawSpringLaw>>,
     pub damping: Option<Value>,

@@ -114,7 +114,9 @@ impl Kinematics {
                     k.angles.push(Atom::var(s.q[c[2]]));
                     k.angles.len() - 1
                 }
-                JointKind::Spherical { .. } | JointKind::Free { .. } => {
+                JointKind::Spherical { .. }
+                | JointKind::Free { .. }
+                | JointKind::Universal { .. } => {
                     unreachable!("validated: spherical and free joints are spatial")
                 }
             };

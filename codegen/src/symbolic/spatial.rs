@@ -80,6 +80,15 @@ impl Spatial {
                     let (r, w) = successive(sequence, [q(3), q(4), q(5)], [v(3), v(4), v(5)]);
                     (r, w, [q(0), q(1), q(2)], zero())
                 }
+                JointKind::Universal { axes } => {
+                    // The cross turns about a1, the child about a2 in the cross's axes:
+                    // omega_j = E(a2, q2)^T a1 q1' + a2 q2'.
+                    let [a1, a2] = [three(&axes[0]), three(&axes[1])];
+                    let (first, second) = (about(&a1, &q(0)), about(&a2, &q(1)));
+                    let carried = apply(&transpose(&second), &a1.map(|x| x * v(0)));
+                    let omega = [0, 1, 2].map(|i| (&carried[i] + &(&a2[i] * v(1))).expand());
+                    (product(&first, &second), omega, zero(), zero())
+                }
                 JointKind::Planar => unreachable!("validated: a planar joint is planar"),
             };
             let name = &spec.bodies[joint.child].name;

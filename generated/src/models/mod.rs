@@ -19,6 +19,7 @@ pub mod spatial_double_pendulum_expanded;
 pub mod spatial_slider_arm;
 pub mod spring_pendulum;
 pub mod tennis_racket;
+pub mod universal_pendulum;
 
 /// Every generated model, in module-name order.
 pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
@@ -41,4 +42,5 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &spatial_slider_arm::SpatialSliderArm,
     &spring_pendulum::SpringPendulum,
     &tennis_racket::TennisRacket,
+    &universal_pendulum::UniversalPendulum,
 ];

@@ -312,6 +312,7 @@ jacobian_tests!(
     spatial_slider_arm,
     spring_pendulum,
     tennis_racket,
+    universal_pendulum,
 );
 
 /// design in the forward excursion of a frontal crash, which brings the knees to the bolster

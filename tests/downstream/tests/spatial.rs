@@ -2,10 +2,10 @@
 //! symmetric top (`model-spec/heavy_top.yaml`) started in steady precession keeps its nutation
 //! and precesses at the closed form's rate, for both roots (slow and fast precession), and a
 //! start off that rate nutates; the conservative spatial models (the top, the spatial double
-//! pendulum with its spring, the ten-link chain) keep T + V over 1 s of Dormand-Prince; the
-//! recursive formulation of the double pendulum gives the expanded one's equations; and a free
-//! body spun about its intermediate axis (`tennis_racket`) flips over while T and its angular
-//! momentum in ground axes stay constant.
+//! pendulum with its spring, the ten-link chain, the pendulum on universal joints) keep T + V
+//! over 1 s of Dormand-Prince; the recursive formulation of the double pendulum gives the
+//! expanded one's equations; and a free body spun about its intermediate axis
+//! (`tennis_racket`) flips over while T and its angular momentum in ground axes stay constant.
 
 mod common;
 
@@ -16,6 +16,7 @@ use occupant_generated::spatial_chain10::SpatialChain10;
 use occupant_generated::spatial_double_pendulum::SpatialDoublePendulum;
 use occupant_generated::spatial_double_pendulum_expanded::SpatialDoublePendulumExpanded;
 use occupant_generated::tennis_racket::TennisRacket;
+use occupant_generated::universal_pendulum::UniversalPendulum;
 use occupant_generated::Model;
 use occupant_runtime::{
     simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Method, SimulationSettings, System,
@@ -133,8 +134,12 @@ fn heavy_top_precesses_steadily_at_the_closed_form_rate() {
 
 #[test]
 fn conservative_spatial_models_keep_their_energy() {
-    let models: [&'static (dyn Model + Sync); 3] =
-        [&HeavyTop, &SpatialDoublePendulum, &SpatialChain10];
+    let models: [&'static (dyn Model + Sync); 4] = [
+        &HeavyTop,
+        &SpatialDoublePendulum,
+        &SpatialChain10,
+        &UniversalPendulum,
+    ];
     for model in models {
         let info = model.info();
         let (q0, qd0) = initial_state(model);

@@ -115,7 +115,8 @@ fn joint_location(
 
 /// The joint's kind: a prismatic joint has a non-zero axis (and in a planar model only it has
 /// one; in a spatial model a revolute joint has one too), a planar joint hangs from ground, a
-/// spherical or free joint (spatial only) has a rotation sequence.
+/// spherical or free joint (spatial only) has a rotation sequence, a universal joint (spatial
+/// only) two perpendicular axes.
 fn kind(
     v: &Validator,
     rj: &Spanned<raw::RawJoint>,
@@ -163,11 +164,13 @@ fn kind(
             }
             JointKind::Planar
         }
-        raw::JointTypeRaw::Spherical | raw::JointTypeRaw::Free if !spatial => {
+        raw::JointTypeRaw::Spherical | raw::JointTypeRaw::Free | raw::JointTypeRaw::Universal
+            if !spatial =>
+        {
             return Err(v.err(
                 jt.kind.referenced,
                 format!("{field}.type"),
-                "spherical and free joints move in space: declare `space: spatial` at the top of the spec",
+                "spherical, free and universal joints move in space: declare `space: spatial` at the top of the spec",
             ))
         }
         raw::JointTypeRaw::Spherical => JointKind::Spherical {
@@ -175,6 +178,9 @@ fn kind(
         },
         raw::JointTypeRaw::Free => JointKind::Free {
             sequence: sequence()?,
+        },
+        raw::JointTypeRaw::Universal => JointKind::Universal {
+            axes: universal_axes(v, rj, field)?,
         },
     };
     let has_axis = matches!(
@@ -189,6 +195,13 @@ fn kind(
         };
         return Err(v.err(axis.referenced, format!("{field}.axis"), message));
     }
+    if let (false, Some(given)) = (matches!(kind, JointKind::Universal { .. }), &jt.axes) {
+        return Err(v.err(
+            given.referenced,
+            format!("{field}.axes"),
+            "only a universal joint has `axes` (a revolute or prismatic joint has one `axis`)",
+        ));
+    }
     let has_sequence = matches!(kind, JointKind::Spherical { .. } | JointKind::Free { .. });
     if let (false, Some(given)) = (has_sequence, &jt.sequence) {
         return Err(v.err(
@@ -198,6 +211,41 @@ fn kind(
         ));
     }
     Ok(kind)
+}
+
+/// A universal joint's two axes, each non-zero and normalized like a revolute's, perpendicular
+/// at the default parameters (to rounding): the joint's cross turns about the first in the
+/// parent's axes and the child about the second in the cross's.
+fn universal_axes(v: &Validator, rj: &Spanned<raw::RawJoint>, field: &str) -> Result<[Vector; 2]> {
+    let field = format!("{field}.axes");
+    let Some(given) = &rj.value.axes else {
+        return Err(v.err(
+            rj.referenced,
+            field,
+            "a universal joint needs its two perpendicular axes, e.g. `axes: [[1, 0, 0], [0, 1, 0]]` (the first in the parent's axes, the second in the frame the first turned)",
+        ));
+    };
+    let [first, second] = given.value.as_slice() else {
+        return Err(v.err(
+            given.referenced,
+            field,
+            format!("a universal joint has two axes, got {}", given.value.len()),
+        ));
+    };
+    let a = v.unit_direction(first, &format!("{field}[0]"))?;
+    let b = v.unit_direction(second, &format!("{field}[1]"))?;
+    let p = v.defaults();
+    let cosine: f64 = a.iter().zip(&b).map(|(x, y)| x.eval(&p) * y.eval(&p)).sum();
+    if cosine.abs() > 1e-9 {
+        return Err(v.err(
+            second.referenced,
+            format!("{field}[1]"),
+            format!(
+                "a universal joint's axes must be perpendicular, but the cosine of their angle is {cosine} at the default parameters"
+            ),
+        ));
+    }
+    Ok([a, b])
 }
 
 /// The joint's coordinates, added to the spec's: their names (each claimed unless it is the
@@ -424,6 +472,9 @@ fn default_coordinates(kind: &JointKind, joint: &str) -> Vec<(String, Coordinate
             (format!("{joint}_pitch"), CoordinateKind::Rotation),
         ],
         JointKind::Spherical { sequence } => rotations(joint, sequence),
+        JointKind::Universal { .. } => (1..=2)
+            .map(|k| (format!("{joint}_r{k}"), CoordinateKind::Rotation))
+            .collect(),
         JointKind::Free { sequence } => {
             let mut out: Vec<(String, CoordinateKind)> = ["x", "y", "z"]
                 .iter()

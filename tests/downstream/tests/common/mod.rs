@@ -530,7 +530,8 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         | "spatial_slider_arm"
         | "spatial_chain10"
         | "spatial_double_pendulum_expanded"
-        | "tennis_racket" => &[],
+        | "tennis_racket"
+        | "universal_pendulum" => &[],
         other => panic!("model {other} is not classified in switch_outputs"),
     }
 }
