@@ -19,7 +19,7 @@ use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{columns, occupant, occupant_into, scratch, stderr};
+use common::{occupant, scratch, simulate_tight};
 use serde_json::{json, Value};
 
 /// The largest difference allowed, relative to the largest entry of each array.
@@ -234,24 +234,11 @@ const TRAJECTORY_TOLERANCE: f64 = 1e-10;
 /// coordinates that `occupant simulate` records every 0.1 s against MuJoCo's RK4 at 0.1 ms.
 #[test]
 fn spatial_chain10_moves_as_in_mujoco() {
-    let dir = scratch("mujoco_trajectory_spatial_chain10");
-    let out = dir.join("run.csv");
-    let args = [
-        "simulate",
-        "--model",
+    let (header, rows) = simulate_tight(
+        "mujoco_trajectory_spatial_chain10",
         "spatial_chain10",
-        "--duration",
-        "1",
-        "--output-interval",
-        "0.1",
-        "--rtol",
-        "1e-12",
-        "--atol",
-        "1e-12",
-    ];
-    let run = occupant_into(&args, &out);
-    assert!(run.status.success(), "{}", stderr(&run));
-    let (header, rows) = columns(&std::fs::read_to_string(&out).unwrap());
+        &["--output-interval", "0.1"],
+    );
     let names: Vec<String> = (1..=10).map(|i| format!("hinge{i}")).collect();
     let index = |name: &str| {
         header
@@ -272,7 +259,7 @@ fn spatial_chain10_moves_as_in_mujoco() {
         (times[times.len() - 1] - 1.0).abs() < 1e-12 && times.len() == 11,
         "simulate recorded {times:?}"
     );
-    let file = dir.join("run.json");
+    let file = scratch("mujoco_rk4_spatial_chain10").join("run.json");
     let start =
         json!({"coordinates": names, "q": q[0], "qd": qd, "step": RK4_STEP, "times": times});
     std::fs::write(&file, start.to_string()).unwrap();

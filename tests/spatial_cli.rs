@@ -7,26 +7,11 @@
 
 mod common;
 
-use common::{columns, occupant, occupant_into, scratch, stderr};
+use common::{occupant, scratch, simulate_tight, stderr};
 
 /// The trajectory `simulate --model model` writes, 1 s of Dormand-Prince at rtol 1e-12.
 fn simulate(model: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let dir = scratch(&format!("spatial_cli_{model}"));
-    let out = dir.join("run.csv");
-    let args = [
-        "simulate",
-        "--model",
-        model,
-        "--duration",
-        "1",
-        "--rtol",
-        "1e-12",
-        "--atol",
-        "1e-12",
-    ];
-    let run = occupant_into(&args, &out);
-    assert!(run.status.success(), "{}", stderr(&run));
-    columns(&std::fs::read_to_string(&out).unwrap())
+    simulate_tight(&format!("spatial_cli_{model}"), model, &[])
 }
 
 fn column(header: &[String], name: &str) -> usize {

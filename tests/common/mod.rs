@@ -1,5 +1,6 @@
-//! What the CLI tests share: a scratch directory of their own under the target directory, and
-//! the `occupant` binary run from the project root (so that `model-spec/...` paths resolve).
+//! What the CLI tests share: a scratch directory of their own under the target directory, the
+//! `occupant` binary run from the project root (so that `model-spec/...` paths resolve), and the
+//! columns of the CSV files `simulate` writes.
 // Each test target uses the part it needs.
 #![allow(dead_code)]
 
@@ -61,4 +62,25 @@ pub fn columns(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
     (header, rows)
+}
+
+/// The trajectory that `simulate --model model` writes into the scratch directory `dir`: 1 s of
+/// Dormand-Prince at rtol 1e-12 (and `extra` arguments), as [`columns`].
+pub fn simulate_tight(dir: &str, model: &str, extra: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
+    let out = scratch(dir).join("run.csv");
+    let mut args = vec![
+        "simulate",
+        "--model",
+        model,
+        "--duration",
+        "1",
+        "--rtol",
+        "1e-12",
+        "--atol",
+        "1e-12",
+    ];
+    args.extend_from_slice(extra);
+    let run = occupant_into(&args, &out);
+    assert!(run.status.success(), "{}", stderr(&run));
+    columns(&std::fs::read_to_string(&out).unwrap())
 }

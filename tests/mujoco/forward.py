@@ -13,6 +13,7 @@ import sys
 
 import mujoco
 import numpy as np
+from state import set_state
 
 
 def main():
@@ -23,14 +24,7 @@ def main():
     data = mujoco.MjData(model)
     results = []
     for state in states:
-        joints = [model.joint(name) for name in state["coordinates"]]
-        qpos = [int(j.qposadr[0]) for j in joints]
-        dof = [int(j.dofadr[0]) for j in joints]
-        if sorted(dof) != list(range(model.nv)) or model.nq != model.nv:
-            raise SystemExit("the coordinates must be the model's joints, each once")
-        data.qpos[qpos] = state["q"]
-        data.qvel[dof] = state["qd"]
-        mujoco.mj_forward(model, data)
+        _, dof = set_state(model, data, state["coordinates"], state["q"], state["qd"])
         full = np.zeros((model.nv, model.nv))
         mujoco.mj_fullM(model, data, full)
         results.append(

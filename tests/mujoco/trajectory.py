@@ -11,6 +11,7 @@ import json
 import sys
 
 import mujoco
+from state import set_state
 
 
 def main():
@@ -20,14 +21,7 @@ def main():
     model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
     model.opt.timestep = run["step"]
     data = mujoco.MjData(model)
-    joints = [model.joint(name) for name in run["coordinates"]]
-    qpos = [int(j.qposadr[0]) for j in joints]
-    dof = [int(j.dofadr[0]) for j in joints]
-    if sorted(dof) != list(range(model.nv)) or model.nq != model.nv:
-        raise SystemExit("the coordinates must be the model's joints, each once")
-    data.qpos[qpos] = run["q"]
-    data.qvel[dof] = run["qd"]
-    mujoco.mj_forward(model, data)
+    qpos, _ = set_state(model, data, run["coordinates"], run["q"], run["qd"])
     steps = 0
     positions = []
     for t in run["times"]:

@@ -156,7 +156,9 @@ pub enum Formulation {
     /// compact for a few bodies, growing as about n^4 for a chain of n.
     Expanded,
     /// Each frame's cos and sin and each body's origin an intermediate defined from its parent's,
-    /// velocities and their derivatives by the chain rule: about n^3 for a chain of n.
+    /// velocities and their derivatives by the chain rule, and k in Kane's form (spatial models,
+    /// whose frames are intermediates in both formulations, differ in k alone): about n^3 for a
+    /// chain of n.
     Recursive,
 }
 

@@ -10,7 +10,8 @@
 //! child's axes. Revolute: `R_j` the rotation by q about the unit axis a (Rodrigues),
 //! `omega_j = a q'`. Spherical with sequence (a, b, c): `R_j = E_a(q1) E_b(q2) E_c(q3)`,
 //! `omega_j = E_c^T E_b^T e_a q1' + E_c^T e_b q2' + e_c q3'`. Free: three translations `d`, then
-//! a spherical. Prismatic: `R_j = I`, `d = a s` (or `g = a s`).
+//! a spherical. Universal about the unit axes (a1, a2): `R_j = E(a1, q1) E(a2, q2)`,
+//! `omega_j = E(a2, q2)^T a1 q1' + a2 q2'`. Prismatic: `R_j = I`, `d = a s` (or `g = a s`).
 
 use symbolica::prelude::*;
 
