@@ -156,7 +156,9 @@ pub enum Formulation {
     /// compact for a few bodies, growing as about n^4 for a chain of n.
     Expanded,
     /// Each frame's cos and sin and each body's origin an intermediate defined from its parent's,
-    /// velocities and their derivatives by the chain rule: about n^3 for a chain of n.
+    /// velocities and their derivatives by the chain rule, and k in Kane's form (spatial models,
+    /// whose frames are intermediates in both formulations, differ in k alone): about n^3 for a
+    /// chain of n.
     Recursive,
 }
 
@@ -181,6 +183,10 @@ pub enum JointKind {
     Spherical { sequence: [usize; 3] },
     /// Spatial: three translations along the parent's axes, then a [`JointKind::Spherical`].
     Free { sequence: [usize; 3] },
+    /// Spatial: a universal (Hooke's) joint, two rotations about perpendicular unit axes, the
+    /// first in the parent's axes, the second in the frame the first turned:
+    /// `R = E(a1, q1) E(a2, q2)`.
+    Universal { axes: [Vector; 2] },
 }
 
 impl JointKind {
@@ -192,6 +198,7 @@ impl JointKind {
             JointKind::Planar => "planar",
             JointKind::Spherical { .. } => "spherical",
             JointKind::Free { .. } => "free",
+            JointKind::Universal { .. } => "universal",
         }
     }
 }

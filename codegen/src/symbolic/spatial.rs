@@ -10,7 +10,8 @@
 //! child's axes. Revolute: `R_j` the rotation by q about the unit axis a (Rodrigues),
 //! `omega_j = a q'`. Spherical with sequence (a, b, c): `R_j = E_a(q1) E_b(q2) E_c(q3)`,
 //! `omega_j = E_c^T E_b^T e_a q1' + E_c^T e_b q2' + e_c q3'`. Free: three translations `d`, then
-//! a spherical. Prismatic: `R_j = I`, `d = a s` (or `g = a s`).
+//! a spherical. Universal about the unit axes (a1, a2): `R_j = E(a1, q1) E(a2, q2)`,
+//! `omega_j = E(a2, q2)^T a1 q1' + a2 q2'`. Prismatic: `R_j = I`, `d = a s` (or `g = a s`).
 
 use symbolica::prelude::*;
 
@@ -79,6 +80,15 @@ impl Spatial {
                 JointKind::Free { sequence } => {
                     let (r, w) = successive(sequence, [q(3), q(4), q(5)], [v(3), v(4), v(5)]);
                     (r, w, [q(0), q(1), q(2)], zero())
+                }
+                JointKind::Universal { axes } => {
+                    // The cross turns about a1, the child about a2 in the cross's axes:
+                    // omega_j = E(a2, q2)^T a1 q1' + a2 q2'.
+                    let [a1, a2] = [three(&axes[0]), three(&axes[1])];
+                    let (first, second) = (about(&a1, &q(0)), about(&a2, &q(1)));
+                    let carried = apply(&transpose(&second), &a1.map(|x| x * v(0)));
+                    let omega = [0, 1, 2].map(|i| (&carried[i] + &(&a2[i] * v(1))).expand());
+                    (product(&first, &second), omega, zero(), zero())
                 }
                 JointKind::Planar => unreachable!("validated: a planar joint is planar"),
             };
@@ -156,12 +166,16 @@ impl Placement for Spatial {
 
 /// `omega . (I omega)` for the tensor `[xx, yy, zz, xy, xz, yz]` in the axes of omega.
 pub fn rotational(inertia: &[Atom], omega: &[Atom]) -> Atom {
+    dot(omega, &tensor_times(inertia, omega))
+}
+
+/// `I w` for the tensor `[xx, yy, zz, xy, xz, yz]` and a vector `w` in the same axes.
+pub fn tensor_times(inertia: &[Atom], w: &[Atom]) -> Vec<Atom> {
     let [xx, yy, zz, xy, xz, yz] = [0, 1, 2, 3, 4, 5].map(|k| &inertia[k]);
     let tensor = [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]];
-    let turned: Vec<Atom> = (0..3)
-        .map(|i| dot(&tensor[i].map(|x| x.clone()), omega))
-        .collect();
-    dot(omega, &turned)
+    (0..3)
+        .map(|i| dot(&tensor[i].map(|x| x.clone()), w))
+        .collect()
 }
 
 fn three(v: &[crate::spec::expr::Expr]) -> V3 {

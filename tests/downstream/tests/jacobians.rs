@@ -309,10 +309,14 @@ jacobian_tests!(
     rolling_ball,
     rolling_disc,
     sensitivity_probe,
+    spatial_chain10,
     spatial_double_pendulum,
+    spatial_double_pendulum_expanded,
     spatial_slider_arm,
     spring_pendulum,
+    tennis_racket,
     tumbling_ellipsoid,
+    universal_pendulum,
 );
 
 /// design in the forward excursion of a frontal crash, which brings the knees to the bolster

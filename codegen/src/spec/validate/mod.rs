@@ -41,9 +41,6 @@ pub fn validate(file: &Path, hash: String, raw: raw::RawSpec) -> Result<Spec> {
         None => v.zero_with_last(-9.81),
     };
     let mut s = Resolved::new(v, &raw, hash, gravity);
-    if space == Space::Spatial {
-        spatial::planar_only(&s.v, &raw)?;
-    }
     inputs::inputs(&mut s, &raw.inputs)?;
     inputs::field(&mut s, &raw.field, &raw.inputs)?;
     bodies::ground(&mut s, &raw.ground)?;

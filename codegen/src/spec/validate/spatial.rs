@@ -1,6 +1,5 @@
-//! What a spatial model (`space: spatial`) checks beyond a planar one: the sections that are
-//! planar only, the bodies' inertia tensors and the rotation sequences of spherical and free
-//! joints.
+//! What a spatial model (`space: spatial`) checks beyond a planar one: the bodies' inertia
+//! tensors and the rotation sequences of spherical and free joints.
 
 use serde_saphyr::Location as Loc;
 use serde_saphyr::Spanned;
@@ -8,20 +7,6 @@ use serde_saphyr::Spanned;
 use super::super::expr::Expr;
 use super::super::raw;
 use super::{Result, Validator};
-
-/// Refuses what a spatial model cannot have yet: the recursive formulation.
-pub(super) fn planar_only(v: &Validator, raw: &raw::RawSpec) -> Result<()> {
-    if let Some(f) = &raw.formulation {
-        if f.value == raw::FormulationRaw::Recursive {
-            return Err(v.err(
-                f.referenced,
-                "formulation",
-                "a spatial model is derived in the expanded formulation only (the recursive one is planar): leave `formulation` out or write `expanded`",
-            ));
-        }
-    }
-    Ok(())
-}
 
 /// A body's inertia tensor about its centre of mass in body axes, `[xx, yy, zz, xy, xz, yz]`
 /// (kg m^2, the matrix's entries), checked at the default parameters: positive definite and

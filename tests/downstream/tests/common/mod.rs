@@ -295,10 +295,12 @@ pub fn fd_step(x: f64) -> f64 {
 pub struct FdJacobian {
     /// rows x cols, row-major.
     pub jac: Vec<f64>,
-    /// Per entry, 10 eps max(|f_i(x + h e_j)|, |f_i(x - h e_j)|) / (2 h): ten times the rounding
-    /// error that the difference of two values of that size can carry (0 when the two values
-    /// are equal). It grows as 1/h, and a Jacobian error below it cannot be told from rounding
-    /// by finite differences.
+    /// Per entry, the larger of 10 eps max(|f_i(x + h e_j)|, |f_i(x - h e_j)|) / (2 h), ten times
+    /// the rounding error that the difference of two values of that size can carry (0 when the
+    /// two values are equal), and the difference between the central differences at steps h
+    /// and 2 h, which is where f_i is a small sum of larger terms (its rounding is then the
+    /// terms', not its own) and, for a smooth f_i, a quarter of the truncation error at 2 h. A
+    /// Jacobian error below it cannot be told from the differences' own error.
     pub noise: Vec<f64>,
     pub rows: usize,
     pub cols: usize,
@@ -315,23 +317,31 @@ pub fn central_jacobian(
     let mut noise = vec![0.0; rows * cols];
     let (mut fp, mut fm) = (vec![0.0; rows], vec![0.0; rows]);
     let mut xp = x.to_vec();
+    // The central difference of column j at step h, and the step actually taken (exact in
+    // floating point); fp and fm hold f(x +- h e_j).
+    let mut difference = |j: usize, h: f64, fp: &mut [f64], fm: &mut [f64]| {
+        xp[j] = x[j] + h;
+        f(&xp, fp);
+        xp[j] = x[j] - h;
+        f(&xp, fm);
+        xp[j] = x[j];
+        (x[j] + h) - (x[j] - h)
+    };
+    let (mut wide_p, mut wide_m) = (vec![0.0; rows], vec![0.0; rows]);
     for j in 0..cols {
         let h = fd_step(x[j]);
-        xp[j] = x[j] + h;
-        f(&xp, &mut fp);
-        xp[j] = x[j] - h;
-        f(&xp, &mut fm);
-        xp[j] = x[j];
-        // The step actually taken, exact in floating point.
-        let dx = (x[j] + h) - (x[j] - h);
+        let wide = difference(j, 2.0 * h, &mut wide_p, &mut wide_m);
+        let dx = difference(j, h, &mut fp, &mut fm);
         for i in 0..rows {
-            jac[i * cols + j] = (fp[i] - fm[i]) / dx;
+            let d = (fp[i] - fm[i]) / dx;
+            jac[i * cols + j] = d;
             // Equal values carry no rounding noise in their difference: the entry is then
             // compared with an exact zero.
             noise[i * cols + j] = if fp[i] == fm[i] {
                 0.0
             } else {
-                10.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / dx
+                let rounding = 10.0 * f64::EPSILON * fp[i].abs().max(fm[i].abs()) / dx;
+                rounding.max((d - (wide_p[i] - wide_m[i]) / wide).abs())
             };
         }
     }
@@ -533,7 +543,11 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         | "heavy_top"
         | "spatial_double_pendulum"
         | "spatial_slider_arm"
-        | "neck_bushing" => &[],
+        | "neck_bushing"
+        | "spatial_chain10"
+        | "spatial_double_pendulum_expanded"
+        | "tennis_racket"
+        | "universal_pendulum" => &[],
         "rolling_ball" | "tumbling_ellipsoid" => &["floor_force"],
         "belt_3d" => &["bob_span_tension", "anchor_span_tension"],
         other => panic!("model {other} is not classified in switch_outputs"),
