@@ -2,13 +2,14 @@
 # moments, no gravity, spun about its intermediate axis (body y) with a small rate about the
 # other two. The spin is unstable: every second or so the body flips over, the body-axes rate
 # about y reversing its sign, while T and the angular momentum in ground axes stay constant.
-# The body is a solid box (a book rather than a racket: a real racket is close to a flat plate,
-# I3 = I1 + I2, whose spin axis comes within 6 degrees of the zxz sequence's singular
-# configuration; the box's within 27). The angular momentum starts along ground z, the body's
-# y axis with it (nutation pi/2), and the body's z axis never comes closer to it than that, so
-# the motion stays clear of nutation 0 and pi. A validation model: tests/downstream/tests/spatial.rs
-# checks the flip and the conservation of T and of R I omega, reading R and omega from the
-# outputs (the points one metre along each body axis and their velocities in body axes).
+# The body is a solid box (a book rather than a racket). The angular momentum starts along
+# ground z with the body's y axis (nutation pi/2); during a flip the body's z axis (the largest
+# moment) comes within 27 degrees of it (over 3 s the nutation stays between 0.47 and 1.57 rad),
+# clear of the zxz sequence's singular nutations 0 and pi. A real racket is close to a flat
+# plate, I3 = I1 + I2, whose z axis would come within 6 degrees. A validation model:
+# tests/downstream/tests/spatial.rs checks the flip and the conservation of T and of R I omega,
+# reading R and omega from the outputs (the points one metre along each body axis and their
+# velocities in body axes).
 name: tennis_racket
 description: A free box spun about its intermediate axis, flipping over periodically.
 space: spatial

@@ -2,7 +2,7 @@
 // regenerate (`cargo run --release --features regenerate`).
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "c718a2e4d851472ebfe8d42038d58233d732e2875e6fcc2840cd356ec00c570e";
+pub const SPEC_HASH: &str = "75af51288bf586657fde53f522ab76c1bead0e8aa1e11c32d8e1623cfcccdec2";
 
 use crate::math::{cos, sin};
 
