@@ -8,7 +8,9 @@
 //! a prismatic along a tilted axis) with everything; `spatial_chain10` (ten links on hinges
 //! about alternating axes) with everything, and its motion over 1 s from the spec's initial state
 //! (`occupant simulate`, Dormand-Prince at rtol 1e-12) against MuJoCo's RK4 at a 0.1 ms step;
-//! `universal_pendulum` (two universal joints, each two hinges in one body) with everything. A
+//! `universal_pendulum` (two universal joints, each two hinges in one body) with everything;
+//! `tumbling_ellipsoid` in contact with its floor, the contact's force applied in MuJoCo at the
+//! support point (`tests/mujoco/contact.py`). A
 //! spoiled parameter (the bungee on, the hinge's spring off, gravity changed) must make the
 //! accelerations differ, so the comparison sees the forces.
 //! MuJoCo comes from PyPI (tests/python-requirements.txt) in tests/run's environment.
@@ -289,4 +291,83 @@ fn spatial_chain10_moves_as_in_mujoco() {
         "spatial_chain10 over 1 s against MuJoCo {version}'s RK4 at {RK4_STEP} s: q within {worst:.1e} rad (the hinges travel up to {travel:.2} rad)"
     );
     assert!(travel > 0.5, "the chain hardly moved ({travel} rad)");
+}
+
+/// The ellipsoid's floor contact against MuJoCo: at random states in contact (random
+/// orientations within 1.2 rad, the centre 0.03 to 0.15 m above the floor, which the ellipsoid
+/// reaches 0.05 to 0.15 m below it by its orientation, random velocities; states out of contact
+/// are drawn again), `eval`'s qdd and normal force against MuJoCo's qacc with the contact's force,
+/// evaluated by `tests/mujoco/contact.py` from MuJoCo's kinematics, applied at the support point:
+/// the generalized forces of the normal force and of the tangent-plane friction, and their sum
+/// with the inertial and gravitational ones, by another engine. Without friction the two must
+/// differ, so the comparison sees the friction.
+#[test]
+fn tumbling_ellipsoid_contact_matches_mujoco() {
+    let model = "tumbling_ellipsoid";
+    let dir = scratch("mujoco_contact");
+    let mut rng = Rng(0x5eed_c0de_e111_0001);
+    let (mut ours, mut states) = (Vec::new(), Vec::new());
+    while ours.len() < STATES {
+        let mut q: Vec<f64> = (0..6).map(|_| rng.uniform(1.2)).collect();
+        q[2] = 0.09 + rng.uniform(0.06);
+        let qd: Vec<f64> = (0..6).map(|_| rng.uniform(2.0)).collect();
+        let report = eval(&dir, model, &q, &qd, &json!({}));
+        if report["outputs"]["floor_force"].as_f64().unwrap() <= 0.0 {
+            continue;
+        }
+        states.push(json!({"coordinates": report["coordinates"], "q": q, "qd": qd}));
+        ours.push((report, q, qd));
+    }
+    let file = dir.join("states.json");
+    std::fs::write(&file, Value::Array(states).to_string()).unwrap();
+    let law = dir.join("law.json");
+    let parameter = |name: &str| ours[0].0["parameters"][name].as_f64().unwrap();
+    let axes = ["a_body", "b_body", "c_body"].map(parameter);
+    let law_json = json!({
+        "body": "body",
+        "semi_axes": axes,
+        "k": parameter("k_floor"),
+        "mu": parameter("mu_floor"),
+        "eps": 0.01,
+    });
+    std::fs::write(&law, law_json.to_string()).unwrap();
+    let theirs = python(
+        "contact.py",
+        &[
+            mujoco_model(model).as_os_str(),
+            file.as_os_str(),
+            law.as_os_str(),
+        ],
+    );
+    let version = theirs["mujoco"].as_str().unwrap_or("?").to_owned();
+    let (mut worst_qdd, mut worst_force, mut deepest) = (0.0f64, 0.0f64, 0.0f64);
+    for ((report, q, qd), mj) in ours.iter().zip(theirs["states"].as_array().unwrap()) {
+        let force = report["outputs"]["floor_force"].as_f64().unwrap();
+        let normal = mj["normal"].as_f64().unwrap();
+        let qdd = relative(&numbers(&report["qdd"]), &numbers(&mj["qdd"]));
+        let f = (force - normal).abs() / normal;
+        assert!(
+            qdd <= TOLERANCE && f <= TOLERANCE,
+            "at q = {q:?}, qd = {qd:?}: qdd differs by {qdd:e}, the normal force ({force} N) by \
+             {f:e} (relative) from MuJoCo {version} with the contact applied"
+        );
+        worst_qdd = worst_qdd.max(qdd);
+        worst_force = worst_force.max(f);
+        deepest = deepest.max(normal / parameter("k_floor"));
+    }
+    println!(
+        "{model} in contact against MuJoCo {version} at {STATES} random states (up to {:.1} mm \
+         deep): qdd {worst_qdd:.1e}, normal force {worst_force:.1e} (max relative)",
+        deepest * 1e3
+    );
+    let (_, q, qd) = &ours[0];
+    let frictionless = eval(&dir, model, q, qd, &json!({"mu_floor": 0.0}));
+    let difference = relative(
+        &numbers(&frictionless["qdd"]),
+        &numbers(&theirs["states"][0]["qdd"]),
+    );
+    assert!(
+        difference > 1e-3,
+        "without friction qdd changes by only {difference:e}"
+    );
 }

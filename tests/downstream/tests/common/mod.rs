@@ -127,6 +127,13 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             s.q_lo[1] = -0.12;
             s.q_hi[1] = 0.1;
         }
+        "heavy_top" => {
+            // Nutation 0.5 +- 0.3 rad: clear of its singular value 0 (the sequence zxz), near
+            // which M is ill-conditioned and finite differences at the top's spin of 100 rad/s
+            // lose their digits.
+            s.q_lo[1] = -0.3;
+            s.q_hi[1] = 0.3;
+        }
         "tumbling_ellipsoid" => {
             // z: the ellipsoid reaches 0.05 to 0.15 m below its centre, by its orientation.
             s.q_lo[2] = -0.17;
