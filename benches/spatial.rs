@@ -15,7 +15,12 @@ use std::time::Instant;
 use occupant_runtime::{forward_dynamics, state_jacobian, System, Workspace};
 
 /// The models timed, each with its MJCF in tests/mujoco/.
-const MODELS: [&str; 2] = ["spatial_double_pendulum", "spatial_slider_arm"];
+const MODELS: [&str; 4] = [
+    "spatial_double_pendulum",
+    "spatial_slider_arm",
+    "universal_pendulum",
+    "spatial_chain10",
+];
 /// Calls per batch; the median of 7 batches is reported.
 const CALLS: usize = 20_000;
 

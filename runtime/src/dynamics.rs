@@ -4,7 +4,7 @@ use nalgebra::DMatrix;
 use occupant_generated::ModelInfo;
 use occupant_realtime::cholesky;
 
-use crate::error::{ensure_len, Error, Result};
+use crate::error::{ensure_len, Error, Result, SingularJoint};
 use crate::naming::{coordinate_label, named_coordinates};
 use crate::system::{System, Workspace};
 
@@ -64,7 +64,7 @@ fn singular_joint(info: &ModelInfo, t: f64, q: &[f64]) -> Result<()> {
     for s in info.singularities {
         let clearance = s.clearance(q);
         if clearance < SINGULAR_CLEARANCE {
-            return Err(Error::SingularJoint {
+            return Err(Error::SingularJoint(Box::new(SingularJoint {
                 t,
                 joint: s.joint,
                 sequence: s.sequence,
@@ -74,7 +74,7 @@ fn singular_joint(info: &ModelInfo, t: f64, q: &[f64]) -> Result<()> {
                 proper_euler: s.proper_euler(),
                 q: named_coordinates(info, q),
                 spec_file: info.spec_file,
-            });
+            })));
         }
     }
     Ok(())

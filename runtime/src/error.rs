@@ -132,6 +132,24 @@ impl fmt::Display for SignalProblem {
 }
 
 /// Everything that can go wrong in this crate.
+/// Where a joint met its rotation sequence's singular configuration ([`Error::SingularJoint`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SingularJoint {
+    /// Time in s.
+    pub t: f64,
+    pub joint: &'static str,
+    pub sequence: &'static str,
+    /// The middle angle's coordinate label and value (rad).
+    pub coordinate: String,
+    pub angle: f64,
+    /// |cos| or |sin| of the middle angle.
+    pub clearance: f64,
+    pub proper_euler: bool,
+    pub q: NamedValues,
+    /// The spec file, for the message's pointer.
+    pub spec_file: &'static str,
+}
+
 #[derive(Debug)]
 pub enum Error {
     /// A name the model lacks: `what` is "parameter" or "output".
@@ -167,21 +185,9 @@ pub enum Error {
     },
     /// A spherical or free joint's rotation sequence at (or within [`SINGULAR_CLEARANCE`] of)
     /// its singular configuration, where M is singular.
-    SingularJoint {
-        /// Time in s.
-        t: f64,
-        joint: &'static str,
-        sequence: &'static str,
-        /// The middle angle's coordinate label and value (rad).
-        coordinate: String,
-        angle: f64,
-        /// |cos| or |sin| of the middle angle.
-        clearance: f64,
-        proper_euler: bool,
-        q: NamedValues,
-        /// The spec file, for the message's pointer.
-        spec_file: &'static str,
-    },
+    ///
+    /// [`SINGULAR_CLEARANCE`]: crate::SINGULAR_CLEARANCE
+    SingularJoint(Box<SingularJoint>),
     /// A state with a NaN or infinite component.
     NonFiniteState { t: f64, state: NamedValues },
     /// The right-hand side returned NaN or infinite components (listed in `derivative`) at a
@@ -280,17 +286,18 @@ impl fmt::Display for Error {
                 f,
                 "mass matrix is not positive definite at t = {t} s, q = [{q}] (pivot {pivot} is {value:e})"
             ),
-            Self::SingularJoint {
-                t,
-                joint,
-                sequence,
-                coordinate,
-                angle,
-                clearance,
-                proper_euler,
-                q,
-                spec_file,
-            } => {
+            Self::SingularJoint(s) => {
+                let SingularJoint {
+                    t,
+                    joint,
+                    sequence,
+                    coordinate,
+                    angle,
+                    clearance,
+                    proper_euler,
+                    q,
+                    spec_file,
+                } = s.as_ref();
                 let (function, configuration) = if *proper_euler {
                     ("sin", "0 or pi")
                 } else {

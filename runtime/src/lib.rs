@@ -88,7 +88,7 @@ pub use dynamics::{
     forward_dynamics, state_jacobian, state_jacobian_after_dynamics, state_jacobian_into,
     StateJacobian, SINGULAR_CLEARANCE,
 };
-pub use error::{ensure_len, readable, Error, NamedValues, Result, SignalProblem};
+pub use error::{ensure_len, readable, Error, NamedValues, Result, SignalProblem, SingularJoint};
 pub use inputs::{ConstantInputs, InputSource, TabulatedInputs};
 pub use integrate::{
     integrate, AbsoluteTolerance, DormandPrince, Method, Rk4, Rosenbrock, Stats, StepControl,

@@ -7,7 +7,7 @@ use occupant_generated::heavy_top::HeavyTop;
 use occupant_generated::Model;
 use occupant_runtime::{
     simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Error, Method, SimulationSettings,
-    System, SINGULAR_CLEARANCE,
+    SingularJoint, System, SINGULAR_CLEARANCE,
 };
 
 /// The top at nutation `theta0` (rad) falling towards upright at `rate` rad/s (negative), for
@@ -54,17 +54,17 @@ fn a_spherical_joint_at_its_singular_configuration_is_reported_by_name() {
     let error = fall(theta0, rate, 0.05).expect_err("the top reaches upright");
     let message = error.to_string();
     println!("{message}");
-    let Error::SingularJoint {
+    let Error::SingularJoint(singular) = error else {
+        panic!("not a singular joint: {message}");
+    };
+    let SingularJoint {
         t,
         joint,
         sequence,
         angle,
         clearance,
         ..
-    } = error
-    else {
-        panic!("not a singular joint: {message}");
-    };
+    } = *singular;
     assert_eq!((joint, sequence), ("pivot", "zxz"));
     assert!(clearance < SINGULAR_CLEARANCE && angle.abs() < 1.1 * SINGULAR_CLEARANCE);
     let expected = theta0 / -rate;

@@ -204,7 +204,7 @@ fn surface(s: &Resolved, surface: &Spanned<Vec<raw::Name>>, field: &str) -> Resu
     let area = normal.iter().map(|x| x * x).sum::<f64>().sqrt();
     let scale = |e: &[f64; 3]| e.iter().map(|x| x * x).sum::<f64>().sqrt();
     // Relative to the edges' lengths: a sliver of a patch is as degenerate as a point.
-    if !(area > 1e-12 * scale(&e1) * scale(&e2)) {
+    if area <= 1e-12 * scale(&e1) * scale(&e2) {
         return Err(s.v.err(
             surface.referenced,
             format!("{field}.surface"),
