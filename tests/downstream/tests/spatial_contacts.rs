@@ -36,18 +36,8 @@ fn output(run: &Trajectory, name: &str) -> Vec<f64> {
 /// `interval` s.
 fn run(model: &'static (dyn Model + Sync), duration: f64, interval: f64) -> Trajectory {
     let system = System::new(model);
-    let info = system.info();
-    let q0: Vec<f64> = info
-        .coordinates
-        .iter()
-        .map(|c| c.initial_position)
-        .collect();
-    let qd0: Vec<f64> = info
-        .coordinates
-        .iter()
-        .map(|c| c.initial_velocity)
-        .collect();
-    let inputs = ConstantInputs::new(info, Vec::new()).unwrap();
+    let (q0, qd0) = system.initial_state();
+    let inputs = ConstantInputs::new(system.info(), Vec::new()).unwrap();
     let settings = SimulationSettings {
         duration,
         output_interval: interval,
@@ -91,12 +81,7 @@ fn a_ball_launched_sliding_rolls_at_the_closed_form_velocity() {
     let model = &RollingBall;
     let [m, r, mu] = ["m_ball", "r_ball", "mu_floor"].map(|n| parameter(model, n));
     let inertia = 0.4 * m * r * r;
-    let info = model.info();
-    let qd0: Vec<f64> = info
-        .coordinates
-        .iter()
-        .map(|c| c.initial_velocity)
-        .collect();
+    let (_, qd0) = System::new(model).initial_state();
     // At zero angles the rates of (roll, tilt, yaw) about (y, x, z) are the ground components.
     let (v0, w0) = ([qd0[0], qd0[1]], [qd0[4], qd0[3], qd0[5]]);
     let slip = |v: [f64; 2], w: [f64; 3]| [v[0] - r * w[1], v[1] + r * w[0]];
