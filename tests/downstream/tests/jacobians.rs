@@ -294,6 +294,7 @@ macro_rules! jacobian_tests {
 
 jacobian_tests!(
     belt_3d,
+    belt_3d_spans,
     belt_pulley,
     cart_pole,
     chain10,

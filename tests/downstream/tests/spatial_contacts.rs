@@ -7,9 +7,11 @@
 //!   the friction's dissipated energy;
 //! - a belt over a D-ring in 3D (`belt_3d.yaml`) obeys the capstan law with the angle between
 //!   its segments' directions, and T + V + (1/2) k stretch^2 changes only by the D-ring's
-//!   dissipated energy.
+//!   dissipated energy; with elastic spans slipping through the ring (`belt_3d_spans.yaml`) each
+//!   span's tension is its law's and the energy balances likewise.
 
 use occupant_generated::belt_3d::Belt3d;
+use occupant_generated::belt_3d_spans::Belt3dSpans;
 use occupant_generated::rolling_ball::RollingBall;
 use occupant_generated::tumbling_ellipsoid::TumblingEllipsoid;
 use occupant_generated::Model;
@@ -238,17 +240,28 @@ fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
     (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt()
 }
 
+/// The belt's path in belt_3d and belt_3d_spans at sample i: the bob (from its outputs), the
+/// D-ring and the anchor on the arm (turned by the pivot's zxy rotation).
+fn belt_path(run: &Trajectory, bob: &[Vec<f64>; 3], i: usize) -> [[f64; 3]; 3] {
+    let (dring, anchor_local) = ([0.1, 0.3, 0.6], [0.15, 0.0, -0.3]);
+    let rotation = rotation([2, 0, 1], &run.q(i)[0..3]);
+    let anchor = [0, 1, 2].map(|r| (0..3).map(|c| rotation[r][c] * anchor_local[c]).sum());
+    [[bob[0][i], bob[1][i], bob[2][i]], dring, anchor]
+}
+
+/// The bob's position outputs of the belt models.
+fn bob(run: &Trajectory) -> [Vec<f64>; 3] {
+    ["bob_x", "bob_y", "bob_z"].map(|n| output(run, n))
+}
+
 #[test]
 fn a_belt_over_a_3d_path_obeys_the_capstan_law_and_balances_its_energy() {
     let model = &Belt3d;
     let [k, beta] = ["k_belt", "beta_ring"].map(|n| parameter(model, n));
     let rest = 1.88;
-    let (dring, anchor_local) = ([0.1, 0.3, 0.6], [0.15, 0.0, -0.3]);
     let run = run(model, 1.0, 5e-5);
-    let [x, y, z, t0, t1, power] = [
-        "bob_x",
-        "bob_y",
-        "bob_z",
+    let bob = bob(&run);
+    let [t0, t1, power] = [
         "bob_span_tension",
         "anchor_span_tension",
         "ring_friction_power",
@@ -258,16 +271,13 @@ fn a_belt_over_a_3d_path_obeys_the_capstan_law_and_balances_its_energy() {
     let (mut worst, mut checked) = (0.0f64, 0);
     let mut previous: Option<f64> = None;
     for i in 0..run.len() {
-        let q = run.q(i);
-        let rotation = rotation([2, 0, 1], &q[0..3]);
-        let anchor = [0, 1, 2].map(|r| (0..3).map(|c| rotation[r][c] * anchor_local[c]).sum());
-        let bob = [x[i], y[i], z[i]];
+        let [end, dring, anchor] = belt_path(&run, &bob, i);
         let (din, dout) = (
-            [0, 1, 2].map(|c| dring[c] - bob[c]),
+            [0, 1, 2].map(|c| dring[c] - end[c]),
             [0, 1, 2].map(|c| anchor[c] - dring[c]),
         );
         let downstream = distance(dring, anchor);
-        let stretch = distance(bob, dring) + downstream - rest;
+        let stretch = distance(end, dring) + downstream - rest;
         stored.push(0.5 * k * stretch.max(0.0).powi(2));
         // While the webbing slips fast through the ring (|rate| over 100 slip velocities) and
         // the belt is taut: T1 / T0 = exp(beta phi sign(rate)).
@@ -298,6 +308,65 @@ fn a_belt_over_a_3d_path_obeys_the_capstan_law_and_balances_its_energy() {
     // The slip rate here is a finite difference of the samples, and the law's smooth sign is
     // 1 - O((eps / rate)^2) = 1 - 5e-5 at 100 slip velocities.
     assert!(worst < 1e-3, "capstan ratio off by {worst}");
+    assert!(
+        dissipated > 0.01,
+        "the D-ring dissipated only {dissipated} J"
+    );
+    assert!(balance < 1e-5, "energy balance off by {balance}");
+}
+
+/// Elastic spans in 3D: each span j stretches by `l_j - (L_j + s_(j-1) - s_j)` with the slip s
+/// of the webbing through the D-ring, its tension `(EA / L_j) stretch_j` while taut; without
+/// damping T + V + sum_j (1/2) (EA / L_j) max0(stretch_j)^2 changes only by the friction's
+/// power on the slip, and each span's tension output is its law's.
+#[test]
+fn a_belt_of_elastic_spans_over_a_3d_path_balances_its_energy() {
+    let model = &Belt3dSpans;
+    let ea = parameter(model, "ea_belt");
+    let rests = ["belt_span0_rest_length", "belt_span1_rest_length"].map(|n| parameter(model, n));
+    let slip = model
+        .info()
+        .coordinates
+        .iter()
+        .position(|c| c.name == "slip_ring")
+        .expect("the slip coordinate");
+    let run = run(model, 1.0, 5e-5);
+    let bob = bob(&run);
+    let [t0, t1, power] = [
+        "bob_span_tension",
+        "anchor_span_tension",
+        "ring_friction_power",
+    ]
+    .map(|n| output(&run, n));
+    let (mut stored, mut worst, mut taut) = (Vec::new(), 0.0f64, 0);
+    for i in 0..run.len() {
+        let [end, dring, anchor] = belt_path(&run, &bob, i);
+        let s = run.q(i)[slip];
+        let stretches = [
+            distance(end, dring) - (rests[0] - s),
+            distance(dring, anchor) - (rests[1] + s),
+        ];
+        let tensions = [0, 1].map(|j| (ea / rests[j] * stretches[j]).max(0.0));
+        for (law, output) in tensions.iter().zip([t0[i], t1[i]]) {
+            worst = worst.max((law - output).abs() / ea);
+            taut += usize::from(*law > 1.0);
+        }
+        stored.push(
+            (0..2)
+                .map(|j| 0.5 * tensions[j] * stretches[j].max(0.0))
+                .sum(),
+        );
+    }
+    let (balance, dissipated) = energy_balance(&run, &stored, &power);
+    println!(
+        "belt_3d_spans: span tensions against the law within {worst:.1e} of EA at {taut} taut \
+         span samples; energy balance {balance:.1e}, dissipated {dissipated:.4} J"
+    );
+    assert!(taut > 1000, "only {taut} taut span samples");
+    assert!(
+        worst < 1e-12,
+        "a span's tension off its law by {worst} of EA"
+    );
     assert!(
         dissipated > 0.01,
         "the D-ring dissipated only {dissipated} J"

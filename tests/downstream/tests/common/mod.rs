@@ -556,7 +556,7 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         | "tennis_racket"
         | "universal_pendulum" => &[],
         "rolling_ball" | "tumbling_ellipsoid" => &["floor_force"],
-        "belt_3d" => &["bob_span_tension", "anchor_span_tension"],
+        "belt_3d" | "belt_3d_spans" => &["bob_span_tension", "anchor_span_tension"],
         other => panic!("model {other} is not classified in switch_outputs"),
     }
 }
@@ -702,7 +702,7 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
         // A spatial belt's wrap angle is unsigned (the angle between its segments'
         // directions): it has no side to switch, only the straight and the folded belt, which
         // random states do not meet.
-        "belt_3d" => None,
+        "belt_3d" | "belt_3d_spans" => None,
         other => panic!("model {other} is not classified in belt_path"),
     }
 }
@@ -740,7 +740,8 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
         | "spatial_double_pendulum"
         | "rolling_ball"
         | "tumbling_ellipsoid"
-        | "belt_3d" => Vec::new(),
+        | "belt_3d"
+        | "belt_3d_spans" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
