@@ -249,9 +249,18 @@ fn belt_path(run: &Trajectory, bob: &[Vec<f64>; 3], i: usize) -> [[f64; 3]; 3] {
     [[bob[0][i], bob[1][i], bob[2][i]], dring, anchor]
 }
 
-/// The bob's position outputs of the belt models.
-fn bob(run: &Trajectory) -> [Vec<f64>; 3] {
-    ["bob_x", "bob_y", "bob_z"].map(|n| output(run, n))
+/// The belt models' outputs: the bob's position, and the two spans' tensions and the ring's
+/// friction power.
+fn belt_outputs(run: &Trajectory) -> ([Vec<f64>; 3], [Vec<f64>; 3]) {
+    (
+        ["bob_x", "bob_y", "bob_z"].map(|n| output(run, n)),
+        [
+            "bob_span_tension",
+            "anchor_span_tension",
+            "ring_friction_power",
+        ]
+        .map(|n| output(run, n)),
+    )
 }
 
 #[test]
@@ -260,13 +269,7 @@ fn a_belt_over_a_3d_path_obeys_the_capstan_law_and_balances_its_energy() {
     let [k, beta] = ["k_belt", "beta_ring"].map(|n| parameter(model, n));
     let rest = 1.88;
     let run = run(model, 1.0, 5e-5);
-    let bob = bob(&run);
-    let [t0, t1, power] = [
-        "bob_span_tension",
-        "anchor_span_tension",
-        "ring_friction_power",
-    ]
-    .map(|n| output(&run, n));
+    let (bob, [t0, t1, power]) = belt_outputs(&run);
     let mut stored = Vec::new();
     let (mut worst, mut checked) = (0.0f64, 0);
     let mut previous: Option<f64> = None;
@@ -331,13 +334,7 @@ fn a_belt_of_elastic_spans_over_a_3d_path_balances_its_energy() {
         .position(|c| c.name == "slip_ring")
         .expect("the slip coordinate");
     let run = run(model, 1.0, 5e-5);
-    let bob = bob(&run);
-    let [t0, t1, power] = [
-        "bob_span_tension",
-        "anchor_span_tension",
-        "ring_friction_power",
-    ]
-    .map(|n| output(&run, n));
+    let (bob, [t0, t1, power]) = belt_outputs(&run);
     let (mut stored, mut worst, mut taut) = (Vec::new(), 0.0f64, 0);
     for i in 0..run.len() {
         let [end, dring, anchor] = belt_path(&run, &bob, i);
