@@ -328,7 +328,8 @@ impl Singularity {
 /// What a drawing of a model shows at a state (an animation of a crash, say), as the layout of
 /// the array g that [`Model::drawing`] fills: first `scalars` values at the indices the bodies,
 /// contacts and belts name, then every drawn point's position in the ground (for the occupant
-/// models: vehicle) frame, x then z in m, in the order of `points` ([`Drawing::position`]).
+/// models: vehicle) frame, x then z (planar) or x, y, z (spatial) in m, in the order of
+/// `points` ([`Drawing::components`]).
 /// Points are referred to by name. Generated from the spec's geometry, so it draws any model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Drawing {
@@ -336,6 +337,8 @@ pub struct Drawing {
     pub entries: usize,
     /// The number of scalars before the points.
     pub scalars: usize,
+    /// Each point's components: 2 (`[x, z]`, a planar model) or 3 (`[x, y, z]`, a spatial one).
+    pub dimensions: usize,
     pub points: &'static [DrawnPoint],
     pub bodies: &'static [DrawnBody],
     pub contacts: &'static [DrawnContact],
@@ -348,6 +351,7 @@ impl Drawing {
     pub const NONE: Drawing = Drawing {
         entries: 0,
         scalars: 0,
+        dimensions: 2,
         points: &[],
         bodies: &[],
         contacts: &[],
@@ -360,10 +364,16 @@ impl Drawing {
         self.points.iter().position(|p| p.name == name)
     }
 
-    /// The position [x, z] (m) in g of the point called `name`.
+    /// The position [x, z] (m) in g of the point called `name` (a planar model's).
     pub fn position(&self, g: &[f64], name: &str) -> Option<[f64; 2]> {
         let i = self.scalars + 2 * self.point(name)?;
         Some([g[i], g[i + 1]])
+    }
+
+    /// The position (m) in g of the point called `name`: `[x, z]` or `[x, y, z]`.
+    pub fn components<'g>(&self, g: &'g [f64], name: &str) -> Option<&'g [f64]> {
+        let i = self.scalars + self.dimensions * self.point(name)?;
+        Some(&g[i..i + self.dimensions])
     }
 }
 
@@ -377,8 +387,9 @@ pub struct DrawnPoint {
 }
 
 /// A body: its centre of mass, named points and joints (its own first, then its children's: the
-/// segments between them are its skeleton), by name, and the g index of the cosine of its
-/// absolute angle (the sine follows).
+/// segments between them are its skeleton), by name, and the g index of its orientation: in a
+/// planar model the cosine of its absolute angle (the sine follows), in a spatial one the nine
+/// entries of its rotation matrix R (body axes to ground), row by row.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DrawnBody {
     pub name: &'static str,
@@ -392,8 +403,24 @@ pub struct DrawnBody {
 /// frame (rad).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DrawnShape {
-    Circle { radius: usize },
-    Ellipse { a: usize, b: usize, angle: usize },
+    Circle {
+        radius: usize,
+    },
+    Ellipse {
+        a: usize,
+        b: usize,
+        angle: usize,
+    },
+    /// Spatial.
+    Sphere {
+        radius: usize,
+    },
+    /// Spatial: semi-axes along the body's x, y and z axes.
+    Ellipsoid {
+        a: usize,
+        b: usize,
+        c: usize,
+    },
 }
 
 /// A contact: its body (into [`Drawing::bodies`]), centre and shape, and the two ground points of
@@ -404,7 +431,8 @@ pub struct DrawnContact {
     pub body: usize,
     pub center: &'static str,
     pub shape: DrawnShape,
-    pub surface: [&'static str; 2],
+    /// Planar: the segment's two points; spatial: the patch's corner and its two edges' ends.
+    pub surface: &'static [&'static str],
 }
 
 /// A point-to-point spring between two drawn points.

@@ -62,7 +62,7 @@ pub struct Contact {
     pub center: usize,
     /// g indices: `[radius]` of a circle, `[a, b, angle]` of an ellipse.
     pub shape: Vec<usize>,
-    pub surface: [usize; 2],
+    pub surface: Vec<usize>,
 }
 
 #[derive(Serialize)]
@@ -106,10 +106,13 @@ impl Layout {
                     body: c.body,
                     center: point(c.center),
                     shape: match c.shape {
-                        DrawnShape::Circle { radius } => vec![radius],
+                        DrawnShape::Circle { radius } | DrawnShape::Sphere { radius } => {
+                            vec![radius]
+                        }
                         DrawnShape::Ellipse { a, b, angle } => vec![a, b, angle],
+                        DrawnShape::Ellipsoid { a, b, c } => vec![a, b, c],
                     },
-                    surface: c.surface.map(point),
+                    surface: points(c.surface),
                 })
                 .collect(),
             springs: drawing.springs.iter().map(|s| s.ends.map(point)).collect(),

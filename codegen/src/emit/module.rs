@@ -559,7 +559,7 @@ fn drawing(d: &Drawing) -> TokenStream {
     });
     let contacts = d.contacts.iter().map(|c| {
         let (contact, body, center) = (&c.name, n(c.body), name(c.center));
-        let [from, to] = c.surface.map(name);
+        let surface = c.surface.iter().map(|&i| name(i));
         let shape = match c.shape {
             DrawnShape::Circle { radius } => {
                 let radius = n(radius);
@@ -569,8 +569,16 @@ fn drawing(d: &Drawing) -> TokenStream {
                 let [a, b, angle] = [a, b, angle].map(n);
                 quote!(crate::DrawnShape::Ellipse { a: #a, b: #b, angle: #angle })
             }
+            DrawnShape::Sphere { radius } => {
+                let radius = n(radius);
+                quote!(crate::DrawnShape::Sphere { radius: #radius })
+            }
+            DrawnShape::Ellipsoid { a, b, c } => {
+                let [a, b, c] = [a, b, c].map(n);
+                quote!(crate::DrawnShape::Ellipsoid { a: #a, b: #b, c: #c })
+            }
         };
-        quote!(crate::DrawnContact { name: #contact, body: #body, center: #center, shape: #shape, surface: [#from, #to] })
+        quote!(crate::DrawnContact { name: #contact, body: #body, center: #center, shape: #shape, surface: &[#(#surface),*] })
     });
     let springs = d.springs.iter().map(|(spring, [from, to])| {
         let [from, to] = [*from, *to].map(name);
@@ -582,11 +590,12 @@ fn drawing(d: &Drawing) -> TokenStream {
         let spans = b.spans.iter().map(|&i| n(i));
         quote!(crate::DrawnBelt { name: #belt, path: &[#(#path),*], spans: &[#(#spans),*], tensions: #tensions })
     });
-    let scalars = n(d.scalars.len());
+    let (scalars, dimensions) = (n(d.scalars.len()), n(d.dimensions));
     quote! {
         crate::Drawing {
             entries: NG,
             scalars: #scalars,
+            dimensions: #dimensions,
             points: &[#(#points),*],
             bodies: &[#(#bodies),*],
             contacts: &[#(#contacts),*],

@@ -7,10 +7,10 @@
 //! adds its own entries and moves no other's index.
 
 use super::expr::Expr;
-use super::model::{Contact, PointRef, Shape, Space, Spec, Surface, Vector};
+use super::model::{Contact, PointRef, Shape, Space, Spec, Vector};
 
-/// A drawn point, the i-th: its position is g[s + 2 i] (x) and g[s + 2 i + 1] (z), m, after the
-/// s scalars.
+/// A drawn point, the i-th: its position is g[s + d i ..][..d] (x, z or x, y, z; m), after the
+/// s scalars, d the model's dimensions.
 #[derive(Debug, Clone)]
 pub struct DrawnPoint {
     /// `body.point`, `body.com`, `joint.parent` / `joint.child` (the joint's location in the
@@ -24,9 +24,15 @@ pub struct DrawnPoint {
 /// One scalar of g (they come first).
 #[derive(Debug, Clone)]
 pub enum Scalar {
-    /// cos or sin of a body's absolute angle.
+    /// cos or sin of a body's absolute angle (planar).
     Cos(usize),
     Sin(usize),
+    /// Entry `3 i + j` of a body's rotation matrix, the ground component i of body axis j
+    /// (spatial).
+    Rotation {
+        body: usize,
+        entry: usize,
+    },
     /// A geometric value of the spec (a contact's radius, semi-axis or angle).
     Value(Expr),
     /// The tension (N) of span `span` of belt `belt`: the force a `force` output of that span
@@ -38,7 +44,8 @@ pub enum Scalar {
 }
 
 /// A body: its centre of mass, named points and joint locations (indices into the points), and
-/// the g index of the cosine of its angle (the sine follows).
+/// the g index of its orientation: the cosine of its angle (the sine follows), or the first of
+/// its rotation matrix's nine entries, row by row.
 #[derive(Debug, Clone)]
 pub struct DrawnBody {
     pub name: String,
@@ -55,6 +62,8 @@ pub struct DrawnBody {
 pub enum DrawnShape {
     Circle { radius: usize },
     Ellipse { a: usize, b: usize, angle: usize },
+    Sphere { radius: usize },
+    Ellipsoid { a: usize, b: usize, c: usize },
 }
 
 #[derive(Debug, Clone)]
@@ -63,8 +72,8 @@ pub struct DrawnContact {
     pub body: usize,
     pub center: usize,
     pub shape: DrawnShape,
-    /// The surface segment's end points (ground).
-    pub surface: [usize; 2],
+    /// The surface's points (ground): a segment's two, a patch's three.
+    pub surface: Vec<usize>,
 }
 
 #[derive(Debug, Clone)]
@@ -79,10 +88,12 @@ pub struct DrawnBelt {
     pub tensions: usize,
 }
 
-/// The whole layout: g has `scalars.len() + 2 points.len()` entries. Points are referred to by
-/// their index in `points`, scalars by their index in g.
+/// The whole layout: g has `scalars.len() + dimensions points.len()` entries. Points are referred
+/// to by their index in `points`, scalars by their index in g.
 #[derive(Debug, Clone, Default)]
 pub struct Drawing {
+    /// Each point's components: 2 (planar) or 3 (spatial).
+    pub dimensions: usize,
     pub points: Vec<DrawnPoint>,
     pub scalars: Vec<Scalar>,
     pub bodies: Vec<DrawnBody>,
@@ -95,7 +106,7 @@ pub struct Drawing {
 impl Drawing {
     /// The number of entries of g.
     pub fn entries(&self) -> usize {
-        self.scalars.len() + 2 * self.points.len()
+        self.scalars.len() + self.dimensions * self.points.len()
     }
 
     /// The index of the point named `name`, added if new.
@@ -123,13 +134,12 @@ impl Drawing {
 }
 
 /// The drawing of `spec`: bodies (in spec order, each with its centre of mass, its named points
-/// and its joints), contacts, springs and belts. A spatial model has none yet: the layout (x
-/// and z per point, one angle per body) is the plane's.
+/// and its joints), contacts, springs and belts.
 pub fn drawing(spec: &Spec) -> Drawing {
-    let mut d = Drawing::default();
-    if spec.space == Space::Spatial {
-        return d;
-    }
+    let mut d = Drawing {
+        dimensions: spec.space.dimension(),
+        ..Drawing::default()
+    };
     let mut bodies = Vec::new();
     for (b, body) in spec.bodies.iter().enumerate() {
         let com = d.point(format!("{}.com", body.name), Some(b), &body.com);
@@ -145,8 +155,20 @@ pub fn drawing(spec: &Spec) -> Drawing {
         for joint in spec.joints.iter().filter(|j| j.parent == Some(b)) {
             joints.push(d.point(format!("{}.parent", joint.name), Some(b), &joint.parent_at));
         }
-        let orientation = d.scalar(Scalar::Cos(b));
-        d.scalar(Scalar::Sin(b));
+        let orientation = match spec.space {
+            Space::Planar => {
+                let cos = d.scalar(Scalar::Cos(b));
+                d.scalar(Scalar::Sin(b));
+                cos
+            }
+            Space::Spatial => {
+                let first = d.scalars.len();
+                for entry in 0..9 {
+                    d.scalar(Scalar::Rotation { body: b, entry });
+                }
+                first
+            }
+        };
         bodies.push(DrawnBody {
             name: body.name.clone(),
             com,
@@ -196,18 +218,19 @@ fn contact(d: &mut Drawing, c: &Contact) -> DrawnContact {
             b: d.scalar(Scalar::Value(b.clone())),
             angle: d.scalar(Scalar::Value(angle.clone())),
         },
-        Shape::Sphere { .. } | Shape::Ellipsoid { .. } => {
-            unreachable!("a spatial model has no drawing")
+        Shape::Sphere { radius } => DrawnShape::Sphere {
+            radius: d.scalar(Scalar::Value(radius.clone())),
+        },
+        Shape::Ellipsoid { semi_axes } => {
+            let [a, b, c] = semi_axes.clone().map(|x| d.scalar(Scalar::Value(x)));
+            DrawnShape::Ellipsoid { a, b, c }
         }
-    };
-    let Surface::Segment([from, to]) = &c.surface else {
-        unreachable!("a spatial model has no drawing")
     };
     DrawnContact {
         name: c.name.clone(),
         body: c.body,
         center,
         shape,
-        surface: [d.reference(from), d.reference(to)],
+        surface: c.surface.points().iter().map(|p| d.reference(p)).collect(),
     }
 }

@@ -226,10 +226,7 @@ pub fn derive(spec: &Spec) -> Equations {
             graph.jacobian(&outputs, u),
         ]
     });
-    let drawing = crate::timing::stage("drawing", || match &frames {
-        Frames::Planar(k) => drawing(spec, k, &element_forces),
-        Frames::Spatial(_) => Vec::new(),
-    });
+    let drawing = crate::timing::stage("drawing", || drawing(spec, &frames, &element_forces));
     Equations {
         drawing,
         graph,
@@ -308,16 +305,24 @@ fn contacts_and_belts(
     }
 }
 
-/// The entries of g (see [`spec::drawing`]): each body's cos and sin, the contacts' shape values
-/// and the belts' span tensions (those a span's `force` output reads), then the positions of the
-/// drawn points.
-fn drawing(spec: &Spec, k: &Kinematics, element_forces: &[(Element, Vec<Atom>)]) -> Vec<Atom> {
+/// The entries of g (see [`spec::drawing`]): each body's cos and sin (planar) or rotation
+/// matrix (spatial), the contacts' shape values and the belts' span tensions (those a span's
+/// `force` output reads), then the positions of the drawn points.
+fn drawing(spec: &Spec, frames: &Frames, element_forces: &[(Element, Vec<Atom>)]) -> Vec<Atom> {
     let layout = spec::drawing::drawing(spec);
     let mut g = Vec::with_capacity(layout.entries());
+    let planar = |b: &usize| match frames {
+        Frames::Planar(k) => kinematics::cos_sin(k.body_angle(*b)),
+        Frames::Spatial(_) => unreachable!("a spatial body's orientation is its rotation"),
+    };
     for scalar in &layout.scalars {
         g.push(match scalar {
-            Scalar::Cos(b) => kinematics::cos_sin(k.body_angle(*b)).0,
-            Scalar::Sin(b) => kinematics::cos_sin(k.body_angle(*b)).1,
+            Scalar::Cos(b) => planar(b).0,
+            Scalar::Sin(b) => planar(b).1,
+            Scalar::Rotation { body, entry } => match frames {
+                Frames::Spatial(k) => k.rotation_entry(*body, *entry),
+                Frames::Planar(_) => unreachable!("a planar body's orientation is its angle"),
+            },
             Scalar::Value(e) => to_atom(e),
             Scalar::Tension { belt, span } => element_forces
                 .iter()
@@ -327,7 +332,7 @@ fn drawing(spec: &Spec, k: &Kinematics, element_forces: &[(Element, Vec<Atom>)])
         });
     }
     for p in &layout.points {
-        g.extend(k.position(p.body, &vec2(&p.local)));
+        g.extend(frames.placement().point(p.body, &vector(&p.local)));
     }
     g
 }

@@ -125,6 +125,11 @@ impl Spatial {
         &self.omegas[body]
     }
 
+    /// Entry `3 i + j` of a body's rotation matrix: the ground component i of its axis j.
+    pub fn rotation_entry(&self, body: usize, entry: usize) -> Atom {
+        self.rotations[body][entry / 3][entry % 3].clone()
+    }
+
     /// The body-axes vector `v` in ground axes, `R v`.
     pub fn to_ground(&self, body: usize, v: &[Atom]) -> Vec<Atom> {
         apply(&self.rotations[body], &[0, 1, 2].map(|i| v[i].clone())).to_vec()

@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 6;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 26;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -175,12 +175,49 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 11,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "arm.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "arm.bob",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "arm.anchor",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pivot.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.dring",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "arm",
+                com: "arm.com",
+                points: &["arm.bob", "arm.anchor"],
+                joints: &["pivot.child"],
+                orientation: 0,
+            },
+        ],
         contacts: &[],
         springs: &[],
-        belts: &[],
+        belts: &[
+            crate::DrawnBelt {
+                name: "belt",
+                path: &["arm.bob", "ground.dring", "arm.anchor"],
+                spans: &[0, 1],
+                tensions: 9,
+            },
+        ],
     },
     singularities: &[
         crate::Singularity {
@@ -2742,12 +2779,120 @@ pub fn output_jacobians(
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
-    _p: &[f64; NP],
-    _q: &[f64; NQ],
-    _qd: &[f64; NQ],
+    p: &[f64; NP],
+    q: &[f64; NQ],
+    qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 26] {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let qd = Coordinates::new(qd);
+    let cos_swing = cos(q.swing);
+    let cos_turn = cos(q.turn);
+    let cos_twist = cos(q.twist);
+    let sin_swing = sin(q.swing);
+    let sin_turn = sin(q.turn);
+    let sin_twist = sin(q.twist);
+    let arm_rot_xx = cos_turn * cos_twist - sin_turn * sin_swing * sin_twist;
+    let arm_rot_xy = -sin_turn * cos_swing;
+    let arm_rot_xz = sin_turn * sin_swing * cos_twist + sin_twist * cos_turn;
+    let arm_rot_yx = sin_swing * sin_twist * cos_turn + sin_turn * cos_twist;
+    let arm_rot_yy = cos_turn * cos_swing;
+    let arm_rot_yz = sin_turn * sin_twist - sin_swing * cos_turn * cos_twist;
+    let arm_rot_zx = -sin_twist * cos_swing;
+    let arm_rot_zy = sin(q.swing);
+    let arm_rot_zz = cos_swing * cos_twist;
+    let arm_rot_xz_rate = qd.swing * sin_turn * cos_swing * cos_twist
+        + qd.turn * (sin_swing * cos_turn * cos_twist - sin_turn * sin_twist)
+        + qd.twist * arm_rot_xx;
+    let arm_rot_yz_rate = qd.turn * arm_rot_xz
+        - qd.swing * cos_turn * cos_swing * cos_twist + qd.twist * arm_rot_yx;
+    let arm_rot_zz_rate = qd.twist * arm_rot_zx - qd.swing * sin_swing * cos_twist;
+    let belt_segment0_dx = 0.1 + 0.5 * arm_rot_xz;
+    let belt_segment0_dy = 0.3 + 0.5 * arm_rot_yz;
+    let belt_segment0_dz = 0.6 + 0.5 * arm_rot_zz;
+    let belt_segment1_dx = 0.15 * arm_rot_xx - 0.1 - 0.3 * arm_rot_xz;
+    let belt_segment1_dy = 0.15 * arm_rot_yx - 0.3 - 0.3 * arm_rot_yz;
+    let belt_segment1_dz = 0.15 * arm_rot_zx - 0.6 - 0.3 * arm_rot_zz;
+    let belt_segment0_length = norm3(
+        belt_segment0_dx,
+        belt_segment0_dy,
+        belt_segment0_dz,
+    );
+    let belt_segment1_length = norm3(
+        belt_segment1_dx,
+        belt_segment1_dy,
+        belt_segment1_dz,
+    );
+    let belt_stretch = belt_segment0_length - 1.88 + belt_segment1_length;
+    let arm_rot_xx_rate = qd.turn
+        * (-sin_swing * sin_twist * cos_turn - sin_turn * cos_twist)
+        - qd.swing * sin_turn * sin_twist * cos_swing
+        + qd.twist * (-sin_turn * sin_swing * cos_twist - sin_twist * cos_turn);
+    let belt_segment1_dx_rate = 0.15 * arm_rot_xx_rate - 0.3 * arm_rot_xz_rate;
+    let belt_segment1_length__d_belt_segment1_dx = div0(
+        belt_segment1_dx,
+        belt_segment1_length,
+    );
+    let arm_rot_yx_rate = qd.swing * sin_twist * cos_turn * cos_swing
+        + qd.turn * arm_rot_xx
+        + qd.twist * (sin_swing * cos_turn * cos_twist - sin_turn * sin_twist);
+    let belt_segment1_dy_rate = 0.15 * arm_rot_yx_rate - 0.3 * arm_rot_yz_rate;
+    let belt_segment1_length__d_belt_segment1_dy = div0(
+        belt_segment1_dy,
+        belt_segment1_length,
+    );
+    let arm_rot_zx_rate = qd.swing * sin_swing * sin_twist - qd.twist * arm_rot_zz;
+    let belt_segment1_dz_rate = 0.15 * arm_rot_zx_rate - 0.3 * arm_rot_zz_rate;
+    let belt_segment1_length__d_belt_segment1_dz = div0(
+        belt_segment1_dz,
+        belt_segment1_length,
+    );
+    let belt_segment1_length_rate = belt_segment1_dx_rate
+        * belt_segment1_length__d_belt_segment1_dx
+        + belt_segment1_dy_rate * belt_segment1_length__d_belt_segment1_dy
+        + belt_segment1_dz_rate * belt_segment1_length__d_belt_segment1_dz;
+    let belt_span0_tension = step(belt_stretch) * max0(p.k_belt * belt_stretch);
+    let belt_dring_cross = norm3(
+        belt_segment0_dy * belt_segment1_dz - belt_segment0_dz * belt_segment1_dy,
+        belt_segment0_dz * belt_segment1_dx - belt_segment0_dx * belt_segment1_dz,
+        belt_segment0_dx * belt_segment1_dy - belt_segment0_dy * belt_segment1_dx,
+    );
+    let belt_dring_dot = belt_segment0_dx * belt_segment1_dx
+        + belt_segment0_dy * belt_segment1_dy + belt_segment0_dz * belt_segment1_dz;
+    let belt_dring_wrap = atan2(belt_dring_cross, belt_dring_dot);
+    let belt_span1_tension = exp(
+        p.beta_ring * belt_segment1_length_rate * belt_dring_wrap
+            / sqrt(0.000001 + belt_segment1_length_rate * belt_segment1_length_rate),
+    ) * belt_span0_tension;
+    [
+        arm_rot_xx,
+        arm_rot_xy,
+        arm_rot_xz,
+        arm_rot_yx,
+        arm_rot_yy,
+        arm_rot_yz,
+        arm_rot_zx,
+        arm_rot_zy,
+        arm_rot_zz,
+        belt_span0_tension,
+        belt_span1_tension,
+        -0.5 * arm_rot_xz,
+        -0.5 * arm_rot_yz,
+        -0.5 * arm_rot_zz,
+        -0.5 * arm_rot_xz,
+        -0.5 * arm_rot_yz,
+        -0.5 * arm_rot_zz,
+        0.15 * arm_rot_xx - 0.3 * arm_rot_xz,
+        0.15 * arm_rot_yx - 0.3 * arm_rot_yz,
+        0.15 * arm_rot_zx - 0.3 * arm_rot_zz,
+        0.0,
+        0.0,
+        0.0,
+        0.1,
+        0.3,
+        0.6,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -201,6 +201,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 8,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "actuator.com",

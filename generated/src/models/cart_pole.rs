@@ -186,6 +186,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 4,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "cart.com",

@@ -344,6 +344,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 20,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "rod1.com",

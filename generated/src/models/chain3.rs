@@ -162,6 +162,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 6,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "rod1.com",

@@ -176,6 +176,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 6,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "block.com",
@@ -237,7 +238,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                     b: 3,
                     angle: 4,
                 },
-                surface: ["ground.floor_a", "ground.floor_b"],
+                surface: &["ground.floor_a", "ground.floor_b"],
             },
             crate::DrawnContact {
                 name: "nose_wall",
@@ -246,7 +247,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 5,
                 },
-                surface: ["ground.wall_b", "ground.wall_a"],
+                surface: &["ground.wall_b", "ground.wall_a"],
             },
         ],
         springs: &[],

@@ -840,6 +840,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 27,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "pelvis.com",
@@ -1166,7 +1167,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 18,
                 },
-                surface: ["ground.cushion_rear", "ground.cushion_front"],
+                surface: &["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_thighs",
@@ -1175,7 +1176,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 19,
                 },
-                surface: ["ground.cushion_rear", "ground.cushion_front"],
+                surface: &["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_back",
@@ -1184,7 +1185,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 20,
                 },
-                surface: ["ground.back_top", "ground.back_bottom"],
+                surface: &["ground.back_top", "ground.back_bottom"],
             },
             crate::DrawnContact {
                 name: "knee_bolster",
@@ -1193,7 +1194,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 21,
                 },
-                surface: ["ground.bolster_low", "ground.bolster_high"],
+                surface: &["ground.bolster_low", "ground.bolster_high"],
             },
             crate::DrawnContact {
                 name: "floor_heel",
@@ -1202,7 +1203,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 22,
                 },
-                surface: ["ground.floor_rear", "ground.floor_front"],
+                surface: &["ground.floor_rear", "ground.floor_front"],
             },
             crate::DrawnContact {
                 name: "toeboard",
@@ -1211,7 +1212,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 23,
                 },
-                surface: ["ground.toeboard_low", "ground.toeboard_high"],
+                surface: &["ground.toeboard_low", "ground.toeboard_high"],
             },
         ],
         springs: &[],

@@ -883,6 +883,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 31,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "pelvis.com",
@@ -1239,7 +1240,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 22,
                 },
-                surface: ["ground.cushion_rear", "ground.cushion_front"],
+                surface: &["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_thighs",
@@ -1248,7 +1249,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 23,
                 },
-                surface: ["ground.cushion_rear", "ground.cushion_front"],
+                surface: &["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_back",
@@ -1257,7 +1258,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 24,
                 },
-                surface: ["ground.back_top", "ground.back_bottom"],
+                surface: &["ground.back_top", "ground.back_bottom"],
             },
             crate::DrawnContact {
                 name: "knee_bolster",
@@ -1266,7 +1267,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 25,
                 },
-                surface: ["ground.bolster_low", "ground.bolster_high"],
+                surface: &["ground.bolster_low", "ground.bolster_high"],
             },
             crate::DrawnContact {
                 name: "floor_heel",
@@ -1275,7 +1276,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 26,
                 },
-                surface: ["ground.floor_rear", "ground.floor_front"],
+                surface: &["ground.floor_rear", "ground.floor_front"],
             },
             crate::DrawnContact {
                 name: "toeboard",
@@ -1284,7 +1285,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 27,
                 },
-                surface: ["ground.toeboard_low", "ground.toeboard_high"],
+                surface: &["ground.toeboard_low", "ground.toeboard_high"],
             },
         ],
         springs: &[],

@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 4;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 18;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -161,9 +161,31 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 9,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "top.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "top.tip",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "pivot.child",
+                body: Some(0),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "top",
+                com: "top.com",
+                points: &["top.tip"],
+                joints: &["pivot.child"],
+                orientation: 0,
+            },
+        ],
         contacts: &[],
         springs: &[],
         belts: &[],
@@ -1105,12 +1127,52 @@ pub fn output_jacobians(
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
-    _p: &[f64; NP],
-    _q: &[f64; NQ],
+    p: &[f64; NP],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 18] {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let cos_nutation = cos(q.nutation);
+    let cos_precession = cos(q.precession);
+    let cos_spin = cos(q.spin);
+    let sin_nutation = sin(q.nutation);
+    let sin_precession = sin(q.precession);
+    let sin_spin = sin(q.spin);
+    let top_rot_xx = cos_precession * cos_spin
+        - sin_precession * sin_spin * cos_nutation;
+    let top_rot_xy = -sin_precession * cos_nutation * cos_spin
+        - sin_spin * cos_precession;
+    let top_rot_xz = sin_precession * sin_nutation;
+    let top_rot_yx = sin_precession * cos_spin
+        + sin_spin * cos_precession * cos_nutation;
+    let top_rot_yy = cos_precession * cos_nutation * cos_spin
+        - sin_precession * sin_spin;
+    let top_rot_yz = -sin_nutation * cos_precession;
+    let top_rot_zx = sin_nutation * sin_spin;
+    let top_rot_zy = sin_nutation * cos_spin;
+    let top_rot_zz = cos(q.nutation);
+    [
+        top_rot_xx,
+        top_rot_xy,
+        top_rot_xz,
+        top_rot_yx,
+        top_rot_yy,
+        top_rot_yz,
+        top_rot_zx,
+        top_rot_zy,
+        top_rot_zz,
+        p.l_top * top_rot_xz,
+        p.l_top * top_rot_yz,
+        p.l_top * top_rot_zz,
+        0.08 * top_rot_xz,
+        0.08 * top_rot_yz,
+        0.08 * top_rot_zz,
+        0.0,
+        0.0,
+        0.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 1;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 15;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -192,9 +192,27 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 9,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "head.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "neck.child",
+                body: Some(0),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "head",
+                com: "head.com",
+                points: &[],
+                joints: &["neck.child"],
+                orientation: 0,
+            },
+        ],
         contacts: &[],
         springs: &[],
         belts: &[],
@@ -1582,12 +1600,45 @@ pub fn output_jacobians(
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
-    _p: &[f64; NP],
-    _q: &[f64; NQ],
+    p: &[f64; NP],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 15] {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let cos_pitch = cos(q.pitch);
+    let cos_roll = cos(q.roll);
+    let cos_yaw = cos(q.yaw);
+    let sin_pitch = sin(q.pitch);
+    let sin_roll = sin(q.roll);
+    let sin_yaw = sin(q.yaw);
+    let head_rot_xx = cos_yaw * cos_pitch;
+    let head_rot_xy = sin_pitch * sin_roll * cos_yaw - sin_yaw * cos_roll;
+    let head_rot_xz = sin_pitch * cos_yaw * cos_roll + sin_yaw * sin_roll;
+    let head_rot_yx = sin_yaw * cos_pitch;
+    let head_rot_yy = cos_yaw * cos_roll + sin_yaw * sin_pitch * sin_roll;
+    let head_rot_yz = sin_yaw * sin_pitch * cos_roll - sin_roll * cos_yaw;
+    let head_rot_zx = -sin_pitch;
+    let head_rot_zy = sin_roll * cos_pitch;
+    let head_rot_zz = cos_pitch * cos_roll;
+    [
+        head_rot_xx,
+        head_rot_xy,
+        head_rot_xz,
+        head_rot_yx,
+        head_rot_yy,
+        head_rot_yz,
+        head_rot_zx,
+        head_rot_zy,
+        head_rot_zz,
+        p.l_head * head_rot_xz,
+        p.l_head * head_rot_yz,
+        p.l_head * head_rot_zz,
+        0.0,
+        0.0,
+        0.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

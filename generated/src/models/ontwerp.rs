@@ -840,6 +840,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 27,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "bekken.com",
@@ -1166,7 +1167,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 18,
                 },
-                surface: ["ground.kussen_achter", "ground.kussen_voor"],
+                surface: &["ground.kussen_achter", "ground.kussen_voor"],
             },
             crate::DrawnContact {
                 name: "zitting_dijen",
@@ -1175,7 +1176,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 19,
                 },
-                surface: ["ground.kussen_achter", "ground.kussen_voor"],
+                surface: &["ground.kussen_achter", "ground.kussen_voor"],
             },
             crate::DrawnContact {
                 name: "leuning",
@@ -1184,7 +1185,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 20,
                 },
-                surface: ["ground.leuning_boven", "ground.leuning_onder"],
+                surface: &["ground.leuning_boven", "ground.leuning_onder"],
             },
             crate::DrawnContact {
                 name: "kniestuk",
@@ -1193,7 +1194,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 21,
                 },
-                surface: ["ground.kniestuk_laag", "ground.kniestuk_hoog"],
+                surface: &["ground.kniestuk_laag", "ground.kniestuk_hoog"],
             },
             crate::DrawnContact {
                 name: "vloer_hiel",
@@ -1202,7 +1203,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 22,
                 },
-                surface: ["ground.vloer_achter", "ground.vloer_voor"],
+                surface: &["ground.vloer_achter", "ground.vloer_voor"],
             },
             crate::DrawnContact {
                 name: "voetplaat",
@@ -1211,7 +1212,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 23,
                 },
-                surface: ["ground.voetplaat_laag", "ground.voetplaat_hoog"],
+                surface: &["ground.voetplaat_laag", "ground.voetplaat_hoog"],
             },
         ],
         springs: &[],

@@ -1237,6 +1237,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 42,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "pelvis.com",
@@ -1721,7 +1722,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 32,
                 },
-                surface: ["ground.cushion_rear", "ground.cushion_front"],
+                surface: &["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "seat_thighs",
@@ -1730,7 +1731,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 33,
                 },
-                surface: ["ground.cushion_rear", "ground.cushion_front"],
+                surface: &["ground.cushion_rear", "ground.cushion_front"],
             },
             crate::DrawnContact {
                 name: "back_lower",
@@ -1739,7 +1740,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 34,
                 },
-                surface: ["ground.back_top", "ground.back_bottom"],
+                surface: &["ground.back_top", "ground.back_bottom"],
             },
             crate::DrawnContact {
                 name: "back_upper",
@@ -1748,7 +1749,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 35,
                 },
-                surface: ["ground.back_top", "ground.back_bottom"],
+                surface: &["ground.back_top", "ground.back_bottom"],
             },
             crate::DrawnContact {
                 name: "knee_bolster",
@@ -1757,7 +1758,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 36,
                 },
-                surface: ["ground.bolster_low", "ground.bolster_high"],
+                surface: &["ground.bolster_low", "ground.bolster_high"],
             },
             crate::DrawnContact {
                 name: "floor_heel",
@@ -1766,7 +1767,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 37,
                 },
-                surface: ["ground.floor_rear", "ground.floor_front"],
+                surface: &["ground.floor_rear", "ground.floor_front"],
             },
             crate::DrawnContact {
                 name: "toeboard",
@@ -1775,7 +1776,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 38,
                 },
-                surface: ["ground.toeboard_low", "ground.toeboard_high"],
+                surface: &["ground.toeboard_low", "ground.toeboard_high"],
             },
         ],
         springs: &[],

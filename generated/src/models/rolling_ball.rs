@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 9;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 28;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -235,10 +235,54 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
-        contacts: &[],
+        scalars: 10,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "ball.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "float.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ball_floor.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.corner",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.far_x",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.far_y",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "ball",
+                com: "ball.com",
+                points: &[],
+                joints: &["float.child"],
+                orientation: 0,
+            },
+        ],
+        contacts: &[
+            crate::DrawnContact {
+                name: "ball_floor",
+                body: 0,
+                center: "ball_floor.center",
+                shape: crate::DrawnShape::Sphere {
+                    radius: 9,
+                },
+                surface: &["ground.corner", "ground.far_x", "ground.far_y"],
+            },
+        ],
         springs: &[],
         belts: &[],
     },
@@ -1810,12 +1854,58 @@ pub fn output_jacobians(
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
-    _p: &[f64; NP],
-    _q: &[f64; NQ],
+    p: &[f64; NP],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 28] {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let cos_roll = cos(q.roll);
+    let cos_tilt = cos(q.tilt);
+    let cos_yaw = cos(q.yaw);
+    let sin_roll = sin(q.roll);
+    let sin_tilt = sin(q.tilt);
+    let sin_yaw = sin(q.yaw);
+    let ball_rot_xx = cos_roll * cos_yaw + sin_roll * sin_tilt * sin_yaw;
+    let ball_rot_xy = sin_roll * sin_tilt * cos_yaw - sin_yaw * cos_roll;
+    let ball_rot_xz = sin_roll * cos_tilt;
+    let ball_rot_yx = sin_yaw * cos_tilt;
+    let ball_rot_yy = cos_tilt * cos_yaw;
+    let ball_rot_yz = -sin_tilt;
+    let ball_rot_zx = sin_tilt * sin_yaw * cos_roll - sin_roll * cos_yaw;
+    let ball_rot_zy = sin_roll * sin_yaw + sin_tilt * cos_roll * cos_yaw;
+    let ball_rot_zz = cos_roll * cos_tilt;
+    [
+        ball_rot_xx,
+        ball_rot_xy,
+        ball_rot_xz,
+        ball_rot_yx,
+        ball_rot_yy,
+        ball_rot_yz,
+        ball_rot_zx,
+        ball_rot_zy,
+        ball_rot_zz,
+        p.r_ball,
+        q.x,
+        q.y,
+        q.z,
+        q.x,
+        q.y,
+        q.z,
+        q.x,
+        q.y,
+        q.z,
+        -1.0,
+        -2.0,
+        0.0,
+        5.0,
+        -2.0,
+        0.0,
+        -1.0,
+        2.0,
+        0.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

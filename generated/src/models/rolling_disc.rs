@@ -167,6 +167,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     drawing: crate::Drawing {
         entries: NG,
         scalars: 3,
+        dimensions: 2,
         points: &[
             crate::DrawnPoint {
                 name: "disc.com",
@@ -210,7 +211,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
                 shape: crate::DrawnShape::Circle {
                     radius: 2,
                 },
-                surface: ["ground.floor_a", "ground.floor_b"],
+                surface: &["ground.floor_a", "ground.floor_b"],
             },
         ],
         springs: &[],

@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 3;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 207;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -184,9 +184,238 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 90,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "link1.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "link1.tip",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "hinge1.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "hinge2.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "link2.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "link2.tip",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "hinge2.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "hinge3.parent",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "link3.com",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "link3.tip",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "hinge3.child",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "hinge4.parent",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "link4.com",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "link4.tip",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "hinge4.child",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "hinge5.parent",
+                body: Some(3),
+            },
+            crate::DrawnPoint {
+                name: "link5.com",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "link5.tip",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "hinge5.child",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "hinge6.parent",
+                body: Some(4),
+            },
+            crate::DrawnPoint {
+                name: "link6.com",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "link6.tip",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "hinge6.child",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "hinge7.parent",
+                body: Some(5),
+            },
+            crate::DrawnPoint {
+                name: "link7.com",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "link7.tip",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "hinge7.child",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "hinge8.parent",
+                body: Some(6),
+            },
+            crate::DrawnPoint {
+                name: "link8.com",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "link8.tip",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "hinge8.child",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "hinge9.parent",
+                body: Some(7),
+            },
+            crate::DrawnPoint {
+                name: "link9.com",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "link9.tip",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "hinge9.child",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "hinge10.parent",
+                body: Some(8),
+            },
+            crate::DrawnPoint {
+                name: "link10.com",
+                body: Some(9),
+            },
+            crate::DrawnPoint {
+                name: "link10.tip",
+                body: Some(9),
+            },
+            crate::DrawnPoint {
+                name: "hinge10.child",
+                body: Some(9),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "link1",
+                com: "link1.com",
+                points: &["link1.tip"],
+                joints: &["hinge1.child", "hinge2.parent"],
+                orientation: 0,
+            },
+            crate::DrawnBody {
+                name: "link2",
+                com: "link2.com",
+                points: &["link2.tip"],
+                joints: &["hinge2.child", "hinge3.parent"],
+                orientation: 9,
+            },
+            crate::DrawnBody {
+                name: "link3",
+                com: "link3.com",
+                points: &["link3.tip"],
+                joints: &["hinge3.child", "hinge4.parent"],
+                orientation: 18,
+            },
+            crate::DrawnBody {
+                name: "link4",
+                com: "link4.com",
+                points: &["link4.tip"],
+                joints: &["hinge4.child", "hinge5.parent"],
+                orientation: 27,
+            },
+            crate::DrawnBody {
+                name: "link5",
+                com: "link5.com",
+                points: &["link5.tip"],
+                joints: &["hinge5.child", "hinge6.parent"],
+                orientation: 36,
+            },
+            crate::DrawnBody {
+                name: "link6",
+                com: "link6.com",
+                points: &["link6.tip"],
+                joints: &["hinge6.child", "hinge7.parent"],
+                orientation: 45,
+            },
+            crate::DrawnBody {
+                name: "link7",
+                com: "link7.com",
+                points: &["link7.tip"],
+                joints: &["hinge7.child", "hinge8.parent"],
+                orientation: 54,
+            },
+            crate::DrawnBody {
+                name: "link8",
+                com: "link8.com",
+                points: &["link8.tip"],
+                joints: &["hinge8.child", "hinge9.parent"],
+                orientation: 63,
+            },
+            crate::DrawnBody {
+                name: "link9",
+                com: "link9.com",
+                points: &["link9.tip"],
+                joints: &["hinge9.child", "hinge10.parent"],
+                orientation: 72,
+            },
+            crate::DrawnBody {
+                name: "link10",
+                com: "link10.com",
+                points: &["link10.tip"],
+                joints: &["hinge10.child"],
+                orientation: 81,
+            },
+        ],
         contacts: &[],
         springs: &[],
         belts: &[],
@@ -59851,11 +60080,321 @@ pub fn output_jacobians(
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
-    _q: &[f64; NQ],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 207] {
+    let q = Coordinates::new(q);
+    let cos_hinge10 = cos(q.hinge10);
+    let cos_hinge2 = cos(q.hinge2);
+    let cos_hinge3 = cos(q.hinge3);
+    let cos_hinge4 = cos(q.hinge4);
+    let cos_hinge5 = cos(q.hinge5);
+    let cos_hinge6 = cos(q.hinge6);
+    let cos_hinge7 = cos(q.hinge7);
+    let cos_hinge8 = cos(q.hinge8);
+    let cos_hinge9 = cos(q.hinge9);
+    let sin_hinge1 = sin(q.hinge1);
+    let sin_hinge10 = sin(q.hinge10);
+    let sin_hinge2 = sin(q.hinge2);
+    let sin_hinge3 = sin(q.hinge3);
+    let sin_hinge4 = sin(q.hinge4);
+    let sin_hinge5 = sin(q.hinge5);
+    let sin_hinge6 = sin(q.hinge6);
+    let sin_hinge7 = sin(q.hinge7);
+    let sin_hinge8 = sin(q.hinge8);
+    let sin_hinge9 = sin(q.hinge9);
+    let link1_rot_yy = cos(q.hinge1);
+    let link1_rot_yz = -sin_hinge1;
+    let link2_rot_xx = cos(q.hinge2);
+    let link2_rot_xz = sin(q.hinge2);
+    let link2_rot_yx = -link1_rot_yz * sin_hinge2;
+    let link2_rot_yz = link1_rot_yz * cos_hinge2;
+    let link2_rot_zx = -link1_rot_yy * sin_hinge2;
+    let link2_rot_zz = link1_rot_yy * cos_hinge2;
+    let link3_rot_xy = link2_rot_xz * sin_hinge3;
+    let link3_rot_xz = link2_rot_xz * cos_hinge3;
+    let link3_rot_yy = link1_rot_yy * cos_hinge3 + link2_rot_yz * sin_hinge3;
+    let link3_rot_yz = link2_rot_yz * cos_hinge3 - link1_rot_yy * sin_hinge3;
+    let link3_rot_zy = link2_rot_zz * sin_hinge3 - link1_rot_yz * cos_hinge3;
+    let link3_rot_zz = link1_rot_yz * sin_hinge3 + link2_rot_zz * cos_hinge3;
+    let link3_y = -0.32 * link1_rot_yz - 0.34 * link2_rot_yz;
+    let link3_z = -0.32 * link1_rot_yy - 0.34 * link2_rot_zz;
+    let link4_rot_xx = link2_rot_xx * cos_hinge4 - link3_rot_xz * sin_hinge4;
+    let link4_rot_xz = link2_rot_xx * sin_hinge4 + link3_rot_xz * cos_hinge4;
+    let link4_rot_yx = link2_rot_yx * cos_hinge4 - link3_rot_yz * sin_hinge4;
+    let link4_rot_yz = link2_rot_yx * sin_hinge4 + link3_rot_yz * cos_hinge4;
+    let link4_rot_zx = link2_rot_zx * cos_hinge4 - link3_rot_zz * sin_hinge4;
+    let link4_rot_zz = link2_rot_zx * sin_hinge4 + link3_rot_zz * cos_hinge4;
+    let link4_x = -0.34 * link2_rot_xz - 0.36 * link3_rot_xz;
+    let link4_y = link3_y - 0.36 * link3_rot_yz;
+    let link4_z = link3_z - 0.36 * link3_rot_zz;
+    let link5_rot_xy = link3_rot_xy * cos_hinge5 + link4_rot_xz * sin_hinge5;
+    let link5_rot_xz = link4_rot_xz * cos_hinge5 - link3_rot_xy * sin_hinge5;
+    let link5_rot_yy = link3_rot_yy * cos_hinge5 + link4_rot_yz * sin_hinge5;
+    let link5_rot_yz = link4_rot_yz * cos_hinge5 - link3_rot_yy * sin_hinge5;
+    let link5_rot_zy = link3_rot_zy * cos_hinge5 + link4_rot_zz * sin_hinge5;
+    let link5_rot_zz = link4_rot_zz * cos_hinge5 - link3_rot_zy * sin_hinge5;
+    let link5_x = link4_x - 0.38 * link4_rot_xz;
+    let link5_y = link4_y - 0.38 * link4_rot_yz;
+    let link5_z = link4_z - 0.38 * link4_rot_zz;
+    let link6_rot_xx = link4_rot_xx * cos_hinge6 - link5_rot_xz * sin_hinge6;
+    let link6_rot_xz = link4_rot_xx * sin_hinge6 + link5_rot_xz * cos_hinge6;
+    let link6_rot_yx = link4_rot_yx * cos_hinge6 - link5_rot_yz * sin_hinge6;
+    let link6_rot_yz = link4_rot_yx * sin_hinge6 + link5_rot_yz * cos_hinge6;
+    let link6_rot_zx = link4_rot_zx * cos_hinge6 - link5_rot_zz * sin_hinge6;
+    let link6_rot_zz = link4_rot_zx * sin_hinge6 + link5_rot_zz * cos_hinge6;
+    let link6_x = link5_x - 0.4 * link5_rot_xz;
+    let link6_y = link5_y - 0.4 * link5_rot_yz;
+    let link6_z = link5_z - 0.4 * link5_rot_zz;
+    let link7_rot_xy = link5_rot_xy * cos_hinge7 + link6_rot_xz * sin_hinge7;
+    let link7_rot_xz = link6_rot_xz * cos_hinge7 - link5_rot_xy * sin_hinge7;
+    let link7_rot_yy = link5_rot_yy * cos_hinge7 + link6_rot_yz * sin_hinge7;
+    let link7_rot_yz = link6_rot_yz * cos_hinge7 - link5_rot_yy * sin_hinge7;
+    let link7_rot_zy = link5_rot_zy * cos_hinge7 + link6_rot_zz * sin_hinge7;
+    let link7_rot_zz = link6_rot_zz * cos_hinge7 - link5_rot_zy * sin_hinge7;
+    let link7_x = link6_x - 0.42 * link6_rot_xz;
+    let link7_y = link6_y - 0.42 * link6_rot_yz;
+    let link7_z = link6_z - 0.42 * link6_rot_zz;
+    let link8_rot_xx = link6_rot_xx * cos_hinge8 - link7_rot_xz * sin_hinge8;
+    let link8_rot_xz = link6_rot_xx * sin_hinge8 + link7_rot_xz * cos_hinge8;
+    let link8_rot_yx = link6_rot_yx * cos_hinge8 - link7_rot_yz * sin_hinge8;
+    let link8_rot_yz = link6_rot_yx * sin_hinge8 + link7_rot_yz * cos_hinge8;
+    let link8_rot_zx = link6_rot_zx * cos_hinge8 - link7_rot_zz * sin_hinge8;
+    let link8_rot_zz = link6_rot_zx * sin_hinge8 + link7_rot_zz * cos_hinge8;
+    let link8_x = link7_x - 0.44 * link7_rot_xz;
+    let link8_y = link7_y - 0.44 * link7_rot_yz;
+    let link8_z = link7_z - 0.44 * link7_rot_zz;
+    let link9_rot_xy = link7_rot_xy * cos_hinge9 + link8_rot_xz * sin_hinge9;
+    let link9_rot_xz = link8_rot_xz * cos_hinge9 - link7_rot_xy * sin_hinge9;
+    let link9_rot_yy = link7_rot_yy * cos_hinge9 + link8_rot_yz * sin_hinge9;
+    let link9_rot_yz = link8_rot_yz * cos_hinge9 - link7_rot_yy * sin_hinge9;
+    let link9_rot_zy = link7_rot_zy * cos_hinge9 + link8_rot_zz * sin_hinge9;
+    let link9_rot_zz = link8_rot_zz * cos_hinge9 - link7_rot_zy * sin_hinge9;
+    let link9_x = link8_x - 0.46 * link8_rot_xz;
+    let link9_y = link8_y - 0.46 * link8_rot_yz;
+    let link9_z = link8_z - 0.46 * link8_rot_zz;
+    let link10_rot_xx = link8_rot_xx * cos_hinge10 - link9_rot_xz * sin_hinge10;
+    let link10_rot_xz = link8_rot_xx * sin_hinge10 + link9_rot_xz * cos_hinge10;
+    let link10_rot_yx = link8_rot_yx * cos_hinge10 - link9_rot_yz * sin_hinge10;
+    let link10_rot_yz = link8_rot_yx * sin_hinge10 + link9_rot_yz * cos_hinge10;
+    let link10_rot_zx = link8_rot_zx * cos_hinge10 - link9_rot_zz * sin_hinge10;
+    let link10_rot_zz = link8_rot_zx * sin_hinge10 + link9_rot_zz * cos_hinge10;
+    let link10_x = link9_x - 0.48 * link9_rot_xz;
+    let link10_y = link9_y - 0.48 * link9_rot_yz;
+    let link10_z = link9_z - 0.48 * link9_rot_zz;
+    [
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        link1_rot_yy,
+        link1_rot_yz,
+        0.0,
+        -link1_rot_yz,
+        link1_rot_yy,
+        link2_rot_xx,
+        0.0,
+        link2_rot_xz,
+        link2_rot_yx,
+        link1_rot_yy,
+        link2_rot_yz,
+        link2_rot_zx,
+        -link1_rot_yz,
+        link2_rot_zz,
+        link2_rot_xx,
+        link3_rot_xy,
+        link3_rot_xz,
+        link2_rot_yx,
+        link3_rot_yy,
+        link3_rot_yz,
+        link2_rot_zx,
+        link3_rot_zy,
+        link3_rot_zz,
+        link4_rot_xx,
+        link3_rot_xy,
+        link4_rot_xz,
+        link4_rot_yx,
+        link3_rot_yy,
+        link4_rot_yz,
+        link4_rot_zx,
+        link3_rot_zy,
+        link4_rot_zz,
+        link4_rot_xx,
+        link5_rot_xy,
+        link5_rot_xz,
+        link4_rot_yx,
+        link5_rot_yy,
+        link5_rot_yz,
+        link4_rot_zx,
+        link5_rot_zy,
+        link5_rot_zz,
+        link6_rot_xx,
+        link5_rot_xy,
+        link6_rot_xz,
+        link6_rot_yx,
+        link5_rot_yy,
+        link6_rot_yz,
+        link6_rot_zx,
+        link5_rot_zy,
+        link6_rot_zz,
+        link6_rot_xx,
+        link7_rot_xy,
+        link7_rot_xz,
+        link6_rot_yx,
+        link7_rot_yy,
+        link7_rot_yz,
+        link6_rot_zx,
+        link7_rot_zy,
+        link7_rot_zz,
+        link8_rot_xx,
+        link7_rot_xy,
+        link8_rot_xz,
+        link8_rot_yx,
+        link7_rot_yy,
+        link8_rot_yz,
+        link8_rot_zx,
+        link7_rot_zy,
+        link8_rot_zz,
+        link8_rot_xx,
+        link9_rot_xy,
+        link9_rot_xz,
+        link8_rot_yx,
+        link9_rot_yy,
+        link9_rot_yz,
+        link8_rot_zx,
+        link9_rot_zy,
+        link9_rot_zz,
+        link10_rot_xx,
+        link9_rot_xy,
+        link10_rot_xz,
+        link10_rot_yx,
+        link9_rot_yy,
+        link10_rot_yz,
+        link10_rot_zx,
+        link9_rot_zy,
+        link10_rot_zz,
+        0.01,
+        0.005 * link1_rot_yy - 0.16 * link1_rot_yz,
+        -0.16 * link1_rot_yy - 0.005 * link1_rot_yz,
+        0.0,
+        -0.32 * link1_rot_yz,
+        -0.32 * link1_rot_yy,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        -0.32 * link1_rot_yz,
+        -0.32 * link1_rot_yy,
+        -0.01 * link2_rot_xx - 0.17 * link2_rot_xz,
+        0.005 * link1_rot_yy - 0.32 * link1_rot_yz - 0.01 * link2_rot_yx
+            - 0.17 * link2_rot_yz,
+        -0.32 * link1_rot_yy - 0.005 * link1_rot_yz - 0.01 * link2_rot_zx
+            - 0.17 * link2_rot_zz,
+        -0.34 * link2_rot_xz,
+        -0.32 * link1_rot_yz - 0.34 * link2_rot_yz,
+        -0.32 * link1_rot_yy - 0.34 * link2_rot_zz,
+        0.0,
+        -0.32 * link1_rot_yz,
+        -0.32 * link1_rot_yy,
+        -0.34 * link2_rot_xz,
+        -0.32 * link1_rot_yz - 0.34 * link2_rot_yz,
+        -0.32 * link1_rot_yy - 0.34 * link2_rot_zz,
+        0.01 * link2_rot_xx - 0.34 * link2_rot_xz - 0.005 * link3_rot_xy
+            - 0.18 * link3_rot_xz,
+        0.01 * link2_rot_yx - 0.005 * link3_rot_yy - 0.18 * link3_rot_yz + link3_y,
+        0.01 * link2_rot_zx - 0.005 * link3_rot_zy - 0.18 * link3_rot_zz + link3_z,
+        -0.34 * link2_rot_xz - 0.36 * link3_rot_xz,
+        link3_y - 0.36 * link3_rot_yz,
+        link3_z - 0.36 * link3_rot_zz,
+        -0.34 * link2_rot_xz,
+        link3_y,
+        link3_z,
+        -0.34 * link2_rot_xz - 0.36 * link3_rot_xz,
+        link3_y - 0.36 * link3_rot_yz,
+        link3_z - 0.36 * link3_rot_zz,
+        0.005 * link3_rot_xy - 0.01 * link4_rot_xx - 0.19 * link4_rot_xz + link4_x,
+        0.005 * link3_rot_yy - 0.01 * link4_rot_yx - 0.19 * link4_rot_yz + link4_y,
+        0.005 * link3_rot_zy - 0.01 * link4_rot_zx - 0.19 * link4_rot_zz + link4_z,
+        link4_x - 0.38 * link4_rot_xz,
+        link4_y - 0.38 * link4_rot_yz,
+        link4_z - 0.38 * link4_rot_zz,
+        link4_x,
+        link4_y,
+        link4_z,
+        link4_x - 0.38 * link4_rot_xz,
+        link4_y - 0.38 * link4_rot_yz,
+        link4_z - 0.38 * link4_rot_zz,
+        0.01 * link4_rot_xx + 0.005 * link5_rot_xy - 0.2 * link5_rot_xz + link5_x,
+        0.01 * link4_rot_yx + 0.005 * link5_rot_yy - 0.2 * link5_rot_yz + link5_y,
+        0.01 * link4_rot_zx + 0.005 * link5_rot_zy - 0.2 * link5_rot_zz + link5_z,
+        link5_x - 0.4 * link5_rot_xz,
+        link5_y - 0.4 * link5_rot_yz,
+        link5_z - 0.4 * link5_rot_zz,
+        link5_x,
+        link5_y,
+        link5_z,
+        link5_x - 0.4 * link5_rot_xz,
+        link5_y - 0.4 * link5_rot_yz,
+        link5_z - 0.4 * link5_rot_zz,
+        link6_x - 0.005 * link5_rot_xy - 0.01 * link6_rot_xx - 0.21 * link6_rot_xz,
+        link6_y - 0.005 * link5_rot_yy - 0.01 * link6_rot_yx - 0.21 * link6_rot_yz,
+        link6_z - 0.005 * link5_rot_zy - 0.01 * link6_rot_zx - 0.21 * link6_rot_zz,
+        link6_x - 0.42 * link6_rot_xz,
+        link6_y - 0.42 * link6_rot_yz,
+        link6_z - 0.42 * link6_rot_zz,
+        link6_x,
+        link6_y,
+        link6_z,
+        link6_x - 0.42 * link6_rot_xz,
+        link6_y - 0.42 * link6_rot_yz,
+        link6_z - 0.42 * link6_rot_zz,
+        0.01 * link6_rot_xx + 0.005 * link7_rot_xy - 0.22 * link7_rot_xz + link7_x,
+        0.01 * link6_rot_yx + 0.005 * link7_rot_yy - 0.22 * link7_rot_yz + link7_y,
+        0.01 * link6_rot_zx + 0.005 * link7_rot_zy - 0.22 * link7_rot_zz + link7_z,
+        link7_x - 0.44 * link7_rot_xz,
+        link7_y - 0.44 * link7_rot_yz,
+        link7_z - 0.44 * link7_rot_zz,
+        link7_x,
+        link7_y,
+        link7_z,
+        link7_x - 0.44 * link7_rot_xz,
+        link7_y - 0.44 * link7_rot_yz,
+        link7_z - 0.44 * link7_rot_zz,
+        0.005 * link7_rot_xy - 0.01 * link8_rot_xx - 0.23 * link8_rot_xz + link8_x,
+        0.005 * link7_rot_yy - 0.01 * link8_rot_yx - 0.23 * link8_rot_yz + link8_y,
+        0.005 * link7_rot_zy - 0.01 * link8_rot_zx - 0.23 * link8_rot_zz + link8_z,
+        link8_x - 0.46 * link8_rot_xz,
+        link8_y - 0.46 * link8_rot_yz,
+        link8_z - 0.46 * link8_rot_zz,
+        link8_x,
+        link8_y,
+        link8_z,
+        link8_x - 0.46 * link8_rot_xz,
+        link8_y - 0.46 * link8_rot_yz,
+        link8_z - 0.46 * link8_rot_zz,
+        0.01 * link8_rot_xx - 0.005 * link9_rot_xy - 0.24 * link9_rot_xz + link9_x,
+        0.01 * link8_rot_yx - 0.005 * link9_rot_yy - 0.24 * link9_rot_yz + link9_y,
+        0.01 * link8_rot_zx - 0.005 * link9_rot_zy - 0.24 * link9_rot_zz + link9_z,
+        link9_x - 0.48 * link9_rot_xz,
+        link9_y - 0.48 * link9_rot_yz,
+        link9_z - 0.48 * link9_rot_zz,
+        link9_x,
+        link9_y,
+        link9_z,
+        link9_x - 0.48 * link9_rot_xz,
+        link9_y - 0.48 * link9_rot_yz,
+        link9_z - 0.48 * link9_rot_zz,
+        link10_x - 0.01 * link10_rot_xx - 0.25 * link10_rot_xz + 0.005 * link9_rot_xy,
+        link10_y - 0.01 * link10_rot_yx - 0.25 * link10_rot_yz + 0.005 * link9_rot_yy,
+        link10_z - 0.01 * link10_rot_zx - 0.25 * link10_rot_zz + 0.005 * link9_rot_zy,
+        link10_x - 0.5 * link10_rot_xz,
+        link10_y - 0.5 * link10_rot_yz,
+        link10_z - 0.5 * link10_rot_zz,
+        link10_x,
+        link10_y,
+        link10_z,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 6;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 42;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -203,11 +203,65 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 18,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "link1.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "link1.elbow",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "shoulder.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "elbow.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "link2.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "link2.tip",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "elbow.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "ground.anchor",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "link1",
+                com: "link1.com",
+                points: &["link1.elbow"],
+                joints: &["shoulder.child", "elbow.parent"],
+                orientation: 0,
+            },
+            crate::DrawnBody {
+                name: "link2",
+                com: "link2.com",
+                points: &["link2.tip"],
+                joints: &["elbow.child"],
+                orientation: 9,
+            },
+        ],
         contacts: &[],
-        springs: &[],
+        springs: &[
+            crate::DrawnSpring {
+                name: "bungee",
+                ends: ["ground.anchor", "link2.tip"],
+            },
+        ],
         belts: &[],
     },
     singularities: &[
@@ -19971,11 +20025,116 @@ pub fn output_jacobians(
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
-    _q: &[f64; NQ],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 42] {
+    let q = Coordinates::new(q);
+    let cos_elbow_rx = cos(q.elbow_rx);
+    let cos_elbow_ry = cos(q.elbow_ry);
+    let cos_elbow_rz = cos(q.elbow_rz);
+    let cos_shoulder_rx = cos(q.shoulder_rx);
+    let cos_shoulder_ry = cos(q.shoulder_ry);
+    let cos_shoulder_rz = cos(q.shoulder_rz);
+    let sin_elbow_rx = sin(q.elbow_rx);
+    let sin_elbow_ry = sin(q.elbow_ry);
+    let sin_elbow_rz = sin(q.elbow_rz);
+    let sin_shoulder_rx = sin(q.shoulder_rx);
+    let sin_shoulder_ry = sin(q.shoulder_ry);
+    let sin_shoulder_rz = sin(q.shoulder_rz);
+    let link1_rot_xx = cos_shoulder_rz * cos_shoulder_ry;
+    let link1_rot_xy = sin_shoulder_ry * sin_shoulder_rx * cos_shoulder_rz
+        - sin_shoulder_rz * cos_shoulder_rx;
+    let link1_rot_xz = sin_shoulder_ry * cos_shoulder_rz * cos_shoulder_rx
+        + sin_shoulder_rz * sin_shoulder_rx;
+    let link1_rot_yx = sin_shoulder_rz * cos_shoulder_ry;
+    let link1_rot_yy = cos_shoulder_rz * cos_shoulder_rx
+        + sin_shoulder_rz * sin_shoulder_ry * sin_shoulder_rx;
+    let link1_rot_yz = sin_shoulder_rz * sin_shoulder_ry * cos_shoulder_rx
+        - sin_shoulder_rx * cos_shoulder_rz;
+    let link1_rot_zx = -sin_shoulder_ry;
+    let link1_rot_zy = sin_shoulder_rx * cos_shoulder_ry;
+    let link1_rot_zz = cos_shoulder_ry * cos_shoulder_rx;
+    let link2_rot_xx = cos_elbow_rz
+        * (sin_elbow_ry * (link1_rot_xy * sin_elbow_rx - cos_elbow_rx * link1_rot_xz)
+            + link1_rot_xx * cos_elbow_ry)
+        + sin_elbow_rz * (link1_rot_xy * cos_elbow_rx + sin_elbow_rx * link1_rot_xz);
+    let link2_rot_xy = sin_elbow_rz
+        * (sin_elbow_ry * (cos_elbow_rx * link1_rot_xz - link1_rot_xy * sin_elbow_rx)
+            - link1_rot_xx * cos_elbow_ry)
+        + cos_elbow_rz * (link1_rot_xy * cos_elbow_rx + sin_elbow_rx * link1_rot_xz);
+    let link2_rot_xz = cos_elbow_ry
+        * (link1_rot_xz * cos_elbow_rx - link1_rot_xy * sin_elbow_rx)
+        + link1_rot_xx * sin_elbow_ry;
+    let link2_rot_yx = cos_elbow_rz
+        * (sin_elbow_ry * (link1_rot_yy * sin_elbow_rx - cos_elbow_rx * link1_rot_yz)
+            + link1_rot_yx * cos_elbow_ry)
+        + sin_elbow_rz * (link1_rot_yy * cos_elbow_rx + sin_elbow_rx * link1_rot_yz);
+    let link2_rot_yy = sin_elbow_rz
+        * (sin_elbow_ry * (cos_elbow_rx * link1_rot_yz - link1_rot_yy * sin_elbow_rx)
+            - link1_rot_yx * cos_elbow_ry)
+        + cos_elbow_rz * (link1_rot_yy * cos_elbow_rx + sin_elbow_rx * link1_rot_yz);
+    let link2_rot_yz = cos_elbow_ry
+        * (link1_rot_yz * cos_elbow_rx - link1_rot_yy * sin_elbow_rx)
+        + link1_rot_yx * sin_elbow_ry;
+    let link2_rot_zx = cos_elbow_rz
+        * (sin_elbow_ry * (link1_rot_zy * sin_elbow_rx - cos_elbow_rx * link1_rot_zz)
+            + link1_rot_zx * cos_elbow_ry)
+        + sin_elbow_rz * (link1_rot_zy * cos_elbow_rx + sin_elbow_rx * link1_rot_zz);
+    let link2_rot_zy = sin_elbow_rz
+        * (sin_elbow_ry * (cos_elbow_rx * link1_rot_zz - link1_rot_zy * sin_elbow_rx)
+            - link1_rot_zx * cos_elbow_ry)
+        + cos_elbow_rz * (link1_rot_zy * cos_elbow_rx + sin_elbow_rx * link1_rot_zz);
+    let link2_rot_zz = cos_elbow_ry
+        * (link1_rot_zz * cos_elbow_rx - link1_rot_zy * sin_elbow_rx)
+        + link1_rot_zx * sin_elbow_ry;
+    let link2_x = 0.01 * link1_rot_xx - 0.5 * link1_rot_xz;
+    let link2_y = 0.01 * link1_rot_yx - 0.5 * link1_rot_yz;
+    let link2_z = 0.01 * link1_rot_zx - 0.5 * link1_rot_zz;
+    [
+        link1_rot_xx,
+        link1_rot_xy,
+        link1_rot_xz,
+        link1_rot_yx,
+        link1_rot_yy,
+        link1_rot_yz,
+        link1_rot_zx,
+        link1_rot_zy,
+        link1_rot_zz,
+        link2_rot_xx,
+        link2_rot_xy,
+        link2_rot_xz,
+        link2_rot_yx,
+        link2_rot_yy,
+        link2_rot_yz,
+        link2_rot_zx,
+        link2_rot_zy,
+        link2_rot_zz,
+        0.02 * link1_rot_xx - 0.01 * link1_rot_xy - 0.25 * link1_rot_xz,
+        0.02 * link1_rot_yx - 0.01 * link1_rot_yy - 0.25 * link1_rot_yz,
+        0.02 * link1_rot_zx - 0.01 * link1_rot_zy - 0.25 * link1_rot_zz,
+        0.01 * link1_rot_xx - 0.5 * link1_rot_xz,
+        0.01 * link1_rot_yx - 0.5 * link1_rot_yz,
+        0.01 * link1_rot_zx - 0.5 * link1_rot_zz,
+        0.0,
+        0.0,
+        0.0,
+        0.01 * link1_rot_xx - 0.5 * link1_rot_xz,
+        0.01 * link1_rot_yx - 0.5 * link1_rot_yz,
+        0.01 * link1_rot_zx - 0.5 * link1_rot_zz,
+        0.015 * link2_rot_xy - 0.2 * link2_rot_xz + link2_x,
+        0.015 * link2_rot_yy - 0.2 * link2_rot_yz + link2_y,
+        0.015 * link2_rot_zy - 0.2 * link2_rot_zz + link2_z,
+        link2_x - 0.4 * link2_rot_xz,
+        link2_y - 0.4 * link2_rot_yz,
+        link2_z - 0.4 * link2_rot_zz,
+        link2_x,
+        link2_y,
+        link2_z,
+        0.3,
+        0.2,
+        0.1,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 3;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 57;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -183,9 +183,73 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 27,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "base.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "base.shoulder",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "float.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "hinge.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "arm.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "arm.rail",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "hinge.child",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "slide.parent",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "slider.com",
+                body: Some(2),
+            },
+            crate::DrawnPoint {
+                name: "slide.child",
+                body: Some(2),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "base",
+                com: "base.com",
+                points: &["base.shoulder"],
+                joints: &["float.child", "hinge.parent"],
+                orientation: 0,
+            },
+            crate::DrawnBody {
+                name: "arm",
+                com: "arm.com",
+                points: &["arm.rail"],
+                joints: &["hinge.child", "slide.parent"],
+                orientation: 9,
+            },
+            crate::DrawnBody {
+                name: "slider",
+                com: "slider.com",
+                points: &[],
+                joints: &["slide.child"],
+                orientation: 18,
+            },
+        ],
         contacts: &[],
         springs: &[],
         belts: &[],
@@ -8062,11 +8126,133 @@ pub fn output_jacobians(
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
-    _q: &[f64; NQ],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 57] {
+    let q = Coordinates::new(q);
+    let cos_float_rx = cos(q.float_rx);
+    let cos_float_ry = cos(q.float_ry);
+    let cos_float_rz = cos(q.float_rz);
+    let cos_hinge = cos(q.hinge);
+    let sin_float_rx = sin(q.float_rx);
+    let sin_float_ry = sin(q.float_ry);
+    let sin_float_rz = sin(q.float_rz);
+    let sin_hinge = sin(q.hinge);
+    let base_rot_xx = cos_float_rz * cos_float_ry;
+    let base_rot_xy = sin_float_ry * sin_float_rx * cos_float_rz
+        - sin_float_rz * cos_float_rx;
+    let base_rot_xz = sin_float_ry * cos_float_rz * cos_float_rx
+        + sin_float_rz * sin_float_rx;
+    let base_rot_yx = sin_float_rz * cos_float_ry;
+    let base_rot_yy = cos_float_rz * cos_float_rx
+        + sin_float_rz * sin_float_ry * sin_float_rx;
+    let base_rot_yz = sin_float_rz * sin_float_ry * cos_float_rx
+        - sin_float_rx * cos_float_rz;
+    let base_rot_zx = -sin_float_ry;
+    let base_rot_zy = sin_float_rx * cos_float_ry;
+    let base_rot_zz = cos_float_ry * cos_float_rx;
+    let arm_rot_xx = sin_hinge
+        * ((282842712474619.0 / 400000000000000.0) * base_rot_xy
+            - (282842712474619.0 / 400000000000000.0) * base_rot_xz)
+        + base_rot_xx * cos_hinge;
+    let arm_rot_xy = base_rot_xy * (0.49999999999999994 + 0.5 * cos_hinge)
+        + base_rot_xz * (0.49999999999999994 - 0.49999999999999994 * cos_hinge)
+        - (282842712474619.0 / 400000000000000.0) * base_rot_xx * sin_hinge;
+    let arm_rot_xz = base_rot_xy
+        * (0.49999999999999994 - 0.49999999999999994 * cos_hinge)
+        + base_rot_xz * (0.49999999999999994 + 0.5 * cos_hinge)
+        + (282842712474619.0 / 400000000000000.0) * base_rot_xx * sin_hinge;
+    let arm_rot_yx = sin_hinge
+        * ((282842712474619.0 / 400000000000000.0) * base_rot_yy
+            - (282842712474619.0 / 400000000000000.0) * base_rot_yz)
+        + base_rot_yx * cos_hinge;
+    let arm_rot_yy = base_rot_yy * (0.49999999999999994 + 0.5 * cos_hinge)
+        + base_rot_yz * (0.49999999999999994 - 0.49999999999999994 * cos_hinge)
+        - (282842712474619.0 / 400000000000000.0) * base_rot_yx * sin_hinge;
+    let arm_rot_yz = base_rot_yy
+        * (0.49999999999999994 - 0.49999999999999994 * cos_hinge)
+        + base_rot_yz * (0.49999999999999994 + 0.5 * cos_hinge)
+        + (282842712474619.0 / 400000000000000.0) * base_rot_yx * sin_hinge;
+    let arm_rot_zx = sin_hinge
+        * ((282842712474619.0 / 400000000000000.0) * base_rot_zy
+            - (282842712474619.0 / 400000000000000.0) * base_rot_zz)
+        + base_rot_zx * cos_hinge;
+    let arm_rot_zy = base_rot_zy * (0.49999999999999994 + 0.5 * cos_hinge)
+        + base_rot_zz * (0.49999999999999994 - 0.49999999999999994 * cos_hinge)
+        - (282842712474619.0 / 400000000000000.0) * base_rot_zx * sin_hinge;
+    let arm_rot_zz = base_rot_zy
+        * (0.49999999999999994 - 0.49999999999999994 * cos_hinge)
+        + base_rot_zz * (0.49999999999999994 + 0.5 * cos_hinge)
+        + (282842712474619.0 / 400000000000000.0) * base_rot_zx * sin_hinge;
+    let arm_x = 0.1 * base_rot_xx + 0.2 * base_rot_xz + q.float_x;
+    let arm_y = 0.1 * base_rot_yx + 0.2 * base_rot_yz + q.float_y;
+    let arm_z = 0.1 * base_rot_zx + 0.2 * base_rot_zz + q.float_z;
+    let slider_x = arm_rot_xz * ((282842712474619.0 / 400000000000000.0) * q.slide - 0.3)
+        + arm_x + (282842712474619.0 / 400000000000000.0) * q.slide * arm_rot_xx;
+    let slider_y = arm_rot_yz * ((282842712474619.0 / 400000000000000.0) * q.slide - 0.3)
+        + arm_y + (282842712474619.0 / 400000000000000.0) * q.slide * arm_rot_yx;
+    let slider_z = arm_rot_zz * ((282842712474619.0 / 400000000000000.0) * q.slide - 0.3)
+        + arm_z + (282842712474619.0 / 400000000000000.0) * q.slide * arm_rot_zx;
+    [
+        base_rot_xx,
+        base_rot_xy,
+        base_rot_xz,
+        base_rot_yx,
+        base_rot_yy,
+        base_rot_yz,
+        base_rot_zx,
+        base_rot_zy,
+        base_rot_zz,
+        arm_rot_xx,
+        arm_rot_xy,
+        arm_rot_xz,
+        arm_rot_yx,
+        arm_rot_yy,
+        arm_rot_yz,
+        arm_rot_zx,
+        arm_rot_zy,
+        arm_rot_zz,
+        arm_rot_xx,
+        arm_rot_xy,
+        arm_rot_xz,
+        arm_rot_yx,
+        arm_rot_yy,
+        arm_rot_yz,
+        arm_rot_zx,
+        arm_rot_zy,
+        arm_rot_zz,
+        0.01 * base_rot_xx + 0.02 * base_rot_xy - 0.03 * base_rot_xz + q.float_x,
+        0.01 * base_rot_yx + 0.02 * base_rot_yy - 0.03 * base_rot_yz + q.float_y,
+        0.01 * base_rot_zx + 0.02 * base_rot_zy - 0.03 * base_rot_zz + q.float_z,
+        0.1 * base_rot_xx + 0.2 * base_rot_xz + q.float_x,
+        0.1 * base_rot_yx + 0.2 * base_rot_yz + q.float_y,
+        0.1 * base_rot_zx + 0.2 * base_rot_zz + q.float_z,
+        q.float_x,
+        q.float_y,
+        q.float_z,
+        0.1 * base_rot_xx + 0.2 * base_rot_xz + q.float_x,
+        0.1 * base_rot_yx + 0.2 * base_rot_yz + q.float_y,
+        0.1 * base_rot_zx + 0.2 * base_rot_zz + q.float_z,
+        0.01 * arm_rot_xy - 0.15 * arm_rot_xz + arm_x,
+        0.01 * arm_rot_yy - 0.15 * arm_rot_yz + arm_y,
+        0.01 * arm_rot_zy - 0.15 * arm_rot_zz + arm_z,
+        arm_x - 0.3 * arm_rot_xz,
+        arm_y - 0.3 * arm_rot_yz,
+        arm_z - 0.3 * arm_rot_zz,
+        arm_x,
+        arm_y,
+        arm_z,
+        arm_x - 0.3 * arm_rot_xz,
+        arm_y - 0.3 * arm_rot_yz,
+        arm_z - 0.3 * arm_rot_zz,
+        0.02 * arm_rot_xx + slider_x,
+        0.02 * arm_rot_yx + slider_y,
+        0.02 * arm_rot_zx + slider_z,
+        slider_x,
+        slider_y,
+        slider_z,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

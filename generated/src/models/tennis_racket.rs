@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 18;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 24;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -269,9 +269,39 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 9,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "block.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block.ex",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block.ey",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "block.ez",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "float.child",
+                body: Some(0),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "block",
+                com: "block.com",
+                points: &["block.ex", "block.ey", "block.ez"],
+                joints: &["float.child"],
+                orientation: 0,
+            },
+        ],
         contacts: &[],
         springs: &[],
         belts: &[],
@@ -1175,11 +1205,56 @@ pub fn output_jacobians(
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
-    _q: &[f64; NQ],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 24] {
+    let q = Coordinates::new(q);
+    let cos_nutation = cos(q.nutation);
+    let cos_precession = cos(q.precession);
+    let cos_spin = cos(q.spin);
+    let sin_nutation = sin(q.nutation);
+    let sin_precession = sin(q.precession);
+    let sin_spin = sin(q.spin);
+    let block_rot_xx = cos_precession * cos_spin
+        - sin_precession * sin_spin * cos_nutation;
+    let block_rot_xy = -sin_precession * cos_nutation * cos_spin
+        - sin_spin * cos_precession;
+    let block_rot_xz = sin_precession * sin_nutation;
+    let block_rot_yx = sin_precession * cos_spin
+        + sin_spin * cos_precession * cos_nutation;
+    let block_rot_yy = cos_precession * cos_nutation * cos_spin
+        - sin_precession * sin_spin;
+    let block_rot_yz = -sin_nutation * cos_precession;
+    let block_rot_zx = sin_nutation * sin_spin;
+    let block_rot_zy = sin_nutation * cos_spin;
+    let block_rot_zz = cos(q.nutation);
+    [
+        block_rot_xx,
+        block_rot_xy,
+        block_rot_xz,
+        block_rot_yx,
+        block_rot_yy,
+        block_rot_yz,
+        block_rot_zx,
+        block_rot_zy,
+        block_rot_zz,
+        q.block_x,
+        q.block_y,
+        q.block_z,
+        block_rot_xx + q.block_x,
+        block_rot_yx + q.block_y,
+        block_rot_zx + q.block_z,
+        block_rot_xy + q.block_x,
+        block_rot_yy + q.block_y,
+        block_rot_zy + q.block_z,
+        block_rot_xz + q.block_x,
+        block_rot_yz + q.block_y,
+        block_rot_zz + q.block_z,
+        q.block_x,
+        q.block_y,
+        q.block_z,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

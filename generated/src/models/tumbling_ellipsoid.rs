@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 3;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 30;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -208,10 +208,56 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
-        contacts: &[],
+        scalars: 12,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "body.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "float.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "body_floor.center",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "ground.corner",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.far_x",
+                body: None,
+            },
+            crate::DrawnPoint {
+                name: "ground.far_y",
+                body: None,
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "body",
+                com: "body.com",
+                points: &[],
+                joints: &["float.child"],
+                orientation: 0,
+            },
+        ],
+        contacts: &[
+            crate::DrawnContact {
+                name: "body_floor",
+                body: 0,
+                center: "body_floor.center",
+                shape: crate::DrawnShape::Ellipsoid {
+                    a: 9,
+                    b: 10,
+                    c: 11,
+                },
+                surface: &["ground.corner", "ground.far_x", "ground.far_y"],
+            },
+        ],
         springs: &[],
         belts: &[],
     },
@@ -2321,12 +2367,60 @@ pub fn output_jacobians(
 
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
-    _p: &[f64; NP],
-    _q: &[f64; NQ],
+    p: &[f64; NP],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 30] {
+    let p = Parameters::new(p);
+    let q = Coordinates::new(q);
+    let cos_pitch = cos(q.pitch);
+    let cos_roll = cos(q.roll);
+    let cos_yaw = cos(q.yaw);
+    let sin_pitch = sin(q.pitch);
+    let sin_roll = sin(q.roll);
+    let sin_yaw = sin(q.yaw);
+    let body_rot_xx = cos_yaw * cos_pitch;
+    let body_rot_xy = sin_pitch * sin_roll * cos_yaw - sin_yaw * cos_roll;
+    let body_rot_xz = sin_pitch * cos_yaw * cos_roll + sin_yaw * sin_roll;
+    let body_rot_yx = sin_yaw * cos_pitch;
+    let body_rot_yy = cos_yaw * cos_roll + sin_yaw * sin_pitch * sin_roll;
+    let body_rot_yz = sin_yaw * sin_pitch * cos_roll - sin_roll * cos_yaw;
+    let body_rot_zx = -sin_pitch;
+    let body_rot_zy = sin_roll * cos_pitch;
+    let body_rot_zz = cos_pitch * cos_roll;
+    [
+        body_rot_xx,
+        body_rot_xy,
+        body_rot_xz,
+        body_rot_yx,
+        body_rot_yy,
+        body_rot_yz,
+        body_rot_zx,
+        body_rot_zy,
+        body_rot_zz,
+        p.a_body,
+        p.b_body,
+        p.c_body,
+        q.x,
+        q.y,
+        q.z,
+        q.x,
+        q.y,
+        q.z,
+        q.x,
+        q.y,
+        q.z,
+        -2.0,
+        -2.0,
+        0.0,
+        2.0,
+        -2.0,
+        0.0,
+        -2.0,
+        2.0,
+        0.0,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

@@ -19,7 +19,7 @@ pub const NU: usize = 0;
 pub const NY: usize = 3;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
-pub const NG: usize = 0;
+pub const NG: usize = 39;
 
 /// Each coordinate's index in `q`, `qd`, `qdd`, and its row and column in M and the Jacobians.
 ///
@@ -136,9 +136,54 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
     },
     drawing: crate::Drawing {
         entries: NG,
-        scalars: 0,
-        points: &[],
-        bodies: &[],
+        scalars: 18,
+        dimensions: 3,
+        points: &[
+            crate::DrawnPoint {
+                name: "upper.com",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "upper.elbow",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "shoulder.child",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "elbow.parent",
+                body: Some(0),
+            },
+            crate::DrawnPoint {
+                name: "lower.com",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "lower.tip",
+                body: Some(1),
+            },
+            crate::DrawnPoint {
+                name: "elbow.child",
+                body: Some(1),
+            },
+        ],
+        bodies: &[
+            crate::DrawnBody {
+                name: "upper",
+                com: "upper.com",
+                points: &["upper.elbow"],
+                joints: &["shoulder.child", "elbow.parent"],
+                orientation: 0,
+            },
+            crate::DrawnBody {
+                name: "lower",
+                com: "lower.com",
+                points: &["lower.tip"],
+                joints: &["elbow.child"],
+                orientation: 9,
+            },
+        ],
         contacts: &[],
         springs: &[],
         belts: &[],
@@ -12206,11 +12251,239 @@ pub fn output_jacobians(
 /// The drawing g(q, qd, u) as `INFO.drawing` lays it out: cos and sin, shape sizes (m, rad), span tensions (N), then positions (m).
 pub fn drawing(
     _p: &[f64; NP],
-    _q: &[f64; NQ],
+    q: &[f64; NQ],
     _qd: &[f64; NQ],
     _u: &[f64; NU],
-) -> [f64; 0] {
-    []
+) -> [f64; 39] {
+    let q = Coordinates::new(q);
+    let cos_elbow_r1 = cos(q.elbow_r1);
+    let cos_elbow_r2 = cos(q.elbow_r2);
+    let cos_shoulder_r1 = cos(q.shoulder_r1);
+    let cos_shoulder_r2 = cos(q.shoulder_r2);
+    let sin_elbow_r1 = sin(q.elbow_r1);
+    let sin_elbow_r2 = sin(q.elbow_r2);
+    let sin_shoulder_r1 = sin(q.shoulder_r1);
+    let sin_shoulder_r2 = sin(q.shoulder_r2);
+    let upper_rot_xx = cos(q.shoulder_r2);
+    let upper_rot_xz = sin(q.shoulder_r2);
+    let upper_rot_yx = sin_shoulder_r1 * sin_shoulder_r2;
+    let upper_rot_yy = cos(q.shoulder_r1);
+    let upper_rot_yz = -sin_shoulder_r1 * cos_shoulder_r2;
+    let upper_rot_zx = -sin_shoulder_r2 * cos_shoulder_r1;
+    let upper_rot_zy = sin(q.shoulder_r1);
+    let upper_rot_zz = cos_shoulder_r1 * cos_shoulder_r2;
+    let lower_rot_xx = upper_rot_xx
+        * (cos_elbow_r1
+            * (0.33333333333333337 + 0.16666666666666666 * cos_elbow_r2
+                - 0.28867513459481287 * sin_elbow_r2)
+            + sin_elbow_r1
+                * (0.23570226039551587 * cos_elbow_r2 - 0.23570226039551587
+                    - 0.408248290463863 * sin_elbow_r2)
+            + 0.49999999999999994 * cos_elbow_r2 + 0.28867513459481287 * sin_elbow_r2)
+        + upper_rot_xz
+            * (cos_elbow_r1
+                * (0.33333333333333337 * cos_elbow_r2 - 0.33333333333333337
+                    - (2886751345948129.0 / 5000000000000000.0) * sin_elbow_r2)
+                + sin_elbow_r1
+                    * (0.408248290463863 * sin_elbow_r2 - 0.47140452079103173
+                        - 0.23570226039551578 * cos_elbow_r2));
+    let lower_rot_xy = upper_rot_xx
+        * (cos_elbow_r1
+            * (-0.33333333333333337 - 0.1666666666666666 * cos_elbow_r2
+                - 0.2886751345948129 * sin_elbow_r2)
+            + sin_elbow_r1
+                * (0.23570226039551587 - 0.23570226039551587 * cos_elbow_r2
+                    - 0.408248290463863 * sin_elbow_r2)
+            + 0.49999999999999994 * cos_elbow_r2 - 0.28867513459481287 * sin_elbow_r2)
+        + upper_rot_xz
+            * (cos_elbow_r1
+                * (0.33333333333333337 - 0.33333333333333337 * cos_elbow_r2
+                    - (2886751345948129.0 / 5000000000000000.0) * sin_elbow_r2)
+                + sin_elbow_r1
+                    * (0.47140452079103173 + 0.23570226039551578 * cos_elbow_r2
+                        + 0.408248290463863 * sin_elbow_r2));
+    let lower_rot_xz = upper_rot_xx
+        * (cos_elbow_r1
+            * (0.33333333333333337 * cos_elbow_r2 - 0.33333333333333337
+                + 0.00000000000000003984641198681638 * sin_elbow_r2)
+            + sin_elbow_r1 * (0.23570226039551587 + 0.4714045207910316 * cos_elbow_r2)
+            + 0.5773502691896257 * sin_elbow_r2)
+        + upper_rot_xz
+            * (cos_elbow_r1 * (0.33333333333333337 + 0.6666666666666666 * cos_elbow_r2)
+                + sin_elbow_r1
+                    * (0.47140452079103173 - 0.47140452079103173 * cos_elbow_r2));
+    let lower_rot_yx = cos_elbow_r1
+        * (upper_rot_yx
+            * (0.33333333333333337 + 0.16666666666666666 * cos_elbow_r2
+                - 0.28867513459481287 * sin_elbow_r2)
+            + upper_rot_yy
+                * (0.2886751345948129 * sin_elbow_r2 - 0.33333333333333337
+                    - 0.1666666666666666 * cos_elbow_r2)
+            + upper_rot_yz
+                * (0.33333333333333337 * cos_elbow_r2 - 0.33333333333333337
+                    - (2886751345948129.0 / 5000000000000000.0) * sin_elbow_r2))
+        + sin_elbow_r1
+            * (upper_rot_yx
+                * (0.23570226039551587 * cos_elbow_r2 - 0.23570226039551587
+                    - 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_yy
+                    * (0.23570226039551587 - 0.23570226039551587 * cos_elbow_r2
+                        + 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_yz
+                    * (0.408248290463863 * sin_elbow_r2 - 0.47140452079103173
+                        - 0.23570226039551578 * cos_elbow_r2))
+        + upper_rot_yx
+            * (0.49999999999999994 * cos_elbow_r2 + 0.28867513459481287 * sin_elbow_r2)
+        + upper_rot_yy
+            * (0.49999999999999994 * cos_elbow_r2 + 0.28867513459481287 * sin_elbow_r2);
+    let lower_rot_yy = cos_elbow_r1
+        * (upper_rot_yx
+            * (-0.33333333333333337 - 0.1666666666666666 * cos_elbow_r2
+                - 0.2886751345948129 * sin_elbow_r2)
+            + upper_rot_yy
+                * (0.33333333333333337 + 0.16666666666666666 * cos_elbow_r2
+                    + 0.28867513459481287 * sin_elbow_r2)
+            + upper_rot_yz
+                * (0.33333333333333337 - 0.33333333333333337 * cos_elbow_r2
+                    - (2886751345948129.0 / 5000000000000000.0) * sin_elbow_r2))
+        + sin_elbow_r1
+            * (upper_rot_yx
+                * (0.23570226039551587 - 0.23570226039551587 * cos_elbow_r2
+                    - 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_yy
+                    * (0.23570226039551587 * cos_elbow_r2 - 0.23570226039551587
+                        + 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_yz
+                    * (0.47140452079103173 + 0.23570226039551578 * cos_elbow_r2
+                        + 0.408248290463863 * sin_elbow_r2))
+        + upper_rot_yx
+            * (0.49999999999999994 * cos_elbow_r2 - 0.28867513459481287 * sin_elbow_r2)
+        + upper_rot_yy
+            * (0.49999999999999994 * cos_elbow_r2 - 0.28867513459481287 * sin_elbow_r2);
+    let lower_rot_yz = cos_elbow_r1
+        * (upper_rot_yx
+            * (0.33333333333333337 * cos_elbow_r2 - 0.33333333333333337
+                + 0.00000000000000003984641198681638 * sin_elbow_r2)
+            + upper_rot_yy
+                * (0.33333333333333337 - 0.33333333333333337 * cos_elbow_r2
+                    + 0.00000000000000003984641198681638 * sin_elbow_r2)
+            + upper_rot_yz * (0.33333333333333337 + 0.6666666666666666 * cos_elbow_r2))
+        + sin_elbow_r1
+            * (cos_elbow_r2
+                * (0.4714045207910316 * upper_rot_yx - 0.4714045207910316 * upper_rot_yy
+                    - 0.47140452079103173 * upper_rot_yz)
+                + 0.23570226039551587 * upper_rot_yx - 0.23570226039551587 * upper_rot_yy
+                + 0.47140452079103173 * upper_rot_yz)
+        + sin_elbow_r2
+            * (0.5773502691896257 * upper_rot_yx + 0.5773502691896257 * upper_rot_yy);
+    let lower_rot_zx = cos_elbow_r1
+        * (upper_rot_zx
+            * (0.33333333333333337 + 0.16666666666666666 * cos_elbow_r2
+                - 0.28867513459481287 * sin_elbow_r2)
+            + upper_rot_zy
+                * (0.2886751345948129 * sin_elbow_r2 - 0.33333333333333337
+                    - 0.1666666666666666 * cos_elbow_r2)
+            + upper_rot_zz
+                * (0.33333333333333337 * cos_elbow_r2 - 0.33333333333333337
+                    - (2886751345948129.0 / 5000000000000000.0) * sin_elbow_r2))
+        + sin_elbow_r1
+            * (upper_rot_zx
+                * (0.23570226039551587 * cos_elbow_r2 - 0.23570226039551587
+                    - 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_zy
+                    * (0.23570226039551587 - 0.23570226039551587 * cos_elbow_r2
+                        + 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_zz
+                    * (0.408248290463863 * sin_elbow_r2 - 0.47140452079103173
+                        - 0.23570226039551578 * cos_elbow_r2))
+        + upper_rot_zx
+            * (0.49999999999999994 * cos_elbow_r2 + 0.28867513459481287 * sin_elbow_r2)
+        + upper_rot_zy
+            * (0.49999999999999994 * cos_elbow_r2 + 0.28867513459481287 * sin_elbow_r2);
+    let lower_rot_zy = cos_elbow_r1
+        * (upper_rot_zx
+            * (-0.33333333333333337 - 0.1666666666666666 * cos_elbow_r2
+                - 0.2886751345948129 * sin_elbow_r2)
+            + upper_rot_zy
+                * (0.33333333333333337 + 0.16666666666666666 * cos_elbow_r2
+                    + 0.28867513459481287 * sin_elbow_r2)
+            + upper_rot_zz
+                * (0.33333333333333337 - 0.33333333333333337 * cos_elbow_r2
+                    - (2886751345948129.0 / 5000000000000000.0) * sin_elbow_r2))
+        + sin_elbow_r1
+            * (upper_rot_zx
+                * (0.23570226039551587 - 0.23570226039551587 * cos_elbow_r2
+                    - 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_zy
+                    * (0.23570226039551587 * cos_elbow_r2 - 0.23570226039551587
+                        + 0.408248290463863 * sin_elbow_r2)
+                + upper_rot_zz
+                    * (0.47140452079103173 + 0.23570226039551578 * cos_elbow_r2
+                        + 0.408248290463863 * sin_elbow_r2))
+        + upper_rot_zx
+            * (0.49999999999999994 * cos_elbow_r2 - 0.28867513459481287 * sin_elbow_r2)
+        + upper_rot_zy
+            * (0.49999999999999994 * cos_elbow_r2 - 0.28867513459481287 * sin_elbow_r2);
+    let lower_rot_zz = cos_elbow_r1
+        * (upper_rot_zx
+            * (0.33333333333333337 * cos_elbow_r2 - 0.33333333333333337
+                + 0.00000000000000003984641198681638 * sin_elbow_r2)
+            + upper_rot_zy
+                * (0.33333333333333337 - 0.33333333333333337 * cos_elbow_r2
+                    + 0.00000000000000003984641198681638 * sin_elbow_r2)
+            + upper_rot_zz * (0.33333333333333337 + 0.6666666666666666 * cos_elbow_r2))
+        + sin_elbow_r1
+            * (cos_elbow_r2
+                * (0.4714045207910316 * upper_rot_zx - 0.4714045207910316 * upper_rot_zy
+                    - 0.47140452079103173 * upper_rot_zz)
+                + 0.23570226039551587 * upper_rot_zx - 0.23570226039551587 * upper_rot_zy
+                + 0.47140452079103173 * upper_rot_zz)
+        + sin_elbow_r2
+            * (0.5773502691896257 * upper_rot_zx + 0.5773502691896257 * upper_rot_zy);
+    let lower_y = 0.02 * upper_rot_yy - 0.45 * upper_rot_yz;
+    let lower_z = 0.02 * upper_rot_zy - 0.45 * upper_rot_zz;
+    [
+        upper_rot_xx,
+        0.0,
+        upper_rot_xz,
+        upper_rot_yx,
+        upper_rot_yy,
+        upper_rot_yz,
+        upper_rot_zx,
+        upper_rot_zy,
+        upper_rot_zz,
+        lower_rot_xx,
+        lower_rot_xy,
+        lower_rot_xz,
+        lower_rot_yx,
+        lower_rot_yy,
+        lower_rot_yz,
+        lower_rot_zx,
+        lower_rot_zy,
+        lower_rot_zz,
+        0.015 * upper_rot_xx - 0.22 * upper_rot_xz,
+        0.015 * upper_rot_yx - 0.01 * upper_rot_yy - 0.22 * upper_rot_yz,
+        0.015 * upper_rot_zx - 0.01 * upper_rot_zy - 0.22 * upper_rot_zz,
+        -0.45 * upper_rot_xz,
+        0.02 * upper_rot_yy - 0.45 * upper_rot_yz,
+        0.02 * upper_rot_zy - 0.45 * upper_rot_zz,
+        0.0,
+        0.0,
+        0.0,
+        -0.45 * upper_rot_xz,
+        0.02 * upper_rot_yy - 0.45 * upper_rot_yz,
+        0.02 * upper_rot_zy - 0.45 * upper_rot_zz,
+        0.012 * lower_rot_xy - 0.01 * lower_rot_xx - 0.18 * lower_rot_xz
+            - 0.45 * upper_rot_xz,
+        0.012 * lower_rot_yy - 0.01 * lower_rot_yx - 0.18 * lower_rot_yz + lower_y,
+        0.012 * lower_rot_zy - 0.01 * lower_rot_zx - 0.18 * lower_rot_zz + lower_z,
+        -0.38 * lower_rot_xz - 0.45 * upper_rot_xz,
+        lower_y - 0.38 * lower_rot_yz,
+        lower_z - 0.38 * lower_rot_zz,
+        -0.45 * upper_rot_xz,
+        lower_y,
+        lower_z,
+    ]
 }
 
 /// Kinetic and potential energy [T, V], J.

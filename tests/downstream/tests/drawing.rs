@@ -169,3 +169,140 @@ fn the_drawings_tensions_and_positions_are_the_outputs() {
     }
     assert!(taut > 20, "only {taut} states with the belt taut");
 }
+
+/// The spatial models' drawings (three components per point, each body's rotation matrix): at
+/// random states every body's nine entries form a rotation (orthonormal, determinant 1), its
+/// points move rigidly with it (p - com = R R0^T (p0 - com0)), ground points stay, and every
+/// joint drawn on both its bodies (all rotational, but spatial_slider_arm's `slide`) is one
+/// point on both; belt_3d's bob is where its outputs put it, and the contacts' shapes are the
+/// spec's sizes.
+#[test]
+fn the_spatial_models_drawings_are_rigid_and_jointed() {
+    let spatial: Vec<&dyn Model> = occupant_generated::MODELS
+        .iter()
+        .map(|m| -> &dyn Model { *m })
+        .filter(|m| m.info().drawing.dimensions == 3)
+        .collect();
+    assert!(
+        spatial.len() >= 10,
+        "{} spatial models drawn",
+        spatial.len()
+    );
+    let mut rng = Rng::new(11);
+    for model in spatial {
+        let info = model.info();
+        let d = &info.drawing;
+        let u = vec![0.0; info.nu()];
+        let (q0, qd0) = state(model, &mut Rng::new(0), 0.0);
+        let g0 = draw(model, &q0, &qd0, &u);
+        assert!(g0.iter().all(|v| v.is_finite()), "{}", info.name);
+        let at = |g: &[f64], name: &str| -> [f64; 3] {
+            let p = d.components(g, name).expect("a drawn point");
+            [p[0], p[1], p[2]]
+        };
+        let rotation = |g: &[f64], b: usize| -> [[f64; 3]; 3] {
+            let o = d.bodies[b].orientation;
+            [0, 1, 2].map(|i| [0, 1, 2].map(|j| g[o + 3 * i + j]))
+        };
+        for _ in 0..20 {
+            let (q, qd) = state(model, &mut rng, 0.3);
+            let g = draw(model, &q, &qd, &u);
+            for (b, body) in d.bodies.iter().enumerate() {
+                let (r, r0) = (rotation(&g, b), rotation(&g0, b));
+                for i in 0..3 {
+                    for j in 0..3 {
+                        let dot: f64 = (0..3).map(|k| r[k][i] * r[k][j]).sum();
+                        let unit = f64::from(u8::from(i == j));
+                        assert!(
+                            (dot - unit).abs() < 1e-12,
+                            "{}: R of {}",
+                            info.name,
+                            body.name
+                        );
+                    }
+                }
+                let det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
+                    - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
+                    + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+                assert!(
+                    (det - 1.0).abs() < 1e-12,
+                    "{}: det R of {}",
+                    info.name,
+                    body.name
+                );
+                let members = d.points.iter().filter(|p| p.body == Some(b));
+                for member in members {
+                    let (p, c, p0, c0) = (
+                        at(&g, member.name),
+                        at(&g, body.com),
+                        at(&g0, member.name),
+                        at(&g0, body.com),
+                    );
+                    let v0 = [0, 1, 2].map(|k| p0[k] - c0[k]);
+                    // R R0^T v0.
+                    let local = [0, 1, 2].map(|j| (0..3).map(|k| r0[k][j] * v0[k]).sum::<f64>());
+                    for k in 0..3 {
+                        let turned: f64 = (0..3).map(|j| r[k][j] * local[j]).sum();
+                        assert!(
+                            (p[k] - c[k] - turned).abs() < 1e-12,
+                            "{}: {} does not move with {}",
+                            info.name,
+                            member.name,
+                            body.name
+                        );
+                    }
+                }
+            }
+            for p in d.points {
+                if p.body.is_none() {
+                    assert_eq!(at(&g, p.name), at(&g0, p.name), "{} stays", p.name);
+                }
+                if let Some(joint) = p.name.strip_suffix(".parent") {
+                    if (info.name, joint) != ("spatial_slider_arm", "slide") {
+                        let (a, b) = (at(&g, p.name), at(&g, &format!("{joint}.child")));
+                        let apart = (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
+                        assert!(
+                            apart < 1e-12,
+                            "{}: joint {joint} apart by {apart}",
+                            info.name
+                        );
+                    }
+                }
+            }
+            if info.name == "belt_3d" {
+                let mut y = vec![0.0; info.ny()];
+                model.outputs(&defaults(model), &q, &qd, &vec![0.0; info.nq()], &u, &mut y);
+                let out = |n: &str| y[info.outputs.iter().position(|o| o.name == n).unwrap()];
+                assert_eq!(
+                    at(&g, "arm.bob"),
+                    [out("bob_x"), out("bob_y"), out("bob_z")]
+                );
+            }
+        }
+        for c in d.contacts {
+            let p = |n: &str| {
+                info.parameters
+                    .iter()
+                    .find(|p| p.name == n)
+                    .unwrap()
+                    .default
+            };
+            match (info.name, c.shape) {
+                ("rolling_ball", occupant_generated::DrawnShape::Sphere { radius }) => {
+                    assert_eq!(g0[radius], p("r_ball"))
+                }
+                (
+                    "tumbling_ellipsoid",
+                    occupant_generated::DrawnShape::Ellipsoid { a, b, c: cc },
+                ) => {
+                    assert_eq!(
+                        [g0[a], g0[b], g0[cc]],
+                        [p("a_body"), p("b_body"), p("c_body")]
+                    )
+                }
+                (name, shape) => panic!("{name}: unexpected contact shape {shape:?}"),
+            }
+            assert_eq!(c.surface.len(), 3, "a patch's three points");
+        }
+    }
+}
