@@ -178,9 +178,9 @@ fn the_drawings_tensions_and_positions_are_the_outputs() {
 /// spec's sizes.
 #[test]
 fn the_spatial_models_drawings_are_rigid_and_jointed() {
-    let spatial: Vec<&dyn Model> = occupant_generated::MODELS
+    let spatial: Vec<&(dyn Model + Sync)> = occupant_generated::MODELS
         .iter()
-        .map(|m| -> &dyn Model { *m })
+        .copied()
         .filter(|m| m.info().drawing.dimensions == 3)
         .collect();
     assert!(
