@@ -3,7 +3,8 @@
 //! hinges in one body, a free joint three slides and three hinges) at random states must give the
 //! same mass matrix, accelerations and a point's position to 1e-10 relative.
 //! `spatial_double_pendulum` (full inertia tensors, zyx and xyz spherical joints) is compared with
-//! its bungee spring switched off (`k_bungee = 0`; MuJoCo has no such spring);
+//! its bungee spring switched off (`k_bungee = 0`; MuJoCo has no such spring), and its motion
+//! over 1 s like the chain's (below);
 //! `spatial_slider_arm` (a free joint, a revolute about a tilted axis with a spring and damper,
 //! a prismatic along a tilted axis) with everything; `spatial_chain10` (ten links on hinges
 //! about alternating axes) with everything, and its motion over 1 s from the spec's initial state
@@ -236,12 +237,36 @@ const TRAJECTORY_TOLERANCE: f64 = 1e-10;
 /// coordinates that `occupant simulate` records every 0.1 s against MuJoCo's RK4 at 0.1 ms.
 #[test]
 fn spatial_chain10_moves_as_in_mujoco() {
-    let (header, rows) = simulate_tight(
-        "mujoco_trajectory_spatial_chain10",
-        "spatial_chain10",
-        &["--output-interval", "0.1"],
-    );
     let names: Vec<String> = (1..=10).map(|i| format!("hinge{i}")).collect();
+    moves_as_in_mujoco("spatial_chain10", &names, &[]);
+}
+
+#[test]
+fn spatial_double_pendulum_moves_as_in_mujoco() {
+    let names: Vec<String> = [
+        "shoulder_rz",
+        "shoulder_ry",
+        "shoulder_rx",
+        "elbow_rx",
+        "elbow_ry",
+        "elbow_rz",
+    ]
+    .map(str::to_owned)
+    .to_vec();
+    moves_as_in_mujoco(
+        "spatial_double_pendulum",
+        &names,
+        &["--param", "k_bungee=0"],
+    );
+}
+
+/// `model`'s motion over 1 s from the spec's initial state (`occupant simulate` with `extra`,
+/// Dormand-Prince at rtol 1e-12) against MuJoCo's RK4 at [`RK4_STEP`] from the same state,
+/// compared at every 0.1 s in the coordinates `names` (MuJoCo's joints of the same names).
+fn moves_as_in_mujoco(model: &str, names: &[String], extra: &[&str]) {
+    let mut args = vec!["--output-interval", "0.1"];
+    args.extend_from_slice(extra);
+    let (header, rows) = simulate_tight(&format!("mujoco_trajectory_{model}"), model, &args);
     let index = |name: &str| {
         header
             .iter()
@@ -261,12 +286,12 @@ fn spatial_chain10_moves_as_in_mujoco() {
         (times[times.len() - 1] - 1.0).abs() < 1e-12 && times.len() == 11,
         "simulate recorded {times:?}"
     );
-    let file = scratch("mujoco_rk4_spatial_chain10").join("run.json");
+    let file = scratch(&format!("mujoco_rk4_{model}")).join("run.json");
     let start =
         json!({"coordinates": names, "q": q[0], "qd": qd, "step": RK4_STEP, "times": times});
     std::fs::write(&file, start.to_string()).unwrap();
-    let model = mujoco_model("spatial_chain10");
-    let theirs = python("trajectory.py", &[model.as_os_str(), file.as_os_str()]);
+    let xml = mujoco_model(model);
+    let theirs = python("trajectory.py", &[xml.as_os_str(), file.as_os_str()]);
     let version = theirs["mujoco"].as_str().unwrap_or("?").to_owned();
     let mut worst = 0.0f64;
     let mut travel = 0.0f64;
@@ -278,7 +303,7 @@ fn spatial_chain10_moves_as_in_mujoco() {
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(
             difference <= TRAJECTORY_TOLERANCE,
-            "spatial_chain10 at t = {t} s: q differs from MuJoCo {version}'s RK4 by {difference:e} rad"
+            "{model} at t = {t} s: q differs from MuJoCo {version}'s RK4 by {difference:e} rad"
         );
         worst = worst.max(difference);
         travel = travel.max(
@@ -288,9 +313,9 @@ fn spatial_chain10_moves_as_in_mujoco() {
         );
     }
     println!(
-        "spatial_chain10 over 1 s against MuJoCo {version}'s RK4 at {RK4_STEP} s: q within {worst:.1e} rad (the hinges travel up to {travel:.2} rad)"
+        "{model} over 1 s against MuJoCo {version}'s RK4 at {RK4_STEP} s: q within {worst:.1e} rad (the coordinates travel up to {travel:.2} rad)"
     );
-    assert!(travel > 0.5, "the chain hardly moved ({travel} rad)");
+    assert!(travel > 0.5, "{model} hardly moved ({travel} rad)");
 }
 
 /// The ellipsoid's floor contact against MuJoCo: at random states in contact (random
