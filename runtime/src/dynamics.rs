@@ -66,12 +66,10 @@ fn singular_joint(info: &ModelInfo, t: f64, q: &[f64]) -> Result<()> {
         if clearance < SINGULAR_CLEARANCE {
             return Err(Error::SingularJoint(Box::new(SingularJoint {
                 t,
-                joint: s.joint,
-                sequence: s.sequence,
+                singularity: *s,
                 coordinate: coordinate_label(info, s.coordinate),
                 angle: q[s.coordinate],
                 clearance,
-                proper_euler: s.proper_euler(),
                 q: named_coordinates(info, q),
                 spec_file: info.spec_file,
             })));

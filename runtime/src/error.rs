@@ -5,6 +5,8 @@ use std::fmt;
 use std::io;
 use std::path::PathBuf;
 
+use occupant_generated::Singularity;
+
 /// `Result` with this crate's [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
@@ -137,14 +139,13 @@ impl fmt::Display for SignalProblem {
 pub struct SingularJoint {
     /// Time in s.
     pub t: f64,
-    pub joint: &'static str,
-    pub sequence: &'static str,
+    /// The joint, its sequence and its middle angle's coordinate.
+    pub singularity: Singularity,
     /// The middle angle's coordinate label and value (rad).
     pub coordinate: String,
     pub angle: f64,
-    /// |cos| or |sin| of the middle angle.
+    /// |cos| or |sin| of the middle angle ([`Singularity::clearance`]).
     pub clearance: f64,
-    pub proper_euler: bool,
     pub q: NamedValues,
     /// The spec file, for the message's pointer.
     pub spec_file: &'static str,
@@ -289,16 +290,15 @@ impl fmt::Display for Error {
             Self::SingularJoint(s) => {
                 let SingularJoint {
                     t,
-                    joint,
-                    sequence,
+                    singularity,
                     coordinate,
                     angle,
                     clearance,
-                    proper_euler,
                     q,
                     spec_file,
                 } = s.as_ref();
-                let (function, configuration) = if *proper_euler {
+                let (joint, sequence) = (singularity.joint, singularity.sequence);
+                let (function, configuration) = if singularity.proper_euler() {
                     ("sin", "0 or pi")
                 } else {
                     ("cos", "+-pi/2")

@@ -4,6 +4,8 @@
 //! `k_eff = k - m g l` in pitch and roll (the head's weight above the joint) and `k` in yaw, and
 //! I the head's moment about the joint: `I_xx + m l^2`, `I_yy + m l^2`, `I_zz`.
 
+mod common;
+
 use nalgebra::DMatrix;
 use occupant_generated::neck_bushing::NeckBushing;
 use occupant_generated::Model;
@@ -12,9 +14,9 @@ use occupant_runtime::{state_jacobian, System, Workspace};
 /// Gravity of the spec, m/s^2.
 const G: f64 = 9.81;
 
+/// A parameter's default.
 fn parameter(model: &dyn Model, name: &str) -> f64 {
-    let p = model.info().parameters.iter().find(|p| p.name == name);
-    p.unwrap_or_else(|| panic!("no parameter {name}")).default
+    common::param(model.info(), name)
 }
 
 /// The roots of `i s^2 + c s + k` (complex: underdamped here), as (re, im) with im >= 0.

@@ -59,12 +59,12 @@ fn a_spherical_joint_at_its_singular_configuration_is_reported_by_name() {
     };
     let SingularJoint {
         t,
-        joint,
-        sequence,
+        singularity,
         angle,
         clearance,
         ..
     } = *singular;
+    let (joint, sequence) = (singularity.joint, singularity.sequence);
     assert_eq!((joint, sequence), ("pivot", "zxz"));
     assert!(clearance < SINGULAR_CLEARANCE && angle.abs() < 1.1 * SINGULAR_CLEARANCE);
     let expected = theta0 / -rate;

@@ -32,9 +32,9 @@ const CONSERVED: f64 = 1e-9;
 /// Gravity of the specs, m/s^2.
 const G: f64 = 9.81;
 
+/// A parameter's default.
 fn parameter(model: &dyn Model, name: &str) -> f64 {
-    let p = model.info().parameters.iter().find(|p| p.name == name);
-    p.unwrap_or_else(|| panic!("no parameter {name}")).default
+    common::param(model.info(), name)
 }
 
 /// The spec's initial positions and velocities.

@@ -10,6 +10,8 @@
 //!   dissipated energy; with elastic spans slipping through the ring (`belt_3d_spans.yaml`) each
 //!   span's tension is its law's and the energy balances likewise.
 
+mod common;
+
 use occupant_generated::belt_3d::Belt3d;
 use occupant_generated::belt_3d_spans::Belt3dSpans;
 use occupant_generated::rolling_ball::RollingBall;
@@ -23,9 +25,9 @@ use occupant_runtime::{
 /// Gravity of the specs, m/s^2.
 const G: f64 = 9.81;
 
+/// A parameter's default.
 fn parameter(model: &dyn Model, name: &str) -> f64 {
-    let p = model.info().parameters.iter().find(|p| p.name == name);
-    p.unwrap_or_else(|| panic!("no parameter {name}")).default
+    common::param(model.info(), name)
 }
 
 fn output(run: &Trajectory, name: &str) -> Vec<f64> {
