@@ -38,3 +38,4 @@ outputs:
   - {name: tip_a, kind: acceleration, point: rod2.tip, component: resultant}
   - {name: tip_z, kind: position, point: rod2.tip, component: z}
   - {name: elbow, kind: coordinate, coordinate: theta2}
+  - {name: rod2_angle, kind: angle, body: rod2}

@@ -1556,6 +1556,41 @@ fn angular_velocity_outputs_are_checked() {
     rejects(&t, loc, "outputs[0].component", &["rate of its angle"]);
 }
 
+/// A body's angle names a moving body and has no frame; in the plane it has no component, in
+/// space it needs one.
+#[test]
+fn angle_outputs_are_checked() {
+    let t = spatial(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: tilt, kind: angle, body: arm, component: resultant}\n",
+    )]);
+    parse(&t).expect("a spatial body's angle");
+    let t = spatial(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: tilt, kind: angle, body: arm}\n",
+    )]);
+    let loc = at(&t, "{name: tilt", "{");
+    rejects(&t, loc, "outputs[0].component", &["x, y, z or resultant", "angle"]);
+    let t = spatial(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: tilt, kind: angle, body: arm, component: y, frame: body}\n",
+    )]);
+    let loc = at(&t, "frame: body", "body");
+    rejects(&t, loc, "outputs[0].frame", &["relative to ground's axes"]);
+    let t = variant(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: tilt, kind: angle, body: pole, component: z}\n",
+    )]);
+    let loc = at(&t, "angle, body: pole, component: z}", "z}");
+    rejects(&t, loc, "outputs[0].component", &["one angle"]);
+    let t = variant(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: tilt, kind: angle, body: ground}\n",
+    )]);
+    let loc = at(&t, "body: ground", "ground");
+    rejects(&t, loc, "outputs[0].body", &["does not turn"]);
+}
+
 /// A multi-coordinate joint's spring and damper have one entry per coordinate.
 #[test]
 fn joint_springs_have_one_entry_per_coordinate() {

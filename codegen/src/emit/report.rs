@@ -328,6 +328,9 @@ fn non_smooth(spec: &Spec) -> Vec<String> {
                 } | OutputKind::AngularVelocity {
                     component: Some(Component::Resultant),
                     ..
+                } | OutputKind::Angle {
+                    component: Some(Component::Resultant),
+                    ..
                 }
             )
         })

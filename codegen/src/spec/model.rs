@@ -450,6 +450,14 @@ pub enum OutputKind {
         inertial: bool,
     },
     Coordinate(usize),
+    /// A body's orientation in ground, rad: in the plane (`component` `None`) its angle,
+    /// counterclockwise from x towards z; in space the angle of one of the successive rotations
+    /// x, then y, then z (body-fixed) that turn ground's axes into the body's (`R = Rx Ry Rz`),
+    /// or, for `Resultant`, the angle of the single rotation from ground's axes to the body's.
+    Angle {
+        body: usize,
+        component: Option<Component>,
+    },
     /// A body's angular velocity, rad/s: in the plane (`component` `None`) the rate of its angle,
     /// counterclockwise from x towards z; in space a component in ground or body axes, or the
     /// magnitude.

@@ -448,6 +448,7 @@ pub enum OutputKindRaw {
     Velocity,
     Position,
     Coordinate,
+    Angle,
     AngularVelocity,
     Force,
     FrictionPower,

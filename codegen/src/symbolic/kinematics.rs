@@ -321,6 +321,10 @@ impl Placement for Kinematics {
         rotate(&(-self.body_angle(body)), &[v[0].clone(), v[1].clone()]).to_vec()
     }
 
+    fn orientation(&self, body: usize) -> Vec<Atom> {
+        vec![self.body_angle(body).clone()]
+    }
+
     fn angular_velocity(&self, body: usize, _in_body_axes: bool) -> Vec<Atom> {
         vec![self.time_derivative(self.body_angle(body))]
     }

@@ -20,7 +20,7 @@ use crate::spec::{
     self, Component, Derivative, Element, Formulation, Frame, OutputKind, Space, Spec,
 };
 use kinematics::{vec2, Kinematics};
-use placement::{axes, dot, vector, Placement};
+use placement::{axes, dot, norm, vector, Placement};
 use spatial::Spatial;
 use symbols::{symbols, to_atom};
 
@@ -533,6 +533,7 @@ fn output(
     let s = symbols();
     match &o.kind {
         OutputKind::Coordinate(i) => Atom::var(s.q[*i]),
+        OutputKind::Angle { body, component } => angle(graph, &o.name, &k.orientation(*body), *component),
         OutputKind::AngularVelocity {
             body,
             component,
@@ -591,6 +592,27 @@ fn output(
                 Component::Z => r[last].expand(),
                 Component::Resultant => resultant(graph, &o.name, &r),
             }
+        }
+    }
+}
+
+/// A body's angle from its orientation (`Placement::orientation`): the planar angle itself; in
+/// space, from R = Rx(a) Ry(b) Rz(c), a = atan2(-R12, R22), b = atan2(R02, |(R12, R22)|) and
+/// c = atan2(-R01, R00), or the single rotation's angle atan2(|vee(R - R^T)| / 2, (tr R - 1) / 2)
+/// (named `name`, its vector `{name}_x`, ...).
+fn angle(graph: &mut graph::Graph, name: &str, r: &[Atom], component: Option<Component>) -> Atom {
+    let s = symbols();
+    let e = |i: usize| r[i].clone();
+    match component {
+        None => e(0),
+        Some(Component::X) => s.atan2(-e(5), e(8)),
+        Some(Component::Y) => s.atan2(e(2), norm(&[e(5), e(8)])),
+        Some(Component::Z) => s.atan2(-e(1), e(0)),
+        Some(Component::Resultant) => {
+            let axis = [e(7) - e(5), e(2) - e(6), e(3) - e(1)];
+            let sin = resultant(graph, name, &axis) / Atom::num(2);
+            let cos = (e(0) + e(4) + e(8) - Atom::num(1)) / Atom::num(2);
+            s.atan2(sin, cos.expand())
         }
     }
 }

@@ -20,6 +20,10 @@ pub trait Placement {
     /// axes or, unless `in_body_axes`, in ground's.
     fn angular_velocity(&self, body: usize, in_body_axes: bool) -> Vec<Atom>;
 
+    /// A body's orientation relative to ground: planar `[theta]` (rad); spatial its rotation
+    /// matrix R (body axes to ground), row by row.
+    fn orientation(&self, body: usize) -> Vec<Atom>;
+
     /// Ground components of a named point.
     fn point_of(&self, p: &PointRef) -> Vec<Atom> {
         self.point(p.body, &vector(&p.local))

@@ -149,6 +149,10 @@ impl Placement for Spatial {
         }
     }
 
+    fn orientation(&self, body: usize) -> Vec<Atom> {
+        (0..9).map(|e| self.rotation_entry(body, e)).collect()
+    }
+
     fn angular_velocity(&self, body: usize, in_body_axes: bool) -> Vec<Atom> {
         if in_body_axes {
             self.omegas[body].to_vec()

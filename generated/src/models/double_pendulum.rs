@@ -2,7 +2,7 @@
 // regenerate (`cargo run --release --features regenerate`).
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "06a490c519107afc670c1a2976fc2fb8dc62478a524061647eefeff7319e2984";
+pub const SPEC_HASH: &str = "eb7c7e4127e260486813ca92598fab5c53133802c9d8224294d6aad95e11806f";
 
 use crate::math::{cos, div0, norm, sin};
 
@@ -16,7 +16,7 @@ pub const NP: usize = 4;
 pub const NU: usize = 0;
 
 /// Number of outputs.
-pub const NY: usize = 4;
+pub const NY: usize = 5;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 18;
@@ -52,6 +52,7 @@ pub mod output {
     pub const tip_a: usize = tip_ax + 1;
     pub const tip_z: usize = tip_a + 1;
     pub const elbow: usize = tip_z + 1;
+    pub const rod2_angle: usize = elbow + 1;
 }
 
 /// Dimensions, names and defaults, in the order of every array.
@@ -130,6 +131,11 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "elbow",
             unit: "rad",
             description: "Coordinate theta2: the angle (rad) of rod2 relative to rod1 at joint theta2, positive turning +x toward +z (counterclockwise).",
+        },
+        crate::Output {
+            name: "rod2_angle",
+            unit: "rad",
+            description: "The angle of body rod2: from the x axis of ground axes (z up) to the body's x axis, positive counterclockwise from x towards z.",
         },
     ],
     elements: &[],
@@ -437,6 +443,7 @@ pub fn outputs(
     y[output::tip_a] = tip_a;
     y[output::tip_z] = p.l1 * sin_theta1 + p.l2 * sin_theta1_theta2;
     y[output::elbow] = q.theta2;
+    y[output::rod2_angle] = q.theta1 + q.theta2;
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -528,6 +535,8 @@ pub fn output_jacobians(
         + p.l2 * cos_theta1_theta2;
     dy_dq[output::tip_z * NQ + coordinate::theta2] = p.l2 * cos_theta1_theta2;
     dy_dq[output::elbow * NQ + coordinate::theta2] = 1.0;
+    dy_dq[output::rod2_angle * NQ + coordinate::theta1] = 1.0;
+    dy_dq[output::rod2_angle * NQ + coordinate::theta2] = 1.0;
     dy_dqd[output::tip_ax * NQ + coordinate::theta1] = p.l2 * cos_theta1_theta2
         * (-2.0 * qd.theta1 - 2.0 * qd.theta2) - 2.0 * qd.theta1 * p.l1 * cos_theta1;
     dy_dqd[output::tip_ax * NQ + coordinate::theta2] = p.l2 * cos_theta1_theta2

@@ -2,9 +2,9 @@
 // regenerate (`cargo run --release --features regenerate`).
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "18bc2424c85a6e96f097aad90c153654e9c8f12b81c63d5b6ed1af34f3d2f5f7";
+pub const SPEC_HASH: &str = "f08c9e60d5bba55ed406954d7c84f6bb9118b3fdfb8f8d3a4d0477f583b191bb";
 
-use crate::math::{cos, sin};
+use crate::math::{atan2, cos, div0, norm, norm3, powi, sin};
 
 /// Number of generalized coordinates.
 pub const NQ: usize = 3;
@@ -16,7 +16,7 @@ pub const NP: usize = 8;
 pub const NU: usize = 0;
 
 /// Number of outputs.
-pub const NY: usize = 1;
+pub const NY: usize = 5;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 15;
@@ -54,6 +54,10 @@ pub mod input {}
 /// Each is defined from the one before it: a name inserted in the spec renumbers none.
 pub mod output {
     pub const head_wx: usize = 0;
+    pub const head_roll: usize = head_wx + 1;
+    pub const head_pitch: usize = head_roll + 1;
+    pub const head_yaw: usize = head_pitch + 1;
+    pub const head_rotation: usize = head_yaw + 1;
 }
 
 /// Dimensions, names and defaults, in the order of every array.
@@ -156,6 +160,26 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             name: "head_wx",
             unit: "rad/s",
             description: "The x component, in the axes of body head, of the angular velocity of body head: positive turning counterclockwise seen from the positive x axis (right-handed).",
+        },
+        crate::Output {
+            name: "head_roll",
+            unit: "rad",
+            description: "The first of the successive rotations about the body-fixed x, y and z axes (R = Rx Ry Rz) that turn ground axes (z up) into the axes of body head: the angle about x, positive counterclockwise seen from the positive x axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the y angle is +-pi/2.",
+        },
+        crate::Output {
+            name: "head_pitch",
+            unit: "rad",
+            description: "The second of the successive rotations about the body-fixed x, y and z axes (R = Rx Ry Rz) that turn ground axes (z up) into the axes of body head: the angle about y, positive counterclockwise seen from the positive y axis (right-handed), from -pi/2 to pi/2.",
+        },
+        crate::Output {
+            name: "head_yaw",
+            unit: "rad",
+            description: "The third of the successive rotations about the body-fixed x, y and z axes (R = Rx Ry Rz) that turn ground axes (z up) into the axes of body head: the angle about z, positive counterclockwise seen from the positive z axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the y angle is +-pi/2.",
+        },
+        crate::Output {
+            name: "head_rotation",
+            unit: "rad",
+            description: "The angle of the single rotation that turns ground axes (z up) into the axes of body head, from 0 to pi: never negative, and where it is zero its derivatives are the zero subgradient.",
         },
     ],
     elements: &[
@@ -1566,9 +1590,34 @@ pub fn outputs(
 ) {
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
+    let cos_pitch = cos(q.pitch);
+    let cos_roll = cos(q.roll);
+    let cos_yaw = cos(q.yaw);
     let sin_pitch = sin(q.pitch);
+    let sin_roll = sin(q.roll);
+    let sin_yaw = sin(q.yaw);
+    let head_rot_xx = cos_yaw * cos_pitch;
+    let head_rot_xy = sin_pitch * sin_roll * cos_yaw - sin_yaw * cos_roll;
+    let head_rot_xz = sin_pitch * cos_yaw * cos_roll + sin_yaw * sin_roll;
+    let head_rot_yx = sin_yaw * cos_pitch;
+    let head_rot_yy = cos_yaw * cos_roll + sin_yaw * sin_pitch * sin_roll;
+    let head_rot_yz = sin_yaw * sin_pitch * cos_roll - sin_roll * cos_yaw;
+    let head_rot_zx = -sin_pitch;
+    let head_rot_zy = sin_roll * cos_pitch;
+    let head_rot_zz = cos_pitch * cos_roll;
     let head_omega_x = qd.roll - qd.yaw * sin_pitch;
+    let head_rotation_x = head_rot_zy - head_rot_yz;
+    let head_rotation_y = head_rot_xz - head_rot_zx;
+    let head_rotation_z = head_rot_yx - head_rot_xy;
+    let head_rotation = norm3(head_rotation_x, head_rotation_y, head_rotation_z);
     y[output::head_wx] = head_omega_x;
+    y[output::head_roll] = atan2(-head_rot_yz, head_rot_zz);
+    y[output::head_pitch] = atan2(head_rot_xz, norm(head_rot_yz, head_rot_zz));
+    y[output::head_yaw] = atan2(-head_rot_xy, head_rot_xx);
+    y[output::head_rotation] = atan2(
+        0.5 * head_rotation,
+        0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz,
+    );
 }
 
 /// dy/dq, dy/dqd, dy/dqdd and dy/du, row-major.
@@ -1587,13 +1636,111 @@ pub fn output_jacobians(
     let q = Coordinates::new(q);
     let qd = Coordinates::new(qd);
     let cos_pitch = cos(q.pitch);
+    let cos_roll = cos(q.roll);
+    let cos_yaw = cos(q.yaw);
     let sin_pitch = sin(q.pitch);
+    let sin_roll = sin(q.roll);
+    let sin_yaw = sin(q.yaw);
     dy_dq.fill(0.0);
     dy_dqd.fill(0.0);
     dy_dqdd.fill(0.0);
+    let head_rot_xx = cos_yaw * cos_pitch;
+    let head_rot_xy = sin_pitch * sin_roll * cos_yaw - sin_yaw * cos_roll;
+    let head_rot_xz = sin_pitch * cos_yaw * cos_roll + sin_yaw * sin_roll;
+    let head_rot_yx = sin_yaw * cos_pitch;
+    let head_rot_yy = cos_yaw * cos_roll + sin_yaw * sin_pitch * sin_roll;
+    let head_rot_yz = sin_yaw * sin_pitch * cos_roll - sin_roll * cos_yaw;
     let head_rot_zx = -sin_pitch;
+    let head_rot_zy = sin_roll * cos_pitch;
+    let head_rot_zz = cos_pitch * cos_roll;
+    let head_rot_xz__d_yaw = sin_roll * cos_yaw - sin_yaw * sin_pitch * cos_roll;
+    let head_rot_xz__d_pitch = cos_yaw * cos_pitch * cos_roll;
+    let head_rot_yz__d_pitch = sin_yaw * cos_pitch * cos_roll;
+    let head_rot_zz__d_pitch = -sin_pitch * cos_roll;
+    let head_rot_xz__d_roll = sin_yaw * cos_roll - sin_pitch * sin_roll * cos_yaw;
+    let head_rot_yz__d_roll = -cos_yaw * cos_roll - sin_yaw * sin_pitch * sin_roll;
     let head_omega_x__d_pitch = -qd.yaw * cos_pitch;
+    let head_rot_zy__d_pitch = -sin_pitch * sin_roll;
+    let head_rot_zx__d_pitch = -cos_pitch;
+    let head_rot_yy__d_pitch = sin_yaw * sin_roll * cos_pitch;
+    let head_rot_xz__d_pitch__d_roll = -sin_roll * cos_yaw * cos_pitch;
+    let head_rotation_x = head_rot_zy - head_rot_yz;
+    let head_rotation_y = head_rot_xz - head_rot_zx;
+    let head_rotation_z = head_rot_yx - head_rot_xy;
+    let head_rotation = norm3(head_rotation_x, head_rotation_y, head_rotation_z);
+    let head_rot_xx__d_pitch = -sin_pitch * cos_yaw;
+    let head_rotation__d_head_rotation_x = div0(head_rotation_x, head_rotation);
+    let head_rotation__d_head_rotation_y = div0(head_rotation_y, head_rotation);
+    let head_rotation_z__d_yaw = head_rot_xx - head_rot_yz__d_roll;
+    let head_rotation__d_head_rotation_z = div0(head_rotation_z, head_rotation);
+    let head_rotation__d_yaw = head_rot_xz__d_yaw * head_rotation__d_head_rotation_y
+        - head_rot_xz * head_rotation__d_head_rotation_x
+        + head_rotation_z__d_yaw * head_rotation__d_head_rotation_z;
+    let head_rotation_x__d_pitch = head_rot_zy__d_pitch - head_rot_yz__d_pitch;
+    let head_rotation_y__d_pitch = head_rot_xz__d_pitch - head_rot_zx__d_pitch;
+    let head_rot_yx__d_pitch = -sin_yaw * sin_pitch;
+    let head_rotation_z__d_pitch = head_rot_xz__d_pitch__d_roll + head_rot_yx__d_pitch;
+    let head_rotation__d_pitch = head_rotation__d_head_rotation_x
+        * head_rotation_x__d_pitch
+        + head_rotation__d_head_rotation_y * head_rotation_y__d_pitch
+        + head_rotation__d_head_rotation_z * head_rotation_z__d_pitch;
+    let head_rotation_x__d_roll = head_rot_zz - head_rot_yz__d_roll;
+    let head_rotation__d_roll = head_rot_xz__d_roll * head_rotation__d_head_rotation_y
+        - head_rot_xz * head_rotation__d_head_rotation_z
+        + head_rotation__d_head_rotation_x * head_rotation_x__d_roll;
     dy_dq[output::head_wx * NQ + coordinate::pitch] = head_omega_x__d_pitch;
+    dy_dq[output::head_roll * NQ + coordinate::yaw] = -(head_rot_xz * head_rot_zz
+        / (head_rot_yz * head_rot_yz + head_rot_zz * head_rot_zz));
+    dy_dq[output::head_roll * NQ + coordinate::pitch] = (head_rot_yz
+        * head_rot_zz__d_pitch - head_rot_zz * head_rot_yz__d_pitch)
+        / (head_rot_yz * head_rot_yz + head_rot_zz * head_rot_zz);
+    dy_dq[output::head_roll * NQ + coordinate::roll] = (-head_rot_yz * head_rot_zy
+        - head_rot_zz * head_rot_yz__d_roll)
+        / (head_rot_yz * head_rot_yz + head_rot_zz * head_rot_zz);
+    dy_dq[output::head_pitch * NQ + coordinate::yaw] = (head_rot_xz__d_yaw
+        * norm(head_rot_yz, head_rot_zz)
+        - head_rot_xz * head_rot_xz * div0(head_rot_yz, norm(head_rot_yz, head_rot_zz)))
+        / (head_rot_xz * head_rot_xz
+            + norm(head_rot_yz, head_rot_zz) * norm(head_rot_yz, head_rot_zz));
+    dy_dq[output::head_pitch * NQ + coordinate::pitch] = (head_rot_xz
+        * (-head_rot_yz__d_pitch * div0(head_rot_yz, norm(head_rot_yz, head_rot_zz))
+            - head_rot_zz__d_pitch * div0(head_rot_zz, norm(head_rot_yz, head_rot_zz)))
+        + head_rot_xz__d_pitch * norm(head_rot_yz, head_rot_zz))
+        / (head_rot_xz * head_rot_xz
+            + norm(head_rot_yz, head_rot_zz) * norm(head_rot_yz, head_rot_zz));
+    dy_dq[output::head_pitch * NQ + coordinate::roll] = (head_rot_xz
+        * (head_rot_zy * div0(head_rot_zz, norm(head_rot_yz, head_rot_zz))
+            - head_rot_yz__d_roll * div0(head_rot_yz, norm(head_rot_yz, head_rot_zz)))
+        + head_rot_xz__d_roll * norm(head_rot_yz, head_rot_zz))
+        / (head_rot_xz * head_rot_xz
+            + norm(head_rot_yz, head_rot_zz) * norm(head_rot_yz, head_rot_zz));
+    dy_dq[output::head_yaw * NQ + coordinate::yaw] = (-head_rot_xx * head_rot_yz__d_roll
+        - head_rot_xy * head_rot_yx)
+        / (head_rot_xx * head_rot_xx + head_rot_xy * head_rot_xy);
+    dy_dq[output::head_yaw * NQ + coordinate::pitch] = (head_rot_xx
+        * head_rot_xz__d_pitch__d_roll + head_rot_xy * head_rot_xx__d_pitch)
+        / (head_rot_xx * head_rot_xx + head_rot_xy * head_rot_xy);
+    dy_dq[output::head_yaw * NQ + coordinate::roll] = -(head_rot_xx * head_rot_xz
+        / (head_rot_xx * head_rot_xx + head_rot_xy * head_rot_xy));
+    dy_dq[output::head_rotation * NQ + coordinate::yaw] = (head_rotation
+        * (0.25 * head_rot_yx - 0.25 * head_rot_xy)
+        + 0.5 * head_rotation__d_yaw
+            * (0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz))
+        / (0.25 * head_rotation * head_rotation
+            + powi(0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz, 2));
+    dy_dq[output::head_rotation * NQ + coordinate::pitch] = (head_rotation
+        * (-0.25 * head_rot_xx__d_pitch - 0.25 * head_rot_yy__d_pitch
+            - 0.25 * head_rot_zz__d_pitch)
+        + 0.5 * head_rotation__d_pitch
+            * (0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz))
+        / (0.25 * head_rotation * head_rotation
+            + powi(0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz, 2));
+    dy_dq[output::head_rotation * NQ + coordinate::roll] = (head_rotation
+        * (0.25 * head_rot_zy - 0.25 * head_rot_yz)
+        + 0.5 * head_rotation__d_roll
+            * (0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz))
+        / (0.25 * head_rotation * head_rotation
+            + powi(0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz, 2));
     dy_dqd[output::head_wx * NQ + coordinate::yaw] = head_rot_zx;
     dy_dqd[output::head_wx * NQ + coordinate::roll] = 1.0;
 }

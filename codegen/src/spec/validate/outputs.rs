@@ -1,5 +1,5 @@
-//! The `outputs:` section: a point's position, velocity or acceleration, a coordinate, an
-//! element's force or a belt's friction power, each with its unit.
+//! The `outputs:` section: a point's position, velocity or acceleration, a coordinate, a body's
+//! angle or angular velocity, an element's force or a belt's friction power, each with its unit.
 
 use serde_saphyr::Spanned;
 
@@ -25,7 +25,9 @@ fn output(s: &mut Resolved, ro: &Spanned<raw::RawOutput>, field: &str) -> Result
         | raw::OutputKindRaw::Velocity
         | raw::OutputKindRaw::Position => point_output(s, ro, field)?,
         raw::OutputKindRaw::Coordinate => coordinate_output(s, ro, field)?,
-        raw::OutputKindRaw::AngularVelocity => angular_velocity_output(s, ro, field)?,
+        raw::OutputKindRaw::Angle | raw::OutputKindRaw::AngularVelocity => {
+            body_output(s, ro, field)?
+        }
         raw::OutputKindRaw::FrictionPower => friction_power_output(s, ro, field)?,
         raw::OutputKindRaw::Force => force_output(s, ro, field)?,
     };
@@ -111,15 +113,17 @@ fn point_output(
     Ok((kind, unit))
 }
 
-/// A moving body's angular velocity (rad/s): in the plane the rate of its angle (no component,
-/// no frame), in space a component (`x`, `y`, `z` or `resultant`) in ground axes or, with
-/// `frame: body`, in the body's.
-fn angular_velocity_output(
+/// A moving body's angle (rad) or angular velocity (rad/s). In the plane: its angle or the angle's
+/// rate (no component, no frame). In space: a component (`x`, `y`, `z` or `resultant`); an
+/// angular velocity in ground axes or, with `frame: body`, in the body's; an angle is always
+/// the orientation relative to ground's axes (no frame).
+fn body_output(
     s: &Resolved,
     ro: &Spanned<raw::RawOutput>,
     field: &str,
 ) -> Result<(OutputKind, &'static str)> {
     let o = &ro.value;
+    let angle = o.kind.value == raw::OutputKindRaw::Angle;
     let name = required(&s.v, &o.body, ro, field, "body")?;
     let Some(body) = s.body_index(name, &format!("{field}.body"))? else {
         return Err(s.v.err(
@@ -128,50 +132,66 @@ fn angular_velocity_output(
             "the ground does not turn: name a moving body",
         ));
     };
-    let frame = match o.frame.as_ref().map(|f| f.value) {
-        Some(raw::FrameRaw::Body) => Frame::Body,
+    let frame = match o.frame.as_ref().map(|f| (f.value, f.referenced)) {
+        Some((_, at)) if angle => {
+            return Err(s.v.err(
+                at,
+                format!("{field}.frame"),
+                "a body's angle is its orientation relative to ground's axes: it has no frame",
+            ))
+        }
+        Some((raw::FrameRaw::Body, _)) => Frame::Body,
         _ => Frame::Ground,
     };
-    if s.v.space == Space::Planar {
+    let (what, unit) = if angle {
+        ("angle", "rad")
+    } else {
+        ("angular velocity", "rad/s")
+    };
+    let component = if s.v.space == Space::Planar {
         let planar_only = [
             ("component", o.component.as_ref().map(|c| c.referenced)),
             ("frame", o.frame.as_ref().map(|f| f.referenced)),
         ];
-        for (sub, at) in planar_only {
-            if let Some(at) = at {
-                return Err(s.v.err(
-                    at,
-                    format!("{field}.{sub}"),
-                    "a planar body turns about the plane's normal only: its angular velocity is the rate of its angle, with no component or frame",
-                ));
-            }
-        }
-        let kind = OutputKind::AngularVelocity {
-            body,
-            component: None,
-            frame,
-        };
-        return Ok((kind, "rad/s"));
-    }
-    let component = match o.component.as_ref().map(|c| c.value) {
-        Some(raw::ComponentRaw::X) => Component::X,
-        Some(raw::ComponentRaw::Y) => Component::Y,
-        Some(raw::ComponentRaw::Z) => Component::Z,
-        Some(raw::ComponentRaw::Resultant) => Component::Resultant,
-        None => {
+        if let Some((sub, at)) = planar_only
+            .into_iter()
+            .find_map(|(sub, at)| at.map(|at| (sub, at)))
+        {
             return Err(s.v.err(
-                ro.referenced,
-                format!("{field}.component"),
-                "missing field `component` (x, y, z or resultant) for a spatial body's angular velocity",
-            ))
+                at,
+                format!("{field}.{sub}"),
+                format!(
+                    "a planar body turns about the plane's normal only: its {what} is {}, with no component or frame",
+                    if angle { "one angle" } else { "the rate of its angle" }
+                ),
+            ));
+        }
+        None
+    } else {
+        Some(match o.component.as_ref().map(|c| c.value) {
+            Some(raw::ComponentRaw::X) => Component::X,
+            Some(raw::ComponentRaw::Y) => Component::Y,
+            Some(raw::ComponentRaw::Z) => Component::Z,
+            Some(raw::ComponentRaw::Resultant) => Component::Resultant,
+            None => {
+                return Err(s.v.err(
+                    ro.referenced,
+                    format!("{field}.component"),
+                    format!("missing field `component` (x, y, z or resultant) for a spatial body's {what}"),
+                ))
+            }
+        })
+    };
+    let kind = if angle {
+        OutputKind::Angle { body, component }
+    } else {
+        OutputKind::AngularVelocity {
+            body,
+            component,
+            frame,
         }
     };
-    let kind = OutputKind::AngularVelocity {
-        body,
-        component: Some(component),
-        frame,
-    };
-    Ok((kind, "rad/s"))
+    Ok((kind, unit))
 }
 
 /// A coordinate, in rad or m.
