@@ -4,9 +4,9 @@
 # joint_springs.rs): upright and at rest, each angle is a damped oscillator, and the state
 # Jacobian's eigenvalues are the closed form's roots of I s^2 + c s + k - m g l (pitch and roll,
 # the head's weight at its centre's height l above the joint softening them) and I s^2 + c s + k
-# (yaw), with I the moments about the joint. Its angle outputs (the body-fixed x-y-z angles and the
-# single rotation's angle) are checked against the joint's z-y-x angles (tests/downstream/tests/
-# body_angles.rs).
+# (yaw), with I the moments about the joint. Its angle outputs (the body-fixed x-y-z and y-x-z
+# angles and the single rotation's angle) are checked against the joint's z-y-x angles
+# (tests/downstream/tests/body_angles.rs).
 name: neck_bushing
 description: A head on a spherical neck joint with a spring and damper on each angle.
 space: spatial
@@ -37,7 +37,10 @@ joints:
     initial_position: [0.2, -0.1, 0.15]
 outputs:
   - {name: head_wx, kind: angular_velocity, body: head, component: x, frame: body}
-  - {name: head_roll, kind: angle, body: head, component: x}
-  - {name: head_pitch, kind: angle, body: head, component: y}
-  - {name: head_yaw, kind: angle, body: head, component: z}
+  - {name: head_roll, kind: angle, body: head, component: x, sequence: xyz}
+  - {name: head_pitch, kind: angle, body: head, component: y, sequence: xyz}
+  - {name: head_yaw, kind: angle, body: head, component: z, sequence: xyz}
+  - {name: head_flexion, kind: angle, body: head, component: y, sequence: yxz}
+  - {name: head_bending, kind: angle, body: head, component: x, sequence: yxz}
+  - {name: head_twist, kind: angle, body: head, component: z, sequence: yxz}
   - {name: head_rotation, kind: angle, body: head, component: resultant}

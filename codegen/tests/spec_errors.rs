@@ -1571,6 +1571,31 @@ fn angle_outputs_are_checked() {
     )]);
     let loc = at(&t, "{name: tilt", "{");
     rejects(&t, loc, "outputs[0].component", &["x, y, z or resultant", "angle"]);
+    let with = |fields: &str| {
+        spatial(&[(
+            "outputs:\n",
+            &format!("outputs:\n  - {{name: tilt, kind: angle, body: arm, {fields}}}\n"),
+        )])
+    };
+    parse(&with("component: x, sequence: yxz")).expect("an angle of a sequence");
+    let t = with("component: x");
+    let loc = at(&t, "{name: tilt", "{");
+    rejects(&t, loc, "outputs[0].sequence", &["missing field `sequence`"]);
+    let t = with("component: x, sequence: xyx");
+    let loc = at(&t, "xyx", "xyx");
+    rejects(&t, loc, "outputs[0].sequence", &["repeats an axis"]);
+    let t = with("component: x, sequence: xxz");
+    let loc = at(&t, "xxz", "xxz");
+    rejects(&t, loc, "outputs[0].sequence", &["not a rotation sequence"]);
+    let t = with("component: resultant, sequence: xyz");
+    let loc = at(&t, "xyz", "xyz");
+    rejects(&t, loc, "outputs[0].sequence", &["single rotation"]);
+    let t = spatial(&[(
+        "outputs:\n",
+        "outputs:\n  - {name: spin, kind: angular_velocity, body: arm, component: x, sequence: xyz}\n",
+    )]);
+    let loc = at(&t, "xyz", "xyz");
+    rejects(&t, loc, "outputs[0].sequence", &["only a body's angle"]);
     let t = spatial(&[(
         "outputs:\n",
         "outputs:\n  - {name: tilt, kind: angle, body: arm, component: y, frame: body}\n",

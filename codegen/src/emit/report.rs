@@ -11,7 +11,7 @@ use serde::Serialize;
 use symbolica::prelude::*;
 
 use super::expression::{ident, Printer, Scope};
-use crate::spec::{Component, CoordinateKind, OutputKind, Space, Spec};
+use crate::spec::{BodyAngle, Component, CoordinateKind, OutputKind, Space, Spec};
 use crate::symbolic::symbols::to_atom;
 use crate::symbolic::Equations;
 use crate::{Error, GENERATOR};
@@ -329,7 +329,7 @@ fn non_smooth(spec: &Spec) -> Vec<String> {
                     component: Some(Component::Resultant),
                     ..
                 } | OutputKind::Angle {
-                    component: Some(Component::Resultant),
+                    angle: BodyAngle::Single,
                     ..
                 }
             )

@@ -249,36 +249,44 @@ fn output(spec: &Spec, i: usize) -> String {
                 );
             }
         }
-        OutputKind::Angle { body, component } => {
+        OutputKind::Angle { body, angle } => {
             let name = &spec.bodies[*body].name;
-            parts.push(match component {
-                None => format!(
+            parts.push(match angle {
+                BodyAngle::Planar => format!(
                     "the angle of body {name}: from the x axis of {} to the body's x axis, \
                      positive counterclockwise from x towards z",
                     axes.name
                 ),
-                Some(Component::Resultant) => format!(
+                BodyAngle::Single => format!(
                     "the angle of the single rotation that turns {} into the axes of body \
                      {name}, from 0 to pi: never negative, and where it is zero its derivatives \
                      are the zero subgradient",
                     axes.name
                 ),
-                Some(c) => {
-                    let (axis, step) = match c {
-                        Component::X => ("x", "first"),
-                        Component::Y => ("y", "second"),
-                        _ => ("z", "third"),
-                    };
-                    let range = if *c == Component::Y {
-                        "from -pi/2 to pi/2"
+                BodyAngle::Successive { sequence, step } => {
+                    let letter = |k: usize| ["x", "y", "z"][sequence[k]];
+                    let axis = letter(*step);
+                    let range = if *step == 1 {
+                        "from -pi/2 to pi/2".to_owned()
                     } else {
-                        "from -pi to pi, jumping by 2 pi there, and undefined where the y angle is +-pi/2"
+                        format!(
+                            "from -pi to pi, jumping by 2 pi there, and undefined where the {} \
+                             angle is +-pi/2",
+                            letter(1)
+                        )
                     };
                     format!(
-                        "the {step} of the successive rotations about the body-fixed x, y and z \
-                         axes (R = Rx Ry Rz) that turn {} into the axes of body {name}: the \
-                         angle about {axis}, positive counterclockwise seen from the positive \
+                        "the {} of the successive rotations about the body-fixed {}, {} and {} \
+                         axes (R = R{}(a) R{}(b) R{}(c)) that turn {} into the axes of body {name}: \
+                         the angle about {axis}, positive counterclockwise seen from the positive \
                          {axis} axis (right-handed), {range}",
+                        ["first", "second", "third"][*step],
+                        letter(0),
+                        letter(1),
+                        letter(2),
+                        letter(0),
+                        letter(1),
+                        letter(2),
                         axes.name
                     )
                 }

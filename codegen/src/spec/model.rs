@@ -450,14 +450,8 @@ pub enum OutputKind {
         inertial: bool,
     },
     Coordinate(usize),
-    /// A body's orientation in ground, rad: in the plane (`component` `None`) its angle,
-    /// counterclockwise from x towards z; in space the angle of one of the successive rotations
-    /// x, then y, then z (body-fixed) that turn ground's axes into the body's (`R = Rx Ry Rz`),
-    /// or, for `Resultant`, the angle of the single rotation from ground's axes to the body's.
-    Angle {
-        body: usize,
-        component: Option<Component>,
-    },
+    /// A body's orientation relative to ground's axes, rad.
+    Angle { body: usize, angle: BodyAngle },
     /// A body's angular velocity, rad/s: in the plane (`component` `None`) the rate of its angle,
     /// counterclockwise from x towards z; in space a component in ground or body axes, or the
     /// magnitude.
@@ -476,6 +470,18 @@ pub enum OutputKind {
     FrictionPower {
         element: Element,
     },
+}
+
+/// Which angle of a body's orientation an `angle` output is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BodyAngle {
+    /// A planar body's angle, counterclockwise from x towards z.
+    Planar,
+    /// The angle about `sequence[step]` of the successive rotations about the body-fixed axes
+    /// `sequence` (0 x, 1 y, 2 z; three different axes) that turn ground's axes into the body's.
+    Successive { sequence: [usize; 3], step: usize },
+    /// The angle of the single rotation that turns ground's axes into the body's, in [0, pi].
+    Single,
 }
 
 #[derive(Debug, Clone)]

@@ -479,6 +479,8 @@ pub struct RawOutput {
     pub body: Option<Name>,
     pub component: Option<Spanned<ComponentRaw>>,
     pub frame: Option<Spanned<FrameRaw>>,
+    /// The rotation sequence of a spatial body's angle (`yxz`).
+    pub sequence: Option<Spanned<String>>,
     #[serde(default)]
     pub inertial: Option<Spanned<bool>>,
     pub coordinate: Option<Name>,

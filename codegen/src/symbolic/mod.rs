@@ -17,7 +17,7 @@ use symbolica::prelude::*;
 use crate::spec::drawing::Scalar;
 use crate::spec::expr::Expr;
 use crate::spec::{
-    self, Component, Derivative, Element, Formulation, Frame, OutputKind, Space, Spec,
+    self, BodyAngle, Component, Derivative, Element, Formulation, Frame, OutputKind, Space, Spec,
 };
 use kinematics::{vec2, Kinematics};
 use placement::{axes, dot, norm, vector, Placement};
@@ -533,7 +533,9 @@ fn output(
     let s = symbols();
     match &o.kind {
         OutputKind::Coordinate(i) => Atom::var(s.q[*i]),
-        OutputKind::Angle { body, component } => angle(graph, &o.name, &k.orientation(*body), *component),
+        OutputKind::Angle { body, angle: which } => {
+            angle(graph, &o.name, &k.orientation(*body), *which)
+        }
         OutputKind::AngularVelocity {
             body,
             component,
@@ -597,21 +599,30 @@ fn output(
 }
 
 /// A body's angle from its orientation (`Placement::orientation`): the planar angle itself; in
-/// space, from R = Rx(a) Ry(b) Rz(c), a = atan2(-R12, R22), b = atan2(R02, |(R12, R22)|) and
-/// c = atan2(-R01, R00), or the single rotation's angle atan2(|vee(R - R^T)| / 2, (tr R - 1) / 2)
-/// (named `name`, its vector `{name}_x`, ...).
-fn angle(graph: &mut graph::Graph, name: &str, r: &[Atom], component: Option<Component>) -> Atom {
+/// space, for R = Ri(a) Rj(b) Rk(c) with e = +1 for a cyclic sequence (xyz, yzx, zxy) and -1
+/// otherwise, a = atan2(-e Rjk, Rkk), b = atan2(e Rik, |(Rjk, Rkk)|), c = atan2(-e Rij, Rii); or
+/// the single rotation's angle atan2(|vee(R - R^T)| / 2, (tr R - 1) / 2) (named `name`, its
+/// vector `{name}_x`, ...).
+fn angle(graph: &mut graph::Graph, name: &str, r: &[Atom], which: BodyAngle) -> Atom {
     let s = symbols();
-    let e = |i: usize| r[i].clone();
-    match component {
-        None => e(0),
-        Some(Component::X) => s.atan2(-e(5), e(8)),
-        Some(Component::Y) => s.atan2(e(2), norm(&[e(5), e(8)])),
-        Some(Component::Z) => s.atan2(-e(1), e(0)),
-        Some(Component::Resultant) => {
-            let axis = [e(7) - e(5), e(2) - e(6), e(3) - e(1)];
+    let e = |row: usize, column: usize| r[3 * row + column].clone();
+    match which {
+        BodyAngle::Planar => r[0].clone(),
+        BodyAngle::Successive {
+            sequence: [i, j, k],
+            step,
+        } => {
+            let sign = Atom::num(if (j + 3 - i) % 3 == 1 { 1 } else { -1 });
+            match step {
+                0 => s.atan2(-(&sign * e(j, k)), e(k, k)),
+                1 => s.atan2(&sign * e(i, k), norm(&[e(j, k), e(k, k)])),
+                _ => s.atan2(-(&sign * e(i, j)), e(i, i)),
+            }
+        }
+        BodyAngle::Single => {
+            let axis = [e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1)];
             let sin = resultant(graph, name, &axis) / Atom::num(2);
-            let cos = (e(0) + e(4) + e(8) - Atom::num(1)) / Atom::num(2);
+            let cos = (e(0, 0) + e(1, 1) + e(2, 2) - Atom::num(1)) / Atom::num(2);
             s.atan2(sin, cos.expand())
         }
     }

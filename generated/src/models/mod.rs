@@ -8,6 +8,7 @@ pub mod chain10;
 pub mod chain3;
 pub mod contact_block;
 pub mod design;
+pub mod design_3d;
 pub mod design_elastic;
 pub mod double_pendulum;
 pub mod heavy_top;
@@ -36,6 +37,7 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &chain3::Chain3,
     &contact_block::ContactBlock,
     &design::Design,
+    &design_3d::Design3d,
     &design_elastic::DesignElastic,
     &double_pendulum::DoublePendulum,
     &heavy_top::HeavyTop,

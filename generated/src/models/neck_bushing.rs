@@ -2,7 +2,7 @@
 // regenerate (`cargo run --release --features regenerate`).
 
 /// SHA-256 of the spec this module was generated from.
-pub const SPEC_HASH: &str = "f08c9e60d5bba55ed406954d7c84f6bb9118b3fdfb8f8d3a4d0477f583b191bb";
+pub const SPEC_HASH: &str = "9ce7f0a26266e7ebf318fbf005b8ba98187c87454083c5e905402fa305d1729d";
 
 use crate::math::{atan2, cos, div0, norm, norm3, powi, sin};
 
@@ -16,7 +16,7 @@ pub const NP: usize = 8;
 pub const NU: usize = 0;
 
 /// Number of outputs.
-pub const NY: usize = 5;
+pub const NY: usize = 8;
 
 /// Number of entries of the drawing (`drawing`, `INFO.drawing`).
 pub const NG: usize = 15;
@@ -57,7 +57,10 @@ pub mod output {
     pub const head_roll: usize = head_wx + 1;
     pub const head_pitch: usize = head_roll + 1;
     pub const head_yaw: usize = head_pitch + 1;
-    pub const head_rotation: usize = head_yaw + 1;
+    pub const head_flexion: usize = head_yaw + 1;
+    pub const head_bending: usize = head_flexion + 1;
+    pub const head_twist: usize = head_bending + 1;
+    pub const head_rotation: usize = head_twist + 1;
 }
 
 /// Dimensions, names and defaults, in the order of every array.
@@ -164,17 +167,32 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         crate::Output {
             name: "head_roll",
             unit: "rad",
-            description: "The first of the successive rotations about the body-fixed x, y and z axes (R = Rx Ry Rz) that turn ground axes (z up) into the axes of body head: the angle about x, positive counterclockwise seen from the positive x axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the y angle is +-pi/2.",
+            description: "The first of the successive rotations about the body-fixed x, y and z axes (R = Rx(a) Ry(b) Rz(c)) that turn ground axes (z up) into the axes of body head: the angle about x, positive counterclockwise seen from the positive x axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the y angle is +-pi/2.",
         },
         crate::Output {
             name: "head_pitch",
             unit: "rad",
-            description: "The second of the successive rotations about the body-fixed x, y and z axes (R = Rx Ry Rz) that turn ground axes (z up) into the axes of body head: the angle about y, positive counterclockwise seen from the positive y axis (right-handed), from -pi/2 to pi/2.",
+            description: "The second of the successive rotations about the body-fixed x, y and z axes (R = Rx(a) Ry(b) Rz(c)) that turn ground axes (z up) into the axes of body head: the angle about y, positive counterclockwise seen from the positive y axis (right-handed), from -pi/2 to pi/2.",
         },
         crate::Output {
             name: "head_yaw",
             unit: "rad",
-            description: "The third of the successive rotations about the body-fixed x, y and z axes (R = Rx Ry Rz) that turn ground axes (z up) into the axes of body head: the angle about z, positive counterclockwise seen from the positive z axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the y angle is +-pi/2.",
+            description: "The third of the successive rotations about the body-fixed x, y and z axes (R = Rx(a) Ry(b) Rz(c)) that turn ground axes (z up) into the axes of body head: the angle about z, positive counterclockwise seen from the positive z axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the y angle is +-pi/2.",
+        },
+        crate::Output {
+            name: "head_flexion",
+            unit: "rad",
+            description: "The first of the successive rotations about the body-fixed y, x and z axes (R = Ry(a) Rx(b) Rz(c)) that turn ground axes (z up) into the axes of body head: the angle about y, positive counterclockwise seen from the positive y axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the x angle is +-pi/2.",
+        },
+        crate::Output {
+            name: "head_bending",
+            unit: "rad",
+            description: "The second of the successive rotations about the body-fixed y, x and z axes (R = Ry(a) Rx(b) Rz(c)) that turn ground axes (z up) into the axes of body head: the angle about x, positive counterclockwise seen from the positive x axis (right-handed), from -pi/2 to pi/2.",
+        },
+        crate::Output {
+            name: "head_twist",
+            unit: "rad",
+            description: "The third of the successive rotations about the body-fixed y, x and z axes (R = Ry(a) Rx(b) Rz(c)) that turn ground axes (z up) into the axes of body head: the angle about z, positive counterclockwise seen from the positive z axis (right-handed), from -pi to pi, jumping by 2 pi there, and undefined where the x angle is +-pi/2.",
         },
         crate::Output {
             name: "head_rotation",
@@ -1614,6 +1632,9 @@ pub fn outputs(
     y[output::head_roll] = atan2(-head_rot_yz, head_rot_zz);
     y[output::head_pitch] = atan2(head_rot_xz, norm(head_rot_yz, head_rot_zz));
     y[output::head_yaw] = atan2(-head_rot_xy, head_rot_xx);
+    y[output::head_flexion] = atan2(head_rot_xz, head_rot_zz);
+    y[output::head_bending] = atan2(-head_rot_yz, norm(head_rot_xz, head_rot_zz));
+    y[output::head_twist] = atan2(head_rot_yx, head_rot_yy);
     y[output::head_rotation] = atan2(
         0.5 * head_rotation,
         0.5 * head_rot_xx - 0.5 + 0.5 * head_rot_yy + 0.5 * head_rot_zz,
@@ -1669,6 +1690,7 @@ pub fn output_jacobians(
     let head_rotation_z = head_rot_yx - head_rot_xy;
     let head_rotation = norm3(head_rotation_x, head_rotation_y, head_rotation_z);
     let head_rot_xx__d_pitch = -sin_pitch * cos_yaw;
+    let head_rot_yx__d_pitch = -sin_yaw * sin_pitch;
     let head_rotation__d_head_rotation_x = div0(head_rotation_x, head_rotation);
     let head_rotation__d_head_rotation_y = div0(head_rotation_y, head_rotation);
     let head_rotation_z__d_yaw = head_rot_xx - head_rot_yz__d_roll;
@@ -1678,7 +1700,6 @@ pub fn output_jacobians(
         + head_rotation_z__d_yaw * head_rotation__d_head_rotation_z;
     let head_rotation_x__d_pitch = head_rot_zy__d_pitch - head_rot_yz__d_pitch;
     let head_rotation_y__d_pitch = head_rot_xz__d_pitch - head_rot_zx__d_pitch;
-    let head_rot_yx__d_pitch = -sin_yaw * sin_pitch;
     let head_rotation_z__d_pitch = head_rot_xz__d_pitch__d_roll + head_rot_yx__d_pitch;
     let head_rotation__d_pitch = head_rotation__d_head_rotation_x
         * head_rotation_x__d_pitch
@@ -1722,6 +1743,39 @@ pub fn output_jacobians(
         / (head_rot_xx * head_rot_xx + head_rot_xy * head_rot_xy);
     dy_dq[output::head_yaw * NQ + coordinate::roll] = -(head_rot_xx * head_rot_xz
         / (head_rot_xx * head_rot_xx + head_rot_xy * head_rot_xy));
+    dy_dq[output::head_flexion * NQ + coordinate::yaw] = head_rot_zz * head_rot_xz__d_yaw
+        / (head_rot_xz * head_rot_xz + head_rot_zz * head_rot_zz);
+    dy_dq[output::head_flexion * NQ + coordinate::pitch] = (head_rot_zz
+        * head_rot_xz__d_pitch - head_rot_xz * head_rot_zz__d_pitch)
+        / (head_rot_xz * head_rot_xz + head_rot_zz * head_rot_zz);
+    dy_dq[output::head_flexion * NQ + coordinate::roll] = (head_rot_xz * head_rot_zy
+        + head_rot_zz * head_rot_xz__d_roll)
+        / (head_rot_xz * head_rot_xz + head_rot_zz * head_rot_zz);
+    dy_dq[output::head_bending * NQ + coordinate::yaw] = (head_rot_yz
+        * head_rot_xz__d_yaw * div0(head_rot_xz, norm(head_rot_xz, head_rot_zz))
+        - head_rot_xz * norm(head_rot_xz, head_rot_zz))
+        / (head_rot_yz * head_rot_yz
+            + norm(head_rot_xz, head_rot_zz) * norm(head_rot_xz, head_rot_zz));
+    dy_dq[output::head_bending * NQ + coordinate::pitch] = (head_rot_yz
+        * (head_rot_xz__d_pitch * div0(head_rot_xz, norm(head_rot_xz, head_rot_zz))
+            + head_rot_zz__d_pitch * div0(head_rot_zz, norm(head_rot_xz, head_rot_zz)))
+        - head_rot_yz__d_pitch * norm(head_rot_xz, head_rot_zz))
+        / (head_rot_yz * head_rot_yz
+            + norm(head_rot_xz, head_rot_zz) * norm(head_rot_xz, head_rot_zz));
+    dy_dq[output::head_bending * NQ + coordinate::roll] = (head_rot_yz
+        * (head_rot_xz__d_roll * div0(head_rot_xz, norm(head_rot_xz, head_rot_zz))
+            - head_rot_zy * div0(head_rot_zz, norm(head_rot_xz, head_rot_zz)))
+        - head_rot_yz__d_roll * norm(head_rot_xz, head_rot_zz))
+        / (head_rot_yz * head_rot_yz
+            + norm(head_rot_xz, head_rot_zz) * norm(head_rot_xz, head_rot_zz));
+    dy_dq[output::head_twist * NQ + coordinate::yaw] = (head_rot_xx * head_rot_yy
+        - head_rot_xy * head_rot_yx)
+        / (head_rot_yx * head_rot_yx + head_rot_yy * head_rot_yy);
+    dy_dq[output::head_twist * NQ + coordinate::pitch] = (head_rot_yy
+        * head_rot_yx__d_pitch - head_rot_yx * head_rot_yy__d_pitch)
+        / (head_rot_yx * head_rot_yx + head_rot_yy * head_rot_yy);
+    dy_dq[output::head_twist * NQ + coordinate::roll] = -(head_rot_yx * head_rot_yz
+        / (head_rot_yx * head_rot_yx + head_rot_yy * head_rot_yy));
     dy_dq[output::head_rotation * NQ + coordinate::yaw] = (head_rotation
         * (0.25 * head_rot_yx - 0.25 * head_rot_xy)
         + 0.5 * head_rotation__d_yaw

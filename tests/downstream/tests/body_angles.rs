@@ -1,7 +1,8 @@
 //! Body angles as outputs (`kind: angle`), against rotations built here from the joints'
 //! coordinates: `neck_bushing`'s head turns on a spherical joint whose angles are z-y-x (yaw,
-//! pitch, roll), and its outputs are the x-y-z angles and the single rotation's angle, so each
-//! is checked by rebuilding the joint's rotation from it; `double_pendulum`'s outer rod's angle
+//! pitch, roll), and its outputs are the x-y-z and y-x-z angles (a cyclic sequence and one that
+//! is not) and the single rotation's angle, so each is checked by rebuilding the joint's
+//! rotation from it; `double_pendulum`'s outer rod's angle
 //! is the sum of its two hinge angles.
 
 mod common;
@@ -76,10 +77,17 @@ fn a_spatial_bodys_angles_rebuild_its_rotation() {
         ];
         let joint = product(&product(&about(Z, q[0]), &about(Y, q[1])), &about(X, q[2]));
         let y = outputs(model, &q);
-        let [roll, pitch, yaw] = ["head_roll", "head_pitch", "head_yaw"].map(|n| output(model, &y, n));
-        assert!(pitch.abs() <= std::f64::consts::FRAC_PI_2, "pitch {pitch} at {q:?}");
-        let xyz = product(&product(&about(X, roll), &about(Y, pitch)), &about(Z, yaw));
-        worst_xyz = worst_xyz.max(difference(&xyz, &joint));
+        // Each sequence's three angles, in its order, and its axes.
+        let sequences = [
+            (["head_roll", "head_pitch", "head_yaw"], [X, Y, Z]),
+            (["head_flexion", "head_bending", "head_twist"], [Y, X, Z]),
+        ];
+        for (names, axes) in sequences {
+            let [a, b, c] = names.map(|n| output(model, &y, n));
+            assert!(b.abs() <= std::f64::consts::FRAC_PI_2, "{} {b} at {q:?}", names[1]);
+            let rebuilt = product(&product(&about(axes[0], a), &about(axes[1], b)), &about(axes[2], c));
+            worst_xyz = worst_xyz.max(difference(&rebuilt, &joint));
+        }
         // The single rotation: its axis is the eigenvector of R for the eigenvalue 1, which the
         // antisymmetric part of R points along for angles below pi.
         let angle = output(model, &y, "head_rotation");
@@ -94,7 +102,7 @@ fn a_spatial_bodys_angles_rebuild_its_rotation() {
         }
     }
     println!(
-        "neck_bushing: x-y-z angles rebuild R to {worst_xyz:.1e}, the single rotation to \
+        "neck_bushing: x-y-z and y-x-z angles rebuild R to {worst_xyz:.1e}, the single rotation to \
          {worst_single:.1e} (angles up to {largest:.3} rad)"
     );
     assert!(worst_xyz < 1e-12, "{worst_xyz}");

@@ -3,7 +3,9 @@
 
 use serde_saphyr::Spanned;
 
-use super::super::model::{Component, Derivative, Element, Frame, Output, OutputKind, Space};
+use super::super::model::{
+    BodyAngle, Component, Derivative, Element, Frame, Output, OutputKind, Space,
+};
 use super::super::raw;
 use super::{Resolved, Result, Validator};
 
@@ -114,9 +116,10 @@ fn point_output(
 }
 
 /// A moving body's angle (rad) or angular velocity (rad/s). In the plane: its angle or the angle's
-/// rate (no component, no frame). In space: a component (`x`, `y`, `z` or `resultant`); an
-/// angular velocity in ground axes or, with `frame: body`, in the body's; an angle is always
-/// the orientation relative to ground's axes (no frame).
+/// rate (no component, frame or sequence). In space: a component (`x`, `y`, `z` or `resultant`);
+/// an angular velocity in ground axes or, with `frame: body`, in the body's; an angle relative
+/// to ground's axes (no frame), about an axis of a declared `sequence` or, as `resultant`, the
+/// single rotation's.
 fn body_output(
     s: &Resolved,
     ro: &Spanned<raw::RawOutput>,
@@ -132,39 +135,40 @@ fn body_output(
             "the ground does not turn: name a moving body",
         ));
     };
-    let frame = match o.frame.as_ref().map(|f| (f.value, f.referenced)) {
-        Some((_, at)) if angle => {
-            return Err(s.v.err(
-                at,
-                format!("{field}.frame"),
-                "a body's angle is its orientation relative to ground's axes: it has no frame",
-            ))
-        }
-        Some((raw::FrameRaw::Body, _)) => Frame::Body,
-        _ => Frame::Ground,
-    };
     let (what, unit) = if angle {
         ("angle", "rad")
     } else {
         ("angular velocity", "rad/s")
     };
+    let refuse = |at, sub: &str, why: &str| Err(s.v.err(at, format!("{field}.{sub}"), why));
+    if let (true, Some(f)) = (angle, &o.frame) {
+        return refuse(
+            f.referenced,
+            "frame",
+            "a body's angle is its orientation relative to ground's axes: it has no frame",
+        );
+    }
+    if let (false, Some(q)) = (angle, &o.sequence) {
+        return refuse(q.referenced, "sequence", "only a body's angle has a rotation sequence");
+    }
     let component = if s.v.space == Space::Planar {
         let planar_only = [
             ("component", o.component.as_ref().map(|c| c.referenced)),
             ("frame", o.frame.as_ref().map(|f| f.referenced)),
+            ("sequence", o.sequence.as_ref().map(|q| q.referenced)),
         ];
         if let Some((sub, at)) = planar_only
             .into_iter()
             .find_map(|(sub, at)| at.map(|at| (sub, at)))
         {
-            return Err(s.v.err(
+            let is = if angle { "one angle" } else { "the rate of its angle" };
+            return refuse(
                 at,
-                format!("{field}.{sub}"),
-                format!(
-                    "a planar body turns about the plane's normal only: its {what} is {}, with no component or frame",
-                    if angle { "one angle" } else { "the rate of its angle" }
+                sub,
+                &format!(
+                    "a planar body turns about the plane's normal only: its {what} is {is}, with no component, frame or sequence"
                 ),
-            ));
+            );
         }
         None
     } else {
@@ -174,24 +178,67 @@ fn body_output(
             Some(raw::ComponentRaw::Z) => Component::Z,
             Some(raw::ComponentRaw::Resultant) => Component::Resultant,
             None => {
-                return Err(s.v.err(
+                return refuse(
                     ro.referenced,
-                    format!("{field}.component"),
-                    format!("missing field `component` (x, y, z or resultant) for a spatial body's {what}"),
-                ))
+                    "component",
+                    &format!("missing field `component` (x, y, z or resultant) for a spatial body's {what}"),
+                )
             }
         })
     };
-    let kind = if angle {
-        OutputKind::Angle { body, component }
-    } else {
-        OutputKind::AngularVelocity {
+    if !angle {
+        let frame = match o.frame.as_ref().map(|f| f.value) {
+            Some(raw::FrameRaw::Body) => Frame::Body,
+            _ => Frame::Ground,
+        };
+        let kind = OutputKind::AngularVelocity {
             body,
             component,
             frame,
+        };
+        return Ok((kind, unit));
+    }
+    let angle = match component {
+        None => BodyAngle::Planar,
+        Some(Component::Resultant) => match &o.sequence {
+            Some(q) => {
+                return refuse(
+                    q.referenced,
+                    "sequence",
+                    "the resultant angle is the single rotation's, which has no sequence",
+                )
+            }
+            None => BodyAngle::Single,
+        },
+        Some(c) => {
+            let axis = match c {
+                Component::X => 0,
+                Component::Y => 1,
+                _ => 2,
+            };
+            let Some(given) = &o.sequence else {
+                return refuse(
+                    ro.referenced,
+                    "sequence",
+                    "missing field `sequence` for the angle about an axis: the successive rotations it is one of, e.g. `sequence: yxz` (about y, then x, then z: three different axes)",
+                );
+            };
+            let sequence = super::spatial::sequence(&s.v, &o.sequence, ro.referenced, field)?;
+            if sequence[0] == sequence[2] {
+                return refuse(
+                    given.referenced,
+                    "sequence",
+                    &format!(
+                        "'{}' repeats an axis: a body's angles turn about three different axes (xyz, yxz, zyx, ...)",
+                        given.value
+                    ),
+                );
+            }
+            let step = sequence.iter().position(|&a| a == axis).expect("three axes");
+            BodyAngle::Successive { sequence, step }
         }
     };
-    Ok((kind, unit))
+    Ok((OutputKind::Angle { body, angle }, unit))
 }
 
 /// A coordinate, in rad or m.
