@@ -43,7 +43,10 @@ pub fn forward_dynamics(
     ensure_len("qdd", info.nq(), qdd.len())?;
     ensure_len("workspace coordinates", info.nq(), ws.nq)?;
     ensure_len("workspace inputs", info.nu(), ws.nu)?;
-    singular_joint(info, t, q)?;
+    // Planar models have no singular joints: the check then costs a comparison, not a call.
+    if !info.singularities.is_empty() {
+        singular_joint(info, t, q)?;
+    }
     system
         .model()
         .dynamics(system.params(), q, qd, u, &mut ws.mass, &mut ws.force);
