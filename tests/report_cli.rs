@@ -73,14 +73,18 @@ impl Status {
             .unwrap_or_else(|_| panic!("#status {name}='{v}' is not a number"))
     }
 
-    /// The occupant's box on the page, CSS pixels: x0, y0, x1, y1.
-    fn occupant_box(&self) -> [i64; 4] {
-        let v = self.get("data-occupant-box");
-        let n: Vec<i64> = v
-            .split(',')
-            .map(|x| x.parse().unwrap_or_else(|_| panic!("box '{v}'")))
-            .collect();
-        [n[0], n[1], n[2], n[3]]
+    /// The occupant's box on the page in each view, CSS pixels: x0, y0, x1, y1.
+    fn occupant_boxes(&self) -> Vec<[i64; 4]> {
+        let v = self.get("data-occupant-boxes");
+        v.split(';')
+            .map(|b| {
+                let n: Vec<i64> = b
+                    .split(',')
+                    .map(|x| x.parse().unwrap_or_else(|_| panic!("boxes '{v}'")))
+                    .collect();
+                [n[0], n[1], n[2], n[3]]
+            })
+            .collect()
     }
 }
 
@@ -152,7 +156,7 @@ fn belt_pixels(shot: &Shot, b: [usize; 4]) -> usize {
         .count()
 }
 
-fn check_report(model: &str) {
+fn check_report(model: &str, views: usize) {
     let out = scratch(&format!("report_{model}"));
     let run = occupant_into(&["crash", "--model", model], &out);
     assert!(
@@ -194,7 +198,11 @@ fn check_report(model: &str) {
         );
         assert_eq!(s.get("data-errors"), "", "{model}: script errors at {t} s");
         assert_eq!(s.number("data-time"), 1e3 * t, "the hook's time");
-        assert_eq!(s.get("data-views"), "2", "uncontrolled and controlled");
+        assert_eq!(
+            s.number("data-views"),
+            views as f64,
+            "uncontrolled and controlled"
+        );
         assert_eq!(s.get("data-plots"), "3");
     }
     let cursor = [
@@ -215,27 +223,48 @@ fn check_report(model: &str) {
         .enumerate()
         .map(|(k, &t)| screenshot(&profile, &page, t, &out.join(format!("shot{k}.png"))))
         .collect();
-    // Where the occupant is, at either time (the uncontrolled view, within the window).
-    let boxes = [states[0].occupant_box(), states[1].occupant_box()];
+    // Where the occupant is in each view, at either time: it moves, and the belt is drawn on
+    // it (the views within the window).
     let clip = |v: i64, max: u32| v.clamp(0, max as i64 - 1) as usize;
-    let region = [
-        clip(boxes[0][0].min(boxes[1][0]), WINDOW.0),
-        clip(boxes[0][1].min(boxes[1][1]), WINDOW.1),
-        clip(boxes[0][2].max(boxes[1][2]), WINDOW.0),
-        clip(boxes[0][3].max(boxes[1][3]), WINDOW.1),
-    ];
-    let area = (region[2] - region[0]) * (region[3] - region[1]);
+    let boxes = [states[0].occupant_boxes(), states[1].occupant_boxes()];
+    assert_eq!(boxes[0].len(), views, "{model}: a box per view");
+    let mut checked = 0;
+    for (a, b) in boxes[0].iter().zip(&boxes[1]) {
+        let region = [
+            clip(a[0].min(b[0]), WINDOW.0),
+            clip(a[1].min(b[1]), WINDOW.1),
+            clip(a[2].max(b[2]), WINDOW.0),
+            clip(a[3].max(b[3]), WINDOW.1),
+        ];
+        let area = (region[2] - region[0]) * (region[3] - region[1]);
+        if a[3].max(b[3]) > WINDOW.1 as i64 || a[2].max(b[2]) > WINDOW.0 as i64 {
+            continue;
+        }
+        checked += 1;
+        assert!(
+            area > 10_000,
+            "{model}: occupant region {region:?} too small"
+        );
+        let changed = (region[1]..region[3])
+            .flat_map(|y| (region[0]..region[2]).map(move |x| (x, y)))
+            .filter(|&(x, y)| shots[0].pixel(x, y) != shots[1].pixel(x, y))
+            .count();
+        assert!(
+            changed as f64 > 0.02 * area as f64,
+            "{model}: the occupant did not move: {changed} of {area} pixels changed in {region:?}"
+        );
+        for (k, shot) in shots.iter().enumerate() {
+            let belt = belt_pixels(shot, region);
+            assert!(
+                belt > 100,
+                "{model}: the belt is not shown in {region:?} at {} s ({belt} pixels)",
+                times[k]
+            );
+        }
+    }
     assert!(
-        area > 10_000,
-        "{model}: occupant region {region:?} too small"
-    );
-    let changed = (region[1]..region[3])
-        .flat_map(|y| (region[0]..region[2]).map(move |x| (x, y)))
-        .filter(|&(x, y)| shots[0].pixel(x, y) != shots[1].pixel(x, y))
-        .count();
-    assert!(
-        changed as f64 > 0.02 * area as f64,
-        "{model}: the occupant did not move: {changed} of {area} pixels changed in {region:?}"
+        checked >= views.min(2),
+        "{model}: only {checked} views within the window"
     );
     // The page's title and the first line of text above the views do not move.
     let still = (0..40)
@@ -243,23 +272,20 @@ fn check_report(model: &str) {
         .filter(|&(x, y)| shots[0].pixel(x, y) != shots[1].pixel(x, y))
         .count();
     assert_eq!(still, 0, "{model}: the title changed between the shots");
-    let window = [0, 0, WINDOW.0 as usize, WINDOW.1 as usize];
-    for (k, shot) in shots.iter().enumerate() {
-        let belt = belt_pixels(shot, window);
-        assert!(
-            belt > 200,
-            "{model}: the belt is not shown at {} s ({belt} pixels)",
-            times[k]
-        );
-    }
 }
 
 #[test]
 fn the_crash_report_shows_the_occupant_moving_in_a_browser() {
-    check_report("design");
+    check_report("design", 2);
 }
 
 #[test]
 fn the_report_draws_any_model_from_its_generated_geometry() {
-    check_report("reference");
+    check_report("reference", 2);
+}
+
+/// A spatial model is drawn from the side and from the front, its occupant moving in each.
+#[test]
+fn the_report_draws_a_spatial_model_from_the_side_and_the_front() {
+    check_report("design_3d", 4);
 }

@@ -96,7 +96,7 @@ macro_rules! version {
 
             /// Every function of the model at each state (default parameters), and the
             /// runtime's qdd and state Jacobian.
-            pub fn evaluate(name: &str, states: &[State]) -> Arrays {
+            pub fn evaluate(name: &str, states: &[State], outputs: usize) -> Arrays {
                 let model = model(name);
                 let info = model.info();
                 let system = System::new(model);
@@ -133,15 +133,15 @@ macro_rules! version {
                     out.add("d(M qdd)/dq", &dma);
                     let mut y = zeros(ny);
                     model.outputs(p, q, qd, &qdd, u, &mut y);
-                    out.add("y", &y);
+                    out.add("y", &y[..outputs]);
                     let (mut yq, mut yqd) = (zeros(ny * nq), zeros(ny * nq));
                     let (mut yqdd, mut yu) = (zeros(ny * nq), zeros(ny * nu));
                     model
                         .output_jacobians(p, q, qd, &qdd, u, &mut yq, &mut yqd, &mut yqdd, &mut yu);
-                    out.add("dy/dq", &yq);
-                    out.add("dy/dqd", &yqd);
-                    out.add("dy/dqdd", &yqdd);
-                    out.add("dy/du", &yu);
+                    out.add("dy/dq", &yq[..outputs * nq]);
+                    out.add("dy/dqd", &yqd[..outputs * nq]);
+                    out.add("dy/dqdd", &yqdd[..outputs * nq]);
+                    out.add("dy/du", &yu[..outputs * nu]);
                     let jacobian = state_jacobian(&system, &mut ws, 0.0, q, qd, u).expect("A");
                     out.add("A", jacobian.a.as_slice());
                     out.add("B", jacobian.b.as_slice());
@@ -304,14 +304,21 @@ fn main() {
     }
     let mut largest = 0.0f64;
     for (index, name) in models.iter().enumerate() {
-        let layout = new::layout(name);
-        let same = old::layout(name) == layout;
+        // A spec may have gained outputs since the base (double_pendulum's rod2_angle): the
+        // outputs both versions have are compared, the rest must be the same.
+        let (layout, mut base) = (new::layout(name), old::layout(name));
+        let shared = base.outputs.len();
+        base.outputs
+            .extend_from_slice(&layout.outputs[shared.min(layout.outputs.len())..]);
         assert!(
-            same,
+            base == layout,
             "{name}: the versions' names, defaults and ranges differ"
         );
         let states = random_states(&layout, &mut Random(24 + index as u64));
-        let (old_arrays, new_arrays) = (old::evaluate(name, &states), new::evaluate(name, &states));
+        let (old_arrays, new_arrays) = (
+            old::evaluate(name, &states, shared),
+            new::evaluate(name, &states, shared),
+        );
         let (diff, array) = difference(&old_arrays, &new_arrays);
         largest = largest.max(diff);
         let diff = if diff == 0.0 {

@@ -1570,7 +1570,12 @@ fn angle_outputs_are_checked() {
         "outputs:\n  - {name: tilt, kind: angle, body: arm}\n",
     )]);
     let loc = at(&t, "{name: tilt", "{");
-    rejects(&t, loc, "outputs[0].component", &["x, y, z or resultant", "angle"]);
+    rejects(
+        &t,
+        loc,
+        "outputs[0].component",
+        &["x, y, z or resultant", "angle"],
+    );
     let with = |fields: &str| {
         spatial(&[(
             "outputs:\n",
@@ -1580,7 +1585,12 @@ fn angle_outputs_are_checked() {
     parse(&with("component: x, sequence: yxz")).expect("an angle of a sequence");
     let t = with("component: x");
     let loc = at(&t, "{name: tilt", "{");
-    rejects(&t, loc, "outputs[0].sequence", &["missing field `sequence`"]);
+    rejects(
+        &t,
+        loc,
+        "outputs[0].sequence",
+        &["missing field `sequence`"],
+    );
     let t = with("component: x, sequence: xyx");
     let loc = at(&t, "xyx", "xyx");
     rejects(&t, loc, "outputs[0].sequence", &["repeats an axis"]);

@@ -24,16 +24,20 @@ pub struct Animation {
     pub layout: Layout,
     /// Frame times, ms.
     pub t: Vec<f64>,
-    /// g at each frame (m, cos and sin, shape sizes in m and rad, span tensions in N).
+    /// g at each frame (m, cos and sin or rotation matrices, shape sizes in m and rad, span
+    /// tensions in N).
     pub frames: Vec<Vec<f64>>,
     /// The vehicle's deceleration (the crash pulse w) at each frame, m/s^2.
     pub deceleration: Vec<f64>,
 }
 
-/// [`Drawing`] as JSON: points by their index i in `points` (at g[scalars + 2 i] and
-/// g[scalars + 2 i + 1]), scalars by their index in g.
+/// [`Drawing`] as JSON: points by their index i in `points` (at g[scalars + d i] to
+/// g[scalars + d i + d - 1], d = `dimensions`), scalars by their index in g.
 #[derive(Serialize)]
 pub struct Layout {
+    /// 2 (a planar model: x, z) or 3 (spatial: x, y, z): the page draws a planar model's plane,
+    /// and a spatial model from the side (x-z) and from the front (y-z).
+    pub dimensions: usize,
     /// The number of scalars before the points in g.
     pub scalars: usize,
     /// Each point's body (into `bodies`), or `None` for a ground point.
@@ -53,6 +57,8 @@ pub struct Body {
     pub com: usize,
     pub points: Vec<usize>,
     pub joints: Vec<usize>,
+    /// g index of its orientation: cos and sin of its angle (planar), its rotation matrix row
+    /// by row (spatial).
     pub orientation: usize,
 }
 
@@ -60,8 +66,11 @@ pub struct Body {
 pub struct Contact {
     pub body: usize,
     pub center: usize,
-    /// g indices: `[radius]` of a circle, `[a, b, angle]` of an ellipse.
+    /// g indices: `[radius]` of a circle or sphere, `[a, b, angle]` of an ellipse, `[a, b, c]`
+    /// of an ellipsoid (semi-axes along its body's axes).
     pub shape: Vec<usize>,
+    /// The surface's points: a segment's two (planar), a patch's corner and its two edges' ends
+    /// (spatial).
     pub surface: Vec<usize>,
 }
 
@@ -85,6 +94,7 @@ impl Layout {
         };
         let points = |names: &[&str]| names.iter().map(|n| point(n)).collect();
         Layout {
+            dimensions: drawing.dimensions,
             scalars: drawing.scalars,
             points: drawing.points.iter().map(|p| p.body).collect(),
             bodies: drawing

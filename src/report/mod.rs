@@ -1,11 +1,12 @@
 //! `report.html`: one self-contained page a person opens (offline: the script, the style, the
 //! data and the figures are inline, nothing is fetched). The crash animated in the vehicle frame
-//! from the model's generated drawing ([`frames`]), each case beside the other, playing on load,
+//! from the model's generated drawing ([`frames`]), each case beside the other (a spatial model's
+//! from the side and from the front), playing on load,
 //! with play/pause and a time slider; time histories whose cursor follows the animation; the
 //! command's summary as HTML and its SVG figures.
 //!
 //! The page's script has a test hook: `report.html#t=0.1` shows t = 0.1 s, paused, and writes
-//! the time, the plots' cursor position, the occupant's box on screen and any script errors as
+//! the time, the plots' cursor position, the occupant's box on screen in each view and any script errors as
 //! `data-` attributes of `#status` (what `tests/report_cli.rs` reads from Chromium's DOM).
 
 pub mod frames;
@@ -147,9 +148,14 @@ pub fn write(out: &Outputs, file: &str, report: &Report) -> Result<(), String> {
         markdown::escape(&report.title.replace('`', "")),
         markdown::inline(&report.title)
     );
-    if !report.animations.is_empty() {
+    if let Some(first) = report.animations.first() {
+        let frame = if first.layout.dimensions == 3 {
+            "(x forward, y left, z up), each case from the side and from the front"
+        } else {
+            "(x forward, z up)"
+        };
         html += &format!(
-            "<p class=\"note\">The crash in the vehicle frame (x forward, z up), drawn from the \
+            "<p class=\"note\">The crash in the vehicle frame {frame}, drawn from the \
              model's generated geometry every {:.1} ms; the belt's width and the numbers beside \
              its spans show their tension; the bar, the vehicle's deceleration. Played in slow \
              motion; the plots are recorded every 0.1 ms.</p>\n",

@@ -1,5 +1,6 @@
 // The report's animation and plots, drawn from the JSON in #report-data (see src/report/mod.rs).
-// A drawing's g holds point i at g[2 i] (x, forward) and g[2 i + 1] (z, up), in m.
+// A drawing's g holds point i at g[scalars + d i + c], component c of d (x, z in a planar model;
+// x, y, z in a spatial one, which is drawn twice: from the side, x-z, and from the front, y-z).
 (function () {
   "use strict";
   var errors = [];
@@ -20,7 +21,10 @@
   var SVGNS = "http://www.w3.org/2000/svg";
 
   var data = JSON.parse(document.getElementById("report-data").textContent);
-  var views = data.animations.map(makeView);
+  var views = [];
+  data.animations.forEach(function (a) {
+    projections(a.layout).forEach(function (p) { views.push(makeView(a, p)); });
+  });
   fitViews(views);
   var plots = data.plots.map(makePlot);
   var end = 0;
@@ -107,23 +111,34 @@
 
   // ---- the animation ----
 
-  function makeView(a) {
+  // The planes a layout is drawn in: the screen's horizontal and vertical axes as components
+  // of a point. Seen from ahead, the occupant's left (+y) is on the right of the screen.
+  function projections(L) {
+    if (L.dimensions === 2) return [{ axes: [0, 1], name: "" }];
+    return [
+      { axes: [0, 2], name: "side view (x forward, z up)" },
+      { axes: [1, 2], name: "front view (seen from ahead: y to the right, z up)" }
+    ];
+  }
+
+  function makeView(a, projection) {
     var fig = document.createElement("figure");
     var canvas = document.createElement("canvas");
     var cap = document.createElement("figcaption");
     canvas.width = VIEW.w;
     canvas.height = VIEW.h;
-    cap.textContent = a.label;
+    cap.textContent = projection.name ? a.label + ": " + projection.name : a.label;
     fig.appendChild(cap);
     fig.appendChild(canvas);
     document.getElementById("views").appendChild(fig);
-    var L = a.layout;
-    // One scale for every frame: the box of every point and contact shape over the crash.
+    var L = a.layout, h = projection.axes[0], vz = projection.axes[1];
+    var at = function (g, i, c) { return g[L.scalars + L.dimensions * i + c]; };
+    // One scale for every frame: the box of every point over the crash.
     var x0 = Infinity, x1 = -Infinity, z0 = Infinity, z1 = -Infinity;
     var tensionMax = 1, decelMax = 1;
     a.frames.forEach(function (g) {
       for (var i = 0; i < L.points.length; i++) {
-        var x = g[L.scalars + 2 * i], z = g[L.scalars + 2 * i + 1];
+        var x = at(g, i, h), z = at(g, i, vz);
         if (x === null || z === null) continue;
         x0 = Math.min(x0, x); x1 = Math.max(x1, x);
         z0 = Math.min(z0, z); z1 = Math.max(z1, z);
@@ -134,35 +149,48 @@
     });
     a.deceleration.forEach(function (w) { decelMax = Math.max(decelMax, Math.abs(w || 0)); });
     return {
-      a: a, canvas: canvas, ctx: canvas.getContext("2d"), frame: 0,
+      a: a, canvas: canvas, ctx: canvas.getContext("2d"), frame: 0, axes: projection.axes,
+      key: projection.axes.join(""), at: at,
       tensionMax: tensionMax, decelMax: decelMax, box: [x0, x1, z0, z1]
     };
   }
 
-  // One scale and one box for every view, so that the cases compare at a glance.
+  // One scale for every view, so that the cases and the planes compare at a glance, and one box
+  // for every view of a plane.
   function fitViews(vs) {
-    var x0 = Infinity, x1 = -Infinity, z0 = Infinity, z1 = -Infinity;
+    var boxes = {};
     vs.forEach(function (v) {
-      x0 = Math.min(x0, v.box[0]); x1 = Math.max(x1, v.box[1]);
-      z0 = Math.min(z0, v.box[2]); z1 = Math.max(z1, v.box[3]);
+      var b = boxes[v.key] || [Infinity, -Infinity, Infinity, -Infinity];
+      boxes[v.key] = [Math.min(b[0], v.box[0]), Math.max(b[1], v.box[1]), Math.min(b[2], v.box[2]), Math.max(b[3], v.box[3])];
     });
-    var pad = 0.08 * Math.max(x1 - x0, z1 - z0, 0.1);
-    x0 -= pad; x1 += pad; z0 -= pad; z1 += pad;
     var top = 44; // room for the deceleration bar
-    var s = Math.min(VIEW.w / (x1 - x0), (VIEW.h - top) / (z1 - z0));
-    var ox = (VIEW.w - s * (x1 - x0)) / 2, oy = top + (VIEW.h - top - s * (z1 - z0)) / 2;
-    vs.forEach(function (v) {
-      v.scale = s;
-      v.px = function (x) { return ox + s * (x - x0); };
-      v.pz = function (z) { return oy + s * (z1 - z); };
+    var s = Infinity;
+    Object.keys(boxes).forEach(function (key) {
+      var b = boxes[key];
+      var pad = 0.08 * Math.max(b[1] - b[0], b[3] - b[2], 0.1);
+      b = [b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad];
+      boxes[key] = b;
+      s = Math.min(s, VIEW.w / (b[1] - b[0]), (VIEW.h - top) / (b[3] - b[2]));
     });
+    vs.forEach(function (v) {
+      var b = boxes[v.key];
+      var ox = (VIEW.w - s * (b[1] - b[0])) / 2, oy = top + (VIEW.h - top - s * (b[3] - b[2])) / 2;
+      v.scale = s;
+      v.px = function (x) { return ox + s * (x - b[0]); };
+      v.pz = function (z) { return oy + s * (b[3] - z); };
+    });
+  }
+
+  // Point i of frame g on the view's canvas.
+  function screen(v, g, i) {
+    return [v.px(v.at(g, i, v.axes[0])), v.pz(v.at(g, i, v.axes[1]))];
   }
 
   function drawView(v, k) {
     v.frame = k;
-    var g = v.a.frames[k], L = v.a.layout, c = v.ctx;
+    var g = v.a.frames[k], L = v.a.layout, c = v.ctx, d = L.dimensions;
     c.clearRect(0, 0, VIEW.w, VIEW.h);
-    var P = function (i) { return [v.px(g[L.scalars + 2 * i]), v.pz(g[L.scalars + 2 * i + 1])]; };
+    var P = function (i) { return screen(v, g, i); };
     var line = function (pts, color, width, dash) {
       c.beginPath();
       c.setLineDash(dash || []);
@@ -174,13 +202,25 @@
       c.stroke();
       c.setLineDash([]);
     };
-    // The interior: each contact's surface segment, once.
+    // The interior: each contact's surface once, a segment (planar) or a parallelogram from a
+    // corner along two edges (spatial).
     var seen = {};
     L.contacts.forEach(function (ct) {
       var key = ct.surface.join(",");
       if (seen[key]) return;
       seen[key] = true;
-      line([P(ct.surface[0]), P(ct.surface[1])], SURFACE, 4);
+      if (d === 2) {
+        line([P(ct.surface[0]), P(ct.surface[1])], SURFACE, 4);
+        return;
+      }
+      var corner = P(ct.surface[0]), e1 = P(ct.surface[1]), e2 = P(ct.surface[2]);
+      var far = [e1[0] + e2[0] - corner[0], e1[1] + e2[1] - corner[1]];
+      c.beginPath();
+      [corner, e1, far, e2].forEach(function (p, j) { if (j === 0) c.moveTo(p[0], p[1]); else c.lineTo(p[0], p[1]); });
+      c.closePath();
+      c.fillStyle = "rgba(85, 85, 85, 0.12)";
+      c.fill();
+      line([corner, e1, far, e2, corner], SURFACE, 2);
     });
     // The bodies: the skeleton from the body's joint to its children's, or to its centre of
     // mass for a body without children; named points as dots.
@@ -195,13 +235,16 @@
     // The contact shapes, in their body's frame.
     L.contacts.forEach(function (ct) {
       var p = P(ct.center);
+      var o = L.bodies[ct.body].orientation;
       c.beginPath();
       if (ct.shape.length === 1) {
         c.arc(p[0], p[1], v.scale * g[ct.shape[0]], 0, 2 * Math.PI);
-      } else {
-        var o = L.bodies[ct.body].orientation;
+      } else if (d === 2) {
         var angle = Math.atan2(g[o + 1], g[o]) + g[ct.shape[2]];
         c.ellipse(p[0], p[1], v.scale * g[ct.shape[0]], v.scale * g[ct.shape[1]], -angle, 0, 2 * Math.PI);
+      } else {
+        var e = outline(g.slice(o, o + 9), ct.shape.map(function (i) { return g[i]; }), v.axes);
+        c.ellipse(p[0], p[1], v.scale * e[0], v.scale * e[1], -e[2], 0, 2 * Math.PI);
       }
       c.fillStyle = "rgba(31, 78, 156, 0.12)";
       c.fill();
@@ -236,6 +279,18 @@
     c.fillText("vehicle deceleration " + (w / 9.80665).toFixed(1) + " g   t = " + v.a.t[k].toFixed(1) + " ms", 12, 38);
   }
 
+  // The outline of an ellipsoid with rotation R (row by row) and semi-axes s seen along the
+  // plane of components `axes`: the ellipse x^T S^-1 x = 1 with S = P R D^2 R^T P^T, as its two
+  // semi-axes (m) and the first one's angle from the plane's first axis (rad).
+  function outline(R, s, axes) {
+    var row = function (i) { return [0, 1, 2].map(function (j) { return R[3 * i + j] * s[j]; }); };
+    var a = row(axes[0]), b = row(axes[1]);
+    var dot3 = function (u, w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; };
+    var s11 = dot3(a, a), s12 = dot3(a, b), s22 = dot3(b, b);
+    var mean = (s11 + s22) / 2, r = Math.hypot((s11 - s22) / 2, s12);
+    return [Math.sqrt(mean + r), Math.sqrt(Math.max(0, mean - r)), 0.5 * Math.atan2(2 * s12, s11 - s22)];
+  }
+
   function dot(c, p, r, color) {
     c.beginPath();
     c.arc(p[0], p[1], r, 0, 2 * Math.PI);
@@ -249,7 +304,8 @@
     var box = [Infinity, Infinity, -Infinity, -Infinity];
     L.points.forEach(function (body, i) {
       if (body === null || !L.bodies[body].occupant) return;
-      var x = r.left + window.scrollX + v.px(g[L.scalars + 2 * i]), y = r.top + window.scrollY + v.pz(g[L.scalars + 2 * i + 1]);
+      var p = screen(v, g, i);
+      var x = r.left + window.scrollX + p[0], y = r.top + window.scrollY + p[1];
       box = [Math.min(box[0], x), Math.min(box[1], y), Math.max(box[2], x), Math.max(box[3], y)];
     });
     return box.map(function (b) { return Math.round(b); }).join(",");
@@ -359,6 +415,6 @@
     status.setAttribute("data-plots", String(plots.length));
     status.setAttribute("data-cursor-x", plots.length ? plots[0].cursor.getAttribute("x1") : "");
     status.setAttribute("data-frame", views.length ? String(views[0].frame) : "");
-    status.setAttribute("data-occupant-box", views.length ? occupantBox(views[0]) : "");
+    status.setAttribute("data-occupant-boxes", views.map(occupantBox).join(";"));
   }
 })();

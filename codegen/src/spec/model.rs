@@ -451,7 +451,10 @@ pub enum OutputKind {
     },
     Coordinate(usize),
     /// A body's orientation relative to ground's axes, rad.
-    Angle { body: usize, angle: BodyAngle },
+    Angle {
+        body: usize,
+        angle: BodyAngle,
+    },
     /// A body's angular velocity, rad/s: in the plane (`component` `None`) the rate of its angle,
     /// counterclockwise from x towards z; in space a component in ground or body axes, or the
     /// magnitude.

@@ -84,8 +84,15 @@ fn a_spatial_bodys_angles_rebuild_its_rotation() {
         ];
         for (names, axes) in sequences {
             let [a, b, c] = names.map(|n| output(model, &y, n));
-            assert!(b.abs() <= std::f64::consts::FRAC_PI_2, "{} {b} at {q:?}", names[1]);
-            let rebuilt = product(&product(&about(axes[0], a), &about(axes[1], b)), &about(axes[2], c));
+            assert!(
+                b.abs() <= std::f64::consts::FRAC_PI_2,
+                "{} {b} at {q:?}",
+                names[1]
+            );
+            let rebuilt = product(
+                &product(&about(axes[0], a), &about(axes[1], b)),
+                &about(axes[2], c),
+            );
             worst_xyz = worst_xyz.max(difference(&rebuilt, &joint));
         }
         // The single rotation: its axis is the eigenvector of R for the eigenvalue 1, which the

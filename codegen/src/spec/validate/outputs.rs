@@ -149,7 +149,11 @@ fn body_output(
         );
     }
     if let (false, Some(q)) = (angle, &o.sequence) {
-        return refuse(q.referenced, "sequence", "only a body's angle has a rotation sequence");
+        return refuse(
+            q.referenced,
+            "sequence",
+            "only a body's angle has a rotation sequence",
+        );
     }
     let component = if s.v.space == Space::Planar {
         let planar_only = [
@@ -161,7 +165,11 @@ fn body_output(
             .into_iter()
             .find_map(|(sub, at)| at.map(|at| (sub, at)))
         {
-            let is = if angle { "one angle" } else { "the rate of its angle" };
+            let is = if angle {
+                "one angle"
+            } else {
+                "the rate of its angle"
+            };
             return refuse(
                 at,
                 sub,
@@ -177,13 +185,13 @@ fn body_output(
             Some(raw::ComponentRaw::Y) => Component::Y,
             Some(raw::ComponentRaw::Z) => Component::Z,
             Some(raw::ComponentRaw::Resultant) => Component::Resultant,
-            None => {
-                return refuse(
-                    ro.referenced,
-                    "component",
-                    &format!("missing field `component` (x, y, z or resultant) for a spatial body's {what}"),
-                )
-            }
+            None => return refuse(
+                ro.referenced,
+                "component",
+                &format!(
+                    "missing field `component` (x, y, z or resultant) for a spatial body's {what}"
+                ),
+            ),
         })
     };
     if !angle {
@@ -234,7 +242,10 @@ fn body_output(
                     ),
                 );
             }
-            let step = sequence.iter().position(|&a| a == axis).expect("three axes");
+            let step = sequence
+                .iter()
+                .position(|&a| a == axis)
+                .expect("three axes");
             BodyAngle::Successive { sequence, step }
         }
     };
