@@ -11,7 +11,8 @@
 //! (`occupant simulate`, Dormand-Prince at rtol 1e-12) against MuJoCo's RK4 at a 0.1 ms step;
 //! `universal_pendulum` (two universal joints, each two hinges in one body) with everything;
 //! `tumbling_ellipsoid` in contact with its floor, the contact's force applied in MuJoCo at the
-//! support point (`tests/mujoco/contact.py`). A
+//! support point (`tests/mujoco/contact.py`), and its 1 s of bouncing off the floor (`simulate
+//! --method rk4` against the same RK4 over MuJoCo's forward dynamics with that force). A
 //! spoiled parameter (the bungee on, the hinge's spring off, gravity changed) must make the
 //! accelerations differ, so the comparison sees the forces.
 //! MuJoCo comes from PyPI (tests/python-requirements.txt) in tests/run's environment.
@@ -227,10 +228,13 @@ fn universal_pendulum_matches_mujoco() {
     });
 }
 
-/// MuJoCo's fixed step for the trajectory, s: its RK4's error over 1 s is then far below the
-/// tolerance.
+/// MuJoCo's fixed step for the pendulums' trajectories, s: its RK4's error over 1 s is then far
+/// below the tolerance.
 const RK4_STEP: f64 = 1e-4;
-/// The chain's coordinates along the two trajectories stay within this, rad.
+/// The coordinates along the two trajectories stay within this, rad or m. The two engines'
+/// accelerations agree to 1e-13 relative or better at any state; over 1 s the motion amplifies
+/// that rounding to 2e-12 (the pendulums) and 2e-13 (the ellipsoid's bounces): this leaves
+/// fifty times the largest.
 const TRAJECTORY_TOLERANCE: f64 = 1e-10;
 
 /// 1 s of `spatial_chain10` from the spec's initial state (every hinge turned, at rest): the
@@ -238,7 +242,7 @@ const TRAJECTORY_TOLERANCE: f64 = 1e-10;
 #[test]
 fn spatial_chain10_moves_as_in_mujoco() {
     let names: Vec<String> = (1..=10).map(|i| format!("hinge{i}")).collect();
-    moves_as_in_mujoco("spatial_chain10", &names, &[]);
+    moves_as_in_mujoco(&Motion::pendulum("spatial_chain10", names, &[]));
 }
 
 #[test]
@@ -253,49 +257,110 @@ fn spatial_double_pendulum_moves_as_in_mujoco() {
     ]
     .map(str::to_owned)
     .to_vec();
-    moves_as_in_mujoco(
+    moves_as_in_mujoco(&Motion::pendulum(
         "spatial_double_pendulum",
-        &names,
+        names,
         &["--param", "k_bungee=0"],
-    );
+    ));
 }
 
-/// `model`'s motion over 1 s from the spec's initial state (`occupant simulate` with `extra`,
-/// Dormand-Prince at rtol 1e-12) against MuJoCo's RK4 at [`RK4_STEP`] from the same state,
-/// compared at every 0.1 s in the coordinates `names` (MuJoCo's joints of the same names).
-fn moves_as_in_mujoco(model: &str, names: &[String], extra: &[&str]) {
-    let mut args = vec!["--output-interval", "0.1"];
-    args.extend_from_slice(extra);
-    let (header, rows) = simulate_tight(&format!("mujoco_trajectory_{model}"), model, &args);
-    let index = |name: &str| {
-        header
+/// A model's motion over 1 s from the spec's initial state: `occupant simulate` against
+/// `tests/mujoco/trajectory.py` from the same state, compared at every `interval` in the
+/// coordinates `names` (MuJoCo's joints of the same names).
+struct Motion {
+    model: &'static str,
+    names: Vec<String>,
+    /// `simulate`'s arguments after 1 s of Dormand-Prince at rtol 1e-12 ([`simulate_tight`]):
+    /// parameters, another method.
+    extra: Vec<String>,
+    interval: f64,
+    /// MuJoCo's fixed step, s.
+    step: f64,
+    /// The floor contact's law (as `tests/mujoco/contact.py` takes it): MuJoCo's motion is then
+    /// trajectory.py's classical RK4 over `mj_forward` with the contact's force at each stage.
+    /// Without, MuJoCo's own RK4.
+    law: Option<Value>,
+}
+
+impl Motion {
+    /// Dormand-Prince at rtol 1e-12 against MuJoCo's RK4 at [`RK4_STEP`], every 0.1 s.
+    fn pendulum(model: &'static str, names: Vec<String>, extra: &[&str]) -> Self {
+        Motion {
+            model,
+            names,
+            extra: extra.iter().map(|&a| a.to_owned()).collect(),
+            interval: 0.1,
+            step: RK4_STEP,
+            law: None,
+        }
+    }
+}
+
+/// What [`moves_as_in_mujoco`] compared: our samples (`simulate`'s columns by name) and MuJoCo's
+/// (trajectory.py's JSON), and the largest difference in the coordinates.
+struct Moved {
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
+    theirs: Value,
+    worst: f64,
+}
+
+impl Moved {
+    fn column(&self, name: &str) -> Vec<f64> {
+        let i = self
+            .header
             .iter()
             .position(|h| h == name)
-            .unwrap_or_else(|| panic!("no column {name}"))
+            .unwrap_or_else(|| panic!("no column {name}"));
+        self.rows.iter().map(|r| r[i]).collect()
+    }
+}
+
+/// Asserts that the coordinates of the motion `m` stay within [`TRAJECTORY_TOLERANCE`] of
+/// MuJoCo's at every sample and that they travel more than 0.5 (rad or m).
+fn moves_as_in_mujoco(m: &Motion) -> Moved {
+    let model = m.model;
+    let interval = m.interval.to_string();
+    let mut args = vec!["--output-interval", &interval];
+    args.extend(m.extra.iter().map(String::as_str));
+    let (header, rows) = simulate_tight(&format!("mujoco_trajectory_{model}"), model, &args);
+    let mut moved = Moved {
+        header,
+        rows,
+        theirs: Value::Null,
+        worst: 0.0,
     };
-    let q: Vec<Vec<f64>> = rows
-        .iter()
-        .map(|r| names.iter().map(|n| r[index(n)]).collect())
+    let columns: Vec<Vec<f64>> = m.names.iter().map(|n| moved.column(n)).collect();
+    let q: Vec<Vec<f64>> = (0..moved.rows.len())
+        .map(|k| columns.iter().map(|c| c[k]).collect())
         .collect();
-    let qd: Vec<f64> = names
+    let qd: Vec<f64> = m
+        .names
         .iter()
-        .map(|n| rows[0][index(&format!("d_{n}"))])
+        .map(|n| moved.column(&format!("d_{n}"))[0])
         .collect();
-    let times: Vec<f64> = rows.iter().map(|r| r[index("t")]).collect();
+    let times = moved.column("t");
+    let samples = (1.0 / m.interval).round() as usize + 1;
     assert!(
-        (times[times.len() - 1] - 1.0).abs() < 1e-12 && times.len() == 11,
+        (times[times.len() - 1] - 1.0).abs() < 1e-12 && times.len() == samples,
         "simulate recorded {times:?}"
     );
     let file = scratch(&format!("mujoco_rk4_{model}")).join("run.json");
-    let start =
-        json!({"coordinates": names, "q": q[0], "qd": qd, "step": RK4_STEP, "times": times});
-    std::fs::write(&file, start.to_string()).unwrap();
+    let mut run =
+        json!({"coordinates": m.names, "q": q[0], "qd": qd, "step": m.step, "times": times});
+    if let Some(law) = &m.law {
+        run["law"] = law.clone();
+    }
+    std::fs::write(&file, run.to_string()).unwrap();
     let xml = mujoco_model(model);
-    let theirs = python("trajectory.py", &[xml.as_os_str(), file.as_os_str()]);
-    let version = theirs["mujoco"].as_str().unwrap_or("?").to_owned();
-    let mut worst = 0.0f64;
+    moved.theirs = python("trajectory.py", &[xml.as_os_str(), file.as_os_str()]);
+    let version = moved.theirs["mujoco"].as_str().unwrap_or("?").to_owned();
     let mut travel = 0.0f64;
-    for ((t, ours), mj) in times.iter().zip(&q).zip(theirs["q"].as_array().unwrap()) {
+    for ((t, ours), mj) in times
+        .iter()
+        .zip(&q)
+        .zip(moved.theirs["q"].as_array().unwrap())
+    {
         let mj = numbers(mj);
         let difference = ours
             .iter()
@@ -303,19 +368,26 @@ fn moves_as_in_mujoco(model: &str, names: &[String], extra: &[&str]) {
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(
             difference <= TRAJECTORY_TOLERANCE,
-            "{model} at t = {t} s: q differs from MuJoCo {version}'s RK4 by {difference:e} rad"
+            "{model} at t = {t} s: q differs from MuJoCo {version}'s by {difference:e}"
         );
-        worst = worst.max(difference);
+        moved.worst = moved.worst.max(difference);
         travel = travel.max(
             ours.iter()
                 .zip(&q[0])
                 .fold(0.0f64, |m, (a, b)| m.max((a - b).abs())),
         );
     }
+    let theirs = match m.law {
+        None => "RK4",
+        Some(_) => "forward dynamics with the contact (RK4)",
+    };
     println!(
-        "{model} over 1 s against MuJoCo {version}'s RK4 at {RK4_STEP} s: q within {worst:.1e} rad (the coordinates travel up to {travel:.2} rad)"
+        "{model} over 1 s against MuJoCo {version}'s {theirs} at {} s: q within {:.1e} (the \
+         coordinates travel up to {travel:.2} rad or m)",
+        m.step, moved.worst
     );
-    assert!(travel > 0.5, "{model} hardly moved ({travel} rad)");
+    assert!(travel > 0.5, "{model} hardly moved ({travel})");
+    moved
 }
 
 /// The ellipsoid's floor contact against MuJoCo: at random states in contact (random
@@ -347,15 +419,7 @@ fn tumbling_ellipsoid_contact_matches_mujoco() {
     std::fs::write(&file, Value::Array(states).to_string()).unwrap();
     let law = dir.join("law.json");
     let parameter = |name: &str| ours[0].0["parameters"][name].as_f64().unwrap();
-    let axes = ["a_body", "b_body", "c_body"].map(parameter);
-    let law_json = json!({
-        "body": "body",
-        "semi_axes": axes,
-        "k": parameter("k_floor"),
-        "mu": parameter("mu_floor"),
-        "eps": 0.01,
-    });
-    std::fs::write(&law, law_json.to_string()).unwrap();
+    std::fs::write(&law, ellipsoid_law(&ours[0].0).to_string()).unwrap();
     let theirs = python(
         "contact.py",
         &[
@@ -394,5 +458,96 @@ fn tumbling_ellipsoid_contact_matches_mujoco() {
     assert!(
         difference > 1e-3,
         "without friction qdd changes by only {difference:e}"
+    );
+}
+
+/// The regularization of the ellipsoid's friction, m/s: the spec's `friction_velocity` (its
+/// default).
+const FRICTION_VELOCITY: f64 = 0.01;
+
+/// `tumbling_ellipsoid`'s floor contact as tests/mujoco/contact.py takes it, from the parameters
+/// that an `eval` `report` lists.
+fn ellipsoid_law(report: &Value) -> Value {
+    let parameter = |name: &str| report["parameters"][name].as_f64().unwrap();
+    let semi_axes = ["a_body", "b_body", "c_body"].map(parameter);
+    json!({
+        "body": "body",
+        "semi_axes": semi_axes,
+        "k": parameter("k_floor"),
+        "mu": parameter("mu_floor"),
+        "eps": FRICTION_VELOCITY,
+    })
+}
+
+/// The fixed step of the ellipsoid's trajectory, ours and MuJoCo's, s. Against Dormand-Prince
+/// at rtol 1e-12, RK4 is 5.5e-5 m off at this step and 4.9e-4 m at 0.1 ms (the force's kink at
+/// touchdown leaves it about second order), but that error is the method's and the same in both
+/// runs: the two agree to 1.6e-14 at this step, 1.8e-13 at 0.1 ms and 7.6e-14 at 25 us, rounding
+/// amplified through the bounces (no trend with the step), far below the tolerance at each.
+const CONTACT_STEP: f64 = 5e-5;
+
+/// 1 s of `tumbling_ellipsoid` from the spec's initial state (the centre 0.2 m up, tilted,
+/// sliding at 0.89 m/s, its angles turning at 1, -2 and 3 rad/s): it falls onto the floor and
+/// bounces off it four times (no damping), rubbing each time, the friction slowing its slide. Ours is `simulate --method
+/// rk4`, MuJoCo's the same RK4 at the same steps over its forward dynamics with the contact's
+/// force from contact.py's law at each stage (MuJoCo's own contacts unused). Compared every 1 ms
+/// in the coordinates and the normal force (to [`TOLERANCE`] of its largest). So that the check
+/// cannot pass without the contact: the floor pushes at 20 samples (20 ms) or more, the slip in
+/// contact (MuJoCo's) ranges over more than 0.1 m/s, and the centre's horizontal velocity, which
+/// only the friction changes, changes by more than 0.1 m/s.
+#[test]
+fn tumbling_ellipsoid_moves_as_in_mujoco() {
+    let model = "tumbling_ellipsoid";
+    let report = eval(
+        &scratch("mujoco_contact_law"),
+        model,
+        &[0.0; 6],
+        &[0.0; 6],
+        &json!({}),
+    );
+    let names = ["x", "y", "z", "yaw", "pitch", "roll"]
+        .map(str::to_owned)
+        .to_vec();
+    let step = CONTACT_STEP.to_string();
+    let moved = moves_as_in_mujoco(&Motion {
+        model,
+        names,
+        extra: ["--method", "rk4", "--step", &step]
+            .map(str::to_owned)
+            .to_vec(),
+        interval: 1e-3,
+        step: CONTACT_STEP,
+        law: Some(ellipsoid_law(&report)),
+    });
+    let force = moved.column("floor_force");
+    let normal = numbers(&moved.theirs["normal"]);
+    let difference = relative(&force, &normal);
+    assert!(
+        difference <= TOLERANCE,
+        "{model}: the normal force along the trajectory differs from MuJoCo's by {difference:e} \
+         of its largest"
+    );
+    let pushing = force.iter().filter(|&&f| f > 0.0).count();
+    let peak = force.iter().fold(0.0f64, |m, &f| m.max(f));
+    let (vx, vy) = (moved.column("d_x"), moved.column("d_y"));
+    let last = vx.len() - 1;
+    let braked = (vx[last] - vx[0]).hypot(vy[last] - vy[0]);
+    let slip = numbers(&moved.theirs["slip"]);
+    let slips = slip
+        .iter()
+        .zip(&normal)
+        .filter(|(_, &n)| n > 0.0)
+        .map(|(&s, _)| s);
+    let (slowest, fastest) = slips.fold((f64::MAX, 0.0f64), |(lo, hi), s| (lo.min(s), hi.max(s)));
+    println!(
+        "{model}: the floor pushes at {pushing} of {} samples, up to {peak:.0} N (to \
+         {difference:.1e} of it), the slip in contact from {slowest:.4} to {fastest:.2} m/s, \
+         the friction changes the slide by {braked:.2} m/s",
+        force.len()
+    );
+    assert!(
+        pushing >= 20 && fastest - slowest > 0.1 && braked > 0.1,
+        "{model}: the contact hardly acted (the floor pushes at {pushing} samples, the slip \
+         from {slowest} to {fastest} m/s, the friction changes the slide by {braked} m/s)"
     );
 }
