@@ -300,6 +300,14 @@ fn the_spatial_models_drawings_are_rigid_and_jointed() {
                         [p("a_body"), p("b_body"), p("c_body")]
                     )
                 }
+                // design.yaml's circles of radius r seen from the side, b wide.
+                ("design_3d", occupant_generated::DrawnShape::Ellipsoid { a, b, c: cc }) => {
+                    assert!(
+                        g0[a] == g0[cc] && g0[b] > g0[a] && g0[a] > 0.0,
+                        "{:?}",
+                        [g0[a], g0[b], g0[cc]]
+                    )
+                }
                 (name, shape) => panic!("{name}: unexpected contact shape {shape:?}"),
             }
             assert_eq!(c.surface.len(), 3, "a patch's three points");

@@ -181,18 +181,10 @@ fn model_named(name: &str) -> (usize, &'static (dyn Model + Sync)) {
 /// reported but need not be seen active. Every other switch output must be seen on both sides.
 fn out_of_reach(model_name: &str) -> &'static [(&'static str, &'static str)] {
     match model_name {
-        "design" => &[
-            ("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0"),
-            ("F_heel", "the floor is 10 cm below the heels at q0"),
-        ],
-        "design_elastic" => &[
-            ("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0"),
-            ("F_heel", "the floor is 10 cm below the heels at q0"),
-        ],
-        "ontwerp" => &[
-            ("F_knie", "the bolster is 6 cm ahead of the kneecaps at q0"),
-            ("F_hiel", "the floor is 10 cm below the heels at q0"),
-        ],
+        "design" | "design_elastic" | "design_3d" => {
+            &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")]
+        }
+        "ontwerp" => &[("F_knie", "the bolster is 6 cm ahead of the kneecaps at q0")],
         // reference_forward_excursion reaches it.
         "reference" => &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")],
         _ => &[],
@@ -301,6 +293,7 @@ jacobian_tests!(
     chain3,
     contact_block,
     design,
+    design_3d,
     design_elastic,
     double_pendulum,
     heavy_top,
@@ -346,7 +339,6 @@ fn design_forward_excursion() {
         2000 + index as u64,
         &[
             ("F_back", "the thorax has left the seat back"),
-            ("F_heel", "the floor is 10 cm below the heels at q0"),
             ("F_toe", "the toes are pressed into the toeboard"),
         ],
     );

@@ -159,8 +159,9 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             // it is exactly taut. Small perturbations therefore put the seat, back and toe
             // contacts and the belt on either side of their switches: z_pelvis < 0 compresses
             // the seat, payout < 0 (the actuator pulled into the retractor) or the occupant
-            // moving forward tightens the belt. The knee bolster (6 cm ahead of the knees) and
-            // the floor (10 cm below the heels) stay out of reach.
+            // moving forward tightens the belt. The heels rest on the floor (their centres one
+            // radius above it), so flexing the knee presses them in; the knee bolster (6 cm
+            // ahead of the knees) stays out of reach.
             assert_eq!(DESIGN_RANGES.len(), nq, "design has {nq} coordinates");
             for (i, (lo, hi, v)) in DESIGN_RANGES.into_iter().enumerate() {
                 (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
@@ -247,6 +248,38 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
                 s.qd_min[i] = 1e-3;
             }
             // u: belt force at the retractor (N), pulling; w: crash pulse (m/s^2), frontal.
+            s.u_lo = 0.0;
+            s.u_hi = 200.0;
+        }
+        // design_3d.yaml: design's posture and ranges, with the lateral freedoms (the pelvis's y,
+        // roll and yaw, the spine's and the neck's bending and twist) as small as the others:
+        // its contacts are design's circles seen from the side, so the same contacts and the
+        // belt switch on either side.
+        "design_3d" => {
+            let ranges = [
+                (-0.01, 0.01, 0.05),   // x_pelvis (m, m/s)
+                (-0.01, 0.01, 0.05),   // y_pelvis
+                (-0.01, 0.005, 0.05),  // z_pelvis
+                (-0.03, 0.03, 0.2),    // pitch_pelvis (rad, rad/s)
+                (-0.03, 0.03, 0.2),    // roll_pelvis
+                (-0.03, 0.03, 0.2),    // yaw_pelvis
+                (-0.03, 0.03, 0.2),    // lumbar_flexion
+                (-0.03, 0.03, 0.2),    // lumbar_bending
+                (-0.03, 0.03, 0.2),    // lumbar_twist
+                (-0.03, 0.03, 0.2),    // thoracic
+                (-0.05, 0.05, 0.5),    // neck_flexion
+                (-0.05, 0.05, 0.5),    // neck_bending
+                (-0.05, 0.05, 0.5),    // neck_twist
+                (-0.05, 0.05, 0.5),    // head_nod
+                (-0.05, 0.05, 0.5),    // shoulder
+                (-0.02, 0.02, 0.2),    // hip
+                (-0.03, 0.03, 0.2),    // knee
+                (-0.01, 0.01, 0.05),   // belt_payout
+            ];
+            assert_eq!(ranges.len(), nq, "design_3d has {nq} coordinates");
+            for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
+                (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
+            }
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
@@ -502,7 +535,7 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
         "contact_block" => &["floor_force", "wall_force"],
         "rolling_disc" => &["normal_force"],
         "belt_pulley" => &["tension_elastic", "tension_load"],
-        "design" | "design_elastic" => &[
+        "design" | "design_elastic" | "design_3d" => &[
             // The belt's spans: retractor to D-ring, D-ring to buckle, buckle to anchor.
             "F_retractor",
             "F_shoulder",
@@ -702,7 +735,7 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
         // A spatial belt's wrap angle is unsigned (the angle between its segments'
         // directions): it has no side to switch, only the straight and the folded belt, which
         // random states do not meet.
-        "belt_3d" | "belt_3d_spans" => None,
+        "belt_3d" | "belt_3d_spans" | "design_3d" => None,
         other => panic!("model {other} is not classified in belt_path"),
     }
 }
@@ -741,7 +774,8 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
         | "rolling_ball"
         | "tumbling_ellipsoid"
         | "belt_3d"
-        | "belt_3d_spans" => Vec::new(),
+        | "belt_3d_spans"
+        | "design_3d" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
