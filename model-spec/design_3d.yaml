@@ -352,6 +352,7 @@ roles:
   belt_displacement: x_belt
   chest_acceleration: a_chest_x
   chest_vertical_acceleration: a_chest_z
+  chest_lateral_acceleration: a_chest_y
   chest_resultant: a_chest
   chest_position: chest_x
   pelvis_height: pelvis_z
@@ -359,5 +360,7 @@ roles:
   head_vertical_acceleration: a_head_z
   pelvis_acceleration: a_pelvis_x
   pelvis_vertical_acceleration: a_pelvis_z
+  head_lateral_position: head_y
+  pulse_angle: pulse_angle
   seat_forces: [F_seat, F_seat_thighs]
   occupant: [pelvis, abdomen, thorax, neck, head, arms, thighs, shanks]

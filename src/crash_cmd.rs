@@ -67,6 +67,11 @@ pub struct Args {
     /// A parameter override, NAME=VALUE (repeatable, once per parameter).
     #[arg(long = "param", value_name = "NAME=VALUE")]
     pub params: Vec<String>,
+    /// The crash pulse's direction, degrees from x (forward) towards y (left): 0 is frontal,
+    /// positive throws the occupant to the left. For a model whose spec writes its field's
+    /// direction in a parameter (role `pulse_angle`), which this sets.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub pulse_angle: Option<f64>,
     /// The sign of a pulse file's values: `as-recorded` (a deceleration, positive while the
     /// vehicle slows down) or `flip` (the record is the vehicle's x acceleration, SAE J211
     /// sign: negative in a frontal crash).
@@ -135,6 +140,18 @@ pub enum ActuatorArg {
 }
 
 impl Args {
+    /// The model with the parameter file, the `--param` overrides and the pulse angle applied.
+    pub fn system(&self) -> Result<System<'static>, String> {
+        let system =
+            crate::parameter_file::system(&self.model, self.params_file.as_deref(), &self.params)?;
+        let file = self
+            .params_file
+            .as_deref()
+            .map(crate::parameter_file::read)
+            .transpose()?;
+        crate::pulse_angle::apply(system, self.pulse_angle, &self.params, file.as_deref())
+    }
+
     /// How a pulse file is conditioned.
     pub fn record_options(&self) -> RecordOptions {
         RecordOptions {
@@ -211,7 +228,11 @@ pub fn run(args: &Args) -> Result<Status, String> {
         &out,
         report::FILE,
         &Report {
-            title: format!("Frontal crash of the {} model", crash.system.info().name),
+            title: format!(
+                "{} of the {} model",
+                title(crate::pulse_angle::degrees(&crash.system)),
+                crash.system.info().name
+            ),
             animations: report::crash_animations(&crash.system, &cases),
             plots: report::crash_plots(&cases)?,
             summary: &crash.summary,
@@ -276,8 +297,7 @@ impl Status {
 /// Runs the cases `args` asks for and stages their CSV and figures in `out`; an estimate in
 /// the loop is designed and started as `estimate` says.
 pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Result<Crash, String> {
-    let system =
-        crate::parameter_file::system(&args.model, args.params_file.as_deref(), &args.params)?;
+    let system = args.system()?;
     let loaded = args.pulse()?;
     let settings = settings(args)?;
     let limits = ValidityLimits::default();
@@ -299,7 +319,13 @@ pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Resul
             runs.push(run.map_err(|e| e.to_string())?);
         }
     }
-    let summary = stage(out, args, &loaded, &runs.iter().collect::<Vec<_>>())?;
+    let summary = stage(
+        out,
+        args,
+        &system,
+        &loaded,
+        &runs.iter().collect::<Vec<_>>(),
+    )?;
     Ok(Crash {
         system,
         runs,
@@ -312,6 +338,7 @@ pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Resul
 pub fn stage(
     out: &Outputs,
     args: &Args,
+    system: &System,
     loaded: &LoadedPulse,
     runs: &[&CrashRun],
 ) -> Result<String, String> {
@@ -330,7 +357,7 @@ pub fn stage(
         out.bytes(&format!("{name}_iso.zip"), &test)?;
     }
     write_figures(out, &loaded.pulse, runs)?;
-    summary(args, loaded, runs)
+    summary(args, crate::pulse_angle::degrees(system), loaded, runs)
 }
 
 /// The crash settings of `args`: the defaults with the chest travel asked for. Checks the
@@ -549,12 +576,28 @@ fn write_figures(out: &Outputs, pulse: &Pulse, cases: &[&CrashRun]) -> Result<()
     )
 }
 
-fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<String, String> {
+/// The summary's title: frontal, or oblique at the pulse's angle (degrees).
+pub fn title(angle: Option<f64>) -> String {
+    match angle {
+        Some(a) if a != 0.0 => format!("Oblique crash ({a:+.1} deg)"),
+        _ => "Frontal crash".to_owned(),
+    }
+}
+
+fn summary(
+    args: &Args,
+    angle: Option<f64>,
+    loaded: &LoadedPulse,
+    cases: &[&CrashRun],
+) -> Result<String, String> {
     let path = &args.pulse;
     let pulse = &loaded.pulse;
     let mut s = String::new();
     let e = |e: std::fmt::Error| e.to_string();
-    writeln!(s, "# Frontal crash\n").map_err(e)?;
+    writeln!(s, "# {}\n", title(angle)).map_err(e)?;
+    if let Some(a) = angle {
+        writeln!(s, "Pulse direction: {a:.1} deg from x (forward) towards y (left), the model's roles.pulse_angle: the occupant is thrown along (cos, sin, 0) of it.\n").map_err(e)?;
+    }
     writeln!(
         s,
         "Pulse `{}` (as it drives the occupant): delta-v {:.2} m/s, peak {:.0} m/s^2, {:.0} ms (from {:.1} to {:.1} ms).\n",
@@ -576,7 +619,15 @@ fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<Str
         let reference = first.result.reference();
         writeln!(s, "Reference a_ref: plateau {:.1} m/s^2 ({:.1} g), chest travel {:.3} m of {:.3} m available.\n", reference.plateau(), to_g(reference.plateau()), reference.max_excursion(), reference.available_travel()).map_err(e)?;
     }
-    writeln!(s, "Chest: the resultant of the forward and vertical accelerations, each filtered at CFC 180 (SAE J211); peak belt force: the actuator's input u at the retractor (not a span's tension) after CFC 60; filter constant {}. Pelvis on seat: the seat cushion (the outputs of role seat_forces together) carries a positive force at every sample; below the table, the smallest sum and when, and from when each contact carries nothing.\n", cases.first().map_or(FilterConstant::SaeJ211, |c| c.result.filter_constant()).label()).map_err(e)?;
+    let lateral = cases
+        .first()
+        .is_some_and(|c| c.result.chest_axes().lateral.is_some());
+    let axes = if lateral {
+        "forward, lateral and vertical"
+    } else {
+        "forward and vertical"
+    };
+    writeln!(s, "Chest: the resultant of the {axes} accelerations, each filtered at CFC 180 (SAE J211); peak belt force: the actuator's input u at the retractor (not a span's tension) after CFC 60; filter constant {}. Pelvis on seat: the seat cushion (the outputs of role seat_forces together) carries a positive force at every sample; below the table, the smallest sum and when, and from when each contact carries nothing.\n", cases.first().map_or(FilterConstant::SaeJ211, |c| c.result.filter_constant()).label()).map_err(e)?;
     writeln!(s, "| case | peak a_chest [g] | a3ms cumulative [g] | a3ms single window [g] | chest excursion [m] | peak belt force [N] | pelvis on seat | tracking RMS after 20 ms [% of plateau] |").map_err(e)?;
     writeln!(s, "|---|---|---|---|---|---|---|---|").map_err(e)?;
     for case in cases {
@@ -626,6 +677,11 @@ fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<Str
             }
         }
         s += ".\n";
+    }
+    for case in cases {
+        if let Some((y, t)) = case.result.head_lateral_excursion() {
+            writeln!(s, "\n{}: head lateral excursion {y:+.3} m at {:.1} ms (the largest sideways move of roles.head_lateral_position from its start, to the left positive).", case.name, 1e3 * t).map_err(e)?;
+        }
     }
     if cases.iter().any(|case| case.name == "controlled") {
         writeln!(s, "\nControlled: {}.", args.controlled_case().label()).map_err(e)?;

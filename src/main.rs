@@ -24,6 +24,7 @@ mod parameter_file;
 mod parameter_text;
 mod pipeline_cmd;
 mod progress;
+mod pulse_angle;
 mod reference_args;
 mod report;
 mod robustness_cmd;

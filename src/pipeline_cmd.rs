@@ -111,8 +111,7 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     let outputs = Outputs::new("--out", &args.crash.out, &names)?;
     let out = &outputs;
     let crash = &args.crash;
-    let system =
-        crate::parameter_file::system(&crash.model, crash.params_file.as_deref(), &crash.params)?;
+    let system = crash.system()?;
     let settings = PipelineSettings {
         crash: crash_cmd::settings(crash)?,
         uncontrolled: crash.uncontrolled_case(),
@@ -137,7 +136,7 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     };
     let result = run_pipeline(&system, &pulse, &settings).map_err(|e| e.to_string())?;
     let cases = result.crashes.both();
-    let mut summary = crash_cmd::stage(out, crash, &loaded, &cases)?;
+    let mut summary = crash_cmd::stage(out, crash, &system, &loaded, &cases)?;
 
     let info = system.info();
     let model = result.model();

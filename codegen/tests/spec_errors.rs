@@ -856,6 +856,61 @@ fn roles_name_existing_items_of_the_right_kind() {
     );
 }
 
+/// The pulse angle is a parameter in rad that the field's direction is written in; the chest's
+/// lateral acceleration and the head's lateral position are outputs in m/s^2 and m.
+#[test]
+fn the_oblique_roles_are_checked() {
+    let t = with_roles("  pulse_angle: l1\n");
+    rejects(
+        &t,
+        at(&t, "pulse_angle: l1", "l1"),
+        "roles.pulse_angle",
+        &["'l1' is in m", "in rad"],
+    );
+    let t = with_roles("  pulse_angle: theta\n");
+    rejects(
+        &t,
+        at(&t, "pulse_angle: theta", "theta"),
+        "roles.pulse_angle",
+        &["unknown parameter 'theta'"],
+    );
+    let angle = "  - {name: l1, value: 0.5, unit: m}\n  - {name: heading, value: 0.0, unit: rad}\n";
+    let with_angle = |field: &str| {
+        let base = BASE
+            .replace("  - {name: l1, value: 0.5, unit: m}\n", angle)
+            .replace(
+                "  - {name: push, kind: force}\n",
+                "  - {name: push, kind: force}\n  - {name: w, kind: field}\n",
+            );
+        format!("{base}field: {field}\nroles:\n  pulse_angle: heading\n")
+    };
+    parse(&with_angle(
+        "{input: w, direction: [cos(heading), sin(heading)]}",
+    ))
+    .expect("a field written in the angle");
+    let t = with_angle("{input: w, direction: [1.0, 0.0]}");
+    rejects(
+        &t,
+        at(&t, "pulse_angle: heading", "heading"),
+        "roles.pulse_angle",
+        &["does not depend on parameter 'heading'"],
+    );
+    let t = with_roles("  chest_lateral_acceleration: tip_z\n");
+    rejects(
+        &t,
+        at(&t, "chest_lateral_acceleration: tip_z", "tip_z"),
+        "roles.chest_lateral_acceleration",
+        &["is in m", "in m/s^2"],
+    );
+    let t = with_roles("  head_lateral_position: push\n");
+    rejects(
+        &t,
+        at(&t, "head_lateral_position: push", "push"),
+        "roles.head_lateral_position",
+        &["unknown output 'push'"],
+    );
+}
+
 #[test]
 fn role_lists_are_not_empty_and_name_each_item_once() {
     let t = with_roles("  occupant: [pole, cart, pole]\n");

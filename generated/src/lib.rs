@@ -471,6 +471,9 @@ pub struct Roles {
     pub chest_acceleration: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the chest's vertical acceleration (inertial), m/s^2.
     pub chest_vertical_acceleration: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the chest's lateral acceleration (m/s^2, inertial, y to
+    /// the left); a spatial model's third axis of the criteria's resultant.
+    pub chest_lateral_acceleration: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the chest's resultant acceleration (inertial), m/s^2.
     pub chest_resultant: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the chest's forward position in the vehicle, m.
@@ -485,6 +488,12 @@ pub struct Roles {
     pub pelvis_acceleration: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the pelvis's vertical acceleration (m/s^2, inertial, z up).
     pub pelvis_vertical_acceleration: Option<usize>,
+    /// Into [`ModelInfo::outputs`]: the head's lateral position in the vehicle (m, y to the
+    /// left): its lateral excursion.
+    pub head_lateral_position: Option<usize>,
+    /// Into [`ModelInfo::parameters`] (rad): the angle of the crash pulse's direction from x
+    /// towards y, which the field's direction is written in.
+    pub pulse_angle: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the seat-cushion contact forces, N.
     pub seat_forces: Option<&'static [usize]>,
     /// The occupant's bodies, by what scales with the occupant's size.
@@ -500,6 +509,7 @@ impl Roles {
         belt_displacement: None,
         chest_acceleration: None,
         chest_vertical_acceleration: None,
+        chest_lateral_acceleration: None,
         chest_resultant: None,
         chest_position: None,
         pelvis_height: None,
@@ -507,6 +517,8 @@ impl Roles {
         head_vertical_acceleration: None,
         pelvis_acceleration: None,
         pelvis_vertical_acceleration: None,
+        head_lateral_position: None,
+        pulse_angle: None,
         seat_forces: None,
         occupant: None,
     };

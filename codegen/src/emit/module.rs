@@ -620,11 +620,15 @@ fn roles(spec: &Spec) -> TokenStream {
     let coordinate = |i: usize| index("coordinate", &spec.coordinates[i].name);
     let [belt_force, crash_pulse] = [&r.belt_force, &r.crash_pulse].map(|i| some(i, &input));
     let belt_payout = some(&r.belt_payout, &coordinate);
-    let [belt_displacement, chest_acceleration, chest_vertical_acceleration, chest_resultant, chest_position, pelvis_height, head_acceleration, head_vertical_acceleration, pelvis_acceleration, pelvis_vertical_acceleration] =
+    let pulse_angle = some(&r.pulse_angle, &|i| {
+        index("parameter", &spec.parameters[i].name)
+    });
+    let [belt_displacement, chest_acceleration, chest_vertical_acceleration, chest_lateral_acceleration, chest_resultant, chest_position, pelvis_height, head_acceleration, head_vertical_acceleration, pelvis_acceleration, pelvis_vertical_acceleration, head_lateral_position] =
         [
             &r.belt_displacement,
             &r.chest_acceleration,
             &r.chest_vertical_acceleration,
+            &r.chest_lateral_acceleration,
             &r.chest_resultant,
             &r.chest_position,
             &r.pelvis_height,
@@ -632,6 +636,7 @@ fn roles(spec: &Spec) -> TokenStream {
             &r.head_vertical_acceleration,
             &r.pelvis_acceleration,
             &r.pelvis_vertical_acceleration,
+            &r.head_lateral_position,
         ]
         .map(|i| some(i, &output));
     let list = |v: &[usize], name: &dyn Fn(usize) -> TokenStream| {
@@ -675,6 +680,7 @@ fn roles(spec: &Spec) -> TokenStream {
         belt_displacement: #belt_displacement,
         chest_acceleration: #chest_acceleration,
         chest_vertical_acceleration: #chest_vertical_acceleration,
+        chest_lateral_acceleration: #chest_lateral_acceleration,
         chest_resultant: #chest_resultant,
         chest_position: #chest_position,
         pelvis_height: #pelvis_height,
@@ -682,6 +688,8 @@ fn roles(spec: &Spec) -> TokenStream {
         head_vertical_acceleration: #head_vertical_acceleration,
         pelvis_acceleration: #pelvis_acceleration,
         pelvis_vertical_acceleration: #pelvis_vertical_acceleration,
+        head_lateral_position: #head_lateral_position,
+        pulse_angle: #pulse_angle,
         seat_forces: #seat_forces,
         occupant: #occupant,
     })

@@ -519,6 +519,11 @@ fn output_roles(spec: &Spec, i: usize) -> Vec<String> {
             "the chest's vertical acceleration",
         ),
         (
+            r.chest_lateral_acceleration,
+            "chest_lateral_acceleration",
+            "the chest's lateral acceleration",
+        ),
+        (
             r.chest_resultant,
             "chest_resultant",
             "the chest's resultant acceleration",
@@ -552,6 +557,11 @@ fn output_roles(spec: &Spec, i: usize) -> Vec<String> {
             r.pelvis_vertical_acceleration,
             "pelvis_vertical_acceleration",
             "the pelvis's vertical acceleration",
+        ),
+        (
+            r.head_lateral_position,
+            "head_lateral_position",
+            "the head's lateral position in the vehicle",
         ),
     ];
     let mut out: Vec<String> = roles

@@ -79,6 +79,9 @@ pub struct Roles {
     /// The chest's vertical acceleration (m/s^2, inertial): with the forward one, the axes the
     /// injury criteria filter before forming the resultant (SAE J211).
     pub chest_vertical_acceleration: Option<usize>,
+    /// The chest's lateral acceleration (m/s^2, inertial, y to the left): in a spatial model,
+    /// the third axis of the criteria's resultant.
+    pub chest_lateral_acceleration: Option<usize>,
     /// The chest's resultant acceleration (m/s^2, inertial, unfiltered): what the estimators
     /// are scored on.
     pub chest_resultant: Option<usize>,
@@ -94,6 +97,12 @@ pub struct Roles {
     pub pelvis_acceleration: Option<usize>,
     /// The pelvis's vertical acceleration (m/s^2, inertial, z up).
     pub pelvis_vertical_acceleration: Option<usize>,
+    /// The head's lateral position in the vehicle (m, y to the left): the head's lateral
+    /// excursion.
+    pub head_lateral_position: Option<usize>,
+    /// Index into [`Spec::parameters`] (rad): the angle of the crash pulse's direction from x
+    /// towards y, which the field's direction is written in (an oblique crash).
+    pub pulse_angle: Option<usize>,
     /// The seat-cushion contact forces (N), summed by the plausibility check.
     pub seat_forces: Option<Vec<usize>>,
     /// Indices into [`Spec::bodies`]: the occupant's bodies, whose masses and inertias an

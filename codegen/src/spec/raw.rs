@@ -164,6 +164,7 @@ pub struct RawRoles {
     pub belt_displacement: Option<Name>,
     pub chest_acceleration: Option<Name>,
     pub chest_vertical_acceleration: Option<Name>,
+    pub chest_lateral_acceleration: Option<Name>,
     pub chest_resultant: Option<Name>,
     pub chest_position: Option<Name>,
     pub pelvis_height: Option<Name>,
@@ -171,6 +172,8 @@ pub struct RawRoles {
     pub head_vertical_acceleration: Option<Name>,
     pub pelvis_acceleration: Option<Name>,
     pub pelvis_vertical_acceleration: Option<Name>,
+    pub head_lateral_position: Option<Name>,
+    pub pulse_angle: Option<Name>,
     pub seat_forces: Option<Spanned<Vec<Name>>>,
     pub occupant: Option<Spanned<Vec<Name>>>,
 }

@@ -839,6 +839,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belt_displacement: Some(output::x_belt),
         chest_acceleration: Some(output::a_chest_x),
         chest_vertical_acceleration: Some(output::a_chest_z),
+        chest_lateral_acceleration: None,
         chest_resultant: Some(output::a_chest),
         chest_position: Some(output::chest_x),
         pelvis_height: Some(output::pelvis_z),
@@ -846,6 +847,8 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         head_vertical_acceleration: Some(output::a_head_z),
         pelvis_acceleration: Some(output::a_pelvis_x),
         pelvis_vertical_acceleration: Some(output::a_pelvis_z),
+        head_lateral_position: None,
+        pulse_angle: None,
         seat_forces: Some(&[output::F_seat, output::F_seat_thighs]),
         occupant: Some(crate::Occupant {
             bodies: &[

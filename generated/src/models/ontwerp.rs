@@ -796,6 +796,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belt_displacement: Some(output::x_gordel),
         chest_acceleration: Some(output::a_borst_x),
         chest_vertical_acceleration: Some(output::a_borst_z),
+        chest_lateral_acceleration: None,
         chest_resultant: Some(output::a_borst),
         chest_position: Some(output::borst_x),
         pelvis_height: Some(output::bekken_z),
@@ -803,6 +804,8 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         head_vertical_acceleration: Some(output::a_hoofd_z),
         pelvis_acceleration: Some(output::a_bekken_x),
         pelvis_vertical_acceleration: Some(output::a_bekken_z),
+        head_lateral_position: None,
+        pulse_angle: None,
         seat_forces: Some(&[output::F_zitting, output::F_zitting_dijen]),
         occupant: Some(crate::Occupant {
             bodies: &[

@@ -16,6 +16,7 @@ pub enum Role {
     BeltDisplacement,
     ChestAcceleration,
     ChestVerticalAcceleration,
+    ChestLateralAcceleration,
     ChestResultant,
     ChestPosition,
     PelvisHeight,
@@ -23,19 +24,22 @@ pub enum Role {
     HeadVerticalAcceleration,
     PelvisAcceleration,
     PelvisVerticalAcceleration,
+    HeadLateralPosition,
+    PulseAngle,
     SeatForces,
     Occupant,
 }
 
 impl Role {
     /// Every role, in the order of the spec README's table.
-    pub const ALL: [Role; 15] = [
+    pub const ALL: [Role; 18] = [
         Role::BeltForce,
         Role::CrashPulse,
         Role::BeltPayout,
         Role::BeltDisplacement,
         Role::ChestAcceleration,
         Role::ChestVerticalAcceleration,
+        Role::ChestLateralAcceleration,
         Role::ChestResultant,
         Role::ChestPosition,
         Role::PelvisHeight,
@@ -43,6 +47,8 @@ impl Role {
         Role::HeadVerticalAcceleration,
         Role::PelvisAcceleration,
         Role::PelvisVerticalAcceleration,
+        Role::HeadLateralPosition,
+        Role::PulseAngle,
         Role::SeatForces,
         Role::Occupant,
     ];
@@ -56,6 +62,7 @@ impl Role {
             Role::BeltDisplacement => "belt_displacement",
             Role::ChestAcceleration => "chest_acceleration",
             Role::ChestVerticalAcceleration => "chest_vertical_acceleration",
+            Role::ChestLateralAcceleration => "chest_lateral_acceleration",
             Role::ChestResultant => "chest_resultant",
             Role::ChestPosition => "chest_position",
             Role::PelvisHeight => "pelvis_height",
@@ -63,6 +70,8 @@ impl Role {
             Role::HeadVerticalAcceleration => "head_vertical_acceleration",
             Role::PelvisAcceleration => "pelvis_acceleration",
             Role::PelvisVerticalAcceleration => "pelvis_vertical_acceleration",
+            Role::HeadLateralPosition => "head_lateral_position",
+            Role::PulseAngle => "pulse_angle",
             Role::SeatForces => "seat_forces",
             Role::Occupant => "occupant",
         }
@@ -77,6 +86,7 @@ impl Role {
             Role::BeltDisplacement => "the output of the belt displacement the retractor measures",
             Role::ChestAcceleration => "the output of the chest's forward acceleration",
             Role::ChestVerticalAcceleration => "the output of the chest's vertical acceleration",
+            Role::ChestLateralAcceleration => "the output of the chest's lateral acceleration",
             Role::ChestResultant => "the output of the chest's resultant acceleration",
             Role::ChestPosition => "the output of the chest's forward position",
             Role::PelvisHeight => "the output of the pelvis's height",
@@ -84,6 +94,8 @@ impl Role {
             Role::HeadVerticalAcceleration => "the output of the head's vertical acceleration",
             Role::PelvisAcceleration => "the output of the pelvis's forward acceleration",
             Role::PelvisVerticalAcceleration => "the output of the pelvis's vertical acceleration",
+            Role::HeadLateralPosition => "the output of the head's lateral position",
+            Role::PulseAngle => "the parameter of the crash pulse's direction, rad",
             Role::SeatForces => "the outputs of the seat-cushion forces",
             Role::Occupant => "the occupant's bodies",
         }
@@ -143,7 +155,8 @@ fn missing(info: &ModelInfo, role: Role, analysis: &'static str) -> MissingRole 
     }
 }
 
-/// The index a single-channel role names (into the inputs, coordinates or outputs).
+/// The index a single-channel role names (into the inputs, coordinates, outputs or, for the
+/// pulse angle, parameters).
 pub fn index(info: &ModelInfo, role: Role, analysis: &'static str) -> Result<usize, MissingRole> {
     let r = &info.roles;
     let found = match role {
@@ -153,6 +166,7 @@ pub fn index(info: &ModelInfo, role: Role, analysis: &'static str) -> Result<usi
         Role::BeltDisplacement => r.belt_displacement,
         Role::ChestAcceleration => r.chest_acceleration,
         Role::ChestVerticalAcceleration => r.chest_vertical_acceleration,
+        Role::ChestLateralAcceleration => r.chest_lateral_acceleration,
         Role::ChestResultant => r.chest_resultant,
         Role::ChestPosition => r.chest_position,
         Role::PelvisHeight => r.pelvis_height,
@@ -160,6 +174,8 @@ pub fn index(info: &ModelInfo, role: Role, analysis: &'static str) -> Result<usi
         Role::HeadVerticalAcceleration => r.head_vertical_acceleration,
         Role::PelvisAcceleration => r.pelvis_acceleration,
         Role::PelvisVerticalAcceleration => r.pelvis_vertical_acceleration,
+        Role::HeadLateralPosition => r.head_lateral_position,
+        Role::PulseAngle => r.pulse_angle,
         Role::SeatForces | Role::Occupant => None,
     };
     found.ok_or_else(|| missing(info, role, analysis))

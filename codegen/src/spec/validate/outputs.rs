@@ -185,13 +185,15 @@ fn body_output(
             Some(raw::ComponentRaw::Y) => Component::Y,
             Some(raw::ComponentRaw::Z) => Component::Z,
             Some(raw::ComponentRaw::Resultant) => Component::Resultant,
-            None => return refuse(
-                ro.referenced,
-                "component",
-                &format!(
+            None => {
+                return refuse(
+                    ro.referenced,
+                    "component",
+                    &format!(
                     "missing field `component` (x, y, z or resultant) for a spatial body's {what}"
                 ),
-            ),
+                )
+            }
         })
     };
     if !angle {

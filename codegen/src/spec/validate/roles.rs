@@ -36,6 +36,11 @@ impl Resolved<'_> {
                 "chest_vertical_acceleration",
                 "m/s^2",
             )?,
+            chest_lateral_acceleration: single(
+                &raw.chest_lateral_acceleration,
+                "chest_lateral_acceleration",
+                "m/s^2",
+            )?,
             chest_resultant: single(&raw.chest_resultant, "chest_resultant", "m/s^2")?,
             chest_position: single(&raw.chest_position, "chest_position", "m")?,
             pelvis_height: single(&raw.pelvis_height, "pelvis_height", "m")?,
@@ -51,6 +56,16 @@ impl Resolved<'_> {
                 "pelvis_vertical_acceleration",
                 "m/s^2",
             )?,
+            head_lateral_position: single(
+                &raw.head_lateral_position,
+                "head_lateral_position",
+                "m",
+            )?,
+            pulse_angle: raw
+                .pulse_angle
+                .as_ref()
+                .map(|n| self.pulse_angle(n))
+                .transpose()?,
             seat_forces: self.role_list(&raw.seat_forces, "seat_forces", &|n, role| {
                 self.role_output(n, role, "N")
             })?,
@@ -90,6 +105,37 @@ impl Resolved<'_> {
         if self.spec.coordinates[i].kind != CoordinateKind::Translation {
             let message = format!(
                 "coordinate '{}' is a rotation; the belt payout is a translation (m)",
+                name.value
+            );
+            return Err(self.v.err(name.referenced, field, message));
+        }
+        Ok(i)
+    }
+
+    /// The pulse angle: a parameter in rad that the field's direction is written in.
+    fn pulse_angle(&self, name: &raw::Name) -> Result<usize> {
+        let field = "roles.pulse_angle";
+        let spec = &self.spec;
+        let Some(i) = spec.parameters.iter().position(|p| p.name == name.value) else {
+            let message = format!("unknown parameter '{}'", name.value);
+            return Err(self.v.err(name.referenced, field, message));
+        };
+        if spec.parameters[i].unit != "rad" {
+            let message = format!(
+                "parameter '{}' is in {}; the pulse angle is in rad",
+                name.value, spec.parameters[i].unit
+            );
+            return Err(self.v.err(name.referenced, field, message));
+        }
+        let mut used = Vec::new();
+        if let Some(f) = &spec.field {
+            for c in &f.direction {
+                c.parameters(&mut used);
+            }
+        }
+        if !used.contains(&i) {
+            let message = format!(
+                "the field's direction does not depend on parameter '{}': write it in the angle, e.g. `field: {{input: w, direction: [cos({0}), sin({0}), 0]}}`",
                 name.value
             );
             return Err(self.v.err(name.referenced, field, message));

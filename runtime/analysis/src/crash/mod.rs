@@ -14,6 +14,7 @@
 
 mod actuator;
 mod cfc;
+mod chest_axes;
 mod closed_loop;
 mod error;
 mod injury;
@@ -34,6 +35,7 @@ pub use cfc::{
     cfc_filter, cfc_filter_with, CfcFilter, ChannelFrequencyClass, FilterConstant,
     SectionCoefficients, MIN_FILTER_SAMPLES,
 };
+pub use chest_axes::ChestAxes;
 pub use closed_loop::{
     Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, Powers, StateLayout,
     ENERGY_ACCOUNTS, EXTRA_STATES,

@@ -68,6 +68,7 @@ use occupant_runtime::{
 
 use super::actuator::ActuatorUsage;
 use super::cfc::{cfc_filter_with, ChannelFrequencyClass, FilterConstant};
+use super::chest_axes::ChestAxes;
 use super::closed_loop::{
     Channels, ClosedLoop, ClosedLoopError, ClosedLoopResult, LoopSignals, StateLayout,
 };
@@ -271,9 +272,9 @@ pub struct CrashResult {
     signals: Vec<[f64; 5]>,
     /// Per sample: [T, V] (J).
     energy: Vec<[f64; 2]>,
-    /// The outputs of roles `chest_acceleration` and `chest_vertical_acceleration`: the axes
-    /// the criteria filter.
-    chest_axes: [usize; 2],
+    /// The outputs of roles `chest_acceleration`, `chest_lateral_acceleration` (if declared) and
+    /// `chest_vertical_acceleration`: the axes the criteria filter.
+    chest_axes: ChestAxes<usize>,
     chest_position: usize,
     pelvis_height: usize,
     seat_forces: &'static [usize],
@@ -309,7 +310,7 @@ pub fn run_crash(
 
 /// The outputs the crash's criteria and checks read, from the model's roles.
 struct CrashRoles {
-    chest_axes: [usize; 2],
+    chest_axes: ChestAxes<usize>,
     chest_position: usize,
     pelvis_height: usize,
     seat_forces: &'static [usize],
@@ -320,10 +321,11 @@ impl CrashRoles {
         const ANALYSIS: &str = "the crash";
         let role = |role| roles::index(info, role, ANALYSIS);
         Ok(Self {
-            chest_axes: [
-                role(Role::ChestAcceleration)?,
-                role(Role::ChestVerticalAcceleration)?,
-            ],
+            chest_axes: ChestAxes {
+                forward: role(Role::ChestAcceleration)?,
+                lateral: role(Role::ChestLateralAcceleration).ok(),
+                vertical: role(Role::ChestVerticalAcceleration)?,
+            },
             chest_position: role(Role::ChestPosition)?,
             pelvis_height: role(Role::PelvisHeight)?,
             seat_forces: roles::seat_forces(info, ANALYSIS)?,
@@ -982,11 +984,11 @@ impl CrashResult {
             .collect()
     }
 
-    /// The outputs of roles `chest_acceleration` and `chest_vertical_acceleration` (indices of
-    /// [`ModelInfo::outputs`]): the chest's forward and vertical accelerations (m/s^2,
-    /// inertial, z up).
-    pub fn chest_axes(&self) -> [usize; 2] {
-        self.chest_axes
+    /// The outputs of roles `chest_acceleration`, `chest_lateral_acceleration` and
+    /// `chest_vertical_acceleration` (indices of [`ModelInfo::outputs`]): the chest's forward,
+    /// lateral (where declared) and vertical accelerations (m/s^2, inertial, y left, z up).
+    pub fn chest_axes(&self) -> &ChestAxes<usize> {
+        &self.chest_axes
     }
 
     /// The chest's forward position (m, the output of role `chest_position`) at every sample.
@@ -1114,26 +1116,23 @@ impl CrashResult {
         self.filter_constant
     }
 
-    /// The chest's forward and vertical accelerations (m/s^2, inertial), each after the CFC 180
-    /// filter.
-    pub fn chest_axes_cfc180(&self) -> CrashResultOf<[Vec<f64>; 2]> {
-        let filter = |i: usize| {
+    /// The chest's accelerations (m/s^2, inertial) on its axes, each after the CFC 180 filter.
+    pub fn chest_axes_cfc180(&self) -> CrashResultOf<ChestAxes<Vec<f64>>> {
+        self.chest_axes.try_map(|&i| {
             cfc_filter_with(
                 ChannelFrequencyClass::Cfc180,
                 self.filter_constant,
                 &self.time,
                 &self.output(i),
             )
-        };
-        Ok([filter(self.chest_axes[0])?, filter(self.chest_axes[1])?])
+        })
     }
 
     /// The chest's resultant acceleration (m/s^2) as SAE J211 forms it: each axis filtered at
-    /// CFC 180 ([`chest_axes_cfc180`](Self::chest_axes_cfc180)), then sqrt(x^2 + z^2) (the
-    /// models are planar).
+    /// CFC 180 ([`chest_axes_cfc180`](Self::chest_axes_cfc180)), then sqrt(x^2 + z^2), or
+    /// sqrt(x^2 + y^2 + z^2) where the model declares the lateral axis.
     pub fn chest_resultant_cfc180(&self) -> CrashResultOf<Vec<f64>> {
-        let [x, z] = self.chest_axes_cfc180()?;
-        Ok(x.iter().zip(&z).map(|(x, z)| x.hypot(*z)).collect())
+        Ok(self.chest_axes_cfc180()?.resultant())
     }
 
     /// The peak of the CFC 180 chest resultant (m/s^2).
@@ -1165,6 +1164,17 @@ impl CrashResult {
     /// value at t = 0.
     pub fn chest_excursion(&self) -> CrashResultOf<f64> {
         forward_excursion(&self.output(self.chest_position))
+    }
+
+    /// The head's lateral excursion relative to the vehicle, where the model declares the head's
+    /// lateral position (role `head_lateral_position`): the largest |y - y(0)| (m) with its sign
+    /// (positive to the left) and its time (s).
+    pub fn head_lateral_excursion(&self) -> Option<(f64, f64)> {
+        let i = roles::index(self.info, Role::HeadLateralPosition, "the crash").ok()?;
+        let y = self.output(i);
+        let y0 = *y.first()?;
+        let k = (0..y.len()).max_by(|&a, &b| (y[a] - y0).abs().total_cmp(&(y[b] - y0).abs()))?;
+        Some((y[k] - y0, self.time[k]))
     }
 
     /// Whether the pelvis stayed on the seat; see [`SeatCheck`].
@@ -1231,15 +1241,15 @@ impl CrashResult {
     /// `a_ref [m/s^2]`, `z [m/s^2]` (chest forward deceleration), `z_read [m/s^2]` (what the
     /// controller read: z, or a sampled controller's estimate of it), `xi [m/s]`, `W_u [J]`,
     /// `W_w [J]`, `D [J]`, `kinetic_energy [J]`, `potential_energy [J]`,
-    /// `energy_residual [J]`, and the filtered signals of the criteria: the chest's two axes
+    /// `energy_residual [J]`, and the filtered signals of the criteria: the chest's axes (two, or three with the lateral)
     /// `<output>_cfc180 [m/s^2]` and their resultant `chest_resultant_cfc180 [m/s^2]`, and the
     /// belt force `<input>_cfc60 [N]`. Numbers round-trip exactly. The file is written beside
     /// `path` under a temporary name and renamed into place, so `path` never holds a partial
     /// file.
     pub fn write_csv(&self, path: impl AsRef<Path>) -> ClosedLoopResult<()> {
         let l = self.layout;
-        let [x, z] = self.chest_axes_cfc180()?;
-        let resultant = self.chest_resultant_cfc180()?;
+        let axes = self.chest_axes_cfc180()?;
+        let resultant = axes.resultant();
         let belt = self.belt_force_cfc60()?;
         let outputs = &self.info.outputs;
         let belt_input = self.info.inputs[self.belt_input].name;
@@ -1259,9 +1269,12 @@ impl CrashResult {
             ]
             .map(str::to_owned),
         );
+        header.extend(
+            self.chest_axes
+                .iter()
+                .map(|&i| format!("{}_cfc180 [m/s^2]", outputs[i].name)),
+        );
         header.extend([
-            format!("{}_cfc180 [m/s^2]", outputs[self.chest_axes[0]].name),
-            format!("{}_cfc180 [m/s^2]", outputs[self.chest_axes[1]].name),
             "chest_resultant_cfc180 [m/s^2]".to_owned(),
             format!("{belt_input}_cfc60 [N]"),
         ]);
@@ -1285,7 +1298,9 @@ impl CrashResult {
                     state[l.dissipated()],
                 ])
                 .chain(self.energy[k])
-                .chain([residual[k], x[k], z[k], resultant[k], belt[k]])
+                .chain([residual[k]])
+                .chain(axes.iter().map(move |a| a[k]))
+                .chain([resultant[k], belt[k]])
         });
         Ok(csv_io::write_csv(path.as_ref(), &header, rows)?)
     }

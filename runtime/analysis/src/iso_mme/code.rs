@@ -221,7 +221,7 @@ impl Quantity {
 /// occupant is a model, no dummy type), filter class `0` for the simulation's own
 /// (unfiltered) signals and the CFC the project applies for the filtered ones. Each entry is
 /// (code, name of the channel, what it holds).
-pub const CRASH_CHANNELS: [(&str, &str, &str); 16] = [
+pub const CRASH_CHANNELS: [(&str, &str, &str); 18] = [
     (
         "11HEAD000000ACX0",
         "HEAD ACCELERATION X",
@@ -246,6 +246,16 @@ pub const CRASH_CHANNELS: [(&str, &str, &str); 16] = [
         "11CHST000000ACZ0",
         "CHEST ACCELERATION Z",
         "chest acceleration, downward positive (m/s^2)",
+    ),
+    (
+        "11CHST000000ACY0",
+        "CHEST ACCELERATION Y",
+        "chest acceleration, to the right positive (m/s^2; spatial models)",
+    ),
+    (
+        "11CHST000000ACYC",
+        "CHEST ACCELERATION Y CFC180",
+        "the chest Y acceleration after CFC 180 (m/s^2; spatial models)",
     ),
     (
         "11CHST000000ACXC",

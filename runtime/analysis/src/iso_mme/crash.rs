@@ -1,5 +1,5 @@
 //! A crash's results as an ISO-MME test: the chest, belt and vehicle channels of
-//! [`CRASH_CHANNELS`] in the SAE J211 signs (x forward, z down), zipped, so that ISO-MME
+//! [`CRASH_CHANNELS`] in the SAE J211 signs (x forward, y right, z down), zipped, so that ISO-MME
 //! viewers and pyisomme open what `crash` computed.
 
 use super::{test_files, zip_test, ChannelCode, ChannelOut, IsoMmeError, CRASH_CHANNELS};
@@ -7,7 +7,8 @@ use crate::crash::CrashResult;
 use crate::roles::{self, Role};
 
 /// The zipped ISO-MME test `test` (letters, digits, `-`, `_`) titled `title` of `run`: the
-/// chest's X and Z accelerations raw and after CFC 180 and their resultant, its forward
+/// chest's X and Z (and, for a spatial model that declares it, Y) accelerations raw and after
+/// CFC 180 and their resultant, its forward
 /// excursion, the belt force at the retractor raw and after CFC 60, the payout since the start,
 /// the vehicle's X acceleration -w, and the head's and the pelvis's X and Z accelerations and
 /// resultant (raw) where the model's roles name them. The model's z axis points up, ISO's down:
@@ -23,9 +24,10 @@ pub fn crash_test(run: &CrashResult, test: &str, title: &str) -> crate::Result<V
             .into())
         }
     };
-    let [x, z] = run.chest_axes_cfc180()?;
+    let filtered = run.chest_axes_cfc180()?;
     let axes = run.chest_axes();
-    let raw = [run.output(axes[0]), run.output(axes[1])];
+    let raw = [run.output(axes.forward), run.output(axes.vertical)];
+    // SAE J211's y is to the right and z down; the models' y is to the left and z up.
     let down = |v: &[f64]| v.iter().map(|a| -a).collect::<Vec<f64>>();
     let chest = run.chest_positions();
     let excursion: Vec<f64> = chest.iter().map(|c| c - chest[0]).collect();
@@ -33,15 +35,19 @@ pub fn crash_test(run: &CrashResult, test: &str, title: &str) -> crate::Result<V
     let mut signals: Vec<(&str, Vec<f64>)> = vec![
         ("11CHST000000ACX0", raw[0].clone()),
         ("11CHST000000ACZ0", down(&raw[1])),
-        ("11CHST000000ACXC", x),
-        ("11CHST000000ACZC", down(&z)),
-        ("11CHST000000ACRC", run.chest_resultant_cfc180()?),
+        ("11CHST000000ACXC", filtered.forward.clone()),
+        ("11CHST000000ACZC", down(&filtered.vertical)),
+        ("11CHST000000ACRC", filtered.resultant()),
         ("11CHST000000DSX0", excursion),
         ("11SEBE0000B1FO00", run.belt_force()),
         ("11SEBE0000B1FO0D", run.belt_force_cfc60()?),
         ("11SEBE0000B1DS00", run.payout_since_start()),
         ("10VEHCCG0000ACX0", vehicle),
     ];
+    if let (Some(i), Some(y)) = (axes.lateral, &filtered.lateral) {
+        signals.push(("11CHST000000ACY0", down(&run.output(i))));
+        signals.push(("11CHST000000ACYC", down(y)));
+    }
     // The head and the pelvis where the model's roles name their accelerations.
     let info = run.info();
     for (forward, vertical, codes) in [

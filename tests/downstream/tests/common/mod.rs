@@ -257,24 +257,24 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
         // belt switch on either side.
         "design_3d" => {
             let ranges = [
-                (-0.01, 0.01, 0.05),   // x_pelvis (m, m/s)
-                (-0.01, 0.01, 0.05),   // y_pelvis
-                (-0.01, 0.005, 0.05),  // z_pelvis
-                (-0.03, 0.03, 0.2),    // pitch_pelvis (rad, rad/s)
-                (-0.03, 0.03, 0.2),    // roll_pelvis
-                (-0.03, 0.03, 0.2),    // yaw_pelvis
-                (-0.03, 0.03, 0.2),    // lumbar_flexion
-                (-0.03, 0.03, 0.2),    // lumbar_bending
-                (-0.03, 0.03, 0.2),    // lumbar_twist
-                (-0.03, 0.03, 0.2),    // thoracic
-                (-0.05, 0.05, 0.5),    // neck_flexion
-                (-0.05, 0.05, 0.5),    // neck_bending
-                (-0.05, 0.05, 0.5),    // neck_twist
-                (-0.05, 0.05, 0.5),    // head_nod
-                (-0.05, 0.05, 0.5),    // shoulder
-                (-0.02, 0.02, 0.2),    // hip
-                (-0.03, 0.03, 0.2),    // knee
-                (-0.01, 0.01, 0.05),   // belt_payout
+                (-0.01, 0.01, 0.05),  // x_pelvis (m, m/s)
+                (-0.01, 0.01, 0.05),  // y_pelvis
+                (-0.01, 0.005, 0.05), // z_pelvis
+                (-0.03, 0.03, 0.2),   // pitch_pelvis (rad, rad/s)
+                (-0.03, 0.03, 0.2),   // roll_pelvis
+                (-0.03, 0.03, 0.2),   // yaw_pelvis
+                (-0.03, 0.03, 0.2),   // lumbar_flexion
+                (-0.03, 0.03, 0.2),   // lumbar_bending
+                (-0.03, 0.03, 0.2),   // lumbar_twist
+                (-0.03, 0.03, 0.2),   // thoracic
+                (-0.05, 0.05, 0.5),   // neck_flexion
+                (-0.05, 0.05, 0.5),   // neck_bending
+                (-0.05, 0.05, 0.5),   // neck_twist
+                (-0.05, 0.05, 0.5),   // head_nod
+                (-0.05, 0.05, 0.5),   // shoulder
+                (-0.02, 0.02, 0.2),   // hip
+                (-0.03, 0.03, 0.2),   // knee
+                (-0.01, 0.01, 0.05),  // belt_payout
             ];
             assert_eq!(ranges.len(), nq, "design_3d has {nq} coordinates");
             for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {

@@ -1,0 +1,52 @@
+//! `--pulse-angle DEG`: the direction of the crash pulse for a model whose field's direction is
+//! written in a parameter (role `pulse_angle`, rad), as degrees from x (forward) towards y
+//! (left): 0 is frontal, positive throws the occupant to the left.
+
+use occupant_analysis::roles::{self, Role};
+use occupant_runtime::System;
+
+/// `system` with its pulse-angle parameter set to `degrees`, after checking that the model
+/// declares the role and that no `--param` or parameter file sets the same parameter.
+pub fn apply(
+    system: System<'static>,
+    degrees: Option<f64>,
+    params: &[String],
+    file: Option<&[(usize, String, f64)]>,
+) -> Result<System<'static>, String> {
+    let Some(degrees) = degrees else {
+        return Ok(system);
+    };
+    let info = system.info();
+    if !degrees.is_finite() {
+        return Err(format!(
+            "--pulse-angle {degrees}: the angle must be a finite number of degrees"
+        ));
+    }
+    let index = roles::index(info, Role::PulseAngle, "--pulse-angle").map_err(|e| e.to_string())?;
+    let name = info.parameters[index].name;
+    let prefix = format!("{name}=");
+    if let Some(p) = params.iter().find(|p| p.trim_start().starts_with(&prefix)) {
+        return Err(format!(
+            "--pulse-angle {degrees} and --param {p} both set parameter {name} (the pulse angle): give one"
+        ));
+    }
+    if let Some((line, _, _)) = file.into_iter().flatten().find(|(_, n, _)| n == name) {
+        return Err(format!(
+            "--pulse-angle {degrees} and line {line} of the parameter file both set parameter {name} (the pulse angle): give one"
+        ));
+    }
+    let radians = degrees.to_radians();
+    crate::parameter_file::physically_valid(info, name, radians)
+        .map_err(|e| format!("--pulse-angle {degrees} (parameter {name} = {radians} rad): {e}"))?;
+    system
+        .with_param(name, radians)
+        .map_err(|e| format!("--pulse-angle {degrees}: {e}"))
+}
+
+/// The pulse's direction in degrees from x towards y, if the model declares it (role
+/// `pulse_angle`).
+pub fn degrees(system: &System) -> Option<f64> {
+    let info = system.info();
+    let index = roles::index(info, Role::PulseAngle, "the summary").ok()?;
+    Some(system.params()[index].to_degrees())
+}
