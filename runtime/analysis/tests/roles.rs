@@ -217,6 +217,9 @@ impl Without {
             Role::HeadVerticalAcceleration => r.head_vertical_acceleration = None,
             Role::PelvisAcceleration => r.pelvis_acceleration = None,
             Role::PelvisVerticalAcceleration => r.pelvis_vertical_acceleration = None,
+            Role::ChestLateralAcceleration => r.chest_lateral_acceleration = None,
+            Role::HeadLateralPosition => r.head_lateral_position = None,
+            Role::PulseAngle => r.pulse_angle = None,
             Role::SeatForces => r.seat_forces = None,
             Role::Occupant => r.occupant = None,
         }

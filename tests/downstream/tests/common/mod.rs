@@ -78,6 +78,17 @@ pub struct Sampling {
     pub qdd_r: f64,
 }
 
+impl Sampling {
+    /// Sets (q_lo, q_hi, qd_r) of every coordinate of `model`, in its order.
+    fn set(&mut self, model: &str, ranges: &[(f64, f64, f64)]) {
+        let nq = self.q_lo.len();
+        assert_eq!(ranges.len(), nq, "{model} has {nq} coordinates");
+        for (i, &(lo, hi, v)) in ranges.iter().enumerate() {
+            (self.q_lo[i], self.q_hi[i], self.qd_r[i]) = (lo, hi, v);
+        }
+    }
+}
+
 /// The design model's sampling ranges (q_lo, q_hi, qd_r) per coordinate, in its order (see
 /// [`sampling`]); design_elastic's begin with them.
 const DESIGN_RANGES: [(f64, f64, f64); 11] = [
@@ -162,10 +173,7 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             // moving forward tightens the belt. The heels rest on the floor (their centres one
             // radius above it), so flexing the knee presses them in; the knee bolster (6 cm
             // ahead of the knees) stays out of reach.
-            assert_eq!(DESIGN_RANGES.len(), nq, "design has {nq} coordinates");
-            for (i, (lo, hi, v)) in DESIGN_RANGES.into_iter().enumerate() {
-                (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
-            }
+            s.set(info.name, &DESIGN_RANGES);
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
@@ -179,10 +187,7 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
                 (-0.01, 0.01, 0.05), // slip_buckle
             ];
             let ranges: Vec<_> = DESIGN_RANGES.into_iter().chain(slips).collect();
-            assert_eq!(ranges.len(), nq, "design_elastic has {nq} coordinates");
-            for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
-                (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
-            }
+            s.set(info.name, &ranges);
             for name in ["slip_dring", "slip_buckle"] {
                 let i = info
                     .coordinates
@@ -228,10 +233,7 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
                 (-0.01, 0.01, 0.05),   // slip_dring
                 (-0.01, 0.01, 0.05),   // slip_buckle
             ];
-            assert_eq!(ranges.len(), nq, "reference has {nq} coordinates");
-            for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
-                (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
-            }
+            s.set(info.name, &ranges);
             // Slip rates v from 0.1 to 5 slip_velocity (eps = 0.01 m/s), either sign, cover the
             // friction's steep middle (sticking) and its saturated sides (sliding), but not v
             // near 0: there the friction power F_j v ~ T_j beta_j phi_j v^2 / eps has a
@@ -276,10 +278,7 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
                 (-0.03, 0.03, 0.2),   // knee
                 (-0.01, 0.01, 0.05),  // belt_payout
             ];
-            assert_eq!(ranges.len(), nq, "design_3d has {nq} coordinates");
-            for (i, (lo, hi, v)) in ranges.into_iter().enumerate() {
-                (s.q_lo[i], s.q_hi[i], s.qd_r[i]) = (lo, hi, v);
-            }
+            s.set(info.name, &ranges);
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
