@@ -14,12 +14,14 @@ use std::time::Instant;
 
 use occupant_runtime::{forward_dynamics, state_jacobian, System, Workspace};
 
-/// The models timed, each with its MJCF in tests/mujoco/.
-const MODELS: [&str; 4] = [
+/// The models timed, each with its MJCF in tests/mujoco/. design_3d's MJCF is its rigid-body
+/// tree only: our times include its contacts, belt and joint springs, MuJoCo's do not.
+const MODELS: [&str; 5] = [
     "spatial_double_pendulum",
     "spatial_slider_arm",
     "universal_pendulum",
     "spatial_chain10",
+    "design_3d",
 ];
 /// Calls per batch; the median of 7 batches is reported.
 const CALLS: usize = 20_000;

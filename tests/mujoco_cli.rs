@@ -44,15 +44,18 @@ impl Rng {
     }
 }
 
-/// A model compared: its MJCF's site at the point whose `x`, `y`, `z` outputs are named, the
-/// parameters set for the comparison, and the ones that must spoil it.
+/// A model compared: its MJCF's site at the point whose `x`, `y`, `z` outputs are named (the
+/// first of them), the parameters set for the comparison, and the ones that must spoil it;
+/// `forces`: whether the MJCF has the model's forces, so that qdd compares too (else M and the
+/// point only, and the spoiled parameters must change M).
 struct Comparison {
     model: &'static str,
     coordinates: usize,
     site: &'static str,
-    point: [&'static str; 3],
+    point: &'static [&'static str],
     parameters: Value,
     spoiled: Value,
+    forces: bool,
 }
 
 /// `eval` of `model` at (q, qd) with the `parameters` (an object by name).
@@ -148,10 +151,14 @@ fn compare(c: &Comparison) {
     let (mut worst_m, mut worst_qdd, mut worst_point) = (0.0f64, 0.0f64, 0.0f64);
     for ((report, q, qd), mj) in ours.iter().zip(theirs["states"].as_array().unwrap()) {
         let y = &report["outputs"];
-        let point = c.point.map(|name| y[name].as_f64().unwrap());
+        let point: Vec<f64> = c.point.iter().map(|n| y[n].as_f64().unwrap()).collect();
         let m = relative(&numbers(&report["M"]), &numbers(&mj["M"]));
-        let qdd = relative(&numbers(&report["qdd"]), &numbers(&mj["qdd"]));
-        let at = relative(&point, &numbers(&mj["site"]));
+        let qdd = if c.forces {
+            relative(&numbers(&report["qdd"]), &numbers(&mj["qdd"]))
+        } else {
+            0.0
+        };
+        let at = relative(&point, &numbers(&mj["site"])[..point.len()]);
         assert!(
             m <= TOLERANCE && qdd <= TOLERANCE && at <= TOLERANCE,
             "{}: at q = {q:?}, qd = {qd:?}: M differs by {m:e}, qdd by {qdd:e}, the point by {at:e} (relative) from MuJoCo {version}",
@@ -161,20 +168,27 @@ fn compare(c: &Comparison) {
         worst_qdd = worst_qdd.max(qdd);
         worst_point = worst_point.max(at);
     }
+    let qdd = if c.forces {
+        format!("qdd {worst_qdd:.1e}")
+    } else {
+        "qdd not compared".to_owned()
+    };
     println!(
-        "{} against MuJoCo {version} at {STATES} random states: M {worst_m:.1e}, qdd \
-         {worst_qdd:.1e}, {} position {worst_point:.1e} (max relative)",
+        "{} against MuJoCo {version} at {STATES} random states: M {worst_m:.1e}, {qdd}, {} \
+         position {worst_point:.1e} (max relative)",
         c.model, c.site
     );
 
-    // The comparison sees the forces: the spoiled parameters change qdd beyond the tolerance.
+    // The comparison sees the forces (or the inertia): the spoiled parameters change qdd (or M)
+    // beyond the tolerance.
     let (_, q, qd) = &ours[0];
     let spoiled = eval(&dir, c.model, q, qd, &c.spoiled);
     let first = &theirs["states"][0];
-    let difference = relative(&numbers(&spoiled["qdd"]), &numbers(&first["qdd"]));
+    let seen = if c.forces { "qdd" } else { "M" };
+    let difference = relative(&numbers(&spoiled[seen]), &numbers(&first[seen]));
     assert!(
         difference > 1e-3,
-        "{}: {} changes qdd by only {difference:e}",
+        "{}: {} changes {seen} by only {difference:e}",
         c.model,
         c.spoiled
     );
@@ -186,9 +200,10 @@ fn spatial_double_pendulum_matches_mujoco() {
         model: "spatial_double_pendulum",
         coordinates: 6,
         site: "tip",
-        point: ["tip_x", "tip_y", "tip_z"],
+        point: &["tip_x", "tip_y", "tip_z"],
         parameters: json!({"k_bungee": 0.0}),
         spoiled: json!({"k_bungee": 20.0}),
+        forces: true,
     });
 }
 
@@ -198,9 +213,10 @@ fn spatial_slider_arm_matches_mujoco() {
         model: "spatial_slider_arm",
         coordinates: 8,
         site: "com",
-        point: ["slider_x", "slider_y", "slider_z"],
+        point: &["slider_x", "slider_y", "slider_z"],
         parameters: json!({}),
         spoiled: json!({"k_arm": 0.0}),
+        forces: true,
     });
 }
 
@@ -210,9 +226,26 @@ fn spatial_chain10_matches_mujoco() {
         model: "spatial_chain10",
         coordinates: 10,
         site: "tip",
-        point: ["tip_x", "tip_y", "tip_z"],
+        point: &["tip_x", "tip_y", "tip_z"],
         parameters: json!({}),
         spoiled: json!({"g": 9.0}),
+        forces: true,
+    });
+}
+
+/// The spatial occupant's rigid-body tree (tests/mujoco/design_3d.xml): M and the chest
+/// accelerometer's x and y (its outputs chest_x, chest_y). Its contacts, belt and joint springs
+/// are not in the MJCF, so qdd is not compared.
+#[test]
+fn design_3d_mass_matrix_matches_mujoco() {
+    compare(&Comparison {
+        model: "design_3d",
+        coordinates: 18,
+        site: "accelerometer",
+        point: &["chest_x", "chest_y"],
+        parameters: json!({}),
+        spoiled: json!({"m_head": 5.0}),
+        forces: false,
     });
 }
 
@@ -222,9 +255,10 @@ fn universal_pendulum_matches_mujoco() {
         model: "universal_pendulum",
         coordinates: 4,
         site: "tip",
-        point: ["tip_x", "tip_y", "tip_z"],
+        point: &["tip_x", "tip_y", "tip_z"],
         parameters: json!({}),
         spoiled: json!({"g": 9.0}),
+        forces: true,
     });
 }
 
