@@ -24,8 +24,12 @@ pub fn apply(
     }
     let index = roles::index(info, Role::PulseAngle, "--pulse-angle").map_err(|e| e.to_string())?;
     let name = info.parameters[index].name;
-    let prefix = format!("{name}=");
-    if let Some(p) = params.iter().find(|p| p.trim_start().starts_with(&prefix)) {
+    let assignments = crate::parameter_text::options("--param", params)?;
+    if let Some((p, _)) = params
+        .iter()
+        .zip(&assignments)
+        .find(|(_, (n, _))| n == name)
+    {
         return Err(format!(
             "--pulse-angle {degrees} and --param {p} both set parameter {name} (the pulse angle): give one"
         ));
