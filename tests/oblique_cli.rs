@@ -68,10 +68,11 @@ fn the_spatial_occupant_moves_forward_as_the_planar_one_in_a_frontal_crash() {
             p.peak("chest_resultant_cfc180"),
             s.peak("chest_resultant_cfc180"),
         );
-        let lateral = s.peak("chest_y") - s.column("chest_y")[0].abs();
+        let y = s.column("chest_y");
+        let lateral = y.iter().fold(0.0f64, |m, v| m.max((v - y[0]).abs()));
         println!(
             "{case}: chest_x within {chest:.4} m, peak chest resultant {peak_s:.1} against \
-             {peak_p:.1} m/s^2, chest's largest |y| {lateral:.4} m"
+             {peak_p:.1} m/s^2, the chest's largest sideways move {lateral:.4} m"
         );
         assert!(chest < 0.01, "{case}: chest_x differs by {chest} m");
         assert!(
