@@ -23,7 +23,9 @@ sed -i -E 's/^name = "occupant-(generated|runtime|realtime)"/name = "occupant-\1
 sed -i -E 's/^occupant-(generated|realtime) = \{ /occupant-\1 = { package = "occupant-\1-base", /' \
     "$base"/runtime/Cargo.toml "$base"/runtime/realtime/Cargo.toml
 
-# The harness crate: both versions, the workspace's release settings for the model crates.
+# The harness crate: both versions, each model crate in one codegen unit (the setting the base
+# shipped; the workspace now builds the generated crate in 16, README "Performance"), so that
+# the two sides are compiled alike.
 mkdir -p "$harness"
 [ -e "$harness/Cargo.lock" ] || cp "$root/Cargo.lock" "$harness/" # the workspace's versions
 {

@@ -84,7 +84,8 @@ fn the_spatial_occupant_moves_forward_as_the_planar_one_in_a_frontal_crash() {
 
 /// An oblique pulse throws the occupant towards its side: the head moves left at +15 degrees and
 /// right at -15, by more than 10 cm; the chest's resultant is formed from its three filtered
-/// axes; the ISO-MME test carries the lateral channel in SAE J211's sign (to the right).
+/// axes; the ISO-MME test carries the chest's lateral channel and the vehicle's two axes in SAE
+/// J211's signs (y to the right).
 #[test]
 fn an_oblique_pulse_throws_the_occupant_sideways() {
     let mut heads = Vec::new();
@@ -128,6 +129,21 @@ fn an_oblique_pulse_throws_the_occupant_sideways() {
             test.channel("11CHST000000ACY0").is_ok(),
             "no raw lateral channel"
         );
+        // The vehicle accelerates by -w (cos a, sin a): J211's X is -w cos a, its Y +w sin a.
+        let a: f64 = angle.parse::<f64>().unwrap().to_radians();
+        let w = uncontrolled.column("w");
+        for (code, along) in [
+            ("10VEHCCG0000ACX0", -a.cos()),
+            ("10VEHCCG0000ACY0", a.sin()),
+        ] {
+            let channel = test.channel(code).expect("the vehicle's channel");
+            let expected: Vec<f64> = w.iter().map(|w| w * along).collect();
+            let off = max_difference(&channel.values, &expected);
+            assert!(
+                off < 1e-6 * 400.0,
+                "{code} is not w times {along}: off by {off}"
+            );
+        }
     }
     println!("head's largest sideways move: {heads:?} m at +15 and -15 deg");
     assert!(heads[0] > 0.1 && heads[1] < -0.1, "{heads:?}");

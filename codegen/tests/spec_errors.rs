@@ -874,26 +874,30 @@ fn the_oblique_roles_are_checked() {
         "roles.pulse_angle",
         &["unknown parameter 'theta'"],
     );
-    let angle = "  - {name: l1, value: 0.5, unit: m}\n  - {name: heading, value: 0.0, unit: rad}\n";
-    let with_angle = |field: &str| {
-        let base = BASE
-            .replace("  - {name: l1, value: 0.5, unit: m}\n", angle)
-            .replace(
-                "  - {name: push, kind: force}\n",
-                "  - {name: push, kind: force}\n  - {name: w, kind: field}\n",
-            );
-        format!("{base}field: {field}\nroles:\n  pulse_angle: heading\n")
+    let with_angle = |direction: &str| {
+        let t = spatial(&[(
+            "ground:\n",
+            "parameters:\n  - {name: heading, value: 0.0, unit: rad}\ninputs:\n  - {name: w, kind: field}\nground:\n",
+        )]);
+        format!("{t}field: {{input: w, direction: {direction}}}\nroles:\n  pulse_angle: heading\n")
     };
-    parse(&with_angle(
-        "{input: w, direction: [cos(heading), sin(heading)]}",
-    ))
-    .expect("a field written in the angle");
-    let t = with_angle("{input: w, direction: [1.0, 0.0]}");
+    parse(&with_angle("[cos(heading), sin(heading), 0]")).expect("a field turned by the angle");
+    for wrong in ["[1.0, 0.0, 0.0]", "[cos(heading), -sin(heading), 0]"] {
+        let t = with_angle(wrong);
+        rejects(
+            &t,
+            at(&t, "pulse_angle: heading", "heading"),
+            "roles.pulse_angle",
+            &["must be [cos(heading), sin(heading), 0]", "at 0.3 rad"],
+        );
+    }
+    // A planar model's pulse has no lateral direction.
+    let t = with_roles("  pulse_angle: l1\n").replace("unit: m}", "unit: rad}");
     rejects(
         &t,
-        at(&t, "pulse_angle: heading", "heading"),
+        at(&t, "pulse_angle: l1", "l1"),
         "roles.pulse_angle",
-        &["does not depend on parameter 'heading'"],
+        &["only a spatial model with a field"],
     );
     let t = with_roles("  chest_lateral_acceleration: tip_z\n");
     rejects(
@@ -1651,6 +1655,9 @@ fn angle_outputs_are_checked() {
     rejects(&t, loc, "outputs[0].sequence", &["repeats an axis"]);
     let t = with("component: x, sequence: xxz");
     let loc = at(&t, "xxz", "xxz");
+    rejects(&t, loc, "outputs[0].sequence", &["repeats an axis"]);
+    let t = with("component: x, sequence: xwz");
+    let loc = at(&t, "xwz", "xwz");
     rejects(&t, loc, "outputs[0].sequence", &["not a rotation sequence"]);
     let t = with("component: resultant, sequence: xyz");
     let loc = at(&t, "xyz", "xyz");

@@ -348,6 +348,28 @@ fn non_smooth(spec: &Spec) -> Vec<String> {
             lengths.join(", ")
         ));
     }
+    let successive: Vec<&str> = spec
+        .outputs
+        .iter()
+        .filter(|o| {
+            matches!(
+                o.kind,
+                OutputKind::Angle {
+                    angle: BodyAngle::Successive { .. },
+                    ..
+                }
+            )
+        })
+        .map(|o| o.name.as_str())
+        .collect();
+    if !successive.is_empty() {
+        items.push(format!(
+            "Body angles {} of a rotation sequence: the first and the third jump by 2 pi where \
+             they pass +-pi (atan2's cut), and where the middle one is +-pi/2 the other two are \
+             undefined and their derivatives divide zero by zero; elsewhere they are exact.",
+            names(successive)
+        ));
+    }
     if !spec.contacts.is_empty() {
         items.push(format!(
             "Contacts {}: at exactly zero penetration, and with the centre at an end of the \

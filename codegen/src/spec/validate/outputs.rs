@@ -233,6 +233,19 @@ fn body_output(
                     "missing field `sequence` for the angle about an axis: the successive rotations it is one of, e.g. `sequence: yxz` (about y, then x, then z: three different axes)",
                 );
             };
+            let mut letters: Vec<char> = given.value.chars().collect();
+            letters.sort_unstable();
+            letters.dedup();
+            if letters.len() != given.value.chars().count() {
+                return refuse(
+                    given.referenced,
+                    "sequence",
+                    &format!(
+                        "'{}' repeats an axis: a body's angles turn about three different axes (xyz, yxz, zyx, ...)",
+                        given.value
+                    ),
+                );
+            }
             let sequence = super::spatial::sequence(&s.v, &o.sequence, ro.referenced, field)?;
             if sequence[0] == sequence[2] {
                 return refuse(

@@ -3,7 +3,7 @@
 
 use serde_saphyr::Spanned;
 
-use super::super::model::{CoordinateKind, InputKind, Roles};
+use super::super::model::{CoordinateKind, InputKind, Roles, Space};
 use super::super::raw;
 use super::{Resolved, Result};
 
@@ -112,7 +112,7 @@ impl Resolved<'_> {
         Ok(i)
     }
 
-    /// The pulse angle: a parameter in rad that the field's direction is written in.
+    /// The pulse angle: a parameter in rad, the field's direction `[cos, sin, 0]` of it.
     fn pulse_angle(&self, name: &raw::Name) -> Result<usize> {
         let field = "roles.pulse_angle";
         let spec = &self.spec;
@@ -127,18 +127,30 @@ impl Resolved<'_> {
             );
             return Err(self.v.err(name.referenced, field, message));
         }
-        let mut used = Vec::new();
-        if let Some(f) = &spec.field {
-            for c in &f.direction {
-                c.parameters(&mut used);
-            }
-        }
-        if !used.contains(&i) {
-            let message = format!(
-                "the field's direction does not depend on parameter '{}': write it in the angle, e.g. `field: {{input: w, direction: [cos({0}), sin({0}), 0]}}`",
-                name.value
-            );
+        // The analyses read the angle as the direction (cos, sin, 0) from x towards y: the
+        // field's direction must be that, at any angle (checked at three, the other
+        // parameters at their defaults).
+        let form = format!(
+            "the field's direction must be [cos({0}), sin({0}), 0] in parameter '{0}' (the pulse's angle from x towards y)",
+            name.value
+        );
+        let Some(f) = spec
+            .field
+            .as_ref()
+            .filter(|_| self.v.space == Space::Spatial)
+        else {
+            let message = format!("{form}: only a spatial model with a field has a pulse angle");
             return Err(self.v.err(name.referenced, field, message));
+        };
+        let mut p: Vec<f64> = spec.parameters.iter().map(|p| p.default).collect();
+        for angle in [0.0, 0.3, -0.5] {
+            p[i] = angle;
+            let d: Vec<f64> = f.direction.iter().map(|c| c.eval(&p)).collect();
+            let want = [angle.cos(), angle.sin(), 0.0];
+            if d.iter().zip(want).any(|(d, w)| (d - w).abs() > 1e-12) {
+                let message = format!("{form}: at {angle} rad it is {d:?}");
+                return Err(self.v.err(name.referenced, field, message));
+            }
         }
         Ok(i)
     }

@@ -278,6 +278,10 @@ pub struct CrashResult {
     chest_position: usize,
     pelvis_height: usize,
     seat_forces: &'static [usize],
+    /// The pulse's direction from x towards y (rad): the parameter of role `pulse_angle`, 0
+    /// for a model without it. The field's direction is (cos, sin, 0) of it (checked when the
+    /// model is generated).
+    pulse_angle: f64,
     filter_constant: FilterConstant,
     /// The input of role `belt_force`.
     belt_input: usize,
@@ -417,6 +421,8 @@ pub(super) fn crash_from(
         chest_position,
         pelvis_height,
         seat_forces,
+        pulse_angle: roles::index(info, Role::PulseAngle, "the crash")
+            .map_or(0.0, |i| system.params()[i]),
         filter_constant: settings.filter_constant,
         belt_input: channels.belt_force,
         payout,
@@ -937,6 +943,12 @@ impl CrashResult {
     /// The pulse w (m/s^2) at every sample.
     pub fn pulse(&self) -> Vec<f64> {
         self.signal(1)
+    }
+
+    /// The pulse's direction from x towards y (rad; 0 for a model without role `pulse_angle`):
+    /// the vehicle accelerates by -w (cos, sin, 0) of it.
+    pub fn pulse_angle(&self) -> f64 {
+        self.pulse_angle
     }
 
     /// The reference a_ref (m/s^2) at every sample.

@@ -221,7 +221,7 @@ impl Quantity {
 /// occupant is a model, no dummy type), filter class `0` for the simulation's own
 /// (unfiltered) signals and the CFC the project applies for the filtered ones. Each entry is
 /// (code, name of the channel, what it holds).
-pub const CRASH_CHANNELS: [(&str, &str, &str); 18] = [
+pub const CRASH_CHANNELS: [(&str, &str, &str); 19] = [
     (
         "11HEAD000000ACX0",
         "HEAD ACCELERATION X",
@@ -270,7 +270,7 @@ pub const CRASH_CHANNELS: [(&str, &str, &str); 18] = [
     (
         "11CHST000000ACRC",
         "CHEST ACCELERATION RESULTANT CFC180",
-        "resultant of the CFC 180 chest X and Z accelerations (m/s^2)",
+        "resultant of the CFC 180 chest X and Z (and Y where the model declares it) accelerations (m/s^2)",
     ),
     (
         "11CHST000000DSX0",
@@ -310,6 +310,11 @@ pub const CRASH_CHANNELS: [(&str, &str, &str); 18] = [
     (
         "10VEHCCG0000ACX0",
         "VEHICLE ACCELERATION X",
-        "vehicle acceleration at its centre of gravity, forward positive: -w (m/s^2)",
+        "vehicle acceleration at its centre of gravity, forward positive: -w cos(pulse angle) (m/s^2)",
+    ),
+    (
+        "10VEHCCG0000ACY0",
+        "VEHICLE ACCELERATION Y",
+        "vehicle acceleration at its centre of gravity, to the right positive (m/s^2; oblique crashes)",
     ),
 ];

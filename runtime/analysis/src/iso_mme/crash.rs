@@ -31,7 +31,11 @@ pub fn crash_test(run: &CrashResult, test: &str, title: &str) -> crate::Result<V
     let down = |v: &[f64]| v.iter().map(|a| -a).collect::<Vec<f64>>();
     let chest = run.chest_positions();
     let excursion: Vec<f64> = chest.iter().map(|c| c - chest[0]).collect();
-    let vehicle: Vec<f64> = run.pulse().iter().map(|w| -w).collect();
+    // The vehicle accelerates by -w (cos a, sin a) in the model's axes: in SAE J211's (y to the
+    // right), by -w cos a along X and +w sin a along Y.
+    let (sin, cos) = run.pulse_angle().sin_cos();
+    let vehicle: Vec<f64> = run.pulse().iter().map(|w| -w * cos).collect();
+    let lateral: Vec<f64> = run.pulse().iter().map(|w| w * sin).collect();
     let mut signals: Vec<(&str, Vec<f64>)> = vec![
         ("11CHST000000ACX0", raw[0].clone()),
         ("11CHST000000ACZ0", down(&raw[1])),
@@ -44,6 +48,9 @@ pub fn crash_test(run: &CrashResult, test: &str, title: &str) -> crate::Result<V
         ("11SEBE0000B1DS00", run.payout_since_start()),
         ("10VEHCCG0000ACX0", vehicle),
     ];
+    if run.pulse_angle() != 0.0 {
+        signals.push(("10VEHCCG0000ACY0", lateral));
+    }
     if let (Some(i), Some(y)) = (axes.lateral, &filtered.lateral) {
         signals.push(("11CHST000000ACY0", down(&run.output(i))));
         signals.push(("11CHST000000ACYC", down(y)));
