@@ -142,14 +142,10 @@ pub enum ActuatorArg {
 impl Args {
     /// The model with the parameter file, the `--param` overrides and the pulse angle applied.
     pub fn system(&self) -> Result<System<'static>, String> {
-        let system =
-            crate::parameter_file::system(&self.model, self.params_file.as_deref(), &self.params)?;
-        let file = self
-            .params_file
-            .as_deref()
-            .map(crate::parameter_file::read)
-            .transpose()?;
-        crate::pulse_angle::apply(system, self.pulse_angle, &self.params, file.as_deref())
+        let assignments =
+            crate::parameter_file::assignments(self.params_file.as_deref(), &self.params)?;
+        let system = crate::parameter_file::system_with(&self.model, &assignments)?;
+        crate::pulse_angle::apply(system, self.pulse_angle, &assignments)
     }
 
     /// How a pulse file is conditioned.

@@ -30,6 +30,10 @@ pub fn write(
     out.text(name, &text)
 }
 
+/// One parameter assignment: where it comes from (`FILE:LINE` or `--param NAME=VALUE`), the
+/// parameter's name and its value.
+pub type Assignment = (String, String, f64);
+
 /// The generated model `model` with the parameters of `file` (if any), then the `NAME=VALUE`
 /// overrides `params`, applied; unknown names, non-finite values and a name given twice in
 /// `params` are errors.
@@ -38,6 +42,26 @@ pub fn system(
     file: Option<&Path>,
     params: &[String],
 ) -> Result<System<'static>, String> {
+    system_with(model, &assignments(file, params)?)
+}
+
+/// The assignments of `file` (if any), in file order, then of the overrides `params`.
+pub fn assignments(file: Option<&Path>, params: &[String]) -> Result<Vec<Assignment>, String> {
+    let mut assignments: Vec<Assignment> = match file {
+        Some(path) => read(path)?
+            .into_iter()
+            .map(|(n, name, value)| (format!("{}:{n}", path.display()), name, value))
+            .collect(),
+        None => Vec::new(),
+    };
+    for (p, (name, value)) in params.iter().zip(options("--param", params)?) {
+        assignments.push((format!("--param {p}"), name, value));
+    }
+    Ok(assignments)
+}
+
+/// The generated model `model` with `assignments` applied in order.
+pub fn system_with(model: &str, assignments: &[Assignment]) -> Result<System<'static>, String> {
     let generated = occupant_generated::model(model).ok_or_else(|| {
         let known: Vec<&str> = occupant_generated::MODELS
             .iter()
@@ -48,23 +72,12 @@ pub fn system(
             known.join(", ")
         )
     })?;
-    // Each assignment with where it came from, for the messages.
-    let mut assignments: Vec<(String, String, f64)> = match file {
-        Some(path) => read(path)?
-            .into_iter()
-            .map(|(n, name, value)| (format!("{}:{n}", path.display()), name, value))
-            .collect(),
-        None => Vec::new(),
-    };
-    for (p, (name, value)) in params.iter().zip(options("--param", params)?) {
-        assignments.push((format!("--param {p}"), name, value));
-    }
     let mut system = System::new(generated);
     for (source, name, value) in assignments {
         system = system
-            .with_param(&name, value)
+            .with_param(name, *value)
             .map_err(|e| format!("{source}: {e}"))?;
-        physically_valid(generated.info(), &name, value).map_err(|e| format!("{source}: {e}"))?;
+        physically_valid(generated.info(), name, *value).map_err(|e| format!("{source}: {e}"))?;
     }
     Ok(system)
 }

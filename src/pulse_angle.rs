@@ -5,13 +5,15 @@
 use occupant_analysis::roles::{self, Role};
 use occupant_runtime::System;
 
+use crate::parameter_file::Assignment;
+
 /// `system` with its pulse-angle parameter set to `degrees`, after checking that the model
-/// declares the role and that no `--param` or parameter file sets the same parameter.
+/// declares the role and that none of the `assignments` (the parameter file's and the
+/// `--param` overrides, already applied) sets the same parameter.
 pub fn apply(
     system: System<'static>,
     degrees: Option<f64>,
-    params: &[String],
-    file: Option<&[(usize, String, f64)]>,
+    assignments: &[Assignment],
 ) -> Result<System<'static>, String> {
     let Some(degrees) = degrees else {
         return Ok(system);
@@ -24,19 +26,9 @@ pub fn apply(
     }
     let index = roles::index(info, Role::PulseAngle, "--pulse-angle").map_err(|e| e.to_string())?;
     let name = info.parameters[index].name;
-    let assignments = crate::parameter_text::options("--param", params)?;
-    if let Some((p, _)) = params
-        .iter()
-        .zip(&assignments)
-        .find(|(_, (n, _))| n == name)
-    {
+    if let Some((source, _, _)) = assignments.iter().find(|(_, n, _)| n == name) {
         return Err(format!(
-            "--pulse-angle {degrees} and --param {p} both set parameter {name} (the pulse angle): give one"
-        ));
-    }
-    if let Some((line, _, _)) = file.into_iter().flatten().find(|(_, n, _)| n == name) {
-        return Err(format!(
-            "--pulse-angle {degrees} and line {line} of the parameter file both set parameter {name} (the pulse angle): give one"
+            "--pulse-angle {degrees} and {source} both set parameter {name} (the pulse angle): give one"
         ));
     }
     let radians = degrees.to_radians();

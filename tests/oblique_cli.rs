@@ -92,6 +92,20 @@ fn an_oblique_pulse_throws_the_occupant_sideways() {
     for angle in ["15", "-15"] {
         let dir = format!("oblique_spatial_{angle}");
         let [uncontrolled, _] = crash(&dir, "design_3d", &["--pulse-angle", angle]);
+        let summary = std::fs::read_to_string(scratch_path(&dir).join("summary.md")).unwrap();
+        for words in [
+            format!(
+                "# Oblique crash ({:+.1} deg)",
+                angle.parse::<f64>().unwrap()
+            ),
+            "forward, lateral and vertical accelerations".to_owned(),
+            "uncontrolled: head lateral excursion".to_owned(),
+        ] {
+            assert!(
+                summary.contains(&words),
+                "the summary lacks {words:?}:\n{summary}"
+            );
+        }
         let y = uncontrolled.column("head_y");
         let moved = y
             .iter()
@@ -178,6 +192,23 @@ fn the_pulse_angle_is_refused_where_it_cannot_apply() {
             "pulse_angle=0.1",
         ]),
         &["--pulse-angle 15 and --param pulse_angle=0.1", "give one"],
+    );
+    let file = scratch("oblique_refused_file").join("angle.params");
+    std::fs::write(&file, "k_belt = 1.6e5\npulse_angle = 0.1\n").unwrap();
+    refused(
+        &crash(&[
+            "--model",
+            "design_3d",
+            "--pulse-angle",
+            "15",
+            "--params-file",
+            file.to_str().unwrap(),
+        ]),
+        &[
+            "--pulse-angle 15 and",
+            "angle.params:2 both set",
+            "give one",
+        ],
     );
     refused(
         &crash(&["--model", "design_3d", "--pulse-angle", "60"]),

@@ -228,8 +228,8 @@ fn check_report(model: &str, views: usize) {
     let clip = |v: i64, max: u32| v.clamp(0, max as i64 - 1) as usize;
     let boxes = [states[0].occupant_boxes(), states[1].occupant_boxes()];
     assert_eq!(boxes[0].len(), views, "{model}: a box per view");
-    let mut checked = 0;
-    for (a, b) in boxes[0].iter().zip(&boxes[1]) {
+    let mut checked = Vec::new();
+    for (view, (a, b)) in boxes[0].iter().zip(&boxes[1]).enumerate() {
         let region = [
             clip(a[0].min(b[0]), WINDOW.0),
             clip(a[1].min(b[1]), WINDOW.1),
@@ -240,7 +240,7 @@ fn check_report(model: &str, views: usize) {
         if a[3].max(b[3]) > WINDOW.1 as i64 || a[2].max(b[2]) > WINDOW.0 as i64 {
             continue;
         }
-        checked += 1;
+        checked.push(view);
         assert!(
             area > 10_000,
             "{model}: occupant region {region:?} too small"
@@ -262,9 +262,11 @@ fn check_report(model: &str, views: usize) {
             );
         }
     }
+    // The first row: both cases of a planar model, the first case's side and front views of a
+    // spatial one.
     assert!(
-        checked >= views.min(2),
-        "{model}: only {checked} views within the window"
+        checked.starts_with(&[0, 1]),
+        "{model}: only views {checked:?} within the window"
     );
     // The page's title and the first line of text above the views do not move.
     let still = (0..40)

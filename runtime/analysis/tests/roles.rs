@@ -202,6 +202,7 @@ struct Without {
 impl Without {
     fn role(role: Role) -> Self {
         let mut info = *model("design").info();
+        let before = info.roles;
         let r = &mut info.roles;
         match role {
             Role::BeltForce => r.belt_force = None,
@@ -223,6 +224,7 @@ impl Without {
             Role::SeatForces => r.seat_forces = None,
             Role::Occupant => r.occupant = None,
         }
+        assert_ne!(info.roles, before, "design does not declare {role:?}");
         Without {
             info: Box::leak(Box::new(info)),
         }
@@ -308,7 +310,15 @@ fn each_analysis_refuses_a_model_without_a_role_it_needs() {
         Role::PelvisHeight,
         Role::SeatForces,
     ];
-    for role in Role::ALL {
+    // The spatial roles (the chest's lateral axis, the head's lateral position, the pulse
+    // angle) are design_3d's, whose crash uses them in tests/oblique_cli.rs; design declares
+    // every other role.
+    let spatial = [
+        Role::ChestLateralAcceleration,
+        Role::HeadLateralPosition,
+        Role::PulseAngle,
+    ];
+    for role in Role::ALL.into_iter().filter(|r| !spatial.contains(r)) {
         let without = Box::leak(Box::new(Without::role(role)));
         let system = System::new(&*without);
         let info = system.info();
