@@ -246,17 +246,8 @@ fn body_output(
                     ),
                 );
             }
+            // Three different letters: what is left to check is that they are axes.
             let sequence = super::spatial::sequence(&s.v, &o.sequence, ro.referenced, field)?;
-            if sequence[0] == sequence[2] {
-                return refuse(
-                    given.referenced,
-                    "sequence",
-                    &format!(
-                        "'{}' repeats an axis: a body's angles turn about three different axes (xyz, yxz, zyx, ...)",
-                        given.value
-                    ),
-                );
-            }
             let step = sequence
                 .iter()
                 .position(|&a| a == axis)
