@@ -226,7 +226,7 @@ pub fn run(args: &Args) -> Result<Status, String> {
         &Report {
             title: format!(
                 "{} of the {} model",
-                title(crate::pulse_angle::degrees(&crash.system)),
+                title(crash.runs.first().and_then(|r| r.result.pulse_angle())),
                 crash.system.info().name
             ),
             animations: report::crash_animations(&crash.system, &cases),
@@ -315,13 +315,7 @@ pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Resul
             runs.push(run.map_err(|e| e.to_string())?);
         }
     }
-    let summary = stage(
-        out,
-        args,
-        &system,
-        &loaded,
-        &runs.iter().collect::<Vec<_>>(),
-    )?;
+    let summary = stage(out, args, &loaded, &runs.iter().collect::<Vec<_>>())?;
     Ok(Crash {
         system,
         runs,
@@ -334,7 +328,6 @@ pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Resul
 pub fn stage(
     out: &Outputs,
     args: &Args,
-    system: &System,
     loaded: &LoadedPulse,
     runs: &[&CrashRun],
 ) -> Result<String, String> {
@@ -353,7 +346,7 @@ pub fn stage(
         out.bytes(&format!("{name}_iso.zip"), &test)?;
     }
     write_figures(out, &loaded.pulse, runs)?;
-    summary(args, crate::pulse_angle::degrees(system), loaded, runs)
+    summary(args, loaded, runs)
 }
 
 /// The crash settings of `args`: the defaults with the chest travel asked for. Checks the
@@ -572,26 +565,22 @@ fn write_figures(out: &Outputs, pulse: &Pulse, cases: &[&CrashRun]) -> Result<()
     )
 }
 
-/// The summary's title: frontal, or oblique at the pulse's angle (degrees).
+/// The summary's title: frontal, or oblique at the pulse's angle (rad, shown in degrees).
 pub fn title(angle: Option<f64>) -> String {
-    match angle {
+    match angle.map(f64::to_degrees) {
         Some(a) if a != 0.0 => format!("Oblique crash ({a:+.1} deg)"),
         _ => "Frontal crash".to_owned(),
     }
 }
 
-fn summary(
-    args: &Args,
-    angle: Option<f64>,
-    loaded: &LoadedPulse,
-    cases: &[&CrashRun],
-) -> Result<String, String> {
+fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<String, String> {
+    let angle = cases.first().and_then(|c| c.result.pulse_angle());
     let path = &args.pulse;
     let pulse = &loaded.pulse;
     let mut s = String::new();
     let e = |e: std::fmt::Error| e.to_string();
     writeln!(s, "# {}\n", title(angle)).map_err(e)?;
-    if let Some(a) = angle {
+    if let Some(a) = angle.map(f64::to_degrees) {
         writeln!(s, "Pulse direction: {a:.1} deg from x (forward) towards y (left), the model's roles.pulse_angle: the occupant is thrown along (cos, sin, 0) of it.\n").map_err(e)?;
     }
     writeln!(

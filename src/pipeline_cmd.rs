@@ -136,7 +136,7 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     };
     let result = run_pipeline(&system, &pulse, &settings).map_err(|e| e.to_string())?;
     let cases = result.crashes.both();
-    let mut summary = crash_cmd::stage(out, crash, &system, &loaded, &cases)?;
+    let mut summary = crash_cmd::stage(out, crash, &loaded, &cases)?;
 
     let info = system.info();
     let model = result.model();

@@ -38,11 +38,3 @@ pub fn apply(
         .with_param(name, radians)
         .map_err(|e| format!("--pulse-angle {degrees}: {e}"))
 }
-
-/// The pulse's direction in degrees from x towards y, if the model declares it (role
-/// `pulse_angle`).
-pub fn degrees(system: &System) -> Option<f64> {
-    let info = system.info();
-    let index = roles::index(info, Role::PulseAngle, "the summary").ok()?;
-    Some(system.params()[index].to_degrees())
-}

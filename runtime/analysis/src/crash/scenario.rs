@@ -278,10 +278,10 @@ pub struct CrashResult {
     chest_position: usize,
     pelvis_height: usize,
     seat_forces: &'static [usize],
-    /// The pulse's direction from x towards y (rad): the parameter of role `pulse_angle`, 0
-    /// for a model without it. The field's direction is (cos, sin, 0) of it (checked when the
-    /// model is generated).
-    pulse_angle: f64,
+    /// The pulse's direction from x towards y (rad): the parameter of role `pulse_angle`,
+    /// `None` for a model without it. The field's direction is (cos, sin, 0) of it (checked
+    /// when the model is generated).
+    pulse_angle: Option<f64>,
     filter_constant: FilterConstant,
     /// The input of role `belt_force`.
     belt_input: usize,
@@ -422,7 +422,8 @@ pub(super) fn crash_from(
         pelvis_height,
         seat_forces,
         pulse_angle: roles::index(info, Role::PulseAngle, "the crash")
-            .map_or(0.0, |i| system.params()[i]),
+            .ok()
+            .map(|i| system.params()[i]),
         filter_constant: settings.filter_constant,
         belt_input: channels.belt_force,
         payout,
@@ -945,9 +946,10 @@ impl CrashResult {
         self.signal(1)
     }
 
-    /// The pulse's direction from x towards y (rad; 0 for a model without role `pulse_angle`):
-    /// the vehicle accelerates by -w (cos, sin, 0) of it.
-    pub fn pulse_angle(&self) -> f64 {
+    /// The pulse's direction from x towards y (rad; `None` for a model without role
+    /// `pulse_angle`, whose pulse is along its field's fixed direction): the vehicle accelerates
+    /// by -w (cos, sin, 0) of it.
+    pub fn pulse_angle(&self) -> Option<f64> {
         self.pulse_angle
     }
 

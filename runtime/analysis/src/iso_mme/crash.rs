@@ -33,7 +33,8 @@ pub fn crash_test(run: &CrashResult, test: &str, title: &str) -> crate::Result<V
     let excursion: Vec<f64> = chest.iter().map(|c| c - chest[0]).collect();
     // The vehicle accelerates by -w (cos a, sin a) in the model's axes: in SAE J211's (y to the
     // right), by -w cos a along X and +w sin a along Y.
-    let (sin, cos) = run.pulse_angle().sin_cos();
+    let angle = run.pulse_angle().unwrap_or(0.0);
+    let (sin, cos) = angle.sin_cos();
     let vehicle: Vec<f64> = run.pulse().iter().map(|w| -w * cos).collect();
     let lateral: Vec<f64> = run.pulse().iter().map(|w| w * sin).collect();
     let mut signals: Vec<(&str, Vec<f64>)> = vec![
@@ -48,7 +49,7 @@ pub fn crash_test(run: &CrashResult, test: &str, title: &str) -> crate::Result<V
         ("11SEBE0000B1DS00", run.payout_since_start()),
         ("10VEHCCG0000ACX0", vehicle),
     ];
-    if run.pulse_angle() != 0.0 {
+    if angle != 0.0 {
         signals.push(("10VEHCCG0000ACY0", lateral));
     }
     if let (Some(i), Some(y)) = (axes.lateral, &filtered.lateral) {
