@@ -15,6 +15,7 @@ pub mod heavy_top;
 pub mod neck_bushing;
 pub mod ontwerp;
 pub mod reference;
+pub mod reference_3d;
 pub mod rolling_ball;
 pub mod rolling_disc;
 pub mod sensitivity_probe;
@@ -44,6 +45,7 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &neck_bushing::NeckBushing,
     &ontwerp::Ontwerp,
     &reference::Reference,
+    &reference_3d::Reference3d,
     &rolling_ball::RollingBall,
     &rolling_disc::RollingDisc,
     &sensitivity_probe::SensitivityProbe,

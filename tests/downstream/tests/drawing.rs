@@ -258,7 +258,14 @@ fn the_spatial_models_drawings_are_rigid_and_jointed() {
                     assert_eq!(at(&g, p.name), at(&g0, p.name), "{} stays", p.name);
                 }
                 if let Some(joint) = p.name.strip_suffix(".parent") {
-                    if (info.name, joint) != ("spatial_slider_arm", "slide") {
+                    // A prismatic joint between bodies moves its child's point along the
+                    // axis: the slides are apart by their coordinate.
+                    let slides = [
+                        ("spatial_slider_arm", "slide"),
+                        ("reference_3d", "chest"),
+                        ("reference_3d", "shoulder_slide"),
+                    ];
+                    if !slides.contains(&(info.name, joint)) {
                         let (a, b) = (at(&g, p.name), at(&g, &format!("{joint}.child")));
                         let apart = (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
                         assert!(
@@ -300,8 +307,11 @@ fn the_spatial_models_drawings_are_rigid_and_jointed() {
                         [p("a_body"), p("b_body"), p("c_body")]
                     )
                 }
-                // design.yaml's circles of radius r seen from the side, b wide.
-                ("design_3d", occupant_generated::DrawnShape::Ellipsoid { a, b, c: cc }) => {
+                // design.yaml's and reference.yaml's circles of radius r seen from the side, b wide.
+                (
+                    "design_3d" | "reference_3d",
+                    occupant_generated::DrawnShape::Ellipsoid { a, b, c: cc },
+                ) => {
                     assert!(
                         g0[a] == g0[cc] && g0[b] > g0[a] && g0[a] > 0.0,
                         "{:?}",

@@ -186,7 +186,7 @@ fn out_of_reach(model_name: &str) -> &'static [(&'static str, &'static str)] {
         }
         "ontwerp" => &[("F_knie", "the bolster is 6 cm ahead of the kneecaps at q0")],
         // reference_forward_excursion reaches it.
-        "reference" => &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")],
+        "reference" | "reference_3d" => &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")],
         _ => &[],
     }
 }
@@ -300,6 +300,7 @@ jacobian_tests!(
     neck_bushing,
     ontwerp,
     reference,
+    reference_3d,
     rolling_ball,
     rolling_disc,
     sensitivity_probe,

@@ -282,6 +282,51 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
+        // reference_3d.yaml: reference's posture and ranges (the same contacts and elastic spans
+        // switch on either side), with the lateral freedoms as small as the others and the belt
+        // across the shoulder moving a few millimetres.
+        "reference_3d" => {
+            let ranges = [
+                (-0.01, 0.01, 0.05),   // x_pelvis (m, m/s)
+                (-0.01, 0.01, 0.05),   // y_pelvis
+                (-0.01, 0.005, 0.05),  // z_pelvis
+                (-0.03, 0.03, 0.2),    // pitch_pelvis (rad, rad/s)
+                (-0.03, 0.03, 0.2),    // roll_pelvis
+                (-0.03, 0.03, 0.2),    // yaw_pelvis
+                (-0.03, 0.03, 0.2),    // lumbar_flexion
+                (-0.03, 0.03, 0.2),    // lumbar_bending
+                (-0.03, 0.03, 0.2),    // lumbar_twist
+                (-0.03, 0.03, 0.2),    // thoracic_lower
+                (-0.03, 0.03, 0.2),    // thoracic_upper
+                (-0.005, 0.005, 0.05), // chest_deflection (m, m/s)
+                (-0.005, 0.005, 0.05), // shoulder_belt_y
+                (-0.05, 0.05, 0.5),    // neck_flexion
+                (-0.05, 0.05, 0.5),    // neck_bending
+                (-0.05, 0.05, 0.5),    // neck_twist
+                (-0.05, 0.05, 0.5),    // neck_upper
+                (-0.05, 0.05, 0.5),    // shoulder
+                (-0.05, 0.05, 0.5),    // elbow
+                (-0.05, 0.05, 0.5),    // wrist
+                (-0.02, 0.02, 0.2),    // hip
+                (-0.03, 0.03, 0.2),    // knee
+                (-0.03, 0.03, 0.2),    // ankle
+                (-0.01, 0.01, 0.05),   // belt_payout (m, m/s)
+                (-0.01, 0.01, 0.05),   // slip_dring
+                (-0.01, 0.01, 0.05),   // slip_buckle
+            ];
+            s.set(info.name, &ranges);
+            // The slip rates away from 0, as for reference.
+            for name in ["slip_dring", "slip_buckle"] {
+                let i = info
+                    .coordinates
+                    .iter()
+                    .position(|c| c.name == name)
+                    .unwrap();
+                s.qd_min[i] = 1e-3;
+            }
+            s.u_lo = 0.0;
+            s.u_hi = 200.0;
+        }
         _ => {}
     }
     s
@@ -558,7 +603,7 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
             "F_hiel",
             "F_teen",
         ],
-        "reference" => &[
+        "reference" | "reference_3d" => &[
             // The belt's spans, each elastic: retractor to D-ring, D-ring to buckle, buckle to
             // anchor.
             "F_retractor",
@@ -734,7 +779,7 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
         // A spatial belt's wrap angle is unsigned (the angle between its segments'
         // directions): it has no side to switch, only the straight and the folded belt, which
         // random states do not meet.
-        "belt_3d" | "belt_3d_spans" | "design_3d" => None,
+        "belt_3d" | "belt_3d_spans" | "design_3d" | "reference_3d" => None,
         other => panic!("model {other} is not classified in belt_path"),
     }
 }
@@ -775,6 +820,10 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
         | "belt_3d"
         | "belt_3d_spans"
         | "design_3d" => Vec::new(),
+        // reference_3d.yaml's characteristics are reference.yaml's, but no oracle of its 3D
+        // geometry gives their pieces: a state within the difference step (1e-6) of a
+        // breakpoint (about 1e-4 of the states per contact) would fail the check, not pass it.
+        "reference_3d" => Vec::new(),
         other => panic!("model {other} is not classified in characteristic_segments"),
     }
 }
