@@ -13,6 +13,7 @@ use occupant_runtime::linear::{design_estimator, Drift, EstimatorDesign, NoiseWe
 use occupant_runtime::{System, Workspace};
 
 use crate::at_rest::linearize_at_rest;
+use crate::cross_model::{Bridge, BridgedObserver};
 use crate::crash::{
     check_validity, run_crash, run_sampled_crash, settle, to_g, ActuatorLimits, ActuatorUsage,
     ClosedLoopError, CrashResult, CrashSettings, Feedback, Pulse, Restraint, SampledController,
@@ -214,7 +215,17 @@ pub fn run_case(
         Reading::Lti | Reading::Ekf => {}
     }
     let settling = settle(plant, settings)?;
-    let x_true = settling.state();
+    // The observer's model's own settled state when it is not the plant's model (the car knows
+    // its model, not the occupant), and a bridge to the plant's inputs and measurements.
+    let other_model = system.info().name != plant.info().name;
+    let (x_true, bridge) = if other_model {
+        let own = settle(system, settings)?;
+        let bridge = Bridge::new(plant, &settling, system, &own)
+            .map_err(ClosedLoopError::MissingRole)?;
+        (own.state(), Some(bridge))
+    } else {
+        (settling.state(), None)
+    };
     let x0 = initial_estimate(&x_true, &design.model.x_star, estimation);
     let mut lti;
     let mut ekf;
@@ -225,12 +236,22 @@ pub fn run_case(
         ekf = ekf_observer(system, design, x0, &x_true, estimation);
         &mut ekf
     };
+    let mut bridged;
+    let (observer, measured): (&mut dyn Observer, &[usize]) = match &bridge {
+        Some(bridge) => {
+            bridged = BridgedObserver::new(observer, bridge);
+            (&mut bridged, &bridge.measured)
+        }
+        None => (observer, &design.model.channels.y),
+    };
     let mut controller = SampledController {
         rate: 1.0 / design.sampled.step,
         feedback: Feedback::Estimate {
             observer,
-            measured: &design.model.channels.y,
+            measured,
             noise: SensorNoise::new(estimation),
+            outputs: system.info().ny(),
+            chest: design.model.channels.z[0],
         },
     };
     run_sampled_crash(

@@ -154,6 +154,7 @@
 
 pub mod at_rest;
 pub mod crash;
+pub mod cross_model;
 mod error;
 pub mod estimate_in_loop;
 pub mod estimation;

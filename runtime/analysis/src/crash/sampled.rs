@@ -39,11 +39,15 @@ pub enum Feedback<'o> {
     /// The model's true chest deceleration at each sample: the ideal loop.
     Truth,
     /// The estimate of `observer`, which measures the model outputs `measured` (indices of the
-    /// plant's outputs; the belt displacement) with `noise`.
+    /// plant's outputs; the belt displacement) with `noise`, and estimates the `outputs`
+    /// outputs of its model, of which `chest` is the chest's forward acceleration (the
+    /// plant's own count and index when the observer is of the plant's model).
     Estimate {
         observer: &'o mut dyn Observer,
         measured: &'o [usize],
         noise: SensorNoise,
+        outputs: usize,
+        chest: usize,
     },
 }
 
@@ -116,12 +120,12 @@ pub(super) fn run(
     let (restraint, layout, channels) = (ode.restraint(), ode.layout(), ode.channels());
     let lock = ode.lock_position();
     let info = recorder.result.info();
-    let chest = channels.chest_forward_acceleration;
-    let mut estimate = vec![0.0; info.ny()];
     let mut held = vec![0.0; info.nu()];
-    let mut y = match &controller.feedback {
-        Feedback::Truth => Vec::new(),
-        Feedback::Estimate { measured, .. } => vec![0.0; measured.len()],
+    let (mut y, mut estimate) = match &controller.feedback {
+        Feedback::Truth => (Vec::new(), Vec::new()),
+        Feedback::Estimate {
+            measured, outputs, ..
+        } => (vec![0.0; measured.len()], vec![0.0; *outputs]),
     };
     let samples = (times.len() - 1) * per_output;
     // Sample k: the output time it follows plus whole periods, so that the output times are hit
@@ -145,12 +149,14 @@ pub(super) fn run(
                 observer,
                 measured,
                 noise,
+                chest,
+                ..
             } => {
                 noise.measure(recorder.probe.outputs(), measured, &mut y);
                 observer
                     .estimate(t, recorder.probe.inputs(), &mut estimate)
                     .map_err(|error| ClosedLoopError::Estimator { t, error })?;
-                -estimate[chest]
+                -estimate[*chest]
             }
         };
         if !reading.is_finite() {
