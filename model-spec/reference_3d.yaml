@@ -429,5 +429,6 @@ roles:
   pelvis_vertical_acceleration: a_pelvis_z
   head_lateral_position: head_y
   pulse_angle: pulse_angle
+  shoulder_belt: shoulder_belt_y
   seat_forces: [F_seat, F_seat_thighs]
   occupant: [pelvis, abdomen, thorax_lower, thorax_upper, sternum, neck, head, upper_arms, forearms, hands, thighs, shanks, feet]

@@ -8,7 +8,7 @@ use crate::output_dir::Outputs;
 
 use occupant_analysis::crash::{
     condition, to_g, ActuatorLimits, CrashResult, CrashSettings, FilterConstant, OffsetRemoval,
-    Pulse, PulseFilter, PulseShape, PulseSign, RecordOptions, RecordReport, Validity,
+    Pulse, PulseFilter, PulseShape, PulseSign, RecordOptions, RecordReport, ShoulderBelt, Validity,
     ValidityLimits, BUNDLED_DEFAULT_PATH,
 };
 use occupant_analysis::estimate_in_loop::{EstimatorOptions, LoopCase, Reading};
@@ -667,6 +667,9 @@ fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<Str
         if let Some((y, t)) = case.result.head_lateral_excursion() {
             writeln!(s, "\n{}: head lateral excursion {y:+.3} m at {:.1} ms (the largest sideways move of roles.head_lateral_position from its start, to the left positive).", case.name, 1e3 * t).map_err(e)?;
         }
+        if let Some(belt) = case.result.shoulder_belt() {
+            writeln!(s, "\n{}: {}", case.name, shoulder_belt_line(&belt)).map_err(e)?;
+        }
     }
     if cases.iter().any(|case| case.name == "controlled") {
         writeln!(s, "\nControlled: {}.", args.controlled_case().label()).map_err(e)?;
@@ -793,5 +796,22 @@ pub fn actuator_line(name: &str, run: &CrashResult) -> String {
         of(rate),
         usage.peak_stroke,
         of(stroke),
+    )
+}
+
+/// Where the belt lay across the shoulder (role `shoulder_belt`), and whether it stayed on it.
+pub fn shoulder_belt_line(belt: &ShoulderBelt) -> String {
+    let [lo, hi] = belt.shoulder;
+    let verdict = match belt.off {
+        None => "stays on the shoulder".to_owned(),
+        Some(t) => format!(
+            "slips off the shoulder at {:.1} ms (past {:+.3} m; from there the model, whose belt still crosses the shoulder, does not follow the occupant)",
+            1e3 * t,
+            if belt.most > hi { hi } else { lo }
+        ),
+    };
+    format!(
+        "belt across the shoulder (roles.shoulder_belt) from {:+.3} to {:+.3} m, the shoulder from {lo:+.3} to {hi:+.3} m: {verdict}.",
+        belt.least, belt.most
     )
 }

@@ -18,6 +18,7 @@ mod fit_cmd;
 mod fmu_cmd;
 mod linear_export;
 mod linearize_cmd;
+mod oblique_cmd;
 mod option_check;
 mod output_dir;
 mod parameter_file;
@@ -73,6 +74,9 @@ enum Command {
     Fit(fit_cmd::Args),
     /// The fitted design model against the reference on other pulses and occupant sizes.
     Robustness(robustness_cmd::Args),
+    /// The planar and the spatial design models' estimators and controllers in the spatial
+    /// reference model's crash at several pulse angles.
+    Oblique(oblique_cmd::Args),
     /// The model as an FMI 3.0 FMU, Model Exchange and Co-Simulation (modelDescription.xml and
     /// the library).
     Fmu(fmu_cmd::Args),
@@ -116,6 +120,7 @@ fn main() -> ExitCode {
         Command::Sensitivity(args) => sensitivity_cmd::run(&args),
         Command::Fit(args) => fit_cmd::run(&args),
         Command::Robustness(args) => robustness_cmd::run(&args),
+        Command::Oblique(args) => oblique_cmd::run(&args),
         Command::Generate { specs, out, check } => valid(generate(specs, &out, check)),
         Command::Simulate(args) => valid(simulate_cmd::run(&args)),
         Command::Fmu(args) => valid(fmu_cmd::run(&args)),

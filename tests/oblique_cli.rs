@@ -220,3 +220,142 @@ fn the_pulse_angle_is_refused_where_it_cannot_apply() {
     );
     assert!(!out.exists(), "a refused run wrote {out:?}");
 }
+
+/// One row of `oblique.csv`: its cells by column name.
+fn oblique_rows(path: &Path) -> Vec<std::collections::HashMap<String, String>> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    lines
+        .map(|l| {
+            header
+                .iter()
+                .zip(l.split(','))
+                .map(|(h, v)| (h.to_string(), v.to_owned()))
+                .collect()
+        })
+        .collect()
+}
+
+/// The comparison on the spatial reference model (`occupant oblique`): its ideal loop without
+/// limits is the `crash` command's controlled run at the same angle (the same loop, to the
+/// printed digits), the ideal loop's estimate error is zero and the planar estimator's is not
+/// (the models differ), the belt slips off the far side of the shoulder range at 30 deg and
+/// stays on it at 0 deg, and the flagged runs exit 3 unless allowed.
+#[test]
+fn the_oblique_comparison_runs_the_planar_estimator_in_the_spatial_reference() {
+    let out = scratch("oblique_comparison").join("out");
+    let args = ["oblique", "--angles", "0,30", "--models", "design"];
+    let run = occupant_into(&args, &out);
+    assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
+    let rows = oblique_rows(&out.join("oblique.csv"));
+    assert_eq!(
+        rows.len(),
+        2 * 2 * 3,
+        "angles x actuators x (ideal, LTI, EKF)"
+    );
+    let row = |angle: &str, reads: &str, actuator: &str| {
+        rows.iter()
+            .find(|r| {
+                r["angle [deg]"] == angle
+                    && r["controller reads"] == reads
+                    && r["actuator"] == actuator
+            })
+            .unwrap_or_else(|| panic!("no row {angle} {reads} {actuator}"))
+    };
+    let number = |r: &std::collections::HashMap<String, String>, c: &str| -> f64 {
+        r[c].parse().unwrap_or_else(|_| panic!("{c}: {:?}", r[c]))
+    };
+    for angle in ["0", "30"] {
+        let ideal = row(angle, "ideal (true a_chest)", "no limits");
+        assert_eq!(number(ideal, "estimation error [%]"), 0.0);
+        // The same loop as `crash --model reference_3d`'s controlled run.
+        let [_, controlled] = crash(
+            &format!("oblique_comparison_crash_{angle}"),
+            "reference_3d",
+            &["--pulse-angle", angle],
+        );
+        let peak = controlled.peak("chest_resultant_cfc180") / 9.80665;
+        println!(
+            "{angle} deg: ideal loop {} g, crash {peak:.2} g",
+            ideal["peak a_chest [g]"]
+        );
+        assert!(
+            (number(ideal, "peak a_chest [g]") - peak).abs() < 0.006,
+            "{peak}"
+        );
+        let ekf = row(angle, "EKF estimate of design", "car actuator");
+        let error = number(ekf, "estimation error [%]");
+        println!("{angle} deg: the planar EKF's error on the reference {error} %");
+        assert!(error > 5.0 && error < 60.0, "{error}");
+    }
+    assert_eq!(
+        row("0", "ideal (true a_chest)", "car actuator")["off the shoulder at [ms]"],
+        ""
+    );
+    let far = row("30", "ideal (true a_chest)", "car actuator");
+    assert!(!far["off the shoulder at [ms]"].is_empty(), "{far:?}");
+    assert_eq!(far["flagged"], "yes");
+    assert!(out.join("fig_oblique.svg").exists());
+    let allowed = occupant_into(&[&args[..], &["--allow-invalid"]].concat(), &out);
+    assert!(allowed.status.success(), "{}", stderr(&allowed));
+}
+
+/// The comparison needs a reference with a pulse angle and angles within its bounds; a
+/// refused run writes nothing.
+#[test]
+fn the_oblique_comparison_is_refused_where_it_cannot_apply() {
+    let out = scratch("oblique_comparison_refused").join("out");
+    refused(
+        &occupant_into(&["oblique", "--reference-model", "reference"], &out),
+        &[
+            "--angles 0",
+            "model reference",
+            "declares no roles.pulse_angle",
+        ],
+    );
+    refused(
+        &occupant_into(&["oblique", "--angles", "0,40"], &out),
+        &["--angles 40", "outside the bounds"],
+    );
+    refused(
+        &occupant_into(&["oblique", "--models", "no_such_model"], &out),
+        &["unknown model 'no_such_model'"],
+    );
+    assert!(!out.exists(), "a refused run wrote {out:?}");
+}
+
+/// The spatial reference's belt lies across the shoulder (roles.shoulder_belt): the crash's
+/// summary says where and whether it stayed on, as its exported coordinate shows.
+#[test]
+fn the_crash_says_whether_the_belt_stays_on_the_shoulder() {
+    let out = scratch("oblique_shoulder").join("out");
+    let run = occupant_into(
+        &[
+            "crash",
+            "--model",
+            "reference_3d",
+            "--pulse-angle",
+            "30",
+            "--allow-invalid",
+        ],
+        &out,
+    );
+    assert!(run.status.success(), "{}", stderr(&run));
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    let uncontrolled = Run::read(&out.join("uncontrolled.csv"));
+    let s = uncontrolled.column("shoulder_belt_y");
+    let least = s.iter().copied().fold(f64::INFINITY, f64::min);
+    let line = summary
+        .lines()
+        .find(|l| l.starts_with("uncontrolled: belt across the shoulder"))
+        .unwrap_or_else(|| panic!("no shoulder line in {summary}"));
+    println!("{line}");
+    assert!(line.contains(&format!("from {least:+.3}")), "{least}");
+    // The torso is thrown towards the D-ring and the belt slides towards the neck, past the
+    // shoulder's inner end (-0.04 m).
+    assert!(
+        least < -0.04 && line.contains("slips off the shoulder"),
+        "{line}"
+    );
+}

@@ -833,6 +833,21 @@ fn roles_name_existing_items_of_the_right_kind() {
         "roles.belt_payout",
         &["is a rotation"],
     );
+    let t = with_roles("  shoulder_belt: phi\n");
+    rejects(
+        &t,
+        at(&t, "shoulder_belt: phi", "phi"),
+        "roles.shoulder_belt",
+        &["coordinate 'phi' is a rotation"],
+    );
+    // The belt across the shoulder needs the shoulder's extent: its coordinate's range.
+    let t = with_roles("  shoulder_belt: x_cart\n");
+    rejects(
+        &t,
+        at(&t, "shoulder_belt: x_cart", "x_cart"),
+        "roles.shoulder_belt",
+        &["coordinate 'x_cart' declares no range"],
+    );
     let t = with_roles("  belt_payout: x_carts\n");
     rejects(
         &t,

@@ -494,6 +494,10 @@ pub struct Roles {
     /// Into [`ModelInfo::parameters`] (rad): the angle of the crash pulse's direction from x
     /// towards y, which the field's direction is written in.
     pub pulse_angle: Option<usize>,
+    /// Into [`ModelInfo::coordinates`] (a translation, m): where the diagonal belt lies across
+    /// the shoulder; its declared range is the shoulder's extent, beyond which the webbing has
+    /// slipped off.
+    pub shoulder_belt: Option<usize>,
     /// Into [`ModelInfo::outputs`]: the seat-cushion contact forces, N.
     pub seat_forces: Option<&'static [usize]>,
     /// The occupant's bodies, by what scales with the occupant's size.
@@ -519,6 +523,7 @@ impl Roles {
         pelvis_vertical_acceleration: None,
         head_lateral_position: None,
         pulse_angle: None,
+        shoulder_belt: None,
         seat_forces: None,
         occupant: None,
     };

@@ -620,6 +620,7 @@ fn roles(spec: &Spec) -> TokenStream {
     let coordinate = |i: usize| index("coordinate", &spec.coordinates[i].name);
     let [belt_force, crash_pulse] = [&r.belt_force, &r.crash_pulse].map(|i| some(i, &input));
     let belt_payout = some(&r.belt_payout, &coordinate);
+    let shoulder_belt = some(&r.shoulder_belt, &coordinate);
     let pulse_angle = some(&r.pulse_angle, &|i| {
         index("parameter", &spec.parameters[i].name)
     });
@@ -690,6 +691,7 @@ fn roles(spec: &Spec) -> TokenStream {
         pelvis_vertical_acceleration: #pelvis_vertical_acceleration,
         head_lateral_position: #head_lateral_position,
         pulse_angle: #pulse_angle,
+        shoulder_belt: #shoulder_belt,
         seat_forces: #seat_forces,
         occupant: #occupant,
     })

@@ -248,6 +248,13 @@ fn output(spec: &Spec, i: usize) -> String {
                         .to_owned(),
                 );
             }
+            if spec.roles.shoulder_belt == Some(*c) {
+                let [lo, hi] = spec.coordinates[*c].range;
+                parts.push(format!(
+                    "the belt across the shoulder (roles.shoulder_belt): on the shoulder from \
+                     {lo} to {hi} m, off it beyond"
+                ));
+            }
         }
         OutputKind::Angle { body, angle } => {
             let name = &spec.bodies[*body].name;

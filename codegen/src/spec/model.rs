@@ -103,6 +103,10 @@ pub struct Roles {
     /// Index into [`Spec::parameters`] (rad): the angle of the crash pulse's direction from x
     /// towards y, which the field's direction is written in (an oblique crash).
     pub pulse_angle: Option<usize>,
+    /// Index into [`Spec::coordinates`] (a translation with a declared range): where the
+    /// diagonal belt lies across the shoulder (m); its range is the shoulder's extent, beyond
+    /// which the webbing has slipped off.
+    pub shoulder_belt: Option<usize>,
     /// The seat-cushion contact forces (N), summed by the plausibility check.
     pub seat_forces: Option<Vec<usize>>,
     /// Indices into [`Spec::bodies`]: the occupant's bodies, whose masses and inertias an

@@ -174,6 +174,7 @@ pub struct RawRoles {
     pub pelvis_vertical_acceleration: Option<Name>,
     pub head_lateral_position: Option<Name>,
     pub pulse_angle: Option<Name>,
+    pub shoulder_belt: Option<Name>,
     pub seat_forces: Option<Spanned<Vec<Name>>>,
     pub occupant: Option<Spanned<Vec<Name>>>,
 }

@@ -806,6 +806,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_vertical_acceleration: Some(output::a_pelvis_z),
         head_lateral_position: None,
         pulse_angle: None,
+        shoulder_belt: None,
         seat_forces: Some(&[output::F_seat, output::F_seat_thighs]),
         occupant: Some(crate::Occupant {
             bodies: &[

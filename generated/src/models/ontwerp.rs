@@ -806,6 +806,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_vertical_acceleration: Some(output::a_bekken_z),
         head_lateral_position: None,
         pulse_angle: None,
+        shoulder_belt: None,
         seat_forces: Some(&[output::F_zitting, output::F_zitting_dijen]),
         occupant: Some(crate::Occupant {
             bodies: &[

@@ -206,6 +206,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         pelvis_vertical_acceleration: None,
         head_lateral_position: None,
         pulse_angle: None,
+        shoulder_belt: None,
         seat_forces: None,
         occupant: None,
     },

@@ -13,12 +13,12 @@ use occupant_runtime::linear::{design_estimator, Drift, EstimatorDesign, NoiseWe
 use occupant_runtime::{System, Workspace};
 
 use crate::at_rest::linearize_at_rest;
-use crate::cross_model::{Bridge, BridgedObserver};
 use crate::crash::{
     check_validity, run_crash, run_sampled_crash, settle, to_g, ActuatorLimits, ActuatorUsage,
     ClosedLoopError, CrashResult, CrashSettings, Feedback, Pulse, Restraint, SampledController,
     Validity, ValidityLimits, TRACKING_START, TYPICAL_LOAD_LIMIT,
 };
+use crate::cross_model::{Bridge, BridgedObserver};
 use crate::estimation::{
     ekf_observer, initial_estimate, EstimationSettings, LtiObserver, Observer, SensorNoise,
 };
@@ -220,8 +220,8 @@ pub fn run_case(
     let other_model = system.info().name != plant.info().name;
     let (x_true, bridge) = if other_model {
         let own = settle(system, settings)?;
-        let bridge = Bridge::new(plant, &settling, system, &own)
-            .map_err(ClosedLoopError::MissingRole)?;
+        let bridge =
+            Bridge::new(plant, &settling, system, &own).map_err(ClosedLoopError::MissingRole)?;
         (own.state(), Some(bridge))
     } else {
         (settling.state(), None)

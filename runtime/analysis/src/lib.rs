@@ -160,6 +160,7 @@ pub mod estimate_in_loop;
 pub mod estimation;
 pub mod identification;
 pub mod iso_mme;
+pub mod oblique;
 pub mod pipeline;
 pub mod rating;
 pub mod roles;

@@ -26,13 +26,14 @@ pub enum Role {
     PelvisVerticalAcceleration,
     HeadLateralPosition,
     PulseAngle,
+    ShoulderBelt,
     SeatForces,
     Occupant,
 }
 
 impl Role {
     /// Every role, in the order of the spec README's table.
-    pub const ALL: [Role; 18] = [
+    pub const ALL: [Role; 19] = [
         Role::BeltForce,
         Role::CrashPulse,
         Role::BeltPayout,
@@ -49,6 +50,7 @@ impl Role {
         Role::PelvisVerticalAcceleration,
         Role::HeadLateralPosition,
         Role::PulseAngle,
+        Role::ShoulderBelt,
         Role::SeatForces,
         Role::Occupant,
     ];
@@ -72,6 +74,7 @@ impl Role {
             Role::PelvisVerticalAcceleration => "pelvis_vertical_acceleration",
             Role::HeadLateralPosition => "head_lateral_position",
             Role::PulseAngle => "pulse_angle",
+            Role::ShoulderBelt => "shoulder_belt",
             Role::SeatForces => "seat_forces",
             Role::Occupant => "occupant",
         }
@@ -96,6 +99,9 @@ impl Role {
             Role::PelvisVerticalAcceleration => "the output of the pelvis's vertical acceleration",
             Role::HeadLateralPosition => "the output of the head's lateral position",
             Role::PulseAngle => "the parameter of the crash pulse's direction, rad",
+            Role::ShoulderBelt => {
+                "the coordinate of the belt's position across the shoulder, its range the shoulder's"
+            }
             Role::SeatForces => "the outputs of the seat-cushion forces",
             Role::Occupant => "the occupant's bodies",
         }
@@ -176,6 +182,7 @@ pub fn index(info: &ModelInfo, role: Role, analysis: &'static str) -> Result<usi
         Role::PelvisVerticalAcceleration => r.pelvis_vertical_acceleration,
         Role::HeadLateralPosition => r.head_lateral_position,
         Role::PulseAngle => r.pulse_angle,
+        Role::ShoulderBelt => r.shoulder_belt,
         Role::SeatForces | Role::Occupant => None,
     };
     found.ok_or_else(|| missing(info, role, analysis))

@@ -125,8 +125,7 @@ fn an_estimator_that_knows_the_true_state_reproduces_the_ideal_sampled_loop_exac
             measured: &measured,
             noise: SensorNoise::new(&EstimationSettings::default()),
             outputs: system.info().ny(),
-            chest: roles::index(system.info(), roles::Role::ChestAcceleration, "the test")
-                .unwrap(),
+            chest: roles::index(system.info(), roles::Role::ChestAcceleration, "the test").unwrap(),
         },
     };
     let settling = settle(&system, &settings).unwrap();

@@ -220,6 +220,7 @@ impl Without {
             Role::PelvisVerticalAcceleration => r.pelvis_vertical_acceleration = None,
             Role::ChestLateralAcceleration => r.chest_lateral_acceleration = None,
             Role::HeadLateralPosition => r.head_lateral_position = None,
+            Role::ShoulderBelt => r.shoulder_belt = None,
             Role::PulseAngle => r.pulse_angle = None,
             Role::SeatForces => r.seat_forces = None,
             Role::Occupant => r.occupant = None,
@@ -311,12 +312,13 @@ fn each_analysis_refuses_a_model_without_a_role_it_needs() {
         Role::SeatForces,
     ];
     // The spatial roles (the chest's lateral axis, the head's lateral position, the pulse
-    // angle) are design_3d's, whose crash uses them in tests/oblique_cli.rs; design declares
-    // every other role.
+    // angle, the belt across the shoulder) are design_3d's and reference_3d's, whose crashes
+    // use them in tests/oblique_cli.rs; design declares every other role.
     let spatial = [
         Role::ChestLateralAcceleration,
         Role::HeadLateralPosition,
         Role::PulseAngle,
+        Role::ShoulderBelt,
     ];
     for role in Role::ALL.into_iter().filter(|r| !spatial.contains(r)) {
         let without = Box::leak(Box::new(Without::role(role)));

@@ -186,7 +186,9 @@ fn out_of_reach(model_name: &str) -> &'static [(&'static str, &'static str)] {
         }
         "ontwerp" => &[("F_knie", "the bolster is 6 cm ahead of the kneecaps at q0")],
         // reference_forward_excursion reaches it.
-        "reference" | "reference_3d" => &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")],
+        "reference" | "reference_3d" => {
+            &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")]
+        }
         _ => &[],
     }
 }

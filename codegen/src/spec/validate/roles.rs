@@ -66,6 +66,11 @@ impl Resolved<'_> {
                 .as_ref()
                 .map(|n| self.pulse_angle(n))
                 .transpose()?,
+            shoulder_belt: raw
+                .shoulder_belt
+                .as_ref()
+                .map(|n| self.shoulder_belt(n))
+                .transpose()?,
             seat_forces: self.role_list(&raw.seat_forces, "seat_forces", &|n, role| {
                 self.role_output(n, role, "N")
             })?,
@@ -110,6 +115,23 @@ impl Resolved<'_> {
             return Err(self.v.err(name.referenced, field, message));
         }
         Ok(i)
+    }
+
+    /// The belt across the shoulder: a translation coordinate with a declared range (the
+    /// shoulder's extent).
+    fn shoulder_belt(&self, name: &raw::Name) -> Result<usize> {
+        let field = "roles.shoulder_belt";
+        let i = self.coordinate_index(name, field)?;
+        let c = &self.spec.coordinates[i];
+        let message = if c.kind != CoordinateKind::Translation {
+            "is a rotation; the belt's position across the shoulder is a translation (m)"
+        } else if !c.range.iter().all(|v| v.is_finite()) {
+            "declares no range; the range is where the webbing lies on the shoulder (declare it on its joint)"
+        } else {
+            return Ok(i);
+        };
+        let message = format!("coordinate '{}' {message}", name.value);
+        Err(self.v.err(name.referenced, field, message))
     }
 
     /// The pulse angle: a parameter in rad, the field's direction `[cos, sin, 0]` of it.

@@ -62,7 +62,7 @@ pub use restraint::{Restraint, LOCKED_DAMPING, LOCKED_STIFFNESS, PAPER_GAIN, TYP
 pub use sampled::{run_sampled_crash, Feedback, SampledController, DEFAULT_SAMPLE_RATE};
 pub use scenario::{
     crash_times, default_integrator, run_crash, settle, settle_from, CrashResult, CrashSettings,
-    MinForce, SeatCheck, Settling, DEFAULT_OUTPUT_INTERVAL, DEFAULT_SETTLE_DRAG,
+    MinForce, SeatCheck, Settling, ShoulderBelt, DEFAULT_OUTPUT_INTERVAL, DEFAULT_SETTLE_DRAG,
     DEFAULT_SETTLE_DURATION, DIVERGENCE_ROTATION, DIVERGENCE_SPEED, DIVERGENCE_TRANSLATION,
     EQUILIBRIUM_TOLERANCE, TRACKING_START,
 };

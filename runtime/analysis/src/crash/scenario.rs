@@ -222,6 +222,21 @@ impl Settling {
     }
 }
 
+/// Where the diagonal belt lay across the shoulder over a run (m, along the coordinate of role
+/// `shoulder_belt`, positive as its joint's axis), against the shoulder's extent (the
+/// coordinate's declared range).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShoulderBelt {
+    /// The smallest and largest position (m).
+    pub least: f64,
+    pub most: f64,
+    /// The shoulder's extent `[min, max]` (m).
+    pub shoulder: [f64; 2],
+    /// When the belt first left the shoulder (s), if it did: from there the model, whose belt
+    /// still runs across the shoulder, no longer follows the occupant.
+    pub off: Option<f64>,
+}
+
 /// Whether the pelvis stayed on the seat during the crash.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeatCheck {
@@ -1189,6 +1204,28 @@ impl CrashResult {
         let y0 = *y.first()?;
         let k = (0..y.len()).max_by(|&a, &b| (y[a] - y0).abs().total_cmp(&(y[b] - y0).abs()))?;
         Some((y[k] - y0, self.time[k]))
+    }
+
+    /// Where the diagonal belt lay across the shoulder, for a model that declares it (role
+    /// `shoulder_belt`); see [`ShoulderBelt`].
+    pub fn shoulder_belt(&self) -> Option<ShoulderBelt> {
+        let i = roles::index(self.info, Role::ShoulderBelt, "the crash").ok()?;
+        let shoulder = self.info.coordinates[i].range;
+        let mut belt = ShoulderBelt {
+            least: f64::INFINITY,
+            most: f64::NEG_INFINITY,
+            shoulder,
+            off: None,
+        };
+        for k in 0..self.len() {
+            let s = self.q(k)[i];
+            belt.least = belt.least.min(s);
+            belt.most = belt.most.max(s);
+            if belt.off.is_none() && !(shoulder[0]..=shoulder[1]).contains(&s) {
+                belt.off = Some(self.time[k]);
+            }
+        }
+        Some(belt)
     }
 
     /// Whether the pelvis stayed on the seat; see [`SeatCheck`].
