@@ -87,6 +87,19 @@ impl Sampling {
             (self.q_lo[i], self.q_hi[i], self.qd_r[i]) = (lo, hi, v);
         }
     }
+
+    /// Keeps the rates of the slip coordinates `names` at least 1e-3 m/s from zero (see the
+    /// reference model's sampling for why).
+    fn slip_rates_off_zero(&mut self, info: &ModelInfo, names: &[&str]) {
+        for name in names {
+            let i = info
+                .coordinates
+                .iter()
+                .position(|c| c.name == *name)
+                .unwrap_or_else(|| panic!("{}: no coordinate {name}", info.name));
+            self.qd_min[i] = 1e-3;
+        }
+    }
 }
 
 /// The design model's sampling ranges (q_lo, q_hi, qd_r) per coordinate, in its order (see
@@ -241,14 +254,7 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             // derivative, does not shrink with v; relative to the gradient it is about
             // h^2 beta_j phi_j / (4 eps v), over 1e-6 for v < 2e-5 m/s at h = 1e-6 (seen at
             // v = 3e-6 m/s with uniform rates) and 1.6e-8 at v = 1e-3 m/s.
-            for name in ["slip_dring", "slip_buckle"] {
-                let i = info
-                    .coordinates
-                    .iter()
-                    .position(|c| c.name == name)
-                    .unwrap();
-                s.qd_min[i] = 1e-3;
-            }
+            s.slip_rates_off_zero(info, &["slip_dring", "slip_buckle"]);
             // u: belt force at the retractor (N), pulling; w: crash pulse (m/s^2), frontal.
             s.u_lo = 0.0;
             s.u_hi = 200.0;
@@ -316,14 +322,7 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
             ];
             s.set(info.name, &ranges);
             // The slip rates away from 0, as for reference.
-            for name in ["slip_dring", "slip_buckle"] {
-                let i = info
-                    .coordinates
-                    .iter()
-                    .position(|c| c.name == name)
-                    .unwrap();
-                s.qd_min[i] = 1e-3;
-            }
+            s.slip_rates_off_zero(info, &["slip_dring", "slip_buckle"]);
             s.u_lo = 0.0;
             s.u_hi = 200.0;
         }
