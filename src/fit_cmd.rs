@@ -98,7 +98,11 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     if args.max_iterations == 0 {
         return Err("--max-iterations: must be at least 1".to_owned());
     }
-    let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
+    let system = crate::pulse_angle::system(
+        &args.model,
+        args.params_file.as_deref(),
+        args.reference.pulse_angle,
+    )?;
     let info = system.info();
     let chosen = if args.parameters.is_empty() {
         uncertain_parameters(&system)

@@ -21,6 +21,11 @@ pub struct Args {
     /// The design models whose estimators and controllers are compared, comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "design,design_3d")]
     models: Vec<String>,
+    /// A parameter file for one of the models, MODEL=FILE (repeatable; e.g. what `fit
+    /// --model MODEL --reference-model reference_3d` wrote): its estimators are designed on the
+    /// model with those values.
+    #[arg(long = "params-file", value_name = "MODEL=FILE")]
+    params_files: Vec<String>,
     /// The pulse angles (deg, from x towards y), comma-separated.
     #[arg(
         long,
@@ -71,10 +76,34 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     };
     let out = Outputs::new("--out", &args.out, files)?;
     let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
+    let mut files: Vec<(&str, PathBuf)> = Vec::new();
+    for given in &args.params_files {
+        let (model, file) = given
+            .split_once('=')
+            .ok_or_else(|| format!("--params-file {given}: give MODEL=FILE"))?;
+        if !args.models.iter().any(|m| m == model) {
+            return Err(format!(
+                "--params-file {given}: model '{model}' is not one of --models ({})",
+                args.models.join(", ")
+            ));
+        }
+        if files.iter().any(|(m, _)| *m == model) {
+            return Err(format!(
+                "--params-file {given}: a second file for model '{model}'"
+            ));
+        }
+        files.push((model, PathBuf::from(file)));
+    }
+    let file_of = |model: &str| {
+        files
+            .iter()
+            .find(|(m, _)| *m == model)
+            .map(|(_, f)| f.as_path())
+    };
     let models = args
         .models
         .iter()
-        .map(|m| crate::parameter_file::system(m, None, &[]))
+        .map(|m| crate::parameter_file::system(m, file_of(m), &[]))
         .collect::<Result<Vec<_>, _>>()?;
     // Each angle within the bounds of the reference's pulse angle, and of each model's that
     // has one.
@@ -208,7 +237,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
          paper's controller C(s) = 5e5/s reading the reference's true chest acceleration (the \
          ideal loop) or the estimate of the LTI estimator or the EKF designed on each design \
          model ({models}), sampled at {rate:.0} kHz from the measured belt displacement, without \
-         and with the car's actuator. A design model with roles.pulse_angle is designed at the \
+         and with the car's actuator{fitted}. A design model with roles.pulse_angle is designed at the \
          angle; one without reads the pulse's forward component w cos(angle). Estimation error: \
          RMS of the chest deceleration the controller read minus the reference's true one over \
          the run, in % of the true one's largest magnitude. Peak a_chest: the CFC 180 resultant \
@@ -222,6 +251,15 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         reference = args.reference_model,
         pulse = args.pulse.display(),
         models = args.models.join(", "),
+        fitted = if files.is_empty() {
+            ", every model with its spec's values".to_owned()
+        } else {
+            let list: Vec<String> = files
+                .iter()
+                .map(|(m, f)| format!("`{m}` with `{}`", f.display()))
+                .collect();
+            format!(" ({})", list.join(", "))
+        },
         rate = 1e-3 / settings.output_interval,
         n = runs.len(),
         secs = start.elapsed().as_secs_f64(),

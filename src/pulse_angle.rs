@@ -7,6 +7,21 @@ use occupant_runtime::System;
 
 use crate::parameter_file::Assignment;
 
+/// The generated model `model` with the parameter file `file` (if any) and then the pulse angle
+/// (if any) applied, as [`apply`] checks it.
+pub fn system(
+    model: &str,
+    file: Option<&std::path::Path>,
+    degrees: Option<f64>,
+) -> Result<System<'static>, String> {
+    let assignments = crate::parameter_file::assignments(file, &[])?;
+    apply(
+        crate::parameter_file::system_with(model, &assignments)?,
+        degrees,
+        &assignments,
+    )
+}
+
 /// `system` with its pulse-angle parameter set to `degrees`, after checking that the model
 /// declares the role and that none of the `assignments` (the parameter file's and the
 /// `--param` overrides, already applied) sets the same parameter.

@@ -33,6 +33,11 @@ pub struct Args {
     /// acceleration, SAE J211 sign).
     #[arg(long, value_enum, default_value_t = SignArg::AsRecorded, conflicts_with = "reference_data")]
     pub pulse_sign: SignArg,
+    /// The crash pulse's direction, degrees from x (forward) towards y (left), as `crash
+    /// --pulse-angle`: set in the reference model (its crash) and in the model replayed on it;
+    /// both must declare roles.pulse_angle.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pub pulse_angle: Option<f64>,
     /// Exit 0 even when the reference crash is flagged as outside the reference model's range
     /// or implausible (the flags are still printed and reported); without it such a run exits
     /// with status 3 after writing its files.
@@ -96,7 +101,7 @@ pub fn responses(args: &Args) -> Result<Reference, String> {
             allowed,
         });
     }
-    let system = crate::parameter_file::system(&args.reference_model, None, &[])?;
+    let system = crate::pulse_angle::system(&args.reference_model, None, args.pulse_angle)?;
     let options = RecordOptions {
         sign: crash_cmd::pulse_sign(args.pulse_sign),
         ..RecordOptions::default()
@@ -111,9 +116,11 @@ pub fn responses(args: &Args) -> Result<Reference, String> {
     .map_err(|e| format!("reference crash: {e}"))?;
     let validity = check_validity(&crash, &ValidityLimits::default());
     let label = format!(
-        "the `{}` model's controlled crash on `{}`",
+        "the `{}` model's controlled crash on `{}`{}",
         args.reference_model,
-        args.pulse.display()
+        args.pulse.display(),
+        args.pulse_angle
+            .map_or(String::new(), |a| format!(" at {a:+.1} deg"))
     );
     let responses = crash_responses(&crash, &label).map_err(|e| e.to_string())?;
     Ok(Reference {

@@ -23,6 +23,11 @@ pub struct Args {
     /// The reference model.
     #[arg(long, default_value = "reference")]
     reference_model: String,
+    /// The crash pulses' direction, degrees from x (forward) towards y (left), as `crash
+    /// --pulse-angle`: set in the reference model and in the design model (with and without
+    /// the fitted parameters); both must declare roles.pulse_angle.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
+    pulse_angle: Option<f64>,
     /// Output directory.
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -57,9 +62,10 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         &args.out,
         &["robustness.csv", "robustness.md", REPORT_FILE],
     )?;
-    let reference = crate::parameter_file::system(&args.reference_model, None, &[])?;
-    let fitted = crate::parameter_file::system(&args.model, Some(&args.params_file), &[])?;
-    let nominal = crate::parameter_file::system(&args.model, None, &[])?;
+    let angle = args.pulse_angle;
+    let reference = crate::pulse_angle::system(&args.reference_model, None, angle)?;
+    let fitted = crate::pulse_angle::system(&args.model, Some(&args.params_file), angle)?;
+    let nominal = crate::pulse_angle::system(&args.model, None, angle)?;
     let scenarios = robustness_scenarios().map_err(|e| e.to_string())?;
     let progress = Progress::new("robustness");
     let rows = robustness(
@@ -122,7 +128,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     let flagged = rows.iter().any(|r| !r.validity.is_valid());
     let summary = format!(
         "# Robustness of the fitted `{}` model\n\nEach scenario: the `{}` model's controlled \
-         crash, replayed open loop on the design model with the fitted parameters \
+         crash{}, replayed open loop on the design model with the fitted parameters \
          (`{}`) and with the spec's. Occupant sizes scale the segment masses and inertias of \
          both models (the geometry stays the 50th percentile's). {} scenarios in parallel, \
          {:.1} s. RMS error in % of the reference's peak (chest deceleration after CFC 180, \
@@ -132,6 +138,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
          |---|---|---|---|---|---|---|\n{table}{}{}",
         args.model,
         args.reference_model,
+        angle.map_or(String::new(), |a| format!(" with the pulse at {a:+.1} deg")),
         args.params_file.display(),
         rows.len(),
         start.elapsed().as_secs_f64(),

@@ -44,7 +44,11 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     // Every option before the reference (a crash, or a file) is read.
     crate::option_check::positive("--perturbation", args.perturbation, 1.0, "")?;
     crate::option_check::positive("--threshold", args.threshold, f64::MAX, "")?;
-    let system = crate::parameter_file::system(&args.model, args.params_file.as_deref(), &[])?;
+    let system = crate::pulse_angle::system(
+        &args.model,
+        args.params_file.as_deref(),
+        args.reference.pulse_angle,
+    )?;
     let out = Outputs::new(
         "--out",
         &args.reference.out,

@@ -359,3 +359,70 @@ fn the_crash_says_whether_the_belt_stays_on_the_shoulder() {
         "{line}"
     );
 }
+
+/// `--pulse-angle` on the multi-fidelity commands sets the angle in the reference model's crash
+/// and in the model replayed on it: a one-start fit of the spatial design model to the spatial
+/// reference at 15 deg names the angle and fits; the option is refused for a model without
+/// roles.pulse_angle (the planar reference, the planar design model) before anything is written.
+#[test]
+fn the_multi_fidelity_commands_take_the_pulse_angle() {
+    let out = scratch("oblique_fit").join("out");
+    let fit = occupant_into(
+        &[
+            "fit",
+            "--model",
+            "design_3d",
+            "--reference-model",
+            "reference_3d",
+            "--pulse-angle",
+            "15",
+            "--starts",
+            "1",
+            "--max-iterations",
+            "2",
+            "--parameters",
+            "k_belt,beta_dring",
+        ],
+        &out,
+    );
+    assert!(fit.status.success(), "{}", stderr(&fit));
+    let report = std::fs::read_to_string(out.join("fit.md")).unwrap();
+    let title = report.lines().next().unwrap();
+    assert!(
+        title.contains("controlled crash on") && title.contains("at +15.0 deg"),
+        "{title}"
+    );
+    let errors: Vec<f64> = report
+        .lines()
+        .find(|l| l.starts_with("| chest deceleration (CFC 180) |"))
+        .unwrap()
+        .split('|')
+        .filter_map(|c| c.trim().parse().ok())
+        .collect();
+    println!("{title}: chest RMS error {errors:?} %");
+    assert!(errors.len() == 2 && errors[1] < errors[0], "{errors:?}");
+
+    let dir = scratch("oblique_fit_refused");
+    let refused_out = dir.join("out");
+    let fitted = dir.join("fit_parameters.txt");
+    std::fs::write(&fitted, "k_belt = 1.6e5\n").unwrap();
+    let fitted = fitted.to_str().unwrap();
+    for args in [
+        &["fit", "--pulse-angle", "15"][..],
+        &[
+            "fit",
+            "--reference-model",
+            "reference_3d",
+            "--pulse-angle",
+            "15",
+        ][..],
+        &["sensitivity", "--pulse-angle", "15"][..],
+        &["robustness", "--params-file", fitted, "--pulse-angle", "15"][..],
+    ] {
+        refused(
+            &occupant_into(args, &refused_out),
+            &["declares no roles.pulse_angle"],
+        );
+    }
+    assert!(!refused_out.exists(), "a refused run wrote {refused_out:?}");
+}

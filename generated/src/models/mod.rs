@@ -9,6 +9,7 @@ pub mod chain3;
 pub mod contact_block;
 pub mod design;
 pub mod design_3d;
+pub mod design_3d_harness;
 pub mod design_elastic;
 pub mod double_pendulum;
 pub mod heavy_top;
@@ -39,6 +40,7 @@ pub static MODELS: &[&(dyn crate::Model + Sync)] = &[
     &contact_block::ContactBlock,
     &design::Design,
     &design_3d::Design3d,
+    &design_3d_harness::Design3dHarness,
     &design_elastic::DesignElastic,
     &double_pendulum::DoublePendulum,
     &heavy_top::HeavyTop,

@@ -309,7 +309,7 @@ fn the_spatial_models_drawings_are_rigid_and_jointed() {
                 }
                 // design.yaml's and reference.yaml's circles of radius r seen from the side, b wide.
                 (
-                    "design_3d" | "reference_3d",
+                    "design_3d" | "design_3d_harness" | "reference_3d",
                     occupant_generated::DrawnShape::Ellipsoid { a, b, c: cc },
                 ) => {
                     assert!(

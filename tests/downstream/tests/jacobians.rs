@@ -181,7 +181,7 @@ fn model_named(name: &str) -> (usize, &'static (dyn Model + Sync)) {
 /// reported but need not be seen active. Every other switch output must be seen on both sides.
 fn out_of_reach(model_name: &str) -> &'static [(&'static str, &'static str)] {
     match model_name {
-        "design" | "design_elastic" | "design_3d" => {
+        "design" | "design_elastic" | "design_3d" | "design_3d_harness" => {
             &[("F_knee", "the bolster is 6 cm ahead of the kneecaps at q0")]
         }
         "ontwerp" => &[("F_knie", "the bolster is 6 cm ahead of the kneecaps at q0")],
@@ -296,6 +296,7 @@ jacobian_tests!(
     contact_block,
     design,
     design_3d,
+    design_3d_harness,
     design_elastic,
     double_pendulum,
     heavy_top,

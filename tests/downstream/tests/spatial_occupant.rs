@@ -3,12 +3,17 @@
 //! is not. With the belt's stiffness and damping at zero, a frontal pulse keeps the occupant in
 //! its plane (every lateral coordinate and the chest's and head's y below 1e-9 in 100 ms of
 //! throw towards the knee bolster); with the belt it does not (the control of the check). The
-//! issue's variant with a belt over both shoulders is not built: it would be a second model of
-//! design_3d's size.
+//! symmetric variant, `design_3d_harness.yaml` (a belt over each shoulder from one retractor),
+//! stays in its plane through the whole controlled crash, settling included, while its straps
+//! carry kilonewtons.
 
 mod common;
 
+use occupant_analysis::crash::{
+    condition, run_crash, CrashSettings, Pulse, RecordOptions, Restraint,
+};
 use occupant_generated::design_3d::Design3d;
+use occupant_generated::design_3d_harness::Design3dHarness;
 use occupant_generated::Model;
 use occupant_runtime::{
     simulate, AbsoluteTolerance, ConstantInputs, DormandPrince, Method, SimulationSettings, System,
@@ -46,23 +51,33 @@ fn throw(system: &System, duration: f64) -> Trajectory {
 
 /// The largest |value| of the lateral coordinates and outputs over the run, and where.
 fn out_of_plane(run: &Trajectory) -> (f64, &'static str) {
-    let info = run.info();
+    lateral_extreme(run.info(), run.len(), |k| run.q(k), |k| run.outputs(k))
+}
+
+/// The largest |value| of the lateral coordinates (q at sample k) and outputs (y at sample k)
+/// over `samples` samples of a run of the model `info`, and where.
+fn lateral_extreme<'r>(
+    info: &occupant_generated::ModelInfo,
+    samples: usize,
+    q: impl Fn(usize) -> &'r [f64],
+    y: impl Fn(usize) -> &'r [f64],
+) -> (f64, &'static str) {
     let mut worst = (0.0, "-");
-    for k in 0..run.len() {
+    for k in 0..samples {
         for name in LATERAL {
             let i = info
                 .coordinates
                 .iter()
                 .position(|c| c.name == name)
                 .unwrap();
-            if run.q(k)[i].abs() > worst.0 {
-                worst = (run.q(k)[i].abs(), name);
+            if q(k)[i].abs() > worst.0 {
+                worst = (q(k)[i].abs(), name);
             }
         }
         for name in LATERAL_OUTPUTS {
             let i = info.outputs.iter().position(|o| o.name == name).unwrap();
-            if run.outputs(k)[i].abs() > worst.0 {
-                worst = (run.outputs(k)[i].abs(), name);
+            if y(k)[i].abs() > worst.0 {
+                worst = (y(k)[i].abs(), name);
             }
         }
     }
@@ -105,4 +120,43 @@ fn without_its_belt_the_spatial_occupant_stays_in_its_plane() {
         lateral > 1e-4,
         "the diagonal belt should pull the torso sideways: {lateral}"
     );
+}
+
+/// A belt over each shoulder: the controlled crash on the bundled default pulse (settling,
+/// the paper's controller) leaves the occupant in its plane to 1e-9 m and rad, and the two
+/// straps carry the same force at every sample, which reaches kilonewtons.
+#[test]
+fn with_a_belt_over_each_shoulder_the_spatial_occupant_stays_in_its_plane() {
+    let system = System::new(&Design3dHarness);
+    let (pulse, _) = condition(
+        &Pulse::bundled_default().unwrap(),
+        &RecordOptions::default(),
+    )
+    .unwrap();
+    let run = run_crash(
+        &system,
+        &pulse,
+        &Restraint::paper_controller(),
+        &CrashSettings::default(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let info = system.info();
+    let (lateral, what) = lateral_extreme(info, run.len(), |k| run.q(k), |k| run.outputs(k));
+    let output = |name: &str| info.outputs.iter().position(|o| o.name == name).unwrap();
+    let (left, right) = (output("F_strap_left"), output("F_strap_right"));
+    let (mut peak, mut apart) = (0.0_f64, 0.0_f64);
+    for k in 0..run.len() {
+        let y = run.outputs(k);
+        peak = peak.max(y[left]);
+        apart = apart.max((y[left] - y[right]).abs());
+    }
+    let chest = output("chest_x");
+    let excursion = run.outputs(run.len() - 1)[chest] - run.outputs(0)[chest];
+    println!(
+        "harness, controlled crash: out of the plane at most {lateral:.1e} ({what}); straps up to \
+         {peak:.0} N, apart by {apart:.1e} N; chest {excursion:.3} m forward at the end"
+    );
+    assert!(peak > 1e3, "the straps carry {peak} N");
+    assert!(apart <= 1e-9 * peak, "the straps differ by {apart} N");
+    assert!(lateral < 1e-9, "{what} left the plane by {lateral}");
 }

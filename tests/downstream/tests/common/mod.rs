@@ -263,7 +263,9 @@ pub fn sampling(info: &ModelInfo) -> Sampling {
         // roll and yaw, the spine's and the neck's bending and twist) as small as the others:
         // its contacts are design's circles seen from the side, so the same contacts and the
         // belt switch on either side.
-        "design_3d" => {
+        // design_3d_harness.yaml: design_3d's coordinates and ranges, the straps instead of the
+        // belt.
+        "design_3d" | "design_3d_harness" => {
             let ranges = [
                 (-0.01, 0.01, 0.05),  // x_pelvis (m, m/s)
                 (-0.01, 0.01, 0.05),  // y_pelvis
@@ -591,6 +593,20 @@ pub fn switch_outputs(model_name: &str) -> &'static [&'static str] {
             "F_heel",
             "F_toe",
         ],
+        "design_3d_harness" => &[
+            // Each strap's spans: retractor to D-ring, D-ring to its anchor.
+            "F_retractor_left",
+            "F_retractor_right",
+            "F_strap_left",
+            "F_strap_right",
+            // The contacts.
+            "F_knee",
+            "F_seat",
+            "F_seat_thighs",
+            "F_back",
+            "F_heel",
+            "F_toe",
+        ],
         "ontwerp" => &[
             "F_oproller",
             "F_schouder",
@@ -778,7 +794,7 @@ pub fn belt_path(model_name: &str, q: &[f64]) -> Option<BeltPath> {
         // A spatial belt's wrap angle is unsigned (the angle between its segments'
         // directions): it has no side to switch, only the straight and the folded belt, which
         // random states do not meet.
-        "belt_3d" | "belt_3d_spans" | "design_3d" | "reference_3d" => None,
+        "belt_3d" | "belt_3d_spans" | "design_3d" | "design_3d_harness" | "reference_3d" => None,
         other => panic!("model {other} is not classified in belt_path"),
     }
 }
@@ -818,7 +834,8 @@ pub fn characteristic_segments(model_name: &str, q: &[f64]) -> Vec<i8> {
         | "tumbling_ellipsoid"
         | "belt_3d"
         | "belt_3d_spans"
-        | "design_3d" => Vec::new(),
+        | "design_3d"
+        | "design_3d_harness" => Vec::new(),
         // reference_3d.yaml's characteristics are reference.yaml's, but no oracle of its 3D
         // geometry gives their pieces: a state within the difference step (1e-6) of a
         // breakpoint (about 1e-4 of the states per contact) would fail the check, not pass it.
