@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 use crate::output_dir::Outputs;
 
 use occupant_analysis::crash::{
-    condition, to_g, ActuatorLimits, CrashResult, CrashSettings, FilterConstant, OffsetRemoval,
-    Pulse, PulseFilter, PulseShape, PulseSign, RecordOptions, RecordReport, ShoulderBelt, Validity,
-    ValidityLimits, BUNDLED_DEFAULT_PATH,
+    along_delta_v, condition, to_g, ActuatorLimits, CrashResult, CrashSettings, FilterConstant,
+    OffsetRemoval, Pulse, PulseFilter, PulseShape, PulseSign, RecordOptions, RecordReport,
+    ShoulderBelt, TwoAxisRecord, Validity, ValidityLimits, BUNDLED_DEFAULT_PATH,
 };
 use occupant_analysis::estimate_in_loop::{EstimatorOptions, LoopCase, Reading};
 use occupant_analysis::pipeline::{run_named_crash, CrashRun};
@@ -72,6 +72,12 @@ pub struct Args {
     /// direction in a parameter (role `pulse_angle`), which this sets.
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub pulse_angle: Option<f64>,
+    /// The vehicle's lateral acceleration channel of the ISO-MME test `--pulse` reads its
+    /// forward one from, `TEST:CODE` (SAE J211's y, to the right): the record is then
+    /// two-axis, and the pulse the record along the direction of its delta-v, which sets the
+    /// model's roles.pulse_angle.
+    #[arg(long, value_name = "TEST:CODE", conflicts_with = "pulse_angle")]
+    pub pulse_lateral: Option<String>,
     /// The sign of a pulse file's values: `as-recorded` (a deceleration, positive while the
     /// vehicle slows down) or `flip` (the record is the vehicle's x acceleration, SAE J211
     /// sign: negative in a frontal crash).
@@ -140,12 +146,22 @@ pub enum ActuatorArg {
 }
 
 impl Args {
-    /// The model with the parameter file, the `--param` overrides and the pulse angle applied.
-    pub fn system(&self) -> Result<System<'static>, String> {
+    /// The model with the parameter file, the `--param` overrides and the pulse angle applied:
+    /// `--pulse-angle`'s, or the direction of the two-axis record `pulse` (from
+    /// [`pulse`](Self::pulse)).
+    pub fn system(&self, pulse: &LoadedPulse) -> Result<System<'static>, String> {
         let assignments =
             crate::parameter_file::assignments(self.params_file.as_deref(), &self.params)?;
         let system = crate::parameter_file::system_with(&self.model, &assignments)?;
-        crate::pulse_angle::apply(system, self.pulse_angle, &assignments)
+        match (&pulse.two_axis, &self.pulse_lateral) {
+            (Some(record), Some(lateral)) => crate::pulse_angle::apply_from(
+                system,
+                Some(record.angle.to_degrees()),
+                &format!("--pulse-lateral {lateral} (the two-axis record's direction, deg)"),
+                &assignments,
+            ),
+            _ => crate::pulse_angle::apply(system, self.pulse_angle, &assignments),
+        }
     }
 
     /// How a pulse file is conditioned.
@@ -164,9 +180,13 @@ impl Args {
         }
     }
 
-    /// The pulse of `--pulse`, conditioned as the options say.
+    /// The pulse of `--pulse` (with `--pulse-lateral`, the two-axis record along its delta-v),
+    /// conditioned as the options say.
     pub fn pulse(&self) -> Result<LoadedPulse, String> {
-        load_pulse(&self.pulse, &self.record_options())
+        match &self.pulse_lateral {
+            Some(lateral) => load_two_axis(&self.pulse, lateral, &self.record_options()),
+            None => load_pulse(&self.pulse, &self.record_options()),
+        }
     }
 
     /// The uncontrolled case: the locked retractor, with the load limiter asked for.
@@ -293,8 +313,8 @@ impl Status {
 /// Runs the cases `args` asks for and stages their CSV and figures in `out`; an estimate in
 /// the loop is designed and started as `estimate` says.
 pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Result<Crash, String> {
-    let system = args.system()?;
     let loaded = args.pulse()?;
+    let system = args.system(&loaded)?;
     let settings = settings(args)?;
     let limits = ValidityLimits::default();
     let mut runs = Vec::new();
@@ -370,6 +390,8 @@ pub fn settings(args: &Args) -> Result<CrashSettings, String> {
 pub struct LoadedPulse {
     pub pulse: Pulse,
     pub record: Option<RecordReport>,
+    /// A two-axis record's direction and delta-v (`--pulse-lateral`).
+    pub two_axis: Option<TwoAxisRecord>,
 }
 
 /// `TEST:CODE` of an ISO-MME test (a folder, its `.mme` or a zip) and the 16-character channel
@@ -404,7 +426,11 @@ pub fn load_pulse(arg: &Path, options: &RecordOptions) -> Result<LoadedPulse, St
             .map_err(|e| format!("--pulse {text}: {e}"))?;
         let (pulse, record) =
             condition(&record, options).map_err(|e| format!("--pulse {text}: {e}"))?;
-        return Ok(LoadedPulse { pulse, record });
+        return Ok(LoadedPulse {
+            pulse,
+            record,
+            two_axis: None,
+        });
     }
     let Some((shape, numbers)) = text
         .split_once(':')
@@ -417,7 +443,11 @@ pub fn load_pulse(arg: &Path, options: &RecordOptions) -> Result<LoadedPulse, St
         }
         .map_err(|e| e.to_string())?;
         let (pulse, record) = condition(&record, options).map_err(|e| e.to_string())?;
-        return Ok(LoadedPulse { pulse, record });
+        return Ok(LoadedPulse {
+            pulse,
+            record,
+            two_axis: None,
+        });
     };
     let values: Vec<f64> = numbers
         .split(':')
@@ -445,6 +475,67 @@ pub fn load_pulse(arg: &Path, options: &RecordOptions) -> Result<LoadedPulse, St
     Ok(LoadedPulse {
         pulse,
         record: None,
+        two_axis: None,
+    })
+}
+
+/// The two-axis record of the ISO-MME channels `forward` (`--pulse`, the vehicle's X
+/// acceleration) and `lateral` (`--pulse-lateral`, its Y acceleration) of one test, along the
+/// direction of its delta-v, conditioned as `options` say (their sign is SAE J211's, so
+/// `--pulse-sign` must be as recorded).
+pub fn load_two_axis(
+    forward: &Path,
+    lateral: &str,
+    options: &RecordOptions,
+) -> Result<LoadedPulse, String> {
+    let forward_text = forward.to_string_lossy();
+    let (Some((test_x, code_x)), Some((test_y, code_y))) =
+        (iso_mme_selection(&forward_text), iso_mme_selection(lateral))
+    else {
+        return Err(format!(
+            "--pulse-lateral {lateral}: a two-axis record is two channels of one ISO-MME test: \
+             give --pulse TEST:XCODE and --pulse-lateral TEST:YCODE"
+        ));
+    };
+    if test_x != test_y {
+        return Err(format!(
+            "--pulse-lateral {lateral}: test {test_y} is not --pulse's test {test_x}"
+        ));
+    }
+    if options.sign != PulseSign::AsRecorded {
+        return Err(format!(
+            "--pulse-lateral {lateral}: an ISO-MME test's channels have SAE J211's sign; \
+             --pulse-sign flip does not apply"
+        ));
+    }
+    let test = Test::open(test_x).map_err(|e| format!("--pulse {forward_text}: {e}"))?;
+    let x = test
+        .channel(code_x)
+        .map_err(|e| format!("--pulse {forward_text}: {e}"))?;
+    let y = test
+        .channel(code_y)
+        .map_err(|e| format!("--pulse-lateral {lateral}: {e}"))?;
+    let w_x = x
+        .forward_deceleration()
+        .map_err(|e| format!("--pulse {forward_text}: {e}"))?;
+    let w_y = y
+        .lateral_acceleration()
+        .map_err(|e| format!("--pulse-lateral {lateral}: {e}"))?;
+    if x.times != y.times {
+        return Err(format!(
+            "--pulse-lateral {lateral}: its samples are not at --pulse's times ({} and {} rows)",
+            y.times.len(),
+            x.times.len()
+        ));
+    }
+    let two_axis = along_delta_v(&x.times, &w_x, w_y, options.offset)
+        .map_err(|e| format!("--pulse {forward_text} with --pulse-lateral {lateral}: {e}"))?;
+    let (pulse, record) = condition(&two_axis.record, options)
+        .map_err(|e| format!("--pulse {forward_text} with --pulse-lateral {lateral}: {e}"))?;
+    Ok(LoadedPulse {
+        pulse,
+        record,
+        two_axis: Some(two_axis),
     })
 }
 
@@ -596,6 +687,20 @@ fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<Str
     .map_err(e)?;
     if let Some(record) = &loaded.record {
         s += &record_line(record);
+    }
+    if let Some(two) = &loaded.two_axis {
+        writeln!(
+            s,
+            "Two-axis record: delta-v {:.2} m/s forward and {:+.2} m/s lateral (towards the \
+             left), so the direction {:+.1} deg from x towards y; the pulse is the record along \
+             it, the direction held fixed: the velocity change across it reaches {:.2} m/s \
+             during the record, which the model does not see.\n",
+            two.delta_v_forward,
+            two.delta_v_lateral,
+            two.angle.to_degrees(),
+            two.delta_v_across,
+        )
+        .map_err(e)?;
     }
     if let Some(first) = cases.first() {
         s += &window_line(&first.result);

@@ -111,7 +111,7 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     let outputs = Outputs::new("--out", &args.crash.out, &names)?;
     let out = &outputs;
     let crash = &args.crash;
-    let system = crash.system()?;
+    let system = crash.system(&loaded)?;
     let settings = PipelineSettings {
         crash: crash_cmd::settings(crash)?,
         uncontrolled: crash.uncontrolled_case(),

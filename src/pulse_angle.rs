@@ -22,12 +22,23 @@ pub fn system(
     )
 }
 
-/// `system` with its pulse-angle parameter set to `degrees`, after checking that the model
-/// declares the role and that none of the `assignments` (the parameter file's and the
-/// `--param` overrides, already applied) sets the same parameter.
+/// `system` with its pulse-angle parameter set to `degrees` (given by `--pulse-angle`), after
+/// checking that the model declares the role and that none of the `assignments` (the
+/// parameter file's and the `--param` overrides, already applied) sets the same parameter.
 pub fn apply(
     system: System<'static>,
     degrees: Option<f64>,
+    assignments: &[Assignment],
+) -> Result<System<'static>, String> {
+    apply_from(system, degrees, "--pulse-angle", assignments)
+}
+
+/// [`apply`] with the angle's `source` named in the messages (an option, or what the angle was
+/// derived from).
+pub fn apply_from(
+    system: System<'static>,
+    degrees: Option<f64>,
+    source: &str,
     assignments: &[Assignment],
 ) -> Result<System<'static>, String> {
     let Some(degrees) = degrees else {
@@ -36,20 +47,21 @@ pub fn apply(
     let info = system.info();
     if !degrees.is_finite() {
         return Err(format!(
-            "--pulse-angle {degrees}: the angle must be a finite number of degrees"
+            "{source} {degrees}: the angle must be a finite number of degrees"
         ));
     }
-    let index = roles::index(info, Role::PulseAngle, "--pulse-angle").map_err(|e| e.to_string())?;
+    let index = roles::index(info, Role::PulseAngle, "--pulse-angle")
+        .map_err(|e| format!("{source}: {e}"))?;
     let name = info.parameters[index].name;
-    if let Some((source, _, _)) = assignments.iter().find(|(_, n, _)| n == name) {
+    if let Some((set, _, _)) = assignments.iter().find(|(_, n, _)| n == name) {
         return Err(format!(
-            "--pulse-angle {degrees} and {source} both set parameter {name} (the pulse angle): give one"
+            "{source} {degrees} and {set} both set parameter {name} (the pulse angle): give one"
         ));
     }
     let radians = degrees.to_radians();
     crate::parameter_file::physically_valid(info, name, radians)
-        .map_err(|e| format!("--pulse-angle {degrees} (parameter {name} = {radians} rad): {e}"))?;
+        .map_err(|e| format!("{source} {degrees} (parameter {name} = {radians} rad): {e}"))?;
     system
         .with_param(name, radians)
-        .map_err(|e| format!("--pulse-angle {degrees}: {e}"))
+        .map_err(|e| format!("{source} {degrees}: {e}"))
 }

@@ -426,3 +426,100 @@ fn the_multi_fidelity_commands_take_the_pulse_angle() {
     }
     assert!(!refused_out.exists(), "a refused run wrote {refused_out:?}");
 }
+
+/// A two-axis record (`--pulse-lateral`): the ISO-MME test an oblique crash writes (the
+/// vehicle's X and Y accelerations, SAE J211) read back as a pulse gives the crash's angle from
+/// its delta-v and the same crash; the option is refused where it cannot apply.
+#[test]
+fn a_two_axis_record_gives_the_pulse_its_direction() {
+    let first = scratch("oblique_two_axis_write").join("out");
+    let run = occupant_into(
+        &["crash", "--model", "design_3d", "--pulse-angle", "15"],
+        &first,
+    );
+    assert!(run.status.success(), "{}", stderr(&run));
+    let test = first.join("controlled_iso.zip");
+    let x = format!("{}:10VEHCCG0000ACX0", test.display());
+    let y = format!("{}:10VEHCCG0000ACY0", test.display());
+    let second = scratch("oblique_two_axis_read").join("out");
+    // The written channels are the pulse after CFC 60: read without filtering it again.
+    let args = [
+        "crash",
+        "--model",
+        "design_3d",
+        "--pulse",
+        &x,
+        "--pulse-lateral",
+        &y,
+        "--pulse-filter",
+        "none",
+    ];
+    let run = occupant_into(&args, &second);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let summary = std::fs::read_to_string(second.join("summary.md")).unwrap();
+    let line = summary
+        .lines()
+        .find(|l| l.starts_with("Two-axis record:"))
+        .unwrap_or_else(|| panic!("no two-axis line: {summary}"));
+    println!("{line}");
+    assert!(line.contains("direction +15.0 deg"), "{line}");
+    let numbers: Vec<f64> = line
+        .split_whitespace()
+        .filter_map(|w| w.trim_start_matches('+').parse().ok())
+        .collect();
+    let (forward, lateral) = (numbers[0], numbers[1]);
+    assert!((forward.hypot(lateral) - 15.0).abs() < 0.01, "{numbers:?}");
+    assert!(
+        (lateral.atan2(forward).to_degrees() - 15.0).abs() < 0.05,
+        "{numbers:?}"
+    );
+    for case in ["uncontrolled", "controlled"] {
+        let (a, b) = (
+            Run::read(&first.join(format!("{case}.csv"))),
+            Run::read(&second.join(format!("{case}.csv"))),
+        );
+        let (pa, pb) = (
+            a.peak("chest_resultant_cfc180"),
+            b.peak("chest_resultant_cfc180"),
+        );
+        let head = max_difference(&a.column("head_y"), &b.column("head_y"));
+        println!("{case}: peak chest {pa:.2} and {pb:.2} m/s^2, head_y within {head:.1e} m");
+        assert!((pa - pb).abs() < 0.005 * pa, "{pa} {pb}");
+        assert!(head < 1e-3, "{head}");
+    }
+
+    let out = scratch("oblique_two_axis_refused").join("out");
+    let with = |extra: &[&str]| {
+        let mut all = vec!["crash", "--model", "design_3d"];
+        all.extend_from_slice(extra);
+        occupant_into(&all, &out)
+    };
+    refused(
+        &with(&["--pulse-lateral", &y]),
+        &["two channels of one ISO-MME test"],
+    );
+    refused(
+        &with(&["--pulse", &x, "--pulse-lateral", &x]),
+        &["--pulse-lateral", "not an acceleration in direction Y"],
+    );
+    refused(
+        &with(&["--pulse", &x, "--pulse-lateral", &y, "--pulse-angle", "15"]),
+        &["--pulse-angle"],
+    );
+    refused(
+        &occupant_into(
+            &[
+                "crash",
+                "--model",
+                "design",
+                "--pulse",
+                &x,
+                "--pulse-lateral",
+                &y,
+            ],
+            &out,
+        ),
+        &["--pulse-lateral", "declares no roles.pulse_angle"],
+    );
+    assert!(!out.exists(), "a refused run wrote {out:?}");
+}

@@ -10,9 +10,9 @@
 use std::path::Path;
 
 use occupant_analysis::crash::{
-    check_validity, condition, run_crash, to_g, CrashError, CrashResult, CrashSettings,
-    OffsetRemoval, Pulse, PulseFilter, PulseSign, RecordOptions, Restraint, ValidityLimits,
-    STANDARD_GRAVITY,
+    along_delta_v, check_validity, condition, run_crash, to_g, CrashError, CrashResult,
+    CrashSettings, OffsetRemoval, Pulse, PulseFilter, PulseSign, RecordOptions, Restraint,
+    ValidityLimits, STANDARD_GRAVITY,
 };
 use occupant_generated::design::Design;
 use occupant_runtime::System;
@@ -330,4 +330,61 @@ fn the_default_crash_is_valid_and_tight_bounds_flag_it_at_the_first_sample_beyon
     let peak = resultant.iter().copied().fold(0.0, f64::max);
     assert_eq!(flag.extreme, to_g(peak));
     assert!(!flag.after_window);
+}
+
+/// A two-axis record along its delta-v: two axes of one half-sine give its angle exactly, the
+/// pulse along it is the half-sine's magnitude, and nothing is left across it; a lateral axis
+/// that comes later turns the direction, which the velocity change across it shows (its
+/// closed form: the lateral half-sine's delta-v reached while the forward one is done).
+#[test]
+fn a_two_axis_record_is_its_delta_v_direction() {
+    let dt = 1e-4;
+    let times: Vec<f64> = (0..=1500).map(|k| k as f64 * dt - 0.01).collect();
+    let half_sine = |t: f64, start: f64, dv: f64, len: f64| {
+        if t > start && t < start + len {
+            dv * std::f64::consts::PI / (2.0 * len)
+                * (std::f64::consts::PI * (t - start) / len).sin()
+        } else {
+            0.0
+        }
+    };
+    let a = 20f64.to_radians();
+    let forward: Vec<f64> = times
+        .iter()
+        .map(|&t| half_sine(t, 0.0, 15.0, 0.1) * a.cos())
+        .collect();
+    let lateral: Vec<f64> = times
+        .iter()
+        .map(|&t| half_sine(t, 0.0, 15.0, 0.1) * a.sin())
+        .collect();
+    let two = along_delta_v(&times, &forward, &lateral, OffsetRemoval::PreTrigger).unwrap();
+    assert!((two.angle - a).abs() < 1e-12, "{}", two.angle);
+    assert!(two.delta_v_across < 1e-12, "{}", two.delta_v_across);
+    let (_, along) = two.record.table().unwrap();
+    for (k, &t) in times.iter().enumerate() {
+        assert!((along[k] - half_sine(t, 0.0, 15.0, 0.1)).abs() < 1e-9);
+    }
+    // Forward 10 m/s over 0-60 ms, lateral 5 m/s over 60-120 ms: the direction is atan2(5, 10);
+    // across it, the forward delta-v alone at 60 ms: 10 sin(angle).
+    let forward: Vec<f64> = times
+        .iter()
+        .map(|&t| half_sine(t, 0.0, 10.0, 0.06))
+        .collect();
+    let lateral: Vec<f64> = times
+        .iter()
+        .map(|&t| half_sine(t, 0.06, 5.0, 0.06))
+        .collect();
+    let two = along_delta_v(&times, &forward, &lateral, OffsetRemoval::PreTrigger).unwrap();
+    let expected = 5f64.atan2(10.0);
+    println!(
+        "turning record: angle {:.3} deg, across {:.4} m/s",
+        two.angle.to_degrees(),
+        two.delta_v_across
+    );
+    assert!((two.angle - expected).abs() < 1e-6, "{}", two.angle);
+    assert!(
+        (two.delta_v_across - 10.0 * expected.sin()).abs() < 1e-3,
+        "{}",
+        two.delta_v_across
+    );
 }

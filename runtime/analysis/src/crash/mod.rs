@@ -27,6 +27,7 @@ mod restraint;
 pub mod sampled;
 mod scenario;
 mod series;
+mod two_axis;
 mod validity;
 mod window;
 
@@ -52,8 +53,8 @@ pub use pulse::{
 pub use pulse_csv::GAP_FACTOR;
 pub use pulse_shape::{LabelledPulse, PulseShape};
 pub use record::{
-    condition, OffsetRemoval, PulseFilter, PulseSign, RecordOptions, RecordReport,
-    MIN_PRE_TRIGGER_SAMPLES,
+    condition, zero_offset, OffsetRemoval, PulseFilter, PulseSign, RecordOptions, RecordReport,
+    ZeroOffset, MIN_PRE_TRIGGER_SAMPLES,
 };
 pub use reference::{
     ReferenceDeceleration, ReferenceSettings, DEFAULT_AVAILABLE_TRAVEL, DEFAULT_GRID_STEP,
@@ -68,6 +69,7 @@ pub use scenario::{
 };
 pub use series::UNIFORM_STEP_TOLERANCE;
 pub(crate) use series::{check_series, interpolate, uniform_step};
+pub use two_axis::{along_delta_v, TwoAxisRecord};
 pub use validity::{check as check_validity, Flag, Validity, ValidityLimits, ENERGY_FLOOR};
 pub use window::{CrashWindow, END_DELTA_V_FRACTION, END_FRACTION, TRIGGER_FRACTION};
 

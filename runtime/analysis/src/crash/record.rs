@@ -99,6 +99,36 @@ pub struct RecordReport {
     pub delta_v: f64,
 }
 
+/// A record's zero offset: the rows before t = 0, their mean when there are at least
+/// [`MIN_PRE_TRIGGER_SAMPLES`], and what `offset` removes (0 when kept or unknown).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ZeroOffset {
+    pub samples: usize,
+    pub mean: Option<f64>,
+    pub removed: f64,
+}
+
+/// The zero offset of `values` at `times` (s); see the module documentation.
+pub fn zero_offset(times: &[f64], values: &[f64], offset: OffsetRemoval) -> ZeroOffset {
+    let pre: Vec<f64> = times
+        .iter()
+        .zip(values)
+        .filter(|(t, _)| **t < 0.0)
+        .map(|(_, w)| *w)
+        .collect();
+    let mean =
+        (pre.len() >= MIN_PRE_TRIGGER_SAMPLES).then(|| pre.iter().sum::<f64>() / pre.len() as f64);
+    let removed = match offset {
+        OffsetRemoval::PreTrigger => mean.unwrap_or(0.0),
+        OffsetRemoval::Keep => 0.0,
+    };
+    ZeroOffset {
+        samples: pre.len(),
+        mean,
+        removed,
+    }
+}
+
 /// The pulse that drives the occupant from `record` (a table; an analytic shape is returned
 /// as it is, with no report), conditioned as `options` say; see the module documentation.
 /// Fails when the vehicle speeds up (a negative delta-v after the sign), naming the file and
@@ -111,18 +141,12 @@ pub fn condition(record: &Pulse, options: &RecordOptions) -> Result<(Pulse, Opti
         PulseSign::AsRecorded => 1.0,
         PulseSign::Flipped => -1.0,
     };
-    let pre: Vec<f64> = times
-        .iter()
-        .zip(values)
-        .filter(|(t, _)| **t < 0.0)
-        .map(|(_, w)| sign * w)
-        .collect();
-    let pre_trigger_mean =
-        (pre.len() >= MIN_PRE_TRIGGER_SAMPLES).then(|| pre.iter().sum::<f64>() / pre.len() as f64);
-    let offset_removed = match options.offset {
-        OffsetRemoval::PreTrigger => pre_trigger_mean.unwrap_or(0.0),
-        OffsetRemoval::Keep => 0.0,
-    };
+    let signed: Vec<f64> = values.iter().map(|w| sign * w).collect();
+    let ZeroOffset {
+        samples,
+        mean: pre_trigger_mean,
+        removed: offset_removed,
+    } = zero_offset(times, &signed, options.offset);
     let zeroed: Vec<f64> = values.iter().map(|w| sign * w - offset_removed).collect();
     let zeroed = record
         .with_values(zeroed, false)
@@ -140,7 +164,7 @@ pub fn condition(record: &Pulse, options: &RecordOptions) -> Result<(Pulse, Opti
         PulseFilter::None => zeroed,
     };
     let report = RecordReport {
-        pre_trigger_samples: pre.len(),
+        pre_trigger_samples: samples,
         pre_trigger_mean,
         offset_removed,
         removed: pre_trigger_mean.is_some() && options.offset == OffsetRemoval::PreTrigger,

@@ -91,6 +91,24 @@ impl Channel {
         }
         Ok(self.values.iter().map(|a| -a).collect())
     }
+
+    /// The values (m/s^2) of an `AC` channel in direction `Y` (SAE J211, to the right), as
+    /// recorded: a two-axis record's lateral axis. Fails for another dimension or direction,
+    /// naming the channel.
+    pub fn lateral_acceleration(&self) -> Result<&[f64], IsoMmeError> {
+        let code = &self.info.code;
+        if code.physical_dimension() != "AC" || code.direction() != Direction::Y {
+            return Err(IsoMmeError::Format {
+                file: self.info.file.clone(),
+                line: 1,
+                problem: format!(
+                    "channel {code} is not an acceleration in direction Y (SAE J211, to the \
+                     right), which a two-axis record's lateral axis is read from"
+                ),
+            });
+        }
+        Ok(&self.values)
+    }
 }
 
 impl Test {
