@@ -78,33 +78,32 @@ impl Channel {
     /// positive when the body slows down (the project's pulse w and chest deceleration). Fails
     /// for another dimension or direction, naming the channel.
     pub fn forward_deceleration(&self) -> Result<Vec<f64>, IsoMmeError> {
-        let code = &self.info.code;
-        if code.physical_dimension() != "AC" || code.direction() != Direction::X {
-            return Err(IsoMmeError::Format {
-                file: self.info.file.clone(),
-                line: 1,
-                problem: format!(
-                    "channel {code} is not an acceleration in direction X (SAE J211, forward \
-                     positive), which a deceleration is read from"
-                ),
-            });
-        }
-        Ok(self.values.iter().map(|a| -a).collect())
+        let values = self.acceleration(
+            Direction::X,
+            "X (SAE J211, forward positive), which a deceleration is read from",
+        )?;
+        Ok(values.iter().map(|a| -a).collect())
     }
 
     /// The values (m/s^2) of an `AC` channel in direction `Y` (SAE J211, to the right), as
     /// recorded: a two-axis record's lateral axis. Fails for another dimension or direction,
     /// naming the channel.
     pub fn lateral_acceleration(&self) -> Result<&[f64], IsoMmeError> {
+        self.acceleration(
+            Direction::Y,
+            "Y (SAE J211, to the right), which a two-axis record's lateral axis is read from",
+        )
+    }
+
+    /// The values of an `AC` channel in `direction`; otherwise an error naming the channel and
+    /// `wanted`, the direction and what it is read for.
+    fn acceleration(&self, direction: Direction, wanted: &str) -> Result<&[f64], IsoMmeError> {
         let code = &self.info.code;
-        if code.physical_dimension() != "AC" || code.direction() != Direction::Y {
+        if code.physical_dimension() != "AC" || code.direction() != direction {
             return Err(IsoMmeError::Format {
                 file: self.info.file.clone(),
                 line: 1,
-                problem: format!(
-                    "channel {code} is not an acceleration in direction Y (SAE J211, to the \
-                     right), which a two-axis record's lateral axis is read from"
-                ),
+                problem: format!("channel {code} is not an acceleration in direction {wanted}"),
             });
         }
         Ok(&self.values)
