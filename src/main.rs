@@ -16,6 +16,7 @@ mod eval_state;
 mod figures;
 mod fit_cmd;
 mod fmu_cmd;
+mod kalman_args;
 mod linear_export;
 mod linearize_cmd;
 mod oblique_cmd;

@@ -34,6 +34,8 @@ pub struct Args {
         default_value = "0,15,30"
     )]
     angles: Vec<f64>,
+    #[command(flatten)]
+    kalman: crate::kalman_args::Args,
     /// The crash pulse (as `crash --pulse` takes it), along each angle.
     #[arg(long, default_value = occupant_analysis::crash::BUNDLED_DEFAULT_PATH)]
     pulse: PathBuf,
@@ -120,6 +122,10 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
             }
         }
     }
+    let estimators = EstimatorOptions {
+        weights: args.kalman.weights()?,
+        ..EstimatorOptions::default()
+    };
     let pulse = crate::crash_cmd::load_pulse(&args.pulse, &RecordOptions::default())?.pulse;
     let settings = CrashSettings::default();
     let runs = compare_oblique(
@@ -128,7 +134,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         &pulse,
         &angles,
         &settings,
-        &EstimatorOptions::default(),
+        &estimators,
         args.threads,
     )
     .map_err(|e| e.to_string())?;
@@ -236,7 +242,8 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
          The `{reference}` model's crash under the pulse `{pulse}` along each angle, the \
          paper's controller C(s) = 5e5/s reading the reference's true chest acceleration (the \
          ideal loop) or the estimate of the LTI estimator or the EKF designed on each design \
-         model ({models}), sampled at {rate:.0} kHz from the measured belt displacement, without \
+         model ({models}), sampled at {rate:.0} kHz from the measured belt displacement (Kalman weights: position \
+         {wp:e}, velocity {wv:e}, measurement {wm:e} m), without \
          and with the car's actuator{fitted}. A design model with roles.pulse_angle is designed at the \
          angle; one without reads the pulse's forward component w cos(angle). Estimation error: \
          RMS of the chest deceleration the controller read minus the reference's true one over \
@@ -261,6 +268,9 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
             format!(" ({})", list.join(", "))
         },
         rate = 1e-3 / settings.output_interval,
+        wp = estimators.weights.position,
+        wv = estimators.weights.velocity,
+        wm = estimators.weights.measurement,
         n = runs.len(),
         secs = start.elapsed().as_secs_f64(),
         validity = crate::crash_cmd::validity_section(&validities, args.allow_invalid),

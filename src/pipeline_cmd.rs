@@ -16,12 +16,12 @@ use occupant_analysis::pipeline::{
     OtherPulseScores, PipelineSettings, ScoredOutputs,
 };
 use occupant_analysis::scan::LinearizationScan;
-use occupant_runtime::linear::{EstimatorDesign, LinearModel, NoiseWeights};
+use occupant_runtime::linear::{EstimatorDesign, LinearModel};
 
 use crate::crash_cmd::{self, Case};
 use crate::figures::{self, Curve, Panel, XScale};
 use crate::linear_export::write_linear_model;
-use crate::option_check::{non_negative, positive};
+use crate::option_check::non_negative;
 use crate::output_dir::Outputs;
 use crate::report::{self, Plot, Report};
 
@@ -29,15 +29,8 @@ use crate::report::{self, Plot, Report};
 pub struct Args {
     #[command(flatten)]
     crash: crash_cmd::Args,
-    /// Kalman design: process noise intensity on each position state ((m or rad)^2/s).
-    #[arg(long, default_value_t = NoiseWeights::default().position)]
-    position_noise: f64,
-    /// Kalman design: process noise intensity on each velocity state ((m/s or rad/s)^2/s).
-    #[arg(long, default_value_t = NoiseWeights::default().velocity)]
-    velocity_noise: f64,
-    /// Kalman design: standard deviation of the belt-displacement noise per sample (m).
-    #[arg(long, default_value_t = NoiseWeights::default().measurement)]
-    measurement_noise: f64,
+    #[command(flatten)]
+    kalman: crate::kalman_args::Args,
     /// Standard deviation of noise actually added to the measured belt displacement (m).
     #[arg(long, default_value_t = 0.0)]
     sensor_noise: f64,
@@ -63,21 +56,7 @@ impl Default for Args {
 
 pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     let start = std::time::Instant::now();
-    // The belt displacement is measured in m and stays below a metre: a noise above that
-    // measures nothing.
-    positive(
-        "--position-noise",
-        args.position_noise,
-        f64::MAX,
-        "(m or rad)^2/s",
-    )?;
-    positive(
-        "--velocity-noise",
-        args.velocity_noise,
-        f64::MAX,
-        "(m/s or rad/s)^2/s",
-    )?;
-    positive("--measurement-noise", args.measurement_noise, 1.0, "m")?;
+    let weights = args.kalman.weights()?;
     non_negative("--sensor-noise", args.sensor_noise, 1.0, "m")?;
     non_negative("--initial-error", args.initial_error, 1.0, "")?;
     if !matches!(args.crash.case, Case::Both) {
@@ -117,11 +96,7 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
         uncontrolled: crash.uncontrolled_case(),
         controlled: crash.controlled_case(),
         estimators: EstimatorOptions {
-            weights: NoiseWeights {
-                position: args.position_noise,
-                velocity: args.velocity_noise,
-                measurement: args.measurement_noise,
-            },
+            weights,
             estimation: EstimationSettings {
                 initial_error: args.initial_error,
                 seed: args.seed,

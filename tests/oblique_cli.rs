@@ -322,6 +322,18 @@ fn the_oblique_comparison_is_refused_where_it_cannot_apply() {
         &occupant_into(&["oblique", "--models", "no_such_model"], &out),
         &["unknown model 'no_such_model'"],
     );
+    refused(
+        &occupant_into(&["oblique", "--position-noise=-1"], &out),
+        &["--position-noise"],
+    );
+    refused(
+        &occupant_into(&["oblique", "--params-file", "design_3d"], &out),
+        &["--params-file design_3d", "MODEL=FILE"],
+    );
+    refused(
+        &occupant_into(&["oblique", "--params-file", "reference=x.txt"], &out),
+        &["model 'reference' is not one of --models"],
+    );
     assert!(!out.exists(), "a refused run wrote {out:?}");
 }
 
