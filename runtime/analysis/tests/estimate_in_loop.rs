@@ -324,3 +324,59 @@ fn the_sampled_controller_converges_to_the_continuous_one() {
     assert!(errors[2] < 0.5 * errors[1], "{errors:?}");
     assert!(errors[2] < 0.01, "{errors:?}");
 }
+
+/// The bridge of an estimator designed on another model than the plant
+/// (`occupant_analysis::cross_model`), from a model to itself, is the identity (every input
+/// read once with factor 1, no offset, the design's own measured output), and the EKF loop
+/// behind it is the EKF loop without it, sample for sample: the bridge adds nothing but the
+/// mapping.
+#[test]
+fn the_bridge_from_a_model_to_itself_changes_nothing() {
+    use occupant_analysis::cross_model::{Bridge, BridgedObserver};
+    use occupant_analysis::estimation::{ekf_observer, initial_estimate};
+    let (system, pulse) = (system(), default_pulse());
+    let settings = CrashSettings::default();
+    let settling = settle(&system, &settings).unwrap();
+    let bridge = Bridge::new(&system, &settling, &system, &settling).unwrap();
+    let info = system.info();
+    let identity: Vec<(usize, f64)> = (0..info.nu()).map(|i| (i, 1.0)).collect();
+    assert_eq!(bridge.inputs, identity);
+    assert_eq!(bridge.offsets, vec![0.0; bridge.measured.len()]);
+    assert_eq!(bridge.measured, design().model.channels.y);
+
+    let case = LoopCase::Controlled {
+        reading: Reading::Ekf,
+        limits: ActuatorLimits::NONE,
+    };
+    let plain = run_case(&system, estimators(&system), &pulse, case, &settings).unwrap();
+    let x_true = settling.state();
+    let estimation = EstimationSettings::default();
+    let x0 = initial_estimate(&x_true, &design().model.x_star, &estimation);
+    let mut ekf = ekf_observer(&system, design(), x0, &x_true, &estimation);
+    let mut bridged = BridgedObserver::new(&mut ekf, &bridge);
+    let chest = roles::index(info, roles::Role::ChestAcceleration, "the test").unwrap();
+    let mut controller = SampledController {
+        rate: 1e4,
+        feedback: Feedback::Estimate {
+            observer: &mut bridged,
+            measured: &bridge.measured,
+            noise: SensorNoise::new(&estimation),
+            outputs: info.ny(),
+            chest,
+        },
+    };
+    let through = run_sampled_crash(
+        &system,
+        &pulse,
+        &Restraint::controller(ActuatorLimits::NONE),
+        &settings,
+        settle(&system, &settings).unwrap(),
+        &mut controller,
+    )
+    .unwrap();
+    assert_eq!(through.controller_reading(), plain.controller_reading());
+    assert_eq!(through.len(), plain.len());
+    for k in 0..plain.len() {
+        assert_eq!(through.state(k), plain.state(k), "sample {k}");
+    }
+}
