@@ -139,7 +139,8 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     )
     .map_err(|e| e.to_string())?;
 
-    let label = |run: &ObliqueRun| -> String {
+    // What the controller reads, and its actuator.
+    let label = |run: &ObliqueRun| -> (String, &'static str) {
         let estimate = match run.estimate {
             Estimate::Truth => "ideal (true a_chest)".to_owned(),
             Estimate::Model { model, reading } => {
@@ -151,7 +152,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
         } else {
             "car actuator"
         };
-        format!("{estimate}, {actuator}")
+        (estimate, actuator)
     };
     let mut csv = String::from(
         "angle [deg],controller reads,actuator,estimation error [%],peak a_chest [g],a3ms [g],chest excursion [m],head lateral excursion [m],peak belt force [N],belt across the shoulder min [m],max [m],off the shoulder at [ms],flagged\n",
@@ -160,8 +161,7 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
     let e = |e: std::fmt::Error| e.to_string();
     let mut labels = Vec::with_capacity(runs.len());
     for run in &runs {
-        let name = label(run);
-        let (estimate, actuator) = name.rsplit_once(", ").expect("two parts");
+        let (estimate, actuator) = label(run);
         match &run.outcome {
             Ok(c) => {
                 let flag = if c.criteria.validity.is_valid() {
@@ -221,7 +221,10 @@ pub fn run(args: &Args) -> Result<crate::crash_cmd::Status, String> {
                 .map_err(e)?;
             }
         }
-        labels.push(format!("{:+.0} deg, {name}", run.angle_degrees));
+        labels.push(format!(
+            "{:+.0} deg, {estimate}, {actuator}",
+            run.angle_degrees
+        ));
     }
     let validities: Vec<(&str, &Validity)> = labels
         .iter()

@@ -339,6 +339,13 @@ impl LoopFailure {
     }
 }
 
+/// A run that failed: its message, and its time for a loop that diverged.
+impl From<ClosedLoopError> for LoopFailure {
+    fn from(error: ClosedLoopError) -> Self {
+        Self::of(&error, error.time())
+    }
+}
+
 /// The failed run's message, which already says when for a loop that diverged.
 impl std::fmt::Display for LoopFailure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -375,7 +382,7 @@ pub fn compare_loops(
             .and_then(|plant| {
                 run_case(&plant, estimators, &scenario.pulse, case, settings)
                     .and_then(|run| LoopCriteria::of(&run))
-                    .map_err(|e| LoopFailure::of(&e, e.time()))
+                    .map_err(LoopFailure::from)
             })
     });
     let mut results = results.into_iter();
@@ -446,8 +453,7 @@ pub fn compare_on_crash(
                 reading,
                 limits: ActuatorLimits::PRODUCTION,
             };
-            let run = run_case(plant, estimators, pulse, case, settings)
-                .map_err(|e| LoopFailure::of(&e, e.time()));
+            let run = run_case(plant, estimators, pulse, case, settings).map_err(LoopFailure::from);
             (case, run)
         })
         .collect();

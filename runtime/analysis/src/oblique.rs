@@ -12,7 +12,9 @@
 
 use occupant_runtime::System;
 
-use crate::crash::{ActuatorLimits, CrashResult, CrashSettings, ShoulderBelt};
+use crate::crash::{
+    run_crash, ActuatorLimits, CrashResult, CrashSettings, Restraint, ShoulderBelt,
+};
 use crate::estimate_in_loop::{
     paper_design, run_case, EstimatorOptions, Estimators, LoopCase, LoopCriteria, LoopFailure,
     Reading,
@@ -48,10 +50,7 @@ pub struct ObliqueCriteria {
 impl ObliqueCriteria {
     /// The criteria of `run`.
     pub fn of(run: &CrashResult) -> Result<Self, LoopFailure> {
-        let criteria = LoopCriteria::of(run).map_err(|e| LoopFailure {
-            time: e.time(),
-            message: e.to_string(),
-        })?;
+        let criteria = LoopCriteria::of(run)?;
         let (read, truth) = (run.controller_reading(), run.chest_deceleration());
         let peak = truth.iter().fold(0.0_f64, |m, z| m.max(z.abs()));
         let squares: f64 = read.iter().zip(&truth).map(|(r, z)| (r - z).powi(2)).sum();
@@ -133,21 +132,23 @@ pub fn compare_oblique(
         }
     }
     let outcomes = parallel_map(&jobs, threads, |&(a, estimate, limits)| {
-        let (reading, pair) = match estimate {
-            Estimate::Truth => (Reading::Truth, a * models.len()),
-            Estimate::Model { model, reading } => (reading, a * models.len() + model),
+        let run = match estimate {
+            // The ideal loop reads the plant: no estimator.
+            Estimate::Truth => {
+                run_crash(&plants[a], pulse, &Restraint::controller(limits), settings)
+            }
+            Estimate::Model { model, reading } => {
+                let pair = a * models.len() + model;
+                let estimators = Estimators {
+                    system: &systems[pair],
+                    design: &designs[pair],
+                    settings: &options.estimation,
+                };
+                let case = LoopCase::Controlled { reading, limits };
+                run_case(&plants[a], estimators, pulse, case, settings)
+            }
         };
-        let estimators = Estimators {
-            system: &systems[pair],
-            design: &designs[pair],
-            settings: &options.estimation,
-        };
-        let case = LoopCase::Controlled { reading, limits };
-        run_case(&plants[a], estimators, pulse, case, settings)
-            .map_err(|e| LoopFailure {
-                time: e.time(),
-                message: e.to_string(),
-            })
+        run.map_err(LoopFailure::from)
             .and_then(|run| ObliqueCriteria::of(&run))
     });
     Ok(jobs
