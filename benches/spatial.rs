@@ -1,9 +1,12 @@
 //! The spatial models' forward dynamics and state Jacobian against MuJoCo's on the same model,
 //! in one run on one machine: the generated code through the runtime (`forward_dynamics`: M, k,
-//! Q_nc and the Cholesky solve; `state_jacobian`: the analytic 2nq x 2nq A) against MuJoCo's
+//! Q_nc and the solve along M's tree; `state_jacobian`: the analytic 2nq x 2nq A) against MuJoCo's
 //! `mj_forward` and its finite-difference `mjd_transitionFD`, timed by `benches/mujoco_timing.py`
-//! on the MJCF the oracle tests compare with (`tests/mujoco/`). Prints a Markdown table (the
-//! README's "Spatial models against MuJoCo"). MuJoCo's Python is `OCCUPANT_PYTHON`, else
+//! on the MJCF the oracle tests compare with (`tests/mujoco/`). Ours are also split: the fused
+//! M and f alone, and the forward dynamics with the dense Cholesky factorization in place of M's
+//! L^T D L along the coordinates' tree (before and after in one run). Prints a Markdown table (the
+//! README's "Spatial models against MuJoCo"); the planar occupants and the spatial reference,
+//! which have no MJCF, are timed on our side only. MuJoCo's Python is `OCCUPANT_PYTHON`, else
 //! `target/python/bin/python` (made by tests/run); without it only our times are printed.
 //!
 //! `cargo bench --bench spatial`.
@@ -12,16 +15,21 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+use occupant_realtime::cholesky;
 use occupant_runtime::{forward_dynamics, state_jacobian, System, Workspace};
 
-/// The models timed, each with its MJCF in tests/mujoco/. design_3d's MJCF is its rigid-body
-/// tree only: our times include its contacts, belt and joint springs, MuJoCo's do not.
-const MODELS: [&str; 5] = [
+/// The models timed: the spatial ones with their MJCF in tests/mujoco/ (design_3d's is its
+/// rigid-body tree only: our times include its contacts, belt and joint springs, MuJoCo's do
+/// not), then the planar occupants and the spatial reference, ours only.
+const MODELS: [&str; 8] = [
     "spatial_double_pendulum",
     "spatial_slider_arm",
     "universal_pendulum",
     "spatial_chain10",
     "design_3d",
+    "design",
+    "reference",
+    "reference_3d",
 ];
 /// Calls per batch; the median of 7 batches is reported.
 const CALLS: usize = 20_000;
@@ -49,12 +57,17 @@ fn python() -> Option<PathBuf> {
     python.exists().then_some(python)
 }
 
-/// MuJoCo's version and times (forward, Jacobian, call overhead; s) on `model`'s MJCF.
+/// MuJoCo's version and times (forward, Jacobian, call overhead; s) on `model`'s MJCF, if it
+/// has one.
 fn mujoco(python: &Path, model: &str) -> Option<(String, f64, f64, f64)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mjcf = root.join(format!("tests/mujoco/{model}.xml"));
+    if !mjcf.exists() {
+        return None;
+    }
     let out = Command::new(python)
         .arg(root.join("benches/mujoco_timing.py"))
-        .arg(root.join(format!("tests/mujoco/{model}.xml")))
+        .arg(mjcf)
         .arg(CALLS.to_string())
         .output()
         .ok()?;
@@ -80,9 +93,9 @@ fn mujoco(python: &Path, model: &str) -> Option<(String, f64, f64, f64)> {
 fn main() {
     let python = python();
     println!(
-        "| model | nq | forward dynamics (ours) | mj_forward | state Jacobian (ours, analytic) | mjd_transitionFD |"
+        "| model | nq | forward dynamics (ours) | M and f alone | with a dense Cholesky | mj_forward | state Jacobian (ours, analytic) | mjd_transitionFD |"
     );
-    println!("|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     let mut version = None;
     for name in MODELS {
         let model = occupant_generated::model(name).expect("a generated model");
@@ -102,6 +115,19 @@ fn main() {
             forward_dynamics(&system, &mut ws, 0.0, &q, &qd, &u, &mut qdd).expect("qdd");
             std::hint::black_box(&qdd);
         });
+        let (nq, p) = (info.nq(), system.params());
+        let (mut mass, mut force) = (vec![0.0; nq * nq], vec![0.0; nq]);
+        let fused = per_call(CALLS, || {
+            model.dynamics(p, &q, &qd, &u, &mut mass, &mut force);
+            std::hint::black_box((&mass, &force));
+        });
+        let dense = per_call(CALLS, || {
+            model.dynamics(p, &q, &qd, &u, &mut mass, &mut force);
+            cholesky::factor(&mut mass, nq).expect("M positive definite");
+            qdd.copy_from_slice(&force);
+            cholesky::solve(&mass, nq, &mut qdd, 1);
+            std::hint::black_box(&qdd);
+        });
         let jacobian = per_call(CALLS / 10, || {
             std::hint::black_box(state_jacobian(&system, &mut ws, 0.0, &q, &qd, &u).expect("A"));
         });
@@ -115,9 +141,10 @@ fn main() {
             None => ("—".to_owned(), "—".to_owned()),
         };
         println!(
-            "| {name} | {} | {} | {their_forward} | {} | {their_jacobian} |",
-            info.nq(),
+            "| {name} | {nq} | {} | {} | {} | {their_forward} | {} | {their_jacobian} |",
             us(forward),
+            us(fused),
+            us(dense),
             us(jacobian)
         );
     }

@@ -291,6 +291,13 @@ pub struct ModelInfo {
     /// Where the rotation sequences of the spherical and free joints are singular, in spec
     /// order (empty for a planar model).
     pub singularities: &'static [Singularity],
+    /// For each coordinate k, its path to the root of the tree along which M(q) factors
+    /// without fill-in, root first and k excluded: every nonzero M_ki below the diagonal, and
+    /// every one the factorization fills in, has i on it. From M's symbolic sparsity; on a
+    /// kinematic tree listed parents first it is the coordinates' tree (the arms, legs and head
+    /// are branches off the spine). The runtime's L^T D L factorization
+    /// (`occupant_realtime::tree_ldl`) works along it.
+    pub mass_paths: &'static [&'static [usize]],
 }
 
 /// Where a spherical or free joint's three successive rotations are singular: there its first
@@ -317,11 +324,12 @@ impl Singularity {
     /// singular configuration, 1 farthest from it.
     pub fn clearance(&self, q: &[f64]) -> f64 {
         let angle = q[self.coordinate];
-        if self.proper_euler() {
-            angle.sin().abs()
+        let clearance = if self.proper_euler() {
+            math::sin(angle)
         } else {
-            angle.cos().abs()
-        }
+            math::cos(angle)
+        };
+        clearance.abs()
     }
 }
 

@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrix;
 use occupant_generated::ModelInfo;
-use occupant_realtime::cholesky;
+use occupant_realtime::tree_ldl;
 
 use crate::error::{ensure_len, Error, Result, SingularJoint};
 use crate::naming::{coordinate_label, named_coordinates};
@@ -24,7 +24,8 @@ pub struct StateJacobian {
 pub const SINGULAR_CLEARANCE: f64 = 1e-3;
 
 /// Writes the accelerations qdd (m/s^2 or rad/s^2) at positions `q`, velocities `qd` and inputs
-/// `u`, solving M qdd = f by Cholesky factorization. `t` (s) only labels errors. A spherical or
+/// `u`, solving M qdd = f by M's L^T D L factorization along the coordinates' tree
+/// ([`ModelInfo::mass_paths`]). `t` (s) only labels errors. A spherical or
 /// free joint within [`SINGULAR_CLEARANCE`] of its singular configuration is an error naming
 /// the joint. Does not allocate unless it fails.
 pub fn forward_dynamics(
@@ -50,14 +51,16 @@ pub fn forward_dynamics(
     system
         .model()
         .dynamics(system.params(), q, qd, u, &mut ws.mass, &mut ws.force);
-    cholesky::factor(&mut ws.mass, ws.nq).map_err(|failure| Error::SingularMassMatrix {
-        t,
-        q: named_coordinates(info, q),
-        pivot: failure.index,
-        value: failure.value,
+    tree_ldl::factor(&mut ws.mass, ws.nq, info.mass_paths).map_err(|failure| {
+        Error::SingularMassMatrix {
+            t,
+            q: named_coordinates(info, q),
+            pivot: failure.index,
+            value: failure.value,
+        }
     })?;
     qdd.copy_from_slice(&ws.force);
-    cholesky::solve(&ws.mass, ws.nq, qdd, 1);
+    tree_ldl::solve(&ws.mass, ws.nq, info.mass_paths, qdd, 1);
     Ok(())
 }
 
@@ -119,7 +122,7 @@ pub fn state_jacobian_into(
 }
 
 /// [`state_jacobian_into`] right after [`forward_dynamics`] at the same (`q`, `qd`, `u`) with
-/// the same `ws`, which then holds the Cholesky factor of M(q), and its result `qdd`: the
+/// the same `ws`, which then holds the factor of M(q), and its result `qdd`: the
 /// forward dynamics are not repeated. Does not allocate.
 pub fn state_jacobian_after_dynamics(
     system: &System,
@@ -144,7 +147,8 @@ pub fn state_jacobian_after_dynamics(
         }
         row[2 * nq..].copy_from_slice(&ws.df_du[i * nu..(i + 1) * nu]);
     }
-    cholesky::solve(&ws.mass, nq, &mut ws.rhs, width);
+    let paths = system.info().mass_paths;
+    tree_ldl::solve(&ws.mass, nq, paths, &mut ws.rhs, width);
 
     let (a, b) = (&mut out.a, &mut out.b);
     // Contiguous fills: nalgebra's generic `fill` walks strides element by element.

@@ -174,14 +174,14 @@ pub enum Error {
         value: f64,
         requirement: &'static str,
     },
-    /// The Cholesky factorization of M(q) met a pivot that is not positive and finite.
+    /// The factorization of M(q) met a pivot that is not positive and finite.
     SingularMassMatrix {
         /// Time in s.
         t: f64,
         q: NamedValues,
         /// Index of the failing pivot.
         pivot: usize,
-        /// The pivot's value before its square root.
+        /// The pivot's value, D_pivot of M = L^T D L.
         value: f64,
     },
     /// A spherical or free joint's rotation sequence at (or within [`SINGULAR_CLEARANCE`] of)

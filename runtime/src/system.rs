@@ -90,7 +90,7 @@ impl<'a> System<'a> {
 pub struct Workspace {
     pub(crate) nq: usize,
     pub(crate) nu: usize,
-    /// M(q), nq x nq, overwritten in place by its Cholesky factor L (lower triangle).
+    /// M(q), nq x nq, overwritten in place by its factor L^T D L (lower triangle).
     pub(crate) mass: Vec<f64>,
     /// f = k + Q_nc, nq.
     pub(crate) force: Vec<f64>,

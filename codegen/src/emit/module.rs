@@ -241,7 +241,7 @@ pub fn module(
         bodies.push(tokens);
     }
 
-    let info = info(spec, file_name, &layout);
+    let info = info(spec, file_name, &layout, &eq.mass_paths);
     // (module, what its indices index, the names in array order)
     let named: [(&str, &str, Vec<&str>); 4] = [
         (
@@ -465,7 +465,7 @@ fn argument_structs(spec: &Spec) -> TokenStream {
 }
 
 /// The `INFO` constant: names, kinds, units and defaults in array order.
-fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
+fn info(spec: &Spec, file: &str, layout: &Drawing, mass_paths: &[Vec<usize>]) -> TokenStream {
     let bound = |x: f64| {
         if x.is_finite() {
             number(x)
@@ -516,6 +516,10 @@ fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
         let (joint, coordinate) = (&j.name, Literal::usize_unsuffixed(middle));
         Some(quote!(crate::Singularity { joint: #joint, sequence: #letters, coordinate: #coordinate }))
     });
+    let mass_paths = mass_paths.iter().map(|path| {
+        let path = path.iter().map(|&i| Literal::usize_unsuffixed(i));
+        quote!(&[#(#path),*])
+    });
     let (name, generator) = (&spec.name, crate::GENERATOR);
     quote! {
         /// Dimensions, names and defaults, in the order of every array.
@@ -532,6 +536,7 @@ fn info(spec: &Spec, file: &str, layout: &Drawing) -> TokenStream {
             roles: #roles,
             drawing: #drawing,
             singularities: &[#(#singularities),*],
+            mass_paths: &[#(#mass_paths),*],
         };
     }
 }

@@ -6,6 +6,7 @@ mod contact;
 mod elements;
 pub mod graph;
 pub mod kinematics;
+mod mass_tree;
 pub mod placement;
 pub mod spatial;
 pub mod symbols;
@@ -33,6 +34,8 @@ pub struct Equations {
     pub energy_terms: EnergyTerms,
     /// M(q), full nq x nq (symmetric).
     pub mass: Vec<Vec<Atom>>,
+    /// Each coordinate's path (root first) in the tree along which M factors without fill-in.
+    pub mass_paths: Vec<Vec<usize>>,
     /// M(q) a, as the momenta's derivative along the accelerations: O(n) per entry in the
     /// recursive formulation where the sum over M's row would be O(n^2).
     pub inertial: Vec<Atom>,
@@ -173,6 +176,11 @@ pub fn derive(spec: &Spec) -> Equations {
             })
             .collect()
     });
+    let nonzero: Vec<Vec<bool>> = mass
+        .iter()
+        .map(|row| row.iter().map(|m| !m.is_zero()).collect())
+        .collect();
+    let mass_paths = mass_tree::paths(&nonzero);
     let bias: Vec<Atom> = crate::timing::stage("bias", || match spec.formulation {
         Formulation::Expanded => (0..nq)
             .map(|i| {
@@ -234,6 +242,7 @@ pub fn derive(spec: &Spec) -> Equations {
         potential,
         energy_terms: EnergyTerms { bodies, springs },
         mass,
+        mass_paths,
         inertial,
         bias,
         nonconservative,

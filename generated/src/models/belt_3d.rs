@@ -230,6 +230,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             coordinate: 1,
         },
     ],
+    mass_paths: &[&[], &[0], &[0, 1]],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

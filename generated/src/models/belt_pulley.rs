@@ -283,6 +283,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         ],
     },
     singularities: &[],
+    mass_paths: &[&[], &[], &[]],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -242,6 +242,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belts: &[],
     },
     singularities: &[],
+    mass_paths: &[&[], &[0]],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

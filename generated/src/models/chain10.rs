@@ -584,6 +584,18 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belts: &[],
     },
     singularities: &[],
+    mass_paths: &[
+        &[],
+        &[0],
+        &[0, 1],
+        &[0, 1, 2],
+        &[0, 1, 2, 3],
+        &[0, 1, 2, 3, 4],
+        &[0, 1, 2, 3, 4, 5],
+        &[0, 1, 2, 3, 4, 5, 6],
+        &[0, 1, 2, 3, 4, 5, 6, 7],
+        &[0, 1, 2, 3, 4, 5, 6, 7, 8],
+    ],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -1238,6 +1238,19 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         ],
     },
     singularities: &[],
+    mass_paths: &[
+        &[],
+        &[0],
+        &[0, 1],
+        &[0, 1, 2],
+        &[0, 1, 2, 3],
+        &[0, 1, 2, 3, 4],
+        &[0, 1, 2, 3, 4, 5],
+        &[0, 1, 2, 3, 4],
+        &[0, 1, 2],
+        &[0, 1, 2, 8],
+        &[],
+    ],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

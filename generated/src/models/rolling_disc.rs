@@ -222,6 +222,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belts: &[],
     },
     singularities: &[],
+    mass_paths: &[&[], &[], &[]],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -280,6 +280,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             coordinate: 4,
         },
     ],
+    mass_paths: &[&[], &[0], &[0, 1], &[0, 1, 2], &[0, 1, 2, 3], &[0, 1, 2, 3, 4]],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -265,6 +265,16 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             coordinate: 4,
         },
     ],
+    mass_paths: &[
+        &[],
+        &[0],
+        &[0, 1],
+        &[0, 1, 2],
+        &[0, 1, 2, 3],
+        &[0, 1, 2, 3, 4],
+        &[0, 1, 2, 3, 4, 5],
+        &[0, 1, 2, 3, 4, 5, 6],
+    ],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

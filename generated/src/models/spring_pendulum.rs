@@ -246,6 +246,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
         belts: &[],
     },
     singularities: &[],
+    mass_paths: &[&[], &[0], &[0, 1], &[0, 1, 2]],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

@@ -272,6 +272,7 @@ pub static INFO: crate::ModelInfo = crate::ModelInfo {
             coordinate: 4,
         },
     ],
+    mass_paths: &[&[], &[], &[], &[], &[3], &[3]],
 };
 
 /// Parameter values from the spec, in the order of [`INFO`].

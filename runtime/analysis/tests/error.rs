@@ -148,11 +148,11 @@ fn a_missing_role_and_the_realtime_estimator_combine_by_question_mark() {
     );
 
     // The design model declares every role; its massless stand-in's M(q) = 0 fails the
-    // Cholesky factorization at its first pivot, 0.
+    // factorization at its first pivot, the last coordinate's.
     let info = occupant_generated::design::INFO;
     let singular = channels_then_estimate(&info, &massless).unwrap_err();
     let message = "the LTI estimator's step failed: M(q) at the estimate is not positive \
-                   definite (pivot 0 is 0e0)";
+                   definite (pivot 1 is 0e0)";
     assert_eq!(singular.to_string(), message);
     let runtime = singular.source().expect("the runtime's error");
     assert_eq!(runtime.to_string(), message);
@@ -160,7 +160,7 @@ fn a_missing_role_and_the_realtime_estimator_combine_by_question_mark() {
     assert_eq!(
         realtime.downcast_ref::<EstimatorError>(),
         Some(&EstimatorError::SingularMassMatrix {
-            index: 0,
+            index: 1,
             value: 0.0
         })
     );

@@ -1,12 +1,12 @@
 //! In-place dense Cholesky factorization A = L L^T and solves with it, on row-major slices and
 //! without allocation; meant for the small systems (n up to a few dozen) of generated models.
 
-/// A pivot that was not positive and finite.
+/// A pivot that was not positive and finite (of this module's factor or [`crate::tree_ldl`]'s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PivotFailure {
     /// Row (and column) of the pivot.
     pub index: usize,
-    /// The pivot before its square root: a_jj - sum_k l_jk^2.
+    /// The pivot: a_jj - sum_k l_jk^2 before its square root here, D_j in the tree's factor.
     pub value: f64,
 }
 
@@ -14,7 +14,7 @@ impl core::fmt::Display for PivotFailure {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(
             f,
-            "the matrix is not positive definite: Cholesky pivot {} is {:e}",
+            "the matrix is not positive definite: pivot {} is {:e}",
             self.index, self.value
         )
     }
@@ -169,7 +169,7 @@ mod tests {
         );
         assert_eq!(
             std::format!("{failure}"),
-            "the matrix is not positive definite: Cholesky pivot 1 is -1e0"
+            "the matrix is not positive definite: pivot 1 is -1e0"
         );
     }
 }

@@ -6,7 +6,7 @@
 
 use occupant_generated::Model;
 
-use crate::cholesky;
+use crate::tree_ldl;
 
 /// Why a step failed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -116,12 +116,14 @@ impl LtiEstimator<'_> {
         }
         let (q, qd) = x_hat.split_at(nq);
         self.model.dynamics(self.params, q, qd, inputs, mass, force);
-        cholesky::factor(mass, nq).map_err(|f| EstimatorError::SingularMassMatrix {
-            index: f.index,
-            value: f.value,
+        tree_ldl::factor(mass, nq, info.mass_paths).map_err(|f| {
+            EstimatorError::SingularMassMatrix {
+                index: f.index,
+                value: f.value,
+            }
         })?;
         qdd.copy_from_slice(force);
-        cholesky::solve(mass, nq, qdd, 1);
+        tree_ldl::solve(mass, nq, info.mass_paths, qdd, 1);
         self.model.outputs(self.params, q, qd, qdd, inputs, outputs);
         Ok(())
     }

@@ -1,11 +1,14 @@
 //! Oracle 2: M(q) is symmetric and positive definite at random configurations of every model,
-//! and `dynamics` agrees with `mass_matrix`, `bias_forces` and `nonconservative_forces`.
+//! its sparsity is its declared tree's (`ModelInfo::mass_paths`), along which the runtime's
+//! factorization solves as nalgebra's dense Cholesky does, and `dynamics` agrees with
+//! `mass_matrix`, `bias_forces` and `nonconservative_forces`.
 
 mod common;
 
 use common::{defaults, max_abs, max_abs_diff, random_point, sampling, Rng};
 use nalgebra::DMatrix;
 use occupant_generated::{CoordinateKind, MODELS};
+use occupant_realtime::tree_ldl;
 
 const STATES: usize = 1000;
 
@@ -17,7 +20,16 @@ fn mass_matrix_is_symmetric_positive_definite() {
         let s = sampling(info);
         let mut rng = Rng::new(100 + index as u64);
         let mut mass = vec![0.0; nq * nq];
-        let (mut worst_sym, mut min_ratio) = (0.0f64, f64::INFINITY);
+        let (mut worst_sym, mut min_ratio, mut worst_solve) = (0.0f64, f64::INFINITY, 0.0f64);
+        let paths = info.mass_paths;
+        assert_eq!(paths.len(), nq, "{}", info.name);
+        // A tree: each path is its last coordinate's path and that coordinate.
+        for path in paths {
+            if let Some((&parent, rest)) = path.split_last() {
+                assert_eq!(paths[parent], rest, "{}: {paths:?}", info.name);
+            }
+        }
+        let tree_pairs: usize = paths.iter().map(|p| p.len()).sum();
         for k in 0..STATES {
             // Half near q0, half anywhere within a turn or a metre of it.
             let q: Vec<f64> = if k % 2 == 0 {
@@ -49,18 +61,48 @@ fn mass_matrix_is_symmetric_positive_definite() {
                 info.name
             );
             worst_sym = worst_sym.max(sym);
+            for (i, path) in paths.iter().enumerate() {
+                for j in (0..i).filter(|j| !path.contains(j)) {
+                    assert_eq!(
+                        mass[i * nq + j],
+                        0.0,
+                        "{}: M[{i}][{j}] is off the tree {paths:?} at q = {q:?}",
+                        info.name
+                    );
+                }
+            }
             let m = DMatrix::from_row_slice(nq, nq, &mass);
+            let eig = m.clone().symmetric_eigen().eigenvalues;
+            let ratio = eig.min() / eig.max();
+            min_ratio = min_ratio.min(ratio);
+            let rhs = DMatrix::from_fn(nq, 1, |i, _| rng.uniform(-1.0, 1.0) * (i as f64 + 1.0));
+            let expected = m
+                .clone()
+                .cholesky()
+                .unwrap_or_else(|| {
+                    panic!("{}: Cholesky of M fails at q = {q:?}: M = {m}", info.name)
+                })
+                .solve(&rhs);
+            tree_ldl::factor(&mut mass, nq, paths).expect("M positive definite");
+            let mut x = rhs.as_slice().to_vec();
+            tree_ldl::solve(&mass, nq, paths, &mut x, 1);
+            // Both solves are backward stable: they differ by M's condition number times the
+            // rounding.
+            let error =
+                (DMatrix::from_column_slice(nq, 1, &x) - &expected).amax() / expected.amax();
             assert!(
-                m.clone().cholesky().is_some(),
-                "{}: Cholesky of M fails at q = {q:?}: M = {m}",
-                info.name
+                error <= 1e-14 / ratio,
+                "{}: the tree's solve is {error:e} off nalgebra's at q = {q:?} (condition {:.1e})",
+                info.name,
+                1.0 / ratio
             );
-            let eig = m.symmetric_eigen().eigenvalues;
-            min_ratio = min_ratio.min(eig.min() / eig.max());
+            worst_solve = worst_solve.max(error);
         }
         println!(
-            "{}: {STATES} states, max asymmetry {worst_sym:.1e}, min eigenvalue ratio {min_ratio:.3e}",
-            info.name
+            "{}: {STATES} states, max asymmetry {worst_sym:.1e}, min eigenvalue ratio {min_ratio:.3e}, \
+             tree solve {worst_solve:.1e} off nalgebra's, {tree_pairs} of {} couplings on the tree",
+            info.name,
+            nq * (nq - 1) / 2
         );
     }
 }

@@ -284,7 +284,7 @@ pub struct ClosedLoop<'s, 'a> {
     qdd: Vec<f64>,
     y: Vec<f64>,
     /// The time (s) and [q; qd; xi] of the latest [`evaluate`](ClosedLoop::evaluate), whose
-    /// forward dynamics (qdd, the Cholesky factor of M in the workspace) and outputs the
+    /// forward dynamics (qdd, the factor of M in the workspace) and outputs the
     /// Jacobian at the same point reuses: the integrator asks for it where it has just
     /// evaluated F.
     evaluated_at: f64,

@@ -41,6 +41,7 @@ pub static INFO: ModelInfo = ModelInfo {
     roles: occupant_generated::Roles::NONE,
     drawing: occupant_generated::Drawing::NONE,
     singularities: &[],
+    mass_paths: &[&[], &[0], &[0, 1], &[0, 1, 2], &[0, 1, 2, 3]],
 };
 
 /// The matrices, as nalgebra matrices for oracles.

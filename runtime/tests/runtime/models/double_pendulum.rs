@@ -37,6 +37,7 @@ pub static INFO: ModelInfo = ModelInfo {
     roles: occupant_generated::Roles::NONE,
     drawing: occupant_generated::Drawing::NONE,
     singularities: &[],
+    mass_paths: &[&[], &[0]],
 };
 
 struct Terms {

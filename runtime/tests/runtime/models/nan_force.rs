@@ -20,6 +20,7 @@ pub static INFO: ModelInfo = ModelInfo {
     roles: occupant_generated::Roles::NONE,
     drawing: occupant_generated::Drawing::NONE,
     singularities: &[],
+    mass_paths: &[&[]],
 };
 
 impl Model for NanForce {

@@ -39,6 +39,7 @@ pub static INFO: ModelInfo = ModelInfo {
     roles: occupant_generated::Roles::NONE,
     drawing: occupant_generated::Drawing::NONE,
     singularities: &[],
+    mass_paths: &[&[]],
 };
 
 /// Position (m) and velocity (m/s) at time `t` (s) of the underdamped oscillator with mass `m`,

@@ -1,0 +1,248 @@
+//! In-place factorization M = L^T D L of a symmetric positive definite matrix whose sparsity
+//! follows a tree, and solves with it, on row-major slices and without allocation: the mass
+//! matrix of a kinematic tree (Featherstone, "Efficient factorization of the joint-space inertia
+//! matrix for branched kinematic trees", IJRR 24(6), 2005).
+//!
+//! `paths[k]` lists k's ancestors in the tree, root first: lower coordinates, each the parent of
+//! the next, the last k's parent. Every nonzero M_ki with i < k must be on it. Eliminating from
+//! the last coordinate to the first then creates no fill-in, and the work is about the sum of
+//! the squared depths instead of n^3 / 6: the occupant's arms and legs do not couple in M and
+//! their rows are not worked on together. A chain, `paths[k] = [0, 1, .., k - 1]`, is the dense
+//! case.
+//!
+//! The factor is kept in M's own rows, packed: row k starts with L_ki for the i of `paths[k]`,
+//! in its order, then D_k. The ancestors of `paths[k][m]` are `paths[k][..m]`, so row i's packed
+//! entries line up with row k's first ones and each step of the elimination is one contiguous
+//! axpy.
+
+use crate::cholesky::PivotFailure;
+
+/// Overwrites the n x n row-major `a` with the packed factor of M = L^T D L. Reads only M's
+/// diagonal and its entries on the paths (the others are zero); the rest of `a` is left
+/// unspecified.
+pub fn factor(a: &mut [f64], n: usize, paths: &[&[usize]]) -> Result<(), PivotFailure> {
+    // Pack each row in place: entry m of row k comes from column paths[k][m] >= m (ascending
+    // distinct columns), the diagonal from column k >= the path's length, so nothing is
+    // overwritten before it is read.
+    for (k, path) in paths.iter().enumerate().take(n) {
+        let row = &mut a[k * n..(k + 1) * n];
+        for (m, &i) in path.iter().enumerate() {
+            row[m] = row[i];
+        }
+        row[path.len()] = row[k];
+    }
+    for k in (0..n).rev() {
+        let (above, rest) = a.split_at_mut(k * n);
+        let depth = paths[k].len();
+        let row_k = &mut rest[..=depth];
+        let d = row_k[depth];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(PivotFailure { index: k, value: d });
+        }
+        let inverse = 1.0 / d;
+        // Nearest ancestor first: row k's farther entries are still M's when they are used.
+        for (m, &i) in paths[k].iter().enumerate().rev() {
+            let l_ki = row_k[m] * inverse;
+            // Row i, packed over its ancestors paths[k][..m] and its diagonal.
+            axpy(-l_ki, &row_k[..=m], &mut above[i * n..=i * n + m]);
+            row_k[m] = l_ki;
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the n x `ncols` row-major `b`, given the packed factor from
+/// [`factor`]: X = L^-1 D^-1 L^-T B. A vector right-hand side is the case `ncols == 1`.
+pub fn solve(l: &[f64], n: usize, paths: &[&[usize]], b: &mut [f64], ncols: usize) {
+    if ncols == 1 {
+        return solve_vector(l, n, paths, b);
+    }
+    // L^T Z = B, from the leaves to the roots: row k's solution updates its ancestors' rows.
+    for k in (0..n).rev() {
+        let (head, tail) = b.split_at_mut(k * ncols);
+        let row_k = &tail[..ncols];
+        for (&l_ki, &i) in l[k * n..].iter().zip(paths[k]) {
+            axpy(-l_ki, row_k, &mut head[i * ncols..(i + 1) * ncols]);
+        }
+    }
+    for k in 0..n {
+        let inverse = 1.0 / l[k * n + paths[k].len()];
+        for x in &mut b[k * ncols..(k + 1) * ncols] {
+            *x *= inverse;
+        }
+    }
+    // L X = Y, from the roots to the leaves: row k takes its ancestors' solutions.
+    for k in 0..n {
+        let (head, tail) = b.split_at_mut(k * ncols);
+        let row_k = &mut tail[..ncols];
+        for (&l_ki, &i) in l[k * n..].iter().zip(paths[k]) {
+            axpy(-l_ki, &head[i * ncols..(i + 1) * ncols], row_k);
+        }
+    }
+}
+
+/// [`solve`] for one right-hand side.
+fn solve_vector(l: &[f64], n: usize, paths: &[&[usize]], b: &mut [f64]) {
+    for k in (0..n).rev() {
+        let x = b[k];
+        for (&l_ki, &i) in l[k * n..].iter().zip(paths[k]) {
+            b[i] -= l_ki * x;
+        }
+    }
+    for k in 0..n {
+        let row = &l[k * n..];
+        let path = paths[k];
+        let mut x = b[k] / row[path.len()];
+        for (&l_ki, &i) in row.iter().zip(path) {
+            x -= l_ki * b[i];
+        }
+        b[k] = x;
+    }
+}
+
+/// y += alpha x.
+fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += alpha * xi;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use nalgebra::DMatrix;
+    use std::{vec, vec::Vec};
+
+    /// Each coordinate's path, root first, from its parent.
+    fn paths(parents: &[Option<usize>]) -> Vec<Vec<usize>> {
+        (0..parents.len())
+            .map(|k| {
+                let mut path = Vec::new();
+                let mut i = parents[k];
+                while let Some(p) = i {
+                    path.insert(0, p);
+                    i = parents[p];
+                }
+                path
+            })
+            .collect()
+    }
+
+    /// A symmetric positive definite matrix with the tree's sparsity: the joint-space inertia
+    /// of a tree of random bodies, sum over bodies of J^T J with J nonzero on the body's path.
+    fn tree_matrix(paths: &[Vec<usize>]) -> DMatrix<f64> {
+        let n = paths.len();
+        let mut m = DMatrix::zeros(n, n);
+        for body in 0..n {
+            let jacobian = DMatrix::from_fn(3, n, |r, c| {
+                if c == body || paths[body].contains(&c) {
+                    ((7 * body + 3 * r + 11 * c) as f64 * 0.41).sin() + 0.3
+                } else {
+                    0.0
+                }
+            });
+            m += jacobian.transpose() * &jacobian;
+        }
+        m + DMatrix::identity(n, n) * 0.1
+    }
+
+    fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+        m.transpose().as_slice().to_vec()
+    }
+
+    /// A single coordinate, a chain (dense), an occupant's shape (a pelvis chain, a spine
+    /// with a head and an arm, a leg, a belt spool) and a forest, each factored and solved
+    /// against nalgebra's Cholesky, with M's entries off the paths poisoned: they are not read.
+    #[test]
+    fn factor_and_solve_match_nalgebra() {
+        let trees: [&[Option<usize>]; 4] = [
+            &[None],
+            &[None, Some(0), Some(1), Some(2), Some(3)],
+            &[
+                None,
+                Some(0),
+                Some(1),
+                Some(2),
+                Some(3),
+                Some(3),
+                Some(1),
+                Some(6),
+                None,
+            ],
+            &[None, None, Some(0), Some(1), Some(2), Some(2), Some(5)],
+        ];
+        for parents in trees {
+            let owned = paths(parents);
+            let paths: Vec<&[usize]> = owned.iter().map(Vec::as_slice).collect();
+            let n = parents.len();
+            let m = tree_matrix(&owned);
+            let mut l = row_major(&m);
+            for k in 0..n {
+                for i in 0..k {
+                    let on_path = paths[k].contains(&i);
+                    assert_eq!(m[(k, i)] != 0.0, on_path, "{parents:?}");
+                    if !on_path {
+                        l[k * n + i] = f64::NAN;
+                        l[i * n + k] = f64::NAN;
+                    }
+                }
+            }
+            let rhs = DMatrix::from_fn(n, 3, |i, j| (i as f64 - 2.0 * j as f64).cos());
+            let expected = m.clone().cholesky().unwrap().solve(&rhs);
+            factor(&mut l, n, &paths).unwrap();
+            let mut x = row_major(&rhs);
+            solve(&l, n, &paths, &mut x, 3);
+            let error = (DMatrix::from_row_slice(n, 3, &x) - &expected).amax();
+            assert!(error <= 1e-12 * expected.amax(), "{parents:?}: {error}");
+            let mut x: Vec<f64> = rhs.column(1).iter().copied().collect();
+            solve(&l, n, &paths, &mut x, 1);
+            let column = expected.column(1);
+            assert!((DMatrix::from_row_slice(n, 1, &x) - column).amax() <= 1e-12 * column.amax());
+        }
+    }
+
+    /// L^T D L, unpacked from the factor, rebuilds M.
+    #[test]
+    fn factor_rebuilds_the_matrix() {
+        let owned = paths(&[None, Some(0), Some(1), Some(1), Some(0), Some(4)]);
+        let paths: Vec<&[usize]> = owned.iter().map(Vec::as_slice).collect();
+        let n = paths.len();
+        let m = tree_matrix(&owned);
+        let mut a = row_major(&m);
+        factor(&mut a, n, &paths).unwrap();
+        let mut l = DMatrix::identity(n, n);
+        let mut d = DMatrix::zeros(n, n);
+        for k in 0..n {
+            for (m, &i) in paths[k].iter().enumerate() {
+                l[(k, i)] = a[k * n + m];
+            }
+            d[(k, k)] = a[k * n + paths[k].len()];
+        }
+        let rebuilt = l.transpose() * d * l;
+        assert!((rebuilt - &m).amax() <= 1e-13 * m.amax());
+    }
+
+    #[test]
+    fn factor_names_the_failing_pivot() {
+        // The last pivot is first: 1, then 1 - 1 * 1 / 1 = 0.
+        let mut a = vec![1.0, 1.0, 1.0, 1.0];
+        assert_eq!(
+            factor(&mut a, 2, &[&[], &[0]]),
+            Err(PivotFailure {
+                index: 0,
+                value: 0.0
+            })
+        );
+        let mut a = vec![4.0, 0.0, 0.0, -1.0];
+        assert_eq!(
+            factor(&mut a, 2, &[&[], &[]]),
+            Err(PivotFailure {
+                index: 1,
+                value: -1.0
+            })
+        );
+        let mut a = vec![f64::NAN];
+        assert_eq!(factor(&mut a, 1, &[&[]]).unwrap_err().index, 0);
+    }
+}
