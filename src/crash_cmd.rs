@@ -72,11 +72,11 @@ pub struct Args {
     /// direction in a parameter (role `pulse_angle`), which this sets.
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub pulse_angle: Option<f64>,
-    /// The vehicle's lateral acceleration channel of the ISO-MME test `--pulse` reads its
-    /// forward one from, `TEST:CODE` (SAE J211's y, to the right): the record is then
-    /// two-axis, and the pulse the record along the direction of its delta-v, which sets the
-    /// model's roles.pulse_angle.
-    #[arg(long, value_name = "TEST:CODE", conflicts_with = "pulse_angle")]
+    /// The vehicle's lateral acceleration (SAE J211's y, to the right, as recorded) beside
+    /// `--pulse`'s forward one: a channel `TEST:CODE` of the ISO-MME test `--pulse` reads, or a
+    /// pulse file at `--pulse`'s times. The record is then two-axis, and the pulse the record
+    /// along the direction of its delta-v, which sets the model's roles.pulse_angle.
+    #[arg(long, value_name = "TEST:CODE|FILE", conflicts_with = "pulse_angle")]
     pub pulse_lateral: Option<String>,
     /// The sign of a pulse file's values: `as-recorded` (a deceleration, positive while the
     /// vehicle slows down) or `flip` (the record is the vehicle's x acceleration, SAE J211
@@ -270,6 +270,8 @@ pub struct Crash {
     pub system: System<'static>,
     pub runs: Vec<CrashRun>,
     pub summary: String,
+    /// The pulse record's own flags ([`LoadedPulse::validity`]).
+    pub record: Validity,
 }
 
 impl Crash {
@@ -278,9 +280,10 @@ impl Crash {
         self.runs.iter().collect()
     }
 
-    /// Whether any case was flagged ([`Validity`](occupant_analysis::crash::Validity)).
+    /// Whether the record or any case was flagged
+    /// ([`Validity`](occupant_analysis::crash::Validity)).
     pub fn flagged(&self) -> bool {
-        flagged(&self.cases())
+        !self.record.is_valid() || flagged(&self.cases())
     }
 }
 
@@ -340,6 +343,7 @@ pub fn execute(args: &Args, estimate: &EstimatorOptions, out: &Outputs) -> Resul
         system,
         runs,
         summary,
+        record: loaded.validity(),
     })
 }
 
@@ -392,6 +396,16 @@ pub struct LoadedPulse {
     pub record: Option<RecordReport>,
     /// A two-axis record's direction and delta-v (`--pulse-lateral`).
     pub two_axis: Option<TwoAxisRecord>,
+}
+
+impl LoadedPulse {
+    /// The record's own flags (a two-axis record that turned), apart from any run's.
+    pub fn validity(&self) -> Validity {
+        self.two_axis
+            .as_ref()
+            .map(|two| two.validity.clone())
+            .unwrap_or_default()
+    }
 }
 
 /// `TEST:CODE` of an ISO-MME test (a folder, its `.mme` or a zip) and the 16-character channel
@@ -479,56 +493,66 @@ pub fn load_pulse(arg: &Path, options: &RecordOptions) -> Result<LoadedPulse, St
     })
 }
 
-/// The two-axis record of the ISO-MME channels `forward` (`--pulse`, the vehicle's X
-/// acceleration) and `lateral` (`--pulse-lateral`, its Y acceleration) of one test, along the
-/// direction of its delta-v, conditioned as `options` say (their sign is SAE J211's, so
-/// `--pulse-sign` must be as recorded).
+/// The two-axis record of `forward` (`--pulse`) and `lateral` (`--pulse-lateral`) along the
+/// direction of its delta-v, conditioned as `options` say. Either two channels of one ISO-MME
+/// test, `TEST:XCODE` and `TEST:YCODE` (the vehicle's X and Y accelerations, SAE J211's signs),
+/// or two pulse files at the same times: the forward deceleration as any pulse file, and the
+/// vehicle's acceleration to the right (SAE J211's y, as recorded). `--pulse-sign` must be as
+/// recorded.
 pub fn load_two_axis(
     forward: &Path,
     lateral: &str,
     options: &RecordOptions,
 ) -> Result<LoadedPulse, String> {
     let forward_text = forward.to_string_lossy();
-    let (Some((test_x, code_x)), Some((test_y, code_y))) =
-        (iso_mme_selection(&forward_text), iso_mme_selection(lateral))
-    else {
-        return Err(format!(
-            "--pulse-lateral {lateral}: a two-axis record is two channels of one ISO-MME test: \
-             give --pulse TEST:XCODE and --pulse-lateral TEST:YCODE"
-        ));
-    };
-    if test_x != test_y {
-        return Err(format!(
-            "--pulse-lateral {lateral}: test {test_y} is not --pulse's test {test_x}"
-        ));
-    }
     if options.sign != PulseSign::AsRecorded {
         return Err(format!(
-            "--pulse-lateral {lateral}: an ISO-MME test's channels have SAE J211's sign; \
-             --pulse-sign flip does not apply"
+            "--pulse-lateral {lateral}: a two-axis record's channels have their stated signs \
+             (the forward deceleration, SAE J211's y acceleration); --pulse-sign flip does not apply"
         ));
     }
-    let test = Test::open(test_x).map_err(|e| format!("--pulse {forward_text}: {e}"))?;
-    let x = test
-        .channel(code_x)
-        .map_err(|e| format!("--pulse {forward_text}: {e}"))?;
-    let y = test
-        .channel(code_y)
-        .map_err(|e| format!("--pulse-lateral {lateral}: {e}"))?;
-    let w_x = x
-        .forward_deceleration()
-        .map_err(|e| format!("--pulse {forward_text}: {e}"))?;
-    let w_y = y
-        .lateral_acceleration()
-        .map_err(|e| format!("--pulse-lateral {lateral}: {e}"))?;
-    if x.times != y.times {
-        return Err(format!(
-            "--pulse-lateral {lateral}: its samples are not at --pulse's times ({} and {} rows)",
-            y.times.len(),
-            x.times.len()
-        ));
-    }
-    let two_axis = along_delta_v(&x.times, &w_x, w_y, options.offset)
+    let (times, w_x, w_y) = match (iso_mme_selection(&forward_text), iso_mme_selection(lateral)) {
+        (Some((test_x, code_x)), Some((test_y, code_y))) => {
+            if test_x != test_y {
+                return Err(format!(
+                    "--pulse-lateral {lateral}: test {test_y} is not --pulse's test {test_x}"
+                ));
+            }
+            let test = Test::open(test_x).map_err(|e| format!("--pulse {forward_text}: {e}"))?;
+            let x = test
+                .channel(code_x)
+                .map_err(|e| format!("--pulse {forward_text}: {e}"))?;
+            let y = test
+                .channel(code_y)
+                .map_err(|e| format!("--pulse-lateral {lateral}: {e}"))?;
+            let w_x = x
+                .forward_deceleration()
+                .map_err(|e| format!("--pulse {forward_text}: {e}"))?;
+            let w_y = y
+                .lateral_acceleration()
+                .map_err(|e| format!("--pulse-lateral {lateral}: {e}"))?
+                .to_vec();
+            (same_times(lateral, x.times, &y.times)?, w_x, w_y)
+        }
+        (None, None) => {
+            let read = |path: &Path| -> Result<(Vec<f64>, Vec<f64>), String> {
+                let pulse = Pulse::read_csv(path).map_err(|e| e.to_string())?;
+                let (times, values) = pulse.table().expect("a pulse file is a table");
+                Ok((times.to_vec(), values.to_vec()))
+            };
+            let (times, w_x) = read(forward)?;
+            let (times_y, w_y) = read(Path::new(lateral))?;
+            (same_times(lateral, times, &times_y)?, w_x, w_y)
+        }
+        _ => {
+            return Err(format!(
+                "--pulse-lateral {lateral}: a two-axis record is two channels of one ISO-MME \
+                 test (--pulse TEST:XCODE --pulse-lateral TEST:YCODE) or two pulse files \
+                 (--pulse FORWARD.csv --pulse-lateral LATERAL.csv)"
+            ));
+        }
+    };
+    let two_axis = along_delta_v(&times, &w_x, &w_y, options.offset)
         .map_err(|e| format!("--pulse {forward_text} with --pulse-lateral {lateral}: {e}"))?;
     let (pulse, record) = condition(&two_axis.record, options)
         .map_err(|e| format!("--pulse {forward_text} with --pulse-lateral {lateral}: {e}"))?;
@@ -537,6 +561,18 @@ pub fn load_two_axis(
         record,
         two_axis: Some(two_axis),
     })
+}
+
+/// `forward`'s times, if `lateral`'s are the same.
+fn same_times(lateral: &str, forward: Vec<f64>, times: &[f64]) -> Result<Vec<f64>, String> {
+    if forward != times {
+        return Err(format!(
+            "--pulse-lateral {lateral}: its samples are not at --pulse's times ({} and {} rows)",
+            times.len(),
+            forward.len()
+        ));
+    }
+    Ok(forward)
 }
 
 fn ms(t: &[f64]) -> Vec<f64> {
@@ -782,7 +818,10 @@ fn summary(args: &Args, loaded: &LoadedPulse, cases: &[&CrashRun]) -> Result<Str
     for case in cases {
         s += &actuator_line(case.name, &case.result);
     }
-    let validities: Vec<(&str, &Validity)> = cases.iter().map(|c| (c.name, &c.validity)).collect();
+    let record = loaded.validity();
+    let validities: Vec<(&str, &Validity)> = std::iter::once(("record", &record))
+        .chain(cases.iter().map(|c| (c.name, &c.validity)))
+        .collect();
     s += &validity_section(&validities, args.allow_invalid);
     Ok(s)
 }

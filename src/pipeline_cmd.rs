@@ -158,7 +158,7 @@ pub fn run(args: &Args) -> Result<crash_cmd::Status, String> {
     crate::console::print(&summary)?;
     outputs.commit()?;
     Ok(crash_cmd::Status::of(
-        result.crashes.flagged(),
+        result.crashes.flagged() || !loaded.validity().is_valid(),
         crash.allow_invalid,
     ))
 }

@@ -535,3 +535,72 @@ fn a_two_axis_record_gives_the_pulse_its_direction() {
     );
     assert!(!out.exists(), "a refused run wrote {out:?}");
 }
+
+/// The measured two-axis record (NHTSA 07292, the bullet car's CG X and Y, two pulse files):
+/// the direction is that of its delta-v, computed here from the files (the trapezoidal
+/// integrals with the pre-trigger means removed); the car yawed (thrown at +20 deg in its first
+/// 60 ms, -20 deg at the end), so the record is flagged and the run exits 3; pulse files at
+/// other times, a pair that mixes ISO-MME and a file, and a flipped sign are refused.
+#[test]
+fn a_measured_two_axis_record_that_turned_is_flagged() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/records/nhtsa07292");
+    let (x, y) = (
+        dir.join("nhtsa07292_taurus_cg_x.csv"),
+        dir.join("nhtsa07292_taurus_cg_y.csv"),
+    );
+    let read = |path: &Path| -> (Vec<f64>, Vec<f64>) {
+        let text = std::fs::read_to_string(path).unwrap();
+        let (_, rows) = columns(&text);
+        (rows.iter().map(|r| r[0]).collect(), rows.iter().map(|r| r[1]).collect())
+    };
+    let delta_v = |(t, a): &(Vec<f64>, Vec<f64>)| {
+        let pre: Vec<f64> = t.iter().zip(a).filter(|(t, _)| **t < 0.0).map(|(_, a)| *a).collect();
+        let offset = pre.iter().sum::<f64>() / pre.len() as f64;
+        (1..t.len())
+            .map(|i| 0.5 * (a[i] + a[i - 1] - 2.0 * offset) * (t[i] - t[i - 1]))
+            .sum::<f64>()
+    };
+    let expected = delta_v(&read(&y)).atan2(delta_v(&read(&x))).to_degrees();
+    let (x, y) = (x.to_str().unwrap(), y.to_str().unwrap());
+    let out = scratch("oblique_measured_two_axis").join("out");
+    let args = ["crash", "--model", "design_3d", "--pulse", x, "--pulse-lateral", y];
+    let run = occupant_into(&args, &out);
+    assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    let line = summary
+        .lines()
+        .find(|l| l.starts_with("Two-axis record:"))
+        .unwrap_or_else(|| panic!("no two-axis line: {summary}"));
+    println!("{line}\nexpected {expected:.2} deg");
+    assert!((-21.0..-19.0).contains(&expected), "{expected}");
+    assert!(line.contains(&format!("direction {expected:+.1} deg")), "{line}");
+    let flag = summary
+        .lines()
+        .find(|l| l.starts_with("- record:"))
+        .unwrap_or_else(|| panic!("no flag of the record: {summary}"));
+    println!("{flag}");
+    assert!(flag.contains("the record turned"), "{flag}");
+
+    let refused_out = scratch("oblique_measured_two_axis_refused").join("out");
+    let other = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("model-spec/pulses/nhtsa10146_camry.csv");
+    let other = other.to_str().unwrap();
+    let with = |extra: &[&str]| {
+        let mut all = vec!["crash", "--model", "design_3d"];
+        all.extend_from_slice(extra);
+        occupant_into(&all, &refused_out)
+    };
+    refused(
+        &with(&["--pulse", x, "--pulse-lateral", other]),
+        &["--pulse-lateral", "not at --pulse's times"],
+    );
+    refused(
+        &with(&["--pulse", x, "--pulse-lateral", "test.zip:10VEHCCG0000ACY0"]),
+        &["two pulse files"],
+    );
+    refused(
+        &with(&["--pulse", x, "--pulse-lateral", y, "--pulse-sign", "flip"]),
+        &["--pulse-sign flip does not apply"],
+    );
+    assert!(!refused_out.exists(), "a refused run wrote {refused_out:?}");
+}

@@ -10,7 +10,7 @@
 use std::path::Path;
 
 use occupant_analysis::crash::{
-    along_delta_v, check_validity, condition, run_crash, to_g, CrashError, CrashResult,
+    along_delta_v, check_validity, TURN_LIMIT, condition, run_crash, to_g, CrashError, CrashResult,
     CrashSettings, OffsetRemoval, Pulse, PulseFilter, PulseSign, RecordOptions, Restraint,
     ValidityLimits, STANDARD_GRAVITY,
 };
@@ -360,6 +360,7 @@ fn a_two_axis_record_is_its_delta_v_direction() {
     let two = along_delta_v(&times, &forward, &lateral, OffsetRemoval::PreTrigger).unwrap();
     assert!((two.angle - a).abs() < 1e-12, "{}", two.angle);
     assert!(two.delta_v_across < 1e-12, "{}", two.delta_v_across);
+    assert!(two.validity.is_valid(), "{:?}", two.validity);
     let (_, along) = two.record.table().unwrap();
     for (k, &t) in times.iter().enumerate() {
         assert!((along[k] - half_sine(t, 0.0, 15.0, 0.1)).abs() < 1e-9);
@@ -387,4 +388,13 @@ fn a_two_axis_record_is_its_delta_v_direction() {
         "{}",
         two.delta_v_across
     );
+    // 4.47 m/s across of 11.18 m/s is past TURN_LIMIT (a quarter): flagged from where the
+    // across velocity change first passes 2.80 m/s, during the forward half-sine, to its
+    // extreme at 60 ms.
+    let flag = &two.validity.flags[..];
+    assert_eq!(flag.len(), 1, "{flag:?}");
+    let bound = TURN_LIMIT * 125f64.sqrt();
+    assert!((flag[0].bound.abs() - bound).abs() < 1e-5, "{flag:?}");
+    assert!(flag[0].time > 0.0 && flag[0].time < 0.06, "{flag:?}");
+    assert!((flag[0].extreme_time - 0.06).abs() < 2e-4, "{flag:?}");
 }

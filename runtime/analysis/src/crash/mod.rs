@@ -69,7 +69,7 @@ pub use scenario::{
 };
 pub use series::UNIFORM_STEP_TOLERANCE;
 pub(crate) use series::{check_series, interpolate, uniform_step};
-pub use two_axis::{along_delta_v, TwoAxisRecord};
+pub use two_axis::{along_delta_v, TwoAxisRecord, TURN_LIMIT};
 pub use validity::{check as check_validity, Flag, Validity, ValidityLimits, ENERGY_FLOOR};
 pub use window::{CrashWindow, END_DELTA_V_FRACTION, END_FRACTION, TRIGGER_FRACTION};
 

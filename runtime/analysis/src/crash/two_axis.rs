@@ -10,11 +10,20 @@
 //! w = w_x cos(angle) + w_y sin(angle), which [`condition`](super::condition) then conditions
 //! as any record. What the fixed direction leaves out is the velocity change across it,
 //! ∫ (w_y cos - w_x sin) dt, which ends at zero and whose largest magnitude during the crash
-//! says how far the direction turned.
+//! says how far the direction turned. Past [`TURN_LIMIT`] of the delta-v the record is flagged:
+//! a vehicle that yawed or spun (NHTSA 07292's bullet car is thrown at +20 deg in its first
+//! 60 ms and ends at -20 deg) is not one direction, and a crash driven along one is not a result
+//! to act on.
 
 use super::error::Result;
 use super::record::{zero_offset, OffsetRemoval};
+use super::validity::{Flag, Validity};
 use super::Pulse;
+
+/// The largest velocity change across a two-axis record's fixed direction, as a fraction of its
+/// delta-v, before the record is flagged: 0.25, a turn of about 14 deg (engineering value; a
+/// record at one direction has none).
+pub const TURN_LIMIT: f64 = 0.25;
 
 /// A two-axis record along its delta-v's direction.
 #[derive(Debug, Clone)]
@@ -29,6 +38,9 @@ pub struct TwoAxisRecord {
     pub delta_v_across: f64,
     /// The record along the direction, as read (its zero offset not yet removed).
     pub record: Pulse,
+    /// Flagged when the velocity change across the direction passes [`TURN_LIMIT`] of the
+    /// delta-v.
+    pub validity: Validity,
 }
 
 /// The two-axis record of `forward` (the vehicle's forward deceleration, m/s^2) and `lateral`
@@ -53,13 +65,43 @@ pub fn along_delta_v(
         .zip(lateral)
         .map(|(wx, wy)| wx * cos + wy * sin)
         .collect();
-    let across = |t: f64| y.delta_v_until(t) * cos - x.delta_v_until(t) * sin;
-    let delta_v_across = times.iter().fold(0.0_f64, |m, &t| m.max(across(t).abs()));
+    let across: Vec<f64> = times
+        .iter()
+        .map(|&t| y.delta_v_until(t) * cos - x.delta_v_until(t) * sin)
+        .collect();
+    let (extreme, extreme_time) = across
+        .iter()
+        .zip(times)
+        .fold((0.0_f64, times[0]), |(m, tm), (&a, &t)| {
+            if a.abs() > m.abs() {
+                (a, t)
+            } else {
+                (m, tm)
+            }
+        });
+    let bound = TURN_LIMIT * delta_v_forward.hypot(delta_v_lateral);
+    let first = across.iter().position(|a| a.abs() > bound);
+    let flags = first
+        .map(|i| Flag {
+            quantity: "the record's velocity change across its direction".to_owned(),
+            time: times[i],
+            value: across[i],
+            bound: bound.copysign(across[i]),
+            unit: "m/s",
+            extreme,
+            extreme_time,
+            after_window: false,
+            meaning: "the record turned: the vehicle yawed or spun, and a pulse held in one \
+                      direction misrepresents it",
+        })
+        .into_iter()
+        .collect();
     Ok(TwoAxisRecord {
         angle,
         delta_v_forward,
         delta_v_lateral,
-        delta_v_across,
+        delta_v_across: extreme.abs(),
         record: Pulse::from_table(times.to_vec(), along)?,
+        validity: Validity { flags },
     })
 }
