@@ -31,22 +31,33 @@ const MODELS: [&str; 8] = [
     "reference",
     "reference_3d",
 ];
-/// Calls per batch; the median of 7 batches is reported.
+/// Calls per batch; the median of 7 batches is reported (the forward-dynamics variants in
+/// interleaved rounds).
 const CALLS: usize = 20_000;
 
 /// The median over 7 batches of `calls` calls of `f`, s per call.
-fn per_call(calls: usize, mut f: impl FnMut()) -> f64 {
-    let mut times: Vec<f64> = (0..7)
-        .map(|_| {
+fn per_call(calls: usize, f: impl FnMut()) -> f64 {
+    let [time] = interleaved(calls, [Box::new(f)]);
+    time
+}
+
+/// The medians over 7 rounds, each a batch of `calls` calls of every one of `fs` in turn, s per
+/// call: variants compared under the same conditions on a shared machine.
+fn interleaved<const N: usize>(calls: usize, mut fs: [Box<dyn FnMut() + '_>; N]) -> [f64; N] {
+    let mut times = [[0.0; 7]; N];
+    for round in 0..7 {
+        for (f, times) in fs.iter_mut().zip(&mut times) {
             let start = Instant::now();
             for _ in 0..calls {
                 f();
             }
-            start.elapsed().as_secs_f64() / calls as f64
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times[3]
+            times[round] = start.elapsed().as_secs_f64() / calls as f64;
+        }
+    }
+    times.map(|mut t| {
+        t.sort_by(f64::total_cmp);
+        t[3]
+    })
 }
 
 fn python() -> Option<PathBuf> {
@@ -111,23 +122,30 @@ fn main() {
         }
         let u = vec![0.0; info.nu()];
         let mut qdd = vec![0.0; info.nq()];
-        let forward = per_call(CALLS, || {
-            forward_dynamics(&system, &mut ws, 0.0, &q, &qd, &u, &mut qdd).expect("qdd");
-            std::hint::black_box(&qdd);
-        });
         let (nq, p) = (info.nq(), system.params());
         let (mut mass, mut force) = (vec![0.0; nq * nq], vec![0.0; nq]);
-        let fused = per_call(CALLS, || {
-            model.dynamics(p, &q, &qd, &u, &mut mass, &mut force);
-            std::hint::black_box((&mass, &force));
-        });
-        let dense = per_call(CALLS, || {
-            model.dynamics(p, &q, &qd, &u, &mut mass, &mut force);
-            cholesky::factor(&mut mass, nq).expect("M positive definite");
-            qdd.copy_from_slice(&force);
-            cholesky::solve(&mass, nq, &mut qdd, 1);
-            std::hint::black_box(&qdd);
-        });
+        let (mut dense_mass, mut dense_force, mut dense_qdd) =
+            (vec![0.0; nq * nq], vec![0.0; nq], vec![0.0; nq]);
+        let [forward, fused, dense] = interleaved(
+            CALLS,
+            [
+                Box::new(|| {
+                    forward_dynamics(&system, &mut ws, 0.0, &q, &qd, &u, &mut qdd).expect("qdd");
+                    std::hint::black_box(&qdd);
+                }),
+                Box::new(|| {
+                    model.dynamics(p, &q, &qd, &u, &mut mass, &mut force);
+                    std::hint::black_box((&mass, &force));
+                }),
+                Box::new(|| {
+                    model.dynamics(p, &q, &qd, &u, &mut dense_mass, &mut dense_force);
+                    cholesky::factor(&mut dense_mass, nq).expect("M positive definite");
+                    dense_qdd.copy_from_slice(&dense_force);
+                    cholesky::solve(&dense_mass, nq, &mut dense_qdd, 1);
+                    std::hint::black_box(&dense_qdd);
+                }),
+            ],
+        );
         let jacobian = per_call(CALLS / 10, || {
             std::hint::black_box(state_jacobian(&system, &mut ws, 0.0, &q, &qd, &u).expect("A"));
         });

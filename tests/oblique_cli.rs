@@ -551,10 +551,18 @@ fn a_measured_two_axis_record_that_turned_is_flagged() {
     let read = |path: &Path| -> (Vec<f64>, Vec<f64>) {
         let text = std::fs::read_to_string(path).unwrap();
         let (_, rows) = columns(&text);
-        (rows.iter().map(|r| r[0]).collect(), rows.iter().map(|r| r[1]).collect())
+        (
+            rows.iter().map(|r| r[0]).collect(),
+            rows.iter().map(|r| r[1]).collect(),
+        )
     };
     let delta_v = |(t, a): &(Vec<f64>, Vec<f64>)| {
-        let pre: Vec<f64> = t.iter().zip(a).filter(|(t, _)| **t < 0.0).map(|(_, a)| *a).collect();
+        let pre: Vec<f64> = t
+            .iter()
+            .zip(a)
+            .filter(|(t, _)| **t < 0.0)
+            .map(|(_, a)| *a)
+            .collect();
         let offset = pre.iter().sum::<f64>() / pre.len() as f64;
         (1..t.len())
             .map(|i| 0.5 * (a[i] + a[i - 1] - 2.0 * offset) * (t[i] - t[i - 1]))
@@ -563,7 +571,15 @@ fn a_measured_two_axis_record_that_turned_is_flagged() {
     let expected = delta_v(&read(&y)).atan2(delta_v(&read(&x))).to_degrees();
     let (x, y) = (x.to_str().unwrap(), y.to_str().unwrap());
     let out = scratch("oblique_measured_two_axis").join("out");
-    let args = ["crash", "--model", "design_3d", "--pulse", x, "--pulse-lateral", y];
+    let args = [
+        "crash",
+        "--model",
+        "design_3d",
+        "--pulse",
+        x,
+        "--pulse-lateral",
+        y,
+    ];
     let run = occupant_into(&args, &out);
     assert_eq!(run.status.code(), Some(3), "{}", stderr(&run));
     let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
@@ -573,7 +589,10 @@ fn a_measured_two_axis_record_that_turned_is_flagged() {
         .unwrap_or_else(|| panic!("no two-axis line: {summary}"));
     println!("{line}\nexpected {expected:.2} deg");
     assert!((-21.0..-19.0).contains(&expected), "{expected}");
-    assert!(line.contains(&format!("direction {expected:+.1} deg")), "{line}");
+    assert!(
+        line.contains(&format!("direction {expected:+.1} deg")),
+        "{line}"
+    );
     let flag = summary
         .lines()
         .find(|l| l.starts_with("- record:"))
@@ -582,8 +601,8 @@ fn a_measured_two_axis_record_that_turned_is_flagged() {
     assert!(flag.contains("the record turned"), "{flag}");
 
     let refused_out = scratch("oblique_measured_two_axis_refused").join("out");
-    let other = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("model-spec/pulses/nhtsa10146_camry.csv");
+    let other =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model-spec/pulses/nhtsa10146_camry.csv");
     let other = other.to_str().unwrap();
     let with = |extra: &[&str]| {
         let mut all = vec!["crash", "--model", "design_3d"];

@@ -49,10 +49,7 @@ mod tests {
     use super::{elimination_tree, paths};
 
     fn pattern(n: usize, pairs: &[(usize, usize)]) -> Vec<Vec<bool>> {
-        let mut p = vec![vec![false; n]; n];
-        for i in 0..n {
-            p[i][i] = true;
-        }
+        let mut p: Vec<Vec<bool>> = (0..n).map(|i| (0..n).map(|j| i == j).collect()).collect();
         for &(i, j) in pairs {
             p[i][j] = true;
             p[j][i] = true;

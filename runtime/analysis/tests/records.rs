@@ -10,9 +10,9 @@
 use std::path::Path;
 
 use occupant_analysis::crash::{
-    along_delta_v, check_validity, TURN_LIMIT, condition, run_crash, to_g, CrashError, CrashResult,
+    along_delta_v, check_validity, condition, run_crash, to_g, CrashError, CrashResult,
     CrashSettings, OffsetRemoval, Pulse, PulseFilter, PulseSign, RecordOptions, Restraint,
-    ValidityLimits, STANDARD_GRAVITY,
+    ValidityLimits, STANDARD_GRAVITY, TURN_LIMIT,
 };
 use occupant_generated::design::Design;
 use occupant_runtime::System;

@@ -134,9 +134,9 @@ mod tests {
     fn tree_matrix(paths: &[Vec<usize>]) -> DMatrix<f64> {
         let n = paths.len();
         let mut m = DMatrix::zeros(n, n);
-        for body in 0..n {
+        for (body, path) in paths.iter().enumerate() {
             let jacobian = DMatrix::from_fn(3, n, |r, c| {
-                if c == body || paths[body].contains(&c) {
+                if c == body || path.contains(&c) {
                     ((7 * body + 3 * r + 11 * c) as f64 * 0.41).sin() + 0.3
                 } else {
                     0.0

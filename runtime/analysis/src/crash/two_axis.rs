@@ -69,16 +69,17 @@ pub fn along_delta_v(
         .iter()
         .map(|&t| y.delta_v_until(t) * cos - x.delta_v_until(t) * sin)
         .collect();
-    let (extreme, extreme_time) = across
-        .iter()
-        .zip(times)
-        .fold((0.0_f64, times[0]), |(m, tm), (&a, &t)| {
-            if a.abs() > m.abs() {
-                (a, t)
-            } else {
-                (m, tm)
-            }
-        });
+    let (extreme, extreme_time) =
+        across
+            .iter()
+            .zip(times)
+            .fold((0.0_f64, times[0]), |(m, tm), (&a, &t)| {
+                if a.abs() > m.abs() {
+                    (a, t)
+                } else {
+                    (m, tm)
+                }
+            });
     let bound = TURN_LIMIT * delta_v_forward.hypot(delta_v_lateral);
     let first = across.iter().position(|a| a.abs() > bound);
     let flags = first
