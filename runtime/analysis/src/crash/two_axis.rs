@@ -9,8 +9,8 @@
 //! [`condition`](super::condition) removes it; the pulse is the record along it,
 //! w = w_x cos(angle) + w_y sin(angle), which [`condition`](super::condition) then conditions
 //! as any record. What the fixed direction leaves out is the velocity change across it,
-//! ∫ (w_y cos - w_x sin) dt, which ends at zero and whose largest magnitude during the crash
-//! says how far the direction turned. Past [`TURN_LIMIT`] of the delta-v the record is flagged:
+//! ∫ (w_y cos - w_x sin) dt (of the axes after CFC 180, SAE J211's class for integration), which
+//! ends at zero and whose largest magnitude during the crash says how far the direction turned. Past [`TURN_LIMIT`] of the delta-v the record is flagged:
 //! a vehicle that yawed or spun (NHTSA 07292's bullet car is thrown at +20 deg in its first
 //! 60 ms and ends at -20 deg) is not one direction, and a crash driven along one is not a result
 //! to act on.
@@ -18,7 +18,7 @@
 use super::error::Result;
 use super::record::{zero_offset, OffsetRemoval};
 use super::validity::{Flag, Validity};
-use super::Pulse;
+use super::{cfc_filter, ChannelFrequencyClass, Pulse};
 
 /// The largest velocity change across a two-axis record's fixed direction, as a fraction of its
 /// delta-v, before the record is flagged: 0.25, a turn of about 14 deg (engineering value; a
@@ -33,8 +33,8 @@ pub struct TwoAxisRecord {
     /// The delta-v of each axis (m/s), the zero offsets removed.
     pub delta_v_forward: f64,
     pub delta_v_lateral: f64,
-    /// The largest magnitude of the velocity change across the direction during the record
-    /// (m/s).
+    /// The largest magnitude of the velocity change across the direction during the record,
+    /// from the axes after CFC 180 (m/s).
     pub delta_v_across: f64,
     /// The record along the direction, as read (its zero offset not yet removed).
     pub record: Pulse,
@@ -52,11 +52,21 @@ pub fn along_delta_v(
     lateral: &[f64],
     offset: OffsetRemoval,
 ) -> Result<TwoAxisRecord> {
-    let zeroed = |values: &[f64]| -> Result<Pulse> {
+    // Each axis with its offset removed, and the same after CFC 180 (SAE J211's class for
+    // integrating a vehicle's acceleration) for the velocity change across the direction: the
+    // raw channels' ringing would count as turning. A record the filter cannot take (not
+    // uniform, too short) is used as it is.
+    let zeroed = |values: &[f64]| -> Result<(Pulse, Pulse)> {
         let removed = zero_offset(times, values, offset).removed;
-        Pulse::from_table(times.to_vec(), values.iter().map(|v| v - removed).collect())
+        let values: Vec<f64> = values.iter().map(|v| v - removed).collect();
+        let smooth = cfc_filter(ChannelFrequencyClass::Cfc180, times, &values)
+            .unwrap_or_else(|_| values.clone());
+        Ok((
+            Pulse::from_table(times.to_vec(), values)?,
+            Pulse::from_table(times.to_vec(), smooth)?,
+        ))
     };
-    let (x, y) = (zeroed(forward)?, zeroed(lateral)?);
+    let ((x, x_smooth), (y, y_smooth)) = (zeroed(forward)?, zeroed(lateral)?);
     let (delta_v_forward, delta_v_lateral) = (x.delta_v(), y.delta_v());
     let angle = delta_v_lateral.atan2(delta_v_forward);
     let (cos, sin) = (angle.cos(), angle.sin());
@@ -67,7 +77,7 @@ pub fn along_delta_v(
         .collect();
     let across: Vec<f64> = times
         .iter()
-        .map(|&t| y.delta_v_until(t) * cos - x.delta_v_until(t) * sin)
+        .map(|&t| y_smooth.delta_v_until(t) * cos - x_smooth.delta_v_until(t) * sin)
         .collect();
     let (extreme, extreme_time) =
         across
