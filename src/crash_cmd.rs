@@ -450,12 +450,7 @@ pub fn load_pulse(arg: &Path, options: &RecordOptions) -> Result<LoadedPulse, St
         .split_once(':')
         .filter(|(s, _)| ["half-sine", "haversine", "trapezoid"].contains(s))
     else {
-        let record = if text == DEFAULT_PULSE && !arg.exists() {
-            Pulse::bundled_default()
-        } else {
-            Pulse::read_csv(arg)
-        }
-        .map_err(|e| e.to_string())?;
+        let record = read_pulse_file(arg)?;
         let (pulse, record) = condition(&record, options).map_err(|e| e.to_string())?;
         return Ok(LoadedPulse {
             pulse,
@@ -536,7 +531,7 @@ pub fn load_two_axis(
         }
         (None, None) => {
             let read = |path: &Path| -> Result<(Vec<f64>, Vec<f64>), String> {
-                let pulse = Pulse::read_csv(path).map_err(|e| e.to_string())?;
+                let pulse = read_pulse_file(path)?;
                 let (times, values) = pulse.table().expect("a pulse file is a table");
                 Ok((times.to_vec(), values.to_vec()))
             };
@@ -561,6 +556,17 @@ pub fn load_two_axis(
         record,
         two_axis: Some(two_axis),
     })
+}
+
+/// The pulse file `path`, as read; the bundled default pulse is built in, so it may be named
+/// from any directory.
+fn read_pulse_file(path: &Path) -> Result<Pulse, String> {
+    if path.to_string_lossy() == DEFAULT_PULSE && !path.exists() {
+        Pulse::bundled_default()
+    } else {
+        Pulse::read_csv(path)
+    }
+    .map_err(|e| e.to_string())
 }
 
 /// `forward`'s times, if `lateral`'s are the same.
