@@ -534,6 +534,21 @@ fn check_integrals(pulse: &Pulse, what: &str) {
     assert_eq!(pulse.delta_v_until(b + 1.0), pulse.delta_v());
     assert_eq!(pulse.w(a - 1e-3), 0.0);
     assert_eq!(pulse.w(b + 1e-3), 0.0);
+    match (pulse.table(), pulse.delta_v_at_rows()) {
+        (Some((times, _)), Some(rows)) => {
+            assert_eq!(rows.len(), times.len(), "{what}");
+            for (&t, v) in times.iter().zip(rows) {
+                assert_close(
+                    v,
+                    pulse.delta_v_until(t),
+                    1e-12,
+                    &format!("{what}: row at {t} s"),
+                );
+            }
+        }
+        (None, None) => {}
+        _ => panic!("{what}: rows' delta-v without a table, or a table without them"),
+    }
 }
 
 #[test]

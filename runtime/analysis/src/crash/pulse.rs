@@ -390,6 +390,18 @@ impl Pulse {
         }
     }
 
+    /// The velocity change up to each row of a table (m/s): [`delta_v_until`](Self::delta_v_until)
+    /// at its times, in one pass; `None` for an analytic shape.
+    pub fn delta_v_at_rows(&self) -> Option<Vec<f64>> {
+        let (times, values) = self.table()?;
+        let mut sum = 0.0;
+        let steps = times.windows(2).zip(values.windows(2)).map(|(t, w)| {
+            sum += 0.5 * (t[1] - t[0]) * (w[0] + w[1]);
+            sum
+        });
+        Some(std::iter::once(0.0).chain(steps).collect())
+    }
+
     /// The largest deceleration (m/s^2): the largest row of a table, A or the level of an
     /// analytic shape.
     pub fn peak(&self) -> f64 {

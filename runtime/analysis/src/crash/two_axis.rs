@@ -55,16 +55,17 @@ pub fn along_delta_v(
     // Each axis with its offset removed, and the same after CFC 180 (SAE J211's class for
     // integrating a vehicle's acceleration) for the velocity change across the direction: the
     // raw channels' ringing would count as turning. A record the filter cannot take (not
-    // uniform, too short) is used as it is.
-    let zeroed = |values: &[f64]| -> Result<(Pulse, Pulse)> {
+    // uniform, too short) is used as it is. The filtered axis is kept as its velocity change at
+    // every row.
+    let zeroed = |values: &[f64]| -> Result<(Pulse, Vec<f64>)> {
         let removed = zero_offset(times, values, offset).removed;
         let values: Vec<f64> = values.iter().map(|v| v - removed).collect();
         let smooth = cfc_filter(ChannelFrequencyClass::Cfc180, times, &values)
             .unwrap_or_else(|_| values.clone());
-        Ok((
-            Pulse::from_table(times.to_vec(), values)?,
-            Pulse::from_table(times.to_vec(), smooth)?,
-        ))
+        let smooth = Pulse::from_table(times.to_vec(), smooth)?
+            .delta_v_at_rows()
+            .expect("a table has rows");
+        Ok((Pulse::from_table(times.to_vec(), values)?, smooth))
     };
     let ((x, x_smooth), (y, y_smooth)) = (zeroed(forward)?, zeroed(lateral)?);
     let (delta_v_forward, delta_v_lateral) = (x.delta_v(), y.delta_v());
@@ -75,9 +76,10 @@ pub fn along_delta_v(
         .zip(lateral)
         .map(|(wx, wy)| wx * cos + wy * sin)
         .collect();
-    let across: Vec<f64> = times
+    let across: Vec<f64> = y_smooth
         .iter()
-        .map(|&t| y_smooth.delta_v_until(t) * cos - x_smooth.delta_v_until(t) * sin)
+        .zip(&x_smooth)
+        .map(|(vy, vx)| vy * cos - vx * sin)
         .collect();
     let (extreme, extreme_time) =
         across
