@@ -3,8 +3,10 @@
 //! Q_nc and the solve along M's tree; `state_jacobian`: the analytic 2nq x 2nq A) against MuJoCo's
 //! `mj_forward` and its finite-difference `mjd_transitionFD`, timed by `benches/mujoco_timing.py`
 //! on the MJCF the oracle tests compare with (`tests/mujoco/`). Ours are also split: the fused
-//! M and f alone, and the forward dynamics with the dense Cholesky factorization in place of M's
-//! L^T D L along the coordinates' tree (before and after in one run). Prints a Markdown table (the
+//! M and f alone, and the forward dynamics with other factorizations in place of the model's
+//! emitted L^T D L along its tree (`Model::factor_mass`): the same steps walked along
+//! `ModelInfo::mass_paths` at run time (`tree_ldl`, the trait's default), and the dense Cholesky
+//! (all in one run, interleaved). Prints a Markdown table (the
 //! README's "Spatial models against MuJoCo"); the planar occupants and the spatial reference,
 //! which have no MJCF, are timed on our side only. MuJoCo's Python is `OCCUPANT_PYTHON`, else
 //! `target/python/bin/python` (made by tests/run); without it only our times are printed.
@@ -15,6 +17,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+use occupant_generated::tree_ldl;
 use occupant_realtime::cholesky;
 use occupant_runtime::{forward_dynamics, state_jacobian, System, Workspace};
 
@@ -104,9 +107,9 @@ fn mujoco(python: &Path, model: &str) -> Option<(String, f64, f64, f64)> {
 fn main() {
     let python = python();
     println!(
-        "| model | nq | forward dynamics (ours) | M and f alone | with a dense Cholesky | mj_forward | state Jacobian (ours, analytic) | mjd_transitionFD |"
+        "| model | nq | forward dynamics (ours) | M and f alone | with the run-time tree factor | with a dense Cholesky | mj_forward | state Jacobian (ours, analytic) | mjd_transitionFD |"
     );
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|");
     let mut version = None;
     for name in MODELS {
         let model = occupant_generated::model(name).expect("a generated model");
@@ -126,7 +129,10 @@ fn main() {
         let (mut mass, mut force) = (vec![0.0; nq * nq], vec![0.0; nq]);
         let (mut dense_mass, mut dense_force, mut dense_qdd) =
             (vec![0.0; nq * nq], vec![0.0; nq], vec![0.0; nq]);
-        let [forward, fused, dense] = interleaved(
+        let (mut tree_mass, mut tree_force, mut tree_qdd) =
+            (vec![0.0; nq * nq], vec![0.0; nq], vec![0.0; nq]);
+        let paths = info.mass_paths;
+        let [forward, fused, tree, dense] = interleaved(
             CALLS,
             [
                 Box::new(|| {
@@ -136,6 +142,13 @@ fn main() {
                 Box::new(|| {
                     model.dynamics(p, &q, &qd, &u, &mut mass, &mut force);
                     std::hint::black_box((&mass, &force));
+                }),
+                Box::new(|| {
+                    model.dynamics(p, &q, &qd, &u, &mut tree_mass, &mut tree_force);
+                    tree_ldl::factor(&mut tree_mass, nq, paths).expect("M positive definite");
+                    tree_qdd.copy_from_slice(&tree_force);
+                    tree_ldl::solve(&tree_mass, nq, paths, &mut tree_qdd, 1);
+                    std::hint::black_box(&tree_qdd);
                 }),
                 Box::new(|| {
                     model.dynamics(p, &q, &qd, &u, &mut dense_mass, &mut dense_force);
@@ -159,9 +172,10 @@ fn main() {
             None => ("—".to_owned(), "—".to_owned()),
         };
         println!(
-            "| {name} | {nq} | {} | {} | {} | {their_forward} | {} | {their_jacobian} |",
+            "| {name} | {nq} | {} | {} | {} | {} | {their_forward} | {} | {their_jacobian} |",
             us(forward),
             us(fused),
+            us(tree),
             us(dense),
             us(jacobian)
         );

@@ -1,6 +1,6 @@
 //! Generated multibody dynamics: one module per spec in model-spec/ (in `models/`, written by
 //! the generator: never edit them by hand), and the interface they share (this file, written by
-//! hand).
+//! hand, with [`tree_ldl`], the general form of the factorization of M the models emit).
 //!
 //! Every model implements [`Model`]: M(q) qdd = k(q, qd) + Q_nc(q, qd, u), with parameters passed at
 //! run time (defaults from the spec in [`ModelInfo::parameters`]). Arrays are row-major; SI units.
@@ -133,6 +133,15 @@ macro_rules! impl_model {
             fn energy(&self, p: &[f64], q: &[f64], qd: &[f64]) -> [f64; 2] {
                 energy($crate::fixed(p), $crate::fixed(q), $crate::fixed(qd))
             }
+            fn factor_mass(&self, m: &mut [f64]) -> Result<(), usize> {
+                factor_mass($crate::fixed_mut(m))
+            }
+            fn solve_mass(&self, l: &[f64], b: &mut [f64]) {
+                solve_mass::<1>($crate::fixed(l), $crate::rows_mut(b))
+            }
+            fn solve_mass_state(&self, l: &[f64], b: &mut [f64]) {
+                solve_mass::<{ 2 * NQ + NU }>($crate::fixed(l), $crate::rows_mut(b))
+            }
             fn drawing(&self, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], g: &mut [f64]) {
                 g.copy_from_slice(&drawing(
                     $crate::fixed(p),
@@ -158,6 +167,7 @@ macro_rules! impl_model {
     clippy::too_many_lines
 )]
 mod models;
+pub mod tree_ldl;
 
 pub use models::*;
 
@@ -295,8 +305,7 @@ pub struct ModelInfo {
     /// without fill-in, root first and k excluded: every nonzero M_ki below the diagonal, and
     /// every one the factorization fills in, has i on it. From M's symbolic sparsity; on a
     /// kinematic tree listed parents first it is the coordinates' tree (the arms, legs and head
-    /// are branches off the spine). The runtime's L^T D L factorization
-    /// (`occupant_realtime::tree_ldl`) works along it.
+    /// are branches off the spine). [`Model::factor_mass`] works along it.
     pub mass_paths: &'static [&'static [usize]],
 }
 
@@ -611,6 +620,28 @@ pub trait Model {
     );
     /// Kinetic and potential energy [T, V] in J.
     fn energy(&self, p: &[f64], q: &[f64], qd: &[f64]) -> [f64; 2];
+    /// Factors M (nq x nq, from [`mass_matrix`](Model::mass_matrix) or
+    /// [`dynamics`](Model::dynamics)) in place as M = L^T D L along its tree
+    /// ([`ModelInfo::mass_paths`]), in straight-line code for this model's tree. `Err(k)` names
+    /// the first pivot, from the last coordinate, that is not positive and finite; its value is
+    /// left at `m[k * nq + k]`.
+    /// The default works along the tree given at run time ([`tree_ldl`]).
+    fn factor_mass(&self, m: &mut [f64]) -> Result<(), usize> {
+        let info = self.info();
+        tree_ldl::factor(m, info.nq(), info.mass_paths)
+    }
+    /// Solves M x = b in place (nq) with the factor of [`factor_mass`](Model::factor_mass).
+    fn solve_mass(&self, l: &[f64], b: &mut [f64]) {
+        let info = self.info();
+        tree_ldl::solve(l, info.nq(), info.mass_paths, b, 1)
+    }
+    /// Solves M X = B in place for the nq x (2 nq + nu) row-major B of a state Jacobian's
+    /// right-hand sides, [df/dq - d(M qdd)/dq, df/dqd, df/du], with the same factor.
+    fn solve_mass_state(&self, l: &[f64], b: &mut [f64]) {
+        let info = self.info();
+        let columns = 2 * info.nq() + info.nu();
+        tree_ldl::solve(l, info.nq(), info.mass_paths, b, columns)
+    }
     /// The drawing g(q, qd, u): [`ModelInfo::drawing`]'s `entries`, laid out as it says.
     /// The default, for a model with nothing to draw ([`Drawing::NONE`]), writes nothing.
     fn drawing(&self, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], g: &mut [f64]) {
@@ -625,6 +656,28 @@ fn fixed<const N: usize>(s: &[f64]) -> &[f64; N] {
 
 fn fixed_mut<const N: usize>(s: &mut [f64]) -> &mut [f64; N] {
     s.try_into().expect("slice length must match ModelInfo")
+}
+
+/// A row-major N x C slice as its N rows.
+fn rows_mut<const C: usize, const N: usize>(s: &mut [f64]) -> &mut [[f64; C]; N] {
+    let (rows, rest) = s.as_chunks_mut::<C>();
+    assert!(rest.is_empty(), "slice length must match ModelInfo");
+    rows.try_into().expect("slice length must match ModelInfo")
+}
+
+/// Row `into` of `b` minus `l` times row `from` (another row): one step of a generated
+/// `solve_mass`.
+#[inline(always)]
+fn eliminate<const C: usize, const N: usize>(
+    b: &mut [[f64; C]; N],
+    into: usize,
+    l: f64,
+    from: usize,
+) {
+    let source = b[from];
+    for (x, s) in b[into].iter_mut().zip(source) {
+        *x -= l * s;
+    }
 }
 
 /// Elementary functions for the generated code: `std` when available, `libm` in `no_std` builds,

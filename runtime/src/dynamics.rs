@@ -2,7 +2,6 @@
 
 use nalgebra::DMatrix;
 use occupant_generated::ModelInfo;
-use occupant_realtime::tree_ldl;
 
 use crate::error::{ensure_len, Error, Result, SingularJoint};
 use crate::naming::{coordinate_label, named_coordinates};
@@ -25,7 +24,7 @@ pub const SINGULAR_CLEARANCE: f64 = 1e-3;
 
 /// Writes the accelerations qdd (m/s^2 or rad/s^2) at positions `q`, velocities `qd` and inputs
 /// `u`, solving M qdd = f by M's L^T D L factorization along the coordinates' tree
-/// ([`ModelInfo::mass_paths`]). `t` (s) only labels errors. A spherical or
+/// ([`Model::factor_mass`](occupant_generated::Model::factor_mass)). `t` (s) only labels errors. A spherical or
 /// free joint within [`SINGULAR_CLEARANCE`] of its singular configuration is an error naming
 /// the joint. Does not allocate unless it fails.
 pub fn forward_dynamics(
@@ -48,19 +47,18 @@ pub fn forward_dynamics(
     if !info.singularities.is_empty() {
         singular_joint(info, t, q)?;
     }
-    system
-        .model()
-        .dynamics(system.params(), q, qd, u, &mut ws.mass, &mut ws.force);
-    tree_ldl::factor(&mut ws.mass, ws.nq, info.mass_paths).map_err(|failure| {
-        Error::SingularMassMatrix {
+    let model = system.model();
+    model.dynamics(system.params(), q, qd, u, &mut ws.mass, &mut ws.force);
+    model
+        .factor_mass(&mut ws.mass)
+        .map_err(|pivot| Error::SingularMassMatrix {
             t,
             q: named_coordinates(info, q),
-            pivot: failure.index,
-            value: failure.value,
-        }
-    })?;
+            pivot,
+            value: ws.mass[pivot * ws.nq + pivot],
+        })?;
     qdd.copy_from_slice(&ws.force);
-    tree_ldl::solve(&ws.mass, ws.nq, info.mass_paths, qdd, 1);
+    model.solve_mass(&ws.mass, qdd);
     Ok(())
 }
 
@@ -147,8 +145,7 @@ pub fn state_jacobian_after_dynamics(
         }
         row[2 * nq..].copy_from_slice(&ws.df_du[i * nu..(i + 1) * nu]);
     }
-    let paths = system.info().mass_paths;
-    tree_ldl::solve(&ws.mass, nq, paths, &mut ws.rhs, width);
+    model.solve_mass_state(&ws.mass, &mut ws.rhs);
 
     let (a, b) = (&mut out.a, &mut out.b);
     // Contiguous fills: nalgebra's generic `fill` walks strides element by element.

@@ -3,5 +3,6 @@
 
 pub mod expression;
 pub mod function;
+pub mod mass_factor;
 pub mod module;
 pub mod report;

@@ -242,6 +242,7 @@ pub fn module(
     }
 
     let info = info(spec, file_name, &layout, &eq.mass_paths);
+    let factor = super::mass_factor::functions(&eq.mass_paths, &at_coordinate, &m_at);
     // (module, what its indices index, the names in array order)
     let named: [(&str, &str, Vec<&str>); 4] = [
         (
@@ -314,6 +315,8 @@ pub fn module(
         #structs
 
         #(#bodies)*
+
+        #factor
 
         impl_model!(#type_name);
     };

@@ -2936,4 +2936,99 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::twist * NQ + coordinate::twist];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::twist);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::twist * NQ + coordinate::swing] * inverse;
+        m[coordinate::swing * NQ + coordinate::swing]
+            -= l * m[coordinate::twist * NQ + coordinate::swing];
+        m[coordinate::swing * NQ + coordinate::turn]
+            -= l * m[coordinate::twist * NQ + coordinate::turn];
+        m[coordinate::twist * NQ + coordinate::swing] = l;
+        let l = m[coordinate::twist * NQ + coordinate::turn] * inverse;
+        m[coordinate::turn * NQ + coordinate::turn]
+            -= l * m[coordinate::twist * NQ + coordinate::turn];
+        m[coordinate::twist * NQ + coordinate::turn] = l;
+    }
+    {
+        let d = m[coordinate::swing * NQ + coordinate::swing];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::swing);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::swing * NQ + coordinate::turn] * inverse;
+        m[coordinate::turn * NQ + coordinate::turn]
+            -= l * m[coordinate::swing * NQ + coordinate::turn];
+        m[coordinate::swing * NQ + coordinate::turn] = l;
+    }
+    {
+        let d = m[coordinate::turn * NQ + coordinate::turn];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::turn);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::turn,
+        l[coordinate::twist * NQ + coordinate::turn],
+        coordinate::twist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::swing,
+        l[coordinate::twist * NQ + coordinate::swing],
+        coordinate::twist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::turn,
+        l[coordinate::swing * NQ + coordinate::turn],
+        coordinate::swing,
+    );
+    let inverse = 1.0 / l[coordinate::turn * NQ + coordinate::turn];
+    for x in &mut b[coordinate::turn] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::swing * NQ + coordinate::swing];
+    for x in &mut b[coordinate::swing] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::twist * NQ + coordinate::twist];
+    for x in &mut b[coordinate::twist] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::swing,
+        l[coordinate::swing * NQ + coordinate::turn],
+        coordinate::turn,
+    );
+    crate::eliminate(
+        b,
+        coordinate::twist,
+        l[coordinate::twist * NQ + coordinate::turn],
+        coordinate::turn,
+    );
+    crate::eliminate(
+        b,
+        coordinate::twist,
+        l[coordinate::twist * NQ + coordinate::swing],
+        coordinate::swing,
+    );
+}
+
 impl_model!(Belt3d);

@@ -602,4 +602,54 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::phi * NQ + coordinate::phi];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::phi);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::phi * NQ + coordinate::x_cart] * inverse;
+        m[coordinate::x_cart * NQ + coordinate::x_cart]
+            -= l * m[coordinate::phi * NQ + coordinate::x_cart];
+        m[coordinate::phi * NQ + coordinate::x_cart] = l;
+    }
+    {
+        let d = m[coordinate::x_cart * NQ + coordinate::x_cart];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::x_cart);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::x_cart,
+        l[coordinate::phi * NQ + coordinate::x_cart],
+        coordinate::phi,
+    );
+    let inverse = 1.0 / l[coordinate::x_cart * NQ + coordinate::x_cart];
+    for x in &mut b[coordinate::x_cart] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::phi * NQ + coordinate::phi];
+    for x in &mut b[coordinate::phi] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::phi,
+        l[coordinate::phi * NQ + coordinate::x_cart],
+        coordinate::x_cart,
+    );
+}
+
 impl_model!(CartPole);

@@ -10596,4 +10596,1086 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::q10 * NQ + coordinate::q10];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q10);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q10 * NQ + coordinate::q9] * inverse;
+        m[coordinate::q9 * NQ + coordinate::q9]
+            -= l * m[coordinate::q10 * NQ + coordinate::q9];
+        m[coordinate::q9 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q9 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q9 * NQ + coordinate::q3]
+            -= l * m[coordinate::q10 * NQ + coordinate::q3];
+        m[coordinate::q9 * NQ + coordinate::q4]
+            -= l * m[coordinate::q10 * NQ + coordinate::q4];
+        m[coordinate::q9 * NQ + coordinate::q5]
+            -= l * m[coordinate::q10 * NQ + coordinate::q5];
+        m[coordinate::q9 * NQ + coordinate::q6]
+            -= l * m[coordinate::q10 * NQ + coordinate::q6];
+        m[coordinate::q9 * NQ + coordinate::q7]
+            -= l * m[coordinate::q10 * NQ + coordinate::q7];
+        m[coordinate::q9 * NQ + coordinate::q8]
+            -= l * m[coordinate::q10 * NQ + coordinate::q8];
+        m[coordinate::q10 * NQ + coordinate::q9] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q8] * inverse;
+        m[coordinate::q8 * NQ + coordinate::q8]
+            -= l * m[coordinate::q10 * NQ + coordinate::q8];
+        m[coordinate::q8 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q8 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q8 * NQ + coordinate::q3]
+            -= l * m[coordinate::q10 * NQ + coordinate::q3];
+        m[coordinate::q8 * NQ + coordinate::q4]
+            -= l * m[coordinate::q10 * NQ + coordinate::q4];
+        m[coordinate::q8 * NQ + coordinate::q5]
+            -= l * m[coordinate::q10 * NQ + coordinate::q5];
+        m[coordinate::q8 * NQ + coordinate::q6]
+            -= l * m[coordinate::q10 * NQ + coordinate::q6];
+        m[coordinate::q8 * NQ + coordinate::q7]
+            -= l * m[coordinate::q10 * NQ + coordinate::q7];
+        m[coordinate::q10 * NQ + coordinate::q8] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q7] * inverse;
+        m[coordinate::q7 * NQ + coordinate::q7]
+            -= l * m[coordinate::q10 * NQ + coordinate::q7];
+        m[coordinate::q7 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q7 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q7 * NQ + coordinate::q3]
+            -= l * m[coordinate::q10 * NQ + coordinate::q3];
+        m[coordinate::q7 * NQ + coordinate::q4]
+            -= l * m[coordinate::q10 * NQ + coordinate::q4];
+        m[coordinate::q7 * NQ + coordinate::q5]
+            -= l * m[coordinate::q10 * NQ + coordinate::q5];
+        m[coordinate::q7 * NQ + coordinate::q6]
+            -= l * m[coordinate::q10 * NQ + coordinate::q6];
+        m[coordinate::q10 * NQ + coordinate::q7] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q6] * inverse;
+        m[coordinate::q6 * NQ + coordinate::q6]
+            -= l * m[coordinate::q10 * NQ + coordinate::q6];
+        m[coordinate::q6 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q6 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q6 * NQ + coordinate::q3]
+            -= l * m[coordinate::q10 * NQ + coordinate::q3];
+        m[coordinate::q6 * NQ + coordinate::q4]
+            -= l * m[coordinate::q10 * NQ + coordinate::q4];
+        m[coordinate::q6 * NQ + coordinate::q5]
+            -= l * m[coordinate::q10 * NQ + coordinate::q5];
+        m[coordinate::q10 * NQ + coordinate::q6] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q5] * inverse;
+        m[coordinate::q5 * NQ + coordinate::q5]
+            -= l * m[coordinate::q10 * NQ + coordinate::q5];
+        m[coordinate::q5 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q5 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q5 * NQ + coordinate::q3]
+            -= l * m[coordinate::q10 * NQ + coordinate::q3];
+        m[coordinate::q5 * NQ + coordinate::q4]
+            -= l * m[coordinate::q10 * NQ + coordinate::q4];
+        m[coordinate::q10 * NQ + coordinate::q5] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q4] * inverse;
+        m[coordinate::q4 * NQ + coordinate::q4]
+            -= l * m[coordinate::q10 * NQ + coordinate::q4];
+        m[coordinate::q4 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q4 * NQ + coordinate::q3]
+            -= l * m[coordinate::q10 * NQ + coordinate::q3];
+        m[coordinate::q10 * NQ + coordinate::q4] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q3] * inverse;
+        m[coordinate::q3 * NQ + coordinate::q3]
+            -= l * m[coordinate::q10 * NQ + coordinate::q3];
+        m[coordinate::q3 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q10 * NQ + coordinate::q3] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q10 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q10 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q10 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q10 * NQ + coordinate::q1];
+        m[coordinate::q10 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q9 * NQ + coordinate::q9];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q9);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q9 * NQ + coordinate::q8] * inverse;
+        m[coordinate::q8 * NQ + coordinate::q8]
+            -= l * m[coordinate::q9 * NQ + coordinate::q8];
+        m[coordinate::q8 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q8 * NQ + coordinate::q2]
+            -= l * m[coordinate::q9 * NQ + coordinate::q2];
+        m[coordinate::q8 * NQ + coordinate::q3]
+            -= l * m[coordinate::q9 * NQ + coordinate::q3];
+        m[coordinate::q8 * NQ + coordinate::q4]
+            -= l * m[coordinate::q9 * NQ + coordinate::q4];
+        m[coordinate::q8 * NQ + coordinate::q5]
+            -= l * m[coordinate::q9 * NQ + coordinate::q5];
+        m[coordinate::q8 * NQ + coordinate::q6]
+            -= l * m[coordinate::q9 * NQ + coordinate::q6];
+        m[coordinate::q8 * NQ + coordinate::q7]
+            -= l * m[coordinate::q9 * NQ + coordinate::q7];
+        m[coordinate::q9 * NQ + coordinate::q8] = l;
+        let l = m[coordinate::q9 * NQ + coordinate::q7] * inverse;
+        m[coordinate::q7 * NQ + coordinate::q7]
+            -= l * m[coordinate::q9 * NQ + coordinate::q7];
+        m[coordinate::q7 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q7 * NQ + coordinate::q2]
+            -= l * m[coordinate::q9 * NQ + coordinate::q2];
+        m[coordinate::q7 * NQ + coordinate::q3]
+            -= l * m[coordinate::q9 * NQ + coordinate::q3];
+        m[coordinate::q7 * NQ + coordinate::q4]
+            -= l * m[coordinate::q9 * NQ + coordinate::q4];
+        m[coordinate::q7 * NQ + coordinate::q5]
+            -= l * m[coordinate::q9 * NQ + coordinate::q5];
+        m[coordinate::q7 * NQ + coordinate::q6]
+            -= l * m[coordinate::q9 * NQ + coordinate::q6];
+        m[coordinate::q9 * NQ + coordinate::q7] = l;
+        let l = m[coordinate::q9 * NQ + coordinate::q6] * inverse;
+        m[coordinate::q6 * NQ + coordinate::q6]
+            -= l * m[coordinate::q9 * NQ + coordinate::q6];
+        m[coordinate::q6 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q6 * NQ + coordinate::q2]
+            -= l * m[coordinate::q9 * NQ + coordinate::q2];
+        m[coordinate::q6 * NQ + coordinate::q3]
+            -= l * m[coordinate::q9 * NQ + coordinate::q3];
+        m[coordinate::q6 * NQ + coordinate::q4]
+            -= l * m[coordinate::q9 * NQ + coordinate::q4];
+        m[coordinate::q6 * NQ + coordinate::q5]
+            -= l * m[coordinate::q9 * NQ + coordinate::q5];
+        m[coordinate::q9 * NQ + coordinate::q6] = l;
+        let l = m[coordinate::q9 * NQ + coordinate::q5] * inverse;
+        m[coordinate::q5 * NQ + coordinate::q5]
+            -= l * m[coordinate::q9 * NQ + coordinate::q5];
+        m[coordinate::q5 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q5 * NQ + coordinate::q2]
+            -= l * m[coordinate::q9 * NQ + coordinate::q2];
+        m[coordinate::q5 * NQ + coordinate::q3]
+            -= l * m[coordinate::q9 * NQ + coordinate::q3];
+        m[coordinate::q5 * NQ + coordinate::q4]
+            -= l * m[coordinate::q9 * NQ + coordinate::q4];
+        m[coordinate::q9 * NQ + coordinate::q5] = l;
+        let l = m[coordinate::q9 * NQ + coordinate::q4] * inverse;
+        m[coordinate::q4 * NQ + coordinate::q4]
+            -= l * m[coordinate::q9 * NQ + coordinate::q4];
+        m[coordinate::q4 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q2]
+            -= l * m[coordinate::q9 * NQ + coordinate::q2];
+        m[coordinate::q4 * NQ + coordinate::q3]
+            -= l * m[coordinate::q9 * NQ + coordinate::q3];
+        m[coordinate::q9 * NQ + coordinate::q4] = l;
+        let l = m[coordinate::q9 * NQ + coordinate::q3] * inverse;
+        m[coordinate::q3 * NQ + coordinate::q3]
+            -= l * m[coordinate::q9 * NQ + coordinate::q3];
+        m[coordinate::q3 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2]
+            -= l * m[coordinate::q9 * NQ + coordinate::q2];
+        m[coordinate::q9 * NQ + coordinate::q3] = l;
+        let l = m[coordinate::q9 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q9 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q9 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q9 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q9 * NQ + coordinate::q1];
+        m[coordinate::q9 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q8 * NQ + coordinate::q8];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q8);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q8 * NQ + coordinate::q7] * inverse;
+        m[coordinate::q7 * NQ + coordinate::q7]
+            -= l * m[coordinate::q8 * NQ + coordinate::q7];
+        m[coordinate::q7 * NQ + coordinate::q1]
+            -= l * m[coordinate::q8 * NQ + coordinate::q1];
+        m[coordinate::q7 * NQ + coordinate::q2]
+            -= l * m[coordinate::q8 * NQ + coordinate::q2];
+        m[coordinate::q7 * NQ + coordinate::q3]
+            -= l * m[coordinate::q8 * NQ + coordinate::q3];
+        m[coordinate::q7 * NQ + coordinate::q4]
+            -= l * m[coordinate::q8 * NQ + coordinate::q4];
+        m[coordinate::q7 * NQ + coordinate::q5]
+            -= l * m[coordinate::q8 * NQ + coordinate::q5];
+        m[coordinate::q7 * NQ + coordinate::q6]
+            -= l * m[coordinate::q8 * NQ + coordinate::q6];
+        m[coordinate::q8 * NQ + coordinate::q7] = l;
+        let l = m[coordinate::q8 * NQ + coordinate::q6] * inverse;
+        m[coordinate::q6 * NQ + coordinate::q6]
+            -= l * m[coordinate::q8 * NQ + coordinate::q6];
+        m[coordinate::q6 * NQ + coordinate::q1]
+            -= l * m[coordinate::q8 * NQ + coordinate::q1];
+        m[coordinate::q6 * NQ + coordinate::q2]
+            -= l * m[coordinate::q8 * NQ + coordinate::q2];
+        m[coordinate::q6 * NQ + coordinate::q3]
+            -= l * m[coordinate::q8 * NQ + coordinate::q3];
+        m[coordinate::q6 * NQ + coordinate::q4]
+            -= l * m[coordinate::q8 * NQ + coordinate::q4];
+        m[coordinate::q6 * NQ + coordinate::q5]
+            -= l * m[coordinate::q8 * NQ + coordinate::q5];
+        m[coordinate::q8 * NQ + coordinate::q6] = l;
+        let l = m[coordinate::q8 * NQ + coordinate::q5] * inverse;
+        m[coordinate::q5 * NQ + coordinate::q5]
+            -= l * m[coordinate::q8 * NQ + coordinate::q5];
+        m[coordinate::q5 * NQ + coordinate::q1]
+            -= l * m[coordinate::q8 * NQ + coordinate::q1];
+        m[coordinate::q5 * NQ + coordinate::q2]
+            -= l * m[coordinate::q8 * NQ + coordinate::q2];
+        m[coordinate::q5 * NQ + coordinate::q3]
+            -= l * m[coordinate::q8 * NQ + coordinate::q3];
+        m[coordinate::q5 * NQ + coordinate::q4]
+            -= l * m[coordinate::q8 * NQ + coordinate::q4];
+        m[coordinate::q8 * NQ + coordinate::q5] = l;
+        let l = m[coordinate::q8 * NQ + coordinate::q4] * inverse;
+        m[coordinate::q4 * NQ + coordinate::q4]
+            -= l * m[coordinate::q8 * NQ + coordinate::q4];
+        m[coordinate::q4 * NQ + coordinate::q1]
+            -= l * m[coordinate::q8 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q2]
+            -= l * m[coordinate::q8 * NQ + coordinate::q2];
+        m[coordinate::q4 * NQ + coordinate::q3]
+            -= l * m[coordinate::q8 * NQ + coordinate::q3];
+        m[coordinate::q8 * NQ + coordinate::q4] = l;
+        let l = m[coordinate::q8 * NQ + coordinate::q3] * inverse;
+        m[coordinate::q3 * NQ + coordinate::q3]
+            -= l * m[coordinate::q8 * NQ + coordinate::q3];
+        m[coordinate::q3 * NQ + coordinate::q1]
+            -= l * m[coordinate::q8 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2]
+            -= l * m[coordinate::q8 * NQ + coordinate::q2];
+        m[coordinate::q8 * NQ + coordinate::q3] = l;
+        let l = m[coordinate::q8 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q8 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q8 * NQ + coordinate::q1];
+        m[coordinate::q8 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q8 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q8 * NQ + coordinate::q1];
+        m[coordinate::q8 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q7 * NQ + coordinate::q7];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q7);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q7 * NQ + coordinate::q6] * inverse;
+        m[coordinate::q6 * NQ + coordinate::q6]
+            -= l * m[coordinate::q7 * NQ + coordinate::q6];
+        m[coordinate::q6 * NQ + coordinate::q1]
+            -= l * m[coordinate::q7 * NQ + coordinate::q1];
+        m[coordinate::q6 * NQ + coordinate::q2]
+            -= l * m[coordinate::q7 * NQ + coordinate::q2];
+        m[coordinate::q6 * NQ + coordinate::q3]
+            -= l * m[coordinate::q7 * NQ + coordinate::q3];
+        m[coordinate::q6 * NQ + coordinate::q4]
+            -= l * m[coordinate::q7 * NQ + coordinate::q4];
+        m[coordinate::q6 * NQ + coordinate::q5]
+            -= l * m[coordinate::q7 * NQ + coordinate::q5];
+        m[coordinate::q7 * NQ + coordinate::q6] = l;
+        let l = m[coordinate::q7 * NQ + coordinate::q5] * inverse;
+        m[coordinate::q5 * NQ + coordinate::q5]
+            -= l * m[coordinate::q7 * NQ + coordinate::q5];
+        m[coordinate::q5 * NQ + coordinate::q1]
+            -= l * m[coordinate::q7 * NQ + coordinate::q1];
+        m[coordinate::q5 * NQ + coordinate::q2]
+            -= l * m[coordinate::q7 * NQ + coordinate::q2];
+        m[coordinate::q5 * NQ + coordinate::q3]
+            -= l * m[coordinate::q7 * NQ + coordinate::q3];
+        m[coordinate::q5 * NQ + coordinate::q4]
+            -= l * m[coordinate::q7 * NQ + coordinate::q4];
+        m[coordinate::q7 * NQ + coordinate::q5] = l;
+        let l = m[coordinate::q7 * NQ + coordinate::q4] * inverse;
+        m[coordinate::q4 * NQ + coordinate::q4]
+            -= l * m[coordinate::q7 * NQ + coordinate::q4];
+        m[coordinate::q4 * NQ + coordinate::q1]
+            -= l * m[coordinate::q7 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q2]
+            -= l * m[coordinate::q7 * NQ + coordinate::q2];
+        m[coordinate::q4 * NQ + coordinate::q3]
+            -= l * m[coordinate::q7 * NQ + coordinate::q3];
+        m[coordinate::q7 * NQ + coordinate::q4] = l;
+        let l = m[coordinate::q7 * NQ + coordinate::q3] * inverse;
+        m[coordinate::q3 * NQ + coordinate::q3]
+            -= l * m[coordinate::q7 * NQ + coordinate::q3];
+        m[coordinate::q3 * NQ + coordinate::q1]
+            -= l * m[coordinate::q7 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2]
+            -= l * m[coordinate::q7 * NQ + coordinate::q2];
+        m[coordinate::q7 * NQ + coordinate::q3] = l;
+        let l = m[coordinate::q7 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q7 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q7 * NQ + coordinate::q1];
+        m[coordinate::q7 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q7 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q7 * NQ + coordinate::q1];
+        m[coordinate::q7 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q6 * NQ + coordinate::q6];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q6);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q6 * NQ + coordinate::q5] * inverse;
+        m[coordinate::q5 * NQ + coordinate::q5]
+            -= l * m[coordinate::q6 * NQ + coordinate::q5];
+        m[coordinate::q5 * NQ + coordinate::q1]
+            -= l * m[coordinate::q6 * NQ + coordinate::q1];
+        m[coordinate::q5 * NQ + coordinate::q2]
+            -= l * m[coordinate::q6 * NQ + coordinate::q2];
+        m[coordinate::q5 * NQ + coordinate::q3]
+            -= l * m[coordinate::q6 * NQ + coordinate::q3];
+        m[coordinate::q5 * NQ + coordinate::q4]
+            -= l * m[coordinate::q6 * NQ + coordinate::q4];
+        m[coordinate::q6 * NQ + coordinate::q5] = l;
+        let l = m[coordinate::q6 * NQ + coordinate::q4] * inverse;
+        m[coordinate::q4 * NQ + coordinate::q4]
+            -= l * m[coordinate::q6 * NQ + coordinate::q4];
+        m[coordinate::q4 * NQ + coordinate::q1]
+            -= l * m[coordinate::q6 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q2]
+            -= l * m[coordinate::q6 * NQ + coordinate::q2];
+        m[coordinate::q4 * NQ + coordinate::q3]
+            -= l * m[coordinate::q6 * NQ + coordinate::q3];
+        m[coordinate::q6 * NQ + coordinate::q4] = l;
+        let l = m[coordinate::q6 * NQ + coordinate::q3] * inverse;
+        m[coordinate::q3 * NQ + coordinate::q3]
+            -= l * m[coordinate::q6 * NQ + coordinate::q3];
+        m[coordinate::q3 * NQ + coordinate::q1]
+            -= l * m[coordinate::q6 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2]
+            -= l * m[coordinate::q6 * NQ + coordinate::q2];
+        m[coordinate::q6 * NQ + coordinate::q3] = l;
+        let l = m[coordinate::q6 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q6 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q6 * NQ + coordinate::q1];
+        m[coordinate::q6 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q6 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q6 * NQ + coordinate::q1];
+        m[coordinate::q6 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q5 * NQ + coordinate::q5];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q5);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q5 * NQ + coordinate::q4] * inverse;
+        m[coordinate::q4 * NQ + coordinate::q4]
+            -= l * m[coordinate::q5 * NQ + coordinate::q4];
+        m[coordinate::q4 * NQ + coordinate::q1]
+            -= l * m[coordinate::q5 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q2]
+            -= l * m[coordinate::q5 * NQ + coordinate::q2];
+        m[coordinate::q4 * NQ + coordinate::q3]
+            -= l * m[coordinate::q5 * NQ + coordinate::q3];
+        m[coordinate::q5 * NQ + coordinate::q4] = l;
+        let l = m[coordinate::q5 * NQ + coordinate::q3] * inverse;
+        m[coordinate::q3 * NQ + coordinate::q3]
+            -= l * m[coordinate::q5 * NQ + coordinate::q3];
+        m[coordinate::q3 * NQ + coordinate::q1]
+            -= l * m[coordinate::q5 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2]
+            -= l * m[coordinate::q5 * NQ + coordinate::q2];
+        m[coordinate::q5 * NQ + coordinate::q3] = l;
+        let l = m[coordinate::q5 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q5 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q5 * NQ + coordinate::q1];
+        m[coordinate::q5 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q5 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q5 * NQ + coordinate::q1];
+        m[coordinate::q5 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q4 * NQ + coordinate::q4];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q4);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q4 * NQ + coordinate::q3] * inverse;
+        m[coordinate::q3 * NQ + coordinate::q3]
+            -= l * m[coordinate::q4 * NQ + coordinate::q3];
+        m[coordinate::q3 * NQ + coordinate::q1]
+            -= l * m[coordinate::q4 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2]
+            -= l * m[coordinate::q4 * NQ + coordinate::q2];
+        m[coordinate::q4 * NQ + coordinate::q3] = l;
+        let l = m[coordinate::q4 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q4 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q4 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q4 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q4 * NQ + coordinate::q1];
+        m[coordinate::q4 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q3 * NQ + coordinate::q3];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q3);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q3 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q3 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q3 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q3 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q3 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q2 * NQ + coordinate::q2];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q2);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q2 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q2 * NQ + coordinate::q1];
+        m[coordinate::q2 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q1 * NQ + coordinate::q1];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q1);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q10 * NQ + coordinate::q1],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q10 * NQ + coordinate::q2],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q10 * NQ + coordinate::q3],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q10 * NQ + coordinate::q4],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q10 * NQ + coordinate::q5],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q10 * NQ + coordinate::q6],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q10 * NQ + coordinate::q7],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q10 * NQ + coordinate::q8],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q10 * NQ + coordinate::q9],
+        coordinate::q10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q9 * NQ + coordinate::q1],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q9 * NQ + coordinate::q2],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q9 * NQ + coordinate::q3],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q9 * NQ + coordinate::q4],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q9 * NQ + coordinate::q5],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q9 * NQ + coordinate::q6],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q9 * NQ + coordinate::q7],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q9 * NQ + coordinate::q8],
+        coordinate::q9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q8 * NQ + coordinate::q1],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q8 * NQ + coordinate::q2],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q8 * NQ + coordinate::q3],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q8 * NQ + coordinate::q4],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q8 * NQ + coordinate::q5],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q8 * NQ + coordinate::q6],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q8 * NQ + coordinate::q7],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q7 * NQ + coordinate::q1],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q7 * NQ + coordinate::q2],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q7 * NQ + coordinate::q3],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q7 * NQ + coordinate::q4],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q7 * NQ + coordinate::q5],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q7 * NQ + coordinate::q6],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q6 * NQ + coordinate::q1],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q6 * NQ + coordinate::q2],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q6 * NQ + coordinate::q3],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q6 * NQ + coordinate::q4],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q6 * NQ + coordinate::q5],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q5 * NQ + coordinate::q1],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q5 * NQ + coordinate::q2],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q5 * NQ + coordinate::q3],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q5 * NQ + coordinate::q4],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q4 * NQ + coordinate::q1],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q4 * NQ + coordinate::q2],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q4 * NQ + coordinate::q3],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q3 * NQ + coordinate::q1],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q3 * NQ + coordinate::q2],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q2 * NQ + coordinate::q1],
+        coordinate::q2,
+    );
+    let inverse = 1.0 / l[coordinate::q1 * NQ + coordinate::q1];
+    for x in &mut b[coordinate::q1] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q2 * NQ + coordinate::q2];
+    for x in &mut b[coordinate::q2] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q3 * NQ + coordinate::q3];
+    for x in &mut b[coordinate::q3] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q4 * NQ + coordinate::q4];
+    for x in &mut b[coordinate::q4] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q5 * NQ + coordinate::q5];
+    for x in &mut b[coordinate::q5] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q6 * NQ + coordinate::q6];
+    for x in &mut b[coordinate::q6] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q7 * NQ + coordinate::q7];
+    for x in &mut b[coordinate::q7] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q8 * NQ + coordinate::q8];
+    for x in &mut b[coordinate::q8] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q9 * NQ + coordinate::q9];
+    for x in &mut b[coordinate::q9] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q10 * NQ + coordinate::q10];
+    for x in &mut b[coordinate::q10] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q2 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q3 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q3 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q4 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q4 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q4,
+        l[coordinate::q4 * NQ + coordinate::q3],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q5 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q5 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q5 * NQ + coordinate::q3],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q5,
+        l[coordinate::q5 * NQ + coordinate::q4],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q6 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q6 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q6 * NQ + coordinate::q3],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q6 * NQ + coordinate::q4],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q6,
+        l[coordinate::q6 * NQ + coordinate::q5],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q7 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q7 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q7 * NQ + coordinate::q3],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q7 * NQ + coordinate::q4],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q7 * NQ + coordinate::q5],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q7,
+        l[coordinate::q7 * NQ + coordinate::q6],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q8 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q8 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q8 * NQ + coordinate::q3],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q8 * NQ + coordinate::q4],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q8 * NQ + coordinate::q5],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q8 * NQ + coordinate::q6],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q8,
+        l[coordinate::q8 * NQ + coordinate::q7],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q3],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q4],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q5],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q6],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q7],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q9,
+        l[coordinate::q9 * NQ + coordinate::q8],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q3],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q4],
+        coordinate::q4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q5],
+        coordinate::q5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q6],
+        coordinate::q6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q7],
+        coordinate::q7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q8],
+        coordinate::q8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q10,
+        l[coordinate::q10 * NQ + coordinate::q9],
+        coordinate::q9,
+    );
+}
+
 impl_model!(Chain10);

@@ -702,4 +702,99 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::q3 * NQ + coordinate::q3];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q3);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q3 * NQ + coordinate::q2] * inverse;
+        m[coordinate::q2 * NQ + coordinate::q2]
+            -= l * m[coordinate::q3 * NQ + coordinate::q2];
+        m[coordinate::q2 * NQ + coordinate::q1]
+            -= l * m[coordinate::q3 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q2] = l;
+        let l = m[coordinate::q3 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q3 * NQ + coordinate::q1];
+        m[coordinate::q3 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q2 * NQ + coordinate::q2];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q2);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::q2 * NQ + coordinate::q1] * inverse;
+        m[coordinate::q1 * NQ + coordinate::q1]
+            -= l * m[coordinate::q2 * NQ + coordinate::q1];
+        m[coordinate::q2 * NQ + coordinate::q1] = l;
+    }
+    {
+        let d = m[coordinate::q1 * NQ + coordinate::q1];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::q1);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q3 * NQ + coordinate::q1],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q3 * NQ + coordinate::q2],
+        coordinate::q3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q1,
+        l[coordinate::q2 * NQ + coordinate::q1],
+        coordinate::q2,
+    );
+    let inverse = 1.0 / l[coordinate::q1 * NQ + coordinate::q1];
+    for x in &mut b[coordinate::q1] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q2 * NQ + coordinate::q2];
+    for x in &mut b[coordinate::q2] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::q3 * NQ + coordinate::q3];
+    for x in &mut b[coordinate::q3] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::q2,
+        l[coordinate::q2 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q3 * NQ + coordinate::q1],
+        coordinate::q1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::q3,
+        l[coordinate::q3 * NQ + coordinate::q2],
+        coordinate::q2,
+    );
+}
+
 impl_model!(Chain3);

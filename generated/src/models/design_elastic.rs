@@ -11983,4 +11983,792 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::slip_buckle);
+        }
+    }
+    {
+        let d = m[coordinate::slip_dring * NQ + coordinate::slip_dring];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::slip_dring);
+        }
+    }
+    {
+        let d = m[coordinate::belt_payout * NQ + coordinate::belt_payout];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::belt_payout);
+        }
+    }
+    {
+        let d = m[coordinate::knee * NQ + coordinate::knee];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::knee);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::knee * NQ + coordinate::hip] * inverse;
+        m[coordinate::hip * NQ + coordinate::hip]
+            -= l * m[coordinate::knee * NQ + coordinate::hip];
+        m[coordinate::hip * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::hip * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::z_pelvis];
+        m[coordinate::hip * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::pitch_pelvis];
+        m[coordinate::knee * NQ + coordinate::hip] = l;
+        let l = m[coordinate::knee * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::z_pelvis];
+        m[coordinate::knee * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::knee * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::knee * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::knee * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::knee * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::hip * NQ + coordinate::hip];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hip);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hip * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::z_pelvis];
+        m[coordinate::hip * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::hip * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::x_pelvis];
+        m[coordinate::hip * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::hip * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::x_pelvis];
+        m[coordinate::hip * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::shoulder * NQ + coordinate::shoulder];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::shoulder);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::shoulder * NQ + coordinate::thoracic] * inverse;
+        m[coordinate::thoracic * NQ + coordinate::thoracic]
+            -= l * m[coordinate::shoulder * NQ + coordinate::thoracic];
+        m[coordinate::thoracic * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::lumbar]
+            -= l * m[coordinate::shoulder * NQ + coordinate::lumbar];
+        m[coordinate::shoulder * NQ + coordinate::thoracic] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::shoulder * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::pitch_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::head_nod * NQ + coordinate::head_nod];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::head_nod);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::head_nod * NQ + coordinate::neck_base] * inverse;
+        m[coordinate::neck_base * NQ + coordinate::neck_base]
+            -= l * m[coordinate::head_nod * NQ + coordinate::neck_base];
+        m[coordinate::neck_base * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_base * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::z_pelvis];
+        m[coordinate::neck_base * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::pitch_pelvis];
+        m[coordinate::neck_base * NQ + coordinate::lumbar]
+            -= l * m[coordinate::head_nod * NQ + coordinate::lumbar];
+        m[coordinate::neck_base * NQ + coordinate::thoracic]
+            -= l * m[coordinate::head_nod * NQ + coordinate::thoracic];
+        m[coordinate::head_nod * NQ + coordinate::neck_base] = l;
+        let l = m[coordinate::head_nod * NQ + coordinate::thoracic] * inverse;
+        m[coordinate::thoracic * NQ + coordinate::thoracic]
+            -= l * m[coordinate::head_nod * NQ + coordinate::thoracic];
+        m[coordinate::thoracic * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::lumbar]
+            -= l * m[coordinate::head_nod * NQ + coordinate::lumbar];
+        m[coordinate::head_nod * NQ + coordinate::thoracic] = l;
+        let l = m[coordinate::head_nod * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::head_nod * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::pitch_pelvis];
+        m[coordinate::head_nod * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::head_nod * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::z_pelvis];
+        m[coordinate::head_nod * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::head_nod * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::x_pelvis];
+        m[coordinate::head_nod * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::head_nod * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::head_nod * NQ + coordinate::x_pelvis];
+        m[coordinate::head_nod * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::neck_base * NQ + coordinate::neck_base];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::neck_base);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::neck_base * NQ + coordinate::thoracic] * inverse;
+        m[coordinate::thoracic * NQ + coordinate::thoracic]
+            -= l * m[coordinate::neck_base * NQ + coordinate::thoracic];
+        m[coordinate::thoracic * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_base * NQ + coordinate::lumbar];
+        m[coordinate::neck_base * NQ + coordinate::thoracic] = l;
+        let l = m[coordinate::neck_base * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_base * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::pitch_pelvis];
+        m[coordinate::neck_base * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::neck_base * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::z_pelvis];
+        m[coordinate::neck_base * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::neck_base * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_base * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::neck_base * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_base * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_base * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::thoracic * NQ + coordinate::thoracic];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::thoracic);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::thoracic * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::thoracic * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::thoracic * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::thoracic * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::thoracic * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::lumbar * NQ + coordinate::lumbar];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::lumbar);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::lumbar * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::lumbar * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::pitch_pelvis);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::z_pelvis);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::z_pelvis * NQ + coordinate::x_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::x_pelvis);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::knee * NQ + coordinate::x_pelvis],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::knee * NQ + coordinate::z_pelvis],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::knee * NQ + coordinate::hip],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::hip * NQ + coordinate::x_pelvis],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::hip * NQ + coordinate::z_pelvis],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::shoulder * NQ + coordinate::lumbar],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic,
+        l[coordinate::shoulder * NQ + coordinate::thoracic],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::head_nod * NQ + coordinate::x_pelvis],
+        coordinate::head_nod,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::head_nod * NQ + coordinate::z_pelvis],
+        coordinate::head_nod,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::head_nod * NQ + coordinate::pitch_pelvis],
+        coordinate::head_nod,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::head_nod * NQ + coordinate::lumbar],
+        coordinate::head_nod,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic,
+        l[coordinate::head_nod * NQ + coordinate::thoracic],
+        coordinate::head_nod,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_base,
+        l[coordinate::head_nod * NQ + coordinate::neck_base],
+        coordinate::head_nod,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::neck_base * NQ + coordinate::x_pelvis],
+        coordinate::neck_base,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::neck_base * NQ + coordinate::z_pelvis],
+        coordinate::neck_base,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::neck_base * NQ + coordinate::pitch_pelvis],
+        coordinate::neck_base,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::neck_base * NQ + coordinate::lumbar],
+        coordinate::neck_base,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic,
+        l[coordinate::neck_base * NQ + coordinate::thoracic],
+        coordinate::neck_base,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::thoracic * NQ + coordinate::x_pelvis],
+        coordinate::thoracic,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::thoracic * NQ + coordinate::z_pelvis],
+        coordinate::thoracic,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::thoracic * NQ + coordinate::pitch_pelvis],
+        coordinate::thoracic,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::thoracic * NQ + coordinate::lumbar],
+        coordinate::thoracic,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::z_pelvis,
+    );
+    let inverse = 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+    for x in &mut b[coordinate::x_pelvis] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+    for x in &mut b[coordinate::z_pelvis] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+    for x in &mut b[coordinate::pitch_pelvis] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
+    for x in &mut b[coordinate::lumbar] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::thoracic * NQ + coordinate::thoracic];
+    for x in &mut b[coordinate::thoracic] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::neck_base * NQ + coordinate::neck_base];
+    for x in &mut b[coordinate::neck_base] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::head_nod * NQ + coordinate::head_nod];
+    for x in &mut b[coordinate::head_nod] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
+    for x in &mut b[coordinate::shoulder] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hip * NQ + coordinate::hip];
+    for x in &mut b[coordinate::hip] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::knee * NQ + coordinate::knee];
+    for x in &mut b[coordinate::knee] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
+    for x in &mut b[coordinate::belt_payout] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::slip_dring * NQ + coordinate::slip_dring];
+    for x in &mut b[coordinate::slip_dring] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
+    for x in &mut b[coordinate::slip_buckle] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic,
+        l[coordinate::thoracic * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic,
+        l[coordinate::thoracic * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic,
+        l[coordinate::thoracic * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic,
+        l[coordinate::thoracic * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_base,
+        l[coordinate::neck_base * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_base,
+        l[coordinate::neck_base * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_base,
+        l[coordinate::neck_base * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_base,
+        l[coordinate::neck_base * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_base,
+        l[coordinate::neck_base * NQ + coordinate::thoracic],
+        coordinate::thoracic,
+    );
+    crate::eliminate(
+        b,
+        coordinate::head_nod,
+        l[coordinate::head_nod * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::head_nod,
+        l[coordinate::head_nod * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::head_nod,
+        l[coordinate::head_nod * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::head_nod,
+        l[coordinate::head_nod * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::head_nod,
+        l[coordinate::head_nod * NQ + coordinate::thoracic],
+        coordinate::thoracic,
+    );
+    crate::eliminate(
+        b,
+        coordinate::head_nod,
+        l[coordinate::head_nod * NQ + coordinate::neck_base],
+        coordinate::neck_base,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::thoracic],
+        coordinate::thoracic,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::hip * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::hip * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::hip],
+        coordinate::hip,
+    );
+}
+
 impl_model!(DesignElastic);

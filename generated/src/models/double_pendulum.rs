@@ -612,4 +612,54 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::theta2 * NQ + coordinate::theta2];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::theta2);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::theta2 * NQ + coordinate::theta1] * inverse;
+        m[coordinate::theta1 * NQ + coordinate::theta1]
+            -= l * m[coordinate::theta2 * NQ + coordinate::theta1];
+        m[coordinate::theta2 * NQ + coordinate::theta1] = l;
+    }
+    {
+        let d = m[coordinate::theta1 * NQ + coordinate::theta1];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::theta1);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::theta1,
+        l[coordinate::theta2 * NQ + coordinate::theta1],
+        coordinate::theta2,
+    );
+    let inverse = 1.0 / l[coordinate::theta1 * NQ + coordinate::theta1];
+    for x in &mut b[coordinate::theta1] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::theta2 * NQ + coordinate::theta2];
+    for x in &mut b[coordinate::theta2] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::theta2,
+        l[coordinate::theta2 * NQ + coordinate::theta1],
+        coordinate::theta1,
+    );
+}
+
 impl_model!(DoublePendulum);

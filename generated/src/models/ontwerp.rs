@@ -12160,4 +12160,773 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::uitgerold * NQ + coordinate::uitgerold];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::uitgerold);
+        }
+    }
+    {
+        let d = m[coordinate::knie * NQ + coordinate::knie];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::knie);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::knie * NQ + coordinate::heup] * inverse;
+        m[coordinate::heup * NQ + coordinate::heup]
+            -= l * m[coordinate::knie * NQ + coordinate::heup];
+        m[coordinate::heup * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::x_bekken];
+        m[coordinate::heup * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::z_bekken];
+        m[coordinate::heup * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::kanteling_bekken];
+        m[coordinate::knie * NQ + coordinate::heup] = l;
+        let l = m[coordinate::knie * NQ + coordinate::kanteling_bekken] * inverse;
+        m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::kanteling_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::z_bekken];
+        m[coordinate::knie * NQ + coordinate::kanteling_bekken] = l;
+        let l = m[coordinate::knie * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::x_bekken];
+        m[coordinate::knie * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::knie * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knie * NQ + coordinate::x_bekken];
+        m[coordinate::knie * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::heup * NQ + coordinate::heup];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::heup);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::heup * NQ + coordinate::kanteling_bekken] * inverse;
+        m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::heup * NQ + coordinate::kanteling_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::heup * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::heup * NQ + coordinate::z_bekken];
+        m[coordinate::heup * NQ + coordinate::kanteling_bekken] = l;
+        let l = m[coordinate::heup * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::heup * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::heup * NQ + coordinate::x_bekken];
+        m[coordinate::heup * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::heup * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::heup * NQ + coordinate::x_bekken];
+        m[coordinate::heup * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::schouder * NQ + coordinate::schouder];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::schouder);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::schouder * NQ + coordinate::rug] * inverse;
+        m[coordinate::rug * NQ + coordinate::rug]
+            -= l * m[coordinate::schouder * NQ + coordinate::rug];
+        m[coordinate::rug * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::x_bekken];
+        m[coordinate::rug * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::z_bekken];
+        m[coordinate::rug * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::kanteling_bekken];
+        m[coordinate::rug * NQ + coordinate::lende]
+            -= l * m[coordinate::schouder * NQ + coordinate::lende];
+        m[coordinate::schouder * NQ + coordinate::rug] = l;
+        let l = m[coordinate::schouder * NQ + coordinate::lende] * inverse;
+        m[coordinate::lende * NQ + coordinate::lende]
+            -= l * m[coordinate::schouder * NQ + coordinate::lende];
+        m[coordinate::lende * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::x_bekken];
+        m[coordinate::lende * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::z_bekken];
+        m[coordinate::lende * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::kanteling_bekken];
+        m[coordinate::schouder * NQ + coordinate::lende] = l;
+        let l = m[coordinate::schouder * NQ + coordinate::kanteling_bekken] * inverse;
+        m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::kanteling_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::z_bekken];
+        m[coordinate::schouder * NQ + coordinate::kanteling_bekken] = l;
+        let l = m[coordinate::schouder * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::x_bekken];
+        m[coordinate::schouder * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::schouder * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::schouder * NQ + coordinate::x_bekken];
+        m[coordinate::schouder * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::knik * NQ + coordinate::knik];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::knik);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::knik * NQ + coordinate::nekbasis] * inverse;
+        m[coordinate::nekbasis * NQ + coordinate::nekbasis]
+            -= l * m[coordinate::knik * NQ + coordinate::nekbasis];
+        m[coordinate::nekbasis * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::x_bekken];
+        m[coordinate::nekbasis * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::z_bekken];
+        m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::kanteling_bekken];
+        m[coordinate::nekbasis * NQ + coordinate::lende]
+            -= l * m[coordinate::knik * NQ + coordinate::lende];
+        m[coordinate::nekbasis * NQ + coordinate::rug]
+            -= l * m[coordinate::knik * NQ + coordinate::rug];
+        m[coordinate::knik * NQ + coordinate::nekbasis] = l;
+        let l = m[coordinate::knik * NQ + coordinate::rug] * inverse;
+        m[coordinate::rug * NQ + coordinate::rug]
+            -= l * m[coordinate::knik * NQ + coordinate::rug];
+        m[coordinate::rug * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::x_bekken];
+        m[coordinate::rug * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::z_bekken];
+        m[coordinate::rug * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::kanteling_bekken];
+        m[coordinate::rug * NQ + coordinate::lende]
+            -= l * m[coordinate::knik * NQ + coordinate::lende];
+        m[coordinate::knik * NQ + coordinate::rug] = l;
+        let l = m[coordinate::knik * NQ + coordinate::lende] * inverse;
+        m[coordinate::lende * NQ + coordinate::lende]
+            -= l * m[coordinate::knik * NQ + coordinate::lende];
+        m[coordinate::lende * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::x_bekken];
+        m[coordinate::lende * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::z_bekken];
+        m[coordinate::lende * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::kanteling_bekken];
+        m[coordinate::knik * NQ + coordinate::lende] = l;
+        let l = m[coordinate::knik * NQ + coordinate::kanteling_bekken] * inverse;
+        m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::kanteling_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::z_bekken];
+        m[coordinate::knik * NQ + coordinate::kanteling_bekken] = l;
+        let l = m[coordinate::knik * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::x_bekken];
+        m[coordinate::knik * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::knik * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::knik * NQ + coordinate::x_bekken];
+        m[coordinate::knik * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::nekbasis * NQ + coordinate::nekbasis];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::nekbasis);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::nekbasis * NQ + coordinate::rug] * inverse;
+        m[coordinate::rug * NQ + coordinate::rug]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::rug];
+        m[coordinate::rug * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::x_bekken];
+        m[coordinate::rug * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::z_bekken];
+        m[coordinate::rug * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken];
+        m[coordinate::rug * NQ + coordinate::lende]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::lende];
+        m[coordinate::nekbasis * NQ + coordinate::rug] = l;
+        let l = m[coordinate::nekbasis * NQ + coordinate::lende] * inverse;
+        m[coordinate::lende * NQ + coordinate::lende]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::lende];
+        m[coordinate::lende * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::x_bekken];
+        m[coordinate::lende * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::z_bekken];
+        m[coordinate::lende * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken];
+        m[coordinate::nekbasis * NQ + coordinate::lende] = l;
+        let l = m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken] * inverse;
+        m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::z_bekken];
+        m[coordinate::nekbasis * NQ + coordinate::kanteling_bekken] = l;
+        let l = m[coordinate::nekbasis * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::x_bekken];
+        m[coordinate::nekbasis * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::nekbasis * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::nekbasis * NQ + coordinate::x_bekken];
+        m[coordinate::nekbasis * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::rug * NQ + coordinate::rug];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::rug);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::rug * NQ + coordinate::lende] * inverse;
+        m[coordinate::lende * NQ + coordinate::lende]
+            -= l * m[coordinate::rug * NQ + coordinate::lende];
+        m[coordinate::lende * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::x_bekken];
+        m[coordinate::lende * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::z_bekken];
+        m[coordinate::lende * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::kanteling_bekken];
+        m[coordinate::rug * NQ + coordinate::lende] = l;
+        let l = m[coordinate::rug * NQ + coordinate::kanteling_bekken] * inverse;
+        m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::kanteling_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::z_bekken];
+        m[coordinate::rug * NQ + coordinate::kanteling_bekken] = l;
+        let l = m[coordinate::rug * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::x_bekken];
+        m[coordinate::rug * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::rug * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::rug * NQ + coordinate::x_bekken];
+        m[coordinate::rug * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::lende * NQ + coordinate::lende];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::lende);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::lende * NQ + coordinate::kanteling_bekken] * inverse;
+        m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken]
+            -= l * m[coordinate::lende * NQ + coordinate::kanteling_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::lende * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::lende * NQ + coordinate::z_bekken];
+        m[coordinate::lende * NQ + coordinate::kanteling_bekken] = l;
+        let l = m[coordinate::lende * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::lende * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::lende * NQ + coordinate::x_bekken];
+        m[coordinate::lende * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::lende * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::lende * NQ + coordinate::x_bekken];
+        m[coordinate::lende * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::kanteling_bekken);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken] * inverse;
+        m[coordinate::z_bekken * NQ + coordinate::z_bekken]
+            -= l * m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::z_bekken] = l;
+        let l = m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken];
+        m[coordinate::kanteling_bekken * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::z_bekken * NQ + coordinate::z_bekken];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::z_bekken);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::z_bekken * NQ + coordinate::x_bekken] * inverse;
+        m[coordinate::x_bekken * NQ + coordinate::x_bekken]
+            -= l * m[coordinate::z_bekken * NQ + coordinate::x_bekken];
+        m[coordinate::z_bekken * NQ + coordinate::x_bekken] = l;
+    }
+    {
+        let d = m[coordinate::x_bekken * NQ + coordinate::x_bekken];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::x_bekken);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::knie * NQ + coordinate::x_bekken],
+        coordinate::knie,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::knie * NQ + coordinate::z_bekken],
+        coordinate::knie,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::knie * NQ + coordinate::kanteling_bekken],
+        coordinate::knie,
+    );
+    crate::eliminate(
+        b,
+        coordinate::heup,
+        l[coordinate::knie * NQ + coordinate::heup],
+        coordinate::knie,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::heup * NQ + coordinate::x_bekken],
+        coordinate::heup,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::heup * NQ + coordinate::z_bekken],
+        coordinate::heup,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::heup * NQ + coordinate::kanteling_bekken],
+        coordinate::heup,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::schouder * NQ + coordinate::x_bekken],
+        coordinate::schouder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::schouder * NQ + coordinate::z_bekken],
+        coordinate::schouder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::schouder * NQ + coordinate::kanteling_bekken],
+        coordinate::schouder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lende,
+        l[coordinate::schouder * NQ + coordinate::lende],
+        coordinate::schouder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::rug,
+        l[coordinate::schouder * NQ + coordinate::rug],
+        coordinate::schouder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::knik * NQ + coordinate::x_bekken],
+        coordinate::knik,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::knik * NQ + coordinate::z_bekken],
+        coordinate::knik,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::knik * NQ + coordinate::kanteling_bekken],
+        coordinate::knik,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lende,
+        l[coordinate::knik * NQ + coordinate::lende],
+        coordinate::knik,
+    );
+    crate::eliminate(
+        b,
+        coordinate::rug,
+        l[coordinate::knik * NQ + coordinate::rug],
+        coordinate::knik,
+    );
+    crate::eliminate(
+        b,
+        coordinate::nekbasis,
+        l[coordinate::knik * NQ + coordinate::nekbasis],
+        coordinate::knik,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::nekbasis * NQ + coordinate::x_bekken],
+        coordinate::nekbasis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::nekbasis * NQ + coordinate::z_bekken],
+        coordinate::nekbasis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::nekbasis * NQ + coordinate::kanteling_bekken],
+        coordinate::nekbasis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lende,
+        l[coordinate::nekbasis * NQ + coordinate::lende],
+        coordinate::nekbasis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::rug,
+        l[coordinate::nekbasis * NQ + coordinate::rug],
+        coordinate::nekbasis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::rug * NQ + coordinate::x_bekken],
+        coordinate::rug,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::rug * NQ + coordinate::z_bekken],
+        coordinate::rug,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::rug * NQ + coordinate::kanteling_bekken],
+        coordinate::rug,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lende,
+        l[coordinate::rug * NQ + coordinate::lende],
+        coordinate::rug,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::lende * NQ + coordinate::x_bekken],
+        coordinate::lende,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::lende * NQ + coordinate::z_bekken],
+        coordinate::lende,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::lende * NQ + coordinate::kanteling_bekken],
+        coordinate::lende,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::kanteling_bekken * NQ + coordinate::x_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::kanteling_bekken * NQ + coordinate::z_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_bekken,
+        l[coordinate::z_bekken * NQ + coordinate::x_bekken],
+        coordinate::z_bekken,
+    );
+    let inverse = 1.0 / l[coordinate::x_bekken * NQ + coordinate::x_bekken];
+    for x in &mut b[coordinate::x_bekken] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::z_bekken * NQ + coordinate::z_bekken];
+    for x in &mut b[coordinate::z_bekken] {
+        *x *= inverse;
+    }
+    let inverse = 1.0
+        / l[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken];
+    for x in &mut b[coordinate::kanteling_bekken] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::lende * NQ + coordinate::lende];
+    for x in &mut b[coordinate::lende] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::rug * NQ + coordinate::rug];
+    for x in &mut b[coordinate::rug] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::nekbasis * NQ + coordinate::nekbasis];
+    for x in &mut b[coordinate::nekbasis] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::knik * NQ + coordinate::knik];
+    for x in &mut b[coordinate::knik] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::schouder * NQ + coordinate::schouder];
+    for x in &mut b[coordinate::schouder] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::heup * NQ + coordinate::heup];
+    for x in &mut b[coordinate::heup] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::knie * NQ + coordinate::knie];
+    for x in &mut b[coordinate::knie] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::uitgerold * NQ + coordinate::uitgerold];
+    for x in &mut b[coordinate::uitgerold] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::z_bekken,
+        l[coordinate::z_bekken * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::kanteling_bekken * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::kanteling_bekken,
+        l[coordinate::kanteling_bekken * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lende,
+        l[coordinate::lende * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lende,
+        l[coordinate::lende * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lende,
+        l[coordinate::lende * NQ + coordinate::kanteling_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::rug,
+        l[coordinate::rug * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::rug,
+        l[coordinate::rug * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::rug,
+        l[coordinate::rug * NQ + coordinate::kanteling_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::rug,
+        l[coordinate::rug * NQ + coordinate::lende],
+        coordinate::lende,
+    );
+    crate::eliminate(
+        b,
+        coordinate::nekbasis,
+        l[coordinate::nekbasis * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::nekbasis,
+        l[coordinate::nekbasis * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::nekbasis,
+        l[coordinate::nekbasis * NQ + coordinate::kanteling_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::nekbasis,
+        l[coordinate::nekbasis * NQ + coordinate::lende],
+        coordinate::lende,
+    );
+    crate::eliminate(
+        b,
+        coordinate::nekbasis,
+        l[coordinate::nekbasis * NQ + coordinate::rug],
+        coordinate::rug,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knik,
+        l[coordinate::knik * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knik,
+        l[coordinate::knik * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knik,
+        l[coordinate::knik * NQ + coordinate::kanteling_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knik,
+        l[coordinate::knik * NQ + coordinate::lende],
+        coordinate::lende,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knik,
+        l[coordinate::knik * NQ + coordinate::rug],
+        coordinate::rug,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knik,
+        l[coordinate::knik * NQ + coordinate::nekbasis],
+        coordinate::nekbasis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::schouder,
+        l[coordinate::schouder * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::schouder,
+        l[coordinate::schouder * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::schouder,
+        l[coordinate::schouder * NQ + coordinate::kanteling_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::schouder,
+        l[coordinate::schouder * NQ + coordinate::lende],
+        coordinate::lende,
+    );
+    crate::eliminate(
+        b,
+        coordinate::schouder,
+        l[coordinate::schouder * NQ + coordinate::rug],
+        coordinate::rug,
+    );
+    crate::eliminate(
+        b,
+        coordinate::heup,
+        l[coordinate::heup * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::heup,
+        l[coordinate::heup * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::heup,
+        l[coordinate::heup * NQ + coordinate::kanteling_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knie,
+        l[coordinate::knie * NQ + coordinate::x_bekken],
+        coordinate::x_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knie,
+        l[coordinate::knie * NQ + coordinate::z_bekken],
+        coordinate::z_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knie,
+        l[coordinate::knie * NQ + coordinate::kanteling_bekken],
+        coordinate::kanteling_bekken,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knie,
+        l[coordinate::knie * NQ + coordinate::heup],
+        coordinate::heup,
+    );
+}
+
 impl_model!(Ontwerp);

@@ -27370,4 +27370,1596 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::slip_buckle);
+        }
+    }
+    {
+        let d = m[coordinate::slip_dring * NQ + coordinate::slip_dring];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::slip_dring);
+        }
+    }
+    {
+        let d = m[coordinate::belt_payout * NQ + coordinate::belt_payout];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::belt_payout);
+        }
+    }
+    {
+        let d = m[coordinate::ankle * NQ + coordinate::ankle];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::ankle);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::ankle * NQ + coordinate::knee] * inverse;
+        m[coordinate::knee * NQ + coordinate::knee]
+            -= l * m[coordinate::ankle * NQ + coordinate::knee];
+        m[coordinate::knee * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::x_pelvis];
+        m[coordinate::knee * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::z_pelvis];
+        m[coordinate::knee * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::pitch_pelvis];
+        m[coordinate::knee * NQ + coordinate::hip]
+            -= l * m[coordinate::ankle * NQ + coordinate::hip];
+        m[coordinate::ankle * NQ + coordinate::knee] = l;
+        let l = m[coordinate::ankle * NQ + coordinate::hip] * inverse;
+        m[coordinate::hip * NQ + coordinate::hip]
+            -= l * m[coordinate::ankle * NQ + coordinate::hip];
+        m[coordinate::hip * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::x_pelvis];
+        m[coordinate::hip * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::z_pelvis];
+        m[coordinate::hip * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::pitch_pelvis];
+        m[coordinate::ankle * NQ + coordinate::hip] = l;
+        let l = m[coordinate::ankle * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::z_pelvis];
+        m[coordinate::ankle * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::ankle * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::x_pelvis];
+        m[coordinate::ankle * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::ankle * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::ankle * NQ + coordinate::x_pelvis];
+        m[coordinate::ankle * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::knee * NQ + coordinate::knee];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::knee);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::knee * NQ + coordinate::hip] * inverse;
+        m[coordinate::hip * NQ + coordinate::hip]
+            -= l * m[coordinate::knee * NQ + coordinate::hip];
+        m[coordinate::hip * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::hip * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::z_pelvis];
+        m[coordinate::hip * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::pitch_pelvis];
+        m[coordinate::knee * NQ + coordinate::hip] = l;
+        let l = m[coordinate::knee * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::z_pelvis];
+        m[coordinate::knee * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::knee * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::knee * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::knee * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::knee * NQ + coordinate::x_pelvis];
+        m[coordinate::knee * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::hip * NQ + coordinate::hip];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hip);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hip * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::z_pelvis];
+        m[coordinate::hip * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::hip * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::x_pelvis];
+        m[coordinate::hip * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::hip * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::hip * NQ + coordinate::x_pelvis];
+        m[coordinate::hip * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::wrist * NQ + coordinate::wrist];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::wrist);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::wrist * NQ + coordinate::elbow] * inverse;
+        m[coordinate::elbow * NQ + coordinate::elbow]
+            -= l * m[coordinate::wrist * NQ + coordinate::elbow];
+        m[coordinate::elbow * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::elbow * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::z_pelvis];
+        m[coordinate::elbow * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::pitch_pelvis];
+        m[coordinate::elbow * NQ + coordinate::lumbar]
+            -= l * m[coordinate::wrist * NQ + coordinate::lumbar];
+        m[coordinate::elbow * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::wrist * NQ + coordinate::thoracic_lower];
+        m[coordinate::elbow * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::wrist * NQ + coordinate::thoracic_upper];
+        m[coordinate::elbow * NQ + coordinate::shoulder]
+            -= l * m[coordinate::wrist * NQ + coordinate::shoulder];
+        m[coordinate::wrist * NQ + coordinate::elbow] = l;
+        let l = m[coordinate::wrist * NQ + coordinate::shoulder] * inverse;
+        m[coordinate::shoulder * NQ + coordinate::shoulder]
+            -= l * m[coordinate::wrist * NQ + coordinate::shoulder];
+        m[coordinate::shoulder * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::z_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::pitch_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::lumbar]
+            -= l * m[coordinate::wrist * NQ + coordinate::lumbar];
+        m[coordinate::shoulder * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::wrist * NQ + coordinate::thoracic_lower];
+        m[coordinate::shoulder * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::wrist * NQ + coordinate::thoracic_upper];
+        m[coordinate::wrist * NQ + coordinate::shoulder] = l;
+        let l = m[coordinate::wrist * NQ + coordinate::thoracic_upper] * inverse;
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::wrist * NQ + coordinate::thoracic_upper];
+        m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            -= l * m[coordinate::wrist * NQ + coordinate::lumbar];
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::wrist * NQ + coordinate::thoracic_lower];
+        m[coordinate::wrist * NQ + coordinate::thoracic_upper] = l;
+        let l = m[coordinate::wrist * NQ + coordinate::thoracic_lower] * inverse;
+        m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::wrist * NQ + coordinate::thoracic_lower];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::wrist * NQ + coordinate::lumbar];
+        m[coordinate::wrist * NQ + coordinate::thoracic_lower] = l;
+        let l = m[coordinate::wrist * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::wrist * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::pitch_pelvis];
+        m[coordinate::wrist * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::wrist * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::z_pelvis];
+        m[coordinate::wrist * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::wrist * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::wrist * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::wrist * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::wrist * NQ + coordinate::x_pelvis];
+        m[coordinate::wrist * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::elbow * NQ + coordinate::elbow];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::elbow);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::elbow * NQ + coordinate::shoulder] * inverse;
+        m[coordinate::shoulder * NQ + coordinate::shoulder]
+            -= l * m[coordinate::elbow * NQ + coordinate::shoulder];
+        m[coordinate::shoulder * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::x_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::z_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::pitch_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::lumbar]
+            -= l * m[coordinate::elbow * NQ + coordinate::lumbar];
+        m[coordinate::shoulder * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::elbow * NQ + coordinate::thoracic_lower];
+        m[coordinate::shoulder * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::elbow * NQ + coordinate::thoracic_upper];
+        m[coordinate::elbow * NQ + coordinate::shoulder] = l;
+        let l = m[coordinate::elbow * NQ + coordinate::thoracic_upper] * inverse;
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::elbow * NQ + coordinate::thoracic_upper];
+        m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            -= l * m[coordinate::elbow * NQ + coordinate::lumbar];
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::elbow * NQ + coordinate::thoracic_lower];
+        m[coordinate::elbow * NQ + coordinate::thoracic_upper] = l;
+        let l = m[coordinate::elbow * NQ + coordinate::thoracic_lower] * inverse;
+        m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::elbow * NQ + coordinate::thoracic_lower];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::elbow * NQ + coordinate::lumbar];
+        m[coordinate::elbow * NQ + coordinate::thoracic_lower] = l;
+        let l = m[coordinate::elbow * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::elbow * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::pitch_pelvis];
+        m[coordinate::elbow * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::elbow * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::z_pelvis];
+        m[coordinate::elbow * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::elbow * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::x_pelvis];
+        m[coordinate::elbow * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::elbow * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::elbow * NQ + coordinate::x_pelvis];
+        m[coordinate::elbow * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::shoulder * NQ + coordinate::shoulder];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::shoulder);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::shoulder * NQ + coordinate::thoracic_upper] * inverse;
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::shoulder * NQ + coordinate::thoracic_upper];
+        m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            -= l * m[coordinate::shoulder * NQ + coordinate::lumbar];
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::shoulder * NQ + coordinate::thoracic_lower];
+        m[coordinate::shoulder * NQ + coordinate::thoracic_upper] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::thoracic_lower] * inverse;
+        m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::shoulder * NQ + coordinate::thoracic_lower];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::shoulder * NQ + coordinate::lumbar];
+        m[coordinate::shoulder * NQ + coordinate::thoracic_lower] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::shoulder * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::pitch_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::shoulder * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::shoulder * NQ + coordinate::x_pelvis];
+        m[coordinate::shoulder * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::neck_upper * NQ + coordinate::neck_upper];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::neck_upper);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::neck_upper * NQ + coordinate::neck_lower] * inverse;
+        m[coordinate::neck_lower * NQ + coordinate::neck_lower]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::neck_lower];
+        m[coordinate::neck_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::neck_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::lumbar];
+        m[coordinate::neck_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::thoracic_lower];
+        m[coordinate::neck_lower * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::thoracic_upper];
+        m[coordinate::neck_upper * NQ + coordinate::neck_lower] = l;
+        let l = m[coordinate::neck_upper * NQ + coordinate::thoracic_upper] * inverse;
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::thoracic_upper];
+        m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::lumbar];
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::thoracic_lower];
+        m[coordinate::neck_upper * NQ + coordinate::thoracic_upper] = l;
+        let l = m[coordinate::neck_upper * NQ + coordinate::thoracic_lower] * inverse;
+        m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::thoracic_lower];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::lumbar];
+        m[coordinate::neck_upper * NQ + coordinate::thoracic_lower] = l;
+        let l = m[coordinate::neck_upper * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::neck_upper * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::neck_upper * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::neck_upper * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_upper * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::neck_upper * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_upper * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::neck_lower * NQ + coordinate::neck_lower];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::neck_lower);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::neck_lower * NQ + coordinate::thoracic_upper] * inverse;
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::thoracic_upper];
+        m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::lumbar];
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::thoracic_lower];
+        m[coordinate::neck_lower * NQ + coordinate::thoracic_upper] = l;
+        let l = m[coordinate::neck_lower * NQ + coordinate::thoracic_lower] * inverse;
+        m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::thoracic_lower];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::lumbar];
+        m[coordinate::neck_lower * NQ + coordinate::thoracic_lower] = l;
+        let l = m[coordinate::neck_lower * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis];
+        m[coordinate::neck_lower * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::neck_lower * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::neck_lower * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_lower * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::neck_lower * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::neck_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::neck_lower * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::chest_deflection * NQ + coordinate::chest_deflection];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::chest_deflection);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::chest_deflection * NQ + coordinate::thoracic_upper]
+            * inverse;
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::thoracic_upper];
+        m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::lumbar];
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::thoracic_lower];
+        m[coordinate::chest_deflection * NQ + coordinate::thoracic_upper] = l;
+        let l = m[coordinate::chest_deflection * NQ + coordinate::thoracic_lower]
+            * inverse;
+        m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::thoracic_lower];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::lumbar];
+        m[coordinate::chest_deflection * NQ + coordinate::thoracic_lower] = l;
+        let l = m[coordinate::chest_deflection * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis];
+        m[coordinate::chest_deflection * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis]
+            * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::z_pelvis];
+        m[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::chest_deflection * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::x_pelvis];
+        m[coordinate::chest_deflection * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::chest_deflection * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::chest_deflection * NQ + coordinate::x_pelvis];
+        m[coordinate::chest_deflection * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::thoracic_upper);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            * inverse;
+        m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::lumbar];
+        m[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower] = l;
+        let l = m[coordinate::thoracic_upper * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_upper * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::thoracic_lower);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::thoracic_lower * NQ + coordinate::lumbar] * inverse;
+        m[coordinate::lumbar * NQ + coordinate::lumbar]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::lumbar];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::lumbar] = l;
+        let l = m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis];
+        m[coordinate::thoracic_lower * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::lumbar * NQ + coordinate::lumbar];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::lumbar);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] * inverse;
+        m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::pitch_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::z_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::pitch_pelvis] = l;
+        let l = m[coordinate::lumbar * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::lumbar * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::lumbar * NQ + coordinate::x_pelvis];
+        m[coordinate::lumbar * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::pitch_pelvis);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] * inverse;
+        m[coordinate::z_pelvis * NQ + coordinate::z_pelvis]
+            -= l * m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis] = l;
+        let l = m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis];
+        m[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::z_pelvis);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * inverse;
+        m[coordinate::x_pelvis * NQ + coordinate::x_pelvis]
+            -= l * m[coordinate::z_pelvis * NQ + coordinate::x_pelvis];
+        m[coordinate::z_pelvis * NQ + coordinate::x_pelvis] = l;
+    }
+    {
+        let d = m[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::x_pelvis);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::ankle * NQ + coordinate::x_pelvis],
+        coordinate::ankle,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::ankle * NQ + coordinate::z_pelvis],
+        coordinate::ankle,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::ankle * NQ + coordinate::pitch_pelvis],
+        coordinate::ankle,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::ankle * NQ + coordinate::hip],
+        coordinate::ankle,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::ankle * NQ + coordinate::knee],
+        coordinate::ankle,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::knee * NQ + coordinate::x_pelvis],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::knee * NQ + coordinate::z_pelvis],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::knee * NQ + coordinate::hip],
+        coordinate::knee,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::hip * NQ + coordinate::x_pelvis],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::hip * NQ + coordinate::z_pelvis],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::wrist * NQ + coordinate::x_pelvis],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::wrist * NQ + coordinate::z_pelvis],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::wrist * NQ + coordinate::pitch_pelvis],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::wrist * NQ + coordinate::lumbar],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::wrist * NQ + coordinate::thoracic_lower],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::wrist * NQ + coordinate::thoracic_upper],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::wrist * NQ + coordinate::shoulder],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::wrist * NQ + coordinate::elbow],
+        coordinate::wrist,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::elbow * NQ + coordinate::x_pelvis],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::elbow * NQ + coordinate::z_pelvis],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::elbow * NQ + coordinate::pitch_pelvis],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::elbow * NQ + coordinate::lumbar],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::elbow * NQ + coordinate::thoracic_lower],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::elbow * NQ + coordinate::thoracic_upper],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::elbow * NQ + coordinate::shoulder],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::shoulder * NQ + coordinate::lumbar],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::shoulder * NQ + coordinate::thoracic_lower],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::shoulder * NQ + coordinate::thoracic_upper],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::neck_upper * NQ + coordinate::x_pelvis],
+        coordinate::neck_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::neck_upper * NQ + coordinate::z_pelvis],
+        coordinate::neck_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::neck_upper * NQ + coordinate::pitch_pelvis],
+        coordinate::neck_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::neck_upper * NQ + coordinate::lumbar],
+        coordinate::neck_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::neck_upper * NQ + coordinate::thoracic_lower],
+        coordinate::neck_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::neck_upper * NQ + coordinate::thoracic_upper],
+        coordinate::neck_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_lower,
+        l[coordinate::neck_upper * NQ + coordinate::neck_lower],
+        coordinate::neck_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::neck_lower * NQ + coordinate::x_pelvis],
+        coordinate::neck_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::neck_lower * NQ + coordinate::z_pelvis],
+        coordinate::neck_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::neck_lower * NQ + coordinate::pitch_pelvis],
+        coordinate::neck_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::neck_lower * NQ + coordinate::lumbar],
+        coordinate::neck_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::neck_lower * NQ + coordinate::thoracic_lower],
+        coordinate::neck_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::neck_lower * NQ + coordinate::thoracic_upper],
+        coordinate::neck_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::chest_deflection * NQ + coordinate::x_pelvis],
+        coordinate::chest_deflection,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::chest_deflection * NQ + coordinate::z_pelvis],
+        coordinate::chest_deflection,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis],
+        coordinate::chest_deflection,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::chest_deflection * NQ + coordinate::lumbar],
+        coordinate::chest_deflection,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::chest_deflection * NQ + coordinate::thoracic_lower],
+        coordinate::chest_deflection,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::chest_deflection * NQ + coordinate::thoracic_upper],
+        coordinate::chest_deflection,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::thoracic_upper * NQ + coordinate::x_pelvis],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::thoracic_upper * NQ + coordinate::z_pelvis],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::thoracic_upper * NQ + coordinate::lumbar],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::thoracic_lower * NQ + coordinate::x_pelvis],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::thoracic_lower * NQ + coordinate::z_pelvis],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::thoracic_lower * NQ + coordinate::lumbar],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::x_pelvis,
+        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::z_pelvis,
+    );
+    let inverse = 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+    for x in &mut b[coordinate::x_pelvis] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+    for x in &mut b[coordinate::z_pelvis] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+    for x in &mut b[coordinate::pitch_pelvis] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
+    for x in &mut b[coordinate::lumbar] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower];
+    for x in &mut b[coordinate::thoracic_lower] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper];
+    for x in &mut b[coordinate::thoracic_upper] {
+        *x *= inverse;
+    }
+    let inverse = 1.0
+        / l[coordinate::chest_deflection * NQ + coordinate::chest_deflection];
+    for x in &mut b[coordinate::chest_deflection] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::neck_lower * NQ + coordinate::neck_lower];
+    for x in &mut b[coordinate::neck_lower] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::neck_upper * NQ + coordinate::neck_upper];
+    for x in &mut b[coordinate::neck_upper] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
+    for x in &mut b[coordinate::shoulder] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::elbow * NQ + coordinate::elbow];
+    for x in &mut b[coordinate::elbow] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::wrist * NQ + coordinate::wrist];
+    for x in &mut b[coordinate::wrist] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hip * NQ + coordinate::hip];
+    for x in &mut b[coordinate::hip] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::knee * NQ + coordinate::knee];
+    for x in &mut b[coordinate::knee] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::ankle * NQ + coordinate::ankle];
+    for x in &mut b[coordinate::ankle] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
+    for x in &mut b[coordinate::belt_payout] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::slip_dring * NQ + coordinate::slip_dring];
+    for x in &mut b[coordinate::slip_dring] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
+    for x in &mut b[coordinate::slip_buckle] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::z_pelvis,
+        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch_pelvis,
+        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::lumbar,
+        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::thoracic_lower * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::thoracic_lower * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_lower,
+        l[coordinate::thoracic_lower * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::thoracic_upper * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::thoracic_upper * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::thoracic_upper * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::thoracic_upper,
+        l[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::chest_deflection,
+        l[coordinate::chest_deflection * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::chest_deflection,
+        l[coordinate::chest_deflection * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::chest_deflection,
+        l[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::chest_deflection,
+        l[coordinate::chest_deflection * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::chest_deflection,
+        l[coordinate::chest_deflection * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::chest_deflection,
+        l[coordinate::chest_deflection * NQ + coordinate::thoracic_upper],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_lower,
+        l[coordinate::neck_lower * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_lower,
+        l[coordinate::neck_lower * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_lower,
+        l[coordinate::neck_lower * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_lower,
+        l[coordinate::neck_lower * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_lower,
+        l[coordinate::neck_lower * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_lower,
+        l[coordinate::neck_lower * NQ + coordinate::thoracic_upper],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_upper,
+        l[coordinate::neck_upper * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_upper,
+        l[coordinate::neck_upper * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_upper,
+        l[coordinate::neck_upper * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_upper,
+        l[coordinate::neck_upper * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_upper,
+        l[coordinate::neck_upper * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_upper,
+        l[coordinate::neck_upper * NQ + coordinate::thoracic_upper],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::neck_upper,
+        l[coordinate::neck_upper * NQ + coordinate::neck_lower],
+        coordinate::neck_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder,
+        l[coordinate::shoulder * NQ + coordinate::thoracic_upper],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::elbow * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::elbow * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::elbow * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::elbow * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::elbow * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::elbow * NQ + coordinate::thoracic_upper],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow,
+        l[coordinate::elbow * NQ + coordinate::shoulder],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::lumbar],
+        coordinate::lumbar,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::thoracic_lower],
+        coordinate::thoracic_lower,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::thoracic_upper],
+        coordinate::thoracic_upper,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::shoulder],
+        coordinate::shoulder,
+    );
+    crate::eliminate(
+        b,
+        coordinate::wrist,
+        l[coordinate::wrist * NQ + coordinate::elbow],
+        coordinate::elbow,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::hip * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::hip * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hip,
+        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::knee,
+        l[coordinate::knee * NQ + coordinate::hip],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::ankle,
+        l[coordinate::ankle * NQ + coordinate::x_pelvis],
+        coordinate::x_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::ankle,
+        l[coordinate::ankle * NQ + coordinate::z_pelvis],
+        coordinate::z_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::ankle,
+        l[coordinate::ankle * NQ + coordinate::pitch_pelvis],
+        coordinate::pitch_pelvis,
+    );
+    crate::eliminate(
+        b,
+        coordinate::ankle,
+        l[coordinate::ankle * NQ + coordinate::hip],
+        coordinate::hip,
+    );
+    crate::eliminate(
+        b,
+        coordinate::ankle,
+        l[coordinate::ankle * NQ + coordinate::knee],
+        coordinate::knee,
+    );
+}
+
 impl_model!(Reference);

@@ -1935,4 +1935,111 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::yaw * NQ + coordinate::yaw];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::yaw);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::yaw * NQ + coordinate::roll] * inverse;
+        m[coordinate::roll * NQ + coordinate::roll]
+            -= l * m[coordinate::yaw * NQ + coordinate::roll];
+        m[coordinate::yaw * NQ + coordinate::roll] = l;
+    }
+    {
+        let d = m[coordinate::tilt * NQ + coordinate::tilt];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::tilt);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::tilt * NQ + coordinate::roll] * inverse;
+        m[coordinate::roll * NQ + coordinate::roll]
+            -= l * m[coordinate::tilt * NQ + coordinate::roll];
+        m[coordinate::tilt * NQ + coordinate::roll] = l;
+    }
+    {
+        let d = m[coordinate::roll * NQ + coordinate::roll];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::roll);
+        }
+    }
+    {
+        let d = m[coordinate::z * NQ + coordinate::z];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::z);
+        }
+    }
+    {
+        let d = m[coordinate::y * NQ + coordinate::y];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::y);
+        }
+    }
+    {
+        let d = m[coordinate::x * NQ + coordinate::x];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::x);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::roll,
+        l[coordinate::yaw * NQ + coordinate::roll],
+        coordinate::yaw,
+    );
+    crate::eliminate(
+        b,
+        coordinate::roll,
+        l[coordinate::tilt * NQ + coordinate::roll],
+        coordinate::tilt,
+    );
+    let inverse = 1.0 / l[coordinate::x * NQ + coordinate::x];
+    for x in &mut b[coordinate::x] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::y * NQ + coordinate::y];
+    for x in &mut b[coordinate::y] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::z * NQ + coordinate::z];
+    for x in &mut b[coordinate::z] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::roll * NQ + coordinate::roll];
+    for x in &mut b[coordinate::roll] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::tilt * NQ + coordinate::tilt];
+    for x in &mut b[coordinate::tilt] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
+    for x in &mut b[coordinate::yaw] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::tilt,
+        l[coordinate::tilt * NQ + coordinate::roll],
+        coordinate::roll,
+    );
+    crate::eliminate(
+        b,
+        coordinate::yaw,
+        l[coordinate::yaw * NQ + coordinate::roll],
+        coordinate::roll,
+    );
+}
+
 impl_model!(RollingBall);

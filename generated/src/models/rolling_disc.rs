@@ -549,4 +549,47 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::spin * NQ + coordinate::spin];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::spin);
+        }
+    }
+    {
+        let d = m[coordinate::z * NQ + coordinate::z];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::z);
+        }
+    }
+    {
+        let d = m[coordinate::x * NQ + coordinate::x];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::x);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    let inverse = 1.0 / l[coordinate::x * NQ + coordinate::x];
+    for x in &mut b[coordinate::x] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::z * NQ + coordinate::z];
+    for x in &mut b[coordinate::z] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::spin * NQ + coordinate::spin];
+    for x in &mut b[coordinate::spin] {
+        *x *= inverse;
+    }
+}
+
 impl_model!(RollingDisc);

@@ -60879,4 +60879,1086 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::hinge10 * NQ + coordinate::hinge10];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge10);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge9] * inverse;
+        m[coordinate::hinge9 * NQ + coordinate::hinge9]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge9];
+        m[coordinate::hinge9 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge9 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge9 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge3];
+        m[coordinate::hinge9 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge4];
+        m[coordinate::hinge9 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge5];
+        m[coordinate::hinge9 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge6];
+        m[coordinate::hinge9 * NQ + coordinate::hinge7]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge7];
+        m[coordinate::hinge9 * NQ + coordinate::hinge8]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge8];
+        m[coordinate::hinge10 * NQ + coordinate::hinge9] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge8] * inverse;
+        m[coordinate::hinge8 * NQ + coordinate::hinge8]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge8];
+        m[coordinate::hinge8 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge8 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge8 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge3];
+        m[coordinate::hinge8 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge4];
+        m[coordinate::hinge8 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge5];
+        m[coordinate::hinge8 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge6];
+        m[coordinate::hinge8 * NQ + coordinate::hinge7]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge7];
+        m[coordinate::hinge10 * NQ + coordinate::hinge8] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge7] * inverse;
+        m[coordinate::hinge7 * NQ + coordinate::hinge7]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge7];
+        m[coordinate::hinge7 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge7 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge7 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge3];
+        m[coordinate::hinge7 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge4];
+        m[coordinate::hinge7 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge5];
+        m[coordinate::hinge7 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge6];
+        m[coordinate::hinge10 * NQ + coordinate::hinge7] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge6] * inverse;
+        m[coordinate::hinge6 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge6];
+        m[coordinate::hinge6 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge6 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge6 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge3];
+        m[coordinate::hinge6 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge4];
+        m[coordinate::hinge6 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge5];
+        m[coordinate::hinge10 * NQ + coordinate::hinge6] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge5] * inverse;
+        m[coordinate::hinge5 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge5];
+        m[coordinate::hinge5 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge5 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge5 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge3];
+        m[coordinate::hinge5 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge4];
+        m[coordinate::hinge10 * NQ + coordinate::hinge5] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge4] * inverse;
+        m[coordinate::hinge4 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge4];
+        m[coordinate::hinge4 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge4 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge3];
+        m[coordinate::hinge10 * NQ + coordinate::hinge4] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge3] * inverse;
+        m[coordinate::hinge3 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge3];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge10 * NQ + coordinate::hinge3] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge10 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge10 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge10 * NQ + coordinate::hinge1];
+        m[coordinate::hinge10 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge9 * NQ + coordinate::hinge9];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge9);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge8] * inverse;
+        m[coordinate::hinge8 * NQ + coordinate::hinge8]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge8];
+        m[coordinate::hinge8 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge8 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge2];
+        m[coordinate::hinge8 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge3];
+        m[coordinate::hinge8 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge4];
+        m[coordinate::hinge8 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge5];
+        m[coordinate::hinge8 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge6];
+        m[coordinate::hinge8 * NQ + coordinate::hinge7]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge7];
+        m[coordinate::hinge9 * NQ + coordinate::hinge8] = l;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge7] * inverse;
+        m[coordinate::hinge7 * NQ + coordinate::hinge7]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge7];
+        m[coordinate::hinge7 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge7 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge2];
+        m[coordinate::hinge7 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge3];
+        m[coordinate::hinge7 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge4];
+        m[coordinate::hinge7 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge5];
+        m[coordinate::hinge7 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge6];
+        m[coordinate::hinge9 * NQ + coordinate::hinge7] = l;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge6] * inverse;
+        m[coordinate::hinge6 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge6];
+        m[coordinate::hinge6 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge6 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge2];
+        m[coordinate::hinge6 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge3];
+        m[coordinate::hinge6 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge4];
+        m[coordinate::hinge6 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge5];
+        m[coordinate::hinge9 * NQ + coordinate::hinge6] = l;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge5] * inverse;
+        m[coordinate::hinge5 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge5];
+        m[coordinate::hinge5 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge5 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge2];
+        m[coordinate::hinge5 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge3];
+        m[coordinate::hinge5 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge4];
+        m[coordinate::hinge9 * NQ + coordinate::hinge5] = l;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge4] * inverse;
+        m[coordinate::hinge4 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge4];
+        m[coordinate::hinge4 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge2];
+        m[coordinate::hinge4 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge3];
+        m[coordinate::hinge9 * NQ + coordinate::hinge4] = l;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge3] * inverse;
+        m[coordinate::hinge3 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge3];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge2];
+        m[coordinate::hinge9 * NQ + coordinate::hinge3] = l;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge9 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge9 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge9 * NQ + coordinate::hinge1];
+        m[coordinate::hinge9 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge8 * NQ + coordinate::hinge8];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge8);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge8 * NQ + coordinate::hinge7] * inverse;
+        m[coordinate::hinge7 * NQ + coordinate::hinge7]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge7];
+        m[coordinate::hinge7 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge1];
+        m[coordinate::hinge7 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge2];
+        m[coordinate::hinge7 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge3];
+        m[coordinate::hinge7 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge4];
+        m[coordinate::hinge7 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge5];
+        m[coordinate::hinge7 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge6];
+        m[coordinate::hinge8 * NQ + coordinate::hinge7] = l;
+        let l = m[coordinate::hinge8 * NQ + coordinate::hinge6] * inverse;
+        m[coordinate::hinge6 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge6];
+        m[coordinate::hinge6 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge1];
+        m[coordinate::hinge6 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge2];
+        m[coordinate::hinge6 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge3];
+        m[coordinate::hinge6 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge4];
+        m[coordinate::hinge6 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge5];
+        m[coordinate::hinge8 * NQ + coordinate::hinge6] = l;
+        let l = m[coordinate::hinge8 * NQ + coordinate::hinge5] * inverse;
+        m[coordinate::hinge5 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge5];
+        m[coordinate::hinge5 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge1];
+        m[coordinate::hinge5 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge2];
+        m[coordinate::hinge5 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge3];
+        m[coordinate::hinge5 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge4];
+        m[coordinate::hinge8 * NQ + coordinate::hinge5] = l;
+        let l = m[coordinate::hinge8 * NQ + coordinate::hinge4] * inverse;
+        m[coordinate::hinge4 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge4];
+        m[coordinate::hinge4 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge2];
+        m[coordinate::hinge4 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge3];
+        m[coordinate::hinge8 * NQ + coordinate::hinge4] = l;
+        let l = m[coordinate::hinge8 * NQ + coordinate::hinge3] * inverse;
+        m[coordinate::hinge3 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge3];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge2];
+        m[coordinate::hinge8 * NQ + coordinate::hinge3] = l;
+        let l = m[coordinate::hinge8 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge1];
+        m[coordinate::hinge8 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge8 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge8 * NQ + coordinate::hinge1];
+        m[coordinate::hinge8 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge7 * NQ + coordinate::hinge7];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge7);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge7 * NQ + coordinate::hinge6] * inverse;
+        m[coordinate::hinge6 * NQ + coordinate::hinge6]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge6];
+        m[coordinate::hinge6 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge1];
+        m[coordinate::hinge6 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge2];
+        m[coordinate::hinge6 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge3];
+        m[coordinate::hinge6 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge4];
+        m[coordinate::hinge6 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge5];
+        m[coordinate::hinge7 * NQ + coordinate::hinge6] = l;
+        let l = m[coordinate::hinge7 * NQ + coordinate::hinge5] * inverse;
+        m[coordinate::hinge5 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge5];
+        m[coordinate::hinge5 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge1];
+        m[coordinate::hinge5 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge2];
+        m[coordinate::hinge5 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge3];
+        m[coordinate::hinge5 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge4];
+        m[coordinate::hinge7 * NQ + coordinate::hinge5] = l;
+        let l = m[coordinate::hinge7 * NQ + coordinate::hinge4] * inverse;
+        m[coordinate::hinge4 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge4];
+        m[coordinate::hinge4 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge2];
+        m[coordinate::hinge4 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge3];
+        m[coordinate::hinge7 * NQ + coordinate::hinge4] = l;
+        let l = m[coordinate::hinge7 * NQ + coordinate::hinge3] * inverse;
+        m[coordinate::hinge3 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge3];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge2];
+        m[coordinate::hinge7 * NQ + coordinate::hinge3] = l;
+        let l = m[coordinate::hinge7 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge1];
+        m[coordinate::hinge7 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge7 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge7 * NQ + coordinate::hinge1];
+        m[coordinate::hinge7 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge6 * NQ + coordinate::hinge6];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge6);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge6 * NQ + coordinate::hinge5] * inverse;
+        m[coordinate::hinge5 * NQ + coordinate::hinge5]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge5];
+        m[coordinate::hinge5 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge1];
+        m[coordinate::hinge5 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge2];
+        m[coordinate::hinge5 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge3];
+        m[coordinate::hinge5 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge4];
+        m[coordinate::hinge6 * NQ + coordinate::hinge5] = l;
+        let l = m[coordinate::hinge6 * NQ + coordinate::hinge4] * inverse;
+        m[coordinate::hinge4 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge4];
+        m[coordinate::hinge4 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge2];
+        m[coordinate::hinge4 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge3];
+        m[coordinate::hinge6 * NQ + coordinate::hinge4] = l;
+        let l = m[coordinate::hinge6 * NQ + coordinate::hinge3] * inverse;
+        m[coordinate::hinge3 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge3];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge2];
+        m[coordinate::hinge6 * NQ + coordinate::hinge3] = l;
+        let l = m[coordinate::hinge6 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge1];
+        m[coordinate::hinge6 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge6 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge6 * NQ + coordinate::hinge1];
+        m[coordinate::hinge6 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge5 * NQ + coordinate::hinge5];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge5);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge5 * NQ + coordinate::hinge4] * inverse;
+        m[coordinate::hinge4 * NQ + coordinate::hinge4]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge4];
+        m[coordinate::hinge4 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge2];
+        m[coordinate::hinge4 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge3];
+        m[coordinate::hinge5 * NQ + coordinate::hinge4] = l;
+        let l = m[coordinate::hinge5 * NQ + coordinate::hinge3] * inverse;
+        m[coordinate::hinge3 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge3];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge2];
+        m[coordinate::hinge5 * NQ + coordinate::hinge3] = l;
+        let l = m[coordinate::hinge5 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge1];
+        m[coordinate::hinge5 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge5 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge5 * NQ + coordinate::hinge1];
+        m[coordinate::hinge5 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge4 * NQ + coordinate::hinge4];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge4);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge4 * NQ + coordinate::hinge3] * inverse;
+        m[coordinate::hinge3 * NQ + coordinate::hinge3]
+            -= l * m[coordinate::hinge4 * NQ + coordinate::hinge3];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge4 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge4 * NQ + coordinate::hinge2];
+        m[coordinate::hinge4 * NQ + coordinate::hinge3] = l;
+        let l = m[coordinate::hinge4 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge4 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge4 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge4 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge4 * NQ + coordinate::hinge1];
+        m[coordinate::hinge4 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge3 * NQ + coordinate::hinge3];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge3);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge3 * NQ + coordinate::hinge2] * inverse;
+        m[coordinate::hinge2 * NQ + coordinate::hinge2]
+            -= l * m[coordinate::hinge3 * NQ + coordinate::hinge2];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge3 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge2] = l;
+        let l = m[coordinate::hinge3 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge3 * NQ + coordinate::hinge1];
+        m[coordinate::hinge3 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge2 * NQ + coordinate::hinge2];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge2);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge2 * NQ + coordinate::hinge1] * inverse;
+        m[coordinate::hinge1 * NQ + coordinate::hinge1]
+            -= l * m[coordinate::hinge2 * NQ + coordinate::hinge1];
+        m[coordinate::hinge2 * NQ + coordinate::hinge1] = l;
+    }
+    {
+        let d = m[coordinate::hinge1 * NQ + coordinate::hinge1];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge1);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge10 * NQ + coordinate::hinge1],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge10 * NQ + coordinate::hinge2],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge10 * NQ + coordinate::hinge3],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge10 * NQ + coordinate::hinge4],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge10 * NQ + coordinate::hinge5],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge10 * NQ + coordinate::hinge6],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge10 * NQ + coordinate::hinge7],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge10 * NQ + coordinate::hinge8],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge10 * NQ + coordinate::hinge9],
+        coordinate::hinge10,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge9 * NQ + coordinate::hinge1],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge9 * NQ + coordinate::hinge2],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge9 * NQ + coordinate::hinge3],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge9 * NQ + coordinate::hinge4],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge9 * NQ + coordinate::hinge5],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge9 * NQ + coordinate::hinge6],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge9 * NQ + coordinate::hinge7],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge9 * NQ + coordinate::hinge8],
+        coordinate::hinge9,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge8 * NQ + coordinate::hinge1],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge8 * NQ + coordinate::hinge2],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge8 * NQ + coordinate::hinge3],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge8 * NQ + coordinate::hinge4],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge8 * NQ + coordinate::hinge5],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge8 * NQ + coordinate::hinge6],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge8 * NQ + coordinate::hinge7],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge7 * NQ + coordinate::hinge1],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge7 * NQ + coordinate::hinge2],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge7 * NQ + coordinate::hinge3],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge7 * NQ + coordinate::hinge4],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge7 * NQ + coordinate::hinge5],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge7 * NQ + coordinate::hinge6],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge6 * NQ + coordinate::hinge1],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge6 * NQ + coordinate::hinge2],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge6 * NQ + coordinate::hinge3],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge6 * NQ + coordinate::hinge4],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge6 * NQ + coordinate::hinge5],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge5 * NQ + coordinate::hinge1],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge5 * NQ + coordinate::hinge2],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge5 * NQ + coordinate::hinge3],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge5 * NQ + coordinate::hinge4],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge4 * NQ + coordinate::hinge1],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge4 * NQ + coordinate::hinge2],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge4 * NQ + coordinate::hinge3],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge3 * NQ + coordinate::hinge1],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge3 * NQ + coordinate::hinge2],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge1,
+        l[coordinate::hinge2 * NQ + coordinate::hinge1],
+        coordinate::hinge2,
+    );
+    let inverse = 1.0 / l[coordinate::hinge1 * NQ + coordinate::hinge1];
+    for x in &mut b[coordinate::hinge1] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge2 * NQ + coordinate::hinge2];
+    for x in &mut b[coordinate::hinge2] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge3 * NQ + coordinate::hinge3];
+    for x in &mut b[coordinate::hinge3] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge4 * NQ + coordinate::hinge4];
+    for x in &mut b[coordinate::hinge4] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge5 * NQ + coordinate::hinge5];
+    for x in &mut b[coordinate::hinge5] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge6 * NQ + coordinate::hinge6];
+    for x in &mut b[coordinate::hinge6] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge7 * NQ + coordinate::hinge7];
+    for x in &mut b[coordinate::hinge7] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge8 * NQ + coordinate::hinge8];
+    for x in &mut b[coordinate::hinge8] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge9 * NQ + coordinate::hinge9];
+    for x in &mut b[coordinate::hinge9] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge10 * NQ + coordinate::hinge10];
+    for x in &mut b[coordinate::hinge10] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::hinge2,
+        l[coordinate::hinge2 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge3 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge3,
+        l[coordinate::hinge3 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge4 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge4 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge4,
+        l[coordinate::hinge4 * NQ + coordinate::hinge3],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge5 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge5 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge5 * NQ + coordinate::hinge3],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge5,
+        l[coordinate::hinge5 * NQ + coordinate::hinge4],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge6 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge6 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge6 * NQ + coordinate::hinge3],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge6 * NQ + coordinate::hinge4],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge6,
+        l[coordinate::hinge6 * NQ + coordinate::hinge5],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge7 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge7 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge7 * NQ + coordinate::hinge3],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge7 * NQ + coordinate::hinge4],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge7 * NQ + coordinate::hinge5],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge7,
+        l[coordinate::hinge7 * NQ + coordinate::hinge6],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge8 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge8 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge8 * NQ + coordinate::hinge3],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge8 * NQ + coordinate::hinge4],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge8 * NQ + coordinate::hinge5],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge8 * NQ + coordinate::hinge6],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge8,
+        l[coordinate::hinge8 * NQ + coordinate::hinge7],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge3],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge4],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge5],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge6],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge7],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge9,
+        l[coordinate::hinge9 * NQ + coordinate::hinge8],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge1],
+        coordinate::hinge1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge2],
+        coordinate::hinge2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge3],
+        coordinate::hinge3,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge4],
+        coordinate::hinge4,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge5],
+        coordinate::hinge5,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge6],
+        coordinate::hinge6,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge7],
+        coordinate::hinge7,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge8],
+        coordinate::hinge8,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge10,
+        l[coordinate::hinge10 * NQ + coordinate::hinge9],
+        coordinate::hinge9,
+    );
+}
+
 impl_model!(SpatialChain10);

@@ -11804,4 +11804,362 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::elbow_rz * NQ + coordinate::elbow_rz];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::elbow_rz);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::elbow_rz * NQ + coordinate::elbow_ry] * inverse;
+        m[coordinate::elbow_ry * NQ + coordinate::elbow_ry]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::elbow_ry];
+        m[coordinate::elbow_ry * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_ry * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_ry];
+        m[coordinate::elbow_ry * NQ + coordinate::shoulder_rx]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rx];
+        m[coordinate::elbow_ry * NQ + coordinate::elbow_rx]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::elbow_rx];
+        m[coordinate::elbow_rz * NQ + coordinate::elbow_ry] = l;
+        let l = m[coordinate::elbow_rz * NQ + coordinate::elbow_rx] * inverse;
+        m[coordinate::elbow_rx * NQ + coordinate::elbow_rx]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::elbow_rx];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_ry];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_rx]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rx];
+        m[coordinate::elbow_rz * NQ + coordinate::elbow_rx] = l;
+        let l = m[coordinate::elbow_rz * NQ + coordinate::shoulder_rx] * inverse;
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rx];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rz];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_ry];
+        m[coordinate::elbow_rz * NQ + coordinate::shoulder_rx] = l;
+        let l = m[coordinate::elbow_rz * NQ + coordinate::shoulder_ry] * inverse;
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_ry];
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_rz * NQ + coordinate::shoulder_ry] = l;
+        let l = m[coordinate::elbow_rz * NQ + coordinate::shoulder_rz] * inverse;
+        m[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rz * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_rz * NQ + coordinate::shoulder_rz] = l;
+    }
+    {
+        let d = m[coordinate::elbow_ry * NQ + coordinate::elbow_ry];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::elbow_ry);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::elbow_ry * NQ + coordinate::elbow_rx] * inverse;
+        m[coordinate::elbow_rx * NQ + coordinate::elbow_rx]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::elbow_rx];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_ry];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_rx]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_rx];
+        m[coordinate::elbow_ry * NQ + coordinate::elbow_rx] = l;
+        let l = m[coordinate::elbow_ry * NQ + coordinate::shoulder_rx] * inverse;
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_rx];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_rz];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_ry];
+        m[coordinate::elbow_ry * NQ + coordinate::shoulder_rx] = l;
+        let l = m[coordinate::elbow_ry * NQ + coordinate::shoulder_ry] * inverse;
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_ry];
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_ry * NQ + coordinate::shoulder_ry] = l;
+        let l = m[coordinate::elbow_ry * NQ + coordinate::shoulder_rz] * inverse;
+        m[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_ry * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_ry * NQ + coordinate::shoulder_rz] = l;
+    }
+    {
+        let d = m[coordinate::elbow_rx * NQ + coordinate::elbow_rx];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::elbow_rx);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::elbow_rx * NQ + coordinate::shoulder_rx] * inverse;
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx]
+            -= l * m[coordinate::elbow_rx * NQ + coordinate::shoulder_rx];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rx * NQ + coordinate::shoulder_rz];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_rx * NQ + coordinate::shoulder_ry];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_rx] = l;
+        let l = m[coordinate::elbow_rx * NQ + coordinate::shoulder_ry] * inverse;
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::elbow_rx * NQ + coordinate::shoulder_ry];
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rx * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_ry] = l;
+        let l = m[coordinate::elbow_rx * NQ + coordinate::shoulder_rz] * inverse;
+        m[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::elbow_rx * NQ + coordinate::shoulder_rz];
+        m[coordinate::elbow_rx * NQ + coordinate::shoulder_rz] = l;
+    }
+    {
+        let d = m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::shoulder_rx);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry] * inverse;
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry]
+            -= l * m[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry];
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry] = l;
+        let l = m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz] * inverse;
+        m[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz];
+        m[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz] = l;
+    }
+    {
+        let d = m[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::shoulder_ry);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz] * inverse;
+        m[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz]
+            -= l * m[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz];
+        m[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz] = l;
+    }
+    {
+        let d = m[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::shoulder_rz);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rz,
+        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rz],
+        coordinate::elbow_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_ry,
+        l[coordinate::elbow_rz * NQ + coordinate::shoulder_ry],
+        coordinate::elbow_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rx,
+        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rx],
+        coordinate::elbow_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rx,
+        l[coordinate::elbow_rz * NQ + coordinate::elbow_rx],
+        coordinate::elbow_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_ry,
+        l[coordinate::elbow_rz * NQ + coordinate::elbow_ry],
+        coordinate::elbow_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rz,
+        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rz],
+        coordinate::elbow_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_ry,
+        l[coordinate::elbow_ry * NQ + coordinate::shoulder_ry],
+        coordinate::elbow_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rx,
+        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rx],
+        coordinate::elbow_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rx,
+        l[coordinate::elbow_ry * NQ + coordinate::elbow_rx],
+        coordinate::elbow_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rz,
+        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rz],
+        coordinate::elbow_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_ry,
+        l[coordinate::elbow_rx * NQ + coordinate::shoulder_ry],
+        coordinate::elbow_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rx,
+        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rx],
+        coordinate::elbow_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rz,
+        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz],
+        coordinate::shoulder_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_ry,
+        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry],
+        coordinate::shoulder_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rz,
+        l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz],
+        coordinate::shoulder_ry,
+    );
+    let inverse = 1.0 / l[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz];
+    for x in &mut b[coordinate::shoulder_rz] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry];
+    for x in &mut b[coordinate::shoulder_ry] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx];
+    for x in &mut b[coordinate::shoulder_rx] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::elbow_rx * NQ + coordinate::elbow_rx];
+    for x in &mut b[coordinate::elbow_rx] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::elbow_ry * NQ + coordinate::elbow_ry];
+    for x in &mut b[coordinate::elbow_ry] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::elbow_rz * NQ + coordinate::elbow_rz];
+    for x in &mut b[coordinate::elbow_rz] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::shoulder_ry,
+        l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz],
+        coordinate::shoulder_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rx,
+        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz],
+        coordinate::shoulder_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_rx,
+        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry],
+        coordinate::shoulder_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rx,
+        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rz],
+        coordinate::shoulder_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rx,
+        l[coordinate::elbow_rx * NQ + coordinate::shoulder_ry],
+        coordinate::shoulder_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rx,
+        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rx],
+        coordinate::shoulder_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_ry,
+        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rz],
+        coordinate::shoulder_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_ry,
+        l[coordinate::elbow_ry * NQ + coordinate::shoulder_ry],
+        coordinate::shoulder_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_ry,
+        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rx],
+        coordinate::shoulder_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_ry,
+        l[coordinate::elbow_ry * NQ + coordinate::elbow_rx],
+        coordinate::elbow_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rz,
+        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rz],
+        coordinate::shoulder_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rz,
+        l[coordinate::elbow_rz * NQ + coordinate::shoulder_ry],
+        coordinate::shoulder_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rz,
+        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rx],
+        coordinate::shoulder_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rz,
+        l[coordinate::elbow_rz * NQ + coordinate::elbow_rx],
+        coordinate::elbow_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_rz,
+        l[coordinate::elbow_rz * NQ + coordinate::elbow_ry],
+        coordinate::elbow_ry,
+    );
+}
+
 impl_model!(SpatialDoublePendulum);

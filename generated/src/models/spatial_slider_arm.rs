@@ -8487,4 +8487,664 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::slide * NQ + coordinate::slide];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::slide);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::slide * NQ + coordinate::hinge] * inverse;
+        m[coordinate::hinge * NQ + coordinate::hinge]
+            -= l * m[coordinate::slide * NQ + coordinate::hinge];
+        m[coordinate::hinge * NQ + coordinate::float_x]
+            -= l * m[coordinate::slide * NQ + coordinate::float_x];
+        m[coordinate::hinge * NQ + coordinate::float_y]
+            -= l * m[coordinate::slide * NQ + coordinate::float_y];
+        m[coordinate::hinge * NQ + coordinate::float_z]
+            -= l * m[coordinate::slide * NQ + coordinate::float_z];
+        m[coordinate::hinge * NQ + coordinate::float_rz]
+            -= l * m[coordinate::slide * NQ + coordinate::float_rz];
+        m[coordinate::hinge * NQ + coordinate::float_ry]
+            -= l * m[coordinate::slide * NQ + coordinate::float_ry];
+        m[coordinate::hinge * NQ + coordinate::float_rx]
+            -= l * m[coordinate::slide * NQ + coordinate::float_rx];
+        m[coordinate::slide * NQ + coordinate::hinge] = l;
+        let l = m[coordinate::slide * NQ + coordinate::float_rx] * inverse;
+        m[coordinate::float_rx * NQ + coordinate::float_rx]
+            -= l * m[coordinate::slide * NQ + coordinate::float_rx];
+        m[coordinate::float_rx * NQ + coordinate::float_x]
+            -= l * m[coordinate::slide * NQ + coordinate::float_x];
+        m[coordinate::float_rx * NQ + coordinate::float_y]
+            -= l * m[coordinate::slide * NQ + coordinate::float_y];
+        m[coordinate::float_rx * NQ + coordinate::float_z]
+            -= l * m[coordinate::slide * NQ + coordinate::float_z];
+        m[coordinate::float_rx * NQ + coordinate::float_rz]
+            -= l * m[coordinate::slide * NQ + coordinate::float_rz];
+        m[coordinate::float_rx * NQ + coordinate::float_ry]
+            -= l * m[coordinate::slide * NQ + coordinate::float_ry];
+        m[coordinate::slide * NQ + coordinate::float_rx] = l;
+        let l = m[coordinate::slide * NQ + coordinate::float_ry] * inverse;
+        m[coordinate::float_ry * NQ + coordinate::float_ry]
+            -= l * m[coordinate::slide * NQ + coordinate::float_ry];
+        m[coordinate::float_ry * NQ + coordinate::float_x]
+            -= l * m[coordinate::slide * NQ + coordinate::float_x];
+        m[coordinate::float_ry * NQ + coordinate::float_y]
+            -= l * m[coordinate::slide * NQ + coordinate::float_y];
+        m[coordinate::float_ry * NQ + coordinate::float_z]
+            -= l * m[coordinate::slide * NQ + coordinate::float_z];
+        m[coordinate::float_ry * NQ + coordinate::float_rz]
+            -= l * m[coordinate::slide * NQ + coordinate::float_rz];
+        m[coordinate::slide * NQ + coordinate::float_ry] = l;
+        let l = m[coordinate::slide * NQ + coordinate::float_rz] * inverse;
+        m[coordinate::float_rz * NQ + coordinate::float_rz]
+            -= l * m[coordinate::slide * NQ + coordinate::float_rz];
+        m[coordinate::float_rz * NQ + coordinate::float_x]
+            -= l * m[coordinate::slide * NQ + coordinate::float_x];
+        m[coordinate::float_rz * NQ + coordinate::float_y]
+            -= l * m[coordinate::slide * NQ + coordinate::float_y];
+        m[coordinate::float_rz * NQ + coordinate::float_z]
+            -= l * m[coordinate::slide * NQ + coordinate::float_z];
+        m[coordinate::slide * NQ + coordinate::float_rz] = l;
+        let l = m[coordinate::slide * NQ + coordinate::float_z] * inverse;
+        m[coordinate::float_z * NQ + coordinate::float_z]
+            -= l * m[coordinate::slide * NQ + coordinate::float_z];
+        m[coordinate::float_z * NQ + coordinate::float_x]
+            -= l * m[coordinate::slide * NQ + coordinate::float_x];
+        m[coordinate::float_z * NQ + coordinate::float_y]
+            -= l * m[coordinate::slide * NQ + coordinate::float_y];
+        m[coordinate::slide * NQ + coordinate::float_z] = l;
+        let l = m[coordinate::slide * NQ + coordinate::float_y] * inverse;
+        m[coordinate::float_y * NQ + coordinate::float_y]
+            -= l * m[coordinate::slide * NQ + coordinate::float_y];
+        m[coordinate::float_y * NQ + coordinate::float_x]
+            -= l * m[coordinate::slide * NQ + coordinate::float_x];
+        m[coordinate::slide * NQ + coordinate::float_y] = l;
+        let l = m[coordinate::slide * NQ + coordinate::float_x] * inverse;
+        m[coordinate::float_x * NQ + coordinate::float_x]
+            -= l * m[coordinate::slide * NQ + coordinate::float_x];
+        m[coordinate::slide * NQ + coordinate::float_x] = l;
+    }
+    {
+        let d = m[coordinate::hinge * NQ + coordinate::hinge];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::hinge);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::hinge * NQ + coordinate::float_rx] * inverse;
+        m[coordinate::float_rx * NQ + coordinate::float_rx]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_rx];
+        m[coordinate::float_rx * NQ + coordinate::float_x]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_x];
+        m[coordinate::float_rx * NQ + coordinate::float_y]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_y];
+        m[coordinate::float_rx * NQ + coordinate::float_z]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_z];
+        m[coordinate::float_rx * NQ + coordinate::float_rz]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_rz];
+        m[coordinate::float_rx * NQ + coordinate::float_ry]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_ry];
+        m[coordinate::hinge * NQ + coordinate::float_rx] = l;
+        let l = m[coordinate::hinge * NQ + coordinate::float_ry] * inverse;
+        m[coordinate::float_ry * NQ + coordinate::float_ry]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_ry];
+        m[coordinate::float_ry * NQ + coordinate::float_x]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_x];
+        m[coordinate::float_ry * NQ + coordinate::float_y]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_y];
+        m[coordinate::float_ry * NQ + coordinate::float_z]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_z];
+        m[coordinate::float_ry * NQ + coordinate::float_rz]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_rz];
+        m[coordinate::hinge * NQ + coordinate::float_ry] = l;
+        let l = m[coordinate::hinge * NQ + coordinate::float_rz] * inverse;
+        m[coordinate::float_rz * NQ + coordinate::float_rz]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_rz];
+        m[coordinate::float_rz * NQ + coordinate::float_x]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_x];
+        m[coordinate::float_rz * NQ + coordinate::float_y]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_y];
+        m[coordinate::float_rz * NQ + coordinate::float_z]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_z];
+        m[coordinate::hinge * NQ + coordinate::float_rz] = l;
+        let l = m[coordinate::hinge * NQ + coordinate::float_z] * inverse;
+        m[coordinate::float_z * NQ + coordinate::float_z]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_z];
+        m[coordinate::float_z * NQ + coordinate::float_x]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_x];
+        m[coordinate::float_z * NQ + coordinate::float_y]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_y];
+        m[coordinate::hinge * NQ + coordinate::float_z] = l;
+        let l = m[coordinate::hinge * NQ + coordinate::float_y] * inverse;
+        m[coordinate::float_y * NQ + coordinate::float_y]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_y];
+        m[coordinate::float_y * NQ + coordinate::float_x]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_x];
+        m[coordinate::hinge * NQ + coordinate::float_y] = l;
+        let l = m[coordinate::hinge * NQ + coordinate::float_x] * inverse;
+        m[coordinate::float_x * NQ + coordinate::float_x]
+            -= l * m[coordinate::hinge * NQ + coordinate::float_x];
+        m[coordinate::hinge * NQ + coordinate::float_x] = l;
+    }
+    {
+        let d = m[coordinate::float_rx * NQ + coordinate::float_rx];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::float_rx);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::float_rx * NQ + coordinate::float_ry] * inverse;
+        m[coordinate::float_ry * NQ + coordinate::float_ry]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_ry];
+        m[coordinate::float_ry * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_x];
+        m[coordinate::float_ry * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_y];
+        m[coordinate::float_ry * NQ + coordinate::float_z]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_z];
+        m[coordinate::float_ry * NQ + coordinate::float_rz]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_rz];
+        m[coordinate::float_rx * NQ + coordinate::float_ry] = l;
+        let l = m[coordinate::float_rx * NQ + coordinate::float_rz] * inverse;
+        m[coordinate::float_rz * NQ + coordinate::float_rz]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_rz];
+        m[coordinate::float_rz * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_x];
+        m[coordinate::float_rz * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_y];
+        m[coordinate::float_rz * NQ + coordinate::float_z]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_z];
+        m[coordinate::float_rx * NQ + coordinate::float_rz] = l;
+        let l = m[coordinate::float_rx * NQ + coordinate::float_z] * inverse;
+        m[coordinate::float_z * NQ + coordinate::float_z]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_z];
+        m[coordinate::float_z * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_x];
+        m[coordinate::float_z * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_y];
+        m[coordinate::float_rx * NQ + coordinate::float_z] = l;
+        let l = m[coordinate::float_rx * NQ + coordinate::float_y] * inverse;
+        m[coordinate::float_y * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_y];
+        m[coordinate::float_y * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_x];
+        m[coordinate::float_rx * NQ + coordinate::float_y] = l;
+        let l = m[coordinate::float_rx * NQ + coordinate::float_x] * inverse;
+        m[coordinate::float_x * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rx * NQ + coordinate::float_x];
+        m[coordinate::float_rx * NQ + coordinate::float_x] = l;
+    }
+    {
+        let d = m[coordinate::float_ry * NQ + coordinate::float_ry];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::float_ry);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::float_ry * NQ + coordinate::float_rz] * inverse;
+        m[coordinate::float_rz * NQ + coordinate::float_rz]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_rz];
+        m[coordinate::float_rz * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_x];
+        m[coordinate::float_rz * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_y];
+        m[coordinate::float_rz * NQ + coordinate::float_z]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_z];
+        m[coordinate::float_ry * NQ + coordinate::float_rz] = l;
+        let l = m[coordinate::float_ry * NQ + coordinate::float_z] * inverse;
+        m[coordinate::float_z * NQ + coordinate::float_z]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_z];
+        m[coordinate::float_z * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_x];
+        m[coordinate::float_z * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_y];
+        m[coordinate::float_ry * NQ + coordinate::float_z] = l;
+        let l = m[coordinate::float_ry * NQ + coordinate::float_y] * inverse;
+        m[coordinate::float_y * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_y];
+        m[coordinate::float_y * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_x];
+        m[coordinate::float_ry * NQ + coordinate::float_y] = l;
+        let l = m[coordinate::float_ry * NQ + coordinate::float_x] * inverse;
+        m[coordinate::float_x * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_ry * NQ + coordinate::float_x];
+        m[coordinate::float_ry * NQ + coordinate::float_x] = l;
+    }
+    {
+        let d = m[coordinate::float_rz * NQ + coordinate::float_rz];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::float_rz);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::float_rz * NQ + coordinate::float_z] * inverse;
+        m[coordinate::float_z * NQ + coordinate::float_z]
+            -= l * m[coordinate::float_rz * NQ + coordinate::float_z];
+        m[coordinate::float_z * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rz * NQ + coordinate::float_x];
+        m[coordinate::float_z * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_rz * NQ + coordinate::float_y];
+        m[coordinate::float_rz * NQ + coordinate::float_z] = l;
+        let l = m[coordinate::float_rz * NQ + coordinate::float_y] * inverse;
+        m[coordinate::float_y * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_rz * NQ + coordinate::float_y];
+        m[coordinate::float_y * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rz * NQ + coordinate::float_x];
+        m[coordinate::float_rz * NQ + coordinate::float_y] = l;
+        let l = m[coordinate::float_rz * NQ + coordinate::float_x] * inverse;
+        m[coordinate::float_x * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_rz * NQ + coordinate::float_x];
+        m[coordinate::float_rz * NQ + coordinate::float_x] = l;
+    }
+    {
+        let d = m[coordinate::float_z * NQ + coordinate::float_z];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::float_z);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::float_z * NQ + coordinate::float_y] * inverse;
+        m[coordinate::float_y * NQ + coordinate::float_y]
+            -= l * m[coordinate::float_z * NQ + coordinate::float_y];
+        m[coordinate::float_y * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_z * NQ + coordinate::float_x];
+        m[coordinate::float_z * NQ + coordinate::float_y] = l;
+        let l = m[coordinate::float_z * NQ + coordinate::float_x] * inverse;
+        m[coordinate::float_x * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_z * NQ + coordinate::float_x];
+        m[coordinate::float_z * NQ + coordinate::float_x] = l;
+    }
+    {
+        let d = m[coordinate::float_y * NQ + coordinate::float_y];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::float_y);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::float_y * NQ + coordinate::float_x] * inverse;
+        m[coordinate::float_x * NQ + coordinate::float_x]
+            -= l * m[coordinate::float_y * NQ + coordinate::float_x];
+        m[coordinate::float_y * NQ + coordinate::float_x] = l;
+    }
+    {
+        let d = m[coordinate::float_x * NQ + coordinate::float_x];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::float_x);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::float_x,
+        l[coordinate::slide * NQ + coordinate::float_x],
+        coordinate::slide,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_y,
+        l[coordinate::slide * NQ + coordinate::float_y],
+        coordinate::slide,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_z,
+        l[coordinate::slide * NQ + coordinate::float_z],
+        coordinate::slide,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rz,
+        l[coordinate::slide * NQ + coordinate::float_rz],
+        coordinate::slide,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_ry,
+        l[coordinate::slide * NQ + coordinate::float_ry],
+        coordinate::slide,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rx,
+        l[coordinate::slide * NQ + coordinate::float_rx],
+        coordinate::slide,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge,
+        l[coordinate::slide * NQ + coordinate::hinge],
+        coordinate::slide,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_x,
+        l[coordinate::hinge * NQ + coordinate::float_x],
+        coordinate::hinge,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_y,
+        l[coordinate::hinge * NQ + coordinate::float_y],
+        coordinate::hinge,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_z,
+        l[coordinate::hinge * NQ + coordinate::float_z],
+        coordinate::hinge,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rz,
+        l[coordinate::hinge * NQ + coordinate::float_rz],
+        coordinate::hinge,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_ry,
+        l[coordinate::hinge * NQ + coordinate::float_ry],
+        coordinate::hinge,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rx,
+        l[coordinate::hinge * NQ + coordinate::float_rx],
+        coordinate::hinge,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_x,
+        l[coordinate::float_rx * NQ + coordinate::float_x],
+        coordinate::float_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_y,
+        l[coordinate::float_rx * NQ + coordinate::float_y],
+        coordinate::float_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_z,
+        l[coordinate::float_rx * NQ + coordinate::float_z],
+        coordinate::float_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rz,
+        l[coordinate::float_rx * NQ + coordinate::float_rz],
+        coordinate::float_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_ry,
+        l[coordinate::float_rx * NQ + coordinate::float_ry],
+        coordinate::float_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_x,
+        l[coordinate::float_ry * NQ + coordinate::float_x],
+        coordinate::float_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_y,
+        l[coordinate::float_ry * NQ + coordinate::float_y],
+        coordinate::float_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_z,
+        l[coordinate::float_ry * NQ + coordinate::float_z],
+        coordinate::float_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rz,
+        l[coordinate::float_ry * NQ + coordinate::float_rz],
+        coordinate::float_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_x,
+        l[coordinate::float_rz * NQ + coordinate::float_x],
+        coordinate::float_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_y,
+        l[coordinate::float_rz * NQ + coordinate::float_y],
+        coordinate::float_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_z,
+        l[coordinate::float_rz * NQ + coordinate::float_z],
+        coordinate::float_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_x,
+        l[coordinate::float_z * NQ + coordinate::float_x],
+        coordinate::float_z,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_y,
+        l[coordinate::float_z * NQ + coordinate::float_y],
+        coordinate::float_z,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_x,
+        l[coordinate::float_y * NQ + coordinate::float_x],
+        coordinate::float_y,
+    );
+    let inverse = 1.0 / l[coordinate::float_x * NQ + coordinate::float_x];
+    for x in &mut b[coordinate::float_x] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::float_y * NQ + coordinate::float_y];
+    for x in &mut b[coordinate::float_y] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::float_z * NQ + coordinate::float_z];
+    for x in &mut b[coordinate::float_z] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::float_rz * NQ + coordinate::float_rz];
+    for x in &mut b[coordinate::float_rz] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::float_ry * NQ + coordinate::float_ry];
+    for x in &mut b[coordinate::float_ry] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::float_rx * NQ + coordinate::float_rx];
+    for x in &mut b[coordinate::float_rx] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::hinge * NQ + coordinate::hinge];
+    for x in &mut b[coordinate::hinge] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::slide * NQ + coordinate::slide];
+    for x in &mut b[coordinate::slide] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::float_y,
+        l[coordinate::float_y * NQ + coordinate::float_x],
+        coordinate::float_x,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_z,
+        l[coordinate::float_z * NQ + coordinate::float_x],
+        coordinate::float_x,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_z,
+        l[coordinate::float_z * NQ + coordinate::float_y],
+        coordinate::float_y,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rz,
+        l[coordinate::float_rz * NQ + coordinate::float_x],
+        coordinate::float_x,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rz,
+        l[coordinate::float_rz * NQ + coordinate::float_y],
+        coordinate::float_y,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rz,
+        l[coordinate::float_rz * NQ + coordinate::float_z],
+        coordinate::float_z,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_ry,
+        l[coordinate::float_ry * NQ + coordinate::float_x],
+        coordinate::float_x,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_ry,
+        l[coordinate::float_ry * NQ + coordinate::float_y],
+        coordinate::float_y,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_ry,
+        l[coordinate::float_ry * NQ + coordinate::float_z],
+        coordinate::float_z,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_ry,
+        l[coordinate::float_ry * NQ + coordinate::float_rz],
+        coordinate::float_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rx,
+        l[coordinate::float_rx * NQ + coordinate::float_x],
+        coordinate::float_x,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rx,
+        l[coordinate::float_rx * NQ + coordinate::float_y],
+        coordinate::float_y,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rx,
+        l[coordinate::float_rx * NQ + coordinate::float_z],
+        coordinate::float_z,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rx,
+        l[coordinate::float_rx * NQ + coordinate::float_rz],
+        coordinate::float_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::float_rx,
+        l[coordinate::float_rx * NQ + coordinate::float_ry],
+        coordinate::float_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge,
+        l[coordinate::hinge * NQ + coordinate::float_x],
+        coordinate::float_x,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge,
+        l[coordinate::hinge * NQ + coordinate::float_y],
+        coordinate::float_y,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge,
+        l[coordinate::hinge * NQ + coordinate::float_z],
+        coordinate::float_z,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge,
+        l[coordinate::hinge * NQ + coordinate::float_rz],
+        coordinate::float_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge,
+        l[coordinate::hinge * NQ + coordinate::float_ry],
+        coordinate::float_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::hinge,
+        l[coordinate::hinge * NQ + coordinate::float_rx],
+        coordinate::float_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::slide,
+        l[coordinate::slide * NQ + coordinate::float_x],
+        coordinate::float_x,
+    );
+    crate::eliminate(
+        b,
+        coordinate::slide,
+        l[coordinate::slide * NQ + coordinate::float_y],
+        coordinate::float_y,
+    );
+    crate::eliminate(
+        b,
+        coordinate::slide,
+        l[coordinate::slide * NQ + coordinate::float_z],
+        coordinate::float_z,
+    );
+    crate::eliminate(
+        b,
+        coordinate::slide,
+        l[coordinate::slide * NQ + coordinate::float_rz],
+        coordinate::float_rz,
+    );
+    crate::eliminate(
+        b,
+        coordinate::slide,
+        l[coordinate::slide * NQ + coordinate::float_ry],
+        coordinate::float_ry,
+    );
+    crate::eliminate(
+        b,
+        coordinate::slide,
+        l[coordinate::slide * NQ + coordinate::float_rx],
+        coordinate::float_rx,
+    );
+    crate::eliminate(
+        b,
+        coordinate::slide,
+        l[coordinate::slide * NQ + coordinate::hinge],
+        coordinate::hinge,
+    );
+}
+
 impl_model!(SpatialSliderArm);

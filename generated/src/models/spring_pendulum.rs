@@ -830,4 +830,164 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::swing * NQ + coordinate::swing];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::swing);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::swing * NQ + coordinate::pitch] * inverse;
+        m[coordinate::pitch * NQ + coordinate::pitch]
+            -= l * m[coordinate::swing * NQ + coordinate::pitch];
+        m[coordinate::pitch * NQ + coordinate::xb]
+            -= l * m[coordinate::swing * NQ + coordinate::xb];
+        m[coordinate::pitch * NQ + coordinate::zb]
+            -= l * m[coordinate::swing * NQ + coordinate::zb];
+        m[coordinate::swing * NQ + coordinate::pitch] = l;
+        let l = m[coordinate::swing * NQ + coordinate::zb] * inverse;
+        m[coordinate::zb * NQ + coordinate::zb]
+            -= l * m[coordinate::swing * NQ + coordinate::zb];
+        m[coordinate::zb * NQ + coordinate::xb]
+            -= l * m[coordinate::swing * NQ + coordinate::xb];
+        m[coordinate::swing * NQ + coordinate::zb] = l;
+        let l = m[coordinate::swing * NQ + coordinate::xb] * inverse;
+        m[coordinate::xb * NQ + coordinate::xb]
+            -= l * m[coordinate::swing * NQ + coordinate::xb];
+        m[coordinate::swing * NQ + coordinate::xb] = l;
+    }
+    {
+        let d = m[coordinate::pitch * NQ + coordinate::pitch];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::pitch);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::pitch * NQ + coordinate::zb] * inverse;
+        m[coordinate::zb * NQ + coordinate::zb]
+            -= l * m[coordinate::pitch * NQ + coordinate::zb];
+        m[coordinate::zb * NQ + coordinate::xb]
+            -= l * m[coordinate::pitch * NQ + coordinate::xb];
+        m[coordinate::pitch * NQ + coordinate::zb] = l;
+        let l = m[coordinate::pitch * NQ + coordinate::xb] * inverse;
+        m[coordinate::xb * NQ + coordinate::xb]
+            -= l * m[coordinate::pitch * NQ + coordinate::xb];
+        m[coordinate::pitch * NQ + coordinate::xb] = l;
+    }
+    {
+        let d = m[coordinate::zb * NQ + coordinate::zb];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::zb);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::zb * NQ + coordinate::xb] * inverse;
+        m[coordinate::xb * NQ + coordinate::xb]
+            -= l * m[coordinate::zb * NQ + coordinate::xb];
+        m[coordinate::zb * NQ + coordinate::xb] = l;
+    }
+    {
+        let d = m[coordinate::xb * NQ + coordinate::xb];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::xb);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::xb,
+        l[coordinate::swing * NQ + coordinate::xb],
+        coordinate::swing,
+    );
+    crate::eliminate(
+        b,
+        coordinate::zb,
+        l[coordinate::swing * NQ + coordinate::zb],
+        coordinate::swing,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch,
+        l[coordinate::swing * NQ + coordinate::pitch],
+        coordinate::swing,
+    );
+    crate::eliminate(
+        b,
+        coordinate::xb,
+        l[coordinate::pitch * NQ + coordinate::xb],
+        coordinate::pitch,
+    );
+    crate::eliminate(
+        b,
+        coordinate::zb,
+        l[coordinate::pitch * NQ + coordinate::zb],
+        coordinate::pitch,
+    );
+    crate::eliminate(
+        b,
+        coordinate::xb,
+        l[coordinate::zb * NQ + coordinate::xb],
+        coordinate::zb,
+    );
+    let inverse = 1.0 / l[coordinate::xb * NQ + coordinate::xb];
+    for x in &mut b[coordinate::xb] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::zb * NQ + coordinate::zb];
+    for x in &mut b[coordinate::zb] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
+    for x in &mut b[coordinate::pitch] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::swing * NQ + coordinate::swing];
+    for x in &mut b[coordinate::swing] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::zb,
+        l[coordinate::zb * NQ + coordinate::xb],
+        coordinate::xb,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch,
+        l[coordinate::pitch * NQ + coordinate::xb],
+        coordinate::xb,
+    );
+    crate::eliminate(
+        b,
+        coordinate::pitch,
+        l[coordinate::pitch * NQ + coordinate::zb],
+        coordinate::zb,
+    );
+    crate::eliminate(
+        b,
+        coordinate::swing,
+        l[coordinate::swing * NQ + coordinate::xb],
+        coordinate::xb,
+    );
+    crate::eliminate(
+        b,
+        coordinate::swing,
+        l[coordinate::swing * NQ + coordinate::zb],
+        coordinate::zb,
+    );
+    crate::eliminate(
+        b,
+        coordinate::swing,
+        l[coordinate::swing * NQ + coordinate::pitch],
+        coordinate::pitch,
+    );
+}
+
 impl_model!(SpringPendulum);

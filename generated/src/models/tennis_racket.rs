@@ -1291,4 +1291,111 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::spin * NQ + coordinate::spin];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::spin);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::spin * NQ + coordinate::precession] * inverse;
+        m[coordinate::precession * NQ + coordinate::precession]
+            -= l * m[coordinate::spin * NQ + coordinate::precession];
+        m[coordinate::spin * NQ + coordinate::precession] = l;
+    }
+    {
+        let d = m[coordinate::nutation * NQ + coordinate::nutation];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::nutation);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::nutation * NQ + coordinate::precession] * inverse;
+        m[coordinate::precession * NQ + coordinate::precession]
+            -= l * m[coordinate::nutation * NQ + coordinate::precession];
+        m[coordinate::nutation * NQ + coordinate::precession] = l;
+    }
+    {
+        let d = m[coordinate::precession * NQ + coordinate::precession];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::precession);
+        }
+    }
+    {
+        let d = m[coordinate::block_z * NQ + coordinate::block_z];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::block_z);
+        }
+    }
+    {
+        let d = m[coordinate::block_y * NQ + coordinate::block_y];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::block_y);
+        }
+    }
+    {
+        let d = m[coordinate::block_x * NQ + coordinate::block_x];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::block_x);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::precession,
+        l[coordinate::spin * NQ + coordinate::precession],
+        coordinate::spin,
+    );
+    crate::eliminate(
+        b,
+        coordinate::precession,
+        l[coordinate::nutation * NQ + coordinate::precession],
+        coordinate::nutation,
+    );
+    let inverse = 1.0 / l[coordinate::block_x * NQ + coordinate::block_x];
+    for x in &mut b[coordinate::block_x] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::block_y * NQ + coordinate::block_y];
+    for x in &mut b[coordinate::block_y] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::block_z * NQ + coordinate::block_z];
+    for x in &mut b[coordinate::block_z] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::precession * NQ + coordinate::precession];
+    for x in &mut b[coordinate::precession] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::nutation * NQ + coordinate::nutation];
+    for x in &mut b[coordinate::nutation] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::spin * NQ + coordinate::spin];
+    for x in &mut b[coordinate::spin] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::nutation,
+        l[coordinate::nutation * NQ + coordinate::precession],
+        coordinate::precession,
+    );
+    crate::eliminate(
+        b,
+        coordinate::spin,
+        l[coordinate::spin * NQ + coordinate::precession],
+        coordinate::precession,
+    );
+}
+
 impl_model!(TennisRacket);

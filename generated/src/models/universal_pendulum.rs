@@ -13100,4 +13100,164 @@ pub fn energy(p: &[f64; NP], q: &[f64; NQ], qd: &[f64; NQ]) -> [f64; 2] {
     ]
 }
 
+/// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
+/// column i for each ancestor i of k, D_k on the diagonal; M's other entries (zero off
+/// the tree) are neither read nor changed. `Err(k)` names the first pivot, from the last
+/// coordinate, that is not positive and finite (its value is left on the diagonal).
+pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
+    {
+        let d = m[coordinate::elbow_r2 * NQ + coordinate::elbow_r2];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::elbow_r2);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::elbow_r2 * NQ + coordinate::elbow_r1] * inverse;
+        m[coordinate::elbow_r1 * NQ + coordinate::elbow_r1]
+            -= l * m[coordinate::elbow_r2 * NQ + coordinate::elbow_r1];
+        m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1]
+            -= l * m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1];
+        m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2]
+            -= l * m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2];
+        m[coordinate::elbow_r2 * NQ + coordinate::elbow_r1] = l;
+        let l = m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2] * inverse;
+        m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2]
+            -= l * m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2];
+        m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1]
+            -= l * m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1];
+        m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2] = l;
+        let l = m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1] * inverse;
+        m[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1]
+            -= l * m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1];
+        m[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1] = l;
+    }
+    {
+        let d = m[coordinate::elbow_r1 * NQ + coordinate::elbow_r1];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::elbow_r1);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2] * inverse;
+        m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2]
+            -= l * m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2];
+        m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1]
+            -= l * m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1];
+        m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2] = l;
+        let l = m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1] * inverse;
+        m[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1]
+            -= l * m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1];
+        m[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1] = l;
+    }
+    {
+        let d = m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::shoulder_r2);
+        }
+        let inverse = 1.0 / d;
+        let l = m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1] * inverse;
+        m[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1]
+            -= l * m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1];
+        m[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1] = l;
+    }
+    {
+        let d = m[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(coordinate::shoulder_r1);
+        }
+    }
+    Ok(())
+}
+
+/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
+/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
+pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+    crate::eliminate(
+        b,
+        coordinate::shoulder_r1,
+        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1],
+        coordinate::elbow_r2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_r2,
+        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2],
+        coordinate::elbow_r2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_r1,
+        l[coordinate::elbow_r2 * NQ + coordinate::elbow_r1],
+        coordinate::elbow_r2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_r1,
+        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1],
+        coordinate::elbow_r1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_r2,
+        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2],
+        coordinate::elbow_r1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::shoulder_r1,
+        l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1],
+        coordinate::shoulder_r2,
+    );
+    let inverse = 1.0 / l[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1];
+    for x in &mut b[coordinate::shoulder_r1] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2];
+    for x in &mut b[coordinate::shoulder_r2] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::elbow_r1 * NQ + coordinate::elbow_r1];
+    for x in &mut b[coordinate::elbow_r1] {
+        *x *= inverse;
+    }
+    let inverse = 1.0 / l[coordinate::elbow_r2 * NQ + coordinate::elbow_r2];
+    for x in &mut b[coordinate::elbow_r2] {
+        *x *= inverse;
+    }
+    crate::eliminate(
+        b,
+        coordinate::shoulder_r2,
+        l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1],
+        coordinate::shoulder_r1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_r1,
+        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1],
+        coordinate::shoulder_r1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_r1,
+        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2],
+        coordinate::shoulder_r2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_r2,
+        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1],
+        coordinate::shoulder_r1,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_r2,
+        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2],
+        coordinate::shoulder_r2,
+    );
+    crate::eliminate(
+        b,
+        coordinate::elbow_r2,
+        l[coordinate::elbow_r2 * NQ + coordinate::elbow_r1],
+        coordinate::elbow_r1,
+    );
+}
+
 impl_model!(UniversalPendulum);

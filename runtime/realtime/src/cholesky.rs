@@ -1,12 +1,12 @@
 //! In-place dense Cholesky factorization A = L L^T and solves with it, on row-major slices and
 //! without allocation; meant for the small systems (n up to a few dozen) of generated models.
 
-/// A pivot that was not positive and finite (of this module's factor or [`crate::tree_ldl`]'s).
+/// A pivot that was not positive and finite.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PivotFailure {
     /// Row (and column) of the pivot.
     pub index: usize,
-    /// The pivot: a_jj - sum_k l_jk^2 before its square root here, D_j in the tree's factor.
+    /// The pivot: a_jj - sum_k l_jk^2 before its square root.
     pub value: f64,
 }
 

@@ -6,8 +6,6 @@
 
 use occupant_generated::Model;
 
-use crate::tree_ldl;
-
 /// Why a step failed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum EstimatorError {
@@ -116,14 +114,14 @@ impl LtiEstimator<'_> {
         }
         let (q, qd) = x_hat.split_at(nq);
         self.model.dynamics(self.params, q, qd, inputs, mass, force);
-        tree_ldl::factor(mass, nq, info.mass_paths).map_err(|f| {
-            EstimatorError::SingularMassMatrix {
-                index: f.index,
-                value: f.value,
-            }
-        })?;
+        self.model
+            .factor_mass(mass)
+            .map_err(|index| EstimatorError::SingularMassMatrix {
+                index,
+                value: mass[index * nq + index],
+            })?;
         qdd.copy_from_slice(force);
-        tree_ldl::solve(mass, nq, info.mass_paths, qdd, 1);
+        self.model.solve_mass(mass, qdd);
         self.model.outputs(self.params, q, qd, qdd, inputs, outputs);
         Ok(())
     }

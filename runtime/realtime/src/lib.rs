@@ -1,5 +1,5 @@
 //! Allocation-free building blocks for real-time loops over generated models, usable from
-//! `no_std` code: the factorization of M(q) along the coordinates' tree, a dense Cholesky
+//! `no_std` code: a dense Cholesky
 //! factorization, an LU inverse for the estimators' non-symmetric systems, and the discrete
 //! state-estimator step of van der Laan et al. (ACC 2007, section IV-B) with the nonlinear output equation.
 //! Matrices are row-major slices; SI units throughout.
@@ -17,6 +17,5 @@
 pub mod cholesky;
 mod estimator;
 pub mod lu;
-pub mod tree_ldl;
 
 pub use estimator::{EstimatorError, LtiEstimator};

@@ -1,14 +1,15 @@
 //! Oracle 2: M(q) is symmetric and positive definite at random configurations of every model,
-//! its sparsity is its declared tree's (`ModelInfo::mass_paths`), along which the runtime's
-//! factorization solves as nalgebra's dense Cholesky does, and `dynamics` agrees with
-//! `mass_matrix`, `bias_forces` and `nonconservative_forces`.
+//! its sparsity is its declared tree's (`ModelInfo::mass_paths`), along which each model's
+//! emitted factorization (`Model::factor_mass`, `solve_mass`, `solve_mass_state`) gives the
+//! general one's (`tree_ldl`) bit for bit and solves as nalgebra's dense Cholesky does, and
+//! `dynamics` agrees with `mass_matrix`, `bias_forces` and `nonconservative_forces`.
 
 mod common;
 
 use common::{defaults, max_abs, max_abs_diff, random_point, sampling, Rng};
 use nalgebra::DMatrix;
+use occupant_generated::tree_ldl;
 use occupant_generated::{CoordinateKind, MODELS};
-use occupant_realtime::tree_ldl;
 
 const STATES: usize = 1000;
 
@@ -83,9 +84,33 @@ fn mass_matrix_is_symmetric_positive_definite() {
                     panic!("{}: Cholesky of M fails at q = {q:?}: M = {m}", info.name)
                 })
                 .solve(&rhs);
-            tree_ldl::factor(&mut mass, nq, paths).expect("M positive definite");
+            let mut general = mass.clone();
+            tree_ldl::factor(&mut general, nq, paths).expect("M positive definite");
+            model.factor_mass(&mut mass).expect("M positive definite");
+            assert_bits(
+                &mass,
+                &general,
+                &format!("{}: factor at q = {q:?}", info.name),
+            );
             let mut x = rhs.as_slice().to_vec();
-            tree_ldl::solve(&mass, nq, paths, &mut x, 1);
+            let mut general_x = x.clone();
+            model.solve_mass(&mass, &mut x);
+            tree_ldl::solve(&general, nq, paths, &mut general_x, 1);
+            assert_bits(
+                &x,
+                &general_x,
+                &format!("{}: solve at q = {q:?}", info.name),
+            );
+            let width = 2 * nq + info.nu();
+            let mut b: Vec<f64> = (0..nq * width).map(|_| rng.uniform(-1.0, 1.0)).collect();
+            let mut general_b = b.clone();
+            model.solve_mass_state(&mass, &mut b);
+            tree_ldl::solve(&general, nq, paths, &mut general_b, width);
+            assert_bits(
+                &b,
+                &general_b,
+                &format!("{}: state solve at q = {q:?}", info.name),
+            );
             // Both solves are backward stable: they differ by M's condition number times the
             // rounding.
             let error =
@@ -104,6 +129,56 @@ fn mass_matrix_is_symmetric_positive_definite() {
             info.name,
             nq * (nq - 1) / 2
         );
+    }
+}
+
+/// `actual` and `expected` equal bit for bit (NaN included).
+fn assert_bits(actual: &[f64], expected: &[f64], what: &str) {
+    let differ = actual
+        .iter()
+        .zip(expected)
+        .position(|(a, e)| a.to_bits() != e.to_bits());
+    if let Some(i) = differ {
+        panic!(
+            "{what}: entry {i} is {:e}, the general form's {:e}",
+            actual[i], expected[i]
+        );
+    }
+}
+
+/// A mass matrix that is not positive definite (one diagonal entry negated, in turn each) fails
+/// at the same pivot in the emitted factorization as in the general one, with the same value
+/// left on the diagonal.
+#[test]
+fn factor_mass_names_the_failing_pivot() {
+    for model in MODELS {
+        let info = model.info();
+        let nq = info.nq();
+        let q: Vec<f64> = info
+            .coordinates
+            .iter()
+            .map(|c| c.initial_position)
+            .collect();
+        let mut mass = vec![0.0; nq * nq];
+        model.mass_matrix(&defaults(*model), &q, &mut mass);
+        for k in 0..nq {
+            let mut broken = mass.clone();
+            broken[k * nq + k] = -broken[k * nq + k];
+            let mut general = broken.clone();
+            let expected = tree_ldl::factor(&mut general, nq, info.mass_paths);
+            let failed = model.factor_mass(&mut broken);
+            assert!(
+                expected.is_err(),
+                "{}: M with M[{k}][{k}] negated",
+                info.name
+            );
+            assert_eq!(failed, expected, "{}: M[{k}][{k}] negated", info.name);
+            assert_bits(
+                &broken,
+                &general,
+                &format!("{}: M[{k}][{k}] negated", info.name),
+            );
+        }
     }
 }
 

@@ -10,100 +10,65 @@
 //! their rows are not worked on together. A chain, `paths[k] = [0, 1, .., k - 1]`, is the dense
 //! case.
 //!
-//! The factor is kept in M's own rows, packed: row k starts with L_ki for the i of `paths[k]`,
-//! in its order, then D_k. The ancestors of `paths[k][m]` are `paths[k][..m]`, so row i's packed
-//! entries line up with row k's first ones and each step of the elimination is one contiguous
-//! axpy.
+//! The factor is kept in M's own array: L_ki (i on k's path) in row k, column i, D_k on the
+//! diagonal. This is the general form, over any tree given at run time: the default of
+//! [`Model::factor_mass`](crate::Model::factor_mass) and its solves, for models written by hand.
+//! A generated model overrides them with the same steps in the same order as straight-line code
+//! for its own tree (`codegen/src/emit/mass_factor.rs`), and the two are tested to agree bit for
+//! bit (`tests/downstream/tests/mass_matrix.rs`).
 
-use crate::cholesky::PivotFailure;
-
-/// Overwrites the n x n row-major `a` with the packed factor of M = L^T D L. Reads only M's
-/// diagonal and its entries on the paths (the others are zero); the rest of `a` is left
-/// unspecified.
-pub fn factor(a: &mut [f64], n: usize, paths: &[&[usize]]) -> Result<(), PivotFailure> {
-    // Pack each row in place: entry m of row k comes from column paths[k][m] >= m (ascending
-    // distinct columns), the diagonal from column k >= the path's length, so nothing is
-    // overwritten before it is read.
-    for (k, path) in paths.iter().enumerate().take(n) {
-        let row = &mut a[k * n..(k + 1) * n];
-        for (m, &i) in path.iter().enumerate() {
-            row[m] = row[i];
-        }
-        row[path.len()] = row[k];
-    }
+/// Overwrites the n x n row-major `a` with the factor of M = L^T D L. Reads and writes only M's
+/// diagonal and its lower entries on the paths (the others are zero); the rest of `a` is left
+/// as it is. `Err(k)` names the first pivot, from the last coordinate, that is not positive and
+/// finite; its value is left at `a[k * n + k]`.
+pub fn factor(a: &mut [f64], n: usize, paths: &[&[usize]]) -> Result<(), usize> {
     for k in (0..n).rev() {
-        let (above, rest) = a.split_at_mut(k * n);
-        let depth = paths[k].len();
-        let row_k = &mut rest[..=depth];
-        let d = row_k[depth];
+        let d = a[k * n + k];
         if !(d > 0.0 && d.is_finite()) {
-            return Err(PivotFailure { index: k, value: d });
+            return Err(k);
         }
         let inverse = 1.0 / d;
         // Nearest ancestor first: row k's farther entries are still M's when they are used.
         for (m, &i) in paths[k].iter().enumerate().rev() {
-            let l_ki = row_k[m] * inverse;
-            // Row i, packed over its ancestors paths[k][..m] and its diagonal.
-            axpy(-l_ki, &row_k[..=m], &mut above[i * n..=i * n + m]);
-            row_k[m] = l_ki;
+            let l_ki = a[k * n + i] * inverse;
+            // Row i over its own ancestors, paths[k][..m], and its diagonal.
+            a[i * n + i] -= l_ki * a[k * n + i];
+            for &j in &paths[k][..m] {
+                a[i * n + j] -= l_ki * a[k * n + j];
+            }
+            a[k * n + i] = l_ki;
         }
     }
     Ok(())
 }
 
-/// Solves M X = B in place for the n x `ncols` row-major `b`, given the packed factor from
-/// [`factor`]: X = L^-1 D^-1 L^-T B. A vector right-hand side is the case `ncols == 1`.
+/// Solves M X = B in place for the n x `ncols` row-major `b`, given the factor from [`factor`]:
+/// X = L^-1 D^-1 L^-T B. A vector right-hand side is the case `ncols == 1`.
 pub fn solve(l: &[f64], n: usize, paths: &[&[usize]], b: &mut [f64], ncols: usize) {
-    if ncols == 1 {
-        return solve_vector(l, n, paths, b);
-    }
     // L^T Z = B, from the leaves to the roots: row k's solution updates its ancestors' rows.
     for k in (0..n).rev() {
-        let (head, tail) = b.split_at_mut(k * ncols);
-        let row_k = &tail[..ncols];
-        for (&l_ki, &i) in l[k * n..].iter().zip(paths[k]) {
-            axpy(-l_ki, row_k, &mut head[i * ncols..(i + 1) * ncols]);
+        for &i in paths[k] {
+            eliminate(b, ncols, i, l[k * n + i], k);
         }
     }
     for k in 0..n {
-        let inverse = 1.0 / l[k * n + paths[k].len()];
+        let inverse = 1.0 / l[k * n + k];
         for x in &mut b[k * ncols..(k + 1) * ncols] {
             *x *= inverse;
         }
     }
     // L X = Y, from the roots to the leaves: row k takes its ancestors' solutions.
     for k in 0..n {
-        let (head, tail) = b.split_at_mut(k * ncols);
-        let row_k = &mut tail[..ncols];
-        for (&l_ki, &i) in l[k * n..].iter().zip(paths[k]) {
-            axpy(-l_ki, &head[i * ncols..(i + 1) * ncols], row_k);
+        for &i in paths[k] {
+            eliminate(b, ncols, k, l[k * n + i], i);
         }
     }
 }
 
-/// [`solve`] for one right-hand side.
-fn solve_vector(l: &[f64], n: usize, paths: &[&[usize]], b: &mut [f64]) {
-    for k in (0..n).rev() {
-        let x = b[k];
-        for (&l_ki, &i) in l[k * n..].iter().zip(paths[k]) {
-            b[i] -= l_ki * x;
-        }
-    }
-    for k in 0..n {
-        let row = &l[k * n..];
-        let path = paths[k];
-        let mut x = b[k] / row[path.len()];
-        for (&l_ki, &i) in row.iter().zip(path) {
-            x -= l_ki * b[i];
-        }
-        b[k] = x;
-    }
-}
-
-/// y += alpha x.
-fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
-    for (yi, xi) in y.iter_mut().zip(x) {
-        *yi += alpha * xi;
+/// Row `into` of the `ncols`-wide `b` minus `l` times row `from` (another row).
+fn eliminate(b: &mut [f64], ncols: usize, into: usize, l: f64, from: usize) {
+    for c in 0..ncols {
+        b[into * ncols + c] -= l * b[from * ncols + c];
     }
 }
 
@@ -202,7 +167,7 @@ mod tests {
         }
     }
 
-    /// L^T D L, unpacked from the factor, rebuilds M.
+    /// L^T D L, read from the factor, rebuilds M.
     #[test]
     fn factor_rebuilds_the_matrix() {
         let owned = paths(&[None, Some(0), Some(1), Some(1), Some(0), Some(4)]);
@@ -214,10 +179,10 @@ mod tests {
         let mut l = DMatrix::identity(n, n);
         let mut d = DMatrix::zeros(n, n);
         for k in 0..n {
-            for (m, &i) in paths[k].iter().enumerate() {
-                l[(k, i)] = a[k * n + m];
+            for &i in paths[k] {
+                l[(k, i)] = a[k * n + i];
             }
-            d[(k, k)] = a[k * n + paths[k].len()];
+            d[(k, k)] = a[k * n + k];
         }
         let rebuilt = l.transpose() * d * l;
         assert!((rebuilt - &m).amax() <= 1e-13 * m.amax());
@@ -225,24 +190,14 @@ mod tests {
 
     #[test]
     fn factor_names_the_failing_pivot() {
-        // The last pivot is first: 1, then 1 - 1 * 1 / 1 = 0.
+        // The last pivot is first: 1, then 1 - 1 * 1 / 1 = 0, left on the diagonal.
         let mut a = vec![1.0, 1.0, 1.0, 1.0];
-        assert_eq!(
-            factor(&mut a, 2, &[&[], &[0]]),
-            Err(PivotFailure {
-                index: 0,
-                value: 0.0
-            })
-        );
+        assert_eq!(factor(&mut a, 2, &[&[], &[0]]), Err(0));
+        assert_eq!(a[0], 0.0);
         let mut a = vec![4.0, 0.0, 0.0, -1.0];
-        assert_eq!(
-            factor(&mut a, 2, &[&[], &[]]),
-            Err(PivotFailure {
-                index: 1,
-                value: -1.0
-            })
-        );
+        assert_eq!(factor(&mut a, 2, &[&[], &[]]), Err(1));
+        assert_eq!(a[3], -1.0);
         let mut a = vec![f64::NAN];
-        assert_eq!(factor(&mut a, 1, &[&[]]).unwrap_err().index, 0);
+        assert_eq!(factor(&mut a, 1, &[&[]]), Err(0));
     }
 }
