@@ -137,10 +137,7 @@ macro_rules! impl_model {
                 factor_mass($crate::fixed_mut(m))
             }
             fn solve_mass(&self, l: &[f64], b: &mut [f64]) {
-                solve_mass::<1>($crate::fixed(l), $crate::rows_mut(b))
-            }
-            fn solve_mass_state(&self, l: &[f64], b: &mut [f64]) {
-                solve_mass::<{ 2 * NQ + NU }>($crate::fixed(l), $crate::rows_mut(b))
+                solve_mass($crate::fixed(l), $crate::fixed_mut(b))
             }
             fn drawing(&self, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], g: &mut [f64]) {
                 g.copy_from_slice(&drawing(
@@ -636,7 +633,9 @@ pub trait Model {
         tree_ldl::solve(l, info.nq(), info.mass_paths, b, 1)
     }
     /// Solves M X = B in place for the nq x (2 nq + nu) row-major B of a state Jacobian's
-    /// right-hand sides, [df/dq - d(M qdd)/dq, df/dqd, df/du], with the same factor.
+    /// right-hand sides, [df/dq - d(M qdd)/dq, df/dqd, df/du], with the same factor. Generated
+    /// models keep this default, the tree walked at run time: over that many columns its compact
+    /// loops are faster than straight-line code.
     fn solve_mass_state(&self, l: &[f64], b: &mut [f64]) {
         let info = self.info();
         let columns = 2 * info.nq() + info.nu();
@@ -656,28 +655,6 @@ fn fixed<const N: usize>(s: &[f64]) -> &[f64; N] {
 
 fn fixed_mut<const N: usize>(s: &mut [f64]) -> &mut [f64; N] {
     s.try_into().expect("slice length must match ModelInfo")
-}
-
-/// A row-major N x C slice as its N rows.
-fn rows_mut<const C: usize, const N: usize>(s: &mut [f64]) -> &mut [[f64; C]; N] {
-    let (rows, rest) = s.as_chunks_mut::<C>();
-    assert!(rest.is_empty(), "slice length must match ModelInfo");
-    rows.try_into().expect("slice length must match ModelInfo")
-}
-
-/// Row `into` of `b` minus `l` times row `from` (another row): one step of a generated
-/// `solve_mass`.
-#[inline(always)]
-fn eliminate<const C: usize, const N: usize>(
-    b: &mut [[f64; C]; N],
-    into: usize,
-    l: f64,
-    from: usize,
-) {
-    let source = b[from];
-    for (x, s) in b[into].iter_mut().zip(source) {
-        *x -= l * s;
-    }
 }
 
 /// Elementary functions for the generated code: `std` when available, `libm` in `no_std` builds,

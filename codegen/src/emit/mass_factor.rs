@@ -13,7 +13,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-/// `factor_mass` and `solve_mass` for the tree of `paths` (each coordinate's ancestors, root
+/// `factor_mass` and `solve_mass` (one right-hand side) for the tree of `paths` (each coordinate's ancestors, root
 /// first), with `row(k)` the named index of coordinate k and `entry(k, i)` the index of M's
 /// row k, column i in the row-major array.
 pub fn functions(
@@ -56,22 +56,17 @@ pub fn functions(
         .flat_map(|k| paths[k].iter().map(move |&i| (k, i)))
         .map(|(k, i)| {
             let (ki, rk, ri) = (entry(k, i), row(k), row(i));
-            quote!(crate::eliminate(b, #ri, l[#ki], #rk);)
+            quote!(b[#ri] -= l[#ki] * b[#rk];)
         });
     let scale = (0..n).map(|k| {
         let (kk, rk) = (entry(k, k), row(k));
-        quote! {
-            let inverse = 1.0 / l[#kk];
-            for x in &mut b[#rk] {
-                *x *= inverse;
-            }
-        }
+        quote!(b[#rk] *= 1.0 / l[#kk];)
     });
     let down = (0..n)
         .flat_map(|k| paths[k].iter().map(move |&i| (k, i)))
         .map(|(k, i)| {
             let (ki, rk, ri) = (entry(k, i), row(k), row(i));
-            quote!(crate::eliminate(b, #rk, l[#ki], #ri);)
+            quote!(b[#rk] -= l[#ki] * b[#ri];)
         });
     quote! {
         /// Factors M = L^T D L in place along M's tree (`INFO.mass_paths`): L_ki in row k,
@@ -83,9 +78,8 @@ pub fn functions(
             Ok(())
         }
 
-        /// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-        /// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-        pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
+        /// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+        pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
             #(#up)*
             #(#scale)*
             #(#down)*

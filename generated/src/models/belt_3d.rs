@@ -2978,57 +2978,23 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::turn,
-        l[coordinate::twist * NQ + coordinate::turn],
-        coordinate::twist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::swing,
-        l[coordinate::twist * NQ + coordinate::swing],
-        coordinate::twist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::turn,
-        l[coordinate::swing * NQ + coordinate::turn],
-        coordinate::swing,
-    );
-    let inverse = 1.0 / l[coordinate::turn * NQ + coordinate::turn];
-    for x in &mut b[coordinate::turn] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::swing * NQ + coordinate::swing];
-    for x in &mut b[coordinate::swing] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::twist * NQ + coordinate::twist];
-    for x in &mut b[coordinate::twist] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::swing,
-        l[coordinate::swing * NQ + coordinate::turn],
-        coordinate::turn,
-    );
-    crate::eliminate(
-        b,
-        coordinate::twist,
-        l[coordinate::twist * NQ + coordinate::turn],
-        coordinate::turn,
-    );
-    crate::eliminate(
-        b,
-        coordinate::twist,
-        l[coordinate::twist * NQ + coordinate::swing],
-        coordinate::swing,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::turn]
+        -= l[coordinate::twist * NQ + coordinate::turn] * b[coordinate::twist];
+    b[coordinate::swing]
+        -= l[coordinate::twist * NQ + coordinate::swing] * b[coordinate::twist];
+    b[coordinate::turn]
+        -= l[coordinate::swing * NQ + coordinate::turn] * b[coordinate::swing];
+    b[coordinate::turn] *= 1.0 / l[coordinate::turn * NQ + coordinate::turn];
+    b[coordinate::swing] *= 1.0 / l[coordinate::swing * NQ + coordinate::swing];
+    b[coordinate::twist] *= 1.0 / l[coordinate::twist * NQ + coordinate::twist];
+    b[coordinate::swing]
+        -= l[coordinate::swing * NQ + coordinate::turn] * b[coordinate::turn];
+    b[coordinate::twist]
+        -= l[coordinate::twist * NQ + coordinate::turn] * b[coordinate::turn];
+    b[coordinate::twist]
+        -= l[coordinate::twist * NQ + coordinate::swing] * b[coordinate::swing];
 }
 
 impl_model!(Belt3d);

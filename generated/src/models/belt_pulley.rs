@@ -1307,21 +1307,11 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    let inverse = 1.0 / l[coordinate::x_act * NQ + coordinate::x_act];
-    for x in &mut b[coordinate::x_act] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::swing * NQ + coordinate::swing];
-    for x in &mut b[coordinate::swing] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::z_load * NQ + coordinate::z_load];
-    for x in &mut b[coordinate::z_load] {
-        *x *= inverse;
-    }
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::x_act] *= 1.0 / l[coordinate::x_act * NQ + coordinate::x_act];
+    b[coordinate::swing] *= 1.0 / l[coordinate::swing * NQ + coordinate::swing];
+    b[coordinate::z_load] *= 1.0 / l[coordinate::z_load * NQ + coordinate::z_load];
 }
 
 impl_model!(BeltPulley);

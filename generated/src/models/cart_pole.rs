@@ -627,29 +627,14 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::x_cart,
-        l[coordinate::phi * NQ + coordinate::x_cart],
-        coordinate::phi,
-    );
-    let inverse = 1.0 / l[coordinate::x_cart * NQ + coordinate::x_cart];
-    for x in &mut b[coordinate::x_cart] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::phi * NQ + coordinate::phi];
-    for x in &mut b[coordinate::phi] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::phi,
-        l[coordinate::phi * NQ + coordinate::x_cart],
-        coordinate::x_cart,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::x_cart]
+        -= l[coordinate::phi * NQ + coordinate::x_cart] * b[coordinate::phi];
+    b[coordinate::x_cart] *= 1.0 / l[coordinate::x_cart * NQ + coordinate::x_cart];
+    b[coordinate::phi] *= 1.0 / l[coordinate::phi * NQ + coordinate::phi];
+    b[coordinate::phi]
+        -= l[coordinate::phi * NQ + coordinate::x_cart] * b[coordinate::x_cart];
 }
 
 impl_model!(CartPole);

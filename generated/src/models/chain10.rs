@@ -11093,589 +11093,108 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q10 * NQ + coordinate::q1],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q10 * NQ + coordinate::q2],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q10 * NQ + coordinate::q3],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q10 * NQ + coordinate::q4],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q10 * NQ + coordinate::q5],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q10 * NQ + coordinate::q6],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q10 * NQ + coordinate::q7],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q10 * NQ + coordinate::q8],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q10 * NQ + coordinate::q9],
-        coordinate::q10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q9 * NQ + coordinate::q1],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q9 * NQ + coordinate::q2],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q9 * NQ + coordinate::q3],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q9 * NQ + coordinate::q4],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q9 * NQ + coordinate::q5],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q9 * NQ + coordinate::q6],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q9 * NQ + coordinate::q7],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q9 * NQ + coordinate::q8],
-        coordinate::q9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q8 * NQ + coordinate::q1],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q8 * NQ + coordinate::q2],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q8 * NQ + coordinate::q3],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q8 * NQ + coordinate::q4],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q8 * NQ + coordinate::q5],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q8 * NQ + coordinate::q6],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q8 * NQ + coordinate::q7],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q7 * NQ + coordinate::q1],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q7 * NQ + coordinate::q2],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q7 * NQ + coordinate::q3],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q7 * NQ + coordinate::q4],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q7 * NQ + coordinate::q5],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q7 * NQ + coordinate::q6],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q6 * NQ + coordinate::q1],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q6 * NQ + coordinate::q2],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q6 * NQ + coordinate::q3],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q6 * NQ + coordinate::q4],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q6 * NQ + coordinate::q5],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q5 * NQ + coordinate::q1],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q5 * NQ + coordinate::q2],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q5 * NQ + coordinate::q3],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q5 * NQ + coordinate::q4],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q4 * NQ + coordinate::q1],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q4 * NQ + coordinate::q2],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q4 * NQ + coordinate::q3],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q3 * NQ + coordinate::q1],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q3 * NQ + coordinate::q2],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q2 * NQ + coordinate::q1],
-        coordinate::q2,
-    );
-    let inverse = 1.0 / l[coordinate::q1 * NQ + coordinate::q1];
-    for x in &mut b[coordinate::q1] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q2 * NQ + coordinate::q2];
-    for x in &mut b[coordinate::q2] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q3 * NQ + coordinate::q3];
-    for x in &mut b[coordinate::q3] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q4 * NQ + coordinate::q4];
-    for x in &mut b[coordinate::q4] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q5 * NQ + coordinate::q5];
-    for x in &mut b[coordinate::q5] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q6 * NQ + coordinate::q6];
-    for x in &mut b[coordinate::q6] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q7 * NQ + coordinate::q7];
-    for x in &mut b[coordinate::q7] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q8 * NQ + coordinate::q8];
-    for x in &mut b[coordinate::q8] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q9 * NQ + coordinate::q9];
-    for x in &mut b[coordinate::q9] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q10 * NQ + coordinate::q10];
-    for x in &mut b[coordinate::q10] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q2 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q3 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q3 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q4 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q4 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q4,
-        l[coordinate::q4 * NQ + coordinate::q3],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q5 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q5 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q5 * NQ + coordinate::q3],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q5,
-        l[coordinate::q5 * NQ + coordinate::q4],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q6 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q6 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q6 * NQ + coordinate::q3],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q6 * NQ + coordinate::q4],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q6,
-        l[coordinate::q6 * NQ + coordinate::q5],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q7 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q7 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q7 * NQ + coordinate::q3],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q7 * NQ + coordinate::q4],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q7 * NQ + coordinate::q5],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q7,
-        l[coordinate::q7 * NQ + coordinate::q6],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q8 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q8 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q8 * NQ + coordinate::q3],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q8 * NQ + coordinate::q4],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q8 * NQ + coordinate::q5],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q8 * NQ + coordinate::q6],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q8,
-        l[coordinate::q8 * NQ + coordinate::q7],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q3],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q4],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q5],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q6],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q7],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q9,
-        l[coordinate::q9 * NQ + coordinate::q8],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q3],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q4],
-        coordinate::q4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q5],
-        coordinate::q5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q6],
-        coordinate::q6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q7],
-        coordinate::q7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q8],
-        coordinate::q8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q10,
-        l[coordinate::q10 * NQ + coordinate::q9],
-        coordinate::q9,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::q1] -= l[coordinate::q10 * NQ + coordinate::q1] * b[coordinate::q10];
+    b[coordinate::q2] -= l[coordinate::q10 * NQ + coordinate::q2] * b[coordinate::q10];
+    b[coordinate::q3] -= l[coordinate::q10 * NQ + coordinate::q3] * b[coordinate::q10];
+    b[coordinate::q4] -= l[coordinate::q10 * NQ + coordinate::q4] * b[coordinate::q10];
+    b[coordinate::q5] -= l[coordinate::q10 * NQ + coordinate::q5] * b[coordinate::q10];
+    b[coordinate::q6] -= l[coordinate::q10 * NQ + coordinate::q6] * b[coordinate::q10];
+    b[coordinate::q7] -= l[coordinate::q10 * NQ + coordinate::q7] * b[coordinate::q10];
+    b[coordinate::q8] -= l[coordinate::q10 * NQ + coordinate::q8] * b[coordinate::q10];
+    b[coordinate::q9] -= l[coordinate::q10 * NQ + coordinate::q9] * b[coordinate::q10];
+    b[coordinate::q1] -= l[coordinate::q9 * NQ + coordinate::q1] * b[coordinate::q9];
+    b[coordinate::q2] -= l[coordinate::q9 * NQ + coordinate::q2] * b[coordinate::q9];
+    b[coordinate::q3] -= l[coordinate::q9 * NQ + coordinate::q3] * b[coordinate::q9];
+    b[coordinate::q4] -= l[coordinate::q9 * NQ + coordinate::q4] * b[coordinate::q9];
+    b[coordinate::q5] -= l[coordinate::q9 * NQ + coordinate::q5] * b[coordinate::q9];
+    b[coordinate::q6] -= l[coordinate::q9 * NQ + coordinate::q6] * b[coordinate::q9];
+    b[coordinate::q7] -= l[coordinate::q9 * NQ + coordinate::q7] * b[coordinate::q9];
+    b[coordinate::q8] -= l[coordinate::q9 * NQ + coordinate::q8] * b[coordinate::q9];
+    b[coordinate::q1] -= l[coordinate::q8 * NQ + coordinate::q1] * b[coordinate::q8];
+    b[coordinate::q2] -= l[coordinate::q8 * NQ + coordinate::q2] * b[coordinate::q8];
+    b[coordinate::q3] -= l[coordinate::q8 * NQ + coordinate::q3] * b[coordinate::q8];
+    b[coordinate::q4] -= l[coordinate::q8 * NQ + coordinate::q4] * b[coordinate::q8];
+    b[coordinate::q5] -= l[coordinate::q8 * NQ + coordinate::q5] * b[coordinate::q8];
+    b[coordinate::q6] -= l[coordinate::q8 * NQ + coordinate::q6] * b[coordinate::q8];
+    b[coordinate::q7] -= l[coordinate::q8 * NQ + coordinate::q7] * b[coordinate::q8];
+    b[coordinate::q1] -= l[coordinate::q7 * NQ + coordinate::q1] * b[coordinate::q7];
+    b[coordinate::q2] -= l[coordinate::q7 * NQ + coordinate::q2] * b[coordinate::q7];
+    b[coordinate::q3] -= l[coordinate::q7 * NQ + coordinate::q3] * b[coordinate::q7];
+    b[coordinate::q4] -= l[coordinate::q7 * NQ + coordinate::q4] * b[coordinate::q7];
+    b[coordinate::q5] -= l[coordinate::q7 * NQ + coordinate::q5] * b[coordinate::q7];
+    b[coordinate::q6] -= l[coordinate::q7 * NQ + coordinate::q6] * b[coordinate::q7];
+    b[coordinate::q1] -= l[coordinate::q6 * NQ + coordinate::q1] * b[coordinate::q6];
+    b[coordinate::q2] -= l[coordinate::q6 * NQ + coordinate::q2] * b[coordinate::q6];
+    b[coordinate::q3] -= l[coordinate::q6 * NQ + coordinate::q3] * b[coordinate::q6];
+    b[coordinate::q4] -= l[coordinate::q6 * NQ + coordinate::q4] * b[coordinate::q6];
+    b[coordinate::q5] -= l[coordinate::q6 * NQ + coordinate::q5] * b[coordinate::q6];
+    b[coordinate::q1] -= l[coordinate::q5 * NQ + coordinate::q1] * b[coordinate::q5];
+    b[coordinate::q2] -= l[coordinate::q5 * NQ + coordinate::q2] * b[coordinate::q5];
+    b[coordinate::q3] -= l[coordinate::q5 * NQ + coordinate::q3] * b[coordinate::q5];
+    b[coordinate::q4] -= l[coordinate::q5 * NQ + coordinate::q4] * b[coordinate::q5];
+    b[coordinate::q1] -= l[coordinate::q4 * NQ + coordinate::q1] * b[coordinate::q4];
+    b[coordinate::q2] -= l[coordinate::q4 * NQ + coordinate::q2] * b[coordinate::q4];
+    b[coordinate::q3] -= l[coordinate::q4 * NQ + coordinate::q3] * b[coordinate::q4];
+    b[coordinate::q1] -= l[coordinate::q3 * NQ + coordinate::q1] * b[coordinate::q3];
+    b[coordinate::q2] -= l[coordinate::q3 * NQ + coordinate::q2] * b[coordinate::q3];
+    b[coordinate::q1] -= l[coordinate::q2 * NQ + coordinate::q1] * b[coordinate::q2];
+    b[coordinate::q1] *= 1.0 / l[coordinate::q1 * NQ + coordinate::q1];
+    b[coordinate::q2] *= 1.0 / l[coordinate::q2 * NQ + coordinate::q2];
+    b[coordinate::q3] *= 1.0 / l[coordinate::q3 * NQ + coordinate::q3];
+    b[coordinate::q4] *= 1.0 / l[coordinate::q4 * NQ + coordinate::q4];
+    b[coordinate::q5] *= 1.0 / l[coordinate::q5 * NQ + coordinate::q5];
+    b[coordinate::q6] *= 1.0 / l[coordinate::q6 * NQ + coordinate::q6];
+    b[coordinate::q7] *= 1.0 / l[coordinate::q7 * NQ + coordinate::q7];
+    b[coordinate::q8] *= 1.0 / l[coordinate::q8 * NQ + coordinate::q8];
+    b[coordinate::q9] *= 1.0 / l[coordinate::q9 * NQ + coordinate::q9];
+    b[coordinate::q10] *= 1.0 / l[coordinate::q10 * NQ + coordinate::q10];
+    b[coordinate::q2] -= l[coordinate::q2 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q3] -= l[coordinate::q3 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q3] -= l[coordinate::q3 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q4] -= l[coordinate::q4 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q4] -= l[coordinate::q4 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q4] -= l[coordinate::q4 * NQ + coordinate::q3] * b[coordinate::q3];
+    b[coordinate::q5] -= l[coordinate::q5 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q5] -= l[coordinate::q5 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q5] -= l[coordinate::q5 * NQ + coordinate::q3] * b[coordinate::q3];
+    b[coordinate::q5] -= l[coordinate::q5 * NQ + coordinate::q4] * b[coordinate::q4];
+    b[coordinate::q6] -= l[coordinate::q6 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q6] -= l[coordinate::q6 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q6] -= l[coordinate::q6 * NQ + coordinate::q3] * b[coordinate::q3];
+    b[coordinate::q6] -= l[coordinate::q6 * NQ + coordinate::q4] * b[coordinate::q4];
+    b[coordinate::q6] -= l[coordinate::q6 * NQ + coordinate::q5] * b[coordinate::q5];
+    b[coordinate::q7] -= l[coordinate::q7 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q7] -= l[coordinate::q7 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q7] -= l[coordinate::q7 * NQ + coordinate::q3] * b[coordinate::q3];
+    b[coordinate::q7] -= l[coordinate::q7 * NQ + coordinate::q4] * b[coordinate::q4];
+    b[coordinate::q7] -= l[coordinate::q7 * NQ + coordinate::q5] * b[coordinate::q5];
+    b[coordinate::q7] -= l[coordinate::q7 * NQ + coordinate::q6] * b[coordinate::q6];
+    b[coordinate::q8] -= l[coordinate::q8 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q8] -= l[coordinate::q8 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q8] -= l[coordinate::q8 * NQ + coordinate::q3] * b[coordinate::q3];
+    b[coordinate::q8] -= l[coordinate::q8 * NQ + coordinate::q4] * b[coordinate::q4];
+    b[coordinate::q8] -= l[coordinate::q8 * NQ + coordinate::q5] * b[coordinate::q5];
+    b[coordinate::q8] -= l[coordinate::q8 * NQ + coordinate::q6] * b[coordinate::q6];
+    b[coordinate::q8] -= l[coordinate::q8 * NQ + coordinate::q7] * b[coordinate::q7];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q3] * b[coordinate::q3];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q4] * b[coordinate::q4];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q5] * b[coordinate::q5];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q6] * b[coordinate::q6];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q7] * b[coordinate::q7];
+    b[coordinate::q9] -= l[coordinate::q9 * NQ + coordinate::q8] * b[coordinate::q8];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q2] * b[coordinate::q2];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q3] * b[coordinate::q3];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q4] * b[coordinate::q4];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q5] * b[coordinate::q5];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q6] * b[coordinate::q6];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q7] * b[coordinate::q7];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q8] * b[coordinate::q8];
+    b[coordinate::q10] -= l[coordinate::q10 * NQ + coordinate::q9] * b[coordinate::q9];
 }
 
 impl_model!(Chain10);

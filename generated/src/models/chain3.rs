@@ -744,57 +744,17 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q3 * NQ + coordinate::q1],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q3 * NQ + coordinate::q2],
-        coordinate::q3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q1,
-        l[coordinate::q2 * NQ + coordinate::q1],
-        coordinate::q2,
-    );
-    let inverse = 1.0 / l[coordinate::q1 * NQ + coordinate::q1];
-    for x in &mut b[coordinate::q1] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q2 * NQ + coordinate::q2];
-    for x in &mut b[coordinate::q2] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::q3 * NQ + coordinate::q3];
-    for x in &mut b[coordinate::q3] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::q2,
-        l[coordinate::q2 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q3 * NQ + coordinate::q1],
-        coordinate::q1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::q3,
-        l[coordinate::q3 * NQ + coordinate::q2],
-        coordinate::q2,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::q1] -= l[coordinate::q3 * NQ + coordinate::q1] * b[coordinate::q3];
+    b[coordinate::q2] -= l[coordinate::q3 * NQ + coordinate::q2] * b[coordinate::q3];
+    b[coordinate::q1] -= l[coordinate::q2 * NQ + coordinate::q1] * b[coordinate::q2];
+    b[coordinate::q1] *= 1.0 / l[coordinate::q1 * NQ + coordinate::q1];
+    b[coordinate::q2] *= 1.0 / l[coordinate::q2 * NQ + coordinate::q2];
+    b[coordinate::q3] *= 1.0 / l[coordinate::q3 * NQ + coordinate::q3];
+    b[coordinate::q2] -= l[coordinate::q2 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q3] -= l[coordinate::q3 * NQ + coordinate::q1] * b[coordinate::q1];
+    b[coordinate::q3] -= l[coordinate::q3 * NQ + coordinate::q2] * b[coordinate::q2];
 }
 
 impl_model!(Chain3);

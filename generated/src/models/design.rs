@@ -12228,449 +12228,177 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::knee * NQ + coordinate::x_pelvis],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::knee * NQ + coordinate::z_pelvis],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::knee * NQ + coordinate::hip],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::hip * NQ + coordinate::x_pelvis],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::hip * NQ + coordinate::z_pelvis],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::shoulder * NQ + coordinate::lumbar],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic,
-        l[coordinate::shoulder * NQ + coordinate::thoracic],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::head_nod * NQ + coordinate::x_pelvis],
-        coordinate::head_nod,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::head_nod * NQ + coordinate::z_pelvis],
-        coordinate::head_nod,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::head_nod * NQ + coordinate::pitch_pelvis],
-        coordinate::head_nod,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::head_nod * NQ + coordinate::lumbar],
-        coordinate::head_nod,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic,
-        l[coordinate::head_nod * NQ + coordinate::thoracic],
-        coordinate::head_nod,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_base,
-        l[coordinate::head_nod * NQ + coordinate::neck_base],
-        coordinate::head_nod,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::neck_base * NQ + coordinate::x_pelvis],
-        coordinate::neck_base,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::neck_base * NQ + coordinate::z_pelvis],
-        coordinate::neck_base,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::neck_base * NQ + coordinate::pitch_pelvis],
-        coordinate::neck_base,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::neck_base * NQ + coordinate::lumbar],
-        coordinate::neck_base,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic,
-        l[coordinate::neck_base * NQ + coordinate::thoracic],
-        coordinate::neck_base,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::thoracic * NQ + coordinate::x_pelvis],
-        coordinate::thoracic,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::thoracic * NQ + coordinate::z_pelvis],
-        coordinate::thoracic,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::thoracic * NQ + coordinate::pitch_pelvis],
-        coordinate::thoracic,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::thoracic * NQ + coordinate::lumbar],
-        coordinate::thoracic,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::z_pelvis,
-    );
-    let inverse = 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
-    for x in &mut b[coordinate::x_pelvis] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
-    for x in &mut b[coordinate::z_pelvis] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
-    for x in &mut b[coordinate::pitch_pelvis] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
-    for x in &mut b[coordinate::lumbar] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::thoracic * NQ + coordinate::thoracic];
-    for x in &mut b[coordinate::thoracic] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::neck_base * NQ + coordinate::neck_base];
-    for x in &mut b[coordinate::neck_base] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::head_nod * NQ + coordinate::head_nod];
-    for x in &mut b[coordinate::head_nod] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
-    for x in &mut b[coordinate::shoulder] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hip * NQ + coordinate::hip];
-    for x in &mut b[coordinate::hip] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::knee * NQ + coordinate::knee];
-    for x in &mut b[coordinate::knee] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
-    for x in &mut b[coordinate::belt_payout] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic,
-        l[coordinate::thoracic * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic,
-        l[coordinate::thoracic * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic,
-        l[coordinate::thoracic * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic,
-        l[coordinate::thoracic * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_base,
-        l[coordinate::neck_base * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_base,
-        l[coordinate::neck_base * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_base,
-        l[coordinate::neck_base * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_base,
-        l[coordinate::neck_base * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_base,
-        l[coordinate::neck_base * NQ + coordinate::thoracic],
-        coordinate::thoracic,
-    );
-    crate::eliminate(
-        b,
-        coordinate::head_nod,
-        l[coordinate::head_nod * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::head_nod,
-        l[coordinate::head_nod * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::head_nod,
-        l[coordinate::head_nod * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::head_nod,
-        l[coordinate::head_nod * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::head_nod,
-        l[coordinate::head_nod * NQ + coordinate::thoracic],
-        coordinate::thoracic,
-    );
-    crate::eliminate(
-        b,
-        coordinate::head_nod,
-        l[coordinate::head_nod * NQ + coordinate::neck_base],
-        coordinate::neck_base,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::thoracic],
-        coordinate::thoracic,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::hip * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::hip * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::hip],
-        coordinate::hip,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::x_pelvis]
+        -= l[coordinate::knee * NQ + coordinate::x_pelvis] * b[coordinate::knee];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::knee * NQ + coordinate::z_pelvis] * b[coordinate::knee];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::knee * NQ + coordinate::pitch_pelvis] * b[coordinate::knee];
+    b[coordinate::hip]
+        -= l[coordinate::knee * NQ + coordinate::hip] * b[coordinate::knee];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::hip * NQ + coordinate::x_pelvis] * b[coordinate::hip];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::hip * NQ + coordinate::z_pelvis] * b[coordinate::hip];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::hip * NQ + coordinate::pitch_pelvis] * b[coordinate::hip];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::shoulder * NQ + coordinate::x_pelvis] * b[coordinate::shoulder];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::shoulder * NQ + coordinate::z_pelvis] * b[coordinate::shoulder];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::shoulder * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::shoulder];
+    b[coordinate::lumbar]
+        -= l[coordinate::shoulder * NQ + coordinate::lumbar] * b[coordinate::shoulder];
+    b[coordinate::thoracic]
+        -= l[coordinate::shoulder * NQ + coordinate::thoracic] * b[coordinate::shoulder];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::head_nod * NQ + coordinate::x_pelvis] * b[coordinate::head_nod];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::head_nod * NQ + coordinate::z_pelvis] * b[coordinate::head_nod];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::head_nod * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::head_nod];
+    b[coordinate::lumbar]
+        -= l[coordinate::head_nod * NQ + coordinate::lumbar] * b[coordinate::head_nod];
+    b[coordinate::thoracic]
+        -= l[coordinate::head_nod * NQ + coordinate::thoracic] * b[coordinate::head_nod];
+    b[coordinate::neck_base]
+        -= l[coordinate::head_nod * NQ + coordinate::neck_base]
+            * b[coordinate::head_nod];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::neck_base * NQ + coordinate::x_pelvis]
+            * b[coordinate::neck_base];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::neck_base * NQ + coordinate::z_pelvis]
+            * b[coordinate::neck_base];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::neck_base * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::neck_base];
+    b[coordinate::lumbar]
+        -= l[coordinate::neck_base * NQ + coordinate::lumbar] * b[coordinate::neck_base];
+    b[coordinate::thoracic]
+        -= l[coordinate::neck_base * NQ + coordinate::thoracic]
+            * b[coordinate::neck_base];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::thoracic * NQ + coordinate::x_pelvis] * b[coordinate::thoracic];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::thoracic * NQ + coordinate::z_pelvis] * b[coordinate::thoracic];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::thoracic * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::thoracic];
+    b[coordinate::lumbar]
+        -= l[coordinate::thoracic * NQ + coordinate::lumbar] * b[coordinate::thoracic];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::lumbar * NQ + coordinate::x_pelvis] * b[coordinate::lumbar];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::lumbar * NQ + coordinate::z_pelvis] * b[coordinate::lumbar];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::lumbar * NQ + coordinate::pitch_pelvis] * b[coordinate::lumbar];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::x_pelvis] *= 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+    b[coordinate::z_pelvis] *= 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+    b[coordinate::pitch_pelvis]
+        *= 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+    b[coordinate::lumbar] *= 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
+    b[coordinate::thoracic] *= 1.0 / l[coordinate::thoracic * NQ + coordinate::thoracic];
+    b[coordinate::neck_base]
+        *= 1.0 / l[coordinate::neck_base * NQ + coordinate::neck_base];
+    b[coordinate::head_nod] *= 1.0 / l[coordinate::head_nod * NQ + coordinate::head_nod];
+    b[coordinate::shoulder] *= 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
+    b[coordinate::hip] *= 1.0 / l[coordinate::hip * NQ + coordinate::hip];
+    b[coordinate::knee] *= 1.0 / l[coordinate::knee * NQ + coordinate::knee];
+    b[coordinate::belt_payout]
+        *= 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::lumbar]
+        -= l[coordinate::lumbar * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::lumbar]
+        -= l[coordinate::lumbar * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::lumbar]
+        -= l[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::thoracic]
+        -= l[coordinate::thoracic * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::thoracic]
+        -= l[coordinate::thoracic * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::thoracic]
+        -= l[coordinate::thoracic * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::thoracic]
+        -= l[coordinate::thoracic * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::neck_base]
+        -= l[coordinate::neck_base * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::neck_base]
+        -= l[coordinate::neck_base * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::neck_base]
+        -= l[coordinate::neck_base * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::neck_base]
+        -= l[coordinate::neck_base * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::neck_base]
+        -= l[coordinate::neck_base * NQ + coordinate::thoracic]
+            * b[coordinate::thoracic];
+    b[coordinate::head_nod]
+        -= l[coordinate::head_nod * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::head_nod]
+        -= l[coordinate::head_nod * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::head_nod]
+        -= l[coordinate::head_nod * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::head_nod]
+        -= l[coordinate::head_nod * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::head_nod]
+        -= l[coordinate::head_nod * NQ + coordinate::thoracic] * b[coordinate::thoracic];
+    b[coordinate::head_nod]
+        -= l[coordinate::head_nod * NQ + coordinate::neck_base]
+            * b[coordinate::neck_base];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::thoracic] * b[coordinate::thoracic];
+    b[coordinate::hip]
+        -= l[coordinate::hip * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::hip]
+        -= l[coordinate::hip * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::hip]
+        -= l[coordinate::hip * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::hip] * b[coordinate::hip];
 }
 
 impl_model!(Design);

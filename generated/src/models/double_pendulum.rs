@@ -637,29 +637,14 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::theta1,
-        l[coordinate::theta2 * NQ + coordinate::theta1],
-        coordinate::theta2,
-    );
-    let inverse = 1.0 / l[coordinate::theta1 * NQ + coordinate::theta1];
-    for x in &mut b[coordinate::theta1] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::theta2 * NQ + coordinate::theta2];
-    for x in &mut b[coordinate::theta2] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::theta2,
-        l[coordinate::theta2 * NQ + coordinate::theta1],
-        coordinate::theta1,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::theta1]
+        -= l[coordinate::theta2 * NQ + coordinate::theta1] * b[coordinate::theta2];
+    b[coordinate::theta1] *= 1.0 / l[coordinate::theta1 * NQ + coordinate::theta1];
+    b[coordinate::theta2] *= 1.0 / l[coordinate::theta2 * NQ + coordinate::theta2];
+    b[coordinate::theta2]
+        -= l[coordinate::theta2 * NQ + coordinate::theta1] * b[coordinate::theta1];
 }
 
 impl_model!(DoublePendulum);

@@ -1928,57 +1928,23 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::yaw,
-        l[coordinate::roll * NQ + coordinate::yaw],
-        coordinate::roll,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch,
-        l[coordinate::roll * NQ + coordinate::pitch],
-        coordinate::roll,
-    );
-    crate::eliminate(
-        b,
-        coordinate::yaw,
-        l[coordinate::pitch * NQ + coordinate::yaw],
-        coordinate::pitch,
-    );
-    let inverse = 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
-    for x in &mut b[coordinate::yaw] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
-    for x in &mut b[coordinate::pitch] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::roll * NQ + coordinate::roll];
-    for x in &mut b[coordinate::roll] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::pitch,
-        l[coordinate::pitch * NQ + coordinate::yaw],
-        coordinate::yaw,
-    );
-    crate::eliminate(
-        b,
-        coordinate::roll,
-        l[coordinate::roll * NQ + coordinate::yaw],
-        coordinate::yaw,
-    );
-    crate::eliminate(
-        b,
-        coordinate::roll,
-        l[coordinate::roll * NQ + coordinate::pitch],
-        coordinate::pitch,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::yaw]
+        -= l[coordinate::roll * NQ + coordinate::yaw] * b[coordinate::roll];
+    b[coordinate::pitch]
+        -= l[coordinate::roll * NQ + coordinate::pitch] * b[coordinate::roll];
+    b[coordinate::yaw]
+        -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::pitch];
+    b[coordinate::yaw] *= 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
+    b[coordinate::pitch] *= 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
+    b[coordinate::roll] *= 1.0 / l[coordinate::roll * NQ + coordinate::roll];
+    b[coordinate::pitch]
+        -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::yaw];
+    b[coordinate::roll]
+        -= l[coordinate::roll * NQ + coordinate::yaw] * b[coordinate::yaw];
+    b[coordinate::roll]
+        -= l[coordinate::roll * NQ + coordinate::pitch] * b[coordinate::pitch];
 }
 
 impl_model!(NeckBushing);

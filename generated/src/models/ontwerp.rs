@@ -12483,450 +12483,167 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::knie * NQ + coordinate::x_bekken],
-        coordinate::knie,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::knie * NQ + coordinate::z_bekken],
-        coordinate::knie,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::knie * NQ + coordinate::kanteling_bekken],
-        coordinate::knie,
-    );
-    crate::eliminate(
-        b,
-        coordinate::heup,
-        l[coordinate::knie * NQ + coordinate::heup],
-        coordinate::knie,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::heup * NQ + coordinate::x_bekken],
-        coordinate::heup,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::heup * NQ + coordinate::z_bekken],
-        coordinate::heup,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::heup * NQ + coordinate::kanteling_bekken],
-        coordinate::heup,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::schouder * NQ + coordinate::x_bekken],
-        coordinate::schouder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::schouder * NQ + coordinate::z_bekken],
-        coordinate::schouder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::schouder * NQ + coordinate::kanteling_bekken],
-        coordinate::schouder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lende,
-        l[coordinate::schouder * NQ + coordinate::lende],
-        coordinate::schouder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::rug,
-        l[coordinate::schouder * NQ + coordinate::rug],
-        coordinate::schouder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::knik * NQ + coordinate::x_bekken],
-        coordinate::knik,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::knik * NQ + coordinate::z_bekken],
-        coordinate::knik,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::knik * NQ + coordinate::kanteling_bekken],
-        coordinate::knik,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lende,
-        l[coordinate::knik * NQ + coordinate::lende],
-        coordinate::knik,
-    );
-    crate::eliminate(
-        b,
-        coordinate::rug,
-        l[coordinate::knik * NQ + coordinate::rug],
-        coordinate::knik,
-    );
-    crate::eliminate(
-        b,
-        coordinate::nekbasis,
-        l[coordinate::knik * NQ + coordinate::nekbasis],
-        coordinate::knik,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::nekbasis * NQ + coordinate::x_bekken],
-        coordinate::nekbasis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::nekbasis * NQ + coordinate::z_bekken],
-        coordinate::nekbasis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::nekbasis * NQ + coordinate::kanteling_bekken],
-        coordinate::nekbasis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lende,
-        l[coordinate::nekbasis * NQ + coordinate::lende],
-        coordinate::nekbasis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::rug,
-        l[coordinate::nekbasis * NQ + coordinate::rug],
-        coordinate::nekbasis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::rug * NQ + coordinate::x_bekken],
-        coordinate::rug,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::rug * NQ + coordinate::z_bekken],
-        coordinate::rug,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::rug * NQ + coordinate::kanteling_bekken],
-        coordinate::rug,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lende,
-        l[coordinate::rug * NQ + coordinate::lende],
-        coordinate::rug,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::lende * NQ + coordinate::x_bekken],
-        coordinate::lende,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::lende * NQ + coordinate::z_bekken],
-        coordinate::lende,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::lende * NQ + coordinate::kanteling_bekken],
-        coordinate::lende,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::kanteling_bekken * NQ + coordinate::x_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::kanteling_bekken * NQ + coordinate::z_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_bekken,
-        l[coordinate::z_bekken * NQ + coordinate::x_bekken],
-        coordinate::z_bekken,
-    );
-    let inverse = 1.0 / l[coordinate::x_bekken * NQ + coordinate::x_bekken];
-    for x in &mut b[coordinate::x_bekken] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::z_bekken * NQ + coordinate::z_bekken];
-    for x in &mut b[coordinate::z_bekken] {
-        *x *= inverse;
-    }
-    let inverse = 1.0
-        / l[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken];
-    for x in &mut b[coordinate::kanteling_bekken] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::lende * NQ + coordinate::lende];
-    for x in &mut b[coordinate::lende] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::rug * NQ + coordinate::rug];
-    for x in &mut b[coordinate::rug] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::nekbasis * NQ + coordinate::nekbasis];
-    for x in &mut b[coordinate::nekbasis] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::knik * NQ + coordinate::knik];
-    for x in &mut b[coordinate::knik] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::schouder * NQ + coordinate::schouder];
-    for x in &mut b[coordinate::schouder] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::heup * NQ + coordinate::heup];
-    for x in &mut b[coordinate::heup] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::knie * NQ + coordinate::knie];
-    for x in &mut b[coordinate::knie] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::uitgerold * NQ + coordinate::uitgerold];
-    for x in &mut b[coordinate::uitgerold] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::z_bekken,
-        l[coordinate::z_bekken * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::kanteling_bekken * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::kanteling_bekken,
-        l[coordinate::kanteling_bekken * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lende,
-        l[coordinate::lende * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lende,
-        l[coordinate::lende * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lende,
-        l[coordinate::lende * NQ + coordinate::kanteling_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::rug,
-        l[coordinate::rug * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::rug,
-        l[coordinate::rug * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::rug,
-        l[coordinate::rug * NQ + coordinate::kanteling_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::rug,
-        l[coordinate::rug * NQ + coordinate::lende],
-        coordinate::lende,
-    );
-    crate::eliminate(
-        b,
-        coordinate::nekbasis,
-        l[coordinate::nekbasis * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::nekbasis,
-        l[coordinate::nekbasis * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::nekbasis,
-        l[coordinate::nekbasis * NQ + coordinate::kanteling_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::nekbasis,
-        l[coordinate::nekbasis * NQ + coordinate::lende],
-        coordinate::lende,
-    );
-    crate::eliminate(
-        b,
-        coordinate::nekbasis,
-        l[coordinate::nekbasis * NQ + coordinate::rug],
-        coordinate::rug,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knik,
-        l[coordinate::knik * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knik,
-        l[coordinate::knik * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knik,
-        l[coordinate::knik * NQ + coordinate::kanteling_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knik,
-        l[coordinate::knik * NQ + coordinate::lende],
-        coordinate::lende,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knik,
-        l[coordinate::knik * NQ + coordinate::rug],
-        coordinate::rug,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knik,
-        l[coordinate::knik * NQ + coordinate::nekbasis],
-        coordinate::nekbasis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::schouder,
-        l[coordinate::schouder * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::schouder,
-        l[coordinate::schouder * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::schouder,
-        l[coordinate::schouder * NQ + coordinate::kanteling_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::schouder,
-        l[coordinate::schouder * NQ + coordinate::lende],
-        coordinate::lende,
-    );
-    crate::eliminate(
-        b,
-        coordinate::schouder,
-        l[coordinate::schouder * NQ + coordinate::rug],
-        coordinate::rug,
-    );
-    crate::eliminate(
-        b,
-        coordinate::heup,
-        l[coordinate::heup * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::heup,
-        l[coordinate::heup * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::heup,
-        l[coordinate::heup * NQ + coordinate::kanteling_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knie,
-        l[coordinate::knie * NQ + coordinate::x_bekken],
-        coordinate::x_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knie,
-        l[coordinate::knie * NQ + coordinate::z_bekken],
-        coordinate::z_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knie,
-        l[coordinate::knie * NQ + coordinate::kanteling_bekken],
-        coordinate::kanteling_bekken,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knie,
-        l[coordinate::knie * NQ + coordinate::heup],
-        coordinate::heup,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::x_bekken]
+        -= l[coordinate::knie * NQ + coordinate::x_bekken] * b[coordinate::knie];
+    b[coordinate::z_bekken]
+        -= l[coordinate::knie * NQ + coordinate::z_bekken] * b[coordinate::knie];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::knie * NQ + coordinate::kanteling_bekken] * b[coordinate::knie];
+    b[coordinate::heup]
+        -= l[coordinate::knie * NQ + coordinate::heup] * b[coordinate::knie];
+    b[coordinate::x_bekken]
+        -= l[coordinate::heup * NQ + coordinate::x_bekken] * b[coordinate::heup];
+    b[coordinate::z_bekken]
+        -= l[coordinate::heup * NQ + coordinate::z_bekken] * b[coordinate::heup];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::heup * NQ + coordinate::kanteling_bekken] * b[coordinate::heup];
+    b[coordinate::x_bekken]
+        -= l[coordinate::schouder * NQ + coordinate::x_bekken] * b[coordinate::schouder];
+    b[coordinate::z_bekken]
+        -= l[coordinate::schouder * NQ + coordinate::z_bekken] * b[coordinate::schouder];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::schouder * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::schouder];
+    b[coordinate::lende]
+        -= l[coordinate::schouder * NQ + coordinate::lende] * b[coordinate::schouder];
+    b[coordinate::rug]
+        -= l[coordinate::schouder * NQ + coordinate::rug] * b[coordinate::schouder];
+    b[coordinate::x_bekken]
+        -= l[coordinate::knik * NQ + coordinate::x_bekken] * b[coordinate::knik];
+    b[coordinate::z_bekken]
+        -= l[coordinate::knik * NQ + coordinate::z_bekken] * b[coordinate::knik];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::knik * NQ + coordinate::kanteling_bekken] * b[coordinate::knik];
+    b[coordinate::lende]
+        -= l[coordinate::knik * NQ + coordinate::lende] * b[coordinate::knik];
+    b[coordinate::rug]
+        -= l[coordinate::knik * NQ + coordinate::rug] * b[coordinate::knik];
+    b[coordinate::nekbasis]
+        -= l[coordinate::knik * NQ + coordinate::nekbasis] * b[coordinate::knik];
+    b[coordinate::x_bekken]
+        -= l[coordinate::nekbasis * NQ + coordinate::x_bekken] * b[coordinate::nekbasis];
+    b[coordinate::z_bekken]
+        -= l[coordinate::nekbasis * NQ + coordinate::z_bekken] * b[coordinate::nekbasis];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::nekbasis * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::nekbasis];
+    b[coordinate::lende]
+        -= l[coordinate::nekbasis * NQ + coordinate::lende] * b[coordinate::nekbasis];
+    b[coordinate::rug]
+        -= l[coordinate::nekbasis * NQ + coordinate::rug] * b[coordinate::nekbasis];
+    b[coordinate::x_bekken]
+        -= l[coordinate::rug * NQ + coordinate::x_bekken] * b[coordinate::rug];
+    b[coordinate::z_bekken]
+        -= l[coordinate::rug * NQ + coordinate::z_bekken] * b[coordinate::rug];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::rug * NQ + coordinate::kanteling_bekken] * b[coordinate::rug];
+    b[coordinate::lende]
+        -= l[coordinate::rug * NQ + coordinate::lende] * b[coordinate::rug];
+    b[coordinate::x_bekken]
+        -= l[coordinate::lende * NQ + coordinate::x_bekken] * b[coordinate::lende];
+    b[coordinate::z_bekken]
+        -= l[coordinate::lende * NQ + coordinate::z_bekken] * b[coordinate::lende];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::lende * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::lende];
+    b[coordinate::x_bekken]
+        -= l[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::z_bekken]
+        -= l[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::x_bekken]
+        -= l[coordinate::z_bekken * NQ + coordinate::x_bekken] * b[coordinate::z_bekken];
+    b[coordinate::x_bekken] *= 1.0 / l[coordinate::x_bekken * NQ + coordinate::x_bekken];
+    b[coordinate::z_bekken] *= 1.0 / l[coordinate::z_bekken * NQ + coordinate::z_bekken];
+    b[coordinate::kanteling_bekken]
+        *= 1.0 / l[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken];
+    b[coordinate::lende] *= 1.0 / l[coordinate::lende * NQ + coordinate::lende];
+    b[coordinate::rug] *= 1.0 / l[coordinate::rug * NQ + coordinate::rug];
+    b[coordinate::nekbasis] *= 1.0 / l[coordinate::nekbasis * NQ + coordinate::nekbasis];
+    b[coordinate::knik] *= 1.0 / l[coordinate::knik * NQ + coordinate::knik];
+    b[coordinate::schouder] *= 1.0 / l[coordinate::schouder * NQ + coordinate::schouder];
+    b[coordinate::heup] *= 1.0 / l[coordinate::heup * NQ + coordinate::heup];
+    b[coordinate::knie] *= 1.0 / l[coordinate::knie * NQ + coordinate::knie];
+    b[coordinate::uitgerold]
+        *= 1.0 / l[coordinate::uitgerold * NQ + coordinate::uitgerold];
+    b[coordinate::z_bekken]
+        -= l[coordinate::z_bekken * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::kanteling_bekken * NQ + coordinate::x_bekken]
+            * b[coordinate::x_bekken];
+    b[coordinate::kanteling_bekken]
+        -= l[coordinate::kanteling_bekken * NQ + coordinate::z_bekken]
+            * b[coordinate::z_bekken];
+    b[coordinate::lende]
+        -= l[coordinate::lende * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::lende]
+        -= l[coordinate::lende * NQ + coordinate::z_bekken] * b[coordinate::z_bekken];
+    b[coordinate::lende]
+        -= l[coordinate::lende * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::rug]
+        -= l[coordinate::rug * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::rug]
+        -= l[coordinate::rug * NQ + coordinate::z_bekken] * b[coordinate::z_bekken];
+    b[coordinate::rug]
+        -= l[coordinate::rug * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::rug]
+        -= l[coordinate::rug * NQ + coordinate::lende] * b[coordinate::lende];
+    b[coordinate::nekbasis]
+        -= l[coordinate::nekbasis * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::nekbasis]
+        -= l[coordinate::nekbasis * NQ + coordinate::z_bekken] * b[coordinate::z_bekken];
+    b[coordinate::nekbasis]
+        -= l[coordinate::nekbasis * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::nekbasis]
+        -= l[coordinate::nekbasis * NQ + coordinate::lende] * b[coordinate::lende];
+    b[coordinate::nekbasis]
+        -= l[coordinate::nekbasis * NQ + coordinate::rug] * b[coordinate::rug];
+    b[coordinate::knik]
+        -= l[coordinate::knik * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::knik]
+        -= l[coordinate::knik * NQ + coordinate::z_bekken] * b[coordinate::z_bekken];
+    b[coordinate::knik]
+        -= l[coordinate::knik * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::knik]
+        -= l[coordinate::knik * NQ + coordinate::lende] * b[coordinate::lende];
+    b[coordinate::knik]
+        -= l[coordinate::knik * NQ + coordinate::rug] * b[coordinate::rug];
+    b[coordinate::knik]
+        -= l[coordinate::knik * NQ + coordinate::nekbasis] * b[coordinate::nekbasis];
+    b[coordinate::schouder]
+        -= l[coordinate::schouder * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::schouder]
+        -= l[coordinate::schouder * NQ + coordinate::z_bekken] * b[coordinate::z_bekken];
+    b[coordinate::schouder]
+        -= l[coordinate::schouder * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::schouder]
+        -= l[coordinate::schouder * NQ + coordinate::lende] * b[coordinate::lende];
+    b[coordinate::schouder]
+        -= l[coordinate::schouder * NQ + coordinate::rug] * b[coordinate::rug];
+    b[coordinate::heup]
+        -= l[coordinate::heup * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::heup]
+        -= l[coordinate::heup * NQ + coordinate::z_bekken] * b[coordinate::z_bekken];
+    b[coordinate::heup]
+        -= l[coordinate::heup * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::knie]
+        -= l[coordinate::knie * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
+    b[coordinate::knie]
+        -= l[coordinate::knie * NQ + coordinate::z_bekken] * b[coordinate::z_bekken];
+    b[coordinate::knie]
+        -= l[coordinate::knie * NQ + coordinate::kanteling_bekken]
+            * b[coordinate::kanteling_bekken];
+    b[coordinate::knie]
+        -= l[coordinate::knie * NQ + coordinate::heup] * b[coordinate::heup];
 }
 
 impl_model!(Ontwerp);

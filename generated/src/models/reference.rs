@@ -28080,886 +28080,377 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::ankle * NQ + coordinate::x_pelvis],
-        coordinate::ankle,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::ankle * NQ + coordinate::z_pelvis],
-        coordinate::ankle,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::ankle * NQ + coordinate::pitch_pelvis],
-        coordinate::ankle,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::ankle * NQ + coordinate::hip],
-        coordinate::ankle,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::ankle * NQ + coordinate::knee],
-        coordinate::ankle,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::knee * NQ + coordinate::x_pelvis],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::knee * NQ + coordinate::z_pelvis],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::knee * NQ + coordinate::hip],
-        coordinate::knee,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::hip * NQ + coordinate::x_pelvis],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::hip * NQ + coordinate::z_pelvis],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::wrist * NQ + coordinate::x_pelvis],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::wrist * NQ + coordinate::z_pelvis],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::wrist * NQ + coordinate::pitch_pelvis],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::wrist * NQ + coordinate::lumbar],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::wrist * NQ + coordinate::thoracic_lower],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::wrist * NQ + coordinate::thoracic_upper],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::wrist * NQ + coordinate::shoulder],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::wrist * NQ + coordinate::elbow],
-        coordinate::wrist,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::elbow * NQ + coordinate::x_pelvis],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::elbow * NQ + coordinate::z_pelvis],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::elbow * NQ + coordinate::pitch_pelvis],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::elbow * NQ + coordinate::lumbar],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::elbow * NQ + coordinate::thoracic_lower],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::elbow * NQ + coordinate::thoracic_upper],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::elbow * NQ + coordinate::shoulder],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::shoulder * NQ + coordinate::lumbar],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::shoulder * NQ + coordinate::thoracic_lower],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::shoulder * NQ + coordinate::thoracic_upper],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::neck_upper * NQ + coordinate::x_pelvis],
-        coordinate::neck_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::neck_upper * NQ + coordinate::z_pelvis],
-        coordinate::neck_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::neck_upper * NQ + coordinate::pitch_pelvis],
-        coordinate::neck_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::neck_upper * NQ + coordinate::lumbar],
-        coordinate::neck_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::neck_upper * NQ + coordinate::thoracic_lower],
-        coordinate::neck_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::neck_upper * NQ + coordinate::thoracic_upper],
-        coordinate::neck_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_lower,
-        l[coordinate::neck_upper * NQ + coordinate::neck_lower],
-        coordinate::neck_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::neck_lower * NQ + coordinate::x_pelvis],
-        coordinate::neck_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::neck_lower * NQ + coordinate::z_pelvis],
-        coordinate::neck_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::neck_lower * NQ + coordinate::pitch_pelvis],
-        coordinate::neck_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::neck_lower * NQ + coordinate::lumbar],
-        coordinate::neck_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::neck_lower * NQ + coordinate::thoracic_lower],
-        coordinate::neck_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::neck_lower * NQ + coordinate::thoracic_upper],
-        coordinate::neck_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::chest_deflection * NQ + coordinate::x_pelvis],
-        coordinate::chest_deflection,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::chest_deflection * NQ + coordinate::z_pelvis],
-        coordinate::chest_deflection,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis],
-        coordinate::chest_deflection,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::chest_deflection * NQ + coordinate::lumbar],
-        coordinate::chest_deflection,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::chest_deflection * NQ + coordinate::thoracic_lower],
-        coordinate::chest_deflection,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::chest_deflection * NQ + coordinate::thoracic_upper],
-        coordinate::chest_deflection,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::thoracic_upper * NQ + coordinate::x_pelvis],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::thoracic_upper * NQ + coordinate::z_pelvis],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::thoracic_upper * NQ + coordinate::lumbar],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::thoracic_lower * NQ + coordinate::x_pelvis],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::thoracic_lower * NQ + coordinate::z_pelvis],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::thoracic_lower * NQ + coordinate::lumbar],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::x_pelvis,
-        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::z_pelvis,
-    );
-    let inverse = 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
-    for x in &mut b[coordinate::x_pelvis] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
-    for x in &mut b[coordinate::z_pelvis] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
-    for x in &mut b[coordinate::pitch_pelvis] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
-    for x in &mut b[coordinate::lumbar] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower];
-    for x in &mut b[coordinate::thoracic_lower] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper];
-    for x in &mut b[coordinate::thoracic_upper] {
-        *x *= inverse;
-    }
-    let inverse = 1.0
-        / l[coordinate::chest_deflection * NQ + coordinate::chest_deflection];
-    for x in &mut b[coordinate::chest_deflection] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::neck_lower * NQ + coordinate::neck_lower];
-    for x in &mut b[coordinate::neck_lower] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::neck_upper * NQ + coordinate::neck_upper];
-    for x in &mut b[coordinate::neck_upper] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
-    for x in &mut b[coordinate::shoulder] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::elbow * NQ + coordinate::elbow];
-    for x in &mut b[coordinate::elbow] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::wrist * NQ + coordinate::wrist];
-    for x in &mut b[coordinate::wrist] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hip * NQ + coordinate::hip];
-    for x in &mut b[coordinate::hip] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::knee * NQ + coordinate::knee];
-    for x in &mut b[coordinate::knee] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::ankle * NQ + coordinate::ankle];
-    for x in &mut b[coordinate::ankle] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
-    for x in &mut b[coordinate::belt_payout] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::slip_dring * NQ + coordinate::slip_dring];
-    for x in &mut b[coordinate::slip_dring] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
-    for x in &mut b[coordinate::slip_buckle] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::z_pelvis,
-        l[coordinate::z_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch_pelvis,
-        l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::lumbar * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::lumbar * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::lumbar,
-        l[coordinate::lumbar * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::thoracic_lower * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::thoracic_lower * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_lower,
-        l[coordinate::thoracic_lower * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::thoracic_upper * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::thoracic_upper * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::thoracic_upper * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::thoracic_upper,
-        l[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::chest_deflection,
-        l[coordinate::chest_deflection * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::chest_deflection,
-        l[coordinate::chest_deflection * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::chest_deflection,
-        l[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::chest_deflection,
-        l[coordinate::chest_deflection * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::chest_deflection,
-        l[coordinate::chest_deflection * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::chest_deflection,
-        l[coordinate::chest_deflection * NQ + coordinate::thoracic_upper],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_lower,
-        l[coordinate::neck_lower * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_lower,
-        l[coordinate::neck_lower * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_lower,
-        l[coordinate::neck_lower * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_lower,
-        l[coordinate::neck_lower * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_lower,
-        l[coordinate::neck_lower * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_lower,
-        l[coordinate::neck_lower * NQ + coordinate::thoracic_upper],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_upper,
-        l[coordinate::neck_upper * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_upper,
-        l[coordinate::neck_upper * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_upper,
-        l[coordinate::neck_upper * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_upper,
-        l[coordinate::neck_upper * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_upper,
-        l[coordinate::neck_upper * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_upper,
-        l[coordinate::neck_upper * NQ + coordinate::thoracic_upper],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::neck_upper,
-        l[coordinate::neck_upper * NQ + coordinate::neck_lower],
-        coordinate::neck_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder,
-        l[coordinate::shoulder * NQ + coordinate::thoracic_upper],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::elbow * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::elbow * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::elbow * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::elbow * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::elbow * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::elbow * NQ + coordinate::thoracic_upper],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow,
-        l[coordinate::elbow * NQ + coordinate::shoulder],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::lumbar],
-        coordinate::lumbar,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::thoracic_lower],
-        coordinate::thoracic_lower,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::thoracic_upper],
-        coordinate::thoracic_upper,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::shoulder],
-        coordinate::shoulder,
-    );
-    crate::eliminate(
-        b,
-        coordinate::wrist,
-        l[coordinate::wrist * NQ + coordinate::elbow],
-        coordinate::elbow,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::hip * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::hip * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hip,
-        l[coordinate::hip * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::knee,
-        l[coordinate::knee * NQ + coordinate::hip],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::ankle,
-        l[coordinate::ankle * NQ + coordinate::x_pelvis],
-        coordinate::x_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::ankle,
-        l[coordinate::ankle * NQ + coordinate::z_pelvis],
-        coordinate::z_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::ankle,
-        l[coordinate::ankle * NQ + coordinate::pitch_pelvis],
-        coordinate::pitch_pelvis,
-    );
-    crate::eliminate(
-        b,
-        coordinate::ankle,
-        l[coordinate::ankle * NQ + coordinate::hip],
-        coordinate::hip,
-    );
-    crate::eliminate(
-        b,
-        coordinate::ankle,
-        l[coordinate::ankle * NQ + coordinate::knee],
-        coordinate::knee,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::x_pelvis]
+        -= l[coordinate::ankle * NQ + coordinate::x_pelvis] * b[coordinate::ankle];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::ankle * NQ + coordinate::z_pelvis] * b[coordinate::ankle];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::ankle * NQ + coordinate::pitch_pelvis] * b[coordinate::ankle];
+    b[coordinate::hip]
+        -= l[coordinate::ankle * NQ + coordinate::hip] * b[coordinate::ankle];
+    b[coordinate::knee]
+        -= l[coordinate::ankle * NQ + coordinate::knee] * b[coordinate::ankle];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::knee * NQ + coordinate::x_pelvis] * b[coordinate::knee];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::knee * NQ + coordinate::z_pelvis] * b[coordinate::knee];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::knee * NQ + coordinate::pitch_pelvis] * b[coordinate::knee];
+    b[coordinate::hip]
+        -= l[coordinate::knee * NQ + coordinate::hip] * b[coordinate::knee];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::hip * NQ + coordinate::x_pelvis] * b[coordinate::hip];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::hip * NQ + coordinate::z_pelvis] * b[coordinate::hip];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::hip * NQ + coordinate::pitch_pelvis] * b[coordinate::hip];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::wrist * NQ + coordinate::x_pelvis] * b[coordinate::wrist];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::wrist * NQ + coordinate::z_pelvis] * b[coordinate::wrist];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::wrist * NQ + coordinate::pitch_pelvis] * b[coordinate::wrist];
+    b[coordinate::lumbar]
+        -= l[coordinate::wrist * NQ + coordinate::lumbar] * b[coordinate::wrist];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::wrist * NQ + coordinate::thoracic_lower] * b[coordinate::wrist];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::wrist * NQ + coordinate::thoracic_upper] * b[coordinate::wrist];
+    b[coordinate::shoulder]
+        -= l[coordinate::wrist * NQ + coordinate::shoulder] * b[coordinate::wrist];
+    b[coordinate::elbow]
+        -= l[coordinate::wrist * NQ + coordinate::elbow] * b[coordinate::wrist];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::elbow * NQ + coordinate::x_pelvis] * b[coordinate::elbow];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::elbow * NQ + coordinate::z_pelvis] * b[coordinate::elbow];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::elbow * NQ + coordinate::pitch_pelvis] * b[coordinate::elbow];
+    b[coordinate::lumbar]
+        -= l[coordinate::elbow * NQ + coordinate::lumbar] * b[coordinate::elbow];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::elbow * NQ + coordinate::thoracic_lower] * b[coordinate::elbow];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::elbow * NQ + coordinate::thoracic_upper] * b[coordinate::elbow];
+    b[coordinate::shoulder]
+        -= l[coordinate::elbow * NQ + coordinate::shoulder] * b[coordinate::elbow];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::shoulder * NQ + coordinate::x_pelvis] * b[coordinate::shoulder];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::shoulder * NQ + coordinate::z_pelvis] * b[coordinate::shoulder];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::shoulder * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::shoulder];
+    b[coordinate::lumbar]
+        -= l[coordinate::shoulder * NQ + coordinate::lumbar] * b[coordinate::shoulder];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::shoulder * NQ + coordinate::thoracic_lower]
+            * b[coordinate::shoulder];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::shoulder * NQ + coordinate::thoracic_upper]
+            * b[coordinate::shoulder];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::neck_upper * NQ + coordinate::x_pelvis]
+            * b[coordinate::neck_upper];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::neck_upper * NQ + coordinate::z_pelvis]
+            * b[coordinate::neck_upper];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::neck_upper * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::neck_upper];
+    b[coordinate::lumbar]
+        -= l[coordinate::neck_upper * NQ + coordinate::lumbar]
+            * b[coordinate::neck_upper];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::neck_upper * NQ + coordinate::thoracic_lower]
+            * b[coordinate::neck_upper];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::thoracic_upper]
+            * b[coordinate::neck_upper];
+    b[coordinate::neck_lower]
+        -= l[coordinate::neck_upper * NQ + coordinate::neck_lower]
+            * b[coordinate::neck_upper];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::neck_lower * NQ + coordinate::x_pelvis]
+            * b[coordinate::neck_lower];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::neck_lower * NQ + coordinate::z_pelvis]
+            * b[coordinate::neck_lower];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::neck_lower * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::neck_lower];
+    b[coordinate::lumbar]
+        -= l[coordinate::neck_lower * NQ + coordinate::lumbar]
+            * b[coordinate::neck_lower];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::neck_lower * NQ + coordinate::thoracic_lower]
+            * b[coordinate::neck_lower];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::neck_lower * NQ + coordinate::thoracic_upper]
+            * b[coordinate::neck_lower];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::chest_deflection * NQ + coordinate::x_pelvis]
+            * b[coordinate::chest_deflection];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::chest_deflection * NQ + coordinate::z_pelvis]
+            * b[coordinate::chest_deflection];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::chest_deflection];
+    b[coordinate::lumbar]
+        -= l[coordinate::chest_deflection * NQ + coordinate::lumbar]
+            * b[coordinate::chest_deflection];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::chest_deflection * NQ + coordinate::thoracic_lower]
+            * b[coordinate::chest_deflection];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::chest_deflection * NQ + coordinate::thoracic_upper]
+            * b[coordinate::chest_deflection];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::lumbar]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::lumbar]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::lumbar * NQ + coordinate::x_pelvis] * b[coordinate::lumbar];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::lumbar * NQ + coordinate::z_pelvis] * b[coordinate::lumbar];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::lumbar * NQ + coordinate::pitch_pelvis] * b[coordinate::lumbar];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::x_pelvis]
+        -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::x_pelvis] *= 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+    b[coordinate::z_pelvis] *= 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+    b[coordinate::pitch_pelvis]
+        *= 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+    b[coordinate::lumbar] *= 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
+    b[coordinate::thoracic_lower]
+        *= 1.0 / l[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower];
+    b[coordinate::thoracic_upper]
+        *= 1.0 / l[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper];
+    b[coordinate::chest_deflection]
+        *= 1.0 / l[coordinate::chest_deflection * NQ + coordinate::chest_deflection];
+    b[coordinate::neck_lower]
+        *= 1.0 / l[coordinate::neck_lower * NQ + coordinate::neck_lower];
+    b[coordinate::neck_upper]
+        *= 1.0 / l[coordinate::neck_upper * NQ + coordinate::neck_upper];
+    b[coordinate::shoulder] *= 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
+    b[coordinate::elbow] *= 1.0 / l[coordinate::elbow * NQ + coordinate::elbow];
+    b[coordinate::wrist] *= 1.0 / l[coordinate::wrist * NQ + coordinate::wrist];
+    b[coordinate::hip] *= 1.0 / l[coordinate::hip * NQ + coordinate::hip];
+    b[coordinate::knee] *= 1.0 / l[coordinate::knee * NQ + coordinate::knee];
+    b[coordinate::ankle] *= 1.0 / l[coordinate::ankle * NQ + coordinate::ankle];
+    b[coordinate::belt_payout]
+        *= 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
+    b[coordinate::slip_dring]
+        *= 1.0 / l[coordinate::slip_dring * NQ + coordinate::slip_dring];
+    b[coordinate::slip_buckle]
+        *= 1.0 / l[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
+    b[coordinate::z_pelvis]
+        -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::pitch_pelvis]
+        -= l[coordinate::pitch_pelvis * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::lumbar]
+        -= l[coordinate::lumbar * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::lumbar]
+        -= l[coordinate::lumbar * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::lumbar]
+        -= l[coordinate::lumbar * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::thoracic_lower]
+        -= l[coordinate::thoracic_lower * NQ + coordinate::lumbar]
+            * b[coordinate::lumbar];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::lumbar]
+            * b[coordinate::lumbar];
+    b[coordinate::thoracic_upper]
+        -= l[coordinate::thoracic_upper * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::chest_deflection]
+        -= l[coordinate::chest_deflection * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::chest_deflection]
+        -= l[coordinate::chest_deflection * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::chest_deflection]
+        -= l[coordinate::chest_deflection * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::chest_deflection]
+        -= l[coordinate::chest_deflection * NQ + coordinate::lumbar]
+            * b[coordinate::lumbar];
+    b[coordinate::chest_deflection]
+        -= l[coordinate::chest_deflection * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::chest_deflection]
+        -= l[coordinate::chest_deflection * NQ + coordinate::thoracic_upper]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::neck_lower]
+        -= l[coordinate::neck_lower * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::neck_lower]
+        -= l[coordinate::neck_lower * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::neck_lower]
+        -= l[coordinate::neck_lower * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::neck_lower]
+        -= l[coordinate::neck_lower * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::neck_lower]
+        -= l[coordinate::neck_lower * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::neck_lower]
+        -= l[coordinate::neck_lower * NQ + coordinate::thoracic_upper]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::neck_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::x_pelvis]
+            * b[coordinate::x_pelvis];
+    b[coordinate::neck_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::z_pelvis]
+            * b[coordinate::z_pelvis];
+    b[coordinate::neck_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::neck_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::neck_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::neck_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::thoracic_upper]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::neck_upper]
+        -= l[coordinate::neck_upper * NQ + coordinate::neck_lower]
+            * b[coordinate::neck_lower];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::shoulder]
+        -= l[coordinate::shoulder * NQ + coordinate::thoracic_upper]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::elbow]
+        -= l[coordinate::elbow * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::elbow]
+        -= l[coordinate::elbow * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::elbow]
+        -= l[coordinate::elbow * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::elbow]
+        -= l[coordinate::elbow * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::elbow]
+        -= l[coordinate::elbow * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::elbow]
+        -= l[coordinate::elbow * NQ + coordinate::thoracic_upper]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::elbow]
+        -= l[coordinate::elbow * NQ + coordinate::shoulder] * b[coordinate::shoulder];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::lumbar] * b[coordinate::lumbar];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::thoracic_lower]
+            * b[coordinate::thoracic_lower];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::thoracic_upper]
+            * b[coordinate::thoracic_upper];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::shoulder] * b[coordinate::shoulder];
+    b[coordinate::wrist]
+        -= l[coordinate::wrist * NQ + coordinate::elbow] * b[coordinate::elbow];
+    b[coordinate::hip]
+        -= l[coordinate::hip * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::hip]
+        -= l[coordinate::hip * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::hip]
+        -= l[coordinate::hip * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::knee]
+        -= l[coordinate::knee * NQ + coordinate::hip] * b[coordinate::hip];
+    b[coordinate::ankle]
+        -= l[coordinate::ankle * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
+    b[coordinate::ankle]
+        -= l[coordinate::ankle * NQ + coordinate::z_pelvis] * b[coordinate::z_pelvis];
+    b[coordinate::ankle]
+        -= l[coordinate::ankle * NQ + coordinate::pitch_pelvis]
+            * b[coordinate::pitch_pelvis];
+    b[coordinate::ankle]
+        -= l[coordinate::ankle * NQ + coordinate::hip] * b[coordinate::hip];
+    b[coordinate::ankle]
+        -= l[coordinate::ankle * NQ + coordinate::knee] * b[coordinate::knee];
 }
 
 impl_model!(Reference);

@@ -575,21 +575,11 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    let inverse = 1.0 / l[coordinate::x * NQ + coordinate::x];
-    for x in &mut b[coordinate::x] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::z * NQ + coordinate::z];
-    for x in &mut b[coordinate::z] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::spin * NQ + coordinate::spin];
-    for x in &mut b[coordinate::spin] {
-        *x *= inverse;
-    }
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::x] *= 1.0 / l[coordinate::x * NQ + coordinate::x];
+    b[coordinate::z] *= 1.0 / l[coordinate::z * NQ + coordinate::z];
+    b[coordinate::spin] *= 1.0 / l[coordinate::spin * NQ + coordinate::spin];
 }
 
 impl_model!(RollingDisc);

@@ -531,17 +531,10 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    let inverse = 1.0 / l[coordinate::x_driven * NQ + coordinate::x_driven];
-    for x in &mut b[coordinate::x_driven] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::x_tied * NQ + coordinate::x_tied];
-    for x in &mut b[coordinate::x_tied] {
-        *x *= inverse;
-    }
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::x_driven] *= 1.0 / l[coordinate::x_driven * NQ + coordinate::x_driven];
+    b[coordinate::x_tied] *= 1.0 / l[coordinate::x_tied * NQ + coordinate::x_tied];
 }
 
 impl_model!(SensitivityProbe);

@@ -61376,589 +61376,198 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge10 * NQ + coordinate::hinge1],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge10 * NQ + coordinate::hinge2],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge10 * NQ + coordinate::hinge3],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge10 * NQ + coordinate::hinge4],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge10 * NQ + coordinate::hinge5],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge10 * NQ + coordinate::hinge6],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge10 * NQ + coordinate::hinge7],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge10 * NQ + coordinate::hinge8],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge10 * NQ + coordinate::hinge9],
-        coordinate::hinge10,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge9 * NQ + coordinate::hinge1],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge9 * NQ + coordinate::hinge2],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge9 * NQ + coordinate::hinge3],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge9 * NQ + coordinate::hinge4],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge9 * NQ + coordinate::hinge5],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge9 * NQ + coordinate::hinge6],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge9 * NQ + coordinate::hinge7],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge9 * NQ + coordinate::hinge8],
-        coordinate::hinge9,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge8 * NQ + coordinate::hinge1],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge8 * NQ + coordinate::hinge2],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge8 * NQ + coordinate::hinge3],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge8 * NQ + coordinate::hinge4],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge8 * NQ + coordinate::hinge5],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge8 * NQ + coordinate::hinge6],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge8 * NQ + coordinate::hinge7],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge7 * NQ + coordinate::hinge1],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge7 * NQ + coordinate::hinge2],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge7 * NQ + coordinate::hinge3],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge7 * NQ + coordinate::hinge4],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge7 * NQ + coordinate::hinge5],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge7 * NQ + coordinate::hinge6],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge6 * NQ + coordinate::hinge1],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge6 * NQ + coordinate::hinge2],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge6 * NQ + coordinate::hinge3],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge6 * NQ + coordinate::hinge4],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge6 * NQ + coordinate::hinge5],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge5 * NQ + coordinate::hinge1],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge5 * NQ + coordinate::hinge2],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge5 * NQ + coordinate::hinge3],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge5 * NQ + coordinate::hinge4],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge4 * NQ + coordinate::hinge1],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge4 * NQ + coordinate::hinge2],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge4 * NQ + coordinate::hinge3],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge3 * NQ + coordinate::hinge1],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge3 * NQ + coordinate::hinge2],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge1,
-        l[coordinate::hinge2 * NQ + coordinate::hinge1],
-        coordinate::hinge2,
-    );
-    let inverse = 1.0 / l[coordinate::hinge1 * NQ + coordinate::hinge1];
-    for x in &mut b[coordinate::hinge1] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge2 * NQ + coordinate::hinge2];
-    for x in &mut b[coordinate::hinge2] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge3 * NQ + coordinate::hinge3];
-    for x in &mut b[coordinate::hinge3] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge4 * NQ + coordinate::hinge4];
-    for x in &mut b[coordinate::hinge4] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge5 * NQ + coordinate::hinge5];
-    for x in &mut b[coordinate::hinge5] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge6 * NQ + coordinate::hinge6];
-    for x in &mut b[coordinate::hinge6] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge7 * NQ + coordinate::hinge7];
-    for x in &mut b[coordinate::hinge7] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge8 * NQ + coordinate::hinge8];
-    for x in &mut b[coordinate::hinge8] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge9 * NQ + coordinate::hinge9];
-    for x in &mut b[coordinate::hinge9] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge10 * NQ + coordinate::hinge10];
-    for x in &mut b[coordinate::hinge10] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::hinge2,
-        l[coordinate::hinge2 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge3 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge3,
-        l[coordinate::hinge3 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge4 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge4 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge4,
-        l[coordinate::hinge4 * NQ + coordinate::hinge3],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge5 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge5 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge5 * NQ + coordinate::hinge3],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge5,
-        l[coordinate::hinge5 * NQ + coordinate::hinge4],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge6 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge6 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge6 * NQ + coordinate::hinge3],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge6 * NQ + coordinate::hinge4],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge6,
-        l[coordinate::hinge6 * NQ + coordinate::hinge5],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge7 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge7 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge7 * NQ + coordinate::hinge3],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge7 * NQ + coordinate::hinge4],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge7 * NQ + coordinate::hinge5],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge7,
-        l[coordinate::hinge7 * NQ + coordinate::hinge6],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge8 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge8 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge8 * NQ + coordinate::hinge3],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge8 * NQ + coordinate::hinge4],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge8 * NQ + coordinate::hinge5],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge8 * NQ + coordinate::hinge6],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge8,
-        l[coordinate::hinge8 * NQ + coordinate::hinge7],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge3],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge4],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge5],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge6],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge7],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge9,
-        l[coordinate::hinge9 * NQ + coordinate::hinge8],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge1],
-        coordinate::hinge1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge2],
-        coordinate::hinge2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge3],
-        coordinate::hinge3,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge4],
-        coordinate::hinge4,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge5],
-        coordinate::hinge5,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge6],
-        coordinate::hinge6,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge7],
-        coordinate::hinge7,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge8],
-        coordinate::hinge8,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge10,
-        l[coordinate::hinge10 * NQ + coordinate::hinge9],
-        coordinate::hinge9,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge1] * b[coordinate::hinge10];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge2] * b[coordinate::hinge10];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge3] * b[coordinate::hinge10];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge4] * b[coordinate::hinge10];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge5] * b[coordinate::hinge10];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge6] * b[coordinate::hinge10];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge7] * b[coordinate::hinge10];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge8] * b[coordinate::hinge10];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge9] * b[coordinate::hinge10];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge1] * b[coordinate::hinge9];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge2] * b[coordinate::hinge9];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge3] * b[coordinate::hinge9];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge4] * b[coordinate::hinge9];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge5] * b[coordinate::hinge9];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge6] * b[coordinate::hinge9];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge7] * b[coordinate::hinge9];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge8] * b[coordinate::hinge9];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge1] * b[coordinate::hinge8];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge2] * b[coordinate::hinge8];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge3] * b[coordinate::hinge8];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge4] * b[coordinate::hinge8];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge5] * b[coordinate::hinge8];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge6] * b[coordinate::hinge8];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge7] * b[coordinate::hinge8];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge1] * b[coordinate::hinge7];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge2] * b[coordinate::hinge7];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge3] * b[coordinate::hinge7];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge4] * b[coordinate::hinge7];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge5] * b[coordinate::hinge7];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge6] * b[coordinate::hinge7];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge1] * b[coordinate::hinge6];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge2] * b[coordinate::hinge6];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge3] * b[coordinate::hinge6];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge4] * b[coordinate::hinge6];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge5] * b[coordinate::hinge6];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge1] * b[coordinate::hinge5];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge2] * b[coordinate::hinge5];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge3] * b[coordinate::hinge5];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge4] * b[coordinate::hinge5];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge4 * NQ + coordinate::hinge1] * b[coordinate::hinge4];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge4 * NQ + coordinate::hinge2] * b[coordinate::hinge4];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge4 * NQ + coordinate::hinge3] * b[coordinate::hinge4];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge3 * NQ + coordinate::hinge1] * b[coordinate::hinge3];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge3 * NQ + coordinate::hinge2] * b[coordinate::hinge3];
+    b[coordinate::hinge1]
+        -= l[coordinate::hinge2 * NQ + coordinate::hinge1] * b[coordinate::hinge2];
+    b[coordinate::hinge1] *= 1.0 / l[coordinate::hinge1 * NQ + coordinate::hinge1];
+    b[coordinate::hinge2] *= 1.0 / l[coordinate::hinge2 * NQ + coordinate::hinge2];
+    b[coordinate::hinge3] *= 1.0 / l[coordinate::hinge3 * NQ + coordinate::hinge3];
+    b[coordinate::hinge4] *= 1.0 / l[coordinate::hinge4 * NQ + coordinate::hinge4];
+    b[coordinate::hinge5] *= 1.0 / l[coordinate::hinge5 * NQ + coordinate::hinge5];
+    b[coordinate::hinge6] *= 1.0 / l[coordinate::hinge6 * NQ + coordinate::hinge6];
+    b[coordinate::hinge7] *= 1.0 / l[coordinate::hinge7 * NQ + coordinate::hinge7];
+    b[coordinate::hinge8] *= 1.0 / l[coordinate::hinge8 * NQ + coordinate::hinge8];
+    b[coordinate::hinge9] *= 1.0 / l[coordinate::hinge9 * NQ + coordinate::hinge9];
+    b[coordinate::hinge10] *= 1.0 / l[coordinate::hinge10 * NQ + coordinate::hinge10];
+    b[coordinate::hinge2]
+        -= l[coordinate::hinge2 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge3 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge3]
+        -= l[coordinate::hinge3 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge4 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge4 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge4]
+        -= l[coordinate::hinge4 * NQ + coordinate::hinge3] * b[coordinate::hinge3];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge3] * b[coordinate::hinge3];
+    b[coordinate::hinge5]
+        -= l[coordinate::hinge5 * NQ + coordinate::hinge4] * b[coordinate::hinge4];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge3] * b[coordinate::hinge3];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge4] * b[coordinate::hinge4];
+    b[coordinate::hinge6]
+        -= l[coordinate::hinge6 * NQ + coordinate::hinge5] * b[coordinate::hinge5];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge3] * b[coordinate::hinge3];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge4] * b[coordinate::hinge4];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge5] * b[coordinate::hinge5];
+    b[coordinate::hinge7]
+        -= l[coordinate::hinge7 * NQ + coordinate::hinge6] * b[coordinate::hinge6];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge3] * b[coordinate::hinge3];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge4] * b[coordinate::hinge4];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge5] * b[coordinate::hinge5];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge6] * b[coordinate::hinge6];
+    b[coordinate::hinge8]
+        -= l[coordinate::hinge8 * NQ + coordinate::hinge7] * b[coordinate::hinge7];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge3] * b[coordinate::hinge3];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge4] * b[coordinate::hinge4];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge5] * b[coordinate::hinge5];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge6] * b[coordinate::hinge6];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge7] * b[coordinate::hinge7];
+    b[coordinate::hinge9]
+        -= l[coordinate::hinge9 * NQ + coordinate::hinge8] * b[coordinate::hinge8];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge2] * b[coordinate::hinge2];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge3] * b[coordinate::hinge3];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge4] * b[coordinate::hinge4];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge5] * b[coordinate::hinge5];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge6] * b[coordinate::hinge6];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge7] * b[coordinate::hinge7];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge8] * b[coordinate::hinge8];
+    b[coordinate::hinge10]
+        -= l[coordinate::hinge10 * NQ + coordinate::hinge9] * b[coordinate::hinge9];
 }
 
 impl_model!(SpatialChain10);

@@ -11953,213 +11953,101 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rz,
-        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rz],
-        coordinate::elbow_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_ry,
-        l[coordinate::elbow_rz * NQ + coordinate::shoulder_ry],
-        coordinate::elbow_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rx,
-        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rx],
-        coordinate::elbow_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rx,
-        l[coordinate::elbow_rz * NQ + coordinate::elbow_rx],
-        coordinate::elbow_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_ry,
-        l[coordinate::elbow_rz * NQ + coordinate::elbow_ry],
-        coordinate::elbow_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rz,
-        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rz],
-        coordinate::elbow_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_ry,
-        l[coordinate::elbow_ry * NQ + coordinate::shoulder_ry],
-        coordinate::elbow_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rx,
-        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rx],
-        coordinate::elbow_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rx,
-        l[coordinate::elbow_ry * NQ + coordinate::elbow_rx],
-        coordinate::elbow_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rz,
-        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rz],
-        coordinate::elbow_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_ry,
-        l[coordinate::elbow_rx * NQ + coordinate::shoulder_ry],
-        coordinate::elbow_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rx,
-        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rx],
-        coordinate::elbow_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rz,
-        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz],
-        coordinate::shoulder_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_ry,
-        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry],
-        coordinate::shoulder_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rz,
-        l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz],
-        coordinate::shoulder_ry,
-    );
-    let inverse = 1.0 / l[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz];
-    for x in &mut b[coordinate::shoulder_rz] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry];
-    for x in &mut b[coordinate::shoulder_ry] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx];
-    for x in &mut b[coordinate::shoulder_rx] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::elbow_rx * NQ + coordinate::elbow_rx];
-    for x in &mut b[coordinate::elbow_rx] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::elbow_ry * NQ + coordinate::elbow_ry];
-    for x in &mut b[coordinate::elbow_ry] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::elbow_rz * NQ + coordinate::elbow_rz];
-    for x in &mut b[coordinate::elbow_rz] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::shoulder_ry,
-        l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz],
-        coordinate::shoulder_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rx,
-        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz],
-        coordinate::shoulder_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_rx,
-        l[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry],
-        coordinate::shoulder_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rx,
-        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rz],
-        coordinate::shoulder_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rx,
-        l[coordinate::elbow_rx * NQ + coordinate::shoulder_ry],
-        coordinate::shoulder_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rx,
-        l[coordinate::elbow_rx * NQ + coordinate::shoulder_rx],
-        coordinate::shoulder_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_ry,
-        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rz],
-        coordinate::shoulder_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_ry,
-        l[coordinate::elbow_ry * NQ + coordinate::shoulder_ry],
-        coordinate::shoulder_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_ry,
-        l[coordinate::elbow_ry * NQ + coordinate::shoulder_rx],
-        coordinate::shoulder_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_ry,
-        l[coordinate::elbow_ry * NQ + coordinate::elbow_rx],
-        coordinate::elbow_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rz,
-        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rz],
-        coordinate::shoulder_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rz,
-        l[coordinate::elbow_rz * NQ + coordinate::shoulder_ry],
-        coordinate::shoulder_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rz,
-        l[coordinate::elbow_rz * NQ + coordinate::shoulder_rx],
-        coordinate::shoulder_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rz,
-        l[coordinate::elbow_rz * NQ + coordinate::elbow_rx],
-        coordinate::elbow_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_rz,
-        l[coordinate::elbow_rz * NQ + coordinate::elbow_ry],
-        coordinate::elbow_ry,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::shoulder_rz]
+        -= l[coordinate::elbow_rz * NQ + coordinate::shoulder_rz]
+            * b[coordinate::elbow_rz];
+    b[coordinate::shoulder_ry]
+        -= l[coordinate::elbow_rz * NQ + coordinate::shoulder_ry]
+            * b[coordinate::elbow_rz];
+    b[coordinate::shoulder_rx]
+        -= l[coordinate::elbow_rz * NQ + coordinate::shoulder_rx]
+            * b[coordinate::elbow_rz];
+    b[coordinate::elbow_rx]
+        -= l[coordinate::elbow_rz * NQ + coordinate::elbow_rx] * b[coordinate::elbow_rz];
+    b[coordinate::elbow_ry]
+        -= l[coordinate::elbow_rz * NQ + coordinate::elbow_ry] * b[coordinate::elbow_rz];
+    b[coordinate::shoulder_rz]
+        -= l[coordinate::elbow_ry * NQ + coordinate::shoulder_rz]
+            * b[coordinate::elbow_ry];
+    b[coordinate::shoulder_ry]
+        -= l[coordinate::elbow_ry * NQ + coordinate::shoulder_ry]
+            * b[coordinate::elbow_ry];
+    b[coordinate::shoulder_rx]
+        -= l[coordinate::elbow_ry * NQ + coordinate::shoulder_rx]
+            * b[coordinate::elbow_ry];
+    b[coordinate::elbow_rx]
+        -= l[coordinate::elbow_ry * NQ + coordinate::elbow_rx] * b[coordinate::elbow_ry];
+    b[coordinate::shoulder_rz]
+        -= l[coordinate::elbow_rx * NQ + coordinate::shoulder_rz]
+            * b[coordinate::elbow_rx];
+    b[coordinate::shoulder_ry]
+        -= l[coordinate::elbow_rx * NQ + coordinate::shoulder_ry]
+            * b[coordinate::elbow_rx];
+    b[coordinate::shoulder_rx]
+        -= l[coordinate::elbow_rx * NQ + coordinate::shoulder_rx]
+            * b[coordinate::elbow_rx];
+    b[coordinate::shoulder_rz]
+        -= l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz]
+            * b[coordinate::shoulder_rx];
+    b[coordinate::shoulder_ry]
+        -= l[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry]
+            * b[coordinate::shoulder_rx];
+    b[coordinate::shoulder_rz]
+        -= l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
+            * b[coordinate::shoulder_ry];
+    b[coordinate::shoulder_rz]
+        *= 1.0 / l[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz];
+    b[coordinate::shoulder_ry]
+        *= 1.0 / l[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry];
+    b[coordinate::shoulder_rx]
+        *= 1.0 / l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx];
+    b[coordinate::elbow_rx] *= 1.0 / l[coordinate::elbow_rx * NQ + coordinate::elbow_rx];
+    b[coordinate::elbow_ry] *= 1.0 / l[coordinate::elbow_ry * NQ + coordinate::elbow_ry];
+    b[coordinate::elbow_rz] *= 1.0 / l[coordinate::elbow_rz * NQ + coordinate::elbow_rz];
+    b[coordinate::shoulder_ry]
+        -= l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
+            * b[coordinate::shoulder_rz];
+    b[coordinate::shoulder_rx]
+        -= l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rz]
+            * b[coordinate::shoulder_rz];
+    b[coordinate::shoulder_rx]
+        -= l[coordinate::shoulder_rx * NQ + coordinate::shoulder_ry]
+            * b[coordinate::shoulder_ry];
+    b[coordinate::elbow_rx]
+        -= l[coordinate::elbow_rx * NQ + coordinate::shoulder_rz]
+            * b[coordinate::shoulder_rz];
+    b[coordinate::elbow_rx]
+        -= l[coordinate::elbow_rx * NQ + coordinate::shoulder_ry]
+            * b[coordinate::shoulder_ry];
+    b[coordinate::elbow_rx]
+        -= l[coordinate::elbow_rx * NQ + coordinate::shoulder_rx]
+            * b[coordinate::shoulder_rx];
+    b[coordinate::elbow_ry]
+        -= l[coordinate::elbow_ry * NQ + coordinate::shoulder_rz]
+            * b[coordinate::shoulder_rz];
+    b[coordinate::elbow_ry]
+        -= l[coordinate::elbow_ry * NQ + coordinate::shoulder_ry]
+            * b[coordinate::shoulder_ry];
+    b[coordinate::elbow_ry]
+        -= l[coordinate::elbow_ry * NQ + coordinate::shoulder_rx]
+            * b[coordinate::shoulder_rx];
+    b[coordinate::elbow_ry]
+        -= l[coordinate::elbow_ry * NQ + coordinate::elbow_rx] * b[coordinate::elbow_rx];
+    b[coordinate::elbow_rz]
+        -= l[coordinate::elbow_rz * NQ + coordinate::shoulder_rz]
+            * b[coordinate::shoulder_rz];
+    b[coordinate::elbow_rz]
+        -= l[coordinate::elbow_rz * NQ + coordinate::shoulder_ry]
+            * b[coordinate::shoulder_ry];
+    b[coordinate::elbow_rz]
+        -= l[coordinate::elbow_rz * NQ + coordinate::shoulder_rx]
+            * b[coordinate::shoulder_rx];
+    b[coordinate::elbow_rz]
+        -= l[coordinate::elbow_rz * NQ + coordinate::elbow_rx] * b[coordinate::elbow_rx];
+    b[coordinate::elbow_rz]
+        -= l[coordinate::elbow_rz * NQ + coordinate::elbow_ry] * b[coordinate::elbow_ry];
 }
 
 impl_model!(SpatialDoublePendulum);

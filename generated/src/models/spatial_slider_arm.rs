@@ -8774,377 +8774,128 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::float_x,
-        l[coordinate::slide * NQ + coordinate::float_x],
-        coordinate::slide,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_y,
-        l[coordinate::slide * NQ + coordinate::float_y],
-        coordinate::slide,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_z,
-        l[coordinate::slide * NQ + coordinate::float_z],
-        coordinate::slide,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rz,
-        l[coordinate::slide * NQ + coordinate::float_rz],
-        coordinate::slide,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_ry,
-        l[coordinate::slide * NQ + coordinate::float_ry],
-        coordinate::slide,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rx,
-        l[coordinate::slide * NQ + coordinate::float_rx],
-        coordinate::slide,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge,
-        l[coordinate::slide * NQ + coordinate::hinge],
-        coordinate::slide,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_x,
-        l[coordinate::hinge * NQ + coordinate::float_x],
-        coordinate::hinge,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_y,
-        l[coordinate::hinge * NQ + coordinate::float_y],
-        coordinate::hinge,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_z,
-        l[coordinate::hinge * NQ + coordinate::float_z],
-        coordinate::hinge,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rz,
-        l[coordinate::hinge * NQ + coordinate::float_rz],
-        coordinate::hinge,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_ry,
-        l[coordinate::hinge * NQ + coordinate::float_ry],
-        coordinate::hinge,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rx,
-        l[coordinate::hinge * NQ + coordinate::float_rx],
-        coordinate::hinge,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_x,
-        l[coordinate::float_rx * NQ + coordinate::float_x],
-        coordinate::float_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_y,
-        l[coordinate::float_rx * NQ + coordinate::float_y],
-        coordinate::float_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_z,
-        l[coordinate::float_rx * NQ + coordinate::float_z],
-        coordinate::float_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rz,
-        l[coordinate::float_rx * NQ + coordinate::float_rz],
-        coordinate::float_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_ry,
-        l[coordinate::float_rx * NQ + coordinate::float_ry],
-        coordinate::float_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_x,
-        l[coordinate::float_ry * NQ + coordinate::float_x],
-        coordinate::float_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_y,
-        l[coordinate::float_ry * NQ + coordinate::float_y],
-        coordinate::float_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_z,
-        l[coordinate::float_ry * NQ + coordinate::float_z],
-        coordinate::float_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rz,
-        l[coordinate::float_ry * NQ + coordinate::float_rz],
-        coordinate::float_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_x,
-        l[coordinate::float_rz * NQ + coordinate::float_x],
-        coordinate::float_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_y,
-        l[coordinate::float_rz * NQ + coordinate::float_y],
-        coordinate::float_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_z,
-        l[coordinate::float_rz * NQ + coordinate::float_z],
-        coordinate::float_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_x,
-        l[coordinate::float_z * NQ + coordinate::float_x],
-        coordinate::float_z,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_y,
-        l[coordinate::float_z * NQ + coordinate::float_y],
-        coordinate::float_z,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_x,
-        l[coordinate::float_y * NQ + coordinate::float_x],
-        coordinate::float_y,
-    );
-    let inverse = 1.0 / l[coordinate::float_x * NQ + coordinate::float_x];
-    for x in &mut b[coordinate::float_x] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::float_y * NQ + coordinate::float_y];
-    for x in &mut b[coordinate::float_y] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::float_z * NQ + coordinate::float_z];
-    for x in &mut b[coordinate::float_z] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::float_rz * NQ + coordinate::float_rz];
-    for x in &mut b[coordinate::float_rz] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::float_ry * NQ + coordinate::float_ry];
-    for x in &mut b[coordinate::float_ry] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::float_rx * NQ + coordinate::float_rx];
-    for x in &mut b[coordinate::float_rx] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::hinge * NQ + coordinate::hinge];
-    for x in &mut b[coordinate::hinge] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::slide * NQ + coordinate::slide];
-    for x in &mut b[coordinate::slide] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::float_y,
-        l[coordinate::float_y * NQ + coordinate::float_x],
-        coordinate::float_x,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_z,
-        l[coordinate::float_z * NQ + coordinate::float_x],
-        coordinate::float_x,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_z,
-        l[coordinate::float_z * NQ + coordinate::float_y],
-        coordinate::float_y,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rz,
-        l[coordinate::float_rz * NQ + coordinate::float_x],
-        coordinate::float_x,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rz,
-        l[coordinate::float_rz * NQ + coordinate::float_y],
-        coordinate::float_y,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rz,
-        l[coordinate::float_rz * NQ + coordinate::float_z],
-        coordinate::float_z,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_ry,
-        l[coordinate::float_ry * NQ + coordinate::float_x],
-        coordinate::float_x,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_ry,
-        l[coordinate::float_ry * NQ + coordinate::float_y],
-        coordinate::float_y,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_ry,
-        l[coordinate::float_ry * NQ + coordinate::float_z],
-        coordinate::float_z,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_ry,
-        l[coordinate::float_ry * NQ + coordinate::float_rz],
-        coordinate::float_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rx,
-        l[coordinate::float_rx * NQ + coordinate::float_x],
-        coordinate::float_x,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rx,
-        l[coordinate::float_rx * NQ + coordinate::float_y],
-        coordinate::float_y,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rx,
-        l[coordinate::float_rx * NQ + coordinate::float_z],
-        coordinate::float_z,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rx,
-        l[coordinate::float_rx * NQ + coordinate::float_rz],
-        coordinate::float_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::float_rx,
-        l[coordinate::float_rx * NQ + coordinate::float_ry],
-        coordinate::float_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge,
-        l[coordinate::hinge * NQ + coordinate::float_x],
-        coordinate::float_x,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge,
-        l[coordinate::hinge * NQ + coordinate::float_y],
-        coordinate::float_y,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge,
-        l[coordinate::hinge * NQ + coordinate::float_z],
-        coordinate::float_z,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge,
-        l[coordinate::hinge * NQ + coordinate::float_rz],
-        coordinate::float_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge,
-        l[coordinate::hinge * NQ + coordinate::float_ry],
-        coordinate::float_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::hinge,
-        l[coordinate::hinge * NQ + coordinate::float_rx],
-        coordinate::float_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::slide,
-        l[coordinate::slide * NQ + coordinate::float_x],
-        coordinate::float_x,
-    );
-    crate::eliminate(
-        b,
-        coordinate::slide,
-        l[coordinate::slide * NQ + coordinate::float_y],
-        coordinate::float_y,
-    );
-    crate::eliminate(
-        b,
-        coordinate::slide,
-        l[coordinate::slide * NQ + coordinate::float_z],
-        coordinate::float_z,
-    );
-    crate::eliminate(
-        b,
-        coordinate::slide,
-        l[coordinate::slide * NQ + coordinate::float_rz],
-        coordinate::float_rz,
-    );
-    crate::eliminate(
-        b,
-        coordinate::slide,
-        l[coordinate::slide * NQ + coordinate::float_ry],
-        coordinate::float_ry,
-    );
-    crate::eliminate(
-        b,
-        coordinate::slide,
-        l[coordinate::slide * NQ + coordinate::float_rx],
-        coordinate::float_rx,
-    );
-    crate::eliminate(
-        b,
-        coordinate::slide,
-        l[coordinate::slide * NQ + coordinate::hinge],
-        coordinate::hinge,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::float_x]
+        -= l[coordinate::slide * NQ + coordinate::float_x] * b[coordinate::slide];
+    b[coordinate::float_y]
+        -= l[coordinate::slide * NQ + coordinate::float_y] * b[coordinate::slide];
+    b[coordinate::float_z]
+        -= l[coordinate::slide * NQ + coordinate::float_z] * b[coordinate::slide];
+    b[coordinate::float_rz]
+        -= l[coordinate::slide * NQ + coordinate::float_rz] * b[coordinate::slide];
+    b[coordinate::float_ry]
+        -= l[coordinate::slide * NQ + coordinate::float_ry] * b[coordinate::slide];
+    b[coordinate::float_rx]
+        -= l[coordinate::slide * NQ + coordinate::float_rx] * b[coordinate::slide];
+    b[coordinate::hinge]
+        -= l[coordinate::slide * NQ + coordinate::hinge] * b[coordinate::slide];
+    b[coordinate::float_x]
+        -= l[coordinate::hinge * NQ + coordinate::float_x] * b[coordinate::hinge];
+    b[coordinate::float_y]
+        -= l[coordinate::hinge * NQ + coordinate::float_y] * b[coordinate::hinge];
+    b[coordinate::float_z]
+        -= l[coordinate::hinge * NQ + coordinate::float_z] * b[coordinate::hinge];
+    b[coordinate::float_rz]
+        -= l[coordinate::hinge * NQ + coordinate::float_rz] * b[coordinate::hinge];
+    b[coordinate::float_ry]
+        -= l[coordinate::hinge * NQ + coordinate::float_ry] * b[coordinate::hinge];
+    b[coordinate::float_rx]
+        -= l[coordinate::hinge * NQ + coordinate::float_rx] * b[coordinate::hinge];
+    b[coordinate::float_x]
+        -= l[coordinate::float_rx * NQ + coordinate::float_x] * b[coordinate::float_rx];
+    b[coordinate::float_y]
+        -= l[coordinate::float_rx * NQ + coordinate::float_y] * b[coordinate::float_rx];
+    b[coordinate::float_z]
+        -= l[coordinate::float_rx * NQ + coordinate::float_z] * b[coordinate::float_rx];
+    b[coordinate::float_rz]
+        -= l[coordinate::float_rx * NQ + coordinate::float_rz] * b[coordinate::float_rx];
+    b[coordinate::float_ry]
+        -= l[coordinate::float_rx * NQ + coordinate::float_ry] * b[coordinate::float_rx];
+    b[coordinate::float_x]
+        -= l[coordinate::float_ry * NQ + coordinate::float_x] * b[coordinate::float_ry];
+    b[coordinate::float_y]
+        -= l[coordinate::float_ry * NQ + coordinate::float_y] * b[coordinate::float_ry];
+    b[coordinate::float_z]
+        -= l[coordinate::float_ry * NQ + coordinate::float_z] * b[coordinate::float_ry];
+    b[coordinate::float_rz]
+        -= l[coordinate::float_ry * NQ + coordinate::float_rz] * b[coordinate::float_ry];
+    b[coordinate::float_x]
+        -= l[coordinate::float_rz * NQ + coordinate::float_x] * b[coordinate::float_rz];
+    b[coordinate::float_y]
+        -= l[coordinate::float_rz * NQ + coordinate::float_y] * b[coordinate::float_rz];
+    b[coordinate::float_z]
+        -= l[coordinate::float_rz * NQ + coordinate::float_z] * b[coordinate::float_rz];
+    b[coordinate::float_x]
+        -= l[coordinate::float_z * NQ + coordinate::float_x] * b[coordinate::float_z];
+    b[coordinate::float_y]
+        -= l[coordinate::float_z * NQ + coordinate::float_y] * b[coordinate::float_z];
+    b[coordinate::float_x]
+        -= l[coordinate::float_y * NQ + coordinate::float_x] * b[coordinate::float_y];
+    b[coordinate::float_x] *= 1.0 / l[coordinate::float_x * NQ + coordinate::float_x];
+    b[coordinate::float_y] *= 1.0 / l[coordinate::float_y * NQ + coordinate::float_y];
+    b[coordinate::float_z] *= 1.0 / l[coordinate::float_z * NQ + coordinate::float_z];
+    b[coordinate::float_rz] *= 1.0 / l[coordinate::float_rz * NQ + coordinate::float_rz];
+    b[coordinate::float_ry] *= 1.0 / l[coordinate::float_ry * NQ + coordinate::float_ry];
+    b[coordinate::float_rx] *= 1.0 / l[coordinate::float_rx * NQ + coordinate::float_rx];
+    b[coordinate::hinge] *= 1.0 / l[coordinate::hinge * NQ + coordinate::hinge];
+    b[coordinate::slide] *= 1.0 / l[coordinate::slide * NQ + coordinate::slide];
+    b[coordinate::float_y]
+        -= l[coordinate::float_y * NQ + coordinate::float_x] * b[coordinate::float_x];
+    b[coordinate::float_z]
+        -= l[coordinate::float_z * NQ + coordinate::float_x] * b[coordinate::float_x];
+    b[coordinate::float_z]
+        -= l[coordinate::float_z * NQ + coordinate::float_y] * b[coordinate::float_y];
+    b[coordinate::float_rz]
+        -= l[coordinate::float_rz * NQ + coordinate::float_x] * b[coordinate::float_x];
+    b[coordinate::float_rz]
+        -= l[coordinate::float_rz * NQ + coordinate::float_y] * b[coordinate::float_y];
+    b[coordinate::float_rz]
+        -= l[coordinate::float_rz * NQ + coordinate::float_z] * b[coordinate::float_z];
+    b[coordinate::float_ry]
+        -= l[coordinate::float_ry * NQ + coordinate::float_x] * b[coordinate::float_x];
+    b[coordinate::float_ry]
+        -= l[coordinate::float_ry * NQ + coordinate::float_y] * b[coordinate::float_y];
+    b[coordinate::float_ry]
+        -= l[coordinate::float_ry * NQ + coordinate::float_z] * b[coordinate::float_z];
+    b[coordinate::float_ry]
+        -= l[coordinate::float_ry * NQ + coordinate::float_rz] * b[coordinate::float_rz];
+    b[coordinate::float_rx]
+        -= l[coordinate::float_rx * NQ + coordinate::float_x] * b[coordinate::float_x];
+    b[coordinate::float_rx]
+        -= l[coordinate::float_rx * NQ + coordinate::float_y] * b[coordinate::float_y];
+    b[coordinate::float_rx]
+        -= l[coordinate::float_rx * NQ + coordinate::float_z] * b[coordinate::float_z];
+    b[coordinate::float_rx]
+        -= l[coordinate::float_rx * NQ + coordinate::float_rz] * b[coordinate::float_rz];
+    b[coordinate::float_rx]
+        -= l[coordinate::float_rx * NQ + coordinate::float_ry] * b[coordinate::float_ry];
+    b[coordinate::hinge]
+        -= l[coordinate::hinge * NQ + coordinate::float_x] * b[coordinate::float_x];
+    b[coordinate::hinge]
+        -= l[coordinate::hinge * NQ + coordinate::float_y] * b[coordinate::float_y];
+    b[coordinate::hinge]
+        -= l[coordinate::hinge * NQ + coordinate::float_z] * b[coordinate::float_z];
+    b[coordinate::hinge]
+        -= l[coordinate::hinge * NQ + coordinate::float_rz] * b[coordinate::float_rz];
+    b[coordinate::hinge]
+        -= l[coordinate::hinge * NQ + coordinate::float_ry] * b[coordinate::float_ry];
+    b[coordinate::hinge]
+        -= l[coordinate::hinge * NQ + coordinate::float_rx] * b[coordinate::float_rx];
+    b[coordinate::slide]
+        -= l[coordinate::slide * NQ + coordinate::float_x] * b[coordinate::float_x];
+    b[coordinate::slide]
+        -= l[coordinate::slide * NQ + coordinate::float_y] * b[coordinate::float_y];
+    b[coordinate::slide]
+        -= l[coordinate::slide * NQ + coordinate::float_z] * b[coordinate::float_z];
+    b[coordinate::slide]
+        -= l[coordinate::slide * NQ + coordinate::float_rz] * b[coordinate::float_rz];
+    b[coordinate::slide]
+        -= l[coordinate::slide * NQ + coordinate::float_ry] * b[coordinate::float_ry];
+    b[coordinate::slide]
+        -= l[coordinate::slide * NQ + coordinate::float_rx] * b[coordinate::float_rx];
+    b[coordinate::slide]
+        -= l[coordinate::slide * NQ + coordinate::hinge] * b[coordinate::hinge];
 }
 
 impl_model!(SpatialSliderArm);

@@ -897,97 +897,34 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::xb,
-        l[coordinate::swing * NQ + coordinate::xb],
-        coordinate::swing,
-    );
-    crate::eliminate(
-        b,
-        coordinate::zb,
-        l[coordinate::swing * NQ + coordinate::zb],
-        coordinate::swing,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch,
-        l[coordinate::swing * NQ + coordinate::pitch],
-        coordinate::swing,
-    );
-    crate::eliminate(
-        b,
-        coordinate::xb,
-        l[coordinate::pitch * NQ + coordinate::xb],
-        coordinate::pitch,
-    );
-    crate::eliminate(
-        b,
-        coordinate::zb,
-        l[coordinate::pitch * NQ + coordinate::zb],
-        coordinate::pitch,
-    );
-    crate::eliminate(
-        b,
-        coordinate::xb,
-        l[coordinate::zb * NQ + coordinate::xb],
-        coordinate::zb,
-    );
-    let inverse = 1.0 / l[coordinate::xb * NQ + coordinate::xb];
-    for x in &mut b[coordinate::xb] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::zb * NQ + coordinate::zb];
-    for x in &mut b[coordinate::zb] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
-    for x in &mut b[coordinate::pitch] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::swing * NQ + coordinate::swing];
-    for x in &mut b[coordinate::swing] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::zb,
-        l[coordinate::zb * NQ + coordinate::xb],
-        coordinate::xb,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch,
-        l[coordinate::pitch * NQ + coordinate::xb],
-        coordinate::xb,
-    );
-    crate::eliminate(
-        b,
-        coordinate::pitch,
-        l[coordinate::pitch * NQ + coordinate::zb],
-        coordinate::zb,
-    );
-    crate::eliminate(
-        b,
-        coordinate::swing,
-        l[coordinate::swing * NQ + coordinate::xb],
-        coordinate::xb,
-    );
-    crate::eliminate(
-        b,
-        coordinate::swing,
-        l[coordinate::swing * NQ + coordinate::zb],
-        coordinate::zb,
-    );
-    crate::eliminate(
-        b,
-        coordinate::swing,
-        l[coordinate::swing * NQ + coordinate::pitch],
-        coordinate::pitch,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::xb]
+        -= l[coordinate::swing * NQ + coordinate::xb] * b[coordinate::swing];
+    b[coordinate::zb]
+        -= l[coordinate::swing * NQ + coordinate::zb] * b[coordinate::swing];
+    b[coordinate::pitch]
+        -= l[coordinate::swing * NQ + coordinate::pitch] * b[coordinate::swing];
+    b[coordinate::xb]
+        -= l[coordinate::pitch * NQ + coordinate::xb] * b[coordinate::pitch];
+    b[coordinate::zb]
+        -= l[coordinate::pitch * NQ + coordinate::zb] * b[coordinate::pitch];
+    b[coordinate::xb] -= l[coordinate::zb * NQ + coordinate::xb] * b[coordinate::zb];
+    b[coordinate::xb] *= 1.0 / l[coordinate::xb * NQ + coordinate::xb];
+    b[coordinate::zb] *= 1.0 / l[coordinate::zb * NQ + coordinate::zb];
+    b[coordinate::pitch] *= 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
+    b[coordinate::swing] *= 1.0 / l[coordinate::swing * NQ + coordinate::swing];
+    b[coordinate::zb] -= l[coordinate::zb * NQ + coordinate::xb] * b[coordinate::xb];
+    b[coordinate::pitch]
+        -= l[coordinate::pitch * NQ + coordinate::xb] * b[coordinate::xb];
+    b[coordinate::pitch]
+        -= l[coordinate::pitch * NQ + coordinate::zb] * b[coordinate::zb];
+    b[coordinate::swing]
+        -= l[coordinate::swing * NQ + coordinate::xb] * b[coordinate::xb];
+    b[coordinate::swing]
+        -= l[coordinate::swing * NQ + coordinate::zb] * b[coordinate::zb];
+    b[coordinate::swing]
+        -= l[coordinate::swing * NQ + coordinate::pitch] * b[coordinate::pitch];
 }
 
 impl_model!(SpringPendulum);

@@ -1345,57 +1345,25 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::precession,
-        l[coordinate::spin * NQ + coordinate::precession],
-        coordinate::spin,
-    );
-    crate::eliminate(
-        b,
-        coordinate::precession,
-        l[coordinate::nutation * NQ + coordinate::precession],
-        coordinate::nutation,
-    );
-    let inverse = 1.0 / l[coordinate::block_x * NQ + coordinate::block_x];
-    for x in &mut b[coordinate::block_x] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::block_y * NQ + coordinate::block_y];
-    for x in &mut b[coordinate::block_y] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::block_z * NQ + coordinate::block_z];
-    for x in &mut b[coordinate::block_z] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::precession * NQ + coordinate::precession];
-    for x in &mut b[coordinate::precession] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::nutation * NQ + coordinate::nutation];
-    for x in &mut b[coordinate::nutation] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::spin * NQ + coordinate::spin];
-    for x in &mut b[coordinate::spin] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::nutation,
-        l[coordinate::nutation * NQ + coordinate::precession],
-        coordinate::precession,
-    );
-    crate::eliminate(
-        b,
-        coordinate::spin,
-        l[coordinate::spin * NQ + coordinate::precession],
-        coordinate::precession,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::precession]
+        -= l[coordinate::spin * NQ + coordinate::precession] * b[coordinate::spin];
+    b[coordinate::precession]
+        -= l[coordinate::nutation * NQ + coordinate::precession]
+            * b[coordinate::nutation];
+    b[coordinate::block_x] *= 1.0 / l[coordinate::block_x * NQ + coordinate::block_x];
+    b[coordinate::block_y] *= 1.0 / l[coordinate::block_y * NQ + coordinate::block_y];
+    b[coordinate::block_z] *= 1.0 / l[coordinate::block_z * NQ + coordinate::block_z];
+    b[coordinate::precession]
+        *= 1.0 / l[coordinate::precession * NQ + coordinate::precession];
+    b[coordinate::nutation] *= 1.0 / l[coordinate::nutation * NQ + coordinate::nutation];
+    b[coordinate::spin] *= 1.0 / l[coordinate::spin * NQ + coordinate::spin];
+    b[coordinate::nutation]
+        -= l[coordinate::nutation * NQ + coordinate::precession]
+            * b[coordinate::precession];
+    b[coordinate::spin]
+        -= l[coordinate::spin * NQ + coordinate::precession] * b[coordinate::precession];
 }
 
 impl_model!(TennisRacket);

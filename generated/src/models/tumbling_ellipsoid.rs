@@ -2509,57 +2509,22 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::yaw,
-        l[coordinate::roll * NQ + coordinate::yaw],
-        coordinate::roll,
-    );
-    crate::eliminate(
-        b,
-        coordinate::yaw,
-        l[coordinate::pitch * NQ + coordinate::yaw],
-        coordinate::pitch,
-    );
-    let inverse = 1.0 / l[coordinate::x * NQ + coordinate::x];
-    for x in &mut b[coordinate::x] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::y * NQ + coordinate::y];
-    for x in &mut b[coordinate::y] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::z * NQ + coordinate::z];
-    for x in &mut b[coordinate::z] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
-    for x in &mut b[coordinate::yaw] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
-    for x in &mut b[coordinate::pitch] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::roll * NQ + coordinate::roll];
-    for x in &mut b[coordinate::roll] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::pitch,
-        l[coordinate::pitch * NQ + coordinate::yaw],
-        coordinate::yaw,
-    );
-    crate::eliminate(
-        b,
-        coordinate::roll,
-        l[coordinate::roll * NQ + coordinate::yaw],
-        coordinate::yaw,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::yaw]
+        -= l[coordinate::roll * NQ + coordinate::yaw] * b[coordinate::roll];
+    b[coordinate::yaw]
+        -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::pitch];
+    b[coordinate::x] *= 1.0 / l[coordinate::x * NQ + coordinate::x];
+    b[coordinate::y] *= 1.0 / l[coordinate::y * NQ + coordinate::y];
+    b[coordinate::z] *= 1.0 / l[coordinate::z * NQ + coordinate::z];
+    b[coordinate::yaw] *= 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
+    b[coordinate::pitch] *= 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
+    b[coordinate::roll] *= 1.0 / l[coordinate::roll * NQ + coordinate::roll];
+    b[coordinate::pitch]
+        -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::yaw];
+    b[coordinate::roll]
+        -= l[coordinate::roll * NQ + coordinate::yaw] * b[coordinate::yaw];
 }
 
 impl_model!(TumblingEllipsoid);

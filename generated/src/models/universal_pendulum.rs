@@ -13167,97 +13167,48 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
     Ok(())
 }
 
-/// Solves M X = B in place for the `C` columns of `b` (row k of B in `b[k]`), with the
-/// factor from [`factor_mass`]: X = L^-1 D^-1 L^-T B.
-pub fn solve_mass<const C: usize>(l: &[f64; NQ * NQ], b: &mut [[f64; C]; NQ]) {
-    crate::eliminate(
-        b,
-        coordinate::shoulder_r1,
-        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1],
-        coordinate::elbow_r2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_r2,
-        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2],
-        coordinate::elbow_r2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_r1,
-        l[coordinate::elbow_r2 * NQ + coordinate::elbow_r1],
-        coordinate::elbow_r2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_r1,
-        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1],
-        coordinate::elbow_r1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_r2,
-        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2],
-        coordinate::elbow_r1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::shoulder_r1,
-        l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1],
-        coordinate::shoulder_r2,
-    );
-    let inverse = 1.0 / l[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1];
-    for x in &mut b[coordinate::shoulder_r1] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2];
-    for x in &mut b[coordinate::shoulder_r2] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::elbow_r1 * NQ + coordinate::elbow_r1];
-    for x in &mut b[coordinate::elbow_r1] {
-        *x *= inverse;
-    }
-    let inverse = 1.0 / l[coordinate::elbow_r2 * NQ + coordinate::elbow_r2];
-    for x in &mut b[coordinate::elbow_r2] {
-        *x *= inverse;
-    }
-    crate::eliminate(
-        b,
-        coordinate::shoulder_r2,
-        l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1],
-        coordinate::shoulder_r1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_r1,
-        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1],
-        coordinate::shoulder_r1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_r1,
-        l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2],
-        coordinate::shoulder_r2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_r2,
-        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1],
-        coordinate::shoulder_r1,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_r2,
-        l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2],
-        coordinate::shoulder_r2,
-    );
-    crate::eliminate(
-        b,
-        coordinate::elbow_r2,
-        l[coordinate::elbow_r2 * NQ + coordinate::elbow_r1],
-        coordinate::elbow_r1,
-    );
+/// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
+pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
+    b[coordinate::shoulder_r1]
+        -= l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1]
+            * b[coordinate::elbow_r2];
+    b[coordinate::shoulder_r2]
+        -= l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2]
+            * b[coordinate::elbow_r2];
+    b[coordinate::elbow_r1]
+        -= l[coordinate::elbow_r2 * NQ + coordinate::elbow_r1] * b[coordinate::elbow_r2];
+    b[coordinate::shoulder_r1]
+        -= l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1]
+            * b[coordinate::elbow_r1];
+    b[coordinate::shoulder_r2]
+        -= l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2]
+            * b[coordinate::elbow_r1];
+    b[coordinate::shoulder_r1]
+        -= l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1]
+            * b[coordinate::shoulder_r2];
+    b[coordinate::shoulder_r1]
+        *= 1.0 / l[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1];
+    b[coordinate::shoulder_r2]
+        *= 1.0 / l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2];
+    b[coordinate::elbow_r1] *= 1.0 / l[coordinate::elbow_r1 * NQ + coordinate::elbow_r1];
+    b[coordinate::elbow_r2] *= 1.0 / l[coordinate::elbow_r2 * NQ + coordinate::elbow_r2];
+    b[coordinate::shoulder_r2]
+        -= l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1]
+            * b[coordinate::shoulder_r1];
+    b[coordinate::elbow_r1]
+        -= l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r1]
+            * b[coordinate::shoulder_r1];
+    b[coordinate::elbow_r1]
+        -= l[coordinate::elbow_r1 * NQ + coordinate::shoulder_r2]
+            * b[coordinate::shoulder_r2];
+    b[coordinate::elbow_r2]
+        -= l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r1]
+            * b[coordinate::shoulder_r1];
+    b[coordinate::elbow_r2]
+        -= l[coordinate::elbow_r2 * NQ + coordinate::shoulder_r2]
+            * b[coordinate::shoulder_r2];
+    b[coordinate::elbow_r2]
+        -= l[coordinate::elbow_r2 * NQ + coordinate::elbow_r1] * b[coordinate::elbow_r1];
 }
 
 impl_model!(UniversalPendulum);

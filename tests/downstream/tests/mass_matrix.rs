@@ -1,7 +1,7 @@
 //! Oracle 2: M(q) is symmetric and positive definite at random configurations of every model,
 //! its sparsity is its declared tree's (`ModelInfo::mass_paths`), along which each model's
-//! emitted factorization (`Model::factor_mass`, `solve_mass`, `solve_mass_state`) gives the
-//! general one's (`tree_ldl`) bit for bit and solves as nalgebra's dense Cholesky does, and
+//! emitted factorization (`Model::factor_mass`, `solve_mass`) gives the general one's
+//! (`tree_ldl`) bit for bit and solves as nalgebra's dense Cholesky does, and
 //! `dynamics` agrees with `mass_matrix`, `bias_forces` and `nonconservative_forces`.
 
 mod common;
@@ -100,16 +100,6 @@ fn mass_matrix_is_symmetric_positive_definite() {
                 &x,
                 &general_x,
                 &format!("{}: solve at q = {q:?}", info.name),
-            );
-            let width = 2 * nq + info.nu();
-            let mut b: Vec<f64> = (0..nq * width).map(|_| rng.uniform(-1.0, 1.0)).collect();
-            let mut general_b = b.clone();
-            model.solve_mass_state(&mass, &mut b);
-            tree_ldl::solve(&general, nq, paths, &mut general_b, width);
-            assert_bits(
-                &b,
-                &general_b,
-                &format!("{}: state solve at q = {q:?}", info.name),
             );
             // Both solves are backward stable: they differ by M's condition number times the
             // rounding.
