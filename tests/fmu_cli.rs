@@ -1,4 +1,5 @@
-//! `occupant fmu` through the binary: the FMU of the design model loaded, validated and run by
+//! `occupant fmu` through the binary: the FMUs of the design model and of the spatial one
+//! loaded, validated and run by
 //! FMPy (`tests/fmu/check_fmu.py`), as Model Exchange and as Co-Simulation, against the runtime's own simulation of the same model and
 //! its analytic Jacobians, its inputs' and outputs' descriptions naming their signs; its
 //! settled start against the crash command's, and a crash pulse fed to it held over each step
@@ -251,10 +252,10 @@ fn run_in_fmpy(script: &str, args: &[&Path]) -> Value {
     })
 }
 
-/// The design model's FMU, written by the CLI into `dir`.
-fn design_fmu(dir: &Path) -> PathBuf {
-    let fmu = dir.join("design.fmu");
-    let made = occupant(&["fmu", "--model", "design", "--out", path(&fmu)]);
+/// The FMU of the model `name`, written by the CLI into `dir`.
+fn model_fmu(dir: &Path, name: &str) -> PathBuf {
+    let fmu = dir.join(format!("{name}.fmu"));
+    let made = occupant(&["fmu", "--model", name, "--out", path(&fmu)]);
     assert!(
         made.status.success(),
         "{}",
@@ -265,10 +266,23 @@ fn design_fmu(dir: &Path) -> PathBuf {
 
 #[test]
 fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
-    let dir = scratch("fmu_fmpy");
-    let fmu = design_fmu(&dir);
+    fmpy_runs_the_fmu_as_the_runtime_does("design");
+}
 
-    let model = occupant_generated::model("design").unwrap();
+/// The spatial design model (18 coordinates, the belt over one shoulder, the ellipsoid
+/// contacts) through the same checks and bounds.
+#[test]
+fn fmpy_runs_the_spatial_design_fmu_as_the_runtime_does() {
+    fmpy_runs_the_fmu_as_the_runtime_does("design_3d");
+}
+
+/// The FMU of the model `name` in FMPy against the runtime: its settling and a pulse in Model
+/// Exchange and Co-Simulation, its description, and its directional and adjoint derivatives.
+fn fmpy_runs_the_fmu_as_the_runtime_does(name: &str) {
+    let dir = scratch(&format!("fmu_fmpy_{name}"));
+    let fmu = model_fmu(&dir, name);
+
+    let model = occupant_generated::model(name).unwrap();
     let system = System::new(model);
     let info = system.info();
     let settled = settling(&system, 0.3);
@@ -311,7 +325,7 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
         report["archive_entries"],
         json!([
             "modelDescription.xml",
-            format!("binaries/{}/design.so", occupant_fmu::platform_tuple())
+            format!("binaries/{}/{name}.so", occupant_fmu::platform_tuple())
         ])
     );
     assert_eq!(
@@ -373,7 +387,7 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
         }
         relatives.sort_by(f64::total_cmp);
         println!(
-            "{case} ({run}): {} samples; difference relative to the magnitude: median {:.1e}, largest {:.1e} ({})",
+            "{name}: {case} ({run}): {} samples; difference relative to the magnitude: median {:.1e}, largest {:.1e} ({})",
             measured["samples"],
             relatives[relatives.len() / 2],
             worst.0,
@@ -381,7 +395,7 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
         );
         assert!(
             worst.0 < bound,
-            "{case} ({run}): FMPy and the runtime differ by {:.2e} relative in {}",
+            "{name}: {case} ({run}): FMPy and the runtime differ by {:.2e} relative in {}",
             worst.0,
             worst.1
         );
@@ -394,10 +408,10 @@ fn fmpy_runs_the_design_fmu_as_the_runtime_does() {
         let measured = &report["derivatives"][check];
         let relative = measured["max_abs_error"].as_f64().unwrap()
             / measured["max_abs_value"].as_f64().unwrap();
-        println!("{check} derivative: difference {relative:.2e} of the largest entry");
+        println!("{name}: {check} derivative: difference {relative:.2e} of the largest entry");
         assert!(
             relative < bound,
-            "{check} derivative differs by {relative:.2e} relative: {measured}"
+            "{name}: {check} derivative differs by {relative:.2e} relative: {measured}"
         );
     }
 }
@@ -495,7 +509,7 @@ fn fixed_force_run(system: &System, csv: &Signal) -> Samples {
 #[test]
 fn the_fmu_starts_where_the_crash_settles_and_follows_a_pulse_held_at_step_midpoints() {
     let dir = scratch("fmu_crash_start");
-    let fmu = design_fmu(&dir);
+    let fmu = model_fmu(&dir, "design");
     let model = occupant_generated::model("design").unwrap();
     let info = model.info();
     let layout = Layout::new(info);

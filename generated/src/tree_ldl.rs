@@ -51,10 +51,18 @@ pub fn solve(l: &[f64], n: usize, paths: &[&[usize]], b: &mut [f64], ncols: usiz
             eliminate(b, ncols, i, l[k * n + i], k);
         }
     }
+    // Z / D: one vector divides (one rounding, a division a coordinate); many columns multiply
+    // by D_k's inverse (a division a row instead of one an entry).
     for k in 0..n {
-        let inverse = 1.0 / l[k * n + k];
-        for x in &mut b[k * ncols..(k + 1) * ncols] {
-            *x *= inverse;
+        let d = l[k * n + k];
+        let row = &mut b[k * ncols..(k + 1) * ncols];
+        if ncols == 1 {
+            row[0] /= d;
+        } else {
+            let inverse = 1.0 / d;
+            for x in row {
+                *x *= inverse;
+            }
         }
     }
     // L X = Y, from the roots to the leaves: row k takes its ancestors' solutions.

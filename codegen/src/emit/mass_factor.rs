@@ -50,7 +50,8 @@ pub fn functions(
             }
         }
     });
-    // L^T z = b from the leaves to the roots, z / D, then L x = z from the roots to the leaves.
+    // L^T z = b from the leaves to the roots, z / D (divided, as `tree_ldl::solve` divides one
+    // vector), then L x = z from the roots to the leaves.
     let up = (0..n)
         .rev()
         .flat_map(|k| paths[k].iter().map(move |&i| (k, i)))
@@ -60,7 +61,7 @@ pub fn functions(
         });
     let scale = (0..n).map(|k| {
         let (kk, rk) = (entry(k, k), row(k));
-        quote!(b[#rk] *= 1.0 / l[#kk];)
+        quote!(b[#rk] /= l[#kk];)
     });
     let down = (0..n)
         .flat_map(|k| paths[k].iter().map(move |&i| (k, i)))

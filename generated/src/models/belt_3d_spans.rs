@@ -2797,11 +2797,10 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::twist * NQ + coordinate::swing] * b[coordinate::twist];
     b[coordinate::turn]
         -= l[coordinate::swing * NQ + coordinate::turn] * b[coordinate::swing];
-    b[coordinate::turn] *= 1.0 / l[coordinate::turn * NQ + coordinate::turn];
-    b[coordinate::swing] *= 1.0 / l[coordinate::swing * NQ + coordinate::swing];
-    b[coordinate::twist] *= 1.0 / l[coordinate::twist * NQ + coordinate::twist];
-    b[coordinate::slip_ring]
-        *= 1.0 / l[coordinate::slip_ring * NQ + coordinate::slip_ring];
+    b[coordinate::turn] /= l[coordinate::turn * NQ + coordinate::turn];
+    b[coordinate::swing] /= l[coordinate::swing * NQ + coordinate::swing];
+    b[coordinate::twist] /= l[coordinate::twist * NQ + coordinate::twist];
+    b[coordinate::slip_ring] /= l[coordinate::slip_ring * NQ + coordinate::slip_ring];
     b[coordinate::swing]
         -= l[coordinate::swing * NQ + coordinate::turn] * b[coordinate::turn];
     b[coordinate::twist]

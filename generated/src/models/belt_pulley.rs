@@ -1309,9 +1309,9 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
 
 /// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
 pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
-    b[coordinate::x_act] *= 1.0 / l[coordinate::x_act * NQ + coordinate::x_act];
-    b[coordinate::swing] *= 1.0 / l[coordinate::swing * NQ + coordinate::swing];
-    b[coordinate::z_load] *= 1.0 / l[coordinate::z_load * NQ + coordinate::z_load];
+    b[coordinate::x_act] /= l[coordinate::x_act * NQ + coordinate::x_act];
+    b[coordinate::swing] /= l[coordinate::swing * NQ + coordinate::swing];
+    b[coordinate::z_load] /= l[coordinate::z_load * NQ + coordinate::z_load];
 }
 
 impl_model!(BeltPulley);

@@ -631,8 +631,8 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
 pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
     b[coordinate::x_cart]
         -= l[coordinate::phi * NQ + coordinate::x_cart] * b[coordinate::phi];
-    b[coordinate::x_cart] *= 1.0 / l[coordinate::x_cart * NQ + coordinate::x_cart];
-    b[coordinate::phi] *= 1.0 / l[coordinate::phi * NQ + coordinate::phi];
+    b[coordinate::x_cart] /= l[coordinate::x_cart * NQ + coordinate::x_cart];
+    b[coordinate::phi] /= l[coordinate::phi * NQ + coordinate::phi];
     b[coordinate::phi]
         -= l[coordinate::phi * NQ + coordinate::x_cart] * b[coordinate::x_cart];
 }

@@ -749,9 +749,9 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
     b[coordinate::q1] -= l[coordinate::q3 * NQ + coordinate::q1] * b[coordinate::q3];
     b[coordinate::q2] -= l[coordinate::q3 * NQ + coordinate::q2] * b[coordinate::q3];
     b[coordinate::q1] -= l[coordinate::q2 * NQ + coordinate::q1] * b[coordinate::q2];
-    b[coordinate::q1] *= 1.0 / l[coordinate::q1 * NQ + coordinate::q1];
-    b[coordinate::q2] *= 1.0 / l[coordinate::q2 * NQ + coordinate::q2];
-    b[coordinate::q3] *= 1.0 / l[coordinate::q3 * NQ + coordinate::q3];
+    b[coordinate::q1] /= l[coordinate::q1 * NQ + coordinate::q1];
+    b[coordinate::q2] /= l[coordinate::q2 * NQ + coordinate::q2];
+    b[coordinate::q3] /= l[coordinate::q3 * NQ + coordinate::q3];
     b[coordinate::q2] -= l[coordinate::q2 * NQ + coordinate::q1] * b[coordinate::q1];
     b[coordinate::q3] -= l[coordinate::q3 * NQ + coordinate::q1] * b[coordinate::q1];
     b[coordinate::q3] -= l[coordinate::q3 * NQ + coordinate::q2] * b[coordinate::q2];

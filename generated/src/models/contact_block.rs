@@ -913,9 +913,9 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
 
 /// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
 pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
-    b[coordinate::x] *= 1.0 / l[coordinate::x * NQ + coordinate::x];
-    b[coordinate::z] *= 1.0 / l[coordinate::z * NQ + coordinate::z];
-    b[coordinate::pitch] *= 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
+    b[coordinate::x] /= l[coordinate::x * NQ + coordinate::x];
+    b[coordinate::z] /= l[coordinate::z * NQ + coordinate::z];
+    b[coordinate::pitch] /= l[coordinate::pitch * NQ + coordinate::pitch];
 }
 
 impl_model!(ContactBlock);

@@ -12306,20 +12306,19 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
             * b[coordinate::pitch_pelvis];
     b[coordinate::x_pelvis]
         -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::z_pelvis];
-    b[coordinate::x_pelvis] *= 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
-    b[coordinate::z_pelvis] *= 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+    b[coordinate::x_pelvis] /= l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+    b[coordinate::z_pelvis] /= l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
     b[coordinate::pitch_pelvis]
-        *= 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
-    b[coordinate::lumbar] *= 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
-    b[coordinate::thoracic] *= 1.0 / l[coordinate::thoracic * NQ + coordinate::thoracic];
-    b[coordinate::neck_base]
-        *= 1.0 / l[coordinate::neck_base * NQ + coordinate::neck_base];
-    b[coordinate::head_nod] *= 1.0 / l[coordinate::head_nod * NQ + coordinate::head_nod];
-    b[coordinate::shoulder] *= 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
-    b[coordinate::hip] *= 1.0 / l[coordinate::hip * NQ + coordinate::hip];
-    b[coordinate::knee] *= 1.0 / l[coordinate::knee * NQ + coordinate::knee];
+        /= l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+    b[coordinate::lumbar] /= l[coordinate::lumbar * NQ + coordinate::lumbar];
+    b[coordinate::thoracic] /= l[coordinate::thoracic * NQ + coordinate::thoracic];
+    b[coordinate::neck_base] /= l[coordinate::neck_base * NQ + coordinate::neck_base];
+    b[coordinate::head_nod] /= l[coordinate::head_nod * NQ + coordinate::head_nod];
+    b[coordinate::shoulder] /= l[coordinate::shoulder * NQ + coordinate::shoulder];
+    b[coordinate::hip] /= l[coordinate::hip * NQ + coordinate::hip];
+    b[coordinate::knee] /= l[coordinate::knee * NQ + coordinate::knee];
     b[coordinate::belt_payout]
-        *= 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
+        /= l[coordinate::belt_payout * NQ + coordinate::belt_payout];
     b[coordinate::z_pelvis]
         -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
     b[coordinate::pitch_pelvis]

@@ -641,8 +641,8 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
 pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
     b[coordinate::theta1]
         -= l[coordinate::theta2 * NQ + coordinate::theta1] * b[coordinate::theta2];
-    b[coordinate::theta1] *= 1.0 / l[coordinate::theta1 * NQ + coordinate::theta1];
-    b[coordinate::theta2] *= 1.0 / l[coordinate::theta2 * NQ + coordinate::theta2];
+    b[coordinate::theta1] /= l[coordinate::theta1 * NQ + coordinate::theta1];
+    b[coordinate::theta2] /= l[coordinate::theta2 * NQ + coordinate::theta2];
     b[coordinate::theta2]
         -= l[coordinate::theta2 * NQ + coordinate::theta1] * b[coordinate::theta1];
 }

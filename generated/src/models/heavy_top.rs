@@ -1260,10 +1260,9 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
     b[coordinate::precession]
         -= l[coordinate::nutation * NQ + coordinate::precession]
             * b[coordinate::nutation];
-    b[coordinate::precession]
-        *= 1.0 / l[coordinate::precession * NQ + coordinate::precession];
-    b[coordinate::nutation] *= 1.0 / l[coordinate::nutation * NQ + coordinate::nutation];
-    b[coordinate::spin] *= 1.0 / l[coordinate::spin * NQ + coordinate::spin];
+    b[coordinate::precession] /= l[coordinate::precession * NQ + coordinate::precession];
+    b[coordinate::nutation] /= l[coordinate::nutation * NQ + coordinate::nutation];
+    b[coordinate::spin] /= l[coordinate::spin * NQ + coordinate::spin];
     b[coordinate::nutation]
         -= l[coordinate::nutation * NQ + coordinate::precession]
             * b[coordinate::precession];

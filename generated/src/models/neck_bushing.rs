@@ -1936,9 +1936,9 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::roll * NQ + coordinate::pitch] * b[coordinate::roll];
     b[coordinate::yaw]
         -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::pitch];
-    b[coordinate::yaw] *= 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
-    b[coordinate::pitch] *= 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
-    b[coordinate::roll] *= 1.0 / l[coordinate::roll * NQ + coordinate::roll];
+    b[coordinate::yaw] /= l[coordinate::yaw * NQ + coordinate::yaw];
+    b[coordinate::pitch] /= l[coordinate::pitch * NQ + coordinate::pitch];
+    b[coordinate::roll] /= l[coordinate::roll * NQ + coordinate::roll];
     b[coordinate::pitch]
         -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::yaw];
     b[coordinate::roll]

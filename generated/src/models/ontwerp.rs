@@ -12556,19 +12556,18 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
             * b[coordinate::kanteling_bekken];
     b[coordinate::x_bekken]
         -= l[coordinate::z_bekken * NQ + coordinate::x_bekken] * b[coordinate::z_bekken];
-    b[coordinate::x_bekken] *= 1.0 / l[coordinate::x_bekken * NQ + coordinate::x_bekken];
-    b[coordinate::z_bekken] *= 1.0 / l[coordinate::z_bekken * NQ + coordinate::z_bekken];
+    b[coordinate::x_bekken] /= l[coordinate::x_bekken * NQ + coordinate::x_bekken];
+    b[coordinate::z_bekken] /= l[coordinate::z_bekken * NQ + coordinate::z_bekken];
     b[coordinate::kanteling_bekken]
-        *= 1.0 / l[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken];
-    b[coordinate::lende] *= 1.0 / l[coordinate::lende * NQ + coordinate::lende];
-    b[coordinate::rug] *= 1.0 / l[coordinate::rug * NQ + coordinate::rug];
-    b[coordinate::nekbasis] *= 1.0 / l[coordinate::nekbasis * NQ + coordinate::nekbasis];
-    b[coordinate::knik] *= 1.0 / l[coordinate::knik * NQ + coordinate::knik];
-    b[coordinate::schouder] *= 1.0 / l[coordinate::schouder * NQ + coordinate::schouder];
-    b[coordinate::heup] *= 1.0 / l[coordinate::heup * NQ + coordinate::heup];
-    b[coordinate::knie] *= 1.0 / l[coordinate::knie * NQ + coordinate::knie];
-    b[coordinate::uitgerold]
-        *= 1.0 / l[coordinate::uitgerold * NQ + coordinate::uitgerold];
+        /= l[coordinate::kanteling_bekken * NQ + coordinate::kanteling_bekken];
+    b[coordinate::lende] /= l[coordinate::lende * NQ + coordinate::lende];
+    b[coordinate::rug] /= l[coordinate::rug * NQ + coordinate::rug];
+    b[coordinate::nekbasis] /= l[coordinate::nekbasis * NQ + coordinate::nekbasis];
+    b[coordinate::knik] /= l[coordinate::knik * NQ + coordinate::knik];
+    b[coordinate::schouder] /= l[coordinate::schouder * NQ + coordinate::schouder];
+    b[coordinate::heup] /= l[coordinate::heup * NQ + coordinate::heup];
+    b[coordinate::knie] /= l[coordinate::knie * NQ + coordinate::knie];
+    b[coordinate::uitgerold] /= l[coordinate::uitgerold * NQ + coordinate::uitgerold];
     b[coordinate::z_bekken]
         -= l[coordinate::z_bekken * NQ + coordinate::x_bekken] * b[coordinate::x_bekken];
     b[coordinate::kanteling_bekken]

@@ -28249,33 +28249,30 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
             * b[coordinate::pitch_pelvis];
     b[coordinate::x_pelvis]
         -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::z_pelvis];
-    b[coordinate::x_pelvis] *= 1.0 / l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
-    b[coordinate::z_pelvis] *= 1.0 / l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
+    b[coordinate::x_pelvis] /= l[coordinate::x_pelvis * NQ + coordinate::x_pelvis];
+    b[coordinate::z_pelvis] /= l[coordinate::z_pelvis * NQ + coordinate::z_pelvis];
     b[coordinate::pitch_pelvis]
-        *= 1.0 / l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
-    b[coordinate::lumbar] *= 1.0 / l[coordinate::lumbar * NQ + coordinate::lumbar];
+        /= l[coordinate::pitch_pelvis * NQ + coordinate::pitch_pelvis];
+    b[coordinate::lumbar] /= l[coordinate::lumbar * NQ + coordinate::lumbar];
     b[coordinate::thoracic_lower]
-        *= 1.0 / l[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower];
+        /= l[coordinate::thoracic_lower * NQ + coordinate::thoracic_lower];
     b[coordinate::thoracic_upper]
-        *= 1.0 / l[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper];
+        /= l[coordinate::thoracic_upper * NQ + coordinate::thoracic_upper];
     b[coordinate::chest_deflection]
-        *= 1.0 / l[coordinate::chest_deflection * NQ + coordinate::chest_deflection];
-    b[coordinate::neck_lower]
-        *= 1.0 / l[coordinate::neck_lower * NQ + coordinate::neck_lower];
-    b[coordinate::neck_upper]
-        *= 1.0 / l[coordinate::neck_upper * NQ + coordinate::neck_upper];
-    b[coordinate::shoulder] *= 1.0 / l[coordinate::shoulder * NQ + coordinate::shoulder];
-    b[coordinate::elbow] *= 1.0 / l[coordinate::elbow * NQ + coordinate::elbow];
-    b[coordinate::wrist] *= 1.0 / l[coordinate::wrist * NQ + coordinate::wrist];
-    b[coordinate::hip] *= 1.0 / l[coordinate::hip * NQ + coordinate::hip];
-    b[coordinate::knee] *= 1.0 / l[coordinate::knee * NQ + coordinate::knee];
-    b[coordinate::ankle] *= 1.0 / l[coordinate::ankle * NQ + coordinate::ankle];
+        /= l[coordinate::chest_deflection * NQ + coordinate::chest_deflection];
+    b[coordinate::neck_lower] /= l[coordinate::neck_lower * NQ + coordinate::neck_lower];
+    b[coordinate::neck_upper] /= l[coordinate::neck_upper * NQ + coordinate::neck_upper];
+    b[coordinate::shoulder] /= l[coordinate::shoulder * NQ + coordinate::shoulder];
+    b[coordinate::elbow] /= l[coordinate::elbow * NQ + coordinate::elbow];
+    b[coordinate::wrist] /= l[coordinate::wrist * NQ + coordinate::wrist];
+    b[coordinate::hip] /= l[coordinate::hip * NQ + coordinate::hip];
+    b[coordinate::knee] /= l[coordinate::knee * NQ + coordinate::knee];
+    b[coordinate::ankle] /= l[coordinate::ankle * NQ + coordinate::ankle];
     b[coordinate::belt_payout]
-        *= 1.0 / l[coordinate::belt_payout * NQ + coordinate::belt_payout];
-    b[coordinate::slip_dring]
-        *= 1.0 / l[coordinate::slip_dring * NQ + coordinate::slip_dring];
+        /= l[coordinate::belt_payout * NQ + coordinate::belt_payout];
+    b[coordinate::slip_dring] /= l[coordinate::slip_dring * NQ + coordinate::slip_dring];
     b[coordinate::slip_buckle]
-        *= 1.0 / l[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
+        /= l[coordinate::slip_buckle * NQ + coordinate::slip_buckle];
     b[coordinate::z_pelvis]
         -= l[coordinate::z_pelvis * NQ + coordinate::x_pelvis] * b[coordinate::x_pelvis];
     b[coordinate::pitch_pelvis]

@@ -1995,12 +1995,12 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::yaw * NQ + coordinate::roll] * b[coordinate::yaw];
     b[coordinate::roll]
         -= l[coordinate::tilt * NQ + coordinate::roll] * b[coordinate::tilt];
-    b[coordinate::x] *= 1.0 / l[coordinate::x * NQ + coordinate::x];
-    b[coordinate::y] *= 1.0 / l[coordinate::y * NQ + coordinate::y];
-    b[coordinate::z] *= 1.0 / l[coordinate::z * NQ + coordinate::z];
-    b[coordinate::roll] *= 1.0 / l[coordinate::roll * NQ + coordinate::roll];
-    b[coordinate::tilt] *= 1.0 / l[coordinate::tilt * NQ + coordinate::tilt];
-    b[coordinate::yaw] *= 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
+    b[coordinate::x] /= l[coordinate::x * NQ + coordinate::x];
+    b[coordinate::y] /= l[coordinate::y * NQ + coordinate::y];
+    b[coordinate::z] /= l[coordinate::z * NQ + coordinate::z];
+    b[coordinate::roll] /= l[coordinate::roll * NQ + coordinate::roll];
+    b[coordinate::tilt] /= l[coordinate::tilt * NQ + coordinate::tilt];
+    b[coordinate::yaw] /= l[coordinate::yaw * NQ + coordinate::yaw];
     b[coordinate::tilt]
         -= l[coordinate::tilt * NQ + coordinate::roll] * b[coordinate::roll];
     b[coordinate::yaw]

@@ -577,9 +577,9 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
 
 /// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
 pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
-    b[coordinate::x] *= 1.0 / l[coordinate::x * NQ + coordinate::x];
-    b[coordinate::z] *= 1.0 / l[coordinate::z * NQ + coordinate::z];
-    b[coordinate::spin] *= 1.0 / l[coordinate::spin * NQ + coordinate::spin];
+    b[coordinate::x] /= l[coordinate::x * NQ + coordinate::x];
+    b[coordinate::z] /= l[coordinate::z * NQ + coordinate::z];
+    b[coordinate::spin] /= l[coordinate::spin * NQ + coordinate::spin];
 }
 
 impl_model!(RollingDisc);

@@ -533,8 +533,8 @@ pub fn factor_mass(m: &mut [f64; NQ * NQ]) -> Result<(), usize> {
 
 /// Solves M x = b in place with the factor from [`factor_mass`]: x = L^-1 D^-1 L^-T b.
 pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
-    b[coordinate::x_driven] *= 1.0 / l[coordinate::x_driven * NQ + coordinate::x_driven];
-    b[coordinate::x_tied] *= 1.0 / l[coordinate::x_tied * NQ + coordinate::x_tied];
+    b[coordinate::x_driven] /= l[coordinate::x_driven * NQ + coordinate::x_driven];
+    b[coordinate::x_tied] /= l[coordinate::x_tied * NQ + coordinate::x_tied];
 }
 
 impl_model!(SensitivityProbe);

@@ -61468,16 +61468,16 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::hinge3 * NQ + coordinate::hinge2] * b[coordinate::hinge3];
     b[coordinate::hinge1]
         -= l[coordinate::hinge2 * NQ + coordinate::hinge1] * b[coordinate::hinge2];
-    b[coordinate::hinge1] *= 1.0 / l[coordinate::hinge1 * NQ + coordinate::hinge1];
-    b[coordinate::hinge2] *= 1.0 / l[coordinate::hinge2 * NQ + coordinate::hinge2];
-    b[coordinate::hinge3] *= 1.0 / l[coordinate::hinge3 * NQ + coordinate::hinge3];
-    b[coordinate::hinge4] *= 1.0 / l[coordinate::hinge4 * NQ + coordinate::hinge4];
-    b[coordinate::hinge5] *= 1.0 / l[coordinate::hinge5 * NQ + coordinate::hinge5];
-    b[coordinate::hinge6] *= 1.0 / l[coordinate::hinge6 * NQ + coordinate::hinge6];
-    b[coordinate::hinge7] *= 1.0 / l[coordinate::hinge7 * NQ + coordinate::hinge7];
-    b[coordinate::hinge8] *= 1.0 / l[coordinate::hinge8 * NQ + coordinate::hinge8];
-    b[coordinate::hinge9] *= 1.0 / l[coordinate::hinge9 * NQ + coordinate::hinge9];
-    b[coordinate::hinge10] *= 1.0 / l[coordinate::hinge10 * NQ + coordinate::hinge10];
+    b[coordinate::hinge1] /= l[coordinate::hinge1 * NQ + coordinate::hinge1];
+    b[coordinate::hinge2] /= l[coordinate::hinge2 * NQ + coordinate::hinge2];
+    b[coordinate::hinge3] /= l[coordinate::hinge3 * NQ + coordinate::hinge3];
+    b[coordinate::hinge4] /= l[coordinate::hinge4 * NQ + coordinate::hinge4];
+    b[coordinate::hinge5] /= l[coordinate::hinge5 * NQ + coordinate::hinge5];
+    b[coordinate::hinge6] /= l[coordinate::hinge6 * NQ + coordinate::hinge6];
+    b[coordinate::hinge7] /= l[coordinate::hinge7 * NQ + coordinate::hinge7];
+    b[coordinate::hinge8] /= l[coordinate::hinge8 * NQ + coordinate::hinge8];
+    b[coordinate::hinge9] /= l[coordinate::hinge9 * NQ + coordinate::hinge9];
+    b[coordinate::hinge10] /= l[coordinate::hinge10 * NQ + coordinate::hinge10];
     b[coordinate::hinge2]
         -= l[coordinate::hinge2 * NQ + coordinate::hinge1] * b[coordinate::hinge1];
     b[coordinate::hinge3]

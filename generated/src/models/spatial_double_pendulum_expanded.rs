@@ -20569,14 +20569,14 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
             * b[coordinate::shoulder_ry];
     b[coordinate::shoulder_rz]
-        *= 1.0 / l[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz];
+        /= l[coordinate::shoulder_rz * NQ + coordinate::shoulder_rz];
     b[coordinate::shoulder_ry]
-        *= 1.0 / l[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry];
+        /= l[coordinate::shoulder_ry * NQ + coordinate::shoulder_ry];
     b[coordinate::shoulder_rx]
-        *= 1.0 / l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx];
-    b[coordinate::elbow_rx] *= 1.0 / l[coordinate::elbow_rx * NQ + coordinate::elbow_rx];
-    b[coordinate::elbow_ry] *= 1.0 / l[coordinate::elbow_ry * NQ + coordinate::elbow_ry];
-    b[coordinate::elbow_rz] *= 1.0 / l[coordinate::elbow_rz * NQ + coordinate::elbow_rz];
+        /= l[coordinate::shoulder_rx * NQ + coordinate::shoulder_rx];
+    b[coordinate::elbow_rx] /= l[coordinate::elbow_rx * NQ + coordinate::elbow_rx];
+    b[coordinate::elbow_ry] /= l[coordinate::elbow_ry * NQ + coordinate::elbow_ry];
+    b[coordinate::elbow_rz] /= l[coordinate::elbow_rz * NQ + coordinate::elbow_rz];
     b[coordinate::shoulder_ry]
         -= l[coordinate::shoulder_ry * NQ + coordinate::shoulder_rz]
             * b[coordinate::shoulder_rz];

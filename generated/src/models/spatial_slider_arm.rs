@@ -8832,14 +8832,14 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::float_z * NQ + coordinate::float_y] * b[coordinate::float_z];
     b[coordinate::float_x]
         -= l[coordinate::float_y * NQ + coordinate::float_x] * b[coordinate::float_y];
-    b[coordinate::float_x] *= 1.0 / l[coordinate::float_x * NQ + coordinate::float_x];
-    b[coordinate::float_y] *= 1.0 / l[coordinate::float_y * NQ + coordinate::float_y];
-    b[coordinate::float_z] *= 1.0 / l[coordinate::float_z * NQ + coordinate::float_z];
-    b[coordinate::float_rz] *= 1.0 / l[coordinate::float_rz * NQ + coordinate::float_rz];
-    b[coordinate::float_ry] *= 1.0 / l[coordinate::float_ry * NQ + coordinate::float_ry];
-    b[coordinate::float_rx] *= 1.0 / l[coordinate::float_rx * NQ + coordinate::float_rx];
-    b[coordinate::hinge] *= 1.0 / l[coordinate::hinge * NQ + coordinate::hinge];
-    b[coordinate::slide] *= 1.0 / l[coordinate::slide * NQ + coordinate::slide];
+    b[coordinate::float_x] /= l[coordinate::float_x * NQ + coordinate::float_x];
+    b[coordinate::float_y] /= l[coordinate::float_y * NQ + coordinate::float_y];
+    b[coordinate::float_z] /= l[coordinate::float_z * NQ + coordinate::float_z];
+    b[coordinate::float_rz] /= l[coordinate::float_rz * NQ + coordinate::float_rz];
+    b[coordinate::float_ry] /= l[coordinate::float_ry * NQ + coordinate::float_ry];
+    b[coordinate::float_rx] /= l[coordinate::float_rx * NQ + coordinate::float_rx];
+    b[coordinate::hinge] /= l[coordinate::hinge * NQ + coordinate::hinge];
+    b[coordinate::slide] /= l[coordinate::slide * NQ + coordinate::slide];
     b[coordinate::float_y]
         -= l[coordinate::float_y * NQ + coordinate::float_x] * b[coordinate::float_x];
     b[coordinate::float_z]

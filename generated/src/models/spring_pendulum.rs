@@ -910,10 +910,10 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
     b[coordinate::zb]
         -= l[coordinate::pitch * NQ + coordinate::zb] * b[coordinate::pitch];
     b[coordinate::xb] -= l[coordinate::zb * NQ + coordinate::xb] * b[coordinate::zb];
-    b[coordinate::xb] *= 1.0 / l[coordinate::xb * NQ + coordinate::xb];
-    b[coordinate::zb] *= 1.0 / l[coordinate::zb * NQ + coordinate::zb];
-    b[coordinate::pitch] *= 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
-    b[coordinate::swing] *= 1.0 / l[coordinate::swing * NQ + coordinate::swing];
+    b[coordinate::xb] /= l[coordinate::xb * NQ + coordinate::xb];
+    b[coordinate::zb] /= l[coordinate::zb * NQ + coordinate::zb];
+    b[coordinate::pitch] /= l[coordinate::pitch * NQ + coordinate::pitch];
+    b[coordinate::swing] /= l[coordinate::swing * NQ + coordinate::swing];
     b[coordinate::zb] -= l[coordinate::zb * NQ + coordinate::xb] * b[coordinate::xb];
     b[coordinate::pitch]
         -= l[coordinate::pitch * NQ + coordinate::xb] * b[coordinate::xb];

@@ -1352,13 +1352,12 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
     b[coordinate::precession]
         -= l[coordinate::nutation * NQ + coordinate::precession]
             * b[coordinate::nutation];
-    b[coordinate::block_x] *= 1.0 / l[coordinate::block_x * NQ + coordinate::block_x];
-    b[coordinate::block_y] *= 1.0 / l[coordinate::block_y * NQ + coordinate::block_y];
-    b[coordinate::block_z] *= 1.0 / l[coordinate::block_z * NQ + coordinate::block_z];
-    b[coordinate::precession]
-        *= 1.0 / l[coordinate::precession * NQ + coordinate::precession];
-    b[coordinate::nutation] *= 1.0 / l[coordinate::nutation * NQ + coordinate::nutation];
-    b[coordinate::spin] *= 1.0 / l[coordinate::spin * NQ + coordinate::spin];
+    b[coordinate::block_x] /= l[coordinate::block_x * NQ + coordinate::block_x];
+    b[coordinate::block_y] /= l[coordinate::block_y * NQ + coordinate::block_y];
+    b[coordinate::block_z] /= l[coordinate::block_z * NQ + coordinate::block_z];
+    b[coordinate::precession] /= l[coordinate::precession * NQ + coordinate::precession];
+    b[coordinate::nutation] /= l[coordinate::nutation * NQ + coordinate::nutation];
+    b[coordinate::spin] /= l[coordinate::spin * NQ + coordinate::spin];
     b[coordinate::nutation]
         -= l[coordinate::nutation * NQ + coordinate::precession]
             * b[coordinate::precession];

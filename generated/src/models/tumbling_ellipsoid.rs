@@ -2515,12 +2515,12 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::roll * NQ + coordinate::yaw] * b[coordinate::roll];
     b[coordinate::yaw]
         -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::pitch];
-    b[coordinate::x] *= 1.0 / l[coordinate::x * NQ + coordinate::x];
-    b[coordinate::y] *= 1.0 / l[coordinate::y * NQ + coordinate::y];
-    b[coordinate::z] *= 1.0 / l[coordinate::z * NQ + coordinate::z];
-    b[coordinate::yaw] *= 1.0 / l[coordinate::yaw * NQ + coordinate::yaw];
-    b[coordinate::pitch] *= 1.0 / l[coordinate::pitch * NQ + coordinate::pitch];
-    b[coordinate::roll] *= 1.0 / l[coordinate::roll * NQ + coordinate::roll];
+    b[coordinate::x] /= l[coordinate::x * NQ + coordinate::x];
+    b[coordinate::y] /= l[coordinate::y * NQ + coordinate::y];
+    b[coordinate::z] /= l[coordinate::z * NQ + coordinate::z];
+    b[coordinate::yaw] /= l[coordinate::yaw * NQ + coordinate::yaw];
+    b[coordinate::pitch] /= l[coordinate::pitch * NQ + coordinate::pitch];
+    b[coordinate::roll] /= l[coordinate::roll * NQ + coordinate::roll];
     b[coordinate::pitch]
         -= l[coordinate::pitch * NQ + coordinate::yaw] * b[coordinate::yaw];
     b[coordinate::roll]

@@ -13187,11 +13187,11 @@ pub fn solve_mass(l: &[f64; NQ * NQ], b: &mut [f64; NQ]) {
         -= l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1]
             * b[coordinate::shoulder_r2];
     b[coordinate::shoulder_r1]
-        *= 1.0 / l[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1];
+        /= l[coordinate::shoulder_r1 * NQ + coordinate::shoulder_r1];
     b[coordinate::shoulder_r2]
-        *= 1.0 / l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2];
-    b[coordinate::elbow_r1] *= 1.0 / l[coordinate::elbow_r1 * NQ + coordinate::elbow_r1];
-    b[coordinate::elbow_r2] *= 1.0 / l[coordinate::elbow_r2 * NQ + coordinate::elbow_r2];
+        /= l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r2];
+    b[coordinate::elbow_r1] /= l[coordinate::elbow_r1 * NQ + coordinate::elbow_r1];
+    b[coordinate::elbow_r2] /= l[coordinate::elbow_r2 * NQ + coordinate::elbow_r2];
     b[coordinate::shoulder_r2]
         -= l[coordinate::shoulder_r2 * NQ + coordinate::shoulder_r1]
             * b[coordinate::shoulder_r1];

@@ -26,28 +26,22 @@ fn scratch_workspace() -> PathBuf {
         .find("[workspace.package]")
         .expect("a [workspace.package]");
     let package = manifest[start..].split("\n\n").next().unwrap();
-    std::fs::create_dir_all(root.join("generated/src/models")).unwrap();
     std::fs::create_dir_all(root.join("model-spec")).unwrap();
     copy_tree(&repo.join("codegen"), &root.join("codegen"));
+    copy_tree(&repo.join("generated/src"), &root.join("generated/src"));
     std::fs::write(
         root.join("Cargo.toml"),
         format!("[workspace]\nmembers = [\"generated\"]\nresolver = \"2\"\n\n{package}\n"),
     )
     .unwrap();
-    for file in [
-        "Cargo.lock",
-        "build.rs",
-        "generated/Cargo.toml",
-        "generated/src/lib.rs",
-    ] {
+    for file in ["Cargo.lock", "build.rs", "generated/Cargo.toml"] {
         std::fs::copy(repo.join(file), root.join(file)).unwrap();
     }
-    for dir in ["generated/src/models", "model-spec"] {
-        for entry in std::fs::read_dir(repo.join(dir)).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_file() {
-                std::fs::copy(&path, root.join(dir).join(path.file_name().unwrap())).unwrap();
-            }
+    for entry in std::fs::read_dir(repo.join("model-spec")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_file() {
+            let name = path.file_name().unwrap();
+            std::fs::copy(&path, root.join("model-spec").join(name)).unwrap();
         }
     }
     root
