@@ -130,13 +130,12 @@ fn input(spec: &Spec, i: usize) -> String {
     sentence(parts)
 }
 
-/// `; positive pulls webbing back in against the belt payout` when the load's point moves with
-/// the belt payout (a translation whose child body carries the point, or one of its
-/// descendants): the sign of the load's direction along the payout's axis.
+/// `; it pulls against the belt payout: ...` (or along it) when the load's point moves with the
+/// belt payout (a translation whose child body carries the point, or one of its descendants):
+/// the sign of the load's direction along the payout's axis in the initial state. A spatial
+/// payout's axis is read in ground's axes (a slider on ground, or one whose axis is given in
+/// ground's); one in a turned parent's axes is not signed here.
 fn payout_sign(spec: &Spec, point: &PointRef, direction: &[f64]) -> Option<&'static str> {
-    if spec.space == Space::Spatial {
-        return None;
-    }
     let payout = spec.roles.belt_payout?;
     let joint = spec.joints.iter().find(|j| j.coordinates == [payout])?;
     let JointKind::Prismatic { axis, frame } = &joint.kind else {
@@ -146,13 +145,15 @@ fn payout_sign(spec: &Spec, point: &PointRef, direction: &[f64]) -> Option<&'sta
     while body != joint.child {
         body = spec.joints.iter().find(|j| j.child == body)?.parent?;
     }
-    let a = values(spec, axis);
-    let mut a = [a[0], a[1]];
+    let mut a = values(spec, axis);
     if let (AxisFrame::Parent, Some(parent)) = (frame, joint.parent) {
+        if spec.space == Space::Spatial {
+            return None;
+        }
         let (s, c) = angle(spec, parent).sin_cos();
-        a = [c * a[0] - s * a[1], s * a[0] + c * a[1]];
+        a = vec![c * a[0] - s * a[1], s * a[0] + c * a[1]];
     }
-    let along = direction[0] * a[0] + direction[1] * a[1];
+    let along: f64 = direction.iter().zip(&a).map(|(d, a)| d * a).sum();
     if along < 0.0 {
         Some("; it pulls against the belt payout: positive retracts webbing into the retractor")
     } else if along > 0.0 {
