@@ -13,9 +13,9 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-/// `factor_mass` and `solve_mass` (one right-hand side) for the tree of `paths` (each coordinate's ancestors, root
-/// first), with `row(k)` the named index of coordinate k and `entry(k, i)` the index of M's
-/// row k, column i in the row-major array.
+/// `factor_mass` and `solve_mass` (one right-hand side) for the tree of `paths` (each
+/// coordinate's ancestors, root first), with `row(k)` the named index of coordinate k and
+/// `entry(k, i)` the index of M's row k, column i in the row-major array.
 pub fn functions(
     paths: &[Vec<usize>],
     row: &dyn Fn(usize) -> TokenStream,
@@ -37,8 +37,8 @@ pub fn functions(
                 m[#ki] = l;
             }
         });
-        let uses_inverse = !paths[k].is_empty();
-        let inverse = uses_inverse.then(|| quote!(let inverse = 1.0 / d;));
+        // A root has no ancestor to scale for.
+        let inverse = (!paths[k].is_empty()).then(|| quote!(let inverse = 1.0 / d;));
         quote! {
             {
                 let d = m[#kk];
