@@ -11,9 +11,9 @@
 //! as any record. What the fixed direction leaves out is the velocity change across it,
 //! ∫ (w_y cos - w_x sin) dt (of the axes after CFC 180, SAE J211's class for integration), which
 //! ends at zero and whose largest magnitude during the crash says how far the direction turned.
-//! Past [`TURN_LIMIT`] of the delta-v the record is flagged: a vehicle that yawed or spun (NHTSA 07292's bullet car is thrown at +20 deg in its first
-//! 60 ms and ends at -20 deg) is not one direction, and a crash driven along one is not a result
-//! to act on.
+//! Past [`TURN_LIMIT`] of the delta-v the record is flagged: a vehicle that yawed or spun (NHTSA
+//! 07292's bullet car is thrown at +20 deg in its first 60 ms and ends at -20 deg) is not one
+//! direction, and a crash driven along one is not a result to act on.
 
 use super::error::Result;
 use super::record::{zero_offset, OffsetRemoval};
